@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Every array and field-data name TubeMap reads or writes, defined once. Filters, tests, the
+// Python package and the ParaView XML use these names.
+#ifndef tubemapArrayNames_h
+#define tubemapArrayNames_h
+
+namespace tubemap
+{
+namespace ArrayNames
+{
+// Skeleton (centerline) point data.
+constexpr const char* Radius = "Radius";               // mm, local lumen radius
+constexpr const char* ArcLength = "ArcLength";         // mm from the first point
+constexpr const char* OriginalIndex = "OriginalIndex"; // index of the input point it came from
+
+// Sliced surface point data.
+constexpr const char* OriginalVertexId = "OriginalVertexId"; // vertex id in the closed mesh
+constexpr const char* SideLabel = "SideLabel";               // 0 = original (M0), 1 = duplicate
+constexpr const char* CornerId = "CornerId";                 // -1, or 0..3 for the four corners
+constexpr const char* SkeletonParameter = "SkeletonParameter"; // position along the skeleton, mm
+
+// Flattened map point data.
+constexpr const char* Position3D = "Position3D";     // original 3D position (mm)
+constexpr const char* CameraPosition = "CameraPosition"; // ray origin: the vertex's skeleton point
+constexpr const char* RectangleCoordinates = "RectangleCoordinates"; // phi1 image in D1
+
+// Phantom.
+constexpr const char* PolypId = "PolypId";
+constexpr const char* PolypDiameter = "PolypDiameter"; // mm
+
+// Quality metrics (cell data).
+constexpr const char* ConformalDistortion = "ConformalDistortion"; // sigma1 / sigma2
+constexpr const char* LogAreaRatio = "LogAreaRatio";
+
+// Field data written by the volume readers.
+constexpr const char* PatientPosition = "PatientPosition";
+constexpr const char* ImageOrientationPatient = "ImageOrientationPatient";
+constexpr const char* Modality = "Modality";
+constexpr const char* ViewRight = "ViewRight";   // supine view plane, world coordinates
+constexpr const char* ViewUp = "ViewUp";
+constexpr const char* ViewNormal = "ViewNormal"; // towards the viewer
+}
+}
+
+#endif
