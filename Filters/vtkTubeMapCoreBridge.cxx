@@ -1,0 +1,227 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkTubeMapCoreBridge.h"
+
+#include <vtkAlgorithm.h>
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkIdList.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace tubemap
+{
+namespace vtkbridge
+{
+Polyline3 ToPolyline3(vtkPolyData* input, std::vector<Index>* pointIds)
+{
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    throw Error("the centerline input has no points");
+  }
+  vtkCellArray* lines = input->GetLines();
+  if (!lines || lines->GetNumberOfCells() == 0)
+  {
+    throw Error("the centerline input has no line cell (expected one polyline)");
+  }
+  if (lines->GetNumberOfCells() > 1)
+  {
+    std::ostringstream msg;
+    msg << "the centerline input has " << lines->GetNumberOfCells()
+        << " polylines; exactly one is expected (append them into one first)";
+    throw Error(msg.str());
+  }
+  vtkNew<vtkIdList> ids;
+  lines->InitTraversal();
+  lines->GetNextCell(ids);
+  Polyline3 out;
+  out.reserve(static_cast<size_t>(ids->GetNumberOfIds()));
+  if (pointIds)
+  {
+    pointIds->clear();
+  }
+  for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
+  {
+    double p[3];
+    input->GetPoint(ids->GetId(i), p);
+    out.emplace_back(p[0], p[1], p[2]);
+    if (pointIds)
+    {
+      pointIds->push_back(ids->GetId(i));
+    }
+  }
+  return out;
+}
+
+namespace
+{
+template <typename PointVector>
+vtkSmartPointer<vtkPolyData> PolylineFrom(const PointVector& pts)
+{
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(pts.size()));
+  for (size_t i = 0; i < pts.size(); ++i)
+  {
+    double p[3] = { pts[i][0], pts[i][1], 0.0 };
+    if constexpr (PointVector::value_type::RowsAtCompileTime == 3)
+    {
+      p[2] = pts[i][2];
+    }
+    points->SetPoint(static_cast<vtkIdType>(i), p);
+  }
+  vtkNew<vtkCellArray> lines;
+  lines->InsertNextCell(static_cast<vtkIdType>(pts.size()));
+  for (size_t i = 0; i < pts.size(); ++i)
+  {
+    lines->InsertCellPoint(static_cast<vtkIdType>(i));
+  }
+  out->SetPoints(points);
+  out->SetLines(lines);
+  return out;
+}
+}
+
+vtkSmartPointer<vtkPolyData> FromPolyline(const Polyline3& points)
+{
+  return PolylineFrom(points);
+}
+
+vtkSmartPointer<vtkPolyData> FromPolyline(const Polyline2& points)
+{
+  return PolylineFrom(points);
+}
+
+TriMesh ToTriMesh(vtkPolyData* input)
+{
+  TriMesh mesh;
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    throw Error("the surface input is empty (no points)");
+  }
+  if (input->GetNumberOfStrips() > 0)
+  {
+    throw Error("the surface input has triangle strips; run vtkTriangleFilter first");
+  }
+  const vtkIdType n = input->GetNumberOfPoints();
+  mesh.Points.resize(static_cast<size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    input->GetPoint(i, p);
+    mesh.Points[static_cast<size_t>(i)] = Vec3(p[0], p[1], p[2]);
+  }
+  vtkCellArray* polys = input->GetPolys();
+  if (!polys || polys->GetNumberOfCells() == 0)
+  {
+    throw Error("the surface input has no polygons");
+  }
+  mesh.Triangles.reserve(static_cast<size_t>(polys->GetNumberOfCells()));
+  vtkNew<vtkIdList> ids;
+  polys->InitTraversal();
+  while (polys->GetNextCell(ids))
+  {
+    if (ids->GetNumberOfIds() != 3)
+    {
+      std::ostringstream msg;
+      msg << "the surface input has a polygon with " << ids->GetNumberOfIds()
+          << " points; only triangles are accepted (run vtkTriangleFilter first)";
+      throw Error(msg.str());
+    }
+    mesh.Triangles.push_back({ ids->GetId(0), ids->GetId(1), ids->GetId(2) });
+  }
+  return mesh;
+}
+
+vtkSmartPointer<vtkPolyData> FromTriMesh(const TriMesh& mesh)
+{
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.Points.size()));
+  for (size_t i = 0; i < mesh.Points.size(); ++i)
+  {
+    points->SetPoint(static_cast<vtkIdType>(i), mesh.Points[i].data());
+  }
+  vtkNew<vtkCellArray> polys;
+  polys->AllocateExact(static_cast<vtkIdType>(mesh.Triangles.size()),
+    static_cast<vtkIdType>(mesh.Triangles.size() * 3));
+  for (const Triangle& t : mesh.Triangles)
+  {
+    const vtkIdType ids[3] = { t[0], t[1], t[2] };
+    polys->InsertNextCell(3, ids);
+  }
+  out->SetPoints(points);
+  out->SetPolys(polys);
+  return out;
+}
+
+std::vector<double> GetScalarArray(vtkPointData* pd, const char* name, Index expectedTuples)
+{
+  std::vector<double> values;
+  vtkDataArray* array = pd ? pd->GetArray(name) : nullptr;
+  if (!array)
+  {
+    return values;
+  }
+  if (array->GetNumberOfComponents() != 1 || array->GetNumberOfTuples() != expectedTuples)
+  {
+    std::ostringstream msg;
+    msg << "point array '" << name << "' has " << array->GetNumberOfTuples() << " tuples of "
+        << array->GetNumberOfComponents() << " components; expected " << expectedTuples
+        << " scalars";
+    throw Error(msg.str());
+  }
+  values.resize(static_cast<size_t>(expectedTuples));
+  for (Index i = 0; i < expectedTuples; ++i)
+  {
+    values[static_cast<size_t>(i)] = array->GetComponent(i, 0);
+  }
+  return values;
+}
+
+void AddScalarArray(vtkPointData* pd, const char* name, const std::vector<double>& values)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  for (size_t i = 0; i < values.size(); ++i)
+  {
+    array->SetValue(static_cast<vtkIdType>(i), values[i]);
+  }
+  pd->RemoveArray(name);
+  pd->AddArray(array);
+}
+
+void AddVectorArray(vtkPointData* pd, const char* name, const Polyline3& values)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->SetNumberOfComponents(3);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  for (size_t i = 0; i < values.size(); ++i)
+  {
+    array->SetTypedTuple(static_cast<vtkIdType>(i), values[i].data());
+  }
+  pd->RemoveArray(name);
+  pd->AddArray(array);
+}
+
+ProgressCallback MakeProgress(vtkAlgorithm* algorithm, double from, double to)
+{
+  return [algorithm, from, to](double fraction) -> bool {
+    if (!algorithm)
+    {
+      return true;
+    }
+    algorithm->UpdateProgress(from + (to - from) * std::min(1.0, std::max(0.0, fraction)));
+    return algorithm->GetAbortExecute() == 0;
+  };
+}
+}
+}

@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Conversions between VTK data objects and the geometry core's plain types, and a bridge
+// from the core's progress callback to vtkAlgorithm progress and abort.
+//
+// Private to TubeMap's modules (not wrapped, not installed): it includes Eigen through the
+// core's headers, which the VTK wrappers must never see.
+#ifndef vtkTubeMapCoreBridge_h
+#define vtkTubeMapCoreBridge_h
+
+#include "tubemapError.h"
+#include "tubemapTypes.h"
+
+#include <vtkSmartPointer.h>
+
+#include <string>
+#include <vector>
+
+class vtkAlgorithm;
+class vtkDataArray;
+class vtkPointData;
+class vtkPolyData;
+
+namespace tubemap
+{
+namespace vtkbridge
+{
+// The points of the single polyline in `input`, in order. Throws tubemap::Error naming the
+// problem when the input has no points, no line cell, or more than one polyline.
+Polyline3 ToPolyline3(vtkPolyData* input, std::vector<Index>* pointIds = nullptr);
+
+// A vtkPolyData holding one polyline through `points` (2D points get z = 0).
+vtkSmartPointer<vtkPolyData> FromPolyline(const Polyline3& points);
+vtkSmartPointer<vtkPolyData> FromPolyline(const Polyline2& points);
+
+// The triangles of `input` (polygons must already be triangles; strips are refused).
+TriMesh ToTriMesh(vtkPolyData* input);
+// A vtkPolyData with the mesh's points and triangles.
+vtkSmartPointer<vtkPolyData> FromTriMesh(const TriMesh& mesh);
+
+// Per-point scalar array by name, or empty when absent. Throws when present with the wrong
+// number of tuples or components.
+std::vector<double> GetScalarArray(vtkPointData* pd, const char* name, Index expectedTuples);
+// Adds (or replaces) a one- or three-component double array.
+void AddScalarArray(vtkPointData* pd, const char* name, const std::vector<double>& values);
+void AddVectorArray(vtkPointData* pd, const char* name, const Polyline3& values);
+
+// A core progress callback mapped onto [from, to] of `algorithm`'s progress; returns false
+// (so the core throws tubemap::Aborted) once the user asked the algorithm to abort.
+ProgressCallback MakeProgress(vtkAlgorithm* algorithm, double from = 0.0, double to = 1.0);
+}
+}
+
+#endif

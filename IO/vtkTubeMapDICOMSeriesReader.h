@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkTubeMapDICOMSeriesReader
+ * @brief Reads one DICOM image series through ITK/GDCM into patient coordinates.
+ *
+ * Input: a folder (DirectoryName) holding one or more DICOM series; compressed transfer
+ * syntaxes that GDCM decodes (JPEG, JPEG-LS, JPEG 2000, RLE) are read.
+ *
+ * Output: vtkImageData in DICOM patient coordinates (LPS, mm): origin, spacing and direction
+ * matrix as the header gives them. Scalars: float, named "ImageScalars", rescaled by
+ * RescaleSlope/RescaleIntercept (Hounsfield units for CT). Field data (string arrays, names
+ * from tubemapArrayNames.h): PatientPosition (0018,5100), ImageOrientationPatient (0020,0037),
+ * Modality (0008,0060), SeriesInstanceUID; and three double arrays with the supine view plane
+ * in world coordinates: ViewRight, ViewUp, ViewNormal (the patient's coronal plane seen from
+ * the front, head up, patient's right on the viewer's left; it is anatomical, so it is the
+ * same for HFS, HFP, FFS, FFP, HFDL and HFDR).
+ *
+ * Parameters:
+ * - DirectoryName: the folder (required).
+ * - SeriesInstanceUID: the series to read; empty (default) picks the series with the most
+ *   files. GetNumberOfSeries()/GetSeriesUID(i)/GetSeriesFileCount(i) list them after
+ *   UpdateInformation().
+ * - RequireCT: refuse a series whose Modality is not CT (default off).
+ *
+ * Failure modes (vtkErrorMacro, empty output): missing or empty folder, a folder with no
+ * DICOM image, an unknown SeriesInstanceUID, a series without PixelSpacing (0028,0030),
+ * ImagePositionPatient (0020,0032) or ImageOrientationPatient (0020,0037), a series of one
+ * slice, a truncated or undecodable file, a non-CT modality when RequireCT is on.
+ */
+#ifndef vtkTubeMapDICOMSeriesReader_h
+#define vtkTubeMapDICOMSeriesReader_h
+
+#include "tubemapIOModule.h"
+
+#include <vtkImageAlgorithm.h>
+#include <vtkNew.h>
+
+#include <memory>
+#include <string>
+
+class vtkImageData;
+
+class TUBEMAPIO_EXPORT vtkTubeMapDICOMSeriesReader : public vtkImageAlgorithm
+{
+public:
+  static vtkTubeMapDICOMSeriesReader* New();
+  vtkTypeMacro(vtkTubeMapDICOMSeriesReader, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  vtkSetStdStringFromCharMacro(DirectoryName);
+  vtkGetCharFromStdStringMacro(DirectoryName);
+  vtkSetStdStringFromCharMacro(SeriesInstanceUID);
+  vtkGetCharFromStdStringMacro(SeriesInstanceUID);
+  vtkSetMacro(RequireCT, bool);
+  vtkGetMacro(RequireCT, bool);
+  vtkBooleanMacro(RequireCT, bool);
+
+  /// The series found in the folder by the last UpdateInformation(), largest first.
+  int GetNumberOfSeries();
+  const char* GetSeriesUID(int i);
+  int GetSeriesFileCount(int i);
+
+  /// Header values of the series read by the last update.
+  const char* GetPatientPosition() { return this->PatientPosition.c_str(); }
+  const char* GetModality() { return this->Modality.c_str(); }
+
+protected:
+  vtkTubeMapDICOMSeriesReader();
+  ~vtkTubeMapDICOMSeriesReader() override;
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkTubeMapDICOMSeriesReader(const vtkTubeMapDICOMSeriesReader&) = delete;
+  void operator=(const vtkTubeMapDICOMSeriesReader&) = delete;
+
+  bool ReadSeries();
+
+  std::string DirectoryName;
+  std::string SeriesInstanceUID;
+  bool RequireCT = false;
+  std::string PatientPosition;
+  std::string Modality;
+  std::string ReadUID;
+  vtkMTimeType ReadTime = 0;
+  vtkNew<vtkImageData> Cache;
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+};
+
+#endif

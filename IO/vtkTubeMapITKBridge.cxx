@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkTubeMapITKBridge.h"
+
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkMatrix3x3.h>
+#include <vtkPointData.h>
+
+#include <algorithm>
+
+namespace tubemap
+{
+namespace itkbridge
+{
+void ToVTK(HUImage* image, vtkImageData* output, const char* scalarName)
+{
+  const auto region = image->GetLargestPossibleRegion();
+  const auto size = region.GetSize();
+  output->SetDimensions(static_cast<int>(size[0]), static_cast<int>(size[1]),
+    static_cast<int>(size[2]));
+  output->SetSpacing(image->GetSpacing()[0], image->GetSpacing()[1], image->GetSpacing()[2]);
+  output->SetOrigin(image->GetOrigin()[0], image->GetOrigin()[1], image->GetOrigin()[2]);
+  vtkNew<vtkMatrix3x3> direction;
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      direction->SetElement(r, c, image->GetDirection()[r][c]);
+    }
+  }
+  output->SetDirectionMatrix(direction);
+  const vtkIdType n = static_cast<vtkIdType>(size[0] * size[1] * size[2]);
+  vtkNew<vtkFloatArray> scalars;
+  scalars->SetName(scalarName);
+  scalars->SetNumberOfTuples(n);
+  std::copy(image->GetBufferPointer(), image->GetBufferPointer() + n, scalars->GetPointer(0));
+  output->GetPointData()->SetScalars(scalars);
+}
+}
+}
