@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Small helpers shared by the tubemap command-line tool's commands: option parsing, one-line
+// error reporting, progress display, and atomic output files.
+#ifndef tubemapCommandLine_h
+#define tubemapCommandLine_h
+
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+class vtkAlgorithm;
+
+namespace tubemap
+{
+namespace cli
+{
+// Exit codes, documented in `tubemap --help`.
+enum ExitCode
+{
+  ExitOk = 0,
+  ExitFailure = 1,   // the computation failed (the message says which stage and why)
+  ExitUsage = 2,     // bad command line (unknown option, missing or malformed value)
+  ExitBadInput = 3,  // an input file or folder is missing or unusable
+};
+
+// A usage error: reported as one line and exit code 2.
+class UsageError : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+// An input error: reported as one line and exit code 3.
+class InputError : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+// Parses "--name value" and "--flag" options. Options must be declared before Parse().
+class Arguments
+{
+public:
+  void AddOption(const std::string& name, const std::string& defaultValue = std::string());
+  void AddFlag(const std::string& name);
+  // Throws UsageError for an unknown option, a missing value or a stray positional argument.
+  void Parse(const std::vector<std::string>& args);
+
+  bool Has(const std::string& name) const; // given on the command line
+  bool Flag(const std::string& name) const;
+  std::string String(const std::string& name) const;
+  // Typed getters throw UsageError naming the option when the value does not parse or is out
+  // of [lo, hi].
+  double Double(const std::string& name, double lo, double hi) const;
+  long long Integer(const std::string& name, long long lo, long long hi) const;
+  std::vector<double> DoubleList(const std::string& name, double lo, double hi) const;
+
+private:
+  std::map<std::string, std::string> Values;
+  std::map<std::string, bool> IsFlag;
+  std::map<std::string, bool> Given;
+};
+
+// Routes VTK's error and warning text away from the terminal and keeps the last error, so that
+// the tool can print exactly one line for a failure. Install once at start-up.
+void InstallQuietOutputWindow();
+// The last VTK error message (without file/line and object prefixes), or empty.
+std::string LastVTKError();
+void ClearVTKError();
+
+// Shows progress of `algorithm` as a bar on a terminal ("stage  42%  3.1 s"), as plain lines
+// otherwise, or not at all when quiet.
+class Progress
+{
+public:
+  explicit Progress(bool quiet);
+  ~Progress();
+  // Watches an algorithm's ProgressEvent under the given stage name.
+  void Watch(vtkAlgorithm* algorithm, const std::string& stage);
+  void Report(const std::string& stage, double fraction);
+  void Finish(const std::string& stage);
+
+private:
+  bool Quiet;
+  bool Terminal;
+  double Start;
+  int LastPercent = -1;
+  std::string LastStage;
+};
+
+// Creates a folder (and its parents); throws InputError when that is impossible.
+void MakeDirectories(const std::string& path);
+// Writes a file through a temporary name and renames it when complete, so a failure never
+// leaves a partial file under the final name.
+void WriteFileAtomically(const std::string& path, const std::string& contents);
+// Path of a temporary sibling for `path`, to be renamed with CommitFile.
+std::string TemporaryName(const std::string& path);
+void CommitFile(const std::string& temporary, const std::string& path);
+}
+}
+
+#endif

@@ -1,0 +1,41 @@
+"""Helpers shared by TubeMap's Python tests (run by ctest with /usr/bin/python3)."""
+import os
+import sys
+
+SKIP = 77  # ctest SKIP_RETURN_CODE
+
+
+def data_path(*parts):
+    """Path of a file in ../shared/data; exits as skipped (77) with a message when absent."""
+    root = os.environ.get("TUBEMAP_DATA_DIR", "")
+    path = os.path.join(root, *parts)
+    if not os.path.exists(path):
+        print("SKIP: shared data not found at %s" % path)
+        sys.exit(SKIP)
+    return path
+
+
+def check(condition, message):
+    """Fails the test with a message naming the property that does not hold."""
+    if not condition:
+        print("FAIL: " + message)
+        sys.exit(1)
+    print("ok: " + message)
+
+
+class ErrorCapture:
+    """Collects VTK error text (instead of printing it) so a test can check the message."""
+
+    def __init__(self):
+        import vtk
+        self.window = vtk.vtkStringOutputWindow()
+        vtk.vtkOutputWindow.SetInstance(self.window)
+
+        self.offset = 0
+
+    def text(self):
+        """Errors reported since the last clear()."""
+        return self.window.GetOutput()[self.offset:]
+
+    def clear(self):
+        self.offset = len(self.window.GetOutput())
