@@ -1,1 +1,128 @@
-int main(){return 0;}
+// SPDX-License-Identifier: BSD-3-Clause
+// tubemap: the command-line tool. `tubemap --help` documents every command and exit code.
+#include "tubemapCommandLine.h"
+#include "tubemapCommands.h"
+
+#include <vtkSMPTools.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+const char* const kHelp = R"(tubemap - context preserving maps of tubular structures
+
+Usage:
+  tubemap phantom --out DIR [options]    build the synthetic colon phantom
+  tubemap help COMMAND                   options of one command
+  tubemap --help | --version
+
+Commands:
+  phantom   Writes a synthetic large intestine to DIR: dicom/ (a CT series through GDCM),
+            centerline.vtp (with a Radius array), surface.vtp (closed, genus 0) and
+            polyps.csv (id, diameter_mm, x, y, z in patient LPS mm).
+
+Common options:
+  --quiet          no progress output
+  --threads N      worker threads (default: VTK_SMP_MAX_THREADS, else all cores)
+
+Exit codes:
+  0  success
+  1  the computation failed (the message names the stage and the reason)
+  2  bad command line (unknown option, missing or malformed value)
+  3  an input is missing or unusable, or an output cannot be written
+
+Errors are one line on stderr, starting with "tubemap: error: ". Every output file is written
+under a temporary name and renamed when complete, so a failed run leaves no partial file.
+)";
+
+void SelectThreads(long long threads)
+{
+  // ParaView's VTK defaults to the sequential backend; the map is threaded with STDThread.
+  if (std::string(vtkSMPTools::GetBackend()) == "Sequential")
+  {
+    vtkSMPTools::SetBackend("STDThread");
+  }
+  if (threads > 0)
+  {
+    vtkSMPTools::Initialize(static_cast<int>(threads));
+  }
+  else if (const char* env = std::getenv("VTK_SMP_MAX_THREADS"))
+  {
+    vtkSMPTools::Initialize(std::atoi(env));
+  }
+}
+}
+
+int main(int argc, char* argv[])
+{
+  using namespace tubemap::cli;
+  InstallQuietOutputWindow();
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h")
+  {
+    std::fputs(kHelp, args.empty() ? stderr : stdout);
+    return args.empty() ? ExitUsage : ExitOk;
+  }
+  if (args[0] == "--version")
+  {
+    std::printf("tubemap 0.1.0\n");
+    return ExitOk;
+  }
+  const std::string command = args[0];
+  args.erase(args.begin());
+  try
+  {
+    if (command == "help")
+    {
+      if (args.size() != 1)
+      {
+        throw UsageError("'tubemap help' needs one command name");
+      }
+      const std::string text = CommandHelp(args[0]);
+      if (text.empty())
+      {
+        throw UsageError("unknown command '" + args[0] + "'");
+      }
+      std::fputs(text.c_str(), stdout);
+      return ExitOk;
+    }
+    if (!args.empty() && (args[0] == "--help" || args[0] == "-h"))
+    {
+      const std::string text = CommandHelp(command);
+      if (!text.empty())
+      {
+        std::fputs(text.c_str(), stdout);
+        return ExitOk;
+      }
+    }
+    if (command == "phantom")
+    {
+      Arguments a = PhantomArguments();
+      a.Parse(args);
+      SelectThreads(a.Integer("threads", 0, 1024));
+      return RunPhantom(a);
+    }
+    throw UsageError("unknown command '" + command + "' (see tubemap --help)");
+  }
+  catch (const UsageError& e)
+  {
+    std::fprintf(stderr, "tubemap: error: %s\n", e.what());
+    return ExitUsage;
+  }
+  catch (const InputError& e)
+  {
+    std::fprintf(stderr, "tubemap: error: %s\n", e.what());
+    return ExitBadInput;
+  }
+  catch (const std::exception& e)
+  {
+    std::fprintf(stderr, "tubemap: error: %s\n", e.what());
+    return ExitFailure;
+  }
+}

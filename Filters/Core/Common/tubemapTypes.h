@@ -4,6 +4,7 @@
 #define tubemapTypes_h
 
 #include <Eigen/Core>
+#include <Eigen/Geometry> // cross products are used everywhere; keep them defined
 
 #include <array>
 #include <cstdint>

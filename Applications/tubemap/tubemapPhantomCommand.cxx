@@ -1,0 +1,196 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// `tubemap phantom`: writes the synthetic colon phantom (DICOM CT, centerline, surface, polyps).
+#include "tubemapCommands.h"
+
+#include "vtkTubeMapColonPhantomSource.h"
+#include "vtkTubeMapDICOMSeriesWriter.h"
+
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <cstdio>
+#include <iomanip>
+#include <sstream>
+#include <filesystem>
+
+namespace tubemap
+{
+namespace cli
+{
+namespace
+{
+const char* const kPhantomHelp = R"(tubemap phantom --out DIR [options]
+
+Builds the synthetic large intestine (rectum, sigmoid loop, descending colon, splenic flexure,
+transverse colon, hepatic flexure, ascending colon, cecum; 1.2-1.6 m; radius 12-35 mm; haustral
+folds; sessile polyps) in patient LPS coordinates and writes to DIR:
+  dicom/            CT series (HU, RescaleIntercept -1024), one file per slice
+  centerline.vtp    the true centerline, about 1 mm spacing, point array Radius (mm)
+  surface.vtp       the lumen surface: closed, manifold, genus 0
+  polyps.csv        id,diameter_mm,x,y,z (polyp centres, patient LPS mm)
+
+Options:
+  --out DIR             output folder (created; required)
+  --seed N              random seed (default 1); the same seed gives the same files
+  --polyps LIST         polyp diameters in mm, comma separated, or "none" (default 4,6,10)
+  --position POS        PatientPosition: HFS, HFP, FFS, FFP, HFDL, HFDR (default HFS)
+  --oblique DEG         tilt the slices about the row direction (default 0)
+  --spacing MM          isotropic voxel spacing of the CT (default 0.8)
+  --noise HU            Gaussian noise standard deviation (default 20)
+  --rings MM            distance between surface vertex rings (default 2)
+  --ring-vertices N     vertices per ring (default 48)
+  --no-dicom            skip the volume and the DICOM series
+  --quiet               no progress output
+  --threads N           worker threads
+)";
+
+void WritePolyData(vtkPolyData* data, const std::string& path)
+{
+  const std::string tmp = TemporaryName(path);
+  vtkNew<vtkXMLPolyDataWriter> w;
+  w->SetInputData(data);
+  w->SetFileName(tmp.c_str());
+  w->SetDataModeToBinary();
+  if (w->Write() != 1 || w->GetErrorCode() != 0)
+  {
+    std::remove(tmp.c_str());
+    throw InputError("cannot write '" + path + "'");
+  }
+  CommitFile(tmp, path);
+}
+}
+
+std::string CommandHelp(const std::string& command)
+{
+  if (command == "phantom")
+  {
+    return kPhantomHelp;
+  }
+  return std::string();
+}
+
+Arguments PhantomArguments()
+{
+  Arguments a;
+  a.AddOption("out");
+  a.AddOption("seed", "1");
+  a.AddOption("polyps", "4,6,10");
+  a.AddOption("position", "HFS");
+  a.AddOption("oblique", "0");
+  a.AddOption("spacing", "0.8");
+  a.AddOption("noise", "20");
+  a.AddOption("rings", "2");
+  a.AddOption("ring-vertices", "48");
+  a.AddOption("threads", "0");
+  a.AddFlag("no-dicom");
+  a.AddFlag("quiet");
+  return a;
+}
+
+int RunPhantom(const Arguments& args)
+{
+  if (!args.Has("out"))
+  {
+    throw UsageError("tubemap phantom needs --out DIR");
+  }
+  const std::string out = args.String("out");
+  const std::string position = args.String("position");
+  static const char* const known[] = { "HFS", "HFP", "FFS", "FFP", "HFDL", "HFDR" };
+  bool positionOk = false;
+  for (const char* k : known)
+  {
+    positionOk = positionOk || position == k;
+  }
+  if (!positionOk)
+  {
+    throw UsageError("option '--position' must be HFS, HFP, FFS, FFP, HFDL or HFDR, got '" +
+      position + "'");
+  }
+  const long long seed = args.Integer("seed", 0, 4294967295LL);
+  const std::vector<double> polyps = args.DoubleList("polyps", 1e-3, 12.0);
+  const double oblique = args.Double("oblique", -60.0, 60.0);
+  const double spacing = args.Double("spacing", 0.1, 5.0);
+  const double noise = args.Double("noise", 0.0, 500.0);
+  const double rings = args.Double("rings", 0.1, 20.0);
+  const long long ringVertices = args.Integer("ring-vertices", 8, 4096);
+  const bool dicom = !args.Flag("no-dicom");
+  Progress progress(args.Flag("quiet"));
+
+  MakeDirectories(out);
+  vtkNew<vtkTubeMapColonPhantomSource> source;
+  source->SetSeed(static_cast<unsigned int>(seed));
+  source->RemoveAllPolypDiameters();
+  for (double d : polyps)
+  {
+    source->AddPolypDiameter(d);
+  }
+  source->SetPatientPosition(position.c_str());
+  source->SetObliqueAngle(oblique);
+  source->SetVolumeSpacing(spacing);
+  source->SetNoiseSigma(noise);
+  source->SetRingSpacing(rings);
+  source->SetVerticesPerRing(static_cast<int>(ringVertices));
+  source->SetGenerateVolume(dicom);
+  progress.Watch(source, "phantom");
+  ClearVTKError();
+  source->Update();
+  if (source->GetErrorCode() != 0 || source->GetOutput(0)->GetNumberOfPoints() == 0)
+  {
+    const std::string err = LastVTKError();
+    throw std::runtime_error("phantom: " + (err.empty() ? std::string("generation failed") : err));
+  }
+  progress.Finish("phantom");
+
+  WritePolyData(source->GetOutput(vtkTubeMapColonPhantomSource::SurfacePort), out + "/surface.vtp");
+  WritePolyData(
+    source->GetOutput(vtkTubeMapColonPhantomSource::CenterlinePort), out + "/centerline.vtp");
+
+  // polyps.csv from the polyp output (points with PolypId and PolypDiameter).
+  vtkPolyData* polypData = source->GetOutput(vtkTubeMapColonPhantomSource::PolypsPort);
+  std::ostringstream csv;
+  csv << "id,diameter_mm,x,y,z\n" << std::setprecision(10);
+  vtkDataArray* ids = polypData->GetPointData()->GetArray("PolypId");
+  vtkDataArray* diam = polypData->GetPointData()->GetArray("PolypDiameter");
+  for (vtkIdType i = 0; i < polypData->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    polypData->GetPoint(i, p);
+    csv << static_cast<int>(ids->GetComponent(i, 0)) << "," << diam->GetComponent(i, 0) << ","
+        << p[0] << "," << p[1] << "," << p[2] << "\n";
+  }
+  WriteFileAtomically(out + "/polyps.csv", csv.str());
+
+  if (dicom)
+  {
+    // Written into a temporary folder, renamed when every slice is there.
+    const std::string final = out + "/dicom";
+    const std::string tmp = out + "/.part-dicom";
+    std::filesystem::remove_all(tmp);
+    vtkNew<vtkTubeMapDICOMSeriesWriter> writer;
+    writer->SetInputConnection(source->GetOutputPort(vtkTubeMapColonPhantomSource::VolumePort));
+    writer->SetDirectoryName(tmp.c_str());
+    writer->SetPatientPosition(position.c_str());
+    writer->SetUIDSeed(static_cast<unsigned int>(seed));
+    progress.Watch(writer, "dicom");
+    ClearVTKError();
+    if (writer->Write() != 1 || writer->GetErrorCode() != 0 || !LastVTKError().empty())
+    {
+      std::filesystem::remove_all(tmp);
+      throw InputError("dicom: " + LastVTKError());
+    }
+    progress.Finish("dicom");
+    std::filesystem::remove_all(final);
+    std::filesystem::rename(tmp, final);
+  }
+  if (!args.Flag("quiet"))
+  {
+    std::fprintf(stderr, "tubemap: phantom written to %s\n", out.c_str());
+  }
+  return ExitOk;
+}
+}
+}

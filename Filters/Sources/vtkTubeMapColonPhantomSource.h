@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkTubeMapColonPhantomSource
+ * @brief The synthetic large intestine: TubeMap's embedded default input and the ground truth
+ * of its tests.
+ *
+ * A realistic colon in DICOM patient coordinates (LPS, mm: +x the patient's left, +y the back,
+ * +z the head): rectum, a sigmoid loop that crosses itself when seen from the front, descending
+ * colon, splenic flexure, a sagging transverse colon, hepatic flexure, ascending colon and
+ * cecum; 1.2-1.6 m long, lumen radius 12-35 mm, haustral folds, and sessile polyps of the
+ * given diameters. The geometry is tubemap::ColonPhantom in the core; see its header for the
+ * construction and its guarantees. Deterministic for a seed.
+ *
+ * Outputs:
+ * - port 0 (SurfacePort), vtkPolyData: the lumen surface, triangles, closed, manifold, genus 0,
+ *   outward (away from the lumen axis) orientation. Point data: PolypId (-1 off polyps).
+ * - port 1 (CenterlinePort), vtkPolyData: one polyline, about 1 mm spacing, from the anus to the
+ *   cecum. Point data: Radius (mm), ArcLength (mm).
+ * - port 2 (PolypsPort), vtkPolyData: one vertex per polyp at its centre. Point data: PolypId,
+ *   PolypDiameter (mm).
+ * - port 3 (VolumePort), vtkImageData: a CT-like volume in HU (float scalars "ImageScalars"):
+ *   lumen air about -1000, wall and polyps about +40, surrounding fat about -100, optional
+ *   Gaussian noise, with a partial-volume transition so the -500 HU isosurface lies on the
+ *   surface of port 0. The grid is the one a scanner would write for PatientPosition (axial
+ *   slices, ImageOrientationPatient from the position, tilted by ObliqueAngle), with isotropic
+ *   VolumeSpacing, covering the colon plus VolumeMargin. Empty when GenerateVolume is off. Field
+ *   data: PatientPosition and the supine view plane (ViewRight, ViewUp, ViewNormal).
+ *
+ * Parameters (defaults): Seed (1); polyp diameters in mm (4, 6, 10; AddPolypDiameter /
+ * RemoveAllPolypDiameters; each in (0, 12]); RingSpacing (2 mm) and VerticesPerRing (48) of the
+ * surface; GenerateVolume (on); VolumeSpacing (0.8 mm); VolumeMargin (20 mm); NoiseSigma
+ * (20 HU); PatientPosition ("HFS"); ObliqueAngle (0 degrees).
+ *
+ * Failure modes (vtkErrorMacro, empty outputs): an invalid parameter (named in the message),
+ * an unknown patient position, a volume that would exceed 2^31 voxels.
+ */
+#ifndef vtkTubeMapColonPhantomSource_h
+#define vtkTubeMapColonPhantomSource_h
+
+#include "tubemapFiltersModule.h"
+
+#include <vtkPolyDataAlgorithm.h>
+
+#include <string>
+#include <vector>
+
+class vtkImageData;
+
+class TUBEMAPFILTERS_EXPORT vtkTubeMapColonPhantomSource : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkTubeMapColonPhantomSource* New();
+  vtkTypeMacro(vtkTubeMapColonPhantomSource, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum Ports
+  {
+    SurfacePort = 0,
+    CenterlinePort = 1,
+    PolypsPort = 2,
+    VolumePort = 3
+  };
+
+  vtkSetMacro(Seed, unsigned int);
+  vtkGetMacro(Seed, unsigned int);
+
+  void AddPolypDiameter(double diameter);
+  void RemoveAllPolypDiameters();
+  int GetNumberOfPolypDiameters() { return static_cast<int>(this->PolypDiameters.size()); }
+  double GetPolypDiameter(int i);
+
+  vtkSetClampMacro(RingSpacing, double, 0.1, 20.0);
+  vtkGetMacro(RingSpacing, double);
+  vtkSetClampMacro(VerticesPerRing, int, 8, 4096);
+  vtkGetMacro(VerticesPerRing, int);
+
+  vtkSetMacro(GenerateVolume, bool);
+  vtkGetMacro(GenerateVolume, bool);
+  vtkBooleanMacro(GenerateVolume, bool);
+  vtkSetClampMacro(VolumeSpacing, double, 0.1, 10.0);
+  vtkGetMacro(VolumeSpacing, double);
+  vtkSetClampMacro(VolumeMargin, double, 0.0, 200.0);
+  vtkGetMacro(VolumeMargin, double);
+  vtkSetClampMacro(NoiseSigma, double, 0.0, 1000.0);
+  vtkGetMacro(NoiseSigma, double);
+  vtkSetStdStringFromCharMacro(PatientPosition);
+  vtkGetCharFromStdStringMacro(PatientPosition);
+  vtkSetClampMacro(ObliqueAngle, double, -89.0, 89.0);
+  vtkGetMacro(ObliqueAngle, double);
+
+  /// Convenience for the outputs' types.
+  vtkPolyData* GetSurface() { return this->GetOutput(SurfacePort); }
+  vtkPolyData* GetCenterline() { return this->GetOutput(CenterlinePort); }
+  vtkPolyData* GetPolyps() { return this->GetOutput(PolypsPort); }
+  vtkImageData* GetVolume();
+
+protected:
+  vtkTubeMapColonPhantomSource();
+  ~vtkTubeMapColonPhantomSource() override = default;
+
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkTubeMapColonPhantomSource(const vtkTubeMapColonPhantomSource&) = delete;
+  void operator=(const vtkTubeMapColonPhantomSource&) = delete;
+
+  unsigned int Seed = 1;
+  std::vector<double> PolypDiameters{ 4.0, 6.0, 10.0 };
+  double RingSpacing = 2.0;
+  int VerticesPerRing = 48;
+  bool GenerateVolume = true;
+  double VolumeSpacing = 0.8;
+  double VolumeMargin = 20.0;
+  double NoiseSigma = 20.0;
+  std::string PatientPosition = "HFS";
+  double ObliqueAngle = 0.0;
+};
+
+#endif

@@ -1,0 +1,25 @@
+# pvbatch loads the TubeMap plugin from the build tree and produces the phantom.
+import os
+import sys
+
+from paraview.simple import *  # noqa: F401,F403
+from paraview import servermanager
+
+LoadPlugin(os.environ["TUBEMAP_PLUGIN"], remote=False, ns=globals())
+
+src = TubeMapColonPhantomSource(Seed=3, PolypDiameters=[5.0, 8.0], GenerateVolume=0)
+src.UpdatePipeline()
+surface = servermanager.Fetch(src, 0)
+centerline = servermanager.Fetch(src, 1)
+polyps = servermanager.Fetch(src, 2)
+
+def check(cond, msg):
+    print(("ok: " if cond else "FAIL: ") + msg)
+    if not cond:
+        sys.exit(1)
+
+check(surface.GetNumberOfCells() > 1000, "surface has %d triangles" % surface.GetNumberOfCells())
+check(centerline.GetPointData().GetArray("Radius") is not None, "centerline carries Radius")
+check(polyps.GetNumberOfPoints() == 2, "two polyps as asked (%d)" % polyps.GetNumberOfPoints())
+d = sorted(polyps.GetPointData().GetArray("PolypDiameter").GetValue(i) for i in range(2))
+check(d == [5.0, 8.0], "polyp diameters passed through the repeatable property (%s)" % d)
