@@ -1,0 +1,637 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "tubemapMapRayCaster.h"
+
+#include "tubemapMapMeshShading.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+namespace tubemap
+{
+namespace
+{
+constexpr int TableSize = 4096;
+
+void CheckArray(const Polyline3& a, const TriMesh& map, const char* name)
+{
+  if (a.empty())
+  {
+    std::ostringstream msg;
+    msg << "the flattened map has no " << name << " array";
+    throw Error(msg.str());
+  }
+  if (a.size() != map.Points.size())
+  {
+    std::ostringstream msg;
+    msg << "the " << name << " array has " << a.size() << " points; the map has "
+        << map.Points.size();
+    throw Error(msg.str());
+  }
+  for (const Triangle& t : map.Triangles)
+  {
+    for (Index v : t)
+    {
+      if (v >= 0 && v < static_cast<Index>(a.size()) && !a[static_cast<std::size_t>(v)].allFinite())
+      {
+        std::ostringstream msg;
+        msg << name << " of map point " << v << " is not finite";
+        throw Error(msg.str());
+      }
+    }
+  }
+}
+
+void CheckNonNegative(double v, const char* name)
+{
+  if (!(v >= 0.0) || !std::isfinite(v))
+  {
+    std::ostringstream msg;
+    msg << name << " is " << v << "; it must be finite and >= 0";
+    throw Error(msg.str());
+  }
+}
+
+inline std::uint8_t ToByte(double c)
+{
+  c = c < 0.0 ? 0.0 : (c > 1.0 ? 1.0 : c);
+  return static_cast<std::uint8_t>(c * 255.0 + 0.5);
+}
+
+inline void WritePixel(std::uint8_t* p, const Vec3& rgb)
+{
+  p[0] = ToByte(rgb[0]);
+  p[1] = ToByte(rgb[1]);
+  p[2] = ToByte(rgb[2]);
+  p[3] = 255;
+}
+
+// Phong with the light at the eye: n.l is also n.h.
+inline Vec3 Phong(const Vec3& color, double ndotl, const MapLighting& l)
+{
+  ndotl = ndotl > 0.0 ? ndotl : 0.0;
+  const double spec = l.Specular * (ndotl > 0.0 ? std::pow(ndotl, l.SpecularPower) : 0.0);
+  return color * (l.Ambient + l.Diffuse * ndotl) + Vec3::Constant(spec);
+}
+}
+
+MapRayCaster::MapRayCaster(
+  const MapRenderInput& input, const MapVolume* volume, const MapRenderOptions& options)
+  : Opts(options)
+  , Volume(volume)
+  , Map(input.Map)
+  , X(input.Position3D)
+  , C(input.CameraPosition)
+{
+  const MapRenderOptions& o = this->Opts;
+  const bool volumeMode =
+    o.Mode == MapRenderMode::Isosurface || o.Mode == MapRenderMode::DirectVolume;
+  if (this->Map.Points.empty() || this->Map.Triangles.empty())
+  {
+    throw Error("the flattened map is empty (no points or no triangles)");
+  }
+  // Geometry first: it validates the triangles and the (u, v) coordinates.
+  const MapImageGeometry g =
+    ComputeMapImageGeometry(this->Map, o.MmPerPixel, o.LongerSidePixels, o.MarginPixels);
+  CheckArray(this->X, this->Map, "Position3D");
+  CheckArray(this->C, this->Map, "CameraPosition");
+  if (!std::isfinite(o.WallValue))
+  {
+    throw Error("the wall value is not finite");
+  }
+  if (!(o.StepFactor > 0.0 && o.StepFactor <= 0.5))
+  {
+    std::ostringstream msg;
+    msg << "the step factor is " << o.StepFactor
+        << "; it must be in (0, 0.5] (steps of at most half the smallest voxel spacing)";
+    throw Error(msg.str());
+  }
+  CheckNonNegative(o.FarFactor, "the far factor");
+  CheckNonNegative(o.FarOffset, "the far offset");
+  if (o.RefineSteps < 0 || o.RefineSteps > 16)
+  {
+    throw Error("the number of refinement steps must be in [0, 16]");
+  }
+  CheckNonNegative(o.Lighting.Ambient, "the ambient coefficient");
+  CheckNonNegative(o.Lighting.Diffuse, "the diffuse coefficient");
+  CheckNonNegative(o.Lighting.Specular, "the specular coefficient");
+  CheckNonNegative(o.Lighting.SpecularPower, "the specular power");
+  if (!o.SurfaceColor.allFinite() || !o.Background.allFinite())
+  {
+    throw Error("the surface or background colour is not finite");
+  }
+  CheckNonNegative(o.CurvatureRange, "the curvature range");
+  CheckNonNegative(o.MaxOutsideFraction, "the allowed fraction of points outside the volume");
+
+  if (volumeMode)
+  {
+    if (!volume || volume->Empty())
+    {
+      throw Error(o.Mode == MapRenderMode::Isosurface
+          ? "the Isosurface mode needs a volume (use a mesh mode without one)"
+          : "the DirectVolume mode needs a volume (use a mesh mode without one)");
+    }
+    this->StepMm = o.StepFactor * volume->MinSpacing();
+    // The volume must enclose the surface: count referenced Position3D points outside its box.
+    std::vector<char> used(this->Map.Points.size(), 0);
+    for (const Triangle& t : this->Map.Triangles)
+    {
+      for (Index v : t)
+      {
+        used[static_cast<std::size_t>(v)] = 1;
+      }
+    }
+    Index n = 0;
+    for (std::size_t i = 0; i < used.size(); ++i)
+    {
+      if (!used[i])
+      {
+        continue;
+      }
+      ++n;
+      if (!volume->ContainsIndex(volume->WorldToIndex(this->X[i]), 1.0))
+      {
+        ++this->Outside;
+      }
+    }
+    if (static_cast<double>(this->Outside) > o.MaxOutsideFraction * static_cast<double>(n))
+    {
+      Vec3 lo, hi;
+      volume->WorldBounds(lo, hi);
+      std::ostringstream msg;
+      msg << this->Outside << " of " << n << " Position3D points ("
+          << 100.0 * static_cast<double>(this->Outside) / static_cast<double>(n)
+          << " %) lie outside the volume's bounds [" << lo.transpose() << "] - ["
+          << hi.transpose()
+          << "] mm: the volume does not enclose the surface (another volume, or another "
+             "coordinate frame?)";
+      throw Error(msg.str());
+    }
+  }
+  if (o.Mode == MapRenderMode::DirectVolume)
+  {
+    if (o.OpacityFunction.Empty() || o.OpacityFunction.Components() != 1)
+    {
+      throw Error("the DirectVolume mode needs an opacity transfer function (HU, alpha nodes)");
+    }
+    if (o.ColorFunction.Empty() || o.ColorFunction.Components() != 3)
+    {
+      throw Error("the DirectVolume mode needs a colour transfer function (HU, r, g, b nodes)");
+    }
+    if (!(o.OpacityUnitDistance > 0.0) || !std::isfinite(o.OpacityUnitDistance))
+    {
+      throw Error("the opacity unit distance must be positive");
+    }
+    if (!(o.EarlyTermination > 0.0 && o.EarlyTermination <= 1.0))
+    {
+      throw Error("the early termination opacity must be in (0, 1]");
+    }
+    this->ColorLUT = rendering::TransferTable(o.ColorFunction, TableSize);
+    this->OpacityLUT = rendering::TransferTable(o.OpacityFunction, TableSize);
+    // Step correction baked into the table (the GPU renderer uploads the same table).
+    const double e = this->StepMm / o.OpacityUnitDistance;
+    for (std::size_t i = 0; i < this->OpacityLUT.RGBA.size(); ++i)
+    {
+      const double a = std::min(1.0, std::max(0.0, double(this->OpacityLUT.RGBA[i])));
+      this->OpacityLUT.RGBA[i] = static_cast<float>(1.0 - std::pow(1.0 - a, e));
+    }
+  }
+  this->Raster = MapRasterizer(this->Map, g);
+  this->PrepareMesh();
+}
+
+void MapRayCaster::PrepareMesh()
+{
+  if (this->Opts.Mode == MapRenderMode::MeshShading)
+  {
+    this->VertexNormals = MapVertexNormals(this->X, this->Map.Triangles);
+  }
+  else if (this->Opts.Mode == MapRenderMode::MeshCurvature)
+  {
+    this->VertexValues = MapMeanCurvature(this->X, this->C, this->Map.Triangles);
+    double range = this->Opts.CurvatureRange;
+    if (range == 0.0)
+    {
+      std::vector<double> mags;
+      mags.reserve(this->VertexValues.size());
+      for (double h : this->VertexValues)
+      {
+        mags.push_back(std::abs(h));
+      }
+      if (!mags.empty())
+      {
+        const std::size_t k = static_cast<std::size_t>(0.95 * static_cast<double>(mags.size() - 1));
+        std::nth_element(mags.begin(), mags.begin() + static_cast<std::ptrdiff_t>(k), mags.end());
+        range = mags[k];
+      }
+    }
+    this->CurvatureScale = range > 0.0 ? 1.0 / range : 1.0;
+  }
+}
+
+template <class T>
+void MapRayCaster::CastRow(int row, const std::vector<MapPixelSample>& pixels, const T* voxels,
+  std::uint8_t* rgba, float* hit, MapRenderStats& stats) const
+{
+  (void)row;
+  const MapRenderOptions& o = this->Opts;
+  const MapLighting& light = o.Lighting;
+  const rendering::VoxelSampler<T> S(voxels, this->Volume->Dimensions());
+  const Eigen::Matrix3d& M = this->Volume->IndexFromWorld();
+  const Eigen::Matrix3d MT = M.transpose();
+  const Vec3& origin = this->Volume->Origin();
+  const std::array<int, 3>& dims = this->Volume->Dimensions();
+  const double h = this->StepMm;
+  const double wall = o.WallValue;
+  const bool dvr = o.Mode == MapRenderMode::DirectVolume;
+
+  for (const MapPixelSample& px : pixels)
+  {
+    const Triangle& tri = this->Map.Triangles[static_cast<std::size_t>(px.Triangle)];
+    const std::size_t a = static_cast<std::size_t>(tri[0]), b = static_cast<std::size_t>(tri[1]),
+                      c = static_cast<std::size_t>(tri[2]);
+    const Vec3 Xp = px.B[0] * this->X[a] + px.B[1] * this->X[b] + px.B[2] * this->X[c];
+    const Vec3 Cp = px.B[0] * this->C[a] + px.B[1] * this->C[b] + px.B[2] * this->C[c];
+    std::uint8_t* out = rgba + 4 * static_cast<std::size_t>(px.X);
+    float* hp = hit ? hit + 3 * static_cast<std::size_t>(px.X) : nullptr;
+    const Vec3 D = Xp - Cp;
+    const double L = D.norm();
+    ++stats.MapPixels;
+    if (!(L > 1e-9))
+    {
+      // No ray (the wall point is its own camera): flat fallback.
+      WritePixel(out, Phong(o.SurfaceColor, 1.0, light));
+      if (hp)
+      {
+        hp[0] = float(Xp[0]), hp[1] = float(Xp[1]), hp[2] = float(Xp[2]);
+      }
+      ++stats.FallbackPixels;
+      continue;
+    }
+    const Vec3 d = D / L;
+    const Vec3 q0 = M * (Cp - origin);
+    const Vec3 dq = (M * d) * h; // index-space step
+    const double tEnd = o.FarFactor * L + o.FarOffset;
+    double kLo = 0.0, kHi = std::floor(tEnd / h);
+    for (int ax = 0; ax < 3 && kLo <= kHi; ++ax)
+    {
+      const double hiIdx = dims[ax] - 1;
+      if (dq[ax] == 0.0)
+      {
+        if (q0[ax] < 0.0 || q0[ax] > hiIdx)
+        {
+          kHi = -1.0;
+        }
+        continue;
+      }
+      double k0 = (0.0 - q0[ax]) / dq[ax], k1 = (hiIdx - q0[ax]) / dq[ax];
+      if (k0 > k1)
+      {
+        std::swap(k0, k1);
+      }
+      kLo = std::max(kLo, std::ceil(k0));
+      kHi = std::min(kHi, std::floor(k1));
+    }
+    const Vec3 l = -d;
+
+    if (!dvr)
+    {
+      bool found = false;
+      double tHit = 0.0;
+      if (kLo <= kHi)
+      {
+        const long k0 = static_cast<long>(kLo), k1 = static_cast<long>(kHi);
+        double fprev = std::numeric_limits<double>::quiet_NaN();
+        for (long k = k0; k <= k1; ++k)
+        {
+          const double kk = static_cast<double>(k);
+          const double f = S(q0[0] + kk * dq[0], q0[1] + kk * dq[1], q0[2] + kk * dq[2]);
+          if (f >= wall && fprev < wall)
+          {
+            // Bracket [t_{k-1}, t_k]: linear interpolation, then regula falsi.
+            double ta = (kk - 1.0) * h, tb = kk * h, fa = fprev, fb = f;
+            double t = ta + (wall - fa) / (fb - fa) * (tb - ta);
+            for (int it = 0; it < o.RefineSteps; ++it)
+            {
+              const double s = t / h;
+              const double ft = S(q0[0] + s * dq[0], q0[1] + s * dq[1], q0[2] + s * dq[2]);
+              if (!(ft == ft))
+              {
+                break;
+              }
+              if (ft < wall)
+              {
+                ta = t, fa = ft;
+              }
+              else
+              {
+                tb = t, fb = ft;
+              }
+              if (!(fb > fa))
+              {
+                break;
+              }
+              t = ta + (wall - fa) / (fb - fa) * (tb - ta);
+            }
+            tHit = t;
+            found = true;
+            break;
+          }
+          fprev = f;
+        }
+      }
+      Vec3 n = l;
+      Vec3 hitPoint;
+      if (found)
+      {
+        const double s = tHit / h;
+        const Vec3 g = MT * S.IndexGradient(q0[0] + s * dq[0], q0[1] + s * dq[1], q0[2] + s * dq[2]);
+        const double gl = g.norm();
+        if (gl > 0.0 && std::isfinite(gl))
+        {
+          n = -g / gl;
+        }
+        hitPoint = Cp + tHit * d;
+      }
+      else
+      {
+        ++stats.FallbackPixels;
+        const double s = L / h;
+        const Vec3 qx = q0 + s * dq;
+        if (this->Volume->ContainsIndex(qx))
+        {
+          const Vec3 g = MT * S.IndexGradient(qx[0], qx[1], qx[2]);
+          const double gl = g.norm();
+          if (gl > 0.0 && std::isfinite(gl))
+          {
+            n = -g / gl;
+            if (n.dot(l) < 0.0)
+            {
+              n = -n;
+            }
+          }
+        }
+        hitPoint = Xp;
+      }
+      WritePixel(out, Phong(o.SurfaceColor, n.dot(l), light));
+      if (hp)
+      {
+        hp[0] = float(hitPoint[0]), hp[1] = float(hitPoint[1]), hp[2] = float(hitPoint[2]);
+      }
+      continue;
+    }
+
+    // Direct volume rendering, front to back.
+    Vec3 acc = Vec3::Zero();
+    double A = 0.0;
+    double tHalf = -1.0;
+    if (kLo <= kHi)
+    {
+      const long k0 = static_cast<long>(kLo), k1 = static_cast<long>(kHi);
+      for (long k = k0; k <= k1; ++k)
+      {
+        const double kk = static_cast<double>(k);
+        const double qx = q0[0] + kk * dq[0], qy = q0[1] + kk * dq[1], qz = q0[2] + kk * dq[2];
+        const double f = S(qx, qy, qz);
+        if (!(f == f))
+        {
+          continue;
+        }
+        float op[4];
+        this->OpacityLUT.Lookup(f, op);
+        const double alpha = op[3];
+        if (!(alpha > 0.0))
+        {
+          continue;
+        }
+        float col[4];
+        this->ColorLUT.Lookup(f, col);
+        Vec3 rgb(col[0], col[1], col[2]);
+        if (o.ShadeVolume)
+        {
+          const Vec3 g = MT * S.IndexGradient(qx, qy, qz);
+          const double gl = g.norm();
+          rgb = (gl > 0.0 && std::isfinite(gl)) ? Phong(rgb, -g.dot(l) / gl, light)
+                                                : Vec3(rgb * (light.Ambient + light.Diffuse));
+        }
+        const double w = (1.0 - A) * alpha;
+        acc += w * rgb;
+        A += w;
+        if (tHalf < 0.0 && A >= 0.5)
+        {
+          tHalf = kk * h;
+        }
+        if (A >= o.EarlyTermination)
+        {
+          break;
+        }
+      }
+    }
+    if (A < 0.5)
+    {
+      ++stats.LowOpacityPixels;
+    }
+    WritePixel(out, acc + (1.0 - A) * o.Background);
+    if (hp)
+    {
+      const Vec3 p = tHalf >= 0.0 ? Vec3(Cp + tHalf * d) : Xp;
+      hp[0] = float(p[0]), hp[1] = float(p[1]), hp[2] = float(p[2]);
+    }
+  }
+}
+
+void MapRayCaster::MeshRow(
+  const std::vector<MapPixelSample>& pixels, std::uint8_t* rgba, float* hit) const
+{
+  const MapRenderOptions& o = this->Opts;
+  for (const MapPixelSample& px : pixels)
+  {
+    const Triangle& tri = this->Map.Triangles[static_cast<std::size_t>(px.Triangle)];
+    const std::size_t a = static_cast<std::size_t>(tri[0]), b = static_cast<std::size_t>(tri[1]),
+                      c = static_cast<std::size_t>(tri[2]);
+    const Vec3 Xp = px.B[0] * this->X[a] + px.B[1] * this->X[b] + px.B[2] * this->X[c];
+    std::uint8_t* out = rgba + 4 * static_cast<std::size_t>(px.X);
+    if (o.Mode == MapRenderMode::MeshShading)
+    {
+      const Vec3 Cp = px.B[0] * this->C[a] + px.B[1] * this->C[b] + px.B[2] * this->C[c];
+      Vec3 n = px.B[0] * this->VertexNormals[a] + px.B[1] * this->VertexNormals[b] +
+        px.B[2] * this->VertexNormals[c];
+      Vec3 l = Cp - Xp;
+      const double ll = l.norm(), nl = n.norm();
+      double ndotl = 1.0;
+      if (ll > 0.0 && nl > 0.0)
+      {
+        ndotl = std::abs(n.dot(l)) / (ll * nl);
+      }
+      WritePixel(out, o.SurfaceColor * (o.Lighting.Ambient + o.Lighting.Diffuse * ndotl));
+    }
+    else
+    {
+      const double hv = px.B[0] * this->VertexValues[a] + px.B[1] * this->VertexValues[b] +
+        px.B[2] * this->VertexValues[c];
+      double t = hv * this->CurvatureScale;
+      t = t < -1.0 ? -1.0 : (t > 1.0 ? 1.0 : t);
+      const Vec3 white(1.0, 1.0, 1.0), blue(0.23, 0.30, 0.75), red(0.71, 0.02, 0.15);
+      WritePixel(out, t < 0.0 ? Vec3(white + (-t) * (blue - white)) : Vec3(white + t * (red - white)));
+    }
+    if (hit)
+    {
+      float* hp = hit + 3 * static_cast<std::size_t>(px.X);
+      hp[0] = float(Xp[0]), hp[1] = float(Xp[1]), hp[2] = float(Xp[2]);
+    }
+  }
+}
+
+MapRenderStats MapRayCaster::RenderRows(
+  int rowBegin, int rowEnd, std::uint8_t* rgba, float* hitPoints, std::int32_t* triangleIds) const
+{
+  MapRenderStats stats;
+  if (!rgba)
+  {
+    throw Error("RenderRows needs an RGBA buffer");
+  }
+  const MapImageGeometry& g = this->Geometry();
+  rowBegin = std::max(0, rowBegin);
+  rowEnd = std::min(g.Height, rowEnd);
+  std::vector<MapPixelSample> pixels;
+  const std::size_t w = static_cast<std::size_t>(g.Width);
+  for (int row = rowBegin; row < rowEnd; ++row)
+  {
+    std::uint8_t* rowRGBA = rgba + 4 * w * static_cast<std::size_t>(row);
+    float* rowHit = hitPoints ? hitPoints + 3 * w * static_cast<std::size_t>(row) : nullptr;
+    std::fill(rowRGBA, rowRGBA + 4 * w, std::uint8_t(0));
+    if (rowHit)
+    {
+      std::fill(rowHit, rowHit + 3 * w, std::numeric_limits<float>::quiet_NaN());
+    }
+    this->Raster.RasterizeRow(row, pixels);
+    if (triangleIds)
+    {
+      std::int32_t* rowTri = triangleIds + w * static_cast<std::size_t>(row);
+      std::fill(rowTri, rowTri + w, -1);
+      for (const MapPixelSample& p : pixels)
+      {
+        rowTri[p.X] = static_cast<std::int32_t>(p.Triangle);
+      }
+    }
+    switch (this->Opts.Mode)
+    {
+      case MapRenderMode::MeshShading:
+      case MapRenderMode::MeshCurvature:
+        stats.MapPixels += static_cast<Index>(pixels.size());
+        this->MeshRow(pixels, rowRGBA, rowHit);
+        break;
+      default:
+        switch (this->Volume->Type())
+        {
+          case MapVoxelType::Int16:
+            this->CastRow(row, pixels, static_cast<const std::int16_t*>(this->Volume->Data()),
+              rowRGBA, rowHit, stats);
+            break;
+          case MapVoxelType::UInt16:
+            this->CastRow(row, pixels, static_cast<const std::uint16_t*>(this->Volume->Data()),
+              rowRGBA, rowHit, stats);
+            break;
+          case MapVoxelType::Float32:
+          default:
+            this->CastRow(
+              row, pixels, static_cast<const float*>(this->Volume->Data()), rowRGBA, rowHit, stats);
+            break;
+        }
+    }
+  }
+  return stats;
+}
+
+MapRenderStats MapRayCaster::Render(std::uint8_t* rgba, float* hitPoints,
+  std::int32_t* triangleIds, int threads, const ProgressCallback& progress) const
+{
+  const int height = this->Geometry().Height;
+  if (threads <= 0)
+  {
+    threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  }
+  constexpr int Chunk = 16;
+  const int chunks = (height + Chunk - 1) / Chunk;
+  threads = std::max(1, std::min(threads, chunks));
+  std::atomic<int> next{ 0 };
+  std::atomic<int> done{ 0 };
+  std::atomic<bool> stop{ false };
+  std::mutex mutex;
+  MapRenderStats total;
+  std::exception_ptr failure;
+  auto work = [&](bool reporter) {
+    MapRenderStats local;
+    try
+    {
+      for (;;)
+      {
+        if (stop.load())
+        {
+          break;
+        }
+        const int c = next.fetch_add(1);
+        if (c >= chunks)
+        {
+          break;
+        }
+        local += this->RenderRows(c * Chunk, std::min(height, (c + 1) * Chunk), rgba, hitPoints,
+          triangleIds);
+        const int d = done.fetch_add(1) + 1;
+        if (reporter)
+        {
+          ReportProgress(progress, static_cast<double>(d) / chunks);
+        }
+      }
+    }
+    catch (...)
+    {
+      stop.store(true);
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!failure)
+      {
+        failure = std::current_exception();
+      }
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    total += local;
+  };
+  ReportProgress(progress, 0.0);
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t)
+  {
+    pool.emplace_back(work, false);
+  }
+  work(true);
+  for (std::thread& t : pool)
+  {
+    t.join();
+  }
+  if (failure)
+  {
+    std::rethrow_exception(failure);
+  }
+  ReportProgress(progress, 1.0);
+  return total;
+}
+
+MapImage RenderMap(const MapRenderInput& input, const MapVolume* volume,
+  const MapRenderOptions& options, int threads, const ProgressCallback& progress)
+{
+  MapRayCaster caster(input, volume, options);
+  MapImage image;
+  image.Geometry = caster.Geometry();
+  const std::size_t n = static_cast<std::size_t>(image.Geometry.NumberOfPixels());
+  image.RGBA.assign(4 * n, 0);
+  image.HitPoints.assign(3 * n, 0.0f);
+  image.TriangleIds.assign(n, -1);
+  image.Stats = caster.Render(
+    image.RGBA.data(), image.HitPoints.data(), image.TriangleIds.data(), threads, progress);
+  return image;
+}
+}
