@@ -1,0 +1,328 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The phantom's CT-like volume: the -500 HU isosurface is the mesh, tissue classes, polyps,
+// determinism (seed, threads), noise, oblique grids, the default grid, bad input.
+#include "tubemapColonPhantom.h"
+#include "tubemapPhantomTestUtilities.h"
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+
+using namespace tubemap;
+using namespace tubemap::phantomtest;
+
+namespace
+{
+const ColonPhantom& DefaultPhantom()
+{
+  static const ColonPhantom phantom;
+  return phantom;
+}
+
+// The default 1 mm grid, sampled once for the whole suite.
+struct DefaultVolume
+{
+  VolumeGrid Grid;
+  std::vector<float> HU;
+  double Seconds = 0.0;
+};
+
+const DefaultVolume& Volume()
+{
+  static const DefaultVolume v = [] {
+    DefaultVolume d;
+    d.Grid = DefaultPhantom().DefaultGrid(1.0);
+    const auto t0 = std::chrono::steady_clock::now();
+    d.HU = DefaultPhantom().SampleVolume(d.Grid);
+    d.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return d;
+  }();
+  return v;
+}
+
+// A small axis-aligned grid of n^3 voxels centred on c.
+VolumeGrid SmallGrid(const Vec3& c, Index n, double spacing)
+{
+  VolumeGrid g;
+  g.Dimensions = { n, n, n };
+  g.Spacing = Vec3::Constant(spacing);
+  g.Origin = c - Vec3::Constant(0.5 * spacing * static_cast<double>(n - 1));
+  return g;
+}
+}
+
+TEST(PhantomVolume, IsosurfaceMatchesTheMesh)
+{
+  const DefaultVolume& v = Volume();
+  std::cout << "[ timing ] default volume " << v.Grid.Dimensions[0] << " x " << v.Grid.Dimensions[1]
+            << " x " << v.Grid.Dimensions[2] << " at 1 mm: " << v.Seconds << " s" << std::endl;
+  const TriMesh mesh = DefaultPhantom().Surface();
+  const Index dims[3] = { v.Grid.Dimensions[0], v.Grid.Dimensions[1], v.Grid.Dimensions[2] };
+  std::size_t within = 0;
+  double sumAbs = 0.0;
+  for (const Vec3& p : mesh.Points)
+  {
+    const Vec3 ijk = p - v.Grid.Origin; // 1 mm, axis aligned
+    const double hu = Trilinear(v.HU, dims, ijk);
+    within += std::abs(hu + 500.0) <= 150.0;
+    sumAbs += std::abs(hu + 500.0);
+  }
+  const double fraction = static_cast<double>(within) / static_cast<double>(mesh.Points.size());
+  EXPECT_GE(fraction, 0.95);
+  EXPECT_LT(sumAbs / static_cast<double>(mesh.Points.size()), 40.0);
+  // And exactly, before interpolation: the continuous model is -500 at every body vertex.
+  const PhantomSurface s = DefaultPhantom().SurfaceWithAttributes();
+  for (Index i = 0; i < s.BodyVertexCount; i += 53)
+  {
+    // (On a polyp the wall's outer blur term shifts it by < 1e-4 HU.)
+    ASSERT_NEAR(-500.0, DefaultPhantom().SampleHU(s.Mesh.Points[i], 1.0), 1e-3) << i;
+  }
+}
+
+TEST(PhantomVolume, TissueClasses)
+{
+  const ColonPhantom& ph = DefaultPhantom();
+  const PhantomParameters& p = ph.Parameters();
+  const PhantomCenterline& c = ph.CenterlineModel();
+  int wallChecked = 0;
+  for (std::size_t i = 0; i < ph.Centerline().size(); i += 13)
+  {
+    const double s = ph.CenterlineArcLength()[i];
+    // Lumen air on the axis.
+    EXPECT_EQ(p.AirHU, ph.SampleHU(ph.Centerline()[i])) << i;
+    const PhantomFrame f = c.FrameAt(s);
+    for (double theta : { 0.3, 2.0, 4.4 })
+    {
+      const Vec3 u = std::cos(theta) * f.Normal + std::sin(theta) * f.Binormal;
+      const PhantomWallSample w = ph.Wall().Evaluate(s, std::cos(theta), std::sin(theta));
+      if (w.PolypId >= 0 || std::abs(w.DrDs) > 0.05)
+      {
+        continue; // on a fold's flank the radial depth is not the wall's depth
+      }
+      // Soft tissue in the middle of the wall, fat well outside it.
+      EXPECT_NEAR(p.WallHU, ph.SampleHU(f.Origin + (w.Radius + 0.5 * p.WallThickness) * u), 20.0);
+      const Vec3 fat = f.Origin + (w.Radius + p.WallThickness + 4.0) * u;
+      if (ph.LumenDistance(fat) > p.WallThickness + 3.0)
+      {
+        EXPECT_EQ(p.FatHU, ph.SampleHU(fat));
+      }
+      ++wallChecked;
+    }
+  }
+  EXPECT_GT(wallChecked, 100);
+  // Far from the colon: fat.
+  Vec3 lo, hi;
+  ph.Bounds(lo, hi);
+  EXPECT_EQ(p.FatHU, ph.SampleHU(lo - Vec3::Constant(10.0)));
+  EXPECT_EQ(p.FatHU, ph.SampleHU(Vec3(1e4, -1e4, 3e3)));
+  // The grid's border (20 mm margin) is fat.
+  const DefaultVolume& v = Volume();
+  for (Index j = 0; j < v.Grid.Dimensions[1]; j += 7)
+  {
+    for (Index k = 0; k < v.Grid.Dimensions[2]; k += 7)
+    {
+      ASSERT_EQ(static_cast<float>(p.FatHU), v.HU[v.Grid.Dimensions[0] * (j + v.Grid.Dimensions[1] * k)]);
+    }
+  }
+}
+
+TEST(PhantomVolume, PolypsAreTissueWhereTheLumenWouldBeAir)
+{
+  const ColonPhantom& ph = DefaultPhantom();
+  PhantomParameters p = ph.Parameters();
+  p.PolypDiameters.clear();
+  const ColonPhantom plain(p);
+  ASSERT_EQ(3u, ph.Polyps().size());
+  for (const Polyp& q : ph.Polyps())
+  {
+    SCOPED_TRACE("polyp " + std::to_string(q.Id) + ", " + std::to_string(q.Diameter) + " mm");
+    // One sampled grid voxel exactly at the centre, and the point query.
+    const VolumeGrid g = SmallGrid(q.Center, 3, 1.0);
+    const std::vector<float> with = ph.SampleVolume(g);
+    const std::vector<float> without = plain.SampleVolume(g);
+    EXPECT_GT(with[13], -200.0f);
+    EXPECT_LT(without[13], -800.0f);
+    EXPECT_GT(ph.SampleHU(q.Center), -200.0);
+    EXPECT_LT(plain.SampleHU(q.Center), -800.0);
+    // The apex is on the -500 surface, the base inside the tissue.
+    EXPECT_NEAR(-500.0, ph.SampleHU(q.Apex), 1e-3);
+    EXPECT_GT(ph.SampleHU(q.Base), 0.0);
+  }
+}
+
+TEST(PhantomVolume, DeterministicForSeedAndThreadCount)
+{
+  const ColonPhantom& ph = DefaultPhantom();
+  const VolumeGrid g = SmallGrid(ph.Polyps()[1].Center, 40, 0.7);
+  const std::vector<float> a = ph.SampleVolume(g, 15.0);
+  const std::vector<float> b = ph.SampleVolume(g, 15.0);
+  EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(float)));
+  PhantomParameters p = ph.Parameters();
+  p.Threads = 1;
+  const std::vector<float> c = ColonPhantom(p).SampleVolume(g, 15.0);
+  EXPECT_EQ(0, std::memcmp(a.data(), c.data(), a.size() * sizeof(float)));
+  p.Threads = 3;
+  const std::vector<float> d = ColonPhantom(p).SampleVolume(g, 15.0);
+  EXPECT_EQ(0, std::memcmp(a.data(), d.data(), a.size() * sizeof(float)));
+  // Another seed: another colon, other noise.
+  p.Seed = 2;
+  const std::vector<float> e = ColonPhantom(p).SampleVolume(g, 15.0);
+  EXPECT_NE(0, std::memcmp(a.data(), e.data(), a.size() * sizeof(float)));
+  // The whole default volume is reproducible too.
+  const DefaultVolume& v = Volume();
+  const std::vector<float> again = ph.SampleVolume(v.Grid);
+  ASSERT_EQ(again.size(), v.HU.size());
+  EXPECT_EQ(0, std::memcmp(again.data(), v.HU.data(), again.size() * sizeof(float)));
+}
+
+TEST(PhantomVolume, NoiseStatistics)
+{
+  const ColonPhantom& ph = DefaultPhantom();
+  Vec3 lo, hi;
+  ph.Bounds(lo, hi);
+  // Pure fat, far from the colon.
+  const VolumeGrid g = SmallGrid(lo - Vec3::Constant(60.0), 50, 1.0);
+  const double sigma = 20.0;
+  const std::vector<float> v = ph.SampleVolume(g, sigma);
+  double sum = 0.0, sum2 = 0.0;
+  for (float x : v)
+  {
+    sum += x;
+    sum2 += static_cast<double>(x) * x;
+  }
+  const double n = static_cast<double>(v.size());
+  const double mean = sum / n;
+  const double sd = std::sqrt(sum2 / n - mean * mean);
+  EXPECT_NEAR(ph.Parameters().FatHU, mean, 0.5);
+  EXPECT_NEAR(sigma, sd, 0.3);
+  // Neighbouring voxels are uncorrelated.
+  double c = 0.0;
+  for (std::size_t i = 0; i + 1 < v.size(); ++i)
+  {
+    c += (v[i] - mean) * (v[i + 1] - mean);
+  }
+  EXPECT_LT(std::abs(c / (n - 1) / (sd * sd)), 0.02);
+  // Without noise: exactly fat.
+  for (float x : ph.SampleVolume(g))
+  {
+    ASSERT_EQ(static_cast<float>(ph.Parameters().FatHU), x);
+  }
+}
+
+TEST(PhantomVolume, ObliqueGridsMatchPointSamples)
+{
+  const ColonPhantom& ph = DefaultPhantom();
+  const Vec3 c = ph.Polyps()[2].Center;
+  VolumeGrid g;
+  g.Dimensions = { 17, 13, 11 };
+  g.Spacing = Vec3(0.6, 0.8, 1.25);
+  g.Direction = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  g.Origin = c - g.Direction * Vec3(5.0, 5.0, 6.0);
+  const std::vector<float> v = ph.SampleVolume(g);
+  for (Index k = 0; k < g.Dimensions[2]; ++k)
+    for (Index j = 0; j < g.Dimensions[1]; ++j)
+      for (Index i = 0; i < g.Dimensions[0]; ++i)
+      {
+        const double expected = ph.SampleHU(g.Point(i, j, k), 1.25);
+        ASSERT_NEAR(expected, v[i + g.Dimensions[0] * (j + g.Dimensions[1] * k)], 1e-3);
+      }
+  // A sheared (gantry-tilted) grid is accepted as well.
+  VolumeGrid sheared = g;
+  sheared.Direction = Eigen::Matrix3d::Identity();
+  sheared.Direction.col(2) = Vec3(0.0, std::sin(0.3), std::cos(0.3));
+  EXPECT_NO_THROW(ph.SampleVolume(sheared));
+  // The int16 buffer is the rounded float one.
+  std::vector<std::int16_t> s(static_cast<std::size_t>(g.VoxelCount()));
+  ph.SampleVolume(g, s.data());
+  for (std::size_t i = 0; i < s.size(); ++i)
+  {
+    ASSERT_EQ(static_cast<std::int16_t>(std::nearbyint(v[i])), s[i]);
+  }
+}
+
+TEST(PhantomVolume, DefaultGridCoversTheColon)
+{
+  const ColonPhantom& ph = DefaultPhantom();
+  const VolumeGrid g = ph.DefaultGrid();
+  EXPECT_TRUE(g.Direction.isIdentity());
+  EXPECT_TRUE(g.Spacing.isApprox(Vec3::Ones()));
+  const Vec3 last = g.Point(g.Dimensions[0] - 1, g.Dimensions[1] - 1, g.Dimensions[2] - 1);
+  for (const Vec3& p : ph.Surface().Points)
+  {
+    ASSERT_TRUE((p - g.Origin).minCoeff() >= 20.0 + ph.Parameters().WallThickness - 1e-9);
+    ASSERT_TRUE((last - p).minCoeff() >= 20.0 + ph.Parameters().WallThickness - 1e-9);
+  }
+  const VolumeGrid h = ph.DefaultGrid(0.5, 5.0);
+  EXPECT_TRUE(h.Spacing.isApprox(Vec3::Constant(0.5)));
+  EXPECT_NEAR(static_cast<double>(h.Dimensions[0]), 2.0 * static_cast<double>(g.Dimensions[0] - 1) - 60.0, 3.0);
+  EXPECT_THROW(ph.DefaultGrid(0.0), Error);
+  EXPECT_THROW(ph.DefaultGrid(-1.0), Error);
+  EXPECT_THROW(ph.DefaultGrid(1.0, -1.0), Error);
+  EXPECT_THROW(ph.DefaultGrid(std::nan("")), Error);
+}
+
+TEST(PhantomVolume, BadGridsAndArgumentsThrow)
+{
+  const ColonPhantom& ph = DefaultPhantom();
+  const VolumeGrid good = SmallGrid(ph.Centerline()[100], 4, 1.0);
+  std::vector<float> buffer(64);
+  auto expectError = [&](const VolumeGrid& g, const char* what) {
+    try
+    {
+      ph.SampleVolume(g, buffer.data());
+      ADD_FAILURE() << "no error for " << what;
+    }
+    catch (const Error& e)
+    {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  VolumeGrid g = good;
+  g.Spacing[1] = -1.0;
+  expectError(g, "spacing");
+  g = good;
+  g.Spacing[0] = std::nan("");
+  expectError(g, "spacing");
+  g = good;
+  g.Dimensions[2] = 0;
+  expectError(g, "dimension");
+  g = good;
+  g.Origin[0] = std::nan("");
+  expectError(g, "origin");
+  g = good;
+  g.Direction(0, 0) = 2.0;
+  expectError(g, "length");
+  g = good;
+  g.Direction.col(2) = g.Direction.col(0);
+  expectError(g, "singular");
+  g = good;
+  g.Direction(1, 1) = std::nan("");
+  expectError(g, "not finite");
+  EXPECT_THROW(ph.SampleVolume(good, static_cast<float*>(nullptr)), Error);
+  EXPECT_THROW(ph.SampleVolume(good, buffer.data(), -1.0), Error);
+  EXPECT_THROW(ph.SampleVolume(good, buffer.data(), std::nan("")), Error);
+  EXPECT_THROW(ph.SampleHU(Vec3(std::nan(""), 0, 0)), Error);
+  EXPECT_THROW(ph.SampleHU(Vec3::Zero(), 0.0), Error);
+  EXPECT_THROW(ph.LumenDistance(Vec3(0, std::nan(""), 0)), Error);
+  EXPECT_NO_THROW(ph.SampleVolume(good, buffer.data()));
+}
+
+TEST(PhantomVolume, ProgressAndAbort)
+{
+  const ColonPhantom& ph = DefaultPhantom();
+  VolumeGrid g = SmallGrid(ph.Centerline()[500], 32, 1.0);
+  std::vector<float> buffer(static_cast<std::size_t>(g.VoxelCount()));
+  double last = -1.0;
+  bool monotone = true;
+  ph.SampleVolume(g, buffer.data(), 0.0, [&](double f) {
+    monotone = monotone && f >= last && f >= 0.0 && f <= 1.0;
+    last = f;
+    return true;
+  });
+  EXPECT_TRUE(monotone);
+  EXPECT_EQ(1.0, last);
+  EXPECT_THROW(ph.SampleVolume(g, buffer.data(), 0.0, [](double f) { return f < 0.5; }), Aborted);
+}

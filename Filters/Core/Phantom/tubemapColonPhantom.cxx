@@ -1,0 +1,155 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "tubemapColonPhantom.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tubemap
+{
+// Members are declared in dependency order: the wall and the sampler keep references to the
+// centerline (and the sampler to the wall), so the state lives at a fixed address on the heap.
+struct ColonPhantom::State
+{
+  PhantomParameters Parameters;
+  PhantomCenterline Centerline;
+  PhantomWall Wall;
+  PhantomVolumeSampler Sampler;
+  Vec3 Lo, Hi;
+
+  explicit State(const PhantomParameters& p)
+    : Parameters(p)
+    , Centerline(p)
+    , Wall(this->Centerline, p)
+    , Sampler(this->Centerline, this->Wall, p)
+  {
+    // Bounds: every sweep sample's disc of radius R + wall thickness, and the two end caps'
+    // spheres (a conservative box: discs are bounded by spheres).
+    const double t = p.WallThickness;
+    const Polyline3& pts = this->Centerline.SamplePoints();
+    const double h = this->Centerline.SampleSpacing();
+    this->Lo = pts[0];
+    this->Hi = pts[0];
+    for (std::size_t i = 0; i < pts.size(); ++i)
+    {
+      const double r = this->Centerline.RadiusAt(static_cast<double>(i) * h) + t;
+      this->Lo = this->Lo.cwiseMin(pts[i] - Vec3::Constant(r));
+      this->Hi = this->Hi.cwiseMax(pts[i] + Vec3::Constant(r));
+    }
+  }
+};
+
+ColonPhantom::ColonPhantom(const PhantomParameters& parameters)
+  : Impl(std::make_shared<const State>(parameters))
+{
+}
+
+const PhantomParameters& ColonPhantom::Parameters() const
+{
+  return this->Impl->Parameters;
+}
+
+const Polyline3& ColonPhantom::Centerline() const
+{
+  return this->Impl->Centerline.Points();
+}
+
+const std::vector<double>& ColonPhantom::Radius() const
+{
+  return this->Impl->Centerline.Radius();
+}
+
+const std::vector<double>& ColonPhantom::CenterlineArcLength() const
+{
+  return this->Impl->Centerline.ArcLength();
+}
+
+double ColonPhantom::Length() const
+{
+  return this->Impl->Centerline.Length();
+}
+
+const std::vector<PhantomSegment>& ColonPhantom::Segments() const
+{
+  return this->Impl->Centerline.Segments();
+}
+
+const PhantomCenterline& ColonPhantom::CenterlineModel() const
+{
+  return this->Impl->Centerline;
+}
+
+const std::vector<Polyp>& ColonPhantom::Polyps() const
+{
+  return this->Impl->Wall.Polyps();
+}
+
+const std::vector<HaustralFold>& ColonPhantom::Folds() const
+{
+  return this->Impl->Wall.Folds();
+}
+
+const PhantomWall& ColonPhantom::Wall() const
+{
+  return this->Impl->Wall;
+}
+
+TriMesh ColonPhantom::Surface(const ProgressCallback& progress) const
+{
+  return this->SurfaceWithAttributes(progress).Mesh;
+}
+
+PhantomSurface ColonPhantom::SurfaceWithAttributes(const ProgressCallback& progress) const
+{
+  const PhantomParameters& p = this->Impl->Parameters;
+  return this->SurfaceWithAttributes(p.RingSpacing, p.VerticesPerRing, progress);
+}
+
+PhantomSurface ColonPhantom::SurfaceWithAttributes(
+  double ringSpacing, int verticesPerRing, const ProgressCallback& progress) const
+{
+  return BuildPhantomSurface(
+    this->Impl->Centerline, this->Impl->Wall, ringSpacing, verticesPerRing, progress);
+}
+
+void ColonPhantom::SampleVolume(
+  const VolumeGrid& grid, float* hu, double noiseSigma, const ProgressCallback& progress) const
+{
+  this->Impl->Sampler.Sample(grid, hu, noiseSigma, progress);
+}
+
+void ColonPhantom::SampleVolume(const VolumeGrid& grid, std::int16_t* hu, double noiseSigma,
+  const ProgressCallback& progress) const
+{
+  this->Impl->Sampler.Sample(grid, hu, noiseSigma, progress);
+}
+
+std::vector<float> ColonPhantom::SampleVolume(
+  const VolumeGrid& grid, double noiseSigma, const ProgressCallback& progress) const
+{
+  grid.Validate();
+  std::vector<float> hu(static_cast<std::size_t>(grid.VoxelCount()));
+  this->Impl->Sampler.Sample(grid, hu.data(), noiseSigma, progress);
+  return hu;
+}
+
+double ColonPhantom::SampleHU(const Vec3& point, double voxelSize) const
+{
+  return this->Impl->Sampler.SampleHU(point, voxelSize);
+}
+
+double ColonPhantom::LumenDistance(const Vec3& point) const
+{
+  return this->Impl->Sampler.LumenDistance(point);
+}
+
+void ColonPhantom::Bounds(Vec3& lo, Vec3& hi) const
+{
+  lo = this->Impl->Lo;
+  hi = this->Impl->Hi;
+}
+
+VolumeGrid ColonPhantom::DefaultGrid(double spacing, double margin) const
+{
+  return AxisAlignedVolumeGrid(this->Impl->Lo, this->Impl->Hi, spacing, margin);
+}
+}
