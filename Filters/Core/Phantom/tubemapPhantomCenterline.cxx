@@ -238,7 +238,7 @@ bool PhantomCenterline::Build(const Polyline3& rawControls, const std::vector<do
     failure = "degenerate spline";
     return false;
   }
-  // Scale about the anus to the target length (centripetal Catmull-Rom is similarity invariant).
+  // Scale about the anus to the target length (a B-spline is affine invariant).
   const double lambda = targetLength / rawLength;
   Polyline3 controls(rawControls.size());
   for (std::size_t k = 0; k < rawControls.size(); ++k)

@@ -3,21 +3,24 @@
 // and a rotation-minimizing frame, the skeleton every other part of the phantom is built around.
 //
 // Construction (deterministic for PhantomParameters::Seed):
-//  1. 23 anatomical control points in patient LPS mm (rectum, sigmoid loop, descending colon,
-//     splenic flexure, transverse colon, hepatic flexure, ascending colon, cecum), each moved by
-//     a seeded jitter (ControlPointJitter), each with a seeded radius (RadiusJitter around the
-//     anatomical value: rectum 20-24, sigmoid 13-15, descending 15-18, transverse 20-24,
-//     ascending 25-27, cecum 29-33 mm).
-//  2. A centripetal Catmull-Rom spline through them (no cusps or self-loops between control
-//     points), scaled about the anus so that its length is the target length (drawn from the seed
-//     in [1200, 1600] mm unless PhantomParameters::Length is set). The spline is similarity
-//     invariant, so the scale changes the length exactly.
+//  1. 30 anatomical control points in patient LPS mm (rectum, sigmoid alpha loop, descending
+//     colon, splenic flexure, transverse colon sagging deep in front of the sigmoid, hepatic
+//     flexure, ascending colon, cecum), each moved by a seeded jitter (ControlPointJitter), each
+//     with a seeded radius (RadiusJitter around the anatomical value, clamped to the part's
+//     range: rectum 20-25, sigmoid 12-16 (17-21 at the rectosigmoid junction), descending 15-18,
+//     flexures 17-25, transverse 20-24, ascending 24-28, cecum 29-34 mm).
+//  2. A uniform cubic B-spline on them (C2, so the curvature is continuous; the control polygon
+//     is extended by reflection so the curve starts at the first point and ends at the last),
+//     scaled about the anus so that its length is the target length (drawn from the seed in
+//     [1200, 1600] mm unless PhantomParameters::Length is set). A B-spline is affine invariant,
+//     so the scale changes the length exactly; at 1400 mm the colon spans about
+//     290 x 195 x 400 mm (x, y, z).
 //  3. Sampled at an internal "sweep" spacing h = Length / (2 round(Length)) (about 0.5 mm), with the
 //     spline's exact tangents and a rotation-minimizing frame (double reflection, Wang et al.
 //     2008). Frame 0's normal points towards the patient's front (-y) as far as the tangent allows.
-//  4. R(s) interpolates the control radii by arc length with a C2 quintic smootherstep (no
-//     overshoot: R stays within [12, 35] mm and R'(s) = 0 at both ends, so the hemispherical caps
-//     join smoothly).
+//  4. R(s) interpolates the control radii by arc length (knot k at the arc length of spline
+//     segment k's start) with a C2 quintic smootherstep: no overshoot (R stays within [12, 35] mm)
+//     and R'(s) = 0 at both ends, so the hemispherical caps join smoothly.
 //  5. Verified; if a check fails the jitter is shrunk (1, 0.7, 0.45, 0.25, 0.1, 0) and the curve
 //     rebuilt, deterministically. The unjittered layout passes for every length in [1200, 1600].
 //     Checks: curvature radius >= max(1.2 R, R + WallThickness + 1 mm) everywhere (measured as

@@ -72,8 +72,10 @@ struct PhantomWallSample
 class PhantomWall
 {
 public:
-  // Places the folds and the polyps (seeded streams separate from the centerline's). Throws
-  // tubemap::Error when the polyps cannot be placed (too many for the colon's length).
+  // Places the folds and the polyps (seeded streams separate from the centerline's). Keeps a
+  // pointer to centerline, which must outlive the wall (ColonPhantom owns both). Throws
+  // tubemap::Error for invalid parameters and when the polyps cannot be placed (too many for the
+  // colon's length).
   PhantomWall(const PhantomCenterline& centerline, const PhantomParameters& parameters);
 
   // r(s, theta) with derivatives; theta given as (cos theta, sin theta), which must be a unit

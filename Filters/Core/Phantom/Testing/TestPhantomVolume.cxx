@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 using namespace tubemap;
 using namespace tubemap::phantomtest;
@@ -127,6 +128,89 @@ TEST(PhantomVolume, TissueClasses)
       ASSERT_EQ(static_cast<float>(p.FatHU), v.HU[v.Grid.Dimensions[0] * (j + v.Grid.Dimensions[1] * k)]);
     }
   }
+}
+
+namespace
+{
+// F(x) by brute force: every sweep slab that contains x, and the two caps; the smallest value.
+double BruteForceDistance(const ColonPhantom& ph, const Vec3& x)
+{
+  const PhantomCenterline& c = ph.CenterlineModel();
+  const Polyline3& P = c.SamplePoints();
+  const Polyline3& T = c.SampleTangents();
+  const Index n = c.SampleCount();
+  double best = std::numeric_limits<double>::infinity();
+  for (Index i = 0; i + 1 < n; ++i)
+  {
+    const double f0 = (x - P[i]).dot(T[i]);
+    const double f1 = (x - P[i + 1]).dot(T[i + 1]);
+    if (!(f0 >= 0.0 && f1 < 0.0))
+    {
+      continue;
+    }
+    // (x - c(t)) . Ttilde(t) = a0 + a1 t + a2 t^2 on [0, 1]: bisection.
+    auto q = [&](double t) {
+      return (x - (P[i] + t * (P[i + 1] - P[i]))).dot(T[i] + t * (T[i + 1] - T[i]));
+    };
+    double lo = 0.0, hi = 1.0;
+    for (int it = 0; it < 80; ++it)
+    {
+      const double mid = 0.5 * (lo + hi);
+      (q(mid) >= 0.0 ? lo : hi) = mid;
+    }
+    const double t = 0.5 * (lo + hi);
+    const PhantomFrame f = c.FrameAt(i, t);
+    Vec3 v = x - f.Origin;
+    v -= v.dot(f.Tangent) * f.Tangent;
+    const double d = v.norm();
+    if (d > 60.0)
+    {
+      continue;
+    }
+    const double ct = d > 0 ? v.dot(f.Normal) / d : 1.0, st = d > 0 ? v.dot(f.Binormal) / d : 0.0;
+    const PhantomWallSample w = ph.Wall().Evaluate((static_cast<double>(i) + t) * c.SampleSpacing(), ct, st);
+    const double g = w.DrDtheta / std::max(d, 0.5 * w.Radius);
+    best = std::min(best, (d - w.Radius) / std::sqrt(1.0 + w.DrDs * w.DrDs + g * g));
+  }
+  if ((x - P[0]).dot(T[0]) < 0.0)
+  {
+    best = std::min(best, (x - P[0]).norm() - c.RadiusAt(0.0));
+  }
+  if ((x - P[n - 1]).dot(T[n - 1]) >= 0.0)
+  {
+    best = std::min(best, (x - P[n - 1]).norm() - c.RadiusAt(ph.Length()));
+  }
+  return best;
+}
+}
+
+TEST(PhantomVolume, AcceleratedLookupMatchesBruteForce)
+{
+  // Random points around the colon (within 30 mm of the axis, the caps included): the grid
+  // accelerated walk finds the same slab as trying all of them, wherever it matters (lumen,
+  // wall and the blur around it).
+  const ColonPhantom& ph = DefaultPhantom();
+  const PhantomCenterline& c = ph.CenterlineModel();
+  std::uint64_t state = 12345;
+  auto uniform = [&]() {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) * (1.0 / 9007199254740992.0);
+  };
+  int compared = 0;
+  for (int k = 0; k < 1500; ++k)
+  {
+    const double s = (uniform() * 1.1 - 0.05) * ph.Length();
+    const Vec3 dir = Vec3(uniform() - 0.5, uniform() - 0.5, uniform() - 0.5).normalized();
+    const Vec3 x = c.FrameAt(s).Origin + (5.0 + 30.0 * uniform()) * dir;
+    const double brute = BruteForceDistance(ph, x);
+    if (brute > ph.Parameters().WallThickness + 4.0)
+    {
+      continue;
+    }
+    ++compared;
+    ASSERT_NEAR(brute, ph.LumenDistance(x), 1e-6) << "point " << x.transpose();
+  }
+  EXPECT_GT(compared, 500);
 }
 
 TEST(PhantomVolume, PolypsAreTissueWhereTheLumenWouldBeAir)
