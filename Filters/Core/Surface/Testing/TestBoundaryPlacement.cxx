@@ -1,0 +1,363 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The exact polygon self-intersection test and the boundary placement (eq. 4 + local shrink).
+#include "SurfaceTestUtils.h"
+#include "tubemapBoundaryPlacement.h"
+#include "tubemapPolygonSimplicity.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace tubemap;
+using namespace tubemap::surface_test;
+
+namespace
+{
+// A loop like SliceSurface's: side 0 forward, the end hole, side 1 backward, the start hole.
+BoundaryLoopInput SyntheticLoop(
+  std::mt19937_64& rng, Index m, Index pathCount, int startHole = 2, int endHole = 2)
+{
+  std::vector<double> t(static_cast<std::size_t>(pathCount), 0.0);
+  for (Index i = 1; i < pathCount; ++i)
+  {
+    t[i] = t[i - 1] + 0.05 + Uniform(rng);
+  }
+  for (Index i = 0; i < pathCount; ++i)
+  {
+    t[i] *= static_cast<double>(m - 1) / t.back();
+  }
+  t.back() = static_cast<double>(m - 1);
+  BoundaryLoopInput in;
+  Index id = 0;
+  auto add = [&](double p, int side, char onPath) {
+    in.VertexIds.push_back(id++);
+    in.Parameter.push_back(p);
+    in.Side.push_back(side);
+    in.OnPath.push_back(onPath);
+  };
+  for (Index i = 0; i < pathCount; ++i)
+  {
+    add(t[i], 0, 1);
+  }
+  for (int k = 0; k < endHole; ++k)
+  {
+    add(static_cast<double>(m - 1), 0, 0);
+  }
+  for (Index i = pathCount; i-- > 0;)
+  {
+    add(t[i], 1, 1);
+  }
+  for (int k = 0; k < startHole; ++k)
+  {
+    add(0.0, 0, 0);
+  }
+  return in;
+}
+
+Polyline2 Polygon(std::initializer_list<std::pair<double, double>> pts)
+{
+  Polyline2 p;
+  for (const auto& q : pts)
+  {
+    p.emplace_back(q.first, q.second);
+  }
+  return p;
+}
+}
+
+TEST(SurfacePolygon, KnownCases)
+{
+  EXPECT_TRUE(IsSimplePolygon(Polygon({ { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } })));
+  const SelfIntersections bowtie =
+    FindPolygonSelfIntersections(Polygon({ { 0, 0 }, { 1, 1 }, { 1, 0 }, { 0, 1 } }));
+  EXPECT_EQ(bowtie.Count, 1);
+  ASSERT_EQ(bowtie.Pairs.size(), 1u);
+  EXPECT_EQ(bowtie.Pairs[0], std::make_pair(Index(0), Index(2)));
+  // Figure eight touching at one vertex.
+  EXPECT_FALSE(IsSimplePolygon(
+    Polygon({ { 0, 0 }, { 2, 0 }, { 1, 1 }, { 2, 2 }, { 0, 2 }, { 1, 1 } })));
+  // A vertex touching a non-adjacent edge.
+  EXPECT_FALSE(IsSimplePolygon(Polygon({ { 0, 0 }, { 4, 0 }, { 4, 4 }, { 2, 0 }, { 0, 4 } })));
+  // Collinear overlap of non-adjacent edges.
+  EXPECT_FALSE(IsSimplePolygon(
+    Polygon({ { 0, 0 }, { 3, 0 }, { 3, 1 }, { 2, 1 }, { 2, 0 }, { 1, 0 }, { 1, -1 }, { 0, -1 } })));
+  // A spike folding back onto its neighbour.
+  const SelfIntersections spike =
+    FindPolygonSelfIntersections(Polygon({ { 0, 0 }, { 2, 0 }, { 1, 0 }, { 1, 1 } }));
+  EXPECT_FALSE(spike.Simple());
+  // Zero-length edge.
+  const SelfIntersections zero =
+    FindPolygonSelfIntersections(Polygon({ { 0, 0 }, { 1, 0 }, { 1, 0 }, { 0, 1 } }));
+  EXPECT_EQ(zero.DegenerateSegments, 1);
+  EXPECT_FALSE(zero.Simple());
+  // Not a polygon / non-finite.
+  EXPECT_FALSE(IsSimplePolygon(Polygon({ { 0, 0 }, { 1, 0 } })));
+  EXPECT_FALSE(IsSimplePolygon(Polygon({ { 0, 0 }, { 1, 0 }, { std::nan(""), 1 } })));
+  // Open polyline: the closing edge does not exist.
+  const Polyline2 c = Polygon({ { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } });
+  EXPECT_EQ(FindPolygonSelfIntersections(c, false).Count, 0);
+  EXPECT_EQ(FindPolygonSelfIntersections(Polygon({ { 0, 0 }, { 1, 1 }, { 1, 0 }, { 0, 1 } }), false).Count, 1);
+  EXPECT_EQ(FindPolygonSelfIntersections(Polygon({ { 0, 0 }, { 2, 0 }, { 2, 1 }, { 1, -1 } }), false).Count, 1);
+  // Orientation.
+  EXPECT_GT(PolygonSignedArea2(Polygon({ { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } })), 0.0);
+}
+
+TEST(SurfacePolygon, OrientationIsExact)
+{
+  // Integer coordinates below 2^53 are exact doubles; __int128 gives the exact determinant.
+  std::mt19937_64 rng(7);
+  int nearZero = 0;
+  for (int trial = 0; trial < 20000; ++trial)
+  {
+    // a, b = a + 1024 d, c = a + 3 d + e with e in {-1, 0, 1}^2: exactly collinear for e = 0,
+    // otherwise off the line by far less than the floating-point error of the determinant.
+    auto big = [&]() { return static_cast<long long>(rng() >> 13) - (1LL << 50); };
+    auto mid = [&]() { return static_cast<long long>(rng() >> 25) - (1LL << 38); };
+    const long long ax = big(), ay = big(), dx = mid(), dy = mid();
+    const long long bx = ax + 1024 * dx, by = ay + 1024 * dy;
+    const long long cx = ax + 3 * dx + static_cast<long long>(rng() % 3) - 1;
+    const long long cy = ay + 3 * dy + static_cast<long long>(rng() % 3) - 1;
+    const __int128 det = static_cast<__int128>(bx - ax) * (cy - ay) -
+      static_cast<__int128>(by - ay) * (cx - ax);
+    const int expected = det > 0 ? 1 : (det < 0 ? -1 : 0);
+    nearZero += expected == 0 ? 1 : 0;
+    const int got = surface::ExactOrientation(Vec2(double(ax), double(ay)),
+      Vec2(double(bx), double(by)), Vec2(double(cx), double(cy)));
+    ASSERT_EQ(got, expected) << trial;
+  }
+  EXPECT_GT(nearZero, 0) << "some exactly collinear cases were tested";
+}
+
+TEST(SurfacePolygon, GridMatchesBruteForce)
+{
+  std::mt19937_64 rng(11);
+  for (int trial = 0; trial < 300; ++trial)
+  {
+    const int n = 3 + static_cast<int>(rng() % 120);
+    Polyline2 p;
+    const bool star = trial % 2 == 0;
+    for (int i = 0; i < n; ++i)
+    {
+      if (star)
+      {
+        const double a = 2.0 * M_PI * (i + 0.5 * Uniform(rng)) / n;
+        const double r = 1.0 + 2.0 * Uniform(rng);
+        p.emplace_back(r * std::cos(a), r * std::sin(a));
+      }
+      else
+      {
+        // Lattice points: many touching and collinear configurations.
+        p.emplace_back(double(rng() % 8), double(rng() % 8));
+      }
+    }
+    const SelfIntersections x = FindPolygonSelfIntersections(p);
+    EXPECT_EQ(x.Count + x.DegenerateSegments, BruteForcePolygonIntersections(p)) << trial;
+    if (star)
+    {
+      EXPECT_TRUE(x.Simple()) << "a star-shaped polygon in angular order is simple";
+    }
+  }
+}
+
+TEST(SurfaceBoundary, StraightSkeletonFollowsEquationFour)
+{
+  Polyline2 skel;
+  std::vector<double> radius;
+  const Index m = 51;
+  for (Index j = 0; j < m; ++j)
+  {
+    skel.emplace_back(2.0 * j, 0.0);
+    radius.push_back(5.0 + 0.1 * j);
+  }
+  std::mt19937_64 rng(3);
+  const BoundaryLoopInput loop = SyntheticLoop(rng, m, 30, 2, 3);
+  const BoundaryPolygon b = PlaceBoundary(skel, radius, loop);
+  EXPECT_EQ(b.MinShrinkFactor, 1.0);
+  EXPECT_TRUE(IsSimplePolygon(b.Points));
+  EXPECT_LT(b.SignedArea, 0.0);
+  for (std::size_t i = 0; i < b.Points.size(); ++i)
+  {
+    if (!loop.OnPath[i])
+    {
+      continue;
+    }
+    const double t = loop.Parameter[i];
+    const double r = 5.0 + 0.1 * t; // linear radius: interpolation is exact
+    EXPECT_NEAR(b.Points[i].x(), 2.0 * t, 1e-12);
+    EXPECT_NEAR(b.Points[i].y(), loop.Side[i] == 0 ? r : -r, 1e-12);
+  }
+  // Hole vertices at equal intervals across the ends: end hole 3 vertices between the end
+  // corners (y = +r and -r), start hole 2 vertices.
+  const std::size_t n = 30;
+  const double rEnd = 5.0 + 0.1 * (m - 1);
+  for (int q = 1; q <= 3; ++q)
+  {
+    EXPECT_NEAR(b.Points[n - 1 + q].x(), 2.0 * (m - 1), 1e-12);
+    EXPECT_NEAR(b.Points[n - 1 + q].y(), rEnd - 2.0 * rEnd * q / 4.0, 1e-12);
+  }
+  for (int q = 1; q <= 2; ++q)
+  {
+    EXPECT_NEAR(b.Points[2 * n + 2 + q].y(), -5.0 + 10.0 * q / 3.0, 1e-12);
+  }
+}
+
+TEST(SurfaceBoundary, CircleKeepsTheRadius)
+{
+  // A half circle of radius 50 with a ribbon of radius 10: side 0 (left, the inside of a
+  // counter-clockwise arc) at distance 40 from the centre, side 1 at 60, within the chord error.
+  Polyline2 skel;
+  const Index m = 158;
+  for (Index j = 0; j < m; ++j)
+  {
+    const double a = M_PI * j / (m - 1);
+    skel.emplace_back(50.0 * std::cos(a), 50.0 * std::sin(a));
+  }
+  const std::vector<double> radius(m, 10.0);
+  std::mt19937_64 rng(5);
+  const BoundaryLoopInput loop = SyntheticLoop(rng, m, 100);
+  const BoundaryPolygon b = PlaceBoundary(skel, radius, loop);
+  EXPECT_EQ(b.MinShrinkFactor, 1.0);
+  for (std::size_t i = 0; i < b.Points.size(); ++i)
+  {
+    if (loop.OnPath[i])
+    {
+      EXPECT_NEAR(b.Points[i].norm(), loop.Side[i] == 0 ? 40.0 : 60.0, 0.05) << i;
+    }
+  }
+}
+
+TEST(SurfaceBoundary, OverlapsShrinkLocally)
+{
+  // A hairpin: legs 16 apart, radius 12 -> the ribbons need to shrink near the legs and the
+  // turn, and nowhere near the far ends of the legs... which are close too; use a long
+  // approach so that part of the skeleton is untouched.
+  Polyline2 skel;
+  for (int j = 0; j <= 150; ++j)
+  {
+    skel.emplace_back(-100.0 + j, 0.0); // approach, far from everything
+  }
+  for (int j = 1; j <= 50; ++j)
+  {
+    skel.emplace_back(50.0 + j, 0.0);
+  }
+  const double rr = 8.0;
+  for (int j = 1; j < 25; ++j)
+  {
+    const double a = M_PI * j / 25.0;
+    skel.emplace_back(100.0 + rr * std::sin(a), rr * (1.0 - std::cos(a)));
+  }
+  for (int j = 0; j <= 60; ++j)
+  {
+    skel.emplace_back(100.0 - j, 2.0 * rr);
+  }
+  const Index m = static_cast<Index>(skel.size());
+  const std::vector<double> radius(m, 12.0);
+  std::mt19937_64 rng(9);
+  const BoundaryLoopInput loop = SyntheticLoop(rng, m, 300);
+  const BoundaryPolygon b = PlaceBoundary(skel, radius, loop);
+  EXPECT_TRUE(IsSimplePolygon(b.Points));
+  EXPECT_EQ(BruteForcePolygonIntersections(b.Points), 0);
+  EXPECT_LT(b.MinShrinkFactor, 0.7);
+  EXPECT_GT(b.MinShrinkFactor, 0.2);
+  EXPECT_GT(b.ShrunkPoints, 0);
+  EXPECT_EQ(b.ShrinkFactor[20], 1.0) << "the approach, far from the hairpin, keeps its radius";
+  for (Index j = 0; j < m; ++j)
+  {
+    EXPECT_NEAR(b.Radius[j], 12.0 * b.ShrinkFactor[j], 1e-12);
+    EXPECT_GT(b.ShrinkFactor[j], 0.0);
+    EXPECT_LE(b.ShrinkFactor[j], 1.0);
+  }
+  // Without the room limits the verification loop alone still makes it simple.
+  BoundaryOptions loopOnly;
+  loopOnly.LimitRadius = false;
+  const BoundaryPolygon c = PlaceBoundary(skel, radius, loop, loopOnly);
+  EXPECT_TRUE(IsSimplePolygon(c.Points));
+  EXPECT_GT(c.Passes, 0);
+  // With no passes allowed it must fail clearly.
+  loopOnly.MaxPasses = 0;
+  try
+  {
+    PlaceBoundary(skel, radius, loop, loopOnly);
+    FAIL();
+  }
+  catch (const Error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("still self-intersects"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SurfaceBoundary, BadInput)
+{
+  Polyline2 skel;
+  for (int j = 0; j < 20; ++j)
+  {
+    skel.emplace_back(j, 0.0);
+  }
+  std::vector<double> radius(20, 2.0);
+  std::mt19937_64 rng(1);
+  const BoundaryLoopInput loop = SyntheticLoop(rng, 20, 10);
+  auto expectError = [&](const Polyline2& s, const std::vector<double>& r,
+                       const BoundaryLoopInput& l, const std::string& part) {
+    try
+    {
+      PlaceBoundary(s, r, l);
+      ADD_FAILURE() << "no error (expected \"" << part << "\")";
+    }
+    catch (const Error& e)
+    {
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+    }
+  };
+  std::vector<double> bad = radius;
+  bad[4] = 0.0;
+  expectError(skel, bad, loop, "must be finite and > 0");
+  bad[4] = std::nan("");
+  expectError(skel, bad, loop, "must be finite and > 0");
+  expectError(skel, std::vector<double>(19, 2.0), loop, "radius has 19 values");
+  BoundaryLoopInput out = loop;
+  out.Parameter[3] = 25.0;
+  expectError(skel, radius, out, "outside [0, 19]");
+  // A tangled skeleton: the last part crosses the first.
+  Polyline2 tangled = skel;
+  tangled.emplace_back(10.0, 5.0);
+  tangled.emplace_back(5.0, -5.0);
+  std::vector<double> r22(22, 2.0);
+  std::mt19937_64 rng2(1);
+  expectError(tangled, r22, SyntheticLoop(rng2, 22, 10), "untangle it first");
+  expectError(Polyline2{ Vec2(0, 0) }, { 1.0 }, loop, "at least 2");
+}
+
+TEST(SurfaceRandom, FiveHundredSmoothSkeletonsGiveSimpleBoundaries)
+{
+  std::mt19937_64 rng(20240611);
+  int shrunk = 0;
+  double minFactor = 1.0;
+  for (int trial = 0; trial < 500; ++trial)
+  {
+    const std::size_t m = 60 + rng() % 340;
+    const double turn = M_PI * (1.0 + 5.0 * Uniform(rng));
+    const Polyline2 skel = RandomSmoothCurve(rng, m, 1.0, turn);
+    // Random radius profile, up to several times the local room.
+    const double r0 = 1.0 + 25.0 * Uniform(rng);
+    const double amp = 0.6 * Uniform(rng), freq = 1.0 + 5.0 * Uniform(rng), ph = 6.28 * Uniform(rng);
+    std::vector<double> radius(m);
+    for (std::size_t j = 0; j < m; ++j)
+    {
+      radius[j] = r0 * (1.0 + amp * std::sin(2.0 * M_PI * freq * j / m + ph));
+    }
+    // Cut-path vertices from one per 4 skeleton points to two per point (the real colon: one
+    // per 2.3 points at 100k triangles, one per 5 at 20k).
+    const Index pathCount = static_cast<Index>(m / 4 + rng() % (2 * m));
+    const BoundaryLoopInput loop = SyntheticLoop(rng, static_cast<Index>(m), pathCount,
+      1 + static_cast<int>(rng() % 3), 1 + static_cast<int>(rng() % 3));
+    BoundaryPolygon b;
+    ASSERT_NO_THROW(b = PlaceBoundary(skel, radius, loop)) << "trial " << trial;
+    ASSERT_EQ(BruteForcePolygonIntersections(b.Points), 0) << "trial " << trial;
+    ASSERT_LT(b.SignedArea, 0.0) << "trial " << trial;
+    shrunk += b.MinShrinkFactor < 1.0 ? 1 : 0;
+    minFactor = std::min(minFactor, b.MinShrinkFactor);
+  }
+  EXPECT_GT(shrunk, 50) << "the radius profiles are large enough to need shrinking";
+  std::printf("[ figures  ] 500 random skeletons: %d needed shrinking, smallest factor %.3f\n",
+    shrunk, minFactor);
+}

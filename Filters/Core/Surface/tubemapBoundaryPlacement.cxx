@@ -1,0 +1,340 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "tubemapBoundaryPlacement.h"
+
+#include "tubemapPolygonSimplicity.h"
+#include "tubemapSurfacePointGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+namespace tubemap
+{
+BoundaryLoopInput MakeBoundaryLoopInput(
+  const SlicedSurface& sliced, const SkeletalCorrespondence& correspondence)
+{
+  if (correspondence.VertexParameter.size() != sliced.Mesh.Points.size())
+  {
+    throw Error("skeletal correspondence does not match the sliced surface");
+  }
+  std::vector<char> onPath(sliced.Mesh.Points.size(), 0);
+  for (Index v : sliced.CutPath)
+  {
+    onPath[v] = 1;
+  }
+  for (Index v : sliced.CutPathDuplicate)
+  {
+    onPath[v] = 1;
+  }
+  BoundaryLoopInput in;
+  for (Index v : sliced.BoundaryLoop)
+  {
+    in.VertexIds.push_back(v);
+    in.Parameter.push_back(correspondence.VertexParameter[v]);
+    in.Side.push_back(sliced.SideLabel[v]);
+    in.OnPath.push_back(onPath[v]);
+  }
+  return in;
+}
+
+namespace
+{
+constexpr double kPi = 3.14159265358979323846;
+
+Vec2 LeftNormal(const Vec2& t)
+{
+  return Vec2(-t.y(), t.x());
+}
+}
+
+BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<double>& radius,
+  const BoundaryLoopInput& loop, const BoundaryOptions& options)
+{
+  const Index m = static_cast<Index>(skeleton.size());
+  const Index nl = static_cast<Index>(loop.VertexIds.size());
+  if (m < 2)
+  {
+    throw Error("2D skeleton has " + std::to_string(m) + " points; at least 2 are needed");
+  }
+  if (static_cast<Index>(radius.size()) != m)
+  {
+    throw Error("radius has " + std::to_string(radius.size()) + " values for " +
+      std::to_string(m) + " skeleton points");
+  }
+  if (nl < 3 || static_cast<Index>(loop.Parameter.size()) != nl ||
+    static_cast<Index>(loop.Side.size()) != nl || static_cast<Index>(loop.OnPath.size()) != nl)
+  {
+    throw Error("boundary loop needs at least 3 vertices with a parameter, side and path flag "
+                "each (got " + std::to_string(nl) + ")");
+  }
+  for (Index j = 0; j < m; ++j)
+  {
+    if (!skeleton[j].allFinite())
+    {
+      throw Error("2D skeleton point " + std::to_string(j) + " is not finite");
+    }
+    if (!std::isfinite(radius[j]) || !(radius[j] > 0.0))
+    {
+      throw Error("radius at skeleton point " + std::to_string(j) + " is " +
+        std::to_string(radius[j]) + "; it must be finite and > 0");
+    }
+  }
+  Index pathVertices = 0;
+  for (Index i = 0; i < nl; ++i)
+  {
+    const double t = loop.Parameter[i];
+    if (!std::isfinite(t) || t < 0.0 || t > static_cast<double>(m - 1))
+    {
+      throw Error("boundary vertex " + std::to_string(i) + " has skeleton parameter " +
+        std::to_string(t) + " outside [0, " + std::to_string(m - 1) + "]");
+    }
+    pathVertices += loop.OnPath[i] ? 1 : 0;
+  }
+  if (pathVertices < 2)
+  {
+    throw Error("boundary loop has fewer than 2 cut-path vertices");
+  }
+  {
+    const SelfIntersections tangles = FindPolygonSelfIntersections(skeleton, false, 1);
+    if (!tangles.Simple())
+    {
+      std::ostringstream s;
+      s << "2D skeleton self-intersects (" << tangles.Count << " crossing segment pairs";
+      if (!tangles.Pairs.empty())
+      {
+        s << ", first between segments " << tangles.Pairs[0].first << " and "
+          << tangles.Pairs[0].second;
+      }
+      if (tangles.DegenerateSegments > 0)
+      {
+        s << ", " << tangles.DegenerateSegments << " zero-length segments";
+      }
+      s << "): untangle it first";
+      throw Error(s.str());
+    }
+  }
+
+  // Skeleton geometry: arc length, unit vertex normals, curvature.
+  std::vector<double> arc(static_cast<std::size_t>(m), 0.0);
+  for (Index j = 1; j < m; ++j)
+  {
+    arc[j] = arc[j - 1] + (skeleton[j] - skeleton[j - 1]).norm();
+  }
+  const double spacing = arc.back() / static_cast<double>(m - 1);
+  Polyline2 segNormal(static_cast<std::size_t>(m - 1));
+  for (Index j = 0; j + 1 < m; ++j)
+  {
+    segNormal[j] = LeftNormal((skeleton[j + 1] - skeleton[j]).normalized());
+  }
+  Polyline2 normal(static_cast<std::size_t>(m));
+  for (Index j = 0; j < m; ++j)
+  {
+    const Vec2 d = skeleton[std::min(j + 1, m - 1)] - skeleton[std::max<Index>(j - 1, 0)];
+    normal[j] = d.norm() > 0.0 ? LeftNormal(d.normalized())
+                               : segNormal[std::min(j, m - 2)];
+  }
+  const double clearance = std::clamp(options.Clearance, 1e-3, 1.0);
+  std::vector<double> f(static_cast<std::size_t>(m), 1.0);
+  std::vector<double> sortedR(radius);
+  std::nth_element(sortedR.begin(), sortedR.begin() + m / 2, sortedR.end());
+  const double medianR = sortedR[m / 2];
+  const int w = options.Window > 0
+    ? options.Window
+    : static_cast<int>(std::clamp(std::lround(0.5 * medianR / spacing), 2L, 25L));
+
+  if (options.LimitRadius)
+  {
+    // Curvature: the inner side folds where r exceeds the local radius of curvature.
+    for (Index j = 1; j + 1 < m; ++j)
+    {
+      const Vec2 a = skeleton[j] - skeleton[j - 1], b = skeleton[j + 1] - skeleton[j];
+      const double cross = a.x() * b.y() - a.y() * b.x();
+      const double theta = std::atan2(std::abs(cross), a.dot(b));
+      const double kappa = theta / (0.5 * (a.norm() + b.norm()));
+      if (kappa > 0.0)
+      {
+        f[j] = std::min(f[j], clearance / (kappa * radius[j]));
+      }
+    }
+    // Other sections: points far apart along the skeleton but close in the plane.
+    Polyline3 pts(static_cast<std::size_t>(m));
+    for (Index j = 0; j < m; ++j)
+    {
+      pts[j] = Vec3(skeleton[j].x(), skeleton[j].y(), 0.0);
+    }
+    const surface::PointGrid grid(pts);
+    const double rmax = *std::max_element(radius.begin(), radius.end());
+    std::vector<Index> near;
+    for (Index j = 0; j < m; ++j)
+    {
+      near.clear();
+      grid.WithinRadius(pts[j], (radius[j] + rmax) / clearance, near);
+      for (Index k : near)
+      {
+        if (k <= j)
+        {
+          continue;
+        }
+        const double rs = radius[j] + radius[k];
+        if (arc[k] - arc[j] <= 0.5 * kPi * rs)
+        {
+          continue;
+        }
+        const double dist = (skeleton[k] - skeleton[j]).norm();
+        if (clearance * dist < rs)
+        {
+          const double fac = clearance * dist / rs;
+          f[j] = std::min(f[j], fac);
+          f[k] = std::min(f[k], fac);
+        }
+      }
+    }
+    // Smooth without exceeding the limits: running minimum, then running mean.
+    std::vector<double> eroded(f);
+    for (Index j = 0; j < m; ++j)
+    {
+      for (Index k = std::max<Index>(0, j - w); k <= std::min(m - 1, j + w); ++k)
+      {
+        eroded[j] = std::min(eroded[j], f[k]);
+      }
+    }
+    for (Index j = 0; j < m; ++j)
+    {
+      double s = 0.0;
+      int c = 0;
+      for (Index k = std::max<Index>(0, j - w); k <= std::min(m - 1, j + w); ++k)
+      {
+        s += eroded[k];
+        ++c;
+      }
+      f[j] = std::min(f[j], s / c);
+    }
+  }
+
+  BoundaryPolygon out;
+  out.VertexIds = loop.VertexIds;
+  out.InputRadius = radius;
+  out.Points.resize(static_cast<std::size_t>(nl));
+  auto build = [&]() {
+    for (Index i = 0; i < nl; ++i)
+    {
+      if (!loop.OnPath[i])
+      {
+        continue;
+      }
+      const double t = loop.Parameter[i];
+      const Index k = std::min<Index>(static_cast<Index>(t), m - 2);
+      const double a = t - static_cast<double>(k);
+      const Vec2 p0 = (1.0 - a) * skeleton[k] + a * skeleton[k + 1];
+      const double r = (1.0 - a) * radius[k] * f[k] + a * radius[k + 1] * f[k + 1];
+      Vec2 d = (1.0 - a) * normal[k] + a * normal[k + 1];
+      d = d.norm() > 1e-12 ? Vec2(d.normalized()) : segNormal[k];
+      out.Points[i] = loop.Side[i] == 0 ? Vec2(p0 + r * d) : Vec2(p0 - r * d);
+    }
+    // Hole vertices: equal intervals between the path vertices around them.
+    for (Index i = 0; i < nl; ++i)
+    {
+      if (loop.OnPath[i] || !loop.OnPath[(i + nl - 1) % nl])
+      {
+        continue;
+      }
+      const Index a = (i + nl - 1) % nl;
+      Index b = i;
+      Index run = 0;
+      while (!loop.OnPath[b])
+      {
+        b = (b + 1) % nl;
+        ++run;
+      }
+      for (Index q = 1; q <= run; ++q)
+      {
+        const double s = static_cast<double>(q) / static_cast<double>(run + 1);
+        out.Points[(a + q) % nl] = (1.0 - s) * out.Points[a] + s * out.Points[b];
+      }
+    }
+  };
+
+  for (int pass = 0;; ++pass)
+  {
+    build();
+    const SelfIntersections x = FindPolygonSelfIntersections(out.Points, true, 4096);
+    if (x.Simple())
+    {
+      break;
+    }
+    if (pass >= options.MaxPasses)
+    {
+      std::ostringstream s;
+      s << "boundary polygon still self-intersects after " << pass << " shrink passes ("
+        << x.Count << " crossing segment pairs, " << x.DegenerateSegments
+        << " zero-length segments; smallest radius factor "
+        << *std::min_element(f.begin(), f.end()) << ")";
+      // Diagnose the usual cause: the cut-path vertices sample the skeleton too sparsely to
+      // follow its bends, so even a zero radius gives crossing chords.
+      Polyline2 chords;
+      for (Index i = 0; i < nl; ++i)
+      {
+        if (loop.OnPath[i] && loop.Side[i] == 0)
+        {
+          const double t = loop.Parameter[i];
+          const Index k = std::min<Index>(static_cast<Index>(t), m - 2);
+          const double a = t - static_cast<double>(k);
+          chords.push_back((1.0 - a) * skeleton[k] + a * skeleton[k + 1]);
+        }
+      }
+      if (!FindPolygonSelfIntersections(chords, false, 0).Simple())
+      {
+        s << ": the " << chords.size() << " cut-path vertices are too sparse along the "
+          << m << "-point skeleton to follow its bends (their chords cross even at zero "
+          << "radius); use a finer mesh or a smoother skeleton";
+      }
+      throw Error(s.str());
+    }
+    ++out.Passes;
+    std::vector<char> hit(static_cast<std::size_t>(m), 0);
+    auto mark = [&](Index seg) {
+      const double t0 = loop.Parameter[seg], t1 = loop.Parameter[(seg + 1) % nl];
+      const Index j0 = std::max<Index>(0, static_cast<Index>(std::floor(std::min(t0, t1))) - w);
+      const Index j1 = std::min<Index>(m - 1, static_cast<Index>(std::ceil(std::max(t0, t1))) + w);
+      for (Index j = j0; j <= j1; ++j)
+      {
+        hit[j] = 1;
+      }
+    };
+    for (const auto& pr : x.Pairs)
+    {
+      mark(pr.first);
+      mark(pr.second);
+    }
+    if (x.Pairs.empty())
+    {
+      // Only degenerate segments: shrink everywhere a little (cannot happen with distinct
+      // parameters and a positive radius, kept as a safe fallback).
+      std::fill(hit.begin(), hit.end(), 1);
+    }
+    const double shrink = std::clamp(options.PassShrink, 0.05, 0.99);
+    for (Index j = 0; j < m; ++j)
+    {
+      if (hit[j])
+      {
+        f[j] *= shrink;
+      }
+    }
+  }
+
+  out.ShrinkFactor = f;
+  out.Radius.resize(static_cast<std::size_t>(m));
+  double sum = 0.0;
+  for (Index j = 0; j < m; ++j)
+  {
+    out.Radius[j] = radius[j] * f[j];
+    out.MinShrinkFactor = std::min(out.MinShrinkFactor, f[j]);
+    sum += f[j];
+    out.ShrunkPoints += f[j] < 1.0 ? 1 : 0;
+  }
+  out.MeanShrinkFactor = sum / static_cast<double>(m);
+  out.SignedArea = 0.5 * PolygonSignedArea2(out.Points);
+  return out;
+}
+}

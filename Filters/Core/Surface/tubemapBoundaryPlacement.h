@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Boundary position (paper section 4.4, eq. 4): the 2D polygon the sliced surface is mapped
+// onto, a ribbon of the skeleton's radius around the 2D skeleton.
+//
+// For a cut-path vertex with skeleton parameter t (segment k = floor(t), alpha = t - k):
+//   p0 = (1 - alpha) S_k + alpha S_k+1,   r = (1 - alpha) r_k f_k + alpha r_k+1 f_k+1,
+//   p  = p0 + r d (side 0, M0)   or   p0 - r d (side 1, the duplicates),
+// with d the UNIT left normal of the skeleton (the paper's d = (n_y, -n_x), n = p1 - p2, is
+// the left normal of the segment, not normalised). Choice: d is interpolated between the unit
+// vertex normals N_k, N_k+1 (central-difference tangents) and renormalised, instead of the
+// segment's constant normal, so that the ribbon has no kinks at skeleton points (on a straight
+// skeleton both are the same). Hole vertices (not on the path) are placed at equal intervals on
+// the straight segment between the path vertices before and after them in loop order (the
+// paper), which closes each end of the ribbon with a straight edge across the skeleton.
+// Orientation: with SliceSurface's loop (side 0 traversed from the skeleton's start to its end)
+// the polygon runs clockwise in the plane (SignedArea < 0). The 3D loop is counter-clockwise
+// seen from outside, so the map is orientation-preserving for the surface seen from INSIDE the
+// tube (the lumen, the way the map is rendered); a map that keeps the outward orientation must
+// mirror the plane.
+//
+// Simplicity. Where the ribbon of one section would overlap another, the radius is shrunk
+// locally by a factor f_j in (0, 1] per skeleton point instead of hoping that smoothing removes
+// the overlap:
+//   1. room limits: f_j r_j <= Clearance x (local radius of curvature of the 2D skeleton), so
+//      the inner side cannot fold; and for skeleton points j, k farther apart along the skeleton
+//      than (pi / 2)(r_j + r_k) (other sections, not neighbours), f_j r_j + f_k r_k <=
+//      Clearance x |S_j - S_k|, so their ribbons cannot meet;
+//   2. the factors are made smooth without exceeding the limits (a running minimum over
+//      +-w points, then a running mean over +-w points; w ~ half the median radius in skeleton
+//      points, 2..25);
+//   3. the polygon is built and tested with the exact grid-based test of
+//      tubemapPolygonSimplicity.h; for every intersecting pair the factors of the skeleton
+//      points under both segments (+-w) are multiplied by PassShrink (0.8), and the test runs
+//      again, at most MaxPasses (60) times.
+// Failure modes (tubemap::Error): sizes that do not match, fewer than 2 skeleton points or 3
+// loop vertices, non-finite input, a radius <= 0, a parameter outside [0, m - 1], a 2D skeleton
+// that itself self-intersects ("untangle it first"), or a polygon still not simple after
+// MaxPasses.
+#ifndef tubemapBoundaryPlacement_h
+#define tubemapBoundaryPlacement_h
+
+#include "tubemapSkeletalCorrespondence.h"
+#include "tubemapSurfaceSlicing.h"
+
+#include <vector>
+
+namespace tubemap
+{
+// The boundary loop as the placement sees it (independent of the mesh).
+struct BoundaryLoopInput
+{
+  std::vector<Index> VertexIds;  // disk vertex ids, in loop order
+  std::vector<double> Parameter; // fractional skeleton index per loop vertex
+  std::vector<int> Side;         // 0: p0 + r d, 1: p0 - r d
+  std::vector<char> OnPath;      // 1: placed by eq. 4; 0: hole vertex, placed between neighbours
+};
+
+// The loop of a sliced surface with its correspondence.
+BoundaryLoopInput MakeBoundaryLoopInput(
+  const SlicedSurface& sliced, const SkeletalCorrespondence& correspondence);
+
+struct BoundaryOptions
+{
+  bool LimitRadius = true;  // step 1 (room limits); step 3 always runs
+  double Clearance = 0.9;   // fraction of the available room used, (0, 1]
+  int MaxPasses = 60;
+  double PassShrink = 0.8;  // in (0, 1)
+  int Window = 0;           // w in skeleton points; <= 0 chooses it (see above)
+};
+
+struct BoundaryPolygon
+{
+  Polyline2 Points;             // one per loop vertex, same order as the loop
+  std::vector<Index> VertexIds; // disk vertex ids (index into the sliced mesh's points)
+  std::vector<double> InputRadius;  // per skeleton point, mm
+  std::vector<double> Radius;       // after shrinking, mm
+  std::vector<double> ShrinkFactor; // Radius / InputRadius, in (0, 1]
+  double MinShrinkFactor = 1.0;     // strongest local shrink (1 = none)
+  double MeanShrinkFactor = 1.0;    // mean over skeleton points
+  Index ShrunkPoints = 0;           // skeleton points with a factor < 1
+  int Passes = 0;                   // step-3 passes that needed a further shrink
+  double SignedArea = 0.0;          // mm^2, < 0 for SliceSurface's loop (clockwise)
+};
+
+BoundaryPolygon PlaceBoundary(const Polyline2& skeleton2D, const std::vector<double>& radius,
+  const BoundaryLoopInput& loop, const BoundaryOptions& options = {});
+}
+
+#endif
