@@ -115,26 +115,33 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
     }
   }
 
-  // Skeleton geometry: arc length, unit vertex normals, curvature.
+  // The placement skeleton: the input, smoothed locally only where the ribbon cannot be made
+  // simple by shrinking (see the header).
+  Polyline2 S = skeleton;
   std::vector<double> arc(static_cast<std::size_t>(m), 0.0);
-  for (Index j = 1; j < m; ++j)
-  {
-    arc[j] = arc[j - 1] + (skeleton[j] - skeleton[j - 1]).norm();
-  }
-  const double spacing = arc.back() / static_cast<double>(m - 1);
   Polyline2 segNormal(static_cast<std::size_t>(m - 1));
-  for (Index j = 0; j + 1 < m; ++j)
-  {
-    segNormal[j] = LeftNormal((skeleton[j + 1] - skeleton[j]).normalized());
-  }
   Polyline2 normal(static_cast<std::size_t>(m));
-  for (Index j = 0; j < m; ++j)
-  {
-    const Vec2 d = skeleton[std::min(j + 1, m - 1)] - skeleton[std::max<Index>(j - 1, 0)];
-    normal[j] = d.norm() > 0.0 ? LeftNormal(d.normalized())
-                               : segNormal[std::min(j, m - 2)];
-  }
+  auto geometry = [&]() {
+    for (Index j = 1; j < m; ++j)
+    {
+      arc[j] = arc[j - 1] + (S[j] - S[j - 1]).norm();
+    }
+    for (Index j = 0; j + 1 < m; ++j)
+    {
+      const Vec2 d = S[j + 1] - S[j];
+      segNormal[j] = d.norm() > 0.0 ? LeftNormal(d.normalized()) : Vec2(0.0, 1.0);
+    }
+    for (Index j = 0; j < m; ++j)
+    {
+      const Vec2 d = S[std::min(j + 1, m - 1)] - S[std::max<Index>(j - 1, 0)];
+      normal[j] = d.norm() > 0.0 ? LeftNormal(d.normalized()) : segNormal[std::min(j, m - 2)];
+    }
+  };
+  geometry();
+  const double spacing = arc.back() / static_cast<double>(m - 1);
   const double clearance = std::clamp(options.Clearance, 1e-3, 1.0);
+  const double floorFactor = std::clamp(options.MinShrinkFactor, 1e-6, 1.0);
+  const double sideSign = options.MirrorSides ? -1.0 : 1.0;
   std::vector<double> f(static_cast<std::size_t>(m), 1.0);
   std::vector<double> sortedR(radius);
   std::nth_element(sortedR.begin(), sortedR.begin() + m / 2, sortedR.end());
@@ -148,7 +155,7 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
     // Curvature: the inner side folds where r exceeds the local radius of curvature.
     for (Index j = 1; j + 1 < m; ++j)
     {
-      const Vec2 a = skeleton[j] - skeleton[j - 1], b = skeleton[j + 1] - skeleton[j];
+      const Vec2 a = S[j] - S[j - 1], b = S[j + 1] - S[j];
       const double cross = a.x() * b.y() - a.y() * b.x();
       const double theta = std::atan2(std::abs(cross), a.dot(b));
       const double kappa = theta / (0.5 * (a.norm() + b.norm()));
@@ -161,7 +168,7 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
     Polyline3 pts(static_cast<std::size_t>(m));
     for (Index j = 0; j < m; ++j)
     {
-      pts[j] = Vec3(skeleton[j].x(), skeleton[j].y(), 0.0);
+      pts[j] = Vec3(S[j].x(), S[j].y(), 0.0);
     }
     const surface::PointGrid grid(pts);
     const double rmax = *std::max_element(radius.begin(), radius.end());
@@ -181,7 +188,7 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
         {
           continue;
         }
-        const double dist = (skeleton[k] - skeleton[j]).norm();
+        const double dist = (S[k] - S[j]).norm();
         if (clearance * dist < rs)
         {
           const double fac = clearance * dist / rs;
@@ -201,14 +208,14 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
     }
     for (Index j = 0; j < m; ++j)
     {
-      double s = 0.0;
+      double sum = 0.0;
       int c = 0;
       for (Index k = std::max<Index>(0, j - w); k <= std::min(m - 1, j + w); ++k)
       {
-        s += eroded[k];
+        sum += eroded[k];
         ++c;
       }
-      f[j] = std::min(f[j], s / c);
+      f[j] = std::max(floorFactor, std::min(f[j], sum / c));
     }
   }
 
@@ -226,10 +233,10 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
       const double t = loop.Parameter[i];
       const Index k = std::min<Index>(static_cast<Index>(t), m - 2);
       const double a = t - static_cast<double>(k);
-      const Vec2 p0 = (1.0 - a) * skeleton[k] + a * skeleton[k + 1];
+      const Vec2 p0 = (1.0 - a) * S[k] + a * S[k + 1];
       const double r = (1.0 - a) * radius[k] * f[k] + a * radius[k + 1] * f[k + 1];
       Vec2 d = (1.0 - a) * normal[k] + a * normal[k + 1];
-      d = d.norm() > 1e-12 ? Vec2(d.normalized()) : segNormal[k];
+      d = sideSign * (d.norm() > 1e-12 ? Vec2(d.normalized()) : segNormal[k]);
       out.Points[i] = loop.Side[i] == 0 ? Vec2(p0 + r * d) : Vec2(p0 - r * d);
     }
     // Hole vertices: equal intervals between the path vertices around them.
@@ -255,6 +262,7 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
     }
   };
 
+  const double shrink = std::clamp(options.PassShrink, 0.05, 0.99);
   for (int pass = 0;; ++pass)
   {
     build();
@@ -266,10 +274,11 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
     if (pass >= options.MaxPasses)
     {
       std::ostringstream s;
-      s << "boundary polygon still self-intersects after " << pass << " shrink passes ("
+      s << "boundary polygon still self-intersects after " << pass << " passes ("
         << x.Count << " crossing segment pairs, " << x.DegenerateSegments
         << " zero-length segments; smallest radius factor "
-        << *std::min_element(f.begin(), f.end()) << ")";
+        << *std::min_element(f.begin(), f.end()) << ", " << out.SkeletonSmoothingRounds
+        << " local skeleton smoothings)";
       // Diagnose the usual cause: the cut-path vertices sample the skeleton too sparsely to
       // follow its bends, so even a zero radius gives crossing chords.
       Polyline2 chords;
@@ -280,7 +289,7 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
           const double t = loop.Parameter[i];
           const Index k = std::min<Index>(static_cast<Index>(t), m - 2);
           const double a = t - static_cast<double>(k);
-          chords.push_back((1.0 - a) * skeleton[k] + a * skeleton[k + 1]);
+          chords.push_back((1.0 - a) * S[k] + a * S[k + 1]);
         }
       }
       if (!FindPolygonSelfIntersections(chords, false, 0).Simple())
@@ -292,36 +301,75 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
       throw Error(s.str());
     }
     ++out.Passes;
-    std::vector<char> hit(static_cast<std::size_t>(m), 0);
-    auto mark = [&](Index seg) {
+    // Skeleton windows under the intersecting segments.
+    std::vector<std::pair<Index, Index>> windows;
+    auto window = [&](Index seg) {
       const double t0 = loop.Parameter[seg], t1 = loop.Parameter[(seg + 1) % nl];
       const Index j0 = std::max<Index>(0, static_cast<Index>(std::floor(std::min(t0, t1))) - w);
       const Index j1 = std::min<Index>(m - 1, static_cast<Index>(std::ceil(std::max(t0, t1))) + w);
-      for (Index j = j0; j <= j1; ++j)
-      {
-        hit[j] = 1;
-      }
+      windows.emplace_back(j0, j1);
     };
     for (const auto& pr : x.Pairs)
     {
-      mark(pr.first);
-      mark(pr.second);
+      window(pr.first);
+      window(pr.second);
     }
     if (x.Pairs.empty())
     {
-      // Only degenerate segments: shrink everywhere a little (cannot happen with distinct
-      // parameters and a positive radius, kept as a safe fallback).
-      std::fill(hit.begin(), hit.end(), 1);
+      windows.emplace_back(0, m - 1); // only degenerate segments: a safe fallback
     }
-    const double shrink = std::clamp(options.PassShrink, 0.05, 0.99);
+    std::vector<char> hit(static_cast<std::size_t>(m), 0);
+    bool stuck = false;
+    for (const auto& win : windows)
+    {
+      bool atFloor = true;
+      for (Index j = win.first; j <= win.second; ++j)
+      {
+        hit[j] = 1;
+        atFloor = atFloor && f[j] <= floorFactor;
+      }
+      stuck = stuck || atFloor;
+    }
     for (Index j = 0; j < m; ++j)
     {
       if (hit[j])
       {
-        f[j] *= shrink;
+        f[j] = std::max(floorFactor, f[j] * shrink);
+      }
+    }
+    // Shrinking cannot help any more somewhere (the ribbon is at its thinnest and its chords
+    // still cross: a kink of the skeleton sharper than the cut path's vertices can follow):
+    // smooth the placement skeleton there, the paper's "smoothing to remove intersections",
+    // as long as the skeleton stays simple.
+    if (stuck && options.SkeletonSmoothing)
+    {
+      Polyline2 trial = S;
+      for (const auto& win : windows)
+      {
+        const Index j0 = std::max<Index>(1, win.first), j1 = std::min<Index>(m - 2, win.second);
+        for (int it = 0; it < 3; ++it)
+        {
+          Polyline2 next = trial;
+          for (Index j = j0; j <= j1; ++j)
+          {
+            next[j] = 0.25 * trial[j - 1] + 0.5 * trial[j] + 0.25 * trial[j + 1];
+          }
+          trial.swap(next);
+        }
+      }
+      if (FindPolygonSelfIntersections(trial, false, 0).Simple())
+      {
+        S.swap(trial);
+        geometry();
+        ++out.SkeletonSmoothingRounds;
       }
     }
   }
+  for (Index j = 0; j < m; ++j)
+  {
+    out.MaxSkeletonDisplacement = std::max(out.MaxSkeletonDisplacement, (S[j] - skeleton[j]).norm());
+  }
+  out.PlacementSkeleton = std::move(S);
 
   out.ShrinkFactor = f;
   out.Radius.resize(static_cast<std::size_t>(m));

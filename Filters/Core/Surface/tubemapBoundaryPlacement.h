@@ -15,12 +15,12 @@
 // Orientation: with SliceSurface's loop (side 0 traversed from the skeleton's start to its end)
 // the polygon runs clockwise in the plane (SignedArea < 0). The 3D loop is counter-clockwise
 // seen from outside, so the map is orientation-preserving for the surface seen from INSIDE the
-// tube (the lumen, the way the map is rendered); a map that keeps the outward orientation must
-// mirror the plane.
+// tube (the lumen, the way the map is rendered). MirrorSides = true puts side 0 at p0 - r d
+// instead: the polygon is then counter-clockwise and the map keeps the outward orientation.
 //
 // Simplicity. Where the ribbon of one section would overlap another, the radius is shrunk
-// locally by a factor f_j in (0, 1] per skeleton point instead of hoping that smoothing removes
-// the overlap:
+// locally by a factor f_j in [MinShrinkFactor, 1] per skeleton point instead of hoping that
+// smoothing removes the overlap:
 //   1. room limits: f_j r_j <= Clearance x (local radius of curvature of the 2D skeleton), so
 //      the inner side cannot fold; and for skeleton points j, k farther apart along the skeleton
 //      than (pi / 2)(r_j + r_k) (other sections, not neighbours), f_j r_j + f_k r_k <=
@@ -30,12 +30,20 @@
 //      points, 2..25);
 //   3. the polygon is built and tested with the exact grid-based test of
 //      tubemapPolygonSimplicity.h; for every intersecting pair the factors of the skeleton
-//      points under both segments (+-w) are multiplied by PassShrink (0.8), and the test runs
-//      again, at most MaxPasses (60) times.
+//      points under both segments (+-w) are multiplied by PassShrink (0.8), down to
+//      MinShrinkFactor (0.02: a thinner ribbon only degenerates, its two sides touch);
+//   4. where the factors under an intersection are all at MinShrinkFactor, shrinking cannot
+//      help: the cut-path vertices are too sparse to follow a kink of the skeleton (their
+//      chords cross even at zero radius). There, with SkeletonSmoothing (default), the points
+//      of the skeleton used for placement (PlacementSkeleton, a copy) are smoothed locally
+//      (three passes of [1/4, 1/2, 1/4] over the window), the paper's "smoothing applied to
+//      remove intersections", accepted only when that skeleton stays simple;
+//      MaxSkeletonDisplacement reports how far any point moved (0 when no smoothing ran).
+//   Steps 3-4 repeat, at most MaxPasses (100) times.
 // Failure modes (tubemap::Error): sizes that do not match, fewer than 2 skeleton points or 3
 // loop vertices, non-finite input, a radius <= 0, a parameter outside [0, m - 1], a 2D skeleton
 // that itself self-intersects ("untangle it first"), or a polygon still not simple after
-// MaxPasses.
+// MaxPasses (the message says when the cut path is too sparse for the skeleton's bends).
 #ifndef tubemapBoundaryPlacement_h
 #define tubemapBoundaryPlacement_h
 
@@ -61,11 +69,14 @@ BoundaryLoopInput MakeBoundaryLoopInput(
 
 struct BoundaryOptions
 {
-  bool LimitRadius = true;  // step 1 (room limits); step 3 always runs
-  double Clearance = 0.9;   // fraction of the available room used, (0, 1]
-  int MaxPasses = 60;
-  double PassShrink = 0.8;  // in (0, 1)
-  int Window = 0;           // w in skeleton points; <= 0 chooses it (see above)
+  bool LimitRadius = true;      // step 1 (room limits); step 3 always runs
+  double Clearance = 0.9;       // fraction of the available room used, (0, 1]
+  int MaxPasses = 100;
+  double PassShrink = 0.8;      // in (0, 1)
+  double MinShrinkFactor = 0.02; // floor of the factors
+  bool SkeletonSmoothing = true; // step 4
+  int Window = 0;               // w in skeleton points; <= 0 chooses it (see above)
+  bool MirrorSides = false;     // side 0 at p0 - r d (counter-clockwise polygon)
 };
 
 struct BoundaryPolygon
@@ -79,6 +90,9 @@ struct BoundaryPolygon
   double MeanShrinkFactor = 1.0;    // mean over skeleton points
   Index ShrunkPoints = 0;           // skeleton points with a factor < 1
   int Passes = 0;                   // step-3 passes that needed a further shrink
+  int SkeletonSmoothingRounds = 0;  // step-4 local smoothings accepted
+  double MaxSkeletonDisplacement = 0.0; // mm, largest move of a placement-skeleton point
+  Polyline2 PlacementSkeleton;      // the skeleton the ribbon was built around
   double SignedArea = 0.0;          // mm^2, < 0 for SliceSurface's loop (clockwise)
 };
 

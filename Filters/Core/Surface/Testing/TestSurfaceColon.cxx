@@ -179,10 +179,6 @@ void RunColon(const std::string& file, Index expectedPoints)
   }
   EXPECT_EQ(layout.IntersectionsAfter, 0);
   EXPECT_GT(layout.IntersectionsProjected, 0);
-  if (std::getenv("TUBEMAP_SURFACE_KNOWN_ISSUE_SKIP") == nullptr)
-  {
-    GTEST_SKIP() << "work in progress: the boundary around the chain's skeleton is not simple yet";
-  }
   t0 = std::chrono::steady_clock::now();
   const BoundaryPolygon b = PlaceBoundary(layout.Final.Points, radius.Radius, loop);
   const double tPlace = Seconds(t0);
@@ -192,9 +188,11 @@ void RunColon(const std::string& file, Index expectedPoints)
   EXPECT_LT(b.SignedArea, 0.0);
   EXPECT_EQ(b.VertexIds, s.BoundaryLoop);
   std::printf("[ figures  ] %s: supine boundary %zu vertices, simple; shrink min factor %.3f, "
-              "mean %.3f, %lld of %zu points shrunk, %d extra passes; placement %.3f s\n",
+              "mean %.3f, %lld of %zu points shrunk, %d extra passes, %d local skeleton "
+              "smoothings (max move %.2f mm); placement %.3f s\n",
     file.c_str(), b.Points.size(), b.MinShrinkFactor, b.MeanShrinkFactor,
-    static_cast<long long>(b.ShrunkPoints), b.Radius.size(), b.Passes, tPlace);
+    static_cast<long long>(b.ShrunkPoints), b.Radius.size(), b.Passes,
+    b.SkeletonSmoothingRounds, b.MaxSkeletonDisplacement, tPlace);
 #else
   GTEST_SKIP() << "the skeleton part's chain (tubemapSkeletonLayout.h) is not built: the "
                   "untangled supine skeleton is not available";
