@@ -83,23 +83,23 @@ inline Vec3 Phong(const Vec3& color, double ndotl, const MapLighting& l)
 MapRayCaster::MapRayCaster(
   const MapRenderInput& input, const MapVolume* volume, const MapRenderOptions& options)
   : Opts(options)
-  , Volume(volume)
-  , Map(input.Map)
+  , Vol(volume)
+  , MapMesh(input.Map)
   , X(input.Position3D)
   , C(input.CameraPosition)
 {
   const MapRenderOptions& o = this->Opts;
   const bool volumeMode =
     o.Mode == MapRenderMode::Isosurface || o.Mode == MapRenderMode::DirectVolume;
-  if (this->Map.Points.empty() || this->Map.Triangles.empty())
+  if (this->MapMesh.Points.empty() || this->MapMesh.Triangles.empty())
   {
     throw Error("the flattened map is empty (no points or no triangles)");
   }
   // Geometry first: it validates the triangles and the (u, v) coordinates.
   const MapImageGeometry g =
-    ComputeMapImageGeometry(this->Map, o.MmPerPixel, o.LongerSidePixels, o.MarginPixels);
-  CheckArray(this->X, this->Map, "Position3D");
-  CheckArray(this->C, this->Map, "CameraPosition");
+    ComputeMapImageGeometry(this->MapMesh, o.MmPerPixel, o.LongerSidePixels, o.MarginPixels);
+  CheckArray(this->X, this->MapMesh, "Position3D");
+  CheckArray(this->C, this->MapMesh, "CameraPosition");
   if (!std::isfinite(o.WallValue))
   {
     throw Error("the wall value is not finite");
@@ -138,8 +138,8 @@ MapRayCaster::MapRayCaster(
     }
     this->StepMm = o.StepFactor * volume->MinSpacing();
     // The volume must enclose the surface: count referenced Position3D points outside its box.
-    std::vector<char> used(this->Map.Points.size(), 0);
-    for (const Triangle& t : this->Map.Triangles)
+    std::vector<char> used(this->MapMesh.Points.size(), 0);
+    for (const Triangle& t : this->MapMesh.Triangles)
     {
       for (Index v : t)
       {
@@ -201,7 +201,7 @@ MapRayCaster::MapRayCaster(
       this->OpacityLUT.RGBA[i] = static_cast<float>(1.0 - std::pow(1.0 - a, e));
     }
   }
-  this->Raster = MapRasterizer(this->Map, g);
+  this->Raster = MapRasterizer(this->MapMesh, g);
   this->PrepareMesh();
 }
 
@@ -209,11 +209,11 @@ void MapRayCaster::PrepareMesh()
 {
   if (this->Opts.Mode == MapRenderMode::MeshShading)
   {
-    this->VertexNormals = MapVertexNormals(this->X, this->Map.Triangles);
+    this->VertexNormals = MapVertexNormals(this->X, this->MapMesh.Triangles);
   }
   else if (this->Opts.Mode == MapRenderMode::MeshCurvature)
   {
-    this->VertexValues = MapMeanCurvature(this->X, this->C, this->Map.Triangles);
+    this->VertexValues = MapMeanCurvature(this->X, this->C, this->MapMesh.Triangles);
     double range = this->Opts.CurvatureRange;
     if (range == 0.0)
     {
@@ -241,18 +241,18 @@ void MapRayCaster::CastRow(int row, const std::vector<MapPixelSample>& pixels, c
   (void)row;
   const MapRenderOptions& o = this->Opts;
   const MapLighting& light = o.Lighting;
-  const rendering::VoxelSampler<T> S(voxels, this->Volume->Dimensions());
-  const Eigen::Matrix3d& M = this->Volume->IndexFromWorld();
+  const rendering::VoxelSampler<T> S(voxels, this->Vol->Dimensions());
+  const Eigen::Matrix3d& M = this->Vol->IndexFromWorld();
   const Eigen::Matrix3d MT = M.transpose();
-  const Vec3& origin = this->Volume->Origin();
-  const std::array<int, 3>& dims = this->Volume->Dimensions();
+  const Vec3& origin = this->Vol->Origin();
+  const std::array<int, 3>& dims = this->Vol->Dimensions();
   const double h = this->StepMm;
   const double wall = o.WallValue;
   const bool dvr = o.Mode == MapRenderMode::DirectVolume;
 
   for (const MapPixelSample& px : pixels)
   {
-    const Triangle& tri = this->Map.Triangles[static_cast<std::size_t>(px.Triangle)];
+    const Triangle& tri = this->MapMesh.Triangles[static_cast<std::size_t>(px.Triangle)];
     const std::size_t a = static_cast<std::size_t>(tri[0]), b = static_cast<std::size_t>(tri[1]),
                       c = static_cast<std::size_t>(tri[2]);
     const Vec3 Xp = px.B[0] * this->X[a] + px.B[1] * this->X[b] + px.B[2] * this->X[c];
@@ -363,7 +363,7 @@ void MapRayCaster::CastRow(int row, const std::vector<MapPixelSample>& pixels, c
         ++stats.FallbackPixels;
         const double s = L / h;
         const Vec3 qx = q0 + s * dq;
-        if (this->Volume->ContainsIndex(qx))
+        if (this->Vol->ContainsIndex(qx))
         {
           const Vec3 g = MT * S.IndexGradient(qx[0], qx[1], qx[2]);
           const double gl = g.norm();
@@ -451,7 +451,7 @@ void MapRayCaster::MeshRow(
   const MapRenderOptions& o = this->Opts;
   for (const MapPixelSample& px : pixels)
   {
-    const Triangle& tri = this->Map.Triangles[static_cast<std::size_t>(px.Triangle)];
+    const Triangle& tri = this->MapMesh.Triangles[static_cast<std::size_t>(px.Triangle)];
     const std::size_t a = static_cast<std::size_t>(tri[0]), b = static_cast<std::size_t>(tri[1]),
                       c = static_cast<std::size_t>(tri[2]);
     const Vec3 Xp = px.B[0] * this->X[a] + px.B[1] * this->X[b] + px.B[2] * this->X[c];
@@ -527,20 +527,20 @@ MapRenderStats MapRayCaster::RenderRows(
         this->MeshRow(pixels, rowRGBA, rowHit);
         break;
       default:
-        switch (this->Volume->Type())
+        switch (this->Vol->Type())
         {
           case MapVoxelType::Int16:
-            this->CastRow(row, pixels, static_cast<const std::int16_t*>(this->Volume->Data()),
+            this->CastRow(row, pixels, static_cast<const std::int16_t*>(this->Vol->Data()),
               rowRGBA, rowHit, stats);
             break;
           case MapVoxelType::UInt16:
-            this->CastRow(row, pixels, static_cast<const std::uint16_t*>(this->Volume->Data()),
+            this->CastRow(row, pixels, static_cast<const std::uint16_t*>(this->Vol->Data()),
               rowRGBA, rowHit, stats);
             break;
           case MapVoxelType::Float32:
           default:
             this->CastRow(
-              row, pixels, static_cast<const float*>(this->Volume->Data()), rowRGBA, rowHit, stats);
+              row, pixels, static_cast<const float*>(this->Vol->Data()), rowRGBA, rowHit, stats);
             break;
         }
     }

@@ -159,6 +159,11 @@ public:
   double Step() const { return this->StepMm; }
   const rendering::TransferTable& ColorTable() const { return this->ColorLUT; }
   const rendering::TransferTable& OpacityTable() const { return this->OpacityLUT; }
+  // The (copied) input, for renderers that do the per-pixel work elsewhere (the GPU).
+  const TriMesh& Map() const { return this->MapMesh; }
+  const Polyline3& Positions() const { return this->X; }
+  const Polyline3& Cameras() const { return this->C; }
+  const MapVolume* Volume() const { return this->Vol; }
   // Number of Position3D points outside the volume's grid box (counted on construction).
   Index PointsOutsideVolume() const { return this->Outside; }
 
@@ -182,8 +187,8 @@ private:
   void PrepareMesh();
 
   MapRenderOptions Opts;
-  const MapVolume* Volume = nullptr;
-  TriMesh Map;
+  const MapVolume* Vol = nullptr;
+  TriMesh MapMesh;
   Polyline3 X, C;
   MapRasterizer Raster;
   double StepMm = 0.5;

@@ -141,6 +141,50 @@ double MapTestSceneValue(const MapTestSceneOptions& o, const Vec3& p)
     (o.Fat - o.Wall) * Sigmoid((r - o.Radius - o.WallThickness) / o.Sigma);
 }
 
+void MapTestSceneGrid(const MapTestSceneOptions& o, std::array<int, 3>& dims, Vec3& origin)
+{
+  Validate(o);
+  // The grid: the tube's bounding box in the grid's frame (columns of Direction), plus Margin.
+  const Eigen::Matrix3d& D = o.Direction;
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  const double reach = o.Radius + o.WallThickness + o.Margin;
+  for (int i = 0; i <= 64; ++i)
+  {
+    Vec3 a, t, e1;
+    MapTestSceneFrame(o, o.Length * i / 64.0, a, t, e1);
+    for (int c = 0; c < 8; ++c)
+    {
+      const Vec3 corner = a + reach * Vec3((c & 1) ? 1 : -1, (c & 2) ? 1 : -1, (c & 4) ? 1 : -1);
+      const Vec3 g = D.transpose() * corner;
+      lo = lo.cwiseMin(g);
+      hi = hi.cwiseMax(g);
+    }
+  }
+  dims = o.Dimensions;
+  Vec3 start = lo;
+  for (int ax = 0; ax < 3; ++ax)
+  {
+    if (dims[ax] <= 0)
+    {
+      dims[ax] = static_cast<int>(std::ceil((hi[ax] - lo[ax]) / o.Spacing[ax])) + 1;
+    }
+    else
+    {
+      start[ax] = 0.5 * (lo[ax] + hi[ax]) - 0.5 * (dims[ax] - 1) * o.Spacing[ax];
+    }
+    if (dims[ax] < 2)
+    {
+      throw Error("the test scene's volume needs at least 2 samples per axis");
+    }
+  }
+  const double nvox = double(dims[0]) * dims[1] * dims[2];
+  if (nvox > double(1 << 30))
+  {
+    throw Error("the test scene's volume would have over 2^30 voxels");
+  }
+  origin = D * start;
+}
+
 MapVolume MapTestScene::Volume() const
 {
   return MapVolume(this->Dimensions, this->Origin, this->Spacing, this->Direction,
@@ -202,48 +246,12 @@ MapTestScene MakeMapTestScene(const MapTestSceneOptions& o)
     return scene;
   }
 
-  // The grid: the tube's bounding box in the grid's frame (columns of Direction), plus Margin.
+  MapTestSceneGrid(o, scene.Dimensions, scene.Origin);
+  const std::array<int, 3> dims = scene.Dimensions;
   const Eigen::Matrix3d& D = o.Direction;
-  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  const double reach = o.Radius + o.WallThickness + o.Margin;
-  for (int i = 0; i <= 64; ++i)
-  {
-    Vec3 a, t, e1;
-    MapTestSceneFrame(o, o.Length * i / 64.0, a, t, e1);
-    for (int c = 0; c < 8; ++c)
-    {
-      const Vec3 corner = a + reach * Vec3((c & 1) ? 1 : -1, (c & 2) ? 1 : -1, (c & 4) ? 1 : -1);
-      const Vec3 g = D.transpose() * corner;
-      lo = lo.cwiseMin(g);
-      hi = hi.cwiseMax(g);
-    }
-  }
-  std::array<int, 3> dims = o.Dimensions;
-  Vec3 start = lo;
-  for (int ax = 0; ax < 3; ++ax)
-  {
-    if (dims[ax] <= 0)
-    {
-      dims[ax] = static_cast<int>(std::ceil((hi[ax] - lo[ax]) / o.Spacing[ax])) + 1;
-    }
-    else
-    {
-      start[ax] = 0.5 * (lo[ax] + hi[ax]) - 0.5 * (dims[ax] - 1) * o.Spacing[ax];
-    }
-    if (dims[ax] < 2)
-    {
-      throw Error("the test scene's volume needs at least 2 samples per axis");
-    }
-  }
   const double nvox = double(dims[0]) * dims[1] * dims[2];
-  if (nvox > double(1 << 30))
-  {
-    throw Error("the test scene's volume would have over 2^30 voxels");
-  }
-  scene.Dimensions = dims;
   scene.Spacing = o.Spacing;
   scene.Direction = D;
-  scene.Origin = D * start;
   scene.Voxels.assign(static_cast<std::size_t>(nvox), 0.0f);
   const std::size_t nx = static_cast<std::size_t>(dims[0]), ny = static_cast<std::size_t>(dims[1]);
   auto fill = [&](int k0, int k1) {

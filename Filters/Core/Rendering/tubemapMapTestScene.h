@@ -80,6 +80,11 @@ struct MapTestScene
 
 MapTestScene MakeMapTestScene(const MapTestSceneOptions& options);
 
+// The volume grid MakeMapTestScene would make (dimensions and origin; spacing and direction are
+// the options'), without computing any voxel.
+void MapTestSceneGrid(const MapTestSceneOptions& options, std::array<int, 3>& dimensions,
+  Vec3& origin);
+
 // The scene's axis point, tangent and E1 at arc length s (for tests).
 void MapTestSceneFrame(const MapTestSceneOptions& options, double s, Vec3& point, Vec3& tangent,
   Vec3& e1);

@@ -1,0 +1,6 @@
+# The Rendering module's classes (paper section 5.3).
+set(_part_classes
+  vtkTubeMapMapRendererBase
+  vtkTubeMapMapRayCaster
+  vtkTubeMapGPUMapRenderer
+  vtkTubeMapFlatTubeSource)
