@@ -8,9 +8,11 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 namespace tubemap
@@ -210,6 +212,17 @@ void AddVectorArray(vtkPointData* pd, const char* name, const Polyline3& values)
   }
   pd->RemoveArray(name);
   pd->AddArray(array);
+}
+
+int EnsureThreadedBackend()
+{
+  const char* asked = std::getenv("VTK_SMP_BACKEND_IN_USE");
+  if (std::string(vtkSMPTools::GetBackend()) == "Sequential" &&
+    !(asked && std::string(asked) == "Sequential"))
+  {
+    vtkSMPTools::SetBackend("STDThread");
+  }
+  return vtkSMPTools::GetEstimatedNumberOfThreads();
 }
 
 ProgressCallback MakeProgress(vtkAlgorithm* algorithm, double from, double to)

@@ -44,6 +44,11 @@ std::vector<double> GetScalarArray(vtkPointData* pd, const char* name, Index exp
 void AddScalarArray(vtkPointData* pd, const char* name, const std::vector<double>& values);
 void AddVectorArray(vtkPointData* pd, const char* name, const Polyline3& values);
 
+// ParaView's VTK defaults its SMP backend to Sequential (one thread): switch to STDThread when
+// the current backend is Sequential, unless VTK_SMP_BACKEND_IN_USE asks for it explicitly. The
+// thread count follows VTK_SMP_MAX_THREADS (vtkSMPTools' own rule). Returns the thread count.
+int EnsureThreadedBackend();
+
 // A core progress callback mapped onto [from, to] of `algorithm`'s progress; returns false
 // (so the core throws tubemap::Aborted) once the user asked the algorithm to abort.
 ProgressCallback MakeProgress(vtkAlgorithm* algorithm, double from = 0.0, double to = 1.0);

@@ -179,7 +179,10 @@ void vtkTubeMapDICOMSeriesWriter::WriteData()
     im.SetSpacing(0, spacing[0]);
     im.SetSpacing(1, spacing[1]);
     im.SetSpacing(2, spacing[2]);
+    // gdcm::Image keeps only NumberOfDimensions origin values from SetOrigin(const double*):
+    // set z explicitly, or every slice would claim z = 0.
     im.SetOrigin(ipp);
+    im.SetOrigin(2, ipp[2]);
     im.SetDirectionCosines(iop);
     im.SetIntercept(-1024.0);
     im.SetSlope(1.0);
@@ -206,6 +209,7 @@ void vtkTubeMapDICOMSeriesWriter::WriteData()
     SetString(ds, 0x0020, 0x0011, gdcm::VR::IS, "1");
     SetString(ds, 0x0020, 0x0013, gdcm::VR::IS, std::to_string(k + 1));
     SetString(ds, 0x0028, 0x1054, gdcm::VR::LO, "HU");
+    SetString(ds, 0x0028, 0x0004, gdcm::VR::CS, "MONOCHROME2");
 
     std::ostringstream name;
     name << this->DirectoryName << "/slice_" << std::setw(4) << std::setfill('0') << k << ".dcm";

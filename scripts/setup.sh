@@ -14,6 +14,7 @@ packages=(
   # VTK and ParaView (the plugin is built against ParaView's bundled VTK 9.2)
   paraview paraview-dev python3-paraview python3-numpy
   qtbase5-dev qttools5-dev libqt5svg5-dev libqt5opengl5-dev libqt5x11extras5-dev
+  qtxmlpatterns5-dev-tools  # xmlpatterns: ParaView turns the plugin's XML into its help pages
   mpi-default-dev libutfcpp-dev libglew-dev liblz4-dev
   # ITK with GDCM (DICOM), Eigen, GDCM's command-line tools (gdcmdump in the tests)
   libinsighttoolkit5-dev libgdcm-dev libgdcm-tools libeigen3-dev

@@ -20,17 +20,17 @@
         <IntRangeDomain name="range" min="0" />
         <Documentation>Seed of every random choice; the same seed gives the same phantom.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="PolypDiameters" label="Polyp Diameters (mm)"
+      <DoubleVectorProperty name="PolypDiameters" label="Polyp Diameters"
                             command="AddPolypDiameter" clean_command="RemoveAllPolypDiameters"
                             repeat_command="1" number_of_elements_per_command="1"
                             use_index="0" default_values="4 6 10">
         <DoubleRangeDomain name="range" min="0.1" max="12" />
         <Documentation>One sessile polyp per value, its diameter in mm (at most 12).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="RingSpacing" label="Ring Spacing (mm)" command="SetRingSpacing"
+      <DoubleVectorProperty name="RingSpacing" label="Ring Spacing" command="SetRingSpacing"
                             number_of_elements="1" default_values="2">
         <DoubleRangeDomain name="range" min="0.1" max="20" />
-        <Documentation>Distance between the surface's vertex rings along the centerline.</Documentation>
+        <Documentation>Distance between the surface's vertex rings along the centerline, mm.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="VerticesPerRing" label="Vertices Per Ring"
                          command="SetVerticesPerRing" number_of_elements="1" default_values="48">
@@ -42,22 +42,22 @@
         <BooleanDomain name="bool" />
         <Documentation>Also sample the CT-like volume (the Volume output).</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="VolumeSpacing" label="Volume Spacing (mm)"
+      <DoubleVectorProperty name="VolumeSpacing" label="Volume Spacing"
                             command="SetVolumeSpacing" number_of_elements="1" default_values="0.8">
         <DoubleRangeDomain name="range" min="0.1" max="10" />
-        <Documentation>Isotropic voxel spacing of the volume.</Documentation>
+        <Documentation>Isotropic voxel spacing of the volume, mm.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="GenerateVolume" value="1" /></Hints>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="VolumeMargin" label="Volume Margin (mm)"
+      <DoubleVectorProperty name="VolumeMargin" label="Volume Margin"
                             command="SetVolumeMargin" number_of_elements="1" default_values="20">
         <DoubleRangeDomain name="range" min="0" max="200" />
-        <Documentation>Space around the colon's wall inside the volume.</Documentation>
+        <Documentation>Space around the colon's wall inside the volume, mm.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="GenerateVolume" value="1" /></Hints>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="NoiseSigma" label="Noise (HU)" command="SetNoiseSigma"
+      <DoubleVectorProperty name="NoiseSigma" label="Noise Sigma" command="SetNoiseSigma"
                             number_of_elements="1" default_values="20">
         <DoubleRangeDomain name="range" min="0" max="1000" />
-        <Documentation>Standard deviation of the Gaussian noise added to the volume.</Documentation>
+        <Documentation>Standard deviation of the Gaussian noise added to the volume, HU.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="GenerateVolume" value="1" /></Hints>
       </DoubleVectorProperty>
       <StringVectorProperty name="PatientPosition" label="Patient Position"
@@ -68,10 +68,10 @@
         </StringListDomain>
         <Documentation>The position the scanner recorded: it orients the volume's axial slices.</Documentation>
       </StringVectorProperty>
-      <DoubleVectorProperty name="ObliqueAngle" label="Oblique Angle (degrees)"
+      <DoubleVectorProperty name="ObliqueAngle" label="Oblique Angle"
                             command="SetObliqueAngle" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="-89" max="89" />
-        <Documentation>Tilt of the slices about the image row direction (a gantry tilt).</Documentation>
+        <Documentation>Tilt of the slices about the image row direction (a gantry tilt), degrees.</Documentation>
       </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="TubeMap" />

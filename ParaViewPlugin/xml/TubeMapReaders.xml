@@ -44,4 +44,21 @@
       </Hints>
     </SourceProxy>
   </ProxyGroup>
+  <ProxyGroup name="sources">
+    <SourceProxy name="TubeMapMidlineJSONReader" class="vtkTubeMapMidlineJSONReader"
+                 label="TubeMap Midline JSON Reader">
+      <Documentation short_help="Reads a GCA-Models midline (JSON) as a polyline.">
+        Reads {"n": N, "points": [[x,y,z],...], "tangents": [...], "normals": [...]} into one
+        polyline with Tangents, Normals and ArcLength point data.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+                            panel_visibility="never">
+        <FileListDomain name="files" />
+        <Documentation>The midline JSON file.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="json" file_description="TubeMap midline (GCA JSON)" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
 </ServerManagerConfiguration>

@@ -7,11 +7,11 @@ from paraview import servermanager
 
 LoadPlugin(os.environ["TUBEMAP_PLUGIN"], remote=False, ns=globals())
 
-src = TubeMapColonPhantomSource(Seed=3, PolypDiameters=[5.0, 8.0], GenerateVolume=0)
+src = TubeMapColonPhantom(Seed=3, PolypDiameters=[5.0, 8.0], GenerateVolume=0)
 src.UpdatePipeline()
-surface = servermanager.Fetch(src, 0)
-centerline = servermanager.Fetch(src, 1)
-polyps = servermanager.Fetch(src, 2)
+surface = servermanager.Fetch(src, idx=0)
+centerline = servermanager.Fetch(src, idx=1)
+polyps = servermanager.Fetch(src, idx=2)
 
 def check(cond, msg):
     print(("ok: " if cond else "FAIL: ") + msg)

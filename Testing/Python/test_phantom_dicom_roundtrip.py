@@ -44,7 +44,8 @@ try:
               tag + ": origin/spacing/direction within 1e-4 (%.2g, %.2g, %.2g)" % (o_err, s_err, d_err))
         a = vtk_to_numpy(vol.GetPointData().GetScalars())
         b = vtk_to_numpy(back.GetPointData().GetScalars())
-        expected = np.clip(np.round(a), -1024, None)
+        # The writer stores round-half-up(HU + 1024) as unsigned 16 bits.
+        expected = np.clip(np.floor(a.astype(np.float64) + 1024.0 + 0.5), 0, 65535) - 1024.0
         check(np.max(np.abs(b - expected)) <= 0.5, tag + ": HU values equal after rounding (max diff %g)"
               % np.max(np.abs(b - expected)))
         check(r.GetPatientPosition() == position, tag + ": PatientPosition read back")
