@@ -1,0 +1,148 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "tubemapMidlineJSON.h"
+
+#include "SkeletonTestUtils.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <string>
+
+using namespace tubemap;
+
+namespace
+{
+std::string ParseError(const std::string& text)
+{
+  try
+  {
+    ParseMidlineJSON(text);
+  }
+  catch (const Error& e)
+  {
+    return e.what();
+  }
+  return "(no error)";
+}
+}
+
+TEST(SkeletonMidlineJSON, RoundTripIsExact)
+{
+  skeltest::Random rng(1);
+  Midline m;
+  for (int i = 0; i < 500; ++i)
+  {
+    m.Points.push_back(Vec3(rng.Normal() * 1e3, rng.Uniform(), -rng.Uniform() * 1e-7));
+    m.Tangents.push_back(Vec3(rng.Normal(), rng.Normal(), rng.Normal()).normalized());
+  }
+  m.Points[3] = Vec3(std::numeric_limits<double>::min(), std::numeric_limits<double>::max(), -0.0);
+  m.Points[4] = Vec3(std::numeric_limits<double>::denorm_min(), 0.1, 1.0 / 3.0);
+  const std::string text = WriteMidlineJSON(m);
+  const Midline back = ParseMidlineJSON(text);
+  ASSERT_EQ(back.Points.size(), m.Points.size());
+  EXPECT_EQ(back.Points, m.Points);
+  EXPECT_EQ(back.Tangents, m.Tangents);
+  EXPECT_TRUE(back.Normals.empty());
+  // And again through the parsed copy: identical text.
+  EXPECT_EQ(WriteMidlineJSON(back), text);
+  // An empty midline round-trips too.
+  EXPECT_TRUE(ParseMidlineJSON(WriteMidlineJSON(Midline{})).Points.empty());
+  // The writer refuses NaN.
+  Midline bad;
+  bad.Points.push_back(Vec3(0, std::nan(""), 0));
+  EXPECT_THROW(WriteMidlineJSON(bad), Error);
+}
+
+TEST(SkeletonMidlineJSON, ReadsTheRealFile)
+{
+  const std::string path = skeltest::DataFile("gca-colon/large_intestine_path.json");
+  if (!std::ifstream(path))
+  {
+    GTEST_SKIP() << "real data not found: " << path;
+  }
+  const Midline m = ReadMidlineJSON(path);
+  ASSERT_EQ(m.Points.size(), 1375u);
+  ASSERT_EQ(m.Tangents.size(), 1375u);
+  ASSERT_EQ(m.Normals.size(), 1375u);
+  EXPECT_EQ(m.Points[0], Vec3(262.733, 323.566, 63.0947));
+  EXPECT_NEAR(PolylineLength(m.Points), 1391.5, 0.05);
+  EXPECT_NEAR(m.Tangents[100].norm(), 1.0, 1e-6);
+  // Written and read back: the same.
+  const Midline back = ParseMidlineJSON(WriteMidlineJSON(m));
+  EXPECT_EQ(back.Points, m.Points);
+  EXPECT_EQ(back.Normals, m.Normals);
+}
+
+TEST(SkeletonMidlineJSON, AcceptsValidVariants)
+{
+  // Whitespace everywhere, no "n", unknown keys with any value, null tangents, escapes.
+  const Midline m = ParseMidlineJSON(
+    " \r\n\t{ \"comment\" : {\"a\": [1, 2.5e-3, true, false, null, \"x\\u00e9\\n\"]},"
+    " \"points\" : [ [ 1 , -2.5 , 3E2 ] , [0,0,-0.0] ], \"tangents\": null } \n");
+  ASSERT_EQ(m.Points.size(), 2u);
+  EXPECT_EQ(m.Points[0], Vec3(1, -2.5, 300));
+  EXPECT_TRUE(m.Tangents.empty());
+  EXPECT_EQ(ParseMidlineJSON("{\"n\": 0, \"points\": []}").Points.size(), 0u);
+  EXPECT_EQ(ParseMidlineJSON("{\"n\": 1.0, \"points\": [[1,2,3]]}").Points.size(), 1u);
+}
+
+TEST(SkeletonMidlineJSON, MalformedInputsGiveClearErrors)
+{
+  struct Bad
+  {
+    const char* Text;
+    const char* Expected;
+  };
+  const std::string deep = std::string(200, '[') + std::string(200, ']');
+  const Bad cases[] = {
+    { "", "empty document" },
+    { "[1, 2, 3]", "must be a JSON object" },
+    { "{\"n\": 2, \"points\": [[1,2,3]]}", "\"n\" is 2 but \"points\" has 1 entries" },
+    { "{\"n\": -1, \"points\": []}", "non-negative integer" },
+    { "{\"n\": 1.5, \"points\": [[1,2,3]]}", "non-negative integer" },
+    { "{\"n\": \"3\", \"points\": []}", "\"n\" must be a number" },
+    { "{\"points\": [[1,2,3],[4,5]]}", "entry 1 of \"points\" has 2 numbers; 3 are needed" },
+    { "{\"points\": [[1,2,3,4]]}", "has more than 3 numbers" },
+    { "{\"points\": [[1,NaN,3]]}", "must contain numbers only" },
+    { "{\"points\": [[1,1e999,3]]}", "out of the range" },
+    { "{\"points\": [[1,2,3]], \"tangents\": [[1,0,0],[0,1,0]]}", "\"tangents\" has 2 entries" },
+    { "{\"points\": [[1,2,3]]", "unexpected end of input" },
+    { "{\"points\": [[1,2,", "unexpected end of input" },
+    { "{\"points\": [[1,2,3]]} x", "unexpected text after the object" },
+    { "{\"points\": \"abc\"}", "\"points\" must be an array" },
+    { "{\"points\": [1, 2, 3]}", "entry 0 of \"points\" must be an array of 3 numbers" },
+    { "{\"points\": [], \"points\": []}", "duplicate key \"points\"" },
+    { "{\"points\": [[01,2,3]]}", "leading zero" },
+    { "{\"points\": [[1.,2,3]]}", "no digit after '.'" },
+    { "{\"points\": [[+1,2,3]]}", "must contain numbers only" },
+    { "{\"a\": \"tab\there\", \"points\": []}", "control character" },
+    { "{\"a\": \"\\q\", \"points\": []}", "invalid escape" },
+    { "{\"a\": \"\\ud800\", \"points\": []}", "surrogate" },
+    { "{\"a\": tru, \"points\": []}", "invalid value" },
+    { "{\"points\": [], }", "expected a key" },
+    { "{}", "no \"points\"" },
+  };
+  for (const Bad& b : cases)
+  {
+    const std::string msg = ParseError(b.Text);
+    EXPECT_NE(msg.find(b.Expected), std::string::npos) << "input: " << b.Text << "\nmessage: " << msg;
+    EXPECT_NE(msg.find("midline JSON: line"), std::string::npos) << msg;
+  }
+  // Nesting too deep (inside an ignored key).
+  const std::string msg = ParseError("{\"a\": " + deep + ", \"points\": []}");
+  EXPECT_NE(msg.find("nesting deeper than 64"), std::string::npos) << msg;
+  // Truncations of a valid document at every length give an error, never a crash.
+  const std::string good = "{\"n\": 2, \"points\": [[1.5, -2e3, 3], [4, 5, 6]], \"normals\": [[0,0,1],[0,1,0]]}";
+  for (std::size_t k = 0; k < good.size(); ++k)
+  {
+    EXPECT_THROW(ParseMidlineJSON(good.data(), k), Error) << "length " << k;
+  }
+  EXPECT_NO_THROW(ParseMidlineJSON(good));
+  // Not NUL-terminated buffers: parse a prefix of a larger buffer.
+  const std::string padded = good + "garbage";
+  EXPECT_NO_THROW(ParseMidlineJSON(padded.data(), good.size()));
+  EXPECT_THROW(ParseMidlineJSON(nullptr, 0), Error);
+  EXPECT_THROW(ReadMidlineJSON("/nonexistent/file.json"), Error);
+}

@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "tubemapSmooth.h"
+#include "tubemapSpacing.h"
+
+#include "SkeletonTestUtils.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace tubemap;
+
+namespace
+{
+// A hairpin: two straight legs `gap` mm apart joined by a half circle, sampled every 1 mm.
+Polyline2 Hairpin(double legLength, double gap)
+{
+  Polyline2 p;
+  for (double x = 0; x <= legLength + 1e-9; x += 1.0)
+  {
+    p.push_back(Vec2(x, 0));
+  }
+  const double rho = 0.5 * gap;
+  const int k = std::max(2, static_cast<int>(std::ceil(3.14159265358979 * rho)));
+  for (int i = 1; i < k; ++i)
+  {
+    const double a = -0.5 * 3.14159265358979 + 3.14159265358979 * i / k;
+    p.push_back(Vec2(legLength + rho * std::cos(a), rho + rho * std::sin(a)));
+  }
+  for (double x = legLength; x >= -1e-9; x -= 1.0)
+  {
+    p.push_back(Vec2(x, gap));
+  }
+  return p;
+}
+}
+
+TEST(SkeletonSmooth, NeverCreatesIntersectionsAndKeepsEnds)
+{
+  // Zig-zags squeezed against a straight strand: plain Laplacian smoothing of the zig-zag
+  // would pull it across (through) the nearby strand at the sharp turns. Here the moves that
+  // would intersect are refused.
+  skeltest::Random rng(9);
+  for (int trial = 0; trial < 50; ++trial)
+  {
+    Polyline2 p;
+    for (int x = 0; x <= 60; ++x)
+    {
+      p.push_back(Vec2(x, 0));
+    }
+    p.push_back(Vec2(60, 0.3));
+    for (int x = 59; x >= 0; --x)
+    {
+      p.push_back(Vec2(x, 0.3 + ((x % 2) ? 0.02 : rng.Uniform(0.05, 1.5))));
+    }
+    ASSERT_EQ(CountSelfIntersections(p), 0);
+    SmoothOptions o;
+    o.Iterations = 30;
+    SmoothReport rep;
+    const Skeleton2 s = Smooth(MakeSkeleton2(p), o, &rep);
+    ASSERT_EQ(CountSelfIntersections(s.Points), 0) << "trial " << trial;
+    EXPECT_EQ(s.Points.front(), p.front());
+    EXPECT_EQ(s.Points.back(), p.back());
+    EXPECT_GT(rep.MovesApplied, 0);
+    EXPECT_LE(rep.LengthAfter, rep.LengthBefore + 1e-9);
+  }
+  // Without obstacles it smooths: a noisy line gets much straighter.
+  Polyline2 noisy;
+  for (int x = 0; x <= 100; ++x)
+  {
+    noisy.push_back(Vec2(x, (x % 2) ? 0.5 : -0.5));
+  }
+  const Skeleton2 s = Smooth(MakeSkeleton2(noisy), {});
+  double worst = 0.0;
+  for (std::size_t i = 10; i + 10 < s.Points.size(); ++i)
+  {
+    worst = std::max(worst, std::abs(s.Points[i].y()));
+  }
+  EXPECT_LT(worst, 0.01);
+}
+
+TEST(SkeletonSpacing, PushesAHairpinOpenWithoutIntersections)
+{
+  // Legs 2 mm apart, radius 3 mm: every leg point's radius segment hits the other leg.
+  const Polyline2 p = Hairpin(80.0, 2.0);
+  const std::vector<double> radius(p.size(), 3.0);
+  const Skeleton2 in = MakeSkeleton2(p, radius);
+  ASSERT_EQ(CountSelfIntersections(p), 0);
+  SpacingReport rep;
+  const Skeleton2 out = Space(in, {}, &rep);
+  EXPECT_GT(rep.ViolationsBefore, 100);
+  EXPECT_EQ(rep.ViolationsAfter, 0);
+  EXPECT_EQ(CountSelfIntersections(out.Points), 0);
+  EXPECT_LT(rep.MinClearanceBefore, 0.34);
+  EXPECT_GE(rep.MinClearanceAfter, 0.49); // radius segments free: about half of 2r
+  EXPECT_EQ(RadiusSegmentViolations(out), 0);
+  EXPECT_NEAR(MinClearance(out), rep.MinClearanceAfter, 1e-12);
+  // The legs' far ends moved apart to at least one radius (the segment from each point).
+  EXPECT_GE((out.Points.front() - out.Points.back()).norm(), 3.0 - 1e-3);
+  std::printf("hairpin: %d passes, %lld moves (%lld undone), violations %lld -> %lld, "
+              "clearance %.3f -> %.3f, length %.2f -> %.2f mm\n",
+    rep.Passes, static_cast<long long>(rep.MovesApplied), static_cast<long long>(rep.MovesUndone),
+    static_cast<long long>(rep.ViolationsBefore), static_cast<long long>(rep.ViolationsAfter),
+    rep.MinClearanceBefore, rep.MinClearanceAfter, rep.LengthBefore, rep.LengthAfter);
+  // With a radius scale of 2 the tubes themselves are separated (clearance about 1).
+  SpacingOptions o2;
+  o2.RadiusScale = 2.0;
+  SpacingReport rep2;
+  const Skeleton2 out2 = Space(in, o2, &rep2);
+  EXPECT_EQ(rep2.ViolationsAfter, 0);
+  EXPECT_GE(rep2.MinClearanceAfter, 0.98);
+  EXPECT_EQ(CountSelfIntersections(out2.Points), 0);
+}
+
+TEST(SkeletonSpacing, NothingToDoWithoutRadius)
+{
+  const Polyline2 p = Hairpin(20.0, 2.0);
+  SpacingReport rep;
+  const Skeleton2 out = Space(MakeSkeleton2(p), {}, &rep);
+  EXPECT_EQ(out.Points, p);
+  EXPECT_EQ(rep.Passes, 0);
+  EXPECT_TRUE(std::isinf(MinClearance(MakeSkeleton2(p))));
+  // A bend wider than the radius is not a violation (neighbours along the skeleton).
+  const Polyline2 wide = Hairpin(20.0, 8.0);
+  EXPECT_EQ(RadiusSegmentViolations(MakeSkeleton2(wide), 1.0, 3.0), 0);
+}

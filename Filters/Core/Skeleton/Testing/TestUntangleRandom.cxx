@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The chain on 1000 seeded random tangled curves: zero self-intersections at the end, within
+// the documented iteration bound, less than 2 % length lost by the untangling corrections, and
+// the final length equal to the 3D length (after the chain's length restoration).
+#include "tubemapProjection.h"
+#include "tubemapResample.h"
+#include "tubemapSkeletonLayout.h"
+
+#include "SkeletonTestUtils.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+using namespace tubemap;
+
+namespace
+{
+struct Case
+{
+  int Seed = 0;
+  Index Points = 0;
+  Index Projected = 0;
+  Index Before = 0;
+  Index Iterations = 0;
+  Index Bound = 0;
+  Index Fallbacks = 0;
+  double Untangle = 0.0; // relative length change of the untangling step
+  double Change = 0.0;   // relative length change of the chain before the final restore
+  double Unbend = 1.0;
+  double Clearance = 0.0;
+};
+
+// Draws a random smooth space curve whose supine projection crosses itself 3..40 times.
+Polyline3 TangledCurve(skeltest::Random& rng, Index& projectedCrossings)
+{
+  while (true)
+  {
+    const int modes = rng.Int(4, 30);
+    const double length = rng.Uniform(100.0, 400.0);
+    Polyline3 c = skeltest::RandomSmoothCurve(rng, modes, length, 800);
+    const Skeleton3 s = Resample(MakeSkeleton3(c), 1.0);
+    projectedCrossings = CountSelfIntersections(ProjectPoints(s.Points, SupineViewPlane()));
+    if (projectedCrossings >= 3 && projectedCrossings <= 40)
+    {
+      return c;
+    }
+  }
+}
+}
+
+TEST(SkeletonUntangle, ThousandRandomTangledCurves)
+{
+  const int count = 1000;
+  skeltest::Random rng(20110101);
+  std::vector<Case> cases;
+  Index abutments = 0, loops = 0, crossings = 0, stalls = 0, fallbackCurves = 0, unbent = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < count; ++i)
+  {
+    Case c;
+    c.Seed = i;
+    const Polyline3 curve = TangledCurve(rng, c.Projected);
+    // A radius of 1.5-4 mm so that spacing has work to do too.
+    const double r = rng.Uniform(1.5, 4.0);
+    const std::vector<double> radius(curve.size(), r);
+    SkeletonLayoutOptions o;
+    o.KeepStages = false;
+    const SkeletonLayoutResult res = ComputeSkeletonLayout(curve, radius, o);
+    c.Points = static_cast<Index>(res.Final.Points.size());
+    c.Before = res.IntersectionsBefore;
+    c.Iterations = res.Iterations;
+    c.Bound = res.Untangling.IterationBound;
+    c.Fallbacks = res.Fallbacks;
+    c.Change = res.LengthChangeBeforeRestore;
+    c.Untangle = (res.Untangling.LengthAfter - res.Untangling.LengthBefore) / res.Untangling.LengthBefore;
+    c.Unbend = res.Untangling.UnbendFactor;
+    c.Clearance = res.MinClearance;
+    abutments += res.Untangling.Abutments;
+    loops += res.Untangling.Loops;
+    crossings += res.Untangling.Crossings;
+    stalls += res.Untangling.Stalls;
+    fallbackCurves += res.Fallbacks > 0 ? 1 : 0;
+    unbent += res.Untangling.UnbendFactor < 1.0 ? 1 : 0;
+    ASSERT_EQ(res.IntersectionsAfter, 0) << "curve " << i;
+    ASSERT_EQ(res.Untangling.FinalIntersections, 0) << "curve " << i;
+    ASSERT_LE(res.Iterations, res.Untangling.IterationBound) << "curve " << i;
+    ASSERT_LT(std::abs(c.Untangle), 0.02) << "curve " << i;
+    ASSERT_LT(std::abs(res.LengthChangeBeforeRestore), 0.5) << "curve " << i; // sanity only
+    ASSERT_LT(std::abs(res.Length2D - res.Length3D) / res.Length3D, 1e-9) << "curve " << i;
+    cases.push_back(c);
+  }
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  auto by = [&](auto key) {
+    return *std::max_element(cases.begin(), cases.end(),
+      [&](const Case& a, const Case& b) { return key(a) < key(b); });
+  };
+  auto print = [](const char* what, const Case& c) {
+    std::printf("  worst %-12s curve %4d: %4lld points, %2lld projected / %3lld lengthened "
+                "intersections, %4lld iterations (bound %lld), %lld fallbacks, unbend %.1f, "
+                "untangling length change %+.3f %%, chain before restore %+.3f %%, clearance %.3f\n",
+      what, c.Seed, static_cast<long long>(c.Points), static_cast<long long>(c.Projected),
+      static_cast<long long>(c.Before), static_cast<long long>(c.Iterations),
+      static_cast<long long>(c.Bound), static_cast<long long>(c.Fallbacks), c.Unbend,
+      100.0 * c.Untangle, 100.0 * c.Change, c.Clearance);
+  };
+  std::printf("%d tangled curves in %.2f s: corrections %lld abutments, %lld loops, %lld "
+              "crossings; %lld stalls; %lld curves used the fallback, %lld the last resort\n",
+    count, seconds, static_cast<long long>(abutments), static_cast<long long>(loops),
+    static_cast<long long>(crossings), static_cast<long long>(stalls),
+    static_cast<long long>(fallbackCurves), static_cast<long long>(unbent));
+  print("untangling", by([](const Case& c) { return std::abs(c.Untangle); }));
+  print("chain length", by([](const Case& c) { return std::abs(c.Change); }));
+  print("iterations", by([](const Case& c) { return static_cast<double>(c.Iterations); }));
+  print("fallbacks", by([](const Case& c) { return static_cast<double>(c.Fallbacks); }));
+  print("intersect.", by([](const Case& c) { return static_cast<double>(c.Before); }));
+  // All three types occurred.
+  EXPECT_GT(abutments, 0);
+  EXPECT_GT(loops, 0);
+  EXPECT_GT(crossings, 0);
+  // The last resort is meant never to be needed on curves like these.
+  EXPECT_EQ(unbent, 0);
+}

@@ -1,0 +1,129 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "tubemapSkeletonLayout.h"
+
+#include "tubemapResample.h"
+#include "tubemapSelfIntersections.h"
+
+#include <chrono>
+#include <cmath>
+
+namespace tubemap
+{
+namespace
+{
+// Maps a stage's progress [0, 1] to [lo, hi] of the whole chain.
+ProgressCallback Stage(const ProgressCallback& progress, double lo, double hi)
+{
+  if (!progress)
+  {
+    return {};
+  }
+  return [progress, lo, hi](double f) { return progress(lo + (hi - lo) * f); };
+}
+}
+
+SkeletonLayoutResult ComputeSkeletonLayout(const Polyline3& centerline,
+  const std::vector<double>& radius, const SkeletonLayoutOptions& options,
+  const ProgressCallback& progress)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  SkeletonLayoutResult r;
+  const Skeleton3 input = MakeSkeleton3(centerline, radius);
+  r.LengthInput = input.ArcLength.back();
+  ReportProgress(progress, 0.0);
+
+  // Resample.
+  Skeleton3 resampled = Resample(input, options.ResampleSpacing);
+  r.Length3D = resampled.ArcLength.back();
+
+  // Project.
+  switch (options.View)
+  {
+    case ViewMode::Supine:
+      r.Plane = SupineViewPlane();
+      break;
+    case ViewMode::RightUp:
+      r.Plane = MakeViewPlane(options.Right, options.Up);
+      break;
+    case ViewMode::Direction:
+      r.Plane = ViewPlaneFromDirection(options.ViewDirection, options.UpHint);
+      break;
+    case ViewMode::Automatic:
+    {
+      const AutoViewResult a = FindBestViewPlane(resampled, options.Auto, Stage(progress, 0.0, 0.3));
+      r.Plane = a.Plane;
+      r.AutoViewScore = a.Score;
+      r.AutoViewEvaluations = a.Evaluations;
+      break;
+    }
+  }
+  r.ViewDirection = -r.Plane.Normal;
+  Skeleton2 projected = Project(resampled, r.Plane);
+  r.LengthProjected = projected.ArcLength.back();
+  r.IntersectionsProjected = CountSelfIntersections(projected.Points);
+  ReportProgress(progress, 0.3);
+
+  // Lengthen.
+  Skeleton2 lengthened = Lengthen(resampled, projected, &r.Lengthening);
+  r.LengthLengthened = lengthened.ArcLength.back();
+
+  // Untangle and smooth.
+  Skeleton2 untangled =
+    Untangle(lengthened, options.Untangling, &r.Untangling, Stage(progress, 0.3, 0.6));
+  r.IntersectionsBefore = r.Untangling.InitialIntersections;
+  r.Iterations = r.Untangling.Iterations;
+  r.Fallbacks = r.Untangling.FallbackCorrections + (r.Untangling.UnbendFactor < 1.0 ? 1 : 0);
+  Skeleton2 smoothed = Smooth(untangled, options.SmoothAfterUntangling,
+    &r.SmoothingAfterUntangling, Stage(progress, 0.6, 0.65));
+
+  // Space and smooth.
+  const bool hasRadius = !resampled.Radius.empty() || options.Spacing.DefaultRadius > 0.0;
+  Skeleton2 spaced;
+  if (hasRadius)
+  {
+    spaced = Space(smoothed, options.Spacing, &r.Spacing, Stage(progress, 0.65, 0.9));
+    r.SpacingApplied = true;
+  }
+  else
+  {
+    spaced = smoothed;
+  }
+  Skeleton2 last = Smooth(spaced, options.SmoothAfterSpacing, &r.SmoothingAfterSpacing,
+    Stage(progress, 0.9, 0.98));
+
+  // Restore the length (similarity transform about the first point).
+  r.LengthBeforeRestore = PolylineLength(last.Points);
+  r.LengthChangeBeforeRestore = (r.LengthBeforeRestore - r.Length3D) / r.Length3D;
+  if (options.RestoreLength && r.LengthBeforeRestore > 0.0)
+  {
+    r.ScaleFactor = r.Length3D / r.LengthBeforeRestore;
+    const Vec2 origin = last.Points[0];
+    for (Vec2& p : last.Points)
+    {
+      p = origin + r.ScaleFactor * (p - origin);
+    }
+    UpdateArcLength(last);
+  }
+  r.Length2D = PolylineLength(last.Points);
+  r.IntersectionsAfter = CountSelfIntersections(last.Points);
+  r.MinClearance = MinClearance(
+    last, options.Spacing.DefaultRadius, options.Spacing.NeighbourArcFactor);
+  r.RadiusSegmentViolations = RadiusSegmentViolations(last, options.Spacing.RadiusScale,
+    options.Spacing.DefaultRadius, options.Spacing.NeighbourArcFactor);
+
+  r.Final = std::move(last);
+  if (options.KeepStages)
+  {
+    r.Resampled = std::move(resampled);
+    r.Projected = std::move(projected);
+    r.Lengthened = std::move(lengthened);
+    r.Untangled = std::move(untangled);
+    r.Smoothed = std::move(smoothed);
+    r.Spaced = std::move(spaced);
+  }
+  r.Seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ReportProgress(progress, 1.0);
+  return r;
+}
+}

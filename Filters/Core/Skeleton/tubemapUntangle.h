@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Untangling (paper section 3.3): remove every self-intersection of the lengthened 2D
+// skeleton while keeping its overall shape.
+//
+// Loop (paper): find all intersections, build the path-ordered list, classify consecutive
+// pairs as abutment / loop / crossing, correct the first one of the highest priority
+// (abutment, then loop, then crossing; tubemapTangles.h), search again, repeat until none is
+// left. One iteration here, from a state with I intersections:
+//   1. The paper's choice is tried in the paper's form and, with LengthPreserving (default),
+//      in its length-preserving variants (reflection + joint repair; for an abutment the
+//      mirrored and the retracted point, tubemapTangles.h). If the best of them (fewest
+//      intersections; among those that lower the count the one losing least length) lowers
+//      the count, it is applied.
+//   2. Otherwise the FALLBACK candidates are tried, around the first 8 intersections in path
+//      order: the first 12 classified events (all variants), for every intersection (A, B)
+//      the reflection of points A+1..B through the line from the intersection point to the
+//      span's median point and through the bisector of the two segments at the intersection
+//      (which maps the way out onto the way back: locally the exact uncrossing), and the
+//      averaging / mirroring / retracting of the four end points of A and B. The best one that
+//      lowers the count is applied (FallbackCorrections counts these).
+//   3. Otherwise, unless stalled, the paper's choice is applied anyway, as the paper does (it
+//      may raise the count; later iterations usually recover).
+//   4. Stalled (the same set of intersecting segment pairs seen more than StallRepeats times,
+//      or no new minimum of the count for StallWindow iterations): the best candidate that
+//      keeps the count and leads to an intersection set never met before is applied (a
+//      lateral move, also counted as a fallback), and the stall bookkeeping restarts. When no
+//      candidate keeps the count, the best one that raises it (to a new set) is taken, at most
+//      10 + (initial intersections) times per run.
+// Speed: the intersections are kept up to date incrementally with a segment grid: after a
+// (tried or applied) move only the segments of the moved points are re-tested, so a try costs
+// O(moved points + intersections), not a full search. At most 12 * 3 + 8 * 16 = 164 moves are
+// tried per iteration.
+//
+// Termination (always):
+//   - at most MaxIterations corrections (0 = automatic: 200 + 20 * initial intersections);
+//   - when the bound is reached, or a stall finds no move at all, the LAST RESORT unbends the
+//     skeleton: every turning angle is multiplied by f = 0.9, 0.8, ..., 0.1, 0 (segment lengths
+//     kept) and the first f without intersections is taken; f = 0 is a straight line, which
+//     never intersects itself (segments shorter than 1e-9 of the mean length are given that
+//     length there). It changes the shape a lot, so it is reported (UnbendFactor < 1); it was
+//     not needed on any of the 1000 random test curves nor on the real colon.
+// So the result always has zero intersections unless options.Fallback is false, in which case
+// only the paper's choice is applied (step 1 or 3) until none is left or the bound is reached,
+// and FinalIntersections says how many remain.
+//
+// Length: reflections with joint repair and mirrored abutments keep every segment length;
+// plain reflections shorten the two joint segments, averaging and retracting shorten the
+// offending point's segments. After the last correction, LENGTH RECOVERY runs up to
+// RecoverySweeps sweeps of position-based distance constraints: for every segment shorter
+// than it was on input, both end points are moved along it by half the deficit each, one
+// point at a time, unless the move would create an intersection or stretch the point's other
+// segment beyond its own input length. This gives most of the lost length back locally (the
+// chord becomes a slight bulge) without creating intersections. The report gives the length
+// before, after the corrections and after recovery.
+#ifndef tubemapUntangle_h
+#define tubemapUntangle_h
+
+#include "tubemapError.h"
+#include "tubemapSkeletonTypes.h"
+
+namespace tubemap
+{
+struct UntangleOptions
+{
+  Index MaxIterations = 0;     // 0: 200 + 20 * initial intersections
+  bool LengthPreserving = true; // also try the length-preserving variants (tubemapTangles.h)
+  int StallRepeats = 3;
+  Index StallWindow = 0;       // 0: 100 + 4 * initial intersections
+  bool Fallback = true;        // false: the paper's loop only, may end with intersections
+  int RecoverySweeps = 50;     // length recovery sweeps after the last correction (0: none)
+};
+
+struct UntangleReport
+{
+  Index InitialIntersections = 0;
+  Index FinalIntersections = 0; // verified by a full CountSelfIntersections
+  Index Iterations = 0;         // corrections applied (paper's and fallback ones)
+  Index IterationBound = 0;     // the MaxIterations used
+  Index Abutments = 0;          // corrections by type (paper's choice and fallback)
+  Index Loops = 0;
+  Index Crossings = 0;
+  Index Stalls = 0;              // stalls detected
+  Index FallbackCorrections = 0; // corrections chosen by the fallback (steps 2 and 4)
+  bool HitIterationBound = false;
+  double UnbendFactor = 1.0;     // < 1 when the last resort was used
+  double LengthBefore = 0.0;     // mm
+  double LengthBeforeRecovery = 0.0; // mm, after the corrections
+  Index RecoveryMoves = 0;
+  double LengthAfter = 0.0;
+};
+
+// Untangles a 2D skeleton (normally the output of Lengthen). OriginalIndex and Radius are
+// copied, ArcLength is recomputed. Throws tubemap::Error for an invalid skeleton
+// (ValidateSkeleton) or negative options; tubemap::Aborted when `progress` says stop.
+Skeleton2 Untangle(const Skeleton2& input, const UntangleOptions& options = {},
+  UntangleReport* report = nullptr, const ProgressCallback& progress = {});
+}
+
+#endif
