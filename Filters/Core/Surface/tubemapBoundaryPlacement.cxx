@@ -115,9 +115,10 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
     }
   }
 
-  // The placement skeleton: the input, smoothed locally only where the ribbon cannot be made
-  // simple by shrinking (see the header).
+  // The placement skeleton: the input, smoothed locally only at kinks and where the ribbon
+  // cannot be made simple by shrinking (see the header).
   Polyline2 S = skeleton;
+  int outDekinkSweeps = 0;
   std::vector<double> arc(static_cast<std::size_t>(m), 0.0);
   Polyline2 segNormal(static_cast<std::size_t>(m - 1));
   Polyline2 normal(static_cast<std::size_t>(m));
@@ -137,6 +138,32 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
       normal[j] = d.norm() > 0.0 ? LeftNormal(d.normalized()) : segNormal[std::min(j, m - 2)];
     }
   };
+  // Kinks: points where the skeleton turns by more than MaxTurningAngle get smoothed (a
+  // [1/4, 1/2, 1/4] step, repeated while any remain), as long as the skeleton stays simple.
+  auto turning = [&](const Polyline2& P, Index j) {
+    const Vec2 a = P[j] - P[j - 1], b = P[j + 1] - P[j];
+    return std::atan2(std::abs(a.x() * b.y() - a.y() * b.x()), a.dot(b));
+  };
+  const double maxTurn = std::clamp(options.MaxTurningAngle, 0.1, kPi);
+  for (int sweep = 0; sweep < 100 && m > 2 && maxTurn < kPi; ++sweep)
+  {
+    Polyline2 trial = S;
+    bool any = false;
+    for (Index j = 1; j + 1 < m; ++j)
+    {
+      if (turning(S, j) > maxTurn)
+      {
+        trial[j] = 0.5 * S[j] + 0.25 * (S[j - 1] + S[j + 1]);
+        any = true;
+      }
+    }
+    if (!any || !FindPolygonSelfIntersections(trial, false, 0).Simple())
+    {
+      break;
+    }
+    S.swap(trial);
+    ++outDekinkSweeps;
+  }
   geometry();
   const double spacing = arc.back() / static_cast<double>(m - 1);
   const double clearance = std::clamp(options.Clearance, 1e-3, 1.0);
@@ -370,6 +397,7 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
     out.MaxSkeletonDisplacement = std::max(out.MaxSkeletonDisplacement, (S[j] - skeleton[j]).norm());
   }
   out.PlacementSkeleton = std::move(S);
+  out.KinkSmoothingSweeps = outDekinkSweeps;
 
   out.ShrinkFactor = f;
   out.Radius.resize(static_cast<std::size_t>(m));

@@ -18,6 +18,12 @@
 // tube (the lumen, the way the map is rendered). MirrorSides = true puts side 0 at p0 - r d
 // instead: the polygon is then counter-clockwise and the map keeps the outward orientation.
 //
+// Kinks. A ribbon cannot follow a skeleton that turns by nearly pi at one point (untangling
+// can leave such spikes and curls) with cut-path vertices a few skeleton points apart. First,
+// while some point turns by more than MaxTurningAngle (default pi / 3), all such points get
+// one [1/4, 1/2, 1/4] smoothing step on a copy of the skeleton (the placement skeleton), at
+// most 100 sweeps, each accepted only when that skeleton stays simple (KinkSmoothingSweeps).
+//
 // Simplicity. Where the ribbon of one section would overlap another, the radius is shrunk
 // locally by a factor f_j in [MinShrinkFactor, 1] per skeleton point instead of hoping that
 // smoothing removes the overlap:
@@ -31,14 +37,15 @@
 //   3. the polygon is built and tested with the exact grid-based test of
 //      tubemapPolygonSimplicity.h; for every intersecting pair the factors of the skeleton
 //      points under both segments (+-w) are multiplied by PassShrink (0.8), down to
-//      MinShrinkFactor (0.02: a thinner ribbon only degenerates, its two sides touch);
+//      MinShrinkFactor (0.005: a thinner ribbon only degenerates, its two sides touch);
 //   4. where the factors under an intersection are all at MinShrinkFactor, shrinking cannot
 //      help: the cut-path vertices are too sparse to follow a kink of the skeleton (their
 //      chords cross even at zero radius). There, with SkeletonSmoothing (default), the points
 //      of the skeleton used for placement (PlacementSkeleton, a copy) are smoothed locally
 //      (three passes of [1/4, 1/2, 1/4] over the window), the paper's "smoothing applied to
 //      remove intersections", accepted only when that skeleton stays simple;
-//      MaxSkeletonDisplacement reports how far any point moved (0 when no smoothing ran).
+//      MaxSkeletonDisplacement reports how far any point moved (kinks included; 0 when no
+//      smoothing ran).
 //   Steps 3-4 repeat, at most MaxPasses (100) times.
 // Failure modes (tubemap::Error): sizes that do not match, fewer than 2 skeleton points or 3
 // loop vertices, non-finite input, a radius <= 0, a parameter outside [0, m - 1], a 2D skeleton
@@ -73,7 +80,8 @@ struct BoundaryOptions
   double Clearance = 0.9;       // fraction of the available room used, (0, 1]
   int MaxPasses = 100;
   double PassShrink = 0.8;      // in (0, 1)
-  double MinShrinkFactor = 0.02; // floor of the factors
+  double MinShrinkFactor = 0.005; // floor of the factors
+  double MaxTurningAngle = 1.0471975511965976; // radians (pi / 3); >= pi disables
   bool SkeletonSmoothing = true; // step 4
   int Window = 0;               // w in skeleton points; <= 0 chooses it (see above)
   bool MirrorSides = false;     // side 0 at p0 - r d (counter-clockwise polygon)
@@ -90,6 +98,7 @@ struct BoundaryPolygon
   double MeanShrinkFactor = 1.0;    // mean over skeleton points
   Index ShrunkPoints = 0;           // skeleton points with a factor < 1
   int Passes = 0;                   // step-3 passes that needed a further shrink
+  int KinkSmoothingSweeps = 0;      // kink smoothing sweeps accepted
   int SkeletonSmoothingRounds = 0;  // step-4 local smoothings accepted
   double MaxSkeletonDisplacement = 0.0; // mm, largest move of a placement-skeleton point
   Polyline2 PlacementSkeleton;      // the skeleton the ribbon was built around

@@ -40,6 +40,14 @@ HalfEdges::HalfEdges(const TriMesh& mesh)
   {
     this->OutStart[v + 1] += this->OutStart[v];
   }
+  this->Tgt.resize(static_cast<std::size_t>(3 * nf));
+  for (Index f = 0; f < nf; ++f)
+  {
+    const Triangle& t = mesh.Triangles[f];
+    this->Tgt[3 * f] = t[1];
+    this->Tgt[3 * f + 1] = t[2];
+    this->Tgt[3 * f + 2] = t[0];
+  }
   this->Out.resize(static_cast<std::size_t>(3 * nf));
   {
     std::vector<Index> fill(this->OutStart.begin(), this->OutStart.end() - 1);
@@ -51,7 +59,7 @@ HalfEdges::HalfEdges(const TriMesh& mesh)
   this->TwinOf.assign(static_cast<std::size_t>(3 * nf), -1);
   for (Index h = 0; h < 3 * nf; ++h)
   {
-    const Index a = this->Origin(h), b = this->Target(h);
+    const Index a = this->Tgt[HalfEdges::Prev(h)], b = this->Tgt[h];
     // A second a -> b half-edge means two faces run the edge the same way.
     for (const Index* o = this->OutBegin(a); o != this->OutEnd(a); ++o)
     {

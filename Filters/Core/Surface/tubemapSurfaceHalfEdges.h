@@ -33,7 +33,7 @@ public:
   static Index Next(Index h) { return h % 3 == 2 ? h - 2 : h + 1; }
   static Index Prev(Index h) { return h % 3 == 0 ? h + 2 : h - 1; }
   Index Origin(Index h) const { return (*this->Tris)[h / 3][h % 3]; }
-  Index Target(Index h) const { return (*this->Tris)[h / 3][(h % 3 + 1) % 3]; }
+  Index Target(Index h) const { return this->Tgt[h]; }
   // The opposite half-edge, -1 on a boundary.
   Index Twin(Index h) const { return this->TwinOf[h]; }
 
@@ -57,6 +57,7 @@ public:
 
 private:
   const std::vector<Triangle>* Tris;
+  std::vector<Index> Tgt; // target vertex per half-edge (avoids the divisions on hot paths)
   std::vector<Index> TwinOf;
   std::vector<Index> OutStart;
   std::vector<Index> Out;

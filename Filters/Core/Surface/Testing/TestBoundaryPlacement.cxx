@@ -7,12 +7,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 using namespace tubemap;
 using namespace tubemap::surface_test;
 
 namespace
 {
+__extension__ typedef __int128 Int128; // exact reference determinants (GCC, Clang)
+
 // A loop like SliceSurface's: side 0 forward, the end hole, side 1 backward, the start hole.
 BoundaryLoopInput SyntheticLoop(
   std::mt19937_64& rng, Index m, Index pathCount, int startHole = 2, int endHole = 2)
@@ -104,7 +108,7 @@ TEST(SurfacePolygon, KnownCases)
 
 TEST(SurfacePolygon, OrientationIsExact)
 {
-  // Integer coordinates below 2^53 are exact doubles; __int128 gives the exact determinant.
+  // Integer coordinates below 2^53 are exact doubles; 128-bit integers give the exact determinant.
   std::mt19937_64 rng(7);
   int nearZero = 0;
   for (int trial = 0; trial < 20000; ++trial)
@@ -117,8 +121,8 @@ TEST(SurfacePolygon, OrientationIsExact)
     const long long bx = ax + 1024 * dx, by = ay + 1024 * dy;
     const long long cx = ax + 3 * dx + static_cast<long long>(rng() % 3) - 1;
     const long long cy = ay + 3 * dy + static_cast<long long>(rng() % 3) - 1;
-    const __int128 det = static_cast<__int128>(bx - ax) * (cy - ay) -
-      static_cast<__int128>(by - ay) * (cx - ax);
+    const Int128 det = static_cast<Int128>(bx - ax) * (cy - ay) -
+      static_cast<Int128>(by - ay) * (cx - ax);
     const int expected = det > 0 ? 1 : (det < 0 ? -1 : 0);
     nearZero += expected == 0 ? 1 : 0;
     const int got = surface::ExactOrientation(Vec2(double(ax), double(ay)),
@@ -361,3 +365,112 @@ TEST(SurfaceRandom, FiveHundredSmoothSkeletonsGiveSimpleBoundaries)
   std::printf("[ figures  ] 500 random skeletons: %d needed shrinking, smallest factor %.3f\n",
     shrunk, minFactor);
 }
+
+TEST(SurfaceBoundary, MirrorSidesGivesACounterClockwisePolygon)
+{
+  Polyline2 skel;
+  for (int j = 0; j < 40; ++j)
+  {
+    skel.emplace_back(j, 0.1 * j * j / 40.0);
+  }
+  const std::vector<double> radius(40, 3.0);
+  std::mt19937_64 rng(2);
+  const BoundaryLoopInput loop = SyntheticLoop(rng, 40, 30);
+  BoundaryOptions mirrored;
+  mirrored.MirrorSides = true;
+  const BoundaryPolygon a = PlaceBoundary(skel, radius, loop);
+  const BoundaryPolygon b = PlaceBoundary(skel, radius, loop, mirrored);
+  EXPECT_LT(a.SignedArea, 0.0);
+  EXPECT_GT(b.SignedArea, 0.0);
+  EXPECT_NEAR(a.SignedArea, -b.SignedArea, 1e-9 * std::abs(a.SignedArea));
+  EXPECT_TRUE(IsSimplePolygon(b.Points));
+}
+
+#ifdef TUBEMAP_SURFACE_HAVE_SKELETON_LAYOUT
+#include "tubemapSkeletonLayout.h"
+
+// Random smooth 3D curves, whose supine projections tangle, through the skeleton part's chain
+// (projection, lengthening, untangling, spacing with the radius), then the boundary. Every
+// polygon returned must be simple; a skeleton the ribbon cannot follow must give a clean
+// tubemap::Error. Measured with this seed: 7 of 500 chain skeletons are refused, all with
+// sections or ends closer than about 0.1 mm to another section (5 of them with radius-segment
+// violations reported by the chain itself); at most 2 % are accepted here.
+TEST(SurfaceRandom, ChainSkeletonsOfRandomTangledCurvesGiveSimpleBoundaries)
+{
+  std::mt19937_64 rng(77);
+  int ok = 0, cases = 0, chainFailures = 0, tangledInputs = 0, smoothed = 0, refused = 0;
+  int refusedWithViolations = 0;
+  double minFactor = 1.0;
+  while (cases < 500)
+  {
+    ASSERT_LT(chainFailures, 100) << "the skeleton chain failed too often";
+    // A space curve with smoothly varying curvature and torsion, ~1 mm steps.
+    const std::size_t n = 150 + rng() % 250;
+    Polyline3 curve;
+    Vec3 p(0, 0, 0), t(1, 0, 0), nrm(0, 1, 0);
+    const double k0 = 0.02 + 0.1 * Uniform(rng), k1 = 0.1 * Uniform(rng), tau = 0.1 * Uniform(rng);
+    const double fk = 1.0 + 6.0 * Uniform(rng), ph = 6.28 * Uniform(rng);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      curve.push_back(p);
+      const double s = static_cast<double>(i) / n;
+      const double kappa = k0 + k1 * std::sin(2.0 * M_PI * fk * s + ph);
+      const Vec3 b = t.cross(nrm);
+      t = (t + kappa * nrm).normalized();
+      nrm = (nrm - kappa * t + tau * b);
+      nrm = (nrm - nrm.dot(t) * t).normalized();
+      p += t;
+    }
+    std::vector<double> radius(n);
+    const double r0 = 1.0 + 12.0 * Uniform(rng), amp = 0.5 * Uniform(rng);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      radius[i] = r0 * (1.0 + amp * std::sin(0.05 * static_cast<double>(i)));
+    }
+    SkeletonLayoutOptions lo;
+    lo.KeepStages = false;
+    SkeletonLayoutResult layout;
+    try
+    {
+      layout = ComputeSkeletonLayout(curve, radius, lo);
+    }
+    catch (const Error&)
+    {
+      ++chainFailures;
+      continue;
+    }
+    ++cases;
+    tangledInputs += layout.IntersectionsBefore > 0 ? 1 : 0;
+    const Polyline2& skel = layout.Final.Points;
+    const Index m = static_cast<Index>(skel.size());
+    const std::vector<double>& r = layout.Final.Radius;
+    ASSERT_EQ(static_cast<Index>(r.size()), m);
+    const Index pathCount = static_cast<Index>(m / 4 + rng() % (2 * m));
+    const BoundaryLoopInput loop = SyntheticLoop(rng, m, pathCount, 2, 2);
+    BoundaryPolygon b;
+    try
+    {
+      b = PlaceBoundary(skel, r, loop);
+    }
+    catch (const Error& e)
+    {
+      ++refused;
+      refusedWithViolations += layout.RadiusSegmentViolations > 0 ? 1 : 0;
+      std::printf("[ refused  ] case %d (%lld radius-segment violations in the chain's "
+                  "skeleton): %s\n",
+        cases - 1, static_cast<long long>(layout.RadiusSegmentViolations), e.what());
+      continue;
+    }
+    ASSERT_EQ(BruteForcePolygonIntersections(b.Points), 0) << "case " << cases - 1;
+    minFactor = std::min(minFactor, b.MinShrinkFactor);
+    smoothed += b.SkeletonSmoothingRounds + b.KinkSmoothingSweeps > 0 ? 1 : 0;
+    ++ok;
+  }
+  EXPECT_GT(tangledInputs, 100) << "the random curves exercise the untangling";
+  EXPECT_LE(refused, 10) << "more than 2 % of the chain's skeletons were refused";
+  std::printf("[ figures  ] 500 chain skeletons (%d with tangled projections, %d chain "
+              "failures skipped): %d simple, %d refused with an error (%d of them with chain "
+              "spacing violations); smallest factor %.3f, %d needed skeleton smoothing\n",
+    tangledInputs, chainFailures, ok, refused, refusedWithViolations, minFactor, smoothed);
+}
+#endif

@@ -29,27 +29,6 @@ double Seconds(std::chrono::steady_clock::time_point t0)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// The radius given per point of a resampled centerline (equal arc-length steps along `input`),
-// interpolated back to the input's own points.
-std::vector<double> RadiusAtInputPoints(const Polyline3& input, const std::vector<double>& radius)
-{
-  std::vector<double> s(input.size(), 0.0);
-  for (std::size_t i = 1; i < input.size(); ++i)
-  {
-    s[i] = s[i - 1] + (input[i] - input[i - 1]).norm();
-  }
-  std::vector<double> out(input.size());
-  const double step = s.back() / static_cast<double>(radius.size() - 1);
-  for (std::size_t i = 0; i < input.size(); ++i)
-  {
-    const double t = std::min(s[i] / step, static_cast<double>(radius.size() - 1));
-    const std::size_t k = std::min(static_cast<std::size_t>(t), radius.size() - 2);
-    const double a = t - static_cast<double>(k);
-    out[i] = (1.0 - a) * radius[k] + a * radius[k + 1];
-  }
-  return out;
-}
-
 void RunColon(const std::string& file, Index expectedPoints)
 {
   const std::string path = DataFile("gca-colon/" + file);

@@ -89,7 +89,7 @@ int main(int argc, char** argv)
       if (it == 0)
       {
 #ifdef TUBEMAP_SURFACE_HAVE_SKELETON_LAYOUT
-        tLayout = Time([&] { skeleton = ComputeSkeletonLayout(centerline, radius.Radius).Final.Points; });
+        tLayout = Time([&] { skeleton = ComputeSkeletonLayout(midline, RadiusAtInputPoints(midline, radius.Radius)).Final.Points; });
         skeletonKind = "supine skeleton from the skeleton layout chain";
 #else
         // Without the skeleton part: a straight skeleton of the same length (placement cost
