@@ -1,0 +1,9 @@
+set(_part_classes
+  vtkTubeMapSkeletonFilter
+  vtkTubeMapSkeletonResampling
+  vtkTubeMapSkeletonProjection
+  vtkTubeMapSkeletonLengthening
+  vtkTubeMapSkeletonUntangling
+  vtkTubeMapSkeletonSmoothing
+  vtkTubeMapSkeletonSpacing
+  vtkTubeMapSkeletonLayout)

@@ -1,0 +1,202 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkTubeMapSkeletonBridge.h"
+
+#include "vtkTubeMapCoreBridge.h"
+
+#include "tubemapArrayNames.h"
+
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <cmath>
+
+namespace tubemap
+{
+namespace vtkbridge
+{
+namespace
+{
+void FillSkeletonArrays(vtkPolyData* input, const std::vector<Index>& ids, std::vector<double>& radius,
+  std::vector<double>& arc, std::vector<double>& original)
+{
+  vtkPointData* pd = input->GetPointData();
+  auto fetch = [&](const char* name, std::vector<double>& out) {
+    vtkDataArray* a = pd->GetArray(name);
+    out.clear();
+    if (!a)
+    {
+      return;
+    }
+    if (a->GetNumberOfComponents() != 1 || a->GetNumberOfTuples() != input->GetNumberOfPoints())
+    {
+      throw Error(std::string("centerline array '") + name + "' must have one value per point");
+    }
+    out.reserve(ids.size());
+    for (Index id : ids)
+    {
+      out.push_back(a->GetComponent(id, 0));
+    }
+  };
+  fetch(ArrayNames::Radius, radius);
+  fetch(ArrayNames::ArcLength, arc);
+  fetch(ArrayNames::OriginalIndex, original);
+}
+}
+
+Skeleton3 ToSkeleton3(vtkPolyData* input)
+{
+  std::vector<Index> ids;
+  const Polyline3 points = ToPolyline3(input, &ids);
+  std::vector<double> radius, arc, original;
+  FillSkeletonArrays(input, ids, radius, arc, original);
+  Skeleton3 s = MakeSkeleton3(points, radius);
+  if (original.size() == points.size())
+  {
+    s.OriginalIndex = original;
+  }
+  return s;
+}
+
+Skeleton2 ToSkeleton2(vtkPolyData* input)
+{
+  std::vector<Index> ids;
+  const Polyline3 points = ToPolyline3(input, &ids);
+  double size = 0.0;
+  for (const Vec3& p : points)
+  {
+    size = std::max(size, p.head<2>().cwiseAbs().maxCoeff());
+  }
+  Polyline2 p2;
+  p2.reserve(points.size());
+  for (const Vec3& p : points)
+  {
+    if (!(std::abs(p.z()) <= 1e-9 * std::max(1.0, size)))
+    {
+      throw Error("the skeleton is not planar (z != 0): run vtkTubeMapSkeletonProjection first");
+    }
+    p2.emplace_back(p.x(), p.y());
+  }
+  std::vector<double> radius, arc, original;
+  FillSkeletonArrays(input, ids, radius, arc, original);
+  Skeleton2 s = MakeSkeleton2(p2, radius);
+  if (original.size() == p2.size())
+  {
+    s.OriginalIndex = original;
+  }
+  return s;
+}
+
+Skeleton3 SourceSkeleton3(vtkPolyData* projected)
+{
+  std::vector<Index> ids;
+  ToPolyline3(projected, &ids);
+  vtkDataArray* a = projected->GetPointData()->GetArray(ArrayNames::Position3D);
+  if (!a || a->GetNumberOfComponents() != 3)
+  {
+    throw Error("the projected skeleton has no 3-component 'Position3D' point array: lengthening "
+                "needs the output of vtkTubeMapSkeletonProjection");
+  }
+  Polyline3 points;
+  points.reserve(ids.size());
+  for (Index id : ids)
+  {
+    double p[3];
+    a->GetTuple(id, p);
+    points.emplace_back(p[0], p[1], p[2]);
+  }
+  std::vector<double> radius, arc, original;
+  FillSkeletonArrays(projected, ids, radius, arc, original);
+  Skeleton3 s = MakeSkeleton3(points, radius);
+  if (original.size() == points.size())
+  {
+    s.OriginalIndex = original;
+  }
+  return s;
+}
+
+namespace
+{
+template <typename S>
+vtkSmartPointer<vtkPolyData> FromSkeletonImpl(const S& s)
+{
+  auto out = FromPolyline(s.Points);
+  vtkPointData* pd = out->GetPointData();
+  AddScalarArray(pd, ArrayNames::ArcLength, s.ArcLength);
+  AddScalarArray(pd, ArrayNames::OriginalIndex, s.OriginalIndex);
+  if (!s.Radius.empty())
+  {
+    AddScalarArray(pd, ArrayNames::Radius, s.Radius);
+    pd->SetActiveScalars(ArrayNames::Radius);
+  }
+  return out;
+}
+}
+
+vtkSmartPointer<vtkPolyData> FromSkeleton(const Skeleton3& skeleton)
+{
+  return FromSkeletonImpl(skeleton);
+}
+
+vtkSmartPointer<vtkPolyData> FromSkeleton(const Skeleton2& skeleton)
+{
+  return FromSkeletonImpl(skeleton);
+}
+
+void AddViewPlane(vtkFieldData* fd, const ViewPlane& plane)
+{
+  const std::pair<const char*, Vec3> vectors[] = { { ArrayNames::ViewRight, plane.Right },
+    { ArrayNames::ViewUp, plane.Up }, { ArrayNames::ViewNormal, plane.Normal } };
+  for (const auto& v : vectors)
+  {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(v.first);
+    a->SetNumberOfComponents(3);
+    a->InsertNextTuple(v.second.data());
+    fd->RemoveArray(v.first);
+    fd->AddArray(a);
+  }
+}
+
+bool GetViewPlane(vtkFieldData* fd, ViewPlane& plane)
+{
+  if (!fd)
+  {
+    return false;
+  }
+  vtkDataArray* r = fd->GetArray(ArrayNames::ViewRight);
+  vtkDataArray* u = fd->GetArray(ArrayNames::ViewUp);
+  if (!r || !u || r->GetNumberOfComponents() != 3 || u->GetNumberOfComponents() != 3 ||
+    r->GetNumberOfTuples() < 1 || u->GetNumberOfTuples() < 1)
+  {
+    return false;
+  }
+  double a[3], b[3];
+  r->GetTuple(0, a);
+  u->GetTuple(0, b);
+  plane.Right = Vec3(a[0], a[1], a[2]);
+  plane.Up = Vec3(b[0], b[1], b[2]);
+  plane.Normal = plane.Right.cross(plane.Up);
+  return true;
+}
+
+void PassFieldData(vtkPolyData* input, vtkPolyData* output)
+{
+  if (input && input->GetFieldData())
+  {
+    output->GetFieldData()->PassData(input->GetFieldData());
+  }
+}
+
+void AddFigure(vtkFieldData* fd, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  fd->RemoveArray(name);
+  fd->AddArray(a);
+}
+}
+}

@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Private helpers of the skeleton filters: skeleton records <-> polylines with point data
+// (Radius, ArcLength, OriginalIndex, and for projected skeletons Position3D), and the view
+// plane as field data. Not wrapped, not installed (it includes the core's Eigen types).
+#ifndef vtkTubeMapSkeletonBridge_h
+#define vtkTubeMapSkeletonBridge_h
+
+#include "tubemapSkeletonTypes.h"
+#include "tubemapPatientOrientation.h"
+
+#include <vtkSmartPointer.h>
+
+class vtkFieldData;
+class vtkPolyData;
+
+namespace tubemap
+{
+namespace vtkbridge
+{
+// The input polyline as a 3D skeleton: its points, the Radius point array when present, and
+// ArcLength/OriginalIndex (taken from the input's arrays when present and valid, else computed
+// as for raw points). Throws tubemap::Error naming the problem.
+Skeleton3 ToSkeleton3(vtkPolyData* input);
+// The input polyline as a 2D skeleton (x, y of its points; z must be 0 to within 1e-9 of the
+// size, or the input is refused as not planar).
+Skeleton2 ToSkeleton2(vtkPolyData* input);
+// The 3D points the projected skeleton came from (its Position3D point array). Throws when
+// the array is missing: the input was not made by vtkTubeMapSkeletonProjection.
+Skeleton3 SourceSkeleton3(vtkPolyData* projected);
+
+// Polylines with the skeleton's point data.
+vtkSmartPointer<vtkPolyData> FromSkeleton(const Skeleton3& skeleton);
+vtkSmartPointer<vtkPolyData> FromSkeleton(const Skeleton2& skeleton);
+
+// View plane <-> field data arrays ViewRight, ViewUp, ViewNormal.
+void AddViewPlane(vtkFieldData* fd, const ViewPlane& plane);
+bool GetViewPlane(vtkFieldData* fd, ViewPlane& plane);
+// Copies the field data (view plane, reports of earlier steps) from input to output.
+void PassFieldData(vtkPolyData* input, vtkPolyData* output);
+// Adds or replaces a one-tuple field-data value (a figure of a step's report).
+void AddFigure(vtkFieldData* fd, const char* name, double value);
+}
+}
+
+#endif

@@ -1,0 +1,169 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkTubeMapSkeletonLayout.h"
+
+#include "vtkTubeMapCoreBridge.h"
+#include "vtkTubeMapSkeletonBridge.h"
+
+#include "tubemapArrayNames.h"
+#include "tubemapProjection.h"
+#include "tubemapSkeletonLayout.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+vtkStandardNewMacro(vtkTubeMapSkeletonLayout);
+
+vtkTubeMapSkeletonLayout::vtkTubeMapSkeletonLayout()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(3);
+}
+
+int vtkTubeMapSkeletonLayout::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
+  return this->Superclass::FillInputPortInformation(port, info);
+}
+
+int vtkTubeMapSkeletonLayout::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  using namespace tubemap;
+  using namespace tubemap::vtkbridge;
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* out2D = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* out3D = vtkPolyData::GetData(outputVector, 1);
+  vtkPolyData* stages = vtkPolyData::GetData(outputVector, 2);
+  try
+  {
+    const Skeleton3 input3 = ToSkeleton3(input);
+    SkeletonLayoutOptions options;
+    options.ResampleSpacing = this->Spacing;
+    options.RestoreLength = this->RestoreLength;
+    options.KeepStages = true;
+    switch (this->ViewMode)
+    {
+      case RightUp:
+        options.View = ViewMode::RightUp;
+        options.Right = Vec3(this->Right);
+        options.Up = Vec3(this->Up);
+        break;
+      case Direction:
+        options.View = ViewMode::Direction;
+        options.ViewDirection = Vec3(this->ViewDirection);
+        options.UpHint = Vec3(this->UpHint);
+        break;
+      case Automatic:
+        options.View = ViewMode::Automatic;
+        options.Auto.UpHint = Vec3(this->UpHint);
+        break;
+      case FromInput:
+      {
+        vtkDataObject* source = inputVector[1]->GetNumberOfInformationObjects() > 0
+          ? vtkDataObject::GetData(inputVector[1], 0)
+          : nullptr;
+        ViewPlane plane;
+        if (!source || !GetViewPlane(source->GetFieldData(), plane))
+        {
+          throw Error("ViewMode is FromInput but input port 1 has no ViewRight/ViewUp field data "
+                      "(connect the volume from vtkTubeMapDICOMSeriesReader)");
+        }
+        options.View = ViewMode::RightUp;
+        options.Right = plane.Right;
+        options.Up = plane.Up;
+        break;
+      }
+      default:
+        options.View = ViewMode::Supine;
+    }
+    if (!this->SpaceSections)
+    {
+      options.Spacing.MaxPasses = 0;
+    }
+    const SkeletonLayoutResult r =
+      ComputeSkeletonLayout(input3.Points, input3.Radius, options, MakeProgress(this));
+
+    out2D->ShallowCopy(FromSkeleton(r.Final));
+    AddVectorArray(out2D->GetPointData(), ArrayNames::Position3D, r.Resampled.Points);
+    PassFieldData(input, out2D);
+    vtkFieldData* fd = out2D->GetFieldData();
+    AddViewPlane(fd, r.Plane);
+    AddFigure(fd, "Layout.Length3D", r.Length3D);
+    AddFigure(fd, "Layout.Length2D", r.Length2D);
+    AddFigure(fd, "Layout.IntersectionsProjected", static_cast<double>(r.IntersectionsProjected));
+    AddFigure(fd, "Layout.IntersectionsBefore", static_cast<double>(r.IntersectionsBefore));
+    AddFigure(fd, "Layout.IntersectionsAfter", static_cast<double>(r.IntersectionsAfter));
+    AddFigure(fd, "Layout.Iterations", static_cast<double>(r.Iterations));
+    AddFigure(fd, "Layout.Fallbacks", static_cast<double>(r.Fallbacks));
+    AddFigure(fd, "Layout.MinClearance", r.MinClearance);
+    AddFigure(fd, "Layout.ScaleFactor", r.ScaleFactor);
+    AddFigure(fd, "Layout.Seconds", r.Seconds);
+
+    out3D->ShallowCopy(FromSkeleton(r.Resampled));
+    AddViewPlane(out3D->GetFieldData(), r.Plane);
+
+    // Stages as separate polylines, for figures.
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    vtkNew<vtkCellArray> lines;
+    vtkNew<vtkIntArray> stageId;
+    stageId->SetName("Stage");
+    const Skeleton2* list[] = { &r.Projected, &r.Lengthened, &r.Untangled, &r.Smoothed, &r.Spaced,
+      &r.Final };
+    for (int s = 0; s < 6; ++s)
+    {
+      if (list[s]->Points.empty())
+      {
+        continue;
+      }
+      lines->InsertNextCell(static_cast<vtkIdType>(list[s]->Points.size()));
+      for (const Vec2& p : list[s]->Points)
+      {
+        lines->InsertCellPoint(points->InsertNextPoint(p.x(), p.y(), 0.0));
+      }
+      stageId->InsertNextValue(s);
+    }
+    stages->SetPoints(points);
+    stages->SetLines(lines);
+    stages->GetCellData()->AddArray(stageId);
+  }
+  catch (const Aborted&)
+  {
+    out2D->Initialize();
+    out3D->Initialize();
+    stages->Initialize();
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    out2D->Initialize();
+    out3D->Initialize();
+    stages->Initialize();
+    return 0;
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkTubeMapSkeletonLayout::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ViewMode: " << this->ViewMode << "\n";
+  os << indent << "Spacing: " << this->Spacing << "\n";
+  os << indent << "SpaceSections: " << this->SpaceSections << "\n";
+  os << indent << "RestoreLength: " << this->RestoreLength << "\n";
+}

@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkTubeMapSkeletonLayout
+ * @brief The whole skeleton layout of paper section 3 with the paper's defaults: resample (1 mm),
+ * project, lengthen, untangle, smooth, space, smooth.
+ *
+ * Input port 0: the 3D centerline (one polyline; Radius point array recommended, mm). Optional
+ * input port 1: a data set with the view plane in its field data (ViewMode FromInput).
+ * Outputs:
+ * - port 0: the final 2D skeleton (z = 0) with ArcLength, OriginalIndex, Radius, Position3D.
+ * - port 1: the resampled 3D centerline, point for point the same as port 0 (the slicing and
+ *   boundary filters need both).
+ * - port 2: the stages as polylines (cell data "Stage": 0 projected, 1 lengthened, 2 untangled,
+ *   3 smoothed, 4 spaced, 5 final) for figures like the paper's Figures 3 and 5.
+ * Field data (port 0): the view plane (ViewRight, ViewUp, ViewNormal) and Layout.Length3D,
+ * Layout.Length2D (mm), Layout.IntersectionsProjected, Layout.IntersectionsBefore,
+ * Layout.IntersectionsAfter (always 0), Layout.Iterations, Layout.Fallbacks, Layout.MinClearance,
+ * Layout.ScaleFactor, Layout.Seconds.
+ *
+ * Parameters: ViewMode and vectors as vtkTubeMapSkeletonProjection; Spacing (1 mm); SpaceSections
+ * (on); RestoreLength (on: rescale the final skeleton so its length equals the 3D length).
+ */
+#ifndef vtkTubeMapSkeletonLayout_h
+#define vtkTubeMapSkeletonLayout_h
+
+#include "tubemapFiltersModule.h"
+
+#include <vtkPolyDataAlgorithm.h>
+
+class TUBEMAPFILTERS_EXPORT vtkTubeMapSkeletonLayout : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkTubeMapSkeletonLayout* New();
+  vtkTypeMacro(vtkTubeMapSkeletonLayout, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum ViewModes
+  {
+    Supine = 0,
+    RightUp = 1,
+    Direction = 2,
+    Automatic = 3,
+    FromInput = 4
+  };
+  vtkSetClampMacro(ViewMode, int, Supine, FromInput);
+  vtkGetMacro(ViewMode, int);
+  vtkSetVector3Macro(Right, double);
+  vtkGetVector3Macro(Right, double);
+  vtkSetVector3Macro(Up, double);
+  vtkGetVector3Macro(Up, double);
+  vtkSetVector3Macro(ViewDirection, double);
+  vtkGetVector3Macro(ViewDirection, double);
+  vtkSetVector3Macro(UpHint, double);
+  vtkGetVector3Macro(UpHint, double);
+  vtkSetClampMacro(Spacing, double, 1e-6, 1e6);
+  vtkGetMacro(Spacing, double);
+  vtkSetMacro(SpaceSections, bool);
+  vtkGetMacro(SpaceSections, bool);
+  vtkBooleanMacro(SpaceSections, bool);
+  vtkSetMacro(RestoreLength, bool);
+  vtkGetMacro(RestoreLength, bool);
+  vtkBooleanMacro(RestoreLength, bool);
+
+  void SetViewSourceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+
+protected:
+  vtkTubeMapSkeletonLayout();
+  ~vtkTubeMapSkeletonLayout() override = default;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkTubeMapSkeletonLayout(const vtkTubeMapSkeletonLayout&) = delete;
+  void operator=(const vtkTubeMapSkeletonLayout&) = delete;
+  int ViewMode = Supine;
+  double Right[3] = { 1, 0, 0 };
+  double Up[3] = { 0, 0, 1 };
+  double ViewDirection[3] = { 0, 1, 0 };
+  double UpHint[3] = { 0, 0, 1 };
+  double Spacing = 1.0;
+  bool SpaceSections = true;
+  bool RestoreLength = true;
+};
+
+#endif

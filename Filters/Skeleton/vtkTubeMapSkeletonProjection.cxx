@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkTubeMapSkeletonProjection.h"
+
+#include "vtkTubeMapCoreBridge.h"
+#include "vtkTubeMapSkeletonBridge.h"
+
+#include "tubemapArrayNames.h"
+#include "tubemapAutoView.h"
+#include "tubemapProjection.h"
+
+#include <vtkDataObject.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+vtkStandardNewMacro(vtkTubeMapSkeletonProjection);
+
+vtkTubeMapSkeletonProjection::vtkTubeMapSkeletonProjection()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+int vtkTubeMapSkeletonProjection::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
+  return this->Superclass::FillInputPortInformation(port, info);
+}
+
+void vtkTubeMapSkeletonProjection::Execute(
+  vtkPolyData* input, vtkPolyData* output, vtkInformationVector** inputVector)
+{
+  using namespace tubemap;
+  using namespace tubemap::vtkbridge;
+  const Skeleton3 skeleton = ToSkeleton3(input);
+  ViewPlane plane;
+  AutoViewResult autoView;
+  const Vec3 right(this->Right), up(this->Up), dir(this->ViewDirection), hint(this->UpHint);
+  switch (this->ViewMode)
+  {
+    case RightUp:
+      plane = MakeViewPlane(right, up);
+      break;
+    case Direction:
+      plane = ViewPlaneFromDirection(dir, hint);
+      break;
+    case Automatic:
+    {
+      AutoViewOptions options;
+      options.UpHint = hint;
+      autoView = FindBestViewPlane(skeleton, options, MakeProgress(this));
+      plane = autoView.Plane;
+      break;
+    }
+    case FromInput:
+    {
+      vtkDataObject* source = inputVector[1]->GetNumberOfInformationObjects() > 0
+        ? vtkDataObject::GetData(inputVector[1], 0)
+        : nullptr;
+      if (!source || !GetViewPlane(source->GetFieldData(), plane))
+      {
+        throw Error("ViewMode is FromInput but input port 1 has no ViewRight/ViewUp field data "
+                    "(connect the volume from vtkTubeMapDICOMSeriesReader)");
+      }
+      plane = MakeViewPlane(plane.Right, plane.Up);
+      break;
+    }
+    default:
+      plane = SupineViewPlane();
+  }
+  const Skeleton2 projected = Project(skeleton, plane);
+  output->ShallowCopy(FromSkeleton(projected));
+  AddVectorArray(output->GetPointData(), ArrayNames::Position3D, skeleton.Points);
+  PassFieldData(input, output);
+  AddViewPlane(output->GetFieldData(), plane);
+  if (this->ViewMode == Automatic)
+  {
+    AddFigure(output->GetFieldData(), "Projection.Intersections",
+      static_cast<double>(autoView.Score.Intersections));
+    AddFigure(output->GetFieldData(), "Projection.Overlap", autoView.Score.Overlap);
+  }
+}
+
+void vtkTubeMapSkeletonProjection::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ViewMode: " << this->ViewMode << "\n";
+  os << indent << "Right: " << this->Right[0] << " " << this->Right[1] << " " << this->Right[2] << "\n";
+  os << indent << "Up: " << this->Up[0] << " " << this->Up[1] << " " << this->Up[2] << "\n";
+  os << indent << "ViewDirection: " << this->ViewDirection[0] << " " << this->ViewDirection[1] << " "
+     << this->ViewDirection[2] << "\n";
+}

@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkTubeMapSkeletonResampling.h"
+
+#include "vtkTubeMapSkeletonBridge.h"
+
+#include "tubemapResample.h"
+
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+
+vtkStandardNewMacro(vtkTubeMapSkeletonResampling);
+
+void vtkTubeMapSkeletonResampling::Execute(vtkPolyData* input, vtkPolyData* output, vtkInformationVector**)
+{
+  using namespace tubemap::vtkbridge;
+  const tubemap::Skeleton3 out = tubemap::Resample(ToSkeleton3(input), this->Spacing);
+  output->ShallowCopy(FromSkeleton(out));
+  PassFieldData(input, output);
+}
+
+void vtkTubeMapSkeletonResampling::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Spacing: " << this->Spacing << "\n";
+}
