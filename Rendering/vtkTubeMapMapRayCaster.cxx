@@ -2,6 +2,7 @@
 #include "vtkTubeMapMapRayCaster.h"
 
 #include "tubemapMapRayCaster.h"
+#include "vtkTubeMapCoreBridge.h"
 
 #include <vtkObjectFactory.h>
 #include <vtkSMPThreadLocal.h>
@@ -9,28 +10,14 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cstring>
-#include <string>
 
 vtkStandardNewMacro(vtkTubeMapMapRayCaster);
-
-namespace
-{
-void UseThreadedBackend()
-{
-  const char* backend = vtkSMPTools::GetBackend();
-  if (backend && std::string(backend) == "Sequential")
-  {
-    vtkSMPTools::SetBackend("STDThread"); // keeps Sequential when STDThread was not built
-  }
-}
-}
 
 bool vtkTubeMapMapRayCaster::RenderImage(const tubemap::MapRayCaster& caster,
   const tubemap::MapVolume*, std::uint8_t* rgba, float* hits, std::int32_t* triangleIds,
   tubemap::MapRenderStats& stats)
 {
-  UseThreadedBackend();
+  tubemap::vtkbridge::EnsureThreadedBackend(); // STDThread unless Sequential was asked for
   const int height = caster.Geometry().Height;
   const int batches = std::max(1, std::min(32, height / 16));
   vtkSMPThreadLocal<tubemap::MapRenderStats> local;

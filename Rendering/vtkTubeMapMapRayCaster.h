@@ -10,8 +10,8 @@
  * the core (Filters/Core/Rendering/tubemapMapRayCaster.h).
  *
  * Threads: rows are split with vtkSMPTools::For (grain 8 rows); when VTK's SMP backend is
- * Sequential the filter selects STDThread (if available), and the number of threads follows
- * VTK_SMP_MAX_THREADS. The rows are rendered in about 32 batches so that progress is reported
+ * Sequential the filter selects STDThread (unless VTK_SMP_BACKEND_IN_USE asks for Sequential),
+ * and the number of threads follows VTK_SMP_MAX_THREADS. The rows are rendered in about 32 batches so that progress is reported
  * (UpdateProgress) and abort is checked from the calling thread between batches; an aborted run
  * leaves an empty output.
  */

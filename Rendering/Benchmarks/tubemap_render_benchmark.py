@@ -1,0 +1,92 @@
+"""Benchmark (not a test) of the VTK map renderers: the CPU ray caster (vtkSMPTools threads) and
+the GPU renderer (OpenGL; Mesa llvmpipe under xvfb-run here), on a 512 x 512 x 400 synthetic CT
+(a bent tube of radius 20 mm, 0.7 x 0.7 x 1.0 mm voxels) and a map whose longer side is 2048
+pixels. Prints the timings and one JSON line.
+
+    xvfb-run -a python3 Rendering/Benchmarks/tubemap_render_benchmark.py [--repeat N] [--dvr]
+
+(with the build's Python package on PYTHONPATH and its lib/ on LD_LIBRARY_PATH, e.g. through
+build/tubemap-env.sh).
+"""
+import argparse
+import json
+import time
+
+import numpy as np
+import vtk
+from vtk.util import numpy_support as ns
+
+import tubemap
+
+ap = argparse.ArgumentParser()
+ap.add_argument("--repeat", type=int, default=2)
+ap.add_argument("--dvr", action="store_true")
+ap.add_argument("--no-gpu", action="store_true")
+args = ap.parse_args()
+
+t0 = time.time()
+src = tubemap.vtkTubeMapFlatTubeSource()
+src.SetRadius(20.0)
+src.SetLength(380.0)
+src.SetBendRadius(400.0)
+src.SetWallThickness(4.0)
+src.SetSpacing(0.7, 0.7, 1.0)
+src.SetDimensions(512, 512, 400)
+src.SetNoiseAmplitude(20.0)
+for p in ((60.0, 1.0, 6.0), (200.0, 4.0, 10.0), (320.0, 2.5, 4.0)):
+    src.AddPolyp(*p)
+src.Update()
+setup = time.time() - t0
+
+ctf = vtk.vtkColorTransferFunction()
+ctf.AddRGBPoint(-1000, 0.2, 0.2, 0.2)
+ctf.AddRGBPoint(0, 0.95, 0.7, 0.6)
+otf = vtk.vtkPiecewiseFunction()
+otf.AddPoint(-700, 0.0)
+otf.AddPoint(-300, 0.9)
+
+
+def run(cls):
+    r = cls()
+    r.SetInputConnection(0, src.GetOutputPort(0))
+    r.SetVolumeConnection(src.GetOutputPort(1))
+    r.SetLongerSidePixels(2048)
+    if args.dvr:
+        r.SetModeToDirectVolume()
+        r.SetColorTransferFunction(ctf)
+        r.SetScalarOpacity(otf)
+    best_total, best_render = 1e300, 1e300
+    for _ in range(args.repeat):
+        r.Modified()
+        t = time.time()
+        r.Update()
+        best_total = min(best_total, time.time() - t)
+        best_render = min(best_render, r.GetLastRenderSeconds())
+    return r, best_total, best_render
+
+
+cpu, cpu_total, cpu_render = run(tubemap.vtkTubeMapMapRayCaster)
+dims = cpu.GetOutput().GetDimensions()
+print("volume 512 x 512 x 400 (float, setup %.1f s), map %d x %d pixels, %d map pixels" %
+      (setup, dims[0], dims[1], cpu.GetNumberOfMapPixels()))
+print("CPU (%s, %d threads): %.3f s in the filter, %.3f s rendering" %
+      (vtk.vtkSMPTools.GetBackend(), vtk.vtkSMPTools.GetEstimatedNumberOfThreads(), cpu_total, cpu_render))
+result = {"benchmark": "tubemap_render_benchmark", "mode": "dvr" if args.dvr else "iso",
+          "volume": [512, 512, 400], "image": [dims[0], dims[1]],
+          "map_pixels": cpu.GetNumberOfMapPixels(),
+          "cpu_threads": vtk.vtkSMPTools.GetEstimatedNumberOfThreads(),
+          "cpu_filter_s": round(cpu_total, 4), "cpu_render_s": round(cpu_render, 4)}
+if not args.no_gpu:
+    gpu, gpu_total, gpu_render = run(tubemap.vtkTubeMapGPUMapRenderer)
+    a = ns.vtk_to_numpy(cpu.GetOutput().GetPointData().GetScalars()).astype(int)
+    b = ns.vtk_to_numpy(gpu.GetOutput().GetPointData().GetScalars()).astype(int)
+    both = (a[:, 3] == 255) & (b[:, 3] == 255)
+    d = np.abs(a[both, :3] - b[both, :3])
+    print("GPU (%s): %.3f s in the filter, %.3f s rendering (volume upload %.3f s)" %
+          (gpu.GetOpenGLRenderer(), gpu_total, gpu_render, gpu.GetLastUploadSeconds()))
+    print("GPU vs CPU: mean |difference| %.5f of the range, %.4f of the pixels within 5 %%" %
+          (d.mean() / 255.0, (d.max(axis=1) <= 12.75).mean()))
+    result.update({"gpu": gpu.GetOpenGLRenderer(), "gpu_filter_s": round(gpu_total, 4),
+                   "gpu_render_s": round(gpu_render, 4), "gpu_upload_s": round(gpu.GetLastUploadSeconds(), 4),
+                   "gpu_cpu_mean_abs_diff": round(float(d.mean() / 255.0), 6)})
+print(json.dumps(result))
