@@ -15,7 +15,7 @@ __version__ = "0.1.0"
 
 # The wrapped modules present in this build (Rendering is absent in builds without OpenGL).
 _modules = []
-for _name in ("tubemapFilters", "tubemapIO", "tubemapRendering"):
+for _name in ("tubemapFilters", "tubemapIO", "tubemapImaging", "tubemapRendering"):
     if _importlib_util.find_spec("." + _name, __name__) is None:
         continue  # not built in this configuration
     _mod = _importlib.import_module("." + _name, __name__)
