@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <new>
+#include <string>
 
 namespace tubemap
 {
@@ -127,7 +129,16 @@ std::vector<float> ColonPhantom::SampleVolume(
   const VolumeGrid& grid, double noiseSigma, const ProgressCallback& progress) const
 {
   grid.Validate();
-  std::vector<float> hu(static_cast<std::size_t>(grid.VoxelCount()));
+  std::vector<float> hu;
+  try
+  {
+    hu.resize(static_cast<std::size_t>(grid.VoxelCount()));
+  }
+  catch (const std::bad_alloc&)
+  {
+    throw Error("phantom volume: a grid of " + std::to_string(grid.VoxelCount()) +
+      " voxels does not fit in memory");
+  }
   this->Impl->Sampler.Sample(grid, hu.data(), noiseSigma, progress);
   return hu;
 }

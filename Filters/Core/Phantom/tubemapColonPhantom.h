@@ -78,7 +78,9 @@ public:
     const ProgressCallback& progress = {}) const;
 
   // --- Volume -----------------------------------------------------------------------------------
-  // Samples the phantom into hu[grid.VoxelCount()] (i fastest), see PhantomVolumeSampler.
+  // Samples the phantom into hu[grid.VoxelCount()] (i fastest), see PhantomVolumeSampler for the
+  // HU model and the errors (invalid grid, null buffer, negative noise; Aborted from the
+  // callback). The vector version allocates the buffer (tubemap::Error if it does not fit).
   void SampleVolume(const VolumeGrid& grid, float* hu, double noiseSigma = 0.0,
     const ProgressCallback& progress = {}) const;
   void SampleVolume(const VolumeGrid& grid, std::int16_t* hu, double noiseSigma = 0.0,

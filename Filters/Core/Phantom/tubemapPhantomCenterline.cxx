@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <unordered_map>
 
@@ -403,9 +404,11 @@ bool PhantomCenterline::Build(const Polyline3& rawControls, const std::vector<do
     const long long ix = static_cast<long long>(std::floor((p.x() - lo.x()) / cell)) + dx;
     const long long iy = static_cast<long long>(std::floor((p.y() - lo.y()) / cell)) + dy;
     const long long iz = static_cast<long long>(std::floor((p.z() - lo.z()) / cell)) + dz;
-    return (ix * 1315423911LL + iy) * 2654435761LL + iz;
+    // Unsigned arithmetic: wrapping is intended (a hash of the cell coordinates).
+    return (static_cast<std::uint64_t>(ix) * 1315423911ULL + static_cast<std::uint64_t>(iy)) *
+      2654435761ULL + static_cast<std::uint64_t>(iz);
   };
-  std::unordered_map<long long, std::vector<int>> grid;
+  std::unordered_map<std::uint64_t, std::vector<int>> grid;
   for (int i = 0; i < static_cast<int>(probes.size()); ++i)
   {
     grid[key(probes[i].P, 0, 0, 0)].push_back(i);

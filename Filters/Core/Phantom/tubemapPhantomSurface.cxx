@@ -55,6 +55,13 @@ PhantomSurface BuildPhantomSurface(const PhantomCenterline& centerline, const Ph
     throw Error("phantom surface: ring spacing " + std::to_string(ringSpacing) +
       " mm gives more than 200000 rings");
   }
+  if (2 * intervals * static_cast<Index>(verticesPerRing) > 100000000)
+  {
+    std::ostringstream msg;
+    msg << "phantom surface: ring spacing " << ringSpacing << " mm and " << verticesPerRing
+        << " vertices per ring give more than 100 million triangles";
+    throw Error(msg.str());
+  }
   const Index rings = intervals + 1;
   const Index V = verticesPerRing;
   const double ds = length / static_cast<double>(intervals);

@@ -50,8 +50,9 @@ struct PhantomSurface
   Index BodyVertexCount = 0; // RingCount * VerticesPerRing
 };
 
-// Builds the surface. ringSpacing in mm (> 0), verticesPerRing >= 8 (PhantomParameters'
-// ranges); throws tubemap::Error otherwise, and tubemap::Aborted when the callback asks to stop.
+// Builds the surface. ringSpacing in mm (> 0), verticesPerRing in [8, 4096]; throws
+// tubemap::Error otherwise or when the mesh would have more than 200000 rings or 100 million
+// triangles, and tubemap::Aborted when the callback asks to stop.
 PhantomSurface BuildPhantomSurface(const PhantomCenterline& centerline, const PhantomWall& wall,
   double ringSpacing, int verticesPerRing, const ProgressCallback& progress = {});
 }

@@ -56,7 +56,8 @@ TEST(PhantomParameters, ResolutionErrors)
   EXPECT_THROW(ph.SurfaceWithAttributes(kNaN, 48), Error);
   EXPECT_THROW(ph.SurfaceWithAttributes(2.0, 0), Error);
   EXPECT_THROW(ph.SurfaceWithAttributes(2.0, 7), Error);
-  EXPECT_THROW(ph.SurfaceWithAttributes(1e-5, 48), Error); // too many rings
+  EXPECT_THROW(ph.SurfaceWithAttributes(1e-5, 48), Error);   // too many rings
+  EXPECT_THROW(ph.SurfaceWithAttributes(0.1, 4096), Error);   // too many triangles
 }
 
 TEST(PhantomParameters, PolypErrors)
