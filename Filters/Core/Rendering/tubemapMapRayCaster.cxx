@@ -203,6 +203,10 @@ MapRayCaster::MapRayCaster(
   }
   this->Raster = MapRasterizer(this->MapMesh, g);
   this->PrepareMesh();
+  if (volumeMode)
+  {
+    this->PrepareBlocks();
+  }
 }
 
 void MapRayCaster::PrepareMesh()
@@ -234,6 +238,141 @@ void MapRayCaster::PrepareMesh()
   }
 }
 
+namespace
+{
+constexpr int BlockCells = 8;
+
+// Per block of BlockCells^3 cells: min and max over its voxels, far faces included (a sample in
+// cell i interpolates voxels i and i+1). NaN voxels make the block unskippable (max = +inf).
+template <class T>
+void BlockRanges(const T* data, const std::array<int, 3>& dims, const std::array<int, 3>& nb,
+  std::vector<float>& lo, std::vector<float>& hi)
+{
+  const std::size_t total = static_cast<std::size_t>(nb[0]) * nb[1] * nb[2];
+  lo.assign(total, std::numeric_limits<float>::infinity());
+  hi.assign(total, -std::numeric_limits<float>::infinity());
+  const std::size_t sy = static_cast<std::size_t>(dims[0]);
+  const std::size_t sz = sy * static_cast<std::size_t>(dims[1]);
+  auto work = [&](int bz0, int bz1) {
+    std::vector<float> rowLo(static_cast<std::size_t>(nb[0])), rowHi(rowLo.size());
+    for (int bz = bz0; bz < bz1; ++bz)
+    {
+      const int z0 = bz * BlockCells, z1 = std::min(dims[2] - 1, z0 + BlockCells);
+      for (int by = 0; by < nb[1]; ++by)
+      {
+        const int y0 = by * BlockCells, y1 = std::min(dims[1] - 1, y0 + BlockCells);
+        std::fill(rowLo.begin(), rowLo.end(), std::numeric_limits<float>::infinity());
+        std::fill(rowHi.begin(), rowHi.end(), -std::numeric_limits<float>::infinity());
+        for (int z = z0; z <= z1; ++z)
+        {
+          for (int y = y0; y <= y1; ++y)
+          {
+            const T* row = data + static_cast<std::size_t>(z) * sz + static_cast<std::size_t>(y) * sy;
+            for (int bx = 0; bx < nb[0]; ++bx)
+            {
+              const int x0 = bx * BlockCells, x1 = std::min(dims[0] - 1, x0 + BlockCells);
+              float l = rowLo[static_cast<std::size_t>(bx)], h = rowHi[static_cast<std::size_t>(bx)];
+              for (int x = x0; x <= x1; ++x)
+              {
+                const float v = static_cast<float>(row[x]);
+                if (v == v)
+                {
+                  l = v < l ? v : l;
+                  h = v > h ? v : h;
+                }
+                else
+                {
+                  h = std::numeric_limits<float>::infinity();
+                }
+              }
+              rowLo[static_cast<std::size_t>(bx)] = l;
+              rowHi[static_cast<std::size_t>(bx)] = h;
+            }
+          }
+        }
+        const std::size_t base = (static_cast<std::size_t>(bz) * nb[1] + by) * nb[0];
+        std::copy(rowLo.begin(), rowLo.end(), lo.begin() + static_cast<std::ptrdiff_t>(base));
+        std::copy(rowHi.begin(), rowHi.end(), hi.begin() + static_cast<std::ptrdiff_t>(base));
+      }
+    }
+  };
+  const int threads =
+    static_cast<int>(std::max(1u, std::min(8u, std::thread::hardware_concurrency())));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t)
+  {
+    pool.emplace_back(work, nb[2] * t / threads, nb[2] * (t + 1) / threads);
+  }
+  work(0, nb[2] / threads);
+  for (std::thread& t : pool)
+  {
+    t.join();
+  }
+}
+}
+
+void MapRayCaster::PrepareBlocks()
+{
+  const std::array<int, 3>& dims = this->Vol->Dimensions();
+  for (int a = 0; a < 3; ++a)
+  {
+    this->Blocks[a] = (dims[a] - 1 + BlockCells - 1) / BlockCells; // cells, not voxels
+  }
+  std::vector<float> lo, hi;
+  switch (this->Vol->Type())
+  {
+    case MapVoxelType::Int16:
+      BlockRanges(static_cast<const std::int16_t*>(this->Vol->Data()), dims, this->Blocks, lo, hi);
+      break;
+    case MapVoxelType::UInt16:
+      BlockRanges(static_cast<const std::uint16_t*>(this->Vol->Data()), dims, this->Blocks, lo, hi);
+      break;
+    case MapVoxelType::Float32:
+    default:
+      BlockRanges(static_cast<const float*>(this->Vol->Data()), dims, this->Blocks, lo, hi);
+      break;
+  }
+  this->Skip.assign(lo.size(), 0);
+  if (!this->Opts.EmptySpaceSkipping)
+  {
+    return;
+  }
+  if (this->Opts.Mode == MapRenderMode::Isosurface)
+  {
+    for (std::size_t b = 0; b < lo.size(); ++b)
+    {
+      this->Skip[b] = hi[b] < this->Opts.WallValue;
+    }
+    return;
+  }
+  // DirectVolume: transparent when every table entry the block's values interpolate is zero.
+  const rendering::TransferTable& t = this->OpacityLUT;
+  std::vector<int> zeroUpTo(static_cast<std::size_t>(t.Size), 0); // prefix count of non-zero
+  int count = 0;
+  for (int i = 0; i < t.Size; ++i)
+  {
+    count += t.RGBA[static_cast<std::size_t>(i) * 4 + 3] > 0.0f;
+    zeroUpTo[static_cast<std::size_t>(i)] = count;
+  }
+  auto entry = [&](double x) {
+    double u = t.Max > t.Min ? (x - t.Min) / (t.Max - t.Min) : 0.0;
+    u = u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
+    return static_cast<int>(u * (t.Size - 1));
+  };
+  for (std::size_t b = 0; b < lo.size(); ++b)
+  {
+    if (!(hi[b] < std::numeric_limits<float>::infinity()) || !(lo[b] <= hi[b]))
+    {
+      continue;
+    }
+    const int i0 = std::max(0, entry(lo[b]) - 1);
+    const int i1 = std::min(t.Size - 1, entry(hi[b]) + 1);
+    const int nonZero = zeroUpTo[static_cast<std::size_t>(i1)] -
+      (i0 > 0 ? zeroUpTo[static_cast<std::size_t>(i0 - 1)] : 0);
+    this->Skip[b] = nonZero == 0;
+  }
+}
+
 template <class T>
 void MapRayCaster::CastRow(int row, const std::vector<MapPixelSample>& pixels, const T* voxels,
   std::uint8_t* rgba, float* hit, MapRenderStats& stats) const
@@ -249,6 +388,41 @@ void MapRayCaster::CastRow(int row, const std::vector<MapPixelSample>& pixels, c
   const double h = this->StepMm;
   const double wall = o.WallValue;
   const bool dvr = o.Mode == MapRenderMode::DirectVolume;
+  const std::uint8_t* skip = this->Skip.data();
+  const int nbx = this->Blocks[0], nby = this->Blocks[1];
+  const double maxIdx[3] = { dims[0] - 1.0, dims[1] - 1.0, dims[2] - 1.0 };
+  // If sample k (index-space position q) lies in a skippable block, returns the next sample
+  // that may not (> k); otherwise k. The block of a sample is that of its interpolation cell.
+  auto skipFrom = [&](long k, const Vec3& q0, const Vec3& dq) -> long {
+    const double q[3] = { q0[0] + k * dq[0], q0[1] + k * dq[1], q0[2] + k * dq[2] };
+    int cell[3], b[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const double c = q[a] < 0.0 ? 0.0 : (q[a] > maxIdx[a] ? maxIdx[a] : q[a]);
+      cell[a] = std::min(static_cast<int>(c), dims[a] - 2);
+      b[a] = cell[a] / BlockCells;
+    }
+    if (!skip[(static_cast<std::size_t>(b[2]) * nby + b[1]) * nbx + b[0]])
+    {
+      return k;
+    }
+    // Leave the block's box [lo, hi) of cells (the last block ends at n - 1 inclusive).
+    double tExit = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a)
+    {
+      if (dq[a] > 0.0)
+      {
+        tExit = std::min(tExit, (double((b[a] + 1) * BlockCells) - q0[a]) / dq[a]);
+      }
+      else if (dq[a] < 0.0)
+      {
+        tExit = std::min(tExit, (double(b[a] * BlockCells) - q0[a]) / dq[a]);
+      }
+    }
+    // The sample just before the exit is rechecked (rounding), so nothing is skipped wrongly.
+    const double next = std::ceil(tExit) - 1.0;
+    return next > static_cast<double>(k) + 1.0 && next < 9e18 ? static_cast<long>(next) : k + 1;
+  };
 
   for (const MapPixelSample& px : pixels)
   {
@@ -307,10 +481,24 @@ void MapRayCaster::CastRow(int row, const std::vector<MapPixelSample>& pixels, c
       {
         const long k0 = static_cast<long>(kLo), k1 = static_cast<long>(kHi);
         double fprev = std::numeric_limits<double>::quiet_NaN();
+        bool prevSkipped = false; // sample k-1 was skipped: below the wall, value not computed
         for (long k = k0; k <= k1; ++k)
         {
+          const long next = skipFrom(k, q0, dq);
+          if (next != k)
+          {
+            k = next - 1; // the loop's ++k lands on next
+            prevSkipped = true;
+            continue;
+          }
           const double kk = static_cast<double>(k);
           const double f = S(q0[0] + kk * dq[0], q0[1] + kk * dq[1], q0[2] + kk * dq[2]);
+          if (f >= wall && prevSkipped && k > k0)
+          {
+            const double km = kk - 1.0;
+            fprev = S(q0[0] + km * dq[0], q0[1] + km * dq[1], q0[2] + km * dq[2]);
+          }
+          prevSkipped = false;
           if (f >= wall && fprev < wall)
           {
             // Bracket [t_{k-1}, t_k]: linear interpolation, then regula falsi.
@@ -395,6 +583,12 @@ void MapRayCaster::CastRow(int row, const std::vector<MapPixelSample>& pixels, c
       const long k0 = static_cast<long>(kLo), k1 = static_cast<long>(kHi);
       for (long k = k0; k <= k1; ++k)
       {
+        const long next = skipFrom(k, q0, dq);
+        if (next != k)
+        {
+          k = next - 1;
+          continue;
+        }
         const double kk = static_cast<double>(k);
         const double qx = q0[0] + kk * dq[0], qy = q0[1] + kk * dq[1], qz = q0[2] + kk * dq[2];
         const double f = S(qx, qy, qz);

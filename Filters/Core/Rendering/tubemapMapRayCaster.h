@@ -56,6 +56,13 @@
 // Threads: RenderRows is const and thread-safe for disjoint row ranges; Render() splits the rows
 // over std::threads.
 //
+// Speed: empty-space skipping over blocks of 8^3 voxels (built on construction, about 0.1 s for
+// 10^8 voxels): a ray jumps over blocks where no sample can cross the wall (Isosurface: all of
+// the block's voxels, including its far faces, are below WallValue) or can be visible
+// (DirectVolume: the opacity table is zero over the block's value range). Only samples whose
+// value is certainly irrelevant are skipped, so the image is the same as without skipping (the
+// sample before a crossing is re-evaluated when it was skipped).
+//
 // Failure modes (tubemap::Error): an empty map, array sizes that differ from the number of map
 // points, non-finite coordinates in points referenced by triangles, a missing volume for the
 // volume modes, more than MaxOutsideFraction (default 1 %) of the Position3D points outside the
@@ -72,6 +79,7 @@
 #include "tubemapMapVolume.h"
 #include "tubemapTypes.h"
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -119,6 +127,8 @@ struct MapRenderOptions
   double CurvatureRange = 0.0; // MeshCurvature colour range (1/mm); 0 = automatic
 
   double MaxOutsideFraction = 0.01; // of Position3D points outside the volume before refusing
+
+  bool EmptySpaceSkipping = true; // same image either way; off only to measure or to test it
 };
 
 struct MapRenderInput
@@ -185,6 +195,7 @@ private:
     std::uint8_t* rgba, float* hit, MapRenderStats& stats) const;
   void MeshRow(const std::vector<MapPixelSample>& pixels, std::uint8_t* rgba, float* hit) const;
   void PrepareMesh();
+  void PrepareBlocks();
 
   MapRenderOptions Opts;
   const MapVolume* Vol = nullptr;
@@ -195,6 +206,11 @@ private:
   rendering::TransferTable ColorLUT, OpacityLUT;
   Polyline3 VertexNormals;          // MeshShading
   std::vector<double> VertexValues; // MeshCurvature: signed mean curvature, 1/mm
+  // Empty-space skipping: blocks of 8^3 cells; Skip[b] = 1 when no sample in the block can
+  // matter (Isosurface: every voxel of the block is below WallValue; DirectVolume: the opacity
+  // table is zero over the block's value range).
+  std::vector<std::uint8_t> Skip;
+  std::array<int, 3> Blocks{ { 0, 0, 0 } };
   double CurvatureScale = 1.0;
   Index Outside = 0;
 };

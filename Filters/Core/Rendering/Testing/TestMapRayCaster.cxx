@@ -343,6 +343,36 @@ TEST(MapRayCaster, ThreadsAndRowRangesGiveTheSameImage)
   EXPECT_EQ(one, three);
 }
 
+TEST(MapRayCaster, EmptySpaceSkippingChangesNothing)
+{
+  MapTestSceneOptions o;
+  o.Length = 60.0;
+  o.BendRadius = 50.0;
+  o.NoiseAmplitude = 30.0;
+  o.Spacing = Vec3(0.6, 0.9, 0.7);
+  o.Direction = (Eigen::AngleAxisd(0.7, Vec3(1, 2, 0).normalized())).toRotationMatrix();
+  o.Polyps = { { 30.0, 2.0, 8.0 } };
+  const MapTestScene scene = MakeMapTestScene(o);
+  const MapVolume volume = scene.Volume();
+  for (MapRenderMode mode : { MapRenderMode::Isosurface, MapRenderMode::DirectVolume })
+  {
+    MapRenderOptions on = Small(300);
+    on.Mode = mode;
+    on.OpacityFunction = MapTransferFunction::Opacity({ { -700.0, 0.0 }, { -300.0, 0.9 } });
+    on.ColorFunction = MapTransferFunction::Color({ { -1000.0, 0.2, 0.2, 0.2 }, { 0.0, 0.9, 0.7, 0.6 } });
+    MapRenderOptions off = on;
+    off.EmptySpaceSkipping = false;
+    const MapImage a = RenderMap(scene.Map, &volume, on), b = RenderMap(scene.Map, &volume, off);
+    EXPECT_EQ(a.RGBA, b.RGBA);
+    ASSERT_EQ(a.HitPoints.size(), b.HitPoints.size());
+    Index differ = 0;
+    for (std::size_t i = 0; i < a.HitPoints.size(); ++i)
+      differ += !(a.HitPoints[i] == b.HitPoints[i] || (std::isnan(a.HitPoints[i]) && std::isnan(b.HitPoints[i])));
+    EXPECT_EQ(differ, 0) << "hit point coordinates differ";
+    EXPECT_EQ(a.Stats.FallbackPixels, b.Stats.FallbackPixels);
+  }
+}
+
 TEST(MapRayCaster, Int16VolumeMatchesFloat)
 {
   MapTestSceneOptions o;

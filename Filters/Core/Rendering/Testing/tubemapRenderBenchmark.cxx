@@ -3,7 +3,8 @@
 // tube of radius 20 mm, 0.7 x 0.7 x 1.0 mm voxels) and a map whose longer side is 2048 pixels.
 // Prints a human-readable summary and one JSON line.
 //
-//   tubemapRenderBenchmark [--threads N] [--repeat N] [--mode iso|dvr] [--int16]
+//   tubemapRenderBenchmark [--threads N] [--repeat N] [--mode iso|dvr] [--int16] [--no-skip]
+// (--no-skip turns empty-space skipping off, to measure what it saves; the image is the same.)
 #include "tubemapMapRayCaster.h"
 #include "tubemapMapTestScene.h"
 
@@ -18,7 +19,7 @@ using namespace tubemap;
 int main(int argc, char** argv)
 {
   int threads = 2, repeat = 3;
-  bool dvr = false, int16 = false;
+  bool dvr = false, int16 = false, noSkip = false;
   for (int i = 1; i < argc; ++i)
   {
     if (!std::strcmp(argv[i], "--threads") && i + 1 < argc)
@@ -29,9 +30,11 @@ int main(int argc, char** argv)
       dvr = std::string(argv[++i]) == "dvr";
     else if (!std::strcmp(argv[i], "--int16"))
       int16 = true;
+    else if (!std::strcmp(argv[i], "--no-skip"))
+      noSkip = true;
     else
     {
-      std::fprintf(stderr, "usage: %s [--threads N] [--repeat N] [--mode iso|dvr] [--int16]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--threads N] [--repeat N] [--mode iso|dvr] [--int16] [--no-skip]\n", argv[0]);
       return 2;
     }
   }
@@ -63,6 +66,7 @@ int main(int argc, char** argv)
 
     MapRenderOptions opt;
     opt.LongerSidePixels = 2048;
+    opt.EmptySpaceSkipping = !noSkip;
     if (dvr)
     {
       opt.Mode = MapRenderMode::DirectVolume;
@@ -91,10 +95,10 @@ int main(int argc, char** argv)
                 "%.2f Mpixel/s\n",
       setup, prepare, best, threads, repeat, stats.MapPixels / best * 1e-6);
     std::printf("{\"benchmark\": \"tubemapRenderBenchmark\", \"renderer\": \"cpu\", \"mode\": \"%s\", "
-                "\"voxel\": \"%s\", \"volume\": [512, 512, 400], \"image\": [%d, %d], "
+                "\"voxel\": \"%s\", \"skipping\": %s, \"volume\": [512, 512, 400], \"image\": [%d, %d], "
                 "\"map_pixels\": %lld, \"threads\": %d, \"prepare_s\": %.4f, \"render_s\": %.4f, "
                 "\"total_s\": %.4f}\n",
-      dvr ? "dvr" : "iso", int16 ? "int16" : "float", g.Width, g.Height,
+      dvr ? "dvr" : "iso", int16 ? "int16" : "float", noSkip ? "false" : "true", g.Width, g.Height,
       (long long)stats.MapPixels, threads, prepare, best, prepare + best);
   }
   catch (const std::exception& e)
