@@ -25,7 +25,8 @@
 //      genus = (2 C - chi - B) / 2 (C components, B boundary loops), defined only for an
 //      edge- and vertex-manifold orientable mesh.
 // When nothing needs cleaning the returned mesh is identical to the input (same order, same
-// bits) and PointMap is the identity. Runs in O(n log n); about 30 ms for 100k triangles.
+// bits) and PointMap is the identity. Runs in O(n log n); 0.02 s for the 20k-triangle and
+// 0.08-0.10 s for the 100k-triangle real colon (shared 2-core machine, Release).
 #ifndef tubemapMeshValidation_h
 #define tubemapMeshValidation_h
 

@@ -39,7 +39,8 @@
 // centerline with fewer than 2 points or non-finite points, a centerline point farther from the
 // surface than MaxCenterlineDistance x the mesh's bounding-box diagonal ("is it in the mesh's
 // frame?"), both ends on the same vertex, a path of fewer than 3 vertices, no valid hole face.
-// Cost: O(n log n), about 15 ms for 100k triangles.
+// Cost: O(n log n); 0.09-0.13 s for the 100k-triangle real colon (most of it building and
+// checking the connectivity of the closed mesh and of the disk).
 #ifndef tubemapSurfaceSlicing_h
 #define tubemapSurfaceSlicing_h
 

@@ -34,8 +34,9 @@
 // faces kept in order with rim corners renumbered, cap faces appended) and a report per handle.
 // Failure modes (tubemap::Error): the input checks above, more than MaxHandles handles, or a
 // cut that does not lower the genus (an edge graph too coarse to hold a simple short cycle).
-// Cost: O(n log n) per root Dijkstra, bounded to the ball of half the best cycle length; about
-// 0.1 s for the 100k-triangle real colon on one core.
+// Cost: O(n log n) per root Dijkstra, bounded to the ball of half the best cycle length. The
+// real colon (genus 1): 0.03 s at 20k triangles (124 roots), 0.18-0.26 s at 100k (259 roots),
+// one core of the shared 2-core machine, Release.
 #ifndef tubemapTopologyRepair_h
 #define tubemapTopologyRepair_h
 

@@ -125,6 +125,26 @@ TEST(SurfaceRepair, HandlePlatesOfGenusTwoAndThree)
   }
 }
 
+TEST(SurfaceRepair, MetresGiveTheSameRepairUpToScale)
+{
+  const TriMesh torus = MakeTorus(30.0, 10.0, 48, 24);
+  const TopologyRepair mm = RepairTopology(torus);
+  const TopologyRepair m = RepairTopology(Scaled(torus, 1.0 / 1024.0));
+  ASSERT_EQ(mm.Handles.size(), 1u);
+  ASSERT_EQ(m.Handles.size(), 1u);
+  EXPECT_EQ(mm.Handles[0].Loop, m.Handles[0].Loop);
+  EXPECT_NEAR(m.Handles[0].LoopLength * 1024.0, mm.Handles[0].LoopLength, 1e-9);
+  EXPECT_NEAR(m.Handles[0].AreaAffected * 1024.0 * 1024.0, mm.Handles[0].AreaAffected, 1e-6);
+  ASSERT_EQ(m.Mesh.Points.size(), mm.Mesh.Points.size());
+  for (std::size_t v = 0; v < m.Mesh.Points.size(); ++v)
+  {
+    ASSERT_LT((m.Mesh.Points[v] * 1024.0 - mm.Mesh.Points[v]).norm(), 1e-9);
+  }
+  EXPECT_EQ(m.Mesh.Triangles, mm.Mesh.Triangles);
+  const TopologyRepair metres = RepairTopology(Scaled(torus, 1e-3));
+  EXPECT_NEAR(metres.Handles[0].LoopLength * 1e3, mm.Handles[0].LoopLength, 1e-9);
+}
+
 TEST(SurfaceRepair, RefusesBadInput)
 {
   TriMesh open = MakeTorus(3.0, 1.0, 20, 10);
