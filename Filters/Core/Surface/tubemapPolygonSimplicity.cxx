@@ -259,13 +259,16 @@ SelfIntersections FindPolygonSelfIntersections(
   if (start.empty())
   {
     // Could not bin (absurd extents): fall back to all pairs.
-    start = { 0, ns };
-    cells.resize(static_cast<std::size_t>(ns));
+    cells.clear();
     for (Index s = 0; s < ns; ++s)
     {
-      cells[s] = s;
-      range[s] = { 0, 0, 0, 0 };
+      if (usable[s])
+      {
+        cells.push_back(s);
+        range[s] = { 0, 0, 0, 0 };
+      }
     }
+    start = { 0, static_cast<long long>(cells.size()) };
     nx = ny = 1;
   }
   for (long long c = 0; c + 1 < static_cast<long long>(start.size()); ++c)
