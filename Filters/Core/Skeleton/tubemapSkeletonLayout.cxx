@@ -20,6 +20,15 @@ ProgressCallback Stage(const ProgressCallback& progress, double lo, double hi)
   }
   return [progress, lo, hi](double f) { return progress(lo + (hi - lo) * f); };
 }
+
+// Seconds since t, and resets t to now.
+double Lap(std::chrono::steady_clock::time_point& t)
+{
+  const auto now = std::chrono::steady_clock::now();
+  const double s = std::chrono::duration<double>(now - t).count();
+  t = now;
+  return s;
+}
 }
 
 SkeletonLayoutResult ComputeSkeletonLayout(const Polyline3& centerline,
@@ -33,8 +42,10 @@ SkeletonLayoutResult ComputeSkeletonLayout(const Polyline3& centerline,
   ReportProgress(progress, 0.0);
 
   // Resample.
+  auto lap = t0;
   Skeleton3 resampled = Resample(input, options.ResampleSpacing);
   r.Length3D = resampled.ArcLength.back();
+  r.SecondsResample = Lap(lap);
 
   // Project.
   switch (options.View)
@@ -61,11 +72,13 @@ SkeletonLayoutResult ComputeSkeletonLayout(const Polyline3& centerline,
   Skeleton2 projected = Project(resampled, r.Plane);
   r.LengthProjected = projected.ArcLength.back();
   r.IntersectionsProjected = CountSelfIntersections(projected.Points);
+  r.SecondsProject = Lap(lap);
   ReportProgress(progress, 0.3);
 
   // Lengthen.
   Skeleton2 lengthened = Lengthen(resampled, projected, &r.Lengthening);
   r.LengthLengthened = lengthened.ArcLength.back();
+  r.SecondsLengthen = Lap(lap);
 
   // Untangle and smooth.
   Skeleton2 untangled =
@@ -73,8 +86,10 @@ SkeletonLayoutResult ComputeSkeletonLayout(const Polyline3& centerline,
   r.IntersectionsBefore = r.Untangling.InitialIntersections;
   r.Iterations = r.Untangling.Iterations;
   r.Fallbacks = r.Untangling.FallbackCorrections + (r.Untangling.UnbendFactor < 1.0 ? 1 : 0);
+  r.SecondsUntangle = Lap(lap);
   Skeleton2 smoothed = Smooth(untangled, options.SmoothAfterUntangling,
     &r.SmoothingAfterUntangling, Stage(progress, 0.6, 0.65));
+  r.SecondsSmooth = Lap(lap);
 
   // Space and smooth.
   const bool hasRadius = !resampled.Radius.empty() || options.Spacing.DefaultRadius > 0.0;
@@ -88,8 +103,10 @@ SkeletonLayoutResult ComputeSkeletonLayout(const Polyline3& centerline,
   {
     spaced = smoothed;
   }
+  r.SecondsSpace = Lap(lap);
   Skeleton2 last = Smooth(spaced, options.SmoothAfterSpacing, &r.SmoothingAfterSpacing,
     Stage(progress, 0.9, 0.98));
+  r.SecondsSmooth += Lap(lap);
 
   // Restore the length (similarity transform about the first point).
   r.LengthBeforeRestore = PolylineLength(last.Points);

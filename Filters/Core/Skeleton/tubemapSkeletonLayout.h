@@ -86,6 +86,10 @@ struct SkeletonLayoutResult
   SpacingReport Spacing;
   SmoothReport SmoothingAfterSpacing;
   double Seconds = 0.0; // wall time of the whole chain
+  // Wall time per step: resample, project (with the automatic view search), lengthen,
+  // untangle, the two smoothings together, spacing.
+  double SecondsResample = 0.0, SecondsProject = 0.0, SecondsLengthen = 0.0,
+         SecondsUntangle = 0.0, SecondsSmooth = 0.0, SecondsSpace = 0.0;
 };
 
 // Runs the chain. Throws tubemap::Error for invalid input (see ValidateCenterline: fewer than

@@ -23,6 +23,30 @@ const char* TangleTypeName(TangleType type)
   return "unknown";
 }
 
+std::vector<Index> TangleEvent::Region() const
+{
+  std::vector<Index> out;
+  out.reserve(static_cast<std::size_t>(this->RegionSize()));
+  for (const auto& r : this->Runs)
+  {
+    for (Index i = r[0]; i <= r[1]; ++i)
+    {
+      out.push_back(i);
+    }
+  }
+  return out;
+}
+
+Index TangleEvent::RegionSize() const
+{
+  Index n = 0;
+  for (const auto& r : this->Runs)
+  {
+    n += r[1] - r[0] + 1;
+  }
+  return n;
+}
+
 std::vector<Encounter> BuildEncounterList(const std::vector<SelfIntersection>& intersections)
 {
   std::vector<Encounter> list;
@@ -64,12 +88,28 @@ bool Before(Index s1, double t1, Index s2, double t2)
   return s1 != s2 ? s1 < s2 : t1 < t2;
 }
 
-void AppendRange(std::vector<Index>& region, Index from, Index to)
+// Merges [from, to] (ignored when empty) into sorted, separated runs.
+void AddRun(std::vector<std::array<Index, 2>>& runs, Index from, Index to)
 {
-  for (Index i = from; i <= to; ++i)
+  if (from > to)
   {
-    region.push_back(i);
+    return;
   }
+  runs.push_back({ from, to });
+  std::sort(runs.begin(), runs.end());
+  std::vector<std::array<Index, 2>> merged;
+  for (const auto& r : runs)
+  {
+    if (!merged.empty() && r[0] <= merged.back()[1] + 1)
+    {
+      merged.back()[1] = std::max(merged.back()[1], r[1]);
+    }
+    else
+    {
+      merged.push_back(r);
+    }
+  }
+  runs.swap(merged);
 }
 
 double Extent(const Polyline2& points)
@@ -122,11 +162,11 @@ std::vector<TangleEvent> ClassifyIntersections(
     {
       ev.Type = TangleType::Loop;
       const Index a = X.SegmentA, b = X.SegmentB;
-      AppendRange(ev.Region, a + 1, b);
+      AddRun(ev.Runs, a + 1, b);
       const Index median = (a + 1 + b) / 2;
       ev.AxisFrom = X.Point;
       ev.AxisTo = points[median];
-      ev.Degenerate = (ev.AxisTo - ev.AxisFrom).norm() <= tiny || ev.Region.empty();
+      ev.Degenerate = (ev.AxisTo - ev.AxisFrom).norm() <= tiny || ev.Runs.empty();
       events.push_back(std::move(ev));
       continue;
     }
@@ -155,25 +195,21 @@ std::vector<TangleEvent> ClassifyIntersections(
     }
     ev.Type = TangleType::Crossing;
     // Strand 1: between e and f along the path.
-    std::vector<Index> region;
-    AppendRange(region, e.Segment + 1, f.Segment);
+    AddRun(ev.Runs, e.Segment + 1, f.Segment);
     // Strand 2: between the other entries of X and Y.
     const Index sx = e.Other, sy = f.Other;
     const double tx = ParamOn(X, sx), ty = ParamOn(Y, sy);
     if (Before(sx, tx, sy, ty))
     {
-      AppendRange(region, sx + 1, sy);
+      AddRun(ev.Runs, sx + 1, sy);
     }
     else
     {
-      AppendRange(region, sy + 1, sx);
+      AddRun(ev.Runs, sy + 1, sx);
     }
-    std::sort(region.begin(), region.end());
-    region.erase(std::unique(region.begin(), region.end()), region.end());
-    ev.Region = std::move(region);
     ev.AxisFrom = X.Point;
     ev.AxisTo = Y.Point;
-    ev.Degenerate = (ev.AxisTo - ev.AxisFrom).norm() <= tiny || ev.Region.empty();
+    ev.Degenerate = (ev.AxisTo - ev.AxisFrom).norm() <= tiny || ev.Runs.empty();
     events.push_back(std::move(ev));
   }
   return events;
@@ -275,9 +311,9 @@ std::vector<Index> ApplyCorrection(Polyline2& points, const TangleEvent& event, 
     }
     return { c };
   }
-  for (Index i : event.Region)
+  for (const auto& r : event.Runs)
   {
-    if (i < 0 || i >= n)
+    if (r[0] < 0 || r[1] >= n || r[0] > r[1])
     {
       throw Error("correction region out of range");
     }
@@ -296,15 +332,9 @@ std::vector<Index> ApplyCorrection(Polyline2& points, const TangleEvent& event, 
   std::vector<Joint> joints;
   if (repair)
   {
-    const auto& r = event.Region;
-    for (std::size_t k = 0; k < r.size();)
+    for (const auto& r : event.Runs)
     {
-      std::size_t e = k;
-      while (e + 1 < r.size() && r[e + 1] == r[e] + 1)
-      {
-        ++e;
-      }
-      const Index i0 = r[k], i1 = r[e];
+      const Index i0 = r[0], i1 = r[1];
       if (i0 >= 1 && i0 <= n - 2)
       {
         joints.push_back({ i0, segLength(i0 - 1), segLength(i0) });
@@ -313,17 +343,19 @@ std::vector<Index> ApplyCorrection(Polyline2& points, const TangleEvent& event, 
       {
         joints.push_back({ i1, segLength(i1 - 1), segLength(i1) });
       }
-      k = e + 1;
     }
   }
-  for (Index i : event.Region)
+  for (const auto& r : event.Runs)
   {
-    points[i] = ReflectThroughLine(points[i], event.AxisFrom, event.AxisTo);
+    for (Index i = r[0]; i <= r[1]; ++i)
+    {
+      points[i] = ReflectThroughLine(points[i], event.AxisFrom, event.AxisTo);
+    }
   }
   for (const Joint& j : joints)
   {
     RepairJoint(points, j.Point, j.L1, j.L2);
   }
-  return event.Region;
+  return event.Region();
 }
 }

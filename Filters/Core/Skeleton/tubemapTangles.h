@@ -45,6 +45,7 @@
 
 #include "tubemapSelfIntersections.h"
 
+#include <array>
 #include <vector>
 
 namespace tubemap
@@ -76,7 +77,11 @@ struct TangleEvent
   Index Second = -1;
   Index OffendingPoint = -1; // abutment only
   Index PokedSegment = -1;   // abutment only: the segment the point pokes through (-1: fold-back)
-  std::vector<Index> Region; // loop and crossing: the points reflected, ascending
+  // Loop and crossing: the points reflected, as inclusive index ranges [first, last],
+  // ascending and separated by at least one point. Region() lists them one by one.
+  std::vector<std::array<Index, 2>> Runs;
+  std::vector<Index> Region() const;
+  Index RegionSize() const;
   Vec2 AxisFrom = Vec2::Zero(); // loop and crossing: the reflection line
   Vec2 AxisTo = Vec2::Zero();
   bool Degenerate = false;

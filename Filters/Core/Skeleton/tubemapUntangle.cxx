@@ -69,8 +69,9 @@ public:
     }
   }
 
-  // Points `moved` have new positions in P.
-  void Moved(const std::vector<Index>& moved)
+  // Points `moved` (ascending) have new positions in P. `rigid` (ascending) lists segments
+  // that moved by one common isometry: pairs of them keep their status and are not re-tested.
+  void Moved(const std::vector<Index>& moved, const std::vector<Index>& rigid = {})
   {
     for (Index k : moved)
     {
@@ -80,39 +81,57 @@ public:
         return;
       }
     }
-    std::vector<Index> changed;
-    changed.reserve(2 * moved.size());
+    std::vector<Index>& changed = this->Changed;
+    changed.clear();
     for (Index k : moved)
     {
-      if (k - 1 >= 0)
+      for (Index s : { k - 1, k })
       {
-        changed.push_back(k - 1);
-      }
-      if (k < this->M)
-      {
-        changed.push_back(k);
+        if (s >= 0 && s < this->M && (changed.empty() || changed.back() < s))
+        {
+          changed.push_back(s);
+        }
       }
     }
-    std::sort(changed.begin(), changed.end());
-    changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
+    if (!std::is_sorted(changed.begin(), changed.end()))
+    {
+      std::sort(changed.begin(), changed.end());
+      changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
+    }
     for (Index s : changed)
     {
-      this->RemoveAll(s);
-      this->Grid.Update(s, this->P[s], this->P[s + 1]);
       this->Flag[s] = 1;
     }
-    std::vector<Index> tmp;
+    for (Index s : rigid)
+    {
+      if (s >= 0 && s < this->M && this->Flag[s])
+      {
+        this->Flag[s] = 2;
+      }
+    }
+    for (Index s : changed)
+    {
+      this->RemoveAll(s, this->Flag[s] == 2);
+      this->Grid.Update(s, this->P[s], this->P[s + 1]);
+    }
+    std::vector<Index>& tmp = this->Tmp;
     for (Index s : changed)
     {
       tmp.clear();
-      SegmentIntersections(this->P, this->Grid, s, tmp);
-      for (Index t : tmp)
-      {
-        if (!this->Flag[t] || t > s)
+      const bool sRigid = this->Flag[s] == 2;
+      const Vec2& a = this->P[s];
+      const Vec2& b = this->P[s + 1];
+      this->Grid.Visit(a.cwiseMin(b), a.cwiseMax(b), [&](Index t) {
+        if (t == s || (sRigid && this->Flag[t] == 2) || (this->Flag[t] && t < s))
+        {
+          return false;
+        }
+        if (PolylineSegmentsIntersect(this->P, s, t, false))
         {
           this->Add(std::min(s, t), std::max(s, t));
         }
-      }
+        return false;
+      });
     }
     for (Index s : changed)
     {
@@ -188,10 +207,18 @@ private:
     ++this->Pairs;
   }
 
-  void RemoveAll(Index s)
+  // Removes the pairs of segment s; with keepRigid, pairs with other rigid segments stay.
+  void RemoveAll(Index s, bool keepRigid = false)
   {
-    for (Index t : this->Hits[s])
+    auto& hs = this->Hits[s];
+    std::size_t kept = 0;
+    for (Index t : hs)
     {
+      if (keepRigid && this->Flag[t] == 2)
+      {
+        hs[kept++] = t;
+        continue;
+      }
       auto& v = this->Hits[t];
       auto it = std::find(v.begin(), v.end(), s);
       if (it != v.end())
@@ -205,8 +232,11 @@ private:
       }
       --this->Pairs;
     }
-    this->Hits[s].clear();
-    this->Active.erase(s);
+    hs.resize(kept);
+    if (hs.empty())
+    {
+      this->Active.erase(s);
+    }
   }
 
   Polyline2& P;
@@ -215,6 +245,7 @@ private:
   std::vector<std::vector<Index>> Hits;
   std::set<Index> Active;
   std::vector<char> Flag;
+  std::vector<Index> Changed, Tmp;
   Index Pairs = 0;
 };
 
@@ -291,7 +322,7 @@ public:
   {
     const TangleEvent& ev = m.Event;
     this->Touched =
-      ev.Type == TangleType::Abutment ? std::vector<Index>{ ev.OffendingPoint } : ev.Region;
+      ev.Type == TangleType::Abutment ? std::vector<Index>{ ev.OffendingPoint } : ev.Region();
     this->Saved.resize(this->Touched.size());
     for (std::size_t i = 0; i < this->Touched.size(); ++i)
     {
@@ -302,7 +333,22 @@ public:
     {
       ApplyCorrection(this->P, ev, m.LengthPreserving);
     }
-    this->T.Moved(this->Touched);
+    // Segments with both ends reflected (and neither a repaired joint) moved rigidly.
+    this->Rigid.clear();
+    if (ev.Type != TangleType::Abutment)
+    {
+      for (const auto& run : ev.Runs)
+      {
+        // Joints (the run's end points) are moved by the repair in the length-preserving form.
+        const Index first = m.LengthPreserving ? run[0] + 1 : run[0];
+        const Index last = m.LengthPreserving ? run[1] - 1 : run[1];
+        for (Index seg = first; seg < last; ++seg)
+        {
+          this->Rigid.push_back(seg);
+        }
+      }
+    }
+    this->T.Moved(this->Touched, this->Rigid);
     Effect e;
     e.Count = this->T.Count();
     e.LengthLoss = before - this->TouchedLength();
@@ -319,7 +365,7 @@ public:
     {
       this->P[this->Touched[i]] = this->Saved[i];
     }
-    this->T.Moved(this->Touched);
+    this->T.Moved(this->Touched, this->Rigid);
   }
 
 private:
@@ -346,6 +392,7 @@ private:
   Polyline2& P;
   IntersectionTracker& T;
   std::vector<Index> Touched;
+  std::vector<Index> Rigid;
   Polyline2 Saved;
 };
 
@@ -427,10 +474,7 @@ std::vector<Move> FallbackCandidates(const Polyline2& P, const std::vector<SelfI
     TangleEvent loop;
     loop.Type = TangleType::Loop;
     loop.First = loop.Second = static_cast<Index>(i);
-    for (Index k = a + 1; k <= b; ++k)
-    {
-      loop.Region.push_back(k);
-    }
+    loop.Runs.push_back({ a + 1, b });
     loop.AxisFrom = x.Point;
     // Axis 1: through the span's median point (the paper's loop axis).
     loop.AxisTo = P[(a + 1 + b) / 2];

@@ -110,8 +110,8 @@ TEST(SkeletonTangles, LoopIsClassifiedAndReflected)
   ASSERT_EQ(events.size(), 1u);
   EXPECT_EQ(events[0].Type, TangleType::Loop);
   EXPECT_EQ(events[0].First, events[0].Second);
-  EXPECT_EQ(events[0].Region.front(), xs[0].SegmentA + 1);
-  EXPECT_EQ(events[0].Region.back(), xs[0].SegmentB);
+  EXPECT_EQ(events[0].Region().front(), xs[0].SegmentA + 1);
+  EXPECT_EQ(events[0].Region().back(), xs[0].SegmentB);
   EXPECT_NEAR((events[0].AxisFrom - Vec2(3.2, 0)).norm(), 0.0, 1e-12);
   // The paper's correction (pure reflection) removes it.
   Polyline2 q = p;
@@ -159,7 +159,7 @@ TEST(SkeletonTangles, CrossingIsClassifiedAndReflected)
   Polyline2 q = p;
   ApplyCorrection(q, c, false);
   EXPECT_EQ(CountSelfIntersections(q), 0);
-  for (Index i : c.Region)
+  for (Index i : c.Region())
   {
     EXPECT_GE(q[i].y(), -1e-12);
   }

@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <string>
 
@@ -21,7 +22,10 @@ double Seconds(std::chrono::steady_clock::time_point t0)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Best of `repeats` runs.
+// Best of `repeats` runs: wall time, and the process CPU time of that run (the chain is
+// single-threaded, so CPU time is the time it would take on an idle core; wall time grows
+// when the machine is shared).
+double CpuSeconds = 0.0;
 SkeletonLayoutResult Time(const Polyline3& c, const std::vector<double>& r,
   const SkeletonLayoutOptions& o, int repeats, double& best)
 {
@@ -30,30 +34,41 @@ SkeletonLayoutResult Time(const Polyline3& c, const std::vector<double>& r,
   for (int i = 0; i < repeats; ++i)
   {
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     res = ComputeSkeletonLayout(c, r, o);
-    best = std::min(best, Seconds(t0));
+    const double s = Seconds(t0);
+    const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+    if (s < best)
+    {
+      best = s;
+      CpuSeconds = cpu;
+    }
   }
   return res;
 }
 
 void Print(const char* name, const SkeletonLayoutResult& r, double s)
 {
-  std::printf("%-28s %6zu points  %8.4f s  intersections %lld -> %lld, %lld iterations, "
-              "%lld fallbacks, length change before restore %+.3f %%, clearance %.3f\n",
-    name, r.Final.Points.size(), s, static_cast<long long>(r.IntersectionsBefore),
-    static_cast<long long>(r.IntersectionsAfter), static_cast<long long>(r.Iterations),
-    static_cast<long long>(r.Fallbacks), 100.0 * r.LengthChangeBeforeRestore, r.MinClearance);
+  std::printf("%-26s %6zu points  %7.4f s wall  %7.4f s cpu  intersections %lld (projected %lld) "
+              "-> %lld, %lld iterations, %lld fallbacks, length change before restore %+.3f %%, "
+              "clearance %.3f\n    steps (wall s): resample %.4f project %.4f lengthen %.4f "
+              "untangle %.4f smooth %.4f space %.4f\n",
+    name, r.Final.Points.size(), s, CpuSeconds, static_cast<long long>(r.IntersectionsBefore),
+    static_cast<long long>(r.IntersectionsProjected), static_cast<long long>(r.IntersectionsAfter),
+    static_cast<long long>(r.Iterations), static_cast<long long>(r.Fallbacks),
+    100.0 * r.LengthChangeBeforeRestore, r.MinClearance, r.SecondsResample, r.SecondsProject,
+    r.SecondsLengthen, r.SecondsUntangle, r.SecondsSmooth, r.SecondsSpace);
 }
 
 std::string Json(const char* name, const SkeletonLayoutResult& r, double s)
 {
   char buf[512];
   std::snprintf(buf, sizeof(buf),
-    "\"%s\": {\"points\": %zu, \"seconds\": %.5f, \"length3d\": %.4f, \"length2d\": %.4f, "
+    "\"%s\": {\"points\": %zu, \"seconds\": %.5f, \"cpu_seconds\": %.5f, \"length3d\": %.4f, \"length2d\": %.4f, "
     "\"intersections_projected\": %lld, \"intersections_before\": %lld, "
     "\"intersections_after\": %lld, \"iterations\": %lld, \"fallbacks\": %lld, "
     "\"length_change_before_restore\": %.6f, \"min_clearance\": %.4f}",
-    name, r.Final.Points.size(), s, r.Length3D, r.Length2D,
+    name, r.Final.Points.size(), s, CpuSeconds, r.Length3D, r.Length2D,
     static_cast<long long>(r.IntersectionsProjected), static_cast<long long>(r.IntersectionsBefore),
     static_cast<long long>(r.IntersectionsAfter), static_cast<long long>(r.Iterations),
     static_cast<long long>(r.Fallbacks), r.LengthChangeBeforeRestore, r.MinClearance);
@@ -97,7 +112,9 @@ int main(int argc, char** argv)
       std::printf("real midline not found (%s); skipped\n", path.c_str());
     }
     skeltest::Random rng(424242);
-    const Polyline3 big = skeltest::RandomSmoothCurve(rng, 60, 10000.0, 30000);
+    // 10 m of random smooth curve (300 Fourier modes): about 170 self-intersections in the
+    // supine projection, 266 after lengthening.
+    const Polyline3 big = skeltest::RandomSmoothCurve(rng, 300, 10000.0, 30000);
     double s = 0.0;
     const std::vector<double> radius(big.size(), 3.0);
     const auto r3 = Time(big, radius, o, 2, s);
