@@ -147,14 +147,27 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
   const double maxTurn = std::clamp(options.MaxTurningAngle, 0.1, kPi);
   for (int sweep = 0; sweep < 100 && m > 2 && maxTurn < kPi; ++sweep)
   {
-    Polyline2 trial = S;
+    // A kink and its two neighbours on each side are smoothed together, which spreads the
+    // turning instead of just shortening the kink's segments.
+    std::vector<char> mark(static_cast<std::size_t>(m), 0);
     bool any = false;
     for (Index j = 1; j + 1 < m; ++j)
     {
       if (turning(S, j) > maxTurn)
       {
-        trial[j] = 0.5 * S[j] + 0.25 * (S[j - 1] + S[j + 1]);
+        for (Index k = std::max<Index>(1, j - 2); k <= std::min<Index>(m - 2, j + 2); ++k)
+        {
+          mark[k] = 1;
+        }
         any = true;
+      }
+    }
+    Polyline2 trial = S;
+    for (Index j = 1; j + 1 < m; ++j)
+    {
+      if (mark[j])
+      {
+        trial[j] = 0.5 * S[j] + 0.25 * (S[j - 1] + S[j + 1]);
       }
     }
     if (!any || !FindPolygonSelfIntersections(trial, false, 0).Simple())

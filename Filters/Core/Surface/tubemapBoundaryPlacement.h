@@ -20,9 +20,10 @@
 //
 // Kinks. A ribbon cannot follow a skeleton that turns by nearly pi at one point (untangling
 // can leave such spikes and curls) with cut-path vertices a few skeleton points apart. First,
-// while some point turns by more than MaxTurningAngle (default pi / 3), all such points get
-// one [1/4, 1/2, 1/4] smoothing step on a copy of the skeleton (the placement skeleton), at
-// most 100 sweeps, each accepted only when that skeleton stays simple (KinkSmoothingSweeps).
+// while some point turns by more than MaxTurningAngle (default pi / 3), all such points and
+// their two neighbours on each side get one [1/4, 1/2, 1/4] smoothing step on a copy of the
+// skeleton (the placement skeleton), at most 100 sweeps, each accepted only when that skeleton
+// stays simple (KinkSmoothingSweeps).
 //
 // Simplicity. Where the ribbon of one section would overlap another, the radius is shrunk
 // locally by a factor f_j in [MinShrinkFactor, 1] per skeleton point instead of hoping that
