@@ -4,6 +4,7 @@
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkIdList.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -212,6 +213,21 @@ void AddVectorArray(vtkPointData* pd, const char* name, const Polyline3& values)
   }
   pd->RemoveArray(name);
   pd->AddArray(array);
+}
+
+void AddFigure(vtkFieldData* fd, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  fd->RemoveArray(name);
+  fd->AddArray(a);
+}
+
+double GetFigure(vtkFieldData* fd, const char* name, double fallback)
+{
+  vtkDataArray* a = fd ? fd->GetArray(name) : nullptr;
+  return a && a->GetNumberOfTuples() > 0 ? a->GetComponent(0, 0) : fallback;
 }
 
 int EnsureThreadedBackend()

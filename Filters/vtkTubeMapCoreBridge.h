@@ -17,6 +17,7 @@
 
 class vtkAlgorithm;
 class vtkDataArray;
+class vtkFieldData;
 class vtkPointData;
 class vtkPolyData;
 
@@ -43,6 +44,11 @@ std::vector<double> GetScalarArray(vtkPointData* pd, const char* name, Index exp
 // Adds (or replaces) a one- or three-component double array.
 void AddScalarArray(vtkPointData* pd, const char* name, const std::vector<double>& values);
 void AddVectorArray(vtkPointData* pd, const char* name, const Polyline3& values);
+
+// Adds or replaces a one-tuple field-data value (a figure of a step's report).
+void AddFigure(vtkFieldData* fd, const char* name, double value);
+// A figure added by AddFigure, or `fallback` when absent.
+double GetFigure(vtkFieldData* fd, const char* name, double fallback = 0.0);
 
 // ParaView's VTK defaults its SMP backend to Sequential (one thread): switch to STDThread when
 // the current backend is Sequential, unless VTK_SMP_BACKEND_IN_USE asks for it explicitly. The

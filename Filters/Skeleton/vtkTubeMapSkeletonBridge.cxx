@@ -190,13 +190,5 @@ void PassFieldData(vtkPolyData* input, vtkPolyData* output)
   }
 }
 
-void AddFigure(vtkFieldData* fd, const char* name, double value)
-{
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->InsertNextValue(value);
-  fd->RemoveArray(name);
-  fd->AddArray(a);
-}
 }
 }

@@ -37,8 +37,6 @@ void AddViewPlane(vtkFieldData* fd, const ViewPlane& plane);
 bool GetViewPlane(vtkFieldData* fd, ViewPlane& plane);
 // Copies the field data (view plane, reports of earlier steps) from input to output.
 void PassFieldData(vtkPolyData* input, vtkPolyData* output);
-// Adds or replaces a one-tuple field-data value (a figure of a step's report).
-void AddFigure(vtkFieldData* fd, const char* name, double value);
 }
 }
 

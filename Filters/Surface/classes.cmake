@@ -1,0 +1,5 @@
+set(_part_classes
+  vtkTubeMapMeshValidation
+  vtkTubeMapTopologyRepair
+  vtkTubeMapSurfaceSlicing
+  vtkTubeMapBoundaryPlacement)

@@ -1,0 +1,141 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkTubeMapBoundaryPlacement.h"
+
+#include "vtkTubeMapCoreBridge.h"
+#include "vtkTubeMapSurfaceBridge.h"
+
+#include "tubemapArrayNames.h"
+#include "tubemapBoundaryPlacement.h"
+#include "tubemapSkeletalCorrespondence.h"
+#include "tubemapSkeletonRadius.h"
+
+#include <vtkCellArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <cmath>
+
+vtkStandardNewMacro(vtkTubeMapBoundaryPlacement);
+
+vtkTubeMapBoundaryPlacement::vtkTubeMapBoundaryPlacement()
+{
+  this->SetNumberOfInputPorts(3);
+  this->SetNumberOfOutputPorts(3);
+}
+
+int vtkTubeMapBoundaryPlacement::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  using namespace tubemap;
+  using namespace tubemap::vtkbridge;
+  vtkPolyData* disk = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* centerline = vtkPolyData::GetData(inputVector[1]);
+  vtkPolyData* skeleton = vtkPolyData::GetData(inputVector[2]);
+  vtkPolyData* diskOut = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* polygonOut = vtkPolyData::GetData(outputVector, 1);
+  vtkPolyData* skeletonOut = vtkPolyData::GetData(outputVector, 2);
+  try
+  {
+    if (!centerline || !skeleton)
+    {
+      throw Error("boundary placement needs the 3D centerline (port 1) and the 2D skeleton (port 2)");
+    }
+    const SlicedSurface sliced = ToSlicedSurface(disk);
+    const Polyline3 c3 = ToPolyline3(centerline);
+    const Polyline3 s3 = ToPolyline3(skeleton);
+    if (c3.size() != s3.size())
+    {
+      throw Error("the 3D centerline has " + std::to_string(c3.size()) +
+        " points but the 2D skeleton has " + std::to_string(s3.size()) +
+        "; connect ports 1 and 0 of vtkTubeMapSkeletonLayout");
+    }
+    Polyline2 s2;
+    s2.reserve(s3.size());
+    for (const Vec3& p : s3)
+    {
+      s2.emplace_back(p.x(), p.y());
+    }
+    CorrespondenceOptions co;
+    co.SmoothingIterations = this->SmoothingIterations;
+    const SkeletalCorrespondence corr = ComputeSkeletalCorrespondence(sliced, c3, co);
+    this->UpdateProgress(0.3);
+    RadiusOptions ro;
+    ro.Method = this->RadiusMethod == 1 ? RadiusOptions::Estimator::PaperCutPath
+                                        : RadiusOptions::Estimator::SlabMedian;
+    ro.SmoothingIterations = this->SmoothingIterations;
+    const SkeletonRadius radius = ComputeSkeletonRadius(sliced, corr, c3, ro);
+    this->UpdateProgress(0.6);
+    BoundaryOptions bo;
+    bo.Clearance = this->Clearance;
+    const BoundaryPolygon b = PlaceBoundary(s2, radius.Radius, MakeBoundaryLoopInput(sliced, corr), bo);
+
+    diskOut->ShallowCopy(disk);
+    AddScalarArray(diskOut->GetPointData(), ArrayNames::SkeletonParameter, corr.VertexArcLength);
+
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    vtkNew<vtkCellArray> polys;
+    polys->InsertNextCell(static_cast<vtkIdType>(b.Points.size()));
+    vtkNew<vtkIdTypeArray> vertexId;
+    vertexId->SetName("VertexId");
+    vtkNew<vtkIntArray> side;
+    side->SetName(ArrayNames::SideLabel);
+    std::vector<double> param;
+    param.reserve(b.Points.size());
+    for (size_t i = 0; i < b.Points.size(); ++i)
+    {
+      polys->InsertCellPoint(points->InsertNextPoint(b.Points[i].x(), b.Points[i].y(), 0.0));
+      const Index v = b.VertexIds[i];
+      vertexId->InsertNextValue(static_cast<vtkIdType>(v));
+      side->InsertNextValue(sliced.SideLabel[static_cast<size_t>(v)]);
+      param.push_back(corr.VertexArcLength[static_cast<size_t>(v)]);
+    }
+    polygonOut->SetPoints(points);
+    polygonOut->SetPolys(polys);
+    polygonOut->GetPointData()->AddArray(vertexId);
+    polygonOut->GetPointData()->AddArray(side);
+    AddScalarArray(polygonOut->GetPointData(), ArrayNames::SkeletonParameter, param);
+    vtkFieldData* fd = polygonOut->GetFieldData();
+    AddFigure(fd, "Boundary.MinShrinkFactor", b.MinShrinkFactor);
+    AddFigure(fd, "Boundary.MeanShrinkFactor", b.MeanShrinkFactor);
+    AddFigure(fd, "Boundary.ShrunkPoints", static_cast<double>(b.ShrunkPoints));
+    AddFigure(fd, "Boundary.SignedArea", b.SignedArea);
+
+    skeletonOut->ShallowCopy(FromPolyline(s2));
+    AddScalarArray(skeletonOut->GetPointData(), ArrayNames::Radius, b.Radius);
+    AddScalarArray(skeletonOut->GetPointData(), "ShrinkFactor", b.ShrinkFactor);
+    AddScalarArray(skeletonOut->GetPointData(), "EstimatedRadius", radius.Radius);
+  }
+  catch (const Aborted&)
+  {
+    diskOut->Initialize();
+    polygonOut->Initialize();
+    skeletonOut->Initialize();
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    diskOut->Initialize();
+    polygonOut->Initialize();
+    skeletonOut->Initialize();
+    return 0;
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkTubeMapBoundaryPlacement::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "RadiusMethod: " << this->RadiusMethod << "\n";
+  os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
+  os << indent << "Clearance: " << this->Clearance << "\n";
+}

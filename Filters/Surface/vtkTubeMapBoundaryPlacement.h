@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkTubeMapBoundaryPlacement
+ * @brief Skeletal correspondence, radius along the skeleton and the 2D boundary of the map
+ * (paper sections 4.2-4.4).
+ *
+ * Input port 0: the sliced disk (vtkTubeMapSurfaceSlicing). Input port 1: the resampled 3D
+ * centerline; input port 2: the 2D skeleton with the same points in the same order (ports 1 and
+ * 0 of vtkTubeMapSkeletonLayout).
+ * Outputs:
+ * - port 0: the disk with point data SkeletonParameter (mm along the 3D skeleton, for every
+ *   vertex: boundary vertices by the paper's correspondence, others interpolated by the core).
+ * - port 1: the 2D boundary polygon (one closed polygon cell in z = 0), its points in the order
+ *   of the disk's BoundaryLoop, with point data VertexId (the disk vertex), SkeletonParameter and
+ *   SideLabel. It is simple (verified): where a ribbon would overlap another section the radius
+ *   is shrunk locally.
+ * - port 2: the 2D skeleton with the estimated lumen Radius (mm) and ShrinkFactor point data.
+ * Field data (port 1): Boundary.MinShrinkFactor, Boundary.MeanShrinkFactor, Boundary.ShrunkPoints,
+ * Boundary.SignedArea (mm^2).
+ * Parameters: RadiusMethod (0 = slab median, default; 1 = the paper's cut-path estimator),
+ * SmoothingIterations (10) of the correspondence and the radius, Clearance (0.9).
+ */
+#ifndef vtkTubeMapBoundaryPlacement_h
+#define vtkTubeMapBoundaryPlacement_h
+
+#include "tubemapFiltersModule.h"
+
+#include <vtkPolyDataAlgorithm.h>
+
+class TUBEMAPFILTERS_EXPORT vtkTubeMapBoundaryPlacement : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkTubeMapBoundaryPlacement* New();
+  vtkTypeMacro(vtkTubeMapBoundaryPlacement, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  vtkSetClampMacro(RadiusMethod, int, 0, 1);
+  vtkGetMacro(RadiusMethod, int);
+  vtkSetClampMacro(SmoothingIterations, int, 0, 10000);
+  vtkGetMacro(SmoothingIterations, int);
+  vtkSetClampMacro(Clearance, double, 0.01, 1.0);
+  vtkGetMacro(Clearance, double);
+
+  void SetCenterline3DConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
+  void SetSkeleton2DConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(2, o); }
+
+protected:
+  vtkTubeMapBoundaryPlacement();
+  ~vtkTubeMapBoundaryPlacement() override = default;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkTubeMapBoundaryPlacement(const vtkTubeMapBoundaryPlacement&) = delete;
+  void operator=(const vtkTubeMapBoundaryPlacement&) = delete;
+  int RadiusMethod = 0;
+  int SmoothingIterations = 10;
+  double Clearance = 0.9;
+};
+
+#endif

@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkTubeMapMeshValidation.h"
+
+#include "vtkTubeMapCoreBridge.h"
+
+#include "tubemapMeshValidation.h"
+
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+#include <vtkTriangleFilter.h>
+
+vtkStandardNewMacro(vtkTubeMapMeshValidation);
+
+int vtkTubeMapMeshValidation::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  using namespace tubemap;
+  using namespace tubemap::vtkbridge;
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  try
+  {
+    if (!input || input->GetNumberOfPoints() == 0 || input->GetNumberOfPolys() == 0)
+    {
+      throw Error("the surface is empty (no points or no polygons)");
+    }
+    // Polygons with more than three points are triangulated first (the core takes triangles).
+    vtkNew<vtkTriangleFilter> triangles;
+    triangles->SetInputData(input);
+    triangles->PassLinesOff();
+    triangles->PassVertsOff();
+    triangles->Update();
+    vtkPolyData* tri = triangles->GetOutput();
+    MeshValidationOptions options;
+    options.MergeTolerance = this->MergeTolerance;
+    const MeshValidation v = ValidateMesh(ToTriMesh(tri), options, MakeProgress(this));
+    const MeshReport& r = v.Report;
+    const std::string problems = DescribeMeshProblems(r, this->RequireGenusZero);
+    if (this->FailOnProblems && !problems.empty())
+    {
+      throw Error("unusable surface: " + problems);
+    }
+    output->ShallowCopy(FromTriMesh(v.Mesh));
+    // Keep the point data of the points that survived (the first input point of each merge).
+    vtkPointData* inPD = tri->GetPointData();
+    vtkPointData* outPD = output->GetPointData();
+    outPD->CopyAllocate(inPD, static_cast<vtkIdType>(v.Mesh.Points.size()));
+    std::vector<char> done(v.Mesh.Points.size(), 0);
+    for (size_t i = 0; i < v.PointMap.size(); ++i)
+    {
+      const Index o = v.PointMap[i];
+      if (o >= 0 && !done[static_cast<size_t>(o)])
+      {
+        outPD->CopyData(inPD, static_cast<vtkIdType>(i), static_cast<vtkIdType>(o));
+        done[static_cast<size_t>(o)] = 1;
+      }
+    }
+    output->GetFieldData()->PassData(input->GetFieldData());
+    vtkFieldData* fd = output->GetFieldData();
+    const std::pair<const char*, double> figures[] = {
+      { "Validation.InputPoints", static_cast<double>(r.InputPoints) },
+      { "Validation.InputTriangles", static_cast<double>(r.InputTriangles) },
+      { "Validation.Points", static_cast<double>(r.Points) },
+      { "Validation.Triangles", static_cast<double>(r.Triangles) },
+      { "Validation.MergedPoints", static_cast<double>(r.MergedPoints) },
+      { "Validation.ZeroAreaTriangles", static_cast<double>(r.ZeroAreaTriangles) },
+      { "Validation.BoundaryEdges", static_cast<double>(r.BoundaryEdges) },
+      { "Validation.BoundaryLoops", static_cast<double>(r.BoundaryLoops) },
+      { "Validation.NonManifoldEdges", static_cast<double>(r.NonManifoldEdges) },
+      { "Validation.NonManifoldVertices", static_cast<double>(r.NonManifoldVertices) },
+      { "Validation.Components", static_cast<double>(r.Components) },
+      { "Validation.EulerCharacteristic", static_cast<double>(r.EulerCharacteristic) },
+      { "Validation.Genus", static_cast<double>(r.Genus) },
+      { "Validation.FlippedTriangles", static_cast<double>(r.FlippedTriangles) },
+      { "Validation.NonFinitePoints", static_cast<double>(r.NonFinitePoints) },
+    };
+    for (const auto& f : figures)
+    {
+      AddFigure(fd, f.first, f.second);
+    }
+    vtkNew<vtkStringArray> text;
+    text->SetName("Validation.Problems");
+    text->InsertNextValue(problems);
+    fd->RemoveArray("Validation.Problems");
+    fd->AddArray(text);
+  }
+  catch (const Aborted&)
+  {
+    output->Initialize();
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    output->Initialize();
+    return 0;
+  }
+  return 1;
+}
+
+void vtkTubeMapMeshValidation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "MergeTolerance: " << this->MergeTolerance << "\n";
+  os << indent << "FailOnProblems: " << this->FailOnProblems << "\n";
+  os << indent << "RequireGenusZero: " << this->RequireGenusZero << "\n";
+}

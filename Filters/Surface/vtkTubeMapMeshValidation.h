@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkTubeMapMeshValidation
+ * @brief Cleans and checks a surface mesh before slicing (paper section 4.1 needs a closed
+ * genus-0 surface).
+ *
+ * Input: vtkPolyData with polygons (non-triangles are triangulated; strips are refused).
+ * Output: the cleaned mesh: duplicate points merged (MergeTolerance x bounding-box diagonal),
+ * degenerate (repeated-index or zero-area) and duplicate triangles dropped, unreferenced points
+ * removed, orientation made consistent and outward. Point data of surviving points is kept.
+ * Field data: Validation.InputPoints, .InputTriangles, .Points, .Triangles, .MergedPoints,
+ * .ZeroAreaTriangles, .BoundaryEdges, .BoundaryLoops, .NonManifoldEdges, .NonManifoldVertices,
+ * .Components, .EulerCharacteristic, .Genus (-1 when undefined), .FlippedTriangles,
+ * .NonFinitePoints, and Validation.Problems (a string, empty when usable).
+ *
+ * Parameters: MergeTolerance (1e-7, relative), FailOnProblems (on: an unusable mesh is an error
+ * that names the problem, e.g. "open boundary with 3 loops", "2 components", "genus 1"),
+ * RequireGenusZero (off: a closed mesh of higher genus passes, for vtkTubeMapTopologyRepair).
+ */
+#ifndef vtkTubeMapMeshValidation_h
+#define vtkTubeMapMeshValidation_h
+
+#include "tubemapFiltersModule.h"
+
+#include <vtkPolyDataAlgorithm.h>
+
+class TUBEMAPFILTERS_EXPORT vtkTubeMapMeshValidation : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkTubeMapMeshValidation* New();
+  vtkTypeMacro(vtkTubeMapMeshValidation, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  vtkSetClampMacro(MergeTolerance, double, 0.0, 0.1);
+  vtkGetMacro(MergeTolerance, double);
+  vtkSetMacro(FailOnProblems, bool);
+  vtkGetMacro(FailOnProblems, bool);
+  vtkBooleanMacro(FailOnProblems, bool);
+  vtkSetMacro(RequireGenusZero, bool);
+  vtkGetMacro(RequireGenusZero, bool);
+  vtkBooleanMacro(RequireGenusZero, bool);
+
+protected:
+  vtkTubeMapMeshValidation() = default;
+  ~vtkTubeMapMeshValidation() override = default;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkTubeMapMeshValidation(const vtkTubeMapMeshValidation&) = delete;
+  void operator=(const vtkTubeMapMeshValidation&) = delete;
+  double MergeTolerance = 1e-7;
+  bool FailOnProblems = true;
+  bool RequireGenusZero = false;
+};
+
+#endif

@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkTubeMapSurfaceBridge.h"
+
+#include "vtkTubeMapCoreBridge.h"
+
+#include "tubemapArrayNames.h"
+
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+namespace tubemap
+{
+namespace vtkbridge
+{
+namespace
+{
+template <typename Container>
+void AddIds(vtkFieldData* fd, const char* name, const Container& ids)
+{
+  vtkNew<vtkIdTypeArray> a;
+  a->SetName(name);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(ids.size()));
+  vtkIdType i = 0;
+  for (auto id : ids)
+  {
+    a->SetValue(i++, static_cast<vtkIdType>(id));
+  }
+  fd->RemoveArray(name);
+  fd->AddArray(a);
+}
+
+std::vector<Index> GetIds(vtkFieldData* fd, const char* name)
+{
+  vtkDataArray* a = fd ? fd->GetArray(name) : nullptr;
+  if (!a)
+  {
+    throw Error(std::string("the input is not a sliced disk: field data '") + name +
+      "' is missing (run vtkTubeMapSurfaceSlicing first)");
+  }
+  std::vector<Index> ids(static_cast<size_t>(a->GetNumberOfTuples()));
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    ids[static_cast<size_t>(i)] = static_cast<Index>(a->GetComponent(i, 0));
+  }
+  return ids;
+}
+
+template <typename T, typename ArrayT>
+void AddPointInts(vtkPointData* pd, const char* name, const std::vector<T>& values)
+{
+  vtkNew<ArrayT> a;
+  a->SetName(name);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  for (size_t i = 0; i < values.size(); ++i)
+  {
+    a->SetValue(static_cast<vtkIdType>(i), values[i]);
+  }
+  pd->AddArray(a);
+}
+
+template <typename T>
+std::vector<T> GetPointInts(vtkPointData* pd, const char* name, Index n)
+{
+  vtkDataArray* a = pd->GetArray(name);
+  if (!a || a->GetNumberOfTuples() != n)
+  {
+    throw Error(std::string("the input is not a sliced disk: point array '") + name +
+      "' is missing or has the wrong size");
+  }
+  std::vector<T> v(static_cast<size_t>(n));
+  for (Index i = 0; i < n; ++i)
+  {
+    v[static_cast<size_t>(i)] = static_cast<T>(a->GetComponent(i, 0));
+  }
+  return v;
+}
+}
+
+vtkSmartPointer<vtkPolyData> FromSlicedSurface(const SlicedSurface& s)
+{
+  auto out = FromTriMesh(s.Mesh);
+  vtkPointData* pd = out->GetPointData();
+  AddPointInts<vtkIdType, vtkIdTypeArray>(pd, ArrayNames::OriginalVertexId,
+    std::vector<vtkIdType>(s.OriginalVertexId.begin(), s.OriginalVertexId.end()));
+  AddPointInts<int, vtkIntArray>(pd, ArrayNames::SideLabel, s.SideLabel);
+  AddPointInts<int, vtkIntArray>(pd, ArrayNames::CornerId, s.CornerId);
+  vtkFieldData* fd = out->GetFieldData();
+  AddIds(fd, BoundaryLoopName, s.BoundaryLoop);
+  AddIds(fd, CutPathName, s.CutPath);
+  AddIds(fd, CutPathDuplicateName, s.CutPathDuplicate);
+  AddIds(fd, CornersName, s.Corners);
+  AddIds(fd, RemovedFacesName, s.RemovedFaces);
+  AddFigure(fd, "Slicing.ClosedMeshPoints", static_cast<double>(s.ClosedMeshPoints));
+  AddFigure(fd, "Slicing.CutLength", s.CutLength);
+  AddFigure(fd, "Slicing.EulerCharacteristic", static_cast<double>(s.EulerCharacteristic));
+  AddFigure(fd, "Slicing.BoundaryLoops", static_cast<double>(s.BoundaryLoops));
+  return out;
+}
+
+SlicedSurface ToSlicedSurface(vtkPolyData* disk)
+{
+  SlicedSurface s;
+  s.Mesh = ToTriMesh(disk);
+  const Index n = static_cast<Index>(s.Mesh.Points.size());
+  vtkPointData* pd = disk->GetPointData();
+  s.OriginalVertexId = GetPointInts<Index>(pd, ArrayNames::OriginalVertexId, n);
+  s.SideLabel = GetPointInts<int>(pd, ArrayNames::SideLabel, n);
+  s.CornerId = GetPointInts<int>(pd, ArrayNames::CornerId, n);
+  vtkFieldData* fd = disk->GetFieldData();
+  s.BoundaryLoop = GetIds(fd, BoundaryLoopName);
+  s.CutPath = GetIds(fd, CutPathName);
+  s.CutPathDuplicate = GetIds(fd, CutPathDuplicateName);
+  const std::vector<Index> corners = GetIds(fd, CornersName);
+  const std::vector<Index> removed = GetIds(fd, RemovedFacesName);
+  if (corners.size() != 4 || removed.size() != 2)
+  {
+    throw Error("the sliced disk's Corners/RemovedFaces field data have the wrong size");
+  }
+  for (int i = 0; i < 4; ++i)
+  {
+    s.Corners[static_cast<size_t>(i)] = corners[static_cast<size_t>(i)];
+  }
+  s.RemovedFaces = { { removed[0], removed[1] } };
+  auto figure = [fd](const char* name) {
+    vtkDataArray* a = fd->GetArray(name);
+    return a && a->GetNumberOfTuples() > 0 ? a->GetComponent(0, 0) : 0.0;
+  };
+  s.ClosedMeshPoints = static_cast<Index>(figure("Slicing.ClosedMeshPoints"));
+  s.CutLength = figure("Slicing.CutLength");
+  s.EulerCharacteristic = static_cast<Index>(figure("Slicing.EulerCharacteristic"));
+  s.BoundaryLoops = static_cast<Index>(figure("Slicing.BoundaryLoops"));
+  for (Index v : s.BoundaryLoop)
+  {
+    if (v < 0 || v >= n)
+    {
+      throw Error("the sliced disk's BoundaryLoop refers to a vertex that does not exist");
+    }
+  }
+  return s;
+}
+}
+}

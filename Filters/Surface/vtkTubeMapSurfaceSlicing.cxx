@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkTubeMapSurfaceSlicing.h"
+
+#include "vtkTubeMapCoreBridge.h"
+#include "vtkTubeMapSurfaceBridge.h"
+
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+
+vtkStandardNewMacro(vtkTubeMapSurfaceSlicing);
+
+vtkTubeMapSurfaceSlicing::vtkTubeMapSurfaceSlicing()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+int vtkTubeMapSurfaceSlicing::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  using namespace tubemap;
+  using namespace tubemap::vtkbridge;
+  vtkPolyData* mesh = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* centerline = vtkPolyData::GetData(inputVector[1]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  try
+  {
+    if (!centerline)
+    {
+      throw Error("no centerline on input port 1");
+    }
+    SlicingOptions options;
+    options.Target = this->TargetFarthest ? SlicingOptions::TargetRule::FarthestFromSource
+                                          : SlicingOptions::TargetRule::NearestToLastPoint;
+    const SlicedSurface s =
+      SliceSurface(ToTriMesh(mesh), ToPolyline3(centerline), options, MakeProgress(this));
+    output->ShallowCopy(FromSlicedSurface(s));
+  }
+  catch (const Aborted&)
+  {
+    output->Initialize();
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    output->Initialize();
+    return 0;
+  }
+  return 1;
+}
+
+void vtkTubeMapSurfaceSlicing::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "TargetFarthest: " << this->TargetFarthest << "\n";
+}

@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkTubeMapTopologyRepair
+ * @brief Removes handles so that a closed surface becomes genus 0 (needed by the slicing of
+ * paper section 4.1; real colon segmentations carry handles where two loops of bowel touch).
+ *
+ * Each handle is cut along the shortest non-separating cycle around it and both rims are capped
+ * (tubemap::RepairTopology: the smallest local change; see its header for why). A genus-0 input
+ * passes through unchanged (same points and triangles).
+ * Input: a closed, manifold, oriented mesh (vtkTubeMapMeshValidation's output).
+ * Output: the genus-0 mesh (point data is not carried: the vertex set changes). Field data:
+ * Repair.GenusBefore, Repair.GenusAfter, Repair.Handles, Repair.LoopLength (mm, sum),
+ * Repair.FacesAdded, Repair.VerticesAdded, Repair.AreaAffected (mm^2), Repair.Changed (0/1).
+ * Parameters: MaxHandles (64: more is refused as "not a colon").
+ * Failure modes: an open or non-manifold mesh, more handles than MaxHandles.
+ */
+#ifndef vtkTubeMapTopologyRepair_h
+#define vtkTubeMapTopologyRepair_h
+
+#include "tubemapFiltersModule.h"
+
+#include <vtkPolyDataAlgorithm.h>
+
+class TUBEMAPFILTERS_EXPORT vtkTubeMapTopologyRepair : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkTubeMapTopologyRepair* New();
+  vtkTypeMacro(vtkTubeMapTopologyRepair, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  vtkSetClampMacro(MaxHandles, vtkIdType, 0, 100000);
+  vtkGetMacro(MaxHandles, vtkIdType);
+
+protected:
+  vtkTubeMapTopologyRepair() = default;
+  ~vtkTubeMapTopologyRepair() override = default;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkTubeMapTopologyRepair(const vtkTubeMapTopologyRepair&) = delete;
+  void operator=(const vtkTubeMapTopologyRepair&) = delete;
+  vtkIdType MaxHandles = 64;
+};
+
+#endif
