@@ -146,3 +146,58 @@ TEST(SkeletonMidlineJSON, MalformedInputsGiveClearErrors)
   EXPECT_THROW(ParseMidlineJSON(nullptr, 0), Error);
   EXPECT_THROW(ReadMidlineJSON("/nonexistent/file.json"), Error);
 }
+
+TEST(SkeletonMidlineJSON, MutatedDocumentsNeverCrash)
+{
+  // A cheap stand-in for the libFuzzer run: random byte edits of a valid document either parse
+  // or throw tubemap::Error (run under ASan/UBSan to catch out-of-bounds reads).
+  Midline m;
+  skeltest::Random rng(42);
+  for (int i = 0; i < 20; ++i)
+  {
+    m.Points.push_back(Vec3(rng.Normal(), rng.Normal(), rng.Normal()));
+    m.Normals.push_back(Vec3(0, 0, 1));
+  }
+  const std::string good = WriteMidlineJSON(m);
+  const char alphabet[] = "{}[],:\"\\0123456789.eE+-ntrufalsu \n";
+  int parsed = 0, refused = 0;
+  for (int trial = 0; trial < 20000; ++trial)
+  {
+    std::string s = good;
+    const int edits = rng.Int(1, 4);
+    for (int e = 0; e < edits; ++e)
+    {
+      const std::size_t at = static_cast<std::size_t>(rng.Uniform() * s.size());
+      const int kind = rng.Int(0, 2);
+      const char c = rng.Uniform() < 0.5 ? alphabet[rng.Int(0, sizeof(alphabet) - 2)]
+                                         : static_cast<char>(rng.Int(0, 255));
+      if (kind == 0 && at < s.size())
+      {
+        s[at] = c;
+      }
+      else if (kind == 1)
+      {
+        s.insert(s.begin() + static_cast<std::ptrdiff_t>(std::min(at, s.size())), c);
+      }
+      else if (!s.empty())
+      {
+        s.erase(s.begin() + static_cast<std::ptrdiff_t>(std::min(at, s.size() - 1)));
+      }
+    }
+    try
+    {
+      const Midline back = ParseMidlineJSON(s.data(), s.size());
+      ++parsed;
+      for (const Vec3& p : back.Points)
+      {
+        ASSERT_TRUE(p.allFinite());
+      }
+    }
+    catch (const Error&)
+    {
+      ++refused;
+    }
+  }
+  EXPECT_GT(refused, 10000);
+  EXPECT_GT(parsed, 10); // edits inside numbers or whitespace keep it valid
+}

@@ -2,6 +2,7 @@
 // The chain on 1000 seeded random tangled curves: zero self-intersections at the end, within
 // the documented iteration bound, less than 2 % length lost by the untangling corrections, and
 // the final length equal to the 3D length (after the chain's length restoration).
+#include "tubemapLengthen.h"
 #include "tubemapProjection.h"
 #include "tubemapResample.h"
 #include "tubemapSkeletonLayout.h"
@@ -123,4 +124,110 @@ TEST(SkeletonUntangle, ThousandRandomTangledCurves)
   EXPECT_GT(crossings, 0);
   // The last resort is meant never to be needed on curves like these.
   EXPECT_EQ(unbent, 0);
+}
+
+namespace
+{
+// The lengthened supine skeleton of a random tangled curve.
+Skeleton2 LengthenedTangle(std::uint64_t seed, Index& crossings)
+{
+  skeltest::Random rng(seed);
+  const Polyline3 c = TangledCurve(rng, crossings);
+  const Skeleton3 s = Resample(MakeSkeleton3(c), 1.0);
+  return Lengthen(s, Project(s, SupineViewPlane()));
+}
+}
+
+TEST(SkeletonUntangle, ForcedStallsUseTheFallbackAndStillFinish)
+{
+  // StallRepeats = 0: every repeated intersection set counts as a stall, so the fallback's
+  // lateral/uphill path is exercised on every curve.
+  Index stalls = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed)
+  {
+    Index crossings = 0;
+    const Skeleton2 in = LengthenedTangle(seed, crossings);
+    UntangleOptions o;
+    o.StallRepeats = 0;
+    o.StallWindow = 1;
+    UntangleReport rep;
+    const Skeleton2 out = Untangle(in, o, &rep);
+    ASSERT_EQ(rep.FinalIntersections, 0) << "seed " << seed;
+    ASSERT_EQ(CountSelfIntersections(out.Points), 0) << "seed " << seed;
+    ASSERT_LE(rep.Iterations, rep.IterationBound);
+    stalls += rep.Stalls;
+  }
+  EXPECT_GT(stalls, 0);
+}
+
+TEST(SkeletonUntangle, IterationBoundTriggersTheLastResort)
+{
+  // With a bound of one correction the last resort (unbending) must still end at zero
+  // intersections, keep every segment length, and say that it was used.
+  Index crossings = 0;
+  const Skeleton2 in = LengthenedTangle(3, crossings);
+  UntangleOptions o;
+  o.MaxIterations = 1;
+  o.RecoverySweeps = 0;
+  UntangleReport rep;
+  const Skeleton2 out = Untangle(in, o, &rep);
+  EXPECT_GT(rep.InitialIntersections, 1);
+  EXPECT_TRUE(rep.HitIterationBound);
+  EXPECT_EQ(rep.IterationBound, 1);
+  EXPECT_LT(rep.UnbendFactor, 1.0);
+  EXPECT_EQ(rep.FinalIntersections, 0);
+  EXPECT_EQ(CountSelfIntersections(out.Points), 0);
+  EXPECT_EQ(out.OriginalIndex, in.OriginalIndex);
+  // The straight last step (f = 0) never intersects; check it directly on a spiral.
+  Polyline2 spiral;
+  for (int i = 0; i < 500; ++i)
+  {
+    const double t = 0.05 * i;
+    spiral.push_back(Vec2((1 + t) * std::cos(t), (1 + t) * std::sin(t)));
+  }
+  spiral.push_back(Vec2(0, 0)); // closes across every turn
+  ASSERT_GT(CountSelfIntersections(spiral), 0);
+  UntangleReport r2;
+  Untangle(MakeSkeleton2(spiral), o, &r2);
+  EXPECT_EQ(r2.FinalIntersections, 0);
+}
+
+TEST(SkeletonUntangle, PaperOnlyModeStopsAtTheBound)
+{
+  // Without the fallback only the paper's choice is applied; the loop ends at the bound or
+  // when nothing is left, and reports what remains (never more iterations than the bound).
+  Index remaining = 0, solved = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed)
+  {
+    Index crossings = 0;
+    const Skeleton2 in = LengthenedTangle(seed, crossings);
+    UntangleOptions o;
+    o.Fallback = false;
+    o.MaxIterations = 300;
+    UntangleReport rep;
+    const Skeleton2 out = Untangle(in, o, &rep);
+    ASSERT_LE(rep.Iterations, 300);
+    ASSERT_EQ(rep.FinalIntersections, CountSelfIntersections(out.Points));
+    ASSERT_EQ(rep.FallbackCorrections, 0);
+    ASSERT_EQ(rep.UnbendFactor, 1.0);
+    remaining += rep.FinalIntersections > 0 ? 1 : 0;
+    solved += rep.FinalIntersections == 0 ? 1 : 0;
+  }
+  std::printf("paper-only untangling (bound 300): %lld of 40 curves solved, %lld left with "
+              "intersections\n", static_cast<long long>(solved), static_cast<long long>(remaining));
+  EXPECT_GT(solved, 0);
+}
+
+TEST(SkeletonUntangle, ProgressAndAbort)
+{
+  Index crossings = 0;
+  const Skeleton2 in = LengthenedTangle(5, crossings);
+  double last = -1.0;
+  Untangle(in, {}, nullptr, [&](double f) {
+    EXPECT_GE(f, last);
+    last = f;
+    return true;
+  });
+  EXPECT_EQ(last, 1.0);
+  EXPECT_THROW(Untangle(in, {}, nullptr, [](double) { return false; }), Aborted);
 }
