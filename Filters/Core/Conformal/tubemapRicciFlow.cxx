@@ -1,0 +1,507 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "tubemapRicciFlow.h"
+
+#include "tubemapDiskTopology.h"
+#include "tubemapFoldRepair.h"
+#include "tubemapHarmonicMap.h"
+#include "tubemapIntrinsicTriangulation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <cstdio>
+#include <cstdlib>
+
+namespace tubemap
+{
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+double Now()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+    .count();
+}
+
+// Lower-triangular Hessian with a fixed pattern; entries found by binary search in the CSC
+// columns, so assembly writes values in place (no triplets, no sort).
+class HessianPattern
+{
+public:
+  SparseMatrix H;
+  std::vector<int> HalfEdgeEntry; // per half-edge: value index of (max, min), -1 if pinned
+  std::vector<int> DiagonalEntry;
+
+  void Build(const IntrinsicTriangulation& it, Index pinned)
+  {
+    const Index nv = it.VertexCount();
+    std::vector<Eigen::Triplet<double, int>> trip;
+    trip.reserve(it.HalfEdgeCount() + nv);
+    for (Index v = 0; v < nv; ++v)
+    {
+      trip.emplace_back(static_cast<int>(v), static_cast<int>(v), 0.0);
+    }
+    for (Index h = 0; h < it.HalfEdgeCount(); ++h)
+    {
+      const Index a = it.OriginOf(h), b = it.TargetOf(h);
+      if (a == pinned || b == pinned || a == b)
+      {
+        continue;
+      }
+      trip.emplace_back(static_cast<int>(std::max(a, b)), static_cast<int>(std::min(a, b)), 0.0);
+    }
+    this->H = SparseMatrix(static_cast<int>(nv), static_cast<int>(nv));
+    this->H.setFromTriplets(trip.begin(), trip.end());
+    this->H.makeCompressed();
+    this->DiagonalEntry.resize(nv);
+    for (Index v = 0; v < nv; ++v)
+    {
+      this->DiagonalEntry[v] = this->Find(v, v);
+    }
+    this->UpdateEntries(it, pinned);
+  }
+
+  // Re-finds every half-edge's entry after flips; false if a pair is missing from the pattern.
+  bool UpdateEntries(const IntrinsicTriangulation& it, Index pinned)
+  {
+    this->HalfEdgeEntry.resize(it.HalfEdgeCount());
+    for (Index h = 0; h < it.HalfEdgeCount(); ++h)
+    {
+      const Index a = it.OriginOf(h), b = it.TargetOf(h);
+      if (a == pinned || b == pinned || a == b)
+      {
+        this->HalfEdgeEntry[h] = -1;
+        continue;
+      }
+      const int e = this->Find(std::max(a, b), std::min(a, b));
+      if (e < 0)
+      {
+        return false;
+      }
+      this->HalfEdgeEntry[h] = e;
+    }
+    return true;
+  }
+
+private:
+  int Find(Index row, Index col) const
+  {
+    const int* outer = this->H.outerIndexPtr();
+    const int* inner = this->H.innerIndexPtr();
+    const int* begin = inner + outer[col];
+    const int* end = inner + outer[col + 1];
+    const int* it = std::lower_bound(begin, end, static_cast<int>(row));
+    if (it == end || *it != row)
+    {
+      return -1;
+    }
+    return static_cast<int>(it - inner);
+  }
+};
+}
+
+std::vector<double> RectangleTargetCurvatures(
+  const std::vector<char>& isBoundary, const std::vector<Index>& corners)
+{
+  if (corners.size() != 4)
+  {
+    throw Error("a rectangle needs exactly 4 corners, got " + std::to_string(corners.size()));
+  }
+  std::vector<double> target(isBoundary.size(), 0.0);
+  for (int c = 0; c < 4; ++c)
+  {
+    const Index v = corners[c];
+    if (v < 0 || v >= static_cast<Index>(isBoundary.size()))
+    {
+      throw Error("corner " + std::to_string(c) + " is vertex " + std::to_string(v) +
+        ", outside the mesh");
+    }
+    if (!isBoundary[v])
+    {
+      throw Error("corner " + std::to_string(c) + " (vertex " + std::to_string(v) +
+        ") is not a boundary vertex");
+    }
+    if (target[v] != 0.0)
+    {
+      throw Error("corner vertex " + std::to_string(v) + " is given twice");
+    }
+    target[v] = 0.5 * Pi;
+  }
+  return target;
+}
+
+RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Index>& boundaryLoop,
+  const std::vector<Index>& corners, const RicciFlowOptions& options,
+  const ProgressCallback& progress)
+{
+  const double tStart = Now();
+  RicciFlowResult result;
+  const std::string what = "surface";
+  const DiskTopology topo = BuildDiskTopology(mesh, what);
+  const int loopDirection = CheckBoundaryLoop(mesh, topo, boundaryLoop, what);
+  const std::vector<Index> cornerPos = CornerPositionsInLoop(boundaryLoop, corners, what);
+  const std::vector<double> targetK = RectangleTargetCurvatures(topo.IsBoundary, corners);
+  if (!(options.Tolerance > 0.0) || options.MaxIterations < 1)
+  {
+    throw Error("Ricci flow: the tolerance must be > 0 and MaxIterations >= 1");
+  }
+  const Index nv = topo.VertexCount;
+  for (Index v = 0; v < nv; ++v)
+  {
+    const Index degree = topo.VertexFacesStart[v + 1] - topo.VertexFacesStart[v];
+    if (topo.IsBoundary[v] && degree == 1 && targetK[v] == 0.0)
+    {
+      throw Error(what + " boundary vertex " + std::to_string(v) +
+        " belongs to a single triangle, so its angle cannot become pi (a straight side) "
+        "without the triangle degenerating; split that triangle first");
+    }
+  }
+
+  std::vector<unsigned char> sideMask(nv, 0);
+  {
+    const Index nb = static_cast<Index>(boundaryLoop.size());
+    for (int s = 0; s < 4; ++s)
+    {
+      for (Index k = cornerPos[s];; k = (k + 1) % nb)
+      {
+        sideMask[boundaryLoop[k]] |= static_cast<unsigned char>(1u << s);
+        if (k == cornerPos[(s + 1) % 4])
+        {
+          break;
+        }
+      }
+    }
+  }
+  IntrinsicTriangulation it(mesh, topo, sideMask);
+  Eigen::VectorXd theta(nv); // target angle sums
+  for (Index v = 0; v < nv; ++v)
+  {
+    theta[v] = (topo.IsBoundary[v] ? Pi : 2.0 * Pi) - targetK[v];
+  }
+  const Index pinned = 0;
+  const Index maxFlips = 50 * it.HalfEdgeCount() + 1000;
+  const Index maxSplits = std::max<Index>(64, nv / 10);
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(nv);
+  Eigen::VectorXd g(nv), gTrial(nv);
+  std::vector<double> angle, cot, angleTrial, faceEnergy;
+
+  auto gradient = [&](const Eigen::VectorXd& uu, Eigen::VectorXd& gg, std::vector<double>& ang,
+                    std::vector<double>* cots) {
+    const Index degenerate = it.ComputeAngles(uu, ang, cots);
+    gg = theta;
+    for (Index h = 0; h < it.HalfEdgeCount(); ++h)
+    {
+      gg[it.OriginOf(h)] -= ang[h];
+    }
+    return degenerate;
+  };
+
+  HessianPattern pattern;
+  std::unique_ptr<SparseLinearSolver> solver =
+    options.Solver ? options.Solver() : MakeLDLTSolver();
+  bool analyzed = false;
+  double damping = 0.0;
+  int splitRounds = 0;
+  double firstResidual = -1.0;
+  Index degenerate = 0;
+  int iter = 0;
+  for (;; ++iter)
+  {
+    if (options.DelaunayFlips)
+    {
+      result.IntrinsicFlips += it.FlipToDelaunay(u, maxFlips);
+    }
+    const Index nvi = it.VertexCount();
+    degenerate = gradient(u, g, angle, &cot);
+    const double residual = g.cwiseAbs().maxCoeff();
+    result.CurvatureResidual = residual;
+    if (!std::isfinite(residual))
+    {
+      throw Error("Ricci flow: non-finite curvature at iteration " + std::to_string(iter));
+    }
+    if (firstResidual < 0)
+    {
+      firstResidual = std::max(residual, 10 * options.Tolerance);
+    }
+    if (residual <= std::max(options.Tolerance, 1e-6) && splitRounds < 8 && options.DelaunayFlips &&
+      !getenv("TUBEMAP_NOSPLIT"))
+    {
+      // Nearly converged in this triangulation (the angles are final to 1e-6). Boundary edges
+      // that are not Delaunay in the doubled surface (obtuse opposite angle) are split, and the
+      // flow continues from here; a few rounds settle it. Splitting only near convergence
+      // avoids refining for transient angles.
+      const Index splits = it.SplitObtuseBoundaryEdges(u, maxSplits);
+      if (splits > 0)
+      {
+        ++splitRounds;
+        const Index old = theta.size();
+        theta.conservativeResize(it.VertexCount());
+        for (Index v = old; v < it.VertexCount(); ++v)
+        {
+          theta[v] = Pi; // a boundary vertex on a straight side
+        }
+        analyzed = false;
+        continue;
+      }
+      splitRounds = 8;
+    }
+    if (residual <= options.Tolerance)
+    {
+      break;
+    }
+    if (iter >= options.MaxIterations)
+    {
+      std::ostringstream msg;
+      msg << "Ricci flow did not converge: max curvature error " << residual << " after "
+          << iter << " iterations (tolerance " << options.Tolerance << ")";
+      throw Error(msg.str());
+    }
+    ReportProgress(progress,
+      0.9 * std::clamp(std::log(firstResidual / residual) /
+            std::log(firstResidual / options.Tolerance), 0.0, 1.0));
+
+    // Hessian: half the cotangent Laplacian of the current triangulation.
+    if (!analyzed || !pattern.UpdateEntries(it, pinned))
+    {
+      pattern.Build(it, pinned);
+      const double t0 = Now();
+      solver->AnalyzePattern(pattern.H);
+      result.AnalyzeSeconds += Now() - t0;
+      ++result.PatternAnalyses;
+      analyzed = true;
+    }
+    double* val = pattern.H.valuePtr();
+    std::fill(val, val + pattern.H.nonZeros(), 0.0);
+    for (Index h = 0; h < it.HalfEdgeCount(); ++h)
+    {
+      const double w = 0.5 * cot[h];
+      const Index a = it.OriginOf(h), b = it.TargetOf(h);
+      if (pattern.HalfEdgeEntry[h] >= 0)
+      {
+        val[pattern.HalfEdgeEntry[h]] -= w;
+      }
+      if (a != pinned)
+      {
+        val[pattern.DiagonalEntry[a]] += w;
+      }
+      if (b != pinned)
+      {
+        val[pattern.DiagonalEntry[b]] += w;
+      }
+    }
+    val[pattern.DiagonalEntry[pinned]] = 1.0;
+    // The undamped Hessian's diagonal; damping adds mu * (diag + delta) (Levenberg-Marquardt),
+    // which keeps steps finite when degenerate triangles make the Hessian nearly singular.
+    std::vector<double> diag(nvi);
+    double meanDiag = 0.0;
+    for (Index v = 0; v < nvi; ++v)
+    {
+      diag[v] = val[pattern.DiagonalEntry[v]];
+      meanDiag += std::abs(diag[v]);
+    }
+    meanDiag /= nvi;
+    const double delta = 1e-3 * meanDiag + 1e-300;
+    Eigen::MatrixXd rhs = -g;
+    rhs(pinned, 0) = 0.0;
+    const double energyNoise = 1e-13 * static_cast<double>(it.FaceCount()) + 1e-300;
+    Eigen::VectorXd uTrial(nvi), d(nvi);
+    it.TriangleEnergies(u, angle, faceEnergy);
+    bool accepted = false;
+    for (int attempt = 0; attempt < 40 && !accepted; ++attempt)
+    {
+      for (Index v = 0; v < nvi; ++v)
+      {
+        val[pattern.DiagonalEntry[v]] = diag[v] + (v == pinned ? 0.0 : damping * (diag[v] + delta));
+      }
+      const double t0 = Now();
+      bool factored = solver->Factorize(pattern.H);
+      result.FactorizeSeconds += Now() - t0;
+      ++result.Factorizations;
+      if (!factored)
+      {
+        damping = std::max(10.0 * damping, 1e-6);
+        continue;
+      }
+      d = solver->Solve(rhs).col(0);
+      d[pinned] = 0.0;
+      const double slope = g.dot(d);
+      if (!d.allFinite() || !(slope < 0.0))
+      {
+        damping = std::max(10.0 * damping, 1e-6);
+        continue;
+      }
+      // Short backtracking on the convex energy of the current triangulation; if it needs more
+      // than a few halvings, the quadratic model is poor: damp more and re-solve.
+      // Cap the step: where triangles are degenerate the energy is linear in u (zero Hessian)
+      // and Newton steps are unbounded; 2 in u is a factor e in the lengths.
+      const double maxStep = d.cwiseAbs().maxCoeff();
+      double t = std::min(1.0, 2.0 / maxStep);
+      for (int ls = 0; ls < 8 && !accepted; ++ls, t *= 0.5)
+      {
+        uTrial = u + t * d;
+        if (-t * slope > energyNoise)
+        {
+          const double dE = it.TriangleEnergyDifference(faceEnergy, uTrial) + theta.dot(t * d);
+          accepted = dE <= 1e-4 * t * slope;
+        }
+        else
+        {
+          // Round-off regime: accept a step that reduces the max curvature error.
+          gradient(uTrial, gTrial, angleTrial, nullptr);
+          accepted = gTrial.cwiseAbs().maxCoeff() < residual;
+        }
+        if (accepted)
+        {
+          damping = (ls == 0) ? (damping < 1e-6 ? 0.0 : 0.1 * damping)
+                              : std::max(4.0 * damping, 1e-6);
+        }
+      }
+      if (!accepted)
+      {
+        damping = std::max(10.0 * damping, 1e-4);
+      }
+      if (getenv("TUBEMAP_RICCI_DEBUG"))
+      {
+        fprintf(stderr, "iter %d attempt %d res %.3e slope %.3e t %.3g damping %.2g accepted %d deg %lld flips %lld\n", iter, attempt, residual, slope, 2*t, damping, (int)accepted, (long long)degenerate, (long long)result.IntrinsicFlips);
+      }
+    }
+    if (!accepted)
+    {
+      std::ostringstream msg;
+      msg << "Ricci flow line search failed at iteration " << iter << " (max curvature error "
+          << residual << ", tolerance " << options.Tolerance << ")";
+      throw Error(msg.str());
+    }
+    u.swap(uTrial);
+  }
+  result.Iterations = iter;
+  if (degenerate > 0 && getenv("TUBEMAP_RICCI_DEBUG"))
+  {
+    for (Index f = 0; f < it.FaceCount(); ++f)
+      for (int k = 0; k < 3; ++k)
+        if (angle[3*f+k] > 3.14159) {
+          Index v = it.OriginOf(3*f+k), a = it.TargetOf(3*f+k), b = it.OriginOf(IntrinsicTriangulation::Prev(3*f+k));
+          Index opp = IntrinsicTriangulation::Next(3*f+k); Index tw = it.TwinOf(opp);
+          fprintf(stderr, "degenerate at v%lld mask %d (corner? %d), others %lld mask %d, %lld mask %d; opp twin %lld", (long long)v, it.SideMaskOf(v), (int)(v < nv && targetK[v]>0), (long long)a, it.SideMaskOf(a), (long long)b, it.SideMaskOf(b), (long long)tw);
+          if (tw >= 0) { Index dd = it.OriginOf(IntrinsicTriangulation::Prev(tw)); fprintf(stderr, " other %lld mask %d", (long long)dd, it.SideMaskOf(dd)); }
+          fprintf(stderr, "\n");
+        }
+  }
+  result.DegenerateTriangles = degenerate;
+
+  // Layout, then the rigid motion (and mirror) that puts the corners at (0,0), (W,0), (W,H),
+  // (0,H).
+  result.AddedVertices = it.VertexCount() - nv;
+  Polyline2 uv = it.Layout(u, 0);
+  uv.resize(nv);
+  const Vec2 c0 = uv[corners[0]];
+  const Vec2 ex = (uv[corners[1]] - c0).normalized();
+  const Vec2 ey(-ex.y(), ex.x());
+  const double mirror = loopDirection > 0 ? 1.0 : -1.0;
+  for (Vec2& p : uv)
+  {
+    const Vec2 q = p - c0;
+    p = Vec2(q.dot(ex), mirror * q.dot(ey));
+  }
+  result.OrientationSign = loopDirection > 0 ? 1 : -1;
+  Vec2 cp[4];
+  for (int c = 0; c < 4; ++c)
+  {
+    cp[c] = uv[corners[c]];
+  }
+  const double width = 0.5 * ((cp[1] - cp[0]).norm() + (cp[2] - cp[3]).norm());
+  const double height = 0.5 * ((cp[2] - cp[1]).norm() + (cp[3] - cp[0]).norm());
+  if (!(width > 0) || !(height > 0) || cp[2].y() <= 0 || cp[3].y() <= 0)
+  {
+    throw Error("Ricci flow: the corners did not lay out as a rectangle");
+  }
+  const Vec2 ideal[4] = { Vec2(0, 0), Vec2(width, 0), Vec2(width, height), Vec2(0, height) };
+  const Index nb = static_cast<Index>(boundaryLoop.size());
+  double sideResidual = 0.0;
+  Polyline2 snapped = uv;
+  for (int s = 0; s < 4; ++s)
+  {
+    const Vec2 a = cp[s], b = cp[(s + 1) % 4];
+    const Vec2 e = b - a;
+    const double len2 = e.squaredNorm();
+    double lastT = 0.0;
+    for (Index k = cornerPos[s];; k = (k + 1) % nb)
+    {
+      const Index v = boundaryLoop[k];
+      const double tt = (k == cornerPos[s]) ? 0.0 : (k == cornerPos[(s + 1) % 4]) ? 1.0
+                                                   : (uv[v] - a).dot(e) / len2;
+      if (k != cornerPos[s] && !(tt > lastT))
+      {
+        throw Error("Ricci flow: boundary vertex " + std::to_string(v) +
+          " is out of order along rectangle side " + std::to_string(s) + " (folded boundary)");
+      }
+      lastT = tt;
+      const Vec2 q = ideal[s] + tt * (ideal[(s + 1) % 4] - ideal[s]);
+      sideResidual = std::max(sideResidual, (q - uv[v]).norm());
+      snapped[v] = q;
+      if (k == cornerPos[(s + 1) % 4])
+      {
+        break;
+      }
+    }
+  }
+  result.SideResidual = sideResidual / width;
+  if (result.SideResidual > 1e-5)
+  {
+    std::ostringstream msg;
+    msg << "Ricci flow: the layout's sides are not straight (boundary vertices up to "
+        << result.SideResidual << " of the width away from the rectangle)";
+    throw Error(msg.str());
+  }
+  uv.swap(snapped);
+
+  // Scale to the surface's area.
+  double area = 0.0;
+  for (const Triangle& t : mesh.Triangles)
+  {
+    area += 0.5 * (mesh.Points[t[1]] - mesh.Points[t[0]])
+                    .cross(mesh.Points[t[2]] - mesh.Points[t[0]])
+                    .norm();
+  }
+  const double scale = std::sqrt(area / (width * height));
+  for (Vec2& p : uv)
+  {
+    p *= scale;
+  }
+  result.Width = width * scale;
+  result.Height = height * scale;
+  result.Modulus = height / width;
+
+  // Original connectivity.
+  result.FoldedTrianglesBeforeRepair =
+    CountFoldedTriangles(mesh.Triangles, uv, result.OrientationSign);
+  result.FoldedTriangles = result.FoldedTrianglesBeforeRepair;
+  if (result.FoldedTriangles > 0 && options.RepairFolds)
+  {
+    const FoldRepairResult local =
+      RepairFoldsLocally(mesh.Triangles, uv, topo.IsBoundary, result.OrientationSign);
+    result.FoldedTriangles = local.FoldedAfter;
+    result.RepairedVertices = local.MovedVertices;
+    if (result.FoldedTriangles > 0)
+    {
+      const Polyline2 before = uv;
+      uv = MeanValueHarmonicMap(mesh.Triangles, before, topo.IsBoundary, before);
+      result.UsedHarmonicRepair = true;
+      result.FoldedTriangles = CountFoldedTriangles(mesh.Triangles, uv, result.OrientationSign);
+      Index movedCount = 0;
+      for (Index v = 0; v < nv; ++v)
+      {
+        movedCount += (uv[v] - before[v]).norm() > 1e-9 * result.Width ? 1 : 0;
+      }
+      result.RepairedVertices = std::max(result.RepairedVertices, movedCount);
+    }
+  }
+  result.UV = std::move(uv);
+  result.LogScale = u.head(nv);
+  result.Seconds = Now() - tStart;
+  ReportProgress(progress, 1.0);
+  return result;
+}
+}
