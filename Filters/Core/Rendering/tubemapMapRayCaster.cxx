@@ -319,6 +319,11 @@ void MapRayCaster::PrepareBlocks()
     this->Blocks[a] = (dims[a] - 1 + BlockCells - 1) / BlockCells; // cells, not voxels
   }
   std::vector<float> lo, hi;
+  if (!this->Opts.EmptySpaceSkipping)
+  {
+    this->Skip.assign(static_cast<std::size_t>(this->Blocks[0]) * this->Blocks[1] * this->Blocks[2], 0);
+    return;
+  }
   switch (this->Vol->Type())
   {
     case MapVoxelType::Int16:
@@ -333,10 +338,6 @@ void MapRayCaster::PrepareBlocks()
       break;
   }
   this->Skip.assign(lo.size(), 0);
-  if (!this->Opts.EmptySpaceSkipping)
-  {
-    return;
-  }
   if (this->Opts.Mode == MapRenderMode::Isosurface)
   {
     for (std::size_t b = 0; b < lo.size(); ++b)
