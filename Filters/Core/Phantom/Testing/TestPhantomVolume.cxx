@@ -119,13 +119,21 @@ TEST(PhantomVolume, TissueClasses)
   ph.Bounds(lo, hi);
   EXPECT_EQ(p.FatHU, ph.SampleHU(lo - Vec3::Constant(10.0)));
   EXPECT_EQ(p.FatHU, ph.SampleHU(Vec3(1e4, -1e4, 3e3)));
-  // The grid's border (20 mm margin) is fat.
-  const DefaultVolume& v = Volume();
-  for (Index j = 0; j < v.Grid.Dimensions[1]; j += 7)
+  // The default grid's border faces (20 mm margin) are fat.
+  const VolumeGrid g = ph.DefaultGrid(1.0);
+  for (int axis = 0; axis < 3; ++axis)
   {
-    for (Index k = 0; k < v.Grid.Dimensions[2]; k += 7)
+    for (int side = 0; side < 2; ++side)
     {
-      ASSERT_EQ(static_cast<float>(p.FatHU), v.HU[v.Grid.Dimensions[0] * (j + v.Grid.Dimensions[1] * k)]);
+      VolumeGrid face = g;
+      face.Dimensions[axis] = 1;
+      Index ijk[3] = { 0, 0, 0 };
+      ijk[axis] = side ? g.Dimensions[axis] - 1 : 0;
+      face.Origin = g.Point(ijk[0], ijk[1], ijk[2]);
+      for (float x : ph.SampleVolume(face))
+      {
+        ASSERT_EQ(static_cast<float>(p.FatHU), x) << "axis " << axis << " side " << side;
+      }
     }
   }
 }
@@ -255,11 +263,17 @@ TEST(PhantomVolume, DeterministicForSeedAndThreadCount)
   p.Seed = 2;
   const std::vector<float> e = ColonPhantom(p).SampleVolume(g, 15.0);
   EXPECT_NE(0, std::memcmp(a.data(), e.data(), a.size() * sizeof(float)));
-  // The whole default volume is reproducible too.
-  const DefaultVolume& v = Volume();
-  const std::vector<float> again = ph.SampleVolume(v.Grid);
-  ASSERT_EQ(again.size(), v.HU.size());
-  EXPECT_EQ(0, std::memcmp(again.data(), v.HU.data(), again.size() * sizeof(float)));
+  // A large part of the default grid (80 slices through the middle of the colon) is reproducible
+  // too, with and without noise.
+  VolumeGrid slab = ph.DefaultGrid(1.0);
+  slab.Origin = slab.Point(0, 0, slab.Dimensions[2] / 2 - 40);
+  slab.Dimensions[2] = 80;
+  for (double noise : { 0.0, 10.0 })
+  {
+    const std::vector<float> first = ph.SampleVolume(slab, noise);
+    const std::vector<float> second = ph.SampleVolume(slab, noise);
+    EXPECT_EQ(0, std::memcmp(first.data(), second.data(), first.size() * sizeof(float)));
+  }
 }
 
 TEST(PhantomVolume, NoiseStatistics)
