@@ -2,6 +2,10 @@
 // The whole skeleton layout of paper section 3, with the paper's order and defaults:
 //   resample (1 mm) -> project (3.1) -> lengthen (3.2) -> untangle (3.3) -> smooth
 //   -> space (3.4) -> smooth -> restore length.
+// Defaults of the steps (see their headers): untangling with the length-preserving variants,
+// stall fallback and length recovery; smoothing Taubin lambda|mu, 10 iterations, ends fixed,
+// intersection-safe; spacing with radius segments of one radius (the paper's criterion), a 5 %
+// margin, falloff over 4 points, at most 200 passes.
 //
 // The last step is ours: it scales the final 2D skeleton uniformly about its first point so
 // that its length equals the (resampled) 3D length again. A similarity transform cannot create
