@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// libFuzzer target for the midline JSON parser: every input must either parse (and then
+// write and re-parse to the same points) or throw tubemap::Error.
+//   cmake -DTUBEMAP_BUILD_FUZZERS=ON -DCMAKE_CXX_COMPILER=clang++ ...
+//   ./tubemapFuzzMidlineJSON -max_total_time=60
+#include "tubemapError.h"
+#include "tubemapMidlineJSON.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+  try
+  {
+    const tubemap::Midline m =
+      tubemap::ParseMidlineJSON(reinterpret_cast<const char*>(data), size);
+    const tubemap::Midline back = tubemap::ParseMidlineJSON(tubemap::WriteMidlineJSON(m));
+    if (back.Points != m.Points || back.Tangents != m.Tangents || back.Normals != m.Normals)
+    {
+      std::abort(); // the writer and the parser disagree
+    }
+  }
+  catch (const tubemap::Error&)
+  {
+  }
+  return 0;
+}
