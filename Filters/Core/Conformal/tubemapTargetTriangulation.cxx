@@ -1,0 +1,1279 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "tubemapTargetTriangulation.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <unordered_map>
+
+namespace tubemap
+{
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+// ---------------------------------------------------------------------------------------------
+// Adaptive exact predicates (Shewchuk 1997): double evaluation with an error bound, then exact
+// floating-point expansions. Internal linkage only.
+namespace exact
+{
+constexpr double Epsilon = 1.1102230246251565e-16; // 2^-53
+constexpr double OrientBound = (3.0 + 16.0 * Epsilon) * Epsilon;
+constexpr double InCircleBound = (10.0 + 96.0 * Epsilon) * Epsilon;
+
+using Expansion = std::vector<double>; // increasing magnitude, non-overlapping, no zeros
+
+inline void TwoSum(double a, double b, double& x, double& y)
+{
+  x = a + b;
+  const double bv = x - a;
+  const double av = x - bv;
+  y = (a - av) + (b - bv);
+}
+
+inline void TwoProduct(double a, double b, double& x, double& y)
+{
+  x = a * b;
+  y = std::fma(a, b, -x);
+}
+
+Expansion Difference(double a, double b)
+{
+  double x, y;
+  TwoSum(a, -b, x, y);
+  Expansion e;
+  if (y != 0.0)
+  {
+    e.push_back(y);
+  }
+  if (x != 0.0)
+  {
+    e.push_back(x);
+  }
+  return e;
+}
+
+// Grow-expansion with zero elimination, applied once per component of f.
+Expansion Sum(const Expansion& e, const Expansion& f)
+{
+  Expansion r = e;
+  Expansion next;
+  for (double b : f)
+  {
+    next.clear();
+    double q = b;
+    for (double c : r)
+    {
+      double s, h;
+      TwoSum(q, c, s, h);
+      q = s;
+      if (h != 0.0)
+      {
+        next.push_back(h);
+      }
+    }
+    if (q != 0.0)
+    {
+      next.push_back(q);
+    }
+    r.swap(next);
+  }
+  return r;
+}
+
+Expansion Negate(Expansion e)
+{
+  for (double& x : e)
+  {
+    x = -x;
+  }
+  return e;
+}
+
+Expansion Scale(const Expansion& e, double b)
+{
+  Expansion h;
+  if (e.empty() || b == 0.0)
+  {
+    return h;
+  }
+  double q, hh;
+  TwoProduct(e[0], b, q, hh);
+  if (hh != 0.0)
+  {
+    h.push_back(hh);
+  }
+  for (std::size_t i = 1; i < e.size(); ++i)
+  {
+    double p1, p0, sum;
+    TwoProduct(e[i], b, p1, p0);
+    TwoSum(q, p0, sum, hh);
+    if (hh != 0.0)
+    {
+      h.push_back(hh);
+    }
+    // Fast two-sum (|p1| >= |sum|).
+    q = p1 + sum;
+    hh = sum - (q - p1);
+    if (hh != 0.0)
+    {
+      h.push_back(hh);
+    }
+  }
+  if (q != 0.0)
+  {
+    h.push_back(q);
+  }
+  return h;
+}
+
+Expansion Product(const Expansion& e, const Expansion& f)
+{
+  Expansion r;
+  for (double b : f)
+  {
+    r = Sum(r, Scale(e, b));
+  }
+  return r;
+}
+
+double SignOf(const Expansion& e)
+{
+  return e.empty() ? 0.0 : e.back();
+}
+
+double Orient(const Vec2& a, const Vec2& b, const Vec2& c)
+{
+  const double detLeft = (a.x() - c.x()) * (b.y() - c.y());
+  const double detRight = (a.y() - c.y()) * (b.x() - c.x());
+  const double det = detLeft - detRight;
+  const double bound = OrientBound * (std::abs(detLeft) + std::abs(detRight));
+  if (std::abs(det) > bound)
+  {
+    return det;
+  }
+  const Expansion acx = Difference(a.x(), c.x()), bcy = Difference(b.y(), c.y());
+  const Expansion acy = Difference(a.y(), c.y()), bcx = Difference(b.x(), c.x());
+  const Expansion e = Sum(Product(acx, bcy), Negate(Product(acy, bcx)));
+  return SignOf(e);
+}
+
+double InCircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d)
+{
+  const double adx = a.x() - d.x(), ady = a.y() - d.y();
+  const double bdx = b.x() - d.x(), bdy = b.y() - d.y();
+  const double cdx = c.x() - d.x(), cdy = c.y() - d.y();
+  const double bc = bdx * cdy - cdx * bdy;
+  const double ca = cdx * ady - adx * cdy;
+  const double ab = adx * bdy - bdx * ady;
+  const double alift = adx * adx + ady * ady;
+  const double blift = bdx * bdx + bdy * bdy;
+  const double clift = cdx * cdx + cdy * cdy;
+  const double det = alift * bc + blift * ca + clift * ab;
+  const double permanent = (std::abs(bdx * cdy) + std::abs(cdx * bdy)) * alift +
+    (std::abs(cdx * ady) + std::abs(adx * cdy)) * blift +
+    (std::abs(adx * bdy) + std::abs(bdx * ady)) * clift;
+  if (std::abs(det) > InCircleBound * permanent)
+  {
+    return det;
+  }
+  const Expansion eadx = Difference(a.x(), d.x()), eady = Difference(a.y(), d.y());
+  const Expansion ebdx = Difference(b.x(), d.x()), ebdy = Difference(b.y(), d.y());
+  const Expansion ecdx = Difference(c.x(), d.x()), ecdy = Difference(c.y(), d.y());
+  const Expansion ebc = Sum(Product(ebdx, ecdy), Negate(Product(ecdx, ebdy)));
+  const Expansion eca = Sum(Product(ecdx, eady), Negate(Product(eadx, ecdy)));
+  const Expansion eab = Sum(Product(eadx, ebdy), Negate(Product(ebdx, eady)));
+  const Expansion ea = Sum(Product(eadx, eadx), Product(eady, eady));
+  const Expansion eb = Sum(Product(ebdx, ebdx), Product(ebdy, ebdy));
+  const Expansion ec = Sum(Product(ecdx, ecdx), Product(ecdy, ecdy));
+  const Expansion e = Sum(Sum(Product(ea, ebc), Product(eb, eca)), Product(ec, eab));
+  return SignOf(e);
+}
+}
+
+// ---------------------------------------------------------------------------------------------
+// A uniform grid of cells over a bounding box (cell lists in CSR form, built once).
+class Grid
+{
+public:
+  void Init(const Vec2& lo, const Vec2& hi, double cell, Index expectedItems)
+  {
+    this->Lo = lo;
+    const Vec2 ext = (hi - lo).cwiseMax(Vec2(1e-300, 1e-300));
+    // Keep the cell count near the item count for long thin domains.
+    double h = cell > 0 ? cell : std::max(ext.x(), ext.y());
+    const double maxCells = std::max<double>(16.0, 4.0 * expectedItems);
+    while ((ext.x() / h + 1) * (ext.y() / h + 1) > maxCells)
+    {
+      h *= 1.5;
+    }
+    this->H = h;
+    this->Nx = static_cast<int>(ext.x() / h) + 1;
+    this->Ny = static_cast<int>(ext.y() / h) + 1;
+    this->Count.assign(static_cast<std::size_t>(this->Nx) * this->Ny + 1, 0);
+  }
+  int CellX(double x) const
+  {
+    return std::clamp(static_cast<int>((x - this->Lo.x()) / this->H), 0, this->Nx - 1);
+  }
+  int CellY(double y) const
+  {
+    return std::clamp(static_cast<int>((y - this->Lo.y()) / this->H), 0, this->Ny - 1);
+  }
+  // Two passes: Count() for every item box, then Finish(), then Fill() for every item box.
+  template <class F>
+  void ForCells(const Vec2& lo, const Vec2& hi, F&& f) const
+  {
+    const int x0 = this->CellX(lo.x()), x1 = this->CellX(hi.x());
+    const int y0 = this->CellY(lo.y()), y1 = this->CellY(hi.y());
+    for (int y = y0; y <= y1; ++y)
+    {
+      for (int x = x0; x <= x1; ++x)
+      {
+        f(static_cast<std::size_t>(y) * this->Nx + x);
+      }
+    }
+  }
+  void CountBox(const Vec2& lo, const Vec2& hi)
+  {
+    this->ForCells(lo, hi, [this](std::size_t c) { ++this->Count[c + 1]; });
+  }
+  void Finish()
+  {
+    for (std::size_t c = 1; c < this->Count.size(); ++c)
+    {
+      this->Count[c] += this->Count[c - 1];
+    }
+    this->Items.resize(this->Count.back());
+    this->Fill.assign(this->Count.begin(), this->Count.end() - 1);
+  }
+  void FillBox(const Vec2& lo, const Vec2& hi, Index item)
+  {
+    this->ForCells(lo, hi, [this, item](std::size_t c) { this->Items[this->Fill[c]++] = item; });
+  }
+  template <class F>
+  void Query(const Vec2& lo, const Vec2& hi, F&& f) const
+  {
+    this->ForCells(lo, hi, [this, &f](std::size_t c) {
+      for (Index k = this->Count[c]; k < this->Count[c + 1]; ++k)
+      {
+        f(this->Items[k]);
+      }
+    });
+  }
+
+private:
+  Vec2 Lo;
+  double H = 1;
+  int Nx = 1, Ny = 1;
+  std::vector<Index> Count, Fill, Items;
+};
+
+// ---------------------------------------------------------------------------------------------
+struct Tri
+{
+  std::array<int, 3> V;  // counter-clockwise
+  std::array<int, 3> N;  // neighbour across the edge opposite V[k], -1 on the boundary
+  std::array<char, 3> C; // edge opposite V[k] is a boundary (constrained) edge
+  int Stamp = 0;
+};
+
+class Triangulator
+{
+public:
+  Polyline2 P;
+  Index NBoundary = 0;
+  std::vector<Tri> T;
+  std::vector<int> VertexTri; // one triangle per vertex
+  Index Flips = 0;
+
+  static int Index3(const Tri& t, int v)
+  {
+    return t.V[0] == v ? 0 : (t.V[1] == v ? 1 : 2);
+  }
+  void SetNeighbour(int t, int old, int now)
+  {
+    if (t < 0)
+    {
+      return;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      if (this->T[t].N[k] == old)
+      {
+        this->T[t].N[k] = now;
+        return;
+      }
+    }
+  }
+  void Touch(int t)
+  {
+    ++this->T[t].Stamp;
+    for (int k = 0; k < 3; ++k)
+    {
+      this->VertexTri[this->T[t].V[k]] = t;
+    }
+  }
+
+  // Flips the edge opposite V[k] of triangle t. The quad must be strictly convex.
+  void Flip(int t, int k)
+  {
+    Tri& A = this->T[t];
+    const int u = A.N[k];
+    Tri& B = this->T[u];
+    // A = (a, b, c) with a = V[k]; B contains c, b and d.
+    const int a = A.V[k], b = A.V[(k + 1) % 3], c = A.V[(k + 2) % 3];
+    int jb = 0;
+    for (int m = 0; m < 3; ++m)
+    {
+      if (B.N[m] == t)
+      {
+        jb = m;
+      }
+    }
+    const int d = B.V[jb];
+    // Neighbours and flags of the four outer edges.
+    const int nCA = A.N[(k + 1) % 3];
+    const char cCA = A.C[(k + 1) % 3];
+    const int nAB = A.N[(k + 2) % 3];
+    const char cAB = A.C[(k + 2) % 3];
+    // In B = (d, c, b) (rotated so d is at jb): edge opposite c is (b, d), opposite b is (d, c).
+    const int ic = Index3(B, c), ib = Index3(B, b);
+    const int nBD = B.N[ic];
+    const char cBD = B.C[ic];
+    const int nDC = B.N[ib];
+    const char cDC = B.C[ib];
+    // t' = (a, b, d), u' = (d, c, a).
+    A.V = { a, b, d };
+    A.N = { nBD, u, nAB };
+    A.C = { cBD, 0, cAB };
+    B.V = { d, c, a };
+    B.N = { nCA, t, nDC };
+    B.C = { cCA, 0, cDC };
+    this->SetNeighbour(nBD, u, t);
+    this->SetNeighbour(nCA, t, u);
+    this->Touch(t);
+    this->Touch(u);
+    ++this->Flips;
+  }
+
+  // Restores local Delaunay around vertex p (Lawson), starting from the edges opposite p.
+  void Legalize(std::vector<std::pair<int, int>>& stack)
+  {
+    while (!stack.empty())
+    {
+      const auto [t, p] = stack.back();
+      stack.pop_back();
+      const Tri& A = this->T[t];
+      const int k = Index3(A, p);
+      if (A.V[k] != p || A.N[k] < 0 || A.C[k])
+      {
+        continue;
+      }
+      const Tri& B = this->T[A.N[k]];
+      int jb = 0;
+      for (int m = 0; m < 3; ++m)
+      {
+        if (B.N[m] == t)
+        {
+          jb = m;
+        }
+      }
+      const int d = B.V[jb];
+      if (exact::InCircle(this->P[A.V[0]], this->P[A.V[1]], this->P[A.V[2]], this->P[d]) > 0.0)
+      {
+        const int u = A.N[k];
+        this->Flip(t, k);
+        stack.push_back({ t, p });
+        stack.push_back({ u, p });
+      }
+    }
+  }
+
+  // Inserts point index p strictly inside triangle t.
+  void InsertInTriangle(int t, int p, std::vector<std::pair<int, int>>& stack)
+  {
+    const Tri old = this->T[t];
+    const int a = old.V[0], b = old.V[1], c = old.V[2];
+    const int t1 = static_cast<int>(this->T.size());
+    const int t2 = t1 + 1;
+    this->T.resize(this->T.size() + 2);
+    // t0 = (a, b, p), t1 = (b, c, p), t2 = (c, a, p).
+    this->T[t].V = { a, b, p };
+    this->T[t].N = { t1, t2, old.N[2] };
+    this->T[t].C = { 0, 0, old.C[2] };
+    this->T[t1].V = { b, c, p };
+    this->T[t1].N = { t2, t, old.N[0] };
+    this->T[t1].C = { 0, 0, old.C[0] };
+    this->T[t2].V = { c, a, p };
+    this->T[t2].N = { t, t1, old.N[1] };
+    this->T[t2].C = { 0, 0, old.C[1] };
+    this->SetNeighbour(old.N[0], t, t1);
+    this->SetNeighbour(old.N[1], t, t2);
+    for (int x : { t, t1, t2 })
+    {
+      this->Touch(x);
+      stack.push_back({ x, p });
+    }
+    this->Legalize(stack);
+  }
+
+  // Inserts point p on the (non-constrained) edge opposite V[k] of triangle t.
+  void InsertOnEdge(int t, int k, int p, std::vector<std::pair<int, int>>& stack)
+  {
+    const int u = this->T[t].N[k];
+    const Tri A = this->T[t];
+    const Tri B = this->T[u];
+    const int a = A.V[k], b = A.V[(k + 1) % 3], c = A.V[(k + 2) % 3];
+    int jb = 0;
+    for (int m = 0; m < 3; ++m)
+    {
+      if (B.N[m] == t)
+      {
+        jb = m;
+      }
+    }
+    const int d = B.V[jb];
+    const int nAB = A.N[(k + 2) % 3], nCA = A.N[(k + 1) % 3];
+    const char cAB = A.C[(k + 2) % 3], cCA = A.C[(k + 1) % 3];
+    const int ic = Index3(B, c), ib = Index3(B, b);
+    const int nBD = B.N[ic], nDC = B.N[ib];
+    const char cBD = B.C[ic], cDC = B.C[ib];
+    const int t1 = static_cast<int>(this->T.size());
+    const int u1 = t1 + 1;
+    this->T.resize(this->T.size() + 2);
+    // t0 = (a, b, p), t1 = (a, p, c), u0 = (d, c, p), u1 = (d, p, b).
+    this->T[t].V = { a, b, p };
+    this->T[t].N = { u1, t1, nAB };
+    this->T[t].C = { 0, 0, cAB };
+    this->T[t1].V = { a, p, c };
+    this->T[t1].N = { u, nCA, t };
+    this->T[t1].C = { 0, cCA, 0 };
+    this->T[u].V = { d, c, p };
+    this->T[u].N = { t1, u1, nDC };
+    this->T[u].C = { 0, 0, cDC };
+    this->T[u1].V = { d, p, b };
+    this->T[u1].N = { t, nBD, u };
+    this->T[u1].C = { 0, cBD, 0 };
+    this->SetNeighbour(nCA, t, t1);
+    this->SetNeighbour(nBD, u, u1);
+    for (int x : { t, t1, u, u1 })
+    {
+      this->Touch(x);
+      stack.push_back({ x, p });
+    }
+    this->Legalize(stack);
+  }
+
+  enum class WalkResult
+  {
+    Inside,
+    OnEdge,
+    OnVertex,
+    Blocked
+  };
+  // Walks from triangle t towards point q; stops at a boundary edge (Blocked).
+  WalkResult Locate(const Vec2& q, int& t, int& edge) const
+  {
+    unsigned rotate = static_cast<unsigned>(t) * 2654435761u;
+    const std::size_t maxSteps = 4 * this->T.size() + 100;
+    for (std::size_t step = 0; step < maxSteps; ++step)
+    {
+      const Tri& A = this->T[t];
+      int next = -1;
+      rotate = rotate * 1664525u + 1013904223u;
+      const int r = static_cast<int>((rotate >> 16) % 3);
+      int zeros = 0, zeroEdge = -1;
+      bool blocked = false;
+      for (int i = 0; i < 3; ++i)
+      {
+        const int k = (i + r) % 3;
+        const double o = exact::Orient(this->P[A.V[(k + 1) % 3]], this->P[A.V[(k + 2) % 3]], q);
+        if (o < 0.0)
+        {
+          if (A.N[k] < 0 || A.C[k])
+          {
+            blocked = true;
+            continue;
+          }
+          next = A.N[k];
+          break;
+        }
+        if (o == 0.0)
+        {
+          ++zeros;
+          zeroEdge = k;
+        }
+      }
+      if (next >= 0)
+      {
+        t = next;
+        continue;
+      }
+      if (blocked)
+      {
+        return WalkResult::Blocked;
+      }
+      if (zeros >= 2)
+      {
+        return WalkResult::OnVertex;
+      }
+      if (zeros == 1)
+      {
+        edge = zeroEdge;
+        return WalkResult::OnEdge;
+      }
+      return WalkResult::Inside;
+    }
+    return WalkResult::Blocked;
+  }
+};
+
+double MinAngle(const Vec2& a, const Vec2& b, const Vec2& c, int* corner = nullptr)
+{
+  const Vec2 p[3] = { a, b, c };
+  double best = Pi;
+  for (int k = 0; k < 3; ++k)
+  {
+    const Vec2 e1 = p[(k + 1) % 3] - p[k];
+    const Vec2 e2 = p[(k + 2) % 3] - p[k];
+    const double ang =
+      std::atan2(std::abs(e1.x() * e2.y() - e1.y() * e2.x()), e1.dot(e2));
+    if (ang < best)
+    {
+      best = ang;
+      if (corner)
+      {
+        *corner = k;
+      }
+    }
+  }
+  return best;
+}
+
+Vec2 Circumcenter(const Vec2& a, const Vec2& b, const Vec2& c)
+{
+  const Vec2 ba = b - a, ca = c - a;
+  const double d = 2.0 * (ba.x() * ca.y() - ba.y() * ca.x());
+  const double b2 = ba.squaredNorm(), c2 = ca.squaredNorm();
+  return a + Vec2((ca.y() * b2 - ba.y() * c2) / d, (ba.x() * c2 - ca.x() * b2) / d);
+}
+
+// Closed segments [a,b] and [c,d] share a point (exact).
+bool SegmentsMeet(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d)
+{
+  const double o1 = exact::Orient(a, b, c), o2 = exact::Orient(a, b, d);
+  const double o3 = exact::Orient(c, d, a), o4 = exact::Orient(c, d, b);
+  auto sgn = [](double x) { return (x > 0) - (x < 0); };
+  if (sgn(o1) * sgn(o2) < 0 && sgn(o3) * sgn(o4) < 0)
+  {
+    return true;
+  }
+  auto onSeg = [](const Vec2& p, const Vec2& q, const Vec2& r) {
+    // r collinear with p-q: inside the closed box.
+    return std::min(p.x(), q.x()) <= r.x() && r.x() <= std::max(p.x(), q.x()) &&
+      std::min(p.y(), q.y()) <= r.y() && r.y() <= std::max(p.y(), q.y());
+  };
+  return (o1 == 0 && onSeg(a, b, c)) || (o2 == 0 && onSeg(a, b, d)) ||
+    (o3 == 0 && onSeg(c, d, a)) || (o4 == 0 && onSeg(c, d, b));
+}
+}
+
+TargetTriangulation TriangulateTargetPolygon(
+  const Polyline2& polygon, const TargetTriangulationOptions& options, const ProgressCallback& progress)
+{
+  const auto tStart = std::chrono::steady_clock::now();
+  TargetTriangulation result;
+  const Index n = static_cast<Index>(polygon.size());
+  if (n < 3)
+  {
+    throw Error("target polygon has " + std::to_string(n) + " points; at least 3 are needed");
+  }
+  if (!(options.MinAngleDegrees >= 0.0 && options.MinAngleDegrees <= 34.0) ||
+    !(options.MaxEdgeLength >= 0.0) || options.MaxSteinerPoints < 0)
+  {
+    throw Error("target triangulation: MinAngleDegrees must be in [0, 34], MaxEdgeLength >= 0 "
+                "and MaxSteinerPoints >= 0");
+  }
+  Vec2 lo(std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
+  Vec2 hi = -lo;
+  for (Index i = 0; i < n; ++i)
+  {
+    const Vec2& p = polygon[i];
+    if (!p.allFinite())
+    {
+      throw Error("target polygon point " + std::to_string(i) + " has a non-finite coordinate");
+    }
+    for (int k = 0; k < 2; ++k)
+    {
+      const double a = std::abs(p[k]);
+      if (a != 0.0 && (a < 1e-70 || a > 1e70))
+      {
+        throw Error("target polygon point " + std::to_string(i) +
+          " has a coordinate outside 1e-70 .. 1e70 in magnitude (the exact predicates need it)");
+      }
+    }
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  // Repeated points.
+  {
+    std::vector<Index> order(n);
+    for (Index i = 0; i < n; ++i)
+    {
+      order[i] = i;
+    }
+    std::sort(order.begin(), order.end(), [&](Index a, Index b) {
+      return polygon[a].x() < polygon[b].x() ||
+        (polygon[a].x() == polygon[b].x() && polygon[a].y() < polygon[b].y());
+    });
+    for (Index i = 1; i < n; ++i)
+    {
+      if (polygon[order[i]] == polygon[order[i - 1]])
+      {
+        throw Error("target polygon points " + std::to_string(std::min(order[i], order[i - 1])) +
+          " and " + std::to_string(std::max(order[i], order[i - 1])) + " coincide");
+      }
+    }
+  }
+  double area2 = 0.0, perimeter = 0.0;
+  for (Index i = 0; i < n; ++i)
+  {
+    const Vec2& a = polygon[i];
+    const Vec2& b = polygon[(i + 1) % n];
+    area2 += a.x() * b.y() - a.y() * b.x();
+    perimeter += (b - a).norm();
+  }
+  const double meanEdge = perimeter / n;
+
+  // Simplicity: segments binned in a grid, every pair in a cell tested exactly.
+  {
+    Grid g;
+    g.Init(lo, hi, meanEdge, n);
+    for (Index i = 0; i < n; ++i)
+    {
+      const Vec2& a = polygon[i];
+      const Vec2& b = polygon[(i + 1) % n];
+      g.CountBox(a.cwiseMin(b), a.cwiseMax(b));
+    }
+    g.Finish();
+    for (Index i = 0; i < n; ++i)
+    {
+      const Vec2& a = polygon[i];
+      const Vec2& b = polygon[(i + 1) % n];
+      g.FillBox(a.cwiseMin(b), a.cwiseMax(b), i);
+    }
+    for (Index i = 0; i < n; ++i)
+    {
+      const Vec2& a = polygon[i];
+      const Vec2& b = polygon[(i + 1) % n];
+      Index bad = -1;
+      g.Query(a.cwiseMin(b), a.cwiseMax(b), [&](Index j) {
+        if (j <= i || bad >= 0)
+        {
+          return;
+        }
+        const Vec2& c = polygon[j];
+        const Vec2& d = polygon[(j + 1) % n];
+        const bool adjacentNext = j == (i + 1) % n;
+        const bool adjacentPrev = i == (j + 1) % n;
+        if (adjacentNext || adjacentPrev)
+        {
+          // Consecutive edges share one vertex; they must not fold back onto each other.
+          const Vec2& shared = adjacentNext ? b : a;
+          const Vec2& p = adjacentNext ? a : b;
+          const Vec2& q = adjacentNext ? d : c;
+          if (exact::Orient(p, shared, q) == 0.0 && (p - shared).dot(q - shared) > 0.0)
+          {
+            bad = j;
+          }
+          return;
+        }
+        if (SegmentsMeet(a, b, c, d))
+        {
+          bad = j;
+        }
+      });
+      if (bad >= 0)
+      {
+        std::ostringstream msg;
+        msg << "target polygon is not simple: edge " << i << "-" << (i + 1) % n << " meets edge "
+            << bad << "-" << (bad + 1) % n;
+        throw Error(msg.str());
+      }
+    }
+  }
+  if (area2 == 0.0)
+  {
+    throw Error("target polygon has zero area");
+  }
+  result.PolygonOrientation = area2 > 0 ? 1 : -1;
+  ReportProgress(progress, 0.05);
+
+  Triangulator tr;
+  tr.P = polygon;
+  tr.NBoundary = n;
+
+  // Ear clipping in counter-clockwise order.
+  std::vector<std::array<int, 3>> ears;
+  ears.reserve(n - 2);
+  {
+    std::vector<int> ccw(n);
+    for (Index i = 0; i < n; ++i)
+    {
+      ccw[i] = static_cast<int>(area2 > 0 ? i : n - 1 - i);
+    }
+    std::vector<int> prev(n), next(n);
+    for (Index k = 0; k < n; ++k)
+    {
+      prev[ccw[k]] = ccw[(k + n - 1) % n];
+      next[ccw[k]] = ccw[(k + 1) % n];
+    }
+    std::vector<char> removed(n, 0);
+    Grid g;
+    g.Init(lo, hi, meanEdge, n);
+    for (Index i = 0; i < n; ++i)
+    {
+      g.CountBox(polygon[i], polygon[i]);
+    }
+    g.Finish();
+    for (Index i = 0; i < n; ++i)
+    {
+      g.FillBox(polygon[i], polygon[i], i);
+    }
+    auto isEar = [&](int v) {
+      const int a = prev[v], c = next[v];
+      const Vec2 &pa = polygon[a], &pb = polygon[v], &pc = polygon[c];
+      if (!(exact::Orient(pa, pb, pc) > 0.0))
+      {
+        return false;
+      }
+      bool blocked = false;
+      g.Query(pa.cwiseMin(pb).cwiseMin(pc), pa.cwiseMax(pb).cwiseMax(pc), [&](Index w) {
+        if (blocked || removed[w] || w == a || w == v || w == c)
+        {
+          return;
+        }
+        const Vec2& q = polygon[w];
+        if (exact::Orient(pa, pb, q) >= 0 && exact::Orient(pb, pc, q) >= 0 &&
+          exact::Orient(pc, pa, q) >= 0)
+        {
+          blocked = true;
+        }
+      });
+      return !blocked;
+    };
+    std::vector<int> queue(ccw.begin(), ccw.end());
+    std::vector<char> queued(n, 1);
+    Index remaining = n;
+    std::size_t head = 0;
+    while (remaining > 3)
+    {
+      if (head == queue.size())
+      {
+        // Every queued vertex failed: a removal elsewhere may have unblocked some. Rescan.
+        queue.clear();
+        head = 0;
+        for (Index i = 0; i < n; ++i)
+        {
+          if (!removed[i])
+          {
+            queue.push_back(static_cast<int>(i));
+            queued[i] = 1;
+          }
+        }
+        bool any = false;
+        for (int v : queue)
+        {
+          if (isEar(v))
+          {
+            any = true;
+            break;
+          }
+        }
+        if (!any)
+        {
+          throw Error("target triangulation: ear clipping found no ear (polygon not simple?)");
+        }
+      }
+      const int v = queue[head++];
+      queued[v] = 0;
+      if (removed[v] || !isEar(v))
+      {
+        continue;
+      }
+      const int a = prev[v], c = next[v];
+      ears.push_back({ a, v, c });
+      removed[v] = 1;
+      --remaining;
+      next[a] = c;
+      prev[c] = a;
+      for (int w : { a, c })
+      {
+        if (!queued[w])
+        {
+          queue.push_back(w);
+          queued[w] = 1;
+        }
+      }
+      if (queue.size() > 8 * static_cast<std::size_t>(n) && head > queue.size() / 2)
+      {
+        queue.erase(queue.begin(), queue.begin() + static_cast<std::ptrdiff_t>(head));
+        head = 0;
+      }
+    }
+    for (Index i = 0; i < n; ++i)
+    {
+      if (!removed[i])
+      {
+        ears.push_back({ prev[i], static_cast<int>(i), next[i] });
+        break;
+      }
+    }
+  }
+  ReportProgress(progress, 0.15);
+
+  // Adjacency.
+  tr.T.resize(ears.size());
+  tr.VertexTri.assign(n, -1);
+  {
+    std::unordered_map<std::uint64_t, std::pair<int, int>> edgeOwner;
+    edgeOwner.reserve(ears.size() * 4);
+    auto key = [n](int a, int b) { return static_cast<std::uint64_t>(a) * n + b; };
+    for (std::size_t t = 0; t < ears.size(); ++t)
+    {
+      Tri& T = tr.T[t];
+      T.V = ears[t];
+      T.N = { -1, -1, -1 };
+      T.C = { 0, 0, 0 };
+      for (int k = 0; k < 3; ++k)
+      {
+        const int a = T.V[(k + 1) % 3], b = T.V[(k + 2) % 3];
+        edgeOwner[key(a, b)] = { static_cast<int>(t), k };
+        tr.VertexTri[T.V[k]] = static_cast<int>(t);
+      }
+    }
+    for (std::size_t t = 0; t < ears.size(); ++t)
+    {
+      Tri& T = tr.T[t];
+      for (int k = 0; k < 3; ++k)
+      {
+        const int a = T.V[(k + 1) % 3], b = T.V[(k + 2) % 3];
+        auto it = edgeOwner.find(key(b, a));
+        if (it != edgeOwner.end())
+        {
+          T.N[k] = it->second.first;
+        }
+        else
+        {
+          T.C[k] = 1; // a polygon edge
+        }
+      }
+    }
+  }
+
+  // Lawson flips to the constrained Delaunay triangulation.
+  {
+    std::vector<std::pair<int, int>> stack;
+    for (std::size_t t = 0; t < tr.T.size(); ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        if (!tr.T[t].C[k] && tr.T[t].N[k] > static_cast<int>(t))
+        {
+          stack.push_back({ static_cast<int>(t), k });
+        }
+      }
+    }
+    // Edge stack in (triangle, edge) form, revalidated by vertex pair after flips.
+    std::vector<std::array<int, 2>> edges;
+    for (const auto& [t, k] : stack)
+    {
+      edges.push_back({ tr.T[t].V[(k + 1) % 3], tr.T[t].V[(k + 2) % 3] });
+    }
+    std::size_t guard = 0;
+    const std::size_t maxFlips = 20 * static_cast<std::size_t>(n) * static_cast<std::size_t>(n) + 1000;
+    while (!edges.empty() && guard++ < maxFlips)
+    {
+      const auto [a, b] = edges.back();
+      edges.pop_back();
+      // Find the triangle with edge a->b (counter-clockwise) around a.
+      int t = tr.VertexTri[a];
+      int found = -1, fk = -1;
+      for (int spin = 0; spin < 4096 && t >= 0; ++spin)
+      {
+        const Tri& A = tr.T[t];
+        const int ia = Triangulator::Index3(A, a);
+        if (A.V[(ia + 1) % 3] == b)
+        {
+          found = t;
+          fk = (ia + 2) % 3;
+          break;
+        }
+        // Rotate around a: the neighbour across the edge (a, V[ia+1]) (opposite V[ia+2]).
+        t = A.N[(ia + 2) % 3];
+        if (t == tr.VertexTri[a])
+        {
+          break;
+        }
+      }
+      if (found < 0)
+      {
+        // Boundary vertex: rotate the other way.
+        t = tr.VertexTri[a];
+        for (int spin = 0; spin < 4096 && t >= 0; ++spin)
+        {
+          const Tri& A = tr.T[t];
+          const int ia = Triangulator::Index3(A, a);
+          if (A.V[(ia + 1) % 3] == b)
+          {
+            found = t;
+            fk = (ia + 2) % 3;
+            break;
+          }
+          t = A.N[(ia + 1) % 3];
+        }
+      }
+      if (found < 0 || tr.T[found].C[fk] || tr.T[found].N[fk] < 0)
+      {
+        continue;
+      }
+      const Tri& A = tr.T[found];
+      const Tri& B = tr.T[A.N[fk]];
+      int jb = 0;
+      for (int m = 0; m < 3; ++m)
+      {
+        if (B.N[m] == found)
+        {
+          jb = m;
+        }
+      }
+      const int d = B.V[jb];
+      if (exact::InCircle(tr.P[A.V[0]], tr.P[A.V[1]], tr.P[A.V[2]], tr.P[d]) > 0.0)
+      {
+        const int c = A.V[fk];
+        tr.Flip(found, fk);
+        // The four outer edges of the quad a-d-b-c may now be non-Delaunay.
+        edges.push_back({ a, d });
+        edges.push_back({ d, b });
+        edges.push_back({ b, c });
+        edges.push_back({ c, a });
+      }
+    }
+  }
+  ReportProgress(progress, 0.3);
+
+  // Boundary edges binned by their diametral circles (encroachment tests).
+  Grid boundaryGrid;
+  std::vector<double> boundaryLength(n);
+  {
+    boundaryGrid.Init(lo, hi, 2.0 * meanEdge, n);
+    for (Index i = 0; i < n; ++i)
+    {
+      const Vec2& a = polygon[i];
+      const Vec2& b = polygon[(i + 1) % n];
+      const Vec2 m = 0.5 * (a + b);
+      const double r = 0.5 * (b - a).norm();
+      boundaryLength[i] = 2 * r;
+      boundaryGrid.CountBox(m - Vec2(r, r), m + Vec2(r, r));
+    }
+    boundaryGrid.Finish();
+    for (Index i = 0; i < n; ++i)
+    {
+      const Vec2& a = polygon[i];
+      const Vec2& b = polygon[(i + 1) % n];
+      const Vec2 m = 0.5 * (a + b);
+      const double r = 0.5 * (b - a).norm();
+      boundaryGrid.FillBox(m - Vec2(r, r), m + Vec2(r, r), i);
+    }
+  }
+  // First boundary edge whose diametral lens (120 degrees) strictly contains q, or -1.
+  auto encroached = [&](const Vec2& q) {
+    Index hit = -1;
+    boundaryGrid.Query(q, q, [&](Index i) {
+      if (hit >= 0)
+      {
+        return;
+      }
+      const Vec2& a = polygon[i];
+      const Vec2& b = polygon[(i + 1) % n];
+      // Diametral lens (Chew, Shewchuk): q sees the edge under more than 120 degrees.
+      const Vec2 qa = a - q, qb = b - q;
+      if (qa.dot(qb) < -0.5 * qa.norm() * qb.norm())
+      {
+        hit = i;
+      }
+    });
+    return hit;
+  };
+
+  std::vector<std::pair<int, int>> stack;
+  auto insertAt = [&](int start, const Vec2& q, bool allowEdge) -> bool {
+    int t = start, e = -1;
+    const auto w = tr.Locate(q, t, e);
+    if (w == Triangulator::WalkResult::Blocked || w == Triangulator::WalkResult::OnVertex)
+    {
+      return false;
+    }
+    if (w == Triangulator::WalkResult::OnEdge && (tr.T[t].C[e] || !allowEdge))
+    {
+      return false;
+    }
+    const int p = static_cast<int>(tr.P.size());
+    tr.P.push_back(q);
+    tr.VertexTri.push_back(t);
+    if (w == Triangulator::WalkResult::OnEdge)
+    {
+      tr.InsertOnEdge(t, e, p, stack);
+    }
+    else
+    {
+      tr.InsertInTriangle(t, p, stack);
+    }
+    return true;
+  };
+
+  // Split chords (interior edges between two polygon vertices) at their midpoints.
+  if (options.SplitChords)
+  {
+    for (std::size_t t = 0; t < tr.T.size(); ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const Tri A = tr.T[t];
+        const int a = A.V[(k + 1) % 3], b = A.V[(k + 2) % 3];
+        if (!A.C[k] && A.N[k] >= 0 && a < n && b < n)
+        {
+          // The midpoint lies on this edge: insert it there directly, then look at the
+          // (changed) triangle t again from its first edge.
+          const int p = static_cast<int>(tr.P.size());
+          tr.P.push_back(0.5 * (polygon[a] + polygon[b]));
+          tr.VertexTri.push_back(static_cast<int>(t));
+          tr.InsertOnEdge(static_cast<int>(t), k, p, stack);
+          k = -1;
+        }
+      }
+    }
+  }
+  ReportProgress(progress, 0.35);
+
+  // Refinement.
+  const double minAngle = options.MinAngleDegrees * Pi / 180.0;
+  const double maxEdge2 = options.MaxEdgeLength > 0 ? options.MaxEdgeLength * options.MaxEdgeLength
+                                                     : std::numeric_limits<double>::infinity();
+  auto isBad = [&](int t) {
+    const Tri& A = tr.T[t];
+    const Vec2 &a = tr.P[A.V[0]], &b = tr.P[A.V[1]], &c = tr.P[A.V[2]];
+    // Size: the longest edge that refinement can shorten (boundary edges are never split).
+    const double l2[3] = { (c - b).squaredNorm(), (a - c).squaredNorm(), (b - a).squaredNorm() };
+    double longest = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      if (!A.C[k])
+      {
+        longest = std::max(longest, l2[k]);
+      }
+    }
+    if (longest > maxEdge2)
+    {
+      return true;
+    }
+    if (minAngle <= 0.0)
+    {
+      return false;
+    }
+    int corner = 0;
+    if (MinAngle(a, b, c, &corner) >= minAngle)
+    {
+      return false;
+    }
+    // The smallest angle between two boundary edges is an input corner: leave it.
+    return !(A.C[(corner + 1) % 3] && A.C[(corner + 2) % 3]);
+  };
+  std::vector<char> apexTried(n, 0);
+  std::vector<std::pair<int, int>> queue; // (triangle, stamp)
+  for (std::size_t t = 0; t < tr.T.size(); ++t)
+  {
+    queue.push_back({ static_cast<int>(t), tr.T[t].Stamp });
+  }
+  std::size_t head = 0;
+  Index steiner = static_cast<Index>(tr.P.size()) - n;
+  std::size_t lastTriangleCount = tr.T.size();
+  while (head < queue.size() && steiner < options.MaxSteinerPoints)
+  {
+    const auto [t, stamp] = queue[head++];
+    if ((head & 4095) == 0)
+    {
+      ReportProgress(progress, 0.35 + 0.6 * std::min(1.0, static_cast<double>(head) / (queue.size() + 1)));
+    }
+    if (tr.T[t].Stamp != stamp || !isBad(t))
+    {
+      continue;
+    }
+    const Tri& A = tr.T[t];
+    const Vec2 cc = Circumcenter(tr.P[A.V[0]], tr.P[A.V[1]], tr.P[A.V[2]]);
+    bool inserted = false;
+    const Index enc = cc.allFinite() ? encroached(cc) : -1;
+    if (cc.allFinite() && enc < 0)
+    {
+      inserted = insertAt(t, cc, true);
+    }
+    if (!inserted && cc.allFinite())
+    {
+      // The circumcentre encroaches (or is blocked): try points between the midpoint of the
+      // shortest edge and the circumcentre, off-centre style, that encroach nothing and stay
+      // at least 0.3 x the shortest edge from the vertices around them.
+      const Tri& B = tr.T[t];
+      int ks = 0;
+      double shortest = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < 3; ++k)
+      {
+        const double l = (tr.P[B.V[(k + 1) % 3]] - tr.P[B.V[(k + 2) % 3]]).norm();
+        if (l < shortest)
+        {
+          shortest = l;
+          ks = k;
+        }
+      }
+      const Vec2 mid = 0.5 * (tr.P[B.V[(ks + 1) % 3]] + tr.P[B.V[(ks + 2) % 3]]);
+      for (double f : { 0.6, 0.4 })
+      {
+        const Vec2 q = mid + f * (cc - mid);
+        if (encroached(q) >= 0)
+        {
+          continue;
+        }
+        int s2 = t, e2 = -1;
+        if (tr.Locate(q, s2, e2) != Triangulator::WalkResult::Inside)
+        {
+          continue;
+        }
+        bool farEnough = true;
+        for (int k = 0; k < 3; ++k)
+        {
+          farEnough = farEnough && (tr.P[tr.T[s2].V[k]] - q).norm() >= 0.3 * shortest;
+        }
+        if (farEnough && insertAt(s2, q, false))
+        {
+          inserted = true;
+          break;
+        }
+      }
+    }
+    if (!inserted)
+    {
+      // Try the apex of the equilateral triangle on the boundary edge that blocks it.
+      Index e = enc;
+      if (e < 0)
+      {
+        for (int k = 0; k < 3 && e < 0; ++k)
+        {
+          const Tri& B = tr.T[t];
+          if (B.C[k])
+          {
+            const int a = B.V[(k + 1) % 3], b = B.V[(k + 2) % 3];
+            e = (b == (a + 1) % n) ? a : b;
+          }
+        }
+      }
+      if (e >= 0 && !apexTried[e])
+      {
+        apexTried[e] = 1;
+        // The polygon interior is on the left of e in counter-clockwise order.
+        const Vec2& a = polygon[e];
+        const Vec2& b = polygon[(e + 1) % n];
+        Vec2 normal(-(b - a).y(), (b - a).x());
+        if (area2 < 0)
+        {
+          normal = -normal;
+        }
+        const double len = (b - a).norm();
+        const Vec2 apex = 0.5 * (a + b) + (0.5 * std::sqrt(3.0)) * normal;
+        if (encroached(apex) < 0)
+        {
+          int s = t, ee = -1;
+          const auto w = tr.Locate(apex, s, ee);
+          bool farEnough = w == Triangulator::WalkResult::Inside;
+          if (farEnough)
+          {
+            const Tri& S = tr.T[s];
+            for (int k = 0; k < 3; ++k)
+            {
+              farEnough = farEnough && (tr.P[S.V[k]] - apex).norm() >= 0.5 * len;
+            }
+          }
+          if (farEnough)
+          {
+            inserted = insertAt(s, apex, false);
+          }
+        }
+      }
+    }
+    if (inserted)
+    {
+      ++steiner;
+      for (std::size_t k = lastTriangleCount; k < tr.T.size(); ++k)
+      {
+        queue.push_back({ static_cast<int>(k), tr.T[k].Stamp });
+      }
+      lastTriangleCount = tr.T.size();
+      // Reused slots were touched too: requeue the triangles around the new point.
+      const int p = static_cast<int>(tr.P.size()) - 1;
+      int s = tr.VertexTri[p];
+      for (int spin = 0; spin < 64 && s >= 0; ++spin)
+      {
+        queue.push_back({ s, tr.T[s].Stamp });
+        const Tri& S = tr.T[s];
+        const int ip = Triangulator::Index3(S, p);
+        s = S.N[(ip + 2) % 3];
+        if (s == tr.VertexTri[p])
+        {
+          break;
+        }
+      }
+      if (queue.size() > 4 * tr.T.size() + 1024 && head > queue.size() / 2)
+      {
+        queue.erase(queue.begin(), queue.begin() + static_cast<std::ptrdiff_t>(head));
+        head = 0;
+      }
+    }
+  }
+  // Output.
+  result.BoundaryVertexCount = n;
+  result.SteinerPoints = static_cast<Index>(tr.P.size()) - n;
+  result.Flips = tr.Flips;
+  result.Mesh.Points.resize(tr.P.size());
+  for (std::size_t i = 0; i < tr.P.size(); ++i)
+  {
+    result.Mesh.Points[i] = Vec3(tr.P[i].x(), tr.P[i].y(), 0.0);
+  }
+  result.Mesh.Triangles.resize(tr.T.size());
+  double minAll = Pi, minInterior = Pi;
+  Index bad = 0;
+  for (std::size_t t = 0; t < tr.T.size(); ++t)
+  {
+    const Tri& A = tr.T[t];
+    result.Mesh.Triangles[t] = { A.V[0], A.V[1], A.V[2] };
+    const double ang = MinAngle(tr.P[A.V[0]], tr.P[A.V[1]], tr.P[A.V[2]]);
+    minAll = std::min(minAll, ang);
+    if (A.V[0] >= n && A.V[1] >= n && A.V[2] >= n)
+    {
+      minInterior = std::min(minInterior, ang);
+    }
+    if (ang < minAngle)
+    {
+      ++bad;
+    }
+  }
+  result.MinAngleDegrees = minAll * 180.0 / Pi;
+  result.MinInteriorAngleDegrees = minInterior * 180.0 / Pi;
+  result.BadTriangles = bad;
+  result.Seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - tStart).count();
+  ReportProgress(progress, 1.0);
+  return result;
+}
+}
