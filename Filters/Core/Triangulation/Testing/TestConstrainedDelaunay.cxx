@@ -1,0 +1,444 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Tests of the constrained Delaunay triangulator (paper section 5.1).
+#include "TriangulationTestPolygons.h"
+#include "tubemapConstrainedDelaunay.h"
+#include "tubemapRobustPredicates.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <string>
+
+using namespace tubemap;
+namespace tp = tubemap::testpoly;
+
+namespace
+{
+long double PolygonArea(const Polyline2& p)
+{
+  long double a = 0;
+  const std::size_t n = p.size();
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const Vec2& u = p[i];
+    const Vec2& v = p[(i + 1) % n];
+    a += (static_cast<long double>(u.x()) - p[0].x()) * (static_cast<long double>(v.y()) - p[0].y()) -
+      (static_cast<long double>(v.x()) - p[0].x()) * (static_cast<long double>(u.y()) - p[0].y());
+  }
+  return a / 2;
+}
+
+bool InsidePolygon(const Polyline2& p, const Vec2& q)
+{
+  bool in = false;
+  const std::size_t n = p.size();
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++)
+  {
+    if ((p[i].y() > q.y()) != (p[j].y() > q.y()) &&
+      q.x() < (p[j].x() - p[i].x()) * (q.y() - p[i].y()) / (p[j].y() - p[i].y()) + p[i].x())
+    {
+      in = !in;
+    }
+  }
+  return in;
+}
+
+// Interior angle (degrees) of the polygon at each vertex.
+std::vector<double> InteriorAngles(const Polyline2& p)
+{
+  const std::size_t n = p.size();
+  const double sgn = PolygonArea(p) > 0 ? 1.0 : -1.0;
+  std::vector<double> ang(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const Vec2 u = p[(i + 1) % n] - p[i];
+    const Vec2 w = p[(i + n - 1) % n] - p[i];
+    double a = std::atan2(sgn * (u.x() * w.y() - u.y() * w.x()), u.dot(w));
+    if (a < 0)
+    {
+      a += 2 * tp::Pi;
+    }
+    ang[i] = a * 180.0 / tp::Pi;
+  }
+  return ang;
+}
+
+double TriangleMinAngle(const Polyline2& P, const Triangle& t)
+{
+  double best = 180;
+  for (int k = 0; k < 3; ++k)
+  {
+    const Vec2 u = P[t[(k + 1) % 3]] - P[t[k]];
+    const Vec2 w = P[t[(k + 2) % 3]] - P[t[k]];
+    best = std::min(best,
+      std::atan2(std::fabs(u.x() * w.y() - u.y() * w.x()), u.dot(w)) * 180.0 / tp::Pi);
+  }
+  return best;
+}
+
+struct CheckOptions
+{
+  bool CheckQuality = false;
+  double Bound = 20.0;
+  double SmallInputAngle = 60.0; // triangles touching a vertex with a smaller interior angle are exempt
+  bool CheckCentroids = true;
+};
+
+// Asserts every property of a triangulation of `poly` (see the test list in the header).
+void CheckTriangulation(const Polyline2& poly, const TriangulationResult& r, const CheckOptions& o = {})
+{
+  const Index n = static_cast<Index>(poly.size());
+  ASSERT_GE(static_cast<Index>(r.Points.size()), n);
+  EXPECT_EQ(static_cast<Index>(r.Points.size()) - n, r.SteinerPoints);
+  for (Index i = 0; i < n; ++i)
+  {
+    ASSERT_EQ(r.Points[i], poly[i]) << "input point " << i << " moved";
+  }
+  const Index V = static_cast<Index>(r.Points.size());
+  std::map<std::pair<Index, Index>, int> directed;
+  long double area = 0;
+  for (const Triangle& t : r.Triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      ASSERT_GE(t[k], 0);
+      ASSERT_LT(t[k], V);
+    }
+    ASSERT_GT(predicates::Orient2D(r.Points[t[0]], r.Points[t[1]], r.Points[t[2]]), 0)
+      << "triangle not counter-clockwise with positive area";
+    const Vec2 b = r.Points[t[1]] - r.Points[t[0]], c = r.Points[t[2]] - r.Points[t[0]];
+    area += 0.5L * (static_cast<long double>(b.x()) * c.y() - static_cast<long double>(b.y()) * c.x());
+    for (int k = 0; k < 3; ++k)
+    {
+      ASSERT_EQ(++directed[std::make_pair(t[k], t[(k + 1) % 3])], 1) << "directed edge used twice";
+    }
+  }
+  // Edges: polygon edges once (on the interior side), all others twice (both directions).
+  const bool ccw = PolygonArea(poly) > 0;
+  Index edges = 0, boundary = 0;
+  for (const auto& [e, cnt] : directed)
+  {
+    const bool twin = directed.count({ e.second, e.first }) > 0;
+    const Index a = e.first, b = e.second;
+    const bool polyEdge = a < n && b < n && (b == (a + 1) % n || a == (b + 1) % n);
+    if (polyEdge)
+    {
+      EXPECT_FALSE(twin) << "polygon edge " << a << "-" << b << " has triangles on both sides";
+      EXPECT_EQ(b, ccw ? (a + 1) % n : (a + n - 1) % n) << "polygon edge used outward";
+      ++boundary;
+      ++edges;
+    }
+    else
+    {
+      EXPECT_TRUE(twin) << "interior edge " << a << "-" << b << " has one triangle";
+      if (a < b)
+      {
+        ++edges;
+      }
+    }
+  }
+  EXPECT_EQ(boundary, n) << "not every polygon edge is a triangle edge";
+  EXPECT_EQ(V - edges + static_cast<Index>(r.Triangles.size()), 1) << "Euler characteristic";
+  // Every vertex is used.
+  std::vector<char> used(V, 0);
+  for (const Triangle& t : r.Triangles)
+  {
+    used[t[0]] = used[t[1]] = used[t[2]] = 1;
+  }
+  for (Index v = 0; v < V; ++v)
+  {
+    ASSERT_TRUE(used[v]) << "vertex " << v << " unused";
+  }
+  const long double pa = std::fabs(PolygonArea(poly));
+  EXPECT_LE(std::fabs(static_cast<double>(area - pa)), 1e-9 * static_cast<double>(pa)) << "area";
+  if (o.CheckCentroids)
+  {
+    for (const Triangle& t : r.Triangles)
+    {
+      const Vec2 c = (r.Points[t[0]] + r.Points[t[1]] + r.Points[t[2]]) / 3.0;
+      ASSERT_TRUE(InsidePolygon(poly, c)) << "triangle centroid outside the polygon";
+    }
+    for (Index v = n; v < V; ++v)
+    {
+      ASSERT_TRUE(InsidePolygon(poly, r.Points[v])) << "Steiner point outside";
+    }
+  }
+  // Constrained Delaunay: across every interior edge, the opposite vertex is not strictly
+  // inside the circumcircle.
+  std::map<std::pair<Index, Index>, Index> opposite;
+  for (const Triangle& t : r.Triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      opposite[{ t[(k + 1) % 3], t[(k + 2) % 3] }] = t[k];
+    }
+  }
+  Index violations = 0;
+  for (const Triangle& t : r.Triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      auto it = opposite.find({ t[(k + 2) % 3], t[(k + 1) % 3] });
+      if (it != opposite.end() &&
+        predicates::InCircle(r.Points[t[0]], r.Points[t[1]], r.Points[t[2]], r.Points[it->second]) > 0)
+      {
+        ++violations;
+      }
+    }
+  }
+  EXPECT_EQ(violations, 0) << "constrained Delaunay property violated";
+  if (o.CheckQuality)
+  {
+    const std::vector<double> ang = InteriorAngles(poly);
+    double worst = 180;
+    Index exempt = 0;
+    for (const Triangle& t : r.Triangles)
+    {
+      bool sharp = false;
+      for (int k = 0; k < 3; ++k)
+      {
+        sharp = sharp || (t[k] < n && ang[t[k]] < o.SmallInputAngle);
+      }
+      if (sharp)
+      {
+        ++exempt;
+        continue;
+      }
+      worst = std::min(worst, TriangleMinAngle(r.Points, t));
+    }
+    EXPECT_GE(worst, o.Bound - 1e-9) << "min angle away from small input angles (" << exempt
+                                     << " triangles exempt)";
+  }
+}
+
+TriangulationResult Triangulate(const Polyline2& p, bool refine, double angle = 20.0, double maxArea = 0.0)
+{
+  TriangulationOptions o;
+  o.Refine = refine;
+  o.MinAngleDegrees = angle;
+  o.MaxArea = maxArea;
+  return TriangulatePolygon(p, o);
+}
+
+void CheckBoth(const Polyline2& p, bool quality, double smallAngle = 60.0)
+{
+  for (int rev = 0; rev < 2; ++rev)
+  {
+    const Polyline2 q = rev ? tp::Reversed(p) : p;
+    SCOPED_TRACE(rev ? "reversed" : "as built");
+    {
+      SCOPED_TRACE("CDT");
+      const TriangulationResult r = Triangulate(q, false);
+      EXPECT_EQ(r.SteinerPoints, 0);
+      EXPECT_EQ(static_cast<Index>(r.Triangles.size()), static_cast<Index>(q.size()) - 2);
+      CheckTriangulation(q, r);
+    }
+    {
+      SCOPED_TRACE("refined");
+      const TriangulationResult r = Triangulate(q, true);
+      CheckOptions co;
+      co.CheckQuality = quality;
+      co.SmallInputAngle = smallAngle;
+      CheckTriangulation(q, r, co);
+    }
+  }
+}
+
+std::string ErrorOf(const Polyline2& p)
+{
+  try
+  {
+    TriangulatePolygon(p);
+  }
+  catch (const Error& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+}
+
+TEST(TriangulationPredicates, OrientExactNearCollinear)
+{
+  // Points on a line y = x perturbed in the last bits: the sign must follow exact arithmetic.
+  const Vec2 a(0.5, 0.5), c(12.0, 12.0);
+  for (int k = -4; k <= 4; ++k)
+  {
+    const Vec2 b(0.5 + k * std::numeric_limits<double>::epsilon(), 0.5);
+    // b = (0.5 + k eps, 0.5): left of a -> c for k > 0 ... the exact sign is -(k) * (c.y - a.y).
+    const double o = predicates::Orient2D(a, c, b);
+    if (k == 0)
+    {
+      EXPECT_EQ(o, 0.0);
+    }
+    else
+    {
+      EXPECT_EQ(o > 0, k < 0) << k;
+    }
+  }
+  // Far-from-origin collinear points, where the naive determinant rounds.
+  const Vec2 p(1e15 + 1, 1e15 + 3), q(1e15 + 2, 1e15 + 5), r(1e15 + 3, 1e15 + 7);
+  EXPECT_EQ(predicates::Orient2D(p, q, r), 0.0);
+}
+
+TEST(TriangulationPredicates, InCircleExactCocircular)
+{
+  // Four cocircular points (integer circle x^2 + y^2 = 25) and tiny perturbations.
+  const Vec2 a(5, 0), b(0, 5), c(-5, 0), d(3, -4);
+  EXPECT_EQ(predicates::InCircle(a, b, c, d), 0.0);
+  EXPECT_GT(predicates::InCircle(a, b, c, Vec2(3, std::nextafter(-4.0, 0.0))), 0);
+  EXPECT_LT(predicates::InCircle(a, b, c, Vec2(3, std::nextafter(-4.0, -5.0))), 0);
+  // Shifted far from the origin (the filter fails; the exact path decides).
+  const Vec2 s(1e6 + 0.25, -3e6 + 0.5);
+  EXPECT_EQ(predicates::InCircle(a + s, b + s, c + s, d + s), 0.0);
+}
+
+TEST(Triangulation, Square)
+{
+  const Polyline2 p = tp::Square(10.0, 1);
+  const TriangulationResult r = Triangulate(p, false);
+  EXPECT_EQ(r.Triangles.size(), 2u);
+  CheckTriangulation(p, r);
+  CheckBoth(tp::Square(10.0, 12), true);
+}
+
+TEST(Triangulation, ConvexAndNonConvex)
+{
+  CheckBoth(tp::RegularPolygon(7, 3.0), true);
+  CheckBoth(tp::RegularPolygon(300, 50.0), true);
+  CheckBoth(tp::LShape(1), true);
+  CheckBoth(tp::LShape(9), true);
+}
+
+TEST(Triangulation, Comb)
+{
+  // Teeth 2 mm wide with 1 mm gaps: corners are 90 or 270 degrees.
+  CheckBoth(tp::Comb(20, 2.0, 1.0, 15.0), false);
+}
+
+TEST(Triangulation, Spiral)
+{
+  CheckBoth(tp::Spiral(3.0, 12.0, 5.0, 1.0), false);
+}
+
+TEST(Triangulation, RandomStars)
+{
+  for (unsigned seed = 1; seed <= 8; ++seed)
+  {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    CheckBoth(tp::RandomStar(40 + 20 * static_cast<int>(seed), 5.0, 30.0, seed), false);
+  }
+}
+
+TEST(Triangulation, WigglyRibbon)
+{
+  const Polyline2 p = tp::Ribbon(1400.0, 30.0, 2000, 7u);
+  ASSERT_EQ(p.size(), 2000u);
+  CheckBoth(p, true);
+}
+
+TEST(Triangulation, MaxArea)
+{
+  const Polyline2 p = tp::Square(10.0, 10);
+  const TriangulationResult r = Triangulate(p, true, 20.0, 0.5);
+  CheckOptions co;
+  co.CheckQuality = true;
+  CheckTriangulation(p, r, co);
+  double biggest = 0;
+  for (const Triangle& t : r.Triangles)
+  {
+    const Vec2 b = r.Points[t[1]] - r.Points[t[0]], c = r.Points[t[2]] - r.Points[t[0]];
+    biggest = std::max(biggest, 0.5 * (b.x() * c.y() - b.y() * c.x()));
+  }
+  EXPECT_LE(biggest, 0.5);
+}
+
+TEST(Triangulation, MaxSteinerPointsBoundsWork)
+{
+  const Polyline2 p = tp::Square(10.0, 10);
+  TriangulationOptions o;
+  o.MaxArea = 0.001;
+  o.MaxSteinerPoints = 50;
+  const TriangulationResult r = TriangulatePolygon(p, o);
+  EXPECT_EQ(r.SteinerPoints, 50);
+  CheckTriangulation(p, r);
+}
+
+TEST(Triangulation, ProgressAndAbort)
+{
+  const Polyline2 p = tp::Ribbon(1400.0, 30.0, 1000, 3u);
+  double last = -1;
+  bool monotone = true;
+  TriangulatePolygon(p, {}, [&](double f) {
+    monotone = monotone && f >= last && f <= 1.0;
+    last = f;
+    return true;
+  });
+  EXPECT_TRUE(monotone);
+  EXPECT_EQ(last, 1.0);
+  EXPECT_THROW(TriangulatePolygon(p, {}, [](double f) { return f < 0.05; }), Aborted);
+}
+
+TEST(TriangulationBadInput, TooFewPoints)
+{
+  Polyline2 p{ Vec2(0, 0), Vec2(1, 0) };
+  EXPECT_NE(ErrorOf(p).find("at least 3"), std::string::npos) << ErrorOf(p);
+  EXPECT_NE(ErrorOf(Polyline2{}).find("0 points"), std::string::npos);
+}
+
+TEST(TriangulationBadInput, NonFinite)
+{
+  Polyline2 p = tp::Square(1.0, 2);
+  p[3].y() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(ErrorOf(p).find("point 3 is not finite"), std::string::npos) << ErrorOf(p);
+  p[3].y() = std::numeric_limits<double>::infinity();
+  EXPECT_NE(ErrorOf(p).find("not finite"), std::string::npos) << ErrorOf(p);
+}
+
+TEST(TriangulationBadInput, DuplicatePoints)
+{
+  Polyline2 p = tp::Square(1.0, 2);
+  p.insert(p.begin() + 2, p[2]);
+  EXPECT_NE(ErrorOf(p).find("repeated consecutive points 2 and 3"), std::string::npos) << ErrorOf(p);
+  Polyline2 q = tp::Square(1.0, 2);
+  q.push_back(q[0]);
+  EXPECT_NE(ErrorOf(q).find("do not repeat the first point"), std::string::npos) << ErrorOf(q);
+  // A non-consecutive repeat touches itself: not simple.
+  Polyline2 t{ Vec2(0, 0), Vec2(2, 0), Vec2(1, 1), Vec2(2, 2), Vec2(0, 2), Vec2(1, 1) };
+  EXPECT_NE(ErrorOf(t).find("not simple"), std::string::npos) << ErrorOf(t);
+}
+
+TEST(TriangulationBadInput, NotSimple)
+{
+  const Polyline2 eight{ Vec2(0, 0), Vec2(1, 1), Vec2(2, 0), Vec2(2, 1), Vec2(1, 0), Vec2(0, 1) };
+  EXPECT_NE(ErrorOf(eight).find("not simple"), std::string::npos) << ErrorOf(eight);
+  const Polyline2 bow{ Vec2(0, 0), Vec2(1, 1), Vec2(1, 0), Vec2(0, 1) };
+  EXPECT_NE(ErrorOf(bow).find("edge 0 (points 0-1) and edge 2 (points 2-3) intersect"), std::string::npos)
+    << ErrorOf(bow);
+  // A spike folding back onto its own edge.
+  const Polyline2 fold{ Vec2(0, 0), Vec2(2, 0), Vec2(1, 0), Vec2(1, 1) };
+  EXPECT_NE(ErrorOf(fold).find("not simple"), std::string::npos) << ErrorOf(fold);
+  // A vertex touching a far edge.
+  const Polyline2 touch{ Vec2(0, 0), Vec2(4, 0), Vec2(4, 4), Vec2(2, 0), Vec2(0, 4) };
+  EXPECT_NE(ErrorOf(touch).find("not simple"), std::string::npos) << ErrorOf(touch);
+  // A self-crossing ribbon (one side pushed through the other).
+  Polyline2 r = tp::Ribbon(400.0, 20.0, 600, 5u);
+  r[100] = r[r.size() - 100];
+  EXPECT_NE(ErrorOf(r).find("not simple"), std::string::npos) << ErrorOf(r);
+}
+
+TEST(TriangulationBadInput, ZeroAreaAndOptions)
+{
+  const Polyline2 line{ Vec2(0, 0), Vec2(1, 0), Vec2(2, 0) };
+  EXPECT_NE(ErrorOf(line).find("zero area"), std::string::npos) << ErrorOf(line);
+  TriangulationOptions o;
+  o.MinAngleDegrees = 50;
+  EXPECT_THROW(TriangulatePolygon(tp::Square(1.0, 1), o), Error);
+  o.MinAngleDegrees = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(TriangulatePolygon(tp::Square(1.0, 1), o), Error);
+  o = {};
+  o.MaxArea = -1;
+  EXPECT_THROW(TriangulatePolygon(tp::Square(1.0, 1), o), Error);
+}

@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Constrained Delaunay triangulation with quality refinement of a simple polygon: the target
+// domain S2 of the context preserving map (paper section 5.1: "we use the 2D boundary samples
+// as constraints and perform a constrained Delaunay triangulation").
+//
+// Input: a simple polygon, clockwise or counter-clockwise, first point NOT repeated at the end.
+// Output: a triangulation of exactly that polygon. Every input point is a mesh vertex with the
+// same id, the boundary of the mesh is exactly the input polygon edge by edge (the boundary is
+// NEVER split: its vertices correspond one-to-one to the 3D surface's boundary), triangles are
+// counter-clockwise with positive area, and the mesh is constrained Delaunay (no vertex
+// strictly inside the circumcircle of a triangle across an interior edge). Interior (Steiner)
+// points are appended after the input points.
+//
+// Method (choices where the paper says only "constrained Delaunay triangulation [13]"):
+//  1. Validation: >= 3 points, finite, coordinates within 1e-70..1e70 in magnitude (or 0) so
+//     the exact predicates stay exact, no two consecutive points equal (nor last == first),
+//     non-zero signed area, and simplicity (grid-binned segment pairs, exact orientation).
+//  2. Ear clipping of the polygon in counter-clockwise order (exact orientation; an ear
+//     contains no other vertex in its closed triangle, checked through a vertex grid), then
+//     Lawson flips with the exact incircle predicate until every interior edge is locally
+//     Delaunay, which makes the triangulation constrained Delaunay. Polygon edges are never
+//     flipped (they are the only constraints and the only boundary edges).
+//  3. Refinement (Options.Refine), Ruppert/Chew-style but interior only: a bad triangle (min
+//     angle < MinAngleDegrees, or area > MaxArea when MaxArea > 0) gets its circumcentre
+//     inserted (walk from the triangle, then split + Lawson flips) when the circumcentre is
+//     reachable from the triangle without crossing the boundary and lies strictly outside the
+//     diametral circle of every boundary edge (checked exactly against all edges through a
+//     static grid). Because splitting the boundary is forbidden, an encroaching or blocked
+//     circumcentre is replaced, once per boundary edge e, by the apex of the equilateral
+//     triangle erected inward on e, when that apex is inside, encroaches no boundary edge and
+//     is at least |e| / 2 from every nearby vertex; otherwise the triangle is left as it is.
+//     Triangles whose smallest angle lies between two boundary edges (a sharp input corner)
+//     are never refined. At most MaxSteinerPoints points are inserted.
+//
+// Quality reached (measured by the tests, MinAngleDegrees = 20): every triangle that touches
+// no boundary vertex with an interior angle below 60 degrees has min angle >= 20 degrees on
+// squares, combs, spirals, random star polygons and 1400 x 30 mm wiggly ribbons with 2000
+// boundary points. Near sharp input corners the minimum angle can be as small as the corner.
+// Bounds above about 30 degrees may not be reached (the refinement stops at MaxSteinerPoints
+// or leaves triangles it cannot fix); Result.MinAngleDegrees reports the truth.
+//
+// Speed (Release, one core): a 2000-point ribbon with refinement takes about the time printed
+// by tubemapTriangulationBenchmark (see Triangulation/README.md).
+//
+// Failure modes: throws tubemap::Error for fewer than 3 points, non-finite or out-of-range
+// coordinates, repeated consecutive points, zero area, a polygon that is not simple (names the
+// first pair of intersecting edges), invalid options (MinAngleDegrees outside [0, 40], NaN or
+// negative MaxArea, negative MaxSteinerPoints); tubemap::Aborted when the progress callback
+// asks to stop.
+#ifndef tubemapConstrainedDelaunay_h
+#define tubemapConstrainedDelaunay_h
+
+#include "tubemapError.h"
+#include "tubemapTypes.h"
+
+#include <vector>
+
+namespace tubemap
+{
+struct TriangulationOptions
+{
+  bool Refine = true;             // insert interior Steiner points for quality
+  double MinAngleDegrees = 20.0;  // refinement target, degrees, in [0, 40]; 0: angle ignored
+  double MaxArea = 0.0;           // mm^2; triangles larger than this are refined; 0: no limit
+  Index MaxSteinerPoints = 200000; // refinement stops after inserting this many points
+};
+
+struct TriangulationResult
+{
+  Polyline2 Points;                // the input points first (same order and ids), then Steiner points
+  std::vector<Triangle> Triangles; // counter-clockwise, positive area
+  double MinAngleDegrees = 0.0;    // smallest angle over all triangles, degrees
+  Index SteinerPoints = 0;         // interior points inserted
+  Index Iterations = 0;            // bad triangles examined by the refinement
+  Index Flips = 0;                 // Lawson flips, initial CDT and refinement together
+  double Seconds = 0.0;            // wall-clock time of the whole call
+};
+
+// Triangulates the simple polygon (see the file comment). Progress is reported in [0, 1].
+TriangulationResult TriangulatePolygon(const Polyline2& polygon,
+  const TriangulationOptions& options = {}, const ProgressCallback& progress = {});
+}
+
+#endif
