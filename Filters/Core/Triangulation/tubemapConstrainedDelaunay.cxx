@@ -704,19 +704,32 @@ public:
     }
   }
 
-  // An edge whose diametral circle holds q strictly inside, or -1.
-  Index Encroached(const Vec2& q) const
+  // An edge that q encroaches, or -1: q lies strictly inside the edge's diametral circle and
+  // the triangle (edge, q) would have an angle below minBaseAngle (radians) at one of the
+  // edge's end points, i.e. q is too close to the edge to be connected to it.
+  Index Encroached(const Vec2& q, double minBaseAngle) const
   {
     const Index ix = CX(q.x()), iy = CY(q.y());
     if (ix < 0 || iy < 0 || ix >= GX || iy >= GY)
     {
       return -1;
     }
+    const double tanMin = std::tan(minBaseAngle);
     const Index c = ix * GY + iy;
     for (Index s = Start[c]; s < Start[c + 1]; ++s)
     {
       const Index i = Items[s];
-      if ((q - P[i]).dot(q - P[(i + 1) % N]) < 0)
+      const Vec2& a = P[i];
+      const Vec2& b = P[(i + 1) % N];
+      if ((q - a).dot(q - b) >= 0)
+      {
+        continue;
+      }
+      // Inside the circle the base angles are acute; tan(angle at a) = |cross| / dot.
+      const Vec2 e = b - a;
+      const double cross = std::fabs(e.x() * (q - a).y() - e.y() * (q - a).x());
+      const double da = e.dot(q - a), db = -e.dot(q - b);
+      if (cross < tanMin * da || cross < tanMin * db)
       {
         return i;
       }
@@ -800,6 +813,10 @@ void Refine(Mesh& m, Index n, bool ccw, const TriangulationOptions& opt, const P
   const double sinBound = std::sin(opt.MinAngleDegrees * Pi / 180.0);
   const bool areaBound = opt.MaxArea > 0;
   SegmentGrid segs(m.P, n);
+  // Points may sit inside a boundary edge's diametral circle when the triangle they would form
+  // with the edge is good (the edge cannot be split, so strict Ruppert encroachment would
+  // leave too many bad triangles); never closer than the 20-degree (or the bound's) lens.
+  const double encroachAngle = std::max(opt.MinAngleDegrees, 20.0) * Pi / 180.0;
   std::vector<char> apexUsed(n, 0);
   std::vector<std::uint32_t> version(m.T.size(), 0);
   std::deque<std::pair<Index, std::uint32_t>> queue;
@@ -923,7 +940,7 @@ void Refine(Mesh& m, Index n, bool ccw, const TriangulationOptions& opt, const P
     }
     else
     {
-      seg = segs.Encroached(c);
+      seg = segs.Encroached(c, encroachAngle);
     }
     if (seg < 0)
     {
@@ -944,7 +961,7 @@ void Refine(Mesh& m, Index n, bool ccw, const TriangulationOptions& opt, const P
     inward *= (ccw ? 1.0 : -1.0) / len;
     const Vec2 q = 0.5 * (a + b) + (0.5 * std::sqrt(3.0) * len) * inward;
     loc = m.Locate(t, q);
-    if (!usable(loc) || segs.Encroached(q) >= 0 || nearestInCavity(loc.tri, q) < 0.5 * len)
+    if (!usable(loc) || segs.Encroached(q, encroachAngle) >= 0 || nearestInCavity(loc.tri, q) < 0.5 * len)
     {
       continue;
     }

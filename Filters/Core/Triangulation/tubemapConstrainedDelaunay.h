@@ -20,27 +20,38 @@
 //     Lawson flips with the exact incircle predicate until every interior edge is locally
 //     Delaunay, which makes the triangulation constrained Delaunay. Polygon edges are never
 //     flipped (they are the only constraints and the only boundary edges).
-//  3. Refinement (Options.Refine), Ruppert/Chew-style but interior only: a bad triangle (min
-//     angle < MinAngleDegrees, or area > MaxArea when MaxArea > 0) gets its circumcentre
-//     inserted (walk from the triangle, then split + Lawson flips) when the circumcentre is
-//     reachable from the triangle without crossing the boundary and lies strictly outside the
-//     diametral circle of every boundary edge (checked exactly against all edges through a
-//     static grid). Because splitting the boundary is forbidden, an encroaching or blocked
-//     circumcentre is replaced, once per boundary edge e, by the apex of the equilateral
-//     triangle erected inward on e, when that apex is inside, encroaches no boundary edge and
-//     is at least |e| / 2 from every nearby vertex; otherwise the triangle is left as it is.
-//     Triangles whose smallest angle lies between two boundary edges (a sharp input corner)
-//     are never refined. At most MaxSteinerPoints points are inserted.
+//  3. Refinement (Options.Refine), Ruppert/Chew-style but interior only: bad triangles (min
+//     angle < MinAngleDegrees, or area > MaxArea when MaxArea > 0) are processed first in,
+//     first out. A bad triangle gets its circumcentre inserted (visibility walk from the
+//     triangle, then a 1-to-3 or 2-to-4 split and Lawson flips) when the circumcentre is
+//     reachable from the triangle without crossing the boundary and does not encroach a
+//     boundary edge. Because the boundary may not be split, "encroach" is relaxed from
+//     Ruppert's diametral circle: a point q encroaches edge e when q is strictly inside e's
+//     diametral circle AND the triangle (e, q) would have an angle below
+//     max(MinAngleDegrees, 20) degrees at an end of e (q too close to e to be connected to it);
+//     points inside the circle that would make a good triangle with e are allowed (tested
+//     exactly enough in double precision against every edge through a static grid of the
+//     diametral disks). An encroaching or blocked circumcentre is replaced, once per boundary
+//     edge e, by the apex of the equilateral triangle erected inward on e, when that apex is
+//     inside, encroaches nothing and is at least |e| / 2 from every vertex of its Delaunay
+//     cavity; otherwise the triangle is left as it is. Triangles whose smallest angle lies
+//     between two boundary edges (a sharp input corner) are refined only for area. At most
+//     MaxSteinerPoints points are inserted.
 //
-// Quality reached (measured by the tests, MinAngleDegrees = 20): every triangle that touches
-// no boundary vertex with an interior angle below 60 degrees has min angle >= 20 degrees on
-// squares, combs, spirals, random star polygons and 1400 x 30 mm wiggly ribbons with 2000
-// boundary points. Near sharp input corners the minimum angle can be as small as the corner.
-// Bounds above about 30 degrees may not be reached (the refinement stops at MaxSteinerPoints
-// or leaves triangles it cannot fix); Result.MinAngleDegrees reports the truth.
+// Quality reached (asserted by the tests with MinAngleDegrees = 20, and 30 on a ribbon and a
+// comb): the bound holds for every triangle that has no vertex within h / sin(theta / 2) of an
+// input vertex with interior angle theta < 60 degrees (h: that vertex's longer boundary edge),
+// PROVIDED the boundary is sampled no coarser than the local width of the polygon and
+// neighbouring boundary edges have similar lengths (squares, L shapes, 300-gons, combs with
+// 0.5 mm sampling, spirals, random stars sampled every 1 mm, 1400 x 10 and 1400 x 30 mm
+// wiggly ribbons with 2000 points, a ribbon with 11, 31 and 70 degree spikes). Elsewhere the
+// fixed boundary can make good triangles impossible (a 2 x 15 mm comb tooth with only its four
+// corners; a 5 mm edge beside 1 mm edges) and the minimum angle is whatever remains.
+// Result.MinAngleDegrees reports the smallest angle over all triangles. Bounds up to 32 degrees
+// were reached on the ribbon; at 34 degrees the refinement ran to MaxSteinerPoints.
 //
-// Speed (Release, one core): a 2000-point ribbon with refinement takes about the time printed
-// by tubemapTriangulationBenchmark (see Triangulation/README.md).
+// Speed (Release, one core, see Triangulation/README.md and tubemapTriangulationBenchmark):
+// 2000-point 1400 x 30 mm ribbon about 10 ms with refinement, 4000 points about 40 ms.
 //
 // Failure modes: throws tubemap::Error for fewer than 3 points, non-finite or out-of-range
 // coordinates, repeated consecutive points, zero area, a polygon that is not simple (names the

@@ -191,17 +191,33 @@ void CheckTriangulation(const Polyline2& poly, const TriangulationResult& r, con
   EXPECT_EQ(violations, 0) << "constrained Delaunay property violated";
   if (o.CheckQuality)
   {
+    // Exempt: triangles with a vertex within h / sin(theta / 2) of an input vertex whose
+    // interior angle theta is below SmallInputAngle (h: its longer adjacent edge), i.e. where
+    // the wedge is narrower than about two boundary spacings and the fixed boundary leaves no
+    // room for good triangles.
     const std::vector<double> ang = InteriorAngles(poly);
+    std::vector<std::pair<Vec2, double>> sharp;
+    for (Index i = 0; i < n; ++i)
+    {
+      if (ang[i] < o.SmallInputAngle)
+      {
+        const double h = std::max((poly[(i + 1) % n] - poly[i]).norm(), (poly[(i + n - 1) % n] - poly[i]).norm());
+        sharp.emplace_back(poly[i], h / std::sin(ang[i] * tp::Pi / 360.0));
+      }
+    }
     double worst = 180;
     Index exempt = 0;
     for (const Triangle& t : r.Triangles)
     {
-      bool sharp = false;
-      for (int k = 0; k < 3; ++k)
+      bool near = false;
+      for (int k = 0; k < 3 && !near; ++k)
       {
-        sharp = sharp || (t[k] < n && ang[t[k]] < o.SmallInputAngle);
+        for (const auto& [q, radius] : sharp)
+        {
+          near = near || (r.Points[t[k]] - q).norm() <= radius;
+        }
       }
-      if (sharp)
+      if (near)
       {
         ++exempt;
         continue;
@@ -209,7 +225,12 @@ void CheckTriangulation(const Polyline2& poly, const TriangulationResult& r, con
       worst = std::min(worst, TriangleMinAngle(r.Points, t));
     }
     EXPECT_GE(worst, o.Bound - 1e-9) << "min angle away from small input angles (" << exempt
-                                     << " triangles exempt)";
+                                     << " of " << r.Triangles.size() << " triangles exempt)";
+    EXPECT_LE(exempt, static_cast<Index>(r.Triangles.size()) / 2) << "the quality check checks too little";
+    if (sharp.empty())
+    {
+      EXPECT_GE(r.MinAngleDegrees, o.Bound - 1e-9);
+    }
   }
 }
 
@@ -222,7 +243,7 @@ TriangulationResult Triangulate(const Polyline2& p, bool refine, double angle = 
   return TriangulatePolygon(p, o);
 }
 
-void CheckBoth(const Polyline2& p, bool quality, double smallAngle = 60.0)
+void CheckBoth(const Polyline2& p, bool quality, double bound = 20.0)
 {
   for (int rev = 0; rev < 2; ++rev)
   {
@@ -237,10 +258,10 @@ void CheckBoth(const Polyline2& p, bool quality, double smallAngle = 60.0)
     }
     {
       SCOPED_TRACE("refined");
-      const TriangulationResult r = Triangulate(q, true);
+      const TriangulationResult r = Triangulate(q, true, bound);
       CheckOptions co;
       co.CheckQuality = quality;
-      co.SmallInputAngle = smallAngle;
+      co.Bound = bound;
       CheckTriangulation(q, r, co);
     }
   }
@@ -315,12 +336,17 @@ TEST(Triangulation, ConvexAndNonConvex)
 TEST(Triangulation, Comb)
 {
   // Teeth 2 mm wide with 1 mm gaps: corners are 90 or 270 degrees.
-  CheckBoth(tp::Comb(20, 2.0, 1.0, 15.0), false);
+  const Polyline2 raw = tp::Comb(20, 2.0, 1.0, 15.0);
+  CheckBoth(raw, false); // 15 mm edges across 1-2 mm teeth: no good triangles exist
+  CheckBoth(tp::Subdivide(raw, 0.5), true);
+  CheckBoth(tp::Subdivide(raw, 0.5), true, 30.0);
 }
 
 TEST(Triangulation, Spiral)
 {
+  // Raw: 5 mm end caps beside 1 mm side edges (CDT only); subdivided caps: quality.
   CheckBoth(tp::Spiral(3.0, 12.0, 5.0, 1.0), false);
+  CheckBoth(tp::Subdivide(tp::Spiral(3.0, 12.0, 5.0, 1.0), 2.0), true);
 }
 
 TEST(Triangulation, RandomStars)
@@ -328,7 +354,10 @@ TEST(Triangulation, RandomStars)
   for (unsigned seed = 1; seed <= 8; ++seed)
   {
     SCOPED_TRACE("seed " + std::to_string(seed));
+    // Raw stars with sharp spikes and long edges: CDT properties only.
     CheckBoth(tp::RandomStar(40 + 20 * static_cast<int>(seed), 5.0, 30.0, seed), false);
+    // Gentler stars, boundary sampled every <= 1 mm: quality away from sharp vertices.
+    CheckBoth(tp::Subdivide(tp::RandomStar(10 + 3 * static_cast<int>(seed), 12.0, 30.0, seed), 1.0), true);
   }
 }
 
@@ -336,6 +365,22 @@ TEST(Triangulation, WigglyRibbon)
 {
   const Polyline2 p = tp::Ribbon(1400.0, 30.0, 2000, 7u);
   ASSERT_EQ(p.size(), 2000u);
+  CheckBoth(p, true);
+  CheckBoth(tp::Ribbon(1400.0, 10.0, 2000, 3u), true);
+}
+
+TEST(Triangulation, RibbonHigherBound)
+{
+  CheckBoth(tp::Ribbon(1400.0, 30.0, 2000, 2u), true, 30.0);
+}
+
+TEST(Triangulation, KinkedRibbon)
+{
+  // Spikes of 2, 5 and 15 mm on 1.4 mm spacing: interior angles of about 70, 31 and 11 degrees.
+  Polyline2 p = tp::Ribbon(1400.0, 30.0, 2000, 9u);
+  tp::PushOutward(p, 300, 5.0);
+  tp::PushOutward(p, 700, 15.0);
+  tp::PushOutward(p, 1500, 2.0);
   CheckBoth(p, true);
 }
 

@@ -186,6 +186,33 @@ inline Polyline2 Ribbon(double length, double width, int n, unsigned seed, doubl
   return p;
 }
 
+// Pushes boundary point i of a counter-clockwise polygon outward (along the outward normal
+// of its neighbours' chord) by `height`: a spike with a small interior angle at i.
+inline void PushOutward(Polyline2& p, std::size_t i, double height)
+{
+  const std::size_t n = p.size();
+  const Vec2 chord = p[(i + 1) % n] - p[(i + n - 1) % n];
+  const Vec2 outward = Vec2(chord.y(), -chord.x()).normalized();
+  p[i] += height * outward;
+}
+
+// Splits every edge longer than maxEdge into equal pieces no longer than maxEdge.
+inline Polyline2 Subdivide(const Polyline2& p, double maxEdge)
+{
+  Polyline2 out;
+  for (std::size_t i = 0; i < p.size(); ++i)
+  {
+    const Vec2& a = p[i];
+    const Vec2& b = p[(i + 1) % p.size()];
+    const int k = std::max(1, static_cast<int>(std::ceil((b - a).norm() / maxEdge)));
+    for (int j = 0; j < k; ++j)
+    {
+      out.push_back(a + (b - a) * (static_cast<double>(j) / k));
+    }
+  }
+  return out;
+}
+
 inline Polyline2 Reversed(Polyline2 p)
 {
   std::reverse(p.begin(), p.end());
