@@ -318,11 +318,15 @@ public:
   {
   }
 
+  // Points moved by all applies and reverts so far (the untangler's work measure).
+  Index Work = 0;
+
   Effect Apply(const Move& m)
   {
     const TangleEvent& ev = m.Event;
     this->Touched =
       ev.Type == TangleType::Abutment ? std::vector<Index>{ ev.OffendingPoint } : ev.Region();
+    this->Work += static_cast<Index>(this->Touched.size());
     this->Saved.resize(this->Touched.size());
     for (std::size_t i = 0; i < this->Touched.size(); ++i)
     {
@@ -361,6 +365,7 @@ public:
 
   void Revert()
   {
+    this->Work += static_cast<Index>(this->Touched.size());
     for (std::size_t i = 0; i < this->Touched.size(); ++i)
     {
       this->P[this->Touched[i]] = this->Saved[i];
@@ -640,7 +645,9 @@ Skeleton2 Untangle(const Skeleton2& input, const UntangleOptions& options,
   report.InitialIntersections = tracker.Count();
   const Index i0 = report.InitialIntersections;
   const Index bound = options.MaxIterations > 0 ? options.MaxIterations : 200 + 20 * i0;
-  const Index window = options.StallWindow > 0 ? options.StallWindow : 100 + 4 * i0;
+  const Index window = options.StallWindow > 0 ? options.StallWindow : 50 + i0 / 2;
+  const Index nPoints = static_cast<Index>(P.size());
+  const Index workBudget = options.WorkBudget > 0 ? options.WorkBudget : 2000 * nPoints + 20000000;
   report.IterationBound = bound;
 
   std::unordered_map<std::uint64_t, int> seen;    // for stall detection (reset by the fallback)
@@ -655,7 +662,7 @@ Skeleton2 Untangle(const Skeleton2& input, const UntangleOptions& options,
   {
     while (tracker.Count() > 0)
     {
-      if (report.Iterations >= bound)
+      if (report.Iterations >= bound || (options.Fallback && mover.Work > workBudget))
       {
         report.HitIterationBound = true;
         needLastResort = options.Fallback;
@@ -722,7 +729,7 @@ Skeleton2 Untangle(const Skeleton2& input, const UntangleOptions& options,
           const Index l = BestMove(mover, tracker, candidates, le, &visited);
           // No count-neutral move: an uphill one (to a new intersection set), a limited number
           // of times.
-          if (l < 0 || (le.Count > current && ++uphill > 10 + i0))
+          if (l < 0 || (le.Count > current && ++uphill > 10 + i0 / 4))
           {
             needLastResort = true;
             break;
@@ -766,6 +773,7 @@ Skeleton2 Untangle(const Skeleton2& input, const UntangleOptions& options,
     report.UnbendFactor = Unbend(P);
   }
   report.FinalIntersections = CountSelfIntersections(P);
+  report.Work = mover.Work;
   report.LengthBeforeRecovery = PolylineLength(P);
   if (options.RecoverySweeps > 0 && report.FinalIntersections == 0)
   {

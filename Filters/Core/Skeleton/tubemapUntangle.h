@@ -32,8 +32,11 @@
 // tried per iteration.
 //
 // Termination (always):
-//   - at most MaxIterations corrections (0 = automatic: 200 + 20 * initial intersections);
-//   - when the bound is reached, or a stall finds no move at all, the LAST RESORT unbends the
+//   - at most MaxIterations corrections (0 = automatic: 200 + 20 * initial intersections),
+//     and at most WorkBudget point moves made while trying and applying them (0 = automatic:
+//     2000 n + 2e7 for n points; this caps the time on adversarial inputs such as a 2000-step
+//     random walk with 1500 crossings, which needs about 17000 corrections);
+//   - when a bound is reached, or a stall finds no move at all, the LAST RESORT unbends the
 //     skeleton: every turning angle is multiplied by f = 0.9, 0.8, ..., 0.1, 0 (segment lengths
 //     kept) and the first f without intersections is taken; f = 0 is a straight line, which
 //     never intersects itself (segments shorter than 1e-9 of the mean length are given that
@@ -68,6 +71,7 @@ struct UntangleOptions
   Index StallWindow = 0;       // 0: 100 + 4 * initial intersections
   bool Fallback = true;        // false: the paper's loop only, may end with intersections
   int RecoverySweeps = 50;     // length recovery sweeps after the last correction (0: none)
+  Index WorkBudget = 0;        // point moves tried (0: 2000 n + 2e7), see Termination
 };
 
 struct UntangleReport
@@ -81,7 +85,8 @@ struct UntangleReport
   Index Crossings = 0;
   Index Stalls = 0;              // stalls detected
   Index FallbackCorrections = 0; // corrections chosen by the fallback (steps 2 and 4)
-  bool HitIterationBound = false;
+  bool HitIterationBound = false; // the iteration bound or the work budget was reached
+  Index Work = 0;                 // point moves made while trying and applying corrections
   double UnbendFactor = 1.0;     // < 1 when the last resort was used
   double LengthBefore = 0.0;     // mm
   double LengthBeforeRecovery = 0.0; // mm, after the corrections

@@ -231,3 +231,58 @@ TEST(SkeletonUntangle, ProgressAndAbort)
   EXPECT_EQ(last, 1.0);
   EXPECT_THROW(Untangle(in, {}, nullptr, [](double) { return false; }), Aborted);
 }
+
+TEST(SkeletonUntangle, AdversarialInputsEndWithoutIntersections)
+{
+  // Not skeletons anyone would draw, but the untangler must still end, quickly, with none.
+  std::vector<std::pair<const char*, Polyline2>> inputs;
+  Polyline2 line; // back and forth on one line: every segment overlaps every other
+  for (int i = 0; i < 50; ++i)
+  {
+    line.push_back(Vec2(i % 2, 0));
+  }
+  inputs.push_back({ "back and forth", line });
+  Polyline2 coil; // three exact turns of the same circle
+  for (int i = 0; i < 300; ++i)
+  {
+    const double t = 6.283185307179586 * i / 100;
+    coil.push_back(Vec2(10 * std::cos(t), 10 * std::sin(t)));
+  }
+  inputs.push_back({ "coil", coil });
+  Polyline2 star; // every other point at the origin
+  for (int i = 0; i < 100; ++i)
+  {
+    const double t = 2.4 * i;
+    star.push_back(i % 2 ? Vec2(0, 0) : Vec2(10 * std::cos(t), 10 * std::sin(t)));
+  }
+  inputs.push_back({ "star", star });
+  skeltest::Random rng(1);
+  Polyline2 walk; // unit steps in random directions
+  Vec2 q(0, 0);
+  for (int i = 0; i < 500; ++i)
+  {
+    const double t = rng.Uniform(0, 6.283185307179586);
+    q += Vec2(std::cos(t), std::sin(t));
+    walk.push_back(q);
+  }
+  inputs.push_back({ "random walk", walk });
+  for (const auto& [name, p] : inputs)
+  {
+    UntangleReport rep;
+    const Skeleton2 out = Untangle(MakeSkeleton2(p), {}, &rep);
+    EXPECT_GT(rep.InitialIntersections, 0) << name;
+    EXPECT_EQ(rep.FinalIntersections, 0) << name;
+    EXPECT_EQ(CountSelfIntersections(out.Points), 0) << name;
+    std::printf("%-14s %4zu points: %5lld -> 0 intersections in %4lld corrections, unbend %.1f\n",
+      name, p.size(), static_cast<long long>(rep.InitialIntersections),
+      static_cast<long long>(rep.Iterations), rep.UnbendFactor);
+  }
+  // A tiny work budget ends in the last resort, still without intersections.
+  UntangleOptions o;
+  o.WorkBudget = 100;
+  UntangleReport rep;
+  const Skeleton2 out = Untangle(MakeSkeleton2(walk), o, &rep);
+  EXPECT_TRUE(rep.HitIterationBound);
+  EXPECT_LT(rep.UnbendFactor, 1.0);
+  EXPECT_EQ(CountSelfIntersections(out.Points), 0);
+}
