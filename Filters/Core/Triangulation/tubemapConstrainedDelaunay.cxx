@@ -574,33 +574,73 @@ void EarClip(Mesh& m, const std::vector<Index>& order, const ProgressCallback& p
     return true;
   };
 
+  // Best-shaped ears first (largest smallest angle): the result is close to Delaunay, so the
+  // Lawson flips that follow stay few (a plain cyclic scan builds fans that need O(n^2) flips).
+  const auto earKey = [&](Index k) {
+    const Vec2& a = P[order[prev[k]]];
+    const Vec2& b = P[order[k]];
+    const Vec2& c = P[order[next[k]]];
+    const double la = (b - c).norm(), lb = (c - a).norm(), lc = (a - b).norm();
+    const double cross = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    return cross * std::min({ la, lb, lc }) / (la * lb * lc); // sin of the smallest angle
+  };
+  std::vector<std::uint32_t> version(n, 0);
+  std::vector<std::pair<double, std::pair<Index, std::uint32_t>>> heap;
+  const auto push = [&](Index k) {
+    ++version[k];
+    if (isEar(k))
+    {
+      heap.push_back({ earKey(k), { k, version[k] } });
+      std::push_heap(heap.begin(), heap.end());
+    }
+  };
   m.T.reserve(static_cast<std::size_t>(3 * n));
-  Index remaining = n, cur = 0, misses = 0;
+  for (Index k = 0; k < n; ++k)
+  {
+    push(k);
+  }
+  Index remaining = n, cur = 0;
+  bool rescanned = false;
   while (remaining > 3)
   {
-    if (isEar(cur))
+    if (heap.empty())
     {
-      const Index pk = prev[cur], nk = next[cur];
-      m.T.push_back({ { order[pk], order[cur], order[nk] }, { -1, -1, -1 } });
-      alive[cur] = 0;
-      next[pk] = nk;
-      prev[nk] = pk;
-      --remaining;
-      cur = nk;
-      misses = 0;
-      if ((remaining & 1023) == 0)
-      {
-        ReportProgress(progress, 0.1 * (1.0 - static_cast<double>(remaining) / n));
-      }
-    }
-    else
-    {
-      cur = next[cur];
-      if (++misses > remaining)
+      // Removing a vertex can turn a vertex with unchanged neighbours into an ear; rescan.
+      if (rescanned)
       {
         throw Error("internal error: ear clipping found no ear among " +
           std::to_string(remaining) + " remaining vertices");
       }
+      rescanned = true;
+      for (Index k = 0; k < n; ++k)
+      {
+        if (alive[k])
+        {
+          push(k);
+        }
+      }
+      continue;
+    }
+    std::pop_heap(heap.begin(), heap.end());
+    const auto [k, ver] = heap.back().second;
+    heap.pop_back();
+    if (!alive[k] || version[k] != ver)
+    {
+      continue;
+    }
+    rescanned = false;
+    const Index pk = prev[k], nk = next[k];
+    m.T.push_back({ { order[pk], order[k], order[nk] }, { -1, -1, -1 } });
+    alive[k] = 0;
+    next[pk] = nk;
+    prev[nk] = pk;
+    --remaining;
+    cur = nk;
+    push(pk);
+    push(nk);
+    if ((remaining & 1023) == 0)
+    {
+      ReportProgress(progress, 0.1 * (1.0 - static_cast<double>(remaining) / n));
     }
   }
   const Index pk = prev[cur], nk = next[cur];

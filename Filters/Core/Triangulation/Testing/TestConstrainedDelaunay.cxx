@@ -384,6 +384,41 @@ TEST(Triangulation, KinkedRibbon)
   CheckBoth(p, true);
 }
 
+TEST(Triangulation, FarFromOriginAndTinyScale)
+{
+  // Exact predicates decide the near-degenerate cases that a shift or a scale creates.
+  Polyline2 far = tp::Ribbon(400.0, 20.0, 600, 4u);
+  for (Vec2& q : far)
+  {
+    q += Vec2(1e6, -2e6);
+  }
+  CheckBoth(far, true);
+  Polyline2 tiny = tp::Subdivide(tp::LShape(1), 1.0);
+  for (Vec2& q : tiny)
+  {
+    q *= 1e-6;
+  }
+  CheckBoth(tiny, true);
+}
+
+TEST(Triangulation, SliverInput)
+{
+  // A nearly degenerate triangle: one triangle, nothing to refine (its angles are input angles).
+  const Polyline2 p{ Vec2(0, 0), Vec2(1, 0), Vec2(0.5, 1e-12) };
+  const TriangulationResult r = Triangulate(p, true);
+  ASSERT_EQ(r.Triangles.size(), 1u);
+  EXPECT_EQ(r.SteinerPoints, 0);
+  CheckTriangulation(p, r);
+}
+
+TEST(Triangulation, NoRefinementWithoutBounds)
+{
+  const Polyline2 p = tp::Square(10.0, 5);
+  const TriangulationResult r = Triangulate(p, true, 0.0, 0.0);
+  EXPECT_EQ(r.SteinerPoints, 0);
+  CheckTriangulation(p, r);
+}
+
 TEST(Triangulation, MaxArea)
 {
   const Polyline2 p = tp::Square(10.0, 10);
