@@ -46,7 +46,12 @@
 // 0.5 mm sampling, spirals, random stars sampled every 1 mm, 1400 x 10 and 1400 x 30 mm
 // wiggly ribbons with 2000 points, a ribbon with 11, 31 and 70 degree spikes). Elsewhere the
 // fixed boundary can make good triangles impossible (a 2 x 15 mm comb tooth with only its four
-// corners; a 5 mm edge beside 1 mm edges) and the minimum angle is whatever remains.
+// corners; a 5 mm edge beside 1 mm edges; a neck where the two sides of the ribbon come closer
+// than half a boundary spacing) and the minimum angle is whatever remains. On the real GCA
+// colon's S2 boundaries (566 and 1198 points, edges 0.05-14 mm, necks down to 0.14 mm where
+// the boundary placement shrank the ribbon) 58 of 1034 and 69 of 2668 triangles stay below
+// 20 degrees (minimum 0.12 and 2.07 degrees), all within 2 h of a neck vertex (a boundary
+// vertex closer than h / 2 to a boundary edge 3 or more steps away); see TestRealColonDomain.
 // Result.MinAngleDegrees reports the smallest angle over all triangles. Bounds up to 32 degrees
 // were reached on the ribbon; at 34 degrees the refinement ran to MaxSteinerPoints.
 //
