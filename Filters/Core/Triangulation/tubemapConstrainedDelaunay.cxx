@@ -708,23 +708,20 @@ public:
     }
     const double w = hi.x() - Lo.x(), h = hi.y() - Lo.y();
     Cell = std::max({ 2.0 * total / n, std::sqrt(w * h / (8.0 * n)), w / 4096.0, h / 4096.0 });
-    // The disks stick out of the bounding box by at most half the longest edge.
-    double longest = 0.0;
-    for (Index i = 0; i < n; ++i)
-    {
-      longest = std::max(longest, (P[(i + 1) % n] - P[i]).norm());
-    }
-    Lo -= Vec2::Constant(longest);
-    GX = static_cast<Index>((w + 2 * longest) / Cell) + 2;
-    GY = static_cast<Index>((h + 2 * longest) / Cell) + 2;
+    // Queries are Steiner candidates inside the polygon, hence inside its bounding box: the
+    // grid covers the box only and each disk is clipped to it (at most about 8 n cells).
+    GX = static_cast<Index>(w / Cell) + 1;
+    GY = static_cast<Index>(h / Cell) + 1;
     std::vector<std::pair<Index, Index>> pairs;
     for (Index i = 0; i < n; ++i)
     {
       const Vec2 c = 0.5 * (P[i] + P[(i + 1) % n]);
       const double r = 0.5 * (P[(i + 1) % n] - P[i]).norm();
-      for (Index ix = CX(c.x() - r); ix <= CX(c.x() + r); ++ix)
+      const Index x0 = std::max<Index>(0, CX(c.x() - r)), x1 = std::min(GX - 1, CX(c.x() + r));
+      const Index y0 = std::max<Index>(0, CY(c.y() - r)), y1 = std::min(GY - 1, CY(c.y() + r));
+      for (Index ix = x0; ix <= x1; ++ix)
       {
-        for (Index iy = CY(c.y() - r); iy <= CY(c.y() + r); ++iy)
+        for (Index iy = y0; iy <= y1; ++iy)
         {
           pairs.emplace_back(ix * GY + iy, i);
         }
@@ -752,7 +749,7 @@ public:
     const Index ix = CX(q.x()), iy = CY(q.y());
     if (ix < 0 || iy < 0 || ix >= GX || iy >= GY)
     {
-      return -1;
+      return -1; // outside the polygon's bounding box: not a candidate anyway
     }
     const double tanMin = std::tan(minBaseAngle);
     const Index c = ix * GY + iy;
@@ -939,6 +936,7 @@ void Refine(Mesh& m, Index n, bool ccw, const TriangulationOptions& opt, const P
       (loc.where == Mesh::Where::OnEdge && m.T[loc.tri].n[loc.edge] >= 0);
   };
 
+  double reported = 0.2;
   while (!queue.empty() && res.SteinerPoints < opt.MaxSteinerPoints)
   {
     const auto [t, ver] = queue.front();
@@ -950,8 +948,10 @@ void Refine(Mesh& m, Index n, bool ccw, const TriangulationOptions& opt, const P
     ++res.Iterations;
     if ((res.Iterations & 1023) == 0)
     {
+      // The queue can grow faster than it drains: report the running maximum.
       const double done = static_cast<double>(res.Iterations);
-      ReportProgress(progress, 0.2 + 0.75 * done / (done + static_cast<double>(queue.size())));
+      reported = std::max(reported, 0.2 + 0.75 * done / (done + static_cast<double>(queue.size())));
+      ReportProgress(progress, reported);
     }
     const Tri tri = m.T[t];
     const Shape s = TriangleShape(m.P, tri);
