@@ -701,7 +701,7 @@ Skeleton2 Untangle(const Skeleton2& input, const UntangleOptions& options,
         }
         apply = paper[paperBest];
       }
-      else if (paperBest >= 0 && paperEffect.Count < current)
+      else if (paperBest >= 0 && (paperEffect.Count < current || (!options.GuardPaperChoice && !stalled)))
       {
         apply = paper[paperBest];
       }

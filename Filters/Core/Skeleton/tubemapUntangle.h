@@ -20,6 +20,11 @@
 //      lowers the count is applied (FallbackCorrections counts these).
 //   3. Otherwise, unless stalled, the paper's choice is applied anyway, as the paper does (it
 //      may raise the count; later iterations usually recover).
+//   With GuardPaperChoice = false step 2 is skipped (the strict paper order: its choice is
+//   applied whenever there is one and no stall). On the 1000 random test curves that also ends
+//   without intersections, but with 5 times as many corrections (41450 against 7983), 16 times
+//   as many abutment averagings, and 45 curves losing more than 2 % of their length (max 7.6 %,
+//   against 0.9 % with the guard), so the guard is the default.
 //   4. Stalled (the same set of intersecting segment pairs seen more than StallRepeats times,
 //      or no new minimum of the count for StallWindow iterations): the best candidate that
 //      keeps the count and leads to an intersection set never met before is applied (a
@@ -72,6 +77,8 @@ struct UntangleOptions
   bool Fallback = true;        // false: the paper's loop only, may end with intersections
   int RecoverySweeps = 50;     // length recovery sweeps after the last correction (0: none)
   Index WorkBudget = 0;        // point moves tried (0: 2000 n + 2e7), see Termination
+  bool GuardPaperChoice = true; // false: skip step 2 (the paper's choice is applied whenever
+                                // there is one and no stall; the fallback only at stalls)
 };
 
 struct UntangleReport

@@ -286,3 +286,27 @@ TEST(SkeletonUntangle, AdversarialInputsEndWithoutIntersections)
   EXPECT_LT(rep.UnbendFactor, 1.0);
   EXPECT_EQ(CountSelfIntersections(out.Points), 0);
 }
+
+TEST(SkeletonUntangle, StrictPaperOrderAlsoFinishes)
+{
+  // GuardPaperChoice = false: the paper's choice is applied even when it does not lower the
+  // count, the fallback only at stalls. It also ends without intersections, in more
+  // corrections than the default (which first looks for a correction that helps).
+  Index strictIterations = 0, defaultIterations = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed)
+  {
+    Index crossings = 0;
+    const Skeleton2 in = LengthenedTangle(seed, crossings);
+    UntangleOptions strict;
+    strict.GuardPaperChoice = false;
+    UntangleReport a, b;
+    Untangle(in, strict, &a);
+    Untangle(in, {}, &b);
+    ASSERT_EQ(a.FinalIntersections, 0) << "seed " << seed;
+    ASSERT_LE(a.Iterations, a.IterationBound);
+    strictIterations += a.Iterations;
+    defaultIterations += b.Iterations;
+  }
+  std::printf("40 curves: %lld corrections in the strict paper order, %lld with the guard\n",
+    static_cast<long long>(strictIterations), static_cast<long long>(defaultIterations));
+}
