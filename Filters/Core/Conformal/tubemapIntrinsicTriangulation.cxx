@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tubemapIntrinsicTriangulation.h"
 
+#include "tubemapConformalThreads.h"
 #include "tubemapError.h"
 
 #include <algorithm>
@@ -13,6 +14,8 @@ namespace tubemap
 namespace
 {
 constexpr double Pi = 3.14159265358979323846;
+// Opposite angle above which a boundary edge is split (0.8 pi = 144 degrees).
+constexpr double SplitAngle = 0.8 * Pi;
 
 // Angles opposite the three edges of a triangle with lengths l (any positive scale), and their
 // cotangents. Half-angle formulas on sorted lengths (Kahan's ordering) stay accurate for
@@ -192,17 +195,36 @@ bool IntrinsicTriangulation::IsDelaunay(const Eigen::VectorXd& u, Index h) const
   return s >= -1e-12;
 }
 
-void IntrinsicTriangulation::Flip(const Eigen::VectorXd& u, Index h)
+void IntrinsicTriangulation::Flip(const Eigen::VectorXd& u, Index h, bool euclidean)
 {
   const Index t = this->Twin[h];
   const Index h1 = Next(h), h2 = Prev(h), t1 = Next(t), t2 = Prev(t);
   const Index a = this->Origin[h], b = this->Origin[h1], c = this->Origin[h2];
   const Index d = this->Origin[t2];
   const double xab = this->LogLength(u, h);
-  const double x1 = this->LogLength(u, t1) + this->LogLength(u, h1); // ad * bc
-  const double x2 = this->LogLength(u, t2) + this->LogLength(u, h2); // db * ca
-  const double m = std::max(x1, x2);
-  const double xcd = m + std::log(std::exp(x1 - m) + std::exp(x2 - m)) - xab;
+  double xcd;
+  if (euclidean)
+  {
+    // Unfold the two triangles around a: |cd|^2 = |ac|^2 + |ad|^2 - 2 |ac||ad| cos(alpha),
+    // alpha the sum of the corner angles at a (both triangles are Euclidean here).
+    const double lab = std::exp(xab), lbc = std::exp(this->LogLength(u, h1));
+    const double lca = std::exp(this->LogLength(u, h2)), lad = std::exp(this->LogLength(u, t1));
+    const double ldb = std::exp(this->LogLength(u, t2));
+    auto corner = [](double adj1, double adj2, double opp) {
+      const double c = (adj1 * adj1 + adj2 * adj2 - opp * opp) / (2.0 * adj1 * adj2);
+      return std::acos(std::clamp(c, -1.0, 1.0));
+    };
+    const double alpha = corner(lab, lca, lbc) + corner(lab, lad, ldb);
+    const double lcd2 = lca * lca + lad * lad - 2.0 * lca * lad * std::cos(alpha);
+    xcd = 0.5 * std::log(std::max(lcd2, 1e-300));
+  }
+  else
+  {
+    const double x1 = this->LogLength(u, t1) + this->LogLength(u, h1); // ad * bc
+    const double x2 = this->LogLength(u, t2) + this->LogLength(u, h2); // db * ca
+    const double m = std::max(x1, x2);
+    xcd = m + std::log(std::exp(x1 - m) + std::exp(x2 - m)) - xab;
+  }
   const double l0cd = xcd - 0.5 * (u[c] + u[d]);
 
   struct Slot
@@ -236,18 +258,26 @@ void IntrinsicTriangulation::Flip(const Eigen::VectorXd& u, Index h)
   this->Twin[t] = h;
 }
 
-Index IntrinsicTriangulation::FlipToDelaunay(const Eigen::VectorXd& u, Index maxFlips)
+Index IntrinsicTriangulation::FlipToDelaunay(const Eigen::VectorXd& u, Index maxFlips, bool euclidean)
 {
   const Index nh = this->HalfEdgeCount();
   std::vector<char> queued(nh, 0);
+  // Parallel scan for the non-Delaunay edges; the flips themselves are sequential.
+  conformal_threads::ParallelChunks(nh, this->Threads, [&](Index begin, Index end, int) {
+    for (Index h = begin; h < end; ++h)
+    {
+      if (this->Twin[h] > h && !this->IsDelaunay(u, h))
+      {
+        queued[h] = 1;
+      }
+    }
+  });
   std::vector<Index> stack;
-  stack.reserve(nh / 2);
   for (Index h = 0; h < nh; ++h)
   {
-    if (this->Twin[h] > h)
+    if (queued[h])
     {
       stack.push_back(h);
-      queued[h] = 1;
     }
   }
   Index flips = 0;
@@ -267,7 +297,7 @@ Index IntrinsicTriangulation::FlipToDelaunay(const Eigen::VectorXd& u, Index max
     {
       continue;
     }
-    this->Flip(u, h);
+    this->Flip(u, h, euclidean);
     ++flips;
     for (Index s : { Next(h), Prev(h), Next(t), Prev(t) })
     {
@@ -344,8 +374,9 @@ Index IntrinsicTriangulation::SplitObtuseBoundaryEdges(Eigen::VectorXd& u, Index
     const double bc = std::exp(this->LogLength(u, Next(h)) - xab);
     const double ca = std::exp(this->LogLength(u, Prev(h)) - xab);
     // 2 cos(gamma) at the opposite corner (ab normalized to 1); below -2 when degenerate.
+    // Split when gamma > SplitAngle (see the header for the choice of threshold).
     const double twoCos = (bc * bc + ca * ca - 1.0) / (bc * ca);
-    if (twoCos >= -1e-3)
+    if (twoCos >= 2.0 * std::cos(SplitAngle))
     {
       continue;
     }
@@ -364,30 +395,39 @@ Index IntrinsicTriangulation::ComputeAngles(
   {
     cot->resize(3 * nf);
   }
-  Index degenerate = 0;
-  for (Index f = 0; f < nf; ++f)
-  {
-    double x[3];
-    for (int k = 0; k < 3; ++k)
+  Index degenerateCount[64] = {};
+  conformal_threads::ParallelChunks(nf, std::min(this->Threads, 64), [&](Index begin, Index end, int chunk) {
+    Index degenerate = 0;
+    for (Index f = begin; f < end; ++f)
     {
-      x[k] = this->LogLength(u, 3 * f + k);
-    }
-    const double xm = std::max(x[0], std::max(x[1], x[2]));
-    const double l[3] = { std::exp(x[0] - xm), std::exp(x[1] - xm), std::exp(x[2] - xm) };
-    double opp[3], c[3];
-    if (!TriangleAngles(l, opp, c))
-    {
-      ++degenerate;
-    }
-    // Corner at Origin(3f+k) is opposite edge k+1.
-    for (int k = 0; k < 3; ++k)
-    {
-      angle[3 * f + k] = opp[(k + 1) % 3];
-      if (cot)
+      double x[3];
+      for (int k = 0; k < 3; ++k)
       {
-        (*cot)[3 * f + k] = c[k];
+        x[k] = this->LogLength(u, 3 * f + k);
+      }
+      const double xm = std::max(x[0], std::max(x[1], x[2]));
+      const double l[3] = { std::exp(x[0] - xm), std::exp(x[1] - xm), std::exp(x[2] - xm) };
+      double opp[3], c[3];
+      if (!TriangleAngles(l, opp, c))
+      {
+        ++degenerate;
+      }
+      // Corner at Origin(3f+k) is opposite edge k+1.
+      for (int k = 0; k < 3; ++k)
+      {
+        angle[3 * f + k] = opp[(k + 1) % 3];
+        if (cot)
+        {
+          (*cot)[3 * f + k] = c[k];
+        }
       }
     }
+    degenerateCount[chunk] = degenerate;
+  });
+  Index degenerate = 0;
+  for (Index d : degenerateCount)
+  {
+    degenerate += d;
   }
   return degenerate;
 }
@@ -430,22 +470,34 @@ void IntrinsicTriangulation::TriangleEnergies(
 {
   const Index nf = this->FaceCount();
   energy.resize(nf);
-  for (Index f = 0; f < nf; ++f)
-  {
-    energy[f] = this->TriangleEnergy(u, f, &angle[3 * f]);
-  }
+  conformal_threads::ParallelChunks(nf, this->Threads, [&](Index begin, Index end, int) {
+    for (Index f = begin; f < end; ++f)
+    {
+      energy[f] = this->TriangleEnergy(u, f, &angle[3 * f]);
+    }
+  });
 }
 
 double IntrinsicTriangulation::TriangleEnergyDifference(
   const std::vector<double>& energy0, const Eigen::VectorXd& u1) const
 {
   const Index nf = this->FaceCount();
-  CompensatedSum sum;
-  for (Index f = 0; f < nf; ++f)
+  CompensatedSum parts[64];
+  conformal_threads::ParallelChunks(nf, std::min(this->Threads, 64), [&](Index begin, Index end, int chunk) {
+    CompensatedSum sum;
+    for (Index f = begin; f < end; ++f)
+    {
+      sum.Add(this->TriangleEnergy(u1, f, nullptr) - energy0[f]);
+    }
+    parts[chunk] = sum;
+  });
+  CompensatedSum total;
+  for (const CompensatedSum& p : parts)
   {
-    sum.Add(this->TriangleEnergy(u1, f, nullptr) - energy0[f]);
+    total.Add(p.Sum);
+    total.Add(p.Correction);
   }
-  return sum.Value();
+  return total.Value();
 }
 
 Polyline2 IntrinsicTriangulation::Layout(const Eigen::VectorXd& u, Index seedFace) const

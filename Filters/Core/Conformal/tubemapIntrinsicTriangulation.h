@@ -19,15 +19,19 @@
 // degenerate once the side straightens; sides are given as per-vertex bit masks, a corner
 // belonging to its two sides), and one whose two opposite vertices coincide (a self-loop).
 //
-// Boundary edges (documented choice): a boundary edge cannot be flipped; when its opposite angle
-// exceeds pi/2 (it is not Delaunay in the doubled surface, where GSC would flip it across the
-// boundary) it can be split at its midpoint in the base metric (u = 0). Stewart's theorem makes
-// that an exact refinement of the base piecewise-flat metric (the input surface, or its
-// Ptolemy-flipped equivalent), so the surface being mapped does not change; only its
-// discretization gets finer there (in practice: at the one-face holes of a sliced tube, whose
-// three edges must stretch over a whole side of the rectangle). The new vertex is a boundary
-// vertex of the same side with its own scale factor; the original vertices keep their indices
-// 0 .. n-1 and new ones are appended.
+// Boundary edges (documented choice): a boundary edge cannot be flipped. When its opposite angle
+// gets close to pi (above 0.8 pi = 144 degrees; the edge is then far from Delaunay in the doubled
+// surface, where GSC would flip it across the boundary, and the triangle is about to degenerate)
+// it can be split at its midpoint in the base metric (u = 0). Stewart's theorem makes that an
+// exact refinement of the base piecewise-flat metric (the input surface, or its Ptolemy-flipped
+// equivalent), so the surface being mapped does not change, only its discretization gets finer
+// there: in practice at the one-face holes of a sliced tube, whose three edges must stretch over
+// a whole side of the rectangle. The threshold is above the pi/2 of the doubled-surface Delaunay
+// criterion so that well-shaped meshes (a quality CDT has no angle above 140 degrees) are never
+// split: a split can make neighbouring edges non-Delaunay, and the Ptolemy flips that follow
+// change the discrete conformal structure slightly. The new vertex is a boundary vertex of the
+// same side with its own scale factor; the original vertices keep their indices 0 .. n-1 and new
+// ones are appended.
 //
 // Degenerate triangles: lengths that violate the triangle inequality get angles (pi, 0, 0)
 // (Bobenko-Pinkall-Springborn's extension), which keeps the energy convex and C^1; their
@@ -76,9 +80,13 @@ public:
 
   // Flips edges until every flippable interior edge is Delaunay for scale factors u. Returns the
   // number of flips. maxFlips bounds the work (floating-point ties near co-circular quads).
-  Index FlipToDelaunay(const Eigen::VectorXd& u, Index maxFlips);
+  // euclidean: the new edge gets the Euclidean length of the other diagonal of the unfolded
+  // quad, an isometry of the piecewise-flat metric (the intrinsic Delaunay triangulation of
+  // Bobenko and Springborn; used once on the input, where it makes the discrete conformal class
+  // independent of how the input was triangulated). Otherwise Ptolemy lengths (the flow).
+  Index FlipToDelaunay(const Eigen::VectorXd& u, Index maxFlips, bool euclidean = false);
 
-  // Splits every boundary edge whose opposite angle exceeds pi/2 (while fewer than maxSplits
+  // Splits every boundary edge whose opposite angle exceeds 0.8 pi (while fewer than maxSplits
   // splits were made over the object's life). u grows by one entry per new vertex (the mean of
   // the split edge's end values). Returns the number of splits; call FlipToDelaunay after.
   Index SplitObtuseBoundaryEdges(Eigen::VectorXd& u, Index maxSplits);
@@ -112,14 +120,18 @@ public:
   // Triangles come out counter-clockwise. Returns a position per vertex.
   Polyline2 Layout(const Eigen::VectorXd& u, Index seedFace = 0) const;
 
+  // Threads for the per-triangle loops (default 2, <= 0: all cores).
+  void SetThreads(int threads) { this->Threads = threads; }
+
   // Milnor's Lobachevsky function, -int_0^x log|2 sin t| dt (pi-periodic, odd).
   static double Lobachevsky(double x);
 
 private:
-  void Flip(const Eigen::VectorXd& u, Index h);
+  void Flip(const Eigen::VectorXd& u, Index h, bool euclidean = false);
   double TriangleEnergy(const Eigen::VectorXd& u, Index f, const double* cornerAngles) const;
   void SplitBoundaryEdge(Eigen::VectorXd& u, Index h, double t);
   Index Splits = 0;
+  int Threads = 2;
 
   std::vector<Index> Origin;
   std::vector<Index> Twin;

@@ -10,8 +10,6 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
-#include <cstdio>
-#include <cstdlib>
 
 namespace tubemap
 {
@@ -34,11 +32,23 @@ public:
   std::vector<int> HalfEdgeEntry; // per half-edge: value index of (max, min), -1 if pinned
   std::vector<int> DiagonalEntry;
 
+  // Pattern of the current edges, plus (when the size is unchanged) every entry of the previous
+  // pattern: edges flipped away stay as explicit zeros, so flipping back needs no new analysis.
   void Build(const IntrinsicTriangulation& it, Index pinned)
   {
     const Index nv = it.VertexCount();
     std::vector<Eigen::Triplet<double, int>> trip;
-    trip.reserve(it.HalfEdgeCount() + nv);
+    trip.reserve(it.HalfEdgeCount() + nv + this->H.nonZeros());
+    if (this->H.rows() == nv)
+    {
+      for (int c = 0; c < this->H.outerSize(); ++c)
+      {
+        for (SparseMatrix::InnerIterator e(this->H, c); e; ++e)
+        {
+          trip.emplace_back(static_cast<int>(e.row()), c, 0.0);
+        }
+      }
+    }
     for (Index v = 0; v < nv; ++v)
     {
       trip.emplace_back(static_cast<int>(v), static_cast<int>(v), 0.0);
@@ -53,7 +63,7 @@ public:
       trip.emplace_back(static_cast<int>(std::max(a, b)), static_cast<int>(std::min(a, b)), 0.0);
     }
     this->H = SparseMatrix(static_cast<int>(nv), static_cast<int>(nv));
-    this->H.setFromTriplets(trip.begin(), trip.end());
+    this->H.setFromTriplets(trip.begin(), trip.end(), [](double a, double) { return a; });
     this->H.makeCompressed();
     this->DiagonalEntry.resize(nv);
     for (Index v = 0; v < nv; ++v)
@@ -175,6 +185,7 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
     }
   }
   IntrinsicTriangulation it(mesh, topo, sideMask);
+  it.SetThreads(options.Threads);
   Eigen::VectorXd theta(nv); // target angle sums
   for (Index v = 0; v < nv; ++v)
   {
@@ -202,6 +213,7 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
   std::unique_ptr<SparseLinearSolver> solver =
     options.Solver ? options.Solver() : MakeLDLTSolver();
   bool analyzed = false;
+  bool patternStale = true;
   double damping = 0.0;
   int splitRounds = 0;
   double firstResidual = -1.0;
@@ -211,7 +223,11 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
   {
     if (options.DelaunayFlips)
     {
-      result.IntrinsicFlips += it.FlipToDelaunay(u, maxFlips);
+      // The first pass, on the input metric, flips isometrically (intrinsic Delaunay
+      // triangulation); later passes use Ptolemy flips (discrete conformal equivalence).
+      const Index flips = it.FlipToDelaunay(u, maxFlips, iter == 0 && !options.PtolemyOnInput);
+      result.IntrinsicFlips += flips;
+      patternStale = patternStale || flips > 0;
     }
     const Index nvi = it.VertexCount();
     degenerate = gradient(u, g, angle, &cot);
@@ -226,7 +242,7 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
       firstResidual = std::max(residual, 10 * options.Tolerance);
     }
     if (residual <= std::max(options.Tolerance, 1e-6) && splitRounds < 8 && options.DelaunayFlips &&
-      !getenv("TUBEMAP_NOSPLIT"))
+      options.BoundarySplits)
     {
       // Nearly converged in this triangulation (the angles are final to 1e-6). Boundary edges
       // that are not Delaunay in the doubled surface (obtuse opposite angle) are split, and the
@@ -263,7 +279,7 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
             std::log(firstResidual / options.Tolerance), 0.0, 1.0));
 
     // Hessian: half the cotangent Laplacian of the current triangulation.
-    if (!analyzed || !pattern.UpdateEntries(it, pinned))
+    if (!analyzed || (patternStale && !pattern.UpdateEntries(it, pinned)))
     {
       pattern.Build(it, pinned);
       const double t0 = Now();
@@ -272,6 +288,7 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
       ++result.PatternAnalyses;
       analyzed = true;
     }
+    patternStale = false;
     double* val = pattern.H.valuePtr();
     std::fill(val, val + pattern.H.nonZeros(), 0.0);
     for (Index h = 0; h < it.HalfEdgeCount(); ++h)
@@ -362,10 +379,6 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
       {
         damping = std::max(10.0 * damping, 1e-4);
       }
-      if (getenv("TUBEMAP_RICCI_DEBUG"))
-      {
-        fprintf(stderr, "iter %d attempt %d res %.3e slope %.3e t %.3g damping %.2g accepted %d deg %lld flips %lld\n", iter, attempt, residual, slope, 2*t, damping, (int)accepted, (long long)degenerate, (long long)result.IntrinsicFlips);
-      }
     }
     if (!accepted)
     {
@@ -377,18 +390,6 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
     u.swap(uTrial);
   }
   result.Iterations = iter;
-  if (degenerate > 0 && getenv("TUBEMAP_RICCI_DEBUG"))
-  {
-    for (Index f = 0; f < it.FaceCount(); ++f)
-      for (int k = 0; k < 3; ++k)
-        if (angle[3*f+k] > 3.14159) {
-          Index v = it.OriginOf(3*f+k), a = it.TargetOf(3*f+k), b = it.OriginOf(IntrinsicTriangulation::Prev(3*f+k));
-          Index opp = IntrinsicTriangulation::Next(3*f+k); Index tw = it.TwinOf(opp);
-          fprintf(stderr, "degenerate at v%lld mask %d (corner? %d), others %lld mask %d, %lld mask %d; opp twin %lld", (long long)v, it.SideMaskOf(v), (int)(v < nv && targetK[v]>0), (long long)a, it.SideMaskOf(a), (long long)b, it.SideMaskOf(b), (long long)tw);
-          if (tw >= 0) { Index dd = it.OriginOf(IntrinsicTriangulation::Prev(tw)); fprintf(stderr, " other %lld mask %d", (long long)dd, it.SideMaskOf(dd)); }
-          fprintf(stderr, "\n");
-        }
-  }
   result.DegenerateTriangles = degenerate;
 
   // Layout, then the rigid motion (and mirror) that puts the corners at (0,0), (W,0), (W,H),

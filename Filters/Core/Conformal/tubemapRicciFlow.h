@@ -2,6 +2,12 @@
 // Discrete Ricci flow of a triangulated disk onto a rectangle (paper section 5.1: phi1: S1 -> D1
 // and phi2: S2 -> D2).
 //
+// Input triangulation (documented choice): the input is first made intrinsically Delaunay by
+// isometric (Euclidean) flips, so the discrete conformal class does not depend on how the surface
+// was triangulated. Ptolemy flips of a non-Delaunay input would change the metric by O(1) per
+// quad; on a sheared quad mesh that biased the modulus by 0.2 % at every resolution (measured
+// against the cotangent capacity, tubemapQuadrilateralModulus.h).
+//
 // Metric (documented choice): Luo's vertex-scaling discrete conformal metric,
 // l_ij = exp((u_i + u_j) / 2) l0_ij, whose energy is convex with the cotangent Laplacian as Hessian
 // (Bobenko, Pinkall, Springborn 2015); the triangulation is kept intrinsically Delaunay by
@@ -62,6 +68,10 @@ struct RicciFlowOptions
   bool DelaunayFlips = true; // intrinsic Ptolemy flips (off: fixed triangulation, extended energy)
   bool RepairFolds = true;  // repair folded original triangles in UV (see above)
   SparseSolverFactory Solver; // symmetric solver; empty = MakeLDLTSolver()
+  int Threads = 2;            // for the per-triangle loops; <= 0: all cores
+  bool PtolemyOnInput = false; // flip the input with Ptolemy lengths too (not isometric; see .h)
+  bool BoundarySplits = true;  // split nearly degenerate boundary triangles (see
+                               // tubemapIntrinsicTriangulation.h); off: accept degenerate ones
 };
 
 struct RicciFlowResult

@@ -1,0 +1,187 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "tubemapSurfaceToTarget.h"
+
+#include "tubemapDiskTopology.h"
+#include "tubemapFoldRepair.h"
+#include "tubemapHarmonicMap.h"
+#include "tubemapPlanarTriangleLocator.h"
+
+#include <chrono>
+#include <cmath>
+
+namespace tubemap
+{
+namespace
+{
+double Now()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+    .count();
+}
+
+ProgressCallback Part(const ProgressCallback& cb, double from, double to)
+{
+  if (!cb)
+  {
+    return nullptr;
+  }
+  return [cb, from, to](double f) { return cb(from + (to - from) * f); };
+}
+}
+
+SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<Index>& boundaryLoop,
+  const std::vector<Index>& corners, const Polyline2& targetPolygon,
+  const SurfaceToTargetOptions& options, const ProgressCallback& progress)
+{
+  const double tStart = Now();
+  SurfaceToTargetMap r;
+  const Index nb = static_cast<Index>(boundaryLoop.size());
+  if (static_cast<Index>(targetPolygon.size()) != nb)
+  {
+    throw Error("boundary correspondence: the target polygon has " +
+      std::to_string(targetPolygon.size()) + " vertices but the surface boundary loop has " +
+      std::to_string(nb) + "; they must correspond one to one");
+  }
+  for (Index k = 0; k < nb; ++k)
+  {
+    if (!targetPolygon[k].allFinite())
+    {
+      throw Error("target polygon point " + std::to_string(k) + " has a non-finite coordinate");
+    }
+  }
+  const std::vector<Index> cornerPos = CornerPositionsInLoop(boundaryLoop, corners, "surface");
+
+  // phi1: S1 -> D1.
+  double t0 = Now();
+  r.SurfaceFlow = RicciFlowToRectangle(surface, boundaryLoop, corners, options.SurfaceFlow,
+    Part(progress, 0.0, 0.45));
+  r.RectanglePositions = std::move(r.SurfaceFlow.UV);
+  r.SurfaceFlow.UV.clear();
+  r.SurfaceModulus = r.SurfaceFlow.Modulus;
+  r.Seconds.SurfaceFlow = Now() - t0;
+
+  // S2: constrained Delaunay triangulation of the polygon.
+  t0 = Now();
+  TargetTriangulationOptions topt = options.Triangulation;
+  if (topt.MaxEdgeLength == 0.0 && options.TargetEdgeFactor > 0.0)
+  {
+    double perimeter = 0.0;
+    for (Index k = 0; k < nb; ++k)
+    {
+      perimeter += (targetPolygon[(k + 1) % nb] - targetPolygon[k]).norm();
+    }
+    topt.MaxEdgeLength = options.TargetEdgeFactor * perimeter / nb;
+  }
+  r.Target = TriangulateTargetPolygon(targetPolygon, topt, Part(progress, 0.45, 0.5));
+  r.Seconds.Triangulation = Now() - t0;
+
+  // phi2: S2 -> D2, with the corners at the loop positions of S1's corners.
+  t0 = Now();
+  std::vector<Index> loop2(nb);
+  for (Index k = 0; k < nb; ++k)
+  {
+    loop2[k] = k;
+  }
+  RicciFlowOptions flow2 = options.TargetFlow;
+  r.TargetFlow = RicciFlowToRectangle(r.Target.Mesh, loop2, cornerPos, flow2, Part(progress, 0.5, 0.75));
+  r.TargetRectanglePositions = std::move(r.TargetFlow.UV);
+  r.TargetFlow.UV.clear();
+  r.TargetModulus = r.TargetFlow.Modulus;
+  r.Seconds.TargetFlow = Now() - t0;
+
+  // h^-1: D2 -> D2' inside D1's rectangle (mean-value weights on D2, Dirichlet boundary from
+  // the correspondence).
+  t0 = Now();
+  const Index n2 = static_cast<Index>(r.Target.Mesh.Points.size());
+  std::vector<char> fixed(n2, 0);
+  Polyline2 fixedPos(n2, Vec2::Zero());
+  for (Index k = 0; k < nb; ++k)
+  {
+    fixed[k] = 1;
+    fixedPos[k] = r.RectanglePositions[boundaryLoop[k]];
+  }
+  r.DeformedTargetPositions = MeanValueHarmonicMap(r.Target.Mesh.Triangles,
+    r.TargetRectanglePositions, fixed, fixedPos, options.HarmonicSolver);
+  const int s1 = r.SurfaceFlow.OrientationSign;
+  const int s2 = r.TargetFlow.OrientationSign;
+  r.DeformedTargetFolds = CountFoldedTriangles(r.Target.Mesh.Triangles, r.DeformedTargetPositions, s2);
+  if (r.DeformedTargetFolds > 0)
+  {
+    // Floater's theorem excludes this up to round-off; repair rather than locate in a fold.
+    RepairFoldsLocally(r.Target.Mesh.Triangles, r.DeformedTargetPositions, fixed, s2);
+    r.DeformedTargetFolds =
+      CountFoldedTriangles(r.Target.Mesh.Triangles, r.DeformedTargetPositions, s2);
+  }
+  r.Seconds.Harmonic = Now() - t0;
+  ReportProgress(progress, 0.8);
+
+  // phi2^-1 o h at every surface vertex's D1 position.
+  t0 = Now();
+  const Index n1 = static_cast<Index>(surface.Points.size());
+  r.Positions.assign(n1, Vec2::Zero());
+  std::vector<char> onBoundary(n1, 0);
+  for (Index k = 0; k < nb; ++k)
+  {
+    onBoundary[boundaryLoop[k]] = 1;
+    r.Positions[boundaryLoop[k]] = targetPolygon[k];
+  }
+  Polyline2 s2Positions(n2);
+  for (Index i = 0; i < n2; ++i)
+  {
+    s2Positions[i] = r.Target.Mesh.Points[i].head<2>();
+  }
+  {
+    const PlanarTriangleLocator locator(r.DeformedTargetPositions, r.Target.Mesh.Triangles);
+    for (Index v = 0; v < n1; ++v)
+    {
+      if (onBoundary[v])
+      {
+        continue;
+      }
+      const PlanarTriangleLocator::Hit hit = locator.Locate(r.RectanglePositions[v]);
+      if (hit.Triangle < 0)
+      {
+        throw Error("composition: surface vertex " + std::to_string(v) +
+          " could not be located in the deformed target mesh");
+      }
+      if (hit.Outside > 0.0)
+      {
+        ++r.PointsOutside;
+        r.MaxOutsideDistance = std::max(r.MaxOutsideDistance, hit.Outside);
+      }
+      const Triangle& t = r.Target.Mesh.Triangles[hit.Triangle];
+      r.Positions[v] = hit.Barycentric[0] * s2Positions[t[0]] +
+        hit.Barycentric[1] * s2Positions[t[1]] + hit.Barycentric[2] * s2Positions[t[2]];
+    }
+  }
+  r.Seconds.Locate = Now() - t0;
+  ReportProgress(progress, 0.9);
+
+  // Folds of the surface's own triangles in f.
+  t0 = Now();
+  r.OrientationSign = s1 * s2;
+  r.FoldedTrianglesBeforeRepair = CountFoldedTriangles(surface.Triangles, r.Positions, r.OrientationSign);
+  r.FoldedTriangles = r.FoldedTrianglesBeforeRepair;
+  if (r.FoldedTriangles > 0 && options.RepairFolds)
+  {
+    const FoldRepairResult rep =
+      RepairFoldsLocally(surface.Triangles, r.Positions, onBoundary, r.OrientationSign);
+    r.FoldedTriangles = rep.FoldedAfter;
+    r.RepairedVertices = rep.MovedVertices;
+  }
+  r.Seconds.Repair = Now() - t0;
+  if (r.FoldedTriangles > 0 && options.ThrowOnFolds)
+  {
+    throw Error("composition: " + std::to_string(r.FoldedTriangles) +
+      " surface triangle(s) remain folded in the map after repair (" +
+      std::to_string(r.FoldedTrianglesBeforeRepair) + " before)");
+  }
+
+  t0 = Now();
+  r.Quality = ComputeMapQuality(surface, r.Positions, r.OrientationSign);
+  r.Seconds.Quality = Now() - t0;
+  r.Seconds.Total = Now() - tStart;
+  ReportProgress(progress, 1.0);
+  return r;
+}
+}

@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The surface mapping of paper section 5: f = phi2^-1 o h o phi1 : S1 -> S2.
+//
+//   S1 (sliced 3D surface, a disk with 4 corners)  --phi1 (Ricci flow)-->  D1 (rectangle)
+//   S2 (target polygon, triangulated by a CDT)     --phi2 (Ricci flow)-->  D2 (rectangle)
+//
+// Which mesh is deformed (documented choice, as in the paper's "we map the rectangle D2 ... to
+// the rectangle D1 ... to get D2'"): the triangulation of S2. Its D2 positions are moved by a
+// harmonic map with mean-value weights (computed on D2, so positive: Floater's theorem makes it a
+// bijection onto the convex rectangle D1) whose Dirichlet boundary puts target boundary vertex k
+// at the D1 position of surface boundary vertex loop[k] (the known boundary correspondence).
+// The result D2' is a triangulation of D1's rectangle. Then every surface vertex is located in
+// D2' (grid point location) and its barycentric coordinates there are applied to the S2
+// positions of that triangle's vertices: f(v) = phi2^-1(h(phi1(v))). Surface boundary vertices
+// go exactly to their polygon vertices.
+//
+// Orientation: the surface's triangles come out counter-clockwise in f when the boundary loop
+// runs with the surface on its left and the polygon is counter-clockwise (or both the other way);
+// otherwise f mirrors the surface and its triangles are clockwise. OrientationSign gives the
+// expected sign; folded triangles are those whose signed area has the other sign (or is zero).
+//
+// Folds: f is piecewise linear on D2' and straight on S1's triangles, so a surface triangle that
+// is large in D1 compared with D2' could fold. The result is checked; folds are repaired locally
+// (tubemapFoldRepair.h, boundary fixed) and counted before and after. ThrowOnFolds (default on)
+// makes a fold that survives repair an error rather than a silently wrong map.
+//
+// Failure modes (tubemap::Error): everything RicciFlowToRectangle and TriangulateTargetPolygon
+// refuse (not a disk, bad loop or corners, NaN coordinates, a non-simple polygon, no
+// convergence), a polygon whose size differs from the boundary loop's (the boundary
+// correspondence must be one to one), and folds left after repair when ThrowOnFolds is set.
+#ifndef tubemapSurfaceToTarget_h
+#define tubemapSurfaceToTarget_h
+
+#include "tubemapError.h"
+#include "tubemapMapQuality.h"
+#include "tubemapRicciFlow.h"
+#include "tubemapSparseSolver.h"
+#include "tubemapTargetTriangulation.h"
+#include "tubemapTypes.h"
+
+#include <vector>
+
+namespace tubemap
+{
+struct SurfaceToTargetOptions
+{
+  RicciFlowOptions SurfaceFlow; // phi1
+  RicciFlowOptions TargetFlow;  // phi2
+  TargetTriangulationOptions Triangulation; // of S2; MaxEdgeLength 0 = TargetEdgeFactor x mean
+  double TargetEdgeFactor = 2.0;            // ... boundary edge length of the polygon
+  bool RepairFolds = true;
+  bool ThrowOnFolds = true;
+  SparseSolverFactory HarmonicSolver; // general (LU-type) solver for h; empty = MakeLUSolver()
+};
+
+struct SurfaceToTargetMap
+{
+  // Per surface (S1) vertex.
+  Polyline2 Positions;          // f: the map into S2's plane
+  Polyline2 RectanglePositions; // phi1: D1, [0, W1] x [0, H1] (the paper's Figure 9)
+
+  // The target domain.
+  TargetTriangulation Target;          // the CDT of S2 (points 0 .. n-1 are the polygon's)
+  Polyline2 TargetRectanglePositions;  // phi2: D2 per target mesh vertex
+  Polyline2 DeformedTargetPositions;   // D2' per target mesh vertex (inside D1's rectangle)
+
+  RicciFlowResult SurfaceFlow; // statistics of phi1 (its UV moved to RectanglePositions)
+  RicciFlowResult TargetFlow;  // statistics of phi2 (its UV moved to TargetRectanglePositions)
+  double SurfaceModulus = 0;   // H / W of D1 (paper Figure 10a)
+  double TargetModulus = 0;    // H / W of D2 (paper Figure 10b)
+
+  int OrientationSign = 1;     // expected orientation of surface triangles in f
+  Index DeformedTargetFolds = 0; // folded triangles of D2' (0 by Floater's theorem)
+  Index FoldedTrianglesBeforeRepair = 0;
+  Index FoldedTriangles = 0;   // after repair
+  Index RepairedVertices = 0;
+  Index PointsOutside = 0;     // surface vertices located outside D2' (round-off)
+  double MaxOutsideDistance = 0;
+  MapQuality Quality;          // of f against the 3D surface
+
+  struct StageSeconds
+  {
+    double SurfaceFlow = 0, Triangulation = 0, TargetFlow = 0, Harmonic = 0, Locate = 0,
+           Repair = 0, Quality = 0, Total = 0;
+  } Seconds;
+};
+
+// surface: S1; boundaryLoop: its boundary vertices in order; corners: 4 of them in loop order
+// (see tubemapRicciFlow.h for which side is which); targetPolygon: S2's boundary, vertex k
+// corresponding to boundaryLoop[k] (so the polygon's corners are the loop positions of the
+// corners). progress receives fractions in [0, 1].
+SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<Index>& boundaryLoop,
+  const std::vector<Index>& corners, const Polyline2& targetPolygon,
+  const SurfaceToTargetOptions& options = {}, const ProgressCallback& progress = nullptr);
+}
+
+#endif
