@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkTubeMapCenterlineExtraction.h"
+
+#include "vtkTubeMapCoreBridge.h"
+#include "vtkTubeMapImagingBridge.h"
+
+#include "tubemapArrayNames.h"
+#include "tubemapLumenCenterline.h"
+
+#include <vtkFieldData.h>
+#include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
+
+vtkStandardNewMacro(vtkTubeMapCenterlineExtraction);
+
+vtkTubeMapCenterlineExtraction::vtkTubeMapCenterlineExtraction() = default;
+
+int vtkTubeMapCenterlineExtraction::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+int vtkTubeMapCenterlineExtraction::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  }
+  return 1;
+}
+
+int vtkTubeMapCenterlineExtraction::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  namespace ib = tubemap::imagingbridge;
+  namespace names = tubemap::ArrayNames;
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  try
+  {
+    if (!input)
+    {
+      throw tubemap::Error("no input mask");
+    }
+    const tubemap::ImagingGrid grid = ib::GridOf(input);
+    const std::vector<std::uint8_t> mask = ib::BinaryMaskOf(input);
+    tubemap::CenterlineOptions o;
+    o.UseGivenEndpoints = this->UseGivenEndpoints;
+    o.StartPoint = tubemap::Vec3(this->StartPoint[0], this->StartPoint[1], this->StartPoint[2]);
+    o.EndPoint = tubemap::Vec3(this->EndPoint[0], this->EndPoint[1], this->EndPoint[2]);
+    o.EndpointSearchRadius = this->EndpointSearchRadius;
+    o.PenaltyExponent = this->PenaltyExponent;
+    o.SmoothingSigma = this->SmoothingSigma;
+    o.PointSpacing = this->PointSpacing;
+    const tubemap::LumenCenterline c = tubemap::ExtractLumenCenterline(
+      mask.data(), grid, o, tubemap::vtkbridge::MakeProgress(this));
+    output->ShallowCopy(tubemap::vtkbridge::FromPolyline(c.Points));
+    tubemap::vtkbridge::AddScalarArray(output->GetPointData(), names::Radius, c.Radius);
+    tubemap::vtkbridge::AddScalarArray(output->GetPointData(), names::ArcLength, c.ArcLength);
+    output->GetPointData()->SetActiveScalars(names::Radius);
+    output->GetFieldData()->ShallowCopy(input->GetFieldData());
+    vtkFieldData* fd = output->GetFieldData();
+    ib::AddFieldNumber(fd, "CenterlineExtraction.Length", c.Length);
+    ib::AddFieldVector(fd, "CenterlineExtraction.StartVoxel", c.Start);
+    ib::AddFieldVector(fd, "CenterlineExtraction.EndVoxel", c.End);
+    ib::AddFieldNumber(fd, "CenterlineExtraction.MaxDistance", c.MaxDistance);
+    ib::AddFieldNumber(fd, "CenterlineExtraction.LumenVoxels", static_cast<double>(c.LumenVoxels));
+    ib::AddFieldNumber(
+      fd, "CenterlineExtraction.ComponentVoxels", static_cast<double>(c.ComponentVoxels));
+    ib::AddFieldString(fd, "CenterlineExtraction.Summary", c.Summary());
+  }
+  catch (const tubemap::Aborted&)
+  {
+    output->Initialize();
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    output->Initialize();
+    return 0;
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkTubeMapCenterlineExtraction::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "UseGivenEndpoints: " << this->UseGivenEndpoints << "\n";
+  os << indent << "StartPoint: " << this->StartPoint[0] << " " << this->StartPoint[1] << " "
+     << this->StartPoint[2] << "\n";
+  os << indent << "EndPoint: " << this->EndPoint[0] << " " << this->EndPoint[1] << " "
+     << this->EndPoint[2] << "\n";
+  os << indent << "EndpointSearchRadius: " << this->EndpointSearchRadius << "\n";
+  os << indent << "PenaltyExponent: " << this->PenaltyExponent << "\n";
+  os << indent << "SmoothingSigma: " << this->SmoothingSigma << "\n";
+  os << indent << "PointSpacing: " << this->PointSpacing << "\n";
+}

@@ -1,0 +1,142 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkTubeMapImagingBridge.h"
+
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkImageData.h>
+#include <vtkMatrix3x3.h>
+#include <vtkPointData.h>
+#include <vtkSMPTools.h>
+#include <vtkStringArray.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace tubemap
+{
+namespace imagingbridge
+{
+ImagingGrid GridOf(vtkImageData* image)
+{
+  if (!image || image->GetNumberOfPoints() == 0)
+  {
+    throw Error("input volume is empty (no voxels)");
+  }
+  ImagingGrid grid;
+  int dims[3];
+  image->GetDimensions(dims);
+  double origin[3], spacing[3];
+  // The origin of vtkImageData is the position of index (0, 0, 0); the extent may start
+  // elsewhere, so take the position of the first voxel of the extent.
+  int extent[6];
+  image->GetExtent(extent);
+  image->TransformIndexToPhysicalPoint(extent[0], extent[2], extent[4], origin);
+  image->GetSpacing(spacing);
+  for (int a = 0; a < 3; ++a)
+  {
+    grid.Dimensions[static_cast<size_t>(a)] = dims[a];
+    grid.Origin[a] = origin[a];
+    grid.Spacing[a] = spacing[a];
+    for (int c = 0; c < 3; ++c)
+    {
+      grid.Direction(a, c) = image->GetDirectionMatrix()->GetElement(a, c);
+    }
+  }
+  // A negative spacing flips an axis: fold it into the direction matrix.
+  for (int a = 0; a < 3; ++a)
+  {
+    if (grid.Spacing[a] < 0.0)
+    {
+      grid.Spacing[a] = -grid.Spacing[a];
+      grid.Direction.col(a) = -grid.Direction.col(a);
+    }
+  }
+  grid.Validate();
+  return grid;
+}
+
+vtkDataArray* ScalarsOf(vtkImageData* image, const char* what)
+{
+  vtkPointData* pd = image ? image->GetPointData() : nullptr;
+  vtkDataArray* a = pd ? pd->GetScalars() : nullptr;
+  if (!a && pd && pd->GetNumberOfArrays() == 1)
+  {
+    a = pd->GetArray(0);
+  }
+  if (!a)
+  {
+    throw Error(std::string(what) + " has no point scalars");
+  }
+  if (a->GetNumberOfComponents() != 1)
+  {
+    std::ostringstream msg;
+    msg << what << " scalars '" << (a->GetName() ? a->GetName() : "") << "' have "
+        << a->GetNumberOfComponents() << " components; one is expected";
+    throw Error(msg.str());
+  }
+  if (a->GetNumberOfTuples() != image->GetNumberOfPoints())
+  {
+    std::ostringstream msg;
+    msg << what << " has " << a->GetNumberOfTuples() << " scalars for "
+        << image->GetNumberOfPoints() << " voxels";
+    throw Error(msg.str());
+  }
+  return a;
+}
+
+std::vector<std::uint8_t> BinaryMaskOf(vtkImageData* image)
+{
+  GridOf(image);
+  vtkDataArray* a = ScalarsOf(image, "mask");
+  const vtkIdType n = a->GetNumberOfTuples();
+  std::vector<std::uint8_t> mask(static_cast<size_t>(n));
+  vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType v = b; v < e; ++v)
+    {
+      const double x = a->GetComponent(v, 0);
+      mask[static_cast<size_t>(v)] = (x != 0.0 && !std::isnan(x)) ? 1 : 0;
+    }
+  });
+  return mask;
+}
+
+std::string FieldString(vtkFieldData* fd, const char* name)
+{
+  vtkAbstractArray* a = fd ? fd->GetAbstractArray(name) : nullptr;
+  if (!a || a->GetNumberOfValues() == 0)
+  {
+    return std::string();
+  }
+  return a->GetVariantValue(0).ToString();
+}
+
+void AddFieldString(vtkFieldData* fd, const char* name, const std::string& value)
+{
+  vtkNew<vtkStringArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  fd->RemoveArray(name);
+  fd->AddArray(a);
+}
+
+void AddFieldNumber(vtkFieldData* fd, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  fd->RemoveArray(name);
+  fd->AddArray(a);
+}
+
+void AddFieldVector(vtkFieldData* fd, const char* name, const Vec3& value)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->SetNumberOfComponents(3);
+  a->InsertNextTuple(value.data());
+  fd->RemoveArray(name);
+  fd->AddArray(a);
+}
+}
+}

@@ -1,0 +1,179 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkTubeMapLumenSegmentation.h"
+
+#include "vtkTubeMapCoreBridge.h"
+#include "vtkTubeMapImagingBridge.h"
+
+#include "tubemapLumenMask.h"
+
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkMatrix3x3.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkSMPTools.h>
+#include <vtkShortArray.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+#include <cctype>
+
+vtkStandardNewMacro(vtkTubeMapLumenSegmentation);
+
+vtkTubeMapLumenSegmentation::vtkTubeMapLumenSegmentation() = default;
+
+int vtkTubeMapLumenSegmentation::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkDataObject::SetPointDataActiveScalarInfo(
+    outputVector->GetInformationObject(0), VTK_UNSIGNED_CHAR, 1);
+  return 1;
+}
+
+int vtkTubeMapLumenSegmentation::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // Components are global: always the whole volume.
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  }
+  return 1;
+}
+
+int vtkTubeMapLumenSegmentation::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  namespace ib = tubemap::imagingbridge;
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  try
+  {
+    tubemap::vtkbridge::EnsureThreadedBackend();
+    if (!input)
+    {
+      throw tubemap::Error("no input volume");
+    }
+    std::string modality = ib::FieldString(input->GetFieldData(), "Modality");
+    modality.erase(std::remove_if(modality.begin(), modality.end(),
+                     [](unsigned char c) { return std::isspace(c) != 0; }),
+      modality.end());
+    if (!modality.empty() && modality != "CT")
+    {
+      throw tubemap::Error("input modality is '" + modality +
+        "'; lumen segmentation needs a CT in Hounsfield units (Modality CT)");
+    }
+    const tubemap::ImagingGrid grid = ib::GridOf(input);
+    vtkDataArray* scalars = ib::ScalarsOf(input, "input volume");
+
+    tubemap::LumenSegmentationOptions o;
+    o.AirThreshold = this->AirThreshold;
+    o.Connectivity = this->Connectivity;
+    o.RemoveOutsideAir = this->RemoveOutsideAir;
+    o.RemoveLungs = this->RemoveLungs;
+    o.LungMeanHU = this->LungMeanHU;
+    o.TaggedFluid = this->TaggedFluid;
+    o.FluidThreshold = this->FluidThreshold;
+    o.FluidBand = this->FluidBand;
+    o.UseSeedPoint = this->UseSeedPoint;
+    o.SeedPoint = tubemap::Vec3(this->SeedPoint[0], this->SeedPoint[1], this->SeedPoint[2]);
+    o.SeedSearchRadius = this->SeedSearchRadius;
+    o.GrowthThreshold = this->GrowthThreshold;
+    o.GrowthIterations = this->GrowthIterations;
+    o.FillHoles = this->FillHoles;
+    tubemap::LumenSegmentationReport report;
+    const tubemap::ProgressCallback progress = tubemap::vtkbridge::MakeProgress(this);
+    std::vector<std::uint8_t> mask;
+    if (auto* f = vtkFloatArray::SafeDownCast(scalars))
+    {
+      mask = tubemap::SegmentLumen(f->GetPointer(0), grid, o, &report, progress);
+    }
+    else if (auto* s = vtkShortArray::SafeDownCast(scalars))
+    {
+      mask = tubemap::SegmentLumen(
+        reinterpret_cast<const std::int16_t*>(s->GetPointer(0)), grid, o, &report, progress);
+    }
+    else if (auto* d = vtkDoubleArray::SafeDownCast(scalars))
+    {
+      mask = tubemap::SegmentLumen(d->GetPointer(0), grid, o, &report, progress);
+    }
+    else
+    {
+      const vtkIdType n = scalars->GetNumberOfTuples();
+      std::vector<float> copy(static_cast<size_t>(n));
+      vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+        for (vtkIdType v = b; v < e; ++v)
+        {
+          copy[static_cast<size_t>(v)] = static_cast<float>(scalars->GetComponent(v, 0));
+        }
+      });
+      mask = tubemap::SegmentLumen(copy.data(), grid, o, &report, progress);
+    }
+
+    output->SetExtent(input->GetExtent());
+    output->SetOrigin(input->GetOrigin());
+    output->SetSpacing(input->GetSpacing());
+    output->SetDirectionMatrix(input->GetDirectionMatrix());
+    vtkNew<vtkUnsignedCharArray> out;
+    out->SetName("LumenMask");
+    out->SetNumberOfTuples(static_cast<vtkIdType>(mask.size()));
+    std::copy(mask.begin(), mask.end(), out->GetPointer(0));
+    output->GetPointData()->SetScalars(out);
+    output->GetFieldData()->ShallowCopy(input->GetFieldData());
+    vtkFieldData* fd = output->GetFieldData();
+    ib::AddFieldString(fd, "LumenSegmentation.Summary", report.Summary());
+    ib::AddFieldNumber(fd, "LumenSegmentation.LumenVoxels", static_cast<double>(report.LumenVoxels));
+    ib::AddFieldNumber(fd, "LumenSegmentation.LumenVolume", report.LumenVolume);
+    ib::AddFieldNumber(fd, "LumenSegmentation.AirVoxels", static_cast<double>(report.AirVoxels));
+    ib::AddFieldNumber(
+      fd, "LumenSegmentation.OutsideAirVoxels", static_cast<double>(report.OutsideAirVoxels));
+    ib::AddFieldNumber(fd, "LumenSegmentation.LungVoxels", static_cast<double>(report.LungVoxels));
+    ib::AddFieldNumber(
+      fd, "LumenSegmentation.LungComponents", static_cast<double>(report.LungComponents));
+    ib::AddFieldNumber(fd, "LumenSegmentation.FluidVoxels", static_cast<double>(report.FluidVoxels));
+    ib::AddFieldNumber(
+      fd, "LumenSegmentation.CandidateComponents", static_cast<double>(report.CandidateComponents));
+    ib::AddFieldNumber(fd, "LumenSegmentation.GrownVoxels", static_cast<double>(report.GrownVoxels));
+    ib::AddFieldNumber(fd, "LumenSegmentation.FilledVoxels", static_cast<double>(report.FilledVoxels));
+  }
+  catch (const tubemap::Aborted&)
+  {
+    output->Initialize();
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    output->Initialize();
+    return 0;
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkTubeMapLumenSegmentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "AirThreshold: " << this->AirThreshold << "\n";
+  os << indent << "Connectivity: " << this->Connectivity << "\n";
+  os << indent << "RemoveOutsideAir: " << this->RemoveOutsideAir << "\n";
+  os << indent << "RemoveLungs: " << this->RemoveLungs << "\n";
+  os << indent << "LungMeanHU: " << this->LungMeanHU << "\n";
+  os << indent << "TaggedFluid: " << this->TaggedFluid << "\n";
+  os << indent << "FluidThreshold: " << this->FluidThreshold << "\n";
+  os << indent << "FluidBand: " << this->FluidBand << "\n";
+  os << indent << "UseSeedPoint: " << this->UseSeedPoint << "\n";
+  os << indent << "SeedPoint: " << this->SeedPoint[0] << " " << this->SeedPoint[1] << " "
+     << this->SeedPoint[2] << "\n";
+  os << indent << "SeedSearchRadius: " << this->SeedSearchRadius << "\n";
+  os << indent << "GrowthThreshold: " << this->GrowthThreshold << "\n";
+  os << indent << "GrowthIterations: " << this->GrowthIterations << "\n";
+  os << indent << "FillHoles: " << this->FillHoles << "\n";
+}

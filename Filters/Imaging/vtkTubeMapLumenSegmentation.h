@@ -1,0 +1,114 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkTubeMapLumenSegmentation
+ * @brief Segments the air-filled colon lumen of a CT volume (HU) into a binary mask.
+ *
+ * Input: vtkImageData, one-component point scalars in Hounsfield units (float, short or double
+ * are used in place; other types are converted to float), with origin, spacing and direction
+ * matrix in patient LPS world coordinates (as vtkTubeMapDICOMSeriesReader, vtkTubeMapVolumeReader
+ * and vtkTubeMapColonPhantomSource write them). When the field data holds a Modality string it
+ * must be "CT".
+ *
+ * Output: vtkImageData on the same grid (extent, origin, spacing, direction matrix), unsigned
+ * char point scalars "LumenMask": 1 = lumen, 0 = not. The input's field data is passed on (the
+ * view plane, PatientPosition, Modality) and the report added: LumenSegmentation.Summary
+ * (string), LumenSegmentation.LumenVoxels, .LumenVolume (mm^3), .AirVoxels, .OutsideAirVoxels,
+ * .LungVoxels, .LungComponents, .FluidVoxels, .CandidateComponents, .GrownVoxels,
+ * .FilledVoxels.
+ *
+ * The rule (tubemapLumenMask.h has the details): air below AirThreshold; minus air components
+ * touching the four sides of the volume parallel to the head-feet axis (outside air); minus
+ * components touching the head face whose mean HU is above LungMeanHU (lungs); optionally plus
+ * tagged fluid touching the air and the partial-volume band between them; then the component
+ * containing SeedPoint (UseSeedPoint) or else the largest; grown into the -500 HU partial-volume
+ * edge; enclosed pockets filled.
+ *
+ * Parameters (defaults): AirThreshold (-800 HU); Connectivity (26; 6, 18 or 26);
+ * RemoveOutsideAir (on); RemoveLungs (on); LungMeanHU (-900 HU); TaggedFluid (off, electronic
+ * cleansing); FluidThreshold (200 HU); FluidBand (2 voxels); UseSeedPoint (off); SeedPoint (world
+ * mm); SeedSearchRadius (10 mm); GrowthThreshold (-500 HU); GrowthIterations (1, 0 = off);
+ * FillHoles (on). Threads: VTK_SMP_MAX_THREADS when set, else all cores.
+ *
+ * Failure modes (vtkErrorMacro, empty output, RequestData returns 0): no input or an empty
+ * volume; scalars missing or with several components; a Modality other than CT ("input modality
+ * is 'MR'; lumen segmentation needs a CT"); NaN/Inf voxels; no voxel below AirThreshold ("no
+ * lumen air: ..."); all air outside the body or in the lungs; a seed point not in or near the
+ * lumen; invalid parameters. Abort (SetAbortExecute) stops it with an empty output.
+ */
+#ifndef vtkTubeMapLumenSegmentation_h
+#define vtkTubeMapLumenSegmentation_h
+
+#include "tubemapImagingModule.h"
+
+#include <vtkImageAlgorithm.h>
+
+class TUBEMAPIMAGING_EXPORT vtkTubeMapLumenSegmentation : public vtkImageAlgorithm
+{
+public:
+  static vtkTubeMapLumenSegmentation* New();
+  vtkTypeMacro(vtkTubeMapLumenSegmentation, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  vtkSetMacro(AirThreshold, double);
+  vtkGetMacro(AirThreshold, double);
+  vtkSetMacro(Connectivity, int);
+  vtkGetMacro(Connectivity, int);
+  vtkSetMacro(RemoveOutsideAir, bool);
+  vtkGetMacro(RemoveOutsideAir, bool);
+  vtkBooleanMacro(RemoveOutsideAir, bool);
+  vtkSetMacro(RemoveLungs, bool);
+  vtkGetMacro(RemoveLungs, bool);
+  vtkBooleanMacro(RemoveLungs, bool);
+  vtkSetMacro(LungMeanHU, double);
+  vtkGetMacro(LungMeanHU, double);
+  vtkSetMacro(TaggedFluid, bool);
+  vtkGetMacro(TaggedFluid, bool);
+  vtkBooleanMacro(TaggedFluid, bool);
+  vtkSetMacro(FluidThreshold, double);
+  vtkGetMacro(FluidThreshold, double);
+  vtkSetClampMacro(FluidBand, int, 0, 16);
+  vtkGetMacro(FluidBand, int);
+  vtkSetMacro(UseSeedPoint, bool);
+  vtkGetMacro(UseSeedPoint, bool);
+  vtkBooleanMacro(UseSeedPoint, bool);
+  vtkSetVector3Macro(SeedPoint, double);
+  vtkGetVector3Macro(SeedPoint, double);
+  vtkSetClampMacro(SeedSearchRadius, double, 0.0, 1000.0);
+  vtkGetMacro(SeedSearchRadius, double);
+  vtkSetMacro(GrowthThreshold, double);
+  vtkGetMacro(GrowthThreshold, double);
+  vtkSetClampMacro(GrowthIterations, int, 0, 16);
+  vtkGetMacro(GrowthIterations, int);
+  vtkSetMacro(FillHoles, bool);
+  vtkGetMacro(FillHoles, bool);
+  vtkBooleanMacro(FillHoles, bool);
+
+protected:
+  vtkTubeMapLumenSegmentation();
+  ~vtkTubeMapLumenSegmentation() override = default;
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkTubeMapLumenSegmentation(const vtkTubeMapLumenSegmentation&) = delete;
+  void operator=(const vtkTubeMapLumenSegmentation&) = delete;
+
+  double AirThreshold = -800.0;
+  int Connectivity = 26;
+  bool RemoveOutsideAir = true;
+  bool RemoveLungs = true;
+  double LungMeanHU = -900.0;
+  bool TaggedFluid = false;
+  double FluidThreshold = 200.0;
+  int FluidBand = 2;
+  bool UseSeedPoint = false;
+  double SeedPoint[3] = { 0.0, 0.0, 0.0 };
+  double SeedSearchRadius = 10.0;
+  double GrowthThreshold = -500.0;
+  int GrowthIterations = 1;
+  bool FillHoles = true;
+};
+
+#endif

@@ -1,0 +1,432 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkTubeMapLumenSurface.h"
+
+#include "vtkTubeMapCoreBridge.h"
+#include "vtkTubeMapImagingBridge.h"
+
+#include "tubemapLumenMask.h"
+#include "tubemapMeshValidation.h"
+#include "tubemapTopologyRepair.h"
+
+#include <vtkCellArray.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkFlyingEdges3D.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkImageGaussianSmooth.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataConnectivityFilter.h>
+#include <vtkPolyDataNormals.h>
+#include <vtkQuadricDecimation.h>
+#include <vtkSMPTools.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
+#include <vtkWindowedSincPolyDataFilter.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+vtkStandardNewMacro(vtkTubeMapLumenSurface);
+
+vtkTubeMapLumenSurface::vtkTubeMapLumenSurface()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+int vtkTubeMapLumenSurface::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+int vtkTubeMapLumenSurface::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  for (int port = 0; port < 2; ++port)
+  {
+    vtkInformation* inInfo = inputVector[port]->GetInformationObject(0);
+    if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+    {
+      inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+        inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+    }
+  }
+  return 1;
+}
+
+namespace
+{
+void StepProgress(vtkAlgorithm* self, double progress)
+{
+  self->UpdateProgress(progress);
+  if (self->GetAbortExecute())
+  {
+    throw tubemap::Aborted();
+  }
+}
+
+// The largest connected piece of a polygonal mesh (returns the input when it is one piece).
+vtkSmartPointer<vtkPolyData> LargestPiece(vtkPolyData* mesh, int* pieces)
+{
+  vtkNew<vtkPolyDataConnectivityFilter> conn;
+  conn->SetInputData(mesh);
+  conn->SetExtractionModeToLargestRegion();
+  conn->Update();
+  if (pieces)
+  {
+    *pieces = conn->GetNumberOfExtractedRegions();
+  }
+  if (conn->GetNumberOfExtractedRegions() <= 1)
+  {
+    return mesh;
+  }
+  // The filter keeps every point; drop the unused ones by rebuilding the mesh.
+  vtkPolyData* out = conn->GetOutput();
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  const vtkIdType n = out->GetNumberOfPoints();
+  std::vector<vtkIdType> map(static_cast<size_t>(n), -1);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> polys;
+  vtkCellArray* in = out->GetPolys();
+  vtkIdType npts;
+  const vtkIdType* ids;
+  for (in->InitTraversal(); in->GetNextCell(npts, ids);)
+  {
+    std::vector<vtkIdType> cell(static_cast<size_t>(npts));
+    for (vtkIdType c = 0; c < npts; ++c)
+    {
+      vtkIdType& m = map[static_cast<size_t>(ids[c])];
+      if (m < 0)
+      {
+        m = points->InsertNextPoint(out->GetPoint(ids[c]));
+      }
+      cell[static_cast<size_t>(c)] = m;
+    }
+    polys->InsertNextCell(npts, cell.data());
+  }
+  result->SetPoints(points);
+  result->SetPolys(polys);
+  return result;
+}
+}
+
+int vtkTubeMapLumenSurface::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  namespace ib = tubemap::imagingbridge;
+  vtkImageData* maskImage = vtkImageData::GetData(inputVector[0]);
+  vtkImageData* ctImage =
+    inputVector[1]->GetNumberOfInformationObjects() > 0 ? vtkImageData::GetData(inputVector[1]) : nullptr;
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  try
+  {
+    tubemap::vtkbridge::EnsureThreadedBackend();
+    if (!maskImage)
+    {
+      throw tubemap::Error("no input mask");
+    }
+    const tubemap::ImagingGrid grid = ib::GridOf(maskImage);
+    const std::vector<std::uint8_t> mask = ib::BinaryMaskOf(maskImage);
+    const tubemap::Index nx = grid.Dimensions[0], ny = grid.Dimensions[1], nz = grid.Dimensions[2];
+
+    // Bounding box of the lumen.
+    tubemap::Index lo[3] = { nx, ny, nz }, hi[3] = { -1, -1, -1 };
+    for (tubemap::Index k = 0; k < nz; ++k)
+    {
+      for (tubemap::Index j = 0; j < ny; ++j)
+      {
+        const std::uint8_t* row = mask.data() + nx * (j + ny * k);
+        const std::uint8_t* first = std::find(row, row + nx, 1);
+        if (first == row + nx)
+        {
+          continue;
+        }
+        const tubemap::Index i0 = first - row;
+        tubemap::Index i1 = nx - 1;
+        while (!row[i1])
+        {
+          --i1;
+        }
+        lo[0] = std::min(lo[0], i0);
+        hi[0] = std::max(hi[0], i1);
+        lo[1] = std::min(lo[1], j);
+        hi[1] = std::max(hi[1], j);
+        lo[2] = std::min(lo[2], k);
+        hi[2] = std::max(hi[2], k);
+      }
+    }
+    if (hi[0] < 0)
+    {
+      throw tubemap::Error("mask has no foreground voxel (no lumen to contour)");
+    }
+    const bool useCT = this->IsosurfaceSource == CT;
+    vtkDataArray* ct = nullptr;
+    if (useCT)
+    {
+      if (!ctImage)
+      {
+        throw tubemap::Error("IsosurfaceSource is CT but no CT volume is connected to port 1");
+      }
+      const tubemap::ImagingGrid ctGrid = ib::GridOf(ctImage);
+      if (ctGrid.Dimensions != grid.Dimensions ||
+        (ctGrid.Origin - grid.Origin).norm() > 1e-6 * (1.0 + grid.Origin.norm()) ||
+        (ctGrid.Spacing - grid.Spacing).norm() > 1e-9 * grid.Spacing.norm() ||
+        (ctGrid.Direction - grid.Direction).norm() > 1e-9)
+      {
+        throw tubemap::Error("the CT on port 1 is not on the mask's grid (dimensions, origin, "
+                             "spacing and direction must agree)");
+      }
+      ct = ib::ScalarsOf(ctImage, "CT volume");
+    }
+    StepProgress(this, 0.02);
+
+    // (1) The field to contour, on the padded box, in the index frame (origin = the world
+    // position of voxel (0, 0, 0), spacing, no direction).
+    const int pad = useCT ? 3 : static_cast<int>(std::ceil(3.0 * this->MaskSmoothing)) + 2;
+    int extent[6];
+    for (int a = 0; a < 3; ++a)
+    {
+      extent[2 * a] = static_cast<int>(lo[a]) - pad;
+      extent[2 * a + 1] = static_cast<int>(hi[a]) + pad;
+    }
+    vtkNew<vtkImageData> field;
+    field->SetExtent(extent);
+    field->SetOrigin(grid.Origin.data());
+    field->SetSpacing(grid.Spacing.data());
+    vtkNew<vtkFloatArray> values;
+    values->SetName("Field");
+    const tubemap::Index fx = extent[1] - extent[0] + 1, fy = extent[3] - extent[2] + 1,
+                         fz = extent[5] - extent[4] + 1;
+    values->SetNumberOfTuples(static_cast<vtkIdType>(fx * fy * fz));
+    float* fv = values->GetPointer(0);
+    std::vector<std::uint8_t> near;
+    if (useCT)
+    {
+      near = mask;
+      tubemap::DilateBits(near.data(), grid.Dimensions, 2);
+    }
+    const float outsideCT = static_cast<float>(this->WallValue + 1500.0);
+    vtkSMPTools::For(0, static_cast<vtkIdType>(fz), [&](vtkIdType k0, vtkIdType k1) {
+      for (vtkIdType kk = k0; kk < k1; ++kk)
+      {
+        const tubemap::Index k = extent[4] + kk;
+        for (tubemap::Index jj = 0; jj < fy; ++jj)
+        {
+          const tubemap::Index j = extent[2] + jj;
+          float* row = fv + fx * (jj + fy * kk);
+          for (tubemap::Index ii = 0; ii < fx; ++ii)
+          {
+            const tubemap::Index i = extent[0] + ii;
+            const bool inGrid = i >= 0 && j >= 0 && k >= 0 && i < nx && j < ny && k < nz;
+            const tubemap::Index v = inGrid ? grid.Linear(i, j, k) : -1;
+            if (useCT)
+            {
+              row[ii] = (inGrid && near[static_cast<size_t>(v)])
+                ? static_cast<float>(ct->GetComponent(v, 0))
+                : outsideCT;
+            }
+            else
+            {
+              row[ii] = (inGrid && mask[static_cast<size_t>(v)]) ? 1.0f : 0.0f;
+            }
+          }
+        }
+      }
+    });
+    field->GetPointData()->SetScalars(values);
+    near.clear();
+    near.shrink_to_fit();
+    StepProgress(this, 0.1);
+
+    vtkSmartPointer<vtkPolyData> mesh;
+    {
+      vtkSmartPointer<vtkImageData> toContour = field;
+      if (!useCT && this->MaskSmoothing > 0.0)
+      {
+        vtkNew<vtkImageGaussianSmooth> smooth;
+        smooth->SetInputData(field);
+        smooth->SetDimensionality(3);
+        smooth->SetStandardDeviations(this->MaskSmoothing, this->MaskSmoothing, this->MaskSmoothing);
+        smooth->SetRadiusFactors(3.0, 3.0, 3.0);
+        smooth->Update();
+        toContour = smooth->GetOutput();
+        field->Initialize(); // free the unsmoothed copy
+      }
+      StepProgress(this, 0.2);
+      vtkNew<vtkFlyingEdges3D> contour;
+      contour->SetInputData(toContour);
+      contour->SetValue(0, useCT ? this->WallValue : 0.5);
+      contour->ComputeNormalsOff();
+      contour->ComputeGradientsOff();
+      contour->ComputeScalarsOff();
+      contour->InterpolateAttributesOff();
+      contour->Update();
+      mesh = contour->GetOutput();
+    }
+    const vtkIdType contourFaces = mesh->GetNumberOfPolys();
+    if (contourFaces == 0)
+    {
+      throw tubemap::Error("the contour has no triangle (the lumen is too thin to contour)");
+    }
+    StepProgress(this, 0.35);
+
+    // Into world coordinates: x_world = O + D (x - O).
+    {
+      vtkPoints* pts = mesh->GetPoints();
+      vtkNew<vtkPoints> world;
+      world->SetDataTypeToDouble();
+      world->SetNumberOfPoints(pts->GetNumberOfPoints());
+      const tubemap::Vec3 o = grid.Origin;
+      const Eigen::Matrix3d d = grid.Direction;
+      vtkSMPTools::For(0, pts->GetNumberOfPoints(), [&](vtkIdType b, vtkIdType e) {
+        double p[3];
+        for (vtkIdType i = b; i < e; ++i)
+        {
+          pts->GetPoint(i, p);
+          const tubemap::Vec3 w = o + d * (tubemap::Vec3(p[0], p[1], p[2]) - o);
+          world->SetPoint(i, w.data());
+        }
+      });
+      mesh->SetPoints(world);
+    }
+
+    // (2) The largest piece.
+    int pieces = 1;
+    mesh = LargestPiece(mesh, &pieces);
+    StepProgress(this, 0.4);
+
+    // (3) Windowed-sinc smoothing.
+    if (this->SmoothingIterations > 0)
+    {
+      vtkNew<vtkWindowedSincPolyDataFilter> sinc;
+      sinc->SetInputData(mesh);
+      sinc->SetNumberOfIterations(this->SmoothingIterations);
+      sinc->SetPassBand(this->PassBand);
+      sinc->NormalizeCoordinatesOn();
+      sinc->NonManifoldSmoothingOn();
+      sinc->FeatureEdgeSmoothingOff();
+      sinc->BoundarySmoothingOff();
+      sinc->Update();
+      mesh = sinc->GetOutput();
+    }
+    const vtkIdType smoothedFaces = mesh->GetNumberOfPolys();
+    StepProgress(this, 0.6);
+
+    // (4) Decimation.
+    const vtkIdType target = this->TargetFaces > 0
+      ? this->TargetFaces
+      : std::max<vtkIdType>(4, static_cast<vtkIdType>(std::llround(this->TargetFraction * smoothedFaces)));
+    if (target < smoothedFaces)
+    {
+      vtkNew<vtkQuadricDecimation> deci;
+      deci->SetInputData(mesh);
+      deci->SetTargetReduction(1.0 - static_cast<double>(target) / static_cast<double>(smoothedFaces));
+      deci->VolumePreservationOn();
+      deci->AttributeErrorMetricOff();
+      deci->Update();
+      mesh = deci->GetOutput();
+    }
+    const vtkIdType decimatedFaces = mesh->GetNumberOfPolys();
+    StepProgress(this, 0.85);
+
+    // (5) Largest piece, validation, topology repair, validation.
+    mesh = LargestPiece(mesh, nullptr);
+    tubemap::TriMesh tri = tubemap::vtkbridge::ToTriMesh(mesh);
+    tubemap::MeshValidation v1 = tubemap::ValidateMesh(tri);
+    const std::string problems = tubemap::DescribeMeshProblems(v1.Report, false);
+    if (!problems.empty())
+    {
+      throw tubemap::Error("the decimated lumen surface is not usable: " + problems);
+    }
+    tubemap::TopologyRepair repair;
+    repair.Mesh = v1.Mesh;
+    repair.GenusBefore = repair.GenusAfter = v1.Report.Genus;
+    if (this->RepairTopology && v1.Report.Genus > 0)
+    {
+      repair = tubemap::RepairTopology(v1.Mesh, tubemap::TopologyRepairOptions(),
+        tubemap::vtkbridge::MakeProgress(this, 0.85, 0.97));
+    }
+    tubemap::MeshValidation v2 = tubemap::ValidateMesh(repair.Mesh);
+    tubemap::RequireUsableMesh(v2.Report, this->RepairTopology);
+    StepProgress(this, 0.97);
+
+    vtkSmartPointer<vtkPolyData> result = tubemap::vtkbridge::FromTriMesh(v2.Mesh);
+    vtkNew<vtkPolyDataNormals> normals;
+    normals->SetInputData(result);
+    normals->SplittingOff();
+    normals->ConsistencyOff();
+    normals->AutoOrientNormalsOff();
+    normals->ComputePointNormalsOn();
+    normals->ComputeCellNormalsOff();
+    normals->Update();
+    output->ShallowCopy(normals->GetOutput());
+    output->GetFieldData()->ShallowCopy(maskImage->GetFieldData());
+    // The mask's own report belongs to the segmentation; keep it, add the surface's.
+    vtkFieldData* fd = output->GetFieldData();
+    ib::AddFieldNumber(fd, "LumenSurface.ContourFaces", static_cast<double>(contourFaces));
+    ib::AddFieldNumber(fd, "LumenSurface.Components", pieces);
+    ib::AddFieldNumber(fd, "LumenSurface.SmoothedFaces", static_cast<double>(smoothedFaces));
+    ib::AddFieldNumber(fd, "LumenSurface.DecimatedFaces", static_cast<double>(decimatedFaces));
+    ib::AddFieldNumber(fd, "LumenSurface.Faces", static_cast<double>(output->GetNumberOfPolys()));
+    ib::AddFieldNumber(fd, "LumenSurface.GenusBefore", static_cast<double>(repair.GenusBefore));
+    ib::AddFieldNumber(fd, "LumenSurface.GenusAfter", static_cast<double>(v2.Report.Genus));
+    ib::AddFieldNumber(fd, "LumenSurface.HandlesRepaired", static_cast<double>(repair.Handles.size()));
+    vtkNew<vtkDoubleArray> loops;
+    loops->SetName("LumenSurface.HandleLoopLengths");
+    tubemap::Index facesAdded = 0;
+    for (const tubemap::HandleRepair& h : repair.Handles)
+    {
+      loops->InsertNextValue(h.LoopLength);
+      facesAdded += h.FacesAdded;
+    }
+    fd->RemoveArray(loops->GetName());
+    fd->AddArray(loops);
+    ib::AddFieldNumber(fd, "LumenSurface.RepairFacesAdded", static_cast<double>(facesAdded));
+    ib::AddFieldString(fd, "LumenSurface.Validation", tubemap::FormatMeshReport(v2.Report));
+    std::ostringstream rs;
+    rs << "genus " << repair.GenusBefore << " -> " << v2.Report.Genus << ", "
+       << repair.Handles.size() << " handle(s) cut, " << facesAdded << " cap faces added; "
+       << "first validation: " << v1.Report.MergedPoints << " merged points, "
+       << v1.Report.ZeroAreaTriangles + v1.Report.RepeatedIndexTriangles
+       << " degenerate faces dropped, " << v1.Report.FlippedTriangles << " faces flipped";
+    ib::AddFieldString(fd, "LumenSurface.Repair", rs.str());
+  }
+  catch (const tubemap::Aborted&)
+  {
+    output->Initialize();
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    output->Initialize();
+    return 0;
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkTubeMapLumenSurface::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "IsosurfaceSource: " << this->IsosurfaceSource << "\n";
+  os << indent << "MaskSmoothing: " << this->MaskSmoothing << "\n";
+  os << indent << "WallValue: " << this->WallValue << "\n";
+  os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
+  os << indent << "PassBand: " << this->PassBand << "\n";
+  os << indent << "TargetFaces: " << this->TargetFaces << "\n";
+  os << indent << "TargetFraction: " << this->TargetFraction << "\n";
+  os << indent << "RepairTopology: " << this->RepairTopology << "\n";
+}

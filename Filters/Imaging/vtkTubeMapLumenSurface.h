@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkTubeMapLumenSurface
+ * @brief The lumen surface of a segmented colon: a closed, manifold, genus-0 triangle mesh in
+ * world coordinates with outward normals, decimated like the paper's meshes (section 6: about 5 %
+ * of the marching-cubes faces).
+ *
+ * Input port 0: the lumen mask (vtkImageData, one-component scalars, nonzero = lumen, e.g. the
+ * output of vtkTubeMapLumenSegmentation) with its origin, spacing and direction matrix.
+ * Input port 1 (optional): the CT in HU on the same grid, used only with IsosurfaceSource = CT.
+ *
+ * Output: vtkPolyData, triangles, points in world (patient LPS) coordinates, mm: the contour is
+ * computed in the image's index frame and every point mapped through the direction matrix
+ * (VTK 9.1/9.2 contouring ignores it). Point data: Normals (outward, i.e. from the lumen into the
+ * wall, the phantom's convention). Field data: the mask's field data (view plane, PatientPosition)
+ * plus LumenSurface.ContourFaces, .SmoothedFaces, .DecimatedFaces, .Faces, .Components (before
+ * keeping the largest), .GenusBefore, .GenusAfter, .HandlesRepaired, .HandleLoopLengths (mm, one
+ * per handle), .RepairFacesAdded, .Validation (the core's mesh report of the output, one line),
+ * .Repair (one line).
+ *
+ * Steps: (1) IsosurfaceSource = Mask (default): the mask as 0/1 floats on its bounding box
+ * padded with zeros (so a lumen cut by the volume's edge is closed there), Gaussian smoothed
+ * (MaskSmoothing voxels, default 1.0; 0 = none) and contoured at 0.5 with vtkFlyingEdges3D;
+ * IsosurfaceSource = CT: the CT contoured at WallValue (default -500 HU), restricted to the mask
+ * dilated by 2 voxels (every other voxel reads +1000 HU, so no other air is contoured);
+ * (2) the largest connected piece is kept; (3) vtkWindowedSincPolyDataFilter (SmoothingIterations,
+ * default 20; PassBand, default 0.05; coordinates normalized, non-manifold smoothing on);
+ * (4) vtkQuadricDecimation to TargetFaces (when > 0) or else TargetFraction of the contour's faces
+ * (default 0.05, the paper's 5 %); (5) the largest piece again, then the core's ValidateMesh
+ * (merges duplicates, drops degenerate faces, orients outward) and RepairTopology (cuts each
+ * handle along its shortest non-separating loop and caps it) and ValidateMesh again: the output
+ * must be one closed manifold genus-0 surface (tubemap::RequireUsableMesh).
+ *
+ * Failure modes (vtkErrorMacro, empty output): no input or an empty mask; a mask with no
+ * foreground voxel; IsosurfaceSource = CT without a CT on port 1 or with a CT on another grid;
+ * a contour with no triangle; a mesh the repair cannot make closed, manifold and genus 0 (the
+ * message names the problem, e.g. "open boundary with 2 loops"); more than 64 handles.
+ * Abort is checked between the steps.
+ */
+#ifndef vtkTubeMapLumenSurface_h
+#define vtkTubeMapLumenSurface_h
+
+#include "tubemapImagingModule.h"
+
+#include <vtkPolyDataAlgorithm.h>
+
+class TUBEMAPIMAGING_EXPORT vtkTubeMapLumenSurface : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkTubeMapLumenSurface* New();
+  vtkTypeMacro(vtkTubeMapLumenSurface, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum IsosurfaceSources
+  {
+    Mask = 0,
+    CT = 1
+  };
+
+  /// The CT for IsosurfaceSource = CT (optional port 1).
+  void SetVolumeConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+
+  vtkSetClampMacro(IsosurfaceSource, int, Mask, CT);
+  vtkGetMacro(IsosurfaceSource, int);
+  vtkSetClampMacro(MaskSmoothing, double, 0.0, 10.0);
+  vtkGetMacro(MaskSmoothing, double);
+  vtkSetMacro(WallValue, double);
+  vtkGetMacro(WallValue, double);
+  vtkSetClampMacro(SmoothingIterations, int, 0, 1000);
+  vtkGetMacro(SmoothingIterations, int);
+  vtkSetClampMacro(PassBand, double, 0.001, 2.0);
+  vtkGetMacro(PassBand, double);
+  vtkSetClampMacro(TargetFaces, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(TargetFaces, vtkIdType);
+  vtkSetClampMacro(TargetFraction, double, 0.0001, 1.0);
+  vtkGetMacro(TargetFraction, double);
+  vtkSetMacro(RepairTopology, bool);
+  vtkGetMacro(RepairTopology, bool);
+  vtkBooleanMacro(RepairTopology, bool);
+
+protected:
+  vtkTubeMapLumenSurface();
+  ~vtkTubeMapLumenSurface() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkTubeMapLumenSurface(const vtkTubeMapLumenSurface&) = delete;
+  void operator=(const vtkTubeMapLumenSurface&) = delete;
+
+  int IsosurfaceSource = Mask;
+  double MaskSmoothing = 1.0;
+  double WallValue = -500.0;
+  int SmoothingIterations = 20;
+  double PassBand = 0.05;
+  vtkIdType TargetFaces = 0;
+  double TargetFraction = 0.05;
+  bool RepairTopology = true;
+};
+
+#endif
