@@ -20,17 +20,18 @@
 //      lowers the count is applied (FallbackCorrections counts these).
 //   3. Otherwise, unless stalled, the paper's choice is applied anyway, as the paper does (it
 //      may raise the count; later iterations usually recover).
+//   4. Stalled (the same set of intersecting segment pairs seen more than StallRepeats times,
+//      or no new minimum of the count for StallWindow iterations, automatically 50 + I0 / 2):
+//      the best candidate that keeps the count and leads to an intersection set never met
+//      before is applied (a lateral move, also counted as a fallback), and the stall
+//      bookkeeping restarts. When no
+//      candidate keeps the count, the best one that raises it (to a new set) is taken, at most
+//      10 + I0 / 4 times per run (I0 = initial intersections).
 //   With GuardPaperChoice = false step 2 is skipped (the strict paper order: its choice is
 //   applied whenever there is one and no stall). On the 1000 random test curves that also ends
 //   without intersections, but with 5 times as many corrections (41450 against 7983), 16 times
 //   as many abutment averagings, and 45 curves losing more than 2 % of their length (max 7.6 %,
 //   against 0.9 % with the guard), so the guard is the default.
-//   4. Stalled (the same set of intersecting segment pairs seen more than StallRepeats times,
-//      or no new minimum of the count for StallWindow iterations): the best candidate that
-//      keeps the count and leads to an intersection set never met before is applied (a
-//      lateral move, also counted as a fallback), and the stall bookkeeping restarts. When no
-//      candidate keeps the count, the best one that raises it (to a new set) is taken, at most
-//      10 + (initial intersections) times per run.
 // Speed: the intersections are kept up to date incrementally with a segment grid: after a
 // (tried or applied) move only the segments of the moved points are re-tested, so a try costs
 // O(moved points + intersections), not a full search. At most 12 * 3 + 8 * 16 = 164 moves are
@@ -54,12 +55,12 @@
 // Length: reflections with joint repair and mirrored abutments keep every segment length;
 // plain reflections shorten the two joint segments, averaging and retracting shorten the
 // offending point's segments. After the last correction, LENGTH RECOVERY runs up to
-// RecoverySweeps sweeps of position-based distance constraints: for every segment shorter
-// than it was on input, both end points are moved along it by half the deficit each, one
-// point at a time, unless the move would create an intersection or stretch the point's other
-// segment beyond its own input length. This gives most of the lost length back locally (the
-// chord becomes a slight bulge) without creating intersections. The report gives the length
-// before, after the corrections and after recovery.
+// RecoverySweeps sweeps of position-based distance constraints: for every segment whose length
+// differs from its input length (by more than 1e-6 relative), both end points are moved along
+// it by half the difference each, one point at a time, unless the move would create an
+// intersection. This gives most of the lost length back locally (a shortened chord becomes a
+// slight bulge, its neighbours take up the rest) without creating intersections. The report
+// gives the length before, after the corrections and after recovery.
 #ifndef tubemapUntangle_h
 #define tubemapUntangle_h
 
@@ -73,7 +74,7 @@ struct UntangleOptions
   Index MaxIterations = 0;     // 0: 200 + 20 * initial intersections
   bool LengthPreserving = true; // also try the length-preserving variants (tubemapTangles.h)
   int StallRepeats = 3;
-  Index StallWindow = 0;       // 0: 100 + 4 * initial intersections
+  Index StallWindow = 0;       // 0: 50 + initial intersections / 2
   bool Fallback = true;        // false: the paper's loop only, may end with intersections
   int RecoverySweeps = 50;     // length recovery sweeps after the last correction (0: none)
   Index WorkBudget = 0;        // point moves tried (0: 2000 n + 2e7), see Termination
