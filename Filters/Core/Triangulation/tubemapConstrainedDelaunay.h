@@ -14,9 +14,12 @@
 // Method (choices where the paper says only "constrained Delaunay triangulation [13]"):
 //  1. Validation: >= 3 points, finite, coordinates within 1e-70..1e70 in magnitude (or 0) so
 //     the exact predicates stay exact, no two consecutive points equal (nor last == first),
-//     non-zero signed area, and simplicity (grid-binned segment pairs, exact orientation).
-//  2. Ear clipping of the polygon in counter-clockwise order (exact orientation; an ear
-//     contains no other vertex in its closed triangle, checked through a vertex grid), then
+//     not all points collinear (zero area), and simplicity (grid-binned segment pairs, exact
+//     orientation; the message names the first intersecting pair). The orientation comes
+//     exactly from the lexicographically lowest vertex.
+//  2. Ear clipping of the polygon in counter-clockwise order, best-shaped ear first (a heap;
+//     exact orientation; an ear contains no other vertex in its closed triangle, checked
+//     through a vertex grid), then
 //     Lawson flips with the exact incircle predicate until every interior edge is locally
 //     Delaunay, which makes the triangulation constrained Delaunay. Polygon edges are never
 //     flipped (they are the only constraints and the only boundary edges).
@@ -56,7 +59,9 @@
 // were reached on the ribbon; at 34 degrees the refinement ran to MaxSteinerPoints.
 //
 // Speed (Release, one core, see Triangulation/README.md and tubemapTriangulationBenchmark):
-// 2000-point 1400 x 30 mm ribbon about 10 ms with refinement, 4000 points about 40 ms.
+// 2000-point 1400 x 30 mm ribbon about 10 ms with refinement, 4000 points about 40 ms. The
+// initial Lawson flips grow like n (w / h)^2 (w: ribbon width, h: boundary spacing), which
+// dominates at 4000 points (about 180k flips).
 //
 // Failure modes: throws tubemap::Error for fewer than 3 points, non-finite or out-of-range
 // coordinates, repeated consecutive points, zero area, a polygon that is not simple (names the
