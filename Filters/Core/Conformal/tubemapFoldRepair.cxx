@@ -222,13 +222,28 @@ FoldRepairResult RepairFoldsLocally(const std::vector<Triangle>& triangles, Poly
       }
       if (!ok)
       {
-        // Empty kernel: let the neighbours move too.
+        // Empty kernel: the neighbours are tangled too. Move v to the mean of its neighbours
+        // (a Laplacian step: repeated, these converge to a Tutte embedding of the region, which
+        // breaks dead-locks where two vertices each block the other) and let them move too.
+        Vec2 mean(0, 0);
+        double count = 0;
         for (Index s = start[v]; s < start[v + 1]; ++s)
         {
           for (int k = 0; k < 3; ++k)
           {
-            activate(triangles[vf[s]][k]);
+            const Index w = triangles[vf[s]][k];
+            activate(w);
+            if (w != v)
+            {
+              mean += pos[w];
+              count += 1;
+            }
           }
+        }
+        if (count > 0)
+        {
+          pos[v] = mean / count;
+          moved[v] = 1;
         }
       }
     }

@@ -9,8 +9,9 @@
 // Repair (documented choice): Gauss-Seidel passes over the free vertices of folded triangles;
 // each is moved to the centroid of the kernel of its star polygon (the region where all its
 // triangles have the right orientation, the intersection of one half-plane per opposite edge).
-// A vertex whose kernel is empty waits and its free neighbours join the active set, so the
-// repaired region grows until it can be untangled. This is local and changes nothing away from
+// A vertex whose kernel is empty moves to the mean of its neighbours instead (a Laplacian step,
+// which breaks dead-locks where tangled neighbours block each other) and its free neighbours
+// join the active set, so the repaired region grows until it can be untangled. This is local and changes nothing away from
 // the folds; it can fail (e.g. a folded triangle whose three vertices are all fixed), which the
 // result reports. For convex fixed boundaries a global fallback exists: MeanValueHarmonicMap.
 #ifndef tubemapFoldRepair_h
