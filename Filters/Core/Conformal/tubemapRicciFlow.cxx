@@ -245,7 +245,7 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
       options.BoundarySplits)
     {
       // Nearly converged in this triangulation (the angles are final to 1e-6). Boundary edges
-      // that are not Delaunay in the doubled surface (obtuse opposite angle) are split, and the
+      // whose opposite angle is close to pi (tubemapIntrinsicTriangulation.h) are split, and the
       // flow continues from here; a few rounds settle it. Splitting only near convergence
       // avoids refining for transient angles.
       const Index splits = it.SplitObtuseBoundaryEdges(u, maxSplits);

@@ -10,13 +10,20 @@
 //
 // Metric (documented choice): Luo's vertex-scaling discrete conformal metric,
 // l_ij = exp((u_i + u_j) / 2) l0_ij, whose energy is convex with the cotangent Laplacian as Hessian
-// (Bobenko, Pinkall, Springborn 2015); the triangulation is kept intrinsically Delaunay by
-// Ptolemy flips (Gillespie, Springborn, Crane 2021; see tubemapIntrinsicTriangulation.h). A
-// triangle that still degenerates gets angles (pi, 0, 0), the convex C^1 extension of the energy.
-// Newton's method with a backtracking (Armijo) line search on that energy; once the predicted
+// (Bobenko, Pinkall, Springborn 2015); during the flow the triangulation is kept intrinsically
+// Delaunay by Ptolemy flips (Gillespie, Springborn, Crane 2021; see
+// tubemapIntrinsicTriangulation.h). Degeneracy is handled three ways: (1) a triangle whose lengths
+// violate the triangle inequality gets angles (pi, 0, 0), the convex C^1 extension of the energy;
+// (2) boundary edges, which cannot be flipped, are split (exactly, in the base metric) when their
+// opposite angle is near pi at convergence, and the flow continues; (3) the Newton system is
+// damped (Levenberg-Marquardt, mu * (diag + 1e-3 mean diag)) and the step capped at 2 in u when a
+// full step fails, because degenerate triangles make the Hessian nearly singular.
+// Newton's method with a backtracking (Armijo) line search on the energy; once the predicted
 // decrease is below the energy's round-off, on the maximum curvature error instead. The symbolic
-// factorization is reused between steps (a new one only when flips create a vertex pair that is
-// not in the current pattern). Gauge: u of vertex 0 stays 0.
+// factorization is reused between steps: the pattern keeps every vertex pair seen so far and is
+// analysed again only when a flip creates a new pair or a split adds a vertex (the AMD ordering
+// is kept too, see tubemapSparseSolver.h). Gauge: u of vertex 0 stays 0. The per-triangle loops
+// (angles, energies, Delaunay tests) run on Threads threads.
 //
 // Targets: curvature pi/2 (an interior angle of pi/2) at the four corners, 0 at every other
 // boundary vertex (straight sides) and interior vertex; they satisfy Gauss-Bonnet (sum 2 pi).
@@ -46,8 +53,9 @@
 // Failure modes (tubemap::Error): not a disk, a bad boundary loop or corners (see
 // tubemapDiskTopology.h), a zero-length edge, a non-corner boundary vertex with a single
 // triangle (its angle could only reach pi by degenerating), no convergence to Tolerance within
-// MaxIterations (the message gives the residual and iteration count), a failed line search, a
-// degenerate triangle at convergence, or a layout whose sides are not straight.
+// MaxIterations (the message gives the residual and iteration count), a failed line search, or a
+// layout whose sides are not straight (which is what a triangle left degenerate at convergence,
+// reported in DegenerateTriangles, can cause; the boundary splits normally prevent it).
 #ifndef tubemapRicciFlow_h
 #define tubemapRicciFlow_h
 

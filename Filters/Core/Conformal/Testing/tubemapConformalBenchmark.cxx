@@ -21,6 +21,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -37,12 +38,13 @@ double Now()
     .count();
 }
 
-void Report(const char* name, const conformal_test::SlicedDisk& d, double sliceSeconds,
-  const Polyline2& polygon)
+void Report(const char* name, const conformal_test::SlicedDisk& d, const char* sliceLabel,
+  double sliceSeconds, const Polyline2& polygon)
 {
   std::printf("== %s: %zu vertices, %zu faces, boundary %zu vertices\n", name,
     d.Mesh.Points.size(), d.Mesh.Triangles.size(), d.Loop.size());
   SurfaceToTargetMap m;
+  const std::clock_t cpu0 = std::clock();
   try
   {
     m = MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, polygon);
@@ -53,13 +55,14 @@ void Report(const char* name, const conformal_test::SlicedDisk& d, double sliceS
     std::printf("{\"case\":\"%s\",\"error\":\"%s\"}\n", name, e.what());
     return;
   }
+  const double cpuSeconds = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   const double t0 = Now();
   const QuadrilateralModulusResult annulus = HarmonicQuadrilateralModulus(d.Mesh, d.Loop, d.Corners);
   const double annulusSeconds = Now() - t0;
   const auto& s = m.Seconds;
   const auto& f1 = m.SurfaceFlow;
   const auto& f2 = m.TargetFlow;
-  std::printf("   slicing (test helper)      %7.3f s\n", sliceSeconds);
+  std::printf("   %-26s %7.3f s\n", sliceLabel, sliceSeconds);
   std::printf("   Ricci flow S1 -> D1        %7.3f s  %d iterations, residual %.2e, %lld flips, "
               "%lld boundary splits, %lld factorizations (%.3f s), %lld analyses (%.3f s)\n",
     s.SurfaceFlow, f1.Iterations, f1.CurvatureResidual, static_cast<long long>(f1.IntrinsicFlips),
@@ -82,18 +85,18 @@ void Report(const char* name, const conformal_test::SlicedDisk& d, double sliceS
   std::printf("   quality                    %7.3f s  distortion mean %.3f max %.2f, flipped %lld\n",
     s.Quality, m.Quality.MeanDistortion, m.Quality.MaxDistortion,
     static_cast<long long>(m.Quality.FlippedTriangles));
-  std::printf("   total S1 -> S2             %7.3f s\n", s.Total);
+  std::printf("   total S1 -> S2             %7.3f s  (CPU time of all threads %.3f s)\n", s.Total, cpuSeconds);
   std::printf("   moduli: D1 %.6f (annulus check %.6f, %.3f s), D2 %.6f\n", m.SurfaceModulus,
     annulus.Modulus, annulusSeconds, m.TargetModulus);
   std::printf("{\"case\":\"%s\",\"faces\":%zu,\"vertices\":%zu,\"ricci_s1_s\":%.4f,"
               "\"ricci_s1_iterations\":%d,\"ricci_s1_residual\":%.3e,\"cdt_s\":%.4f,"
               "\"ricci_s2_s\":%.4f,\"ricci_s2_iterations\":%d,\"harmonic_s\":%.4f,\"locate_s\":%.4f,"
-              "\"repair_s\":%.4f,\"total_s\":%.4f,\"modulus_d1\":%.6f,\"modulus_annulus\":%.6f,"
+              "\"repair_s\":%.4f,\"total_s\":%.4f,\"total_cpu_s\":%.4f,\"modulus_d1\":%.6f,\"modulus_annulus\":%.6f,"
               "\"modulus_d2\":%.6f,\"distortion_mean\":%.4f,\"distortion_max\":%.3f,"
               "\"flipped\":%lld,\"folded_before_repair\":%lld,\"d1_folded_before_repair\":%lld}\n",
     name, d.Mesh.Triangles.size(), d.Mesh.Points.size(), s.SurfaceFlow, f1.Iterations,
     f1.CurvatureResidual, s.Triangulation, s.TargetFlow, f2.Iterations, s.Harmonic, s.Locate,
-    s.Repair, s.Total, m.SurfaceModulus, annulus.Modulus, m.TargetModulus, m.Quality.MeanDistortion,
+    s.Repair, s.Total, cpuSeconds, m.SurfaceModulus, annulus.Modulus, m.TargetModulus, m.Quality.MeanDistortion,
     m.Quality.MaxDistortion, static_cast<long long>(m.Quality.FlippedTriangles),
     static_cast<long long>(m.FoldedTrianglesBeforeRepair),
     static_cast<long long>(f1.FoldedTrianglesBeforeRepair));
@@ -162,7 +165,7 @@ int main(int argc, char** argv)
     const conformal_test::SlicedDisk d = conformal_test::SliceAlongShortestPath(closed, 0, 1);
     const double sliceSeconds = Now() - t0;
     const Polyline2 ribbon = conformal_test::RibbonPolygon(d, 1400.0, 15.0, 1.0, 5);
-    Report("synthetic tube", d, sliceSeconds, ribbon);
+    Report("synthetic tube", d, "slicing (test helper)", sliceSeconds, ribbon);
   }
 #ifdef TUBEMAP_CONFORMAL_BENCH_COLON
   {
@@ -220,7 +223,7 @@ int main(int argc, char** argv)
         }
       }
       const Polyline2 ribbon = conformal_test::RibbonPolygon(d, arc.back(), 15.0, 1.0, 5);
-      Report("real colon 100k", d, sliceSeconds, ribbon);
+      Report("real colon 100k", d, "SliceSurface (Surface part)", sliceSeconds, ribbon);
     }
     catch (const Error& e)
     {
