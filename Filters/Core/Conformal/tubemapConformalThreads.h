@@ -17,13 +17,15 @@ namespace tubemap
 namespace conformal_threads
 {
 constexpr Index MinimumWork = 20000;
+constexpr int MaxChunks = 64; // callers may keep per-chunk results in arrays of this size
 
 // threads <= 0: std::thread::hardware_concurrency(). f(begin, end, chunk) is called once per
-// chunk, chunk in [0, chunks); returns the number of chunks used.
+// chunk, chunk in [0, min(threads, MaxChunks)); returns the number of chunks used.
 template <class F>
 int ParallelChunks(Index n, int threads, F&& f)
 {
   int t = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  t = std::min(t, MaxChunks);
   if (n < MinimumWork || t <= 1)
   {
     f(Index(0), n, 0);

@@ -395,8 +395,8 @@ Index IntrinsicTriangulation::ComputeAngles(
   {
     cot->resize(3 * nf);
   }
-  Index degenerateCount[64] = {};
-  conformal_threads::ParallelChunks(nf, std::min(this->Threads, 64), [&](Index begin, Index end, int chunk) {
+  Index degenerateCount[conformal_threads::MaxChunks] = {};
+  conformal_threads::ParallelChunks(nf, this->Threads, [&](Index begin, Index end, int chunk) {
     Index degenerate = 0;
     for (Index f = begin; f < end; ++f)
     {
@@ -482,8 +482,8 @@ double IntrinsicTriangulation::TriangleEnergyDifference(
   const std::vector<double>& energy0, const Eigen::VectorXd& u1) const
 {
   const Index nf = this->FaceCount();
-  CompensatedSum parts[64];
-  conformal_threads::ParallelChunks(nf, std::min(this->Threads, 64), [&](Index begin, Index end, int chunk) {
+  CompensatedSum parts[conformal_threads::MaxChunks];
+  conformal_threads::ParallelChunks(nf, this->Threads, [&](Index begin, Index end, int chunk) {
     CompensatedSum sum;
     for (Index f = begin; f < end; ++f)
     {

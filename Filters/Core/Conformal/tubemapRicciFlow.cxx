@@ -324,7 +324,7 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
     rhs(pinned, 0) = 0.0;
     const double energyNoise = 1e-13 * static_cast<double>(it.FaceCount()) + 1e-300;
     Eigen::VectorXd uTrial(nvi), d(nvi);
-    it.TriangleEnergies(u, angle, faceEnergy);
+    bool haveEnergy = false;
     bool accepted = false;
     for (int attempt = 0; attempt < 40 && !accepted; ++attempt)
     {
@@ -358,8 +358,25 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
       for (int ls = 0; ls < 8 && !accepted; ++ls, t *= 0.5)
       {
         uTrial = u + t * d;
+        if (ls == 0 && t == 1.0)
+        {
+          // A full Newton step that at least halves the max curvature error is taken without
+          // evaluating the energy (the common case once the flow is near the solution).
+          gradient(uTrial, gTrial, angleTrial, nullptr);
+          if (gTrial.cwiseAbs().maxCoeff() <= 0.5 * residual)
+          {
+            accepted = true;
+            damping = damping < 1e-6 ? 0.0 : 0.1 * damping;
+            break;
+          }
+        }
         if (-t * slope > energyNoise)
         {
+          if (!haveEnergy)
+          {
+            it.TriangleEnergies(u, angle, faceEnergy);
+            haveEnergy = true;
+          }
           const double dE = it.TriangleEnergyDifference(faceEnergy, uTrial) + theta.dot(t * d);
           accepted = dE <= 1e-4 * t * slope;
         }

@@ -18,8 +18,9 @@
 // opposite angle is near pi at convergence, and the flow continues; (3) the Newton system is
 // damped (Levenberg-Marquardt, mu * (diag + 1e-3 mean diag)) and the step capped at 2 in u when a
 // full step fails, because degenerate triangles make the Hessian nearly singular.
-// Newton's method with a backtracking (Armijo) line search on the energy; once the predicted
-// decrease is below the energy's round-off, on the maximum curvature error instead. The symbolic
+// Newton's method: a full step is taken when it halves the maximum curvature error; otherwise a
+// backtracking (Armijo) line search on the energy decides (once the predicted decrease is below
+// the energy's round-off, the maximum curvature error decides instead). The symbolic
 // factorization is reused between steps: the pattern keeps every vertex pair seen so far and is
 // analysed again only when a flip creates a new pair or a split adds a vertex (the AMD ordering
 // is kept too, see tubemapSparseSolver.h). Gauge: u of vertex 0 stays 0. The per-triangle loops

@@ -245,3 +245,22 @@ TEST(ConformalRicciFlow, NonConvergenceIsReported)
   EXPECT_NE(msg.find("did not converge"), std::string::npos) << msg;
   EXPECT_NE(msg.find("after 1 iterations"), std::string::npos) << msg;
 }
+
+TEST(ConformalRicciFlow, ThreadCountDoesNotChangeTheResult)
+{
+  // Above the parallel threshold (20k triangles), 1 and 4 threads give the same map.
+  const conformal_test::SlicedDisk d = CurvedOpenTube(72);
+  ASSERT_GT(d.Mesh.Triangles.size(), 20000u);
+  RicciFlowOptions one, four;
+  one.Threads = 1;
+  four.Threads = 4;
+  const RicciFlowResult a = RicciFlowToRectangle(d.Mesh, d.Loop, d.Corners, one);
+  const RicciFlowResult b = RicciFlowToRectangle(d.Mesh, d.Loop, d.Corners, four);
+  EXPECT_NEAR(a.Modulus, b.Modulus, 1e-12);
+  double err = 0;
+  for (std::size_t v = 0; v < a.UV.size(); ++v)
+  {
+    err = std::max(err, (a.UV[v] - b.UV[v]).norm());
+  }
+  EXPECT_LT(err, 1e-9 * a.Width);
+}
