@@ -148,7 +148,7 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
 {
   const double tStart = Now();
   RicciFlowResult result;
-  const std::string what = "surface";
+  const std::string what = options.Name;
   const DiskTopology topo = BuildDiskTopology(mesh, what);
   const int loopDirection = CheckBoundaryLoop(mesh, topo, boundaryLoop, what);
   const std::vector<Index> cornerPos = CornerPositionsInLoop(boundaryLoop, corners, what);

@@ -66,6 +66,7 @@
 
 #include <Eigen/Core>
 
+#include <string>
 #include <vector>
 
 namespace tubemap
@@ -79,6 +80,7 @@ struct RicciFlowOptions
   SparseSolverFactory Solver; // symmetric solver; empty = MakeLDLTSolver()
   int Threads = 2;            // for the per-triangle loops; <= 0: all cores
   bool PtolemyOnInput = false; // flip the input with Ptolemy lengths too (not isometric; see .h)
+  std::string Name = "surface"; // names the mesh in error messages
   bool BoundarySplits = true;  // split nearly degenerate boundary triangles (see
                                // tubemapIntrinsicTriangulation.h); off: accept degenerate ones
 };

@@ -83,6 +83,10 @@ SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<
     loop2[k] = k;
   }
   RicciFlowOptions flow2 = options.TargetFlow;
+  if (flow2.Name == "surface")
+  {
+    flow2.Name = "target mesh";
+  }
   r.TargetFlow = RicciFlowToRectangle(r.Target.Mesh, loop2, cornerPos, flow2, Part(progress, 0.5, 0.75));
   r.TargetRectanglePositions = std::move(r.TargetFlow.UV);
   r.TargetFlow.UV.clear();
