@@ -9,6 +9,7 @@
 #include <vtkPointData.h>
 #include <vtkSMPTools.h>
 #include <vtkStringArray.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <cmath>
 #include <sstream>
@@ -91,6 +92,17 @@ std::vector<std::uint8_t> BinaryMaskOf(vtkImageData* image)
   vtkDataArray* a = ScalarsOf(image, "mask");
   const vtkIdType n = a->GetNumberOfTuples();
   std::vector<std::uint8_t> mask(static_cast<size_t>(n));
+  if (auto* bytes = vtkUnsignedCharArray::SafeDownCast(a))
+  {
+    const unsigned char* in = bytes->GetPointer(0);
+    vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType v = b; v < e; ++v)
+      {
+        mask[static_cast<size_t>(v)] = in[v] ? 1 : 0;
+      }
+    });
+    return mask;
+  }
   vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType v = b; v < e; ++v)
     {

@@ -5,6 +5,8 @@
 #include "vtkTubeMapImagingBridge.h"
 
 #include "tubemapLumenMask.h"
+#include "tubemapMaskSmoothing.h"
+#include "tubemapMeshDecimation.h"
 #include "tubemapMeshValidation.h"
 #include "tubemapTopologyRepair.h"
 
@@ -15,7 +17,6 @@
 #include <vtkFlyingEdges3D.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
-#include <vtkImageGaussianSmooth.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkObjectFactory.h>
@@ -30,6 +31,8 @@
 #include <vtkWindowedSincPolyDataFilter.h>
 
 #include <algorithm>
+#include <array>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -76,50 +79,19 @@ void StepProgress(vtkAlgorithm* self, double progress)
   }
 }
 
-// The largest connected piece of a polygonal mesh (returns the input when it is one piece).
-vtkSmartPointer<vtkPolyData> LargestPiece(vtkPolyData* mesh, int* pieces)
+// Wall-clock seconds per step, reported as field data (the benchmark prints them).
+struct StepTimer
 {
-  vtkNew<vtkPolyDataConnectivityFilter> conn;
-  conn->SetInputData(mesh);
-  conn->SetExtractionModeToLargestRegion();
-  conn->Update();
-  if (pieces)
+  std::chrono::steady_clock::time_point Last = std::chrono::steady_clock::now();
+  std::ostringstream Text;
+  void Lap(const char* name)
   {
-    *pieces = conn->GetNumberOfExtractedRegions();
+    const auto now = std::chrono::steady_clock::now();
+    Text << (Text.tellp() > 0 ? ", " : "") << name << " "
+         << std::chrono::duration<double>(now - Last).count() << " s";
+    Last = now;
   }
-  if (conn->GetNumberOfExtractedRegions() <= 1)
-  {
-    return mesh;
-  }
-  // The filter keeps every point; drop the unused ones by rebuilding the mesh.
-  vtkPolyData* out = conn->GetOutput();
-  auto result = vtkSmartPointer<vtkPolyData>::New();
-  const vtkIdType n = out->GetNumberOfPoints();
-  std::vector<vtkIdType> map(static_cast<size_t>(n), -1);
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> polys;
-  vtkCellArray* in = out->GetPolys();
-  vtkIdType npts;
-  const vtkIdType* ids;
-  for (in->InitTraversal(); in->GetNextCell(npts, ids);)
-  {
-    std::vector<vtkIdType> cell(static_cast<size_t>(npts));
-    for (vtkIdType c = 0; c < npts; ++c)
-    {
-      vtkIdType& m = map[static_cast<size_t>(ids[c])];
-      if (m < 0)
-      {
-        m = points->InsertNextPoint(out->GetPoint(ids[c]));
-      }
-      cell[static_cast<size_t>(c)] = m;
-    }
-    polys->InsertNextCell(npts, cell.data());
-  }
-  result->SetPoints(points);
-  result->SetPolys(polys);
-  return result;
-}
+};
 }
 
 int vtkTubeMapLumenSurface::RequestData(
@@ -133,6 +105,7 @@ int vtkTubeMapLumenSurface::RequestData(
   try
   {
     tubemap::vtkbridge::EnsureThreadedBackend();
+    StepTimer timer;
     if (!maskImage)
     {
       throw tubemap::Error("no input mask");
@@ -211,62 +184,47 @@ int vtkTubeMapLumenSurface::RequestData(
                          fz = extent[5] - extent[4] + 1;
     values->SetNumberOfTuples(static_cast<vtkIdType>(fx * fy * fz));
     float* fv = values->GetPointer(0);
-    std::vector<std::uint8_t> near;
+    const std::array<tubemap::Index, 3> boxLo{ { extent[0], extent[2], extent[4] } };
     if (useCT)
     {
-      near = mask;
+      std::vector<std::uint8_t> near = mask;
       tubemap::DilateBits(near.data(), grid.Dimensions, 2);
-    }
-    const float outsideCT = static_cast<float>(this->WallValue + 1500.0);
-    vtkSMPTools::For(0, static_cast<vtkIdType>(fz), [&](vtkIdType k0, vtkIdType k1) {
-      for (vtkIdType kk = k0; kk < k1; ++kk)
-      {
-        const tubemap::Index k = extent[4] + kk;
-        for (tubemap::Index jj = 0; jj < fy; ++jj)
+      const float outsideCT = static_cast<float>(this->WallValue + 1500.0);
+      vtkSMPTools::For(0, static_cast<vtkIdType>(fz), [&](vtkIdType k0, vtkIdType k1) {
+        for (vtkIdType kk = k0; kk < k1; ++kk)
         {
-          const tubemap::Index j = extent[2] + jj;
-          float* row = fv + fx * (jj + fy * kk);
-          for (tubemap::Index ii = 0; ii < fx; ++ii)
+          const tubemap::Index k = boxLo[2] + kk;
+          for (tubemap::Index jj = 0; jj < fy; ++jj)
           {
-            const tubemap::Index i = extent[0] + ii;
-            const bool inGrid = i >= 0 && j >= 0 && k >= 0 && i < nx && j < ny && k < nz;
-            const tubemap::Index v = inGrid ? grid.Linear(i, j, k) : -1;
-            if (useCT)
+            const tubemap::Index j = boxLo[1] + jj;
+            float* row = fv + fx * (jj + fy * kk);
+            for (tubemap::Index ii = 0; ii < fx; ++ii)
             {
+              const tubemap::Index i = boxLo[0] + ii;
+              const bool inGrid = i >= 0 && j >= 0 && k >= 0 && i < nx && j < ny && k < nz;
+              const tubemap::Index v = inGrid ? grid.Linear(i, j, k) : -1;
               row[ii] = (inGrid && near[static_cast<size_t>(v)])
                 ? static_cast<float>(ct->GetComponent(v, 0))
                 : outsideCT;
             }
-            else
-            {
-              row[ii] = (inGrid && mask[static_cast<size_t>(v)]) ? 1.0f : 0.0f;
-            }
           }
         }
-      }
-    });
+      });
+    }
+    else
+    {
+      // The 0 / 1 mask, Gaussian smoothed (tubemapMaskSmoothing.h).
+      tubemap::SmoothMask(mask.data(), grid.Dimensions, boxLo, { { fx, fy, fz } },
+        this->MaskSmoothing, fv);
+    }
     field->GetPointData()->SetScalars(values);
-    near.clear();
-    near.shrink_to_fit();
-    StepProgress(this, 0.1);
+    timer.Lap(useCT ? "field" : "mask smoothing");
+    StepProgress(this, 0.2);
 
     vtkSmartPointer<vtkPolyData> mesh;
     {
-      vtkSmartPointer<vtkImageData> toContour = field;
-      if (!useCT && this->MaskSmoothing > 0.0)
-      {
-        vtkNew<vtkImageGaussianSmooth> smooth;
-        smooth->SetInputData(field);
-        smooth->SetDimensionality(3);
-        smooth->SetStandardDeviations(this->MaskSmoothing, this->MaskSmoothing, this->MaskSmoothing);
-        smooth->SetRadiusFactors(3.0, 3.0, 3.0);
-        smooth->Update();
-        toContour = smooth->GetOutput();
-        field->Initialize(); // free the unsmoothed copy
-      }
-      StepProgress(this, 0.2);
       vtkNew<vtkFlyingEdges3D> contour;
-      contour->SetInputData(toContour);
+      contour->SetInputData(field);
       contour->SetValue(0, useCT ? this->WallValue : 0.5);
       contour->ComputeNormalsOff();
       contour->ComputeGradientsOff();
@@ -274,6 +232,8 @@ int vtkTubeMapLumenSurface::RequestData(
       contour->InterpolateAttributesOff();
       contour->Update();
       mesh = contour->GetOutput();
+      field->Initialize(); // free the field
+      timer.Lap("flying edges");
     }
     const vtkIdType contourFaces = mesh->GetNumberOfPolys();
     if (contourFaces == 0)
@@ -282,36 +242,49 @@ int vtkTubeMapLumenSurface::RequestData(
     }
     StepProgress(this, 0.35);
 
-    // Into world coordinates: x_world = O + D (x - O).
+    // Into world coordinates, x_world = O + D (x - O), as the core's mesh.
+    tubemap::TriMesh tri;
     {
       vtkPoints* pts = mesh->GetPoints();
-      vtkNew<vtkPoints> world;
-      world->SetDataTypeToDouble();
-      world->SetNumberOfPoints(pts->GetNumberOfPoints());
+      const vtkIdType np = pts->GetNumberOfPoints();
+      tri.Points.resize(static_cast<size_t>(np));
       const tubemap::Vec3 o = grid.Origin;
       const Eigen::Matrix3d d = grid.Direction;
-      vtkSMPTools::For(0, pts->GetNumberOfPoints(), [&](vtkIdType b, vtkIdType e) {
+      vtkSMPTools::For(0, np, [&](vtkIdType b, vtkIdType e) {
         double p[3];
         for (vtkIdType i = b; i < e; ++i)
         {
           pts->GetPoint(i, p);
-          const tubemap::Vec3 w = o + d * (tubemap::Vec3(p[0], p[1], p[2]) - o);
-          world->SetPoint(i, w.data());
+          tri.Points[static_cast<size_t>(i)] = o + d * (tubemap::Vec3(p[0], p[1], p[2]) - o);
         }
       });
-      mesh->SetPoints(world);
+      vtkCellArray* polys = mesh->GetPolys();
+      tri.Triangles.reserve(static_cast<size_t>(polys->GetNumberOfCells()));
+      vtkIdType npts;
+      const vtkIdType* ids;
+      for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
+      {
+        if (npts == 3)
+        {
+          tri.Triangles.push_back({ ids[0], ids[1], ids[2] });
+        }
+      }
+      mesh = nullptr;
     }
+    timer.Lap("contour");
 
     // (2) The largest piece.
-    int pieces = 1;
-    mesh = LargestPiece(mesh, &pieces);
+    tubemap::Index pieces = 1;
+    tri = tubemap::LargestComponent(tri, &pieces);
     StepProgress(this, 0.4);
 
-    // (3) Windowed-sinc smoothing.
-    if (this->SmoothingIterations > 0)
-    {
+    auto sincSmooth = [&](tubemap::TriMesh& m) {
+      if (this->SmoothingIterations <= 0)
+      {
+        return;
+      }
       vtkNew<vtkWindowedSincPolyDataFilter> sinc;
-      sinc->SetInputData(mesh);
+      sinc->SetInputData(tubemap::vtkbridge::FromTriMesh(m));
       sinc->SetNumberOfIterations(this->SmoothingIterations);
       sinc->SetPassBand(this->PassBand);
       sinc->NormalizeCoordinatesOn();
@@ -319,31 +292,61 @@ int vtkTubeMapLumenSurface::RequestData(
       sinc->FeatureEdgeSmoothingOff();
       sinc->BoundarySmoothingOff();
       sinc->Update();
-      mesh = sinc->GetOutput();
+      vtkPoints* sp = sinc->GetOutput()->GetPoints();
+      for (size_t i = 0; i < m.Points.size(); ++i)
+      {
+        double p[3];
+        sp->GetPoint(static_cast<vtkIdType>(i), p);
+        m.Points[i] = tubemap::Vec3(p[0], p[1], p[2]);
+      }
+    };
+    // (3) Windowed-sinc smoothing, before decimation when asked (the literal order; slow on
+    // the full contour), else after.
+    if (this->SmoothBeforeDecimation)
+    {
+      sincSmooth(tri);
+      timer.Lap("smoothing");
     }
-    const vtkIdType smoothedFaces = mesh->GetNumberOfPolys();
-    StepProgress(this, 0.6);
+    const vtkIdType smoothedFaces = static_cast<vtkIdType>(tri.Triangles.size());
+    StepProgress(this, 0.5);
 
     // (4) Decimation.
     const vtkIdType target = this->TargetFaces > 0
       ? this->TargetFaces
       : std::max<vtkIdType>(4, static_cast<vtkIdType>(std::llround(this->TargetFraction * smoothedFaces)));
+    tubemap::DecimationReport decimation;
     if (target < smoothedFaces)
     {
-      vtkNew<vtkQuadricDecimation> deci;
-      deci->SetInputData(mesh);
-      deci->SetTargetReduction(1.0 - static_cast<double>(target) / static_cast<double>(smoothedFaces));
-      deci->VolumePreservationOn();
-      deci->AttributeErrorMetricOff();
-      deci->Update();
-      mesh = deci->GetOutput();
+      if (this->DecimationMethod == VTKQuadric)
+      {
+        vtkNew<vtkQuadricDecimation> deci;
+        deci->SetInputData(tubemap::vtkbridge::FromTriMesh(tri));
+        deci->SetTargetReduction(1.0 - static_cast<double>(target) / static_cast<double>(smoothedFaces));
+        deci->VolumePreservationOn();
+        deci->AttributeErrorMetricOff();
+        deci->Update();
+        tri = tubemap::vtkbridge::ToTriMesh(deci->GetOutput());
+        tri = tubemap::LargestComponent(tri, nullptr);
+      }
+      else
+      {
+        tubemap::DecimationOptions dopt;
+        dopt.TargetFaces = target;
+        tri = tubemap::DecimateMesh(tri, dopt, &decimation,
+          tubemap::vtkbridge::MakeProgress(this, 0.5, 0.8));
+      }
     }
-    const vtkIdType decimatedFaces = mesh->GetNumberOfPolys();
+    const vtkIdType decimatedFaces = static_cast<vtkIdType>(tri.Triangles.size());
+    timer.Lap("decimation");
+    StepProgress(this, 0.8);
+    if (!this->SmoothBeforeDecimation)
+    {
+      sincSmooth(tri);
+      timer.Lap("smoothing");
+    }
     StepProgress(this, 0.85);
 
-    // (5) Largest piece, validation, topology repair, validation.
-    mesh = LargestPiece(mesh, nullptr);
-    tubemap::TriMesh tri = tubemap::vtkbridge::ToTriMesh(mesh);
+    // (5) Validation, topology repair, validation.
     tubemap::MeshValidation v1 = tubemap::ValidateMesh(tri);
     const std::string problems = tubemap::DescribeMeshProblems(v1.Report, false);
     if (!problems.empty())
@@ -360,6 +363,7 @@ int vtkTubeMapLumenSurface::RequestData(
     }
     tubemap::MeshValidation v2 = tubemap::ValidateMesh(repair.Mesh);
     tubemap::RequireUsableMesh(v2.Report, this->RepairTopology);
+    timer.Lap("validation and repair");
     StepProgress(this, 0.97);
 
     vtkSmartPointer<vtkPolyData> result = tubemap::vtkbridge::FromTriMesh(v2.Mesh);
@@ -402,6 +406,10 @@ int vtkTubeMapLumenSurface::RequestData(
        << v1.Report.ZeroAreaTriangles + v1.Report.RepeatedIndexTriangles
        << " degenerate faces dropped, " << v1.Report.FlippedTriangles << " faces flipped";
     ib::AddFieldString(fd, "LumenSurface.Repair", rs.str());
+    ib::AddFieldString(fd, "LumenSurface.Decimation",
+      decimation.InputFaces > 0 ? decimation.Summary() : std::string("not run (TubeMap) or VTK"));
+    timer.Lap("output");
+    ib::AddFieldString(fd, "LumenSurface.Timing", timer.Text.str());
   }
   catch (const tubemap::Aborted&)
   {
@@ -429,4 +437,6 @@ void vtkTubeMapLumenSurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TargetFaces: " << this->TargetFaces << "\n";
   os << indent << "TargetFraction: " << this->TargetFraction << "\n";
   os << indent << "RepairTopology: " << this->RepairTopology << "\n";
+  os << indent << "DecimationMethod: " << this->DecimationMethod << "\n";
+  os << indent << "SmoothBeforeDecimation: " << this->SmoothBeforeDecimation << "\n";
 }

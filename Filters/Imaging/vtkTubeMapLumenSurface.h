@@ -56,6 +56,11 @@ public:
     Mask = 0,
     CT = 1
   };
+  enum DecimationMethods
+  {
+    TubeMapQuadric = 0, ///< topology-preserving quadric collapses (tubemapMeshDecimation.h)
+    VTKQuadric = 1      ///< vtkQuadricDecimation (slower, may change the topology)
+  };
 
   /// The CT for IsosurfaceSource = CT (optional port 1).
   void SetVolumeConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
@@ -77,6 +82,11 @@ public:
   vtkSetMacro(RepairTopology, bool);
   vtkGetMacro(RepairTopology, bool);
   vtkBooleanMacro(RepairTopology, bool);
+  vtkSetClampMacro(DecimationMethod, int, TubeMapQuadric, VTKQuadric);
+  vtkGetMacro(DecimationMethod, int);
+  vtkSetMacro(SmoothBeforeDecimation, bool);
+  vtkGetMacro(SmoothBeforeDecimation, bool);
+  vtkBooleanMacro(SmoothBeforeDecimation, bool);
 
 protected:
   vtkTubeMapLumenSurface();
@@ -98,6 +108,8 @@ private:
   vtkIdType TargetFaces = 0;
   double TargetFraction = 0.05;
   bool RepairTopology = true;
+  int DecimationMethod = TubeMapQuadric;
+  bool SmoothBeforeDecimation = false;
 };
 
 #endif

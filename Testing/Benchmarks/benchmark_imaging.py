@@ -1,0 +1,122 @@
+"""Benchmark: from a CT-sized phantom volume to the decimated lumen mesh and the centerline.
+
+The phantom source samples its CT on a grid whose voxel count matches a 512 x 512 x 400 scan
+(the paper's typical volume, section 6): the spacing is chosen from the phantom's box. Then
+vtkTubeMapLumenSegmentation, vtkTubeMapLumenSurface (decimated to 5 % of the contour's faces,
+as in the paper) and vtkTubeMapCenterlineExtraction run, each timed. Prints one line per stage,
+the peak resident memory of the process (resource.getrusage, which includes the phantom's own
+volume), and one JSON line. Targets: pipeline (segmentation + surface + centerline) <= 20 s on
+2 cores, peak memory <= 3 GB.
+
+    . build-imaging/tubemap-env.sh
+    /usr/bin/python3 Testing/Benchmarks/benchmark_imaging.py [--voxels N] [--spacing MM] [--threads T]
+
+--threads sets VTK_SMP_MAX_THREADS (the imaging filters' thread count) before TubeMap is loaded.
+"""
+import argparse
+import json
+import os
+import resource
+import sys
+import time
+
+parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+parser.add_argument("--voxels", type=float, default=512 * 512 * 400,
+                    help="voxel count of the phantom CT (default 512*512*400)")
+parser.add_argument("--spacing", type=float, default=0.0, help="voxel size in mm (overrides --voxels)")
+parser.add_argument("--threads", type=int, default=0, help="VTK_SMP_MAX_THREADS (default: unchanged)")
+parser.add_argument("--noise", type=float, default=20.0, help="phantom noise, HU")
+args = parser.parse_args()
+if args.threads > 0:
+    os.environ["VTK_SMP_MAX_THREADS"] = str(args.threads)
+os.environ.setdefault("VTK_SMP_BACKEND_IN_USE", "STDThread")
+
+import vtk  # noqa: E402
+import tubemap  # noqa: E402
+
+
+def peak_mb():
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+
+
+def field(data, name):
+    a = data.GetFieldData().GetAbstractArray(name)
+    if a is None:
+        return None
+    return a.GetValue(0) if a.IsA("vtkStringArray") else a.GetTuple1(0)
+
+
+spacing = args.spacing
+if spacing <= 0:
+    probe = tubemap.vtkTubeMapColonPhantomSource()
+    probe.SetVolumeSpacing(2.0)
+    probe.UpdateInformation()
+    info = probe.GetOutputInformation(3)
+    ext = info.Get(vtk.vtkStreamingDemandDrivenPipeline.WHOLE_EXTENT())
+    volume_mm3 = 1.0
+    for a in range(3):
+        volume_mm3 *= (ext[2 * a + 1] - ext[2 * a] + 1) * 2.0
+    spacing = (volume_mm3 / args.voxels) ** (1.0 / 3.0)
+
+stages = {}
+t = time.time()
+src = tubemap.vtkTubeMapColonPhantomSource()
+src.SetVolumeSpacing(spacing)
+src.SetNoiseSigma(args.noise)
+src.Update(3)
+ct = src.GetVolume()
+stages["phantom"] = time.time() - t
+dims = ct.GetDimensions()
+print("phantom CT: %d x %d x %d = %.1f M voxels at %.3f mm: %.2f s (not part of the target)"
+      % (dims[0], dims[1], dims[2], dims[0] * dims[1] * dims[2] / 1e6, spacing, stages["phantom"]))
+print("peak memory after the phantom: %.0f MB" % peak_mb())
+
+t = time.time()
+seg = tubemap.vtkTubeMapLumenSegmentation()
+seg.SetInputData(ct)
+seg.Update()
+mask = seg.GetOutput()
+stages["segmentation"] = time.time() - t
+if mask.GetNumberOfPoints() == 0:
+    sys.exit("segmentation failed")
+print("segmentation: %.2f s (%s)" % (stages["segmentation"], field(mask, "LumenSegmentation.Summary")))
+
+t = time.time()
+surf = tubemap.vtkTubeMapLumenSurface()
+surf.SetInputData(mask)
+surf.Update()
+mesh = surf.GetOutput()
+stages["surface"] = time.time() - t
+if mesh.GetNumberOfPolys() == 0:
+    sys.exit("surface failed")
+print("surface: %.2f s: %d contour faces -> %d faces, genus %d; %s"
+      % (stages["surface"], field(mesh, "LumenSurface.ContourFaces"), mesh.GetNumberOfPolys(),
+         field(mesh, "LumenSurface.GenusAfter"), field(mesh, "LumenSurface.Timing")))
+
+t = time.time()
+cl = tubemap.vtkTubeMapCenterlineExtraction()
+cl.SetInputData(mask)
+cl.Update()
+line = cl.GetOutput()
+stages["centerline"] = time.time() - t
+if line.GetNumberOfPoints() == 0:
+    sys.exit("centerline failed")
+print("centerline: %.2f s (%s)" % (stages["centerline"], field(line, "CenterlineExtraction.Summary")))
+
+pipeline = stages["segmentation"] + stages["surface"] + stages["centerline"]
+peak = peak_mb()
+print("pipeline (segmentation + surface + centerline): %.2f s (target <= 20 s); peak memory %.0f MB "
+      "(target <= 3072 MB)" % (pipeline, peak))
+print(json.dumps({
+    "benchmark": "imaging",
+    "dimensions": list(dims),
+    "spacing_mm": round(spacing, 4),
+    "threads": int(os.environ.get("VTK_SMP_MAX_THREADS", "0") or 0) or os.cpu_count(),
+    "seconds": {k: round(v, 3) for k, v in stages.items()},
+    "pipeline_seconds": round(pipeline, 3),
+    "peak_memory_mb": round(peak, 1),
+    "contour_faces": int(field(mesh, "LumenSurface.ContourFaces")),
+    "faces": mesh.GetNumberOfPolys(),
+    "centerline_points": line.GetNumberOfPoints(),
+    "centerline_length_mm": round(field(line, "CenterlineExtraction.Length"), 1),
+}))
