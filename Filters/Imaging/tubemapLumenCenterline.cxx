@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -161,6 +162,14 @@ LumenCenterline ExtractLumenCenterline(const std::uint8_t* mask, const ImagingGr
   const int threads = options.Threads > 0 ? options.Threads : ImagingThreadCount();
   const Index nx = grid.Dimensions[0], ny = grid.Dimensions[1], nz = grid.Dimensions[2];
   ReportProgress(progress, 0.0);
+  std::ostringstream timing;
+  auto last = std::chrono::steady_clock::now();
+  auto lap = [&](const char* name) {
+    const auto now = std::chrono::steady_clock::now();
+    timing << (timing.tellp() > 0 ? ", " : "") << name << " "
+           << std::chrono::duration<double>(now - last).count() << " s";
+    last = now;
+  };
 
   // --- Bounding box of the lumen. ---------------------------------------------------------------
   Index lo[3] = { nx, ny, nz }, hi[3] = { -1, -1, -1 };
@@ -233,6 +242,7 @@ LumenCenterline ExtractLumenCenterline(const std::uint8_t* mask, const ImagingGr
       }
     },
     threads);
+  lap("crop");
   auto cropIndex = [&](Index v, Index& i, Index& j, Index& k) {
     i = v % cx;
     j = (v / cx) % cd[1];
@@ -274,6 +284,7 @@ LumenCenterline ExtractLumenCenterline(const std::uint8_t* mask, const ImagingGr
     const float q = pen[static_cast<size_t>(v)];
     return std::isfinite(q) ? dmax * std::pow(static_cast<double>(q), -1.0 / p) : 0.0;
   };
+  lap("distance map");
   ReportProgress(progress, 0.32);
 
   // 26 neighbours: offsets and step lengths (mm).
@@ -395,6 +406,7 @@ LumenCenterline ExtractLumenCenterline(const std::uint8_t* mask, const ImagingGr
     ReportProgress(progress, 0.38);
     b = bfs(a, reached);
     out.ComponentVoxels = reached;
+    lap("end points");
     ReportProgress(progress, 0.45);
     if (a == b || reached < 2)
     {
@@ -406,29 +418,24 @@ LumenCenterline ExtractLumenCenterline(const std::uint8_t* mask, const ImagingGr
   std::fill(dist.begin(), dist.end(), std::numeric_limits<float>::infinity());
   {
     using Entry = std::pair<float, std::uint32_t>;
-    std::vector<Entry> heap;
-    heap.reserve(1 << 16);
-    auto greater = [](const Entry& x, const Entry& y) { return x.first > y.first; };
-    dist[static_cast<size_t>(a)] = 0.0f;
-    heap.emplace_back(0.0f, static_cast<std::uint32_t>(a));
+    double stepMin = stepLength[0], stepMax = stepLength[0];
+    for (int n = 1; n < 26; ++n)
+    {
+      stepMin = std::min(stepMin, stepLength[n]);
+      stepMax = std::max(stepMax, stepLength[n]);
+    }
+    float penMax = 1.0f;
+    for (Index v = 0; v < cn; ++v)
+    {
+      if (in[static_cast<size_t>(v)])
+      {
+        penMax = std::max(penMax, pen[static_cast<size_t>(v)]);
+      }
+    }
     Index settled = 0;
     const Index expected = out.ComponentVoxels > 0 ? out.ComponentVoxels : lumenVoxels;
-    bool found = false;
-    while (!heap.empty())
-    {
-      std::pop_heap(heap.begin(), heap.end(), greater);
-      const Entry top = heap.back();
-      heap.pop_back();
-      const Index u = top.second;
-      if (top.first > dist[static_cast<size_t>(u)])
-      {
-        continue; // stale entry
-      }
-      if (u == b)
-      {
-        found = true;
-        break;
-      }
+    // Relaxes the 26 neighbours of u; push(v, d) queues improved ones.
+    auto relax = [&](Index u, auto&& push) {
       if ((++settled & 0xffff) == 0)
       {
         ReportProgress(progress,
@@ -449,9 +456,78 @@ LumenCenterline ExtractLumenCenterline(const std::uint8_t* mask, const ImagingGr
         if (nd < dist[static_cast<size_t>(v)])
         {
           dist[static_cast<size_t>(v)] = nd;
-          heap.emplace_back(nd, static_cast<std::uint32_t>(v));
-          std::push_heap(heap.begin(), heap.end(), greater);
+          push(v, nd);
         }
+      }
+    };
+    dist[static_cast<size_t>(a)] = 0.0f;
+    bool found = false;
+    // Every step costs at least stepMin (P >= 1), so with buckets stepMin wide no voxel of a
+    // bucket can improve another of the same bucket: Dial's bucket queue settles them exactly,
+    // in O(1) per operation. A circular array of ceil(max step cost / width) + 2 buckets covers
+    // the live range. Very large penalty ranges (high exponents) fall back to a binary heap.
+    const double width = stepMin;
+    const double buckets = std::ceil(stepMax * static_cast<double>(penMax) / width) + 2.0;
+    if (buckets <= static_cast<double>(1 << 22))
+    {
+      const size_t nb = static_cast<size_t>(buckets);
+      std::vector<std::vector<Entry>> ring(nb);
+      Index queued = 1;
+      ring[0].emplace_back(0.0f, static_cast<std::uint32_t>(a));
+      for (std::uint64_t current = 0; queued > 0 && !found; ++current)
+      {
+        std::vector<Entry>& bucket = ring[current % nb];
+        // The bucket may grow while it is processed (rounding can put a relaxed voxel back in
+        // the current bucket); an index loop sees those entries too.
+        for (size_t e = 0; e < bucket.size(); ++e)
+        {
+          const Entry entry = bucket[e];
+          --queued;
+          const Index u = entry.second;
+          if (entry.first > dist[static_cast<size_t>(u)])
+          {
+            continue; // stale
+          }
+          if (u == b)
+          {
+            found = true;
+            break;
+          }
+          relax(u, [&](Index v, float d) {
+            const std::uint64_t slot = std::max<std::uint64_t>(
+              current, static_cast<std::uint64_t>(static_cast<double>(d) / width));
+            ring[slot % nb].emplace_back(d, static_cast<std::uint32_t>(v));
+            ++queued;
+          });
+        }
+        bucket.clear();
+      }
+    }
+    else
+    {
+      std::vector<Entry> heap;
+      heap.reserve(1 << 16);
+      auto greater = [](const Entry& x, const Entry& y) { return x.first > y.first; };
+      heap.emplace_back(0.0f, static_cast<std::uint32_t>(a));
+      while (!heap.empty())
+      {
+        std::pop_heap(heap.begin(), heap.end(), greater);
+        const Entry top = heap.back();
+        heap.pop_back();
+        const Index u = top.second;
+        if (top.first > dist[static_cast<size_t>(u)])
+        {
+          continue; // stale entry
+        }
+        if (u == b)
+        {
+          found = true;
+          break;
+        }
+        relax(u, [&](Index v, float d) {
+          heap.emplace_back(d, static_cast<std::uint32_t>(v));
+          std::push_heap(heap.begin(), heap.end(), greater);
+        });
       }
     }
     if (!found)
@@ -459,6 +535,7 @@ LumenCenterline ExtractLumenCenterline(const std::uint8_t* mask, const ImagingGr
       throw Error("start and end points are not connected through the lumen");
     }
   }
+  lap("minimal path");
   ReportProgress(progress, 0.95);
 
   // Back-track from B along the steepest predecessor (the one minimizing dist(v) + w(v, u)).
@@ -531,6 +608,8 @@ LumenCenterline ExtractLumenCenterline(const std::uint8_t* mask, const ImagingGr
     }
     out.Radius[q] = d;
   }
+  lap("smoothing and radius");
+  out.Timing = timing.str();
   ReportProgress(progress, 1.0);
   return out;
 }

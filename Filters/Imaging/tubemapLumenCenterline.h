@@ -78,7 +78,8 @@ struct LumenCenterline
   double Length = 0.0;            // mm, of Points
   double MaxDistance = 0.0;       // mm, largest D in the lumen
   Index LumenVoxels = 0;          // foreground voxels of the mask
-  Index ComponentVoxels = 0;      // voxels reached from A
+  Index ComponentVoxels = 0;      // voxels reached from A (automatic end points; 0 otherwise)
+  std::string Timing;             // seconds per step, one line
   std::string Summary() const;
 };
 

@@ -77,6 +77,7 @@ int vtkTubeMapCenterlineExtraction::RequestData(
     ib::AddFieldNumber(
       fd, "CenterlineExtraction.ComponentVoxels", static_cast<double>(c.ComponentVoxels));
     ib::AddFieldString(fd, "CenterlineExtraction.Summary", c.Summary());
+    ib::AddFieldString(fd, "CenterlineExtraction.Timing", c.Timing);
   }
   catch (const tubemap::Aborted&)
   {

@@ -101,7 +101,8 @@ line = cl.GetOutput()
 stages["centerline"] = time.time() - t
 if line.GetNumberOfPoints() == 0:
     sys.exit("centerline failed")
-print("centerline: %.2f s (%s)" % (stages["centerline"], field(line, "CenterlineExtraction.Summary")))
+print("centerline: %.2f s (%s; %s)" % (stages["centerline"], field(line, "CenterlineExtraction.Summary"),
+                                       field(line, "CenterlineExtraction.Timing")))
 
 pipeline = stages["segmentation"] + stages["surface"] + stages["centerline"]
 peak = peak_mb()
