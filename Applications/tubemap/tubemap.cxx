@@ -19,6 +19,8 @@ const char* const kHelp = R"(tubemap - context preserving maps of tubular struct
 
 Usage:
   tubemap phantom --out DIR [options]    build the synthetic colon phantom
+  tubemap map --mesh F --centerline F [--dicom DIR | --volume F] --out DIR [options]
+                                         the context preserving map, its pictures and report
   tubemap help COMMAND                   options of one command
   tubemap --help | --version
 
@@ -26,6 +28,8 @@ Commands:
   phantom   Writes a synthetic large intestine to DIR: dicom/ (a CT series through GDCM),
             centerline.vtp (with a Radius array), surface.vtp (closed, genus 0) and
             polyps.csv (id, diameter_mm, x, y, z in patient LPS mm).
+  map       Flattens the surface into the context preserving map and writes map.vtp,
+            map.png, skeleton.png, straight.png and report.json to DIR.
 
 Common options:
   --quiet          no progress output
@@ -107,6 +111,13 @@ int main(int argc, char* argv[])
       a.Parse(args);
       SelectThreads(a.Integer("threads", 0, 1024));
       return RunPhantom(a);
+    }
+    if (command == "map")
+    {
+      Arguments a = MapArguments();
+      a.Parse(args);
+      SelectThreads(a.Integer("threads", 0, 1024));
+      return RunMap(a);
     }
     throw UsageError("unknown command '" + command + "' (see tubemap --help)");
   }

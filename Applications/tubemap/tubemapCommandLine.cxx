@@ -4,6 +4,7 @@
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
+#include <vtkLogger.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
@@ -224,6 +225,9 @@ double Now()
 
 void InstallQuietOutputWindow()
 {
+  // VTK 9 also logs errors through vtkLogger (loguru) straight to stderr; the tool reports them
+  // itself, in one line.
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
   vtkNew<QuietOutputWindow> window;
   vtkOutputWindow::SetInstance(window);
 }

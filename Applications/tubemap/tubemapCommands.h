@@ -16,6 +16,10 @@ std::string CommandHelp(const std::string& command);
 
 Arguments PhantomArguments();
 int RunPhantom(const Arguments& args);
+
+std::string MapCommandHelp();
+Arguments MapArguments();
+int RunMap(const Arguments& args);
 }
 }
 

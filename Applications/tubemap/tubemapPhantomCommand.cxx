@@ -70,6 +70,10 @@ std::string CommandHelp(const std::string& command)
   {
     return kPhantomHelp;
   }
+  if (command == "map")
+  {
+    return MapCommandHelp();
+  }
   return std::string();
 }
 

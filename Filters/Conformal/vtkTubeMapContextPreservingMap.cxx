@@ -1,0 +1,268 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkTubeMapContextPreservingMap.h"
+
+#include "vtkTubeMapCoreBridge.h"
+#include "vtkTubeMapSkeletonBridge.h"
+
+#include "tubemapArrayNames.h"
+#include "tubemapContextPreservingMap.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+vtkStandardNewMacro(vtkTubeMapContextPreservingMap);
+
+namespace
+{
+using namespace tubemap;
+
+// A mesh with the sliced surface's connectivity at the given 2D positions and the shared point
+// data of every map output.
+vtkSmartPointer<vtkPolyData> MapMesh(const ContextPreservingMapResult& r, const Polyline2& pos)
+{
+  namespace names = ArrayNames;
+  const SlicedSurface& s = r.Boundary.Sliced;
+  TriMesh m;
+  m.Triangles = s.Mesh.Triangles;
+  m.Points.reserve(pos.size());
+  for (const Vec2& p : pos)
+  {
+    m.Points.emplace_back(p.x(), p.y(), 0.0);
+  }
+  auto out = vtkbridge::FromTriMesh(m);
+  vtkPointData* pd = out->GetPointData();
+  vtkbridge::AddVectorArray(pd, names::Position3D, s.Mesh.Points);
+  vtkbridge::AddVectorArray(pd, names::CameraPosition, r.Camera);
+  vtkbridge::AddScalarArray(pd, names::SkeletonParameter, r.SkeletonParameter);
+  Polyline3 rect;
+  for (const Vec2& p : r.Rectangle)
+  {
+    rect.emplace_back(p.x(), p.y(), 0.0);
+  }
+  vtkbridge::AddVectorArray(pd, names::RectangleCoordinates, rect);
+  vtkNew<vtkIntArray> side, corner;
+  side->SetName(names::SideLabel);
+  corner->SetName(names::CornerId);
+  vtkNew<vtkIdTypeArray> original;
+  original->SetName(names::OriginalVertexId);
+  for (size_t i = 0; i < pos.size(); ++i)
+  {
+    side->InsertNextValue(s.SideLabel[i]);
+    corner->InsertNextValue(s.CornerId[i]);
+    original->InsertNextValue(static_cast<vtkIdType>(s.OriginalVertexId[i]));
+  }
+  pd->AddArray(side);
+  pd->AddArray(corner);
+  pd->AddArray(original);
+  vtkNew<vtkDoubleArray> distortion, logArea;
+  distortion->SetName(names::ConformalDistortion);
+  logArea->SetName(names::LogAreaRatio);
+  for (size_t t = 0; t < r.Distortion.size(); ++t)
+  {
+    distortion->InsertNextValue(r.Distortion[t]);
+    logArea->InsertNextValue(r.LogAreaRatio[t]);
+  }
+  out->GetCellData()->AddArray(distortion);
+  out->GetCellData()->AddArray(logArea);
+  return out;
+}
+}
+
+vtkTubeMapContextPreservingMap::vtkTubeMapContextPreservingMap()
+{
+  this->SetNumberOfInputPorts(3);
+  this->SetNumberOfOutputPorts(7);
+}
+
+int vtkTubeMapContextPreservingMap::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 2)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
+  return this->Superclass::FillInputPortInformation(port, info);
+}
+
+int vtkTubeMapContextPreservingMap::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  using namespace tubemap::vtkbridge;
+  vtkPolyData* mesh = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* centerline = vtkPolyData::GetData(inputVector[1]);
+  vtkPolyData* outputs[7];
+  for (int i = 0; i < 7; ++i)
+  {
+    outputs[i] = vtkPolyData::GetData(outputVector, i);
+  }
+  auto clear = [&]() {
+    for (vtkPolyData* o : outputs)
+    {
+      o->Initialize();
+    }
+  };
+  try
+  {
+    if (!centerline)
+    {
+      throw Error("no centerline on input port 1");
+    }
+    ContextPreservingMapOptions options;
+    options.Repair = this->Repair;
+    options.TargetMinAngleDegrees = this->TargetMinAngle;
+    SkeletonLayoutOptions& lo = options.Layout;
+    switch (this->ViewMode)
+    {
+      case RightUp:
+        lo.View = ViewMode::RightUp;
+        lo.Right = Vec3(this->Right);
+        lo.Up = Vec3(this->Up);
+        break;
+      case Direction:
+        lo.View = ViewMode::Direction;
+        lo.ViewDirection = Vec3(this->ViewDirection);
+        lo.UpHint = Vec3(this->UpHint);
+        break;
+      case Automatic:
+        lo.View = ViewMode::Automatic;
+        lo.Auto.UpHint = Vec3(this->UpHint);
+        break;
+      case FromInput:
+      {
+        vtkDataObject* source = inputVector[2]->GetNumberOfInformationObjects() > 0
+          ? vtkDataObject::GetData(inputVector[2], 0)
+          : nullptr;
+        ViewPlane plane;
+        if (!source || !GetViewPlane(source->GetFieldData(), plane))
+        {
+          throw Error("ViewMode is FromInput but input port 2 has no ViewRight/ViewUp field data");
+        }
+        lo.View = ViewMode::RightUp;
+        lo.Right = plane.Right;
+        lo.Up = plane.Up;
+        break;
+      }
+      default:
+        lo.View = ViewMode::Supine;
+    }
+    const Skeleton3 c = ToSkeleton3(centerline);
+    const ContextPreservingMapResult r =
+      ComputeContextPreservingMap(ToTriMesh(mesh), c.Points, c.Radius, options, MakeProgress(this));
+
+    outputs[MapPort]->ShallowCopy(MapMesh(r, r.Map));
+    outputs[RectanglePort]->ShallowCopy(MapMesh(r, r.Rectangle));
+    outputs[StraightPort]->ShallowCopy(MapMesh(r, r.Straight));
+    Skeleton2 skeleton = r.Layout.Final;
+    skeleton.Radius = r.Boundary.Boundary.Radius;
+    outputs[SkeletonPort]->ShallowCopy(FromSkeleton(skeleton));
+    {
+      vtkNew<vtkPoints> pts;
+      pts->SetDataTypeToDouble();
+      vtkNew<vtkCellArray> poly;
+      poly->InsertNextCell(static_cast<vtkIdType>(r.Boundary.Boundary.Points.size()));
+      for (const Vec2& p : r.Boundary.Boundary.Points)
+      {
+        poly->InsertCellPoint(pts->InsertNextPoint(p.x(), p.y(), 0.0));
+      }
+      outputs[BoundaryPort]->SetPoints(pts);
+      outputs[BoundaryPort]->SetPolys(poly);
+    }
+    outputs[TargetPort]->ShallowCopy(FromTriMesh(r.Target));
+    {
+      vtkNew<vtkPoints> pts;
+      pts->SetDataTypeToDouble();
+      vtkNew<vtkCellArray> lines;
+      vtkNew<vtkIntArray> stage;
+      stage->SetName("Stage");
+      const Skeleton2* list[] = { &r.Layout.Projected, &r.Layout.Lengthened, &r.Layout.Untangled,
+        &r.Layout.Smoothed, &r.Layout.Spaced, &r.Layout.Final };
+      for (int k = 0; k < 6; ++k)
+      {
+        if (list[k]->Points.empty())
+        {
+          continue;
+        }
+        lines->InsertNextCell(static_cast<vtkIdType>(list[k]->Points.size()));
+        for (const Vec2& p : list[k]->Points)
+        {
+          lines->InsertCellPoint(pts->InsertNextPoint(p.x(), p.y(), 0.0));
+        }
+        stage->InsertNextValue(k);
+      }
+      outputs[StagesPort]->SetPoints(pts);
+      outputs[StagesPort]->SetLines(lines);
+      outputs[StagesPort]->GetCellData()->AddArray(stage);
+    }
+
+    vtkFieldData* fd = outputs[MapPort]->GetFieldData();
+    AddViewPlane(fd, r.Layout.Plane);
+    double repairFaces = 0, repairArea = 0;
+    for (const HandleRepair& h : r.Repair.Handles)
+    {
+      repairFaces += static_cast<double>(h.FacesAdded);
+      repairArea += h.AreaAffected;
+    }
+    const std::pair<const char*, double> figures[] = {
+      { "Map.ModulusSurface", r.ModulusSurface },
+      { "Map.ModulusTarget", r.ModulusTarget },
+      { "Map.FlippedTriangles", static_cast<double>(r.FlippedTriangles) },
+      { "Map.DistortionMean", r.DistortionMean },
+      { "Map.DistortionMax", r.DistortionMax },
+      { "Map.BoundarySelfIntersections", static_cast<double>(r.BoundarySelfIntersections) },
+      { "Map.MapAspect", r.MapAspect },
+      { "Map.StraightAspect", r.StraightAspect },
+      { "Map.SkeletonLength3D", r.Layout.Length3D },
+      { "Map.SkeletonLength2D", r.Layout.Length2D },
+      { "Map.SkeletonIntersections", static_cast<double>(r.Layout.IntersectionsAfter) },
+      { "Map.InputPoints", static_cast<double>(r.Input.InputPoints) },
+      { "Map.InputTriangles", static_cast<double>(r.Input.InputTriangles) },
+      { "Map.InputGenus", static_cast<double>(r.Input.Genus) },
+      { "Map.RepairHandles", static_cast<double>(r.Repair.Handles.size()) },
+      { "Map.RepairFacesAdded", repairFaces },
+      { "Map.RepairAreaAffected", repairArea },
+      { "Map.TargetMinAngle", r.TargetMinAngle },
+      { "Map.BoundaryMinShrinkFactor", r.Boundary.Boundary.MinShrinkFactor },
+      { "Map.BoundaryMeanShrinkFactor", r.Boundary.Boundary.MeanShrinkFactor },
+    };
+    for (const auto& f : figures)
+    {
+      AddFigure(fd, f.first, f.second);
+    }
+    for (const auto& s : r.StageSeconds)
+    {
+      AddFigure(fd, ("Stage." + s.first).c_str(), s.second);
+    }
+  }
+  catch (const Aborted&)
+  {
+    clear();
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    clear();
+    return 0;
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkTubeMapContextPreservingMap::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ViewMode: " << this->ViewMode << "\n";
+  os << indent << "Repair: " << this->Repair << "\n";
+  os << indent << "TargetMinAngle: " << this->TargetMinAngle << "\n";
+}

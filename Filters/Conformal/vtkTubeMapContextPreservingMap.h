@@ -1,0 +1,107 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkTubeMapContextPreservingMap
+ * @brief The whole context preserving map in one filter (paper sections 3-5): mesh +
+ * centerline in, flattened mesh out.
+ *
+ * Runs tubemap::ComputeContextPreservingMap: validation, topology repair (on by default; a
+ * genus-0 input is never changed), skeleton layout, slicing, correspondence, radius, boundary,
+ * Ricci flow of the surface and of the triangulated target domain to rectangles, the harmonic
+ * map between them, and the composition f = phi2^-1 o h o phi1.
+ *
+ * Inputs: port 0 the closed surface mesh (triangles, mm); port 1 the 3D centerline (one
+ * polyline in the same frame; Radius point array optional); optional port 2 a data set whose
+ * field data carries the view plane (ViewRight, ViewUp; e.g. vtkTubeMapDICOMSeriesReader's
+ * volume), used when ViewMode is FromInput.
+ * Outputs (all with the sliced mesh's connectivity unless noted):
+ * - port 0 the map: points (x, y, 0) in mm. Point data: Position3D (original 3D position),
+ *   CameraPosition (the ray origin of section 5.3), SkeletonParameter (mm along the centerline),
+ *   SideLabel, OriginalVertexId, CornerId, RectangleCoordinates (phi1). Cell data:
+ *   ConformalDistortion (sigma1/sigma2), LogAreaRatio. Field data: the figures below.
+ * - port 1 the rectangle D1 (the paper's Figure 9), same point data.
+ * - port 2 the straight strip whose width follows the radius (Figure 12), same point data.
+ * - port 3 the 2D skeleton (polyline, Radius); port 4 the boundary polygon; port 5 the target
+ *   domain's triangulation S2; port 6 the skeleton stages as polylines (cell data Stage: 0
+ *   projected, 1 lengthened, 2 untangled, 3 smoothed, 4 spaced, 5 final), for figures.
+ * Field data (port 0): Map.ModulusSurface, Map.ModulusTarget, Map.FlippedTriangles,
+ * Map.DistortionMean, Map.DistortionMax, Map.BoundarySelfIntersections, Map.MapAspect,
+ * Map.StraightAspect, Map.SkeletonLength3D, Map.SkeletonLength2D, Map.SkeletonIntersections,
+ * Map.InputPoints, Map.InputTriangles, Map.InputGenus, Map.RepairHandles, Map.RepairFacesAdded,
+ * Map.RepairAreaAffected, Map.TargetMinAngle, and Stage.<name> seconds per stage; plus the
+ * view plane (ViewRight, ViewUp, ViewNormal).
+ *
+ * Parameters: ViewMode (Supine, RightUp, Direction, Automatic, FromInput) with Right, Up,
+ * ViewDirection, UpHint as vtkTubeMapSkeletonLayout; Repair (on); TargetMinAngle (20 degrees).
+ * Failure modes: every stage's errors, named with the stage (an open mesh, 2 components, a
+ * centerline outside the mesh, non-convergence of the Ricci flow with its residual, ...).
+ */
+#ifndef vtkTubeMapContextPreservingMap_h
+#define vtkTubeMapContextPreservingMap_h
+
+#include "tubemapFiltersModule.h"
+
+#include <vtkPolyDataAlgorithm.h>
+
+class TUBEMAPFILTERS_EXPORT vtkTubeMapContextPreservingMap : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkTubeMapContextPreservingMap* New();
+  vtkTypeMacro(vtkTubeMapContextPreservingMap, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum ViewModes
+  {
+    Supine = 0,
+    RightUp = 1,
+    Direction = 2,
+    Automatic = 3,
+    FromInput = 4
+  };
+  enum Ports
+  {
+    MapPort = 0,
+    RectanglePort = 1,
+    StraightPort = 2,
+    SkeletonPort = 3,
+    BoundaryPort = 4,
+    TargetPort = 5,
+    StagesPort = 6
+  };
+  vtkSetClampMacro(ViewMode, int, Supine, FromInput);
+  vtkGetMacro(ViewMode, int);
+  vtkSetVector3Macro(Right, double);
+  vtkGetVector3Macro(Right, double);
+  vtkSetVector3Macro(Up, double);
+  vtkGetVector3Macro(Up, double);
+  vtkSetVector3Macro(ViewDirection, double);
+  vtkGetVector3Macro(ViewDirection, double);
+  vtkSetVector3Macro(UpHint, double);
+  vtkGetVector3Macro(UpHint, double);
+  vtkSetMacro(Repair, bool);
+  vtkGetMacro(Repair, bool);
+  vtkBooleanMacro(Repair, bool);
+  vtkSetClampMacro(TargetMinAngle, double, 0.0, 30.0);
+  vtkGetMacro(TargetMinAngle, double);
+
+  void SetCenterlineConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
+  void SetViewSourceConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(2, o); }
+
+protected:
+  vtkTubeMapContextPreservingMap();
+  ~vtkTubeMapContextPreservingMap() override = default;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkTubeMapContextPreservingMap(const vtkTubeMapContextPreservingMap&) = delete;
+  void operator=(const vtkTubeMapContextPreservingMap&) = delete;
+  int ViewMode = Supine;
+  double Right[3] = { 1, 0, 0 };
+  double Up[3] = { 0, 0, 1 };
+  double ViewDirection[3] = { 0, 1, 0 };
+  double UpHint[3] = { 0, 0, 1 };
+  bool Repair = true;
+  double TargetMinAngle = 20.0;
+};
+
+#endif

@@ -1,0 +1,327 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "tubemapContextPreservingMap.h"
+
+#include "tubemapHarmonicMap.h"
+#include "tubemapMapCameras.h"
+#include "tubemapPolygonSimplicity.h"
+#include "tubemapRicciFlow.h"
+#include "tubemapSurfaceToTarget.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace tubemap
+{
+namespace
+{
+double Now()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+double Cross(const Vec2& a, const Vec2& b, const Vec2& c)
+{
+  return (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+}
+
+// A uniform grid over triangles (by bounding box) for point location in the plane.
+class TriangleGrid
+{
+public:
+  TriangleGrid(const Polyline2& pos, const std::vector<Triangle>& tris)
+    : Pos(pos)
+    , Tris(tris)
+  {
+    Lo = Vec2::Constant(std::numeric_limits<double>::max());
+    Vec2 hi = -Lo;
+    for (const Vec2& p : pos)
+    {
+      Lo = Lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    const double area = std::max(1e-300, (hi - Lo).prod());
+    const double cells = std::max(1.0, static_cast<double>(tris.size()));
+    H = std::sqrt(area / cells) * 1.5;
+    if (!(H > 0) || !std::isfinite(H))
+    {
+      H = std::max(1e-12, (hi - Lo).maxCoeff());
+    }
+    NX = std::max<long long>(1, static_cast<long long>((hi.x() - Lo.x()) / H) + 1);
+    NY = std::max<long long>(1, static_cast<long long>((hi.y() - Lo.y()) / H) + 1);
+    Cells.assign(static_cast<size_t>(NX * NY), {});
+    for (size_t t = 0; t < tris.size(); ++t)
+    {
+      Vec2 a = pos[static_cast<size_t>(tris[t][0])], b = pos[static_cast<size_t>(tris[t][1])],
+           c = pos[static_cast<size_t>(tris[t][2])];
+      const Vec2 lo = a.cwiseMin(b).cwiseMin(c), hi2 = a.cwiseMax(b).cwiseMax(c);
+      long long x0, y0, x1, y1;
+      CellOf(lo, x0, y0);
+      CellOf(hi2, x1, y1);
+      for (long long y = y0; y <= y1; ++y)
+      {
+        for (long long x = x0; x <= x1; ++x)
+        {
+          Cells[static_cast<size_t>(y * NX + x)].push_back(static_cast<Index>(t));
+        }
+      }
+    }
+  }
+
+  // The triangle containing q (or, within round-off outside all, the one whose smallest
+  // barycentric coordinate is largest), with q's barycentric coordinates.
+  Index Locate(const Vec2& q, Eigen::Vector3d& bary) const
+  {
+    long long cx, cy;
+    CellOf(q, cx, cy);
+    Index best = -1;
+    double bestMin = -std::numeric_limits<double>::max();
+    for (int ring = 0; ring <= 2 && (best < 0 || bestMin < -1e-9); ++ring)
+    {
+      for (long long y = cy - ring; y <= cy + ring; ++y)
+      {
+        for (long long x = cx - ring; x <= cx + ring; ++x)
+        {
+          if (x < 0 || y < 0 || x >= NX || y >= NY ||
+            (std::max(std::llabs(x - cx), std::llabs(y - cy)) != ring))
+          {
+            continue;
+          }
+          for (Index t : Cells[static_cast<size_t>(y * NX + x)])
+          {
+            const Triangle& tri = Tris[static_cast<size_t>(t)];
+            const Vec2& a = Pos[static_cast<size_t>(tri[0])];
+            const Vec2& b = Pos[static_cast<size_t>(tri[1])];
+            const Vec2& c = Pos[static_cast<size_t>(tri[2])];
+            const double area = Cross(a, b, c);
+            if (area == 0.0)
+            {
+              continue;
+            }
+            Eigen::Vector3d w(Cross(q, b, c) / area, Cross(a, q, c) / area, Cross(a, b, q) / area);
+            const double m = w.minCoeff();
+            if (m > bestMin)
+            {
+              bestMin = m;
+              best = t;
+              bary = w;
+            }
+          }
+        }
+      }
+    }
+    return best;
+  }
+
+private:
+  void CellOf(const Vec2& p, long long& x, long long& y) const
+  {
+    x = std::min(NX - 1, std::max<long long>(0, static_cast<long long>((p.x() - Lo.x()) / H)));
+    y = std::min(NY - 1, std::max<long long>(0, static_cast<long long>((p.y() - Lo.y()) / H)));
+  }
+
+  const Polyline2& Pos;
+  const std::vector<Triangle>& Tris;
+  Vec2 Lo;
+  double H = 1;
+  long long NX = 1, NY = 1;
+  std::vector<std::vector<Index>> Cells;
+};
+
+void BoundingBoxAspect(const Polyline2& p, double& aspect)
+{
+  Vec2 lo = Vec2::Constant(std::numeric_limits<double>::max()), hi = -lo;
+  for (const Vec2& q : p)
+  {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  const Vec2 d = hi - lo;
+  aspect = d.minCoeff() > 0 ? d.maxCoeff() / d.minCoeff() : 0.0;
+}
+}
+
+Polyline2 ComposeRectangleMaps(const TriMesh& s1, const Polyline2& d1,
+  const std::vector<Index>& s1Loop, const TriMesh& s2, const Polyline2& d2,
+  const ProgressCallback& progress)
+{
+  const size_t n1 = s1.Points.size();
+  if (d1.size() != n1 || d2.size() != s2.Points.size() || s1Loop.size() > d2.size())
+  {
+    throw Error("composition: positions do not match the meshes");
+  }
+  // h: D1 -> D2', Dirichlet on the boundary from the correspondence.
+  std::vector<char> fixed(n1, 0);
+  Polyline2 fixedPos(n1, Vec2::Zero());
+  for (size_t k = 0; k < s1Loop.size(); ++k)
+  {
+    const size_t v = static_cast<size_t>(s1Loop[k]);
+    fixed[v] = 1;
+    fixedPos[v] = d2[k];
+  }
+  const Polyline2 h = MeanValueHarmonicMap(s1.Triangles, d1, fixed, fixedPos);
+  ReportProgress(progress, 0.5);
+
+  // phi2^-1: locate each h(v) in S2's image D2' and interpolate S2's plane positions.
+  const TriangleGrid grid(d2, s2.Triangles);
+  Polyline2 out(n1);
+  for (size_t v = 0; v < n1; ++v)
+  {
+    if (fixed[v])
+    {
+      continue;
+    }
+    Eigen::Vector3d w;
+    const Index t = grid.Locate(h[v], w);
+    if (t < 0)
+    {
+      throw Error("composition: a vertex of the surface maps outside the target domain");
+    }
+    // Clamp round-off outside the triangle back onto it.
+    for (int i = 0; i < 3; ++i)
+    {
+      w[i] = std::max(0.0, w[i]);
+    }
+    w /= w.sum();
+    const Triangle& tri = s2.Triangles[static_cast<size_t>(t)];
+    Vec2 p = Vec2::Zero();
+    for (int i = 0; i < 3; ++i)
+    {
+      const Vec3& q = s2.Points[static_cast<size_t>(tri[static_cast<size_t>(i)])];
+      p += w[i] * Vec2(q.x(), q.y());
+    }
+    out[v] = p;
+  }
+  for (size_t k = 0; k < s1Loop.size(); ++k)
+  {
+    const Vec3& q = s2.Points[k];
+    out[static_cast<size_t>(s1Loop[k])] = Vec2(q.x(), q.y());
+  }
+  ReportProgress(progress, 1.0);
+  return out;
+}
+
+ContextPreservingMapResult ComputeContextPreservingMap(const TriMesh& mesh,
+  const Polyline3& centerline, const std::vector<double>& radius,
+  const ContextPreservingMapOptions& options, const ProgressCallback& progress)
+{
+  ContextPreservingMapResult r;
+  double t0 = Now();
+  auto stage = [&](const char* name) {
+    const double t = Now();
+    r.StageSeconds.emplace_back(name, t - t0);
+    t0 = t;
+  };
+  auto part = [&](double a, double b) -> ProgressCallback {
+    if (!progress)
+    {
+      return {};
+    }
+    return [=](double f) { return progress(a + (b - a) * f); };
+  };
+
+  // Mesh preparation.
+  const MeshValidation validation = ValidateMesh(mesh, {}, part(0.0, 0.03));
+  r.Input = validation.Report;
+  const std::string problems = DescribeMeshProblems(r.Input, !options.Repair);
+  if (!problems.empty())
+  {
+    throw Error("input mesh: " + problems);
+  }
+  stage("validation");
+  TriMesh closed = validation.Mesh;
+  if (options.Repair)
+  {
+    r.Repair = RepairTopology(closed, {}, part(0.03, 0.08));
+    if (r.Repair.Changed)
+    {
+      closed = r.Repair.Mesh;
+    }
+  }
+  else
+  {
+    r.Repair.GenusBefore = r.Repair.GenusAfter = r.Input.Genus;
+  }
+  stage("repair");
+
+  // Skeleton layout (section 3).
+  r.Layout = ComputeSkeletonLayout(centerline, radius, options.Layout, part(0.08, 0.15));
+  stage("skeleton");
+
+  // Slicing and boundary placement (section 4).
+  r.Boundary = ComputeMapBoundary(
+    closed, r.Layout.Resampled.Points, r.Layout.Final.Points, options.Boundary, part(0.15, 0.25));
+  r.BoundarySelfIntersections =
+    FindPolygonSelfIntersections(r.Boundary.Boundary.Points).Count;
+  stage("boundary");
+  const SlicedSurface& s1 = r.Boundary.Sliced;
+  const std::vector<Index>& loop = s1.BoundaryLoop;
+  const std::vector<Index> corners1(s1.Corners.begin(), s1.Corners.end());
+
+  // Sections 5.1-5.2: phi1, the constrained Delaunay S2, phi2, h and f = phi2^-1 o h o phi1,
+  // as the conformal part composes them (S2's mesh deformed onto D1, the paper's D2').
+  SurfaceToTargetOptions so;
+  so.Triangulation.MinAngleDegrees = options.TargetMinAngleDegrees;
+  so.ThrowOnFolds = false; // folds are counted and reported, never hidden
+  const SurfaceToTargetMap f = MapSurfaceToTarget(
+    s1.Mesh, loop, corners1, r.Boundary.Boundary.Points, so, part(0.25, 0.92));
+  r.Map = f.Positions;
+  r.Rectangle = f.RectanglePositions;
+  r.ModulusSurface = f.SurfaceModulus;
+  r.ModulusTarget = f.TargetModulus;
+  r.RicciIterationsSurface = f.SurfaceFlow.Iterations;
+  r.RicciResidualSurface = f.SurfaceFlow.CurvatureResidual;
+  r.RicciIterationsTarget = f.TargetFlow.Iterations;
+  r.RicciResidualTarget = f.TargetFlow.CurvatureResidual;
+  r.FoldsSurface = f.SurfaceFlow.FoldedTriangles;
+  r.FoldsRepairedSurface = f.SurfaceFlow.FoldedTrianglesBeforeRepair;
+  r.FoldsTarget = f.DeformedTargetFolds;
+  r.FoldsRepairedTarget = f.FoldedTrianglesBeforeRepair;
+  r.Target = f.Target.Mesh;
+  r.TargetMinAngle = f.Target.MinAngleDegrees;
+  r.StageSeconds.emplace_back("ricci_surface", f.Seconds.SurfaceFlow);
+  r.StageSeconds.emplace_back("triangulation", f.Seconds.Triangulation);
+  r.StageSeconds.emplace_back("ricci_target", f.Seconds.TargetFlow);
+  r.StageSeconds.emplace_back("harmonic_composition", f.Seconds.Harmonic + f.Seconds.Locate + f.Seconds.Repair);
+  t0 = Now();
+  const Polyline2 phi1UV = r.Rectangle;
+  const double w1 = f.SurfaceFlow.Width, h1 = f.SurfaceFlow.Height;
+
+  // Cameras (section 5.3) and the straight strip of Figure 12.
+  const MapCameras cams = AssignMapCameras(
+    r.Map, loop, r.Boundary.Correspondence.VertexArcLength, r.Layout.Resampled.Points);
+  r.Camera = cams.Camera;
+  r.SkeletonParameter = cams.SkeletonParameter;
+  const Polyline3& c3 = r.Layout.Resampled.Points;
+  std::vector<double> cum(c3.size(), 0.0);
+  for (size_t i = 1; i < c3.size(); ++i)
+  {
+    cum[i] = cum[i - 1] + (c3[i] - c3[i - 1]).norm();
+  }
+  const std::vector<double>& rad = r.Boundary.Radius.Radius;
+  r.Straight.resize(r.Rectangle.size());
+  for (size_t v = 0; v < r.Rectangle.size(); ++v)
+  {
+    const double s = r.Rectangle[v].x() / w1 * cum.back();
+    const auto it = std::upper_bound(cum.begin(), cum.end(), s);
+    const size_t i = std::min(rad.size() - 1, static_cast<size_t>(std::max<long>(0, it - cum.begin() - 1)));
+    r.Straight[v] = Vec2(s, (r.Rectangle[v].y() / h1 - 0.5) * 2.0 * rad[i]);
+  }
+
+  // Quality metrics on S1's triangles (the conformal part's definitions).
+  r.Distortion = f.Quality.Distortion;
+  r.LogAreaRatio = f.Quality.LogAreaRatio;
+  r.FlippedTriangles = f.Quality.FlippedTriangles;
+  r.DistortionMean = f.Quality.MeanDistortion;
+  r.DistortionMax = f.Quality.MaxDistortion;
+  (void)phi1UV;
+  BoundingBoxAspect(r.Map, r.MapAspect);
+  BoundingBoxAspect(r.Straight, r.StraightAspect);
+  stage("metrics");
+  ReportProgress(progress, 1.0);
+  return r;
+}
+}

@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The whole context preserving map in one call (paper sections 3-5), on plain core types:
+//
+//   closed mesh + 3D centerline
+//     -> ValidateMesh, RepairTopology (genus 0)                                    (section 4.1)
+//     -> ComputeSkeletonLayout: resample, project, lengthen, untangle, smooth, space (section 3)
+//     -> ComputeMapBoundary: slice, correspondence, radius, simple 2D boundary    (section 4)
+//     -> MapSurfaceToTarget (the conformal part, sections 5.1-5.2): phi1 = Ricci flow of S1 onto
+//        the rectangle D1; S2 = the refined constrained Delaunay triangulation of the boundary;
+//        phi2 = Ricci flow of S2 onto D2; S2's mesh deformed harmonically onto D1's rectangle with
+//        the boundary correspondence (D2', mean-value weights: a bijection, Tutte/Floater); each
+//        vertex of D1 located in D2' and mapped by its barycentric coordinates into S2.
+//     -> cameras (section 5.3) and quality metrics.
+//
+// Orientation: the boundary polygon runs clockwise in loop order (M0 on the +d side, eq. 4),
+// while the sliced surface's loop is counter-clockwise seen from outside; the map is therefore a
+// mirror image of the outside view, i.e. the surface as seen from inside the lumen, the way a
+// radiologist reads it. "Flipped" triangles are those whose orientation in the map differs
+// from the map's overall orientation.
+#ifndef tubemapContextPreservingMap_h
+#define tubemapContextPreservingMap_h
+
+#include "tubemapError.h"
+#include "tubemapMapBoundary.h"
+#include "tubemapMeshValidation.h"
+#include "tubemapSkeletonLayout.h"
+#include "tubemapTopologyRepair.h"
+#include "tubemapTypes.h"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace tubemap
+{
+struct ContextPreservingMapOptions
+{
+  bool Repair = true; // remove handles (a genus-0 input is never changed)
+  SkeletonLayoutOptions Layout;
+  MapBoundaryOptions Boundary;
+  double TargetMinAngleDegrees = 20.0; // quality bound of the target triangulation
+};
+
+struct ContextPreservingMapResult
+{
+  MeshReport Input;          // validation of the input mesh
+  TopologyRepair Repair;     // what repair changed
+  SkeletonLayoutResult Layout;
+  MapBoundary Boundary;      // Sliced (S1), Correspondence, Radius, Boundary (S2's polygon)
+
+  // Per vertex of the sliced mesh (Boundary.Sliced.Mesh):
+  Polyline2 Map;             // f: the context preserving map, mm
+  Polyline2 Rectangle;       // phi1: D1 (the paper's Figure 9)
+  Polyline2 Straight;        // a straight strip whose width follows the radius (Figure 12)
+  Polyline3 Camera;          // ray origin for rendering (section 5.3)
+  std::vector<double> SkeletonParameter; // mm along the 3D centerline
+
+  // Target domain S2.
+  TriMesh Target;            // the refined triangulation of the boundary polygon (z = 0)
+  double TargetMinAngle = 0; // degrees
+
+  // Per triangle of the sliced mesh.
+  std::vector<double> Distortion;   // sigma1 / sigma2 of the 3D -> map affine map (>= 1)
+  std::vector<double> LogAreaRatio; // log((map area / total) / (3D area / total))
+
+  // Figures.
+  double ModulusSurface = 0;  // H / W of D1
+  double ModulusTarget = 0;   // H / W of D2
+  Index FlippedTriangles = 0;
+  double DistortionMean = 0;  // area weighted
+  double DistortionMax = 0;
+  Index BoundarySelfIntersections = 0;
+  double MapAspect = 0;       // bounding-box long side / short side of the map
+  double StraightAspect = 0;  // the same for the straight strip
+  int RicciIterationsSurface = 0, RicciIterationsTarget = 0;
+  double RicciResidualSurface = 0, RicciResidualTarget = 0;
+  Index FoldsSurface = 0, FoldsTarget = 0; // folded triangles left in D1 / D2 (0 expected)
+  Index FoldsRepairedSurface = 0, FoldsRepairedTarget = 0; // folds the Ricci flow repaired
+  std::vector<std::pair<std::string, double>> StageSeconds;
+};
+
+// Throws tubemap::Error naming the stage and the problem; tubemap::Aborted when `progress` asks
+// to stop.
+ContextPreservingMapResult ComputeContextPreservingMap(const TriMesh& mesh,
+  const Polyline3& centerline, const std::vector<double>& radius = {},
+  const ContextPreservingMapOptions& options = {}, const ProgressCallback& progress = {});
+
+// An alternative composition, kept for comparison and tests: h computed on S1's mesh (D1 -> D2'
+// with the boundary correspondence) and each h-image located in S2's D2 layout. S1 with its D1
+// positions and boundary loop, S2 with its D2 positions; loop position k of S1 corresponds to S2
+// vertex k. Returns the S2 (plane) position of every S1 vertex.
+Polyline2 ComposeRectangleMaps(const TriMesh& s1, const Polyline2& d1,
+  const std::vector<Index>& s1Loop, const TriMesh& s2, const Polyline2& d2,
+  const ProgressCallback& progress = {});
+}
+
+#endif

@@ -1,0 +1,71 @@
+"""tubemap phantom + tubemap map end to end: every output is written, the report holds the
+figures the method promises (lengths kept, zero skeleton and boundary intersections, map far
+more compact than the straight strip), the map mesh carries the arrays the renderers need, and
+bad input gives one line on stderr with the documented exit code."""
+import json
+import os
+import subprocess
+import tempfile
+
+import vtk
+from tubemap_testing import check
+
+tool = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
+with tempfile.TemporaryDirectory() as tmp:
+    ph = os.path.join(tmp, "phantom")
+    res = subprocess.run([tool, "phantom", "--out", ph, "--rings", "4", "--ring-vertices", "32",
+                          "--spacing", "1.5", "--quiet"], capture_output=True, text=True)
+    check(res.returncode == 0, "phantom written (%s)" % res.stderr.strip())
+    out = os.path.join(tmp, "map")
+    res = subprocess.run([tool, "map", "--mesh", os.path.join(ph, "surface.vtp"),
+                          "--centerline", os.path.join(ph, "centerline.vtp"),
+                          "--dicom", os.path.join(ph, "dicom"), "--out", out,
+                          "--resolution", "512", "--quiet"], capture_output=True, text=True)
+    check(res.returncode == 0, "tubemap map runs (%s)" % res.stderr.strip())
+    names = sorted(os.listdir(out))
+    check(names == ["map.png", "map.vtp", "report.json", "skeleton.png", "straight.png"],
+          "all outputs written, no temporary left: %s" % names)
+    rep = json.load(open(os.path.join(out, "report.json")))
+    for key in ("input", "repair", "stages", "skeleton_length_3d", "skeleton_length_2d",
+                "skeleton_intersections", "boundary_self_intersections", "flipped_triangles",
+                "conformal_distortion_mean", "conformal_distortion_max", "modulus_surface",
+                "modulus_target", "map_aspect", "straight_aspect"):
+        check(key in rep, "report.json has %s" % key)
+    check(rep["input"]["genus"] == 0, "input genus 0 reported")
+    check(abs(rep["skeleton_length_2d"] - rep["skeleton_length_3d"]) < 1e-6 * rep["skeleton_length_3d"],
+          "2D skeleton keeps the 3D length (%.6f vs %.6f)" % (rep["skeleton_length_2d"], rep["skeleton_length_3d"]))
+    check(rep["skeleton_intersections"] == 0, "no skeleton self-intersection")
+    check(rep["boundary_self_intersections"] == 0, "the boundary polygon is simple")
+    check(rep["map_aspect"] < 0.25 * rep["straight_aspect"],
+          "the map is far squarer than the straight strip (%.2f vs %.2f)" % (rep["map_aspect"], rep["straight_aspect"]))
+    check(0 < rep["modulus_surface"] < 1 and 0 < rep["modulus_target"] < 1, "both conformal moduli in (0, 1)")
+    faces = rep["input"]["faces"]
+    check(rep["flipped_triangles"] < 0.08 * faces,
+          "flipped triangles %d below 8 %% of %d (known gap: zero is the goal)" % (rep["flipped_triangles"], faces))
+    r = vtk.vtkXMLPolyDataReader()
+    r.SetFileName(os.path.join(out, "map.vtp"))
+    r.Update()
+    m = r.GetOutput()
+    for name in ("Position3D", "CameraPosition", "SkeletonParameter", "SideLabel", "OriginalVertexId"):
+        check(m.GetPointData().GetArray(name) is not None, "map.vtp has point array %s" % name)
+    check(m.GetCellData().GetArray("ConformalDistortion") is not None, "map.vtp has ConformalDistortion")
+    zmax = max(abs(m.GetPoint(i)[2]) for i in range(0, m.GetNumberOfPoints(), 37))
+    check(zmax == 0.0, "the map lies in z = 0")
+    png = vtk.vtkPNGReader()
+    png.SetFileName(os.path.join(out, "map.png"))
+    png.Update()
+    img = png.GetOutput()
+    dims = img.GetDimensions()
+    check(max(dims[0], dims[1]) == 512, "map.png has the asked resolution along its longer side (%s)" % (dims,))
+    alpha = img.GetPointData().GetScalars()
+    inside = sum(1 for i in range(0, alpha.GetNumberOfTuples(), 11) if alpha.GetComponent(i, 3) > 0)
+    check(inside > 0.05 * alpha.GetNumberOfTuples() / 11, "map.png shows the map (%d sampled pixels)" % inside)
+
+    # Bad input: one line on stderr, documented exit codes.
+    for argv, code, what in (([ "map", "--out", out], 2, "missing --mesh"),
+                             (["map", "--mesh", "/nonexistent.vtp", "--centerline", "/nonexistent.vtp", "--out", out], 3, "missing files"),
+                             (["map", "--mesh", os.path.join(ph, "surface.vtp"), "--centerline", os.path.join(ph, "surface.vtp"), "--out", out], 1, "a surface given as centerline")):
+        res = subprocess.run([tool] + argv + ["--quiet"], capture_output=True, text=True)
+        lines = [l for l in res.stderr.splitlines() if l.strip()]
+        check(res.returncode == code and len(lines) == 1 and lines[0].startswith("tubemap: error:"),
+              "%s: exit %d and one line (%r)" % (what, res.returncode, res.stderr.strip()[:200]))
