@@ -14,13 +14,21 @@
 //      of the deepest voxel, so other components are ignored. Given: StartPoint and EndPoint
 //      (world mm) are moved to the nearest lumen voxel within EndpointSearchRadius (default
 //      10 mm).
-//   3. Minimal path from A to B: Dijkstra over the 26-connected lumen voxels with a binary heap,
-//      a step u -> v costing  |u - v|_mm * (P(u) + P(v)) / 2,  P = (Dmax / D)^PenaltyExponent
+//   3. Minimal path from A to B: Dijkstra over the 26-connected lumen voxels, a step u -> v
+//      costing  |u - v|_mm * (P(u) + P(v)) / 2,  P = (Dmax / D)^PenaltyExponent
 //      (Bitter et al.'s penalized distance in its scale-free form: the relative penalty of
 //      leaving the middle of a section of radius R by d is (R / (R - d))^p whatever R, so narrow
 //      and wide parts are centred alike; Dmax only normalises). With p >= 1 the axis of a bent
 //      tube (bend radius >= R) is the cheapest route, so the path follows the medial ridge
-//      instead of cutting corners. Default p = 2.
+//      instead of cutting corners. Default p = 3: on the phantom at 1.5 / 1.0 mm the mean
+//      distance to the true centerline is 0.55 / 0.36 mm with p = 1, 0.41 / 0.28 with p = 2,
+//      0.39 / 0.26 with p = 3 and no better with p = 4.
+//      The queue: every step costs at least the smallest voxel step (P >= 1), so Dial's bucket
+//      queue with buckets of that width settles the voxels exactly in O(1) per operation (2.5x
+//      faster than a binary heap on the 5-million-voxel phantom lumen); when the penalty range
+//      would need more than 2^22 buckets (large exponents) a binary heap is used instead. The
+//      path is traced back from B through the predecessor minimizing dist + step cost, so no
+//      parent array is stored.
 //   4. The voxel path in world coordinates (the grid's direction matrix applied), resampled at
 //      a quarter of the smallest spacing, smoothed with a Gaussian of SmoothingSigma mm (default
 //      2 mm) along the arc length (odd reflection at the ends, so the end points stay), and
@@ -38,11 +46,12 @@
 // ("mask has no foreground voxel (no lumen)"), a lumen too small for a path (one voxel), given end
 // points that are not finite, not within EndpointSearchRadius of the lumen, or in two different
 // components ("start and end points are not connected through the lumen"), invalid options
-// (PenaltyExponent not in [0, 16], negative SmoothingSigma, PointSpacing <= 0).
+// (PenaltyExponent not in (0, 16], negative SmoothingSigma, PointSpacing <= 0).
 // tubemap::Aborted when the progress callback asks to stop.
 //
-// Cost: the distance transform O(box voxels), two breadth-first searches O(lumen voxels) and one
-// Dijkstra O(n log n) over the lumen voxels. Memory: two floats and one byte per voxel of the
+// Cost: the distance transform O(box voxels), two breadth-first searches and the bucket-queue
+// Dijkstra O(lumen voxels); 3 s for the 5-million-voxel lumen of a 474 x 342 x 632 phantom CT on
+// 2 threads (distance map 1.0, end points 0.5, minimal path 1.3). Memory: two floats and one byte per voxel of the
 // lumen's bounding box.
 #ifndef tubemapLumenCenterline_h
 #define tubemapLumenCenterline_h
@@ -61,7 +70,7 @@ struct CenterlineOptions
   Vec3 StartPoint = Vec3::Zero(); // world mm
   Vec3 EndPoint = Vec3::Zero();   // world mm
   double EndpointSearchRadius = 10.0; // mm
-  double PenaltyExponent = 2.0;
+  double PenaltyExponent = 3.0;
   double SmoothingSigma = 2.0; // mm, 0 = no smoothing
   double PointSpacing = 1.0;   // mm
   int Threads = 0;             // 0: ImagingThreadCount()

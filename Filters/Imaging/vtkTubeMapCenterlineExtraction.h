@@ -23,7 +23,7 @@
  * along its arc length and resampled at PointSpacing.
  *
  * Parameters (defaults): UseGivenEndpoints (off); StartPoint, EndPoint (world mm);
- * EndpointSearchRadius (10 mm); PenaltyExponent (2, in (0, 16]); SmoothingSigma (2 mm, 0 = none);
+ * EndpointSearchRadius (10 mm); PenaltyExponent (3, in (0, 16]); SmoothingSigma (2 mm, 0 = none);
  * PointSpacing (1 mm). Threads: VTK_SMP_MAX_THREADS when set, else all cores.
  *
  * Failure modes (vtkErrorMacro, empty output): no input or an empty volume; a mask with no
@@ -77,7 +77,7 @@ private:
   double StartPoint[3] = { 0.0, 0.0, 0.0 };
   double EndPoint[3] = { 0.0, 0.0, 0.0 };
   double EndpointSearchRadius = 10.0;
-  double PenaltyExponent = 2.0;
+  double PenaltyExponent = 3.0;
   double SmoothingSigma = 2.0;
   double PointSpacing = 1.0;
 };

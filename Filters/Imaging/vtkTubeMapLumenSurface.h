@@ -12,24 +12,38 @@
  * Output: vtkPolyData, triangles, points in world (patient LPS) coordinates, mm: the contour is
  * computed in the image's index frame and every point mapped through the direction matrix
  * (VTK 9.1/9.2 contouring ignores it). Point data: Normals (outward, i.e. from the lumen into the
- * wall, the phantom's convention). Field data: the mask's field data (view plane, PatientPosition)
- * plus LumenSurface.ContourFaces, .SmoothedFaces, .DecimatedFaces, .Faces, .Components (before
- * keeping the largest), .GenusBefore, .GenusAfter, .HandlesRepaired, .HandleLoopLengths (mm, one
- * per handle), .RepairFacesAdded, .Validation (the core's mesh report of the output, one line),
- * .Repair (one line).
+ * wall, the phantom's convention). Field data: the mask's field data (view plane, PatientPosition,
+ * the segmentation report) plus LumenSurface.ContourFaces, .Components (pieces of the contour),
+ * .SmoothedFaces (faces entering decimation), .DecimatedFaces, .Faces, .GenusBefore,
+ * .GenusAfter, .HandlesRepaired, .HandleLoopLengths (mm, one per handle), .RepairFacesAdded,
+ * .Validation (the core's mesh report of the output, one line), .Repair and .Decimation (one line
+ * each), .Timing (seconds per step).
  *
- * Steps: (1) IsosurfaceSource = Mask (default): the mask as 0/1 floats on its bounding box
- * padded with zeros (so a lumen cut by the volume's edge is closed there), Gaussian smoothed
- * (MaskSmoothing voxels, default 1.0; 0 = none) and contoured at 0.5 with vtkFlyingEdges3D;
- * IsosurfaceSource = CT: the CT contoured at WallValue (default -500 HU), restricted to the mask
- * dilated by 2 voxels (every other voxel reads +1000 HU, so no other air is contoured);
- * (2) the largest connected piece is kept; (3) vtkWindowedSincPolyDataFilter (SmoothingIterations,
- * default 20; PassBand, default 0.05; coordinates normalized, non-manifold smoothing on);
- * (4) vtkQuadricDecimation to TargetFaces (when > 0) or else TargetFraction of the contour's faces
- * (default 0.05, the paper's 5 %); (5) the largest piece again, then the core's ValidateMesh
- * (merges duplicates, drops degenerate faces, orients outward) and RepairTopology (cuts each
- * handle along its shortest non-separating loop and caps it) and ValidateMesh again: the output
- * must be one closed manifold genus-0 surface (tubemap::RequireUsableMesh).
+ * Steps:
+ * 1. IsosurfaceSource = Mask (default): the mask as 0/1 on its bounding box padded with zeros (so
+ *    a lumen cut by the volume's edge is closed there), Gaussian smoothed with MaskSmoothing
+ *    voxels (default 1.0; 0 = none; tubemapMaskSmoothing.h) and contoured at 0.5 with
+ *    vtkFlyingEdges3D. IsosurfaceSource = CT: the CT contoured at WallValue (default -500 HU),
+ *    restricted to the mask dilated by 2 voxels (every other voxel reads WallValue + 1500, so no
+ *    other air is contoured).
+ * 2. The largest piece (faces connected through vertices).
+ * 3. Decimation to TargetFaces when > 0, else to TargetFraction of the contour's faces (default
+ *    0.05: the paper's meshes "are simplified to approximately 5 % of their original size",
+ *    section 6). DecimationMethod TubeMapQuadric (default): quadric edge collapses that keep the
+ *    surface closed, manifold, oriented and of the same genus and never flip a face
+ *    (tubemapMeshDecimation.h); VTKQuadric: vtkQuadricDecimation (about 8x slower here and
+ *    without those guarantees; the validation below then catches what it breaks).
+ * 4. vtkWindowedSincPolyDataFilter (SmoothingIterations, default 20, 0 = none; PassBand, default
+ *    0.05; normalized coordinates, non-manifold smoothing on). It runs after decimation by
+ *    default, on 5 % of the faces: the Gaussian already removed the voxel staircase, and on the
+ *    1.5-million-face contour of a 512 x 512 x 400 CT the filter alone would take most of the
+ *    time budget. SmoothBeforeDecimation puts it before step 3 (the literal order of the issue).
+ * 5. The core's ValidateMesh (merges duplicates, drops degenerate faces, orients outward), then
+ *    RepairTopology when the genus is above 0 (RepairTopology on, the default: each handle is cut
+ *    along its shortest non-separating loop and capped), then ValidateMesh again: the output must
+ *    be one closed manifold surface, of genus 0 when RepairTopology is on
+ *    (tubemap::RequireUsableMesh). Point normals by vtkPolyDataNormals without splitting or
+ *    reordering.
  *
  * Failure modes (vtkErrorMacro, empty output): no input or an empty mask; a mask with no
  * foreground voxel; IsosurfaceSource = CT without a CT on port 1 or with a CT on another grid;

@@ -180,7 +180,7 @@
         <DoubleRangeDomain name="range" min="0" max="1000" />
         <Documentation>Given end points move to the nearest lumen voxel within this distance, mm.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="PenaltyExponent" label="Penalty Exponent" command="SetPenaltyExponent" number_of_elements="1" default_values="2">
+      <DoubleVectorProperty name="PenaltyExponent" label="Penalty Exponent" command="SetPenaltyExponent" number_of_elements="1" default_values="3">
         <DoubleRangeDomain name="range" min="0.01" max="16" />
         <Documentation>p in the step cost length * (Dmax / D)^p; higher keeps the path more central.</Documentation>
       </DoubleVectorProperty>

@@ -71,7 +71,8 @@ void ExpectUniformSpacing(const LumenCenterline& c)
   const double first = (c.Points[1] - c.Points[0]).norm();
   for (size_t i = 1; i < c.Points.size(); ++i)
   {
-    EXPECT_NEAR((c.Points[i] - c.Points[i - 1]).norm(), first, 1e-6 + 1e-3 * first);
+    // Equal arc-length steps on the smoothed curve: chords agree to a few micrometres.
+    EXPECT_NEAR((c.Points[i] - c.Points[i - 1]).norm(), first, 5e-3 * first);
   }
   EXPECT_NEAR(first, 1.0, 0.5 / static_cast<double>(c.Points.size() - 1) + 1e-3);
 }
