@@ -5,9 +5,11 @@
 #include "tubemapContextPreservingMap.h"
 #include "tubemapError.h"
 
+#include <Eigen/Dense>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 using namespace tubemap;
@@ -148,5 +150,58 @@ TEST(PipelineMap, PhantomIsFlattened)
   for (const Vec3& c : r.Camera)
   {
     ASSERT_TRUE(c.allFinite());
+  }
+}
+
+namespace
+{
+// Orthogonal Procrustes distance between two point sequences of equal size, after removing
+// translation and scale (both scaled to unit Frobenius norm): 0 = same shape, sqrt(2) = none.
+double ProcrustesDistance(const Polyline2& a, const Polyline2& b)
+{
+  const size_t n = a.size();
+  Eigen::MatrixXd A(n, 2), B(n, 2);
+  for (size_t i = 0; i < n; ++i)
+  {
+    A.row(static_cast<Eigen::Index>(i)) = a[i].transpose();
+    B.row(static_cast<Eigen::Index>(i)) = b[i].transpose();
+  }
+  A.rowwise() -= A.colwise().mean();
+  B.rowwise() -= B.colwise().mean();
+  A /= A.norm();
+  B /= B.norm();
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(B.transpose() * A, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix2d R = svd.matrixU() * svd.matrixV().transpose();
+  if (R.determinant() < 0) // rotations only: a mirrored skeleton is not "the same shape"
+  {
+    Eigen::Matrix2d D = Eigen::Matrix2d::Identity();
+    D(1, 1) = -1;
+    R = svd.matrixU() * D * svd.matrixV().transpose();
+  }
+  return (A - B * R).norm();
+}
+}
+
+TEST(PipelineSkeleton, PhantomSupineLayoutIsUntangledAndResemblesTheProjection)
+{
+  // Issue 3's check on the phantom: its sigmoid crosses itself seen from the front.
+  for (std::uint64_t seed : { 1, 2, 3 })
+  {
+    PhantomParameters p;
+    p.Seed = seed;
+    const ColonPhantom phantom(p);
+    const SkeletonLayoutResult r = ComputeSkeletonLayout(phantom.Centerline(), phantom.Radius());
+    const double d = ProcrustesDistance(r.Final.Points, r.Projected.Points);
+    const double dl = ProcrustesDistance(r.Lengthened.Points, r.Projected.Points);
+    std::printf("phantom seed %llu: intersections %lld -> %lld, length %.3f / %.3f mm, "
+                "Procrustes(final, projected) %.3f (lengthening alone %.3f)\n",
+      static_cast<unsigned long long>(seed), static_cast<long long>(r.IntersectionsProjected),
+      static_cast<long long>(r.IntersectionsAfter), r.Length2D, r.Length3D, d, dl);
+    EXPECT_GT(r.IntersectionsProjected, 0) << "the phantom's projection should cross itself";
+    EXPECT_EQ(r.IntersectionsAfter, 0);
+    EXPECT_NEAR(r.Length2D, r.Length3D, 1e-9 * r.Length3D);
+    // Stated bound for the phantom (the real midline's test uses 0.15): untangling reflects the
+    // phantom's sigmoid loop, which moves ~ 0.17 beyond what lengthening alone changes (0.11).
+    EXPECT_LT(d, 0.35);
   }
 }
