@@ -67,7 +67,7 @@ double Quality(const Vec3& a, const Vec3& b, const Vec3& c)
   return s > 0.0 ? 2.0 * std::sqrt(3.0) * area2 / s : 0.0; // 4 sqrt(3) area / sum
 }
 
-// 16-byte heap entry. The stamps only order the queue (a stale entry that slips through after a
+// 16-byte queue entry. The stamps only order the queue (a stale entry that slips through after a
 // 16-bit wrap is re-checked like any other: topology and geometry are tested at pop time).
 struct Candidate
 {
@@ -76,86 +76,81 @@ struct Candidate
   std::uint16_t StampU, StampV;
 };
 
-// A 4-ary min-heap: half the depth of a binary heap and its four children share a cache line,
-// which matters here (the queue holds millions of entries and pops dominate the run time).
-class QuadHeap
+// The queue of candidate collapses: buckets on a logarithmic cost scale (64 per octave, so costs
+// in one bucket differ by less than 1.1 %), each a FIFO vector, with a bitmap of the non-empty
+// buckets. Push and pop are O(1) and touch one cache line, where a binary heap of the
+// millions of entries of a large contour spends most of the decimation's time in cache misses.
+// The order is greedy up to that 1.1 %; zero costs share the first bucket.
+class CostBuckets
 {
 public:
-  bool Empty() const { return this->A.empty(); }
-  size_t Size() const { return this->A.size(); }
-  void Reserve(size_t n) { this->A.reserve(n); }
-  void PushUnordered(const Candidate& c) { this->A.push_back(c); }
-  void Heapify()
+  CostBuckets()
+    : Buckets(static_cast<size_t>(NumBuckets))
+    , NonEmpty(static_cast<size_t>((NumBuckets + 63) / 64), 0)
   {
-    if (this->A.size() < 2)
-    {
-      return;
-    }
-    for (size_t i = (this->A.size() - 2) / 4 + 1; i-- > 0;)
-    {
-      this->SiftDown(i);
-    }
   }
+  bool Empty() const { return this->Count == 0; }
   void Push(const Candidate& c)
   {
-    this->A.push_back(c);
-    size_t i = this->A.size() - 1;
-    while (i > 0)
-    {
-      const size_t parent = (i - 1) / 4;
-      if (!(this->A[i].Cost < this->A[parent].Cost))
-      {
-        break;
-      }
-      std::swap(this->A[i], this->A[parent]);
-      i = parent;
-    }
+    const size_t b = Index(c.Cost);
+    this->Buckets[b].Items.push_back(c);
+    this->NonEmpty[b / 64] |= std::uint64_t(1) << (b % 64);
+    ++this->Count;
   }
-  Candidate Pop()
+  Candidate Pop() // requires !Empty()
   {
-    const Candidate top = this->A.front();
-    this->A.front() = this->A.back();
-    this->A.pop_back();
-    if (!this->A.empty())
+    size_t w = 0;
+    while (this->NonEmpty[w] == 0)
     {
-      this->SiftDown(0);
+      ++w;
     }
-    return top;
+    const size_t b = 64 * w + static_cast<size_t>(__builtin_ctzll(this->NonEmpty[w]));
+    // First in, first out within a bucket: ties (regular meshes) are then taken in the order
+    // they were found instead of piling up around the latest collapse.
+    Bucket& bucket = this->Buckets[b];
+    const Candidate c = bucket.Items[bucket.Head++];
+    if (bucket.Head == bucket.Items.size())
+    {
+      bucket.Items.clear();
+      bucket.Head = 0;
+      this->NonEmpty[w] &= ~(std::uint64_t(1) << (b % 64));
+    }
+    else if (bucket.Head >= 4096 && 2 * bucket.Head >= bucket.Items.size())
+    {
+      // Drop the consumed front of a bucket that never empties (amortized O(1)).
+      bucket.Items.erase(bucket.Items.begin(), bucket.Items.begin() + static_cast<std::ptrdiff_t>(bucket.Head));
+      bucket.Head = 0;
+    }
+    --this->Count;
+    return c;
   }
 
 private:
-  void SiftDown(size_t i)
+  static constexpr int PerOctave = 64;
+  static constexpr int MinExponent = -70; // costs from 2^-70 to 2^26 (mm^2 x area weights)
+  static constexpr int NumBuckets = 96 * PerOctave + 1;
+  static size_t Index(float cost)
   {
-    const size_t n = this->A.size();
-    const Candidate moving = this->A[i];
-    while (true)
+    if (!(cost > 0.0f))
     {
-      const size_t first = 4 * i + 1;
-      if (first >= n)
-      {
-        break;
-      }
-      size_t best = first;
-      const size_t last = std::min(first + 4, n);
-      for (size_t c = first + 1; c < last; ++c)
-      {
-        if (this->A[c].Cost < this->A[best].Cost)
-        {
-          best = c;
-        }
-      }
-      if (!(this->A[best].Cost < moving.Cost))
-      {
-        break;
-      }
-      this->A[i] = this->A[best];
-      i = best;
+      return 0;
     }
-    this->A[i] = moving;
+    const double l = (std::log2(static_cast<double>(cost)) - MinExponent) * PerOctave;
+    if (!(l > 0.0))
+    {
+      return 0;
+    }
+    return static_cast<size_t>(std::min<double>(l, NumBuckets - 1));
   }
-  std::vector<Candidate> A;
-};
-}
+  struct Bucket
+  {
+    std::vector<Candidate> Items;
+    size_t Head = 0;
+  };
+  std::vector<Bucket> Buckets;
+  std::vector<std::uint64_t> NonEmpty; // one bit per bucket
+  size_t Count = 0;
+};}
 
 TriMesh LargestComponent(const TriMesh& mesh, Index* pieces)
 {
@@ -390,9 +385,7 @@ TriMesh DecimateMesh(const TriMesh& mesh, const DecimationOptions& options,
     return std::max(0.0, q.Error(x));
   };
 
-  QuadHeap heap;
-  heap.Reserve(static_cast<size_t>(nf) * 2);
-  bool initial = true;
+  CostBuckets heap;
   auto push = [&](std::int32_t u, std::int32_t v) {
     if (boundary[static_cast<size_t>(u)] || boundary[static_cast<size_t>(v)])
     {
@@ -401,14 +394,7 @@ TriMesh DecimateMesh(const TriMesh& mesh, const DecimationOptions& options,
     Vec3 x;
     const Candidate c{ static_cast<float>(placement(u, v, x)), u, v, stamp[static_cast<size_t>(u)],
       stamp[static_cast<size_t>(v)] };
-    if (initial)
-    {
-      heap.PushUnordered(c);
-    }
-    else
-    {
-      heap.Push(c);
-    }
+    heap.Push(c);
   };
   for (Index f = 0; f < nf; ++f)
   {
@@ -422,8 +408,6 @@ TriMesh DecimateMesh(const TriMesh& mesh, const DecimationOptions& options,
       }
     }
   }
-  heap.Heapify();
-  initial = false;
   ReportProgress(progress, 0.1);
 
   Index faces = nf;

@@ -8,8 +8,9 @@
 // surface manifold or its genus. This implementation takes about 1 s per million input faces.
 //
 // Method (Garland & Heckbert 1997): every vertex carries the area-weighted sum of the squared
-// distances to the planes of its faces (a quadric); edges are collapsed cheapest first (binary
-// heap with lazy invalidation) into the point that minimizes the summed quadric (or, when that
+// distances to the planes of its faces (a quadric); edges are collapsed cheapest first (a bucket
+// queue on a logarithmic cost scale, greedy to within 1.1 % of the cost, stale entries skipped by
+// vertex stamps) into the point that minimizes the summed quadric (or, when that
 // 3 x 3 system is ill-conditioned or its solution lies farther than the edge's length from the
 // edge's midpoint, the best of the two end points and the midpoint). A collapse is refused when
 //   - the edge does not have exactly two faces, or an end point lies on a boundary;
