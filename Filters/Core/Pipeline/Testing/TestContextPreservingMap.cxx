@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -204,4 +205,42 @@ TEST(PipelineSkeleton, PhantomSupineLayoutIsUntangledAndResemblesTheProjection)
     // phantom's sigmoid loop, which moves ~ 0.17 beyond what lengthening alone changes (0.11).
     EXPECT_LT(d, 0.35);
   }
+}
+
+TEST(PipelineSurface, PhantomIsSlicedToADiskWithTheTrueRadius)
+{
+  // Issue 4's phantom check: one boundary loop, Euler characteristic 1, the cut from end to
+  // end, monotone correspondence, radius within 15 % (median) of the phantom's true radius.
+  PhantomParameters p;
+  p.Seed = 1;
+  const ColonPhantom phantom(p);
+  const SkeletonLayoutResult layout = ComputeSkeletonLayout(phantom.Centerline(), phantom.Radius());
+  const MapBoundary b =
+    ComputeMapBoundary(phantom.Surface(), layout.Resampled.Points, layout.Final.Points);
+  EXPECT_EQ(b.Sliced.BoundaryLoops, 1);
+  EXPECT_EQ(b.Sliced.EulerCharacteristic, 1);
+  const Polyline3& c = layout.Resampled.Points;
+  const Vec3& source = phantom.Surface().Points[static_cast<size_t>(b.Sliced.CutPath.front())];
+  const Vec3& target = phantom.Surface().Points[static_cast<size_t>(b.Sliced.CutPath.back())];
+  const double rmax = 35.0;
+  EXPECT_LT((source - c.front()).norm(), 2.0 * rmax) << "the cut starts at the anus end";
+  EXPECT_LT((target - c.back()).norm(), 2.0 * rmax) << "the cut ends at the cecum end";
+  const std::vector<double>& t = b.Correspondence.PathParameter;
+  for (size_t i = 1; i < t.size(); ++i)
+  {
+    ASSERT_GT(t[i], t[i - 1]) << "correspondence not monotone at path vertex " << i;
+  }
+  // True radius at each resampled point: the phantom's R at the nearest original point.
+  std::vector<double> rel;
+  const Polyline3& orig = phantom.Centerline();
+  for (size_t i = 0; i < c.size(); ++i)
+  {
+    const size_t j = std::min(orig.size() - 1,
+      static_cast<size_t>(std::lround(layout.Resampled.OriginalIndex[i])));
+    rel.push_back(std::abs(b.Radius.Radius[i] - phantom.Radius()[j]) / phantom.Radius()[j]);
+  }
+  std::nth_element(rel.begin(), rel.begin() + static_cast<long>(rel.size() / 2), rel.end());
+  const double median = rel[rel.size() / 2];
+  std::printf("phantom radius: median relative error %.3f\n", median);
+  EXPECT_LT(median, 0.15);
 }
