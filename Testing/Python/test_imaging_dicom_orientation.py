@@ -2,7 +2,9 @@
 read back through ITK/GDCM, segmented and reduced to a centerline: the centerlines agree in world
 (patient) coordinates to within two voxels (mean, both ways) and follow the true centerline, and
 the reader's supine view plane is the same for every orientation (within 1e-6) and reaches the
-centerline's field data. The oblique series is written by the `tubemap phantom` command, the
+centerline's field data. For the orientations whose direction matrix is not the identity (FFS, HFP,
+oblique) the lumen surface is extracted too and must lie on the true surface in world coordinates
+(the direction matrix applied to the contour). The oblique series is written by the `tubemap phantom` command, the
 others in-process (source + vtkTubeMapDICOMSeriesWriter)."""
 import os
 import shutil
@@ -11,6 +13,7 @@ import tempfile
 import time
 
 import numpy as np
+import vtk
 import tubemap
 from vtk.util.numpy_support import vtk_to_numpy
 from tubemap_testing import check
@@ -35,9 +38,20 @@ def vector(fd, name):
     return None if a is None else np.array(a.GetTuple3(0))
 
 
+def surface_distance(mesh, locator):
+    closest = [0.0, 0.0, 0.0]
+    cell, sub, d2 = vtk.reference(0), vtk.reference(0), vtk.reference(0.0)
+    out = np.empty(mesh.GetNumberOfPoints())
+    for i in range(mesh.GetNumberOfPoints()):
+        locator.FindClosestPoint(mesh.GetPoint(i), closest, cell, sub, d2)
+        out[i] = d2.get() ** 0.5
+    return out
+
+
 tmp = tempfile.mkdtemp(prefix="tubemap-imaging-dicom-")
 try:
     truth = None
+    locator = None
     results = {}
     for position, oblique in (("HFS", 0.0), ("FFS", 0.0), ("HFP", 0.0), ("HFS", 15.0)):
         tag = "%s%s" % (position, " oblique %g" % oblique if oblique else "")
@@ -57,6 +71,11 @@ try:
             src.Update()
             if truth is None:
                 truth = vtk_to_numpy(src.GetCenterline().GetPoints().GetData()).astype(float)
+                true_surface = vtk.vtkPolyData()
+                true_surface.DeepCopy(src.GetSurface())
+                locator = vtk.vtkCellLocator()
+                locator.SetDataSet(true_surface)
+                locator.BuildLocator()
             w = tubemap.vtkTubeMapDICOMSeriesWriter()
             w.SetInputData(src.GetVolume())
             w.SetDirectoryName(folder)
@@ -80,6 +99,14 @@ try:
         print("%s: written in %.1f s; read, segmented, centerline in %.1f s; grid %s, direction rows %s"
               % (tag, written, time.time() - t, ct.GetDimensions(),
                  [[round(d.GetElement(i, j), 3) for j in range(3)] for i in range(3)]))
+        if any(abs(d.GetElement(i, j) - (i == j)) > 1e-9 for i in range(3) for j in range(3)):
+            surf = tubemap.vtkTubeMapLumenSurface()
+            surf.SetInputConnection(seg.GetOutputPort())
+            surf.Update()
+            dist = surface_distance(surf.GetOutput(), locator)
+            check(surf.GetOutput().GetNumberOfPolys() > 1000 and dist.mean() < 0.5 * SPACING,
+                  tag + ": the surface lies on the true surface in world coordinates (mean %.2f mm, max %.2f mm)"
+                  % (dist.mean(), dist.max()))
         fd = ct.GetFieldData()
         results[tag] = {
             "points": vtk_to_numpy(line.GetPoints().GetData()).astype(float),
