@@ -84,6 +84,7 @@ void CheckOptions(const LumenSegmentationOptions& o)
   finite(o.FluidThreshold, "FluidThreshold");
   finite(o.GrowthThreshold, "GrowthThreshold");
   finite(o.SeedSearchRadius, "SeedSearchRadius");
+  finite(o.MinLumenVolume, "MinLumenVolume");
   if (o.UseSeedPoint && !o.SeedPoint.allFinite())
   {
     throw Error("lumen segmentation: the seed point is not finite");
@@ -94,10 +95,10 @@ void CheckOptions(const LumenSegmentationOptions& o)
     msg << "lumen segmentation: connectivity must be 6, 18 or 26 (got " << o.Connectivity << ")";
     throw Error(msg.str());
   }
-  if (o.GrowthIterations < 0 || o.FluidBand < 0 || o.SeedSearchRadius < 0.0)
+  if (o.GrowthIterations < 0 || o.FluidBand < 0 || o.SeedSearchRadius < 0.0 || o.MinLumenVolume < 0.0)
   {
-    throw Error("lumen segmentation: GrowthIterations, FluidBand and SeedSearchRadius must not be "
-                "negative");
+    throw Error("lumen segmentation: GrowthIterations, FluidBand, SeedSearchRadius and "
+                "MinLumenVolume must not be negative");
   }
   if (o.GrowthIterations > 0 && o.GrowthThreshold < o.AirThreshold)
   {
@@ -436,6 +437,17 @@ std::vector<std::uint8_t> SegmentImpl(const T* hu, const ImagingGrid& grid,
       keep = static_cast<Index>(
         std::max_element(comps.ComponentVoxels.begin(), comps.ComponentVoxels.end()) -
         comps.ComponentVoxels.begin());
+      const double volume = static_cast<double>(comps.ComponentVoxels[static_cast<size_t>(keep)]) *
+        grid.Spacing.prod() * std::abs(grid.Direction.determinant());
+      if (volume < options.MinLumenVolume)
+      {
+        std::ostringstream msg;
+        msg << "no lumen air: the largest air component inside the body is " << volume / 1000.0
+            << " mL (" << comps.ComponentVoxels[static_cast<size_t>(keep)]
+            << " voxels), less than MinLumenVolume (" << options.MinLumenVolume / 1000.0
+            << " mL); give a seed point to keep it anyway";
+        throw Error(msg.str());
+      }
     }
     report.KeptComponentVoxels = comps.ComponentVoxels[static_cast<size_t>(keep)];
     std::vector<std::uint8_t> selected(static_cast<size_t>(comps.Components), 0);

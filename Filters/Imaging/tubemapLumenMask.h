@@ -25,7 +25,9 @@
 //      and that fluid. Bone (> 200 HU too) is not near colon gas, the wall lies between.
 //   6. Keep one component (same connectivity) of what remains: the one containing SeedPoint when
 //      UseSeedPoint is on (or, when the seed voxel is not lumen, the component of the nearest
-//      lumen voxel within SeedSearchRadius mm), otherwise the largest.
+//      lumen voxel within SeedSearchRadius mm), otherwise the largest, which must hold at least
+//      MinLumenVolume (default 1 mL; a few noisy voxels or a gas bubble is not a colon: refused
+//      as "no lumen air"). A seed is taken at its word whatever the size.
 //   7. Partial-volume growth (hysteresis): GrowthIterations (default 1) passes that add voxels
 //      with HU < GrowthThreshold (default -500 HU, the lumen / wall iso-value of the phantom and
 //      of the map renderer) face-adjacent to the lumen, so the mask's edge matches the -500 HU
@@ -39,7 +41,7 @@
 // ImagingGrid::Validate), a null buffer, non-finite voxels ("CT volume has 12 non-finite voxels
 // (NaN or Inf)"), no voxel below AirThreshold ("no lumen air: no voxel below -800 HU (values from
 // 0 to 4095: is the volume in Hounsfield units?)"), no air left after removing the outside air
-// and the lungs, a seed point that is not in or near the lumen, invalid options (threshold not
+// and the lungs, a largest component below MinLumenVolume, a seed point that is not in or near the lumen, invalid options (threshold not
 // finite, GrowthThreshold < AirThreshold, FluidThreshold <= AirThreshold, connectivity not 6, 18
 // or 26, negative band or iterations). tubemap::Aborted when the progress callback asks to stop.
 //
@@ -66,6 +68,7 @@ struct LumenSegmentationOptions
   bool TaggedFluid = false;
   double FluidThreshold = 200.0; // HU
   int FluidBand = 2;             // voxels
+  double MinLumenVolume = 1000.0; // mm^3, for the automatic (largest) choice
   bool UseSeedPoint = false;
   Vec3 SeedPoint = Vec3::Zero();  // world mm
   double SeedSearchRadius = 10.0; // mm

@@ -11,6 +11,7 @@
 #include <vtkStringArray.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <atomic>
 #include <cmath>
 #include <sstream>
 
@@ -92,24 +93,69 @@ std::vector<std::uint8_t> BinaryMaskOf(vtkImageData* image)
   vtkDataArray* a = ScalarsOf(image, "mask");
   const vtkIdType n = a->GetNumberOfTuples();
   std::vector<std::uint8_t> mask(static_cast<size_t>(n));
+  // The first nonzero value is "foreground"; any other nonzero value means this is not a mask.
+  double on = 0.0;
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    const double x = a->GetComponent(v, 0);
+    if (x != 0.0)
+    {
+      on = x;
+      break;
+    }
+  }
+  std::atomic<bool> other{ false };
+  std::atomic<bool> nan{ false };
   if (auto* bytes = vtkUnsignedCharArray::SafeDownCast(a))
   {
     const unsigned char* in = bytes->GetPointer(0);
+    const unsigned char onByte = static_cast<unsigned char>(on);
     vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+      bool bad = false;
       for (vtkIdType v = b; v < e; ++v)
       {
         mask[static_cast<size_t>(v)] = in[v] ? 1 : 0;
+        bad = bad || (in[v] != 0 && in[v] != onByte);
+      }
+      if (bad)
+      {
+        other = true;
       }
     });
-    return mask;
   }
-  vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
-    for (vtkIdType v = b; v < e; ++v)
-    {
-      const double x = a->GetComponent(v, 0);
-      mask[static_cast<size_t>(v)] = (x != 0.0 && !std::isnan(x)) ? 1 : 0;
-    }
-  });
+  else
+  {
+    vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+      bool bad = false, isNan = false;
+      for (vtkIdType v = b; v < e; ++v)
+      {
+        const double x = a->GetComponent(v, 0);
+        mask[static_cast<size_t>(v)] = x != 0.0 ? 1 : 0;
+        isNan = isNan || std::isnan(x);
+        bad = bad || (x != 0.0 && x != on);
+      }
+      if (bad)
+      {
+        other = true;
+      }
+      if (isNan)
+      {
+        nan = true;
+      }
+    });
+  }
+  if (nan)
+  {
+    throw Error("mask scalars contain NaN; a mask holds 0 (background) and one foreground value");
+  }
+  if (other)
+  {
+    std::ostringstream msg;
+    msg << "mask scalars hold more than one nonzero value (" << on
+        << " and others): this is not a binary mask (0 = background); a CT goes through "
+           "vtkTubeMapLumenSegmentation first, a label map needs a threshold";
+    throw Error(msg.str());
+  }
   return mask;
 }
 

@@ -27,7 +27,8 @@ ImagingGrid GridOf(vtkImageData* image);
 // Throws tubemap::Error when there are none, several components, or the wrong tuple count.
 vtkDataArray* ScalarsOf(vtkImageData* image, const char* what);
 
-// 1 where the scalars are nonzero (and not NaN), 0 elsewhere.
+// 1 where the scalars are nonzero, 0 elsewhere. Throws tubemap::Error when the scalars hold more
+// than one nonzero value (a CT or a label map is not a mask) or NaN.
 std::vector<std::uint8_t> BinaryMaskOf(vtkImageData* image);
 
 // The value of a one-value string array of the field data, or "" when absent.

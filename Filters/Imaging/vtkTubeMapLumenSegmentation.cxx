@@ -82,6 +82,7 @@ int vtkTubeMapLumenSegmentation::RequestData(
     o.TaggedFluid = this->TaggedFluid;
     o.FluidThreshold = this->FluidThreshold;
     o.FluidBand = this->FluidBand;
+    o.MinLumenVolume = this->MinLumenVolume;
     o.UseSeedPoint = this->UseSeedPoint;
     o.SeedPoint = tubemap::Vec3(this->SeedPoint[0], this->SeedPoint[1], this->SeedPoint[2]);
     o.SeedSearchRadius = this->SeedSearchRadius;
@@ -169,6 +170,7 @@ void vtkTubeMapLumenSegmentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TaggedFluid: " << this->TaggedFluid << "\n";
   os << indent << "FluidThreshold: " << this->FluidThreshold << "\n";
   os << indent << "FluidBand: " << this->FluidBand << "\n";
+  os << indent << "MinLumenVolume: " << this->MinLumenVolume << "\n";
   os << indent << "UseSeedPoint: " << this->UseSeedPoint << "\n";
   os << indent << "SeedPoint: " << this->SeedPoint[0] << " " << this->SeedPoint[1] << " "
      << this->SeedPoint[2] << "\n";

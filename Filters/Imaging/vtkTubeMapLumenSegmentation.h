@@ -20,19 +20,21 @@
  * touching the four sides of the volume parallel to the head-feet axis (outside air); minus
  * components touching the head face whose mean HU is above LungMeanHU (lungs); optionally plus
  * tagged fluid touching the air and the partial-volume band between them; then the component
- * containing SeedPoint (UseSeedPoint) or else the largest; grown into the -500 HU partial-volume
+ * containing SeedPoint (UseSeedPoint) or else the largest (at least MinLumenVolume); grown into the -500 HU partial-volume
  * edge; enclosed pockets filled.
  *
  * Parameters (defaults): AirThreshold (-800 HU); Connectivity (26; 6, 18 or 26);
  * RemoveOutsideAir (on); RemoveLungs (on); LungMeanHU (-900 HU); TaggedFluid (off, electronic
- * cleansing); FluidThreshold (200 HU); FluidBand (2 voxels); UseSeedPoint (off); SeedPoint (world
+ * cleansing); FluidThreshold (200 HU); FluidBand (2 voxels); MinLumenVolume (1000 mm^3, i.e. 1 mL,
+ * for the automatic choice); UseSeedPoint (off); SeedPoint (world
  * mm); SeedSearchRadius (10 mm); GrowthThreshold (-500 HU); GrowthIterations (1, 0 = off);
  * FillHoles (on). Threads: VTK_SMP_MAX_THREADS when set, else all cores.
  *
  * Failure modes (vtkErrorMacro, empty output, RequestData returns 0): no input or an empty
  * volume; scalars missing or with several components; a Modality other than CT ("input modality
  * is 'MR'; lumen segmentation needs a CT"); NaN/Inf voxels; no voxel below AirThreshold ("no
- * lumen air: ..."); all air outside the body or in the lungs; a seed point not in or near the
+ * lumen air: ..."); all air outside the body or in the lungs; a largest component below
+ * MinLumenVolume; a seed point not in or near the
  * lumen; invalid parameters. Abort (SetAbortExecute) stops it with an empty output.
  */
 #ifndef vtkTubeMapLumenSegmentation_h
@@ -68,6 +70,8 @@ public:
   vtkGetMacro(FluidThreshold, double);
   vtkSetClampMacro(FluidBand, int, 0, 16);
   vtkGetMacro(FluidBand, int);
+  vtkSetClampMacro(MinLumenVolume, double, 0.0, 1e12);
+  vtkGetMacro(MinLumenVolume, double);
   vtkSetMacro(UseSeedPoint, bool);
   vtkGetMacro(UseSeedPoint, bool);
   vtkBooleanMacro(UseSeedPoint, bool);
@@ -103,6 +107,7 @@ private:
   bool TaggedFluid = false;
   double FluidThreshold = 200.0;
   int FluidBand = 2;
+  double MinLumenVolume = 1000.0;
   bool UseSeedPoint = false;
   double SeedPoint[3] = { 0.0, 0.0, 0.0 };
   double SeedSearchRadius = 10.0;

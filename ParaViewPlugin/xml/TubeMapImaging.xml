@@ -53,6 +53,10 @@
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="TaggedFluid" value="1" /></Hints>
         <Documentation>Voxels: how near the air fluid must come, and the width of the interface band.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="MinLumenVolume" label="Min Lumen Volume" command="SetMinLumenVolume" number_of_elements="1" default_values="1000">
+        <DoubleRangeDomain name="range" min="0" max="1e9" />
+        <Documentation>The largest component must hold at least this volume (mm^3) or the CT is refused as having no lumen air; a seed point is kept whatever its size.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="UseSeedPoint" label="Use Seed Point" command="SetUseSeedPoint" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
         <Documentation>Keep the component at the seed point instead of the largest.</Documentation>

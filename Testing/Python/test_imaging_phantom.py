@@ -167,3 +167,30 @@ for source in ("mask", "CT"):
     nearest = np.array([tpts[kd.FindClosestPoint(p)] for p in mp])
     outward = np.mean(((mp - nearest) * normals).sum(1) > 0)
     check(outward > 0.99, "%s surface: %.2f %% of the normals point away from the axis" % (source, 100 * outward))
+
+# --- A cropped CT whose extent does not start at 0 and that cuts the colon -----------------------
+dims = ct.GetDimensions()
+voi = vtk.vtkExtractVOI()
+voi.SetInputData(ct)
+voi.SetVOI(10, dims[0] - 1, 5, dims[1] - 1, int(0.3 * dims[2]), dims[2] - 1)
+voi.Update()
+cropped = voi.GetOutput()
+seg2 = tubemap.vtkTubeMapLumenSegmentation()
+seg2.SetInputData(cropped)
+surf2 = tubemap.vtkTubeMapLumenSurface()
+surf2.SetInputConnection(seg2.GetOutputPort())
+cl2 = tubemap.vtkTubeMapCenterlineExtraction()
+cl2.SetInputConnection(seg2.GetOutputPort())
+surf2.Update()
+cl2.Update()
+check(seg2.GetOutput().GetExtent() == cropped.GetExtent(), "cropped CT (extent %s): the mask keeps the extent"
+      % (cropped.GetExtent(),))
+manifold, genus, components = closed_genus(surf2.GetOutput())
+check(manifold and genus == 0 and components == 1, "cropped CT: the surface is closed where the colon is cut")
+dist = surface_distances(surf2.GetOutput())
+check(np.median(dist) < 0.5 * SPACING, "cropped CT: surface on the true surface (median %.2f mm; the cut "
+      "faces are off it)" % np.median(dist))
+p2 = vtk_to_numpy(cl2.GetOutput().GetPoints().GetData()).astype(float)
+d2 = distances_to_polyline(p2[30:-30], tpts)
+check(d2.mean() <= 1.5, "cropped CT: centerline %d points, mean distance to the true one %.2f mm"
+      % (len(p2), d2.mean()))

@@ -145,6 +145,28 @@ TEST(LumenMask, SeedPicksItsComponent)
   EXPECT_NE(Message([&] { SegmentLumen(hu.data(), g, o); }).find("seed point"), std::string::npos);
 }
 
+TEST(LumenMask, RefusesATinyLargestComponent)
+{
+  // Only the gas bubble (0.11 mL) inside the body: no colon. A seed keeps it anyway.
+  Scene scene;
+  scene.TubeRadius = 0.0;
+  scene.HasLung = false;
+  const ImagingGrid g = SceneGrid();
+  const std::vector<float> hu = testscene::Sample(g, [&](const Vec3& p) { return scene.HU(p); });
+  EXPECT_NE(Message([&] { SegmentLumen(hu.data(), g); }).find("less than MinLumenVolume"),
+    std::string::npos);
+  LumenSegmentationOptions o;
+  o.MinLumenVolume = 50.0;
+  LumenSegmentationReport r;
+  SegmentLumen(hu.data(), g, o, &r);
+  EXPECT_GT(r.LumenVoxels, 50);
+  o = LumenSegmentationOptions();
+  o.UseSeedPoint = true;
+  o.SeedPoint = scene.BubbleCenter;
+  SegmentLumen(hu.data(), g, o, &r);
+  EXPECT_TRUE(r.SeedUsed);
+}
+
 TEST(LumenMask, TaggedFluidCountsAsLumen)
 {
   Scene scene;
