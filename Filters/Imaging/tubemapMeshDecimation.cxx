@@ -474,24 +474,29 @@ TriMesh DecimateMesh(const TriMesh& mesh, const DecimationOptions& options,
       refused[static_cast<size_t>(u)] = refused[static_cast<size_t>(v)] = 1;
       continue;
     }
-    // Geometry: no flip, no sliver, around both end points.
+    // Geometry: no flip around both end points, and no new sliver: the worst quality of the
+    // faces after the collapse must reach MinTriangleQuality, or at least not fall below the
+    // worst quality of the faces before it (the edge's own faces included), so collapses that
+    // clean up the contour's slivers stay allowed.
     Vec3 x;
     const double cost = placement(u, v, x);
     bool geometryOk = true;
+    double worstBefore = 1.0, worstAfter = 1.0;
     for (std::int32_t w : { u, v })
     {
       for (std::int32_t f : vf[static_cast<size_t>(w)])
       {
-        if (f == edgeFaces[0] || f == edgeFaces[1])
-        {
-          continue;
-        }
         const auto& t = F[static_cast<size_t>(f)];
         Vec3 before[3], after[3];
         for (int c = 0; c < 3; ++c)
         {
           before[c] = P[static_cast<size_t>(t[static_cast<size_t>(c)])];
           after[c] = (t[static_cast<size_t>(c)] == u || t[static_cast<size_t>(c)] == v) ? x : before[c];
+        }
+        worstBefore = std::min(worstBefore, Quality(before[0], before[1], before[2]));
+        if (f == edgeFaces[0] || f == edgeFaces[1])
+        {
+          continue; // removed by the collapse
         }
         const Vec3 n0 = (before[1] - before[0]).cross(before[2] - before[0]);
         const Vec3 n1 = (after[1] - after[0]).cross(after[2] - after[0]);
@@ -501,17 +506,16 @@ TriMesh DecimateMesh(const TriMesh& mesh, const DecimationOptions& options,
           geometryOk = false;
           break;
         }
-        const double q1 = Quality(after[0], after[1], after[2]);
-        if (q1 < options.MinTriangleQuality && q1 < Quality(before[0], before[1], before[2]))
-        {
-          geometryOk = false;
-          break;
-        }
+        worstAfter = std::min(worstAfter, Quality(after[0], after[1], after[2]));
       }
       if (!geometryOk)
       {
         break;
       }
+    }
+    if (geometryOk && worstAfter < options.MinTriangleQuality && worstAfter < worstBefore)
+    {
+      geometryOk = false;
     }
     if (!geometryOk)
     {

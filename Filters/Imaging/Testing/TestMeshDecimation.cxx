@@ -76,6 +76,19 @@ TriMesh Icosphere(int levels, double radius)
   return s;
 }
 
+double WorstQuality(const TriMesh& m)
+{
+  double worst = 1.0;
+  for (const Triangle& t : m.Triangles)
+  {
+    const Vec3 a = m.Points[static_cast<size_t>(t[0])], b = m.Points[static_cast<size_t>(t[1])],
+               c = m.Points[static_cast<size_t>(t[2])];
+    worst = std::min(worst, 2.0 * std::sqrt(3.0) * (b - a).cross(c - a).norm() /
+        ((b - a).squaredNorm() + (c - b).squaredNorm() + (a - c).squaredNorm()));
+  }
+  return worst;
+}
+
 void ExpectClosedOrientedGenus(const TriMesh& mesh, Index genus, double volume)
 {
   const MeshValidation v = ValidateMesh(mesh);
@@ -135,6 +148,24 @@ TEST(MeshDecimation, TorusKeepsItsHandle)
   const MeshValidation v = ValidateMesh(tiny);
   EXPECT_EQ(v.Report.Genus, 1);
   EXPECT_EQ(v.Report.BoundaryEdges, 0);
+}
+
+TEST(MeshDecimation, NeverMakesTheWorstTriangleWorse)
+{
+  // Long thin triangles (a torus cut 600 x 10): the worst quality may only improve, up to the
+  // bound; a mesh of good triangles stays above the bound.
+  const TriMesh slivers = Torus(600, 10, 30.0, 8.0);
+  const double before = WorstQuality(slivers);
+  ASSERT_LT(before, 0.4);
+  DecimationOptions o;
+  o.TargetFaces = 1500;
+  DecimationReport r;
+  const TriMesh out = DecimateMesh(slivers, o, &r);
+  EXPECT_TRUE(r.ReachedTarget) << r.Summary();
+  EXPECT_GE(WorstQuality(out), std::min(o.MinTriangleQuality, before) - 1e-12);
+  EXPECT_GT(WorstQuality(out), before) << "the slivers were collapsed away";
+  // Against the input's own volume (a 10-sided cross-section holds 6 % less than the circle).
+  ExpectClosedOrientedGenus(out, 1, ValidateMesh(slivers).Report.SignedVolume);
 }
 
 TEST(MeshDecimation, LargestComponentAndRefusals)
