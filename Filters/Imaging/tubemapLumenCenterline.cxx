@@ -313,31 +313,141 @@ LumenCenterline ExtractLumenCenterline(const std::uint8_t* mask, const ImagingGr
   }
 
   std::vector<float> dist(static_cast<size_t>(cn), std::numeric_limits<float>::infinity());
-  std::vector<std::uint32_t> queue;
-  queue.reserve(static_cast<size_t>(lumenVoxels));
-  // Breadth-first search from `root`: returns the last voxel reached (the farthest) and the
-  // number of voxels reached. dist holds the hop counts afterwards.
-  auto bfs = [&](Index root, Index& reached) -> Index {
-    std::fill(dist.begin(), dist.end(), std::numeric_limits<float>::infinity());
-    queue.clear();
-    queue.push_back(static_cast<std::uint32_t>(root));
-    dist[static_cast<size_t>(root)] = 0.0f;
-    for (size_t head = 0; head < queue.size(); ++head)
+  // Single-source shortest paths over the 26-connected lumen from `root`: a step costs its length
+  // (penalized = false: the geodesic distance of the end-point sweep) or its length times the
+  // mean penalty of its two voxels. Stops once `target` (>= 0) is settled; otherwise runs over the
+  // whole component. Returns the settled voxel with the largest distance (the farthest) and the
+  // number settled. dist holds the distances afterwards.
+  //
+  // Every step costs at least stepMin (P >= 1), so with buckets stepMin wide no voxel of a bucket
+  // can improve another of the same bucket: Dial's bucket queue settles them exactly, in O(1) per
+  // operation, with a circular array of ceil(max step cost / width) + 2 buckets. Very large
+  // penalty ranges (high exponents) fall back to a binary heap.
+  double stepMin = stepLength[0], stepMax = stepLength[0];
+  for (int n = 1; n < 26; ++n)
+  {
+    stepMin = std::min(stepMin, stepLength[n]);
+    stepMax = std::max(stepMax, stepLength[n]);
+  }
+  float penMax = 1.0f;
+  for (Index v = 0; v < cn; ++v)
+  {
+    if (in[static_cast<size_t>(v)])
     {
-      const Index u = queue[head];
-      const float next = dist[static_cast<size_t>(u)] + 1.0f;
+      penMax = std::max(penMax, pen[static_cast<size_t>(v)]);
+    }
+  }
+  auto shortest = [&](Index root, bool penalized, Index target, Index& settled, double p0,
+                    double p1) -> Index {
+    using Entry = std::pair<float, std::uint32_t>;
+    std::fill(dist.begin(), dist.end(), std::numeric_limits<float>::infinity());
+    settled = 0;
+    Index farthest = root;
+    float farthestDist = 0.0f;
+    bool found = false;
+    // Settles u (its distance is final) and relaxes its 26 neighbours; push(v, d) queues them.
+    auto settle = [&](Index u, auto&& push) {
+      const float du = dist[static_cast<size_t>(u)];
+      if (du > farthestDist)
+      {
+        farthestDist = du;
+        farthest = u;
+      }
+      if ((++settled & 0xffff) == 0)
+      {
+        ReportProgress(progress,
+          p0 + (p1 - p0) * std::min(1.0, static_cast<double>(settled) / static_cast<double>(lumenVoxels)));
+      }
+      const double pu = pen[static_cast<size_t>(u)];
       for (int n = 0; n < 26; ++n)
       {
         const Index v = u + offset[n];
-        if (in[static_cast<size_t>(v)] && dist[static_cast<size_t>(v)] == std::numeric_limits<float>::infinity())
+        if (!in[static_cast<size_t>(v)])
         {
-          dist[static_cast<size_t>(v)] = next;
-          queue.push_back(static_cast<std::uint32_t>(v));
+          continue;
+        }
+        const double w = penalized
+          ? stepLength[n] * 0.5 * (pu + static_cast<double>(pen[static_cast<size_t>(v)]))
+          : stepLength[n];
+        const float nd = du + static_cast<float>(w);
+        if (nd < dist[static_cast<size_t>(v)])
+        {
+          dist[static_cast<size_t>(v)] = nd;
+          push(v, nd);
         }
       }
+    };
+    dist[static_cast<size_t>(root)] = 0.0f;
+    const double width = stepMin;
+    const double buckets =
+      std::ceil(stepMax * (penalized ? static_cast<double>(penMax) : 1.0) / width) + 2.0;
+    if (buckets <= static_cast<double>(1 << 22))
+    {
+      const size_t nb = static_cast<size_t>(buckets);
+      std::vector<std::vector<Entry>> ring(nb);
+      Index queued = 1;
+      ring[0].emplace_back(0.0f, static_cast<std::uint32_t>(root));
+      for (std::uint64_t current = 0; queued > 0 && !found; ++current)
+      {
+        std::vector<Entry>& bucket = ring[current % nb];
+        // The bucket may grow while it is processed (rounding can put a relaxed voxel back in
+        // the current bucket); an index loop sees those entries too.
+        for (size_t e = 0; e < bucket.size(); ++e)
+        {
+          const Entry entry = bucket[e];
+          --queued;
+          const Index u = entry.second;
+          if (entry.first > dist[static_cast<size_t>(u)])
+          {
+            continue; // stale
+          }
+          if (u == target)
+          {
+            found = true;
+            break;
+          }
+          settle(u, [&](Index v, float d) {
+            const std::uint64_t slot = std::max<std::uint64_t>(
+              current, static_cast<std::uint64_t>(static_cast<double>(d) / width));
+            ring[slot % nb].emplace_back(d, static_cast<std::uint32_t>(v));
+            ++queued;
+          });
+        }
+        bucket.clear();
+      }
     }
-    reached = static_cast<Index>(queue.size());
-    return queue.back();
+    else
+    {
+      std::vector<Entry> heap;
+      heap.reserve(1 << 16);
+      auto greater = [](const Entry& x, const Entry& y) { return x.first > y.first; };
+      heap.emplace_back(0.0f, static_cast<std::uint32_t>(root));
+      while (!heap.empty())
+      {
+        std::pop_heap(heap.begin(), heap.end(), greater);
+        const Entry top = heap.back();
+        heap.pop_back();
+        const Index u = top.second;
+        if (top.first > dist[static_cast<size_t>(u)])
+        {
+          continue; // stale entry
+        }
+        if (u == target)
+        {
+          found = true;
+          break;
+        }
+        settle(u, [&](Index v, float d) {
+          heap.emplace_back(d, static_cast<std::uint32_t>(v));
+          std::push_heap(heap.begin(), heap.end(), greater);
+        });
+      }
+    }
+    if (target >= 0 && !found)
+    {
+      throw Error("start and end points are not connected through the lumen");
+    }
+    return farthest;
   };
 
   // Nearest lumen voxel (crop index) to a world point within the search radius, or -1.
@@ -402,10 +512,15 @@ LumenCenterline ExtractLumenCenterline(const std::uint8_t* mask, const ImagingGr
   else
   {
     Index reached = 0;
-    a = bfs(deepest, reached);
-    ReportProgress(progress, 0.38);
-    b = bfs(a, reached);
+    a = shortest(deepest, false, -1, reached, 0.32, 0.38);
+    b = shortest(a, false, -1, reached, 0.38, 0.45);
     out.ComponentVoxels = reached;
+    // Orientation: start at the end nearer the feet (lower world z; for a colon the rectum), so
+    // the same anatomy gives the same direction whatever the patient position.
+    if (worldOf(b)[2] < worldOf(a)[2])
+    {
+      std::swap(a, b);
+    }
     lap("end points");
     ReportProgress(progress, 0.45);
     if (a == b || reached < 2)
@@ -415,125 +530,9 @@ LumenCenterline ExtractLumenCenterline(const std::uint8_t* mask, const ImagingGr
   }
 
   // --- 3. Penalized Dijkstra from A until B is settled. -----------------------------------------
-  std::fill(dist.begin(), dist.end(), std::numeric_limits<float>::infinity());
   {
-    using Entry = std::pair<float, std::uint32_t>;
-    double stepMin = stepLength[0], stepMax = stepLength[0];
-    for (int n = 1; n < 26; ++n)
-    {
-      stepMin = std::min(stepMin, stepLength[n]);
-      stepMax = std::max(stepMax, stepLength[n]);
-    }
-    float penMax = 1.0f;
-    for (Index v = 0; v < cn; ++v)
-    {
-      if (in[static_cast<size_t>(v)])
-      {
-        penMax = std::max(penMax, pen[static_cast<size_t>(v)]);
-      }
-    }
     Index settled = 0;
-    const Index expected = out.ComponentVoxels > 0 ? out.ComponentVoxels : lumenVoxels;
-    // Relaxes the 26 neighbours of u; push(v, d) queues improved ones.
-    auto relax = [&](Index u, auto&& push) {
-      if ((++settled & 0xffff) == 0)
-      {
-        ReportProgress(progress,
-          0.45 + 0.5 * std::min(1.0, static_cast<double>(settled) / static_cast<double>(expected)));
-      }
-      const float pu = pen[static_cast<size_t>(u)];
-      const float du = dist[static_cast<size_t>(u)];
-      for (int n = 0; n < 26; ++n)
-      {
-        const Index v = u + offset[n];
-        if (!in[static_cast<size_t>(v)])
-        {
-          continue;
-        }
-        const float nd = du +
-          static_cast<float>(stepLength[n] * 0.5 *
-            (static_cast<double>(pu) + static_cast<double>(pen[static_cast<size_t>(v)])));
-        if (nd < dist[static_cast<size_t>(v)])
-        {
-          dist[static_cast<size_t>(v)] = nd;
-          push(v, nd);
-        }
-      }
-    };
-    dist[static_cast<size_t>(a)] = 0.0f;
-    bool found = false;
-    // Every step costs at least stepMin (P >= 1), so with buckets stepMin wide no voxel of a
-    // bucket can improve another of the same bucket: Dial's bucket queue settles them exactly,
-    // in O(1) per operation. A circular array of ceil(max step cost / width) + 2 buckets covers
-    // the live range. Very large penalty ranges (high exponents) fall back to a binary heap.
-    const double width = stepMin;
-    const double buckets = std::ceil(stepMax * static_cast<double>(penMax) / width) + 2.0;
-    if (buckets <= static_cast<double>(1 << 22))
-    {
-      const size_t nb = static_cast<size_t>(buckets);
-      std::vector<std::vector<Entry>> ring(nb);
-      Index queued = 1;
-      ring[0].emplace_back(0.0f, static_cast<std::uint32_t>(a));
-      for (std::uint64_t current = 0; queued > 0 && !found; ++current)
-      {
-        std::vector<Entry>& bucket = ring[current % nb];
-        // The bucket may grow while it is processed (rounding can put a relaxed voxel back in
-        // the current bucket); an index loop sees those entries too.
-        for (size_t e = 0; e < bucket.size(); ++e)
-        {
-          const Entry entry = bucket[e];
-          --queued;
-          const Index u = entry.second;
-          if (entry.first > dist[static_cast<size_t>(u)])
-          {
-            continue; // stale
-          }
-          if (u == b)
-          {
-            found = true;
-            break;
-          }
-          relax(u, [&](Index v, float d) {
-            const std::uint64_t slot = std::max<std::uint64_t>(
-              current, static_cast<std::uint64_t>(static_cast<double>(d) / width));
-            ring[slot % nb].emplace_back(d, static_cast<std::uint32_t>(v));
-            ++queued;
-          });
-        }
-        bucket.clear();
-      }
-    }
-    else
-    {
-      std::vector<Entry> heap;
-      heap.reserve(1 << 16);
-      auto greater = [](const Entry& x, const Entry& y) { return x.first > y.first; };
-      heap.emplace_back(0.0f, static_cast<std::uint32_t>(a));
-      while (!heap.empty())
-      {
-        std::pop_heap(heap.begin(), heap.end(), greater);
-        const Entry top = heap.back();
-        heap.pop_back();
-        const Index u = top.second;
-        if (top.first > dist[static_cast<size_t>(u)])
-        {
-          continue; // stale entry
-        }
-        if (u == b)
-        {
-          found = true;
-          break;
-        }
-        relax(u, [&](Index v, float d) {
-          heap.emplace_back(d, static_cast<std::uint32_t>(v));
-          std::push_heap(heap.begin(), heap.end(), greater);
-        });
-      }
-    }
-    if (!found)
-    {
-      throw Error("start and end points are not connected through the lumen");
-    }
+    shortest(a, true, b, settled, 0.45, 0.95);
   }
   lap("minimal path");
   ReportProgress(progress, 0.95);
@@ -596,7 +595,8 @@ LumenCenterline ExtractLumenCenterline(const std::uint8_t* mask, const ImagingGr
     }
     const Index i0 = static_cast<Index>(ci[0]), j0 = static_cast<Index>(ci[1]),
                 k0 = static_cast<Index>(ci[2]);
-    const double fx = ci[0] - i0, fy = ci[1] - j0, fz = ci[2] - k0;
+    const double fx = ci[0] - static_cast<double>(i0), fy = ci[1] - static_cast<double>(j0),
+                 fz = ci[2] - static_cast<double>(k0);
     double d = 0.0;
     for (int corner = 0; corner < 8; ++corner)
     {

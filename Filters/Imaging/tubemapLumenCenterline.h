@@ -7,10 +7,13 @@
 //   1. D = distance from boundary (DFB): the exact Euclidean distance, mm, from each lumen voxel
 //      centre to the nearest non-lumen voxel centre (tubemapDistanceTransform.h; outside the grid
 //      counts as non-lumen). Computed on the lumen's bounding box padded by one voxel.
-//   2. End points. Automatic (default): the double geodesic sweep. A breadth-first search over
-//      the 26-connected lumen from the deepest voxel (largest D) finds the farthest voxel A; a
-//      second search from A finds the farthest voxel B. A and B are the two tips of the tube (for
-//      the colon: the rectum and the cecum, in either order). The search works on the component
+//   2. End points. Automatic (default): the double geodesic sweep. A shortest-path search over
+//      the 26-connected lumen (steps of their Euclidean length) from the deepest voxel (largest D)
+//      finds the farthest voxel A; a second search from A finds the farthest voxel B. A and B are
+//      the two tips of the tube (for the colon: the rectum and the cecum; Euclidean steps rather
+//      than a breadth-first hop count, whose chessboard metric would move the tips over the caps
+//      with the grid's orientation). The path runs from the one nearer the feet (lower
+//      world z: the rectum, as in the phantom) to the other. The search works on the component
 //      of the deepest voxel, so other components are ignored. Given: StartPoint and EndPoint
 //      (world mm) are moved to the nearest lumen voxel within EndpointSearchRadius (default
 //      10 mm).
@@ -49,8 +52,8 @@
 // (PenaltyExponent not in (0, 16], negative SmoothingSigma, PointSpacing <= 0).
 // tubemap::Aborted when the progress callback asks to stop.
 //
-// Cost: the distance transform O(box voxels), two breadth-first searches and the bucket-queue
-// Dijkstra O(lumen voxels); 3 s for the 5-million-voxel lumen of a 474 x 342 x 632 phantom CT on
+// Cost: the distance transform O(box voxels) and three bucket-queue Dijkstra runs O(lumen
+// voxels); 3 s for the 5-million-voxel lumen of a 474 x 342 x 632 phantom CT on
 // 2 threads (distance map 1.0, end points 0.5, minimal path 1.3). Memory: two floats and one byte per voxel of the
 // lumen's bounding box.
 #ifndef tubemapLumenCenterline_h
@@ -78,7 +81,7 @@ struct CenterlineOptions
 
 struct LumenCenterline
 {
-  Polyline3 Points;               // world mm, from A to B
+  Polyline3 Points;               // world mm, from A (the lower end when automatic) to B
   std::vector<double> Radius;     // mm
   std::vector<double> ArcLength;  // mm
   Polyline3 VoxelPath;            // the unsmoothed voxel path, world mm

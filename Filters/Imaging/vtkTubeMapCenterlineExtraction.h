@@ -15,8 +15,9 @@
  * voxels), .MaxDistance (mm), .LumenVoxels, .ComponentVoxels, .Summary.
  *
  * Method (tubemapLumenCenterline.h has the details): exact distance-from-boundary field D (mm);
- * end points by a double geodesic sweep (breadth-first search from the deepest voxel to the
- * farthest voxel A, then from A to the farthest voxel B), or the voxels nearest to StartPoint
+ * end points by a double geodesic sweep (shortest paths from the deepest voxel to the farthest
+ * voxel A, then from A to the farthest voxel B; the path runs from the lower of the two, the
+ * rectum for a colon), or the voxels nearest to StartPoint
  * and EndPoint; Dijkstra over the 26-connected lumen voxels with a binary heap, each step costing
  * its length times (Dmax / D)^PenaltyExponent (Bitter et al.'s penalized distance, scale-free
  * form), which keeps the path on the medial ridge; the voxel path is smoothed with a Gaussian

@@ -127,6 +127,13 @@ try:
         check(max(there, back) <= 2.0 * SPACING,
               tag + ": same centerline as HFS in world coordinates (mean %.2f / %.2f mm <= 2 voxels)"
               % (there, back))
+        # The end voxels are the farthest of a breadth-first sweep: anywhere on the tip's cap, so
+        # they move by a few mm with the grid; the direction must not change.
+        first, last = r["points"][0], r["points"][-1]
+        same = np.linalg.norm(first - ref["points"][0]) + np.linalg.norm(last - ref["points"][-1])
+        swapped = np.linalg.norm(first - ref["points"][-1]) + np.linalg.norm(last - ref["points"][0])
+        check(same < 20.0 and swapped > 200.0, tag + ": same direction as HFS (end points %.1f mm off in all, "
+              "%.0f mm if reversed)" % (same, swapped))
         to_truth = distances_to_polyline(r["points"][40:-40], truth).mean()
         check(to_truth <= 1.5, tag + ": mean distance to the true centerline %.2f mm" % to_truth)
     check(np.allclose(ref["view"][0], [1, 0, 0]) and np.allclose(ref["view"][1], [0, 0, 1])

@@ -97,6 +97,9 @@ radius = vtk_to_numpy(line.GetPointData().GetArray("Radius"))
 true_line = truth_src.GetCenterline()
 tpts = vtk_to_numpy(true_line.GetPoints().GetData()).astype(float)
 trad = vtk_to_numpy(true_line.GetPointData().GetArray("Radius"))
+check(np.linalg.norm(pts[0] - tpts[0]) < trad[0] + 10.0 and np.linalg.norm(pts[-1] - tpts[-1]) < trad[-1] + 10.0,
+      "the centerline runs from the rectum (the lower end) to the cecum, as the true one (ends %.1f and %.1f mm "
+      "from the true ends)" % (np.linalg.norm(pts[0] - tpts[0]), np.linalg.norm(pts[-1] - tpts[-1])))
 # Leave out about a radius at each end (the path starts on the cap's wall): the true radius at the
 # nearer end plus 5 mm.
 r_first = trad[0] if np.linalg.norm(pts[0] - tpts[0]) < np.linalg.norm(pts[0] - tpts[-1]) else trad[-1]
