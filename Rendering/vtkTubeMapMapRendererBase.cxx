@@ -347,7 +347,7 @@ int vtkTubeMapMapRendererBase::RequestData(
     output->SetSpacing(g.Spacing, g.Spacing, 1.0);
     const vtkIdType n = static_cast<vtkIdType>(g.NumberOfPixels());
     vtkNew<vtkUnsignedCharArray> rgba;
-    rgba->SetName("RGBA");
+    rgba->SetName(tubemap::ArrayNames::RGBA);
     rgba->SetNumberOfComponents(4);
     rgba->SetNumberOfTuples(n);
     output->GetPointData()->SetScalars(rgba);
@@ -356,7 +356,7 @@ int vtkTubeMapMapRendererBase::RequestData(
     if (this->GenerateHitPoints)
     {
       vtkNew<vtkFloatArray> a;
-      a->SetName("HitPoint");
+      a->SetName(tubemap::ArrayNames::HitPoint);
       a->SetNumberOfComponents(3);
       a->SetNumberOfTuples(n);
       output->GetPointData()->AddArray(a);
@@ -365,7 +365,7 @@ int vtkTubeMapMapRendererBase::RequestData(
     if (this->GenerateTriangleIds)
     {
       vtkNew<vtkIntArray> a;
-      a->SetName("TriangleId");
+      a->SetName(tubemap::ArrayNames::TriangleId);
       a->SetNumberOfTuples(n);
       output->GetPointData()->AddArray(a);
       static_assert(sizeof(int) == sizeof(std::int32_t), "int must be 32 bits");

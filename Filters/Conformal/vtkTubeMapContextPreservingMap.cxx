@@ -20,6 +20,8 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include <string>
+
 vtkStandardNewMacro(vtkTubeMapContextPreservingMap);
 
 namespace
@@ -184,7 +186,7 @@ int vtkTubeMapContextPreservingMap::RequestData(
       pts->SetDataTypeToDouble();
       vtkNew<vtkCellArray> lines;
       vtkNew<vtkIntArray> stage;
-      stage->SetName("Stage");
+      stage->SetName(tubemap::ArrayNames::Stage);
       const Skeleton2* list[] = { &r.Layout.Projected, &r.Layout.Lengthened, &r.Layout.Untangled,
         &r.Layout.Smoothed, &r.Layout.Spaced, &r.Layout.Final };
       for (int k = 0; k < 6; ++k)
@@ -214,26 +216,26 @@ int vtkTubeMapContextPreservingMap::RequestData(
       repairArea += h.AreaAffected;
     }
     const std::pair<const char*, double> figures[] = {
-      { "Map.ModulusSurface", r.ModulusSurface },
-      { "Map.ModulusTarget", r.ModulusTarget },
-      { "Map.FlippedTriangles", static_cast<double>(r.FlippedTriangles) },
-      { "Map.DistortionMean", r.DistortionMean },
-      { "Map.DistortionMax", r.DistortionMax },
-      { "Map.BoundarySelfIntersections", static_cast<double>(r.BoundarySelfIntersections) },
-      { "Map.MapAspect", r.MapAspect },
-      { "Map.StraightAspect", r.StraightAspect },
-      { "Map.SkeletonLength3D", r.Layout.Length3D },
-      { "Map.SkeletonLength2D", r.Layout.Length2D },
-      { "Map.SkeletonIntersections", static_cast<double>(r.Layout.IntersectionsAfter) },
-      { "Map.InputPoints", static_cast<double>(r.Input.InputPoints) },
-      { "Map.InputTriangles", static_cast<double>(r.Input.InputTriangles) },
-      { "Map.InputGenus", static_cast<double>(r.Input.Genus) },
-      { "Map.RepairHandles", static_cast<double>(r.Repair.Handles.size()) },
-      { "Map.RepairFacesAdded", repairFaces },
-      { "Map.RepairAreaAffected", repairArea },
-      { "Map.TargetMinAngle", r.TargetMinAngle },
-      { "Map.BoundaryMinShrinkFactor", r.Boundary.Boundary.MinShrinkFactor },
-      { "Map.BoundaryMeanShrinkFactor", r.Boundary.Boundary.MeanShrinkFactor },
+      { tubemap::ArrayNames::MapModulusSurface, r.ModulusSurface },
+      { tubemap::ArrayNames::MapModulusTarget, r.ModulusTarget },
+      { tubemap::ArrayNames::MapFlippedTriangles, static_cast<double>(r.FlippedTriangles) },
+      { tubemap::ArrayNames::MapDistortionMean, r.DistortionMean },
+      { tubemap::ArrayNames::MapDistortionMax, r.DistortionMax },
+      { tubemap::ArrayNames::MapBoundarySelfIntersections, static_cast<double>(r.BoundarySelfIntersections) },
+      { tubemap::ArrayNames::MapAspect, r.MapAspect },
+      { tubemap::ArrayNames::MapStraightAspect, r.StraightAspect },
+      { tubemap::ArrayNames::MapSkeletonLength3D, r.Layout.Length3D },
+      { tubemap::ArrayNames::MapSkeletonLength2D, r.Layout.Length2D },
+      { tubemap::ArrayNames::MapSkeletonIntersections, static_cast<double>(r.Layout.IntersectionsAfter) },
+      { tubemap::ArrayNames::MapInputPoints, static_cast<double>(r.Input.InputPoints) },
+      { tubemap::ArrayNames::MapInputTriangles, static_cast<double>(r.Input.InputTriangles) },
+      { tubemap::ArrayNames::MapInputGenus, static_cast<double>(r.Input.Genus) },
+      { tubemap::ArrayNames::MapRepairHandles, static_cast<double>(r.Repair.Handles.size()) },
+      { tubemap::ArrayNames::MapRepairFacesAdded, repairFaces },
+      { tubemap::ArrayNames::MapRepairAreaAffected, repairArea },
+      { tubemap::ArrayNames::MapTargetMinAngle, r.TargetMinAngle },
+      { tubemap::ArrayNames::MapBoundaryMinShrinkFactor, r.Boundary.Boundary.MinShrinkFactor },
+      { tubemap::ArrayNames::MapBoundaryMeanShrinkFactor, r.Boundary.Boundary.MeanShrinkFactor },
     };
     for (const auto& f : figures)
     {
@@ -241,7 +243,7 @@ int vtkTubeMapContextPreservingMap::RequestData(
     }
     for (const auto& s : r.StageSeconds)
     {
-      AddFigure(fd, ("Stage." + s.first).c_str(), s.second);
+      AddFigure(fd, (std::string(tubemap::ArrayNames::StagePrefix) + s.first).c_str(), s.second);
     }
   }
   catch (const Aborted&)

@@ -4,6 +4,7 @@
 #include "vtkTubeMapCoreBridge.h"
 #include "vtkTubeMapImagingBridge.h"
 
+#include "tubemapArrayNames.h"
 #include "tubemapLumenMask.h"
 
 #include <vtkDoubleArray.h>
@@ -123,7 +124,7 @@ int vtkTubeMapLumenSegmentation::RequestData(
     output->SetSpacing(input->GetSpacing());
     output->SetDirectionMatrix(input->GetDirectionMatrix());
     vtkNew<vtkUnsignedCharArray> out;
-    out->SetName("LumenMask");
+    out->SetName(tubemap::ArrayNames::LumenMask);
     out->SetNumberOfTuples(static_cast<vtkIdType>(mask.size()));
     std::copy(mask.begin(), mask.end(), out->GetPointer(0));
     output->GetPointData()->SetScalars(out);

@@ -120,7 +120,7 @@ int vtkTubeMapSkeletonLayout::RequestData(
     points->SetDataTypeToDouble();
     vtkNew<vtkCellArray> lines;
     vtkNew<vtkIntArray> stageId;
-    stageId->SetName("Stage");
+    stageId->SetName(tubemap::ArrayNames::Stage);
     const Skeleton2* list[] = { &r.Projected, &r.Lengthened, &r.Untangled, &r.Smoothed, &r.Spaced,
       &r.Final };
     for (int s = 0; s < 6; ++s)

@@ -39,6 +39,40 @@ constexpr const char* Modality = "Modality";
 constexpr const char* ViewRight = "ViewRight";   // supine view plane, world coordinates
 constexpr const char* ViewUp = "ViewUp";
 constexpr const char* ViewNormal = "ViewNormal"; // towards the viewer
+
+// Skeleton-stage polylines (vtkTubeMapSkeletonLayout, vtkTubeMapContextPreservingMap) cell data.
+constexpr const char* Stage = "Stage"; // 0 projected, 1 lengthened, 2 untangled, ...
+
+// Lumen segmentation point data (vtkTubeMapLumenSegmentation).
+constexpr const char* LumenMask = "LumenMask"; // unsigned char, 1 = lumen
+
+// Rendered map image point data (the ray casters).
+constexpr const char* RGBA = "RGBA";             // unsigned char x 4, alpha 0 outside the map
+constexpr const char* HitPoint = "HitPoint";     // float x 3, the 3D point a pixel shows
+constexpr const char* TriangleId = "TriangleId"; // the map triangle under a pixel, -1 outside
+
+// Field data of the whole map (vtkTubeMapContextPreservingMap), read by the CLI's report.json.
+constexpr const char* MapModulusSurface = "Map.ModulusSurface";
+constexpr const char* MapModulusTarget = "Map.ModulusTarget";
+constexpr const char* MapFlippedTriangles = "Map.FlippedTriangles";
+constexpr const char* MapDistortionMean = "Map.DistortionMean";
+constexpr const char* MapDistortionMax = "Map.DistortionMax";
+constexpr const char* MapBoundarySelfIntersections = "Map.BoundarySelfIntersections";
+constexpr const char* MapAspect = "Map.MapAspect";
+constexpr const char* MapStraightAspect = "Map.StraightAspect";
+constexpr const char* MapSkeletonLength3D = "Map.SkeletonLength3D";
+constexpr const char* MapSkeletonLength2D = "Map.SkeletonLength2D";
+constexpr const char* MapSkeletonIntersections = "Map.SkeletonIntersections";
+constexpr const char* MapInputPoints = "Map.InputPoints";
+constexpr const char* MapInputTriangles = "Map.InputTriangles";
+constexpr const char* MapInputGenus = "Map.InputGenus";
+constexpr const char* MapRepairHandles = "Map.RepairHandles";
+constexpr const char* MapRepairFacesAdded = "Map.RepairFacesAdded";
+constexpr const char* MapRepairAreaAffected = "Map.RepairAreaAffected";
+constexpr const char* MapTargetMinAngle = "Map.TargetMinAngle";
+constexpr const char* MapBoundaryMinShrinkFactor = "Map.BoundaryMinShrinkFactor";
+constexpr const char* MapBoundaryMeanShrinkFactor = "Map.BoundaryMeanShrinkFactor";
+constexpr const char* StagePrefix = "Stage."; // + stage name: seconds per stage
 }
 }
 
