@@ -124,40 +124,10 @@ int vtkTubeMapContextPreservingMap::RequestData(
     options.Repair = this->Repair;
     options.TargetMinAngleDegrees = this->TargetMinAngle;
     SkeletonLayoutOptions& lo = options.Layout;
-    switch (this->ViewMode)
-    {
-      case RightUp:
-        lo.View = ViewMode::RightUp;
-        lo.Right = Vec3(this->Right);
-        lo.Up = Vec3(this->Up);
-        break;
-      case Direction:
-        lo.View = ViewMode::Direction;
-        lo.ViewDirection = Vec3(this->ViewDirection);
-        lo.UpHint = Vec3(this->UpHint);
-        break;
-      case Automatic:
-        lo.View = ViewMode::Automatic;
-        lo.Auto.UpHint = Vec3(this->UpHint);
-        break;
-      case FromInput:
-      {
-        vtkDataObject* source = inputVector[2]->GetNumberOfInformationObjects() > 0
-          ? vtkDataObject::GetData(inputVector[2], 0)
-          : nullptr;
-        ViewPlane plane;
-        if (!source || !GetViewPlane(source->GetFieldData(), plane))
-        {
-          throw Error("ViewMode is FromInput but input port 2 has no ViewRight/ViewUp field data");
-        }
-        lo.View = ViewMode::RightUp;
-        lo.Right = plane.Right;
-        lo.Up = plane.Up;
-        break;
-      }
-      default:
-        lo.View = ViewMode::Supine;
-    }
+    SetLayoutView({ this->ViewMode, this->Right, this->Up, this->ViewDirection, this->UpHint },
+      inputVector[2]->GetNumberOfInformationObjects() > 0 ? vtkDataObject::GetData(inputVector[2], 0)
+                                                         : nullptr,
+      "input port 2", lo);
     const Skeleton3 c = ToSkeleton3(centerline);
     const ContextPreservingMapResult r =
       ComputeContextPreservingMap(ToTriMesh(mesh), c.Points, c.Radius, options, MakeProgress(this));

@@ -4,14 +4,18 @@
 #include "vtkTubeMapCoreBridge.h"
 
 #include "tubemapArrayNames.h"
+#include "tubemapError.h"
+#include "tubemapProjection.h"
 
 #include <vtkDataArray.h>
+#include <vtkDataObject.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
 #include <cmath>
+#include <string>
 
 namespace tubemap
 {
@@ -190,5 +194,58 @@ void PassFieldData(vtkPolyData* input, vtkPolyData* output)
   }
 }
 
+
+void SetLayoutView(const ViewProperties& view, vtkDataObject* planeSource, const char* portName,
+  SkeletonLayoutOptions& options)
+{
+  switch (view.Mode)
+  {
+    case 1: // RightUp
+      options.View = ViewMode::RightUp;
+      options.Right = Vec3(view.Right);
+      options.Up = Vec3(view.Up);
+      break;
+    case 2: // Direction
+      options.View = ViewMode::Direction;
+      options.ViewDirection = Vec3(view.Direction);
+      options.UpHint = Vec3(view.UpHint);
+      break;
+    case 3: // Automatic
+      options.View = ViewMode::Automatic;
+      options.Auto.UpHint = Vec3(view.UpHint);
+      break;
+    case 4: // FromInput
+    {
+      ViewPlane plane;
+      if (!planeSource || !GetViewPlane(planeSource->GetFieldData(), plane))
+      {
+        throw Error(std::string("ViewMode is FromInput but ") + portName +
+          " has no ViewRight/ViewUp field data (connect the volume from "
+          "vtkTubeMapDICOMSeriesReader or vtkTubeMapVolumeReader)");
+      }
+      options.View = ViewMode::RightUp;
+      options.Right = plane.Right;
+      options.Up = plane.Up;
+      break;
+    }
+    default:
+      options.View = ViewMode::Supine;
+  }
+}
+
+ViewPlane FixedViewPlane(const SkeletonLayoutOptions& options)
+{
+  switch (options.View)
+  {
+    case ViewMode::RightUp:
+      return MakeViewPlane(options.Right, options.Up);
+    case ViewMode::Direction:
+      return ViewPlaneFromDirection(options.ViewDirection, options.UpHint);
+    case ViewMode::Supine:
+      return SupineViewPlane();
+    default:
+      throw Error("the automatic view plane needs the skeleton");
+  }
+}
 }
 }

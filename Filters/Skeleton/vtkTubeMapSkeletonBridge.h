@@ -5,11 +5,13 @@
 #ifndef vtkTubeMapSkeletonBridge_h
 #define vtkTubeMapSkeletonBridge_h
 
-#include "tubemapSkeletonTypes.h"
 #include "tubemapPatientOrientation.h"
+#include "tubemapSkeletonLayout.h"
+#include "tubemapSkeletonTypes.h"
 
 #include <vtkSmartPointer.h>
 
+class vtkDataObject;
 class vtkFieldData;
 class vtkPolyData;
 
@@ -35,6 +37,24 @@ vtkSmartPointer<vtkPolyData> FromSkeleton(const Skeleton2& skeleton);
 // View plane <-> field data arrays ViewRight, ViewUp, ViewNormal.
 void AddViewPlane(vtkFieldData* fd, const ViewPlane& plane);
 bool GetViewPlane(vtkFieldData* fd, ViewPlane& plane);
+// The view-plane properties shared by vtkTubeMapSkeletonProjection, vtkTubeMapSkeletonLayout and
+// vtkTubeMapContextPreservingMap (their ViewModes enums: Supine 0, RightUp 1, Direction 2,
+// Automatic 3, FromInput 4) as core layout options. FromInput reads ViewRight/ViewUp from
+// planeSource's field data (nullptr: nothing connected) and becomes RightUp; portName names the
+// port in the error thrown when the plane is missing.
+struct ViewProperties
+{
+  int Mode = 0;
+  const double* Right = nullptr;
+  const double* Up = nullptr;
+  const double* Direction = nullptr;
+  const double* UpHint = nullptr;
+};
+void SetLayoutView(const ViewProperties& view, vtkDataObject* planeSource, const char* portName,
+  SkeletonLayoutOptions& options);
+// The plane those options give, except ViewMode::Automatic (which needs the skeleton).
+ViewPlane FixedViewPlane(const SkeletonLayoutOptions& options);
+
 // Copies the field data (view plane, reports of earlier steps) from input to output.
 void PassFieldData(vtkPolyData* input, vtkPolyData* output);
 }

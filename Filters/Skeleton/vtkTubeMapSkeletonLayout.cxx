@@ -54,41 +54,10 @@ int vtkTubeMapSkeletonLayout::RequestData(
     options.ResampleSpacing = this->Spacing;
     options.RestoreLength = this->RestoreLength;
     options.KeepStages = true;
-    switch (this->ViewMode)
-    {
-      case RightUp:
-        options.View = ViewMode::RightUp;
-        options.Right = Vec3(this->Right);
-        options.Up = Vec3(this->Up);
-        break;
-      case Direction:
-        options.View = ViewMode::Direction;
-        options.ViewDirection = Vec3(this->ViewDirection);
-        options.UpHint = Vec3(this->UpHint);
-        break;
-      case Automatic:
-        options.View = ViewMode::Automatic;
-        options.Auto.UpHint = Vec3(this->UpHint);
-        break;
-      case FromInput:
-      {
-        vtkDataObject* source = inputVector[1]->GetNumberOfInformationObjects() > 0
-          ? vtkDataObject::GetData(inputVector[1], 0)
-          : nullptr;
-        ViewPlane plane;
-        if (!source || !GetViewPlane(source->GetFieldData(), plane))
-        {
-          throw Error("ViewMode is FromInput but input port 1 has no ViewRight/ViewUp field data "
-                      "(connect the volume from vtkTubeMapDICOMSeriesReader)");
-        }
-        options.View = ViewMode::RightUp;
-        options.Right = plane.Right;
-        options.Up = plane.Up;
-        break;
-      }
-      default:
-        options.View = ViewMode::Supine;
-    }
+    SetLayoutView({ this->ViewMode, this->Right, this->Up, this->ViewDirection, this->UpHint },
+      inputVector[1]->GetNumberOfInformationObjects() > 0 ? vtkDataObject::GetData(inputVector[1], 0)
+                                                         : nullptr,
+      "input port 1", options);
     if (!this->SpaceSections)
     {
       options.Spacing.MaxPasses = 0;

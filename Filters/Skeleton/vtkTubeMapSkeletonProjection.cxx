@@ -41,38 +41,19 @@ void vtkTubeMapSkeletonProjection::Execute(
   const Skeleton3 skeleton = ToSkeleton3(input);
   ViewPlane plane;
   AutoViewResult autoView;
-  const Vec3 right(this->Right), up(this->Up), dir(this->ViewDirection), hint(this->UpHint);
-  switch (this->ViewMode)
+  SkeletonLayoutOptions view;
+  SetLayoutView({ this->ViewMode, this->Right, this->Up, this->ViewDirection, this->UpHint },
+    inputVector[1]->GetNumberOfInformationObjects() > 0 ? vtkDataObject::GetData(inputVector[1], 0)
+                                                       : nullptr,
+    "input port 1", view);
+  if (view.View == ViewMode::Automatic)
   {
-    case RightUp:
-      plane = MakeViewPlane(right, up);
-      break;
-    case Direction:
-      plane = ViewPlaneFromDirection(dir, hint);
-      break;
-    case Automatic:
-    {
-      AutoViewOptions options;
-      options.UpHint = hint;
-      autoView = FindBestViewPlane(skeleton, options, MakeProgress(this));
-      plane = autoView.Plane;
-      break;
-    }
-    case FromInput:
-    {
-      vtkDataObject* source = inputVector[1]->GetNumberOfInformationObjects() > 0
-        ? vtkDataObject::GetData(inputVector[1], 0)
-        : nullptr;
-      if (!source || !GetViewPlane(source->GetFieldData(), plane))
-      {
-        throw Error("ViewMode is FromInput but input port 1 has no ViewRight/ViewUp field data "
-                    "(connect the volume from vtkTubeMapDICOMSeriesReader)");
-      }
-      plane = MakeViewPlane(plane.Right, plane.Up);
-      break;
-    }
-    default:
-      plane = SupineViewPlane();
+    autoView = FindBestViewPlane(skeleton, view.Auto, MakeProgress(this));
+    plane = autoView.Plane;
+  }
+  else
+  {
+    plane = FixedViewPlane(view);
   }
   const Skeleton2 projected = Project(skeleton, plane);
   output->ShallowCopy(FromSkeleton(projected));

@@ -59,3 +59,26 @@ n, err = run(p, polyline(curve))
 fd = p.GetOutput().GetFieldData()
 check(n == len(curve) and fd.GetArray("ViewNormal") is not None and fd.GetArray("Projection.Intersections") is not None,
       "automatic view reports its plane and score (%d intersections)" % fd.GetArray("Projection.Intersections").GetValue(0))
+
+# FromInput: without a connected volume the plane is missing (named error); with one, the
+# volume's ViewRight/ViewUp field data is the plane (the same code serves the projection, the
+# layout and the one-step map filter).
+volume = vtk.vtkImageData()
+for name, v in ((tubemap.arraynames.ViewRight, (0, 1, 0)), (tubemap.arraynames.ViewUp, (0, 0, 1))):
+    a = vtk.vtkDoubleArray()
+    a.SetName(name)
+    a.SetNumberOfComponents(3)
+    a.InsertNextTuple(v)
+    volume.GetFieldData().AddArray(a)
+for cls in (tubemap.vtkTubeMapSkeletonProjection, tubemap.vtkTubeMapSkeletonLayout):
+    f = cls()
+    f.SetViewMode(f.FromInput)
+    n, err = run(f, polyline(curve))
+    check(n == 0 and "ViewRight/ViewUp" in err, "%s FromInput without a volume refused (%r)" % (cls.__name__, message(err)))
+    errors.clear()
+    f.SetInputData(1, volume)
+    f.Update()
+    right = f.GetOutputDataObject(0).GetFieldData().GetArray(tubemap.arraynames.ViewRight)
+    check(right is not None and max(abs(a - b) for a, b in zip(right.GetTuple(0), (0, 1, 0))) < 1e-12
+          and f.GetOutputDataObject(0).GetNumberOfPoints() > 0,
+          "%s FromInput takes the volume's plane" % cls.__name__)
