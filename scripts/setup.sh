@@ -20,6 +20,9 @@ packages=(
   libinsighttoolkit5-dev libgdcm-dev libgdcm-tools libeigen3-dev
   # rendering tests without a display
   xvfb xauth
+  # benchmarks only, never a library dependency: CGAL for the side-by-side conformal-map
+  # comparison (Testing/Benchmarks/CGAL)
+  libcgal-dev
 )
 
 if ! command -v apt-get > /dev/null || ! command -v dpkg-query > /dev/null; then
