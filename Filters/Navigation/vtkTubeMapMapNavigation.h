@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkTubeMapMapNavigation
+ * @brief The navigation link between the 3D view and the map: 3D points (a polyp centre, an
+ * endoscope path) to map coordinates, and map points back to the 3D surface point and its camera.
+ *
+ * A thin wrapper over tubemap::MapNavigation (Filters/Core/Pipeline/tubemapMapNavigation.h: the
+ * exact definitions, the grids, the tie rules).
+ *
+ * Inputs:
+ * - port 0, vtkPolyData: the flattened map as vtkTubeMapContextPreservingMap's Map output (port
+ *   0) writes it: points (u, v, 0) in mm, triangles only, point data Position3D (3 components,
+ *   the original surface position, mm) and CameraPosition (3 components, the skeleton point of
+ *   section 5.3).
+ * - port 1, vtkPointSet: the points to map. SurfaceToMap and RayToMap read their 3D coordinates
+ *   (mm, the surface's frame); RayToMap also reads the 3-component point array named
+ *   RayDirectionArrayName (default "RayDirection"); MapToSurface reads (x, y) as a map position
+ *   (z is ignored). A vtkPolyData keeps its vertices and lines (a path stays a polyline); any
+ *   other point set gets one vertex per point.
+ *
+ * Output, vtkPolyData, one point per input point in input order, the input's point data passed:
+ * - SurfaceToMap (0, default) and RayToMap (1): points at the map position (u, v, 0).
+ * - MapToSurface (2): points at the 3D surface point.
+ * Point data added: InputPoint (the query point), MapPosition (u, v, 0), SurfacePoint (3D),
+ * CameraPosition (the interpolated camera), MapTriangleId (the map triangle, -1 when invalid),
+ * Barycentric (3 weights of that triangle), SurfaceDistance (3D modes: query to surface point,
+ * mm; the ray length in RayToMap) or MapDistance (MapToSurface: 0 inside the map, the snap
+ * distance otherwise), NavigationValid (1 found, 0 not; an invalid point's coordinates and values
+ * are NaN). Field data: Navigation.ValidPoints, Navigation.InvalidPoints.
+ *
+ * Parameters: Mode (SurfaceToMap); MapSnapDistance (1 mm: map points outside the map but this
+ * close snap onto it); MaxSurfaceDistance (0 = no limit, mm: 3D points or ray hits farther are
+ * invalid); RayDirectionArrayName ("RayDirection").
+ *
+ * Failure modes (vtkErrorMacro naming the problem, empty output): no map or no points input, a
+ * map without Position3D or CameraPosition (or with the wrong component count), cells other than
+ * triangles, a non-finite map position, RayToMap without the direction array. Points that cannot
+ * be mapped (outside the map, a ray that hits nothing, farther than MaxSurfaceDistance, NaN) do
+ * not fail the run: they are flagged NavigationValid = 0 and a warning gives their count.
+ *
+ * The search structure is built once per map (rebuilt when input 0 or the parameters change),
+ * so moving only the points (a "you are here" marker) costs just the queries. Progress is
+ * reported and abort honoured every 4096 points.
+ */
+#ifndef vtkTubeMapMapNavigation_h
+#define vtkTubeMapMapNavigation_h
+
+#include "tubemapFiltersModule.h"
+
+#include <vtkPolyDataAlgorithm.h>
+
+#include <string>
+
+class TUBEMAPFILTERS_EXPORT vtkTubeMapMapNavigation : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkTubeMapMapNavigation* New();
+  vtkTypeMacro(vtkTubeMapMapNavigation, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum Modes
+  {
+    SurfaceToMap = 0,
+    RayToMap = 1,
+    MapToSurface = 2
+  };
+  vtkSetClampMacro(Mode, int, SurfaceToMap, MapToSurface);
+  vtkGetMacro(Mode, int);
+  void SetModeToSurfaceToMap() { this->SetMode(SurfaceToMap); }
+  void SetModeToRayToMap() { this->SetMode(RayToMap); }
+  void SetModeToMapToSurface() { this->SetMode(MapToSurface); }
+
+  vtkSetClampMacro(MapSnapDistance, double, 0.0, 1e6);
+  vtkGetMacro(MapSnapDistance, double);
+  vtkSetClampMacro(MaxSurfaceDistance, double, 0.0, 1e12);
+  vtkGetMacro(MaxSurfaceDistance, double);
+  vtkSetStdStringFromCharMacro(RayDirectionArrayName);
+  vtkGetCharFromStdStringMacro(RayDirectionArrayName);
+
+  /// The map (port 0) and the points (port 1).
+  void SetMapConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(0, o); }
+  void SetPointsConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
+  void SetPointsData(vtkDataObject* d) { this->SetInputData(1, d); }
+
+  /// Counts of the last run.
+  vtkGetMacro(NumberOfValidPoints, vtkIdType);
+  vtkGetMacro(NumberOfInvalidPoints, vtkIdType);
+
+protected:
+  vtkTubeMapMapNavigation();
+  ~vtkTubeMapMapNavigation() override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkTubeMapMapNavigation(const vtkTubeMapMapNavigation&) = delete;
+  void operator=(const vtkTubeMapMapNavigation&) = delete;
+  int Mode = SurfaceToMap;
+  double MapSnapDistance = 1.0;
+  double MaxSurfaceDistance = 0.0;
+  std::string RayDirectionArrayName = "RayDirection";
+  vtkIdType NumberOfValidPoints = 0;
+  vtkIdType NumberOfInvalidPoints = 0;
+  class vtkInternals;
+  vtkInternals* Internals;
+};
+
+#endif
