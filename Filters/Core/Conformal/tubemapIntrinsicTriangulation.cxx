@@ -509,25 +509,29 @@ Polyline2 IntrinsicTriangulation::Layout(const Eigen::VectorXd& u, Index seedFac
   Polyline2 pos(nv, Vec2::Zero());
   std::vector<char> placed(nv, 0);
   std::vector<char> faceDone(nf, 0);
+  // Direction angle of each half-edge of a placed face (radians, kept in [-pi, pi]).
+  std::vector<double> direction(this->HalfEdgeCount(), 0.0);
   std::deque<Index> queue;
 
-  auto placeThird = [&](Index h) {
-    // Face of h = (p, q, w) counter-clockwise with p, q placed: w is at the corner angle of p,
-    // rotated counter-clockwise from p->q.
+  // Face of h = (p, q, w) counter-clockwise, with h (p -> q) at direction phi: fills the
+  // directions of its three half-edges and places w (if not placed yet) from p.
+  auto placeFace = [&](Index h, double phi) {
+    const Index hn = Next(h), hp = Prev(h);
     const Index p = this->Origin[h];
-    const Index q = this->Origin[Next(h)];
-    const Index w = this->Origin[Prev(h)];
-    if (placed[w])
+    const Index w = this->Origin[hp];
+    const double atP = angle[h], atQ = angle[hn];
+    direction[h] = std::remainder(phi, 2.0 * Pi);
+    direction[hn] = std::remainder(phi + Pi - atQ, 2.0 * Pi); // q -> w
+    direction[hp] = std::remainder(phi + atP + Pi, 2.0 * Pi); // w -> p
+    if (!placed[w])
     {
-      return;
+      const double a = phi + atP; // p -> w
+      const double len = std::exp(this->LogLength(u, hp));
+      pos[w] = pos[p] + len * Vec2(std::cos(a), std::sin(a));
+      placed[w] = 1;
     }
-    const Vec2 dir = (pos[q] - pos[p]).normalized();
-    const double a = angle[h];
-    const double len = std::exp(this->LogLength(u, Prev(h)));
-    const Vec2 rot(std::cos(a) * dir.x() - std::sin(a) * dir.y(),
-      std::sin(a) * dir.x() + std::cos(a) * dir.y());
-    pos[w] = pos[p] + len * rot;
-    placed[w] = 1;
+    faceDone[h / 3] = 1;
+    queue.push_back(h / 3);
   };
 
   const Index h0 = 3 * seedFace;
@@ -536,23 +540,20 @@ Polyline2 IntrinsicTriangulation::Layout(const Eigen::VectorXd& u, Index seedFac
   pos[a] = Vec2::Zero();
   pos[b] = Vec2(std::exp(this->LogLength(u, h0)), 0.0);
   placed[a] = placed[b] = 1;
-  placeThird(h0);
-  faceDone[seedFace] = 1;
-  queue.push_back(seedFace);
+  placeFace(h0, 0.0);
   while (!queue.empty())
   {
     const Index f = queue.front();
     queue.pop_front();
     for (int k = 0; k < 3; ++k)
     {
-      const Index t = this->Twin[3 * f + k];
+      const Index h = 3 * f + k;
+      const Index t = this->Twin[h];
       if (t < 0 || faceDone[t / 3])
       {
         continue;
       }
-      placeThird(t);
-      faceDone[t / 3] = 1;
-      queue.push_back(t / 3);
+      placeFace(t, direction[h] + Pi);
     }
   }
   return pos;

@@ -118,6 +118,13 @@ public:
   // Isometric layout of the (flat) metric in the plane by breadth-first unfolding from triangle
   // `seedFace`: each triangle is placed from its edge shared with an already-placed triangle.
   // Triangles come out counter-clockwise. Returns a position per vertex.
+  // Stability (documented choice): every half-edge carries its direction angle, obtained by
+  // adding corner angles along the unfolding, and a new vertex is placed from that angle and
+  // the edge length, never from the direction of the already-placed positions. Deriving the
+  // direction from positions (pos[q] - pos[p]) feeds position errors back into directions and
+  // amplifies them geometrically along a long strip: on phantom seed 2 (a 1.5 m colon, 750
+  // rings) a residual holonomy of 1e-9 grew to boundary errors of 1e-4 of the width; with
+  // angles the errors only add up (linear in the unfolding depth).
   Polyline2 Layout(const Eigen::VectorXd& u, Index seedFace = 0) const;
 
   // Threads for the per-triangle loops (default 2, <= 0: all cores).

@@ -221,12 +221,16 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
   int iter = 0;
   for (;; ++iter)
   {
+    RicciFlowResult::Iteration rec;
     if (options.DelaunayFlips)
     {
+      const double tf = Now();
       // The first pass, on the input metric, flips isometrically (intrinsic Delaunay
       // triangulation); later passes use Ptolemy flips (discrete conformal equivalence).
       const Index flips = it.FlipToDelaunay(u, maxFlips, iter == 0 && !options.PtolemyOnInput);
       result.IntrinsicFlips += flips;
+      result.FlipSeconds += Now() - tf;
+      rec.Flips = flips;
       patternStale = patternStale || flips > 0;
     }
     const Index nvi = it.VertexCount();
@@ -252,6 +256,11 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
       if (splits > 0)
       {
         ++splitRounds;
+        ++result.SplitRounds;
+        rec.Residual = residual;
+        rec.Splits = splits;
+        rec.Degenerate = degenerate;
+        result.Trace.push_back(rec);
         const Index old = theta.size();
         theta.conservativeResize(it.VertexCount());
         for (Index v = old; v < it.VertexCount(); ++v)
@@ -326,6 +335,10 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
     Eigen::VectorXd uTrial(nvi), d(nvi);
     bool haveEnergy = false;
     bool accepted = false;
+    rec.Residual = residual;
+    rec.Degenerate = degenerate;
+    const double tls = Now();
+    double tFactor = 0.0;
     for (int attempt = 0; attempt < 40 && !accepted; ++attempt)
     {
       for (Index v = 0; v < nvi; ++v)
@@ -335,7 +348,9 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
       const double t0 = Now();
       bool factored = solver->Factorize(pattern.H);
       result.FactorizeSeconds += Now() - t0;
+      tFactor += Now() - t0;
       ++result.Factorizations;
+      ++rec.Factorizations;
       if (!factored)
       {
         damping = std::max(10.0 * damping, 1e-6);
@@ -366,6 +381,7 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
           if (gTrial.cwiseAbs().maxCoeff() <= 0.5 * residual)
           {
             accepted = true;
+            rec.Step = 1.0;
             damping = damping < 1e-6 ? 0.0 : 0.1 * damping;
             break;
           }
@@ -388,6 +404,7 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
         }
         if (accepted)
         {
+          rec.Step = t;
           damping = (ls == 0) ? (damping < 1e-6 ? 0.0 : 0.1 * damping)
                               : std::max(4.0 * damping, 1e-6);
         }
@@ -404,6 +421,9 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
           << residual << ", tolerance " << options.Tolerance << ")";
       throw Error(msg.str());
     }
+    result.LineSearchSeconds += Now() - tls - tFactor;
+    rec.Damping = damping;
+    result.Trace.push_back(rec);
     u.swap(uTrial);
   }
   result.Iterations = iter;
@@ -412,6 +432,7 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
   // Layout, then the rigid motion (and mirror) that puts the corners at (0,0), (W,0), (W,H),
   // (0,H).
   result.AddedVertices = it.VertexCount() - nv;
+  const double tLayout = Now();
   Polyline2 uv = it.Layout(u, 0);
   uv.resize(nv);
   const Vec2 c0 = uv[corners[0]];
@@ -517,6 +538,7 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
     }
   }
   result.UV = std::move(uv);
+  result.LayoutSeconds = Now() - tLayout;
   result.LogScale = u.head(nv);
   result.Seconds = Now() - tStart;
   ReportProgress(progress, 1.0);

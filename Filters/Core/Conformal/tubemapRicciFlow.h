@@ -108,6 +108,23 @@ struct RicciFlowResult
   double Seconds = 0;           // total
   double FactorizeSeconds = 0;  // numeric factorizations
   double AnalyzeSeconds = 0;    // symbolic factorizations
+  double FlipSeconds = 0;       // Delaunay flips (input and flow)
+  double LineSearchSeconds = 0; // trial steps (angles, energies)
+  double LayoutSeconds = 0;     // layout, snapping and fold repair
+  int SplitRounds = 0;          // rounds of boundary splits
+
+  // One record per Newton iteration (for profiling and tests).
+  struct Iteration
+  {
+    double Residual = 0;   // max |K - target| before the step
+    Index Flips = 0;       // Delaunay flips before the step
+    Index Splits = 0;      // boundary splits before the step
+    int Factorizations = 0; // numeric factorizations for the step (damping retries)
+    double Step = 0;       // accepted step length t (the direction is the Newton one)
+    double Damping = 0;    // Levenberg-Marquardt mu of the accepted step
+    Index Degenerate = 0;  // degenerate triangles before the step
+  };
+  std::vector<Iteration> Trace;
 };
 
 // Target curvatures: pi/2 at the corners, 0 elsewhere. isBoundary has one flag per vertex.

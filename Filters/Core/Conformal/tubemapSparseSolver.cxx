@@ -5,6 +5,8 @@
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseLU>
 
+#include <algorithm>
+
 namespace tubemap
 {
 namespace
@@ -16,20 +18,36 @@ public:
   void AnalyzePattern(const SparseMatrix& A) override
   {
     // The fill-reducing (AMD) ordering is computed for the first pattern of a given size and
-    // kept for later ones: the Ricci flow's edge flips change a few entries per step, and
-    // reordering costs more than the little extra fill.
-    if (this->Permutation.size() != A.rows())
+    // kept for later ones while it stays good: the Ricci flow's edge flips change a few entries
+    // per step. It is not always good: on the colon phantom (74k faces) 18k Ptolemy flips in one
+    // Newton step made the old ordering's factor 15 times larger (1.0 -> 15.5 million entries,
+    // 30 s per factorization instead of 0.1 s). So the symbolic factor's size is checked (it is
+    // known right after the symbolic analysis, before any numeric work) and the ordering is
+    // recomputed when it grew by more than FillGrowthLimit over the fresh ordering's factor.
+    const bool sameSize = this->Permutation.size() == A.rows();
+    if (sameSize)
     {
-      // As in Eigen's SimplicialCholesky: the ordering's output is P^-1, the matrix factorized
-      // is P A P^T.
-      Eigen::AMDOrdering<int> amd;
-      const SparseMatrix full = A.selfadjointView<Eigen::Lower>();
-      Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> inverse;
-      amd(full, inverse);
-      this->Permutation = inverse.inverse();
+      this->Permute(A);
+      this->Solver.analyzePattern(this->Permuted);
+      const double fill = static_cast<double>(this->FactorNonZeros());
+      const double expected = this->FreshFill * static_cast<double>(A.nonZeros()) /
+        std::max<double>(1.0, static_cast<double>(this->FreshPatternNonZeros));
+      if (fill <= FillGrowthLimit * expected)
+      {
+        return;
+      }
     }
+    // As in Eigen's SimplicialCholesky: the ordering's output is P^-1, the matrix factorized
+    // is P A P^T.
+    Eigen::AMDOrdering<int> amd;
+    const SparseMatrix full = A.selfadjointView<Eigen::Lower>();
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> inverse;
+    amd(full, inverse);
+    this->Permutation = inverse.inverse();
     this->Permute(A);
     this->Solver.analyzePattern(this->Permuted);
+    this->FreshFill = static_cast<double>(this->FactorNonZeros());
+    this->FreshPatternNonZeros = A.nonZeros();
   }
   bool Factorize(const SparseMatrix& A) override
   {
@@ -52,6 +70,11 @@ public:
   }
 
 private:
+  static constexpr double FillGrowthLimit = 1.3;
+
+  // Entries of L after analyzePattern (Eigen sizes L there, before the numeric factorization).
+  Eigen::Index FactorNonZeros() const { return this->Solver.matrixL().nestedExpression().nonZeros(); }
+
   void Permute(const SparseMatrix& A)
   {
     this->Permuted.resize(A.rows(), A.cols());
@@ -61,6 +84,8 @@ private:
 
   Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> Permutation;
   SparseMatrix Permuted;
+  double FreshFill = 0;
+  Eigen::Index FreshPatternNonZeros = 0;
   Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>> Solver;
 };
 

@@ -44,8 +44,10 @@ using SparseSolverFactory = std::function<std::unique_ptr<SparseLinearSolver>()>
 
 // Eigen::SimplicialLDLT with an AMD ordering: symmetric positive definite matrices, lower
 // triangle only. The ordering is computed on the first AnalyzePattern of a given size and reused
-// for later patterns of that size (documented choice, see the .cxx). The default for the Ricci
-// flow and the annulus modulus.
+// for later patterns of that size as long as the symbolic factor stays within 1.3 times the
+// size a fresh ordering gave (scaled by the pattern's size); beyond that it is recomputed
+// (documented choice, see the .cxx: a stale ordering once made the phantom's factor 15 times
+// larger). The default for the Ricci flow and the annulus modulus.
 std::unique_ptr<SparseLinearSolver> MakeLDLTSolver();
 
 // Eigen::SparseLU with COLAMD ordering: general square matrices (the non-symmetric mean-value
