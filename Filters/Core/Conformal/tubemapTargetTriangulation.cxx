@@ -598,6 +598,12 @@ TargetTriangulation TriangulateTargetPolygon(
     throw Error("target triangulation: MinAngleDegrees must be in [0, 34], MaxEdgeLength >= 0 "
                 "and MaxSteinerPoints >= 0");
   }
+  if (!(options.FeatureAngleDegrees >= 0.0 && options.FeatureAngleDegrees <= 180.0) ||
+    !(options.FeatureEdgeRatio >= 1.0) || !(options.FeatureNeckFactor >= 0.0 && options.FeatureNeckFactor < 1e3))
+  {
+    throw Error("target triangulation: FeatureAngleDegrees must be in [0, 180], FeatureEdgeRatio "
+                ">= 1 and FeatureNeckFactor in [0, 1000)");
+  }
   Vec2 lo(std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
   Vec2 hi = -lo;
   for (Index i = 0; i < n; ++i)
@@ -1036,9 +1042,12 @@ TargetTriangulation TriangulateTargetPolygon(
     return true;
   };
 
-  // Split chords (interior edges between two polygon vertices) at their midpoints.
-  if (options.SplitChords)
-  {
+  // Chords (interior edges between two polygon vertices) split at their midpoints. Done after
+  // the quality refinement (which removes most chords on its own), so that midpoints of chords
+  // between nearly collinear boundary vertices (flat ears) do not seed slivers; refinement then
+  // runs again on the triangles around the midpoints.
+  auto splitChords = [&]() {
+    Index count = 0;
     for (std::size_t t = 0; t < tr.T.size(); ++t)
     {
       for (int k = 0; k < 3; ++k)
@@ -1053,17 +1062,22 @@ TargetTriangulation TriangulateTargetPolygon(
           tr.P.push_back(0.5 * (polygon[a] + polygon[b]));
           tr.VertexTri.push_back(static_cast<int>(t));
           tr.InsertOnEdge(static_cast<int>(t), k, p, stack);
+          ++count;
           k = -1;
         }
       }
     }
-  }
-  ReportProgress(progress, 0.35);
-
+    return count;
+  };
   // Refinement.
   const double minAngle = options.MinAngleDegrees * Pi / 180.0;
   const double maxEdge2 = options.MaxEdgeLength > 0 ? options.MaxEdgeLength * options.MaxEdgeLength
                                                      : std::numeric_limits<double>::infinity();
+  std::vector<double> vertexH(n); // longer boundary edge at each polygon vertex
+  for (Index i = 0; i < n; ++i)
+  {
+    vertexH[i] = std::max(boundaryLength[i], boundaryLength[(i + n - 1) % n]);
+  }
   auto isBad = [&](int t) {
     const Tri& A = tr.T[t];
     const Vec2 &a = tr.P[A.V[0]], &b = tr.P[A.V[1]], &c = tr.P[A.V[2]];
@@ -1077,7 +1091,18 @@ TargetTriangulation TriangulateTargetPolygon(
         longest = std::max(longest, l2[k]);
       }
     }
-    if (longest > maxEdge2)
+    // Next to a long boundary edge no triangle can be small: the size bound there is the
+    // longest boundary edge at one of the triangle's polygon vertices (else the refinement
+    // would keep trying to shrink triangles it cannot shrink, and seed slivers doing it).
+    double limit2 = maxEdge2;
+    for (int k = 0; k < 3; ++k)
+    {
+      if (A.V[k] < n)
+      {
+        limit2 = std::max(limit2, vertexH[A.V[k]] * vertexH[A.V[k]]);
+      }
+    }
+    if (longest > limit2)
     {
       return true;
     }
@@ -1102,12 +1127,19 @@ TargetTriangulation TriangulateTargetPolygon(
   std::size_t head = 0;
   Index steiner = static_cast<Index>(tr.P.size()) - n;
   std::size_t lastTriangleCount = tr.T.size();
+  ReportProgress(progress, 0.35);
+  double progressSoFar = 0.35;
+  for (int round = 0;; ++round)
+  {
   while (head < queue.size() && steiner < options.MaxSteinerPoints)
   {
     const auto [t, stamp] = queue[head++];
     if ((head & 4095) == 0)
     {
-      ReportProgress(progress, 0.35 + 0.6 * std::min(1.0, static_cast<double>(head) / (queue.size() + 1)));
+      // Monotone across the rounds (the queue restarts after each chord split).
+      progressSoFar = std::max(progressSoFar,
+        0.35 + 0.6 * std::min(1.0, static_cast<double>(head) / (queue.size() + 1)));
+      ReportProgress(progress, progressSoFar);
     }
     if (tr.T[t].Stamp != stamp || !isBad(t))
     {
@@ -1241,6 +1273,33 @@ TargetTriangulation TriangulateTargetPolygon(
       }
     }
   }
+  // Chords left by the refinement (or made by its flips) are split, then the triangles are
+  // refined again; a few rounds suffice (the count printed by the tests is 0 after round 2).
+  if (!options.SplitChords)
+  {
+    break;
+  }
+  const Index split = splitChords();
+  steiner += split;
+  if (split == 0)
+  {
+    break;
+  }
+  if (round >= 8)
+  {
+    while (splitChords() > 0)
+    {
+    }
+    break;
+  }
+  queue.clear();
+  head = 0;
+  for (std::size_t t = 0; t < tr.T.size(); ++t)
+  {
+    queue.push_back({ static_cast<int>(t), tr.T[t].Stamp });
+  }
+  lastTriangleCount = tr.T.size();
+  }
   // Output.
   result.BoundaryVertexCount = n;
   result.SteinerPoints = static_cast<Index>(tr.P.size()) - n;
@@ -1267,6 +1326,93 @@ TargetTriangulation TriangulateTargetPolygon(
     {
       ++bad;
     }
+  }
+  // Input features (see the header): sharp corners, abrupt changes of boundary edge length and
+  // necks; triangles with a vertex within 2 H_f of a feature vertex f are exempt from the bound.
+  {
+    const double sharp = options.FeatureAngleDegrees * Pi / 180.0;
+    std::vector<double> radius(n, 0.0);
+    for (Index i = 0; i < n; ++i)
+    {
+      const Index ip = (i + n - 1) % n, in = (i + 1) % n;
+      const double l0 = boundaryLength[ip], l1 = boundaryLength[i];
+      // Interior angle at i (the interior is on the left of the counter-clockwise polygon).
+      Vec2 e0 = polygon[ip] - polygon[i], e1 = polygon[in] - polygon[i];
+      if (area2 < 0)
+      {
+        std::swap(e0, e1);
+      }
+      double interior = std::atan2(e1.x() * e0.y() - e1.y() * e0.x(), e1.dot(e0));
+      if (interior < 0)
+      {
+        interior += 2 * Pi;
+      }
+      bool feature = interior < sharp || std::max(l0, l1) > options.FeatureEdgeRatio * std::min(l0, l1);
+      if (!feature)
+      {
+        // Neck: a boundary edge not touching i or its neighbours closer than NeckFactor x H_i.
+        const double r = options.FeatureNeckFactor * vertexH[i];
+        const Vec2& q = polygon[i];
+        boundaryGrid.Query(q - Vec2(r, r), q + Vec2(r, r), [&](Index j) {
+          if (feature || j == i || j == ip || j == in || (j + 1) % n == ip)
+          {
+            return;
+          }
+          const Vec2& a = polygon[j];
+          const Vec2 ab = polygon[(j + 1) % n] - a;
+          const double s = std::clamp((q - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+          feature = (a + s * ab - q).norm() < r;
+        });
+      }
+      if (feature)
+      {
+        radius[i] = 2.0 * vertexH[i];
+        result.FeatureVertices.push_back(i);
+      }
+    }
+    std::vector<char> exemptVertex(tr.P.size(), 0);
+    if (!result.FeatureVertices.empty())
+    {
+      Grid fg;
+      fg.Init(lo, hi, 2.0 * meanEdge, static_cast<Index>(result.FeatureVertices.size()));
+      for (Index f : result.FeatureVertices)
+      {
+        const Vec2 r(radius[f], radius[f]);
+        fg.CountBox(polygon[f] - r, polygon[f] + r);
+      }
+      fg.Finish();
+      for (Index f : result.FeatureVertices)
+      {
+        const Vec2 r(radius[f], radius[f]);
+        fg.FillBox(polygon[f] - r, polygon[f] + r, f);
+      }
+      for (std::size_t v = 0; v < tr.P.size(); ++v)
+      {
+        const Vec2& q = tr.P[v];
+        fg.Query(q, q, [&](Index f) {
+          if ((tr.P[v] - polygon[f]).norm() <= radius[f])
+          {
+            exemptVertex[v] = 1;
+          }
+        });
+      }
+    }
+    double minAway = Pi;
+    for (const Tri& A : tr.T)
+    {
+      if (exemptVertex[A.V[0]] || exemptVertex[A.V[1]] || exemptVertex[A.V[2]])
+      {
+        ++result.ExemptTriangles;
+        continue;
+      }
+      const double ang = MinAngle(tr.P[A.V[0]], tr.P[A.V[1]], tr.P[A.V[2]]);
+      minAway = std::min(minAway, ang);
+      if (ang < minAngle)
+      {
+        ++result.BadTrianglesAwayFromFeatures;
+      }
+    }
+    result.MinAngleAwayFromFeaturesDegrees = minAway * 180.0 / Pi;
   }
   result.MinAngleDegrees = minAll * 180.0 / Pi;
   result.MinInteriorAngleDegrees = minInterior * 180.0 / Pi;

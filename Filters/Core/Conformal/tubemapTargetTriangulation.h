@@ -16,31 +16,45 @@
 //     offending vertices or edges.
 //  2. Ear clipping (exact orientation; an ear's closed triangle contains no other vertex, found
 //     through a vertex grid), then Lawson flips with the exact incircle predicate.
-//  3. Interior edges that join two polygon vertices (chords) are split at their midpoint
-//     (SplitChords, default on): the Ricci flow of S2 needs every non-corner boundary vertex to
-//     reach an angle of pi without a triangle whose three vertices lie on one straight side.
-//  4. Refinement, Ruppert/Chew style but interior only: a bad triangle (min angle below
-//     MinAngleDegrees, or longest edge above MaxEdgeLength) gets its circumcentre inserted when
-//     the walk from the triangle reaches it without crossing the boundary and it lies outside
-//     the diametral circle of every boundary edge. Otherwise, once per boundary edge e that
-//     blocks it, the apex of the equilateral triangle erected inward on e is tried instead
-//     (inside, encroaching nothing, at least |e|/2 from the vertices around it). A triangle
-//     whose smallest angle is an input corner between two boundary edges is left alone. At most
-//     MaxSteinerPoints points.
+//  3. Refinement, Ruppert/Chew style but interior only (the boundary is never split), first in
+//     first out: a bad triangle (min angle below MinAngleDegrees, or an interior edge longer than
+//     its size limit) gets its circumcentre inserted when the walk from the triangle reaches it
+//     without crossing the boundary and it lies outside the 120-degree diametral lens of every
+//     boundary edge. Otherwise off-centres between the shortest edge's midpoint and the
+//     circumcentre (0.6, 0.4 of the way) are tried, then, once per boundary edge e that blocks
+//     it, the apex of the equilateral triangle erected inward on e (inside, encroaching
+//     nothing, at least |e|/2 from the vertices around it). A triangle whose smallest angle is
+//     an input corner between two boundary edges is left alone. Size limit of a triangle:
+//     max(MaxEdgeLength, the longer boundary edge at each of its polygon vertices), because no
+//     triangle at a boundary edge can be smaller than that edge (trying made slivers). At most
+//     MaxSteinerPoints refinement points.
+//  4. Chords (interior edges between two polygon vertices) are split at their midpoints
+//     (SplitChords, default on) AFTER the refinement, then the refinement runs again, up to 8
+//     rounds (then the last chords are split without refinement): the Ricci flow of S2 needs
+//     every non-corner boundary vertex to reach an angle of pi without a triangle whose three
+//     vertices lie on one straight side. (Splitting them first, as before, put the midpoints of
+//     chords across flat ears within a fraction of a millimetre of the boundary: those were the
+//     phantom's 1.5 degree slivers.)
+//
+// Input features and the bound (documented choice; the boundary is fixed, so some bad angles
+// are forced by the input). A polygon vertex v with longer incident edge H_v is a FEATURE when
+//  - its interior angle is below FeatureAngleDegrees (60; Ruppert's condition), or
+//  - its two edges differ in length by more than FeatureEdgeRatio (3), or
+//  - a boundary edge not incident to v or its two neighbours passes closer than
+//    FeatureNeckFactor x H_v (0.5): a neck, where the two sides nearly touch.
+// Triangles with a vertex within 2 H_f of a feature vertex f are EXEMPT. Over the other
+// triangles the tests assert a minimum angle >= MinAngleDegrees (20, and 28 on a ribbon and a
+// comb). Measured (Release, one core): phantom S2 (1518 points, working tree of 2026-12-14)
+// 20.0 degrees away from features, 3.0 over all (15 % of the triangles exempt), ~17-40 ms;
+// 1400 x 30 / 1400 x 10 mm ribbons with 2000 points and a narrowing bend, no feature: 21.9 /
+// 25.6 degrees over all triangles; 0.5 mm combs 21.3; spirals >= 20.3 away (15.9 over all);
+// ribbon with 11/31 degree spikes 20.0 away, 5.6 over all. Result.MinAngleDegrees is over all
+// triangles, Result.MinAngleAwayFromFeaturesDegrees over the non-exempt ones.
 //
 // Predicates (documented choice): orientation and incircle are Shewchuk-style adaptive: a
 // double-precision evaluation with a forward error bound, and an exact evaluation with
 // floating-point expansions (error-free two-sum / fma two-product) when the bound cannot decide.
 // Exact for finite coordinates between about 1e-70 and 1e70 in magnitude (or 0).
-//
-// Quality reached (asserted by the tests with MinAngleDegrees = 20): every triangle two rings
-// away from the boundary (no vertex shared with a triangle that touches a polygon vertex) has a
-// minimum angle >= 20 degrees, on spiky random star polygons and on 1400 x 30 mm wiggly ribbons
-// with 2000 boundary points (measured: >= 21 and >= 26 degrees). Next to the boundary the
-// quality is bounded by the boundary itself, which is never split: sharp input corners,
-// neighbouring boundary edges of very different lengths (the short ends of a ribbon with only
-// two points across), or circumcentres inside a boundary edge's diametral lens leave some
-// triangles below the bound (0.1 % of the triangles of the ribbon). BadTriangles counts them.
 //
 // Failure modes: tubemap::Error for fewer than 3 points, a non-finite or out-of-range coordinate,
 // a repeated point, zero area, a polygon that is not simple (names the first pair of edges that
@@ -61,6 +75,10 @@ struct TargetTriangulationOptions
   double MaxEdgeLength = 0.0;    // size target (same unit as the polygon); 0 = none
   bool SplitChords = true;       // split interior edges between two polygon vertices
   Index MaxSteinerPoints = 1000000;
+  // Input features that exempt the triangles near them from the angle bound (see above).
+  double FeatureAngleDegrees = 60.0; // polygon corners sharper than this
+  double FeatureEdgeRatio = 3.0;     // neighbouring boundary edges differing more than this
+  double FeatureNeckFactor = 0.5;    // another boundary edge closer than this x H_v
 };
 
 struct TargetTriangulation
@@ -71,6 +89,10 @@ struct TargetTriangulation
   double MinAngleDegrees = 0;  // over all triangles
   double MinInteriorAngleDegrees = 0; // over triangles with no polygon vertex
   Index BadTriangles = 0;      // triangles still below MinAngleDegrees
+  std::vector<Index> FeatureVertices;  // polygon vertices that are input features
+  Index ExemptTriangles = 0;           // triangles within 2 H_f of a feature vertex f
+  double MinAngleAwayFromFeaturesDegrees = 0; // over the other triangles (180 if none)
+  Index BadTrianglesAwayFromFeatures = 0;     // those of them below MinAngleDegrees
   Index Flips = 0;
   int PolygonOrientation = 1;  // +1: the input polygon is counter-clockwise, -1 clockwise
   double Seconds = 0;

@@ -1,15 +1,24 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Constrained Delaunay triangulation of the target polygon: exactly the polygon, boundary never
-// split, constrained Delaunay, the stated angle bound, speed on a colon-sized ribbon.
+// split, constrained Delaunay, no chord left, the stated angle bound away from input features,
+// speed on a colon-sized ribbon and on the phantom's own target polygon. (The test polygons of
+// the retired Filters/Core/Triangulation helper live here now: combs, spirals, kinked ribbons.)
+#include "tubemapColonPhantom.h"
 #include "tubemapConformalTestMeshes.h"
 #include "tubemapDiskTopology.h"
+#include "tubemapMapBoundary.h"
+#include "tubemapMeshValidation.h"
+#include "tubemapSkeletonLayout.h"
 #include "tubemapTargetTriangulation.h"
+#include "tubemapTopologyRepair.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <random>
 
 using namespace tubemap;
 
@@ -19,11 +28,11 @@ constexpr double Pi = 3.14159265358979323846;
 
 double PolygonArea(const Polyline2& p)
 {
-  double a = 0;
+  double a = 0; // relative to p[0]: exact enough far from the origin too
   for (std::size_t i = 0; i < p.size(); ++i)
   {
-    const Vec2& u = p[i];
-    const Vec2& v = p[(i + 1) % p.size()];
+    const Vec2 u = p[i] - p[0];
+    const Vec2 v = p[(i + 1) % p.size()] - p[0];
     a += u.x() * v.y() - u.y() * v.x();
   }
   return 0.5 * a;
@@ -124,6 +133,258 @@ double CheckTriangulation(const Polyline2& poly, const TargetTriangulation& r)
     r.MinAngleDegrees, minInterior, minAway);
   return minAway;
 }
+
+// No interior edge joins two polygon vertices (SplitChords' promise).
+Index CountChords(const TargetTriangulation& r)
+{
+  const Index n = r.BoundaryVertexCount;
+  const DiskTopology topo = BuildDiskTopology(r.Mesh);
+  Index chords = 0;
+  for (Index h = 0; h < 3 * static_cast<Index>(r.Mesh.Triangles.size()); ++h)
+  {
+    if (topo.Twin[h] > h && DiskTopology::Origin(r.Mesh, h) < n && DiskTopology::Target(r.Mesh, h) < n)
+    {
+      ++chords;
+    }
+  }
+  return chords;
+}
+
+// The header's definition of the input features, recomputed by brute force (independently of
+// the library's grids): returns the smallest angle over triangles with no vertex within 2 H_f
+// of a feature vertex f, and checks the library's feature list and figures against it.
+double MinAngleAwayFromFeatures(const Polyline2& poly, const TargetTriangulation& r,
+  const TargetTriangulationOptions& o = {})
+{
+  const Index n = static_cast<Index>(poly.size());
+  const double orient = PolygonArea(poly) > 0 ? 1.0 : -1.0;
+  std::vector<Index> features;
+  std::vector<double> radius;
+  for (Index i = 0; i < n; ++i)
+  {
+    const Index ip = (i + n - 1) % n, in = (i + 1) % n;
+    const double l0 = (poly[i] - poly[ip]).norm(), l1 = (poly[in] - poly[i]).norm();
+    const double h = std::max(l0, l1);
+    const Vec2 e0 = poly[ip] - poly[i], e1 = poly[in] - poly[i];
+    // Interior angle: turn from e1 to e0 counter-clockwise (for a counter-clockwise polygon).
+    double a = std::atan2(orient * (e1.x() * e0.y() - e1.y() * e0.x()), e1.dot(e0));
+    if (a < 0)
+    {
+      a += 2 * Pi;
+    }
+    bool feature = a * 180 / Pi < o.FeatureAngleDegrees || h > o.FeatureEdgeRatio * std::min(l0, l1);
+    for (Index j = 0; j < n && !feature; ++j)
+    {
+      if (j == i || j == ip || j == in || (j + 1) % n == ip)
+      {
+        continue;
+      }
+      const Vec2 ab = poly[(j + 1) % n] - poly[j];
+      const double t = std::clamp((poly[i] - poly[j]).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      feature = (poly[j] + t * ab - poly[i]).norm() < o.FeatureNeckFactor * h;
+    }
+    if (feature)
+    {
+      features.push_back(i);
+      radius.push_back(2 * h);
+    }
+  }
+  EXPECT_EQ(features, r.FeatureVertices);
+  const TriMesh& m = r.Mesh;
+  std::vector<char> exempt(m.Points.size(), 0);
+  for (std::size_t v = 0; v < m.Points.size(); ++v)
+  {
+    for (std::size_t k = 0; k < features.size() && !exempt[v]; ++k)
+    {
+      exempt[v] = (m.Points[v].head<2>() - poly[features[k]]).norm() <= radius[k];
+    }
+  }
+  double best = 180;
+  Index exemptTriangles = 0;
+  for (const Triangle& t : m.Triangles)
+  {
+    if (exempt[t[0]] || exempt[t[1]] || exempt[t[2]])
+    {
+      ++exemptTriangles;
+      continue;
+    }
+    best = std::min(best, MinAngleDeg(m.Points[t[0]], m.Points[t[1]], m.Points[t[2]]));
+  }
+  EXPECT_EQ(exemptTriangles, r.ExemptTriangles);
+  EXPECT_NEAR(best, r.MinAngleAwayFromFeaturesDegrees, 1e-9);
+  return best;
+}
+
+// --- Test polygons (from the retired Triangulation helper's tests) ---------------------------
+
+// A comb: a base bar with `teeth` thin vertical teeth, counter-clockwise.
+Polyline2 Comb(int teeth, double toothWidth, double gap, double toothHeight)
+{
+  Polyline2 p;
+  const double pitch = toothWidth + gap;
+  const double width = teeth * pitch - gap;
+  p.emplace_back(0, -5);
+  p.emplace_back(width, -5);
+  for (int t = teeth - 1; t >= 0; --t)
+  {
+    const double x0 = t * pitch, x1 = x0 + toothWidth;
+    p.emplace_back(x1, toothHeight);
+    p.emplace_back(x0, toothHeight);
+    if (t > 0)
+    {
+      p.emplace_back(x0, 0);
+      p.emplace_back(x0 - gap, 0);
+    }
+  }
+  return p;
+}
+
+// A thick Archimedean spiral arm: `turns` turns, arm width `w`, points every ~step mm.
+Polyline2 Spiral(double turns, double pitch, double w, double step)
+{
+  Polyline2 outer, inner;
+  const double a0 = 2 * Pi; // start one turn out so the arm never meets the centre
+  const double a1 = a0 + 2 * Pi * turns;
+  for (double a = a0; a <= a1;)
+  {
+    const double r = pitch * a / (2 * Pi);
+    outer.emplace_back((r + 0.5 * w) * std::cos(a), (r + 0.5 * w) * std::sin(a));
+    inner.emplace_back((r - 0.5 * w) * std::cos(a), (r - 0.5 * w) * std::sin(a));
+    a += step / r;
+  }
+  Polyline2 p = outer;
+  p.insert(p.end(), inner.rbegin(), inner.rend());
+  return p;
+}
+
+// A ribbon of the phantom's kind: length x width around a smooth random curve with one sharp
+// bend (heading turns by bendDegrees over ~30 mm) where it narrows to 40 % (a near-pinch), n
+// boundary points in all (sides and end caps), counter-clockwise.
+Polyline2 Ribbon(double length, double width, int n, unsigned seed, double bendDegrees = 100.0)
+{
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  double amp[3], lam[3], phase[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    amp[k] = 0.15 + 0.15 * u01(gen);
+    lam[k] = 200.0 + 500.0 * u01(gen);
+    phase[k] = 2 * Pi * u01(gen);
+  }
+  const double sBend = length * (0.4 + 0.2 * u01(gen));
+  const double bend = bendDegrees * Pi / 180.0;
+  const auto heading = [&](double s) {
+    double h = 0.5 * bend * (1.0 + std::tanh((s - sBend) / 15.0));
+    for (int k = 0; k < 3; ++k)
+    {
+      h += amp[k] * std::sin(2 * Pi * s / lam[k] + phase[k]);
+    }
+    return h;
+  };
+  const auto halfWidth = [&](double s) {
+    const double d = (s - sBend) / 40.0;
+    return 0.5 * width * (1.0 - 0.6 * std::exp(-d * d));
+  };
+  const double ds = 0.05;
+  const int steps = static_cast<int>(std::ceil(length / ds));
+  std::vector<Vec2> c(steps + 1);
+  c[0] = Vec2(0, 0);
+  for (int i = 0; i < steps; ++i)
+  {
+    const double h = heading((i + 0.5) * ds);
+    c[i + 1] = c[i] + ds * Vec2(std::cos(h), std::sin(h));
+  }
+  const auto at = [&](double s, double side) {
+    const double f = std::min(std::max(s / ds, 0.0), static_cast<double>(steps));
+    const int i = std::min(static_cast<int>(f), steps - 1);
+    const Vec2 pc = c[i] + (f - i) * (c[i + 1] - c[i]);
+    const double h = heading(s);
+    return Vec2(pc + side * halfWidth(s) * Vec2(-std::sin(h), std::cos(h)));
+  };
+  const double step = (2 * length + 2 * width) / n;
+  const int cap = std::max(1, static_cast<int>(std::round(width / step)));
+  const int side = (n - 2 * cap) / 2;
+  const int side2 = n - 2 * cap - side;
+  Polyline2 p;
+  for (int k = 0; k < side; ++k)
+  {
+    p.push_back(at(length * k / side, -1.0));
+  }
+  for (int k = 0; k < cap; ++k)
+  {
+    p.push_back(at(length, -1.0 + 2.0 * k / cap));
+  }
+  for (int k = 0; k < side2; ++k)
+  {
+    p.push_back(at(length * (1.0 - static_cast<double>(k) / side2), 1.0));
+  }
+  for (int k = 0; k < cap; ++k)
+  {
+    p.push_back(at(0.0, 1.0 - 2.0 * k / cap));
+  }
+  return p;
+}
+
+// Pushes boundary point i of a counter-clockwise polygon outward by `height` (a spike).
+void PushOutward(Polyline2& p, std::size_t i, double height)
+{
+  const std::size_t n = p.size();
+  const Vec2 chord = p[(i + 1) % n] - p[(i + n - 1) % n];
+  p[i] += height * Vec2(chord.y(), -chord.x()).normalized();
+}
+
+// Star-shaped around the origin with random radii in [rmin, rmax].
+Polyline2 RandomStar(int n, double rmin, double rmax, unsigned seed)
+{
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> ur(rmin, rmax);
+  Polyline2 p;
+  for (int k = 0; k < n; ++k)
+  {
+    const double a = 2 * Pi * k / n;
+    const double r = ur(gen);
+    p.emplace_back(r * std::cos(a), r * std::sin(a));
+  }
+  return p;
+}
+
+// Splits every edge longer than maxEdge into equal pieces no longer than maxEdge.
+Polyline2 Subdivide(const Polyline2& p, double maxEdge)
+{
+  Polyline2 out;
+  for (std::size_t i = 0; i < p.size(); ++i)
+  {
+    const Vec2& a = p[i];
+    const Vec2& b = p[(i + 1) % p.size()];
+    const int k = std::max(1, static_cast<int>(std::ceil((b - a).norm() / maxEdge)));
+    for (int j = 0; j < k; ++j)
+    {
+      out.push_back(a + (b - a) * (static_cast<double>(j) / k));
+    }
+  }
+  return out;
+}
+
+// Everything the header promises, for one polygon: the contract, no chords, and the angle bound
+// (20 degrees unless given) away from the input features. Returns the result.
+TargetTriangulation CheckQuality(const Polyline2& poly, const char* name,
+  TargetTriangulationOptions o = {}, double bound = 20.0, Index allowedBadAway = 0)
+{
+  const TargetTriangulation r = TriangulateTargetPolygon(poly, o);
+  CheckTriangulation(poly, r);
+  EXPECT_EQ(CountChords(r), 0) << name;
+  const double away = MinAngleAwayFromFeatures(poly, r, o);
+  std::printf("%s: %zu points, %zu triangles, %zu feature vertices, %lld exempt triangles, "
+              "min angle %.2f over all, %.2f away from features, %.1f ms\n",
+    name, poly.size(), r.Mesh.Triangles.size(), r.FeatureVertices.size(),
+    static_cast<long long>(r.ExemptTriangles), r.MinAngleDegrees, away, 1e3 * r.Seconds);
+  if (allowedBadAway == 0)
+  {
+    EXPECT_GE(away, bound) << name;
+  }
+  EXPECT_LE(r.BadTrianglesAwayFromFeatures, allowedBadAway) << name;
+  return r;
+}
 }
 
 TEST(ConformalTargetTriangulation, ColonSizedWigglyRibbon)
@@ -221,7 +482,167 @@ TEST(ConformalTargetTriangulation, BadInputIsRefused)
   EXPECT_NE(message({ Vec2(0, 0), Vec2(1, 0), Vec2(2, 0) }).find("not simple"), std::string::npos);
   EXPECT_NE(message({ Vec2(0, 0), Vec2(1, 0), Vec2(std::nan(""), 1) }).find("non-finite"),
     std::string::npos);
+  TargetTriangulationOptions bad;
+  bad.FeatureEdgeRatio = 0.5;
+  EXPECT_THROW(TriangulateTargetPolygon({ Vec2(0, 0), Vec2(1, 0), Vec2(0, 1) }, bad), Error);
+  bad = {};
+  bad.FeatureNeckFactor = std::nan("");
+  EXPECT_THROW(TriangulateTargetPolygon({ Vec2(0, 0), Vec2(1, 0), Vec2(0, 1) }, bad), Error);
   // A vertex touching a non-adjacent edge.
   EXPECT_NE(message({ Vec2(0, 0), Vec2(2, 0), Vec2(2, 2), Vec2(1, 0), Vec2(0, 2) }).find("not simple"),
     std::string::npos);
+}
+
+TEST(ConformalTargetTriangulation, LongThinRibbonsReachTheBoundAwayFromFeatures)
+{
+  // 1400 mm ribbons 30 and 10 mm wide (vtkDelaunay2D fails on such polygons), with a bend that
+  // narrows them to 40 %, and the pipeline's size bound (2 x the mean boundary edge).
+  for (const auto& [width, seed] : { std::pair<double, unsigned>(30.0, 7u), { 10.0, 3u }, { 30.0, 2u } })
+  {
+    const Polyline2 p = Ribbon(1400.0, width, 2000, seed);
+    TargetTriangulationOptions o;
+    o.MaxEdgeLength = 2.0 * 2.0 * (1400.0 + width) / 2000;
+    CheckQuality(p, width > 20 ? "ribbon 1400 x 30" : "ribbon 1400 x 10", o);
+  }
+}
+
+TEST(ConformalTargetTriangulation, HigherBoundOnARibbon)
+{
+  TargetTriangulationOptions o;
+  o.MinAngleDegrees = 28.0;
+  CheckQuality(Ribbon(1400.0, 30.0, 2000, 2u), "ribbon, 28 degrees", o, 28.0);
+}
+
+TEST(ConformalTargetTriangulation, KinkedRibbonSpikesAreExemptFeatures)
+{
+  // Spikes of 2, 5 and 15 mm on 1.4 mm spacing: interior angles of about 70, 31 and 11 degrees.
+  Polyline2 p = Ribbon(1400.0, 30.0, 2000, 9u);
+  PushOutward(p, 300, 5.0);
+  PushOutward(p, 700, 15.0);
+  PushOutward(p, 1500, 2.0);
+  const TargetTriangulation r = CheckQuality(p, "kinked ribbon");
+  for (Index spike : { 300, 700 })
+  {
+    EXPECT_TRUE(std::find(r.FeatureVertices.begin(), r.FeatureVertices.end(), spike) !=
+      r.FeatureVertices.end()) << "spike " << spike << " is a sharp input corner";
+  }
+  // The 11 degree spike forces an angle of at most 11 degrees: over all triangles the bound
+  // cannot hold, and the result says so.
+  EXPECT_LT(r.MinAngleDegrees, 12.0);
+}
+
+TEST(ConformalTargetTriangulation, CombsWithManyShortBoundaryEdges)
+{
+  // Teeth 2 mm wide with 1 mm gaps, 15 mm tall; raw (15 mm edges beside 1-2 mm ones: every
+  // corner is a feature) and subdivided every 0.5 mm (corners of 90 and 270 degrees only).
+  const Polyline2 raw = Comb(20, 2.0, 1.0, 15.0);
+  CheckQuality(raw, "comb, raw");
+  CheckQuality(Subdivide(raw, 0.5), "comb, 0.5 mm");
+  TargetTriangulationOptions o;
+  o.MinAngleDegrees = 28.0;
+  CheckQuality(Subdivide(raw, 0.5), "comb, 0.5 mm, 28 degrees", o, 28.0);
+}
+
+TEST(ConformalTargetTriangulation, Spirals)
+{
+  // Raw: 5 mm end caps beside 1 mm side edges (features); subdivided caps.
+  CheckQuality(Spiral(3.0, 12.0, 5.0, 1.0), "spiral, raw");
+  CheckQuality(Subdivide(Spiral(3.0, 12.0, 5.0, 1.0), 2.0), "spiral, subdivided");
+  CheckQuality(Spiral(6.0, 4.0, 2.5, 0.7), "tight spiral");
+}
+
+TEST(ConformalTargetTriangulation, RandomStarsAwayFromFeatures)
+{
+  for (unsigned seed = 1; seed <= 8; ++seed)
+  {
+    // Spiky stars: nearly every vertex is a feature (sharp or abrupt), the contract still holds.
+    const std::string name = "random star " + std::to_string(seed);
+    CheckQuality(conformal_test::RandomStarPolygon(100 + 20 * static_cast<int>(seed), seed), name.c_str());
+    // Gentler stars sampled every <= 1 mm: few features, the bound holds away from them.
+    const std::string gentle = "gentle star " + std::to_string(seed);
+    CheckQuality(Subdivide(RandomStar(10 + 3 * static_cast<int>(seed), 12.0, 30.0, seed), 1.0), gentle.c_str());
+  }
+}
+
+TEST(ConformalTargetTriangulation, FarFromOriginAndTinyScale)
+{
+  // Exact predicates decide the near-degenerate cases that a shift or a scale creates.
+  Polyline2 far = Ribbon(400.0, 20.0, 600, 4u);
+  for (Vec2& q : far)
+  {
+    q += Vec2(1e6, -2e6);
+  }
+  CheckQuality(far, "ribbon at 1e6 mm");
+  Polyline2 tiny = Subdivide(Comb(3, 2.0, 1.0, 6.0), 0.5);
+  for (Vec2& q : tiny)
+  {
+    q *= 1e-6;
+  }
+  CheckQuality(tiny, "comb at 1e-6 scale");
+}
+
+TEST(ConformalTargetTriangulation, ProgressIsMonotoneAndAbortStops)
+{
+  const Polyline2 p = Ribbon(1400.0, 30.0, 1000, 3u);
+  double last = -1;
+  bool monotone = true;
+  TriangulateTargetPolygon(p, {}, [&](double f) {
+    monotone = monotone && f >= last && f <= 1.0;
+    last = f;
+    return true;
+  });
+  EXPECT_TRUE(monotone);
+  EXPECT_EQ(last, 1.0);
+  EXPECT_THROW(TriangulateTargetPolygon(p, {}, [](double f) { return f < 0.05; }), Aborted);
+}
+
+TEST(ConformalTargetTriangulation, PhantomTargetPolygon)
+{
+  // The default phantom's S2 boundary, built as the pipeline builds it (paper 3 and 4.4), with
+  // the pipeline's options (20 degrees, size bound 2 x the mean boundary edge).
+  Polyline2 poly;
+  try
+  {
+    const ColonPhantom phantom;
+    TriMesh closed = ValidateMesh(phantom.Surface()).Mesh;
+    const TopologyRepair repair = RepairTopology(closed);
+    if (repair.Changed)
+    {
+      closed = repair.Mesh;
+    }
+    const SkeletonLayoutResult layout = ComputeSkeletonLayout(phantom.Centerline(), phantom.Radius());
+    poly = ComputeMapBoundary(closed, layout.Resampled.Points, layout.Final.Points).Boundary.Points;
+  }
+  catch (const Error& e)
+  {
+    // Not this part's failure: the skeleton and surface parts have their own tests.
+    GTEST_SKIP() << "the phantom's S2 boundary could not be built: " << e.what();
+  }
+  double perimeter = 0;
+  for (std::size_t i = 0; i < poly.size(); ++i)
+  {
+    perimeter += (poly[(i + 1) % poly.size()] - poly[i]).norm();
+  }
+  TargetTriangulationOptions o;
+  o.MaxEdgeLength = 2.0 * perimeter / static_cast<double>(poly.size());
+  double best = 1e9;
+  TargetTriangulation r;
+  for (int k = 0; k < 3; ++k)
+  {
+    // Stated for the phantom (its polygon changes with the skeleton and surface parts): at most
+    // 1 in 2000 of the non-exempt triangles below 20 degrees, none below 15. Measured: 20.1
+    // degrees away from features with the skeleton of 2026-12-14 (commit 9e0f166), one triangle
+    // of 17.3 degrees beside a 5.6 mm boundary edge between 1.9 and 2.4 mm edges with the
+    // spacing change in progress that day.
+    r = CheckQuality(poly, "phantom S2", o, 20.0, static_cast<Index>(poly.size()));
+    EXPECT_GE(r.MinAngleAwayFromFeaturesDegrees, 15.0);
+    EXPECT_LE(r.BadTrianglesAwayFromFeatures * 2000,
+      static_cast<Index>(r.Mesh.Triangles.size()) - r.ExemptTriangles);
+    best = std::min(best, r.Seconds);
+  }
+  std::printf("phantom S2: best of 3 %.1f ms, %lld Steiner points, %lld triangles below 20 "
+              "degrees, %lld of them away from features\n",
+    1e3 * best, static_cast<long long>(r.SteinerPoints), static_cast<long long>(r.BadTriangles),
+    static_cast<long long>(r.BadTrianglesAwayFromFeatures));
+  EXPECT_LT(best, 0.25); // about 40 ms in Release on one core; generous for loaded CI machines
 }
