@@ -15,13 +15,27 @@
 
 #include <itkGDCMImageIO.h>
 #include <itkGDCMSeriesFileNames.h>
+#include <itkImageFileReader.h>
 #include <itkImageSeriesReader.h>
 #include <itkMetaDataObject.h>
 
+#include <gdcmTrace.h>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <iomanip>
+#include <map>
+#include <fstream>
 #include <sstream>
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 #include <utility>
 #include <vector>
 
@@ -46,6 +60,13 @@ std::string Trim(std::string s)
   return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
 }
 
+// "ITK ERROR: GDCMImageIO(0x...): message" -> "message".
+std::string CleanITK(const std::string& text)
+{
+  const auto at = text.find("): ");
+  return Trim(text.rfind("ITK ERROR", 0) == 0 && at != std::string::npos ? text.substr(at + 3) : text);
+}
+
 bool IsDirectory(const std::string& path)
 {
   struct stat st;
@@ -67,6 +88,532 @@ void AddVector(vtkFieldData* fd, const char* name, const double v[3])
   a->SetNumberOfComponents(3);
   a->InsertNextTuple(v);
   fd->AddArray(a);
+}
+
+// GDCM prints decoder errors straight to std::cerr; the reader reports them itself (one
+// vtkErrorMacro naming the file), so they are silenced while it reads and restored after.
+class QuietGDCM
+{
+public:
+  QuietGDCM()
+    : Warning(gdcm::Trace::GetWarningFlag())
+    , Error(gdcm::Trace::GetErrorFlag())
+  {
+    gdcm::Trace::WarningOff();
+    gdcm::Trace::ErrorOff();
+  }
+  ~QuietGDCM()
+  {
+    gdcm::Trace::SetWarning(this->Warning);
+    gdcm::Trace::SetError(this->Error);
+  }
+  QuietGDCM(const QuietGDCM&) = delete;
+  QuietGDCM& operator=(const QuietGDCM&) = delete;
+
+private:
+  bool Warning;
+  bool Error;
+};
+
+// The JPEG 2000 decoder under GDCM prints its complaints ("A marker ID was expected ...") from C
+// straight to file descriptor 2, whatever gdcm::Trace says. While a series is decoded, fd 2
+// points to /dev/null, so that a damaged file gives the reader's one error and nothing else;
+// it is restored right after (also when decoding throws).
+class SilencedStderr
+{
+public:
+  SilencedStderr()
+  {
+    std::fflush(stderr);
+    this->Saved = ::dup(2);
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (this->Saved >= 0 && null >= 0)
+    {
+      ::dup2(null, 2);
+    }
+    if (null >= 0)
+    {
+      ::close(null);
+    }
+  }
+  ~SilencedStderr()
+  {
+    std::fflush(stderr);
+    if (this->Saved >= 0)
+    {
+      ::dup2(this->Saved, 2);
+      ::close(this->Saved);
+    }
+  }
+  SilencedStderr(const SilencedStderr&) = delete;
+  SilencedStderr& operator=(const SilencedStderr&) = delete;
+
+private:
+  int Saved = -1;
+};
+
+// A readable name for the compressed transfer syntaxes GDCM decodes.
+std::string SyntaxName(const std::string& uid)
+{
+  static const std::pair<const char*, const char*> names[] = {
+    { "1.2.840.10008.1.2.4.90", "JPEG 2000 lossless" }, { "1.2.840.10008.1.2.4.91", "JPEG 2000" },
+    { "1.2.840.10008.1.2.4.50", "JPEG baseline" }, { "1.2.840.10008.1.2.4.51", "JPEG extended" },
+    { "1.2.840.10008.1.2.4.57", "JPEG lossless" }, { "1.2.840.10008.1.2.4.70", "JPEG lossless SV1" },
+    { "1.2.840.10008.1.2.4.80", "JPEG-LS lossless" }, { "1.2.840.10008.1.2.4.81", "JPEG-LS" },
+    { "1.2.840.10008.1.2.5", "RLE" }, { "1.2.840.10008.1.2", "implicit VR little endian" },
+    { "1.2.840.10008.1.2.1", "explicit VR little endian" },
+  };
+  for (const auto& n : names)
+  {
+    if (uid == n.first)
+    {
+      return std::string(n.second) + ", " + uid;
+    }
+  }
+  return uid.empty() ? std::string("unknown transfer syntax") : uid;
+}
+
+// What ScanDICOMFile learns about one file without GDCM.
+struct FileScan
+{
+  bool IsDICOM = false;      // "DICM" at byte 128 (files without the preamble are not judged)
+  std::string Problem;       // a structural problem (truncation, corrupt items); empty if none
+  bool HasPixelData = false; // a complete pixel data element was found
+  std::string PixelProblem;  // why the pixel data is unusable (checked for the series' files)
+  bool HasPosition = false;
+  double Position[3] = { 0, 0, 0 };
+  std::string TransferSyntax; // (0002,0010)
+};
+
+// Walks a DICOM file's elements itself, checking that every length stays inside the file.
+//
+// Why not GDCM: GDCM (3.0, as Debian builds it, with assertions on) aborts the whole process
+// on a file cut inside its header (an assert in ExplicitDataElement::ReadPreValue), and ITK's
+// series scan (GDCMSeriesFileNames) reads every file of the folder with it, so such a file
+// must be found before ITK sees the folder. And GDCM reads a native (uncompressed) file cut
+// inside its pixel data without an error: the element keeps its declared length (Rows x
+// Columns x 2), the missing bytes read as zeros (-1024 HU after the rescale) and ITK passes the
+// slice on. The declared length and the image size agree, so comparing them does not see the
+// truncation; only the bytes actually in the file do. For encapsulated (compressed) data the
+// fragment items are walked to the sequence delimiter: a file cut inside a fragment, or inside
+// the delimiter after the last one (which the JPEG 2000 decoder does not notice), is caught.
+class DICOMWalker
+{
+public:
+  explicit DICOMWalker(std::vector<unsigned char> bytes)
+    : Data(std::move(bytes))
+  {
+  }
+
+  FileScan Scan()
+  {
+    FileScan out;
+    const size_t n = this->Data.size();
+    if (n < 132 || std::memcmp(this->Data.data() + 128, "DICM", 4) != 0)
+    {
+      return out;
+    }
+    out.IsDICOM = true;
+    size_t at = 132;
+    std::string syntax;
+    // File meta information: group 0002, always explicit VR little endian.
+    while (at + 4 <= n && this->U16(at, false) == 0x0002)
+    {
+      Element e;
+      if (!this->Header(at, true, false, e))
+      {
+        out.Problem = this->Cut(at, "file meta information");
+        return out;
+      }
+      if (e.Length == Undefined || e.Value + e.Length > n)
+      {
+        out.Problem = this->Cut(at, "file meta information");
+        return out;
+      }
+      if (e.Element == 0x0010)
+      {
+        syntax = Trim(this->String(e));
+      }
+      at = e.Value + e.Length;
+    }
+    out.TransferSyntax = syntax;
+    if (syntax == "1.2.840.10008.1.2.1.99")
+    {
+      return out; // deflated: the rest is a zlib stream; decoding checks it
+    }
+    this->Explicit = syntax != "1.2.840.10008.1.2";
+    this->Big = syntax == "1.2.840.10008.1.2.2";
+    long long rows = 0, columns = 0, bits = 0, samples = 1, frames = 1;
+    while (at < n)
+    {
+      const size_t start = at;
+      Element e;
+      if (!this->Header(at, this->Explicit, this->Big, e))
+      {
+        out.Problem = this->Cut(start, "an element header");
+        return out;
+      }
+      if (e.Group == 0x7fe0 && e.Element == 0x0010)
+      {
+        if (e.Length == Undefined)
+        {
+          out.PixelProblem = this->Fragments(e.Value, out.Problem);
+        }
+        else
+        {
+          const std::uintmax_t expected =
+            static_cast<std::uintmax_t>((rows * columns * frames * samples * bits + 7) / 8);
+          const std::uintmax_t present = n - e.Value;
+          std::ostringstream why;
+          if (rows <= 0 || columns <= 0 || bits <= 0)
+          {
+            why << "has no usable Rows, Columns or BitsAllocated (0028,0010/0011/0100)";
+          }
+          else if (e.Length < expected)
+          {
+            why << "has a pixel data element of " << e.Length << " bytes; its header (" << rows
+                << " x " << columns << " x " << samples << " x " << bits << " bits";
+            if (frames > 1)
+            {
+              why << " x " << frames << " frames";
+            }
+            why << ") needs " << expected;
+          }
+          else if (present < expected)
+          {
+            why << "is truncated: its pixel data needs " << expected << " bytes, the file holds "
+                << present;
+            out.Problem = why.str();
+          }
+          out.PixelProblem = why.str();
+        }
+        out.HasPixelData = out.PixelProblem.empty();
+        return out;
+      }
+      if (e.Length == Undefined)
+      {
+        // A sequence (or UN) of undefined length: items up to the sequence delimiter.
+        size_t end = 0;
+        if (!this->SkipSequence(e.Value, 0, end))
+        {
+          out.Problem = this->Cut(start, "a sequence");
+          return out;
+        }
+        at = end;
+        continue;
+      }
+      if (e.Value + e.Length > n)
+      {
+        std::ostringstream what;
+        what << "element (" << Hex(e.Group) << "," << Hex(e.Element) << ")";
+        out.Problem = this->Cut(start, what.str());
+        return out;
+      }
+      if (e.Group == 0x0028 && e.Length == 2)
+      {
+        const long long v = this->U16(e.Value, this->Big);
+        rows = e.Element == 0x0010 ? v : rows;
+        columns = e.Element == 0x0011 ? v : columns;
+        bits = e.Element == 0x0100 ? v : bits;
+        samples = e.Element == 0x0002 ? v : samples;
+      }
+      else if (e.Group == 0x0028 && e.Element == 0x0008)
+      {
+        frames = std::max(1LL, std::atoll(this->String(e).c_str()));
+      }
+      else if (e.Group == 0x0020 && e.Element == 0x0032)
+      {
+        std::istringstream in(this->String(e));
+        std::string item;
+        int k = 0;
+        while (k < 3 && std::getline(in, item, '\\'))
+        {
+          char* endp = nullptr;
+          out.Position[k] = std::strtod(item.c_str(), &endp);
+          k += endp != item.c_str() ? 1 : 0;
+        }
+        out.HasPosition = k == 3 && std::isfinite(out.Position[0]) &&
+          std::isfinite(out.Position[1]) && std::isfinite(out.Position[2]);
+      }
+      at = e.Value + e.Length;
+    }
+    out.PixelProblem = "has no pixel data element (7FE0,0010) (a file cut before it?)";
+    return out;
+  }
+
+private:
+  static constexpr std::uint32_t Undefined = 0xffffffffu;
+  struct Element
+  {
+    std::uint32_t Group = 0, Element = 0, Length = 0;
+    size_t Value = 0; // offset of the value
+  };
+
+  static std::string Hex(std::uint32_t v)
+  {
+    std::ostringstream s;
+    s << std::uppercase << std::hex << std::setw(4) << std::setfill('0') << v;
+    return s.str();
+  }
+
+  std::string Cut(size_t at, const std::string& where) const
+  {
+    std::ostringstream s;
+    s << "is truncated or corrupt: " << where << " at byte " << at << " runs past the end of the "
+      << this->Data.size() << "-byte file";
+    return s.str();
+  }
+
+  std::uint32_t U16(size_t at, bool big) const
+  {
+    const unsigned char* b = this->Data.data() + at;
+    return big ? (std::uint32_t(b[0]) << 8) | b[1] : (std::uint32_t(b[1]) << 8) | b[0];
+  }
+  std::uint32_t U32(size_t at, bool big) const
+  {
+    const unsigned char* b = this->Data.data() + at;
+    return big ? (std::uint32_t(b[0]) << 24) | (std::uint32_t(b[1]) << 16) |
+        (std::uint32_t(b[2]) << 8) | b[3]
+               : (std::uint32_t(b[3]) << 24) | (std::uint32_t(b[2]) << 16) |
+        (std::uint32_t(b[1]) << 8) | b[0];
+  }
+  std::string String(const Element& e) const
+  {
+    return std::string(reinterpret_cast<const char*>(this->Data.data()) + e.Value, e.Length);
+  }
+
+  // Reads an element header at `at` (tag, VR when explicit, length); false when it does not fit.
+  bool Header(size_t& at, bool explicitVR, bool big, Element& e) const
+  {
+    const size_t n = this->Data.size();
+    if (at + 8 > n)
+    {
+      return false;
+    }
+    e.Group = this->U16(at, big);
+    e.Element = this->U16(at + 2, big);
+    // Item and delimiter tags have no VR in any transfer syntax.
+    if (!explicitVR || e.Group == 0xfffe)
+    {
+      e.Length = this->U32(at + 4, big);
+      e.Value = at + 8;
+      at = e.Value;
+      return true;
+    }
+    const char vr[2] = { static_cast<char>(this->Data[at + 4]), static_cast<char>(this->Data[at + 5]) };
+    static const char* const longVRs[] = { "OB", "OD", "OF", "OL", "OV", "OW", "SQ", "SV", "UC",
+      "UN", "UR", "UT", "UV" };
+    bool longForm = false;
+    for (const char* l : longVRs)
+    {
+      longForm = longForm || (vr[0] == l[0] && vr[1] == l[1]);
+    }
+    if (longForm)
+    {
+      if (at + 12 > n)
+      {
+        return false;
+      }
+      e.Length = this->U32(at + 8, big);
+      e.Value = at + 12;
+    }
+    else
+    {
+      e.Length = this->U16(at + 6, big);
+      e.Value = at + 8;
+    }
+    at = e.Value;
+    return true;
+  }
+
+  // Skips the items of a sequence of undefined length starting at `at`; `end` is just past its
+  // delimiter. Nested data sets are walked with the same rules (depth at most 32).
+  bool SkipSequence(size_t at, int depth, size_t& end) const
+  {
+    const size_t n = this->Data.size();
+    if (depth > 32)
+    {
+      return false;
+    }
+    while (true)
+    {
+      Element item;
+      if (!this->Header(at, false, this->Big, item))
+      {
+        return false;
+      }
+      if (item.Group == 0xfffe && item.Element == 0xe0dd)
+      {
+        end = item.Value;
+        return true;
+      }
+      if (item.Group != 0xfffe || item.Element != 0xe000)
+      {
+        return false;
+      }
+      if (item.Length != Undefined)
+      {
+        if (item.Value + item.Length > n)
+        {
+          return false;
+        }
+        at = item.Value + item.Length;
+        continue;
+      }
+      // An item of undefined length: elements up to the item delimiter (FFFE,E00D).
+      while (true)
+      {
+        Element e;
+        if (!this->Header(at, this->Explicit, this->Big, e))
+        {
+          return false;
+        }
+        if (e.Group == 0xfffe && e.Element == 0xe00d)
+        {
+          break;
+        }
+        if (e.Length == Undefined)
+        {
+          size_t inner = 0;
+          if (!this->SkipSequence(e.Value, depth + 1, inner))
+          {
+            return false;
+          }
+          at = inner;
+          continue;
+        }
+        if (e.Value + e.Length > n)
+        {
+          return false;
+        }
+        at = e.Value + e.Length;
+      }
+    }
+  }
+
+  // Walks encapsulated pixel data: fragment items (FFFE,E000), each inside the file, closed by
+  // the sequence delimiter (FFFE,E0DD). Returns the problem, or empty; sets `structural` when
+  // the file is cut.
+  std::string Fragments(size_t at, std::string& structural) const
+  {
+    const size_t n = this->Data.size();
+    int fragments = 0;
+    std::ostringstream why;
+    while (true)
+    {
+      Element item;
+      if (!this->Header(at, false, this->Big, item))
+      {
+        why << "is truncated: its compressed pixel data stops after " << fragments
+            << " fragment(s), before the sequence delimiter";
+        structural = why.str();
+        return structural;
+      }
+      if (item.Group == 0xfffe && item.Element == 0xe0dd)
+      {
+        break;
+      }
+      if (item.Group != 0xfffe || item.Element != 0xe000 || item.Length == Undefined)
+      {
+        why << "has corrupt compressed pixel data (item (" << Hex(item.Group) << ","
+            << Hex(item.Element) << ") after " << fragments << " fragment(s))";
+        structural = why.str();
+        return structural;
+      }
+      if (item.Value + item.Length > n)
+      {
+        why << "is truncated: compressed fragment " << fragments << " needs " << item.Length
+            << " bytes, the file holds " << (n - item.Value);
+        structural = why.str();
+        return structural;
+      }
+      at = item.Value + item.Length;
+      ++fragments;
+    }
+    if (fragments < 2)
+    {
+      return "has no compressed frame in its pixel data (only the offset table)";
+    }
+    return std::string();
+  }
+
+  std::vector<unsigned char> Data;
+  bool Explicit = true;
+  bool Big = false;
+};
+
+FileScan ScanDICOMFile(const std::string& file)
+{
+  std::ifstream in(file, std::ios::binary);
+  if (!in)
+  {
+    FileScan out;
+    return out;
+  }
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  in.seekg(0, std::ios::beg);
+  std::vector<unsigned char> bytes(static_cast<size_t>(std::max<std::streamoff>(0, size)));
+  if (!bytes.empty() && !in.read(reinterpret_cast<char*>(bytes.data()), size))
+  {
+    FileScan out;
+    out.Problem = "cannot be read";
+    return out;
+  }
+  return DICOMWalker(std::move(bytes)).Scan();
+}
+
+// Slice positions (ImagePositionPatient) projected on the slice normal (from
+// ImageOrientationPatient) must be evenly spaced: the steps within 10 % of their median and no
+// two slices at the same place. Returns an empty string when they are, else the problem.
+std::string CheckSliceSpacing(std::vector<std::array<double, 3>> positions, const std::string& iop)
+{
+  double o[6];
+  std::istringstream in(iop);
+  std::string item;
+  int n = 0;
+  while (n < 6 && std::getline(in, item, '\\'))
+  {
+    o[n++] = std::atof(item.c_str());
+  }
+  if (n != 6 || positions.size() < 3)
+  {
+    return std::string();
+  }
+  const double normal[3] = { o[1] * o[5] - o[2] * o[4], o[2] * o[3] - o[0] * o[5],
+    o[0] * o[4] - o[1] * o[3] };
+  std::vector<double> d;
+  for (const auto& p : positions)
+  {
+    d.push_back(p[0] * normal[0] + p[1] * normal[1] + p[2] * normal[2]);
+  }
+  std::sort(d.begin(), d.end());
+  std::vector<double> steps;
+  for (size_t i = 1; i < d.size(); ++i)
+  {
+    steps.push_back(d[i] - d[i - 1]);
+  }
+  std::vector<double> sorted = steps;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  std::ostringstream why;
+  if (!(median > 1e-6))
+  {
+    why << "has several slices at the same position (" << d.size() << " files, median step "
+        << median << " mm): two series mixed, or a multi-frame acquisition";
+    return why.str();
+  }
+  for (size_t i = 0; i < steps.size(); ++i)
+  {
+    if (std::abs(steps[i] - median) > 0.1 * median)
+    {
+      why << "has unevenly spaced slices: " << steps[i] << " mm between the slices at " << d[i]
+          << " and " << d[i + 1] << " mm along the normal, " << median
+          << " mm elsewhere (a missing or duplicated slice?)";
+      return why.str();
+    }
+  }
+  return std::string();
 }
 }
 
@@ -121,16 +668,56 @@ bool vtkTubeMapDICOMSeriesReader::ReadSeries()
     vtkErrorMacro("DICOM folder '" << this->DirectoryName << "' does not exist");
     return false;
   }
+  QuietGDCM quiet;
+  // Every DICOM file of the folder walked before ITK's series scan sees it (that scan reads
+  // each file with GDCM, which aborts the process on a file cut inside its header).
+  std::map<std::string, FileScan> scans;
+  {
+    std::vector<std::filesystem::path> entries;
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(this->DirectoryName, ec))
+    {
+      std::error_code fe;
+      if (entry.is_regular_file(fe))
+      {
+        entries.push_back(entry.path());
+      }
+    }
+    std::sort(entries.begin(), entries.end());
+    for (size_t i = 0; i < entries.size(); ++i)
+    {
+      FileScan scan = ScanDICOMFile(entries[i].string());
+      if (scan.IsDICOM && !scan.Problem.empty())
+      {
+        vtkErrorMacro("DICOM file '" << entries[i].string() << "' " << scan.Problem);
+        return false;
+      }
+      if (scan.IsDICOM)
+      {
+        scans.emplace(entries[i].filename().string(), scan);
+      }
+      if (i % 16 == 0)
+      {
+        this->UpdateProgress(0.2 * static_cast<double>(i) / static_cast<double>(entries.size()));
+      }
+    }
+  }
   try
   {
     auto names = itk::GDCMSeriesFileNames::New();
     names->SetUseSeriesDetails(true);
     names->SetRecursive(false);
-    names->SetDirectory(this->DirectoryName);
-    const std::vector<std::string>& uids = names->GetSeriesUIDs();
-    for (const std::string& uid : uids)
+    std::map<std::string, std::vector<std::string>> seriesFiles;
     {
-      this->Impl->Series.emplace_back(uid, static_cast<int>(names->GetFileNames(uid).size()));
+      // The series scan reads image headers through GDCM, which may print decoder messages.
+      SilencedStderr silenced;
+      names->SetDirectory(this->DirectoryName);
+      const std::vector<std::string>& uids = names->GetSeriesUIDs();
+      for (const std::string& uid : uids)
+      {
+        seriesFiles[uid] = names->GetFileNames(uid);
+        this->Impl->Series.emplace_back(uid, static_cast<int>(seriesFiles[uid].size()));
+      }
     }
     std::stable_sort(this->Impl->Series.begin(), this->Impl->Series.end(),
       [](const auto& a, const auto& b) { return a.second > b.second; });
@@ -154,7 +741,7 @@ bool vtkTubeMapDICOMSeriesReader::ReadSeries()
       }
       uid = it->first;
     }
-    const std::vector<std::string> files = names->GetFileNames(uid);
+    const std::vector<std::string> files = seriesFiles[uid];
     if (files.size() < 2)
     {
       vtkErrorMacro("series in '" << this->DirectoryName << "' has " << files.size()
@@ -166,7 +753,10 @@ bool vtkTubeMapDICOMSeriesReader::ReadSeries()
     // a missing orientation to identity, which would give a silently wrong map.
     auto headerIO = itk::GDCMImageIO::New();
     headerIO->SetFileName(files.front());
-    headerIO->ReadImageInformation();
+    {
+      SilencedStderr silenced;
+      headerIO->ReadImageInformation();
+    }
     const itk::MetaDataDictionary& dict = headerIO->GetMetaDataDictionary();
     auto tag = [&dict](const char* key, std::string& value) {
       return itk::ExposeMetaData<std::string>(dict, key, value);
@@ -197,16 +787,79 @@ bool vtkTubeMapDICOMSeriesReader::ReadSeries()
     if (this->RequireCT && this->Modality != "CT")
     {
       vtkErrorMacro("DICOM series in '" << this->DirectoryName << "' has modality '"
-                                        << this->Modality << "', not CT");
+                                        << this->Modality << "', not CT (RequireCT is on)");
       return false;
     }
 
-    auto io = itk::GDCMImageIO::New();
+    // Every slice's pixel data whole before anything is decoded (DICOMWalker): a series with
+    // one short slice is refused, naming the file, instead of read with a band of -1024 HU.
+    std::vector<std::array<double, 3>> positions;
+    for (size_t i = 0; i < files.size(); ++i)
+    {
+      const std::string name = std::filesystem::path(files[i]).filename().string();
+      auto it = scans.find(name);
+      const FileScan scan = it != scans.end() ? it->second : ScanDICOMFile(files[i]);
+      const std::string why = !scan.Problem.empty() ? scan.Problem : scan.PixelProblem;
+      if (!why.empty())
+      {
+        vtkErrorMacro("DICOM file '" << files[i] << "' " << why);
+        return false;
+      }
+      if (scan.HasPosition)
+      {
+        positions.push_back({ scan.Position[0], scan.Position[1], scan.Position[2] });
+      }
+    }
+    // A missing slice (a file lost in copying, or one too damaged to be listed in the series)
+    // would give a volume whose slices are silently misplaced past it: ITK takes the spacing
+    // from the first two. Slice positions along the normal must be evenly spaced.
+    const std::string gap = CheckSliceSpacing(positions, Trim(iop));
+    if (!gap.empty())
+    {
+      vtkErrorMacro("DICOM series in '" << this->DirectoryName << "' " << gap);
+      return false;
+    }
+
     using Reader = itk::ImageSeriesReader<tubemap::itkbridge::HUImage>;
     auto reader = Reader::New();
-    reader->SetImageIO(io);
-    reader->SetFileNames(files);
-    reader->Update();
+    try
+    {
+      auto io = itk::GDCMImageIO::New();
+      reader->SetImageIO(io);
+      reader->SetFileNames(files);
+      SilencedStderr silenced;
+      reader->Update();
+    }
+    catch (const itk::ExceptionObject& e)
+    {
+      // The series reader does not say which slice failed to decode: find it, one file at a
+      // time (only on this error path, so a good series is decoded once).
+      for (const std::string& f : files)
+      {
+        auto it = scans.find(std::filesystem::path(f).filename().string());
+        const std::string syntax = it != scans.end() ? it->second.TransferSyntax : std::string();
+        try
+        {
+          auto one = itk::ImageFileReader<tubemap::itkbridge::HUImage>::New();
+          one->SetImageIO(itk::GDCMImageIO::New());
+          one->SetFileName(f);
+          SilencedStderr silenced;
+          one->Update();
+        }
+        catch (const itk::ExceptionObject& fe)
+        {
+          vtkErrorMacro("DICOM file '" << f << "' cannot be decoded (" << SyntaxName(syntax)
+                                       << "): " << CleanITK(fe.GetDescription()));
+          this->Cache->Initialize();
+          return false;
+        }
+      }
+      vtkErrorMacro("cannot read the DICOM series in '" << this->DirectoryName
+                                                        << "': " << CleanITK(e.GetDescription()));
+      this->Cache->Initialize();
+      return false;
+    }
+    this->UpdateProgress(0.9);
     tubemap::itkbridge::ToVTK(reader->GetOutput(), this->Cache, "ImageScalars");
 
     // The supine view plane: anatomical directions in world (= patient LPS) coordinates.
@@ -226,7 +879,7 @@ bool vtkTubeMapDICOMSeriesReader::ReadSeries()
   catch (const itk::ExceptionObject& e)
   {
     vtkErrorMacro("cannot read the DICOM series in '" << this->DirectoryName
-                                                      << "': " << e.GetDescription());
+                                                      << "': " << CleanITK(e.GetDescription()));
     this->Cache->Initialize();
     return false;
   }

@@ -20,12 +20,28 @@
  * - SeriesInstanceUID: the series to read; empty (default) picks the series with the most
  *   files. GetNumberOfSeries()/GetSeriesUID(i)/GetSeriesFileCount(i) list them after
  *   UpdateInformation().
- * - RequireCT: refuse a series whose Modality is not CT (default off).
+ * - RequireCT: refuse a series whose Modality is not CT (default off, so that MR series, e.g.
+ *   the orientation test data, can be read for their geometry; `tubemap map` turns it on and
+ *   offers --allow-non-ct).
+ *
+ * Every file of the series is checked before anything is decoded: its pixel data element
+ * (7FE0,0010) must be complete. Native (uncompressed) data must hold Rows x Columns x
+ * SamplesPerPixel x BitsAllocated / 8 (x NumberOfFrames) bytes, and the file must contain them
+ * (GDCM itself reads a file cut inside the pixel data without an error, the missing bytes as
+ * zeros); encapsulated (compressed) data must be a sequence of fragment items, each inside the
+ * file, closed by the sequence delimiter. A file that passes but does not decode (a corrupt
+ * JPEG 2000 codestream) is named by decoding the slices one by one after the series read
+ * failed. Limitation: corruption inside a compressed codestream that the decoder accepts
+ * (flipped bits in entropy-coded data) is not detectable here. GDCM's own messages on stderr
+ * are silenced while reading (the reader reports one error instead).
  *
  * Failure modes (vtkErrorMacro, empty output): missing or empty folder, a folder with no
  * DICOM image, an unknown SeriesInstanceUID, a series without PixelSpacing (0028,0030),
  * ImagePositionPatient (0020,0032) or ImageOrientationPatient (0020,0037), a series of one
- * slice, a truncated or undecodable file, a non-CT modality when RequireCT is on.
+ * slice, a truncated file ("DICOM file 'F' is truncated: its pixel data needs N bytes, the file
+ * holds M"), a file without pixel data, an undecodable file ("DICOM file 'F' cannot be decoded
+ * (transfer syntax T): ..."), a non-CT modality when RequireCT is on ("... has modality 'MR',
+ * not CT").
  */
 #ifndef vtkTubeMapDICOMSeriesReader_h
 #define vtkTubeMapDICOMSeriesReader_h

@@ -19,8 +19,11 @@ const char* const kHelp = R"(tubemap - context preserving maps of tubular struct
 
 Usage:
   tubemap phantom --out DIR [options]    build the synthetic colon phantom
+  tubemap map --dicom DIR | --volume F --out DIR [options]
+                                         the map from a CT alone (segmentation, surface and
+                                         centerline extracted)
   tubemap map --mesh F --centerline F [--dicom DIR | --volume F] --out DIR [options]
-                                         the context preserving map, its pictures and report
+                                         the map of a given surface and centerline
   tubemap help COMMAND                   options of one command
   tubemap --help | --version
 
@@ -28,8 +31,9 @@ Commands:
   phantom   Writes a synthetic large intestine to DIR: dicom/ (a CT series through GDCM),
             centerline.vtp (with a Radius array), surface.vtp (closed, genus 0) and
             polyps.csv (id, diameter_mm, x, y, z in patient LPS mm).
-  map       Flattens the surface into the context preserving map and writes map.vtp,
-            map.png, skeleton.png, straight.png and report.json to DIR.
+  map       Flattens the surface (given, or extracted from the CT) into the context
+            preserving map and writes map.vtp, map.png, skeleton.png, straight.png and
+            report.json to DIR (see `tubemap help map` for every option).
 
 Common options:
   --quiet          no progress output
@@ -39,7 +43,8 @@ Exit codes:
   0  success
   1  the computation failed (the message names the stage and the reason)
   2  bad command line (unknown option, missing or malformed value)
-  3  an input is missing or unusable, or an output cannot be written
+  3  an input is missing or unusable (a missing, truncated or undecodable file, a non-CT
+     DICOM series, a CT without lumen air), or an output cannot be written
 
 Errors are one line on stderr, starting with "tubemap: error: ". Every output file is written
 under a temporary name and renamed when complete, so a failed run leaves no partial file.

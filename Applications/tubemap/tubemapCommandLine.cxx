@@ -181,7 +181,23 @@ class QuietOutputWindow : public vtkOutputWindow
 public:
   static QuietOutputWindow* New();
   vtkTypeMacro(QuietOutputWindow, vtkOutputWindow);
-  void DisplayErrorText(const char* text) override { LastError() = Clean(text); }
+  void DisplayErrorText(const char* text) override
+  {
+    // A failing filter's own message comes first; the executive then adds "Algorithm X
+    // returned failure for request: <information dump>", which says less and must not
+    // replace it.
+    std::string message = Clean(text);
+    const auto failure = message.find(" returned failure for request");
+    if (failure != std::string::npos)
+    {
+      if (!LastError().empty())
+      {
+        return;
+      }
+      message = message.substr(0, failure) + " failed";
+    }
+    LastError() = message;
+  }
   void DisplayWarningText(const char*) override {}
   void DisplayGenericWarningText(const char*) override {}
   void DisplayDebugText(const char*) override {}

@@ -3,8 +3,11 @@
 // CT) to the map, its pictures and a JSON report.
 #include "tubemapCommands.h"
 
+#include "vtkTubeMapCenterlineExtraction.h"
 #include "vtkTubeMapContextPreservingMap.h"
 #include "vtkTubeMapDICOMSeriesReader.h"
+#include "vtkTubeMapLumenSegmentation.h"
+#include "vtkTubeMapLumenSurface.h"
 #include "vtkTubeMapMapRayCaster.h"
 #include "vtkTubeMapMidlineJSONReader.h"
 #include "vtkTubeMapSurfaceReader.h"
@@ -21,6 +24,7 @@
 #include <vtkPNGWriter.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
+#include <vtkStringArray.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include <chrono>
@@ -136,6 +140,30 @@ vtkSmartPointer<vtkImageData> SkeletonFigure(vtkPolyData* stages, vtkPolyData* b
   return out;
 }
 
+std::string JsonString(const std::string& text)
+{
+  std::ostringstream s;
+  s << '"';
+  for (const char c : text)
+  {
+    if (c == '"' || c == '\\')
+    {
+      s << '\\' << c;
+    }
+    else if (static_cast<unsigned char>(c) < 0x20)
+    {
+      s << "\\u" << std::hex << std::setw(4) << std::setfill('0') << static_cast<int>(c)
+        << std::dec << std::setfill(' ');
+    }
+    else
+    {
+      s << c;
+    }
+  }
+  s << '"';
+  return s.str();
+}
+
 std::string Json(double v)
 {
   if (!std::isfinite(v))
@@ -147,33 +175,68 @@ std::string Json(double v)
   return s.str();
 }
 
-const char* const kMapHelp = R"(tubemap map --mesh FILE --centerline FILE [--dicom DIR | --volume FILE] --out DIR [options]
+const char* const kMapHelp = R"(tubemap map --dicom DIR | --volume FILE | --mesh FILE --centerline FILE [--dicom DIR | --volume FILE]
+            --out DIR [options]
 
-Runs the whole context preserving map: mesh validation and topology repair, skeleton layout
-(projection, lengthening, untangling, smoothing, spacing), slicing and boundary placement, Ricci
-flow to rectangles, harmonic map and composition, and rendering. Writes to DIR:
+Runs the whole context preserving map. From a CT alone (--dicom or --volume without --mesh and
+--centerline): lumen segmentation (air below --threshold, minus the air outside the body and in
+the lungs, the largest remaining component or the one at --seed), the lumen surface (Gaussian-
+smoothed mask, flying edges, topology-preserving decimation to --faces, windowed sinc, genus-0
+repair) and the centerline (penalized minimal path through the distance-to-wall field, 1 mm
+points with Radius). Then, for a CT or a given mesh: mesh validation and topology repair,
+skeleton layout (projection, lengthening, untangling, smoothing, spacing), slicing and boundary
+placement, Ricci flow to rectangles, harmonic map and composition, and rendering. Writes to DIR:
   map.vtp         the flattened mesh with every array (Position3D, CameraPosition, ...)
   map.png         the rendered map (ray cast through the CT when one is given, else the mesh)
   skeleton.png    the skeleton at each stage, and the map's boundary
   straight.png    the straightened maps for comparison (the rectangle, the radius strip)
-  report.json     input, repair, per-stage seconds and the quality figures
+  surface.vtp     (from a CT only) the extracted lumen surface, patient LPS mm
+  centerline.vtp  (from a CT only) the extracted centerline with Radius and ArcLength
+  report.json     input, segmentation (from a CT), repair, per-stage seconds, quality figures
 
 Inputs:
+  --dicom DIR         the CT as a DICOM series (the largest series in DIR, or --series); gives
+                      the supine view plane and the rendering; refused unless Modality is CT
+  --volume FILE       the CT as NIfTI (.nii, .nii.gz), NRRD (.nrrd, .nhdr) or MetaImage
+                      (.mha, .mhd), in HU
   --mesh FILE         closed surface: .vtp, .vtk, .stl, .obj, .ply (mm)
   --centerline FILE   its centerline: .vtp/.vtk polyline (Radius array optional) or midline .json
-  --dicom DIR         the CT as a DICOM series (gives the supine view plane and the rendering)
-  --volume FILE       the CT as NIfTI / NRRD / MHA
+                      (--mesh and --centerline go together; without them a CT is required)
   --out DIR           output folder (created)
 
+CT options (used when the surface and centerline are extracted from the CT):
+  --threshold HU      air threshold of the segmentation (default -800)
+  --seed X,Y,Z        keep the air component at (or within 10 mm of) this point, patient LPS mm
+                      (default: the largest component that is neither outside air nor lung)
+  --tagged-fluid      electronic cleansing: bright tagged fluid (> 200 HU) touching the air
+                      counts as lumen
+  --faces N           faces of the decimated surface (default 75000, about 5 % of the
+                      1.5 million of a 512 x 512 x 400 scan, as in the paper; 0 = 5 % of the
+                      marching-cubes faces)
+  --series UID        the DICOM series to read when DIR holds several
+  --allow-non-ct      read a DICOM series whose Modality is not CT (only useful with --mesh and
+                      --centerline: the volume is then used for rendering; segmentation needs HU)
+
 Options:
-  --view MODE         supine (default: the DICOM header's supine plane, or the coronal plane
-                      of patient LPS coordinates), auto (search the plane with fewest
-                      crossings), or rx,ry,rz,ux,uy,uz (right and up vectors)
+  --view MODE         supine (default): the DICOM header's supine plane (the patient's coronal
+                      plane seen from the front, head up); for NIfTI/NRRD/MHA volumes and for a
+                      mesh without a CT, the coronal plane of patient LPS coordinates; auto
+                      (search the plane with fewest crossings); or rx,ry,rz,ux,uy,uz (right and
+                      up vectors)
   --no-repair         refuse a mesh of genus > 0 instead of removing its handles
   --resolution N      pixels along the map's longer side (default 2048)
   --no-render         skip map.png and straight.png
   --quiet             no progress output
   --threads N         worker threads
+
+Exit codes:
+  0  success
+  1  a computation failed (the message names the stage and the reason)
+  2  bad command line (unknown option, missing or malformed value, conflicting inputs)
+  3  an input is missing or unusable: a file or folder that does not exist or cannot be read,
+     a truncated or undecodable DICOM file, a non-CT series, a CT with no lumen air (the
+     segmentation finds nothing to map), or an output that cannot be written
+Errors are one line on stderr, starting with "tubemap: error: ".
 )";
 }
 
@@ -189,10 +252,16 @@ Arguments MapArguments()
   a.AddOption("centerline");
   a.AddOption("dicom");
   a.AddOption("volume");
+  a.AddOption("series");
   a.AddOption("out");
   a.AddOption("view", "supine");
   a.AddOption("resolution", "2048");
+  a.AddOption("threshold", "-800");
+  a.AddOption("seed");
+  a.AddOption("faces", "75000");
   a.AddOption("threads", "0");
+  a.AddFlag("tagged-fluid");
+  a.AddFlag("allow-non-ct");
   a.AddFlag("no-repair");
   a.AddFlag("no-render");
   a.AddFlag("quiet");
@@ -205,24 +274,68 @@ int RunMap(const Arguments& args)
   {
     throw UsageError("tubemap map needs --out DIR");
   }
-  if (!args.Has("mesh") || !args.Has("centerline"))
+  if (args.Has("mesh") != args.Has("centerline"))
   {
-    throw UsageError("tubemap map needs --mesh FILE and --centerline FILE");
+    throw UsageError("give --mesh FILE and --centerline FILE together, or neither (then the CT "
+                     "from --dicom or --volume is segmented)");
   }
   if (args.Has("dicom") && args.Has("volume"))
   {
     throw UsageError("give either --dicom or --volume, not both");
   }
+  const bool fromCT = !args.Has("mesh");
+  if (fromCT && !args.Has("dicom") && !args.Has("volume"))
+  {
+    throw UsageError("tubemap map needs a CT (--dicom DIR or --volume FILE), or --mesh FILE and "
+                     "--centerline FILE");
+  }
+  if (!fromCT)
+  {
+    for (const char* o : { "seed", "threshold", "faces", "tagged-fluid" })
+    {
+      if (args.Has(o))
+      {
+        throw UsageError(std::string("option '--") + o +
+          "' applies to the segmentation of a CT, not to a given --mesh and --centerline");
+      }
+    }
+  }
+  if (args.Has("series") && !args.Has("dicom"))
+  {
+    throw UsageError("option '--series' needs --dicom DIR");
+  }
   const long long resolution = args.Integer("resolution", 16, 16384);
+  const double threshold = args.Double("threshold", -1100.0, 0.0);
+  const long long faces = args.Integer("faces", 0, 100000000);
+  if (faces > 0 && faces < 100)
+  {
+    throw UsageError("option '--faces' must be 0 (5 % of the contour) or at least 100");
+  }
+  std::vector<double> seed;
+  if (args.Has("seed"))
+  {
+    seed = args.DoubleList("seed", -1e6, 1e6);
+    if (seed.size() != 3)
+    {
+      throw UsageError("option '--seed' needs three numbers x,y,z (patient LPS mm)");
+    }
+  }
   const std::string out = args.String("out");
   const std::string meshFile = args.String("mesh");
   const std::string centerlineFile = args.String("centerline");
-  for (const std::string& f : { meshFile, centerlineFile })
+  if (!fromCT)
   {
-    if (!std::filesystem::exists(f))
+    for (const std::string& f : { meshFile, centerlineFile })
     {
-      throw InputError("input file '" + f + "' does not exist");
+      if (!std::filesystem::exists(f))
+      {
+        throw InputError("input file '" + f + "' does not exist");
+      }
     }
+  }
+  if (args.Has("volume") && !std::filesystem::exists(args.String("volume")))
+  {
+    throw InputError("volume file '" + args.String("volume") + "' does not exist");
   }
   Progress progress(args.Flag("quiet"));
   std::vector<std::pair<std::string, double>> seconds;
@@ -233,43 +346,14 @@ int RunMap(const Arguments& args)
     t0 = t;
   };
 
-  // Inputs.
-  vtkNew<vtkTubeMapSurfaceReader> meshReader;
-  meshReader->SetFileName(meshFile.c_str());
-  try
-  {
-    Run(meshReader, "mesh");
-  }
-  catch (const std::exception& e)
-  {
-    throw InputError(e.what());
-  }
-  vtkSmartPointer<vtkAlgorithm> centerlineReader;
-  if (EndsWith(centerlineFile, ".json"))
-  {
-    auto r = vtkSmartPointer<vtkTubeMapMidlineJSONReader>::New();
-    r->SetFileName(centerlineFile.c_str());
-    centerlineReader = r;
-  }
-  else
-  {
-    auto r = vtkSmartPointer<vtkTubeMapSurfaceReader>::New();
-    r->SetFileName(centerlineFile.c_str());
-    centerlineReader = r;
-  }
-  try
-  {
-    Run(centerlineReader, "centerline");
-  }
-  catch (const std::exception& e)
-  {
-    throw InputError(e.what());
-  }
+  // The CT.
   vtkSmartPointer<vtkAlgorithm> volumeReader;
   if (args.Has("dicom"))
   {
     auto r = vtkSmartPointer<vtkTubeMapDICOMSeriesReader>::New();
     r->SetDirectoryName(args.String("dicom").c_str());
+    r->SetSeriesInstanceUID(args.String("series").c_str());
+    r->SetRequireCT(!args.Flag("allow-non-ct"));
     volumeReader = r;
   }
   else if (args.Has("volume"))
@@ -287,16 +371,165 @@ int RunMap(const Arguments& args)
     }
     catch (const std::exception& e)
     {
-      throw InputError(e.what());
+      std::string what = e.what();
+      if (what.find("RequireCT is on") != std::string::npos)
+      {
+        what = what.substr(0, what.find(" (RequireCT is on)")) +
+          " (--allow-non-ct reads it for rendering a given --mesh)";
+      }
+      throw InputError(what);
     }
     progress.Finish("reading CT");
   }
-  lap("read");
+
+  // The surface and its centerline: read, or extracted from the CT.
+  vtkSmartPointer<vtkAlgorithm> meshSource, centerlineSource;
+  std::ostringstream segmentationJson, surfaceJson, centerlineJson;
+  double tSegmentation = 0, tSurface = 0, tCenterline = 0;
+  if (fromCT)
+  {
+    lap("read");
+    auto seg = vtkSmartPointer<vtkTubeMapLumenSegmentation>::New();
+    seg->SetInputConnection(volumeReader->GetOutputPort());
+    seg->SetAirThreshold(threshold);
+    seg->SetTaggedFluid(args.Flag("tagged-fluid"));
+    if (!seed.empty())
+    {
+      seg->UseSeedPointOn();
+      seg->SetSeedPoint(seed[0], seed[1], seed[2]);
+    }
+    progress.Watch(seg, "segmentation");
+    try
+    {
+      Run(seg, "segmentation");
+    }
+    catch (const std::exception& e)
+    {
+      // The CT has no lumen to map (no air, all outside or in the lungs, a wrong seed): the
+      // input is unusable for this command, not a failed computation.
+      throw InputError(e.what());
+    }
+    progress.Finish("segmentation");
+    tSegmentation = Now() - t0;
+    lap("segmentation");
+    vtkFieldData* sfd = seg->GetOutput()->GetFieldData();
+    auto num = [](vtkFieldData* fd, const char* name) {
+      vtkDataArray* a = fd ? fd->GetArray(name) : nullptr;
+      return a && a->GetNumberOfTuples() > 0 ? a->GetComponent(0, 0)
+                                             : std::numeric_limits<double>::quiet_NaN();
+    };
+    auto str = [](vtkFieldData* fd, const char* name) {
+      vtkStringArray* a =
+        fd ? vtkStringArray::SafeDownCast(fd->GetAbstractArray(name)) : nullptr;
+      return a && a->GetNumberOfValues() > 0 ? a->GetValue(0) : std::string();
+    };
+    if (!(num(sfd, "LumenSegmentation.LumenVoxels") > 0))
+    {
+      throw InputError("segmentation: no lumen voxel was found in the CT");
+    }
+    segmentationJson << "{\"voxels\": " << Json(num(sfd, "LumenSegmentation.LumenVoxels"))
+                     << ", \"volume_ml\": " << Json(num(sfd, "LumenSegmentation.LumenVolume") / 1000.0)
+                     << ", \"threshold_hu\": " << Json(threshold)
+                     << ", \"components_kept\": 1, \"kept_by\": \""
+                     << (seed.empty() ? "largest" : "seed") << "\", \"seed\": ";
+    if (seed.empty())
+    {
+      segmentationJson << "null";
+    }
+    else
+    {
+      segmentationJson << "[" << Json(seed[0]) << ", " << Json(seed[1]) << ", " << Json(seed[2])
+                       << "]";
+    }
+    segmentationJson << ", \"candidate_components\": "
+                     << Json(num(sfd, "LumenSegmentation.CandidateComponents"))
+                     << ", \"air_voxels\": " << Json(num(sfd, "LumenSegmentation.AirVoxels"))
+                     << ", \"outside_air_voxels\": "
+                     << Json(num(sfd, "LumenSegmentation.OutsideAirVoxels"))
+                     << ", \"lung_voxels\": " << Json(num(sfd, "LumenSegmentation.LungVoxels"))
+                     << ", \"tagged_fluid\": " << (args.Flag("tagged-fluid") ? "true" : "false")
+                     << ", \"fluid_voxels\": " << Json(num(sfd, "LumenSegmentation.FluidVoxels"))
+                     << ", \"seconds\": " << Json(tSegmentation) << ", \"summary\": "
+                     << JsonString(str(sfd, "LumenSegmentation.Summary")) << "}";
+
+    auto surface = vtkSmartPointer<vtkTubeMapLumenSurface>::New();
+    surface->SetInputConnection(seg->GetOutputPort());
+    if (faces > 0)
+    {
+      surface->SetTargetFaces(static_cast<vtkIdType>(faces));
+    }
+    progress.Watch(surface, "surface");
+    Run(surface, "surface");
+    progress.Finish("surface");
+    tSurface = Now() - t0;
+    lap("surface");
+    vtkFieldData* mfd = surface->GetOutput()->GetFieldData();
+    surfaceJson << "{\"contour_faces\": " << Json(num(mfd, "LumenSurface.ContourFaces"))
+                << ", \"faces\": " << Json(num(mfd, "LumenSurface.Faces"))
+                << ", \"target_faces\": " << Json(static_cast<double>(faces))
+                << ", \"genus_before\": " << Json(num(mfd, "LumenSurface.GenusBefore"))
+                << ", \"handles_repaired\": " << Json(num(mfd, "LumenSurface.HandlesRepaired"))
+                << ", \"seconds\": " << Json(tSurface)
+                << ", \"timing\": " << JsonString(str(mfd, "LumenSurface.Timing")) << "}";
+
+    auto centerline = vtkSmartPointer<vtkTubeMapCenterlineExtraction>::New();
+    centerline->SetInputConnection(seg->GetOutputPort());
+    progress.Watch(centerline, "centerline");
+    Run(centerline, "centerline");
+    progress.Finish("centerline");
+    tCenterline = Now() - t0;
+    lap("centerline");
+    vtkPolyData* line = centerline->GetOutput();
+    centerlineJson << "{\"points\": " << line->GetNumberOfPoints() << ", \"length_mm\": "
+                   << Json(num(line->GetFieldData(), "CenterlineExtraction.Length"))
+                   << ", \"seconds\": " << Json(tCenterline)
+                   << ", \"timing\": "
+                   << JsonString(str(line->GetFieldData(), "CenterlineExtraction.Timing")) << "}";
+    meshSource = surface;
+    centerlineSource = centerline;
+  }
+  else
+  {
+    auto meshReader = vtkSmartPointer<vtkTubeMapSurfaceReader>::New();
+    meshReader->SetFileName(meshFile.c_str());
+    try
+    {
+      Run(meshReader, "mesh");
+    }
+    catch (const std::exception& e)
+    {
+      throw InputError(e.what());
+    }
+    vtkSmartPointer<vtkAlgorithm> centerlineReader;
+    if (EndsWith(centerlineFile, ".json"))
+    {
+      auto r = vtkSmartPointer<vtkTubeMapMidlineJSONReader>::New();
+      r->SetFileName(centerlineFile.c_str());
+      centerlineReader = r;
+    }
+    else
+    {
+      auto r = vtkSmartPointer<vtkTubeMapSurfaceReader>::New();
+      r->SetFileName(centerlineFile.c_str());
+      centerlineReader = r;
+    }
+    try
+    {
+      Run(centerlineReader, "centerline");
+    }
+    catch (const std::exception& e)
+    {
+      throw InputError(e.what());
+    }
+    meshSource = meshReader;
+    centerlineSource = centerlineReader;
+    lap("read");
+  }
 
   // The map.
   vtkNew<vtkTubeMapContextPreservingMap> map;
-  map->SetInputConnection(0, meshReader->GetOutputPort());
-  map->SetInputConnection(1, centerlineReader->GetOutputPort());
+  map->SetInputConnection(0, meshSource->GetOutputPort());
+  map->SetInputConnection(1, centerlineSource->GetOutputPort());
   map->SetRepair(!args.Flag("no-repair"));
   const std::string view = args.String("view");
   if (view == "supine")
@@ -336,6 +569,12 @@ int RunMap(const Arguments& args)
   }
   MakeDirectories(out);
   WritePolyData(mapMesh, out + "/map.vtp");
+  if (fromCT)
+  {
+    WritePolyData(vtkPolyData::SafeDownCast(meshSource->GetOutputDataObject(0)), out + "/surface.vtp");
+    WritePolyData(
+      vtkPolyData::SafeDownCast(centerlineSource->GetOutputDataObject(0)), out + "/centerline.vtp");
+  }
   WritePNG(SkeletonFigure(map->GetOutput(vtkTubeMapContextPreservingMap::StagesPort),
              map->GetOutput(vtkTubeMapContextPreservingMap::BoundaryPort)),
     out + "/skeleton.png");
@@ -383,9 +622,21 @@ int RunMap(const Arguments& args)
   };
   std::ostringstream j;
   j << "{\n";
-  j << "  \"input\": {\"mesh\": \"" << meshFile << "\", \"centerline\": \"" << centerlineFile
-    << "\", \"faces\": " << Json(fig("Map.InputTriangles")) << ", \"vertices\": "
+  j << "  \"input\": {\"source\": \""
+    << (fromCT ? (args.Has("dicom") ? "dicom" : "volume") : "mesh") << "\", \"mesh\": "
+    << (fromCT ? std::string("null") : JsonString(meshFile)) << ", \"centerline\": "
+    << (fromCT ? std::string("null") : JsonString(centerlineFile)) << ", \"ct\": "
+    << (args.Has("dicom")    ? JsonString(args.String("dicom"))
+         : args.Has("volume") ? JsonString(args.String("volume"))
+                              : std::string("null"))
+    << ", \"faces\": " << Json(fig("Map.InputTriangles")) << ", \"vertices\": "
     << Json(fig("Map.InputPoints")) << ", \"genus\": " << Json(fig("Map.InputGenus")) << "},\n";
+  if (fromCT)
+  {
+    j << "  \"segmentation\": " << segmentationJson.str() << ",\n";
+    j << "  \"surface\": " << surfaceJson.str() << ",\n";
+    j << "  \"centerline\": " << centerlineJson.str() << ",\n";
+  }
   j << "  \"repair\": {\"enabled\": " << (args.Flag("no-repair") ? "false" : "true")
     << ", \"handles\": " << Json(fig("Map.RepairHandles")) << ", \"faces_added\": "
     << Json(fig("Map.RepairFacesAdded")) << ", \"area_affected_mm2\": "
@@ -403,7 +654,10 @@ int RunMap(const Arguments& args)
   }
   for (const auto& s : seconds)
   {
-    j << (first ? "" : ", ") << "\"" << s.first << "_total\": " << Json(s.second);
+    // The CT stages are single steps: named as they are; the others sum several sub-stages.
+    const bool single = s.first == "segmentation" || s.first == "surface" || s.first == "centerline";
+    j << (first ? "" : ", ") << "\"" << s.first << (single ? "" : "_total") << "\": "
+      << Json(s.second);
     first = false;
   }
   j << "},\n";
