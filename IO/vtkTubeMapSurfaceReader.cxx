@@ -22,6 +22,10 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
+#include <iterator>
+#include <utility>
+#include <vector>
 #include <fstream>
 #include <sstream>
 
@@ -126,6 +130,377 @@ std::string CheckOBJVertices(const std::string& fileName)
   }
   return std::string();
 }
+
+// vtkPLYReader aborts or crashes the process on a truncated PLY file (an assert in
+// vtkPLY::ascii_get_element, a bad free() after a premature end of binary data) and on a header
+// without y and z. The file is therefore walked here first: the header parsed, every element's
+// data accounted for (binary sizes with list counts, ASCII one line per element), vertex
+// coordinates finite and face indices in range.
+class PLYCheck
+{
+public:
+  std::string Run(const std::string& fileName)
+  {
+    std::ifstream in(fileName, std::ios::binary);
+    this->Data.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    std::string problem = this->Header();
+    if (problem.empty())
+    {
+      problem = this->Format == 0 ? this->ASCII() : this->Binary();
+    }
+    return problem;
+  }
+
+private:
+  struct Property
+  {
+    std::string Name;
+    int Type = 0;      // size in bytes of the value (or of a list's items); negative: float
+    int CountType = 0; // list: size of the count; 0 = not a list
+    bool Float = false;
+  };
+  struct ElementSpec
+  {
+    std::string Name;
+    unsigned long long Count = 0;
+    std::vector<Property> Properties;
+  };
+
+  static bool TypeOf(const std::string& t, int& size, bool& isFloat)
+  {
+    static const std::pair<const char*, int> ints[] = { { "char", 1 }, { "int8", 1 },
+      { "uchar", 1 }, { "uint8", 1 }, { "short", 2 }, { "int16", 2 }, { "ushort", 2 },
+      { "uint16", 2 }, { "int", 4 }, { "int32", 4 }, { "uint", 4 }, { "uint32", 4 } };
+    isFloat = false;
+    for (const auto& i : ints)
+    {
+      if (t == i.first)
+      {
+        size = i.second;
+        return true;
+      }
+    }
+    isFloat = true;
+    if (t == "float" || t == "float32")
+    {
+      size = 4;
+      return true;
+    }
+    if (t == "double" || t == "float64")
+    {
+      size = 8;
+      return true;
+    }
+    return false;
+  }
+
+  std::string Header()
+  {
+    size_t at = 0;
+    auto line = [&](std::string& out) {
+      if (at >= this->Data.size())
+      {
+        return false;
+      }
+      const size_t nl = this->Data.find('\n', at);
+      const size_t end = nl == std::string::npos ? this->Data.size() : nl;
+      out = this->Data.substr(at, end - at);
+      if (!out.empty() && out.back() == '\r')
+      {
+        out.pop_back();
+      }
+      at = end + 1;
+      return true;
+    };
+    std::string l;
+    if (!line(l) || l != "ply")
+    {
+      return "the file does not start with 'ply'";
+    }
+    bool ended = false, formatSeen = false;
+    int lines = 0;
+    while (line(l))
+    {
+      if (++lines > 10000)
+      {
+        break;
+      }
+      std::istringstream words(l);
+      std::string key;
+      words >> key;
+      if (key == "end_header")
+      {
+        ended = true;
+        break;
+      }
+      if (key == "format")
+      {
+        std::string f;
+        words >> f;
+        this->Format = f == "ascii" ? 0 : f == "binary_little_endian" ? 1 : f == "binary_big_endian" ? 2 : -1;
+        if (this->Format < 0)
+        {
+          return "unknown PLY format '" + f + "'";
+        }
+        formatSeen = true;
+      }
+      else if (key == "element")
+      {
+        ElementSpec e;
+        std::string count;
+        words >> e.Name >> count;
+        char* end = nullptr;
+        e.Count = std::strtoull(count.c_str(), &end, 10);
+        if (e.Name.empty() || count.empty() || *end != '\0' || e.Count > (1ULL << 36))
+        {
+          return "bad header line '" + l + "'";
+        }
+        this->Elements.push_back(e);
+      }
+      else if (key == "property")
+      {
+        if (this->Elements.empty())
+        {
+          return "a property before any element";
+        }
+        Property p;
+        std::string t;
+        words >> t;
+        if (t == "list")
+        {
+          std::string ct, it;
+          words >> ct >> it >> p.Name;
+          bool countFloat = false;
+          if (!TypeOf(ct, p.CountType, countFloat) || countFloat || !TypeOf(it, p.Type, p.Float))
+          {
+            return "bad header line '" + l + "'";
+          }
+        }
+        else
+        {
+          words >> p.Name;
+          if (!TypeOf(t, p.Type, p.Float))
+          {
+            return "bad header line '" + l + "'";
+          }
+        }
+        if (p.Name.empty())
+        {
+          return "bad header line '" + l + "'";
+        }
+        this->Elements.back().Properties.push_back(p);
+      }
+      else if (key != "comment" && key != "obj_info" && !key.empty())
+      {
+        return "unknown header line '" + l.substr(0, 60) + "'";
+      }
+    }
+    if (!ended)
+    {
+      return "the header has no end_header";
+    }
+    if (!formatSeen)
+    {
+      return "the header has no format line";
+    }
+    this->Body = at;
+    for (const ElementSpec& e : this->Elements)
+    {
+      if (e.Name == "vertex")
+      {
+        this->Vertices = e.Count;
+        int found = 0;
+        for (const Property& p : e.Properties)
+        {
+          found += (p.CountType == 0 && (p.Name == "x" || p.Name == "y" || p.Name == "z")) ? 1 : 0;
+        }
+        if (found != 3)
+        {
+          return "the vertex element lacks an x, y or z property";
+        }
+        return std::string();
+      }
+    }
+    return "the file has no vertex element";
+  }
+
+  double Value(size_t at, const Property& p, int size, bool isFloat, bool isSigned) const
+  {
+    unsigned char b[8];
+    for (int k = 0; k < size; ++k)
+    {
+      b[k] = static_cast<unsigned char>(this->Data[at + (this->Format == 2 ? size - 1 - k : k)]);
+    }
+    (void)p;
+    if (isFloat)
+    {
+      if (size == 4)
+      {
+        float f;
+        std::memcpy(&f, b, 4);
+        return f;
+      }
+      double d;
+      std::memcpy(&d, b, 8);
+      return d;
+    }
+    std::uint64_t u = 0;
+    for (int k = size - 1; k >= 0; --k)
+    {
+      u = (u << 8) | b[k];
+    }
+    if (isSigned && size < 8 && (u >> (8 * size - 1)) != 0)
+    {
+      return static_cast<double>(static_cast<std::int64_t>(u) - (std::int64_t(1) << (8 * size)));
+    }
+    return static_cast<double>(u);
+  }
+
+  std::string Check(const ElementSpec& e, const Property& p, unsigned long long i, double v, bool item) const
+  {
+    std::ostringstream s;
+    if (e.Name == "vertex" && (p.Name == "x" || p.Name == "y" || p.Name == "z") && !std::isfinite(v))
+    {
+      s << "vertex " << i << " has a non-finite " << p.Name;
+      return s.str();
+    }
+    if (e.Name == "face" && item && (v < 0 || v >= static_cast<double>(this->Vertices)))
+    {
+      s << "face " << i << " refers to vertex " << v << " of " << this->Vertices;
+      return s.str();
+    }
+    return std::string();
+  }
+
+  std::string Binary() const
+  {
+    size_t at = this->Body;
+    const size_t n = this->Data.size();
+    for (const ElementSpec& e : this->Elements)
+    {
+      for (unsigned long long i = 0; i < e.Count; ++i)
+      {
+        for (const Property& p : e.Properties)
+        {
+          std::ostringstream cut;
+          cut << "truncated: element '" << e.Name << "' " << i << " of " << e.Count
+              << " runs past the end of the " << n << "-byte file";
+          if (p.CountType == 0)
+          {
+            if (at + static_cast<size_t>(p.Type) > n)
+            {
+              return cut.str();
+            }
+            const std::string bad = this->Check(e, p, i, this->Value(at, p, p.Type, p.Float, true), false);
+            if (!bad.empty())
+            {
+              return bad;
+            }
+            at += static_cast<size_t>(p.Type);
+            continue;
+          }
+          if (at + static_cast<size_t>(p.CountType) > n)
+          {
+            return cut.str();
+          }
+          const double count = this->Value(at, p, p.CountType, false, false);
+          at += static_cast<size_t>(p.CountType);
+          if (at + static_cast<size_t>(count) * static_cast<size_t>(p.Type) > n)
+          {
+            return cut.str();
+          }
+          for (size_t k = 0; k < static_cast<size_t>(count); ++k)
+          {
+            const std::string bad = this->Check(e, p, i, this->Value(at, p, p.Type, p.Float, true), true);
+            if (!bad.empty())
+            {
+              return bad;
+            }
+            at += static_cast<size_t>(p.Type);
+          }
+        }
+      }
+    }
+    return std::string();
+  }
+
+  std::string ASCII() const
+  {
+    size_t at = this->Body;
+    const size_t n = this->Data.size();
+    size_t lineNumber = 0;
+    for (const ElementSpec& e : this->Elements)
+    {
+      for (unsigned long long i = 0; i < e.Count; ++i)
+      {
+        // One element per line (vtkPLY's ASCII reader asserts otherwise); blank lines skipped.
+        std::string line;
+        while (line.find_first_not_of(" \t\r") == std::string::npos)
+        {
+          if (at >= n)
+          {
+            std::ostringstream s;
+            s << "truncated: the data stop before element '" << e.Name << "' " << i << " of "
+              << e.Count;
+            return s.str();
+          }
+          const size_t nl = this->Data.find('\n', at);
+          const size_t end = nl == std::string::npos ? n : nl;
+          line = this->Data.substr(at, end - at);
+          at = end + 1;
+          ++lineNumber;
+        }
+        std::istringstream words(line);
+        std::ostringstream shortLine;
+        shortLine << "data line " << lineNumber << " (element '" << e.Name << "' " << i
+                  << ") has fewer values than its properties, or a non-number";
+        for (const Property& p : e.Properties)
+        {
+          std::string w;
+          double count = 1;
+          if (p.CountType != 0)
+          {
+            if (!(words >> w))
+            {
+              return shortLine.str();
+            }
+            char* end = nullptr;
+            count = std::strtod(w.c_str(), &end);
+            if (*end != '\0' || !(count >= 0) || count > 1e6)
+            {
+              return shortLine.str();
+            }
+          }
+          for (int k = 0; k < static_cast<int>(count); ++k)
+          {
+            if (!(words >> w))
+            {
+              return shortLine.str();
+            }
+            char* end = nullptr;
+            const double v = std::strtod(w.c_str(), &end);
+            if (*end != '\0')
+            {
+              return shortLine.str();
+            }
+            const std::string bad = this->Check(e, p, i, v, p.CountType != 0);
+            if (!bad.empty())
+            {
+              return bad;
+            }
+          }
+        }
+      }
+    }
+    return std::string();
+  }
+
+  std::string Data;
+  size_t Body = 0;
+  int Format = 0; // 0 ascii, 1 binary little endian, 2 binary big endian
+  std::vector<ElementSpec> Elements;
+  unsigned long long Vertices = 0;
+};
 
 // Records that a reader fired an ErrorEvent (some VTK readers do not set an error code).
 class ErrorFlag : public vtkCommand
@@ -262,6 +637,12 @@ int vtkTubeMapSurfaceReader::RequestData(
   }
   else if (ext == "ply")
   {
+    const std::string problem = PLYCheck().Run(this->FileName);
+    if (!problem.empty())
+    {
+      vtkErrorMacro("surface file '" << this->FileName << "' is malformed: " << problem);
+      return 0;
+    }
     auto r = vtkSmartPointer<vtkPLYReader>::New();
     r->SetFileName(this->FileName.c_str());
     reader = r;
