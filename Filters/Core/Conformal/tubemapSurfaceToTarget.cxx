@@ -3,6 +3,7 @@
 
 #include "tubemapDiskTopology.h"
 #include "tubemapFoldRepair.h"
+#include "tubemapFoldUntangling.h"
 #include "tubemapHarmonicMap.h"
 #include "tubemapPlanarTriangleLocator.h"
 
@@ -172,13 +173,73 @@ SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<
       RepairFoldsLocally(surface.Triangles, r.Positions, onBoundary, r.OrientationSign);
     r.FoldedTriangles = rep.FoldedAfter;
     r.RepairedVertices = rep.MovedVertices;
+    r.FoldedAfterLocalRepair = rep.FoldedAfter;
+    if (r.FoldedTriangles > 0)
+    {
+      // The kernel repair cannot move a vertex whose star has no kernel (a tangle several
+      // vertices deep, typically in a pinched neck of the polygon): untangle growing patches.
+      // Reference shape of each surface triangle: its D1 edges mapped by the (orientation
+      // preserving) affine piece of phi2^-1 o h at its D1 centroid.
+      const PlanarTriangleLocator locator(r.DeformedTargetPositions, r.Target.Mesh.Triangles);
+      const Index nf1 = static_cast<Index>(surface.Triangles.size());
+      std::vector<Eigen::Matrix2d> reference(nf1);
+      for (Index f = 0; f < nf1; ++f)
+      {
+        const Triangle& t = surface.Triangles[f];
+        const Vec2 c = (r.RectanglePositions[t[0]] + r.RectanglePositions[t[1]] +
+                         r.RectanglePositions[t[2]]) / 3.0;
+        const PlanarTriangleLocator::Hit hit = locator.Locate(c);
+        Eigen::Matrix2d E;
+        E.col(0) = r.RectanglePositions[t[1]] - r.RectanglePositions[t[0]];
+        E.col(1) = r.RectanglePositions[t[2]] - r.RectanglePositions[t[0]];
+        if (hit.Triangle < 0)
+        {
+          reference[f] = Eigen::Matrix2d::Constant(std::nan(""));
+          continue;
+        }
+        const Triangle& u = r.Target.Mesh.Triangles[hit.Triangle];
+        Eigen::Matrix2d P, Q;
+        P.col(0) = r.DeformedTargetPositions[u[1]] - r.DeformedTargetPositions[u[0]];
+        P.col(1) = r.DeformedTargetPositions[u[2]] - r.DeformedTargetPositions[u[0]];
+        Q.col(0) = s2Positions[u[1]] - s2Positions[u[0]];
+        Q.col(1) = s2Positions[u[2]] - s2Positions[u[0]];
+        reference[f] = Q * P.inverse() * E;
+      }
+      const FoldUntangleResult un = UntangleFolds(surface.Triangles, r.Positions, onBoundary,
+        r.OrientationSign, reference, options.Untangling);
+      r.FoldedTriangles = un.FoldedAfter;
+      r.UntanglingPatches = un.Patches;
+      r.UntanglingRings = un.LargestRings;
+      r.RepairedVertices += un.MovedVertices;
+    }
   }
   r.Seconds.Repair = Now() - t0;
+  if (r.FoldedTriangles > 0)
+  {
+    std::vector<char> folded;
+    CountFoldedTriangles(surface.Triangles, r.Positions, r.OrientationSign, &folded);
+    for (std::size_t f = 0; f < folded.size(); ++f)
+    {
+      const Triangle& t = surface.Triangles[f];
+      if (folded[f] && onBoundary[t[0]] && onBoundary[t[1]] && onBoundary[t[2]])
+      {
+        ++r.FoldedBoundaryTriangles;
+      }
+    }
+  }
   if (r.FoldedTriangles > 0 && options.ThrowOnFolds)
   {
-    throw Error("composition: " + std::to_string(r.FoldedTriangles) +
+    std::string msg = "composition: " + std::to_string(r.FoldedTriangles) +
       " surface triangle(s) remain folded in the map after repair (" +
-      std::to_string(r.FoldedTrianglesBeforeRepair) + " before)");
+      std::to_string(r.FoldedTrianglesBeforeRepair) + " before)";
+    if (r.FoldedBoundaryTriangles > 0)
+    {
+      msg += "; " + std::to_string(r.FoldedBoundaryTriangles) +
+        " of them have all three vertices on the target polygon, which orients them the wrong "
+        "way, so no straight-line map with this boundary exists (the polygon turns too sharply "
+        "there)";
+    }
+    throw Error(msg);
   }
 
   t0 = Now();

@@ -19,10 +19,20 @@
 // otherwise f mirrors the surface and its triangles are clockwise. OrientationSign gives the
 // expected sign; folded triangles are those whose signed area has the other sign (or is zero).
 //
-// Folds: f is piecewise linear on D2' and straight on S1's triangles, so a surface triangle that
-// is large in D1 compared with D2' could fold. The result is checked; folds are repaired locally
-// (tubemapFoldRepair.h, boundary fixed) and counted before and after. ThrowOnFolds (default on)
-// makes a fold that survives repair an error rather than a silently wrong map.
+// Folds: phi2^-1 o h is a piecewise-linear bijection of D1 onto S2 (D2' and the CDT are both
+// fold-free), but f is straight on S1's triangles, so a surface triangle that straddles
+// several D2' triangles where that map bends strongly can fold (on the phantom: where the
+// boundary placement pinched the ribbon; with a refined target CDT the folds barely change,
+// 429 -> 393 for 15k -> 220k target triangles, so refinement is not the remedy). Folds are
+// repaired in two stages, boundary fixed: (1) the local kernel repair (tubemapFoldRepair.h),
+// (2) for what it leaves, the regularized untangling of growing patches around the folds
+// (tubemapFoldUntangling.h; reference shape of a triangle = its D1 edges mapped by the affine
+// piece of phi2^-1 o h at its centroid). A Tutte / mean-value re-embedding of S1 onto S2 is no
+// guarantee because S2 is not convex (Floater's theorem needs a convex boundary). Zero folds
+// is therefore checked, not proven: the result counts them before and after each stage, and
+// FoldedBoundaryTriangles names the case no repair can fix (a triangle whose three vertices are
+// polygon vertices oriented the wrong way). ThrowOnFolds (default on) makes a fold that
+// survives repair an error rather than a silently wrong map.
 //
 // Failure modes (tubemap::Error): everything RicciFlowToRectangle and TriangulateTargetPolygon
 // refuse (not a disk, bad loop or corners, NaN coordinates, a non-simple polygon, no
@@ -32,6 +42,7 @@
 #define tubemapSurfaceToTarget_h
 
 #include "tubemapError.h"
+#include "tubemapFoldUntangling.h"
 #include "tubemapMapQuality.h"
 #include "tubemapRicciFlow.h"
 #include "tubemapSparseSolver.h"
@@ -49,6 +60,7 @@ struct SurfaceToTargetOptions
   TargetTriangulationOptions Triangulation; // of S2; MaxEdgeLength 0 = TargetEdgeFactor x mean
   double TargetEdgeFactor = 2.0;            // ... boundary edge length of the polygon
   bool RepairFolds = true;
+  FoldUntangleOptions Untangling; // patches for folds the local repair leaves (tubemapFoldUntangling.h)
   bool ThrowOnFolds = true;
   SparseSolverFactory HarmonicSolver; // general (LU-type) solver for h; empty = MakeLUSolver()
 };
@@ -74,6 +86,11 @@ struct SurfaceToTargetMap
   Index FoldedTrianglesBeforeRepair = 0;
   Index FoldedTriangles = 0;   // after repair
   Index RepairedVertices = 0;
+  Index FoldedAfterLocalRepair = 0; // before the untangling
+  int UntanglingPatches = 0;   // patch optimisations (0 when the local repair sufficed)
+  int UntanglingRings = 0;     // largest patch, in rings around the folds
+  Index FoldedBoundaryTriangles = 0; // left folded with all 3 vertices on the polygon (no
+                                     // straight-line map with this boundary can unfold them)
   Index PointsOutside = 0;     // surface vertices located outside D2' (round-off)
   double MaxOutsideDistance = 0;
   MapQuality Quality;          // of f against the 3D surface

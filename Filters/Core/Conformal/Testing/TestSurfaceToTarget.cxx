@@ -142,3 +142,61 @@ TEST(ConformalSurfaceToTarget, BadInputIsRefused)
   EXPECT_NE(message([&] { MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, crossed); }).find("not simple"),
     std::string::npos);
 }
+
+TEST(ConformalSurfaceToTarget, RandomTubesOnPinchedBentRibbonsHaveNoFolds)
+{
+  // 100 random smooth tube deformations onto random non-convex bent ribbons whose width varies
+  // by +/- 70 % (4 waves, tangent turning up to 1.5 rad): the composition folds some triangles
+  // before repair, the local kernel repair leaves some, the patch untangling must leave none.
+  Index foldedBefore = 0, afterLocal = 0;
+  int patches = 0;
+  const int cases = 100;
+  for (int seed = 1; seed <= cases; ++seed)
+  {
+    const conformal_test::SlicedDisk d = RandomTube(static_cast<std::uint32_t>(seed));
+    const Polyline2 ribbon =
+      conformal_test::RibbonPolygon(d, 14.0, 0.9, 1.5, 1000u + seed, 0.7, 4.0);
+    SurfaceToTargetMap m;
+    ASSERT_NO_THROW(m = MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, ribbon)) << "seed " << seed;
+    EXPECT_EQ(m.FoldedTriangles, 0) << "seed " << seed;
+    EXPECT_EQ(m.Quality.FlippedTriangles, 0) << "seed " << seed;
+    EXPECT_EQ(m.DeformedTargetFolds, 0) << "seed " << seed;
+    for (std::size_t k = 0; k < d.Loop.size(); ++k)
+    {
+      ASSERT_EQ(m.Positions[d.Loop[k]], ribbon[k]) << "the boundary never moves";
+    }
+    foldedBefore += m.FoldedTrianglesBeforeRepair;
+    afterLocal += m.FoldedAfterLocalRepair;
+    patches += m.UntanglingPatches;
+  }
+  std::printf("%d tubes on pinched ribbons: %lld folded before repair, %lld after the local "
+              "repair, 0 after untangling (%d patches)\n",
+    cases, static_cast<long long>(foldedBefore), static_cast<long long>(afterLocal), patches);
+  // The case must exercise both repair stages, or it tests nothing.
+  EXPECT_GT(foldedBefore, 0);
+  EXPECT_GT(afterLocal, 0);
+}
+
+TEST(ConformalSurfaceToTarget, ImpossibleCornerTriangleIsNamed)
+{
+  // A ribbon so bent at its end that a surface triangle whose three vertices are all polygon
+  // vertices (it cuts off a corner) is oriented the wrong way: no straight-line map with this
+  // boundary exists, and the error says so instead of returning a folded map.
+  const conformal_test::SlicedDisk d = RandomTube(94);
+  const Polyline2 ribbon = conformal_test::RibbonPolygon(d, 14.0, 0.9, 1.8, 1094u, 0.8, 5.0);
+  std::string msg = "no error";
+  try
+  {
+    MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, ribbon);
+  }
+  catch (const Error& e)
+  {
+    msg = e.what();
+  }
+  EXPECT_NE(msg.find("all three vertices on the target polygon"), std::string::npos) << msg;
+  SurfaceToTargetOptions o;
+  o.ThrowOnFolds = false;
+  const SurfaceToTargetMap m = MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, ribbon, o);
+  EXPECT_EQ(m.FoldedBoundaryTriangles, 1);
+  EXPECT_EQ(m.FoldedTriangles, 1);
+}

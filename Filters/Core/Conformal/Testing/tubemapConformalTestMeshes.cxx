@@ -498,14 +498,15 @@ Skeleton2 RandomSkeleton(double length, double maxTurn, double maxHalfWidth, std
 }
 
 Polyline2 RibbonPolygon(const SlicedDisk& disk, double length, double halfWidth, double maxTurn,
-  std::uint32_t seed)
+  std::uint32_t seed, double widthVariation, double waves)
 {
-  const Skeleton2 sk = RandomSkeleton(length, maxTurn, 1.3 * halfWidth, seed);
+  const Skeleton2 sk = RandomSkeleton(
+    length, maxTurn, 1.3 * halfWidth * std::max(1.0, (1.0 + widthVariation) / 1.25), seed);
   std::mt19937 rng(seed * 7 + 3);
   std::uniform_real_distribution<double> U(0.0, 1.0);
   const double ph = 2 * Pi * U(rng);
   auto width = [&](double s) {
-    return halfWidth * (1.0 + 0.25 * std::sin(2 * Pi * 2.0 * s / length + ph));
+    return halfWidth * (1.0 + widthVariation * std::sin(2 * Pi * waves * s / length + ph));
   };
   auto sidePoint = [&](double frac, double sign) {
     Vec2 n;

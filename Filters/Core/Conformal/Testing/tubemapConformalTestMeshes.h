@@ -65,8 +65,9 @@ SlicedDisk SliceAlongShortestPath(const TriMesh& closed, Index start, Index end)
 // vertex with disk.Loop: long-side vertices at their LoopParameter along the skeleton, offset
 // by -/+ halfWidth (side 0 on the right of the skeleton so the polygon is counter-clockwise),
 // end vertices evenly along the ends.
+// The half-width varies as halfWidth (1 + widthVariation sin(2 pi waves s / length + phase)).
 Polyline2 RibbonPolygon(const SlicedDisk& disk, double length, double halfWidth, double maxTurn,
-  std::uint32_t seed);
+  std::uint32_t seed, double widthVariation = 0.25, double waves = 2.0);
 
 // Wiggly ribbon polygon with `perSide` vertices on each long side (and 2 on each end), e.g.
 // 1400 x 30 mm with 1000 per side for the CDT tests.
