@@ -421,6 +421,64 @@ public:
     this->Legalize(stack);
   }
 
+  // Inserts point p on the boundary edge opposite V[k] of triangle t (SplitBoundary): t becomes
+  // (a, b, p) and a new triangle (a, p, c), both with a boundary edge.
+  void InsertOnBoundaryEdge(int t, int k, int p, std::vector<std::pair<int, int>>& stack)
+  {
+    const Tri A = this->T[t];
+    const int a = A.V[k], b = A.V[(k + 1) % 3], c = A.V[(k + 2) % 3];
+    const int nAB = A.N[(k + 2) % 3], nCA = A.N[(k + 1) % 3];
+    const char cAB = A.C[(k + 2) % 3], cCA = A.C[(k + 1) % 3];
+    const int t1 = static_cast<int>(this->T.size());
+    this->T.resize(this->T.size() + 1);
+    this->T[t].V = { a, b, p };
+    this->T[t].N = { -1, t1, nAB };
+    this->T[t].C = { 1, 0, cAB };
+    this->T[t1].V = { a, p, c };
+    this->T[t1].N = { -1, nCA, t };
+    this->T[t1].C = { 1, cCA, 0 };
+    this->SetNeighbour(nCA, t, t1);
+    for (int x : { t, t1 })
+    {
+      this->Touch(x);
+      stack.push_back({ x, p });
+    }
+    this->Legalize(stack);
+  }
+
+  // The triangle t and index k such that the edge opposite V[k] joins a and b (either
+  // direction); false when no triangle around a has it.
+  bool FindEdge(int a, int b, int& tOut, int& kOut) const
+  {
+    for (int dir = 0; dir < 2; ++dir)
+    {
+      int t = this->VertexTri[a];
+      for (int spin = 0; spin < 100000 && t >= 0; ++spin)
+      {
+        const Tri& A = this->T[t];
+        const int ia = Index3(A, a);
+        if (A.V[(ia + 1) % 3] == b)
+        {
+          tOut = t;
+          kOut = (ia + 2) % 3;
+          return true;
+        }
+        if (A.V[(ia + 2) % 3] == b)
+        {
+          tOut = t;
+          kOut = (ia + 1) % 3;
+          return true;
+        }
+        t = dir == 0 ? A.N[(ia + 2) % 3] : A.N[(ia + 1) % 3];
+        if (t == this->VertexTri[a])
+        {
+          break;
+        }
+      }
+    }
+    return false;
+  }
+
   // Inserts point p on the (non-constrained) edge opposite V[k] of triangle t.
   void InsertOnEdge(int t, int k, int p, std::vector<std::pair<int, int>>& stack)
   {
@@ -597,6 +655,11 @@ TargetTriangulation TriangulateTargetPolygon(
   {
     throw Error("target triangulation: MinAngleDegrees must be in [0, 34], MaxEdgeLength >= 0 "
                 "and MaxSteinerPoints >= 0");
+  }
+  if (options.SplitBoundary &&
+    !(options.MinBoundarySplitFraction > 0.0 && options.MinBoundarySplitFraction <= 0.5))
+  {
+    throw Error("target triangulation: MinBoundarySplitFraction must be in (0, 0.5]");
   }
   if (!(options.FeatureAngleDegrees >= 0.0 && options.FeatureAngleDegrees <= 180.0) ||
     !(options.FeatureEdgeRatio >= 1.0) || !(options.FeatureNeckFactor >= 0.0 && options.FeatureNeckFactor < 1e3))
@@ -1042,7 +1105,33 @@ TargetTriangulation TriangulateTargetPolygon(
     return true;
   };
 
-  // Chords (interior edges between two polygon vertices) split at their midpoints. Done after
+  // Boundary subsegments (SplitBoundary): per input edge i, the boundary vertices on it by
+  // increasing parameter (0: polygon[i], 1: polygon[i + 1]); boundary Steiner vertices record
+  // their edge and parameter.
+  struct OnEdge
+  {
+    double T;
+    int V;
+  };
+  std::vector<std::vector<OnEdge>> sub;
+  if (options.SplitBoundary)
+  {
+    sub.resize(n);
+    for (Index i = 0; i < n; ++i)
+    {
+      sub[i] = { { 0.0, static_cast<int>(i) }, { 1.0, static_cast<int>((i + 1) % n) } };
+    }
+  }
+  std::vector<char> boundaryFlag(n, 1);
+  std::vector<Index> vertexEdge(n, -1); // input edge of a boundary Steiner vertex
+  auto isBoundaryVertex = [&](int v) {
+    return static_cast<std::size_t>(v) < boundaryFlag.size() && boundaryFlag[v];
+  };
+  auto markInterior = [&]() {
+    boundaryFlag.resize(tr.P.size(), 0);
+    vertexEdge.resize(tr.P.size(), -1);
+  };
+  // Chords (interior edges between two boundary vertices) split at their midpoints. Done after
   // the quality refinement (which removes most chords on its own), so that midpoints of chords
   // between nearly collinear boundary vertices (flat ears) do not seed slivers; refinement then
   // runs again on the triangles around the midpoints.
@@ -1054,7 +1143,7 @@ TargetTriangulation TriangulateTargetPolygon(
       {
         const Tri A = tr.T[t];
         const int a = A.V[(k + 1) % 3], b = A.V[(k + 2) % 3];
-        if (!A.C[k] && A.N[k] >= 0 && a < n && b < n)
+        if (!A.C[k] && A.N[k] >= 0 && isBoundaryVertex(a) && isBoundaryVertex(b))
         {
           // The midpoint lies on this edge: insert it there directly, then look at the
           // (changed) triangle t again from its first edge.
@@ -1062,6 +1151,7 @@ TargetTriangulation TriangulateTargetPolygon(
           tr.P.push_back(0.5 * (polygon[a] + polygon[b]));
           tr.VertexTri.push_back(static_cast<int>(t));
           tr.InsertOnEdge(static_cast<int>(t), k, p, stack);
+          markInterior();
           ++count;
           k = -1;
         }
@@ -1086,7 +1176,7 @@ TargetTriangulation TriangulateTargetPolygon(
     double longest = 0.0;
     for (int k = 0; k < 3; ++k)
     {
-      if (!A.C[k])
+      if (!A.C[k] || options.SplitBoundary)
       {
         longest = std::max(longest, l2[k]);
       }
@@ -1097,7 +1187,7 @@ TargetTriangulation TriangulateTargetPolygon(
     double limit2 = maxEdge2;
     for (int k = 0; k < 3; ++k)
     {
-      if (A.V[k] < n)
+      if (A.V[k] < n && !options.SplitBoundary)
       {
         limit2 = std::max(limit2, vertexH[A.V[k]] * vertexH[A.V[k]]);
       }
@@ -1127,6 +1217,154 @@ TargetTriangulation TriangulateTargetPolygon(
   std::size_t head = 0;
   Index steiner = static_cast<Index>(tr.P.size()) - n;
   std::size_t lastTriangleCount = tr.T.size();
+  // Queues the triangles around vertex p (both ways round: p may be on the boundary).
+  auto queueAround = [&](int p) {
+    for (int dir = 0; dir < 2; ++dir)
+    {
+      int s = tr.VertexTri[p];
+      for (int spin = 0; spin < 256 && s >= 0; ++spin)
+      {
+        queue.push_back({ s, tr.T[s].Stamp });
+        const Tri& S = tr.T[s];
+        const int ip = Triangulator::Index3(S, p);
+        s = dir == 0 ? S.N[(ip + 2) % 3] : S.N[(ip + 1) % 3];
+        if (s == tr.VertexTri[p])
+        {
+          break;
+        }
+      }
+    }
+  };
+  // SplitBoundary: splits subsegment j of input edge i at its parameter midpoint (a point of the
+  // input edge itself, computed from its ends). Refused below MinBoundarySplitFraction of the
+  // input edge, so that small input angles cannot make it cascade.
+  auto splitSubsegment = [&](Index i, std::size_t j) -> bool {
+    std::vector<OnEdge>& se = sub[i];
+    const double tm = 0.5 * (se[j].T + se[j + 1].T);
+    if (se[j + 1].T - se[j].T < 2.0 * options.MinBoundarySplitFraction)
+    {
+      return false;
+    }
+    int t = -1, k = -1;
+    if (!tr.FindEdge(se[j].V, se[j + 1].V, t, k) || !tr.T[t].C[k] || tr.T[t].N[k] >= 0)
+    {
+      return false;
+    }
+    const Vec2& a = polygon[i];
+    const Vec2& b = polygon[(i + 1) % n];
+    const int p = static_cast<int>(tr.P.size());
+    tr.P.push_back((1.0 - tm) * a + tm * b);
+    tr.VertexTri.push_back(t);
+    markInterior();
+    boundaryFlag[p] = 1;
+    vertexEdge[p] = i;
+    tr.InsertOnBoundaryEdge(t, k, p, stack);
+    se.insert(se.begin() + static_cast<std::ptrdiff_t>(j + 1), OnEdge{ tm, p });
+    result.BoundarySteinerPoints.push_back({ p, i, tm });
+    queueAround(p);
+    return true;
+  };
+  // The input edge and subsegment of the boundary edge (u, v).
+  auto subsegmentOf = [&](int u, int v, Index& i, std::size_t& j) -> bool {
+    if (u >= n)
+    {
+      i = vertexEdge[u];
+    }
+    else if (v >= n)
+    {
+      i = vertexEdge[v];
+    }
+    else
+    {
+      i = (u + 1) % n == v ? u : v;
+    }
+    if (i < 0)
+    {
+      return false;
+    }
+    const std::vector<OnEdge>& se = sub[i];
+    for (j = 0; j + 1 < se.size(); ++j)
+    {
+      if ((se[j].V == u && se[j + 1].V == v) || (se[j].V == v && se[j + 1].V == u))
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  // Splits every subsegment whose diametral circle strictly contains q; returns how many.
+  auto splitEncroachedBy = [&](const Vec2& q) {
+    std::vector<std::pair<Index, std::size_t>> hits;
+    boundaryGrid.Query(q, q, [&](Index i) {
+      const std::vector<OnEdge>& se = sub[i];
+      for (std::size_t j = 0; j + 1 < se.size(); ++j)
+      {
+        if ((tr.P[se[j].V] - q).dot(tr.P[se[j + 1].V] - q) < 0.0)
+        {
+          hits.push_back({ i, j });
+        }
+      }
+    });
+    // Later subsegments of an edge first, so that earlier indices stay valid.
+    std::sort(hits.begin(), hits.end(), [](const auto& x, const auto& y) {
+      return x.first < y.first || (x.first == y.first && x.second > y.second);
+    });
+    hits.erase(std::unique(hits.begin(), hits.end()), hits.end());
+    Index count = 0;
+    for (const auto& [i, j] : hits)
+    {
+      count += splitSubsegment(i, j) ? 1 : 0;
+    }
+    return count;
+  };
+  // Splits the subsegments whose own triangle's apex lies in their diametral circle (Ruppert's
+  // encroachment in a constrained Delaunay triangulation), until none is left.
+  auto splitEncroachedSubsegments = [&]() {
+    Index count = 0;
+    for (int pass = 0; pass < 64; ++pass)
+    {
+      Index now = 0;
+      for (std::size_t t = 0; t < tr.T.size(); ++t)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          const Tri& A = tr.T[t];
+          if (!A.C[k])
+          {
+            continue;
+          }
+          const int u = A.V[(k + 1) % 3], v = A.V[(k + 2) % 3];
+          if ((tr.P[u] - tr.P[A.V[k]]).dot(tr.P[v] - tr.P[A.V[k]]) >= 0.0)
+          {
+            continue;
+          }
+          Index i = -1;
+          std::size_t j = 0;
+          if (subsegmentOf(u, v, i, j) && splitSubsegment(i, j))
+          {
+            ++now;
+          }
+        }
+      }
+      count += now;
+      if (now == 0)
+      {
+        break;
+      }
+    }
+    return count;
+  };
+  if (options.SplitBoundary)
+  {
+    steiner += splitEncroachedSubsegments();
+    queue.clear();
+    head = 0;
+    for (std::size_t t = 0; t < tr.T.size(); ++t)
+    {
+      queue.push_back({ static_cast<int>(t), tr.T[t].Stamp });
+    }
+    lastTriangleCount = tr.T.size();
+  }
   ReportProgress(progress, 0.35);
   double progressSoFar = 0.35;
   for (int round = 0;; ++round)
@@ -1148,7 +1386,23 @@ TargetTriangulation TriangulateTargetPolygon(
     const Tri& A = tr.T[t];
     const Vec2 cc = Circumcenter(tr.P[A.V[0]], tr.P[A.V[1]], tr.P[A.V[2]]);
     bool inserted = false;
-    const Index enc = cc.allFinite() ? encroached(cc) : -1;
+    if (options.SplitBoundary && cc.allFinite())
+    {
+      // Ruppert: a circumcentre that encroaches boundary subsegments splits them instead.
+      const Index split = splitEncroachedBy(cc);
+      if (split > 0)
+      {
+        steiner += split;
+        for (std::size_t k = lastTriangleCount; k < tr.T.size(); ++k)
+        {
+          queue.push_back({ static_cast<int>(k), tr.T[k].Stamp });
+        }
+        lastTriangleCount = tr.T.size();
+        queue.push_back({ t, tr.T[t].Stamp });
+        continue;
+      }
+    }
+    const Index enc = cc.allFinite() && !options.SplitBoundary ? encroached(cc) : -1;
     if (cc.allFinite() && enc < 0)
     {
       inserted = insertAt(t, cc, true);
@@ -1207,7 +1461,10 @@ TargetTriangulation TriangulateTargetPolygon(
           if (B.C[k])
           {
             const int a = B.V[(k + 1) % 3], b = B.V[(k + 2) % 3];
-            e = (b == (a + 1) % n) ? a : b;
+            if (a < n && b < n) // not a subsegment of a split edge
+            {
+              e = (b == (a + 1) % n) ? a : b;
+            }
           }
         }
       }
@@ -1275,7 +1532,8 @@ TargetTriangulation TriangulateTargetPolygon(
   }
   // Chords left by the refinement (or made by its flips) are split, then the triangles are
   // refined again; a few rounds suffice (the count printed by the tests is 0 after round 2).
-  if (!options.SplitChords)
+  // With SplitBoundary chords are left as they are (see the header).
+  if (!options.SplitChords || options.SplitBoundary)
   {
     break;
   }
@@ -1301,6 +1559,18 @@ TargetTriangulation TriangulateTargetPolygon(
   lastTriangleCount = tr.T.size();
   }
   // Output.
+  result.BoundaryLoop.reserve(n + result.BoundarySteinerPoints.size());
+  for (Index i = 0; i < n; ++i)
+  {
+    result.BoundaryLoop.push_back(i);
+    if (options.SplitBoundary)
+    {
+      for (std::size_t j = 1; j + 1 < sub[i].size(); ++j)
+      {
+        result.BoundaryLoop.push_back(sub[i][j].V);
+      }
+    }
+  }
   result.BoundaryVertexCount = n;
   result.SteinerPoints = static_cast<Index>(tr.P.size()) - n;
   result.Flips = tr.Flips;

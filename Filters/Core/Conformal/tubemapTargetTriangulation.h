@@ -4,9 +4,11 @@
 // perform a constrained Delaunay triangulation").
 //
 // Contract: every polygon point is a mesh vertex with the same id (0 .. n-1, Steiner points
-// appended); the mesh boundary is exactly the polygon, edge for edge: boundary edges are NEVER
-// split, because the boundary vertices correspond one-to-one to the sliced surface's boundary
-// loop. Triangles are counter-clockwise (positive area), whatever the polygon's orientation.
+// appended); by default the mesh boundary is exactly the polygon, edge for edge: boundary edges
+// are NOT split, because the boundary vertices correspond one-to-one to the sliced surface's
+// boundary loop. With Options.SplitBoundary (off by default) boundary edges may carry Steiner
+// points; Result.BoundaryLoop and Result.BoundarySteinerPoints then say where (input edge and
+// parameter), so that a consumer can place them on D1 by interpolation (see the option). Triangles are counter-clockwise (positive area), whatever the polygon's orientation.
 // Every interior edge is locally Delaunay (the opposite vertex is not strictly inside the
 // circumcircle), so the mesh is the constrained Delaunay triangulation of its vertices.
 //
@@ -36,6 +38,17 @@
 //     chords across flat ears within a fraction of a millimetre of the boundary: those were the
 //     phantom's 1.5 degree slivers.)
 //
+//  5. SplitBoundary (option): Ruppert's rule on the boundary as well: first every boundary
+//     subsegment whose triangle's apex lies strictly inside its diametral circle is split, then
+//     a bad triangle whose circumcentre lies strictly inside subsegments' diametral circles
+//     splits those subsegments instead of inserting it. Chords are NOT split in this mode
+//     (SplitChords is ignored): after this refinement the remaining chords join vertices on
+//     different parts of the boundary (across necks, to the caps), and splitting them at
+//     midpoints afterwards inverted triangles in the tests (not understood yet; a consumer whose
+//     Ricci flow needs chord-free sides must check). Measured on the phantom S2: 20.0 degrees
+//     over ALL triangles (115-223 boundary Steiner points on 1474-1550 point polygons),
+//     16-30 ms; ribbons, raw combs (90/270 degree corners), raw spirals >= 20.0 over all.
+//
 // Input features and the bound (documented choice; the boundary is fixed, so some bad angles
 // are forced by the input). A polygon vertex v with longer incident edge H_v is a FEATURE when
 //  - its interior angle is below FeatureAngleDegrees (60; Ruppert's condition), or
@@ -44,8 +57,11 @@
 //    FeatureNeckFactor x H_v (0.5): a neck, where the two sides nearly touch.
 // Triangles with a vertex within 2 H_f of a feature vertex f are EXEMPT. Over the other
 // triangles the tests assert a minimum angle >= MinAngleDegrees (20, and 28 on a ribbon and a
-// comb). Measured (Release, one core): phantom S2 (1518 points, working tree of 2026-12-14)
-// 20.0 degrees away from features, 3.0 over all (15 % of the triangles exempt), ~17-40 ms;
+// comb). Measured (Release, one core), default options: phantom S2 (1474-1550 points) 20.0-20.1
+// degrees away from features with the skeleton at commit 9e0f166 (seeds 1-3), 0.7-4.3 over
+// all (15 % of the triangles exempt), 13-40 ms; with the skeleton spacing work in progress on
+// 2026-12-14 one triangle of 17.0-17.3 degrees beside a 5.6 mm boundary edge between ~2 mm
+// edges (ratio just under FeatureEdgeRatio) is below the bound away from the features;
 // 1400 x 30 / 1400 x 10 mm ribbons with 2000 points and a narrowing bend, no feature: 21.9 /
 // 25.6 degrees over all triangles; 0.5 mm combs 21.3; spirals >= 20.3 away (15.9 over all);
 // ribbon with 11/31 degree spikes 20.0 away, 5.6 over all. Result.MinAngleDegrees is over all
@@ -75,6 +91,14 @@ struct TargetTriangulationOptions
   double MaxEdgeLength = 0.0;    // size target (same unit as the polygon); 0 = none
   bool SplitChords = true;       // split interior edges between two polygon vertices
   Index MaxSteinerPoints = 1000000;
+  // Steiner points ON the boundary (off by default: today's consumer, MapSurfaceToTarget, needs
+  // the boundary one to one with the surface's loop). When on, Ruppert's rule applies to the
+  // boundary: a subsegment whose diametral circle strictly contains the apex of its triangle, or
+  // the circumcentre of a bad triangle, is split at its parameter midpoint, the point computed
+  // as (1 - t) polygon[i] + t polygon[i + 1] of its input edge i; never below
+  // MinBoundarySplitFraction of the input edge (so small input angles cannot cascade).
+  bool SplitBoundary = false;
+  double MinBoundarySplitFraction = 1.0 / 64.0; // in (0, 0.5]
   // Input features that exempt the triangles near them from the angle bound (see above).
   double FeatureAngleDegrees = 60.0; // polygon corners sharper than this
   double FeatureEdgeRatio = 3.0;     // neighbouring boundary edges differing more than this
@@ -85,10 +109,21 @@ struct TargetTriangulation
 {
   TriMesh Mesh;                // z = 0; points 0 .. n-1 are the polygon's, in order
   Index BoundaryVertexCount = 0;
-  Index SteinerPoints = 0;
+  Index SteinerPoints = 0;     // all points added (interior and, with SplitBoundary, boundary)
   double MinAngleDegrees = 0;  // over all triangles
   double MinInteriorAngleDegrees = 0; // over triangles with no polygon vertex
   Index BadTriangles = 0;      // triangles still below MinAngleDegrees
+  // The mesh's boundary loop in the input polygon's order: polygon vertex i, then the boundary
+  // Steiner points on edge (i, i + 1) by increasing parameter, then i + 1, ... (just 0 .. n-1
+  // unless SplitBoundary).
+  std::vector<Index> BoundaryLoop;
+  struct BoundarySteiner
+  {
+    Index Vertex;     // mesh vertex id (>= n)
+    Index Edge;       // input edge i, from polygon[i] to polygon[(i + 1) % n]
+    double Parameter; // t in (0, 1): the point is (1 - t) polygon[i] + t polygon[i + 1]
+  };
+  std::vector<BoundarySteiner> BoundarySteinerPoints; // in insertion order (SplitBoundary)
   std::vector<Index> FeatureVertices;  // polygon vertices that are input features
   Index ExemptTriangles = 0;           // triangles within 2 H_f of a feature vertex f
   double MinAngleAwayFromFeaturesDegrees = 0; // over the other triangles (180 if none)

@@ -75,14 +75,52 @@ double CheckTriangulation(const Polyline2& poly, const TargetTriangulation& r)
   EXPECT_NEAR(area, polyArea, 1e-9 * polyArea);
   // A disk whose boundary loop is exactly the polygon (every polygon edge is a mesh edge, no
   // boundary vertex added): with positive triangles and the same area, nothing lies outside.
+  // With SplitBoundary the loop also holds the boundary Steiner points, each exactly on its
+  // input edge at its parameter, in order of parameter between the edge's ends.
   const DiskTopology topo = BuildDiskTopology(m, "target mesh");
-  EXPECT_EQ(static_cast<Index>(topo.BoundaryLoop.size()), n);
   std::vector<Index> loop(n);
   for (Index i = 0; i < n; ++i)
   {
     loop[i] = i;
   }
-  EXPECT_NO_THROW(CheckBoundaryLoop(m, topo, loop, "target mesh"));
+  if (r.BoundarySteinerPoints.empty())
+  {
+    EXPECT_EQ(r.BoundaryLoop, loop);
+  }
+  EXPECT_EQ(r.BoundaryLoop.size(), n + r.BoundarySteinerPoints.size());
+  EXPECT_EQ(topo.BoundaryLoop.size(), r.BoundaryLoop.size());
+  EXPECT_NO_THROW(CheckBoundaryLoop(m, topo, r.BoundaryLoop, "target mesh"));
+  std::map<Index, std::pair<Index, double>> onEdge;
+  for (const auto& b : r.BoundarySteinerPoints)
+  {
+    EXPECT_GE(b.Vertex, n);
+    EXPECT_GT(b.Parameter, 0.0);
+    EXPECT_LT(b.Parameter, 1.0);
+    const Vec2 q = (1.0 - b.Parameter) * poly[b.Edge] + b.Parameter * poly[(b.Edge + 1) % n];
+    EXPECT_EQ(m.Points[b.Vertex].head<2>(), q) << "boundary Steiner point " << b.Vertex;
+    onEdge[b.Vertex] = { b.Edge, b.Parameter };
+  }
+  for (std::size_t k = 0; k < r.BoundaryLoop.size(); ++k)
+  {
+    const Index v = r.BoundaryLoop[k], w = r.BoundaryLoop[(k + 1) % r.BoundaryLoop.size()];
+    if (v >= n && w >= n)
+    {
+      EXPECT_EQ(onEdge[v].first, onEdge[w].first);
+      EXPECT_LT(onEdge[v].second, onEdge[w].second);
+    }
+    else if (v >= n)
+    {
+      EXPECT_EQ((onEdge[v].first + 1) % n, w);
+    }
+    else if (w >= n)
+    {
+      EXPECT_EQ(onEdge[w].first, v);
+    }
+    else
+    {
+      EXPECT_EQ((v + 1) % n, w);
+    }
+  }
   // Constrained Delaunay: every interior edge is locally Delaunay (long double, relative tol).
   Index nonDelaunay = 0;
   for (Index h = 0; h < 3 * static_cast<Index>(m.Triangles.size()); ++h)
@@ -644,5 +682,48 @@ TEST(ConformalTargetTriangulation, PhantomTargetPolygon)
               "degrees, %lld of them away from features\n",
     1e3 * best, static_cast<long long>(r.SteinerPoints), static_cast<long long>(r.BadTriangles),
     static_cast<long long>(r.BadTrianglesAwayFromFeatures));
-  EXPECT_LT(best, 0.25); // about 40 ms in Release on one core; generous for loaded CI machines
+  EXPECT_LT(best, 0.25); // about 20-40 ms in Release on one core; generous for loaded CI machines
+  // With boundary Steiner points (option): measured 20.0 degrees over all triangles, none bad.
+  o.SplitBoundary = true;
+  const TargetTriangulation s = TriangulateTargetPolygon(poly, o);
+  CheckTriangulation(poly, s);
+  std::printf("phantom S2 with SplitBoundary: %zu boundary Steiner points, min angle %.2f over "
+              "all, %lld below 20 degrees, %.1f ms\n",
+    s.BoundarySteinerPoints.size(), s.MinAngleDegrees, static_cast<long long>(s.BadTriangles),
+    1e3 * s.Seconds);
+  EXPECT_LE(s.BadTriangles * 1000, static_cast<Index>(s.Mesh.Triangles.size()));
+  EXPECT_LT(s.Seconds, 0.25);
+}
+
+TEST(ConformalTargetTriangulation, SplitBoundaryReachesTheBoundOverAllTriangles)
+{
+  // Ruppert with boundary Steiner points (option, off by default): the bound holds over ALL
+  // triangles where no input angle is below 60 degrees, and away from the sharper ones.
+  TargetTriangulationOptions o;
+  o.SplitBoundary = true;
+  Polyline2 clockwise = Ribbon(300.0, 20.0, 400, 5u);
+  std::reverse(clockwise.begin(), clockwise.end());
+  const std::vector<std::pair<std::string, Polyline2>> polygons = {
+    { "ribbon 1400 x 30", Ribbon(1400.0, 30.0, 2000, 7u) },
+    { "ribbon 1400 x 10", Ribbon(1400.0, 10.0, 2000, 3u) }, { "raw comb", Comb(20, 2.0, 1.0, 15.0) },
+    { "raw spiral", Spiral(3.0, 12.0, 5.0, 1.0) }, { "clockwise ribbon", clockwise }
+  };
+  for (const auto& [name, poly] : polygons)
+  {
+    const TargetTriangulation r = TriangulateTargetPolygon(poly, o);
+    CheckTriangulation(poly, r);
+    std::printf("split boundary, %s: %zu boundary Steiner points, min angle %.2f over all\n",
+      name.c_str(), r.BoundarySteinerPoints.size(), r.MinAngleDegrees);
+    EXPECT_GE(r.MinAngleDegrees, 20.0) << name;
+    EXPECT_EQ(r.BadTriangles, 0) << name;
+  }
+  Polyline2 kinked = Ribbon(1400.0, 30.0, 2000, 9u);
+  PushOutward(kinked, 300, 5.0);
+  PushOutward(kinked, 700, 15.0);
+  const TargetTriangulation r = TriangulateTargetPolygon(kinked, o);
+  CheckTriangulation(kinked, r);
+  EXPECT_GE(MinAngleAwayFromFeatures(kinked, r, o), 20.0);
+  // Refused options.
+  o.MinBoundarySplitFraction = 0.0;
+  EXPECT_THROW(TriangulateTargetPolygon(kinked, o), Error);
 }
