@@ -296,6 +296,12 @@ void Progress::Report(const std::string& stage, double fraction)
     return;
   }
   const int percent = static_cast<int>(std::floor(100.0 * std::min(1.0, std::max(0.0, fraction))));
+  if (stage == this->LastStage && percent < this->LastPercent)
+  {
+    // A reader reports its header scan in RequestInformation, then the executive restarts the
+    // progress at 0 for RequestData: the bar never moves backwards within a stage.
+    return;
+  }
   const double elapsed = Now() - this->Start;
   if (this->Terminal)
   {
