@@ -1148,7 +1148,7 @@ TargetTriangulation TriangulateTargetPolygon(
           // The midpoint lies on this edge: insert it there directly, then look at the
           // (changed) triangle t again from its first edge.
           const int p = static_cast<int>(tr.P.size());
-          tr.P.push_back(0.5 * (polygon[a] + polygon[b]));
+          tr.P.push_back(0.5 * (tr.P[a] + tr.P[b])); // a or b may be a boundary Steiner point
           tr.VertexTri.push_back(static_cast<int>(t));
           tr.InsertOnEdge(static_cast<int>(t), k, p, stack);
           markInterior();
@@ -1532,12 +1532,15 @@ TargetTriangulation TriangulateTargetPolygon(
   }
   // Chords left by the refinement (or made by its flips) are split, then the triangles are
   // refined again; a few rounds suffice (the count printed by the tests is 0 after round 2).
-  // With SplitBoundary chords are left as they are (see the header).
-  if (!options.SplitChords || options.SplitBoundary)
+  if (!options.SplitChords)
   {
     break;
   }
-  const Index split = splitChords();
+  Index split = splitChords();
+  if (options.SplitBoundary && split > 0)
+  {
+    split += splitEncroachedSubsegments(); // subsegments the new midpoints encroach
+  }
   steiner += split;
   if (split == 0)
   {

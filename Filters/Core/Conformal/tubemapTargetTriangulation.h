@@ -41,13 +41,14 @@
 //  5. SplitBoundary (option): Ruppert's rule on the boundary as well: first every boundary
 //     subsegment whose triangle's apex lies strictly inside its diametral circle is split, then
 //     a bad triangle whose circumcentre lies strictly inside subsegments' diametral circles
-//     splits those subsegments instead of inserting it. Chords are NOT split in this mode
-//     (SplitChords is ignored): after this refinement the remaining chords join vertices on
-//     different parts of the boundary (across necks, to the caps), and splitting them at
-//     midpoints afterwards inverted triangles in the tests (not understood yet; a consumer whose
-//     Ricci flow needs chord-free sides must check). Measured on the phantom S2: 20.0 degrees
-//     over ALL triangles (115-223 boundary Steiner points on 1474-1550 point polygons),
-//     16-30 ms; ribbons, raw combs (90/270 degree corners), raw spirals >= 20.0 over all.
+//     splits those subsegments instead of inserting it; after each round of chord splits the
+//     subsegments that the midpoints encroach are split too. Chords are split as in 4, so no
+//     interior edge joins two boundary vertices (boundary Steiner points included). Measured
+//     on the phantom S2 (4 polygons, 1474-1550 points, no corner below 60 degrees): >= 20.0
+//     degrees over ALL triangles, none bad, 183-469 boundary Steiner points, 21-27 ms; on a
+//     later polygon with corners of 8.5, 33 and 35 degrees: 3.4 over all, 20.0 away from the
+//     features, 80-100 ms. 1400 mm ribbons, raw combs (90/270 degree corners, 15 mm edges
+//     beside 1 mm ones), raw spirals: >= 20.0 over all triangles.
 //
 // Input features and the bound (documented choice; the boundary is fixed, so some bad angles
 // are forced by the input). A polygon vertex v with longer incident edge H_v is a FEATURE when

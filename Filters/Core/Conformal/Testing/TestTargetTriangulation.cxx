@@ -172,15 +172,20 @@ double CheckTriangulation(const Polyline2& poly, const TargetTriangulation& r)
   return minAway;
 }
 
-// No interior edge joins two polygon vertices (SplitChords' promise).
+// No interior edge joins two boundary vertices (SplitChords' promise).
 Index CountChords(const TargetTriangulation& r)
 {
-  const Index n = r.BoundaryVertexCount;
+  std::vector<char> onBoundary(r.Mesh.Points.size(), 0);
+  for (Index v : r.BoundaryLoop)
+  {
+    onBoundary[v] = 1;
+  }
   const DiskTopology topo = BuildDiskTopology(r.Mesh);
   Index chords = 0;
   for (Index h = 0; h < 3 * static_cast<Index>(r.Mesh.Triangles.size()); ++h)
   {
-    if (topo.Twin[h] > h && DiskTopology::Origin(r.Mesh, h) < n && DiskTopology::Target(r.Mesh, h) < n)
+    if (topo.Twin[h] > h && onBoundary[DiskTopology::Origin(r.Mesh, h)] &&
+      onBoundary[DiskTopology::Target(r.Mesh, h)])
     {
       ++chords;
     }
@@ -683,16 +688,20 @@ TEST(ConformalTargetTriangulation, PhantomTargetPolygon)
     1e3 * best, static_cast<long long>(r.SteinerPoints), static_cast<long long>(r.BadTriangles),
     static_cast<long long>(r.BadTrianglesAwayFromFeatures));
   EXPECT_LT(best, 0.25); // about 20-40 ms in Release on one core; generous for loaded CI machines
-  // With boundary Steiner points (option): measured 20.0 degrees over all triangles, none bad.
+  // With boundary Steiner points (option): measured >= 20.0 degrees over all triangles where
+  // the polygon has no corner below 60 degrees, and >= 20.0 away from the features where it has
+  // (the spacing work in progress on 2026-12-14 made corners of 8.5, 33 and 35 degrees).
   o.SplitBoundary = true;
   const TargetTriangulation s = TriangulateTargetPolygon(poly, o);
   CheckTriangulation(poly, s);
+  EXPECT_EQ(CountChords(s), 0);
   std::printf("phantom S2 with SplitBoundary: %zu boundary Steiner points, min angle %.2f over "
               "all, %lld below 20 degrees, %.1f ms\n",
     s.BoundarySteinerPoints.size(), s.MinAngleDegrees, static_cast<long long>(s.BadTriangles),
     1e3 * s.Seconds);
-  EXPECT_LE(s.BadTriangles * 1000, static_cast<Index>(s.Mesh.Triangles.size()));
-  EXPECT_LT(s.Seconds, 0.25);
+  EXPECT_GE(MinAngleAwayFromFeatures(poly, s, o), 20.0);
+  EXPECT_EQ(s.BadTrianglesAwayFromFeatures, 0);
+  EXPECT_LT(s.Seconds, 0.5);
 }
 
 TEST(ConformalTargetTriangulation, SplitBoundaryReachesTheBoundOverAllTriangles)
@@ -716,6 +725,7 @@ TEST(ConformalTargetTriangulation, SplitBoundaryReachesTheBoundOverAllTriangles)
       name.c_str(), r.BoundarySteinerPoints.size(), r.MinAngleDegrees);
     EXPECT_GE(r.MinAngleDegrees, 20.0) << name;
     EXPECT_EQ(r.BadTriangles, 0) << name;
+    EXPECT_EQ(CountChords(r), 0) << name;
   }
   Polyline2 kinked = Ribbon(1400.0, 30.0, 2000, 9u);
   PushOutward(kinked, 300, 5.0);
