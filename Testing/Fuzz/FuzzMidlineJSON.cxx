@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target for the midline JSON parser: every input must either parse (and then
 // write and re-parse to the same points) or throw tubemap::Error.
-//   cmake -DTUBEMAP_BUILD_FUZZERS=ON -DCMAKE_CXX_COMPILER=clang++ ...
-//   ./tubemapFuzzMidlineJSON -max_total_time=60
+//   bash scripts/ci-fuzz.sh  (builds Testing/Fuzz with clang++ into build-fuzz/)
+//   build-fuzz/tubemapFuzzMidlineJSON -max_total_time=60 Testing/Fuzz/corpus/midline_json
 #include "tubemapError.h"
 #include "tubemapMidlineJSON.h"
 
