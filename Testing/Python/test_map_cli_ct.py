@@ -128,6 +128,12 @@ with tempfile.TemporaryDirectory() as tmp:
     check(rep2["skeleton_intersections"] == 0 and rep2["boundary_self_intersections"] == 0,
           "the volume's map has no skeleton or boundary self-intersection")
     check(not os.path.exists(os.path.join(out2, "map.png")), "--no-render writes no map.png")
+    for folder, what in ((out, "DICOM (HFS header's supine plane)"), (out2, "MetaImage (coronal plane of LPS)")):
+        fd = read_vtp(os.path.join(folder, "map.vtp")).GetFieldData()
+        right = [fd.GetArray("ViewRight").GetComponent(0, k) for k in range(3)]
+        up = [fd.GetArray("ViewUp").GetComponent(0, k) for k in range(3)]
+        check(np.allclose(right, [1, 0, 0], atol=1e-12) and np.allclose(up, [0, 0, 1], atol=1e-12),
+              "%s: the map is seen in the patient's coronal plane, right %s, up %s" % (what, right, up))
 
     # --- Bad input ------------------------------------------------------------------------------
     z, y, x = np.mgrid[0:30, 0:30, 0:30]
