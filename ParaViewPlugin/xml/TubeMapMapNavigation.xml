@@ -12,7 +12,7 @@
         MapTriangleId, Barycentric, SurfaceDistance or MapDistance, NavigationValid (0 for
         points outside the map or without a surface hit; their values are NaN).
       </Documentation>
-      <InputProperty name="Input" label="Map" port_index="0" command="SetInputConnection">
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkPolyData" /></DataTypeDomain>
         <InputArrayDomain name="input_array" attribute_type="point" number_of_components="3" />
