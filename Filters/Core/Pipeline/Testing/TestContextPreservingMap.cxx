@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The whole map on the phantom, and the composition step on rectangles.
 #include "tubemapColonPhantom.h"
-#include "tubemapConstrainedDelaunay.h"
 #include "tubemapContextPreservingMap.h"
 #include "tubemapError.h"
 
