@@ -40,12 +40,16 @@ struct Patch
 class PatchEnergy
 {
 public:
-  PatchEnergy(const std::vector<Triangle>& tris, Polyline2& pos, const Patch& patch)
+  PatchEnergy(const std::vector<Triangle>& tris, Polyline2& pos, const Patch& patch, double& work)
     : Tris(tris)
     , Pos(pos)
     , P(patch)
+    , Work(work)
   {
   }
+
+  // Triangle evaluations left in the budget shared by all patches.
+  bool OutOfWork() const { return this->Work <= 0.0; }
 
   void Set(const Eigen::VectorXd& x) const
   {
@@ -70,6 +74,7 @@ public:
   double Evaluate(const Eigen::VectorXd& x, double eps, Eigen::VectorXd* g, double* detMin) const
   {
     this->Set(x);
+    this->Work -= static_cast<double>(this->P.Faces.size());
     if (g)
     {
       g->setZero(x.size());
@@ -123,6 +128,7 @@ private:
   const std::vector<Triangle>& Tris;
   Polyline2& Pos;
   const Patch& P;
+  double& Work;
 };
 
 // L-BFGS with a backtracking (Armijo) line search; the energy is finite everywhere.
@@ -134,7 +140,7 @@ void MinimizeLBFGS(const PatchEnergy& energy, Eigen::VectorXd& x, double eps, in
   Eigen::VectorXd g, gNew;
   double e = energy.Evaluate(x, eps, &g, nullptr);
   const double g0 = g.norm();
-  for (int it = 0; it < maxIterations; ++it)
+  for (int it = 0; it < maxIterations && !energy.OutOfWork(); ++it)
   {
     if (!(g.norm() > 1e-10 * std::max(1.0, g0)))
     {
@@ -217,14 +223,14 @@ void MinimizeLBFGS(const PatchEnergy& energy, Eigen::VectorXd& x, double eps, in
 
 // Regularized untangling of one patch (Garanzha et al.'s eps schedule).
 void UntanglePatch(const std::vector<Triangle>& tris, Polyline2& pos, const Patch& patch,
-  const FoldUntangleOptions& options)
+  const FoldUntangleOptions& options, double& work)
 {
-  const PatchEnergy energy(tris, pos, patch);
+  const PatchEnergy energy(tris, pos, patch, work);
   Eigen::VectorXd x = energy.Get();
   double detMin = 0;
   energy.Evaluate(x, 1.0, nullptr, &detMin);
   double eps = std::sqrt(1e-12 + 0.04 * std::pow(std::min(detMin, 0.0), 2));
-  for (int outer = 0; outer < options.MaxOuterIterations; ++outer)
+  for (int outer = 0; outer < options.MaxOuterIterations && !energy.OutOfWork(); ++outer)
   {
     const double ePrev = energy.Evaluate(x, eps, nullptr, nullptr);
     MinimizeLBFGS(energy, x, eps, options.MaxInnerIterations);
@@ -270,6 +276,10 @@ FoldUntangleResult UntangleFolds(const std::vector<Triangle>& triangles, Polylin
     }
   }
   FoldUntangleResult result;
+  // Work budget in triangle evaluations, shared by every patch (deterministic, unlike a time
+  // limit).
+  double budget =
+    std::max(options.WorkPerTriangle * static_cast<double>(nf), options.MinimumWork);
   std::vector<char> folded;
   result.FoldedBefore = CountFoldedTriangles(triangles, pos, orientationSign, &folded);
   result.FoldedAfter = result.FoldedBefore;
@@ -435,7 +445,10 @@ FoldUntangleResult UntangleFolds(const std::vector<Triangle>& triangles, Polylin
         }
         patch.Faces.push_back(f);
         patch.SInv.push_back(R.inverse());
-        patch.Area.push_back(a);
+        // Every triangle weighs the same (the integrand is scale-free): with area weights the
+        // needle-like triangles of a pinched neck, 1e-4 of the others' area, hardly counted
+        // until eps was tiny (measured: 12 folds left instead of 2 on 40 harsh ribbons).
+        patch.Area.push_back(1.0);
         const Triangle& t = triangles[f];
         patch.Local.push_back({ { local[t[0]], local[t[1]], local[t[2]] } });
       }
@@ -454,7 +467,7 @@ FoldUntangleResult UntangleFolds(const std::vector<Triangle>& triangles, Polylin
       {
         saved[i] = work[patch.Free[i]];
       }
-      UntanglePatch(triangles, work, patch, options);
+      UntanglePatch(triangles, work, patch, options, budget);
       ++result.Patches;
       Index foldsAfter = 0;
       for (Index f : patch.Faces)
@@ -472,6 +485,11 @@ FoldUntangleResult UntangleFolds(const std::vector<Triangle>& triangles, Polylin
     result.FoldedAfter = CountFoldedTriangles(triangles, work, 1, &folded);
     if (result.FoldedAfter == 0)
     {
+      break;
+    }
+    if (budget <= 0.0)
+    {
+      result.OutOfWork = true;
       break;
     }
   }

@@ -17,7 +17,8 @@
 // triangle's D1 shape mapped by the Jacobian of phi2^-1 o h at its centroid, so it is positively
 // oriented and has the local anisotropy the map asks for) and a Jacobian J = X R_t^-1 from
 // reference to current edges X; with d = det J and chi(d, eps) = (d + sqrt(eps^2 + d^2)) / 2 > 0,
-//   E = sum_t area_t [ (1 - theta) |J|_F^2 / chi(d) + theta (d^2 + 1) / chi(d) ],  theta = 1/128,
+//   E = sum_t [ (1 - theta) |J|_F^2 / chi(d) + theta (d^2 + 1) / chi(d) ],  theta = 1/128
+// (each triangle weighs the same, unlike the paper's area weights: see the .cxx),
 // is finite for every configuration (folded ones included) and becomes a barrier against
 // d <= 0 as eps -> 0. It is minimised by L-BFGS for a decreasing sequence of eps (their update
 // rule), with the patch's outer vertices and the map's boundary vertices fixed. A patch starts
@@ -50,6 +51,10 @@ struct FoldUntangleOptions
   int MaxOuterIterations = 30;  // eps decreases
   int MaxInnerIterations = 200; // L-BFGS iterations per eps
   Index MaxPatchVertices = 20000; // a larger patch is not optimised (bounds the cost)
+  // Total work, in triangle-energy evaluations per triangle of the whole map (all patches, all
+  // iterations): 1000 x 74,616 triangles is about 2 s on the phantom. Deterministic.
+  double WorkPerTriangle = 1000.0;
+  double MinimumWork = 2e7; // ... but at least this many (about 1 s)
 };
 
 struct FoldUntangleResult
@@ -59,6 +64,7 @@ struct FoldUntangleResult
   Index MovedVertices = 0;
   int Patches = 0;  // patch optimisations run (all groups, all growth steps)
   int LargestRings = 0;
+  bool OutOfWork = false; // stopped by WorkPerTriangle with folds left
 };
 
 FoldUntangleResult UntangleFolds(const std::vector<Triangle>& triangles, Polyline2& pos,

@@ -7,6 +7,7 @@
 // Prints a human-readable block and one JSON line per case.
 //
 //   tubemapConformalBenchmark [faces]      (default 100000)
+#include "tubemapColonPhantom.h"
 #include "tubemapConformalTestMeshes.h"
 #include "tubemapQuadrilateralModulus.h"
 #include "tubemapSurfaceToTarget.h"
@@ -63,11 +64,13 @@ void Report(const char* name, const conformal_test::SlicedDisk& d, const char* s
   const auto& f1 = m.SurfaceFlow;
   const auto& f2 = m.TargetFlow;
   std::printf("   %-26s %7.3f s\n", sliceLabel, sliceSeconds);
-  std::printf("   Ricci flow S1 -> D1        %7.3f s  %d iterations, residual %.2e, %lld flips, "
-              "%lld boundary splits, %lld factorizations (%.3f s), %lld analyses (%.3f s)\n",
+  std::printf("   Ricci flow S1 -> D1        %7.3f s  %d iterations, residual %.2e, %lld flips (%.3f s), "
+              "%lld boundary splits, %lld factorizations (%.3f s), %lld analyses (%.3f s), "
+              "line search %.3f s, layout + repair %.3f s\n",
     s.SurfaceFlow, f1.Iterations, f1.CurvatureResidual, static_cast<long long>(f1.IntrinsicFlips),
-    static_cast<long long>(f1.AddedVertices), static_cast<long long>(f1.Factorizations),
-    f1.FactorizeSeconds, static_cast<long long>(f1.PatternAnalyses), f1.AnalyzeSeconds);
+    f1.FlipSeconds, static_cast<long long>(f1.AddedVertices), static_cast<long long>(f1.Factorizations),
+    f1.FactorizeSeconds, static_cast<long long>(f1.PatternAnalyses), f1.AnalyzeSeconds,
+    f1.LineSearchSeconds, f1.LayoutSeconds);
   std::printf("   CDT of S2                  %7.3f s  %zu triangles, %lld Steiner points, min angle %.1f deg\n",
     s.Triangulation, m.Target.Mesh.Triangles.size(), static_cast<long long>(m.Target.SteinerPoints),
     m.Target.MinAngleDegrees);
@@ -77,10 +80,11 @@ void Report(const char* name, const conformal_test::SlicedDisk& d, const char* s
     static_cast<long long>(m.DeformedTargetFolds));
   std::printf("   point location + f         %7.3f s  %lld outside (max %.2e)\n", s.Locate,
     static_cast<long long>(m.PointsOutside), m.MaxOutsideDistance);
-  std::printf("   fold check / repair        %7.3f s  %lld folded before, %lld after, %lld moved; "
-              "D1: %lld folded before repair, %lld after\n",
+  std::printf("   fold check / repair        %7.3f s  %lld folded before, %lld after the local repair, "
+              "%lld after untangling (%d patches), %lld moved; D1: %lld folded before repair, %lld after\n",
     s.Repair, static_cast<long long>(m.FoldedTrianglesBeforeRepair),
-    static_cast<long long>(m.FoldedTriangles), static_cast<long long>(m.RepairedVertices),
+    static_cast<long long>(m.FoldedAfterLocalRepair), static_cast<long long>(m.FoldedTriangles),
+    m.UntanglingPatches, static_cast<long long>(m.RepairedVertices),
     static_cast<long long>(f1.FoldedTrianglesBeforeRepair), static_cast<long long>(f1.FoldedTriangles));
   std::printf("   quality                    %7.3f s  distortion mean %.3f max %.2f, flipped %lld\n",
     s.Quality, m.Quality.MeanDistortion, m.Quality.MaxDistortion,
@@ -167,6 +171,43 @@ int main(int argc, char** argv)
     const Polyline2 ribbon = conformal_test::RibbonPolygon(d, 1400.0, 15.0, 1.0, 5);
     Report("synthetic tube", d, "slicing (test helper)", sliceSeconds, ribbon);
   }
+#ifdef TUBEMAP_CONFORMAL_BENCH_COLON
+  {
+    // The default colon phantom (seed 1), sliced like the pipeline slices it, onto a synthetic
+    // bent ribbon of the cut's length (the pipeline's own polygon: see the Pipeline part).
+    const ColonPhantom phantom;
+    const TriMesh closed = phantom.Surface();
+    double t0 = Now();
+    const SlicedSurface sliced = SliceSurface(closed, phantom.Centerline());
+    const double sliceSeconds = Now() - t0;
+    conformal_test::SlicedDisk d;
+    d.Mesh = sliced.Mesh;
+    d.Loop = sliced.BoundaryLoop;
+    d.Corners.assign(sliced.Corners.begin(), sliced.Corners.end());
+    const Index nb = static_cast<Index>(d.Loop.size());
+    const Index n = static_cast<Index>(sliced.CutPath.size());
+    std::vector<double> arc(n, 0.0);
+    for (Index i = 1; i < n; ++i)
+    {
+      arc[i] = arc[i - 1] + (closed.Points[sliced.CutPath[i]] - closed.Points[sliced.CutPath[i - 1]]).norm();
+    }
+    d.LoopSide.resize(nb);
+    d.LoopParameter.resize(nb);
+    const Index cpos[5] = { 0, n - 1, n + 2, 2 * n + 1, nb };
+    for (int side = 0; side < 4; ++side)
+    {
+      for (Index k = cpos[side]; k < cpos[side + 1]; ++k)
+      {
+        d.LoopSide[k] = side;
+        d.LoopParameter[k] = side == 0 ? arc[k] / arc.back()
+          : side == 2 ? arc[n - 1 - (k - (n + 2))] / arc.back()
+                      : static_cast<double>(k - cpos[side]) / (cpos[side + 1] - cpos[side]);
+      }
+    }
+    Report("colon phantom", d, "SliceSurface (Surface part)", sliceSeconds,
+      conformal_test::RibbonPolygon(d, arc.back(), 15.0, 1.0, 5));
+  }
+#endif
 #ifdef TUBEMAP_CONFORMAL_BENCH_COLON
   {
     const std::string dir = TUBEMAP_DATA_DIR "/gca-colon/";
