@@ -33,9 +33,7 @@
 #include <map>
 #include <fstream>
 #include <sstream>
-#include <fcntl.h>
 #include <sys/stat.h>
-#include <unistd.h>
 #include <utility>
 #include <vector>
 
@@ -113,43 +111,6 @@ public:
 private:
   bool Warning;
   bool Error;
-};
-
-// The JPEG 2000 decoder under GDCM prints its complaints ("A marker ID was expected ...") from C
-// straight to file descriptor 2, whatever gdcm::Trace says. While a series is decoded, fd 2
-// points to /dev/null, so that a damaged file gives the reader's one error and nothing else;
-// it is restored right after (also when decoding throws).
-class SilencedStderr
-{
-public:
-  SilencedStderr()
-  {
-    std::fflush(stderr);
-    this->Saved = ::dup(2);
-    const int null = ::open("/dev/null", O_WRONLY);
-    if (this->Saved >= 0 && null >= 0)
-    {
-      ::dup2(null, 2);
-    }
-    if (null >= 0)
-    {
-      ::close(null);
-    }
-  }
-  ~SilencedStderr()
-  {
-    std::fflush(stderr);
-    if (this->Saved >= 0)
-    {
-      ::dup2(this->Saved, 2);
-      ::close(this->Saved);
-    }
-  }
-  SilencedStderr(const SilencedStderr&) = delete;
-  SilencedStderr& operator=(const SilencedStderr&) = delete;
-
-private:
-  int Saved = -1;
 };
 
 // A readable name for the compressed transfer syntaxes GDCM decodes.
@@ -710,7 +671,7 @@ bool vtkTubeMapDICOMSeriesReader::ReadSeries()
     std::map<std::string, std::vector<std::string>> seriesFiles;
     {
       // The series scan reads image headers through GDCM, which may print decoder messages.
-      SilencedStderr silenced;
+      tubemap::itkbridge::SilencedStderr silenced;
       names->SetDirectory(this->DirectoryName);
       const std::vector<std::string>& uids = names->GetSeriesUIDs();
       for (const std::string& uid : uids)
@@ -754,7 +715,7 @@ bool vtkTubeMapDICOMSeriesReader::ReadSeries()
     auto headerIO = itk::GDCMImageIO::New();
     headerIO->SetFileName(files.front());
     {
-      SilencedStderr silenced;
+      tubemap::itkbridge::SilencedStderr silenced;
       headerIO->ReadImageInformation();
     }
     const itk::MetaDataDictionary& dict = headerIO->GetMetaDataDictionary();
@@ -827,7 +788,7 @@ bool vtkTubeMapDICOMSeriesReader::ReadSeries()
       auto io = itk::GDCMImageIO::New();
       reader->SetImageIO(io);
       reader->SetFileNames(files);
-      SilencedStderr silenced;
+      tubemap::itkbridge::SilencedStderr silenced;
       reader->Update();
     }
     catch (const itk::ExceptionObject& e)
@@ -843,7 +804,7 @@ bool vtkTubeMapDICOMSeriesReader::ReadSeries()
           auto one = itk::ImageFileReader<tubemap::itkbridge::HUImage>::New();
           one->SetImageIO(itk::GDCMImageIO::New());
           one->SetFileName(f);
-          SilencedStderr silenced;
+          tubemap::itkbridge::SilencedStderr silenced;
           one->Update();
         }
         catch (const itk::ExceptionObject& fe)

@@ -5,6 +5,10 @@
 
 #include <itkImage.h>
 
+#include <cstdio>
+#include <fcntl.h>
+#include <unistd.h>
+
 class vtkImageData;
 
 namespace tubemap
@@ -12,6 +16,45 @@ namespace tubemap
 namespace itkbridge
 {
 using HUImage = itk::Image<float, 3>;
+
+// The C libraries under ITK print their complaints straight to file descriptor 2, whatever
+// gdcm::Trace or ITK's warning settings say: the JPEG 2000 decoder under GDCM ("A marker ID was
+// expected ..."), niftilib ("** ERROR: nifti_convert_nhdr2nim: bad dim[0]"). While a file is
+// decoded, fd 2 points to /dev/null, so that a damaged file gives the reader's one error and
+// nothing else; it is restored right after (also when decoding throws). Keep the scope to the
+// decoding call: VTK's own error output must not be inside it.
+class SilencedStderr
+{
+public:
+  SilencedStderr()
+  {
+    std::fflush(stderr);
+    this->Saved = ::dup(2);
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (this->Saved >= 0 && null >= 0)
+    {
+      ::dup2(null, 2);
+    }
+    if (null >= 0)
+    {
+      ::close(null);
+    }
+  }
+  ~SilencedStderr()
+  {
+    std::fflush(stderr);
+    if (this->Saved >= 0)
+    {
+      ::dup2(this->Saved, 2);
+      ::close(this->Saved);
+    }
+  }
+  SilencedStderr(const SilencedStderr&) = delete;
+  SilencedStderr& operator=(const SilencedStderr&) = delete;
+
+private:
+  int Saved = -1;
+};
 
 // Copies voxels, origin, spacing and direction matrix (patient LPS world coordinates) into
 // `output`; the scalars are a float array named `scalarName`.

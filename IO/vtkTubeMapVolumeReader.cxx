@@ -18,6 +18,7 @@
 #include <itkNrrdImageIO.h>
 
 #include <fstream>
+#include <string>
 
 vtkStandardNewMacro(vtkTubeMapVolumeReader);
 
@@ -89,7 +90,10 @@ bool vtkTubeMapVolumeReader::Read()
   try
   {
     io->SetFileName(this->FileName);
-    io->ReadImageInformation();
+    {
+      tubemap::itkbridge::SilencedStderr silenced;
+      io->ReadImageInformation();
+    }
     if (io->GetNumberOfDimensions() != 3)
     {
       vtkErrorMacro("volume file '" << this->FileName << "' has " << io->GetNumberOfDimensions()
@@ -100,12 +104,20 @@ bool vtkTubeMapVolumeReader::Read()
     auto reader = Reader::New();
     reader->SetImageIO(io);
     reader->SetFileName(this->FileName);
+    tubemap::itkbridge::SilencedStderr silenced;
     reader->Update();
     tubemap::itkbridge::ToVTK(reader->GetOutput(), this->Cache, "ImageScalars");
   }
   catch (const itk::ExceptionObject& e)
   {
-    vtkErrorMacro("cannot read volume '" << this->FileName << "': " << e.GetDescription());
+    // "ITK ERROR: NiftiImageIO(0x...): message" -> "message".
+    std::string what = e.GetDescription();
+    const auto at = what.find("): ");
+    if (what.rfind("ITK ERROR", 0) == 0 && at != std::string::npos)
+    {
+      what = what.substr(at + 3);
+    }
+    vtkErrorMacro("cannot read volume '" << this->FileName << "': " << what);
     this->Cache->Initialize();
     return false;
   }
