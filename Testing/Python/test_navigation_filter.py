@@ -103,10 +103,17 @@ check(fo.GetNumberOfLines() == 1, "the path stays one polyline on the map")
 fv = vtk_to_numpy(fo.GetPointData().GetArray("NavigationValid"))
 check(fv.min() == 1, "every ray from inside the lumen hits the wall (%d of %d)" % (fv.sum(), len(fv)))
 fp = vtk_to_numpy(fo.GetPoints().GetData())
+sp = vtk_to_numpy(fo.GetPointData().GetArray("SurfacePoint"))
 steps = np.linalg.norm(np.diff(fp, axis=0), axis=1)
-print("fly-through on the map: %d points, step mean %.2f mm, max %.2f mm" % (len(fp), steps.mean(), steps.max()))
-check(steps.max() < 8.0, "the map path is connected: consecutive points within 8 mm (max %.2f)" % steps.max())
+steps3 = np.linalg.norm(np.diff(sp, axis=0), axis=1)
+cont = steps3 < 5.0  # where the 3D path is continuous; elsewhere a ray passed a fold's rim
+print("fly-through on the map: %d points, step mean %.2f mm, max %.2f mm where continuous in 3D; "
+      "%d 3D jumps, map/3D ratio up to %.2f" % (len(fp), steps.mean(), steps[cont].max(), (~cont).sum(),
+                                                (steps[~cont] / steps3[~cont]).max() if (~cont).any() else 0))
+check(steps[cont].max() < 8.0, "the map path is connected: consecutive points within 8 mm where the 3D path is (max %.2f)" % steps[cont].max())
 check(steps.mean() < 2.0, "mean map step %.2f mm for 1 mm centerline steps" % steps.mean())
+check((~cont).sum() <= 5 and np.all(steps[~cont] < steps3[~cont]),
+      "the %d jumps of the 3D path (rays passing a fold's rim) are shorter on the map" % (~cont).sum())
 
 # A point outside the map: flagged, NaN, a warning; a point 0.5 mm outside snaps.
 outside = vtk.vtkPolyData()

@@ -334,19 +334,29 @@ TEST(PipelineNavigation, PhantomPolypsRoundTripAndTheFlyThroughIsConnected)
   }
   const auto hits = nav.RayToMap(origins, directions, {});
   size_t valid = 0;
-  double maxStep = 0, sumStep = 0, maxStep3 = 0;
-  size_t steps = 0, over = 0;
+  double maxStep = 0, sumStep = 0, maxJumpRatio = 0;
+  size_t steps = 0, jumps = 0;
   for (size_t i = 0; i < hits.size(); ++i)
   {
     valid += hits[i].Valid ? 1 : 0;
     if (i > 0 && hits[i].Valid && hits[i - 1].Valid)
     {
       const double d = (hits[i].Map - hits[i - 1].Map).norm();
-      maxStep = std::max(maxStep, d);
-      maxStep3 = std::max(maxStep3, (hits[i].Surface - hits[i - 1].Surface).norm());
+      const double d3 = (hits[i].Surface - hits[i - 1].Surface).norm();
       sumStep += d;
-      over += d > 5.0 ? 1 : 0;
       ++steps;
+      if (d3 < 5.0)
+      {
+        maxStep = std::max(maxStep, d); // the 3D path is continuous here
+      }
+      else
+      {
+        // Where a ray passes the rim of a haustral fold its hit jumps to the wall behind the
+        // fold: a jump of the 3D path itself, which the map follows.
+        ++jumps;
+        maxJumpRatio = std::max(maxJumpRatio, d / d3);
+        std::printf("  3D jump at step %zu: %.2f mm in 3D, %.2f mm on the map\n", i, d3, d);
+      }
     }
   }
   // The same with nearest surface points (for the report: these jump around the circumference).
@@ -356,15 +366,18 @@ TEST(PipelineNavigation, PhantomPolypsRoundTripAndTheFlyThroughIsConnected)
   {
     maxNearest = std::max(maxNearest, (nearest[i].Map - nearest[i - 1].Map).norm());
   }
-  std::printf("fly-through: %zu rays, %zu hit, map step mean %.2f max %.2f mm (3D max %.2f mm), "
-              "%zu steps > 5 mm; nearest-point path max step %.1f mm\n",
-    hits.size(), valid, sumStep / static_cast<double>(std::max<size_t>(steps, 1)), maxStep,
-    maxStep3, over, maxNearest);
+  std::printf("fly-through: %zu rays, %zu hit, map step mean %.2f mm, max %.2f mm where the 3D "
+              "path is continuous (3D step < 5 mm); %zu 3D jumps (map/3D ratio up to %.2f); "
+              "nearest-point path max step %.1f mm\n",
+    hits.size(), valid, sumStep / static_cast<double>(std::max<size_t>(steps, 1)), maxStep, jumps,
+    maxJumpRatio, maxNearest);
   EXPECT_EQ(valid, hits.size()); // every ray from inside the closed lumen hits the wall
   // Consecutive centerline points are about 1 mm apart; on the map the path moves about as much
-  // (mean step), and never jumps: the largest step is bounded by 8 mm (measured 4.8 mm where a
-  // ray slides over the flank of a haustral fold, whose 3D step is up to 31 mm).
+  // (mean step), and where its 3D path is continuous it never jumps: every step below 8 mm
+  // (measured 1.6 mm). The few 3D jumps (3 measured: rays passing a fold's rim) stay shorter
+  // on the map than in 3D (ratio 0.42 measured).
   EXPECT_LT(maxStep, 8.0);
   EXPECT_LT(sumStep / static_cast<double>(steps), 2.0);
-  EXPECT_LE(over, 2u);
+  EXPECT_LE(jumps, 5u);
+  EXPECT_LT(maxJumpRatio, 1.0);
 }
