@@ -1,0 +1,240 @@
+"""Determinism and invariance of `tubemap map` (issue 9), on a coarse phantom (3k faces):
+  1. the same input twice with --threads 1: map.vtp points identical bit for bit;
+  2. --threads 1 vs --threads 2: map.vtp points identical bit for bit (the figure printed is the
+     largest difference relative to the map's extent, and whether the bits agree);
+  3. mesh, centerline and Radius scaled by 1000 (the CLI has no unit option: the input is mm):
+     the map divided by 1000 equals the map of the original to 1e-6 relative to its extent;
+  4. a rigid rotation of mesh and centerline with the view plane rotated alike (--view with the
+     rotated right and up vectors): the same map to 1e-6 relative.
+Every comparison prints its figure. A comparison listed in KNOWN_DEFECTS is reported loudly
+(with its figure) but does not fail the test while the defect is open; any other failure does.
+TUBEMAP_INVARIANCE_STRICT=1 makes the known defects fail too.
+"""
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+import vtk
+from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+
+from tubemap_testing import SKIP
+
+# Comparisons that fail today: name -> the defect (reported in issue 9, with the figures).
+KNOWN_DEFECTS = {
+    "scale x1000":
+        "the mesh and centerline x1000 (a 1.5 km colon read as mm) do not finish within 30 s (the "
+        "coarse map takes about 3 s), most likely because the skeleton is resampled at an absolute 1 mm (about "
+        "1.5 million points); absolute mm parameters make the map neither scale invariant nor "
+        "bounded in time for such input (no size check, no unit option)",
+    "rigid rotation":
+        "rotating mesh and centerline by 40 degrees about (1,2,3), with the view plane rotated "
+        "alike, changes the map: 1679 vs 1681 map points, 60 input vertices cut differently, "
+        "largest matched difference 0.19 of the map's extent; the slicing / boundary placement "
+        "depends on the orientation in space beyond round-off",
+}
+
+TOOL = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
+STRICT = os.environ.get("TUBEMAP_INVARIANCE_STRICT", "") == "1"
+RELATIVE = 1e-6
+
+
+def run(args, timeout=300):
+    t0 = time.time()
+    try:
+        res = subprocess.run([TOOL] + args + ["--quiet"], capture_output=True, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return None, "no exit after %d s" % timeout, time.time() - t0
+    return res.returncode, res.stderr.strip(), time.time() - t0
+
+
+def read_poly(path):
+    r = vtk.vtkXMLPolyDataReader()
+    r.SetFileName(path)
+    r.Update()
+    return r.GetOutput()
+
+
+def write_poly(path, pd, pts):
+    out = vtk.vtkPolyData()
+    out.DeepCopy(pd)
+    p = vtk.vtkPoints()
+    p.SetDataTypeToDouble()
+    p.SetData(numpy_to_vtk(np.ascontiguousarray(pts, dtype=np.float64), deep=True))
+    out.SetPoints(p)
+    w = vtk.vtkXMLPolyDataWriter()
+    w.SetFileName(path)
+    w.SetInputData(out)
+    w.SetDataModeToBinary()
+    assert w.Write() == 1
+    return out
+
+
+def points(pd):
+    return vtk_to_numpy(pd.GetPoints().GetData()).astype(np.float64).copy()
+
+
+failures, known = [], []
+
+
+def verdict(name, ok, figure):
+    if ok:
+        print("ok: %s (%s)" % (name, figure))
+    elif name in KNOWN_DEFECTS and not STRICT:
+        print("KNOWN DEFECT (not failing): %s: %s -- %s" % (name, figure, KNOWN_DEFECTS[name]))
+        known.append(name)
+    else:
+        print("FAIL: %s: %s" % (name, figure))
+        failures.append(name)
+    sys.stdout.flush()
+
+
+def the_map(tmp, tag, mesh, centerline, extra, timeout=300):
+    out = os.path.join(tmp, "map_" + tag)
+    rc, err, secs = run(["map", "--mesh", mesh, "--centerline", centerline, "--out", out,
+                         "--no-render"] + extra, timeout)
+    if rc != 0:
+        return None, "exit %s: %s (%.1f s)" % (rc, err[-300:], secs)
+    pd = read_poly(os.path.join(out, "map.vtp"))
+    rep = json.load(open(os.path.join(out, "report.json")))
+    ids = pd.GetPointData().GetArray("OriginalVertexId")
+    ids = vtk_to_numpy(ids).astype(np.int64).copy() if ids is not None else None
+    return (points(pd), rep, ids), "%.1f s" % secs
+
+
+def matched_difference(a, b):
+    """When the vertex counts differ (the slicing cut differs): for every vertex of map a, the
+    distance to the nearest vertex of map b with the same OriginalVertexId; the largest, relative
+    to a's extent, and how many input vertices have a different number of copies."""
+    pa, _, ia = a
+    pb, _, ib = b
+    if ia is None or ib is None:
+        return None, None
+    extent = float(np.abs(pa - pa.mean(axis=0)).max())
+    by_id = {}
+    for k, v in enumerate(ib):
+        by_id.setdefault(int(v), []).append(k)
+    worst, missing = 0.0, 0
+    for k, v in enumerate(ia):
+        cand = by_id.get(int(v))
+        if not cand:
+            missing += 1
+            continue
+        worst = max(worst, float(np.min(np.linalg.norm(pb[cand] - pa[k], axis=1))))
+    counts_a = np.bincount(ia)
+    counts_b = np.bincount(ib, minlength=len(counts_a))[: len(counts_a)]
+    return worst / extent, int(np.count_nonzero(counts_a != counts_b)) + missing
+
+
+def describe(ref, other):
+    same, rel = compare(ref[0], other[0])
+    if rel is not None:
+        return same, rel, "bitwise %s, max relative difference %.3g" % (same, rel)
+    m, differing = matched_difference(ref, other)
+    text = "%d vs %d map points" % (len(ref[0]), len(other[0]))
+    if m is not None:
+        text += "; %d input vertices cut differently; matched by OriginalVertexId the largest " \
+                "difference is %.3g relative" % (differing, m)
+    return False, None, text
+
+
+def compare(a, b):
+    """(bitwise equal, max |a - b| relative to a's extent) or (False, None) on a size mismatch."""
+    if a.shape != b.shape:
+        return False, None
+    extent = float(np.abs(a - a.mean(axis=0)).max())
+    return bool(np.array_equal(a, b)), float(np.abs(a - b).max()) / extent
+
+
+def main():
+    if not os.path.exists(TOOL):
+        print("SKIP: %s not built" % TOOL)
+        sys.exit(SKIP)
+    tmp = tempfile.mkdtemp(prefix="tubemap-invariance-")
+    try:
+        ph = os.path.join(tmp, "phantom")
+        rc, err, _ = run(["phantom", "--out", ph, "--rings", "12", "--ring-vertices", "12",
+                          "--no-dicom", "--polyps", "none"])
+        if rc != 0:
+            print("FAIL: phantom: %s" % err)
+            sys.exit(1)
+        mesh, cl = os.path.join(ph, "surface.vtp"), os.path.join(ph, "centerline.vtp")
+        view = ["--view", "1,0,0,0,0,1"]  # explicit, so the rotated run can rotate it alike
+
+        base, info = the_map(tmp, "t1a", mesh, cl, view + ["--threads", "1"])
+        if base is None:
+            print("FAIL: the reference map: %s" % info)
+            sys.exit(1)
+        ref = base[0]
+        print("reference map: %d points, %s" % (len(ref), info))
+
+        # 1. Same input twice.
+        again, info = the_map(tmp, "t1b", mesh, cl, view + ["--threads", "1"])
+        if again is None:
+            verdict("same input twice", False, info)
+        else:
+            same, rel, text = describe(base, again)
+            verdict("same input twice", same, text)
+
+        # 2. One thread against two.
+        two, info = the_map(tmp, "t2", mesh, cl, view + ["--threads", "2"])
+        if two is None:
+            verdict("--threads 1 vs 2", False, info)
+        else:
+            same, rel, text = describe(base, two)
+            verdict("--threads 1 vs 2", same, text)
+
+        # 3. Scale by 1000.
+        mpd, cpd = read_poly(mesh), read_poly(cl)
+        smesh, scl = os.path.join(tmp, "scaled_mesh.vtp"), os.path.join(tmp, "scaled_cl.vtp")
+        write_poly(smesh, mpd, points(mpd) * 1000.0)
+        spd = write_poly(scl, cpd, points(cpd) * 1000.0)
+        r = spd.GetPointData().GetArray("Radius")
+        if r is not None:
+            for i in range(r.GetNumberOfTuples()):
+                r.SetValue(i, r.GetValue(i) * 1000.0)
+            w = vtk.vtkXMLPolyDataWriter()
+            w.SetFileName(scl)
+            w.SetInputData(spd)
+            w.Write()
+        # 1.5 km of colon at the default 1 mm resampling: bounded, a slow run is a finding too.
+        scaled, info = the_map(tmp, "x1000", smesh, scl, view + ["--threads", "1"], timeout=30)
+        if scaled is None:
+            verdict("scale x1000", False, info)
+        else:
+            same, rel, text = describe(base, (scaled[0] / 1000.0,) + scaled[1:])
+            verdict("scale x1000", rel is not None and rel <= RELATIVE,
+                    "map / 1000 against the map: %s (tolerance %g), %s" % (text, RELATIVE, info))
+
+        # 4. Rigid rotation, view plane rotated alike.
+        axis = np.array([1.0, 2.0, 3.0]) / np.sqrt(14.0)
+        angle = np.radians(40.0)
+        k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+        rot = np.eye(3) + np.sin(angle) * k + (1 - np.cos(angle)) * k @ k
+        rmesh, rcl = os.path.join(tmp, "rot_mesh.vtp"), os.path.join(tmp, "rot_cl.vtp")
+        write_poly(rmesh, mpd, points(mpd) @ rot.T)
+        write_poly(rcl, cpd, points(cpd) @ rot.T)
+        right, up = rot @ np.array([1.0, 0, 0]), rot @ np.array([0, 0, 1.0])
+        rview = ["--view", ",".join("%.17g" % v for v in np.concatenate([right, up]))]
+        rotated, info = the_map(tmp, "rot", rmesh, rcl, rview + ["--threads", "1"])
+        if rotated is None:
+            verdict("rigid rotation", False, info)
+        else:
+            same, rel, text = describe(base, rotated)
+            verdict("rigid rotation", rel is not None and rel <= RELATIVE,
+                    "%s (tolerance %g), %s" % (text, RELATIVE, info))
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    if known:
+        print("KNOWN DEFECTS still open (%d): %s" % (len(known), "; ".join(known)))
+    if failures:
+        print("FAIL: %s" % "; ".join(failures))
+        sys.exit(1)
+
+
+if __name__ == "__main__":
+    main()
