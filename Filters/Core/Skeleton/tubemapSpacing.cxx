@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 
 namespace tubemap
@@ -111,6 +113,373 @@ Hits RadiusSegmentHits(const Context& c, const SegmentGrid& grid, Index i, doubl
   return h;
 }
 
+constexpr double kPi = 3.14159265358979323846;
+
+// Uniform grid over points (rebuilt every pass: O(n), counting sort by cell).
+class PointGrid
+{
+public:
+  void Build(const Polyline2& p, double cell)
+  {
+    const Index n = static_cast<Index>(p.size());
+    Vec2 lo = p[0], hi = p[0];
+    for (const Vec2& q : p)
+    {
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    }
+    const double extent = std::max(hi.x() - lo.x(), hi.y() - lo.y());
+    // At most about 2048 x 2048 cells, whatever the radius.
+    this->H = std::max({ cell, extent / 2048.0, 1e-12 });
+    this->X0 = lo.x();
+    this->Y0 = lo.y();
+    this->NX = static_cast<int>((hi.x() - lo.x()) / this->H) + 1;
+    this->NY = static_cast<int>((hi.y() - lo.y()) / this->H) + 1;
+    this->Start.assign(static_cast<std::size_t>(this->NX) * this->NY + 1, 0);
+    this->CellOf.resize(static_cast<std::size_t>(n));
+    for (Index i = 0; i < n; ++i)
+    {
+      const std::size_t c = static_cast<std::size_t>(this->CY(p[i].y())) * this->NX + this->CX(p[i].x());
+      this->CellOf[i] = c;
+      ++this->Start[c + 1];
+    }
+    for (std::size_t c = 1; c < this->Start.size(); ++c)
+    {
+      this->Start[c] += this->Start[c - 1];
+    }
+    this->Items.resize(static_cast<std::size_t>(n));
+    std::vector<Index> fill(this->Start.begin(), this->Start.end() - 1);
+    for (Index i = 0; i < n; ++i)
+    {
+      this->Items[fill[this->CellOf[i]]++] = i;
+    }
+  }
+
+  // Calls f(j) for every point in the cells meeting the box centre +- reach.
+  template <class F>
+  void Visit(const Vec2& centre, double reach, F&& f) const
+  {
+    const int x0 = this->CX(centre.x() - reach), x1 = this->CX(centre.x() + reach);
+    const int y0 = this->CY(centre.y() - reach), y1 = this->CY(centre.y() + reach);
+    for (int y = y0; y <= y1; ++y)
+    {
+      for (int x = x0; x <= x1; ++x)
+      {
+        const std::size_t c = static_cast<std::size_t>(y) * this->NX + x;
+        for (Index k = this->Start[c]; k < this->Start[c + 1]; ++k)
+        {
+          f(this->Items[k]);
+        }
+      }
+    }
+  }
+
+private:
+  int CX(double x) const
+  {
+    return std::clamp(static_cast<int>(std::floor((x - this->X0) / this->H)), 0, this->NX - 1);
+  }
+  int CY(double y) const
+  {
+    return std::clamp(static_cast<int>(std::floor((y - this->Y0) / this->H)), 0, this->NY - 1);
+  }
+  double X0 = 0.0, Y0 = 0.0, H = 1.0;
+  int NX = 1, NY = 1;
+  std::vector<Index> Start, Items;
+  std::vector<std::size_t> CellOf;
+};
+
+// Visits every non-neighbouring point pair (i < j) closer than goal * (r_i + r_j), with the
+// neighbour rule on the arc length `arc`; f(i, j, distance, wanted distance).
+template <class F>
+void VisitClosePairs(const Polyline2& P, const std::vector<double>& R, const std::vector<double>& arc,
+  double rmax, double factor, double goal, const PointGrid& grid, F&& f)
+{
+  const Index n = static_cast<Index>(P.size());
+  for (Index i = 0; i < n; ++i)
+  {
+    const double reach = goal * (R[i] + rmax);
+    if (!(reach > 0.0))
+    {
+      continue;
+    }
+    grid.Visit(P[i], reach, [&](Index j) {
+      if (j <= i)
+      {
+        return;
+      }
+      const double rs = R[i] + R[j];
+      if (!(rs > 0.0) || arc[j] - arc[i] <= factor * rs)
+      {
+        return;
+      }
+      const double want = goal * rs;
+      const double d2 = (P[i] - P[j]).squaredNorm();
+      if (d2 < want * want)
+      {
+        f(i, j, std::sqrt(d2), want);
+      }
+    });
+  }
+}
+
+double PointSeparation(const Polyline2& P, const std::vector<double>& R,
+  const std::vector<double>& arc, double factor, double goal, Index* closePairs)
+{
+  const double rmax = *std::max_element(R.begin(), R.end());
+  if (closePairs)
+  {
+    *closePairs = 0;
+  }
+  if (!(rmax > 0.0))
+  {
+    return std::numeric_limits<double>::infinity();
+  }
+  PointGrid grid;
+  const double cap = std::max(goal, ClearanceCap);
+  grid.Build(P, cap * 2.0 * rmax);
+  double best = ClearanceCap;
+  VisitClosePairs(P, R, arc, rmax, factor, cap, grid, [&](Index i, Index j, double d, double) {
+    const double ratio = d / (R[i] + R[j]);
+    best = std::min(best, ratio);
+    if (closePairs && ratio < goal)
+    {
+      ++*closePairs;
+    }
+  });
+  return best;
+}
+
+// Stage 1 (see the header). P is moved in place; R per point; arc0 and rest from the input.
+void Separate(Polyline2& P, const std::vector<double>& R, const std::vector<double>& arc0,
+  const std::vector<double>& rest, const SpacingOptions& o, SpacingReport& report,
+  const ProgressCallback& progress)
+{
+  const Index n = static_cast<Index>(P.size());
+  const double rmax = *std::max_element(R.begin(), R.end());
+  const double goal = o.Clearance;
+  if (!(rmax > 0.0) || !(goal > 0.0) || o.SeparationPasses <= 0 || n < 3)
+  {
+    return;
+  }
+  const double meanSeg = arc0.back() / static_cast<double>(n - 1);
+  const double step = o.SeparationStep * meanSeg;
+  // The grid cell: the typical wanted distance (median radius), not the largest, so that a few
+  // wide points do not make every query scan the whole skeleton.
+  std::vector<double> sorted(R);
+  std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
+  const double cell = std::max(goal * 2.0 * sorted[n / 2], meanSeg);
+  std::vector<int> width(static_cast<std::size_t>(n));
+  for (Index i = 0; i < n; ++i)
+  {
+    width[i] = static_cast<int>(std::clamp(std::lround(o.FalloffRadii * R[i] / meanSeg), 2L, 400L));
+  }
+  PointGrid pgrid;
+  std::vector<Vec2> acc(static_cast<std::size_t>(n)), move(static_cast<std::size_t>(n)),
+    tangent(static_cast<std::size_t>(n));
+  std::vector<double> wsum(static_cast<std::size_t>(n)), msum(static_cast<std::size_t>(n));
+  Polyline2 trial;
+  std::vector<Index> active, moved;
+  SegmentGrid sgrid;
+  const double gridMargin = 4.0 * goal * rmax;
+  sgrid.Build(P, false, 0.0, gridMargin);
+  auto tryMove = [&](Index j, const Vec2& q) {
+    if (PointMoveCreatesIntersection(P, sgrid, j, q))
+    {
+      return false;
+    }
+    P[j] = q;
+    if (j > 0)
+    {
+      sgrid.Update(j - 1, P[j - 1], P[j]);
+    }
+    if (j + 1 < n)
+    {
+      sgrid.Update(j, P[j], P[j + 1]);
+    }
+    return true;
+  };
+  auto moveHalving = [&](Index j, const Vec2& d) {
+    if (tryMove(j, P[j] + d) || tryMove(j, P[j] + 0.5 * d))
+    {
+      ++report.MovesApplied;
+      return true;
+    }
+    ++report.MovesUndone;
+    return false;
+  };
+
+  // Turning-angle excess: > 0 where the radius of curvature is below Clearance * r.
+  auto bendExcess = [&](const Polyline2& X, Index j) {
+    const Vec2 a = X[j] - X[j - 1], b = X[j + 1] - X[j];
+    const double theta = std::atan2(std::abs(a.x() * b.y() - a.y() * b.x()), a.dot(b));
+    const double l = 0.5 * (a.norm() + b.norm());
+    return l > 0.0 ? theta * goal * R[j] / l - 1.0 : 0.0;
+  };
+
+  double best = std::numeric_limits<double>::infinity();
+  int lastImprovement = 0;
+  for (int pass = 0; pass < o.SeparationPasses; ++pass)
+  {
+    ReportProgress(progress, 0.9 * pass / o.SeparationPasses);
+    // 1. Pushes, along the normal (a tangential push only stretches or folds the chain; the
+    //    length projection slides it instead).
+    pgrid.Build(P, cell);
+    for (Index i = 0; i < n; ++i)
+    {
+      const Vec2 t = P[std::min(i + 1, n - 1)] - P[std::max<Index>(i - 1, 0)];
+      const double tn = t.norm();
+      tangent[i] = tn > 0.0 ? Vec2(t / tn) : Vec2::Zero();
+    }
+    auto normalPart = [&](Index i, const Vec2& u) -> Vec2 {
+      return u - u.dot(tangent[i]) * tangent[i];
+    };
+    std::fill(acc.begin(), acc.end(), Vec2::Zero());
+    std::fill(wsum.begin(), wsum.end(), 0.0);
+    double worst = 0.0;
+    VisitClosePairs(P, R, arc0, rmax, o.NeighbourArcFactor, goal, pgrid,
+      [&](Index i, Index j, double d, double want) {
+        Vec2 u;
+        if (d > 1e-12 * want)
+        {
+          u = (P[i] - P[j]) / d;
+        }
+        else
+        {
+          u = Vec2(-tangent[i].y(), tangent[i].x());
+        }
+        const double def = want - d;
+        worst = std::max(worst, def / want);
+        acc[i] += def * def * normalPart(i, u);
+        acc[j] -= def * def * normalPart(j, u);
+        wsum[i] += def;
+        wsum[j] += def;
+      });
+    // Done when the separation is reached (the bends are a side goal: a bend that cannot widen
+    // must not keep the loop going), or stuck: no 1 % improvement in 25 passes.
+    if (worst < o.SeparationTolerance)
+    {
+      break;
+    }
+    if (pass == 0 || worst < 0.99 * best)
+    {
+      best = std::min(best, worst);
+      lastImprovement = pass;
+    }
+    else if (pass - lastImprovement > 25)
+    {
+      break; // stuck: impossible here, or blocked by the intersection check
+    }
+    // 2. Falloff along the chain.
+    std::fill(move.begin(), move.end(), Vec2::Zero());
+    std::fill(msum.begin(), msum.end(), 0.0);
+    for (Index i = 0; i < n; ++i)
+    {
+      if (!(wsum[i] > 0.0))
+      {
+        continue;
+      }
+      const Vec2 pi = 0.5 * acc[i] / wsum[i];
+      const int F = width[i];
+      for (Index j = std::max<Index>(0, i - F); j <= std::min(n - 1, i + F); ++j)
+      {
+        const double w = 0.5 + 0.5 * std::cos(kPi * static_cast<double>(std::abs(i - j)) / (F + 1));
+        move[j] += w * pi;
+        msum[j] += w;
+      }
+    }
+    // 3. Smooth the move field along the chain (a few [1/4, 1/2, 1/4] steps): neighbouring
+    //    points then move almost alike, so the moves cannot shear the chain into zig-zags.
+    for (Index j = 0; j < n; ++j)
+    {
+      if (msum[j] > 1.0)
+      {
+        move[j] /= msum[j];
+      }
+    }
+    for (int it = 0; it < o.FieldSmoothing; ++it)
+    {
+      trial.assign(move.begin(), move.end());
+      for (Index j = 0; j < n; ++j)
+      {
+        const Vec2& a = trial[std::max<Index>(0, j - 1)];
+        const Vec2& b = trial[std::min(n - 1, j + 1)];
+        move[j] = 0.5 * trial[j] + 0.25 * (a + b);
+      }
+    }
+    // 4. Apply, one point at a time, each move checked exactly (retried at half, else undone).
+    for (Index j = 0; j < n; ++j)
+    {
+      Vec2 d = move[j];
+      const double dn = d.norm();
+      if (dn > step)
+      {
+        d *= step / dn;
+      }
+      if (dn > 1e-12 * meanSeg)
+      {
+        moveHalving(j, d);
+      }
+    }
+    // 5. Bending: a Laplacian step where the chain turns tighter than Clearance * r (always at
+    //    spikes: a turn of more than 90 degrees at one point).
+    //    The first sweep visits every point, the later ones only the neighbourhoods of the
+    //    points the previous sweep moved.
+    active.clear();
+    for (Index j = 1; j + 1 < n; ++j)
+    {
+      active.push_back(j);
+    }
+    for (int it = 0; o.Bending && it < o.BendingIterations && !active.empty(); ++it)
+    {
+      moved.clear();
+      for (Index j : active)
+      {
+        const Vec2 a = P[j] - P[j - 1], b = P[j + 1] - P[j];
+        if ((bendExcess(P, j) > 0.0 || a.dot(b) < 0.0) &&
+          moveHalving(j, 0.25 * (P[j - 1] + P[j + 1] - 2.0 * P[j])))
+        {
+          moved.push_back(j);
+        }
+      }
+      active.clear();
+      for (Index j : moved)
+      {
+        for (Index k = std::max<Index>(1, j - 1); k <= std::min(n - 2, j + 1); ++k)
+        {
+          if (active.empty() || active.back() < k)
+          {
+            active.push_back(k);
+          }
+        }
+      }
+    }
+    // 6. Length restoration (alternating sweep direction).
+    for (int sweep = 0; sweep < o.LengthSweeps; ++sweep)
+    {
+      for (Index k = 0; k + 1 < n; ++k)
+      {
+        const Index s = sweep % 2 == 0 ? k : n - 2 - k;
+        const Vec2 d = P[s + 1] - P[s];
+        const double l = d.norm();
+        const double e = l - rest[s];
+        if (!(l > 0.0) || std::abs(e) <= 1e-4 * rest[s])
+        {
+          continue;
+        }
+        const Vec2 c = (0.5 * e / l) * d;
+        moveHalving(s, c);
+        moveHalving(s + 1, -c);
+      }
+    }
+    if (pass % 32 == 31)
+    {
+      sgrid.Build(P, false, 0.0, gridMargin);
+    }
+    ++report.SeparationPasses;
+  }
+}
+
 void CheckOptions(const SpacingOptions& o)
 {
   if (!std::isfinite(o.RadiusScale) || o.RadiusScale < 0.0)
@@ -136,6 +505,23 @@ void CheckOptions(const SpacingOptions& o)
   if (!std::isfinite(o.Margin) || o.Margin < 0.0 || o.Margin > 1.0)
   {
     throw Error("spacing: Margin must be in [0, 1]");
+  }
+  if (!std::isfinite(o.FalloffRadii) || o.FalloffRadii < 0.0 || o.FieldSmoothing < 0 ||
+    o.BendingIterations < 0)
+  {
+    throw Error("spacing: FalloffRadii must be finite and >= 0, FieldSmoothing and "
+                "BendingIterations >= 0");
+  }
+  if (!std::isfinite(o.Clearance) || o.Clearance < 0.0 || o.Clearance > 10.0)
+  {
+    throw Error("spacing: Clearance must be in [0, 10]");
+  }
+  if (o.SeparationPasses < 0 || o.LengthSweeps < 0 || !std::isfinite(o.SeparationStep) ||
+    !(o.SeparationStep > 0.0) || !std::isfinite(o.SeparationTolerance) ||
+    o.SeparationTolerance < 0.0)
+  {
+    throw Error("spacing: SeparationPasses and LengthSweeps must be >= 0, SeparationStep "
+                "finite and > 0, SeparationTolerance finite and >= 0");
   }
   if (!std::isfinite(o.MaxStep) || !(o.MaxStep > 0.0) || !std::isfinite(o.Tolerance) ||
     o.Tolerance < 0.0)
@@ -215,6 +601,17 @@ double MinClearance(
   return Clearance(c, grid, where);
 }
 
+double MinPointSeparation(const Skeleton2& skeleton, double defaultRadius,
+  double neighbourArcFactor, double goal, Index* closePairs)
+{
+  ValidateSkeleton(skeleton, "skeleton");
+  const std::vector<double> R = skeleton.Radius.empty()
+    ? std::vector<double>(skeleton.Points.size(), defaultRadius)
+    : skeleton.Radius;
+  return PointSeparation(skeleton.Points, R, CumulativeArcLength(skeleton.Points),
+    neighbourArcFactor, goal, closePairs);
+}
+
 Index RadiusSegmentViolations(
   const Skeleton2& skeleton, double radiusScale, double defaultRadius, double neighbourArcFactor)
 {
@@ -246,13 +643,26 @@ Skeleton2 Space(const Skeleton2& input, const SpacingOptions& options, SpacingRe
   {
     rest[s] = (P[s + 1] - P[s]).norm();
   }
+  // Stage 1: separation (neighbours by the input's arc length, which it keeps).
+  const std::vector<double> arc0 = c.Arc;
+  report.SeparationBefore = PointSeparation(
+    P, c.R, arc0, options.NeighbourArcFactor, options.Clearance, &report.ClosePairsBefore);
+  if (c.RMax > 0.0 && options.Clearance > 0.0)
+  {
+    const ProgressCallback sub = progress
+      ? ProgressCallback([&](double f) { return progress(0.5 * f); })
+      : ProgressCallback();
+    Separate(P, c.R, arc0, rest, options, report, sub);
+    grid.Build(P);
+    c.UpdateArc();
+  }
   std::vector<double> delta(n);
   std::vector<Vec2> normal(n);
   std::vector<Vec2> move(n);
   const int F = options.Falloff;
   for (int pass = 0; pass < options.MaxPasses && c.RMax > 0.0; ++pass)
   {
-    ReportProgress(progress, static_cast<double>(pass) / options.MaxPasses);
+    ReportProgress(progress, 0.5 + 0.5 * static_cast<double>(pass) / options.MaxPasses);
     // 1. Wanted displacement of every point along its normal.
     bool any = false;
     for (Index i = 0; i < n; ++i)
@@ -372,6 +782,17 @@ Skeleton2 Space(const Skeleton2& input, const SpacingOptions& options, SpacingRe
   report.ViolationsAfter = CountViolations(c, grid, options.RadiusScale, options.Tolerance);
   report.MinClearanceAfter = Clearance(c, grid, nullptr);
   report.LengthAfter = PolylineLength(P);
+  report.SeparationAfter = PointSeparation(P, c.R, arc0, options.NeighbourArcFactor,
+    options.Clearance, &report.ClosePairsAfter);
+  for (Index s = 0; s + 1 < n; ++s)
+  {
+    if (!(rest[s] > 0.0))
+    {
+      continue;
+    }
+    report.MaxSegmentStretch =
+      std::max(report.MaxSegmentStretch, std::abs((P[s + 1] - P[s]).norm() / rest[s] - 1.0));
+  }
   UpdateArcLength(out);
   ReportProgress(progress, 1.0);
   if (reportOut)

@@ -1,38 +1,69 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Spacing (paper section 3.4): move skeleton points perpendicular to the skeleton so that the
-// radius segment of every point, from p - n s r to p + n s r (n the unit normal, r the radius,
-// s = RadiusScale), crosses no other, non-neighbouring, section of the skeleton.
+// Spacing (paper section 3.4): move the skeleton's sections apart so that the tubes around
+// them (radius r per point) have room in the plane, without ever creating a self-intersection.
 //
-// Neighbours. Segment j is a neighbour of point i when the 2D arc length between point i and
-// the nearer end of segment j is at most NeighbourArcFactor * (r_i + r_j) (r_j the larger
-// radius of the segment's ends). With the default factor pi/2 and equal radii this is half a
-// turn of a circle of radius r: a bend whose curvature radius is at least r leaves the two
-// legs 2r apart, so only genuinely separate sections are pushed.
+// The paper asks only that the radius segment of every point, from p - n r to p + n r (n the
+// unit normal), crosses no other section. That leaves two sections as close as max(r_i, r_j):
+// the ribbons of the boundary placement (4.4, r on each side) then overlap and have to be
+// pinched. We therefore space in two stages.
 //
-// Each pass:
-//   1. for every point, the radius segment lengthened by the safety Margin (half-length
-//      (1 + Margin) s r, so that the result is strictly free rather than just touching) is
-//      tested (exactly) against the non-neighbouring segments near it; the nearest hit on
-//      each side (signed offset t along n) gives the wanted displacement along n:
-//      (1 + Margin) s r - |t| away from a hit on one side, or to the middle of the two hits
-//      when both sides are hit. Half of it is taken (the other section pushes back too),
-//      capped at MaxStep;
-//   2. neighbours are nudged with a linear falloff over Falloff points on each side: a point
-//      moves by the weighted sum of the pushes around it, divided by their total weight where
-//      that exceeds 1, so the skeleton bends smoothly instead of forming spikes;
-//   3. the moves are applied one point at a time; a move that would create an intersection, or
-//      stretch or shrink one of the point's segments by more than MaxStretch relative to its
-//      length before spacing, is retried at half and otherwise undone (so no new intersection
-//      can occur and the layout cannot run away).
-// Passes repeat until no radius segment is hit (deficit below Tolerance), no move was made, or
-// MaxPasses. The chain smooths afterwards (tubemapSmooth.h).
+// Neighbours. Points i and j are neighbours (never pushed apart) when their arc-length distance
+// |s_i - s_j| (along the INPUT skeleton) is at most NeighbourArcFactor * (r_i + r_j). With the
+// default factor pi/2 and equal radii this is half a turn of a circle of radius r: a bend whose
+// curvature radius is at least about 1.1 r keeps the legs Clearance * 2r apart, so bends are
+// left alone and only genuinely separate sections are pushed. This is the same rule as the
+// boundary placement's "other sections" room limit (tubemapBoundaryPlacement.h).
+//
+// Stage 1, separation (ours; Clearance > 0). Goal: every non-neighbouring pair of POINTS at
+// distance >= Clearance * (r_i + r_j). Default Clearance 1.15: the boundary placement uses 0.9 of
+// the room, so it needs 1 / 0.9 = 1.11; the rest is a margin for the smoothing that follows.
+// Iterative relaxation, each pass:
+//   1. all non-neighbouring pairs closer than the goal are found with a uniform point grid (cell
+//      = Clearance * 2 x the median radius; near-linear, not quadratic); each pair pushes both
+//      points apart along the line joining them by half its deficit, projected on each point's
+//      normal (tangential pushes only stretch or fold the chain); a point takes the
+//      deficit-weighted mean of its pushes;
+//   2. falloff: every push is spread over the points within +-F_i = FalloffRadii x r_i / (mean
+//      segment) points (2..400) with a raised-cosine weight, normalised where the weights sum
+//      past 1, so a section moves as a whole (a smooth bulge 2.5 radii wide on each side, whose
+//      curvature stays below 1 / r) instead of forming a dent;
+//   3. the move field is smoothed along the chain (FieldSmoothing [1/4, 1/2, 1/4] steps) and
+//      capped at SeparationStep x the mean segment length;
+//   4. moves are applied one point at a time; a move that would create an intersection (exact
+//      test, tubemapSelfIntersections.h) is retried at half and otherwise undone;
+//   5. bending: up to BendingIterations sweeps of a Laplacian step 0.25 at the points whose
+//      radius of curvature is below Clearance x r (the boundary's curvature room limit needs
+//      r / 0.9) or which turn by more than 90 degrees, each move checked;
+//   6. length: LengthSweeps Gauss-Seidel sweeps of the segment-length constraints (each
+//      segment back to its input length, both ends moving, checked); only one by default:
+//      more sweeps force the length back into compressed places as zig-zags, which the chain's
+//      smoothing then removes anyway (measured: more shrink of the boundary, same length).
+// Passes repeat until the worst relative deficit 1 - d / (Clearance (r_i + r_j)) is below
+// SeparationTolerance, it has not improved by 1 % for 25 passes (stuck: the goal is impossible
+// there, or blocked by the intersection check), or SeparationPasses. Where the goal cannot be
+// met, the boundary placement's local shrink remains the safety net.
+// Cost of the choice: separating sections shortens the chain (bends smoothed, compressed
+// stretches), typically 4-6 % on the phantom and the colon at r = 8 mm; the chain restores the
+// total length exactly by a uniform scaling (tubemapSkeletonLayout.h), so the local scale of
+// the 2D skeleton then differs from the 3D one by that much (MaxSegmentStretch reports the worst
+// segment before that scaling).
+//
+// Stage 2 (the paper's criterion, always run): for every point, the radius segment lengthened
+// by the safety Margin (half-length (1 + Margin) s r, s = RadiusScale) is tested exactly against
+// the non-neighbouring segments; the nearest hit on each side gives the wanted displacement
+// along n (half taken, the other section pushes back too, capped at MaxStep, falloff over
+// Falloff points, moves checked for intersections and for stretching a segment beyond
+// MaxStretch of its length). After stage 1 with Clearance >= 1 it normally has nothing to do.
+//
+// Spacing never creates an intersection: every point move is checked exactly.
 //
 // Clearance (reported): for point i and a non-neighbouring segment j, distance(p_i, segment j)
 // / (r_i + r(j)), r(j) interpolated at the closest point; MinClearance is the minimum over all
-// such pairs. 1 means the tubes of radius r just touch; the paper's criterion (radius segments
-// free) needs about 0.5. Values are computed up to ClearanceCap (2): pairs farther apart than
-// 2 (r_i + r_max) are not searched, and a result equal to the cap means "at least 2". Points
-// with r_i + r(j) = 0 are ignored; with no radius at all MinClearance is +infinity.
+// such pairs (neighbours here by the CURRENT 2D arc length). 1 means the tubes just touch.
+// Values are computed up to ClearanceCap (2): pairs farther apart than 2 (r_i + r_max) are not
+// searched, and a result equal to the cap means "at least 2". Points with r_i + r(j) = 0 are
+// ignored; with no radius at all MinClearance is +infinity. MinPointSeparation is the same with
+// point-to-point distances (what stage 1 and the boundary placement use).
 #ifndef tubemapSpacing_h
 #define tubemapSpacing_h
 
@@ -43,9 +74,22 @@ namespace tubemap
 {
 struct SpacingOptions
 {
-  double RadiusScale = 1.0;   // s: half-length of the radius segment in radii
+  double RadiusScale = 1.0;   // s: half-length of the radius segment in radii (stage 2)
   double DefaultRadius = 0.0; // mm, used when the skeleton has no radii (0: nothing to space)
   double NeighbourArcFactor = 1.5707963267948966; // pi/2
+
+  // Stage 1 (separation).
+  double Clearance = 1.15;         // goal distance in units of r_i + r_j; 0 skips stage 1
+  int SeparationPasses = 1000;     // at most
+  double SeparationStep = 0.5;     // largest move per pass, in mean segment lengths
+  double SeparationTolerance = 0.002; // relative deficit 1 - d / (Clearance (r_i + r_j))
+  double FalloffRadii = 2.5;        // falloff half-width in radii (step 2)
+  int FieldSmoothing = 4;          // smoothing steps of the move field (step 3)
+  bool Bending = true;             // step 5
+  int BendingIterations = 12;      // Laplacian sweeps per pass (step 5)
+  int LengthSweeps = 1;            // constraint sweeps per pass (step 6)
+
+  // Stage 2 (radius segments).
   int MaxPasses = 200;
   double Margin = 0.05;       // relative safety margin on the radius segment
   double MaxStep = 0.5;       // mm, largest move of a point in one pass
@@ -56,8 +100,8 @@ struct SpacingOptions
 
 struct SpacingReport
 {
-  int Passes = 0;
-  Index MovesApplied = 0;
+  int Passes = 0;               // stage 2
+  Index MovesApplied = 0;       // both stages
   Index MovesUndone = 0;        // refused because they would have created an intersection
   Index ViolationsBefore = 0;   // points whose radius segment hits a non-neighbouring section
   Index ViolationsAfter = 0;
@@ -65,6 +109,13 @@ struct SpacingReport
   double MinClearanceAfter = 0.0;
   double LengthBefore = 0.0;
   double LengthAfter = 0.0;
+  // Stage 1.
+  int SeparationPasses = 0;
+  double SeparationBefore = 0.0; // MinPointSeparation of the input (capped at ClearanceCap)
+  double SeparationAfter = 0.0;
+  Index ClosePairsBefore = 0;    // non-neighbouring point pairs closer than the goal
+  Index ClosePairsAfter = 0;
+  double MaxSegmentStretch = 0.0; // max |l / l_input - 1| over segments after spacing
 };
 
 constexpr double ClearanceCap = 2.0;
@@ -78,6 +129,13 @@ Skeleton2 Space(const Skeleton2& input, const SpacingOptions& options = {},
 // given, receives the point index of the minimum (-1 if none).
 double MinClearance(const Skeleton2& skeleton, double defaultRadius = 0.0,
   double neighbourArcFactor = 1.5707963267948966, Index* where = nullptr);
+
+// Minimum over non-neighbouring point pairs of |p_i - p_j| / (r_i + r_j), capped at
+// ClearanceCap (+infinity without radius). `closePairs`, when given, receives the number of
+// such pairs with a ratio below `goal`.
+double MinPointSeparation(const Skeleton2& skeleton, double defaultRadius = 0.0,
+  double neighbourArcFactor = 1.5707963267948966, double goal = 1.0,
+  Index* closePairs = nullptr);
 
 // Number of points whose radius segment (half-length radiusScale * r) meets a
 // non-neighbouring segment.

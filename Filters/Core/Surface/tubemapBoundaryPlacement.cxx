@@ -81,10 +81,22 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
     }
   }
   Index pathVertices = 0;
+  // Parameters within rounding of the ends (1e-9 of the range: the correspondence interpolates
+  // arc lengths) are clamped; anything farther outside is refused.
+  const double tEnd = static_cast<double>(m - 1);
+  std::vector<double> param(loop.Parameter.begin(), loop.Parameter.end());
   for (Index i = 0; i < nl; ++i)
   {
-    const double t = loop.Parameter[i];
-    if (!std::isfinite(t) || t < 0.0 || t > static_cast<double>(m - 1))
+    double& t = param[i];
+    if (std::isfinite(t) && t < 0.0 && t >= -1e-9 * tEnd)
+    {
+      t = 0.0;
+    }
+    if (std::isfinite(t) && t > tEnd && t <= tEnd * (1.0 + 1e-9))
+    {
+      t = tEnd;
+    }
+    if (!std::isfinite(t) || t < 0.0 || t > tEnd)
     {
       throw Error("boundary vertex " + std::to_string(i) + " has skeleton parameter " +
         std::to_string(t) + " outside [0, " + std::to_string(m - 1) + "]");
@@ -180,7 +192,7 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
   geometry();
   const double spacing = arc.back() / static_cast<double>(m - 1);
   const double clearance = std::clamp(options.Clearance, 1e-3, 1.0);
-  const double floorFactor = std::clamp(options.MinShrinkFactor, 1e-6, 1.0);
+  double floorFactor = std::clamp(options.MinShrinkFactor, 1e-6, 1.0);
   const double sideSign = options.MirrorSides ? -1.0 : 1.0;
   std::vector<double> f(static_cast<std::size_t>(m), 1.0);
   std::vector<double> sortedR(radius);
@@ -192,13 +204,39 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
 
   if (options.LimitRadius)
   {
-    // Curvature: the inner side folds where r exceeds the local radius of curvature.
+    // Curvature: the inner side folds where r exceeds the radius of curvature AT THE SCALE OF
+    // THE RIBBON: the net (signed) turning over windows of arc length up to about r around the
+    // point, divided by the window's length. A single kink or a zig-zag a few points long turns
+    // the offset only a little (the exact test of step 3 catches what remains), a bend of
+    // radius rho < r over a length of r folds it.
+    std::vector<double> signedTurn(static_cast<std::size_t>(m), 0.0);
     for (Index j = 1; j + 1 < m; ++j)
     {
       const Vec2 a = S[j] - S[j - 1], b = S[j + 1] - S[j];
-      const double cross = a.x() * b.y() - a.y() * b.x();
-      const double theta = std::atan2(std::abs(cross), a.dot(b));
-      const double kappa = theta / (0.5 * (a.norm() + b.norm()));
+      signedTurn[j] = std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
+    }
+    std::vector<double> turnPrefix(static_cast<std::size_t>(m) + 1, 0.0);
+    for (Index j = 0; j < m; ++j)
+    {
+      turnPrefix[j + 1] = turnPrefix[j] + signedTurn[j];
+    }
+    for (Index j = 1; j + 1 < m; ++j)
+    {
+      // Windows [j - h, j + h] for h = 1, 2, 4, ... up to about r / spacing points.
+      const Index hmax = std::max<Index>(1, static_cast<Index>(std::lround(radius[j] / spacing)));
+      double kappa = 0.0;
+      for (Index h = 1;; h = std::min(2 * h, hmax))
+      {
+        const Index lo = std::max<Index>(1, j - h), hi = std::min(m - 2, j + h);
+        const double turn = std::abs(turnPrefix[hi + 1] - turnPrefix[lo]);
+        const double len = std::max(arc[hi + 1] - arc[lo - 1], 1e-12) - 0.0;
+        // The window spans the segments from lo - 1 to hi + 1; its turning is shared by them.
+        kappa = std::max(kappa, turn / len);
+        if (h >= hmax)
+        {
+          break;
+        }
+      }
       if (kappa > 0.0)
       {
         f[j] = std::min(f[j], clearance / (kappa * radius[j]));
@@ -270,7 +308,7 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
       {
         continue;
       }
-      const double t = loop.Parameter[i];
+      const double t = param[i];
       const Index k = std::min<Index>(static_cast<Index>(t), m - 2);
       const double a = t - static_cast<double>(k);
       const Vec2 p0 = (1.0 - a) * S[k] + a * S[k + 1];
@@ -326,7 +364,7 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
       {
         if (loop.OnPath[i] && loop.Side[i] == 0)
         {
-          const double t = loop.Parameter[i];
+          const double t = param[i];
           const Index k = std::min<Index>(static_cast<Index>(t), m - 2);
           const double a = t - static_cast<double>(k);
           chords.push_back((1.0 - a) * S[k] + a * S[k + 1]);
@@ -344,7 +382,7 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
     // Skeleton windows under the intersecting segments.
     std::vector<std::pair<Index, Index>> windows;
     auto window = [&](Index seg) {
-      const double t0 = loop.Parameter[seg], t1 = loop.Parameter[(seg + 1) % nl];
+      const double t0 = param[seg], t1 = param[(seg + 1) % nl];
       const Index j0 = std::max<Index>(0, static_cast<Index>(std::floor(std::min(t0, t1))) - w);
       const Index j1 = std::min<Index>(m - 1, static_cast<Index>(std::ceil(std::max(t0, t1))) + w);
       windows.emplace_back(j0, j1);
@@ -402,7 +440,16 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
         S.swap(trial);
         geometry();
         ++out.SkeletonSmoothingRounds;
+        stuck = false;
       }
+    }
+    // Last resort where neither helped (a section closer to another than the floor allows, or
+    // smoothing would tangle the skeleton): lower the floor, halving down to 1e-6. While the
+    // ribbon's chords at zero radius are simple, a thin enough ribbon is simple too.
+    if (stuck && floorFactor > 1e-6)
+    {
+      floorFactor = std::max(1e-6, 0.5 * floorFactor);
+      ++out.FloorHalvings;
     }
   }
   for (Index j = 0; j < m; ++j)

@@ -47,7 +47,18 @@
 //      remove intersections", accepted only when that skeleton stays simple;
 //      MaxSkeletonDisplacement reports how far any point moved (kinks included; 0 when no
 //      smoothing ran).
-//   Steps 3-4 repeat, at most MaxPasses (100) times.
+//   5. where the factors are at the floor and step 4 did not help either (a section closer to
+//      another than the floor allows, or smoothing would tangle the skeleton), the floor is
+//      halved, down to 1e-6 (FloorHalvings counts it): while the chords of the ribbon at zero
+//      radius are simple, a thin enough ribbon is simple too. With the spacing of the skeleton
+//      layout (tubemapSpacing.h) this is rare (2 of the 500 random chain skeletons of the test).
+//   Steps 3-5 repeat, at most MaxPasses (200) times.
+// Curvature room limit (step 1): the radius of curvature is measured at the scale of the ribbon
+// (the net signed turning over windows of up to +-r around the point, divided by their arc
+// length), so a kink or a zig-zag a few points long does not pinch the ribbon: the exact test of
+// step 3 shrinks where it really overlaps.
+// Parameters: values within 1e-9 of the range outside [0, m - 1] (rounding of the
+// correspondence) are clamped to it.
 // Failure modes (tubemap::Error): sizes that do not match, fewer than 2 skeleton points or 3
 // loop vertices, non-finite input, a radius <= 0, a parameter outside [0, m - 1], a 2D skeleton
 // that itself self-intersects ("untangle it first"), or a polygon still not simple after
@@ -79,9 +90,9 @@ struct BoundaryOptions
 {
   bool LimitRadius = true;      // step 1 (room limits); step 3 always runs
   double Clearance = 0.9;       // fraction of the available room used, (0, 1]
-  int MaxPasses = 100;
+  int MaxPasses = 200;
   double PassShrink = 0.8;      // in (0, 1)
-  double MinShrinkFactor = 0.005; // floor of the factors
+  double MinShrinkFactor = 0.005; // floor of the factors (lowered by step 5 where stuck)
   double MaxTurningAngle = 1.0471975511965976; // radians (pi / 3); >= pi disables
   bool SkeletonSmoothing = true; // step 4
   int Window = 0;               // w in skeleton points; <= 0 chooses it (see above)
@@ -101,6 +112,7 @@ struct BoundaryPolygon
   int Passes = 0;                   // step-3 passes that needed a further shrink
   int KinkSmoothingSweeps = 0;      // kink smoothing sweeps accepted
   int SkeletonSmoothingRounds = 0;  // step-4 local smoothings accepted
+  int FloorHalvings = 0;            // step-5 floor halvings
   double MaxSkeletonDisplacement = 0.0; // mm, largest move of a placement-skeleton point
   Polyline2 PlacementSkeleton;      // the skeleton the ribbon was built around
   double SignedArea = 0.0;          // mm^2, < 0 for SliceSurface's loop (clockwise)

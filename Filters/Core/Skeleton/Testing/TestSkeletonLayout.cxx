@@ -46,7 +46,15 @@ TEST(SkeletonLayout, RealColonMidlineSupine)
     EXPECT_EQ(res.Untangling.UnbendFactor, 1.0);
     EXPECT_NEAR(res.Length2D, res.Length3D, 1e-9 * res.Length3D);
     EXPECT_NEAR(res.Length3D, 1391.5, 1.0); // the README's length, less resampling corners
-    EXPECT_LT(std::abs(res.LengthChangeBeforeRestore), 0.02);
+    // Without radius only smoothing shortens the chain (0.3 %). With r = 8 mm the spacing's
+    // separation to 1.15 (r_i + r_j) smooths bends and compresses stretches (4.5 % measured);
+    // the restoration scales it back exactly (see tubemapSpacing.h, "Cost of the choice").
+    EXPECT_LT(std::abs(res.LengthChangeBeforeRestore), r > 0.0 ? 0.06 : 0.02);
+    if (r > 0.0)
+    {
+      // Sections apart by the spacing's goal (less what the final smoothing takes back).
+      EXPECT_GE(MinPointSeparation(res.Final, 0.0, o.Spacing.NeighbourArcFactor), 1.1);
+    }
     const double d = skeltest::ProcrustesDistance(res.Final.Points, res.Projected.Points);
     const double dl = skeltest::ProcrustesDistance(res.Lengthened.Points, res.Projected.Points);
     EXPECT_LT(d, ProcrustesBound);

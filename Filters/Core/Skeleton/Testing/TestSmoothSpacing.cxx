@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 using namespace tubemap;
 
@@ -123,4 +124,48 @@ TEST(SkeletonSpacing, NothingToDoWithoutRadius)
   // A bend wider than the radius is not a violation (neighbours along the skeleton).
   const Polyline2 wide = Hairpin(20.0, 8.0);
   EXPECT_EQ(RadiusSegmentViolations(MakeSkeleton2(wide), 1.0, 3.0), 0);
+}
+
+TEST(SkeletonSpacing, SeparatesSectionsToTheClearanceAndKeepsSegmentLengths)
+{
+  // Legs 2 mm apart, radius 3 mm: the tubes overlap by 4 mm. After spacing every
+  // non-neighbouring point pair is at least Clearance (r_i + r_j) = 6.9 mm apart (to the
+  // tolerance), without an intersection, and the total length stays within 5 %.
+  const Polyline2 p = Hairpin(80.0, 2.0);
+  const std::vector<double> radius(p.size(), 3.0);
+  const Skeleton2 in = MakeSkeleton2(p, radius);
+  SpacingOptions o;
+  SpacingReport rep;
+  const Skeleton2 out = Space(in, o, &rep);
+  EXPECT_EQ(CountSelfIntersections(out.Points), 0);
+  EXPECT_LT(rep.SeparationBefore, 0.34);
+  EXPECT_GT(rep.ClosePairsBefore, 100);
+  EXPECT_GE(rep.SeparationAfter, o.Clearance * (1.0 - o.SeparationTolerance) - 1e-12);
+  Index close = -1;
+  EXPECT_NEAR(MinPointSeparation(out, 0.0, o.NeighbourArcFactor,
+                o.Clearance * (1.0 - o.SeparationTolerance), &close),
+    rep.SeparationAfter, 1e-12);
+  EXPECT_EQ(close, 0) << "pairs closer than the goal less the tolerance";
+  // The legs bulge apart at the turn: its segments stretch or shrink, the legs keep theirs.
+  EXPECT_LT(rep.MaxSegmentStretch, 0.3);
+  EXPECT_NEAR(rep.LengthAfter, rep.LengthBefore, 0.05 * rep.LengthBefore);
+  std::printf("hairpin separation: %d passes, separation %.3f -> %.3f, close pairs %lld -> %lld, "
+              "max segment stretch %.4f, length %.2f -> %.2f mm\n",
+    rep.SeparationPasses, rep.SeparationBefore, rep.SeparationAfter,
+    static_cast<long long>(rep.ClosePairsBefore), static_cast<long long>(rep.ClosePairsAfter),
+    rep.MaxSegmentStretch, rep.LengthBefore, rep.LengthAfter);
+  // Clearance 0 skips the separation (the paper's radius-segment rule only).
+  SpacingOptions paper;
+  paper.Clearance = 0.0;
+  SpacingReport rp;
+  Space(in, paper, &rp);
+  EXPECT_EQ(rp.SeparationPasses, 0);
+  EXPECT_EQ(rp.ViolationsAfter, 0);
+  // Bad options are refused with a message.
+  SpacingOptions bad;
+  bad.Clearance = std::nan("");
+  EXPECT_THROW(Space(in, bad), Error);
+  bad = SpacingOptions();
+  bad.SeparationStep = 0.0;
+  EXPECT_THROW(Space(in, bad), Error);
 }

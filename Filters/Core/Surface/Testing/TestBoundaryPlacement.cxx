@@ -321,6 +321,11 @@ TEST(SurfaceBoundary, BadInput)
   BoundaryLoopInput out = loop;
   out.Parameter[3] = 25.0;
   expectError(skel, radius, out, "outside [0, 19]");
+  // Within rounding of the ends (the correspondence interpolates arc lengths) is accepted.
+  BoundaryLoopInput rounded = loop;
+  rounded.Parameter.front() = -1e-13;
+  rounded.Parameter[9] = 19.0 * (1.0 + 1e-12);
+  EXPECT_NO_THROW(PlaceBoundary(skel, radius, rounded));
   // A tangled skeleton: the last part crosses the first.
   Polyline2 tangled = skel;
   tangled.emplace_back(10.0, 5.0);
@@ -391,10 +396,8 @@ TEST(SurfaceBoundary, MirrorSidesGivesACounterClockwisePolygon)
 
 // Random smooth 3D curves, whose supine projections tangle, through the skeleton part's chain
 // (projection, lengthening, untangling, spacing with the radius), then the boundary. Every
-// polygon returned must be simple; a skeleton the ribbon cannot follow must give a clean
-// tubemap::Error. Measured with this seed: 7 of 500 chain skeletons are refused, all with
-// sections or ends closer than about 0.1 mm to another section (5 of them with radius-segment
-// violations reported by the chain itself); at most 2 % are accepted here.
+// polygon must be simple and none refused. (Before the spacing's separation stage, 7 of the 500
+// were refused: sections or ends closer than about 0.1 mm to another section.)
 TEST(SurfaceRandom, ChainSkeletonsOfRandomTangledCurvesGiveSimpleBoundaries)
 {
   std::mt19937_64 rng(77);
@@ -467,7 +470,7 @@ TEST(SurfaceRandom, ChainSkeletonsOfRandomTangledCurvesGiveSimpleBoundaries)
     ++ok;
   }
   EXPECT_GT(tangledInputs, 100) << "the random curves exercise the untangling";
-  EXPECT_LE(refused, 10) << "more than 2 % of the chain's skeletons were refused";
+  EXPECT_EQ(refused, 0) << "some of the chain's skeletons were refused";
   std::printf("[ figures  ] 500 chain skeletons (%d with tangled projections, %d chain "
               "failures skipped): %d simple, %d refused with an error (%d of them with chain "
               "spacing violations); smallest factor %.3f, %d needed skeleton smoothing\n",

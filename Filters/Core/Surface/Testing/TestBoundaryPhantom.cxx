@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Skeleton layout (paper section 3, with the spacing of 3.4) followed by the boundary placement
+// (4.4) on the default phantom, seeds 1..10: the ribbon fits without pinches.
+#if defined(TUBEMAP_SURFACE_HAVE_SKELETON_LAYOUT) && defined(TUBEMAP_SURFACE_HAVE_PHANTOM)
+#include "tubemapColonPhantom.h"
+#include "tubemapMapBoundary.h"
+#include "tubemapPolygonSimplicity.h"
+#include "tubemapSkeletonLayout.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+
+using namespace tubemap;
+
+TEST(SurfacePhantomBoundary, SpacedSkeletonGivesAnUnpinchedRibbon)
+{
+  // Before the separation stage of the spacing (Clearance 0, the paper's radius-segment rule
+  // only) the same seeds gave shrink factors down to 0.005 (mean 0.74-0.76): two sections of
+  // the untangled loop touched.
+  double worstMin = 1.0, worstMean = 1.0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed)
+  {
+    PhantomParameters p;
+    p.Seed = seed;
+    const ColonPhantom phantom(p);
+    SkeletonLayoutOptions o; // keeps the stages: the boundary needs the resampled centerline
+    const SkeletonLayoutResult layout = ComputeSkeletonLayout(phantom.Centerline(), phantom.Radius(), o);
+    EXPECT_EQ(layout.IntersectionsAfter, 0) << "seed " << seed;
+    EXPECT_NEAR(layout.Length2D, layout.Length3D, 1e-9 * layout.Length3D) << "seed " << seed;
+    const double separation = MinPointSeparation(layout.Final, 0.0, o.Spacing.NeighbourArcFactor);
+    EXPECT_GE(separation, 1.1) << "seed " << seed;
+    const MapBoundary b = ComputeMapBoundary(phantom.Surface(), layout.Resampled.Points, layout.Final.Points);
+    const BoundaryPolygon& poly = b.Boundary;
+    EXPECT_TRUE(IsSimplePolygon(poly.Points)) << "seed " << seed;
+    EXPECT_GE(poly.MinShrinkFactor, 0.5) << "seed " << seed;
+    EXPECT_GE(poly.MeanShrinkFactor, 0.95) << "seed " << seed;
+    worstMin = std::min(worstMin, poly.MinShrinkFactor);
+    worstMean = std::min(worstMean, poly.MeanShrinkFactor);
+    std::printf("[ figures  ] phantom seed %2llu: %zu skeleton points, separation %.3f, spacing "
+                "%d passes, length change before restore %+.2f %%, boundary %zu vertices, shrink "
+                "min %.3f mean %.4f (%lld points shrunk, %d passes)\n",
+      static_cast<unsigned long long>(seed), layout.Final.Points.size(), separation,
+      layout.Spacing.SeparationPasses, 100.0 * layout.LengthChangeBeforeRestore,
+      poly.Points.size(), poly.MinShrinkFactor, poly.MeanShrinkFactor,
+      static_cast<long long>(poly.ShrunkPoints), poly.Passes);
+  }
+  std::printf("[ figures  ] phantom seeds 1-10: smallest shrink factor %.3f, smallest mean %.4f\n",
+    worstMin, worstMean);
+}
+#endif
