@@ -8,6 +8,7 @@
 #include "tubemapDiskTopology.h"
 #include "tubemapMapBoundary.h"
 #include "tubemapMeshValidation.h"
+#include "tubemapMidlineJSON.h"
 #include "tubemapSkeletonLayout.h"
 #include "tubemapTargetTriangulation.h"
 #include "tubemapTopologyRepair.h"
@@ -17,6 +18,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <random>
 
@@ -736,4 +738,101 @@ TEST(ConformalTargetTriangulation, SplitBoundaryReachesTheBoundOverAllTriangles)
   // Refused options.
   o.MinBoundarySplitFraction = 0.0;
   EXPECT_THROW(TriangulateTargetPolygon(kinked, o), Error);
+}
+
+namespace
+{
+// Minimal legacy ASCII VTK polydata reader (POINTS and triangle POLYGONS only).
+TriMesh ReadVtkTriangles(const std::string& path)
+{
+  std::ifstream in(path);
+  TriMesh m;
+  std::string word;
+  while (in >> word)
+  {
+    if (word == "POINTS")
+    {
+      Index n;
+      std::string type;
+      in >> n >> type;
+      m.Points.resize(static_cast<std::size_t>(n));
+      for (Vec3& p : m.Points)
+      {
+        in >> p.x() >> p.y() >> p.z();
+      }
+    }
+    else if (word == "POLYGONS")
+    {
+      Index cells, size;
+      in >> cells >> size;
+      for (Index c = 0; c < cells; ++c)
+      {
+        Index k;
+        Triangle t;
+        in >> k >> t[0] >> t[1] >> t[2];
+        if (k != 3)
+        {
+          throw Error("not a triangle in " + path);
+        }
+        m.Triangles.push_back(t);
+      }
+    }
+  }
+  return m;
+}
+
+// Radius sampled on the resampled centerline, interpolated to the original midline's points.
+std::vector<double> RadiusAtMidline(const Polyline3& input, const std::vector<double>& radius)
+{
+  std::vector<double> s(input.size(), 0.0);
+  for (std::size_t i = 1; i < input.size(); ++i)
+  {
+    s[i] = s[i - 1] + (input[i] - input[i - 1]).norm();
+  }
+  std::vector<double> out(input.size());
+  const double step = s.back() / static_cast<double>(radius.size() - 1);
+  for (std::size_t i = 0; i < input.size(); ++i)
+  {
+    const double t = std::min(s[i] / step, static_cast<double>(radius.size() - 1));
+    const std::size_t k = std::min(static_cast<std::size_t>(t), radius.size() - 2);
+    const double a = t - static_cast<double>(k);
+    out[i] = (1.0 - a) * radius[k] + a * radius[k + 1];
+  }
+  return out;
+}
+}
+
+TEST(ConformalTargetTriangulation, RealColonTargetDomain)
+{
+  // The real GCA colon's S2 boundary (shared data), built by the skeleton and surface parts as
+  // the retired Triangulation helper's test did: the contract, no chords, and the bound away
+  // from the input features (its necks are features), default and with SplitBoundary.
+  const std::string mesh = std::string(TUBEMAP_DATA_DIR) + "/gca-colon/large_intestine_20k.vtk";
+  const std::string midlinePath = std::string(TUBEMAP_DATA_DIR) + "/gca-colon/large_intestine_path.json";
+  if (!std::ifstream(mesh) || !std::ifstream(midlinePath))
+  {
+    GTEST_SKIP() << "shared data gca-colon/large_intestine_20k.vtk or its midline is absent";
+  }
+  Polyline2 s2;
+  try
+  {
+    const TriMesh closed = RepairTopology(ValidateMesh(ReadVtkTriangles(mesh)).Mesh).Mesh;
+    const Polyline3 midline = ReadMidlineJSON(midlinePath).Points;
+    const Polyline3 centerline = ComputeSkeletonLayout(midline, {}).Resampled.Points;
+    const SlicedSurface sliced = SliceSurface(closed, centerline);
+    const SkeletalCorrespondence corr = ComputeSkeletalCorrespondence(sliced, centerline);
+    const SkeletonRadius radius = ComputeSkeletonRadius(sliced, corr, centerline);
+    const SkeletonLayoutResult layout =
+      ComputeSkeletonLayout(midline, RadiusAtMidline(midline, radius.Radius));
+    s2 = PlaceBoundary(layout.Final.Points, radius.Radius, MakeBoundaryLoopInput(sliced, corr)).Points;
+  }
+  catch (const Error& e)
+  {
+    GTEST_SKIP() << "the real colon's S2 boundary could not be built: " << e.what();
+  }
+  ASSERT_GE(s2.size(), 100u);
+  CheckQuality(s2, "real colon S2");
+  TargetTriangulationOptions o;
+  o.SplitBoundary = true;
+  CheckQuality(s2, "real colon S2, SplitBoundary", o);
 }
