@@ -4,13 +4,14 @@
 //   -> space (3.4) -> smooth -> restore length.
 // Defaults of the steps (see their headers): untangling with the length-preserving variants,
 // stall fallback and length recovery; smoothing Taubin lambda|mu, 10 iterations, ends fixed,
-// intersection-safe; spacing with radius segments of one radius (the paper's criterion), a 5 %
-// margin, falloff over 4 points, at most 200 passes.
+// intersection-safe; spacing first separates non-neighbouring sections to 1.15 (r_i + r_j) so
+// that the boundary ribbons fit (ours, see tubemapSpacing.h), then applies the paper's
+// radius-segment criterion (one radius, a 5 % margin, falloff over 4 points, at most 200 passes).
 //
 // The last step is ours: it scales the final 2D skeleton uniformly about its first point so
 // that its length equals the (resampled) 3D length again. A similarity transform cannot create
-// intersections, so it is safe; it undoes the few per cent that abutment averaging and
-// Laplacian smoothing shave off (and the small stretch of spacing). The length change BEFORE
+// intersections, so it is safe; it undoes the few per cent that abutment averaging,
+// smoothing and the spacing's separation (4-6 % on the phantom) shave off. The length change BEFORE
 // this step is reported (LengthChangeBeforeRestore), and RestoreLength = false switches it off.
 //
 // View: Supine (default; the canonical coronal view of tubemapPatientOrientation.h for
