@@ -62,7 +62,9 @@
 // degrees away from features with the skeleton at commit 9e0f166 (seeds 1-3), 0.7-4.3 over
 // all (15 % of the triangles exempt), 13-40 ms; with the skeleton spacing work in progress on
 // 2026-12-14 one triangle of 17.0-17.3 degrees beside a 5.6 mm boundary edge between ~2 mm
-// edges (ratio just under FeatureEdgeRatio) is below the bound away from the features;
+// edges (ratio just under FeatureEdgeRatio) is below the bound away from the features, and
+// with the spacing of commit b4b5ed3 two triangles (16.2 degrees; 3.9 over all, 11-13 ms),
+// where SplitBoundary gives 20.0 over all triangles in 15 ms;
 // 1400 x 30 / 1400 x 10 mm ribbons with 2000 points and a narrowing bend, no feature: 21.9 /
 // 25.6 degrees over all triangles; 0.5 mm combs 21.3; spirals >= 20.3 away (15.9 over all);
 // ribbon with 11/31 degree spikes 20.0 away, 5.6 over all. Result.MinAngleDegrees is over all
