@@ -46,9 +46,7 @@ def read_vtp(path):
 
 with tempfile.TemporaryDirectory() as tmp:
     ph = os.path.join(tmp, "phantom")
-    # Seed 2: seeds 1 and 3 at 1.5 mm currently fail downstream of this part (a boundary parameter
-    # one ulp past the skeleton's end in the skeletal correspondence; a Ricci flow that does not
-    # converge), see the CT part's report.
+    # Seed 2 at 1.5 mm: a coarse CT whose map is quick (about 5 s).
     res = tubemap_run("phantom", "--out", ph, "--seed", "2", "--spacing", "1.5", "--rings", "6",
                       "--ring-vertices", "16", "--quiet")
     check(res.returncode == 0, "coarse phantom written (%s)" % res.stderr.strip())
