@@ -241,11 +241,16 @@ def copy_folder(src, dst, count=None):
 
 
 def minimal_dicom_remove(src_dir, dst_dir, tag):
-    """The first 8 slices with `tag` removed (enough for a volume; gdcmanon runs per file)."""
+    """The first 8 slices with `tag` removed (enough for a volume; gdcmanon runs per file).
+    Returns False (the case is skipped) when GDCM's gdcmanon is not installed."""
+    if shutil.which("gdcmanon") is None:
+        print("  SKIP: gdcmanon (libgdcm-tools) not found")
+        return False
     os.makedirs(dst_dir)
     for f in sorted(os.listdir(src_dir))[:8]:
         subprocess.run(["gdcmanon", "--dumb", "--remove", tag, "-i", os.path.join(src_dir, f),
                         "-o", os.path.join(dst_dir, f)], check=True, capture_output=True)
+    return True
 
 
 # ---- the cases ------------------------------------------------------------------------------
@@ -603,15 +608,15 @@ def dicom_case(folder, code, phrase, extra=None):
 @case("DICOM folder missing PixelSpacing")
 def _():
     d = path("no_spacing")
-    minimal_dicom_remove(C.dicom, d, "0028,0030")
-    dicom_case(d, 3, "PixelSpacing")
+    if minimal_dicom_remove(C.dicom, d, "0028,0030"):
+        dicom_case(d, 3, "PixelSpacing")
 
 
 @case("DICOM folder missing ImageOrientationPatient")
 def _():
     d = path("no_iop")
-    minimal_dicom_remove(C.dicom, d, "0020,0037")
-    dicom_case(d, 3, "ImageOrientationPatient")
+    if minimal_dicom_remove(C.dicom, d, "0020,0037"):
+        dicom_case(d, 3, "ImageOrientationPatient")
 
 
 @case("mixed series, unknown --series UID")
