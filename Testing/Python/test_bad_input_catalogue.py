@@ -92,6 +92,7 @@ def expect_refusal(args, out, code, phrase):
             "the message lacks %s: %r" % (" or ".join(repr(p) for p in phrases), lines[0]))
     left = outputs(out)
     require(not left, "files left in the output folder: %s" % left)
+    print("  exit %d: %s" % (rc, lines[0][:300]))
     return lines[0]
 
 
@@ -501,7 +502,7 @@ def _():
     tp, tt = tetra(C.cl[0] - 5.0, 10.0)
     f = write_poly(path("tet.vtp"), tp, tt)
     cl = write_centerline(path("tet_cl.vtp"), np.array([C.cl[0] - 4, C.cl[0] - 3.5, C.cl[0] - 3]) + [0.5, 0.5, 0.5])
-    expect_refusal(["map", "--mesh", f, "--centerline", cl], outdir(), 1, "map")
+    expect_refusal(["map", "--mesh", f, "--centerline", cl], outdir(), 1, "too short for this surface")
 
 
 @case("mesh and centerline in metres (the map scales by 1/1000)")
@@ -520,7 +521,7 @@ def _():
 @case("centerline outside the mesh")
 def _():
     cl = write_centerline(path("outside.vtp"), C.cl + [0.0, 0.0, 800.0], C.radius)
-    expect_refusal(["map", "--mesh", C.mesh, "--centerline", cl], outdir(), 1, "centerline")
+    expect_refusal(["map", "--mesh", C.mesh, "--centerline", cl], outdir(), 1, "from the surface")
 
 
 @case("reversed centerline (works)")
