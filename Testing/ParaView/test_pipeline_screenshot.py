@@ -98,8 +98,8 @@ check(len(back) <= 2 and all(a - b < 0.1 for a, b in back),
       "progress steps back at most twice, by < 0.1 (%s)" % ["%.3f->%.3f" % ab for ab in back])
 m, fig = figures(cpm)
 check(m.GetNumberOfCells() > 10000, "phantom map: %d triangles" % m.GetNumberOfCells())
-check(fig["Map.FlippedTriangles"] < 0.08 * m.GetNumberOfCells(),
-      "phantom map: %d flipped triangles (< 8 %%, known gap)" % fig["Map.FlippedTriangles"])
+check(fig["Map.FlippedTriangles"] == 0,
+      "phantom map: %d flipped triangles (0 expected)" % fig["Map.FlippedTriangles"])
 check(abs(fig["Map.SkeletonLength2D"] - fig["Map.SkeletonLength3D"]) < 1e-6 * fig["Map.SkeletonLength3D"],
       "phantom map: the 2D skeleton keeps the 3D length")
 ray = TubeMapMapRayCasterCPU(Input=OutputPort(cpm, 0), Volume=OutputPort(src, 3), LongerSidePixels=512)
@@ -136,8 +136,8 @@ cpm2.UpdatePipeline()
 m2, fig2 = figures(cpm2)
 check(m2.GetNumberOfCells() > 90000, "real colon map: %d triangles" % m2.GetNumberOfCells())
 check(fig2["Map.InputGenus"] == 1 and fig2["Map.RepairHandles"] >= 1, "real colon: the genus-1 input was repaired")
-check(fig2["Map.FlippedTriangles"] < 0.08 * m2.GetNumberOfCells(),
-      "real colon map: %d flipped triangles (< 8 %%, known gap)" % fig2["Map.FlippedTriangles"])
+check(fig2["Map.FlippedTriangles"] == 0,
+      "real colon map: %d flipped triangles (0 expected)" % fig2["Map.FlippedTriangles"])
 ray3 = TubeMapMapRayCasterCPU(Input=OutputPort(cpm2, 0), Mode=2, LongerSidePixels=768)
 screenshot("real_colon", ray3)
 print("screenshots in %s" % tmp)

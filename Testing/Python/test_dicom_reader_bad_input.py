@@ -1,5 +1,4 @@
-"""(Known gap: a truncated slice is read without an error; see issue 7.)
-The DICOM series reader on bad folders: two series (the largest is read, both are listed, one
+"""The DICOM series reader on bad folders: two series (the largest is read, both are listed, one
 is chosen by UID), missing PixelSpacing / ImageOrientationPatient (refused, not defaulted to 1 mm
 and identity), a folder of non-DICOM files (refused)."""
 import os

@@ -1,8 +1,7 @@
 """Examples/Python/context_preserving_map.py runs the whole pipeline: on the coarse phantom with
 its CT (ray cast) and on the real colon surface + midline when the shared data is present. The
-outputs are checked for content: map.vtp carries the arrays and the figures (flipped triangles
-from its field data below the known 8 % bound, lengths kept), map.png shows the map (its
-non-background fraction), and the polyps are placed on the map within the map's bounds."""
+outputs are checked for content: map.vtp carries the arrays and the figures (no flipped
+triangle in its field data, lengths kept), map.png shows the map (its non-background fraction), and the polyps are placed on the map within the map's bounds."""
 import json
 import os
 import subprocess
@@ -38,8 +37,7 @@ with tempfile.TemporaryDirectory() as tmp:
             check(m.GetPointData().GetArray(a) is not None, "%s: map.vtp carries %s" % (name, a))
         flips = m.GetFieldData().GetArray("Map.FlippedTriangles").GetValue(0)
         check(flips == rep["flipped_triangles"], "%s: the printed flip count is the field data's (%d)" % (name, flips))
-        check(flips < 0.08 * m.GetNumberOfCells(),
-              "%s: %d flipped triangles, below 8 %% of %d (known gap; zero is the goal)" % (name, flips, m.GetNumberOfCells()))
+        check(flips == 0, "%s: %d flipped triangles of %d (0 expected)" % (name, flips, m.GetNumberOfCells()))
         l3, l2 = rep["skeleton_length_3d"], rep["skeleton_length_2d"]
         check(abs(l3 - l2) < 1e-6 * l3, "%s: the 2D skeleton keeps the 3D length (%.4f vs %.4f mm)" % (name, l2, l3))
         check(rep["map_aspect"] < 0.25 * rep["straight_aspect"], "%s: the map is compact (aspect %.2f vs strip %.2f)"

@@ -40,8 +40,9 @@ with tempfile.TemporaryDirectory() as tmp:
           "the map is far squarer than the straight strip (%.2f vs %.2f)" % (rep["map_aspect"], rep["straight_aspect"]))
     check(0 < rep["modulus_surface"] < 1 and 0 < rep["modulus_target"] < 1, "both conformal moduli in (0, 1)")
     faces = rep["input"]["faces"]
-    check(rep["flipped_triangles"] < 0.08 * faces,
-          "flipped triangles %d below 8 %% of %d (known gap: zero is the goal)" % (rep["flipped_triangles"], faces))
+    check(rep["flipped_triangles"] == 0, "no flipped triangle in the map (%d of %d)" % (rep["flipped_triangles"], faces))
+    check(rep["boundary_min_shrink_factor"] > 0.5,
+          "the ribbon keeps its radius (min shrink %.3f)" % rep["boundary_min_shrink_factor"])
     r = vtk.vtkXMLPolyDataReader()
     r.SetFileName(os.path.join(out, "map.vtp"))
     r.Update()

@@ -247,8 +247,22 @@ ContextPreservingMapResult ComputeContextPreservingMap(const TriMesh& mesh,
   }
   stage("repair");
 
+  // The spacing step of the layout (3.4) keeps sections r_i + r_j apart, so it needs the radius
+  // before the 2D skeleton exists. A centerline without one (a midline JSON) gets the radius of
+  // section 4.3 measured on the surface along its own points (slice, correspondence, radius).
+  std::vector<double> layoutRadius = radius;
+  if (layoutRadius.empty())
+  {
+    const SlicedSurface pre = SliceSurface(closed, centerline, options.Boundary.Slicing);
+    const SkeletalCorrespondence pc =
+      ComputeSkeletalCorrespondence(pre, centerline, options.Boundary.Correspondence);
+    layoutRadius = ComputeSkeletonRadius(pre, pc, centerline, options.Boundary.Radius).Radius;
+    r.RadiusMeasuredForLayout = true;
+    stage("radius");
+  }
+
   // Skeleton layout (section 3).
-  r.Layout = ComputeSkeletonLayout(centerline, radius, options.Layout, part(0.08, 0.15));
+  r.Layout = ComputeSkeletonLayout(centerline, layoutRadius, options.Layout, part(0.08, 0.15));
   stage("skeleton");
 
   // Slicing and boundary placement (section 4).

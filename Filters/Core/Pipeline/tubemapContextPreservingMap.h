@@ -3,6 +3,8 @@
 //
 //   closed mesh + 3D centerline
 //     -> ValidateMesh, RepairTopology (genus 0)                                    (section 4.1)
+//     -> (no radius given: SliceSurface, correspondence and radius on the input centerline,
+//        because spacing needs the radius before the 2D skeleton exists)
 //     -> ComputeSkeletonLayout: resample, project, lengthen, untangle, smooth, space (section 3)
 //     -> ComputeMapBoundary: slice, correspondence, radius, simple 2D boundary    (section 4)
 //     -> MapSurfaceToTarget (the conformal part, sections 5.1-5.2): phi1 = Ricci flow of S1 onto
@@ -76,11 +78,13 @@ struct ContextPreservingMapResult
   double RicciResidualSurface = 0, RicciResidualTarget = 0;
   Index FoldsSurface = 0, FoldsTarget = 0; // folded triangles left in D1 / D2 (0 expected)
   Index FoldsRepairedSurface = 0, FoldsRepairedTarget = 0; // folds the Ricci flow repaired
+  bool RadiusMeasuredForLayout = false; // no radius given: measured on the surface (stage "radius")
   std::vector<std::pair<std::string, double>> StageSeconds;
 };
 
-// Throws tubemap::Error naming the stage and the problem; tubemap::Aborted when `progress` asks
-// to stop.
+// radius: mm per centerline point (e.g. the phantom's or an extracted centerline's Radius
+// array); empty: measured on the surface. Throws tubemap::Error naming the stage and the
+// problem; tubemap::Aborted when `progress` asks to stop.
 ContextPreservingMapResult ComputeContextPreservingMap(const TriMesh& mesh,
   const Polyline3& centerline, const std::vector<double>& radius = {},
   const ContextPreservingMapOptions& options = {}, const ProgressCallback& progress = {});

@@ -135,12 +135,10 @@ TEST(PipelineMap, PhantomIsFlattened)
   // Neither rectangle map folds (the Ricci flow repairs its folds; Tutte/Floater for h).
   EXPECT_EQ(r.FoldsSurface, 0);
   EXPECT_EQ(r.FoldsTarget, 0);
-  // Known gap (issue 5 asks for zero): where the boundary placement had to pinch the ribbon to
-  // keep it simple (shrink factors down to 0.005), the target's conformal map compresses the
-  // wide parts into slivers and the piecewise-linear composition folds a few per cent of the
-  // surface triangles. Bound it so that a regression shows.
-  EXPECT_LT(static_cast<double>(r.FlippedTriangles),
-    0.08 * static_cast<double>(r.Boundary.Sliced.Mesh.Triangles.size()));
+  // The final map has no flipped triangle, and the ribbon needed no pinch (spacing keeps the
+  // sections r_i + r_j apart, so the boundary keeps its radius).
+  EXPECT_EQ(r.FlippedTriangles, 0);
+  EXPECT_GT(r.Boundary.Boundary.MinShrinkFactor, 0.5);
   EXPECT_EQ(r.Map.size(), r.Boundary.Sliced.Mesh.Points.size());
   EXPECT_GT(r.ModulusSurface, 0.0);
   EXPECT_GT(r.ModulusTarget, 0.0);
