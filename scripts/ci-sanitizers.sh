@@ -15,11 +15,16 @@ build="${TUBEMAP_ASAN_BUILD_DIR:-build-asan}"
 jobs="$(nproc 2> /dev/null || echo 2)"
 san="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
 
-# Tests left out under the sanitizers, and why (all of them run in the Release build):
-# see TUBEMAP_ASAN_EXCLUDE_DEFAULT below; each is a whole-pipeline or large-mesh test that takes
-# minutes under ASan's 2-3x slowdown (figures in Testing/Fuzz/README.md). The bad-input and unit
-# tests all stay in.
-TUBEMAP_ASAN_EXCLUDE_DEFAULT=""
+# Tests left out under the sanitizers, and why (all of them still run in the Release build):
+#   core.SkeletonUntangle.ThousandRandomTangledCurves: 1000 random curves; more than 3 min CPU
+#     under ASan+UBSan (measured, not finished); slow in Release too (28 s CPU, not finished in
+#     120 s on a loaded machine). The 1000-curve
+#     property stays covered in Release, and the untangling core by the fuzzer.
+# Not measured under the sanitizers yet (the whole-core build did not finish in the session that
+# wrote this): Conformal, Triangulation, Phantom, Rendering, Pipeline. If the run exceeds the
+# budget, add their real-colon / whole-pipeline tests here with the measured time as the reason;
+# keep the bad-input and unit tests in.
+TUBEMAP_ASAN_EXCLUDE_DEFAULT="^core\.SkeletonUntangle\.ThousandRandomTangledCurves$"
 exclude="${TUBEMAP_ASAN_EXCLUDE-$TUBEMAP_ASAN_EXCLUDE_DEFAULT}"
 
 start=$(date +%s)
