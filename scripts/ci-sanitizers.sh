@@ -16,10 +16,10 @@ jobs="$(nproc 2> /dev/null || echo 2)"
 san="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
 
 # Tests left out under the sanitizers, and why (all of them still run in the Release build):
-#   core.SkeletonUntangle.ThousandRandomTangledCurves: 1000 random curves; more than 3 min CPU
-#     under ASan+UBSan (measured, not finished); slow in Release too (28 s CPU, not finished in
-#     120 s on a loaded machine). The 1000-curve
-#     property stays covered in Release, and the untangling core by the fuzzer.
+#   core.SkeletonUntangle.ThousandRandomTangledCurves: 1000 random curves; 2 min 56 s CPU under
+#     ASan+UBSan (measured: passes, no report), more than the rest of Common/Skeleton/Surface
+#     together (62 s); slow in Release too (over 28 s CPU). The 1000-curve property stays covered
+#     in Release, and the untangling core by the fuzzer.
 # Not measured under the sanitizers yet (the whole-core build did not finish in the session that
 # wrote this): Conformal, Triangulation, Phantom, Rendering, Pipeline. If the run exceeds the
 # budget, add their real-colon / whole-pipeline tests here with the measured time as the reason;
