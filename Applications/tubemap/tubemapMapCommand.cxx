@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `tubemap map`: the whole pipeline from a surface mesh and its centerline (and optionally the
 // CT) to the map, its pictures and a JSON report.
+#include "tubemapArrayNames.h"
 #include "tubemapCommands.h"
 
 #include "vtkTubeMapCenterlineExtraction.h"
@@ -30,6 +31,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iomanip>
 #include <limits>
@@ -629,8 +631,8 @@ int RunMap(const Arguments& args)
     << (args.Has("dicom")    ? JsonString(args.String("dicom"))
          : args.Has("volume") ? JsonString(args.String("volume"))
                               : std::string("null"))
-    << ", \"faces\": " << Json(fig("Map.InputTriangles")) << ", \"vertices\": "
-    << Json(fig("Map.InputPoints")) << ", \"genus\": " << Json(fig("Map.InputGenus")) << "},\n";
+    << ", \"faces\": " << Json(fig(tubemap::ArrayNames::MapInputTriangles)) << ", \"vertices\": "
+    << Json(fig(tubemap::ArrayNames::MapInputPoints)) << ", \"genus\": " << Json(fig(tubemap::ArrayNames::MapInputGenus)) << "},\n";
   if (fromCT)
   {
     j << "  \"segmentation\": " << segmentationJson.str() << ",\n";
@@ -638,17 +640,17 @@ int RunMap(const Arguments& args)
     j << "  \"centerline\": " << centerlineJson.str() << ",\n";
   }
   j << "  \"repair\": {\"enabled\": " << (args.Flag("no-repair") ? "false" : "true")
-    << ", \"handles\": " << Json(fig("Map.RepairHandles")) << ", \"faces_added\": "
-    << Json(fig("Map.RepairFacesAdded")) << ", \"area_affected_mm2\": "
-    << Json(fig("Map.RepairAreaAffected")) << "},\n";
+    << ", \"handles\": " << Json(fig(tubemap::ArrayNames::MapRepairHandles)) << ", \"faces_added\": "
+    << Json(fig(tubemap::ArrayNames::MapRepairFacesAdded)) << ", \"area_affected_mm2\": "
+    << Json(fig(tubemap::ArrayNames::MapRepairAreaAffected)) << "},\n";
   j << "  \"stages\": {";
   bool first = true;
   for (vtkIdType i = 0; i < fd->GetNumberOfArrays(); ++i)
   {
     const char* name = fd->GetArrayName(static_cast<int>(i));
-    if (name && std::string(name).rfind("Stage.", 0) == 0)
+    if (name && std::string(name).rfind(tubemap::ArrayNames::StagePrefix, 0) == 0)
     {
-      j << (first ? "" : ", ") << "\"" << std::string(name).substr(6) << "\": " << Json(fig(name));
+      j << (first ? "" : ", ") << "\"" << std::string(name).substr(std::strlen(tubemap::ArrayNames::StagePrefix)) << "\": " << Json(fig(name));
       first = false;
     }
   }
@@ -662,20 +664,20 @@ int RunMap(const Arguments& args)
   }
   j << "},\n";
   const std::pair<const char*, const char*> keys[] = {
-    { "skeleton_length_3d", "Map.SkeletonLength3D" },
-    { "skeleton_length_2d", "Map.SkeletonLength2D" },
-    { "skeleton_intersections", "Map.SkeletonIntersections" },
-    { "boundary_self_intersections", "Map.BoundarySelfIntersections" },
-    { "boundary_min_shrink_factor", "Map.BoundaryMinShrinkFactor" },
-    { "boundary_mean_shrink_factor", "Map.BoundaryMeanShrinkFactor" },
-    { "flipped_triangles", "Map.FlippedTriangles" },
-    { "conformal_distortion_mean", "Map.DistortionMean" },
-    { "conformal_distortion_max", "Map.DistortionMax" },
-    { "modulus_surface", "Map.ModulusSurface" },
-    { "modulus_target", "Map.ModulusTarget" },
-    { "target_min_angle_deg", "Map.TargetMinAngle" },
-    { "map_aspect", "Map.MapAspect" },
-    { "straight_aspect", "Map.StraightAspect" },
+    { "skeleton_length_3d", tubemap::ArrayNames::MapSkeletonLength3D },
+    { "skeleton_length_2d", tubemap::ArrayNames::MapSkeletonLength2D },
+    { "skeleton_intersections", tubemap::ArrayNames::MapSkeletonIntersections },
+    { "boundary_self_intersections", tubemap::ArrayNames::MapBoundarySelfIntersections },
+    { "boundary_min_shrink_factor", tubemap::ArrayNames::MapBoundaryMinShrinkFactor },
+    { "boundary_mean_shrink_factor", tubemap::ArrayNames::MapBoundaryMeanShrinkFactor },
+    { "flipped_triangles", tubemap::ArrayNames::MapFlippedTriangles },
+    { "conformal_distortion_mean", tubemap::ArrayNames::MapDistortionMean },
+    { "conformal_distortion_max", tubemap::ArrayNames::MapDistortionMax },
+    { "modulus_surface", tubemap::ArrayNames::MapModulusSurface },
+    { "modulus_target", tubemap::ArrayNames::MapModulusTarget },
+    { "target_min_angle_deg", tubemap::ArrayNames::MapTargetMinAngle },
+    { "map_aspect", tubemap::ArrayNames::MapAspect },
+    { "straight_aspect", tubemap::ArrayNames::MapStraightAspect },
   };
   for (size_t i = 0; i < sizeof(keys) / sizeof(keys[0]); ++i)
   {

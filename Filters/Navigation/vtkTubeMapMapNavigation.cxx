@@ -100,7 +100,6 @@ int vtkTubeMapMapNavigation::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   namespace names = tubemap::ArrayNames;
-  namespace nav = tubemap::NavigationArrayNames;
   vtkPolyData* map = vtkPolyData::GetData(inputVector[0]);
   vtkPointSet* points = inputVector[1]->GetNumberOfInformationObjects() > 0
     ? vtkPointSet::GetData(inputVector[1])
@@ -205,18 +204,18 @@ int vtkTubeMapMapNavigation::RequestData(
     vtkNew<vtkPoints> outPoints;
     outPoints->SetDataTypeToDouble();
     outPoints->SetNumberOfPoints(n);
-    auto inputPoint = NewArray(nav::InputPoint, 3, n);
-    auto mapPosition = NewArray(nav::MapPosition, 3, n);
-    auto surfacePoint = NewArray(nav::SurfacePoint, 3, n);
+    auto inputPoint = NewArray(names::InputPoint, 3, n);
+    auto mapPosition = NewArray(names::MapPosition, 3, n);
+    auto surfacePoint = NewArray(names::SurfacePoint, 3, n);
     auto cameraPoint = NewArray(names::CameraPosition, 3, n);
-    auto bary = NewArray(nav::Barycentric, 3, n);
+    auto bary = NewArray(names::Barycentric, 3, n);
     auto distance =
-      NewArray(this->Mode == MapToSurface ? nav::MapDistance : nav::SurfaceDistance, 1, n);
+      NewArray(this->Mode == MapToSurface ? names::MapDistance : names::SurfaceDistance, 1, n);
     vtkNew<vtkIdTypeArray> triangle;
-    triangle->SetName(nav::MapTriangleId);
+    triangle->SetName(names::MapTriangleId);
     triangle->SetNumberOfTuples(n);
     vtkNew<vtkUnsignedCharArray> valid;
-    valid->SetName(nav::Valid);
+    valid->SetName(names::NavigationValid);
     valid->SetNumberOfTuples(n);
     for (vtkIdType i = 0; i < n; ++i)
     {

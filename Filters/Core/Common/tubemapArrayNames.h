@@ -51,6 +51,17 @@ constexpr const char* RGBA = "RGBA";             // unsigned char x 4, alpha 0 o
 constexpr const char* HitPoint = "HitPoint";     // float x 3, the 3D point a pixel shows
 constexpr const char* TriangleId = "TriangleId"; // the map triangle under a pixel, -1 outside
 
+// Navigation link (vtkTubeMapMapNavigation) point data.
+constexpr const char* MapPosition = "MapPosition";         // (u, v, 0) in the map, mm
+constexpr const char* SurfacePoint = "SurfacePoint";       // the point on the 3D surface, mm
+constexpr const char* SurfaceDistance = "SurfaceDistance"; // |input - surface point| (3D -> map), mm
+constexpr const char* MapDistance = "MapDistance";         // snap distance outside the map (map -> 3D), mm
+constexpr const char* MapTriangleId = "MapTriangleId";     // the map (sliced mesh) triangle, -1 invalid
+constexpr const char* Barycentric = "Barycentric";         // 3 weights of the triangle's vertices
+constexpr const char* NavigationValid = "NavigationValid"; // 1 = found, 0 = invalid (outputs NaN)
+constexpr const char* InputPoint = "InputPoint";           // the query point as given
+constexpr const char* RayDirection = "RayDirection";       // default input array of the ray mode
+
 // Field data of the whole map (vtkTubeMapContextPreservingMap), read by the CLI's report.json.
 constexpr const char* MapModulusSurface = "Map.ModulusSurface";
 constexpr const char* MapModulusTarget = "Map.ModulusTarget";

@@ -43,19 +43,7 @@
 
 namespace tubemap
 {
-// Array names the navigation filter writes (to be moved to tubemapArrayNames.h by the lead).
-namespace NavigationArrayNames
-{
-constexpr const char* MapPosition = "MapPosition";         // (u, v, 0) in the map, mm
-constexpr const char* SurfacePoint = "SurfacePoint";       // the point on the 3D surface, mm
-constexpr const char* SurfaceDistance = "SurfaceDistance"; // |input - surface point| (3D -> map), mm
-constexpr const char* MapDistance = "MapDistance";         // snap distance outside the map (map -> 3D), mm
-constexpr const char* MapTriangleId = "MapTriangleId";     // the map (sliced mesh) triangle, -1 invalid
-constexpr const char* Barycentric = "Barycentric";         // 3 weights of the triangle's vertices
-constexpr const char* Valid = "NavigationValid";           // 1 = found, 0 = invalid (outputs NaN)
-constexpr const char* InputPoint = "InputPoint";           // the query point as given
-constexpr const char* RayDirection = "RayDirection";       // default input array of the ray mode
-}
+// Array names: tubemap::ArrayNames (MapPosition, SurfacePoint, ..., NavigationValid).
 
 struct MapNavigationOptions
 {

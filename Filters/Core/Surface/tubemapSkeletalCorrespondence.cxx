@@ -253,7 +253,8 @@ SkeletalCorrespondence ComputeSkeletalCorrespondence(
     const double ta = out.VertexParameter[loop[a]], tb = out.VertexParameter[loop[b]];
     const double alpha = static_cast<double>(da) / static_cast<double>(da + db);
     // Write into a side table so later hole vertices still see only path values.
-    out.VertexArcLength[loop[k]] = (1.0 - alpha) * ta + alpha * tb;
+    // ta + alpha (tb - ta): exact when ta == tb ((1 - alpha) ta + alpha tb can overshoot by an ulp).
+    out.VertexArcLength[loop[k]] = ta + alpha * (tb - ta);
   }
   for (std::size_t k = 0; k < nl; ++k)
   {
