@@ -5,13 +5,22 @@
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseLU>
 
+#include "tubemapError.h"
+
+#ifdef TUBEMAP_HAVE_CHOLMOD
+#include <Eigen/CholmodSupport>
+#endif
+
 #include <algorithm>
+#include <sstream>
 
 namespace tubemap
 {
 namespace
 {
-class LDLTSolver final : public SparseLinearSolver
+// Eigen's simplicial Cholesky (LDLT or LLT) behind a reused AMD ordering.
+template <typename EigenSolver, bool HasD>
+class SimplicialSolver final : public SparseLinearSolver
 {
 public:
   bool LowerTriangleOnly() const override { return true; }
@@ -57,10 +66,18 @@ public:
     {
       return false;
     }
-    // SimplicialLDLT reports success on an indefinite or singular matrix; a zero or negative
-    // pivot would make the Newton direction meaningless, so refuse it here.
-    const Eigen::VectorXd d = this->Solver.vectorD();
-    return d.size() == 0 || (d.allFinite() && d.minCoeff() > 0.0);
+    if constexpr (HasD)
+    {
+      // SimplicialLDLT reports success on an indefinite or singular matrix; a zero or negative
+      // pivot would make the Newton direction meaningless, so refuse it here.
+      const Eigen::VectorXd d = this->Solver.vectorD();
+      return d.size() == 0 || (d.allFinite() && d.minCoeff() > 0.0);
+    }
+    else
+    {
+      // SimplicialLLT fails on a non-positive pivot; a NaN entry slips through as a NaN factor.
+      return this->Solver.matrixL().nestedExpression().coeffs().allFinite();
+    }
   }
   Eigen::MatrixXd Solve(const Eigen::MatrixXd& b) const override
   {
@@ -86,8 +103,54 @@ private:
   SparseMatrix Permuted;
   double FreshFill = 0;
   Eigen::Index FreshPatternNonZeros = 0;
-  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>> Solver;
+  EigenSolver Solver;
 };
+
+using LDLTSolver = SimplicialSolver<
+  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>>, true>;
+using LLTSolver = SimplicialSolver<
+  Eigen::SimplicialLLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>>, false>;
+
+#ifdef TUBEMAP_HAVE_CHOLMOD
+class CholmodSolver final : public SparseLinearSolver
+{
+public:
+  explicit CholmodSolver(int ordering)
+  {
+    cholmod_common& c = this->Solver.cholmod();
+    if (ordering >= 0)
+    {
+      // One method only: CHOLMOD then skips its AMD-vs-METIS comparison.
+      c.nmethods = 1;
+      c.method[0].ordering = ordering;
+      c.postorder = 1;
+    }
+  }
+  bool LowerTriangleOnly() const override { return true; }
+  void AnalyzePattern(const SparseMatrix& A) override
+  {
+    this->Solver.analyzePattern(A);
+    if (this->Solver.info() != Eigen::Success)
+    {
+      throw Error("CHOLMOD could not analyse the sparsity pattern (out of memory or a bad matrix)");
+    }
+  }
+  bool Factorize(const SparseMatrix& A) override
+  {
+    // A NaN entry would give a NaN factor that CHOLMOD still calls positive definite.
+    if (!Eigen::Map<const Eigen::VectorXd>(A.valuePtr(), A.nonZeros()).allFinite())
+    {
+      return false;
+    }
+    this->Solver.factorize(A);
+    return this->Solver.info() == Eigen::Success;
+  }
+  Eigen::MatrixXd Solve(const Eigen::MatrixXd& b) const override { return this->Solver.solve(b); }
+
+private:
+  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> Solver;
+};
+#endif
 
 class LUSolver final : public SparseLinearSolver
 {
@@ -114,6 +177,89 @@ private:
 std::unique_ptr<SparseLinearSolver> MakeLDLTSolver()
 {
   return std::make_unique<LDLTSolver>();
+}
+
+std::unique_ptr<SparseLinearSolver> MakeLLTSolver()
+{
+  return std::make_unique<LLTSolver>();
+}
+
+bool HaveCholmod()
+{
+#ifdef TUBEMAP_HAVE_CHOLMOD
+  return true;
+#else
+  return false;
+#endif
+}
+
+std::unique_ptr<SparseLinearSolver> MakeCholmodSolver(const std::string& ordering)
+{
+#ifdef TUBEMAP_HAVE_CHOLMOD
+  if (ordering == "auto")
+  {
+    return std::make_unique<CholmodSolver>(-1);
+  }
+  if (ordering == "amd")
+  {
+    return std::make_unique<CholmodSolver>(CHOLMOD_AMD);
+  }
+  if (ordering == "metis")
+  {
+    return std::make_unique<CholmodSolver>(CHOLMOD_METIS);
+  }
+  throw Error("unknown CHOLMOD ordering '" + ordering + "'; use auto, amd or metis");
+#else
+  (void)ordering;
+  throw Error("CHOLMOD is not available: TubeMap was built without SuiteSparse (libsuitesparse-dev)");
+#endif
+}
+
+std::vector<std::string> SymmetricSolverNames()
+{
+  std::vector<std::string> names{ "ldlt", "llt" };
+  if (HaveCholmod())
+  {
+    names.insert(names.end(), { "cholmod", "cholmod-amd", "cholmod-metis" });
+  }
+  return names;
+}
+
+SparseSolverFactory SymmetricSolverFactory(const std::string& name)
+{
+  if (name == "default")
+  {
+    return [] { return MakeDefaultSymmetricSolver(); };
+  }
+  if (name == "ldlt")
+  {
+    return [] { return MakeLDLTSolver(); };
+  }
+  if (name == "llt")
+  {
+    return [] { return MakeLLTSolver(); };
+  }
+  if (HaveCholmod() && (name == "cholmod" || name == "cholmod-amd" || name == "cholmod-metis"))
+  {
+    const std::string ordering = name == "cholmod" ? "auto" : name.substr(8);
+    return [ordering] { return MakeCholmodSolver(ordering); };
+  }
+  std::ostringstream msg;
+  msg << "unknown symmetric sparse solver '" << name << "'; this build offers default";
+  for (const std::string& n : SymmetricSolverNames())
+  {
+    msg << ", " << n;
+  }
+  throw Error(msg.str());
+}
+
+std::unique_ptr<SparseLinearSolver> MakeDefaultSymmetricSolver()
+{
+#ifdef TUBEMAP_HAVE_CHOLMOD
+  return MakeCholmodSolver("auto");
+#else
+  return MakeLDLTSolver();
+#endif
 }
 
 std::unique_ptr<SparseLinearSolver> MakeLUSolver()

@@ -14,6 +14,8 @@
 
 #include <functional>
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace tubemap
 {
@@ -49,6 +51,42 @@ using SparseSolverFactory = std::function<std::unique_ptr<SparseLinearSolver>()>
 // (documented choice, see the .cxx: a stale ordering once made the phantom's factor 15 times
 // larger). The default for the Ricci flow and the annulus modulus.
 std::unique_ptr<SparseLinearSolver> MakeLDLTSolver();
+
+// Eigen::SimplicialLLT (Cholesky without the diagonal D) with the same AMD ordering and reuse
+// rule as MakeLDLTSolver. Offered for comparison (benchmark_solvers); about as fast as LDLT.
+std::unique_ptr<SparseLinearSolver> MakeLLTSolver();
+
+// CHOLMOD (SuiteSparse) supernodal Cholesky, through Eigen::CholmodSupernodalLLT, lower triangle
+// only. Compiled in only when CMake found CHOLMOD (TUBEMAP_HAVE_CHOLMOD, private to the core);
+// HaveCholmod() says whether it was. The ordering is CHOLMOD's own, computed again at every
+// AnalyzePattern (it is fast: a few percent of one factorization):
+//   "auto"  CHOLMOD's default (AMD, and METIS as well when AMD's fill is high; the smaller wins),
+//   "amd"   AMD only,
+//   "metis" METIS nested dissection only (CHOLMOD's partition module must have METIS).
+// Factorize() returns false on a matrix that is not positive definite (CHOLMOD's "minor" pivot)
+// or has a non-finite entry. Threads: CHOLMOD's supernodal kernels call the system BLAS (the
+// reference BLAS on the CI image: one thread).
+// Throws tubemap::Error when CHOLMOD is not compiled in or the ordering name is unknown.
+bool HaveCholmod();
+std::unique_ptr<SparseLinearSolver> MakeCholmodSolver(const std::string& ordering = "auto");
+
+// Symmetric positive definite solvers by name, for options, the CLI and benchmarks:
+//   "ldlt"   MakeLDLTSolver()          (always)
+//   "llt"    MakeLLTSolver()           (always)
+//   "cholmod", "cholmod-amd", "cholmod-metis"   MakeCholmodSolver("auto" / "amd" / "metis")
+//            (only when HaveCholmod())
+//   "default" MakeDefaultSymmetricSolver()
+// SymmetricSolverNames() lists the names this build offers (without "default"), in that order.
+// SymmetricSolverFactory throws tubemap::Error naming the unknown (or not compiled-in) solver and
+// the names that are available.
+std::vector<std::string> SymmetricSolverNames();
+SparseSolverFactory SymmetricSolverFactory(const std::string& name);
+
+// The recommended symmetric solver for the Ricci flow's Hessian (cotangent Laplacian with one
+// gauge vertex fixed, SPD): CHOLMOD supernodal ("cholmod") when compiled in, else
+// MakeLDLTSolver(). Measured with Testing/Benchmarks/benchmark_solvers on the colon phantom
+// (figures in the .cxx).
+std::unique_ptr<SparseLinearSolver> MakeDefaultSymmetricSolver();
 
 // Eigen::SparseLU with COLAMD ordering: general square matrices (the non-symmetric mean-value
 // harmonic maps), full matrix.

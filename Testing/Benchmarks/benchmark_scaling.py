@@ -1,0 +1,251 @@
+#!/usr/bin/env python3
+"""Scaling benchmark of `tubemap map` on the colon phantom (issue #9).
+
+For each level, `tubemap phantom --no-dicom --rings R --ring-vertices N` writes the surface and
+centerline (not timed), then `tubemap map --mesh --centerline --no-render` maps it. Per level the
+record has the faces, the wall time and the peak resident memory of the map process alone
+(os.wait4's ru_maxrss of that child), and report.json's per-stage seconds. Then, per stage, the
+log-log slope of seconds against faces (least squares over the levels where the stage took at
+least 0.05 s: below that the timer's noise dominates; 1 = linear), and the same for wall time and
+memory. Prints ONE JSON record, and draws a log-log plot (--plot, default docs/images/scaling.png).
+
+Levels (ring spacing mm x vertices per ring; close to square triangles, 4 times the faces each):
+  25k  3.2 x 28      100k  1.6 x 56      400k  0.8 x 112      1.5M  0.43 x 224
+Issue target: 1.5M faces end to end <= 60 s on 2 cores and <= 6 GB peak.
+
+Usage (after `. build-<part>/tubemap-env.sh`, or with --tubemap):
+  /usr/bin/python3 Testing/Benchmarks/benchmark_scaling.py [--levels 25k,100k,400k,1.5M]
+      [--threads 2] [--plot PNG | --no-plot] [--keep DIR] [--tubemap PATH] [--json FILE]
+      [--from-json FILE]   (re-plot and re-fit an earlier record without running anything)
+The 1.5M level needs about 4-6 GB; the script refuses to run it when /proc/meminfo's
+MemAvailable is below 8 GB.
+"""
+import argparse
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+LEVELS = {
+    "25k": (3.2, 28),
+    "100k": (1.6, 56),
+    "400k": (0.8, 112),
+    "1.5M": (0.43, 224),
+}
+TARGET_FACES = 1.5e6
+TARGET_SECONDS = 60.0
+TARGET_MIB = 6 * 1024.0
+MIN_STAGE_SECONDS = 0.05  # stages shorter than this are left out of the slope fit
+
+
+def run(argv):
+    """Runs argv; returns (exit code, wall seconds, peak RSS MiB of that process, stderr)."""
+    t0 = time.monotonic()
+    proc = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    err = proc.stderr.read().decode(errors="replace")  # before waiting: no full-pipe block
+    _, status, usage = os.wait4(proc.pid, 0)
+    code = os.waitstatus_to_exitcode(status)
+    return code, time.monotonic() - t0, usage.ru_maxrss / 1024.0, err
+
+
+def find_tool(explicit):
+    if explicit:
+        return explicit
+    for d in (os.environ.get("TUBEMAP_BIN", ""),) + tuple(os.environ.get("PATH", "").split(os.pathsep)):
+        p = os.path.join(d, "tubemap")
+        if d and os.access(p, os.X_OK):
+            return p
+    sys.exit("benchmark_scaling: tubemap not found (source build-<part>/tubemap-env.sh or pass --tubemap)")
+
+
+def mem_available_mib():
+    try:
+        with open("/proc/meminfo") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) / 1024.0
+    except OSError:
+        pass
+    return float("nan")
+
+
+def count_faces(report, vtp):
+    """Faces of the input mesh: report.json's input block when it has them, else the VTP header."""
+    inp = report.get("input", {}) if isinstance(report, dict) else {}
+    for key in ("faces", "triangles", "mesh_faces", "polys"):
+        if isinstance(inp.get(key), (int, float)):
+            return int(inp[key])
+    with open(vtp, "rb") as f:
+        head = f.read(4096).decode(errors="replace")
+    import re
+    m = re.search(r'NumberOfPolys="(\d+)"', head)
+    return int(m.group(1)) if m else None
+
+
+def slope(xs, ys):
+    """Least-squares slope of log y against log x; None with fewer than 2 points."""
+    pts = [(math.log(x), math.log(y)) for x, y in zip(xs, ys) if x and y and x > 0 and y > 0]
+    if len(pts) < 2:
+        return None
+    mx = sum(p[0] for p in pts) / len(pts)
+    my = sum(p[1] for p in pts) / len(pts)
+    sxx = sum((p[0] - mx) ** 2 for p in pts)
+    if sxx == 0:
+        return None
+    return sum((p[0] - mx) * (p[1] - my) for p in pts) / sxx
+
+
+def fit(cases):
+    ok = [c for c in cases if c.get("exit_code") == 0 and c.get("faces")]
+    out = {"wall_s": slope([c["faces"] for c in ok], [c["map_wall_s"] for c in ok]),
+           "peak_rss_mib": slope([c["faces"] for c in ok], [c["map_peak_rss_mib"] for c in ok]),
+           "stages": {}}
+    stages = sorted({s for c in ok for s in c.get("stages", {})})
+    for s in stages:
+        pts = [(c["faces"], c["stages"][s]) for c in ok
+               if isinstance(c.get("stages", {}).get(s), (int, float)) and c["stages"][s] >= MIN_STAGE_SECONDS]
+        out["stages"][s] = slope([p[0] for p in pts], [p[1] for p in pts])
+    return out
+
+
+def plot(record, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    ok = [c for c in record["cases"] if c.get("exit_code") == 0 and c.get("faces")]
+    if not ok:
+        return
+    fig, (ax, am) = plt.subplots(1, 2, figsize=(13, 5.5))
+    faces = [c["faces"] for c in ok]
+    stages = sorted({s for c in ok for s in c.get("stages", {}) if not s.endswith("_total")})
+    for s in stages:
+        xs = [c["faces"] for c in ok if c["stages"].get(s, 0) >= MIN_STAGE_SECONDS]
+        ys = [c["stages"][s] for c in ok if c["stages"].get(s, 0) >= MIN_STAGE_SECONDS]
+        if xs:
+            k = record["slopes"]["stages"].get(s)
+            ax.plot(xs, ys, "o-", label=f"{s} (slope {k:.2f})" if k is not None else s)
+    k = record["slopes"]["wall_s"]
+    ax.plot(faces, [c["map_wall_s"] for c in ok], "k^-", lw=2,
+            label=f"tubemap map wall (slope {k:.2f})" if k is not None else "tubemap map wall")
+    ax.axhline(TARGET_SECONDS, color="r", ls="--", lw=1)
+    ax.axvline(TARGET_FACES, color="r", ls=":", lw=1)
+    ax.text(TARGET_FACES, TARGET_SECONDS, " target 60 s at 1.5M", color="r", va="bottom", ha="right")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("faces of the closed phantom surface")
+    ax.set_ylabel("seconds")
+    ax.set_title(f"tubemap map --no-render, per stage ({record['threads']} threads)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7, loc="upper left")
+    k = record["slopes"]["peak_rss_mib"]
+    am.plot(faces, [c["map_peak_rss_mib"] for c in ok], "bs-",
+            label=f"peak RSS (slope {k:.2f})" if k is not None else "peak RSS")
+    am.axhline(TARGET_MIB, color="r", ls="--", lw=1)
+    am.text(faces[0], TARGET_MIB, " target 6 GB", color="r", va="bottom")
+    am.set_xscale("log")
+    am.set_yscale("log")
+    am.set_xlabel("faces of the closed phantom surface")
+    am.set_ylabel("MiB")
+    am.set_title("peak resident memory of tubemap map")
+    am.grid(True, which="both", alpha=0.3)
+    am.legend(fontsize=8, loc="upper left")
+    fig.tight_layout()
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def main():
+    here = os.path.dirname(os.path.abspath(__file__))
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--levels", default="25k,100k,400k,1.5M")
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--plot", default=os.path.join(here, "..", "..", "docs", "images", "scaling.png"))
+    ap.add_argument("--no-plot", action="store_true")
+    ap.add_argument("--keep", help="keep the phantoms and maps under this folder")
+    ap.add_argument("--tubemap")
+    ap.add_argument("--json", help="also write the record to this file")
+    ap.add_argument("--from-json", help="re-fit and re-plot this earlier record; runs nothing")
+    args = ap.parse_args()
+
+    if args.from_json:
+        with open(args.from_json) as f:
+            record = json.load(f)
+        record["slopes"] = fit(record["cases"])
+    else:
+        tool = find_tool(args.tubemap)
+        levels = [l for l in args.levels.split(",") if l]
+        for l in levels:
+            if l not in LEVELS:
+                sys.exit(f"benchmark_scaling: unknown level {l!r}; use {','.join(LEVELS)}")
+        work = args.keep or tempfile.mkdtemp(prefix="tubemap-scaling-")
+        os.makedirs(work, exist_ok=True)
+        cases = []
+        try:
+            for l in levels:
+                rings, nv = LEVELS[l]
+                case = {"level": l, "rings_mm": rings, "ring_vertices": nv}
+                avail = mem_available_mib()
+                case["mem_available_mib_before"] = round(avail)
+                if l == "1.5M" and avail < 8192:
+                    case["skipped"] = f"MemAvailable {avail:.0f} MiB < 8192 MiB"
+                    cases.append(case)
+                    print(f"[{l}] skipped: {case['skipped']}", file=sys.stderr)
+                    continue
+                pdir = os.path.join(work, f"phantom-{l}")
+                mdir = os.path.join(work, f"map-{l}")
+                shutil.rmtree(mdir, ignore_errors=True)
+                code, wall, rss, err = run([tool, "phantom", "--out", pdir, "--no-dicom", "--quiet",
+                                            "--rings", str(rings), "--ring-vertices", str(nv),
+                                            "--threads", str(args.threads)])
+                case["phantom_wall_s"] = round(wall, 3)
+                if code != 0:
+                    case["exit_code"] = code
+                    case["error"] = err.strip().splitlines()[-1:] if err.strip() else []
+                    cases.append(case)
+                    continue
+                code, wall, rss, err = run([tool, "map", "--mesh", os.path.join(pdir, "surface.vtp"),
+                                            "--centerline", os.path.join(pdir, "centerline.vtp"),
+                                            "--out", mdir, "--no-render", "--threads", str(args.threads)])
+                case.update({"exit_code": code, "map_wall_s": round(wall, 3), "map_peak_rss_mib": round(rss, 1)})
+                report = {}
+                rp = os.path.join(mdir, "report.json")
+                if os.path.exists(rp):
+                    with open(rp) as f:
+                        report = json.load(f)
+                case["faces"] = count_faces(report, os.path.join(pdir, "surface.vtp"))
+                case["stages"] = report.get("stages", {})
+                for key in ("flipped_triangles", "modulus_surface", "conformal_distortion_mean"):
+                    if key in report:
+                        case[key] = report[key]
+                if code != 0:
+                    case["error"] = err.strip().splitlines()[-3:]
+                print(f"[{l}] faces {case['faces']} exit {code} wall {wall:.2f} s peak {rss:.0f} MiB",
+                      file=sys.stderr)
+                cases.append(case)
+        finally:
+            if not args.keep:
+                shutil.rmtree(work, ignore_errors=True)
+        record = {"benchmark": "scaling", "tool": tool, "threads": args.threads,
+                  "cpus": os.cpu_count(), "cases": cases}
+        record["slopes"] = fit(cases)
+    big = [c for c in record["cases"] if c.get("level") == "1.5M" and c.get("exit_code") == 0]
+    if big:
+        c = big[0]
+        record["target_1_5M"] = {"wall_s": c["map_wall_s"], "peak_rss_mib": c["map_peak_rss_mib"],
+                                 "seconds_ok": c["map_wall_s"] <= TARGET_SECONDS,
+                                 "memory_ok": c["map_peak_rss_mib"] <= TARGET_MIB}
+    print(json.dumps(record))
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump(record, f, indent=1)
+    if not args.no_plot:
+        plot(record, args.plot)
+
+
+if __name__ == "__main__":
+    main()
