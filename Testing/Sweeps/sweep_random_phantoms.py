@@ -18,6 +18,7 @@ Options:
   --tool PATH        the tubemap executable (default: $TUBEMAP_BIN/tubemap, else `tubemap` on PATH)
   --results FILE     one JSON line per case, appended as cases finish (default:
                      sweep_results.jsonl in the current folder)
+  --summarize FILE   print the worst cases and the summary of a results file (no cases run)
   --workdir DIR      scratch folder (default: a temporary folder; each case's files are removed
                      when it finishes)
 Output: one line per case, then the worst cases (most flipped triangles, smallest boundary
@@ -82,6 +83,17 @@ def fmt(v, f="%.3g"):
     return "-" if v is None else (f % v if isinstance(v, float) else str(v))
 
 
+def failure_kinds(bad):
+    """Failures counted by kind (the message without its numbers)."""
+    import re
+    kinds = {}
+    for r in bad:
+        for f in r["failures"]:
+            k = re.sub(r"[-+]?\d+(\.\d+)?", "#", f.split(" (")[0])
+            kinds[k] = kinds.get(k, 0) + 1
+    return kinds
+
+
 def summarize(results, args, planned, elapsed):
     ok = [r for r in results if not r["failures"]]
     bad = [r for r in results if r["failures"]]
@@ -100,6 +112,7 @@ def summarize(results, args, planned, elapsed):
                             ("largest conformal distortion mean", "conformal_distortion_mean", True),
                             ("smallest target min angle (deg)", "target_min_angle_deg", False),
                             ("worst polyp offset (px)", "worst_polyp_offset_px", True),
+                            ("most pixels of a polyp seen a second time", "seen_twice_pixels", True),
                             ("largest stray difference / level", "stray_max_over_level", True)):
         print("%s:" % title)
         for r in worst(key, rev, 3):
@@ -138,6 +151,8 @@ def summarize(results, args, planned, elapsed):
         "worst_polyp_offset_px": stat("worst_polyp_offset_px", max),
         "polyps_checked": sum(len(r.get("polyps", [])) for r in results),
         "stray_pixels_total": stat("stray_pixels", sum),
+        "cases_with_a_polyp_seen_twice": sum(1 for r in have if r["figures"].get("seen_twice_pixels")),
+        "failure_kinds": failure_kinds(bad),
         "threads_1_vs_2_checked": len(thr),
         "threads_1_vs_2_bitwise_identical": sum(1 for r in thr if r["threads_bitwise_identical"]),
     }
@@ -153,7 +168,7 @@ def summarize(results, args, planned, elapsed):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--count", type=int, default=200)
+    ap.add_argument("--count", type=int, default=None)
     ap.add_argument("--start", type=int, default=1)
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--threads-every", type=int, default=10)
@@ -161,12 +176,24 @@ def main():
     ap.add_argument("--tool", default=default_tool())
     ap.add_argument("--results", default="sweep_results.jsonl")
     ap.add_argument("--workdir", default=None)
+    ap.add_argument("--summarize", default=None)
     ap.add_argument("--case", type=int, default=None, help=argparse.SUPPRESS)
     ap.add_argument("--threads-check", type=int, default=None, help=argparse.SUPPRESS)
     ap.add_argument("--keep", action="store_true", help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.case is not None:
         return one_case(args)
+    if args.summarize:
+        rs = {}
+        for line in open(args.summarize):
+            if line.strip():
+                r = json.loads(line)
+                rs[r["seed"]] = r  # the last record of a seed wins
+        results = [rs[k] for k in sorted(rs)]
+        return summarize(results, args, sorted(rs) if args.count is None else
+                         list(range(args.start, args.start + args.count)), 0.0)
+    if args.count is None:
+        args.count = 200
     if args.count < 1 or args.jobs < 1:
         ap.error("--count and --jobs must be at least 1")
     if not (os.path.exists(args.tool) or shutil.which(args.tool)):
