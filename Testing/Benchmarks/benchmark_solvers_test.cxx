@@ -111,6 +111,9 @@ TEST(SparseSolver, NamesMatchBuild)
   EXPECT_EQ(names[0], "ldlt");
   EXPECT_EQ(names[1], "llt");
   EXPECT_EQ(names.size(), HaveCholmod() ? 5u : 2u);
+#ifdef TUBEMAP_EXPECT_CHOLMOD
+  EXPECT_TRUE(HaveCholmod()) << "CMake found CHOLMOD but the core was built without it";
+#endif
   try
   {
     SymmetricSolverFactory("pardiso");

@@ -84,8 +84,21 @@ SparseSolverFactory SymmetricSolverFactory(const std::string& name);
 
 // The recommended symmetric solver for the Ricci flow's Hessian (cotangent Laplacian with one
 // gauge vertex fixed, SPD): CHOLMOD supernodal ("cholmod") when compiled in, else
-// MakeLDLTSolver(). Measured with Testing/Benchmarks/benchmark_solvers on the colon phantom
-// (figures in the .cxx).
+// MakeLDLTSolver(). Measured with Testing/Benchmarks/benchmark_solvers on the colon phantom S1
+// (sliced disk; 10 Newton iterations, 9 factorizations, 7 pattern analyses; Ricci flow seconds,
+// 2 threads, on the shared 2-core machine while another build ran, so +-30 %):
+//   faces     ldlt    llt   cholmod  cholmod-amd  cholmod-metis   peak RSS (all within 10 %)
+//   27k       1.08   1.12     0.81       1.22         1.90          29 MiB
+//   109k      3.91   3.88     3.77       4.15         7.30         104 MiB
+//   436k     22.8   17.6     13.7       18.4         32.9          380-440 MiB
+// The moduli H/W agree to 7e-13 (relative) between all five. CHOLMOD's own choice ("auto") was
+// AMD at every size (same moduli as cholmod-amd to the last digit); METIS gives a factor of the
+// same size here but its ordering costs 3 s per analysis at 436k. With the reference BLAS the
+// supernodal factorization is 1.4-1.7 times faster than Eigen's simplicial one at 436k; an
+// optimized BLAS (OpenBLAS) would widen that.
+// NOTE: tubemapRicciFlow.cxx and tubemapQuadrilateralModulus.cxx still fall back to
+// MakeLDLTSolver() when no factory is given; switching them to this function is the Conformal
+// part's one-line change.
 std::unique_ptr<SparseLinearSolver> MakeDefaultSymmetricSolver();
 
 // Eigen::SparseLU with COLAMD ordering: general square matrices (the non-symmetric mean-value
