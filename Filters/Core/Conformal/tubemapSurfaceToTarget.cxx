@@ -28,6 +28,67 @@ ProgressCallback Part(const ProgressCallback& cb, double from, double to)
   }
   return [cb, from, to](double f) { return cb(from + (to - from) * f); };
 }
+
+// The target triangulation's boundary loop must hold the polygon vertices 0 .. n-1 in order,
+// starting with 0, and between them only the listed boundary Steiner points, each on the edge
+// it sits between. (TriangulateTargetPolygon guarantees it; checked because the composition's
+// boundary correspondence depends on it.)
+void CheckTargetBoundaryLoop(const TargetTriangulation& t, Index n)
+{
+  const std::vector<Index>& loop = t.BoundaryLoop;
+  const Index nv = static_cast<Index>(t.Mesh.Points.size());
+  std::vector<Index> edgeOf(nv, -1);
+  std::vector<double> parameterOf(nv, 0.0);
+  for (const TargetTriangulation::BoundarySteiner& b : t.BoundarySteinerPoints)
+  {
+    if (b.Vertex < n || b.Vertex >= nv || b.Edge < 0 || b.Edge >= n ||
+      !(b.Parameter > 0.0 && b.Parameter < 1.0))
+    {
+      throw Error("composition: target boundary Steiner point " + std::to_string(b.Vertex) +
+        " has an invalid vertex, edge or parameter");
+    }
+    edgeOf[b.Vertex] = b.Edge;
+    parameterOf[b.Vertex] = b.Parameter;
+  }
+  auto refuse = [&](const std::string& why) {
+    throw Error("composition: the target triangulation's boundary loop does not run through "
+      "the polygon vertices in order with only their edges' boundary Steiner points between "
+      "them (" + why + ")");
+  };
+  if (loop.size() != static_cast<std::size_t>(n) + t.BoundarySteinerPoints.size())
+  {
+    refuse("it has " + std::to_string(loop.size()) + " vertices for " + std::to_string(n) +
+      " polygon vertices and " + std::to_string(t.BoundarySteinerPoints.size()) +
+      " boundary Steiner points");
+  }
+  Index next = 0;     // next polygon vertex expected
+  double lastT = 0.0; // parameter of the previous Steiner point on the current edge
+  for (std::size_t j = 0; j < loop.size(); ++j)
+  {
+    const Index v = loop[j];
+    if (next < n && v == next)
+    {
+      ++next;
+      lastT = 0.0;
+    }
+    else if (v < 0 || v >= nv || edgeOf[v] != next - 1 || !(parameterOf[v] > lastT))
+    {
+      refuse("vertex " + std::to_string(v) + " at position " + std::to_string(j) +
+        " after polygon vertex " + std::to_string(next - 1) +
+        (v >= n && v < nv ? " is a Steiner point of edge " + std::to_string(edgeOf[v]) +
+            " at parameter " + std::to_string(parameterOf[v]) : std::string()));
+    }
+    else
+    {
+      lastT = parameterOf[v];
+    }
+  }
+  if (next != n)
+  {
+    refuse("it holds " + std::to_string(next) + " of the " + std::to_string(n) +
+      " polygon vertices in order");
+  }
+}
 }
 
 SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<Index>& boundaryLoop,
@@ -78,11 +139,11 @@ SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<
 
   // phi2: S2 -> D2, with the corners at the loop positions of S1's corners.
   t0 = Now();
-  std::vector<Index> loop2(nb);
-  for (Index k = 0; k < nb; ++k)
-  {
-    loop2[k] = k;
-  }
+  // The target mesh's boundary loop: polygon vertices and, with SplitBoundary, the boundary
+  // Steiner points between them. The corners stay polygon vertices (ids cornerPos); a Steiner
+  // point is an ordinary boundary vertex of phi2 (curvature 0: it lies on a straight side).
+  const std::vector<Index>& loop2 = r.Target.BoundaryLoop;
+  CheckTargetBoundaryLoop(r.Target, nb);
   RicciFlowOptions flow2 = options.TargetFlow;
   if (flow2.Name == "surface")
   {
@@ -104,6 +165,37 @@ SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<
   {
     fixed[k] = 1;
     fixedPos[k] = r.RectanglePositions[boundaryLoop[k]];
+  }
+  // A boundary Steiner point at parameter t of polygon edge k goes to the same parameter of the
+  // D1 segment between the images of its edge's ends. Both ends lie on one side of D1's
+  // rectangle (a corner is a polygon vertex, so no polygon edge has one in its interior; phi1
+  // puts each side's vertices exactly on it), so the point lies on that side: the rectangle
+  // stays a convex boundary, in order, and Floater's theorem still makes h a bijection. The
+  // coordinate that is constant along the side is copied, not interpolated, so the point is on
+  // the side exactly (no round-off dent).
+  for (const TargetTriangulation::BoundarySteiner& b : r.Target.BoundarySteinerPoints)
+  {
+    const Index k = b.Edge, k1 = (b.Edge + 1) % nb;
+    const Vec2& a = r.RectanglePositions[boundaryLoop[k]];
+    const Vec2& c = r.RectanglePositions[boundaryLoop[k1]];
+    if (a.x() != c.x() && a.y() != c.y())
+    {
+      // Unreachable while phi1 snaps its sides; refuse rather than cut a corner of D1.
+      throw Error("composition: boundary Steiner point " + std::to_string(b.Vertex) +
+        " splits target polygon edge " + std::to_string(k) + ", whose surface boundary "
+        "vertices " + std::to_string(boundaryLoop[k]) + " and " + std::to_string(boundaryLoop[k1]) +
+        " do not lie on one side of the rectangle D1");
+    }
+    Vec2 p = (1.0 - b.Parameter) * a + b.Parameter * c;
+    for (int axis = 0; axis < 2; ++axis)
+    {
+      if (a[axis] == c[axis])
+      {
+        p[axis] = a[axis];
+      }
+    }
+    fixed[b.Vertex] = 1;
+    fixedPos[b.Vertex] = p;
   }
   r.DeformedTargetPositions = MeanValueHarmonicMap(r.Target.Mesh.Triangles,
     r.TargetRectanglePositions, fixed, fixedPos, options.HarmonicSolver);

@@ -7,9 +7,24 @@
 // Which mesh is deformed (documented choice, as in the paper's "we map the rectangle D2 ... to
 // the rectangle D1 ... to get D2'"): the triangulation of S2. Its D2 positions are moved by a
 // harmonic map with mean-value weights (computed on D2, so positive: Floater's theorem makes it a
-// bijection onto the convex rectangle D1) whose Dirichlet boundary puts target boundary vertex k
+// bijection onto the convex rectangle D1) whose Dirichlet boundary puts target polygon vertex k
 // at the D1 position of surface boundary vertex loop[k] (the known boundary correspondence).
-// The result D2' is a triangulation of D1's rectangle. Then every surface vertex is located in
+// The result D2' is a triangulation of D1's rectangle.
+//
+// Boundary Steiner points of S2 (documented choice; Options.Triangulation.SplitBoundary, ON by
+// default here): the CDT of S2 may split polygon edges (Ruppert on the boundary), because
+// with the boundary kept edge for edge the minimum angle over all triangles was only 3.9
+// degrees on the default phantom's S2 (8.8 on the real colon), 20 only away from input
+// features; with the splits it is >= 20 over all triangles. The polygon's vertices keep ids
+// 0 .. n-1 and stay one to one with the surface's loop; each boundary Steiner point lies at
+// parameter t of polygon edge k. In phi2 it is an ordinary boundary vertex (curvature 0: it
+// lies on a straight side, the corners are polygon vertices). In h it is fixed at
+// (1 - t) D1(loop[k]) + t D1(loop[k + 1]) (k + 1 wrapping): both ends lie on one side of D1's
+// rectangle, so it does too (the side's constant coordinate is copied exactly) and D1's
+// boundary stays convex and in order, which keeps Floater's theorem. Every surface boundary
+// vertex still goes exactly to its polygon vertex; along polygon edge k, phi2^-1 o h is the
+// linear map between the edge's ends. SplitBoundary = false gives the previous behaviour
+// (target boundary = the polygon, edge for edge). Then every surface vertex is located in
 // D2' (grid point location) and its barycentric coordinates there are applied to the S2
 // positions of that triangle's vertices: f(v) = phi2^-1(h(phi1(v))). Surface boundary vertices
 // go exactly to their polygon vertices.
@@ -37,7 +52,11 @@
 // Failure modes (tubemap::Error): everything RicciFlowToRectangle and TriangulateTargetPolygon
 // refuse (not a disk, bad loop or corners, NaN coordinates, a non-simple polygon, no
 // convergence), a polygon whose size differs from the boundary loop's (the boundary
-// correspondence must be one to one), and folds left after repair when ThrowOnFolds is set.
+// correspondence must be one to one), a target boundary loop that is not the polygon's
+// vertices in order with their edges' Steiner points between them, or a split polygon edge
+// whose ends phi1 did not put on one side of D1 (both guaranteed by the parts that produce
+// them, checked because the correspondence depends on them), and folds left after repair
+// when ThrowOnFolds is set.
 #ifndef tubemapSurfaceToTarget_h
 #define tubemapSurfaceToTarget_h
 
@@ -53,12 +72,25 @@
 
 namespace tubemap
 {
+// The triangulation options MapSurfaceToTarget uses by default: TriangulateTargetPolygon's
+// defaults (20 degrees) with SplitBoundary on (see above).
+inline TargetTriangulationOptions SurfaceToTargetTriangulationDefaults()
+{
+  TargetTriangulationOptions o;
+  o.SplitBoundary = true;
+  return o;
+}
+
 struct SurfaceToTargetOptions
 {
   RicciFlowOptions SurfaceFlow; // phi1
   RicciFlowOptions TargetFlow;  // phi2
-  TargetTriangulationOptions Triangulation; // of S2; MaxEdgeLength 0 = TargetEdgeFactor x mean
-  double TargetEdgeFactor = 2.0;            // ... boundary edge length of the polygon
+  // Of S2; MaxEdgeLength 0 = TargetEdgeFactor x mean boundary edge length of the polygon.
+  // SplitBoundary is ON by default here (Steiner points on the polygon's edges, placed on D1 by
+  // interpolation, see above); set Triangulation.SplitBoundary = false to keep the boundary
+  // edge for edge.
+  TargetTriangulationOptions Triangulation = SurfaceToTargetTriangulationDefaults();
+  double TargetEdgeFactor = 2.0;
   bool RepairFolds = true;
   FoldUntangleOptions Untangling; // patches for folds the local repair leaves (tubemapFoldUntangling.h)
   bool ThrowOnFolds = true;
@@ -72,7 +104,9 @@ struct SurfaceToTargetMap
   Polyline2 RectanglePositions; // phi1: D1, [0, W1] x [0, H1] (the paper's Figure 9)
 
   // The target domain.
-  TargetTriangulation Target;          // the CDT of S2 (points 0 .. n-1 are the polygon's)
+  TargetTriangulation Target;          // the CDT of S2 (points 0 .. n-1 are the polygon's,
+                                       // then Steiner points; Target.BoundaryLoop is its
+                                       // boundary, Target.BoundarySteinerPoints the split edges)
   Polyline2 TargetRectanglePositions;  // phi2: D2 per target mesh vertex
   Polyline2 DeformedTargetPositions;   // D2' per target mesh vertex (inside D1's rectangle)
 
@@ -105,7 +139,8 @@ struct SurfaceToTargetMap
 // surface: S1; boundaryLoop: its boundary vertices in order; corners: 4 of them in loop order
 // (see tubemapRicciFlow.h for which side is which); targetPolygon: S2's boundary, vertex k
 // corresponding to boundaryLoop[k] (so the polygon's corners are the loop positions of the
-// corners). progress receives fractions in [0, 1].
+// corners). progress receives fractions in [0, 1]. Returns the map f per surface vertex and the
+// intermediate maps, counts and timings above.
 SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<Index>& boundaryLoop,
   const std::vector<Index>& corners, const Polyline2& targetPolygon,
   const SurfaceToTargetOptions& options = {}, const ProgressCallback& progress = nullptr);

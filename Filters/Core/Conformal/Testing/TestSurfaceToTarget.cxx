@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The composed map f = phi2^-1 o h o phi1: no folds on random deformed tubes mapped onto random
-// ribbons, exactness on a case with a known answer, refused inputs.
+// ribbons (with the default boundary-splitting target triangulation: >= 20 degrees over all of
+// S2's triangles, boundary Steiner points exactly on D1's sides), the same without boundary
+// splits, exactness on a case with a known answer, refused inputs.
 #include "tubemapConformalTestMeshes.h"
 #include "tubemapSurfaceToTarget.h"
 
@@ -25,12 +27,67 @@ conformal_test::SlicedDisk RandomTube(std::uint32_t seed, int around = 16, int r
   const TriMesh closed = conformal_test::CappedTube(shape, around, rings, 4);
   return conformal_test::SliceAlongShortestPath(closed, 0, 1);
 }
+
+// The boundary correspondence of a map built with SplitBoundary: S2's boundary loop runs
+// through the polygon vertices in order with Steiner points between them; each Steiner point
+// of polygon edge k at parameter t lies, in D2', at (1 - t) D1(loop[k]) + t D1(loop[k + 1]),
+// exactly on the side of D1's rectangle that holds both ends; in D2 it lies on a side of the
+// target rectangle too (phi2 treats it as an ordinary boundary vertex). Returns the number of
+// boundary Steiner points.
+std::size_t CheckBoundarySteinerPoints(const conformal_test::SlicedDisk& d,
+  const Polyline2& polygon, const SurfaceToTargetMap& m, const std::string& name)
+{
+  const Index n = static_cast<Index>(polygon.size());
+  EXPECT_EQ(m.Target.BoundaryLoop.size(), n + m.Target.BoundarySteinerPoints.size()) << name;
+  Index next = 0;
+  for (const Index v : m.Target.BoundaryLoop)
+  {
+    if (v < n)
+    {
+      EXPECT_EQ(v, next) << name << ": polygon vertices out of order in the target loop";
+      next = v + 1;
+    }
+  }
+  EXPECT_EQ(next, n) << name;
+  const double w1 = m.SurfaceFlow.Width, h1 = m.SurfaceFlow.Height;
+  const double w2 = m.TargetFlow.Width, h2 = m.TargetFlow.Height;
+  auto onSide = [](const Vec2& p, double w, double h, double tol) {
+    return std::abs(p.x()) <= tol || std::abs(p.x() - w) <= tol || std::abs(p.y()) <= tol ||
+      std::abs(p.y() - h) <= tol;
+  };
+  for (Index k = 0; k < n; ++k)
+  {
+    // Polygon vertices keep their correspondence: D2' position = D1 of surface vertex loop[k].
+    EXPECT_EQ(m.DeformedTargetPositions[k], m.RectanglePositions[d.Loop[k]]) << name;
+  }
+  for (const auto& b : m.Target.BoundarySteinerPoints)
+  {
+    const Vec2 a = m.RectanglePositions[d.Loop[b.Edge]];
+    const Vec2 c = m.RectanglePositions[d.Loop[(b.Edge + 1) % n]];
+    const Vec2 q = m.DeformedTargetPositions[b.Vertex];
+    EXPECT_LE((q - ((1.0 - b.Parameter) * a + b.Parameter * c)).norm(), 1e-12 * w1) << name;
+    // Exactly on the side both ends share.
+    EXPECT_TRUE((a.x() == c.x() && q.x() == a.x()) || (a.y() == c.y() && q.y() == a.y()))
+      << name << ": boundary Steiner point " << b.Vertex << " is off D1's side";
+    EXPECT_TRUE(onSide(m.TargetRectanglePositions[b.Vertex], w2, h2, 1e-9 * w2)) << name;
+    EXPECT_TRUE(onSide(q, w1, h1, 0.0)) << name;
+    // And in S2 exactly on its polygon edge.
+    const Vec2 s = m.Target.Mesh.Points[b.Vertex].head<2>();
+    EXPECT_EQ(s, (1.0 - b.Parameter) * polygon[b.Edge] + b.Parameter * polygon[(b.Edge + 1) % n])
+      << name;
+  }
+  return m.Target.BoundarySteinerPoints.size();
+}
 }
 
 TEST(ConformalSurfaceToTarget, RandomTubesOnRandomRibbonsHaveNoFolds)
 {
+  // Default options: the target triangulation splits boundary edges, so every triangle of S2
+  // reaches the 20 degree bound (the ribbons have no input feature sharper than that).
+  EXPECT_TRUE(SurfaceToTargetOptions().Triangulation.SplitBoundary);
   Index foldedBefore = 0, repaired = 0, outside = 0;
-  double worstDistortion = 0, meanDistortion = 0, seconds = 0;
+  std::size_t steiner = 0;
+  double worstDistortion = 0, meanDistortion = 0, seconds = 0, minAngle = 180;
   const int cases = 100;
   for (int seed = 1; seed <= cases; ++seed)
   {
@@ -38,6 +95,9 @@ TEST(ConformalSurfaceToTarget, RandomTubesOnRandomRibbonsHaveNoFolds)
     const Polyline2 ribbon = conformal_test::RibbonPolygon(d, 14.0, 0.9, 1.2, 1000u + seed);
     SurfaceToTargetMap m;
     ASSERT_NO_THROW(m = MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, ribbon)) << "seed " << seed;
+    EXPECT_GE(m.Target.MinAngleDegrees, 20.0 - 1e-9) << "seed " << seed;
+    minAngle = std::min(minAngle, m.Target.MinAngleDegrees);
+    steiner += CheckBoundarySteinerPoints(d, ribbon, m, "seed " + std::to_string(seed));
     EXPECT_EQ(m.FoldedTriangles, 0) << "seed " << seed;
     EXPECT_EQ(m.Quality.FlippedTriangles, 0) << "seed " << seed;
     EXPECT_EQ(m.DeformedTargetFolds, 0) << "seed " << seed;
@@ -57,9 +117,52 @@ TEST(ConformalSurfaceToTarget, RandomTubesOnRandomRibbonsHaveNoFolds)
     seconds += m.Seconds.Total;
   }
   std::printf("%d tubes: %lld folded triangles before repair, %lld vertices repaired, "
-              "%lld located outside D2', mean distortion %.3f, worst %.2f, %.3f s per map\n",
+              "%lld located outside D2', mean distortion %.3f, worst %.2f, %.3f s per map; "
+              "target min angle %.2f deg, %zu boundary Steiner points\n",
     cases, static_cast<long long>(foldedBefore), static_cast<long long>(repaired),
-    static_cast<long long>(outside), meanDistortion, worstDistortion, seconds / cases);
+    static_cast<long long>(outside), meanDistortion, worstDistortion, seconds / cases, minAngle,
+    steiner);
+  // The case must split boundary edges, or it tests nothing new.
+  EXPECT_GT(steiner, 0u);
+}
+
+TEST(ConformalSurfaceToTarget, WithoutBoundarySplitsTheTargetBoundaryIsThePolygon)
+{
+  // SplitBoundary = false: S2's boundary is the polygon edge for edge (the previous behaviour);
+  // the map still has no fold, and the same inputs with the default get >= 20 degrees everywhere
+  // where this one, with the boundary fixed, is allowed less.
+  double minOff = 180, minOn = 180;
+  for (int seed = 1; seed <= 10; ++seed)
+  {
+    const conformal_test::SlicedDisk d = RandomTube(static_cast<std::uint32_t>(seed));
+    const Polyline2 ribbon = conformal_test::RibbonPolygon(d, 14.0, 0.9, 1.2, 1000u + seed);
+    SurfaceToTargetOptions o;
+    o.Triangulation.SplitBoundary = false;
+    const SurfaceToTargetMap off = MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, ribbon, o);
+    const SurfaceToTargetMap on = MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, ribbon);
+    EXPECT_TRUE(off.Target.BoundarySteinerPoints.empty()) << "seed " << seed;
+    ASSERT_EQ(off.Target.BoundaryLoop.size(), ribbon.size()) << "seed " << seed;
+    for (std::size_t k = 0; k < ribbon.size(); ++k)
+    {
+      ASSERT_EQ(off.Target.BoundaryLoop[k], static_cast<Index>(k)) << "seed " << seed;
+    }
+    for (const SurfaceToTargetMap* m : { &off, &on })
+    {
+      EXPECT_EQ(m->FoldedTriangles, 0) << "seed " << seed;
+      EXPECT_EQ(m->Quality.FlippedTriangles, 0) << "seed " << seed;
+      EXPECT_EQ(m->DeformedTargetFolds, 0) << "seed " << seed;
+      for (std::size_t k = 0; k < d.Loop.size(); ++k)
+      {
+        ASSERT_EQ(m->Positions[d.Loop[k]], ribbon[k]) << "seed " << seed;
+      }
+    }
+    EXPECT_GE(on.Target.MinAngleDegrees, 20.0 - 1e-9) << "seed " << seed;
+    minOff = std::min(minOff, off.Target.MinAngleDegrees);
+    minOn = std::min(minOn, on.Target.MinAngleDegrees);
+  }
+  std::printf("10 ribbons: target min angle %.2f deg with boundary splits, %.2f without\n",
+    minOn, minOff);
+  EXPECT_GE(minOn, minOff - 1e-9);
 }
 
 TEST(ConformalSurfaceToTarget, OwnRectangleAsTargetGivesPhi1)
@@ -150,6 +253,8 @@ TEST(ConformalSurfaceToTarget, RandomTubesOnPinchedBentRibbonsHaveNoFolds)
   // before repair, the local kernel repair leaves some, the patch untangling must leave none.
   Index foldedBefore = 0, afterLocal = 0;
   int patches = 0;
+  std::size_t steiner = 0;
+  double minAngle = 180, minAway = 180;
   const int cases = 100;
   for (int seed = 1; seed <= cases; ++seed)
   {
@@ -158,6 +263,12 @@ TEST(ConformalSurfaceToTarget, RandomTubesOnPinchedBentRibbonsHaveNoFolds)
       conformal_test::RibbonPolygon(d, 14.0, 0.9, 1.5, 1000u + seed, 0.7, 4.0);
     SurfaceToTargetMap m;
     ASSERT_NO_THROW(m = MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, ribbon)) << "seed " << seed;
+    // The pinches are input features (necks, neighbouring edges differing by more than 3x),
+    // where the fixed polygon vertices force smaller angles: the bound holds away from them.
+    EXPECT_GE(m.Target.MinAngleAwayFromFeaturesDegrees, 20.0 - 1e-9) << "seed " << seed;
+    minAngle = std::min(minAngle, m.Target.MinAngleDegrees);
+    minAway = std::min(minAway, m.Target.MinAngleAwayFromFeaturesDegrees);
+    steiner += CheckBoundarySteinerPoints(d, ribbon, m, "seed " + std::to_string(seed));
     EXPECT_EQ(m.FoldedTriangles, 0) << "seed " << seed;
     EXPECT_EQ(m.Quality.FlippedTriangles, 0) << "seed " << seed;
     EXPECT_EQ(m.DeformedTargetFolds, 0) << "seed " << seed;
@@ -170,8 +281,11 @@ TEST(ConformalSurfaceToTarget, RandomTubesOnPinchedBentRibbonsHaveNoFolds)
     patches += m.UntanglingPatches;
   }
   std::printf("%d tubes on pinched ribbons: %lld folded before repair, %lld after the local "
-              "repair, 0 after untangling (%d patches)\n",
-    cases, static_cast<long long>(foldedBefore), static_cast<long long>(afterLocal), patches);
+              "repair, 0 after untangling (%d patches); target min angle %.2f deg over all "
+              "triangles, %.2f away from input features, %zu boundary Steiner points\n",
+    cases, static_cast<long long>(foldedBefore), static_cast<long long>(afterLocal), patches,
+    minAngle, minAway, steiner);
+  EXPECT_GT(steiner, 0u);
   // The case must exercise both repair stages, or it tests nothing.
   EXPECT_GT(foldedBefore, 0);
   EXPECT_GT(afterLocal, 0);

@@ -4,7 +4,8 @@
 // synthetic bent ribbon of the cut's length: zero folded triangles. The phantom is also mapped
 // onto the pipeline's own target polygon (ComputeMapBoundary), where the boundary placement
 // still pinches the ribbon (another part's open issue): that case is reported, and the repair
-// must never make it worse.
+// must never make it worse. All with the default boundary-splitting target triangulation: the
+// minimum angle over all of S2's triangles is >= 20 degrees.
 #include "tubemapColonPhantom.h"
 #include "tubemapConformalTestMeshes.h"
 #include "tubemapMapBoundary.h"
@@ -71,11 +72,14 @@ void ExpectNoFolds(const char* name, const conformal_test::SlicedDisk& d, const 
   o.ThrowOnFolds = false;
   const SurfaceToTargetMap m = MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, polygon, o);
   std::printf("%s: %zu faces, folds %lld before repair, %lld after the local repair, %lld at the "
-              "end (%d patches); flipped %lld; Ricci S1 %.3f s (%d iterations), total %.3f s\n",
+              "end (%d patches); flipped %lld; Ricci S1 %.3f s (%d iterations), total %.3f s; "
+              "target min angle %.2f deg, %zu boundary Steiner points\n",
     name, d.Mesh.Triangles.size(), static_cast<long long>(m.FoldedTrianglesBeforeRepair),
     static_cast<long long>(m.FoldedAfterLocalRepair), static_cast<long long>(m.FoldedTriangles),
     m.UntanglingPatches, static_cast<long long>(m.Quality.FlippedTriangles), m.Seconds.SurfaceFlow,
-    m.SurfaceFlow.Iterations, m.Seconds.Total);
+    m.SurfaceFlow.Iterations, m.Seconds.Total, m.Target.MinAngleDegrees,
+    m.Target.BoundarySteinerPoints.size());
+  EXPECT_GE(m.Target.MinAngleDegrees, 20.0 - 1e-9) << name;
   EXPECT_EQ(m.FoldedTriangles, 0) << name;
   EXPECT_EQ(m.Quality.FlippedTriangles, 0) << name;
   EXPECT_EQ(m.SurfaceFlow.FoldedTriangles, 0) << name;
@@ -158,10 +162,15 @@ TEST(ConformalSurfaceToTargetPhantom, PipelinePolygonRepairNeverMakesItWorse)
     MapSurfaceToTarget(b.Sliced.Mesh, b.Sliced.BoundaryLoop, corners, b.Boundary.Points, o);
   std::printf("phantom, pipeline polygon (min shrink factor %.4f): folds %lld before repair, "
               "%lld after the local repair, %lld at the end (%d patches, %lld with all vertices "
-              "on the polygon), repair %.3f s\n",
+              "on the polygon), repair %.3f s; target min angle %.2f deg, %zu boundary Steiner "
+              "points\n",
     b.Boundary.MinShrinkFactor, static_cast<long long>(m.FoldedTrianglesBeforeRepair),
     static_cast<long long>(m.FoldedAfterLocalRepair), static_cast<long long>(m.FoldedTriangles),
-    m.UntanglingPatches, static_cast<long long>(m.FoldedBoundaryTriangles), m.Seconds.Repair);
+    m.UntanglingPatches, static_cast<long long>(m.FoldedBoundaryTriangles), m.Seconds.Repair,
+    m.Target.MinAngleDegrees, m.Target.BoundarySteinerPoints.size());
+  // The pipeline's own polygon has no corner sharper than 20 degrees: the boundary splits bring
+  // every triangle of S2 to the bound (3.9 degrees without them at commit 796772d).
+  EXPECT_GE(m.Target.MinAngleDegrees, 20.0 - 1e-9);
   EXPECT_LE(m.FoldedAfterLocalRepair, m.FoldedTrianglesBeforeRepair);
   EXPECT_LE(m.FoldedTriangles, m.FoldedAfterLocalRepair);
   EXPECT_EQ(m.Quality.FlippedTriangles, m.FoldedTriangles);
