@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <set>
+#include <string>
 #include <unordered_map>
 
 namespace tubemap
@@ -279,6 +280,7 @@ struct Effect
   Index Count = 0;           // intersections after it
   double LengthLoss = 0.0;   // mm, >= 0 when the skeleton got shorter
   double Displacement = 0.0; // sum of squared point moves
+  bool Collapsed = false;     // a moved segment became (nearly) a point: never applied
 };
 
 // Order of preference between two moves from a state with `current` intersections: moves
@@ -312,9 +314,10 @@ bool Better(const Effect& a, const Effect& b, Index current)
 class Mover
 {
 public:
-  Mover(Polyline2& points, IntersectionTracker& tracker)
+  Mover(Polyline2& points, IntersectionTracker& tracker, const std::vector<double>& target)
     : P(points)
     , T(tracker)
+    , Target(target)
   {
   }
 
@@ -360,6 +363,7 @@ public:
     {
       e.Displacement += (this->P[this->Touched[i]] - this->Saved[i]).squaredNorm();
     }
+    e.Collapsed = this->CollapsesASegment();
     return e;
   }
 
@@ -374,6 +378,26 @@ public:
   }
 
 private:
+  // Whether a segment next to a touched point is shorter than 1e-9 of its input length. Such a
+  // move (averaging the vertex of an exact fold-back puts it onto its neighbours) "removes"
+  // the intersection by destroying the segment, and a zero-length segment inside the curve
+  // touches both its neighbours' neighbours, so it is never taken.
+  bool CollapsesASegment() const
+  {
+    const Index n = static_cast<Index>(this->P.size());
+    for (Index k : this->Touched)
+    {
+      for (Index s : { k - 1, k })
+      {
+        if (s >= 0 && s + 1 < n && !((this->P[s + 1] - this->P[s]).norm() > 1e-9 * this->Target[s]))
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
   // Length of the segments next to the touched points (the only ones a move changes).
   double TouchedLength() const
   {
@@ -396,6 +420,7 @@ private:
 
   Polyline2& P;
   IntersectionTracker& T;
+  const std::vector<double>& Target;
   std::vector<Index> Touched;
   std::vector<Index> Rigid;
   Polyline2 Saved;
@@ -411,7 +436,8 @@ Index BestMove(Mover& mover, const IntersectionTracker& tracker, const std::vect
   for (std::size_t c = 0; c < moves.size(); ++c)
   {
     const Effect e = mover.Apply(moves[c]);
-    const bool allowed = !tabu || (e.Displacement > 0.0 && tabu->find(tracker.Signature()) == tabu->end());
+    const bool allowed = !e.Collapsed &&
+      (!tabu || (e.Displacement > 0.0 && tabu->find(tracker.Signature()) == tabu->end()));
     mover.Revert();
     if (allowed && (best < 0 || Better(e, bestEffect, current)))
     {
@@ -578,7 +604,9 @@ Index RecoverSegmentLengths(Polyline2& P, const std::vector<double>& target, int
 }
 
 // The last resort: scale all turning angles by f (see header).
-double Unbend(Polyline2& points)
+// A segment the corrections shrank below 1e-9 of its input length `target` gets that length
+// back (so a collapsed curve unbends to its input length, not to a point).
+double Unbend(Polyline2& points, const std::vector<double>& target)
 {
   const Index n = static_cast<Index>(points.size());
   const std::vector<double> theta = TurningAngles(points);
@@ -587,6 +615,10 @@ double Unbend(Polyline2& points)
   for (Index k = 0; k + 1 < n; ++k)
   {
     length[k] = (points[k + 1] - points[k]).norm();
+    if (!(length[k] > 1e-9 * target[k]))
+    {
+      length[k] = target[k];
+    }
     total += length[k];
   }
   const double mean = total / static_cast<double>(n - 1);
@@ -621,19 +653,11 @@ double Unbend(Polyline2& points)
   }
   return 0.0;
 }
-}
 
-Skeleton2 Untangle(const Skeleton2& input, const UntangleOptions& options,
-  UntangleReport* reportOut, const ProgressCallback& progress)
+// The untangling loop on a polyline without repeated consecutive points (see header).
+void UntangleDistinct(Polyline2& P, const UntangleOptions& options, UntangleReport& report,
+  const ProgressCallback& progress)
 {
-  ValidateSkeleton(input, "skeleton");
-  if (options.MaxIterations < 0 || options.StallWindow < 0 || options.StallRepeats < 0)
-  {
-    throw Error("untangling: iteration bound, stall window and stall repeats must be >= 0");
-  }
-  UntangleReport report;
-  Skeleton2 out = input;
-  Polyline2& P = out.Points;
   report.LengthBefore = PolylineLength(P);
 
   std::vector<double> target(P.size() - 1);
@@ -652,7 +676,7 @@ Skeleton2 Untangle(const Skeleton2& input, const UntangleOptions& options,
 
   std::unordered_map<std::uint64_t, int> seen;    // for stall detection (reset by the fallback)
   std::unordered_map<std::uint64_t, int> visited; // every intersection set met (tabu for lateral moves)
-  Mover mover(P, tracker);
+  Mover mover(P, tracker, target);
   Index best = tracker.Count();
   Index sinceBest = 0;
   Index uphill = 0;
@@ -770,7 +794,7 @@ Skeleton2 Untangle(const Skeleton2& input, const UntangleOptions& options,
   }
   if (options.Fallback && (needLastResort || CountSelfIntersections(P) > 0))
   {
-    report.UnbendFactor = Unbend(P);
+    report.UnbendFactor = Unbend(P, target);
   }
   report.FinalIntersections = CountSelfIntersections(P);
   report.Work = mover.Work;
@@ -781,6 +805,113 @@ Skeleton2 Untangle(const Skeleton2& input, const UntangleOptions& options,
   }
   report.FinalIntersections = CountSelfIntersections(P);
   report.LengthAfter = PolylineLength(P);
+}
+
+// Spreads the input points that were merged into one back along the curve (see header): a
+// run of r + 1 equal input points at merged point j takes the first half of the merged segment
+// (j, j + 1), evenly, the last run the second half of the segment before it. The points stay
+// on the untangled polyline, so its shape, its length and its intersection set are unchanged.
+Polyline2 SpreadMergedPoints(const Polyline2& merged, const std::vector<Index>& owner)
+{
+  const Index n = static_cast<Index>(owner.size());
+  const Index m = static_cast<Index>(merged.size());
+  Polyline2 out(n);
+  Index i0 = 0;
+  while (i0 < n)
+  {
+    const Index j = owner[i0];
+    Index i1 = i0;
+    while (i1 + 1 < n && owner[i1 + 1] == j)
+    {
+      ++i1;
+    }
+    const Index r = i1 - i0;
+    for (Index k = 0; k <= r; ++k)
+    {
+      if (r == 0)
+      {
+        out[i0] = merged[j];
+      }
+      else if (j + 1 < m)
+      {
+        const double t = 0.5 * static_cast<double>(k) / static_cast<double>(r + 1);
+        out[i0 + k] = merged[j] + t * (merged[j + 1] - merged[j]);
+      }
+      else
+      {
+        const double t = 0.5 + 0.5 * static_cast<double>(k + 1) / static_cast<double>(r + 1);
+        out[i0 + k] = k == r ? merged[j] : merged[j - 1] + t * (merged[j] - merged[j - 1]);
+      }
+    }
+    i0 = i1 + 1;
+  }
+  return out;
+}
+}
+
+Skeleton2 Untangle(const Skeleton2& input, const UntangleOptions& options,
+  UntangleReport* reportOut, const ProgressCallback& progress)
+{
+  ValidateSkeleton(input, "skeleton");
+  if (options.MaxIterations < 0 || options.StallWindow < 0 || options.StallRepeats < 0)
+  {
+    throw Error("untangling: iteration bound, stall window and stall repeats must be >= 0");
+  }
+  UntangleReport report;
+  Skeleton2 out = input;
+  const Index n = static_cast<Index>(input.Points.size());
+  // Repeated consecutive points: merged (owner[i] = merged index of input point i).
+  Polyline2 merged;
+  std::vector<Index> owner(n);
+  for (Index i = 0; i < n; ++i)
+  {
+    if (merged.empty() || input.Points[i] != merged.back())
+    {
+      merged.push_back(input.Points[i]);
+    }
+    owner[i] = static_cast<Index>(merged.size()) - 1;
+  }
+  const Index m = static_cast<Index>(merged.size());
+  if (m == n)
+  {
+    UntangleDistinct(out.Points, options, report, progress);
+  }
+  else
+  {
+    // ValidateSkeleton refuses zero total length, so at least 2 distinct points remain.
+    report.MergedPoints = n - m;
+    if (m >= 3)
+    {
+      UntangleDistinct(merged, options, report, progress);
+    }
+    else
+    {
+      report.LengthBefore = report.LengthBeforeRecovery = report.LengthAfter =
+        PolylineLength(merged);
+    }
+    report.InitialIntersections = CountSelfIntersections(input.Points);
+    out.Points = SpreadMergedPoints(merged, owner);
+    report.FinalIntersections = CountSelfIntersections(out.Points);
+    if (options.Fallback && report.FinalIntersections > 0)
+    {
+      // Rounding of a spread point can touch a nearby strand: the last resort on the full curve.
+      std::vector<double> length(n - 1);
+      for (Index k = 0; k + 1 < n; ++k)
+      {
+        length[k] = (out.Points[k + 1] - out.Points[k]).norm();
+      }
+      report.UnbendFactor = std::min(report.UnbendFactor, Unbend(out.Points, length));
+      report.FinalIntersections = CountSelfIntersections(out.Points);
+    }
+    report.LengthAfter = PolylineLength(out.Points);
+  }
+  if (options.Fallback && report.FinalIntersections > 0)
+  {
+    // Not reached (the straight last resort cannot intersect itself); refuse rather than
+    // return a tangled result.
+    throw Error("untangling: " + std::to_string(report.FinalIntersections) +
+      " self-intersections remain after the last resort");
+  }
   UpdateArcLength(out);
   ReportProgress(progress, 1.0);
   if (reportOut)

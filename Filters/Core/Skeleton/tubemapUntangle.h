@@ -61,6 +61,29 @@
 // intersection. This gives most of the lost length back locally (a shortened chord becomes a
 // slight bulge, its neighbours take up the rest) without creating intersections. The report
 // gives the length before, after the corrections and after recovery.
+//
+// Degenerate input (fuzzer findings, Testing/Fuzz/README.md):
+//   - REPEATED CONSECUTIVE POINTS (zero-length segments) cannot be untangled in place: a
+//     zero-length segment k inside the curve is a point shared by segments k-1 and k+1, which
+//     therefore always intersect. They are merged before untangling (one point per run of equal
+//     consecutive points), the merged polyline is untangled, and the output still has ONE POINT
+//     PER INPUT POINT (OriginalIndex, Radius copied by input index): a run of r + 1 equal points
+//     becomes r + 1 points spread evenly over the first half of the untangled segment that
+//     follows it (the last run: over the second half of the segment before it). They lie on the
+//     untangled polyline, so its shape, length and intersections are unchanged; only the
+//     lengths of the segments there differ from the input (r zero-length segments and one of
+//     length L become r + 1 of length L / (2 (r + 1)) and one of L / 2).
+//     MergedPoints counts them. If fewer than 3 distinct points remain, the merged polyline is a
+//     single segment and needs no correction.
+//   - EXACT RETRACES AND COLLINEAR OVERLAPS (a 180 degree fold-back, a path running back over
+//     itself) are ordinary intersections for the loop, with one rule: a move that shrinks a
+//     segment below 1e-9 of its input length is never applied (averaging the vertex of an exact
+//     fold-back would put it onto its neighbours and "remove" the overlap by collapsing the
+//     curve to a point). When no other move helps, the stall handling and the last resort take
+//     over; the last resort gives any collapsed segment its input length back.
+//   - With the fallback on, a result with intersections is never returned: if any were left
+//     after the last resort (not expected: its straight line cannot intersect itself), Untangle
+//     throws tubemap::Error "untangling: N self-intersections remain after the last resort".
 #ifndef tubemapUntangle_h
 #define tubemapUntangle_h
 
@@ -84,7 +107,8 @@ struct UntangleOptions
 
 struct UntangleReport
 {
-  Index InitialIntersections = 0;
+  Index InitialIntersections = 0; // of the input as given (zero-length segments included)
+  Index MergedPoints = 0;         // repeated consecutive input points merged (see above)
   Index FinalIntersections = 0; // verified by a full CountSelfIntersections
   Index Iterations = 0;         // corrections applied (paper's and fallback ones)
   Index IterationBound = 0;     // the MaxIterations used
@@ -102,8 +126,8 @@ struct UntangleReport
   double LengthAfter = 0.0;
 };
 
-// Untangles a 2D skeleton (normally the output of Lengthen). OriginalIndex and Radius are
-// copied, ArcLength is recomputed. Throws tubemap::Error for an invalid skeleton
+// Untangles a 2D skeleton (normally the output of Lengthen). The output has one point per input
+// point; OriginalIndex and Radius are copied, ArcLength is recomputed. Throws tubemap::Error for an invalid skeleton
 // (ValidateSkeleton) or negative options; tubemap::Aborted when `progress` says stop.
 Skeleton2 Untangle(const Skeleton2& input, const UntangleOptions& options = {},
   UntangleReport* report = nullptr, const ProgressCallback& progress = {});
