@@ -58,6 +58,7 @@ TEST(SkeletonUntangle, ThousandRandomTangledCurves)
   skeltest::Random rng(20110101);
   std::vector<Case> cases;
   Index abutments = 0, loops = 0, crossings = 0, stalls = 0, fallbackCurves = 0, unbent = 0;
+  double stage[6] = {}; // seconds: resample, project, lengthen, untangle, smooth, space
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < count; ++i)
   {
@@ -85,6 +86,12 @@ TEST(SkeletonUntangle, ThousandRandomTangledCurves)
     stalls += res.Untangling.Stalls;
     fallbackCurves += res.Fallbacks > 0 ? 1 : 0;
     unbent += res.Untangling.UnbendFactor < 1.0 ? 1 : 0;
+    stage[0] += res.SecondsResample;
+    stage[1] += res.SecondsProject;
+    stage[2] += res.SecondsLengthen;
+    stage[3] += res.SecondsUntangle;
+    stage[4] += res.SecondsSmooth;
+    stage[5] += res.SecondsSpace;
     ASSERT_EQ(res.IntersectionsAfter, 0) << "curve " << i;
     ASSERT_EQ(res.Untangling.FinalIntersections, 0) << "curve " << i;
     ASSERT_LE(res.Iterations, res.Untangling.IterationBound) << "curve " << i;
@@ -113,6 +120,10 @@ TEST(SkeletonUntangle, ThousandRandomTangledCurves)
     count, seconds, static_cast<long long>(abutments), static_cast<long long>(loops),
     static_cast<long long>(crossings), static_cast<long long>(stalls),
     static_cast<long long>(fallbackCurves), static_cast<long long>(unbent));
+  // Where the time goes (wall seconds per stage, summed over the curves).
+  std::printf("  stages: resample %.2f s, project %.2f s, lengthen %.2f s, untangle %.2f s, "
+              "smooth %.2f s, space %.2f s\n",
+    stage[0], stage[1], stage[2], stage[3], stage[4], stage[5]);
   print("untangling", by([](const Case& c) { return std::abs(c.Untangle); }));
   print("chain length", by([](const Case& c) { return std::abs(c.Change); }));
   print("iterations", by([](const Case& c) { return static_cast<double>(c.Iterations); }));
