@@ -100,6 +100,12 @@ std::vector<std::string> NamesWithDefault()
 {
   std::vector<std::string> names = SymmetricSolverNames();
   names.push_back("default");
+  // The factor-reusing wrapper (MakeReusingSolver): CG on a stale factor must give the same.
+  names.push_back("ldlt-pcg");
+  if (HaveCholmod())
+  {
+    names.push_back("cholmod-pcg");
+  }
   return names;
 }
 }

@@ -12,6 +12,8 @@
 #endif
 
 #include <algorithm>
+#include <limits>
+#include <utility>
 #include <sstream>
 
 namespace tubemap
@@ -174,6 +176,132 @@ private:
 };
 }
 
+namespace
+{
+// Keeps the factor of an earlier matrix and solves later ones (same size) by conjugate
+// gradients preconditioned with it; refactors (analysis + numeric) when CG needs more than
+// MaxIterations or breaks down. Newton's Hessians change little between steps, so most steps
+// cost a few triangular solves instead of a factorization.
+class ReusingSolver final : public SparseLinearSolver
+{
+public:
+  explicit ReusingSolver(SparseSolverFactory inner)
+    : Inner(std::move(inner))
+  {
+  }
+  bool LowerTriangleOnly() const override { return true; }
+  void AnalyzePattern(const SparseMatrix& A) override
+  {
+    if (!this->Factor || this->FactorSize != A.rows())
+    {
+      this->Factor.reset();
+    }
+  }
+  bool Factorize(const SparseMatrix& A) override
+  {
+    if (!Eigen::Map<const Eigen::VectorXd>(A.valuePtr(), A.nonZeros()).allFinite())
+    {
+      return false;
+    }
+    this->Current = A.selfadjointView<Eigen::Lower>();
+    if (this->Factor && this->FactorSize == A.rows())
+    {
+      this->Fresh = false;
+      return true;
+    }
+    return this->Refactor(A);
+  }
+  Eigen::MatrixXd Solve(const Eigen::MatrixXd& b) const override
+  {
+    Eigen::MatrixXd x = this->Factor->Solve(b);
+    if (this->Fresh)
+    {
+      return x;
+    }
+    bool ok = true;
+    for (Eigen::Index c = 0; c < b.cols() && ok; ++c)
+    {
+      ok = this->Pcg(b.col(c), x.col(c));
+    }
+    if (ok)
+    {
+      return x;
+    }
+    // CG failed: factor the current matrix (logically const: the result does not change).
+    auto* self = const_cast<ReusingSolver*>(this);
+    const SparseMatrix lower = this->Current.triangularView<Eigen::Lower>();
+    if (!self->Refactor(lower))
+    {
+      return Eigen::MatrixXd::Constant(b.rows(), b.cols(), std::numeric_limits<double>::quiet_NaN());
+    }
+    return this->Factor->Solve(b);
+  }
+
+private:
+  static constexpr int MaxIterations = 25;
+  static constexpr double RelativeTolerance = 1e-13;
+
+  bool Refactor(const SparseMatrix& lower)
+  {
+    this->Factor = this->Inner();
+    this->Factor->AnalyzePattern(lower);
+    this->FactorSize = lower.rows();
+    this->Fresh = this->Factor->Factorize(lower);
+    if (!this->Fresh)
+    {
+      this->Factor.reset();
+    }
+    return this->Fresh;
+  }
+
+  bool Pcg(const Eigen::VectorXd& b, Eigen::Ref<Eigen::VectorXd> x) const
+  {
+    const double bn = b.norm();
+    if (bn == 0)
+    {
+      x.setZero();
+      return true;
+    }
+    Eigen::VectorXd r = b - this->Current * x;
+    Eigen::VectorXd z = this->Factor->Solve(r);
+    Eigen::VectorXd p = z;
+    double rz = r.dot(z);
+    for (int it = 0; it < MaxIterations; ++it)
+    {
+      if (r.norm() <= RelativeTolerance * bn)
+      {
+        return true;
+      }
+      const Eigen::VectorXd ap = this->Current * p;
+      const double pap = p.dot(ap);
+      if (!(pap > 0) || !(rz > 0))
+      {
+        return false;
+      }
+      const double alpha = rz / pap;
+      x += alpha * p;
+      r -= alpha * ap;
+      z = this->Factor->Solve(r);
+      const double rzNew = r.dot(z);
+      p = z + (rzNew / rz) * p;
+      rz = rzNew;
+    }
+    return r.norm() <= RelativeTolerance * bn;
+  }
+
+  SparseSolverFactory Inner;
+  std::unique_ptr<SparseLinearSolver> Factor;
+  Eigen::Index FactorSize = -1;
+  bool Fresh = false;
+  SparseMatrix Current; // full symmetric
+};
+}
+
+std::unique_ptr<SparseLinearSolver> MakeReusingSolver(SparseSolverFactory inner)
+{
+  return std::make_unique<ReusingSolver>(std::move(inner));
+}
+
 std::unique_ptr<SparseLinearSolver> MakeLDLTSolver()
 {
   return std::make_unique<LDLTSolver>();
@@ -238,6 +366,11 @@ SparseSolverFactory SymmetricSolverFactory(const std::string& name)
   if (name == "llt")
   {
     return [] { return MakeLLTSolver(); };
+  }
+  if (name.size() > 4 && name.compare(name.size() - 4, 4, "-pcg") == 0)
+  {
+    SparseSolverFactory inner = SymmetricSolverFactory(name.substr(0, name.size() - 4));
+    return [inner] { return MakeReusingSolver(inner); };
   }
   if (HaveCholmod() && (name == "cholmod" || name == "cholmod-amd" || name == "cholmod-metis"))
   {

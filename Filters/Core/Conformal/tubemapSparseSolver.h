@@ -70,12 +70,23 @@ std::unique_ptr<SparseLinearSolver> MakeLLTSolver();
 bool HaveCholmod();
 std::unique_ptr<SparseLinearSolver> MakeCholmodSolver(const std::string& ordering = "auto");
 
+// Experimental (issue #9's 1.5M-face target): wraps `inner` (an SPD solver factory) so that the
+// first Factorize factors and later ones of the same size do not: Solve then runs conjugate
+// gradients on the current matrix, preconditioned by the kept factor, to a relative residual of
+// 1e-13, and refactors (analysis + numeric) the current matrix when CG needs more than 25
+// iterations or breaks down (non-positive curvature). AnalyzePattern is deferred the same way.
+// Caveat: Factorize cannot detect an indefinite matrix until Solve; Solve then returns NaN
+// if the fresh factorization fails too, which makes the caller's step fail.
+std::unique_ptr<SparseLinearSolver> MakeReusingSolver(SparseSolverFactory inner);
+
 // Symmetric positive definite solvers by name, for options, the CLI and benchmarks:
 //   "ldlt"   MakeLDLTSolver()          (always)
 //   "llt"    MakeLLTSolver()           (always)
 //   "cholmod", "cholmod-amd", "cholmod-metis"   MakeCholmodSolver("auto" / "amd" / "metis")
 //            (only when HaveCholmod())
 //   "default" MakeDefaultSymmetricSolver()
+//   NAME-pcg  MakeReusingSolver(SymmetricSolverFactory(NAME)), e.g. "cholmod-pcg" (not listed
+//            by SymmetricSolverNames)
 // SymmetricSolverNames() lists the names this build offers (without "default"), in that order.
 // SymmetricSolverFactory throws tubemap::Error naming the unknown (or not compiled-in) solver and
 // the names that are available.
