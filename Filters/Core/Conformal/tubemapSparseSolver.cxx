@@ -388,11 +388,8 @@ SparseSolverFactory SymmetricSolverFactory(const std::string& name)
 
 std::unique_ptr<SparseLinearSolver> MakeDefaultSymmetricSolver()
 {
-#ifdef TUBEMAP_HAVE_CHOLMOD
-  return MakeCholmodSolver("auto");
-#else
+  // CHOLMOD did not win clearly (a tie at 1.62M faces with the reference BLAS; see the header).
   return MakeLDLTSolver();
-#endif
 }
 
 std::unique_ptr<SparseLinearSolver> MakeLUSolver()

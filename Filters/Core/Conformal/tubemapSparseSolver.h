@@ -94,22 +94,24 @@ std::vector<std::string> SymmetricSolverNames();
 SparseSolverFactory SymmetricSolverFactory(const std::string& name);
 
 // The recommended symmetric solver for the Ricci flow's Hessian (cotangent Laplacian with one
-// gauge vertex fixed, SPD): CHOLMOD supernodal ("cholmod") when compiled in, else
-// MakeLDLTSolver(). Measured with Testing/Benchmarks/benchmark_solvers on the colon phantom S1
-// (sliced disk; 10 Newton iterations, 9 factorizations, 7 pattern analyses; Ricci flow seconds,
-// 2 threads, on the shared 2-core machine while another build ran, so +-30 %):
-//   faces     ldlt    llt   cholmod  cholmod-amd  cholmod-metis   peak RSS (all within 10 %)
-//   27k       1.08   1.12     0.81       1.22         1.90          29 MiB
-//   109k      3.91   3.88     3.77       4.15         7.30         104 MiB
-//   436k     22.8   17.6     13.7       18.4         32.9          380-440 MiB
-// The moduli H/W agree to 7e-13 (relative) between all five. CHOLMOD's own choice ("auto") was
-// AMD at every size (same moduli as cholmod-amd to the last digit); METIS gives a factor of the
-// same size here but its ordering costs 3 s per analysis at 436k. With the reference BLAS the
-// supernodal factorization is 1.4-1.7 times faster than Eigen's simplicial one at 436k; an
-// optimized BLAS (OpenBLAS) would widen that.
-// NOTE: tubemapRicciFlow.cxx and tubemapQuadrilateralModulus.cxx still fall back to
-// MakeLDLTSolver() when no factory is given; switching them to this function is the Conformal
-// part's one-line change.
+// gauge vertex fixed, SPD): MakeLDLTSolver(), CHOLMOD or not, because CHOLMOD did not win clearly.
+// Measured with Testing/Benchmarks/benchmark_solvers on the colon phantom S1 (the sliced disk;
+// 10-11 Newton iterations, 9-10 factorizations, 7-8 pattern analyses), Ricci flow seconds, 2
+// threads, shared 2-core machine, reference BLAS:
+//   faces     ldlt    llt   cholmod  cholmod-amd  cholmod-metis  ldlt-pcg  peak RSS (within 10 %)
+//   27k*      1.08   1.12     0.81       1.22         1.90           -       29 MiB
+//   109k*     3.91   3.88     3.77       4.15         7.30           -      104 MiB
+//   436k*    22.8   17.6     13.7       18.4         32.9            -      380-440 MiB
+//   436k        -      -     16.4         -             -          15.3     397-441 MiB
+//   1.62M     110.9     -    110.7         -             -            -      1445-1480 MiB
+// (* while another build ran: +-30 %; the 1.62M pair ran alone, one after the other: factorize
+// 78.4 s ldlt / 82.6 s cholmod for 10 factorizations, analyse 14.5 / 10.1 s for 8.)
+// The moduli H/W agree to 1.1e-12 (relative) between all solvers at every size. CHOLMOD's own
+// choice ("auto") was AMD at every size (bit-identical moduli to cholmod-amd); METIS costs 3 s
+// per analysis at 436k for no smaller factor. The factor of this long strip grows like n * w
+// (w = vertices around the tube), so one factorization goes 0.16 s -> 1 s -> 8 s from 109k to
+// 436k to 1.62M faces: the Ricci flow, not the solver choice, is what misses the 1.5M target.
+// An optimized BLAS (OpenBLAS) may make CHOLMOD's supernodal kernels win; not measured.
 std::unique_ptr<SparseLinearSolver> MakeDefaultSymmetricSolver();
 
 // Eigen::SparseLU with COLAMD ordering: general square matrices (the non-symmetric mean-value
