@@ -11,6 +11,9 @@ memory. Prints ONE JSON record, and draws a log-log plot (--plot, default docs/i
 
 Levels (ring spacing mm x vertices per ring; close to square triangles, 4 times the faces each):
   25k  3.2 x 28      100k  1.6 x 56      400k  0.8 x 112      1.5M  0.43 x 224
+(measured: 27,244 / 108,948 / 435,820 / 1,619,996 faces of the closed surface).
+Measured 2026-12-14 (2 threads, shared 2-core machine): 1.62M faces 160.8 s wall, 1811 MiB peak,
+ricci_surface 119.6 s, ricci_target 16.8 s, harmonic_composition 7.1 s.
 Issue target: 1.5M faces end to end <= 60 s on 2 cores and <= 6 GB peak.
 
 Usage (after `. build-<part>/tubemap-env.sh`, or with --tubemap):
