@@ -670,6 +670,7 @@ int RunMap(const Arguments& args)
     { "boundary_self_intersections", tubemap::ArrayNames::MapBoundarySelfIntersections },
     { "boundary_min_shrink_factor", tubemap::ArrayNames::MapBoundaryMinShrinkFactor },
     { "boundary_mean_shrink_factor", tubemap::ArrayNames::MapBoundaryMeanShrinkFactor },
+    { "unit_scale", tubemap::ArrayNames::MapUnitScale },
     { "flipped_triangles", tubemap::ArrayNames::MapFlippedTriangles },
     { "conformal_distortion_mean", tubemap::ArrayNames::MapDistortionMean },
     { "conformal_distortion_max", tubemap::ArrayNames::MapDistortionMax },

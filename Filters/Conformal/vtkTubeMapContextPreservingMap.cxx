@@ -206,6 +206,7 @@ int vtkTubeMapContextPreservingMap::RequestData(
       { tubemap::ArrayNames::MapTargetMinAngle, r.TargetMinAngle },
       { tubemap::ArrayNames::MapBoundaryMinShrinkFactor, r.Boundary.Boundary.MinShrinkFactor },
       { tubemap::ArrayNames::MapBoundaryMeanShrinkFactor, r.Boundary.Boundary.MeanShrinkFactor },
+      { tubemap::ArrayNames::MapUnitScale, r.UnitScale },
     };
     for (const auto& f : figures)
     {

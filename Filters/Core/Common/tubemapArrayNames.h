@@ -83,6 +83,7 @@ constexpr const char* MapRepairAreaAffected = "Map.RepairAreaAffected";
 constexpr const char* MapTargetMinAngle = "Map.TargetMinAngle";
 constexpr const char* MapBoundaryMinShrinkFactor = "Map.BoundaryMinShrinkFactor";
 constexpr const char* MapBoundaryMeanShrinkFactor = "Map.BoundaryMeanShrinkFactor";
+constexpr const char* MapUnitScale = "Map.UnitScale"; // input x this = mm (1000: metres)
 constexpr const char* StagePrefix = "Stage."; // + stage name: seconds per stage
 }
 }

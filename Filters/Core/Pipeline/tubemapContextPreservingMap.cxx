@@ -204,7 +204,156 @@ Polyline2 ComposeRectangleMaps(const TriMesh& s1, const Polyline2& d1,
   return out;
 }
 
+namespace
+{
+ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh, const Polyline3& centerline,
+  const std::vector<double>& radius, const ContextPreservingMapOptions& options,
+  const ProgressCallback& progress);
+
+// The power of 1000 that brings the mesh's bounding-box diagonal into [10, 10^4) mm (every length
+// parameter of the method is in mm), as an exponent: 0 for a mesh in mm, 1 for one in metres.
+int MillimetreExponent(const TriMesh& mesh)
+{
+  if (mesh.Points.empty())
+  {
+    return 0;
+  }
+  Vec3 lo = mesh.Points[0], hi = mesh.Points[0];
+  for (const Vec3& p : mesh.Points)
+  {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  double d = (hi - lo).norm();
+  if (!std::isfinite(d) || d <= 0.0)
+  {
+    return 0; // validation names the problem
+  }
+  int k = 0;
+  for (; k < 4 && d < 10.0; ++k)
+  {
+    d *= 1000.0;
+  }
+  for (; k > -4 && d >= 1e4; --k)
+  {
+    d /= 1000.0;
+  }
+  return k;
+}
+
+// x * 1000^k, by exact steps of * 1000 or / 1000 (so x * 1000 / 1000 gives x back exactly
+// whenever x * 1000 was exact: a mesh scaled by 1000 maps bit for bit like the original).
+double ScaleBy(double x, int k)
+{
+  for (; k > 0; --k)
+  {
+    x *= 1000.0;
+  }
+  for (; k < 0; ++k)
+  {
+    x /= 1000.0;
+  }
+  return x;
+}
+
+void ScalePoints(Polyline3& p, int f)
+{
+  for (Vec3& x : p)
+  {
+    x = Vec3(ScaleBy(x.x(), f), ScaleBy(x.y(), f), ScaleBy(x.z(), f));
+  }
+}
+void ScalePoints(Polyline2& p, int f)
+{
+  for (Vec2& x : p)
+  {
+    x = Vec2(ScaleBy(x.x(), f), ScaleBy(x.y(), f));
+  }
+}
+void ScaleValues(std::vector<double>& v, int f)
+{
+  for (double& x : v)
+  {
+    x = ScaleBy(x, f);
+  }
+}
+void ScaleSkeleton(Skeleton2& s, int f)
+{
+  ScalePoints(s.Points, f);
+  ScaleValues(s.Radius, f);
+  ScaleValues(s.ArcLength, f);
+}
+
+// Lengths (and areas) of the result back from mm to the input's units (f = -exponent).
+void ScaleResult(ContextPreservingMapResult& r, int f)
+{
+  ScalePoints(r.Repair.Mesh.Points, f);
+  for (HandleRepair& h : r.Repair.Handles)
+  {
+    h.LoopLength = ScaleBy(h.LoopLength, f);
+    h.AreaModified = ScaleBy(h.AreaModified, 2 * f);
+    h.CapArea = ScaleBy(h.CapArea, 2 * f);
+    h.AreaAffected = ScaleBy(h.AreaAffected, 2 * f);
+  }
+  SkeletonLayoutResult& l = r.Layout;
+  ScalePoints(l.Resampled.Points, f);
+  ScaleValues(l.Resampled.Radius, f);
+  ScaleValues(l.Resampled.ArcLength, f);
+  for (Skeleton2* s : { &l.Projected, &l.Lengthened, &l.Untangled, &l.Smoothed, &l.Spaced, &l.Final })
+  {
+    ScaleSkeleton(*s, f);
+  }
+  for (double* x : { &l.LengthInput, &l.Length3D, &l.LengthProjected, &l.LengthLengthened,
+         &l.LengthBeforeRestore, &l.Length2D })
+  {
+    *x = ScaleBy(*x, f);
+  }
+  MapBoundary& b = r.Boundary;
+  ScalePoints(b.Sliced.Mesh.Points, f);
+  b.Sliced.CutLength = ScaleBy(b.Sliced.CutLength, f);
+  ScaleValues(b.Correspondence.PathArcLength, f);
+  ScaleValues(b.Correspondence.VertexArcLength, f);
+  b.Correspondence.SkeletonLength = ScaleBy(b.Correspondence.SkeletonLength, f);
+  ScaleValues(b.Radius.Radius, f);
+  ScalePoints(b.Boundary.Points, f);
+  ScaleValues(b.Boundary.InputRadius, f);
+  ScaleValues(b.Boundary.Radius, f);
+  ScalePoints(b.Boundary.PlacementSkeleton, f);
+  b.Boundary.MaxSkeletonDisplacement = ScaleBy(b.Boundary.MaxSkeletonDisplacement, f);
+  b.Boundary.SignedArea = ScaleBy(b.Boundary.SignedArea, 2 * f);
+  ScalePoints(r.Map, f);
+  ScalePoints(r.Rectangle, f);
+  ScalePoints(r.Straight, f);
+  ScalePoints(r.Camera, f);
+  ScaleValues(r.SkeletonParameter, f);
+  ScalePoints(r.Target.Points, f);
+}
+}
+
 ContextPreservingMapResult ComputeContextPreservingMap(const TriMesh& mesh,
+  const Polyline3& centerline, const std::vector<double>& radius,
+  const ContextPreservingMapOptions& options, const ProgressCallback& progress)
+{
+  const int k = MillimetreExponent(mesh);
+  if (k == 0)
+  {
+    return ComputeInMillimetres(mesh, centerline, radius, options, progress);
+  }
+  TriMesh m = mesh;
+  ScalePoints(m.Points, k);
+  Polyline3 c = centerline;
+  ScalePoints(c, k);
+  std::vector<double> rad = radius;
+  ScaleValues(rad, k);
+  ContextPreservingMapResult r = ComputeInMillimetres(m, c, rad, options, progress);
+  ScaleResult(r, -k);
+  r.UnitScale = ScaleBy(1.0, k);
+  return r;
+}
+
+namespace
+{
+ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh,
   const Polyline3& centerline, const std::vector<double>& radius,
   const ContextPreservingMapOptions& options, const ProgressCallback& progress)
 {
@@ -337,5 +486,6 @@ ContextPreservingMapResult ComputeContextPreservingMap(const TriMesh& mesh,
   stage("metrics");
   ReportProgress(progress, 1.0);
   return r;
+}
 }
 }

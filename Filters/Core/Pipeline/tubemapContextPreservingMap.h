@@ -79,10 +79,16 @@ struct ContextPreservingMapResult
   Index FoldsSurface = 0, FoldsTarget = 0; // folded triangles left in D1 / D2 (0 expected)
   Index FoldsRepairedSurface = 0, FoldsRepairedTarget = 0; // folds the Ricci flow repaired
   bool RadiusMeasuredForLayout = false; // no radius given: measured on the surface (stage "radius")
+  double UnitScale = 1.0; // the input was multiplied by this to be in mm (1000: it was in metres)
   std::vector<std::pair<std::string, double>> StageSeconds;
 };
 
-// radius: mm per centerline point (e.g. the phantom's or an extracted centerline's Radius
+// Units: every length parameter is in mm (1 mm resampling, clearances, ...). An input whose
+// bounding-box diagonal is not in [10, 10^4) (a mesh in metres, or in micrometres) is scaled by
+// the power of 1000 that brings it there, mapped, and every length of the result scaled back, so
+// the map is covariant with the input's units (UnitScale says what was applied; the step reports
+// nested in Layout and Boundary, other than their geometry and lengths, stay in mm).
+// radius: per centerline point, in the input's units (e.g. the phantom's or an extracted centerline's Radius
 // array); empty: measured on the surface. Throws tubemap::Error naming the stage and the
 // problem; tubemap::Aborted when `progress` asks to stop.
 ContextPreservingMapResult ComputeContextPreservingMap(const TriMesh& mesh,
