@@ -28,8 +28,10 @@ TUBEMAP_ASAN_EXCLUDE_DEFAULT="^core\.SkeletonUntangle\.ThousandRandomTangledCurv
 exclude="${TUBEMAP_ASAN_EXCLUDE-$TUBEMAP_ASAN_EXCLUDE_DEFAULT}"
 
 start=$(date +%s)
-cmake -S Filters/Core -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  "-DCMAKE_CXX_FLAGS=$san" "-DCMAKE_C_FLAGS=$san" \
+# -O1 -g1: the sanitizers' usual level, with line numbers in the reports; about half the build
+# time of RelWithDebInfo (-O2 -g), which took ~17 min of CPU for the whole core.
+cmake -S Filters/Core -B "$build" -G Ninja -DCMAKE_BUILD_TYPE= \
+  "-DCMAKE_CXX_FLAGS=-O1 -g1 $san" "-DCMAKE_C_FLAGS=-O1 -g1 $san" \
   "-DCMAKE_EXE_LINKER_FLAGS=$san" "-DCMAKE_SHARED_LINKER_FLAGS=$san"
 cmake --build "$build" -j "$jobs"
 built=$(date +%s)

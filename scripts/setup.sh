@@ -20,9 +20,11 @@ packages=(
   libinsighttoolkit5-dev libgdcm-dev libgdcm-tools libeigen3-dev
   # rendering tests without a display
   xvfb xauth
+  # hardening jobs of .ci/run: clang with libFuzzer and the sanitizer runtimes
+  clang libclang-rt-14-dev
   # benchmarks only, never a library dependency: CGAL for the side-by-side conformal-map
-  # comparison (Testing/Benchmarks/CGAL)
-  libcgal-dev
+  # comparison (Testing/Benchmarks/CGAL), SuiteSparse (CHOLMOD) for the solver comparison
+  libcgal-dev libsuitesparse-dev
 )
 
 if ! command -v apt-get > /dev/null || ! command -v dpkg-query > /dev/null; then
