@@ -280,7 +280,6 @@ struct Effect
   Index Count = 0;           // intersections after it
   double LengthLoss = 0.0;   // mm, >= 0 when the skeleton got shorter
   double Displacement = 0.0; // sum of squared point moves
-  bool Collapsed = false;     // a moved segment became (nearly) a point: never applied
 };
 
 // Order of preference between two moves from a state with `current` intersections: moves
@@ -314,10 +313,9 @@ bool Better(const Effect& a, const Effect& b, Index current)
 class Mover
 {
 public:
-  Mover(Polyline2& points, IntersectionTracker& tracker, const std::vector<double>& target)
+  Mover(Polyline2& points, IntersectionTracker& tracker)
     : P(points)
     , T(tracker)
-    , Target(target)
   {
   }
 
@@ -363,7 +361,6 @@ public:
     {
       e.Displacement += (this->P[this->Touched[i]] - this->Saved[i]).squaredNorm();
     }
-    e.Collapsed = this->CollapsesASegment();
     return e;
   }
 
@@ -378,26 +375,6 @@ public:
   }
 
 private:
-  // Whether a segment next to a touched point is shorter than 1e-9 of its input length. Such a
-  // move (averaging the vertex of an exact fold-back puts it onto its neighbours) "removes"
-  // the intersection by destroying the segment, and a zero-length segment inside the curve
-  // touches both its neighbours' neighbours, so it is never taken.
-  bool CollapsesASegment() const
-  {
-    const Index n = static_cast<Index>(this->P.size());
-    for (Index k : this->Touched)
-    {
-      for (Index s : { k - 1, k })
-      {
-        if (s >= 0 && s + 1 < n && !((this->P[s + 1] - this->P[s]).norm() > 1e-9 * this->Target[s]))
-        {
-          return true;
-        }
-      }
-    }
-    return false;
-  }
-
   // Length of the segments next to the touched points (the only ones a move changes).
   double TouchedLength() const
   {
@@ -420,7 +397,6 @@ private:
 
   Polyline2& P;
   IntersectionTracker& T;
-  const std::vector<double>& Target;
   std::vector<Index> Touched;
   std::vector<Index> Rigid;
   Polyline2 Saved;
@@ -436,8 +412,7 @@ Index BestMove(Mover& mover, const IntersectionTracker& tracker, const std::vect
   for (std::size_t c = 0; c < moves.size(); ++c)
   {
     const Effect e = mover.Apply(moves[c]);
-    const bool allowed = !e.Collapsed &&
-      (!tabu || (e.Displacement > 0.0 && tabu->find(tracker.Signature()) == tabu->end()));
+    const bool allowed = !tabu || (e.Displacement > 0.0 && tabu->find(tracker.Signature()) == tabu->end());
     mover.Revert();
     if (allowed && (best < 0 || Better(e, bestEffect, current)))
     {
@@ -676,7 +651,7 @@ void UntangleDistinct(Polyline2& P, const UntangleOptions& options, UntangleRepo
 
   std::unordered_map<std::uint64_t, int> seen;    // for stall detection (reset by the fallback)
   std::unordered_map<std::uint64_t, int> visited; // every intersection set met (tabu for lateral moves)
-  Mover mover(P, tracker, target);
+  Mover mover(P, tracker);
   Index best = tracker.Count();
   Index sinceBest = 0;
   Index uphill = 0;
@@ -792,7 +767,14 @@ void UntangleDistinct(Polyline2& P, const UntangleOptions& options, UntangleRepo
     }
     tracker.Rebuild();
   }
-  if (options.Fallback && (needLastResort || CountSelfIntersections(P) > 0))
+  // A collapsed segment (a correction put two points onto each other) is not a valid result
+  // either: the last resort gives it its input length back.
+  bool collapsed = false;
+  for (std::size_t k = 0; k + 1 < P.size(); ++k)
+  {
+    collapsed = collapsed || !((P[k + 1] - P[k]).norm() > 1e-9 * target[k]);
+  }
+  if (options.Fallback && (needLastResort || collapsed || CountSelfIntersections(P) > 0))
   {
     report.UnbendFactor = Unbend(P, target);
   }

@@ -76,11 +76,13 @@
 //     MergedPoints counts them. If fewer than 3 distinct points remain, the merged polyline is a
 //     single segment and needs no correction.
 //   - EXACT RETRACES AND COLLINEAR OVERLAPS (a 180 degree fold-back, a path running back over
-//     itself) are ordinary intersections for the loop, with one rule: a move that shrinks a
-//     segment below 1e-9 of its input length is never applied (averaging the vertex of an exact
-//     fold-back would put it onto its neighbours and "remove" the overlap by collapsing the
-//     curve to a point). When no other move helps, the stall handling and the last resort take
-//     over; the last resort gives any collapsed segment its input length back.
+//     itself) are ordinary intersections for the loop. A correction may collapse a segment
+//     (averaging the vertex of an exact fold-back puts it onto its neighbours and "removes" the
+//     overlap by shrinking the curve to a point); it is allowed as an intermediate step
+//     (forbidding or ranking such moves last made dense inputs, 58 points on a 3x3 grid with
+//     633 intersections, run to the bound: 8040 corrections, 5.7 s, instead of 100), but a
+//     result with a segment shorter than 1e-9 of its input length is not accepted: with the
+//     fallback on the last resort runs and gives it its input length back (UnbendFactor < 1).
 //   - With the fallback on, a result with intersections is never returned: if any were left
 //     after the last resort (not expected: its straight line cannot intersect itself), Untangle
 //     throws tubemap::Error "untangling: N self-intersections remain after the last resort".
