@@ -37,9 +37,10 @@ KNOWN_DEFECTS = {
         "the Infinity in the range information and every reader error is taken as a parse "
         "failure); the message should name the non-finite point, as it does for NaN",
     "mesh and centerline in metres (the map scales by 1/1000)":
-        "a mesh in metres (0.4 units across) is mapped without any warning and the map is not the "
-        "mm map scaled (0.92 relative difference): absolute mm parameters (1 mm resampling...) "
-        "apply; the CLI should refuse or warn about an implausibly small mesh, or take --units",
+        "a mesh in metres is now scaled into mm by the pipeline (report.json unit_scale 1000) and "
+        "the map scaled back, but it is not yet the mm map to 1e-6: round-off in the scaled input "
+        "changes tie-breaks (Dijkstra cut on the phantom's regular rings) and the skeleton layout "
+        "differs by ~3e-3 of the extent (was 0.92 before the unit scaling; issue 9)",
     "output path is an existing file":
         "--out naming an existing file: the whole map is computed first, then exit 1 'cannot move "
         "the finished file into place'; the output folder should be checked before the "
