@@ -20,11 +20,14 @@ san="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=
 #     ASan+UBSan (measured: passes, no report), more than the rest of Common/Skeleton/Surface
 #     together (62 s); slow in Release too (over 28 s CPU). The 1000-curve property stays covered
 #     in Release, and the untangling core by the fuzzer.
-# Not measured under the sanitizers yet (the whole-core build did not finish in the session that
-# wrote this): Conformal, Triangulation, Phantom, Rendering, Pipeline. If the run exceeds the
-# budget, add their real-colon / whole-pipeline tests here with the measured time as the reason;
-# keep the bad-input and unit tests in.
-TUBEMAP_ASAN_EXCLUDE_DEFAULT="^core\.SkeletonUntangle\.ThousandRandomTangledCurves$"
+# Measured (2-core machine, other jobs running): build 490 s, 220 tests 193 s; the run found a
+# use-after-free in a pipeline test (fixed). If it exceeds the budget, add the real-colon /
+# whole-pipeline tests here with the measured time as the reason; keep the bad-input and unit
+# tests in.
+#   core.MapNavigation.ManyQueriesAreFast: asserts a CPU-time bound (4 s for 200k queries),
+#     which the sanitizers' slowdown breaks by design (30 s measured); its correctness checks are
+#     covered by the other MapNavigation tests.
+TUBEMAP_ASAN_EXCLUDE_DEFAULT="^core\.(SkeletonUntangle\.ThousandRandomTangledCurves|MapNavigation\.ManyQueriesAreFast)$"
 exclude="${TUBEMAP_ASAN_EXCLUDE-$TUBEMAP_ASAN_EXCLUDE_DEFAULT}"
 
 start=$(date +%s)

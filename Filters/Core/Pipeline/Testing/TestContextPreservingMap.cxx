@@ -211,14 +211,15 @@ TEST(PipelineSurface, PhantomIsSlicedToADiskWithTheTrueRadius)
   PhantomParameters p;
   p.Seed = 1;
   const ColonPhantom phantom(p);
+  const TriMesh surface = phantom.Surface(); // by value: keep it alive for the references below
   const SkeletonLayoutResult layout = ComputeSkeletonLayout(phantom.Centerline(), phantom.Radius());
   const MapBoundary b =
-    ComputeMapBoundary(phantom.Surface(), layout.Resampled.Points, layout.Final.Points);
+    ComputeMapBoundary(surface, layout.Resampled.Points, layout.Final.Points);
   EXPECT_EQ(b.Sliced.BoundaryLoops, 1);
   EXPECT_EQ(b.Sliced.EulerCharacteristic, 1);
   const Polyline3& c = layout.Resampled.Points;
-  const Vec3& source = phantom.Surface().Points[static_cast<size_t>(b.Sliced.CutPath.front())];
-  const Vec3& target = phantom.Surface().Points[static_cast<size_t>(b.Sliced.CutPath.back())];
+  const Vec3& source = surface.Points[static_cast<size_t>(b.Sliced.CutPath.front())];
+  const Vec3& target = surface.Points[static_cast<size_t>(b.Sliced.CutPath.back())];
   const double rmax = 35.0;
   EXPECT_LT((source - c.front()).norm(), 2.0 * rmax) << "the cut starts at the anus end";
   EXPECT_LT((target - c.back()).norm(), 2.0 * rmax) << "the cut ends at the cecum end";
