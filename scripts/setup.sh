@@ -12,7 +12,7 @@ packages=(
   # toolchain and test tools
   cmake ninja-build g++ pkg-config googletest libgtest-dev git python3-matplotlib
   # VTK and ParaView (the plugin is built against ParaView's bundled VTK 9.2)
-  paraview paraview-dev python3-paraview python3-numpy
+  paraview paraview-dev python3-paraview python3-numpy python3-scipy
   qtbase5-dev qttools5-dev libqt5svg5-dev libqt5opengl5-dev libqt5x11extras5-dev
   qtxmlpatterns5-dev-tools  # xmlpatterns: ParaView turns the plugin's XML into its help pages
   mpi-default-dev libutfcpp-dev libglew-dev liblz4-dev

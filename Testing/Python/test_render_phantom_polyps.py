@@ -6,17 +6,15 @@ the ray from its camera, the skeleton point, through it: vtkTubeMapMapNavigation
 import csv
 import os
 import subprocess
+import sys
 import tempfile
 
 import numpy as np
 import vtk
-from vtk.util import numpy_support as ns
 
-import tubemap
 from tubemap_testing import check
 
 tool = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
-MM_PER_PIXEL = 0.35
 common = ["--rings", "3", "--ring-vertices", "32", "--spacing", "0.8", "--quiet"]
 
 
@@ -25,57 +23,9 @@ def run(args):
     check(res.returncode == 0, "tubemap %s (%s)" % (args[0], res.stderr.strip()))
 
 
-def render(mesh, dicom):
-    reader = tubemap.vtkTubeMapDICOMSeriesReader()
-    reader.SetDirectoryName(dicom)
-    r = tubemap.vtkTubeMapMapRayCaster()
-    r.SetInputData(mesh)
-    r.SetVolumeConnection(reader.GetOutputPort())
-    r.SetMmPerPixel(MM_PER_PIXEL)
-    r.Update()
-    o = r.GetOutput()
-    nx, ny, _ = o.GetDimensions()
-    rgba = ns.vtk_to_numpy(o.GetPointData().GetScalars()).reshape(ny, nx, 4).astype(float)
-    return o, rgba
-
-
-def navigate(mesh, points, mode, directions=None):
-    """vtkTubeMapMapNavigation on a list of 3D points; returns its output's point data."""
-    pts = vtk.vtkPoints()
-    for p in points:
-        pts.InsertNextPoint(p)
-    query = vtk.vtkPolyData()
-    query.SetPoints(pts)
-    if directions is not None:
-        d = vtk.vtkDoubleArray()
-        d.SetName("RayDirection")
-        d.SetNumberOfComponents(3)
-        for v in directions:
-            d.InsertNextTuple(v)
-        query.GetPointData().AddArray(d)
-    nav = tubemap.vtkTubeMapMapNavigation()
-    nav.SetInputData(0, mesh)
-    nav.SetInputData(1, query)
-    nav.SetMode(mode)
-    nav.Update()
-    return nav.GetOutput().GetPointData()
-
-
-def predicted_map_positions(mesh, centres):
-    """Where each 3D point shows on the map: the pixel whose ray passes through it. A pixel's ray
-    starts at its camera (the skeleton point of its wall point), so: the camera of the surface
-    point nearest the centre, then the ray from that camera through the centre to the wall."""
-    near = navigate(mesh, centres, 0)
-    cams = [near.GetArray("CameraPosition").GetTuple3(i) for i in range(len(centres))]
-    dirs = [tuple(c - o for c, o in zip(p, cam)) for p, cam in zip(centres, cams)]
-    hit = navigate(mesh, cams, 1, dirs)
-    out = []
-    for i in range(len(centres)):
-        nearest = near.GetArray("MapPosition").GetTuple3(i)[:2]
-        ray = hit.GetArray("MapPosition").GetTuple3(i)[:2]
-        check(hit.GetArray("NavigationValid").GetValue(i) == 1, "the ray through polyp %d hits the wall" % i)
-        out.append((np.array(ray), np.array(nearest), near.GetArray("SurfaceDistance").GetValue(i)))
-    return out
+# Rendering, navigation and the ray prediction are shared with the random sweep.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Sweeps"))
+from phantom_case import MM_PER_PIXEL, predicted_map_positions, render  # noqa: E402
 
 
 with tempfile.TemporaryDirectory() as tmp:
@@ -110,6 +60,8 @@ with tempfile.TemporaryDirectory() as tmp:
     rows = list(csv.DictReader(open(os.path.join(with_polyps, "polyps.csv"))))
     check(len(rows) == 3, "the phantom has 3 polyps")
     predictions = predicted_map_positions(mesh, [[float(r[k]) for k in ("x", "y", "z")] for r in rows])
+    for i, (uv, _, _) in enumerate(predictions):
+        check(uv is not None, "the ray through polyp %d hits the wall" % i)
     for row, (uv, uv_nearest, dist) in zip(rows, predictions):
         diameter = float(row["diameter_mm"])
         px = np.array([(uv[0] - ox) / s, (uv[1] - oy) / s])
