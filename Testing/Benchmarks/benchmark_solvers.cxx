@@ -8,11 +8,13 @@
 // the largest relative difference of the modulus H/W between solvers (the same flow, so it should
 // agree to ~1e-9).
 //
-//   benchmark_solvers [--levels 0,1,2,3] [--solvers ldlt,llt,cholmod,...] [--big-solvers ...]
+//   benchmark_solvers [--levels 0,1,2,3] [--solvers ldlt,llt,cholmod,...] [--big-solvers ...] [--trace] [--no-reuse]
 //                     [--threads 2]
 // Levels (ring spacing mm x vertices per ring, close to square triangles):
 //   0: 3.2 x 28 (~25k faces), 1: 1.6 x 56 (~100k), 2: 0.8 x 112 (~400k), 3: 0.43 x 224 (~1.5M).
 // --big-solvers (default ldlt,cholmod) is used at level 3 instead of --solvers (all by default).
+// --trace prints each Newton iteration of each run to stderr; --no-reuse turns off
+// RicciFlowOptions::ReuseFactorization (a fresh factorization at every Newton step).
 #include "tubemapColonPhantom.h"
 #include "tubemapRicciFlow.h"
 #include "tubemapSparseSolver.h"
@@ -77,8 +79,8 @@ struct Record
 {
   int Ok = 0;
   double Modulus = 0, Seconds = 0, FactorizeSeconds = 0, AnalyzeSeconds = 0, FlipSeconds = 0;
-  double LineSearchSeconds = 0, LayoutSeconds = 0, Residual = 0;
-  long long Factorizations = 0, Analyses = 0, Flips = 0, Folds = 0;
+  double LineSearchSeconds = 0, LayoutSeconds = 0, Residual = 0, StaleSeconds = 0;
+  long long Factorizations = 0, Analyses = 0, Flips = 0, Folds = 0, StaleSolves = 0, CG = 0;
   int Iterations = 0;
   char Error[256] = { 0 };
 };
@@ -94,6 +96,26 @@ int main(int argc, char** argv)
     bigSolvers.push_back("cholmod");
   }
   int threads = 2;
+  bool trace = false;
+  bool reuse = true;
+  // Flags without a value first (removed from argv), then the option pairs.
+  for (int i = 1; i < argc;)
+  {
+    const std::string a = argv[i];
+    if (a == "--trace" || a == "--no-reuse")
+    {
+      (a == "--trace" ? trace : reuse) = (a == "--trace");
+      for (int j = i; j + 1 < argc; ++j)
+      {
+        argv[j] = argv[j + 1];
+      }
+      --argc;
+    }
+    else
+    {
+      ++i;
+    }
+  }
   for (int i = 1; i + 1 < argc; i += 2)
   {
     const std::string a = argv[i];
@@ -168,6 +190,7 @@ int main(int argc, char** argv)
           RicciFlowOptions options;
           options.Solver = SymmetricSolverFactory(name);
           options.Threads = threads;
+          options.ReuseFactorization = reuse;
           const RicciFlowResult f =
             RicciFlowToRectangle(sliced.Mesh, sliced.BoundaryLoop, corners, options);
           r.Ok = 1;
@@ -184,6 +207,22 @@ int main(int argc, char** argv)
           r.Flips = f.IntrinsicFlips;
           r.Folds = f.FoldedTriangles;
           r.Iterations = f.Iterations;
+          r.StaleSeconds = f.StaleFactorSeconds;
+          r.StaleSolves = f.StaleFactorSolves;
+          r.CG = f.CGIterations;
+          if (trace)
+          {
+            for (std::size_t k = 0; k < f.Trace.size(); ++k)
+            {
+              const RicciFlowResult::Iteration& t = f.Trace[k];
+              std::fprintf(stderr,
+                "  %s it %2zu: residual %.3e flips %6lld splits %4lld factorizations %d cg %2d step %.3g "
+                "damping %.2g degenerate %lld  %.3f s\n",
+                name.c_str(), k, t.Residual, static_cast<long long>(t.Flips),
+                static_cast<long long>(t.Splits), t.Factorizations, t.CGIterations, t.Step, t.Damping,
+                static_cast<long long>(t.Degenerate), t.Seconds);
+            }
+          }
         }
         catch (const std::exception& e)
         {
@@ -217,11 +256,13 @@ int main(int argc, char** argv)
                   "\"factorizations\":%lld,\"analyze_s\":%.3f,\"analyses\":%lld,\"flip_s\":%.3f,"
                   "\"line_search_s\":%.3f,\"layout_s\":%.3f,\"flips\":%lld,\"folds\":%lld,"
                   "\"child_wall_s\":%.3f,\"peak_rss_mib\":%.1f,\"rss_at_fork_mib\":%.1f,"
-                  "\"threads\":%d}\n",
+                  "\"threads\":%d,\"reuse_factorization\":%s,\"stale_factor_solves\":%lld,"
+                  "\"cg_iterations\":%lld,\"stale_factor_s\":%.3f}\n",
         level, spacing[level], ringVertices[level], sliced.Mesh.Triangles.size(), name.c_str(),
         r.Ok ? "true" : "false", r.Error, r.Modulus, r.Residual, r.Iterations, r.Seconds,
         r.FactorizeSeconds, r.Factorizations, r.AnalyzeSeconds, r.Analyses, r.FlipSeconds,
-        r.LineSearchSeconds, r.LayoutSeconds, r.Flips, r.Folds, wall, peakMiB, baseMiB, threads);
+        r.LineSearchSeconds, r.LayoutSeconds, r.Flips, r.Folds, wall, peakMiB, baseMiB, threads,
+        reuse ? "true" : "false", r.StaleSolves, r.CG, r.StaleSeconds);
       std::fflush(stdout);
     }
     if (maxModulus >= minModulus)

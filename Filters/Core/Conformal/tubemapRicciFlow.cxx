@@ -16,6 +16,13 @@ namespace tubemap
 namespace
 {
 constexpr double Pi = 3.14159265358979323846;
+// Stale-factor inexact Newton (see the Newton loop): tried when the last step was a full Newton
+// step (the quadratic model was good, so the Hessian changes slowly) and right after boundary
+// splits; CG stops at ForcingFactor times the curvature error (relative residual of the linear
+// system), and gives up after StaleFactorMaxCG iterations (one CG iteration costs about a seventh
+// of a factorization at 220k vertices).
+constexpr double ForcingFactor = 0.1;
+constexpr int StaleFactorMaxCG = 12;
 
 double Now()
 {
@@ -110,6 +117,69 @@ private:
     return static_cast<int>(it - inner);
   }
 };
+
+// Conjugate gradients on A x = b (A: lower triangle of an SPD matrix of size n), preconditioned
+// by the factorization of an earlier Newton matrix of size n0 <= n (the Ricci flow's Hessians of
+// consecutive steps differ by a little everywhere, or a lot in a few rows after a boundary split:
+// either way the preconditioned matrix is close to the identity plus a low-rank term) and by the
+// diagonal for the rows the factor does not have (vertices added by splits since). Stops when
+// ||b - A x|| <= relTol ||b||. Returns the iterations used, or -1 when CG broke down or did not
+// converge within maxIterations.
+int StaleFactorCG(const SparseMatrix& lower, const SparseLinearSolver& factor, Index n0,
+  const Eigen::VectorXd& b, double relTol, int maxIterations, Eigen::VectorXd& x)
+{
+  const Index n = lower.rows();
+  const auto A = lower.selfadjointView<Eigen::Lower>();
+  Eigen::VectorXd tailDiag;
+  if (n > n0)
+  {
+    tailDiag = lower.diagonal().tail(n - n0);
+    if (!(tailDiag.minCoeff() > 0.0))
+    {
+      return -1;
+    }
+  }
+  auto precondition = [&](const Eigen::VectorXd& r) {
+    Eigen::VectorXd z(n);
+    z.head(n0) = factor.Solve(r.head(n0)).col(0);
+    if (n > n0)
+    {
+      z.tail(n - n0) = r.tail(n - n0).cwiseQuotient(tailDiag);
+    }
+    return z;
+  };
+  const double bn = b.norm();
+  x = Eigen::VectorXd::Zero(n);
+  if (bn == 0.0)
+  {
+    return 0;
+  }
+  Eigen::VectorXd r = b;
+  Eigen::VectorXd z = precondition(r);
+  Eigen::VectorXd p = z;
+  double rz = r.dot(z);
+  for (int it = 1; it <= maxIterations; ++it)
+  {
+    const Eigen::VectorXd ap = A * p;
+    const double pap = p.dot(ap);
+    if (!(pap > 0.0) || !(rz > 0.0))
+    {
+      return -1;
+    }
+    const double alpha = rz / pap;
+    x += alpha * p;
+    r -= alpha * ap;
+    if (!(r.norm() > relTol * bn))
+    {
+      return x.allFinite() ? it : -1;
+    }
+    z = precondition(r);
+    const double rzNew = r.dot(z);
+    p = z + (rzNew / rz) * p;
+    rz = rzNew;
+  }
+  return -1;
+}
 }
 
 std::vector<double> RectangleTargetCurvatures(
@@ -212,8 +282,13 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
   HessianPattern pattern;
   std::unique_ptr<SparseLinearSolver> solver =
     options.Solver ? options.Solver() : MakeLDLTSolver();
-  bool analyzed = false;
+  bool analyzed = false;       // pattern.H matches the current triangulation
+  bool solverAnalyzed = false; // the solver's symbolic factorization matches pattern.H
+  bool haveFactor = false;     // the solver holds a numeric factorization (of size factorSize)
+  Index factorSize = 0;
   bool patternStale = true;
+  bool justSplit = false;     // boundary splits were made since the last step
+  bool lastStepFull = false;  // the last step was a full undamped Newton step
   double damping = 0.0;
   int splitRounds = 0;
   double firstResidual = -1.0;
@@ -222,6 +297,7 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
   for (;; ++iter)
   {
     RicciFlowResult::Iteration rec;
+    const double tIteration = Now();
     if (options.DelaunayFlips)
     {
       const double tf = Now();
@@ -260,6 +336,7 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
         rec.Residual = residual;
         rec.Splits = splits;
         rec.Degenerate = degenerate;
+        rec.Seconds = Now() - tIteration;
         result.Trace.push_back(rec);
         const Index old = theta.size();
         theta.conservativeResize(it.VertexCount());
@@ -268,6 +345,7 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
           theta[v] = Pi; // a boundary vertex on a straight side
         }
         analyzed = false;
+        justSplit = true; // the Newton matrix changed in a few rows: the old factor still fits
         continue;
       }
       splitRounds = 8;
@@ -291,11 +369,8 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
     if (!analyzed || (patternStale && !pattern.UpdateEntries(it, pinned)))
     {
       pattern.Build(it, pinned);
-      const double t0 = Now();
-      solver->AnalyzePattern(pattern.H);
-      result.AnalyzeSeconds += Now() - t0;
-      ++result.PatternAnalyses;
       analyzed = true;
+      solverAnalyzed = false; // analysed only when a factorization is needed (below)
     }
     patternStale = false;
     double* val = pattern.H.valuePtr();
@@ -339,24 +414,63 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
     rec.Degenerate = degenerate;
     const double tls = Now();
     double tFactor = 0.0;
+    // Near the solution the Newton matrix changes little from step to step (and a boundary split
+    // changes it in a few rows only), so the last factorization preconditions CG on the current
+    // one instead of a new factorization (inexact Newton: the linear residual is at most
+    // ForcingFactor times the curvature error, so convergence stays fast). A fresh factorization
+    // is made when CG does not converge within StaleFactorMaxCG iterations, when the last step
+    // needed a line search (still far from the solution), or when the step needs damping.
+    bool tryStaleFactor = options.ReuseFactorization && haveFactor && nvi >= factorSize &&
+      (lastStepFull || justSplit);
+    justSplit = false;
     for (int attempt = 0; attempt < 40 && !accepted; ++attempt)
     {
       for (Index v = 0; v < nvi; ++v)
       {
         val[pattern.DiagonalEntry[v]] = diag[v] + (v == pinned ? 0.0 : damping * (diag[v] + delta));
       }
-      const double t0 = Now();
-      bool factored = solver->Factorize(pattern.H);
-      result.FactorizeSeconds += Now() - t0;
-      tFactor += Now() - t0;
-      ++result.Factorizations;
-      ++rec.Factorizations;
-      if (!factored)
+      if (tryStaleFactor && damping == 0.0)
       {
-        damping = std::max(10.0 * damping, 1e-6);
-        continue;
+        const double t0 = Now();
+        const int cg = StaleFactorCG(pattern.H, *solver, factorSize, rhs.col(0),
+          std::clamp(ForcingFactor * residual, 1e-14, 1e-2), StaleFactorMaxCG, d);
+        result.StaleFactorSeconds += Now() - t0;
+        tFactor += Now() - t0;
+        tryStaleFactor = false; // once per step: if this direction fails, factor afresh
+        if (cg < 0)
+        {
+          ++result.StaleFactorFailures;
+          continue;
+        }
+        ++result.StaleFactorSolves;
+        result.CGIterations += cg;
+        rec.CGIterations = cg;
       }
-      d = solver->Solve(rhs).col(0);
+      else
+      {
+        double t0 = Now();
+        if (!solverAnalyzed)
+        {
+          solver->AnalyzePattern(pattern.H);
+          result.AnalyzeSeconds += Now() - t0;
+          ++result.PatternAnalyses;
+          solverAnalyzed = true;
+        }
+        t0 = Now();
+        const bool factored = solver->Factorize(pattern.H);
+        result.FactorizeSeconds += Now() - t0;
+        tFactor += Now() - t0;
+        ++result.Factorizations;
+        ++rec.Factorizations;
+        haveFactor = factored;
+        factorSize = nvi;
+        if (!factored)
+        {
+          damping = std::max(10.0 * damping, 1e-6);
+          continue;
+        }
+        d = solver->Solve(rhs).col(0);
+      }
       d[pinned] = 0.0;
       const double slope = g.dot(d);
       if (!d.allFinite() || !(slope < 0.0))
@@ -423,6 +537,8 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
     }
     result.LineSearchSeconds += Now() - tls - tFactor;
     rec.Damping = damping;
+    lastStepFull = rec.Step == 1.0 && damping == 0.0;
+    rec.Seconds = Now() - tIteration;
     result.Trace.push_back(rec);
     u.swap(uTrial);
   }

@@ -23,7 +23,14 @@
 // the energy's round-off, the maximum curvature error decides instead). The symbolic
 // factorization is reused between steps: the pattern keeps every vertex pair seen so far and is
 // analysed again only when a flip creates a new pair or a split adds a vertex (the AMD ordering
-// is kept too, see tubemapSparseSolver.h). Gauge: u of vertex 0 stays 0. The per-triangle loops
+// is kept too, see tubemapSparseSolver.h). Inexact Newton near the solution
+// (ReuseFactorization, default on): after a full undamped step, and after boundary splits, the
+// step is solved by conjugate gradients on the current Hessian preconditioned by the last
+// factorization (the Hessian changes little between such steps, or in a few rows only after a
+// split), to a linear residual of 0.1 times the curvature error; a fresh factorization is made
+// when CG needs more than 12 iterations. On the 1.62M-face phantom that took 10 factorizations
+// down to 3 (35 CG iterations in 6 solves), with the same map to ~1e-12 (TestRicciFlowPhantom).
+// Gauge: u of vertex 0 stays 0. The per-triangle loops
 // (angles, energies, Delaunay tests) run on Threads threads.
 //
 // Targets: curvature pi/2 (an interior angle of pi/2) at the four corners, 0 at every other
@@ -83,6 +90,8 @@ struct RicciFlowOptions
   std::string Name = "surface"; // names the mesh in error messages
   bool BoundarySplits = true;  // split nearly degenerate boundary triangles (see
                                // tubemapIntrinsicTriangulation.h); off: accept degenerate ones
+  bool ReuseFactorization = true; // near the solution, precondition CG with the last
+                                  // factorization instead of factoring again (see above)
 };
 
 struct RicciFlowResult
@@ -99,6 +108,9 @@ struct RicciFlowResult
   Index AddedVertices = 0;      // boundary-edge splits (not in the output)
   Index PatternAnalyses = 0;    // symbolic factorizations
   Index Factorizations = 0;     // numeric factorizations
+  Index StaleFactorSolves = 0;  // Newton steps solved by CG preconditioned by an old factor
+  Index StaleFactorFailures = 0; // ... that did not converge (a factorization followed)
+  Index CGIterations = 0;       // total CG iterations of those solves
   double SideResidual = 0;      // max snap distance of boundary vertices, relative to Width
   int OrientationSign = 1;      // +1: triangles counter-clockwise in UV, -1: clockwise
   Index FoldedTrianglesBeforeRepair = 0;
@@ -108,6 +120,7 @@ struct RicciFlowResult
   double Seconds = 0;           // total
   double FactorizeSeconds = 0;  // numeric factorizations
   double AnalyzeSeconds = 0;    // symbolic factorizations
+  double StaleFactorSeconds = 0; // CG solves with an old factor (successful or not)
   double FlipSeconds = 0;       // Delaunay flips (input and flow)
   double LineSearchSeconds = 0; // trial steps (angles, energies)
   double LayoutSeconds = 0;     // layout, snapping and fold repair
@@ -120,9 +133,11 @@ struct RicciFlowResult
     Index Flips = 0;       // Delaunay flips before the step
     Index Splits = 0;      // boundary splits before the step
     int Factorizations = 0; // numeric factorizations for the step (damping retries)
+    int CGIterations = 0;   // CG iterations, when the step was solved with an old factor
     double Step = 0;       // accepted step length t (the direction is the Newton one)
     double Damping = 0;    // Levenberg-Marquardt mu of the accepted step
     Index Degenerate = 0;  // degenerate triangles before the step
+    double Seconds = 0;    // wall time of the iteration (flips, assembly, solves, line search)
   };
   std::vector<Iteration> Trace;
 };

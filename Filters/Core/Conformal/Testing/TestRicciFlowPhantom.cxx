@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 using namespace tubemap;
@@ -81,4 +82,38 @@ TEST(ConformalRicciFlowPhantom, DefaultResolutionSeedOneIsFast)
   EXPECT_LT(r.SideResidual, 1e-8);
   EXPECT_EQ(r.FoldedTriangles, 0);
   EXPECT_LT(r.FactorizeSeconds, 10.0);
+}
+
+TEST(ConformalRicciFlowPhantom, ReusedFactorizationGivesTheSameMap)
+{
+  // Inexact Newton with CG preconditioned by an old factorization (the default) against a fresh
+  // factorization at every step: the same converged map (both meet the 1e-9 curvature
+  // tolerance, so they agree to about that), with fewer factorizations.
+  PhantomParameters p;
+  const ColonPhantom phantom(p);
+  const SlicedSurface s = SliceSurface(phantom.Surface(), phantom.Centerline());
+  const std::vector<Index> corners(s.Corners.begin(), s.Corners.end());
+  RicciFlowOptions fresh;
+  fresh.ReuseFactorization = false;
+  const RicciFlowResult a = RicciFlowToRectangle(s.Mesh, s.BoundaryLoop, corners);
+  const RicciFlowResult b = RicciFlowToRectangle(s.Mesh, s.BoundaryLoop, corners, fresh);
+  std::printf("reuse: %lld factorizations, %lld CG solves (%lld iterations), %d Newton steps, "
+              "%lld splits; fresh: %lld factorizations, %d Newton steps\n",
+    static_cast<long long>(a.Factorizations), static_cast<long long>(a.StaleFactorSolves),
+    static_cast<long long>(a.CGIterations), a.Iterations, static_cast<long long>(a.AddedVertices),
+    static_cast<long long>(b.Factorizations), b.Iterations);
+  EXPECT_LE(a.CurvatureResidual, 1e-9);
+  EXPECT_EQ(a.FoldedTriangles, 0);
+  EXPECT_GE(a.StaleFactorSolves, 2);
+  EXPECT_LT(a.Factorizations, b.Factorizations);
+  EXPECT_EQ(b.StaleFactorSolves, 0);
+  EXPECT_NEAR(a.Modulus, b.Modulus, 1e-9 * b.Modulus);
+  ASSERT_EQ(a.UV.size(), b.UV.size());
+  double worst = 0.0;
+  for (std::size_t v = 0; v < a.UV.size(); ++v)
+  {
+    worst = std::max(worst, (a.UV[v] - b.UV[v]).norm());
+  }
+  std::printf("largest UV difference %.3g of the width\n", worst / b.Width);
+  EXPECT_LT(worst, 1e-7 * b.Width);
 }
