@@ -12,7 +12,8 @@ Options:
   --start SEED       first seed (default 1)
   --jobs J           cases run at the same time (default 1); each map runs with --threads 1
   --threads-every K  every K-th case also maps with --threads 2 and compares map.vtp points bit
-                     for bit with the --threads 1 map (default 10; 0 = never)
+                     for bit with the --threads 1 map, and runs the negative control (the polyp
+                     rule against polyps moved +-3 mm must fail) (default 10; 0 = never)
   --time-limit S     start no new case after S seconds (default: none); the summary says how
                      many ran and prints the command for the rest
   --tool PATH        the tubemap executable (default: $TUBEMAP_BIN/tubemap, else `tubemap` on PATH)
@@ -51,7 +52,8 @@ def one_case(args):
     import phantom_case
     wd = args.workdir or tempfile.mkdtemp(prefix="tubemap-sweep-%d-" % args.case)
     res = phantom_case.run_case(args.tool, args.case, os.path.join(wd, "case_%d" % args.case),
-                                threads_check=args.threads_check, keep=args.keep)
+                                threads_check=args.threads_check, keep=args.keep,
+                                control=args.control)
     print(json.dumps(res))
     return 0 if not res["failures"] else 1
 
@@ -61,7 +63,7 @@ def launch(args, seed, workdir):
     cmd = [sys.executable, os.path.abspath(__file__), "--case", str(seed), "--tool", args.tool,
            "--workdir", workdir]
     if args.threads_every and (seed - args.start) % args.threads_every == 0:
-        cmd += ["--threads-check", "2"]
+        cmd += ["--threads-check", "2", "--control"]
     t0 = time.time()
     try:
         p = subprocess.run(cmd, capture_output=True, text=True, timeout=1800)
@@ -111,8 +113,9 @@ def summarize(results, args, planned, elapsed):
                             ("largest conformal distortion max", "conformal_distortion_max", True),
                             ("largest conformal distortion mean", "conformal_distortion_mean", True),
                             ("smallest target min angle (deg)", "target_min_angle_deg", False),
-                            ("worst polyp offset (px)", "worst_polyp_offset_px", True),
-                            ("most pixels of a polyp seen a second time", "seen_twice_pixels", True),
+                            ("largest polyp centroid offset from its footprint's (mm)", "worst_centroid_offset_mm", True),
+                            ("smallest polyp footprint coverage", "worst_coverage", False),
+                            ("most views of one polyp on the map", "polyp_views_max", True),
                             ("largest stray difference / level", "stray_max_over_level", True)):
         print("%s:" % title)
         for r in worst(key, rev, 3):
@@ -148,10 +151,14 @@ def summarize(results, args, planned, elapsed):
         "conformal_distortion_max_max": stat("conformal_distortion_max", max),
         "conformal_distortion_mean_max": stat("conformal_distortion_mean", max),
         "target_min_angle_deg_min": stat("target_min_angle_deg", min),
-        "worst_polyp_offset_px": stat("worst_polyp_offset_px", max),
+        "worst_centroid_offset_mm": stat("worst_centroid_offset_mm", max),
+        "worst_coverage": stat("worst_coverage", min),
         "polyps_checked": sum(len(r.get("polyps", [])) for r in results),
         "stray_pixels_total": stat("stray_pixels", sum),
-        "cases_with_a_polyp_seen_twice": sum(1 for r in have if r["figures"].get("seen_twice_pixels")),
+        "cases_with_a_polyp_seen_twice": sum(1 for r in have if (r["figures"].get("polyp_views_max") or 0) > 1),
+        "controls_run": sum(1 for r in results if "control" in r),
+        "controls_failing_as_they_must": sum(1 for r in results if "control" in r and all(
+            c["polyp_failures"] or c["stray_pixels"] for c in r["control"].values())),
         "failure_kinds": failure_kinds(bad),
         "threads_1_vs_2_checked": len(thr),
         "threads_1_vs_2_bitwise_identical": sum(1 for r in thr if r["threads_bitwise_identical"]),
@@ -180,6 +187,7 @@ def main():
     ap.add_argument("--case", type=int, default=None, help=argparse.SUPPRESS)
     ap.add_argument("--threads-check", type=int, default=None, help=argparse.SUPPRESS)
     ap.add_argument("--keep", action="store_true", help=argparse.SUPPRESS)
+    ap.add_argument("--control", action="store_true", help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.case is not None:
         return one_case(args)
@@ -224,12 +232,13 @@ def main():
                 log.write(json.dumps(r) + "\n")
                 log.flush()
                 fg = r.get("figures", {})
-                print("seed %4d %-4s %4.1fs flips %s skel %s bnd %s shrink %s dist %s/%s offset %s%s" % (
+                print("seed %4d %-4s %4.1fs flips %s skel %s bnd %s shrink %s dist %s/%s centroid %s mm cover %s%s" % (
                     r["seed"], r.get("params", {}).get("position", "?"), r["seconds"].get("wall", 0),
                     fmt(fg.get("flipped_triangles")), fmt(fg.get("skeleton_intersections")),
                     fmt(fg.get("boundary_self_intersections")),
                     fmt(fg.get("boundary_min_shrink_factor")), fmt(fg.get("conformal_distortion_mean")),
-                    fmt(fg.get("conformal_distortion_max")), fmt(fg.get("worst_polyp_offset_px")),
+                    fmt(fg.get("conformal_distortion_max")), fmt(fg.get("worst_centroid_offset_mm")),
+                    fmt(fg.get("worst_coverage")),
                     "  FAIL: " + "; ".join(r["failures"]) if r["failures"] else ""))
                 sys.stdout.flush()
     if not args.workdir:
