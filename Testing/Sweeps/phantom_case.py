@@ -523,8 +523,9 @@ def run_case(tool, seed, workdir, threads_check=None, timeout=600, keep=False, c
             ctl = {}
             for shift in (SHIFT_MM, -SHIFT_MM):
                 feet_c = polyp_footprints(mesh, inside, (ox, oy), s, centerline, rows, delta, shift)
-                _, cf, cs = judge_polyps(diff, above, feet_c, diameters, s)
-                ctl["%+g" % shift] = {"polyp_failures": len(cf), "stray_pixels": int(cs.sum())}
+                ci, cf, cs = judge_polyps(diff, above, feet_c, diameters, s)
+                ctl["%+g" % shift] = {"polyp_failures": len(cf), "stray_pixels": int(cs.sum()),
+                                      "centroid_offsets_mm": [q.get("centroid_offset_mm") for q in ci]}
                 if not cf and not cs.any():
                     fail("negative control: with the polyps moved %+g mm along the centerline the rule still "
                          "passes (too weak)" % shift)
