@@ -70,9 +70,14 @@ public:
     }
   }
 
-  // Points `moved` (ascending) have new positions in P. `rigid` (ascending) lists segments
-  // that moved by one common isometry: pairs of them keep their status and are not re-tested.
-  void Moved(const std::vector<Index>& moved, const std::vector<Index>& rigid = {})
+  // Points `moved` (ascending) have new positions in P: every segment next to one of them is
+  // re-tested against all others. (Pairs of segments reflected together used to keep their
+  // status untested, but a reflection rounds the coordinates, and on grid-like input with exact
+  // touchings and collinear overlaps the exact predicates then answer differently: the
+  // tracker drifted from the true count, a trial could report a drop that the applied move did
+  // not give, and a 56-point fuzz input repeated one zero-displacement "improving" move 6,700
+  // times up to the correction bound.)
+  void Moved(const std::vector<Index>& moved)
   {
     for (Index k : moved)
     {
@@ -103,27 +108,20 @@ public:
     {
       this->Flag[s] = 1;
     }
-    for (Index s : rigid)
-    {
-      if (s >= 0 && s < this->M && this->Flag[s])
-      {
-        this->Flag[s] = 2;
-      }
-    }
     for (Index s : changed)
     {
-      this->RemoveAll(s, this->Flag[s] == 2);
+      this->RemoveAll(s);
       this->Grid.Update(s, this->P[s], this->P[s + 1]);
     }
     std::vector<Index>& tmp = this->Tmp;
     for (Index s : changed)
     {
       tmp.clear();
-      const bool sRigid = this->Flag[s] == 2;
       const Vec2& a = this->P[s];
       const Vec2& b = this->P[s + 1];
       this->Grid.Visit(a.cwiseMin(b), a.cwiseMax(b), [&](Index t) {
-        if (t == s || (sRigid && this->Flag[t] == 2) || (this->Flag[t] && t < s))
+        // A pair of two changed segments is tested once, from the lower one.
+        if (t == s || (this->Flag[t] && t < s))
         {
           return false;
         }
@@ -208,18 +206,12 @@ private:
     ++this->Pairs;
   }
 
-  // Removes the pairs of segment s; with keepRigid, pairs with other rigid segments stay.
-  void RemoveAll(Index s, bool keepRigid = false)
+  // Removes the pairs of segment s.
+  void RemoveAll(Index s)
   {
     auto& hs = this->Hits[s];
-    std::size_t kept = 0;
     for (Index t : hs)
     {
-      if (keepRigid && this->Flag[t] == 2)
-      {
-        hs[kept++] = t;
-        continue;
-      }
       auto& v = this->Hits[t];
       auto it = std::find(v.begin(), v.end(), s);
       if (it != v.end())
@@ -233,11 +225,8 @@ private:
       }
       --this->Pairs;
     }
-    hs.resize(kept);
-    if (hs.empty())
-    {
-      this->Active.erase(s);
-    }
+    hs.clear();
+    this->Active.erase(s);
   }
 
   Polyline2& P;
@@ -338,22 +327,7 @@ public:
     {
       ApplyCorrection(this->P, ev, m.LengthPreserving);
     }
-    // Segments with both ends reflected (and neither a repaired joint) moved rigidly.
-    this->Rigid.clear();
-    if (ev.Type != TangleType::Abutment)
-    {
-      for (const auto& run : ev.Runs)
-      {
-        // Joints (the run's end points) are moved by the repair in the length-preserving form.
-        const Index first = m.LengthPreserving ? run[0] + 1 : run[0];
-        const Index last = m.LengthPreserving ? run[1] - 1 : run[1];
-        for (Index seg = first; seg < last; ++seg)
-        {
-          this->Rigid.push_back(seg);
-        }
-      }
-    }
-    this->T.Moved(this->Touched, this->Rigid);
+    this->T.Moved(this->Touched);
     Effect e;
     e.Count = this->T.Count();
     e.LengthLoss = before - this->TouchedLength();
@@ -371,7 +345,7 @@ public:
     {
       this->P[this->Touched[i]] = this->Saved[i];
     }
-    this->T.Moved(this->Touched, this->Rigid);
+    this->T.Moved(this->Touched);
   }
 
 private:
@@ -398,7 +372,6 @@ private:
   Polyline2& P;
   IntersectionTracker& T;
   std::vector<Index> Touched;
-  std::vector<Index> Rigid;
   Polyline2 Saved;
 };
 
@@ -412,7 +385,9 @@ Index BestMove(Mover& mover, const IntersectionTracker& tracker, const std::vect
   for (std::size_t c = 0; c < moves.size(); ++c)
   {
     const Effect e = mover.Apply(moves[c]);
-    const bool allowed = !tabu || (e.Displacement > 0.0 && tabu->find(tracker.Signature()) == tabu->end());
+    // A move that moves no point changes nothing: never chosen (it could only repeat).
+    const bool allowed = e.Displacement > 0.0 &&
+      (!tabu || tabu->find(tracker.Signature()) == tabu->end());
     mover.Revert();
     if (allowed && (best < 0 || Better(e, bestEffect, current)))
     {

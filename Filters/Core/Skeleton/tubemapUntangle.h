@@ -33,8 +33,11 @@
 //   as many abutment averagings, and 45 curves losing more than 2 % of their length (max 7.6 %,
 //   against 0.9 % with the guard), so the guard is the default.
 // Speed: the intersections are kept up to date incrementally with a segment grid: after a
-// (tried or applied) move only the segments of the moved points are re-tested, so a try costs
-// O(moved points + intersections), not a full search. At most 12 * 3 + 8 * 16 = 164 moves are
+// (tried or applied) move every segment next to a moved point is re-tested, so a try costs
+// O(moved points + intersections), not a full search. The record is exact (it equals a full
+// recount): even pairs of segments reflected together are re-tested, since the reflection
+// rounds the coordinates and exact predicates can then change their answer on grid-like input.
+// A move that moves no point is never chosen. At most 12 * 3 + 8 * 16 = 164 moves are
 // tried per iteration.
 //
 // Termination (always):

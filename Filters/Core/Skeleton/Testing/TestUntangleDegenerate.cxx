@@ -100,6 +100,50 @@ TEST(SkeletonUntangleDegenerate, FuzzCollinearOverlaps)
   }
 }
 
+TEST(SkeletonUntangleDegenerate, FuzzDenseGridConvergesWellBeforeTheBound)
+{
+  // Fuzzer input (regressions/untangle/timeout_dense_grid_56_points_6740_corrections, option
+  // flags: LengthPreserving off): 56 points on a half-mm grid, repeats, exact touchings and
+  // collinear overlaps. The incremental intersection record kept the status of pairs of
+  // segments reflected together, which rounding changes on such input; the record drifted
+  // from the true count and one zero-displacement move that "lowered" it was applied 6,732
+  // times, to the bound of 6,740 corrections and the last resort (UnbendFactor 0.1). Exact
+  // record: 58 corrections.
+  const Polyline2 grid = { { 1, 2 }, { 1.5, 2.5 }, { 2, -1.5 }, { 2, -1.5 }, { 0, -1 },
+    { -1.5, 1 }, { 2, -1.5 }, { 2, 0 }, { -1.5, -2 }, { -1.5, -2 }, { -2.5, 0.5 }, { -2.5, -1 },
+    { 2, 0 }, { 2, 0 }, { 1.5, -2.5 }, { 2, 0 }, { -2, -2.5 }, { 2, 0 }, { -0.5, -2 }, { 2, -2 },
+    { -0.5, 2.5 }, { -0.5, 2.5 }, { -0.5, -2 }, { 0, -2 }, { 1.5, 2.5 }, { -1, 1.5 }, { -2.5, -1 },
+    { -2.5, -1 }, { -1, 1.5 }, { -1, 1.5 }, { 2, 1 }, { 2, 1 }, { 2.5, 2 }, { 2, 1 }, { -1, 1.5 },
+    { -2, -1.5 }, { -1.5, -2 }, { 0.5, 2.5 }, { -1, 1.5 }, { -2, -1.5 }, { -0.5, -1 }, { 1, -1 },
+    { -1, 2 }, { -1, 2 }, { 0, -0.5 }, { 2, 2 }, { -1, 2 }, { -1, 2 }, { -1.5, -1.5 }, { -1, -2 },
+    { -1, 2 }, { 0.5, 0.5 }, { -1.5, 1.5 }, { 2, -2 }, { -1.5, 1.5 }, { 2.5, 0 } };
+  const Skeleton2 in = MakeSkeleton2(grid);
+  for (const bool lengthPreserving : { false, true })
+  {
+    UntangleOptions o;
+    o.LengthPreserving = lengthPreserving;
+    UntangleReport rep;
+    const Skeleton2 out = Untangle(in, o, &rep);
+    const std::string name = lengthPreserving ? "dense grid, length-preserving" : "dense grid";
+    ExpectUntangled(in, out, rep, name);
+    EXPECT_EQ(rep.MergedPoints, 9) << name;
+    EXPECT_GT(rep.InitialIntersections, 300) << name;
+    EXPECT_FALSE(rep.HitIterationBound) << name;
+    EXPECT_LT(rep.Iterations, 300) << name;
+    if (!lengthPreserving)
+    {
+      // (With the length-preserving variants the corrections end on a collapsed segment, which
+      // the last resort then restores: UnbendFactor 0.8 after 50 corrections.)
+      EXPECT_EQ(rep.UnbendFactor, 1.0) << name << ": the last resort was needed";
+    }
+    std::printf("%s: %lld -> 0 intersections, %lld corrections (bound %lld), %lld point moves, "
+                "unbend %.1f, length %.2f -> %.2f\n",
+      name.c_str(), static_cast<long long>(rep.InitialIntersections),
+      static_cast<long long>(rep.Iterations), static_cast<long long>(rep.IterationBound),
+      static_cast<long long>(rep.Work), rep.UnbendFactor, rep.LengthBefore, rep.LengthAfter);
+  }
+}
+
 TEST(SkeletonUntangleDegenerate, TwoDistinctPointsLeft)
 {
   // Merging leaves one segment: nothing to untangle, the repeats are spread along it.
