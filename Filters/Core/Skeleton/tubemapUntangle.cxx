@@ -553,6 +553,57 @@ Index RecoverSegmentLengths(Polyline2& P, const std::vector<double>& target, int
   return moves;
 }
 
+// Distance between segments [a, b] and [c, d] that do not intersect.
+double SegmentGap(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d)
+{
+  auto toSegment = [](const Vec2& p, const Vec2& u, const Vec2& v) {
+    const Vec2 e = v - u;
+    const double l2 = e.squaredNorm();
+    const double t = l2 > 0.0 ? std::clamp((p - u).dot(e) / l2, 0.0, 1.0) : 0.0;
+    return (u + t * e - p).norm();
+  };
+  return std::min({ toSegment(a, c, d), toSegment(b, c, d), toSegment(c, a, b), toSegment(d, a, b) });
+}
+
+// The tolerance of NearlyTouches: far above the rounding of a coordinate (1e-16 of the
+// extent), far below any gap that matters.
+double TouchTolerance(const Polyline2& P)
+{
+  Vec2 lo = P[0], hi = P[0];
+  for (const Vec2& p : P)
+  {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return 1e-12 * std::max((hi - lo).maxCoeff(), 1e-300);
+}
+
+// True when two non-adjacent segments, apart by the exact predicates, are closer than `eps`.
+// Such a result is intersection-free only by the last bits of its coordinates: a later step
+// that rounds them (the layout's length-restoring scale, smoothing) can make the pair cross.
+// (Fuzz finding: a dense-grid layout left two strands 1e-16 apart along 2 mm, and the
+// restoring scale by 1.088 made them cross twice.)
+bool NearlyTouches(const Polyline2& P, double eps)
+{
+  const Index m = static_cast<Index>(P.size()) - 1;
+  SegmentGrid grid;
+  grid.Build(P);
+  const Vec2 pad(eps, eps);
+  for (Index s = 0; s < m; ++s)
+  {
+    const Vec2& a = P[s];
+    const Vec2& b = P[s + 1];
+    const bool hit = grid.Visit(a.cwiseMin(b) - pad, a.cwiseMax(b) + pad, [&](Index t) {
+      return t > s + 1 && SegmentGap(a, b, P[t], P[t + 1]) < eps;
+    });
+    if (hit)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 // The last resort: scale all turning angles by f (see header).
 // A segment the corrections shrank below 1e-9 of its input length `target` gets that length
 // back (so a collapsed curve unbends to its input length, not to a point).
@@ -595,7 +646,7 @@ double Unbend(Polyline2& points, const std::vector<double>& target)
         trial[k + 1] = trial[k] + length[k] * Vec2(std::cos(heading), std::sin(heading));
       }
     }
-    if (step == 0 || !HasSelfIntersections(trial))
+    if (step == 0 || (!HasSelfIntersections(trial) && !NearlyTouches(trial, TouchTolerance(trial))))
     {
       points = trial;
       return f;
@@ -749,7 +800,10 @@ void UntangleDistinct(Polyline2& P, const UntangleOptions& options, UntangleRepo
   {
     collapsed = collapsed || !((P[k + 1] - P[k]).norm() > 1e-9 * target[k]);
   }
-  if (options.Fallback && (needLastResort || collapsed || CountSelfIntersections(P) > 0))
+  // Nor is one whose strands touch to the last bits (see NearlyTouches).
+  if (options.Fallback &&
+    (needLastResort || collapsed || CountSelfIntersections(P) > 0 ||
+      NearlyTouches(P, TouchTolerance(P))))
   {
     report.UnbendFactor = Unbend(P, target);
   }
@@ -758,7 +812,15 @@ void UntangleDistinct(Polyline2& P, const UntangleOptions& options, UntangleRepo
   report.LengthBeforeRecovery = PolylineLength(P);
   if (options.RecoverySweeps > 0 && report.FinalIntersections == 0)
   {
+    // The recovery's moves are checked by exact predicates only; if they brought two strands
+    // into touching distance, its result is not taken.
+    const Polyline2 before = P;
     report.RecoveryMoves = RecoverSegmentLengths(P, target, options.RecoverySweeps);
+    if (options.Fallback && NearlyTouches(P, TouchTolerance(P)))
+    {
+      P = before;
+      report.RecoveryMoves = 0;
+    }
   }
   report.FinalIntersections = CountSelfIntersections(P);
   report.LengthAfter = PolylineLength(P);

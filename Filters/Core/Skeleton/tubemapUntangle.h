@@ -86,6 +86,13 @@
 //     633 intersections, run to the bound: 8040 corrections, 5.7 s, instead of 100), but a
 //     result with a segment shorter than 1e-9 of its input length is not accepted: with the
 //     fallback on the last resort runs and gives it its input length back (UnbendFactor < 1).
+//   - STRANDS TOUCHING TO ROUNDING: a result in which two non-adjacent segments, apart by the
+//     exact predicates, are closer than 1e-12 of the extent is intersection-free only by the
+//     last bits of its coordinates (a reflection can lay one strand onto another); any later
+//     rounding step (the layout's length-restoring scale) can make them cross. With the
+//     fallback on it is not accepted: the last resort runs (its unbent candidates must be
+//     clear of that too), and a length recovery that would create such a pair is not taken.
+//     An input that already has such a pair is therefore unbent too (UnbendFactor < 1).
 //   - With the fallback on, a result with intersections is never returned: if any were left
 //     after the last resort (not expected: its straight line cannot intersect itself), Untangle
 //     throws tubemap::Error "untangling: N self-intersections remain after the last resort".

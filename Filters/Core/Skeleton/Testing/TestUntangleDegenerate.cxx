@@ -144,6 +144,42 @@ TEST(SkeletonUntangleDegenerate, FuzzDenseGridConvergesWellBeforeTheBound)
   }
 }
 
+TEST(SkeletonUntangleDegenerate, StrandsTouchingToRoundingAreNotAccepted)
+{
+  // Apart by the exact predicates, but by 1e-14 mm: any later rounding step can make them
+  // cross (fuzz finding: the layout's length-restoring scale did, twice). Such a result is
+  // not accepted: the last resort opens it.
+  const Skeleton2 in = MakeSkeleton2(
+    { Vec2(0, 0), Vec2(10, 0), Vec2(10, 1), Vec2(0, 1), Vec2(0, 1e-14), Vec2(-5, 3) });
+  ASSERT_EQ(CountSelfIntersections(in.Points), 0);
+  UntangleReport rep;
+  const Skeleton2 out = Untangle(in, {}, &rep);
+  ExpectUntangled(in, out, rep, "touching strands");
+  EXPECT_LT(rep.UnbendFactor, 1.0);
+  double gap = INFINITY;
+  for (std::size_t s = 0; s + 1 < out.Points.size(); ++s)
+  {
+    for (std::size_t t = s + 2; t + 1 < out.Points.size(); ++t)
+    {
+      for (const Vec2& q : { out.Points[t], out.Points[t + 1] })
+      {
+        gap = std::min(gap, DistanceToPolyline({ out.Points[s], out.Points[s + 1] }, q));
+      }
+      for (const Vec2& q : { out.Points[s], out.Points[s + 1] })
+      {
+        gap = std::min(gap, DistanceToPolyline({ out.Points[t], out.Points[t + 1] }, q));
+      }
+    }
+  }
+  EXPECT_GT(gap, 1e-6) << "non-adjacent segments still touch";
+  // A clearly separated curve is left as it is.
+  const Skeleton2 apart = MakeSkeleton2(
+    { Vec2(0, 0), Vec2(10, 0), Vec2(10, 1), Vec2(0, 1), Vec2(0, 1e-3), Vec2(-5, 3) });
+  const Skeleton2 same = Untangle(apart, {}, &rep);
+  EXPECT_EQ(rep.UnbendFactor, 1.0);
+  EXPECT_EQ(same.Points, apart.Points);
+}
+
 TEST(SkeletonUntangleDegenerate, TwoDistinctPointsLeft)
 {
   // Merging leaves one segment: nothing to untangle, the repeats are spread along it.
