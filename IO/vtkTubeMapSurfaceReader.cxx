@@ -502,19 +502,35 @@ private:
   unsigned long long Vertices = 0;
 };
 
-// Records that a reader fired an ErrorEvent (some VTK readers do not set an error code).
+// Records that a reader fired an ErrorEvent (some VTK readers do not set an error code), and
+// the last message, on one line, to say why the file could not be parsed (VTK's first message
+// is often about the range information, its last one about the data).
 class ErrorFlag : public vtkCommand
 {
 public:
   static ErrorFlag* New() { return new ErrorFlag; }
-  void Execute(vtkObject*, unsigned long, void*) override { this->Seen = true; }
+  void Execute(vtkObject*, unsigned long, void* callData) override
+  {
+    this->Seen = true;
+    if (callData)
+    {
+      std::string m(static_cast<const char*>(callData));
+      std::replace(m.begin(), m.end(), '\n', ' ');
+      // "ERROR: In file, line N / vtkXMLPolyDataReader (0x...): text": keep the text.
+      const auto cut = m.find("): ");
+      this->Message = cut == std::string::npos ? m : m.substr(cut + 3);
+      while (!this->Message.empty() && std::isspace(static_cast<unsigned char>(this->Message.back())))
+      {
+        this->Message.pop_back();
+      }
+    }
+  }
   bool Seen = false;
+  std::string Message;
 };
 
-// What the file readers do not check, and what would make later stages read out of bounds or
-// compute with NaN: every coordinate finite, every cell's point ids in range, at least one
-// polygon or line (a point cloud is neither a surface nor a centerline).
-std::string CheckPolyData(vtkPolyData* data)
+// The first point with a NaN or infinite coordinate, described; empty when all are finite.
+std::string NonFinitePoint(vtkPolyData* data)
 {
   const vtkIdType n = data->GetNumberOfPoints();
   for (vtkIdType i = 0; i < n; ++i)
@@ -528,6 +544,20 @@ std::string CheckPolyData(vtkPolyData* data)
         << p[2] << ")";
       return s.str();
     }
+  }
+  return std::string();
+}
+
+// What the file readers do not check, and what would make later stages read out of bounds or
+// compute with NaN: every coordinate finite, every cell's point ids in range, at least one
+// polygon or line (a point cloud is neither a surface nor a centerline).
+std::string CheckPolyData(vtkPolyData* data)
+{
+  const vtkIdType n = data->GetNumberOfPoints();
+  const std::string nonFinite = NonFinitePoint(data);
+  if (!nonFinite.empty())
+  {
+    return nonFinite;
   }
   if (data->GetNumberOfPolys() + data->GetNumberOfLines() + data->GetNumberOfStrips() == 0)
   {
@@ -659,10 +689,26 @@ int vtkTubeMapSurfaceReader::RequestData(
   reader->AddObserver(vtkCommand::ErrorEvent, failed);
   reader->Update();
   vtkPolyData* data = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+  // An infinite coordinate makes VTK's XML reader report an error (it cannot parse the
+  // "Infinity" in the array's range information) although it reads the points: whatever
+  // points were read are checked first, so that such a file is named for its non-finite point,
+  // as a NaN one is, and not as unparsable.
+  if (data && data->GetNumberOfPoints() > 0)
+  {
+    const std::string nonFinite = NonFinitePoint(data);
+    if (!nonFinite.empty())
+    {
+      vtkErrorMacro("surface file '" << this->FileName << "' is malformed: " << nonFinite);
+      return 0;
+    }
+  }
   if (failed->Seen || reader->GetErrorCode() != 0 || !data || data->GetNumberOfPoints() == 0)
   {
     vtkErrorMacro("surface file '" << this->FileName << "' could not be parsed as "
-                                   << FormatName(ext) << " or has no points");
+                                   << FormatName(ext) << " or has no points"
+                                   << (failed->Message.empty() ? "" : " (VTK: ")
+                                   << failed->Message
+                                   << (failed->Message.empty() ? "" : ")"));
     return 0;
   }
   const std::string problem = CheckPolyData(data);

@@ -44,7 +44,8 @@ Exit codes:
   1  the computation failed (the message names the stage and the reason)
   2  bad command line (unknown option, missing or malformed value)
   3  an input is missing or unusable (a missing, truncated or undecodable file, a non-CT
-     DICOM series, a CT without lumen air), or an output cannot be written
+     DICOM series, a CT without lumen air), or an output cannot be written (the --out
+     folder is checked before the computation)
 
 Errors are one line on stderr, starting with "tubemap: error: ". Every output file is written
 under a temporary name and renamed when complete, so a failed run leaves no partial file.

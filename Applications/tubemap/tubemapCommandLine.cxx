@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -372,6 +373,55 @@ void MakeDirectories(const std::string& path)
     {
       throw InputError("cannot create folder '" + partial + "'");
     }
+  }
+}
+
+void CheckOutputFolder(const std::string& path)
+{
+  if (path.empty())
+  {
+    throw InputError("no output folder given");
+  }
+  // Walk the components: every existing one must be a folder; the deepest existing one must
+  // be writable, to create the missing rest or, when the folder exists, the files in it.
+  std::string partial = path[0] == '/' ? "/" : "";
+  std::string deepest = path[0] == '/' ? "/" : ".";
+  bool missing = false;
+  std::stringstream ss(path);
+  std::string part;
+  while (!missing && std::getline(ss, part, '/'))
+  {
+    if (part.empty())
+    {
+      continue;
+    }
+    partial += part;
+    struct stat st;
+    if (stat(partial.c_str(), &st) == 0)
+    {
+      if (!S_ISDIR(st.st_mode))
+      {
+        throw InputError("cannot use output folder '" + path + "': '" + partial +
+          "' exists and is not a folder");
+      }
+      deepest = partial;
+    }
+    else if (errno == ENOENT)
+    {
+      missing = true;
+    }
+    else
+    {
+      throw InputError("cannot use output folder '" + path + "': cannot look at '" + partial +
+        "' (" + std::strerror(errno) + ")");
+    }
+    partial += "/";
+  }
+  if (access(deepest.c_str(), W_OK | X_OK) != 0)
+  {
+    throw InputError(missing
+        ? "cannot create output folder '" + path + "': '" + deepest + "' is not writable"
+        : "cannot write into output folder '" + path + "': it is not writable");
   }
 }
 

@@ -90,6 +90,11 @@ private:
 
 // Creates a folder (and its parents); throws InputError when that is impossible.
 void MakeDirectories(const std::string& path);
+// Checks, creating nothing, that `path` can be made the output folder and written: no
+// existing component of it is a file, and the deepest existing one is writable. Throws
+// InputError (exit 3) otherwise. Called before any computation, so a run that could not save
+// its result is refused at once instead of failing at the end.
+void CheckOutputFolder(const std::string& path);
 // Writes a file through a temporary name and renames it when complete, so a failure never
 // leaves a partial file under the final name.
 void WriteFileAtomically(const std::string& path, const std::string& contents);

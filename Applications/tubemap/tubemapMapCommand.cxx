@@ -339,6 +339,7 @@ int RunMap(const Arguments& args)
   {
     throw InputError("volume file '" + args.String("volume") + "' does not exist");
   }
+  CheckOutputFolder(out);
   Progress progress(args.Flag("quiet"));
   std::vector<std::pair<std::string, double>> seconds;
   double t0 = Now();

@@ -122,6 +122,7 @@ int RunPhantom(const Arguments& args)
   const double rings = args.Double("rings", 0.1, 20.0);
   const long long ringVertices = args.Integer("ring-vertices", 8, 4096);
   const bool dicom = !args.Flag("no-dicom");
+  CheckOutputFolder(out);
   Progress progress(args.Flag("quiet"));
 
   MakeDirectories(out);

@@ -31,20 +31,11 @@ from tubemap_testing import SKIP
 
 # Cases that expose a defect today: name -> what is wrong (see the report of issue 9).
 KNOWN_DEFECTS = {
-    "infinite coordinates":
-        "IO/vtkTubeMapSurfaceReader: an XML file with an infinite coordinate is refused as "
-        "'could not be parsed as VTK XML polydata or has no points' (VTK's reader complains about "
-        "the Infinity in the range information and every reader error is taken as a parse "
-        "failure); the message should name the non-finite point, as it does for NaN",
     "mesh and centerline in metres (the map scales by 1/1000)":
         "a mesh in metres is now scaled into mm by the pipeline (report.json unit_scale 1000) and "
         "the map scaled back, but it is not yet the mm map to 1e-6: round-off in the scaled input "
         "changes tie-breaks (Dijkstra cut on the phantom's regular rings) and the skeleton layout "
         "differs by ~3e-3 of the extent (was 0.92 before the unit scaling; issue 9)",
-    "output path is an existing file":
-        "--out naming an existing file: the whole map is computed first, then exit 1 'cannot move "
-        "the finished file into place'; the output folder should be checked before the "
-        "computation and refused with exit 3",
 }
 
 # A mesh refused by validation inside the map stage ("map: input mesh: ...") is, by the help
@@ -95,6 +86,15 @@ def expect_refusal(args, out, code, phrase):
     require(not left, "files left in the output folder: %s" % left)
     print("  exit %d: %s" % (rc, lines[0][:300]))
     return lines[0]
+
+
+def expect_refusal_out(args, out, phrase, code=3):
+    """A refusal where --out is itself the bad input (so it is not checked to be empty)."""
+    rc, lines, secs = run(args + ["--out", out, "--quiet"])
+    require(rc == code, "exit %d, expected %d; stderr %r" % (rc, code, lines[-3:]))
+    require(len(lines) == 1 and lines[0].startswith("tubemap: error: ")
+            and phrase.lower() in lines[0].lower(), "one error line with %r: %r" % (phrase, lines))
+    print("  exit %d: %s" % (rc, lines[0][:300]))
 
 
 def expect_map(args, out):
@@ -761,6 +761,60 @@ def _():
     require(rc == 3, "exit %d, expected 3: %r" % (rc, lines[-3:]))
     require(len(lines) == 1 and lines[0].startswith("tubemap: error: "), "one error line: %r" % lines)
     require(open(out).read() == "x", "the file was overwritten")
+    # Refused before the computation (it used to run the whole map and fail on the rename).
+    require(secs < 5.0, "refused only after %.1f s" % secs)
+    require("exists and is not a folder" in lines[0], "the message does not say why: %r" % lines[0])
+
+
+@case("phantom --out an existing file")
+def _():
+    out = path("phantom_out_file")
+    open(out, "w").write("x")
+    expect_refusal_out(["phantom", "--rings", "12", "--ring-vertices", "12", "--spacing", "4"], out,
+                       "exists and is not a folder")
+    require(open(out).read() == "x", "the file was overwritten")
+
+
+@case("output folder not writable (map and phantom)")
+def _():
+    # As root every folder is writable: the runs then drop to user nobody (setpriv), in a
+    # folder nobody may enter.
+    as_root = hasattr(os, "geteuid") and os.geteuid() == 0
+    prefix = []
+    if as_root:
+        setpriv = shutil.which("setpriv")
+        if not setpriv:
+            print("  (root and no setpriv: not checked)")
+            return
+        prefix = [setpriv, "--reuid=65534", "--regid=65534", "--clear-groups"]
+    base = tempfile.mkdtemp(prefix="tubemap-catalogue-ro-")
+    try:
+        os.chmod(base, 0o755)
+        ro = os.path.join(base, "ro")
+        os.mkdir(ro, 0o555)
+        os.chmod(ro, 0o555)
+        mesh = os.path.join(base, "mesh.vtp")
+        centerline = os.path.join(base, "centerline.vtp")
+        shutil.copy(C.mesh, mesh)
+        shutil.copy(C.centerline, centerline)
+        for args in (["map", "--mesh", mesh, "--centerline", centerline, "--no-render"],
+                     ["phantom", "--rings", "12", "--ring-vertices", "12", "--spacing", "4"]):
+            for out, phrase in ((ro, "not writable"), (os.path.join(ro, "a", "b"), "not writable")):
+                t0 = time.time()
+                res = subprocess.run(prefix + [TOOL] + args + ["--out", out, "--quiet"],
+                                     capture_output=True, text=True, timeout=TIMEOUT,
+                                     errors="replace")
+                lines = [l for l in res.stderr.splitlines() if l.strip()]
+                require(res.returncode == 3, "%s --out %s: exit %d, expected 3: %r"
+                        % (args[0], out, res.returncode, lines[-3:]))
+                require(len(lines) == 1 and lines[0].startswith("tubemap: error: ")
+                        and phrase in lines[0], "one error line with %r: %r" % (phrase, lines))
+                require(time.time() - t0 < 5.0, "refused only after %.1f s" % (time.time() - t0))
+                require(not os.listdir(ro), "files left in the read-only folder: %s" % os.listdir(ro))
+        print("  exit 3: %s" % lines[0])
+    finally:
+        os.chmod(os.path.join(base, "ro"), 0o755)
+        shutil.rmtree(base, ignore_errors=True)
 
 
 @case("--view with a zero vector")

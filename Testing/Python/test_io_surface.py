@@ -2,7 +2,8 @@
 with VTK's STL, OBJ, PLY, legacy VTK and XML writers reads back with the same point and triangle
 counts and the same area (1e-6 relative; STL and PLY store float32, OBJ decimal text), and a
 malformed file of each kind (garbage, truncated binary and ASCII, a face naming a missing vertex,
-a NaN coordinate, vertices without faces, an empty file, a PLY header without y and z: the last
+a NaN coordinate (OBJ; NaN and infinities in VTK XML, where VTK's reader itself errs on the
+infinity), vertices without faces, an empty file, a PLY header without y and z: the last
 three crash or abort VTK's own PLY reader) is refused with an error naming the file and an empty
 output, never a crash."""
 import math
@@ -32,6 +33,12 @@ def area(poly):
     mass.SetInputData(poly)
     mass.Update()
     return mass.GetSurfaceArea()
+
+
+def reader_message(err):
+    """The reader's own error line (the file's problem), without VTK's prefix."""
+    lines = [l for l in err.splitlines() if "vtkTubeMapSurfaceReader (0x" in l and " file '" in l]
+    return lines[0].split("): ", 1)[-1].strip() if lines else ""
 
 
 def read(path):
@@ -119,6 +126,49 @@ try:
         check(back.GetNumberOfPoints() == 0 and lines,
               "%s refused with an error naming the file: %s"
               % (name, lines[0].split("): ", 1)[-1].strip() if lines else "(none in %r)" % err[-300:]))
+    # Non-finite coordinates in VTK XML. With an infinity in binary data VTK's own reader
+    # reports an error (it cannot parse the "Infinity" of the array's range information) but
+    # reads the points: the refusal must still name the point, as for NaN, not call the file
+    # unparsable. (An infinity in ASCII data is not read by VTK at all: checked below.)
+    for value, mode in ((float("inf"), "binary"), (-float("inf"), "binary"), (float("nan"), "ascii"),
+                        (float("nan"), "binary")):
+        pts = vtk.vtkPoints()
+        pts.DeepCopy(geometry.GetPoints())
+        p = list(pts.GetPoint(7))
+        p[1] = value
+        pts.SetPoint(7, p)
+        poly = vtk.vtkPolyData()
+        poly.SetPoints(pts)
+        poly.SetPolys(geometry.GetPolys())
+        path = os.path.join(tmp, "nonfinite_%s_%s.vtp" % (str(value).replace("-", "minus"), mode))
+        w = vtk.vtkXMLPolyDataWriter()
+        w.SetInputData(poly)
+        w.SetFileName(path)
+        w.SetDataModeToBinary() if mode == "binary" else w.SetDataModeToAscii()
+        check(w.Write() == 1, "%s written" % os.path.basename(path))
+        back, err = read(path)
+        message = reader_message(err)
+        check(back.GetNumberOfPoints() == 0 and "point 7 has a non-finite coordinate" in message
+              and "could not be parsed" not in err,
+              "%s (%s) refused naming point 7: %s" % (os.path.basename(path), value, message))
+    # VTK cannot read "-inf" in ASCII XML data (it stops at the points): refused as unparsable,
+    # with VTK's reason.
+    path = os.path.join(tmp, "nonfinite_ascii_inf.vtp")
+    pts = vtk.vtkPoints()
+    pts.DeepCopy(geometry.GetPoints())
+    pts.SetPoint(7, 0.0, -float("inf"), 0.0)
+    poly = vtk.vtkPolyData()
+    poly.SetPoints(pts)
+    poly.SetPolys(geometry.GetPolys())
+    w = vtk.vtkXMLPolyDataWriter()
+    w.SetInputData(poly)
+    w.SetFileName(path)
+    w.SetDataModeToAscii()
+    check(w.Write() == 1, "%s written" % os.path.basename(path))
+    back, err = read(path)
+    message = reader_message(err)
+    check(back.GetNumberOfPoints() == 0 and "could not be parsed" in message and "(VTK: " in message,
+          "ASCII -inf refused as unparsable with VTK's reason: %s" % message)
     back, err = read(os.path.join(tmp, "surface.xyz"))
     check(back.GetNumberOfPoints() == 0 and "does not exist" in err, "a missing file is refused")
     open(os.path.join(tmp, "surface.xyz"), "w").write("1 2 3\n")
