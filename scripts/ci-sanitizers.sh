@@ -24,10 +24,7 @@ san="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=
 # use-after-free in a pipeline test (fixed). If it exceeds the budget, add the real-colon /
 # whole-pipeline tests here with the measured time as the reason; keep the bad-input and unit
 # tests in.
-#   core.MapNavigation.ManyQueriesAreFast: asserts a CPU-time bound (4 s for 200k queries),
-#     which the sanitizers' slowdown breaks by design (30 s measured); its correctness checks are
-#     covered by the other MapNavigation tests.
-TUBEMAP_ASAN_EXCLUDE_DEFAULT="^core\.(SkeletonUntangle\.ThousandRandomTangledCurves|MapNavigation\.ManyQueriesAreFast)$"
+TUBEMAP_ASAN_EXCLUDE_DEFAULT="^core\.(SkeletonUntangle\.ThousandRandomTangledCurves)$"
 exclude="${TUBEMAP_ASAN_EXCLUDE-$TUBEMAP_ASAN_EXCLUDE_DEFAULT}"
 
 start=$(date +%s)

@@ -12,3 +12,9 @@ if(CGAL_FOUND AND TARGET Eigen3::Eigen)
 else()
   message(STATUS "CGAL not found: tubemapCGALComparison is not built (apt-get install libcgal-dev)")
 endif()
+
+# Navigation link speed (replaces the timed unit test MapNavigation.ManyQueriesAreFast).
+add_executable(benchmark_navigation benchmark_navigation.cxx)
+target_link_libraries(benchmark_navigation PRIVATE TubeMap::Core)
+set_target_properties(benchmark_navigation PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")

@@ -10,11 +10,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <ctime>
 #include <limits>
 
 using namespace tubemap;
@@ -236,39 +234,56 @@ TEST(MapNavigation, OutsideTheMapAndBadInput)
   EXPECT_THROW(MapNavigation(c.Map, c.Surface, c.Camera, c.Triangles, negative), Error);
 }
 
-TEST(MapNavigation, ManyQueriesAreFast)
+TEST(MapNavigation, ManyQueriesOnALargeMeshAreRight)
 {
-  // 200k triangles, 100k nearest-point and 100k map queries: a grid, not brute force.
-  const Cylinder c = MakeCylinder(400, 250, 20.0, 1000.0);
-  const std::clock_t c0 = std::clock(); // CPU time: the test machine is shared
-  const auto t0 = std::chrono::steady_clock::now();
+  // 50k triangles, 20k nearest-point and 20k map queries, every answer checked against the
+  // cylinder's analytic values. (Only correctness here: the speed of these queries is measured
+  // by Testing/Benchmarks/benchmark_navigation, not by a timed unit test.)
+  const Cylinder c = MakeCylinder(200, 125, 20.0, 1000.0);
   const MapNavigation nav(c.Map, c.Surface, c.Camera, c.Triangles);
-  const auto t1 = std::chrono::steady_clock::now();
   Lcg rnd;
   Polyline3 pts;
   Polyline2 mp;
-  for (int i = 0; i < 100000; ++i)
+  std::vector<double> theta, height;
+  for (int i = 0; i < 20000; ++i)
   {
-    const double th = 2 * Pi * rnd(), z = 1000 * rnd(), r = 20 * rnd();
+    // Inside the tube, not on its axis (where every surface point is nearest), away from the
+    // cut at theta = 0 and from the two ends.
+    const double th = 0.01 + (2 * Pi - 0.02) * rnd(), z = 1 + 998 * rnd(), r = 1 + 18 * rnd();
     pts.emplace_back(r * std::cos(th), r * std::sin(th), z);
     mp.emplace_back(20 * th, z);
+    theta.push_back(th);
+    height.push_back(z);
   }
   const auto a = nav.SurfaceToMap(pts, {});
-  const auto t2 = std::chrono::steady_clock::now();
   const auto b = nav.MapToSurface(mp, {});
-  const auto t3 = std::chrono::steady_clock::now();
-  const double build = std::chrono::duration<double>(t1 - t0).count();
-  const double q3 = std::chrono::duration<double>(t2 - t1).count();
-  const double q2 = std::chrono::duration<double>(t3 - t2).count();
-  const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-  std::printf("navigation on %zu triangles: build %.3f s, 100k nearest (inside the tube) %.3f s, "
-              "100k map points %.3f s (wall clock); %.3f s CPU in all\n", c.Triangles.size(), build,
-    q3, q2, cpu);
-  for (size_t i = 0; i < a.size(); i += 997)
+  ASSERT_EQ(a.size(), pts.size());
+  ASSERT_EQ(b.size(), mp.size());
+  // Exact values on the facet (a planar quad between angles phi -/+ delta, map linear along
+  // its chord): the nearest point of a query at (r, theta, z) is its foot on the quad's plane.
+  const double R = 20.0, delta = Pi / 200;
+  int wrong = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
   {
-    ASSERT_TRUE(a[i].Valid && b[i].Valid);
+    const double th = theta[i], r = (Vec2(pts[i].x(), pts[i].y())).norm();
+    const double phi = (std::floor(th / (2 * delta)) + 0.5) * 2 * delta;
+    const double mapX = R * phi + r * std::sin(th - phi) * delta / std::sin(delta);
+    const double distance = R * std::cos(delta) - r * std::cos(th - phi);
+    const double w = (th - phi + delta) / (2 * delta);
+    const Vec3 p0(R * std::cos(phi - delta), R * std::sin(phi - delta), height[i]);
+    const Vec3 p1(R * std::cos(phi + delta), R * std::sin(phi + delta), height[i]);
+    const bool ok = a[i].Valid && b[i].Valid && std::abs(a[i].Map.x() - mapX) < 1e-6 &&
+      std::abs(a[i].Map.y() - height[i]) < 1e-6 && std::abs(a[i].Distance - distance) < 1e-6 &&
+      (b[i].Surface - ((1 - w) * p0 + w * p1)).norm() < 1e-6 && std::abs(b[i].Distance) < 1e-9;
+    if (!ok && wrong < 3)
+    {
+      std::printf("query %zu: map (%.9g, %.9g) expected (%.9g, %.9g), distance %.9g expected "
+                  "%.9g, surface error %.3g\n", i, a[i].Map.x(), a[i].Map.y(), mapX, height[i],
+        a[i].Distance, distance, (b[i].Surface - ((1 - w) * p0 + w * p1)).norm());
+    }
+    wrong += ok ? 0 : 1;
   }
-  EXPECT_LT(cpu, 4.0); // brute force would need about 4e10 triangle tests
+  EXPECT_EQ(wrong, 0) << "of " << a.size() << " query pairs";
 }
 
 TEST(PipelineNavigation, PhantomPolypsRoundTripAndTheFlyThroughIsConnected)
