@@ -22,9 +22,13 @@ packages=(
   xvfb xauth
   # hardening jobs of .ci/run: clang with libFuzzer and the sanitizer runtimes
   clang libclang-rt-14-dev
+  # SuiteSparse (CHOLMOD): the default sparse solver of the Ricci flow when found (Eigen's LDLT
+  # otherwise), with OpenBLAS for its supernodal kernels (a third less CPU than Eigen's LDLT at
+  # 1.6M faces; see Filters/Core/Conformal/tubemapSparseSolver.h)
+  libsuitesparse-dev libopenblas0-pthread
   # benchmarks only, never a library dependency: CGAL for the side-by-side conformal-map
-  # comparison (Testing/Benchmarks/CGAL), SuiteSparse (CHOLMOD) for the solver comparison
-  libcgal-dev libsuitesparse-dev
+  # comparison (Testing/Benchmarks/CGAL)
+  libcgal-dev
 )
 
 if ! command -v apt-get > /dev/null || ! command -v dpkg-query > /dev/null; then

@@ -241,6 +241,10 @@ int main(int argc, char** argv)
       wait4(pid, &status, 0, &usage);
       const double wall = Now() - w0;
       const double peakMiB = static_cast<double>(usage.ru_maxrss) / 1024.0;
+      // CPU seconds of the child (user + system): on a shared machine a steadier figure than
+      // the wall time.
+      const double cpuSeconds = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+        1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
       if (got != static_cast<ssize_t>(sizeof(r)))
       {
         std::snprintf(r.Error, sizeof(r.Error), "child died (status %d)", status);
@@ -255,13 +259,13 @@ int main(int argc, char** argv)
                   "\"residual\":%.3g,\"iterations\":%d,\"flow_s\":%.3f,\"factorize_s\":%.3f,"
                   "\"factorizations\":%lld,\"analyze_s\":%.3f,\"analyses\":%lld,\"flip_s\":%.3f,"
                   "\"line_search_s\":%.3f,\"layout_s\":%.3f,\"flips\":%lld,\"folds\":%lld,"
-                  "\"child_wall_s\":%.3f,\"peak_rss_mib\":%.1f,\"rss_at_fork_mib\":%.1f,"
+                  "\"child_wall_s\":%.3f,\"child_cpu_s\":%.3f,\"peak_rss_mib\":%.1f,\"rss_at_fork_mib\":%.1f,"
                   "\"threads\":%d,\"reuse_factorization\":%s,\"stale_factor_solves\":%lld,"
                   "\"cg_iterations\":%lld,\"stale_factor_s\":%.3f}\n",
         level, spacing[level], ringVertices[level], sliced.Mesh.Triangles.size(), name.c_str(),
         r.Ok ? "true" : "false", r.Error, r.Modulus, r.Residual, r.Iterations, r.Seconds,
         r.FactorizeSeconds, r.Factorizations, r.AnalyzeSeconds, r.Analyses, r.FlipSeconds,
-        r.LineSearchSeconds, r.LayoutSeconds, r.Flips, r.Folds, wall, peakMiB, baseMiB, threads,
+        r.LineSearchSeconds, r.LayoutSeconds, r.Flips, r.Folds, wall, cpuSeconds, peakMiB, baseMiB, threads,
         reuse ? "true" : "false", r.StaleSolves, r.CG, r.StaleSeconds);
       std::fflush(stdout);
     }

@@ -104,7 +104,7 @@ QuadrilateralModulusResult HarmonicQuadrilateralModulus(const TriMesh& mesh,
     }
     SparseMatrix L(static_cast<int>(nfree), static_cast<int>(nfree));
     L.setFromTriplets(trip.begin(), trip.end());
-    std::unique_ptr<SparseLinearSolver> s = solver ? solver() : MakeLDLTSolver();
+    std::unique_ptr<SparseLinearSolver> s = solver ? solver() : MakeDefaultSymmetricSolver();
     if (!s->LowerTriangleOnly())
     {
       SparseMatrix full = L.selfadjointView<Eigen::Lower>();

@@ -22,6 +22,12 @@ constexpr double Pi = 3.14159265358979323846;
 // system), and gives up after StaleFactorMaxCG iterations (one CG iteration costs about a seventh
 // of a factorization at 220k vertices).
 constexpr double ForcingFactor = 0.1;
+// Boundary splits are looked for once the max curvature error is below SplitResidual: the angles
+// are then close to final (splitting for transient angles would refine where nothing
+// degenerates), and the Newton steps that recover from a split overlap the last steps of the
+// flow. With 1e-6 the splits came after convergence and cost 3-4 extra steps per round (1.62M
+// phantom: 10 -> 9 steps; its 210k-vertex target domain: 19 -> 14).
+constexpr double SplitResidual = 1e-2;
 constexpr int StaleFactorMaxCG = 12;
 
 double Now()
@@ -281,7 +287,7 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
 
   HessianPattern pattern;
   std::unique_ptr<SparseLinearSolver> solver =
-    options.Solver ? options.Solver() : MakeLDLTSolver();
+    options.Solver ? options.Solver() : MakeDefaultSymmetricSolver();
   bool analyzed = false;       // pattern.H matches the current triangulation
   bool solverAnalyzed = false; // the solver's symbolic factorization matches pattern.H
   bool haveFactor = false;     // the solver holds a numeric factorization (of size factorSize)
@@ -321,12 +327,12 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
     {
       firstResidual = std::max(residual, 10 * options.Tolerance);
     }
-    if (residual <= std::max(options.Tolerance, 1e-6) && splitRounds < 8 && options.DelaunayFlips &&
-      options.BoundarySplits)
+    if (residual <= std::max(options.Tolerance, SplitResidual) && splitRounds < 8 &&
+      options.DelaunayFlips && options.BoundarySplits)
     {
-      // Nearly converged in this triangulation (the angles are final to 1e-6). Boundary edges
+      // Nearly converged in this triangulation (the angles are close to final). Boundary edges
       // whose opposite angle is close to pi (tubemapIntrinsicTriangulation.h) are split, and the
-      // flow continues from here; a few rounds settle it. Splitting only near convergence
+      // flow continues from here; a few rounds settle it. Splitting only near convergence (SplitResidual)
       // avoids refining for transient angles.
       const Index splits = it.SplitObtuseBoundaryEdges(u, maxSplits);
       if (splits > 0)

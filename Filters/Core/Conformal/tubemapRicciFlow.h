@@ -15,7 +15,7 @@
 // tubemapIntrinsicTriangulation.h). Degeneracy is handled three ways: (1) a triangle whose lengths
 // violate the triangle inequality gets angles (pi, 0, 0), the convex C^1 extension of the energy;
 // (2) boundary edges, which cannot be flipped, are split (exactly, in the base metric) when their
-// opposite angle is near pi at convergence, and the flow continues; (3) the Newton system is
+// opposite angle is near pi close to convergence, and the flow continues; (3) the Newton system is
 // damped (Levenberg-Marquardt, mu * (diag + 1e-3 mean diag)) and the step capped at 2 in u when a
 // full step fails, because degenerate triangles make the Hessian nearly singular.
 // Newton's method: a full step is taken when it halves the maximum curvature error; otherwise a
@@ -84,7 +84,7 @@ struct RicciFlowOptions
   int MaxIterations = 200;  // Newton iterations
   bool DelaunayFlips = true; // intrinsic Ptolemy flips (off: fixed triangulation, extended energy)
   bool RepairFolds = true;  // repair folded original triangles in UV (see above)
-  SparseSolverFactory Solver; // symmetric solver; empty = MakeLDLTSolver()
+  SparseSolverFactory Solver; // symmetric solver; empty = MakeDefaultSymmetricSolver()
   int Threads = 2;            // for the per-triangle loops; <= 0: all cores
   bool PtolemyOnInput = false; // flip the input with Ptolemy lengths too (not isometric; see .h)
   std::string Name = "surface"; // names the mesh in error messages

@@ -9,6 +9,7 @@
 
 #ifdef TUBEMAP_HAVE_CHOLMOD
 #include <Eigen/CholmodSupport>
+#include <dlfcn.h>
 #endif
 
 #include <algorithm>
@@ -114,6 +115,55 @@ using LLTSolver = SimplicialSolver<
   Eigen::SimplicialLLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>>, false>;
 
 #ifdef TUBEMAP_HAVE_CHOLMOD
+// CHOLMOD's supernodal kernels call the system BLAS. When that is OpenBLAS (Debian's
+// libopenblas0-pthread), its threads are set to one for the duration of a CHOLMOD call and
+// restored after: with two threads the 1.62M-face flow took 34 s of CPU instead of 20.6 s (its
+// threads spin) and threaded BLAS sums need not be reproducible bit for bit. The functions are
+// looked up at run time, so nothing links against OpenBLAS, and the caller's own BLAS threads
+// (numpy in the same Python process) are left as they were.
+class SingleThreadedBlas
+{
+public:
+  SingleThreadedBlas()
+  {
+    static const Functions f = Lookup();
+    if (f.Get && f.Set)
+    {
+      this->Set = f.Set;
+      this->Saved = f.Get();
+      if (this->Saved != 1)
+      {
+        f.Set(1);
+      }
+    }
+  }
+  ~SingleThreadedBlas()
+  {
+    if (this->Set && this->Saved != 1)
+    {
+      this->Set(this->Saved);
+    }
+  }
+  SingleThreadedBlas(const SingleThreadedBlas&) = delete;
+  SingleThreadedBlas& operator=(const SingleThreadedBlas&) = delete;
+
+private:
+  struct Functions
+  {
+    int (*Get)() = nullptr;
+    void (*Set)(int) = nullptr;
+  };
+  static Functions Lookup()
+  {
+    Functions f;
+    f.Get = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+    f.Set = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+    return f;
+  }
+  void (*Set)(int) = nullptr;
+  int Saved = 1;
+};
+
 class CholmodSolver final : public SparseLinearSolver
 {
 public:
@@ -131,6 +181,7 @@ public:
   bool LowerTriangleOnly() const override { return true; }
   void AnalyzePattern(const SparseMatrix& A) override
   {
+    const SingleThreadedBlas blas;
     this->Solver.analyzePattern(A);
     if (this->Solver.info() != Eigen::Success)
     {
@@ -144,10 +195,15 @@ public:
     {
       return false;
     }
+    const SingleThreadedBlas blas;
     this->Solver.factorize(A);
     return this->Solver.info() == Eigen::Success;
   }
-  Eigen::MatrixXd Solve(const Eigen::MatrixXd& b) const override { return this->Solver.solve(b); }
+  Eigen::MatrixXd Solve(const Eigen::MatrixXd& b) const override
+  {
+    const SingleThreadedBlas blas;
+    return this->Solver.solve(b);
+  }
 
 private:
   Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> Solver;
@@ -388,7 +444,12 @@ SparseSolverFactory SymmetricSolverFactory(const std::string& name)
 
 std::unique_ptr<SparseLinearSolver> MakeDefaultSymmetricSolver()
 {
-  // CHOLMOD did not win clearly (a tie at 1.62M faces with the reference BLAS; see the header).
+  // CHOLMOD where compiled in (a third less CPU at 1.62M faces with OpenBLAS, a tie below; see
+  // the header), else Eigen's LDLT.
+  if (HaveCholmod())
+  {
+    return MakeCholmodSolver("auto");
+  }
   return MakeLDLTSolver();
 }
 

@@ -64,13 +64,14 @@ std::unique_ptr<SparseLinearSolver> MakeLLTSolver();
 //   "amd"   AMD only,
 //   "metis" METIS nested dissection only (CHOLMOD's partition module must have METIS).
 // Factorize() returns false on a matrix that is not positive definite (CHOLMOD's "minor" pivot)
-// or has a non-finite entry. Threads: CHOLMOD's supernodal kernels call the system BLAS (the
-// reference BLAS on the CI image: one thread).
+// or has a non-finite entry. Threads: CHOLMOD's supernodal kernels call the system BLAS
+// (OpenBLAS on the CI image, scripts/setup.sh), held to one thread during each call.
 // Throws tubemap::Error when CHOLMOD is not compiled in or the ordering name is unknown.
 bool HaveCholmod();
 std::unique_ptr<SparseLinearSolver> MakeCholmodSolver(const std::string& ordering = "auto");
 
-// Experimental (issue #9's 1.5M-face target): wraps `inner` (an SPD solver factory) so that the
+// Experimental, superseded by RicciFlowOptions::ReuseFactorization (which decides per Newton
+// step when an old factor is good enough): wraps `inner` (an SPD solver factory) so that the
 // first Factorize factors and later ones of the same size do not: Solve then runs conjugate
 // gradients on the current matrix, preconditioned by the kept factor, to a relative residual of
 // 1e-13, and refactors (analysis + numeric) the current matrix when CG needs more than 25
@@ -94,24 +95,24 @@ std::vector<std::string> SymmetricSolverNames();
 SparseSolverFactory SymmetricSolverFactory(const std::string& name);
 
 // The recommended symmetric solver for the Ricci flow's Hessian (cotangent Laplacian with one
-// gauge vertex fixed, SPD): MakeLDLTSolver(), CHOLMOD or not, because CHOLMOD did not win clearly.
-// Measured with Testing/Benchmarks/benchmark_solvers on the colon phantom S1 (the sliced disk;
-// 10-11 Newton iterations, 9-10 factorizations, 7-8 pattern analyses), Ricci flow seconds, 2
-// threads, shared 2-core machine, reference BLAS:
-//   faces     ldlt    llt   cholmod  cholmod-amd  cholmod-metis  ldlt-pcg  peak RSS (within 10 %)
-//   27k*      1.08   1.12     0.81       1.22         1.90           -       29 MiB
-//   109k*     3.91   3.88     3.77       4.15         7.30           -      104 MiB
-//   436k*    22.8   17.6     13.7       18.4         32.9            -      380-440 MiB
-//   436k        -      -     16.4         -             -          15.3     397-441 MiB
-//   1.62M     110.9     -    110.7         -             -            -      1445-1480 MiB
-// (* while another build ran: +-30 %; the 1.62M pair ran alone, one after the other: factorize
-// 78.4 s ldlt / 82.6 s cholmod for 10 factorizations, analyse 14.5 / 10.1 s for 8.)
-// The moduli H/W agree to 1.1e-12 (relative) between all solvers at every size. CHOLMOD's own
-// choice ("auto") was AMD at every size (bit-identical moduli to cholmod-amd); METIS costs 3 s
-// per analysis at 436k for no smaller factor. The factor of this long strip grows like n * w
-// (w = vertices around the tube), so one factorization goes 0.16 s -> 1 s -> 8 s from 109k to
-// 436k to 1.62M faces: the Ricci flow, not the solver choice, is what misses the 1.5M target.
-// An optimized BLAS (OpenBLAS) may make CHOLMOD's supernodal kernels win; not measured.
+// gauge vertex fixed, SPD), and the default of RicciFlowOptions and the annulus modulus:
+// MakeCholmodSolver("auto") when CHOLMOD is compiled in, else MakeLDLTSolver(). CHOLMOD calls
+// the system BLAS with one thread (see the .cxx). Measured with Testing/Benchmarks/
+// benchmark_solvers on the colon phantom S1 (the sliced disk), Ricci flow with the stale-factor
+// inexact Newton (3 factorizations, 3 analyses, ~35 CG iterations at 1.62M), 2 threads, CPU
+// seconds of the child (user + system; the 2-core machine was shared, load 6-9, so wall times
+// were about twice these), 2026-12-15, OpenBLAS 0.3.21 (libopenblas0-pthread):
+//   faces     ldlt    cholmod   (peak RSS within 5 %)
+//   27k       0.18     0.20      26-30 MiB
+//   109k      1.09     1.11      106-109 MiB
+//   436k      5.56     5.12      400 MiB
+//   1.62M    31.6     21.5       1405 MiB cholmod, 1458 MiB ldlt
+// At 1.62M: factorize 9.1 s wall for 3 (cholmod) vs 26.4 s (ldlt), analyse 2.7 vs 9.7 s. The
+// moduli agree to 1e-12 (relative) between the solvers. With OpenBLAS on 2 threads, CHOLMOD
+// took 34 s of CPU at 1.62M (spinning threads), hence the one thread. With the reference BLAS
+// (before OpenBLAS was installed; fresh factorization every step) the two tied at 1.62M (110.9 s
+// ldlt, 110.7 s cholmod wall, 10 factorizations each). METIS ("cholmod-metis") costs 3 s per
+// analysis at 436k for a factor only about 15 % cheaper.
 std::unique_ptr<SparseLinearSolver> MakeDefaultSymmetricSolver();
 
 // Eigen::SparseLU with COLAMD ordering: general square matrices (the non-symmetric mean-value
