@@ -72,6 +72,9 @@ void WritePolyData(vtkPolyData* data, const std::string& path)
   w->SetInputData(data);
   w->SetFileName(tmp.c_str());
   w->SetDataModeToBinary();
+  // LZ4 rather than VTK's default zlib: the 1.6M-face map.vtp took 6.8 s to write with zlib and
+  // 2.1 s with LZ4 (133 MB instead of 102 MB; reading is as fast), on the loaded 2-core machine.
+  w->SetCompressorTypeToLZ4();
   if (w->Write() != 1)
   {
     std::remove(tmp.c_str());
