@@ -12,8 +12,13 @@ memory. Prints ONE JSON record, and draws a log-log plot (--plot, default docs/i
 Levels (ring spacing mm x vertices per ring; close to square triangles, 4 times the faces each):
   25k  3.2 x 28      100k  1.6 x 56      400k  0.8 x 112      1.5M  0.43 x 224
 (measured: 27,244 / 108,948 / 435,820 / 1,619,996 faces of the closed surface).
-Measured 2026-12-14 (2 threads, shared 2-core machine): 1.62M faces 160.8 s wall, 1811 MiB peak,
-ricci_surface 119.6 s, ricci_target 16.8 s, harmonic_composition 7.1 s.
+Measured 2026-12-15 01:13 UTC (2 threads, 2-core machine shared with two other jobs, load average
+5-6; CHOLMOD + OpenBLAS, stale-factor Newton): 1.62M faces 47.0 s wall, 34.5 s CPU, 1754 MiB peak;
+ricci_surface 25.4 s, ricci_target 8.7 s, harmonic_composition 4.9 s. Slopes: wall 0.94, CPU 0.95,
+peak RSS 0.67, ricci_surface 1.12, ricci_target 1.40, harmonic_composition 1.49, validation 1.11,
+boundary 1.01 (skeleton 0.01: it depends on the centerline only). Before (2026-12-14, load ~10,
+Eigen LDLT with a fresh factorization every Newton step, zlib): 160.8 s wall, 1811 MiB,
+ricci_surface 119.6 s.
 Issue target: 1.5M faces end to end <= 60 s on 2 cores and <= 6 GB peak.
 
 Usage (after `. build-<part>/tubemap-env.sh`, or with --tubemap):
@@ -45,13 +50,18 @@ TARGET_MIB = 6 * 1024.0
 MIN_STAGE_SECONDS = 0.05  # stages shorter than this are left out of the slope fit
 
 
+LAST_CPU_S = [0.0]  # CPU seconds (user + system) of the last run() child
+
+
 def run(argv):
-    """Runs argv; returns (exit code, wall seconds, peak RSS MiB of that process, stderr)."""
+    """Runs argv; returns (exit code, wall seconds, peak RSS MiB of that process, stderr).
+    LAST_CPU_S[0] gets its CPU seconds: on a shared machine the steadier figure."""
     t0 = time.monotonic()
     proc = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     err = proc.stderr.read().decode(errors="replace")  # before waiting: no full-pipe block
     _, status, usage = os.wait4(proc.pid, 0)
     code = os.waitstatus_to_exitcode(status)
+    LAST_CPU_S[0] = usage.ru_utime + usage.ru_stime
     return code, time.monotonic() - t0, usage.ru_maxrss / 1024.0, err
 
 
@@ -105,6 +115,7 @@ def slope(xs, ys):
 def fit(cases):
     ok = [c for c in cases if c.get("exit_code") == 0 and c.get("faces")]
     out = {"wall_s": slope([c["faces"] for c in ok], [c["map_wall_s"] for c in ok]),
+           "cpu_s": slope([c["faces"] for c in ok], [c.get("map_cpu_s") for c in ok]),
            "peak_rss_mib": slope([c["faces"] for c in ok], [c["map_peak_rss_mib"] for c in ok]),
            "stages": {}}
     stages = sorted({s for c in ok for s in c.get("stages", {})})
@@ -134,6 +145,10 @@ def plot(record, path):
     k = record["slopes"]["wall_s"]
     ax.plot(faces, [c["map_wall_s"] for c in ok], "k^-", lw=2,
             label=f"tubemap map wall (slope {k:.2f})" if k is not None else "tubemap map wall")
+    if all("map_cpu_s" in c for c in ok):
+        k = record["slopes"].get("cpu_s")
+        ax.plot(faces, [c["map_cpu_s"] for c in ok], "kv--", lw=1.5,
+                label=f"tubemap map CPU (slope {k:.2f})" if k is not None else "tubemap map CPU")
     ax.axhline(TARGET_SECONDS, color="r", ls="--", lw=1)
     ax.axvline(TARGET_FACES, color="r", ls=":", lw=1)
     ax.text(TARGET_FACES, TARGET_SECONDS, " target 60 s at 1.5M", color="r", va="bottom", ha="right")
@@ -155,7 +170,7 @@ def plot(record, path):
     am.set_ylabel("MiB")
     am.set_title("peak resident memory of tubemap map")
     am.grid(True, which="both", alpha=0.3)
-    am.legend(fontsize=8, loc="upper left")
+    am.legend(fontsize=8, loc="lower right")
     fig.tight_layout()
     os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
     fig.savefig(path, dpi=110)
@@ -214,7 +229,8 @@ def main():
                 code, wall, rss, err = run([tool, "map", "--mesh", os.path.join(pdir, "surface.vtp"),
                                             "--centerline", os.path.join(pdir, "centerline.vtp"),
                                             "--out", mdir, "--no-render", "--threads", str(args.threads)])
-                case.update({"exit_code": code, "map_wall_s": round(wall, 3), "map_peak_rss_mib": round(rss, 1)})
+                case.update({"exit_code": code, "map_wall_s": round(wall, 3), "map_cpu_s": round(LAST_CPU_S[0], 3),
+                             "map_peak_rss_mib": round(rss, 1), "load_average_1min_after": round(os.getloadavg()[0], 2)})
                 report = {}
                 rp = os.path.join(mdir, "report.json")
                 if os.path.exists(rp):
@@ -227,7 +243,8 @@ def main():
                         case[key] = report[key]
                 if code != 0:
                     case["error"] = err.strip().splitlines()[-3:]
-                print(f"[{l}] faces {case['faces']} exit {code} wall {wall:.2f} s peak {rss:.0f} MiB",
+                print(f"[{l}] faces {case['faces']} exit {code} wall {wall:.2f} s cpu {LAST_CPU_S[0]:.2f} s "
+                      f"peak {rss:.0f} MiB load {os.getloadavg()[0]:.1f}",
                       file=sys.stderr)
                 cases.append(case)
         finally:
@@ -239,7 +256,8 @@ def main():
     big = [c for c in record["cases"] if c.get("level") == "1.5M" and c.get("exit_code") == 0]
     if big:
         c = big[0]
-        record["target_1_5M"] = {"wall_s": c["map_wall_s"], "peak_rss_mib": c["map_peak_rss_mib"],
+        record["target_1_5M"] = {"wall_s": c["map_wall_s"], "cpu_s": c.get("map_cpu_s"),
+                                 "peak_rss_mib": c["map_peak_rss_mib"],
                                  "seconds_ok": c["map_wall_s"] <= TARGET_SECONDS,
                                  "memory_ok": c["map_peak_rss_mib"] <= TARGET_MIB}
     print(json.dumps(record))
