@@ -9,6 +9,7 @@
 // map, simplicial LDLT for LSCM). Prints a block per method and one JSON line with everything.
 //
 //   tubemapCGALComparison [mesh.vtk midline.json]   (default: the GCA colon's 100k mesh)
+#include "../../../Filters/Core/Common/Testing/tubemapLegacyVtkTriangles.h"
 #include "tubemapMapQuality.h"
 #include "tubemapMidlineJSON.h"
 #include "tubemapRicciFlow.h"
@@ -50,41 +51,6 @@ double Now()
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-// Legacy ASCII VTK polydata, triangles only (the GCA colon files).
-bool ReadVtkTriangles(const std::string& path, tubemap::TriMesh& mesh)
-{
-  std::ifstream in(path);
-  std::string word;
-  while (in >> word)
-  {
-    if (word == "POINTS")
-    {
-      std::size_t n;
-      in >> n >> word;
-      mesh.Points.resize(n);
-      for (auto& p : mesh.Points)
-      {
-        in >> p.x() >> p.y() >> p.z();
-      }
-    }
-    else if (word == "POLYGONS")
-    {
-      std::size_t n, total;
-      in >> n >> total;
-      mesh.Triangles.resize(n);
-      for (auto& t : mesh.Triangles)
-      {
-        int k;
-        in >> k >> t[0] >> t[1] >> t[2];
-        if (k != 3)
-        {
-          return false;
-        }
-      }
-    }
-  }
-  return !mesh.Points.empty() && !mesh.Triangles.empty();
-}
 
 struct Scored
 {
@@ -173,7 +139,7 @@ int main(int argc, char** argv)
   const std::string meshPath = argc > 2 ? argv[1] : dir + "large_intestine_100k.vtk";
   const std::string midlinePath = argc > 2 ? argv[2] : dir + "large_intestine_path.json";
   TriMesh raw;
-  if (!ReadVtkTriangles(meshPath, raw))
+  if (!tubemap::test_support::ReadLegacyVtkTriangles(meshPath, raw))
   {
     std::fprintf(stderr, "tubemapCGALComparison: cannot read %s (skipped)\n", meshPath.c_str());
     return 77;

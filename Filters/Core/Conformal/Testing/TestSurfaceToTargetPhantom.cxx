@@ -6,6 +6,7 @@
 // still pinches the ribbon (another part's open issue): that case is reported, and the repair
 // must never make it worse. All with the default boundary-splitting target triangulation: the
 // minimum angle over all of S2's triangles is >= 20 degrees.
+#include "../../Common/Testing/tubemapLegacyVtkTriangles.h"
 #include "tubemapColonPhantom.h"
 #include "tubemapConformalTestMeshes.h"
 #include "tubemapMapBoundary.h"
@@ -91,45 +92,6 @@ void ExpectNoFolds(const char* name, const conformal_test::SlicedDisk& d, const 
   }
 }
 
-// Legacy ASCII VTK polydata, triangles only (the GCA colon files).
-bool ReadVtkTriangles(const std::string& path, TriMesh& mesh)
-{
-  std::ifstream in(path);
-  if (!in)
-  {
-    return false;
-  }
-  std::string word;
-  while (in >> word)
-  {
-    if (word == "POINTS")
-    {
-      std::size_t n;
-      in >> n >> word;
-      mesh.Points.resize(n);
-      for (auto& p : mesh.Points)
-      {
-        in >> p.x() >> p.y() >> p.z();
-      }
-    }
-    else if (word == "POLYGONS")
-    {
-      std::size_t n, total;
-      in >> n >> total;
-      mesh.Triangles.resize(n);
-      for (auto& t : mesh.Triangles)
-      {
-        int k;
-        in >> k >> t[0] >> t[1] >> t[2];
-        if (k != 3)
-        {
-          return false;
-        }
-      }
-    }
-  }
-  return !mesh.Points.empty() && !mesh.Triangles.empty();
-}
 }
 
 TEST(ConformalSurfaceToTargetPhantom, BentRibbonsOfThePhantomsLengthHaveNoFolds)
@@ -196,7 +158,7 @@ TEST(ConformalSurfaceToTargetPhantom, RealColonOnBentRibbonsHasNoFolds)
   for (const char* file : { "large_intestine_20k.vtk", "large_intestine_100k.vtk" })
   {
     TriMesh raw;
-    if (!ReadVtkTriangles(dir + file, raw))
+    if (!test_support::ReadLegacyVtkTriangles(dir + file, raw))
     {
       GTEST_SKIP() << dir << file << " not found";
     }

@@ -3,6 +3,7 @@
 // split, constrained Delaunay, no chord left, the stated angle bound away from input features,
 // speed on a colon-sized ribbon and on the phantom's own target polygon. (The test polygons of
 // the retired Filters/Core/Triangulation helper live here now: combs, spirals, kinked ribbons.)
+#include "../../Common/Testing/tubemapLegacyVtkTriangles.h"
 #include "tubemapColonPhantom.h"
 #include "tubemapConformalTestMeshes.h"
 #include "tubemapDiskTopology.h"
@@ -742,41 +743,12 @@ TEST(ConformalTargetTriangulation, SplitBoundaryReachesTheBoundOverAllTriangles)
 
 namespace
 {
-// Minimal legacy ASCII VTK polydata reader (POINTS and triangle POLYGONS only).
 TriMesh ReadVtkTriangles(const std::string& path)
 {
-  std::ifstream in(path);
   TriMesh m;
-  std::string word;
-  while (in >> word)
+  if (!test_support::ReadLegacyVtkTriangles(path, m))
   {
-    if (word == "POINTS")
-    {
-      Index n;
-      std::string type;
-      in >> n >> type;
-      m.Points.resize(static_cast<std::size_t>(n));
-      for (Vec3& p : m.Points)
-      {
-        in >> p.x() >> p.y() >> p.z();
-      }
-    }
-    else if (word == "POLYGONS")
-    {
-      Index cells, size;
-      in >> cells >> size;
-      for (Index c = 0; c < cells; ++c)
-      {
-        Index k;
-        Triangle t;
-        in >> k >> t[0] >> t[1] >> t[2];
-        if (k != 3)
-        {
-          throw Error("not a triangle in " + path);
-        }
-        m.Triangles.push_back(t);
-      }
-    }
+    throw Error("cannot read the triangles of " + path);
   }
   return m;
 }

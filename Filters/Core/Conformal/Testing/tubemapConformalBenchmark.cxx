@@ -7,6 +7,7 @@
 // Prints a human-readable block and one JSON line per case.
 //
 //   tubemapConformalBenchmark [faces]      (default 100000)
+#include "../../Common/Testing/tubemapLegacyVtkTriangles.h"
 #include "tubemapColonPhantom.h"
 #include "tubemapConformalTestMeshes.h"
 #include "tubemapQuadrilateralModulus.h"
@@ -107,47 +108,6 @@ void Report(const char* name, const conformal_test::SlicedDisk& d, const char* s
   std::fflush(stdout);
 }
 
-#ifdef TUBEMAP_CONFORMAL_BENCH_COLON
-// Legacy ASCII VTK polydata, triangles only (the GCA colon files).
-bool ReadVtkTriangles(const std::string& path, TriMesh& mesh)
-{
-  std::ifstream in(path);
-  if (!in)
-  {
-    return false;
-  }
-  std::string word;
-  while (in >> word)
-  {
-    if (word == "POINTS")
-    {
-      std::size_t n;
-      in >> n >> word;
-      mesh.Points.resize(n);
-      for (auto& p : mesh.Points)
-      {
-        in >> p.x() >> p.y() >> p.z();
-      }
-    }
-    else if (word == "POLYGONS")
-    {
-      std::size_t n, total;
-      in >> n >> total;
-      mesh.Triangles.resize(n);
-      for (auto& t : mesh.Triangles)
-      {
-        int k;
-        in >> k >> t[0] >> t[1] >> t[2];
-        if (k != 3)
-        {
-          return false;
-        }
-      }
-    }
-  }
-  return !mesh.Points.empty() && !mesh.Triangles.empty();
-}
-#endif
 }
 
 int main(int argc, char** argv)
@@ -212,7 +172,7 @@ int main(int argc, char** argv)
   {
     const std::string dir = TUBEMAP_DATA_DIR "/gca-colon/";
     TriMesh raw;
-    if (!ReadVtkTriangles(dir + "large_intestine_100k.vtk", raw))
+    if (!test_support::ReadLegacyVtkTriangles(dir + "large_intestine_100k.vtk", raw))
     {
       std::printf("== real colon: %s not found, skipped\n", (dir + "large_intestine_100k.vtk").c_str());
       return 0;
