@@ -298,6 +298,7 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
   double damping = 0.0;
   int splitRounds = 0;
   double firstResidual = -1.0;
+  double reported = 0.0; // progress fraction reported so far
   Index degenerate = 0;
   int iter = 0;
   for (;; ++iter)
@@ -367,9 +368,11 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
           << iter << " iterations (tolerance " << options.Tolerance << ")";
       throw Error(msg.str());
     }
-    ReportProgress(progress,
+    // Never backwards: a boundary split raises the residual again (to about 0.6).
+    reported = std::max(reported,
       0.9 * std::clamp(std::log(firstResidual / residual) /
             std::log(firstResidual / options.Tolerance), 0.0, 1.0));
+    ReportProgress(progress, reported);
 
     // Hessian: half the cotangent Laplacian of the current triangulation.
     if (!analyzed || (patternStale && !pattern.UpdateEntries(it, pinned)))
