@@ -11,7 +11,11 @@
 // segment's constant normal, so that the ribbon has no kinks at skeleton points (on a straight
 // skeleton both are the same). Hole vertices (not on the path) are placed at equal intervals on
 // the straight segment between the path vertices before and after them in loop order (the
-// paper), which closes each end of the ribbon with a straight edge across the skeleton.
+// paper), which closes each end of the ribbon with a straight edge across the skeleton. That
+// edge is made exactly straight in floating point (its ends and step rounded to a binary grid
+// of 2^-48 of the polygon's size, moving the two corners by at most ~1e-14 of it), so that the
+// exact predicates of the target triangulation see collinear points, not a turn of round-off
+// size whose sign a rotated or rescaled input would flip (issue 9).
 // Orientation: with SliceSurface's loop (side 0 traversed from the skeleton's start to its end)
 // the polygon runs clockwise in the plane (SignedArea < 0). The 3D loop is counter-clockwise
 // seen from outside, so the map is orientation-preserving for the surface seen from INSIDE the

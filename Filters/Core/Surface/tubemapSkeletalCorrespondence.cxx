@@ -132,7 +132,7 @@ SkeletalCorrespondence ComputeSkeletalCorrespondence(
   std::vector<double> count(static_cast<std::size_t>(n), 0.0);
   for (Index j = 0; j < m; ++j)
   {
-    const Index i = grid.Nearest(centerline[j]);
+    const Index i = grid.NearestStable(centerline[j]); // ties: smallest path index
     sum[i] += static_cast<double>(j);
     count[i] += 1.0;
   }

@@ -3,7 +3,8 @@
 // vertex of the sliced surface.
 //
 // The paper's algorithm, on the cut path's vertices (the originals; duplicates copy them):
-//   1. every skeleton point picks its nearest cut-path vertex (3D, exact grid search);
+//   1. every skeleton point picks its nearest cut-path vertex (3D, exact grid search; distances
+//      within 1e-9 tie and the smallest path index wins, so that round-off cannot decide);
 //   2. every path vertex that was picked takes the mean index of the points that picked it;
 //   3. the first and last path vertices are fixed to the first and last skeleton positions;
 //   4. path vertices without a correspondence are interpolated linearly (by arc length along

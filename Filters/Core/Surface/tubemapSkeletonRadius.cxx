@@ -79,7 +79,7 @@ SkeletonRadius ComputeSkeletonRadius(const SlicedSurface& sliced,
     for (Index v = 0; v < nv; ++v)
     {
       const Vec3& x = sliced.Mesh.Points[v];
-      const Index j = grid.Nearest(x);
+      const Index j = grid.NearestStable(x); // ties: smallest skeleton index
       const Vec3 r = x - centerline[j];
       const double axial = r.dot(tangent[j]);
       if (std::abs(axial) <= half)

@@ -8,7 +8,8 @@
 //     along one line only (the cut), so on a colon it follows the haustral folds the cut
 //     happens to cross, and with a path coarser than the skeleton most points get no sample.
 //   SlabMedian (default, more robust): every vertex of the closed surface is assigned to its
-//     nearest skeleton point j (exact grid search); it counts when it lies in j's normal slab,
+//     nearest skeleton point j (exact grid search; distances within 1e-9 tie and the smallest
+//     j wins, so that round-off cannot decide); it counts when it lies in j's normal slab,
 //     |(x - c_j) . T_j| <= SlabHalfWidth (default: the mean skeleton spacing), and contributes
 //     its distance to the centerline's local axis, |(x - c_j) - ((x - c_j) . T_j) T_j|. The
 //     radius at j is the median of those distances: all around the circumference, and robust

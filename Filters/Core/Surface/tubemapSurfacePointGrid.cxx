@@ -184,6 +184,27 @@ Index PointGrid::Nearest(const Vec3& q, double* distance) const
   return best;
 }
 
+Index PointGrid::NearestStable(const Vec3& q, double relativeTolerance, double* distance) const
+{
+  double d = 0.0;
+  Index best = this->Nearest(q, &d);
+  if (best >= 0 && relativeTolerance > 0.0 && std::isfinite(d))
+  {
+    std::vector<Index> ties;
+    this->WithinRadius(q, d * (1.0 + relativeTolerance), ties);
+    for (Index i : ties)
+    {
+      best = std::min(best, i);
+    }
+    d = (this->Points[best] - q).norm();
+  }
+  if (distance)
+  {
+    *distance = d;
+  }
+  return best;
+}
+
 void PointGrid::WithinRadius(const Vec3& q, double radius, std::vector<Index>& out) const
 {
   if (this->Points.empty() || !(radius >= 0.0))

@@ -33,6 +33,14 @@ public:
   // distance receives the Euclidean distance when not null.
   Index Nearest(const Vec3& q, double* distance = nullptr) const;
 
+  // Like Nearest, but every point within (1 + relativeTolerance) of the nearest distance counts
+  // as a tie, and the smallest index wins. Regular meshes have exact ties (a ring of vertices
+  // around a centerline point) that round-off alone would decide, so a rotated or rescaled copy
+  // of the input could pick another point; with the tolerance the choice depends on the indices
+  // only (unless two distances differ by about the tolerance itself).
+  Index NearestStable(const Vec3& q, double relativeTolerance = 1e-9,
+    double* distance = nullptr) const;
+
   // Appends to `out` the indices of all points within `radius` of q (unordered).
   void WithinRadius(const Vec3& q, double radius, std::vector<Index>& out) const;
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <queue>
 #include <sstream>
@@ -17,19 +18,70 @@ namespace
 {
 using surface::HalfEdges;
 
-// Dijkstra over mesh edges from `source`; stops at `target` when it is >= 0, otherwise runs to
-// completion. Returns distances; parent receives the predecessor of every settled vertex.
-std::vector<double> ShortestPaths(const TriMesh& mesh, const HalfEdges& he, Index source,
+// Edge weights of the shortest-path search: every Euclidean edge length rounded to an integer
+// multiple of a quantum (a power of two near 2^-30 of the mean edge length). Path lengths are
+// then exact integer sums, so paths made of the same edge lengths in another order (a regular
+// mesh has many: its rings) tie exactly instead of by round-off, and ShortestPaths breaks ties
+// by vertex ids. The cut then depends on the mesh's connectivity and geometry only, not on its
+// position, orientation or unit: a rotated or rescaled copy gets the same cut (unless two paths
+// differ by about the quantum, 1e-9 of an edge).
+struct EdgeWeights
+{
+  double InverseQuantum = 1.0;
+
+  EdgeWeights(const TriMesh& mesh)
+  {
+    double sum = 0.0;
+    std::size_t count = 0;
+    for (const Triangle& t : mesh.Triangles)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        sum += (mesh.Points[t[(k + 1) % 3]] - mesh.Points[t[k]]).norm();
+        ++count;
+      }
+    }
+    const double mean = count > 0 ? sum / static_cast<double>(count) : 1.0;
+    if (!(mean > 0.0) || !std::isfinite(mean))
+    {
+      return;
+    }
+    int e = 0;
+    std::frexp(mean, &e); // mean in [2^(e-1), 2^e)
+    e -= 30;
+    // Keep every path length (at most the sum of all edges) far below 2^62 quanta.
+    while (std::ldexp(sum, -e) > 4e18)
+    {
+      ++e;
+    }
+    this->InverseQuantum = std::ldexp(1.0, -e);
+  }
+
+  std::int64_t operator()(const Vec3& a, const Vec3& b) const
+  {
+    // At least 1, so that a predecessor on a shortest path is always settled first.
+    return std::max<std::int64_t>(1, std::llround((b - a).norm() * this->InverseQuantum));
+  }
+};
+
+// Dijkstra over mesh edges from `source` with the integer weights above; stops at `target`
+// when it is >= 0, otherwise runs to completion. Returns the distances (in quanta; -1 for an
+// unreached vertex); parent receives the predecessor of every settled vertex: among the
+// predecessors on shortest paths the one with the smallest id, which does not depend on the
+// order in which the heap settles equal distances.
+std::vector<std::int64_t> ShortestPaths(const TriMesh& mesh, const HalfEdges& he, Index source,
   Index target, std::vector<Index>& parent)
 {
   const std::size_t nv = mesh.Points.size();
-  std::vector<double> dist(nv, std::numeric_limits<double>::infinity());
+  const EdgeWeights weight(mesh);
+  constexpr std::int64_t unreached = std::numeric_limits<std::int64_t>::max();
+  std::vector<std::int64_t> dist(nv, unreached);
   std::vector<char> settled(nv, 0);
   parent.assign(nv, -1);
-  using Item = std::pair<double, Index>;
+  using Item = std::pair<std::int64_t, Index>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
-  dist[source] = 0.0;
-  heap.push({ 0.0, source });
+  dist[source] = 0;
+  heap.push({ 0, source });
   while (!heap.empty())
   {
     const auto [d, u] = heap.top();
@@ -51,13 +103,24 @@ std::vector<double> ShortestPaths(const TriMesh& mesh, const HalfEdges& he, Inde
       {
         continue;
       }
-      const double nd = d + (mesh.Points[v] - pu).norm();
+      const std::int64_t nd = d + weight(pu, mesh.Points[v]);
       if (nd < dist[v])
       {
         dist[v] = nd;
         parent[v] = u;
         heap.push({ nd, v });
       }
+      else if (nd == dist[v] && u < parent[v])
+      {
+        parent[v] = u;
+      }
+    }
+  }
+  for (std::int64_t& d : dist)
+  {
+    if (d == unreached)
+    {
+      d = -1;
     }
   }
   return dist;
@@ -139,15 +202,16 @@ SlicedSurface SliceSurface(const TriMesh& closedMesh, const Polyline3& centerlin
       throw Error(s.str());
     }
   }
-  const Index source = grid.Nearest(centerline.front());
-  Index target = grid.Nearest(centerline.back());
+  // Ties (a ring of vertices around the end point) go to the smallest vertex id.
+  const Index source = grid.NearestStable(centerline.front());
+  Index target = grid.NearestStable(centerline.back());
   ReportProgress(progress, 0.2);
 
   // 2. Shortest path.
   std::vector<Index> parent;
   if (options.Target == SlicingOptions::TargetRule::FarthestFromSource)
   {
-    const std::vector<double> dist = ShortestPaths(closedMesh, he, source, -1, parent);
+    const std::vector<std::int64_t> dist = ShortestPaths(closedMesh, he, source, -1, parent);
     target = static_cast<Index>(std::max_element(dist.begin(), dist.end()) - dist.begin());
   }
   else

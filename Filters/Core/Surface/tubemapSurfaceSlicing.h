@@ -5,10 +5,14 @@
 // Steps:
 //   1. Source = the mesh vertex nearest the first centerline point; target = the vertex nearest
 //      the last point (Target = NearestToLastPoint, default) or the vertex farthest from the
-//      source along the surface (FarthestFromSource, the paper's other option).
-//   2. Dijkstra shortest path over mesh edges (binary heap, edge weight = Euclidean edge length
-//      in mm, no extra penalty: as the paper notes, shortest paths already avoid folds and
-//      bumps).
+//      source along the surface (FarthestFromSource, the paper's other option). Vertices within
+//      1e-9 of the nearest distance tie, and the smallest id wins.
+//   2. Dijkstra shortest path over mesh edges (binary heap, edge weight = Euclidean edge length,
+//      no extra penalty: as the paper notes, shortest paths already avoid folds and bumps).
+//      Lengths are rounded to integer multiples of 2^-30 of the mean edge length (a power of
+//      two), so equal-length paths tie exactly; ties go to the smallest-id predecessor. The cut
+//      is then the same for a rotated, translated or rescaled copy of the mesh (a regular mesh
+//      has many equal-length paths that round-off alone would otherwise decide).
 //   3. Punch a hole at each end by removing one face incident to the end vertex: the face of the
 //      end vertex's fan farthest (in fan order) from the path edge, so that the path end lies on
 //      the hole and both sides of the cut keep faces there. The face must not touch any other

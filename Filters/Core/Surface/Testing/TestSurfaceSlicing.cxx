@@ -4,13 +4,17 @@
 #include "tubemapMapBoundary.h"
 #include "tubemapMeshValidation.h"
 #include "tubemapPolygonSimplicity.h"
+#include "tubemapPredicates2D.h"
 #include "tubemapSurfaceHalfEdges.h"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
+#include <random>
 #include <set>
 
 using namespace tubemap;
@@ -417,9 +421,10 @@ TEST(SurfaceMapBoundary, TubePipeline)
 TEST(SurfaceMapBoundary, MetresGiveTheSameResultUpToScale)
 {
   // Every tolerance is relative: scaling by a power of two (exact in floating point) gives the
-  // same result to rounding; scaling by 1e-3 (mm -> m) rounds differently, which can flip the
+  // same result to rounding; scaling by 1e-3 (mm -> m) rounds differently. That used to flip the
   // exact ties of the nearest-vertex search of the correspondence (skeleton points midway
-  // between two rings of this regular tube), so positions agree to within a ring spacing.
+  // between two rings of this regular tube: positions then agreed only to a ring spacing);
+  // ties are now broken by index (issue 9), so both agree to round-off.
   const TubeCase& tube = GentleTube();
   const MapBoundary mm = ComputeMapBoundary(tube.Mesh, tube.Centerline, tube.Skeleton);
   for (double scale : { 1.0 / 1024.0, 1e-3 })
@@ -435,7 +440,7 @@ TEST(SurfaceMapBoundary, MetresGiveTheSameResultUpToScale)
       p *= scale;
     }
     const MapBoundary m = ComputeMapBoundary(Scaled(tube.Mesh, scale), c3, c2);
-    const double tol = scale == 1e-3 ? 2.0 : 1e-9; // mm (the tube radius is 10)
+    const double tol = 1e-9; // mm (the tube radius is 10)
     ASSERT_EQ(mm.Boundary.Points.size(), m.Boundary.Points.size());
     EXPECT_EQ(mm.Sliced.CutPath, m.Sliced.CutPath);
     EXPECT_EQ(mm.Sliced.BoundaryLoop, m.Sliced.BoundaryLoop);
@@ -446,8 +451,7 @@ TEST(SurfaceMapBoundary, MetresGiveTheSameResultUpToScale)
     }
     for (std::size_t i = 0; i < m.Correspondence.PathParameter.size(); ++i)
     {
-      ASSERT_NEAR(m.Correspondence.PathParameter[i], mm.Correspondence.PathParameter[i],
-        scale == 1e-3 ? 2.0 : 1e-9);
+      ASSERT_NEAR(m.Correspondence.PathParameter[i], mm.Correspondence.PathParameter[i], 1e-9);
     }
     for (std::size_t j = 0; j < m.Radius.Radius.size(); ++j)
     {
@@ -534,4 +538,163 @@ TEST(SurfaceMapBoundary, SizeMismatchIsRefused)
   const TubeCase& tube = GentleTube();
   Polyline2 shorter(tube.Skeleton.begin(), tube.Skeleton.end() - 1);
   EXPECT_THROW(ComputeMapBoundary(tube.Mesh, tube.Centerline, shorter), Error);
+}
+
+namespace
+{
+// A straight tube of 21 identical rings of 12 vertices, 6 mm apart, and a centerline at 1 mm
+// steps along its axis from the first ring's centre, its last point moved towards vertex 1 of
+// the last ring. Full of exact ties: the first point is equidistant from its ring's 12 vertices
+// and the whole hemispherical cap, the cut path to the last ring's vertex 1 may take its one step around
+// at any ring (paths of exactly equal length), and the skeleton points midway between two
+// rings are equidistant from two path vertices.
+constexpr double kPiRings = 3.14159265358979323846;
+
+struct RegularRings
+{
+  TriMesh Mesh;
+  Polyline3 Centerline;
+};
+
+RegularRings MakeRegularRings()
+{
+  RegularRings r;
+  Polyline3 axis;
+  for (int i = 0; i <= 20; ++i)
+  {
+    axis.emplace_back(6.0 * i, 0.0, 0.0);
+  }
+  const int around = 12, capRings = 4;
+  r.Mesh = MakeTube(axis, [](double) { return 10.0; }, around, capRings);
+  for (int x = 0; x <= 120; ++x)
+  {
+    r.Centerline.emplace_back(x, 0.0, 0.0);
+  }
+  // Ids: apex, capRings - 1 cap rings, then the axis rings (MakeTube).
+  const Index lastRing = 1 + (capRings - 1 + 20) * around;
+  r.Centerline.back() += 0.3 * (r.Mesh.Points[lastRing + 1] - axis.back());
+  return r;
+}
+
+// The same mesh and centerline under x -> A x + t.
+RegularRings Transformed(const RegularRings& in, const Eigen::Matrix3d& a, const Vec3& t)
+{
+  RegularRings r = in;
+  for (Vec3& p : r.Mesh.Points)
+  {
+    p = a * p + t;
+  }
+  for (Vec3& p : r.Centerline)
+  {
+    p = a * p + t;
+  }
+  return r;
+}
+}
+
+TEST(SurfaceSlicing, RegularRingsAreCutAlikeRotatedMovedRescaledAndPerturbed)
+{
+  // Issue 9: round-off used to decide the ties above, so a rotated or rescaled copy of the
+  // input was cut along other vertices (the map then differed by 0.19 of its extent). Now the
+  // end vertices and the shortest path depend on vertex ids only.
+  const RegularRings base = MakeRegularRings();
+  // The ties are there: vertices within 1e-9 of the nearest distance to the first point.
+  {
+    double best = 1e300;
+    for (const Vec3& p : base.Mesh.Points)
+    {
+      best = std::min(best, (p - base.Centerline.front()).norm());
+    }
+    int ties = 0;
+    for (const Vec3& p : base.Mesh.Points)
+    {
+      ties += (p - base.Centerline.front()).norm() <= best * (1.0 + 1e-9);
+    }
+    ASSERT_EQ(ties, 49); // the first ring, the hemispherical cap's 3 rings and its apex
+  }
+  const SlicedSurface s0 = SliceSurface(base.Mesh, base.Centerline);
+  const SkeletalCorrespondence c0 = ComputeSkeletalCorrespondence(s0, base.Centerline);
+  const SkeletonRadius r0 = ComputeSkeletonRadius(s0, c0, base.Centerline);
+  EXPECT_EQ(s0.CutPath.front(), 0) << "the apex: the smallest id among the ties";
+  const Eigen::Matrix3d rot =
+    Eigen::AngleAxisd(40.0 * kPiRings / 180.0, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  std::vector<std::pair<std::string, RegularRings>> copies = {
+    { "rotated", Transformed(base, rot, Vec3::Zero()) },
+    { "moved", Transformed(base, Eigen::Matrix3d::Identity(), Vec3(1e3, -2e3, 5e2)) },
+    { "x1000", Transformed(base, 1000.0 * Eigen::Matrix3d::Identity(), Vec3::Zero()) },
+    { "x0.001", Transformed(base, 0.001 * Eigen::Matrix3d::Identity(), Vec3::Zero()) },
+  };
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < 5; ++k)
+  {
+    RegularRings noisy = base;
+    for (Vec3& p : noisy.Mesh.Points)
+    {
+      p = p.cwiseProduct(Vec3(1.0 + 1e-13 * u(rng), 1.0 + 1e-13 * u(rng), 1.0 + 1e-13 * u(rng)));
+    }
+    copies.emplace_back("noise 1e-13, seed " + std::to_string(k), noisy);
+  }
+  for (const auto& [name, c] : copies)
+  {
+    const SlicedSurface s = SliceSurface(c.Mesh, c.Centerline);
+    EXPECT_EQ(s.CutPath, s0.CutPath) << name;
+    EXPECT_EQ(s.RemovedFaces, s0.RemovedFaces) << name;
+    EXPECT_EQ(s.BoundaryLoop, s0.BoundaryLoop) << name;
+    if (s.CutPath != s0.CutPath)
+    {
+      continue;
+    }
+    const SkeletalCorrespondence cc = ComputeSkeletalCorrespondence(s, c.Centerline);
+    EXPECT_EQ(cc.PickedPathVertices, c0.PickedPathVertices) << name;
+    for (std::size_t i = 0; i < cc.PathParameter.size(); ++i)
+    {
+      ASSERT_NEAR(cc.PathParameter[i], c0.PathParameter[i], 1e-9) << name << ", path vertex " << i;
+    }
+    const double scale = name == "x1000" ? 1000.0 : name == "x0.001" ? 0.001 : 1.0;
+    const SkeletonRadius rc = ComputeSkeletonRadius(s, cc, c.Centerline);
+    for (std::size_t j = 0; j < rc.Radius.size(); ++j)
+    {
+      ASSERT_NEAR(rc.Radius[j] / scale, r0.Radius[j], 1e-9) << name << ", point " << j;
+    }
+  }
+}
+
+TEST(SurfaceMapBoundary, StraightEndEdgesAreExactlyStraight)
+{
+  // Issue 9: the hole vertices lie on the straight edge closing each end of the ribbon. Placed
+  // by interpolation they were collinear only to round-off, so the target triangulation's
+  // exact predicates saw a tiny turn whose sign a rotated or rescaled input could flip (and
+  // triangulated differently). They must be exactly collinear with the corners around them.
+  const TubeCase& tube = GentleTube();
+  for (double scale : { 1.0, 1e-3, 1e3 })
+  {
+    Polyline3 c3 = tube.Centerline;
+    Polyline2 c2 = tube.Skeleton;
+    for (Vec3& p : c3)
+    {
+      p *= scale;
+    }
+    for (Vec2& p : c2)
+    {
+      p = scale * Vec2(0.6 * p.x() - 0.8 * p.y(), 0.8 * p.x() + 0.6 * p.y()) + Vec2(7.0, -3.0);
+    }
+    const MapBoundary b = ComputeMapBoundary(Scaled(tube.Mesh, scale), c3, c2);
+    const Polyline2& P = b.Boundary.Points;
+    const std::size_t nl = P.size();
+    const std::size_t n = b.Sliced.CutPath.size();
+    ASSERT_EQ(nl, 2 * n + 4);
+    // The target hole: loop positions n - 1 (corner 1) .. n + 2 (corner 2); the source hole:
+    // 2 n + 1 (corner 3) .. 0 (corner 0).
+    for (std::size_t first : { n - 1, 2 * n + 1 })
+    {
+      const Vec2& a = P[first];
+      const Vec2& d = P[(first + 3) % nl];
+      EXPECT_GT((d - a).norm(), 10.0 * scale) << "the end edge spans the ribbon";
+      EXPECT_EQ(Orient2D(a, P[(first + 1) % nl], d), 0.0) << "scale " << scale;
+      EXPECT_EQ(Orient2D(a, P[(first + 2) % nl], d), 0.0) << "scale " << scale;
+      EXPECT_EQ(Orient2D(P[(first + 1) % nl], P[(first + 2) % nl], d), 0.0) << "scale " << scale;
+    }
+    EXPECT_TRUE(IsSimplePolygon(P));
+  }
 }
