@@ -277,7 +277,8 @@ void Separate(Polyline2& P, const std::vector<double>& R, const std::vector<doub
   PointGrid pgrid;
   std::vector<Vec2> acc(static_cast<std::size_t>(n)), move(static_cast<std::size_t>(n)),
     tangent(static_cast<std::size_t>(n));
-  std::vector<double> wsum(static_cast<std::size_t>(n)), msum(static_cast<std::size_t>(n));
+  std::vector<double> wsum(static_cast<std::size_t>(n)), msum(static_cast<std::size_t>(n)),
+    mmax(static_cast<std::size_t>(n));
   Polyline2 trial;
   std::vector<Index> active, moved;
   SegmentGrid sgrid;
@@ -370,9 +371,14 @@ void Separate(Polyline2& P, const std::vector<double>& R, const std::vector<doub
     {
       break; // stuck: impossible here, or blocked by the intersection check
     }
-    // 2. Falloff along the chain.
+    // 2. Falloff along the chain. Where several pushes overlap they are averaged rather than
+    //    summed: the sum of the weighted pushes is scaled by min(1, largest push / sum of the
+    //    weighted push magnitudes). With equal pushes that is division by the sum of the weights
+    //    past 1; unlike a count of the pushing points it is continuous when a point starts or
+    //    stops being pushed (its push then is ~0), so round-off cannot switch whole moves.
     std::fill(move.begin(), move.end(), Vec2::Zero());
     std::fill(msum.begin(), msum.end(), 0.0);
+    std::fill(mmax.begin(), mmax.end(), 0.0);
     for (Index i = 0; i < n; ++i)
     {
       if (!(wsum[i] > 0.0))
@@ -380,21 +386,23 @@ void Separate(Polyline2& P, const std::vector<double>& R, const std::vector<doub
         continue;
       }
       const Vec2 pi = 0.5 * acc[i] / wsum[i];
+      const double pn = pi.norm();
       const int F = width[i];
       for (Index j = std::max<Index>(0, i - F); j <= std::min(n - 1, i + F); ++j)
       {
         const double w = 0.5 + 0.5 * std::cos(kPi * static_cast<double>(std::abs(i - j)) / (F + 1));
         move[j] += w * pi;
-        msum[j] += w;
+        msum[j] += w * pn;
+        mmax[j] = std::max(mmax[j], pn);
       }
     }
     // 3. Smooth the move field along the chain (a few [1/4, 1/2, 1/4] steps): neighbouring
     //    points then move almost alike, so the moves cannot shear the chain into zig-zags.
     for (Index j = 0; j < n; ++j)
     {
-      if (msum[j] > 1.0)
+      if (msum[j] > mmax[j])
       {
-        move[j] /= msum[j];
+        move[j] *= mmax[j] / msum[j];
       }
     }
     for (int it = 0; it < o.FieldSmoothing; ++it)
@@ -462,8 +470,13 @@ void Separate(Polyline2& P, const std::vector<double>& R, const std::vector<doub
         const Index s = sweep % 2 == 0 ? k : n - 2 - k;
         const Vec2 d = P[s + 1] - P[s];
         const double l = d.norm();
-        const double e = l - rest[s];
-        if (!(l > 0.0) || std::abs(e) <= 1e-4 * rest[s])
+        // Only stretched segments are pulled back (a string, not a rod): pushing compressed
+        //    segments apart buckles compressed stretches, and which way a straight stretch
+        //    buckles is decided by round-off (a rotated or rescaled input then diverged to 1e-3
+        //    of the extent). Excess below 1e-4 of the length is left alone, shrunk by that much
+        //    rather than cut off so that the correction stays continuous in the points.
+        const double e = std::max(0.0, l - rest[s] - 1e-4 * rest[s]);
+        if (!(l > 0.0) || e == 0.0)
         {
           continue;
         }
@@ -633,9 +646,14 @@ Skeleton2 Space(const Skeleton2& input, const SpacingOptions& options, SpacingRe
   const Index n = static_cast<Index>(P.size());
   Context c(out, P, options.DefaultRadius, options.NeighbourArcFactor);
   report.LengthBefore = PolylineLength(P);
+  // Stage 2's step and tolerance are in mean segment lengths, so that the spacing is the same
+  // for a skeleton in any unit (with the 1 mm resampling of the layout they are about mm).
+  const double meanSegment = n > 1 ? report.LengthBefore / static_cast<double>(n - 1) : 0.0;
+  const double maxStep = options.MaxStep * meanSegment;
+  const double tolerance = options.Tolerance * meanSegment;
   SegmentGrid grid;
   grid.Build(P);
-  report.ViolationsBefore = CountViolations(c, grid, options.RadiusScale, options.Tolerance);
+  report.ViolationsBefore = CountViolations(c, grid, options.RadiusScale, tolerance);
   report.MinClearanceBefore = Clearance(c, grid, nullptr);
 
   std::vector<double> rest(n > 0 ? n - 1 : 0);
@@ -670,7 +688,7 @@ Skeleton2 Space(const Skeleton2& input, const SpacingOptions& options, SpacingRe
       delta[i] = 0.0;
       normal[i] = c.Normal(i);
       const double half = (1.0 + options.Margin) * options.RadiusScale * c.R[i];
-      if (!(half > options.Tolerance) || normal[i].squaredNorm() == 0.0)
+      if (!(half > tolerance) || normal[i].squaredNorm() == 0.0)
       {
         continue;
       }
@@ -688,9 +706,9 @@ Skeleton2 Space(const Skeleton2& input, const SpacingOptions& options, SpacingRe
       {
         d = h.TMinus + half;
       }
-      if (std::abs(d) > options.Tolerance)
+      if (std::abs(d) > tolerance)
       {
-        delta[i] = std::clamp(0.5 * d, -options.MaxStep, options.MaxStep);
+        delta[i] = std::clamp(0.5 * d, -maxStep, maxStep);
         any = true;
       }
     }
@@ -779,7 +797,7 @@ Skeleton2 Space(const Skeleton2& input, const SpacingOptions& options, SpacingRe
   }
   grid.Build(P);
   c.UpdateArc();
-  report.ViolationsAfter = CountViolations(c, grid, options.RadiusScale, options.Tolerance);
+  report.ViolationsAfter = CountViolations(c, grid, options.RadiusScale, tolerance);
   report.MinClearanceAfter = Clearance(c, grid, nullptr);
   report.LengthAfter = PolylineLength(P);
   report.SeparationAfter = PointSeparation(P, c.R, arc0, options.NeighbourArcFactor,

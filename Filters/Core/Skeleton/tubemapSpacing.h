@@ -24,9 +24,11 @@
 //      normal (tangential pushes only stretch or fold the chain); a point takes the
 //      deficit-weighted mean of its pushes;
 //   2. falloff: every push is spread over the points within +-F_i = FalloffRadii x r_i / (mean
-//      segment) points (2..400) with a raised-cosine weight, normalised where the weights sum
-//      past 1, so a section moves as a whole (a smooth bulge 2.5 radii wide on each side, whose
-//      curvature stays below 1 / r) instead of forming a dent;
+//      segment) points (2..400) with a raised-cosine weight, so a section moves as a whole (a
+//      smooth bulge 2.5 radii wide on each side, whose curvature stays below 1 / r) instead of
+//      forming a dent; where pushes overlap, the sum is scaled by min(1, largest push / sum of
+//      the weighted push magnitudes) (equal pushes: divided by the sum of the weights past 1;
+//      continuous when a point starts or stops being pushed);
 //   3. the move field is smoothed along the chain (FieldSmoothing [1/4, 1/2, 1/4] steps) and
 //      capped at SeparationStep x the mean segment length;
 //   4. moves are applied one point at a time; a move that would create an intersection (exact
@@ -34,10 +36,24 @@
 //   5. bending: up to BendingIterations sweeps of a Laplacian step 0.25 at the points whose
 //      radius of curvature is below Clearance x r (the boundary's curvature room limit needs
 //      r / 0.9) or which turn by more than 90 degrees, each move checked;
-//   6. length: LengthSweeps Gauss-Seidel sweeps of the segment-length constraints (each
-//      segment back to its input length, both ends moving, checked); only one by default:
-//      more sweeps force the length back into compressed places as zig-zags, which the chain's
-//      smoothing then removes anyway (measured: more shrink of the boundary, same length).
+//   6. length: LengthSweeps Gauss-Seidel sweeps of the segment-length constraints, one-sided:
+//      a segment longer than its input length (by more than 1e-4) is pulled back, both ends
+//      moving, checked; a shorter one is left alone (a string, not a rod). Only one sweep by
+//      default: more force the length back into compressed places as zig-zags, which the
+//      chain's smoothing then removes anyway (measured: more shrink of the boundary, same
+//      length).
+// Invariance (issue 9): the rules above are scale-free, and the relaxation does not amplify
+// round-off, so a rotated, translated or rescaled skeleton (radii alike) is spaced alike to
+// round-off (phantom: 3e-14 of the extent after 77 passes; the test's hairpin and serpentine
+// 1e-14). Before, the length sweep also pushed compressed segments apart: a compressed stretch
+// then buckles one way or the other as round-off decides, and a 40 degree rotation of the input
+// grew from 1e-14 to 1e-3 of the extent within 20 passes (the map then differed by 1e-2). The
+// move field was normalised by the summed weights of the pushing points, which jumps when a
+// point starts to push; it is now continuous there. The bending rule is an on/off threshold,
+// but a full step overshoots it (the turn drops by a quarter or more), so points are not left
+// near it; a weight ramping in with the excess was tried: continuous, but a ramp over 0.05-0.3
+// of the excess amplified round-off by ~5 per pass, and over 1.0 the real colon's boundary
+// shrank to 0.80 (target triangulation 6 degrees).
 // Passes repeat until the worst relative deficit 1 - d / (Clearance (r_i + r_j)) is below
 // SeparationTolerance, it has not improved by 1 % for 25 passes (stuck: the goal is impossible
 // there, or blocked by the intersection check), or SeparationPasses. Where the goal cannot be
@@ -51,7 +67,8 @@
 // Stage 2 (the paper's criterion, always run): for every point, the radius segment lengthened
 // by the safety Margin (half-length (1 + Margin) s r, s = RadiusScale) is tested exactly against
 // the non-neighbouring segments; the nearest hit on each side gives the wanted displacement
-// along n (half taken, the other section pushes back too, capped at MaxStep, falloff over
+// along n (half taken, the other section pushes back too, capped at MaxStep mean segment
+// lengths, falloff over
 // Falloff points, moves checked for intersections and for stretching a segment beyond
 // MaxStretch of its length). After stage 1 with Clearance >= 1 it normally has nothing to do.
 //
@@ -92,10 +109,10 @@ struct SpacingOptions
   // Stage 2 (radius segments).
   int MaxPasses = 200;
   double Margin = 0.05;       // relative safety margin on the radius segment
-  double MaxStep = 0.5;       // mm, largest move of a point in one pass
+  double MaxStep = 0.5;       // largest move of a point in one pass, in mean segment lengths
   double MaxStretch = 1.0;    // segments stay within [1/(1+x), 1+x] of their length
   int Falloff = 4;            // points nudged on each side
-  double Tolerance = 1e-3;    // mm, deficits below this are ignored
+  double Tolerance = 1e-3;    // deficits below this are ignored, in mean segment lengths
 };
 
 struct SpacingReport

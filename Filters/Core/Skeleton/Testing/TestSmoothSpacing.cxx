@@ -4,8 +4,10 @@
 
 #include "SkeletonTestUtils.h"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -141,10 +143,13 @@ TEST(SkeletonSpacing, SeparatesSectionsToTheClearanceAndKeepsSegmentLengths)
   EXPECT_LT(rep.SeparationBefore, 0.34);
   EXPECT_GT(rep.ClosePairsBefore, 100);
   EXPECT_GE(rep.SeparationAfter, o.Clearance * (1.0 - o.SeparationTolerance) - 1e-12);
+  // The report takes neighbours by the input's arc length (what the spacing keeps apart);
+  // MinPointSeparation by the output's own, which is shorter where the separation compressed the
+  // chain (compressed segments are not pushed back), so it leaves out at most more pairs.
   Index close = -1;
-  EXPECT_NEAR(MinPointSeparation(out, 0.0, o.NeighbourArcFactor,
-                o.Clearance * (1.0 - o.SeparationTolerance), &close),
-    rep.SeparationAfter, 1e-12);
+  EXPECT_GE(MinPointSeparation(out, 0.0, o.NeighbourArcFactor,
+              o.Clearance * (1.0 - o.SeparationTolerance), &close),
+    rep.SeparationAfter - 1e-12);
   EXPECT_EQ(close, 0) << "pairs closer than the goal less the tolerance";
   // The legs bulge apart at the turn: its segments stretch or shrink, the legs keep theirs.
   EXPECT_LT(rep.MaxSegmentStretch, 0.3);
@@ -168,4 +173,104 @@ TEST(SkeletonSpacing, SeparatesSectionsToTheClearanceAndKeepsSegmentLengths)
   bad = SpacingOptions();
   bad.SeparationStep = 0.0;
   EXPECT_THROW(Space(in, bad), Error);
+}
+
+namespace
+{
+// A serpentine: `turns` hairpins of legs `gap` mm apart, sampled about every 1 mm, the legs
+// slightly bent so that no two sections are parallel copies of each other.
+Polyline2 Serpentine(int turns, double leg, double gap)
+{
+  Polyline2 p;
+  const double kPi = 3.14159265358979323846;
+  for (int t = 0; t < turns; ++t)
+  {
+    const double y0 = t * gap;
+    const bool right = t % 2 == 0;
+    for (double x = 0; x < leg - 1e-9; x += 1.0)
+    {
+      const double u = right ? x : leg - x;
+      p.push_back(Vec2(u, y0 + 0.3 * std::sin(0.05 * u + t)));
+    }
+    const double rho = 0.5 * gap;
+    const Vec2 c(right ? leg : 0.0, y0 + rho + 0.3 * std::sin(0.05 * (right ? leg : 0.0) + t));
+    const int k = std::max(2, static_cast<int>(std::ceil(kPi * rho)));
+    for (int i = 0; i < k; ++i)
+    {
+      const double a = -0.5 * kPi + kPi * i / k;
+      p.push_back(Vec2(c.x() + (right ? 1 : -1) * rho * std::cos(a), c.y() + rho * std::sin(a)));
+    }
+  }
+  return p;
+}
+
+double Extent(const Polyline2& p)
+{
+  Vec2 lo = p[0], hi = p[0];
+  for (const Vec2& q : p)
+  {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  return (hi - lo).maxCoeff();
+}
+}
+
+TEST(SkeletonSpacing, RotatedOrRescaledInputIsSpacedAlike)
+{
+  // Issue 9: the spacing of a rotated or rescaled skeleton (radii alike) is the rotated or
+  // rescaled spacing, to round-off. The separation is a relaxation of hundreds of thousands of
+  // point moves: before the fix an on/off bending rule and the length sweep pushing compressed
+  // segments apart (buckling) amplified the round-off of the rotation to ~1e-3 of the extent.
+  const double kPi = 3.14159265358979323846;
+  for (const Polyline2& p : { Hairpin(80.0, 2.0), Serpentine(5, 60.0, 5.0) })
+  {
+    ASSERT_EQ(CountSelfIntersections(p), 0);
+    std::vector<double> radius(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+      radius[i] = 3.0 + 0.5 * std::sin(0.03 * static_cast<double>(i));
+    }
+    SpacingReport rep;
+    const Skeleton2 base = Space(MakeSkeleton2(p, radius), {}, &rep);
+    ASSERT_GT(rep.SeparationPasses, 5) << "the relaxation must have work to do";
+    ASSERT_GT(rep.ClosePairsBefore, 50);
+    const double extent = Extent(base.Points);
+    const double angle = 40.0 * kPi / 180.0;
+    const Eigen::Matrix2d rot = Eigen::Rotation2Dd(angle).toRotationMatrix();
+    struct Copy
+    {
+      const char* Name;
+      Eigen::Matrix2d A; // the copy is A p + t
+      Vec2 T;
+    };
+    const Copy copies[] = { { "rotated 40 degrees", rot, Vec2(0, 0) },
+      { "x1000", 1000.0 * Eigen::Matrix2d::Identity(), Vec2(0, 0) },
+      { "x0.001", 0.001 * Eigen::Matrix2d::Identity(), Vec2(0, 0) },
+      { "rotated, x1000 and moved", 1000.0 * rot, Vec2(3.0e5, -1.2e5) } };
+    for (const Copy& c : copies)
+    {
+      const double s = std::sqrt(std::abs(c.A.determinant()));
+      Polyline2 q(p.size());
+      std::vector<double> rq(p.size());
+      for (std::size_t i = 0; i < p.size(); ++i)
+      {
+        q[i] = c.A * p[i] + c.T;
+        rq[i] = s * radius[i];
+      }
+      SpacingReport rc;
+      const Skeleton2 out = Space(MakeSkeleton2(q, rq), {}, &rc);
+      ASSERT_EQ(out.Points.size(), base.Points.size());
+      const Eigen::Matrix2d inv = c.A.inverse();
+      double worst = 0.0;
+      for (std::size_t i = 0; i < p.size(); ++i)
+      {
+        worst = std::max(worst, (inv * (out.Points[i] - c.T) - base.Points[i]).norm());
+      }
+      std::printf("spacing %zu points, %s: %d / %d passes, largest difference %.3g of the extent\n",
+        p.size(), c.Name, rep.SeparationPasses, rc.SeparationPasses, worst / extent);
+      EXPECT_EQ(rc.SeparationPasses, rep.SeparationPasses) << c.Name;
+      EXPECT_LT(worst, 1e-11 * extent) << c.Name;
+    }
+  }
 }
