@@ -2,8 +2,9 @@
   1. the same input twice with --threads 1: map.vtp points identical bit for bit;
   2. --threads 1 vs --threads 2: map.vtp points identical bit for bit (the figure printed is the
      largest difference relative to the map's extent, and whether the bits agree);
-  3. mesh, centerline and Radius scaled by 1000 (the CLI has no unit option: the input is mm):
-     the map divided by 1000 equals the map of the original to 1e-6 relative to its extent;
+  3. mesh, centerline and Radius scaled by 1000 and by 0.001 (a colon read as micrometres or
+     metres: the pipeline brings it into mm by that power of 1000 and scales the map back): the
+     map divided by the factor equals the map of the original to 1e-6 relative to its extent;
   4. a rigid rotation of mesh and centerline with the view plane rotated alike (--view with the
      rotated right and up vectors): the same map to 1e-6 relative.
 Every comparison prints its figure. A comparison listed in KNOWN_DEFECTS is reported loudly
@@ -25,18 +26,11 @@ from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from tubemap_testing import SKIP
 
 # Comparisons that fail today: name -> the defect (reported in issue 9, with the figures).
-KNOWN_DEFECTS = {
-    "scale x1000":
-        "the mesh and centerline x1000 (a 1.5 km colon read as mm) do not finish within 30 s (the "
-        "coarse map takes about 3 s), most likely because the skeleton is resampled at an absolute 1 mm (about "
-        "1.5 million points); absolute mm parameters make the map neither scale invariant nor "
-        "bounded in time for such input (no size check, no unit option)",
-    "rigid rotation":
-        "rotating mesh and centerline by 40 degrees about (1,2,3), with the view plane rotated "
-        "alike, changes the map: 1679 vs 1681 map points, 60 input vertices cut differently, "
-        "largest matched difference 0.19 of the map's extent; the slicing / boundary placement "
-        "depends on the orientation in space beyond round-off",
-}
+# Fixed: "scale x1000", "scale x0.001" and "rigid rotation" (round-off decided Dijkstra and
+# nearest-vertex ties on the regular rings, the spacing relaxation amplified round-off to 1e-3
+# of the extent, and the straight end edges of the boundary were collinear only to round-off,
+# so the target triangulation differed; now 3e-14 .. 6e-14).
+KNOWN_DEFECTS = {}
 
 TOOL = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
 STRICT = os.environ.get("TUBEMAP_INVARIANCE_STRICT", "") == "1"
@@ -209,6 +203,26 @@ def main():
             same, rel, text = describe(base, (scaled[0] / 1000.0,) + scaled[1:])
             verdict("scale x1000", rel is not None and rel <= RELATIVE,
                     "map / 1000 against the map: %s (tolerance %g), %s" % (text, RELATIVE, info))
+
+        # 3b. Scale by 0.001 (the input in metres).
+        mmesh, mcl = os.path.join(tmp, "metres_mesh.vtp"), os.path.join(tmp, "metres_cl.vtp")
+        write_poly(mmesh, mpd, points(mpd) * 0.001)
+        mpd_cl = write_poly(mcl, cpd, points(cpd) * 0.001)
+        r = mpd_cl.GetPointData().GetArray("Radius")
+        if r is not None:
+            for i in range(r.GetNumberOfTuples()):
+                r.SetValue(i, r.GetValue(i) * 0.001)
+            w = vtk.vtkXMLPolyDataWriter()
+            w.SetFileName(mcl)
+            w.SetInputData(mpd_cl)
+            w.Write()
+        metres, info = the_map(tmp, "x0.001", mmesh, mcl, view + ["--threads", "1"], timeout=30)
+        if metres is None:
+            verdict("scale x0.001", False, info)
+        else:
+            same, rel, text = describe(base, (metres[0] / 0.001,) + metres[1:])
+            verdict("scale x0.001", rel is not None and rel <= RELATIVE,
+                    "map / 0.001 against the map: %s (tolerance %g), %s" % (text, RELATIVE, info))
 
         # 4. Rigid rotation, view plane rotated alike.
         axis = np.array([1.0, 2.0, 3.0]) / np.sqrt(14.0)
