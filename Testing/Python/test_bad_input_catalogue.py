@@ -31,11 +31,6 @@ from tubemap_testing import SKIP
 
 # Cases that expose a defect today: name -> what is wrong (see the report of issue 9).
 KNOWN_DEFECTS = {
-    "mesh and centerline in metres (the map scales by 1/1000)":
-        "a mesh in metres is now scaled into mm by the pipeline (report.json unit_scale 1000) and "
-        "the map scaled back, but it is not yet the mm map to 1e-6: round-off in the scaled input "
-        "changes tie-breaks (Dijkstra cut on the phantom's regular rings) and the skeleton layout "
-        "differs by ~3e-3 of the extent (was 0.92 before the unit scaling; issue 9)",
 }
 
 # A mesh refused by validation inside the map stage ("map: input mesh: ...") is, by the help
