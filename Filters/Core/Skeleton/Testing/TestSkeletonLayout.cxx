@@ -5,8 +5,12 @@
 
 #include "SkeletonTestUtils.h"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 
 using namespace tubemap;
@@ -128,4 +132,78 @@ TEST(SkeletonLayout, ViewModesAndProgress)
   }
   // Aborting.
   EXPECT_THROW(ComputeSkeletonLayout(c, {}, o, [](double f) { return f < 0.5; }), Aborted);
+}
+
+TEST(SkeletonLayout, RotatedOrRescaledCenterlineGivesTheSameLayout)
+{
+  // Issue 9: the whole chain on a 3D serpentine whose sections need spacing (radius 3 mm, legs
+  // 5 mm apart) and whose projection does not cross itself. Rotated with the view plane rotated
+  // alike, or scaled by 1000 with the resampling step scaled alike (the only length option the
+  // chain uses here), the final 2D skeleton is the same to 1e-9 of its extent.
+  Polyline3 c;
+  std::vector<double> radius;
+  const double kPi = 3.14159265358979323846;
+  for (int t = 0; t < 5; ++t)
+  {
+    const bool right = t % 2 == 0;
+    for (double x = 0; x < 60.0 - 1e-9; x += 1.0)
+    {
+      const double u = right ? x : 60.0 - x;
+      c.emplace_back(u, 4.0 * std::sin(0.07 * u + t), 5.0 * t + 0.3 * std::sin(0.05 * u + t));
+    }
+    const double cx = right ? 60.0 : 0.0;
+    for (int i = 0; i < 8; ++i)
+    {
+      const double a = -0.5 * kPi + kPi * i / 8.0;
+      c.emplace_back(cx + (right ? 1 : -1) * 2.5 * std::cos(a), 4.0 * std::sin(0.07 * cx + t),
+        5.0 * t + 2.5 + 2.5 * std::sin(a));
+    }
+  }
+  for (std::size_t i = 0; i < c.size(); ++i)
+  {
+    radius.push_back(3.0 + 0.5 * std::sin(0.03 * static_cast<double>(i)));
+  }
+  SkeletonLayoutOptions o;
+  o.View = ViewMode::RightUp; // x right, z up: the serpentine's plane
+  const SkeletonLayoutResult base = ComputeSkeletonLayout(c, radius, o);
+  ASSERT_EQ(base.IntersectionsProjected, 0);
+  ASSERT_GT(base.Spacing.SeparationPasses, 5) << "the spacing must have work to do";
+  Vec2 lo = base.Final.Points[0], hi = lo;
+  for (const Vec2& p : base.Final.Points)
+  {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double extent = (hi - lo).maxCoeff();
+
+  const Eigen::Matrix3d rot =
+    Eigen::AngleAxisd(40.0 * kPi / 180.0, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  for (const double s : { 1.0, 1000.0, 0.001 })
+  {
+    Polyline3 cc = c;
+    std::vector<double> rc = radius;
+    for (Vec3& p : cc)
+    {
+      p = s * (rot * p);
+    }
+    for (double& r : rc)
+    {
+      r *= s;
+    }
+    SkeletonLayoutOptions oc = o;
+    oc.Right = rot * o.Right;
+    oc.Up = rot * o.Up;
+    oc.ResampleSpacing = s * o.ResampleSpacing;
+    const SkeletonLayoutResult r = ComputeSkeletonLayout(cc, rc, oc);
+    ASSERT_EQ(r.Final.Points.size(), base.Final.Points.size());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < r.Final.Points.size(); ++i)
+    {
+      worst = std::max(worst, (r.Final.Points[i] / s - base.Final.Points[i]).norm());
+    }
+    std::printf("layout rotated 40 degrees, x%g: %d / %d separation passes, largest difference "
+                "%.3g of the extent\n",
+      s, base.Spacing.SeparationPasses, r.Spacing.SeparationPasses, worst / extent);
+    EXPECT_LT(worst, 1e-9 * extent) << "scale " << s;
+  }
 }
