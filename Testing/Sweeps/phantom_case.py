@@ -153,21 +153,45 @@ def predicted_map_positions(mesh, centres):
     return out
 
 
-def _probe(mesh, u, v):
-    """CameraPosition and Position3D of the map interpolated at map points (u, v)."""
+def _probe(mesh, u, v, valid=False):
+    """CameraPosition and Position3D of the map interpolated at map points (u, v) (and, with
+    valid=True, whether a triangle was found). The ray caster's rasterizer snaps vertices to
+    1/256 pixel, so a pixel centre on the map's outer boundary can be rendered yet lie a hair
+    outside every exact triangle (seed 195: one such pixel, whose probe gave (0, 0, 0) and so no
+    ray): such a point takes the closest point of the map (within half a pixel)."""
     pts = vtk.vtkPoints()
-    for a, b in zip(u, v):
-        pts.InsertNextPoint(float(a), float(b), 0.0)
+    pts.SetData(ns.numpy_to_vtk(np.column_stack([u, v, np.zeros(len(u))]).astype(np.float64), deep=True))
     q = vtk.vtkPolyData()
     q.SetPoints(pts)
     probe = vtk.vtkProbeFilter()
     probe.SetInputData(q)
     probe.SetSourceData(mesh)
+    probe.SetComputeTolerance(False)
+    probe.SetTolerance(0.25 * MM_PER_PIXEL)
     probe.Update()
     pd = probe.GetOutput().GetPointData()
-    return (ns.vtk_to_numpy(pd.GetArray("CameraPosition")).astype(float),
-            ns.vtk_to_numpy(pd.GetArray("Position3D")).astype(float))
-
+    cam = ns.vtk_to_numpy(pd.GetArray("CameraPosition")).astype(float)
+    pos = ns.vtk_to_numpy(pd.GetArray("Position3D")).astype(float)
+    ok = ns.vtk_to_numpy(pd.GetArray(probe.GetValidPointMaskArrayName())).astype(bool)
+    if not ok.all():
+        # Still outside: the closest point of the map (on its boundary), barycentric in its triangle.
+        loc = vtk.vtkCellLocator()
+        loc.SetDataSet(mesh)
+        loc.BuildLocator()
+        uv = map_points(mesh)[:, :2]
+        mc = ns.vtk_to_numpy(mesh.GetPointData().GetArray("CameraPosition")).astype(float)
+        mp = ns.vtk_to_numpy(mesh.GetPointData().GetArray("Position3D")).astype(float)
+        for i in np.nonzero(~ok)[0]:
+            cp, cell, sub, d2 = [0.0, 0.0, 0.0], vtk.reference(0), vtk.reference(0), vtk.reference(0.0)
+            loc.FindClosestPoint([float(u[i]), float(v[i]), 0.0], cp, cell, sub, d2)
+            if int(cell) < 0 or float(d2) > (0.5 * MM_PER_PIXEL) ** 2:
+                continue
+            ids = [mesh.GetCell(int(cell)).GetPointId(k) for k in range(3)]
+            A = np.column_stack([uv[ids[1]] - uv[ids[0]], uv[ids[2]] - uv[ids[0]]])
+            l1, l2 = np.clip(np.linalg.solve(A, np.array(cp[:2]) - uv[ids[0]]), 0, 1)
+            w = np.array([1 - l1 - l2, l1, l2])
+            cam[i], pos[i], ok[i] = w @ mc[ids], w @ mp[ids], True
+    return (cam, pos, ok) if valid else (cam, pos)
 
 
 # --- The polyps' predicted footprints on the map (geometric, independent of the renderer) -----
@@ -334,7 +358,13 @@ def polyp_footprints(mesh, inside, origin, spacing, centerline, rows, delta_mm, 
     ys, xs = np.nonzero(probe_mask)
     out = []
     if len(ys):
-        cam, wall = _probe(mesh, origin[0] + xs * spacing, origin[1] + ys * spacing)
+        cam, wall, ok = _probe(mesh, origin[0] + xs * spacing, origin[1] + ys * spacing, valid=True)
+        # A rendered pixel without a map triangle even at a quarter pixel has no ray to judge:
+        # it is left out of the footprints and counted (polyp_footprints.unprobed).
+        polyp_footprints.unprobed = int((~ok).sum())
+        ys, xs, cam, wall = ys[ok], xs[ok], cam[ok], wall[ok]
+    else:
+        polyp_footprints.unprobed = 0
     for dome in domes:
         q_img = np.full(inside.shape, np.nan)
         n_img = np.zeros(inside.shape, bool)
@@ -492,6 +522,7 @@ def run_case(tool, seed, workdir, threads_check=None, timeout=600, keep=False, c
         feet = polyp_footprints(mesh, inside, (ox, oy), s, centerline, rows, delta)
         polyps, polyp_fails, stray = judge_polyps(diff, above, feet, diameters, s)
         res["seconds"]["footprints"] = round(time.time() - t0, 2)
+        fig["unprobed_pixels"] = polyp_footprints.unprobed
         for f in polyp_fails:
             fail(f)
         # The old prediction, for comparison only: the pixel whose ray passes through the centre.
