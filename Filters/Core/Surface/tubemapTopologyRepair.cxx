@@ -27,11 +27,18 @@ struct EdgeTable
   std::vector<double> Length; // per edge
 };
 
+// Edge lengths are rounded to integer multiples of a power of two near 2^-30 of the mean edge
+// length, so every sum of them (distances, cycle lengths) is exact and independent of the order
+// of addition: the same cycle found from two roots has the same length, equal-length
+// alternatives tie exactly and the search order (by vertex id) decides, not round-off. A rotated
+// or rescaled copy of the mesh then gets the same cycle and the same cap (issue 9: the real
+// colon's handle was capped differently, and its map moved by 0.025 of the extent).
 EdgeTable BuildEdges(const TriMesh& mesh, const HalfEdges& he)
 {
   EdgeTable t;
   const Index nh = he.NumberOfHalfEdges();
   t.Of.assign(static_cast<std::size_t>(nh), -1);
+  double sum = 0.0;
   for (Index h = 0; h < nh; ++h)
   {
     const Index tw = he.Twin(h);
@@ -41,6 +48,19 @@ EdgeTable BuildEdges(const TriMesh& mesh, const HalfEdges& he)
       t.Of[h] = t.Of[tw] = e;
       t.Half.push_back(h);
       t.Length.push_back((mesh.Points[he.Target(h)] - mesh.Points[he.Origin(h)]).norm());
+      sum += t.Length.back();
+    }
+  }
+  const double mean = t.Length.empty() ? 0.0 : sum / static_cast<double>(t.Length.size());
+  if (mean > 0.0 && std::isfinite(mean))
+  {
+    int ex = 0;
+    std::frexp(mean, &ex);
+    // Sums stay exact below 2^53 quanta: about 8 million mean edges, far more than any cycle.
+    const double quantum = std::ldexp(1.0, ex - 30);
+    for (double& l : t.Length)
+    {
+      l = quantum * std::max(1.0, std::round(l / quantum));
     }
   }
   return t;
@@ -267,15 +287,9 @@ private:
     auto it = std::find(up.begin(), up.end(), lca);
     cycle.assign(std::make_reverse_iterator(it + 1), up.rend());
     cycle.insert(cycle.end(), vp.begin(), vp.end());
-    double length = len - 2.0 * this->Dist[lca];
-    // Recompute exactly from the edges (the subtraction above can round).
-    length = 0.0;
-    for (std::size_t i = 0; i < cycle.size(); ++i)
-    {
-      length +=
-        (this->Mesh.Points[cycle[(i + 1) % cycle.size()]] - this->Mesh.Points[cycle[i]]).norm();
-    }
-    this->BestLength = std::min(len, length);
+    // The cycle's own length (len less the common prefix twice): exact with the quantised
+    // edge lengths.
+    this->BestLength = len - 2.0 * this->Dist[lca];
     this->BestCycle = std::move(cycle);
   }
 
@@ -328,7 +342,13 @@ std::vector<Index> FindCycle(const TriMesh& mesh, const HalfEdges& he, double* l
   }
   if (length)
   {
-    *length = search.BestLength;
+    // The true length (the search compared quantised ones).
+    const std::vector<Index>& c = search.BestCycle;
+    *length = 0.0;
+    for (std::size_t i = 0; i < c.size(); ++i)
+    {
+      *length += (mesh.Points[c[(i + 1) % c.size()]] - mesh.Points[c[i]]).norm();
+    }
   }
   if (roots)
   {

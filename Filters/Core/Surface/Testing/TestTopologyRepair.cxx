@@ -5,10 +5,12 @@
 #include "tubemapMeshValidation.h"
 #include "tubemapTopologyRepair.h"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
+#include <random>
 
 using namespace tubemap;
 using namespace tubemap::surface_test;
@@ -172,4 +174,46 @@ TEST(SurfaceRepair, ProgressCanAbort)
 {
   const TriMesh torus = MakeTorus(3.0, 1.0, 40, 20);
   EXPECT_THROW(RepairTopology(torus, {}, [](double f) { return f < 0.5; }), Aborted);
+}
+
+TEST(SurfaceRepair, RotatedRescaledAndPerturbedTorusGetsTheSameCycle)
+{
+  // Issue 9: the torus's 48 meridians are all equally short; round-off used to pick one (a
+  // rotated or rescaled colon had its handle capped elsewhere and its map moved by 0.025 of the
+  // extent). With quantised edge lengths the search picks the same cycle, vertex for vertex.
+  const TriMesh torus = MakeTorus(3.0, 1.0, 48, 24);
+  const std::vector<Index> base = ShortestNonSeparatingCycle(torus);
+  ASSERT_EQ(base.size(), 24u);
+  const Eigen::Matrix3d rot =
+    Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < 7; ++k)
+  {
+    TriMesh m = torus;
+    for (Vec3& p : m.Points)
+    {
+      if (k == 0)
+      {
+        p = rot * p;
+      }
+      else if (k == 1)
+      {
+        p *= 1000.0;
+      }
+      else if (k == 2)
+      {
+        p *= 0.001;
+      }
+      else if (k == 3)
+      {
+        p += Vec3(1e3, -2e3, 5e2);
+      }
+      else
+      {
+        p = p.cwiseProduct(Vec3(1.0 + 1e-13 * u(rng), 1.0 + 1e-13 * u(rng), 1.0 + 1e-13 * u(rng)));
+      }
+    }
+    EXPECT_EQ(ShortestNonSeparatingCycle(m), base) << "copy " << k;
+  }
 }
