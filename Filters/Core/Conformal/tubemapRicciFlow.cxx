@@ -598,8 +598,24 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
                                                    : (uv[v] - a).dot(e) / len2;
       if (k != cornerPos[s] && !(tt > lastT))
       {
-        throw Error("Ricci flow: boundary vertex " + std::to_string(v) +
-          " is out of order along rectangle side " + std::to_string(s) + " (folded boundary)");
+        // Equal parameters: the layout put neighbouring boundary vertices on one point. That is
+        // conformal crowding (a narrow channel or spike of the domain is shrunk exponentially),
+        // not a fold; name it, since the fix is in the domain, not here.
+        const double uMin = u.head(nv).minCoeff();
+        std::ostringstream msg;
+        msg << "Ricci flow of the " << what << ": boundary vertex " << v
+            << " is out of order along rectangle side " << s;
+        if (tt == lastT)
+        {
+          msg << " (it lands on the same point as its neighbour: the conformal map crowds "
+                 "part of the boundary to nothing, scale factor down to exp("
+              << 0.5 * uMin << "), which a very narrow channel or spike of the domain causes)";
+        }
+        else
+        {
+          msg << " (folded boundary)";
+        }
+        throw Error(msg.str());
       }
       lastT = tt;
       const Vec2 q = ideal[s] + tt * (ideal[(s + 1) % 4] - ideal[s]);

@@ -218,6 +218,49 @@ TEST(ConformalRicciFlow, SlicedCappedTubeLaysOutWithoutFolds)
   }
 }
 
+TEST(ConformalRicciFlow, BoundarySplitsKeepProgressMonotoneAndReuseMatchesFresh)
+{
+  // A sliced capped tube whose one-face holes make boundary triangles nearly degenerate, so the
+  // flow splits boundary edges: the curvature error jumps back up after each split round, the
+  // reported progress must not; and the stale-factor steps after a split (CG preconditioned by a
+  // factor of the smaller, pre-split matrix) must give the map a fresh factorization gives.
+  conformal_test::TubeShape shape;
+  shape.Length = 10.0;
+  shape.Bend = 0.15;
+  shape.RadiusVariation = 0.3;
+  shape.Seed = 3;
+  const TriMesh closed = conformal_test::CappedTube(shape, 24, 120, 6, false);
+  const conformal_test::SlicedDisk d = conformal_test::SliceAlongShortestPath(closed, 0, 1);
+  std::vector<double> seen;
+  const RicciFlowResult a = RicciFlowToRectangle(d.Mesh, d.Loop, d.Corners, {}, [&](double f) {
+    seen.push_back(f);
+    return true;
+  });
+  RicciFlowOptions fresh;
+  fresh.ReuseFactorization = false;
+  const RicciFlowResult b = RicciFlowToRectangle(d.Mesh, d.Loop, d.Corners, fresh);
+  std::printf("splits %lld in %d rounds; reuse: %lld factorizations, %lld CG solves; fresh: %lld "
+              "factorizations\n",
+    static_cast<long long>(a.AddedVertices), a.SplitRounds,
+    static_cast<long long>(a.Factorizations), static_cast<long long>(a.StaleFactorSolves),
+    static_cast<long long>(b.Factorizations));
+  EXPECT_GT(a.AddedVertices, 0);
+  EXPECT_GT(a.StaleFactorSolves, 0);
+  for (std::size_t i = 1; i < seen.size(); ++i)
+  {
+    EXPECT_GE(seen[i], seen[i - 1]) << "progress went back at report " << i;
+  }
+  EXPECT_LE(a.CurvatureResidual, 1e-9);
+  EXPECT_EQ(a.FoldedTriangles, 0);
+  ASSERT_EQ(a.UV.size(), b.UV.size());
+  double worst = 0.0;
+  for (std::size_t v = 0; v < a.UV.size(); ++v)
+  {
+    worst = std::max(worst, (a.UV[v] - b.UV[v]).norm());
+  }
+  EXPECT_LT(worst, 1e-7 * b.Width);
+}
+
 TEST(ConformalRicciFlow, ProgressAndAbort)
 {
   const conformal_test::SlicedDisk d = CurvedOpenTube(16);

@@ -95,17 +95,7 @@ TEST(ConformalRicciFlowPhantom, ReusedFactorizationGivesTheSameMap)
   const std::vector<Index> corners(s.Corners.begin(), s.Corners.end());
   RicciFlowOptions fresh;
   fresh.ReuseFactorization = false;
-  std::vector<double> seen;
-  const RicciFlowResult a = RicciFlowToRectangle(s.Mesh, s.BoundaryLoop, corners, {}, [&](double f) {
-    seen.push_back(f);
-    return true;
-  });
-  // This flow splits boundary edges (the curvature error jumps back up); progress must not.
-  EXPECT_GT(a.AddedVertices, 0);
-  for (std::size_t i = 1; i < seen.size(); ++i)
-  {
-    EXPECT_GE(seen[i], seen[i - 1]) << "progress went back at report " << i;
-  }
+  const RicciFlowResult a = RicciFlowToRectangle(s.Mesh, s.BoundaryLoop, corners);
   const RicciFlowResult b = RicciFlowToRectangle(s.Mesh, s.BoundaryLoop, corners, fresh);
   std::printf("reuse: %lld factorizations, %lld CG solves (%lld iterations), %d Newton steps, "
               "%lld splits; fresh: %lld factorizations, %d Newton steps\n",
