@@ -19,9 +19,14 @@ peak RSS 0.67, ricci_surface 1.12, ricci_target 1.40, harmonic_composition 1.49,
 boundary 1.01 (skeleton 0.01: it depends on the centerline only). Before (2026-12-14, load ~10,
 Eigen LDLT with a fresh factorization every Newton step, zlib): 160.8 s wall, 1811 MiB,
 ricci_surface 119.6 s.
-Those 2026-12-15 figures predate the invariance commits (a89fb26..1b77f5f). At 308b270 the 1.62M
-map takes 33.4 s CPU but has 6 flipped triangles (0 before): a sharp notch of the target polygon
-near skeleton parameter 1020 mm, which the spacing change c6cd088 exposes (issue 9, open).
+Those 2026-12-15 01:13 figures predate the invariance commits (a89fb26..1b77f5f). Re-measured at
+308b270, 2026-12-15 02:18 UTC, on the machine nearly idle (load average 0.6-1.2): 1.62M faces
+40.9 s wall, 42.3 s CPU (both threads), 1723 MiB peak; ricci_surface 29.4 s, ricci_target 2.0 s,
+harmonic_composition 3.7 s; slopes wall 1.00, CPU 0.97, peak RSS 0.67, ricci_surface 1.22,
+ricci_target 1.07, harmonic_composition 1.54, boundary 1.11, validation 0.95, triangulation 0.97,
+repair 0.82, skeleton 0.04 (docs/images/scaling.png is this run). But that map has 6 flipped
+triangles (0 before): a sharp notch of the target polygon near skeleton parameter 1020 mm, which
+the spacing change c6cd088 exposes (issue 9, open).
 
 Issue target: 1.5M faces end to end <= 60 s on 2 cores and <= 6 GB peak.
 
