@@ -47,6 +47,9 @@ import sys
 import tempfile
 import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from benchmark_end_to_end import find_tool  # noqa: E402  (one way to find the tool)
+
 LEVELS = {
     "25k": (3.2, 28),
     "100k": (1.6, 56),
@@ -72,16 +75,6 @@ def run(argv):
     code = os.waitstatus_to_exitcode(status)
     LAST_CPU_S[0] = usage.ru_utime + usage.ru_stime
     return code, time.monotonic() - t0, usage.ru_maxrss / 1024.0, err
-
-
-def find_tool(explicit):
-    if explicit:
-        return explicit
-    for d in (os.environ.get("TUBEMAP_BIN", ""),) + tuple(os.environ.get("PATH", "").split(os.pathsep)):
-        p = os.path.join(d, "tubemap")
-        if d and os.access(p, os.X_OK):
-            return p
-    sys.exit("benchmark_scaling: tubemap not found (source build-<part>/tubemap-env.sh or pass --tubemap)")
 
 
 def mem_available_mib():

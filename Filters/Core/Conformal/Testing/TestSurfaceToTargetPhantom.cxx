@@ -9,6 +9,7 @@
 #include "../../Common/Testing/tubemapLegacyVtkTriangles.h"
 #include "tubemapColonPhantom.h"
 #include "tubemapConformalTestMeshes.h"
+#include "tubemapSlicedSurfaceDisk.h"
 #include "tubemapMapBoundary.h"
 #include "tubemapMidlineJSON.h"
 #include "tubemapSkeletonLayout.h"
@@ -26,45 +27,9 @@ using namespace tubemap;
 
 namespace
 {
-// The sliced surface as a test disk: sides and parameters along the cut (arc length of the
-// path in the closed mesh) for the synthetic ribbon.
 conformal_test::SlicedDisk AsDisk(const SlicedSurface& s, const TriMesh& closed, double* cutLength)
 {
-  conformal_test::SlicedDisk d;
-  d.Mesh = s.Mesh;
-  d.Loop = s.BoundaryLoop;
-  d.Corners.assign(s.Corners.begin(), s.Corners.end());
-  const Index nb = static_cast<Index>(d.Loop.size());
-  const Index n = static_cast<Index>(s.CutPath.size());
-  std::vector<double> arc(n, 0.0);
-  for (Index i = 1; i < n; ++i)
-  {
-    arc[i] = arc[i - 1] + (closed.Points[s.CutPath[i]] - closed.Points[s.CutPath[i - 1]]).norm();
-  }
-  d.LoopSide.resize(nb);
-  d.LoopParameter.resize(nb);
-  const Index cpos[5] = { 0, n - 1, n + 2, 2 * n + 1, nb };
-  for (int side = 0; side < 4; ++side)
-  {
-    for (Index k = cpos[side]; k < cpos[side + 1]; ++k)
-    {
-      d.LoopSide[k] = side;
-      if (side == 0)
-      {
-        d.LoopParameter[k] = arc[k] / arc.back();
-      }
-      else if (side == 2)
-      {
-        d.LoopParameter[k] = arc[n - 1 - (k - (n + 2))] / arc.back();
-      }
-      else
-      {
-        d.LoopParameter[k] = static_cast<double>(k - cpos[side]) / (cpos[side + 1] - cpos[side]);
-      }
-    }
-  }
-  *cutLength = arc.back();
-  return d;
+  return conformal_test::DiskFromSlicedSurface(s, closed, cutLength);
 }
 
 void ExpectNoFolds(const char* name, const conformal_test::SlicedDisk& d, const Polyline2& polygon)

@@ -753,25 +753,6 @@ TriMesh ReadVtkTriangles(const std::string& path)
   return m;
 }
 
-// Radius sampled on the resampled centerline, interpolated to the original midline's points.
-std::vector<double> RadiusAtMidline(const Polyline3& input, const std::vector<double>& radius)
-{
-  std::vector<double> s(input.size(), 0.0);
-  for (std::size_t i = 1; i < input.size(); ++i)
-  {
-    s[i] = s[i - 1] + (input[i] - input[i - 1]).norm();
-  }
-  std::vector<double> out(input.size());
-  const double step = s.back() / static_cast<double>(radius.size() - 1);
-  for (std::size_t i = 0; i < input.size(); ++i)
-  {
-    const double t = std::min(s[i] / step, static_cast<double>(radius.size() - 1));
-    const std::size_t k = std::min(static_cast<std::size_t>(t), radius.size() - 2);
-    const double a = t - static_cast<double>(k);
-    out[i] = (1.0 - a) * radius[k] + a * radius[k + 1];
-  }
-  return out;
-}
 }
 
 TEST(ConformalTargetTriangulation, RealColonTargetDomain)
@@ -795,7 +776,7 @@ TEST(ConformalTargetTriangulation, RealColonTargetDomain)
     const SkeletalCorrespondence corr = ComputeSkeletalCorrespondence(sliced, centerline);
     const SkeletonRadius radius = ComputeSkeletonRadius(sliced, corr, centerline);
     const SkeletonLayoutResult layout =
-      ComputeSkeletonLayout(midline, RadiusAtMidline(midline, radius.Radius));
+      ComputeSkeletonLayout(midline, test_support::RadiusAtInputPoints(midline, radius.Radius));
     s2 = PlaceBoundary(layout.Final.Points, radius.Radius, MakeBoundaryLoopInput(sliced, corr)).Points;
   }
   catch (const Error& e)

@@ -16,6 +16,7 @@
 #if __has_include("tubemapSurfaceSlicing.h") && __has_include("tubemapTopologyRepair.h") && \
   __has_include("tubemapMidlineJSON.h")
 #include "tubemapMidlineJSON.h"
+#include "tubemapSlicedSurfaceDisk.h"
 #include "tubemapSurfaceSlicing.h"
 #include "tubemapTopologyRepair.h"
 #define TUBEMAP_CONFORMAL_BENCH_COLON 1
@@ -140,32 +141,10 @@ int main(int argc, char** argv)
     double t0 = Now();
     const SlicedSurface sliced = SliceSurface(closed, phantom.Centerline());
     const double sliceSeconds = Now() - t0;
-    conformal_test::SlicedDisk d;
-    d.Mesh = sliced.Mesh;
-    d.Loop = sliced.BoundaryLoop;
-    d.Corners.assign(sliced.Corners.begin(), sliced.Corners.end());
-    const Index nb = static_cast<Index>(d.Loop.size());
-    const Index n = static_cast<Index>(sliced.CutPath.size());
-    std::vector<double> arc(n, 0.0);
-    for (Index i = 1; i < n; ++i)
-    {
-      arc[i] = arc[i - 1] + (closed.Points[sliced.CutPath[i]] - closed.Points[sliced.CutPath[i - 1]]).norm();
-    }
-    d.LoopSide.resize(nb);
-    d.LoopParameter.resize(nb);
-    const Index cpos[5] = { 0, n - 1, n + 2, 2 * n + 1, nb };
-    for (int side = 0; side < 4; ++side)
-    {
-      for (Index k = cpos[side]; k < cpos[side + 1]; ++k)
-      {
-        d.LoopSide[k] = side;
-        d.LoopParameter[k] = side == 0 ? arc[k] / arc.back()
-          : side == 2 ? arc[n - 1 - (k - (n + 2))] / arc.back()
-                      : static_cast<double>(k - cpos[side]) / (cpos[side + 1] - cpos[side]);
-      }
-    }
+    double cut = 0.0;
+    const conformal_test::SlicedDisk d = conformal_test::DiskFromSlicedSurface(sliced, closed, &cut);
     Report("colon phantom", d, "SliceSurface (Surface part)", sliceSeconds,
-      conformal_test::RibbonPolygon(d, arc.back(), 15.0, 1.0, 5));
+      conformal_test::RibbonPolygon(d, cut, 15.0, 1.0, 5));
   }
 #endif
 #ifdef TUBEMAP_CONFORMAL_BENCH_COLON
@@ -188,42 +167,11 @@ int main(int argc, char** argv)
       const double sliceSeconds = Now() - t0;
       std::printf("== real colon: repair to genus %lld in %.3f s (Surface part)\n",
         static_cast<long long>(repaired.GenusAfter), repairSeconds);
-      conformal_test::SlicedDisk d;
-      d.Mesh = sliced.Mesh;
-      d.Loop = sliced.BoundaryLoop;
-      d.Corners.assign(sliced.Corners.begin(), sliced.Corners.end());
       // Sides and parameters for the synthetic ribbon: path arc length along the long sides.
-      const Index nb = static_cast<Index>(d.Loop.size());
-      const Index n = static_cast<Index>(sliced.CutPath.size());
-      std::vector<double> arc(n, 0.0);
-      for (Index i = 1; i < n; ++i)
-      {
-        arc[i] = arc[i - 1] +
-          (repaired.Mesh.Points[sliced.CutPath[i]] - repaired.Mesh.Points[sliced.CutPath[i - 1]]).norm();
-      }
-      d.LoopSide.resize(nb);
-      d.LoopParameter.resize(nb);
-      const Index cpos[5] = { 0, n - 1, n + 2, 2 * n + 1, nb };
-      for (int s = 0; s < 4; ++s)
-      {
-        for (Index k = cpos[s]; k < cpos[s + 1]; ++k)
-        {
-          d.LoopSide[k] = s;
-          if (s == 0)
-          {
-            d.LoopParameter[k] = arc[k] / arc.back();
-          }
-          else if (s == 2)
-          {
-            d.LoopParameter[k] = arc[n - 1 - (k - (n + 2))] / arc.back();
-          }
-          else
-          {
-            d.LoopParameter[k] = static_cast<double>(k - cpos[s]) / (cpos[s + 1] - cpos[s]);
-          }
-        }
-      }
-      const Polyline2 ribbon = conformal_test::RibbonPolygon(d, arc.back(), 15.0, 1.0, 5);
+      double cut = 0.0;
+      const conformal_test::SlicedDisk d =
+        conformal_test::DiskFromSlicedSurface(sliced, repaired.Mesh, &cut);
+      const Polyline2 ribbon = conformal_test::RibbonPolygon(d, cut, 15.0, 1.0, 5);
       Report("real colon 100k", d, "SliceSurface (Surface part)", sliceSeconds, ribbon);
     }
     catch (const Error& e)

@@ -6,6 +6,7 @@
 #include "tubemapContextPreservingMap.h"
 #include "tubemapError.h"
 #include "tubemapMapNavigation.h"
+#include "tubemapNavigationTestMeshes.h"
 
 #include <gtest/gtest.h>
 
@@ -21,50 +22,9 @@ namespace
 {
 constexpr double Pi = 3.14159265358979323846;
 
-// A cylinder of radius R and height h sliced along theta = 0: nx + 1 vertices per ring (the last
-// duplicates the first in 3D), ny + 1 rings. Map (R theta, z); camera (0, 0, z).
-struct Cylinder
-{
-  Polyline2 Map;
-  Polyline3 Surface, Camera;
-  std::vector<Triangle> Triangles;
-};
-
-Cylinder MakeCylinder(int nx, int ny, double R, double h)
-{
-  Cylinder c;
-  for (int j = 0; j <= ny; ++j)
-  {
-    for (int i = 0; i <= nx; ++i)
-    {
-      const double theta = 2 * Pi * i / nx, z = h * j / ny;
-      c.Map.emplace_back(R * theta, z);
-      c.Surface.emplace_back(R * std::cos(theta), R * std::sin(theta), z);
-      c.Camera.emplace_back(0.0, 0.0, z);
-    }
-  }
-  auto id = [nx](int i, int j) { return static_cast<Index>(j * (nx + 1) + i); };
-  for (int j = 0; j < ny; ++j)
-  {
-    for (int i = 0; i < nx; ++i)
-    {
-      c.Triangles.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
-      c.Triangles.push_back({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
-    }
-  }
-  return c;
-}
-
-// Deterministic uniform numbers in [0, 1).
-struct Lcg
-{
-  std::uint64_t s = 12345;
-  double operator()()
-  {
-    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
-    return static_cast<double>(s >> 11) * (1.0 / 9007199254740992.0);
-  }
-};
+using navigation_test::Cylinder;
+using navigation_test::Lcg;
+using navigation_test::MakeCylinder;
 
 double PointTriangleDistanceBrute(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
 {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "SurfaceTestUtils.h"
 
+#include "../../Common/Testing/tubemapLegacyVtkTriangles.h"
+
 #include "tubemapError.h"
 #include "tubemapPolygonSimplicity.h"
 
@@ -45,51 +47,11 @@ std::string DataFile(const std::string& relative)
 
 TriMesh ReadLegacyVtkTriangles(const std::string& path)
 {
-  std::ifstream in(path);
-  if (!in)
-  {
-    throw Error("cannot open " + path);
-  }
   TriMesh mesh;
-  std::string word;
-  while (in >> word)
+  if (!test_support::ReadLegacyVtkTriangles(path, mesh))
   {
-    if (word == "POINTS")
-    {
-      std::size_t n = 0;
-      std::string type;
-      in >> n >> type;
-      mesh.Points.resize(n);
-      for (std::size_t i = 0; i < n; ++i)
-      {
-        double x, y, z;
-        if (!(in >> x >> y >> z))
-        {
-          throw Error(path + ": truncated POINTS");
-        }
-        mesh.Points[i] = Vec3(x, y, z);
-      }
-    }
-    else if (word == "POLYGONS")
-    {
-      std::size_t n = 0, size = 0;
-      in >> n >> size;
-      mesh.Triangles.resize(n);
-      for (std::size_t i = 0; i < n; ++i)
-      {
-        long long k, a, b, c;
-        if (!(in >> k) || k != 3 || !(in >> a >> b >> c))
-        {
-          throw Error(path + ": POLYGONS must be triangles");
-        }
-        mesh.Triangles[i] = { a, b, c };
-      }
-      break;
-    }
-  }
-  if (mesh.Points.empty() || mesh.Triangles.empty())
-  {
-    throw Error(path + ": no POINTS or POLYGONS");
+    throw Error(path + ": not a legacy VTK file of points and triangles (missing, truncated, or "
+      "with a non-triangle polygon)");
   }
   return mesh;
 }
@@ -450,24 +412,6 @@ long long BruteForcePolygonIntersections(const Polyline2& q)
 
 // The radius given per point of a resampled centerline (equal arc-length steps along `input`),
 // interpolated back to the input's own points.
-std::vector<double> RadiusAtInputPoints(const Polyline3& input, const std::vector<double>& radius)
-{
-  std::vector<double> s(input.size(), 0.0);
-  for (std::size_t i = 1; i < input.size(); ++i)
-  {
-    s[i] = s[i - 1] + (input[i] - input[i - 1]).norm();
-  }
-  std::vector<double> out(input.size());
-  const double step = s.back() / static_cast<double>(radius.size() - 1);
-  for (std::size_t i = 0; i < input.size(); ++i)
-  {
-    const double t = std::min(s[i] / step, static_cast<double>(radius.size() - 1));
-    const std::size_t k = std::min(static_cast<std::size_t>(t), radius.size() - 2);
-    const double a = t - static_cast<double>(k);
-    out[i] = (1.0 - a) * radius[k] + a * radius[k + 1];
-  }
-  return out;
-}
 
 TubeCase MakeArcTube(double R, double L, const std::function<double(double)>& radius,
   int around, double spacing)

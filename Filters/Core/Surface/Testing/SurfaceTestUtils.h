@@ -6,6 +6,8 @@
 
 #include "tubemapTypes.h"
 
+#include "../../Common/Testing/tubemapLegacyVtkTriangles.h"
+
 #include <cstdint>
 #include <functional>
 #include <random>
@@ -86,10 +88,8 @@ struct TubeCase
 TubeCase MakeArcTube(double R, double L, const std::function<double(double)>& radius,
   int around = 32, double spacing = 1.0);
 
-// A radius given per point of a centerline resampled at equal arc-length steps along `input`
-// (first and last points kept), interpolated back to the input's own points: what a chain
-// that resamples its input needs to reproduce the radius on its resampled points.
-std::vector<double> RadiusAtInputPoints(const Polyline3& input, const std::vector<double>& radius);
+// RadiusAtInputPoints: Common/Testing/tubemapLegacyVtkTriangles.h (shared with the conformal tests).
+using test_support::RadiusAtInputPoints;
 
 // Mesh with every point multiplied by s.
 TriMesh Scaled(const TriMesh& mesh, double s);
