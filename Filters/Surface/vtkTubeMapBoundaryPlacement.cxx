@@ -64,6 +64,7 @@ int vtkTubeMapBoundaryPlacement::RequestData(
     }
     CorrespondenceOptions co;
     co.SmoothingIterations = this->SmoothingIterations;
+    co.SmoothingSkeletonSegments = this->CorrespondenceSmoothingSegments;
     const SkeletalCorrespondence corr = ComputeSkeletalCorrespondence(sliced, c3, co);
     this->UpdateProgress(0.3);
     RadiusOptions ro;
@@ -137,5 +138,7 @@ void vtkTubeMapBoundaryPlacement::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "RadiusMethod: " << this->RadiusMethod << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
+  os << indent << "CorrespondenceSmoothingSegments: " << this->CorrespondenceSmoothingSegments
+     << "\n";
   os << indent << "Clearance: " << this->Clearance << "\n";
 }

@@ -18,7 +18,10 @@
  * Field data (port 1): Boundary.MinShrinkFactor, Boundary.MeanShrinkFactor, Boundary.ShrunkPoints,
  * Boundary.SignedArea (mm^2).
  * Parameters: RadiusMethod (0 = slab median, default; 1 = the paper's cut-path estimator),
- * SmoothingIterations (10) of the correspondence and the radius, Clearance (0.9).
+ * SmoothingIterations (10) of the correspondence and the radius, Clearance (0.9),
+ * CorrespondenceSmoothingSegments (4, in skeleton segments: the correspondence is smoothed over
+ * at least that much of the path whatever the mesh resolution; 0 = SmoothingIterations only;
+ * see tubemapSkeletalCorrespondence.h).
  */
 #ifndef vtkTubeMapBoundaryPlacement_h
 #define vtkTubeMapBoundaryPlacement_h
@@ -38,6 +41,8 @@ public:
   vtkGetMacro(RadiusMethod, int);
   vtkSetClampMacro(SmoothingIterations, int, 0, 10000);
   vtkGetMacro(SmoothingIterations, int);
+  vtkSetClampMacro(CorrespondenceSmoothingSegments, double, 0.0, 1000.0);
+  vtkGetMacro(CorrespondenceSmoothingSegments, double);
   vtkSetClampMacro(Clearance, double, 0.01, 1.0);
   vtkGetMacro(Clearance, double);
 
@@ -54,6 +59,7 @@ private:
   void operator=(const vtkTubeMapBoundaryPlacement&) = delete;
   int RadiusMethod = 0;
   int SmoothingIterations = 10;
+  double CorrespondenceSmoothingSegments = 4.0;
   double Clearance = 0.9;
 };
 

@@ -28,6 +28,10 @@
         <IntRangeDomain name="range" min="0" max="10000" />
         <Documentation>Smoothing passes of the correspondence and the radius.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="CorrespondenceSmoothingSegments" label="Correspondence Smoothing (skeleton segments)" command="SetCorrespondenceSmoothingSegments" number_of_elements="1" default_values="4">
+        <DoubleRangeDomain name="range" min="0" max="1000" />
+        <Documentation>The correspondence is smoothed over at least this many skeleton segments of the cut path, whatever the mesh resolution (0: Smoothing Iterations only).</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="Clearance" label="Clearance" command="SetClearance" number_of_elements="1" default_values="0.9">
         <DoubleRangeDomain name="range" min="0.01" max="1" />
         <Documentation>Fraction of the available room a ribbon may use.</Documentation>

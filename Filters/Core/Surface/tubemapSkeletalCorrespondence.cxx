@@ -191,8 +191,18 @@ SkeletalCorrespondence ComputeSkeletalCorrespondence(
       t[i] = (1.0 - alpha) * t0 + alpha * t1;
     }
   }
-  // 5. Jacobi smoothing with fixed ends (keeps a strictly increasing sequence increasing).
-  for (int it = 0; it < options.SmoothingIterations; ++it)
+  // 5. Jacobi smoothing with fixed ends (keeps a strictly increasing sequence increasing). k
+  //    passes spread a value over a standard deviation of sqrt(k) path vertices.
+  long long passes = std::max(0, options.SmoothingIterations);
+  if (options.SmoothingSkeletonSegments > 0.0 && pathArc.back() > 0.0)
+  {
+    const double h = pathArc.back() / static_cast<double>(n - 1);
+    const double L = options.SmoothingSkeletonSegments * cum.back() / static_cast<double>(m - 1);
+    const double wanted = std::ceil(std::pow(L / h, 2));
+    // Bounded work (a path of mm-long edges needs a few passes; 1e-3 mm edges would need 16e6).
+    passes = std::max(passes, static_cast<long long>(std::min(wanted, 1.0e5)));
+  }
+  for (long long it = 0; it < passes; ++it)
   {
     std::vector<double> next(t);
     for (Index i = 1; i + 1 < n; ++i)

@@ -10,7 +10,7 @@
 //   4. path vertices without a correspondence are interpolated linearly (by arc length along
 //      the path) between their nearest neighbours that have one;
 //   5. SmoothingIterations (default 10) Jacobi passes set every interior vertex to the mean of
-//      its two neighbours (the ends stay fixed).
+//      its two neighbours (the ends stay fixed); more on fine meshes, see SmoothingLength.
 // Where the paper is vague: a skeleton point can pick a path vertex of another section of a
 // twisted structure, which would make the correspondence run backwards. Before step 4 the
 // picked vertices are reduced to their largest consistent subset: the heaviest (weight = number
@@ -38,6 +38,15 @@ namespace tubemap
 struct CorrespondenceOptions
 {
   int SmoothingIterations = 10;
+  // Step 5 runs at least (L / h)^2 passes, L = SmoothingSkeletonSegments mean skeleton
+  // segments and h the mean cut-path edge, so that the correspondence is smoothed over about L
+  // of the path (the diffusion's standard deviation) at any mesh resolution; in skeleton
+  // segments (4 mm with the layout's 1 mm resampling) so that it does not depend on the unit.
+  // 10 passes alone smooth over ~3 path vertices: 13 mm on the 20k-face colon but 1.4 mm on the
+  // 1.6M-face phantom, whose correspondence then stalled over 15 vertices at the inner side of
+  // a tight bend and jumped 12 mm in the next 5, a shear the maps could not follow (6 flipped
+  // triangles). 0: SmoothingIterations only.
+  double SmoothingSkeletonSegments = 4.0;
 };
 
 struct SkeletalCorrespondence

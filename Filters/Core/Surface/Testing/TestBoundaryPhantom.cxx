@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <vector>
 
 using namespace tubemap;
 
@@ -49,5 +50,48 @@ TEST(SurfacePhantomBoundary, SpacedSkeletonGivesAnUnpinchedRibbon)
   }
   std::printf("[ figures  ] phantom seeds 1-10: smallest shrink factor %.3f, smallest mean %.4f\n",
     worstMin, worstMean);
+}
+#endif
+
+#if defined(TUBEMAP_SURFACE_HAVE_SKELETON_LAYOUT) && defined(TUBEMAP_SURFACE_HAVE_PHANTOM)
+TEST(SurfacePhantomBoundary, FineMeshCorrespondenceHasNoJumps)
+{
+  // Issue 9: the phantom at its raw resolution (rings 0.43 mm apart, 1.6M faces with 224
+  // vertices per ring; fewer here, same rings). The paper's 10 smoothing passes cover ~3 path
+  // vertices, 1.3 mm of the path: where the cut path runs along the inner side of a tight bend,
+  // the correspondence stalled over 15 vertices and then jumped up to 3.2 mm per vertex (8x the
+  // median step), a shear the maps could not follow (6 flipped triangles at 1.6M faces). With
+  // the smoothing over SmoothingSkeletonSegments skeleton segments: 2.8x.
+  PhantomParameters p;
+  const ColonPhantom phantom(p);
+  const SkeletonLayoutResult layout = ComputeSkeletonLayout(phantom.Centerline(), phantom.Radius());
+  const TriMesh mesh = phantom.SurfaceWithAttributes(0.43, 64).Mesh;
+  const SlicedSurface s = SliceSurface(mesh, layout.Resampled.Points);
+  for (const double segments : { 0.0, CorrespondenceOptions().SmoothingSkeletonSegments })
+  {
+    CorrespondenceOptions o;
+    o.SmoothingSkeletonSegments = segments;
+    const SkeletalCorrespondence c = ComputeSkeletalCorrespondence(s, layout.Resampled.Points, o);
+    std::vector<double> step;
+    for (std::size_t i = 1; i < c.PathArcLength.size(); ++i)
+    {
+      // Away from the ends, where the path leaves the centerline for the caps.
+      if (c.PathArcLength[i - 1] > 20.0 && c.PathArcLength[i] < c.SkeletonLength - 20.0)
+      {
+        step.push_back(c.PathArcLength[i] - c.PathArcLength[i - 1]);
+      }
+    }
+    ASSERT_GT(step.size(), 1000u);
+    const double largest = *std::max_element(step.begin(), step.end());
+    std::nth_element(step.begin(), step.begin() + step.size() / 2, step.end());
+    const double median = step[step.size() / 2];
+    std::printf("[ figures  ] phantom, rings 0.43 mm: %zu path vertices, smoothing over %.0f "
+                "skeleton segments: correspondence step median %.3f mm, largest %.3f mm (%.1fx)\n",
+      c.PathArcLength.size(), segments, median, largest, largest / median);
+    if (segments > 0.0)
+    {
+      EXPECT_LT(largest, 4.0 * median);
+    }
+  }
 }
 #endif
