@@ -368,11 +368,39 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
   {
     build();
     const SelfIntersections x = FindPolygonSelfIntersections(out.Points, true, 4096);
+    // Fold-backs: a side of the ribbon that turns back on itself at a vertex (by more than
+    // MaxBoundaryTurn) is simple but a cusp or spike of no width, where the inner offset of a
+    // bend is tighter than the radius at the scale of a few cut-path vertices (which the
+    // curvature room limit, measured at the ribbon's scale, lets through). The conformal map of
+    // the target domain crowds its boundary to nothing there (random phantom seed 178: turns of
+    // 141 and -174 degrees 0.05 mm apart, scale factor exp(-20)). Shrunk like an intersection,
+    // within MaxPasses; a simple polygon with fold-backs left after that is kept (counted).
+    std::vector<Index> folds;
     if (x.Simple())
     {
-      break;
+      const double cosMax = std::cos(std::clamp(options.MaxBoundaryTurn, 0.0, kPi));
+      for (Index i = 0; i < nl; ++i)
+      {
+        const Index a = (i + nl - 1) % nl, b = (i + 1) % nl;
+        if (!loop.OnPath[i] || !loop.OnPath[a] || !loop.OnPath[b] ||
+          loop.Side[a] != loop.Side[i] || loop.Side[b] != loop.Side[i])
+        {
+          continue;
+        }
+        const Vec2 u = out.Points[i] - out.Points[a], v = out.Points[b] - out.Points[i];
+        const double uv = u.norm() * v.norm();
+        if (uv > 0.0 && u.dot(v) < cosMax * uv)
+        {
+          folds.push_back(i);
+        }
+      }
+      out.FoldBacks = static_cast<Index>(folds.size());
+      if (folds.empty() || pass >= options.MaxPasses)
+      {
+        break;
+      }
     }
-    if (pass >= options.MaxPasses)
+    if (!x.Simple() && pass >= options.MaxPasses)
     {
       std::ostringstream s;
       s << "boundary polygon still self-intersects after " << pass << " passes ("
@@ -415,7 +443,12 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
       window(pr.first);
       window(pr.second);
     }
-    if (x.Pairs.empty())
+    for (const Index i : folds)
+    {
+      window((i + nl - 1) % nl);
+      window(i);
+    }
+    if (x.Pairs.empty() && folds.empty())
     {
       windows.emplace_back(0, m - 1); // only degenerate segments: a safe fallback
     }

@@ -43,6 +43,14 @@
 //      tubemapPolygonSimplicity.h; for every intersecting pair the factors of the skeleton
 //      points under both segments (+-w) are multiplied by PassShrink (0.8), down to
 //      MinShrinkFactor (0.005: a thinner ribbon only degenerates, its two sides touch);
+//      a simple polygon is also tested for fold-backs, side vertices where it turns by more than
+//      MaxBoundaryTurn (2 pi / 3; the corners at the holes turn by ~pi / 2 and are not side
+//      vertices): a cusp or spike of no width, where a bend's inner offset is tighter than the
+//      radius at the scale of a few cut-path vertices (the curvature room limit, measured at
+//      the ribbon's scale, lets it through), on which the Ricci flow of the target domain
+//      crowds the boundary to nothing (random phantom seeds 178 and 185). The factors under its
+//      two segments are shrunk in the same way; fold-backs left after MaxPasses are kept in a
+//      simple polygon and counted (FoldBacks);
 //   4. where the factors under an intersection are all at MinShrinkFactor, shrinking cannot
 //      help: the cut-path vertices are too sparse to follow a kink of the skeleton (their
 //      chords cross even at zero radius). There, with SkeletonSmoothing (default), the points
@@ -98,6 +106,7 @@ struct BoundaryOptions
   double PassShrink = 0.8;      // in (0, 1)
   double MinShrinkFactor = 0.005; // floor of the factors (lowered by step 5 where stuck)
   double MaxTurningAngle = 1.0471975511965976; // radians (pi / 3); >= pi disables
+  double MaxBoundaryTurn = 2.0943951023931957;  // radians (2 pi / 3): fold-backs, step 3; >= pi disables
   bool SkeletonSmoothing = true; // step 4
   int Window = 0;               // w in skeleton points; <= 0 chooses it (see above)
   bool MirrorSides = false;     // side 0 at p0 - r d (counter-clockwise polygon)
@@ -117,6 +126,7 @@ struct BoundaryPolygon
   int KinkSmoothingSweeps = 0;      // kink smoothing sweeps accepted
   int SkeletonSmoothingRounds = 0;  // step-4 local smoothings accepted
   int FloorHalvings = 0;            // step-5 floor halvings
+  Index FoldBacks = 0;              // side vertices left turning by more than MaxBoundaryTurn (0 expected)
   double MaxSkeletonDisplacement = 0.0; // mm, largest move of a placement-skeleton point
   Polyline2 PlacementSkeleton;      // the skeleton the ribbon was built around
   double SignedArea = 0.0;          // mm^2, < 0 for SliceSurface's loop (clockwise)

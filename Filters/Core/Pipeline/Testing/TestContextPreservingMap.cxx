@@ -242,3 +242,37 @@ TEST(PipelineSurface, PhantomIsSlicedToADiskWithTheTrueRadius)
   std::printf("phantom radius: median relative error %.3f\n", median);
   EXPECT_LT(median, 0.15);
 }
+
+TEST(PipelineMap, RandomPhantomsWithBoundaryFoldBacksAreMapped)
+{
+  // Issue 9, the random sweep's seeds 178 and 185 (3 mm rings, 32 vertices, no polyps, as the
+  // sweep runs them): the ribbon's inner side turned back on itself at a tight bend, simple but
+  // a spike of no width (seed 178: turns of 141 and -174 degrees 0.05 mm apart), and the Ricci
+  // flow of the target domain crowded its boundary there to nothing (scale factor exp(-20)):
+  // the map failed. The boundary placement now shrinks the radius under such fold-backs.
+  for (const std::uint64_t seed : { 178, 185 })
+  {
+    PhantomParameters p;
+    p.Seed = seed;
+    p.PolypDiameters.clear();
+    p.RingSpacing = 3.0;
+    p.VerticesPerRing = 32;
+    const ColonPhantom phantom(p);
+    const TriMesh mesh = phantom.Surface();
+    ContextPreservingMapOptions o;
+    o.Boundary.Boundary.MaxBoundaryTurn = 3.14159265358979323846; // the check off: it fails
+    EXPECT_THROW(ComputeContextPreservingMap(mesh, phantom.Centerline(), phantom.Radius(), o), Error)
+      << "seed " << seed << ": the case no longer exercises the fold-back rule";
+    const ContextPreservingMapResult r =
+      ComputeContextPreservingMap(mesh, phantom.Centerline(), phantom.Radius());
+    std::printf("[ figures  ] phantom seed %llu: fold-backs %lld, shrink min %.3f mean %.4f, "
+                "flips %lld, target min angle %.2f, distortion mean %.3f max %.1f\n",
+      static_cast<unsigned long long>(seed), static_cast<long long>(r.Boundary.Boundary.FoldBacks),
+      r.Boundary.Boundary.MinShrinkFactor, r.Boundary.Boundary.MeanShrinkFactor,
+      static_cast<long long>(r.FlippedTriangles), r.TargetMinAngle, r.DistortionMean,
+      r.DistortionMax);
+    EXPECT_EQ(r.Boundary.Boundary.FoldBacks, 0) << "seed " << seed;
+    EXPECT_EQ(r.FlippedTriangles, 0) << "seed " << seed;
+    EXPECT_EQ(r.BoundarySelfIntersections, 0) << "seed " << seed;
+  }
+}
