@@ -1,4 +1,5 @@
-"""Determinism and invariance of `tubemap map` (issue 9), on a coarse phantom (3k faces):
+"""Determinism and invariance of `tubemap map` (issue 9), on a coarse phantom (3k faces) and
+the real colon (5.):
   1. the same input twice with --threads 1: map.vtp points identical bit for bit;
   2. --threads 1 vs --threads 2: map.vtp points identical bit for bit (the figure printed is the
      largest difference relative to the map's extent, and whether the bits agree);
@@ -6,7 +7,8 @@
      metres: the pipeline brings it into mm by that power of 1000 and scales the map back): the
      map divided by the factor equals the map of the original to 1e-6 relative to its extent;
   4. a rigid rotation of mesh and centerline with the view plane rotated alike (--view with the
-     rotated right and up vectors): the same map to 1e-6 relative.
+     rotated right and up vectors): the same map to 1e-6 relative;
+  5. 3 and 4 on the real colon (20k faces, skipped without the shared data).
 Every comparison prints its figure. A comparison listed in KNOWN_DEFECTS is reported loudly
 (with its figure) but does not fail the test while the defect is open; any other failure does.
 TUBEMAP_INVARIANCE_STRICT=1 makes the known defects fail too.
@@ -144,6 +146,65 @@ def compare(a, b):
     return bool(np.array_equal(a, b)), float(np.abs(a - b).max()) / extent
 
 
+ROTATION_AXIS = np.array([1.0, 2.0, 3.0]) / np.sqrt(14.0)
+ROTATION_ANGLE = np.radians(40.0)
+
+
+def rotation():
+    axis, angle = ROTATION_AXIS, ROTATION_ANGLE
+    k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    return np.eye(3) + np.sin(angle) * k + (1 - np.cos(angle)) * k @ k
+
+
+def colon_checks(tmp):
+    """The real colon (GCA, 20k faces, its midline without radius): rotated, x1000 and x0.001
+    against the original to 1e-6 of the extent (issue 9). Before the boundary polygon was put on
+    a grid, one Steiner point of the target triangulation differed and the maps were 1.6e-4 /
+    2.6e-3 / 2.6e-3 apart; measured after: 2.3e-13 / 1.3e-16 / 1.2e-13."""
+    data = os.environ.get("TUBEMAP_DATA_DIR", "")
+    mesh_file = os.path.join(data, "gca-colon", "large_intestine_20k.vtk")
+    midline = os.path.join(data, "gca-colon", "large_intestine_path.json")
+    if not (data and os.path.exists(mesh_file) and os.path.exists(midline)):
+        print("skipped: the real colon (no %s under TUBEMAP_DATA_DIR)" % "gca-colon")
+        return
+    import tubemap  # the midline JSON reader
+    r = vtk.vtkPolyDataReader()
+    r.SetFileName(mesh_file)
+    r.Update()
+    mpd = r.GetOutput()
+    j = tubemap.vtkTubeMapMidlineJSONReader()
+    j.SetFileName(midline)
+    j.Update()
+    cpd = vtk.vtkPolyData()
+    cpd.DeepCopy(j.GetOutput())
+    mp, cp = points(mpd), points(cpd)
+    rot = rotation()
+    cases = [("colon", mp, cp, np.eye(3), 1.0), ("colon rigid rotation", mp @ rot.T, cp @ rot.T, rot, 1.0),
+             ("colon scale x1000", mp * 1000.0, cp * 1000.0, np.eye(3), 1000.0),
+             ("colon scale x0.001", mp * 0.001, cp * 0.001, np.eye(3), 0.001)]
+    ref = None
+    for k, (name, m, c, rmat, scale) in enumerate(cases):
+        mf, cf = os.path.join(tmp, "colon_m%d.vtp" % k), os.path.join(tmp, "colon_c%d.vtp" % k)
+        write_poly(mf, mpd, m)
+        write_poly(cf, cpd, c)
+        right, up = rmat @ np.array([1.0, 0, 0]), rmat @ np.array([0, 0, 1.0])
+        view = ["--view", ",".join("%.17g" % v for v in np.concatenate([right, up]))]
+        got, info = the_map(tmp, "colon%d" % k, mf, cf, view + ["--threads", "1"], timeout=120)
+        if ref is None:
+            if got is None:
+                verdict("colon reference map", False, info)
+                return
+            ref = got
+            print("colon reference map: %d points, %s" % (len(ref[0]), info))
+            continue
+        if got is None:
+            verdict(name, False, info)
+            continue
+        same, rel, text = describe(ref, (got[0] / scale,) + got[1:])
+        verdict(name, rel is not None and rel <= RELATIVE,
+                "%s (tolerance %g), %s" % (text, RELATIVE, info))
+
+
 def main():
     if not os.path.exists(TOOL):
         print("SKIP: %s not built" % TOOL)
@@ -225,10 +286,7 @@ def main():
                     "map / 0.001 against the map: %s (tolerance %g), %s" % (text, RELATIVE, info))
 
         # 4. Rigid rotation, view plane rotated alike.
-        axis = np.array([1.0, 2.0, 3.0]) / np.sqrt(14.0)
-        angle = np.radians(40.0)
-        k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
-        rot = np.eye(3) + np.sin(angle) * k + (1 - np.cos(angle)) * k @ k
+        rot = rotation()
         rmesh, rcl = os.path.join(tmp, "rot_mesh.vtp"), os.path.join(tmp, "rot_cl.vtp")
         write_poly(rmesh, mpd, points(mpd) @ rot.T)
         write_poly(rcl, cpd, points(cpd) @ rot.T)
@@ -241,6 +299,9 @@ def main():
             same, rel, text = describe(base, rotated)
             verdict("rigid rotation", rel is not None and rel <= RELATIVE,
                     "%s (tolerance %g), %s" % (text, RELATIVE, info))
+
+        # 5. The same on the real colon.
+        colon_checks(tmp)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     if known:

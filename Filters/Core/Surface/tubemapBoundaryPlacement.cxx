@@ -41,6 +41,8 @@ BoundaryLoopInput MakeBoundaryLoopInput(
 namespace
 {
 constexpr double kPi = 3.14159265358979323846;
+// Bits of the grid the polygon is rounded to, below its size (see build()).
+constexpr int kGridBits = 24;
 
 Vec2 LeftNormal(const Vec2& t)
 {
@@ -317,14 +319,18 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
       d = sideSign * (d.norm() > 1e-12 ? Vec2(d.normalized()) : segNormal[k]);
       out.Points[i] = loop.Side[i] == 0 ? Vec2(p0 + r * d) : Vec2(p0 - r * d);
     }
-    // Hole vertices: equal intervals on the straight segment between the path vertices around
-    // them. The points are made EXACTLY collinear: the two ends and the step are rounded to a
-    // binary grid of 2^-48 of the polygon's size (a change of ~1e-14 of it), so every point
-    // a + q step is exact (all of them are integer multiples of the grid below 2^52 of it). Interpolated points are collinear only to round-off, and the exact
-    // orientation predicates of the target triangulation then saw the straight end edge as a
-    // tiny convex or reflex turn decided by that round-off: a rotated or rescaled input got
-    // another triangulation (5 of 15 perturbations of 1e-15 of a hole vertex changed it, 1 of
-    // 765 of another vertex).
+    // Every point is rounded to a binary grid of about 2^-24 of the polygon's size (30 nm for a
+    // colon): the target triangulation's refinement makes discrete choices (which triangle to
+    // split first, exact predicates on nearly cocircular points), so inputs that differ by
+    // round-off only (a rotated, rescaled or moved input: 1e-14 .. 2e-13 of the extent on the
+    // real colon) gave another Steiner point and a map 2.6e-3 of the extent apart; on the grid
+    // they are the same numbers unless a coordinate lies within that round-off of a grid line
+    // (probability ~1e-13 / 2^-24 per coordinate, 3e-6). Hole vertices: equal intervals on the
+    // straight segment between the path vertices around them, EXACTLY collinear: the two ends
+    // and the step are on the grid, so every point a + q step is exact (integer multiples of the
+    // grid below 2^52 of it). Interpolated points would be collinear only to round-off, and the
+    // exact orientation predicates of the target triangulation then saw the straight end edge
+    // as a tiny convex or reflex turn decided by that round-off.
     double size = 0.0;
     for (Index i = 0; i < nl; ++i)
     {
@@ -335,10 +341,18 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
     }
     int e = 0;
     std::frexp(size > 0.0 && std::isfinite(size) ? size : 1.0, &e);
-    const double quantum = std::ldexp(1.0, e - 48);
+    const double quantum = std::ldexp(1.0, e - kGridBits);
+    out.GridQuantum = quantum;
     auto snap = [quantum](const Vec2& v) {
       return Vec2(quantum * std::round(v.x() / quantum), quantum * std::round(v.y() / quantum));
     };
+    for (Index i = 0; i < nl; ++i)
+    {
+      if (loop.OnPath[i])
+      {
+        out.Points[i] = snap(out.Points[i]);
+      }
+    }
     for (Index i = 0; i < nl; ++i)
     {
       if (loop.OnPath[i] || !loop.OnPath[(i + nl - 1) % nl])

@@ -12,10 +12,15 @@
 // skeleton both are the same). Hole vertices (not on the path) are placed at equal intervals on
 // the straight segment between the path vertices before and after them in loop order (the
 // paper), which closes each end of the ribbon with a straight edge across the skeleton. That
-// edge is made exactly straight in floating point (its ends and step rounded to a binary grid
-// of 2^-48 of the polygon's size, moving the two corners by at most ~1e-14 of it), so that the
-// exact predicates of the target triangulation see collinear points, not a turn of round-off
-// size whose sign a rotated or rescaled input would flip (issue 9).
+// edge is made exactly straight in floating point (its ends and step on the grid below), so
+// that the exact predicates of the target triangulation see collinear points, not a turn of
+// round-off size whose sign a rotated or rescaled input would flip (issue 9).
+// Grid: every polygon point is rounded to a binary grid of 2^-24 of the polygon's size (30 nm
+// for a colon). The target triangulation's refinement makes discrete choices, so inputs that
+// differ by round-off only (rotated, moved or rescaled: 1e-14 .. 2e-13 of the extent) got one
+// other Steiner point on the real colon and maps 2.2e-3 of the extent apart; on the grid they
+// are the same numbers (unless a coordinate lies within that round-off of a grid line, ~3e-6 per
+// coordinate).
 // Orientation: with SliceSurface's loop (side 0 traversed from the skeleton's start to its end)
 // the polygon runs clockwise in the plane (SignedArea < 0). The 3D loop is counter-clockwise
 // seen from outside, so the map is orientation-preserving for the surface seen from INSIDE the
@@ -130,6 +135,7 @@ struct BoundaryPolygon
   double MaxSkeletonDisplacement = 0.0; // mm, largest move of a placement-skeleton point
   Polyline2 PlacementSkeleton;      // the skeleton the ribbon was built around
   double SignedArea = 0.0;          // mm^2, < 0 for SliceSurface's loop (clockwise)
+  double GridQuantum = 0.0;         // mm, the grid every point is on (~2^-24 of the size)
 };
 
 BoundaryPolygon PlaceBoundary(const Polyline2& skeleton2D, const std::vector<double>& radius,

@@ -187,8 +187,12 @@ TEST(SurfaceBoundary, StraightSkeletonFollowsEquationFour)
     }
     const double t = loop.Parameter[i];
     const double r = 5.0 + 0.1 * t; // linear radius: interpolation is exact
-    EXPECT_NEAR(b.Points[i].x(), 2.0 * t, 1e-12);
-    EXPECT_NEAR(b.Points[i].y(), loop.Side[i] == 0 ? r : -r, 1e-12);
+    // Up to half the grid the polygon is rounded to (issue 9's invariance); the far corner of
+    // each end edge moves by up to (hole vertices + 1) / 2 quanta to make that edge exactly
+    // straight (holes of 2 and 3 vertices here).
+    const double tol = 2.0 * b.GridQuantum + 1e-12;
+    EXPECT_NEAR(b.Points[i].x(), 2.0 * t, tol);
+    EXPECT_NEAR(b.Points[i].y(), loop.Side[i] == 0 ? r : -r, tol);
   }
   // Hole vertices at equal intervals across the ends: end hole 3 vertices between the end
   // corners (y = +r and -r), start hole 2 vertices.
@@ -196,12 +200,12 @@ TEST(SurfaceBoundary, StraightSkeletonFollowsEquationFour)
   const double rEnd = 5.0 + 0.1 * (m - 1);
   for (int q = 1; q <= 3; ++q)
   {
-    EXPECT_NEAR(b.Points[n - 1 + q].x(), 2.0 * (m - 1), 1e-12);
-    EXPECT_NEAR(b.Points[n - 1 + q].y(), rEnd - 2.0 * rEnd * q / 4.0, 1e-12);
+    EXPECT_NEAR(b.Points[n - 1 + q].x(), 2.0 * (m - 1), 2.0 * b.GridQuantum);
+    EXPECT_NEAR(b.Points[n - 1 + q].y(), rEnd - 2.0 * rEnd * q / 4.0, 2.0 * b.GridQuantum);
   }
   for (int q = 1; q <= 2; ++q)
   {
-    EXPECT_NEAR(b.Points[2 * n + 2 + q].y(), -5.0 + 10.0 * q / 3.0, 1e-12);
+    EXPECT_NEAR(b.Points[2 * n + 2 + q].y(), -5.0 + 10.0 * q / 3.0, 2.0 * b.GridQuantum);
   }
 }
 
@@ -387,7 +391,13 @@ TEST(SurfaceBoundary, MirrorSidesGivesACounterClockwisePolygon)
   const BoundaryPolygon b = PlaceBoundary(skel, radius, loop, mirrored);
   EXPECT_LT(a.SignedArea, 0.0);
   EXPECT_GT(b.SignedArea, 0.0);
-  EXPECT_NEAR(a.SignedArea, -b.SignedArea, 1e-9 * std::abs(a.SignedArea));
+  // The two differ by the rounding to the grid: at most a quantum times the perimeter.
+  double perimeter = 0.0;
+  for (std::size_t i = 0; i < a.Points.size(); ++i)
+  {
+    perimeter += (a.Points[(i + 1) % a.Points.size()] - a.Points[i]).norm();
+  }
+  EXPECT_NEAR(a.SignedArea, -b.SignedArea, a.GridQuantum * perimeter);
   EXPECT_TRUE(IsSimplePolygon(b.Points));
 }
 

@@ -440,7 +440,12 @@ TEST(SurfaceMapBoundary, MetresGiveTheSameResultUpToScale)
       p *= scale;
     }
     const MapBoundary m = ComputeMapBoundary(Scaled(tube.Mesh, scale), c3, c2);
-    const double tol = 1e-9; // mm (the tube radius is 10)
+    // mm (the tube radius is 10): round-off, and the two grids the polygons are rounded to
+    // (2^-24 of their size: identical for the power of two, not for 1e-3), on which the far
+    // corner of each end edge moves by up to (hole vertices + 1) / 2 quanta.
+    const double holeRun = 0.5 * static_cast<double>(mm.Sliced.BoundaryLoop.size() - 2 * mm.Sliced.CutPath.size());
+    const double tol =
+      0.5 * (holeRun + 1.0) * (mm.Boundary.GridQuantum + m.Boundary.GridQuantum / scale) + 1e-9;
     ASSERT_EQ(mm.Boundary.Points.size(), m.Boundary.Points.size());
     EXPECT_EQ(mm.Sliced.CutPath, m.Sliced.CutPath);
     EXPECT_EQ(mm.Sliced.BoundaryLoop, m.Sliced.BoundaryLoop);
