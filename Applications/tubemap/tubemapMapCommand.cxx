@@ -3,6 +3,7 @@
 // CT) to the map, its pictures and a JSON report.
 #include "tubemapArrayNames.h"
 #include "tubemapCommands.h"
+#include "tubemapSparseSolver.h"
 
 #include "vtkTubeMapCenterlineExtraction.h"
 #include "vtkTubeMapContextPreservingMap.h"
@@ -28,6 +29,7 @@
 #include <vtkStringArray.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -229,6 +231,8 @@ Options:
                       (search the plane with fewest crossings); or rx,ry,rz,ux,uy,uz (right and
                       up vectors)
   --no-repair         refuse a mesh of genus > 0 instead of removing its handles
+  --solver NAME       sparse solver of the Ricci flows: default (CHOLMOD when this build has it,
+                      else Eigen's LDLT), or one of: @SOLVERS@
   --resolution N      pixels along the map's longer side (default 2048)
   --no-render         skip map.png and straight.png
   --quiet             no progress output
@@ -245,9 +249,22 @@ Errors are one line on stderr, starting with "tubemap: error: ".
 )";
 }
 
+std::string SolverList()
+{
+  std::string names;
+  for (const std::string& n : tubemap::SymmetricSolverNames())
+  {
+    names += (names.empty() ? "" : ", ") + n;
+  }
+  return names;
+}
+
 std::string MapCommandHelp()
 {
-  return kMapHelp;
+  std::string help = kMapHelp;
+  const std::string key = "@SOLVERS@";
+  help.replace(help.find(key), key.size(), SolverList());
+  return help;
 }
 
 Arguments MapArguments()
@@ -265,6 +282,7 @@ Arguments MapArguments()
   a.AddOption("seed");
   a.AddOption("faces", "75000");
   a.AddOption("threads", "0");
+  a.AddOption("solver", "default");
   a.AddFlag("tagged-fluid");
   a.AddFlag("allow-non-ct");
   a.AddFlag("no-repair");
@@ -308,6 +326,15 @@ int RunMap(const Arguments& args)
   if (args.Has("series") && !args.Has("dicom"))
   {
     throw UsageError("option '--series' needs --dicom DIR");
+  }
+  const std::string solver = args.String("solver");
+  {
+    const std::vector<std::string> names = tubemap::SymmetricSolverNames();
+    if (solver != "default" && std::find(names.begin(), names.end(), solver) == names.end())
+    {
+      throw UsageError("option '--solver' must be default or one of " + SolverList() + ", got '" +
+        solver + "'");
+    }
   }
   const long long resolution = args.Integer("resolution", 16, 16384);
   const double threshold = args.Double("threshold", -1100.0, 0.0);
@@ -537,6 +564,7 @@ int RunMap(const Arguments& args)
   map->SetInputConnection(0, meshSource->GetOutputPort());
   map->SetInputConnection(1, centerlineSource->GetOutputPort());
   map->SetRepair(!args.Flag("no-repair"));
+  map->SetSolver(solver.c_str());
   const std::string view = args.String("view");
   if (view == "supine")
   {
@@ -647,6 +675,7 @@ int RunMap(const Arguments& args)
     << ", \"handles\": " << Json(fig(tubemap::ArrayNames::MapRepairHandles)) << ", \"faces_added\": "
     << Json(fig(tubemap::ArrayNames::MapRepairFacesAdded)) << ", \"area_affected_mm2\": "
     << Json(fig(tubemap::ArrayNames::MapRepairAreaAffected)) << "},\n";
+  j << "  \"solver\": \"" << solver << "\",\n";
   j << "  \"stages\": {";
   bool first = true;
   for (vtkIdType i = 0; i < fd->GetNumberOfArrays(); ++i)

@@ -123,6 +123,7 @@ int vtkTubeMapContextPreservingMap::RequestData(
     ContextPreservingMapOptions options;
     options.Repair = this->Repair;
     options.TargetMinAngleDegrees = this->TargetMinAngle;
+    options.Solver = this->Solver;
     SkeletonLayoutOptions& lo = options.Layout;
     SetLayoutView({ this->ViewMode, this->Right, this->Up, this->ViewDirection, this->UpHint },
       inputVector[2]->GetNumberOfInformationObjects() > 0 ? vtkDataObject::GetData(inputVector[2], 0)
@@ -238,4 +239,5 @@ void vtkTubeMapContextPreservingMap::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ViewMode: " << this->ViewMode << "\n";
   os << indent << "Repair: " << this->Repair << "\n";
   os << indent << "TargetMinAngle: " << this->TargetMinAngle << "\n";
+  os << indent << "Solver: " << this->Solver << "\n";
 }

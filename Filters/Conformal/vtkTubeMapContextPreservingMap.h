@@ -31,7 +31,10 @@
  * view plane (ViewRight, ViewUp, ViewNormal).
  *
  * Parameters: ViewMode (Supine, RightUp, Direction, Automatic, FromInput) with Right, Up,
- * ViewDirection, UpHint as vtkTubeMapSkeletonLayout; Repair (on); TargetMinAngle (20 degrees).
+ * ViewDirection, UpHint as vtkTubeMapSkeletonLayout; Repair (on); TargetMinAngle (20 degrees);
+ * Solver ("default": CHOLMOD when built with it, else Eigen's LDLT; or "ldlt", "llt",
+ * "cholmod", "cholmod-amd", "cholmod-metis" as the build offers, see tubemapSparseSolver.h), the
+ * sparse solver of both Ricci flows; an unknown name is an error listing the available ones.
  * Failure modes: every stage's errors, named with the stage (an open mesh, 2 components, a
  * centerline outside the mesh, non-convergence of the Ricci flow with its residual, ...).
  */
@@ -41,6 +44,8 @@
 #include "tubemapFiltersModule.h"
 
 #include <vtkPolyDataAlgorithm.h>
+
+#include <string>
 
 class TUBEMAPFILTERS_EXPORT vtkTubeMapContextPreservingMap : public vtkPolyDataAlgorithm
 {
@@ -82,6 +87,8 @@ public:
   vtkBooleanMacro(Repair, bool);
   vtkSetClampMacro(TargetMinAngle, double, 0.0, 30.0);
   vtkGetMacro(TargetMinAngle, double);
+  vtkSetStdStringFromCharMacro(Solver);
+  vtkGetCharFromStdStringMacro(Solver);
 
   void SetCenterlineConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
   void SetViewSourceConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(2, o); }
@@ -102,6 +109,7 @@ private:
   double UpHint[3] = { 0, 0, 1 };
   bool Repair = true;
   double TargetMinAngle = 20.0;
+  std::string Solver = "default";
 };
 
 #endif

@@ -56,6 +56,10 @@
         <DoubleRangeDomain name="range" min="0" max="30" />
         <Documentation>Quality bound of the target domain's triangulation, degrees.</Documentation>
       </DoubleVectorProperty>
+      <StringVectorProperty name="Solver" label="Sparse Solver" command="SetSolver" number_of_elements="1" default_values="default">
+        <StringListDomain name="list"><String value="default" /><String value="ldlt" /><String value="llt" /><String value="cholmod" /><String value="cholmod-amd" /><String value="cholmod-metis" /></StringListDomain>
+        <Documentation>Sparse solver of both Ricci flows: default (CHOLMOD when built with it, else Eigen's LDLT), or a named one (the cholmod ones only when the build has CHOLMOD).</Documentation>
+      </StringVectorProperty>
       <Hints><ShowInMenu category="TubeMap" /></Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -70,3 +70,34 @@ with tempfile.TemporaryDirectory() as tmp:
         lines = [l for l in res.stderr.splitlines() if l.strip()]
         check(res.returncode == code and len(lines) == 1 and lines[0].startswith("tubemap: error:"),
               "%s: exit %d and one line (%r)" % (what, res.returncode, res.stderr.strip()[:200]))
+
+    # --solver: another sparse solver gives the same map (to the solvers' tolerance), and the
+    # report names it; an unknown name is a usage error naming the available ones.
+    solved = os.path.join(tmp, "map_ldlt")
+    res = subprocess.run([tool, "map", "--mesh", os.path.join(ph, "surface.vtp"),
+                          "--centerline", os.path.join(ph, "centerline.vtp"),
+                          "--dicom", os.path.join(ph, "dicom"), "--out", solved,
+                          "--no-render", "--solver", "ldlt", "--quiet"], capture_output=True, text=True)
+    check(res.returncode == 0, "tubemap map --solver ldlt runs (%s)" % res.stderr.strip())
+    check(json.load(open(os.path.join(solved, "report.json"))).get("solver") == "ldlt",
+          "report.json names the solver")
+    check(rep.get("solver") == "default", "report.json names the default solver")
+
+    def map_points(path):
+        r = vtk.vtkXMLPolyDataReader()
+        r.SetFileName(path)
+        r.Update()
+        p = r.GetOutput().GetPoints()
+        return [p.GetPoint(i) for i in range(p.GetNumberOfPoints())]
+
+    a, b = map_points(os.path.join(out, "map.vtp")), map_points(os.path.join(solved, "map.vtp"))
+    extent = max(max(q[k] for q in a) - min(q[k] for q in a) for k in (0, 1))
+    worst = max(max(abs(p[k] - q[k]) for k in (0, 1)) for p, q in zip(a, b)) if len(a) == len(b) else None
+    check(worst is not None and worst < 1e-6 * extent,
+          "--solver ldlt gives the default's map (largest difference %s of the extent %.1f mm)"
+          % (None if worst is None else "%.2g" % (worst / extent), extent))
+    res = subprocess.run([tool, "map", "--mesh", os.path.join(ph, "surface.vtp"),
+                          "--centerline", os.path.join(ph, "centerline.vtp"), "--out", solved,
+                          "--solver", "bogus", "--quiet"], capture_output=True, text=True)
+    check(res.returncode == 2 and "ldlt" in res.stderr and "bogus" in res.stderr,
+          "--solver bogus: exit 2 naming the solvers (%r)" % res.stderr.strip()[:200])

@@ -41,6 +41,10 @@ struct ContextPreservingMapOptions
   SkeletonLayoutOptions Layout;
   MapBoundaryOptions Boundary;
   double TargetMinAngleDegrees = 20.0; // quality bound of the target triangulation
+  // Symmetric sparse solver of both Ricci flows: "default" (CHOLMOD when the build has it, else
+  // Eigen's LDLT; the comparison is in tubemapSparseSolver.h) or one of SymmetricSolverNames().
+  // An unknown name throws tubemap::Error listing the available ones.
+  std::string Solver = "default";
 };
 
 struct ContextPreservingMapResult
