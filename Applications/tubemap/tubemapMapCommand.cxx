@@ -4,6 +4,7 @@
 #include "tubemapArrayNames.h"
 #include "tubemapCommands.h"
 #include "tubemapSparseSolver.h"
+#include "tubemapStageMemory.h"
 
 #include "vtkTubeMapCenterlineExtraction.h"
 #include "vtkTubeMapContextPreservingMap.h"
@@ -199,7 +200,8 @@ placement, Ricci flow to rectangles, harmonic map and composition, and rendering
   straight.png    the straightened maps for comparison (the rectangle, the radius strip)
   surface.vtp     (from a CT only) the extracted lumen surface, patient LPS mm
   centerline.vtp  (from a CT only) the extracted centerline with Radius and ArcLength
-  report.json     input, segmentation (from a CT), repair, per-stage seconds, quality figures
+  report.json     input, segmentation (from a CT), repair, per-stage seconds and resident
+                  memory (MiB at the start, peak; -1: unknown), the process's peak, quality figures
 
 Inputs:
   --dicom DIR         the CT as a DICOM series (the largest series in DIR, or --series); gives
@@ -372,10 +374,16 @@ int RunMap(const Arguments& args)
   CheckOutputFolder(out);
   Progress progress(args.Flag("quiet"));
   std::vector<std::pair<std::string, double>> seconds;
+  std::vector<std::pair<std::string, tubemap::StageMemory>> memory;
+  // This process is the command's own: its stages may reset the kernel's peak-RSS mark (which
+  // lowers the ru_maxrss its parent sees; report.json's peak_rss_mib is the true peak).
+  tubemap::StageMemoryMeter::SetEnabled(true);
+  tubemap::StageMemoryMeter meter;
   double t0 = Now();
   auto lap = [&](const std::string& name) {
     const double t = Now();
     seconds.emplace_back(name, t - t0);
+    memory.emplace_back(name, meter.Lap());
     t0 = t;
   };
 
@@ -676,26 +684,37 @@ int RunMap(const Arguments& args)
     << Json(fig(tubemap::ArrayNames::MapRepairFacesAdded)) << ", \"area_affected_mm2\": "
     << Json(fig(tubemap::ArrayNames::MapRepairAreaAffected)) << "},\n";
   j << "  \"solver\": \"" << solver << "\",\n";
-  j << "  \"stages\": {";
-  bool first = true;
-  for (vtkIdType i = 0; i < fd->GetNumberOfArrays(); ++i)
-  {
-    const char* name = fd->GetArrayName(static_cast<int>(i));
-    if (name && std::string(name).rfind(tubemap::ArrayNames::StagePrefix, 0) == 0)
+  // "stages" (seconds), "stage_start_mib" and "stage_peak_mib" (resident MiB, -1: unknown) have
+  // the same keys: the map's stages from its field data, then the command's own.
+  const auto stageObject = [&](const char* key, const char* prefix, auto value) {
+    j << "  \"" << key << "\": {";
+    bool first = true;
+    for (vtkIdType i = 0; i < fd->GetNumberOfArrays(); ++i)
     {
-      j << (first ? "" : ", ") << "\"" << std::string(name).substr(std::strlen(tubemap::ArrayNames::StagePrefix)) << "\": " << Json(fig(name));
+      const char* name = fd->GetArrayName(static_cast<int>(i));
+      if (name && std::string(name).rfind(prefix, 0) == 0)
+      {
+        j << (first ? "" : ", ") << "\"" << std::string(name).substr(std::strlen(prefix)) << "\": " << Json(fig(name));
+        first = false;
+      }
+    }
+    for (std::size_t k = 0; k < seconds.size(); ++k)
+    {
+      // The CT stages are single steps: named as they are; the others sum several sub-stages.
+      const std::string& n = seconds[k].first;
+      const bool single = n == "segmentation" || n == "surface" || n == "centerline";
+      j << (first ? "" : ", ") << "\"" << n << (single ? "" : "_total") << "\": "
+        << Json(value(k));
       first = false;
     }
-  }
-  for (const auto& s : seconds)
-  {
-    // The CT stages are single steps: named as they are; the others sum several sub-stages.
-    const bool single = s.first == "segmentation" || s.first == "surface" || s.first == "centerline";
-    j << (first ? "" : ", ") << "\"" << s.first << (single ? "" : "_total") << "\": "
-      << Json(s.second);
-    first = false;
-  }
-  j << "},\n";
+    j << "},\n";
+  };
+  stageObject("stages", tubemap::ArrayNames::StagePrefix, [&](std::size_t k) { return seconds[k].second; });
+  stageObject("stage_start_mib", tubemap::ArrayNames::StageStartMiBPrefix,
+    [&](std::size_t k) { return memory[k].second.StartMiB; });
+  stageObject("stage_peak_mib", tubemap::ArrayNames::StagePeakMiBPrefix,
+    [&](std::size_t k) { return memory[k].second.PeakMiB; });
+  j << "  \"peak_rss_mib\": " << Json(tubemap::StageMemoryMeter::ProcessPeakMiB()) << ",\n";
   const std::pair<const char*, const char*> keys[] = {
     { "skeleton_length_3d", tubemap::ArrayNames::MapSkeletonLength3D },
     { "skeleton_length_2d", tubemap::ArrayNames::MapSkeletonLength2D },

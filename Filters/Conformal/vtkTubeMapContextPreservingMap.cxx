@@ -217,6 +217,13 @@ int vtkTubeMapContextPreservingMap::RequestData(
     {
       AddFigure(fd, (std::string(tubemap::ArrayNames::StagePrefix) + s.first).c_str(), s.second);
     }
+    for (const auto& s : r.StageMiB)
+    {
+      AddFigure(fd, (std::string(tubemap::ArrayNames::StageStartMiBPrefix) + s.first).c_str(),
+        s.second.StartMiB);
+      AddFigure(fd, (std::string(tubemap::ArrayNames::StagePeakMiBPrefix) + s.first).c_str(),
+        s.second.PeakMiB);
+    }
   }
   catch (const Aborted&)
   {

@@ -83,6 +83,11 @@ def case_record(name, argv, out, env, target, extra=None):
     if code == 0 and os.path.exists(report_path):
         report = json.load(open(report_path))
         rec["stages_s"] = report.get("stages", {})
+        # tubemap map resets the kernel's peak-RSS mark per stage (per-stage memory), so wait4's
+        # ru_maxrss is only the peak since the last reset; report.json has the process's peak.
+        if isinstance(report.get("peak_rss_mib"), (int, float)) and report["peak_rss_mib"] > rss:
+            rec["peak_rss_mib"] = round(report["peak_rss_mib"], 1)
+        rec["stage_peak_mib"] = report.get("stage_peak_mib", {})
         rec["input"] = report.get("input", {})
         rec["figures"] = figures(report)
         for block in ("segmentation", "surface", "centerline", "repair"):

@@ -60,6 +60,7 @@ TARGET_FACES = 1.5e6
 TARGET_SECONDS = 60.0
 TARGET_MIB = 6 * 1024.0
 MIN_STAGE_SECONDS = 0.05  # stages shorter than this are left out of the slope fit
+MIN_STAGE_GROWTH_MIB = 1.0  # stage memory growths below this are left out of the slope fit
 
 
 LAST_CPU_S = [0.0]  # CPU seconds (user + system) of the last run() child
@@ -125,7 +126,52 @@ def fit(cases):
         pts = [(c["faces"], c["stages"][s]) for c in ok
                if isinstance(c.get("stages", {}).get(s), (int, float)) and c["stages"][s] >= MIN_STAGE_SECONDS]
         out["stages"][s] = slope([p[0] for p in pts], [p[1] for p in pts])
+    # Per-stage resident memory: the peak (includes the libraries and the data the stage
+    # inherits, so its slope is below the stage's own), and the growth peak - start (the
+    # stage's own allocations; left out below MIN_STAGE_GROWTH_MIB, where page rounding
+    # dominates).
+    out["stage_peak_mib"], out["stage_growth_mib"] = {}, {}
+    for s in sorted({s for c in ok for s in c.get("stage_peak_mib", {})}):
+        peak = [(c["faces"], c["stage_peak_mib"][s]) for c in ok if known(c, s)]
+        out["stage_peak_mib"][s] = slope([p[0] for p in peak], [p[1] for p in peak])
+        grow = [(f, g) for f, g in ((c["faces"], growth(c, s)) for c in ok if known(c, s))
+                if g >= MIN_STAGE_GROWTH_MIB]
+        out["stage_growth_mib"][s] = slope([p[0] for p in grow], [p[1] for p in grow])
     return out
+
+
+def known(case, stage):
+    """Whether the case has the stage's peak and start memory (-1 or absent: unknown)."""
+    peak = case.get("stage_peak_mib", {}).get(stage)
+    start = case.get("stage_start_mib", {}).get(stage)
+    return isinstance(peak, (int, float)) and isinstance(start, (int, float)) and peak >= 0 and start >= 0
+
+
+def growth(case, stage):
+    return case["stage_peak_mib"][stage] - case["stage_start_mib"][stage]
+
+
+def memory_table(record):
+    """Per-stage peak resident MiB (growth above the stage's start in brackets) per level, and
+    the slopes, as text lines."""
+    ok = [c for c in record["cases"] if c.get("exit_code") == 0 and c.get("faces")]
+    stages = [s for s in ok[0].get("stage_peak_mib", {})] if ok else []
+    if not stages:
+        return ["(no per-stage memory in this record)"]
+    head = f"{'stage':22s}" + "".join(f"{c['level'] + ' peak (growth)':>22s}" for c in ok) + "  slope peak / growth"
+    lines = [head]
+    for s in stages:
+        row = f"{s:22s}"
+        for c in ok:
+            row += f"{c['stage_peak_mib'][s]:>12.0f} ({growth(c, s):>6.0f}) " if known(c, s) else f"{'unknown':>22s}"
+        kp = record["slopes"]["stage_peak_mib"].get(s)
+        kg = record["slopes"]["stage_growth_mib"].get(s)
+        row += "  " + (f"{kp:.2f}" if kp is not None else "-") + " / " + (f"{kg:.2f}" if kg is not None else "-")
+        lines.append(row)
+    k = record["slopes"]["peak_rss_mib"]
+    lines.append(f"{'process':22s}" + "".join(f"{c['map_peak_rss_mib']:>12.0f}{'':10s}" for c in ok)
+                 + "  " + (f"{k:.2f}" if k is not None else "-"))
+    return lines
 
 
 def plot(record, path):
@@ -135,15 +181,16 @@ def plot(record, path):
     ok = [c for c in record["cases"] if c.get("exit_code") == 0 and c.get("faces")]
     if not ok:
         return
-    fig, (ax, am) = plt.subplots(1, 2, figsize=(13, 5.5))
+    fig, (ax, am, ag) = plt.subplots(1, 3, figsize=(19, 5.5))
     faces = [c["faces"] for c in ok]
     stages = sorted({s for c in ok for s in c.get("stages", {}) if not s.endswith("_total")})
+    colour = {s: f"C{i % 10}" for i, s in enumerate(stages)}  # one colour per stage, all panels
     for s in stages:
         xs = [c["faces"] for c in ok if c["stages"].get(s, 0) >= MIN_STAGE_SECONDS]
         ys = [c["stages"][s] for c in ok if c["stages"].get(s, 0) >= MIN_STAGE_SECONDS]
         if xs:
             k = record["slopes"]["stages"].get(s)
-            ax.plot(xs, ys, "o-", label=f"{s} (slope {k:.2f})" if k is not None else s)
+            ax.plot(xs, ys, "o-", color=colour[s], label=f"{s} (slope {k:.2f})" if k is not None else s)
     k = record["slopes"]["wall_s"]
     ax.plot(faces, [c["map_wall_s"] for c in ok], "k^-", lw=2,
             label=f"tubemap map wall (slope {k:.2f})" if k is not None else "tubemap map wall")
@@ -161,18 +208,33 @@ def plot(record, path):
     ax.set_title(f"tubemap map --no-render, per stage ({record['threads']} threads)")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7, loc="upper left")
+    # Memory per stage (tubemapStageMemory.h): the peak resident during the stage, and its
+    # growth above the resident size at the stage start.
+    for s in stages:
+        pts = [(c["faces"], c["stage_peak_mib"][s]) for c in ok if known(c, s)]
+        if pts:
+            k = record["slopes"].get("stage_peak_mib", {}).get(s)
+            am.plot([p[0] for p in pts], [p[1] for p in pts], "o-", color=colour[s],
+                    label=f"{s} (slope {k:.2f})" if k is not None else s)
+        pts = [(c["faces"], growth(c, s)) for c in ok if known(c, s) and growth(c, s) >= MIN_STAGE_GROWTH_MIB]
+        if pts:
+            k = record["slopes"].get("stage_growth_mib", {}).get(s)
+            ag.plot([p[0] for p in pts], [p[1] for p in pts], "o-", color=colour[s],
+                    label=f"{s} (slope {k:.2f})" if k is not None else s)
     k = record["slopes"]["peak_rss_mib"]
-    am.plot(faces, [c["map_peak_rss_mib"] for c in ok], "bs-",
-            label=f"peak RSS (slope {k:.2f})" if k is not None else "peak RSS")
+    am.plot(faces, [c["map_peak_rss_mib"] for c in ok], "ks-", lw=2,
+            label=f"whole process (slope {k:.2f})" if k is not None else "whole process")
     am.axhline(TARGET_MIB, color="r", ls="--", lw=1)
     am.text(faces[0], TARGET_MIB, " target 6 GB", color="r", va="bottom")
-    am.set_xscale("log")
-    am.set_yscale("log")
-    am.set_xlabel("faces of the closed phantom surface")
-    am.set_ylabel("MiB")
-    am.set_title("peak resident memory of tubemap map")
-    am.grid(True, which="both", alpha=0.3)
-    am.legend(fontsize=8, loc="lower right")
+    for a, title, ylabel in ((am, "peak resident memory, per stage", "MiB"),
+                             (ag, "growth of resident memory in the stage (peak - start)", "MiB")):
+        a.set_xscale("log")
+        a.set_yscale("log")
+        a.set_xlabel("faces of the closed phantom surface")
+        a.set_ylabel(ylabel)
+        a.set_title(title)
+        a.grid(True, which="both", alpha=0.3)
+        a.legend(fontsize=7, loc="upper left")
     fig.tight_layout()
     os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
     fig.savefig(path, dpi=110)
@@ -240,13 +302,20 @@ def main():
                         report = json.load(f)
                 case["faces"] = count_faces(report, os.path.join(pdir, "surface.vtp"))
                 case["stages"] = report.get("stages", {})
+                # The map resets the kernel's peak-RSS mark per stage, which lowers wait4's
+                # ru_maxrss to the peak since the last reset; report.json's peak_rss_mib is the
+                # process's peak across the resets.
+                for key in ("stage_start_mib", "stage_peak_mib"):
+                    case[key] = report.get(key, {})
+                if isinstance(report.get("peak_rss_mib"), (int, float)) and report["peak_rss_mib"] > rss:
+                    case["map_peak_rss_mib"] = round(report["peak_rss_mib"], 1)
                 for key in ("flipped_triangles", "modulus_surface", "conformal_distortion_mean"):
                     if key in report:
                         case[key] = report[key]
                 if code != 0:
                     case["error"] = err.strip().splitlines()[-3:]
                 print(f"[{l}] faces {case['faces']} exit {code} wall {wall:.2f} s cpu {LAST_CPU_S[0]:.2f} s "
-                      f"peak {rss:.0f} MiB load {os.getloadavg()[0]:.1f}",
+                      f"peak {case['map_peak_rss_mib']:.0f} MiB load {os.getloadavg()[0]:.1f}",
                       file=sys.stderr)
                 cases.append(case)
         finally:
@@ -262,6 +331,7 @@ def main():
                                  "peak_rss_mib": c["map_peak_rss_mib"],
                                  "seconds_ok": c["map_wall_s"] <= TARGET_SECONDS,
                                  "memory_ok": c["map_peak_rss_mib"] <= TARGET_MIB}
+    print("\n".join(memory_table(record)), file=sys.stderr)
     print(json.dumps(record))
     if args.json:
         with open(args.json, "w") as f:

@@ -32,6 +32,19 @@ with tempfile.TemporaryDirectory() as tmp:
                 "modulus_target", "map_aspect", "straight_aspect"):
         check(key in rep, "report.json has %s" % key)
     check(rep["input"]["genus"] == 0, "input genus 0 reported")
+    # Resident memory per stage, keyed like the seconds; measured where Linux lets the process
+    # reset its peak-RSS mark (-1 elsewhere).
+    for key in ("stage_start_mib", "stage_peak_mib"):
+        check(sorted(rep.get(key, {})) == sorted(rep["stages"]), "report.json has %s per stage" % key)
+    if os.access("/proc/self/clear_refs", os.W_OK):
+        start, peak = rep["stage_start_mib"], rep["stage_peak_mib"]
+        check(all(start[s] > 0 and peak[s] >= start[s] for s in rep["stages"]),
+              "every stage's resident memory is known, peak >= start: %s"
+              % {s: (start[s], peak[s]) for s in rep["stages"]})
+        check(rep["peak_rss_mib"] >= max(peak.values()), "the process peak (%.1f MiB) bounds the stages'"
+              % rep["peak_rss_mib"])
+    else:
+        print("note: /proc/self/clear_refs not writable here; per-stage memory not checked")
     check(abs(rep["skeleton_length_2d"] - rep["skeleton_length_3d"]) < 1e-6 * rep["skeleton_length_3d"],
           "2D skeleton keeps the 3D length (%.6f vs %.6f)" % (rep["skeleton_length_2d"], rep["skeleton_length_3d"]))
     check(rep["skeleton_intersections"] == 0, "no skeleton self-intersection")

@@ -96,6 +96,7 @@ SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<
   const SurfaceToTargetOptions& options, const ProgressCallback& progress)
 {
   const double tStart = Now();
+  StageMemoryMeter memory;
   SurfaceToTargetMap r;
   const Index nb = static_cast<Index>(boundaryLoop.size());
   if (static_cast<Index>(targetPolygon.size()) != nb)
@@ -121,6 +122,7 @@ SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<
   r.SurfaceFlow.UV.clear();
   r.SurfaceModulus = r.SurfaceFlow.Modulus;
   r.Seconds.SurfaceFlow = Now() - t0;
+  r.Memory.SurfaceFlow = memory.Lap();
 
   // S2: constrained Delaunay triangulation of the polygon.
   t0 = Now();
@@ -136,6 +138,7 @@ SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<
   }
   r.Target = TriangulateTargetPolygon(targetPolygon, topt, Part(progress, 0.45, 0.5));
   r.Seconds.Triangulation = Now() - t0;
+  r.Memory.Triangulation = memory.Lap();
 
   // phi2: S2 -> D2, with the corners at the loop positions of S1's corners.
   t0 = Now();
@@ -154,6 +157,7 @@ SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<
   r.TargetFlow.UV.clear();
   r.TargetModulus = r.TargetFlow.Modulus;
   r.Seconds.TargetFlow = Now() - t0;
+  r.Memory.TargetFlow = memory.Lap();
 
   // h^-1: D2 -> D2' inside D1's rectangle (mean-value weights on D2, Dirichlet boundary from
   // the correspondence).
@@ -210,6 +214,7 @@ SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<
       CountFoldedTriangles(r.Target.Mesh.Triangles, r.DeformedTargetPositions, s2);
   }
   r.Seconds.Harmonic = Now() - t0;
+  r.Memory.Harmonic = memory.Lap();
   ReportProgress(progress, 0.8);
 
   // phi2^-1 o h at every surface vertex's D1 position.
@@ -252,6 +257,7 @@ SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<
     }
   }
   r.Seconds.Locate = Now() - t0;
+  r.Memory.Locate = memory.Lap();
   ReportProgress(progress, 0.9);
 
   // Folds of the surface's own triangles in f.
@@ -306,6 +312,7 @@ SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<
     }
   }
   r.Seconds.Repair = Now() - t0;
+  r.Memory.Repair = memory.Lap();
   if (r.FoldedTriangles > 0)
   {
     std::vector<char> folded;
@@ -337,6 +344,7 @@ SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<
   t0 = Now();
   r.Quality = ComputeMapQuality(surface, r.Positions, r.OrientationSign);
   r.Seconds.Quality = Now() - t0;
+  r.Memory.Quality = memory.Lap();
   r.Seconds.Total = Now() - tStart;
   ReportProgress(progress, 1.0);
   return r;

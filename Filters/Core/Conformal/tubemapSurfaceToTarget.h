@@ -65,6 +65,7 @@
 #include "tubemapMapQuality.h"
 #include "tubemapRicciFlow.h"
 #include "tubemapSparseSolver.h"
+#include "tubemapStageMemory.h"
 #include "tubemapTargetTriangulation.h"
 #include "tubemapTypes.h"
 
@@ -134,6 +135,10 @@ struct SurfaceToTargetMap
     double SurfaceFlow = 0, Triangulation = 0, TargetFlow = 0, Harmonic = 0, Locate = 0,
            Repair = 0, Quality = 0, Total = 0;
   } Seconds;
+  struct StageMemoryMiB // resident memory of the same sub-stages (tubemapStageMemory.h)
+  {
+    StageMemory SurfaceFlow, Triangulation, TargetFlow, Harmonic, Locate, Repair, Quality;
+  } Memory;
 };
 
 // surface: S1; boundaryLoop: its boundary vertices in order; corners: 4 of them in loop order

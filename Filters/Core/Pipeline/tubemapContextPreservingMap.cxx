@@ -359,9 +359,11 @@ ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh,
 {
   ContextPreservingMapResult r;
   double t0 = Now();
+  StageMemoryMeter memory;
   auto stage = [&](const char* name) {
     const double t = Now();
     r.StageSeconds.emplace_back(name, t - t0);
+    r.StageMiB.emplace_back(name, memory.Lap());
     t0 = t;
   };
   auto part = [&](double a, double b) -> ProgressCallback {
@@ -454,7 +456,19 @@ ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh,
   r.StageSeconds.emplace_back("triangulation", f.Seconds.Triangulation);
   r.StageSeconds.emplace_back("ricci_target", f.Seconds.TargetFlow);
   r.StageSeconds.emplace_back("harmonic_composition", f.Seconds.Harmonic + f.Seconds.Locate + f.Seconds.Repair);
+  r.StageMiB.emplace_back("ricci_surface", f.Memory.SurfaceFlow);
+  r.StageMiB.emplace_back("triangulation", f.Memory.Triangulation);
+  r.StageMiB.emplace_back("ricci_target", f.Memory.TargetFlow);
+  StageMemory composition = f.Memory.Harmonic;
+  for (const StageMemory& m : { f.Memory.Locate, f.Memory.Repair })
+  {
+    // One peak over the three sub-stages; unknown if any is.
+    composition.PeakMiB = (composition.PeakMiB < 0.0 || m.PeakMiB < 0.0)
+      ? -1.0 : std::max(composition.PeakMiB, m.PeakMiB);
+  }
+  r.StageMiB.emplace_back("harmonic_composition", composition);
   t0 = Now();
+  memory.Lap(); // the conformal part's memory is in its sub-stages above
   const Polyline2 phi1UV = r.Rectangle;
   const double w1 = f.SurfaceFlow.Width, h1 = f.SurfaceFlow.Height;
 

@@ -26,6 +26,7 @@
 #include "tubemapMapBoundary.h"
 #include "tubemapMeshValidation.h"
 #include "tubemapSkeletonLayout.h"
+#include "tubemapStageMemory.h"
 #include "tubemapTopologyRepair.h"
 #include "tubemapTypes.h"
 
@@ -85,6 +86,9 @@ struct ContextPreservingMapResult
   bool RadiusMeasuredForLayout = false; // no radius given: measured on the surface (stage "radius")
   double UnitScale = 1.0; // the input was multiplied by this to be in mm (1000: it was in metres)
   std::vector<std::pair<std::string, double>> StageSeconds;
+  // Per stage, in StageSeconds' order: resident MiB at its start and its peak (-1: unknown, e.g.
+  // StageMemoryMeter not enabled by the process, or no /proc).
+  std::vector<std::pair<std::string, StageMemory>> StageMiB;
 };
 
 // Units: every length parameter is in mm (1 mm resampling, clearances, ...). An input whose
