@@ -3,11 +3,19 @@
 
 For each level, `tubemap phantom --no-dicom --rings R --ring-vertices N` writes the surface and
 centerline (not timed), then `tubemap map --mesh --centerline --no-render` maps it. Per level the
-record has the faces, the wall time and the peak resident memory of the map process alone
-(os.wait4's ru_maxrss of that child), and report.json's per-stage seconds. Then, per stage, the
-log-log slope of seconds against faces (least squares over the levels where the stage took at
-least 0.05 s: below that the timer's noise dominates; 1 = linear), and the same for wall time and
-memory. Prints ONE JSON record, and draws a log-log plot (--plot, default docs/images/scaling.png).
+record has the faces, the wall and CPU time and the peak resident memory of the map process
+alone, and report.json's per-stage seconds and resident memory (stage_start_mib: at the stage
+start; stage_peak_mib: the highest during the stage, from the kernel's VmHWM reset at the stage
+start, Filters/Core/Common/tubemapStageMemory.h; process-wide, so the thread pool counts). The
+resets lower what os.wait4's ru_maxrss reports (kept as map_ru_maxrss_mib), so the process peak
+is report.json's peak_rss_mib (the mark carried across the resets). Then, per stage, the log-log
+slope of seconds against faces (least squares over the levels where the stage took at least
+0.05 s: below that the timer's noise dominates; 1 = linear), of its peak and of its growth (peak -
+start, over the levels where it grew at least 1 MiB), and the same for wall time and process
+memory. Growth counts only pages newly made resident: a stage that reuses heap an earlier stage
+freed but glibc kept grows 0 although it allocates. Prints a per-stage memory table on stderr,
+ONE JSON record on stdout, and draws log-log plots of seconds, peak and growth per stage
+(--plot, default docs/images/scaling.png).
 
 Levels (ring spacing mm x vertices per ring; close to square triangles, 4 times the faces each):
   25k  3.2 x 28      100k  1.6 x 56      400k  0.8 x 112      1.5M  0.43 x 224
@@ -307,6 +315,7 @@ def main():
                 # process's peak across the resets.
                 for key in ("stage_start_mib", "stage_peak_mib"):
                     case[key] = report.get(key, {})
+                case["map_ru_maxrss_mib"] = round(rss, 1)  # wait4's, for comparison
                 if isinstance(report.get("peak_rss_mib"), (int, float)) and report["peak_rss_mib"] > rss:
                     case["map_peak_rss_mib"] = round(report["peak_rss_mib"], 1)
                 for key in ("flipped_triangles", "modulus_surface", "conformal_distortion_mean"):
