@@ -217,7 +217,13 @@ def plot(record, path):
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7, loc="upper left")
     # Memory per stage (tubemapStageMemory.h): the peak resident during the stage, and its
-    # growth above the resident size at the stage start.
+    # growth above the resident size at the stage start. The process first, dashed, so that the
+    # stage that sets its peak stays visible on top of it.
+    k = record["slopes"]["peak_rss_mib"]
+    am.plot(faces, [c["map_peak_rss_mib"] for c in ok], "ks--", lw=2, mfc="none", ms=9,
+            label=f"whole process (slope {k:.2f})" if k is not None else "whole process")
+    am.axhline(TARGET_MIB, color="r", ls="--", lw=1)
+    am.text(faces[-1], TARGET_MIB, "target 6 GB ", color="r", va="bottom", ha="right")
     for s in stages:
         pts = [(c["faces"], c["stage_peak_mib"][s]) for c in ok if known(c, s)]
         if pts:
@@ -229,11 +235,6 @@ def plot(record, path):
             k = record["slopes"].get("stage_growth_mib", {}).get(s)
             ag.plot([p[0] for p in pts], [p[1] for p in pts], "o-", color=colour[s],
                     label=f"{s} (slope {k:.2f})" if k is not None else s)
-    k = record["slopes"]["peak_rss_mib"]
-    am.plot(faces, [c["map_peak_rss_mib"] for c in ok], "ks-", lw=2,
-            label=f"whole process (slope {k:.2f})" if k is not None else "whole process")
-    am.axhline(TARGET_MIB, color="r", ls="--", lw=1)
-    am.text(faces[0], TARGET_MIB, " target 6 GB", color="r", va="bottom")
     for a, title, ylabel in ((am, "peak resident memory, per stage", "MiB"),
                              (ag, "growth of resident memory in the stage (peak - start)", "MiB")):
         a.set_xscale("log")
