@@ -32,9 +32,33 @@ Those 2026-12-15 01:13 figures predate the invariance commits (a89fb26..1b77f5f)
 40.9 s wall, 42.3 s CPU (both threads), 1723 MiB peak; ricci_surface 29.4 s, ricci_target 2.0 s,
 harmonic_composition 3.7 s; slopes wall 1.00, CPU 0.97, peak RSS 0.67, ricci_surface 1.22,
 ricci_target 1.07, harmonic_composition 1.54, boundary 1.11, validation 0.95, triangulation 0.97,
-repair 0.82, skeleton 0.04 (docs/images/scaling.png is this run). But that map has 6 flipped
+repair 0.82, skeleton 0.04. But that map has 6 flipped
 triangles (0 before): a sharp notch of the target polygon near skeleton parameter 1020 mm, which
 the spacing change c6cd088 exposes (issue 9, open).
+Per-stage memory, measured at c33c2dc (the per-stage meters), 2026-12-15 03:25 UTC, load average
+1.4-1.6 (2 cores shared with two other sessions): 1.62M faces 41.9 s wall, 43.7 s CPU, 1722 MiB process
+peak (wait4's ru_maxrss, lowered by the resets, said 923 MiB in the rerun below); time slopes wall
+1.02, CPU 0.98, ricci_surface 1.23 (30.0 s), ricci_target 1.14 (2.2 s), harmonic_composition
+1.53 (3.9 s), validation 1.12, boundary 0.95, triangulation 0.94, repair 0.93, skeleton 0.00.
+Peak resident MiB per stage (growth peak - start in brackets), and the slopes of both:
+  stage                   27k         109k         436k         1.62M        slope peak / growth
+  validation              84 (4)      101 (15)     170 (59)     423 (219)    0.39 / 0.99
+  repair                  84 (2)      103 (9)      179 (37)     455 (182)    0.41 / 1.10
+  skeleton                84 (1)       99 (1)      160 (0)      400 (0)      0.38 / -
+  boundary                90 (6)      125 (25)     264 (103)    766 (366)    0.52 / 1.00
+  ricci_surface          104 (16)     180 (63)     503 (269)   1722 (1234)   0.69 / 1.07
+  triangulation          100 (0)      180 (0)      309 (0)      800 (0)      0.50 / -
+  ricci_target           100 (0)      180 (0)      309 (0)      800 (0)      0.50 / -
+  harmonic_composition   100 (0)      180 (0)      325 (16)     960 (160)    0.54 / 1.73 (2 levels)
+  metrics                100 (0)      180 (0)      309 (0)      800 (0)      0.50 / -
+  process                115          180          503         1722          0.67
+ricci_surface sets the process peak at every level but the smallest (there the writing of the
+outputs after the map does): it grows 1234 MiB at 1.62M, about 800 bytes per face, linearly. The
+peaks' slopes (0.4-0.7) are below 1 because each includes the 75-80 MiB resident before the map
+(libraries, the input) and the data the stage inherits; the growths are linear (1.0-1.1) where measurable. triangulation, ricci_target and metrics grow 0:
+they fit in what was already resident (heap ricci_surface freed and glibc kept). A rerun at
+3519f11 (same C++, load 2-3, 50.7 s wall) gave the same peaks to 3 %. docs/images/scaling.png is
+the c33c2dc run (seconds, peak and growth per stage).
 
 Issue target: 1.5M faces end to end <= 60 s on 2 cores and <= 6 GB peak.
 
