@@ -237,6 +237,10 @@ Options:
                       else Eigen's LDLT), or one of: @SOLVERS@
   --resolution N      pixels along the map's longer side (default 2048)
   --no-render         skip map.png and straight.png
+  --stage-memory      measure each stage's peak resident memory (report.json stage_peak_mib;
+                      -1 without this option). It resets the kernel's peak-RSS mark at every
+                      stage, so /usr/bin/time or wait4 then report less than the true peak;
+                      report.json's peak_rss_mib is the true peak either way
   --quiet             no progress output
   --threads N         worker threads
 
@@ -289,6 +293,7 @@ Arguments MapArguments()
   a.AddFlag("allow-non-ct");
   a.AddFlag("no-repair");
   a.AddFlag("no-render");
+  a.AddFlag("stage-memory");
   a.AddFlag("quiet");
   return a;
 }
@@ -375,9 +380,9 @@ int RunMap(const Arguments& args)
   Progress progress(args.Flag("quiet"));
   std::vector<std::pair<std::string, double>> seconds;
   std::vector<std::pair<std::string, tubemap::StageMemory>> memory;
-  // This process is the command's own: its stages may reset the kernel's peak-RSS mark (which
-  // lowers the ru_maxrss its parent sees; report.json's peak_rss_mib is the true peak).
-  tubemap::StageMemoryMeter::SetEnabled(true);
+  // Per-stage peaks reset the kernel's peak-RSS mark, which lowers the ru_maxrss a parent
+  // (/usr/bin/time, a benchmark) sees: only when asked (report.json's peak_rss_mib stays true).
+  tubemap::StageMemoryMeter::SetEnabled(args.Flag("stage-memory"));
   tubemap::StageMemoryMeter meter;
   double t0 = Now();
   auto lap = [&](const std::string& name) {

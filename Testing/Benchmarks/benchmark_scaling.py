@@ -325,7 +325,8 @@ def main():
                     continue
                 code, wall, rss, err = run([tool, "map", "--mesh", os.path.join(pdir, "surface.vtp"),
                                             "--centerline", os.path.join(pdir, "centerline.vtp"),
-                                            "--out", mdir, "--no-render", "--threads", str(args.threads)])
+                                            "--out", mdir, "--no-render", "--stage-memory",
+                                            "--threads", str(args.threads)])
                 case.update({"exit_code": code, "map_wall_s": round(wall, 3), "map_cpu_s": round(LAST_CPU_S[0], 3),
                              "map_peak_rss_mib": round(rss, 1), "load_average_1min_after": round(os.getloadavg()[0], 2)})
                 report = {}

@@ -20,7 +20,7 @@ with tempfile.TemporaryDirectory() as tmp:
     res = subprocess.run([tool, "map", "--mesh", os.path.join(ph, "surface.vtp"),
                           "--centerline", os.path.join(ph, "centerline.vtp"),
                           "--dicom", os.path.join(ph, "dicom"), "--out", out,
-                          "--resolution", "512", "--quiet"], capture_output=True, text=True)
+                          "--resolution", "512", "--stage-memory", "--quiet"], capture_output=True, text=True)
     check(res.returncode == 0, "tubemap map runs (%s)" % res.stderr.strip())
     names = sorted(os.listdir(out))
     check(names == ["map.png", "map.vtp", "report.json", "skeleton.png", "straight.png"],
@@ -95,6 +95,11 @@ with tempfile.TemporaryDirectory() as tmp:
     check(json.load(open(os.path.join(solved, "report.json"))).get("solver") == "ldlt",
           "report.json names the solver")
     check(rep.get("solver") == "default", "report.json names the default solver")
+    # Without --stage-memory the kernel's peak mark is left alone: stage peaks unknown (-1), the
+    # process peak known.
+    plain = json.load(open(os.path.join(solved, "report.json")))
+    check(all(v == -1 for v in plain["stage_peak_mib"].values()) and plain["peak_rss_mib"] > 0,
+          "without --stage-memory: stage peaks -1, process peak %.1f MiB" % plain["peak_rss_mib"])
 
     def map_points(path):
         r = vtk.vtkXMLPolyDataReader()
