@@ -21,6 +21,16 @@ namespace tubemap
 {
 namespace
 {
+// An Eigen simplicial solver whose symbolic factor size can be read after analyzePattern: Eigen
+// sizes L there, but matrixL() asserts that the numeric factorization has run (that assertion
+// aborted the solver's unit tests in the assertion-enabled sanitizer build).
+template <typename EigenSolver>
+class SymbolicSizedSolver final : public EigenSolver
+{
+public:
+  Eigen::Index FactorNonZeros() const { return this->m_matrix.nonZeros(); }
+};
+
 // Eigen's simplicial Cholesky (LDLT or LLT) behind a reused AMD ordering.
 template <typename EigenSolver, bool HasD>
 class SimplicialSolver final : public SparseLinearSolver
@@ -93,7 +103,7 @@ private:
   static constexpr double FillGrowthLimit = 1.3;
 
   // Entries of L after analyzePattern (Eigen sizes L there, before the numeric factorization).
-  Eigen::Index FactorNonZeros() const { return this->Solver.matrixL().nestedExpression().nonZeros(); }
+  Eigen::Index FactorNonZeros() const { return this->Solver.FactorNonZeros(); }
 
   void Permute(const SparseMatrix& A)
   {
@@ -106,7 +116,7 @@ private:
   SparseMatrix Permuted;
   double FreshFill = 0;
   Eigen::Index FreshPatternNonZeros = 0;
-  EigenSolver Solver;
+  SymbolicSizedSolver<EigenSolver> Solver;
 };
 
 using LDLTSolver = SimplicialSolver<
