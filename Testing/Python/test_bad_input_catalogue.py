@@ -10,6 +10,12 @@ Each case builds its input in a temporary folder from a coarse phantom, runs the
     in map.vtp (same vertex count as the clean input's map, handles counted, ...).
 A negative exit code (a signal) or running past the time limit is always a failure.
 
+Under the sanitizers (scripts/ci-sanitizers.sh runs this file against an ASan+UBSan build of the
+CLI): a sanitizer report on stderr, or the sanitizers' exit code (the `exitcode=` the script sets
+in ASAN_OPTIONS, chosen so it cannot be mistaken for the refusal codes 1-3), is always a failure,
+whatever the case expected. The script sets TUBEMAP_SANITIZERS=1; the one case that loads the
+tubemap Python package into this (uninstrumented) interpreter is then skipped.
+
 Cases listed in KNOWN_DEFECTS are real defects (reported in issue 9): they are skipped with a
 loud message so the run stays green while they are fixed; TUBEMAP_CATALOGUE_ALL=1 runs them too
 (the way to check a fix). A case that fails and is not listed fails the test.
@@ -41,6 +47,22 @@ TOOL = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
 DATA = os.environ.get("TUBEMAP_DATA_DIR", "")
 RUN_ALL = os.environ.get("TUBEMAP_CATALOGUE_ALL", "") == "1"
 TIMEOUT = 120  # seconds per CLI run: a coarse map takes a few seconds
+SANITIZERS = os.environ.get("TUBEMAP_SANITIZERS", "") == "1"
+# What ASan, LeakSanitizer and UBSan print first in a report (each on stderr).
+SANITIZER_MARKERS = ("ERROR: AddressSanitizer", "ERROR: LeakSanitizer", "runtime error:")
+
+
+def sanitizer_exit_code():
+    """The exit code a sanitizer report ends the CLI with: `exitcode=` in ASAN_OPTIONS (set by
+    scripts/ci-sanitizers.sh, which defines the value), or None when not set."""
+    for opt in os.environ.get("ASAN_OPTIONS", "").replace(",", ":").split(":"):
+        key, _, value = opt.partition("=")
+        if key.strip() == "exitcode" and value.strip().lstrip("-").isdigit():
+            return int(value)
+    return None
+
+
+SANITIZER_EXIT = sanitizer_exit_code()
 
 class CaseFailure(Exception):
     pass
@@ -51,14 +73,25 @@ def require(cond, message):
         raise CaseFailure(message)
 
 
-def run(args, timeout=TIMEOUT):
-    """Runs the CLI; returns (exit code, stderr lines). Crash and hang raise CaseFailure."""
+def check_sanitizers(res):
+    """A sanitizer report fails the case before its exit code is compared with the expected one
+    (a UBSan report would otherwise exit 1, an expected refusal code, without exitcode=)."""
+    report = [l for l in res.stderr.splitlines() if any(m in l for m in SANITIZER_MARKERS)]
+    if report or (SANITIZER_EXIT is not None and res.returncode == SANITIZER_EXIT):
+        start = res.stderr.find(report[0]) if report else max(0, len(res.stderr) - 3000)
+        raise CaseFailure("sanitizer report (exit %d): %s" % (res.returncode, res.stderr[start:start + 3000]))
+
+
+def run(args, timeout=TIMEOUT, prefix=()):
+    """Runs the CLI (after `prefix`); returns (exit code, stderr lines, seconds). Crash, hang and
+    sanitizer report raise CaseFailure."""
     t0 = time.time()
     try:
-        res = subprocess.run([TOOL] + args, capture_output=True, text=True, timeout=timeout,
-                             errors="replace")
+        res = subprocess.run(list(prefix) + [TOOL] + args, capture_output=True, text=True,
+                             timeout=timeout, errors="replace")
     except subprocess.TimeoutExpired:
         raise CaseFailure("hang: no exit after %d s" % timeout)
+    check_sanitizers(res)
     if res.returncode < 0:
         raise CaseFailure("crash: signal %d; stderr %r" % (-res.returncode, res.stderr[-500:]))
     lines = [l for l in res.stderr.splitlines() if l.strip()]
@@ -715,6 +748,11 @@ def _():
 
 @case("CT volume with no lumen air (vtkTubeMapLumenSegmentation)")
 def _():
+    if SANITIZERS:
+        # The instrumented Python package could only load into this interpreter with the ASan
+        # runtime preloaded; the CLI case above runs the same filter under the sanitizers.
+        print("  SKIP under the sanitizers: in-process Python filter, not the CLI")
+        return
     import tubemap
     from tubemap_testing import ErrorCapture
     errors = ErrorCapture()
@@ -795,16 +833,12 @@ def _():
         for args in (["map", "--mesh", mesh, "--centerline", centerline, "--no-render"],
                      ["phantom", "--rings", "12", "--ring-vertices", "12", "--spacing", "4"]):
             for out, phrase in ((ro, "not writable"), (os.path.join(ro, "a", "b"), "not writable")):
-                t0 = time.time()
-                res = subprocess.run(prefix + [TOOL] + args + ["--out", out, "--quiet"],
-                                     capture_output=True, text=True, timeout=TIMEOUT,
-                                     errors="replace")
-                lines = [l for l in res.stderr.splitlines() if l.strip()]
-                require(res.returncode == 3, "%s --out %s: exit %d, expected 3: %r"
-                        % (args[0], out, res.returncode, lines[-3:]))
+                rc, lines, secs = run(args + ["--out", out, "--quiet"], prefix=prefix)
+                require(rc == 3, "%s --out %s: exit %d, expected 3: %r"
+                        % (args[0], out, rc, lines[-3:]))
                 require(len(lines) == 1 and lines[0].startswith("tubemap: error: ")
                         and phrase in lines[0], "one error line with %r: %r" % (phrase, lines))
-                require(time.time() - t0 < 5.0, "refused only after %.1f s" % (time.time() - t0))
+                require(secs < 5.0, "refused only after %.1f s" % secs)
                 require(not os.listdir(ro), "files left in the read-only folder: %s" % os.listdir(ro))
         print("  exit 3: %s" % lines[0])
     finally:
