@@ -48,7 +48,8 @@ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DTUBEMAP_BUILD_PARAVIEW_PLUGIN=OFF -DVTK_DIR=/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk
 # The CLI and every unit-test executable (bin/tubemap*Tests, so a new one is picked up); not the
 # benchmarks, the viewer or the VTK-level test programs.
-mapfile -t targets < <(ninja -C "$build" -t targets all | sed -n 's|^bin/\(tubemap[A-Za-z]*Tests\): .*|\1|p' | sort -u)
+mapfile -t targets < <(ninja -C "$build" -t targets all \
+  | sed -n 's|^bin/\(tubemap[A-Za-z]*Tests\): .*|\1|p' | sort -u)
 if [ ${#targets[@]} -eq 0 ]; then
   echo "ci-sanitizers: no unit-test executable found in $build" >&2
   exit 1

@@ -79,7 +79,8 @@ def check_sanitizers(res):
     report = [l for l in res.stderr.splitlines() if any(m in l for m in SANITIZER_MARKERS)]
     if report or (SANITIZER_EXIT is not None and res.returncode == SANITIZER_EXIT):
         start = res.stderr.find(report[0]) if report else max(0, len(res.stderr) - 3000)
-        raise CaseFailure("sanitizer report (exit %d): %s" % (res.returncode, res.stderr[start:start + 3000]))
+        raise CaseFailure("sanitizer report (exit %d): %s"
+                          % (res.returncode, res.stderr[start:start + 3000]))
 
 
 def run(args, timeout=TIMEOUT, prefix=()):
