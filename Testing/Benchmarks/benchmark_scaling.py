@@ -20,45 +20,41 @@ ONE JSON record on stdout, and draws log-log plots of seconds, peak and growth p
 Levels (ring spacing mm x vertices per ring; close to square triangles, 4 times the faces each):
   25k  3.2 x 28      100k  1.6 x 56      400k  0.8 x 112      1.5M  0.43 x 224
 (measured: 27,244 / 108,948 / 435,820 / 1,619,996 faces of the closed surface).
-Measured 2026-12-15 01:13 UTC (2 threads, 2-core machine shared with two other jobs, load average
-5-6; CHOLMOD + OpenBLAS, stale-factor Newton): 1.62M faces 47.0 s wall, 34.5 s CPU, 1754 MiB peak;
-ricci_surface 25.4 s, ricci_target 8.7 s, harmonic_composition 4.9 s. Slopes: wall 0.94, CPU 0.95,
-peak RSS 0.67, ricci_surface 1.12, ricci_target 1.40, harmonic_composition 1.49, validation 1.11,
-boundary 1.01 (skeleton 0.01: it depends on the centerline only). Before (2026-12-14, load ~10,
-Eigen LDLT with a fresh factorization every Newton step, zlib): 160.8 s wall, 1811 MiB,
-ricci_surface 119.6 s.
-Those 2026-12-15 01:13 figures predate the invariance commits (a89fb26..1b77f5f). Re-measured at
-308b270, 2026-12-15 02:18 UTC, on the machine nearly idle (load average 0.6-1.2): 1.62M faces
-40.9 s wall, 42.3 s CPU (both threads), 1723 MiB peak; ricci_surface 29.4 s, ricci_target 2.0 s,
-harmonic_composition 3.7 s; slopes wall 1.00, CPU 0.97, peak RSS 0.67, ricci_surface 1.22,
-ricci_target 1.07, harmonic_composition 1.54, boundary 1.11, validation 0.95, triangulation 0.97,
-repair 0.82, skeleton 0.04. But that map has 6 flipped
-triangles (0 before): a sharp notch of the target polygon near skeleton parameter 1020 mm, which
-the spacing change c6cd088 exposes (issue 9, open).
-Per-stage memory, measured at c33c2dc (the per-stage meters), 2026-12-15 03:25 UTC, load average
-1.4-1.6 (2 cores shared with two other sessions): 1.62M faces 41.9 s wall, 43.7 s CPU, 1722 MiB process
-peak (wait4's ru_maxrss, lowered by the resets, said 923 MiB in the rerun below); time slopes wall
-1.02, CPU 0.98, ricci_surface 1.23 (30.0 s), ricci_target 1.14 (2.2 s), harmonic_composition
-1.53 (3.9 s), validation 1.12, boundary 0.95, triangulation 0.94, repair 0.93, skeleton 0.00.
+Measured at 975eac5 (the final code of issue 9's session 4), 2026-12-15 04:14 UTC, 2 threads, the
+2-core machine idle (load average 1.1-1.3), CHOLMOD + OpenBLAS, stale-factor Newton:
+  level   faces       wall     CPU      process peak   flipped triangles
+  25k     27,244      0.65 s   0.78 s   115 MiB        0
+  100k    108,948     2.05 s   2.23 s   180 MiB        0
+  400k    435,820     9.56 s   10.19 s  503 MiB        0
+  1.5M    1,619,996   41.67 s  43.86 s  1722 MiB       0
+1.62M stages: ricci_surface 30.0 s, harmonic_composition 3.6 s, ricci_target 2.7 s, boundary 1.0 s,
+validation 0.7 s, triangulation 0.3 s, repair 0.2 s, skeleton 0.2 s, metrics 0.2 s.
+Slopes of seconds: wall 1.03, CPU 1.00, ricci_surface 1.26, ricci_target 1.19,
+harmonic_composition 1.43, triangulation 1.26, repair 1.11, validation 1.10, boundary 1.02,
+skeleton 0.02 (it depends on the centerline only).
 Peak resident MiB per stage (growth peak - start in brackets), and the slopes of both:
   stage                   27k         109k         436k         1.62M        slope peak / growth
-  validation              84 (4)      101 (15)     170 (59)     423 (219)    0.39 / 0.99
+  validation              84 (4)      101 (15)     171 (59)     423 (219)    0.39 / 0.99
   repair                  84 (2)      103 (9)      179 (37)     455 (182)    0.41 / 1.10
-  skeleton                84 (1)       99 (1)      160 (0)      400 (0)      0.38 / -
-  boundary                90 (6)      125 (25)     264 (103)    766 (366)    0.52 / 1.00
-  ricci_surface          104 (16)     180 (63)     503 (269)   1722 (1234)   0.69 / 1.07
+  skeleton                84 (1)       99 (0)      161 (0)      400 (0)      0.38 / -
+  boundary                90 (6)      125 (26)     264 (103)    766 (366)    0.52 / 1.00
+  ricci_surface          104 (15)     180 (63)     503 (269)   1722 (1234)   0.69 / 1.07
   triangulation          100 (0)      180 (0)      309 (0)      800 (0)      0.50 / -
   ricci_target           100 (0)      180 (0)      309 (0)      800 (0)      0.50 / -
-  harmonic_composition   100 (0)      180 (0)      325 (16)     960 (160)    0.54 / 1.73 (2 levels)
+  harmonic_composition   100 (0)      180 (0)      325 (16)     934 (134)    0.53 / 1.61 (2 levels)
   metrics                100 (0)      180 (0)      309 (0)      800 (0)      0.50 / -
   process                115          180          503         1722          0.67
 ricci_surface sets the process peak at every level but the smallest (there the writing of the
 outputs after the map does): it grows 1234 MiB at 1.62M, about 800 bytes per face, linearly. The
 peaks' slopes (0.4-0.7) are below 1 because each includes the 75-80 MiB resident before the map
-(libraries, the input) and the data the stage inherits; the growths are linear (1.0-1.1) where measurable. triangulation, ricci_target and metrics grow 0:
-they fit in what was already resident (heap ricci_surface freed and glibc kept). A rerun at
-3519f11 (same C++, load 2-3, 50.7 s wall) gave the same peaks to 3 %. docs/images/scaling.png is
-the c33c2dc run (seconds, peak and growth per stage).
+(libraries, the input) and the data the stage inherits; the growths are linear (1.0-1.1) where
+measurable. triangulation, ricci_target and metrics grow 0: they fit in what was already resident
+(heap ricci_surface freed and glibc kept). wait4's ru_maxrss said 914 MiB at 1.62M: lowered by the
+--stage-memory resets, which is why the process peak is report.json's peak_rss_mib.
+docs/images/scaling.png is this run (seconds, peak and growth per stage).
+History at 1.62M faces: 160.8 s wall, 1811 MiB (2026-12-14, Eigen LDLT refactored every Newton
+step, zlib output); 47.0 s (CHOLMOD, stale factor, LZ4); 40.9 s at 308b270 but with 6 flipped
+triangles after the spacing change c6cd088, which the correspondence smoothing (c105e47) removed.
 
 Issue target: 1.5M faces end to end <= 60 s on 2 cores and <= 6 GB peak.
 
