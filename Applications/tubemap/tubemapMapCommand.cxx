@@ -3,6 +3,7 @@
 // CT) to the map, its pictures and a JSON report.
 #include "tubemapArrayNames.h"
 #include "tubemapCommands.h"
+#include "tubemapError.h"
 #include "tubemapSparseSolver.h"
 #include "tubemapStageMemory.h"
 
@@ -16,6 +17,7 @@
 #include "vtkTubeMapSurfaceReader.h"
 #include "vtkTubeMapVolumeReader.h"
 
+#include <vtkAbstractArray.h>
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -27,6 +29,7 @@
 #include <vtkPNGWriter.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
+#include <vtkVariant.h>
 #include <vtkStringArray.h>
 #include <vtkXMLPolyDataWriter.h>
 
@@ -335,13 +338,13 @@ int RunMap(const Arguments& args)
     throw UsageError("option '--series' needs --dicom DIR");
   }
   const std::string solver = args.String("solver");
+  try
   {
-    const std::vector<std::string> names = tubemap::SymmetricSolverNames();
-    if (solver != "default" && std::find(names.begin(), names.end(), solver) == names.end())
-    {
-      throw UsageError("option '--solver' must be default or one of " + SolverList() + ", got '" +
-        solver + "'");
-    }
+    tubemap::SymmetricSolverFactory(solver); // the factory's check, before any work
+  }
+  catch (const tubemap::Error& e)
+  {
+    throw UsageError(std::string("option '--solver': ") + e.what());
   }
   const long long resolution = args.Integer("resolution", 16, 16384);
   const double threshold = args.Double("threshold", -1100.0, 0.0);
@@ -688,7 +691,10 @@ int RunMap(const Arguments& args)
     << ", \"handles\": " << Json(fig(tubemap::ArrayNames::MapRepairHandles)) << ", \"faces_added\": "
     << Json(fig(tubemap::ArrayNames::MapRepairFacesAdded)) << ", \"area_affected_mm2\": "
     << Json(fig(tubemap::ArrayNames::MapRepairAreaAffected)) << "},\n";
-  j << "  \"solver\": \"" << solver << "\",\n";
+  vtkAbstractArray* solverUsed = fd->GetAbstractArray(tubemap::ArrayNames::MapSolver);
+  j << "  \"solver\": \""
+    << (solverUsed && solverUsed->GetNumberOfValues() > 0 ? solverUsed->GetVariantValue(0).ToString() : std::string("unknown"))
+    << "\",\n";
   // "stages" (seconds), "stage_start_mib" and "stage_peak_mib" (resident MiB, -1: unknown) have
   // the same keys: the map's stages from its field data, then the command's own.
   const auto stageObject = [&](const char* key, const char* prefix, auto value) {

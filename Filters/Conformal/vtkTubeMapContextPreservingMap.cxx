@@ -17,6 +17,7 @@
 #include <vtkIntArray.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
+#include <vtkStringArray.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
@@ -213,6 +214,10 @@ int vtkTubeMapContextPreservingMap::RequestData(
     {
       AddFigure(fd, f.first, f.second);
     }
+    vtkNew<vtkStringArray> solverName;
+    solverName->SetName(tubemap::ArrayNames::MapSolver);
+    solverName->InsertNextValue(r.Solver);
+    fd->AddArray(solverName);
     for (const auto& s : r.StageSeconds)
     {
       AddFigure(fd, (std::string(tubemap::ArrayNames::StagePrefix) + s.first).c_str(), s.second);

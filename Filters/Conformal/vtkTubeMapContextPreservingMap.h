@@ -27,7 +27,8 @@
  * Map.DistortionMean, Map.DistortionMax, Map.BoundarySelfIntersections, Map.MapAspect,
  * Map.StraightAspect, Map.SkeletonLength3D, Map.SkeletonLength2D, Map.SkeletonIntersections,
  * Map.InputPoints, Map.InputTriangles, Map.InputGenus, Map.RepairHandles, Map.RepairFacesAdded,
- * Map.RepairAreaAffected, Map.TargetMinAngle, and Stage.<name> seconds per stage; plus the
+ * Map.RepairAreaAffected, Map.TargetMinAngle, Map.Solver (a string: the solver used, "default"
+ * resolved), and Stage.<name> seconds per stage; plus the
  * view plane (ViewRight, ViewUp, ViewNormal).
  *
  * Parameters: ViewMode (Supine, RightUp, Direction, Automatic, FromInput) with Right, Up,

@@ -78,7 +78,10 @@ def screenshot(name, image, polyps=None):
 def figures(proxy):
     m = servermanager.Fetch(proxy, idx=0)
     fd = m.GetFieldData()
-    return m, {fd.GetArrayName(i): fd.GetArray(i).GetValue(0) for i in range(fd.GetNumberOfArrays())}
+    # Numbers, and Map.Solver, a string array (GetArray would give None for it).
+    return m, {fd.GetArrayName(i): fd.GetAbstractArray(i).GetVariantValue(0).ToDouble()
+               if fd.GetAbstractArray(i).IsNumeric() else fd.GetAbstractArray(i).GetVariantValue(0).ToString()
+               for i in range(fd.GetNumberOfArrays())}
 
 
 # --- The phantom with its CT ------------------------------------------------------------------
@@ -100,6 +103,8 @@ m, fig = figures(cpm)
 check(m.GetNumberOfCells() > 10000, "phantom map: %d triangles" % m.GetNumberOfCells())
 check(fig["Map.FlippedTriangles"] == 0,
       "phantom map: %d flipped triangles (0 expected)" % fig["Map.FlippedTriangles"])
+check(fig.get("Map.Solver") in ("cholmod", "ldlt"),
+      "phantom map: the solver used is in the field data (%r)" % fig.get("Map.Solver"))
 check(abs(fig["Map.SkeletonLength2D"] - fig["Map.SkeletonLength3D"]) < 1e-6 * fig["Map.SkeletonLength3D"],
       "phantom map: the 2D skeleton keeps the 3D length")
 ray = TubeMapMapRayCasterCPU(Input=OutputPort(cpm, 0), Volume=OutputPort(src, 3), LongerSidePixels=512)

@@ -16,11 +16,15 @@ with tempfile.TemporaryDirectory() as tmp:
     res = subprocess.run([tool, "phantom", "--out", ph, "--rings", "4", "--ring-vertices", "32",
                           "--spacing", "1.5", "--quiet"], capture_output=True, text=True)
     check(res.returncode == 0, "phantom written (%s)" % res.stderr.strip())
+    def phantom_map(out, *options):
+        """tubemap map of the phantom written above into `out`."""
+        return subprocess.run([tool, "map", "--mesh", os.path.join(ph, "surface.vtp"),
+                               "--centerline", os.path.join(ph, "centerline.vtp"),
+                               "--dicom", os.path.join(ph, "dicom"), "--out", out, "--quiet"]
+                              + list(options), capture_output=True, text=True)
+
     out = os.path.join(tmp, "map")
-    res = subprocess.run([tool, "map", "--mesh", os.path.join(ph, "surface.vtp"),
-                          "--centerline", os.path.join(ph, "centerline.vtp"),
-                          "--dicom", os.path.join(ph, "dicom"), "--out", out,
-                          "--resolution", "512", "--stage-memory", "--quiet"], capture_output=True, text=True)
+    res = phantom_map(out, "--resolution", "512", "--stage-memory")
     check(res.returncode == 0, "tubemap map runs (%s)" % res.stderr.strip())
     names = sorted(os.listdir(out))
     check(names == ["map.png", "map.vtp", "report.json", "skeleton.png", "straight.png"],
@@ -84,20 +88,21 @@ with tempfile.TemporaryDirectory() as tmp:
         check(res.returncode == code and len(lines) == 1 and lines[0].startswith("tubemap: error:"),
               "%s: exit %d and one line (%r)" % (what, res.returncode, res.stderr.strip()[:200]))
 
-    # --solver: another sparse solver gives the same map (to the solvers' tolerance), and the
-    # report names it; an unknown name is a usage error naming the available ones.
+    # --solver: the report names the solver the flows used ("default" resolved: CHOLMOD where
+    # this build has it); another solver gives the same map to the solvers' tolerance, but not
+    # bit for bit (round-off of another factorization), which shows the option reached the flows.
+    # An unknown name is a usage error naming the available ones.
+    helped = subprocess.run([tool, "help", "map"], capture_output=True, text=True).stdout
+    has_cholmod = "cholmod" in helped
+    check(rep.get("solver") == ("cholmod" if has_cholmod else "ldlt"),
+          "report.json names the default's solver (%r)" % rep.get("solver"))
     solved = os.path.join(tmp, "map_ldlt")
-    res = subprocess.run([tool, "map", "--mesh", os.path.join(ph, "surface.vtp"),
-                          "--centerline", os.path.join(ph, "centerline.vtp"),
-                          "--dicom", os.path.join(ph, "dicom"), "--out", solved,
-                          "--no-render", "--solver", "ldlt", "--quiet"], capture_output=True, text=True)
+    res = phantom_map(solved, "--no-render", "--solver", "ldlt")
     check(res.returncode == 0, "tubemap map --solver ldlt runs (%s)" % res.stderr.strip())
-    check(json.load(open(os.path.join(solved, "report.json"))).get("solver") == "ldlt",
-          "report.json names the solver")
-    check(rep.get("solver") == "default", "report.json names the default solver")
+    plain = json.load(open(os.path.join(solved, "report.json")))
+    check(plain.get("solver") == "ldlt", "report.json names the solver asked for (%r)" % plain.get("solver"))
     # Without --stage-memory the kernel's peak mark is left alone: stage peaks unknown (-1), the
     # process peak known.
-    plain = json.load(open(os.path.join(solved, "report.json")))
     check(all(v == -1 for v in plain["stage_peak_mib"].values()) and plain["peak_rss_mib"] > 0,
           "without --stage-memory: stage peaks -1, process peak %.1f MiB" % plain["peak_rss_mib"])
 
@@ -114,8 +119,9 @@ with tempfile.TemporaryDirectory() as tmp:
     check(worst is not None and worst < 1e-6 * extent,
           "--solver ldlt gives the default's map (largest difference %s of the extent %.1f mm)"
           % (None if worst is None else "%.2g" % (worst / extent), extent))
-    res = subprocess.run([tool, "map", "--mesh", os.path.join(ph, "surface.vtp"),
-                          "--centerline", os.path.join(ph, "centerline.vtp"), "--out", solved,
-                          "--solver", "bogus", "--quiet"], capture_output=True, text=True)
+    if has_cholmod:
+        check(worst > 0.0, "--solver ldlt is not bit-identical to the default (CHOLMOD): the option "
+              "reaches the flows")
+    res = phantom_map(solved, "--solver", "bogus")
     check(res.returncode == 2 and "ldlt" in res.stderr and "bogus" in res.stderr,
           "--solver bogus: exit 2 naming the solvers (%r)" % res.stderr.strip()[:200])

@@ -156,53 +156,74 @@ def rotation():
     return np.eye(3) + np.sin(angle) * k + (1 - np.cos(angle)) * k @ k
 
 
+IDENTITY_VIEW = ["--view", "1,0,0,0,0,1"]  # explicit, so the rotated runs can rotate it alike
+
+
+def write_transformed(tmp, tag, mpd, cpd, rmat, scale):
+    """Mesh and centerline with every point p -> scale * rmat p (and the centerline's Radius,
+    if any, times scale), and the view plane rotated alike. Returns (mesh, centerline, view)."""
+    mesh, cl = os.path.join(tmp, tag + "_mesh.vtp"), os.path.join(tmp, tag + "_cl.vtp")
+    write_poly(mesh, mpd, scale * (points(mpd) @ rmat.T))
+    out = write_poly(cl, cpd, scale * (points(cpd) @ rmat.T))
+    radius = out.GetPointData().GetArray("Radius")
+    if radius is not None:
+        for i in range(radius.GetNumberOfTuples()):
+            radius.SetValue(i, radius.GetValue(i) * scale)
+        w = vtk.vtkXMLPolyDataWriter()
+        w.SetFileName(cl)
+        w.SetInputData(out)
+        w.SetDataModeToBinary()
+        assert w.Write() == 1
+    right, up = rmat @ np.array([1.0, 0, 0]), rmat @ np.array([0, 0, 1.0])
+    return mesh, cl, ["--view", ",".join("%.17g" % v for v in np.concatenate([right, up]))]
+
+
+def check_transforms(tmp, label, mpd, cpd, base, timeout):
+    """Scaled x1000 and x0.001 (the pipeline brings the input into mm by that power of 1000 and
+    scales the map back) and rigidly rotated with the view plane: the map (divided by the scale)
+    equals `base` to RELATIVE of its extent."""
+    for name, rmat, scale in (("scale x1000", np.eye(3), 1000.0),
+                              ("scale x0.001", np.eye(3), 0.001),
+                              ("rigid rotation", rotation(), 1.0)):
+        name = label + name
+        tag = name.replace(" ", "_")
+        mesh, cl, view = write_transformed(tmp, tag, mpd, cpd, rmat, scale)
+        got, info = the_map(tmp, tag, mesh, cl, view + ["--threads", "1"], timeout=timeout)
+        if got is None:
+            verdict(name, False, info)
+            continue
+        same, rel, text = describe(base, (got[0] / scale,) + got[1:])
+        verdict(name, rel is not None and rel <= RELATIVE,
+                "map / %g against the map: %s (tolerance %g), %s" % (scale, text, RELATIVE, info))
+
+
 def colon_checks(tmp):
     """The real colon (GCA, 20k faces, its midline without radius): rotated, x1000 and x0.001
     against the original to 1e-6 of the extent (issue 9). Before the boundary polygon was put on
-    a grid, one Steiner point of the target triangulation differed and the maps were 1.6e-4 /
-    2.6e-3 / 2.6e-3 apart; measured after: 2.3e-13 / 1.3e-16 / 1.2e-13."""
+    a grid, one Steiner point of the target triangulation differed and the maps were 2.2e-3 of
+    the extent apart in all three; measured after: 4.6e-13 rotated, 2.6e-16 x1000, 2.3e-13
+    x0.001."""
     data = os.environ.get("TUBEMAP_DATA_DIR", "")
     mesh_file = os.path.join(data, "gca-colon", "large_intestine_20k.vtk")
     midline = os.path.join(data, "gca-colon", "large_intestine_path.json")
     if not (data and os.path.exists(mesh_file) and os.path.exists(midline)):
-        print("skipped: the real colon (no %s under TUBEMAP_DATA_DIR)" % "gca-colon")
+        print("skipped: the real colon (no gca-colon under TUBEMAP_DATA_DIR)")
         return
     import tubemap  # the midline JSON reader
     r = vtk.vtkPolyDataReader()
     r.SetFileName(mesh_file)
     r.Update()
-    mpd = r.GetOutput()
     j = tubemap.vtkTubeMapMidlineJSONReader()
     j.SetFileName(midline)
     j.Update()
-    cpd = vtk.vtkPolyData()
-    cpd.DeepCopy(j.GetOutput())
-    mp, cp = points(mpd), points(cpd)
-    rot = rotation()
-    cases = [("colon", mp, cp, np.eye(3), 1.0), ("colon rigid rotation", mp @ rot.T, cp @ rot.T, rot, 1.0),
-             ("colon scale x1000", mp * 1000.0, cp * 1000.0, np.eye(3), 1000.0),
-             ("colon scale x0.001", mp * 0.001, cp * 0.001, np.eye(3), 0.001)]
-    ref = None
-    for k, (name, m, c, rmat, scale) in enumerate(cases):
-        mf, cf = os.path.join(tmp, "colon_m%d.vtp" % k), os.path.join(tmp, "colon_c%d.vtp" % k)
-        write_poly(mf, mpd, m)
-        write_poly(cf, cpd, c)
-        right, up = rmat @ np.array([1.0, 0, 0]), rmat @ np.array([0, 0, 1.0])
-        view = ["--view", ",".join("%.17g" % v for v in np.concatenate([right, up]))]
-        got, info = the_map(tmp, "colon%d" % k, mf, cf, view + ["--threads", "1"], timeout=120)
-        if ref is None:
-            if got is None:
-                verdict("colon reference map", False, info)
-                return
-            ref = got
-            print("colon reference map: %d points, %s" % (len(ref[0]), info))
-            continue
-        if got is None:
-            verdict(name, False, info)
-            continue
-        same, rel, text = describe(ref, (got[0] / scale,) + got[1:])
-        verdict(name, rel is not None and rel <= RELATIVE,
-                "%s (tolerance %g), %s" % (text, RELATIVE, info))
+    # The reference as the others: written by write_transformed (double points), identity view.
+    mesh, cl, view = write_transformed(tmp, "colon", r.GetOutput(), j.GetOutput(), np.eye(3), 1.0)
+    ref, info = the_map(tmp, "colon", mesh, cl, view + ["--threads", "1"], timeout=120)
+    if ref is None:
+        verdict("colon reference map", False, info)
+        return
+    print("colon reference map: %d points, %s" % (len(ref[0]), info))
+    check_transforms(tmp, "colon ", read_poly(mesh), read_poly(cl), ref, timeout=120)
 
 
 def main():
@@ -218,7 +239,7 @@ def main():
             print("FAIL: phantom: %s" % err)
             sys.exit(1)
         mesh, cl = os.path.join(ph, "surface.vtp"), os.path.join(ph, "centerline.vtp")
-        view = ["--view", "1,0,0,0,0,1"]  # explicit, so the rotated run can rotate it alike
+        view = IDENTITY_VIEW
 
         base, info = the_map(tmp, "t1a", mesh, cl, view + ["--threads", "1"])
         if base is None:
@@ -243,62 +264,10 @@ def main():
             same, rel, text = describe(base, two)
             verdict("--threads 1 vs 2", same, text)
 
-        # 3. Scale by 1000.
-        mpd, cpd = read_poly(mesh), read_poly(cl)
-        smesh, scl = os.path.join(tmp, "scaled_mesh.vtp"), os.path.join(tmp, "scaled_cl.vtp")
-        write_poly(smesh, mpd, points(mpd) * 1000.0)
-        spd = write_poly(scl, cpd, points(cpd) * 1000.0)
-        r = spd.GetPointData().GetArray("Radius")
-        if r is not None:
-            for i in range(r.GetNumberOfTuples()):
-                r.SetValue(i, r.GetValue(i) * 1000.0)
-            w = vtk.vtkXMLPolyDataWriter()
-            w.SetFileName(scl)
-            w.SetInputData(spd)
-            w.Write()
-        # 1.5 km of colon at the default 1 mm resampling: bounded, a slow run is a finding too.
-        scaled, info = the_map(tmp, "x1000", smesh, scl, view + ["--threads", "1"], timeout=30)
-        if scaled is None:
-            verdict("scale x1000", False, info)
-        else:
-            same, rel, text = describe(base, (scaled[0] / 1000.0,) + scaled[1:])
-            verdict("scale x1000", rel is not None and rel <= RELATIVE,
-                    "map / 1000 against the map: %s (tolerance %g), %s" % (text, RELATIVE, info))
-
-        # 3b. Scale by 0.001 (the input in metres).
-        mmesh, mcl = os.path.join(tmp, "metres_mesh.vtp"), os.path.join(tmp, "metres_cl.vtp")
-        write_poly(mmesh, mpd, points(mpd) * 0.001)
-        mpd_cl = write_poly(mcl, cpd, points(cpd) * 0.001)
-        r = mpd_cl.GetPointData().GetArray("Radius")
-        if r is not None:
-            for i in range(r.GetNumberOfTuples()):
-                r.SetValue(i, r.GetValue(i) * 0.001)
-            w = vtk.vtkXMLPolyDataWriter()
-            w.SetFileName(mcl)
-            w.SetInputData(mpd_cl)
-            w.Write()
-        metres, info = the_map(tmp, "x0.001", mmesh, mcl, view + ["--threads", "1"], timeout=30)
-        if metres is None:
-            verdict("scale x0.001", False, info)
-        else:
-            same, rel, text = describe(base, (metres[0] / 0.001,) + metres[1:])
-            verdict("scale x0.001", rel is not None and rel <= RELATIVE,
-                    "map / 0.001 against the map: %s (tolerance %g), %s" % (text, RELATIVE, info))
-
-        # 4. Rigid rotation, view plane rotated alike.
-        rot = rotation()
-        rmesh, rcl = os.path.join(tmp, "rot_mesh.vtp"), os.path.join(tmp, "rot_cl.vtp")
-        write_poly(rmesh, mpd, points(mpd) @ rot.T)
-        write_poly(rcl, cpd, points(cpd) @ rot.T)
-        right, up = rot @ np.array([1.0, 0, 0]), rot @ np.array([0, 0, 1.0])
-        rview = ["--view", ",".join("%.17g" % v for v in np.concatenate([right, up]))]
-        rotated, info = the_map(tmp, "rot", rmesh, rcl, rview + ["--threads", "1"])
-        if rotated is None:
-            verdict("rigid rotation", False, info)
-        else:
-            same, rel, text = describe(base, rotated)
-            verdict("rigid rotation", rel is not None and rel <= RELATIVE,
-                    "%s (tolerance %g), %s" % (text, RELATIVE, info))
+        # 3. Scaled by 1000 and by 0.001; 4. rigidly rotated, the view plane rotated alike. The
+        # x1000 colon is 1.5 km long at the default 1 mm resampling: bounded, a slow run is a
+        # finding too.
+        check_transforms(tmp, "", read_poly(mesh), read_poly(cl), base, timeout=30)
 
         # 5. The same on the real colon.
         colon_checks(tmp)

@@ -84,6 +84,7 @@ constexpr const char* MapTargetMinAngle = "Map.TargetMinAngle";
 constexpr const char* MapBoundaryMinShrinkFactor = "Map.BoundaryMinShrinkFactor";
 constexpr const char* MapBoundaryMeanShrinkFactor = "Map.BoundaryMeanShrinkFactor";
 constexpr const char* MapUnitScale = "Map.UnitScale"; // input x this = mm (1000: metres)
+constexpr const char* MapSolver = "Map.Solver"; // string: the Ricci flows' sparse solver
 constexpr const char* StagePrefix = "Stage."; // + stage name: seconds per stage
 constexpr const char* StageStartMiBPrefix = "StageStartMiB."; // + stage name: resident MiB at its start
 constexpr const char* StagePeakMiBPrefix = "StagePeakMiB."; // + stage name: its peak resident MiB (-1: unknown)

@@ -452,15 +452,16 @@ SparseSolverFactory SymmetricSolverFactory(const std::string& name)
   throw Error(msg.str());
 }
 
-std::unique_ptr<SparseLinearSolver> MakeDefaultSymmetricSolver()
+std::string DefaultSymmetricSolverName()
 {
   // CHOLMOD where compiled in (a third less CPU at 1.62M faces with OpenBLAS, a tie below; see
   // the header), else Eigen's LDLT.
-  if (HaveCholmod())
-  {
-    return MakeCholmodSolver("auto");
-  }
-  return MakeLDLTSolver();
+  return HaveCholmod() ? "cholmod" : "ldlt";
+}
+
+std::unique_ptr<SparseLinearSolver> MakeDefaultSymmetricSolver()
+{
+  return SymmetricSolverFactory(DefaultSymmetricSolverName())();
 }
 
 std::unique_ptr<SparseLinearSolver> MakeLUSolver()

@@ -93,6 +93,8 @@ std::unique_ptr<SparseLinearSolver> MakeReusingSolver(SparseSolverFactory inner)
 // the names that are available.
 std::vector<std::string> SymmetricSolverNames();
 SparseSolverFactory SymmetricSolverFactory(const std::string& name);
+// The name "default" stands for in this build: "cholmod" where compiled in, else "ldlt".
+std::string DefaultSymmetricSolverName();
 
 // The recommended symmetric solver for the Ricci flow's Hessian (cotangent Laplacian with one
 // gauge vertex fixed, SPD), and the default of RicciFlowOptions and the annulus modulus:

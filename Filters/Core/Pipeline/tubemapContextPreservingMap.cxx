@@ -431,11 +431,9 @@ ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh,
   SurfaceToTargetOptions so;
   so.Triangulation.MinAngleDegrees = options.TargetMinAngleDegrees;
   so.ThrowOnFolds = false; // folds are counted and reported, never hidden
-  if (options.Solver != "default")
-  {
-    so.SurfaceFlow.Solver = SymmetricSolverFactory(options.Solver);
-    so.TargetFlow.Solver = so.SurfaceFlow.Solver;
-  }
+  so.SurfaceFlow.Solver = SymmetricSolverFactory(options.Solver);
+  so.TargetFlow.Solver = so.SurfaceFlow.Solver;
+  r.Solver = options.Solver == "default" ? DefaultSymmetricSolverName() : options.Solver;
   const SurfaceToTargetMap f = MapSurfaceToTarget(
     s1.Mesh, loop, corners1, r.Boundary.Boundary.Points, so, part(0.25, 0.92));
   r.Map = f.Positions;

@@ -85,6 +85,7 @@ struct ContextPreservingMapResult
   Index FoldsRepairedSurface = 0, FoldsRepairedTarget = 0; // folds the Ricci flow repaired
   bool RadiusMeasuredForLayout = false; // no radius given: measured on the surface (stage "radius")
   double UnitScale = 1.0; // the input was multiplied by this to be in mm (1000: it was in metres)
+  std::string Solver;     // the sparse solver both Ricci flows used ("default" resolved)
   std::vector<std::pair<std::string, double>> StageSeconds;
   // Per stage, in StageSeconds' order: resident MiB at its start and its peak (-1: unknown, e.g.
   // StageMemoryMeter not enabled by the process, or no /proc).

@@ -202,9 +202,9 @@ SkeletalCorrespondence ComputeSkeletalCorrespondence(
     // Bounded work (a path of mm-long edges needs a few passes; 1e-3 mm edges would need 16e6).
     passes = std::max(passes, static_cast<long long>(std::min(wanted, 1.0e5)));
   }
+  std::vector<double> next(t); // the ends never change, so one copy serves every pass
   for (long long it = 0; it < passes; ++it)
   {
-    std::vector<double> next(t);
     for (Index i = 1; i + 1 < n; ++i)
     {
       next[i] = 0.5 * (t[i - 1] + t[i + 1]);

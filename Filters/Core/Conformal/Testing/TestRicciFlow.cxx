@@ -182,13 +182,23 @@ TEST(ConformalRicciFlow, ModulusAgreesWithHarmonicCapacity)
   EXPECT_NEAR(ricci, capacity, 1e-3);
 }
 
-TEST(ConformalRicciFlow, SlicedCappedTubeLaysOutWithoutFolds)
+namespace
+{
+// A short bent capped tube of varying radius, shared by the layout and the boundary-split tests.
+conformal_test::TubeShape BentTubeShape()
 {
   conformal_test::TubeShape shape;
   shape.Length = 10.0;
   shape.Bend = 0.15;
   shape.RadiusVariation = 0.3;
   shape.Seed = 3;
+  return shape;
+}
+}
+
+TEST(ConformalRicciFlow, SlicedCappedTubeLaysOutWithoutFolds)
+{
+  const conformal_test::TubeShape shape = BentTubeShape();
   for (bool graded : { false, true })
   {
     const TriMesh closed = conformal_test::CappedTube(shape, 24, 120, graded ? 8 : 6, graded);
@@ -224,11 +234,7 @@ TEST(ConformalRicciFlow, BoundarySplitsKeepProgressMonotoneAndReuseMatchesFresh)
   // flow splits boundary edges: the curvature error jumps back up after each split round, the
   // reported progress must not; and the stale-factor steps after a split (CG preconditioned by a
   // factor of the smaller, pre-split matrix) must give the map a fresh factorization gives.
-  conformal_test::TubeShape shape;
-  shape.Length = 10.0;
-  shape.Bend = 0.15;
-  shape.RadiusVariation = 0.3;
-  shape.Seed = 3;
+  const conformal_test::TubeShape shape = BentTubeShape();
   const TriMesh closed = conformal_test::CappedTube(shape, 24, 120, 6, false);
   const conformal_test::SlicedDisk d = conformal_test::SliceAlongShortestPath(closed, 0, 1);
   std::vector<double> seen;
