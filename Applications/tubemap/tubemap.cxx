@@ -46,6 +46,8 @@ Exit codes:
   3  an input is missing or unusable (a missing, truncated or undecodable file, a non-CT
      DICOM series, a CT without lumen air), or an output cannot be written (the --out
      folder is checked before the computation)
+  4  `map` wrote a defective map (folds, collapsed triangles, intersections; report.json
+     "valid": false with the "defects" list, and one stderr line naming them)
 
 Errors are one line on stderr, starting with "tubemap: error: ". Every output file is written
 under a temporary name and renamed when complete, so a failed run leaves no partial file.

@@ -22,6 +22,7 @@ enum ExitCode
   ExitFailure = 1,   // the computation failed (the message says which stage and why)
   ExitUsage = 2,     // bad command line (unknown option, missing or malformed value)
   ExitBadInput = 3,  // an input file or folder is missing or unusable
+  ExitDefectiveMap = 4, // the map was written but has defects (report.json "valid": false)
 };
 
 // A usage error: reported as one line and exit code 2.

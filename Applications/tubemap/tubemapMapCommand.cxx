@@ -254,6 +254,11 @@ Exit codes:
   3  an input is missing or unusable: a file or folder that does not exist or cannot be read,
      a truncated or undecodable DICOM file, a non-CT series, a CT with no lumen air (the
      segmentation finds nothing to map), or an output that cannot be written
+  4  the map was computed and written but has defects (flipped or zero-area map triangles,
+     unmapped vertices, skeleton or boundary self-intersections, folds left in the conformal
+     maps): report.json has "valid": false and a "defects" list (kind, count, skeleton
+     arc-length range in mm, message), map.vtp's field data Map.Valid = 0; the one stderr line
+     names the defects and where they lie along the skeleton. Never read such a map as complete.
 Errors are one line on stderr, starting with "tubemap: error: ".
 )";
 }
@@ -745,11 +750,42 @@ int RunMap(const Arguments& args)
   };
   for (size_t i = 0; i < sizeof(keys) / sizeof(keys[0]); ++i)
   {
-    j << "  \"" << keys[i].first << "\": " << Json(fig(keys[i].second))
-      << (i + 1 < sizeof(keys) / sizeof(keys[0]) ? ",\n" : "\n");
+    j << "  \"" << keys[i].first << "\": " << Json(fig(keys[i].second)) << ",\n";
+  }
+  // The map's defects (tubemapMapDefects.h): a defective map is written, marked here and in
+  // map.vtp's field data (Map.Valid = 0), and the run ends with exit code 4.
+  const bool valid = fig(tubemap::ArrayNames::MapValid) == 1.0;
+  std::string defectLine;
+  j << "  \"valid\": " << (valid ? "true" : "false") << ",\n  \"defects\": [";
+  {
+    auto* messages = vtkStringArray::SafeDownCast(fd->GetAbstractArray(tubemap::ArrayNames::MapDefects));
+    auto* kinds = vtkStringArray::SafeDownCast(fd->GetAbstractArray(tubemap::ArrayNames::MapDefectKinds));
+    vtkDataArray* counts = fd->GetArray(tubemap::ArrayNames::MapDefectCounts);
+    vtkDataArray* range = fd->GetArray(tubemap::ArrayNames::MapDefectArcLength);
+    const vtkIdType n = messages ? messages->GetNumberOfValues() : 0;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      const double a = range ? range->GetComponent(i, 0) : -1.0;
+      const double b = range ? range->GetComponent(i, 1) : -1.0;
+      j << (i ? ",\n    " : "\n    ") << "{\"kind\": "
+        << JsonString(kinds ? kinds->GetValue(i) : std::string()) << ", \"count\": "
+        << Json(counts ? counts->GetComponent(i, 0) : 0.0) << ", \"arc_length_mm\": "
+        << (a < 0.0 ? std::string("null") : "[" + Json(a) + ", " + Json(b) + "]")
+        << ", \"message\": " << JsonString(messages->GetValue(i)) << "}";
+      defectLine += (i ? "; " : "") + messages->GetValue(i);
+    }
+    j << (n ? "\n  ]\n" : "]\n");
   }
   j << "}\n";
   WriteFileAtomically(out + "/report.json", j.str());
+  if (!valid)
+  {
+    std::fprintf(stderr,
+      "tubemap: error: the map is defective: %s (written to %s, marked \"valid\": false in "
+      "report.json)\n",
+      defectLine.empty() ? "no defect list" : defectLine.c_str(), out.c_str());
+    return ExitDefectiveMap;
+  }
   if (!args.Flag("quiet"))
   {
     std::fprintf(stderr, "tubemap: map written to %s\n", out.c_str());

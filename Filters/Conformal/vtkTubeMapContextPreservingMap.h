@@ -29,7 +29,10 @@
  * Map.InputPoints, Map.InputTriangles, Map.InputGenus, Map.RepairHandles, Map.RepairFacesAdded,
  * Map.RepairAreaAffected, Map.TargetMinAngle, Map.Solver (a string: the solver used, "default"
  * resolved), and Stage.<name> seconds per stage; plus the
- * view plane (ViewRight, ViewUp, ViewNormal).
+ * view plane (ViewRight, ViewUp, ViewNormal). Map.Valid (1 or 0) and, one tuple per defect
+ * (tubemapMapDefects.h: flipped or zero-area map triangles, unmapped vertices, skeleton or
+ * boundary self-intersections, folds left in D1 or D2'), Map.Defects (message), Map.DefectKinds,
+ * Map.DefectCounts and Map.DefectArcLength (skeleton arc-length range in mm, -1 when not local).
  *
  * Parameters: ViewMode (Supine, RightUp, Direction, Automatic, FromInput) with Right, Up,
  * ViewDirection, UpHint as vtkTubeMapSkeletonLayout; Repair (on); TargetMinAngle (20 degrees);
@@ -37,7 +40,10 @@
  * "cholmod", "cholmod-amd", "cholmod-metis" as the build offers, see tubemapSparseSolver.h), the
  * sparse solver of both Ricci flows; an unknown name is an error listing the available ones.
  * Failure modes: every stage's errors, named with the stage (an open mesh, 2 components, a
- * centerline outside the mesh, non-convergence of the Ricci flow with its residual, ...).
+ * centerline that does not belong to the surface: other units, outside it, out of order,
+ * covering part of the tube (tubemapCenterlineFit.h); non-convergence of the Ricci flow with its
+ * residual, ...): vtkErrorMacro and empty outputs. A map that was computed but has defects is
+ * output with Map.Valid = 0 and a vtkWarningMacro naming the defects and where they are.
  */
 #ifndef vtkTubeMapContextPreservingMap_h
 #define vtkTubeMapContextPreservingMap_h

@@ -532,7 +532,8 @@ def _():
     tp, tt = tetra(C.cl[0] - 5.0, 10.0)
     f = write_poly(path("tet.vtp"), tp, tt)
     cl = write_centerline(path("tet_cl.vtp"), np.array([C.cl[0] - 4, C.cl[0] - 3.5, C.cl[0] - 3]) + [0.5, 0.5, 0.5])
-    expect_refusal(["map", "--mesh", f, "--centerline", cl], outdir(), 1, "too short for this surface")
+    expect_refusal(["map", "--mesh", f, "--centerline", cl], outdir(), 1,
+                   ("too short for this surface", "covers only"))
 
 
 @case("mesh and centerline in metres (the map scales by 1/1000)")
@@ -552,6 +553,105 @@ def _():
 def _():
     cl = write_centerline(path("outside.vtp"), C.cl + [0.0, 0.0, 800.0], C.radius)
     expect_refusal(["map", "--mesh", C.mesh, "--centerline", cl], outdir(), 1, "from the surface")
+
+
+# ---- issue 16: a centerline that does not belong to the surface, and inputs that hung --------
+# Each is refused by the centerline check (tubemapCenterlineFit.h) before any stage that assumed
+# a centerline inside the tube from end to end; the message names the likely cause.
+@case("mesh in metres, centerline in mm (hung in untangling)")
+def _():
+    f = write_poly(path("m_mesh.vtp"), C.pts / 1000.0, C.tris)
+    cl = write_centerline(path("mm_cl.vtp"), C.cl, C.radius)
+    expect_refusal(["map", "--mesh", f, "--centerline", cl], outdir(), 1,
+                   ("factor of 1000", "different units"))
+
+
+@case("mesh in mm, centerline in metres")
+def _():
+    cl = write_centerline(path("m_cl.vtp"), C.cl / 1000.0, C.radius / 1000.0)
+    expect_refusal(["map", "--mesh", C.mesh, "--centerline", cl], outdir(), 1, "different units")
+
+
+@case("centerline points in random order (hung in untangling)")
+def _():
+    order = np.random.RandomState(5).permutation(len(C.cl))
+    cl = write_centerline(path("shuffled.vtp"), C.cl[order], C.radius[order])
+    expect_refusal(["map", "--mesh", C.mesh, "--centerline", cl], outdir(), 1, "not in order")
+
+
+def scanner_frame():
+    """The phantom moved into a scanner-like frame (away from the origin in x and y)."""
+    shift = np.array([310.0, 240.0, -150.0])
+    return write_poly(path("frame.vtp"), C.pts + shift, C.tris), C.cl + shift
+
+
+@case("centerline in LPS, mesh in RAS (mirrored in x and y)")
+def _():
+    f, cl = scanner_frame()
+    c = write_centerline(path("lps.vtp"), cl * [-1.0, -1.0, 1.0], C.radius)
+    expect_refusal(["map", "--mesh", f, "--centerline", c], outdir(), 1, "RAS against LPS")
+
+
+@case("centerline of another body (rotated over this one)")
+def _():
+    m = C.cl.mean(axis=0)
+    rot = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+    cl = write_centerline(path("other.vtp"), (C.cl - m) @ rot.T + m + [0.0, 0.0, 40.0], C.radius)
+    expect_refusal(["map", "--mesh", C.mesh, "--centerline", cl], outdir(), 1,
+                   "does not belong to this surface")
+
+
+@case("centerline whose second half drifts out through the wall")
+def _():
+    pts = C.cl.copy()
+    k = len(pts) // 2
+    pts[k:, 1] += np.linspace(0.0, 4.0 * C.radius.max(), len(pts) - k)
+    cl = write_centerline(path("drift.vtp"), pts, C.radius)
+    expect_refusal(["map", "--mesh", C.mesh, "--centerline", cl], outdir(), 1, "outside the surface")
+
+
+@case("3-point centerline cutting through the walls")
+def _():
+    k = len(C.cl) // 2
+    cl = write_centerline(path("three.vtp"), C.cl[[0, k, -1]] + [0.0, 3.0 * C.radius.max(), 0.0])
+    expect_refusal(["map", "--mesh", C.mesh, "--centerline", cl], outdir(), 1, "outside the surface")
+
+
+@case("centerline covering only the middle 40 % of the tube")
+def _():
+    n = len(C.cl)
+    a, b = int(0.3 * n), int(0.7 * n)
+    cl = write_centerline(path("middle.vtp"), C.cl[a:b], C.radius[a:b])
+    expect_refusal(["map", "--mesh", C.mesh, "--centerline", cl], outdir(), 1, "covers only")
+
+
+@case("centerline running 150 mm past both ends of the tube")
+def _():
+    d0 = C.cl[0] - C.cl[3]
+    d1 = C.cl[-1] - C.cl[-4]
+    d0, d1 = d0 / np.linalg.norm(d0), d1 / np.linalg.norm(d1)
+    steps = np.arange(1, 151, 2.0)[:, None]
+    pts = np.vstack([(C.cl[0] + steps * d0)[::-1], C.cl, C.cl[-1] + steps * d1])
+    cl = write_centerline(path("longer.vtp"), pts)
+    expect_refusal(["map", "--mesh", C.mesh, "--centerline", cl], outdir(), 1, "past the tube's end")
+
+
+@case("mesh and centerline 1e8 mm from the origin (mapped in a local frame)")
+def _():
+    shift = np.array([1e8, -3e8, 2e8])
+    f = write_poly(path("far.vtp"), C.pts + shift, C.tris)
+    cl = write_centerline(path("far_cl.vtp"), C.cl + shift, C.radius)
+    out = outdir()
+    rep = expect_map(["map", "--mesh", f, "--centerline", cl], out)
+    require(rep["flipped_triangles"] == 0, "%s flipped triangles" % rep["flipped_triangles"])
+    # The same map as near the origin, up to the supine projection (x, z) of the shift: the same
+    # figures, the same extent. (Not vertex for vertex: the coarse phantom's rings have exact
+    # ties, which the 1e-8 mm rounding at 1e8 mm may break the other way.)
+    m = map_points(out)[:, :2] - [shift[0], shift[2]]
+    b = baseline()[:, :2]
+    require(m.shape == b.shape, "map has %d points, the near-origin map %d" % (len(m), len(b)))
+    err = max(np.abs(m.min(axis=0) - b.min(axis=0)).max(), np.abs(m.max(axis=0) - b.max(axis=0)).max())
+    require(err < 0.5, "the far map's extent, moved back, differs from the near-origin one by %.3g mm" % err)
 
 
 @case("reversed centerline (works)")

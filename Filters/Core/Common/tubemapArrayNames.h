@@ -85,6 +85,13 @@ constexpr const char* MapBoundaryMinShrinkFactor = "Map.BoundaryMinShrinkFactor"
 constexpr const char* MapBoundaryMeanShrinkFactor = "Map.BoundaryMeanShrinkFactor";
 constexpr const char* MapUnitScale = "Map.UnitScale"; // input x this = mm (1000: metres)
 constexpr const char* MapSolver = "Map.Solver"; // string: the Ricci flows' sparse solver
+// The map's defects (tubemapMapDefects.h): Map.Valid 1 when there are none, else 0; one tuple per
+// defect in the others (kind, count, skeleton arc-length range in mm or -1, message).
+constexpr const char* MapValid = "Map.Valid";
+constexpr const char* MapDefects = "Map.Defects";                 // string: the messages
+constexpr const char* MapDefectKinds = "Map.DefectKinds";         // string
+constexpr const char* MapDefectCounts = "Map.DefectCounts";       // double
+constexpr const char* MapDefectArcLength = "Map.DefectArcLength"; // double, 2 components
 constexpr const char* StagePrefix = "Stage."; // + stage name: seconds per stage
 constexpr const char* StageStartMiBPrefix = "StageStartMiB."; // + stage name: resident MiB at its start
 constexpr const char* StagePeakMiBPrefix = "StagePeakMiB."; // + stage name: its peak resident MiB (-1: unknown)

@@ -295,6 +295,16 @@ void ScaleResult(ContextPreservingMapResult& r, int f)
     h.CapArea = ScaleBy(h.CapArea, 2 * f);
     h.AreaAffected = ScaleBy(h.AreaAffected, 2 * f);
   }
+  CenterlineFit& fit = r.Fit;
+  for (double* x : { &fit.Length, &fit.OutsideLength, &fit.MaxOutsideDistance, &fit.TypicalRadius,
+         &fit.OverhangStart, &fit.OverhangEnd })
+  {
+    *x = ScaleBy(*x, f);
+  }
+  for (double* x : { &fit.OutsideFrom, &fit.OutsideTo })
+  {
+    *x = *x < 0.0 ? *x : ScaleBy(*x, f);
+  }
   SkeletonLayoutResult& l = r.Layout;
   ScalePoints(l.Resampled.Points, f);
   ScaleValues(l.Resampled.Radius, f);
@@ -330,9 +340,12 @@ void ScaleResult(ContextPreservingMapResult& r, int f)
 }
 }
 
-ContextPreservingMapResult ComputeContextPreservingMap(const TriMesh& mesh,
-  const Polyline3& centerline, const std::vector<double>& radius,
-  const ContextPreservingMapOptions& options, const ProgressCallback& progress)
+namespace
+{
+// Every length is brought to mm (MillimetreExponent), the map computed, and scaled back.
+ContextPreservingMapResult ComputeScaled(const TriMesh& mesh, const Polyline3& centerline,
+  const std::vector<double>& radius, const ContextPreservingMapOptions& options,
+  const ProgressCallback& progress)
 {
   const int k = MillimetreExponent(mesh);
   if (k == 0)
@@ -349,6 +362,85 @@ ContextPreservingMapResult ComputeContextPreservingMap(const TriMesh& mesh,
   ScaleResult(r, -k);
   r.UnitScale = ScaleBy(1.0, k);
   return r;
+}
+
+// Beyond this distance of the mesh's centre from the origin (in mm-scaled units: 10 m, far
+// outside any scanner's frame) the map is computed in a frame centred on the mesh: squared
+// lengths and products of coordinates 1e8 mm from the origin lose every digit that matters.
+constexpr double LocalFrameDistance = 1e4;
+
+void TranslateResult(ContextPreservingMapResult& r, const Vec3& c)
+{
+  for (Polyline3* p : { &r.Repair.Mesh.Points, &r.Layout.Resampled.Points,
+         &r.Boundary.Sliced.Mesh.Points, &r.Camera })
+  {
+    for (Vec3& x : *p)
+    {
+      x += c;
+    }
+  }
+  // 2D results are projections (Right . p, Up . p) and move with the projected origin.
+  const Vec2 d(r.Layout.Plane.Right.dot(c), r.Layout.Plane.Up.dot(c));
+  SkeletonLayoutResult& l = r.Layout;
+  for (Polyline2* p : { &l.Projected.Points, &l.Lengthened.Points, &l.Untangled.Points,
+         &l.Smoothed.Points, &l.Spaced.Points, &l.Final.Points, &r.Boundary.Boundary.Points,
+         &r.Boundary.Boundary.PlacementSkeleton, &r.Map })
+  {
+    for (Vec2& x : *p)
+    {
+      x += d;
+    }
+  }
+  for (Vec3& x : r.Target.Points)
+  {
+    x += Vec3(d.x(), d.y(), 0.0);
+  }
+}
+}
+
+ContextPreservingMapResult ComputeContextPreservingMap(const TriMesh& mesh,
+  const Polyline3& centerline, const std::vector<double>& radius,
+  const ContextPreservingMapOptions& options, const ProgressCallback& progress)
+{
+  // Before the mesh is brought to mm: a centerline in other units than its mesh would otherwise
+  // be scaled by the mesh's factor and sent on, 1000 times too large or too small.
+  if (options.CheckCenterline)
+  {
+    const std::string units = CheckCenterlineUnits(mesh, centerline);
+    if (!units.empty())
+    {
+      throw Error("centerline: " + units);
+    }
+  }
+  if (!mesh.Points.empty())
+  {
+    Vec3 lo = mesh.Points[0], hi = mesh.Points[0];
+    for (const Vec3& p : mesh.Points)
+    {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    const Vec3 centre = 0.5 * (lo + hi);
+    const double scale = ScaleBy(1.0, MillimetreExponent(mesh));
+    if (centre.allFinite() && centre.norm() * scale > LocalFrameDistance)
+    {
+      TriMesh m = mesh;
+      for (Vec3& p : m.Points)
+      {
+        p -= centre;
+      }
+      Polyline3 c = centerline;
+      for (Vec3& p : c)
+      {
+        p -= centre;
+      }
+      ContextPreservingMapResult r = ComputeScaled(m, c, radius, options, progress);
+      TranslateResult(r, centre);
+      r.FrameOrigin = centre;
+      return r;
+    }
+  }
+  return ComputeScaled(mesh, centerline, radius, options, progress);
 }
 
 namespace
@@ -397,6 +489,18 @@ ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh,
     r.Repair.GenusBefore = r.Repair.GenusAfter = r.Input.Genus;
   }
   stage("repair");
+
+  // Does the centerline belong to this surface (inside it, end to end, in order)? Every later
+  // stage assumes so, and fails late, misleadingly or not at all when it does not.
+  if (options.CheckCenterline)
+  {
+    r.Fit = CheckCenterlineFit(closed, centerline);
+    if (!r.Fit.Problem.empty())
+    {
+      throw Error("centerline: " + r.Fit.Problem);
+    }
+    stage("centerline_fit");
+  }
 
   // The spacing step of the layout (3.4) keeps sections r_i + r_j apart, so it needs the radius
   // before the 2D skeleton exists. A centerline without one (a midline JSON) gets the radius of
@@ -500,6 +604,19 @@ ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh,
   (void)phi1UV;
   BoundingBoxAspect(r.Map, r.MapAspect);
   BoundingBoxAspect(r.Straight, r.StraightAspect);
+
+  // Never report a defective map as plain success: what is left is listed, located on the
+  // skeleton, and the callers say so (the CLI's exit code 4, the filter's warning).
+  MapDefectInput di;
+  di.Surface = &s1.Mesh;
+  di.Map = &r.Map;
+  di.SkeletonParameter = &r.SkeletonParameter;
+  di.SkeletonSelfIntersections = r.Layout.IntersectionsAfter;
+  di.BoundarySelfIntersections = r.BoundarySelfIntersections;
+  di.RectangleFolds = r.FoldsSurface;
+  di.TargetFolds = r.FoldsTarget;
+  r.Defects = FindMapDefects(di);
+  r.Valid = r.Defects.empty();
   stage("metrics");
   ReportProgress(progress, 1.0);
   return r;

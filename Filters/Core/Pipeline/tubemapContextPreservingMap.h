@@ -3,6 +3,7 @@
 //
 //   closed mesh + 3D centerline
 //     -> ValidateMesh, RepairTopology (genus 0)                                    (section 4.1)
+//     -> CheckCenterlineUnits, CheckCenterlineFit: the centerline belongs to the surface
 //     -> (no radius given: SliceSurface, correspondence and radius on the input centerline,
 //        because spacing needs the radius before the 2D skeleton exists)
 //     -> ComputeSkeletonLayout: resample, project, lengthen, untangle, smooth, space (section 3)
@@ -12,7 +13,7 @@
 //        phi2 = Ricci flow of S2 onto D2; S2's mesh deformed harmonically onto D1's rectangle with
 //        the boundary correspondence (D2', mean-value weights: a bijection, Tutte/Floater); each
 //        vertex of D1 located in D2' and mapped by its barycentric coordinates into S2.
-//     -> cameras (section 5.3) and quality metrics.
+//     -> cameras (section 5.3), quality metrics and the map's defects (FindMapDefects).
 //
 // Orientation: the boundary polygon runs clockwise in loop order (M0 on the +d side, eq. 4),
 // while the sliced surface's loop is counter-clockwise seen from outside; the map is therefore a
@@ -22,8 +23,10 @@
 #ifndef tubemapContextPreservingMap_h
 #define tubemapContextPreservingMap_h
 
+#include "tubemapCenterlineFit.h"
 #include "tubemapError.h"
 #include "tubemapMapBoundary.h"
+#include "tubemapMapDefects.h"
 #include "tubemapMeshValidation.h"
 #include "tubemapSkeletonLayout.h"
 #include "tubemapStageMemory.h"
@@ -39,6 +42,9 @@ namespace tubemap
 struct ContextPreservingMapOptions
 {
   bool Repair = true; // remove handles (a genus-0 input is never changed)
+  // Refuse a centerline that does not belong to the surface (tubemapCenterlineFit.h): other
+  // units, outside the surface, out of order, covering only part of the tube.
+  bool CheckCenterline = true;
   SkeletonLayoutOptions Layout;
   MapBoundaryOptions Boundary;
   double TargetMinAngleDegrees = 20.0; // quality bound of the target triangulation
@@ -52,6 +58,7 @@ struct ContextPreservingMapResult
 {
   MeshReport Input;          // validation of the input mesh
   TopologyRepair Repair;     // what repair changed
+  CenterlineFit Fit;         // how the centerline lies in the surface (CheckCenterline)
   SkeletonLayoutResult Layout;
   MapBoundary Boundary;      // Sliced (S1), Correspondence, Radius, Boundary (S2's polygon)
 
@@ -83,7 +90,13 @@ struct ContextPreservingMapResult
   double RicciResidualSurface = 0, RicciResidualTarget = 0;
   Index FoldsSurface = 0, FoldsTarget = 0; // folded triangles left in D1 / D2 (0 expected)
   Index FoldsRepairedSurface = 0, FoldsRepairedTarget = 0; // folds the Ricci flow repaired
+  // What is wrong with the map (tubemapMapDefects.h), empty and Valid when nothing is. A
+  // defective map is still returned (the caller decides; the CLI writes it, marked). Arc-length
+  // ranges and messages are in mm whatever the input's units.
+  bool Valid = false;
+  std::vector<MapDefect> Defects;
   bool RadiusMeasuredForLayout = false; // no radius given: measured on the surface (stage "radius")
+  Vec3 FrameOrigin = Vec3::Zero(); // subtracted from the input while mapping (far from the origin)
   double UnitScale = 1.0; // the input was multiplied by this to be in mm (1000: it was in metres)
   std::string Solver;     // the sparse solver both Ricci flows used ("default" resolved)
   std::vector<std::pair<std::string, double>> StageSeconds;
@@ -97,6 +110,9 @@ struct ContextPreservingMapResult
 // the power of 1000 that brings it there, mapped, and every length of the result scaled back, so
 // the map is covariant with the input's units (UnitScale says what was applied; the step reports
 // nested in Layout and Boundary, other than their geometry and lengths, stay in mm).
+// Position: an input more than 10 m (after the unit scaling) from the origin is mapped in a frame
+// centred on its mesh and every position of the result moved back (FrameOrigin; 2D results by
+// its projection), so coordinates 1e8 mm from the origin map like those near it.
 // radius: per centerline point, in the input's units (e.g. the phantom's or an extracted centerline's Radius
 // array); empty: measured on the surface. Throws tubemap::Error naming the stage and the
 // problem; tubemap::Aborted when `progress` asks to stop.

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tubemapSkeletonLayout.h"
 
+#include "tubemapPolylineOrder.h"
+
 #include "tubemapResample.h"
 #include "tubemapSelfIntersections.h"
 
@@ -38,6 +40,12 @@ SkeletonLayoutResult ComputeSkeletonLayout(const Polyline3& centerline,
   const auto t0 = std::chrono::steady_clock::now();
   SkeletonLayoutResult r;
   const Skeleton3 input = MakeSkeleton3(centerline, radius);
+  // Out-of-order points make O(n^2) false crossings for the untangling: refuse them up front.
+  const std::string order = DescribePolylineOrder(centerline);
+  if (!order.empty())
+  {
+    throw Error(order);
+  }
   r.LengthInput = input.ArcLength.back();
   ReportProgress(progress, 0.0);
 

@@ -98,7 +98,8 @@ struct SkeletonLayoutResult
 };
 
 // Runs the chain. Throws tubemap::Error for invalid input (see ValidateCenterline: fewer than
-// 3 points, non-finite coordinates, bad radii, zero length) or options (zero view vectors,
+// 3 points, non-finite coordinates, bad radii, zero length; points out of order along the
+// curve, tubemapPolylineOrder.h) or options (zero view vectors,
 // bad spacing...); tubemap::Aborted when `progress` says stop.
 SkeletonLayoutResult ComputeSkeletonLayout(const Polyline3& centerline,
   const std::vector<double>& radius = {}, const SkeletonLayoutOptions& options = {},

@@ -79,6 +79,7 @@ public:
   // times up to the correction bound.)
   void Moved(const std::vector<Index>& moved)
   {
+    this->Operations += static_cast<Index>(moved.size());
     for (Index k : moved)
     {
       if (!this->Grid.Covers(this->P[k]))
@@ -120,6 +121,7 @@ public:
       const Vec2& a = this->P[s];
       const Vec2& b = this->P[s + 1];
       this->Grid.Visit(a.cwiseMin(b), a.cwiseMax(b), [&](Index t) {
+        ++this->Operations;
         // A pair of two changed segments is tested once, from the lower one.
         if (t == s || (this->Flag[t] && t < s))
         {
@@ -140,6 +142,7 @@ public:
 
   std::vector<SelfIntersection> List() const
   {
+    this->Operations += this->Pairs;
     std::vector<SelfIntersection> out;
     out.reserve(this->Pairs);
     for (Index s : this->Active)
@@ -169,6 +172,7 @@ public:
   // A hash of the set of intersecting pairs.
   std::uint64_t Signature() const
   {
+    this->Operations += this->Pairs;
     std::uint64_t h = 1469598103934665603ull;
     auto mix = [&](std::uint64_t v) {
       h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
@@ -190,6 +194,11 @@ public:
     return h;
   }
 
+  // Elementary steps so far (segment pairs tested or removed, intersections listed or hashed):
+  // the untangler's measure of time, which point moves alone understate where segments cross
+  // many others (a centerline given out of order has O(n^2) intersections).
+  mutable Index Operations = 0;
+
 private:
   void Add(Index s, Index t)
   {
@@ -210,6 +219,7 @@ private:
   void RemoveAll(Index s)
   {
     auto& hs = this->Hits[s];
+    this->Operations += static_cast<Index>(hs.size());
     for (Index t : hs)
     {
       auto& v = this->Hits[t];
@@ -673,6 +683,8 @@ void UntangleDistinct(Polyline2& P, const UntangleOptions& options, UntangleRepo
   const Index window = options.StallWindow > 0 ? options.StallWindow : 50 + i0 / 2;
   const Index nPoints = static_cast<Index>(P.size());
   const Index workBudget = options.WorkBudget > 0 ? options.WorkBudget : 2000 * nPoints + 20000000;
+  const Index operationBudget =
+    options.OperationBudget > 0 ? options.OperationBudget : 5000 * nPoints + 100000000;
   report.IterationBound = bound;
 
   std::unordered_map<std::uint64_t, int> seen;    // for stall detection (reset by the fallback)
@@ -687,7 +699,8 @@ void UntangleDistinct(Polyline2& P, const UntangleOptions& options, UntangleRepo
   {
     while (tracker.Count() > 0)
     {
-      if (report.Iterations >= bound || (options.Fallback && mover.Work > workBudget))
+      if (report.Iterations >= bound ||
+        (options.Fallback && (mover.Work > workBudget || tracker.Operations > operationBudget)))
       {
         report.HitIterationBound = true;
         needLastResort = options.Fallback;
@@ -809,6 +822,7 @@ void UntangleDistinct(Polyline2& P, const UntangleOptions& options, UntangleRepo
   }
   report.FinalIntersections = CountSelfIntersections(P);
   report.Work = mover.Work;
+  report.Operations = tracker.Operations;
   report.LengthBeforeRecovery = PolylineLength(P);
   if (options.RecoverySweeps > 0 && report.FinalIntersections == 0)
   {

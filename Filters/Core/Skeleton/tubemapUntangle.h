@@ -44,7 +44,11 @@
 //   - at most MaxIterations corrections (0 = automatic: 200 + 20 * initial intersections),
 //     and at most WorkBudget point moves made while trying and applying them (0 = automatic:
 //     2000 n + 2e7 for n points; this caps the time on adversarial inputs such as a 2000-step
-//     random walk with 1500 crossings, which needs about 17000 corrections);
+//     random walk with 1500 crossings, which needs about 17000 corrections), and at most
+//     OperationBudget elementary steps (segment pairs tested or removed, intersections listed:
+//     0 = automatic: 5000 n + 1e8, about 6 s + 0.3 ms n on one core; point moves alone
+//     understate the time when segments cross many others, as in a centerline given out of
+//     order, O(n^2) crossings, which ran for hours);
 //   - when a bound is reached, or a stall finds no move at all, the LAST RESORT unbends the
 //     skeleton: every turning angle is multiplied by f = 0.9, 0.8, ..., 0.1, 0 (segment lengths
 //     kept) and the first f without intersections is taken; f = 0 is a straight line, which
@@ -113,6 +117,7 @@ struct UntangleOptions
   bool Fallback = true;        // false: the paper's loop only, may end with intersections
   int RecoverySweeps = 50;     // length recovery sweeps after the last correction (0: none)
   Index WorkBudget = 0;        // point moves tried (0: 2000 n + 2e7), see Termination
+  Index OperationBudget = 0;   // elementary steps (0: 5000 n + 1e8), see Termination
   bool GuardPaperChoice = true; // false: skip step 2 (the paper's choice is applied whenever
                                 // there is one and no stall; the fallback only at stalls)
 };
@@ -131,6 +136,7 @@ struct UntangleReport
   Index FallbackCorrections = 0; // corrections chosen by the fallback (steps 2 and 4)
   bool HitIterationBound = false; // the iteration bound or the work budget was reached
   Index Work = 0;                 // point moves made while trying and applying corrections
+  Index Operations = 0;           // elementary steps (pairs tested, intersections listed)
   double UnbendFactor = 1.0;     // < 1 when the last resort was used
   double LengthBefore = 0.0;     // mm
   double LengthBeforeRecovery = 0.0; // mm, after the corrections

@@ -95,6 +95,8 @@ TEST(SkeletonUntangle, ThousandRandomTangledCurves)
     ASSERT_EQ(res.IntersectionsAfter, 0) << "curve " << i;
     ASSERT_EQ(res.Untangling.FinalIntersections, 0) << "curve " << i;
     ASSERT_LE(res.Iterations, res.Untangling.IterationBound) << "curve " << i;
+    // The default operation budget (5000 n + 1e8) is far from reached on these curves.
+    ASSERT_LT(res.Untangling.Operations, 100000000 / 10) << "curve " << i;
     ASSERT_LT(std::abs(c.Untangle), 0.02) << "curve " << i;
     ASSERT_LT(std::abs(res.LengthChangeBeforeRestore), 0.5) << "curve " << i; // sanity only
     ASSERT_LT(std::abs(res.Length2D - res.Length3D) / res.Length3D, 1e-9) << "curve " << i;
@@ -320,4 +322,39 @@ TEST(SkeletonUntangle, StrictPaperOrderAlsoFinishes)
   }
   std::printf("40 curves: %lld corrections in the strict paper order, %lld with the guard\n",
     static_cast<long long>(strictIterations), static_cast<long long>(defaultIterations));
+}
+
+TEST(SkeletonUntangle, ShuffledPointsEndWithinTheOperationBudget)
+{
+  // A curve whose points are shuffled crosses itself O(n^2) times; the point-move budget alone
+  // let it run for hours (issue 16). The operation budget stops it, the last resort leaves no
+  // intersection, and the count of elementary steps stays within one iteration of the budget.
+  skeltest::Random rng(11);
+  Polyline2 p;
+  for (int i = 0; i < 300; ++i)
+  {
+    const double t = 0.02 * i;
+    p.push_back(Vec2(40.0 * std::cos(t), 40.0 * std::sin(2.0 * t)));
+  }
+  for (size_t i = p.size() - 1; i > 0; --i)
+  {
+    std::swap(p[i], p[static_cast<size_t>(rng.Int(0, static_cast<int>(i)))]);
+  }
+  ASSERT_GT(CountSelfIntersections(p), 5000);
+  UntangleOptions o;
+  o.OperationBudget = 20000000;
+  o.RecoverySweeps = 0;
+  UntangleReport rep;
+  const auto t0 = std::chrono::steady_clock::now();
+  const Skeleton2 out = Untangle(MakeSkeleton2(p), o, &rep);
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_TRUE(rep.HitIterationBound);
+  EXPECT_EQ(rep.FinalIntersections, 0);
+  EXPECT_EQ(CountSelfIntersections(out.Points), 0);
+  EXPECT_GT(rep.Operations, o.OperationBudget);
+  EXPECT_LT(rep.Operations, 2 * o.OperationBudget);
+  std::printf("shuffled 300 points: %lld intersections, %lld corrections, %lld operations, %.2f s\n",
+    static_cast<long long>(rep.InitialIntersections), static_cast<long long>(rep.Iterations),
+    static_cast<long long>(rep.Operations), seconds);
 }

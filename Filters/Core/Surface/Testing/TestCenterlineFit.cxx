@@ -1,0 +1,209 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The centerline-belongs-to-the-surface check: a tube's own centerline passes; one in other
+// units, mirrored (RAS against LPS), of another body, leaving through the wall, covering part of
+// the tube or given out of order is refused with a message naming that.
+#include "SurfaceTestUtils.h"
+#include "tubemapCenterlineFit.h"
+#include "tubemapMeshValidation.h"
+#include "tubemapTopologyRepair.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+using namespace tubemap;
+using namespace tubemap::surface_test;
+
+namespace
+{
+// A bent tube (bend radius 60 mm, axis 200 mm, radius 12 mm) away from the origin, so that
+// mirroring in x and y moves it elsewhere.
+TubeCase Tube()
+{
+  TubeCase t = MakeArcTube(60.0, 200.0, [](double) { return 12.0; }, 32, 1.0);
+  const Vec3 offset(140.0, 90.0, 30.0);
+  for (Vec3& p : t.Mesh.Points)
+  {
+    p += offset;
+  }
+  for (Vec3& p : t.Centerline)
+  {
+    p += offset;
+  }
+  return t;
+}
+
+bool Contains(const std::string& s, const std::string& part)
+{
+  return s.find(part) != std::string::npos;
+}
+
+// Points with index in [a, b) of the input, for "covers only part of the tube".
+Polyline3 Slice(const Polyline3& c, double a, double b)
+{
+  const size_t i0 = static_cast<size_t>(a * c.size()), i1 = static_cast<size_t>(b * c.size());
+  return Polyline3(c.begin() + static_cast<long>(i0), c.begin() + static_cast<long>(i1));
+}
+}
+
+TEST(CenterlineFit, OwnCenterlineFits)
+{
+  const TubeCase t = Tube();
+  const CenterlineFit f = CheckCenterlineFit(t.Mesh, t.Centerline);
+  EXPECT_EQ(f.Problem, "");
+  EXPECT_DOUBLE_EQ(f.InsideFraction, 1.0);
+  EXPECT_EQ(f.OutsideLength, 0.0);
+  EXPECT_NEAR(f.TypicalRadius, 12.0, 1.5); // nearest vertex: within one edge of the wall
+  EXPECT_GT(f.Coverage, 0.97);
+  EXPECT_LT(f.SegmentToNeighbour, 1.5);
+  EXPECT_EQ(CheckCenterlineUnits(t.Mesh, t.Centerline), "");
+
+  // Reversed, with consecutive duplicates, jittered by +-2 mm, offset by half the radius: fits.
+  Polyline3 rev(t.Centerline.rbegin(), t.Centerline.rend());
+  EXPECT_EQ(CheckCenterlineFit(t.Mesh, rev).Problem, "");
+  Polyline3 dup;
+  for (const Vec3& p : t.Centerline)
+  {
+    dup.push_back(p);
+    dup.push_back(p);
+  }
+  EXPECT_EQ(CheckCenterlineFit(t.Mesh, dup).Problem, "");
+  std::mt19937_64 rng(7);
+  Polyline3 jit = t.Centerline, off = t.Centerline;
+  for (Vec3& p : jit)
+  {
+    p += Vec3(Uniform(rng) - 0.5, Uniform(rng) - 0.5, Uniform(rng) - 0.5) * 4.0;
+  }
+  for (Vec3& p : off)
+  {
+    p.z() += 6.0;
+  }
+  EXPECT_EQ(CheckCenterlineFit(t.Mesh, jit).Problem, "");
+  EXPECT_EQ(CheckCenterlineFit(t.Mesh, off).Problem, "");
+  // Sparse (every 10th point) and dense (0.2 mm) resamplings.
+  EXPECT_EQ(CheckCenterlineFit(t.Mesh, ResampleByArcLength(t.Centerline, 22)).Problem, "");
+  EXPECT_EQ(CheckCenterlineFit(t.Mesh, ResampleByArcLength(t.Centerline, 1100)).Problem, "");
+}
+
+TEST(CenterlineFit, UnitsAreNamed)
+{
+  const TubeCase t = Tube();
+  Polyline3 inMetres = t.Centerline;
+  for (Vec3& p : inMetres)
+  {
+    p /= 1000.0;
+  }
+  const std::string m = CheckCenterlineUnits(t.Mesh, inMetres);
+  EXPECT_TRUE(Contains(m, "factor of 1000") && Contains(m, "different units")) << m;
+  EXPECT_TRUE(Contains(CheckCenterlineUnits(Scaled(t.Mesh, 0.001), t.Centerline), "factor of 1000"));
+  // A mesh in cm with its centerline in mm: named. A centerline 10 times smaller than its mesh
+  // may be a short one: left to the coverage check.
+  EXPECT_TRUE(Contains(CheckCenterlineUnits(Scaled(t.Mesh, 0.1), t.Centerline), "factor of 10"));
+  Polyline3 inCm = t.Centerline;
+  for (Vec3& p : inCm)
+  {
+    p /= 10.0;
+  }
+  EXPECT_EQ(CheckCenterlineUnits(t.Mesh, inCm), "");
+  EXPECT_FALSE(CheckCenterlineFit(t.Mesh, inCm).Problem.empty());
+}
+
+TEST(CenterlineFit, MirroredFrameIsNamed)
+{
+  const TubeCase t = Tube();
+  Polyline3 lps = t.Centerline;
+  for (Vec3& p : lps)
+  {
+    p = Vec3(-p.x(), -p.y(), p.z());
+  }
+  const CenterlineFit f = CheckCenterlineFit(t.Mesh, lps);
+  EXPECT_TRUE(f.FitsMirrored);
+  EXPECT_TRUE(Contains(f.Problem, "RAS against LPS")) << f.Problem;
+  EXPECT_GT(f.OutsideFraction, 0.9);
+}
+
+TEST(CenterlineFit, AnotherBodyIsRefused)
+{
+  // The centerline of a differently bent tube placed over this one: mostly outside.
+  const TubeCase t = Tube();
+  TubeCase other = MakeArcTube(-1.0, 200.0, [](double) { return 12.0; });
+  for (Vec3& p : other.Centerline)
+  {
+    p = Vec3(p.y() + 140.0, p.x() + 90.0, p.z() + 30.0);
+  }
+  const CenterlineFit f = CheckCenterlineFit(t.Mesh, other.Centerline);
+  EXPECT_FALSE(f.Problem.empty());
+  EXPECT_TRUE(Contains(f.Problem, "outside the surface")) << f.Problem;
+}
+
+TEST(CenterlineFit, LeavingThroughTheWallIsRefused)
+{
+  const TubeCase t = Tube();
+  Polyline3 drift = t.Centerline;
+  const size_t n = drift.size();
+  for (size_t i = n / 2; i < n; ++i)
+  {
+    drift[i].z() += 0.4 * static_cast<double>(i - n / 2); // up to 40 mm: out through the wall
+  }
+  const CenterlineFit f = CheckCenterlineFit(t.Mesh, drift);
+  EXPECT_TRUE(Contains(f.Problem, "outside the surface")) << f.Problem;
+  EXPECT_GT(f.OutsideFrom, 100.0); // the second half
+  // Three points cutting across the bend through the walls.
+  const Polyline3 chord = { t.Centerline.front(), t.Centerline[n / 2] + Vec3(0, 0, 40),
+    t.Centerline.back() };
+  EXPECT_TRUE(Contains(CheckCenterlineFit(t.Mesh, chord).Problem, "outside the surface"));
+  // 30 mm past both ends.
+  Polyline3 longer = t.Centerline;
+  const Vec3 d0 = (longer[0] - longer[5]).normalized(), d1 = (longer[n - 1] - longer[n - 6]).normalized();
+  longer.insert(longer.begin(), longer[0] + 30.0 * d0);
+  longer.push_back(longer.back() + 30.0 * d1);
+  const CenterlineFit g = CheckCenterlineFit(t.Mesh, longer);
+  EXPECT_TRUE(Contains(g.Problem, "past the tube's end")) << g.Problem;
+}
+
+TEST(CenterlineFit, PartialCoverageIsRefused)
+{
+  const TubeCase t = Tube();
+  const CenterlineFit f = CheckCenterlineFit(t.Mesh, Slice(t.Centerline, 0.3, 0.7));
+  EXPECT_TRUE(Contains(f.Problem, "covers only")) << f.Problem;
+  EXPECT_LT(f.Coverage, 0.5);
+  // 30 % of the arc (65 mm) is missing at each end; in the bend its straight extent is less.
+  EXPECT_GT(f.OverhangStart, 35.0);
+  EXPECT_GT(f.OverhangEnd, 35.0);
+  // 90 % still passes.
+  EXPECT_EQ(CheckCenterlineFit(t.Mesh, Slice(t.Centerline, 0.05, 0.95)).Problem, "");
+}
+
+TEST(CenterlineFit, OutOfOrderIsRefused)
+{
+  const TubeCase t = Tube();
+  Polyline3 shuffled = t.Centerline;
+  std::mt19937_64 rng(3);
+  std::shuffle(shuffled.begin(), shuffled.end(), rng);
+  const CenterlineFit f = CheckCenterlineFit(t.Mesh, shuffled);
+  EXPECT_TRUE(Contains(f.Problem, "not in order")) << f.Problem;
+}
+
+TEST(CenterlineFit, RealColonMidlineFits)
+{
+  const std::string path = DataFile("gca-colon/large_intestine_100k.vtk");
+  const std::string midlinePath = DataFile("gca-colon/large_intestine_path.json");
+  if (path.empty() || midlinePath.empty())
+  {
+    GTEST_SKIP() << "shared data gca-colon is absent";
+  }
+  const TopologyRepair rep = RepairTopology(ValidateMesh(ReadLegacyVtkTriangles(path)).Mesh);
+  const Polyline3 midline = ReadMidlinePoints(midlinePath);
+  const CenterlineFit f = CheckCenterlineFit(rep.Mesh, midline);
+  EXPECT_EQ(f.Problem, "");
+  EXPECT_GT(f.InsideFraction, 0.97);
+  EXPECT_GT(f.Coverage, 0.9);
+  // The midline of the colon moved by 60 mm is another body's.
+  Polyline3 moved = midline;
+  for (Vec3& p : moved)
+  {
+    p.x() += 60.0;
+  }
+  EXPECT_TRUE(Contains(CheckCenterlineFit(rep.Mesh, moved).Problem, "outside the surface"));
+}

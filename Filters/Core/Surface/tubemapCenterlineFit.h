@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Does the centerline belong to the surface? A check run before the map (paper sections 3-4
+// assume a skeleton inside the tube, from one end to the other). Without it a centerline of
+// another patient, one in other units or another frame, one that leaves through the wall or one
+// that covers only part of the tube is mapped anyway: the slicing, correspondence and boundary
+// then produce a silently wrong map, a misleading error from a later stage, or no end at all.
+//
+// CheckCenterlineUnits(mesh, centerline) compares the two bounding boxes: a centerline whose
+// diagonal is more than MaxExtentRatio times its surface's, or less than 1/500 of it, is refused,
+// and named as a unit mismatch when the ratio is within 25 % of 10, 25.4 or 1000 (cm, inch, m
+// against mm; a smaller centerline only for 1000: a short one is left to the coverage check).
+//
+// CheckCenterlineFit(closedMesh, centerline) samples the centerline every Step (default: its
+// length / 4000, at most 1 mm) and measures, independently of the later stages:
+//   - inside: each sample is inside the closed surface when rays along +x, +y and +z cross the
+//     surface an odd number of times (majority of the three; the rays' feet are moved by 1e-9 of
+//     the mesh's extent in an irrational direction, so a ray practically never meets an edge or
+//     a vertex exactly, and the vote absorbs the rare one that does);
+//   - wall distance: the distance to the nearest surface vertex (an upper bound of the distance
+//     to the wall, within one edge length);
+//   - outside length: samples outside by more than OutsideTolerance x the median wall distance of
+//     the inside samples (the tube's typical radius; tolerates a centerline that grazes the wall
+//     in a tight bend, a jitter of a few mm or an offset of half the radius);
+//   - coverage: how far the tube reaches past each end of the centerline: the largest outward
+//     extent (along the end tangent) of the surface vertices whose nearest sample is the end
+//     sample, less the typical radius (an end cap reaches one radius past a centerline that stops
+//     at the cap's centre); a straight-line extent, so less than the missing arc where the tube
+//     bends (the check errs towards accepting); coverage = length / (length + both overhangs);
+//   - order: the median length of the input's segments against the median distance of each
+//     input point to its nearest other point; far apart (> MaxSegmentToNeighbour) means the
+//     points are not in order along the curve.
+// Refusal rules (Problem non-empty; the pipeline throws it): the points are out of order;
+// OutsideFraction > MaxOutsideFraction; Coverage < MinCoverage. The likely cause is named when it
+// is visible: a centerline that fits when mirrored in x and y (RAS against LPS coordinates), most
+// of it outside (another patient or frame), out of order, too short.
+// Cost: O(n log n) in the mesh and samples; 0.03 s for the 100k-face colon and its 1,375-point
+// midline (Release, 2 cores).
+#ifndef tubemapCenterlineFit_h
+#define tubemapCenterlineFit_h
+
+#include "tubemapPolylineOrder.h"
+#include "tubemapTypes.h"
+
+#include <string>
+
+namespace tubemap
+{
+struct CenterlineFitOptions
+{
+  double Step = 0;                    // mm between samples; 0: length / 4000, at most 1 mm
+  double OutsideTolerance = 0.25;     // x the median wall distance (typical radius)
+  double MaxOutsideFraction = 0.05;   // of the centerline's length, outside the surface
+  double MinCoverage = 0.8;           // centerline length / (length + overhangs)
+  double MaxSegmentToNeighbour = MaxSegmentToNeighbourRatio; // tubemapPolylineOrder.h
+  double MaxExtentRatio = 5.0;        // CheckCenterlineUnits: bounding-box diagonals' ratio
+};
+
+struct CenterlineFit
+{
+  double Length = 0;              // of the centerline, mm
+  Index Samples = 0;
+  double InsideFraction = 0;      // of the samples
+  double OutsideLength = 0;       // mm outside by more than the tolerance
+  double OutsideFraction = 0;     // OutsideLength / Length
+  double MaxOutsideDistance = 0;  // mm, the largest wall distance of an outside sample
+  double OutsideFrom = -1, OutsideTo = -1; // arc-length range (mm) of the outside samples
+  double TypicalRadius = 0;       // median wall distance of the inside samples, mm
+  double OverhangStart = 0;       // mm of tube past the first point
+  double OverhangEnd = 0;         // mm of tube past the last point
+  double Coverage = 1;            // Length / (Length + OverhangStart + OverhangEnd)
+  double SegmentToNeighbour = 1;  // median segment / median nearest-neighbour distance
+  bool FitsMirrored = false;      // (-x, -y, z) would fit (RAS against LPS)
+  std::string Problem;            // empty: the centerline fits
+};
+
+// Empty when the extents agree; otherwise the message naming the mismatch.
+std::string CheckCenterlineUnits(
+  const TriMesh& mesh, const Polyline3& centerline, const CenterlineFitOptions& options = {});
+
+// closedMesh: closed, consistently oriented (validated); centerline: >= 2 points.
+CenterlineFit CheckCenterlineFit(const TriMesh& closedMesh, const Polyline3& centerline,
+  const CenterlineFitOptions& options = {});
+}
+
+#endif
