@@ -16,7 +16,9 @@
 #include <itkGDCMImageIO.h>
 #include <itkGDCMSeriesFileNames.h>
 #include <itkImageFileReader.h>
+#include <itkAffineTransform.h>
 #include <itkImageSeriesReader.h>
+#include <itkResampleImageFilter.h>
 #include <itkMetaDataObject.h>
 
 #include <gdcmTrace.h>
@@ -53,8 +55,10 @@ constexpr const char* kViewNormal = "ViewNormal";
 
 std::string Trim(std::string s)
 {
-  const auto b = s.find_first_not_of(" \t\r\n\0");
-  const auto e = s.find_last_not_of(" \t\r\n\0");
+  // With the NUL that pads UIDs (a plain " \t\r\n\0" literal would stop before it).
+  static const std::string blank(" \t\r\n\0", 5);
+  const auto b = s.find_first_not_of(blank);
+  const auto e = s.find_last_not_of(blank);
   return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
 }
 
@@ -144,6 +148,11 @@ struct FileScan
   bool HasPosition = false;
   double Position[3] = { 0, 0, 0 };
   std::string TransferSyntax; // (0002,0010)
+  long long Rows = 0, Columns = 0;
+  // Top-level header strings the series checks compare, trimmed: SeriesInstanceUID,
+  // PatientID, StudyInstanceUID, FrameOfReferenceUID, ImageOrientationPatient,
+  // GantryDetectorTilt (empty when absent).
+  std::string SeriesUID, PatientID, StudyUID, FrameUID, Orientation, GantryTilt;
 };
 
 // Walks a DICOM file's elements itself, checking that every length stays inside the file.
@@ -249,6 +258,8 @@ public:
           out.PixelProblem = why.str();
         }
         out.HasPixelData = out.PixelProblem.empty();
+        out.Rows = rows;
+        out.Columns = columns;
         return out;
       }
       if (e.Length == Undefined)
@@ -282,6 +293,10 @@ public:
       {
         frames = std::max(1LL, std::atoll(this->String(e).c_str()));
       }
+      else if (std::string* text = this->Wanted(e, out))
+      {
+        *text = Trim(this->String(e));
+      }
       else if (e.Group == 0x0020 && e.Element == 0x0032)
       {
         std::istringstream in(this->String(e));
@@ -309,6 +324,22 @@ private:
     std::uint32_t Group = 0, Element = 0, Length = 0;
     size_t Value = 0; // offset of the value
   };
+
+  // The FileScan string that element `e` fills, or null.
+  static std::string* Wanted(const Element& e, FileScan& out)
+  {
+    const std::uint32_t tag = (e.Group << 16) | e.Element;
+    switch (tag)
+    {
+      case 0x0020000e: return &out.SeriesUID;
+      case 0x00100020: return &out.PatientID;
+      case 0x0020000d: return &out.StudyUID;
+      case 0x00200052: return &out.FrameUID;
+      case 0x00200037: return &out.Orientation;
+      case 0x00181120: return &out.GantryTilt;
+      default: return nullptr;
+    }
+  }
 
   static std::string Hex(std::uint32_t v)
   {
@@ -576,6 +607,230 @@ std::string CheckSliceSpacing(std::vector<std::array<double, 3>> positions, cons
   }
   return std::string();
 }
+
+// Reads `count` backslash-separated numbers ("a\\b\\c"); false when fewer or not finite.
+bool ParseNumbers(const std::string& text, double* out, int count)
+{
+  std::istringstream in(text);
+  std::string item;
+  int n = 0;
+  while (n < count && std::getline(in, item, '\\'))
+  {
+    char* end = nullptr;
+    out[n] = std::strtod(item.c_str(), &end);
+    if (end == item.c_str() || !std::isfinite(out[n]))
+    {
+      return false;
+    }
+    ++n;
+  }
+  return n == count;
+}
+
+// CT gantries tilt up to about 30 degrees; a steeper shear is not a tilt but a broken header.
+constexpr double MaxGantryTiltDegrees = 45.0;
+
+// Slices under one SeriesInstanceUID must come from one patient, study and frame of reference
+// and have one image size: ITK's series scan splits a series by image size (and reads the
+// largest part), and does not look at the patient at all. `files` are the scans of every image
+// file in the folder with the series' UID. Returns the problem, naming the tag, or empty.
+std::string CheckSeriesIsOne(const std::vector<std::pair<std::string, const FileScan*>>& files)
+{
+  struct Tag
+  {
+    const char* Name;
+    std::string (*Value)(const FileScan&);
+  };
+  static const Tag tags[] = {
+    { "PatientID (0010,0020)", [](const FileScan& f) { return f.PatientID; } },
+    { "StudyInstanceUID (0020,000D)", [](const FileScan& f) { return f.StudyUID; } },
+    { "FrameOfReferenceUID (0020,0052)", [](const FileScan& f) { return f.FrameUID; } },
+    { "Rows (0028,0010)", [](const FileScan& f) { return std::to_string(f.Rows); } },
+    { "Columns (0028,0011)", [](const FileScan& f) { return std::to_string(f.Columns); } },
+  };
+  for (const Tag& tag : tags)
+  {
+    std::map<std::string, std::pair<int, std::string>> values; // value -> count, a file
+    for (const auto& f : files)
+    {
+      auto& v = values[tag.Value(*f.second)];
+      v.second = v.first++ == 0 ? f.first : v.second;
+    }
+    if (values.size() > 1)
+    {
+      std::ostringstream why;
+      why << "mixes slices with different " << tag.Name << ": ";
+      int shown = 0;
+      for (const auto& v : values)
+      {
+        if (shown++ == 3)
+        {
+          why << ", ...";
+          break;
+        }
+        why << (shown > 1 ? ", " : "") << "'" << (v.first.empty() ? "(none)" : v.first) << "' in "
+            << v.second.first << " file(s) (e.g. " << v.second.second << ")";
+      }
+      why << "; put each in a folder of its own";
+      return why.str();
+    }
+  }
+  return std::string();
+}
+
+// How the slices of a series step through space: the step between neighbours along the
+// slice normal, and its component in the slice plane, which a CT gantry tilt adds (each slice
+// shifted against the previous one, so the voxel grid is sheared).
+struct SliceShear
+{
+  double Normal[3] = { 0, 0, 1 }; // IOP row x column direction
+  double Step = 0;                // signed step along Normal, mm
+  double Shift[3] = { 0, 0, 0 };  // in-plane shift per slice, mm (zero without a tilt)
+  double Degrees = 0;             // atan(|Shift| / |Step|)
+  double Drift = 0;               // |Shift| x (slices - 1): the whole in-plane offset, mm
+  std::string Problem;            // positions that a shear does not explain
+};
+
+// `positions` in the order the slices are stacked (ITK's file order), `o` the six
+// ImageOrientationPatient values, `pixel` the smaller pixel spacing.
+SliceShear MeasureShear(const std::vector<std::array<double, 3>>& positions, const double o[6],
+  double pixel)
+{
+  SliceShear out;
+  const double n[3] = { o[1] * o[5] - o[2] * o[4], o[2] * o[3] - o[0] * o[5],
+    o[0] * o[4] - o[1] * o[3] };
+  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  const size_t count = positions.size();
+  if (count < 2 || !(len > 0.5))
+  {
+    return out;
+  }
+  double d[3], h[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    out.Normal[a] = n[a] / len;
+    d[a] = (positions[count - 1][a] - positions[0][a]) / static_cast<double>(count - 1);
+  }
+  out.Step = d[0] * out.Normal[0] + d[1] * out.Normal[1] + d[2] * out.Normal[2];
+  for (int a = 0; a < 3; ++a)
+  {
+    h[a] = d[a] - out.Step * out.Normal[a];
+  }
+  const double shift = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+  out.Degrees = std::atan2(shift, std::abs(out.Step)) * 180.0 / 3.14159265358979323846;
+  out.Drift = shift * static_cast<double>(count - 1);
+  // Every slice on the line from the first to the last: a constant tilt shifts each slice in
+  // its plane in proportion to its distance along the normal (the slices may be a little
+  // unevenly spaced; CheckSliceSpacing bounds that). A quarter pixel of play for rounding.
+  const double total = out.Step * static_cast<double>(count - 1);
+  for (size_t k = 0; k < count; ++k)
+  {
+    double e[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      e[a] = positions[k][a] - positions[0][a];
+    }
+    const double along = e[0] * out.Normal[0] + e[1] * out.Normal[1] + e[2] * out.Normal[2];
+    const double f = std::abs(total) > 0 ? along / total * static_cast<double>(count - 1) : 0.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      e[a] -= along * out.Normal[a] + f * h[a];
+    }
+    const double off = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+    if (off > 0.25 * pixel)
+    {
+      std::ostringstream why;
+      why << "has slices that are not stacked in a straight line: slice " << k << " of " << count
+          << " is " << off << " mm off the line from the first to the last slice, in the slice "
+          << "plane (a varying gantry tilt, or two series mixed?)";
+      out.Problem = why.str();
+      return out;
+    }
+  }
+  std::copy(h, h + 3, out.Shift);
+  return out;
+}
+
+// Resamples a stack of sheared slices (a gantry tilt) onto the orthogonal grid of its slice
+// axes: the row and column directions of ImageOrientationPatient and their normal, with the
+// pixel spacing and the true slice spacing along the normal. Slice k lies in output slice k
+// (the planes coincide), shifted in-plane by k times `shear.Shift`; the grid grows in-plane
+// to hold every shifted slice whole, and what no slice covers is the series' lowest value
+// (outside the scanned field, like the corners of a CT slice). Linear interpolation.
+tubemap::itkbridge::HUImage::Pointer Deshear(tubemap::itkbridge::HUImage* stack,
+  const SliceShear& shear, const std::array<double, 3>& first)
+{
+  using Image = tubemap::itkbridge::HUImage;
+  using Transform = itk::AffineTransform<double, 3>;
+  const Image::SizeType size = stack->GetLargestPossibleRegion().GetSize();
+  Image::SpacingType spacing = stack->GetSpacing();
+  Image::DirectionType direction = stack->GetDirection();
+  const double sign = shear.Step < 0 ? -1.0 : 1.0;
+  const double dz = std::abs(shear.Step);
+  double r[3], c[3], m[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    r[a] = direction[a][0];
+    c[a] = direction[a][1];
+    m[a] = sign * shear.Normal[a];
+    direction[a][2] = m[a];
+  }
+  // The stack as it would be without the shift: slice k at first + k * dz * m.
+  Image::PointType p0;
+  for (int a = 0; a < 3; ++a)
+  {
+    p0[a] = first[a];
+  }
+  spacing[2] = dz;
+  stack->SetOrigin(p0);
+  stack->SetSpacing(spacing);
+  stack->SetDirection(direction);
+
+  auto dot = [](const double* x, const double* y) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; };
+  const double last = static_cast<double>(size[2] - 1);
+  const double hu = dot(shear.Shift, r) * last, hv = dot(shear.Shift, c) * last;
+  const double umin = std::min(0.0, hu), vmin = std::min(0.0, hv);
+  Image::SizeType outSize = size;
+  outSize[0] += static_cast<Image::SizeValueType>(std::ceil(std::abs(hu) / spacing[0] - 1e-6));
+  outSize[1] += static_cast<Image::SizeValueType>(std::ceil(std::abs(hv) / spacing[1] - 1e-6));
+  Image::PointType origin;
+  for (int a = 0; a < 3; ++a)
+  {
+    origin[a] = p0[a] + umin * r[a] + vmin * c[a];
+  }
+  // A true position X lies in slice k = (X - first).m / dz; the stack holds it at X minus k
+  // shifts: X - Shift (m.X - m.first) / dz, an affine map.
+  Transform::MatrixType matrix;
+  Transform::OutputVectorType offset;
+  const double mp0 = dot(m, first.data());
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      matrix(i, j) = (i == j ? 1.0 : 0.0) - shear.Shift[i] * m[j] / dz;
+    }
+    offset[i] = shear.Shift[i] * mp0 / dz;
+  }
+  auto transform = Transform::New();
+  transform->SetMatrix(matrix);
+  transform->SetOffset(offset);
+
+  const float* voxels = stack->GetBufferPointer();
+  const size_t count = static_cast<size_t>(size[0] * size[1] * size[2]);
+  const float background = count ? *std::min_element(voxels, voxels + count) : 0.0f;
+  auto resample = itk::ResampleImageFilter<Image, Image>::New();
+  resample->SetInput(stack);
+  resample->SetTransform(transform);
+  resample->SetSize(outSize);
+  resample->SetOutputOrigin(origin);
+  resample->SetOutputSpacing(spacing);
+  resample->SetOutputDirection(direction);
+  resample->SetDefaultPixelValue(background);
+  resample->Update();
+  Image::Pointer out = resample->GetOutput();
+  out->DisconnectPipeline();
+  return out;
+}
 }
 
 struct vtkTubeMapDICOMSeriesReader::Internals
@@ -703,6 +958,29 @@ bool vtkTubeMapDICOMSeriesReader::ReadSeries()
       uid = it->first;
     }
     const std::vector<std::string> files = seriesFiles[uid];
+    if (!files.empty())
+    {
+      // Every image file of the folder with this SeriesInstanceUID, whichever part of it ITK
+      // chose: one patient, study, frame of reference and image size, or refused.
+      auto it = scans.find(std::filesystem::path(files.front()).filename().string());
+      const std::string plain =
+        it != scans.end() ? it->second.SeriesUID : ScanDICOMFile(files.front()).SeriesUID;
+      std::vector<std::pair<std::string, const FileScan*>> members;
+      for (const auto& scan : scans)
+      {
+        if (scan.second.HasPixelData && scan.second.SeriesUID == plain)
+        {
+          members.emplace_back(scan.first, &scan.second);
+        }
+      }
+      const std::string mixed = CheckSeriesIsOne(members);
+      if (!mixed.empty())
+      {
+        vtkErrorMacro("DICOM series '" << plain << "' in '" << this->DirectoryName << "' "
+                                       << mixed);
+        return false;
+      }
+    }
     if (files.size() < 2)
     {
       vtkErrorMacro("series in '" << this->DirectoryName << "' has " << files.size()
@@ -755,6 +1033,7 @@ bool vtkTubeMapDICOMSeriesReader::ReadSeries()
     // Every slice's pixel data whole before anything is decoded (DICOMWalker): a series with
     // one short slice is refused, naming the file, instead of read with a band of -1024 HU.
     std::vector<std::array<double, 3>> positions;
+    std::string gantryTilt;
     for (size_t i = 0; i < files.size(); ++i)
     {
       const std::string name = std::filesystem::path(files[i]).filename().string();
@@ -770,6 +1049,7 @@ bool vtkTubeMapDICOMSeriesReader::ReadSeries()
       {
         positions.push_back({ scan.Position[0], scan.Position[1], scan.Position[2] });
       }
+      gantryTilt = gantryTilt.empty() ? scan.GantryTilt : gantryTilt;
     }
     // A missing slice (a file lost in copying, or one too damaged to be listed in the series)
     // would give a volume whose slices are silently misplaced past it: ITK takes the spacing
@@ -780,6 +1060,39 @@ bool vtkTubeMapDICOMSeriesReader::ReadSeries()
       vtkErrorMacro("DICOM series in '" << this->DirectoryName << "' " << gap);
       return false;
     }
+    // A gantry tilt: each slice shifted in its plane against the previous one. ITK stacks the
+    // slices as if orthogonal (the shift dropped, the distance between slices taken as their
+    // spacing), so the series is resampled onto the orthogonal grid of its slice axes below.
+    SliceShear shear;
+    double orientation[6];
+    double pixel = 0;
+    if (positions.size() == files.size() && ParseNumbers(Trim(iop), orientation, 6) &&
+      tag("0028|0030", value))
+    {
+      double ps[2];
+      pixel = ParseNumbers(Trim(value), ps, 2) ? std::min(std::abs(ps[0]), std::abs(ps[1])) : 0;
+      shear = MeasureShear(positions, orientation, pixel > 0 ? pixel : 1.0);
+    }
+    if (!shear.Problem.empty())
+    {
+      vtkErrorMacro("DICOM series in '" << this->DirectoryName << "' " << shear.Problem);
+      return false;
+    }
+    // A twentieth of a pixel over the whole series is below what resampling would correct.
+    const bool tilted = pixel > 0 && shear.Drift > 0.05 * pixel;
+    const std::string tiltTag = gantryTilt.empty()
+      ? std::string(" (GantryDetectorTilt (0018,1120) not set)")
+      : " (GantryDetectorTilt (0018,1120) " + gantryTilt + ")";
+    if (tilted && shear.Degrees > MaxGantryTiltDegrees)
+    {
+      vtkErrorMacro("DICOM series in '" << this->DirectoryName << "' has sheared slices: each is "
+                      << "shifted " << std::hypot(std::hypot(shear.Shift[0], shear.Shift[1]), shear.Shift[2])
+                      << " mm in its plane against the previous one, a tilt of " << shear.Degrees
+                      << " degrees" << tiltTag << "; more than the " << MaxGantryTiltDegrees
+                      << " degrees a CT gantry tilts, so it is not resampled");
+      return false;
+    }
+    this->GantryTilt = tilted ? shear.Degrees : 0.0;
 
     using Reader = itk::ImageSeriesReader<tubemap::itkbridge::HUImage>;
     auto reader = Reader::New();
@@ -821,7 +1134,12 @@ bool vtkTubeMapDICOMSeriesReader::ReadSeries()
       return false;
     }
     this->UpdateProgress(0.9);
-    tubemap::itkbridge::ToVTK(reader->GetOutput(), this->Cache, "ImageScalars");
+    tubemap::itkbridge::HUImage::Pointer image = reader->GetOutput();
+    if (tilted)
+    {
+      image = Deshear(image, shear, positions.front());
+    }
+    tubemap::itkbridge::ToVTK(image, this->Cache, "ImageScalars");
 
     // The supine view plane: anatomical directions in world (= patient LPS) coordinates.
     const double right[3] = { 1, 0, 0 }, up[3] = { 0, 0, 1 }, normal[3] = { 0, -1, 0 };

@@ -24,6 +24,23 @@
  *   the orientation test data, can be read for their geometry; `tubemap map` turns it on and
  *   offers --allow-non-ct).
  *
+ * Gantry tilt: a CT series acquired with a tilted gantry has sheared slices: each
+ * ImagePositionPatient is shifted in the slice plane against the previous one, so the step
+ * between slices is not along the normal of ImageOrientationPatient. The step measured from the
+ * positions (first to last slice) decides, not GantryDetectorTilt (0018,1120), which some
+ * scanners fill for series already resampled. A shift above a twentieth of a pixel over the
+ * series is resampled (linear interpolation, ITK) onto the orthogonal grid of the slice axes
+ * (row and column direction, their normal): same pixel spacing, the true slice spacing along
+ * the normal, slice k in output slice k, the grid widened in-plane to hold every shifted slice
+ * whole, the voxels no slice covers set to the series' lowest value. GetGantryTilt() gives the
+ * tilt resampled, in degrees (0 when none). Refused: a tilt above 45 degrees (CT gantries tilt
+ * up to about 30), slices off the straight line from the first to the last one (not one tilt).
+ *
+ * One series, one patient: all image files of the folder with the chosen SeriesInstanceUID
+ * must agree on PatientID, StudyInstanceUID, FrameOfReferenceUID, Rows and Columns (ITK's scan
+ * would split the series by image size and read its largest part), else it is refused, naming
+ * the tag, its values and a file of each.
+ *
  * Every file of the series is checked before anything is decoded: its pixel data element
  * (7FE0,0010) must be complete. Native (uncompressed) data must hold Rows x Columns x
  * SamplesPerPixel x BitsAllocated / 8 (x NumberOfFrames) bytes, and the file must contain them
@@ -41,7 +58,8 @@
  * slice, a truncated file ("DICOM file 'F' is truncated: its pixel data needs N bytes, the file
  * holds M"), a file without pixel data, an undecodable file ("DICOM file 'F' cannot be decoded
  * (transfer syntax T): ..."), a non-CT modality when RequireCT is on ("... has modality 'MR',
- * not CT").
+ * not CT"), mixed slices ("... mixes slices with different PatientID (0010,0020): ..."), a tilt
+ * that cannot be resampled (above).
  */
 #ifndef vtkTubeMapDICOMSeriesReader_h
 #define vtkTubeMapDICOMSeriesReader_h
@@ -79,6 +97,8 @@ public:
   /// Header values of the series read by the last update.
   const char* GetPatientPosition() { return this->PatientPosition.c_str(); }
   const char* GetModality() { return this->Modality.c_str(); }
+  /// The gantry tilt (degrees) of the series read, resampled onto an orthogonal grid; 0: none.
+  vtkGetMacro(GantryTilt, double);
 
 protected:
   vtkTubeMapDICOMSeriesReader();
@@ -98,6 +118,7 @@ private:
   bool RequireCT = false;
   std::string PatientPosition;
   std::string Modality;
+  double GantryTilt = 0;
   std::string ReadUID;
   vtkMTimeType ReadTime = 0;
   vtkNew<vtkImageData> Cache;

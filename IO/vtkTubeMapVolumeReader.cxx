@@ -17,7 +17,17 @@
 #include <itkNiftiImageIO.h>
 #include <itkNrrdImageIO.h>
 
+#include <nifti1_io.h>
+
+#include <vtkFloatArray.h>
+#include <vtkPointData.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <memory>
+#include <sstream>
 #include <string>
 
 vtkStandardNewMacro(vtkTubeMapVolumeReader);
@@ -46,6 +56,52 @@ itk::ImageIOBase::Pointer IOFor(const std::string& name)
   return nullptr;
 }
 
+bool IsNIfTI(const std::string& name)
+{
+  return EndsWith(name, ".nii") || EndsWith(name, ".nii.gz");
+}
+
+struct NiftiFree
+{
+  void operator()(nifti_image* nim) const { nifti_image_free(nim); }
+};
+using NiftiPointer = std::unique_ptr<nifti_image, NiftiFree>;
+
+template <typename T>
+void Convert(const void* data, size_t n, float slope, float inter, float* out)
+{
+  const T* in = static_cast<const T*>(data);
+  for (size_t i = 0; i < n; ++i)
+  {
+    out[i] = static_cast<float>(static_cast<double>(in[i]) * slope + inter);
+  }
+}
+
+// Voxels of a loaded NIfTI image as float with scl_slope/scl_inter applied (a zero or
+// non-finite slope means no scaling, as the standard says); false for a non-scalar datatype.
+bool ConvertVoxels(const nifti_image* nim, float* out)
+{
+  const bool scaled = nim->scl_slope != 0.0f && std::isfinite(nim->scl_slope) &&
+    std::isfinite(nim->scl_inter);
+  const float slope = scaled ? nim->scl_slope : 1.0f;
+  const float inter = scaled ? nim->scl_inter : 0.0f;
+  const size_t n = nim->nvox;
+  switch (nim->datatype)
+  {
+    case DT_UINT8: Convert<std::uint8_t>(nim->data, n, slope, inter, out); return true;
+    case DT_INT8: Convert<std::int8_t>(nim->data, n, slope, inter, out); return true;
+    case DT_INT16: Convert<std::int16_t>(nim->data, n, slope, inter, out); return true;
+    case DT_UINT16: Convert<std::uint16_t>(nim->data, n, slope, inter, out); return true;
+    case DT_INT32: Convert<std::int32_t>(nim->data, n, slope, inter, out); return true;
+    case DT_UINT32: Convert<std::uint32_t>(nim->data, n, slope, inter, out); return true;
+    case DT_INT64: Convert<std::int64_t>(nim->data, n, slope, inter, out); return true;
+    case DT_UINT64: Convert<std::uint64_t>(nim->data, n, slope, inter, out); return true;
+    case DT_FLOAT32: Convert<float>(nim->data, n, slope, inter, out); return true;
+    case DT_FLOAT64: Convert<double>(nim->data, n, slope, inter, out); return true;
+    default: return false;
+  }
+}
+
 void AddVector(vtkFieldData* fd, const char* name, double x, double y, double z)
 {
   vtkNew<vtkDoubleArray> a;
@@ -69,6 +125,7 @@ bool vtkTubeMapVolumeReader::CanReadFile(const char* fileName)
 bool vtkTubeMapVolumeReader::Read()
 {
   this->Cache->Initialize();
+  this->Geometry.clear();
   if (this->FileName.empty())
   {
     vtkErrorMacro("no volume file name given");
@@ -78,6 +135,19 @@ bool vtkTubeMapVolumeReader::Read()
   {
     vtkErrorMacro("volume file '" << this->FileName << "' does not exist or cannot be read");
     return false;
+  }
+  if (IsNIfTI(this->FileName))
+  {
+    if (!this->ReadNIfTI())
+    {
+      this->Cache->Initialize();
+      return false;
+    }
+    vtkFieldData* fd = this->Cache->GetFieldData();
+    AddVector(fd, "ViewRight", 1, 0, 0);
+    AddVector(fd, "ViewUp", 0, 0, 1);
+    AddVector(fd, "ViewNormal", 0, -1, 0);
+    return true;
   }
   itk::ImageIOBase::Pointer io = IOFor(this->FileName);
   if (!io)
@@ -125,6 +195,133 @@ bool vtkTubeMapVolumeReader::Read()
   AddVector(fd, "ViewRight", 1, 0, 0);
   AddVector(fd, "ViewUp", 0, 0, 1);
   AddVector(fd, "ViewNormal", 0, -1, 0);
+  return true;
+}
+
+bool vtkTubeMapVolumeReader::ReadNIfTI()
+{
+  // niftilib directly, not ITK's NiftiImageIO: ITK takes the voxel size from pixdim and only
+  // the rotation from the sform, and refuses ("only supports orthonormal direction cosines") an
+  // sform whose scaling differs from pixdim. NIfTI readers in the field (nibabel, FSL, 3D
+  // Slicer) use the sform as the voxel-to-world map whenever sform_code > 0; so does this one.
+  const std::string& name = this->FileName;
+  NiftiPointer nim;
+  {
+    tubemap::itkbridge::SilencedStderr silenced;
+    nim.reset(nifti_image_read(name.c_str(), 0));
+  }
+  if (!nim)
+  {
+    vtkErrorMacro("cannot read volume '" << name
+                                         << "': it is not a readable NIfTI-1 file (its header is "
+                                            "damaged, or it is not NIfTI-1)");
+    return false;
+  }
+  int dims = nim->dim[0];
+  while (dims > 3 && nim->dim[dims] == 1)
+  {
+    --dims; // trailing axes of one sample (a 4D file with one volume) do not count
+  }
+  if (dims != 3 || nim->nx < 1 || nim->ny < 1 || nim->nz < 1)
+  {
+    vtkErrorMacro("volume file '" << name << "' has " << dims
+                                  << " dimensions; a 3D volume is needed");
+    return false;
+  }
+  // The voxel-to-world map by nibabel's rule (get_best_affine): the sform if sform_code > 0,
+  // else the qform if qform_code > 0, else pixdim alone (NIfTI's "method 1", as niftilib and
+  // ITK read it; nibabel would also centre the volume and flip x).
+  const char* rule = "pixdim (no qform or sform)";
+  mat44 affine = nim->qto_xyz; // niftilib sets diag(pixdim) when qform_code is 0
+  std::ostringstream which;
+  if (nim->sform_code > 0)
+  {
+    affine = nim->sto_xyz;
+    which << "sform (sform_code " << nim->sform_code << ")";
+  }
+  else if (nim->qform_code > 0)
+  {
+    which << "qform (qform_code " << nim->qform_code << ")";
+  }
+  else
+  {
+    which << rule;
+  }
+  double axis[3][3], length[3];
+  for (int j = 0; j < 3; ++j)
+  {
+    length[j] = 0;
+    for (int i = 0; i < 3; ++i)
+    {
+      axis[j][i] = affine.m[i][j];
+      length[j] += axis[j][i] * axis[j][i];
+    }
+    length[j] = std::sqrt(length[j]);
+    if (!(length[j] > 1e-6) || !std::isfinite(length[j]) || !std::isfinite(affine.m[j][3]))
+    {
+      vtkErrorMacro("volume file '" << name << "': its " << which.str() << " gives voxel axis "
+                                    << "ijk"[j] << " a length of " << length[j]
+                                    << " mm; the header's geometry is unusable");
+      return false;
+    }
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    const int b = (a + 1) % 3;
+    const double cosine = (axis[a][0] * axis[b][0] + axis[a][1] * axis[b][1] +
+                            axis[a][2] * axis[b][2]) / (length[a] * length[b]);
+    // 1e-3 (0.06 degrees) lets through the rounding of a rotation stored as float.
+    if (std::abs(cosine) > 1e-3)
+    {
+      const int lo = std::min(a, b), hi = std::max(a, b);
+      vtkErrorMacro("volume file '" << name << "': its " << which.str() << " is sheared: voxel "
+                                    << "axes " << "ijk"[lo] << " and " << "ijk"[hi] << " meet at "
+                                    << std::acos(std::max(-1.0, std::min(1.0, cosine))) * 180.0 /
+                                         3.14159265358979323846
+                                    << " degrees, not 90; an orthogonal voxel grid is needed "
+                                       "(resample the volume first)");
+      return false;
+    }
+  }
+  int loaded = -1;
+  {
+    tubemap::itkbridge::SilencedStderr silenced;
+    loaded = nifti_image_load(nim.get());
+  }
+  if (loaded != 0 || !nim->data)
+  {
+    vtkErrorMacro("cannot read volume '" << name << "': its voxel data cannot be read (the file "
+                                         << "is shorter than its header says, or damaged)");
+    return false;
+  }
+  vtkNew<vtkFloatArray> scalars;
+  scalars->SetName("ImageScalars");
+  scalars->SetNumberOfTuples(static_cast<vtkIdType>(nim->nvox));
+  if (!ConvertVoxels(nim.get(), scalars->GetPointer(0)))
+  {
+    vtkErrorMacro("volume file '" << name << "' has voxels of type "
+                                  << nifti_datatype_string(nim->datatype)
+                                  << "; a scalar (integer or real) image is needed");
+    return false;
+  }
+  // NIfTI's world is RAS; the output is patient LPS (x and y negated), as ITK reads it.
+  vtkNew<vtkMatrix3x3> direction;
+  double origin[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    const double flip = i < 2 ? -1.0 : 1.0;
+    for (int j = 0; j < 3; ++j)
+    {
+      direction->SetElement(i, j, flip * axis[j][i] / length[j]);
+    }
+    origin[i] = flip * affine.m[i][3];
+  }
+  this->Cache->SetDimensions(nim->nx, nim->ny, nim->nz);
+  this->Cache->SetSpacing(length);
+  this->Cache->SetOrigin(origin);
+  this->Cache->SetDirectionMatrix(direction);
+  this->Cache->GetPointData()->SetScalars(scalars);
+  this->Geometry = which.str();
   return true;
 }
 

@@ -30,6 +30,13 @@ public:
     double n = 0.0;
     std::size_t nOffset = 0;
     std::set<std::string> keys;
+    // A UTF-8 byte order mark, which Windows editors write, is skipped (RFC 8259 section 8.1
+    // allows a parser to ignore it); error offsets still count its three bytes.
+    if (this->N >= 3 && static_cast<unsigned char>(this->D[0]) == 0xEF &&
+      static_cast<unsigned char>(this->D[1]) == 0xBB && static_cast<unsigned char>(this->D[2]) == 0xBF)
+    {
+      this->Pos = 3;
+    }
     this->SkipWs();
     if (this->AtEnd())
     {
@@ -37,6 +44,11 @@ public:
     }
     if (this->Peek() != '{')
     {
+      const unsigned char c = static_cast<unsigned char>(this->Peek());
+      if (c == 0xFE || c == 0xFF || c == 0x00)
+      {
+        this->Fail("the document must be UTF-8 JSON (it starts like UTF-16 or UTF-32 text)");
+      }
       this->Fail("the document must be a JSON object");
     }
     ++this->Pos;

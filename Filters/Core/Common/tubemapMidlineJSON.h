@@ -8,7 +8,8 @@
 // offset and line:column, e.g. "midline JSON: line 3, column 14 (offset 40): expected ',' or
 // ']' in array".
 //
-// Accepted document: one JSON object (surrounding whitespace allowed, nothing else) with
+// Accepted document: one JSON object (surrounding whitespace and a leading UTF-8 byte order
+// mark allowed, nothing else) with
 //   - "points" (required): an array of arrays of exactly 3 finite numbers;
 //   - "n" (optional): a non-negative integer that must equal the number of points;
 //   - "tangents", "normals" (optional): like "points", with the same count (null = absent);

@@ -88,6 +88,26 @@ TEST(SkeletonMidlineJSON, AcceptsValidVariants)
   EXPECT_EQ(ParseMidlineJSON("{\"n\": 1.0, \"points\": [[1,2,3]]}").Points.size(), 1u);
 }
 
+TEST(SkeletonMidlineJSON, AcceptsAUTF8ByteOrderMark)
+{
+  // Windows editors save JSON with a UTF-8 byte order mark (issue 16); it is skipped.
+  const std::string bom = "\xEF\xBB\xBF";
+  const Midline m = ParseMidlineJSON(bom + "{\"n\": 2, \"points\": [[1,2,3],[4,5,6]]}");
+  ASSERT_EQ(m.Points.size(), 2u);
+  EXPECT_EQ(m.Points[1], Vec3(4, 5, 6));
+  EXPECT_EQ(ParseMidlineJSON(bom + " \n{\"points\": []}").Points.size(), 0u);
+  // Only at the very start, once, and whole: anything else is still not a JSON object.
+  EXPECT_NE(ParseError(" " + bom + "{\"points\": []}").find("must be a JSON object"), std::string::npos);
+  EXPECT_NE(ParseError(bom + bom + "{\"points\": []}").find("must be a JSON object"), std::string::npos);
+  EXPECT_NE(ParseError("\xEF\xBB{\"points\": []}").find("must be a JSON object"), std::string::npos);
+  EXPECT_NE(ParseError(bom).find("empty document"), std::string::npos);
+  // Error offsets count the mark's bytes: the bad value is at byte 3 + 11.
+  EXPECT_NE(ParseError(bom + "{\"points\": 5}").find("(offset 14)"), std::string::npos)
+    << ParseError(bom + "{\"points\": 5}");
+  // UTF-16 text (a byte order mark FF FE) is named as such.
+  EXPECT_NE(ParseError(std::string("\xFF\xFE{\0", 4)).find("UTF-16"), std::string::npos);
+}
+
 TEST(SkeletonMidlineJSON, MalformedInputsGiveClearErrors)
 {
   struct Bad
