@@ -786,7 +786,9 @@ tubemap::itkbridge::HUImage::Pointer Deshear(tubemap::itkbridge::HUImage* stack,
   stack->SetSpacing(spacing);
   stack->SetDirection(direction);
 
-  auto dot = [](const double* x, const double* y) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; };
+  auto dot = [](const double* x, const double* y) {
+    return x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
+  };
   const double last = static_cast<double>(size[2] - 1);
   const double hu = dot(shear.Shift, r) * last, hv = dot(shear.Shift, c) * last;
   const double umin = std::min(0.0, hu), vmin = std::min(0.0, hv);
@@ -874,6 +876,7 @@ bool vtkTubeMapDICOMSeriesReader::ReadSeries()
 {
   this->Cache->Initialize();
   this->Impl->Series.clear();
+  this->GantryTilt = 0;
   if (this->DirectoryName.empty())
   {
     vtkErrorMacro("no DICOM folder given (DirectoryName is empty)");
@@ -1085,11 +1088,14 @@ bool vtkTubeMapDICOMSeriesReader::ReadSeries()
       : " (GantryDetectorTilt (0018,1120) " + gantryTilt + ")";
     if (tilted && shear.Degrees > MaxGantryTiltDegrees)
     {
-      vtkErrorMacro("DICOM series in '" << this->DirectoryName << "' has sheared slices: each is "
-                      << "shifted " << std::hypot(std::hypot(shear.Shift[0], shear.Shift[1]), shear.Shift[2])
-                      << " mm in its plane against the previous one, a tilt of " << shear.Degrees
-                      << " degrees" << tiltTag << "; more than the " << MaxGantryTiltDegrees
-                      << " degrees a CT gantry tilts, so it is not resampled");
+      const double shift =
+        std::sqrt(shear.Shift[0] * shear.Shift[0] + shear.Shift[1] * shear.Shift[1] +
+          shear.Shift[2] * shear.Shift[2]);
+      vtkErrorMacro("DICOM series in '"
+        << this->DirectoryName << "' has sheared slices: each is shifted " << shift
+        << " mm in its plane against the previous one, a tilt of " << shear.Degrees << " degrees"
+        << tiltTag << "; more than the " << MaxGantryTiltDegrees
+        << " degrees a CT gantry tilts, so it is not resampled");
       return false;
     }
     this->GantryTilt = tilted ? shear.Degrees : 0.0;
@@ -1210,4 +1216,5 @@ void vtkTubeMapDICOMSeriesReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DirectoryName: " << this->DirectoryName << "\n";
   os << indent << "SeriesInstanceUID: " << this->SeriesInstanceUID << "\n";
   os << indent << "RequireCT: " << this->RequireCT << "\n";
+  os << indent << "GantryTilt: " << this->GantryTilt << "\n";
 }

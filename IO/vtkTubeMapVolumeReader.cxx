@@ -283,6 +283,24 @@ bool vtkTubeMapVolumeReader::ReadNIfTI()
       return false;
     }
   }
+  if (!EndsWith(name, ".gz"))
+  {
+    // Uncompressed: the voxels must be in the file before a buffer of the header's size is
+    // allocated (a damaged dim[] can ask for terabytes).
+    std::ifstream in(name, std::ios::binary | std::ios::ate);
+    const double have = static_cast<double>(in.tellg()) - static_cast<double>(nim->iname_offset);
+    const double need = static_cast<double>(nim->nvox) * static_cast<double>(nim->nbyper);
+    if (!(have >= need))
+    {
+      vtkErrorMacro("volume file '" << name << "' is truncated: its header ("
+                                    << nim->nx << " x " << nim->ny << " x " << nim->nz << " x "
+                                    << nim->nbyper << " bytes) needs "
+                                    << static_cast<long long>(need)
+                                    << " bytes of voxels, the file holds "
+                                    << static_cast<long long>(std::max(0.0, have)));
+      return false;
+    }
+  }
   int loaded = -1;
   {
     tubemap::itkbridge::SilencedStderr silenced;
@@ -361,4 +379,5 @@ void vtkTubeMapVolumeReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << this->FileName << "\n";
+  os << indent << "GeometrySource: " << this->Geometry << "\n";
 }

@@ -22,7 +22,8 @@
  * Scalar datatypes only (8 to 64-bit integers, float, double), scl_slope/scl_inter applied.
  *
  * Failure modes (vtkErrorMacro): no file name, a missing file, an unknown extension, a file
- * that cannot be decoded, a volume that is not 3D, the NIfTI geometry problems above.
+ * that cannot be decoded, a volume that is not 3D, the NIfTI geometry problems above, an
+ * uncompressed NIfTI shorter than its header says (checked before the voxels are allocated).
  */
 #ifndef vtkTubeMapVolumeReader_h
 #define vtkTubeMapVolumeReader_h

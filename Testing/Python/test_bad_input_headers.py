@@ -12,7 +12,9 @@ DICOM, through `tubemap map` and vtkTubeMapDICOMSeriesReader:
 NIfTI, through vtkTubeMapVolumeReader and `tubemap map --volume`: nibabel's rule (sform if
 sform_code > 0, else qform if qform_code > 0, else pixdim) for an identity sform with pixdim
 3 x 3 x 6 (1 mm voxels; ITK refused it), a qform, pixdim alone, sform against qform; a sheared
-sform and a zero axis refused in words; scl_slope/scl_inter applied.
+sform, a zero axis, a file cut short and a dim[] asking for 27 TB refused in words;
+scl_slope/scl_inter applied.
+A midline JSON starting with a UTF-8 byte order mark maps (issue 16, item 5).
 
 Refusals follow the bad-input catalogue's conventions: the exit code, exactly one stderr line
 starting "tubemap: error: " with the phrase, nothing left in --out, the run within its bound.
@@ -112,9 +114,15 @@ def shear_files(files, shift):
     return tilt
 
 
-def image_from(values, spacing, origin):
-    """vtkImageData from a (z, y, x) array, identity direction (axial, HFS)."""
+def image_from(values, spacing, origin, axes=None):
+    """vtkImageData from a (z, y, x) array; `axes` the direction matrix (identity: axial HFS)."""
     img = vtk.vtkImageData()
+    if axes is not None:
+        m = vtk.vtkMatrix3x3()
+        for r in range(3):
+            for c in range(3):
+                m.SetElement(r, c, axes[r][c])
+        img.SetDirectionMatrix(m)
     img.SetDimensions(values.shape[2], values.shape[1], values.shape[0])
     img.SetSpacing(*spacing)
     img.SetOrigin(*origin)
@@ -185,20 +193,26 @@ try:
     dxy, dz = 2.0, 5.5
     origin = np.array([-40.0, -60.0, 100.0])
     blob = np.array([-2.3, 10.7, 100.0 + 17 * dz])  # in slice 17, 34 mm or more shifted
-    for shift_y in (2.0, 2.6):  # one pixel per slice (exact) and 1.3 pixels (interpolated)
-        shift = np.array([0.0, shift_y, 0.0])
-        sheared = image_from(np.zeros((nz, ny, nx)), (dxy, dxy, dz), origin)
+    hfs, hfp = np.eye(3), np.diag([-1.0, -1.0, 1.0])  # head first supine / prone axes
+    # One pixel per slice along y (exact), 1.3 pixels (interpolated), and prone axes with a
+    # shift in x and y.
+    for name, axes, shift in (("hfs_y2", hfs, (0.0, 2.0, 0.0)), ("hfs_y2.6", hfs, (0.0, 2.6, 0.0)),
+                              ("hfp_xy", hfp, (1.0, -2.2, 0.0))):
+        shift = np.array(shift)
+        o = origin if axes is hfs else np.array([38.0, 70.0, 100.0])
+        sheared = image_from(np.zeros((nz, ny, nx)), (dxy, dxy, dz), o, axes)
         pts = world_points(sheared) + np.repeat(np.arange(nz), ny * nx)[:, None] * shift
         values = -1000.0 + 2000.0 * np.exp(-np.sum((pts - blob) ** 2, axis=1) / (2 * 4.0 ** 2))
-        sheared = image_from(values.reshape(nz, ny, nx), (dxy, dxy, dz), origin)
-        folder = fresh("tilt_%g" % shift_y)
+        sheared = image_from(values.reshape(nz, ny, nx), (dxy, dxy, dz), o, axes)
+        folder = fresh("tilt_" + name)
         tilt = shear_files(write_series(sheared, folder, 40), shift)
         r, img, err = read_dicom(folder)
-        check(img.GetNumberOfPoints() > 0 and err == "", "tilted series (%.1f degrees) read: %r" % (tilt, err[-200:]))
+        check(img.GetNumberOfPoints() > 0 and err == "", "%s: tilted series (%.1f degrees) read: %r" % (name, tilt, err[-200:]))
         check(abs(r.GetGantryTilt() - tilt) < 0.05, "GetGantryTilt() %.2f = %.2f degrees" % (r.GetGantryTilt(), tilt))
         check(abs(img.GetSpacing()[2] - dz) < 1e-3 and abs(img.GetSpacing()[0] - dxy) < 1e-6,
               "spacing %s: the slice step along the normal, not the %.3f mm between slice origins"
-              % (img.GetSpacing(), math.hypot(dz, shift_y)))
+              % (img.GetSpacing(), math.hypot(dz, np.linalg.norm(shift))))
+        check(np.allclose(direction_of(img), axes), "the slice axes kept as the grid's axes")
         hu = vtk_to_numpy(img.GetPointData().GetScalars())
         xyz = world_points(img)
         w = np.clip(hu - 0.0, 0, None)  # the blob's upper half
@@ -207,13 +221,12 @@ try:
         check(err_mm < min(dxy, dz) / 2,
               "the blob is at its world point within half a voxel: %.2f mm off (%s vs %s)"
               % (err_mm, np.round(found, 2), blob))
-        check(img.GetDimensions()[1] == ny + math.ceil((nz - 1) * shift_y / dxy - 1e-6),
-              "the grid widened to hold every shifted slice (%s)" % (img.GetDimensions(),))
-        # Slice 0 starts at the grid's low edge in y: its far corner is covered by no slice.
-        corner = hu.reshape(img.GetDimensions()[::-1])[0, -1, 0]
+        hu_, hv_ = (nz - 1) * shift @ axes[:, 0], (nz - 1) * shift @ axes[:, 1]
+        grown = (nx + math.ceil(abs(hu_) / dxy - 1e-6), ny + math.ceil(abs(hv_) / dxy - 1e-6), nz)
+        check(img.GetDimensions() == grown, "the grid widened to hold every shifted slice (%s)" % (img.GetDimensions(),))
+        # Slice 0 lies at one edge of the widened grid: the opposite corner is in no slice.
+        corner = hu.reshape(img.GetDimensions()[::-1])[0, 0 if hv_ < 0 else -1, 0 if hu_ < 0 else -1]
         check(corner == hu.min() == -1000, "what no slice covers is the lowest value (%g), not 0" % corner)
-        if shift_y == 2.6:
-            tilted_folder = folder
 
     # Not a gantry tilt: 60 degrees, and one slice off the line.
     folder = fresh("tilt_60")
@@ -256,6 +269,8 @@ try:
     tilt = shear_files(write_series(image_from(tilted, sp, o), tilted_folder, 44), (0, step, 0))
     r, img, err = read_dicom(tilted_folder)
     check(abs(r.GetGantryTilt() - tilt) < 0.05, "the phantom CT tilted by %.1f degrees" % tilt)
+    r, img, err = read_dicom(straight_folder)
+    check(r.GetGantryTilt() == 0 and img.GetDimensions() == (vx, vy + pad, vz), "the untilted one is read as it is")
     reports = {}
     for name, folder in (("straight", straight_folder), ("tilted", tilted_folder)):
         out = fresh("out_" + name)
@@ -323,16 +338,13 @@ try:
         r.Update()
         return r, r.GetOutput(), errors.text()
 
-    def direction(img):
-        return np.array([[img.GetDirectionMatrix().GetElement(r, c) for c in range(3)] for r in range(3)])
-
     ramp = (np.arange(6 * 7 * 8).reshape(6, 7, 8) - 100).astype(np.int16)
     identity = [[1, 0, 0, 10], [0, 1, 0, 20], [0, 0, 1, 30]]
     f = nifti(os.path.join(tmp, "identity_sform.nii"), ramp, (3, 3, 6), sform_code=1, srow=identity)
     r, img, err = read_volume(f)
     check(img.GetNumberOfPoints() == 6 * 7 * 8 and err == "", "identity sform, pixdim 3 x 3 x 6: read (%r)" % err[-200:])
     check(np.allclose(img.GetSpacing(), (1, 1, 1)) and np.allclose(img.GetOrigin(), (-10, -20, 30))
-          and np.allclose(direction(img), np.diag([-1, -1, 1])),
+          and np.allclose(direction_of(img), np.diag([-1, -1, 1])),
           "by nibabel's rule the sform decides: 1 mm voxels, origin (-10, -20, 30) in LPS (%s, %s)"
           % (img.GetSpacing(), img.GetOrigin()))
     check(r.GetGeometrySource().startswith("sform"), "the geometry source is named: %s" % r.GetGeometrySource())
@@ -351,7 +363,7 @@ try:
               srow=rot, qoffset=(100, 100, 100))
     r, img, err = read_volume(f)
     check(np.allclose(img.GetSpacing(), (2, 2, 3)) and np.allclose(img.GetOrigin(), (-5, -6, 7))
-          and np.allclose(direction(img), [[0, 1, 0], [-1, 0, 0], [0, 0, 1]], atol=1e-6),
+          and np.allclose(direction_of(img), [[0, 1, 0], [-1, 0, 0], [0, 0, 1]], atol=1e-6),
           "sform_code 2 beats qform_code 1 (%s, %s)" % (img.GetSpacing(), img.GetOrigin()))
     # The qform alone: a quaternion for 90 degrees about z, pixdim 2 x 2 x 3.
     s = math.sqrt(0.5)
@@ -359,13 +371,13 @@ try:
     r, img, err = read_volume(f)
     check(r.GetGeometrySource().startswith("qform") and np.allclose(img.GetSpacing(), (2, 2, 3), atol=1e-5)
           and np.allclose(img.GetOrigin(), (-5, -6, 7), atol=1e-5)
-          and np.allclose(direction(img), [[0, 1, 0], [-1, 0, 0], [0, 0, 1]], atol=1e-5),
+          and np.allclose(direction_of(img), [[0, 1, 0], [-1, 0, 0], [0, 0, 1]], atol=1e-5),
           "the qform when sform_code is 0 (%s, %s, %s)" % (r.GetGeometrySource(), img.GetSpacing(), img.GetOrigin()))
     # Neither: pixdim alone, origin 0, RAS axes (as niftilib and ITK read it).
     f = nifti(os.path.join(tmp, "pixdim.nii"), ramp, (0.5, 0.75, 2.5), slope=2.0, inter=-1000.0)
     r, img, err = read_volume(f)
     check(r.GetGeometrySource().startswith("pixdim") and np.allclose(img.GetSpacing(), (0.5, 0.75, 2.5))
-          and np.allclose(img.GetOrigin(), (0, 0, 0)) and np.allclose(direction(img), np.diag([-1, -1, 1])),
+          and np.allclose(img.GetOrigin(), (0, 0, 0)) and np.allclose(direction_of(img), np.diag([-1, -1, 1])),
           "pixdim alone when both codes are 0 (%s, %s)" % (img.GetSpacing(), img.GetOrigin()))
     check(np.allclose(vtk_to_numpy(img.GetPointData().GetScalars()), ramp.ravel() * 2.0 - 1000.0),
           "scl_slope 2, scl_inter -1000 applied")
@@ -379,5 +391,30 @@ try:
     f = nifti(os.path.join(tmp, "zero_axis.nii"), ramp, (1, 1, 1), sform_code=1, srow=flat)
     refused(mesh_args + ["--volume", f], fresh("out"), ("sform", "length of 0"),
             "an sform with a zero axis is refused in words")
+    # Truncated voxels, and a damaged dim[] asking for 27 TB: refused before allocating.
+    f = nifti(os.path.join(tmp, "cut.nii"), ramp, (1, 1, 1), sform_code=1, srow=identity)
+    with open(f, "r+b") as fh:
+        fh.truncate(os.path.getsize(f) - 100)
+    refused(mesh_args + ["--volume", f], fresh("out"), ("truncated", "needs 672 bytes"),
+            "a NIfTI cut short is refused naming the bytes")
+    f = nifti(os.path.join(tmp, "huge.nii"), ramp, (1, 1, 1), sform_code=1, srow=identity)
+    with open(f, "r+b") as fh:
+        fh.seek(42)
+        fh.write(struct.pack("<3h", 30000, 30000, 30000))
+    refused(mesh_args + ["--volume", f], fresh("out"), ("truncated",),
+            "a header asking for 30000^3 voxels is refused at once")
+
+    # ---- a midline JSON with a UTF-8 byte order mark (issue 16, item 5) ---------------------
+    reader = vtk.vtkXMLPolyDataReader()
+    reader.SetFileName(os.path.join(ph, "centerline.vtp"))
+    reader.Update()
+    points = vtk_to_numpy(reader.GetOutput().GetPoints().GetData()).tolist()
+    f = os.path.join(tmp, "centerline_bom.json")
+    open(f, "wb").write(b"\xef\xbb\xbf" + json.dumps({"n": len(points), "points": points}).encode())
+    out = fresh("out")
+    rc, lines, secs = run(["map", "--mesh", os.path.join(ph, "surface.vtp"), "--centerline", f,
+                           "--out", out, "--quiet", "--no-render"], 120)
+    check(rc == 0 and not lines and os.path.exists(os.path.join(out, "map.vtp")),
+          "a midline JSON starting with a byte order mark maps: exit %d %s" % (rc, lines[:1]))
 finally:
     shutil.rmtree(tmp, ignore_errors=True)

@@ -32,8 +32,8 @@ public:
     std::set<std::string> keys;
     // A UTF-8 byte order mark, which Windows editors write, is skipped (RFC 8259 section 8.1
     // allows a parser to ignore it); error offsets still count its three bytes.
-    if (this->N >= 3 && static_cast<unsigned char>(this->D[0]) == 0xEF &&
-      static_cast<unsigned char>(this->D[1]) == 0xBB && static_cast<unsigned char>(this->D[2]) == 0xBF)
+    const unsigned char* u = reinterpret_cast<const unsigned char*>(this->D);
+    if (this->N >= 3 && u[0] == 0xEF && u[1] == 0xBB && u[2] == 0xBF)
     {
       this->Pos = 3;
     }

@@ -97,9 +97,10 @@ TEST(SkeletonMidlineJSON, AcceptsAUTF8ByteOrderMark)
   EXPECT_EQ(m.Points[1], Vec3(4, 5, 6));
   EXPECT_EQ(ParseMidlineJSON(bom + " \n{\"points\": []}").Points.size(), 0u);
   // Only at the very start, once, and whole: anything else is still not a JSON object.
-  EXPECT_NE(ParseError(" " + bom + "{\"points\": []}").find("must be a JSON object"), std::string::npos);
-  EXPECT_NE(ParseError(bom + bom + "{\"points\": []}").find("must be a JSON object"), std::string::npos);
-  EXPECT_NE(ParseError("\xEF\xBB{\"points\": []}").find("must be a JSON object"), std::string::npos);
+  const std::string notObject = "must be a JSON object";
+  EXPECT_NE(ParseError(" " + bom + "{\"points\": []}").find(notObject), std::string::npos);
+  EXPECT_NE(ParseError(bom + bom + "{\"points\": []}").find(notObject), std::string::npos);
+  EXPECT_NE(ParseError("\xEF\xBB{\"points\": []}").find(notObject), std::string::npos);
   EXPECT_NE(ParseError(bom).find("empty document"), std::string::npos);
   // Error offsets count the mark's bytes: the bad value is at byte 3 + 11.
   EXPECT_NE(ParseError(bom + "{\"points\": 5}").find("(offset 14)"), std::string::npos)
