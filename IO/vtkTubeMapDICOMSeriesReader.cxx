@@ -13,13 +13,13 @@
 #include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkStringArray.h>
 
+#include <itkAffineTransform.h>
 #include <itkGDCMImageIO.h>
 #include <itkGDCMSeriesFileNames.h>
 #include <itkImageFileReader.h>
-#include <itkAffineTransform.h>
 #include <itkImageSeriesReader.h>
-#include <itkResampleImageFilter.h>
 #include <itkMetaDataObject.h>
+#include <itkResampleImageFilter.h>
 
 #include <gdcmTrace.h>
 
@@ -150,9 +150,8 @@ struct FileScan
   std::string TransferSyntax; // (0002,0010)
   long long Rows = 0, Columns = 0;
   // Top-level header strings the series checks compare, trimmed: SeriesInstanceUID,
-  // PatientID, StudyInstanceUID, FrameOfReferenceUID, ImageOrientationPatient,
-  // GantryDetectorTilt (empty when absent).
-  std::string SeriesUID, PatientID, StudyUID, FrameUID, Orientation, GantryTilt;
+  // PatientID, StudyInstanceUID, FrameOfReferenceUID, GantryDetectorTilt (empty when absent).
+  std::string SeriesUID, PatientID, StudyUID, FrameUID, GantryTilt;
 };
 
 // Walks a DICOM file's elements itself, checking that every length stays inside the file.
@@ -335,7 +334,6 @@ private:
       case 0x00100020: return &out.PatientID;
       case 0x0020000d: return &out.StudyUID;
       case 0x00200052: return &out.FrameUID;
-      case 0x00200037: return &out.Orientation;
       case 0x00181120: return &out.GantryTilt;
       default: return nullptr;
     }

@@ -231,7 +231,6 @@ bool vtkTubeMapVolumeReader::ReadNIfTI()
   // The voxel-to-world map by nibabel's rule (get_best_affine): the sform if sform_code > 0,
   // else the qform if qform_code > 0, else pixdim alone (NIfTI's "method 1", as niftilib and
   // ITK read it; nibabel would also centre the volume and flip x).
-  const char* rule = "pixdim (no qform or sform)";
   mat44 affine = nim->qto_xyz; // niftilib sets diag(pixdim) when qform_code is 0
   std::ostringstream which;
   if (nim->sform_code > 0)
@@ -245,7 +244,7 @@ bool vtkTubeMapVolumeReader::ReadNIfTI()
   }
   else
   {
-    which << rule;
+    which << "pixdim (no qform or sform)";
   }
   double axis[3][3], length[3];
   for (int j = 0; j < 3; ++j)
