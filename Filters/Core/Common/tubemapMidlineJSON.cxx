@@ -30,6 +30,13 @@ public:
     double n = 0.0;
     std::size_t nOffset = 0;
     std::set<std::string> keys;
+    // A UTF-8 byte order mark, which Windows editors write, is skipped (RFC 8259 section 8.1
+    // allows a parser to ignore it); error offsets still count its three bytes.
+    const unsigned char* u = reinterpret_cast<const unsigned char*>(this->D);
+    if (this->N >= 3 && u[0] == 0xEF && u[1] == 0xBB && u[2] == 0xBF)
+    {
+      this->Pos = 3;
+    }
     this->SkipWs();
     if (this->AtEnd())
     {
@@ -37,6 +44,11 @@ public:
     }
     if (this->Peek() != '{')
     {
+      const unsigned char c = static_cast<unsigned char>(this->Peek());
+      if (c == 0xFE || c == 0xFF || c == 0x00)
+      {
+        this->Fail("the document must be UTF-8 JSON (it starts like UTF-16 or UTF-32 text)");
+      }
       this->Fail("the document must be a JSON object");
     }
     ++this->Pos;
