@@ -142,4 +142,10 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "tubemap: error: %s\n", e.what());
     return ExitFailure;
   }
+  catch (...)
+  {
+    // Caught so the stack unwinds: the output transaction then removes its staging folder.
+    std::fprintf(stderr, "tubemap: error: unexpected failure (an unknown exception)\n");
+    return ExitFailure;
+  }
 }

@@ -340,7 +340,7 @@ void Progress::Finish(const std::string& stage)
   this->LastStage.clear();
 }
 
-void MakeDirectories(const std::string& path)
+void MakeDirectories(const std::string& path, std::vector<std::string>* created)
 {
   if (path.empty())
   {
@@ -369,9 +369,16 @@ void MakeDirectories(const std::string& path)
       }
       continue;
     }
-    if (mkdir(partial.c_str(), 0755) != 0 && errno != EEXIST)
+    if (mkdir(partial.c_str(), 0755) == 0)
     {
-      throw InputError("cannot create folder '" + partial + "'");
+      if (created)
+      {
+        created->push_back(partial);
+      }
+    }
+    else if (errno != EEXIST)
+    {
+      throw InputError("cannot create folder '" + partial + "': " + std::strerror(errno));
     }
   }
 }
@@ -397,12 +404,25 @@ void CheckOutputFolder(const std::string& path)
     }
     partial += part;
     struct stat st;
+    const bool link = lstat(partial.c_str(), &st) == 0 && S_ISLNK(st.st_mode);
+    if (link && stat(partial.c_str(), &st) != 0)
+    {
+      // A dangling link would pass as "missing" and fail only when the files are moved in.
+      const int e = errno;
+      char target[4096];
+      const ssize_t n = readlink(partial.c_str(), target, sizeof(target) - 1);
+      target[n > 0 ? n : 0] = '\0';
+      throw InputError("cannot use output folder '" + path + "': '" + partial +
+        "' is a symbolic link to '" + target + "', which " +
+        (e == ENOENT ? std::string("does not exist") : "cannot be followed (" + std::string(std::strerror(e)) + ")"));
+    }
     if (stat(partial.c_str(), &st) == 0)
     {
       if (!S_ISDIR(st.st_mode))
       {
         throw InputError("cannot use output folder '" + path + "': '" + partial +
-          "' exists and is not a folder");
+          (link ? "' is a symbolic link to something that is not a folder"
+                : "' exists and is not a folder"));
       }
       deepest = partial;
     }

@@ -88,10 +88,12 @@ private:
   std::string LastStage;
 };
 
-// Creates a folder (and its parents); throws InputError when that is impossible.
-void MakeDirectories(const std::string& path);
+// Creates a folder (and its parents); throws InputError when that is impossible. The folders
+// it made are appended to `created` (outermost first) as they are made, also when it throws.
+void MakeDirectories(const std::string& path, std::vector<std::string>* created = nullptr);
 // Checks, creating nothing, that `path` can be made the output folder and written: no
-// existing component of it is a file, and the deepest existing one is writable. Throws
+// existing component of it is a file or a symbolic link to anything but an existing folder
+// (a dangling link is named as such), and the deepest existing one is writable. Throws
 // InputError (exit 3) otherwise. Called before any computation, so a run that could not save
 // its result is refused at once instead of failing at the end.
 void CheckOutputFolder(const std::string& path);

@@ -3,6 +3,7 @@
 // CT) to the map, its pictures and a JSON report.
 #include "tubemapArrayNames.h"
 #include "tubemapCommands.h"
+#include "tubemapOutputTransaction.h"
 #include "tubemapError.h"
 #include "tubemapSparseSolver.h"
 #include "tubemapStageMemory.h"
@@ -31,6 +32,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkVariant.h>
 #include <vtkStringArray.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
@@ -71,37 +73,47 @@ void Run(vtkAlgorithm* a, const std::string& stage)
   }
 }
 
-void WritePolyData(vtkPolyData* data, const std::string& path)
+// The writers encode in memory and the transaction writes the bytes with checked calls: VTK's
+// XML writer, writing a file itself, crashed (signal 11) on a full disk.
+void StagePolyData(OutputTransaction& output, const std::string& name, vtkPolyData* data)
 {
-  const std::string tmp = TemporaryName(path);
-  vtkNew<vtkXMLPolyDataWriter> w;
-  w->SetInputData(data);
-  w->SetFileName(tmp.c_str());
-  w->SetDataModeToBinary();
-  // LZ4 rather than VTK's default zlib: the 1.6M-face map.vtp took 6.8 s to write with zlib and
-  // 2.1 s with LZ4 (133 MB instead of 102 MB; reading is as fast), on the loaded 2-core machine.
-  w->SetCompressorTypeToLZ4();
-  if (w->Write() != 1)
+  std::string bytes;
   {
-    std::remove(tmp.c_str());
-    throw InputError("cannot write '" + path + "'");
-  }
-  CommitFile(tmp, path);
+    ClearVTKError();
+    vtkNew<vtkXMLPolyDataWriter> w;
+    w->SetInputData(data);
+    w->WriteToOutputStringOn();
+    w->SetDataModeToBinary();
+    // LZ4 rather than VTK's default zlib: the 1.6M-face map.vtp took 6.8 s to write with zlib
+    // and 2.1 s with LZ4 (133 MB instead of 102 MB; reading is as fast), on the loaded 2-core
+    // machine.
+    w->SetCompressorTypeToLZ4();
+    if (w->Write() != 1 || w->GetErrorCode() != 0)
+    {
+      const std::string err = LastVTKError();
+      throw std::runtime_error("cannot encode '" + output.FinalPath(name) + "'" +
+        (err.empty() ? std::string() : ": " + err));
+    }
+    bytes = w->GetOutputString();
+  } // the writer's own copy is freed before the bytes are written
+  output.Stage(name, bytes);
 }
 
-void WritePNG(vtkImageData* image, const std::string& path)
+void StagePNG(OutputTransaction& output, const std::string& name, vtkImageData* image)
 {
-  const std::string tmp = TemporaryName(path);
+  ClearVTKError();
   vtkNew<vtkPNGWriter> w;
   w->SetInputData(image);
-  w->SetFileName(tmp.c_str());
+  w->WriteToMemoryOn();
   w->Write();
-  if (w->GetErrorCode() != 0)
+  vtkUnsignedCharArray* bytes = w->GetResult();
+  if (w->GetErrorCode() != 0 || !bytes || bytes->GetNumberOfValues() == 0)
   {
-    std::remove(tmp.c_str());
-    throw InputError("cannot write '" + path + "'");
+    const std::string err = LastVTKError();
+    throw std::runtime_error("cannot encode '" + output.FinalPath(name) + "'" +
+      (err.empty() ? std::string() : ": " + err));
   }
-  CommitFile(tmp, path);
+  output.Stage(name, bytes->GetPointer(0), static_cast<std::size_t>(bytes->GetNumberOfValues()));
 }
 
 // The stage figure (paper Figures 3 and 5): projected, lengthened, untangled, smoothed, spaced
@@ -184,6 +196,106 @@ std::string Json(double v)
   std::ostringstream s;
   s << std::setprecision(10) << v;
   return s.str();
+}
+
+// What report.json says besides the map's own field data.
+struct MapRunFacts
+{
+  std::string Source;                 // "dicom", "volume" or "mesh"
+  std::string Mesh, Centerline, CT;   // input paths; empty: not given
+  std::string SegmentationJson, SurfaceJson, CenterlineJson; // the CT stages; empty: none
+  bool Repair = true;
+  std::vector<std::pair<std::string, double>> Seconds;
+  std::vector<std::pair<std::string, tubemap::StageMemory>> Memory;
+};
+
+// report.json is built here and nowhere else, so a block added to it is added in one place.
+std::string ReportJson(const MapRunFacts& facts, vtkFieldData* fd)
+{
+  auto fig = [fd](const char* name) {
+    vtkDataArray* a = fd->GetArray(name);
+    return a && a->GetNumberOfTuples() > 0 ? a->GetComponent(0, 0)
+                                           : std::numeric_limits<double>::quiet_NaN();
+  };
+  std::ostringstream j;
+  j << "{\n";
+  const auto pathOrNull = [](const std::string& p) {
+    return p.empty() ? std::string("null") : JsonString(p);
+  };
+  j << "  \"input\": {\"source\": \"" << facts.Source << "\", \"mesh\": "
+    << pathOrNull(facts.Mesh) << ", \"centerline\": " << pathOrNull(facts.Centerline)
+    << ", \"ct\": " << pathOrNull(facts.CT)
+    << ", \"faces\": " << Json(fig(tubemap::ArrayNames::MapInputTriangles)) << ", \"vertices\": "
+    << Json(fig(tubemap::ArrayNames::MapInputPoints)) << ", \"genus\": " << Json(fig(tubemap::ArrayNames::MapInputGenus)) << "},\n";
+  if (!facts.SegmentationJson.empty())
+  {
+    j << "  \"segmentation\": " << facts.SegmentationJson << ",\n";
+    j << "  \"surface\": " << facts.SurfaceJson << ",\n";
+    j << "  \"centerline\": " << facts.CenterlineJson << ",\n";
+  }
+  j << "  \"repair\": {\"enabled\": " << (facts.Repair ? "true" : "false")
+    << ", \"handles\": " << Json(fig(tubemap::ArrayNames::MapRepairHandles)) << ", \"faces_added\": "
+    << Json(fig(tubemap::ArrayNames::MapRepairFacesAdded)) << ", \"area_affected_mm2\": "
+    << Json(fig(tubemap::ArrayNames::MapRepairAreaAffected)) << "},\n";
+  vtkAbstractArray* solverUsed = fd->GetAbstractArray(tubemap::ArrayNames::MapSolver);
+  j << "  \"solver\": \""
+    << (solverUsed && solverUsed->GetNumberOfValues() > 0 ? solverUsed->GetVariantValue(0).ToString() : std::string("unknown"))
+    << "\",\n";
+  // "stages" (seconds), "stage_start_mib" and "stage_peak_mib" (resident MiB, -1: unknown) have
+  // the same keys: the map's stages from its field data, then the command's own.
+  const auto stageObject = [&](const char* key, const char* prefix, auto value) {
+    j << "  \"" << key << "\": {";
+    bool first = true;
+    for (vtkIdType i = 0; i < fd->GetNumberOfArrays(); ++i)
+    {
+      const char* name = fd->GetArrayName(static_cast<int>(i));
+      if (name && std::string(name).rfind(prefix, 0) == 0)
+      {
+        j << (first ? "" : ", ") << "\"" << std::string(name).substr(std::strlen(prefix)) << "\": " << Json(fig(name));
+        first = false;
+      }
+    }
+    for (std::size_t k = 0; k < facts.Seconds.size(); ++k)
+    {
+      // The CT stages are single steps: named as they are; the others sum several sub-stages.
+      const std::string& n = facts.Seconds[k].first;
+      const bool single = n == "segmentation" || n == "surface" || n == "centerline";
+      j << (first ? "" : ", ") << "\"" << n << (single ? "" : "_total") << "\": "
+        << Json(value(k));
+      first = false;
+    }
+    j << "},\n";
+  };
+  stageObject("stages", tubemap::ArrayNames::StagePrefix, [&](std::size_t k) { return facts.Seconds[k].second; });
+  stageObject("stage_start_mib", tubemap::ArrayNames::StageStartMiBPrefix,
+    [&](std::size_t k) { return facts.Memory[k].second.StartMiB; });
+  stageObject("stage_peak_mib", tubemap::ArrayNames::StagePeakMiBPrefix,
+    [&](std::size_t k) { return facts.Memory[k].second.PeakMiB; });
+  j << "  \"peak_rss_mib\": " << Json(tubemap::StageMemoryMeter::ProcessPeakMiB()) << ",\n";
+  const std::pair<const char*, const char*> keys[] = {
+    { "skeleton_length_3d", tubemap::ArrayNames::MapSkeletonLength3D },
+    { "skeleton_length_2d", tubemap::ArrayNames::MapSkeletonLength2D },
+    { "skeleton_intersections", tubemap::ArrayNames::MapSkeletonIntersections },
+    { "boundary_self_intersections", tubemap::ArrayNames::MapBoundarySelfIntersections },
+    { "boundary_min_shrink_factor", tubemap::ArrayNames::MapBoundaryMinShrinkFactor },
+    { "boundary_mean_shrink_factor", tubemap::ArrayNames::MapBoundaryMeanShrinkFactor },
+    { "unit_scale", tubemap::ArrayNames::MapUnitScale },
+    { "flipped_triangles", tubemap::ArrayNames::MapFlippedTriangles },
+    { "conformal_distortion_mean", tubemap::ArrayNames::MapDistortionMean },
+    { "conformal_distortion_max", tubemap::ArrayNames::MapDistortionMax },
+    { "modulus_surface", tubemap::ArrayNames::MapModulusSurface },
+    { "modulus_target", tubemap::ArrayNames::MapModulusTarget },
+    { "target_min_angle_deg", tubemap::ArrayNames::MapTargetMinAngle },
+    { "map_aspect", tubemap::ArrayNames::MapAspect },
+    { "straight_aspect", tubemap::ArrayNames::MapStraightAspect },
+  };
+  for (size_t i = 0; i < sizeof(keys) / sizeof(keys[0]); ++i)
+  {
+    j << "  \"" << keys[i].first << "\": " << Json(fig(keys[i].second))
+      << (i + 1 < sizeof(keys) / sizeof(keys[0]) ? ",\n" : "\n");
+  }
+  j << "}\n";
+  return j.str();
 }
 
 const char* const kMapHelp = R"(tubemap map --dicom DIR | --volume FILE | --mesh FILE --centerline FILE [--dicom DIR | --volume FILE]
@@ -379,7 +491,19 @@ int RunMap(const Arguments& args)
   {
     throw InputError("volume file '" + args.String("volume") + "' does not exist");
   }
-  CheckOutputFolder(out);
+  // Every file of the run, staged and moved into --out together at the end; the folder is
+  // checked, created and locked now, so a run that could not save its result, or that would
+  // collide with another run, is refused before any work.
+  std::vector<std::string> outputNames = { "map.vtp", "skeleton.png", "report.json" };
+  if (fromCT)
+  {
+    outputNames.insert(outputNames.end(), { "surface.vtp", "centerline.vtp" });
+  }
+  if (!args.Flag("no-render"))
+  {
+    outputNames.insert(outputNames.end(), { "map.png", "straight.png" });
+  }
+  OutputTransaction output(out, outputNames);
   Progress progress(args.Flag("quiet"));
   std::vector<std::pair<std::string, double>> seconds;
   std::vector<std::pair<std::string, tubemap::StageMemory>> memory;
@@ -617,17 +741,16 @@ int RunMap(const Arguments& args)
   {
     throw std::runtime_error("map: the flattening produced no mesh");
   }
-  MakeDirectories(out);
-  WritePolyData(mapMesh, out + "/map.vtp");
+  StagePolyData(output, "map.vtp", mapMesh);
   if (fromCT)
   {
-    WritePolyData(vtkPolyData::SafeDownCast(meshSource->GetOutputDataObject(0)), out + "/surface.vtp");
-    WritePolyData(
-      vtkPolyData::SafeDownCast(centerlineSource->GetOutputDataObject(0)), out + "/centerline.vtp");
+    StagePolyData(output, "surface.vtp", vtkPolyData::SafeDownCast(meshSource->GetOutputDataObject(0)));
+    StagePolyData(output, "centerline.vtp",
+      vtkPolyData::SafeDownCast(centerlineSource->GetOutputDataObject(0)));
   }
-  WritePNG(SkeletonFigure(map->GetOutput(vtkTubeMapContextPreservingMap::StagesPort),
-             map->GetOutput(vtkTubeMapContextPreservingMap::BoundaryPort)),
-    out + "/skeleton.png");
+  StagePNG(output, "skeleton.png",
+    SkeletonFigure(map->GetOutput(vtkTubeMapContextPreservingMap::StagesPort),
+      map->GetOutput(vtkTubeMapContextPreservingMap::BoundaryPort)));
 
   // Rendering (paper section 5.3): through the CT when given, else the mesh's shading.
   if (!args.Flag("no-render"))
@@ -651,7 +774,7 @@ int RunMap(const Arguments& args)
       image->DeepCopy(caster->GetOutput());
       return image;
     };
-    WritePNG(render(mapMesh, "rendering map"), out + "/map.png");
+    StagePNG(output, "map.png", render(mapMesh, "rendering map"));
     lap("render");
     vtkNew<vtkImageAppend> stack;
     stack->SetAppendAxis(1);
@@ -659,97 +782,27 @@ int RunMap(const Arguments& args)
     stack->AddInputData(render(map->GetOutput(vtkTubeMapContextPreservingMap::StraightPort), "rendering strip"));
     stack->AddInputData(render(map->GetOutput(vtkTubeMapContextPreservingMap::RectanglePort), "rendering rectangle"));
     stack->Update();
-    WritePNG(stack->GetOutput(), out + "/straight.png");
+    StagePNG(output, "straight.png", stack->GetOutput());
     lap("render_straight");
   }
 
-  // report.json
-  vtkFieldData* fd = mapMesh->GetFieldData();
-  auto fig = [fd](const char* name) {
-    vtkDataArray* a = fd->GetArray(name);
-    return a && a->GetNumberOfTuples() > 0 ? a->GetComponent(0, 0)
-                                           : std::numeric_limits<double>::quiet_NaN();
-  };
-  std::ostringstream j;
-  j << "{\n";
-  j << "  \"input\": {\"source\": \""
-    << (fromCT ? (args.Has("dicom") ? "dicom" : "volume") : "mesh") << "\", \"mesh\": "
-    << (fromCT ? std::string("null") : JsonString(meshFile)) << ", \"centerline\": "
-    << (fromCT ? std::string("null") : JsonString(centerlineFile)) << ", \"ct\": "
-    << (args.Has("dicom")    ? JsonString(args.String("dicom"))
-         : args.Has("volume") ? JsonString(args.String("volume"))
-                              : std::string("null"))
-    << ", \"faces\": " << Json(fig(tubemap::ArrayNames::MapInputTriangles)) << ", \"vertices\": "
-    << Json(fig(tubemap::ArrayNames::MapInputPoints)) << ", \"genus\": " << Json(fig(tubemap::ArrayNames::MapInputGenus)) << "},\n";
+  // report.json, last: it describes the files staged above.
+  MapRunFacts facts;
+  facts.Source = fromCT ? (args.Has("dicom") ? "dicom" : "volume") : "mesh";
+  facts.Mesh = fromCT ? std::string() : meshFile;
+  facts.Centerline = fromCT ? std::string() : centerlineFile;
+  facts.CT = args.Has("dicom") ? args.String("dicom") : args.String("volume");
   if (fromCT)
   {
-    j << "  \"segmentation\": " << segmentationJson.str() << ",\n";
-    j << "  \"surface\": " << surfaceJson.str() << ",\n";
-    j << "  \"centerline\": " << centerlineJson.str() << ",\n";
+    facts.SegmentationJson = segmentationJson.str();
+    facts.SurfaceJson = surfaceJson.str();
+    facts.CenterlineJson = centerlineJson.str();
   }
-  j << "  \"repair\": {\"enabled\": " << (args.Flag("no-repair") ? "false" : "true")
-    << ", \"handles\": " << Json(fig(tubemap::ArrayNames::MapRepairHandles)) << ", \"faces_added\": "
-    << Json(fig(tubemap::ArrayNames::MapRepairFacesAdded)) << ", \"area_affected_mm2\": "
-    << Json(fig(tubemap::ArrayNames::MapRepairAreaAffected)) << "},\n";
-  vtkAbstractArray* solverUsed = fd->GetAbstractArray(tubemap::ArrayNames::MapSolver);
-  j << "  \"solver\": \""
-    << (solverUsed && solverUsed->GetNumberOfValues() > 0 ? solverUsed->GetVariantValue(0).ToString() : std::string("unknown"))
-    << "\",\n";
-  // "stages" (seconds), "stage_start_mib" and "stage_peak_mib" (resident MiB, -1: unknown) have
-  // the same keys: the map's stages from its field data, then the command's own.
-  const auto stageObject = [&](const char* key, const char* prefix, auto value) {
-    j << "  \"" << key << "\": {";
-    bool first = true;
-    for (vtkIdType i = 0; i < fd->GetNumberOfArrays(); ++i)
-    {
-      const char* name = fd->GetArrayName(static_cast<int>(i));
-      if (name && std::string(name).rfind(prefix, 0) == 0)
-      {
-        j << (first ? "" : ", ") << "\"" << std::string(name).substr(std::strlen(prefix)) << "\": " << Json(fig(name));
-        first = false;
-      }
-    }
-    for (std::size_t k = 0; k < seconds.size(); ++k)
-    {
-      // The CT stages are single steps: named as they are; the others sum several sub-stages.
-      const std::string& n = seconds[k].first;
-      const bool single = n == "segmentation" || n == "surface" || n == "centerline";
-      j << (first ? "" : ", ") << "\"" << n << (single ? "" : "_total") << "\": "
-        << Json(value(k));
-      first = false;
-    }
-    j << "},\n";
-  };
-  stageObject("stages", tubemap::ArrayNames::StagePrefix, [&](std::size_t k) { return seconds[k].second; });
-  stageObject("stage_start_mib", tubemap::ArrayNames::StageStartMiBPrefix,
-    [&](std::size_t k) { return memory[k].second.StartMiB; });
-  stageObject("stage_peak_mib", tubemap::ArrayNames::StagePeakMiBPrefix,
-    [&](std::size_t k) { return memory[k].second.PeakMiB; });
-  j << "  \"peak_rss_mib\": " << Json(tubemap::StageMemoryMeter::ProcessPeakMiB()) << ",\n";
-  const std::pair<const char*, const char*> keys[] = {
-    { "skeleton_length_3d", tubemap::ArrayNames::MapSkeletonLength3D },
-    { "skeleton_length_2d", tubemap::ArrayNames::MapSkeletonLength2D },
-    { "skeleton_intersections", tubemap::ArrayNames::MapSkeletonIntersections },
-    { "boundary_self_intersections", tubemap::ArrayNames::MapBoundarySelfIntersections },
-    { "boundary_min_shrink_factor", tubemap::ArrayNames::MapBoundaryMinShrinkFactor },
-    { "boundary_mean_shrink_factor", tubemap::ArrayNames::MapBoundaryMeanShrinkFactor },
-    { "unit_scale", tubemap::ArrayNames::MapUnitScale },
-    { "flipped_triangles", tubemap::ArrayNames::MapFlippedTriangles },
-    { "conformal_distortion_mean", tubemap::ArrayNames::MapDistortionMean },
-    { "conformal_distortion_max", tubemap::ArrayNames::MapDistortionMax },
-    { "modulus_surface", tubemap::ArrayNames::MapModulusSurface },
-    { "modulus_target", tubemap::ArrayNames::MapModulusTarget },
-    { "target_min_angle_deg", tubemap::ArrayNames::MapTargetMinAngle },
-    { "map_aspect", tubemap::ArrayNames::MapAspect },
-    { "straight_aspect", tubemap::ArrayNames::MapStraightAspect },
-  };
-  for (size_t i = 0; i < sizeof(keys) / sizeof(keys[0]); ++i)
-  {
-    j << "  \"" << keys[i].first << "\": " << Json(fig(keys[i].second))
-      << (i + 1 < sizeof(keys) / sizeof(keys[0]) ? ",\n" : "\n");
-  }
-  j << "}\n";
-  WriteFileAtomically(out + "/report.json", j.str());
+  facts.Repair = !args.Flag("no-repair");
+  facts.Seconds = seconds;
+  facts.Memory = memory;
+  output.Stage("report.json", ReportJson(facts, mapMesh->GetFieldData()));
+  output.Commit();
   if (!args.Flag("quiet"))
   {
     std::fprintf(stderr, "tubemap: map written to %s\n", out.c_str());
