@@ -40,15 +40,19 @@ Common options:
   --threads N      worker threads (default: VTK_SMP_MAX_THREADS, else all cores)
 
 Exit codes:
-  0  success
-  1  the computation failed (the message names the stage and the reason)
-  2  bad command line (unknown option, missing or malformed value)
-  3  an input is missing or unusable (a missing, truncated or undecodable file, a non-CT
-     DICOM series, a CT without lumen air), or an output cannot be written (the --out
-     folder is checked before the computation)
+  0    success
+  1    the computation failed (the message names the stage and the reason)
+  2    bad command line (unknown option, missing or malformed value)
+  3    an input is missing or unusable (a missing, truncated or undecodable file, a non-CT
+       DICOM series, a CT without lumen air), or an output cannot be written (the --out
+       folder is checked before the computation; for map also locked against a second run;
+       a full disk names the file)
+  130  (map) interrupted by SIGINT; 143 SIGTERM, 129 SIGHUP
 
 Errors are one line on stderr, starting with "tubemap: error: ". Every output file is written
-under a temporary name and renamed when complete, so a failed run leaves no partial file.
+under a temporary name and renamed when complete, so a failed run leaves no partial file; map
+goes further: all its files are staged and moved in together, so a failed or interrupted run
+leaves --out exactly as it was (`tubemap help map`, "Output").
 )";
 
 void SelectThreads(long long threads)

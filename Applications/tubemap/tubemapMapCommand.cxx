@@ -326,7 +326,7 @@ Inputs:
   --mesh FILE         closed surface: .vtp, .vtk, .stl, .obj, .ply (mm)
   --centerline FILE   its centerline: .vtp/.vtk polyline (Radius array optional) or midline .json
                       (--mesh and --centerline go together; without them a CT is required)
-  --out DIR           output folder (created)
+  --out DIR           output folder (created); all or nothing: see "Output" below
 
 CT options (used when the surface and centerline are extracted from the CT):
   --threshold HU      air threshold of the segmentation (default -800)
@@ -359,13 +359,25 @@ Options:
   --quiet             no progress output
   --threads N         worker threads
 
+Output:
+  Every file is written into a staging folder inside DIR (.tubemap-staging-PID) and moved into
+  place only when all of them are complete, so a run that fails at any stage, or is
+  interrupted, leaves DIR as it was (a DIR that did not exist is not created; files of an
+  earlier run stay as they were). DIR is checked before any work: a symbolic link that does
+  not lead to a folder, a component that is a file, a folder in the way of an output name
+  (e.g. DIR/report.json/), or a DIR in use by another tubemap run (the run holds a lock on
+  DIR) is refused at once. A staging folder left by a killed run (SIGKILL) is removed by the
+  next run into DIR.
+
 Exit codes:
-  0  success
-  1  a computation failed (the message names the stage and the reason)
-  2  bad command line (unknown option, missing or malformed value, conflicting inputs)
-  3  an input is missing or unusable: a file or folder that does not exist or cannot be read,
-     a truncated or undecodable DICOM file, a non-CT series, a CT with no lumen air (the
-     segmentation finds nothing to map), or an output that cannot be written
+  0    success
+  1    a computation failed (the message names the stage and the reason)
+  2    bad command line (unknown option, missing or malformed value, conflicting inputs)
+  3    an input is missing or unusable: a file or folder that does not exist or cannot be
+       read, a truncated or undecodable DICOM file, a non-CT series, a CT with no lumen air
+       (the segmentation finds nothing to map); or an output cannot be written: DIR unusable
+       or in use (see Output), a full disk or a file size limit (the message names the file)
+  130  interrupted by SIGINT (143: SIGTERM, 129: SIGHUP); DIR is left as it was
 Errors are one line on stderr, starting with "tubemap: error: ".
 )";
 }

@@ -138,8 +138,12 @@ def check_error_line(lines, phrases):
 
 def check_unchanged(out, before):
     after = snapshot(out)
-    require(after == before, "--out changed: before %s, after %s" % (
-        sorted(before) if before else before, sorted(after) if after else after))
+    if before is None or after is None:
+        require(after == before, "--out changed: before %s, after %s" % (
+            sorted(before) if before else before, sorted(after) if after else after))
+    else:
+        changed = sorted(k for k in set(before) | set(after) if before.get(k) != after.get(k))
+        require(not changed, "--out changed (added, removed or rewritten): %s" % changed)
     left = temporaries(C.tmp)
     require(not left, "temporaries left: %s" % left)
 
