@@ -288,9 +288,11 @@ void OutputTransaction::Lock()
           "' is in use by another tubemap run (it is locked); wait for that run to end or "
           "choose another --out");
       }
-      if (e == ENOLCK || e == EOPNOTSUPP || e == EINVAL)
+      if (e == ENOLCK || e == EOPNOTSUPP || e == EINVAL || e == EBADF)
       {
-        // A file system without locks (some network mounts): run unlocked rather than refuse.
+        // A file system without locks (some network mounts; NFS emulates flock with byte-range
+        // locks, which a folder opened for reading cannot take): run unlocked rather than
+        // refuse.
         this->LockDescriptor = fd;
         return;
       }
@@ -506,10 +508,11 @@ void OutputTransaction::Commit()
     }
     throw;
   }
+  const int pending = gPendingSignal.load(); // Cleanup resets it
   this->Cleanup();
-  if (const int sig = gPendingSignal.load())
+  if (pending)
   {
-    ExitOnSignal(sig, true);
+    ExitOnSignal(pending, true);
   }
 }
 

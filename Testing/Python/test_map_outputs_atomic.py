@@ -23,6 +23,10 @@ failure, never a pass.
   full disk                 RLIMIT_FSIZE (EFBIG) and a 200 KiB tmpfs (ENOSPC, skipped where
                             mount is not allowed): exit 3 naming map.vtp, no crash
   --out a dangling symlink  or a link to a file: refused up front (exit 3)
+  the commit itself         (strace fault injection; skipped without a usable strace) the
+                            second rename failing with EIO: exit 3, the file already moved is
+                            put back; SIGINT while the first rename is held 1.5 s: the renames
+                            finish, exit 130, every output in place
   controls                  a successful run over an earlier run's outputs replaces them and
                             keeps unrelated files; a staging folder of a killed (SIGKILL) run is
                             removed by the next run; a failed run into a missing --out creates
@@ -373,6 +377,66 @@ def _():
                 % (st.f_bfree * st.f_frsize))
     finally:
         subprocess.run(["umount", mnt], capture_output=True)
+
+
+def strace_prefix(injection):
+    """strace injecting a fault into the tool's rename calls, or None (the case is then skipped)
+    where strace is missing or may not trace."""
+    strace = shutil.which("strace")
+    if not strace or subprocess.run([strace, "-o", os.devnull, "true"], capture_output=True).returncode:
+        return None
+    return [strace, "-o", os.devnull, "-f", "-e", "trace=rename", "-e", "inject=rename:" + injection]
+
+
+@case("a rename failing in the middle of the commit: the replaced files are put back")
+def _():
+    prefix = strace_prefix("error=EIO:when=2")  # map.vtp moves, skeleton.png fails
+    if prefix is None:
+        C.skipped.append("rename failure (no usable strace)")
+        print("  SKIP: strace missing or not allowed to trace")
+        return
+    out = earlier_run()
+    before = snapshot(out)
+    t0 = time.time()
+    res = subprocess.run(prefix + [TOOL] + map_args("--no-render", "--quiet", "--out", out),
+                         capture_output=True, text=True, timeout=TIMEOUT, preexec_fn=default_signals)
+    lines = [l for l in res.stderr.splitlines() if l.strip()]
+    require(res.returncode == 3, "exit %d, expected 3; stderr %r" % (res.returncode, lines[-3:]))
+    check_error_line(lines, ("skeleton.png", "into place", "left as it was"))
+    check_unchanged(out, before)
+    require(time.time() - t0 < TIMEOUT, "bounded")
+
+
+@case("SIGINT during the commit: the renames finish, exit 130, the outputs complete")
+def _():
+    prefix = strace_prefix("delay_enter=1500000:when=1")  # the first rename waits 1.5 s
+    if prefix is None:
+        C.skipped.append("signal during the commit (no usable strace)")
+        print("  SKIP: strace missing or not allowed to trace")
+        return
+    out = earlier_run()
+    before = snapshot(out)
+    proc = subprocess.Popen(prefix + [TOOL] + map_args("--no-render", "--quiet", "--out", out),
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=default_signals)
+    # The backups are linked just before the renames: then the tool (strace's child) is in the
+    # commit.
+    t0 = time.time()
+    tool_pid = None
+    while tool_pid is None and time.time() - t0 < 60 and proc.poll() is None:
+        for d in os.listdir(out):
+            if d.startswith(STAGING) and os.path.exists(os.path.join(out, d, ".replaced-report.json")):
+                tool_pid = int(d[len(STAGING):])
+        time.sleep(0.002)
+    require(tool_pid is not None, "the run reached the commit (exit %s)" % proc.poll())
+    os.kill(tool_pid, signal.SIGINT)
+    rc, lines = finish(proc)
+    require(rc == 130, "exit %d, expected 130; stderr %r" % (rc, lines[-3:]))
+    check_error_line(lines, ("interrupted by SIGINT", "complete and are in place"))
+    after = snapshot(out)
+    require(sorted(after) == sorted(before) and after["notes.txt"] == before["notes.txt"]
+            and after["report.json"] != before["report.json"], "every output replaced, notes kept")
+    require(not temporaries(C.tmp), "temporaries left: %s" % temporaries(C.tmp))
 
 
 @case("--out a dangling symbolic link: refused up front")
