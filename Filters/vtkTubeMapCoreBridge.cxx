@@ -9,6 +9,8 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkPolygon.h>
+#include <vtkTriangleStrip.h>
 #include <vtkSMPTools.h>
 
 #include <algorithm>
@@ -100,16 +102,12 @@ vtkSmartPointer<vtkPolyData> FromPolyline(const Polyline2& points)
   return PolylineFrom(points);
 }
 
-TriMesh ToTriMesh(vtkPolyData* input)
+TriMesh ToTriMesh(vtkPolyData* input, Index* triangulatedCells)
 {
   TriMesh mesh;
   if (!input || input->GetNumberOfPoints() == 0)
   {
     throw Error("the surface input is empty (no points)");
-  }
-  if (input->GetNumberOfStrips() > 0)
-  {
-    throw Error("the surface input has triangle strips; run vtkTriangleFilter first");
   }
   const vtkIdType n = input->GetNumberOfPoints();
   mesh.Points.resize(static_cast<size_t>(n));
@@ -120,23 +118,79 @@ TriMesh ToTriMesh(vtkPolyData* input)
     mesh.Points[static_cast<size_t>(i)] = Vec3(p[0], p[1], p[2]);
   }
   vtkCellArray* polys = input->GetPolys();
-  if (!polys || polys->GetNumberOfCells() == 0)
+  vtkCellArray* strips = input->GetStrips();
+  const vtkIdType polyCount = polys ? polys->GetNumberOfCells() : 0;
+  const vtkIdType stripCount = strips ? strips->GetNumberOfCells() : 0;
+  if (polyCount + stripCount == 0)
   {
     throw Error("the surface input has no polygons");
   }
-  mesh.Triangles.reserve(static_cast<size_t>(polys->GetNumberOfCells()));
+  // Quad meshes, n-gon caps and strips are what other tools write: triangulate them (ear
+  // cutting handles non-convex polygons) and count them, rather than send the user to
+  // vtkTriangleFilter.
+  Index triangulated = 0;
+  mesh.Triangles.reserve(static_cast<size_t>(polyCount));
   vtkNew<vtkIdList> ids;
-  polys->InitTraversal();
-  while (polys->GetNextCell(ids))
+  vtkNew<vtkIdList> local;
+  vtkNew<vtkPolygon> polygon;
+  vtkIdType cell = 0;
+  if (polyCount > 0)
   {
-    if (ids->GetNumberOfIds() != 3)
+    polys->InitTraversal();
+  }
+  for (; polyCount > 0 && polys->GetNextCell(ids); ++cell)
+  {
+    const vtkIdType m = ids->GetNumberOfIds();
+    if (m < 3)
     {
       std::ostringstream msg;
-      msg << "the surface input has a polygon with " << ids->GetNumberOfIds()
-          << " points; only triangles are accepted (run vtkTriangleFilter first)";
+      msg << "the surface input's polygon " << cell << " has " << m << " points (at least 3 are needed)";
       throw Error(msg.str());
     }
-    mesh.Triangles.push_back({ ids->GetId(0), ids->GetId(1), ids->GetId(2) });
+    if (m == 3)
+    {
+      mesh.Triangles.push_back({ ids->GetId(0), ids->GetId(1), ids->GetId(2) });
+      continue;
+    }
+    polygon->Initialize(static_cast<int>(m), ids->GetPointer(0), input->GetPoints());
+    local->Reset();
+    if (!polygon->NonDegenerateTriangulate(local) || local->GetNumberOfIds() == 0 ||
+      local->GetNumberOfIds() % 3 != 0)
+    {
+      std::ostringstream msg;
+      msg << "the surface input's polygon " << cell << " with " << m
+          << " points cannot be triangulated (it is degenerate or self-intersecting)";
+      throw Error(msg.str());
+    }
+    for (vtkIdType k = 0; k < local->GetNumberOfIds(); k += 3)
+    {
+      mesh.Triangles.push_back({ ids->GetId(local->GetId(k)), ids->GetId(local->GetId(k + 1)),
+        ids->GetId(local->GetId(k + 2)) });
+    }
+    ++triangulated;
+  }
+  if (stripCount > 0)
+  {
+    vtkNew<vtkCellArray> fromStrips;
+    for (strips->InitTraversal(); strips->GetNextCell(ids);)
+    {
+      if (ids->GetNumberOfIds() < 3)
+      {
+        throw Error("the surface input has a triangle strip with fewer than 3 points");
+      }
+      vtkTriangleStrip::DecomposeStrip(static_cast<int>(ids->GetNumberOfIds()), ids->GetPointer(0), fromStrips);
+      ++triangulated;
+    }
+    vtkIdType m = 0;
+    const vtkIdType* t = nullptr;
+    for (fromStrips->InitTraversal(); fromStrips->GetNextCell(m, t);)
+    {
+      mesh.Triangles.push_back({ t[0], t[1], t[2] });
+    }
+  }
+  if (triangulatedCells)
+  {
+    *triangulatedCells = triangulated;
   }
   return mesh;
 }

@@ -33,8 +33,11 @@ Polyline3 ToPolyline3(vtkPolyData* input, std::vector<Index>* pointIds = nullptr
 vtkSmartPointer<vtkPolyData> FromPolyline(const Polyline3& points);
 vtkSmartPointer<vtkPolyData> FromPolyline(const Polyline2& points);
 
-// The triangles of `input` (polygons must already be triangles; strips are refused).
-TriMesh ToTriMesh(vtkPolyData* input);
+// The triangles of `input`: its triangles as they are, every other polygon triangulated (ear
+// cutting, so non-convex ones too) and every triangle strip decomposed; the number of cells
+// so triangulated is stored in *triangulatedCells when given. Throws tubemap::Error when there
+// are no polygons or strips, or a polygon has fewer than 3 points or cannot be triangulated.
+TriMesh ToTriMesh(vtkPolyData* input, Index* triangulatedCells = nullptr);
 // A vtkPolyData with the mesh's points and triangles.
 vtkSmartPointer<vtkPolyData> FromTriMesh(const TriMesh& mesh);
 

@@ -194,7 +194,8 @@ Runs the whole context preserving map. From a CT alone (--dicom or --volume with
 the lungs, the largest remaining component or the one at --seed), the lumen surface (Gaussian-
 smoothed mask, flying edges, topology-preserving decimation to --faces, windowed sinc, genus-0
 repair) and the centerline (penalized minimal path through the distance-to-wall field, 1 mm
-points with Radius). Then, for a CT or a given mesh: mesh validation and topology repair,
+points with Radius). Then, for a CT or a given mesh: mesh validation (polygons and strips are
+triangulated), repair of isolated non-manifold edges and vertices, and topology repair,
 skeleton layout (projection, lengthening, untangling, smoothing, spacing), slicing and boundary
 placement, Ricci flow to rectangles, harmonic map and composition, and rendering. Writes to DIR:
   map.vtp         the flattened mesh with every array (Position3D, CameraPosition, ...)
@@ -235,7 +236,8 @@ Options:
                       mesh without a CT, the coronal plane of patient LPS coordinates; auto
                       (search the plane with fewest crossings); or rx,ry,rz,ux,uy,uz (right and
                       up vectors)
-  --no-repair         refuse a mesh of genus > 0 instead of removing its handles
+  --no-repair         refuse a mesh of genus > 0, or with non-manifold edges or vertices,
+                      instead of repairing it
   --solver NAME       sparse solver of the Ricci flows: default (CHOLMOD when this build has it,
                       else Eigen's LDLT), or one of: @SOLVERS@
   --resolution N      pixels along the map's longer side (default 2048)
@@ -680,7 +682,8 @@ int RunMap(const Arguments& args)
          : args.Has("volume") ? JsonString(args.String("volume"))
                               : std::string("null"))
     << ", \"faces\": " << Json(fig(tubemap::ArrayNames::MapInputTriangles)) << ", \"vertices\": "
-    << Json(fig(tubemap::ArrayNames::MapInputPoints)) << ", \"genus\": " << Json(fig(tubemap::ArrayNames::MapInputGenus)) << "},\n";
+    << Json(fig(tubemap::ArrayNames::MapInputPoints)) << ", \"genus\": " << Json(fig(tubemap::ArrayNames::MapInputGenus))
+    << ", \"cells_triangulated\": " << Json(fig(tubemap::ArrayNames::MapInputCellsTriangulated)) << "},\n";
   if (fromCT)
   {
     j << "  \"segmentation\": " << segmentationJson.str() << ",\n";
@@ -690,7 +693,11 @@ int RunMap(const Arguments& args)
   j << "  \"repair\": {\"enabled\": " << (args.Flag("no-repair") ? "false" : "true")
     << ", \"handles\": " << Json(fig(tubemap::ArrayNames::MapRepairHandles)) << ", \"faces_added\": "
     << Json(fig(tubemap::ArrayNames::MapRepairFacesAdded)) << ", \"area_affected_mm2\": "
-    << Json(fig(tubemap::ArrayNames::MapRepairAreaAffected)) << "},\n";
+    << Json(fig(tubemap::ArrayNames::MapRepairAreaAffected))
+    << ", \"non_manifold_edges\": " << Json(fig(tubemap::ArrayNames::MapRepairNonManifoldEdges))
+    << ", \"non_manifold_vertices\": " << Json(fig(tubemap::ArrayNames::MapRepairNonManifoldVertices))
+    << ", \"fin_triangles_removed\": " << Json(fig(tubemap::ArrayNames::MapRepairFinTriangles))
+    << ", \"vertices_split\": " << Json(fig(tubemap::ArrayNames::MapRepairVerticesSplit)) << "},\n";
   vtkAbstractArray* solverUsed = fd->GetAbstractArray(tubemap::ArrayNames::MapSolver);
   j << "  \"solver\": \""
     << (solverUsed && solverUsed->GetNumberOfValues() > 0 ? solverUsed->GetVariantValue(0).ToString() : std::string("unknown"))

@@ -131,8 +131,10 @@ int vtkTubeMapContextPreservingMap::RequestData(
                                                          : nullptr,
       "input port 2", lo);
     const Skeleton3 c = ToSkeleton3(centerline);
+    Index triangulated = 0;
+    const TriMesh triangles = ToTriMesh(mesh, &triangulated);
     const ContextPreservingMapResult r =
-      ComputeContextPreservingMap(ToTriMesh(mesh), c.Points, c.Radius, options, MakeProgress(this));
+      ComputeContextPreservingMap(triangles, c.Points, c.Radius, options, MakeProgress(this));
 
     outputs[MapPort]->ShallowCopy(MapMesh(r, r.Map));
     outputs[RectanglePort]->ShallowCopy(MapMesh(r, r.Rectangle));
@@ -205,6 +207,11 @@ int vtkTubeMapContextPreservingMap::RequestData(
       { tubemap::ArrayNames::MapRepairHandles, static_cast<double>(r.Repair.Handles.size()) },
       { tubemap::ArrayNames::MapRepairFacesAdded, repairFaces },
       { tubemap::ArrayNames::MapRepairAreaAffected, repairArea },
+      { tubemap::ArrayNames::MapRepairNonManifoldEdges, static_cast<double>(r.NonManifold.NonManifoldEdges) },
+      { tubemap::ArrayNames::MapRepairNonManifoldVertices, static_cast<double>(r.NonManifold.NonManifoldVertices) },
+      { tubemap::ArrayNames::MapRepairFinTriangles, static_cast<double>(r.NonManifold.FinTrianglesRemoved) },
+      { tubemap::ArrayNames::MapRepairVerticesSplit, static_cast<double>(r.NonManifold.VerticesSplit) },
+      { tubemap::ArrayNames::MapInputCellsTriangulated, static_cast<double>(triangulated) },
       { tubemap::ArrayNames::MapTargetMinAngle, r.TargetMinAngle },
       { tubemap::ArrayNames::MapBoundaryMinShrinkFactor, r.Boundary.Boundary.MinShrinkFactor },
       { tubemap::ArrayNames::MapBoundaryMeanShrinkFactor, r.Boundary.Boundary.MeanShrinkFactor },

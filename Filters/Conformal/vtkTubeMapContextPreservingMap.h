@@ -4,12 +4,13 @@
  * @brief The whole context preserving map in one filter (paper sections 3-5): mesh +
  * centerline in, flattened mesh out.
  *
- * Runs tubemap::ComputeContextPreservingMap: validation, topology repair (on by default; a
- * genus-0 input is never changed), skeleton layout, slicing, correspondence, radius, boundary,
+ * Runs tubemap::ComputeContextPreservingMap: validation, repair of isolated non-manifold edges
+ * and vertices and topology repair (both on by default; a clean genus-0 input is never
+ * changed), skeleton layout, slicing, correspondence, radius, boundary,
  * Ricci flow of the surface and of the triangulated target domain to rectangles, the harmonic
  * map between them, and the composition f = phi2^-1 o h o phi1.
  *
- * Inputs: port 0 the closed surface mesh (triangles, mm); port 1 the 3D centerline (one
+ * Inputs: port 0 the closed surface mesh (mm; polygons and strips are triangulated); port 1 the 3D centerline (one
  * polyline in the same frame; Radius point array optional); optional port 2 a data set whose
  * field data carries the view plane (ViewRight, ViewUp; e.g. vtkTubeMapDICOMSeriesReader's
  * volume), used when ViewMode is FromInput.
@@ -27,7 +28,9 @@
  * Map.DistortionMean, Map.DistortionMax, Map.BoundarySelfIntersections, Map.MapAspect,
  * Map.StraightAspect, Map.SkeletonLength3D, Map.SkeletonLength2D, Map.SkeletonIntersections,
  * Map.InputPoints, Map.InputTriangles, Map.InputGenus, Map.RepairHandles, Map.RepairFacesAdded,
- * Map.RepairAreaAffected, Map.TargetMinAngle, Map.Solver (a string: the solver used, "default"
+ * Map.RepairAreaAffected, Map.RepairNonManifoldEdges, Map.RepairNonManifoldVertices (found in
+ * the input), Map.RepairFinTrianglesRemoved, Map.RepairVerticesSplit (what the non-manifold
+ * repair did), Map.InputCellsTriangulated (polygons and strips triangulated), Map.TargetMinAngle, Map.Solver (a string: the solver used, "default"
  * resolved), and Stage.<name> seconds per stage; plus the
  * view plane (ViewRight, ViewUp, ViewNormal).
  *

@@ -407,24 +407,64 @@ def _():
     mesh_case(pts, C.tris, 3, "point 7 has a non-finite coordinate")
 
 
-@case("non-manifold edge (a third face on an edge)")
-def _():
+def fin_mesh():
+    """The phantom with a third, dangling face on one edge (what decimators leave)."""
     t = C.tris[100]
     a, b = int(t[0]), int(t[1])
     pts = np.vstack([C.pts, C.pts[[a, b]].mean(axis=0) + [0.0, 0.0, 5.0]])
-    tris = np.vstack([C.tris, [[a, b, len(C.pts)]]])
-    mesh_case(pts, tris, MESH_REFUSED, "non-manifold edges: 1")
+    return pts, np.vstack([C.tris, [[a, b, len(C.pts)]]])
 
 
-@case("non-manifold vertex (a tetrahedron touching at one vertex)")
+@case("non-manifold edge (a fin on an edge, removed)")
 def _():
+    out = outdir()
+    pts, tris = fin_mesh()
+    rep = expect_map(["map", "--mesh", write_poly(path("fin.vtp"), pts, tris), "--centerline", C.centerline], out)
+    rp = rep["repair"]
+    require(rp["non_manifold_edges"] == 1 and rp["fin_triangles_removed"] == 1 and rp["vertices_split"] == 0,
+            "report: %s (expected 1 non-manifold edge, 1 fin triangle removed)" % rp)
+    m, b = map_points(out), baseline()
+    require(m.shape == b.shape and np.abs(m - b).max() <= 1e-6 * np.abs(b - b.mean(axis=0)).max(),
+            "without its fin the mesh maps like the clean phantom")
+
+
+@case("non-manifold edge with --no-repair")
+def _():
+    pts, tris = fin_mesh()
+    mesh_case(pts, tris, MESH_REFUSED, "non-manifold edges: 1", ["--no-repair"])
+
+
+def touching_tetra():
+    """The phantom with a tetrahedron touching it at vertex 200."""
     v = 200
     tp, tt = tetra(C.pts[v], 3.0)
     tp[0] = C.pts[v]
     pts = np.vstack([C.pts, tp[1:]])
     m = {0: v, 1: len(C.pts), 2: len(C.pts) + 1, 3: len(C.pts) + 2}
-    tris = np.vstack([C.tris, [[m[int(i)] for i in t] for t in tt]])
-    mesh_case(pts, tris, MESH_REFUSED, "non-manifold vertices: 1")
+    return pts, np.vstack([C.tris, [[m[int(i)] for i in t] for t in tt]])
+
+
+@case("non-manifold vertex (a tetrahedron touching at one vertex)")
+def _():
+    # The repair splits the vertex; what is left is two surfaces, which no tube map can take.
+    pts, tris = touching_tetra()
+    mesh_case(pts, tris, MESH_REFUSED, "2 components after the non-manifold repair")
+
+
+@case("non-manifold vertex with --no-repair")
+def _():
+    pts, tris = touching_tetra()
+    mesh_case(pts, tris, MESH_REFUSED, "non-manifold vertices: 1", ["--no-repair"])
+
+
+@case("many non-manifold edges (40 fins)")
+def _():
+    pts, tris = list(C.pts), list(C.tris)
+    for f in range(0, 40 * 25, 25):
+        a, b = int(C.tris[f][0]), int(C.tris[f][1])
+        pts.append(C.pts[[a, b]].mean(axis=0) + [0.0, 0.0, 5.0])
+        tris.append([a, b, len(pts) - 1])
+    mesh_case(np.array(pts), np.array(tris), MESH_REFUSED, "non-manifold edges: 40 of")
 
 
 @case("open boundary, 1 loop")

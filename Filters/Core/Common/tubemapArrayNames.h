@@ -80,6 +80,13 @@ constexpr const char* MapInputGenus = "Map.InputGenus";
 constexpr const char* MapRepairHandles = "Map.RepairHandles";
 constexpr const char* MapRepairFacesAdded = "Map.RepairFacesAdded";
 constexpr const char* MapRepairAreaAffected = "Map.RepairAreaAffected";
+// Non-manifold repair: defects found in the input, fin triangles removed, vertices split.
+constexpr const char* MapRepairNonManifoldEdges = "Map.RepairNonManifoldEdges";
+constexpr const char* MapRepairNonManifoldVertices = "Map.RepairNonManifoldVertices";
+constexpr const char* MapRepairFinTriangles = "Map.RepairFinTrianglesRemoved";
+constexpr const char* MapRepairVerticesSplit = "Map.RepairVerticesSplit";
+// Input polygons (n > 3) and triangle strips that were triangulated on the way in.
+constexpr const char* MapInputCellsTriangulated = "Map.InputCellsTriangulated";
 constexpr const char* MapTargetMinAngle = "Map.TargetMinAngle";
 constexpr const char* MapBoundaryMinShrinkFactor = "Map.BoundaryMinShrinkFactor";
 constexpr const char* MapBoundaryMeanShrinkFactor = "Map.BoundaryMeanShrinkFactor";

@@ -288,6 +288,7 @@ void ScaleSkeleton(Skeleton2& s, int f)
 void ScaleResult(ContextPreservingMapResult& r, int f)
 {
   ScalePoints(r.Repair.Mesh.Points, f);
+  ScalePoints(r.NonManifold.Mesh.Points, f);
   for (HandleRepair& h : r.Repair.Handles)
   {
     h.LoopLength = ScaleBy(h.LoopLength, f);
@@ -374,13 +375,27 @@ ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh,
     return [=](double f) { return progress(a + (b - a) * f); };
   };
 
-  // Mesh preparation.
-  const MeshValidation validation = ValidateMesh(mesh, {}, part(0.0, 0.03));
+  // Mesh preparation. Isolated non-manifold edges and vertices (decimators leave them) are
+  // repaired like handles; r.Input stays the report of the input as given.
+  MeshValidation validation = ValidateMesh(mesh, {}, part(0.0, 0.03));
   r.Input = validation.Report;
-  const std::string problems = DescribeMeshProblems(r.Input, !options.Repair);
+  if (options.Repair && NeedsNonManifoldRepair(r.Input))
+  {
+    try
+    {
+      r.NonManifold = RepairNonManifold(validation.Mesh);
+    }
+    catch (const Error& e)
+    {
+      throw Error(std::string("input mesh: ") + e.what());
+    }
+    validation = ValidateMesh(r.NonManifold.Mesh);
+  }
+  const std::string problems = DescribeMeshProblems(validation.Report, !options.Repair);
   if (!problems.empty())
   {
-    throw Error("input mesh: " + problems);
+    throw Error("input mesh: " + problems +
+      (r.NonManifold.Changed ? " after the non-manifold repair (" + FormatNonManifoldRepair(r.NonManifold) + ")" : ""));
   }
   stage("validation");
   TriMesh closed = validation.Mesh;

@@ -2,7 +2,7 @@
 // The whole context preserving map in one call (paper sections 3-5), on plain core types:
 //
 //   closed mesh + 3D centerline
-//     -> ValidateMesh, RepairTopology (genus 0)                                    (section 4.1)
+//     -> ValidateMesh, RepairNonManifold (isolated defects), RepairTopology (genus 0) (section 4.1)
 //     -> (no radius given: SliceSurface, correspondence and radius on the input centerline,
 //        because spacing needs the radius before the 2D skeleton exists)
 //     -> ComputeSkeletonLayout: resample, project, lengthen, untangle, smooth, space (section 3)
@@ -25,6 +25,7 @@
 #include "tubemapError.h"
 #include "tubemapMapBoundary.h"
 #include "tubemapMeshValidation.h"
+#include "tubemapNonManifoldRepair.h"
 #include "tubemapSkeletonLayout.h"
 #include "tubemapStageMemory.h"
 #include "tubemapTopologyRepair.h"
@@ -38,7 +39,7 @@ namespace tubemap
 {
 struct ContextPreservingMapOptions
 {
-  bool Repair = true; // remove handles (a genus-0 input is never changed)
+  bool Repair = true; // remove handles and isolated non-manifold defects (a clean genus-0 input is never changed)
   SkeletonLayoutOptions Layout;
   MapBoundaryOptions Boundary;
   double TargetMinAngleDegrees = 20.0; // quality bound of the target triangulation
@@ -51,6 +52,7 @@ struct ContextPreservingMapOptions
 struct ContextPreservingMapResult
 {
   MeshReport Input;          // validation of the input mesh
+  NonManifoldRepair NonManifold; // what the non-manifold repair changed (before Repair)
   TopologyRepair Repair;     // what repair changed
   SkeletonLayoutResult Layout;
   MapBoundary Boundary;      // Sliced (S1), Correspondence, Radius, Boundary (S2's polygon)
