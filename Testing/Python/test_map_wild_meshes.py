@@ -199,13 +199,19 @@ with tempfile.TemporaryDirectory() as tmp:
     r = vtk.vtkPolyDataReader()
     r.SetFileName(colon)
     r.Update()
-    d = vtk.vtkQuadricDecimation()
-    d.SetInputData(r.GetOutput())
-    d.SetTargetReduction(1.0 - 8000.0 / r.GetOutput().GetNumberOfPolys())
-    d.Update()
-    dec = write(d.GetOutput(), os.path.join(tmp, "colon8k.vtp"))
-    rep = map_ok("real colon decimated to %d faces" % d.GetOutput().GetNumberOfPolys(), dec, midline,
-                 os.path.join(tmp, "colon8k"), 0)
+    def decimated(faces):
+        d = vtk.vtkQuadricDecimation()
+        d.SetInputData(r.GetOutput())
+        d.SetTargetReduction(1.0 - float(faces) / r.GetOutput().GetNumberOfPolys())
+        d.Update()
+        return write(d.GetOutput(), os.path.join(tmp, "colon%d.vtp" % faces)), d.GetOutput().GetNumberOfPolys()
+    # At 2k faces the two loops that form the colon's handle touch along an edge (4 faces on
+    # it, with VTK 9.2): split apart, which also removes the handle.
+    dec, faces = decimated(2000)
+    rep = map_ok("real colon decimated to %d faces" % faces, dec, midline, os.path.join(tmp, "colon2k"), 0)
+    print("  repair block: %s" % rep["repair"])
+    dec, faces = decimated(8000)
+    rep = map_ok("real colon decimated to %d faces" % faces, dec, midline, os.path.join(tmp, "colon8k"), 0)
     rp = rep["repair"]
     print("  repair block: %s" % rp)
     check(rp["non_manifold_edges"] >= 1 and rp["fin_triangles_removed"] + rp["vertices_split"] >= 1,
