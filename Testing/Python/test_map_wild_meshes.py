@@ -51,12 +51,12 @@ def polydata(points, polys=None, strips=None, lines=None):
     return pd
 
 
-def arc_tube(caps):
+def arc_tube(caps, peanut=0.0):
     """A tube of radius 8 mm around a 100-degree arc of radius 60 mm (about 105 mm long), 24
     vertices per ring, rings 1.5 mm apart, side faces as quads. caps = "hemisphere": quad rings
-    closed by a triangle fan at each pole; "ngon": one flat 24-gon at each end. Returns the
-    surface, the centerline (1 mm points, ending 4 mm inside the ends) and the number of
-    non-triangle cells."""
+    closed by a triangle fan at each pole; "ngon": one flat 24-gon at each end. peanut > 0.25
+    makes the cross-section (radius 8 (1 - peanut cos 2a)) non-convex. Returns the surface, the
+    centerline (1 mm points, ending 4 mm inside the ends) and the number of non-triangle cells."""
     R, r, around, angle = 60.0, 8.0, 24, math.radians(100.0)
     length = R * angle
     def frame(s):
@@ -79,7 +79,7 @@ def arc_tube(caps):
         c, tangent, u, v = frame(s)
         for j in range(around):
             a = 2 * math.pi * j / around
-            pts.append(c + off * tangent + rad * (math.cos(a) * u + math.sin(a) * v))
+            pts.append(c + off * tangent + rad * (1.0 - peanut * math.cos(2 * a)) * (math.cos(a) * u + math.sin(a) * v))
     nr = len(rings)
     ring = lambda i, j: i * around + (j % around)
     for i in range(nr - 1):
@@ -131,8 +131,9 @@ with tempfile.TemporaryDirectory() as tmp:
     clf = write(cl, os.path.join(tmp, "arc_centerline.vtp"))
     map_ok("quad-mesh tube", write(mesh, os.path.join(tmp, "quads.vtp")), clf, os.path.join(tmp, "quads"), quads)
 
-    # Flat n-gon caps (24-gons) on a tube whose sides are already triangles.
-    mesh, cl, _ = arc_tube("ngon")
+    # Flat n-gon caps (non-convex 24-gons: the cross-section is a peanut) on a tube whose sides
+    # are already triangles.
+    mesh, cl, _ = arc_tube("ngon", peanut=0.35)
     tri = vtk.vtkTriangleFilter()
     sides = vtk.vtkPolyData()
     sides.DeepCopy(mesh)
@@ -150,6 +151,30 @@ with tempfile.TemporaryDirectory() as tmp:
     ngon = polydata(pts, polys=split)
     check(sum(1 for c in split if len(c) > 3) == 2, "the n-gon tube has two 24-gon caps")
     map_ok("tube with n-gon caps", write(ngon, os.path.join(tmp, "ngon.vtp")), clf, os.path.join(tmp, "ngon"), 2)
+    # The non-convex caps were triangulated inside the polygons: every map triangle on a cap
+    # (its vertices' OriginalVertexId all on the cap) has the same orientation in 3D, and together
+    # they cover no more than the polygon (a fan from one vertex of a non-convex polygon folds
+    # over itself; the slicing removes one face at each end of its path, so less is fine).
+    from vtk.util.numpy_support import vtk_to_numpy
+    rd = vtk.vtkXMLPolyDataReader()
+    rd.SetFileName(os.path.join(tmp, "ngon", "map.vtp"))
+    rd.Update()
+    m = rd.GetOutput()
+    p3 = vtk_to_numpy(m.GetPointData().GetArray("Position3D"))
+    orig = vtk_to_numpy(m.GetPointData().GetArray("OriginalVertexId"))
+    faces = vtk_to_numpy(m.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    for cap in [c for c in split if len(c) > 3]:
+        q = pts[cap]
+        normal = np.cross(q, np.roll(q, -1, axis=0)).sum(axis=0)
+        area = 0.5 * np.linalg.norm(normal)
+        normal /= np.linalg.norm(normal)
+        ids = set(cap)
+        signed = [0.5 * np.dot(np.cross(p3[f[1]] - p3[f[0]], p3[f[2]] - p3[f[0]]), normal)
+                  for f in faces if all(int(orig[v]) in ids for v in f)]
+        same = all(a > 0 for a in signed) or all(a < 0 for a in signed)
+        check(len(signed) >= len(cap) - 3 and same and sum(abs(a) for a in signed) <= area * (1 + 1e-9),
+              "cap of %d points: %d triangles, one orientation, %.4f of its %.4f mm^2 covered"
+              % (len(cap), len(signed), sum(abs(a) for a in signed), area))
 
     # Triangle strips: the phantom's surface through vtkStripper.
     ph = os.path.join(tmp, "phantom")
