@@ -394,8 +394,10 @@ ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh,
   const std::string problems = DescribeMeshProblems(validation.Report, !options.Repair);
   if (!problems.empty())
   {
-    throw Error("input mesh: " + problems +
-      (r.NonManifold.Changed ? " after the non-manifold repair (" + FormatNonManifoldRepair(r.NonManifold) + ")" : ""));
+    const std::string after = r.NonManifold.Changed
+      ? " after the non-manifold repair (" + FormatNonManifoldRepair(r.NonManifold) + ")"
+      : "";
+    throw Error("input mesh: " + problems + after);
   }
   stage("validation");
   TriMesh closed = validation.Mesh;

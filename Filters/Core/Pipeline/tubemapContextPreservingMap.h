@@ -2,7 +2,8 @@
 // The whole context preserving map in one call (paper sections 3-5), on plain core types:
 //
 //   closed mesh + 3D centerline
-//     -> ValidateMesh, RepairNonManifold (isolated defects), RepairTopology (genus 0) (section 4.1)
+//     -> ValidateMesh, RepairNonManifold (isolated defects), RepairTopology (genus 0)
+//                                                                                 (section 4.1)
 //     -> (no radius given: SliceSurface, correspondence and radius on the input centerline,
 //        because spacing needs the radius before the 2D skeleton exists)
 //     -> ComputeSkeletonLayout: resample, project, lengthen, untangle, smooth, space (section 3)
@@ -39,7 +40,8 @@ namespace tubemap
 {
 struct ContextPreservingMapOptions
 {
-  bool Repair = true; // remove handles and isolated non-manifold defects (a clean genus-0 input is never changed)
+  bool Repair = true; // remove handles and isolated non-manifold defects (a clean genus-0
+                      // input is never changed)
   SkeletonLayoutOptions Layout;
   MapBoundaryOptions Boundary;
   double TargetMinAngleDegrees = 20.0; // quality bound of the target triangulation

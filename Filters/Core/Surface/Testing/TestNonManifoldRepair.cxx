@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <random>
 #include <set>
 #include <string>
 
@@ -428,4 +429,72 @@ TEST(NonManifoldRepair, OnlyNonManifoldProblemsAskForTheRepair)
   EXPECT_EQ(NonManifoldDefectLimit(50), 1);
   EXPECT_EQ(NonManifoldDefectLimit(1000), 10);
   EXPECT_EQ(NonManifoldDefectLimit(100000), 32);
+}
+
+TEST(NonManifoldRepair, RandomFinsAndGluedVerticesAreUndone)
+{
+  // A bent tube with k fins on random edges and m pairs of far-apart vertices glued into one
+  // (bow-ties whose second fan is stretched across the tube), all defects far apart: the repair
+  // must give back a closed genus-0 tube with the counts of what was done.
+  Polyline3 axis;
+  for (int i = 0; i <= 40; ++i)
+  {
+    axis.emplace_back(20.0 * std::sin(0.05 * i), 0.0, 1.0 * i);
+  }
+  const TriMesh tube = MakeTube(axis, [](double s) { return 4.0 + 0.5 * std::sin(0.3 * s); }, 24, 4);
+  std::mt19937_64 rng(15);
+  for (int trial = 0; trial < 40; ++trial)
+  {
+    const int k = static_cast<int>(Uniform(rng) * 4), m = 1 + static_cast<int>(Uniform(rng) * 3);
+    std::vector<Index> chosen; // every vertex involved, kept 6 mm apart
+    auto farFromChosen = [&](Index v) {
+      return std::all_of(chosen.begin(), chosen.end(),
+        [&](Index c) { return (tube.Points[c] - tube.Points[v]).norm() > 6.0; });
+    };
+    auto randomVertex = [&]() {
+      for (;;)
+      {
+        const Index v = static_cast<Index>(Uniform(rng) * tube.Points.size());
+        if (farFromChosen(v))
+        {
+          return v;
+        }
+      }
+    };
+    TriMesh mesh = tube;
+    for (int i = 0; i < k; ++i)
+    {
+      Triangle t;
+      do
+      {
+        t = tube.Triangles[static_cast<std::size_t>(Uniform(rng) * tube.Triangles.size())];
+      } while (!farFromChosen(t[0]) || !farFromChosen(t[1]));
+      chosen.push_back(t[0]);
+      chosen.push_back(t[1]);
+      mesh.Points.push_back(0.5 * (tube.Points[t[0]] + tube.Points[t[1]]) + Vec3(0.0, 2.0, 0.0));
+      mesh.Triangles.push_back({ t[0], t[1], static_cast<Index>(mesh.Points.size()) - 1 });
+    }
+    for (int i = 0; i < m; ++i)
+    {
+      const Index a = randomVertex();
+      chosen.push_back(a);
+      const Index b = randomVertex();
+      chosen.push_back(b);
+      for (Triangle& t : mesh.Triangles)
+      {
+        std::replace(t.begin(), t.end(), b, a);
+      }
+    }
+    const MeshValidation v = ValidateMesh(mesh);
+    ASSERT_TRUE(NeedsNonManifoldRepair(v.Report)) << trial;
+    const NonManifoldRepair r = RepairNonManifold(v.Mesh);
+    EXPECT_EQ(r.NonManifoldEdges, k) << trial;
+    EXPECT_EQ(r.LoneNonManifoldVertices, m) << trial;
+    EXPECT_EQ(r.NonManifoldVertices, 2 * k + m) << trial;
+    EXPECT_EQ(r.FinTrianglesRemoved, k) << trial;
+    EXPECT_EQ(r.PointsRemoved, k) << trial;
+    EXPECT_EQ(r.VerticesSplit, m) << trial;
+    EXPECT_EQ(r.VerticesAdded, m) << trial;
+    ExpectClosedManifold(r.Mesh, 1, 0);
+  }
 }
