@@ -25,11 +25,13 @@ int vtkTubeMapMeshValidation::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   try
   {
-    if (!input || input->GetNumberOfPoints() == 0 || input->GetNumberOfPolys() == 0)
+    if (!input || input->GetNumberOfPoints() == 0 ||
+      input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
     {
       throw Error("the surface is empty (no points or no polygons)");
     }
-    // Polygons with more than three points are triangulated first (the core takes triangles).
+    // Polygons with more than three points and strips are triangulated first (the core takes
+    // triangles).
     vtkNew<vtkTriangleFilter> triangles;
     triangles->SetInputData(input);
     triangles->PassLinesOff();

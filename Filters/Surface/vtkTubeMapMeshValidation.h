@@ -4,7 +4,7 @@
  * @brief Cleans and checks a surface mesh before slicing (paper section 4.1 needs a closed
  * genus-0 surface).
  *
- * Input: vtkPolyData with polygons (non-triangles are triangulated; strips are refused).
+ * Input: vtkPolyData with polygons or triangle strips (both are triangulated).
  * Output: the cleaned mesh: duplicate points merged (MergeTolerance x bounding-box diagonal),
  * degenerate (repeated-index or zero-area) and duplicate triangles dropped, unreferenced points
  * removed, orientation made consistent and outward. Point data of surviving points is kept.

@@ -193,6 +193,16 @@ with tempfile.TemporaryDirectory() as tmp:
     check(n_strips > 10, "vtkStripper made %d strips (%d triangles left as polygons)" % (n_strips, n_polys))
     map_ok("triangle-strip phantom", write(strips, os.path.join(tmp, "strips.vtp")),
            os.path.join(ph, "centerline.vtp"), os.path.join(tmp, "strips"), n_strips)
+    # The validation filter (ParaView's first step) takes the strips too: the phantom's triangles.
+    import tubemap
+    val = tubemap.vtkTubeMapMeshValidation()
+    val.SetInputData(strips)
+    val.Update()
+    vfd = val.GetOutput().GetFieldData()
+    n_tri = rd.GetOutput().GetNumberOfPolys()
+    check(vfd.GetArray("Validation.Triangles") is not None and vfd.GetArray("Validation.Triangles").GetValue(0) == n_tri
+          and vfd.GetArray("Validation.Genus").GetValue(0) == 0,
+          "vtkTubeMapMeshValidation of the strips: the phantom's %d triangles, genus 0" % n_tri)
 
     # Many non-manifold edges (a fin on each of 60 edges far apart): refused in one line,
     # nothing written.
