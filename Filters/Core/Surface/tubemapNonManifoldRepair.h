@@ -27,7 +27,9 @@
 // edges); an edge with an odd number of faces left after the fins are removed; faces around an
 // edge that do not pair into separate solids; a repair that leaves a non-manifold element.
 // Whether the result is closed and a single component is for the caller to check (ValidateMesh).
-// Cost: O(n log n); only run when validation found a defect.
+// Cost: O(n log n); only run when validation found a defect. The 100k-face real colon with one
+// fin: the map's validation stage takes 0.31 s instead of 0.07 s (repair and two more
+// validations; shared 2-core machine under load, Release).
 #ifndef tubemapNonManifoldRepair_h
 #define tubemapNonManifoldRepair_h
 
