@@ -300,14 +300,15 @@ NonManifoldRepair RepairNonManifold(const TriMesh& mesh, const NonManifoldRepair
     }
   }
 
-  // 3. Orient every sheet consistently and outward (positive signed volume; the cuts along
-  // non-manifold edges enclose no area, so the volume is defined for a sheet closed but for
-  // them), so that the faces around a shared edge can be paired by the solid they bound.
+  // 3. Orient every sheet consistently and, where its volume is defined, outward (positive
+  // signed volume), so that the faces around a shared edge can be paired by the solid they
+  // bound.
   edges = BuildEdges(tris, alive);
   mate = ManifoldMates(edges, tris.size());
   {
     std::vector<char> flip(static_cast<std::size_t>(nf), 0), seen(static_cast<std::size_t>(nf), 0);
     std::vector<Index> stack, members;
+    std::vector<std::pair<std::pair<Index, Index>, int>> border; // edge, +1 / -1 per direction
     for (Index f0 = 0; f0 < nf; ++f0)
     {
       if (!alive[f0] || seen[f0])
@@ -342,14 +343,39 @@ NonManifoldRepair RepairNonManifold(const TriMesh& mesh, const NonManifoldRepair
           }
         }
       }
+      // The volume is defined only when the sheet's border (its faces' edges without a mate)
+      // cancels out, as along an edge where two walls touch; a sheet bounded by a loop of such
+      // edges, or open, keeps the input's orientation of its first face.
+      border.clear();
       double volume = 0.0;
       for (const Index f : members)
       {
         const Triangle& t = tris[f];
         const double v = mesh.Points[t[0]].dot(mesh.Points[t[1]].cross(mesh.Points[t[2]]));
         volume += flip[f] ? -v : v;
+        for (int k = 0; k < 3; ++k)
+        {
+          const Index s = 3 * f + k, a = From(tris, s), b = To(tris, s);
+          if (mate[s] < 0)
+          {
+            border.push_back({ { std::min(a, b), std::max(a, b) }, ((a < b) != (flip[f] != 0)) ? 1 : -1 });
+          }
+        }
       }
-      if (volume < 0.0)
+      std::sort(border.begin(), border.end());
+      bool cancels = true;
+      for (std::size_t i = 0; i < border.size() && cancels;)
+      {
+        int sum = 0;
+        std::size_t j = i;
+        for (; j < border.size() && border[j].first == border[i].first; ++j)
+        {
+          sum += border[j].second;
+        }
+        cancels = sum == 0;
+        i = j;
+      }
+      if (cancels && volume < 0.0)
       {
         for (const Index f : members)
         {

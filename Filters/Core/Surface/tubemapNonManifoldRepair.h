@@ -10,9 +10,10 @@
 //     this). It is not part of any closed wall, so its faces are removed;
 //   - two walls touching along an edge (4, 6, ... faces on it: two bowel loops pressed
 //     together, or two tubes): the faces around the edge are sorted by angle and paired so
-//     that each pair bounds one solid wedge (outward normals, per sheet from its signed
-//     volume), and each pair gets its own copy of the edge. Pairing the other way would fuse
-//     the two lumens through the edge, i.e. add a handle;
+//     that each pair bounds one solid wedge (outward normals: per sheet from its signed volume
+//     where the sheet is closed but for such edges, else as the input orients it), and each
+//     pair gets its own copy of the edge. Pairing the other way would fuse the two lumens
+//     through the edge, i.e. add a handle;
 //   - two walls touching at a vertex (its faces form more than one fan, "bow-tie"): one copy
 //     of the vertex per fan.
 // The copies of a split vertex start at the same place, so each is moved Separation (default

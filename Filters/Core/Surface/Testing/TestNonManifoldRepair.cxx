@@ -498,3 +498,32 @@ TEST(NonManifoldRepair, RandomFinsAndGluedVerticesAreUndone)
     ExpectClosedManifold(r.Mesh, 1, 0);
   }
 }
+
+TEST(NonManifoldRepair, CubeTouchingARingAlongALoopOfEdges)
+{
+  // A ring of 8 voxels around an empty centre, and a cube one layer up over the hole: the
+  // cube's bottom rim (4 edges) touches the ring's inner top rim, each edge with four faces.
+  // Cutting along that loop leaves two sheets of the cube (its bottom face, the rest) whose
+  // borders are the loop itself, so their orientation cannot come from a volume: the input's
+  // is kept, and the pairing separates the cube from the ring.
+  std::vector<Voxel> voxels;
+  for (int x = 0; x < 3; ++x)
+  {
+    for (int y = 0; y < 3; ++y)
+    {
+      if (x != 1 || y != 1)
+      {
+        voxels.push_back({ x, y, 0 });
+      }
+    }
+  }
+  voxels.push_back({ 1, 1, 1 });
+  const TriMesh m = MakeVoxelSurface(voxels, 2);
+  NonManifoldRepairOptions lenient; // 8 of 448 edges is more than 1 %
+  lenient.MaxDefectFraction = 1.0;
+  const NonManifoldRepair r = RepairNonManifold(m, lenient);
+  EXPECT_EQ(r.NonManifoldEdges, 8); // 4 unit edges, 2 segments each
+  EXPECT_EQ(r.EdgesSplit, 8);
+  EXPECT_EQ(r.VerticesSplit, 8);
+  ExpectClosedManifold(r.Mesh, 2, 1); // the ring (genus 1) and the cube
+}
