@@ -2,7 +2,9 @@
 with n-gon caps and a triangle-strip tube are triangulated on the way in (exit 0, a valid map with
 0 flipped triangles, report.json's input.cells_triangulated says how many cells); the real colon
 decimated by vtkQuadricDecimation to 8k faces, which leaves a non-manifold edge, is repaired and
-the repair reported; a mesh with many non-manifold edges is refused with one clear line."""
+the repair reported (and at 2k faces, where an edge with four faces is split); a mesh with many
+non-manifold edges (60 fins on the phantom; the colon through vtkQuadricClustering) is refused
+with one clear line."""
 import json
 import math
 import os
@@ -258,3 +260,18 @@ with tempfile.TemporaryDirectory() as tmp:
                   "--quiet", "--no-render", "--no-repair"])
     check(res.returncode == 1 and "non-manifold edges: 1" in res.stderr,
           "--no-repair refuses it (%r)" % res.stderr.strip()[-200:])
+
+    # vtkQuadricClustering leaves hundreds of non-manifold edges on the colon (423 of 11669 at
+    # 40^3 bins with VTK 9.2): refused in one line naming them, nothing written.
+    q = vtk.vtkQuadricClustering()
+    q.SetInputData(r.GetOutput())
+    q.SetNumberOfDivisions(40, 40, 40)
+    q.Update()
+    clustered = write(q.GetOutput(), os.path.join(tmp, "clustered.vtp"))
+    out = os.path.join(tmp, "clustered")
+    res, secs = run(["map", "--mesh", clustered, "--centerline", midline, "--out", out, "--quiet"])
+    lines = [l for l in res.stderr.splitlines() if l.strip()]
+    check(res.returncode == 1 and len(lines) == 1 and lines[0].startswith("tubemap: error: ")
+          and "non-manifold edges: " in lines[0] and "re-meshing" in lines[0],
+          "the quadric-clustered colon is refused in one line (%d: %r)" % (res.returncode, lines[:3]))
+    check(not os.path.exists(out) or not os.listdir(out), "nothing left in --out")
