@@ -136,11 +136,8 @@ with tempfile.TemporaryDirectory() as tmp:
     # Flat n-gon caps (non-convex 24-gons: the cross-section is a peanut) on a tube whose sides
     # are already triangles.
     mesh, cl, _ = arc_tube("ngon", peanut=0.35)
-    tri = vtk.vtkTriangleFilter()
-    sides = vtk.vtkPolyData()
-    sides.DeepCopy(mesh)
-    polys = sides.GetPolys()
-    # Triangulate only the quads (cells 0 .. n-3), keep the two caps as polygons.
+    # Split the side quads in two here, keep the two caps as polygons.
+    polys = mesh.GetPolys()
     ids = vtk.vtkIdList()
     cells = []
     polys.InitTraversal()
