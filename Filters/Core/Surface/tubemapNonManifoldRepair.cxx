@@ -242,7 +242,7 @@ NonManifoldRepair RepairNonManifold(const TriMesh& mesh, const NonManifoldRepair
   if (out.LoneNonManifoldVertices > limit)
   {
     throw Error("non-manifold vertices: " + std::to_string(out.LoneNonManifoldVertices) +
-      " (at most " + std::to_string(limit) + beyond);
+      " away from non-manifold edges (at most " + std::to_string(limit) + beyond);
   }
 
   // 2. Sheets (faces joined through two-face edges). A small one with an open boundary that

@@ -527,3 +527,25 @@ TEST(NonManifoldRepair, CubeTouchingARingAlongALoopOfEdges)
   EXPECT_EQ(r.VerticesSplit, 8);
   ExpectClosedManifold(r.Mesh, 2, 1); // the ring (genus 1) and the cube
 }
+
+TEST(NonManifoldRepair, ManyBowTiesAreRefused)
+{
+  // Three cubes in a diagonal row: two vertex contacts on a mesh with 216 edges (limit 2) are
+  // repaired; a fourth cube makes it three, which is refused.
+  std::vector<Voxel> voxels = { { 0, 0, 0 }, { 1, 1, 1 }, { 2, 2, 2 } };
+  const NonManifoldRepair r = RepairNonManifold(MakeVoxelSurface(voxels, 2));
+  EXPECT_EQ(r.LoneNonManifoldVertices, 2);
+  EXPECT_EQ(r.VerticesSplit, 2);
+  ExpectClosedManifold(r.Mesh, 3, 0);
+  voxels.push_back({ 3, 3, 3 });
+  try
+  {
+    RepairNonManifold(MakeVoxelSurface(voxels, 2));
+    ADD_FAILURE() << "3 bow-ties on 288 edges were accepted";
+  }
+  catch (const Error& e)
+  {
+    EXPECT_EQ(std::string(e.what()).rfind("non-manifold vertices: 3 away from non-manifold edges (at most 2", 0), 0u)
+      << e.what();
+  }
+}
