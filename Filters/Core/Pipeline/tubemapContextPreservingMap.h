@@ -2,7 +2,8 @@
 // The whole context preserving map in one call (paper sections 3-5), on plain core types:
 //
 //   closed mesh + 3D centerline
-//     -> ValidateMesh, RepairTopology (genus 0)                                    (section 4.1)
+//     -> ValidateMesh, RepairNonManifold (isolated defects), RepairTopology (genus 0)
+//                                                                                 (section 4.1)
 //     -> CheckCenterlineUnits, CheckCenterlineFit: the centerline belongs to the surface
 //     -> (no radius given: SliceSurface, correspondence and radius on the input centerline,
 //        because spacing needs the radius before the 2D skeleton exists)
@@ -28,6 +29,7 @@
 #include "tubemapMapBoundary.h"
 #include "tubemapMapDefects.h"
 #include "tubemapMeshValidation.h"
+#include "tubemapNonManifoldRepair.h"
 #include "tubemapSkeletonLayout.h"
 #include "tubemapStageMemory.h"
 #include "tubemapTopologyRepair.h"
@@ -41,7 +43,8 @@ namespace tubemap
 {
 struct ContextPreservingMapOptions
 {
-  bool Repair = true; // remove handles (a genus-0 input is never changed)
+  bool Repair = true; // remove handles and isolated non-manifold defects (a clean genus-0
+                      // input is never changed)
   // Refuse a centerline that does not belong to the surface (tubemapCenterlineFit.h): other
   // units, outside the surface, out of order, covering only part of the tube.
   bool CheckCenterline = true;
@@ -57,6 +60,7 @@ struct ContextPreservingMapOptions
 struct ContextPreservingMapResult
 {
   MeshReport Input;          // validation of the input mesh
+  NonManifoldRepair NonManifold; // what the non-manifold repair changed (before Repair)
   TopologyRepair Repair;     // what repair changed
   CenterlineFit Fit;         // how the centerline lies in the surface (CheckCenterline)
   SkeletonLayoutResult Layout;
