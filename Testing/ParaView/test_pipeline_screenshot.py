@@ -78,10 +78,11 @@ def screenshot(name, image, polyps=None):
 def figures(proxy):
     m = servermanager.Fetch(proxy, idx=0)
     fd = m.GetFieldData()
-    # Numbers, and Map.Solver, a string array (GetArray would give None for it).
+    # Numbers, and Map.Solver, a string array (GetArray would give None for it); the defect
+    # arrays (Map.Defects, ...) are empty for a valid map and left out.
     return m, {fd.GetArrayName(i): fd.GetAbstractArray(i).GetVariantValue(0).ToDouble()
                if fd.GetAbstractArray(i).IsNumeric() else fd.GetAbstractArray(i).GetVariantValue(0).ToString()
-               for i in range(fd.GetNumberOfArrays())}
+               for i in range(fd.GetNumberOfArrays()) if fd.GetAbstractArray(i).GetNumberOfValues() > 0}
 
 
 # --- The phantom with its CT ------------------------------------------------------------------
@@ -101,6 +102,7 @@ check(len(back) <= 2 and all(a - b < 0.1 for a, b in back),
       "progress steps back at most twice, by < 0.1 (%s)" % ["%.3f->%.3f" % ab for ab in back])
 m, fig = figures(cpm)
 check(m.GetNumberOfCells() > 10000, "phantom map: %d triangles" % m.GetNumberOfCells())
+check(fig.get("Map.Valid") == 1.0, "phantom map: Map.Valid %r (1 expected)" % fig.get("Map.Valid"))
 check(fig["Map.FlippedTriangles"] == 0,
       "phantom map: %d flipped triangles (0 expected)" % fig["Map.FlippedTriangles"])
 check(fig.get("Map.Solver") in ("cholmod", "ldlt"),
@@ -141,6 +143,7 @@ cpm2.UpdatePipeline()
 m2, fig2 = figures(cpm2)
 check(m2.GetNumberOfCells() > 90000, "real colon map: %d triangles" % m2.GetNumberOfCells())
 check(fig2["Map.InputGenus"] == 1 and fig2["Map.RepairHandles"] >= 1, "real colon: the genus-1 input was repaired")
+check(fig2.get("Map.Valid") == 1.0, "real colon map: Map.Valid %r (1 expected)" % fig2.get("Map.Valid"))
 check(fig2["Map.FlippedTriangles"] == 0,
       "real colon map: %d flipped triangles (0 expected)" % fig2["Map.FlippedTriangles"])
 ray3 = TubeMapMapRayCasterCPU(Input=OutputPort(cpm2, 0), Mode=2, LongerSidePixels=768)
