@@ -242,6 +242,12 @@ std::string ReportJson(const MapRunFacts& facts, vtkFieldData* fd)
     << ", \"non_manifold_vertices\": " << Json(fig(tubemap::ArrayNames::MapRepairNonManifoldVertices))
     << ", \"fin_triangles_removed\": " << Json(fig(tubemap::ArrayNames::MapRepairFinTriangles))
     << ", \"vertices_split\": " << Json(fig(tubemap::ArrayNames::MapRepairVerticesSplit)) << "},\n";
+  j << "  \"centerline_fit\": {\"inside_fraction\": "
+    << Json(fig(tubemap::ArrayNames::MapCenterlineInsideFraction)) << ", \"coverage\": "
+    << Json(fig(tubemap::ArrayNames::MapCenterlineCoverage)) << ", \"typical_radius\": "
+    << Json(fig(tubemap::ArrayNames::MapCenterlineTypicalRadius)) << ", \"trimmed_start\": "
+    << Json(fig(tubemap::ArrayNames::MapCenterlineTrimmedStart)) << ", \"trimmed_end\": "
+    << Json(fig(tubemap::ArrayNames::MapCenterlineTrimmedEnd)) << "},\n";
   vtkAbstractArray* solverUsed = fd->GetAbstractArray(tubemap::ArrayNames::MapSolver);
   j << "  \"solver\": \""
     << (solverUsed && solverUsed->GetNumberOfValues() > 0 ? solverUsed->GetVariantValue(0).ToString() : std::string("unknown"))

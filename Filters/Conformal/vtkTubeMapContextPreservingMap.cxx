@@ -216,6 +216,11 @@ int vtkTubeMapContextPreservingMap::RequestData(
       { tubemap::ArrayNames::MapBoundaryMinShrinkFactor, r.Boundary.Boundary.MinShrinkFactor },
       { tubemap::ArrayNames::MapBoundaryMeanShrinkFactor, r.Boundary.Boundary.MeanShrinkFactor },
       { tubemap::ArrayNames::MapUnitScale, r.UnitScale },
+      { tubemap::ArrayNames::MapCenterlineInsideFraction, r.Fit.InsideFraction },
+      { tubemap::ArrayNames::MapCenterlineCoverage, r.Fit.Coverage },
+      { tubemap::ArrayNames::MapCenterlineTypicalRadius, r.Fit.TypicalRadius },
+      { tubemap::ArrayNames::MapCenterlineTrimmedStart, r.Fit.TrimStart },
+      { tubemap::ArrayNames::MapCenterlineTrimmedEnd, r.Fit.TrimEnd },
     };
     for (const auto& f : figures)
     {

@@ -665,7 +665,7 @@ def _():
     expect_refusal(["map", "--mesh", C.mesh, "--centerline", cl], outdir(), 1, "covers only")
 
 
-@case("centerline running 150 mm past both ends of the tube")
+@case("centerline running 150 mm past both ends of the tube (the tails are trimmed)")
 def _():
     d0 = C.cl[0] - C.cl[3]
     d1 = C.cl[-1] - C.cl[-4]
@@ -673,6 +673,21 @@ def _():
     steps = np.arange(1, 151, 2.0)[:, None]
     pts = np.vstack([(C.cl[0] + steps * d0)[::-1], C.cl, C.cl[-1] + steps * d1])
     cl = write_centerline(path("longer.vtp"), pts)
+    rep = expect_map(["map", "--mesh", C.mesh, "--centerline", cl], outdir())
+    fit = rep["centerline_fit"]
+    # 149 mm added at each end; the part outside the surface begins where the extension leaves
+    # the tube (the phantom's ends reach up to 45 mm past its centerline).
+    for key in ("trimmed_start", "trimmed_end"):
+        require(90.0 < fit[key] < 150.0, "%s %s mm (90-149 expected)" % (key, fit[key]))
+    require(rep["valid"], "defects: %r" % rep["defects"])
+
+
+@case("centerline running 600 mm past one end (too much to trim)")
+def _():
+    d1 = C.cl[-1] - C.cl[-4]
+    d1 = d1 / np.linalg.norm(d1)
+    steps = np.arange(1, 601, 2.0)[:, None]
+    cl = write_centerline(path("much_longer.vtp"), np.vstack([C.cl, C.cl[-1] + steps * d1]))
     expect_refusal(["map", "--mesh", C.mesh, "--centerline", cl], outdir(), 1, "past the tube's end")
 
 

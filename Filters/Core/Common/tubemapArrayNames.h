@@ -91,6 +91,12 @@ constexpr const char* MapTargetMinAngle = "Map.TargetMinAngle";
 constexpr const char* MapBoundaryMinShrinkFactor = "Map.BoundaryMinShrinkFactor";
 constexpr const char* MapBoundaryMeanShrinkFactor = "Map.BoundaryMeanShrinkFactor";
 constexpr const char* MapUnitScale = "Map.UnitScale"; // input x this = mm (1000: metres)
+// The centerline check (tubemapCenterlineFit.h), in the input's units where lengths.
+constexpr const char* MapCenterlineInsideFraction = "Map.CenterlineInsideFraction";
+constexpr const char* MapCenterlineCoverage = "Map.CenterlineCoverage";
+constexpr const char* MapCenterlineTypicalRadius = "Map.CenterlineTypicalRadius";
+constexpr const char* MapCenterlineTrimmedStart = "Map.CenterlineTrimmedStart";
+constexpr const char* MapCenterlineTrimmedEnd = "Map.CenterlineTrimmedEnd";
 constexpr const char* MapSolver = "Map.Solver"; // string: the Ricci flows' sparse solver
 // The map's defects (tubemapMapDefects.h): Map.Valid 1 when there are none, else 0; one tuple per
 // defect in the others (kind, count, skeleton arc-length range in mm or -1, message).

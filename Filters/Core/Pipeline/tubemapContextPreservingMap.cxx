@@ -298,7 +298,7 @@ void ScaleResult(ContextPreservingMapResult& r, int f)
   }
   CenterlineFit& fit = r.Fit;
   for (double* x : { &fit.Length, &fit.OutsideLength, &fit.MaxOutsideDistance, &fit.TypicalRadius,
-         &fit.OverhangStart, &fit.OverhangEnd })
+         &fit.OverhangStart, &fit.OverhangEnd, &fit.TrimStart, &fit.TrimEnd })
   {
     *x = ScaleBy(*x, f);
   }
@@ -447,9 +447,12 @@ ContextPreservingMapResult ComputeContextPreservingMap(const TriMesh& mesh,
 namespace
 {
 ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh,
-  const Polyline3& centerline, const std::vector<double>& radius,
+  const Polyline3& inputCenterline, const std::vector<double>& inputRadius,
   const ContextPreservingMapOptions& options, const ProgressCallback& progress)
 {
+  // Copies: the centerline check may trim end tails that lie outside the surface.
+  Polyline3 centerline = inputCenterline;
+  std::vector<double> radius = inputRadius;
   ContextPreservingMapResult r;
   double t0 = Now();
   StageMemoryMeter memory;
@@ -515,6 +518,15 @@ ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh,
     if (!r.Fit.Problem.empty())
     {
       throw Error("centerline: " + r.Fit.Problem);
+    }
+    if (r.Fit.TrimStart > 0.0 || r.Fit.TrimEnd > 0.0)
+    {
+      centerline =
+        TrimCenterline(centerline, radius, r.Fit.TrimStart, r.Fit.Length - r.Fit.TrimEnd);
+      if (centerline.size() < 3)
+      {
+        throw Error("centerline: fewer than 3 points are left inside the surface");
+      }
     }
     stage("centerline_fit");
   }

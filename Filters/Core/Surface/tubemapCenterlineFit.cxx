@@ -212,6 +212,7 @@ Samples Resample(const Polyline3& c, double step)
 struct Placement
 {
   std::vector<char> Inside;
+  std::vector<char> Out; // outside by more than the tolerance
   std::vector<double> Wall;
   double TypicalRadius = 0;
   double OutsideLength = 0;
@@ -240,7 +241,8 @@ Placement Place(const Samples& s, const InsideTest& inside, const surface::Point
   p.InsideFraction = static_cast<double>(in.size()) / static_cast<double>(n);
   p.TypicalRadius = Median(in);
   const double limit = tolerance * p.TypicalRadius;
-  std::vector<char> out(n, 0);
+  std::vector<char>& out = p.Out;
+  out.assign(n, 0);
   for (size_t i = 0; i < n; ++i)
   {
     out[i] = !p.Inside[i] && (in.empty() || p.Wall[i] > limit);
@@ -346,7 +348,8 @@ CenterlineFit CheckCenterlineFit(
   }
 
   const double step = options.Step > 0.0 ? options.Step : std::min(1.0, fit.Length / 4000.0);
-  const Samples s = Resample(centerline, step);
+  const Samples samples = Resample(centerline, step);
+  const Samples& s = samples;
   fit.Samples = static_cast<Index>(s.Points.size());
   const InsideTest inside(closedMesh);
   const surface::PointGrid vertices(closedMesh.Points);
@@ -359,7 +362,34 @@ CenterlineFit CheckCenterlineFit(
   fit.OutsideFrom = p.From;
   fit.OutsideTo = p.To;
 
-  if (fit.OutsideFraction > options.MaxOutsideFraction)
+  // Tails outside at the ends only (a centerline run on past the caps, one extracted up to the
+  // image border) are trimmed, up to MaxTrimFraction of the length; anything else outside is
+  // refused below.
+  size_t i0 = 0, i1 = s.Points.size() - 1;
+  while (i0 < s.Points.size() && p.Out[i0])
+  {
+    ++i0;
+  }
+  while (i1 > i0 && p.Out[i1])
+  {
+    --i1;
+  }
+  bool middleClean = i0 < i1;
+  for (size_t i = i0; middleClean && i <= i1; ++i)
+  {
+    middleClean = !p.Out[i];
+  }
+  const double trimStart = i0 < s.Points.size() ? s.Arc[i0] : fit.Length;
+  const double trimEnd = i0 < s.Points.size() ? s.Arc.back() - s.Arc[i1] : 0.0;
+  if (middleClean && (trimStart > 0.0 || trimEnd > 0.0) &&
+    trimStart + trimEnd <= options.MaxTrimFraction * fit.Length)
+  {
+    fit.TrimStart = trimStart;
+    fit.TrimEnd = trimEnd;
+  }
+  const bool trimmed = fit.TrimStart > 0.0 || fit.TrimEnd > 0.0;
+
+  if (!trimmed && fit.OutsideFraction > options.MaxOutsideFraction)
   {
     Samples mirrored = s;
     for (Vec3& q : mirrored.Points)
@@ -398,8 +428,15 @@ CenterlineFit CheckCenterlineFit(
     return fit;
   }
 
-  // Coverage: how far the surface reaches past each end.
+  // Coverage: how far the surface reaches past each end (of the trimmed centerline).
   {
+    Samples kept;
+    if (trimmed)
+    {
+      kept.Points.assign(s.Points.begin() + static_cast<long>(i0), s.Points.begin() + static_cast<long>(i1) + 1);
+      kept.Arc.assign(s.Arc.begin() + static_cast<long>(i0), s.Arc.begin() + static_cast<long>(i1) + 1);
+    }
+    const Samples& s = trimmed ? kept : samples;
     const surface::PointGrid sampleGrid(s.Points);
     const size_t last = s.Points.size() - 1;
     auto direction = [&](size_t end, size_t towards) {
@@ -439,7 +476,8 @@ CenterlineFit CheckCenterlineFit(
     }
     fit.OverhangStart = std::max(0.0, e0 - p.TypicalRadius);
     fit.OverhangEnd = std::max(0.0, e1 - p.TypicalRadius);
-    fit.Coverage = fit.Length / (fit.Length + fit.OverhangStart + fit.OverhangEnd);
+    const double keptLength = fit.Length - fit.TrimStart - fit.TrimEnd;
+    fit.Coverage = keptLength / (keptLength + fit.OverhangStart + fit.OverhangEnd);
     if (fit.Coverage < options.MinCoverage)
     {
       fit.Problem = Format("the centerline covers only %.0f %% of the tube: the surface reaches "
@@ -450,5 +488,41 @@ CenterlineFit CheckCenterlineFit(
     }
   }
   return fit;
+}
+
+Polyline3 TrimCenterline(const Polyline3& centerline, std::vector<double>& radius, double from,
+  double to)
+{
+  Polyline3 out;
+  std::vector<double> r;
+  const bool hasRadius = radius.size() == centerline.size();
+  double arc = 0.0;
+  auto add = [&](const Vec3& p, double rad) {
+    if (out.empty() || p != out.back())
+    {
+      out.push_back(p);
+      r.push_back(rad);
+    }
+  };
+  for (size_t i = 0; i + 1 < centerline.size(); ++i)
+  {
+    const double len = (centerline[i + 1] - centerline[i]).norm();
+    const double a = arc, b = arc + len;
+    arc = b;
+    if (b < from || a > to || len <= 0.0)
+    {
+      continue;
+    }
+    const double ra = hasRadius ? radius[i] : 0.0, rb = hasRadius ? radius[i + 1] : 0.0;
+    const double f0 = std::clamp((from - a) / len, 0.0, 1.0);
+    const double f1 = std::clamp((to - a) / len, 0.0, 1.0);
+    add(centerline[i] + f0 * (centerline[i + 1] - centerline[i]), ra + f0 * (rb - ra));
+    add(centerline[i] + f1 * (centerline[i + 1] - centerline[i]), ra + f1 * (rb - ra));
+  }
+  if (hasRadius)
+  {
+    radius = r;
+  }
+  return out;
 }
 }

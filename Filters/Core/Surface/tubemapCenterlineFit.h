@@ -29,8 +29,12 @@
 //   - order: the median length of the input's segments against the median distance of each
 //     input point to its nearest other point; far apart (> MaxSegmentToNeighbour) means the
 //     points are not in order along the curve.
+// Trimming: when the samples outside are only end tails (a centerline run on past the caps, or
+// extracted up to the image border) of together at most MaxTrimFraction of the length, they are
+// not refused but reported in TrimStart / TrimEnd (mm from each end), the rest is checked as the
+// centerline, and the pipeline maps with TrimCenterline's result (the CLI reports the trim).
 // Refusal rules (Problem non-empty; the pipeline throws it): the points are out of order;
-// OutsideFraction > MaxOutsideFraction; Coverage < MinCoverage. The likely cause is named when it
+// OutsideFraction > MaxOutsideFraction (without a trim); Coverage < MinCoverage. The likely cause is named when it
 // is visible: a centerline that fits when mirrored in x and y (RAS against LPS coordinates), most
 // of it outside (another patient or frame), out of order, too short.
 // Cost: O(n log n) in the mesh and samples; 0.03 s for the 100k-face colon and its 1,375-point
@@ -42,6 +46,7 @@
 #include "tubemapTypes.h"
 
 #include <string>
+#include <vector>
 
 namespace tubemap
 {
@@ -53,6 +58,7 @@ struct CenterlineFitOptions
   double MinCoverage = 0.8;           // centerline length / (length + overhangs)
   double MaxSegmentToNeighbour = MaxSegmentToNeighbourRatio; // tubemapPolylineOrder.h
   double MaxExtentRatio = 5.0;        // CheckCenterlineUnits: bounding-box diagonals' ratio
+  double MaxTrimFraction = 0.25;      // of the length: end tails outside that may be trimmed
 };
 
 struct CenterlineFit
@@ -64,6 +70,7 @@ struct CenterlineFit
   double OutsideFraction = 0;     // OutsideLength / Length
   double MaxOutsideDistance = 0;  // mm, the largest wall distance of an outside sample
   double OutsideFrom = -1, OutsideTo = -1; // arc-length range (mm) of the outside samples
+  double TrimStart = 0, TrimEnd = 0; // mm of end tails outside the surface to trim (see below)
   double TypicalRadius = 0;       // median wall distance of the inside samples, mm
   double OverhangStart = 0;       // mm of tube past the first point
   double OverhangEnd = 0;         // mm of tube past the last point
@@ -80,6 +87,14 @@ std::string CheckCenterlineUnits(
 // closedMesh: closed, consistently oriented (validated); centerline: >= 2 points.
 CenterlineFit CheckCenterlineFit(const TriMesh& closedMesh, const Polyline3& centerline,
   const CenterlineFitOptions& options = {});
+}
+
+namespace tubemap
+{
+// The part of `centerline` between arc lengths from and to (mm from its first point), ends
+// interpolated; `radius` (one per point, or empty) is trimmed alike.
+Polyline3 TrimCenterline(const Polyline3& centerline, std::vector<double>& radius, double from,
+  double to);
 }
 
 #endif

@@ -158,8 +158,25 @@ TEST(CenterlineFit, LeavingThroughTheWallIsRefused)
   const Vec3 d0 = (longer[0] - longer[5]).normalized(), d1 = (longer[n - 1] - longer[n - 6]).normalized();
   longer.insert(longer.begin(), longer[0] + 30.0 * d0);
   longer.push_back(longer.back() + 30.0 * d1);
+  // 30 mm past both ends: the tails outside (30 mm less the 8.4 mm from the last point to the
+  // cap's tip, less the tolerance) are trimmed, not refused.
   const CenterlineFit g = CheckCenterlineFit(t.Mesh, longer);
-  EXPECT_TRUE(Contains(g.Problem, "past the tube's end")) << g.Problem;
+  EXPECT_EQ(g.Problem, "");
+  EXPECT_GT(g.TrimStart, 15.0);
+  EXPECT_LT(g.TrimStart, 24.0);
+  EXPECT_GT(g.TrimEnd, 15.0);
+  EXPECT_LT(g.TrimEnd, 24.0);
+  std::vector<double> rad;
+  const Polyline3 kept = TrimCenterline(longer, rad, g.TrimStart, g.Length - g.TrimEnd);
+  EXPECT_EQ(CheckCenterlineFit(t.Mesh, kept).TrimStart, 0.0);
+  EXPECT_EQ(CheckCenterlineFit(t.Mesh, kept).Problem, "");
+  // 120 mm past one end (more than a quarter of the length) is refused.
+  Polyline3 far = t.Centerline;
+  for (int k = 1; k <= 120; ++k)
+  {
+    far.push_back(t.Centerline.back() + static_cast<double>(k) * d1);
+  }
+  EXPECT_TRUE(Contains(CheckCenterlineFit(t.Mesh, far).Problem, "past the tube's end"));
 }
 
 TEST(CenterlineFit, PartialCoverageIsRefused)
