@@ -11,6 +11,7 @@ cd "$(dirname "$0")/.."
 packages=(
   # toolchain and test tools
   cmake ninja-build g++ pkg-config googletest libgtest-dev git python3-matplotlib
+  strace  # fault injection into the CLI's renames (test_map_outputs_atomic)
   # VTK and ParaView (the plugin is built against ParaView's bundled VTK 9.2)
   paraview paraview-dev python3-paraview python3-numpy python3-scipy
   qtbase5-dev qttools5-dev libqt5svg5-dev libqt5opengl5-dev libqt5x11extras5-dev
