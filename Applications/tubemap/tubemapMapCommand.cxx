@@ -204,6 +204,10 @@ struct MapRunFacts
   std::string Source;                 // "dicom", "volume" or "mesh"
   std::string Mesh, Centerline, CT;   // input paths; empty: not given
   std::string SegmentationJson, SurfaceJson, CenterlineJson; // the CT stages; empty: none
+  // How the CT's geometry was read: "dicom" (gantry tilt in degrees, 0: none, resampled onto
+  // an orthogonal grid when not 0) or a volume file's rule (e.g. NIfTI "sform"); empty: no CT.
+  std::string CTGeometry;
+  double GantryTiltDegrees = 0;
   bool Repair = true;
   std::vector<std::pair<std::string, double>> Seconds;
   std::vector<std::pair<std::string, tubemap::StageMemory>> Memory;
@@ -227,7 +231,9 @@ std::string ReportJson(const MapRunFacts& facts, vtkFieldData* fd)
     << ", \"ct\": " << pathOrNull(facts.CT)
     << ", \"faces\": " << Json(fig(tubemap::ArrayNames::MapInputTriangles)) << ", \"vertices\": "
     << Json(fig(tubemap::ArrayNames::MapInputPoints)) << ", \"genus\": " << Json(fig(tubemap::ArrayNames::MapInputGenus))
-    << ", \"cells_triangulated\": " << Json(fig(tubemap::ArrayNames::MapInputCellsTriangulated)) << "},\n";
+    << ", \"cells_triangulated\": " << Json(fig(tubemap::ArrayNames::MapInputCellsTriangulated))
+    << ", \"ct_geometry\": " << pathOrNull(facts.CTGeometry) << ", \"gantry_tilt_deg\": "
+    << (facts.CT.empty() ? std::string("null") : Json(facts.GantryTiltDegrees)) << "},\n";
   if (!facts.SegmentationJson.empty())
   {
     j << "  \"segmentation\": " << facts.SegmentationJson << ",\n";
@@ -363,8 +369,10 @@ placement, Ricci flow to rectangles, harmonic map and composition, and rendering
   straight.png    the straightened maps for comparison (the rectangle, the radius strip)
   surface.vtp     (from a CT only) the extracted lumen surface, patient LPS mm
   centerline.vtp  (from a CT only) the extracted centerline with Radius and ArcLength
-  report.json     input, segmentation (from a CT), repair, per-stage seconds and resident
-                  memory (MiB at the start, peak; -1: unknown), the process's peak, quality figures
+  report.json     input (with cells triangulated, the CT's geometry rule and gantry tilt),
+                  segmentation (from a CT), repair, centerline_fit (inside fraction, coverage,
+                  tails trimmed), per-stage seconds and resident memory (MiB at the start, peak;
+                  -1: unknown), the process's peak, quality figures, "valid" and "defects"
 
 Inputs:
   --dicom DIR         the CT as a DICOM series (the largest series in DIR, or --series); gives
@@ -859,6 +867,15 @@ int RunMap(const Arguments& args)
   facts.Mesh = fromCT ? std::string() : meshFile;
   facts.Centerline = fromCT ? std::string() : centerlineFile;
   facts.CT = args.Has("dicom") ? args.String("dicom") : args.String("volume");
+  if (auto* dicom = vtkTubeMapDICOMSeriesReader::SafeDownCast(volumeReader))
+  {
+    facts.CTGeometry = "dicom";
+    facts.GantryTiltDegrees = dicom->GetGantryTilt();
+  }
+  else if (auto* file = vtkTubeMapVolumeReader::SafeDownCast(volumeReader))
+  {
+    facts.CTGeometry = file->GetGeometrySource();
+  }
   if (fromCT)
   {
     facts.SegmentationJson = segmentationJson.str();
