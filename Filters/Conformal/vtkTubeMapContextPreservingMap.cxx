@@ -221,6 +221,8 @@ int vtkTubeMapContextPreservingMap::RequestData(
       { tubemap::ArrayNames::MapCenterlineTypicalRadius, r.Fit.TypicalRadius },
       { tubemap::ArrayNames::MapCenterlineTrimmedStart, r.Fit.TrimStart },
       { tubemap::ArrayNames::MapCenterlineTrimmedEnd, r.Fit.TrimEnd },
+      { tubemap::ArrayNames::MapCenterlineRetracedStart, r.Fit.RetracedStart },
+      { tubemap::ArrayNames::MapCenterlineRetracedEnd, r.Fit.RetracedEnd },
     };
     for (const auto& f : figures)
     {

@@ -682,6 +682,21 @@ def _():
     require(rep["valid"], "defects: %r" % rep["defects"])
 
 
+@case("centerline with a cusp at its end (the retraced part is trimmed)")
+def _():
+    # The last 40 points walked back the way they came (a skeletonization's blunt end): folded
+    # the map before (1 flipped triangle with 30 points).
+    pts = np.vstack([C.cl, C.cl[-2:-42:-1]])
+    r = np.concatenate([C.radius, C.radius[-2:-42:-1]])
+    cl = write_centerline(path("cusp.vtp"), pts, r)
+    rep = expect_map(["map", "--mesh", C.mesh, "--centerline", cl], outdir())
+    back = np.linalg.norm(np.diff(C.cl[-41:], axis=0), axis=1).sum()
+    fit = rep["centerline_fit"]
+    require(abs(fit["retraced_end"] - back) < 3.0 and fit["retraced_start"] == 0,
+            "retraced %s / %s mm (%.1f mm walked back)" % (fit["retraced_start"], fit["retraced_end"], back))
+    require(rep["valid"] and rep["flipped_triangles"] == 0, "defects: %r" % rep["defects"])
+
+
 @case("centerline running 600 mm past one end (too much to trim)")
 def _():
     d1 = C.cl[-1] - C.cl[-4]

@@ -298,7 +298,8 @@ void ScaleResult(ContextPreservingMapResult& r, int f)
   }
   CenterlineFit& fit = r.Fit;
   for (double* x : { &fit.Length, &fit.OutsideLength, &fit.MaxOutsideDistance, &fit.TypicalRadius,
-         &fit.OverhangStart, &fit.OverhangEnd, &fit.TrimStart, &fit.TrimEnd })
+         &fit.OverhangStart, &fit.OverhangEnd, &fit.TrimStart, &fit.TrimEnd, &fit.RetracedStart,
+         &fit.RetracedEnd })
   {
     *x = ScaleBy(*x, f);
   }

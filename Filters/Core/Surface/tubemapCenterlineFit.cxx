@@ -428,15 +428,113 @@ CenterlineFit CheckCenterlineFit(
     return fit;
   }
 
+  // Retraced ends: a centerline whose end turns back into the tube it came along (a cusp, as a
+  // skeletonization leaves at a blunt end) covers that stretch twice; the untangled 2D skeleton
+  // then folds the map there. The part after the turn is redundant and is trimmed: samples
+  // within half a radius of samples more than 1.5 radii earlier (later, at the start) along
+  // the curve, back to the turning point.
+  size_t keepFrom = trimmed ? i0 : 0, keepTo = trimmed ? i1 : s.Points.size() - 1;
+  {
+    const double R = std::max(p.TypicalRadius, step);
+    const surface::PointGrid all(s.Points);
+    std::vector<Index> near;
+    auto retraced = [&](size_t k, bool atEnd) {
+      near.clear();
+      all.WithinRadius(s.Points[k], 0.5 * R, near);
+      for (Index j : near)
+      {
+        const size_t u = static_cast<size_t>(j);
+        if (u < keepFrom || u > keepTo)
+        {
+          continue;
+        }
+        if (atEnd ? s.Arc[u] < s.Arc[k] - 1.5 * R : s.Arc[u] > s.Arc[k] + 1.5 * R)
+        {
+          return true;
+        }
+      }
+      return false;
+    };
+    // The turning point: the end sample lies beside its partner (the nearest sample far enough
+    // along the curve), and the curve went from the partner to the turn and back to the end, so
+    // the turn is the sample between them farthest from the end (robust to jitter, which
+    // lengthens one limb's arc and not the other's).
+    auto turn = [&](size_t end, bool atEnd) {
+      near.clear();
+      all.WithinRadius(s.Points[end], 0.5 * R, near);
+      double bestD = std::numeric_limits<double>::infinity();
+      size_t partner = end;
+      for (Index j : near)
+      {
+        const size_t u = static_cast<size_t>(j);
+        const bool far = atEnd ? s.Arc[u] < s.Arc[end] - 1.5 * R : s.Arc[u] > s.Arc[end] + 1.5 * R;
+        const double d = (s.Points[u] - s.Points[end]).norm();
+        if (u >= keepFrom && u <= keepTo && far && d < bestD)
+        {
+          bestD = d;
+          partner = u;
+        }
+      }
+      size_t best = end;
+      double farthest = -1.0;
+      for (size_t u = std::min(partner, end); u <= std::max(partner, end); ++u)
+      {
+        const double d = (s.Points[u] - s.Points[end]).norm();
+        if (d > farthest)
+        {
+          farthest = d;
+          best = u;
+        }
+      }
+      return best;
+    };
+    size_t k = keepTo;
+    while (k > keepFrom && retraced(k, true))
+    {
+      --k;
+    }
+    if (k < keepTo && s.Arc[keepTo] - s.Arc[k] >= 0.25 * R && k > keepFrom)
+    {
+      const size_t t = turn(keepTo, true);
+      fit.RetracedEnd = s.Arc[keepTo] - s.Arc[t];
+      keepTo = t;
+    }
+    k = keepFrom;
+    while (k < keepTo && retraced(k, false))
+    {
+      ++k;
+    }
+    if (k > keepFrom && s.Arc[k] - s.Arc[keepFrom] >= 0.25 * R && k < keepTo)
+    {
+      const size_t t = turn(keepFrom, false);
+      fit.RetracedStart = s.Arc[t] - s.Arc[keepFrom];
+      keepFrom = t;
+    }
+    if (fit.RetracedStart + fit.RetracedEnd > 0.0)
+    {
+      fit.TrimStart = s.Arc[keepFrom];
+      fit.TrimEnd = s.Arc.back() - s.Arc[keepTo];
+      if (fit.TrimStart + fit.TrimEnd > options.MaxTrimFraction * fit.Length)
+      {
+        fit.Problem = Format("the centerline turns back on itself: %.1f mm at its start and %.1f mm "
+                             "at its end retrace the tube it came along, more than %.0f %% of its "
+                             "length; give a centerline that runs once from one end to the other",
+          fit.RetracedStart, fit.RetracedEnd, 100.0 * options.MaxTrimFraction);
+        return fit;
+      }
+    }
+  }
+  const bool cut = fit.TrimStart > 0.0 || fit.TrimEnd > 0.0;
+
   // Coverage: how far the surface reaches past each end (of the trimmed centerline).
   {
     Samples kept;
-    if (trimmed)
+    if (cut)
     {
-      kept.Points.assign(s.Points.begin() + static_cast<long>(i0), s.Points.begin() + static_cast<long>(i1) + 1);
-      kept.Arc.assign(s.Arc.begin() + static_cast<long>(i0), s.Arc.begin() + static_cast<long>(i1) + 1);
+      kept.Points.assign(s.Points.begin() + static_cast<long>(keepFrom), s.Points.begin() + static_cast<long>(keepTo) + 1);
+      kept.Arc.assign(s.Arc.begin() + static_cast<long>(keepFrom), s.Arc.begin() + static_cast<long>(keepTo) + 1);
     }
-    const Samples& s = trimmed ? kept : samples;
+    const Samples& s = cut ? kept : samples;
     const surface::PointGrid sampleGrid(s.Points);
     const size_t last = s.Points.size() - 1;
     auto direction = [&](size_t end, size_t towards) {

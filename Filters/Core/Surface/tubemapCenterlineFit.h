@@ -33,6 +33,12 @@
 // extracted up to the image border) of together at most MaxTrimFraction of the length, they are
 // not refused but reported in TrimStart / TrimEnd (mm from each end), the rest is checked as the
 // centerline, and the pipeline maps with TrimCenterline's result (the CLI reports the trim).
+// Retraced ends: an end that turns back into the tube it came along (a cusp, which a
+// skeletonization leaves at a blunt end: the map folds there) is trimmed back to the turning
+// point, found as the run of end samples within half a typical radius of samples more than
+// 1.5 radii away along the curve (so retraces longer than 0.75 radii are found; RetracedStart /
+// RetracedEnd, included in TrimStart /
+// TrimEnd); more than MaxTrimFraction trimmed in all is refused.
 // Refusal rules (Problem non-empty; the pipeline throws it): the points are out of order;
 // OutsideFraction > MaxOutsideFraction (without a trim); Coverage < MinCoverage. The likely cause is named when it
 // is visible: a centerline that fits when mirrored in x and y (RAS against LPS coordinates), most
@@ -70,7 +76,8 @@ struct CenterlineFit
   double OutsideFraction = 0;     // OutsideLength / Length
   double MaxOutsideDistance = 0;  // mm, the largest wall distance of an outside sample
   double OutsideFrom = -1, OutsideTo = -1; // arc-length range (mm) of the outside samples
-  double TrimStart = 0, TrimEnd = 0; // mm of end tails outside the surface to trim (see below)
+  double TrimStart = 0, TrimEnd = 0; // mm to trim at each end (outside tails and retraced ends)
+  double RetracedStart = 0, RetracedEnd = 0; // mm of that which turn back on themselves
   double TypicalRadius = 0;       // median wall distance of the inside samples, mm
   double OverhangStart = 0;       // mm of tube past the first point
   double OverhangEnd = 0;         // mm of tube past the last point

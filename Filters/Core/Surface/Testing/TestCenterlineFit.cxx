@@ -57,6 +57,7 @@ TEST(CenterlineFit, OwnCenterlineFits)
   EXPECT_NEAR(f.TypicalRadius, 12.0, 1.5); // nearest vertex: within one edge of the wall
   EXPECT_GT(f.Coverage, 0.97);
   EXPECT_LT(f.SegmentToNeighbour, 1.5);
+  EXPECT_EQ(f.TrimStart + f.TrimEnd, 0.0);
   EXPECT_EQ(CheckCenterlineUnits(t.Mesh, t.Centerline), "");
 
   // Reversed, with consecutive duplicates, jittered by +-2 mm, offset by half the radius: fits.
@@ -223,4 +224,53 @@ TEST(CenterlineFit, RealColonMidlineFits)
     p.x() += 60.0;
   }
   EXPECT_TRUE(Contains(CheckCenterlineFit(rep.Mesh, moved).Problem, "outside the surface"));
+}
+
+TEST(CenterlineFit, RetracedEndsAreTrimmedBackToTheTurn)
+{
+  // A cusp: the last 40 points (40 mm) walked back the way they came, jittered by +-1 mm; and
+  // the same at the start. The retraced part is trimmed at the turn, within a few mm.
+  const TubeCase t = Tube();
+  const Polyline3& c = t.Centerline;
+  std::mt19937_64 rng(9);
+  auto jitter = [&](Vec3 p) {
+    return Vec3(p + Vec3(Uniform(rng) - 0.5, Uniform(rng) - 0.5, Uniform(rng) - 0.5) * 2.0);
+  };
+  Polyline3 end = c, start;
+  for (size_t k = 2; k <= 41; ++k)
+  {
+    end.push_back(jitter(c[c.size() - k]));
+  }
+  for (size_t k = 41; k >= 1; --k)
+  {
+    start.push_back(jitter(c[k]));
+  }
+  start.insert(start.end(), c.begin(), c.end());
+  // The walked-back parts' own arc lengths (the jitter lengthens them).
+  auto arc = [](const Polyline3& p, size_t from, size_t to) {
+    double l = 0.0;
+    for (size_t i = from + 1; i <= to; ++i)
+    {
+      l += (p[i] - p[i - 1]).norm();
+    }
+    return l;
+  };
+  const double backEnd = arc(end, c.size() - 1, end.size() - 1);
+  const double backStart = arc(start, 0, 41);
+  const CenterlineFit e = CheckCenterlineFit(t.Mesh, end);
+  EXPECT_EQ(e.Problem, "");
+  EXPECT_NEAR(e.RetracedEnd, backEnd, 3.0);
+  EXPECT_DOUBLE_EQ(e.TrimEnd, e.RetracedEnd);
+  EXPECT_EQ(e.RetracedStart, 0.0);
+  const CenterlineFit b = CheckCenterlineFit(t.Mesh, start);
+  EXPECT_EQ(b.Problem, "");
+  EXPECT_NEAR(b.RetracedStart, backStart, 3.0);
+  EXPECT_EQ(b.RetracedEnd, 0.0);
+  // Walking back over more than a quarter of the length is refused.
+  Polyline3 most = c;
+  for (size_t k = 2; k <= 150; ++k)
+  {
+    most.push_back(c[c.size() - k]);
+  }
+  EXPECT_TRUE(Contains(CheckCenterlineFit(t.Mesh, most).Problem, "turns back on itself"));
 }
