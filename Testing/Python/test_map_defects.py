@@ -4,11 +4,11 @@ with exit code 4 and one stderr line naming each defect and its skeleton range; 
 no defect by an independent count. The triangles are counted here from map.vtp's points and
 cells, not by the code that reports them.
 
-Cases: the coarse phantom with a centerline whose end doubles back on itself (a cusp), and the
-real TotalSegmentator CT from the CT alone (skipped without ../shared/data). Both were folded
-when this test was written (1 and 36 flipped triangles; 29 zero-area in the CT); whatever the
-fold repair does later, the report must agree with the independent count, and at least one case
-must still exercise the defective path, or the test says the exit-4 path went untested."""
+Cases: the coarse phantom with a centerline whose end doubles back on itself (a cusp: 1 flipped
+triangle before the centerline check trimmed retraced ends, valid since), the clean phantom, and
+the real TotalSegmentator CT from the CT alone (skipped without ../shared/data; 36 flipped and 29
+zero-area triangles when this was written). Whatever the repairs do later, the report must agree
+with the independent count, and the test says so when no case exercises the exit-4 path."""
 import json
 import os
 import subprocess
