@@ -661,8 +661,9 @@ TEST(ConformalTargetTriangulation, PhantomTargetPolygon)
   }
   catch (const Error& e)
   {
-    // Not this part's failure: the skeleton and surface parts have their own tests.
-    GTEST_SKIP() << "the phantom's S2 boundary could not be built: " << e.what();
+    // A failure upstream must not switch this test off silently (issue 20): it fails, naming
+    // the stage, even though the skeleton and surface parts have their own tests.
+    FAIL() << "the phantom's S2 boundary could not be built: " << e.what();
   }
   double perimeter = 0;
   for (std::size_t i = 0; i < poly.size(); ++i)
@@ -781,7 +782,7 @@ TEST(ConformalTargetTriangulation, RealColonTargetDomain)
   }
   catch (const Error& e)
   {
-    GTEST_SKIP() << "the real colon's S2 boundary could not be built: " << e.what();
+    FAIL() << "the real colon's S2 boundary could not be built: " << e.what();
   }
   ASSERT_GE(s2.size(), 100u);
   CheckQuality(s2, "real colon S2");
