@@ -275,7 +275,7 @@ def minimal_dicom_remove(src_dir, dst_dir, tag):
     """The first 8 slices with `tag` removed (enough for a volume; gdcmanon runs per file).
     Returns False (the case is skipped) when GDCM's gdcmanon is not installed."""
     if shutil.which("gdcmanon") is None:
-        print("  SKIP: gdcmanon (libgdcm-tools) not found")
+        skip_case("gdcmanon (libgdcm-tools) not found")
         return False
     os.makedirs(dst_dir)
     for f in sorted(os.listdir(src_dir))[:8]:
@@ -286,6 +286,14 @@ def minimal_dicom_remove(src_dir, dst_dir, tag):
 
 # ---- the cases ------------------------------------------------------------------------------
 CASES = []
+SKIPPED_CASES = []  # cases that could not run here: the whole test is then reported as skipped
+
+
+def skip_case(why):
+    """A case that cannot run here (a tool or shared data missing): recorded, so that ctest
+    reports the test as skipped (exit 77) instead of counting the case as passed."""
+    SKIPPED_CASES.append(why)
+    print("  SKIP: " + why)
 
 
 def case(name):
@@ -864,7 +872,7 @@ def totalseg_copy(name):
 def _():
     got = totalseg_copy("j2k_truncated")
     if got is None:
-        print("  SKIP: no totalseg-ct/dicom in the shared data")
+        skip_case("no totalseg-ct/dicom in the shared data")
         return
     d, files = got
     f = os.path.join(d, files[7])
@@ -877,7 +885,7 @@ def _():
 def _():
     got = totalseg_copy("j2k_garbage")
     if got is None:
-        print("  SKIP: no totalseg-ct/dicom in the shared data")
+        skip_case("no totalseg-ct/dicom in the shared data")
         return
     d, files = got
     f = os.path.join(d, files[7])
@@ -895,7 +903,7 @@ def _():
 def _():
     src = os.path.join(DATA, "dicom-orientation", "HFS")
     if not os.path.isdir(src):
-        print("  SKIP: no dicom-orientation/HFS in the shared data")
+        skip_case("no dicom-orientation/HFS in the shared data")
         return
     dicom_case(src, 3, "not CT")
 
@@ -922,7 +930,7 @@ def _():
     if SANITIZERS:
         # The instrumented Python package could only load into this interpreter with the ASan
         # runtime preloaded; the CLI case above runs the same filter under the sanitizers.
-        print("  SKIP under the sanitizers: in-process Python filter, not the CLI")
+        skip_case("under the sanitizers: in-process Python filter, not the CLI")
         return
     import tubemap
     from tubemap_testing import ErrorCapture
@@ -1072,6 +1080,10 @@ def main():
     if failed:
         print("FAIL: %s" % "; ".join(failed))
         sys.exit(1)
+    if SKIPPED_CASES or skipped:
+        print("SKIP: %d case(s) could not run here: %s" % (len(SKIPPED_CASES) + len(skipped),
+                                                          "; ".join(SKIPPED_CASES + skipped)))
+        sys.exit(SKIP)
 
 
 if __name__ == "__main__":

@@ -531,6 +531,9 @@ def main():
     if failed:
         print("FAIL: %s" % "; ".join(failed))
         sys.exit(1)
+    if C.skipped:
+        # Reported to ctest as skipped, not passed: a check that could not run is not a pass.
+        sys.exit(SKIP)
 
 
 if __name__ == "__main__":
