@@ -4,12 +4,15 @@ and a real MR series), NaN voxels, a mask with no foreground (surface and center
 from any lumen, end points outside the lumen, a CT on another grid; and abort stops a filter with an
 empty output."""
 import os
+import sys
 
 import numpy as np
 import vtk
 import tubemap
 from vtk.util.numpy_support import numpy_to_vtk
-from tubemap_testing import ErrorCapture, check
+from tubemap_testing import SKIP, ErrorCapture, check
+
+SKIPPED_PARTS = []  # parts that could not run here: the test then exits as skipped (77)
 
 errors = ErrorCapture()
 vtk.vtkLogger.SetStderrVerbosity(vtk.vtkLogger.VERBOSITY_OFF)  # the messages are checked, not shown
@@ -78,6 +81,7 @@ if series:
     seg.SetInputConnection(reader.GetOutputPort())
     expect_error(seg, "needs a CT", "segmentation of a real MR DICOM series (%s)" % os.path.basename(series[0]))
 else:
+    SKIPPED_PARTS.append("part")
     print("SKIP (part): no dicom-orientation series in the shared data")
 
 nan = body_with_air()
@@ -163,3 +167,7 @@ for make in (tubemap.vtkTubeMapLumenSegmentation, tubemap.vtkTubeMapCenterlineEx
         seg_ph = tubemap.vtkTubeMapLumenSegmentation()
         seg_ph.SetInputData(src.GetVolume())
         seg_ph.Update()
+
+if SKIPPED_PARTS:
+    # Every check that ran passed, but a part could not run: reported as skipped, not passed.
+    sys.exit(SKIP)

@@ -11,12 +11,15 @@ header origin as the 112-slice example_ct.nii.gz, but their voxels are slices 82
 example_ct_sm against example_ct and compares voxel to voxel, and falls back to the headers'
 world coordinates when example_ct_sm is absent."""
 import os
+import sys
 
 import numpy as np
 import vtk
 import tubemap
 from vtk.util.numpy_support import vtk_to_numpy
-from tubemap_testing import check, data_path
+from tubemap_testing import SKIP, check, data_path
+
+SKIPPED_PARTS = []  # parts that could not run here: the test then exits as skipped (77)
 
 DICE_BOUND = 0.80
 folder = os.path.dirname(data_path("totalseg-ct", "example_ct.nii.gz"))
@@ -57,6 +60,7 @@ check(not lateral, "the lumen does not touch the sides of the volume (outside ai
 
 seg_path = os.path.join(folder, "example_seg.nii.gz")
 if not os.path.exists(seg_path):
+    SKIPPED_PARTS.append("part")
     print("SKIP (part): %s is absent; the Dice against the colon label is not measured" % seg_path)
 else:
     labels_image = read("example_seg.nii.gz")
@@ -134,3 +138,7 @@ if os.path.isdir(dicom):
     check(f2.GetArray("LumenSegmentation.OutsideAirVoxels").GetValue(0)
           > 0.95 * f2.GetArray("LumenSegmentation.AirVoxels").GetValue(0), "their outside air is removed")
     check(out.GetFieldData().GetAbstractArray("Modality").GetValue(0) == "CT", "Modality CT passes through")
+
+if SKIPPED_PARTS:
+    # Every check that ran passed, but a part could not run: reported as skipped, not passed.
+    sys.exit(SKIP)
