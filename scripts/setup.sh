@@ -58,6 +58,7 @@ fi
 build="${TUBEMAP_BUILD_DIR:-build}"
 # /usr/bin/python3 is Debian's Python, the one that sees ParaView's VTK (a pyenv python3 on
 # PATH would not).
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 \
+  -DTUBEMAP_REQUIRE_ALL_TESTS="${TUBEMAP_REQUIRE_ALL_TESTS:-OFF}"
 cmake --build "$build" -j "$(nproc)"
 echo "setup.sh: built into $build/ (source $build/tubemap-env.sh to use it)"
