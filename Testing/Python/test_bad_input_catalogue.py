@@ -968,13 +968,15 @@ def _():
 def _():
     out = path("out_file")
     open(out, "w").write("x")
-    rc, lines, secs = run(["map", "--mesh", C.mesh, "--centerline", C.centerline, "--out", out,
+    # An open mesh, which the map stage would refuse: the --out error shows that the folder is
+    # checked before the computation (it used to run the whole map and fail on the rename),
+    # without timing the run.
+    open_mesh = write_poly(path("open_for_out.vtp"), C.pts, C.tris[:-1])
+    rc, lines, secs = run(["map", "--mesh", open_mesh, "--centerline", C.centerline, "--out", out,
                            "--quiet", "--no-render"])
     require(rc == 3, "exit %d, expected 3: %r" % (rc, lines[-3:]))
     require(len(lines) == 1 and lines[0].startswith("tubemap: error: "), "one error line: %r" % lines)
     require(open(out).read() == "x", "the file was overwritten")
-    # Refused before the computation (it used to run the whole map and fail on the rename).
-    require(secs < 5.0, "refused only after %.1f s" % secs)
     require("exists and is not a folder" in lines[0], "the message does not say why: %r" % lines[0])
 
 
@@ -1007,7 +1009,8 @@ def _():
         os.chmod(ro, 0o555)
         mesh = os.path.join(base, "mesh.vtp")
         centerline = os.path.join(base, "centerline.vtp")
-        shutil.copy(C.mesh, mesh)
+        # An open mesh: a --out refusal (not the map stage's) shows the folder is checked first.
+        write_poly(mesh, C.pts, C.tris[:-1])
         shutil.copy(C.centerline, centerline)
         for args in (["map", "--mesh", mesh, "--centerline", centerline, "--no-render"],
                      ["phantom", "--rings", "12", "--ring-vertices", "12", "--spacing", "4"]):
@@ -1017,7 +1020,6 @@ def _():
                         % (args[0], out, rc, lines[-3:]))
                 require(len(lines) == 1 and lines[0].startswith("tubemap: error: ")
                         and phrase in lines[0], "one error line with %r: %r" % (phrase, lines))
-                require(secs < 5.0, "refused only after %.1f s" % secs)
                 require(not os.listdir(ro), "files left in the read-only folder: %s" % os.listdir(ro))
         print("  exit 3: %s" % lines[0])
     finally:

@@ -449,7 +449,7 @@ TEST(ConformalTargetTriangulation, ColonSizedWigglyRibbon)
     minInterior, static_cast<long long>(r.BadTriangles), sec);
   EXPECT_GE(minInterior, 20.0);
   EXPECT_LT(r.BadTriangles, static_cast<Index>(r.Mesh.Triangles.size() / 200));
-  EXPECT_LT(sec, 2.0); // "well under 1 s" in Release; generous for loaded CI machines
+  // Timing is printed only: speed is the benchmarks' job, not a unit test's (issue 20).
 }
 
 TEST(ConformalTargetTriangulation, RandomStarPolygons)
@@ -691,7 +691,7 @@ TEST(ConformalTargetTriangulation, PhantomTargetPolygon)
               "degrees, %lld of them away from features\n",
     1e3 * best, static_cast<long long>(r.SteinerPoints), static_cast<long long>(r.BadTriangles),
     static_cast<long long>(r.BadTrianglesAwayFromFeatures));
-  EXPECT_LT(best, 0.25); // about 20-40 ms in Release on one core; generous for loaded CI machines
+  // Timing printed only (about 20-40 ms in Release on one core): speed is the benchmarks' job.
   // With boundary Steiner points (option): measured >= 20.0 degrees over all triangles where
   // the polygon has no corner below 60 degrees, and >= 20.0 away from the features where it has
   // (the spacing work in progress on 2026-12-14 made corners of 8.5, 33 and 35 degrees).
@@ -705,7 +705,6 @@ TEST(ConformalTargetTriangulation, PhantomTargetPolygon)
     1e3 * s.Seconds);
   EXPECT_GE(MinAngleAwayFromFeatures(poly, s, o), 20.0);
   EXPECT_EQ(s.BadTrianglesAwayFromFeatures, 0);
-  EXPECT_LT(s.Seconds, 0.5);
 }
 
 TEST(ConformalTargetTriangulation, SplitBoundaryReachesTheBoundOverAllTriangles)
