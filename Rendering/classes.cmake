@@ -3,4 +3,5 @@ set(_part_classes
   vtkTubeMapMapRendererBase
   vtkTubeMapMapRayCaster
   vtkTubeMapGPUMapRenderer
+  vtkTubeMapVolumeMapperMapRenderer
   vtkTubeMapFlatTubeSource)

@@ -1,0 +1,779 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkTubeMapVolumeMapperMapRenderer.h"
+
+#include "tubemapMapRayCaster.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkColorTransferFunction.h>
+#include <vtkCommand.h>
+#include <vtkContourValues.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLGPUVolumeRayCastMapper.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkPiecewiseFunction.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkShaderProgram.h>
+#include <vtkShaderProperty.h>
+#include <vtkSmartPointer.h>
+#include <vtkTextureObject.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkVersionMacros.h>
+#include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
+#include <vtk_glew.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+// The replacements below are written against VTK 9.2's raycasterfs.glsl and
+// vtkVolumeShaderComposer.h (ParaView 5.11's VTK).
+#if VTK_MAJOR_VERSION == 9 && VTK_MINOR_VERSION == 2
+#define TUBEMAP_VOLUME_MAPPER_TAGS_KNOWN 1
+#else
+#define TUBEMAP_VOLUME_MAPPER_TAGS_KNOWN 0
+#endif
+
+namespace
+{
+// Texels per pixel in the ray texture (see the header: start, step, light, X).
+constexpr int TexelsPerPixel = 4;
+// Hit parameters are written as 24-bit fixed point with 8 fractional bits.
+constexpr double HitScale = 256.0;
+constexpr int MaxHitSteps = 65535;
+// Hit-pass flags (alpha byte).
+constexpr int FlagHit = 255, FlagFallback = 128, FlagNone = 64;
+
+const char* DeclarationsCode = R"(//VTK::ComputeRayDirection::Dec
+// TubeMap: the map pixel's ray (see vtkTubeMapVolumeMapperMapRenderer.h).
+uniform sampler2D tm_rays;
+uniform int tm_tileWidth;
+uniform int tm_pass;
+uniform int tm_iso;
+uniform int tm_refineSteps;
+float tm_hitT = -1.0;
+vec4 tm_texel(int k)
+{
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  return texelFetch(tm_rays, ivec2(p.x + k * tm_tileWidth, p.y), 0);
+}
+float tm_value(vec3 p)
+{
+  return texture3D(in_volume[0], p).r * in_volume_scale[0].r + in_volume_bias[0].r;
+}
+)";
+
+// Shading variables exist only when the property shades.
+std::string InitCode(bool shade)
+{
+  std::string s = R"(//VTK::Terminate::Init
+  {
+    vec4 tm_start = tm_texel(0);
+    vec4 tm_step = tm_texel(1);
+    if (tm_start.w < -0.75)
+    {
+      discard; // outside the map
+    }
+    g_rayOrigin = tm_start.xyz;
+    g_dataPos = tm_start.xyz;
+    g_dirStep = tm_step.xyz;
+    g_lengthStep = length(tm_step.xyz);
+    g_terminatePointMax = max(tm_start.w, 0.0);
+    g_rayTermination = tm_start.xyz + g_terminatePointMax * tm_step.xyz;
+    g_terminatePos = g_rayTermination;
+    g_currentT = 0.0;
+    g_exit = tm_start.w < 0.0; // no sample inside the volume
+)";
+  if (shade)
+  {
+    s += R"(    vec3 tm_light = tm_texel(2).xyz;
+    g_ldir[0] = tm_light;
+    g_vdir[0] = tm_light;
+    g_h[0] = tm_light;
+)";
+  }
+  s += "  }\n";
+  return s;
+}
+
+const char* LoopCode = R"(//VTK::RenderToImage::Impl
+    if (tm_hitT < 0.0 && ((tm_iso == 1 && g_fragColor.a > 0.0) || g_fragColor.a >= 0.5))
+    {
+      tm_hitT = g_currentT;
+    }
+)";
+
+std::string ExitCode(bool iso, bool shade)
+{
+  std::string s = "//VTK::Picking::Exit\n  {\n";
+  if (iso)
+  {
+    // Fallback (as in the CPU renderer): no crossing, so shade the wall as if it were at X,
+    // with the gradient turned to face the camera.
+    s += R"(    if (tm_hitT < 0.0)
+    {
+      vec4 tm_x = tm_texel(3);
+      g_dataPos = tm_x.xyz;
+)";
+    if (shade)
+    {
+      s += R"(      vec4 tm_g = computeGradient(g_dataPos, 0, in_volume[0], 0);
+      if (length(tm_g.xyz) > 0.0 && dot(tm_g.xyz, -g_ldir[0]) < 0.0)
+      {
+        g_ldir[0] = -g_ldir[0];
+        g_vdir[0] = -g_vdir[0];
+        g_h[0] = -g_h[0];
+      }
+)";
+    }
+    s += R"(      vec4 tm_vs = vec4(l_normValues[1]);
+      float tm_op = computeOpacity(tm_vs);
+      vec4 tm_c = computeColor(tm_vs, tm_op);
+      g_fragColor = vec4(tm_c.rgb * tm_op, tm_op);
+    }
+)";
+  }
+  s += R"(    if (tm_pass == 1)
+    {
+      float tm_flag = 64.0;
+      float tm_T = 0.0;
+      if (tm_hitT >= 0.0)
+      {
+        tm_flag = 255.0;
+        tm_T = tm_hitT;
+)";
+  if (iso)
+  {
+    // The crossing lies between samples T - 1 and T: linear interpolation, then regula falsi.
+    s += R"(        vec4 tm_start = tm_texel(0);
+        vec3 tm_step = tm_texel(1).xyz;
+        float tm_isoValue = l_normValues[1];
+        float ta = tm_hitT - 1.0, tb = tm_hitT;
+        float fa = tm_value(tm_start.xyz + ta * tm_step), fb = tm_value(tm_start.xyz + tb * tm_step);
+        if (fb > fa)
+        {
+          float t = ta + (tm_isoValue - fa) / (fb - fa) * (tb - ta);
+          for (int it = 0; it < tm_refineSteps; ++it)
+          {
+            float ft = tm_value(tm_start.xyz + t * tm_step);
+            if (ft < tm_isoValue) { ta = t; fa = ft; } else { tb = t; fb = ft; }
+            if (!(fb > fa)) break;
+            t = ta + (tm_isoValue - fa) / (fb - fa) * (tb - ta);
+          }
+          tm_T = clamp(t, tm_hitT - 1.0, tm_hitT);
+        }
+)";
+  }
+  s += std::string(R"(      }
+      else
+      {
+        tm_flag = )") +
+    (iso ? "128.0" : "64.0") + R"(;
+      }
+      float v = floor(clamp(tm_T * 256.0, 0.0, 16777215.0) + 0.5);
+      g_fragColor = vec4(floor(v / 65536.0), mod(floor(v / 256.0), 256.0), mod(v, 256.0),
+        tm_flag) / 255.0;
+    }
+  }
+)";
+  return s;
+}
+
+// Where the shader's uniforms come from: the UpdateShaderEvent observer.
+struct UniformValues
+{
+  int Unit = 0;
+  int TileWidth = 1;
+  int Pass = 0;
+  int Iso = 1;
+  int RefineSteps = 3;
+  int Calls = 0;
+};
+
+void SetUniforms(vtkObject*, unsigned long, void* clientData, void* callData)
+{
+  auto* u = static_cast<UniformValues*>(clientData);
+  auto* prog = static_cast<vtkShaderProgram*>(callData);
+  if (!prog)
+  {
+    return;
+  }
+  ++u->Calls;
+  // Unused uniforms are optimized away by the driver; setting them then fails harmlessly.
+  prog->SetUniformi("tm_rays", u->Unit);
+  prog->SetUniformi("tm_tileWidth", u->TileWidth);
+  prog->SetUniformi("tm_pass", u->Pass);
+  prog->SetUniformi("tm_iso", u->Iso);
+  prog->SetUniformi("tm_refineSteps", u->RefineSteps);
+}
+
+struct PixelRay
+{
+  tubemap::Vec3 C = tubemap::Vec3::Zero();
+  tubemap::Vec3 D = tubemap::Vec3::Zero(); // unit direction
+  tubemap::Vec3 X = tubemap::Vec3::Zero();
+  double KLo = 0.0;
+  bool Inside = false;
+};
+}
+
+class vtkTubeMapVolumeMapperInternals
+{
+public:
+  vtkSmartPointer<vtkRenderWindow> Window;
+  vtkSmartPointer<vtkRenderer> Renderer;
+  vtkSmartPointer<vtkVolume> Volume;
+  vtkSmartPointer<vtkOpenGLGPUVolumeRayCastMapper> Mapper;
+  vtkSmartPointer<vtkVolumeProperty> DefaultProperty;
+  vtkSmartPointer<vtkCallbackCommand> Observer;
+  UniformValues Uniforms;
+  std::string ShaderKey; // the replacements currently installed
+};
+
+vtkStandardNewMacro(vtkTubeMapVolumeMapperMapRenderer);
+
+vtkTubeMapVolumeMapperMapRenderer::vtkTubeMapVolumeMapperMapRenderer()
+  : Internals(new vtkTubeMapVolumeMapperInternals)
+{
+}
+
+vtkTubeMapVolumeMapperMapRenderer::~vtkTubeMapVolumeMapperMapRenderer()
+{
+  this->ReleaseGraphicsResources();
+  if (this->UserProperty)
+  {
+    this->UserProperty->UnRegister(this);
+  }
+  delete this->Internals;
+}
+
+void vtkTubeMapVolumeMapperMapRenderer::SetVolumeProperty(vtkVolumeProperty* p)
+{
+  if (p == this->UserProperty)
+  {
+    return;
+  }
+  if (this->UserProperty)
+  {
+    this->UserProperty->UnRegister(this);
+  }
+  this->UserProperty = p;
+  if (p)
+  {
+    p->Register(this);
+  }
+  this->ShareTransferFunctions();
+  this->Modified();
+}
+
+void vtkTubeMapVolumeMapperMapRenderer::ShareTransferFunctions()
+{
+  if (!this->UserProperty)
+  {
+    return;
+  }
+  // The setters only call Modified() when the object changes.
+  vtkColorTransferFunction* c = this->UserProperty->GetRGBTransferFunction(0);
+  if (c && c != this->GetColorTransferFunction())
+  {
+    this->SetColorTransferFunction(c);
+  }
+  vtkPiecewiseFunction* o = this->UserProperty->GetScalarOpacity(0);
+  if (o && o != this->GetScalarOpacity())
+  {
+    this->SetScalarOpacity(o);
+  }
+}
+
+int vtkTubeMapVolumeMapperMapRenderer::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  this->ShareTransferFunctions();
+  return this->Superclass::RequestData(request, inputVector, outputVector);
+}
+
+vtkVolumeProperty* vtkTubeMapVolumeMapperMapRenderer::GetVolumeProperty()
+{
+  return this->UserProperty;
+}
+
+vtkMTimeType vtkTubeMapVolumeMapperMapRenderer::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  if (this->UserProperty)
+  {
+    // The property's own MTime does not follow its transfer functions: ask them too.
+    t = std::max(t, this->UserProperty->GetMTime());
+    if (vtkColorTransferFunction* c = this->UserProperty->GetRGBTransferFunction(0))
+    {
+      t = std::max(t, c->GetMTime());
+    }
+    if (vtkPiecewiseFunction* o = this->UserProperty->GetScalarOpacity(0))
+    {
+      t = std::max(t, o->GetMTime());
+    }
+    if (vtkContourValues* v = this->UserProperty->GetIsoSurfaceValues())
+    {
+      t = std::max(t, v->GetMTime());
+    }
+  }
+  return t;
+}
+
+void vtkTubeMapVolumeMapperMapRenderer::ReleaseGraphicsResources()
+{
+  vtkTubeMapVolumeMapperInternals& in = *this->Internals;
+  if (in.Window)
+  {
+    if (in.Volume)
+    {
+      in.Volume->ReleaseGraphicsResources(in.Window);
+    }
+    in.Window->Finalize();
+  }
+  in.Volume = nullptr;
+  in.Mapper = nullptr;
+  in.Renderer = nullptr;
+  in.Window = nullptr;
+  in.ShaderKey.clear();
+}
+
+bool vtkTubeMapVolumeMapperMapRenderer::CPUFallback(const tubemap::MapRayCaster& caster,
+  std::uint8_t* rgba, float* hits, std::int32_t* triangleIds, tubemap::MapRenderStats& stats,
+  const std::string& why)
+{
+  this->UsedFallback = true;
+  vtkWarningMacro(<< "the GPU volume mapper cannot render the map: " << why
+                  << "; rendering with the CPU ray caster instead");
+  stats = caster.Render(rgba, hits, triangleIds, 0);
+  return true;
+}
+
+bool vtkTubeMapVolumeMapperMapRenderer::RenderImage(const tubemap::MapRayCaster& caster,
+  const tubemap::MapVolume* volume, std::uint8_t* rgba, float* hits, std::int32_t* triangleIds,
+  tubemap::MapRenderStats& stats)
+{
+  using Clock = std::chrono::steady_clock;
+  this->UsedFallback = false;
+  this->LastGPUSeconds = 0.0;
+  const tubemap::MapRenderOptions& o = caster.Options();
+  const bool iso = o.Mode == tubemap::MapRenderMode::Isosurface;
+  vtkImageData* image = vtkImageData::SafeDownCast(this->GetInputDataObject(1, 0));
+  if (!volume || !image || (!iso && o.Mode != tubemap::MapRenderMode::DirectVolume))
+  {
+    // The mesh modes have no rays: the CPU core renders them (not a fallback).
+    stats = caster.Render(rgba, hits, triangleIds, 0);
+    return true;
+  }
+#if !TUBEMAP_VOLUME_MAPPER_TAGS_KNOWN
+  {
+    std::ostringstream why;
+    why << "its shader tags are known for VTK " << GetSupportedVTKVersion() << " only (this is "
+        << VTK_VERSION << ")";
+    return this->CPUFallback(caster, rgba, hits, triangleIds, stats, why.str());
+  }
+#endif
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+  {
+    vtkErrorMacro(<< "no X display for the OpenGL context (DISPLAY is empty); run under xvfb-run "
+                     "or use vtkTubeMapMapRayCaster");
+    return false;
+  }
+
+  // The volume property: the user's, or one made from the base class's parameters.
+  vtkTubeMapVolumeMapperInternals& in = *this->Internals;
+  vtkVolumeProperty* prop = this->UserProperty;
+  if (!prop)
+  {
+    if (!in.DefaultProperty)
+    {
+      in.DefaultProperty = vtkSmartPointer<vtkVolumeProperty>::New();
+    }
+    prop = in.DefaultProperty;
+    double range[2];
+    image->GetScalarRange(range);
+    const double lo = std::min(range[0], o.WallValue) - 1.0;
+    const double hi = std::max(range[1], o.WallValue) + 1.0;
+    vtkNew<vtkColorTransferFunction> color;
+    vtkNew<vtkPiecewiseFunction> opacity;
+    if (iso)
+    {
+      color->AddRGBPoint(lo, o.SurfaceColor[0], o.SurfaceColor[1], o.SurfaceColor[2]);
+      color->AddRGBPoint(hi, o.SurfaceColor[0], o.SurfaceColor[1], o.SurfaceColor[2]);
+      opacity->AddPoint(lo, 1.0);
+      opacity->AddPoint(hi, 1.0);
+      prop->GetIsoSurfaceValues()->SetNumberOfContours(1);
+      prop->GetIsoSurfaceValues()->SetValue(0, o.WallValue);
+      prop->SetShade(1);
+    }
+    else
+    {
+      color->DeepCopy(this->GetColorTransferFunction());
+      opacity->DeepCopy(this->GetScalarOpacity());
+      prop->GetIsoSurfaceValues()->SetNumberOfContours(0);
+      prop->SetShade(this->ShadeVolume ? 1 : 0);
+    }
+    prop->SetColor(color);
+    prop->SetScalarOpacity(opacity);
+    prop->SetScalarOpacityUnitDistance(o.OpacityUnitDistance);
+    prop->SetInterpolationTypeToLinear();
+    prop->SetAmbient(o.Lighting.Ambient);
+    prop->SetDiffuse(o.Lighting.Diffuse);
+    prop->SetSpecular(o.Lighting.Specular);
+    // VTK's specular term is (r.v)^n = (2 (n.l)^2 - 1)^n with the light at the eye; the CPU's
+    // is (n.l)^n: n / 4 makes them agree to first order at the highlight.
+    prop->SetSpecularPower(o.Lighting.SpecularPower / 4.0);
+  }
+  else if (iso && prop->GetIsoSurfaceValues()->GetNumberOfContours() == 0)
+  {
+    vtkWarningMacro(<< "the volume property has no isosurface value; using WallValue "
+                    << o.WallValue);
+    prop->GetIsoSurfaceValues()->SetValue(0, o.WallValue);
+  }
+  const bool shade = prop->GetShade() != 0;
+
+  if (!in.Window)
+  {
+    in.Window = vtkSmartPointer<vtkRenderWindow>::New();
+    in.Window->SetOffScreenRendering(1);
+    in.Window->SetMultiSamples(0);
+    in.Window->SetAlphaBitPlanes(1);
+    in.Window->SetSize(16, 16);
+    in.Renderer = vtkSmartPointer<vtkRenderer>::New();
+    in.Renderer->SetBackground(0.0, 0.0, 0.0);
+    in.Renderer->SetBackgroundAlpha(0.0);
+    // One-sided lighting, as in the CPU renderer (VTK's default is two-sided).
+    in.Renderer->SetTwoSidedLighting(false);
+    in.Window->AddRenderer(in.Renderer);
+    in.Mapper = vtkSmartPointer<vtkOpenGLGPUVolumeRayCastMapper>::New();
+    in.Volume = vtkSmartPointer<vtkVolume>::New();
+    in.Volume->SetMapper(in.Mapper);
+    in.Renderer->AddVolume(in.Volume);
+    in.Observer = vtkSmartPointer<vtkCallbackCommand>::New();
+    in.Observer->SetCallback(SetUniforms);
+    in.Observer->SetClientData(&in.Uniforms);
+    in.Mapper->AddObserver(vtkCommand::UpdateShaderEvent, in.Observer);
+  }
+  auto* ctx = vtkOpenGLRenderWindow::SafeDownCast(in.Window);
+  if (!ctx)
+  {
+    vtkErrorMacro(<< "VTK's render window is not an OpenGL window");
+    return false;
+  }
+  ctx->Initialize();
+  ctx->MakeCurrent();
+  if (!ctx->IsCurrent())
+  {
+    vtkErrorMacro(<< "could not make an OpenGL context current");
+    return false;
+  }
+  {
+    const char* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const char* v = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    this->OpenGLRenderer = std::string(r ? r : "?") + ", OpenGL " + (v ? v : "?");
+  }
+
+  in.Mapper->SetInputData(image);
+  in.Mapper->SetBlendMode(iso ? vtkVolumeMapper::ISOSURFACE_BLEND : vtkVolumeMapper::COMPOSITE_BLEND);
+  in.Mapper->SetAutoAdjustSampleDistances(0);
+  in.Mapper->SetLockSampleDistanceToInputSpacing(0);
+  in.Mapper->SetImageSampleDistance(1.0f);
+  // The opacity correction of the mapper's table uses this distance: it is the ray step.
+  in.Mapper->SetSampleDistance(static_cast<float>(caster.Step()));
+  in.Mapper->SetUseJittering(0);
+  in.Volume->SetProperty(prop);
+
+  // The shader replacements (rebuilt when the mode or shading changes).
+  const std::string key = std::string(iso ? "iso" : "dvr") + (shade ? "+shade" : "");
+  if (key != in.ShaderKey)
+  {
+    vtkShaderProperty* sp = in.Volume->GetShaderProperty();
+    sp->ClearAllFragmentShaderReplacements();
+    sp->AddFragmentShaderReplacement("//VTK::ComputeRayDirection::Dec", true, DeclarationsCode, false);
+    sp->AddFragmentShaderReplacement("//VTK::Terminate::Init", true, InitCode(shade), false);
+    sp->AddFragmentShaderReplacement("//VTK::RenderToImage::Impl", true, LoopCode, false);
+    sp->AddFragmentShaderReplacement("//VTK::Picking::Exit", true, ExitCode(iso, shade), false);
+    in.ShaderKey = key;
+  }
+
+  // The camera: orthographic, looking down -z at the volume's centre from outside its box,
+  // with a view small enough to lie inside the box's projection (every pixel gets a fragment).
+  const std::array<int, 3>& dims = volume->Dimensions();
+  const tubemap::Vec3 spacing = volume->Spacing();
+  double bounds[6];
+  in.Volume->GetBounds(bounds);
+  const double cx = 0.5 * (bounds[0] + bounds[1]), cy = 0.5 * (bounds[2] + bounds[3]),
+               cz = 0.5 * (bounds[4] + bounds[5]);
+  const double diag = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+                        (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+                        (bounds[5] - bounds[4]) * (bounds[5] - bounds[4])) + 1.0;
+  double minExtent = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a)
+  {
+    minExtent = std::min(minExtent, (dims[a] - 1) * spacing[a]);
+  }
+  if (!(minExtent > 0.0))
+  {
+    return this->CPUFallback(caster, rgba, hits, triangleIds, stats,
+      "the volume is flat (one voxel thick along an axis)");
+  }
+  vtkCamera* cam = in.Renderer->GetActiveCamera();
+  cam->ParallelProjectionOn();
+  cam->SetFocalPoint(cx, cy, cz);
+  cam->SetPosition(cx, cy, cz + 2.0 * diag);
+  cam->SetViewUp(0.0, 1.0, 0.0);
+  cam->SetClippingRange(0.5 * diag, 4.0 * diag);
+
+  // Per-pixel rays on the CPU, as in the CPU renderer.
+  const tubemap::MapImageGeometry& g = caster.Geometry();
+  const tubemap::MapRasterizer& raster = caster.Rasterizer();
+  const tubemap::TriMesh& map = caster.Map();
+  const tubemap::Polyline3& Xs = caster.Positions();
+  const tubemap::Polyline3& Cs = caster.Cameras();
+  const Eigen::Matrix3d& M = volume->IndexFromWorld();
+  const Eigen::Matrix3d toGrid = spacing.asDiagonal() * M; // world direction -> grid axis frame
+  const tubemap::Vec3& origin = volume->Origin();
+  const double h = caster.Step();
+  const tubemap::Vec3 invDims(1.0 / dims[0], 1.0 / dims[1], 1.0 / dims[2]);
+  auto toTex = [&](const tubemap::Vec3& q) {
+    return tubemap::Vec3((q[0] + 0.5) * invDims[0], (q[1] + 0.5) * invDims[1], (q[2] + 0.5) * invDims[2]);
+  };
+
+  const int tileW = std::min(g.Width, this->TileSize);
+  const int bandH = std::min(g.Height, this->BandRows);
+  std::vector<float> texels;
+  std::vector<PixelRay> rays;
+  std::vector<tubemap::MapPixelSample> row;
+  vtkNew<vtkUnsignedCharArray> pixels;
+  vtkNew<vtkTextureObject> tex;
+  tex->SetContext(ctx);
+  const double hitSteps = static_cast<double>(MaxHitSteps);
+  stats = tubemap::MapRenderStats();
+  tubemap::Index fallback = 0;
+  const int tilesX = (g.Width + tileW - 1) / tileW;
+  const int bands = (g.Height + bandH - 1) / bandH;
+  int done = 0;
+  for (int b = 0; b < bands; ++b)
+  {
+    const int j0 = b * bandH, th = std::min(bandH, g.Height - j0);
+    for (int tx = 0; tx < tilesX; ++tx)
+    {
+      const int i0 = tx * tileW, tw = std::min(tileW, g.Width - i0);
+      texels.assign(static_cast<std::size_t>(TexelsPerPixel) * tw * th * 4, 0.0f);
+      for (std::size_t k = 0; k < static_cast<std::size_t>(tw) * th; ++k)
+      {
+        texels[4 * (k % tw + static_cast<std::size_t>(TexelsPerPixel) * tw * (k / tw)) + 3] = -1.0f;
+      }
+      rays.assign(static_cast<std::size_t>(tw) * th, PixelRay());
+      for (int y = 0; y < th; ++y)
+      {
+        const int j = j0 + y;
+        raster.RasterizeRow(j, row);
+        for (const tubemap::MapPixelSample& px : row)
+        {
+          if (px.X < i0 || px.X >= i0 + tw)
+          {
+            continue;
+          }
+          const int x = px.X - i0;
+          const tubemap::Triangle& tri = map.Triangles[static_cast<std::size_t>(px.Triangle)];
+          const auto a = static_cast<std::size_t>(tri[0]), bb = static_cast<std::size_t>(tri[1]),
+                     c = static_cast<std::size_t>(tri[2]);
+          PixelRay& r = rays[static_cast<std::size_t>(y) * tw + x];
+          r.X = px.B[0] * Xs[a] + px.B[1] * Xs[bb] + px.B[2] * Xs[c];
+          r.C = px.B[0] * Cs[a] + px.B[1] * Cs[bb] + px.B[2] * Cs[c];
+          r.Inside = true;
+          if (triangleIds)
+          {
+            triangleIds[static_cast<std::size_t>(j) * g.Width + px.X] =
+              static_cast<std::int32_t>(px.Triangle);
+          }
+          ++stats.MapPixels;
+          const tubemap::Vec3 D = r.X - r.C;
+          const double L = D.norm();
+          float* t0 = &texels[4 * (static_cast<std::size_t>(y) * TexelsPerPixel * tw + x)];
+          float* t1 = t0 + 4 * static_cast<std::size_t>(tw);
+          float* t2 = t1 + 4 * static_cast<std::size_t>(tw);
+          float* t3 = t2 + 4 * static_cast<std::size_t>(tw);
+          const tubemap::Vec3 xt = toTex(M * (r.X - origin));
+          t3[0] = float(xt[0]), t3[1] = float(xt[1]), t3[2] = float(xt[2]), t3[3] = 1.0f;
+          if (!(L > 1e-9))
+          {
+            t0[3] = -0.5f; // no ray: the fallback at X
+            continue;
+          }
+          r.D = D / L;
+          const tubemap::Vec3 q0 = M * (r.C - origin);
+          const tubemap::Vec3 dq = (M * r.D) * h;
+          const double tEnd = o.FarFactor * L + o.FarOffset;
+          double kLo = 0.0, kHi = std::floor(tEnd / h);
+          for (int ax = 0; ax < 3 && kLo <= kHi; ++ax)
+          {
+            const double hiIdx = dims[ax] - 1;
+            if (dq[ax] == 0.0)
+            {
+              if (q0[ax] < 0.0 || q0[ax] > hiIdx)
+              {
+                kHi = -1.0;
+              }
+              continue;
+            }
+            double k0 = (0.0 - q0[ax]) / dq[ax], k1 = (hiIdx - q0[ax]) / dq[ax];
+            if (k0 > k1)
+            {
+              std::swap(k0, k1);
+            }
+            kLo = std::max(kLo, std::ceil(k0));
+            kHi = std::min(kHi, std::floor(k1));
+          }
+          const tubemap::Vec3 light = -(toGrid * r.D).normalized();
+          t2[0] = float(light[0]), t2[1] = float(light[1]), t2[2] = float(light[2]);
+          if (kLo > kHi)
+          {
+            t0[3] = -0.5f; // no sample inside the volume: the fallback at X
+            continue;
+          }
+          if (hits && kHi - kLo > hitSteps)
+          {
+            vtkErrorMacro(<< "a ray has " << (kHi - kLo) << " samples; hit points are encoded "
+                          << "for at most " << MaxHitSteps << " (raise StepFactor)");
+            return false;
+          }
+          r.KLo = kLo;
+          const tubemap::Vec3 st = toTex(q0 + kLo * dq);
+          const tubemap::Vec3 sd = dq.cwiseProduct(invDims);
+          t0[0] = float(st[0]), t0[1] = float(st[1]), t0[2] = float(st[2]);
+          t0[3] = float(kHi - kLo);
+          t1[0] = float(sd[0]), t1[1] = float(sd[1]), t1[2] = float(sd[2]);
+        }
+      }
+
+      // Upload and render: the colour pass, then (hit points) the hit pass.
+      const auto g0 = Clock::now();
+      in.Window->SetSize(tw, th);
+      if (!tex->Create2DFromRaw(static_cast<unsigned int>(TexelsPerPixel * tw),
+            static_cast<unsigned int>(th), 4, VTK_FLOAT, texels.data()))
+      {
+        vtkErrorMacro(<< "could not create the " << TexelsPerPixel * tw << " x " << th
+                      << " ray texture (RGBA32F)");
+        return false;
+      }
+      tex->SetMinificationFilter(vtkTextureObject::Nearest);
+      tex->SetMagnificationFilter(vtkTextureObject::Nearest);
+      tex->Activate();
+      in.Uniforms.Unit = tex->GetTextureUnit();
+      in.Uniforms.TileWidth = tw;
+      in.Uniforms.Iso = iso ? 1 : 0;
+      in.Uniforms.RefineSteps = o.RefineSteps;
+      const int passes = hits ? 2 : 1;
+      for (int pass = 0; pass < passes; ++pass)
+      {
+        in.Uniforms.Pass = pass;
+        // The mapper sends UpdateShaderEvent once its program is bound; the very first render
+        // of a new shader may come without it: render again then.
+        bool drawn = false;
+        for (int attempt = 0; attempt < 2 && !drawn; ++attempt)
+        {
+          const int before = in.Uniforms.Calls;
+          in.Window->Render();
+          drawn = in.Uniforms.Calls > before;
+        }
+        if (!drawn)
+        {
+          tex->Deactivate();
+          return this->CPUFallback(caster, rgba, hits, triangleIds, stats,
+            "its shader did not build with TubeMap's replacements (VTK " VTK_VERSION ")");
+        }
+        ctx->MakeCurrent();
+        in.Window->GetRGBACharPixelData(0, 0, tw - 1, th - 1, 0, pixels);
+        const std::uint8_t* p = pixels->GetPointer(0);
+        for (int y = 0; y < th; ++y)
+        {
+          const int j = j0 + y;
+          for (int x = 0; x < tw; ++x)
+          {
+            const PixelRay& r = rays[static_cast<std::size_t>(y) * tw + x];
+            const std::uint8_t* s = p + 4 * (static_cast<std::size_t>(y) * tw + x);
+            const std::size_t idx = static_cast<std::size_t>(j) * g.Width + (i0 + x);
+            if (!r.Inside)
+            {
+              if (pass == 0)
+              {
+                std::uint8_t* d = rgba + 4 * idx;
+                d[0] = d[1] = d[2] = d[3] = 0;
+                if (triangleIds)
+                {
+                  triangleIds[idx] = -1;
+                }
+              }
+              else
+              {
+                float* hp = hits + 3 * idx;
+                hp[0] = hp[1] = hp[2] = std::numeric_limits<float>::quiet_NaN();
+              }
+              continue;
+            }
+            if (pass == 0)
+            {
+              // Premultiplied colour over the background.
+              const double alpha = s[3] / 255.0;
+              std::uint8_t* d = rgba + 4 * idx;
+              for (int k = 0; k < 3; ++k)
+              {
+                const double v = s[k] + (1.0 - alpha) * 255.0 * this->Background[k];
+                d[k] = static_cast<std::uint8_t>(std::min(255.0, std::max(0.0, v + 0.5)));
+              }
+              d[3] = 255;
+              if (!iso && alpha < 0.5)
+              {
+                ++stats.LowOpacityPixels;
+              }
+            }
+            else
+            {
+              float* hp = hits + 3 * idx;
+              tubemap::Vec3 hit = r.X;
+              if (s[3] >= (FlagHit + FlagFallback) / 2)
+              {
+                const double T = (65536.0 * s[0] + 256.0 * s[1] + s[2]) / HitScale;
+                hit = r.C + (r.KLo + T) * h * r.D;
+              }
+              else if (s[3] >= (FlagFallback + FlagNone) / 2)
+              {
+                ++fallback;
+              }
+              hp[0] = float(hit[0]), hp[1] = float(hit[1]), hp[2] = float(hit[2]);
+            }
+          }
+        }
+      }
+      tex->Deactivate();
+      this->LastGPUSeconds += std::chrono::duration<double>(Clock::now() - g0).count();
+    }
+    ++done;
+    this->UpdateProgress(static_cast<double>(done) / bands);
+    if (this->GetAbortExecute())
+    {
+      return false;
+    }
+  }
+  stats.FallbackPixels = hits ? fallback : -1;
+  return true;
+}
+
+void vtkTubeMapVolumeMapperMapRenderer::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "TileSize: " << this->TileSize << ", BandRows: " << this->BandRows << "\n";
+  os << indent << "VolumeProperty: " << this->UserProperty << "\n";
+  os << indent << "UsedFallback: " << this->UsedFallback << "\n";
+}
