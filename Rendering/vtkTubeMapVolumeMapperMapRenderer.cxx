@@ -215,14 +215,6 @@ void SetUniforms(vtkObject*, unsigned long, void* clientData, void* callData)
   prog->SetUniformi("tm_refineSteps", u->RefineSteps);
 }
 
-struct PixelRay
-{
-  tubemap::Vec3 C = tubemap::Vec3::Zero();
-  tubemap::Vec3 D = tubemap::Vec3::Zero(); // unit direction
-  tubemap::Vec3 X = tubemap::Vec3::Zero();
-  double KLo = 0.0;
-  bool Inside = false;
-};
 }
 
 class vtkTubeMapVolumeMapperInternals
@@ -236,6 +228,12 @@ public:
   vtkSmartPointer<vtkCallbackCommand> Observer;
   UniformValues Uniforms;
   std::string ShaderKey; // the replacements currently installed
+  // The per-pixel rays of the last run (TexelsPerPixel RGBA32F texels per pixel, one vector
+  // per band and tile), valid while RayKey matches.
+  std::string RayKey;
+  std::vector<std::vector<float>> Texels;
+  std::vector<std::int32_t> TriangleIds;
+  tubemap::Index MapPixels = 0;
 };
 
 vtkStandardNewMacro(vtkTubeMapVolumeMapperMapRenderer);
@@ -344,6 +342,7 @@ void vtkTubeMapVolumeMapperMapRenderer::ReleaseGraphicsResources()
   in.Renderer = nullptr;
   in.Window = nullptr;
   in.ShaderKey.clear();
+  in.RayKey.clear();
 }
 
 bool vtkTubeMapVolumeMapperMapRenderer::CPUFallback(const tubemap::MapRayCaster& caster,
@@ -533,127 +532,162 @@ bool vtkTubeMapVolumeMapperMapRenderer::RenderImage(const tubemap::MapRayCaster&
   cam->SetViewUp(0.0, 1.0, 0.0);
   cam->SetClippingRange(0.5 * diag, 4.0 * diag);
 
-  // Per-pixel rays on the CPU, as in the CPU renderer.
+  // Per-pixel rays on the CPU, as in the CPU renderer; cached for the next run while the mesh,
+  // the volume and the ray parameters stay the same (a transfer-function edit re-renders only).
   const tubemap::MapImageGeometry& g = caster.Geometry();
-  const tubemap::MapRasterizer& raster = caster.Rasterizer();
-  const tubemap::TriMesh& map = caster.Map();
-  const tubemap::Polyline3& Xs = caster.Positions();
-  const tubemap::Polyline3& Cs = caster.Cameras();
+  const tubemap::Vec3 invDims(1.0 / dims[0], 1.0 / dims[1], 1.0 / dims[2]);
   const Eigen::Matrix3d& M = volume->IndexFromWorld();
-  const Eigen::Matrix3d toGrid = spacing.asDiagonal() * M; // world direction -> grid axis frame
+  const Eigen::Matrix3d Minv = M.inverse();
   const tubemap::Vec3& origin = volume->Origin();
   const double h = caster.Step();
-  const tubemap::Vec3 invDims(1.0 / dims[0], 1.0 / dims[1], 1.0 / dims[2]);
-  auto toTex = [&](const tubemap::Vec3& q) {
-    return tubemap::Vec3((q[0] + 0.5) * invDims[0], (q[1] + 0.5) * invDims[1], (q[2] + 0.5) * invDims[2]);
-  };
-
   const int tileW = std::min(g.Width, this->TileSize);
   const int bandH = std::min(g.Height, this->BandRows);
-  std::vector<float> texels;
-  std::vector<PixelRay> rays;
-  std::vector<tubemap::MapPixelSample> row;
+  const int tilesX = (g.Width + tileW - 1) / tileW;
+  const int bands = (g.Height + bandH - 1) / bandH;
+  std::ostringstream keyStream;
+  keyStream.precision(17);
+  {
+    vtkDataObject* mesh = this->GetInputDataObject(0, 0);
+    keyStream << (mesh ? mesh->GetMTime() : 0) << ' ' << mesh << ' ' << image->GetMTime() << ' '
+              << image << ' ' << g.Width << ' ' << g.Height << ' ' << g.Origin[0] << ' '
+              << g.Origin[1] << ' ' << g.Spacing << ' ' << h << ' ' << o.FarFactor << ' '
+              << o.FarOffset << ' ' << tileW << ' ' << bandH;
+  }
+  if (keyStream.str() != in.RayKey)
+  {
+    in.RayKey.clear();
+    in.Texels.assign(static_cast<std::size_t>(bands) * tilesX, std::vector<float>());
+    in.TriangleIds.assign(static_cast<std::size_t>(g.Width) * g.Height, -1);
+    in.MapPixels = 0;
+    const tubemap::MapRasterizer& raster = caster.Rasterizer();
+    const tubemap::TriMesh& map = caster.Map();
+    const tubemap::Polyline3& Xs = caster.Positions();
+    const tubemap::Polyline3& Cs = caster.Cameras();
+    const Eigen::Matrix3d toGrid = spacing.asDiagonal() * M; // world direction -> grid axes
+    auto toTex = [&](const tubemap::Vec3& q) {
+      return tubemap::Vec3(
+        (q[0] + 0.5) * invDims[0], (q[1] + 0.5) * invDims[1], (q[2] + 0.5) * invDims[2]);
+    };
+    std::vector<tubemap::MapPixelSample> row;
+    for (int b = 0; b < bands; ++b)
+    {
+      const int j0 = b * bandH, th = std::min(bandH, g.Height - j0);
+      for (int tx = 0; tx < tilesX; ++tx)
+      {
+        const int i0 = tx * tileW, tw = std::min(tileW, g.Width - i0);
+        std::vector<float>& texels = in.Texels[static_cast<std::size_t>(b) * tilesX + tx];
+        texels.assign(static_cast<std::size_t>(TexelsPerPixel) * tw * th * 4, 0.0f);
+        for (std::size_t k = 0; k < static_cast<std::size_t>(tw) * th; ++k)
+        {
+          texels[4 * (k % tw + static_cast<std::size_t>(TexelsPerPixel) * tw * (k / tw)) + 3] = -1.0f;
+        }
+        for (int y = 0; y < th; ++y)
+        {
+          const int j = j0 + y;
+          raster.RasterizeRow(j, row);
+          for (const tubemap::MapPixelSample& px : row)
+          {
+            if (px.X < i0 || px.X >= i0 + tw)
+            {
+              continue;
+            }
+            const int x = px.X - i0;
+            const tubemap::Triangle& tri = map.Triangles[static_cast<std::size_t>(px.Triangle)];
+            const auto a = static_cast<std::size_t>(tri[0]), bb = static_cast<std::size_t>(tri[1]),
+                       c = static_cast<std::size_t>(tri[2]);
+            const tubemap::Vec3 X = px.B[0] * Xs[a] + px.B[1] * Xs[bb] + px.B[2] * Xs[c];
+            const tubemap::Vec3 C = px.B[0] * Cs[a] + px.B[1] * Cs[bb] + px.B[2] * Cs[c];
+            in.TriangleIds[static_cast<std::size_t>(j) * g.Width + px.X] =
+              static_cast<std::int32_t>(px.Triangle);
+            ++in.MapPixels;
+            const tubemap::Vec3 D = X - C;
+            const double L = D.norm();
+            float* t0 = &texels[4 * (static_cast<std::size_t>(y) * TexelsPerPixel * tw + x)];
+            float* t1 = t0 + 4 * static_cast<std::size_t>(tw);
+            float* t2 = t1 + 4 * static_cast<std::size_t>(tw);
+            float* t3 = t2 + 4 * static_cast<std::size_t>(tw);
+            const tubemap::Vec3 xt = toTex(M * (X - origin));
+            t3[0] = float(xt[0]), t3[1] = float(xt[1]), t3[2] = float(xt[2]), t3[3] = 1.0f;
+            t0[3] = -0.5f; // until a ray with samples is set: the fallback at X
+            if (!(L > 1e-9))
+            {
+              continue; // no ray
+            }
+            const tubemap::Vec3 d = D / L;
+            const tubemap::Vec3 q0 = M * (C - origin);
+            const tubemap::Vec3 dq = (M * d) * h;
+            const double tEnd = o.FarFactor * L + o.FarOffset;
+            double kLo = 0.0, kHi = std::floor(tEnd / h);
+            for (int ax = 0; ax < 3 && kLo <= kHi; ++ax)
+            {
+              const double hiIdx = dims[ax] - 1;
+              if (dq[ax] == 0.0)
+              {
+                if (q0[ax] < 0.0 || q0[ax] > hiIdx)
+                {
+                  kHi = -1.0;
+                }
+                continue;
+              }
+              double k0 = (0.0 - q0[ax]) / dq[ax], k1 = (hiIdx - q0[ax]) / dq[ax];
+              if (k0 > k1)
+              {
+                std::swap(k0, k1);
+              }
+              kLo = std::max(kLo, std::ceil(k0));
+              kHi = std::min(kHi, std::floor(k1));
+            }
+            const tubemap::Vec3 light = -(toGrid * d).normalized();
+            t2[0] = float(light[0]), t2[1] = float(light[1]), t2[2] = float(light[2]);
+            if (kLo > kHi)
+            {
+              continue; // no sample inside the volume: the fallback at X
+            }
+            const tubemap::Vec3 st = toTex(q0 + kLo * dq);
+            const tubemap::Vec3 sd = dq.cwiseProduct(invDims);
+            t0[0] = float(st[0]), t0[1] = float(st[1]), t0[2] = float(st[2]);
+            t0[3] = float(kHi - kLo);
+            t1[0] = float(sd[0]), t1[1] = float(sd[1]), t1[2] = float(sd[2]);
+          }
+        }
+      }
+    }
+    in.RayKey = keyStream.str();
+  }
+  if (triangleIds)
+  {
+    std::copy(in.TriangleIds.begin(), in.TriangleIds.end(), triangleIds);
+  }
+  // A texture-coordinate point back to world mm.
+  auto toWorld = [&](const float* t) {
+    const tubemap::Vec3 q(t[0] * dims[0] - 0.5, t[1] * dims[1] - 0.5, t[2] * dims[2] - 0.5);
+    return tubemap::Vec3(origin + Minv * q);
+  };
+
   vtkNew<vtkUnsignedCharArray> pixels;
   vtkNew<vtkTextureObject> tex;
   tex->SetContext(ctx);
-  const double hitSteps = static_cast<double>(MaxHitSteps);
   stats = tubemap::MapRenderStats();
+  stats.MapPixels = in.MapPixels;
   tubemap::Index fallback = 0;
-  const int tilesX = (g.Width + tileW - 1) / tileW;
-  const int bands = (g.Height + bandH - 1) / bandH;
-  int done = 0;
   for (int b = 0; b < bands; ++b)
   {
     const int j0 = b * bandH, th = std::min(bandH, g.Height - j0);
     for (int tx = 0; tx < tilesX; ++tx)
     {
       const int i0 = tx * tileW, tw = std::min(tileW, g.Width - i0);
-      texels.assign(static_cast<std::size_t>(TexelsPerPixel) * tw * th * 4, 0.0f);
-      for (std::size_t k = 0; k < static_cast<std::size_t>(tw) * th; ++k)
+      const std::vector<float>& texels = in.Texels[static_cast<std::size_t>(b) * tilesX + tx];
+      if (hits)
       {
-        texels[4 * (k % tw + static_cast<std::size_t>(TexelsPerPixel) * tw * (k / tw)) + 3] = -1.0f;
-      }
-      rays.assign(static_cast<std::size_t>(tw) * th, PixelRay());
-      for (int y = 0; y < th; ++y)
-      {
-        const int j = j0 + y;
-        raster.RasterizeRow(j, row);
-        for (const tubemap::MapPixelSample& px : row)
+        for (std::size_t k = 0; k < static_cast<std::size_t>(tw) * th; ++k)
         {
-          if (px.X < i0 || px.X >= i0 + tw)
+          const float steps = texels[4 * (k % tw + static_cast<std::size_t>(TexelsPerPixel) * tw * (k / tw)) + 3];
+          if (steps > static_cast<float>(MaxHitSteps))
           {
-            continue;
-          }
-          const int x = px.X - i0;
-          const tubemap::Triangle& tri = map.Triangles[static_cast<std::size_t>(px.Triangle)];
-          const auto a = static_cast<std::size_t>(tri[0]), bb = static_cast<std::size_t>(tri[1]),
-                     c = static_cast<std::size_t>(tri[2]);
-          PixelRay& r = rays[static_cast<std::size_t>(y) * tw + x];
-          r.X = px.B[0] * Xs[a] + px.B[1] * Xs[bb] + px.B[2] * Xs[c];
-          r.C = px.B[0] * Cs[a] + px.B[1] * Cs[bb] + px.B[2] * Cs[c];
-          r.Inside = true;
-          if (triangleIds)
-          {
-            triangleIds[static_cast<std::size_t>(j) * g.Width + px.X] =
-              static_cast<std::int32_t>(px.Triangle);
-          }
-          ++stats.MapPixels;
-          const tubemap::Vec3 D = r.X - r.C;
-          const double L = D.norm();
-          float* t0 = &texels[4 * (static_cast<std::size_t>(y) * TexelsPerPixel * tw + x)];
-          float* t1 = t0 + 4 * static_cast<std::size_t>(tw);
-          float* t2 = t1 + 4 * static_cast<std::size_t>(tw);
-          float* t3 = t2 + 4 * static_cast<std::size_t>(tw);
-          const tubemap::Vec3 xt = toTex(M * (r.X - origin));
-          t3[0] = float(xt[0]), t3[1] = float(xt[1]), t3[2] = float(xt[2]), t3[3] = 1.0f;
-          if (!(L > 1e-9))
-          {
-            t0[3] = -0.5f; // no ray: the fallback at X
-            continue;
-          }
-          r.D = D / L;
-          const tubemap::Vec3 q0 = M * (r.C - origin);
-          const tubemap::Vec3 dq = (M * r.D) * h;
-          const double tEnd = o.FarFactor * L + o.FarOffset;
-          double kLo = 0.0, kHi = std::floor(tEnd / h);
-          for (int ax = 0; ax < 3 && kLo <= kHi; ++ax)
-          {
-            const double hiIdx = dims[ax] - 1;
-            if (dq[ax] == 0.0)
-            {
-              if (q0[ax] < 0.0 || q0[ax] > hiIdx)
-              {
-                kHi = -1.0;
-              }
-              continue;
-            }
-            double k0 = (0.0 - q0[ax]) / dq[ax], k1 = (hiIdx - q0[ax]) / dq[ax];
-            if (k0 > k1)
-            {
-              std::swap(k0, k1);
-            }
-            kLo = std::max(kLo, std::ceil(k0));
-            kHi = std::min(kHi, std::floor(k1));
-          }
-          const tubemap::Vec3 light = -(toGrid * r.D).normalized();
-          t2[0] = float(light[0]), t2[1] = float(light[1]), t2[2] = float(light[2]);
-          if (kLo > kHi)
-          {
-            t0[3] = -0.5f; // no sample inside the volume: the fallback at X
-            continue;
-          }
-          if (hits && kHi - kLo > hitSteps)
-          {
-            vtkErrorMacro(<< "a ray has " << (kHi - kLo) << " samples; hit points are encoded "
-                          << "for at most " << MaxHitSteps << " (raise StepFactor)");
+            vtkErrorMacro(<< "a ray has " << steps << " samples; hit points are encoded for at most "
+                          << MaxHitSteps << " (raise StepFactor)");
             return false;
           }
-          r.KLo = kLo;
-          const tubemap::Vec3 st = toTex(q0 + kLo * dq);
-          const tubemap::Vec3 sd = dq.cwiseProduct(invDims);
-          t0[0] = float(st[0]), t0[1] = float(st[1]), t0[2] = float(st[2]);
-          t0[3] = float(kHi - kLo);
-          t1[0] = float(sd[0]), t1[1] = float(sd[1]), t1[2] = float(sd[2]);
         }
       }
 
@@ -661,7 +695,7 @@ bool vtkTubeMapVolumeMapperMapRenderer::RenderImage(const tubemap::MapRayCaster&
       const auto g0 = Clock::now();
       in.Window->SetSize(tw, th);
       if (!tex->Create2DFromRaw(static_cast<unsigned int>(TexelsPerPixel * tw),
-            static_cast<unsigned int>(th), 4, VTK_FLOAT, texels.data()))
+            static_cast<unsigned int>(th), 4, VTK_FLOAT, const_cast<float*>(texels.data())))
       {
         vtkErrorMacro(<< "could not create the " << TexelsPerPixel * tw << " x " << th
                       << " ray texture (RGBA32F)");
@@ -690,6 +724,7 @@ bool vtkTubeMapVolumeMapperMapRenderer::RenderImage(const tubemap::MapRayCaster&
         if (!drawn)
         {
           tex->Deactivate();
+          in.RayKey.clear();
           return this->CPUFallback(caster, rgba, hits, triangleIds, stats,
             "its shader did not build with TubeMap's replacements (VTK " VTK_VERSION ")");
         }
@@ -701,19 +736,16 @@ bool vtkTubeMapVolumeMapperMapRenderer::RenderImage(const tubemap::MapRayCaster&
           const int j = j0 + y;
           for (int x = 0; x < tw; ++x)
           {
-            const PixelRay& r = rays[static_cast<std::size_t>(y) * tw + x];
+            const float* t0 = &texels[4 * (static_cast<std::size_t>(y) * TexelsPerPixel * tw + x)];
             const std::uint8_t* s = p + 4 * (static_cast<std::size_t>(y) * tw + x);
             const std::size_t idx = static_cast<std::size_t>(j) * g.Width + (i0 + x);
-            if (!r.Inside)
+            const bool inside = t0[3] > -0.75f;
+            if (!inside)
             {
               if (pass == 0)
               {
                 std::uint8_t* d = rgba + 4 * idx;
                 d[0] = d[1] = d[2] = d[3] = 0;
-                if (triangleIds)
-                {
-                  triangleIds[idx] = -1;
-                }
               }
               else
               {
@@ -741,11 +773,15 @@ bool vtkTubeMapVolumeMapperMapRenderer::RenderImage(const tubemap::MapRayCaster&
             else
             {
               float* hp = hits + 3 * idx;
-              tubemap::Vec3 hit = r.X;
+              const float* t3 = t0 + 12 * static_cast<std::size_t>(tw);
+              tubemap::Vec3 hit = toWorld(t3); // X
               if (s[3] >= (FlagHit + FlagFallback) / 2)
               {
                 const double T = (65536.0 * s[0] + 256.0 * s[1] + s[2]) / HitScale;
-                hit = r.C + (r.KLo + T) * h * r.D;
+                const float* t1 = t0 + 4 * static_cast<std::size_t>(tw);
+                const float at[3] = { float(t0[0] + T * t1[0]), float(t0[1] + T * t1[1]),
+                  float(t0[2] + T * t1[2]) };
+                hit = toWorld(at);
               }
               else if (s[3] >= (FlagFallback + FlagNone) / 2)
               {
@@ -759,8 +795,7 @@ bool vtkTubeMapVolumeMapperMapRenderer::RenderImage(const tubemap::MapRayCaster&
       tex->Deactivate();
       this->LastGPUSeconds += std::chrono::duration<double>(Clock::now() - g0).count();
     }
-    ++done;
-    this->UpdateProgress(static_cast<double>(done) / bands);
+    this->UpdateProgress(static_cast<double>(b + 1) / bands);
     if (this->GetAbortExecute())
     {
       return false;

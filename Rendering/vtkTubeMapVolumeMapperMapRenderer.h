@@ -53,8 +53,13 @@
  * code: the isosurface is shaded at the first sample past the crossing (no refinement; hit
  * points are refined here, colours are not); VTK's Phong specular term is (r.v)^n where the
  * CPU uses (n.l)^n, so the default property uses SpecularPower / 4 (equal to first order at
- * the highlight); the transfer functions are sampled into the mapper's tables; single
- * precision. Test tolerance: see Testing/Python/test_render_volume_mapper.py.
+ * the highlight); the transfer functions are sampled into the mapper's tables; compositing
+ * stops at the mapper's opacity 1 - 1/255 (EarlyTermination is used by the CPU fallback
+ * only); lighting is one-sided (the internal renderer turns VTK's two-sided default off, as
+ * the CPU renderer clamps n.l at 0); single precision. Measured on llvmpipe (see
+ * Testing/Python/test_render_volume_mapper.py, which states the tolerances): mean absolute
+ * difference 0.2/255 (flat-tube isosurface), 0.5/255 (DVR), 0.33/255 on the colon phantom's
+ * map without the specular term and 1.5/255 with it; hit points within 0.001 mm.
  *
  * Results: NumberOfFallbackPixels is counted in the hit pass, i.e. only with
  * GenerateHitPoints (otherwise -1); NumberOfLowOpacityPixels (DirectVolume) always.

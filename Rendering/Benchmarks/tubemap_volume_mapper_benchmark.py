@@ -1,0 +1,152 @@
+"""Benchmark (not a test) of the map drawn by VTK's GPU volume mapper
+(vtkTubeMapVolumeMapperMapRenderer) against the CPU reference (vtkTubeMapMapRayCaster) and the
+hand-made OpenGL renderer (vtkTubeMapGPUMapRenderer), on a synthetic CT of a bent tube with
+polyps (vtkTubeMapFlatTubeSource) and a map whose longer side is --pixels pixels.
+
+Figures: seconds per filter update for each renderer (best of --repeat); frames per second of the
+volume mapper when only the transfer function changes (the interactive case: each frame edits the
+vtkVolumeProperty's colour function and updates the filter); the difference of each GPU image to
+the CPU reference (mean |difference| in 1/255 and the fraction of map pixels within 8/255). Prints
+the figures and one JSON line.
+
+    xvfb-run -a python3 Rendering/Benchmarks/tubemap_volume_mapper_benchmark.py \
+        [--pixels 1024] [--volume 256 256 200] [--repeat 2] [--frames 5] [--dvr] [--no-handmade]
+
+(with the build's Python package on PYTHONPATH and its lib/ on LD_LIBRARY_PATH, e.g. through
+build/tubemap-env.sh).
+"""
+import argparse
+import json
+import time
+
+import numpy as np
+import vtk
+from vtk.util import numpy_support as ns
+
+import tubemap
+
+ap = argparse.ArgumentParser()
+ap.add_argument("--pixels", type=int, default=1024)
+ap.add_argument("--volume", type=int, nargs=3, default=[256, 256, 200])
+ap.add_argument("--repeat", type=int, default=2)
+ap.add_argument("--frames", type=int, default=5)
+ap.add_argument("--dvr", action="store_true")
+ap.add_argument("--no-handmade", action="store_true")
+args = ap.parse_args()
+
+t0 = time.time()
+nx, ny, nz = args.volume
+sp = (0.7 * 512 / nx, 0.7 * 512 / ny, 1.0 * 400 / nz)
+src = tubemap.vtkTubeMapFlatTubeSource()
+src.SetRadius(20.0)
+src.SetLength(0.95 * nz * sp[2])
+src.SetBendRadius(400.0)
+src.SetWallThickness(4.0)
+src.SetSpacing(*sp)
+src.SetDimensions(nx, ny, nz)
+src.SetNoiseAmplitude(20.0)
+for p in ((60.0, 1.0, 6.0), (200.0, 4.0, 10.0), (320.0, 2.5, 4.0)):
+    if p[0] < 0.9 * nz * sp[2]:
+        src.AddPolyp(*p)
+src.Update()
+setup = time.time() - t0
+
+ctf = vtk.vtkColorTransferFunction()
+ctf.AddRGBPoint(-1000, 0.2, 0.2, 0.2)
+ctf.AddRGBPoint(0, 0.95, 0.7, 0.6)
+otf = vtk.vtkPiecewiseFunction()
+otf.AddPoint(-700, 0.0)
+otf.AddPoint(-300, 0.9)
+
+
+def make(cls):
+    r = cls()
+    r.SetInputConnection(0, src.GetOutputPort(0))
+    r.SetVolumeConnection(src.GetOutputPort(1))
+    r.SetLongerSidePixels(args.pixels)
+    if args.dvr:
+        r.SetModeToDirectVolume()
+        r.SetColorTransferFunction(ctf)
+        r.SetScalarOpacity(otf)
+    return r
+
+
+def timed(r):
+    best_total, best_render = 1e300, 1e300
+    for _ in range(args.repeat):
+        r.Modified()
+        t = time.time()
+        r.Update()
+        best_total = min(best_total, time.time() - t)
+        best_render = min(best_render, r.GetLastRenderSeconds())
+    return best_total, best_render
+
+
+def rgba(r):
+    return ns.vtk_to_numpy(r.GetOutput().GetPointData().GetScalars()).astype(int)
+
+
+def difference(a, b):
+    both = (a[:, 3] == 255) & (b[:, 3] == 255)
+    d = np.abs(a[both, :3] - b[both, :3])
+    return float(d.mean()), float((d.max(axis=1) <= 8).mean())
+
+
+cpu = make(tubemap.vtkTubeMapMapRayCaster)
+cpu_total, cpu_render = timed(cpu)
+ref = rgba(cpu)
+dims = cpu.GetOutput().GetDimensions()
+print("volume %d x %d x %d (float, setup %.1f s), map %d x %d pixels, %d map pixels, mode %s" %
+      (nx, ny, nz, setup, dims[0], dims[1], cpu.GetNumberOfMapPixels(), "dvr" if args.dvr else "iso"))
+print("CPU reference (%s, %d threads): %.3f s per update (%.3f s rendering)" %
+      (vtk.vtkSMPTools.GetBackend(), vtk.vtkSMPTools.GetEstimatedNumberOfThreads(), cpu_total, cpu_render))
+result = {"benchmark": "tubemap_volume_mapper_benchmark", "mode": "dvr" if args.dvr else "iso",
+          "vtk": vtk.vtkVersion.GetVTKVersion(), "volume": [nx, ny, nz], "image": [dims[0], dims[1]],
+          "map_pixels": cpu.GetNumberOfMapPixels(),
+          "cpu_threads": vtk.vtkSMPTools.GetEstimatedNumberOfThreads(),
+          "cpu_update_s": round(cpu_total, 4), "cpu_render_s": round(cpu_render, 4)}
+
+vm = make(tubemap.vtkTubeMapVolumeMapperMapRenderer)
+vm_total, vm_render = timed(vm)
+mean, within = difference(ref, rgba(vm))
+print("volume mapper (%s)%s: %.3f s per update (%.3f s in the mapper's renders)" %
+      (vm.GetOpenGLRenderer(), " [CPU FALLBACK]" if vm.GetUsedFallback() else "", vm_total, vm.GetLastGPUSeconds()))
+print("volume mapper vs CPU: mean |difference| %.3f/255, %.4f of the map pixels within 8/255" % (mean, within))
+
+# Frames: only the transfer function changes (a property given to the filter).
+prop = vtk.vtkVolumeProperty()
+pctf = vtk.vtkColorTransferFunction()
+pctf.DeepCopy(ctf)
+popf = vtk.vtkPiecewiseFunction()
+if args.dvr:
+    popf.DeepCopy(otf)
+else:
+    popf.AddPoint(-2000, 1.0)
+    popf.AddPoint(4000, 1.0)
+    prop.GetIsoSurfaceValues().SetValue(0, vm.GetWallValue())
+prop.SetColor(pctf)
+prop.SetScalarOpacity(popf)
+prop.ShadeOn()
+prop.SetInterpolationTypeToLinear()
+vm.SetVolumeProperty(prop)
+vm.Update()
+t = time.time()
+for f in range(args.frames):
+    pctf.AddRGBPoint(-500 + f, 0.5 + 0.05 * f, 0.6, 0.5)
+    vm.Update()
+fps = args.frames / (time.time() - t)
+print("volume mapper: %.2f frames per second at %d x %d (each frame a transfer-function edit)" % (fps, dims[0], dims[1]))
+result.update({"opengl": vm.GetOpenGLRenderer(), "volume_mapper_fallback": bool(vm.GetUsedFallback()),
+               "volume_mapper_update_s": round(vm_total, 4), "volume_mapper_gpu_s": round(vm.GetLastGPUSeconds(), 4),
+               "volume_mapper_fps": round(fps, 3),
+               "volume_mapper_cpu_mean_abs_diff_255": round(mean, 4), "volume_mapper_cpu_within_8_255": round(within, 5)})
+
+if not args.no_handmade:
+    hm = make(tubemap.vtkTubeMapGPUMapRenderer)
+    hm_total, hm_render = timed(hm)
+    mean, within = difference(ref, rgba(hm))
+    print("hand-made GPU renderer: %.3f s per update; vs CPU: mean |difference| %.3f/255, %.4f within 8/255" %
+          (hm_total, mean, within))
+    result.update({"handmade_update_s": round(hm_total, 4), "handmade_cpu_mean_abs_diff_255": round(mean, 4),
+                   "handmade_cpu_within_8_255": round(within, 5)})
+print(json.dumps(result))
