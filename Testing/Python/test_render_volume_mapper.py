@@ -112,6 +112,13 @@ check(p99 <= 0.05, "isosurface: hit points agree to %.4f mm at the 99th percenti
 check(cpu.GetNumberOfFallbackPixels() == gpu.GetNumberOfFallbackPixels(),
       "isosurface: fallback pixels %d (CPU) and %d (mapper)" % (cpu.GetNumberOfFallbackPixels(), gpu.GetNumberOfFallbackPixels()))
 
+# 1b. The fallback of rays that never cross the wall (they end before it): shaded at X, counted.
+cpu, gpu, _ = compare("isosurface fallback", noisy.GetOutputPort(0), noisy.GetOutputPort(1), 1.0,
+                      LongerSidePixels=300, FarFactor=0.9, FarOffset=0.0)
+check(cpu.GetNumberOfFallbackPixels() == gpu.GetNumberOfFallbackPixels() > 0.9 * cpu.GetNumberOfMapPixels(),
+      "isosurface fallback: %d (CPU) and %d (mapper) fallback pixels"
+      % (cpu.GetNumberOfFallbackPixels(), gpu.GetNumberOfFallbackPixels()))
+
 # 2. Direct volume rendering with the base class's transfer functions.
 ctf = vtk.vtkColorTransferFunction()
 ctf.AddRGBPoint(-1000, 0.2, 0.2, 0.2)
