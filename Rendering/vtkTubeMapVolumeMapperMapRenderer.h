@@ -42,6 +42,10 @@
  *    mapper's own code.
  * 3. The colours (RGBA8, premultiplied, composited over Background on the CPU) are read back;
  *    triangle ids come from the rasterizer.
+ * The ray texels (64 bytes per pixel) and triangle ids are kept for the next run while the
+ * mesh, the volume, the image geometry, the step and the ray length parameters stay the same:
+ * editing the property (e.g. its transfer functions, whose MTimes are part of this filter's)
+ * only re-renders.
  *
  * Supported VTK: 9.2 (ParaView 5.11's VTK, tested with 9.2.20230111), whose raycasterfs.glsl
  * and vtkVolumeShaderComposer.h provide the tags and variables above. With another VTK
