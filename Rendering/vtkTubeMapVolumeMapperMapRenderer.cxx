@@ -434,9 +434,17 @@ bool vtkTubeMapVolumeMapperMapRenderer::RenderImage(const tubemap::MapRayCaster&
   }
   else if (iso && prop->GetIsoSurfaceValues()->GetNumberOfContours() == 0)
   {
+    // A copy, so that the user's property is not modified (its MTime is part of ours).
     vtkWarningMacro(<< "the volume property has no isosurface value; using WallValue "
                     << o.WallValue);
-    prop->GetIsoSurfaceValues()->SetValue(0, o.WallValue);
+    if (!in.DefaultProperty)
+    {
+      in.DefaultProperty = vtkSmartPointer<vtkVolumeProperty>::New();
+    }
+    in.DefaultProperty->DeepCopy(prop);
+    in.DefaultProperty->GetIsoSurfaceValues()->SetNumberOfContours(1);
+    in.DefaultProperty->GetIsoSurfaceValues()->SetValue(0, o.WallValue);
+    prop = in.DefaultProperty;
   }
   const bool shade = prop->GetShade() != 0;
 

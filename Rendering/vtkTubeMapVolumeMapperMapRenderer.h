@@ -9,7 +9,8 @@
  *
  * Inputs, output and parameters: see vtkTubeMapMapRendererBase. The Isosurface mode uses the
  * mapper's isosurface blend mode (the isovalue is WallValue, or the property's first isosurface
- * value when a property with one is given), DirectVolume its composite blend mode. The mesh
+ * value when a property is given: note that VTK's default is one value, 0; a property with
+ * none gets WallValue, with a warning), DirectVolume its composite blend mode. The mesh
  * modes (and a missing volume) are rendered by the CPU core, as in vtkTubeMapMapRayCaster.
  *
  * How:

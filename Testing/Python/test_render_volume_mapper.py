@@ -225,6 +225,26 @@ blue, _, _ = images(ri)
 check(blue[..., 2][inside].mean() > blue[..., 0][inside].mean() + 60,
       "isosurface: the property's colour (blue) shows (mean rgb %s)" % np.round(blue[..., :3][inside].mean(axis=0), 1))
 
+# A property without an isosurface value (VTK's default is one, at 0 HU; here none): WallValue is
+# used, with a warning, and the user's property keeps having none.
+errors = ErrorCapture()
+bare = vtk.vtkVolumeProperty()
+bare.SetColor(iso_ctf)
+bare.SetScalarOpacity(iso_otf)
+bare.ShadeOn()
+bare.GetIsoSurfaceValues().SetNumberOfContours(0)
+rb = GPU()
+rb.SetInputConnection(0, noisy.GetOutputPort(0))
+rb.SetVolumeConnection(noisy.GetOutputPort(1))
+rb.SetLongerSidePixels(300)
+rb.SetVolumeProperty(bare)
+rb.Update()
+same, _, _ = images(rb)
+check("no isosurface value; using WallValue -500" in errors.text() and np.abs(same - blue).max() <= 1
+      and bare.GetIsoSurfaceValues().GetNumberOfContours() == 0,
+      "a property without an isosurface value: WallValue, a warning, the property untouched")
+errors.clear()
+
 # 6. Progress per band, and abort from a progress observer.
 seen = []
 r = GPU()
