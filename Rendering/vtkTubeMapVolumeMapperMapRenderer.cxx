@@ -27,6 +27,7 @@
 #include <vtk_glew.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -489,6 +490,22 @@ bool vtkTubeMapVolumeMapperMapRenderer::RenderImage(const tubemap::MapRayCaster&
     this->OpenGLRenderer = std::string(r ? r : "?") + ", OpenGL " + (v ? v : "?");
   }
 
+  // One 3D texture (the ray texels address it directly; VTK's partitioned textures are not
+  // used), and the ray texture's width within the 2D limit.
+  const int max3D = vtkTextureObject::GetMaximumTextureSize3D(ctx);
+  {
+    const std::array<int, 3>& d = volume->Dimensions();
+    if (max3D > 0 && (d[0] > max3D || d[1] > max3D || d[2] > max3D))
+    {
+      std::ostringstream why;
+      why << "the volume (" << d[0] << " x " << d[1] << " x " << d[2]
+          << ") exceeds the GPU's 3D texture size " << max3D;
+      return this->CPUFallback(caster, rgba, hits, triangleIds, stats, why.str());
+    }
+  }
+  const int max2D = vtkTextureObject::GetMaximumTextureSize(ctx);
+  const int maxTileW = max2D > 0 ? std::max(16, max2D / TexelsPerPixel) : 4096;
+
   in.Mapper->SetInputData(image);
   in.Mapper->SetBlendMode(iso ? vtkVolumeMapper::ISOSURFACE_BLEND : vtkVolumeMapper::COMPOSITE_BLEND);
   in.Mapper->SetAutoAdjustSampleDistances(0);
@@ -548,7 +565,7 @@ bool vtkTubeMapVolumeMapperMapRenderer::RenderImage(const tubemap::MapRayCaster&
   const Eigen::Matrix3d Minv = M.inverse();
   const tubemap::Vec3& origin = volume->Origin();
   const double h = caster.Step();
-  const int tileW = std::min(g.Width, this->TileSize);
+  const int tileW = std::min(std::min(g.Width, this->TileSize), maxTileW);
   const int bandH = std::min(g.Height, this->BandRows);
   const int tilesX = (g.Width + tileW - 1) / tileW;
   const int bands = (g.Height + bandH - 1) / bandH;

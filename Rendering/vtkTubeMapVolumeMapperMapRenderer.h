@@ -50,9 +50,11 @@
  *
  * Supported VTK: 9.2 (ParaView 5.11's VTK, tested with 9.2.20230111), whose raycasterfs.glsl
  * and vtkVolumeShaderComposer.h provide the tags and variables above. With another VTK
- * version, or when the mapper's shader does not build with the replacements (then no
- * UpdateShaderEvent comes), the filter warns (vtkWarningMacro, naming the reason) and renders
- * with the CPU core instead (UsedFallback() is then true).
+ * version, when the mapper's shader does not build with the replacements (then no
+ * UpdateShaderEvent comes), or when the volume exceeds the GPU's 3D texture size (the ray
+ * texels address one texture; VTK's partitioned textures are not used), the filter warns
+ * (vtkWarningMacro, naming the reason) and renders with the CPU core instead (UsedFallback()
+ * is then true).
  *
  * Differences from the CPU reference (vtkTubeMapMapRayCaster), all from the mapper's own
  * code: the isosurface is shaded at the first sample past the crossing (no refinement; hit
