@@ -58,7 +58,8 @@
  *
  * Differences from the CPU reference (vtkTubeMapMapRayCaster), all from the mapper's own
  * code: the isosurface is shaded at the first sample past the crossing (no refinement; hit
- * points are refined here, colours are not); VTK's Phong specular term is (r.v)^n where the
+ * points are refined here, colours are not) and a crossing counts in either direction (the CPU
+ * takes only lumen -> wall; they differ only for cameras inside the wall); VTK's Phong specular term is (r.v)^n where the
  * CPU uses (n.l)^n, so the default property uses SpecularPower / 4 (equal to first order at
  * the highlight); the transfer functions are sampled into the mapper's tables; compositing
  * stops at the mapper's opacity 1 - 1/255 (EarlyTermination is used by the CPU fallback
