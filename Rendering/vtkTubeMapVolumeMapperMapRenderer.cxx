@@ -517,12 +517,17 @@ bool vtkTubeMapVolumeMapperMapRenderer::RenderImage(const tubemap::MapRayCaster&
   in.Volume->SetProperty(prop);
 
   // The shader replacements (rebuilt when the mode or shading changes).
-  const std::string key = std::string(iso ? "iso" : "dvr") + (shade ? "+shade" : "");
+  // TUBEMAP_TEST_BREAK_VOLUME_SHADER (tests only) breaks the shader, to exercise the fallback.
+  const char* breakShader = std::getenv("TUBEMAP_TEST_BREAK_VOLUME_SHADER");
+  const bool broken = breakShader && *breakShader;
+  const std::string key =
+    std::string(iso ? "iso" : "dvr") + (shade ? "+shade" : "") + (broken ? "+broken" : "");
   if (key != in.ShaderKey)
   {
     vtkShaderProperty* sp = in.Volume->GetShaderProperty();
     sp->ClearAllFragmentShaderReplacements();
-    sp->AddFragmentShaderReplacement("//VTK::ComputeRayDirection::Dec", true, DeclarationsCode, false);
+    sp->AddFragmentShaderReplacement("//VTK::ComputeRayDirection::Dec", true,
+      std::string(DeclarationsCode) + (broken ? "tm_not_a_declaration\n" : ""), false);
     sp->AddFragmentShaderReplacement("//VTK::Terminate::Init", true, InitCode(shade), false);
     sp->AddFragmentShaderReplacement("//VTK::RenderToImage::Impl", true, LoopCode, false);
     sp->AddFragmentShaderReplacement("//VTK::Picking::Exit", true, ExitCode(iso, shade), false);

@@ -54,7 +54,8 @@
  * UpdateShaderEvent comes), or when the volume exceeds the GPU's 3D texture size (the ray
  * texels address one texture; VTK's partitioned textures are not used), the filter warns
  * (vtkWarningMacro, naming the reason) and renders with the CPU core instead (UsedFallback()
- * is then true).
+ * is then true). The environment variable TUBEMAP_TEST_BREAK_VOLUME_SHADER (tests only) breaks
+ * the shader on purpose to exercise that path.
  *
  * Differences from the CPU reference (vtkTubeMapMapRayCaster), all from the mapper's own
  * code: the isosurface is shaded at the first sample past the crossing (no refinement; hit

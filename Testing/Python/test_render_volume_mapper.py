@@ -273,6 +273,18 @@ for mode in (2, 3):
     b, _, _ = images(render(GPU, plain.GetOutputPort(0), plain.GetOutputPort(1), LongerSidePixels=200, Mode=mode))
     check((a == b).all(), "mesh mode %d: the CPU core's image" % mode)
 
+# 7b. A shader that does not build (broken on purpose): a warning and the CPU's image.
+errors = ErrorCapture()
+os.environ["TUBEMAP_TEST_BREAK_VOLUME_SHADER"] = "1"
+broken = render(GPU, plain.GetOutputPort(0), plain.GetOutputPort(1), LongerSidePixels=200)
+del os.environ["TUBEMAP_TEST_BREAK_VOLUME_SHADER"]
+a, ha, _ = images(render(CPU, plain.GetOutputPort(0), plain.GetOutputPort(1), LongerSidePixels=200))
+b, hb, _ = images(broken)
+check(broken.GetUsedFallback() and "its shader did not build with TubeMap's replacements" in errors.text()
+      and "rendering with the CPU ray caster instead" in errors.text() and (a == b).all(),
+      "a shader that does not build: the warning and the CPU ray caster's image")
+errors.clear()
+
 # 8. Bad input: the base class's errors.
 errors = ErrorCapture()
 mesh = vtk.vtkPolyData()
