@@ -60,7 +60,9 @@ uniform int tm_tileWidth;
 uniform int tm_pass;
 uniform int tm_iso;
 uniform int tm_refineSteps;
+uniform int tm_reshade;
 float tm_hitT = -1.0;
+float tm_hitRefined = -1.0;
 vec4 tm_texel(int k)
 {
   ivec2 p = ivec2(gl_FragCoord.xy);
@@ -69,6 +71,28 @@ vec4 tm_texel(int k)
 float tm_value(vec3 p)
 {
   return texture3D(in_volume[0], p).r * in_volume_scale[0].r + in_volume_bias[0].r;
+}
+// The crossing of iso (normalized as the mapper's scalars) between samples T - 1 and T: linear
+// interpolation, then tm_refineSteps steps of regula falsi, as in the CPU renderer.
+float tm_refine(float T, float iso)
+{
+  vec3 p0 = tm_texel(0).xyz;
+  vec3 dp = tm_texel(1).xyz;
+  float ta = T - 1.0, tb = T;
+  float fa = tm_value(p0 + ta * dp), fb = tm_value(p0 + tb * dp);
+  if (!(fb > fa))
+  {
+    return T; // not a rising crossing: keep the sample
+  }
+  float t = ta + (iso - fa) / (fb - fa) * (tb - ta);
+  for (int it = 0; it < tm_refineSteps; ++it)
+  {
+    float ft = tm_value(p0 + t * dp);
+    if (ft < iso) { ta = t; fa = ft; } else { tb = t; fb = ft; }
+    if (!(fb > fa)) break;
+    t = ta + (iso - fa) / (fb - fa) * (tb - ta);
+  }
+  return clamp(t, T - 1.0, T);
 }
 )";
 
@@ -105,12 +129,38 @@ std::string InitCode(bool shade)
   return s;
 }
 
-const char* LoopCode = R"(//VTK::RenderToImage::Impl
-    if (tm_hitT < 0.0 && ((tm_iso == 1 && g_fragColor.a > 0.0) || g_fragColor.a >= 0.5))
+// Isosurface: at the first crossing, the hit is refined and (one isovalue) the mapper's own
+// computeColor / computeOpacity shade it there instead of at the sample past it.
+std::string LoopCode(bool iso)
+{
+  if (!iso)
+  {
+    return R"(//VTK::RenderToImage::Impl
+    if (tm_hitT < 0.0 && g_fragColor.a >= 0.5)
     {
       tm_hitT = g_currentT;
+      tm_hitRefined = g_currentT;
     }
 )";
+  }
+  return R"(//VTK::RenderToImage::Impl
+    if (tm_hitT < 0.0 && g_fragColor.a > 0.0)
+    {
+      tm_hitT = g_currentT;
+      tm_hitRefined = tm_refine(g_currentT, l_normValues[1]);
+      if (tm_reshade == 1)
+      {
+        vec3 tm_saved = g_dataPos;
+        g_dataPos = tm_texel(0).xyz + tm_hitRefined * tm_texel(1).xyz;
+        vec4 tm_vs = vec4(l_normValues[1]);
+        float tm_op = computeOpacity(tm_vs);
+        vec4 tm_c = computeColor(tm_vs, tm_op);
+        g_fragColor = vec4(tm_c.rgb * tm_op, tm_op);
+        g_dataPos = tm_saved;
+      }
+    }
+)";
+}
 
 std::string ExitCode(bool iso, bool shade)
 {
@@ -149,30 +199,8 @@ std::string ExitCode(bool iso, bool shade)
       if (tm_hitT >= 0.0)
       {
         tm_flag = 255.0;
-        tm_T = tm_hitT;
+        tm_T = tm_hitRefined;
 )";
-  if (iso)
-  {
-    // The crossing lies between samples T - 1 and T: linear interpolation, then regula falsi.
-    s += R"(        vec4 tm_start = tm_texel(0);
-        vec3 tm_step = tm_texel(1).xyz;
-        float tm_isoValue = l_normValues[1];
-        float ta = tm_hitT - 1.0, tb = tm_hitT;
-        float fa = tm_value(tm_start.xyz + ta * tm_step), fb = tm_value(tm_start.xyz + tb * tm_step);
-        if (fb > fa)
-        {
-          float t = ta + (tm_isoValue - fa) / (fb - fa) * (tb - ta);
-          for (int it = 0; it < tm_refineSteps; ++it)
-          {
-            float ft = tm_value(tm_start.xyz + t * tm_step);
-            if (ft < tm_isoValue) { ta = t; fa = ft; } else { tb = t; fb = ft; }
-            if (!(fb > fa)) break;
-            t = ta + (tm_isoValue - fa) / (fb - fa) * (tb - ta);
-          }
-          tm_T = clamp(t, tm_hitT - 1.0, tm_hitT);
-        }
-)";
-  }
   s += std::string(R"(      }
       else
       {
@@ -196,6 +224,7 @@ struct UniformValues
   int Pass = 0;
   int Iso = 1;
   int RefineSteps = 3;
+  int Reshade = 1;
   int Calls = 0;
 };
 
@@ -214,6 +243,7 @@ void SetUniforms(vtkObject*, unsigned long, void* clientData, void* callData)
   prog->SetUniformi("tm_pass", u->Pass);
   prog->SetUniformi("tm_iso", u->Iso);
   prog->SetUniformi("tm_refineSteps", u->RefineSteps);
+  prog->SetUniformi("tm_reshade", u->Reshade);
 }
 
 }
@@ -529,7 +559,7 @@ bool vtkTubeMapVolumeMapperMapRenderer::RenderImage(const tubemap::MapRayCaster&
     sp->AddFragmentShaderReplacement("//VTK::ComputeRayDirection::Dec", true,
       std::string(DeclarationsCode) + (broken ? "tm_not_a_declaration\n" : ""), false);
     sp->AddFragmentShaderReplacement("//VTK::Terminate::Init", true, InitCode(shade), false);
-    sp->AddFragmentShaderReplacement("//VTK::RenderToImage::Impl", true, LoopCode, false);
+    sp->AddFragmentShaderReplacement("//VTK::RenderToImage::Impl", true, LoopCode(iso), false);
     sp->AddFragmentShaderReplacement("//VTK::Picking::Exit", true, ExitCode(iso, shade), false);
     in.ShaderKey = key;
   }
@@ -738,6 +768,8 @@ bool vtkTubeMapVolumeMapperMapRenderer::RenderImage(const tubemap::MapRayCaster&
       in.Uniforms.TileWidth = tw;
       in.Uniforms.Iso = iso ? 1 : 0;
       in.Uniforms.RefineSteps = o.RefineSteps;
+      // With several isovalues the crossed one is not known here: keep the mapper's shading.
+      in.Uniforms.Reshade = iso && prop->GetIsoSurfaceValues()->GetNumberOfContours() == 1 ? 1 : 0;
       const int passes = hits ? 2 : 1;
       for (int pass = 0; pass < passes; ++pass)
       {

@@ -32,12 +32,13 @@
  *      g_dirStep, g_rayTermination, g_terminatePointMax and, when shading, g_ldir / g_vdir /
  *      g_h are replaced by the pixel's ray; pixels outside the map are discarded;
  *    - //VTK::RenderToImage::Impl (inside the ray-marching loop, after compositing): records
- *      the sample where the wall was crossed (Isosurface) or where the opacity passed 0.5;
+ *      the sample where the wall was crossed (Isosurface: the hit is refined by regula falsi
+ *      and, for one isovalue, re-shaded there with the mapper's computeColor) or where the
+ *      opacity passed 0.5 (DirectVolume);
  *    - //VTK::Picking::Exit (the start of finalizeRayCast): the fallback of Isosurface pixels
  *      without a crossing (shaded at X with the property's colour and lighting, the gradient
  *      turned to face the camera) and, in a second pass run only for GenerateHitPoints, the
- *      output of the hit parameter (24-bit fixed point, refined by regula falsi) instead of
- *      the colour.
+ *      output of the hit parameter (24-bit fixed point) instead of the colour.
  *    Everything else - sampling the 3D texture, the transfer-function tables, opacity
  *    correction for the step, gradients, lighting, compositing, early termination - is the
  *    mapper's own code.
@@ -58,17 +59,20 @@
  * the shader on purpose to exercise that path.
  *
  * Differences from the CPU reference (vtkTubeMapMapRayCaster), all from the mapper's own
- * code: the isosurface is shaded at the first sample past the crossing (no refinement; hit
- * points are refined here, colours are not) and a crossing counts in either direction (the CPU
- * takes only lumen -> wall; they differ only for cameras inside the wall); VTK's Phong specular term is (r.v)^n where the
- * CPU uses (n.l)^n, so the default property uses SpecularPower / 4 (equal to first order at
- * the highlight); the transfer functions are sampled into the mapper's tables; compositing
- * stops at the mapper's opacity 1 - 1/255 (EarlyTermination is used by the CPU fallback
- * only); lighting is one-sided (the internal renderer turns VTK's two-sided default off, as
- * the CPU renderer clamps n.l at 0); single precision. Measured on llvmpipe (see
- * Testing/Python/test_render_volume_mapper.py, which states the tolerances): mean absolute
- * difference 0.2/255 (flat-tube isosurface), 0.5/255 (DVR), 0.33/255 on the colon phantom's
- * map without the specular term and 1.5/255 with it; hit points within 0.001 mm.
+ * code: VTK's Phong specular term is (r.v)^n where the CPU uses (n.l)^n, so the default
+ * property uses SpecularPower / 4 (equal to first order at the highlight); the transfer
+ * functions are sampled into the mapper's tables; the mapper's isosurface crossings count in
+ * either direction (the CPU takes only lumen -> wall; they differ only for cameras inside the
+ * wall); compositing stops at the mapper's opacity 1 - 1/255 (EarlyTermination is used by the
+ * CPU fallback only); lighting is one-sided (the internal renderer turns VTK's two-sided
+ * default off, as the CPU renderer clamps n.l at 0); single precision. The mapper itself would
+ * shade an isosurface at the first sample past the crossing (up to one step, 0.4 mm or more,
+ * off the wall: 3/255 mean difference on a 2.8 mm grid); the loop replacement refines the hit
+ * and calls the mapper's computeColor there instead (one isovalue; with several, the mapper's
+ * own shading is kept). Measured on llvmpipe (Testing/Python/test_render_volume_mapper.py
+ * states the tolerances): mean absolute difference 0.04/255 (flat-tube isosurface), 0.5/255
+ * (DVR), 0.36/255 on the colon phantom's map (0.006/255 without the specular term), 0.76/255
+ * on a 2.8 x 2.8 x 4 mm grid; hit points within 0.003 mm.
  *
  * Results: NumberOfFallbackPixels is counted in the hit pass, i.e. only with
  * GenerateHitPoints (otherwise -1); NumberOfLowOpacityPixels (DirectVolume) always.

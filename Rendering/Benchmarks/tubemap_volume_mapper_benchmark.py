@@ -11,6 +11,7 @@ the figures and one JSON line.
 
     xvfb-run -a python3 Rendering/Benchmarks/tubemap_volume_mapper_benchmark.py \
         [--pixels 1024] [--volume 256 256 200] [--repeat 2] [--frames 5] [--dvr] [--no-handmade]
+        [--json out.json]
 
 (with the build's Python package on PYTHONPATH and its lib/ on LD_LIBRARY_PATH, e.g. through
 build/tubemap-env.sh).
@@ -32,6 +33,7 @@ ap.add_argument("--repeat", type=int, default=2)
 ap.add_argument("--frames", type=int, default=5)
 ap.add_argument("--dvr", action="store_true")
 ap.add_argument("--no-handmade", action="store_true")
+ap.add_argument("--json", help="also write the JSON record to this file")
 args = ap.parse_args()
 
 t0 = time.time()
@@ -72,13 +74,17 @@ def make(cls):
 
 
 def timed(r):
-    best_total, best_render = 1e300, 1e300
+    """Best of --repeat updates: (seconds per update, rendering seconds, GPU-pass seconds)."""
+    best_total, best_render, best_gpu = 1e300, 1e300, 1e300
     for _ in range(args.repeat):
         r.Modified()
         t = time.time()
         r.Update()
         best_total = min(best_total, time.time() - t)
         best_render = min(best_render, r.GetLastRenderSeconds())
+        if hasattr(r, "GetLastGPUSeconds"):
+            best_gpu = min(best_gpu, r.GetLastGPUSeconds())
+    timed.gpu = best_gpu
     return best_total, best_render
 
 
@@ -108,9 +114,10 @@ result = {"benchmark": "tubemap_volume_mapper_benchmark", "mode": "dvr" if args.
 
 vm = make(tubemap.vtkTubeMapVolumeMapperMapRenderer)
 vm_total, vm_render = timed(vm)
+vm_gpu = timed.gpu
 mean, within = difference(ref, rgba(vm))
 print("volume mapper (%s)%s: %.3f s per update (%.3f s in the mapper's renders)" %
-      (vm.GetOpenGLRenderer(), " [CPU FALLBACK]" if vm.GetUsedFallback() else "", vm_total, vm.GetLastGPUSeconds()))
+      (vm.GetOpenGLRenderer(), " [CPU FALLBACK]" if vm.GetUsedFallback() else "", vm_total, vm_gpu))
 print("volume mapper vs CPU: mean |difference| %.3f/255, %.4f of the map pixels within 8/255" % (mean, within))
 
 # Frames: only the transfer function changes (a property given to the filter).
@@ -137,7 +144,7 @@ for f in range(args.frames):
 fps = args.frames / (time.time() - t)
 print("volume mapper: %.2f frames per second at %d x %d (each frame a transfer-function edit)" % (fps, dims[0], dims[1]))
 result.update({"opengl": vm.GetOpenGLRenderer(), "volume_mapper_fallback": bool(vm.GetUsedFallback()),
-               "volume_mapper_update_s": round(vm_total, 4), "volume_mapper_gpu_s": round(vm.GetLastGPUSeconds(), 4),
+               "volume_mapper_update_s": round(vm_total, 4), "volume_mapper_gpu_s": round(vm_gpu, 4),
                "volume_mapper_fps": round(fps, 3),
                "volume_mapper_cpu_mean_abs_diff_255": round(mean, 4), "volume_mapper_cpu_within_8_255": round(within, 5)})
 
@@ -150,3 +157,6 @@ if not args.no_handmade:
     result.update({"handmade_update_s": round(hm_total, 4), "handmade_cpu_mean_abs_diff_255": round(mean, 4),
                    "handmade_cpu_within_8_255": round(within, 5)})
 print(json.dumps(result))
+if args.json:
+    with open(args.json, "w") as f:
+        json.dump(result, f, indent=1)

@@ -5,14 +5,12 @@ flat-tube phantom (isosurface, direct volume rendering, a rotated short-voxel gr
 colon phantom's own map; a change of the vtkVolumeProperty's transfer functions shows in the
 image; progress is reported per band and abort is honoured; the mesh modes are the CPU's.
 
-Stated tolerance against the CPU reference (8-bit colours; the mapper shades the isosurface at
-the first sample past the crossing and uses VTK's Phong specular term and transfer-function
-tables, see the class header): identical coverage and triangle ids; mean absolute difference
-<= 1/255 (isosurface) and <= 2/255 (direct volume rendering); at least 99 % of the map pixels
-within 8/255 in every channel; isosurface hit points (refined on the GPU) within 0.05 mm at the
-99th percentile. On the colon phantom's map, whose oblique walls bring out the different specular
-term (VTK's (r.v)^(n/4) against the CPU's (n.l)^n), the tight bound is checked without the
-specular term and the default lighting gets mean <= 2/255 and 97 % within 8/255."""
+Stated tolerance against the CPU reference (8-bit colours; the mapper's transfer-function tables,
+gradients and Phong specular term differ a little, see the class header): identical coverage and
+triangle ids; mean absolute difference <= 1/255 (isosurface, also on the colon phantom's map and on
+a coarse grid) and <= 2/255 (direct volume rendering); at least 99 % of the map pixels within 8/255
+in every channel; isosurface hit points (refined on the GPU) within 0.05 mm at the 99th
+percentile."""
 import math
 import os
 import subprocess
@@ -298,6 +296,11 @@ check("no CameraPosition point array" in errors.text() and r.GetOutput().GetNumb
       "a mesh without the camera array is refused")
 errors.clear()
 
+# 8b. A coarse grid (2.8 x 2.8 x 4 mm voxels, steps of 1.4 mm): the isosurface is shaded at the
+# refined hit, so the agreement holds there too.
+coarse = flat_tube([(60.0, 3.0, 10.0)], Spacing=(2.8, 2.8, 4.0), NoiseAmplitude=10.0)
+compare("coarse grid", coarse.GetOutputPort(0), coarse.GetOutputPort(1), 1.0, LongerSidePixels=400)
+
 # 9. The colon phantom's own map (the CLI's phantom and map, as in test_render_phantom_polyps).
 tool = os.path.join(os.environ.get("TUBEMAP_BIN", ""), "tubemap")
 if not os.path.exists(tool):
@@ -315,10 +318,9 @@ with tempfile.TemporaryDirectory() as tmp:
     reader.SetFileName(os.path.join(tmp, "map", "map.vtp"))
     dicom = tubemap.vtkTubeMapDICOMSeriesReader()
     dicom.SetDirectoryName(os.path.join(ph, "dicom"))
-    # Without the specular term (whose form differs, see the docstring) the tight bound holds; with
-    # the default lighting the phantom's oblique walls show that difference.
-    _, _, p99 = compare("colon phantom map, no specular", reader.GetOutputPort(), dicom.GetOutputPort(), 1.0,
-                        LongerSidePixels=1024, Specular=0.0)
+    _, _, p99 = compare("colon phantom map", reader.GetOutputPort(), dicom.GetOutputPort(), 1.0,
+                        LongerSidePixels=1024)
     check(p99 <= 0.05, "colon phantom map: hit points agree to %.4f mm at the 99th percentile" % p99)
-    compare("colon phantom map, default lighting", reader.GetOutputPort(), dicom.GetOutputPort(), 2.0, 0.97,
-            LongerSidePixels=1024, hits=False)
+    compare("colon phantom map, no specular term", reader.GetOutputPort(), dicom.GetOutputPort(), 1.0,
+            LongerSidePixels=1024, hits=False, Specular=0.0)
+
