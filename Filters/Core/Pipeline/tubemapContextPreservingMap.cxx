@@ -592,8 +592,15 @@ ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh,
   const double w1 = f.SurfaceFlow.Width, h1 = f.SurfaceFlow.Height;
 
   // Cameras (section 5.3) and the straight strip of Figure 12.
-  const MapCameras cams = AssignMapCameras(
-    r.Map, loop, r.Boundary.Correspondence.VertexArcLength, r.Layout.Resampled.Points);
+  // The camera parameter follows phi1's x (continuous over the map); the cameras stay about a
+  // radius inside the centerline's ends so that the caps are not seen grazing.
+  MapCameraOptions cameraOptions;
+  cameraOptions.StartSetback =
+    CameraEndSetback(r.Layout.Resampled.Points, r.Boundary.Radius.Radius, true);
+  cameraOptions.EndSetback =
+    CameraEndSetback(r.Layout.Resampled.Points, r.Boundary.Radius.Radius, false);
+  const MapCameras cams = AssignMapCameras(r.Rectangle, loop,
+    r.Boundary.Correspondence.VertexArcLength, r.Layout.Resampled.Points, cameraOptions);
   r.Camera = cams.Camera;
   r.SkeletonParameter = cams.SkeletonParameter;
   const Polyline3& c3 = r.Layout.Resampled.Points;

@@ -149,6 +149,24 @@ TEST(PipelineMap, PhantomIsFlattened)
   {
     ASSERT_TRUE(c.allFinite());
   }
+  // The camera field is continuous (tubemapMapCameras.h): over every map edge the camera moves
+  // at most 5 x the edge's 3D length and never more than 10 mm (the nearest-boundary rule of
+  // the paper jumped up to 30 mm on the default phantom).
+  double worstJump = 0.0, worstRatio = 0.0;
+  for (const Triangle& t : r.Boundary.Sliced.Mesh.Triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const size_t a = static_cast<size_t>(t[k]), b = static_cast<size_t>(t[(k + 1) % 3]);
+      const double jump = (r.Camera[a] - r.Camera[b]).norm();
+      const double edge = (r.Boundary.Sliced.Mesh.Points[a] - r.Boundary.Sliced.Mesh.Points[b]).norm();
+      worstJump = std::max(worstJump, jump);
+      worstRatio = std::max(worstRatio, jump / std::max(edge, 1e-9));
+    }
+  }
+  std::printf("camera field: largest step %.2f mm, %.2f x the edge\n", worstJump, worstRatio);
+  EXPECT_LE(worstJump, 10.0);
+  EXPECT_LE(worstRatio, 5.0);
 }
 
 namespace
