@@ -1,5 +1,6 @@
 """The camera field of map.vtp (paper section 5.3, issue 17.1), measured here independently of
-the C++ code: on the default phantom and on the real 100k colon (when the shared data is present)
+the C++ code: on the default phantom, two phantoms of the random sweep (seeds 7 and 13) and on
+the real 100k colon (when the shared data is present)
 no map edge joins vertices whose cameras (CameraPosition, the ray origins) are more than 10 mm
 apart (before the continuous field: 1,031 and 2,332 edges), a camera moves at most 5 x the 3D
 length of the edge (the bound of tubemapMapCameras.h: rho / (rho - R) on a bend, measured 2.2 and
@@ -8,6 +9,7 @@ cameras are set back from the centerline's ends (no camera within 5 mm of an end
 import json
 import os
 import subprocess
+import sys
 import tempfile
 
 import numpy as np
@@ -15,6 +17,9 @@ import vtk
 from vtk.util.numpy_support import vtk_to_numpy, numpy_to_vtk
 
 from tubemap_testing import check
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Sweeps"))
+import phantom_case  # noqa: E402
 
 tool = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
 
@@ -27,7 +32,7 @@ def read(path):
 
 
 def run(args):
-    res = subprocess.run([tool] + args + ["--quiet"], capture_output=True, text=True)
+    res = subprocess.run([tool] + args + ([] if "--quiet" in args else ["--quiet"]), capture_output=True, text=True)
     check(res.returncode == 0, "tubemap %s (%s)" % (args[0], res.stderr.strip()))
 
 
@@ -74,16 +79,26 @@ with tempfile.TemporaryDirectory() as tmp:
     run(["phantom", "--out", ph])
     out = os.path.join(tmp, "phantom_map")
     run(["map", "--mesh", os.path.join(ph, "surface.vtp"), "--centerline",
-         os.path.join(ph, "centerline.vtp"), "--out", out, "--resolution", "256"])
+         os.path.join(ph, "centerline.vtp"), "--out", out, "--no-render"])
     line = vtk_to_numpy(read(os.path.join(ph, "centerline.vtp")).GetPoints().GetData()).astype(float)
     judge("default phantom", os.path.join(out, "map.vtp"), read(os.path.join(ph, "surface.vtp")), line)
+
+    # Two of the random sweep's phantoms (test_random_phantoms_small.py): seed 13 has a tight bend.
+    for seed in (7, 13):
+        rp = os.path.join(tmp, "random%d" % seed)
+        run(["phantom", "--out", rp] + phantom_case.phantom_args(phantom_case.case_parameters(seed), False))
+        out = os.path.join(tmp, "random%d_map" % seed)
+        run(["map", "--mesh", os.path.join(rp, "surface.vtp"), "--centerline",
+             os.path.join(rp, "centerline.vtp"), "--out", out, "--no-render"])
+        line = vtk_to_numpy(read(os.path.join(rp, "centerline.vtp")).GetPoints().GetData()).astype(float)
+        judge("random phantom %d" % seed, os.path.join(out, "map.vtp"), read(os.path.join(rp, "surface.vtp")), line)
 
     colon = os.path.join(os.environ.get("TUBEMAP_DATA_DIR", ""), "gca-colon")
     mesh = os.path.join(colon, "large_intestine_100k.vtk")
     path = os.path.join(colon, "large_intestine_path.json")
     if os.path.exists(mesh) and os.path.exists(path):
         out = os.path.join(tmp, "colon_map")
-        run(["map", "--mesh", mesh, "--centerline", path, "--out", out, "--resolution", "256"])
+        run(["map", "--mesh", mesh, "--centerline", path, "--out", out, "--no-render"])
         line = np.array(json.load(open(path))["points"], dtype=float)
         judge("real 100k colon", os.path.join(out, "map.vtp"), read(mesh), line)
     else:
