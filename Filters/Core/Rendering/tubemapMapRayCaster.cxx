@@ -389,6 +389,7 @@ void MapRayCaster::CastRow(int row, const std::vector<MapPixelSample>& pixels, c
   const double h = this->StepMm;
   const double wall = o.WallValue;
   const bool dvr = o.Mode == MapRenderMode::DirectVolume;
+  const bool sobel = o.SobelGradient;
   const std::uint8_t* skip = this->Skip.data();
   const int nbx = this->Blocks[0], nby = this->Blocks[1];
   const double maxIdx[3] = { dims[0] - 1.0, dims[1] - 1.0, dims[2] - 1.0 };
@@ -539,7 +540,8 @@ void MapRayCaster::CastRow(int row, const std::vector<MapPixelSample>& pixels, c
       if (found)
       {
         const double s = tHit / h;
-        const Vec3 g = MT * S.IndexGradient(q0[0] + s * dq[0], q0[1] + s * dq[1], q0[2] + s * dq[2]);
+        const double qx = q0[0] + s * dq[0], qy = q0[1] + s * dq[1], qz = q0[2] + s * dq[2];
+        const Vec3 g = MT * (sobel ? S.SobelIndexGradient(qx, qy, qz) : S.IndexGradient(qx, qy, qz));
         const double gl = g.norm();
         if (gl > 0.0 && std::isfinite(gl))
         {
@@ -554,7 +556,8 @@ void MapRayCaster::CastRow(int row, const std::vector<MapPixelSample>& pixels, c
         const Vec3 qx = q0 + s * dq;
         if (this->Vol->ContainsIndex(qx))
         {
-          const Vec3 g = MT * S.IndexGradient(qx[0], qx[1], qx[2]);
+          const Vec3 g = MT * (sobel ? S.SobelIndexGradient(qx[0], qx[1], qx[2])
+                                     : S.IndexGradient(qx[0], qx[1], qx[2]));
           const double gl = g.norm();
           if (gl > 0.0 && std::isfinite(gl))
           {

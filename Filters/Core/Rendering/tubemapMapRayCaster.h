@@ -22,7 +22,8 @@
 //   grid, neither NaN) brackets the lumen/wall crossing (default -500 HU: air below, tissue
 //   above). The crossing is the linear interpolation of the bracket, refined by RefineSteps
 //   (default 3) steps of regula falsi. Shading at the hit: normal n = -grad f / |grad f|
-//   (central differences, see tubemapMapVolume.h), light and eye at the ray origin (l = -d),
+//   (the Sobel gradient, or central differences with SobelGradient off, see
+//   tubemapMapVolume.h; the fallback below uses the same), light and eye at the ray origin (l = -d),
 //   Phong: rgb = SurfaceColor * (Ambient + Diffuse * max(0, n.l)) + Specular * max(0, n.l)^Power
 //   (defaults: colour (0.93, 0.66, 0.58), 0.15, 0.75, 0.25, 24), clamped to [0, 1].
 //   Fallback (why: every pixel inside the map must show something, also where the lumen is
@@ -109,6 +110,13 @@ struct MapRenderOptions
   double FarFactor = 1.5;    // rays end at FarFactor * |X - C| + FarOffset
   double FarOffset = 10.0;   // mm
   int RefineSteps = 3;       // regula falsi steps after the linear interpolation; [0, 16]
+  // Isosurface shading normal from the Sobel gradient (tubemapMapVolume.h; default) or, off,
+  // from central differences (what vtkTubeMapGPUMapRenderer computes; with Sobel on the CPU the
+  // two still agree within test_render_gpu.py's bounds: mean difference 0.3 % of the range,
+  // 99.6 % of the pixels within 5 %). The central difference passes the trilinear field's
+  // voxel-scale ripple to the normal, which the specular highlight shows as wood-grain rings
+  // over smooth walls (docs/images/sobel-gradient-before-after.png, the default phantom).
+  bool SobelGradient = true;
 
   double MmPerPixel = 0.0;     // 0: automatic from LongerSidePixels
   int LongerSidePixels = 2048; // image size along the map's longer side when automatic

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The CT volume the map renderer samples: a scalar grid (HU) with origin, spacing and a 3x3
-// direction matrix, trilinear sampling and central-difference gradients.
+// direction matrix, trilinear sampling and central-difference gradients (and, for the ray
+// caster's isosurface shading, VoxelSampler::SobelIndexGradient).
 //
 // Geometry: world = Origin + Direction * (ijk .* Spacing) (VTK's and ITK's convention; patient
 // LPS mm for the readers in IO/). Memory layout: i fastest, then j, then k (VTK's).
@@ -172,6 +173,31 @@ struct VoxelSampler
     return Vec3(0.5 * ((*this)(x + 1.0, y, z) - (*this)(x - 1.0, y, z)),
       0.5 * ((*this)(x, y + 1.0, z) - (*this)(x, y - 1.0, z)),
       0.5 * ((*this)(x, y, z + 1.0) - (*this)(x, y, z - 1.0)));
+  }
+
+  // Sobel gradient (HU/voxel) of the trilinear samples on the 3 x 3 x 3 lattice at +-1 voxel
+  // around (x, y, z): the central difference along each axis, weighted (1, 2, 1) / 4 along the
+  // two others (27 samples). Only for isosurface shading (one per pixel): the cross smoothing
+  // averages the trilinear field's voxel-scale ripple that the plain central difference passes
+  // to the normal, which a specular highlight shows as rings.
+  Vec3 SobelIndexGradient(double x, double y, double z) const
+  {
+    double f[3][3][3];
+    for (int c = 0; c < 3; ++c)
+      for (int b = 0; b < 3; ++b)
+        for (int a = 0; a < 3; ++a)
+          f[c][b][a] = (*this)(x + (a - 1), y + (b - 1), z + (c - 1));
+    static constexpr double w[3] = { 0.25, 0.5, 0.25 };
+    Vec3 g = Vec3::Zero();
+    for (int u = 0; u < 3; ++u)
+      for (int v = 0; v < 3; ++v)
+      {
+        const double wuv = w[u] * w[v];
+        g[0] += wuv * (f[v][u][2] - f[v][u][0]);
+        g[1] += wuv * (f[v][2][u] - f[v][0][u]);
+        g[2] += wuv * (f[2][v][u] - f[0][v][u]);
+      }
+    return 0.5 * g;
   }
 };
 }

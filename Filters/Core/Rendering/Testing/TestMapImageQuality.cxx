@@ -3,7 +3,8 @@
 // tube shows no brightness steps between neighbouring pixels that show neighbouring wall
 // points, and a straight cylinder seen from its axis is uniform. The scenes are analytic (exact
 // wall positions, cameras on the axis), so they isolate the renderer: sampling, hit refinement
-// and gradient shading. Measured: 0 steps per million (bound 50), largest deviation 2/255. The
+// and gradient shading. Measured: 0 steps per million (bound 50); largest deviation 0/255 with
+// the Sobel normal (2/255 with central differences); normal error 0.59 vs 1.56 degrees rms. The
 // same measure on a CT-derived mesh (flying edges and decimation, the pipeline's cameras) is
 // Testing/Python/test_render_smooth_wall.py.
 #include "tubemapMapRayCaster.h"
@@ -122,4 +123,62 @@ TEST(MapImageQuality, StraightCylinderSeenFromItsAxisIsUniform)
   }
   std::printf("straight cylinder: %zu pixels, largest deviation %d/255\n", kept.size(), worst);
   EXPECT_LE(worst, 2);
+}
+
+TEST(MapImageQuality, SobelNormalsFollowTheWallCloserThanCentralDifferences)
+{
+  // On the straight tube's CT (0.8 x 0.8 x 1 mm voxels, 0.5 mm edge), the true wall normal at
+  // the iso radius is radial. Sobel's normal must be exact on a linear field, and closer to the
+  // radial direction than the central difference's, at the voxel-scale ripple that shows as
+  // rings under the highlight.
+  const std::vector<float> linear = [] {
+    std::vector<float> v(5 * 5 * 5);
+    for (int k = 0; k < 5; ++k)
+      for (int j = 0; j < 5; ++j)
+        for (int i = 0; i < 5; ++i)
+          v[static_cast<size_t>((k * 5 + j) * 5 + i)] = float(3 * i - 2 * j + 5 * k);
+    return v;
+  }();
+  const rendering::VoxelSampler<float> L(linear.data(), { { 5, 5, 5 } });
+  EXPECT_LT((L.SobelIndexGradient(2.3, 1.7, 2.6) - Vec3(3, -2, 5)).norm(), 1e-9);
+
+  MapTestSceneOptions o;
+  o.Radius = 14.0;
+  o.Length = 60.0;
+  const MapTestScene scene = MakeMapTestScene(o);
+  const MapVolume volume = scene.Volume();
+  const rendering::VoxelSampler<float> S(scene.Voxels.data(), scene.Dimensions);
+  const Eigen::Matrix3d MT = volume.IndexFromWorld().transpose();
+  // The iso radius: where the radial profile crosses -500 HU (found on the sampled field).
+  double worstCentral = 0, worstSobel = 0, sumCentral = 0, sumSobel = 0;
+  int n = 0;
+  for (double z = 20.0; z <= 40.0; z += 0.37)
+  {
+    for (double a = 0.0; a < 2 * M_PI; a += 0.05)
+    {
+      const Vec3 radial(std::cos(a), std::sin(a), 0.0);
+      double lo = 10.0, hi = 18.0;
+      for (int it = 0; it < 40; ++it)
+      {
+        const double mid = 0.5 * (lo + hi);
+        (volume.Sample(Vec3(0, 0, z) + mid * radial) < -500.0 ? lo : hi) = mid;
+      }
+      const Vec3 q = volume.WorldToIndex(Vec3(0, 0, z) + lo * radial);
+      const Vec3 gc = MT * S.IndexGradient(q[0], q[1], q[2]);
+      const Vec3 gs = MT * S.SobelIndexGradient(q[0], q[1], q[2]);
+      const double ec = std::acos(std::min(1.0, gc.normalized().dot(radial)));
+      const double es = std::acos(std::min(1.0, gs.normalized().dot(radial)));
+      worstCentral = std::max(worstCentral, ec);
+      worstSobel = std::max(worstSobel, es);
+      sumCentral += ec * ec;
+      sumSobel += es * es;
+      ++n;
+    }
+  }
+  const double rmsCentral = std::sqrt(sumCentral / n), rmsSobel = std::sqrt(sumSobel / n);
+  std::printf("normal error, degrees: central rms %.3f max %.3f, Sobel rms %.3f max %.3f\n",
+    rmsCentral * 180 / M_PI, worstCentral * 180 / M_PI, rmsSobel * 180 / M_PI,
+    worstSobel * 180 / M_PI);
+  EXPECT_LT(rmsSobel, 0.7 * rmsCentral);
+  EXPECT_LT(worstSobel, worstCentral);
 }
