@@ -6,10 +6,12 @@ pixel pairs whose shown wall points lie within 0.5 mm, and how many of them diff
 8/255 in a colour channel.
 
 Measured on this scene (per million pairs): 18,751 with the former nearest-boundary cameras on a
-coarser (80 %) decimation, 501 there with the continuous cameras; 96 here (60 %; 95 with central-difference normals). What remains
-comes mostly from the specular highlight (light and eye at the camera, power 24): with Specular
-0.05 it is 37 here, 0 on the 80 % decimation; with no specular term 0 on both. So this test bounds the default lighting at 200 per million and the issue's 50 per
-million with Specular 0.05; the default lighting does not meet 50 yet (see the report)."""
+coarser (80 %) decimation, 501 there with the continuous cameras; 96 here (60 %; 95 with
+central-difference normals). What remains comes mostly from the specular highlight (light and
+eye at the camera, power 24) where the camera moves fast over long decimated triangles near the
+end caps: with Specular 0.05 it is 37 here, 0 on the 80 % decimation; with no specular term 0 on
+both. So this test bounds the default lighting at 200 per million and the issue's 50 per million
+with Specular 0.05; the default lighting does not meet 50 yet."""
 import os
 import subprocess
 import tempfile
