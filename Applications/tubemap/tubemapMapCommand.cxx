@@ -13,7 +13,9 @@
 #include "vtkTubeMapDICOMSeriesReader.h"
 #include "vtkTubeMapLumenSegmentation.h"
 #include "vtkTubeMapLumenSurface.h"
+#include "vtkTubeMapGPUMapRenderer.h"
 #include "vtkTubeMapMapRayCaster.h"
+#include "vtkTubeMapVolumeMapperMapRenderer.h"
 #include "vtkTubeMapMidlineJSONReader.h"
 #include "vtkTubeMapSurfaceReader.h"
 #include "vtkTubeMapVolumeReader.h"
@@ -411,6 +413,10 @@ Options:
                       else Eigen's LDLT), or one of: @SOLVERS@
   --resolution N      pixels along the map's longer side (default 2048)
   --no-render         skip map.png and straight.png
+  --renderer NAME     cpu (default: the reference ray caster), volume-mapper (VTK's
+                      vtkGPUVolumeRayCastMapper with the map's rays; needs an OpenGL context,
+                      else it warns and renders on the CPU) or gpu (the hand-made OpenGL ray
+                      caster); all three take the same rays (paper section 5.3)
   --stage-memory      measure each stage's peak resident memory (report.json stage_peak_mib;
                       -1 without this option). It resets the kernel's peak-RSS mark at every
                       stage, so /usr/bin/time or wait4 then report less than the true peak;
@@ -481,6 +487,7 @@ Arguments MapArguments()
   a.AddOption("faces", "75000");
   a.AddOption("threads", "0");
   a.AddOption("solver", "default");
+  a.AddOption("renderer", "cpu");
   a.AddFlag("tagged-fluid");
   a.AddFlag("allow-non-ct");
   a.AddFlag("no-repair");
@@ -525,6 +532,11 @@ int RunMap(const Arguments& args)
   if (args.Has("series") && !args.Has("dicom"))
   {
     throw UsageError("option '--series' needs --dicom DIR");
+  }
+  const std::string renderer = args.String("renderer");
+  if (renderer != "cpu" && renderer != "volume-mapper" && renderer != "gpu")
+  {
+    throw UsageError("option '--renderer' must be cpu, volume-mapper or gpu, got '" + renderer + "'");
   }
   const std::string solver = args.String("solver");
   try
@@ -833,7 +845,19 @@ int RunMap(const Arguments& args)
   if (!args.Flag("no-render"))
   {
     auto render = [&](vtkPolyData* mesh, const std::string& stage) {
-      auto caster = vtkSmartPointer<vtkTubeMapMapRayCaster>::New();
+      vtkSmartPointer<vtkTubeMapMapRendererBase> caster;
+      if (renderer == "volume-mapper")
+      {
+        caster = vtkSmartPointer<vtkTubeMapVolumeMapperMapRenderer>::New();
+      }
+      else if (renderer == "gpu")
+      {
+        caster = vtkSmartPointer<vtkTubeMapGPUMapRenderer>::New();
+      }
+      else
+      {
+        caster = vtkSmartPointer<vtkTubeMapMapRayCaster>::New();
+      }
       caster->SetInputData(0, mesh);
       if (volumeReader)
       {
@@ -841,7 +865,7 @@ int RunMap(const Arguments& args)
       }
       else
       {
-        caster->SetMode(vtkTubeMapMapRayCaster::MeshShading);
+        caster->SetMode(vtkTubeMapMapRendererBase::MeshShading);
       }
       caster->SetLongerSidePixels(static_cast<int>(resolution));
       progress.Watch(caster, stage);

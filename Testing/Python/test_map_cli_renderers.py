@@ -1,0 +1,56 @@
+# tubemap-test: render
+"""tubemap map --renderer: the CPU reference, VTK's volume mapper (vtkGPUVolumeRayCastMapper fed
+the map's rays) and the hand-made GPU ray caster render the same phantom map to images that
+agree (run under xvfb-run on Mesa llvmpipe; the two GPU paths use the GPU's gradient where the
+CPU uses a Sobel gradient, hence the tolerance); a bad name is a usage error (exit 2)."""
+import os
+import subprocess
+import tempfile
+
+import numpy as np
+import vtk
+from vtk.util.numpy_support import vtk_to_numpy
+from tubemap_testing import check
+
+TOOL = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
+MEAN_TOLERANCE = 4.0     # mean |difference| of the RGB values, out of 255 (measured 1.6)
+WITHIN_8 = 0.85          # fraction of values within 8/255 (measured 0.92)
+
+
+def image(path):
+    r = vtk.vtkPNGReader()
+    r.SetFileName(path)
+    r.Update()
+    o = r.GetOutput()
+    d = o.GetDimensions()
+    return vtk_to_numpy(o.GetPointData().GetScalars()).reshape(d[1], d[0], -1)[..., :3].astype(float)
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    ph = os.path.join(tmp, "phantom")
+    res = subprocess.run([TOOL, "phantom", "--out", ph, "--rings", "4", "--ring-vertices", "32",
+                          "--spacing", "1.5", "--quiet"], capture_output=True, text=True)
+    check(res.returncode == 0, "phantom written (%s)" % res.stderr.strip())
+    images = {}
+    for name in ("cpu", "volume-mapper", "gpu"):
+        out = os.path.join(tmp, name)
+        res = subprocess.run([TOOL, "map", "--mesh", os.path.join(ph, "surface.vtp"), "--centerline",
+                              os.path.join(ph, "centerline.vtp"), "--dicom", os.path.join(ph, "dicom"),
+                              "--out", out, "--quiet", "--resolution", "400", "--renderer", name],
+                             capture_output=True, text=True, timeout=300)
+        check(res.returncode == 0 and not res.stderr.strip(),
+              "--renderer %s: exit %d, stderr %r" % (name, res.returncode, res.stderr.strip()[-300:]))
+        images[name] = image(os.path.join(out, "map.png"))
+    for name in ("volume-mapper", "gpu"):
+        a, b = images["cpu"], images[name]
+        check(a.shape == b.shape, "%s image %s, CPU %s" % (name, b.shape, a.shape))
+        diff = np.abs(a - b)
+        check(diff.mean() <= MEAN_TOLERANCE and (diff <= 8).mean() >= WITHIN_8,
+              "%s agrees with the CPU reference: mean |difference| %.2f/255, %.1f %% within 8/255"
+              % (name, diff.mean(), 100.0 * (diff <= 8).mean()))
+    res = subprocess.run([TOOL, "map", "--mesh", os.path.join(ph, "surface.vtp"), "--centerline",
+                          os.path.join(ph, "centerline.vtp"), "--out", os.path.join(tmp, "bad"),
+                          "--renderer", "opengl"], capture_output=True, text=True)
+    lines = [l for l in res.stderr.splitlines() if l.strip()]
+    check(res.returncode == 2 and len(lines) == 1 and "--renderer" in lines[0],
+          "an unknown renderer is a usage error: exit %d, %r" % (res.returncode, lines))
