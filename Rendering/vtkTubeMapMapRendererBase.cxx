@@ -239,6 +239,7 @@ int vtkTubeMapMapRendererBase::RequestData(
     o.OpacityUnitDistance = this->OpacityUnitDistance;
     o.ShadeVolume = this->ShadeVolume;
     o.EarlyTermination = this->EarlyTermination;
+    o.SobelGradient = this->SobelGradient;
     o.CurvatureRange = this->CurvatureRange;
     o.MaxOutsideFraction = this->MaxOutsideFraction;
     if (this->ColorTransferFunction && this->ColorTransferFunction->GetSize() > 0)
@@ -425,6 +426,7 @@ void vtkTubeMapMapRendererBase::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OpacityUnitDistance: " << this->OpacityUnitDistance << "\n";
   os << indent << "ShadeVolume: " << this->ShadeVolume << "\n";
   os << indent << "EarlyTermination: " << this->EarlyTermination << "\n";
+  os << indent << "SobelGradient: " << this->SobelGradient << "\n";
   os << indent << "CurvatureRange: " << this->CurvatureRange << "\n";
   os << indent << "MaxOutsideFraction: " << this->MaxOutsideFraction << "\n";
   os << indent << "GenerateHitPoints: " << this->GenerateHitPoints << "\n";

@@ -138,6 +138,12 @@ public:
   vtkBooleanMacro(ShadeVolume, bool);
   vtkSetClampMacro(EarlyTermination, double, 0.01, 1.0);
   vtkGetMacro(EarlyTermination, double);
+  // Shading gradient of the CPU renderer: a Sobel gradient (on, default: smooth shading of a
+  // smooth wall) or central differences (off: what the GPU renderers and VTK's volume mapper
+  // use, for comparing with them). The GPU renderers ignore it.
+  vtkSetMacro(SobelGradient, bool);
+  vtkGetMacro(SobelGradient, bool);
+  vtkBooleanMacro(SobelGradient, bool);
   vtkSetClampMacro(CurvatureRange, double, 0.0, 1e6);
   vtkGetMacro(CurvatureRange, double);
   vtkSetClampMacro(MaxOutsideFraction, double, 0.0, 1.0);
@@ -191,6 +197,7 @@ protected:
   double OpacityUnitDistance = 1.0;
   bool ShadeVolume = true;
   double EarlyTermination = 0.99;
+  bool SobelGradient = true;
   double CurvatureRange = 0.0;
   double MaxOutsideFraction = 0.01;
   bool GenerateHitPoints = false;

@@ -99,6 +99,7 @@ def difference(a, b):
 
 
 cpu = make(tubemap.vtkTubeMapMapRayCaster)
+cpu.SobelGradientOff()  # compared with the mapper's central-difference normals
 cpu_total, cpu_render = timed(cpu)
 ref = rgba(cpu)
 dims = cpu.GetOutput().GetDimensions()

@@ -110,6 +110,7 @@ int main()
     "the volume mapper rendered the map", double(gpu->GetNumberOfMapPixels()));
 
   vtkNew<vtkTubeMapMapRayCaster> cpu;
+  cpu->SobelGradientOff(); // the volume mapper's normals are central differences
   cpu->SetInputConnection(0, tube->GetOutputPort(0));
   cpu->SetVolumeConnection(tube->GetOutputPort(1));
   cpu->SetModeToDirectVolume();

@@ -28,7 +28,12 @@ if not os.environ.get("DISPLAY"):
     print("SKIP: no X display (run under xvfb-run)")
     sys.exit(SKIP)
 
-CPU = tubemap.vtkTubeMapMapRayCaster
+def CPU():
+    # The reference with central-difference normals, as the volume mapper's (the CPU renderer's
+    # default Sobel gradient shades a smooth wall more smoothly than any GPU path here).
+    c = tubemap.vtkTubeMapMapRayCaster()
+    c.SobelGradientOff()
+    return c
 GPU = tubemap.vtkTubeMapVolumeMapperMapRenderer
 
 
@@ -274,7 +279,8 @@ for mode in (2, 3):
 # 7b. A shader that does not build (broken on purpose): a warning and the CPU's image.
 errors = ErrorCapture()
 os.environ["TUBEMAP_TEST_BREAK_VOLUME_SHADER"] = "1"
-broken = render(GPU, plain.GetOutputPort(0), plain.GetOutputPort(1), LongerSidePixels=200)
+broken = render(GPU, plain.GetOutputPort(0), plain.GetOutputPort(1), LongerSidePixels=200,
+                SobelGradient=False)  # the fallback takes the renderer's own options
 del os.environ["TUBEMAP_TEST_BREAK_VOLUME_SHADER"]
 a, ha, _ = images(render(CPU, plain.GetOutputPort(0), plain.GetOutputPort(1), LongerSidePixels=200))
 b, hb, _ = images(broken)
