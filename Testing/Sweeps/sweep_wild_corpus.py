@@ -15,7 +15,8 @@ Options:
   --start SEED       first seed (default 1)
   --jobs J           cases at the same time (default 1); every map runs with --threads 1
   --case-timeout S   wall-clock limit of one case (default 240 s): a command still running
-                     then is killed and the map counted as a hang
+                     then is killed and the map counted as "timeout" (a hang, or a fine CT that
+                     is merely slow: see README.md)
   --time-limit S     start no new case after S seconds; the summary says how many ran
   --tool PATH        the tubemap executable (default: $TUBEMAP_BIN/tubemap, else on PATH)
   --results FILE     one JSON line per case, appended as cases finish (default
@@ -81,6 +82,9 @@ def line(r):
 
 def summarize(results, planned, elapsed, jobs):
     maps = [(r, name, m) for r in results for name, m in r.get("maps", {}).items()]
+    for _, _, m in maps:  # records written before the outcome was renamed
+        if m.get("outcome") == "hang":
+            m["outcome"] = "timeout"
     outcome = collections.Counter(m.get("outcome") for _, _, m in maps)
     by_kind = collections.defaultdict(collections.Counter)
     for r, name, m in maps:
@@ -120,7 +124,7 @@ def summarize(results, planned, elapsed, jobs):
         "independent_flipped_max": max([indep(m, "flipped") for _, _, m in maps] or [0]),
         "independent_zero_area_max": max([indep(m, "zero_area") for _, _, m in maps] or [0]),
         "inconsistent_maps": outcome.get("inconsistent", 0),
-        "crashes": outcome.get("crash", 0), "hangs": outcome.get("hang", 0),
+        "crashes": outcome.get("crash", 0), "timeouts": outcome.get("timeout", 0),
         "broken_cases": sorted(r["seed"] for r in results if r.get("broken")),
         "jobs": jobs, "wall_s": round(elapsed, 1),
         "case_s_mean": round(sum(walls) / len(walls), 2) if walls else None,

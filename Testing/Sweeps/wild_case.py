@@ -13,8 +13,10 @@ valid is false whenever the independent count is not 0, exit 4 exactly when vali
 the report's flipped/zero-area counts equal the independent ones.
 
 Centerline perturbations (issue 15 point 2), applied to a polyline with a Radius array:
-  cusp          the last 15 mm (at most a third of the length) doubles back into the tube, 0.25 r
-                to one side (a 180-degree turn at the end)
+  cusp          the last 15 mm (at most a third of the length) doubles back into the tube, moving
+                0.25 r to one side within 3 mm (a turn of 120-135 degrees at the end)
+  cusp180       (wild_items.py only) the same, 0.05 r to one side within 10 mm: a 175-178 degree
+                turn, nearly back along itself
   loop          a small loop (radius 0.3 r, at most 4 mm) at a random interior point
   reversed      the points in the opposite order
   resample_0.2, resample_10   resampled by arc length at 0.2 mm and 10 mm
@@ -207,7 +209,10 @@ def perturb(kind, pts, rad, rng, offset_fraction=None):
         info["duplicates"] = dup
         return np.array(out_p), np.array(out_r), info
     s = _arc(pts)
-    if kind == "cusp":
+    if kind in ("cusp", "cusp180"):
+        # cusp: back 0.25 r to one side within 3 mm (a turn of 120-135 degrees); cusp180: 0.05 r
+        # within 10 mm (175-178 degrees, nearly back along itself).
+        side_frac, ramp_mm = (0.25, 3.0) if kind == "cusp" else (0.05, 10.0)
         L = min(15.0, s[-1] / 3.0)
         end = rng.choice(["first", "last"])
         if end == "first":
@@ -216,8 +221,8 @@ def perturb(kind, pts, rad, rng, offset_fraction=None):
         back = np.where(s >= s[-1] - L)[0][:-1][::-1]  # the last L mm, walked backwards
         t = _tangents(pts)[-1]
         side = _normal_towards(t, np.array([0.0, 0.0, 1.0]))
-        ramp = np.minimum(1.0, (s[-1] - s[back]) / 3.0)[:, None]  # off to one side within 3 mm
-        extra = pts[back] + ramp * 0.25 * r[back][:, None] * side
+        ramp = np.minimum(1.0, (s[-1] - s[back]) / ramp_mm)[:, None]
+        extra = pts[back] + ramp * side_frac * r[back][:, None] * side
         p2 = np.concatenate([pts, extra])
         r2 = np.concatenate([r, r[back]])
         if end == "first":
@@ -256,8 +261,8 @@ def judge_map(out, run):
     res["stderr"] = err[-1][:400] if err else ""
     res["stderr_lines"] = len(err)
     rc = run["rc"]
-    if rc is None:
-        res["outcome"] = "hang"
+    if rc is None:  # over the case's time limit (killed): a hang, or a slow fine CT
+        res["outcome"] = "timeout"
         return res
     if rc < 0 or rc > 128 and rc not in (130, 143, 129):
         res["outcome"] = "crash"
@@ -282,7 +287,8 @@ def judge_map(out, run):
         res[k] = rep.get(k)
     res["faces"] = ind.get("triangles")
     rep_in = rep.get("repair") or {}
-    res["repair"] = {k: v for k, v in rep_in.items() if isinstance(v, (int, float)) and v}
+    res["repair"] = {k: v for k, v in rep_in.items()
+                     if isinstance(v, (int, float)) and not isinstance(v, bool) and v}
     total = independent_total(ind)
     why = []
     if total is None:
@@ -382,7 +388,7 @@ def run_case(tool, seed, workdir, timeout=240.0, keep=False, params=None):
             if r["outcome"] != "clean":
                 res["failures"].append("%s map: %s (rc %s%s)" % (name, r["outcome"], r.get("rc"),
                                        ": " + r["stderr"] if r.get("stderr") else ""))
-            if r["outcome"] in ("crash", "hang", "inconsistent"):
+            if r["outcome"] in ("crash", "timeout", "inconsistent"):
                 res["broken"] = True
             if r.get("why"):
                 res["failures"].append("%s map: %s" % (name, "; ".join(r["why"]) if isinstance(r["why"], list) else r["why"]))
@@ -398,12 +404,14 @@ def run_case(tool, seed, workdir, timeout=240.0, keep=False, params=None):
 
 
 if __name__ == "__main__":
-    # python3 wild_case.py perturb KIND IN.vtp OUT.vtp SEED   (the reproducers' perturbation step)
+    # python3 wild_case.py perturb KIND IN.vtp OUT.vtp SEED [OFFSET_FRACTION]   (the reproducers'
+    #     perturbation step)
     # python3 wild_case.py count map.vtp                        (the independent defect count)
     import sys
-    if len(sys.argv) == 6 and sys.argv[1] == "perturb":
+    if len(sys.argv) in (6, 7) and sys.argv[1] == "perturb":
         pts, rad = read_centerline(sys.argv[3])
-        q, qr, info = perturb(sys.argv[2], pts, rad, random.Random(int(sys.argv[5])))
+        q, qr, info = perturb(sys.argv[2], pts, rad, random.Random(int(sys.argv[5])),
+                              offset_fraction=float(sys.argv[6]) if len(sys.argv) == 7 else None)
         write_centerline(sys.argv[4], q, qr)
         print(json.dumps(info))
     elif len(sys.argv) == 3 and sys.argv[1] == "count":
