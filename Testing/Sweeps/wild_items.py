@@ -13,6 +13,7 @@ Items (the inputs are made by this script, seeded, into --workdir):
                                    then `tubemap map --dicom` (segmentation, surface, centerline),
                                    H in 0.5, 0.8, 1.5, 3 mm, N in 0, 20 HU (--skip-fine: no 0.5 mm)
   phantom-H-nN-truecl              the CT-extracted surface with the phantom's true centerline
+  phantom-1.5-n20-cusp180          the same with a centerline that turns back at one end (cusp180)
   colon, colon-noise0.4, colon-loop-quadric, colon-decimate-8k, colon-decimate-4k
                                    the shared real colon (100k faces) with its midline .json: as
                                    given; after Gaussian vertex noise sigma 0.4 mm; after one Loop
@@ -137,6 +138,21 @@ def items(work, skip_fine):
                 return (["--mesh", mesh, "--centerline", os.path.join(P, "centerline.vtp")],
                         ["# the surface written by item %s" % name], {})
             out.append(("phantom-%g-n%d-truecl" % (h, noise), "phantom CT surface", prep_true))
+            if h == 1.5 and noise == 20:
+                def prep_cusp(name="phantom-%g-n%d" % (h, noise), P=P):
+                    # The bent tube: a CT-extracted surface whose centerline turns back
+                    # on itself at one end.
+                    mesh = os.path.join(work, "out-" + name, "surface.vtp")
+                    if not os.path.exists(mesh):
+                        raise RuntimeError("no extracted surface (%s did not write one)" % name)
+                    pts, rad = wild_case.read_centerline(os.path.join(P, "centerline.vtp"))
+                    q, qr, info = wild_case.perturb("cusp180", pts, rad, random.Random(PERTURB_SEED))
+                    cl = wild_case.write_centerline(os.path.join(work, name + "-cusp180.vtp"), q, qr)
+                    return (["--mesh", mesh, "--centerline", cl],
+                            ["# the surface written by item %s" % name,
+                             "/usr/bin/python3 Testing/Sweeps/wild_case.py perturb cusp180 %s/centerline.vtp %s %d"
+                             % (P, cl, PERTURB_SEED)], info)
+                out.append(("phantom-%g-n%d-cusp180" % (h, noise), "phantom CT surface", prep_cusp))
 
     def prep_colon(kind):
         def f():
