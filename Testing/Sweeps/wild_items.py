@@ -45,7 +45,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import wild_case  # noqa: E402
 
-DATA = os.environ.get("TUBEMAP_DATA_DIR") or os.path.join(HERE, "..", "..", "..", "shared", "data")
+DATA = os.path.normpath(os.environ.get("TUBEMAP_DATA_DIR") or os.path.join(HERE, "..", "..", "..", "shared", "data"))
 TIMEOUT = 900
 PERTURB_SEED = 15
 
