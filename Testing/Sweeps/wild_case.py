@@ -347,7 +347,7 @@ def reproducer(p, tool="tubemap"):
         cmds.append("%s map --dicom X/dicom --out Y --faces %d --no-render --threads 1" % (tool, p["faces"]))
     if p["kind"] != "ct":
         mesh = "X/surface.vtp" if p["surface"] == "true" else "Y/surface.vtp"
-        cmds.append("python3 Testing/Sweeps/wild_case.py perturb %s X/centerline.vtp C.vtp %d && "
+        cmds.append("/usr/bin/python3 Testing/Sweeps/wild_case.py perturb %s X/centerline.vtp C.vtp %d && "
                     "%s map --mesh %s --centerline C.vtp --out Z --no-render --threads 1"
                     % (p["kind"], p["perturb_seed"], tool, mesh))
     return " && ".join(cmds)
