@@ -257,7 +257,9 @@ std::string ReportJson(const MapRunFacts& facts, vtkFieldData* fd)
     << Json(fig(tubemap::ArrayNames::MapCenterlineTrimmedStart)) << ", \"trimmed_end\": "
     << Json(fig(tubemap::ArrayNames::MapCenterlineTrimmedEnd)) << ", \"retraced_start\": "
     << Json(fig(tubemap::ArrayNames::MapCenterlineRetracedStart)) << ", \"retraced_end\": "
-    << Json(fig(tubemap::ArrayNames::MapCenterlineRetracedEnd)) << "},\n";
+    << Json(fig(tubemap::ArrayNames::MapCenterlineRetracedEnd)) << ", \"smoothing_passes\": "
+    << Json(fig(tubemap::ArrayNames::MapCenterlineSmoothingPasses)) << ", \"length_before_smoothing\": "
+    << Json(fig(tubemap::ArrayNames::MapCenterlineLengthBeforeSmoothing)) << "},\n";
   vtkAbstractArray* solverUsed = fd->GetAbstractArray(tubemap::ArrayNames::MapSolver);
   j << "  \"solver\": \""
     << (solverUsed && solverUsed->GetNumberOfValues() > 0 ? solverUsed->GetVariantValue(0).ToString() : std::string("unknown"))

@@ -223,6 +223,8 @@ int vtkTubeMapContextPreservingMap::RequestData(
       { tubemap::ArrayNames::MapCenterlineTrimmedEnd, r.Fit.TrimEnd },
       { tubemap::ArrayNames::MapCenterlineRetracedStart, r.Fit.RetracedStart },
       { tubemap::ArrayNames::MapCenterlineRetracedEnd, r.Fit.RetracedEnd },
+      { tubemap::ArrayNames::MapCenterlineSmoothingPasses, static_cast<double>(r.Smoothing.Passes) },
+      { tubemap::ArrayNames::MapCenterlineLengthBeforeSmoothing, r.Smoothing.LengthBefore },
     };
     for (const auto& f : figures)
     {

@@ -705,6 +705,21 @@ def _():
     require(rep["valid"] and rep["flipped_triangles"] == 0, "defects: %r" % rep["defects"])
 
 
+@case("centerline jittered by +-2 mm per point (smoothed, length kept)")
+def _():
+    pts = C.cl + np.random.RandomState(15).uniform(-2.0, 2.0, C.cl.shape)
+    cl = write_centerline(path("jitter.vtp"), pts)  # no Radius: measured on the surface
+    rep = expect_map(["map", "--mesh", C.mesh, "--centerline", cl], outdir())
+    true_length = np.linalg.norm(np.diff(C.cl, axis=0), axis=1).sum()
+    fit = rep["centerline_fit"]
+    require(fit["smoothing_passes"] > 0 and fit["length_before_smoothing"] > 1.5 * true_length,
+            "smoothing: %s passes, %s mm before (true %.1f)" % (fit["smoothing_passes"],
+                                                               fit["length_before_smoothing"], true_length))
+    require(abs(rep["skeleton_length_3d"] / true_length - 1.0) < 0.05,
+            "skeleton %.1f mm, true centerline %.1f mm" % (rep["skeleton_length_3d"], true_length))
+    require(rep["valid"], "defects: %r" % rep["defects"])
+
+
 @case("centerline running 600 mm past one end (too much to trim)")
 def _():
     d1 = C.cl[-1] - C.cl[-4]

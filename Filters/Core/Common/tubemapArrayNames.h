@@ -99,6 +99,8 @@ constexpr const char* MapCenterlineTrimmedStart = "Map.CenterlineTrimmedStart";
 constexpr const char* MapCenterlineTrimmedEnd = "Map.CenterlineTrimmedEnd";
 constexpr const char* MapCenterlineRetracedStart = "Map.CenterlineRetracedStart"; // of the trim
 constexpr const char* MapCenterlineRetracedEnd = "Map.CenterlineRetracedEnd";
+constexpr const char* MapCenterlineSmoothingPasses = "Map.CenterlineSmoothingPasses"; // 0: smooth
+constexpr const char* MapCenterlineLengthBeforeSmoothing = "Map.CenterlineLengthBeforeSmoothing";
 constexpr const char* MapSolver = "Map.Solver"; // string: the Ricci flows' sparse solver
 // The map's defects (tubemapMapDefects.h): Map.Valid 1 when there are none, else 0; one tuple per
 // defect in the others (kind, count, skeleton arc-length range in mm or -1, message).

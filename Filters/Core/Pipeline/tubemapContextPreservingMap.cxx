@@ -303,6 +303,10 @@ void ScaleResult(ContextPreservingMapResult& r, int f)
   {
     *x = ScaleBy(*x, f);
   }
+  for (double* x : { &r.Smoothing.LengthBefore, &r.Smoothing.LengthAfter })
+  {
+    *x = ScaleBy(*x, f);
+  }
   for (double* x : { &fit.OutsideFrom, &fit.OutsideTo })
   {
     *x = *x < 0.0 ? *x : ScaleBy(*x, f);
@@ -527,6 +531,18 @@ ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh,
       if (centerline.size() < 3)
       {
         throw Error("centerline: fewer than 3 points are left inside the surface");
+      }
+    }
+    // A rough (zigzag) centerline is smoothed, unless the smoothed one fits worse.
+    Polyline3 smoothed = centerline;
+    const CenterlineSmoothing sm = SmoothRoughCenterline(smoothed);
+    if (sm.Passes > 0)
+    {
+      const CenterlineFit again = CheckCenterlineFit(closed, smoothed);
+      if (again.Problem.empty() && again.TrimStart + again.TrimEnd == 0.0)
+      {
+        centerline = smoothed;
+        r.Smoothing = sm;
       }
     }
     stage("centerline_fit");

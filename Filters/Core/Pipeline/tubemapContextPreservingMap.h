@@ -63,6 +63,7 @@ struct ContextPreservingMapResult
   NonManifoldRepair NonManifold; // what the non-manifold repair changed (before Repair)
   TopologyRepair Repair;     // what repair changed
   CenterlineFit Fit;         // how the centerline lies in the surface (CheckCenterline)
+  CenterlineSmoothing Smoothing; // a rough centerline smoothed (Passes > 0), tubemapCenterlineFit.h
   SkeletonLayoutResult Layout;
   MapBoundary Boundary;      // Sliced (S1), Correspondence, Radius, Boundary (S2's polygon)
 

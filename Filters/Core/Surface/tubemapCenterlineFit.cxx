@@ -623,4 +623,61 @@ Polyline3 TrimCenterline(const Polyline3& centerline, std::vector<double>& radiu
   }
   return out;
 }
+
+namespace
+{
+double PolylineLength(const Polyline3& p)
+{
+  double l = 0.0;
+  for (size_t i = 1; i < p.size(); ++i)
+  {
+    l += (p[i] - p[i - 1]).norm();
+  }
+  return l;
+}
+
+void BinomialPass(Polyline3& p, Polyline3& tmp)
+{
+  tmp = p;
+  for (size_t i = 1; i + 1 < p.size(); ++i)
+  {
+    p[i] = 0.25 * (tmp[i - 1] + 2.0 * tmp[i] + tmp[i + 1]);
+  }
+}
+}
+
+CenterlineSmoothing SmoothRoughCenterline(Polyline3& centerline, double roughLengthExcess,
+  int maxPasses)
+{
+  CenterlineSmoothing r;
+  r.LengthBefore = r.LengthAfter = PolylineLength(centerline);
+  if (centerline.size() < 3 || !(r.LengthBefore > 0.0))
+  {
+    return r;
+  }
+  Polyline3 trial = centerline, tmp;
+  for (int k = 0; k < 10; ++k)
+  {
+    BinomialPass(trial, tmp);
+  }
+  if (r.LengthBefore <= (1.0 + roughLengthExcess) * PolylineLength(trial))
+  {
+    return r; // smooth: unchanged
+  }
+  double length = r.LengthBefore;
+  for (; r.Passes < maxPasses;)
+  {
+    BinomialPass(centerline, tmp);
+    ++r.Passes;
+    const double l = PolylineLength(centerline);
+    const bool done = l > (1.0 - 0.002) * length;
+    length = l;
+    if (done && r.Passes >= 10)
+    {
+      break;
+    }
+  }
+  r.LengthAfter = length;
+  return r;
+}
 }

@@ -98,6 +98,21 @@ CenterlineFit CheckCenterlineFit(const TriMesh& closedMesh, const Polyline3& cen
 
 namespace tubemap
 {
+// Rough centerlines (a voxel skeleton's staircase, a jittered or noisy trace): the zigzag inflates
+// the arc length (the map's length and every skeleton position along it) and folds the map.
+// A centerline is rough when 10 binomial smoothing passes ((p[i-1] + 2 p[i] + p[i+1]) / 4, ends
+// fixed) shorten it by more than RoughLengthExcess; it is then smoothed by such passes until one
+// shortens it by less than 0.2 % (at most MaxPasses). A smooth centerline, however curved, loses
+// far less than that (0.01 % for the real colon's midline) and is returned unchanged.
+struct CenterlineSmoothing
+{
+  int Passes = 0;             // 0: not rough, unchanged
+  double LengthBefore = 0;    // mm
+  double LengthAfter = 0;     // mm
+};
+CenterlineSmoothing SmoothRoughCenterline(Polyline3& centerline, double roughLengthExcess = 0.1,
+  int maxPasses = 200);
+
 // The part of `centerline` between arc lengths from and to (mm from its first point), ends
 // interpolated; `radius` (one per point, or empty) is trimmed alike.
 Polyline3 TrimCenterline(const Polyline3& centerline, std::vector<double>& radius, double from,

@@ -274,3 +274,43 @@ TEST(CenterlineFit, RetracedEndsAreTrimmedBackToTheTurn)
   }
   EXPECT_TRUE(Contains(CheckCenterlineFit(t.Mesh, most).Problem, "turns back on itself"));
 }
+
+TEST(CenterlineFit, RoughCenterlinesAreSmoothedSmoothOnesKept)
+{
+  // The tube's own centerline, and the real colon's midline, are left exactly as they are.
+  const TubeCase t = Tube();
+  Polyline3 clean = t.Centerline;
+  EXPECT_EQ(SmoothRoughCenterline(clean).Passes, 0);
+  EXPECT_EQ(clean, t.Centerline);
+  const std::string midlinePath = DataFile("gca-colon/large_intestine_path.json");
+  if (!midlinePath.empty())
+  {
+    const Polyline3 midline = ReadMidlinePoints(midlinePath);
+    Polyline3 m = midline;
+    EXPECT_EQ(SmoothRoughCenterline(m).Passes, 0);
+    EXPECT_EQ(m, midline);
+  }
+  // Jittered by +-2 mm per point (1 mm apart): the zigzag more than doubles the length; the
+  // smoothed line is within 3 % of the true length and within 1 mm of the true curve on average.
+  std::mt19937_64 rng(21);
+  Polyline3 rough = t.Centerline;
+  for (Vec3& p : rough)
+  {
+    p += Vec3(Uniform(rng) - 0.5, Uniform(rng) - 0.5, Uniform(rng) - 0.5) * 4.0;
+  }
+  double trueLength = 0.0;
+  for (size_t i = 1; i < t.Centerline.size(); ++i)
+  {
+    trueLength += (t.Centerline[i] - t.Centerline[i - 1]).norm();
+  }
+  const CenterlineSmoothing s = SmoothRoughCenterline(rough);
+  EXPECT_GT(s.Passes, 0);
+  EXPECT_GT(s.LengthBefore, 1.8 * trueLength);
+  EXPECT_NEAR(s.LengthAfter / trueLength, 1.0, 0.03);
+  double mean = 0.0;
+  for (size_t i = 0; i < rough.size(); ++i)
+  {
+    mean += (rough[i] - t.Centerline[i]).norm() / static_cast<double>(rough.size());
+  }
+  EXPECT_LT(mean, 1.0);
+}
