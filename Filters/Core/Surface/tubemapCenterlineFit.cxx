@@ -431,7 +431,7 @@ CenterlineFit CheckCenterlineFit(
   // Retraced ends: a centerline whose end turns back into the tube it came along (a cusp, as a
   // skeletonization leaves at a blunt end) covers that stretch twice; the untangled 2D skeleton
   // then folds the map there. The part after the turn is redundant and is trimmed: samples
-  // within half a radius of samples more than 1.5 radii earlier (later, at the start) along
+  // within half a radius of samples more than one radius earlier (later, at the start) along
   // the curve, back to the turning point.
   size_t keepFrom = trimmed ? i0 : 0, keepTo = trimmed ? i1 : s.Points.size() - 1;
   {
@@ -448,7 +448,7 @@ CenterlineFit CheckCenterlineFit(
         {
           continue;
         }
-        if (atEnd ? s.Arc[u] < s.Arc[k] - 1.5 * R : s.Arc[u] > s.Arc[k] + 1.5 * R)
+        if (atEnd ? s.Arc[u] < s.Arc[k] - 1.0 * R : s.Arc[u] > s.Arc[k] + 1.0 * R)
         {
           return true;
         }
@@ -467,7 +467,7 @@ CenterlineFit CheckCenterlineFit(
       for (Index j : near)
       {
         const size_t u = static_cast<size_t>(j);
-        const bool far = atEnd ? s.Arc[u] < s.Arc[end] - 1.5 * R : s.Arc[u] > s.Arc[end] + 1.5 * R;
+        const bool far = atEnd ? s.Arc[u] < s.Arc[end] - 1.0 * R : s.Arc[u] > s.Arc[end] + 1.0 * R;
         const double d = (s.Points[u] - s.Points[end]).norm();
         if (u >= keepFrom && u <= keepTo && far && d < bestD)
         {

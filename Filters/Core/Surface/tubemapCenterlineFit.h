@@ -36,7 +36,7 @@
 // Retraced ends: an end that turns back into the tube it came along (a cusp, which a
 // skeletonization leaves at a blunt end: the map folds there) is trimmed back to the turning
 // point, found as the run of end samples within half a typical radius of samples more than
-// 1.5 radii away along the curve (so retraces longer than 0.75 radii are found; RetracedStart /
+// one radius away along the curve (so retraces longer than half a radius are found; RetracedStart /
 // RetracedEnd, included in TrimStart /
 // TrimEnd); more than MaxTrimFraction trimmed in all is refused.
 // Refusal rules (Problem non-empty; the pipeline throws it): the points are out of order;
