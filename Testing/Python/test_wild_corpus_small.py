@@ -10,7 +10,7 @@ Asserted for every map: no crash and no hang (a time limit per case); report.jso
 with an independent count of flipped, zero-area and unmapped map triangles made from map.vtp's
 points alone (valid false whenever that count is not 0, exit 4 exactly when valid is false, the
 reported flipped / zero-area counts equal the independent ones); and for the cases known to be
-clean (all but seed 31's centerline map and seed 167's CT map, measured at e11066f), exit 0,
+clean (all but seed 167's CT map; seed 31's centerline map was defective at e11066f), exit 0,
 valid, no defects and an independent count of 0.
 copy of a clean map.vtp with one vertex moved onto its neighbour and two vertices swapped it must
 find zero-area and flipped triangles.
@@ -44,11 +44,11 @@ BOTH = ("ct", "centerline")
 CASES = [(params(3, "ct", "extracted"), BOTH),
          (params(4, "ct", "extracted", spacing=2.5, noise=0.0, faces=15000, position="FFP"), BOTH)]
 CASES += [(params(10 + i, k, "true"), BOTH) for i, k in enumerate(wild_case.PERTURBATIONS)]
-# Seed 31 (jitter on the 3 mm extracted surface) is known defective: exit 4 with 162 flipped map
-# triangles in its centerline map, all of them reported (measured 2026-12-24 at e11066f); it checks the exit-4 path's
-# consistency. When the fold repair removes them it is reported clean here, not failed.
+# Seed 31 (jitter on the 3 mm extracted surface) was defective at e11066f (exit 4, 162 flipped
+# map triangles in its centerline map, all reported); clean since rough centerlines are smoothed,
+# so it must stay clean.
 CASES += [(params(30, "cusp", "extracted", position="HFP"), BOTH),
-          (params(31, "jitter", "extracted", noise=0.0), ("ct",)),
+          (params(31, "jitter", "extracted", noise=0.0), BOTH),
           # Sweep seed 167: TubeMap's own CT pipeline at 2.99 mm gives a map with 1 flipped
           # triangle (exit 4; measured at e11066f): the exit-4 path of a CT-only map.
           (wild_case.case_parameters(167), ())]
