@@ -945,7 +945,7 @@ def _():
     if SANITIZERS:
         # The instrumented Python package could only load into this interpreter with the ASan
         # runtime preloaded; the CLI case above runs the same filter under the sanitizers.
-        skip_case("under the sanitizers: in-process Python filter, not the CLI")
+        print("  not under the sanitizers: in-process Python filter; the CLI case above runs the same filter")
         return
     import tubemap
     from tubemap_testing import ErrorCapture
