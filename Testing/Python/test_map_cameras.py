@@ -16,7 +16,7 @@ import numpy as np
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy, numpy_to_vtk
 
-from tubemap_testing import check
+from tubemap_testing import SKIP, check
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Sweeps"))
 import phantom_case  # noqa: E402
@@ -102,4 +102,6 @@ with tempfile.TemporaryDirectory() as tmp:
         line = np.array(json.load(open(path))["points"], dtype=float)
         judge("real 100k colon", os.path.join(out, "map.vtp"), read(mesh), line)
     else:
-        print("note: real colon absent (%s): only the phantom is checked" % colon)
+        # Every phantom check above passed, but the colon could not be checked: skipped, not passed.
+        print("SKIP (part): real colon absent (%s): only the phantom was checked" % colon)
+        sys.exit(SKIP)

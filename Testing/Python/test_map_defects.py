@@ -104,6 +104,7 @@ def write_centerline(path, pts, radius):
 
 def main():
     defective = []
+    skipped = False
     with tempfile.TemporaryDirectory() as tmp:
         ph = os.path.join(tmp, "phantom")
         res = subprocess.run([TOOL, "phantom", "--out", ph, "--rings", "12", "--ring-vertices", "12",
@@ -128,12 +129,15 @@ def main():
                 defective.append("TotalSegmentator CT")
         else:
             print("SKIP (case): shared data not found at %s" % ct)
+            skipped = True
     check("clean phantom" not in defective, "the clean phantom's map is valid")
     if not defective:
         print("NOTE: no case is defective any more; the exit-4 path went untested here "
               "(core.MapDefects still covers the defect list)")
     else:
         print("defective path exercised by: %s" % ", ".join(defective))
+    if skipped:
+        sys.exit(SKIP)  # the real-CT case could not run: reported as skipped, not passed
 
 
 if __name__ == "__main__":

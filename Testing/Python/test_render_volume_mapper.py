@@ -310,8 +310,8 @@ compare("coarse grid", coarse.GetOutputPort(0), coarse.GetOutputPort(1), 1.0, Lo
 # 9. The colon phantom's own map (the CLI's phantom and map, as in test_render_phantom_polyps).
 tool = os.path.join(os.environ.get("TUBEMAP_BIN", ""), "tubemap")
 if not os.path.exists(tool):
-    print("SKIPPED CHECK: the phantom map (no tubemap CLI at %s)" % tool)
-    sys.exit(0)
+    print("SKIP (part): the phantom map (no tubemap CLI at %s)" % tool)
+    sys.exit(SKIP)
 with tempfile.TemporaryDirectory() as tmp:
     ph = os.path.join(tmp, "phantom")
     common = ["--rings", "3", "--ring-vertices", "32", "--spacing", "0.8", "--quiet"]
