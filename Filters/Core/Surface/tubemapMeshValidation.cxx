@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tubemapMeshValidation.h"
 
+#include "tubemapSurfaceUnionFind.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -13,44 +15,7 @@ namespace tubemap
 {
 namespace
 {
-// Union-find with path halving; the representative of a merged set is its smallest element,
-// which keeps the cleaned mesh in input order.
-struct MinUnionFind
-{
-  std::vector<Index> Parent;
-  explicit MinUnionFind(Index n)
-    : Parent(static_cast<std::size_t>(n))
-  {
-    std::iota(this->Parent.begin(), this->Parent.end(), Index(0));
-  }
-  Index Find(Index x)
-  {
-    while (this->Parent[x] != x)
-    {
-      this->Parent[x] = this->Parent[this->Parent[x]];
-      x = this->Parent[x];
-    }
-    return x;
-  }
-  bool Union(Index a, Index b)
-  {
-    a = this->Find(a);
-    b = this->Find(b);
-    if (a == b)
-    {
-      return false;
-    }
-    if (a < b)
-    {
-      this->Parent[b] = a;
-    }
-    else
-    {
-      this->Parent[a] = b;
-    }
-    return true;
-  }
-};
+using surface::MinUnionFind; // tubemapSurfaceUnionFind.h
 
 double TwiceArea(const Vec3& a, const Vec3& b, const Vec3& c)
 {

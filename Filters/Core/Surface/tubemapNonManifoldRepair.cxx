@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tubemapNonManifoldRepair.h"
 
+#include "tubemapSurfaceUnionFind.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -12,33 +14,7 @@ namespace
 {
 constexpr double kPi = 3.14159265358979323846;
 
-struct UnionFind
-{
-  std::vector<Index> Parent;
-  explicit UnionFind(Index n)
-    : Parent(static_cast<std::size_t>(n))
-  {
-    std::iota(this->Parent.begin(), this->Parent.end(), Index(0));
-  }
-  Index Find(Index x)
-  {
-    while (this->Parent[x] != x)
-    {
-      this->Parent[x] = this->Parent[this->Parent[x]];
-      x = this->Parent[x];
-    }
-    return x;
-  }
-  void Union(Index a, Index b)
-  {
-    a = this->Find(a);
-    b = this->Find(b);
-    if (a != b)
-    {
-      this->Parent[std::max(a, b)] = std::min(a, b);
-    }
-  }
-};
+using UnionFind = surface::MinUnionFind; // tubemapSurfaceUnionFind.h
 
 // Slot s = 3 f + k is the directed edge Triangles[f][k] -> Triangles[f][(k + 1) % 3].
 Index From(const std::vector<Triangle>& t, Index s)
