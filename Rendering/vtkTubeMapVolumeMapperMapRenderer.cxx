@@ -677,26 +677,8 @@ bool vtkTubeMapVolumeMapperMapRenderer::RenderImage(const tubemap::MapRayCaster&
             const tubemap::Vec3 q0 = M * (C - origin);
             const tubemap::Vec3 dq = (M * d) * h;
             const double tEnd = o.FarFactor * L + o.FarOffset;
-            double kLo = 0.0, kHi = std::floor(tEnd / h);
-            for (int ax = 0; ax < 3 && kLo <= kHi; ++ax)
-            {
-              const double hiIdx = dims[ax] - 1;
-              if (dq[ax] == 0.0)
-              {
-                if (q0[ax] < 0.0 || q0[ax] > hiIdx)
-                {
-                  kHi = -1.0;
-                }
-                continue;
-              }
-              double k0 = (0.0 - q0[ax]) / dq[ax], k1 = (hiIdx - q0[ax]) / dq[ax];
-              if (k0 > k1)
-              {
-                std::swap(k0, k1);
-              }
-              kLo = std::max(kLo, std::ceil(k0));
-              kHi = std::min(kHi, std::floor(k1));
-            }
+            double kLo = 0.0, kHi = 0.0;
+            tubemap::ClipRayToGrid(q0, dq, dims, tEnd, h, kLo, kHi); // as the CPU caster clips
             const tubemap::Vec3 light = -(toGrid * d).normalized();
             t2[0] = float(light[0]), t2[1] = float(light[1]), t2[2] = float(light[2]);
             if (kLo > kHi)

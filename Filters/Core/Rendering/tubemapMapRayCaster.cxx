@@ -453,26 +453,8 @@ void MapRayCaster::CastRow(int row, const std::vector<MapPixelSample>& pixels, c
     const Vec3 q0 = M * (Cp - origin);
     const Vec3 dq = (M * d) * h; // index-space step
     const double tEnd = o.FarFactor * L + o.FarOffset;
-    double kLo = 0.0, kHi = std::floor(tEnd / h);
-    for (int ax = 0; ax < 3 && kLo <= kHi; ++ax)
-    {
-      const double hiIdx = dims[ax] - 1;
-      if (dq[ax] == 0.0)
-      {
-        if (q0[ax] < 0.0 || q0[ax] > hiIdx)
-        {
-          kHi = -1.0;
-        }
-        continue;
-      }
-      double k0 = (0.0 - q0[ax]) / dq[ax], k1 = (hiIdx - q0[ax]) / dq[ax];
-      if (k0 > k1)
-      {
-        std::swap(k0, k1);
-      }
-      kLo = std::max(kLo, std::ceil(k0));
-      kHi = std::min(kHi, std::floor(k1));
-    }
+    double kLo = 0.0, kHi = 0.0;
+    ClipRayToGrid(q0, dq, dims, tEnd, h, kLo, kHi);
     const Vec3 l = -d;
 
     if (!dvr)
@@ -816,6 +798,32 @@ MapRenderStats MapRayCaster::Render(std::uint8_t* rgba, float* hitPoints,
   }
   ReportProgress(progress, 1.0);
   return total;
+}
+
+void ClipRayToGrid(const Vec3& q0, const Vec3& dq, const std::array<int, 3>& dims, double tEnd,
+  double h, double& kLo, double& kHi)
+{
+  kLo = 0.0;
+  kHi = std::floor(tEnd / h);
+  for (int ax = 0; ax < 3 && kLo <= kHi; ++ax)
+  {
+    const double hiIdx = dims[ax] - 1;
+    if (dq[ax] == 0.0)
+    {
+      if (q0[ax] < 0.0 || q0[ax] > hiIdx)
+      {
+        kHi = -1.0;
+      }
+      continue;
+    }
+    double k0 = (0.0 - q0[ax]) / dq[ax], k1 = (hiIdx - q0[ax]) / dq[ax];
+    if (k0 > k1)
+    {
+      std::swap(k0, k1);
+    }
+    kLo = std::max(kLo, std::ceil(k0));
+    kHi = std::min(kHi, std::floor(k1));
+  }
 }
 
 MapImage RenderMap(const MapRenderInput& input, const MapVolume* volume,

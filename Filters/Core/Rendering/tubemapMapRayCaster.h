@@ -223,6 +223,13 @@ private:
   Index Outside = 0;
 };
 
+// The samples k = kLo..kHi (kHi < kLo: none) of a ray q0 + k dq in voxel-index space that lie
+// inside a grid of `dims` voxels, with k bounded to [0, floor(tEnd / h)] (tEnd: the ray's length
+// in mm, h: its step in mm). Shared by the CPU ray caster and the volume-mapper renderer, which
+// must clip their rays identically to agree.
+void ClipRayToGrid(const Vec3& q0, const Vec3& dq, const std::array<int, 3>& dims, double tEnd,
+  double h, double& kLo, double& kHi);
+
 // Convenience: the whole image in one call.
 struct MapImage
 {
