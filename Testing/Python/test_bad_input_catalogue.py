@@ -162,7 +162,7 @@ def write_poly(path, pts, tris=None, lines=None, point_arrays=None):
     if tris is not None:
         cells = vtk.vtkCellArray()
         for t in tris:
-            cells.InsertNextCell(3, [int(i) for i in t])
+            cells.InsertNextCell(len(t), [int(i) for i in t])
         pd.SetPolys(cells)
     if lines is not None:
         cells = vtk.vtkCellArray()
@@ -538,6 +538,47 @@ def _():
             "relative to its extent (tolerance 1e-6)" % (np.abs(m - b).max(), rel))
 
 
+@case("quads and triangle strips (triangulated and reported)")
+def _():
+    # Adjacent triangle pairs (a, b, c) + (a, c, d) merged into quads (a, b, c, d), greedily.
+    owner = {}
+    for i, (a, b, c) in enumerate(C.tris.tolist()):
+        for e in ((a, b), (b, c), (c, a)):
+            owner[e] = i
+    used, cells = set(), []
+    for i, (a, b, c) in enumerate(C.tris.tolist()):
+        if i in used:
+            continue
+        for x, y, z in ((a, b, c), (b, c, a), (c, a, b)):
+            j = owner.get((x, z))  # the neighbour across edge (z, x) runs x -> z
+            if j is not None and j not in used and j != i:
+                d = [v for v in C.tris[j].tolist() if v not in (x, z)][0]
+                cells.append([x, y, z, d])
+                used.update((i, j))
+                break
+        else:
+            cells.append([a, b, c])
+            used.add(i)
+    quads = sum(1 for c in cells if len(c) == 4)
+    require(quads > len(C.tris) // 10, "only %d quads made of %d triangles" % (quads, len(C.tris)))
+    rep = expect_map(["map", "--mesh", write_poly(path("quads.vtp"), C.pts, cells), "--centerline", C.centerline], outdir())
+    require(rep["input"]["cells_triangulated"] == quads and rep["valid"],
+            "cells_triangulated %s (%d quads), valid %s" % (rep["input"]["cells_triangulated"], quads, rep["valid"]))
+    # The same surface as triangle strips (vtkStripper).
+    pd = read_poly(C.mesh)
+    st = vtk.vtkStripper()
+    st.SetInputData(pd)
+    st.Update()
+    require(st.GetOutput().GetNumberOfStrips() > 0, "vtkStripper made no strips")
+    w = vtk.vtkXMLPolyDataWriter()
+    w.SetFileName(path("strips.vtp"))
+    w.SetInputData(st.GetOutput())
+    require(w.Write() == 1, "could not write the strips")
+    rep = expect_map(["map", "--mesh", w.GetFileName(), "--centerline", C.centerline], outdir())
+    require(rep["input"]["cells_triangulated"] > 0 and rep["valid"] and rep["flipped_triangles"] == 0,
+            "strips: cells_triangulated %s, valid %s" % (rep["input"]["cells_triangulated"], rep["valid"]))
+
+
 @case("inward normals (whole mesh flipped, reoriented)")
 def _():
     out = outdir()
@@ -794,6 +835,14 @@ def midline_case(text, phrase):
 
 def midline_points():
     return json.dumps([[float(x) for x in p] for p in C.cl[::5]])
+
+
+@case("midline JSON with a UTF-8 byte order mark (accepted)")
+def _():
+    f = path("bom.json")
+    open(f, "wb").write(b"\xef\xbb\xbf" + json.dumps({"points": [[float(x) for x in p] for p in C.cl]}).encode())
+    rep = expect_map(["map", "--mesh", C.mesh, "--centerline", f], outdir())
+    require(rep["valid"], "defects: %r" % rep["defects"])
 
 
 @case("midline JSON: wrong types (points as strings)")
