@@ -13,6 +13,8 @@
 #include <deque>
 #include <limits>
 #include <string>
+#include <tuple>
+#include <utility>
 
 namespace tubemap
 {
@@ -280,13 +282,6 @@ FoldUntangleResult UntangleFolds(const std::vector<Triangle>& triangles, Polylin
   // limit).
   double budget =
     std::max(options.WorkPerTriangle * static_cast<double>(nf), options.MinimumWork);
-  std::vector<char> folded;
-  result.FoldedBefore = CountFoldedTriangles(triangles, pos, orientationSign, &folded);
-  result.FoldedAfter = result.FoldedBefore;
-  if (result.FoldedBefore == 0)
-  {
-    return result;
-  }
   // Work counter-clockwise: mirror x where an orientation is clockwise.
   const double ms = orientationSign < 0 ? -1.0 : 1.0;
   Polyline2 work = pos;
@@ -295,6 +290,35 @@ FoldUntangleResult UntangleFolds(const std::vector<Triangle>& triangles, Polylin
     p.x() *= ms;
   }
   const Polyline2 before = work;
+  // "Bad": folded, or degenerate below the area floor (fixed from the input map's mean area, so
+  // that optimising a patch cannot move the bar).
+  double meanArea = 0.0;
+  for (const Triangle& t : triangles)
+  {
+    meanArea += std::abs(SignedArea(work, t));
+  }
+  meanArea /= std::max<double>(1.0, static_cast<double>(nf));
+  const double areaFloor = std::max(0.0, options.DegenerateRelativeArea) * meanArea;
+  const auto isBad = [&](const Triangle& t) { return SignedArea(work, t) <= areaFloor; };
+  std::vector<char> folded(nf, 0);
+  const auto countBad = [&]() {
+    Index folds = 0, degenerate = 0;
+    for (Index f = 0; f < nf; ++f)
+    {
+      const double a = SignedArea(work, triangles[f]);
+      folded[f] = a <= areaFloor ? 1 : 0;
+      folds += a <= 0.0 ? 1 : 0;
+      degenerate += (a > 0.0 && a <= areaFloor) ? 1 : 0;
+    }
+    return std::make_pair(folds, degenerate);
+  };
+  std::tie(result.FoldedBefore, result.DegenerateBefore) = countBad();
+  result.FoldedAfter = result.FoldedBefore;
+  result.DegenerateAfter = result.DegenerateBefore;
+  if (result.FoldedBefore + result.DegenerateBefore == 0)
+  {
+    return result;
+  }
 
   // Vertex -> faces.
   std::vector<Index> start(n + 1, 0), faces(3 * nf);
@@ -421,7 +445,7 @@ FoldUntangleResult UntangleFolds(const std::vector<Triangle>& triangles, Polylin
       bool anyFolded = false;
       for (Index f : patchFaces)
       {
-        anyFolded = anyFolded || SignedArea(work, triangles[f]) <= 0.0;
+        anyFolded = anyFolded || isBad(triangles[f]);
       }
       if (!anyFolded)
       {
@@ -460,7 +484,7 @@ FoldUntangleResult UntangleFolds(const std::vector<Triangle>& triangles, Polylin
       Index foldsBefore = 0;
       for (Index f : patch.Faces)
       {
-        foldsBefore += SignedArea(work, triangles[f]) <= 0.0 ? 1 : 0;
+        foldsBefore += isBad(triangles[f]) ? 1 : 0;
       }
       std::vector<Vec2, Eigen::aligned_allocator<Vec2>> saved(patch.Free.size());
       for (std::size_t i = 0; i < patch.Free.size(); ++i)
@@ -472,7 +496,7 @@ FoldUntangleResult UntangleFolds(const std::vector<Triangle>& triangles, Polylin
       Index foldsAfter = 0;
       for (Index f : patch.Faces)
       {
-        foldsAfter += SignedArea(work, triangles[f]) <= 0.0 ? 1 : 0;
+        foldsAfter += isBad(triangles[f]) ? 1 : 0;
       }
       if (foldsAfter >= foldsBefore)
       {
@@ -482,8 +506,8 @@ FoldUntangleResult UntangleFolds(const std::vector<Triangle>& triangles, Polylin
         }
       }
     }
-    result.FoldedAfter = CountFoldedTriangles(triangles, work, 1, &folded);
-    if (result.FoldedAfter == 0)
+    std::tie(result.FoldedAfter, result.DegenerateAfter) = countBad();
+    if (result.FoldedAfter + result.DegenerateAfter == 0)
     {
       break;
     }

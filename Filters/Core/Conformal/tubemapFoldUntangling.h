@@ -30,7 +30,10 @@
 //
 // Input: triangles, positions (in place), fixed flags per vertex (the boundary), the expected
 // orientation (+1 counter-clockwise, -1 clockwise), and per triangle the reference edge matrix
-// (columns: edge 0->1 and edge 0->2, in the frame of pos, with the expected orientation).
+// (columns: edge 0->1 and edge 0->2, in the frame of pos, with the expected orientation). Every
+// triangle of a patch needs a usable reference (finite, with the expected orientation); a patch
+// holding an unusable one is not optimised, so the caller supplies a fallback shape there (the
+// composition uses the 3D triangle's own shape).
 // Cost: proportional to the patch sizes. Throws tubemap::Error on size mismatches or
 // non-finite positions. A patch whose optimisation does not reduce its folds is restored.
 #ifndef tubemapFoldUntangling_h
@@ -54,13 +57,24 @@ struct FoldUntangleOptions
   // Total work, in triangle-energy evaluations per triangle of the whole map (all patches, all
   // iterations): 1000 x 74,616 triangles is about 2 s on the phantom. Deterministic.
   double WorkPerTriangle = 1000.0;
-  double MinimumWork = 2e7; // ... but at least this many (about 1 s)
+  // ... but at least this many (about 5 s): the TotalSegmentator CT's 12.5k-face surface starts
+  // with 269 folds and 39 crushed triangles and needs more than 2e7 (it stopped with 44 left).
+  double MinimumWork = 2e8;
+  // A triangle whose oriented area is at most this fraction of the map's mean |area| is treated
+  // like a fold (a patch grows around it and must remove it): a conformal map crushes a thin
+  // protrusion of the surface exponentially, to triangles of 1e-14 of the mean area measured on
+  // a CT's extracted colon, which show nothing of the wall. 0 = only true folds.
+  // (tubemapMapDefects reports "zero_area_triangles" at 1e-8; this is stricter so that a
+  // repaired map passes that check with a margin.)
+  double DegenerateRelativeArea = 1e-6;
 };
 
 struct FoldUntangleResult
 {
   Index FoldedBefore = 0;
   Index FoldedAfter = 0;
+  Index DegenerateBefore = 0; // not folded, but at most DegenerateRelativeArea x mean |area|
+  Index DegenerateAfter = 0;
   Index MovedVertices = 0;
   int Patches = 0;  // patch optimisations run (all groups, all growth steps)
   int LargestRings = 0;

@@ -7,6 +7,7 @@
 #include "tubemapHarmonicMap.h"
 #include "tubemapPlanarTriangleLocator.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -27,6 +28,105 @@ ProgressCallback Part(const ProgressCallback& cb, double from, double to)
     return nullptr;
   }
   return [cb, from, to](double f) { return cb(from + (to - from) * f); };
+}
+
+// Triangles of f that are not folded but have at most relativeArea x the mean |area| (0 when
+// relativeArea <= 0).
+Index CountDegenerateTriangles(const std::vector<Triangle>& triangles, const Polyline2& pos,
+  int orientationSign, double relativeArea)
+{
+  if (!(relativeArea > 0.0) || triangles.empty())
+  {
+    return 0;
+  }
+  double mean = 0.0;
+  for (const Triangle& t : triangles)
+  {
+    mean += std::abs(SignedArea(pos, t));
+  }
+  mean /= static_cast<double>(triangles.size());
+  Index n = 0;
+  for (const Triangle& t : triangles)
+  {
+    const double a = orientationSign * SignedArea(pos, t);
+    n += (a > 0.0 && a <= relativeArea * mean) ? 1 : 0;
+  }
+  return n;
+}
+
+// Reference shape of each surface triangle for the untangling (tubemapFoldUntangling.h): its D1
+// edges mapped by the (orientation preserving) affine piece of phi2^-1 o h at its D1 centroid,
+// i.e. the shape the composed map asks for. Where that shape is unusable (the centroid is not
+// located, or phi1 crushed the triangle to below 1e-8 of the typical area ratio, as it does to a
+// thin protrusion of the surface) the triangle's own 3D shape stands in, scaled by the map's
+// median linear scale: a patch holding one unusable shape could not be optimised at all.
+std::vector<Eigen::Matrix2d> UntanglingReferenceShapes(const TriMesh& surface,
+  const Polyline2& d1, const std::vector<Triangle>& targetTriangles, const Polyline2& d2Deformed,
+  const Polyline2& s2Positions, const PlanarTriangleLocator& locator, int orientationSign)
+{
+  const Index nf = static_cast<Index>(surface.Triangles.size());
+  std::vector<Eigen::Matrix2d> reference(nf);
+  std::vector<Eigen::Matrix2d> own(nf); // the 3D shape, isometric, with the expected orientation
+  std::vector<double> scale2;           // det(reference) / det(own) where both are usable
+  scale2.reserve(nf);
+  for (Index f = 0; f < nf; ++f)
+  {
+    const Triangle& t = surface.Triangles[f];
+    const Vec3 e1 = surface.Points[t[1]] - surface.Points[t[0]];
+    const Vec3 e2 = surface.Points[t[2]] - surface.Points[t[0]];
+    const double l1 = e1.norm();
+    Eigen::Matrix2d S = Eigen::Matrix2d::Zero();
+    if (l1 > 0.0)
+    {
+      S(0, 0) = l1;
+      S(0, 1) = e1.dot(e2) / l1;
+      S(1, 1) = e1.cross(e2).norm() / l1;
+    }
+    S.row(0) *= orientationSign < 0 ? -1.0 : 1.0;
+    own[f] = S;
+
+    const Vec2 c = (d1[t[0]] + d1[t[1]] + d1[t[2]]) / 3.0;
+    const PlanarTriangleLocator::Hit hit = locator.Locate(c);
+    if (hit.Triangle < 0)
+    {
+      reference[f] = Eigen::Matrix2d::Constant(std::nan(""));
+      continue;
+    }
+    Eigen::Matrix2d E;
+    E.col(0) = d1[t[1]] - d1[t[0]];
+    E.col(1) = d1[t[2]] - d1[t[0]];
+    const Triangle& u = targetTriangles[hit.Triangle];
+    Eigen::Matrix2d P, Q;
+    P.col(0) = d2Deformed[u[1]] - d2Deformed[u[0]];
+    P.col(1) = d2Deformed[u[2]] - d2Deformed[u[0]];
+    Q.col(0) = s2Positions[u[1]] - s2Positions[u[0]];
+    Q.col(1) = s2Positions[u[2]] - s2Positions[u[0]];
+    reference[f] = Q * P.inverse() * E;
+    const double dr = orientationSign * reference[f].determinant();
+    const double ds = orientationSign * S.determinant();
+    if (std::isfinite(dr) && dr > 0.0 && ds > 0.0)
+    {
+      scale2.push_back(dr / ds);
+    }
+  }
+  double median = 1.0;
+  if (!scale2.empty())
+  {
+    std::nth_element(scale2.begin(), scale2.begin() + scale2.size() / 2, scale2.end());
+    median = scale2[scale2.size() / 2];
+  }
+  const double s = std::sqrt(median);
+  for (Index f = 0; f < nf; ++f)
+  {
+    const double dr = orientationSign * reference[f].determinant();
+    const double ds = orientationSign * own[f].determinant();
+    const bool usable = reference[f].allFinite() && dr > 1e-8 * median * ds;
+    if (!usable && ds > 0.0)
+    {
+      reference[f] = s * own[f];
+    }
+  }
+  return reference;
 }
 
 // The target triangulation's boundary loop must hold the polygon vertices 0 .. n-1 in order,
@@ -265,51 +365,47 @@ SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<
   r.OrientationSign = s1 * s2;
   r.FoldedTrianglesBeforeRepair = CountFoldedTriangles(surface.Triangles, r.Positions, r.OrientationSign);
   r.FoldedTriangles = r.FoldedTrianglesBeforeRepair;
+  r.FoldedAfterLocalRepair = r.FoldedTriangles;
   if (r.FoldedTriangles > 0 && options.RepairFolds)
   {
+    // The kernel repair is cheap and, where it removes every fold, exact (a fold-free map with
+    // this simple fixed boundary is a bijection onto the polygon). Where it fails, its Laplacian
+    // steps may have pushed vertices out of a non-convex polygon (66 interior vertices outside it
+    // on the TotalSegmentator CT), from where no untangling brings them back: the untangling
+    // then starts again from the composition's own positions, which all lie inside.
+    const Polyline2 composed = r.Positions;
     const FoldRepairResult rep =
       RepairFoldsLocally(surface.Triangles, r.Positions, onBoundary, r.OrientationSign);
-    r.FoldedTriangles = rep.FoldedAfter;
-    r.RepairedVertices = rep.MovedVertices;
     r.FoldedAfterLocalRepair = rep.FoldedAfter;
-    if (r.FoldedTriangles > 0)
+    if (rep.FoldedAfter == 0)
     {
-      // The kernel repair cannot move a vertex whose star has no kernel (a tangle several
-      // vertices deep, typically in a pinched neck of the polygon): untangle growing patches.
-      // Reference shape of each surface triangle: its D1 edges mapped by the (orientation
-      // preserving) affine piece of phi2^-1 o h at its D1 centroid.
-      const PlanarTriangleLocator locator(r.DeformedTargetPositions, r.Target.Mesh.Triangles);
-      const Index nf1 = static_cast<Index>(surface.Triangles.size());
-      std::vector<Eigen::Matrix2d> reference(nf1);
-      for (Index f = 0; f < nf1; ++f)
-      {
-        const Triangle& t = surface.Triangles[f];
-        const Vec2 c = (r.RectanglePositions[t[0]] + r.RectanglePositions[t[1]] +
-                         r.RectanglePositions[t[2]]) / 3.0;
-        const PlanarTriangleLocator::Hit hit = locator.Locate(c);
-        Eigen::Matrix2d E;
-        E.col(0) = r.RectanglePositions[t[1]] - r.RectanglePositions[t[0]];
-        E.col(1) = r.RectanglePositions[t[2]] - r.RectanglePositions[t[0]];
-        if (hit.Triangle < 0)
-        {
-          reference[f] = Eigen::Matrix2d::Constant(std::nan(""));
-          continue;
-        }
-        const Triangle& u = r.Target.Mesh.Triangles[hit.Triangle];
-        Eigen::Matrix2d P, Q;
-        P.col(0) = r.DeformedTargetPositions[u[1]] - r.DeformedTargetPositions[u[0]];
-        P.col(1) = r.DeformedTargetPositions[u[2]] - r.DeformedTargetPositions[u[0]];
-        Q.col(0) = s2Positions[u[1]] - s2Positions[u[0]];
-        Q.col(1) = s2Positions[u[2]] - s2Positions[u[0]];
-        reference[f] = Q * P.inverse() * E;
-      }
-      const FoldUntangleResult un = UntangleFolds(surface.Triangles, r.Positions, onBoundary,
-        r.OrientationSign, reference, options.Untangling);
-      r.FoldedTriangles = un.FoldedAfter;
-      r.UntanglingPatches = un.Patches;
-      r.UntanglingRings = un.LargestRings;
-      r.RepairedVertices += un.MovedVertices;
+      r.FoldedTriangles = 0;
+      r.RepairedVertices = rep.MovedVertices;
     }
+    else
+    {
+      r.Positions = composed;
+    }
+  }
+  r.DegenerateTrianglesBeforeRepair = CountDegenerateTriangles(surface.Triangles, r.Positions,
+    r.OrientationSign, options.Untangling.DegenerateRelativeArea);
+  r.DegenerateTriangles = r.DegenerateTrianglesBeforeRepair;
+  if ((r.FoldedTriangles > 0 || r.DegenerateTriangles > 0) && options.RepairFolds)
+  {
+    // The kernel repair cannot move a vertex whose star has no kernel (a tangle several
+    // vertices deep, typically in a pinched neck of the polygon), nor inflate a region that phi1
+    // crushed to nothing: untangle growing patches.
+    const PlanarTriangleLocator locator(r.DeformedTargetPositions, r.Target.Mesh.Triangles);
+    const std::vector<Eigen::Matrix2d> reference = UntanglingReferenceShapes(surface,
+      r.RectanglePositions, r.Target.Mesh.Triangles, r.DeformedTargetPositions, s2Positions,
+      locator, r.OrientationSign);
+    const FoldUntangleResult un = UntangleFolds(surface.Triangles, r.Positions, onBoundary,
+      r.OrientationSign, reference, options.Untangling);
+    r.FoldedTriangles = un.FoldedAfter;
+    r.DegenerateTriangles = un.DegenerateAfter;
+    r.UntanglingPatches = un.Patches;
+    r.UntanglingRings = un.LargestRings;
+    r.RepairedVertices += un.MovedVertices;
   }
   r.Seconds.Repair = Now() - t0;
   r.Memory.Repair = memory.Lap();

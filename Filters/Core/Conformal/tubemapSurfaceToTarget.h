@@ -122,6 +122,10 @@ struct SurfaceToTargetMap
   Index FoldedTriangles = 0;   // after repair
   Index RepairedVertices = 0;
   Index FoldedAfterLocalRepair = 0; // before the untangling
+  // Not folded but below Untangling.DegenerateRelativeArea x the mean area (a region phi1
+  // crushed); the untangling inflates them.
+  Index DegenerateTrianglesBeforeRepair = 0;
+  Index DegenerateTriangles = 0; // after repair
   int UntanglingPatches = 0;   // patch optimisations (0 when the local repair sufficed)
   int UntanglingRings = 0;     // largest patch, in rings around the folds
   Index FoldedBoundaryTriangles = 0; // left folded with all 3 vertices on the polygon (no

@@ -3,6 +3,7 @@
 // map.
 #include "tubemapConformalTestMeshes.h"
 #include "tubemapFoldRepair.h"
+#include "tubemapFoldUntangling.h"
 #include "tubemapHarmonicMap.h"
 #include "tubemapMapQuality.h"
 #include "tubemapPlanarTriangleLocator.h"
@@ -12,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 using namespace tubemap;
@@ -161,6 +163,81 @@ TEST(ConformalFoldRepair, UntanglesAFoldedGrid)
   {
     EXPECT_EQ(pos[i], d2.Mesh.Points[i].head<2>());
   }
+}
+
+TEST(ConformalFoldUntangling, InflatesACrushedRegionAndKeepsTheBoundary)
+{
+  // A conformal map crushes a thin protrusion to triangles of 1e-14 of the mean area (the
+  // TotalSegmentator CT): not folded, but they show nothing. Collapse the interior vertices of a
+  // patch of the grid onto one point (plus round-off) and untangle with the grid's own shapes as
+  // reference: no triangle may stay below DegenerateRelativeArea x the mean area, and none fold.
+  const TargetTriangulation d2 = RectangleMesh(3.0, 1.0);
+  Polyline2 pos = Planar(d2.Mesh);
+  const Index nb = d2.BoundaryVertexCount;
+  std::vector<char> fixed(pos.size(), 0);
+  for (Index i = 0; i < nb; ++i)
+  {
+    fixed[i] = 1;
+  }
+  const std::vector<Triangle>& tris = d2.Mesh.Triangles;
+  std::vector<Eigen::Matrix2d> reference(tris.size());
+  for (std::size_t f = 0; f < tris.size(); ++f)
+  {
+    reference[f].col(0) = pos[tris[f][1]] - pos[tris[f][0]];
+    reference[f].col(1) = pos[tris[f][2]] - pos[tris[f][0]];
+  }
+  const Vec2 centre(1.5, 0.5);
+  Index crushed = 0;
+  for (std::size_t i = nb; i < pos.size(); ++i)
+  {
+    if ((pos[i] - centre).norm() < 0.25)
+    {
+      pos[i] = centre + 1e-9 * (pos[i] - centre);
+      ++crushed;
+    }
+  }
+  ASSERT_GT(crushed, 3);
+  double mean = 0;
+  for (const Triangle& t : tris)
+  {
+    mean += std::abs(SignedArea(pos, t));
+  }
+  mean /= static_cast<double>(tris.size());
+  const auto smallest = [&]() {
+    double m = std::numeric_limits<double>::infinity();
+    for (const Triangle& t : tris)
+    {
+      m = std::min(m, SignedArea(pos, t));
+    }
+    return m;
+  };
+  ASSERT_LT(smallest(), 1e-12 * mean);
+  ASSERT_EQ(CountFoldedTriangles(tris, pos, 1), 0);
+  const FoldUntangleResult r = UntangleFolds(tris, pos, fixed, 1, reference);
+  EXPECT_EQ(r.FoldedBefore, 0);
+  EXPECT_GT(r.DegenerateBefore, 0);
+  EXPECT_EQ(r.DegenerateAfter, 0);
+  EXPECT_EQ(r.FoldedAfter, 0);
+  EXPECT_EQ(CountFoldedTriangles(tris, pos, 1), 0);
+  EXPECT_GT(smallest(), FoldUntangleOptions().DegenerateRelativeArea * mean);
+  for (Index i = 0; i < nb; ++i)
+  {
+    EXPECT_EQ(pos[i], d2.Mesh.Points[i].head<2>());
+  }
+  // With the floor off, crushed triangles are left as they are (only folds are work).
+  Polyline2 again = Planar(d2.Mesh);
+  for (std::size_t i = nb; i < again.size(); ++i)
+  {
+    if ((again[i] - centre).norm() < 0.25)
+    {
+      again[i] = centre + 1e-9 * (again[i] - centre);
+    }
+  }
+  FoldUntangleOptions off;
+  off.DegenerateRelativeArea = 0;
+  const FoldUntangleResult r0 = UntangleFolds(tris, again, fixed, 1, reference, off);
+  EXPECT_EQ(r0.Patches, 0);
+  EXPECT_EQ(r0.MovedVertices, 0);
 }
 
 TEST(ConformalMapQuality, SimilarityShearAndFlip)
