@@ -22,7 +22,7 @@ from tubemap_testing import SKIP, check
 
 TOOL = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
 DATA = os.environ.get("TUBEMAP_DATA_DIR", "")
-ZERO_AREA_RELATIVE = 1e-8  # of the mean |area|, as documented for "zero_area_triangles"
+ZERO_AREA_RELATIVE = 1e-8  # of the overall map/3D area ratio, as documented for "zero_area_triangles"
 
 
 def read_poly(path):
@@ -40,7 +40,9 @@ def independent_counts(map_path):
     a, b, c = p[t[:, 0]], p[t[:, 1]], p[t[:, 2]]
     area = 0.5 * ((b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0]))
     sign = 1.0 if area.sum() >= 0 else -1.0
-    zero = np.abs(area) <= ZERO_AREA_RELATIVE * np.abs(area).mean()
+    x3 = vtk_to_numpy(pd.GetPointData().GetArray("Position3D")).astype(np.float64)
+    area3 = 0.5 * np.linalg.norm(np.cross(x3[t[:, 1]] - x3[t[:, 0]], x3[t[:, 2]] - x3[t[:, 0]]), axis=1)
+    zero = np.abs(area) <= ZERO_AREA_RELATIVE * (np.abs(area).sum() / area3.sum()) * area3
     flipped = (~zero) & (area * sign < 0)
     valid = pd.GetFieldData().GetArray("Map.Valid")
     return int(flipped.sum()), int(zero.sum()), (valid.GetValue(0) if valid else None)

@@ -2,7 +2,8 @@
 on example_ct.nii.gz (NIfTI) and on the DICOM series beside it, with TubeMap's own segmentation,
 surface and centerline, must give a fold-free map: exit 0, report.json valid with no defects and
 flipped_triangles 0, and an independent count from map.vtp's points alone (numpy here, no TubeMap
-code) of 0 flipped, 0 zero-area (|area| <= 1e-8 x the mean) and 0 unmapped triangles.
+code) of 0 flipped, 0 zero-area (map area / 3D area <= 1e-8 x the map's overall ratio) and 0
+unmapped triangles.
 
 Before (issue 15's text): the NIfTI gave exit 0 with 30 flipped triangles (14 zero-area by an
 independent count) and said nothing; at 1072a94 it said so (exit 4: 36 flipped, 29 zero-area). The
@@ -38,8 +39,10 @@ def independent_defects(path):
     finite = np.isfinite(q).all(axis=(1, 2))
     a, b = q[:, 1] - q[:, 0], q[:, 2] - q[:, 0]
     area = 0.5 * (a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0])
-    tiny = 1e-8 * np.abs(area[finite]).mean()
-    zero = finite & (np.abs(area) <= tiny)
+    x3 = vtk_to_numpy(pd.GetPointData().GetArray("Position3D")).astype(np.float64)
+    area3 = 0.5 * np.linalg.norm(np.cross(x3[t[:, 1]] - x3[t[:, 0]], x3[t[:, 2]] - x3[t[:, 0]]), axis=1)
+    ratio = np.abs(area[finite]).sum() / area3[finite].sum()
+    zero = finite & (np.abs(area) <= 1e-8 * ratio * area3)  # crushed relative to its 3D area
     pos, neg = finite & ~zero & (area > 0), finite & ~zero & (area < 0)
     flipped = neg if pos.sum() >= neg.sum() else pos
     return int(flipped.sum()), int(zero.sum()), int((~finite).sum()), len(t)

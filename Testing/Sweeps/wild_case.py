@@ -5,7 +5,7 @@ What is counted, and by whom. `tubemap map` reports its own defects (report.json
 "defects", exit 4; Filters/Core/Pipeline/tubemapMapDefects.h). This module counts them again from
 map.vtp alone, without TubeMap code: every map triangle's signed area from the points' (u, v);
 flipped = non-degenerate triangles whose sign is opposite to the sign of the majority (by count);
-zero-area = |area| <= 1e-8 x the mean |area|; unmapped = triangles with a non-finite vertex. A map
+zero-area = map area / 3D area (Position3D) <= 1e-8 x the map's overall ratio; unmapped = triangles with a non-finite vertex. A map
 passes the zero-defect bar when `tubemap map` exits 0, report.json says valid with no defects and
 flipped_triangles, skeleton_intersections, boundary_self_intersections 0, and the independent
 count is 0. A map is *consistent* when report.json's verdict agrees with the independent count:
@@ -80,9 +80,13 @@ def count_map_defects(map_path):
     a, b, c = p[t[:, 0]], p[t[:, 1]], p[t[:, 2]]
     area = 0.5 * ((b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0]))
     finite = np.isfinite(area)
-    absa = np.abs(area[finite])
-    tiny = ZERO_AREA_RELATIVE * (absa.mean() if absa.size else 0.0)
-    zero = finite & (np.abs(area) <= tiny)
+    # Crushed: map area / 3D area at most 1e-8 of the map's overall ratio (a triangle that is a
+    # sliver in 3D already is no defect). The 3D positions are map.vtp's Position3D.
+    x3 = ns.vtk_to_numpy(pd.GetPointData().GetArray("Position3D")).astype(np.float64)
+    area3 = 0.5 * np.linalg.norm(np.cross(x3[t[:, 1]] - x3[t[:, 0]], x3[t[:, 2]] - x3[t[:, 0]]), axis=1)
+    ok = finite & np.isfinite(area3)
+    ratio = np.abs(area[ok]).sum() / area3[ok].sum() if ok.any() and area3[ok].sum() > 0 else 0.0
+    zero = finite & (np.abs(area) <= ZERO_AREA_RELATIVE * ratio * area3)
     pos = finite & ~zero & (area > 0)
     neg = finite & ~zero & (area < 0)
     flipped = neg if pos.sum() >= neg.sum() else pos

@@ -90,8 +90,23 @@ std::vector<MapDefect> FindMapDefects(const MapDefectInput& in)
     totalAbs += std::abs(area[t]);
   }
   const double sign = total < 0.0 ? -1.0 : 1.0;
-  const double tiny =
-    in.ZeroAreaRelative * totalAbs / std::max<double>(1.0, static_cast<double>(s.Triangles.size()));
+  // 3D areas: "crushed" is relative to each triangle's own area, scaled by the map's overall
+  // area ratio.
+  std::vector<double> area3(s.Triangles.size(), 0.0);
+  double total3 = 0.0;
+  for (size_t t = 0; t < s.Triangles.size(); ++t)
+  {
+    const Triangle& tri = s.Triangles[t];
+    const Vec3& a = s.Points[static_cast<size_t>(tri[0])];
+    const Vec3& b = s.Points[static_cast<size_t>(tri[1])];
+    const Vec3& c = s.Points[static_cast<size_t>(tri[2])];
+    area3[t] = 0.5 * (b - a).cross(c - a).norm();
+    if (std::isfinite(area[t]) && std::isfinite(area3[t]))
+    {
+      total3 += area3[t];
+    }
+  }
+  const double ratio = total3 > 0.0 ? totalAbs / total3 : 0.0;
   Index flipped = 0, zero = 0;
   double fa = std::numeric_limits<double>::infinity(), fb = -fa, za = fa, zb = -fa;
   for (size_t t = 0; t < s.Triangles.size(); ++t)
@@ -100,7 +115,7 @@ std::vector<MapDefect> FindMapDefects(const MapDefectInput& in)
     {
       continue;
     }
-    const bool isZero = std::abs(area[t]) <= tiny;
+    const bool isZero = std::abs(area[t]) <= in.ZeroAreaRelative * ratio * area3[t];
     const bool isFlipped = !isZero && area[t] * sign < 0.0;
     if (!isZero && !isFlipped)
     {

@@ -5,8 +5,11 @@
 //
 // Kinds (MapDefect::Kind, also the CLI's report.json "defects" kinds):
 //   "flipped_triangles"   map triangles whose orientation is opposite to the map's overall one;
-//   "zero_area_triangles" map triangles whose area is at most ZeroAreaRelative x the mean
-//                         triangle area (a sliver that shows no wall; an exactly collapsed one);
+//   "zero_area_triangles" map triangles crushed to nothing: area ratio (map area / 3D area) at
+//                         most ZeroAreaRelative x the map's overall ratio (total map area / total
+//                         3D area); a triangle that is already a sliver in 3D (flying edges
+//                         leaves some of 1e-9 mm^2) has a normal ratio and is no defect, while
+//                         one collapsed onto a point or a line in the map always counts;
 //   "unmapped_vertices"   vertices without a finite map position (the surface only partly mapped);
 //   "skeleton_self_intersections", "boundary_self_intersections": of the 2D skeleton and of the
 //                         2D boundary polygon (section 3 and 4 promise none);

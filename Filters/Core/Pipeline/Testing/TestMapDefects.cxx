@@ -102,6 +102,29 @@ TEST(MapDefects, FlippedCollapsedAndUnmappedAreListedWithTheirRange)
   EXPECT_NE(DescribeMapDefects(d).find("; "), std::string::npos);
 }
 
+TEST(MapDefects, ASliverIn3DIsNoDefectButACollapsedTriangleIs)
+{
+  // Flying edges leaves 3D slivers of 1e-9 mm^2 (the S tube of test_render_smooth_wall); a map
+  // that keeps their tiny area shows the wall as it is. Crushed means relative to the 3D area.
+  Strip s = MakeStrip(20);
+  // Move vertex (8, 1) to within 1e-9 of (8, 0) in 3D and in the map, proportionally.
+  s.Mesh.Points[2 * 8 + 1] = Vec3(8.0, 1e-9, 0.0);
+  s.Map[2 * 8 + 1] = Vec2(8.0, 1e-9);
+  s.Mesh.Points[2 * 9 + 1] = Vec3(9.0, 1e-9, 0.0);
+  s.Map[2 * 9 + 1] = Vec2(9.0, 1e-9);
+  EXPECT_TRUE(FindMapDefects(Input(s)).empty()) << DescribeMapDefects(FindMapDefects(Input(s)));
+  // The same 2D triangles over full-size 3D triangles are crushed.
+  Strip c = MakeStrip(20);
+  c.Map[2 * 8 + 1] = Vec2(8.0, 1e-9);
+  c.Map[2 * 9 + 1] = Vec2(9.0, 1e-9);
+  const std::vector<MapDefect> d = FindMapDefects(Input(c));
+  const MapDefect* z = Find(d, "zero_area_triangles");
+  ASSERT_NE(z, nullptr);
+  // Both triangles of the square (8, 0)-(9, 1e-9), and the one on each side with an edge between
+  // (k, 0) and (k, 1e-9).
+  EXPECT_EQ(z->Count, 4);
+}
+
 TEST(MapDefects, StageCountsAreDefects)
 {
   const Strip s = MakeStrip(4);
