@@ -249,7 +249,8 @@ std::string ReportJson(const MapRunFacts& facts, vtkFieldData* fd)
     << ", \"non_manifold_edges\": " << Json(fig(tubemap::ArrayNames::MapRepairNonManifoldEdges))
     << ", \"non_manifold_vertices\": " << Json(fig(tubemap::ArrayNames::MapRepairNonManifoldVertices))
     << ", \"fin_triangles_removed\": " << Json(fig(tubemap::ArrayNames::MapRepairFinTriangles))
-    << ", \"vertices_split\": " << Json(fig(tubemap::ArrayNames::MapRepairVerticesSplit)) << "},\n";
+    << ", \"vertices_split\": " << Json(fig(tubemap::ArrayNames::MapRepairVerticesSplit))
+    << ", \"long_edges_split\": " << Json(fig(tubemap::ArrayNames::MapRefinementEdgesSplit)) << "},\n";
   j << "  \"centerline_fit\": {\"inside_fraction\": "
     << Json(fig(tubemap::ArrayNames::MapCenterlineInsideFraction)) << ", \"coverage\": "
     << Json(fig(tubemap::ArrayNames::MapCenterlineCoverage)) << ", \"typical_radius\": "

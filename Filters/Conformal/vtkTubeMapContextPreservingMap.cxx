@@ -123,6 +123,7 @@ int vtkTubeMapContextPreservingMap::RequestData(
     }
     ContextPreservingMapOptions options;
     options.Repair = this->Repair;
+    options.RefineEdgesLongerThan = this->RefineEdgesLongerThan;
     options.TargetMinAngleDegrees = this->TargetMinAngle;
     options.Solver = this->Solver;
     SkeletonLayoutOptions& lo = options.Layout;
@@ -211,6 +212,7 @@ int vtkTubeMapContextPreservingMap::RequestData(
       { tubemap::ArrayNames::MapRepairNonManifoldVertices, static_cast<double>(r.NonManifold.NonManifoldVertices) },
       { tubemap::ArrayNames::MapRepairFinTriangles, static_cast<double>(r.NonManifold.FinTrianglesRemoved) },
       { tubemap::ArrayNames::MapRepairVerticesSplit, static_cast<double>(r.NonManifold.VerticesSplit) },
+      { tubemap::ArrayNames::MapRefinementEdgesSplit, static_cast<double>(r.Refinement.EdgesSplit) },
       { tubemap::ArrayNames::MapInputCellsTriangulated, static_cast<double>(triangulated) },
       { tubemap::ArrayNames::MapTargetMinAngle, r.TargetMinAngle },
       { tubemap::ArrayNames::MapBoundaryMinShrinkFactor, r.Boundary.Boundary.MinShrinkFactor },

@@ -30,7 +30,7 @@
  * Map.InputPoints, Map.InputTriangles, Map.InputGenus, Map.RepairHandles, Map.RepairFacesAdded,
  * Map.RepairAreaAffected, Map.RepairNonManifoldEdges, Map.RepairNonManifoldVertices (found in
  * the input), Map.RepairFinTrianglesRemoved, Map.RepairVerticesSplit (what the non-manifold
- * repair did), Map.InputCellsTriangulated (polygons and strips triangulated), Map.TargetMinAngle, Map.Solver (a string: the solver used, "default"
+ * repair did), Map.RefinementEdgesSplit (long edges bisected), Map.InputCellsTriangulated (polygons and strips triangulated), Map.TargetMinAngle, Map.Solver (a string: the solver used, "default"
  * resolved), and Stage.<name> seconds per stage; plus the
  * view plane (ViewRight, ViewUp, ViewNormal). Map.Valid (1 or 0) and, one tuple per defect
  * (tubemapMapDefects.h: flipped or zero-area map triangles, unmapped vertices, skeleton or
@@ -38,7 +38,9 @@
  * Map.DefectCounts and Map.DefectArcLength (skeleton arc-length range in mm, -1 when not local).
  *
  * Parameters: ViewMode (Supine, RightUp, Direction, Automatic, FromInput) with Right, Up,
- * ViewDirection, UpHint as vtkTubeMapSkeletonLayout; Repair (on); TargetMinAngle (20 degrees);
+ * ViewDirection, UpHint as vtkTubeMapSkeletonLayout; Repair (on); RefineEdgesLongerThan (4: edges
+ * over 4 x the median edge length are bisected first, a mesh without them is unchanged; 0 off);
+ * TargetMinAngle (20 degrees);
  * Solver ("default": CHOLMOD when built with it, else Eigen's LDLT; or "ldlt", "llt",
  * "cholmod", "cholmod-amd", "cholmod-metis" as the build offers, see tubemapSparseSolver.h), the
  * sparse solver of both Ricci flows; an unknown name is an error listing the available ones.
@@ -95,6 +97,10 @@ public:
   vtkSetMacro(Repair, bool);
   vtkGetMacro(Repair, bool);
   vtkBooleanMacro(Repair, bool);
+  // Edges longer than this x the median edge length are bisected before mapping (decimators'
+  // needles distort the discrete conformal map; tubemapLongEdgeRefinement.h). 0 = off.
+  vtkSetClampMacro(RefineEdgesLongerThan, double, 0.0, 1e6);
+  vtkGetMacro(RefineEdgesLongerThan, double);
   vtkSetClampMacro(TargetMinAngle, double, 0.0, 30.0);
   vtkGetMacro(TargetMinAngle, double);
   vtkSetStdStringFromCharMacro(Solver);
@@ -118,6 +124,7 @@ private:
   double ViewDirection[3] = { 0, 1, 0 };
   double UpHint[3] = { 0, 0, 1 };
   bool Repair = true;
+  double RefineEdgesLongerThan = 4.0;
   double TargetMinAngle = 20.0;
   std::string Solver = "default";
 };

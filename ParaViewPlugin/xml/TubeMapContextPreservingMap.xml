@@ -52,6 +52,10 @@
         <BooleanDomain name="bool" />
         <Documentation>Remove handles (genus above 0); a genus-0 mesh is never changed.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="RefineEdgesLongerThan" label="Refine Edges Longer Than" command="SetRefineEdgesLongerThan" number_of_elements="1" default_values="4" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100" />
+        <Documentation>Edges longer than this many times the median edge length are bisected before mapping (the needles decimators leave distort the conformal map); a mesh without such edges is unchanged. 0 turns it off.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="TargetMinAngle" label="Target Min Angle" command="SetTargetMinAngle" number_of_elements="1" default_values="20">
         <DoubleRangeDomain name="range" min="0" max="30" />
         <Documentation>Quality bound of the target domain's triangulation, degrees.</Documentation>

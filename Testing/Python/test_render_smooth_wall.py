@@ -3,15 +3,16 @@ tube radius 14 mm, bend radius 45 mm, 20 mm straight leads, hemispherical ends) 
 here, its lumen surface extracted with flying edges and decimated (vtkDecimatePro, 60 %), mapped
 by `tubemap map` with the CT, and the map ray cast on the CPU with hit points. Measure: adjacent
 pixel pairs whose shown wall points lie within 0.5 mm, and how many of them differ by more than
-8/255 in a colour channel.
+8/255 in a colour channel. Bar: at most 50 per million with the default lighting.
 
 Measured on this scene (per million pairs): 18,751 with the former nearest-boundary cameras on a
-coarser (80 %) decimation, 501 there with the continuous cameras; 96 here (60 %; 95 with
-central-difference normals). What remains comes mostly from the specular highlight (light and
-eye at the camera, power 24) where the camera moves fast over long decimated triangles near the
-end caps: with Specular 0.05 it is 37 here, 0 on the 80 % decimation; with no specular term 0 on
-both. So this test bounds the default lighting at 200 per million and the issue's 50 per million
-with Specular 0.05; the default lighting does not meet 50 yet."""
+coarser (80 %) decimation, 501 there with the continuous cameras; 96 here (60 %) until the
+pipeline bisected long edges: vtkDecimatePro leaves needles up to 23 x the median edge (angles
+0.2 / 177 degrees), on which the discrete conformal map is locally wrong (distortion up to
+4,000, a vertex 13 mm out of place) and the interpolated cameras run back and forth. With the
+edges over 4 x the median bisected (tubemapLongEdgeRefinement.h, the default): 27.4 here with
+the default lighting, 0 with Specular 0.05, and the map is valid (it had a crushed triangle)."""
+import json
 import os
 import subprocess
 import tempfile
@@ -98,10 +99,12 @@ with tempfile.TemporaryDirectory() as tmp:
     out = os.path.join(tmp, "map")
     res = subprocess.run([tool, "map", "--mesh", surface, "--centerline", centerline, "--volume", ct,
                           "--out", out, "--resolution", "256", "--quiet"], capture_output=True, text=True)
-    # Exit 4: written but marked defective (a zero-area triangle near an end cap); the image
-    # measure below does not depend on it.
-    check(res.returncode in (0, 4) and os.path.exists(os.path.join(out, "map.vtp")),
-          "tubemap map of the S tube (exit %d: %s)" % (res.returncode, res.stderr.strip()))
+    check(res.returncode == 0 and os.path.exists(os.path.join(out, "map.vtp")),
+          "tubemap map of the S tube: exit 0, a valid map (exit %d: %s)" % (res.returncode, res.stderr.strip()))
+    with open(os.path.join(out, "report.json")) as f:
+        rep = json.load(f)
+    split = rep["repair"].get("long_edges_split", 0)
+    check(split > 0, "the decimated mesh's long edges were bisected (%d)" % split)
     reader = vtk.vtkXMLPolyDataReader()
     reader.SetFileName(os.path.join(out, "map.vtp"))
     reader.Update()
@@ -135,7 +138,7 @@ with tempfile.TemporaryDirectory() as tmp:
     pairs, large, pm = steps()
     print("default lighting: %d pairs, %d steps > 8/255 (%.1f per million)" % (pairs, large, pm))
     check(pairs > 500000, "the map shows the wall over enough pixel pairs (%d)" % pairs)
-    check(pm <= 200.0, "default lighting: at most 200 steps per million (%.1f)" % pm)
+    check(pm <= 50.0, "default lighting: at most 50 steps per million (%.1f)" % pm)
     pairs, large, pm = steps(0.05)
     print("specular 0.05: %d pairs, %d steps > 8/255 (%.1f per million)" % (pairs, large, pm))
     check(pm <= 50.0, "specular 0.05: at most 50 steps per million (%.1f)" % pm)

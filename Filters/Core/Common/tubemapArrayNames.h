@@ -85,6 +85,8 @@ constexpr const char* MapRepairNonManifoldEdges = "Map.RepairNonManifoldEdges";
 constexpr const char* MapRepairNonManifoldVertices = "Map.RepairNonManifoldVertices";
 constexpr const char* MapRepairFinTriangles = "Map.RepairFinTrianglesRemoved";
 constexpr const char* MapRepairVerticesSplit = "Map.RepairVerticesSplit";
+// Long edges bisected before mapping (tubemapLongEdgeRefinement.h).
+constexpr const char* MapRefinementEdgesSplit = "Map.RefinementEdgesSplit";
 // Input polygons (n > 3) and triangle strips that were triangulated on the way in.
 constexpr const char* MapInputCellsTriangulated = "Map.InputCellsTriangulated";
 constexpr const char* MapTargetMinAngle = "Map.TargetMinAngle";

@@ -513,6 +513,17 @@ ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh,
   {
     r.Repair.GenusBefore = r.Repair.GenusAfter = r.Input.Genus;
   }
+  if (options.RefineEdgesLongerThan > 0.0)
+  {
+    LongEdgeRefinementOptions ro;
+    ro.MaxEdgeFactor = options.RefineEdgesLongerThan;
+    r.Refinement = RefineLongEdges(closed, ro);
+    if (r.Refinement.Changed)
+    {
+      closed = std::move(r.Refinement.Mesh);
+    }
+    r.Refinement.Mesh = TriMesh(); // the result keeps the figures, not a second copy
+  }
   stage("repair");
 
   // Does the centerline belong to this surface (inside it, end to end, in order)? Every later

@@ -26,6 +26,7 @@
 
 #include "tubemapCenterlineFit.h"
 #include "tubemapError.h"
+#include "tubemapLongEdgeRefinement.h"
 #include "tubemapMapBoundary.h"
 #include "tubemapMapDefects.h"
 #include "tubemapMeshValidation.h"
@@ -45,6 +46,9 @@ struct ContextPreservingMapOptions
 {
   bool Repair = true; // remove handles and isolated non-manifold defects (a clean genus-0
                       // input is never changed)
+  // Bisect edges longer than this x the median edge length before mapping (decimators' needles,
+  // tubemapLongEdgeRefinement.h); 0 = off. Meshes without such edges are not changed.
+  double RefineEdgesLongerThan = 4.0;
   // Refuse a centerline that does not belong to the surface (tubemapCenterlineFit.h): other
   // units, outside the surface, out of order, covering only part of the tube.
   bool CheckCenterline = true;
@@ -62,6 +66,7 @@ struct ContextPreservingMapResult
   MeshReport Input;          // validation of the input mesh
   NonManifoldRepair NonManifold; // what the non-manifold repair changed (before Repair)
   TopologyRepair Repair;     // what repair changed
+  LongEdgeRefinement Refinement; // long edges bisected after the repair (its Mesh is cleared)
   CenterlineFit Fit;         // how the centerline lies in the surface (CheckCenterline)
   CenterlineSmoothing Smoothing; // a rough centerline smoothed (Passes > 0), tubemapCenterlineFit.h
   SkeletonLayoutResult Layout;
