@@ -151,25 +151,27 @@ with tempfile.TemporaryDirectory() as tmp:
     check(sum(1 for c in split if len(c) > 3) == 2, "the n-gon tube has two 24-gon caps")
     map_ok("tube with n-gon caps", write(ngon, os.path.join(tmp, "ngon.vtp")), clf, os.path.join(tmp, "ngon"), 2)
     # The non-convex caps were triangulated inside the polygons: every map triangle on a cap
-    # (its vertices' OriginalVertexId all on the cap) has the same orientation in 3D, and together
-    # they cover no more than the polygon (a fan from one vertex of a non-convex polygon folds
-    # over itself; the slicing removes one face at each end of its path, so less is fine).
+    # (its three vertices in the cap's plane: the long-edge refinement adds vertices on the cap's
+    # long diagonals, so OriginalVertexId alone no longer finds them) has the same orientation in
+    # 3D, and together they cover no more than the polygon (a fan from one vertex of a non-convex
+    # polygon folds over itself; the slicing removes one face at each end of its path, so less is
+    # fine).
     from vtk.util.numpy_support import vtk_to_numpy
     rd = vtk.vtkXMLPolyDataReader()
     rd.SetFileName(os.path.join(tmp, "ngon", "map.vtp"))
     rd.Update()
     m = rd.GetOutput()
     p3 = vtk_to_numpy(m.GetPointData().GetArray("Position3D"))
-    orig = vtk_to_numpy(m.GetPointData().GetArray("OriginalVertexId"))
     faces = vtk_to_numpy(m.GetPolys().GetConnectivityArray()).reshape(-1, 3)
     for cap in [c for c in split if len(c) > 3]:
         q = pts[cap]
         normal = np.cross(q, np.roll(q, -1, axis=0)).sum(axis=0)
         area = 0.5 * np.linalg.norm(normal)
         normal /= np.linalg.norm(normal)
-        ids = set(cap)
+        height = (p3 - q.mean(axis=0)) @ normal
+        on = np.abs(height) < 1e-6
         signed = [0.5 * np.dot(np.cross(p3[f[1]] - p3[f[0]], p3[f[2]] - p3[f[0]]), normal)
-                  for f in faces if all(int(orig[v]) in ids for v in f)]
+                  for f in faces if on[f].all()]
         same = all(a > 0 for a in signed) or all(a < 0 for a in signed)
         check(len(signed) >= len(cap) - 3 and same and sum(abs(a) for a in signed) <= area * (1 + 1e-9),
               "cap of %d points: %d triangles, one orientation, %.4f of its %.4f mm^2 covered"
