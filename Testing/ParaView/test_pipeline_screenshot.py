@@ -25,7 +25,7 @@ def check(cond, msg):
 
 
 BACKGROUND = [0.1, 0.1, 0.12]
-# TUBEMAP_SCREENSHOT_DIR keeps the screenshots (docs/images/paraview-map.png was made so).
+# TUBEMAP_SCREENSHOT_DIR keeps the screenshots (scripts/make_doc_images.sh makes the docs' two so).
 keep = os.environ.get("TUBEMAP_SCREENSHOT_DIR")
 tmp = keep or tempfile.mkdtemp(prefix="tubemap-pv-")
 if keep:
