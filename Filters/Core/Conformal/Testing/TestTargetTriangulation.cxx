@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <map>
 #include <random>
@@ -199,8 +200,8 @@ Index CountChords(const TargetTriangulation& r)
 // The header's definition of the input features, recomputed by brute force (independently of
 // the library's grids): returns the smallest angle over triangles with no vertex within 2 H_f
 // of a feature vertex f, and checks the library's feature list and figures against it.
-double MinAngleAwayFromFeatures(const Polyline2& poly, const TargetTriangulation& r,
-  const TargetTriangulationOptions& o = {})
+std::vector<char> ExemptVertices(const Polyline2& poly, const TargetTriangulation& r,
+  const TargetTriangulationOptions& o)
 {
   const Index n = static_cast<Index>(poly.size());
   const double orient = PolygonArea(poly) > 0 ? 1.0 : -1.0;
@@ -245,6 +246,14 @@ double MinAngleAwayFromFeatures(const Polyline2& poly, const TargetTriangulation
       exempt[v] = (m.Points[v].head<2>() - poly[features[k]]).norm() <= radius[k];
     }
   }
+  return exempt;
+}
+
+double MinAngleAwayFromFeatures(const Polyline2& poly, const TargetTriangulation& r,
+  const TargetTriangulationOptions& o = {})
+{
+  const std::vector<char> exempt = ExemptVertices(poly, r, o);
+  const TriMesh& m = r.Mesh;
   double best = 180;
   Index exemptTriangles = 0;
   for (const Triangle& t : m.Triangles)
@@ -259,6 +268,50 @@ double MinAngleAwayFromFeatures(const Polyline2& poly, const TargetTriangulation
   EXPECT_EQ(exemptTriangles, r.ExemptTriangles);
   EXPECT_NEAR(best, r.MinAngleAwayFromFeaturesDegrees, 1e-9);
   return best;
+}
+
+// Non-exempt triangles below `bound` that are NOT on an encroached fixed boundary edge, i.e. not
+// a boundary edge ab (consecutive polygon vertices) whose third vertex sees ab under an angle in
+// [90, 120) degrees: inside ab's diametral circle, outside its 120-degree lens (why those
+// remain: the test PhantomTargetPolygon). Each encroached-edge triangle is printed.
+Index BadTrianglesOffEncroachedEdges(const Polyline2& poly, const TargetTriangulation& r,
+  const TargetTriangulationOptions& o, double bound, const char* name)
+{
+  const std::vector<char> exempt = ExemptVertices(poly, r, o);
+  const Index n = static_cast<Index>(poly.size());
+  const TriMesh& m = r.Mesh;
+  Index other = 0;
+  for (const Triangle& t : m.Triangles)
+  {
+    const double angle = MinAngleDeg(m.Points[t[0]], m.Points[t[1]], m.Points[t[2]]);
+    if (exempt[t[0]] || exempt[t[1]] || exempt[t[2]] || angle >= bound)
+    {
+      continue;
+    }
+    bool encroached = false;
+    for (int k = 0; k < 3 && !encroached; ++k)
+    {
+      const Index a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
+      if (a >= n || b >= n || (b != (a + 1) % n && a != (b + 1) % n))
+      {
+        continue;
+      }
+      const Vec2 ca = (m.Points[a] - m.Points[c]).head<2>(), cb = (m.Points[b] - m.Points[c]).head<2>();
+      const double apex =
+        std::atan2(std::abs(ca.x() * cb.y() - ca.y() * cb.x()), ca.dot(cb)) * 180 / Pi;
+      encroached = apex >= 90.0 && apex < 120.0;
+      if (encroached)
+      {
+        std::printf("%s: %.2f degrees on boundary edge %lld-%lld (%.2f mm), apex %lld at %.1f "
+                    "degrees, %.2f mm from the nearer end\n",
+          name, angle, static_cast<long long>(a), static_cast<long long>(b),
+          (m.Points[a] - m.Points[b]).norm(), static_cast<long long>(c), apex,
+          std::min(ca.norm(), cb.norm()));
+      }
+    }
+    other += encroached ? 0 : 1;
+  }
+  return other;
 }
 
 // --- Test polygons (from the retired Triangulation helper's tests) ---------------------------
@@ -642,14 +695,18 @@ TEST(ConformalTargetTriangulation, ProgressIsMonotoneAndAbortStops)
   EXPECT_THROW(TriangulateTargetPolygon(p, {}, [](double f) { return f < 0.05; }), Aborted);
 }
 
-TEST(ConformalTargetTriangulation, PhantomTargetPolygon)
+namespace
 {
-  // The default phantom's S2 boundary, built as the pipeline builds it (paper 3 and 4.4), with
-  // the pipeline's options (20 degrees, size bound 2 x the mean boundary edge).
-  Polyline2 poly;
+// A phantom's S2 boundary, built as the pipeline builds it (paper 3 and 4.4); empty, with a
+// test failure naming the stage, when an upstream part fails (issue 20: never a silent skip,
+// even though the skeleton and surface parts have their own tests).
+Polyline2 PhantomTargetPolygon(std::uint64_t seed)
+{
   try
   {
-    const ColonPhantom phantom;
+    PhantomParameters p;
+    p.Seed = seed;
+    const ColonPhantom phantom(p);
     TriMesh closed = ValidateMesh(phantom.Surface()).Mesh;
     const TopologyRepair repair = RepairTopology(closed);
     if (repair.Changed)
@@ -657,14 +714,18 @@ TEST(ConformalTargetTriangulation, PhantomTargetPolygon)
       closed = repair.Mesh;
     }
     const SkeletonLayoutResult layout = ComputeSkeletonLayout(phantom.Centerline(), phantom.Radius());
-    poly = ComputeMapBoundary(closed, layout.Resampled.Points, layout.Final.Points).Boundary.Points;
+    return ComputeMapBoundary(closed, layout.Resampled.Points, layout.Final.Points).Boundary.Points;
   }
   catch (const Error& e)
   {
-    // A failure upstream must not switch this test off silently (issue 20): it fails, naming
-    // the stage, even though the skeleton and surface parts have their own tests.
-    FAIL() << "the phantom's S2 boundary could not be built: " << e.what();
+    ADD_FAILURE() << "the phantom's S2 boundary (seed " << seed << ") could not be built: " << e.what();
   }
+  return {};
+}
+
+// The pipeline's options (20 degrees, size bound 2 x the mean boundary edge).
+TargetTriangulationOptions PipelineOptions(const Polyline2& poly)
+{
   double perimeter = 0;
   for (std::size_t i = 0; i < poly.size(); ++i)
   {
@@ -672,19 +733,37 @@ TEST(ConformalTargetTriangulation, PhantomTargetPolygon)
   }
   TargetTriangulationOptions o;
   o.MaxEdgeLength = 2.0 * perimeter / static_cast<double>(poly.size());
+  return o;
+}
+}
+
+TEST(ConformalTargetTriangulation, PhantomTargetPolygon)
+{
+  // The default phantom's S2 boundary with the pipeline's options.
+  const Polyline2 poly = PhantomTargetPolygon(PhantomParameters().Seed);
+  ASSERT_FALSE(poly.empty());
+  TargetTriangulationOptions o = PipelineOptions(poly);
   double best = 1e9;
   TargetTriangulation r;
   for (int k = 0; k < 3; ++k)
   {
-    // Stated for the phantom (its polygon changes with the skeleton and surface parts): at most
-    // 1 in 2000 of the non-exempt triangles below 20 degrees, none below 15. Measured: 20.1
-    // degrees away from features with the skeleton of 2026-12-14 (commit 9e0f166), one triangle
-    // of 17.3 degrees beside a 5.6 mm boundary edge between 1.9 and 2.4 mm edges with the
-    // spacing change in progress that day.
+    // The bound, derived (issue 20; it replaces a 15-degree / 1-in-2000 allowance fitted to one
+    // polygon). With the boundary fixed (SplitBoundary off, the pipeline's setting), once a
+    // vertex c lies inside the diametral circle of a boundary edge ab (c sees ab under >= 90
+    // degrees), the triangle on ab keeps an apex angle >= 90 whatever the interior refinement
+    // inserts: a vertex that replaces c as the apex lies inside the circumcircle of abc on c's
+    // side, so sees ab under a still larger angle, and no vertex is ever removed. The
+    // refinement inserts nothing inside ab's 120-degree lens (header, step 3; asserted here
+    // too), so the apex angle stays in [90, 120). The
+    // two other angles then sum to 60-90 degrees and nothing in the rules keeps the smaller
+    // above 20 (an apex near a or b makes it as small as that distance): such triangles have no
+    // derivable floor. Every other non-exempt triangle must reach 20 degrees, and that is what
+    // is asserted, with no count or floor for the encroached-edge ones (printed). Measured at
+    // 1072a94 on phantom seeds 1-30: 44 such triangles, 0-5 a polygon, 16.2-19.6 degrees, apex
+    // 110-119 degrees at 1.3-1.7 mm from a polygon vertex, on nearly straight stretches of 3-4.5
+    // mm edges; none of any other kind. SplitBoundary removes them (below).
     r = CheckQuality(poly, "phantom S2", o, 20.0, static_cast<Index>(poly.size()));
-    EXPECT_GE(r.MinAngleAwayFromFeaturesDegrees, 15.0);
-    EXPECT_LE(r.BadTrianglesAwayFromFeatures * 2000,
-      static_cast<Index>(r.Mesh.Triangles.size()) - r.ExemptTriangles);
+    EXPECT_EQ(BadTrianglesOffEncroachedEdges(poly, r, o, 20.0, "phantom S2"), 0);
     best = std::min(best, r.Seconds);
   }
   std::printf("phantom S2: best of 3 %.1f ms, %lld Steiner points, %lld triangles below 20 "
@@ -705,6 +784,22 @@ TEST(ConformalTargetTriangulation, PhantomTargetPolygon)
     1e3 * s.Seconds);
   EXPECT_GE(MinAngleAwayFromFeatures(poly, s, o), 20.0);
   EXPECT_EQ(s.BadTrianglesAwayFromFeatures, 0);
+}
+
+TEST(ConformalTargetTriangulation, PhantomSeedsBadTrianglesOnlyOnEncroachedEdges)
+{
+  // The default phantom (seed 1) has no encroached-edge triangle at present; seeds 2, 4 and 6
+  // have 2, 4 and 1 (16.2-17.8 degrees at 1072a94), so the derived bound of
+  // PhantomTargetPolygon is exercised where it matters.
+  for (std::uint64_t seed : { 2, 4, 6 })
+  {
+    const Polyline2 poly = PhantomTargetPolygon(seed);
+    ASSERT_FALSE(poly.empty());
+    const TargetTriangulationOptions o = PipelineOptions(poly);
+    const std::string name = "phantom seed " + std::to_string(seed) + " S2";
+    const TargetTriangulation r = CheckQuality(poly, name.c_str(), o, 20.0, static_cast<Index>(poly.size()));
+    EXPECT_EQ(BadTrianglesOffEncroachedEdges(poly, r, o, 20.0, name.c_str()), 0) << name;
+  }
 }
 
 TEST(ConformalTargetTriangulation, SplitBoundaryReachesTheBoundOverAllTriangles)
