@@ -48,6 +48,12 @@ colon="$data/gca-colon"
 [ -e "$colon/large_intestine_100k.vtk" ] || die "the real colon is not at $colon (set TUBEMAP_DATA_DIR)"
 
 source "$build/tubemap-env.sh"
+# xvfb-run -a starts its search for a free display at :99 for every caller, so two started
+# together can take the same one ("bad X server connection"); ctest's rendering tests start at
+# :100, :110, ...: start the search at a random display in 300-899.
+xvfb() {
+  xvfb-run -a -n $((300 + ($$ + RANDOM) % 600)) -s "-screen 0 1280x1024x24" "$@"
+}
 scratch="$(mktemp -d "${TMPDIR:-/tmp}/tubemap-doc-images.XXXXXX")"
 trap 'rm -rf "$scratch"' EXIT
 out="$scratch/images"
@@ -70,15 +76,14 @@ cli_colon() {
 # colour, the polyp markers); TUBEMAP_SCREENSHOT_DIR keeps them. It loads the plugin itself, as
 # under ctest: with PV_PLUGIN_PATH set as well pvbatch reports a failed second load.
 paraview() {
-  env -u PV_PLUGIN_PATH TUBEMAP_PLUGIN="$plugin" TUBEMAP_DATA_DIR="$data" TUBEMAP_SCREENSHOT_DIR="$scratch/pv" \
-    xvfb-run -a -s "-screen 0 1280x1024x24" \
-    pvbatch --force-offscreen-rendering "$root/Testing/ParaView/test_pipeline_screenshot.py" &&
+  xvfb env -u PV_PLUGIN_PATH TUBEMAP_PLUGIN="$plugin" TUBEMAP_DATA_DIR="$data" \
+    TUBEMAP_SCREENSHOT_DIR="$scratch/pv" pvbatch --force-offscreen-rendering \
+    "$root/Testing/ParaView/test_pipeline_screenshot.py" &&
   cp "$scratch/pv/phantom.png" "$out/paraview-map-phantom.png" &&
   cp "$scratch/pv/real_colon.png" "$out/paraview-map-real-colon.png"
 }
 viewer() {
-  xvfb-run -a -s "-screen 0 1280x1024x24" \
-    TubeMapViewer --size 1200x600 --offscreen "$out/tubemap-viewer.png"
+  xvfb TubeMapViewer --size 1200x600 --offscreen "$out/tubemap-viewer.png"
 }
 
 # Each step once, in the order listed. The steps chain their commands with && because set -e

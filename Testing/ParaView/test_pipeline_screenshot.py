@@ -32,6 +32,26 @@ if keep:
     os.makedirs(keep, exist_ok=True)
 
 
+def count_blobs(mask):
+    """Number of 4-connected groups of True pixels (the markers are a few hundred pixels)."""
+    seen = set()
+    blobs = 0
+    h, w = mask.shape
+    for start in zip(*mask.nonzero()):
+        if start in seen:
+            continue
+        blobs += 1
+        seen.add(start)
+        stack = [start]
+        while stack:
+            y, x = stack.pop()
+            for q in ((y + 1, x), (y - 1, x), (y, x + 1), (y, x - 1)):
+                if 0 <= q[0] < h and 0 <= q[1] < w and mask[q] and q not in seen:
+                    seen.add(q)
+                    stack.append(q)
+    return blobs
+
+
 def screenshot(name, image, polyps=None):
     """Shows the rendered map (RGBA, direct colours) in a 2D render view and saves it."""
     view = CreateRenderView()
@@ -45,10 +65,14 @@ def screenshot(name, image, polyps=None):
     ColorBy(disp, ("POINTS", "RGBA"))
     disp.MapScalars = 0  # the ray caster's colours as they are
     if polyps is not None:
-        pd = Show(polyps, view)
-        pd.SetRepresentationType("Points")
-        pd.PointSize = 12
-        pd.RenderPointsAsSpheres = 1
+        # Sphere glyphs (10 mm), not points rendered as spheres: with those one of the three
+        # polyps' markers was missing from the screenshot (and from docs/images).
+        glyph = Glyph(Input=polyps, GlyphType="Sphere")
+        glyph.OrientationArray = ["POINTS", "No orientation array"]
+        glyph.ScaleArray = ["POINTS", "No scale array"]
+        glyph.ScaleFactor = 10.0
+        glyph.GlyphMode = "All Points"
+        pd = Show(glyph, view)
         pd.ColorArrayName = ["POINTS", ""]  # solid colour
         pd.AmbientColor = pd.DiffuseColor = [1.0, 0.9, 0.1]
     ResetCamera(view)
@@ -69,8 +93,11 @@ def screenshot(name, image, polyps=None):
     check(frac > 0.04, "%s: %.1f %% of the screenshot shows the map" % (name, 100 * frac))
     check(reddish > 0.5, "%s: the map is wall-coloured (%.0f %% reddish)" % (name, 100 * reddish))
     if polyps is not None:
-        yellow = ((px[:, 0] > 200) & (px[:, 1] > 180) & (px[:, 2] < 90)).sum()
-        check(yellow > 30, "%s: the polyp markers are drawn on the map (%d yellow pixels)" % (name, yellow))
+        yellow = (px[:, 0] > 200) & (px[:, 1] > 180) & (px[:, 2] < 90)
+        markers = count_blobs(yellow.reshape(h, w))
+        expected = servermanager.Fetch(polyps).GetNumberOfPoints()
+        check(markers == expected, "%s: each polyp's marker is drawn on the map (%d yellow blobs, %d "
+              "polyps, %d yellow pixels)" % (name, markers, expected, yellow.sum()))
     Delete(view)
     return png
 
