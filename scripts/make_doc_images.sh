@@ -10,6 +10,10 @@
 # scratch folder and copied into docs/images only when every picture exists, so a failure leaves
 # the old set whole. About 1 minute on 2 cores. Testing/Python/test_doc_images.py checks that
 # IMAGES below and the pictures the docs name are the same set (it runs only --list).
+# docs/images also holds pictures that README.md and docs/ do not show: scaling.png, the plot of
+# a measurement (Testing/Benchmarks/benchmark_scaling.py --plot redraws it with that run), and
+# two before/after records of past changes (camera-field-, sobel-gradient-before-after.png),
+# which show code that no longer exists and so cannot be redrawn.
 set -euo pipefail
 
 # One line per picture: docs path, then the step that makes it (a function below).
