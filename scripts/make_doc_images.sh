@@ -8,7 +8,7 @@
 # Needs the build (tubemap, TubeMapViewer, the ParaView plugin), pvbatch, xvfb-run and the real
 # colon in TUBEMAP_DATA_DIR (default: the build's CMake cache value). Everything is made in a
 # scratch folder and copied into docs/images only when every picture exists, so a failure leaves
-# the old set whole. About 1 minute on 2 cores. Testing/Python/test_doc_images.py checks that
+# the old set whole. About 1-1.5 minutes on 2 cores. Testing/Python/test_doc_images.py checks that
 # IMAGES below and the pictures the docs name are the same set (it runs only --list).
 # docs/images also holds pictures that README.md and docs/ do not show: scaling.png, the plot of
 # a measurement (Testing/Benchmarks/benchmark_scaling.py --plot redraws it with that run), and
