@@ -1,9 +1,8 @@
-# The Imaging module's VTK classes (wrapped for Python and ParaView) and the translation units
-# that include ITK (none: the distance map, components and minimal path are implemented in the
-# VTK-free sources listed in CMakeLists.txt, with their own threads, so that their memory,
-# progress and abort are under control; see tubemapDistanceTransform.h).
+# The Imaging module's VTK classes (wrapped for Python and ParaView). No ITK here: the distance
+# map, components, smoothing and minimal path are the VTK-free sources listed in CMakeLists.txt,
+# with their own threads, so that their memory, progress and abort are under control (each
+# header says why it is not ITK's).
 set(_part_classes
   vtkTubeMapLumenSegmentation
   vtkTubeMapLumenSurface
   vtkTubeMapCenterlineExtraction)
-set(_itk_sources)

@@ -15,6 +15,10 @@
 // when 0). Cost O(voxels) per pass; about 0.4 s per 10^8 voxels per pass on one core.
 // Failure modes (tubemap::Error): a null mask, an empty grid, a non-positive spacing;
 // tubemap::Aborted from the progress callback.
+// Why not ITK's SignedMaurerDistanceMapImageFilter (also exact and linear): ITK 5.2 cannot be
+// compiled beside the core's Eigen (top-level CMakeLists.txt), so it would mean copying the mask
+// into an itk::Image and the result back across a bridge unit, with ITK's threads, progress and
+// abort instead of the caller's. The figures above are this code's; ITK's filter was not timed.
 #ifndef tubemapDistanceTransform_h
 #define tubemapDistanceTransform_h
 

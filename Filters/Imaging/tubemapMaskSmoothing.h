@@ -12,6 +12,10 @@
 // cost follows the lumen's extent rather than the box's (0.4 s for the 100-million-voxel box of
 // the phantom colon at 0.74 mm on 2 threads, where vtkImageGaussianSmooth takes about 7 s).
 // Failure modes (tubemap::Error): a null buffer, an empty box, a negative or non-finite sigma.
+// Why not ITK's (Discrete or Recursive) Gaussian filters: they smooth every voxel of a whole
+// image, where this skips what holds no foreground and writes only the box; and ITK 5.2 cannot
+// be compiled beside the core's Eigen (a copy across a bridge). The timing above is against
+// VTK's filter; ITK's was not timed.
 #ifndef tubemapMaskSmoothing_h
 #define tubemapMaskSmoothing_h
 

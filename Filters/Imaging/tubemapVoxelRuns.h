@@ -8,6 +8,9 @@
 // it cache friendly: components are a union-find over runs, where two runs of neighbouring
 // scanlines are joined when they overlap (6-connectivity), or overlap after widening by one voxel
 // (the i-diagonals of 18- and 26-connectivity). Runs are extracted in parallel over slices.
+// Why not ITK's ConnectedComponentImageFilter: it writes a label image with one integer per
+// voxel (400 MB at 32 bits for 10^8 voxels, against the few tens of MB of runs above), and ITK
+// 5.2 cannot be compiled beside the core's Eigen, so it would also need a copy across a bridge.
 #ifndef tubemapVoxelRuns_h
 #define tubemapVoxelRuns_h
 
