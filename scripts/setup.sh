@@ -30,6 +30,8 @@ packages=(
   # benchmarks only, never a library dependency: CGAL for the side-by-side conformal-map
   # comparison (Testing/Benchmarks/CGAL)
   libcgal-dev
+  # nlohmann-json (header-only): the midline JSON reader and the CLI's report.json
+  nlohmann-json3-dev
 )
 
 if ! command -v apt-get > /dev/null || ! command -v dpkg-query > /dev/null; then

@@ -23,6 +23,7 @@ set(CMAKE_EXE_LINKER_FLAGS "${CMAKE_EXE_LINKER_FLAGS} ${_san}")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 # The parts of the core the targets reach (Common, Skeleton, Surface are self-contained: no
 # include of another part), compiled from source here so that the core's CMake is untouched
@@ -33,7 +34,7 @@ file(GLOB _fuzz_core_sources CONFIGURE_DEPENDS
 add_library(tubemapFuzzCore STATIC ${_fuzz_core_sources})
 target_include_directories(tubemapFuzzCore PUBLIC
   "${_core}/Common" "${_core}/Skeleton" "${_core}/Surface")
-target_link_libraries(tubemapFuzzCore PUBLIC Eigen3::Eigen Threads::Threads)
+target_link_libraries(tubemapFuzzCore PUBLIC Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json)
 # As in Filters/Core/Skeleton/CMakeLists.txt: the exact predicates need unfused rounding.
 set_source_files_properties("${_core}/Skeleton/tubemapPredicates2D.cxx"
   PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-fast-math")

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// libFuzzer target for the midline JSON parser: every input must either parse (and then
-// write and re-parse to the same points) or throw tubemap::Error.
+// libFuzzer target for the midline JSON reader (nlohmann-json's SAX parser plus the midline's
+// checks, tubemapMidlineJSON.cxx): every input must either parse (and then write and re-parse
+// to the same points) or throw tubemap::Error; an nlohmann exception escaping is a finding.
 //   bash scripts/ci-fuzz.sh  (builds Testing/Fuzz with clang++ into build-fuzz/)
 //   build-fuzz/tubemapFuzzMidlineJSON -max_total_time=60 Testing/Fuzz/corpus/midline_json
 #include "tubemapError.h"

@@ -3,155 +3,265 @@
 
 #include "tubemapError.h"
 
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
-#include <system_error>
 
 namespace tubemap
 {
 namespace
 {
-class Parser
+// Input iterator over the text that records how far nlohmann's lexer has read (`*Read`), so
+// that the SAX events below can name the byte offset of the value they are about.
+struct TrackingIterator
+{
+  using iterator_category = std::input_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = const char&;
+
+  const char* P;
+  const char** Read;
+  reference operator*() const { return *this->P; }
+  TrackingIterator& operator++()
+  {
+    *this->Read = ++this->P;
+    return *this;
+  }
+  TrackingIterator operator++(int)
+  {
+    TrackingIterator old = *this;
+    ++*this;
+    return old;
+  }
+  bool operator==(const TrackingIterator& o) const { return this->P == o.P; }
+  bool operator!=(const TrackingIterator& o) const { return this->P != o.P; }
+};
+
+// The midline's structure checked on nlohmann-json's SAX events (no document tree is built, so
+// memory stays proportional to the points). nlohmann checks the JSON grammar (numbers, escapes,
+// surrogates, UTF-8, control characters, trailing text); this checks nesting depth, duplicate
+// keys, types and counts, and words every problem as the project's errors have always been
+// worded, with line, column and byte offset.
+class MidlineSax : public nlohmann::json_sax<nlohmann::json>
 {
 public:
-  Parser(const char* data, std::size_t size)
+  MidlineSax(const char* data, std::size_t size)
     : D(data)
-    , N(data ? size : 0)
+    , N(size)
+    , Read(data)
+    , PrevEnd(data)
   {
   }
 
-  Midline ParseDocument()
+  Midline Parse()
   {
-    Midline m;
-    bool haveN = false, havePoints = false;
-    double n = 0.0;
-    std::size_t nOffset = 0;
-    std::set<std::string> keys;
     // A UTF-8 byte order mark, which Windows editors write, is skipped (RFC 8259 section 8.1
-    // allows a parser to ignore it); error offsets still count its three bytes.
+    // allows a parser to ignore it); error offsets still count its three bytes. Checked here,
+    // not left to nlohmann, so that a second mark or a broken one is "not an object".
+    std::size_t pos = 0;
     const unsigned char* u = reinterpret_cast<const unsigned char*>(this->D);
     if (this->N >= 3 && u[0] == 0xEF && u[1] == 0xBB && u[2] == 0xBF)
     {
-      this->Pos = 3;
+      pos = 3;
     }
-    this->SkipWs();
-    if (this->AtEnd())
+    while (pos < this->N && IsSpace(this->D[pos]))
     {
-      this->Fail("empty document; expected an object");
+      ++pos;
     }
-    if (this->Peek() != '{')
+    if (pos >= this->N)
     {
-      const unsigned char c = static_cast<unsigned char>(this->Peek());
+      this->FailAt(pos, "empty document; expected an object");
+    }
+    if (this->D[pos] != '{')
+    {
+      const unsigned char c = u[pos];
       if (c == 0xFE || c == 0xFF || c == 0x00)
       {
-        this->Fail("the document must be UTF-8 JSON (it starts like UTF-16 or UTF-32 text)");
+        this->FailAt(pos, "the document must be UTF-8 JSON (it starts like UTF-16 or UTF-32 text)");
       }
-      this->Fail("the document must be a JSON object");
+      this->FailAt(pos, "the document must be a JSON object");
     }
-    ++this->Pos;
-    this->SkipWs();
-    if (this->Has('}'))
+    this->Base = pos;
+    this->Read = this->PrevEnd = this->D + pos;
+    const TrackingIterator first{ this->D + pos, &this->Read };
+    const TrackingIterator last{ this->D + this->N, &this->Read };
+    nlohmann::json::sax_parse(first, last, this);
+    return this->Finish();
+  }
+
+  bool null() override { return this->Scalar(Kind::Null, this->ValueStart()); }
+  bool boolean(bool) override { return this->Scalar(Kind::Other, this->ValueStart()); }
+  bool string(string_t&) override { return this->Scalar(Kind::Other, this->ValueStart()); }
+  bool binary(binary_t&) override { return this->Scalar(Kind::Other, this->ValueStart()); }
+  bool number_integer(number_integer_t v) override
+  {
+    const std::size_t at = this->ValueStart();
+    // "-0" is an integer to nlohmann; keep its sign, as for "-0.0".
+    return this->Number(v == 0 && this->D[at] == '-' ? -0.0 : static_cast<double>(v), at);
+  }
+  bool number_unsigned(number_unsigned_t v) override
+  {
+    return this->Number(static_cast<double>(v), this->ValueStart());
+  }
+  bool number_float(number_float_t v, const string_t& text) override
+  {
+    const std::size_t at = this->ValueStart();
+    // strtod underflow (1e-400) gives 0: refused like overflow, as a value the text does not hold.
+    if (v == 0.0 && text.substr(0, text.find_first_of("eE")).find_first_of("123456789") !=
+          std::string::npos)
     {
-      ++this->Pos;
-      this->Fail("the object has no \"points\"");
+      this->FailAt(at, "number out of the range of a double");
     }
-    while (true)
+    return this->Number(v, at);
+  }
+
+  bool start_object(std::size_t) override { return this->Open(Kind::Object); }
+  bool start_array(std::size_t) override { return this->Open(Kind::Array); }
+  bool end_object() override { return this->Close(); }
+  bool end_array() override { return this->Close(); }
+
+  bool key(string_t& key) override
+  {
+    const std::size_t at = this->ValueStart();
+    if (this->Depth == 1)
     {
-      this->SkipWs();
-      if (this->AtEnd() || this->Peek() != '"')
+      if (!this->Keys.insert(key).second)
       {
-        this->FailHere("expected a key (a string)");
+        this->FailAt(at, "duplicate key \"" + Printable(key) + "\"");
       }
-      const std::size_t keyOffset = this->Pos;
-      const std::string key = this->ParseString();
-      if (!keys.insert(key).second)
-      {
-        this->FailAt(keyOffset, "duplicate key \"" + Printable(key) + "\"");
-      }
-      this->SkipWs();
-      this->Expect(':', "expected ':' after a key");
-      this->SkipWs();
-      if (key == "n")
-      {
-        nOffset = this->Pos;
-        if (this->AtEnd() || !(this->Peek() == '-' || (this->Peek() >= '0' && this->Peek() <= '9')))
-        {
-          this->FailHere("\"n\" must be a number");
-        }
-        n = this->ParseNumber();
-        if (!(n >= 0.0) || n != std::floor(n) || n > 9007199254740992.0)
-        {
-          this->FailAt(nOffset, "\"n\" must be a non-negative integer");
-        }
-        haveN = true;
-      }
-      else if (key == "points")
-      {
-        m.Points = this->ParseVec3Array("points", 2, false);
-        havePoints = true;
-      }
-      else if (key == "tangents")
-      {
-        m.Tangents = this->ParseVec3Array("tangents", 2, true);
-      }
-      else if (key == "normals")
-      {
-        m.Normals = this->ParseVec3Array("normals", 2, true);
-      }
-      else
-      {
-        this->SkipValue(2);
-      }
-      this->SkipWs();
-      if (this->AtEnd())
-      {
-        this->FailHere("unexpected end of input in the object; expected ',' or '}'");
-      }
-      if (this->Peek() == ',')
-      {
-        ++this->Pos;
-        continue;
-      }
-      if (this->Peek() == '}')
-      {
-        ++this->Pos;
-        break;
-      }
-      this->FailHere("expected ',' or '}' in the object");
+      this->Key = key == "n" ? Field::N
+        : key == "points"    ? Field::Points
+        : key == "tangents"  ? Field::Tangents
+        : key == "normals"   ? Field::Normals
+                             : Field::Ignored;
+      this->Target = this->Key == Field::Points ? &this->M.Points
+        : this->Key == Field::Tangents          ? &this->M.Tangents
+        : this->Key == Field::Normals           ? &this->M.Normals
+                                                : nullptr;
     }
-    this->SkipWs();
-    if (!this->AtEnd())
+    return true;
+  }
+
+  bool parse_error(std::size_t position, const std::string& lastToken,
+    const nlohmann::detail::exception& ex) override
+  {
+    // nlohmann's position counts the characters its lexer read, the end of input included.
+    const bool atEnd = this->Base + position > this->N;
+    const std::size_t at = atEnd ? this->N : this->Base + (position > 0 ? position - 1 : 0);
+    std::string what = ex.what();
+    const std::size_t dash = what.find(" - ");
+    std::string detail = what.substr(dash == std::string::npos ? what.rfind(": ") + 2 : dash + 3);
+    std::string message;
+    if (what.find("expected end of input") != std::string::npos)
     {
-      this->FailHere("unexpected text after the object");
+      message = "unexpected text after the object";
     }
-    if (!havePoints)
+    else if (what.find("number overflow") != std::string::npos)
     {
-      this->FailAt(0, "the object has no \"points\"");
+      message = "number out of the range of a double";
     }
-    if (haveN && static_cast<std::size_t>(n) != m.Points.size())
+    else if (what.find("unexpected number literal") != std::string::npos && this->LeadingZero(position, lastToken))
     {
-      std::ostringstream os;
-      os << "\"n\" is " << static_cast<std::size_t>(n) << " but \"points\" has "
-         << m.Points.size() << " entries";
-      this->FailAt(nOffset, os.str());
+      message = "invalid number (leading zero)";
     }
-    if (!m.Tangents.empty() && m.Tangents.size() != m.Points.size())
+    else if (what.find("expected digit after '.'") != std::string::npos)
     {
-      this->FailAt(0, "\"tangents\" has " + std::to_string(m.Tangents.size()) +
-          " entries but \"points\" has " + std::to_string(m.Points.size()));
+      message = "invalid number (no digit after '.')";
     }
-    if (!m.Normals.empty() && m.Normals.size() != m.Points.size())
+    else if (what.find("after exponent") != std::string::npos)
     {
-      this->FailAt(0, "\"normals\" has " + std::to_string(m.Normals.size()) +
-          " entries but \"points\" has " + std::to_string(m.Points.size()));
+      message = "invalid number (no digit in the exponent)";
     }
-    return m;
+    else if (what.find("invalid number") != std::string::npos)
+    {
+      message = "invalid number";
+    }
+    else if (what.find("control character") != std::string::npos)
+    {
+      message = "control character in a string";
+    }
+    else if (what.find("after backslash") != std::string::npos)
+    {
+      message = "invalid escape in a string";
+    }
+    else if (what.find("surrogate") != std::string::npos)
+    {
+      message = "unpaired surrogate in \\u escape";
+    }
+    else if (what.find("4 hex digits") != std::string::npos)
+    {
+      message = "invalid hex digit in \\u escape";
+    }
+    else if (what.find("missing closing quote") != std::string::npos)
+    {
+      message = "unterminated string";
+    }
+    else if (what.find("ill-formed UTF-8") != std::string::npos)
+    {
+      message = "invalid UTF-8 in a string";
+    }
+    else if (what.find("expected string literal") != std::string::npos)
+    {
+      message = "expected a key (a string)";
+    }
+    else if (what.find("invalid literal") != std::string::npos && this->Depth == 1 && this->Key == Field::N)
+    {
+      message = "\"n\" must be a number";
+    }
+    else if (what.find("invalid literal") != std::string::npos && this->Target && this->Depth == 1)
+    {
+      message = "\"" + this->KeyName() + "\" must be an array of [x, y, z] arrays";
+    }
+    else if (what.find("invalid literal") != std::string::npos && this->Target && this->Depth == 3)
+    {
+      message = this->Entry() + " must contain numbers only";
+    }
+    else if (what.find("invalid literal") != std::string::npos && this->Target && this->Depth == 2)
+    {
+      message = this->Entry() + " must be an array of 3 numbers";
+    }
+    else if (what.find("invalid literal") != std::string::npos)
+    {
+      message = "invalid value";
+    }
+    else
+    {
+      // A misplaced token, in nlohmann's words ("unexpected ']'; expected '[', '{', or a literal").
+      const std::size_t lastRead = detail.find("; last read");
+      message = detail.substr(0, lastRead);
+    }
+    this->FailAt(at, atEnd ? "unexpected end of input (truncated?): " + message : message);
   }
 
 private:
+  enum class Kind
+  {
+    Null,
+    Other,
+    Object,
+    Array
+  };
+  enum class Field
+  {
+    None,
+    N,
+    Points,
+    Tangents,
+    Normals,
+    Ignored
+  };
+
+  static bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
   static std::string Printable(const std::string& s)
   {
     std::string out;
@@ -183,466 +293,206 @@ private:
        << "): " << message;
     throw Error(os.str());
   }
-  [[noreturn]] void FailHere(const std::string& message) const
+
+  // Offset of the token an event is about: between two events there is whitespace and at most
+  // one ',' or ':' (every other token raises an event), which a number's one-character
+  // lookahead may already have consumed.
+  std::size_t ValueStart()
   {
-    if (this->AtEnd())
+    const char* p = this->PrevEnd;
+    const char* end = this->D + this->N;
+    while (p < end && IsSpace(*p))
     {
-      this->FailAt(this->Pos, "unexpected end of input (truncated?): " + message);
+      ++p;
     }
-    this->FailAt(this->Pos, message);
-  }
-  [[noreturn]] void Fail(const std::string& message) const { this->FailAt(this->Pos, message); }
-
-  bool AtEnd() const { return this->Pos >= this->N; }
-  char Peek() const { return this->D[this->Pos]; }
-  bool Has(char c) const { return !this->AtEnd() && this->D[this->Pos] == c; }
-
-  void SkipWs()
-  {
-    while (!this->AtEnd())
+    if (p < end && (*p == ',' || *p == ':'))
     {
-      const char c = this->Peek();
-      if (c == ' ' || c == '\t' || c == '\n' || c == '\r')
+      ++p;
+      while (p < end && IsSpace(*p))
       {
-        ++this->Pos;
-      }
-      else
-      {
-        break;
+        ++p;
       }
     }
+    this->PrevEnd = this->Read;
+    return static_cast<std::size_t>(p - this->D);
   }
 
-  void Expect(char c, const char* message)
+  // nlohmann reads "01" as the number 0 followed by the number 1.
+  bool LeadingZero(std::size_t position, const std::string& token) const
   {
-    if (!this->Has(c))
+    const std::size_t end = this->Base + position;
+    if (token.empty() || end < token.size() + 1 || end > this->N)
     {
-      this->FailHere(message);
+      return false;
     }
-    ++this->Pos;
+    const std::size_t start = end - token.size();
+    return this->D[start - 1] == '0' &&
+      (start < 2 || !(std::isdigit(static_cast<unsigned char>(this->D[start - 2])) || this->D[start - 2] == '.'));
   }
 
-  static int Hex(char c)
+  std::string KeyName() const
   {
-    if (c >= '0' && c <= '9')
-    {
-      return c - '0';
-    }
-    if (c >= 'a' && c <= 'f')
-    {
-      return c - 'a' + 10;
-    }
-    if (c >= 'A' && c <= 'F')
-    {
-      return c - 'A' + 10;
-    }
-    return -1;
+    return this->Key == Field::Points ? "points" : this->Key == Field::Tangents ? "tangents" : "normals";
+  }
+  std::string Entry() const
+  {
+    return "entry " + std::to_string(this->Target->size()) + " of \"" + this->KeyName() + "\"";
   }
 
-  unsigned ParseHex4()
+  // Depth: 1 inside the document's object; for "points" & co. 2 inside the list, 3 inside an entry.
+  bool Open(Kind kind)
   {
-    if (this->N - this->Pos < 4)
+    const std::size_t at = this->ValueStart();
+    if (this->Depth + 1 > MidlineJSONMaxDepth)
     {
-      this->Pos = this->N;
-      this->FailHere("incomplete \\u escape");
+      this->FailAt(at, "nesting deeper than " + std::to_string(MidlineJSONMaxDepth) + " levels");
     }
-    unsigned v = 0;
-    for (int i = 0; i < 4; ++i)
+    if (this->Depth == 1)
     {
-      const int h = Hex(this->D[this->Pos + i]);
-      if (h < 0)
+      if (this->Key == Field::N)
       {
-        this->FailAt(this->Pos + i, "invalid hex digit in \\u escape");
+        this->FailAt(at, "\"n\" must be a number");
       }
-      v = v * 16 + static_cast<unsigned>(h);
+      if (this->Target && kind != Kind::Array)
+      {
+        this->FailAt(at, "\"" + this->KeyName() + "\" must be an array of [x, y, z] arrays");
+      }
+      if (this->Key == Field::Points)
+      {
+        this->HavePoints = true;
+      }
     }
-    this->Pos += 4;
-    return v;
+    else if (this->Target && this->Depth == 2)
+    {
+      if (kind != Kind::Array)
+      {
+        this->FailAt(at, this->Entry() + " must be an array of 3 numbers");
+      }
+      this->Coordinate = 0;
+    }
+    else if (this->Target && this->Depth == 3)
+    {
+      this->FailAt(at, this->Entry() + " must contain numbers only");
+    }
+    ++this->Depth;
+    return true;
   }
 
-  static void AppendUtf8(std::string& s, unsigned cp)
+  bool Close()
   {
-    if (cp < 0x80)
+    const std::size_t at = this->ValueStart();
+    if (this->Target && this->Depth == 3)
     {
-      s += static_cast<char>(cp);
+      if (this->Coordinate < 3)
+      {
+        this->FailAt(at, this->Entry() + " has " + std::to_string(this->Coordinate) +
+            " numbers; 3 are needed");
+      }
+      this->Target->push_back(this->Point);
     }
-    else if (cp < 0x800)
+    --this->Depth;
+    if (this->Depth == 1)
     {
-      s += static_cast<char>(0xC0 | (cp >> 6));
-      s += static_cast<char>(0x80 | (cp & 0x3F));
+      this->Key = Field::None;
+      this->Target = nullptr;
     }
-    else if (cp < 0x10000)
-    {
-      s += static_cast<char>(0xE0 | (cp >> 12));
-      s += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-      s += static_cast<char>(0x80 | (cp & 0x3F));
-    }
-    else
-    {
-      s += static_cast<char>(0xF0 | (cp >> 18));
-      s += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
-      s += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-      s += static_cast<char>(0x80 | (cp & 0x3F));
-    }
+    return true;
   }
 
-  // At '"'.
-  std::string ParseString()
+  bool Scalar(Kind kind, std::size_t at)
   {
-    ++this->Pos;
-    std::string s;
-    while (true)
+    if (this->Depth == 1)
     {
-      if (this->AtEnd())
+      if (this->Key == Field::N)
       {
-        this->FailHere("unterminated string");
+        this->FailAt(at, "\"n\" must be a number");
       }
-      const char c = this->D[this->Pos];
-      if (c == '"')
+      if (this->Target && !(kind == Kind::Null && this->Key != Field::Points))
       {
-        ++this->Pos;
-        return s;
+        this->FailAt(at, "\"" + this->KeyName() + "\" must be an array of [x, y, z] arrays");
       }
-      if (static_cast<unsigned char>(c) < 0x20)
-      {
-        this->Fail("control character in a string");
-      }
-      if (c != '\\')
-      {
-        s += c;
-        ++this->Pos;
-        continue;
-      }
-      ++this->Pos;
-      if (this->AtEnd())
-      {
-        this->FailHere("unterminated escape in a string");
-      }
-      const char e = this->D[this->Pos++];
-      switch (e)
-      {
-        case '"':
-          s += '"';
-          break;
-        case '\\':
-          s += '\\';
-          break;
-        case '/':
-          s += '/';
-          break;
-        case 'b':
-          s += '\b';
-          break;
-        case 'f':
-          s += '\f';
-          break;
-        case 'n':
-          s += '\n';
-          break;
-        case 'r':
-          s += '\r';
-          break;
-        case 't':
-          s += '\t';
-          break;
-        case 'u':
-        {
-          unsigned cp = this->ParseHex4();
-          if (cp >= 0xD800 && cp <= 0xDBFF)
-          {
-            if (this->N - this->Pos < 2 || this->D[this->Pos] != '\\' ||
-              this->D[this->Pos + 1] != 'u')
-            {
-              this->Fail("unpaired surrogate in \\u escape");
-            }
-            this->Pos += 2;
-            const unsigned lo = this->ParseHex4();
-            if (lo < 0xDC00 || lo > 0xDFFF)
-            {
-              this->Fail("invalid low surrogate in \\u escape");
-            }
-            cp = 0x10000 + ((cp - 0xD800) << 10) + (lo - 0xDC00);
-          }
-          else if (cp >= 0xDC00 && cp <= 0xDFFF)
-          {
-            this->Fail("unpaired surrogate in \\u escape");
-          }
-          AppendUtf8(s, cp);
-          break;
-        }
-        default:
-          this->FailAt(this->Pos - 1, "invalid escape in a string");
-      }
+      this->Key = Field::None;
+      this->Target = nullptr;
     }
+    else if (this->Target && this->Depth == 2)
+    {
+      this->FailAt(at, this->Entry() + " must be an array of 3 numbers");
+    }
+    else if (this->Target && this->Depth == 3)
+    {
+      this->FailAt(at, this->Entry() + " must contain numbers only");
+    }
+    return true;
   }
 
-  bool IsDigit(std::size_t i) const { return i < this->N && this->D[i] >= '0' && this->D[i] <= '9'; }
-
-  // A JSON number, validated by the grammar, converted exactly (locale-independent).
-  double ParseNumber()
+  bool Number(double v, std::size_t at)
   {
-    const std::size_t start = this->Pos;
-    std::size_t i = this->Pos;
-    if (i < this->N && this->D[i] == '-')
+    if (this->Depth == 1 && this->Key == Field::N)
     {
-      ++i;
-    }
-    if (!this->IsDigit(i))
-    {
-      this->FailAt(i, i >= this->N ? "unexpected end of input in a number" : "invalid number");
-    }
-    if (this->D[i] == '0')
-    {
-      ++i;
-      if (this->IsDigit(i))
+      if (!(v >= 0.0) || v != std::floor(v) || v > 9007199254740992.0)
       {
-        this->FailAt(i, "invalid number (leading zero)");
+        this->FailAt(at, "\"n\" must be a non-negative integer");
       }
+      this->HaveN = true;
+      this->NValue = v;
+      this->NOffset = at;
+      this->Key = Field::None;
+      return true;
     }
-    else
+    else if (this->Target && this->Depth == 3)
     {
-      while (this->IsDigit(i))
+      if (this->Coordinate == 3)
       {
-        ++i;
+        this->FailAt(at, this->Entry() + " has more than 3 numbers");
       }
+      this->Point[this->Coordinate++] = v;
+      return true;
     }
-    if (i < this->N && this->D[i] == '.')
-    {
-      ++i;
-      if (!this->IsDigit(i))
-      {
-        this->FailAt(i, "invalid number (no digit after '.')");
-      }
-      while (this->IsDigit(i))
-      {
-        ++i;
-      }
-    }
-    if (i < this->N && (this->D[i] == 'e' || this->D[i] == 'E'))
-    {
-      ++i;
-      if (i < this->N && (this->D[i] == '+' || this->D[i] == '-'))
-      {
-        ++i;
-      }
-      if (!this->IsDigit(i))
-      {
-        this->FailAt(i, "invalid number (no digit in the exponent)");
-      }
-      while (this->IsDigit(i))
-      {
-        ++i;
-      }
-    }
-    double v = 0.0;
-    const auto res = std::from_chars(this->D + start, this->D + i, v);
-    if (res.ec == std::errc::result_out_of_range || !std::isfinite(v))
-    {
-      this->FailAt(start, "number out of the range of a double");
-    }
-    if (res.ec != std::errc() || res.ptr != this->D + i)
-    {
-      this->FailAt(start, "invalid number");
-    }
-    this->Pos = i;
-    return v;
+    return this->Scalar(Kind::Other, at);
   }
 
-  void ParseLiteral(const char* literal)
+  Midline Finish()
   {
-    const std::size_t len = std::char_traits<char>::length(literal);
-    for (std::size_t k = 0; k < len; ++k)
+    if (!this->HavePoints)
     {
-      if (this->Pos + k >= this->N)
-      {
-        this->Pos = this->N;
-        this->FailHere("truncated literal");
-      }
-      if (this->D[this->Pos + k] != literal[k])
-      {
-        this->FailAt(this->Pos, "invalid value");
-      }
+      this->FailAt(0, "the object has no \"points\"");
     }
-    this->Pos += len;
-  }
-
-  void CheckDepth(int depth) const
-  {
-    if (depth > MidlineJSONMaxDepth)
+    const std::size_t n = this->M.Points.size();
+    if (this->HaveN && static_cast<std::size_t>(this->NValue) != n)
     {
-      this->Fail("nesting deeper than " + std::to_string(MidlineJSONMaxDepth) + " levels");
+      std::ostringstream os;
+      os << "\"n\" is " << static_cast<std::size_t>(this->NValue) << " but \"points\" has " << n
+         << " entries";
+      this->FailAt(this->NOffset, os.str());
     }
-  }
-
-  // Any JSON value, validated and discarded. `depth` is the nesting level of the value.
-  void SkipValue(int depth)
-  {
-    this->SkipWs();
-    if (this->AtEnd())
+    if (!this->M.Tangents.empty() && this->M.Tangents.size() != n)
     {
-      this->FailHere("expected a value");
+      this->FailAt(0, "\"tangents\" has " + std::to_string(this->M.Tangents.size()) +
+          " entries but \"points\" has " + std::to_string(n));
     }
-    const char c = this->Peek();
-    if (c == '{' || c == '[')
+    if (!this->M.Normals.empty() && this->M.Normals.size() != n)
     {
-      this->CheckDepth(depth);
-      const char close = c == '{' ? '}' : ']';
-      ++this->Pos;
-      this->SkipWs();
-      if (this->Has(close))
-      {
-        ++this->Pos;
-        return;
-      }
-      while (true)
-      {
-        this->SkipWs();
-        if (c == '{')
-        {
-          if (!this->Has('"'))
-          {
-            this->FailHere("expected a key (a string)");
-          }
-          this->ParseString();
-          this->SkipWs();
-          this->Expect(':', "expected ':' after a key");
-        }
-        this->SkipValue(depth + 1);
-        this->SkipWs();
-        if (this->Has(','))
-        {
-          ++this->Pos;
-          continue;
-        }
-        if (this->Has(close))
-        {
-          ++this->Pos;
-          return;
-        }
-        this->FailHere(c == '{' ? "expected ',' or '}' in an object" : "expected ',' or ']' in an array");
-      }
+      this->FailAt(0, "\"normals\" has " + std::to_string(this->M.Normals.size()) +
+          " entries but \"points\" has " + std::to_string(n));
     }
-    if (c == '"')
-    {
-      this->ParseString();
-      return;
-    }
-    if (c == '-' || (c >= '0' && c <= '9'))
-    {
-      this->ParseNumber();
-      return;
-    }
-    if (c == 't')
-    {
-      this->ParseLiteral("true");
-      return;
-    }
-    if (c == 'f')
-    {
-      this->ParseLiteral("false");
-      return;
-    }
-    if (c == 'n')
-    {
-      this->ParseLiteral("null");
-      return;
-    }
-    this->Fail("invalid value");
-  }
-
-  // [[x,y,z], ...] (or null when allowNull).
-  Polyline3 ParseVec3Array(const char* key, int depth, bool allowNull)
-  {
-    Polyline3 out;
-    this->SkipWs();
-    if (this->AtEnd())
-    {
-      this->FailHere(std::string("expected an array for \"") + key + "\"");
-    }
-    if (allowNull && this->Peek() == 'n')
-    {
-      this->ParseLiteral("null");
-      return out;
-    }
-    if (this->Peek() != '[')
-    {
-      this->Fail(std::string("\"") + key + "\" must be an array of [x, y, z] arrays");
-    }
-    this->CheckDepth(depth);
-    ++this->Pos;
-    this->SkipWs();
-    if (this->Has(']'))
-    {
-      ++this->Pos;
-      return out;
-    }
-    while (true)
-    {
-      this->SkipWs();
-      if (!this->Has('['))
-      {
-        this->FailHere(std::string("entry ") + std::to_string(out.size()) + " of \"" + key +
-          "\" must be an array of 3 numbers");
-      }
-      this->CheckDepth(depth + 1);
-      ++this->Pos;
-      Vec3 v;
-      for (int k = 0; k < 3; ++k)
-      {
-        this->SkipWs();
-        if (this->AtEnd())
-        {
-          this->FailHere(std::string("in entry ") + std::to_string(out.size()) + " of \"" + key + "\"");
-        }
-        const char c = this->Peek();
-        if (!(c == '-' || (c >= '0' && c <= '9')))
-        {
-          if (c == ']')
-          {
-            this->Fail(std::string("entry ") + std::to_string(out.size()) + " of \"" + key +
-              "\" has " + std::to_string(k) + " numbers; 3 are needed");
-          }
-          this->Fail(std::string("entry ") + std::to_string(out.size()) + " of \"" + key +
-            "\" must contain numbers only");
-        }
-        v[k] = this->ParseNumber();
-        this->SkipWs();
-        if (k < 2)
-        {
-          if (this->Has(']'))
-          {
-            this->Fail(std::string("entry ") + std::to_string(out.size()) + " of \"" + key +
-              "\" has " + std::to_string(k + 1) + " numbers; 3 are needed");
-          }
-          this->Expect(',', "expected ',' between coordinates");
-        }
-      }
-      this->SkipWs();
-      if (this->Has(','))
-      {
-        this->Fail(std::string("entry ") + std::to_string(out.size()) + " of \"" + key +
-          "\" has more than 3 numbers");
-      }
-      this->Expect(']', "expected ']' after 3 coordinates");
-      out.push_back(v);
-      this->SkipWs();
-      if (this->Has(','))
-      {
-        ++this->Pos;
-        continue;
-      }
-      if (this->Has(']'))
-      {
-        ++this->Pos;
-        return out;
-      }
-      this->FailHere(std::string("expected ',' or ']' in \"") + key + "\"");
-    }
+    return std::move(this->M);
   }
 
   const char* D;
   std::size_t N;
-  std::size_t Pos = 0;
+  std::size_t Base = 0;   // where nlohmann starts (after the byte order mark and whitespace)
+  const char* Read;       // how far nlohmann's lexer has read
+  const char* PrevEnd;    // Read at the previous event
+  int Depth = 0;
+  Field Key = Field::None;       // the document key whose value is being read
+  Polyline3* Target = nullptr;   // where that key's [x, y, z] entries go
+  int Coordinate = 0;
+  Vec3 Point = Vec3::Zero();
+  std::set<std::string> Keys;
+  bool HaveN = false, HavePoints = false;
+  double NValue = 0.0;
+  std::size_t NOffset = 0;
+  Midline M;
 };
 
 void AppendNumber(std::string& s, double v)
@@ -689,7 +539,7 @@ void CheckFinite(const Polyline3& a, const char* key)
 
 Midline ParseMidlineJSON(const char* data, std::size_t size)
 {
-  return Parser(data, size).ParseDocument();
+  return MidlineSax(data, data ? size : 0).Parse();
 }
 
 Midline ParseMidlineJSON(const std::string& text)

@@ -2,11 +2,12 @@
 // Reader and writer for the GCA midline format (GCA-Models, e.g. large_intestine_path.json):
 //   {"n": 1375, "points": [[x,y,z], ...], "tangents": [[...], ...], "normals": [[...], ...]}
 //
-// The parser is a small strict JSON (RFC 8259) parser with no external library, written to be
-// fuzzed: it never reads outside [data, data + size), does not need a terminating NUL, limits
-// nesting to MidlineJSONMaxDepth, and reports every problem as tubemap::Error with the byte
-// offset and line:column, e.g. "midline JSON: line 3, column 14 (offset 40): expected ',' or
-// ']' in array".
+// The JSON grammar (RFC 8259) is nlohmann-json's, driven through its SAX interface (no document
+// tree: memory follows the points); the midline's structure is checked on its events. Fuzzed
+// (Testing/Fuzz/FuzzMidlineJSON.cxx): it never reads outside [data, data + size), does not need
+// a terminating NUL, limits nesting to MidlineJSONMaxDepth, and reports every problem as
+// tubemap::Error with the byte offset and line:column, e.g. "midline JSON: line 3, column 14
+// (offset 40): entry 2 of "points" has 2 numbers; 3 are needed".
 //
 // Accepted document: one JSON object (surrounding whitespace and a leading UTF-8 byte order
 // mark allowed, nothing else) with
@@ -14,10 +15,10 @@
 //   - "n" (optional): a non-negative integer that must equal the number of points;
 //   - "tangents", "normals" (optional): like "points", with the same count (null = absent);
 //   - any other key: any valid JSON value, ignored (forward compatibility).
-// Refused: duplicate keys, wrong types, n mismatch, numbers that do not fit a double
-// (1e999) or are not JSON numbers (NaN, Infinity, 01, 1., .5, +1), invalid escapes or control
-// characters in strings, truncated text, trailing garbage, nesting deeper than the limit.
-// Strings are checked for JSON escapes only; bytes >= 0x80 are passed through unchecked.
+// Refused: duplicate keys (of the document object), wrong types, n mismatch, numbers that do
+// not fit a double (1e999, 1e-400) or are not JSON numbers (NaN, Infinity, 01, 1., .5, +1),
+// invalid escapes, control characters or ill-formed UTF-8 in strings, truncated text, trailing
+// garbage, nesting deeper than the limit.
 #ifndef tubemapMidlineJSON_h
 #define tubemapMidlineJSON_h
 

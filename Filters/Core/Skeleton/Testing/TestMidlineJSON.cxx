@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <limits>
@@ -221,4 +222,33 @@ TEST(SkeletonMidlineJSON, MutatedDocumentsNeverCrash)
   }
   EXPECT_GT(refused, 10000);
   EXPECT_GT(parsed, 10); // edits inside numbers or whitespace keep it valid
+}
+
+TEST(SkeletonMidlineJSON, ErrorsNameTheOffendingValue)
+{
+  // The reader is nlohmann-json's SAX parser plus the midline's checks; the offsets of the
+  // checks' errors are those of the value they are about, whatever the lexer read past it.
+  EXPECT_NE(ParseError("{\"points\": [[1,2,3]], \"n\":  7}").find("(offset 28)"), std::string::npos)
+    << ParseError("{\"points\": [[1,2,3]], \"n\":  7}");
+  EXPECT_NE(ParseError("{\"points\": [[1,2,3],\n  [4,5,\"6\"]]}").find("line 2, column 8"), std::string::npos)
+    << ParseError("{\"points\": [[1,2,3],\n  [4,5,\"6\"]]}");
+  EXPECT_NE(ParseError("{\"n\": null, \"points\": []}").find("\"n\" must be a number"), std::string::npos);
+  EXPECT_NE(ParseError("{\"points\": NaN}").find("\"points\" must be an array"), std::string::npos);
+  EXPECT_NE(ParseError("{\"points\": [[1,2,3], 5]}").find("entry 1 of \"points\" must be an array"),
+    std::string::npos);
+  EXPECT_NE(ParseError("{\"points\": [[1,[2],3]]}").find("must contain numbers only"), std::string::npos);
+  // Values a double does not hold, either way.
+  EXPECT_NE(ParseError("{\"points\": [[1,1e-400,3]]}").find("out of the range"), std::string::npos);
+  EXPECT_EQ(ParseMidlineJSON("{\"points\": [[0e-400,1,2]]}").Points[0][0], 0.0);
+  // "-0" keeps its sign, like "-0.0".
+  EXPECT_TRUE(std::signbit(ParseMidlineJSON("{\"points\": [[-0,1,2]]}").Points[0][0]));
+  // Strings must be UTF-8 (nlohmann checks them).
+  EXPECT_NE(ParseError("{\"a\": \"\xff\", \"points\": []}").find("UTF-8"), std::string::npos);
+  // Duplicate keys are refused in the document object only; unknown values nest to the limit.
+  EXPECT_NO_THROW(ParseMidlineJSON("{\"a\": {\"b\": 1, \"b\": 2}, \"points\": []}"));
+  // (The document object is level 1, so a value may hold 63 levels.)
+  const std::string ok = std::string(63, '[') + std::string(63, ']');
+  EXPECT_NO_THROW(ParseMidlineJSON("{\"a\": " + ok + ", \"points\": []}"));
+  EXPECT_NE(ParseError("{\"a\": [" + ok + "], \"points\": []}").find("nesting deeper than 64"),
+    std::string::npos);
 }
