@@ -1,6 +1,18 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Small helpers shared by the tubemap command-line tool's commands: option parsing, one-line
 // error reporting, progress display, and atomic output files.
+//
+// Why our own option parser and not CLI11 (libcli11-dev 2.1.2, evaluated 2026-12-24): the
+// parser proper is Arguments::Parse and the storage behind it, about 80 of this unit's 480 lines
+// (the rest, VTK's output window, progress, folders and atomic files, CLI11 does not do). CLI11
+// would replace those lines but not the typed getters, whose messages ("option '--resolution' must
+// be in [16, 16384], got 5") the tests and the catalogue rely on, nor the hand-written help; and it
+// changes what users see and the exit codes the tests check: an unknown option reads "The following
+// argument was not expected: --frobnicate" (ours: "unknown option '--frobnicate'"), its exit
+// codes are its own (109 for that, 114 for a missing value; ours: 2), "--quiet=1" is accepted
+// (ours: "takes no value"), a repeated option is refused (ours: the last wins). Cost measured on
+// a 15-line program with five options: 6.4 s of compiler CPU against 0.55 s for the same
+// program with a hand-written loop, and a 301 KB binary against 19 KB (g++ 12, -O2). Kept ours.
 #ifndef tubemapCommandLine_h
 #define tubemapCommandLine_h
 

@@ -37,13 +37,16 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <iomanip>
 #include <limits>
 #include <sstream>
 
@@ -165,39 +168,28 @@ vtkSmartPointer<vtkImageData> SkeletonFigure(vtkPolyData* stages, vtkPolyData* b
   return out;
 }
 
-std::string JsonString(const std::string& text)
-{
-  std::ostringstream s;
-  s << '"';
-  for (const char c : text)
-  {
-    if (c == '"' || c == '\\')
-    {
-      s << '\\' << c;
-    }
-    else if (static_cast<unsigned char>(c) < 0x20)
-    {
-      s << "\\u" << std::hex << std::setw(4) << std::setfill('0') << static_cast<int>(c)
-        << std::dec << std::setfill(' ');
-    }
-    else
-    {
-      s << c;
-    }
-  }
-  s << '"';
-  return s.str();
-}
+using Json = nlohmann::ordered_json; // ordered: report.json keeps the order written here
 
-std::string Json(double v)
+// A figure: null when unknown (NaN) or not finite, an integer when it is one, otherwise rounded
+// to 10 significant digits (what the report has always printed; more would be noise).
+Json Number(double v)
 {
   if (!std::isfinite(v))
   {
-    return "null";
+    return nullptr;
   }
-  std::ostringstream s;
-  s << std::setprecision(10) << v;
-  return s.str();
+  if (v == std::floor(v) && std::fabs(v) < 9007199254740992.0)
+  {
+    return static_cast<std::int64_t>(v);
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.10g", v);
+  return std::strtod(buf, nullptr);
+}
+
+Json PathOrNull(const std::string& p)
+{
+  return p.empty() ? Json(nullptr) : Json(p);
 }
 
 // What report.json says besides the map's own field data.
@@ -205,7 +197,7 @@ struct MapRunFacts
 {
   std::string Source;                 // "dicom", "volume" or "mesh"
   std::string Mesh, Centerline, CT;   // input paths; empty: not given
-  std::string SegmentationJson, SurfaceJson, CenterlineJson; // the CT stages; empty: none
+  Json Segmentation, Surface, CenterlineExtraction; // the CT stages; null: none
   // How the CT's geometry was read: "dicom" (gantry tilt in degrees, 0: none, resampled onto
   // an orthogonal grid when not 0) or a volume file's rule (e.g. NIfTI "sform"); empty: no CT.
   std::string CTGeometry;
@@ -216,66 +208,59 @@ struct MapRunFacts
 };
 
 // report.json is built here and nowhere else, so a block added to it is added in one place.
-std::string ReportJson(const MapRunFacts& facts, vtkFieldData* fd)
+Json ReportJson(const MapRunFacts& facts, vtkFieldData* fd)
 {
   auto fig = [fd](const char* name) {
     vtkDataArray* a = fd->GetArray(name);
     return a && a->GetNumberOfTuples() > 0 ? a->GetComponent(0, 0)
                                            : std::numeric_limits<double>::quiet_NaN();
   };
-  std::ostringstream j;
-  j << "{\n";
-  const auto pathOrNull = [](const std::string& p) {
-    return p.empty() ? std::string("null") : JsonString(p);
-  };
-  j << "  \"input\": {\"source\": \"" << facts.Source << "\", \"mesh\": "
-    << pathOrNull(facts.Mesh) << ", \"centerline\": " << pathOrNull(facts.Centerline)
-    << ", \"ct\": " << pathOrNull(facts.CT)
-    << ", \"faces\": " << Json(fig(tubemap::ArrayNames::MapInputTriangles)) << ", \"vertices\": "
-    << Json(fig(tubemap::ArrayNames::MapInputPoints)) << ", \"genus\": " << Json(fig(tubemap::ArrayNames::MapInputGenus))
-    << ", \"cells_triangulated\": " << Json(fig(tubemap::ArrayNames::MapInputCellsTriangulated))
-    << ", \"ct_geometry\": " << pathOrNull(facts.CTGeometry) << ", \"gantry_tilt_deg\": "
-    << (facts.CT.empty() ? std::string("null") : Json(facts.GantryTiltDegrees)) << "},\n";
-  if (!facts.SegmentationJson.empty())
+  namespace names = tubemap::ArrayNames;
+  Json j;
+  j["input"] = { { "source", facts.Source }, { "mesh", PathOrNull(facts.Mesh) },
+    { "centerline", PathOrNull(facts.Centerline) }, { "ct", PathOrNull(facts.CT) },
+    { "faces", Number(fig(names::MapInputTriangles)) },
+    { "vertices", Number(fig(names::MapInputPoints)) },
+    { "genus", Number(fig(names::MapInputGenus)) },
+    { "cells_triangulated", Number(fig(names::MapInputCellsTriangulated)) },
+    { "ct_geometry", PathOrNull(facts.CTGeometry) },
+    { "gantry_tilt_deg", facts.CT.empty() ? Json(nullptr) : Number(facts.GantryTiltDegrees) } };
+  if (!facts.Segmentation.is_null())
   {
-    j << "  \"segmentation\": " << facts.SegmentationJson << ",\n";
-    j << "  \"surface\": " << facts.SurfaceJson << ",\n";
-    j << "  \"centerline\": " << facts.CenterlineJson << ",\n";
+    j["segmentation"] = facts.Segmentation;
+    j["surface"] = facts.Surface;
+    j["centerline"] = facts.CenterlineExtraction;
   }
-  j << "  \"repair\": {\"enabled\": " << (facts.Repair ? "true" : "false")
-    << ", \"handles\": " << Json(fig(tubemap::ArrayNames::MapRepairHandles)) << ", \"faces_added\": "
-    << Json(fig(tubemap::ArrayNames::MapRepairFacesAdded)) << ", \"area_affected_mm2\": "
-    << Json(fig(tubemap::ArrayNames::MapRepairAreaAffected))
-    << ", \"non_manifold_edges\": " << Json(fig(tubemap::ArrayNames::MapRepairNonManifoldEdges))
-    << ", \"non_manifold_vertices\": " << Json(fig(tubemap::ArrayNames::MapRepairNonManifoldVertices))
-    << ", \"fin_triangles_removed\": " << Json(fig(tubemap::ArrayNames::MapRepairFinTriangles))
-    << ", \"vertices_split\": " << Json(fig(tubemap::ArrayNames::MapRepairVerticesSplit)) << "},\n";
-  j << "  \"centerline_fit\": {\"inside_fraction\": "
-    << Json(fig(tubemap::ArrayNames::MapCenterlineInsideFraction)) << ", \"coverage\": "
-    << Json(fig(tubemap::ArrayNames::MapCenterlineCoverage)) << ", \"typical_radius\": "
-    << Json(fig(tubemap::ArrayNames::MapCenterlineTypicalRadius)) << ", \"trimmed_start\": "
-    << Json(fig(tubemap::ArrayNames::MapCenterlineTrimmedStart)) << ", \"trimmed_end\": "
-    << Json(fig(tubemap::ArrayNames::MapCenterlineTrimmedEnd)) << ", \"retraced_start\": "
-    << Json(fig(tubemap::ArrayNames::MapCenterlineRetracedStart)) << ", \"retraced_end\": "
-    << Json(fig(tubemap::ArrayNames::MapCenterlineRetracedEnd)) << ", \"smoothing_passes\": "
-    << Json(fig(tubemap::ArrayNames::MapCenterlineSmoothingPasses)) << ", \"length_before_smoothing\": "
-    << Json(fig(tubemap::ArrayNames::MapCenterlineLengthBeforeSmoothing)) << "},\n";
-  vtkAbstractArray* solverUsed = fd->GetAbstractArray(tubemap::ArrayNames::MapSolver);
-  j << "  \"solver\": \""
-    << (solverUsed && solverUsed->GetNumberOfValues() > 0 ? solverUsed->GetVariantValue(0).ToString() : std::string("unknown"))
-    << "\",\n";
+  j["repair"] = { { "enabled", facts.Repair }, { "handles", Number(fig(names::MapRepairHandles)) },
+    { "faces_added", Number(fig(names::MapRepairFacesAdded)) },
+    { "area_affected_mm2", Number(fig(names::MapRepairAreaAffected)) },
+    { "non_manifold_edges", Number(fig(names::MapRepairNonManifoldEdges)) },
+    { "non_manifold_vertices", Number(fig(names::MapRepairNonManifoldVertices)) },
+    { "fin_triangles_removed", Number(fig(names::MapRepairFinTriangles)) },
+    { "vertices_split", Number(fig(names::MapRepairVerticesSplit)) } };
+  j["centerline_fit"] = { { "inside_fraction", Number(fig(names::MapCenterlineInsideFraction)) },
+    { "coverage", Number(fig(names::MapCenterlineCoverage)) },
+    { "typical_radius", Number(fig(names::MapCenterlineTypicalRadius)) },
+    { "trimmed_start", Number(fig(names::MapCenterlineTrimmedStart)) },
+    { "trimmed_end", Number(fig(names::MapCenterlineTrimmedEnd)) },
+    { "retraced_start", Number(fig(names::MapCenterlineRetracedStart)) },
+    { "retraced_end", Number(fig(names::MapCenterlineRetracedEnd)) },
+    { "smoothing_passes", Number(fig(names::MapCenterlineSmoothingPasses)) },
+    { "length_before_smoothing", Number(fig(names::MapCenterlineLengthBeforeSmoothing)) } };
+  vtkAbstractArray* solverUsed = fd->GetAbstractArray(names::MapSolver);
+  j["solver"] = solverUsed && solverUsed->GetNumberOfValues() > 0
+    ? solverUsed->GetVariantValue(0).ToString()
+    : std::string("unknown");
   // "stages" (seconds), "stage_start_mib" and "stage_peak_mib" (resident MiB, -1: unknown) have
   // the same keys: the map's stages from its field data, then the command's own.
-  const auto stageObject = [&](const char* key, const char* prefix, auto value) {
-    j << "  \"" << key << "\": {";
-    bool first = true;
+  const auto stageObject = [&](const char* prefix, auto value) {
+    Json o = Json::object();
     for (vtkIdType i = 0; i < fd->GetNumberOfArrays(); ++i)
     {
       const char* name = fd->GetArrayName(static_cast<int>(i));
       if (name && std::string(name).rfind(prefix, 0) == 0)
       {
-        j << (first ? "" : ", ") << "\"" << std::string(name).substr(std::strlen(prefix)) << "\": " << Json(fig(name));
-        first = false;
+        o[std::string(name).substr(std::strlen(prefix))] = Number(fig(name));
       }
     }
     for (std::size_t k = 0; k < facts.Seconds.size(); ++k)
@@ -283,61 +268,57 @@ std::string ReportJson(const MapRunFacts& facts, vtkFieldData* fd)
       // The CT stages are single steps: named as they are; the others sum several sub-stages.
       const std::string& n = facts.Seconds[k].first;
       const bool single = n == "segmentation" || n == "surface" || n == "centerline";
-      j << (first ? "" : ", ") << "\"" << n << (single ? "" : "_total") << "\": "
-        << Json(value(k));
-      first = false;
+      o[single ? n : n + "_total"] = Number(value(k));
     }
-    j << "},\n";
+    return o;
   };
-  stageObject("stages", tubemap::ArrayNames::StagePrefix, [&](std::size_t k) { return facts.Seconds[k].second; });
-  stageObject("stage_start_mib", tubemap::ArrayNames::StageStartMiBPrefix,
-    [&](std::size_t k) { return facts.Memory[k].second.StartMiB; });
-  stageObject("stage_peak_mib", tubemap::ArrayNames::StagePeakMiBPrefix,
-    [&](std::size_t k) { return facts.Memory[k].second.PeakMiB; });
-  j << "  \"peak_rss_mib\": " << Json(tubemap::StageMemoryMeter::ProcessPeakMiB()) << ",\n";
+  j["stages"] = stageObject(names::StagePrefix, [&](std::size_t k) { return facts.Seconds[k].second; });
+  j["stage_start_mib"] = stageObject(
+    names::StageStartMiBPrefix, [&](std::size_t k) { return facts.Memory[k].second.StartMiB; });
+  j["stage_peak_mib"] = stageObject(
+    names::StagePeakMiBPrefix, [&](std::size_t k) { return facts.Memory[k].second.PeakMiB; });
+  j["peak_rss_mib"] = Number(tubemap::StageMemoryMeter::ProcessPeakMiB());
   const std::pair<const char*, const char*> keys[] = {
-    { "skeleton_length_3d", tubemap::ArrayNames::MapSkeletonLength3D },
-    { "skeleton_length_2d", tubemap::ArrayNames::MapSkeletonLength2D },
-    { "skeleton_intersections", tubemap::ArrayNames::MapSkeletonIntersections },
-    { "boundary_self_intersections", tubemap::ArrayNames::MapBoundarySelfIntersections },
-    { "boundary_min_shrink_factor", tubemap::ArrayNames::MapBoundaryMinShrinkFactor },
-    { "boundary_mean_shrink_factor", tubemap::ArrayNames::MapBoundaryMeanShrinkFactor },
-    { "unit_scale", tubemap::ArrayNames::MapUnitScale },
-    { "flipped_triangles", tubemap::ArrayNames::MapFlippedTriangles },
-    { "conformal_distortion_mean", tubemap::ArrayNames::MapDistortionMean },
-    { "conformal_distortion_max", tubemap::ArrayNames::MapDistortionMax },
-    { "modulus_surface", tubemap::ArrayNames::MapModulusSurface },
-    { "modulus_target", tubemap::ArrayNames::MapModulusTarget },
-    { "target_min_angle_deg", tubemap::ArrayNames::MapTargetMinAngle },
-    { "map_aspect", tubemap::ArrayNames::MapAspect },
-    { "straight_aspect", tubemap::ArrayNames::MapStraightAspect },
+    { "skeleton_length_3d", names::MapSkeletonLength3D },
+    { "skeleton_length_2d", names::MapSkeletonLength2D },
+    { "skeleton_intersections", names::MapSkeletonIntersections },
+    { "boundary_self_intersections", names::MapBoundarySelfIntersections },
+    { "boundary_min_shrink_factor", names::MapBoundaryMinShrinkFactor },
+    { "boundary_mean_shrink_factor", names::MapBoundaryMeanShrinkFactor },
+    { "unit_scale", names::MapUnitScale },
+    { "flipped_triangles", names::MapFlippedTriangles },
+    { "conformal_distortion_mean", names::MapDistortionMean },
+    { "conformal_distortion_max", names::MapDistortionMax },
+    { "modulus_surface", names::MapModulusSurface },
+    { "modulus_target", names::MapModulusTarget },
+    { "target_min_angle_deg", names::MapTargetMinAngle },
+    { "map_aspect", names::MapAspect },
+    { "straight_aspect", names::MapStraightAspect },
   };
-  for (size_t i = 0; i < sizeof(keys) / sizeof(keys[0]); ++i)
+  for (const auto& k : keys)
   {
-    j << "  \"" << keys[i].first << "\": " << Json(fig(keys[i].second)) << ",\n";
+    j[k.first] = Number(fig(k.second));
   }
   // The map's defects (tubemapMapDefects.h), one object each: kind, count, skeleton arc-length
   // range in mm (null when not local), message.
-  j << "  \"valid\": " << (fig(tubemap::ArrayNames::MapValid) == 1.0 ? "true" : "false")
-    << ",\n  \"defects\": [";
-  auto* messages = vtkStringArray::SafeDownCast(fd->GetAbstractArray(tubemap::ArrayNames::MapDefects));
-  auto* kinds = vtkStringArray::SafeDownCast(fd->GetAbstractArray(tubemap::ArrayNames::MapDefectKinds));
-  vtkDataArray* counts = fd->GetArray(tubemap::ArrayNames::MapDefectCounts);
-  vtkDataArray* range = fd->GetArray(tubemap::ArrayNames::MapDefectArcLength);
+  j["valid"] = fig(names::MapValid) == 1.0;
+  Json defects = Json::array();
+  auto* messages = vtkStringArray::SafeDownCast(fd->GetAbstractArray(names::MapDefects));
+  auto* kinds = vtkStringArray::SafeDownCast(fd->GetAbstractArray(names::MapDefectKinds));
+  vtkDataArray* counts = fd->GetArray(names::MapDefectCounts);
+  vtkDataArray* range = fd->GetArray(names::MapDefectArcLength);
   const vtkIdType n = messages ? messages->GetNumberOfValues() : 0;
   for (vtkIdType i = 0; i < n; ++i)
   {
     const double a = range ? range->GetComponent(i, 0) : -1.0;
     const double b = range ? range->GetComponent(i, 1) : -1.0;
-    j << (i ? ",\n    " : "\n    ") << "{\"kind\": "
-      << JsonString(kinds ? kinds->GetValue(i) : std::string()) << ", \"count\": "
-      << Json(counts ? counts->GetComponent(i, 0) : 0.0) << ", \"arc_length_mm\": "
-      << (a < 0.0 ? std::string("null") : "[" + Json(a) + ", " + Json(b) + "]")
-      << ", \"message\": " << JsonString(messages->GetValue(i)) << "}";
+    defects.push_back({ { "kind", kinds ? kinds->GetValue(i) : std::string() },
+      { "count", Number(counts ? counts->GetComponent(i, 0) : 0.0) },
+      { "arc_length_mm", a < 0.0 ? Json(nullptr) : Json::array({ Number(a), Number(b) }) },
+      { "message", messages->GetValue(i) } });
   }
-  j << (n ? "\n  ]\n" : "]\n");
-  j << "}\n";
-  return j.str();
+  j["defects"] = std::move(defects);
+  return j;
 }
 
 // Empty for a valid map; otherwise its defects in one line (for the single stderr line).
@@ -499,7 +480,21 @@ Arguments MapArguments()
   return a;
 }
 
-int RunMap(const Arguments& args)
+// The steps of `tubemap map`, in order: check the arguments, read the inputs (or extract them
+// from the CT), compute the map, stage its files and renderings, write the report, commit.
+namespace
+{
+// The checked arguments.
+struct MapOptions
+{
+  bool FromCT = false;
+  std::string Renderer, Solver, Out, MeshFile, CenterlineFile;
+  long long Resolution = 0, Faces = 0;
+  double Threshold = 0;
+  std::vector<double> Seed; // empty: the largest component
+};
+
+MapOptions CheckMapArguments(const Arguments& args)
 {
   if (!args.Has("out"))
   {
@@ -514,19 +509,20 @@ int RunMap(const Arguments& args)
   {
     throw UsageError("give either --dicom or --volume, not both");
   }
-  const bool fromCT = !args.Has("mesh");
-  if (fromCT && !args.Has("dicom") && !args.Has("volume"))
+  MapOptions o;
+  o.FromCT = !args.Has("mesh");
+  if (o.FromCT && !args.Has("dicom") && !args.Has("volume"))
   {
     throw UsageError("tubemap map needs a CT (--dicom DIR or --volume FILE), or --mesh FILE and "
                      "--centerline FILE");
   }
-  if (!fromCT)
+  if (!o.FromCT)
   {
-    for (const char* o : { "seed", "threshold", "faces", "tagged-fluid" })
+    for (const char* option : { "seed", "threshold", "faces", "tagged-fluid" })
     {
-      if (args.Has(o))
+      if (args.Has(option))
       {
-        throw UsageError(std::string("option '--") + o +
+        throw UsageError(std::string("option '--") + option +
           "' applies to the segmentation of a CT, not to a given --mesh and --centerline");
       }
     }
@@ -535,42 +531,41 @@ int RunMap(const Arguments& args)
   {
     throw UsageError("option '--series' needs --dicom DIR");
   }
-  const std::string renderer = args.String("renderer");
-  if (renderer != "cpu" && renderer != "volume-mapper" && renderer != "gpu")
+  o.Renderer = args.String("renderer");
+  if (o.Renderer != "cpu" && o.Renderer != "volume-mapper" && o.Renderer != "gpu")
   {
-    throw UsageError("option '--renderer' must be cpu, volume-mapper or gpu, got '" + renderer + "'");
+    throw UsageError("option '--renderer' must be cpu, volume-mapper or gpu, got '" + o.Renderer + "'");
   }
-  const std::string solver = args.String("solver");
+  o.Solver = args.String("solver");
   try
   {
-    tubemap::SymmetricSolverFactory(solver); // the factory's check, before any work
+    tubemap::SymmetricSolverFactory(o.Solver); // the factory's check, before any work
   }
   catch (const tubemap::Error& e)
   {
     throw UsageError(std::string("option '--solver': ") + e.what());
   }
-  const long long resolution = args.Integer("resolution", 16, 16384);
-  const double threshold = args.Double("threshold", -1100.0, 0.0);
-  const long long faces = args.Integer("faces", 0, 100000000);
-  if (faces > 0 && faces < 100)
+  o.Resolution = args.Integer("resolution", 16, 16384);
+  o.Threshold = args.Double("threshold", -1100.0, 0.0);
+  o.Faces = args.Integer("faces", 0, 100000000);
+  if (o.Faces > 0 && o.Faces < 100)
   {
     throw UsageError("option '--faces' must be 0 (5 % of the contour) or at least 100");
   }
-  std::vector<double> seed;
   if (args.Has("seed"))
   {
-    seed = args.DoubleList("seed", -1e6, 1e6);
-    if (seed.size() != 3)
+    o.Seed = args.DoubleList("seed", -1e6, 1e6);
+    if (o.Seed.size() != 3)
     {
       throw UsageError("option '--seed' needs three numbers x,y,z (patient LPS mm)");
     }
   }
-  const std::string out = args.String("out");
-  const std::string meshFile = args.String("mesh");
-  const std::string centerlineFile = args.String("centerline");
-  if (!fromCT)
+  o.Out = args.String("out");
+  o.MeshFile = args.String("mesh");
+  o.CenterlineFile = args.String("centerline");
+  if (!o.FromCT)
   {
-    for (const std::string& f : { meshFile, centerlineFile })
+    for (const std::string& f : { o.MeshFile, o.CenterlineFile })
     {
       if (!std::filesystem::exists(f))
       {
@@ -582,35 +577,46 @@ int RunMap(const Arguments& args)
   {
     throw InputError("volume file '" + args.String("volume") + "' does not exist");
   }
-  // Every file of the run, staged and moved into --out together at the end; the folder is
-  // checked, created and locked now, so a run that could not save its result, or that would
-  // collide with another run, is refused before any work.
-  std::vector<std::string> outputNames = { "map.vtp", "skeleton.png", "report.json" };
-  if (fromCT)
+  return o;
+}
+
+// Every file of the run, staged and moved into --out together at the end.
+std::vector<std::string> MapOutputNames(const Arguments& args, const MapOptions& o)
+{
+  std::vector<std::string> names = { "map.vtp", "skeleton.png", "report.json" };
+  if (o.FromCT)
   {
-    outputNames.insert(outputNames.end(), { "surface.vtp", "centerline.vtp" });
+    names.insert(names.end(), { "surface.vtp", "centerline.vtp" });
   }
   if (!args.Flag("no-render"))
   {
-    outputNames.insert(outputNames.end(), { "map.png", "straight.png" });
+    names.insert(names.end(), { "map.png", "straight.png" });
   }
-  OutputTransaction output(out, outputNames);
-  Progress progress(args.Flag("quiet"));
-  std::vector<std::pair<std::string, double>> seconds;
-  std::vector<std::pair<std::string, tubemap::StageMemory>> memory;
-  // Per-stage peaks reset the kernel's peak-RSS mark, which lowers the ru_maxrss a parent
-  // (/usr/bin/time, a benchmark) sees: only when asked (report.json's peak_rss_mib stays true).
-  tubemap::StageMemoryMeter::SetEnabled(args.Flag("stage-memory"));
-  tubemap::StageMemoryMeter meter;
-  double t0 = Now();
-  auto lap = [&](const std::string& name) {
-    const double t = Now();
-    seconds.emplace_back(name, t - t0);
-    memory.emplace_back(name, meter.Lap());
-    t0 = t;
-  };
+  return names;
+}
 
-  // The CT.
+// Seconds and memory per stage of the command (report.json's "*_total" and CT stage entries).
+struct StageClock
+{
+  std::vector<std::pair<std::string, double>> Seconds;
+  std::vector<std::pair<std::string, tubemap::StageMemory>> Memory;
+  tubemap::StageMemoryMeter Meter;
+  double T0 = Now();
+
+  // Ends the stage `name`; returns its seconds.
+  double Lap(const std::string& name)
+  {
+    const double t = Now(), dt = t - this->T0;
+    this->Seconds.emplace_back(name, dt);
+    this->Memory.emplace_back(name, this->Meter.Lap());
+    this->T0 = t;
+    return dt;
+  }
+};
+
+// The CT (null when neither --dicom nor --volume), read.
+vtkSmartPointer<vtkAlgorithm> ReadCT(const Arguments& args, Progress& progress)
+{
   vtkSmartPointer<vtkAlgorithm> volumeReader;
   if (args.Has("dicom"))
   {
@@ -645,157 +651,162 @@ int RunMap(const Arguments& args)
     }
     progress.Finish("reading CT");
   }
+  return volumeReader;
+}
 
-  // The surface and its centerline: read, or extracted from the CT.
-  vtkSmartPointer<vtkAlgorithm> meshSource, centerlineSource;
-  std::ostringstream segmentationJson, surfaceJson, centerlineJson;
-  double tSegmentation = 0, tSurface = 0, tCenterline = 0;
-  if (fromCT)
+// The surface and its centerline, read or extracted from the CT, with the CT stages' report
+// blocks (null when read).
+struct MapInputs
+{
+  vtkSmartPointer<vtkAlgorithm> Mesh, Centerline;
+  Json Segmentation, Surface, CenterlineExtraction;
+};
+
+double FieldNumber(vtkFieldData* fd, const char* name)
+{
+  vtkDataArray* a = fd ? fd->GetArray(name) : nullptr;
+  return a && a->GetNumberOfTuples() > 0 ? a->GetComponent(0, 0)
+                                         : std::numeric_limits<double>::quiet_NaN();
+}
+
+std::string FieldString(vtkFieldData* fd, const char* name)
+{
+  vtkStringArray* a = fd ? vtkStringArray::SafeDownCast(fd->GetAbstractArray(name)) : nullptr;
+  return a && a->GetNumberOfValues() > 0 ? a->GetValue(0) : std::string();
+}
+
+MapInputs ExtractFromCT(const Arguments& args, const MapOptions& o, vtkAlgorithm* volumeReader,
+  Progress& progress, StageClock& clock)
+{
+  MapInputs in;
+  clock.Lap("read");
+  auto seg = vtkSmartPointer<vtkTubeMapLumenSegmentation>::New();
+  seg->SetInputConnection(volumeReader->GetOutputPort());
+  seg->SetAirThreshold(o.Threshold);
+  seg->SetTaggedFluid(args.Flag("tagged-fluid"));
+  if (!o.Seed.empty())
   {
-    lap("read");
-    auto seg = vtkSmartPointer<vtkTubeMapLumenSegmentation>::New();
-    seg->SetInputConnection(volumeReader->GetOutputPort());
-    seg->SetAirThreshold(threshold);
-    seg->SetTaggedFluid(args.Flag("tagged-fluid"));
-    if (!seed.empty())
-    {
-      seg->UseSeedPointOn();
-      seg->SetSeedPoint(seed[0], seed[1], seed[2]);
-    }
-    progress.Watch(seg, "segmentation");
-    try
-    {
-      Run(seg, "segmentation");
-    }
-    catch (const std::exception& e)
-    {
-      // The CT has no lumen to map (no air, all outside or in the lungs, a wrong seed): the
-      // input is unusable for this command, not a failed computation.
-      throw InputError(e.what());
-    }
-    progress.Finish("segmentation");
-    tSegmentation = Now() - t0;
-    lap("segmentation");
-    vtkFieldData* sfd = seg->GetOutput()->GetFieldData();
-    auto num = [](vtkFieldData* fd, const char* name) {
-      vtkDataArray* a = fd ? fd->GetArray(name) : nullptr;
-      return a && a->GetNumberOfTuples() > 0 ? a->GetComponent(0, 0)
-                                             : std::numeric_limits<double>::quiet_NaN();
-    };
-    auto str = [](vtkFieldData* fd, const char* name) {
-      vtkStringArray* a =
-        fd ? vtkStringArray::SafeDownCast(fd->GetAbstractArray(name)) : nullptr;
-      return a && a->GetNumberOfValues() > 0 ? a->GetValue(0) : std::string();
-    };
-    if (!(num(sfd, "LumenSegmentation.LumenVoxels") > 0))
-    {
-      throw InputError("segmentation: no lumen voxel was found in the CT");
-    }
-    segmentationJson << "{\"voxels\": " << Json(num(sfd, "LumenSegmentation.LumenVoxels"))
-                     << ", \"volume_ml\": " << Json(num(sfd, "LumenSegmentation.LumenVolume") / 1000.0)
-                     << ", \"threshold_hu\": " << Json(threshold)
-                     << ", \"components_kept\": 1, \"kept_by\": \""
-                     << (seed.empty() ? "largest" : "seed") << "\", \"seed\": ";
-    if (seed.empty())
-    {
-      segmentationJson << "null";
-    }
-    else
-    {
-      segmentationJson << "[" << Json(seed[0]) << ", " << Json(seed[1]) << ", " << Json(seed[2])
-                       << "]";
-    }
-    segmentationJson << ", \"candidate_components\": "
-                     << Json(num(sfd, "LumenSegmentation.CandidateComponents"))
-                     << ", \"air_voxels\": " << Json(num(sfd, "LumenSegmentation.AirVoxels"))
-                     << ", \"outside_air_voxels\": "
-                     << Json(num(sfd, "LumenSegmentation.OutsideAirVoxels"))
-                     << ", \"lung_voxels\": " << Json(num(sfd, "LumenSegmentation.LungVoxels"))
-                     << ", \"tagged_fluid\": " << (args.Flag("tagged-fluid") ? "true" : "false")
-                     << ", \"fluid_voxels\": " << Json(num(sfd, "LumenSegmentation.FluidVoxels"))
-                     << ", \"seconds\": " << Json(tSegmentation) << ", \"summary\": "
-                     << JsonString(str(sfd, "LumenSegmentation.Summary")) << "}";
+    seg->UseSeedPointOn();
+    seg->SetSeedPoint(o.Seed[0], o.Seed[1], o.Seed[2]);
+  }
+  progress.Watch(seg, "segmentation");
+  try
+  {
+    Run(seg, "segmentation");
+  }
+  catch (const std::exception& e)
+  {
+    // The CT has no lumen to map (no air, all outside or in the lungs, a wrong seed): the
+    // input is unusable for this command, not a failed computation.
+    throw InputError(e.what());
+  }
+  progress.Finish("segmentation");
+  const double tSegmentation = clock.Lap("segmentation");
+  vtkFieldData* sfd = seg->GetOutput()->GetFieldData();
+  if (!(FieldNumber(sfd, "LumenSegmentation.LumenVoxels") > 0))
+  {
+    throw InputError("segmentation: no lumen voxel was found in the CT");
+  }
+  in.Segmentation = { { "voxels", Number(FieldNumber(sfd, "LumenSegmentation.LumenVoxels")) },
+    { "volume_ml", Number(FieldNumber(sfd, "LumenSegmentation.LumenVolume") / 1000.0) },
+    { "threshold_hu", Number(o.Threshold) }, { "components_kept", 1 },
+    { "kept_by", o.Seed.empty() ? "largest" : "seed" },
+    { "seed",
+      o.Seed.empty() ? Json(nullptr)
+                     : Json::array({ Number(o.Seed[0]), Number(o.Seed[1]), Number(o.Seed[2]) }) },
+    { "candidate_components", Number(FieldNumber(sfd, "LumenSegmentation.CandidateComponents")) },
+    { "air_voxels", Number(FieldNumber(sfd, "LumenSegmentation.AirVoxels")) },
+    { "outside_air_voxels", Number(FieldNumber(sfd, "LumenSegmentation.OutsideAirVoxels")) },
+    { "lung_voxels", Number(FieldNumber(sfd, "LumenSegmentation.LungVoxels")) },
+    { "tagged_fluid", args.Flag("tagged-fluid") },
+    { "fluid_voxels", Number(FieldNumber(sfd, "LumenSegmentation.FluidVoxels")) },
+    { "seconds", Number(tSegmentation) },
+    { "summary", FieldString(sfd, "LumenSegmentation.Summary") } };
 
-    auto surface = vtkSmartPointer<vtkTubeMapLumenSurface>::New();
-    surface->SetInputConnection(seg->GetOutputPort());
-    if (faces > 0)
-    {
-      surface->SetTargetFaces(static_cast<vtkIdType>(faces));
-    }
-    progress.Watch(surface, "surface");
-    Run(surface, "surface");
-    progress.Finish("surface");
-    tSurface = Now() - t0;
-    lap("surface");
-    vtkFieldData* mfd = surface->GetOutput()->GetFieldData();
-    surfaceJson << "{\"contour_faces\": " << Json(num(mfd, "LumenSurface.ContourFaces"))
-                << ", \"faces\": " << Json(num(mfd, "LumenSurface.Faces"))
-                << ", \"target_faces\": " << Json(static_cast<double>(faces))
-                << ", \"genus_before\": " << Json(num(mfd, "LumenSurface.GenusBefore"))
-                << ", \"handles_repaired\": " << Json(num(mfd, "LumenSurface.HandlesRepaired"))
-                << ", \"seconds\": " << Json(tSurface)
-                << ", \"timing\": " << JsonString(str(mfd, "LumenSurface.Timing")) << "}";
+  auto surface = vtkSmartPointer<vtkTubeMapLumenSurface>::New();
+  surface->SetInputConnection(seg->GetOutputPort());
+  if (o.Faces > 0)
+  {
+    surface->SetTargetFaces(static_cast<vtkIdType>(o.Faces));
+  }
+  progress.Watch(surface, "surface");
+  Run(surface, "surface");
+  progress.Finish("surface");
+  const double tSurface = clock.Lap("surface");
+  vtkFieldData* mfd = surface->GetOutput()->GetFieldData();
+  in.Surface = { { "contour_faces", Number(FieldNumber(mfd, "LumenSurface.ContourFaces")) },
+    { "faces", Number(FieldNumber(mfd, "LumenSurface.Faces")) },
+    { "target_faces", Number(static_cast<double>(o.Faces)) },
+    { "genus_before", Number(FieldNumber(mfd, "LumenSurface.GenusBefore")) },
+    { "handles_repaired", Number(FieldNumber(mfd, "LumenSurface.HandlesRepaired")) },
+    { "seconds", Number(tSurface) }, { "timing", FieldString(mfd, "LumenSurface.Timing") } };
 
-    auto centerline = vtkSmartPointer<vtkTubeMapCenterlineExtraction>::New();
-    centerline->SetInputConnection(seg->GetOutputPort());
-    progress.Watch(centerline, "centerline");
-    Run(centerline, "centerline");
-    progress.Finish("centerline");
-    tCenterline = Now() - t0;
-    lap("centerline");
-    vtkPolyData* line = centerline->GetOutput();
-    centerlineJson << "{\"points\": " << line->GetNumberOfPoints() << ", \"length_mm\": "
-                   << Json(num(line->GetFieldData(), "CenterlineExtraction.Length"))
-                   << ", \"seconds\": " << Json(tCenterline)
-                   << ", \"timing\": "
-                   << JsonString(str(line->GetFieldData(), "CenterlineExtraction.Timing")) << "}";
-    meshSource = surface;
-    centerlineSource = centerline;
+  auto centerline = vtkSmartPointer<vtkTubeMapCenterlineExtraction>::New();
+  centerline->SetInputConnection(seg->GetOutputPort());
+  progress.Watch(centerline, "centerline");
+  Run(centerline, "centerline");
+  progress.Finish("centerline");
+  const double tCenterline = clock.Lap("centerline");
+  vtkPolyData* line = centerline->GetOutput();
+  in.CenterlineExtraction = { { "points", line->GetNumberOfPoints() },
+    { "length_mm", Number(FieldNumber(line->GetFieldData(), "CenterlineExtraction.Length")) },
+    { "seconds", Number(tCenterline) },
+    { "timing", FieldString(line->GetFieldData(), "CenterlineExtraction.Timing") } };
+  in.Mesh = surface;
+  in.Centerline = centerline;
+  return in;
+}
+
+MapInputs ReadMeshAndCenterline(const MapOptions& o, StageClock& clock)
+{
+  MapInputs in;
+  auto meshReader = vtkSmartPointer<vtkTubeMapSurfaceReader>::New();
+  meshReader->SetFileName(o.MeshFile.c_str());
+  try
+  {
+    Run(meshReader, "mesh");
+  }
+  catch (const std::exception& e)
+  {
+    throw InputError(e.what());
+  }
+  vtkSmartPointer<vtkAlgorithm> centerlineReader;
+  if (EndsWith(o.CenterlineFile, ".json"))
+  {
+    auto r = vtkSmartPointer<vtkTubeMapMidlineJSONReader>::New();
+    r->SetFileName(o.CenterlineFile.c_str());
+    centerlineReader = r;
   }
   else
   {
-    auto meshReader = vtkSmartPointer<vtkTubeMapSurfaceReader>::New();
-    meshReader->SetFileName(meshFile.c_str());
-    try
-    {
-      Run(meshReader, "mesh");
-    }
-    catch (const std::exception& e)
-    {
-      throw InputError(e.what());
-    }
-    vtkSmartPointer<vtkAlgorithm> centerlineReader;
-    if (EndsWith(centerlineFile, ".json"))
-    {
-      auto r = vtkSmartPointer<vtkTubeMapMidlineJSONReader>::New();
-      r->SetFileName(centerlineFile.c_str());
-      centerlineReader = r;
-    }
-    else
-    {
-      auto r = vtkSmartPointer<vtkTubeMapSurfaceReader>::New();
-      r->SetFileName(centerlineFile.c_str());
-      centerlineReader = r;
-    }
-    try
-    {
-      Run(centerlineReader, "centerline");
-    }
-    catch (const std::exception& e)
-    {
-      throw InputError(e.what());
-    }
-    meshSource = meshReader;
-    centerlineSource = centerlineReader;
-    lap("read");
+    auto r = vtkSmartPointer<vtkTubeMapSurfaceReader>::New();
+    r->SetFileName(o.CenterlineFile.c_str());
+    centerlineReader = r;
   }
+  try
+  {
+    Run(centerlineReader, "centerline");
+  }
+  catch (const std::exception& e)
+  {
+    throw InputError(e.what());
+  }
+  in.Mesh = meshReader;
+  in.Centerline = centerlineReader;
+  clock.Lap("read");
+  return in;
+}
 
-  // The map.
-  vtkNew<vtkTubeMapContextPreservingMap> map;
-  map->SetInputConnection(0, meshSource->GetOutputPort());
-  map->SetInputConnection(1, centerlineSource->GetOutputPort());
+// The map (paper sections 3 to 5.2), run.
+vtkSmartPointer<vtkTubeMapContextPreservingMap> ComputeMap(const Arguments& args,
+  const MapOptions& o, const MapInputs& in, vtkAlgorithm* volumeReader, Progress& progress,
+  StageClock& clock)
+{
+  auto map = vtkSmartPointer<vtkTubeMapContextPreservingMap>::New();
+  map->SetInputConnection(0, in.Mesh->GetOutputPort());
+  map->SetInputConnection(1, in.Centerline->GetOutputPort());
   map->SetRepair(!args.Flag("no-repair"));
-  map->SetSolver(solver.c_str());
+  map->SetSolver(o.Solver.c_str());
   const std::string view = args.String("view");
   if (view == "supine")
   {
@@ -826,74 +837,86 @@ int RunMap(const Arguments& args)
   progress.Watch(map, "flattening");
   Run(map, "map");
   progress.Finish("flattening");
-  lap("map");
-  vtkPolyData* mapMesh = map->GetOutput(vtkTubeMapContextPreservingMap::MapPort);
-  if (mapMesh->GetNumberOfPoints() == 0)
+  clock.Lap("map");
+  if (map->GetOutput(vtkTubeMapContextPreservingMap::MapPort)->GetNumberOfPoints() == 0)
   {
     throw std::runtime_error("map: the flattening produced no mesh");
   }
-  StagePolyData(output, "map.vtp", mapMesh);
-  if (fromCT)
+  return map;
+}
+
+// map.vtp, the CT's surface and centerline when extracted, and skeleton.png.
+void StageMapFiles(OutputTransaction& output, const MapOptions& o, const MapInputs& in,
+  vtkTubeMapContextPreservingMap* map)
+{
+  StagePolyData(output, "map.vtp", map->GetOutput(vtkTubeMapContextPreservingMap::MapPort));
+  if (o.FromCT)
   {
-    StagePolyData(output, "surface.vtp", vtkPolyData::SafeDownCast(meshSource->GetOutputDataObject(0)));
+    StagePolyData(output, "surface.vtp", vtkPolyData::SafeDownCast(in.Mesh->GetOutputDataObject(0)));
     StagePolyData(output, "centerline.vtp",
-      vtkPolyData::SafeDownCast(centerlineSource->GetOutputDataObject(0)));
+      vtkPolyData::SafeDownCast(in.Centerline->GetOutputDataObject(0)));
   }
   StagePNG(output, "skeleton.png",
     SkeletonFigure(map->GetOutput(vtkTubeMapContextPreservingMap::StagesPort),
       map->GetOutput(vtkTubeMapContextPreservingMap::BoundaryPort)));
+}
 
-  // Rendering (paper section 5.3): through the CT when given, else the mesh's shading.
-  if (!args.Flag("no-render"))
-  {
-    auto render = [&](vtkPolyData* mesh, const std::string& stage) {
-      vtkSmartPointer<vtkTubeMapMapRendererBase> caster;
-      if (renderer == "volume-mapper")
-      {
-        caster = vtkSmartPointer<vtkTubeMapVolumeMapperMapRenderer>::New();
-      }
-      else if (renderer == "gpu")
-      {
-        caster = vtkSmartPointer<vtkTubeMapGPUMapRenderer>::New();
-      }
-      else
-      {
-        caster = vtkSmartPointer<vtkTubeMapMapRayCaster>::New();
-      }
-      caster->SetInputData(0, mesh);
-      if (volumeReader)
-      {
-        caster->SetInputConnection(1, volumeReader->GetOutputPort());
-      }
-      else
-      {
-        caster->SetMode(vtkTubeMapMapRendererBase::MeshShading);
-      }
-      caster->SetLongerSidePixels(static_cast<int>(resolution));
-      progress.Watch(caster, stage);
-      Run(caster, stage);
-      progress.Finish(stage);
-      auto image = vtkSmartPointer<vtkImageData>::New();
-      image->DeepCopy(caster->GetOutput());
-      return image;
-    };
-    StagePNG(output, "map.png", render(mapMesh, "rendering map"));
-    lap("render");
-    vtkNew<vtkImageAppend> stack;
-    stack->SetAppendAxis(1);
-    stack->PreserveExtentsOff();
-    stack->AddInputData(render(map->GetOutput(vtkTubeMapContextPreservingMap::StraightPort), "rendering strip"));
-    stack->AddInputData(render(map->GetOutput(vtkTubeMapContextPreservingMap::RectanglePort), "rendering rectangle"));
-    stack->Update();
-    StagePNG(output, "straight.png", stack->GetOutput());
-    lap("render_straight");
-  }
+// Rendering (paper section 5.3): map.png and straight.png, through the CT when given, else the
+// mesh's shading.
+void RenderMap(OutputTransaction& output, const MapOptions& o, vtkTubeMapContextPreservingMap* map,
+  vtkAlgorithm* volumeReader, Progress& progress, StageClock& clock)
+{
+  auto render = [&](vtkPolyData* mesh, const std::string& stage) {
+    vtkSmartPointer<vtkTubeMapMapRendererBase> caster;
+    if (o.Renderer == "volume-mapper")
+    {
+      caster = vtkSmartPointer<vtkTubeMapVolumeMapperMapRenderer>::New();
+    }
+    else if (o.Renderer == "gpu")
+    {
+      caster = vtkSmartPointer<vtkTubeMapGPUMapRenderer>::New();
+    }
+    else
+    {
+      caster = vtkSmartPointer<vtkTubeMapMapRayCaster>::New();
+    }
+    caster->SetInputData(0, mesh);
+    if (volumeReader)
+    {
+      caster->SetInputConnection(1, volumeReader->GetOutputPort());
+    }
+    else
+    {
+      caster->SetMode(vtkTubeMapMapRendererBase::MeshShading);
+    }
+    caster->SetLongerSidePixels(static_cast<int>(o.Resolution));
+    progress.Watch(caster, stage);
+    Run(caster, stage);
+    progress.Finish(stage);
+    auto image = vtkSmartPointer<vtkImageData>::New();
+    image->DeepCopy(caster->GetOutput());
+    return image;
+  };
+  StagePNG(output, "map.png", render(map->GetOutput(vtkTubeMapContextPreservingMap::MapPort), "rendering map"));
+  clock.Lap("render");
+  vtkNew<vtkImageAppend> stack;
+  stack->SetAppendAxis(1);
+  stack->PreserveExtentsOff();
+  stack->AddInputData(render(map->GetOutput(vtkTubeMapContextPreservingMap::StraightPort), "rendering strip"));
+  stack->AddInputData(render(map->GetOutput(vtkTubeMapContextPreservingMap::RectanglePort), "rendering rectangle"));
+  stack->Update();
+  StagePNG(output, "straight.png", stack->GetOutput());
+  clock.Lap("render_straight");
+}
 
-  // report.json, last: it describes the files staged above.
+// report.json, staged last: it describes the files staged before it.
+void StageReport(OutputTransaction& output, const Arguments& args, const MapOptions& o,
+  MapInputs& in, vtkAlgorithm* volumeReader, const StageClock& clock, vtkFieldData* mapFields)
+{
   MapRunFacts facts;
-  facts.Source = fromCT ? (args.Has("dicom") ? "dicom" : "volume") : "mesh";
-  facts.Mesh = fromCT ? std::string() : meshFile;
-  facts.Centerline = fromCT ? std::string() : centerlineFile;
+  facts.Source = o.FromCT ? (args.Has("dicom") ? "dicom" : "volume") : "mesh";
+  facts.Mesh = o.FromCT ? std::string() : o.MeshFile;
+  facts.Centerline = o.FromCT ? std::string() : o.CenterlineFile;
   facts.CT = args.Has("dicom") ? args.String("dicom") : args.String("volume");
   if (auto* dicom = vtkTubeMapDICOMSeriesReader::SafeDownCast(volumeReader))
   {
@@ -904,31 +927,58 @@ int RunMap(const Arguments& args)
   {
     facts.CTGeometry = file->GetGeometrySource();
   }
-  if (fromCT)
+  if (o.FromCT)
   {
-    facts.SegmentationJson = segmentationJson.str();
-    facts.SurfaceJson = surfaceJson.str();
-    facts.CenterlineJson = centerlineJson.str();
+    facts.Segmentation = std::move(in.Segmentation);
+    facts.Surface = std::move(in.Surface);
+    facts.CenterlineExtraction = std::move(in.CenterlineExtraction);
   }
   facts.Repair = !args.Flag("no-repair");
-  facts.Seconds = seconds;
-  facts.Memory = memory;
-  output.Stage("report.json", ReportJson(facts, mapMesh->GetFieldData()));
+  facts.Seconds = clock.Seconds;
+  facts.Memory = clock.Memory;
+  output.Stage("report.json", ReportJson(facts, mapFields).dump(2) + "\n");
+}
+}
+
+int RunMap(const Arguments& args)
+{
+  const MapOptions o = CheckMapArguments(args);
+  // The folder is checked, created and locked now, so a run that could not save its result, or
+  // that would collide with another run, is refused before any work.
+  OutputTransaction output(o.Out, MapOutputNames(args, o));
+  Progress progress(args.Flag("quiet"));
+  // Per-stage peaks reset the kernel's peak-RSS mark, which lowers the ru_maxrss a parent
+  // (/usr/bin/time, a benchmark) sees: only when asked (report.json's peak_rss_mib stays true).
+  tubemap::StageMemoryMeter::SetEnabled(args.Flag("stage-memory"));
+  StageClock clock;
+
+  const vtkSmartPointer<vtkAlgorithm> volumeReader = ReadCT(args, progress);
+  MapInputs in = o.FromCT ? ExtractFromCT(args, o, volumeReader, progress, clock)
+                          : ReadMeshAndCenterline(o, clock);
+  const auto map = ComputeMap(args, o, in, volumeReader, progress, clock);
+  StageMapFiles(output, o, in, map);
+  if (!args.Flag("no-render"))
+  {
+    RenderMap(output, o, map, volumeReader, progress, clock);
+  }
+  vtkFieldData* mapFields = map->GetOutput(vtkTubeMapContextPreservingMap::MapPort)->GetFieldData();
+  StageReport(output, args, o, in, volumeReader, clock, mapFields);
   output.Commit();
+
   // A defective map is written, marked in report.json and map.vtp (Map.Valid = 0), and the run
   // ends with exit code 4 and one line naming the defects.
-  const std::string defects = DefectLine(mapMesh->GetFieldData());
+  const std::string defects = DefectLine(mapFields);
   if (!defects.empty())
   {
     std::fprintf(stderr,
       "tubemap: error: the map is defective: %s (written to %s, marked \"valid\": false in "
       "report.json)\n",
-      defects.c_str(), out.c_str());
+      defects.c_str(), o.Out.c_str());
     return ExitDefectiveMap;
   }
   if (!args.Flag("quiet"))
   {
-    std::fprintf(stderr, "tubemap: map written to %s\n", out.c_str());
+    std::fprintf(stderr, "tubemap: map written to %s\n", o.Out.c_str());
   }
   return ExitOk;
 }
