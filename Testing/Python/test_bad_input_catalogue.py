@@ -866,6 +866,30 @@ def _():
     midline_case(text[: len(text) // 2], "truncated")
 
 
+@case("midline JSON: NaN in a point")
+def _():
+    midline_case('{"points": [[1, 2, 3], [4, NaN, 6], [7, 8, 9]]}', "must contain numbers only")
+
+
+@case("midline JSON: duplicate key")
+def _():
+    midline_case('{"points": %s, "points": %s}' % (midline_points(), midline_points()),
+                 'duplicate key "points"')
+
+
+@case("midline JSON: nesting deeper than the limit")
+def _():
+    midline_case('{"comment": %s, "points": %s}' % ("[" * 100 + "]" * 100, midline_points()),
+                 "nesting deeper than 64")
+
+
+@case("midline JSON: ill-formed UTF-8 in a string")
+def _():
+    f = path("midline.json")
+    open(f, "wb").write(b'{"comment": "\xc3\x28", "points": ' + midline_points().encode() + b"}")
+    expect_refusal(["map", "--mesh", C.mesh, "--centerline", f], outdir(), 3, "invalid UTF-8")
+
+
 @case("midline JSON: not JSON (binary)")
 def _():
     f = path("midline.json")

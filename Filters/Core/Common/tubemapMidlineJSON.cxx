@@ -161,7 +161,7 @@ public:
     const std::size_t dash = what.find(" - ");
     std::string detail = what.substr(dash == std::string::npos ? what.rfind(": ") + 2 : dash + 3);
     std::string message;
-    if (what.find("expected end of input") != std::string::npos)
+    if (what.find("; expected end of input") != std::string::npos) // not "unexpected end of input"
     {
       message = "unexpected text after the object";
     }
@@ -233,11 +233,37 @@ public:
     {
       message = "invalid value";
     }
+    else if (what.find("; expected ':'") != std::string::npos)
+    {
+      message = "expected ':' after a key";
+    }
+    else if (what.find("; expected ']'") != std::string::npos && !atEnd)
+    {
+      message = !this->Target   ? std::string("expected ',' or ']' in an array")
+        : this->Depth == 2      ? "expected ',' or ']' in \"" + this->KeyName() + "\""
+        : this->Coordinate < 3 ? std::string("expected ',' between coordinates")
+                                : std::string("expected ']' after 3 coordinates");
+    }
+    else if (what.find("; expected '}'") != std::string::npos && !atEnd)
+    {
+      message = this->Depth == 1 ? "expected ',' or '}' in the object" : "expected ',' or '}' in an object";
+    }
+    else if (what.find("; expected '[', '{', or a literal") != std::string::npos && !atEnd)
+    {
+      message = this->Depth == 1 && this->Key == Field::N ? std::string("\"n\" must be a number")
+        : this->Target && this->Depth == 3 ? this->Entry() + " must contain numbers only"
+                                           : std::string("expected a value");
+    }
     else
     {
-      // A misplaced token, in nlohmann's words ("unexpected ']'; expected '[', '{', or a literal").
+      // Anything else in nlohmann's words ("unexpected end of input; expected ']'").
       const std::size_t lastRead = detail.find("; last read");
       message = detail.substr(0, lastRead);
+      const std::string end = "unexpected end of input; "; // said once, below
+      if (message.rfind(end, 0) == 0)
+      {
+        message = message.substr(end.size());
+      }
     }
     this->FailAt(at, atEnd ? "unexpected end of input (truncated?): " + message : message);
   }

@@ -237,6 +237,13 @@ TEST(SkeletonMidlineJSON, ErrorsNameTheOffendingValue)
   EXPECT_NE(ParseError("{\"points\": [[1,2,3], 5]}").find("entry 1 of \"points\" must be an array"),
     std::string::npos);
   EXPECT_NE(ParseError("{\"points\": [[1,[2],3]]}").find("must contain numbers only"), std::string::npos);
+  // A truncation is named as one, whatever token it cut.
+  for (const char* cut : { "{\"points\": [[1,2", "{\"points\": [[1.5", "{\"points\": [[1,2,3]" })
+  {
+    const std::string m = ParseError(cut);
+    EXPECT_NE(m.find("unexpected end of input (truncated?): expected"), std::string::npos) << m;
+    EXPECT_EQ(m.find("after the object"), std::string::npos) << m;
+  }
   // Values a double does not hold, either way.
   EXPECT_NE(ParseError("{\"points\": [[1,1e-400,3]]}").find("out of the range"), std::string::npos);
   EXPECT_EQ(ParseMidlineJSON("{\"points\": [[0e-400,1,2]]}").Points[0][0], 0.0);
