@@ -48,7 +48,6 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
-#include <sstream>
 
 namespace tubemap
 {
