@@ -86,8 +86,9 @@ int vtkTubeMapBoundaryPlacement::RequestData(
     polys->InsertNextCell(static_cast<vtkIdType>(b.Points.size()));
     vtkNew<vtkIdTypeArray> vertexId;
     vertexId->SetName("VertexId");
-    vtkNew<vtkIntArray> side;
+    vtkNew<vtkIntArray> side, corner;
     side->SetName(ArrayNames::SideLabel);
+    corner->SetName(ArrayNames::CornerId); // the target triangulation's corners (section 5)
     std::vector<double> param;
     param.reserve(b.Points.size());
     for (size_t i = 0; i < b.Points.size(); ++i)
@@ -96,12 +97,14 @@ int vtkTubeMapBoundaryPlacement::RequestData(
       const Index v = b.VertexIds[i];
       vertexId->InsertNextValue(static_cast<vtkIdType>(v));
       side->InsertNextValue(sliced.SideLabel[static_cast<size_t>(v)]);
+      corner->InsertNextValue(sliced.CornerId[static_cast<size_t>(v)]);
       param.push_back(corr.VertexArcLength[static_cast<size_t>(v)]);
     }
     polygonOut->SetPoints(points);
     polygonOut->SetPolys(polys);
     polygonOut->GetPointData()->AddArray(vertexId);
     polygonOut->GetPointData()->AddArray(side);
+    polygonOut->GetPointData()->AddArray(corner);
     AddScalarArray(polygonOut->GetPointData(), ArrayNames::SkeletonParameter, param);
     vtkFieldData* fd = polygonOut->GetFieldData();
     AddFigure(fd, "Boundary.MinShrinkFactor", b.MinShrinkFactor);
@@ -112,7 +115,7 @@ int vtkTubeMapBoundaryPlacement::RequestData(
     skeletonOut->ShallowCopy(FromPolyline(s2));
     AddScalarArray(skeletonOut->GetPointData(), ArrayNames::Radius, b.Radius);
     AddScalarArray(skeletonOut->GetPointData(), "ShrinkFactor", b.ShrinkFactor);
-    AddScalarArray(skeletonOut->GetPointData(), "EstimatedRadius", radius.Radius);
+    AddScalarArray(skeletonOut->GetPointData(), ArrayNames::EstimatedRadius, radius.Radius);
   }
   catch (const Aborted&)
   {

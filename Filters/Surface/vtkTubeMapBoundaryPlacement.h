@@ -11,10 +11,12 @@
  * - port 0: the disk with point data SkeletonParameter (mm along the 3D skeleton, for every
  *   vertex: boundary vertices by the paper's correspondence, others interpolated by the core).
  * - port 1: the 2D boundary polygon (one closed polygon cell in z = 0), its points in the order
- *   of the disk's BoundaryLoop, with point data VertexId (the disk vertex), SkeletonParameter and
- *   SideLabel. It is simple (verified): where a ribbon would overlap another section the radius
+ *   of the disk's BoundaryLoop, with point data VertexId (the disk vertex), SkeletonParameter,
+ *   SideLabel and CornerId (the disk's: -1 or 0..3; vtkTubeMapTargetTriangulation reads it). It is simple (verified): where a ribbon would overlap another section the radius
  *   is shrunk locally.
- * - port 2: the 2D skeleton with the estimated lumen Radius (mm) and ShrinkFactor point data.
+ * - port 2: the 2D skeleton with point data Radius (mm, the boundary's half-width after the
+ *   local shrinking), ShrinkFactor and EstimatedRadius (mm, the radius measured on the surface,
+ *   section 4.3; vtkTubeMapMapCameras reads it).
  * Field data (port 1): Boundary.MinShrinkFactor, Boundary.MeanShrinkFactor, Boundary.ShrunkPoints,
  * Boundary.SignedArea (mm^2).
  * Parameters: RadiusMethod (0 = slab median, default; 1 = the paper's cut-path estimator),

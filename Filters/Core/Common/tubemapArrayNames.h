@@ -24,6 +24,46 @@ constexpr const char* Position3D = "Position3D";     // original 3D position (mm
 constexpr const char* CameraPosition = "CameraPosition"; // ray origin: the vertex's skeleton point
 constexpr const char* RectangleCoordinates = "RectangleCoordinates"; // phi1 image in D1
 
+// The section-5 step filters (Filters/Conformal: vtkTubeMapSurfaceRicciFlow, ...).
+// Point data: D2' of the target mesh (vtkTubeMapHarmonicRectangleMap), (x, y, 0).
+constexpr const char* DeformedRectangleCoordinates = "DeformedRectangleCoordinates";
+// Field data of a Ricci flow step's output (one tuple each).
+constexpr const char* RicciWidth = "RicciFlow.Width";   // W of the rectangle, mm
+constexpr const char* RicciHeight = "RicciFlow.Height"; // H, mm
+constexpr const char* RicciModulus = "RicciFlow.Modulus"; // H / W
+constexpr const char* RicciIterations = "RicciFlow.Iterations";
+constexpr const char* RicciResidual = "RicciFlow.Residual"; // max |K - target|, radians
+constexpr const char* RicciOrientationSign = "RicciFlow.OrientationSign"; // +1 ccw, -1 cw
+constexpr const char* RicciFoldedTriangles = "RicciFlow.FoldedTriangles";
+constexpr const char* RicciFoldedBeforeRepair = "RicciFlow.FoldedTrianglesBeforeRepair";
+constexpr const char* RicciSeconds = "RicciFlow.Seconds";
+// Field data of the target triangulation (vtkTubeMapTargetTriangulation); the boundary loop
+// and corners use the sliced disk's names (BoundaryLoop, Corners: vtkIdTypeArray of vertex ids).
+constexpr const char* TargetPolygonVertices = "Target.PolygonVertices"; // n: points 0..n-1
+constexpr const char* TargetSteinerVertex = "Target.BoundarySteinerVertex"; // vtkIdTypeArray
+constexpr const char* TargetSteinerEdge = "Target.BoundarySteinerEdge";     // vtkIdTypeArray
+constexpr const char* TargetSteinerParameter = "Target.BoundarySteinerParameter"; // double
+constexpr const char* TargetMinAngle = "Target.MinAngle"; // degrees
+constexpr const char* TargetSteinerPoints = "Target.SteinerPoints";
+constexpr const char* TargetBadTriangles = "Target.BadTriangles";
+constexpr const char* TargetSeconds = "Target.Seconds";
+// Field data of the harmonic map and the composition.
+constexpr const char* HarmonicFolds = "Harmonic.DeformedTargetFolds"; // 0 by Floater
+constexpr const char* CompositionFoldedBeforeRepair = "Composition.FoldedTrianglesBeforeRepair";
+constexpr const char* CompositionFoldedTriangles = "Composition.FoldedTriangles";
+constexpr const char* CompositionRepairedVertices = "Composition.RepairedVertices";
+constexpr const char* CompositionPointsOutside = "Composition.PointsOutside";
+constexpr const char* CompositionOrientationSign = "Composition.OrientationSign";
+constexpr const char* CompositionFlippedTriangles = "Composition.FlippedTriangles";
+constexpr const char* CompositionDistortionMean = "Composition.DistortionMean";
+constexpr const char* CompositionDistortionMax = "Composition.DistortionMax";
+// Field data of the camera step.
+constexpr const char* CamerasStartSetback = "Cameras.StartSetback"; // mm
+constexpr const char* CamerasEndSetback = "Cameras.EndSetback";     // mm
+// Point data of vtkTubeMapBoundaryPlacement's skeleton output: the radius measured on the
+// surface (section 4.3), before the boundary's local shrinking.
+constexpr const char* EstimatedRadius = "EstimatedRadius";
+
 // Phantom.
 constexpr const char* PolypId = "PolypId";
 constexpr const char* PolypDiameter = "PolypDiameter"; // mm

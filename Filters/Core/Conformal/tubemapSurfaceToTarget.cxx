@@ -91,43 +91,12 @@ void CheckTargetBoundaryLoop(const TargetTriangulation& t, Index n)
 }
 }
 
-SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<Index>& boundaryLoop,
-  const std::vector<Index>& corners, const Polyline2& targetPolygon,
+TargetTriangulation TriangulateTargetDomain(const Polyline2& targetPolygon,
   const SurfaceToTargetOptions& options, const ProgressCallback& progress)
 {
-  const double tStart = Now();
-  StageMemoryMeter memory;
-  SurfaceToTargetMap r;
-  const Index nb = static_cast<Index>(boundaryLoop.size());
-  if (static_cast<Index>(targetPolygon.size()) != nb)
-  {
-    throw Error("boundary correspondence: the target polygon has " +
-      std::to_string(targetPolygon.size()) + " vertices but the surface boundary loop has " +
-      std::to_string(nb) + "; they must correspond one to one");
-  }
-  for (Index k = 0; k < nb; ++k)
-  {
-    if (!targetPolygon[k].allFinite())
-    {
-      throw Error("target polygon point " + std::to_string(k) + " has a non-finite coordinate");
-    }
-  }
-  const std::vector<Index> cornerPos = CornerPositionsInLoop(boundaryLoop, corners, "surface");
-
-  // phi1: S1 -> D1.
-  double t0 = Now();
-  r.SurfaceFlow = RicciFlowToRectangle(surface, boundaryLoop, corners, options.SurfaceFlow,
-    Part(progress, 0.0, 0.45));
-  r.RectanglePositions = std::move(r.SurfaceFlow.UV);
-  r.SurfaceFlow.UV.clear();
-  r.SurfaceModulus = r.SurfaceFlow.Modulus;
-  r.Seconds.SurfaceFlow = Now() - t0;
-  r.Memory.SurfaceFlow = memory.Lap();
-
-  // S2: constrained Delaunay triangulation of the polygon.
-  t0 = Now();
+  const Index nb = static_cast<Index>(targetPolygon.size());
   TargetTriangulationOptions topt = options.Triangulation;
-  if (topt.MaxEdgeLength == 0.0 && options.TargetEdgeFactor > 0.0)
+  if (topt.MaxEdgeLength == 0.0 && options.TargetEdgeFactor > 0.0 && nb > 0)
   {
     double perimeter = 0.0;
     for (Index k = 0; k < nb; ++k)
@@ -136,39 +105,52 @@ SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<
     }
     topt.MaxEdgeLength = options.TargetEdgeFactor * perimeter / nb;
   }
-  r.Target = TriangulateTargetPolygon(targetPolygon, topt, Part(progress, 0.45, 0.5));
-  r.Seconds.Triangulation = Now() - t0;
-  r.Memory.Triangulation = memory.Lap();
+  return TriangulateTargetPolygon(targetPolygon, topt, progress);
+}
 
-  // phi2: S2 -> D2, with the corners at the loop positions of S1's corners.
-  t0 = Now();
+std::vector<Index> TargetCornerPositions(
+  const std::vector<Index>& boundaryLoop, const std::vector<Index>& corners)
+{
+  return CornerPositionsInLoop(boundaryLoop, corners, "surface");
+}
+
+RicciFlowResult RicciFlowOfTarget(const TargetTriangulation& target, Index polygonVertices,
+  const std::vector<Index>& cornerPositions, const RicciFlowOptions& options,
+  const ProgressCallback& progress)
+{
   // The target mesh's boundary loop: polygon vertices and, with SplitBoundary, the boundary
-  // Steiner points between them. The corners stay polygon vertices (ids cornerPos); a Steiner
-  // point is an ordinary boundary vertex of phi2 (curvature 0: it lies on a straight side).
-  const std::vector<Index>& loop2 = r.Target.BoundaryLoop;
-  CheckTargetBoundaryLoop(r.Target, nb);
-  RicciFlowOptions flow2 = options.TargetFlow;
+  // Steiner points between them. The corners stay polygon vertices (ids cornerPositions); a
+  // Steiner point is an ordinary boundary vertex of phi2 (curvature 0: it lies on a straight
+  // side).
+  CheckTargetBoundaryLoop(target, polygonVertices);
+  RicciFlowOptions flow2 = options;
   if (flow2.Name == "surface")
   {
     flow2.Name = "target mesh";
   }
-  r.TargetFlow = RicciFlowToRectangle(r.Target.Mesh, loop2, cornerPos, flow2, Part(progress, 0.5, 0.75));
-  r.TargetRectanglePositions = std::move(r.TargetFlow.UV);
-  r.TargetFlow.UV.clear();
-  r.TargetModulus = r.TargetFlow.Modulus;
-  r.Seconds.TargetFlow = Now() - t0;
-  r.Memory.TargetFlow = memory.Lap();
+  return RicciFlowToRectangle(target.Mesh, target.BoundaryLoop, cornerPositions, flow2, progress);
+}
 
+DeformedTarget DeformTargetOntoRectangle(const TargetTriangulation& target,
+  const Polyline2& targetRectangle, int targetOrientationSign,
+  const Polyline2& surfaceBoundaryRectangle, const SparseSolverFactory& solver)
+{
   // h^-1: D2 -> D2' inside D1's rectangle (mean-value weights on D2, Dirichlet boundary from
   // the correspondence).
-  t0 = Now();
-  const Index n2 = static_cast<Index>(r.Target.Mesh.Points.size());
+  const Index nb = static_cast<Index>(surfaceBoundaryRectangle.size());
+  const Index n2 = static_cast<Index>(target.Mesh.Points.size());
+  if (static_cast<Index>(targetRectangle.size()) != n2 || nb > n2)
+  {
+    throw Error("harmonic map: the target has " + std::to_string(n2) + " vertices, " +
+      std::to_string(targetRectangle.size()) + " rectangle positions and " + std::to_string(nb) +
+      " boundary positions of the surface; they do not match");
+  }
   std::vector<char> fixed(n2, 0);
   Polyline2 fixedPos(n2, Vec2::Zero());
   for (Index k = 0; k < nb; ++k)
   {
     fixed[k] = 1;
-    fixedPos[k] = r.RectanglePositions[boundaryLoop[k]];
+    fixedPos[k] = surfaceBoundaryRectangle[k];
   }
   // A boundary Steiner point at parameter t of polygon edge k goes to the same parameter of the
   // D1 segment between the images of its edge's ends. Both ends lie on one side of D1's
@@ -177,18 +159,24 @@ SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<
   // stays a convex boundary, in order, and Floater's theorem still makes h a bijection. The
   // coordinate that is constant along the side is copied, not interpolated, so the point is on
   // the side exactly (no round-off dent).
-  for (const TargetTriangulation::BoundarySteiner& b : r.Target.BoundarySteinerPoints)
+  for (const TargetTriangulation::BoundarySteiner& b : target.BoundarySteinerPoints)
   {
+    if (b.Edge < 0 || b.Edge >= nb || b.Vertex < nb || b.Vertex >= n2)
+    {
+      throw Error("harmonic map: boundary Steiner point " + std::to_string(b.Vertex) +
+        " names edge " + std::to_string(b.Edge) + " outside the " + std::to_string(nb) +
+        "-vertex polygon");
+    }
     const Index k = b.Edge, k1 = (b.Edge + 1) % nb;
-    const Vec2& a = r.RectanglePositions[boundaryLoop[k]];
-    const Vec2& c = r.RectanglePositions[boundaryLoop[k1]];
+    const Vec2& a = surfaceBoundaryRectangle[k];
+    const Vec2& c = surfaceBoundaryRectangle[k1];
     if (a.x() != c.x() && a.y() != c.y())
     {
       // Unreachable while phi1 snaps its sides; refuse rather than cut a corner of D1.
       throw Error("composition: boundary Steiner point " + std::to_string(b.Vertex) +
         " splits target polygon edge " + std::to_string(k) + ", whose surface boundary "
-        "vertices " + std::to_string(boundaryLoop[k]) + " and " + std::to_string(boundaryLoop[k1]) +
-        " do not lie on one side of the rectangle D1");
+        "vertices (loop positions " + std::to_string(k) + " and " + std::to_string(k1) +
+        ") do not lie on one side of the rectangle D1");
     }
     Vec2 p = (1.0 - b.Parameter) * a + b.Parameter * c;
     for (int axis = 0; axis < 2; ++axis)
@@ -201,46 +189,68 @@ SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<
     fixed[b.Vertex] = 1;
     fixedPos[b.Vertex] = p;
   }
-  r.DeformedTargetPositions = MeanValueHarmonicMap(r.Target.Mesh.Triangles,
-    r.TargetRectanglePositions, fixed, fixedPos, options.HarmonicSolver);
-  const int s1 = r.SurfaceFlow.OrientationSign;
-  const int s2 = r.TargetFlow.OrientationSign;
-  r.DeformedTargetFolds = CountFoldedTriangles(r.Target.Mesh.Triangles, r.DeformedTargetPositions, s2);
-  if (r.DeformedTargetFolds > 0)
+  DeformedTarget d;
+  d.Positions =
+    MeanValueHarmonicMap(target.Mesh.Triangles, targetRectangle, fixed, fixedPos, solver);
+  const int s2 = targetOrientationSign;
+  d.Folds = CountFoldedTriangles(target.Mesh.Triangles, d.Positions, s2);
+  if (d.Folds > 0)
   {
     // Floater's theorem excludes this up to round-off; repair rather than locate in a fold.
-    RepairFoldsLocally(r.Target.Mesh.Triangles, r.DeformedTargetPositions, fixed, s2);
-    r.DeformedTargetFolds =
-      CountFoldedTriangles(r.Target.Mesh.Triangles, r.DeformedTargetPositions, s2);
+    RepairFoldsLocally(target.Mesh.Triangles, d.Positions, fixed, s2);
+    d.Folds = CountFoldedTriangles(target.Mesh.Triangles, d.Positions, s2);
   }
-  r.Seconds.Harmonic = Now() - t0;
-  r.Memory.Harmonic = memory.Lap();
-  ReportProgress(progress, 0.8);
+  return d;
+}
 
-  // phi2^-1 o h at every surface vertex's D1 position.
-  t0 = Now();
+SurfaceComposition ComposeSurfaceMap(const TriMesh& surface,
+  const std::vector<Index>& boundaryLoop, const Polyline2& targetPolygon,
+  const Polyline2& surfaceRectangle, const TriMesh& targetMesh, const Polyline2& deformedTarget,
+  int orientationSign, const SurfaceToTargetOptions& options)
+{
+  StageMemoryMeter memory;
+  SurfaceComposition r;
+  const Index nb = static_cast<Index>(boundaryLoop.size());
   const Index n1 = static_cast<Index>(surface.Points.size());
+  const Index n2 = static_cast<Index>(targetMesh.Points.size());
+  if (static_cast<Index>(targetPolygon.size()) != nb ||
+    static_cast<Index>(surfaceRectangle.size()) != n1 ||
+    static_cast<Index>(deformedTarget.size()) != n2)
+  {
+    throw Error("composition: " + std::to_string(n1) + " surface vertices with " +
+      std::to_string(surfaceRectangle.size()) + " rectangle positions, " + std::to_string(nb) +
+      " boundary vertices with " + std::to_string(targetPolygon.size()) + " polygon vertices, " +
+      std::to_string(n2) + " target vertices with " + std::to_string(deformedTarget.size()) +
+      " deformed positions; each pair must match");
+  }
+  // phi2^-1 o h at every surface vertex's D1 position.
+  double t0 = Now();
   r.Positions.assign(n1, Vec2::Zero());
   std::vector<char> onBoundary(n1, 0);
   for (Index k = 0; k < nb; ++k)
   {
+    if (boundaryLoop[k] < 0 || boundaryLoop[k] >= n1)
+    {
+      throw Error("composition: boundary loop vertex " + std::to_string(boundaryLoop[k]) +
+        " is not a surface vertex");
+    }
     onBoundary[boundaryLoop[k]] = 1;
     r.Positions[boundaryLoop[k]] = targetPolygon[k];
   }
   Polyline2 s2Positions(n2);
   for (Index i = 0; i < n2; ++i)
   {
-    s2Positions[i] = r.Target.Mesh.Points[i].head<2>();
+    s2Positions[i] = targetMesh.Points[i].head<2>();
   }
   {
-    const PlanarTriangleLocator locator(r.DeformedTargetPositions, r.Target.Mesh.Triangles);
+    const PlanarTriangleLocator locator(deformedTarget, targetMesh.Triangles);
     for (Index v = 0; v < n1; ++v)
     {
       if (onBoundary[v])
       {
         continue;
       }
-      const PlanarTriangleLocator::Hit hit = locator.Locate(r.RectanglePositions[v]);
+      const PlanarTriangleLocator::Hit hit = locator.Locate(surfaceRectangle[v]);
       if (hit.Triangle < 0)
       {
         throw Error("composition: surface vertex " + std::to_string(v) +
@@ -251,18 +261,17 @@ SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<
         ++r.PointsOutside;
         r.MaxOutsideDistance = std::max(r.MaxOutsideDistance, hit.Outside);
       }
-      const Triangle& t = r.Target.Mesh.Triangles[hit.Triangle];
+      const Triangle& t = targetMesh.Triangles[hit.Triangle];
       r.Positions[v] = hit.Barycentric[0] * s2Positions[t[0]] +
         hit.Barycentric[1] * s2Positions[t[1]] + hit.Barycentric[2] * s2Positions[t[2]];
     }
   }
-  r.Seconds.Locate = Now() - t0;
-  r.Memory.Locate = memory.Lap();
-  ReportProgress(progress, 0.9);
+  r.LocateSeconds = Now() - t0;
+  r.LocateMemory = memory.Lap();
 
   // Folds of the surface's own triangles in f.
   t0 = Now();
-  r.OrientationSign = s1 * s2;
+  r.OrientationSign = orientationSign;
   r.FoldedTrianglesBeforeRepair = CountFoldedTriangles(surface.Triangles, r.Positions, r.OrientationSign);
   r.FoldedTriangles = r.FoldedTrianglesBeforeRepair;
   if (r.FoldedTriangles > 0 && options.RepairFolds)
@@ -278,27 +287,27 @@ SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<
       // vertices deep, typically in a pinched neck of the polygon): untangle growing patches.
       // Reference shape of each surface triangle: its D1 edges mapped by the (orientation
       // preserving) affine piece of phi2^-1 o h at its D1 centroid.
-      const PlanarTriangleLocator locator(r.DeformedTargetPositions, r.Target.Mesh.Triangles);
+      const PlanarTriangleLocator locator(deformedTarget, targetMesh.Triangles);
       const Index nf1 = static_cast<Index>(surface.Triangles.size());
       std::vector<Eigen::Matrix2d> reference(nf1);
       for (Index f = 0; f < nf1; ++f)
       {
         const Triangle& t = surface.Triangles[f];
-        const Vec2 c = (r.RectanglePositions[t[0]] + r.RectanglePositions[t[1]] +
-                         r.RectanglePositions[t[2]]) / 3.0;
+        const Vec2 c = (surfaceRectangle[t[0]] + surfaceRectangle[t[1]] +
+                         surfaceRectangle[t[2]]) / 3.0;
         const PlanarTriangleLocator::Hit hit = locator.Locate(c);
         Eigen::Matrix2d E;
-        E.col(0) = r.RectanglePositions[t[1]] - r.RectanglePositions[t[0]];
-        E.col(1) = r.RectanglePositions[t[2]] - r.RectanglePositions[t[0]];
+        E.col(0) = surfaceRectangle[t[1]] - surfaceRectangle[t[0]];
+        E.col(1) = surfaceRectangle[t[2]] - surfaceRectangle[t[0]];
         if (hit.Triangle < 0)
         {
           reference[f] = Eigen::Matrix2d::Constant(std::nan(""));
           continue;
         }
-        const Triangle& u = r.Target.Mesh.Triangles[hit.Triangle];
+        const Triangle& u = targetMesh.Triangles[hit.Triangle];
         Eigen::Matrix2d P, Q;
-        P.col(0) = r.DeformedTargetPositions[u[1]] - r.DeformedTargetPositions[u[0]];
-        P.col(1) = r.DeformedTargetPositions[u[2]] - r.DeformedTargetPositions[u[0]];
+        P.col(0) = deformedTarget[u[1]] - deformedTarget[u[0]];
+        P.col(1) = deformedTarget[u[2]] - deformedTarget[u[0]];
         Q.col(0) = s2Positions[u[1]] - s2Positions[u[0]];
         Q.col(1) = s2Positions[u[2]] - s2Positions[u[0]];
         reference[f] = Q * P.inverse() * E;
@@ -311,8 +320,8 @@ SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<
       r.RepairedVertices += un.MovedVertices;
     }
   }
-  r.Seconds.Repair = Now() - t0;
-  r.Memory.Repair = memory.Lap();
+  r.RepairSeconds = Now() - t0;
+  r.RepairMemory = memory.Lap();
   if (r.FoldedTriangles > 0)
   {
     std::vector<char> folded;
@@ -343,8 +352,100 @@ SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<
 
   t0 = Now();
   r.Quality = ComputeMapQuality(surface, r.Positions, r.OrientationSign);
-  r.Seconds.Quality = Now() - t0;
-  r.Memory.Quality = memory.Lap();
+  r.QualitySeconds = Now() - t0;
+  r.QualityMemory = memory.Lap();
+  return r;
+}
+
+// The chain of the five steps above; nothing here computes geometry of its own.
+SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<Index>& boundaryLoop,
+  const std::vector<Index>& corners, const Polyline2& targetPolygon,
+  const SurfaceToTargetOptions& options, const ProgressCallback& progress)
+{
+  const double tStart = Now();
+  StageMemoryMeter memory;
+  SurfaceToTargetMap r;
+  const Index nb = static_cast<Index>(boundaryLoop.size());
+  if (static_cast<Index>(targetPolygon.size()) != nb)
+  {
+    throw Error("boundary correspondence: the target polygon has " +
+      std::to_string(targetPolygon.size()) + " vertices but the surface boundary loop has " +
+      std::to_string(nb) + "; they must correspond one to one");
+  }
+  for (Index k = 0; k < nb; ++k)
+  {
+    if (!targetPolygon[k].allFinite())
+    {
+      throw Error("target polygon point " + std::to_string(k) + " has a non-finite coordinate");
+    }
+  }
+  const std::vector<Index> cornerPos = TargetCornerPositions(boundaryLoop, corners);
+
+  // 1. phi1: S1 -> D1.
+  double t0 = Now();
+  r.SurfaceFlow = RicciFlowToRectangle(surface, boundaryLoop, corners, options.SurfaceFlow,
+    Part(progress, 0.0, 0.45));
+  r.RectanglePositions = std::move(r.SurfaceFlow.UV);
+  r.SurfaceFlow.UV.clear();
+  r.SurfaceModulus = r.SurfaceFlow.Modulus;
+  r.Seconds.SurfaceFlow = Now() - t0;
+  r.Memory.SurfaceFlow = memory.Lap();
+
+  // 2. S2: constrained Delaunay triangulation of the polygon.
+  t0 = Now();
+  r.Target = TriangulateTargetDomain(targetPolygon, options, Part(progress, 0.45, 0.5));
+  r.Seconds.Triangulation = Now() - t0;
+  r.Memory.Triangulation = memory.Lap();
+
+  // 3. phi2: S2 -> D2, with the corners at the loop positions of S1's corners.
+  t0 = Now();
+  r.TargetFlow =
+    RicciFlowOfTarget(r.Target, nb, cornerPos, options.TargetFlow, Part(progress, 0.5, 0.75));
+  r.TargetRectanglePositions = std::move(r.TargetFlow.UV);
+  r.TargetFlow.UV.clear();
+  r.TargetModulus = r.TargetFlow.Modulus;
+  r.Seconds.TargetFlow = Now() - t0;
+  r.Memory.TargetFlow = memory.Lap();
+
+  // 4. h^-1: D2 -> D2'.
+  t0 = Now();
+  Polyline2 boundaryD1(nb);
+  for (Index k = 0; k < nb; ++k)
+  {
+    boundaryD1[k] = r.RectanglePositions[boundaryLoop[k]];
+  }
+  DeformedTarget d = DeformTargetOntoRectangle(r.Target, r.TargetRectanglePositions,
+    r.TargetFlow.OrientationSign, boundaryD1, options.HarmonicSolver);
+  r.DeformedTargetPositions = std::move(d.Positions);
+  r.DeformedTargetFolds = d.Folds;
+  r.Seconds.Harmonic = Now() - t0;
+  r.Memory.Harmonic = memory.Lap();
+  ReportProgress(progress, 0.8);
+
+  // 5. f = phi2^-1 o h o phi1, folds repaired, quality.
+  SurfaceComposition c = ComposeSurfaceMap(surface, boundaryLoop, targetPolygon,
+    r.RectanglePositions, r.Target.Mesh, r.DeformedTargetPositions,
+    r.SurfaceFlow.OrientationSign * r.TargetFlow.OrientationSign, options);
+  memory.Lap(); // the composition's memory is in its own sub-stages
+  r.Positions = std::move(c.Positions);
+  r.OrientationSign = c.OrientationSign;
+  r.FoldedTrianglesBeforeRepair = c.FoldedTrianglesBeforeRepair;
+  r.FoldedTriangles = c.FoldedTriangles;
+  r.RepairedVertices = c.RepairedVertices;
+  r.FoldedAfterLocalRepair = c.FoldedAfterLocalRepair;
+  r.UntanglingPatches = c.UntanglingPatches;
+  r.UntanglingRings = c.UntanglingRings;
+  r.FoldedBoundaryTriangles = c.FoldedBoundaryTriangles;
+  r.PointsOutside = c.PointsOutside;
+  r.MaxOutsideDistance = c.MaxOutsideDistance;
+  r.Quality = std::move(c.Quality);
+  r.Seconds.Locate = c.LocateSeconds;
+  r.Seconds.Repair = c.RepairSeconds;
+  r.Seconds.Quality = c.QualitySeconds;
+  r.Memory.Locate = c.LocateMemory;
+  r.Memory.Repair = c.RepairMemory;
+  r.Memory.Quality = c.QualityMemory;
+  ReportProgress(progress, 0.9);
   r.Seconds.Total = Now() - tStart;
   ReportProgress(progress, 1.0);
   return r;

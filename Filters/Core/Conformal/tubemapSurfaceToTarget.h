@@ -141,6 +141,75 @@ struct SurfaceToTargetMap
   } Memory;
 };
 
+// The steps of section 5, each on plain data (the VTK step filters of Filters/Conformal wrap
+// them one to one; MapSurfaceToTarget below is exactly their chain, so a pipeline of the step
+// filters and the one-step filter compute the same map bit for bit):
+//
+//   1. phi1 = RicciFlowToRectangle(S1, loop, corners, SurfaceFlow)      (tubemapRicciFlow.h)
+//   2. S2   = TriangulateTargetDomain(polygon, options)
+//   3. phi2 = RicciFlowOfTarget(S2, TargetCornerPositions(loop, corners), TargetFlow)
+//   4. D2'  = DeformTargetOntoRectangle(S2, phi2, D1 of the loop vertices, ...)
+//   5. f    = ComposeSurfaceMap(S1, loop, polygon, phi1, S2, D2', sign1 * sign2, options)
+
+// Step 2: the refined constrained Delaunay triangulation of the target polygon S2, with
+// options.Triangulation and, when its MaxEdgeLength is 0, TargetEdgeFactor x the polygon's mean
+// edge length. Throws what TriangulateTargetPolygon throws.
+TargetTriangulation TriangulateTargetDomain(const Polyline2& targetPolygon,
+  const SurfaceToTargetOptions& options = {}, const ProgressCallback& progress = nullptr);
+
+// The corners of S2 for step 3: the loop positions of S1's corners (polygon vertex k is
+// loop[k]). Throws when the corners are not four distinct loop vertices in loop order.
+std::vector<Index> TargetCornerPositions(
+  const std::vector<Index>& boundaryLoop, const std::vector<Index>& corners);
+
+// Step 3: phi2, the Ricci flow of S2 onto its rectangle D2 (corners: TargetCornerPositions).
+// Checks first that the target's boundary loop runs through the polygon vertices 0 .. n-1 in
+// order with only the boundary Steiner points of each edge between them (n = polygonVertices).
+// options.Name "surface" (the default) is renamed "target mesh" for the error messages.
+RicciFlowResult RicciFlowOfTarget(const TargetTriangulation& target, Index polygonVertices,
+  const std::vector<Index>& cornerPositions, const RicciFlowOptions& options = {},
+  const ProgressCallback& progress = nullptr);
+
+struct DeformedTarget
+{
+  Polyline2 Positions; // D2' per target vertex, inside D1's rectangle
+  Index Folds = 0;     // folded triangles of D2' after the local repair (0 by Floater)
+};
+
+// Step 4: h^-1, S2's mesh moved from D2 (targetRectangle, per target vertex) onto D1's
+// rectangle by the mean-value harmonic map: polygon vertex k is fixed at
+// surfaceBoundaryRectangle[k] (= phi1(loop[k])), each boundary Steiner point at its parameter
+// on the D1 segment of its edge. targetOrientationSign: phi2's OrientationSign. Throws when a
+// split edge's ends do not lie on one side of D1 or the sizes disagree.
+DeformedTarget DeformTargetOntoRectangle(const TargetTriangulation& target,
+  const Polyline2& targetRectangle, int targetOrientationSign,
+  const Polyline2& surfaceBoundaryRectangle, const SparseSolverFactory& solver = {});
+
+struct SurfaceComposition
+{
+  Polyline2 Positions; // f per surface vertex
+  int OrientationSign = 1;
+  Index FoldedTrianglesBeforeRepair = 0, FoldedTriangles = 0, RepairedVertices = 0;
+  Index FoldedAfterLocalRepair = 0;
+  int UntanglingPatches = 0, UntanglingRings = 0;
+  Index FoldedBoundaryTriangles = 0;
+  Index PointsOutside = 0;
+  double MaxOutsideDistance = 0;
+  MapQuality Quality;
+  double LocateSeconds = 0, RepairSeconds = 0, QualitySeconds = 0;
+  StageMemory LocateMemory, RepairMemory, QualityMemory;
+};
+
+// Step 5: f = phi2^-1 o h o phi1. Each surface vertex's D1 position (surfaceRectangle) is
+// located in D2' (deformedTarget on targetMesh's triangles) and mapped by its barycentric
+// coordinates to S2's plane (targetMesh's points); boundary vertex loop[k] goes to
+// targetPolygon[k]. Folds are then repaired (RepairFolds, Untangling) and counted; with
+// ThrowOnFolds a fold left is an error. orientationSign: phi1's sign x phi2's.
+SurfaceComposition ComposeSurfaceMap(const TriMesh& surface,
+  const std::vector<Index>& boundaryLoop, const Polyline2& targetPolygon,
+  const Polyline2& surfaceRectangle, const TriMesh& targetMesh, const Polyline2& deformedTarget,
+  int orientationSign, const SurfaceToTargetOptions& options = {});
+
 // surface: S1; boundaryLoop: its boundary vertices in order; corners: 4 of them in loop order
 // (see tubemapRicciFlow.h for which side is which); targetPolygon: S2's boundary, vertex k
 // corresponding to boundaryLoop[k] (so the polygon's corners are the loop positions of the

@@ -617,36 +617,13 @@ ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh,
   r.StageMiB.emplace_back("harmonic_composition", composition);
   t0 = Now();
   memory.Lap(); // the conformal part's memory is in its sub-stages above
-  const Polyline2 phi1UV = r.Rectangle;
-  const double w1 = f.SurfaceFlow.Width, h1 = f.SurfaceFlow.Height;
-
   // Cameras (section 5.3) and the straight strip of Figure 12.
-  // The camera parameter follows phi1's x (continuous over the map); the cameras stay about a
-  // radius inside the centerline's ends so that the caps are not seen grazing.
-  MapCameraOptions cameraOptions;
-  cameraOptions.StartSetback =
-    CameraEndSetback(r.Layout.Resampled.Points, r.Boundary.Radius.Radius, true);
-  cameraOptions.EndSetback =
-    CameraEndSetback(r.Layout.Resampled.Points, r.Boundary.Radius.Radius, false);
-  const MapCameras cams = AssignMapCameras(r.Rectangle, loop,
-    r.Boundary.Correspondence.VertexArcLength, r.Layout.Resampled.Points, cameraOptions);
-  r.Camera = cams.Camera;
-  r.SkeletonParameter = cams.SkeletonParameter;
-  const Polyline3& c3 = r.Layout.Resampled.Points;
-  std::vector<double> cum(c3.size(), 0.0);
-  for (size_t i = 1; i < c3.size(); ++i)
-  {
-    cum[i] = cum[i - 1] + (c3[i] - c3[i - 1]).norm();
-  }
-  const std::vector<double>& rad = r.Boundary.Radius.Radius;
-  r.Straight.resize(r.Rectangle.size());
-  for (size_t v = 0; v < r.Rectangle.size(); ++v)
-  {
-    const double s = r.Rectangle[v].x() / w1 * cum.back();
-    const auto it = std::upper_bound(cum.begin(), cum.end(), s);
-    const size_t i = std::min(rad.size() - 1, static_cast<size_t>(std::max<long>(0, it - cum.begin() - 1)));
-    r.Straight[v] = Vec2(s, (r.Rectangle[v].y() / h1 - 0.5) * 2.0 * rad[i]);
-  }
+  const MapCameraStep cams = ComputeMapCameraStep(r.Rectangle, f.SurfaceFlow.Width,
+    f.SurfaceFlow.Height, loop, r.Boundary.Correspondence.VertexArcLength,
+    r.Layout.Resampled.Points, r.Boundary.Radius.Radius);
+  r.Camera = cams.Cameras.Camera;
+  r.SkeletonParameter = cams.Cameras.SkeletonParameter;
+  r.Straight = cams.Straight;
 
   // Quality metrics on S1's triangles (the conformal part's definitions).
   r.Distortion = f.Quality.Distortion;
@@ -654,7 +631,6 @@ ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh,
   r.FlippedTriangles = f.Quality.FlippedTriangles;
   r.DistortionMean = f.Quality.MeanDistortion;
   r.DistortionMax = f.Quality.MaxDistortion;
-  (void)phi1UV;
   BoundingBoxAspect(r.Map, r.MapAspect);
   BoundingBoxAspect(r.Straight, r.StraightAspect);
 

@@ -255,4 +255,43 @@ MapCameras AssignMapCameras(const Polyline2& rectangle, const std::vector<Index>
   }
   return out;
 }
+
+MapCameraStep ComputeMapCameraStep(const Polyline2& rectangle, double width, double height,
+  const std::vector<Index>& loop, const std::vector<double>& loopParameter,
+  const Polyline3& centerline, const std::vector<double>& radius)
+{
+  if (radius.size() != centerline.size() || centerline.size() < 2)
+  {
+    throw Error("cameras: the centerline has " + std::to_string(centerline.size()) +
+      " points but the radius " + std::to_string(radius.size()) +
+      " values (one per point, at least 2 points)");
+  }
+  if (!(width > 0.0) || !(height > 0.0) || !std::isfinite(width) || !std::isfinite(height))
+  {
+    throw Error("cameras: the rectangle's width and height must be positive and finite (" +
+      std::to_string(width) + " x " + std::to_string(height) + ")");
+  }
+  // The camera parameter follows phi1's x (continuous over the map); the cameras stay about a
+  // radius inside the centerline's ends so that the caps are not seen grazing.
+  MapCameraOptions options;
+  options.StartSetback = CameraEndSetback(centerline, radius, true);
+  options.EndSetback = CameraEndSetback(centerline, radius, false);
+  MapCameraStep out;
+  out.Cameras = AssignMapCameras(rectangle, loop, loopParameter, centerline, options);
+  std::vector<double> cum(centerline.size(), 0.0);
+  for (size_t i = 1; i < centerline.size(); ++i)
+  {
+    cum[i] = cum[i - 1] + (centerline[i] - centerline[i - 1]).norm();
+  }
+  out.Straight.resize(rectangle.size());
+  for (size_t v = 0; v < rectangle.size(); ++v)
+  {
+    const double s = rectangle[v].x() / width * cum.back();
+    const auto it = std::upper_bound(cum.begin(), cum.end(), s);
+    const size_t i = std::min(
+      radius.size() - 1, static_cast<size_t>(std::max<long>(0, it - cum.begin() - 1)));
+    out.Straight[v] = Vec2(s, (rectangle[v].y() / height - 0.5) * 2.0 * radius[i]);
+  }
+  return out;
+}
 }

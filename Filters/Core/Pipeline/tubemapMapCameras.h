@@ -89,6 +89,24 @@ MapCameras AssignMapCameras(const Polyline2& rectangle, const std::vector<Index>
 double CameraEndSetback(const Polyline3& centerline, const std::vector<double>& radius, bool atStart,
   double window = 30.0);
 
+// The camera step of the pipeline (section 5.3) on plain data, as the one-step map and the
+// vtkTubeMapMapCameras filter run it: AssignMapCameras with the end setbacks of
+// CameraEndSetback(centerline, radius), and the straight strip of the paper's Figure 12 (x = the
+// rectangle's x scaled to the centerline's length, y = the rectangle's y across a width that
+// follows the radius). rectangle: phi1 per vertex in [0, width] x [0, height]; loop: the
+// boundary vertices; loopParameter: per vertex skeleton arc length (the correspondence, only
+// the loop's values are read); centerline: the resampled 3D centerline; radius: per centerline
+// point (the measured one, section 4.3). Throws what AssignMapCameras throws, and for a radius
+// of another size than the centerline or a non-positive width or height.
+struct MapCameraStep
+{
+  MapCameras Cameras;
+  Polyline2 Straight; // per vertex, mm
+};
+MapCameraStep ComputeMapCameraStep(const Polyline2& rectangle, double width, double height,
+  const std::vector<Index>& loop, const std::vector<double>& loopParameter,
+  const Polyline3& centerline, const std::vector<double>& radius);
+
 // The point at arc length s (mm, clamped to [0, length]) along a polyline.
 Vec3 PointAtArcLength(const Polyline3& line, const std::vector<double>& cumulative, double s);
 }

@@ -1,0 +1,147 @@
+#!/usr/bin/env python3
+"""The context preserving map built filter by filter, one VTK filter per step of the paper,
+every intermediate written to a folder.
+
+    /usr/bin/python3 Examples/Python/step_by_step.py --mesh surface.vtp --centerline centerline.vtp --out DIR
+    /usr/bin/python3 Examples/Python/step_by_step.py --out DIR        # the default phantom
+
+The chain (each name is a vtkTubeMap filter; the one-step vtkTubeMapContextPreservingMap runs
+the same core functions with the same defaults, so DIR/map.vtp equals `tubemap map`'s map.vtp):
+
+    MeshValidation -> TopologyRepair                                  (section 4.1: clean, genus 0)
+    centerline -> SkeletonLayout (resample, project, lengthen, untangle, smooth, space: section 3)
+    SurfaceSlicing -> BoundaryPlacement (correspondence, radius, boundary: sections 4.1-4.4)
+    SurfaceRicciFlow (phi1, 5.1) ; TargetTriangulation -> TargetRicciFlow (S2, phi2, 5.2)
+    HarmonicRectangleMap (h: D2 -> D2') -> MapComposition (f = phi2^-1 o h o phi1)
+    MapCameras (section 5.3) -> map.vtp
+
+Written to DIR: validated.vtp, repaired.vtp, skeleton2d.vtp, centerline3d.vtp, sliced.vtp
+(the disk), boundary.vtp (the polygon), surface_rectangle.vtp (D1), target.vtp (S2),
+target_rectangle.vtp (D2), deformed_target.vtp (D2'), composed.vtp, straight.vtp and map.vtp.
+It prints one JSON line with the number of triangles and the seconds per step.
+
+Not done by this chain (the one-step filter does them; a mesh or centerline that needs them is
+refused here): the non-manifold repair, the centerline check (units, trimming of tails outside
+the surface, smoothing of a zigzag centerline), the radius measured on the surface for a
+centerline without a Radius array, and the unit scaling of meshes not in mm. The map's defect
+list (Map.Valid) is the one-step filter's too.
+Environment: PYTHONPATH must hold the tubemap package (source build/tubemap-env.sh).
+"""
+import argparse
+import json
+import os
+import sys
+import time
+
+import vtk
+import tubemap
+
+
+def build_chain(mesh_port, centerline_port):
+    """The step filters connected into one pipeline; returns them by name (nothing is run).
+    mesh_port: the closed surface (mm); centerline_port: its centerline with a Radius array."""
+    f = {}
+    f["validation"] = v = tubemap.vtkTubeMapMeshValidation()
+    v.SetInputConnection(mesh_port)
+    f["repair"] = r = tubemap.vtkTubeMapTopologyRepair()
+    r.SetInputConnection(v.GetOutputPort())
+    f["layout"] = lay = tubemap.vtkTubeMapSkeletonLayout()
+    lay.SetInputConnection(centerline_port)
+    f["slicing"] = s = tubemap.vtkTubeMapSurfaceSlicing()
+    s.SetInputConnection(0, r.GetOutputPort())
+    s.SetInputConnection(1, lay.GetOutputPort(1))  # the resampled 3D centerline
+    f["boundary"] = b = tubemap.vtkTubeMapBoundaryPlacement()
+    b.SetInputConnection(0, s.GetOutputPort())
+    b.SetInputConnection(1, lay.GetOutputPort(1))
+    b.SetInputConnection(2, lay.GetOutputPort(0))
+    f["ricci_surface"] = phi1 = tubemap.vtkTubeMapSurfaceRicciFlow()
+    phi1.SetInputConnection(b.GetOutputPort(0))
+    f["triangulation"] = t = tubemap.vtkTubeMapTargetTriangulation()
+    t.SetInputConnection(b.GetOutputPort(1))
+    f["ricci_target"] = phi2 = tubemap.vtkTubeMapTargetRicciFlow()
+    phi2.SetInputConnection(t.GetOutputPort())
+    f["harmonic"] = h = tubemap.vtkTubeMapHarmonicRectangleMap()
+    h.SetInputConnection(0, phi2.GetOutputPort(0))
+    h.SetInputConnection(1, phi1.GetOutputPort(0))
+    f["composition"] = c = tubemap.vtkTubeMapMapComposition()
+    c.SetInputConnection(0, phi1.GetOutputPort(0))
+    c.SetInputConnection(1, h.GetOutputPort(0))
+    f["cameras"] = cam = tubemap.vtkTubeMapMapCameras()
+    cam.SetInputConnection(0, c.GetOutputPort())
+    cam.SetInputConnection(1, lay.GetOutputPort(1))
+    cam.SetInputConnection(2, b.GetOutputPort(2))
+    return f
+
+
+# (file name, filter name, output port) of every intermediate written by main().
+INTERMEDIATES = [
+    ("validated.vtp", "validation", 0), ("repaired.vtp", "repair", 0),
+    ("skeleton2d.vtp", "layout", 0), ("centerline3d.vtp", "layout", 1),
+    ("sliced.vtp", "boundary", 0), ("boundary.vtp", "boundary", 1),
+    ("surface_rectangle.vtp", "ricci_surface", 1), ("target.vtp", "triangulation", 0),
+    ("target_rectangle.vtp", "ricci_target", 1), ("deformed_target.vtp", "harmonic", 1),
+    ("composed.vtp", "composition", 0), ("straight.vtp", "cameras", 1), ("map.vtp", "cameras", 0),
+]
+
+
+def run(alg, what):
+    """Updates alg; exits with the filter's own error message when it fails."""
+    err = vtk.vtkStringOutputWindow()
+    previous = vtk.vtkOutputWindow.GetInstance()
+    vtk.vtkOutputWindow.SetInstance(err)
+    ok = alg.GetExecutive().Update()
+    vtk.vtkOutputWindow.SetInstance(previous)
+    if not ok:
+        text = [l for l in err.GetOutput().splitlines() if l.strip() and not l.startswith(("ERROR: In", "Warning: In"))]
+        msg = next((l for l in text if l.startswith("vtk")), text[0] if text else "failed")
+        sys.exit("step_by_step: %s: %s" % (what, msg.split("): ", 1)[-1]))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--mesh", help="closed surface mesh, mm (.vtp .vtk .stl .obj .ply; default: the phantom)")
+    ap.add_argument("--centerline", help="its centerline: a polyline file with a Radius point array")
+    ap.add_argument("--out", required=True, help="output folder")
+    args = ap.parse_args()
+    if bool(args.mesh) != bool(args.centerline):
+        ap.error("--mesh and --centerline go together")
+    if args.mesh:
+        readers = []
+        for path, what in ((args.mesh, "mesh"), (args.centerline, "centerline")):
+            if not os.path.exists(path):
+                sys.exit("step_by_step: %s file '%s' does not exist" % (what, path))
+            if path.lower().endswith(".json"):
+                sys.exit("step_by_step: the centerline needs a Radius array (a midline JSON has "
+                         "none; the one-step filter measures it, this chain does not)")
+            rd = tubemap.vtkTubeMapSurfaceReader()
+            rd.SetFileName(path)
+            run(rd, "reading the %s" % what)
+            readers.append(rd)
+        mesh_port, centerline_port = readers[0].GetOutputPort(), readers[1].GetOutputPort()
+    else:
+        phantom = tubemap.vtkTubeMapColonPhantomSource()
+        phantom.SetGenerateVolume(False)
+        run(phantom, "phantom")
+        mesh_port = phantom.GetOutputPort(phantom.SurfacePort)
+        centerline_port = phantom.GetOutputPort(phantom.CenterlinePort)
+    chain = build_chain(mesh_port, centerline_port)
+    seconds = {}
+    for name, alg in chain.items():  # in pipeline order: each Update runs one step
+        t = time.time()
+        run(alg, name)
+        seconds[name] = round(time.time() - t, 3)
+    os.makedirs(args.out, exist_ok=True)
+    for file_name, name, port in INTERMEDIATES:
+        w = vtk.vtkXMLPolyDataWriter()
+        w.SetInputData(chain[name].GetOutputDataObject(port))
+        w.SetFileName(os.path.join(args.out, file_name))
+        w.SetDataModeToBinary()
+        if not w.Write():
+            sys.exit("step_by_step: could not write %s" % w.GetFileName())
+    m = chain["cameras"].GetOutputDataObject(0)
+    print(json.dumps({"triangles": m.GetNumberOfCells(), "seconds": seconds,
+                      "files": [x[0] for x in INTERMEDIATES]}))
+
+
+if __name__ == "__main__":
+    main()

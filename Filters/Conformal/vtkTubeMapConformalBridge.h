@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Private helpers of the section-5 step filters (vtkTubeMapSurfaceRicciFlow ...
+// vtkTubeMapMapCameras): planar point arrays, the target triangulation as a vtkPolyData with
+// field data, and the Ricci flow's figures. Not wrapped, not installed.
+#ifndef vtkTubeMapConformalBridge_h
+#define vtkTubeMapConformalBridge_h
+
+#include "tubemapRicciFlow.h"
+#include "tubemapTargetTriangulation.h"
+#include "tubemapTypes.h"
+
+#include <vtkSmartPointer.h>
+
+#include <string>
+#include <vector>
+
+class vtkFieldData;
+class vtkPointData;
+class vtkPolyData;
+
+namespace tubemap
+{
+namespace vtkbridge
+{
+// A 3-component double point array read as (x, y); throws naming `what` (the step that makes
+// it) when it is missing or has the wrong size.
+Polyline2 GetPlanarArray(vtkPointData* pd, const char* name, Index n, const std::string& what);
+// Adds (replaces) a 3-component double point array (x, y, 0).
+void AddPlanarArray(vtkPointData* pd, const char* name, const Polyline2& values);
+// A shallow copy of `mesh` (cells, point, cell and field data) with its points moved to
+// (x, y, 0) of `positions` (double precision).
+vtkSmartPointer<vtkPolyData> WithPlanarPoints(vtkPolyData* mesh, const Polyline2& positions);
+// A one-tuple figure that must be present (throws naming `what` otherwise).
+double RequireFigure(vtkFieldData* fd, const char* name, const std::string& what);
+// Vertex-id field data (vtkIdTypeArray), e.g. BoundaryLoop; throws naming `what` when absent.
+std::vector<Index> RequireIds(vtkFieldData* fd, const char* name, const std::string& what);
+void AddIdArray(vtkFieldData* fd, const char* name, const std::vector<Index>& ids);
+
+// The target triangulation S2 with field data BoundaryLoop, Corners (target ids of the four
+// corners, for phi2), Target.PolygonVertices, the boundary Steiner points (vertex, edge,
+// parameter) and its figures; and back (only Mesh, BoundaryLoop and BoundarySteinerPoints are
+// read; throws naming the missing array).
+vtkSmartPointer<vtkPolyData> FromTargetTriangulation(
+  const TargetTriangulation& t, const std::vector<Index>& corners);
+TargetTriangulation ToTargetTriangulation(vtkPolyData* target, Index* polygonVertices);
+
+// RicciFlow.* figures of one flow.
+void AddRicciFigures(vtkFieldData* fd, const RicciFlowResult& r);
+// RicciFlowOptions with the named sparse solver (tubemapSparseSolver.h) and `name` for the
+// error messages.
+RicciFlowOptions MakeRicciOptions(const std::string& solver, double tolerance, int maxIterations);
+}
+}
+
+#endif

@@ -1,0 +1,28 @@
+<ServerManagerConfiguration>
+  <!-- Paper section 5, one step (Filters/Conformal/vtkTubeMapSurfaceRicciFlow.h documents arrays and field data). -->
+  <ProxyGroup name="filters">
+    <SourceProxy name="TubeMapSurfaceRicciFlow" class="vtkTubeMapSurfaceRicciFlow" label="TubeMap Surface Ricci Flow (5.1)">
+      <Documentation short_help="phi1: the sliced surface onto the rectangle D1.">Discrete Ricci flow of the sliced disk onto a rectangle (paper 5.1, Figure 9). Adds the point array RectangleCoordinates and the RicciFlow.* field data; the second output shows D1 itself.</Documentation>
+      <OutputPort name="Surface" index="0" />
+      <OutputPort name="Rectangle" index="1" />
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData" /></DataTypeDomain>
+        <Documentation>The sliced disk (Boundary Placement's first output, or Surface Slicing's).</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="Solver" label="Sparse Solver" command="SetSolver" number_of_elements="1" default_values="default">
+        <StringListDomain name="list"><String value="default" /><String value="ldlt" /><String value="llt" /><String value="cholmod" /><String value="cholmod-amd" /><String value="cholmod-metis" /></StringListDomain>
+        <Documentation>Sparse solver of the flow: default (CHOLMOD when built with it, else Eigen's LDLT), or a named one (the cholmod ones only when the build has CHOLMOD).</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="Tolerance" label="Tolerance (radians)" command="SetTolerance" number_of_elements="1" default_values="1e-9">
+        <DoubleRangeDomain name="range" min="1e-14" max="1" />
+        <Documentation>Convergence: the largest curvature error |K - target| left, radians.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaxIterations" label="Max Newton Iterations" command="SetMaxIterations" number_of_elements="1" default_values="200">
+        <IntRangeDomain name="range" min="1" max="100000" />
+        <Documentation>Newton iterations before the flow is reported as not converged.</Documentation>
+      </IntVectorProperty>
+      <Hints><ShowInMenu category="TubeMap" /></Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
