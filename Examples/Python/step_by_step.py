@@ -9,21 +9,21 @@ The chain (each name is a vtkTubeMap filter; the one-step vtkTubeMapContextPrese
 the same core functions with the same defaults, so DIR/map.vtp equals `tubemap map`'s map.vtp):
 
     MeshValidation -> TopologyRepair                                  (section 4.1: clean, genus 0)
-    centerline -> SkeletonLayout (resample, project, lengthen, untangle, smooth, space: section 3)
+    centerline -> CenterlineRadius (when it has none: measured, 4.3)
+               -> SkeletonLayout (resample, project, lengthen, untangle, smooth, space: section 3)
     SurfaceSlicing -> BoundaryPlacement (correspondence, radius, boundary: sections 4.1-4.4)
     SurfaceRicciFlow (phi1, 5.1) ; TargetTriangulation -> TargetRicciFlow (S2, phi2, 5.2)
     HarmonicRectangleMap (h: D2 -> D2') -> MapComposition (f = phi2^-1 o h o phi1)
     MapCameras (section 5.3) -> map.vtp
 
-Written to DIR: validated.vtp, repaired.vtp, skeleton2d.vtp, centerline3d.vtp, sliced.vtp
+Written to DIR: validated.vtp, repaired.vtp, centerline.vtp (with Radius), skeleton2d.vtp, centerline3d.vtp, sliced.vtp
 (the disk), boundary.vtp (the polygon), surface_rectangle.vtp (D1), target.vtp (S2),
 target_rectangle.vtp (D2), deformed_target.vtp (D2'), composed.vtp, straight.vtp and map.vtp.
 It prints one JSON line with the number of triangles and the seconds per step.
 
 Not done by this chain (the one-step filter does them; a mesh or centerline that needs them is
 refused here): the non-manifold repair, the centerline check (units, trimming of tails outside
-the surface, smoothing of a zigzag centerline), the radius measured on the surface for a
-centerline without a Radius array, and the unit scaling of meshes not in mm. The map's defect
+the surface, smoothing of a zigzag centerline) and the unit scaling of meshes not in mm. The map's defect
 list (Map.Valid) is the one-step filter's too.
 Environment: PYTHONPATH must hold the tubemap package (source build/tubemap-env.sh).
 """
@@ -39,14 +39,18 @@ import tubemap
 
 def build_chain(mesh_port, centerline_port):
     """The step filters connected into one pipeline; returns them by name (nothing is run).
-    mesh_port: the closed surface (mm); centerline_port: its centerline with a Radius array."""
+    mesh_port: the closed surface (mm); centerline_port: its centerline (Radius optional)."""
     f = {}
     f["validation"] = v = tubemap.vtkTubeMapMeshValidation()
     v.SetInputConnection(mesh_port)
     f["repair"] = r = tubemap.vtkTubeMapTopologyRepair()
     r.SetInputConnection(v.GetOutputPort())
+    # The radius for the layout's spacing: the centerline's own, or measured on the surface.
+    f["radius"] = rad = tubemap.vtkTubeMapCenterlineRadius()
+    rad.SetInputConnection(0, r.GetOutputPort())
+    rad.SetInputConnection(1, centerline_port)
     f["layout"] = lay = tubemap.vtkTubeMapSkeletonLayout()
-    lay.SetInputConnection(centerline_port)
+    lay.SetInputConnection(rad.GetOutputPort())
     f["slicing"] = s = tubemap.vtkTubeMapSurfaceSlicing()
     s.SetInputConnection(0, r.GetOutputPort())
     s.SetInputConnection(1, lay.GetOutputPort(1))  # the resampled 3D centerline
@@ -75,7 +79,7 @@ def build_chain(mesh_port, centerline_port):
 
 # (file name, filter name, output port) of every intermediate written by main().
 INTERMEDIATES = [
-    ("validated.vtp", "validation", 0), ("repaired.vtp", "repair", 0),
+    ("validated.vtp", "validation", 0), ("repaired.vtp", "repair", 0), ("centerline.vtp", "radius", 0),
     ("skeleton2d.vtp", "layout", 0), ("centerline3d.vtp", "layout", 1),
     ("sliced.vtp", "boundary", 0), ("boundary.vtp", "boundary", 1),
     ("surface_rectangle.vtp", "ricci_surface", 1), ("target.vtp", "triangulation", 0),
@@ -100,7 +104,7 @@ def run(alg, what):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--mesh", help="closed surface mesh, mm (.vtp .vtk .stl .obj .ply; default: the phantom)")
-    ap.add_argument("--centerline", help="its centerline: a polyline file with a Radius point array")
+    ap.add_argument("--centerline", help="its centerline: a polyline file (Radius array optional) or a midline .json")
     ap.add_argument("--out", required=True, help="output folder")
     args = ap.parse_args()
     if bool(args.mesh) != bool(args.centerline):
@@ -110,10 +114,8 @@ def main():
         for path, what in ((args.mesh, "mesh"), (args.centerline, "centerline")):
             if not os.path.exists(path):
                 sys.exit("step_by_step: %s file '%s' does not exist" % (what, path))
-            if path.lower().endswith(".json"):
-                sys.exit("step_by_step: the centerline needs a Radius array (a midline JSON has "
-                         "none; the one-step filter measures it, this chain does not)")
-            rd = tubemap.vtkTubeMapSurfaceReader()
+            rd = (tubemap.vtkTubeMapMidlineJSONReader() if path.lower().endswith(".json")
+                  else tubemap.vtkTubeMapSurfaceReader())
             rd.SetFileName(path)
             run(rd, "reading the %s" % what)
             readers.append(rd)

@@ -2,4 +2,5 @@ set(_part_classes
   vtkTubeMapMeshValidation
   vtkTubeMapTopologyRepair
   vtkTubeMapSurfaceSlicing
+  vtkTubeMapCenterlineRadius
   vtkTubeMapBoundaryPlacement)

@@ -1,8 +1,8 @@
 <ServerManagerConfiguration>
   <!-- Paper section 5, one step (Filters/Conformal/vtkTubeMapMapCameras.h documents arrays and field data). -->
   <ProxyGroup name="filters">
-    <SourceProxy name="TubeMapMapCameras" class="vtkTubeMapMapCameras" label="TubeMap Map Cameras (5.3)">
-      <Documentation short_help="The cameras of the map and the straight strip.">Assigns each map vertex its camera on the centerline (CameraPosition, SkeletonParameter) for rendering, and outputs the straight strip of the paper's Figure 12. Its first output is the context preserving map.</Documentation>
+    <SourceProxy name="TubeMapMapCameras" class="vtkTubeMapMapCameras" label="TubeMap Map Cameras">
+      <Documentation short_help="Paper 5.3: The cameras of the map and the straight strip.">Assigns each map vertex its camera on the centerline (CameraPosition, SkeletonParameter) for rendering, and outputs the straight strip of the paper's Figure 12. Its first output is the context preserving map.</Documentation>
       <OutputPort name="Map" index="0" />
       <OutputPort name="Straight" index="1" />
       <InputProperty name="Input" port_index="0" command="SetInputConnection">

@@ -1,8 +1,8 @@
 <ServerManagerConfiguration>
   <!-- Paper section 5, one step (Filters/Conformal/vtkTubeMapMapComposition.h documents arrays and field data). -->
   <ProxyGroup name="filters">
-    <SourceProxy name="TubeMapMapComposition" class="vtkTubeMapMapComposition" label="TubeMap Map Composition (5.2)">
-      <Documentation short_help="f = phi2^-1 o h o phi1: the flattened mesh.">Composes the maps: each surface vertex located in D2' and mapped into the target plane, folds repaired and counted, distortion measured. Output: the flattened mesh with Position3D, ConformalDistortion and LogAreaRatio.</Documentation>
+    <SourceProxy name="TubeMapMapComposition" class="vtkTubeMapMapComposition" label="TubeMap Map Composition">
+      <Documentation short_help="Paper 5.2, f = phi2^-1 o h o phi1: the flattened mesh.">Composes the maps: each surface vertex located in D2' and mapped into the target plane, folds repaired and counted, distortion measured. Output: the flattened mesh with Position3D, ConformalDistortion and LogAreaRatio.</Documentation>
       <OutputPort name="Map" index="0" />
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>

@@ -1,8 +1,8 @@
 <ServerManagerConfiguration>
   <!-- Paper section 5, one step (Filters/Conformal/vtkTubeMapSurfaceRicciFlow.h documents arrays and field data). -->
   <ProxyGroup name="filters">
-    <SourceProxy name="TubeMapSurfaceRicciFlow" class="vtkTubeMapSurfaceRicciFlow" label="TubeMap Surface Ricci Flow (5.1)">
-      <Documentation short_help="phi1: the sliced surface onto the rectangle D1.">Discrete Ricci flow of the sliced disk onto a rectangle (paper 5.1, Figure 9). Adds the point array RectangleCoordinates and the RicciFlow.* field data; the second output shows D1 itself.</Documentation>
+    <SourceProxy name="TubeMapSurfaceRicciFlow" class="vtkTubeMapSurfaceRicciFlow" label="TubeMap Surface Ricci Flow">
+      <Documentation short_help="Paper 5.1, phi1: the sliced surface onto the rectangle D1.">Discrete Ricci flow of the sliced disk onto a rectangle (paper 5.1, Figure 9). Adds the point array RectangleCoordinates and the RicciFlow.* field data; the second output shows D1 itself.</Documentation>
       <OutputPort name="Surface" index="0" />
       <OutputPort name="Rectangle" index="1" />
       <InputProperty name="Input" port_index="0" command="SetInputConnection">

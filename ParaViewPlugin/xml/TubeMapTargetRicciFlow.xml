@@ -1,8 +1,8 @@
 <ServerManagerConfiguration>
   <!-- Paper section 5, one step (Filters/Conformal/vtkTubeMapTargetRicciFlow.h documents arrays and field data). -->
   <ProxyGroup name="filters">
-    <SourceProxy name="TubeMapTargetRicciFlow" class="vtkTubeMapTargetRicciFlow" label="TubeMap Target Ricci Flow (5.2)">
-      <Documentation short_help="phi2: the target triangulation onto its rectangle D2.">Discrete Ricci flow of the target triangulation onto a rectangle whose corners correspond to the surface's. Adds RectangleCoordinates and RicciFlow.* field data; the second output shows D2.</Documentation>
+    <SourceProxy name="TubeMapTargetRicciFlow" class="vtkTubeMapTargetRicciFlow" label="TubeMap Target Ricci Flow">
+      <Documentation short_help="Paper 5.2, phi2: the target triangulation onto its rectangle D2.">Discrete Ricci flow of the target triangulation onto a rectangle whose corners correspond to the surface's. Adds RectangleCoordinates and RicciFlow.* field data; the second output shows D2.</Documentation>
       <OutputPort name="Target" index="0" />
       <OutputPort name="Rectangle" index="1" />
       <InputProperty name="Input" port_index="0" command="SetInputConnection">

@@ -1,8 +1,8 @@
 <ServerManagerConfiguration>
   <!-- Paper section 5, one step (Filters/Conformal/vtkTubeMapTargetTriangulation.h documents arrays and field data). -->
   <ProxyGroup name="filters">
-    <SourceProxy name="TubeMapTargetTriangulation" class="vtkTubeMapTargetTriangulation" label="TubeMap Target Triangulation (5.2)">
-      <Documentation short_help="S2: the constrained Delaunay triangulation of the boundary polygon.">Refined constrained Delaunay triangulation of the map boundary polygon (the target domain S2), with its boundary loop, corners and boundary Steiner points in field data for the next steps.</Documentation>
+    <SourceProxy name="TubeMapTargetTriangulation" class="vtkTubeMapTargetTriangulation" label="TubeMap Target Triangulation">
+      <Documentation short_help="Paper 5.2, S2: the constrained Delaunay triangulation of the boundary polygon.">Refined constrained Delaunay triangulation of the map boundary polygon (the target domain S2), with its boundary loop, corners and boundary Steiner points in field data for the next steps.</Documentation>
       <OutputPort name="Target" index="0" />
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>

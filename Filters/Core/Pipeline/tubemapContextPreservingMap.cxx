@@ -554,10 +554,7 @@ ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh,
   std::vector<double> layoutRadius = radius;
   if (layoutRadius.empty())
   {
-    const SlicedSurface pre = SliceSurface(closed, centerline, options.Boundary.Slicing);
-    const SkeletalCorrespondence pc =
-      ComputeSkeletalCorrespondence(pre, centerline, options.Boundary.Correspondence);
-    layoutRadius = ComputeSkeletonRadius(pre, pc, centerline, options.Boundary.Radius).Radius;
+    layoutRadius = MeasureCenterlineRadius(closed, centerline, options.Boundary);
     r.RadiusMeasuredForLayout = true;
     stage("radius");
   }

@@ -34,4 +34,13 @@ MapBoundary ComputeMapBoundary(const TriMesh& closedMesh, const Polyline3& cente
   ReportProgress(progress, 1.0);
   return out;
 }
+
+std::vector<double> MeasureCenterlineRadius(const TriMesh& closedMesh, const Polyline3& centerline,
+  const MapBoundaryOptions& options, const ProgressCallback& progress)
+{
+  const SlicedSurface pre = SliceSurface(closedMesh, centerline, options.Slicing, progress);
+  const SkeletalCorrespondence pc =
+    ComputeSkeletalCorrespondence(pre, centerline, options.Correspondence);
+  return ComputeSkeletonRadius(pre, pc, centerline, options.Radius).Radius;
+}
 }

@@ -38,6 +38,13 @@ struct MapBoundary
   BoundaryPolygon Boundary;
 };
 
+// The radius of section 4.3 measured on the surface along a centerline's own points (slice,
+// correspondence, radius with options' settings), for the skeleton layout's spacing step when
+// the centerline has no radius (a midline JSON). One value per centerline point, mm. Throws
+// what the three steps throw.
+std::vector<double> MeasureCenterlineRadius(const TriMesh& closedMesh, const Polyline3& centerline,
+  const MapBoundaryOptions& options = {}, const ProgressCallback& progress = {});
+
 // Throws tubemap::Error when the centerline and the 2D skeleton differ in size, and whatever
 // the steps throw.
 MapBoundary ComputeMapBoundary(const TriMesh& closedMesh, const Polyline3& centerline,

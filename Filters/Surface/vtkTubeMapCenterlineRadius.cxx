@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkTubeMapCenterlineRadius.h"
+
+#include "vtkTubeMapCoreBridge.h"
+
+#include "tubemapArrayNames.h"
+#include "tubemapMapBoundary.h"
+
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <cmath>
+
+vtkStandardNewMacro(vtkTubeMapCenterlineRadius);
+
+vtkTubeMapCenterlineRadius::vtkTubeMapCenterlineRadius()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+int vtkTubeMapCenterlineRadius::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  using namespace tubemap;
+  using namespace tubemap::vtkbridge;
+  vtkPolyData* mesh = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* centerline = vtkPolyData::GetData(inputVector[1]);
+  vtkPolyData* out = vtkPolyData::GetData(outputVector, 0);
+  try
+  {
+    if (!centerline)
+    {
+      throw Error("no centerline on input port 1");
+    }
+    std::vector<Index> ids;
+    const Polyline3 c = ToPolyline3(centerline, &ids);
+    const bool given = !GetScalarArray(centerline->GetPointData(), ArrayNames::Radius,
+      static_cast<Index>(centerline->GetNumberOfPoints())).empty();
+    out->ShallowCopy(centerline);
+    vtkNew<vtkFieldData> fd;
+    fd->DeepCopy(centerline->GetFieldData());
+    out->SetFieldData(fd);
+    const bool measure = !(given && this->KeepGivenRadius);
+    if (measure)
+    {
+      const std::vector<double> measured =
+        MeasureCenterlineRadius(ToTriMesh(mesh), c, {}, MakeProgress(this));
+      // Per point id (the polyline may list its points in another order); a point off the
+      // polyline gets NaN.
+      std::vector<double> r(static_cast<size_t>(centerline->GetNumberOfPoints()), std::nan(""));
+      for (size_t k = 0; k < ids.size() && k < measured.size(); ++k)
+      {
+        r[static_cast<size_t>(ids[k])] = measured[k];
+      }
+      AddScalarArray(out->GetPointData(), ArrayNames::Radius, r);
+    }
+    AddFigure(out->GetFieldData(), "CenterlineRadius.Measured", measure ? 1.0 : 0.0);
+  }
+  catch (const Aborted&)
+  {
+    out->Initialize();
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    out->Initialize();
+    return 0;
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkTubeMapCenterlineRadius::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "KeepGivenRadius: " << this->KeepGivenRadius << "\n";
+}
