@@ -12,7 +12,8 @@ the same core functions with the same defaults, so DIR/map.vtp equals `tubemap m
     centerline -> CenterlineRadius (when it has none: measured, 4.3)
                -> SkeletonLayout (resample, project, lengthen, untangle, smooth, space: section 3)
     SurfaceSlicing -> BoundaryPlacement (correspondence, radius, boundary: sections 4.1-4.4)
-    SurfaceRicciFlow (phi1, 5.1) ; TargetTriangulation -> TargetRicciFlow (S2, phi2, 5.2)
+    SurfaceSlicing -> SurfaceRicciFlow (phi1, 5.1)
+    BoundaryPlacement -> TargetTriangulation -> TargetRicciFlow (S2, phi2, 5.2)
     HarmonicRectangleMap (h: D2 -> D2') -> MapComposition (f = phi2^-1 o h o phi1)
     MapCameras (section 5.3) -> map.vtp
 
@@ -59,7 +60,8 @@ def build_chain(mesh_port, centerline_port):
     b.SetInputConnection(1, lay.GetOutputPort(1))
     b.SetInputConnection(2, lay.GetOutputPort(0))
     f["ricci_surface"] = phi1 = tubemap.vtkTubeMapSurfaceRicciFlow()
-    phi1.SetInputConnection(b.GetOutputPort(0))
+    # From the slicing, not the boundary placement: a boundary change must not re-run phi1.
+    phi1.SetInputConnection(s.GetOutputPort())
     f["triangulation"] = t = tubemap.vtkTubeMapTargetTriangulation()
     t.SetInputConnection(b.GetOutputPort(1))
     f["ricci_target"] = phi2 = tubemap.vtkTubeMapTargetRicciFlow()
@@ -72,8 +74,8 @@ def build_chain(mesh_port, centerline_port):
     c.SetInputConnection(1, h.GetOutputPort(0))
     f["cameras"] = cam = tubemap.vtkTubeMapMapCameras()
     cam.SetInputConnection(0, c.GetOutputPort())
-    cam.SetInputConnection(1, lay.GetOutputPort(1))
-    cam.SetInputConnection(2, b.GetOutputPort(2))
+    cam.SetInputConnection(1, b.GetOutputPort(2))  # 3D centerline and measured radius
+    cam.SetInputConnection(2, b.GetOutputPort(1))  # the correspondence on the polygon
     return f
 
 

@@ -9,15 +9,16 @@
  * correspondence (smoothed, kept a radius inside the ends; see tubemapMapCameras.h).
  *
  * Input port 0: the map (vtkTubeMapMapComposition's output): point data RectangleCoordinates
- * (phi1) and SkeletonParameter (the correspondence of vtkTubeMapBoundaryPlacement, mm; only the
- * boundary vertices' values are read), field data BoundaryLoop, RicciFlow.Width,
- * RicciFlow.Height. Input port 1: the resampled 3D centerline (output port 1 of
- * vtkTubeMapSkeletonLayout). Input port 2: the skeleton with the measured radius (output port 2
- * of vtkTubeMapBoundaryPlacement: point data EstimatedRadius, mm, one value per centerline
- * point).
+ * (phi1), field data BoundaryLoop, RicciFlow.Width, RicciFlow.Height. Input port 1: the
+ * skeleton output (port 2) of vtkTubeMapBoundaryPlacement: point data Position3D (the resampled
+ * 3D centerline, mm) and EstimatedRadius (mm). Input port 2: the boundary polygon (port 1) of
+ * vtkTubeMapBoundaryPlacement: point data VertexId (= the map's BoundaryLoop, in order) and
+ * SkeletonParameter (the correspondence of section 4.2, mm). Taking the correspondence from
+ * there (not from the disk) keeps the surface's Ricci flow upstream of the boundary placement:
+ * a change of the boundary's parameters does not re-run phi1.
  * Outputs:
  * - port 0: the map, everything passed on, with point data CameraPosition (mm, the ray origin)
- *   and SkeletonParameter replaced by the camera parameter s(v) (mm along the centerline), and
+ *   and SkeletonParameter (the camera parameter s(v), mm along the centerline), and
  *   field data Cameras.StartSetback, Cameras.EndSetback (mm). This is the context preserving
  *   map: its points and arrays equal vtkTubeMapContextPreservingMap's port 0 bit for bit.
  * - port 1: the straight strip (Figure 12): the same mesh and arrays at (x, y, 0), x = phi1's x
@@ -40,8 +41,8 @@ public:
   vtkTypeMacro(vtkTubeMapMapCameras, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  void SetCenterline3DConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
-  void SetRadiusConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(2, o); }
+  void SetSkeletonConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
+  void SetBoundaryConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(2, o); }
 
 protected:
   vtkTubeMapMapCameras();

@@ -7,9 +7,10 @@
  * Runs tubemap::RicciFlowToRectangle, the first step of tubemap::MapSurfaceToTarget (the
  * one-step vtkTubeMapContextPreservingMap runs the same function with the same defaults).
  *
- * Input port 0: the sliced disk S1, i.e. the disk output (port 0) of vtkTubeMapBoundaryPlacement
- * or the output of vtkTubeMapSurfaceSlicing: triangles (mm) with field data BoundaryLoop (disk
- * vertex ids, loop order) and Corners (the four corner vertex ids in loop order).
+ * Input port 0: the sliced disk S1, the output of vtkTubeMapSurfaceSlicing (or the disk output
+ * of vtkTubeMapBoundaryPlacement, but then a change of the boundary's parameters re-runs this,
+ * the most expensive step): triangles (mm) with field data BoundaryLoop (disk vertex ids, loop
+ * order) and Corners (the four corner vertex ids in loop order).
  * Outputs:
  * - port 0: the input disk, everything passed on, plus point data RectangleCoordinates
  *   (phi1(v) = (x, y, 0) in [0, W] x [0, H], mm; x runs along the tube) and field data

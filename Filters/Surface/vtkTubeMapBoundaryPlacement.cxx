@@ -116,6 +116,7 @@ int vtkTubeMapBoundaryPlacement::RequestData(
     AddScalarArray(skeletonOut->GetPointData(), ArrayNames::Radius, b.Radius);
     AddScalarArray(skeletonOut->GetPointData(), "ShrinkFactor", b.ShrinkFactor);
     AddScalarArray(skeletonOut->GetPointData(), ArrayNames::EstimatedRadius, radius.Radius);
+    AddVectorArray(skeletonOut->GetPointData(), ArrayNames::Position3D, c3); // for the cameras
   }
   catch (const Aborted&)
   {

@@ -16,7 +16,7 @@
  *   is shrunk locally.
  * - port 2: the 2D skeleton with point data Radius (mm, the boundary's half-width after the
  *   local shrinking), ShrinkFactor and EstimatedRadius (mm, the radius measured on the surface,
- *   section 4.3; vtkTubeMapMapCameras reads it).
+ *   section 4.3) and Position3D (the 3D centerline point, mm); vtkTubeMapMapCameras reads both.
  * Field data (port 1): Boundary.MinShrinkFactor, Boundary.MeanShrinkFactor, Boundary.ShrunkPoints,
  * Boundary.SignedArea (mm^2).
  * Parameters: RadiusMethod (0 = slab median, default; 1 = the paper's cut-path estimator),

@@ -10,15 +10,15 @@
         <DataTypeDomain name="input_type"><DataType value="vtkPolyData" /></DataTypeDomain>
         <Documentation>The flattened mesh (Map Composition's output).</Documentation>
       </InputProperty>
-      <InputProperty name="Centerline3D" port_index="1" command="SetInputConnection">
+      <InputProperty name="Skeleton" port_index="1" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkPolyData" /></DataTypeDomain>
-        <Documentation>The resampled 3D centerline (Skeleton Layout's second output).</Documentation>
+        <Documentation>The skeleton with the 3D centerline and the measured radius (Boundary Placement's third output).</Documentation>
       </InputProperty>
-      <InputProperty name="Radius" port_index="2" command="SetInputConnection">
+      <InputProperty name="Boundary" port_index="2" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkPolyData" /></DataTypeDomain>
-        <Documentation>The skeleton with the measured radius (Boundary Placement's third output).</Documentation>
+        <Documentation>The boundary polygon with the correspondence (Boundary Placement's second output).</Documentation>
       </InputProperty>
       <Hints><ShowInMenu category="TubeMap" /></Hints>
     </SourceProxy>

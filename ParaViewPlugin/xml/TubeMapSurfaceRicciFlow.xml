@@ -8,7 +8,7 @@
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkPolyData" /></DataTypeDomain>
-        <Documentation>The sliced disk (Boundary Placement's first output, or Surface Slicing's).</Documentation>
+        <Documentation>The sliced disk (Surface Slicing's output; Boundary Placement's first output works too but then a change of the boundary re-runs this flow).</Documentation>
       </InputProperty>
       <StringVectorProperty name="Solver" label="Sparse Solver" command="SetSolver" number_of_elements="1" default_values="default">
         <StringListDomain name="list"><String value="default" /><String value="ldlt" /><String value="llt" /><String value="cholmod" /><String value="cholmod-amd" /><String value="cholmod-metis" /></StringListDomain>
