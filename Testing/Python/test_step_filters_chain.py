@@ -1,0 +1,103 @@
+"""The step filters chained by hand (Examples/Python/step_by_step.py's build_chain: validation,
+topology repair, centerline radius, skeleton layout, slicing, boundary placement, then the
+section-5 filters: surface Ricci flow, target triangulation, target Ricci flow, harmonic map,
+composition, cameras) give the one-step vtkTubeMapContextPreservingMap's map bit for bit:
+the same points and the same point and cell arrays (values and types), with no array missing or
+extra; and the intermediates the one-step filter shows on its other ports (the rectangle D1,
+the straight strip, the boundary polygon, the target triangulation) are the chain's too. On
+the phantom, then on the real 100k colon with its midline (radius measured on the surface);
+the colon part is skipped (exit 77 after the phantom's checks) when ../shared/data is absent."""
+import os
+import sys
+
+import numpy as np
+import vtk
+from vtk.util.numpy_support import vtk_to_numpy
+import tubemap
+
+from tubemap_testing import SKIP, check
+
+sys.path.insert(0, os.path.join(os.environ["TUBEMAP_SOURCE_DIR"], "Examples", "Python"))
+import step_by_step  # noqa: E402
+
+errors = vtk.vtkStringOutputWindow()
+vtk.vtkOutputWindow.SetInstance(errors)
+
+
+def points(data):
+    return vtk_to_numpy(data.GetPoints().GetData())
+
+
+def cells(data):
+    return vtk_to_numpy(data.GetPolys().GetConnectivityArray())
+
+
+def same_arrays(name, what, chained, one):
+    """Every array of one in chained, equal bit for bit (NaN where NaN), same type; no extra."""
+    for attr in ("GetPointData", "GetCellData"):
+        a, b = getattr(chained, attr)(), getattr(one, attr)()
+        names_a = sorted(a.GetArrayName(i) for i in range(a.GetNumberOfArrays()))
+        names_b = sorted(b.GetArrayName(i) for i in range(b.GetNumberOfArrays()))
+        check(names_a == names_b, "%s: %s %s arrays are the one-step's (%s vs %s)"
+              % (name, what, attr[3:], names_a, names_b))
+        for n in names_b:
+            x, y = a.GetArray(n), b.GetArray(n)
+            check(x.GetDataType() == y.GetDataType() and x.GetNumberOfComponents() == y.GetNumberOfComponents(),
+                  "%s: %s %s has the one-step's type" % (name, what, n))
+            X, Y = vtk_to_numpy(x), vtk_to_numpy(y)
+            check(np.array_equal(X, Y, equal_nan=X.dtype.kind == "f"),
+                  "%s: %s %s equals the one-step's bit for bit" % (name, what, n))
+
+
+def compare(name, mesh_port, centerline_port):
+    chain = step_by_step.build_chain(mesh_port, centerline_port)
+    for step, alg in chain.items():
+        check(alg.GetExecutive().Update() == 1, "%s: step %s runs (%s)" % (name, step, errors.GetOutput()[-300:]))
+    one = tubemap.vtkTubeMapContextPreservingMap()
+    one.SetInputConnection(0, mesh_port)
+    one.SetInputConnection(1, centerline_port)
+    one.Update()
+    m1 = one.GetOutput(one.MapPort)
+    m = chain["cameras"].GetOutput(0)
+    check(m1.GetNumberOfCells() > 5000, "%s: the one-step map has %d triangles" % (name, m1.GetNumberOfCells()))
+    check(m.GetNumberOfPoints() == m1.GetNumberOfPoints() and m.GetNumberOfCells() == m1.GetNumberOfCells(),
+          "%s: the chained map has the one-step's %d points and %d triangles"
+          % (name, m1.GetNumberOfPoints(), m1.GetNumberOfCells()))
+    check(np.array_equal(points(m), points(m1)), "%s: map points equal bit for bit" % name)
+    check(np.array_equal(cells(m), cells(m1)), "%s: map triangles equal" % name)
+    same_arrays(name, "map", m, m1)
+    # The one-step filter's other ports against the chain's intermediates (points: the arrays
+    # of those ports are the map's, checked above).
+    for port, step, out in ((one.RectanglePort, "ricci_surface", 1), (one.StraightPort, "cameras", 1),
+                            (one.BoundaryPort, "boundary", 1), (one.TargetPort, "triangulation", 0)):
+        a, b = chain[step].GetOutputDataObject(out), one.GetOutput(port)
+        check(a.GetNumberOfPoints() == b.GetNumberOfPoints() > 0 and np.array_equal(points(a), points(b)),
+              "%s: one-step port %d equals %s's output %d (%d points)" % (name, port, step, out, b.GetNumberOfPoints()))
+    fd = m.GetFieldData()
+    fd1 = m1.GetFieldData()
+    check(fd.GetArray("RicciFlow.Modulus").GetValue(0) == fd1.GetArray("Map.ModulusSurface").GetValue(0),
+          "%s: the surface flow's modulus is the one-step's" % name)
+    check(fd.GetArray("Composition.FlippedTriangles").GetValue(0) == fd1.GetArray("Map.FlippedTriangles").GetValue(0),
+          "%s: the flipped-triangle count is the one-step's (%d)" % (name, fd1.GetArray("Map.FlippedTriangles").GetValue(0)))
+    return chain
+
+
+phantom = tubemap.vtkTubeMapColonPhantomSource()
+phantom.SetGenerateVolume(False)
+phantom.Update()
+compare("phantom", phantom.GetOutputPort(phantom.SurfacePort), phantom.GetOutputPort(phantom.CenterlinePort))
+
+colon = os.path.join(os.environ.get("TUBEMAP_DATA_DIR", ""), "gca-colon")
+mesh_file = os.path.join(colon, "large_intestine_100k.vtk")
+if not os.path.exists(mesh_file):
+    print("SKIP: the real colon is absent (%s); only the phantom was compared" % mesh_file)
+    sys.exit(SKIP)
+mesh = tubemap.vtkTubeMapSurfaceReader()
+mesh.SetFileName(mesh_file)
+midline = tubemap.vtkTubeMapMidlineJSONReader()
+midline.SetFileName(os.path.join(colon, "large_intestine_path.json"))
+chain = compare("real colon", mesh.GetOutputPort(), midline.GetOutputPort())
+fd = chain["radius"].GetOutput().GetFieldData()
+check(fd.GetArray("CenterlineRadius.Measured").GetValue(0) == 1, "real colon: the midline's radius was measured")
+check(chain["repair"].GetOutput().GetFieldData().GetArray("Repair.Handles").GetValue(0) >= 1,
+      "real colon: the chain repaired the handle (genus 1 input)")
