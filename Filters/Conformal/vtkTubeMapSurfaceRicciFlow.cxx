@@ -33,8 +33,7 @@ int vtkTubeMapSurfaceRicciFlow::RequestData(
   vtkPolyData* rect = vtkPolyData::GetData(outputVector, 1);
   try
   {
-    const std::string what = "connect the sliced disk of vtkTubeMapBoundaryPlacement or "
-                             "vtkTubeMapSurfaceSlicing";
+    const std::string what = "connect the sliced disk of vtkTubeMapSurfaceSlicing";
     const TriMesh mesh = ToTriMesh(disk);
     const std::vector<Index> loop = RequireIds(disk->GetFieldData(), BoundaryLoopName, what);
     const std::vector<Index> corners = RequireIds(disk->GetFieldData(), CornersName, what);

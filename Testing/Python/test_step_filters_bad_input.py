@@ -1,0 +1,115 @@
+"""The section-5 step filters refuse what is not theirs with one clear error naming the problem
+(and which output to connect) and empty outputs, never a crash or a silent wrong map: a closed
+mesh where a sliced disk is expected, a surface without phi1, a mesh where the boundary
+polygon is expected, outputs of two different pipelines mixed (phantoms of different seeds),
+missing inputs, an unknown solver; and an abort request leaves empty outputs. Each refusal is
+quick (the error comes before any solve)."""
+import os
+import sys
+import time
+
+import vtk
+import tubemap
+
+from tubemap_testing import ErrorCapture, check
+
+sys.path.insert(0, os.path.join(os.environ["TUBEMAP_SOURCE_DIR"], "Examples", "Python"))
+import step_by_step  # noqa: E402
+
+errors = ErrorCapture()
+
+
+def message(err):
+    lines = [l for l in err.splitlines() if "vtkTubeMap" in l and "): " in l]
+    return lines[0].split("): ", 1)[1] if lines else err.strip()[:200]
+
+
+def refuses(alg, phrase, what, ports=(0,)):
+    errors.clear()
+    t = time.time()
+    ok = alg.GetExecutive().Update()
+    seconds = time.time() - t
+    err = errors.text()
+    empty = all(alg.GetOutputDataObject(p).GetNumberOfPoints() == 0 for p in ports)
+    check(ok == 0 and empty and phrase in err,
+          "%s: refused with '%s' and empty outputs (%r)" % (what, phrase, message(err)))
+    check(seconds < 30, "%s: refused in %.1f s" % (what, seconds))
+
+
+def phantom(seed):
+    p = tubemap.vtkTubeMapColonPhantomSource()
+    p.SetSeed(seed)
+    p.SetGenerateVolume(False)
+    p.Update()
+    return p
+
+
+a = phantom(1)
+chain = step_by_step.build_chain(a.GetOutputPort(a.SurfacePort), a.GetOutputPort(a.CenterlinePort))
+check(chain["cameras"].GetExecutive().Update() == 1, "the phantom's chain runs")
+b = phantom(2)
+other = step_by_step.build_chain(b.GetOutputPort(b.SurfacePort), b.GetOutputPort(b.CenterlinePort))
+check(other["cameras"].GetExecutive().Update() == 1, "a second phantom's chain runs")
+
+f = tubemap.vtkTubeMapSurfaceRicciFlow()
+f.SetInputConnection(a.GetOutputPort(a.SurfacePort))
+refuses(f, "BoundaryLoop", "Ricci flow of the closed mesh", (0, 1))
+
+f = tubemap.vtkTubeMapSurfaceRicciFlow()
+f.SetInputConnection(chain["slicing"].GetOutputPort())
+f.SetSolver("no-such-solver")
+refuses(f, "no-such-solver", "an unknown solver", (0, 1))
+
+t = tubemap.vtkTubeMapTargetTriangulation()
+t.SetInputConnection(a.GetOutputPort(a.SurfacePort))
+refuses(t, "boundary polygon", "triangulation of a mesh instead of the polygon")
+
+t = tubemap.vtkTubeMapTargetRicciFlow()
+t.SetInputConnection(chain["slicing"].GetOutputPort())
+refuses(t, "vtkTubeMapTargetTriangulation", "target flow of the sliced disk", (0, 1))
+
+h = tubemap.vtkTubeMapHarmonicRectangleMap()
+h.SetInputConnection(0, chain["ricci_target"].GetOutputPort(0))
+h.SetInputConnection(1, chain["slicing"].GetOutputPort())
+refuses(h, "RectangleCoordinates", "harmonic map with a surface without phi1", (0, 1))
+
+h = tubemap.vtkTubeMapHarmonicRectangleMap()
+h.SetInputConnection(0, chain["ricci_target"].GetOutputPort(0))
+h.SetInputConnection(1, other["ricci_surface"].GetOutputPort(0))
+refuses(h, "one to one", "harmonic map mixing two pipelines", (0, 1))
+
+c = tubemap.vtkTubeMapMapComposition()
+c.SetInputConnection(0, other["ricci_surface"].GetOutputPort(0))
+c.SetInputConnection(1, chain["harmonic"].GetOutputPort(0))
+refuses(c, "one to one", "composition mixing two pipelines")
+
+c = tubemap.vtkTubeMapMapComposition()
+c.SetInputConnection(0, chain["ricci_surface"].GetOutputPort(0))
+c.SetInputConnection(1, chain["ricci_target"].GetOutputPort(0))
+refuses(c, "DeformedRectangleCoordinates", "composition with the undeformed target")
+
+m = tubemap.vtkTubeMapMapCameras()
+m.SetInputConnection(0, chain["composition"].GetOutputPort())
+m.SetInputConnection(1, other["boundary"].GetOutputPort(2))
+m.SetInputConnection(2, other["boundary"].GetOutputPort(1))
+refuses(m, "same pipeline", "cameras mixing two pipelines", (0, 1))
+
+m = tubemap.vtkTubeMapMapCameras()
+m.SetInputConnection(0, chain["composition"].GetOutputPort())
+m.SetInputConnection(1, chain["layout"].GetOutputPort(1))
+m.SetInputConnection(2, chain["boundary"].GetOutputPort(1))
+refuses(m, "EstimatedRadius", "cameras given the layout's centerline instead of the boundary's skeleton", (0, 1))
+
+r = tubemap.vtkTubeMapCenterlineRadius()
+r.SetInputConnection(0, a.GetOutputPort(a.SurfacePort))
+refuses(r, "0 connections", "centerline radius without a centerline (VTK's executive names the port)")
+
+# Abort: the flow is asked to stop at its first progress report; the outputs are empty and the
+# pipeline is not left half-computed.
+f = tubemap.vtkTubeMapSurfaceRicciFlow()
+f.SetInputConnection(chain["slicing"].GetOutputPort())
+f.AddObserver(vtk.vtkCommand.ProgressEvent, lambda obj, ev: obj.SetAbortExecute(1))
+errors.clear()
+f.Update()
+check(f.GetOutput(0).GetNumberOfPoints() == 0 and f.GetOutput(1).GetNumberOfPoints() == 0,
+      "an aborted Ricci flow leaves empty outputs")
