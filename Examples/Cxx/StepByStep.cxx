@@ -1,0 +1,205 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The context preserving map as a C++ VTK pipeline of one filter per step of the paper, checked
+// against the one-step filter: the same points and the same point and cell arrays, bit for bit.
+//
+//   StepByStep                         the default phantom
+//   StepByStep MESH CENTERLINE         a surface (.vtp .vtk .stl .obj .ply, mm) and its
+//                                      centerline (a polyline file, or a midline .json)
+//
+// Prints one line per step and the comparison; returns 0 when the maps are equal, 1 when they
+// differ or a step fails (with the step's error on stderr), 77 (the test suite's "skipped")
+// when an input file does not exist.
+#include <vtkTubeMapBoundaryPlacement.h>
+#include <vtkTubeMapCenterlineRadius.h>
+#include <vtkTubeMapColonPhantomSource.h>
+#include <vtkTubeMapContextPreservingMap.h>
+#include <vtkTubeMapHarmonicRectangleMap.h>
+#include <vtkTubeMapMapCameras.h>
+#include <vtkTubeMapMapComposition.h>
+#include <vtkTubeMapMeshValidation.h>
+#include <vtkTubeMapMidlineJSONReader.h>
+#include <vtkTubeMapSkeletonLayout.h>
+#include <vtkTubeMapSurfaceReader.h>
+#include <vtkTubeMapSurfaceRicciFlow.h>
+#include <vtkTubeMapSurfaceSlicing.h>
+#include <vtkTubeMapTargetRicciFlow.h>
+#include <vtkTubeMapTargetTriangulation.h>
+#include <vtkTubeMapTopologyRepair.h>
+
+#include <vtkAlgorithmOutput.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkExecutive.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtksys/SystemTools.hxx>
+
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+namespace
+{
+// Whether every tuple of every array of `b` equals `a`'s array of the same name exactly (NaN
+// equal to NaN), with no array missing or extra.
+bool SameArrays(vtkFieldData* a, vtkFieldData* b, const char* what)
+{
+  if (a->GetNumberOfArrays() != b->GetNumberOfArrays())
+  {
+    std::printf("FAIL: %s: %d arrays, the one-step map has %d\n", what, a->GetNumberOfArrays(),
+      b->GetNumberOfArrays());
+    return false;
+  }
+  for (int i = 0; i < b->GetNumberOfArrays(); ++i)
+  {
+    vtkDataArray* y = b->GetArray(i);
+    vtkDataArray* x = a->GetArray(y->GetName());
+    bool same = x && x->GetDataType() == y->GetDataType() &&
+      x->GetNumberOfTuples() == y->GetNumberOfTuples() &&
+      x->GetNumberOfComponents() == y->GetNumberOfComponents();
+    for (vtkIdType t = 0; same && t < y->GetNumberOfTuples(); ++t)
+    {
+      for (int c = 0; same && c < y->GetNumberOfComponents(); ++c)
+      {
+        const double u = x->GetComponent(t, c), v = y->GetComponent(t, c);
+        same = (u == v) || (u != u && v != v);
+      }
+    }
+    std::printf("%s: %s %s\n", same ? "ok" : "FAIL", what, y->GetName());
+    if (!same)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool Run(vtkAlgorithm* a, const char* name)
+{
+  const bool ok = a->GetExecutive()->Update() == 1;
+  std::printf("%s: step %s\n", ok ? "ok" : "FAIL", name);
+  return ok;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  vtkSmartPointer<vtkAlgorithm> meshSource, centerlineSource;
+  vtkAlgorithmOutput* mesh = nullptr;
+  vtkAlgorithmOutput* centerline = nullptr;
+  vtkNew<vtkTubeMapColonPhantomSource> phantom;
+  if (argc == 3)
+  {
+    for (int i = 1; i < 3; ++i)
+    {
+      if (!vtksys::SystemTools::FileExists(argv[i]))
+      {
+        std::printf("SKIP: %s does not exist\n", argv[i]);
+        return 77;
+      }
+    }
+    auto surfaceReader = vtkSmartPointer<vtkTubeMapSurfaceReader>::New();
+    surfaceReader->SetFileName(argv[1]);
+    meshSource = surfaceReader;
+    const std::string c = argv[2];
+    if (c.size() > 5 && c.compare(c.size() - 5, 5, ".json") == 0)
+    {
+      auto json = vtkSmartPointer<vtkTubeMapMidlineJSONReader>::New();
+      json->SetFileName(argv[2]);
+      centerlineSource = json;
+    }
+    else
+    {
+      auto reader = vtkSmartPointer<vtkTubeMapSurfaceReader>::New();
+      reader->SetFileName(argv[2]);
+      centerlineSource = reader;
+    }
+    mesh = meshSource->GetOutputPort();
+    centerline = centerlineSource->GetOutputPort();
+  }
+  else if (argc == 1)
+  {
+    phantom->GenerateVolumeOff();
+    mesh = phantom->GetOutputPort(vtkTubeMapColonPhantomSource::SurfacePort);
+    centerline = phantom->GetOutputPort(vtkTubeMapColonPhantomSource::CenterlinePort);
+  }
+  else
+  {
+    std::fprintf(stderr, "usage: StepByStep [MESH CENTERLINE]\n");
+    return 2;
+  }
+
+  // Sections 3-4.
+  vtkNew<vtkTubeMapMeshValidation> validation;
+  validation->SetInputConnection(mesh);
+  vtkNew<vtkTubeMapTopologyRepair> repair;
+  repair->SetInputConnection(validation->GetOutputPort());
+  vtkNew<vtkTubeMapCenterlineRadius> radius;
+  radius->SetInputConnection(0, repair->GetOutputPort());
+  radius->SetCenterlineConnection(centerline);
+  vtkNew<vtkTubeMapSkeletonLayout> layout;
+  layout->SetInputConnection(radius->GetOutputPort());
+  vtkNew<vtkTubeMapSurfaceSlicing> slicing;
+  slicing->SetInputConnection(0, repair->GetOutputPort());
+  slicing->SetCenterlineConnection(layout->GetOutputPort(1));
+  vtkNew<vtkTubeMapBoundaryPlacement> boundary;
+  boundary->SetInputConnection(0, slicing->GetOutputPort());
+  boundary->SetCenterline3DConnection(layout->GetOutputPort(1));
+  boundary->SetSkeleton2DConnection(layout->GetOutputPort(0));
+  // Section 5.
+  vtkNew<vtkTubeMapSurfaceRicciFlow> phi1;
+  phi1->SetInputConnection(slicing->GetOutputPort());
+  vtkNew<vtkTubeMapTargetTriangulation> target;
+  target->SetInputConnection(boundary->GetOutputPort(1));
+  vtkNew<vtkTubeMapTargetRicciFlow> phi2;
+  phi2->SetInputConnection(target->GetOutputPort());
+  vtkNew<vtkTubeMapHarmonicRectangleMap> h;
+  h->SetInputConnection(0, phi2->GetOutputPort(0));
+  h->SetSurfaceConnection(phi1->GetOutputPort(0));
+  vtkNew<vtkTubeMapMapComposition> f;
+  f->SetInputConnection(0, phi1->GetOutputPort(0));
+  f->SetTargetConnection(h->GetOutputPort(0));
+  vtkNew<vtkTubeMapMapCameras> cameras;
+  cameras->SetInputConnection(0, f->GetOutputPort());
+  cameras->SetSkeletonConnection(boundary->GetOutputPort(2));
+  cameras->SetBoundaryConnection(boundary->GetOutputPort(1));
+
+  vtkAlgorithm* steps[] = { validation, repair, radius, layout, slicing, boundary, phi1, target,
+    phi2, h, f, cameras };
+  const char* names[] = { "validation", "repair", "radius", "layout", "slicing", "boundary",
+    "ricci_surface", "triangulation", "ricci_target", "harmonic", "composition", "cameras" };
+  for (int i = 0; i < 12; ++i)
+  {
+    if (!Run(steps[i], names[i]))
+    {
+      return 1;
+    }
+  }
+
+  vtkNew<vtkTubeMapContextPreservingMap> one;
+  one->SetInputConnection(0, mesh);
+  one->SetCenterlineConnection(centerline);
+  if (!Run(one, "one-step map"))
+  {
+    return 1;
+  }
+  vtkPolyData* a = cameras->GetOutput(0);
+  vtkPolyData* b = one->GetOutput(vtkTubeMapContextPreservingMap::MapPort);
+  bool same = a->GetNumberOfPoints() == b->GetNumberOfPoints() &&
+    a->GetNumberOfCells() == b->GetNumberOfCells() && b->GetNumberOfCells() > 0;
+  for (vtkIdType i = 0; same && i < b->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    a->GetPoint(i, p);
+    b->GetPoint(i, q);
+    same = std::memcmp(p, q, sizeof(p)) == 0;
+  }
+  std::printf("%s: the chained map's %lld points equal the one-step map's\n", same ? "ok" : "FAIL",
+    static_cast<long long>(b->GetNumberOfPoints()));
+  same = same && SameArrays(a->GetPointData(), b->GetPointData(), "point data");
+  same = same && SameArrays(a->GetCellData(), b->GetCellData(), "cell data");
+  return same ? 0 : 1;
+}
