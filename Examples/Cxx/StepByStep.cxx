@@ -35,10 +35,10 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
-#include <vtksys/SystemTools.hxx>
 
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <string>
 
 namespace
@@ -95,7 +95,7 @@ int main(int argc, char* argv[])
   {
     for (int i = 1; i < 3; ++i)
     {
-      if (!vtksys::SystemTools::FileExists(argv[i]))
+      if (!std::ifstream(argv[i]).good())
       {
         std::printf("SKIP: %s does not exist\n", argv[i]);
         return 77;
