@@ -10,6 +10,7 @@
 // differ or a step fails (with the step's error on stderr), 77 (the test suite's "skipped")
 // when an input file does not exist.
 #include <vtkTubeMapBoundaryPlacement.h>
+#include <vtkTubeMapCenterlineFit.h>
 #include <vtkTubeMapCenterlineRadius.h>
 #include <vtkTubeMapColonPhantomSource.h>
 #include <vtkTubeMapContextPreservingMap.h>
@@ -137,9 +138,12 @@ int main(int argc, char* argv[])
   validation->SetInputConnection(mesh);
   vtkNew<vtkTubeMapTopologyRepair> repair;
   repair->SetInputConnection(validation->GetOutputPort());
+  vtkNew<vtkTubeMapCenterlineFit> fit;
+  fit->SetInputConnection(0, repair->GetOutputPort());
+  fit->SetCenterlineConnection(centerline);
   vtkNew<vtkTubeMapCenterlineRadius> radius;
   radius->SetInputConnection(0, repair->GetOutputPort());
-  radius->SetCenterlineConnection(centerline);
+  radius->SetCenterlineConnection(fit->GetOutputPort());
   vtkNew<vtkTubeMapSkeletonLayout> layout;
   layout->SetInputConnection(radius->GetOutputPort());
   vtkNew<vtkTubeMapSurfaceSlicing> slicing;
@@ -167,11 +171,11 @@ int main(int argc, char* argv[])
   cameras->SetSkeletonConnection(boundary->GetOutputPort(2));
   cameras->SetBoundaryConnection(boundary->GetOutputPort(1));
 
-  vtkAlgorithm* steps[] = { validation, repair, radius, layout, slicing, boundary, phi1, target,
+  vtkAlgorithm* steps[] = { validation, repair, fit, radius, layout, slicing, boundary, phi1, target,
     phi2, h, f, cameras };
-  const char* names[] = { "validation", "repair", "radius", "layout", "slicing", "boundary",
+  const char* names[] = { "validation", "repair", "fit", "radius", "layout", "slicing", "boundary",
     "ricci_surface", "triangulation", "ricci_target", "harmonic", "composition", "cameras" };
-  for (int i = 0; i < 12; ++i)
+  for (int i = 0; i < 13; ++i)
   {
     if (!Run(steps[i], names[i]))
     {

@@ -9,7 +9,8 @@ The chain (each name is a vtkTubeMap filter; the one-step vtkTubeMapContextPrese
 the same core functions with the same defaults, so DIR/map.vtp equals `tubemap map`'s map.vtp):
 
     MeshValidation -> TopologyRepair                                  (section 4.1: clean, genus 0)
-    centerline -> CenterlineRadius (when it has none: measured, 4.3)
+    centerline -> CenterlineFit (inside the surface, in order; tails trimmed, a zigzag smoothed)
+               -> CenterlineRadius (when it has none: measured, 4.3)
                -> SkeletonLayout (resample, project, lengthen, untangle, smooth, space: section 3)
     SurfaceSlicing -> BoundaryPlacement (correspondence, radius, boundary: sections 4.1-4.4)
     SurfaceSlicing -> SurfaceRicciFlow (phi1, 5.1)
@@ -22,10 +23,10 @@ Written to DIR: validated.vtp, repaired.vtp, centerline.vtp (with Radius), skele
 target_rectangle.vtp (D2), deformed_target.vtp (D2'), composed.vtp, straight.vtp and map.vtp.
 It prints one JSON line with the number of triangles and the seconds per step.
 
-Not done by this chain (the one-step filter does them; a mesh or centerline that needs them is
-refused here): the non-manifold repair, the centerline check (units, trimming of tails outside
-the surface, smoothing of a zigzag centerline) and the unit scaling of meshes not in mm. The map's defect
-list (Map.Valid) is the one-step filter's too.
+Not done by this chain (the one-step filter does them; a mesh that needs them is refused here
+or mapped differently): the repair of isolated non-manifold edges and vertices, the scaling of a
+mesh not in mm, the local frame of a mesh far from the origin. The map's defect list
+(Map.Valid) is the one-step filter's only.
 Environment: PYTHONPATH must hold the tubemap package (source build/tubemap-env.sh).
 """
 import argparse
@@ -46,10 +47,14 @@ def build_chain(mesh_port, centerline_port):
     v.SetInputConnection(mesh_port)
     f["repair"] = r = tubemap.vtkTubeMapTopologyRepair()
     r.SetInputConnection(v.GetOutputPort())
+    # The centerline checked against the surface (tails outside trimmed, a zigzag smoothed).
+    f["fit"] = fit = tubemap.vtkTubeMapCenterlineFit()
+    fit.SetInputConnection(0, r.GetOutputPort())
+    fit.SetInputConnection(1, centerline_port)
     # The radius for the layout's spacing: the centerline's own, or measured on the surface.
     f["radius"] = rad = tubemap.vtkTubeMapCenterlineRadius()
     rad.SetInputConnection(0, r.GetOutputPort())
-    rad.SetInputConnection(1, centerline_port)
+    rad.SetInputConnection(1, fit.GetOutputPort())
     f["layout"] = lay = tubemap.vtkTubeMapSkeletonLayout()
     lay.SetInputConnection(rad.GetOutputPort())
     f["slicing"] = s = tubemap.vtkTubeMapSurfaceSlicing()

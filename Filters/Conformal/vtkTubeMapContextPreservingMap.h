@@ -11,14 +11,15 @@
  * map between them, and the composition f = phi2^-1 o h o phi1.
  *
  * The same map step by step: vtkTubeMapMeshValidation, vtkTubeMapTopologyRepair,
- * vtkTubeMapCenterlineRadius, vtkTubeMapSkeletonLayout, vtkTubeMapSurfaceSlicing,
+ * vtkTubeMapCenterlineFit, vtkTubeMapCenterlineRadius, vtkTubeMapSkeletonLayout,
+ * vtkTubeMapSurfaceSlicing,
  * vtkTubeMapBoundaryPlacement, then vtkTubeMapSurfaceRicciFlow, vtkTubeMapTargetTriangulation,
  * vtkTubeMapTargetRicciFlow, vtkTubeMapHarmonicRectangleMap, vtkTubeMapMapComposition and
  * vtkTubeMapMapCameras run the same core functions with the same defaults, so their chain
  * (Examples/Python/step_by_step.py) gives this filter's port 0 bit for bit (points and arrays)
- * for a mesh in mm near the origin whose centerline needs no trimming or smoothing; the steps
- * this filter adds are the non-manifold repair, the centerline check, the unit scaling and the
- * local frame of far-away inputs, and the defect list (Map.Valid). A chain re-runs only the
+ * for a manifold mesh in mm near the origin; the steps this filter adds are the repair of
+ * isolated non-manifold edges and vertices, the unit scaling and the local frame of far-away
+ * inputs, and the defect list (Map.Valid). A chain re-runs only the
  * steps after a changed parameter.
  *
  * Inputs: port 0 the closed surface mesh (mm; polygons and strips are triangulated); port 1 the 3D centerline (one

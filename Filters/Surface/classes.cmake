@@ -2,5 +2,6 @@ set(_part_classes
   vtkTubeMapMeshValidation
   vtkTubeMapTopologyRepair
   vtkTubeMapSurfaceSlicing
+  vtkTubeMapCenterlineFit
   vtkTubeMapCenterlineRadius
   vtkTubeMapBoundaryPlacement)

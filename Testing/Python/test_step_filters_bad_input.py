@@ -2,7 +2,7 @@
 (and which output to connect) and empty outputs, never a crash or a silent wrong map: a closed
 mesh where a sliced disk is expected, a surface without phi1, a mesh where the boundary
 polygon is expected, outputs of two different pipelines mixed (phantoms of different seeds),
-missing inputs, an unknown solver; and an abort request leaves empty outputs. Each refusal is
+missing inputs, an unknown solver, a centerline that does not belong to the surface; and an abort request leaves empty outputs. Each refusal is
 quick (the error comes before any solve)."""
 import os
 import sys
@@ -103,6 +103,21 @@ refuses(m, "EstimatedRadius", "cameras given the layout's centerline instead of 
 r = tubemap.vtkTubeMapCenterlineRadius()
 r.SetInputConnection(0, a.GetOutputPort(a.SurfacePort))
 refuses(r, "0 connections", "centerline radius without a centerline (VTK's executive names the port)")
+
+# The centerline step refuses a centerline that does not belong to the surface, as the one-step
+# filter does: in metres beside a mesh in mm, moved out of the surface.
+for what, transform, phrase in (("in metres", (0.001, (0, 0, 0)), "units"),
+                                ("moved 300 mm out of the surface", (1.0, (300, 0, 0)), "outside")):
+    t = vtk.vtkTransform()
+    t.Translate(*transform[1])
+    t.Scale(transform[0], transform[0], transform[0])
+    moved = vtk.vtkTransformPolyDataFilter()
+    moved.SetTransform(t)
+    moved.SetInputConnection(a.GetOutputPort(a.CenterlinePort))
+    fit = tubemap.vtkTubeMapCenterlineFit()
+    fit.SetInputConnection(0, chain["repair"].GetOutputPort())
+    fit.SetInputConnection(1, moved.GetOutputPort())
+    refuses(fit, phrase, "centerline fit of a centerline %s" % what)
 
 # Abort: the flow is asked to stop at its first progress report; the outputs are empty and the
 # pipeline is not left half-computed.

@@ -1,12 +1,14 @@
 """The step filters chained by hand (Examples/Python/step_by_step.py's build_chain: validation,
-topology repair, centerline radius, skeleton layout, slicing, boundary placement, then the
+topology repair, centerline fit, centerline radius, skeleton layout, slicing, boundary placement, then the
 section-5 filters: surface Ricci flow, target triangulation, target Ricci flow, harmonic map,
 composition, cameras) give the one-step vtkTubeMapContextPreservingMap's map bit for bit:
 the same points and the same point and cell arrays (values and types), with no array missing or
 extra; and the intermediates the one-step filter shows on its other ports (the rectangle D1,
 the straight strip, the boundary polygon, the target triangulation) are the chain's too. On
 the phantom, then on the real 100k colon with its midline (radius measured on the surface);
-the colon part is skipped (exit 77 after the phantom's checks) when ../shared/data is absent."""
+also on the phantom with a centerline whose tails run 40 mm past the caps (trimmed) and with a
+zigzag one (smoothed); the colon part is skipped (exit 77 after the phantom's checks) when
+../shared/data is absent."""
 import os
 import sys
 
@@ -86,6 +88,46 @@ phantom = tubemap.vtkTubeMapColonPhantomSource()
 phantom.SetGenerateVolume(False)
 phantom.Update()
 compare("phantom", phantom.GetOutputPort(phantom.SurfacePort), phantom.GetOutputPort(phantom.CenterlinePort))
+
+# Centerlines the centerline step changes: tails 40 mm past both caps (trimmed) and a zigzag
+# one (jitter of 0.6 mm: smoothed). The chain's vtkTubeMapCenterlineFit does what the one-step
+# filter does, so the maps agree here too.
+from vtk.util.numpy_support import numpy_to_vtk  # noqa: E402
+
+line = phantom.GetOutput(phantom.CenterlinePort)
+P = vtk_to_numpy(line.GetPoints().GetData()).astype(float)
+R = vtk_to_numpy(line.GetPointData().GetArray("Radius")).astype(float)
+d0 = (P[0] - P[1]) / np.linalg.norm(P[0] - P[1])
+d1 = (P[-1] - P[-2]) / np.linalg.norm(P[-1] - P[-2])
+
+
+def polyline(points, radius):
+    pd = vtk.vtkPolyData()
+    p = vtk.vtkPoints()
+    p.SetData(numpy_to_vtk(np.ascontiguousarray(points), deep=True))
+    pd.SetPoints(p)
+    lines = vtk.vtkCellArray()
+    lines.InsertNextCell(len(points))
+    for i in range(len(points)):
+        lines.InsertCellPoint(i)
+    pd.SetLines(lines)
+    a = numpy_to_vtk(np.ascontiguousarray(radius), deep=True)
+    a.SetName("Radius")
+    pd.GetPointData().AddArray(a)
+    producer = vtk.vtkTrivialProducer()
+    producer.SetOutput(pd)
+    return producer
+
+
+tails = polyline(np.vstack([[P[0] + d0 * k for k in range(40, 0, -1)], P, [P[-1] + d1 * k for k in range(1, 41)]]),
+                 np.concatenate([[R[0]] * 40, R, [R[-1]] * 40]))
+zigzag = polyline(P + np.random.default_rng(1).normal(0.0, 0.6, P.shape), R)
+for name, producer, figure in (("phantom, tails outside", tails, "CenterlineFit.TrimmedStart"),
+                               ("phantom, zigzag centerline", zigzag, "CenterlineFit.SmoothingPasses")):
+    chain = compare(name, phantom.GetOutputPort(phantom.SurfacePort), producer.GetOutputPort())
+    fd = chain["fit"].GetOutput().GetFieldData()
+    check(fd.GetArray(figure).GetValue(0) > 0 and fd.GetArray("CenterlineFit.Changed").GetValue(0) == 1,
+          "%s: the centerline step changed it (%s = %g)" % (name, figure, fd.GetArray(figure).GetValue(0)))
 
 colon = os.path.join(os.environ.get("TUBEMAP_DATA_DIR", ""), "gca-colon")
 mesh_file = os.path.join(colon, "large_intestine_100k.vtk")

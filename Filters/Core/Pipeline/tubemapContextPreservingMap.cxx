@@ -519,32 +519,12 @@ ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh,
   // stage assumes so, and fails late, misleadingly or not at all when it does not.
   if (options.CheckCenterline)
   {
-    r.Fit = CheckCenterlineFit(closed, centerline);
-    if (!r.Fit.Problem.empty())
-    {
-      throw Error("centerline: " + r.Fit.Problem);
-    }
-    if (r.Fit.TrimStart > 0.0 || r.Fit.TrimEnd > 0.0)
-    {
-      centerline =
-        TrimCenterline(centerline, radius, r.Fit.TrimStart, r.Fit.Length - r.Fit.TrimEnd);
-      if (centerline.size() < 3)
-      {
-        throw Error("centerline: fewer than 3 points are left inside the surface");
-      }
-    }
-    // A rough (zigzag) centerline is smoothed, unless the smoothed one fits worse.
-    Polyline3 smoothed = centerline;
-    const CenterlineSmoothing sm = SmoothRoughCenterline(smoothed);
-    if (sm.Passes > 0)
-    {
-      const CenterlineFit again = CheckCenterlineFit(closed, smoothed);
-      if (again.Problem.empty() && again.TrimStart + again.TrimEnd == 0.0)
-      {
-        centerline = smoothed;
-        r.Smoothing = sm;
-      }
-    }
+    // (The units were checked on the input, before the scaling to mm.)
+    FittedCenterline fitted = FitCenterlineToSurface(closed, centerline, radius, false);
+    r.Fit = fitted.Fit;
+    r.Smoothing = fitted.Smoothing;
+    centerline = std::move(fitted.Points);
+    radius = std::move(fitted.Radius);
     stage("centerline_fit");
   }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tubemapCenterlineFit.h"
 
+#include "tubemapError.h"
 #include "tubemapPolylineOrder.h"
 #include "tubemapSurfacePointGrid.h"
 
@@ -679,5 +680,50 @@ CenterlineSmoothing SmoothRoughCenterline(Polyline3& centerline, double roughLen
   }
   r.LengthAfter = length;
   return r;
+}
+
+FittedCenterline FitCenterlineToSurface(const TriMesh& closedMesh, const Polyline3& centerline,
+  const std::vector<double>& radius, bool checkUnits)
+{
+  if (checkUnits)
+  {
+    const std::string units = CheckCenterlineUnits(closedMesh, centerline);
+    if (!units.empty())
+    {
+      throw Error("centerline: " + units);
+    }
+  }
+  FittedCenterline out;
+  out.Points = centerline;
+  out.Radius = radius;
+  out.Fit = CheckCenterlineFit(closedMesh, out.Points);
+  if (!out.Fit.Problem.empty())
+  {
+    throw Error("centerline: " + out.Fit.Problem);
+  }
+  if (out.Fit.TrimStart > 0.0 || out.Fit.TrimEnd > 0.0)
+  {
+    out.Points = TrimCenterline(
+      out.Points, out.Radius, out.Fit.TrimStart, out.Fit.Length - out.Fit.TrimEnd);
+    out.Changed = true;
+    if (out.Points.size() < 3)
+    {
+      throw Error("centerline: fewer than 3 points are left inside the surface");
+    }
+  }
+  // A rough (zigzag) centerline is smoothed, unless the smoothed one fits worse.
+  Polyline3 smoothed = out.Points;
+  const CenterlineSmoothing sm = SmoothRoughCenterline(smoothed);
+  if (sm.Passes > 0)
+  {
+    const CenterlineFit again = CheckCenterlineFit(closedMesh, smoothed);
+    if (again.Problem.empty() && again.TrimStart + again.TrimEnd == 0.0)
+    {
+      out.Points = smoothed;
+      out.Smoothing = sm;
+      out.Changed = true;
+    }
+  }
+  return out;
 }
 }

@@ -117,6 +117,23 @@ CenterlineSmoothing SmoothRoughCenterline(Polyline3& centerline, double roughLen
 // interpolated; `radius` (one per point, or empty) is trimmed alike.
 Polyline3 TrimCenterline(const Polyline3& centerline, std::vector<double>& radius, double from,
   double to);
+
+// The centerline step of the pipeline (ComputeContextPreservingMap and vtkTubeMapCenterlineFit
+// run it): with checkUnits, CheckCenterlineUnits first; then CheckCenterlineFit, whose problem
+// throws tubemap::Error("centerline: " + problem); end tails outside the surface trimmed
+// (TrimCenterline, the radius alike; fewer than 3 points left throws); and a rough centerline
+// smoothed (SmoothRoughCenterline) unless the smoothed one fits worse. Changed says whether
+// Points differ from the input (trimmed or smoothed).
+struct FittedCenterline
+{
+  Polyline3 Points;
+  std::vector<double> Radius; // one per point, or empty as given
+  CenterlineFit Fit;
+  CenterlineSmoothing Smoothing;
+  bool Changed = false;
+};
+FittedCenterline FitCenterlineToSurface(const TriMesh& closedMesh, const Polyline3& centerline,
+  const std::vector<double>& radius, bool checkUnits = true);
 }
 
 #endif
