@@ -252,3 +252,42 @@ TEST(MapCameras, EndSetbackIsTheLargestRadiusNearTheEnd)
   EXPECT_DOUBLE_EQ(CameraEndSetback(line, radius, true, 50.0), 30.0);
   EXPECT_DOUBLE_EQ(CameraEndSetback(line, {}, true), 0.0);
 }
+
+// The pipeline's camera step (ComputeMapCameraStep, what the one-step map and vtkTubeMapMapCameras
+// run): the cameras are AssignMapCameras' with the setbacks of CameraEndSetback; the straight
+// strip spans the centerline's length along x and twice the radius across y; a radius of another
+// size than the centerline and a degenerate rectangle are refused.
+TEST(MapCameras, PipelineStepIsTheCamerasWithTheRadiusSetbacksAndTheStrip)
+{
+  const RectangleMesh m = Rectangle(20, 4, 100.0, 30.0, 40.0, false);
+  const Polyline3 line = BentLine(40.0, 30.0);
+  const std::vector<double> radius(line.size(), 3.0);
+  const MapCameraStep step = ComputeMapCameraStep(m.Positions, 100.0, 30.0, m.Loop, m.Parameter, line, radius);
+  MapCameraOptions o;
+  o.StartSetback = CameraEndSetback(line, radius, true);
+  o.EndSetback = CameraEndSetback(line, radius, false);
+  const MapCameras direct = AssignMapCameras(m.Positions, m.Loop, m.Parameter, line, o);
+  EXPECT_EQ(step.Cameras.Camera, direct.Camera);
+  EXPECT_EQ(step.Cameras.SkeletonParameter, direct.SkeletonParameter);
+  EXPECT_NEAR(step.Cameras.StartSetback, 3.0, 1e-12);
+  double length = 0.0;
+  for (size_t i = 1; i < line.size(); ++i)
+  {
+    length += (line[i] - line[i - 1]).norm();
+  }
+  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
+  for (const Vec2& p : step.Straight)
+  {
+    xmin = std::min(xmin, p.x());
+    xmax = std::max(xmax, p.x());
+    ymin = std::min(ymin, p.y());
+    ymax = std::max(ymax, p.y());
+  }
+  EXPECT_NEAR(xmin, 0.0, 1e-9);
+  EXPECT_NEAR(xmax, length, 1e-9);
+  EXPECT_NEAR(ymin, -3.0, 1e-9);
+  EXPECT_NEAR(ymax, 3.0, 1e-9);
+  const std::vector<double> shortRadius(line.size() - 1, 3.0);
+  EXPECT_THROW(ComputeMapCameraStep(m.Positions, 100.0, 30.0, m.Loop, m.Parameter, line, shortRadius), Error);
+  EXPECT_THROW(ComputeMapCameraStep(m.Positions, 0.0, 30.0, m.Loop, m.Parameter, line, radius), Error);
+}
