@@ -314,3 +314,52 @@ TEST(CenterlineFit, RoughCenterlinesAreSmoothedSmoothOnesKept)
   }
   EXPECT_LT(mean, 1.0);
 }
+
+// The pipeline's centerline step (FitCenterlineToSurface, what the one-step map and
+// vtkTubeMapCenterlineFit run): a centerline that fits comes back unchanged (Changed false,
+// the same points and radius); tails past both ends are trimmed with the radius alike and the
+// result fits without a trim; a problem throws "centerline: ..." naming it; a centerline in
+// other units is refused only when the units are checked.
+TEST(CenterlineFit, PipelineStepTrimsKeepsOrRefuses)
+{
+  const TubeCase t = Tube();
+  const std::vector<double> radius(t.Centerline.size(), 12.0);
+  const FittedCenterline same = FitCenterlineToSurface(t.Mesh, t.Centerline, radius);
+  EXPECT_FALSE(same.Changed);
+  EXPECT_EQ(same.Points, t.Centerline);
+  EXPECT_EQ(same.Radius, radius);
+
+  Polyline3 longer = t.Centerline;
+  const size_t n = longer.size();
+  const Vec3 d0 = (longer[0] - longer[5]).normalized(), d1 = (longer[n - 1] - longer[n - 6]).normalized();
+  longer.insert(longer.begin(), longer[0] + 30.0 * d0);
+  longer.push_back(longer.back() + 30.0 * d1);
+  std::vector<double> longRadius(longer.size(), 12.0);
+  const FittedCenterline trimmed = FitCenterlineToSurface(t.Mesh, longer, longRadius);
+  EXPECT_TRUE(trimmed.Changed);
+  EXPECT_GT(trimmed.Fit.TrimStart, 15.0);
+  EXPECT_EQ(trimmed.Radius.size(), trimmed.Points.size());
+  EXPECT_EQ(CheckCenterlineFit(t.Mesh, trimmed.Points).TrimStart, 0.0);
+
+  Polyline3 moved = t.Centerline;
+  for (Vec3& p : moved)
+  {
+    p += Vec3(0, 0, 300);
+  }
+  try
+  {
+    FitCenterlineToSurface(t.Mesh, moved, radius);
+    ADD_FAILURE() << "a centerline outside the surface was accepted";
+  }
+  catch (const Error& e)
+  {
+    EXPECT_TRUE(Contains(e.what(), "centerline: ")) << e.what();
+    EXPECT_TRUE(Contains(e.what(), "outside")) << e.what();
+  }
+  Polyline3 metres = t.Centerline;
+  for (Vec3& p : metres)
+  {
+    p *= 0.001;
+  }
+  EXPECT_THROW(FitCenterlineToSurface(t.Mesh, metres, radius, true), Error);
+}
