@@ -46,8 +46,8 @@ TargetTriangulation ToTargetTriangulation(vtkPolyData* target, Index* polygonVer
 
 // RicciFlow.* figures of one flow.
 void AddRicciFigures(vtkFieldData* fd, const RicciFlowResult& r);
-// RicciFlowOptions with the named sparse solver (tubemapSparseSolver.h) and `name` for the
-// error messages.
+// RicciFlowOptions with the named sparse solver (tubemapSparseSolver.h; an unknown name throws
+// listing the available ones), the tolerance (radians) and the Newton iteration bound.
 RicciFlowOptions MakeRicciOptions(const std::string& solver, double tolerance, int maxIterations);
 }
 }
