@@ -7,6 +7,8 @@ fires once per execution). In the chain of Examples/Python/step_by_step.py on th
   section-5 steps after it run again, but not the surface's Ricci flow (phi1, the most
   expensive step), the slicing, the skeleton layout, the repair or the validation; and the map
   did change (the boundary moved);
+- the render resolution changed (the mesh-shaded map image of vtkTubeMapMapRayCaster after the
+  chain): only the rendering runs again;
 - the target's minimum angle changed: from the target triangulation on, the boundary placement
   not either.
 Prints the full run's and the re-execution's seconds (on the real 100k colon too when
@@ -26,11 +28,16 @@ sys.path.insert(0, os.path.join(os.environ["TUBEMAP_SOURCE_DIR"], "Examples", "P
 import step_by_step  # noqa: E402
 
 EARLY = ("validation", "repair", "fit", "radius", "layout", "slicing", "ricci_surface")
-AFTER_BOUNDARY = ("boundary", "triangulation", "ricci_target", "harmonic", "composition", "cameras")
+AFTER_BOUNDARY = ("boundary", "triangulation", "ricci_target", "harmonic", "composition", "cameras", "render")
 
 
 def counted_chain(mesh_port, centerline_port):
     chain = step_by_step.build_chain(mesh_port, centerline_port)
+    # The rendering after the map (section 5.3): the mesh-shaded map image.
+    chain["render"] = render = tubemap.vtkTubeMapMapRayCaster()
+    render.SetInputConnection(0, chain["cameras"].GetOutputPort(0))
+    render.SetModeToMeshShading()
+    render.SetLongerSidePixels(256)
     counts = {name: 0 for name in chain}
     for name, alg in chain.items():
         def bump(obj, event, name=name):
@@ -41,7 +48,7 @@ def counted_chain(mesh_port, centerline_port):
 
 def update(chain):
     t = time.time()
-    check(chain["cameras"].GetExecutive().Update() == 1, "the chain updates")
+    check(chain["render"].GetExecutive().Update() == 1, "the chain updates")
     return time.time() - t
 
 
@@ -73,6 +80,17 @@ def run(name, mesh_port, centerline_port, target_ratio=None):
     if target_ratio is not None:
         check(rerun <= target_ratio * full, "%s: re-execution is at most %.0f %% of the full run (%.0f %%)"
               % (name, 100 * target_ratio, 100 * rerun / full))
+
+    image = chain["render"].GetOutput()
+    check(image.GetDimensions()[0] == 256 or image.GetDimensions()[1] == 256, "%s: the map image is 256 pixels long" % name)
+    chain["render"].SetLongerSidePixels(384)
+    update(chain)
+    check(counts["render"] == 3 and all(counts[k] == 2 for k in AFTER_BOUNDARY[:-1]) and
+          all(counts[k] == 1 for k in EARLY),
+          "%s: a new render resolution re-runs only the rendering (%s)" % (name, counts))
+    image = chain["render"].GetOutput()
+    check(max(image.GetDimensions()[:2]) == 384, "%s: the image has the new resolution" % name)
+    counts["render"] -= 1  # the counts below are those of the map's steps
 
     chain["triangulation"].SetMinAngle(18.0)
     update(chain)
