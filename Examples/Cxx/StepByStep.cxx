@@ -15,6 +15,7 @@
 #include <vtkTubeMapColonPhantomSource.h>
 #include <vtkTubeMapContextPreservingMap.h>
 #include <vtkTubeMapHarmonicRectangleMap.h>
+#include <vtkTubeMapLongEdgeRefinement.h>
 #include <vtkTubeMapMapCameras.h>
 #include <vtkTubeMapMapComposition.h>
 #include <vtkTubeMapMeshValidation.h>
@@ -138,16 +139,18 @@ int main(int argc, char* argv[])
   validation->SetInputConnection(mesh);
   vtkNew<vtkTubeMapTopologyRepair> repair;
   repair->SetInputConnection(validation->GetOutputPort());
+  vtkNew<vtkTubeMapLongEdgeRefinement> refinement;
+  refinement->SetInputConnection(repair->GetOutputPort());
   vtkNew<vtkTubeMapCenterlineFit> fit;
-  fit->SetInputConnection(0, repair->GetOutputPort());
+  fit->SetInputConnection(0, refinement->GetOutputPort());
   fit->SetCenterlineConnection(centerline);
   vtkNew<vtkTubeMapCenterlineRadius> radius;
-  radius->SetInputConnection(0, repair->GetOutputPort());
+  radius->SetInputConnection(0, refinement->GetOutputPort());
   radius->SetCenterlineConnection(fit->GetOutputPort());
   vtkNew<vtkTubeMapSkeletonLayout> layout;
   layout->SetInputConnection(radius->GetOutputPort());
   vtkNew<vtkTubeMapSurfaceSlicing> slicing;
-  slicing->SetInputConnection(0, repair->GetOutputPort());
+  slicing->SetInputConnection(0, refinement->GetOutputPort());
   slicing->SetCenterlineConnection(layout->GetOutputPort(1));
   vtkNew<vtkTubeMapBoundaryPlacement> boundary;
   boundary->SetInputConnection(0, slicing->GetOutputPort());
@@ -171,11 +174,11 @@ int main(int argc, char* argv[])
   cameras->SetSkeletonConnection(boundary->GetOutputPort(2));
   cameras->SetBoundaryConnection(boundary->GetOutputPort(1));
 
-  vtkAlgorithm* steps[] = { validation, repair, fit, radius, layout, slicing, boundary, phi1, target,
+  vtkAlgorithm* steps[] = { validation, repair, refinement, fit, radius, layout, slicing, boundary, phi1, target,
     phi2, h, f, cameras };
-  const char* names[] = { "validation", "repair", "fit", "radius", "layout", "slicing", "boundary",
+  const char* names[] = { "validation", "repair", "refinement", "fit", "radius", "layout", "slicing", "boundary",
     "ricci_surface", "triangulation", "ricci_target", "harmonic", "composition", "cameras" };
-  for (int i = 0; i < 13; ++i)
+  for (int i = 0; i < 14; ++i)
   {
     if (!Run(steps[i], names[i]))
     {

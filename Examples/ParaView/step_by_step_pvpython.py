@@ -41,7 +41,7 @@ else:
 
 # Sections 3-4.
 validation = TubeMapMeshValidation(Input=surface)
-repair = TubeMapTopologyRepair(Input=validation)
+repair = TubeMapLongEdgeRefinement(Input=TubeMapTopologyRepair(Input=validation))
 fit = TubeMapCenterlineFit(Input=repair, Centerline=centerline)
 radius = TubeMapCenterlineRadius(Input=repair, Centerline=fit)
 layout2d = TubeMapSkeletonLayout(Input=radius)

@@ -8,7 +8,7 @@ every intermediate written to a folder.
 The chain (each name is a vtkTubeMap filter; the one-step vtkTubeMapContextPreservingMap runs
 the same core functions with the same defaults, so DIR/map.vtp equals `tubemap map`'s map.vtp):
 
-    MeshValidation -> TopologyRepair                                  (section 4.1: clean, genus 0)
+    MeshValidation -> TopologyRepair -> LongEdgeRefinement   (section 4.1: clean, genus 0, no needles)
     centerline -> CenterlineFit (inside the surface, in order; tails trimmed, a zigzag smoothed)
                -> CenterlineRadius (when it has none: measured, 4.3)
                -> SkeletonLayout (resample, project, lengthen, untangle, smooth, space: section 3)
@@ -45,8 +45,11 @@ def build_chain(mesh_port, centerline_port):
     f = {}
     f["validation"] = v = tubemap.vtkTubeMapMeshValidation()
     v.SetInputConnection(mesh_port)
-    f["repair"] = r = tubemap.vtkTubeMapTopologyRepair()
-    r.SetInputConnection(v.GetOutputPort())
+    f["repair"] = rep = tubemap.vtkTubeMapTopologyRepair()
+    rep.SetInputConnection(v.GetOutputPort())
+    # Needles of decimated meshes bisected (the one-step map does it after its repair).
+    f["refinement"] = r = tubemap.vtkTubeMapLongEdgeRefinement()
+    r.SetInputConnection(rep.GetOutputPort())
     # The centerline checked against the surface (tails outside trimmed, a zigzag smoothed).
     f["fit"] = fit = tubemap.vtkTubeMapCenterlineFit()
     fit.SetInputConnection(0, r.GetOutputPort())
@@ -86,7 +89,7 @@ def build_chain(mesh_port, centerline_port):
 
 # (file name, filter name, output port) of every intermediate written by main().
 INTERMEDIATES = [
-    ("validated.vtp", "validation", 0), ("repaired.vtp", "repair", 0), ("centerline.vtp", "radius", 0),
+    ("validated.vtp", "validation", 0), ("repaired.vtp", "refinement", 0), ("centerline.vtp", "radius", 0),
     ("skeleton2d.vtp", "layout", 0), ("centerline3d.vtp", "layout", 1),
     ("sliced.vtp", "boundary", 0), ("boundary.vtp", "boundary", 1),
     ("surface_rectangle.vtp", "ricci_surface", 1), ("target.vtp", "triangulation", 0),

@@ -11,7 +11,7 @@
  * map between them, and the composition f = phi2^-1 o h o phi1.
  *
  * The same map step by step: vtkTubeMapMeshValidation, vtkTubeMapTopologyRepair,
- * vtkTubeMapCenterlineFit, vtkTubeMapCenterlineRadius, vtkTubeMapSkeletonLayout,
+ * vtkTubeMapLongEdgeRefinement, vtkTubeMapCenterlineFit, vtkTubeMapCenterlineRadius, vtkTubeMapSkeletonLayout,
  * vtkTubeMapSurfaceSlicing,
  * vtkTubeMapBoundaryPlacement, then vtkTubeMapSurfaceRicciFlow, vtkTubeMapTargetTriangulation,
  * vtkTubeMapTargetRicciFlow, vtkTubeMapHarmonicRectangleMap, vtkTubeMapMapComposition and

@@ -1,6 +1,7 @@
 set(_part_classes
   vtkTubeMapMeshValidation
   vtkTubeMapTopologyRepair
+  vtkTubeMapLongEdgeRefinement
   vtkTubeMapSurfaceSlicing
   vtkTubeMapCenterlineFit
   vtkTubeMapCenterlineRadius

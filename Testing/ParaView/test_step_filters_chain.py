@@ -24,7 +24,7 @@ def check(cond, msg):
 src = TubeMapColonPhantom(GenerateVolume=1, VolumeSpacing=2.0)
 surface, centerline = OutputPort(src, 0), OutputPort(src, 1)
 validation = TubeMapMeshValidation(Input=surface)
-repair = TubeMapTopologyRepair(Input=validation)
+repair = TubeMapLongEdgeRefinement(Input=TubeMapTopologyRepair(Input=validation))
 fit = TubeMapCenterlineFit(Input=repair, Centerline=centerline)
 radius = TubeMapCenterlineRadius(Input=repair, Centerline=fit)
 layout = TubeMapSkeletonLayout(Input=radius)

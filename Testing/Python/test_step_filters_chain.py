@@ -143,3 +143,5 @@ fd = chain["radius"].GetOutput().GetFieldData()
 check(fd.GetArray("CenterlineRadius.Measured").GetValue(0) == 1, "real colon: the midline's radius was measured")
 check(chain["repair"].GetOutput().GetFieldData().GetArray("Repair.Handles").GetValue(0) >= 1,
       "real colon: the chain repaired the handle (genus 1 input)")
+split = chain["refinement"].GetOutput().GetFieldData().GetArray("Refinement.EdgesSplit").GetValue(0)
+check(split > 0, "real colon: the chain bisected the decimator's %d long edges, as the one-step map does" % split)

@@ -27,7 +27,7 @@ from tubemap_testing import check
 sys.path.insert(0, os.path.join(os.environ["TUBEMAP_SOURCE_DIR"], "Examples", "Python"))
 import step_by_step  # noqa: E402
 
-EARLY = ("validation", "repair", "fit", "radius", "layout", "slicing", "ricci_surface")
+EARLY = ("validation", "repair", "refinement", "fit", "radius", "layout", "slicing", "ricci_surface")
 AFTER_BOUNDARY = ("boundary", "triangulation", "ricci_target", "harmonic", "composition", "cameras", "render")
 
 
