@@ -1,5 +1,8 @@
 set(_part_classes
   vtkTubeMapMeshValidation
   vtkTubeMapTopologyRepair
+  vtkTubeMapLongEdgeRefinement
   vtkTubeMapSurfaceSlicing
+  vtkTubeMapCenterlineFit
+  vtkTubeMapCenterlineRadius
   vtkTubeMapBoundaryPlacement)

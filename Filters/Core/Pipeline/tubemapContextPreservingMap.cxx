@@ -530,32 +530,12 @@ ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh,
   // stage assumes so, and fails late, misleadingly or not at all when it does not.
   if (options.CheckCenterline)
   {
-    r.Fit = CheckCenterlineFit(closed, centerline);
-    if (!r.Fit.Problem.empty())
-    {
-      throw Error("centerline: " + r.Fit.Problem);
-    }
-    if (r.Fit.TrimStart > 0.0 || r.Fit.TrimEnd > 0.0)
-    {
-      centerline =
-        TrimCenterline(centerline, radius, r.Fit.TrimStart, r.Fit.Length - r.Fit.TrimEnd);
-      if (centerline.size() < 3)
-      {
-        throw Error("centerline: fewer than 3 points are left inside the surface");
-      }
-    }
-    // A rough (zigzag) centerline is smoothed, unless the smoothed one fits worse.
-    Polyline3 smoothed = centerline;
-    const CenterlineSmoothing sm = SmoothRoughCenterline(smoothed);
-    if (sm.Passes > 0)
-    {
-      const CenterlineFit again = CheckCenterlineFit(closed, smoothed);
-      if (again.Problem.empty() && again.TrimStart + again.TrimEnd == 0.0)
-      {
-        centerline = smoothed;
-        r.Smoothing = sm;
-      }
-    }
+    // (The units were checked on the input, before the scaling to mm.)
+    FittedCenterline fitted = FitCenterlineToSurface(closed, centerline, radius, false);
+    r.Fit = fitted.Fit;
+    r.Smoothing = fitted.Smoothing;
+    centerline = std::move(fitted.Points);
+    radius = std::move(fitted.Radius);
     stage("centerline_fit");
   }
 
@@ -565,10 +545,7 @@ ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh,
   std::vector<double> layoutRadius = radius;
   if (layoutRadius.empty())
   {
-    const SlicedSurface pre = SliceSurface(closed, centerline, options.Boundary.Slicing);
-    const SkeletalCorrespondence pc =
-      ComputeSkeletalCorrespondence(pre, centerline, options.Boundary.Correspondence);
-    layoutRadius = ComputeSkeletonRadius(pre, pc, centerline, options.Boundary.Radius).Radius;
+    layoutRadius = MeasureCenterlineRadius(closed, centerline, options.Boundary);
     r.RadiusMeasuredForLayout = true;
     stage("radius");
   }
@@ -628,36 +605,13 @@ ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh,
   r.StageMiB.emplace_back("harmonic_composition", composition);
   t0 = Now();
   memory.Lap(); // the conformal part's memory is in its sub-stages above
-  const Polyline2 phi1UV = r.Rectangle;
-  const double w1 = f.SurfaceFlow.Width, h1 = f.SurfaceFlow.Height;
-
   // Cameras (section 5.3) and the straight strip of Figure 12.
-  // The camera parameter follows phi1's x (continuous over the map); the cameras stay about a
-  // radius inside the centerline's ends so that the caps are not seen grazing.
-  MapCameraOptions cameraOptions;
-  cameraOptions.StartSetback =
-    CameraEndSetback(r.Layout.Resampled.Points, r.Boundary.Radius.Radius, true);
-  cameraOptions.EndSetback =
-    CameraEndSetback(r.Layout.Resampled.Points, r.Boundary.Radius.Radius, false);
-  const MapCameras cams = AssignMapCameras(r.Rectangle, loop,
-    r.Boundary.Correspondence.VertexArcLength, r.Layout.Resampled.Points, cameraOptions);
-  r.Camera = cams.Camera;
-  r.SkeletonParameter = cams.SkeletonParameter;
-  const Polyline3& c3 = r.Layout.Resampled.Points;
-  std::vector<double> cum(c3.size(), 0.0);
-  for (size_t i = 1; i < c3.size(); ++i)
-  {
-    cum[i] = cum[i - 1] + (c3[i] - c3[i - 1]).norm();
-  }
-  const std::vector<double>& rad = r.Boundary.Radius.Radius;
-  r.Straight.resize(r.Rectangle.size());
-  for (size_t v = 0; v < r.Rectangle.size(); ++v)
-  {
-    const double s = r.Rectangle[v].x() / w1 * cum.back();
-    const auto it = std::upper_bound(cum.begin(), cum.end(), s);
-    const size_t i = std::min(rad.size() - 1, static_cast<size_t>(std::max<long>(0, it - cum.begin() - 1)));
-    r.Straight[v] = Vec2(s, (r.Rectangle[v].y() / h1 - 0.5) * 2.0 * rad[i]);
-  }
+  const MapCameraStep cams = ComputeMapCameraStep(r.Rectangle, f.SurfaceFlow.Width,
+    f.SurfaceFlow.Height, loop, r.Boundary.Correspondence.VertexArcLength,
+    r.Layout.Resampled.Points, r.Boundary.Radius.Radius);
+  r.Camera = cams.Cameras.Camera;
+  r.SkeletonParameter = cams.Cameras.SkeletonParameter;
+  r.Straight = cams.Straight;
 
   // Quality metrics on S1's triangles (the conformal part's definitions).
   r.Distortion = f.Quality.Distortion;
@@ -665,7 +619,6 @@ ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh,
   r.FlippedTriangles = f.Quality.FlippedTriangles;
   r.DistortionMean = f.Quality.MeanDistortion;
   r.DistortionMax = f.Quality.MaxDistortion;
-  (void)phi1UV;
   BoundingBoxAspect(r.Map, r.MapAspect);
   BoundingBoxAspect(r.Straight, r.StraightAspect);
 
