@@ -23,6 +23,7 @@ IMAGES=(
   "docs/images/paraview-map-phantom.png  paraview"
   "docs/images/paraview-map-real-colon.png paraview"
   "docs/images/tubemap-viewer.png        viewer"
+  "docs/images/paraview-step-by-step.png steps"
 )
 
 if [ "${1:-}" = "--list" ]; then
@@ -88,6 +89,12 @@ paraview() {
 }
 viewer() {
   xvfb TubeMapViewer --size 1200x600 --offscreen "$out/tubemap-viewer.png"
+}
+# The step-by-step chain's six intermediates (docs/paraview.md), drawn by its pvpython example.
+steps() {
+  xvfb env -u PV_PLUGIN_PATH pvpython --force-offscreen-rendering \
+    "$root/Examples/ParaView/step_by_step_pvpython.py" --plugin "$plugin" \
+    --out "$out/paraview-step-by-step.png"
 }
 
 # Each step once, in the order listed. The steps chain their commands with && because set -e
