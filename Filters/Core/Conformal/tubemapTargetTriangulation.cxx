@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tubemapTargetTriangulation.h"
 
+#include "tubemapPredicates2D.h"
+#include "tubemapSelfIntersections.h"
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -14,185 +17,6 @@ namespace tubemap
 namespace
 {
 constexpr double Pi = 3.14159265358979323846;
-
-// ---------------------------------------------------------------------------------------------
-// Adaptive exact predicates (Shewchuk 1997): double evaluation with an error bound, then exact
-// floating-point expansions. Internal linkage only.
-namespace exact
-{
-constexpr double Epsilon = 1.1102230246251565e-16; // 2^-53
-constexpr double OrientBound = (3.0 + 16.0 * Epsilon) * Epsilon;
-constexpr double InCircleBound = (10.0 + 96.0 * Epsilon) * Epsilon;
-
-using Expansion = std::vector<double>; // increasing magnitude, non-overlapping, no zeros
-
-inline void TwoSum(double a, double b, double& x, double& y)
-{
-  x = a + b;
-  const double bv = x - a;
-  const double av = x - bv;
-  y = (a - av) + (b - bv);
-}
-
-inline void TwoProduct(double a, double b, double& x, double& y)
-{
-  x = a * b;
-  y = std::fma(a, b, -x);
-}
-
-Expansion Difference(double a, double b)
-{
-  double x, y;
-  TwoSum(a, -b, x, y);
-  Expansion e;
-  if (y != 0.0)
-  {
-    e.push_back(y);
-  }
-  if (x != 0.0)
-  {
-    e.push_back(x);
-  }
-  return e;
-}
-
-// Grow-expansion with zero elimination, applied once per component of f.
-Expansion Sum(const Expansion& e, const Expansion& f)
-{
-  Expansion r = e;
-  Expansion next;
-  for (double b : f)
-  {
-    next.clear();
-    double q = b;
-    for (double c : r)
-    {
-      double s, h;
-      TwoSum(q, c, s, h);
-      q = s;
-      if (h != 0.0)
-      {
-        next.push_back(h);
-      }
-    }
-    if (q != 0.0)
-    {
-      next.push_back(q);
-    }
-    r.swap(next);
-  }
-  return r;
-}
-
-Expansion Negate(Expansion e)
-{
-  for (double& x : e)
-  {
-    x = -x;
-  }
-  return e;
-}
-
-Expansion Scale(const Expansion& e, double b)
-{
-  Expansion h;
-  if (e.empty() || b == 0.0)
-  {
-    return h;
-  }
-  double q, hh;
-  TwoProduct(e[0], b, q, hh);
-  if (hh != 0.0)
-  {
-    h.push_back(hh);
-  }
-  for (std::size_t i = 1; i < e.size(); ++i)
-  {
-    double p1, p0, sum;
-    TwoProduct(e[i], b, p1, p0);
-    TwoSum(q, p0, sum, hh);
-    if (hh != 0.0)
-    {
-      h.push_back(hh);
-    }
-    // Fast two-sum (|p1| >= |sum|).
-    q = p1 + sum;
-    hh = sum - (q - p1);
-    if (hh != 0.0)
-    {
-      h.push_back(hh);
-    }
-  }
-  if (q != 0.0)
-  {
-    h.push_back(q);
-  }
-  return h;
-}
-
-Expansion Product(const Expansion& e, const Expansion& f)
-{
-  Expansion r;
-  for (double b : f)
-  {
-    r = Sum(r, Scale(e, b));
-  }
-  return r;
-}
-
-double SignOf(const Expansion& e)
-{
-  return e.empty() ? 0.0 : e.back();
-}
-
-double Orient(const Vec2& a, const Vec2& b, const Vec2& c)
-{
-  const double detLeft = (a.x() - c.x()) * (b.y() - c.y());
-  const double detRight = (a.y() - c.y()) * (b.x() - c.x());
-  const double det = detLeft - detRight;
-  const double bound = OrientBound * (std::abs(detLeft) + std::abs(detRight));
-  if (std::abs(det) > bound)
-  {
-    return det;
-  }
-  const Expansion acx = Difference(a.x(), c.x()), bcy = Difference(b.y(), c.y());
-  const Expansion acy = Difference(a.y(), c.y()), bcx = Difference(b.x(), c.x());
-  const Expansion e = Sum(Product(acx, bcy), Negate(Product(acy, bcx)));
-  return SignOf(e);
-}
-
-double InCircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d)
-{
-  const double adx = a.x() - d.x(), ady = a.y() - d.y();
-  const double bdx = b.x() - d.x(), bdy = b.y() - d.y();
-  const double cdx = c.x() - d.x(), cdy = c.y() - d.y();
-  const double bc = bdx * cdy - cdx * bdy;
-  const double ca = cdx * ady - adx * cdy;
-  const double ab = adx * bdy - bdx * ady;
-  const double alift = adx * adx + ady * ady;
-  const double blift = bdx * bdx + bdy * bdy;
-  const double clift = cdx * cdx + cdy * cdy;
-  const double det = alift * bc + blift * ca + clift * ab;
-  const double permanent = (std::abs(bdx * cdy) + std::abs(cdx * bdy)) * alift +
-    (std::abs(cdx * ady) + std::abs(adx * cdy)) * blift +
-    (std::abs(adx * bdy) + std::abs(bdx * ady)) * clift;
-  if (std::abs(det) > InCircleBound * permanent)
-  {
-    return det;
-  }
-  const Expansion eadx = Difference(a.x(), d.x()), eady = Difference(a.y(), d.y());
-  const Expansion ebdx = Difference(b.x(), d.x()), ebdy = Difference(b.y(), d.y());
-  const Expansion ecdx = Difference(c.x(), d.x()), ecdy = Difference(c.y(), d.y());
-  const Expansion ebc = Sum(Product(ebdx, ecdy), Negate(Product(ecdx, ebdy)));
-  const Expansion eca = Sum(Product(ecdx, eady), Negate(Product(eadx, ecdy)));
-  const Expansion eab = Sum(Product(eadx, ebdy), Negate(Product(ebdx, eady)));
-  const Expansion ea = Sum(Product(eadx, eadx), Product(eady, eady));
-  const Expansion eb = Sum(Product(ebdx, ebdx), Product(ebdy, ebdy));
-  const Expansion ec = Sum(Product(ecdx, ecdx), Product(ecdy, ecdy));
-  const Expansion e = Sum(Sum(Product(ea, ebc), Product(eb, eca)), Product(ec, eab));
-  return SignOf(e);
-}
-}
 
 // ---------------------------------------------------------------------------------------------
 // A uniform grid of cells over a bounding box (cell lists in CSR form, built once).
@@ -383,7 +207,7 @@ public:
         }
       }
       const int d = B.V[jb];
-      if (exact::InCircle(this->P[A.V[0]], this->P[A.V[1]], this->P[A.V[2]], this->P[d]) > 0.0)
+      if (InCircle(this->P[A.V[0]], this->P[A.V[1]], this->P[A.V[2]], this->P[d]) > 0.0)
       {
         const int u = A.N[k];
         this->Flip(t, k);
@@ -549,7 +373,7 @@ public:
       for (int i = 0; i < 3; ++i)
       {
         const int k = (i + r) % 3;
-        const double o = exact::Orient(this->P[A.V[(k + 1) % 3]], this->P[A.V[(k + 2) % 3]], q);
+        const double o = Orient2D(this->P[A.V[(k + 1) % 3]], this->P[A.V[(k + 2) % 3]], q);
         if (o < 0.0)
         {
           if (A.N[k] < 0 || A.C[k])
@@ -620,24 +444,6 @@ Vec2 Circumcenter(const Vec2& a, const Vec2& b, const Vec2& c)
   return a + Vec2((ca.y() * b2 - ba.y() * c2) / d, (ba.x() * c2 - ca.x() * b2) / d);
 }
 
-// Closed segments [a,b] and [c,d] share a point (exact).
-bool SegmentsMeet(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d)
-{
-  const double o1 = exact::Orient(a, b, c), o2 = exact::Orient(a, b, d);
-  const double o3 = exact::Orient(c, d, a), o4 = exact::Orient(c, d, b);
-  auto sgn = [](double x) { return (x > 0) - (x < 0); };
-  if (sgn(o1) * sgn(o2) < 0 && sgn(o3) * sgn(o4) < 0)
-  {
-    return true;
-  }
-  auto onSeg = [](const Vec2& p, const Vec2& q, const Vec2& r) {
-    // r collinear with p-q: inside the closed box.
-    return std::min(p.x(), q.x()) <= r.x() && r.x() <= std::max(p.x(), q.x()) &&
-      std::min(p.y(), q.y()) <= r.y() && r.y() <= std::max(p.y(), q.y());
-  };
-  return (o1 == 0 && onSeg(a, b, c)) || (o2 == 0 && onSeg(a, b, d)) ||
-    (o3 == 0 && onSeg(c, d, a)) || (o4 == 0 && onSeg(c, d, b));
-}
 }
 
 TargetTriangulation TriangulateTargetPolygon(
@@ -718,61 +524,16 @@ TargetTriangulation TriangulateTargetPolygon(
   }
   const double meanEdge = perimeter / n;
 
-  // Simplicity: segments binned in a grid, every pair in a cell tested exactly.
+  // Simplicity (exact; the first meeting pair in (lower, higher) segment order is named).
   {
-    Grid g;
-    g.Init(lo, hi, meanEdge, n);
-    for (Index i = 0; i < n; ++i)
+    const std::vector<SelfIntersection> meets = FindSelfIntersections(polygon, true);
+    if (!meets.empty())
     {
-      const Vec2& a = polygon[i];
-      const Vec2& b = polygon[(i + 1) % n];
-      g.CountBox(a.cwiseMin(b), a.cwiseMax(b));
-    }
-    g.Finish();
-    for (Index i = 0; i < n; ++i)
-    {
-      const Vec2& a = polygon[i];
-      const Vec2& b = polygon[(i + 1) % n];
-      g.FillBox(a.cwiseMin(b), a.cwiseMax(b), i);
-    }
-    for (Index i = 0; i < n; ++i)
-    {
-      const Vec2& a = polygon[i];
-      const Vec2& b = polygon[(i + 1) % n];
-      Index bad = -1;
-      g.Query(a.cwiseMin(b), a.cwiseMax(b), [&](Index j) {
-        if (j <= i || bad >= 0)
-        {
-          return;
-        }
-        const Vec2& c = polygon[j];
-        const Vec2& d = polygon[(j + 1) % n];
-        const bool adjacentNext = j == (i + 1) % n;
-        const bool adjacentPrev = i == (j + 1) % n;
-        if (adjacentNext || adjacentPrev)
-        {
-          // Consecutive edges share one vertex; they must not fold back onto each other.
-          const Vec2& shared = adjacentNext ? b : a;
-          const Vec2& p = adjacentNext ? a : b;
-          const Vec2& q = adjacentNext ? d : c;
-          if (exact::Orient(p, shared, q) == 0.0 && (p - shared).dot(q - shared) > 0.0)
-          {
-            bad = j;
-          }
-          return;
-        }
-        if (SegmentsMeet(a, b, c, d))
-        {
-          bad = j;
-        }
-      });
-      if (bad >= 0)
-      {
-        std::ostringstream msg;
-        msg << "target polygon is not simple: edge " << i << "-" << (i + 1) % n << " meets edge "
-            << bad << "-" << (bad + 1) % n;
-        throw Error(msg.str());
-      }
+      const Index i = meets.front().SegmentA, bad = meets.front().SegmentB;
+      std::ostringstream msg;
+      msg << "target polygon is not simple: edge " << i << "-" << (i + 1) % n << " meets edge "
+          << bad << "-" << (bad + 1) % n;
+      throw Error(msg.str());
     }
   }
   if (area2 == 0.0)
@@ -816,7 +577,7 @@ TargetTriangulation TriangulateTargetPolygon(
     auto isEar = [&](int v) {
       const int a = prev[v], c = next[v];
       const Vec2 &pa = polygon[a], &pb = polygon[v], &pc = polygon[c];
-      if (!(exact::Orient(pa, pb, pc) > 0.0))
+      if (!(Orient2D(pa, pb, pc) > 0.0))
       {
         return false;
       }
@@ -827,8 +588,8 @@ TargetTriangulation TriangulateTargetPolygon(
           return;
         }
         const Vec2& q = polygon[w];
-        if (exact::Orient(pa, pb, q) >= 0 && exact::Orient(pb, pc, q) >= 0 &&
-          exact::Orient(pc, pa, q) >= 0)
+        if (Orient2D(pa, pb, q) >= 0 && Orient2D(pb, pc, q) >= 0 &&
+          Orient2D(pc, pa, q) >= 0)
         {
           blocked = true;
         }
@@ -1021,7 +782,7 @@ TargetTriangulation TriangulateTargetPolygon(
         }
       }
       const int d = B.V[jb];
-      if (exact::InCircle(tr.P[A.V[0]], tr.P[A.V[1]], tr.P[A.V[2]], tr.P[d]) > 0.0)
+      if (InCircle(tr.P[A.V[0]], tr.P[A.V[1]], tr.P[A.V[2]], tr.P[d]) > 0.0)
       {
         const int c = A.V[fk];
         tr.Flip(found, fk);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace tubemap
 {
@@ -15,6 +16,8 @@ namespace
 constexpr double Epsilon = 1.1102230246251565e-16;
 // Shewchuk's ccwerrboundA: if |det| exceeds this times (|detleft| + |detright|) its sign is right.
 constexpr double CcwErrBoundA = (3.0 + 16.0 * Epsilon) * Epsilon;
+// Shewchuk's iccerrboundA, the same for the in-circle determinant and its permanent.
+constexpr double InCircleBound = (10.0 + 96.0 * Epsilon) * Epsilon;
 
 inline void TwoSum(double a, double b, double& x, double& y)
 {
@@ -100,6 +103,115 @@ double Orient2DExact(const Vec2& a, const Vec2& b, const Vec2& c)
   return m == 0 ? 0.0 : expansion[m - 1];
 }
 
+// Expansions as vectors (increasing magnitude, non-overlapping, no zeros), for InCircle,
+// whose exact evaluation needs products of expansions.
+using Expansion = std::vector<double>;
+
+Expansion Difference(double a, double b)
+{
+  double x, y;
+  TwoSum(a, -b, x, y);
+  Expansion e;
+  if (y != 0.0)
+  {
+    e.push_back(y);
+  }
+  if (x != 0.0)
+  {
+    e.push_back(x);
+  }
+  return e;
+}
+
+// Grow-expansion with zero elimination, applied once per component of f.
+Expansion Sum(const Expansion& e, const Expansion& f)
+{
+  Expansion r = e;
+  Expansion next;
+  for (double b : f)
+  {
+    next.clear();
+    double q = b;
+    for (double c : r)
+    {
+      double s, h;
+      TwoSum(q, c, s, h);
+      q = s;
+      if (h != 0.0)
+      {
+        next.push_back(h);
+      }
+    }
+    if (q != 0.0)
+    {
+      next.push_back(q);
+    }
+    r.swap(next);
+  }
+  return r;
+}
+
+Expansion Negate(Expansion e)
+{
+  for (double& x : e)
+  {
+    x = -x;
+  }
+  return e;
+}
+
+Expansion Scale(const Expansion& e, double b)
+{
+  Expansion h;
+  if (e.empty() || b == 0.0)
+  {
+    return h;
+  }
+  double q, hh;
+  TwoProduct(e[0], b, q, hh);
+  if (hh != 0.0)
+  {
+    h.push_back(hh);
+  }
+  for (std::size_t i = 1; i < e.size(); ++i)
+  {
+    double p1, p0, sum;
+    TwoProduct(e[i], b, p1, p0);
+    TwoSum(q, p0, sum, hh);
+    if (hh != 0.0)
+    {
+      h.push_back(hh);
+    }
+    // Fast two-sum (|p1| >= |sum|).
+    q = p1 + sum;
+    hh = sum - (q - p1);
+    if (hh != 0.0)
+    {
+      h.push_back(hh);
+    }
+  }
+  if (q != 0.0)
+  {
+    h.push_back(q);
+  }
+  return h;
+}
+
+Expansion Product(const Expansion& e, const Expansion& f)
+{
+  Expansion r;
+  for (double b : f)
+  {
+    r = Sum(r, Scale(e, b));
+  }
+  return r;
+}
+
+double SignOf(const Expansion& e)
+{
+  return e.empty() ? 0.0 : e.back();
+}
+
 inline bool Between(double lo, double hi, double v)
 {
   return std::min(lo, hi) <= v && v <= std::max(lo, hi);
@@ -150,6 +262,38 @@ int Orient2DSign(const Vec2& a, const Vec2& b, const Vec2& c)
 {
   const double d = Orient2D(a, b, c);
   return (d > 0.0) - (d < 0.0);
+}
+
+double InCircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d)
+{
+  const double adx = a.x() - d.x(), ady = a.y() - d.y();
+  const double bdx = b.x() - d.x(), bdy = b.y() - d.y();
+  const double cdx = c.x() - d.x(), cdy = c.y() - d.y();
+  const double bc = bdx * cdy - cdx * bdy;
+  const double ca = cdx * ady - adx * cdy;
+  const double ab = adx * bdy - bdx * ady;
+  const double alift = adx * adx + ady * ady;
+  const double blift = bdx * bdx + bdy * bdy;
+  const double clift = cdx * cdx + cdy * cdy;
+  const double det = alift * bc + blift * ca + clift * ab;
+  const double permanent = (std::abs(bdx * cdy) + std::abs(cdx * bdy)) * alift +
+    (std::abs(cdx * ady) + std::abs(adx * cdy)) * blift +
+    (std::abs(adx * bdy) + std::abs(bdx * ady)) * clift;
+  if (std::abs(det) > InCircleBound * permanent)
+  {
+    return det;
+  }
+  const Expansion eadx = Difference(a.x(), d.x()), eady = Difference(a.y(), d.y());
+  const Expansion ebdx = Difference(b.x(), d.x()), ebdy = Difference(b.y(), d.y());
+  const Expansion ecdx = Difference(c.x(), d.x()), ecdy = Difference(c.y(), d.y());
+  const Expansion ebc = Sum(Product(ebdx, ecdy), Negate(Product(ecdx, ebdy)));
+  const Expansion eca = Sum(Product(ecdx, eady), Negate(Product(eadx, ecdy)));
+  const Expansion eab = Sum(Product(eadx, ebdy), Negate(Product(ebdx, eady)));
+  const Expansion ea = Sum(Product(eadx, eadx), Product(eady, eady));
+  const Expansion eb = Sum(Product(ebdx, ebdx), Product(ebdy, ebdy));
+  const Expansion ec = Sum(Product(ecdx, ecdx), Product(ecdy, ecdy));
+  const Expansion e = Sum(Sum(Product(ea, ebc), Product(eb, eca)), Product(ec, eab));
+  return SignOf(e);
 }
 
 bool SegmentsIntersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d)

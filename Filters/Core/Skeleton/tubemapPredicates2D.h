@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Robust 2D geometric predicates for polylines: orientation, segment intersection, distances.
+// Robust 2D geometric predicates: orientation, in-circle, segment intersection, distances.
+// The one copy for the whole core (skeleton, surface and conformal parts).
 //
 // Orient2D is exact in sign: a floating-point filter (Shewchuk's error bound A) decides the easy
 // cases, and the rest are evaluated exactly with error-free transformations (two-sum and
@@ -22,6 +23,11 @@ double Orient2D(const Vec2& a, const Vec2& b, const Vec2& c);
 
 // Sign of Orient2D: +1, 0 or -1.
 int Orient2DSign(const Vec2& a, const Vec2& b, const Vec2& c);
+
+// In-circle test: > 0 when d lies strictly inside the circle through a, b, c (counter-clockwise),
+// < 0 outside, exactly 0 on it. Exact in sign (error bound, then expansion arithmetic); used by
+// the constrained Delaunay triangulation of the target polygon.
+double InCircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
 
 // True when the closed segments [a,b] and [c,d] share at least one point (crossing, touching at
 // an end point, or collinear overlap). Degenerate segments (a == b) are treated as points.

@@ -7,14 +7,10 @@
 //   - they are not neighbours and share any point (crossing, touching, collinear overlap), or
 //   - they are neighbours and overlap beyond their shared vertex (the outline folds back);
 // a zero-length segment is counted in DegenerateSegments and makes the outline non-simple.
-// Decisions are exact: the orientation predicate is evaluated in floating point when its
-// error bound proves the sign, and otherwise exactly (six fma-based error-free products summed
-// as a floating-point expansion). Exactness assumes finite coordinates between about 1e-140 and
-// 1e140 in magnitude (or 0); non-finite points make the outline non-simple (counted as
-// degenerate).
-// Speed: segments are binned in a uniform grid (cell = mean segment length, at most about 4
-// cells per segment); only segments sharing a cell are tested, each pair once. Near-linear
-// for outlines without long overlapping runs; 20k segments take about 5 ms.
+// Decisions and speed are those of FindSelfIntersections (tubemapSelfIntersections.h), which
+// this calls: exact predicates (tubemapPredicates2D.h), segments binned in a grid. Non-finite
+// points make the outline non-simple (counted as degenerate segments; no pairs are tested).
+// Pairs holds the first maxPairs intersecting pairs in (i, j) order.
 #ifndef tubemapPolygonSimplicity_h
 #define tubemapPolygonSimplicity_h
 
@@ -43,15 +39,6 @@ bool IsSimplePolygon(const Polyline2& polygon);
 
 // Twice the signed area of a closed polygon (> 0 counter-clockwise).
 double PolygonSignedArea2(const Polyline2& polygon);
-
-namespace surface
-{
-// Sign (+1, 0, -1) of the orientation of (a, b, c): +1 when c is left of a -> b. Exact.
-int ExactOrientation(const Vec2& a, const Vec2& b, const Vec2& c);
-
-// Whether the closed segments [a, b] and [c, d] share a point. Exact.
-bool ClosedSegmentsMeet(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
-}
 }
 
 #endif

@@ -5,6 +5,7 @@
 
 #include "tubemapError.h"
 #include "tubemapPolygonSimplicity.h"
+#include "tubemapPredicates2D.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -392,7 +393,7 @@ long long BruteForcePolygonIntersections(const Polyline2& q)
       const bool neighbours = j == i + 1 || (i == 0 && j == n - 1);
       if (!neighbours)
       {
-        count += surface::ClosedSegmentsMeet(a, b, c, d) ? 1 : 0;
+        count += SegmentsIntersect(a, b, c, d) ? 1 : 0;
       }
       else
       {
@@ -400,7 +401,7 @@ long long BruteForcePolygonIntersections(const Polyline2& q)
         const Vec2& s = (j == i + 1) ? b : a;
         const Vec2& x = (j == i + 1) ? a : b;
         const Vec2& y = (j == i + 1) ? d : c;
-        if (x != s && y != s && surface::ExactOrientation(x, s, y) == 0 && (x - s).dot(y - s) > 0)
+        if (x != s && y != s && Orient2DSign(x, s, y) == 0 && (x - s).dot(y - s) > 0)
         {
           ++count;
         }

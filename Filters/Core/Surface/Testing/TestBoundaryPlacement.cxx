@@ -3,6 +3,7 @@
 #include "SurfaceTestUtils.h"
 #include "tubemapBoundaryPlacement.h"
 #include "tubemapPolygonSimplicity.h"
+#include "tubemapPredicates2D.h"
 
 #include <gtest/gtest.h>
 
@@ -125,7 +126,7 @@ TEST(SurfacePolygon, OrientationIsExact)
       static_cast<Int128>(by - ay) * (cx - ax);
     const int expected = det > 0 ? 1 : (det < 0 ? -1 : 0);
     nearZero += expected == 0 ? 1 : 0;
-    const int got = surface::ExactOrientation(Vec2(double(ax), double(ay)),
+    const int got = Orient2DSign(Vec2(double(ax), double(ay)),
       Vec2(double(bx), double(by)), Vec2(double(cx), double(cy)));
     ASSERT_EQ(got, expected) << trial;
   }
