@@ -3,6 +3,7 @@
 
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
+#include <vtkDataObject.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
@@ -305,6 +306,39 @@ ProgressCallback MakeProgress(vtkAlgorithm* algorithm, double from, double to)
     algorithm->UpdateProgress(from + (to - from) * std::min(1.0, std::max(0.0, fraction)));
     return algorithm->GetAbortExecute() == 0;
   };
+}
+int RunRequest(vtkAlgorithm* algorithm, std::initializer_list<vtkDataObject*> outputs,
+  const std::function<void()>& body, bool finalProgress, const char* prefix)
+{
+  auto clear = [&outputs]() {
+    for (vtkDataObject* o : outputs)
+    {
+      if (o)
+      {
+        o->Initialize();
+      }
+    }
+  };
+  try
+  {
+    body();
+  }
+  catch (const Aborted&)
+  {
+    clear();
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorWithObjectMacro(algorithm, << prefix << e.what());
+    clear();
+    return 0;
+  }
+  if (finalProgress)
+  {
+    algorithm->UpdateProgress(1.0);
+  }
+  return 1;
 }
 }
 }

@@ -12,11 +12,14 @@
 
 #include <vtkSmartPointer.h>
 
+#include <functional>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
 class vtkAlgorithm;
 class vtkDataArray;
+class vtkDataObject;
 class vtkFieldData;
 class vtkPointData;
 class vtkPolyData;
@@ -61,6 +64,14 @@ int EnsureThreadedBackend();
 // A core progress callback mapped onto [from, to] of `algorithm`'s progress; returns false
 // (so the core throws tubemap::Aborted) once the user asked the algorithm to abort.
 ProgressCallback MakeProgress(vtkAlgorithm* algorithm, double from = 0.0, double to = 1.0);
+
+// The error forwarding of every TubeMap RequestData, written once: runs `body`. When the user
+// aborted (tubemap::Aborted) the outputs are emptied and the request still succeeds (1); any
+// other exception empties them and is reported as `algorithm`'s VTK error, `prefix` followed by
+// its message, in vtkErrorMacro's format (the CLI and the tests read the text after "): "), and
+// the request fails (0). Otherwise 1, after UpdateProgress(1.0) when finalProgress.
+int RunRequest(vtkAlgorithm* algorithm, std::initializer_list<vtkDataObject*> outputs,
+  const std::function<void()>& body, bool finalProgress = true, const char* prefix = "");
 }
 }
 

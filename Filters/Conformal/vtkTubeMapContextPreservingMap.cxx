@@ -109,14 +109,8 @@ int vtkTubeMapContextPreservingMap::RequestData(
   {
     outputs[i] = vtkPolyData::GetData(outputVector, i);
   }
-  auto clear = [&]() {
-    for (vtkPolyData* o : outputs)
-    {
-      o->Initialize();
-    }
-  };
-  try
-  {
+  return RunRequest(this,
+    { outputs[0], outputs[1], outputs[2], outputs[3], outputs[4], outputs[5], outputs[6] }, [&]() {
     if (!centerline)
     {
       throw Error("no centerline on input port 1");
@@ -274,20 +268,7 @@ int vtkTubeMapContextPreservingMap::RequestData(
       AddFigure(fd, (std::string(tubemap::ArrayNames::StagePeakMiBPrefix) + s.first).c_str(),
         s.second.PeakMiB);
     }
-  }
-  catch (const Aborted&)
-  {
-    clear();
-    return 1;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    clear();
-    return 0;
-  }
-  this->UpdateProgress(1.0);
-  return 1;
+  });
 }
 
 void vtkTubeMapContextPreservingMap::PrintSelf(ostream& os, vtkIndent indent)

@@ -45,8 +45,7 @@ int vtkTubeMapCenterlineExtraction::RequestData(
   namespace names = tubemap::ArrayNames;
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  try
-  {
+  return tubemap::vtkbridge::RunRequest(this, { output }, [&]() {
     if (!input)
     {
       throw tubemap::Error("no input mask");
@@ -78,20 +77,7 @@ int vtkTubeMapCenterlineExtraction::RequestData(
       fd, "CenterlineExtraction.ComponentVoxels", static_cast<double>(c.ComponentVoxels));
     ib::AddFieldString(fd, "CenterlineExtraction.Summary", c.Summary());
     ib::AddFieldString(fd, "CenterlineExtraction.Timing", c.Timing);
-  }
-  catch (const tubemap::Aborted&)
-  {
-    output->Initialize();
-    return 1;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    output->Initialize();
-    return 0;
-  }
-  this->UpdateProgress(1.0);
-  return 1;
+  });
 }
 
 void vtkTubeMapCenterlineExtraction::PrintSelf(ostream& os, vtkIndent indent)

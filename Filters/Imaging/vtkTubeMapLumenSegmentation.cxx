@@ -55,8 +55,7 @@ int vtkTubeMapLumenSegmentation::RequestData(
   namespace ib = tubemap::imagingbridge;
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
-  try
-  {
+  return tubemap::vtkbridge::RunRequest(this, { output }, [&]() {
     tubemap::vtkbridge::EnsureThreadedBackend();
     if (!input)
     {
@@ -144,20 +143,7 @@ int vtkTubeMapLumenSegmentation::RequestData(
       fd, "LumenSegmentation.CandidateComponents", static_cast<double>(report.CandidateComponents));
     ib::AddFieldNumber(fd, "LumenSegmentation.GrownVoxels", static_cast<double>(report.GrownVoxels));
     ib::AddFieldNumber(fd, "LumenSegmentation.FilledVoxels", static_cast<double>(report.FilledVoxels));
-  }
-  catch (const tubemap::Aborted&)
-  {
-    output->Initialize();
-    return 1;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    output->Initialize();
-    return 0;
-  }
-  this->UpdateProgress(1.0);
-  return 1;
+  });
 }
 
 void vtkTubeMapLumenSegmentation::PrintSelf(ostream& os, vtkIndent indent)

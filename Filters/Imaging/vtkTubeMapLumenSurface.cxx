@@ -101,8 +101,7 @@ int vtkTubeMapLumenSurface::RequestData(
   vtkImageData* ctImage =
     inputVector[1]->GetNumberOfInformationObjects() > 0 ? vtkImageData::GetData(inputVector[1]) : nullptr;
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  try
-  {
+  return tubemap::vtkbridge::RunRequest(this, { output }, [&]() {
     tubemap::vtkbridge::EnsureThreadedBackend();
     StepTimer timer;
     if (!maskImage)
@@ -409,20 +408,7 @@ int vtkTubeMapLumenSurface::RequestData(
       decimation.InputFaces > 0 ? decimation.Summary() : std::string("not run (TubeMap) or VTK"));
     timer.Lap("output");
     ib::AddFieldString(fd, "LumenSurface.Timing", timer.Text.str());
-  }
-  catch (const tubemap::Aborted&)
-  {
-    output->Initialize();
-    return 1;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    output->Initialize();
-    return 0;
-  }
-  this->UpdateProgress(1.0);
-  return 1;
+  });
 }
 
 void vtkTubeMapLumenSurface::PrintSelf(ostream& os, vtkIndent indent)

@@ -106,8 +106,7 @@ int vtkTubeMapMapNavigation::RequestData(
     : nullptr;
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->NumberOfValidPoints = this->NumberOfInvalidPoints = 0;
-  try
-  {
+  return tubemap::vtkbridge::RunRequest(this, { output }, [&]() {
     if (!map || map->GetNumberOfPoints() == 0)
     {
       throw Error("navigation: the map input (port 0) is empty");
@@ -256,20 +255,7 @@ int vtkTubeMapMapNavigation::RequestData(
                                                      : "no surface point within reach")
                       << "); they are flagged NavigationValid = 0 with NaN values");
     }
-  }
-  catch (const Aborted&)
-  {
-    output->Initialize();
-    return 1;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    output->Initialize();
-    return 0;
-  }
-  this->UpdateProgress(1.0);
-  return 1;
+  });
 }
 
 void vtkTubeMapMapNavigation::PrintSelf(ostream& os, vtkIndent indent)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapSkeletonFilter.h"
 
-#include "tubemapError.h"
+#include "vtkTubeMapCoreBridge.h"
 
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
@@ -14,23 +14,9 @@ int vtkTubeMapSkeletonFilter::RequestData(
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  try
-  {
+  return tubemap::vtkbridge::RunRequest(this, { output }, [&]() {
     this->Execute(input, output, inputVector);
-  }
-  catch (const tubemap::Aborted&)
-  {
-    output->Initialize();
-    return 1;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    output->Initialize();
-    return 0;
-  }
-  this->UpdateProgress(1.0);
-  return 1;
+  });
 }
 
 void vtkTubeMapSkeletonFilter::PrintSelf(ostream& os, vtkIndent indent)

@@ -47,8 +47,7 @@ int vtkTubeMapSkeletonLayout::RequestData(
   vtkPolyData* out2D = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* out3D = vtkPolyData::GetData(outputVector, 1);
   vtkPolyData* stages = vtkPolyData::GetData(outputVector, 2);
-  try
-  {
+  return RunRequest(this, { out2D, out3D, stages }, [&]() {
     const Skeleton3 input3 = ToSkeleton3(input);
     SkeletonLayoutOptions options;
     options.ResampleSpacing = this->Spacing;
@@ -108,24 +107,7 @@ int vtkTubeMapSkeletonLayout::RequestData(
     stages->SetPoints(points);
     stages->SetLines(lines);
     stages->GetCellData()->AddArray(stageId);
-  }
-  catch (const Aborted&)
-  {
-    out2D->Initialize();
-    out3D->Initialize();
-    stages->Initialize();
-    return 1;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    out2D->Initialize();
-    out3D->Initialize();
-    stages->Initialize();
-    return 0;
-  }
-  this->UpdateProgress(1.0);
-  return 1;
+  });
 }
 
 void vtkTubeMapSkeletonLayout::PrintSelf(ostream& os, vtkIndent indent)

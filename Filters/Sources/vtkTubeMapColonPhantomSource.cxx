@@ -167,8 +167,8 @@ int vtkTubeMapColonPhantomSource::RequestData(
   vtkPolyData* centerlineOut = vtkPolyData::GetData(outputVector, CenterlinePort);
   vtkPolyData* polypsOut = vtkPolyData::GetData(outputVector, PolypsPort);
   vtkImageData* volumeOut = vtkImageData::GetData(outputVector, VolumePort);
-  try
-  {
+  return tubemap::vtkbridge::RunRequest(
+    this, { surfaceOut, centerlineOut, polypsOut, volumeOut }, [&]() {
     const tubemap::PhantomParameters p = MakeParameters(this->Seed, this->PolypDiameters);
     tubemap::ValidatePhantomParameters(p);
     if (!tubemap::IsKnownPatientPosition(this->PatientPosition))
@@ -263,26 +263,7 @@ int vtkTubeMapColonPhantomSource::RequestData(
         volumeOut->GetFieldData()->AddArray(a);
       }
     }
-  }
-  catch (const tubemap::Aborted&)
-  {
-    surfaceOut->Initialize();
-    centerlineOut->Initialize();
-    polypsOut->Initialize();
-    volumeOut->Initialize();
-    return 1;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro("phantom: " << e.what());
-    surfaceOut->Initialize();
-    centerlineOut->Initialize();
-    polypsOut->Initialize();
-    volumeOut->Initialize();
-    return 0;
-  }
-  this->UpdateProgress(1.0);
-  return 1;
+  }, true, "phantom: ");
 }
 
 void vtkTubeMapColonPhantomSource::PrintSelf(ostream& os, vtkIndent indent)

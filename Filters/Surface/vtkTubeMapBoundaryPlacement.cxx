@@ -41,8 +41,7 @@ int vtkTubeMapBoundaryPlacement::RequestData(
   vtkPolyData* diskOut = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* polygonOut = vtkPolyData::GetData(outputVector, 1);
   vtkPolyData* skeletonOut = vtkPolyData::GetData(outputVector, 2);
-  try
-  {
+  return RunRequest(this, { diskOut, polygonOut, skeletonOut }, [&]() {
     if (!centerline || !skeleton)
     {
       throw Error("boundary placement needs the 3D centerline (port 1) and the 2D skeleton (port 2)");
@@ -113,24 +112,7 @@ int vtkTubeMapBoundaryPlacement::RequestData(
     AddScalarArray(skeletonOut->GetPointData(), ArrayNames::Radius, b.Radius);
     AddScalarArray(skeletonOut->GetPointData(), "ShrinkFactor", b.ShrinkFactor);
     AddScalarArray(skeletonOut->GetPointData(), "EstimatedRadius", radius.Radius);
-  }
-  catch (const Aborted&)
-  {
-    diskOut->Initialize();
-    polygonOut->Initialize();
-    skeletonOut->Initialize();
-    return 1;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    diskOut->Initialize();
-    polygonOut->Initialize();
-    skeletonOut->Initialize();
-    return 0;
-  }
-  this->UpdateProgress(1.0);
-  return 1;
+  });
 }
 
 void vtkTubeMapBoundaryPlacement::PrintSelf(ostream& os, vtkIndent indent)

@@ -23,8 +23,7 @@ int vtkTubeMapMeshValidation::RequestData(
   using namespace tubemap::vtkbridge;
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  try
-  {
+  return RunRequest(this, { output }, [&]() {
     if (!input || input->GetNumberOfPoints() == 0 ||
       input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
     {
@@ -90,19 +89,7 @@ int vtkTubeMapMeshValidation::RequestData(
     text->InsertNextValue(problems);
     fd->RemoveArray("Validation.Problems");
     fd->AddArray(text);
-  }
-  catch (const Aborted&)
-  {
-    output->Initialize();
-    return 1;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    output->Initialize();
-    return 0;
-  }
-  return 1;
+  }, false);
 }
 
 void vtkTubeMapMeshValidation::PrintSelf(ostream& os, vtkIndent indent)

@@ -24,8 +24,7 @@ int vtkTubeMapSurfaceSlicing::RequestData(
   vtkPolyData* mesh = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* centerline = vtkPolyData::GetData(inputVector[1]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  try
-  {
+  return RunRequest(this, { output }, [&]() {
     if (!centerline)
     {
       throw Error("no centerline on input port 1");
@@ -36,19 +35,7 @@ int vtkTubeMapSurfaceSlicing::RequestData(
     const SlicedSurface s =
       SliceSurface(ToTriMesh(mesh), ToPolyline3(centerline), options, MakeProgress(this));
     output->ShallowCopy(FromSlicedSurface(s));
-  }
-  catch (const Aborted&)
-  {
-    output->Initialize();
-    return 1;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    output->Initialize();
-    return 0;
-  }
-  return 1;
+  }, false);
 }
 
 void vtkTubeMapSurfaceSlicing::PrintSelf(ostream& os, vtkIndent indent)

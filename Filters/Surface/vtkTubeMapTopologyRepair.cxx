@@ -20,8 +20,7 @@ int vtkTubeMapTopologyRepair::RequestData(
   using namespace tubemap::vtkbridge;
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  try
-  {
+  return RunRequest(this, { output }, [&]() {
     TopologyRepairOptions options;
     options.MaxHandles = this->MaxHandles;
     const TopologyRepair r = RepairTopology(ToTriMesh(input), options, MakeProgress(this));
@@ -52,19 +51,7 @@ int vtkTubeMapTopologyRepair::RequestData(
     AddFigure(fd, "Repair.VerticesAdded", static_cast<double>(verticesAdded));
     AddFigure(fd, "Repair.AreaAffected", area);
     AddFigure(fd, "Repair.Changed", r.Changed ? 1.0 : 0.0);
-  }
-  catch (const Aborted&)
-  {
-    output->Initialize();
-    return 1;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    output->Initialize();
-    return 0;
-  }
-  return 1;
+  }, false);
 }
 
 void vtkTubeMapTopologyRepair::PrintSelf(ostream& os, vtkIndent indent)

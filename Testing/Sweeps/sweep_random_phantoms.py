@@ -28,23 +28,16 @@ last lines. Exit 0 when every case passed, 1 when any failed, 2 on a bad command
 One case (for debugging): --case SEED prints that case's JSON (files kept with --keep).
 """
 import argparse
-import concurrent.futures
 import json
 import os
 import shutil
-import subprocess
 import sys
 import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-
-
-def default_tool():
-    b = os.environ.get("TUBEMAP_BIN")
-    if b:
-        return os.path.join(b, "tubemap")
-    return shutil.which("tubemap") or "tubemap"
+sys.path.insert(0, HERE)
+import sweep_runner  # noqa: E402
 
 
 def one_case(args):
@@ -59,26 +52,11 @@ def one_case(args):
 
 
 def launch(args, seed, workdir):
-    """Runs one case in its own Python process (a crash or hang of one case does not end the sweep)."""
     cmd = [sys.executable, os.path.abspath(__file__), "--case", str(seed), "--tool", args.tool,
            "--workdir", workdir]
     if args.threads_every and (seed - args.start) % args.threads_every == 0:
         cmd += ["--threads-check", "2", "--control"]
-    t0 = time.time()
-    try:
-        p = subprocess.run(cmd, capture_output=True, text=True, timeout=1800)
-        out = p.stdout.strip().splitlines()
-        res = json.loads(out[-1]) if out else None
-    except subprocess.TimeoutExpired:
-        res = None
-        p = None
-    except ValueError:
-        res = None
-    if res is None:
-        res = {"seed": seed, "failures": ["the case process died: rc %s, %s" % (
-            p.returncode if p else "timeout", (p.stderr if p else "")[-400:])], "seconds": {}}
-    res["seconds"]["wall"] = round(time.time() - t0, 2)
-    return res
+    return sweep_runner.launch(cmd, seed, 1800, lambda s: {"seed": s, "failures": [], "seconds": {}})
 
 
 def fmt(v, f="%.3g"):
@@ -180,7 +158,7 @@ def main():
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--threads-every", type=int, default=10)
     ap.add_argument("--time-limit", type=float, default=None)
-    ap.add_argument("--tool", default=default_tool())
+    ap.add_argument("--tool", default=sweep_runner.default_tool())
     ap.add_argument("--results", default="sweep_results.jsonl")
     ap.add_argument("--workdir", default=None)
     ap.add_argument("--summarize", default=None)
@@ -192,58 +170,35 @@ def main():
     if args.case is not None:
         return one_case(args)
     if args.summarize:
-        rs = {}
-        for line in open(args.summarize):
-            if line.strip():
-                r = json.loads(line)
-                rs[r["seed"]] = r  # the last record of a seed wins
-        results = [rs[k] for k in sorted(rs)]
-        return summarize(results, args, sorted(rs) if args.count is None else
+        results, seeds = sweep_runner.load_results(args.summarize)
+        return summarize(results, args, seeds if args.count is None else
                          list(range(args.start, args.start + args.count)), 0.0)
     if args.count is None:
         args.count = 200
     if args.count < 1 or args.jobs < 1:
         ap.error("--count and --jobs must be at least 1")
-    if not (os.path.exists(args.tool) or shutil.which(args.tool)):
-        ap.error("tubemap not found at %s (source the build's tubemap-env.sh or pass --tool)" % args.tool)
+    sweep_runner.check_tool(ap, args.tool)
     planned = list(range(args.start, args.start + args.count))
     root = args.workdir or tempfile.mkdtemp(prefix="tubemap-sweep-")
-    results = []
     t0 = time.time()
     print("sweep: seeds %d..%d, %d job(s), tool %s" % (planned[0], planned[-1], args.jobs, args.tool))
     sys.stdout.flush()
-    with open(args.results, "a") as log, \
-            concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        pending, it = set(), iter(planned)
-        while True:
-            while len(pending) < args.jobs:
-                if args.time_limit is not None and time.time() - t0 > args.time_limit:
-                    break
-                seed = next(it, None)
-                if seed is None:
-                    break
-                pending.add(pool.submit(launch, args, seed, root))
-            if not pending:
-                break
-            done, pending = concurrent.futures.wait(pending, return_when=concurrent.futures.FIRST_COMPLETED)
-            for f in done:
-                r = f.result()
-                results.append(r)
-                log.write(json.dumps(r) + "\n")
-                log.flush()
-                fg = r.get("figures", {})
-                print("seed %4d %-4s %4.1fs flips %s skel %s bnd %s shrink %s dist %s/%s centroid %s mm cover %s%s" % (
-                    r["seed"], r.get("params", {}).get("position", "?"), r["seconds"].get("wall", 0),
-                    fmt(fg.get("flipped_triangles")), fmt(fg.get("skeleton_intersections")),
-                    fmt(fg.get("boundary_self_intersections")),
-                    fmt(fg.get("boundary_min_shrink_factor")), fmt(fg.get("conformal_distortion_mean")),
-                    fmt(fg.get("conformal_distortion_max")), fmt(fg.get("worst_centroid_offset_mm")),
-                    fmt(fg.get("worst_coverage")),
-                    "  FAIL: " + "; ".join(r["failures"]) if r["failures"] else ""))
-                sys.stdout.flush()
+
+    def report(r):
+        fg = r.get("figures", {})
+        print("seed %4d %-4s %4.1fs flips %s skel %s bnd %s shrink %s dist %s/%s centroid %s mm cover %s%s" % (
+            r["seed"], r.get("params", {}).get("position", "?"), r["seconds"].get("wall", 0),
+            fmt(fg.get("flipped_triangles")), fmt(fg.get("skeleton_intersections")),
+            fmt(fg.get("boundary_self_intersections")),
+            fmt(fg.get("boundary_min_shrink_factor")), fmt(fg.get("conformal_distortion_mean")),
+            fmt(fg.get("conformal_distortion_max")), fmt(fg.get("worst_centroid_offset_mm")),
+            fmt(fg.get("worst_coverage")),
+            "  FAIL: " + "; ".join(r["failures"]) if r["failures"] else ""))
+
+    results = sweep_runner.run_pool(planned, args.jobs, args.time_limit, args.results,
+                                    lambda seed: launch(args, seed, root), report)
     if not args.workdir:
         shutil.rmtree(root, ignore_errors=True)
-    results.sort(key=lambda r: r["seed"])
     return summarize(results, args, planned, time.time() - t0)
 
 

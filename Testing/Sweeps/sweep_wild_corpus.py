@@ -27,43 +27,23 @@ Exit 0 when every map was clean, 1 otherwise, 2 on a bad command line.
 """
 import argparse
 import collections
-import concurrent.futures
 import json
 import os
 import shutil
-import subprocess
 import sys
 import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-
-
-def default_tool():
-    b = os.environ.get("TUBEMAP_BIN")
-    if b:
-        return os.path.join(b, "tubemap")
-    return shutil.which("tubemap") or "tubemap"
+sys.path.insert(0, HERE)
+import sweep_runner  # noqa: E402
 
 
 def launch(args, seed, root):
-    """One case in its own Python process (a crash of the case's Python does not end the sweep)."""
     cmd = [sys.executable, os.path.abspath(__file__), "--case", str(seed), "--tool", args.tool,
            "--workdir", root, "--case-timeout", str(args.case_timeout)]
-    t0 = time.time()
-    p = None
-    try:
-        p = subprocess.run(cmd, capture_output=True, text=True, timeout=args.case_timeout + 120)
-        out = p.stdout.strip().splitlines()
-        res = json.loads(out[-1]) if out else None
-    except (subprocess.TimeoutExpired, ValueError):
-        res = None
-    if res is None:
-        res = {"seed": seed, "maps": {}, "broken": True, "seconds": {},
-               "failures": ["the case process died: rc %s, %s" % (p.returncode if p else "timeout",
-                                                                  (p.stderr if p else "")[-400:])]}
-    res["seconds"]["wall"] = round(time.time() - t0, 2)
-    return res
+    return sweep_runner.launch(cmd, seed, args.case_timeout + 120, lambda s: {
+        "seed": s, "maps": {}, "broken": True, "seconds": {}, "failures": []})
 
 
 def line(r):
@@ -141,7 +121,7 @@ def main():
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--case-timeout", type=float, default=240.0)
     ap.add_argument("--time-limit", type=float, default=None)
-    ap.add_argument("--tool", default=default_tool())
+    ap.add_argument("--tool", default=sweep_runner.default_tool())
     ap.add_argument("--results", default="wild_results.jsonl")
     ap.add_argument("--workdir", default=None)
     ap.add_argument("--summarize", default=None)
@@ -157,48 +137,22 @@ def main():
         print(json.dumps(r))
         return 0 if not r["failures"] else 1
     if args.summarize:
-        rs = {}
-        for ln in open(args.summarize):
-            if ln.strip():
-                r = json.loads(ln)
-                rs[r["seed"]] = r
-        results = [rs[k] for k in sorted(rs)]
+        results, seeds = sweep_runner.load_results(args.summarize)
         for r in results:
             print(line(r))
-        return summarize(results, sorted(rs), 0.0, None)
+        return summarize(results, seeds, 0.0, None)
     if args.count < 1 or args.jobs < 1:
         ap.error("--count and --jobs must be at least 1")
-    if not (os.path.exists(args.tool) or shutil.which(args.tool)):
-        ap.error("tubemap not found at %s (source the build's tubemap-env.sh or pass --tool)" % args.tool)
+    sweep_runner.check_tool(ap, args.tool)
     planned = list(range(args.start, args.start + args.count))
     root = args.workdir or tempfile.mkdtemp(prefix="tubemap-wild-")
-    results = []
     t0 = time.time()
     print("wild sweep: seeds %d..%d, %d job(s), tool %s" % (planned[0], planned[-1], args.jobs, args.tool))
     sys.stdout.flush()
-    with open(args.results, "a") as log, concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        pending, it = set(), iter(planned)
-        while True:
-            while len(pending) < args.jobs:
-                if args.time_limit is not None and time.time() - t0 > args.time_limit:
-                    break
-                seed = next(it, None)
-                if seed is None:
-                    break
-                pending.add(pool.submit(launch, args, seed, root))
-            if not pending:
-                break
-            done, pending = concurrent.futures.wait(pending, return_when=concurrent.futures.FIRST_COMPLETED)
-            for f in done:
-                r = f.result()
-                results.append(r)
-                log.write(json.dumps(r) + "\n")
-                log.flush()
-                print(line(r))
-                sys.stdout.flush()
+    results = sweep_runner.run_pool(planned, args.jobs, args.time_limit, args.results,
+                                    lambda seed: launch(args, seed, root), lambda r: print(line(r)))
     if not args.workdir:
         shutil.rmtree(root, ignore_errors=True)
-    results.sort(key=lambda r: r["seed"])
     if len(results) < len(planned):
         print("\nNOT ALL CASES RAN: %d of %d" % (len(results), len(planned)))
     return summarize(results, planned, time.time() - t0, args.jobs)
