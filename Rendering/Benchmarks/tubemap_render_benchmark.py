@@ -10,6 +10,8 @@ build/tubemap-env.sh).
 """
 import argparse
 import json
+import os
+import sys
 import time
 
 import numpy as np
@@ -17,6 +19,10 @@ import vtk
 from vtk.util import numpy_support as ns
 
 import tubemap
+
+# The transfer functions of the render tests (one definition).
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Testing", "Python"))
+from tubemap_render_testing import dvr_functions  # noqa: E402
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--repeat", type=int, default=2)
@@ -38,12 +44,7 @@ for p in ((60.0, 1.0, 6.0), (200.0, 4.0, 10.0), (320.0, 2.5, 4.0)):
 src.Update()
 setup = time.time() - t0
 
-ctf = vtk.vtkColorTransferFunction()
-ctf.AddRGBPoint(-1000, 0.2, 0.2, 0.2)
-ctf.AddRGBPoint(0, 0.95, 0.7, 0.6)
-otf = vtk.vtkPiecewiseFunction()
-otf.AddPoint(-700, 0.0)
-otf.AddPoint(-300, 0.9)
+ctf, otf = dvr_functions()
 
 
 def run(cls):

@@ -8,41 +8,22 @@ import vtk
 from vtk.util import numpy_support as ns
 
 import tubemap
+import tubemap_render_testing as shared
+from tubemap_render_testing import dvr_functions
 from tubemap_testing import ErrorCapture, check
 
 
 def flat_tube(polyps=(), noise=0.0, seed=1, **kw):
-    s = tubemap.vtkTubeMapFlatTubeSource()
-    for p in polyps:
-        s.AddPolyp(*p)
-    s.SetNoiseAmplitude(noise)
-    s.SetSeed(seed)
-    for k, v in kw.items():
-        getattr(s, "Set" + k)(v)
-    s.Update()
-    return s
+    return shared.flat_tube(polyps, NoiseAmplitude=noise, Seed=seed, **kw)
 
 
 def render(source, cls=tubemap.vtkTubeMapMapRayCaster, volume=True, **kw):
-    r = cls()
-    r.SetInputConnection(0, source.GetOutputPort(0))
-    if volume:
-        r.SetVolumeConnection(source.GetOutputPort(1))
-    r.GenerateHitPointsOn()
-    r.GenerateTriangleIdsOn()
-    for k, v in kw.items():
-        getattr(r, "Set" + k)(v)
-    r.Update()
-    return r
+    return shared.render(cls, source.GetOutputPort(0), source.GetOutputPort(1) if volume else None, **kw)
 
 
 def arrays(r):
-    o = r.GetOutput()
-    nx, ny, _ = o.GetDimensions()
-    pd = o.GetPointData()
-    rgba = ns.vtk_to_numpy(pd.GetScalars()).reshape(ny, nx, 4).astype(int)
-    hit = ns.vtk_to_numpy(pd.GetArray("HitPoint")).reshape(ny, nx, 3)
-    return o, rgba, hit
+    rgba, hit, _ = shared.images(r, int)
+    return r.GetOutput(), rgba, hit
 
 
 def inside_rectangle(o, length, height, margin=1e-3):
@@ -139,12 +120,7 @@ r = render(plain, volume=False, LongerSidePixels=400)
 check(r.GetNumberOfMapPixels() > 0, "no volume connected: the mesh is rendered")
 
 # 4. Direct volume rendering with VTK transfer functions.
-ctf = vtk.vtkColorTransferFunction()
-ctf.AddRGBPoint(-1000, 0.2, 0.2, 0.2)
-ctf.AddRGBPoint(0, 0.95, 0.7, 0.6)
-otf = vtk.vtkPiecewiseFunction()
-otf.AddPoint(-700, 0.0)
-otf.AddPoint(-300, 0.9)
+ctf, otf = dvr_functions()
 r = tubemap.vtkTubeMapMapRayCaster()
 r.SetInputConnection(0, plain.GetOutputPort(0))
 r.SetVolumeConnection(plain.GetOutputPort(1))

@@ -11,6 +11,8 @@ import vtk
 from vtk.util import numpy_support as ns
 
 import tubemap
+from tubemap_render_testing import dvr_functions, flat_tube, render
+from tubemap_render_testing import images as render_images
 from tubemap_testing import SKIP, ErrorCapture, check
 
 if not os.environ.get("DISPLAY"):
@@ -18,34 +20,8 @@ if not os.environ.get("DISPLAY"):
     sys.exit(SKIP)
 
 
-def flat_tube(polyps=(), **kw):
-    s = tubemap.vtkTubeMapFlatTubeSource()
-    for p in polyps:
-        s.AddPolyp(*p)
-    for k, v in kw.items():
-        getattr(s, "Set" + k)(*v) if isinstance(v, tuple) else getattr(s, "Set" + k)(v)
-    s.Update()
-    return s
-
-
-def render(cls, mesh_port, volume_port, **kw):
-    r = cls()
-    r.SetInputConnection(0, mesh_port)
-    r.SetVolumeConnection(volume_port)
-    r.GenerateHitPointsOn()
-    r.GenerateTriangleIdsOn()
-    for k, v in kw.items():
-        getattr(r, "Set" + k)(v)
-    r.Update()
-    return r
-
-
 def images(r):
-    o = r.GetOutput()
-    nx, ny, _ = o.GetDimensions()
-    pd = o.GetPointData()
-    rgba = ns.vtk_to_numpy(pd.GetScalars()).reshape(ny, nx, 4).astype(float)
-    hit = ns.vtk_to_numpy(pd.GetArray("HitPoint")).reshape(ny, nx, 3)
+    rgba, hit, _ = render_images(r)
     return rgba, hit
 
 
@@ -79,12 +55,7 @@ polyps = [(30.0, 1.0, 4.0), (60.0, 3.0, 6.0), (90.0, 5.0, 10.0)]
 noisy = flat_tube(polyps, NoiseAmplitude=25.0)
 compare("isosurface", noisy.GetOutputPort(0), noisy.GetOutputPort(1), LongerSidePixels=600)
 
-ctf = vtk.vtkColorTransferFunction()
-ctf.AddRGBPoint(-1000, 0.2, 0.2, 0.2)
-ctf.AddRGBPoint(0, 0.95, 0.7, 0.6)
-otf = vtk.vtkPiecewiseFunction()
-otf.AddPoint(-700, 0.0)
-otf.AddPoint(-300, 0.9)
+ctf, otf = dvr_functions()
 compare("direct volume rendering", noisy.GetOutputPort(0), noisy.GetOutputPort(1), LongerSidePixels=400,
         Mode=1, ColorTransferFunction=ctf, ScalarOpacity=otf)
 

@@ -22,6 +22,7 @@ import vtk
 from vtk.util import numpy_support as ns
 
 import tubemap
+from tubemap_render_testing import dvr_functions, flat_tube, images, render
 from tubemap_testing import SKIP, ErrorCapture, check
 
 if not os.environ.get("DISPLAY"):
@@ -35,40 +36,6 @@ def CPU():
     c.SobelGradientOff()
     return c
 GPU = tubemap.vtkTubeMapVolumeMapperMapRenderer
-
-
-def flat_tube(polyps=(), **kw):
-    s = tubemap.vtkTubeMapFlatTubeSource()
-    for p in polyps:
-        s.AddPolyp(*p)
-    for k, v in kw.items():
-        getattr(s, "Set" + k)(*v) if isinstance(v, tuple) else getattr(s, "Set" + k)(v)
-    s.Update()
-    return s
-
-
-def render(cls, mesh_port, volume_port, hits=True, **kw):
-    r = cls()
-    r.SetInputConnection(0, mesh_port)
-    r.SetVolumeConnection(volume_port)
-    r.SetGenerateHitPoints(hits)
-    r.GenerateTriangleIdsOn()
-    for k, v in kw.items():
-        getattr(r, "Set" + k)(v)
-    r.Update()
-    return r
-
-
-def images(r):
-    o = r.GetOutput()
-    nx, ny, _ = o.GetDimensions()
-    pd = o.GetPointData()
-    rgba = ns.vtk_to_numpy(pd.GetScalars()).reshape(ny, nx, 4).astype(float)
-    hit = pd.GetArray("HitPoint")
-    hit = ns.vtk_to_numpy(hit).reshape(ny, nx, 3) if hit else None
-    tri = pd.GetArray("TriangleId")
-    tri = ns.vtk_to_numpy(tri).reshape(ny, nx) if tri else None
-    return rgba, hit, tri
 
 
 def compare(name, mesh_port, volume_port, mean_tol, within_tol=0.99, **kw):
@@ -123,12 +90,7 @@ check(cpu.GetNumberOfFallbackPixels() == gpu.GetNumberOfFallbackPixels() > 0.9 *
       % (cpu.GetNumberOfFallbackPixels(), gpu.GetNumberOfFallbackPixels()))
 
 # 2. Direct volume rendering with the base class's transfer functions.
-ctf = vtk.vtkColorTransferFunction()
-ctf.AddRGBPoint(-1000, 0.2, 0.2, 0.2)
-ctf.AddRGBPoint(0, 0.95, 0.7, 0.6)
-otf = vtk.vtkPiecewiseFunction()
-otf.AddPoint(-700, 0.0)
-otf.AddPoint(-300, 0.9)
+ctf, otf = dvr_functions()
 cpu, gpu, _ = compare("direct volume rendering", noisy.GetOutputPort(0), noisy.GetOutputPort(1), 2.0,
                       LongerSidePixels=400, Mode=1, ColorTransferFunction=ctf, ScalarOpacity=otf)
 check(cpu.GetNumberOfLowOpacityPixels() == gpu.GetNumberOfLowOpacityPixels(),
