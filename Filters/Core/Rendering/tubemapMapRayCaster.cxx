@@ -374,28 +374,33 @@ void MapRayCaster::PrepareBlocks()
   }
 }
 
-template <class T>
-void MapRayCaster::CastRow(int row, const std::vector<MapPixelSample>& pixels, const T* voxels,
-  std::uint8_t* rgba, float* hit, MapRenderStats& stats) const
+namespace
 {
-  (void)row;
-  const MapRenderOptions& o = this->Opts;
-  const MapLighting& light = o.Lighting;
-  const rendering::VoxelSampler<T> S(voxels, this->Vol->Dimensions());
-  const Eigen::Matrix3d& M = this->Vol->IndexFromWorld();
-  const Eigen::Matrix3d MT = M.transpose();
-  const Vec3& origin = this->Vol->Origin();
-  const std::array<int, 3>& dims = this->Vol->Dimensions();
-  const double h = this->StepMm;
-  const double wall = o.WallValue;
-  const bool dvr = o.Mode == MapRenderMode::DirectVolume;
-  const bool sobel = o.SobelGradient;
-  const std::uint8_t* skip = this->Skip.data();
-  const int nbx = this->Blocks[0], nby = this->Blocks[1];
-  const double maxIdx[3] = { dims[0] - 1.0, dims[1] - 1.0, dims[2] - 1.0 };
+// One ray of the map: from the camera point Cp through the wall point Xp (length L, direction d,
+// l = -d towards the eye), in voxel-index space q0 + k dq, clipped to the samples kLo..kHi.
+struct MapRay
+{
+  Vec3 Xp, Cp, D, L, Q0, DQ;
+  double Length = 0.0, KLo = 0.0, KHi = 0.0;
+};
+
+// Empty-space skipping over MapRayCaster's blocks (see its Skip member).
+class BlockSkipper
+{
+public:
+  BlockSkipper(const std::uint8_t* skip, const std::array<int, 3>& dims, int nbx, int nby)
+    : skip(skip)
+    , dims(dims)
+    , nbx(nbx)
+    , nby(nby)
+    , maxIdx{ dims[0] - 1.0, dims[1] - 1.0, dims[2] - 1.0 }
+  {
+  }
+
   // If sample k (index-space position q) lies in a skippable block, returns the next sample
   // that may not (> k); otherwise k. The block of a sample is that of its interpolation cell.
-  auto skipFrom = [&](long k, const Vec3& q0, const Vec3& dq) -> long {
+  long From(long k, const Vec3& q0, const Vec3& dq) const
+  {
     const double q[3] = { q0[0] + k * dq[0], q0[1] + k * dq[1], q0[2] + k * dq[2] };
     int cell[3], b[3];
     for (int a = 0; a < 3; ++a)
@@ -424,8 +429,219 @@ void MapRayCaster::CastRow(int row, const std::vector<MapPixelSample>& pixels, c
     // The sample just before the exit is rechecked (rounding), so nothing is skipped wrongly.
     const double next = std::ceil(tExit) - 1.0;
     return next > static_cast<double>(k) + 1.0 && next < 9e18 ? static_cast<long>(next) : k + 1;
-  };
+  }
 
+private:
+  // Named as in the ray loop that this was taken from.
+  const std::uint8_t* skip;
+  const std::array<int, 3>& dims;
+  const int nbx, nby;
+  const double maxIdx[3];
+};
+
+// Isosurface mode: the first crossing of WallValue along the ray (regula falsi), shaded with
+// the volume's gradient; rays that never cross it are shaded at the wall point (fallback).
+template <class T>
+void CastIsosurface(const MapRenderOptions& o, const rendering::VoxelSampler<T>& S,
+  const Eigen::Matrix3d& MT, const MapVolume& vol, const BlockSkipper& skipper, double h,
+  const MapRay& ray, std::uint8_t* out, float* hp, MapRenderStats& stats)
+{
+  const MapLighting& light = o.Lighting;
+  const double wall = o.WallValue;
+  const bool sobel = o.SobelGradient;
+  const Vec3 &Xp = ray.Xp, &Cp = ray.Cp, &d = ray.D, &l = ray.L, &q0 = ray.Q0, &dq = ray.DQ;
+  const double L = ray.Length, kLo = ray.KLo, kHi = ray.KHi;
+  auto skipFrom = [&skipper](long k, const Vec3& a, const Vec3& b) { return skipper.From(k, a, b); };
+  bool found = false;
+  double tHit = 0.0;
+  if (kLo <= kHi)
+  {
+    const long k0 = static_cast<long>(kLo), k1 = static_cast<long>(kHi);
+    double fprev = std::numeric_limits<double>::quiet_NaN();
+    bool prevSkipped = false; // sample k-1 was skipped: below the wall, value not computed
+    for (long k = k0; k <= k1; ++k)
+    {
+      const long next = skipFrom(k, q0, dq);
+      if (next != k)
+      {
+        k = next - 1; // the loop's ++k lands on next
+        prevSkipped = true;
+        continue;
+      }
+      const double kk = static_cast<double>(k);
+      const double f = S(q0[0] + kk * dq[0], q0[1] + kk * dq[1], q0[2] + kk * dq[2]);
+      if (f >= wall && prevSkipped && k > k0)
+      {
+        const double km = kk - 1.0;
+        fprev = S(q0[0] + km * dq[0], q0[1] + km * dq[1], q0[2] + km * dq[2]);
+      }
+      prevSkipped = false;
+      if (f >= wall && fprev < wall)
+      {
+        // Bracket [t_{k-1}, t_k]: linear interpolation, then regula falsi.
+        double ta = (kk - 1.0) * h, tb = kk * h, fa = fprev, fb = f;
+        double t = ta + (wall - fa) / (fb - fa) * (tb - ta);
+        for (int it = 0; it < o.RefineSteps; ++it)
+        {
+          const double s = t / h;
+          const double ft = S(q0[0] + s * dq[0], q0[1] + s * dq[1], q0[2] + s * dq[2]);
+          if (!(ft == ft))
+          {
+            break;
+          }
+          if (ft < wall)
+          {
+            ta = t, fa = ft;
+          }
+          else
+          {
+            tb = t, fb = ft;
+          }
+          if (!(fb > fa))
+          {
+            break;
+          }
+          t = ta + (wall - fa) / (fb - fa) * (tb - ta);
+        }
+        tHit = t;
+        found = true;
+        break;
+      }
+      fprev = f;
+    }
+  }
+  Vec3 n = l;
+  Vec3 hitPoint;
+  if (found)
+  {
+    const double s = tHit / h;
+    const double qx = q0[0] + s * dq[0], qy = q0[1] + s * dq[1], qz = q0[2] + s * dq[2];
+    const Vec3 g = MT * (sobel ? S.SobelIndexGradient(qx, qy, qz) : S.IndexGradient(qx, qy, qz));
+    const double gl = g.norm();
+    if (gl > 0.0 && std::isfinite(gl))
+    {
+      n = -g / gl;
+    }
+    hitPoint = Cp + tHit * d;
+  }
+  else
+  {
+    ++stats.FallbackPixels;
+    const double s = L / h;
+    const Vec3 qx = q0 + s * dq;
+    if (vol.ContainsIndex(qx))
+    {
+      const Vec3 g = MT * (sobel ? S.SobelIndexGradient(qx[0], qx[1], qx[2])
+                                 : S.IndexGradient(qx[0], qx[1], qx[2]));
+      const double gl = g.norm();
+      if (gl > 0.0 && std::isfinite(gl))
+      {
+        n = -g / gl;
+        if (n.dot(l) < 0.0)
+        {
+          n = -n;
+        }
+      }
+    }
+    hitPoint = Xp;
+  }
+  WritePixel(out, Phong(o.SurfaceColor, n.dot(l), light));
+  if (hp)
+  {
+    hp[0] = float(hitPoint[0]), hp[1] = float(hitPoint[1]), hp[2] = float(hitPoint[2]);
+  }
+}
+
+// Direct volume rendering, front to back, to EarlyTermination opacity.
+template <class T>
+void CastDirectVolume(const MapRenderOptions& o, const rendering::VoxelSampler<T>& S,
+  const Eigen::Matrix3d& MT, const rendering::TransferTable& color,
+  const rendering::TransferTable& opacity, const BlockSkipper& skipper, double h,
+  const MapRay& ray, std::uint8_t* out, float* hp, MapRenderStats& stats)
+{
+  const MapLighting& light = o.Lighting;
+  const Vec3 &Xp = ray.Xp, &Cp = ray.Cp, &d = ray.D, &l = ray.L, &q0 = ray.Q0, &dq = ray.DQ;
+  const double kLo = ray.KLo, kHi = ray.KHi;
+  auto skipFrom = [&skipper](long k, const Vec3& a, const Vec3& b) { return skipper.From(k, a, b); };
+  Vec3 acc = Vec3::Zero();
+  double A = 0.0;
+  double tHalf = -1.0;
+  if (kLo <= kHi)
+  {
+    const long k0 = static_cast<long>(kLo), k1 = static_cast<long>(kHi);
+    for (long k = k0; k <= k1; ++k)
+    {
+      const long next = skipFrom(k, q0, dq);
+      if (next != k)
+      {
+        k = next - 1;
+        continue;
+      }
+      const double kk = static_cast<double>(k);
+      const double qx = q0[0] + kk * dq[0], qy = q0[1] + kk * dq[1], qz = q0[2] + kk * dq[2];
+      const double f = S(qx, qy, qz);
+      if (!(f == f))
+      {
+        continue;
+      }
+      float op[4];
+      opacity.Lookup(f, op);
+      const double alpha = op[3];
+      if (!(alpha > 0.0))
+      {
+        continue;
+      }
+      float col[4];
+      color.Lookup(f, col);
+      Vec3 rgb(col[0], col[1], col[2]);
+      if (o.ShadeVolume)
+      {
+        const Vec3 g = MT * S.IndexGradient(qx, qy, qz);
+        const double gl = g.norm();
+        rgb = (gl > 0.0 && std::isfinite(gl)) ? Phong(rgb, -g.dot(l) / gl, light)
+                                              : Vec3(rgb * (light.Ambient + light.Diffuse));
+      }
+      const double w = (1.0 - A) * alpha;
+      acc += w * rgb;
+      A += w;
+      if (tHalf < 0.0 && A >= 0.5)
+      {
+        tHalf = kk * h;
+      }
+      if (A >= o.EarlyTermination)
+      {
+        break;
+      }
+    }
+  }
+  if (A < 0.5)
+  {
+    ++stats.LowOpacityPixels;
+  }
+  WritePixel(out, acc + (1.0 - A) * o.Background);
+  if (hp)
+  {
+    const Vec3 p = tHalf >= 0.0 ? Vec3(Cp + tHalf * d) : Xp;
+    hp[0] = float(p[0]), hp[1] = float(p[1]), hp[2] = float(p[2]);
+  }
+}
+}
+
+template <class T>
+void MapRayCaster::CastRow(int row, const std::vector<MapPixelSample>& pixels, const T* voxels,
+  std::uint8_t* rgba, float* hit, MapRenderStats& stats) const
+{
+  (void)row;
+  const MapRenderOptions& o = this->Opts;
+  const MapLighting& light = o.Lighting;
+  const rendering::VoxelSampler<T> S(voxels, this->Vol->Dimensions());
+  const Eigen::Matrix3d& M = this->Vol->IndexFromWorld();
+  const Eigen::Matrix3d MT = M.transpose();
+  const Vec3& origin = this->Vol->Origin();
+  const std::array<int, 3>& dims = this->Vol->Dimensions();
+  const double h = this->StepMm;
+  const bool dvr = o.Mode == MapRenderMode::DirectVolume;
+  const BlockSkipper skipper(this->Skip.data(), dims, this->Blocks[0], this->Blocks[1]);
   for (const MapPixelSample& px : pixels)
   {
     const Triangle& tri = this->MapMesh.Triangles[static_cast<std::size_t>(px.Triangle)];
@@ -449,178 +665,24 @@ void MapRayCaster::CastRow(int row, const std::vector<MapPixelSample>& pixels, c
       ++stats.FallbackPixels;
       continue;
     }
-    const Vec3 d = D / L;
-    const Vec3 q0 = M * (Cp - origin);
-    const Vec3 dq = (M * d) * h; // index-space step
+    MapRay ray;
+    ray.Xp = Xp;
+    ray.Cp = Cp;
+    ray.Length = L;
+    ray.D = D / L;
+    ray.Q0 = M * (Cp - origin);
+    ray.DQ = (M * ray.D) * h; // index-space step
     const double tEnd = o.FarFactor * L + o.FarOffset;
-    double kLo = 0.0, kHi = 0.0;
-    ClipRayToGrid(q0, dq, dims, tEnd, h, kLo, kHi);
-    const Vec3 l = -d;
-
-    if (!dvr)
+    ClipRayToGrid(ray.Q0, ray.DQ, dims, tEnd, h, ray.KLo, ray.KHi);
+    ray.L = -ray.D;
+    if (dvr)
     {
-      bool found = false;
-      double tHit = 0.0;
-      if (kLo <= kHi)
-      {
-        const long k0 = static_cast<long>(kLo), k1 = static_cast<long>(kHi);
-        double fprev = std::numeric_limits<double>::quiet_NaN();
-        bool prevSkipped = false; // sample k-1 was skipped: below the wall, value not computed
-        for (long k = k0; k <= k1; ++k)
-        {
-          const long next = skipFrom(k, q0, dq);
-          if (next != k)
-          {
-            k = next - 1; // the loop's ++k lands on next
-            prevSkipped = true;
-            continue;
-          }
-          const double kk = static_cast<double>(k);
-          const double f = S(q0[0] + kk * dq[0], q0[1] + kk * dq[1], q0[2] + kk * dq[2]);
-          if (f >= wall && prevSkipped && k > k0)
-          {
-            const double km = kk - 1.0;
-            fprev = S(q0[0] + km * dq[0], q0[1] + km * dq[1], q0[2] + km * dq[2]);
-          }
-          prevSkipped = false;
-          if (f >= wall && fprev < wall)
-          {
-            // Bracket [t_{k-1}, t_k]: linear interpolation, then regula falsi.
-            double ta = (kk - 1.0) * h, tb = kk * h, fa = fprev, fb = f;
-            double t = ta + (wall - fa) / (fb - fa) * (tb - ta);
-            for (int it = 0; it < o.RefineSteps; ++it)
-            {
-              const double s = t / h;
-              const double ft = S(q0[0] + s * dq[0], q0[1] + s * dq[1], q0[2] + s * dq[2]);
-              if (!(ft == ft))
-              {
-                break;
-              }
-              if (ft < wall)
-              {
-                ta = t, fa = ft;
-              }
-              else
-              {
-                tb = t, fb = ft;
-              }
-              if (!(fb > fa))
-              {
-                break;
-              }
-              t = ta + (wall - fa) / (fb - fa) * (tb - ta);
-            }
-            tHit = t;
-            found = true;
-            break;
-          }
-          fprev = f;
-        }
-      }
-      Vec3 n = l;
-      Vec3 hitPoint;
-      if (found)
-      {
-        const double s = tHit / h;
-        const double qx = q0[0] + s * dq[0], qy = q0[1] + s * dq[1], qz = q0[2] + s * dq[2];
-        const Vec3 g = MT * (sobel ? S.SobelIndexGradient(qx, qy, qz) : S.IndexGradient(qx, qy, qz));
-        const double gl = g.norm();
-        if (gl > 0.0 && std::isfinite(gl))
-        {
-          n = -g / gl;
-        }
-        hitPoint = Cp + tHit * d;
-      }
-      else
-      {
-        ++stats.FallbackPixels;
-        const double s = L / h;
-        const Vec3 qx = q0 + s * dq;
-        if (this->Vol->ContainsIndex(qx))
-        {
-          const Vec3 g = MT * (sobel ? S.SobelIndexGradient(qx[0], qx[1], qx[2])
-                                     : S.IndexGradient(qx[0], qx[1], qx[2]));
-          const double gl = g.norm();
-          if (gl > 0.0 && std::isfinite(gl))
-          {
-            n = -g / gl;
-            if (n.dot(l) < 0.0)
-            {
-              n = -n;
-            }
-          }
-        }
-        hitPoint = Xp;
-      }
-      WritePixel(out, Phong(o.SurfaceColor, n.dot(l), light));
-      if (hp)
-      {
-        hp[0] = float(hitPoint[0]), hp[1] = float(hitPoint[1]), hp[2] = float(hitPoint[2]);
-      }
-      continue;
+      CastDirectVolume(
+        o, S, MT, this->ColorLUT, this->OpacityLUT, skipper, h, ray, out, hp, stats);
     }
-
-    // Direct volume rendering, front to back.
-    Vec3 acc = Vec3::Zero();
-    double A = 0.0;
-    double tHalf = -1.0;
-    if (kLo <= kHi)
+    else
     {
-      const long k0 = static_cast<long>(kLo), k1 = static_cast<long>(kHi);
-      for (long k = k0; k <= k1; ++k)
-      {
-        const long next = skipFrom(k, q0, dq);
-        if (next != k)
-        {
-          k = next - 1;
-          continue;
-        }
-        const double kk = static_cast<double>(k);
-        const double qx = q0[0] + kk * dq[0], qy = q0[1] + kk * dq[1], qz = q0[2] + kk * dq[2];
-        const double f = S(qx, qy, qz);
-        if (!(f == f))
-        {
-          continue;
-        }
-        float op[4];
-        this->OpacityLUT.Lookup(f, op);
-        const double alpha = op[3];
-        if (!(alpha > 0.0))
-        {
-          continue;
-        }
-        float col[4];
-        this->ColorLUT.Lookup(f, col);
-        Vec3 rgb(col[0], col[1], col[2]);
-        if (o.ShadeVolume)
-        {
-          const Vec3 g = MT * S.IndexGradient(qx, qy, qz);
-          const double gl = g.norm();
-          rgb = (gl > 0.0 && std::isfinite(gl)) ? Phong(rgb, -g.dot(l) / gl, light)
-                                                : Vec3(rgb * (light.Ambient + light.Diffuse));
-        }
-        const double w = (1.0 - A) * alpha;
-        acc += w * rgb;
-        A += w;
-        if (tHalf < 0.0 && A >= 0.5)
-        {
-          tHalf = kk * h;
-        }
-        if (A >= o.EarlyTermination)
-        {
-          break;
-        }
-      }
-    }
-    if (A < 0.5)
-    {
-      ++stats.LowOpacityPixels;
-    }
-    WritePixel(out, acc + (1.0 - A) * o.Background);
-    if (hp)
-    {
-      const Vec3 p = tHalf >= 0.0 ? Vec3(Cp + tHalf * d) : Xp;
-      hp[0] = float(p[0]), hp[1] = float(p[1]), hp[2] = float(p[2]);
+      CastIsosurface(o, S, MT, *this->Vol, skipper, h, ray, out, hp, stats);
     }
   }
 }
