@@ -767,12 +767,7 @@ int vtkTubeMapDICOMSeriesReader::RequestInformation(
     }
     this->ReadTime = this->GetMTime();
   }
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), this->Cache->GetExtent(), 6);
-  outInfo->Set(vtkDataObject::SPACING(), this->Cache->GetSpacing(), 3);
-  outInfo->Set(vtkDataObject::ORIGIN(), this->Cache->GetOrigin(), 3);
-  outInfo->Set(vtkDataObject::DIRECTION(), this->Cache->GetDirectionMatrix()->GetData(), 9);
-  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 1);
+  tubemap::itkbridge::SetImageInformation(outputVector, this->Cache);
   return 1;
 }
 

@@ -3,8 +3,11 @@
 
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
 #include <vtkMatrix3x3.h>
 #include <vtkPointData.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
 
 #include <algorithm>
 
@@ -35,6 +38,15 @@ void ToVTK(HUImage* image, vtkImageData* output, const char* scalarName)
   scalars->SetNumberOfTuples(n);
   std::copy(image->GetBufferPointer(), image->GetBufferPointer() + n, scalars->GetPointer(0));
   output->GetPointData()->SetScalars(scalars);
+}
+void SetImageInformation(vtkInformationVector* outputVector, vtkImageData* image)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), image->GetExtent(), 6);
+  outInfo->Set(vtkDataObject::SPACING(), image->GetSpacing(), 3);
+  outInfo->Set(vtkDataObject::ORIGIN(), image->GetOrigin(), 3);
+  outInfo->Set(vtkDataObject::DIRECTION(), image->GetDirectionMatrix()->GetData(), 9);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 1);
 }
 }
 }

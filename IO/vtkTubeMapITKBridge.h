@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 class vtkImageData;
+class vtkInformationVector;
 
 namespace tubemap
 {
@@ -59,6 +60,10 @@ private:
 // Copies voxels, origin, spacing and direction matrix (patient LPS world coordinates) into
 // `output`; the scalars are a float array named `scalarName`.
 void ToVTK(HUImage* image, vtkImageData* output, const char* scalarName);
+
+// What both readers' RequestInformation publish about the volume they read (`image`): whole
+// extent, spacing, origin, direction and one float scalar.
+void SetImageInformation(vtkInformationVector* outputVector, vtkImageData* image);
 }
 }
 

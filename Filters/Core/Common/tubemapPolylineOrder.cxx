@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tubemapPolylineOrder.h"
 
+#include "tubemapMedian.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -8,20 +10,6 @@
 
 namespace tubemap
 {
-namespace
-{
-double Median(std::vector<double> v)
-{
-  if (v.empty())
-  {
-    return 0.0;
-  }
-  const size_t m = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + static_cast<long>(m), v.end());
-  return v[m];
-}
-}
-
 double SegmentToNeighbourRatio(const Polyline3& points)
 {
   Polyline3 p;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tubemapCenterlineFit.h"
 
+#include "tubemapMedian.h"
 #include "tubemapPolylineOrder.h"
 #include "tubemapSurfacePointGrid.h"
 
@@ -30,17 +31,6 @@ std::string Format(const char* fmt, double a, double b = 0, double c = 0, double
   char buf[512];
   std::snprintf(buf, sizeof buf, fmt, a, b, c, d);
   return buf;
-}
-
-double Median(std::vector<double> v)
-{
-  if (v.empty())
-  {
-    return 0.0;
-  }
-  const size_t m = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + static_cast<long>(m), v.end());
-  return v[m];
 }
 
 // Parity of the crossings of the rays from a point along +x, +y and +z with the closed surface.
