@@ -29,12 +29,7 @@ int vtkTubeMapCenterlineExtraction::FillInputPortInformation(int, vtkInformation
 int vtkTubeMapCenterlineExtraction::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
-  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
-  {
-    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
-  }
+  tubemap::imagingbridge::RequestWholeExtent(inputVector[0]);
   return 1;
 }
 

@@ -5,6 +5,9 @@
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkMatrix3x3.h>
 #include <vtkPointData.h>
 #include <vtkSMPTools.h>
@@ -195,6 +198,15 @@ void AddFieldVector(vtkFieldData* fd, const char* name, const Vec3& value)
   a->InsertNextTuple(value.data());
   fd->RemoveArray(name);
   fd->AddArray(a);
+}
+void RequestWholeExtent(vtkInformationVector* port)
+{
+  vtkInformation* inInfo = port->GetInformationObject(0);
+  if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  }
 }
 }
 }

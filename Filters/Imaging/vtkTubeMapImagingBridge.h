@@ -14,6 +14,7 @@
 class vtkDataArray;
 class vtkFieldData;
 class vtkImageData;
+class vtkInformationVector;
 
 namespace tubemap
 {
@@ -36,6 +37,10 @@ std::string FieldString(vtkFieldData* fd, const char* name);
 void AddFieldString(vtkFieldData* fd, const char* name, const std::string& value);
 void AddFieldNumber(vtkFieldData* fd, const char* name, double value);
 void AddFieldVector(vtkFieldData* fd, const char* name, const Vec3& value);
+
+// RequestUpdateExtent of the imaging filters: the whole extent of the input on `port` (their
+// algorithms are global: components, distance transforms, surfaces).
+void RequestWholeExtent(vtkInformationVector* port);
 }
 }
 

@@ -57,12 +57,7 @@ int vtkTubeMapLumenSurface::RequestUpdateExtent(
 {
   for (int port = 0; port < 2; ++port)
   {
-    vtkInformation* inInfo = inputVector[port]->GetInformationObject(0);
-    if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
-    {
-      inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-        inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
-    }
+    tubemap::imagingbridge::RequestWholeExtent(inputVector[port]);
   }
   return 1;
 }
