@@ -53,6 +53,8 @@
 
 #include "tubemapFiltersModule.h"
 
+#include "vtkTubeMapViewPlane.h"
+
 #include <vtkPolyDataAlgorithm.h>
 
 #include <string>
@@ -64,14 +66,7 @@ public:
   vtkTypeMacro(vtkTubeMapContextPreservingMap, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum ViewModes
-  {
-    Supine = 0,
-    RightUp = 1,
-    Direction = 2,
-    Automatic = 3,
-    FromInput = 4
-  };
+  vtkTubeMapViewPlaneProperties();
   enum Ports
   {
     MapPort = 0,
@@ -82,16 +77,6 @@ public:
     TargetPort = 5,
     StagesPort = 6
   };
-  vtkSetClampMacro(ViewMode, int, Supine, FromInput);
-  vtkGetMacro(ViewMode, int);
-  vtkSetVector3Macro(Right, double);
-  vtkGetVector3Macro(Right, double);
-  vtkSetVector3Macro(Up, double);
-  vtkGetVector3Macro(Up, double);
-  vtkSetVector3Macro(ViewDirection, double);
-  vtkGetVector3Macro(ViewDirection, double);
-  vtkSetVector3Macro(UpHint, double);
-  vtkGetVector3Macro(UpHint, double);
   vtkSetMacro(Repair, bool);
   vtkGetMacro(Repair, bool);
   vtkBooleanMacro(Repair, bool);
@@ -112,11 +97,7 @@ protected:
 private:
   vtkTubeMapContextPreservingMap(const vtkTubeMapContextPreservingMap&) = delete;
   void operator=(const vtkTubeMapContextPreservingMap&) = delete;
-  int ViewMode = Supine;
-  double Right[3] = { 1, 0, 0 };
-  double Up[3] = { 0, 0, 1 };
-  double ViewDirection[3] = { 0, 1, 0 };
-  double UpHint[3] = { 0, 0, 1 };
+  vtkTubeMapViewPlaneMembers();
   bool Repair = true;
   double TargetMinAngle = 20.0;
   std::string Solver = "default";

@@ -25,6 +25,8 @@
 
 #include "tubemapFiltersModule.h"
 
+#include "vtkTubeMapViewPlane.h"
+
 #include <vtkPolyDataAlgorithm.h>
 
 class TUBEMAPFILTERS_EXPORT vtkTubeMapSkeletonLayout : public vtkPolyDataAlgorithm
@@ -34,24 +36,7 @@ public:
   vtkTypeMacro(vtkTubeMapSkeletonLayout, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum ViewModes
-  {
-    Supine = 0,
-    RightUp = 1,
-    Direction = 2,
-    Automatic = 3,
-    FromInput = 4
-  };
-  vtkSetClampMacro(ViewMode, int, Supine, FromInput);
-  vtkGetMacro(ViewMode, int);
-  vtkSetVector3Macro(Right, double);
-  vtkGetVector3Macro(Right, double);
-  vtkSetVector3Macro(Up, double);
-  vtkGetVector3Macro(Up, double);
-  vtkSetVector3Macro(ViewDirection, double);
-  vtkGetVector3Macro(ViewDirection, double);
-  vtkSetVector3Macro(UpHint, double);
-  vtkGetVector3Macro(UpHint, double);
+  vtkTubeMapViewPlaneProperties();
   vtkSetClampMacro(Spacing, double, 1e-6, 1e6);
   vtkGetMacro(Spacing, double);
   vtkSetMacro(SpaceSections, bool);
@@ -72,11 +57,7 @@ protected:
 private:
   vtkTubeMapSkeletonLayout(const vtkTubeMapSkeletonLayout&) = delete;
   void operator=(const vtkTubeMapSkeletonLayout&) = delete;
-  int ViewMode = Supine;
-  double Right[3] = { 1, 0, 0 };
-  double Up[3] = { 0, 0, 1 };
-  double ViewDirection[3] = { 0, 1, 0 };
-  double UpHint[3] = { 0, 0, 1 };
+  vtkTubeMapViewPlaneMembers();
   double Spacing = 1.0;
   bool SpaceSections = true;
   bool RestoreLength = true;

@@ -26,6 +26,7 @@
 #define vtkTubeMapSkeletonProjection_h
 
 #include "vtkTubeMapSkeletonFilter.h"
+#include "vtkTubeMapViewPlane.h"
 
 class TUBEMAPFILTERS_EXPORT vtkTubeMapSkeletonProjection : public vtkTubeMapSkeletonFilter
 {
@@ -34,24 +35,7 @@ public:
   vtkTypeMacro(vtkTubeMapSkeletonProjection, vtkTubeMapSkeletonFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum ViewModes
-  {
-    Supine = 0,
-    RightUp = 1,
-    Direction = 2,
-    Automatic = 3,
-    FromInput = 4
-  };
-  vtkSetClampMacro(ViewMode, int, Supine, FromInput);
-  vtkGetMacro(ViewMode, int);
-  vtkSetVector3Macro(Right, double);
-  vtkGetVector3Macro(Right, double);
-  vtkSetVector3Macro(Up, double);
-  vtkGetVector3Macro(Up, double);
-  vtkSetVector3Macro(ViewDirection, double);
-  vtkGetVector3Macro(ViewDirection, double);
-  vtkSetVector3Macro(UpHint, double);
-  vtkGetVector3Macro(UpHint, double);
+  vtkTubeMapViewPlaneProperties();
 
   /// Connects the data set whose field data holds the view plane (ViewMode FromInput).
   void SetViewSourceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
@@ -64,11 +48,7 @@ protected:
 private:
   vtkTubeMapSkeletonProjection(const vtkTubeMapSkeletonProjection&) = delete;
   void operator=(const vtkTubeMapSkeletonProjection&) = delete;
-  int ViewMode = Supine;
-  double Right[3] = { 1, 0, 0 };
-  double Up[3] = { 0, 0, 1 };
-  double ViewDirection[3] = { 0, 1, 0 };
-  double UpHint[3] = { 0, 0, 1 };
+  vtkTubeMapViewPlaneMembers();
 };
 
 #endif
