@@ -488,6 +488,34 @@ void ConnectEars(Triangulator& tr, const std::vector<std::array<int, 3>>& ears, 
   }
 }
 
+namespace
+{
+// Turns around vertex a from its triangle, across the edge (a, V[ia+1]) (forward) or (V[ia+2], a),
+// to the triangle with the counter-clockwise edge a->b: its index and the index of the vertex
+// opposite that edge. Forward stops when it comes back round.
+bool SpinToEdge(const Triangulator& tr, int a, int b, bool forward, int& found, int& fk)
+{
+  int t = tr.VertexTri[a];
+  for (int spin = 0; spin < 4096 && t >= 0; ++spin)
+  {
+    const Tri& A = tr.T[t];
+    const int ia = Triangulator::Index3(A, a);
+    if (A.V[(ia + 1) % 3] == b)
+    {
+      found = t;
+      fk = (ia + 2) % 3;
+      return true;
+    }
+    t = A.N[forward ? (ia + 2) % 3 : (ia + 1) % 3];
+    if (forward && t == tr.VertexTri[a])
+    {
+      break;
+    }
+  }
+  return false;
+}
+}
+
 void FlipToDelaunay(Triangulator& tr, Index n)
 {
   std::vector<std::pair<int, int>> stack;
@@ -508,47 +536,18 @@ void FlipToDelaunay(Triangulator& tr, Index n)
     edges.push_back({ tr.T[t].V[(k + 1) % 3], tr.T[t].V[(k + 2) % 3] });
   }
   std::size_t guard = 0;
-  const std::size_t maxFlips = 20 * static_cast<std::size_t>(n) * static_cast<std::size_t>(n) + 1000;
+  const std::size_t maxFlips =
+    20 * static_cast<std::size_t>(n) * static_cast<std::size_t>(n) + 1000;
   while (!edges.empty() && guard++ < maxFlips)
   {
     const auto [a, b] = edges.back();
     edges.pop_back();
-    // Find the triangle with edge a->b (counter-clockwise) around a.
-    int t = tr.VertexTri[a];
+    // Find the triangle with edge a->b (counter-clockwise) around a; round the other way too
+    // for a boundary vertex.
     int found = -1, fk = -1;
-    for (int spin = 0; spin < 4096 && t >= 0; ++spin)
+    if (!SpinToEdge(tr, a, b, true, found, fk))
     {
-      const Tri& A = tr.T[t];
-      const int ia = Triangulator::Index3(A, a);
-      if (A.V[(ia + 1) % 3] == b)
-      {
-        found = t;
-        fk = (ia + 2) % 3;
-        break;
-      }
-      // Rotate around a: the neighbour across the edge (a, V[ia+1]) (opposite V[ia+2]).
-      t = A.N[(ia + 2) % 3];
-      if (t == tr.VertexTri[a])
-      {
-        break;
-      }
-    }
-    if (found < 0)
-    {
-      // Boundary vertex: rotate the other way.
-      t = tr.VertexTri[a];
-      for (int spin = 0; spin < 4096 && t >= 0; ++spin)
-      {
-        const Tri& A = tr.T[t];
-        const int ia = Triangulator::Index3(A, a);
-        if (A.V[(ia + 1) % 3] == b)
-        {
-          found = t;
-          fk = (ia + 2) % 3;
-          break;
-        }
-        t = A.N[(ia + 1) % 3];
-      }
+      SpinToEdge(tr, a, b, false, found, fk);
     }
     if (found < 0 || tr.T[found].C[fk] || tr.T[found].N[fk] < 0)
     {
