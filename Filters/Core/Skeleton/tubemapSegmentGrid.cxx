@@ -146,6 +146,20 @@ void SegmentGrid::Remove(Index s)
   this->SegmentCells[s] = { 0, 0, -1, -1 };
 }
 
+void SegmentGrid::MovePoint(Polyline2& points, Index k, const Vec2& q)
+{
+  const Index n = static_cast<Index>(points.size());
+  points[k] = q;
+  if (k > 0)
+  {
+    this->Update(k - 1, points[k - 1], points[k]);
+  }
+  if (k + 1 < n)
+  {
+    this->Update(k, points[k], points[k + 1]);
+  }
+}
+
 void SegmentGrid::Update(Index s, const Vec2& a, const Vec2& b)
 {
   if (s < 0 || s >= this->SegmentCount())

@@ -44,6 +44,10 @@ public:
   // Re-bins segment s whose end points are now a and b.
   void Update(Index s, const Vec2& a, const Vec2& b);
 
+  // Moves point k of the open polyline the grid holds to q and re-bins its one or two segments
+  // (the step every point-moving pass of the skeleton layout makes after its checks).
+  void MovePoint(Polyline2& points, Index k, const Vec2& q);
+
   // Calls visit(segment) once for each segment binned in a cell overlapping the box
   // [lo, hi] (a superset of the segments whose bounding box meets it). visit returns true to
   // stop early; Visit returns true when it was stopped.

@@ -82,6 +82,24 @@ std::vector<double> Cumulative(const P& points)
   }
   return s;
 }
+
+// A skeleton record of the points (validated; `what` names them in errors) with their radius,
+// arc length and their own indices as OriginalIndex.
+template <class S, class P>
+S MakeRecord(const P& points, const std::vector<double>& radius, const char* what)
+{
+  ValidatePoints(points, radius, what);
+  S s;
+  s.Points = points;
+  s.Radius = radius;
+  s.ArcLength = Cumulative(points);
+  s.OriginalIndex.resize(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    s.OriginalIndex[i] = static_cast<double>(i);
+  }
+  return s;
+}
 }
 
 void ValidateCenterline(
@@ -108,32 +126,12 @@ void ValidateSkeleton(const Skeleton2& s, const std::string& what)
 
 Skeleton3 MakeSkeleton3(const Polyline3& points, const std::vector<double>& radius)
 {
-  ValidatePoints(points, radius, "centerline");
-  Skeleton3 s;
-  s.Points = points;
-  s.Radius = radius;
-  s.ArcLength = Cumulative(points);
-  s.OriginalIndex.resize(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i)
-  {
-    s.OriginalIndex[i] = static_cast<double>(i);
-  }
-  return s;
+  return MakeRecord<Skeleton3>(points, radius, "centerline");
 }
 
 Skeleton2 MakeSkeleton2(const Polyline2& points, const std::vector<double>& radius)
 {
-  ValidatePoints(points, radius, "skeleton");
-  Skeleton2 s;
-  s.Points = points;
-  s.Radius = radius;
-  s.ArcLength = Cumulative(points);
-  s.OriginalIndex.resize(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i)
-  {
-    s.OriginalIndex[i] = static_cast<double>(i);
-  }
-  return s;
+  return MakeRecord<Skeleton2>(points, radius, "skeleton");
 }
 
 std::vector<double> CumulativeArcLength(const Polyline3& points)

@@ -61,9 +61,7 @@ Skeleton2 Smooth(const Skeleton2& input, const SmoothOptions& options, SmoothRep
         ++report.MovesRejected;
         continue;
       }
-      P[k] = q;
-      grid.Update(k - 1, P[k - 1], P[k]);
-      grid.Update(k, P[k], P[k + 1]);
+      grid.MovePoint(P, k, q); // k is interior: both its segments are re-binned
       ++report.MovesApplied;
     }
     if (!taubin || it % 2 == 1)

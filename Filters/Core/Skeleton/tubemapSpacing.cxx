@@ -289,15 +289,7 @@ void Separate(Polyline2& P, const std::vector<double>& R, const std::vector<doub
     {
       return false;
     }
-    P[j] = q;
-    if (j > 0)
-    {
-      sgrid.Update(j - 1, P[j - 1], P[j]);
-    }
-    if (j + 1 < n)
-    {
-      sgrid.Update(j, P[j], P[j + 1]);
-    }
+    sgrid.MovePoint(P, j, q);
     return true;
   };
   auto moveHalving = [&](Index j, const Vec2& d) {
@@ -772,15 +764,7 @@ Skeleton2 Space(const Skeleton2& input, const SpacingOptions& options, SpacingRe
         ++report.MovesUndone;
         continue;
       }
-      P[j] = q;
-      if (j > 0)
-      {
-        grid.Update(j - 1, P[j - 1], P[j]);
-      }
-      if (j + 1 < n)
-      {
-        grid.Update(j, P[j], P[j + 1]);
-      }
+      grid.MovePoint(P, j, q);
       ++applied;
     }
     report.MovesApplied += applied;

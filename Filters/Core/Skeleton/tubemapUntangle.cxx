@@ -542,15 +542,7 @@ Index RecoverSegmentLengths(Polyline2& P, const std::vector<double>& target, int
         {
           continue;
         }
-        P[k] = q;
-        if (k > 0)
-        {
-          grid.Update(k - 1, P[k - 1], P[k]);
-        }
-        if (k + 1 < n)
-        {
-          grid.Update(k, P[k], P[k + 1]);
-        }
+        grid.MovePoint(P, k, q);
         ++moved;
       }
     }
