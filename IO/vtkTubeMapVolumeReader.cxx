@@ -110,6 +110,15 @@ void AddVector(vtkFieldData* fd, const char* name, double x, double y, double z)
   a->InsertNextTuple3(x, y, z);
   fd->AddArray(a);
 }
+
+// The view plane of a volume without a DICOM header: supine, as the volume's LPS axes give it
+// (right = +x, up = +z, looking along -y).
+void AddSupineViewPlane(vtkFieldData* fd)
+{
+  AddVector(fd, "ViewRight", 1, 0, 0);
+  AddVector(fd, "ViewUp", 0, 0, 1);
+  AddVector(fd, "ViewNormal", 0, -1, 0);
+}
 }
 
 vtkTubeMapVolumeReader::vtkTubeMapVolumeReader()
@@ -143,10 +152,7 @@ bool vtkTubeMapVolumeReader::Read()
       this->Cache->Initialize();
       return false;
     }
-    vtkFieldData* fd = this->Cache->GetFieldData();
-    AddVector(fd, "ViewRight", 1, 0, 0);
-    AddVector(fd, "ViewUp", 0, 0, 1);
-    AddVector(fd, "ViewNormal", 0, -1, 0);
+    AddSupineViewPlane(this->Cache->GetFieldData());
     return true;
   }
   itk::ImageIOBase::Pointer io = IOFor(this->FileName);
@@ -191,10 +197,7 @@ bool vtkTubeMapVolumeReader::Read()
     this->Cache->Initialize();
     return false;
   }
-  vtkFieldData* fd = this->Cache->GetFieldData();
-  AddVector(fd, "ViewRight", 1, 0, 0);
-  AddVector(fd, "ViewUp", 0, 0, 1);
-  AddVector(fd, "ViewNormal", 0, -1, 0);
+  AddSupineViewPlane(this->Cache->GetFieldData());
   return true;
 }
 

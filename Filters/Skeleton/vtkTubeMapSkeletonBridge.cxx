@@ -48,20 +48,38 @@ void FillSkeletonArrays(vtkPolyData* input, const std::vector<Index>& ids, std::
   fetch(ArrayNames::ArcLength, arc);
   fetch(ArrayNames::OriginalIndex, original);
 }
+
+Skeleton3 MakeFrom(const Polyline3& points, const std::vector<double>& radius)
+{
+  return MakeSkeleton3(points, radius);
+}
+
+Skeleton2 MakeFrom(const Polyline2& points, const std::vector<double>& radius)
+{
+  return MakeSkeleton2(points, radius);
+}
+
+// The skeleton record of `points` (the polyline points `ids` of input) with input's Radius
+// and, when complete, OriginalIndex arrays.
+template <class S, class P>
+S WithSkeletonArrays(vtkPolyData* input, const std::vector<Index>& ids, const P& points)
+{
+  std::vector<double> radius, arc, original;
+  FillSkeletonArrays(input, ids, radius, arc, original);
+  S s = MakeFrom(points, radius);
+  if (original.size() == points.size())
+  {
+    s.OriginalIndex = original;
+  }
+  return s;
+}
 }
 
 Skeleton3 ToSkeleton3(vtkPolyData* input)
 {
   std::vector<Index> ids;
   const Polyline3 points = ToPolyline3(input, &ids);
-  std::vector<double> radius, arc, original;
-  FillSkeletonArrays(input, ids, radius, arc, original);
-  Skeleton3 s = MakeSkeleton3(points, radius);
-  if (original.size() == points.size())
-  {
-    s.OriginalIndex = original;
-  }
-  return s;
+  return WithSkeletonArrays<Skeleton3>(input, ids, points);
 }
 
 Skeleton2 ToSkeleton2(vtkPolyData* input)
@@ -83,14 +101,7 @@ Skeleton2 ToSkeleton2(vtkPolyData* input)
     }
     p2.emplace_back(p.x(), p.y());
   }
-  std::vector<double> radius, arc, original;
-  FillSkeletonArrays(input, ids, radius, arc, original);
-  Skeleton2 s = MakeSkeleton2(p2, radius);
-  if (original.size() == p2.size())
-  {
-    s.OriginalIndex = original;
-  }
-  return s;
+  return WithSkeletonArrays<Skeleton2>(input, ids, p2);
 }
 
 Skeleton3 SourceSkeleton3(vtkPolyData* projected)
@@ -111,14 +122,7 @@ Skeleton3 SourceSkeleton3(vtkPolyData* projected)
     a->GetTuple(id, p);
     points.emplace_back(p[0], p[1], p[2]);
   }
-  std::vector<double> radius, arc, original;
-  FillSkeletonArrays(projected, ids, radius, arc, original);
-  Skeleton3 s = MakeSkeleton3(points, radius);
-  if (original.size() == points.size())
-  {
-    s.OriginalIndex = original;
-  }
-  return s;
+  return WithSkeletonArrays<Skeleton3>(projected, ids, points);
 }
 
 namespace
