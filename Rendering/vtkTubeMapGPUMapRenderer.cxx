@@ -2,6 +2,7 @@
 #include "vtkTubeMapGPUMapRenderer.h"
 
 #include "tubemapMapRayCaster.h"
+#include "vtkTubeMapOpenGLContext.h"
 
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLBufferObject.h>
@@ -430,23 +431,13 @@ bool vtkTubeMapGPUMapRenderer::RenderImage(const tubemap::MapRayCaster& caster,
     this->Window->SetSize(16, 16);
     this->Window->SetMultiSamples(0);
   }
-  auto* ctx = vtkOpenGLRenderWindow::SafeDownCast(this->Window);
+  std::string contextError;
+  vtkOpenGLRenderWindow* ctx =
+    tubemap::MakeMapContextCurrent(this->Window, this->OpenGLRenderer, contextError);
   if (!ctx)
   {
-    vtkErrorMacro(<< "VTK's render window is not an OpenGL window");
+    vtkErrorMacro(<< contextError);
     return false;
-  }
-  ctx->Initialize();
-  ctx->MakeCurrent();
-  if (!ctx->IsCurrent())
-  {
-    vtkErrorMacro(<< "could not make an OpenGL context current");
-    return false;
-  }
-  {
-    const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-    const char* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
-    this->OpenGLRenderer = std::string(renderer ? renderer : "?") + ", OpenGL " + (version ? version : "?");
   }
   vtkOpenGLState* state = ctx->GetState();
   const std::array<int, 3>& dims = volume->Dimensions();

@@ -2,6 +2,7 @@
 #include "vtkTubeMapVolumeMapperMapRenderer.h"
 
 #include "tubemapMapRayCaster.h"
+#include "vtkTubeMapOpenGLContext.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
@@ -501,23 +502,13 @@ bool vtkTubeMapVolumeMapperMapRenderer::RenderImage(const tubemap::MapRayCaster&
     in.Observer->SetClientData(&in.Uniforms);
     in.Mapper->AddObserver(vtkCommand::UpdateShaderEvent, in.Observer);
   }
-  auto* ctx = vtkOpenGLRenderWindow::SafeDownCast(in.Window);
+  std::string contextError;
+  vtkOpenGLRenderWindow* ctx =
+    tubemap::MakeMapContextCurrent(in.Window, this->OpenGLRenderer, contextError);
   if (!ctx)
   {
-    vtkErrorMacro(<< "VTK's render window is not an OpenGL window");
+    vtkErrorMacro(<< contextError);
     return false;
-  }
-  ctx->Initialize();
-  ctx->MakeCurrent();
-  if (!ctx->IsCurrent())
-  {
-    vtkErrorMacro(<< "could not make an OpenGL context current");
-    return false;
-  }
-  {
-    const char* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-    const char* v = reinterpret_cast<const char*>(glGetString(GL_VERSION));
-    this->OpenGLRenderer = std::string(r ? r : "?") + ", OpenGL " + (v ? v : "?");
   }
 
   // One 3D texture (the ray texels address it directly; VTK's partitioned textures are not

@@ -16,21 +16,9 @@ import numpy as np
 import vtk
 import tubemap
 from vtk.util.numpy_support import vtk_to_numpy
-from tubemap_testing import check
+from tubemap_testing import check, distances_to_polyline
 
 SPACING = 1.5
-
-
-def distances_to_polyline(points, line):
-    a, b = line[:-1], line[1:]
-    ab = b - a
-    l2 = np.maximum((ab * ab).sum(1), 1e-300)
-    out = np.empty(len(points))
-    for s in range(0, len(points), 256):
-        p = points[s:s + 256, None, :]
-        t = np.clip(((p - a) * ab).sum(2) / l2, 0.0, 1.0)
-        out[s:s + 256] = np.linalg.norm(a + t[..., None] * ab - p, axis=2).min(1)
-    return out
 
 
 def vector(fd, name):

@@ -23,6 +23,21 @@ def check(condition, message):
     print("ok: " + message)
 
 
+def distances_to_polyline(points, line):
+    """Distance from each point (n x 3) to the polyline `line` (segments between consecutive
+    points), in blocks of 256 points to bound the memory."""
+    import numpy as np
+    a, b = line[:-1], line[1:]
+    ab = b - a
+    l2 = np.maximum((ab * ab).sum(1), 1e-300)
+    out = np.empty(len(points))
+    for s in range(0, len(points), 256):
+        p = points[s:s + 256, None, :]
+        t = np.clip(((p - a) * ab).sum(2) / l2, 0.0, 1.0)
+        out[s:s + 256] = np.linalg.norm(a + t[..., None] * ab - p, axis=2).min(1)
+    return out
+
+
 class ErrorCapture:
     """Collects VTK error text (instead of printing it) so a test can check the message."""
 
