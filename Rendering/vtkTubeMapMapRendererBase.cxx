@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapMapRendererBase.h"
+#include "vtkTubeMapParallelGather.h"
 
 #include "tubemapArrayNames.h"
 #include "tubemapMapRayCaster.h"
@@ -174,12 +175,14 @@ int vtkTubeMapMapRendererBase::RequestInformation(
 }
 
 int vtkTubeMapMapRendererBase::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   // The whole mesh and the whole volume, whatever part of the image is asked for (rays go
-  // anywhere in the volume).
+  // anywhere in the volume). Under ParaView's MPI server the mesh's pieces are asked for as
+  // usual and gathered to rank 0 in RequestData instead: asking every rank for the whole mesh
+  // would have every rank compute the whole map upstream.
   vtkInformation* meshInfo = inputVector[0]->GetInformationObject(0);
-  if (meshInfo)
+  if (meshInfo && !tubemap::vtkbridge::ParallelInputs::Applies(outputVector))
   {
     meshInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
     meshInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
@@ -200,6 +203,14 @@ int vtkTubeMapMapRendererBase::RequestUpdateExtent(
 int vtkTubeMapMapRendererBase::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
+  if (!parallel.ComputesHere())
+  {
+    return 1;
+  }
+  inputVector = parallel.Inputs();
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkImageData* output = vtkImageData::GetData(outInfo);
   output->Initialize();

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapContextPreservingMap.h"
+#include "vtkTubeMapParallelGather.h"
 
 #include "vtkTubeMapCoreBridge.h"
 #include "vtkTubeMapSkeletonBridge.h"
@@ -101,6 +102,14 @@ int vtkTubeMapContextPreservingMap::FillInputPortInformation(int port, vtkInform
 int vtkTubeMapContextPreservingMap::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
+  if (!parallel.ComputesHere())
+  {
+    return 1;
+  }
+  inputVector = parallel.Inputs();
   using namespace tubemap::vtkbridge;
   vtkPolyData* mesh = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* centerline = vtkPolyData::GetData(inputVector[1]);

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapCenterlineExtraction.h"
+#include "vtkTubeMapParallelGather.h"
 
 #include "vtkTubeMapCoreBridge.h"
 #include "vtkTubeMapImagingBridge.h"
@@ -41,6 +42,14 @@ int vtkTubeMapCenterlineExtraction::RequestUpdateExtent(
 int vtkTubeMapCenterlineExtraction::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
+  if (!parallel.ComputesHere())
+  {
+    return 1;
+  }
+  inputVector = parallel.Inputs();
   namespace ib = tubemap::imagingbridge;
   namespace names = tubemap::ArrayNames;
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);

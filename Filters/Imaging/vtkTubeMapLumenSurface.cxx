@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapLumenSurface.h"
+#include "vtkTubeMapParallelGather.h"
 
 #include "vtkTubeMapCoreBridge.h"
 #include "vtkTubeMapImagingBridge.h"
@@ -96,6 +97,14 @@ struct StepTimer
 int vtkTubeMapLumenSurface::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
+  if (!parallel.ComputesHere())
+  {
+    return 1;
+  }
+  inputVector = parallel.Inputs();
   namespace ib = tubemap::imagingbridge;
   vtkImageData* maskImage = vtkImageData::GetData(inputVector[0]);
   vtkImageData* ctImage =

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapMapNavigation.h"
+#include "vtkTubeMapParallelGather.h"
 
 #include "vtkTubeMapCoreBridge.h"
 
@@ -99,6 +100,14 @@ int vtkTubeMapMapNavigation::FillInputPortInformation(int port, vtkInformation* 
 int vtkTubeMapMapNavigation::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
+  if (!parallel.ComputesHere())
+  {
+    return 1;
+  }
+  inputVector = parallel.Inputs();
   namespace names = tubemap::ArrayNames;
   vtkPolyData* map = vtkPolyData::GetData(inputVector[0]);
   vtkPointSet* points = inputVector[1]->GetNumberOfInformationObjects() > 0

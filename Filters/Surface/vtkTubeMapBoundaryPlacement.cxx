@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapBoundaryPlacement.h"
+#include "vtkTubeMapParallelGather.h"
 
 #include "vtkTubeMapCoreBridge.h"
 #include "vtkTubeMapSurfaceBridge.h"
@@ -33,6 +34,14 @@ vtkTubeMapBoundaryPlacement::vtkTubeMapBoundaryPlacement()
 int vtkTubeMapBoundaryPlacement::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
+  if (!parallel.ComputesHere())
+  {
+    return 1;
+  }
+  inputVector = parallel.Inputs();
   using namespace tubemap;
   using namespace tubemap::vtkbridge;
   vtkPolyData* disk = vtkPolyData::GetData(inputVector[0]);

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapMeshValidation.h"
+#include "vtkTubeMapParallelGather.h"
 
 #include "vtkTubeMapCoreBridge.h"
 
@@ -19,6 +20,14 @@ vtkStandardNewMacro(vtkTubeMapMeshValidation);
 int vtkTubeMapMeshValidation::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
+  if (!parallel.ComputesHere())
+  {
+    return 1;
+  }
+  inputVector = parallel.Inputs();
   using namespace tubemap;
   using namespace tubemap::vtkbridge;
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);

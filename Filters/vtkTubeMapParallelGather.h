@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// TubeMap's filters under ParaView's MPI server (pvserver -n N, pvbatch under mpiexec).
+//
+// ParaView runs every filter on every rank, each with its own piece of the data (piece r of N
+// requested on rank r). TubeMap's method is global (one skeleton, one conformal map of the whole
+// surface), so a filter cannot work on a piece: ParallelInputs gathers every input's pieces to
+// rank 0, rank 0 computes once, and the other ranks return empty outputs without a message.
+// Polydata pieces are merged into one surface whose duplicated boundary points are welded (by the
+// GlobalIds attribute when every piece has one, restoring the original point and cell order;
+// otherwise by exact coordinates); a mesh held by one rank alone is passed on unchanged, so the
+// map is bit-identical to the serial run. Image pieces are assembled into one image.
+//
+// Gathering happens only when the pipeline asks for more than one piece under a controller with
+// more than one process: a program that runs whole, independent pipelines on each MPI rank (a
+// cohort) requests one piece and is left alone. Without VTK::ParallelCore (a VTK built without
+// it) ParallelInputs is a pass-through.
+//
+// Private to TubeMap's modules (not wrapped, not installed).
+#ifndef vtkTubeMapParallelGather_h
+#define vtkTubeMapParallelGather_h
+
+#include <vtkSmartPointer.h>
+
+#include <vector>
+
+class vtkAlgorithm;
+class vtkInformationVector;
+
+namespace tubemap
+{
+namespace vtkbridge
+{
+class ParallelInputs
+{
+public:
+  // Collective when gathering: every rank's RequestData must construct it, first thing, before
+  // any early return (ParaView updates a pipeline on all ranks together, so they all do).
+  ParallelInputs(vtkAlgorithm* algorithm, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector);
+
+  // Whether RequestData gathers: a controller with more than one process and a request for more
+  // than one piece on the first output. A filter whose RequestUpdateExtent asks its inputs for
+  // the whole data (piece 0 of 1) must pass the request on unchanged instead when this holds, or
+  // every rank would compute the whole result.
+  static bool Applies(vtkInformationVector* outputVector);
+
+  // False on ranks > 0 when gathering: their outputs have been emptied, RequestData returns 1.
+  bool ComputesHere() const { return this->Computes; }
+  // The inputs to compute with: the gathered ones on rank 0, the pipeline's own otherwise.
+  vtkInformationVector** Inputs() { return this->Pointers.data(); }
+  // Whether the pieces were gathered (more than one rank).
+  bool Gathered() const { return this->DidGather; }
+
+private:
+  bool Computes = true;
+  bool DidGather = false;
+  std::vector<vtkSmartPointer<vtkInformationVector>> Vectors;
+  std::vector<vtkInformationVector*> Pointers;
+};
+}
+}
+
+#endif

@@ -1,0 +1,144 @@
+"""The one-step map under ParaView's MPI server: run by pvbatch alone (--write REF: the serial
+reference) or by `mpiexec -n N pvbatch` (--compare REF), through Testing/Scripts/run_mpi_pvbatch.py,
+which also checks that no rank printed an error.
+
+Pipeline: the surface (the coarse phantom, or the real 20k colon read with ParaView's legacy VTK
+reader) and its centerline -> optionally RedistributeDataSet + ExtractSurface (the mesh spread
+over the ranks as ParaView does for large data, optionally with GenerateGlobalIds first) ->
+TubeMapContextPreservingMap -> TubeMapMapRayCaster (CPU, no CT). Rank 0's map and image are
+written (reference) or compared bit for bit with the reference; the other ranks must hold none of
+them (the data information summed over the ranks equals rank 0's own).
+
+Not a test_*.py file: ctest registers it explicitly (Testing/CMakeLists.txt), with mpiexec."""
+import argparse
+import os
+import sys
+
+from paraview.simple import *  # noqa: F401,F403
+from paraview import servermanager
+
+# vtk modules of ParaView's VTK.
+from paraview.vtk.util import numpy_support as ns  # noqa: E402
+from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLImageDataWriter
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
+import numpy as np
+
+
+def check(cond, msg):
+    print(("ok: " if cond else "FAIL: ") + msg)
+    sys.stdout.flush()
+    if not cond:
+        sys.exit(1)
+
+
+p = argparse.ArgumentParser()
+p.add_argument("--data", choices=["phantom", "colon"], required=True)
+p.add_argument("--redistribute", action="store_true")
+p.add_argument("--global-ids", action="store_true", help="GenerateGlobalIds before RedistributeDataSet")
+p.add_argument("--write", help="folder for the serial reference")
+p.add_argument("--compare", help="folder of the serial reference")
+p.add_argument("--unordered", action="store_true",
+               help="the mesh's point order is lost (RedistributeDataSet without global ids): compare the "
+               "map point by point through Position3D, within round-off, instead of bit for bit")
+a = p.parse_args()
+
+ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+print("ranks: %d" % ranks)
+LoadPlugin(os.environ["TUBEMAP_PLUGIN"], remote=False, ns=globals())
+
+if a.data == "colon":
+    colon = os.path.join(os.environ.get("TUBEMAP_DATA_DIR", ""), "gca-colon")
+    surface_file = os.path.join(colon, "large_intestine_20k.vtk")
+    if not os.path.exists(surface_file):
+        print("SKIP: the real colon is not at %s" % surface_file)
+        sys.exit(77)
+    mesh = LegacyVTKReader(FileNames=[surface_file])
+    centerline = TubeMapMidlineJSONReader(FileName=os.path.join(colon, "large_intestine_path.json"))
+else:
+    src = TubeMapColonPhantom(Seed=1, RingSpacing=4.0, VerticesPerRing=32, GenerateVolume=0)
+    mesh, centerline = OutputPort(src, 0), OutputPort(src, 1)
+
+if a.redistribute:
+    if a.global_ids:
+        mesh = GenerateGlobalIds(Input=mesh)
+    red = RedistributeDataSet(Input=mesh)
+    surf = ExtractSurface(Input=red)
+    surf.UpdatePipeline()
+    total = surf.GetDataInformation().GetNumberOfCells()
+    own = surf.GetClientSideObject().GetOutputDataObject(0).GetNumberOfCells()
+    if ranks > 1:
+        # Otherwise the test would not test the gathering of pieces.
+        check(0 < own < total, "the mesh is spread over the ranks (rank 0 holds %d of %d cells)" % (own, total))
+    mesh = surf
+
+cpm = TubeMapContextPreservingMap(Input=mesh, Centerline=centerline)
+ray = TubeMapMapRayCasterCPU(Input=OutputPort(cpm, 0), Mode=2, LongerSidePixels=160)
+ray.UpdatePipeline()
+m = cpm.GetClientSideObject().GetOutputDataObject(0)
+image = ray.GetClientSideObject().GetOutputDataObject(0)
+check(m.GetNumberOfCells() > 1000, "rank 0 holds the map (%d triangles)" % m.GetNumberOfCells())
+check(m.GetFieldData().GetArray("Map.Valid").GetValue(0) == 1.0, "the map is valid (Map.Valid = 1)")
+info = cpm.GetDataInformation()
+check(info.GetNumberOfPoints() == m.GetNumberOfPoints() and info.GetNumberOfCells() == m.GetNumberOfCells(),
+      "the other ranks hold no map (%d points over all ranks, %d on rank 0)"
+      % (info.GetNumberOfPoints(), m.GetNumberOfPoints()))
+check(image.GetNumberOfPoints() > 1000, "rank 0 holds the ray-cast image (%s)" % (image.GetDimensions(),))
+check(ray.GetDataInformation().GetNumberOfPoints() == image.GetNumberOfPoints(),
+      "the other ranks hold no image")
+
+if a.write:
+    os.makedirs(a.write, exist_ok=True)
+    for w, d, name in ((vtkXMLPolyDataWriter(), m, "map.vtp"), (vtkXMLImageDataWriter(), image, "image.vti")):
+        w.SetInputData(d)
+        w.SetDataModeToBinary()
+        w.SetCompressorTypeToNone()
+        w.SetFileName(os.path.join(a.write, name))
+        check(w.Write() == 1, "wrote %s" % name)
+
+if a.compare:
+    refmap = os.path.join(a.compare, "map.vtp")
+    check(os.path.exists(refmap), "the serial reference exists (%s)" % refmap)
+    r = vtkXMLPolyDataReader()
+    r.SetFileName(refmap)
+    r.Update()
+    ref = r.GetOutput()
+    if a.unordered:
+        # Vertices matched through their 3D position (rounded, so that round-off does not change
+        # the order; seam vertices share a position and are told apart by their map position).
+        def by_position(d):
+            pos = ns.vtk_to_numpy(d.GetPointData().GetArray("Position3D")).astype(np.float64)
+            xy = ns.vtk_to_numpy(d.GetPoints().GetData()).astype(np.float64)
+            keys = np.concatenate([np.round(pos, 4), np.round(xy, 2)], axis=1)
+            order = np.lexsort(keys.T[::-1])
+            return pos[order], xy[order]
+        p1, x1 = by_position(m)
+        p2, x2 = by_position(ref)
+        check(p1.shape == p2.shape, "as many map vertices as the serial map (%s vs %s)" % (p1.shape, p2.shape))
+        dp = float(np.abs(p1 - p2).max())
+        check(dp <= 1e-6 * float(np.abs(p2).max()), "the map's vertices are the serial map's (max |diff| in 3D %.3g)" % dp)
+        extent = float(np.abs(x2).max())
+        diff = float(np.abs(x1 - x2).max())
+        check(diff <= 1e-6 * extent, "the map's points match the serial run's within round-off (max |diff| %.3g)" % diff)
+        check(m.GetNumberOfCells() == ref.GetNumberOfCells(), "as many triangles as the serial map")
+    else:
+        x = ns.vtk_to_numpy(m.GetPoints().GetData())
+        y = ns.vtk_to_numpy(ref.GetPoints().GetData())
+        same = x.shape == y.shape and x.dtype == y.dtype and np.array_equal(x.view(np.uint8), y.view(np.uint8))
+        check(same, "the map's points are bit-identical to the serial run's (%s vs %s%s)"
+              % (x.shape, y.shape, "" if x.shape != y.shape else ", max |diff| %.3g" % float(np.abs(x - y).max())))
+        cx = ns.vtk_to_numpy(m.GetPolys().GetConnectivityArray())
+        cy = ns.vtk_to_numpy(ref.GetPolys().GetConnectivityArray())
+        check(np.array_equal(cx, cy), "the map's triangles are the serial run's")
+    ri = vtkXMLImageDataReader()
+    ri.SetFileName(os.path.join(a.compare, "image.vti"))
+    ri.Update()
+    si = ns.vtk_to_numpy(image.GetPointData().GetScalars())
+    sr = ns.vtk_to_numpy(ri.GetOutput().GetPointData().GetScalars())
+    same = si.shape == sr.shape and np.array_equal(si, sr)
+    if a.unordered:
+        # The map differs from the serial one by round-off, so a pixel on an edge may too.
+        differ = int(np.any(si != sr, axis=1).sum()) if si.shape == sr.shape else -1
+        check(0 <= differ <= si.shape[0] // 100, "the ray-cast image is the serial run's (%d pixels differ)" % differ)
+    else:
+        check(same, "the ray-cast image equals the serial run's")
+print("ok: done")
