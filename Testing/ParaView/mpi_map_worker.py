@@ -37,14 +37,30 @@ p.add_argument("--redistribute", action="store_true")
 p.add_argument("--global-ids", action="store_true", help="GenerateGlobalIds before RedistributeDataSet")
 p.add_argument("--write", help="folder for the serial reference")
 p.add_argument("--compare", help="folder of the serial reference")
+p.add_argument("--connect", type=int, metavar="PORT",
+               help="run as a pvpython client of a pvserver (started with mpiexec) on this port")
 p.add_argument("--unordered", action="store_true",
                help="the mesh's point order is lost (RedistributeDataSet without global ids): compare the "
                "map point by point through Position3D, within round-off, instead of bit for bit")
 a = p.parse_args()
 
-ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+if a.connect:
+    connection = Connect("localhost", a.connect)
+    check(connection is not None and connection.IsRemote(), "connected to pvserver on port %d" % a.connect)
+    ranks = connection.GetNumberOfDataPartitions()
+else:
+    ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
 print("ranks: %d" % ranks)
-LoadPlugin(os.environ["TUBEMAP_PLUGIN"], remote=False, ns=globals())
+LoadPlugin(os.environ["TUBEMAP_PLUGIN"], remote=bool(a.connect), ns=globals())
+
+
+def rank0(proxy):
+    """Rank 0's output: its own object under pvbatch; under a client, the data fetched from the
+    server (all ranks' pieces appended; the checks on the data information below show that the
+    other ranks contribute nothing)."""
+    if a.connect:
+        return servermanager.Fetch(proxy)
+    return proxy.GetClientSideObject().GetOutputDataObject(0)
 
 if a.data == "colon":
     colon = os.path.join(os.environ.get("TUBEMAP_DATA_DIR", ""), "gca-colon")
@@ -65,17 +81,27 @@ if a.redistribute:
     surf = ExtractSurface(Input=red)
     surf.UpdatePipeline()
     total = surf.GetDataInformation().GetNumberOfCells()
-    own = surf.GetClientSideObject().GetOutputDataObject(0).GetNumberOfCells()
-    if ranks > 1:
+    if ranks > 1 and not a.connect:
+        own = surf.GetClientSideObject().GetOutputDataObject(0).GetNumberOfCells()
         # Otherwise the test would not test the gathering of pieces.
         check(0 < own < total, "the mesh is spread over the ranks (rank 0 holds %d of %d cells)" % (own, total))
     mesh = surf
 
 cpm = TubeMapContextPreservingMap(Input=mesh, Centerline=centerline)
+# The map alone first, as a user would (issue 19: rank 1 printed "the centerline input has no
+# points"), then a ray cast of it, which must not recompute it.
+cpm.UpdatePipeline()
+check(cpm.GetDataInformation().GetNumberOfCells() > 1000, "the map alone: %d triangles over all ranks"
+      % cpm.GetDataInformation().GetNumberOfCells())
 ray = TubeMapMapRayCasterCPU(Input=OutputPort(cpm, 0), Mode=2, LongerSidePixels=160)
+if not a.connect:
+    executed = cpm.GetClientSideObject().GetOutputDataObject(0).GetMTime()
+    ray.UpdatePipeline()
+    check(cpm.GetClientSideObject().GetOutputDataObject(0).GetMTime() == executed,
+          "the ray cast reused the map (not computed again)")
 ray.UpdatePipeline()
-m = cpm.GetClientSideObject().GetOutputDataObject(0)
-image = ray.GetClientSideObject().GetOutputDataObject(0)
+m = rank0(cpm)
+image = rank0(ray)
 check(m.GetNumberOfCells() > 1000, "rank 0 holds the map (%d triangles)" % m.GetNumberOfCells())
 check(m.GetFieldData().GetArray("Map.Valid").GetValue(0) == 1.0, "the map is valid (Map.Valid = 1)")
 info = cpm.GetDataInformation()
@@ -102,6 +128,9 @@ if a.compare:
     r.SetFileName(refmap)
     r.Update()
     ref = r.GetOutput()
+    check(info.GetNumberOfPoints() == ref.GetNumberOfPoints() and info.GetNumberOfCells() == ref.GetNumberOfCells(),
+          "all ranks together hold one map, the serial run's size (%d points, %d triangles)"
+          % (info.GetNumberOfPoints(), info.GetNumberOfCells()))
     if a.unordered:
         # Vertices matched through their 3D position (rounded, so that round-off does not change
         # the order; seam vertices share a position and are told apart by their map position).

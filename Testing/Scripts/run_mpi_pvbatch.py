@@ -1,15 +1,57 @@
 """Runs a pvbatch script alone (NPROCS 1) or under `mpiexec -n NPROCS` and checks what the ranks
 print: no rank may print an error (VTK's "ERROR:" or loguru's "ERR|"), and rank 0 must end with
 "ok: done". Exit 77 (skipped) passes through; --needs FILE skips when FILE is absent.
+With --server, `mpiexec -n NPROCS pvserver` is started instead and the script runs in pvpython as
+its client (SCRIPT ARGS --connect PORT); the server's ranks must print no error either.
 
-usage: run_mpi_pvbatch.py NPROCS [--needs FILE] -- SCRIPT ARGS...
+usage: run_mpi_pvbatch.py NPROCS [--needs FILE] [--server] -- SCRIPT ARGS...
 Environment: TUBEMAP_MPIEXEC, TUBEMAP_PVBATCH (the programs), from ctest."""
 import os
+import shutil
+import socket
 import re
 import signal
 import subprocess
 import sys
 import time
+
+
+def run(cmd, env, timeout):
+    """(exit code or None on timeout, stdout and stderr together)."""
+    print("running: %s" % " ".join(cmd))
+    sys.stdout.flush()
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env,
+                            start_new_session=True)
+    try:
+        out, _ = proc.communicate(timeout=timeout)
+        return proc.returncode, out
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        out, _ = proc.communicate()
+        return None, out
+
+
+def free_port():
+    s = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+def listening(port):
+    """Whether a socket listens on the TCP port (from /proc/net/tcp*: connecting to probe it
+    would count as pvserver's client)."""
+    for name in ("/proc/net/tcp", "/proc/net/tcp6"):
+        try:
+            with open(name) as f:
+                for row in f.readlines()[1:]:
+                    cols = row.split()
+                    if int(cols[1].rsplit(":", 1)[1], 16) == port and cols[3] == "0A":
+                        return True
+        except OSError:
+            pass
+    return False
 
 
 def main():
@@ -23,42 +65,77 @@ def main():
     if needs and not os.path.exists(needs):
         print("SKIP: %s not found" % needs)
         return 77
+    server = "--server" in opts
     pvbatch = os.environ.get("TUBEMAP_PVBATCH", "pvbatch")
-    cmd = [pvbatch, "--force-offscreen-rendering"] + script
     env = dict(os.environ)
-    if nprocs > 1:
-        # Running as root on a machine with fewer cores than ranks (this one has 2): mpiexec
-        # refuses both unless told. Waiting ranks yield their core instead of spinning on it.
-        cmd = [os.environ.get("TUBEMAP_MPIEXEC", "mpiexec"), "--allow-run-as-root", "--oversubscribe",
-               "--tag-output", "-n", str(nprocs)] + cmd
-        env["OMPI_MCA_mpi_yield_when_idle"] = "1"
     # A plugin found through PV_PLUGIN_PATH as well as loaded by the script is loaded twice (an
     # ERR line): the scripts load it themselves.
     env.pop("PV_PLUGIN_PATH", None)
-    print("running: %s" % " ".join(cmd))
-    sys.stdout.flush()
+    # Running as root on a machine with fewer cores than ranks (this one has 2): mpiexec refuses
+    # both unless told. Waiting ranks yield their core instead of spinning on it.
+    env["OMPI_MCA_mpi_yield_when_idle"] = "1"
+    mpiexec = [os.environ.get("TUBEMAP_MPIEXEC", "mpiexec"), "--allow-run-as-root", "--oversubscribe",
+               "--tag-output", "-n", str(nprocs)]
+    timeout = float(os.environ.get("TUBEMAP_MPI_TIMEOUT", "240"))
     t = time.time()
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env,
-                            start_new_session=True)
-    try:
-        out, _ = proc.communicate(timeout=float(os.environ.get("TUBEMAP_MPI_TIMEOUT", "240")))
-    except subprocess.TimeoutExpired:
-        os.killpg(proc.pid, signal.SIGKILL)
-        out, _ = proc.communicate()
-        print(out)
+    server_out = ""
+    if server:
+        pvserver = os.path.join(os.path.dirname(pvbatch), "pvserver")
+        pvpython = os.path.join(os.path.dirname(pvbatch), "pvpython")
+        if not (shutil.which(pvserver) and shutil.which(pvpython)):
+            print("SKIP: pvserver or pvpython not found beside %s" % pvbatch)
+            return 77
+        port = free_port()
+        scmd = mpiexec + [pvserver, "--force-offscreen-rendering", "--server-port=%d" % port]
+        print("server: %s" % " ".join(scmd))
+        log = open(os.path.join(os.environ.get("TMPDIR", "/tmp"), "tubemap-mpi-pvserver-%d.log" % port), "w+")
+        sproc = subprocess.Popen(scmd, stdout=log, stderr=subprocess.STDOUT, text=True, env=env,
+                                 start_new_session=True)
+        try:
+            deadline = time.time() + 60
+            while time.time() < deadline and sproc.poll() is None and not listening(port):
+                time.sleep(0.2)
+            if not listening(port):
+                log.seek(0)
+                print(log.read())
+                print("FAIL: pvserver does not listen on port %d" % port)
+                return 1
+            code, out = run([pvpython, "--force-offscreen-rendering"] + script + ["--connect", str(port)],
+                            env, timeout)
+            # pvserver ends when its client disconnects.
+            try:
+                sproc.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                pass
+        finally:
+            if sproc.poll() is None:
+                os.killpg(sproc.pid, signal.SIGKILL)
+                sproc.wait()
+            log.seek(0)
+            server_out = log.read()
+            log.close()
+            os.unlink(log.name)
+        print("--- pvserver:\n%s\n--- client:" % server_out)
+    else:
+        cmd = [pvbatch, "--force-offscreen-rendering"] + script
+        if nprocs > 1:
+            cmd = mpiexec + cmd
+        code, out = run(cmd, env, timeout)
+    print(out)
+    if code is None:
         print("FAIL: timed out after %.0f s" % (time.time() - t))
         return 1
-    print(out)
-    print("%d rank(s), %.1f s, exit code %d" % (nprocs, time.time() - t, proc.returncode))
-    if proc.returncode == 77 or re.search(r"^(\[\d+,0\]<stdout>:)?SKIP", out, re.M):
+    print("%d rank(s), %.1f s, exit code %d" % (nprocs, time.time() - t, code))
+    out = server_out + out
+    if code == 77 or re.search(r"^(\[\d+,0\]<stdout>:)?SKIP", out, re.M):
         return 77
     errors = [line for line in out.splitlines() if "ERROR" in line or "ERR|" in line]
     ok = True
     if errors:
         print("FAIL: %d error line(s), the first: %s" % (len(errors), errors[0]))
         ok = False
-    if proc.returncode != 0:
-        print("FAIL: exit code %d" % proc.returncode)
+    if code != 0:
+        print("FAIL: exit code %d" % code)
         ok = False
     if not re.search(r"^(\[\d+,0\]<stdout>:)?ok: done", out, re.M):
         print("FAIL: rank 0 did not finish (no 'ok: done')")
