@@ -32,13 +32,16 @@ def check(cond, msg):
 
 
 p = argparse.ArgumentParser()
-p.add_argument("--data", choices=["phantom", "colon"], required=True)
+p.add_argument("--data", choices=["phantom", "colon", "imaging"], required=True,
+               help="imaging: the phantom's CT -> lumen segmentation, lumen surface, centerline extraction")
 p.add_argument("--redistribute", action="store_true")
 p.add_argument("--global-ids", action="store_true", help="GenerateGlobalIds before RedistributeDataSet")
 p.add_argument("--write", help="folder for the serial reference")
 p.add_argument("--compare", help="folder of the serial reference")
 p.add_argument("--connect", type=int, metavar="PORT",
                help="run as a pvpython client of a pvserver (started with mpiexec) on this port")
+p.add_argument("--bad", action="store_true",
+               help="give the surface as the centerline too: rank 0 alone must report the error")
 p.add_argument("--unordered", action="store_true",
                help="the mesh's point order is lost (RedistributeDataSet without global ids): compare the "
                "map point by point through Position3D, within round-off, instead of bit for bit")
@@ -62,7 +65,9 @@ def rank0(proxy):
         return servermanager.Fetch(proxy)
     return proxy.GetClientSideObject().GetOutputDataObject(0)
 
-if a.data == "colon":
+if a.data == "imaging":
+    pass
+elif a.data == "colon":
     colon = os.path.join(os.environ.get("TUBEMAP_DATA_DIR", ""), "gca-colon")
     surface_file = os.path.join(colon, "large_intestine_20k.vtk")
     if not os.path.exists(surface_file):
@@ -87,87 +92,131 @@ if a.redistribute:
         check(0 < own < total, "the mesh is spread over the ranks (rank 0 holds %d of %d cells)" % (own, total))
     mesh = surf
 
-cpm = TubeMapContextPreservingMap(Input=mesh, Centerline=centerline)
-# The map alone first, as a user would (issue 19: rank 1 printed "the centerline input has no
-# points"), then a ray cast of it, which must not recompute it.
-cpm.UpdatePipeline()
-check(cpm.GetDataInformation().GetNumberOfCells() > 1000, "the map alone: %d triangles over all ranks"
-      % cpm.GetDataInformation().GetNumberOfCells())
-ray = TubeMapMapRayCasterCPU(Input=OutputPort(cpm, 0), Mode=2, LongerSidePixels=160)
-if not a.connect:
-    executed = cpm.GetClientSideObject().GetOutputDataObject(0).GetMTime()
+def bad_centerline():
+    bad = TubeMapContextPreservingMap(Input=mesh, Centerline=mesh)
+    bad.UpdatePipeline()
+    check(bad.GetDataInformation().GetNumberOfPoints() == 0, "no rank holds a map made from a bad centerline")
+
+
+def mapped():
+    cpm = TubeMapContextPreservingMap(Input=mesh, Centerline=centerline)
+    # The map alone first, as a user would (issue 19: rank 1 printed "the centerline input has no
+    # points"), then a ray cast of it, which must not recompute it.
+    cpm.UpdatePipeline()
+    check(cpm.GetDataInformation().GetNumberOfCells() > 1000, "the map alone: %d triangles over all ranks"
+          % cpm.GetDataInformation().GetNumberOfCells())
+    ray = TubeMapMapRayCasterCPU(Input=OutputPort(cpm, 0), Mode=2, LongerSidePixels=160)
+    if not a.connect:
+        executed = cpm.GetClientSideObject().GetOutputDataObject(0).GetMTime()
+        ray.UpdatePipeline()
+        check(cpm.GetClientSideObject().GetOutputDataObject(0).GetMTime() == executed,
+              "the ray cast reused the map (not computed again)")
     ray.UpdatePipeline()
-    check(cpm.GetClientSideObject().GetOutputDataObject(0).GetMTime() == executed,
-          "the ray cast reused the map (not computed again)")
-ray.UpdatePipeline()
-m = rank0(cpm)
-image = rank0(ray)
-check(m.GetNumberOfCells() > 1000, "rank 0 holds the map (%d triangles)" % m.GetNumberOfCells())
-check(m.GetFieldData().GetArray("Map.Valid").GetValue(0) == 1.0, "the map is valid (Map.Valid = 1)")
-info = cpm.GetDataInformation()
-check(info.GetNumberOfPoints() == m.GetNumberOfPoints() and info.GetNumberOfCells() == m.GetNumberOfCells(),
-      "the other ranks hold no map (%d points over all ranks, %d on rank 0)"
-      % (info.GetNumberOfPoints(), m.GetNumberOfPoints()))
-check(image.GetNumberOfPoints() > 1000, "rank 0 holds the ray-cast image (%s)" % (image.GetDimensions(),))
-check(ray.GetDataInformation().GetNumberOfPoints() == image.GetNumberOfPoints(),
-      "the other ranks hold no image")
+    m = rank0(cpm)
+    image = rank0(ray)
+    check(m.GetNumberOfCells() > 1000, "rank 0 holds the map (%d triangles)" % m.GetNumberOfCells())
+    check(m.GetFieldData().GetArray("Map.Valid").GetValue(0) == 1.0, "the map is valid (Map.Valid = 1)")
+    info = cpm.GetDataInformation()
+    check(info.GetNumberOfPoints() == m.GetNumberOfPoints() and info.GetNumberOfCells() == m.GetNumberOfCells(),
+          "the other ranks hold no map (%d points over all ranks, %d on rank 0)"
+          % (info.GetNumberOfPoints(), m.GetNumberOfPoints()))
+    check(image.GetNumberOfPoints() > 1000, "rank 0 holds the ray-cast image (%s)" % (image.GetDimensions(),))
+    check(ray.GetDataInformation().GetNumberOfPoints() == image.GetNumberOfPoints(),
+          "the other ranks hold no image")
 
-if a.write:
-    os.makedirs(a.write, exist_ok=True)
-    for w, d, name in ((vtkXMLPolyDataWriter(), m, "map.vtp"), (vtkXMLImageDataWriter(), image, "image.vti")):
-        w.SetInputData(d)
-        w.SetDataModeToBinary()
-        w.SetCompressorTypeToNone()
-        w.SetFileName(os.path.join(a.write, name))
-        check(w.Write() == 1, "wrote %s" % name)
+    if a.write:
+        os.makedirs(a.write, exist_ok=True)
+        for w, d, name in ((vtkXMLPolyDataWriter(), m, "map.vtp"), (vtkXMLImageDataWriter(), image, "image.vti")):
+            w.SetInputData(d)
+            w.SetDataModeToBinary()
+            w.SetCompressorTypeToNone()
+            w.SetFileName(os.path.join(a.write, name))
+            check(w.Write() == 1, "wrote %s" % name)
 
-if a.compare:
-    refmap = os.path.join(a.compare, "map.vtp")
-    check(os.path.exists(refmap), "the serial reference exists (%s)" % refmap)
-    r = vtkXMLPolyDataReader()
-    r.SetFileName(refmap)
-    r.Update()
-    ref = r.GetOutput()
-    check(info.GetNumberOfPoints() == ref.GetNumberOfPoints() and info.GetNumberOfCells() == ref.GetNumberOfCells(),
-          "all ranks together hold one map, the serial run's size (%d points, %d triangles)"
-          % (info.GetNumberOfPoints(), info.GetNumberOfCells()))
-    if a.unordered:
-        # Vertices matched through their 3D position (rounded, so that round-off does not change
-        # the order; seam vertices share a position and are told apart by their map position).
-        def by_position(d):
-            pos = ns.vtk_to_numpy(d.GetPointData().GetArray("Position3D")).astype(np.float64)
-            xy = ns.vtk_to_numpy(d.GetPoints().GetData()).astype(np.float64)
-            keys = np.concatenate([np.round(pos, 4), np.round(xy, 2)], axis=1)
-            order = np.lexsort(keys.T[::-1])
-            return pos[order], xy[order]
-        p1, x1 = by_position(m)
-        p2, x2 = by_position(ref)
-        check(p1.shape == p2.shape, "as many map vertices as the serial map (%s vs %s)" % (p1.shape, p2.shape))
-        dp = float(np.abs(p1 - p2).max())
-        check(dp <= 1e-6 * float(np.abs(p2).max()), "the map's vertices are the serial map's (max |diff| in 3D %.3g)" % dp)
-        extent = float(np.abs(x2).max())
-        diff = float(np.abs(x1 - x2).max())
-        check(diff <= 1e-6 * extent, "the map's points match the serial run's within round-off (max |diff| %.3g)" % diff)
-        check(m.GetNumberOfCells() == ref.GetNumberOfCells(), "as many triangles as the serial map")
-    else:
-        x = ns.vtk_to_numpy(m.GetPoints().GetData())
-        y = ns.vtk_to_numpy(ref.GetPoints().GetData())
-        same = x.shape == y.shape and x.dtype == y.dtype and np.array_equal(x.view(np.uint8), y.view(np.uint8))
-        check(same, "the map's points are bit-identical to the serial run's (%s vs %s%s)"
-              % (x.shape, y.shape, "" if x.shape != y.shape else ", max |diff| %.3g" % float(np.abs(x - y).max())))
-        cx = ns.vtk_to_numpy(m.GetPolys().GetConnectivityArray())
-        cy = ns.vtk_to_numpy(ref.GetPolys().GetConnectivityArray())
-        check(np.array_equal(cx, cy), "the map's triangles are the serial run's")
-    ri = vtkXMLImageDataReader()
-    ri.SetFileName(os.path.join(a.compare, "image.vti"))
-    ri.Update()
-    si = ns.vtk_to_numpy(image.GetPointData().GetScalars())
-    sr = ns.vtk_to_numpy(ri.GetOutput().GetPointData().GetScalars())
-    same = si.shape == sr.shape and np.array_equal(si, sr)
-    if a.unordered:
-        # The map differs from the serial one by round-off, so a pixel on an edge may too.
-        differ = int(np.any(si != sr, axis=1).sum()) if si.shape == sr.shape else -1
-        check(0 <= differ <= si.shape[0] // 100, "the ray-cast image is the serial run's (%d pixels differ)" % differ)
-    else:
-        check(same, "the ray-cast image equals the serial run's")
+    if a.compare:
+        refmap = os.path.join(a.compare, "map.vtp")
+        check(os.path.exists(refmap), "the serial reference exists (%s)" % refmap)
+        r = vtkXMLPolyDataReader()
+        r.SetFileName(refmap)
+        r.Update()
+        ref = r.GetOutput()
+        check(info.GetNumberOfPoints() == ref.GetNumberOfPoints() and info.GetNumberOfCells() == ref.GetNumberOfCells(),
+              "all ranks together hold one map, the serial run's size (%d points, %d triangles)"
+              % (info.GetNumberOfPoints(), info.GetNumberOfCells()))
+        if a.unordered:
+            # Vertices matched through their 3D position (rounded, so that round-off does not change
+            # the order; seam vertices share a position and are told apart by their map position).
+            def by_position(d):
+                pos = ns.vtk_to_numpy(d.GetPointData().GetArray("Position3D")).astype(np.float64)
+                xy = ns.vtk_to_numpy(d.GetPoints().GetData()).astype(np.float64)
+                keys = np.concatenate([np.round(pos, 4), np.round(xy, 2)], axis=1)
+                order = np.lexsort(keys.T[::-1])
+                return pos[order], xy[order]
+            p1, x1 = by_position(m)
+            p2, x2 = by_position(ref)
+            check(p1.shape == p2.shape, "as many map vertices as the serial map (%s vs %s)" % (p1.shape, p2.shape))
+            dp = float(np.abs(p1 - p2).max())
+            check(dp <= 1e-6 * float(np.abs(p2).max()), "the map's vertices are the serial map's (max |diff| in 3D %.3g)" % dp)
+            extent = float(np.abs(x2).max())
+            diff = float(np.abs(x1 - x2).max())
+            check(diff <= 1e-6 * extent, "the map's points match the serial run's within round-off (max |diff| %.3g)" % diff)
+            check(m.GetNumberOfCells() == ref.GetNumberOfCells(), "as many triangles as the serial map")
+        else:
+            x = ns.vtk_to_numpy(m.GetPoints().GetData())
+            y = ns.vtk_to_numpy(ref.GetPoints().GetData())
+            same = x.shape == y.shape and x.dtype == y.dtype and np.array_equal(x.view(np.uint8), y.view(np.uint8))
+            check(same, "the map's points are bit-identical to the serial run's (%s vs %s%s)"
+                  % (x.shape, y.shape, "" if x.shape != y.shape else ", max |diff| %.3g" % float(np.abs(x - y).max())))
+            cx = ns.vtk_to_numpy(m.GetPolys().GetConnectivityArray())
+            cy = ns.vtk_to_numpy(ref.GetPolys().GetConnectivityArray())
+            check(np.array_equal(cx, cy), "the map's triangles are the serial run's")
+        ri = vtkXMLImageDataReader()
+        ri.SetFileName(os.path.join(a.compare, "image.vti"))
+        ri.Update()
+        si = ns.vtk_to_numpy(image.GetPointData().GetScalars())
+        sr = ns.vtk_to_numpy(ri.GetOutput().GetPointData().GetScalars())
+        same = si.shape == sr.shape and np.array_equal(si, sr)
+        if a.unordered:
+            # The map differs from the serial one by round-off, so a pixel on an edge may too.
+            differ = int(np.any(si != sr, axis=1).sum()) if si.shape == sr.shape else -1
+            check(0 <= differ <= si.shape[0] // 100, "the ray-cast image is the serial run's (%d pixels differ)" % differ)
+        else:
+            check(same, "the ray-cast image equals the serial run's")
+
+
+def imaging():
+    """From CT to surface and centerline under MPI: each output on rank 0 only, equal to the
+    serial run's (point coordinates or voxel values summed, and counted)."""
+    import json
+    src = TubeMapColonPhantom(Seed=1, RingSpacing=4.0, VerticesPerRing=32, GenerateVolume=1, VolumeSpacing=1.5)
+    seg = TubeMapLumenSegmentation(Input=OutputPort(src, 3))
+    surf = TubeMapLumenSurface(Input=seg, Volume=OutputPort(src, 3))
+    cl = TubeMapCenterlineExtraction(Input=seg)
+    got = {}
+    for name, proxy in (("segmentation", seg), ("surface", surf), ("centerline", cl)):
+        proxy.UpdatePipeline()
+        d = rank0(proxy)
+        n = d.GetNumberOfPoints()
+        check(n > 0, "rank 0 holds the %s (%d points)" % (name, n))
+        check(proxy.GetDataInformation().GetNumberOfPoints() == n, "the other ranks hold no %s" % name)
+        values = d.GetPoints().GetData() if d.IsA("vtkPointSet") else d.GetPointData().GetScalars()
+        got[name] = [n, float(ns.vtk_to_numpy(values).astype(np.float64).sum())]
+    if a.write:
+        os.makedirs(a.write, exist_ok=True)
+        with open(os.path.join(a.write, "imaging.json"), "w") as f:
+            json.dump(got, f)
+    if a.compare:
+        with open(os.path.join(a.compare, "imaging.json")) as f:
+            ref = json.load(f)
+        for name in got:
+            check(got[name] == ref[name], "the %s is the serial run's (%s vs %s)" % (name, got[name], ref[name]))
+
+
+# (No sys.exit on success: pvbatch under mpiexec must end the script normally to finalize MPI.)
+if a.bad:
+    bad_centerline()
+elif a.data == "imaging":
+    imaging()
+else:
+    mapped()
 print("ok: done")

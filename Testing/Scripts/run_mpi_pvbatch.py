@@ -4,7 +4,9 @@ print: no rank may print an error (VTK's "ERROR:" or loguru's "ERR|"), and rank 
 With --server, `mpiexec -n NPROCS pvserver` is started instead and the script runs in pvpython as
 its client (SCRIPT ARGS --connect PORT); the server's ranks must print no error either.
 
-usage: run_mpi_pvbatch.py NPROCS [--needs FILE] [--server] -- SCRIPT ARGS...
+With --expect-error PHRASE, rank 0 (and no other rank) must print an error containing PHRASE.
+
+usage: run_mpi_pvbatch.py NPROCS [--needs FILE] [--server] [--expect-error PHRASE] -- SCRIPT ARGS...
 Environment: TUBEMAP_MPIEXEC, TUBEMAP_PVBATCH (the programs), from ctest."""
 import os
 import shutil
@@ -130,8 +132,20 @@ def main():
     if code == 77 or re.search(r"^(\[\d+,0\]<stdout>:)?SKIP", out, re.M):
         return 77
     errors = [line for line in out.splitlines() if "ERROR" in line or "ERR|" in line]
+    expected = opts[opts.index("--expect-error") + 1] if "--expect-error" in opts else None
     ok = True
-    if errors:
+    if expected:
+        # Tagged lines name their rank ("[1,R]<stderr>:"); under pvbatch alone there is one rank.
+        others = [line for line in errors if re.match(r"\[\d+,[1-9]\d*\]", line)]
+        if others:
+            print("FAIL: a rank other than 0 printed an error: %s" % others[0])
+            ok = False
+        if not any(expected in line for line in errors):
+            print("FAIL: rank 0 did not report '%s'" % expected)
+            ok = False
+        if ok:
+            print("ok: rank 0 alone reported the error (%d line(s))" % len(errors))
+    elif errors:
         print("FAIL: %d error line(s), the first: %s" % (len(errors), errors[0]))
         ok = False
     if code != 0:
@@ -140,7 +154,7 @@ def main():
     if not re.search(r"^(\[\d+,0\]<stdout>:)?ok: done", out, re.M):
         print("FAIL: rank 0 did not finish (no 'ok: done')")
         ok = False
-    if ok:
+    if ok and not expected:
         print("ok: no rank printed an error")
     return 0 if ok else 1
 
