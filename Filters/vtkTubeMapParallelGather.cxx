@@ -379,5 +379,39 @@ ParallelInputs::ParallelInputs(
   (void)outputVector;
 #endif
 }
+
+void ParallelInputs::DeliverImage(vtkInformationVector* outputVector, int port) const
+{
+#if VTK_MODULE_ENABLE_VTK_ParallelCore
+  if (!this->DidGather)
+  {
+    return;
+  }
+  vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
+  vtkInformation* info = outputVector->GetInformationObject(port);
+  vtkImageData* out = vtkImageData::SafeDownCast(info->Get(vtkDataObject::DATA_OBJECT()));
+  vtkNew<vtkImageData> whole;
+  if (c->GetLocalProcessId() == 0 && out)
+  {
+    whole->ShallowCopy(out);
+  }
+  c->Broadcast(whole, 0);
+  if (!out)
+  {
+    return;
+  }
+  if (c->GetLocalProcessId() != 0)
+  {
+    out->ShallowCopy(whole);
+  }
+  if (out->GetNumberOfPoints() > 0 && info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    out->Crop(info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()));
+  }
+#else
+  (void)outputVector;
+  (void)port;
+#endif
+}
 }
 }

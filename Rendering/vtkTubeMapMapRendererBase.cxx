@@ -206,6 +206,13 @@ int vtkTubeMapMapRendererBase::RequestData(
   // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
   // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
   tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
+  // At every return, rank 0's image is shared out by extent (a no-op outside MPI).
+  struct Delivery
+  {
+    const tubemap::vtkbridge::ParallelInputs& Parallel;
+    vtkInformationVector* Outputs;
+    ~Delivery() { this->Parallel.DeliverImage(this->Outputs); }
+  } delivery{ parallel, outputVector };
   if (!parallel.ComputesHere())
   {
     return 1;

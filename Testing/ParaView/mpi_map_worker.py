@@ -42,6 +42,8 @@ p.add_argument("--connect", type=int, metavar="PORT",
                help="run as a pvpython client of a pvserver (started with mpiexec) on this port")
 p.add_argument("--bad", action="store_true",
                help="give the surface as the centerline too: rank 0 alone must report the error")
+p.add_argument("--screenshot", action="store_true",
+               help="also show the ray-cast image and the map in render views and compare the screenshots")
 p.add_argument("--unordered", action="store_true",
                help="the mesh's point order is lost (RedistributeDataSet without global ids): compare the "
                "map point by point through Position3D, within round-off, instead of bit for bit")
@@ -92,6 +94,40 @@ if a.redistribute:
         check(0 < own < total, "the mesh is spread over the ranks (rank 0 holds %d of %d cells)" % (own, total))
     mesh = surf
 
+def screenshots(ray, cpm):
+    """What ParaView shows (composited over the ranks): the ray-cast image, and the map mesh
+    coloured by its side labels. Returns the pixels of each view."""
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    import tempfile
+    out = {}
+    for name, proxy, colour in (("ray-cast image", ray, ("POINTS", "RGBA")), ("map", cpm, ("POINTS", "SideLabel"))):
+        view = CreateRenderView()
+        view.ViewSize = [320, 320]
+        view.OrientationAxesVisibility = 0
+        if hasattr(view, "UseColorPaletteForBackground"):
+            view.UseColorPaletteForBackground = 0
+        view.Background = [0.2, 0.3, 0.4]
+        view.InteractionMode = "2D"
+        disp = Show(OutputPort(proxy, 0), view)
+        ColorBy(disp, colour)
+        if name == "ray-cast image":
+            disp.MapScalars = 0
+        ResetCamera(view)
+        png = tempfile.mktemp(suffix=".png")
+        SaveScreenshot(png, view, ImageResolution=[320, 320])
+        r = vtkPNGReader()
+        r.SetFileName(png)
+        r.Update()
+        os.unlink(png)
+        pixels = ns.vtk_to_numpy(r.GetOutput().GetPointData().GetScalars()).reshape(320, 320, -1)
+        background = int(np.all(pixels[:, :, :3] == pixels[0, 0, :3], axis=2).sum())
+        check(background < pixels.shape[0] * pixels.shape[1] * 0.9,
+              "the %s is shown (%d of %d pixels are background)" % (name, background, 320 * 320))
+        out[name.replace(" ", "_").replace("-", "_")] = pixels
+        Delete(view)
+    return out
+
+
 def bad_centerline():
     bad = TubeMapContextPreservingMap(Input=mesh, Centerline=mesh)
     bad.UpdatePipeline()
@@ -113,19 +149,21 @@ def mapped():
               "the ray cast reused the map (not computed again)")
     ray.UpdatePipeline()
     m = rank0(cpm)
-    image = rank0(ray)
+    # The image is shared out between the ranks by extent (as ParaView shows images): fetched whole.
+    image = servermanager.Fetch(ray)
     check(m.GetNumberOfCells() > 1000, "rank 0 holds the map (%d triangles)" % m.GetNumberOfCells())
     check(m.GetFieldData().GetArray("Map.Valid").GetValue(0) == 1.0, "the map is valid (Map.Valid = 1)")
     info = cpm.GetDataInformation()
     check(info.GetNumberOfPoints() == m.GetNumberOfPoints() and info.GetNumberOfCells() == m.GetNumberOfCells(),
           "the other ranks hold no map (%d points over all ranks, %d on rank 0)"
           % (info.GetNumberOfPoints(), m.GetNumberOfPoints()))
-    check(image.GetNumberOfPoints() > 1000, "rank 0 holds the ray-cast image (%s)" % (image.GetDimensions(),))
-    check(ray.GetDataInformation().GetNumberOfPoints() == image.GetNumberOfPoints(),
-          "the other ranks hold no image")
+    check(image.GetNumberOfPoints() > 1000, "the ray-cast image, fetched (%s)" % (image.GetDimensions(),))
 
+    shots = screenshots(ray, cpm) if a.screenshot else {}
     if a.write:
         os.makedirs(a.write, exist_ok=True)
+        for name, pixels in shots.items():
+            np.save(os.path.join(a.write, name + ".npy"), pixels)
         for w, d, name in ((vtkXMLPolyDataWriter(), m, "map.vtp"), (vtkXMLImageDataWriter(), image, "image.vti")):
             w.SetInputData(d)
             w.SetDataModeToBinary()
@@ -170,6 +208,12 @@ def mapped():
             cx = ns.vtk_to_numpy(m.GetPolys().GetConnectivityArray())
             cy = ns.vtk_to_numpy(ref.GetPolys().GetConnectivityArray())
             check(np.array_equal(cx, cy), "the map's triangles are the serial run's")
+        for name, pixels in shots.items():
+            ref_pixels = np.load(os.path.join(a.compare, name + ".npy"))
+            differ = int(np.any(pixels != ref_pixels, axis=2).sum()) if pixels.shape == ref_pixels.shape else -1
+            check(0 <= differ <= pixels.shape[0] * pixels.shape[1] // 200,
+                  "ParaView shows the %s as in the serial run (%d of %d pixels differ)"
+                  % (name, differ, pixels.shape[0] * pixels.shape[1]))
         ri = vtkXMLImageDataReader()
         ri.SetFileName(os.path.join(a.compare, "image.vti"))
         ri.Update()

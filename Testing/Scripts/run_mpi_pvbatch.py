@@ -123,6 +123,11 @@ def main():
         if nprocs > 1:
             cmd = mpiexec + cmd
         code, out = run(cmd, env, timeout)
+        if code != 0 and "bad X server connection" in out:
+            # xvfb's known flake on this machine (Testing/CMakeLists.txt, tubemap_test): once more.
+            print(out)
+            print("retrying once: the X server refused a connection")
+            code, out = run(cmd, env, timeout)
     print(out)
     if code is None:
         print("FAIL: timed out after %.0f s" % (time.time() - t))
