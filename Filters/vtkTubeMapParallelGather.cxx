@@ -331,6 +331,7 @@ ParallelInputs::ParallelInputs(
   }
   vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
   this->DidGather = true;
+  this->Outputs = outputVector;
   const int rank = c->GetLocalProcessId();
   for (int port = 0; port < ports; ++port)
   {
@@ -380,7 +381,7 @@ ParallelInputs::ParallelInputs(
 #endif
 }
 
-void ParallelInputs::DeliverImage(vtkInformationVector* outputVector, int port) const
+ParallelInputs::~ParallelInputs()
 {
 #if VTK_MODULE_ENABLE_VTK_ParallelCore
   if (!this->DidGather)
@@ -388,29 +389,32 @@ void ParallelInputs::DeliverImage(vtkInformationVector* outputVector, int port) 
     return;
   }
   vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
-  vtkInformation* info = outputVector->GetInformationObject(port);
-  vtkImageData* out = vtkImageData::SafeDownCast(info->Get(vtkDataObject::DATA_OBJECT()));
-  vtkNew<vtkImageData> whole;
-  if (c->GetLocalProcessId() == 0 && out)
+  const int rank = c->GetLocalProcessId();
+  // Output ports hold the same kinds of data on every rank, so every rank takes part in the same
+  // broadcasts.
+  for (int port = 0; port < this->Outputs->GetNumberOfInformationObjects(); ++port)
   {
-    whole->ShallowCopy(out);
+    vtkInformation* info = this->Outputs->GetInformationObject(port);
+    vtkImageData* out = vtkImageData::SafeDownCast(info->Get(vtkDataObject::DATA_OBJECT()));
+    if (!out)
+    {
+      continue;
+    }
+    vtkNew<vtkImageData> whole;
+    if (rank == 0)
+    {
+      whole->ShallowCopy(out);
+    }
+    c->Broadcast(whole, 0);
+    if (rank != 0)
+    {
+      out->ShallowCopy(whole);
+    }
+    if (out->GetNumberOfPoints() > 0 && info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+    {
+      out->Crop(info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()));
+    }
   }
-  c->Broadcast(whole, 0);
-  if (!out)
-  {
-    return;
-  }
-  if (c->GetLocalProcessId() != 0)
-  {
-    out->ShallowCopy(whole);
-  }
-  if (out->GetNumberOfPoints() > 0 && info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
-  {
-    out->Crop(info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()));
-  }
-#else
-  (void)outputVector;
-  (void)port;
 #endif
 }
 }

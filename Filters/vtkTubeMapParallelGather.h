@@ -9,7 +9,7 @@
 // GlobalIds attribute when every piece has one, restoring the original point and cell order;
 // otherwise by exact coordinates); a mesh held by one rank alone is passed on unchanged, so the
 // map is bit-identical to the serial run. Image pieces are assembled into one image. An image
-// computed on rank 0 is delivered to the ranks by extent (DeliverImage).
+// computed on rank 0 is delivered to the ranks by extent (~ParallelInputs).
 //
 // Gathering happens only when the pipeline asks for more than one piece under a controller with
 // more than one process: a program that runs whole, independent pipelines on each MPI rank (a
@@ -49,11 +49,13 @@ public:
   bool ComputesHere() const { return this->Computes; }
   // The inputs to compute with: the gathered ones on rank 0, the pipeline's own otherwise.
   vtkInformationVector** Inputs() { return this->Pointers.data(); }
-  // Collective when gathering, on every rank, at every return of RequestData (rank 0's errors
-  // included): rank 0's image on output `port` is sent to every rank and each keeps the extent
+  // Collective when gathering, so on every rank and at every return of RequestData (rank 0's
+  // errors included): rank 0's image outputs are sent to every rank and each keeps the extent
   // its pipeline asked for, as ParaView splits an image between the ranks by extent to show it
   // (an image held whole by rank 0 alone hung ParaView's image representation).
-  void DeliverImage(vtkInformationVector* outputVector, int port = 0) const;
+  ~ParallelInputs();
+  ParallelInputs(const ParallelInputs&) = delete;
+  ParallelInputs& operator=(const ParallelInputs&) = delete;
 
   // Whether the pieces were gathered (more than one rank).
   bool Gathered() const { return this->DidGather; }
@@ -63,6 +65,7 @@ private:
   bool DidGather = false;
   std::vector<vtkSmartPointer<vtkInformationVector>> Vectors;
   std::vector<vtkInformationVector*> Pointers;
+  vtkInformationVector* Outputs = nullptr;
 };
 }
 }

@@ -204,15 +204,9 @@ int vtkTubeMapMapRendererBase::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
-  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h); image outputs are
+  // shared out to the ranks by extent when `parallel` goes out of scope.
   tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
-  // At every return, rank 0's image is shared out by extent (a no-op outside MPI).
-  struct Delivery
-  {
-    const tubemap::vtkbridge::ParallelInputs& Parallel;
-    vtkInformationVector* Outputs;
-    ~Delivery() { this->Parallel.DeliverImage(this->Outputs); }
-  } delivery{ parallel, outputVector };
   if (!parallel.ComputesHere())
   {
     return 1;

@@ -54,7 +54,8 @@ int vtkTubeMapLumenSegmentation::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
-  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h); image outputs are
+  // shared out to the ranks by extent when `parallel` goes out of scope.
   tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
   if (!parallel.ComputesHere())
   {

@@ -229,8 +229,8 @@ def mapped():
 
 
 def imaging():
-    """From CT to surface and centerline under MPI: each output on rank 0 only, equal to the
-    serial run's (point coordinates or voxel values summed, and counted)."""
+    """From CT to surface and centerline under MPI: the surface and centerline on rank 0 only, all
+    three equal to the serial run's (point coordinates or voxel values summed, and counted)."""
     import json
     src = TubeMapColonPhantom(Seed=1, RingSpacing=4.0, VerticesPerRing=32, GenerateVolume=1, VolumeSpacing=1.5)
     seg = TubeMapLumenSegmentation(Input=OutputPort(src, 3))
@@ -239,10 +239,17 @@ def imaging():
     got = {}
     for name, proxy in (("segmentation", seg), ("surface", surf), ("centerline", cl)):
         proxy.UpdatePipeline()
-        d = rank0(proxy)
-        n = d.GetNumberOfPoints()
-        check(n > 0, "rank 0 holds the %s (%d points)" % (name, n))
-        check(proxy.GetDataInformation().GetNumberOfPoints() == n, "the other ranks hold no %s" % name)
+        if name == "segmentation":
+            # An image is shared out by extent (here the whole mask on every rank, which the
+            # surface filter asks for): fetched whole.
+            d = servermanager.Fetch(proxy)
+            n = d.GetNumberOfPoints()
+            check(n > 0, "the %s, fetched (%s)" % (name, d.GetDimensions()))
+        else:
+            d = rank0(proxy)
+            n = d.GetNumberOfPoints()
+            check(n > 0, "rank 0 holds the %s (%d points)" % (name, n))
+            check(proxy.GetDataInformation().GetNumberOfPoints() == n, "the other ranks hold no %s" % name)
         values = d.GetPoints().GetData() if d.IsA("vtkPointSet") else d.GetPointData().GetScalars()
         got[name] = [n, float(ns.vtk_to_numpy(values).astype(np.float64).sum())]
     if a.write:
