@@ -11,6 +11,9 @@
 // map is bit-identical to the serial run. Image pieces are assembled into one image. An image
 // computed on rank 0 is delivered to the ranks by extent (~ParallelInputs).
 //
+// Not handled: an upstream that gives every rank the whole mesh while asked for pieces (no such
+// source in TubeMap or ParaView's readers) would be merged into doubled triangles.
+//
 // Gathering happens only when the pipeline asks for more than one piece under a controller with
 // more than one process: a program that runs whole, independent pipelines on each MPI rank (a
 // cohort) requests one piece and is left alone. Without VTK::ParallelCore (a VTK built without

@@ -13,6 +13,7 @@ Not a test_*.py file: ctest registers it explicitly (Testing/CMakeLists.txt), wi
 import argparse
 import os
 import sys
+import time
 
 from paraview.simple import *  # noqa: F401,F403
 from paraview import servermanager
@@ -138,9 +139,11 @@ def mapped():
     cpm = TubeMapContextPreservingMap(Input=mesh, Centerline=centerline)
     # The map alone first, as a user would (issue 19: rank 1 printed "the centerline input has no
     # points"), then a ray cast of it, which must not recompute it.
+    t = time.time()
     cpm.UpdatePipeline()
-    check(cpm.GetDataInformation().GetNumberOfCells() > 1000, "the map alone: %d triangles over all ranks"
-          % cpm.GetDataInformation().GetNumberOfCells())
+    seconds = time.time() - t
+    check(cpm.GetDataInformation().GetNumberOfCells() > 1000, "the map alone: %d triangles over all ranks (%.2f s)"
+          % (cpm.GetDataInformation().GetNumberOfCells(), seconds))
     ray = TubeMapMapRayCasterCPU(Input=OutputPort(cpm, 0), Mode=2, LongerSidePixels=160)
     if not a.connect:
         executed = cpm.GetClientSideObject().GetOutputDataObject(0).GetMTime()
