@@ -402,6 +402,13 @@ bool vtkTubeMapGPUMapRenderer::RenderImage(const tubemap::MapRayCaster& caster,
   using Clock = std::chrono::steady_clock;
   this->LastUploadSeconds = 0.0;
   const tubemap::MapRenderOptions& o = caster.Options();
+  if (o.Supersampling > 1)
+  {
+    vtkErrorMacro(<< "Supersampling " << o.Supersampling
+                  << " is not supported by this renderer (the CPU ray caster, "
+                     "vtkTubeMapMapRayCaster, supersamples); set it to 1");
+    return false;
+  }
   if (!volume || (o.Mode != tubemap::MapRenderMode::Isosurface &&
                    o.Mode != tubemap::MapRenderMode::DirectVolume))
   {

@@ -237,6 +237,7 @@ int vtkTubeMapMapRendererBase::RequestData(
     o.WallValue = this->WallValue;
     o.MmPerPixel = this->MmPerPixel;
     o.LongerSidePixels = this->LongerSidePixels;
+    o.Supersampling = this->Supersampling;
     o.MarginPixels = this->MarginPixels;
     o.StepFactor = this->StepFactor;
     o.RefineSteps = this->RefineSteps;
@@ -427,6 +428,7 @@ void vtkTubeMapMapRendererBase::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "WallValue: " << this->WallValue << "\n";
   os << indent << "MmPerPixel: " << this->MmPerPixel << "\n";
   os << indent << "LongerSidePixels: " << this->LongerSidePixels << "\n";
+  os << indent << "Supersampling: " << this->Supersampling << "\n";
   os << indent << "MarginPixels: " << this->MarginPixels << "\n";
   os << indent << "StepFactor: " << this->StepFactor << "\n";
   os << indent << "RefineSteps: " << this->RefineSteps << "\n";

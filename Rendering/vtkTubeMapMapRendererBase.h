@@ -25,6 +25,9 @@
  * - WallValue (-500 HU): the lumen / wall threshold of the Isosurface mode.
  * - MmPerPixel (0 = automatic), LongerSidePixels (2048: the image size along the map's longer
  *   side when automatic), MarginPixels (2).
+ * - Supersampling (1): rays per pixel side, 1..4; each pixel is the coverage-weighted mean of
+ *   Supersampling^2 rays (anti-aliased outline and shading; Supersampling^2 the cost). The CPU
+ *   ray caster only: the GPU renderers refuse values above 1 with an error.
  * - StepFactor (0.5: the ray step in units of the smallest voxel spacing, in (0, 0.5]),
  *   RefineSteps (3), FarFactor (1.5) and FarOffset (10 mm: rays end at FarFactor |X - C| +
  *   FarOffset).
@@ -103,6 +106,8 @@ public:
   vtkGetMacro(MmPerPixel, double);
   vtkSetClampMacro(LongerSidePixels, int, 2, 32768);
   vtkGetMacro(LongerSidePixels, int);
+  vtkSetClampMacro(Supersampling, int, 1, 4);
+  vtkGetMacro(Supersampling, int);
   vtkSetClampMacro(MarginPixels, int, 0, 4096);
   vtkGetMacro(MarginPixels, int);
   vtkSetClampMacro(StepFactor, double, 0.01, 0.5);
@@ -183,6 +188,7 @@ protected:
   double WallValue = -500.0;
   double MmPerPixel = 0.0;
   int LongerSidePixels = 2048;
+  int Supersampling = 1;
   int MarginPixels = 2;
   double StepFactor = 0.5;
   int RefineSteps = 3;

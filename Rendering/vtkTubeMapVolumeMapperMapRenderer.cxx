@@ -396,6 +396,13 @@ bool vtkTubeMapVolumeMapperMapRenderer::RenderImage(const tubemap::MapRayCaster&
   this->UsedFallback = false;
   this->LastGPUSeconds = 0.0;
   const tubemap::MapRenderOptions& o = caster.Options();
+  if (o.Supersampling > 1)
+  {
+    vtkErrorMacro(<< "Supersampling " << o.Supersampling
+                  << " is not supported by this renderer (the CPU ray caster, "
+                     "vtkTubeMapMapRayCaster, supersamples); set it to 1");
+    return false;
+  }
   const bool iso = o.Mode == tubemap::MapRenderMode::Isosurface;
   vtkImageData* image = vtkImageData::SafeDownCast(this->GetInputDataObject(1, 0));
   if (!volume || !image || (!iso && o.Mode != tubemap::MapRenderMode::DirectVolume))

@@ -395,6 +395,8 @@ Options:
   --solver NAME       sparse solver of the Ricci flows: default (CHOLMOD when this build has it,
                       else Eigen's LDLT), or one of: @SOLVERS@
   --resolution N      pixels along the map's longer side (default 2048)
+  --supersampling N   rays per pixel side for map.png, 1 to 4 (default 1; N x N rays averaged:
+                      an anti-aliased image at N^2 the render time; the cpu renderer only)
   --no-render         skip map.png and straight.png
   --renderer NAME     cpu (default: the reference ray caster), volume-mapper (VTK's
                       vtkGPUVolumeRayCastMapper with the map's rays; needs an OpenGL context,
@@ -465,6 +467,7 @@ Arguments MapArguments()
   a.AddOption("out");
   a.AddOption("view", "supine");
   a.AddOption("resolution", "2048");
+  a.AddOption("supersampling", "1");
   a.AddOption("threshold", "-800");
   a.AddOption("seed");
   a.AddOption("faces", "75000");
@@ -489,7 +492,7 @@ struct MapOptions
 {
   bool FromCT = false;
   std::string Renderer, Solver, Out, MeshFile, CenterlineFile;
-  long long Resolution = 0, Faces = 0;
+  long long Resolution = 0, Faces = 0, Supersampling = 1;
   double Threshold = 0;
   std::vector<double> Seed; // empty: the largest component
 };
@@ -546,6 +549,12 @@ MapOptions CheckMapArguments(const Arguments& args)
     throw UsageError(std::string("option '--solver': ") + e.what());
   }
   o.Resolution = args.Integer("resolution", 16, 16384);
+  o.Supersampling = args.Integer("supersampling", 1, 4);
+  if (o.Supersampling > 1 && o.Renderer != "cpu")
+  {
+    throw UsageError("option '--supersampling' above 1 needs '--renderer cpu' (got '" +
+      o.Renderer + "')");
+  }
   o.Threshold = args.Double("threshold", -1100.0, 0.0);
   o.Faces = args.Integer("faces", 0, 100000000);
   if (o.Faces > 0 && o.Faces < 100)
@@ -890,6 +899,7 @@ void RenderMap(OutputTransaction& output, const MapOptions& o, vtkTubeMapContext
       caster->SetMode(vtkTubeMapMapRendererBase::MeshShading);
     }
     caster->SetLongerSidePixels(static_cast<int>(o.Resolution));
+    caster->SetSupersampling(static_cast<int>(o.Supersampling));
     progress.Watch(caster, stage);
     Run(caster, stage);
     progress.Finish(stage);

@@ -37,6 +37,10 @@
         <IntRangeDomain name="range" min="2" max="32768" />
         <Documentation>Pixels along the map's longer side when the scale is automatic.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Supersampling" label="Supersampling" command="SetSupersampling" number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="1" max="4" />
+        <Documentation>Rays per pixel side: each pixel is the coverage-weighted mean of N x N rays (an anti-aliased image at N^2 the cost).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="MarginPixels" label="Margin Pixels" command="SetMarginPixels" number_of_elements="1" default_values="2">
         <IntRangeDomain name="range" min="0" max="4096" />
         <Documentation>Empty pixels around the map's bounds.</Documentation>

@@ -54,3 +54,29 @@ with tempfile.TemporaryDirectory() as tmp:
     lines = [l for l in res.stderr.splitlines() if l.strip()]
     check(res.returncode == 2 and len(lines) == 1 and "--renderer" in lines[0],
           "an unknown renderer is a usage error: exit %d, %r" % (res.returncode, lines))
+    # --supersampling: the CPU renderer averages N x N rays per pixel (same image size, an
+    # anti-aliased outline: pixels of partial coverage), the GPU renderers refuse it up front.
+    out = os.path.join(tmp, "cpu-ss2")
+    res = subprocess.run([TOOL, "map", "--mesh", os.path.join(ph, "surface.vtp"), "--centerline",
+                          os.path.join(ph, "centerline.vtp"), "--dicom", os.path.join(ph, "dicom"),
+                          "--out", out, "--quiet", "--resolution", "400", "--supersampling", "2"],
+                         capture_output=True, text=True, timeout=300)
+    check(res.returncode == 0, "--supersampling 2: exit %d (%s)" % (res.returncode, res.stderr.strip()[-300:]))
+    r = vtk.vtkPNGReader()
+    r.SetFileName(os.path.join(out, "map.png"))
+    r.Update()
+    d = r.GetOutput().GetDimensions()
+    rgba = vtk_to_numpy(r.GetOutput().GetPointData().GetScalars()).reshape(d[1], d[0], -1)
+    check(rgba.shape[:2] == images["cpu"].shape[:2], "--supersampling 2 keeps the image size %s" % (rgba.shape[:2],))
+    partial = int(((rgba[..., 3] > 0) & (rgba[..., 3] < 255)).sum()) if rgba.shape[2] == 4 else 0
+    check(partial > 50, "--supersampling 2 anti-aliases the outline (%d pixels of partial coverage)" % partial)
+    diff = np.abs(rgba[..., :3].astype(float) - images["cpu"])[rgba[..., 3] == 255]
+    check(diff.mean() <= MEAN_TOLERANCE, "--supersampling 2 agrees with one ray per pixel inside the map "
+          "(mean |difference| %.2f/255)" % diff.mean())
+    res = subprocess.run([TOOL, "map", "--mesh", os.path.join(ph, "surface.vtp"), "--centerline",
+                          os.path.join(ph, "centerline.vtp"), "--out", os.path.join(tmp, "bad2"),
+                          "--renderer", "gpu", "--supersampling", "2"], capture_output=True, text=True)
+    lines = [l for l in res.stderr.splitlines() if l.strip()]
+    check(res.returncode == 2 and len(lines) == 1 and "--supersampling" in lines[0]
+          and not os.path.exists(os.path.join(tmp, "bad2")),
+          "--supersampling 2 with --renderer gpu is a usage error: exit %d, %r" % (res.returncode, lines))

@@ -22,6 +22,10 @@ EXCLUDED = {
     "vtkTubeMapConformalBridge": "private conversion helpers",
     "vtkTubeMapImagingBridge": "private conversion helpers",
     "vtkTubeMapITKBridge": "private conversion helpers (ITK <-> VTK images)",
+    "vtkTubeMapParallelGather": "private helper: gathers pieces to rank 0 under MPI (no class)",
+    "vtkTubeMapOpenGLContext": "private helper: the GPU renderers' OpenGL context (no class)",
+    # Shared declarations, not algorithms.
+    "vtkTubeMapViewPlane": "the ViewModes enum and view-plane property macros of the skeleton filters",
     # Abstract bases: their concrete subclasses are exposed.
     "vtkTubeMapSkeletonFilter": "abstract base of the skeleton step filters",
     "vtkTubeMapMapRendererBase": "abstract base of the map renderers",

@@ -125,6 +125,8 @@ def main():
         code, out = run(cmd, env, timeout)
         if code != 0 and "bad X server connection" in out:
             # xvfb's known flake on this machine (Testing/CMakeLists.txt, tubemap_test): once more.
+            # A rank refused by the X server can also leave the others waiting in a collective
+            # until the timeout (code None): that is the same flake, not a hang of TubeMap's.
             print(out)
             print("retrying once: the X server refused a connection")
             code, out = run(cmd, env, timeout)

@@ -10,7 +10,9 @@
 #include <limits>
 #include <mutex>
 #include <sstream>
+#include <string>
 #include <thread>
+#include <utility>
 
 namespace tubemap
 {
@@ -201,7 +203,23 @@ MapRayCaster::MapRayCaster(
       this->OpacityLUT.RGBA[i] = static_cast<float>(1.0 - std::pow(1.0 - a, e));
     }
   }
-  this->Raster = MapRasterizer(this->MapMesh, g);
+  if (o.Supersampling < 1 || o.Supersampling > 4)
+  {
+    throw Error("supersampling is " + std::to_string(o.Supersampling) +
+      " rays per pixel side; it must be 1 to 4");
+  }
+  this->ImageGeometry = g;
+  MapImageGeometry rays = g;
+  if (o.Supersampling > 1)
+  {
+    // Sub-pixel centres of pixel (i, j): Origin + Spacing ((i, j) + ((k + 1/2) / S - 1/2)).
+    const int ss = o.Supersampling;
+    rays.Spacing = g.Spacing / ss;
+    rays.Origin = g.Origin - Vec2::Constant(0.5 * g.Spacing * (ss - 1) / ss);
+    rays.Width = g.Width * ss;
+    rays.Height = g.Height * ss;
+  }
+  this->Raster = MapRasterizer(this->MapMesh, rays);
   this->PrepareMesh();
   if (volumeMode)
   {
@@ -729,6 +747,51 @@ void MapRayCaster::MeshRow(
   }
 }
 
+void MapRayCaster::RenderRayRow(int row, std::vector<MapPixelSample>& pixels,
+  std::uint8_t* rowRGBA, float* rowHit, std::int32_t* rowTri, MapRenderStats& stats) const
+{
+  const std::size_t w = static_cast<std::size_t>(this->Raster.Geometry().Width);
+  std::fill(rowRGBA, rowRGBA + 4 * w, std::uint8_t(0));
+  if (rowHit)
+  {
+    std::fill(rowHit, rowHit + 3 * w, std::numeric_limits<float>::quiet_NaN());
+  }
+  this->Raster.RasterizeRow(row, pixels);
+  if (rowTri)
+  {
+    std::fill(rowTri, rowTri + w, -1);
+    for (const MapPixelSample& p : pixels)
+    {
+      rowTri[p.X] = static_cast<std::int32_t>(p.Triangle);
+    }
+  }
+  switch (this->Opts.Mode)
+  {
+    case MapRenderMode::MeshShading:
+    case MapRenderMode::MeshCurvature:
+      stats.MapPixels += static_cast<Index>(pixels.size());
+      this->MeshRow(pixels, rowRGBA, rowHit);
+      break;
+    default:
+      switch (this->Vol->Type())
+      {
+        case MapVoxelType::Int16:
+          this->CastRow(row, pixels, static_cast<const std::int16_t*>(this->Vol->Data()), rowRGBA,
+            rowHit, stats);
+          break;
+        case MapVoxelType::UInt16:
+          this->CastRow(row, pixels, static_cast<const std::uint16_t*>(this->Vol->Data()),
+            rowRGBA, rowHit, stats);
+          break;
+        case MapVoxelType::Float32:
+        default:
+          this->CastRow(
+            row, pixels, static_cast<const float*>(this->Vol->Data()), rowRGBA, rowHit, stats);
+          break;
+      }
+  }
+}
+
 MapRenderStats MapRayCaster::RenderRows(
   int rowBegin, int rowEnd, std::uint8_t* rgba, float* hitPoints, std::int32_t* triangleIds) const
 {
@@ -742,49 +805,96 @@ MapRenderStats MapRayCaster::RenderRows(
   rowEnd = std::min(g.Height, rowEnd);
   std::vector<MapPixelSample> pixels;
   const std::size_t w = static_cast<std::size_t>(g.Width);
+  const int ss = this->Opts.Supersampling;
+  if (ss == 1)
+  {
+    for (int row = rowBegin; row < rowEnd; ++row)
+    {
+      const std::size_t r = static_cast<std::size_t>(row);
+      this->RenderRayRow(row, pixels, rgba + 4 * w * r, hitPoints ? hitPoints + 3 * w * r : nullptr,
+        triangleIds ? triangleIds + w * r : nullptr, stats);
+    }
+    return stats;
+  }
+  // Supersampled: the ss ray rows of each pixel row into scratch rows, then the box filter.
+  const std::size_t sw = w * static_cast<std::size_t>(ss);
+  std::vector<std::uint8_t> subRGBA(4 * sw * static_cast<std::size_t>(ss));
+  std::vector<float> subHit(hitPoints ? 3 * sw * static_cast<std::size_t>(ss) : 0);
+  std::vector<std::int32_t> subTri(sw * static_cast<std::size_t>(ss));
+  // Sub-samples in order of distance to the pixel's centre (ties in raster order): the first
+  // covered one gives HitPoint and TriangleId.
+  std::vector<std::pair<int, int>> order;
+  for (int b = 0; b < ss; ++b)
+  {
+    for (int a = 0; a < ss; ++a)
+    {
+      order.emplace_back(a, b);
+    }
+  }
+  const double mid = 0.5 * (ss - 1);
+  std::stable_sort(order.begin(), order.end(), [mid](const auto& p, const auto& q) {
+    const double dp = (p.first - mid) * (p.first - mid) + (p.second - mid) * (p.second - mid);
+    const double dq = (q.first - mid) * (q.first - mid) + (q.second - mid) * (q.second - mid);
+    return dp < dq;
+  });
+  const double n = static_cast<double>(ss * ss);
   for (int row = rowBegin; row < rowEnd; ++row)
   {
-    std::uint8_t* rowRGBA = rgba + 4 * w * static_cast<std::size_t>(row);
-    float* rowHit = hitPoints ? hitPoints + 3 * w * static_cast<std::size_t>(row) : nullptr;
-    std::fill(rowRGBA, rowRGBA + 4 * w, std::uint8_t(0));
-    if (rowHit)
+    for (int b = 0; b < ss; ++b)
     {
-      std::fill(rowHit, rowHit + 3 * w, std::numeric_limits<float>::quiet_NaN());
+      const std::size_t o = static_cast<std::size_t>(b) * sw;
+      this->RenderRayRow(row * ss + b, pixels, subRGBA.data() + 4 * o,
+        hitPoints ? subHit.data() + 3 * o : nullptr, subTri.data() + o, stats);
     }
-    this->Raster.RasterizeRow(row, pixels);
-    if (triangleIds)
+    const std::size_t r = static_cast<std::size_t>(row);
+    std::uint8_t* out = rgba + 4 * w * r;
+    for (std::size_t x = 0; x < w; ++x)
     {
-      std::int32_t* rowTri = triangleIds + w * static_cast<std::size_t>(row);
-      std::fill(rowTri, rowTri + w, -1);
-      for (const MapPixelSample& p : pixels)
+      double sum[3] = { 0.0, 0.0, 0.0 }, alpha = 0.0;
+      for (int b = 0; b < ss; ++b)
       {
-        rowTri[p.X] = static_cast<std::int32_t>(p.Triangle);
-      }
-    }
-    switch (this->Opts.Mode)
-    {
-      case MapRenderMode::MeshShading:
-      case MapRenderMode::MeshCurvature:
-        stats.MapPixels += static_cast<Index>(pixels.size());
-        this->MeshRow(pixels, rowRGBA, rowHit);
-        break;
-      default:
-        switch (this->Vol->Type())
+        for (int a = 0; a < ss; ++a)
         {
-          case MapVoxelType::Int16:
-            this->CastRow(row, pixels, static_cast<const std::int16_t*>(this->Vol->Data()),
-              rowRGBA, rowHit, stats);
-            break;
-          case MapVoxelType::UInt16:
-            this->CastRow(row, pixels, static_cast<const std::uint16_t*>(this->Vol->Data()),
-              rowRGBA, rowHit, stats);
-            break;
-          case MapVoxelType::Float32:
-          default:
-            this->CastRow(
-              row, pixels, static_cast<const float*>(this->Vol->Data()), rowRGBA, rowHit, stats);
-            break;
+          const std::uint8_t* q =
+            subRGBA.data() + 4 * (static_cast<std::size_t>(b) * sw + x * ss + a);
+          const double qa = q[3];
+          alpha += qa;
+          for (int c = 0; c < 3; ++c)
+          {
+            sum[c] += qa * q[c];
+          }
         }
+      }
+      std::uint8_t* px = out + 4 * x;
+      for (int c = 0; c < 3; ++c)
+      {
+        px[c] = alpha > 0.0 ? static_cast<std::uint8_t>(std::lround(sum[c] / alpha)) : 0;
+      }
+      px[3] = static_cast<std::uint8_t>(std::lround(alpha / n));
+      std::int32_t tri = -1;
+      const float* hit = nullptr;
+      for (const auto& ab : order)
+      {
+        const std::size_t k = static_cast<std::size_t>(ab.second) * sw + x * ss + ab.first;
+        if (subTri[k] >= 0)
+        {
+          tri = subTri[k];
+          hit = hitPoints ? subHit.data() + 3 * k : nullptr;
+          break;
+        }
+      }
+      if (triangleIds)
+      {
+        triangleIds[w * r + x] = tri;
+      }
+      if (hitPoints)
+      {
+        float* h = hitPoints + 3 * (w * r + x);
+        for (int c = 0; c < 3; ++c)
+        {
+          h[c] = hit ? hit[c] : std::numeric_limits<float>::quiet_NaN();
+        }
+      }
     }
   }
   return stats;

@@ -121,6 +121,11 @@ struct MapRenderOptions
   double MmPerPixel = 0.0;     // 0: automatic from LongerSidePixels
   int LongerSidePixels = 2048; // image size along the map's longer side when automatic
   int MarginPixels = 2;        // empty pixels around the map bounds
+  // Rays per pixel side, 1..4: each pixel is the box-filtered mean of Supersampling^2 rays at
+  // its sub-pixel centres (colour weighted by coverage, alpha the covered fraction, so the
+  // map's outline is anti-aliased); HitPoint and TriangleId are those of the covered sample
+  // nearest the pixel's centre. Costs Supersampling^2 the rays. The GPU renderers take 1 only.
+  int Supersampling = 1;
 
   Vec3 SurfaceColor = Vec3(0.93, 0.66, 0.58);
   MapLighting Lighting;
@@ -170,7 +175,10 @@ public:
   MapRayCaster(const MapRenderInput& input, const MapVolume* volume,
     const MapRenderOptions& options = MapRenderOptions());
 
-  const MapImageGeometry& Geometry() const { return this->Raster.Geometry(); }
+  // The output image's geometry (pixels of the result).
+  const MapImageGeometry& Geometry() const { return this->ImageGeometry; }
+  // The rasterizer of the rays: of Geometry() itself when Supersampling is 1, else of the
+  // sub-pixel grid (Supersampling times finer).
   const MapRasterizer& Rasterizer() const { return this->Raster; }
   const MapRenderOptions& Options() const { return this->Opts; }
   // The ray step (mm) and the transfer-function tables (shared with the GPU renderer).
@@ -202,6 +210,9 @@ private:
   void CastRow(int row, const std::vector<MapPixelSample>& pixels, const T* voxels,
     std::uint8_t* rgba, float* hit, MapRenderStats& stats) const;
   void MeshRow(const std::vector<MapPixelSample>& pixels, std::uint8_t* rgba, float* hit) const;
+  // One row of the ray grid (the rasterizer's), into row buffers of its width.
+  void RenderRayRow(int row, std::vector<MapPixelSample>& pixels, std::uint8_t* rowRGBA,
+    float* rowHit, std::int32_t* rowTri, MapRenderStats& stats) const;
   void PrepareMesh();
   void PrepareBlocks();
 
@@ -210,6 +221,7 @@ private:
   TriMesh MapMesh;
   Polyline3 X, C;
   MapRasterizer Raster;
+  MapImageGeometry ImageGeometry;
   double StepMm = 0.5;
   rendering::TransferTable ColorLUT, OpacityLUT;
   Polyline3 VertexNormals;          // MeshShading

@@ -125,6 +125,66 @@ TEST(MapImageQuality, StraightCylinderSeenFromItsAxisIsUniform)
   EXPECT_LE(worst, 2);
 }
 
+TEST(MapImageQuality, SupersamplingAveragesRaysAndKeepsTheImageGeometry)
+{
+  // Supersampling 3 on the bent tube: the same image geometry; pixels wholly inside the map
+  // are the mean of 9 rays of the same wall, so they stay within a few levels of the single-ray
+  // image (exactly the same on a uniform wall) and the step count does not grow; the map's
+  // outline gets partial coverage (anti-aliasing); HitPoint is the centre ray's, i.e. the
+  // single-ray image's own (sub-pixel centre 1,1 of 3 x 3 is the pixel centre).
+  MapTestSceneOptions o;
+  o.Radius = 14.0;
+  o.BendRadius = 45.0;
+  o.Length = M_PI * 45.0;
+  o.Jitter = 0.3;
+  const MapTestScene scene = MakeMapTestScene(o);
+  const MapVolume volume = scene.Volume();
+  MapRenderOptions r;
+  r.LongerSidePixels = 400;
+  const MapImage one = RenderMap(scene.Map, &volume, r, 2);
+  r.Supersampling = 3;
+  const MapImage three = RenderMap(scene.Map, &volume, r, 2);
+  ASSERT_EQ(three.Geometry.Width, one.Geometry.Width);
+  ASSERT_EQ(three.Geometry.Height, one.Geometry.Height);
+  EXPECT_EQ(three.Geometry.Origin, one.Geometry.Origin);
+  EXPECT_EQ(three.Geometry.Spacing, one.Geometry.Spacing);
+  long partial = 0, full = 0, sameHit = 0, bothHit = 0;
+  int worst = 0;
+  for (long p = 0; p < long(one.TriangleIds.size()); ++p)
+  {
+    const int a = three.RGBA[4 * p + 3];
+    partial += (a > 0 && a < 255) ? 1 : 0;
+    if (a == 255 && one.RGBA[4 * p + 3] == 255)
+    {
+      ++full;
+      for (int c = 0; c < 3; ++c)
+      {
+        worst = std::max(worst, std::abs(int(three.RGBA[4 * p + c]) - int(one.RGBA[4 * p + c])));
+      }
+    }
+    const Vec3 h1(one.HitPoints[3 * p], one.HitPoints[3 * p + 1], one.HitPoints[3 * p + 2]);
+    const Vec3 h3(three.HitPoints[3 * p], three.HitPoints[3 * p + 1], three.HitPoints[3 * p + 2]);
+    if (h1.allFinite() && h3.allFinite() && one.TriangleIds[p] == three.TriangleIds[p])
+    {
+      ++bothHit;
+      sameHit += (h1 - h3).norm() < 1e-3 ? 1 : 0;
+    }
+  }
+  std::printf("supersampling 3: %ld full pixels, largest colour change %d/255, %ld outline pixels "
+              "with partial coverage, %ld of %ld hit points as the single ray's\n",
+    full, worst, partial, sameHit, bothHit);
+  EXPECT_GT(full, 20000);
+  EXPECT_LE(worst, 12);
+  EXPECT_GT(partial, 200);
+  EXPECT_GT(bothHit, full / 2);
+  EXPECT_GE(sameHit, bothHit * 99 / 100);
+  const Steps s1 = CountSteps(one, 10.0, o.Length - 10.0);
+  const Steps s3 = CountSteps(three, 10.0, o.Length - 10.0);
+  EXPECT_LE(s3.Large, s1.Large);
+  r.Supersampling = 5;
+  EXPECT_THROW(RenderMap(scene.Map, &volume, r, 2), Error);
+}
+
 TEST(MapImageQuality, SobelNormalsFollowTheWallCloserThanCentralDifferences)
 {
   // On the straight tube's CT (0.8 x 0.8 x 1 mm voxels, 0.5 mm edge), the true wall normal at
