@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapTargetTriangulation.h"
 
+#include "vtkTubeMapParallelGather.h"
+
 #include "vtkTubeMapConformalBridge.h"
 #include "vtkTubeMapCoreBridge.h"
 
@@ -24,6 +26,14 @@ vtkTubeMapTargetTriangulation::vtkTubeMapTargetTriangulation() = default;
 int vtkTubeMapTargetTriangulation::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
+  if (!parallel.ComputesHere())
+  {
+    return 1;
+  }
+  inputVector = parallel.Inputs();
   using namespace tubemap;
   using namespace tubemap::vtkbridge;
   vtkPolyData* polygon = vtkPolyData::GetData(inputVector[0]);
