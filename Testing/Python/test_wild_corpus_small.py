@@ -10,7 +10,7 @@ Asserted for every map: no crash and no hang (a time limit per case); report.jso
 with an independent count of flipped, zero-area and unmapped map triangles made from map.vtp's
 points alone (valid false whenever that count is not 0, exit 4 exactly when valid is false, the
 reported flipped / zero-area counts equal the independent ones); and for the cases known to be
-clean (all but seed 167's CT map; seed 31's centerline map was defective at e11066f), exit 0,
+clean (all of them; seed 31's centerline map and seed 167's CT map were defective before), exit 0,
 valid, no defects and an independent count of 0.
 copy of a clean map.vtp with one vertex moved onto its neighbour and two vertices swapped it must
 find zero-area and flipped triangles.
@@ -49,9 +49,11 @@ CASES += [(params(10 + i, k, "true"), BOTH) for i, k in enumerate(wild_case.PERT
 # so it must stay clean.
 CASES += [(params(30, "cusp", "extracted", position="HFP"), BOTH),
           (params(31, "jitter", "extracted", noise=0.0), BOTH),
-          # Sweep seed 167: TubeMap's own CT pipeline at 2.99 mm gives a map with 1 flipped
-          # triangle (exit 4; measured at e11066f): the exit-4 path of a CT-only map.
-          (wild_case.case_parameters(167), ())]
+          # Sweep seed 167: TubeMap's own CT pipeline at 2.99 mm gave a map with 1 flipped
+          # triangle (exit 4, e11066f to b3a637e): an ear of the sliced surface (a boundary vertex
+          # whose only triangle is its two loop neighbours and itself) where the polygon turns
+          # the wrong way; the ear vertex is now moved off the polygon, so it must stay clean.
+          (wild_case.case_parameters(167), BOTH)]
 
 if not os.path.exists(TOOL):
     print("SKIP: %s not built" % TOOL)

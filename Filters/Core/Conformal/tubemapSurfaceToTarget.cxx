@@ -54,6 +54,97 @@ Index CountDegenerateTriangles(const std::vector<Triangle>& triangles, const Pol
   return n;
 }
 
+// Proper crossing of segments ab and cd (touching at an end point does not count).
+bool SegmentsCross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d)
+{
+  const auto orient = [](const Vec2& p, const Vec2& q, const Vec2& r) {
+    const double v = (q - p).x() * (r - p).y() - (q - p).y() * (r - p).x();
+    return (v > 0.0) - (v < 0.0);
+  };
+  const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
+  return o1 * o2 < 0 && o3 * o4 < 0;
+}
+
+// Ears (a boundary vertex whose only triangle is its two loop neighbours and itself) folded by
+// the polygon's turn: no map with this boundary can unfold them, so the ear vertex leaves the
+// polygon (SurfaceToTargetMap::EarVerticesMoved). Returns how many were moved.
+Index MoveFoldedEarVertices(const std::vector<Triangle>& triangles,
+  const std::vector<Index>& loop, int orientationSign, Polyline2& pos)
+{
+  const Index nb = static_cast<Index>(loop.size());
+  if (nb < 4)
+  {
+    return 0;
+  }
+  std::vector<Index> faceCount(pos.size(), 0), lastFace(pos.size(), -1);
+  for (std::size_t f = 0; f < triangles.size(); ++f)
+  {
+    for (Index v : triangles[f])
+    {
+      ++faceCount[v];
+      lastFace[v] = static_cast<Index>(f);
+    }
+  }
+  Index moved = 0;
+  for (Index k = 0; k < nb; ++k)
+  {
+    const Index v = loop[k], a = loop[(k + nb - 1) % nb], c = loop[(k + 1) % nb];
+    if (faceCount[v] != 1)
+    {
+      continue;
+    }
+    const Triangle& t = triangles[lastFace[v]];
+    const bool ear = std::count(t.begin(), t.end(), a) == 1 && std::count(t.begin(), t.end(), c) == 1;
+    if (!ear || orientationSign * SignedArea(pos, t) > 0.0)
+    {
+      continue;
+    }
+    const Vec2 pa = pos[a], pc = pos[c];
+    const Vec2 d = pc - pa;
+    const double len = d.norm();
+    if (!(len > 0.0))
+    {
+      continue;
+    }
+    const Vec2 normal(-d.y() / len, d.x() / len);
+    const Vec2 old = pos[v];
+    bool done = false;
+    for (const double side : { 1.0, -1.0 })
+    {
+      pos[v] = 0.5 * (pa + pc) + side * 0.1 * len * normal;
+      if (!(orientationSign * SignedArea(pos, t) > 0.0))
+      {
+        continue;
+      }
+      bool crosses = false;
+      for (Index j = 0; j < nb && !crosses; ++j)
+      {
+        const Index p = loop[j], q = loop[(j + 1) % nb];
+        if (p == v || q == v)
+        {
+          continue;
+        }
+        crosses = (p != a && q != a && SegmentsCross(pos[a], pos[v], pos[p], pos[q])) ||
+          (p != c && q != c && SegmentsCross(pos[v], pos[c], pos[p], pos[q]));
+      }
+      if (!crosses)
+      {
+        done = true;
+        break;
+      }
+    }
+    if (done)
+    {
+      ++moved;
+    }
+    else
+    {
+      pos[v] = old;
+    }
+  }
+  return moved;
+}
+
 // Reference shape of each surface triangle for the untangling (tubemapFoldUntangling.h): its D1
 // edges mapped by the (orientation preserving) affine piece of phi2^-1 o h at its D1 centroid,
 // i.e. the shape the composed map asks for. Where that shape is unusable (the centroid is not
@@ -368,6 +459,11 @@ SurfaceComposition ComposeSurfaceMap(const TriMesh& surface,
   }
   r.LocateSeconds = Now() - t0;
   r.LocateMemory = memory.Lap();
+  if (options.RepairFolds)
+  {
+    r.EarVerticesMoved =
+      MoveFoldedEarVertices(surface.Triangles, boundaryLoop, orientationSign, r.Positions);
+  }
 
   // Folds of the surface's own triangles in f.
   t0 = Now();
@@ -534,6 +630,7 @@ SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<
   r.UntanglingPatches = c.UntanglingPatches;
   r.UntanglingRings = c.UntanglingRings;
   r.FoldedBoundaryTriangles = c.FoldedBoundaryTriangles;
+  r.EarVerticesMoved = c.EarVerticesMoved;
   r.PointsOutside = c.PointsOutside;
   r.MaxOutsideDistance = c.MaxOutsideDistance;
   r.Quality = std::move(c.Quality);

@@ -130,6 +130,12 @@ struct SurfaceToTargetMap
   int UntanglingRings = 0;     // largest patch, in rings around the folds
   Index FoldedBoundaryTriangles = 0; // left folded with all 3 vertices on the polygon (no
                                      // straight-line map with this boundary can unfold them)
+  // Ear vertices moved off the polygon: a boundary vertex whose only triangle is (previous, it,
+  // next) on the loop, placed where the polygon turns the wrong way, folds that triangle with
+  // all three vertices fixed. It is moved to the chord's midpoint plus 0.1 chord length to the
+  // side that orients the ear correctly, when the two new boundary segments cross no other; the
+  // map's outline then differs from the target polygon there (sweep seed 167: 1 vertex, 0.1 mm).
+  Index EarVerticesMoved = 0;
   Index PointsOutside = 0;     // surface vertices located outside D2' (round-off)
   double MaxOutsideDistance = 0;
   MapQuality Quality;          // of f against the 3D surface
@@ -198,6 +204,7 @@ struct SurfaceComposition
   Index DegenerateTrianglesBeforeRepair = 0, DegenerateTriangles = 0; // see SurfaceToTargetMap
   int UntanglingPatches = 0, UntanglingRings = 0;
   Index FoldedBoundaryTriangles = 0;
+  Index EarVerticesMoved = 0; // see SurfaceToTargetMap
   Index PointsOutside = 0;
   double MaxOutsideDistance = 0;
   MapQuality Quality;
