@@ -104,7 +104,7 @@ for entry in "${IMAGES[@]}"; do
   step="${entry##* }"
   case "$done_steps" in *" $step "*) continue ;; esac
   echo "make_doc_images: $step"
-  "$step" >"$scratch/$step.log" 2>&1 || { tail -n 20 "$scratch/$step.log" >&2; die "step $step failed"; }
+  "$step" >"$scratch/$step.log" 2>&1 || { grep -v "^ *[0-9]* *0x" "$scratch/$step.log" | tail -n 20 >&2; die "step $step failed"; }
   done_steps="$done_steps$step "
 done
 
