@@ -348,8 +348,10 @@ smoothed mask, flying edges, topology-preserving decimation to --faces, windowed
 repair) and the centerline (penalized minimal path through the distance-to-wall field, 1 mm
 points with Radius). Then, for a CT or a given mesh: mesh validation (polygons and strips are
 triangulated), repair of isolated non-manifold edges and vertices, and topology repair,
-skeleton layout (projection, lengthening, untangling, smoothing, spacing), slicing and boundary
-placement, Ricci flow to rectangles, harmonic map and composition, and rendering. Writes to DIR:
+bisection of long edges (over 4 x the median: decimators' needles; report.json
+repair.long_edges_split), skeleton layout (projection, lengthening, untangling, smoothing,
+spacing), slicing and boundary placement, Ricci flow to rectangles, harmonic map and
+composition, and rendering. Writes to DIR:
   map.vtp         the flattened mesh with every array (Position3D, CameraPosition, ...)
   map.png         the rendered map (ray cast through the CT when one is given, else the mesh)
   skeleton.png    the skeleton at each stage, and the map's boundary
