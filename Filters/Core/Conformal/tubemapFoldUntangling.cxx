@@ -292,23 +292,46 @@ FoldUntangleResult UntangleFolds(const std::vector<Triangle>& triangles, Polylin
   const Polyline2 before = work;
   // "Bad": folded, or degenerate below the area floor (fixed from the input map's mean area, so
   // that optimising a patch cannot move the bar).
-  double meanArea = 0.0;
-  for (const Triangle& t : triangles)
+  // Degenerate is relative to each triangle's reference area (the shape the map asks for),
+  // scaled by the map's overall area ratio, as tubemapMapDefects judges "crushed" against the 3D
+  // area: a triangle that is a sliver in its reference already (a flying-edges sliver of
+  // 1e-9 mm^2) is no work, while one that phi1 crushed (its reference then the 3D shape) is.
+  // Triangles without a usable reference fall back to the mean map area. The floors are fixed
+  // from the input map, so that optimising a patch cannot move the bar.
+  std::vector<double> floorArea(nf, 0.0);
   {
-    meanArea += std::abs(SignedArea(work, t));
+    double sumMap = 0.0, sumRef = 0.0, sumAll = 0.0;
+    std::vector<double> refArea(nf, -1.0);
+    for (Index f = 0; f < nf; ++f)
+    {
+      const double a = std::abs(SignedArea(work, triangles[f]));
+      sumAll += a;
+      const double d = 0.5 * std::abs(referenceEdges[f].determinant());
+      if (std::isfinite(d) && d > 0.0)
+      {
+        refArea[f] = d;
+        sumRef += d;
+        sumMap += a;
+      }
+    }
+    const double rel = std::max(0.0, options.DegenerateRelativeArea);
+    const double ratio = sumRef > 0.0 ? sumMap / sumRef : 0.0;
+    const double mean = sumAll / std::max<double>(1.0, static_cast<double>(nf));
+    for (Index f = 0; f < nf; ++f)
+    {
+      floorArea[f] = refArea[f] > 0.0 ? rel * ratio * refArea[f] : rel * mean;
+    }
   }
-  meanArea /= std::max<double>(1.0, static_cast<double>(nf));
-  const double areaFloor = std::max(0.0, options.DegenerateRelativeArea) * meanArea;
-  const auto isBad = [&](const Triangle& t) { return SignedArea(work, t) <= areaFloor; };
+  const auto isBad = [&](Index f) { return SignedArea(work, triangles[f]) <= floorArea[f]; };
   std::vector<char> folded(nf, 0);
   const auto countBad = [&]() {
     Index folds = 0, degenerate = 0;
     for (Index f = 0; f < nf; ++f)
     {
       const double a = SignedArea(work, triangles[f]);
-      folded[f] = a <= areaFloor ? 1 : 0;
+      folded[f] = a <= floorArea[f] ? 1 : 0;
       folds += a <= 0.0 ? 1 : 0;
-      degenerate += (a > 0.0 && a <= areaFloor) ? 1 : 0;
+      degenerate += (a > 0.0 && a <= floorArea[f]) ? 1 : 0;
     }
     return std::make_pair(folds, degenerate);
   };
@@ -445,7 +468,7 @@ FoldUntangleResult UntangleFolds(const std::vector<Triangle>& triangles, Polylin
       bool anyFolded = false;
       for (Index f : patchFaces)
       {
-        anyFolded = anyFolded || isBad(triangles[f]);
+        anyFolded = anyFolded || isBad(f);
       }
       if (!anyFolded)
       {
@@ -484,7 +507,7 @@ FoldUntangleResult UntangleFolds(const std::vector<Triangle>& triangles, Polylin
       Index foldsBefore = 0;
       for (Index f : patch.Faces)
       {
-        foldsBefore += isBad(triangles[f]) ? 1 : 0;
+        foldsBefore += isBad(f) ? 1 : 0;
       }
       std::vector<Vec2, Eigen::aligned_allocator<Vec2>> saved(patch.Free.size());
       for (std::size_t i = 0; i < patch.Free.size(); ++i)
@@ -496,7 +519,7 @@ FoldUntangleResult UntangleFolds(const std::vector<Triangle>& triangles, Polylin
       Index foldsAfter = 0;
       for (Index f : patch.Faces)
       {
-        foldsAfter += isBad(triangles[f]) ? 1 : 0;
+        foldsAfter += isBad(f) ? 1 : 0;
       }
       if (foldsAfter >= foldsBefore)
       {

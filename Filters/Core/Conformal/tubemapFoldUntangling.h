@@ -60,12 +60,14 @@ struct FoldUntangleOptions
   // ... but at least this many (about 5 s): the TotalSegmentator CT's 12.5k-face surface starts
   // with 269 folds and 39 crushed triangles and needs more than 2e7 (it stopped with 44 left).
   double MinimumWork = 2e8;
-  // A triangle whose oriented area is at most this fraction of the map's mean |area| is treated
-  // like a fold (a patch grows around it and must remove it): a conformal map crushes a thin
-  // protrusion of the surface exponentially, to triangles of 1e-14 of the mean area measured on
-  // a CT's extracted colon, which show nothing of the wall. 0 = only true folds.
-  // (tubemapMapDefects reports "zero_area_triangles" at 1e-8; this is stricter so that a
-  // repaired map passes that check with a margin.)
+  // A triangle whose oriented area is at most this fraction of its reference area (times the
+  // map's overall ratio of area to reference area; the mean map area where its reference is
+  // unusable) is treated like a fold (a patch grows around it and must remove it): a conformal
+  // map crushes a thin protrusion of the surface exponentially, to triangles of 1e-14 of the
+  // mean area measured on a CT's extracted colon, which show nothing of the wall; a triangle
+  // whose reference is itself a sliver is not. 0 = only true folds.
+  // (tubemapMapDefects reports "zero_area_triangles" at 1e-8 against the 3D area; this is
+  // stricter so that a repaired map passes that check with a margin.)
   double DegenerateRelativeArea = 1e-6;
 };
 

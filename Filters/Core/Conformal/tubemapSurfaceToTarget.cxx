@@ -508,6 +508,10 @@ SurfaceComposition ComposeSurfaceMap(const TriMesh& surface,
       r.OrientationSign, reference, options.Untangling);
     r.FoldedTriangles = un.FoldedAfter;
     r.DegenerateTriangles = un.DegenerateAfter;
+    // The count above is only the gate (against the mean area); the untangling's own count is
+    // against each triangle's reference shape (tubemapFoldUntangling.h), so a sliver that is one
+    // in 3D is no work.
+    r.DegenerateTrianglesBeforeRepair = un.DegenerateBefore;
     r.UntanglingPatches = un.Patches;
     r.UntanglingRings = un.LargestRings;
     r.RepairedVertices += un.MovedVertices;
