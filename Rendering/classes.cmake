@@ -2,6 +2,5 @@
 set(_part_classes
   vtkTubeMapMapRendererBase
   vtkTubeMapMapRayCaster
-  vtkTubeMapGPUMapRenderer
   vtkTubeMapVolumeMapperMapRenderer
   vtkTubeMapFlatTubeSource)

@@ -2,7 +2,7 @@
 /**
  * @class vtkTubeMapMapRendererBase
  * @brief Parameters, inputs and output shared by the map renderers (paper section 5.3):
- * vtkTubeMapMapRayCaster (CPU) and vtkTubeMapGPUMapRenderer (OpenGL).
+ * vtkTubeMapMapRayCaster (CPU) and vtkTubeMapVolumeMapperMapRenderer (GPU: VTK's volume mapper).
  *
  * Inputs:
  * - port 0, vtkPolyData: the flattened map, points (u, v, 0) in mm, triangles only. Point data:
@@ -27,7 +27,7 @@
  *   side when automatic), MarginPixels (2).
  * - Supersampling (1): rays per pixel side, 1..4; each pixel is the coverage-weighted mean of
  *   Supersampling^2 rays (anti-aliased outline and shading; Supersampling^2 the cost). The CPU
- *   ray caster only: the GPU renderers refuse values above 1 with an error.
+ *   ray caster only: the GPU renderer refuses values above 1 with an error.
  * - StepFactor (0.5: the ray step in units of the smallest voxel spacing, in (0, 0.5]),
  *   RefineSteps (3), FarFactor (1.5) and FarOffset (10 mm: rays end at FarFactor |X - C| +
  *   FarOffset).
@@ -143,9 +143,10 @@ public:
   vtkBooleanMacro(ShadeVolume, bool);
   vtkSetClampMacro(EarlyTermination, double, 0.01, 1.0);
   vtkGetMacro(EarlyTermination, double);
-  // Shading gradient of the CPU renderer: a Sobel gradient (on, default: smooth shading of a
-  // smooth wall) or central differences (off: what the GPU renderers and VTK's volume mapper
-  // use, for comparing with them). The GPU renderers ignore it.
+  // Shading gradient: a Sobel gradient (on, default: smooth shading of a smooth wall) or central
+  // differences (off: VTK's volume mapper's own, cheaper on the GPU). The volume-mapper renderer
+  // replaces the mapper's gradient by the same Sobel gradient when shading with 1D transfer
+  // functions; with 2D ones it keeps the mapper's central differences.
   vtkSetMacro(SobelGradient, bool);
   vtkGetMacro(SobelGradient, bool);
   vtkBooleanMacro(SobelGradient, bool);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The OpenGL context of the GPU map renderers (vtkTubeMapGPUMapRenderer,
-// vtkTubeMapVolumeMapperMapRenderer), made current the same way by both. Private to the module.
+// The OpenGL context of the GPU map renderer (vtkTubeMapVolumeMapperMapRenderer). Private to the
+// module.
 #ifndef vtkTubeMapOpenGLContext_h
 #define vtkTubeMapOpenGLContext_h
 

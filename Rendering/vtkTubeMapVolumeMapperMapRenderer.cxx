@@ -217,6 +217,50 @@ std::string ExitCode(bool iso, bool shade)
   return s;
 }
 
+// The Sobel shading gradient (the CPU renderer's, tubemapMapVolume.h SobelIndexGradient): 27
+// trilinear samples at +-1 voxel on each texture axis, smoothing weights 1/4, 1/2, 1/4 across the
+// derivative's axis. It keeps the tag, so the mapper's own computeGradient (central differences)
+// is still declared there; the #define then sends every later call (computeLighting, and through
+// computeColor the hit re-shading) to this one. It returns what the mapper's gradient-opacity
+// version returns (the unit gradient in the texture frame, the magnitude scaled as the mapper
+// scales it for the gradient-opacity table); the mapper's lighting-only version differs only in
+// not normalizing, which its callers do. Used for one-component volumes with shading on and 1D
+// transfer functions (with 2D ones the mapper's gradient feeds its own tables).
+const char* SobelGradientCode = R"(//VTK::ComputeGradient::Dec
+vec4 tm_sobelGradient(in vec3 texPos, in int c, in sampler3D volume, in int index)
+{
+  vec3 h = in_cellStep[index];
+  float f[27];
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i)
+        f[9 * k + 3 * j + i] = texture3D(volume, texPos + vec3(float(i - 1) * h.x,
+          float(j - 1) * h.y, float(k - 1) * h.z))[c];
+  float w[3] = float[3](0.25, 0.5, 0.25);
+  vec3 g = vec3(0.0);
+  for (int u = 0; u < 3; ++u)
+    for (int v = 0; v < 3; ++v)
+    {
+      float wuv = w[u] * w[v];
+      g.x += wuv * (f[9 * v + 3 * u + 2] - f[9 * v + 3 * u]);
+      g.y += wuv * (f[9 * v + 6 + u] - f[9 * v + u]);
+      g.z += wuv * (f[18 + 3 * v + u] - f[3 * v + u]);
+    }
+  // To scalar units (the bias cancels in the differences), then as the mapper's own version:
+  // per voxel spacing relative to the mean spacing, and the magnitude over a quarter range.
+  float range = in_scalarsRange[4 * index + c][1] - in_scalarsRange[4 * index + c][0];
+  g *= in_volume_scale[index][c] * range;
+  float avgSpacing = (in_cellSpacing[index].x + in_cellSpacing[index].y +
+    in_cellSpacing[index].z) / 3.0;
+  g /= in_cellSpacing[index] * 2.0 / avgSpacing;
+  float mag = length(g);
+  g = mag > 0.0 ? g / mag : vec3(0.0);
+  range = range != 0.0 ? range : 1.0;
+  return vec4(g, clamp(mag / (0.25 * range), 0.0, 1.0));
+}
+#define computeGradient tm_sobelGradient
+)";
+
 // Where the shader's uniforms come from: the UpdateShaderEvent observer.
 struct UniformValues
 {
@@ -548,8 +592,11 @@ bool vtkTubeMapVolumeMapperMapRenderer::RenderImage(const tubemap::MapRayCaster&
   // TUBEMAP_TEST_BREAK_VOLUME_SHADER (tests only) breaks the shader, to exercise the fallback.
   const char* breakShader = std::getenv("TUBEMAP_TEST_BREAK_VOLUME_SHADER");
   const bool broken = breakShader && *breakShader;
-  const std::string key =
-    std::string(iso ? "iso" : "dvr") + (shade ? "+shade" : "") + (broken ? "+broken" : "");
+  // The Sobel gradient replaces the mapper's where it shades with 1D transfer functions.
+  const bool sobel =
+    o.SobelGradient && shade && prop->GetTransferFunctionMode() == vtkVolumeProperty::TF_1D;
+  const std::string key = std::string(iso ? "iso" : "dvr") + (shade ? "+shade" : "") +
+    (sobel ? "+sobel" : "") + (broken ? "+broken" : "");
   if (key != in.ShaderKey)
   {
     vtkShaderProperty* sp = in.Volume->GetShaderProperty();
@@ -559,6 +606,10 @@ bool vtkTubeMapVolumeMapperMapRenderer::RenderImage(const tubemap::MapRayCaster&
     sp->AddFragmentShaderReplacement("//VTK::Terminate::Init", true, InitCode(shade), false);
     sp->AddFragmentShaderReplacement("//VTK::RenderToImage::Impl", true, LoopCode(iso), false);
     sp->AddFragmentShaderReplacement("//VTK::Picking::Exit", true, ExitCode(iso, shade), false);
+    if (sobel)
+    {
+      sp->AddFragmentShaderReplacement("//VTK::ComputeGradient::Dec", true, SobelGradientCode, false);
+    }
     in.ShaderKey = key;
   }
 

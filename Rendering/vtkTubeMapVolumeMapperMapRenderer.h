@@ -35,12 +35,17 @@
  *      the sample where the wall was crossed (Isosurface: the hit is refined by regula falsi
  *      and, for one isovalue, re-shaded there with the mapper's computeColor) or where the
  *      opacity passed 0.5 (DirectVolume);
+ *    - //VTK::ComputeGradient::Dec, with SobelGradient on (the default), shading on and 1D
+ *      transfer functions: the CPU renderer's Sobel gradient (27 trilinear texture samples)
+ *      takes the place of the mapper's central differences (for lighting and a gradient
+ *      opacity alike), by a #define after the mapper's own declaration; otherwise (2D
+ *      transfer functions) the mapper's gradient is kept;
  *    - //VTK::Picking::Exit (the start of finalizeRayCast): the fallback of Isosurface pixels
  *      without a crossing (shaded at X with the property's colour and lighting, the gradient
  *      turned to face the camera) and, in a second pass run only for GenerateHitPoints, the
  *      output of the hit parameter (24-bit fixed point) instead of the colour.
  *    Everything else - sampling the 3D texture, the transfer-function tables, opacity
- *    correction for the step, gradients, lighting, compositing, early termination - is the
+ *    correction for the step, lighting, compositing, early termination - is the
  *    mapper's own code.
  * 3. The colours (RGBA8, premultiplied, composited over Background on the CPU) are read back;
  *    triangle ids come from the rasterizer.
@@ -70,9 +75,12 @@
  * off the wall: 3/255 mean difference on a 2.8 mm grid); the loop replacement refines the hit
  * and calls the mapper's computeColor there instead (one isovalue; with several, the mapper's
  * own shading is kept). Measured on llvmpipe (Testing/Python/test_render_volume_mapper.py
- * states the tolerances): mean absolute difference 0.04/255 (flat-tube isosurface), 0.5/255
- * (DVR), 0.36/255 on the colon phantom's map (0.006/255 without the specular term), 0.76/255
- * on a 2.8 x 2.8 x 4 mm grid; hit points within 0.003 mm.
+ * states the tolerances): with the Sobel gradient on both, mean absolute difference 0.019/255
+ * (flat-tube isosurface), 1.3/255 (DVR), 0.024/255 (bent tube on a rotated grid of short
+ * voxels), 0.10/255 on the colon phantom's map (test_map_cli_renderers.py); with central
+ * differences on both 0.04/255 (flat tube); hit points within 0.001 mm at the 99th
+ * percentile. The Sobel gradient's 27 texture samples cost the mapper 1.1-1.6 x the time per
+ * update on llvmpipe (tubemap_volume_mapper_benchmark.py --gradient sobel|central).
  *
  * Results: NumberOfFallbackPixels is counted in the hit pass, i.e. only with
  * GenerateHitPoints (otherwise -1); NumberOfLowOpacityPixels (DirectVolume) always.

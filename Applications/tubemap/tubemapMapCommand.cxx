@@ -13,7 +13,6 @@
 #include "vtkTubeMapDICOMSeriesReader.h"
 #include "vtkTubeMapLumenSegmentation.h"
 #include "vtkTubeMapLumenSurface.h"
-#include "vtkTubeMapGPUMapRenderer.h"
 #include "vtkTubeMapMapRayCaster.h"
 #include "vtkTubeMapVolumeMapperMapRenderer.h"
 #include "vtkTubeMapMidlineJSONReader.h"
@@ -400,10 +399,10 @@ Options:
   --supersampling N   rays per pixel side for map.png, 1 to 4 (default 1; N x N rays averaged:
                       an anti-aliased image at N^2 the render time; the cpu renderer only)
   --no-render         skip map.png and straight.png
-  --renderer NAME     cpu (default: the reference ray caster), volume-mapper (VTK's
+  --renderer NAME     cpu (default: the reference ray caster) or gpu (VTK's
                       vtkGPUVolumeRayCastMapper with the map's rays; needs an OpenGL context,
-                      else it warns and renders on the CPU) or gpu (the hand-made OpenGL ray
-                      caster); all three take the same rays (paper section 5.3)
+                      else it warns and renders on the CPU; 'volume-mapper' is the same); both
+                      take the same rays (paper section 5.3)
   --stage-memory      measure each stage's peak resident memory (report.json stage_peak_mib;
                       -1 without this option). It resets the kernel's peak-RSS mark at every
                       stage, so /usr/bin/time or wait4 then report less than the true peak;
@@ -539,7 +538,7 @@ MapOptions CheckMapArguments(const Arguments& args)
   o.Renderer = args.String("renderer");
   if (o.Renderer != "cpu" && o.Renderer != "volume-mapper" && o.Renderer != "gpu")
   {
-    throw UsageError("option '--renderer' must be cpu, volume-mapper or gpu, got '" + o.Renderer + "'");
+    throw UsageError("option '--renderer' must be cpu or gpu (or volume-mapper, the same as gpu), got '" + o.Renderer + "'");
   }
   o.Solver = args.String("solver");
   try
@@ -879,13 +878,9 @@ void RenderMap(OutputTransaction& output, const MapOptions& o, vtkTubeMapContext
 {
   auto render = [&](vtkPolyData* mesh, const std::string& stage) {
     vtkSmartPointer<vtkTubeMapMapRendererBase> caster;
-    if (o.Renderer == "volume-mapper")
+    if (o.Renderer == "gpu" || o.Renderer == "volume-mapper")
     {
       caster = vtkSmartPointer<vtkTubeMapVolumeMapperMapRenderer>::New();
-    }
-    else if (o.Renderer == "gpu")
-    {
-      caster = vtkSmartPointer<vtkTubeMapGPUMapRenderer>::New();
     }
     else
     {

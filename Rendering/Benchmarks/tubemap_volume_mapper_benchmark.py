@@ -1,6 +1,6 @@
 """Benchmark (not a test) of the map drawn by VTK's GPU volume mapper
-(vtkTubeMapVolumeMapperMapRenderer) against the CPU reference (vtkTubeMapMapRayCaster) and the
-hand-made OpenGL renderer (vtkTubeMapGPUMapRenderer), on a synthetic CT of a bent tube with
+(vtkTubeMapVolumeMapperMapRenderer) against the CPU reference (vtkTubeMapMapRayCaster), with the
+shading gradient of --gradient on both (sobel, the default, or central), on a synthetic CT of a bent tube with
 polyps (vtkTubeMapFlatTubeSource) and a map whose longer side is --pixels pixels.
 
 Figures: seconds per filter update for each renderer (best of --repeat); frames per second of the
@@ -10,7 +10,7 @@ the CPU reference (mean |difference| in 1/255 and the fraction of map pixels wit
 the figures and one JSON line.
 
     xvfb-run -a python3 Rendering/Benchmarks/tubemap_volume_mapper_benchmark.py \
-        [--pixels 1024] [--volume 256 256 200] [--repeat 2] [--frames 5] [--dvr] [--no-handmade]
+        [--pixels 1024] [--volume 256 256 200] [--repeat 2] [--frames 5] [--dvr] [--gradient central]
         [--json out.json]
 
 (with the build's Python package on PYTHONPATH and its lib/ on LD_LIBRARY_PATH, e.g. through
@@ -38,7 +38,8 @@ ap.add_argument("--volume", type=int, nargs=3, default=[256, 256, 200])
 ap.add_argument("--repeat", type=int, default=2)
 ap.add_argument("--frames", type=int, default=5)
 ap.add_argument("--dvr", action="store_true")
-ap.add_argument("--no-handmade", action="store_true")
+ap.add_argument("--gradient", choices=("sobel", "central"), default="sobel",
+                help="the shading gradient of the CPU reference and the volume mapper (default sobel)")
 ap.add_argument("--json", help="also write the JSON record to this file")
 args = ap.parse_args()
 
@@ -67,6 +68,7 @@ def make(cls):
     r.SetInputConnection(0, src.GetOutputPort(0))
     r.SetVolumeConnection(src.GetOutputPort(1))
     r.SetLongerSidePixels(args.pixels)
+    r.SetSobelGradient(args.gradient == "sobel")
     if args.dvr:
         r.SetModeToDirectVolume()
         r.SetColorTransferFunction(ctf)
@@ -100,7 +102,6 @@ def difference(a, b):
 
 
 cpu = make(tubemap.vtkTubeMapMapRayCaster)
-cpu.SobelGradientOff()  # compared with the mapper's central-difference normals
 cpu_total, cpu_render = timed(cpu)
 ref = rgba(cpu)
 dims = cpu.GetOutput().GetDimensions()
@@ -109,6 +110,7 @@ print("volume %d x %d x %d (float, setup %.1f s), map %d x %d pixels, %d map pix
 print("CPU reference (%s, %d threads): %.3f s per update (%.3f s rendering)" %
       (vtk.vtkSMPTools.GetBackend(), vtk.vtkSMPTools.GetEstimatedNumberOfThreads(), cpu_total, cpu_render))
 result = {"benchmark": "tubemap_volume_mapper_benchmark", "mode": "dvr" if args.dvr else "iso",
+          "gradient": args.gradient,
           "vtk": vtk.vtkVersion.GetVTKVersion(), "volume": [nx, ny, nz], "image": [dims[0], dims[1]],
           "map_pixels": cpu.GetNumberOfMapPixels(),
           "cpu_threads": vtk.vtkSMPTools.GetEstimatedNumberOfThreads(),
@@ -150,14 +152,6 @@ result.update({"opengl": vm.GetOpenGLRenderer(), "volume_mapper_fallback": bool(
                "volume_mapper_fps": round(fps, 3),
                "volume_mapper_cpu_mean_abs_diff_255": round(mean, 4), "volume_mapper_cpu_within_8_255": round(within, 5)})
 
-if not args.no_handmade:
-    hm = make(tubemap.vtkTubeMapGPUMapRenderer)
-    hm_total, hm_render = timed(hm)
-    mean, within = difference(ref, rgba(hm))
-    print("hand-made GPU renderer: %.3f s per update; vs CPU: mean |difference| %.3f/255, %.4f within 8/255" %
-          (hm_total, mean, within))
-    result.update({"handmade_update_s": round(hm_total, 4), "handmade_cpu_mean_abs_diff_255": round(mean, 4),
-                   "handmade_cpu_within_8_255": round(within, 5)})
 print(json.dumps(result))
 if args.json:
     with open(args.json, "w") as f:

@@ -1,8 +1,9 @@
 # tubemap-test: render
-"""tubemap map --renderer: the CPU reference, VTK's volume mapper (vtkGPUVolumeRayCastMapper fed
-the map's rays) and the hand-made GPU ray caster render the same phantom map to images that
-agree (run under xvfb-run on Mesa llvmpipe; the two GPU paths use the GPU's gradient where the
-CPU uses a Sobel gradient, hence the tolerance); a bad name is a usage error (exit 2)."""
+"""tubemap map --renderer: the CPU reference and the GPU renderer (VTK's vtkGPUVolumeRayCastMapper
+fed the map's rays, with the CPU's hit refinement and Sobel shading by shader replacement) render
+the same phantom map to images that agree (run under xvfb-run on Mesa llvmpipe; single precision
+and the mapper's transfer-function tables, hence the tolerance); 'volume-mapper' names the same
+renderer as 'gpu'; a bad name is a usage error (exit 2)."""
 import os
 import subprocess
 import tempfile
@@ -13,8 +14,8 @@ from vtk.util.numpy_support import vtk_to_numpy
 from tubemap_testing import check
 
 TOOL = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
-MEAN_TOLERANCE = 4.0     # mean |difference| of the RGB values, out of 255 (measured 1.6)
-WITHIN_8 = 0.85          # fraction of values within 8/255 (measured 0.92)
+MEAN_TOLERANCE = 1.0     # mean |difference| of the RGB values, out of 255 (measured 0.10)
+WITHIN_8 = 0.99          # fraction of values within 8/255 (measured 1.0)
 
 
 def image(path):
@@ -41,13 +42,14 @@ with tempfile.TemporaryDirectory() as tmp:
         check(res.returncode == 0 and not res.stderr.strip(),
               "--renderer %s: exit %d, stderr %r" % (name, res.returncode, res.stderr.strip()[-300:]))
         images[name] = image(os.path.join(out, "map.png"))
-    for name in ("volume-mapper", "gpu"):
-        a, b = images["cpu"], images[name]
-        check(a.shape == b.shape, "%s image %s, CPU %s" % (name, b.shape, a.shape))
-        diff = np.abs(a - b)
-        check(diff.mean() <= MEAN_TOLERANCE and (diff <= 8).mean() >= WITHIN_8,
-              "%s agrees with the CPU reference: mean |difference| %.2f/255, %.1f %% within 8/255"
-              % (name, diff.mean(), 100.0 * (diff <= 8).mean()))
+    a, b = images["cpu"], images["gpu"]
+    check(a.shape == b.shape, "gpu image %s, CPU %s" % (b.shape, a.shape))
+    diff = np.abs(a - b)
+    check(diff.mean() <= MEAN_TOLERANCE and (diff <= 8).mean() >= WITHIN_8,
+          "gpu agrees with the CPU reference: mean |difference| %.3f/255, %.2f %% within 8/255"
+          % (diff.mean(), 100.0 * (diff <= 8).mean()))
+    check(images["volume-mapper"].shape == b.shape and (images["volume-mapper"] == b).all(),
+          "--renderer volume-mapper is the gpu renderer (identical map.png)")
     res = subprocess.run([TOOL, "map", "--mesh", os.path.join(ph, "surface.vtp"), "--centerline",
                           os.path.join(ph, "centerline.vtp"), "--out", os.path.join(tmp, "bad"),
                           "--renderer", "opengl"], capture_output=True, text=True)
@@ -55,7 +57,7 @@ with tempfile.TemporaryDirectory() as tmp:
     check(res.returncode == 2 and len(lines) == 1 and "--renderer" in lines[0],
           "an unknown renderer is a usage error: exit %d, %r" % (res.returncode, lines))
     # --supersampling: the CPU renderer averages N x N rays per pixel (same image size, an
-    # anti-aliased outline: pixels of partial coverage), the GPU renderers refuse it up front.
+    # anti-aliased outline: pixels of partial coverage), the GPU renderer refuses it up front.
     out = os.path.join(tmp, "cpu-ss2")
     res = subprocess.run([TOOL, "map", "--mesh", os.path.join(ph, "surface.vtp"), "--centerline",
                           os.path.join(ph, "centerline.vtp"), "--dicom", os.path.join(ph, "dicom"),

@@ -1,7 +1,9 @@
 # tubemap-test: render
-"""The GPU map renderer (vtkTubeMapGPUMapRenderer) gives the CPU renderer's image: isosurface and
-direct volume rendering, float and short volumes, a bent tube on a rotated grid, tiled images;
-polyps appear where their centres map; bad input gives the same clear errors."""
+"""The GPU map renderer (vtkTubeMapVolumeMapperMapRenderer, VTK's volume mapper) in its shipping
+configuration, beside what test_render_volume_mapper.py compares: with both renderers' defaults
+(the Sobel shading gradient on each) it gives the CPU renderer's image and hit points; tiled and
+banded rendering gives the one-tile image; polyps appear where their centres map. (The hand-made
+OpenGL ray caster this test used to check was removed in favour of the volume mapper.)"""
 import math
 import os
 import sys
@@ -11,13 +13,15 @@ import vtk
 from vtk.util import numpy_support as ns
 
 import tubemap
-from tubemap_render_testing import dvr_functions, flat_tube, render
+from tubemap_render_testing import flat_tube, render
 from tubemap_render_testing import images as render_images
-from tubemap_testing import SKIP, ErrorCapture, check
+from tubemap_testing import SKIP, check
 
 if not os.environ.get("DISPLAY"):
     print("SKIP: no X display (run under xvfb-run)")
     sys.exit(SKIP)
+
+GPU = tubemap.vtkTubeMapVolumeMapperMapRenderer
 
 
 def images(r):
@@ -25,59 +29,44 @@ def images(r):
     return rgba, hit
 
 
-def compare(name, mesh_port, volume_port, **kw):
-    cpu = render(tubemap.vtkTubeMapMapRayCaster, mesh_port, volume_port, **kw)
-    gpu = render(tubemap.vtkTubeMapGPUMapRenderer, mesh_port, volume_port, **kw)
-    check(gpu.GetOutput().GetNumberOfPoints() > 0, "%s: the GPU renderer produced an image (%s)" % (name, gpu.GetOpenGLRenderer()))
-    a, ha = images(cpu)
-    b, hb = images(gpu)
-    check(a.shape == b.shape and cpu.GetOutput().GetOrigin() == gpu.GetOutput().GetOrigin()
-          and cpu.GetOutput().GetSpacing() == gpu.GetOutput().GetSpacing(), "%s: same image geometry" % name)
-    ina, inb = a[..., 3] == 255, b[..., 3] == 255
-    both = ina & inb
-    mismatch = int((ina != inb).sum())
-    check(mismatch <= 0.01 * both.sum(), "%s: coverage differs on %d of %d map pixels" % (name, mismatch, both.sum()))
-    d = np.abs(a[..., :3] - b[..., :3])[both]
-    mean = d.mean() / 255.0
-    within = (d.max(axis=1) <= 0.05 * 255).mean()
-    check(mean <= 0.02, "%s: mean absolute difference %.5f of the range (<= 2 %%)" % (name, mean))
-    check(within >= 0.99, "%s: %.4f of the map pixels within 5 %% (>= 99 %%)" % (name, within))
-    hd = np.abs(ha[both] - hb[both]).max()
-    check(hd < 0.05, "%s: hit points agree to %.5f mm" % (name, hd))
-    check(cpu.GetNumberOfFallbackPixels() == gpu.GetNumberOfFallbackPixels() or
-          abs(cpu.GetNumberOfFallbackPixels() - gpu.GetNumberOfFallbackPixels()) <= 0.001 * both.sum(),
-          "%s: fallback pixels %d (CPU) vs %d (GPU)" % (name, cpu.GetNumberOfFallbackPixels(), gpu.GetNumberOfFallbackPixels()))
-    print("   %s: CPU %.3f s, GPU %.3f s (upload %.3f s)" % (name, cpu.GetLastRenderSeconds(), gpu.GetLastRenderSeconds(), gpu.GetLastUploadSeconds()))
-    return cpu, gpu
-
-
 polyps = [(30.0, 1.0, 4.0), (60.0, 3.0, 6.0), (90.0, 5.0, 10.0)]
 noisy = flat_tube(polyps, NoiseAmplitude=25.0)
-compare("isosurface", noisy.GetOutputPort(0), noisy.GetOutputPort(1), LongerSidePixels=600)
 
-ctf, otf = dvr_functions()
-compare("direct volume rendering", noisy.GetOutputPort(0), noisy.GetOutputPort(1), LongerSidePixels=400,
-        Mode=1, ColorTransferFunction=ctf, ScalarOpacity=otf)
-
-# A bent tube on a rotated, anisotropic grid, as a short volume.
-c, s_ = math.cos(0.5), math.sin(0.5)
-bent = flat_tube([(50.0, 2.0, 6.0)], BendRadius=70.0, Length=100.0, Jitter=0.3, Spacing=(0.7, 0.9, 0.6),
-                 Direction=(c, -s_, 0.0, s_, c, 0.0, 0.0, 0.0, 1.0), NoiseAmplitude=15.0)
-short = vtk.vtkImageData()
-short.DeepCopy(bent.GetVolume())  # (vtkImageCast would drop the direction matrix in VTK 9.2)
-hu = ns.vtk_to_numpy(short.GetPointData().GetScalars())
-sa = ns.numpy_to_vtk(np.round(hu).astype(np.int16), deep=1, array_type=vtk.VTK_SHORT)
-sa.SetName("ImageScalars")
-short.GetPointData().SetScalars(sa)
-producer = vtk.vtkTrivialProducer()
-producer.SetOutput(short)
-check(short.GetDirectionMatrix().GetElement(0, 1) != 0.0 and short.GetScalarType() == vtk.VTK_SHORT,
-      "a short volume on a rotated grid")
-compare("bent tube, rotated grid, short voxels", bent.GetOutputPort(0), producer.GetOutputPort(), LongerSidePixels=500)
+# Defaults on both sides: the Sobel gradient is the mapper's too (shader replacement).
+cpu = render(tubemap.vtkTubeMapMapRayCaster, noisy.GetOutputPort(0), noisy.GetOutputPort(1), LongerSidePixels=600)
+gpu = render(GPU, noisy.GetOutputPort(0), noisy.GetOutputPort(1), LongerSidePixels=600)
+check(cpu.GetSobelGradient() and gpu.GetSobelGradient() and not gpu.GetUsedFallback(),
+      "both renderers at their defaults (Sobel gradient), the volume mapper without fallback (%s)"
+      % gpu.GetOpenGLRenderer())
+a, ha = images(cpu)
+b, hb = images(gpu)
+ina, inb = a[..., 3] == 255, b[..., 3] == 255
+check(a.shape == b.shape and (ina == inb).all(), "same image geometry and coverage (%d map pixels)" % ina.sum())
+d = np.abs(a[..., :3] - b[..., :3])[ina]
+# Stated tolerance: mean <= 0.5/255 (single precision, the mapper's 1D tables), 99.5 % within 4/255.
+check(d.mean() <= 0.5 and (d.max(axis=1) <= 4).mean() >= 0.995,
+      "Sobel shading on both: mean |difference| %.3f/255 (<= 0.5), %.4f within 4/255 (>= 0.995)"
+      % (d.mean(), (d.max(axis=1) <= 4).mean()))
+hd = np.linalg.norm(ha - hb, axis=2)[ina]
+check(float(np.percentile(hd, 99)) < 0.05, "hit points within 0.05 mm at the 99th percentile (%.4f)"
+      % float(np.percentile(hd, 99)))
+# Central differences on both: the mapper's own gradient, kept as the option.
+cpu_c = render(tubemap.vtkTubeMapMapRayCaster, noisy.GetOutputPort(0), noisy.GetOutputPort(1), LongerSidePixels=600,
+               SobelGradient=False)
+gpu_c = render(GPU, noisy.GetOutputPort(0), noisy.GetOutputPort(1), LongerSidePixels=600, SobelGradient=False)
+ac, _ = images(cpu_c)
+bc, _ = images(gpu_c)
+dc = np.abs(ac[..., :3] - bc[..., :3])[ina]
+check(dc.mean() <= 1.0, "central differences on both: mean |difference| %.3f/255 (<= 1)" % dc.mean())
+sg = np.abs(b[..., :3] - bc[..., :3])[ina]
+check(sg.mean() > 0.2, "the gradient option changes the GPU image (mean %.3f/255 between Sobel and central)"
+      % sg.mean())
+print("   CPU %.3f s, volume mapper %.3f s (Sobel), %.3f s (central differences)"
+      % (cpu.GetLastRenderSeconds(), gpu.GetLastRenderSeconds(), gpu_c.GetLastRenderSeconds()))
 
 # Tiles: a 600-pixel image in 128-pixel tiles equals the one-tile image.
-one = render(tubemap.vtkTubeMapGPUMapRenderer, noisy.GetOutputPort(0), noisy.GetOutputPort(1), LongerSidePixels=600)
-tiled = render(tubemap.vtkTubeMapGPUMapRenderer, noisy.GetOutputPort(0), noisy.GetOutputPort(1), LongerSidePixels=600, TileSize=128)
+one = render(GPU, noisy.GetOutputPort(0), noisy.GetOutputPort(1), LongerSidePixels=600)
+tiled = render(GPU, noisy.GetOutputPort(0), noisy.GetOutputPort(1), LongerSidePixels=600, TileSize=128, BandRows=40)
 ia, _ = images(one)
 ib, _ = images(tiled)
 check(np.abs(ia - ib).max() <= 1, "tiled rendering gives the same image (max difference %d)" % np.abs(ia - ib).max())
@@ -85,8 +74,8 @@ check(np.abs(ia - ib).max() <= 1, "tiled rendering gives the same image (max dif
 # Polyps in the GPU image, where their centres map.
 plain = flat_tube()
 poly = flat_tube(polyps)
-a = render(tubemap.vtkTubeMapGPUMapRenderer, plain.GetOutputPort(0), plain.GetOutputPort(1), LongerSidePixels=600)
-b = render(tubemap.vtkTubeMapGPUMapRenderer, poly.GetOutputPort(0), poly.GetOutputPort(1), LongerSidePixels=600)
+a = render(GPU, plain.GetOutputPort(0), plain.GetOutputPort(1), LongerSidePixels=600)
+b = render(GPU, poly.GetOutputPort(0), poly.GetOutputPort(1), LongerSidePixels=600)
 _, ha = images(a)
 _, hb = images(b)
 o = a.GetOutput()
@@ -105,23 +94,3 @@ for (su, sv), (_, _, dia) in zip(uv, polyps):
     check(math.hypot(pi - ci, pj - cj) <= 3.0, "GPU, %g mm polyp within 3 pixels of its predicted place (%.2f)"
           % (dia, math.hypot(pi - ci, pj - cj)))
 
-# Bad input: the same errors as the CPU renderer.
-errors = ErrorCapture()
-vol = vtk.vtkImageData()
-vol.DeepCopy(plain.GetVolume())
-vol.GetPointData().SetActiveScalars(None)
-r = tubemap.vtkTubeMapGPUMapRenderer()
-r.SetInputConnection(0, plain.GetOutputPort(0))
-r.SetVolumeData(vol)
-r.Update()
-check("the volume has no point scalars" in errors.text() and r.GetOutput().GetNumberOfPoints() == 0,
-      "GPU: a volume without scalars is refused")
-errors.clear()
-mesh = vtk.vtkPolyData()
-mesh.DeepCopy(plain.GetOutput(0))
-mesh.GetPointData().RemoveArray("CameraPosition")
-r = tubemap.vtkTubeMapGPUMapRenderer()
-r.SetInputData(0, mesh)
-r.SetVolumeConnection(plain.GetOutputPort(1))
-r.Update()
-check("no CameraPosition point array" in errors.text(), "GPU: a mesh without the camera array is refused")

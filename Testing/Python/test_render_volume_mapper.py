@@ -29,12 +29,9 @@ if not os.environ.get("DISPLAY"):
     print("SKIP: no X display (run under xvfb-run)")
     sys.exit(SKIP)
 
-def CPU():
-    # The reference with central-difference normals, as the volume mapper's (the CPU renderer's
-    # default Sobel gradient shades a smooth wall more smoothly than any GPU path here).
-    c = tubemap.vtkTubeMapMapRayCaster()
-    c.SobelGradientOff()
-    return c
+# Both at their defaults: the Sobel shading gradient (the mapper's by shader replacement);
+# test_render_gpu.py also compares them with central differences on both.
+CPU = tubemap.vtkTubeMapMapRayCaster
 GPU = tubemap.vtkTubeMapVolumeMapperMapRenderer
 
 
@@ -241,8 +238,7 @@ for mode in (2, 3):
 # 7b. A shader that does not build (broken on purpose): a warning and the CPU's image.
 errors = ErrorCapture()
 os.environ["TUBEMAP_TEST_BREAK_VOLUME_SHADER"] = "1"
-broken = render(GPU, plain.GetOutputPort(0), plain.GetOutputPort(1), LongerSidePixels=200,
-                SobelGradient=False)  # the fallback takes the renderer's own options
+broken = render(GPU, plain.GetOutputPort(0), plain.GetOutputPort(1), LongerSidePixels=200)
 del os.environ["TUBEMAP_TEST_BREAK_VOLUME_SHADER"]
 a, ha, _ = images(render(CPU, plain.GetOutputPort(0), plain.GetOutputPort(1), LongerSidePixels=200))
 b, hb, _ = images(broken)

@@ -26,6 +26,7 @@ test_render_phantom_polyps.py.
 """
 import csv
 import json
+import math
 import os
 import random
 import shutil
@@ -44,7 +45,13 @@ POSITIONS = ["HFS", "HFP", "FFS", "FFP", "HFDL", "HFDR"]
 MM_PER_PIXEL = 0.35
 MAX_OFFSET_PX = 3.0  # old rule (centre-ray pixel), now only reported
 # The footprint rule (judge_polyps): see README.md "Visible at its predicted place".
-DELTA_VOXELS = 2.0      # the CT's reach around a polyp: blur sigma 0.5 voxel + central differences
+# The CT's reach around a polyp, derived from the renderer's stencil: the phantom's HU depend on the
+# distance to the nearest lumen surface, so only voxels over the dome change; the Sobel gradient
+# (tubemapMapVolume.h) takes trilinear samples at +-1 voxel on each index axis, each reading its
+# cell's 8 voxels, so a hit point's shading reads voxels up to 2 voxels away per axis: 2*sqrt(3)
+# voxels in 3D. (It was 2.0, "blur + central differences", under even central differences'
+# sqrt(6); seed 34's 5 fringe pixels at 2.0-3.0 voxels from its 7.5 mm polyp showed it.)
+DELTA_VOXELS = 2.0 * math.sqrt(3.0)
 VISIBLE_Q = 1.0 - 0.1 ** 0.5  # V: where the dome rises at least 10 % of its height
 MAX_CENTROID_MM = 2.0
 MIN_COVERAGE = 0.5

@@ -195,7 +195,7 @@ MapRayCaster::MapRayCaster(
     }
     this->ColorLUT = rendering::TransferTable(o.ColorFunction, TableSize);
     this->OpacityLUT = rendering::TransferTable(o.OpacityFunction, TableSize);
-    // Step correction baked into the table (the GPU renderer uploads the same table).
+    // Step correction baked into the table (VTK's volume mapper corrects its own the same way).
     const double e = this->StepMm / o.OpacityUnitDistance;
     for (std::size_t i = 0; i < this->OpacityLUT.RGBA.size(); ++i)
     {

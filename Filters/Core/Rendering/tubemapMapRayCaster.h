@@ -111,9 +111,8 @@ struct MapRenderOptions
   double FarOffset = 10.0;   // mm
   int RefineSteps = 3;       // regula falsi steps after the linear interpolation; [0, 16]
   // Isosurface shading normal from the Sobel gradient (tubemapMapVolume.h; default) or, off,
-  // from central differences (what vtkTubeMapGPUMapRenderer computes; with Sobel on the CPU the
-  // two still agree within test_render_gpu.py's bounds: mean difference 0.3 % of the range,
-  // 99.6 % of the pixels within 5 %). The central difference passes the trilinear field's
+  // from central differences (VTK's volume mapper's own; vtkTubeMapVolumeMapperMapRenderer
+  // replaces it by this Sobel gradient where it can). The central difference passes the trilinear field's
   // voxel-scale ripple to the normal, which the specular highlight shows as wood-grain rings
   // over smooth walls (docs/images/sobel-gradient-before-after.png, the default phantom).
   bool SobelGradient = true;
@@ -124,7 +123,7 @@ struct MapRenderOptions
   // Rays per pixel side, 1..4: each pixel is the box-filtered mean of Supersampling^2 rays at
   // its sub-pixel centres (colour weighted by coverage, alpha the covered fraction, so the
   // map's outline is anti-aliased); HitPoint and TriangleId are those of the covered sample
-  // nearest the pixel's centre. Costs Supersampling^2 the rays. The GPU renderers take 1 only.
+  // nearest the pixel's centre. Costs Supersampling^2 the rays. The GPU renderer takes 1 only.
   int Supersampling = 1;
 
   Vec3 SurfaceColor = Vec3(0.93, 0.66, 0.58);
@@ -181,10 +180,8 @@ public:
   // sub-pixel grid (Supersampling times finer).
   const MapRasterizer& Rasterizer() const { return this->Raster; }
   const MapRenderOptions& Options() const { return this->Opts; }
-  // The ray step (mm) and the transfer-function tables (shared with the GPU renderer).
+  // The ray step (mm; the GPU renderer samples the same rays).
   double Step() const { return this->StepMm; }
-  const rendering::TransferTable& ColorTable() const { return this->ColorLUT; }
-  const rendering::TransferTable& OpacityTable() const { return this->OpacityLUT; }
   // The (copied) input, for renderers that do the per-pixel work elsewhere (the GPU).
   const TriMesh& Map() const { return this->MapMesh; }
   const Polyline3& Positions() const { return this->X; }

@@ -8,8 +8,8 @@
 //
 // Lookup table: renderers do not evaluate the nodes per sample; they sample the function at
 // `size` evenly spaced x from the first to the last node (entries 0 .. size-1) and interpolate
-// linearly between entries (so a step becomes a ramp one entry wide). The GPU renderer uploads
-// the same table, so both give the same colours.
+// linearly between entries (so a step becomes a ramp one entry wide). VTK's volume mapper (the GPU
+// renderer) samples the same functions into its own tables.
 //
 // Failure modes (tubemap::Error): no nodes where a function is required, a non-finite node, an
 // opacity outside [0, 1], a colour component outside [0, 1], a lookup table of fewer than 2

@@ -6,7 +6,7 @@
 // Geometry: world = Origin + Direction * (ijk .* Spacing) (VTK's and ITK's convention; patient
 // LPS mm for the readers in IO/). Memory layout: i fastest, then j, then k (VTK's).
 //
-// Sampling convention (the GPU renderer reproduces it exactly):
+// Sampling convention (the GPU renderer's 3D texture samples the same trilinear field):
 // - Continuous index q = (Direction * diag(Spacing))^-1 (world - Origin); voxel (i,j,k) sits at
 //   q = (i,j,k). Trilinear interpolation of the 8 surrounding voxels; q is clamped to the grid
 //   box [0, n-1] per axis, so sampling never reads outside the data.
