@@ -95,6 +95,10 @@
         <BooleanDomain name="bool" />
         <Documentation>Direct Volume: light each sample with its gradient normal.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SobelGradient" label="Sobel Gradient" command="SetSobelGradient" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Shade with a Sobel gradient (27 samples: smooth shading of a smooth wall) instead of central differences (6 samples, cheaper; VTK's volume mapper's own).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="EarlyTermination" label="Early Termination" command="SetEarlyTermination" number_of_elements="1" default_values="0.99">
         <DoubleRangeDomain name="range" min="0.01" max="1" />
         <Documentation>Used by the CPU fallback only: the mapper stops compositing at its own opacity 1 - 1/255.</Documentation>
