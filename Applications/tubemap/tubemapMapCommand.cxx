@@ -393,6 +393,8 @@ Options:
                       up vectors)
   --no-repair         refuse a mesh of genus > 0, or with non-manifold edges or vertices,
                       instead of repairing it
+  --refine-edges F    bisect mesh edges longer than F x the median edge before mapping
+                      (default 4: decimators' needles distort the conformal map; 0: off)
   --solver NAME       sparse solver of the Ricci flows: default (CHOLMOD when this build has it,
                       else Eigen's LDLT), or one of: @SOLVERS@
   --resolution N      pixels along the map's longer side (default 2048)
@@ -472,6 +474,7 @@ Arguments MapArguments()
   a.AddOption("threshold", "-800");
   a.AddOption("seed");
   a.AddOption("faces", "75000");
+  a.AddOption("refine-edges", "4");
   a.AddOption("threads", "0");
   a.AddOption("solver", "default");
   a.AddOption("renderer", "cpu");
@@ -494,7 +497,7 @@ struct MapOptions
   bool FromCT = false;
   std::string Renderer, Solver, Out, MeshFile, CenterlineFile;
   long long Resolution = 0, Faces = 0, Supersampling = 1;
-  double Threshold = 0;
+  double Threshold = 0, RefineEdges = 4;
   std::vector<double> Seed; // empty: the largest component
 };
 
@@ -557,6 +560,12 @@ MapOptions CheckMapArguments(const Arguments& args)
       o.Renderer + "')");
   }
   o.Threshold = args.Double("threshold", -1100.0, 0.0);
+  o.RefineEdges = args.Double("refine-edges", 0.0, 1e6);
+  if (o.RefineEdges > 0.0 && o.RefineEdges < 1.0)
+  {
+    throw UsageError("option '--refine-edges' must be 0 (off) or at least 1 (x the median edge), got " +
+      args.String("refine-edges"));
+  }
   o.Faces = args.Integer("faces", 0, 100000000);
   if (o.Faces > 0 && o.Faces < 100)
   {
@@ -817,6 +826,7 @@ vtkSmartPointer<vtkTubeMapContextPreservingMap> ComputeMap(const Arguments& args
   map->SetInputConnection(1, in.Centerline->GetOutputPort());
   map->SetRepair(!args.Flag("no-repair"));
   map->SetSolver(o.Solver.c_str());
+  map->SetRefineEdgesLongerThan(o.RefineEdges);
   const std::string view = args.String("view");
   if (view == "supine")
   {

@@ -22,80 +22,13 @@ import vtk
 from vtk.util import numpy_support as ns
 
 import tubemap
+from tubemap_render_testing import brightness_steps, s_tube_scene
 from tubemap_testing import check
 
 tool = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
-R, rho, lead, sp = 14.0, 45.0, 20.0, 0.8
-
-# Centerline in the coronal (x-z) plane, 1 mm points: lead, arc, arc, lead. Columns (x, z).
-pts = [(0.0, -lead + t) for t in np.arange(0.0, lead, 1.0)]
-pts += [(rho - rho * np.cos(a), rho * np.sin(a)) for a in np.arange(0.0, np.pi, 1.0 / rho)]
-pts += [(3 * rho - rho * np.cos(a), -rho * np.sin(a)) for a in np.arange(0.0, np.pi, 1.0 / rho)]
-pts += [(4 * rho, t) for t in np.arange(0.0, lead + 1e-9, 1.0)]
-P2 = np.array(pts)
-P = np.column_stack([P2[:, 0], np.zeros(len(P2)), P2[:, 1]])
-
-lo = P.min(0) - R - 8.0
-n = np.ceil((P.max(0) + R + 8.0 - lo) / sp).astype(int) + 1
-zz, yy, xx = np.meshgrid(lo[2] + sp * np.arange(n[2]), lo[1] + sp * np.arange(n[1]),
-                         lo[0] + sp * np.arange(n[0]), indexing="ij")
-# Distance to the centerline: to the two straight leads (segments) and the two arcs.
-d = np.full(xx.shape, np.inf)
-for (ax, az), (bx, bz) in (((0.0, -lead), (0.0, 0.0)), ((4 * rho, 0.0), (4 * rho, lead))):
-    t = np.clip(((xx - ax) * (bx - ax) + (zz - az) * (bz - az)) / ((bx - ax) ** 2 + (bz - az) ** 2), 0, 1)
-    d = np.minimum(d, np.sqrt((xx - ax - t * (bx - ax)) ** 2 + yy ** 2 + (zz - az - t * (bz - az)) ** 2))
-for cx, sign in ((rho, 1.0), (3 * rho, -1.0)):
-    angle = np.arctan2(sign * zz, -(xx - cx))  # 0 where the arc starts, pi where it ends
-    on = (angle >= 0) & (angle <= np.pi)
-    d = np.where(on, np.minimum(d, np.sqrt((np.hypot(xx - cx, zz) - rho) ** 2 + yy ** 2)), d)
-hu = (-1000.0 + 1040.0 / (1.0 + np.exp(-(d - R) / 0.5))).astype(np.float32)  # smooth partial volume
 
 with tempfile.TemporaryDirectory() as tmp:
-    img = vtk.vtkImageData()
-    img.SetDimensions(*[int(v) for v in n])
-    img.SetOrigin(*lo)
-    img.SetSpacing(sp, sp, sp)
-    a = ns.numpy_to_vtk(hu.ravel(), deep=1)
-    a.SetName("HU")
-    img.GetPointData().SetScalars(a)
-    ct = os.path.join(tmp, "ct.mha")
-    w = vtk.vtkMetaImageWriter()
-    w.SetFileName(ct)
-    w.SetInputData(img)
-    w.SetCompression(False)
-    w.Write()
-    fe = vtk.vtkFlyingEdges3D()
-    fe.SetInputData(img)
-    fe.SetValue(0, -500.0)
-    fe.ComputeNormalsOff()
-    dec = vtk.vtkDecimatePro()
-    dec.SetInputConnection(fe.GetOutputPort())
-    dec.SetTargetReduction(0.6)
-    dec.PreserveTopologyOn()
-    dec.SplittingOff()
-    clean = vtk.vtkCleanPolyData()
-    clean.SetInputConnection(dec.GetOutputPort())
-    clean.Update()
-    surface = os.path.join(tmp, "surface.vtp")
-    sw = vtk.vtkXMLPolyDataWriter()
-    sw.SetFileName(surface)
-    sw.SetInputData(clean.GetOutput())
-    sw.Write()
-    line = vtk.vtkPolyData()
-    vp = vtk.vtkPoints()
-    vp.SetData(ns.numpy_to_vtk(P, deep=1))
-    line.SetPoints(vp)
-    cells = vtk.vtkCellArray()
-    cells.InsertNextCell(len(P))
-    for i in range(len(P)):
-        cells.InsertCellPoint(i)
-    line.SetLines(cells)
-    centerline = os.path.join(tmp, "centerline.vtp")
-    cw = vtk.vtkXMLPolyDataWriter()
-    cw.SetFileName(centerline)
-    cw.SetInputData(line)
-    cw.Write()
-
+    surface, centerline, ct = s_tube_scene(tmp)
     out = os.path.join(tmp, "map")
     res = subprocess.run([tool, "map", "--mesh", surface, "--centerline", centerline, "--volume", ct,
                           "--out", out, "--resolution", "256", "--quiet"], capture_output=True, text=True)
@@ -113,27 +46,7 @@ with tempfile.TemporaryDirectory() as tmp:
     volume.Update()
 
     def steps(specular=None):
-        rc = tubemap.vtkTubeMapMapRayCaster()
-        rc.SetInputData(reader.GetOutput())
-        rc.SetVolumeConnection(volume.GetOutputPort())
-        rc.GenerateHitPointsOn()
-        rc.SetLongerSidePixels(2048)
-        if specular is not None:
-            rc.SetSpecular(specular)
-        rc.Update()
-        o = rc.GetOutput()
-        nx, ny, _ = o.GetDimensions()
-        rgba = ns.vtk_to_numpy(o.GetPointData().GetScalars()).reshape(ny, nx, 4).astype(int)
-        hit = ns.vtk_to_numpy(o.GetPointData().GetArray("HitPoint")).reshape(ny, nx, 3)
-        inside = rgba[..., 3] == 255
-        pairs = large = 0
-        for p, q in (((slice(None), slice(0, -1)), (slice(None), slice(1, None))),
-                     ((slice(0, -1), slice(None)), (slice(1, None), slice(None)))):
-            near = inside[p] & inside[q] & (np.linalg.norm(hit[p] - hit[q], axis=-1) <= 0.5)
-            diff = np.abs(rgba[p][..., :3] - rgba[q][..., :3]).max(-1)
-            pairs += int(near.sum())
-            large += int((near & (diff > 8)).sum())
-        return pairs, large, 1e6 * large / max(pairs, 1)
+        return brightness_steps(reader.GetOutput(), volume.GetOutputPort(), specular=specular)[:3]
 
     pairs, large, pm = steps()
     print("default lighting: %d pairs, %d steps > 8/255 (%.1f per million)" % (pairs, large, pm))
