@@ -24,6 +24,8 @@ Usage:
                                          centerline extracted)
   tubemap map --mesh F --centerline F [--dicom DIR | --volume F] --out DIR [options]
                                          the map of a given surface and centerline
+  tubemap batch MANIFEST --out DIR [--jobs N] [--retry-failed]
+                                         the maps of a cohort (also under mpiexec -n K)
   tubemap help COMMAND                   options of one command
   tubemap --help | --version
 
@@ -34,6 +36,9 @@ Commands:
   map       Flattens the surface (given, or extracted from the CT) into the context
             preserving map and writes map.vtp, map.png, skeleton.png, straight.png and
             report.json to DIR (see `tubemap help map` for every option).
+  batch     Runs map for every study of a CSV or JSON manifest, each into DIR/ID/, with
+            DIR/summary.csv and summary.json; resumable; N studies at once, and across
+            machines under mpiexec (see `tubemap help batch`).
 
 Common options:
   --quiet          no progress output
@@ -123,6 +128,10 @@ int main(int argc, char* argv[])
       a.Parse(args);
       SelectThreads(a.Integer("threads", 0, 1024));
       return RunPhantom(a);
+    }
+    if (command == "batch")
+    {
+      return RunBatch(args);
     }
     if (command == "map")
     {

@@ -168,6 +168,22 @@ std::vector<double> Arguments::DoubleList(const std::string& name, double lo, do
   return out;
 }
 
+std::vector<std::string> Arguments::Names() const
+{
+  std::vector<std::string> names;
+  for (const auto& kv : this->IsFlag)
+  {
+    names.push_back(kv.first);
+  }
+  return names;
+}
+
+bool Arguments::IsFlagOption(const std::string& name) const
+{
+  auto it = this->IsFlag.find(name);
+  return it != this->IsFlag.end() && it->second;
+}
+
 namespace
 {
 std::string& LastError()

@@ -67,6 +67,9 @@ public:
   double Double(const std::string& name, double lo, double hi) const;
   long long Integer(const std::string& name, long long lo, long long hi) const;
   std::vector<double> DoubleList(const std::string& name, double lo, double hi) const;
+  // The declared options, sorted, and whether one is a flag (tubemap batch's manifest columns).
+  std::vector<std::string> Names() const;
+  bool IsFlagOption(const std::string& name) const;
 
 private:
   std::map<std::string, std::string> Values;

@@ -6,6 +6,7 @@
 #include "tubemapCommandLine.h"
 
 #include <string>
+#include <vector>
 
 namespace tubemap
 {
@@ -20,6 +21,13 @@ int RunPhantom(const Arguments& args);
 std::string MapCommandHelp();
 Arguments MapArguments();
 int RunMap(const Arguments& args);
+// The command-line checks of `tubemap map` (UsageError), without its checks of the input files:
+// tubemap batch refuses a manifest row that `tubemap map` would refuse as a command line.
+void CheckMapCommandLine(const Arguments& args);
+
+std::string BatchCommandHelp();
+// `tubemap batch MANIFEST --out DIR ...`: `args` are the words after "batch".
+int RunBatch(const std::vector<std::string>& args);
 }
 }
 

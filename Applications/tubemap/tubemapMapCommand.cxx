@@ -994,5 +994,19 @@ int RunMap(const Arguments& args)
   }
   return ExitOk;
 }
+
+void CheckMapCommandLine(const Arguments& args)
+{
+  args.Integer("threads", 0, 1024); // as main() checks it for map
+  try
+  {
+    CheckMapArguments(args);
+  }
+  catch (const InputError&)
+  {
+    // The input files are checked by the study's own run (its failure, not the manifest's):
+    // CheckMapArguments checks them after every command-line check.
+  }
+}
 }
 }

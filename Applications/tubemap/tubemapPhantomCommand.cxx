@@ -74,6 +74,10 @@ std::string CommandHelp(const std::string& command)
   {
     return MapCommandHelp();
   }
+  if (command == "batch")
+  {
+    return BatchCommandHelp();
+  }
   return std::string();
 }
 
