@@ -595,11 +595,14 @@ public:
     }
     if (!this->Options.Quiet && (this->Skipped || this->FailedEarlier))
     {
-      std::fprintf(stderr,
-        "tubemap: batch: %zu of %zu studies complete from an earlier run (skipped); %zu failed "
-        "earlier (%s)\n",
-        this->Skipped, this->Studies.size(), this->FailedEarlier,
-        this->Options.RetryFailed ? "run again" : "kept: --retry-failed runs them again");
+      std::string failed;
+      if (this->FailedEarlier)
+      {
+        failed = "; " + std::to_string(this->FailedEarlier) + " failed earlier (" +
+          (this->Options.RetryFailed ? "run again" : "kept: --retry-failed runs them again") + ")";
+      }
+      std::fprintf(stderr, "tubemap: batch: %zu of %zu studies complete from an earlier run (skipped)%s\n",
+        this->Skipped, this->Studies.size(), failed.c_str());
     }
     this->WriteSummary();
   }
