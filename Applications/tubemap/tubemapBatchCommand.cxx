@@ -560,6 +560,10 @@ public:
   void Open()
   {
     CheckOutputFolder(this->Options.Out);
+    for (const BatchStudy& study : this->Studies)
+    {
+      ReadRecord(this->Options, study.Id); // a folder in the way is refused before DIR is touched
+    }
     MakeDirectories(this->Options.Out);
     const std::string lock = this->Options.Out + "/" + kLockName;
     this->LockDescriptor = open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
