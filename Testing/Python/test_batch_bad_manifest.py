@@ -154,8 +154,12 @@ with tempfile.TemporaryDirectory() as tmp:
     first = subprocess.Popen([bt.TOOL, "batch", hang, "--out", busy, "--quiet"],
                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     t_end = time.time() + 10
-    while not os.path.isdir(os.path.join(busy, ".h.partial")) and time.time() < t_end:
+    partial = os.path.join(busy, ".h.partial")
+    # Until the study's map has made its staging folder (then it waits on the FIFO, writing nothing).
+    while time.time() < t_end and not (os.path.isdir(partial) and
+                                       any(n.startswith(".tubemap-staging-") for n in os.listdir(partial))):
         time.sleep(0.05)
+    time.sleep(0.3)
     case("DIR in use by another batch", [m, "--out", busy], 3, "in use by another tubemap batch", busy)
     first.send_signal(signal.SIGTERM)
     first.wait(timeout=30)
