@@ -375,7 +375,9 @@ public:
     fs::create_directory(slot->Partial, ec);
     std::vector<std::string> argv = { this->Executable, "map" };
     argv.insert(argv.end(), mapArgs.begin(), mapArgs.end());
-    if (this->ChildThreads > 0)
+    // A study's own --threads (a manifest column) is kept.
+    if (this->ChildThreads > 0 &&
+      std::find(mapArgs.begin(), mapArgs.end(), "--threads") == mapArgs.end())
     {
       argv.insert(argv.end(), { "--threads", std::to_string(this->ChildThreads) });
     }

@@ -12,8 +12,17 @@ busiest rank's sum), against the dynamic hand-out that tubemap batch does: with 
 alternate, i mod 2 puts every large study on one rank.
 Prints a table on stderr and ONE JSON record on stdout (--json FILE writes it there too).
 
-Measured on 2026-12-25 (see the report of issue 19; the machine's load is in the record):
-  (filled in by the run below)
+Measured 2026-12-25 02:16 UTC with the build of f54e21b (tubemap batch's first version), the
+shared 2-core machine under a 1-minute load average of 10-11 (three other builds running), 8
+studies, sum of the per-study seconds 28-32 s alone:
+  no MPI (one at a time)   28.8 s   999 studies/h
+  mpiexec -n 1             33.1 s   870 studies/h
+  mpiexec -n 2             30.8 s   935 studies/h   (each study's seconds about doubled: 54.1 s
+                                                     summed; static i mod 2: 29.8 s)
+On a saturated 2-core machine a second rank cannot add throughput: both ranks' studies share
+the same two busy cores (the children get --threads 1 each instead of 2). mpiexec's own start
+and MPI_Init cost about 1-2 s per batch. On idle machines -n K scales with the cores and
+machines given, as each study is an independent process.
 
 Usage (after `. build/tubemap-env.sh`, or with --tubemap):
   /usr/bin/python3 Testing/Benchmarks/benchmark_batch.py [--studies 8] [--ranks 1,2]

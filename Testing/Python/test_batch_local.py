@@ -47,6 +47,13 @@ def complete(out):
         if os.path.isdir(out) else []
 
 
+helped = subprocess.run([bt.TOOL, "help", "batch"], capture_output=True, text=True)
+check(helped.returncode == 0 and all(o in helped.stdout for o in (
+    "--out", "--jobs", "--retry-failed", "--timeout", "--threads", "--quiet", "mpiexec", "summary.csv")),
+    "tubemap help batch documents every option")
+check("tubemap batch" in subprocess.run([bt.TOOL, "--help"], capture_output=True, text=True).stdout,
+      "tubemap --help lists batch")
+
 with tempfile.TemporaryDirectory() as tmp:
     manifest, studies = bt.make_cohort(tmp)
     ids = list(studies)
