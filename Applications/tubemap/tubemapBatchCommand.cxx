@@ -1119,7 +1119,17 @@ int RunUnderMPI(const BatchOptions& o, int launcherSize)
   int ranksHere = 1;
   MPI_Comm_size(local, &ranksHere);
   MPI_Comm_free(&local);
-  const int code = rank == 0 ? RunRankZero(o, size, ranksHere) : RunOtherRank(o, rank, ranksHere);
+  int code = ExitFailure;
+  try
+  {
+    code = rank == 0 ? RunRankZero(o, size, ranksHere) : RunOtherRank(o, rank, ranksHere);
+  }
+  catch (const std::exception& e)
+  {
+    // The other ranks wait for messages this rank will not send: the whole job ends.
+    std::fprintf(stderr, "tubemap: error: rank %d: %s\n", rank, e.what());
+    MPI_Abort(MPI_COMM_WORLD, ExitFailure);
+  }
   if (gStopSignal)
   {
     return code; // the other ranks are being stopped too: no collective finalize

@@ -3,7 +3,7 @@ seeds and four patient positions, four with their CT, and one broken study with 
 is shared by the three ranks: every study is started exactly once (one "rank R starts study ID"
 line each, and its study.json names the rank), more than one rank works, the broken study is
 failed with the map's own reason, the others are complete and their map.vtp equal to a plain
-`tubemap map` of the same inputs. Then the batch is killed (SIGTERM to mpiexec) after its first
+`tubemap map` of the same inputs; with -n 2 --jobs 2 as well, each once. Then the batch is killed (SIGTERM to mpiexec) after its first
 studies are complete and run again: the complete studies are not redone (their files keep
 their mtimes, no "starts" line for them) and the rest is finished.
 Skipped (77) when mpiexec is missing or tubemap was built without MPI."""
@@ -70,6 +70,17 @@ with tempfile.TemporaryDirectory() as tmp:
         b = bt.map_points(os.path.join(plain, "map.vtp"))
         check(a.shape == b.shape and np.array_equal(a, b),
               "%s: map.vtp points equal to the plain map's (%d points)" % (sid, len(b)))
+
+    # Two ranks with two slots each (a rank asks again while its first study runs).
+    out3 = os.path.join(tmp, "jobs2")
+    res = subprocess.run(launcher(2) + [bt.TOOL, "batch", manifest, "--out", out3, "--jobs", "2",
+                                        "--no-render"], capture_output=True, text=True,
+                         env=bt.mpi_env(), timeout=300)
+    counts, ranks = bt.started(res.stderr)
+    check(res.returncode == 1 and counts == {sid: 1 for sid in studies},
+          "mpiexec -n 2 --jobs 2: each study started once (%s)" % counts)
+    check(sorted(r["status"] for r in bt.read_summary(out3).values()) == ["failed"] + ["ok"] * 5,
+          "mpiexec -n 2 --jobs 2: 5 ok, the broken one failed")
 
     # Killed half way, run again.
     out2 = os.path.join(tmp, "out2")
