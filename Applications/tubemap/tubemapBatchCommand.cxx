@@ -4,12 +4,12 @@
 // crash or a hang is that study's failure). Under mpiexec the ranks share the studies: rank 0
 // hands them out one at a time with MPI messages (a rank asks for the next study when it has a
 // free slot) and writes the summary; MPI is the only transport.
+#include "tubemapBatchCohort.h"
 #include "tubemapBatchManifest.h"
+#include "tubemapBatchOptions.h"
+#include "tubemapBatchRunner.h"
 #include "tubemapCommandLine.h"
 #include "tubemapCommands.h"
-#include "tubemapStudyProcess.h"
-
-#include <nlohmann/json.hpp>
 
 #ifdef TUBEMAP_HAVE_MPI
 // The C API only: Open MPI's and MPICH's mpi.h would pull in their C++ bindings' library too.
@@ -19,25 +19,15 @@
 #endif
 
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
-#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <ctime>
-#include <deque>
-#include <filesystem>
-#include <fstream>
 #include <memory>
-#include <sstream>
 #include <thread>
 
-#include <fcntl.h>
 #include <sched.h>
-#include <stdio.h> // renameat2
-#include <sys/file.h>
 #include <unistd.h>
 
 namespace tubemap
@@ -46,8 +36,7 @@ namespace cli
 {
 namespace
 {
-namespace fs = std::filesystem;
-using Json = nlohmann::ordered_json;
+using Json = BatchJson;
 
 const char* const kBatchHelp = R"(tubemap batch MANIFEST --out DIR [--jobs N] [--retry-failed] [--timeout S] [map options]
 mpiexec -n K tubemap batch MANIFEST --out DIR [--jobs N] ...
@@ -111,10 +100,6 @@ Exit codes:
 Errors are one line on stderr, starting with "tubemap: error: ".
 )";
 
-const char* const kRecordName = "study.json";
-const char* const kLogName = "study.log";
-const char* const kLockName = ".tubemap-batch.lock";
-
 volatile std::sig_atomic_t gStopSignal = 0;
 extern "C" void OnStopSignal(int sig)
 {
@@ -139,43 +124,9 @@ void InstallStopHandlers()
   }
 }
 
-const char* SignalName(int s)
-{
-  return s == SIGINT ? "SIGINT" : s == SIGTERM ? "SIGTERM" : s == SIGHUP ? "SIGHUP" : "a signal";
-}
-
 void Sleep(int ms)
 {
   std::this_thread::sleep_for(std::chrono::milliseconds(ms));
-}
-
-std::string SelfExecutable()
-{
-  char buf[4096];
-  const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
-  if (n <= 0)
-  {
-    throw std::runtime_error("cannot find the tubemap executable (/proc/self/exe)");
-  }
-  buf[n] = '\0';
-  return buf;
-}
-
-std::string HostName()
-{
-  char buf[256] = { 0 };
-  gethostname(buf, sizeof(buf) - 1);
-  return buf;
-}
-
-std::string UtcNow()
-{
-  const std::time_t t = std::time(nullptr);
-  std::tm tm;
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof(buf), "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
 }
 
 int AvailableCores()
@@ -187,20 +138,6 @@ int AvailableCores()
   }
   return std::max(1u, std::thread::hardware_concurrency());
 }
-
-Json Rounded(double v)
-{
-  return std::round(v * 1000.0) / 1000.0;
-}
-
-struct BatchOptions
-{
-  std::string Manifest, Out;
-  long long Jobs = 1;
-  double Timeout = 0;
-  bool RetryFailed = false, Quiet = false, ThreadsGiven = false;
-  std::vector<std::pair<std::string, std::string>> Defaults;
-};
 
 Arguments BatchArguments()
 {
@@ -260,526 +197,6 @@ BatchOptions ParseBatchArguments(const std::vector<std::string>& words)
   return o;
 }
 
-std::string StudyFolder(const BatchOptions& o, const std::string& id)
-{
-  return o.Out + "/" + id;
-}
-
-std::string PartialFolder(const BatchOptions& o, const std::string& id)
-{
-  return o.Out + "/." + id + ".partial";
-}
-
-bool IsComplete(const Json& record)
-{
-  return record.is_object() && (record.value("status", "") == "ok" || record.value("status", "") == "defective");
-}
-
-// DIR/ID/study.json: null when DIR/ID does not exist. A DIR/ID without a readable record is not
-// ours: refused (exit 3) rather than overwritten.
-Json ReadRecord(const BatchOptions& o, const std::string& id)
-{
-  const std::string folder = StudyFolder(o, id);
-  std::error_code ec;
-  if (!fs::exists(fs::symlink_status(folder, ec)))
-  {
-    return nullptr;
-  }
-  Json r;
-  try
-  {
-    std::ifstream in(folder + "/" + kRecordName);
-    if (in)
-    {
-      r = Json::parse(in);
-    }
-  }
-  catch (const std::exception&)
-  {
-    r = nullptr;
-  }
-  if (!r.is_object() || r.value("id", "") != id || !r.contains("status"))
-  {
-    throw InputError("'" + folder + "' exists but is not a study folder of tubemap batch (no "
-                     "readable " + kRecordName + "): move it away or choose another --out");
-  }
-  return r;
-}
-
-// The last "tubemap: error: " line of the study's log, without the prefix.
-std::string ErrorLine(const std::string& log)
-{
-  std::ifstream in(log, std::ios::binary);
-  std::string line, last;
-  const std::string prefix = "tubemap: error: ";
-  while (std::getline(in, line))
-  {
-    const auto at = line.find(prefix);
-    if (at != std::string::npos)
-    {
-      last = line.substr(at + prefix.size());
-    }
-  }
-  while (!last.empty() && (last.back() == '\r' || last.back() == ' '))
-  {
-    last.pop_back();
-  }
-  return last;
-}
-
-// A study folder moved into place: by rename when DIR/ID is new, by an atomic exchange when it
-// replaces a failed study's folder (--retry-failed), whose old contents are then removed.
-void Publish(const std::string& partial, const std::string& folder)
-{
-  std::error_code ec;
-  if (!fs::exists(fs::symlink_status(folder, ec)))
-  {
-    if (std::rename(partial.c_str(), folder.c_str()) != 0)
-    {
-      throw std::runtime_error("cannot move '" + partial + "' to '" + folder + "': " + std::strerror(errno));
-    }
-    return;
-  }
-  if (renameat2(AT_FDCWD, partial.c_str(), AT_FDCWD, folder.c_str(), RENAME_EXCHANGE) != 0)
-  {
-    throw std::runtime_error("cannot replace '" + folder + "': " + std::strerror(errno));
-  }
-  fs::remove_all(partial, ec);
-}
-
-// The studies running on this rank, each a child process.
-class Runner
-{
-public:
-  Runner(const BatchOptions& o, int rank, int childThreads)
-    : Options(o)
-    , Rank(rank)
-    , ChildThreads(childThreads)
-    , Executable(SelfExecutable())
-    , Host(HostName())
-  {
-  }
-
-  bool Full() const { return static_cast<long long>(this->Slots.size()) >= this->Options.Jobs; }
-  bool Idle() const { return this->Slots.empty(); }
-
-  void Start(std::size_t index, const std::string& id, const std::vector<std::string>& mapArgs)
-  {
-    auto slot = std::make_unique<Slot>();
-    slot->Index = index;
-    slot->Id = id;
-    slot->Partial = PartialFolder(this->Options, id);
-    slot->StartedUtc = UtcNow();
-    std::error_code ec;
-    fs::remove_all(slot->Partial, ec); // a killed run's leftover
-    fs::create_directory(slot->Partial, ec);
-    std::vector<std::string> argv = { this->Executable, "map" };
-    argv.insert(argv.end(), mapArgs.begin(), mapArgs.end());
-    // A study's own --threads (a manifest column) is kept.
-    if (this->ChildThreads > 0 &&
-      std::find(mapArgs.begin(), mapArgs.end(), "--threads") == mapArgs.end())
-    {
-      argv.insert(argv.end(), { "--threads", std::to_string(this->ChildThreads) });
-    }
-    argv.insert(argv.end(), { "--out", slot->Partial });
-    slot->MapArgs = mapArgs;
-    if (!this->Options.Quiet)
-    {
-      std::fprintf(stderr, "tubemap: batch: rank %d starts study %s\n", this->Rank, id.c_str());
-    }
-    if (ec)
-    {
-      slot->SetupError = "cannot create '" + slot->Partial + "': " + ec.message();
-    }
-    else
-    {
-      try
-      {
-        slot->Process.Start(argv, slot->Partial + "/" + kLogName, this->Options.Timeout);
-      }
-      catch (const std::exception& e)
-      {
-        slot->SetupError = e.what();
-      }
-    }
-    this->Slots.push_back(std::move(slot));
-  }
-
-  // Calls done(record) for every study that has ended since the last call.
-  template <typename F>
-  void Poll(F done)
-  {
-    for (std::size_t i = 0; i < this->Slots.size();)
-    {
-      Slot& s = *this->Slots[i];
-      if (s.SetupError.empty() && !s.Process.Poll())
-      {
-        ++i;
-        continue;
-      }
-      Json record = this->Finish(s);
-      this->Slots.erase(this->Slots.begin() + static_cast<std::ptrdiff_t>(i));
-      done(record);
-    }
-  }
-
-  // Stops every running study (interrupt): their partial folders are removed.
-  void StopAll()
-  {
-    for (auto& s : this->Slots)
-    {
-      s->Process.Stop();
-      std::error_code ec;
-      fs::remove_all(s->Partial, ec);
-    }
-    this->Slots.clear();
-  }
-
-private:
-  struct Slot
-  {
-    std::size_t Index = 0;
-    std::string Id, Partial, StartedUtc, SetupError;
-    std::vector<std::string> MapArgs;
-    StudyProcess Process;
-  };
-
-  Json Finish(Slot& s)
-  {
-    const StudyProcess& p = s.Process;
-    Json r;
-    r["id"] = s.Id;
-    std::string status = "failed", error;
-    if (!s.SetupError.empty())
-    {
-      error = s.SetupError;
-    }
-    else if (p.TimedOut)
-    {
-      char buf[64];
-      std::snprintf(buf, sizeof(buf), "%g", this->Options.Timeout);
-      error = std::string("timed out after ") + buf + " s (stopped)";
-    }
-    else if (p.Signal != 0)
-    {
-      error = "crashed: killed by signal " + std::to_string(p.Signal) + " (" +
-        strsignal(p.Signal) + ")";
-    }
-    else if (p.Exited && (p.ExitCode == ExitOk || p.ExitCode == ExitDefectiveMap))
-    {
-      status = p.ExitCode == ExitOk ? "ok" : "defective";
-      error = p.ExitCode == ExitOk ? std::string() : ErrorLine(s.Partial + "/" + kLogName);
-    }
-    else
-    {
-      error = ErrorLine(s.Partial + "/" + kLogName);
-      if (error.empty())
-      {
-        error = "tubemap map ended with exit code " + std::to_string(p.ExitCode) + " and no message";
-      }
-    }
-    Json flipped = nullptr, defects = nullptr, kinds = Json::array(), valid = nullptr;
-    if (status != "failed")
-    {
-      try
-      {
-        std::ifstream in(s.Partial + "/report.json");
-        const Json report = Json::parse(in);
-        flipped = report.value("flipped_triangles", Json(nullptr));
-        valid = report.value("valid", Json(nullptr));
-        const Json list = report.value("defects", Json::array());
-        defects = list.size();
-        for (const auto& d : list)
-        {
-          kinds.push_back(d.value("kind", ""));
-        }
-      }
-      catch (const std::exception&)
-      {
-        status = "failed";
-        error = "tubemap map ended with exit code " + std::to_string(p.ExitCode) +
-          " but report.json is missing or unreadable";
-      }
-    }
-    r["status"] = status;
-    r["exit_code"] = p.Exited ? Json(p.ExitCode) : Json(nullptr);
-    r["signal"] = p.Signal != 0 ? Json(p.Signal) : Json(nullptr);
-    r["timed_out"] = p.TimedOut;
-    r["seconds"] = Rounded(p.Seconds());
-    r["flipped_triangles"] = flipped;
-    r["defects"] = defects;
-    r["defect_kinds"] = kinds;
-    r["valid"] = valid;
-    r["error"] = error.empty() ? Json(nullptr) : Json(error);
-    r["rank"] = this->Rank;
-    r["host"] = this->Host;
-    r["pid"] = static_cast<long long>(p.Pid());
-    r["started_utc"] = s.StartedUtc;
-    r["map_args"] = s.MapArgs;
-    try
-    {
-      // study.json last: its presence in DIR/ID is what "complete" means.
-      WriteFileAtomically(s.Partial + "/" + kRecordName, r.dump(2) + "\n");
-      Publish(s.Partial, StudyFolder(this->Options, s.Id));
-    }
-    catch (const std::exception& e)
-    {
-      r["status"] = "failed";
-      r["error"] = std::string("the study's folder could not be written: ") + e.what();
-    }
-    r["index"] = s.Index; // for rank 0, not part of study.json
-    return r;
-  }
-
-  const BatchOptions& Options;
-  int Rank;
-  int ChildThreads;
-  std::string Executable, Host;
-  std::vector<std::unique_ptr<Slot>> Slots;
-};
-
-// The cohort as rank 0 (or the only process) sees it: the manifest, each study's record, the
-// queue of studies to run, the lock on DIR and the summary.
-class Cohort
-{
-public:
-  Cohort(const BatchOptions& o, std::vector<BatchStudy> studies)
-    : Options(o)
-    , Studies(std::move(studies))
-    , Records(this->Studies.size(), Json(nullptr))
-  {
-  }
-
-  ~Cohort()
-  {
-    if (this->LockDescriptor >= 0)
-    {
-      close(this->LockDescriptor);
-    }
-  }
-
-  // Checks, creates and locks DIR, reads the records of earlier runs, removes their leftovers.
-  void Open()
-  {
-    CheckOutputFolder(this->Options.Out);
-    for (const BatchStudy& study : this->Studies)
-    {
-      ReadRecord(this->Options, study.Id); // a folder in the way is refused before DIR is touched
-    }
-    MakeDirectories(this->Options.Out);
-    const std::string lock = this->Options.Out + "/" + kLockName;
-    this->LockDescriptor = open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (this->LockDescriptor < 0)
-    {
-      throw InputError("cannot create '" + lock + "': " + std::strerror(errno));
-    }
-    if (flock(this->LockDescriptor, LOCK_EX | LOCK_NB) != 0)
-    {
-      throw InputError("output folder '" + this->Options.Out + "' is in use by another tubemap batch");
-    }
-    for (std::size_t i = 0; i < this->Studies.size(); ++i)
-    {
-      const std::string& id = this->Studies[i].Id;
-      std::error_code ec;
-      fs::remove_all(PartialFolder(this->Options, id), ec);
-      const Json r = ReadRecord(this->Options, id);
-      if (IsComplete(r))
-      {
-        this->Records[i] = r;
-        ++this->Skipped;
-      }
-      else if (r.is_object() && !this->Options.RetryFailed)
-      {
-        this->Records[i] = r;
-        ++this->FailedEarlier;
-      }
-      else
-      {
-        this->FailedEarlier += r.is_object();
-        this->Queue.push_back(i);
-      }
-    }
-    if (!this->Options.Quiet && (this->Skipped || this->FailedEarlier))
-    {
-      std::string failed;
-      if (this->FailedEarlier)
-      {
-        failed = "; " + std::to_string(this->FailedEarlier) + " failed earlier (" +
-          (this->Options.RetryFailed ? "run again" : "kept: --retry-failed runs them again") + ")";
-      }
-      std::fprintf(stderr, "tubemap: batch: %zu of %zu studies complete from an earlier run (skipped)%s\n",
-        this->Skipped, this->Studies.size(), failed.c_str());
-    }
-    this->WriteSummary();
-  }
-
-  bool HasNext() const { return !this->Queue.empty(); }
-  std::size_t Next()
-  {
-    const std::size_t i = this->Queue.front();
-    this->Queue.pop_front();
-    return i;
-  }
-  const BatchStudy& Study(std::size_t i) const { return this->Studies[i]; }
-
-  void Record(Json r)
-  {
-    const std::size_t i = r.value("index", static_cast<std::size_t>(0));
-    r.erase("index");
-    if (i >= this->Records.size())
-    {
-      return;
-    }
-    this->Records[i] = r;
-    ++this->Done;
-    if (!this->Options.Quiet)
-    {
-      const std::string status = r.value("status", "");
-      const std::string error = r["error"].is_string() ? r["error"].get<std::string>() : "";
-      std::fprintf(stderr, "tubemap: batch: study %s %s in %.1f s on rank %d (%zu of %zu run)%s%s\n",
-        this->Studies[i].Id.c_str(), status.c_str(), r.value("seconds", 0.0), r.value("rank", 0),
-        this->Done, this->Done + this->Queue.size() + this->Running(), error.empty() ? "" : ": ",
-        error.c_str());
-    }
-    this->WriteSummary();
-  }
-
-  // Counted by the caller: studies handed out and not yet recorded.
-  std::size_t Outstanding = 0;
-
-  void WriteSummary() const
-  {
-    std::ostringstream csv;
-    csv << "id,status,exit_code,seconds,flipped_triangles,defects,rank,error\n";
-    Json rows = Json::array();
-    std::size_t counts[4] = { 0, 0, 0, 0 }; // ok, defective, failed, pending
-    for (std::size_t i = 0; i < this->Studies.size(); ++i)
-    {
-      const Json& r = this->Records[i];
-      const std::string status = r.is_object() ? r.value("status", "failed") : "pending";
-      counts[status == "ok" ? 0 : status == "defective" ? 1 : status == "failed" ? 2 : 3]++;
-      auto field = [&](const char* key) {
-        if (!r.is_object() || !r.contains(key) || r[key].is_null())
-        {
-          return std::string();
-        }
-        return r[key].is_string() ? r[key].get<std::string>() : r[key].dump();
-      };
-      csv << this->Studies[i].Id << ',' << status << ',' << field("exit_code") << ','
-          << field("seconds") << ',' << field("flipped_triangles") << ',' << field("defects")
-          << ',' << field("rank") << ',' << Quote(field("error")) << '\n';
-      Json row;
-      row["id"] = this->Studies[i].Id;
-      row["status"] = status;
-      for (const char* key : { "exit_code", "seconds", "flipped_triangles", "defects",
-             "defect_kinds", "valid", "error", "rank", "host", "started_utc" })
-      {
-        row[key] = r.is_object() && r.contains(key) ? r[key] : Json(nullptr);
-      }
-      row["folder"] = r.is_object() ? Json(this->Studies[i].Id) : Json(nullptr);
-      rows.push_back(row);
-    }
-    Json j;
-    j["manifest"] = this->Options.Manifest;
-    j["studies"] = this->Studies.size();
-    j["ok"] = counts[0];
-    j["defective"] = counts[1];
-    j["failed"] = counts[2];
-    j["pending"] = counts[3];
-    j["complete"] = counts[3] == 0;
-    j["results"] = rows;
-    WriteFileAtomically(this->Options.Out + "/summary.csv", csv.str());
-    WriteFileAtomically(this->Options.Out + "/summary.json", j.dump(2) + "\n");
-  }
-
-  // The batch's exit code, with its one line.
-  int Finish() const
-  {
-    std::vector<std::size_t> failed, defective;
-    for (std::size_t i = 0; i < this->Studies.size(); ++i)
-    {
-      const std::string s = this->Records[i].is_object() ? this->Records[i].value("status", "") : "";
-      if (s == "failed")
-      {
-        failed.push_back(i);
-      }
-      else if (s == "defective")
-      {
-        defective.push_back(i);
-      }
-    }
-    const std::string where = this->Options.Out + "/summary.csv";
-    if (!failed.empty())
-    {
-      const Json& first = this->Records[failed[0]];
-      const std::string reason = first["error"].is_string() ? first["error"].get<std::string>() : "";
-      std::fprintf(stderr,
-        "tubemap: error: %zu of %zu studies failed (%s: %s%s); see %s (--retry-failed runs them "
-        "again)\n",
-        failed.size(), this->Studies.size(), this->Studies[failed[0]].Id.c_str(), reason.c_str(),
-        failed.size() > 1 ? (", and " + std::to_string(failed.size() - 1) + " more").c_str() : "",
-        where.c_str());
-      return ExitFailure;
-    }
-    if (!defective.empty())
-    {
-      std::string ids;
-      for (std::size_t k = 0; k < defective.size() && k < 5; ++k)
-      {
-        ids += (k ? ", " : "") + this->Studies[defective[k]].Id;
-      }
-      std::fprintf(stderr, "tubemap: error: %zu of %zu maps are defective (%s%s); see %s\n",
-        defective.size(), this->Studies.size(), ids.c_str(), defective.size() > 5 ? ", ..." : "",
-        where.c_str());
-      return ExitDefectiveMap;
-    }
-    if (!this->Options.Quiet)
-    {
-      std::fprintf(stderr, "tubemap: batch: %zu studies complete in %s\n", this->Studies.size(),
-        this->Options.Out.c_str());
-    }
-    return ExitOk;
-  }
-
-  // The interrupt's line and exit code.
-  int Interrupted(int sig) const
-  {
-    std::size_t complete = 0;
-    for (const Json& r : this->Records)
-    {
-      complete += IsComplete(r);
-    }
-    std::fprintf(stderr,
-      "tubemap: error: interrupted by %s; %zu of %zu studies complete, the running ones stopped "
-      "(run the same command again to go on)\n",
-      SignalName(sig), complete, this->Studies.size());
-    return 128 + sig;
-  }
-
-private:
-  static std::string Quote(const std::string& s)
-  {
-    if (s.find_first_of(",\"\n\r") == std::string::npos)
-    {
-      return s;
-    }
-    std::string q = "\"";
-    for (char c : s)
-    {
-      q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    }
-    return q + "\"";
-  }
-  std::size_t Running() const { return this->Outstanding; }
-
-  const BatchOptions& Options;
-  std::vector<BatchStudy> Studies;
-  std::vector<Json> Records;
-  std::deque<std::size_t> Queue;
-  std::size_t Skipped = 0, FailedEarlier = 0, Done = 0;
-  int LockDescriptor = -1;
-};
-
 // Threads of each study: the cores divided among the studies that run at once on this
 // machine (`ranksHere` batch processes with --jobs each); 0 (the map's own default) when that
 // is all of them, so that a lone study runs exactly as a plain `tubemap map`.
@@ -794,7 +211,7 @@ int ChildThreads(const BatchOptions& o, int ranksHere)
   return together <= 1 ? 0 : static_cast<int>(std::max(1LL, cores / together));
 }
 
-int RunLocal(const BatchOptions& o, Cohort& cohort, Runner& runner)
+int RunLocal(const BatchOptions& o, BatchCohort& cohort, BatchRunner& runner)
 {
   while (true)
   {
@@ -807,11 +224,9 @@ int RunLocal(const BatchOptions& o, Cohort& cohort, Runner& runner)
     while (!runner.Full() && cohort.HasNext())
     {
       const std::size_t i = cohort.Next();
-      ++cohort.Outstanding;
       runner.Start(i, cohort.Study(i).Id, cohort.Study(i).MapArgs);
     }
     runner.Poll([&](const Json& r) {
-      --cohort.Outstanding;
       cohort.Record(r);
     });
     if (runner.Idle() && !cohort.HasNext())
@@ -860,12 +275,12 @@ int ReportError(const char* message, int code, bool print)
 }
 
 // Manifest and DIR, checked and opened; exceptions become (exit code, line).
-int OpenCohort(const BatchOptions& o, std::unique_ptr<Cohort>& cohort, std::string& line)
+int OpenCohort(const BatchOptions& o, std::unique_ptr<BatchCohort>& cohort, std::string& line)
 {
   try
   {
     std::vector<BatchStudy> studies = ReadBatchManifest(o.Manifest, o.Defaults);
-    cohort = std::make_unique<Cohort>(o, std::move(studies));
+    cohort = std::make_unique<BatchCohort>(o, std::move(studies));
     cohort->Open();
     return ExitOk;
   }
@@ -952,7 +367,7 @@ bool Receive(int source, int* from, int* tag, std::string* body)
 
 int RunRankZero(const BatchOptions& o, int size, int ranksHere)
 {
-  std::unique_ptr<Cohort> cohort;
+  std::unique_ptr<BatchCohort> cohort;
   std::string line;
   int code = OpenCohort(o, cohort, line);
   if (code != ExitOk)
@@ -970,7 +385,7 @@ int RunRankZero(const BatchOptions& o, int size, int ranksHere)
     }
     return ReportError(line.c_str(), code, true);
   }
-  Runner runner(o, 0, ChildThreads(o, ranksHere));
+  BatchRunner runner(o, 0, ChildThreads(o, ranksHere));
   int finished = 0;
   while (true)
   {
@@ -983,7 +398,6 @@ int RunRankZero(const BatchOptions& o, int size, int ranksHere)
     while (!runner.Full() && cohort->HasNext())
     {
       const std::size_t i = cohort->Next();
-      ++cohort->Outstanding;
       runner.Start(i, cohort->Study(i).Id, cohort->Study(i).MapArgs);
     }
     int from = 0, tag = 0;
@@ -996,8 +410,7 @@ int RunRankZero(const BatchOptions& o, int size, int ranksHere)
         if (cohort->HasNext())
         {
           const std::size_t i = cohort->Next();
-          ++cohort->Outstanding;
-          a["index"] = i;
+              a["index"] = i;
           a["id"] = cohort->Study(i).Id;
           a["map_args"] = cohort->Study(i).MapArgs;
         }
@@ -1005,7 +418,6 @@ int RunRankZero(const BatchOptions& o, int size, int ranksHere)
       }
       else if (tag == TagResult)
       {
-        --cohort->Outstanding;
         cohort->Record(Json::parse(body));
       }
       else if (tag == TagFinished)
@@ -1014,7 +426,6 @@ int RunRankZero(const BatchOptions& o, int size, int ranksHere)
       }
     }
     runner.Poll([&](const Json& r) {
-      --cohort->Outstanding;
       cohort->Record(r);
     });
     if (runner.Idle() && !cohort->HasNext() && finished == size - 1)
@@ -1033,7 +444,7 @@ int RunRankZero(const BatchOptions& o, int size, int ranksHere)
 
 int RunOtherRank(const BatchOptions& o, int rank, int ranksHere)
 {
-  std::unique_ptr<Runner> runner; // made on the first study: rank 0 may refuse the batch
+  std::unique_ptr<BatchRunner> runner; // made on the first study: rank 0 may refuse the batch
   bool noMore = false;
   while (true)
   {
@@ -1066,7 +477,7 @@ int RunOtherRank(const BatchOptions& o, int rank, int ranksHere)
       const Json a = Json::parse(body);
       if (!runner)
       {
-        runner = std::make_unique<Runner>(o, rank, ChildThreads(o, ranksHere));
+        runner = std::make_unique<BatchRunner>(o, rank, ChildThreads(o, ranksHere));
       }
       runner->Start(a["index"].get<std::size_t>(), a["id"].get<std::string>(),
         a["map_args"].get<std::vector<std::string>>());
@@ -1173,14 +584,14 @@ int RunBatch(const std::vector<std::string>& words)
     return RunUnderMPI(o, launcherSize);
   }
 #endif
-  std::unique_ptr<Cohort> cohort;
+  std::unique_ptr<BatchCohort> cohort;
   std::string line;
   const int code = OpenCohort(o, cohort, line);
   if (code != ExitOk)
   {
     return ReportError(line.c_str(), code, true);
   }
-  Runner runner(o, 0, ChildThreads(o, 1));
+  BatchRunner runner(o, 0, ChildThreads(o, 1));
   return RunLocal(o, *cohort, runner);
 }
 }
