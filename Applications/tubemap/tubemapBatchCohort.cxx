@@ -118,6 +118,7 @@ void BatchCohort::Open()
     const std::string& id = this->Studies[i].Id;
     std::error_code ec;
     fs::remove_all(BatchPartialFolder(this->Options, id), ec);
+    fs::remove_all(BatchPartialFolder(this->Options, id) + ".replaced", ec);
     const Json r = ReadRecord(this->Options, id);
     if (IsComplete(r))
     {

@@ -93,11 +93,24 @@ void Publish(const std::string& partial, const std::string& folder)
     }
     return;
   }
-  if (renameat2(AT_FDCWD, partial.c_str(), AT_FDCWD, folder.c_str(), RENAME_EXCHANGE) != 0)
+  if (renameat2(AT_FDCWD, partial.c_str(), AT_FDCWD, folder.c_str(), RENAME_EXCHANGE) == 0)
+  {
+    fs::remove_all(partial, ec);
+    return;
+  }
+  if (errno != EINVAL && errno != ENOSYS)
   {
     throw std::runtime_error("cannot replace '" + folder + "': " + std::strerror(errno));
   }
-  fs::remove_all(partial, ec);
+  // A file system without the exchange (NFS): the old folder is moved aside first. A crash
+  // between the two renames leaves the study not done (run again), never a mixed folder.
+  const std::string aside = partial + ".replaced";
+  fs::remove_all(aside, ec);
+  if (std::rename(folder.c_str(), aside.c_str()) != 0 || std::rename(partial.c_str(), folder.c_str()) != 0)
+  {
+    throw std::runtime_error("cannot replace '" + folder + "': " + std::strerror(errno));
+  }
+  fs::remove_all(aside, ec);
 }
 }
 
