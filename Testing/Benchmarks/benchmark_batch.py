@@ -19,6 +19,9 @@ studies, sum of the per-study seconds 28-32 s alone:
   mpiexec -n 1             33.1 s   870 studies/h
   mpiexec -n 2             30.8 s   935 studies/h   (each study's seconds about doubled: 54.1 s
                                                      summed; static i mod 2: 29.8 s)
+Again at 0f303f9, 02:33 UTC, load 8.5-9.2: no MPI 38.2 s (753/h), -n 1 44.1 s (653/h), -n 2
+37.5 s (767/h; static i mod 2: 35.2 s). The spread between the two runs (20-25 %) is the
+machine's other load, larger than any difference between the modes.
 On a saturated 2-core machine a second rank cannot add throughput: both ranks' studies share
 the same two busy cores (the children get --threads 1 each instead of 2). mpiexec's own start
 and MPI_Init cost about 1-2 s per batch. On idle machines -n K scales with the cores and
