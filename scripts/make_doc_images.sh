@@ -24,6 +24,7 @@ IMAGES=(
   "docs/images/paraview-map-real-colon.png paraview"
   "docs/images/tubemap-viewer.png        viewer"
   "docs/images/paraview-step-by-step.png steps"
+  "docs/images/long-edge-refinement-before-after.png long_edges"
 )
 
 if [ "${1:-}" = "--list" ]; then
@@ -95,6 +96,12 @@ steps() {
   xvfb env -u PV_PLUGIN_PATH pvpython --force-offscreen-rendering \
     "$root/Examples/ParaView/step_by_step_pvpython.py" --plugin "$plugin" \
     --out "$out/paraview-step-by-step.png"
+}
+
+# The S tube mapped without and with the long-edge bisection (docs/picture.md), its brightness
+# steps in red.
+long_edges() {
+  /usr/bin/python3 "$root/scripts/doc_image_long_edges.py" "$out/long-edge-refinement-before-after.png"
 }
 
 # Each step once, in the order listed. The steps chain their commands with && because set -e
