@@ -125,3 +125,17 @@ with tempfile.TemporaryDirectory() as tmp:
     res = phantom_map(solved, "--solver", "bogus")
     check(res.returncode == 2 and "ldlt" in res.stderr and "bogus" in res.stderr,
           "--solver bogus: exit 2 naming the solvers (%r)" % res.stderr.strip()[:200])
+
+    # --refine-edges: 0 turns the long-edge bisection off (the report counts no split edge);
+    # between 0 and 1 x the median edge it is a usage error.
+    plain = os.path.join(tmp, "no-refine")
+    res = phantom_map(plain, "--refine-edges", "0", "--no-render")
+    with open(os.path.join(plain, "report.json")) as f:
+        split = json.load(f)["repair"].get("long_edges_split")
+    check(res.returncode == 0 and split == 0, "--refine-edges 0: exit %d, %s edges split" % (res.returncode, split))
+    res = phantom_map(os.path.join(tmp, "bad-refine"), "--refine-edges", "0.5")
+    lines = [l for l in res.stderr.splitlines() if l.strip()]
+    check(res.returncode == 2 and len(lines) == 1 and "--refine-edges" in lines[0]
+          and not os.path.exists(os.path.join(tmp, "bad-refine")),
+          "--refine-edges 0.5: exit 2, one line naming the option, nothing written (%d, %r)"
+          % (res.returncode, lines))
