@@ -440,6 +440,20 @@ def judge_polyps(diff, above, feet, diameters, spacing):
         info["iou"] = round(float((V & above).sum()) / float((V | (above & n_img)).sum()), 3)
     return infos, fails, above & ~claimed
 
+def _centroid_mm(foot_a, spacing, foot_b):
+    """The map distance (mm) between the centroids of two predicted footprints' V (the pixels
+    entering a polyp's dome where it rises at least 10 % of its height); None when either is
+    empty."""
+    cents = []
+    for q_img, _ in (foot_a, foot_b):
+        V = ~np.isnan(q_img) & (q_img <= VISIBLE_Q)
+        if not V.any():
+            return None
+        yy, xx = np.nonzero(V)
+        cents.append(np.array([xx.mean(), yy.mean()]))
+    return float(np.linalg.norm(cents[0] - cents[1])) * spacing
+
+
 REPORT_KEYS = ["flipped_triangles", "skeleton_intersections", "boundary_self_intersections",
                "boundary_min_shrink_factor", "boundary_mean_shrink_factor",
                "conformal_distortion_mean", "conformal_distortion_max", "target_min_angle_deg",
@@ -562,9 +576,21 @@ def run_case(tool, seed, workdir, threads_check=None, timeout=600, keep=False, c
             for shift in (SHIFT_MM, -SHIFT_MM):
                 feet_c = polyp_footprints(mesh, inside, (ox, oy), s, centerline, rows, delta, shift)
                 ci, cf, cs = judge_polyps(diff, above, feet_c, diameters, s)
+                # The rule accepts an observed centroid within MAX_CENTROID_MM of the predicted
+                # one. Where the shift moves a polyp's predicted footprint (V's centroid) in the
+                # map by no more than that plus the polyp's own observed offset, the rule accepts
+                # the moved prediction by design (the map compresses s on the inner side of a
+                # bend: seed 31 moves 1.5-1.9 mm for 3 mm; seed 61, 2.4 mm with an own offset of
+                # 0.4 mm), and within the reach of 2 sqrt(3) voxels the true polyp's pixels lie
+                # in the moved one's N: such a shift is reported as not applicable, not failed.
+                moved = [_centroid_mm(fo, s, fc) for fo, fc in zip(feet, feet_c)]
+                applicable = any(m is None or m > MAX_CENTROID_MM + (q.get("centroid_offset_mm") or 0.0)
+                                 for m, q in zip(moved, polyps))
                 ctl["%+g" % shift] = {"polyp_failures": len(cf), "stray_pixels": int(cs.sum()),
-                                      "centroid_offsets_mm": [q.get("centroid_offset_mm") for q in ci]}
-                if not cf and not cs.any():
+                                      "centroid_offsets_mm": [q.get("centroid_offset_mm") for q in ci],
+                                      "footprint_moved_mm": [None if m is None else round(m, 3) for m in moved],
+                                      "applicable": applicable}
+                if applicable and not cf and not cs.any():
                     fail("negative control: with the polyps moved %+g mm along the centerline the rule still "
                          "passes (too weak)" % shift)
             res["control"] = ctl

@@ -136,7 +136,10 @@ def summarize(results, args, planned, elapsed):
         "cases_with_a_polyp_seen_twice": sum(1 for r in have if (r["figures"].get("polyp_views_max") or 0) > 1),
         "controls_run": sum(1 for r in results if "control" in r),
         "controls_failing_as_they_must": sum(1 for r in results if "control" in r and all(
-            c["polyp_failures"] or c["stray_pixels"] for c in r["control"].values())),
+            c["polyp_failures"] or c["stray_pixels"] for c in r["control"].values()
+            if c.get("applicable", True)) and any(c.get("applicable", True) for c in r["control"].values())),
+        "control_shifts_not_applicable": sum(1 for r in results if "control" in r
+                                             for c in r["control"].values() if not c.get("applicable", True)),
         "failure_kinds": failure_kinds(bad),
         "threads_1_vs_2_checked": len(thr),
         "threads_1_vs_2_bitwise_identical": sum(1 for r in thr if r["threads_bitwise_identical"]),
