@@ -20,7 +20,9 @@
 #include <vtkTubeMapMapComposition.h>
 #include <vtkTubeMapMeshValidation.h>
 #include <vtkTubeMapMidlineJSONReader.h>
+#include <vtkTubeMapSkeletalCorrespondence.h>
 #include <vtkTubeMapSkeletonLayout.h>
+#include <vtkTubeMapSkeletonRadius.h>
 #include <vtkTubeMapSurfaceReader.h>
 #include <vtkTubeMapSurfaceRicciFlow.h>
 #include <vtkTubeMapSurfaceSlicing.h>
@@ -137,6 +139,7 @@ int main(int argc, char* argv[])
   // Sections 3-4.
   vtkNew<vtkTubeMapMeshValidation> validation;
   validation->SetInputConnection(mesh);
+  validation->RepairNonManifoldOn(); // isolated non-manifold edges and vertices, as the one-step map
   vtkNew<vtkTubeMapTopologyRepair> repair;
   repair->SetInputConnection(validation->GetOutputPort());
   vtkNew<vtkTubeMapLongEdgeRefinement> refinement;
@@ -152,9 +155,17 @@ int main(int argc, char* argv[])
   vtkNew<vtkTubeMapSurfaceSlicing> slicing;
   slicing->SetInputConnection(0, refinement->GetOutputPort());
   slicing->SetCenterlineConnection(layout->GetOutputPort(1));
+  // Correspondence (4.2) and radius (4.3) as their own steps; the boundary placement (4.4) reads
+  // their outputs instead of computing its own.
+  vtkNew<vtkTubeMapSkeletalCorrespondence> correspondence;
+  correspondence->SetInputConnection(0, slicing->GetOutputPort());
+  correspondence->SetCenterline3DConnection(layout->GetOutputPort(1));
+  vtkNew<vtkTubeMapSkeletonRadius> skeletonRadius;
+  skeletonRadius->SetInputConnection(0, correspondence->GetOutputPort());
+  skeletonRadius->SetCenterline3DConnection(layout->GetOutputPort(1));
   vtkNew<vtkTubeMapBoundaryPlacement> boundary;
-  boundary->SetInputConnection(0, slicing->GetOutputPort());
-  boundary->SetCenterline3DConnection(layout->GetOutputPort(1));
+  boundary->SetInputConnection(0, correspondence->GetOutputPort());
+  boundary->SetCenterline3DConnection(skeletonRadius->GetOutputPort());
   boundary->SetSkeleton2DConnection(layout->GetOutputPort(0));
   // Section 5.
   vtkNew<vtkTubeMapSurfaceRicciFlow> phi1;
@@ -174,11 +185,12 @@ int main(int argc, char* argv[])
   cameras->SetSkeletonConnection(boundary->GetOutputPort(2));
   cameras->SetBoundaryConnection(boundary->GetOutputPort(1));
 
-  vtkAlgorithm* steps[] = { validation, repair, refinement, fit, radius, layout, slicing, boundary, phi1, target,
-    phi2, h, f, cameras };
-  const char* names[] = { "validation", "repair", "refinement", "fit", "radius", "layout", "slicing", "boundary",
-    "ricci_surface", "triangulation", "ricci_target", "harmonic", "composition", "cameras" };
-  for (int i = 0; i < 14; ++i)
+  vtkAlgorithm* steps[] = { validation, repair, refinement, fit, radius, layout, slicing, correspondence,
+    skeletonRadius, boundary, phi1, target, phi2, h, f, cameras };
+  const char* names[] = { "validation", "repair", "refinement", "fit", "radius", "layout", "slicing",
+    "correspondence", "skeleton_radius", "boundary", "ricci_surface", "triangulation", "ricci_target",
+    "harmonic", "composition", "cameras" };
+  for (int i = 0; i < 16; ++i)
   {
     if (!Run(steps[i], names[i]))
     {

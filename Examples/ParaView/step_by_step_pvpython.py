@@ -40,13 +40,15 @@ else:
     surface, centerline = OutputPort(phantom, 0), OutputPort(phantom, 1)
 
 # Sections 3-4.
-validation = TubeMapMeshValidation(Input=surface)
+validation = TubeMapMeshValidation(Input=surface, RepairNonManifold=1)
 repair = TubeMapLongEdgeRefinement(Input=TubeMapTopologyRepair(Input=validation))
 fit = TubeMapCenterlineFit(Input=repair, Centerline=centerline)
 radius = TubeMapCenterlineRadius(Input=repair, Centerline=fit)
 layout2d = TubeMapSkeletonLayout(Input=radius)
 slicing = TubeMapSurfaceSlicing(Input=repair, Centerline=OutputPort(layout2d, 1))
-boundary = TubeMapBoundaryPlacement(Input=slicing, Centerline3D=OutputPort(layout2d, 1),
+correspondence = TubeMapSkeletalCorrespondence(Input=slicing, Centerline3D=OutputPort(layout2d, 1))
+skeleton_radius = TubeMapSkeletonRadius(Input=correspondence, Centerline3D=OutputPort(layout2d, 1))
+boundary = TubeMapBoundaryPlacement(Input=correspondence, Centerline3D=skeleton_radius,
                                     Skeleton2D=OutputPort(layout2d, 0))
 # Section 5: phi1 from the slicing (a boundary change then leaves it alone), S2 and phi2 from the
 # boundary polygon, h, the composition and the cameras.

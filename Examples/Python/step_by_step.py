@@ -12,14 +12,16 @@ the same core functions with the same defaults, so DIR/map.vtp equals `tubemap m
     centerline -> CenterlineFit (inside the surface, in order; tails trimmed, a zigzag smoothed)
                -> CenterlineRadius (when it has none: measured, 4.3)
                -> SkeletonLayout (resample, project, lengthen, untangle, smooth, space: section 3)
-    SurfaceSlicing -> BoundaryPlacement (correspondence, radius, boundary: sections 4.1-4.4)
+    SurfaceSlicing -> SkeletalCorrespondence (4.2) -> SkeletonRadius (4.3)
+                   -> BoundaryPlacement (the 2D boundary, eq. 4: 4.4)
     SurfaceSlicing -> SurfaceRicciFlow (phi1, 5.1)
     BoundaryPlacement -> TargetTriangulation -> TargetRicciFlow (S2, phi2, 5.2)
     HarmonicRectangleMap (h: D2 -> D2') -> MapComposition (f = phi2^-1 o h o phi1)
     MapCameras (section 5.3) -> map.vtp
 
 Written to DIR: validated.vtp, repaired.vtp, centerline.vtp (with Radius), skeleton2d.vtp, centerline3d.vtp, sliced.vtp
-(the disk), boundary.vtp (the polygon), surface_rectangle.vtp (D1), target.vtp (S2),
+(the disk), correspondence.vtp (the disk with SkeletonIndex), skeleton_radius.vtp (the 3D
+centerline with EstimatedRadius), boundary.vtp (the polygon), surface_rectangle.vtp (D1), target.vtp (S2),
 target_rectangle.vtp (D2), deformed_target.vtp (D2'), composed.vtp, straight.vtp and map.vtp.
 It prints one JSON line with the number of triangles and the seconds per step.
 
@@ -45,6 +47,7 @@ def build_chain(mesh_port, centerline_port):
     f = {}
     f["validation"] = v = tubemap.vtkTubeMapMeshValidation()
     v.SetInputConnection(mesh_port)
+    v.SetRepairNonManifold(True)  # isolated non-manifold edges and vertices, as the one-step map
     f["repair"] = rep = tubemap.vtkTubeMapTopologyRepair()
     rep.SetInputConnection(v.GetOutputPort())
     # Needles of decimated meshes bisected (the one-step map does it after its repair).
@@ -63,9 +66,17 @@ def build_chain(mesh_port, centerline_port):
     f["slicing"] = s = tubemap.vtkTubeMapSurfaceSlicing()
     s.SetInputConnection(0, r.GetOutputPort())
     s.SetInputConnection(1, lay.GetOutputPort(1))  # the resampled 3D centerline
+    # Correspondence (4.2) and radius (4.3) as their own steps: a change of the boundary's
+    # parameters re-runs neither.
+    f["correspondence"] = co = tubemap.vtkTubeMapSkeletalCorrespondence()
+    co.SetInputConnection(0, s.GetOutputPort())
+    co.SetInputConnection(1, lay.GetOutputPort(1))
+    f["skeleton_radius"] = sr = tubemap.vtkTubeMapSkeletonRadius()
+    sr.SetInputConnection(0, co.GetOutputPort())
+    sr.SetInputConnection(1, lay.GetOutputPort(1))
     f["boundary"] = b = tubemap.vtkTubeMapBoundaryPlacement()
-    b.SetInputConnection(0, s.GetOutputPort())
-    b.SetInputConnection(1, lay.GetOutputPort(1))
+    b.SetInputConnection(0, co.GetOutputPort())  # uses its correspondence
+    b.SetInputConnection(1, sr.GetOutputPort())  # uses its EstimatedRadius
     b.SetInputConnection(2, lay.GetOutputPort(0))
     f["ricci_surface"] = phi1 = tubemap.vtkTubeMapSurfaceRicciFlow()
     # From the slicing, not the boundary placement: a boundary change must not re-run phi1.
@@ -91,7 +102,8 @@ def build_chain(mesh_port, centerline_port):
 INTERMEDIATES = [
     ("validated.vtp", "validation", 0), ("repaired.vtp", "refinement", 0), ("centerline.vtp", "radius", 0),
     ("skeleton2d.vtp", "layout", 0), ("centerline3d.vtp", "layout", 1),
-    ("sliced.vtp", "boundary", 0), ("boundary.vtp", "boundary", 1),
+    ("sliced.vtp", "boundary", 0), ("correspondence.vtp", "correspondence", 0),
+    ("skeleton_radius.vtp", "skeleton_radius", 0), ("boundary.vtp", "boundary", 1),
     ("surface_rectangle.vtp", "ricci_surface", 1), ("target.vtp", "triangulation", 0),
     ("target_rectangle.vtp", "ricci_target", 1), ("deformed_target.vtp", "harmonic", 1),
     ("composed.vtp", "composition", 0), ("straight.vtp", "cameras", 1), ("map.vtp", "cameras", 0),

@@ -5,4 +5,6 @@ set(_part_classes
   vtkTubeMapSurfaceSlicing
   vtkTubeMapCenterlineFit
   vtkTubeMapCenterlineRadius
+  vtkTubeMapSkeletalCorrespondence
+  vtkTubeMapSkeletonRadius
   vtkTubeMapBoundaryPlacement)

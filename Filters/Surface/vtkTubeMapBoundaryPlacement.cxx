@@ -56,7 +56,8 @@ int vtkTubeMapBoundaryPlacement::RequestData(
       throw Error("boundary placement needs the 3D centerline (port 1) and the 2D skeleton (port 2)");
     }
     const SlicedSurface sliced = ToSlicedSurface(disk);
-    const Polyline3 c3 = ToPolyline3(centerline);
+    std::vector<Index> ids;
+    const Polyline3 c3 = ToPolyline3(centerline, &ids);
     const Polyline3 s3 = ToPolyline3(skeleton);
     if (c3.size() != s3.size())
     {
@@ -70,17 +71,42 @@ int vtkTubeMapBoundaryPlacement::RequestData(
     {
       s2.emplace_back(p.x(), p.y());
     }
-    CorrespondenceOptions co;
-    co.SmoothingIterations = this->SmoothingIterations;
-    co.SmoothingSkeletonSegments = this->CorrespondenceSmoothingSegments;
-    const SkeletalCorrespondence corr = ComputeSkeletalCorrespondence(sliced, c3, co);
-    this->UpdateProgress(0.3);
-    RadiusOptions ro;
-    ro.Method = this->RadiusMethod == 1 ? RadiusOptions::Estimator::PaperCutPath
-                                        : RadiusOptions::Estimator::SlabMedian;
-    ro.SmoothingIterations = this->SmoothingIterations;
-    const SkeletonRadius radius = ComputeSkeletonRadius(sliced, corr, c3, ro);
-    this->UpdateProgress(0.6);
+    // The correspondence and the radius of the step filters when they are connected (the same
+    // core functions: the same numbers), else computed here.
+    SkeletalCorrespondence corr;
+    const bool givenCorrespondence = HasCorrespondence(disk);
+    if (givenCorrespondence)
+    {
+      corr = ToCorrespondence(disk, sliced, static_cast<Index>(c3.size()));
+    }
+    else
+    {
+      CorrespondenceOptions co;
+      co.SmoothingIterations = this->SmoothingIterations;
+      co.SmoothingSkeletonSegments = this->CorrespondenceSmoothingSegments;
+      corr = ComputeSkeletalCorrespondence(sliced, c3, co);
+    }
+    ReportProgress(MakeProgress(this), 0.3);
+    SkeletonRadius radius;
+    const std::vector<double> byId = GetScalarArray(centerline->GetPointData(),
+      ArrayNames::EstimatedRadius, static_cast<Index>(centerline->GetNumberOfPoints()));
+    const bool givenRadius = !byId.empty();
+    if (givenRadius)
+    {
+      for (Index id : ids)
+      {
+        radius.Radius.push_back(byId[static_cast<size_t>(id)]);
+      }
+    }
+    else
+    {
+      RadiusOptions ro;
+      ro.Method = this->RadiusMethod == 1 ? RadiusOptions::Estimator::PaperCutPath
+                                          : RadiusOptions::Estimator::SlabMedian;
+      ro.SmoothingIterations = this->SmoothingIterations;
+      radius = ComputeSkeletonRadius(sliced, corr, c3, ro);
+    }
+    ReportProgress(MakeProgress(this), 0.6);
     BoundaryOptions bo;
     bo.Clearance = this->Clearance;
     const BoundaryPolygon b = PlaceBoundary(s2, radius.Radius, MakeBoundaryLoopInput(sliced, corr), bo);
@@ -119,6 +145,8 @@ int vtkTubeMapBoundaryPlacement::RequestData(
     AddFigure(fd, "Boundary.MeanShrinkFactor", b.MeanShrinkFactor);
     AddFigure(fd, "Boundary.ShrunkPoints", static_cast<double>(b.ShrunkPoints));
     AddFigure(fd, "Boundary.SignedArea", b.SignedArea);
+    AddFigure(fd, "Boundary.CorrespondenceGiven", givenCorrespondence ? 1.0 : 0.0);
+    AddFigure(fd, "Boundary.RadiusGiven", givenRadius ? 1.0 : 0.0);
 
     skeletonOut->ShallowCopy(FromPolyline(s2));
     AddScalarArray(skeletonOut->GetPointData(), ArrayNames::Radius, b.Radius);

@@ -4,9 +4,17 @@
  * @brief Skeletal correspondence, radius along the skeleton and the 2D boundary of the map
  * (paper sections 4.2-4.4).
  *
- * Input port 0: the sliced disk (vtkTubeMapSurfaceSlicing). Input port 1: the resampled 3D
- * centerline; input port 2: the 2D skeleton with the same points in the same order (ports 1 and
- * 0 of vtkTubeMapSkeletonLayout).
+ * Input port 0: the sliced disk (vtkTubeMapSurfaceSlicing), or that disk with its skeletal
+ * correspondence (vtkTubeMapSkeletalCorrespondence's output: point data SkeletonIndex, field data
+ * Correspondence.CenterlinePoints), which is then used instead of computing one. Input port 1:
+ * the resampled 3D centerline (port 1 of vtkTubeMapSkeletonLayout), or that centerline with
+ * point data EstimatedRadius (vtkTubeMapSkeletonRadius's output), which is then used instead
+ * of measuring one. Input port 2: the 2D skeleton with the same points in the same order
+ * (port 0 of vtkTubeMapSkeletonLayout).
+ * One filter (ports 0 and 1 from the slicing and the layout) or three (correspondence and radius
+ * as their own steps, so that a change of Clearance re-runs neither) give the same numbers: both
+ * run tubemap::ComputeSkeletalCorrespondence, ComputeSkeletonRadius and PlaceBoundary, as the
+ * one-step map does (tubemap::ComputeMapBoundary).
  * Outputs:
  * - port 0: the disk with point data SkeletonParameter (mm along the 3D skeleton, for every
  *   vertex: boundary vertices by the paper's correspondence, others interpolated by the core).
@@ -18,12 +26,19 @@
  *   local shrinking), ShrinkFactor and EstimatedRadius (mm, the radius measured on the surface,
  *   section 4.3) and Position3D (the 3D centerline point, mm); vtkTubeMapMapCameras reads both.
  * Field data (port 1): Boundary.MinShrinkFactor, Boundary.MeanShrinkFactor, Boundary.ShrunkPoints,
- * Boundary.SignedArea (mm^2).
+ * Boundary.SignedArea (mm^2), Boundary.CorrespondenceGiven and Boundary.RadiusGiven (1 when read
+ * from the inputs).
  * Parameters: RadiusMethod (0 = slab median, default; 1 = the paper's cut-path estimator),
  * SmoothingIterations (10) of the correspondence and the radius, Clearance (0.9),
  * CorrespondenceSmoothingSegments (4, in skeleton segments: the correspondence is smoothed over
  * at least that much of the path whatever the mesh resolution; 0 = SmoothingIterations only;
- * see tubemapSkeletalCorrespondence.h).
+ * see tubemapSkeletalCorrespondence.h); the first three only apply to what is computed here, not
+ * to a correspondence or radius read from the inputs.
+ * Failure modes (vtkErrorMacro, empty outputs): missing inputs, a centerline and skeleton of
+ * different sizes, a correspondence computed on another centerline, a radius array of the wrong
+ * size or not positive, a 2D skeleton that self-intersects, a polygon still not simple (see
+ * tubemapBoundaryPlacement.h). Progress after the correspondence and the radius; an abort
+ * leaves empty outputs.
  */
 #ifndef vtkTubeMapBoundaryPlacement_h
 #define vtkTubeMapBoundaryPlacement_h

@@ -4,7 +4,7 @@
 
 #include "vtkTubeMapCoreBridge.h"
 
-#include "tubemapMeshValidation.h"
+#include "tubemapMeshPreparation.h"
 
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
@@ -48,7 +48,12 @@ int vtkTubeMapMeshValidation::RequestData(
     vtkPolyData* tri = triangles->GetOutput();
     MeshValidationOptions options;
     options.MergeTolerance = this->MergeTolerance;
-    const MeshValidation v = ValidateMesh(ToTriMesh(tri), options, MakeProgress(this));
+    // The one-step map's preparation (one function): validation, and with RepairNonManifold the
+    // repair of isolated non-manifold edges and vertices and a second validation.
+    const PreparedMesh prepared =
+      ValidateAndRepairNonManifold(ToTriMesh(tri), this->RepairNonManifold, options, MakeProgress(this));
+    const MeshValidation& v = prepared.Validation;
+    const NonManifoldRepair& nm = prepared.NonManifold;
     const MeshReport& r = v.Report;
     const std::string problems = DescribeMeshProblems(r, this->RequireGenusZero);
     if (this->FailOnProblems && !problems.empty())
@@ -56,18 +61,22 @@ int vtkTubeMapMeshValidation::RequestData(
       throw Error("unusable surface: " + problems);
     }
     output->ShallowCopy(FromTriMesh(v.Mesh));
-    // Keep the point data of the points that survived (the first input point of each merge).
-    vtkPointData* inPD = tri->GetPointData();
-    vtkPointData* outPD = output->GetPointData();
-    outPD->CopyAllocate(inPD, static_cast<vtkIdType>(v.Mesh.Points.size()));
-    std::vector<char> done(v.Mesh.Points.size(), 0);
-    for (size_t i = 0; i < v.PointMap.size(); ++i)
+    // Keep the point data of the points that survived (the first input point of each merge);
+    // not after a non-manifold repair, which renumbers the points.
+    if (!nm.Changed)
     {
-      const Index o = v.PointMap[i];
-      if (o >= 0 && !done[static_cast<size_t>(o)])
+      vtkPointData* inPD = tri->GetPointData();
+      vtkPointData* outPD = output->GetPointData();
+      outPD->CopyAllocate(inPD, static_cast<vtkIdType>(v.Mesh.Points.size()));
+      std::vector<char> done(v.Mesh.Points.size(), 0);
+      for (size_t i = 0; i < v.PointMap.size(); ++i)
       {
-        outPD->CopyData(inPD, static_cast<vtkIdType>(i), static_cast<vtkIdType>(o));
-        done[static_cast<size_t>(o)] = 1;
+        const Index o = v.PointMap[i];
+        if (o >= 0 && !done[static_cast<size_t>(o)])
+        {
+          outPD->CopyData(inPD, static_cast<vtkIdType>(i), static_cast<vtkIdType>(o));
+          done[static_cast<size_t>(o)] = 1;
+        }
       }
     }
     output->GetFieldData()->PassData(input->GetFieldData());
@@ -88,6 +97,11 @@ int vtkTubeMapMeshValidation::RequestData(
       { "Validation.Genus", static_cast<double>(r.Genus) },
       { "Validation.FlippedTriangles", static_cast<double>(r.FlippedTriangles) },
       { "Validation.NonFinitePoints", static_cast<double>(r.NonFinitePoints) },
+      { "Validation.InputNonManifoldEdges", static_cast<double>(prepared.Input.NonManifoldEdges) },
+      { "Validation.InputNonManifoldVertices", static_cast<double>(prepared.Input.NonManifoldVertices) },
+      { "Validation.NonManifoldRepaired", nm.Changed ? 1.0 : 0.0 },
+      { "Validation.FinTrianglesRemoved", static_cast<double>(nm.FinTrianglesRemoved) },
+      { "Validation.VerticesSplit", static_cast<double>(nm.VerticesSplit) },
     };
     for (const auto& f : figures)
     {
@@ -107,4 +121,5 @@ void vtkTubeMapMeshValidation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MergeTolerance: " << this->MergeTolerance << "\n";
   os << indent << "FailOnProblems: " << this->FailOnProblems << "\n";
   os << indent << "RequireGenusZero: " << this->RequireGenusZero << "\n";
+  os << indent << "RepairNonManifold: " << this->RepairNonManifold << "\n";
 }

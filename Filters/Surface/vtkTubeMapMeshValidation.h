@@ -15,7 +15,14 @@
  *
  * Parameters: MergeTolerance (1e-7, relative), FailOnProblems (on: an unusable mesh is an error
  * that names the problem, e.g. "open boundary with 3 loops", "2 components", "genus 1"),
- * RequireGenusZero (off: a closed mesh of higher genus passes, for vtkTubeMapTopologyRepair).
+ * RequireGenusZero (off: a closed mesh of higher genus passes, for vtkTubeMapTopologyRepair),
+ * RepairNonManifold (off; the one-step map's Repair does it: isolated non-manifold edges and
+ * vertices, e.g. a decimator's dangling fin, are repaired and the mesh validated again, by the
+ * one-step map's function tubemap::ValidateAndRepairNonManifold; too many defects are an error
+ * naming them). The Validation.* counts are then the repaired mesh's; the input's non-manifold
+ * counts are Validation.InputNonManifoldEdges / .InputNonManifoldVertices, and
+ * Validation.NonManifoldRepaired, .FinTrianglesRemoved, .VerticesSplit say what changed (the
+ * point data is not passed on when it did: the repair renumbers the points).
  */
 #ifndef vtkTubeMapMeshValidation_h
 #define vtkTubeMapMeshValidation_h
@@ -39,6 +46,9 @@ public:
   vtkSetMacro(RequireGenusZero, bool);
   vtkGetMacro(RequireGenusZero, bool);
   vtkBooleanMacro(RequireGenusZero, bool);
+  vtkSetMacro(RepairNonManifold, bool);
+  vtkGetMacro(RepairNonManifold, bool);
+  vtkBooleanMacro(RepairNonManifold, bool);
 
 protected:
   vtkTubeMapMeshValidation() = default;
@@ -51,6 +61,7 @@ private:
   double MergeTolerance = 1e-7;
   bool FailOnProblems = true;
   bool RequireGenusZero = false;
+  bool RepairNonManifold = false;
 };
 
 #endif

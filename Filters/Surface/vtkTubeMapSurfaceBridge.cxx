@@ -13,6 +13,8 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
+#include <string>
+
 namespace tubemap
 {
 namespace vtkbridge
@@ -142,6 +144,50 @@ SlicedSurface ToSlicedSurface(vtkPolyData* disk)
     }
   }
   return s;
+}
+void AddCorrespondence(vtkPolyData* disk, const SkeletalCorrespondence& c, Index centerlinePoints)
+{
+  AddScalarArray(disk->GetPointData(), SkeletonIndexName, c.VertexParameter);
+  AddScalarArray(disk->GetPointData(), ArrayNames::SkeletonParameter, c.VertexArcLength);
+  vtkFieldData* fd = disk->GetFieldData();
+  AddFigure(fd, CorrespondenceCenterlinePointsName, static_cast<double>(centerlinePoints));
+  AddFigure(fd, CorrespondencePickedName, static_cast<double>(c.PickedPathVertices));
+  AddFigure(fd, CorrespondenceRejectedName, static_cast<double>(c.RejectedMatches));
+  AddFigure(fd, CorrespondenceLengthName, c.SkeletonLength);
+}
+
+bool HasCorrespondence(vtkPolyData* disk)
+{
+  return disk && disk->GetPointData()->GetArray(SkeletonIndexName) &&
+    disk->GetFieldData()->GetArray(CorrespondenceCenterlinePointsName);
+}
+
+SkeletalCorrespondence ToCorrespondence(
+  vtkPolyData* disk, const SlicedSurface& sliced, Index centerlinePoints)
+{
+  const double given = GetFigure(disk->GetFieldData(), CorrespondenceCenterlinePointsName, -1.0);
+  if (given != static_cast<double>(centerlinePoints))
+  {
+    throw Error("the disk's skeletal correspondence was computed on a centerline of " +
+      std::to_string(static_cast<long long>(given)) + " points, but this one has " +
+      std::to_string(centerlinePoints) + "; connect the same 3D centerline to both steps");
+  }
+  const Index n = static_cast<Index>(sliced.Mesh.Points.size());
+  std::vector<double> t = GetScalarArray(disk->GetPointData(), SkeletonIndexName, n);
+  std::vector<double> s = GetScalarArray(disk->GetPointData(), ArrayNames::SkeletonParameter, n);
+  if (s.empty())
+  {
+    throw Error(std::string("the disk has a ") + SkeletonIndexName + " array but no " +
+      ArrayNames::SkeletonParameter + " (not vtkTubeMapSkeletalCorrespondence's output)");
+  }
+  SkeletalCorrespondence c =
+    SkeletalCorrespondenceFromVertexValues(sliced, std::move(t), std::move(s), centerlinePoints);
+  c.PickedPathVertices =
+    static_cast<Index>(GetFigure(disk->GetFieldData(), CorrespondencePickedName));
+  c.RejectedMatches =
+    static_cast<Index>(GetFigure(disk->GetFieldData(), CorrespondenceRejectedName));
+  c.SkeletonLength = GetFigure(disk->GetFieldData(), CorrespondenceLengthName);
+  return c;
 }
 }
 }

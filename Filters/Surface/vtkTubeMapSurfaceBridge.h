@@ -5,6 +5,7 @@
 #ifndef vtkTubeMapSurfaceBridge_h
 #define vtkTubeMapSurfaceBridge_h
 
+#include "tubemapSkeletalCorrespondenceRecord.h"
 #include "tubemapSurfaceSlicing.h"
 
 #include <vtkSmartPointer.h>
@@ -26,6 +27,28 @@ vtkSmartPointer<vtkPolyData> FromSlicedSurface(const SlicedSurface& sliced);
 // Rebuilds the record from a disk made by FromSlicedSurface; throws tubemap::Error naming the
 // missing array when the input is not a sliced disk.
 SlicedSurface ToSlicedSurface(vtkPolyData* disk);
+
+// Point data of vtkTubeMapSkeletalCorrespondence's disk: the fractional index along the
+// resampled 3D skeleton (0 .. m - 1) of section 4.2, NaN inside (with SkeletonParameter, mm).
+constexpr const char* SkeletonIndexName = "SkeletonIndex";
+// Field-data figure of vtkTubeMapSkeletalCorrespondence: the number of points of the centerline
+// the correspondence was computed on (a later step checks it is fed the same centerline).
+constexpr const char* CorrespondenceCenterlinePointsName = "Correspondence.CenterlinePoints";
+constexpr const char* CorrespondencePickedName = "Correspondence.PickedPathVertices";
+constexpr const char* CorrespondenceRejectedName = "Correspondence.RejectedMatches";
+constexpr const char* CorrespondenceLengthName = "Correspondence.SkeletonLength"; // mm
+
+// Stores the skeletal correspondence on a disk: point data SkeletonIndex (fractional index) and
+// SkeletonParameter (mm), NaN inside; field data Correspondence.CenterlinePoints,
+// .PickedPathVertices, .RejectedMatches, .SkeletonLength (mm).
+void AddCorrespondence(vtkPolyData* disk, const SkeletalCorrespondence& c, Index centerlinePoints);
+// Whether the disk carries a correspondence stored by AddCorrespondence.
+bool HasCorrespondence(vtkPolyData* disk);
+// The correspondence back (tubemap::SkeletalCorrespondenceFromVertexValues, bit for bit);
+// throws tubemap::Error when it was computed for a centerline of another size than
+// centerlinePoints or does not fit the disk.
+SkeletalCorrespondence ToCorrespondence(
+  vtkPolyData* disk, const SlicedSurface& sliced, Index centerlinePoints);
 }
 }
 

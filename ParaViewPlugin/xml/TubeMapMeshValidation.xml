@@ -19,6 +19,10 @@
         <BooleanDomain name="bool" />
         <Documentation>Also refuse closed meshes of genus above 0 (leave off to repair them next).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RepairNonManifold" label="Repair Non-Manifold" command="SetRepairNonManifold" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Repair isolated non-manifold edges and vertices (a decimator's dangling fin, two walls touching) and validate again, as the one-step map does; too many defects are an error.</Documentation>
+      </IntVectorProperty>
       <Hints><ShowInMenu category="TubeMap" /></Hints>
     </SourceProxy>
   </ProxyGroup>

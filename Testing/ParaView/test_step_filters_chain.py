@@ -23,13 +23,15 @@ def check(cond, msg):
 
 src = TubeMapColonPhantom(GenerateVolume=1, VolumeSpacing=2.0)
 surface, centerline = OutputPort(src, 0), OutputPort(src, 1)
-validation = TubeMapMeshValidation(Input=surface)
+validation = TubeMapMeshValidation(Input=surface, RepairNonManifold=1)
 repair = TubeMapLongEdgeRefinement(Input=TubeMapTopologyRepair(Input=validation))
 fit = TubeMapCenterlineFit(Input=repair, Centerline=centerline)
 radius = TubeMapCenterlineRadius(Input=repair, Centerline=fit)
 layout = TubeMapSkeletonLayout(Input=radius)
 slicing = TubeMapSurfaceSlicing(Input=repair, Centerline=OutputPort(layout, 1))
-boundary = TubeMapBoundaryPlacement(Input=slicing, Centerline3D=OutputPort(layout, 1),
+correspondence = TubeMapSkeletalCorrespondence(Input=slicing, Centerline3D=OutputPort(layout, 1))
+skeleton_radius = TubeMapSkeletonRadius(Input=correspondence, Centerline3D=OutputPort(layout, 1))
+boundary = TubeMapBoundaryPlacement(Input=correspondence, Centerline3D=skeleton_radius,
                                     Skeleton2D=OutputPort(layout, 0))
 phi1 = TubeMapSurfaceRicciFlow(Input=slicing)
 target = TubeMapTargetTriangulation(Input=OutputPort(boundary, 1))

@@ -1,5 +1,6 @@
 """The step filters chained by hand (Examples/Python/step_by_step.py's build_chain: validation,
-topology repair, centerline fit, centerline radius, skeleton layout, slicing, boundary placement, then the
+topology repair, centerline fit, centerline radius, skeleton layout, slicing, skeletal
+correspondence, skeleton radius, boundary placement, then the
 section-5 filters: surface Ricci flow, target triangulation, target Ricci flow, harmonic map,
 composition, cameras) give the one-step vtkTubeMapContextPreservingMap's map bit for bit:
 the same points and the same point and cell arrays (values and types), with no array missing or
@@ -75,6 +76,25 @@ def compare(name, mesh_port, centerline_port):
         a, b = chain[step].GetOutputDataObject(out), one.GetOutput(port)
         check(a.GetNumberOfPoints() == b.GetNumberOfPoints() > 0 and np.array_equal(points(a), points(b)),
               "%s: one-step port %d equals %s's output %d (%d points)" % (name, port, step, out, b.GetNumberOfPoints()))
+    # The boundary placement used the correspondence and radius steps' outputs, and the old
+    # one-filter use (correspondence and radius computed inside it) gives the same polygon and
+    # radius bit for bit.
+    bfd = chain["boundary"].GetOutputDataObject(1).GetFieldData()
+    check(bfd.GetArray("Boundary.CorrespondenceGiven").GetValue(0) == 1
+          and bfd.GetArray("Boundary.RadiusGiven").GetValue(0) == 1,
+          "%s: the boundary placement read the correspondence and radius steps' outputs" % name)
+    alone = tubemap.vtkTubeMapBoundaryPlacement()
+    alone.SetInputConnection(0, chain["slicing"].GetOutputPort())
+    alone.SetInputConnection(1, chain["layout"].GetOutputPort(1))
+    alone.SetInputConnection(2, chain["layout"].GetOutputPort(0))
+    alone.Update()
+    check(alone.GetOutputDataObject(1).GetFieldData().GetArray("Boundary.CorrespondenceGiven").GetValue(0) == 0,
+          "%s: the boundary placement alone computes its own correspondence" % name)
+    for port, arr in ((1, "SkeletonParameter"), (2, "EstimatedRadius"), (2, "Radius")):
+        a, b = alone.GetOutputDataObject(port), chain["boundary"].GetOutputDataObject(port)
+        check(np.array_equal(points(a), points(b)) and np.array_equal(
+            vtk_to_numpy(a.GetPointData().GetArray(arr)), vtk_to_numpy(b.GetPointData().GetArray(arr)), equal_nan=True),
+              "%s: boundary placement alone = with the step filters (port %d points, %s)" % (name, port, arr))
     fd = m.GetFieldData()
     fd1 = m1.GetFieldData()
     check(fd.GetArray("RicciFlow.Modulus").GetValue(0) == fd1.GetArray("Map.ModulusSurface").GetValue(0),

@@ -5,7 +5,8 @@ fires once per execution). In the chain of Examples/Python/step_by_step.py on th
 - a second update with nothing changed runs nothing;
 - the boundary's width (BoundaryPlacement's Clearance) changed: the boundary placement and the
   section-5 steps after it run again, but not the surface's Ricci flow (phi1, the most
-  expensive step), the slicing, the skeleton layout, the repair or the validation; and the map
+  expensive step), the correspondence, the skeleton radius, the slicing, the skeleton layout, the
+  repair or the validation; and the map
   did change (the boundary moved);
 - the render resolution changed (the mesh-shaded map image of vtkTubeMapMapRayCaster after the
   chain): only the rendering runs again;
@@ -27,7 +28,8 @@ from tubemap_testing import check
 sys.path.insert(0, os.path.join(os.environ["TUBEMAP_SOURCE_DIR"], "Examples", "Python"))
 import step_by_step  # noqa: E402
 
-EARLY = ("validation", "repair", "refinement", "fit", "radius", "layout", "slicing", "ricci_surface")
+EARLY = ("validation", "repair", "refinement", "fit", "radius", "layout", "slicing", "correspondence",
+         "skeleton_radius", "ricci_surface")
 AFTER_BOUNDARY = ("boundary", "triangulation", "ricci_target", "harmonic", "composition", "cameras", "render")
 
 

@@ -3,6 +3,7 @@
 
 #include "tubemapHarmonicMap.h"
 #include "tubemapMapCameras.h"
+#include "tubemapMeshPreparation.h"
 #include "tubemapPolygonSimplicity.h"
 #include "tubemapRicciFlow.h"
 #include "tubemapSurfaceToTarget.h"
@@ -477,20 +478,10 @@ ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh,
 
   // Mesh preparation. Isolated non-manifold edges and vertices (decimators leave them) are
   // repaired like handles; r.Input stays the report of the input as given.
-  MeshValidation validation = ValidateMesh(mesh, {}, part(0.0, 0.03));
-  r.Input = validation.Report;
-  if (options.Repair && NeedsNonManifoldRepair(r.Input))
-  {
-    try
-    {
-      r.NonManifold = RepairNonManifold(validation.Mesh);
-    }
-    catch (const Error& e)
-    {
-      throw Error(std::string("input mesh: ") + e.what());
-    }
-    validation = ValidateMesh(r.NonManifold.Mesh);
-  }
+  PreparedMesh prepared = ValidateAndRepairNonManifold(mesh, options.Repair, {}, part(0.0, 0.03));
+  r.Input = prepared.Input;
+  r.NonManifold = std::move(prepared.NonManifold);
+  MeshValidation& validation = prepared.Validation;
   const std::string problems = DescribeMeshProblems(validation.Report, !options.Repair);
   if (!problems.empty())
   {

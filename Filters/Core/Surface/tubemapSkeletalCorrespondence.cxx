@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tubemapSkeletalCorrespondence.h"
+#include "tubemapSkeletalCorrespondenceRecord.h"
 
 #include "tubemapSurfacePointGrid.h"
 
@@ -278,6 +279,51 @@ SkeletalCorrespondence ComputeSkeletalCorrespondence(
     out.VertexArcLength[v] =
       std::isnan(out.VertexParameter[v]) ? nan : surface::ArcLengthAt(cum, out.VertexParameter[v]);
   }
+  return out;
+}
+SkeletalCorrespondence SkeletalCorrespondenceFromVertexValues(const SlicedSurface& sliced,
+  std::vector<double> vertexParameter, std::vector<double> vertexArcLength,
+  Index centerlinePoints)
+{
+  const std::size_t nd = sliced.Mesh.Points.size();
+  if (vertexParameter.size() != nd || vertexArcLength.size() != nd)
+  {
+    throw Error("skeletal correspondence has " + std::to_string(vertexParameter.size()) +
+      " values but the sliced disk has " + std::to_string(nd) + " vertices");
+  }
+  if (sliced.CutPath.empty() || sliced.BoundaryLoop.empty())
+  {
+    throw Error("skeletal correspondence: the sliced disk has no cut path");
+  }
+  const double last = static_cast<double>(centerlinePoints - 1);
+  for (Index v : sliced.BoundaryLoop)
+  {
+    const double t = vertexParameter[static_cast<std::size_t>(v)];
+    // Within the 1e-9 rounding PlaceBoundary accepts, not more.
+    if (!std::isfinite(t) || !std::isfinite(vertexArcLength[static_cast<std::size_t>(v)]) ||
+      t < -1e-9 || t > last + 1e-9)
+    {
+      throw Error("skeletal correspondence: boundary vertex " + std::to_string(v) +
+        " has parameter " + std::to_string(t) + ", outside [0, " + std::to_string(last) +
+        "] of the " + std::to_string(centerlinePoints) +
+        "-point centerline (computed for another centerline?)");
+    }
+  }
+  SkeletalCorrespondence out;
+  out.PathParameter.reserve(sliced.CutPath.size());
+  out.PathArcLength.reserve(sliced.CutPath.size());
+  for (Index v : sliced.CutPath)
+  {
+    if (v < 0 || static_cast<std::size_t>(v) >= nd)
+    {
+      throw Error("skeletal correspondence: cut-path vertex " + std::to_string(v) +
+        " is not a disk vertex");
+    }
+    out.PathParameter.push_back(vertexParameter[static_cast<std::size_t>(v)]);
+    out.PathArcLength.push_back(vertexArcLength[static_cast<std::size_t>(v)]);
+  }
+  out.VertexParameter = std::move(vertexParameter);
+  out.VertexArcLength = std::move(vertexArcLength);
   return out;
 }
 }

@@ -95,3 +95,55 @@ TEST(SurfacePhantomBoundary, FineMeshCorrespondenceHasNoJumps)
   }
 }
 #endif
+
+#if defined(TUBEMAP_SURFACE_HAVE_SKELETON_LAYOUT) && defined(TUBEMAP_SURFACE_HAVE_PHANTOM)
+#include "tubemapSkeletalCorrespondenceRecord.h"
+
+#include <cmath>
+#include <cstring>
+
+namespace
+{
+bool SameBits(const std::vector<double>& a, const std::vector<double>& b)
+{
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+}
+
+TEST(SurfacePhantomBoundary, CorrespondenceFromVertexValuesIsTheComputedOne)
+{
+  // The step filters store the correspondence per disk vertex and rebuild it: the radius and the
+  // boundary computed from the rebuilt record must be those of the original, bit for bit.
+  const ColonPhantom phantom{ PhantomParameters() };
+  const SkeletonLayoutResult layout = ComputeSkeletonLayout(phantom.Centerline(), phantom.Radius());
+  const Polyline3& c3 = layout.Resampled.Points;
+  const MapBoundary b = ComputeMapBoundary(phantom.Surface(), c3, layout.Final.Points);
+  const Index m = static_cast<Index>(c3.size());
+  const SkeletalCorrespondence r = SkeletalCorrespondenceFromVertexValues(
+    b.Sliced, b.Correspondence.VertexParameter, b.Correspondence.VertexArcLength, m);
+  EXPECT_TRUE(SameBits(r.PathParameter, b.Correspondence.PathParameter));
+  EXPECT_TRUE(SameBits(r.PathArcLength, b.Correspondence.PathArcLength));
+  const SkeletonRadius radius = ComputeSkeletonRadius(b.Sliced, r, c3);
+  EXPECT_TRUE(SameBits(radius.Radius, b.Radius.Radius));
+  const BoundaryPolygon poly =
+    PlaceBoundary(layout.Final.Points, radius.Radius, MakeBoundaryLoopInput(b.Sliced, r));
+  ASSERT_EQ(poly.Points.size(), b.Boundary.Points.size());
+  for (std::size_t i = 0; i < poly.Points.size(); ++i)
+  {
+    ASSERT_EQ(poly.Points[i], b.Boundary.Points[i]) << i;
+  }
+  // Refused: another centerline (fewer points than the parameters reach), sizes of another
+  // disk, a boundary vertex without a parameter.
+  EXPECT_THROW(SkeletalCorrespondenceFromVertexValues(
+                 b.Sliced, b.Correspondence.VertexParameter, b.Correspondence.VertexArcLength, m / 2),
+    Error);
+  std::vector<double> shorter = b.Correspondence.VertexParameter;
+  shorter.pop_back();
+  EXPECT_THROW(SkeletalCorrespondenceFromVertexValues(
+                 b.Sliced, shorter, b.Correspondence.VertexArcLength, m), Error);
+  std::vector<double> hole = b.Correspondence.VertexParameter;
+  hole[static_cast<std::size_t>(b.Sliced.BoundaryLoop[3])] = std::nan("");
+  EXPECT_THROW(SkeletalCorrespondenceFromVertexValues(
+                 b.Sliced, hole, b.Correspondence.VertexArcLength, m), Error);
+}
+#endif
