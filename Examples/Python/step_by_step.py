@@ -8,7 +8,7 @@ every intermediate written to a folder.
 The chain (each name is a vtkTubeMap filter; the one-step vtkTubeMapContextPreservingMap runs
 the same core functions with the same defaults, so DIR/map.vtp equals `tubemap map`'s map.vtp):
 
-    MeshValidation -> TopologyRepair -> LongEdgeRefinement   (section 4.1: clean, genus 0, no needles)
+    InputFrame (mm, near the origin) -> MeshValidation (non-manifold repair) -> TopologyRepair -> LongEdgeRefinement   (section 4.1: clean, genus 0, no needles)
     centerline -> CenterlineFit (inside the surface, in order; tails trimmed, a zigzag smoothed)
                -> CenterlineRadius (when it has none: measured, 4.3)
                -> SkeletonLayout (resample, project, lengthen, untangle, smooth, space: section 3)
@@ -17,7 +17,7 @@ the same core functions with the same defaults, so DIR/map.vtp equals `tubemap m
     SurfaceSlicing -> SurfaceRicciFlow (phi1, 5.1)
     BoundaryPlacement -> TargetTriangulation -> TargetRicciFlow (S2, phi2, 5.2)
     HarmonicRectangleMap (h: D2 -> D2') -> MapComposition (f = phi2^-1 o h o phi1)
-    MapCameras (section 5.3) -> map.vtp
+    MapCameras (section 5.3) -> OutputFrame (back in the input's units and frame) -> map.vtp
 
 Written to DIR: validated.vtp, repaired.vtp, centerline.vtp (with Radius), skeleton2d.vtp, centerline3d.vtp, sliced.vtp
 (the disk), correspondence.vtp (the disk with SkeletonIndex), skeleton_radius.vtp (the 3D
@@ -25,10 +25,11 @@ centerline with EstimatedRadius), boundary.vtp (the polygon), surface_rectangle.
 target_rectangle.vtp (D2), deformed_target.vtp (D2'), composed.vtp, straight.vtp and map.vtp.
 It prints one JSON line with the number of triangles and the seconds per step.
 
-Not done by this chain (the one-step filter does them; a mesh that needs them is refused here
-or mapped differently): the repair of isolated non-manifold edges and vertices, the scaling of a
-mesh not in mm, the local frame of a mesh far from the origin. The map's defect list
-(Map.Valid) is the one-step filter's only.
+InputFrame and OutputFrame at both ends do the one-step filter's unit scaling (a mesh in metres)
+and local frame (a mesh far from the origin), and MeshValidation's RepairNonManifold its repair of
+isolated non-manifold edges and vertices. Not done by this chain: the map's defect list
+(Map.Valid) is the one-step filter's only; the intermediates other than map.vtp stay in the frame
+(mm, near the origin).
 Environment: PYTHONPATH must hold the tubemap package (source build/tubemap-env.sh).
 """
 import argparse
@@ -45,6 +46,12 @@ def build_chain(mesh_port, centerline_port):
     """The step filters connected into one pipeline; returns them by name (nothing is run).
     mesh_port: the closed surface (mm); centerline_port: its centerline (Radius optional)."""
     f = {}
+    # The frame the map is computed in: mm near the origin (a mesh in metres is scaled, one far
+    # away moved), as the one-step map; vtkTubeMapOutputFrame brings the map back at the end.
+    f["frame"] = fr = tubemap.vtkTubeMapInputFrame()
+    fr.SetInputConnection(0, mesh_port)
+    fr.SetInputConnection(1, centerline_port)
+    mesh_port, centerline_port = fr.GetOutputPort(0), fr.GetOutputPort(1)
     f["validation"] = v = tubemap.vtkTubeMapMeshValidation()
     v.SetInputConnection(mesh_port)
     v.SetRepairNonManifold(True)  # isolated non-manifold edges and vertices, as the one-step map
@@ -95,6 +102,10 @@ def build_chain(mesh_port, centerline_port):
     cam.SetInputConnection(0, c.GetOutputPort())
     cam.SetInputConnection(1, b.GetOutputPort(2))  # 3D centerline and measured radius
     cam.SetInputConnection(2, b.GetOutputPort(1))  # the correspondence on the polygon
+    f["output_frame"] = out = tubemap.vtkTubeMapOutputFrame()
+    out.SetInputConnection(0, cam.GetOutputPort(0))
+    out.SetInputConnection(1, fr.GetOutputPort(1))  # the frame
+    out.SetInputConnection(2, lay.GetOutputPort(0))  # the view plane
     return f
 
 
@@ -106,7 +117,7 @@ INTERMEDIATES = [
     ("skeleton_radius.vtp", "skeleton_radius", 0), ("boundary.vtp", "boundary", 1),
     ("surface_rectangle.vtp", "ricci_surface", 1), ("target.vtp", "triangulation", 0),
     ("target_rectangle.vtp", "ricci_target", 1), ("deformed_target.vtp", "harmonic", 1),
-    ("composed.vtp", "composition", 0), ("straight.vtp", "cameras", 1), ("map.vtp", "cameras", 0),
+    ("composed.vtp", "composition", 0), ("straight.vtp", "cameras", 1), ("map.vtp", "output_frame", 0),
 ]
 
 
@@ -162,7 +173,7 @@ def main():
         w.SetDataModeToBinary()
         if not w.Write():
             sys.exit("step_by_step: could not write %s" % w.GetFileName())
-    m = chain["cameras"].GetOutputDataObject(0)
+    m = chain["output_frame"].GetOutputDataObject(0)
     print(json.dumps({"triangles": m.GetNumberOfCells(), "seconds": seconds,
                       "files": [x[0] for x in INTERMEDIATES]}))
 

@@ -8,4 +8,6 @@ set(_part_classes
   vtkTubeMapHarmonicRectangleMap
   vtkTubeMapMapComposition
   vtkTubeMapMapCameras
+  vtkTubeMapInputFrame
+  vtkTubeMapOutputFrame
   vtkTubeMapContextPreservingMap)

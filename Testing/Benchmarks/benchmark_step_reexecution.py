@@ -37,7 +37,7 @@ TARGET = 0.30
 def build(mesh_port, centerline_port, pixels):
     chain = step_by_step.build_chain(mesh_port, centerline_port)
     chain["render"] = render = tubemap.vtkTubeMapMapRayCaster()
-    render.SetInputConnection(0, chain["cameras"].GetOutputPort(0))
+    render.SetInputConnection(0, chain["output_frame"].GetOutputPort(0))
     render.SetModeToMeshShading()
     render.SetLongerSidePixels(pixels)
     counts = {name: 0 for name in chain}

@@ -52,7 +52,7 @@ def same_arrays(name, what, chained, one):
                   "%s: %s %s equals the one-step's bit for bit" % (name, what, n))
 
 
-def compare(name, mesh_port, centerline_port):
+def compare(name, mesh_port, centerline_port, other_ports=True):
     chain = step_by_step.build_chain(mesh_port, centerline_port)
     for step, alg in chain.items():
         check(alg.GetExecutive().Update() == 1, "%s: step %s runs (%s)" % (name, step, errors.GetOutput()[-300:]))
@@ -61,7 +61,7 @@ def compare(name, mesh_port, centerline_port):
     one.SetInputConnection(1, centerline_port)
     one.Update()
     m1 = one.GetOutput(one.MapPort)
-    m = chain["cameras"].GetOutput(0)
+    m = chain["output_frame"].GetOutput(0)
     check(m1.GetNumberOfCells() > 5000, "%s: the one-step map has %d triangles" % (name, m1.GetNumberOfCells()))
     check(m.GetNumberOfPoints() == m1.GetNumberOfPoints() and m.GetNumberOfCells() == m1.GetNumberOfCells(),
           "%s: the chained map has the one-step's %d points and %d triangles"
@@ -71,7 +71,8 @@ def compare(name, mesh_port, centerline_port):
     same_arrays(name, "map", m, m1)
     # The one-step filter's other ports against the chain's intermediates (points: the arrays
     # of those ports are the map's, checked above).
-    for port, step, out in ((one.RectanglePort, "ricci_surface", 1), (one.StraightPort, "cameras", 1),
+    # (Only for inputs in mm near the origin: the chain's intermediates stay in the frame.)
+    for port, step, out in () if not other_ports else ((one.RectanglePort, "ricci_surface", 1), (one.StraightPort, "cameras", 1),
                             (one.BoundaryPort, "boundary", 1), (one.TargetPort, "triangulation", 0)):
         a, b = chain[step].GetOutputDataObject(out), one.GetOutput(port)
         check(a.GetNumberOfPoints() == b.GetNumberOfPoints() > 0 and np.array_equal(points(a), points(b)),
@@ -148,6 +149,60 @@ for name, producer, figure in (("phantom, tails outside", tails, "CenterlineFit.
     fd = chain["fit"].GetOutput().GetFieldData()
     check(fd.GetArray(figure).GetValue(0) > 0 and fd.GetArray("CenterlineFit.Changed").GetValue(0) == 1,
           "%s: the centerline step changed it (%s = %g)" % (name, figure, fd.GetArray(figure).GetValue(0)))
+
+
+# Inputs that need the one-step filter's other steps: the phantom in metres (unit scaling), far
+# from the origin (local frame), and with a dangling fin triangle (non-manifold repair). The
+# chain's vtkTubeMapInputFrame / vtkTubeMapOutputFrame and the validation's RepairNonManifold run
+# the same core functions, so the maps agree bit for bit here too.
+surface = phantom.GetOutput(phantom.SurfacePort)
+
+
+def transformed(poly, scale=1.0, offset=(0.0, 0.0, 0.0), radius=True):
+    out = vtk.vtkPolyData()
+    out.DeepCopy(poly)
+    X = vtk_to_numpy(poly.GetPoints().GetData()).astype(float) * scale + np.array(offset)
+    pts = vtk.vtkPoints()
+    pts.SetData(numpy_to_vtk(np.ascontiguousarray(X), deep=True))
+    out.SetPoints(pts)
+    if radius and poly.GetPointData().GetArray("Radius"):
+        a = numpy_to_vtk(vtk_to_numpy(poly.GetPointData().GetArray("Radius")).astype(float) * scale, deep=True)
+        a.SetName("Radius")
+        out.GetPointData().AddArray(a)
+    producer = vtk.vtkTrivialProducer()
+    producer.SetOutput(out)
+    return producer
+
+
+def with_fin(poly):
+    """poly plus one triangle on an existing edge to a new point outside: a non-manifold edge."""
+    out = vtk.vtkPolyData()
+    out.DeepCopy(poly)
+    ids = vtk.vtkIdList()
+    out.GetCellPoints(0, ids)
+    a, b = ids.GetId(0), ids.GetId(1)
+    pa, pb = np.array(out.GetPoint(a)), np.array(out.GetPoint(b))
+    c = out.GetPoints().InsertNextPoint(*(0.5 * (pa + pb) + np.array([0.0, 0.0, 3.0])))
+    out.GetPolys().InsertNextCell(3, [a, b, c])
+    producer = vtk.vtkTrivialProducer()
+    producer.SetOutput(out)
+    return producer
+
+
+keep = []
+for name, mesh_p, line_p, figure in (
+        ("phantom in metres", transformed(surface, 1e-3), transformed(line, 1e-3), ("frame", 1, "Frame.Exponent", 1)),
+        ("phantom 20 km from the origin", transformed(surface, offset=(2e7, -1e7, 5e6)),
+         transformed(line, offset=(2e7, -1e7, 5e6)), ("frame", 1, "Frame.UnitScale", 1)),
+        ("phantom with a fin", with_fin(surface), transformed(line), ("validation", 0, "Validation.NonManifoldRepaired", 1))):
+    keep += [mesh_p, line_p]
+    chain = compare(name, mesh_p.GetOutputPort(), line_p.GetOutputPort(), other_ports=False)
+    step, port, key, value = figure
+    got = chain[step].GetOutputDataObject(port).GetFieldData().GetArray(key).GetValue(0)
+    check(got == value, "%s: the chain's %s step did its part (%s = %g)" % (name, step, key, got))
+    if "origin" in name:
+        o = chain["frame"].GetOutputDataObject(1).GetFieldData().GetArray("Frame.Origin").GetTuple3(0)
+        check(np.linalg.norm(o) > 1e7, "%s: the chain moved the input to a local frame (origin %s)" % (name, o))
 
 colon = os.path.join(os.environ.get("TUBEMAP_DATA_DIR", ""), "gca-colon")
 mesh_file = os.path.join(colon, "large_intestine_100k.vtk")

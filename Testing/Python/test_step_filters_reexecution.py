@@ -28,16 +28,17 @@ from tubemap_testing import check
 sys.path.insert(0, os.path.join(os.environ["TUBEMAP_SOURCE_DIR"], "Examples", "Python"))
 import step_by_step  # noqa: E402
 
-EARLY = ("validation", "repair", "refinement", "fit", "radius", "layout", "slicing", "correspondence",
+EARLY = ("frame", "validation", "repair", "refinement", "fit", "radius", "layout", "slicing", "correspondence",
          "skeleton_radius", "ricci_surface")
-AFTER_BOUNDARY = ("boundary", "triangulation", "ricci_target", "harmonic", "composition", "cameras", "render")
+AFTER_BOUNDARY = ("boundary", "triangulation", "ricci_target", "harmonic", "composition", "cameras", "output_frame",
+                  "render")
 
 
 def counted_chain(mesh_port, centerline_port):
     chain = step_by_step.build_chain(mesh_port, centerline_port)
     # The rendering after the map (section 5.3): the mesh-shaded map image.
     chain["render"] = render = tubemap.vtkTubeMapMapRayCaster()
-    render.SetInputConnection(0, chain["cameras"].GetOutputPort(0))
+    render.SetInputConnection(0, chain["output_frame"].GetOutputPort(0))
     render.SetModeToMeshShading()
     render.SetLongerSidePixels(256)
     counts = {name: 0 for name in chain}

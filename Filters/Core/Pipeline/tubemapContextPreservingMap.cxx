@@ -2,6 +2,7 @@
 #include "tubemapContextPreservingMap.h"
 
 #include "tubemapHarmonicMap.h"
+#include "tubemapInputFrame.h"
 #include "tubemapMapCameras.h"
 #include "tubemapMeshPreparation.h"
 #include "tubemapPolygonSimplicity.h"
@@ -211,52 +212,8 @@ ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh, const Polyl
   const std::vector<double>& radius, const ContextPreservingMapOptions& options,
   const ProgressCallback& progress);
 
-// The power of 1000 that brings the mesh's bounding-box diagonal into [10, 10^4) mm (every length
-// parameter of the method is in mm), as an exponent: 0 for a mesh in mm, 1 for one in metres.
-int MillimetreExponent(const TriMesh& mesh)
-{
-  if (mesh.Points.empty())
-  {
-    return 0;
-  }
-  Vec3 lo = mesh.Points[0], hi = mesh.Points[0];
-  for (const Vec3& p : mesh.Points)
-  {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  double d = (hi - lo).norm();
-  if (!std::isfinite(d) || d <= 0.0)
-  {
-    return 0; // validation names the problem
-  }
-  int k = 0;
-  for (; k < 4 && d < 10.0; ++k)
-  {
-    d *= 1000.0;
-  }
-  for (; k > -4 && d >= 1e4; --k)
-  {
-    d /= 1000.0;
-  }
-  return k;
-}
-
-// x * 1000^k, by exact steps of * 1000 or / 1000 (so x * 1000 / 1000 gives x back exactly
-// whenever x * 1000 was exact: a mesh scaled by 1000 maps bit for bit like the original).
-double ScaleBy(double x, int k)
-{
-  for (; k > 0; --k)
-  {
-    x *= 1000.0;
-  }
-  for (; k < 0; ++k)
-  {
-    x /= 1000.0;
-  }
-  return x;
-}
-
+// The unit scaling and the local frame are tubemapInputFrame.h's (the step filters
+// vtkTubeMapInputFrame and vtkTubeMapOutputFrame run the same functions).
 void ScalePoints(Polyline3& p, int f)
 {
   for (Vec3& x : p)
@@ -354,7 +311,7 @@ ContextPreservingMapResult ComputeScaled(const TriMesh& mesh, const Polyline3& c
   const std::vector<double>& radius, const ContextPreservingMapOptions& options,
   const ProgressCallback& progress)
 {
-  const int k = MillimetreExponent(mesh);
+  const int k = MillimetreExponent(mesh.Points);
   if (k == 0)
   {
     return ComputeInMillimetres(mesh, centerline, radius, options, progress);
@@ -370,11 +327,6 @@ ContextPreservingMapResult ComputeScaled(const TriMesh& mesh, const Polyline3& c
   r.UnitScale = ScaleBy(1.0, k);
   return r;
 }
-
-// Beyond this distance of the mesh's centre from the origin (in mm-scaled units: 10 m, far
-// outside any scanner's frame) the map is computed in a frame centred on the mesh: squared
-// lengths and products of coordinates 1e8 mm from the origin lose every digit that matters.
-constexpr double LocalFrameDistance = 1e4;
 
 void TranslateResult(ContextPreservingMapResult& r, const Vec3& c)
 {
@@ -419,33 +371,24 @@ ContextPreservingMapResult ComputeContextPreservingMap(const TriMesh& mesh,
       throw Error("centerline: " + units);
     }
   }
-  if (!mesh.Points.empty())
+  const InputFrame frame = ChooseInputFrame(mesh.Points);
+  if (frame.Translated())
   {
-    Vec3 lo = mesh.Points[0], hi = mesh.Points[0];
-    for (const Vec3& p : mesh.Points)
+    const Vec3& centre = frame.Origin;
+    TriMesh m = mesh;
+    for (Vec3& p : m.Points)
     {
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
+      p -= centre;
     }
-    const Vec3 centre = 0.5 * (lo + hi);
-    const double scale = ScaleBy(1.0, MillimetreExponent(mesh));
-    if (centre.allFinite() && centre.norm() * scale > LocalFrameDistance)
+    Polyline3 c = centerline;
+    for (Vec3& p : c)
     {
-      TriMesh m = mesh;
-      for (Vec3& p : m.Points)
-      {
-        p -= centre;
-      }
-      Polyline3 c = centerline;
-      for (Vec3& p : c)
-      {
-        p -= centre;
-      }
-      ContextPreservingMapResult r = ComputeScaled(m, c, radius, options, progress);
-      TranslateResult(r, centre);
-      r.FrameOrigin = centre;
-      return r;
+      p -= centre;
     }
+    ContextPreservingMapResult r = ComputeScaled(m, c, radius, options, progress);
+    TranslateResult(r, centre);
+    r.FrameOrigin = centre;
+    return r;
   }
   return ComputeScaled(mesh, centerline, radius, options, progress);
 }

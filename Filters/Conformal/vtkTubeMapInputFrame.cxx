@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkTubeMapInputFrame.h"
+#include "vtkTubeMapParallelGather.h"
+
+#include "vtkTubeMapCoreBridge.h"
+
+#include "tubemapArrayNames.h"
+#include "tubemapCenterlineFit.h"
+#include "tubemapInputFrame.h"
+
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+vtkStandardNewMacro(vtkTubeMapInputFrame);
+
+namespace
+{
+using namespace tubemap;
+
+// Every point of data in the frame (double precision), everything else passed on, own field
+// data with the frame.
+void ToFrame(vtkPolyData* in, vtkPolyData* out, const InputFrame& f)
+{
+  out->ShallowCopy(in);
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  pts->SetNumberOfPoints(in->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < in->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    in->GetPoint(i, p);
+    const Vec3 q = PointToFrame(Vec3(p[0], p[1], p[2]), f);
+    pts->SetPoint(i, q.x(), q.y(), q.z());
+  }
+  out->SetPoints(pts);
+  vtkNew<vtkFieldData> fd;
+  fd->DeepCopy(in->GetFieldData());
+  out->SetFieldData(fd);
+  vtkNew<vtkDoubleArray> origin;
+  origin->SetName(FrameOriginName);
+  origin->SetNumberOfComponents(3);
+  origin->InsertNextTuple3(f.Origin.x(), f.Origin.y(), f.Origin.z());
+  fd->RemoveArray(FrameOriginName);
+  fd->AddArray(origin);
+  vtkbridge::AddFigure(fd, FrameExponentName, static_cast<double>(f.Exponent));
+  vtkbridge::AddFigure(fd, FrameUnitScaleName, ScaleBy(1.0, f.Exponent));
+}
+}
+
+vtkTubeMapInputFrame::vtkTubeMapInputFrame()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(2);
+}
+
+int vtkTubeMapInputFrame::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
+  if (!parallel.ComputesHere())
+  {
+    return 1;
+  }
+  inputVector = parallel.Inputs();
+  using namespace tubemap::vtkbridge;
+  vtkPolyData* mesh = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* centerline = vtkPolyData::GetData(inputVector[1]);
+  vtkPolyData* meshOut = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* lineOut = vtkPolyData::GetData(outputVector, 1);
+  return RunRequest(this, { meshOut, lineOut }, [&]() {
+    if (!centerline)
+    {
+      throw Error("no centerline on input port 1");
+    }
+    const TriMesh m = ToTriMesh(mesh);
+    if (this->CheckCenterlineUnits)
+    {
+      // Before any scaling, as the one-step map: the mesh's factor would otherwise carry a
+      // centerline in other units 1000 times too far.
+      const std::string units = tubemap::CheckCenterlineUnits(m, ToPolyline3(centerline));
+      if (!units.empty())
+      {
+        throw Error("centerline: " + units);
+      }
+    }
+    const InputFrame f = ChooseInputFrame(m.Points);
+    ToFrame(mesh, meshOut, f);
+    ToFrame(centerline, lineOut, f);
+    const std::vector<double> r = GetScalarArray(centerline->GetPointData(), ArrayNames::Radius,
+      static_cast<Index>(centerline->GetNumberOfPoints()));
+    if (!r.empty() && f.Exponent != 0)
+    {
+      std::vector<double> scaled;
+      scaled.reserve(r.size());
+      for (double x : r)
+      {
+        scaled.push_back(ScaleBy(x, f.Exponent));
+      }
+      AddScalarArray(lineOut->GetPointData(), ArrayNames::Radius, scaled);
+    }
+  });
+}
+
+void vtkTubeMapInputFrame::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "CheckCenterlineUnits: " << this->CheckCenterlineUnits << "\n";
+}
