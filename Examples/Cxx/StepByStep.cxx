@@ -15,11 +15,14 @@
 #include <vtkTubeMapColonPhantomSource.h>
 #include <vtkTubeMapContextPreservingMap.h>
 #include <vtkTubeMapHarmonicRectangleMap.h>
+#include <vtkTubeMapInputFrame.h>
 #include <vtkTubeMapLongEdgeRefinement.h>
 #include <vtkTubeMapMapCameras.h>
 #include <vtkTubeMapMapComposition.h>
+#include <vtkTubeMapMapDefects.h>
 #include <vtkTubeMapMeshValidation.h>
 #include <vtkTubeMapMidlineJSONReader.h>
+#include <vtkTubeMapOutputFrame.h>
 #include <vtkTubeMapSkeletalCorrespondence.h>
 #include <vtkTubeMapSkeletonLayout.h>
 #include <vtkTubeMapSkeletonRadius.h>
@@ -136,9 +139,13 @@ int main(int argc, char* argv[])
     return 2;
   }
 
+  // The frame the map is computed in (mm, near the origin), as the one-step map.
+  vtkNew<vtkTubeMapInputFrame> frame;
+  frame->SetInputConnection(0, mesh);
+  frame->SetCenterlineConnection(centerline);
   // Sections 3-4.
   vtkNew<vtkTubeMapMeshValidation> validation;
-  validation->SetInputConnection(mesh);
+  validation->SetInputConnection(frame->GetOutputPort(0));
   validation->RepairNonManifoldOn(); // isolated non-manifold edges and vertices, as the one-step map
   vtkNew<vtkTubeMapTopologyRepair> repair;
   repair->SetInputConnection(validation->GetOutputPort());
@@ -146,7 +153,7 @@ int main(int argc, char* argv[])
   refinement->SetInputConnection(repair->GetOutputPort());
   vtkNew<vtkTubeMapCenterlineFit> fit;
   fit->SetInputConnection(0, refinement->GetOutputPort());
-  fit->SetCenterlineConnection(centerline);
+  fit->SetCenterlineConnection(frame->GetOutputPort(1));
   vtkNew<vtkTubeMapCenterlineRadius> radius;
   radius->SetInputConnection(0, refinement->GetOutputPort());
   radius->SetCenterlineConnection(fit->GetOutputPort());
@@ -184,13 +191,23 @@ int main(int argc, char* argv[])
   cameras->SetInputConnection(0, f->GetOutputPort());
   cameras->SetSkeletonConnection(boundary->GetOutputPort(2));
   cameras->SetBoundaryConnection(boundary->GetOutputPort(1));
+  // Map.Valid and the defect list (in the frame), then the map back in the input's frame.
+  vtkNew<vtkTubeMapMapDefects> defects;
+  defects->SetInputConnection(0, cameras->GetOutputPort(0));
+  defects->SetSkeleton2DConnection(layout->GetOutputPort(0));
+  defects->SetBoundaryConnection(boundary->GetOutputPort(1));
+  defects->SetDeformedTargetConnection(h->GetOutputPort(0));
+  vtkNew<vtkTubeMapOutputFrame> output;
+  output->SetInputConnection(0, defects->GetOutputPort(0));
+  output->SetFrameConnection(frame->GetOutputPort(1));
+  output->SetSkeleton2DConnection(layout->GetOutputPort(0));
 
-  vtkAlgorithm* steps[] = { validation, repair, refinement, fit, radius, layout, slicing, correspondence,
-    skeletonRadius, boundary, phi1, target, phi2, h, f, cameras };
-  const char* names[] = { "validation", "repair", "refinement", "fit", "radius", "layout", "slicing",
-    "correspondence", "skeleton_radius", "boundary", "ricci_surface", "triangulation", "ricci_target",
-    "harmonic", "composition", "cameras" };
-  for (int i = 0; i < 16; ++i)
+  vtkAlgorithm* steps[] = { frame, validation, repair, refinement, fit, radius, layout, slicing,
+    correspondence, skeletonRadius, boundary, phi1, target, phi2, h, f, cameras, defects, output };
+  const char* names[] = { "frame", "validation", "repair", "refinement", "fit", "radius", "layout",
+    "slicing", "correspondence", "skeleton_radius", "boundary", "ricci_surface", "triangulation",
+    "ricci_target", "harmonic", "composition", "cameras", "defects", "output_frame" };
+  for (int i = 0; i < 19; ++i)
   {
     if (!Run(steps[i], names[i]))
     {
@@ -205,7 +222,7 @@ int main(int argc, char* argv[])
   {
     return 1;
   }
-  vtkPolyData* a = cameras->GetOutput(0);
+  vtkPolyData* a = output->GetOutput(0);
   vtkPolyData* b = one->GetOutput(vtkTubeMapContextPreservingMap::MapPort);
   bool same = a->GetNumberOfPoints() == b->GetNumberOfPoints() &&
     a->GetNumberOfCells() == b->GetNumberOfCells() && b->GetNumberOfCells() > 0;

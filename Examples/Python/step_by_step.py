@@ -17,7 +17,7 @@ the same core functions with the same defaults, so DIR/map.vtp equals `tubemap m
     SurfaceSlicing -> SurfaceRicciFlow (phi1, 5.1)
     BoundaryPlacement -> TargetTriangulation -> TargetRicciFlow (S2, phi2, 5.2)
     HarmonicRectangleMap (h: D2 -> D2') -> MapComposition (f = phi2^-1 o h o phi1)
-    MapCameras (section 5.3) -> OutputFrame (back in the input's units and frame) -> map.vtp
+    MapCameras (section 5.3) -> MapDefects (Map.Valid) -> OutputFrame (back in the input's units and frame) -> map.vtp
 
 Written to DIR: validated.vtp, repaired.vtp, centerline.vtp (with Radius), skeleton2d.vtp, centerline3d.vtp, sliced.vtp
 (the disk), correspondence.vtp (the disk with SkeletonIndex), skeleton_radius.vtp (the 3D
@@ -26,10 +26,9 @@ target_rectangle.vtp (D2), deformed_target.vtp (D2'), composed.vtp, straight.vtp
 It prints one JSON line with the number of triangles and the seconds per step.
 
 InputFrame and OutputFrame at both ends do the one-step filter's unit scaling (a mesh in metres)
-and local frame (a mesh far from the origin), and MeshValidation's RepairNonManifold its repair of
-isolated non-manifold edges and vertices. Not done by this chain: the map's defect list
-(Map.Valid) is the one-step filter's only; the intermediates other than map.vtp stay in the frame
-(mm, near the origin).
+and local frame (a mesh far from the origin), MeshValidation's RepairNonManifold its repair of
+isolated non-manifold edges and vertices, and MapDefects its defect list (Map.Valid). The
+intermediates other than map.vtp stay in the frame (mm, near the origin).
 Environment: PYTHONPATH must hold the tubemap package (source build/tubemap-env.sh).
 """
 import argparse
@@ -102,8 +101,14 @@ def build_chain(mesh_port, centerline_port):
     cam.SetInputConnection(0, c.GetOutputPort())
     cam.SetInputConnection(1, b.GetOutputPort(2))  # 3D centerline and measured radius
     cam.SetInputConnection(2, b.GetOutputPort(1))  # the correspondence on the polygon
+    # Map.Valid and the defect list, in the frame (arc lengths in mm), as the one-step map.
+    f["defects"] = d = tubemap.vtkTubeMapMapDefects()
+    d.SetInputConnection(0, cam.GetOutputPort(0))
+    d.SetInputConnection(1, lay.GetOutputPort(0))
+    d.SetInputConnection(2, b.GetOutputPort(1))
+    d.SetInputConnection(3, h.GetOutputPort(0))
     f["output_frame"] = out = tubemap.vtkTubeMapOutputFrame()
-    out.SetInputConnection(0, cam.GetOutputPort(0))
+    out.SetInputConnection(0, d.GetOutputPort(0))
     out.SetInputConnection(1, fr.GetOutputPort(1))  # the frame
     out.SetInputConnection(2, lay.GetOutputPort(0))  # the view plane
     return f

@@ -9,5 +9,6 @@ set(_part_classes
   vtkTubeMapMapComposition
   vtkTubeMapMapCameras
   vtkTubeMapInputFrame
+  vtkTubeMapMapDefects
   vtkTubeMapOutputFrame
   vtkTubeMapContextPreservingMap)

@@ -15,6 +15,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkStringArray.h>
 
 namespace tubemap
 {
@@ -185,6 +186,31 @@ RicciFlowOptions MakeRicciOptions(const std::string& solver, double tolerance, i
   o.Tolerance = tolerance;
   o.MaxIterations = maxIterations;
   return o;
+}
+void AddMapDefects(vtkFieldData* fd, const std::vector<MapDefect>& defects)
+{
+  AddFigure(fd, ArrayNames::MapValid, defects.empty() ? 1.0 : 0.0);
+  vtkNew<vtkStringArray> messages, kinds;
+  messages->SetName(ArrayNames::MapDefects);
+  kinds->SetName(ArrayNames::MapDefectKinds);
+  vtkNew<vtkDoubleArray> counts, range;
+  counts->SetName(ArrayNames::MapDefectCounts);
+  range->SetName(ArrayNames::MapDefectArcLength);
+  range->SetNumberOfComponents(2);
+  for (const MapDefect& d : defects)
+  {
+    messages->InsertNextValue(d.Message);
+    kinds->InsertNextValue(d.Kind);
+    counts->InsertNextValue(static_cast<double>(d.Count));
+    range->InsertNextTuple2(d.ArcFrom, d.ArcTo);
+  }
+  for (vtkAbstractArray* a : { static_cast<vtkAbstractArray*>(messages.Get()),
+         static_cast<vtkAbstractArray*>(kinds.Get()), static_cast<vtkAbstractArray*>(counts.Get()),
+         static_cast<vtkAbstractArray*>(range.Get()) })
+  {
+    fd->RemoveArray(a->GetName());
+    fd->AddArray(a);
+  }
 }
 }
 }

@@ -5,6 +5,7 @@
 #ifndef vtkTubeMapConformalBridge_h
 #define vtkTubeMapConformalBridge_h
 
+#include "tubemapMapDefects.h"
 #include "tubemapRicciFlow.h"
 #include "tubemapTargetTriangulation.h"
 #include "tubemapTypes.h"
@@ -46,6 +47,11 @@ TargetTriangulation ToTargetTriangulation(vtkPolyData* target, Index* polygonVer
 
 // RicciFlow.* figures of one flow.
 void AddRicciFigures(vtkFieldData* fd, const RicciFlowResult& r);
+// Map.Valid (1 when there is no defect) and the defect list: Map.Defects (messages),
+// Map.DefectKinds, Map.DefectCounts, Map.DefectArcLength (2 components, mm), as the one-step map
+// and vtkTubeMapMapDefects write them.
+void AddMapDefects(vtkFieldData* fd, const std::vector<MapDefect>& defects);
+
 // RicciFlowOptions with the named sparse solver (tubemapSparseSolver.h; an unknown name throws
 // listing the available ones), the tolerance (radians) and the Newton iteration bound.
 RicciFlowOptions MakeRicciOptions(const std::string& solver, double tolerance, int maxIterations);

@@ -2,6 +2,7 @@
 #include "vtkTubeMapContextPreservingMap.h"
 #include "vtkTubeMapParallelGather.h"
 
+#include "vtkTubeMapConformalBridge.h"
 #include "vtkTubeMapCoreBridge.h"
 #include "vtkTubeMapSkeletonBridge.h"
 
@@ -239,29 +240,7 @@ int vtkTubeMapContextPreservingMap::RequestData(
     solverName->SetName(tubemap::ArrayNames::MapSolver);
     solverName->InsertNextValue(r.Solver);
     fd->AddArray(solverName);
-    AddFigure(fd, tubemap::ArrayNames::MapValid, r.Valid ? 1.0 : 0.0);
-    {
-      vtkNew<vtkStringArray> messages, kinds;
-      messages->SetName(tubemap::ArrayNames::MapDefects);
-      kinds->SetName(tubemap::ArrayNames::MapDefectKinds);
-      vtkNew<vtkDoubleArray> counts, range;
-      counts->SetName(tubemap::ArrayNames::MapDefectCounts);
-      range->SetName(tubemap::ArrayNames::MapDefectArcLength);
-      range->SetNumberOfComponents(2);
-      for (const MapDefect& d : r.Defects)
-      {
-        messages->InsertNextValue(d.Message);
-        kinds->InsertNextValue(d.Kind);
-        counts->InsertNextValue(static_cast<double>(d.Count));
-        range->InsertNextTuple2(d.ArcFrom, d.ArcTo);
-      }
-      for (vtkAbstractArray* a : { static_cast<vtkAbstractArray*>(messages.Get()),
-             static_cast<vtkAbstractArray*>(kinds.Get()), static_cast<vtkAbstractArray*>(counts.Get()),
-             static_cast<vtkAbstractArray*>(range.Get()) })
-      {
-        fd->AddArray(a);
-      }
-    }
+    AddMapDefects(fd, r.Defects);
     if (!r.Valid)
     {
       // The map is still produced (a reader may want to see it), but never silently.

@@ -1,4 +1,4 @@
-# pvbatch: the plugin's XML for every section-5 step filter, the centerline radius, the surface
+# pvbatch: the plugin's XML for every step filter (frame, validation ... cameras, defects), the surface
 # reader and the DICOM writer loads; the step filters chained as ParaView proxies give the
 # one-step TubeMap Context Preserving Map's map bit for bit on the phantom (points and every
 # point and cell array); the surface reader reads the phantom surface back; the DICOM writer
@@ -23,9 +23,10 @@ def check(cond, msg):
 
 src = TubeMapColonPhantom(GenerateVolume=1, VolumeSpacing=2.0)
 surface, centerline = OutputPort(src, 0), OutputPort(src, 1)
-validation = TubeMapMeshValidation(Input=surface, RepairNonManifold=1)
+frame = TubeMapInputFrame(Input=surface, Centerline=centerline)
+validation = TubeMapMeshValidation(Input=OutputPort(frame, 0), RepairNonManifold=1)
 repair = TubeMapLongEdgeRefinement(Input=TubeMapTopologyRepair(Input=validation))
-fit = TubeMapCenterlineFit(Input=repair, Centerline=centerline)
+fit = TubeMapCenterlineFit(Input=repair, Centerline=OutputPort(frame, 1))
 radius = TubeMapCenterlineRadius(Input=repair, Centerline=fit)
 layout = TubeMapSkeletonLayout(Input=radius)
 slicing = TubeMapSurfaceSlicing(Input=repair, Centerline=OutputPort(layout, 1))
@@ -39,8 +40,11 @@ phi2 = TubeMapTargetRicciFlow(Input=target)
 h = TubeMapHarmonicRectangleMap(Input=OutputPort(phi2, 0), Surface=OutputPort(phi1, 0))
 f = TubeMapMapComposition(Input=OutputPort(phi1, 0), Target=OutputPort(h, 0))
 cameras = TubeMapMapCameras(Input=f, Skeleton=OutputPort(boundary, 2), Boundary=OutputPort(boundary, 1))
-cameras.UpdatePipeline()
-chained = servermanager.Fetch(cameras, idx=0)
+defects = TubeMapMapDefects(Input=cameras, Skeleton2D=OutputPort(layout, 0), Boundary=OutputPort(boundary, 1),
+                            DeformedTarget=OutputPort(h, 0))
+output = TubeMapOutputFrame(Input=defects, Frame=OutputPort(frame, 1), Skeleton2D=OutputPort(layout, 0))
+output.UpdatePipeline()
+chained = servermanager.Fetch(output, idx=0)
 
 one = TubeMapContextPreservingMap(Input=surface, Centerline=centerline)
 one.UpdatePipeline()
@@ -57,6 +61,8 @@ for attr in ("GetPointData", "GetCellData"):
         n = b.GetArrayName(i)
         check(a.GetArray(n) is not None and np.array_equal(vtk_to_numpy(a.GetArray(n)), vtk_to_numpy(b.GetArray(n))),
               "%s %s equals the one-step's bit for bit" % (attr[3:], n))
+check(chained.GetFieldData().GetArray("Map.Valid").GetValue(0) == ref.GetFieldData().GetArray("Map.Valid").GetValue(0) == 1,
+      "the chain's defect step gives the one-step's Map.Valid (1)")
 for proxy, port, what in ((phi1, 1, "D1"), (phi2, 1, "D2"), (h, 1, "D2'"), (cameras, 1, "the straight strip")):
     d = servermanager.Fetch(proxy, idx=port)
     check(d.GetNumberOfPoints() > 1000 and d.GetNumberOfCells() > 1000, "%s is shown (%d points)" % (what, d.GetNumberOfPoints()))

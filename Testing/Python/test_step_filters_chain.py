@@ -98,6 +98,16 @@ def compare(name, mesh_port, centerline_port, other_ports=True):
               "%s: boundary placement alone = with the step filters (port %d points, %s)" % (name, port, arr))
     fd = m.GetFieldData()
     fd1 = m1.GetFieldData()
+    # Map.Valid and the defect list of the chain's defect step are the one-step filter's.
+    check(fd.GetArray("Map.Valid") is not None and fd.GetArray("Map.Valid").GetValue(0) == fd1.GetArray("Map.Valid").GetValue(0),
+          "%s: Map.Valid is the one-step's (%g)" % (name, fd1.GetArray("Map.Valid").GetValue(0)))
+    for n in ("Map.Defects", "Map.DefectKinds"):
+        a, b = fd.GetAbstractArray(n), fd1.GetAbstractArray(n)
+        check(a is not None and [a.GetValue(i) for i in range(a.GetNumberOfValues())] ==
+              [b.GetValue(i) for i in range(b.GetNumberOfValues())], "%s: %s is the one-step's" % (name, n))
+    for n in ("Map.DefectCounts", "Map.DefectArcLength"):
+        a, b = fd.GetArray(n), fd1.GetArray(n)
+        check(a is not None and np.array_equal(vtk_to_numpy(a), vtk_to_numpy(b)), "%s: %s is the one-step's" % (name, n))
     check(fd.GetArray("RicciFlow.Modulus").GetValue(0) == fd1.GetArray("Map.ModulusSurface").GetValue(0),
           "%s: the surface flow's modulus is the one-step's" % name)
     check(fd.GetArray("Composition.FlippedTriangles").GetValue(0) == fd1.GetArray("Map.FlippedTriangles").GetValue(0),
@@ -108,7 +118,27 @@ def compare(name, mesh_port, centerline_port, other_ports=True):
 phantom = tubemap.vtkTubeMapColonPhantomSource()
 phantom.SetGenerateVolume(False)
 phantom.Update()
-compare("phantom", phantom.GetOutputPort(phantom.SurfacePort), phantom.GetOutputPort(phantom.CenterlinePort))
+first = compare("phantom", phantom.GetOutputPort(phantom.SurfacePort), phantom.GetOutputPort(phantom.CenterlinePort))
+
+# The defect step sees a broken map: one interior vertex of the map thrown across it flips its
+# triangles; Map.Valid = 0 and the defects are listed (the chain's map above is valid).
+broken = vtk.vtkPolyData()
+broken.DeepCopy(first["cameras"].GetOutput(0))
+P2 = vtk_to_numpy(broken.GetPoints().GetData())
+interior = int(np.flatnonzero(vtk_to_numpy(broken.GetPointData().GetArray("CornerId")) < 0)[len(P2) // 2])
+P2[interior, :2] += 40.0 * (P2[:, :2].max(axis=0) - P2[:, :2].min(axis=0)) / len(P2) ** 0.5
+broken.GetPoints().Modified()
+defects = tubemap.vtkTubeMapMapDefects()
+defects.SetInputData(0, broken)
+for port, (step, out) in enumerate((("layout", 0), ("boundary", 1), ("harmonic", 0)), start=1):
+    defects.SetInputConnection(port, first[step].GetOutputPort(out))
+defects.Update()
+dfd = defects.GetOutput().GetFieldData()
+check(dfd.GetArray("Map.Valid").GetValue(0) == 0 and dfd.GetAbstractArray("Map.Defects").GetNumberOfValues() > 0,
+      "the defect step marks a map with a vertex thrown across it invalid (%s)"
+      % (dfd.GetAbstractArray("Map.Defects").GetValue(0) if dfd.GetAbstractArray("Map.Defects").GetNumberOfValues() else "-"))
+check(first["defects"].GetOutput().GetFieldData().GetArray("Map.Valid").GetValue(0) == 1,
+      "the phantom's chained map is valid")
 
 # Centerlines the centerline step changes: tails 40 mm past both caps (trimmed) and a zigzag
 # one (jitter of 0.6 mm: smoothed). The chain's vtkTubeMapCenterlineFit does what the one-step

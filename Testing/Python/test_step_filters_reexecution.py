@@ -30,7 +30,7 @@ import step_by_step  # noqa: E402
 
 EARLY = ("frame", "validation", "repair", "refinement", "fit", "radius", "layout", "slicing", "correspondence",
          "skeleton_radius", "ricci_surface")
-AFTER_BOUNDARY = ("boundary", "triangulation", "ricci_target", "harmonic", "composition", "cameras", "output_frame",
+AFTER_BOUNDARY = ("boundary", "triangulation", "ricci_target", "harmonic", "composition", "cameras", "defects", "output_frame",
                   "render")
 
 
