@@ -24,6 +24,13 @@ IMAGES=(
   "docs/images/paraview-map-real-colon.png paraview"
   "docs/images/tubemap-viewer.png        viewer"
   "docs/images/paraview-step-by-step.png steps"
+  "docs/images/steps-sliced-disk.png     steps"
+  "docs/images/steps-surface-rectangle.png steps"
+  "docs/images/steps-boundary-polygon.png steps"
+  "docs/images/steps-target-triangulation.png steps"
+  "docs/images/steps-target-rectangle.png steps"
+  "docs/images/steps-cameras.png         steps"
+  "docs/images/steps-map.png             steps"
 )
 
 if [ "${1:-}" = "--list" ]; then
@@ -90,11 +97,12 @@ paraview() {
 viewer() {
   xvfb TubeMapViewer --size 1200x600 --offscreen "$out/tubemap-viewer.png"
 }
-# The step-by-step chain's six intermediates (docs/paraview.md), drawn by its pvpython example.
+# The step-by-step chain's six intermediates (docs/paraview.md), drawn by its pvpython example:
+# side by side, and (--each) each alone at 600 x 400 with the cameras (steps-*.png).
 steps() {
   xvfb env -u PV_PLUGIN_PATH pvpython --force-offscreen-rendering \
     "$root/Examples/ParaView/step_by_step_pvpython.py" --plugin "$plugin" \
-    --out "$out/paraview-step-by-step.png"
+    --out "$out/paraview-step-by-step.png" --each "$out"
 }
 
 # Each step once, in the order listed. The steps chain their commands with && because set -e

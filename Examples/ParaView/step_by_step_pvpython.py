@@ -4,6 +4,7 @@ and a picture of six intermediates side by side.
 
     pvpython Examples/ParaView/step_by_step_pvpython.py --plugin PATH/TubeMap.so --out steps.png
     pvpython ... --mesh large_intestine_100k.vtk --midline large_intestine_path.json --out colon-steps.png
+    pvpython ... --out steps.png --each DIR      # and each intermediate as its own picture
 
 Without --mesh/--midline it uses the synthetic phantom (4 mm rings, 32 vertices per ring).
 The picture, left to right and top to bottom: the sliced surface S1 (coloured by side of the cut),
@@ -12,6 +13,8 @@ boundary polygon with the 2D skeleton, the target triangulation S2, its rectangl
 (y stretched too), and the map f(S1) coloured by the conformal distortion (blue 1, red twice
 the mean excess). The same chain's map equals the one-step TubeMap Context Preserving Map's
 bit for bit (Testing/ParaView/test_step_filters_chain.py). --plugin defaults to $TUBEMAP_PLUGIN.
+With --each, also one picture per intermediate and one of the cameras (section 5.3): the
+surface with each vertex's camera position, coloured by its skeleton parameter.
 """
 import argparse
 import os
@@ -24,6 +27,9 @@ ap.add_argument("--plugin", default=os.environ.get("TUBEMAP_PLUGIN"), help="path
 ap.add_argument("--mesh", help="closed surface (.vtp .vtk .stl .obj .ply)")
 ap.add_argument("--midline", help="its centerline: a GCA midline JSON or a polyline file")
 ap.add_argument("--out", default="steps.png", help="picture to write")
+ap.add_argument("--each", metavar="DIR", help="also write each intermediate as its own 600 x 400 picture into DIR "
+                "(steps-sliced-disk, -surface-rectangle, -boundary-polygon, -target-triangulation, "
+                "-target-rectangle, -map, -cameras .png)")
 args = ap.parse_args()
 if not args.plugin:
     sys.exit("step_by_step_pvpython: give --plugin or set TUBEMAP_PLUGIN")
@@ -125,3 +131,32 @@ for v in views:
     ResetCamera(v)
 SaveScreenshot(args.out, grid, ImageResolution=[1500, 800])
 print("wrote %s" % args.out)
+
+if args.each:
+    # Each intermediate alone, in the order of the chain, and the cameras (section 5.3): the
+    # sliced surface in grey with every vertex's camera (Map Cameras' CameraPosition, moved there
+    # by a Calculator) coloured by its skeleton parameter.
+    os.makedirs(args.each, exist_ok=True)
+    names = ["steps-sliced-disk.png", "steps-surface-rectangle.png", "steps-boundary-polygon.png",
+             "steps-target-triangulation.png", "steps-target-rectangle.png", "steps-map.png"]
+    for v, name in zip(views, names):
+        path = os.path.join(args.each, name)
+        SaveScreenshot(path, v, ImageResolution=[600, 400])
+        print("wrote %s" % path)
+    cams = CreateRenderView()
+    cams.OrientationAxesVisibility = 0
+    if hasattr(cams, "UseColorPaletteForBackground"):
+        cams.UseColorPaletteForBackground = 0
+    cams.Background = [1.0, 1.0, 1.0]
+    wall = show(slicing, cams, solid=(0.75, 0.75, 0.78))
+    wall.Opacity = 0.25
+    at = Calculator(Input=OutputPort(cameras, 0), ResultArrayName="Camera", Function="CameraPosition")
+    at.CoordinateResults = 1
+    dots = show(at, cams, ("POINTS", "SkeletonParameter"))
+    dots.SetRepresentationType("Points")
+    dots.PointSize = 3
+    cams.CameraPosition, cams.CameraFocalPoint, cams.CameraViewUp = [0, -1, 0], [0, 0, 0], [0, 0, 1]
+    ResetCamera(cams)
+    path = os.path.join(args.each, "steps-cameras.png")
+    SaveScreenshot(path, cams, ImageResolution=[600, 400])
+    print("wrote %s" % path)

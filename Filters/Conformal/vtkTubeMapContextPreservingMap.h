@@ -10,17 +10,19 @@
  * Ricci flow of the surface and of the triangulated target domain to rectangles, the harmonic
  * map between them, and the composition f = phi2^-1 o h o phi1.
  *
- * The same map step by step: vtkTubeMapMeshValidation, vtkTubeMapTopologyRepair,
- * vtkTubeMapLongEdgeRefinement, vtkTubeMapCenterlineFit, vtkTubeMapCenterlineRadius, vtkTubeMapSkeletonLayout,
- * vtkTubeMapSurfaceSlicing,
- * vtkTubeMapBoundaryPlacement, then vtkTubeMapSurfaceRicciFlow, vtkTubeMapTargetTriangulation,
- * vtkTubeMapTargetRicciFlow, vtkTubeMapHarmonicRectangleMap, vtkTubeMapMapComposition and
- * vtkTubeMapMapCameras run the same core functions with the same defaults, so their chain
- * (Examples/Python/step_by_step.py) gives this filter's port 0 bit for bit (points and arrays)
- * for a manifold mesh in mm near the origin; the steps this filter adds are the repair of
- * isolated non-manifold edges and vertices, the unit scaling and the local frame of far-away
- * inputs, and the defect list (Map.Valid). A chain re-runs only the
- * steps after a changed parameter.
+ * The same map step by step: vtkTubeMapInputFrame (unit scaling, local frame),
+ * vtkTubeMapMeshValidation (RepairNonManifold on), vtkTubeMapTopologyRepair,
+ * vtkTubeMapLongEdgeRefinement, vtkTubeMapCenterlineFit, vtkTubeMapCenterlineRadius,
+ * vtkTubeMapSkeletonLayout, vtkTubeMapSurfaceSlicing, vtkTubeMapSkeletalCorrespondence,
+ * vtkTubeMapSkeletonRadius, vtkTubeMapBoundaryPlacement, then vtkTubeMapSurfaceRicciFlow,
+ * vtkTubeMapTargetTriangulation, vtkTubeMapTargetRicciFlow, vtkTubeMapHarmonicRectangleMap,
+ * vtkTubeMapMapComposition, vtkTubeMapMapCameras, vtkTubeMapMapDefects (Map.Valid) and
+ * vtkTubeMapOutputFrame. This filter and those run the same core functions with the same
+ * defaults (one code path: tubemap::ComputeContextPreservingMap calls them in that order), so
+ * their chain (Examples/Python/step_by_step.py) gives this filter's port 0 bit for bit (points,
+ * arrays, Map.Valid and the defect list) for any input, in metres, far from the origin or with
+ * isolated non-manifold defects too (test_step_filters_chain). A chain re-runs only the steps
+ * after a changed parameter.
  *
  * Inputs: port 0 the closed surface mesh (mm; polygons and strips are triangulated); port 1 the 3D centerline (one
  * polyline in the same frame; Radius point array optional); optional port 2 a data set whose
