@@ -2,6 +2,7 @@
 # wrapper over the step function of tubemapSurfaceToTarget.h / tubemapMapCameras.h, and the
 # one-step filter that runs the whole method through the same functions.
 set(_part_classes
+  vtkTubeMapRicciFlowFilter
   vtkTubeMapSurfaceRicciFlow
   vtkTubeMapTargetTriangulation
   vtkTubeMapTargetRicciFlow

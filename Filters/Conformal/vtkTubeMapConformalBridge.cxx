@@ -187,6 +187,16 @@ RicciFlowOptions MakeRicciOptions(const std::string& solver, double tolerance, i
   o.MaxIterations = maxIterations;
   return o;
 }
+void SetRicciFlowOutputs(
+  vtkPolyData* input, const RicciFlowResult& r, vtkPolyData* out, vtkPolyData* rect)
+{
+  out->ShallowCopy(input);
+  OwnFieldData(out, input);
+  AddPlanarArray(out->GetPointData(), ArrayNames::RectangleCoordinates, r.UV);
+  AddRicciFigures(out->GetFieldData(), r);
+  rect->ShallowCopy(WithPlanarPoints(out, r.UV));
+}
+
 void AddMapDefects(vtkFieldData* fd, const std::vector<MapDefect>& defects)
 {
   AddFigure(fd, ArrayNames::MapValid, defects.empty() ? 1.0 : 0.0);

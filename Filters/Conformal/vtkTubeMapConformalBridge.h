@@ -47,6 +47,11 @@ TargetTriangulation ToTargetTriangulation(vtkPolyData* target, Index* polygonVer
 
 // RicciFlow.* figures of one flow.
 void AddRicciFigures(vtkFieldData* fd, const RicciFlowResult& r);
+// The two outputs of a Ricci-flow step (surface or target): `out` = the input with point data
+// RectangleCoordinates (the flow's UV) and the figures in field data of its own; `rect` = the
+// same mesh at the rectangle's positions.
+void SetRicciFlowOutputs(
+  vtkPolyData* input, const RicciFlowResult& r, vtkPolyData* out, vtkPolyData* rect);
 // Map.Valid (1 when there is no defect) and the defect list: Map.Defects (messages),
 // Map.DefectKinds, Map.DefectCounts, Map.DefectArcLength (2 components, mm), as the one-step map
 // and vtkTubeMapMapDefects write them.

@@ -29,22 +29,16 @@ vtkTubeMapHarmonicRectangleMap::vtkTubeMapHarmonicRectangleMap()
 int vtkTubeMapHarmonicRectangleMap::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
-  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
-  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
-  if (!parallel.ComputesHere())
-  {
-    return 1;
-  }
-  inputVector = parallel.Inputs();
   using namespace tubemap;
   using namespace tubemap::vtkbridge;
-  vtkPolyData* target = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* surface = vtkPolyData::GetData(inputVector[1]);
   vtkPolyData* out = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* deformed = vtkPolyData::GetData(outputVector, 1);
-  try
-  {
+  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  return RunGlobalRequest(
+    this, inputVector, outputVector, { out, deformed }, [&](vtkInformationVector** inputs) {
+    vtkPolyData* target = vtkPolyData::GetData(inputs[0]);
+    vtkPolyData* surface = vtkPolyData::GetData(inputs[1]);
     if (!surface)
     {
       throw Error("no surface on input port 1 (connect output port 0 of "
@@ -82,28 +76,11 @@ int vtkTubeMapHarmonicRectangleMap::RequestData(
     }
     const DeformedTarget d = DeformTargetOntoRectangle(t, d2, sign2, boundaryD1);
     out->ShallowCopy(target);
-    vtkNew<vtkFieldData> fd;
-    fd->DeepCopy(target->GetFieldData());
-    out->SetFieldData(fd);
+    vtkFieldData* fd = OwnFieldData(out, target);
     AddPlanarArray(out->GetPointData(), ArrayNames::DeformedRectangleCoordinates, d.Positions);
     AddFigure(out->GetFieldData(), ArrayNames::HarmonicFolds, static_cast<double>(d.Folds));
     deformed->ShallowCopy(WithPlanarPoints(out, d.Positions));
-  }
-  catch (const Aborted&)
-  {
-    out->Initialize();
-    deformed->Initialize();
-    return 1;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    out->Initialize();
-    deformed->Initialize();
-    return 0;
-  }
-  this->UpdateProgress(1.0);
-  return 1;
+  });
 }
 
 void vtkTubeMapHarmonicRectangleMap::PrintSelf(ostream& os, vtkIndent indent)

@@ -3,6 +3,7 @@
 #include "vtkTubeMapParallelGather.h"
 
 #include "vtkTubeMapCoreBridge.h"
+#include "vtkTubeMapSurfaceBridge.h"
 
 #include "tubemapArrayNames.h"
 #include "tubemapCenterlineFit.h"
@@ -40,9 +41,7 @@ void ToFrame(vtkPolyData* in, vtkPolyData* out, const InputFrame& f)
     pts->SetPoint(i, q.x(), q.y(), q.z());
   }
   out->SetPoints(pts);
-  vtkNew<vtkFieldData> fd;
-  fd->DeepCopy(in->GetFieldData());
-  out->SetFieldData(fd);
+  vtkFieldData* fd = vtkbridge::OwnFieldData(out, in);
   vtkNew<vtkDoubleArray> origin;
   origin->SetName(FrameOriginName);
   origin->SetNumberOfComponents(3);
@@ -63,20 +62,15 @@ vtkTubeMapInputFrame::vtkTubeMapInputFrame()
 int vtkTubeMapInputFrame::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
-  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
-  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
-  if (!parallel.ComputesHere())
-  {
-    return 1;
-  }
-  inputVector = parallel.Inputs();
   using namespace tubemap::vtkbridge;
-  vtkPolyData* mesh = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* centerline = vtkPolyData::GetData(inputVector[1]);
   vtkPolyData* meshOut = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* lineOut = vtkPolyData::GetData(outputVector, 1);
-  return RunRequest(this, { meshOut, lineOut }, [&]() {
+  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  return RunGlobalRequest(
+    this, inputVector, outputVector, { meshOut, lineOut }, [&](vtkInformationVector** inputs) {
+    vtkPolyData* mesh = vtkPolyData::GetData(inputs[0]);
+    vtkPolyData* centerline = vtkPolyData::GetData(inputs[1]);
     if (!centerline)
     {
       throw Error("no centerline on input port 1");

@@ -30,24 +30,18 @@ vtkTubeMapMapCameras::vtkTubeMapMapCameras()
 int vtkTubeMapMapCameras::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
-  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
-  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
-  if (!parallel.ComputesHere())
-  {
-    return 1;
-  }
-  inputVector = parallel.Inputs();
   using namespace tubemap;
   using namespace tubemap::vtkbridge;
   namespace names = ArrayNames;
-  vtkPolyData* map = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* skeleton = vtkPolyData::GetData(inputVector[1]);
-  vtkPolyData* polygon = vtkPolyData::GetData(inputVector[2]);
   vtkPolyData* out = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* strip = vtkPolyData::GetData(outputVector, 1);
-  try
-  {
+  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  return RunGlobalRequest(
+    this, inputVector, outputVector, { out, strip }, [&](vtkInformationVector** inputs) {
+    vtkPolyData* map = vtkPolyData::GetData(inputs[0]);
+    vtkPolyData* skeleton = vtkPolyData::GetData(inputs[1]);
+    vtkPolyData* polygon = vtkPolyData::GetData(inputs[2]);
     if (!skeleton || !polygon)
     {
       throw Error("the cameras need the skeleton (port 1: output port 2 of "
@@ -111,30 +105,13 @@ int vtkTubeMapMapCameras::RequestData(
     const MapCameraStep step = ComputeMapCameraStep(d1, width, height, loop, parameter, c3, radius);
 
     out->ShallowCopy(map);
-    vtkNew<vtkFieldData> fd;
-    fd->DeepCopy(map->GetFieldData());
-    out->SetFieldData(fd);
+    vtkFieldData* fd = OwnFieldData(out, map);
     AddVectorArray(out->GetPointData(), names::CameraPosition, step.Cameras.Camera);
     AddScalarArray(out->GetPointData(), names::SkeletonParameter, step.Cameras.SkeletonParameter);
     AddFigure(out->GetFieldData(), names::CamerasStartSetback, step.Cameras.StartSetback);
     AddFigure(out->GetFieldData(), names::CamerasEndSetback, step.Cameras.EndSetback);
     strip->ShallowCopy(WithPlanarPoints(out, step.Straight));
-  }
-  catch (const Aborted&)
-  {
-    out->Initialize();
-    strip->Initialize();
-    return 1;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    out->Initialize();
-    strip->Initialize();
-    return 0;
-  }
-  this->UpdateProgress(1.0);
-  return 1;
+  });
 }
 
 void vtkTubeMapMapCameras::PrintSelf(ostream& os, vtkIndent indent)

@@ -30,22 +30,16 @@ vtkTubeMapMapComposition::vtkTubeMapMapComposition()
 int vtkTubeMapMapComposition::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
-  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
-  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
-  if (!parallel.ComputesHere())
-  {
-    return 1;
-  }
-  inputVector = parallel.Inputs();
   using namespace tubemap;
   using namespace tubemap::vtkbridge;
   namespace names = ArrayNames;
-  vtkPolyData* surface = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* target = vtkPolyData::GetData(inputVector[1]);
   vtkPolyData* out = vtkPolyData::GetData(outputVector, 0);
-  try
-  {
+  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  return RunGlobalRequest(
+    this, inputVector, outputVector, { out }, [&](vtkInformationVector** inputs) {
+    vtkPolyData* surface = vtkPolyData::GetData(inputs[0]);
+    vtkPolyData* target = vtkPolyData::GetData(inputs[1]);
     if (!target)
     {
       throw Error("no deformed target on input port 1 (connect output port 0 of "
@@ -92,9 +86,7 @@ int vtkTubeMapMapComposition::RequestData(
       ComposeSurfaceMap(s1, loop, polygon, d1, s2, deformed, sign1 * sign2, options);
 
     out->ShallowCopy(WithPlanarPoints(surface, c.Positions));
-    vtkNew<vtkFieldData> fd;
-    fd->DeepCopy(surface->GetFieldData());
-    out->SetFieldData(fd);
+    vtkFieldData* fd = OwnFieldData(out, surface);
     AddVectorArray(out->GetPointData(), names::Position3D, s1.Points);
     vtkNew<vtkDoubleArray> distortion, logArea;
     distortion->SetName(names::ConformalDistortion);
@@ -125,20 +117,7 @@ int vtkTubeMapMapComposition::RequestData(
       vtkWarningMacro(<< c.FoldedTriangles << " surface triangle(s) remain folded in the map ("
                       << names::CompositionFoldedTriangles << ")");
     }
-  }
-  catch (const Aborted&)
-  {
-    out->Initialize();
-    return 1;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    out->Initialize();
-    return 0;
-  }
-  this->UpdateProgress(1.0);
-  return 1;
+  });
 }
 
 void vtkTubeMapMapComposition::PrintSelf(ostream& os, vtkIndent indent)

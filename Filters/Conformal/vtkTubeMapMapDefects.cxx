@@ -4,6 +4,7 @@
 
 #include "vtkTubeMapConformalBridge.h"
 #include "vtkTubeMapCoreBridge.h"
+#include "vtkTubeMapSurfaceBridge.h"
 
 #include "tubemapArrayNames.h"
 #include "tubemapMapDefects.h"
@@ -28,23 +29,18 @@ vtkTubeMapMapDefects::vtkTubeMapMapDefects()
 int vtkTubeMapMapDefects::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
-  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
-  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
-  if (!parallel.ComputesHere())
-  {
-    return 1;
-  }
-  inputVector = parallel.Inputs();
   using namespace tubemap;
   using namespace tubemap::vtkbridge;
   namespace names = ArrayNames;
-  vtkPolyData* map = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* skeleton = vtkPolyData::GetData(inputVector[1]);
-  vtkPolyData* boundary = vtkPolyData::GetData(inputVector[2]);
-  vtkPolyData* deformed = vtkPolyData::GetData(inputVector[3]);
   vtkPolyData* out = vtkPolyData::GetData(outputVector, 0);
-  return RunRequest(this, { out }, [&]() {
+  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  return RunGlobalRequest(
+    this, inputVector, outputVector, { out }, [&](vtkInformationVector** inputs) {
+    vtkPolyData* map = vtkPolyData::GetData(inputs[0]);
+    vtkPolyData* skeleton = vtkPolyData::GetData(inputs[1]);
+    vtkPolyData* boundary = vtkPolyData::GetData(inputs[2]);
+    vtkPolyData* deformed = vtkPolyData::GetData(inputs[3]);
     if (!skeleton || !boundary || !deformed)
     {
       throw Error("connect the 2D skeleton (port 1), the boundary polygon (port 2) and the "
@@ -95,9 +91,7 @@ int vtkTubeMapMapDefects::RequestData(
       deformed->GetFieldData(), names::HarmonicFolds, "vtkTubeMapHarmonicRectangleMap's port 0"));
     const std::vector<MapDefect> defects = FindMapDefects(di);
     out->ShallowCopy(map);
-    vtkNew<vtkFieldData> fd;
-    fd->DeepCopy(map->GetFieldData());
-    out->SetFieldData(fd);
+    vtkFieldData* fd = OwnFieldData(out, map);
     AddMapDefects(fd, defects);
     if (!defects.empty())
     {

@@ -38,22 +38,17 @@ int vtkTubeMapOutputFrame::FillInputPortInformation(int port, vtkInformation* in
 int vtkTubeMapOutputFrame::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
-  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
-  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
-  if (!parallel.ComputesHere())
-  {
-    return 1;
-  }
-  inputVector = parallel.Inputs();
   using namespace tubemap;
   using namespace tubemap::vtkbridge;
-  vtkPolyData* map = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* frameSource = vtkPolyData::GetData(inputVector[1]);
-  vtkPolyData* skeleton = inputVector[2]->GetNumberOfInformationObjects() > 0
-    ? vtkPolyData::GetData(inputVector[2]) : nullptr;
   vtkPolyData* out = vtkPolyData::GetData(outputVector, 0);
-  return RunRequest(this, { out }, [&]() {
+  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  return RunGlobalRequest(
+    this, inputVector, outputVector, { out }, [&](vtkInformationVector** inputs) {
+    vtkPolyData* map = vtkPolyData::GetData(inputs[0]);
+    vtkPolyData* frameSource = vtkPolyData::GetData(inputs[1]);
+    vtkPolyData* skeleton = inputs[2]->GetNumberOfInformationObjects() > 0
+      ? vtkPolyData::GetData(inputs[2]) : nullptr;
     vtkDataArray* origin = frameSource ? frameSource->GetFieldData()->GetArray(FrameOriginName) : nullptr;
     if (!map || !origin || origin->GetNumberOfComponents() != 3 ||
       !frameSource->GetFieldData()->GetArray(FrameExponentName))

@@ -18,49 +18,35 @@
  *   radians), .OrientationSign (+1: triangles counter-clockwise in D1), .FoldedTriangles,
  *   .FoldedTrianglesBeforeRepair, .Seconds.
  * - port 1: D1 itself, for viewing: the disk with its points at (x, y, 0) of phi1.
- * Parameters: Solver ("default": CHOLMOD when built with it, else Eigen's LDLT; see
- * tubemapSparseSolver.h; an unknown name is an error listing the available ones), Tolerance
- * (1e-9 radians), MaxIterations (200 Newton iterations).
+ * Parameters (vtkTubeMapRicciFlowFilter's): Solver ("default": CHOLMOD when built with it, else
+ * Eigen's LDLT; an unknown name is an error listing the available ones), Tolerance (1e-9
+ * radians), MaxIterations (200 Newton iterations).
  * Failure modes (vtkErrorMacro, empty outputs): an input that is not a sliced disk (missing
  * BoundaryLoop or Corners, not a disk, corners not on the loop in order), non-finite
  * coordinates, no convergence (named with the residual). UpdateProgress during the flow; an
  * abort leaves empty outputs. Units: the input's (the flow's tolerances assume mm; the
- * one-step filter brings other units to mm first, this step does not).
+ * one-step filter brings other units to mm first, in a chain vtkTubeMapInputFrame does).
  */
 #ifndef vtkTubeMapSurfaceRicciFlow_h
 #define vtkTubeMapSurfaceRicciFlow_h
 
 #include "tubemapFiltersModule.h"
+#include "vtkTubeMapRicciFlowFilter.h"
 
-#include <vtkPolyDataAlgorithm.h>
-
-#include <string>
-
-class TUBEMAPFILTERS_EXPORT vtkTubeMapSurfaceRicciFlow : public vtkPolyDataAlgorithm
+class TUBEMAPFILTERS_EXPORT vtkTubeMapSurfaceRicciFlow : public vtkTubeMapRicciFlowFilter
 {
 public:
   static vtkTubeMapSurfaceRicciFlow* New();
-  vtkTypeMacro(vtkTubeMapSurfaceRicciFlow, vtkPolyDataAlgorithm);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  vtkSetStdStringFromCharMacro(Solver);
-  vtkGetCharFromStdStringMacro(Solver);
-  vtkSetClampMacro(Tolerance, double, 1e-14, 1.0);
-  vtkGetMacro(Tolerance, double);
-  vtkSetClampMacro(MaxIterations, int, 1, 100000);
-  vtkGetMacro(MaxIterations, int);
+  vtkTypeMacro(vtkTubeMapSurfaceRicciFlow, vtkTubeMapRicciFlowFilter);
 
 protected:
-  vtkTubeMapSurfaceRicciFlow();
+  vtkTubeMapSurfaceRicciFlow() = default;
   ~vtkTubeMapSurfaceRicciFlow() override = default;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void Flow(vtkPolyData* input, vtkPolyData* out, vtkPolyData* rectangle) override;
 
 private:
   vtkTubeMapSurfaceRicciFlow(const vtkTubeMapSurfaceRicciFlow&) = delete;
   void operator=(const vtkTubeMapSurfaceRicciFlow&) = delete;
-  std::string Solver = "default";
-  double Tolerance = 1e-9;
-  int MaxIterations = 200;
 };
 
 #endif

@@ -26,36 +26,22 @@
 #define vtkTubeMapTargetRicciFlow_h
 
 #include "tubemapFiltersModule.h"
+#include "vtkTubeMapRicciFlowFilter.h"
 
-#include <vtkPolyDataAlgorithm.h>
-
-#include <string>
-
-class TUBEMAPFILTERS_EXPORT vtkTubeMapTargetRicciFlow : public vtkPolyDataAlgorithm
+class TUBEMAPFILTERS_EXPORT vtkTubeMapTargetRicciFlow : public vtkTubeMapRicciFlowFilter
 {
 public:
   static vtkTubeMapTargetRicciFlow* New();
-  vtkTypeMacro(vtkTubeMapTargetRicciFlow, vtkPolyDataAlgorithm);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  vtkSetStdStringFromCharMacro(Solver);
-  vtkGetCharFromStdStringMacro(Solver);
-  vtkSetClampMacro(Tolerance, double, 1e-14, 1.0);
-  vtkGetMacro(Tolerance, double);
-  vtkSetClampMacro(MaxIterations, int, 1, 100000);
-  vtkGetMacro(MaxIterations, int);
+  vtkTypeMacro(vtkTubeMapTargetRicciFlow, vtkTubeMapRicciFlowFilter);
 
 protected:
-  vtkTubeMapTargetRicciFlow();
+  vtkTubeMapTargetRicciFlow() = default;
   ~vtkTubeMapTargetRicciFlow() override = default;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void Flow(vtkPolyData* input, vtkPolyData* out, vtkPolyData* rectangle) override;
 
 private:
   vtkTubeMapTargetRicciFlow(const vtkTubeMapTargetRicciFlow&) = delete;
   void operator=(const vtkTubeMapTargetRicciFlow&) = delete;
-  std::string Solver = "default";
-  double Tolerance = 1e-9;
-  int MaxIterations = 200;
 };
 
 #endif

@@ -26,20 +26,14 @@ vtkTubeMapTargetTriangulation::vtkTubeMapTargetTriangulation() = default;
 int vtkTubeMapTargetTriangulation::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
-  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
-  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
-  if (!parallel.ComputesHere())
-  {
-    return 1;
-  }
-  inputVector = parallel.Inputs();
   using namespace tubemap;
   using namespace tubemap::vtkbridge;
-  vtkPolyData* polygon = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* out = vtkPolyData::GetData(outputVector, 0);
-  try
-  {
+  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  return RunGlobalRequest(
+    this, inputVector, outputVector, { out }, [&](vtkInformationVector** inputs) {
+    vtkPolyData* polygon = vtkPolyData::GetData(inputs[0]);
     vtkCellArray* polys = polygon->GetPolys();
     vtkNew<vtkIdList> ids;
     if (polys && polys->GetNumberOfCells() == 1)
@@ -83,20 +77,7 @@ int vtkTubeMapTargetTriangulation::RequestData(
     const std::vector<Index> cornerPositions = TargetCornerPositions(loop, corners);
     const TargetTriangulation t = TriangulateTargetDomain(points, options, MakeProgress(this));
     out->ShallowCopy(FromTargetTriangulation(t, cornerPositions));
-  }
-  catch (const Aborted&)
-  {
-    out->Initialize();
-    return 1;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    out->Initialize();
-    return 0;
-  }
-  this->UpdateProgress(1.0);
-  return 1;
+  });
 }
 
 void vtkTubeMapTargetTriangulation::PrintSelf(ostream& os, vtkIndent indent)

@@ -34,23 +34,18 @@ vtkTubeMapBoundaryPlacement::vtkTubeMapBoundaryPlacement()
 int vtkTubeMapBoundaryPlacement::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
-  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
-  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
-  if (!parallel.ComputesHere())
-  {
-    return 1;
-  }
-  inputVector = parallel.Inputs();
   using namespace tubemap;
   using namespace tubemap::vtkbridge;
-  vtkPolyData* disk = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* centerline = vtkPolyData::GetData(inputVector[1]);
-  vtkPolyData* skeleton = vtkPolyData::GetData(inputVector[2]);
   vtkPolyData* diskOut = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* polygonOut = vtkPolyData::GetData(outputVector, 1);
   vtkPolyData* skeletonOut = vtkPolyData::GetData(outputVector, 2);
-  return RunRequest(this, { diskOut, polygonOut, skeletonOut }, [&]() {
+  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  return RunGlobalRequest(
+    this, inputVector, outputVector, { diskOut, polygonOut, skeletonOut }, [&](vtkInformationVector** inputs) {
+    vtkPolyData* disk = vtkPolyData::GetData(inputs[0]);
+    vtkPolyData* centerline = vtkPolyData::GetData(inputs[1]);
+    vtkPolyData* skeleton = vtkPolyData::GetData(inputs[2]);
     if (!centerline || !skeleton)
     {
       throw Error("boundary placement needs the 3D centerline (port 1) and the 2D skeleton (port 2)");

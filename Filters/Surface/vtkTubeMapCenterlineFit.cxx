@@ -4,6 +4,7 @@
 #include "vtkTubeMapParallelGather.h"
 
 #include "vtkTubeMapCoreBridge.h"
+#include "vtkTubeMapSurfaceBridge.h"
 
 #include "tubemapArrayNames.h"
 #include "tubemapCenterlineFit.h"
@@ -26,21 +27,15 @@ vtkTubeMapCenterlineFit::vtkTubeMapCenterlineFit()
 int vtkTubeMapCenterlineFit::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
-  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
-  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
-  if (!parallel.ComputesHere())
-  {
-    return 1;
-  }
-  inputVector = parallel.Inputs();
   using namespace tubemap;
   using namespace tubemap::vtkbridge;
-  vtkPolyData* mesh = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* centerline = vtkPolyData::GetData(inputVector[1]);
   vtkPolyData* out = vtkPolyData::GetData(outputVector, 0);
-  try
-  {
+  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  return RunGlobalRequest(
+    this, inputVector, outputVector, { out }, [&](vtkInformationVector** inputs) {
+    vtkPolyData* mesh = vtkPolyData::GetData(inputs[0]);
+    vtkPolyData* centerline = vtkPolyData::GetData(inputs[1]);
     std::vector<Index> ids;
     const Polyline3 c = ToPolyline3(centerline, &ids);
     // The radius along the polyline's order (the points may be listed in another).
@@ -65,9 +60,7 @@ int vtkTubeMapCenterlineFit::RequestData(
     {
       out->ShallowCopy(centerline);
     }
-    vtkNew<vtkFieldData> fd;
-    fd->DeepCopy(centerline->GetFieldData());
-    out->SetFieldData(fd);
+    vtkFieldData* fd = OwnFieldData(out, centerline);
     const std::pair<const char*, double> figures[] = {
       { "CenterlineFit.InsideFraction", f.Fit.InsideFraction },
       { "CenterlineFit.Coverage", f.Fit.Coverage },
@@ -81,20 +74,7 @@ int vtkTubeMapCenterlineFit::RequestData(
     {
       AddFigure(out->GetFieldData(), x.first, x.second);
     }
-  }
-  catch (const Aborted&)
-  {
-    out->Initialize();
-    return 1;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    out->Initialize();
-    return 0;
-  }
-  this->UpdateProgress(1.0);
-  return 1;
+  });
 }
 
 void vtkTubeMapCenterlineFit::PrintSelf(ostream& os, vtkIndent indent)

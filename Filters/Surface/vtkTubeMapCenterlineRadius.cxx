@@ -4,6 +4,7 @@
 #include "vtkTubeMapParallelGather.h"
 
 #include "vtkTubeMapCoreBridge.h"
+#include "vtkTubeMapSurfaceBridge.h"
 
 #include "tubemapArrayNames.h"
 #include "tubemapMapBoundary.h"
@@ -28,21 +29,15 @@ vtkTubeMapCenterlineRadius::vtkTubeMapCenterlineRadius()
 int vtkTubeMapCenterlineRadius::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
-  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
-  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
-  if (!parallel.ComputesHere())
-  {
-    return 1;
-  }
-  inputVector = parallel.Inputs();
   using namespace tubemap;
   using namespace tubemap::vtkbridge;
-  vtkPolyData* mesh = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* centerline = vtkPolyData::GetData(inputVector[1]);
   vtkPolyData* out = vtkPolyData::GetData(outputVector, 0);
-  try
-  {
+  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  return RunGlobalRequest(
+    this, inputVector, outputVector, { out }, [&](vtkInformationVector** inputs) {
+    vtkPolyData* mesh = vtkPolyData::GetData(inputs[0]);
+    vtkPolyData* centerline = vtkPolyData::GetData(inputs[1]);
     if (!centerline)
     {
       throw Error("no centerline on input port 1");
@@ -52,9 +47,7 @@ int vtkTubeMapCenterlineRadius::RequestData(
     const bool given = !GetScalarArray(centerline->GetPointData(), ArrayNames::Radius,
       static_cast<Index>(centerline->GetNumberOfPoints())).empty();
     out->ShallowCopy(centerline);
-    vtkNew<vtkFieldData> fd;
-    fd->DeepCopy(centerline->GetFieldData());
-    out->SetFieldData(fd);
+    vtkFieldData* fd = OwnFieldData(out, centerline);
     const bool measure = !(given && this->KeepGivenRadius);
     if (measure)
     {
@@ -70,20 +63,7 @@ int vtkTubeMapCenterlineRadius::RequestData(
       AddScalarArray(out->GetPointData(), ArrayNames::Radius, r);
     }
     AddFigure(out->GetFieldData(), "CenterlineRadius.Measured", measure ? 1.0 : 0.0);
-  }
-  catch (const Aborted&)
-  {
-    out->Initialize();
-    return 1;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    out->Initialize();
-    return 0;
-  }
-  this->UpdateProgress(1.0);
-  return 1;
+  });
 }
 
 void vtkTubeMapCenterlineRadius::PrintSelf(ostream& os, vtkIndent indent)

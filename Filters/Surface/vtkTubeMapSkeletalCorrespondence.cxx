@@ -22,20 +22,15 @@ vtkTubeMapSkeletalCorrespondence::vtkTubeMapSkeletalCorrespondence()
 int vtkTubeMapSkeletalCorrespondence::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
-  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
-  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
-  if (!parallel.ComputesHere())
-  {
-    return 1;
-  }
-  inputVector = parallel.Inputs();
   using namespace tubemap;
   using namespace tubemap::vtkbridge;
-  vtkPolyData* disk = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* centerline = vtkPolyData::GetData(inputVector[1]);
   vtkPolyData* out = vtkPolyData::GetData(outputVector, 0);
-  return RunRequest(this, { out }, [&]() {
+  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  return RunGlobalRequest(
+    this, inputVector, outputVector, { out }, [&](vtkInformationVector** inputs) {
+    vtkPolyData* disk = vtkPolyData::GetData(inputs[0]);
+    vtkPolyData* centerline = vtkPolyData::GetData(inputs[1]);
     if (!centerline)
     {
       throw Error("no 3D centerline on input port 1 (port 1 of vtkTubeMapSkeletonLayout)");
@@ -48,10 +43,7 @@ int vtkTubeMapSkeletalCorrespondence::RequestData(
     co.SmoothingSkeletonSegments = this->SmoothingSegments;
     const SkeletalCorrespondence corr = ComputeSkeletalCorrespondence(sliced, c3, co);
     out->ShallowCopy(disk);
-    // Own field data: the figures must not land in the upstream disk's.
-    vtkNew<vtkFieldData> fd;
-    fd->DeepCopy(disk->GetFieldData());
-    out->SetFieldData(fd);
+    vtkFieldData* fd = OwnFieldData(out, disk);
     AddCorrespondence(out, corr, static_cast<Index>(c3.size()));
   });
 }

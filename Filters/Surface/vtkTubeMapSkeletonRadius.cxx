@@ -28,20 +28,15 @@ vtkTubeMapSkeletonRadius::vtkTubeMapSkeletonRadius()
 int vtkTubeMapSkeletonRadius::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
-  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
-  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
-  if (!parallel.ComputesHere())
-  {
-    return 1;
-  }
-  inputVector = parallel.Inputs();
   using namespace tubemap;
   using namespace tubemap::vtkbridge;
-  vtkPolyData* disk = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* centerline = vtkPolyData::GetData(inputVector[1]);
   vtkPolyData* out = vtkPolyData::GetData(outputVector, 0);
-  return RunRequest(this, { out }, [&]() {
+  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  return RunGlobalRequest(
+    this, inputVector, outputVector, { out }, [&](vtkInformationVector** inputs) {
+    vtkPolyData* disk = vtkPolyData::GetData(inputs[0]);
+    vtkPolyData* centerline = vtkPolyData::GetData(inputs[1]);
     if (!centerline)
     {
       throw Error("no 3D centerline on input port 1 (port 1 of vtkTubeMapSkeletonLayout)");
@@ -64,9 +59,7 @@ int vtkTubeMapSkeletonRadius::RequestData(
     ro.SlabHalfWidth = this->SlabHalfWidth;
     const SkeletonRadius radius = ComputeSkeletonRadius(sliced, corr, c3, ro);
     out->ShallowCopy(centerline);
-    vtkNew<vtkFieldData> fd;
-    fd->DeepCopy(centerline->GetFieldData());
-    out->SetFieldData(fd);
+    vtkFieldData* fd = OwnFieldData(out, centerline);
     // Per point id (the polyline may list its points in another order); a point off the
     // polyline gets NaN.
     std::vector<double> r(static_cast<size_t>(centerline->GetNumberOfPoints()), std::nan(""));

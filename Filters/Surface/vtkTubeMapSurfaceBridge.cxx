@@ -145,6 +145,14 @@ SlicedSurface ToSlicedSurface(vtkPolyData* disk)
   }
   return s;
 }
+vtkFieldData* OwnFieldData(vtkPolyData* out, vtkPolyData* from)
+{
+  vtkNew<vtkFieldData> fd;
+  fd->DeepCopy(from->GetFieldData());
+  out->SetFieldData(fd);
+  return out->GetFieldData();
+}
+
 void AddCorrespondence(vtkPolyData* disk, const SkeletalCorrespondence& c, Index centerlinePoints)
 {
   AddScalarArray(disk->GetPointData(), SkeletonIndexName, c.VertexParameter);

@@ -10,6 +10,7 @@
 
 #include <vtkSmartPointer.h>
 
+class vtkFieldData;
 class vtkPolyData;
 
 namespace tubemap
@@ -24,6 +25,10 @@ constexpr const char* CornersName = "Corners";                   // disk ids of 
 constexpr const char* RemovedFacesName = "RemovedFaces";         // closed-mesh face ids
 
 vtkSmartPointer<vtkPolyData> FromSlicedSurface(const SlicedSurface& sliced);
+
+// Gives `out` (a shallow copy of an input) field data of its own, a deep copy of `from`'s, and
+// returns it: a step's figures must not land in the upstream data's field data.
+vtkFieldData* OwnFieldData(vtkPolyData* out, vtkPolyData* from);
 // Rebuilds the record from a disk made by FromSlicedSurface; throws tubemap::Error naming the
 // missing array when the input is not a sliced disk.
 SlicedSurface ToSlicedSurface(vtkPolyData* disk);
