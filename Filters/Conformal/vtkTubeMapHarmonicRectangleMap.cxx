@@ -38,12 +38,8 @@ int vtkTubeMapHarmonicRectangleMap::RequestData(
   return RunGlobalRequest(
     this, inputVector, outputVector, { out, deformed }, [&](vtkInformationVector** inputs) {
     vtkPolyData* target = vtkPolyData::GetData(inputs[0]);
-    vtkPolyData* surface = vtkPolyData::GetData(inputs[1]);
-    if (!surface)
-    {
-      throw Error("no surface on input port 1 (connect output port 0 of "
-                  "vtkTubeMapSurfaceRicciFlow)");
-    }
+    vtkPolyData* surface = RequirePolyData(
+      inputs, 1, "surface", "connect output port 0 of vtkTubeMapSurfaceRicciFlow");
     Index n = 0;
     const TargetTriangulation t = ToTargetTriangulation(target, &n);
     const Polyline2 d2 = GetPlanarArray(target->GetPointData(), ArrayNames::RectangleCoordinates,

@@ -70,11 +70,7 @@ int vtkTubeMapInputFrame::RequestData(
   return RunGlobalRequest(
     this, inputVector, outputVector, { meshOut, lineOut }, [&](vtkInformationVector** inputs) {
     vtkPolyData* mesh = vtkPolyData::GetData(inputs[0]);
-    vtkPolyData* centerline = vtkPolyData::GetData(inputs[1]);
-    if (!centerline)
-    {
-      throw Error("no centerline on input port 1");
-    }
+    vtkPolyData* centerline = RequirePolyData(inputs, 1, "centerline");
     const TriMesh m = ToTriMesh(mesh);
     if (this->CheckCenterlineUnits)
     {

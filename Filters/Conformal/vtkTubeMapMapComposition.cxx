@@ -39,12 +39,8 @@ int vtkTubeMapMapComposition::RequestData(
   return RunGlobalRequest(
     this, inputVector, outputVector, { out }, [&](vtkInformationVector** inputs) {
     vtkPolyData* surface = vtkPolyData::GetData(inputs[0]);
-    vtkPolyData* target = vtkPolyData::GetData(inputs[1]);
-    if (!target)
-    {
-      throw Error("no deformed target on input port 1 (connect output port 0 of "
-                  "vtkTubeMapHarmonicRectangleMap)");
-    }
+    vtkPolyData* target = RequirePolyData(
+      inputs, 1, "deformed target", "connect output port 0 of vtkTubeMapHarmonicRectangleMap");
     const std::string surfaceWhat = "port 0: the output of vtkTubeMapSurfaceRicciFlow";
     const std::string targetWhat = "port 1: the output of vtkTubeMapHarmonicRectangleMap";
     const TriMesh s1 = ToTriMesh(surface);

@@ -37,11 +37,7 @@ int vtkTubeMapCenterlineRadius::RequestData(
   return RunGlobalRequest(
     this, inputVector, outputVector, { out }, [&](vtkInformationVector** inputs) {
     vtkPolyData* mesh = vtkPolyData::GetData(inputs[0]);
-    vtkPolyData* centerline = vtkPolyData::GetData(inputs[1]);
-    if (!centerline)
-    {
-      throw Error("no centerline on input port 1");
-    }
+    vtkPolyData* centerline = RequirePolyData(inputs, 1, "centerline");
     std::vector<Index> ids;
     const Polyline3 c = ToPolyline3(centerline, &ids);
     const bool given = !GetScalarArray(centerline->GetPointData(), ArrayNames::Radius,

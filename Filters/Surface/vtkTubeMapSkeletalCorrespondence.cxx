@@ -30,11 +30,8 @@ int vtkTubeMapSkeletalCorrespondence::RequestData(
   return RunGlobalRequest(
     this, inputVector, outputVector, { out }, [&](vtkInformationVector** inputs) {
     vtkPolyData* disk = vtkPolyData::GetData(inputs[0]);
-    vtkPolyData* centerline = vtkPolyData::GetData(inputs[1]);
-    if (!centerline)
-    {
-      throw Error("no 3D centerline on input port 1 (port 1 of vtkTubeMapSkeletonLayout)");
-    }
+    vtkPolyData* centerline = RequirePolyData(
+      inputs, 1, "3D centerline", "port 1 of vtkTubeMapSkeletonLayout");
     const SlicedSurface sliced = ToSlicedSurface(disk);
     const Polyline3 c3 = ToPolyline3(centerline);
     ReportProgress(MakeProgress(this), 0.1);

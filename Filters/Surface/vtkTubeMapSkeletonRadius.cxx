@@ -36,11 +36,8 @@ int vtkTubeMapSkeletonRadius::RequestData(
   return RunGlobalRequest(
     this, inputVector, outputVector, { out }, [&](vtkInformationVector** inputs) {
     vtkPolyData* disk = vtkPolyData::GetData(inputs[0]);
-    vtkPolyData* centerline = vtkPolyData::GetData(inputs[1]);
-    if (!centerline)
-    {
-      throw Error("no 3D centerline on input port 1 (port 1 of vtkTubeMapSkeletonLayout)");
-    }
+    vtkPolyData* centerline = RequirePolyData(
+      inputs, 1, "3D centerline", "port 1 of vtkTubeMapSkeletonLayout");
     if (!HasCorrespondence(disk))
     {
       throw Error("the disk on port 0 has no skeletal correspondence; connect "

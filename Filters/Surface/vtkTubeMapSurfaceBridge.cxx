@@ -9,6 +9,7 @@
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
+#include <vtkInformationVector.h>
 #include <vtkIntArray.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -145,6 +146,18 @@ SlicedSurface ToSlicedSurface(vtkPolyData* disk)
   }
   return s;
 }
+vtkPolyData* RequirePolyData(
+  vtkInformationVector** inputs, int port, const std::string& what, const std::string& hint)
+{
+  vtkPolyData* data = vtkPolyData::GetData(inputs[port]);
+  if (!data)
+  {
+    throw Error("no " + what + " on input port " + std::to_string(port) +
+      (hint.empty() ? "" : " (" + hint + ")"));
+  }
+  return data;
+}
+
 vtkFieldData* OwnFieldData(vtkPolyData* out, vtkPolyData* from)
 {
   vtkNew<vtkFieldData> fd;

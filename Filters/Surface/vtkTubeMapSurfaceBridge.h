@@ -10,7 +10,10 @@
 
 #include <vtkSmartPointer.h>
 
+#include <string>
+
 class vtkFieldData;
+class vtkInformationVector;
 class vtkPolyData;
 
 namespace tubemap
@@ -25,6 +28,12 @@ constexpr const char* CornersName = "Corners";                   // disk ids of 
 constexpr const char* RemovedFacesName = "RemovedFaces";         // closed-mesh face ids
 
 vtkSmartPointer<vtkPolyData> FromSlicedSurface(const SlicedSurface& sliced);
+
+// The polydata on input port `port` (a step's second input is optional to the pipeline but not
+// to the step); throws tubemap::Error "no <what> on input port <port> (<hint>)" when nothing is
+// there.
+vtkPolyData* RequirePolyData(vtkInformationVector** inputs, int port, const std::string& what,
+  const std::string& hint = "");
 
 // Gives `out` (a shallow copy of an input) field data of its own, a deep copy of `from`'s, and
 // returns it: a step's figures must not land in the upstream data's field data.
