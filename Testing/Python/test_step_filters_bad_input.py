@@ -2,7 +2,9 @@
 (and which output to connect) and empty outputs, never a crash or a silent wrong map: a closed
 mesh where a sliced disk is expected, a surface without phi1, a mesh where the boundary
 polygon is expected, outputs of two different pipelines mixed (phantoms of different seeds),
-missing inputs, an unknown solver, a centerline that does not belong to the surface; and an abort request leaves empty outputs. Each refusal is
+missing inputs, an unknown solver, a centerline that does not belong to the surface; the
+correspondence, radius, frame and defect steps given what is not theirs; and an abort request
+leaves empty outputs. Each refusal is
 quick (the error comes before any solve)."""
 import os
 import sys
@@ -118,6 +120,53 @@ for what, transform, phrase in (("in metres", (0.001, (0, 0, 0)), "units"),
     fit.SetInputConnection(0, chain["repair"].GetOutputPort())
     fit.SetInputConnection(1, moved.GetOutputPort())
     refuses(fit, phrase, "centerline fit of a centerline %s" % what)
+
+# The steps added for the chain to be the one-step map: correspondence, radius, frame, defects.
+k = tubemap.vtkTubeMapSkeletalCorrespondence()
+k.SetInputConnection(0, a.GetOutputPort(a.SurfacePort))
+k.SetInputConnection(1, chain["layout"].GetOutputPort(1))
+refuses(k, "not a sliced disk", "correspondence of the closed mesh instead of the sliced disk")
+
+k = tubemap.vtkTubeMapSkeletonRadius()
+k.SetInputConnection(0, chain["slicing"].GetOutputPort())
+k.SetInputConnection(1, chain["layout"].GetOutputPort(1))
+refuses(k, "no skeletal correspondence", "skeleton radius of a disk without its correspondence")
+
+k = tubemap.vtkTubeMapSkeletonRadius()
+k.SetInputConnection(0, chain["correspondence"].GetOutputPort())
+k.SetInputConnection(1, other["layout"].GetOutputPort(1))
+other["layout"].Update()
+check(other["layout"].GetOutput(1).GetNumberOfPoints() != chain["layout"].GetOutput(1).GetNumberOfPoints(),
+      "the two phantoms' resampled centerlines differ in size (the mix below is detectable)")
+refuses(k, "connect the same 3D centerline", "skeleton radius on another pipeline's centerline")
+
+k = tubemap.vtkTubeMapBoundaryPlacement()
+k.SetInputConnection(0, chain["correspondence"].GetOutputPort())
+k.SetInputConnection(1, other["layout"].GetOutputPort(1))
+k.SetInputConnection(2, other["layout"].GetOutputPort(0))
+refuses(k, "connect the same 3D centerline", "boundary placement given another pipeline's correspondence", (0, 1, 2))
+
+k = tubemap.vtkTubeMapInputFrame()
+k.SetInputConnection(0, a.GetOutputPort(a.SurfacePort))
+t = vtk.vtkTransform()
+t.Scale(0.001, 0.001, 0.001)
+metres = vtk.vtkTransformPolyDataFilter()
+metres.SetTransform(t)
+metres.SetInputConnection(a.GetOutputPort(a.CenterlinePort))
+k.SetInputConnection(1, metres.GetOutputPort())
+refuses(k, "units", "input frame of a centerline in metres beside a mesh in mm", (0, 1))
+
+k = tubemap.vtkTubeMapOutputFrame()
+k.SetInputConnection(0, chain["cameras"].GetOutputPort(0))
+k.SetInputConnection(1, a.GetOutputPort(a.CenterlinePort))  # no Frame.* field data
+refuses(k, "vtkTubeMapInputFrame", "output frame without a frame")
+
+k = tubemap.vtkTubeMapMapDefects()
+k.SetInputConnection(0, chain["cameras"].GetOutputPort(0))
+k.SetInputConnection(1, chain["layout"].GetOutputPort(0))
+k.SetInputConnection(2, chain["layout"].GetOutputPort(0))
+k.SetInputConnection(3, chain["harmonic"].GetOutputPort(0))
+refuses(k, "boundary polygon", "map defects given the skeleton where the boundary polygon belongs")
 
 # Abort: the flow is asked to stop at its first progress report; the outputs are empty and the
 # pipeline is not left half-computed.
