@@ -304,3 +304,47 @@ TEST(PipelineMap, RandomPhantomsWithBoundaryFoldBacksAreMapped)
     EXPECT_EQ(r.BoundarySelfIntersections, 0) << "seed " << seed;
   }
 }
+
+#include "tubemapInputFrame.h"
+
+TEST(PipelineInputFrame, UnitsAndPositionChooseTheFrameAndPointsComeBack)
+{
+  // A 300 mm box: mm near the origin is the identity; in metres the exponent is 1 (x 1000);
+  // 20 km away the frame is centred on the box (then mm: exponent 0); a box in metres 20 km
+  // away (2e4 m) is both.
+  const Polyline3 mm = { Vec3(0, 0, 0), Vec3(300, 200, 100) };
+  InputFrame f = ChooseInputFrame(mm);
+  EXPECT_TRUE(f.Identity());
+  Polyline3 m = mm;
+  for (Vec3& p : m)
+  {
+    p *= 1e-3;
+  }
+  f = ChooseInputFrame(m);
+  EXPECT_EQ(f.Exponent, 1);
+  EXPECT_FALSE(f.Translated());
+  EXPECT_EQ(PointToFrame(Vec3(0.25, 0.5, 0.125), f), Vec3(250, 500, 125)); // exact
+  EXPECT_EQ(PointFromFrame(Vec3(250, 500, 125), f), Vec3(0.25, 0.5, 0.125));
+  Polyline3 far = mm;
+  for (Vec3& p : far)
+  {
+    p += Vec3(2e7, 0, 0);
+  }
+  f = ChooseInputFrame(far);
+  EXPECT_EQ(f.Exponent, 0);
+  EXPECT_EQ(f.Origin, Vec3(2e7 + 150, 100, 50));
+  EXPECT_EQ(PointToFrame(far[1], f), Vec3(150, 100, 50));
+  EXPECT_EQ(PointFromFrame(Vec3(150, 100, 50), f), far[1]);
+  // 2D results move by the origin's projection onto the plane's axes.
+  EXPECT_EQ(PlanarPointFromFrame(Vec2(1, 2), f, Vec3(1, 0, 0), Vec3(0, 0, 1)), Vec2(2e7 + 151, 52));
+  for (Vec3& p : far)
+  {
+    p *= 1e-3;
+  }
+  f = ChooseInputFrame(far);
+  EXPECT_EQ(f.Exponent, 1);
+  EXPECT_TRUE(f.Translated());
+  // Empty and non-finite inputs: the identity (validation names the problem).
+  EXPECT_TRUE(ChooseInputFrame({}).Identity());
+  EXPECT_TRUE(ChooseInputFrame({ Vec3(std::nan(""), 0, 0), Vec3(1, 1, 1) }).Identity());
+}
