@@ -3,6 +3,7 @@
 #include "vtkTubeMapParallelGather.h"
 
 #include "vtkTubeMapCoreBridge.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "tubemapMeshPreparation.h"
 
@@ -113,8 +114,7 @@ int vtkTubeMapMeshValidation::RequestData(
 void vtkTubeMapMeshValidation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "MergeTolerance: " << this->MergeTolerance << "\n";
-  os << indent << "FailOnProblems: " << this->FailOnProblems << "\n";
-  os << indent << "RequireGenusZero: " << this->RequireGenusZero << "\n";
-  os << indent << "RepairNonManifold: " << this->RepairNonManifold << "\n";
+  tubemap::vtkbridge::PrintProperties(os, indent,
+    "MergeTolerance FailOnProblems RequireGenusZero RepairNonManifold", this->MergeTolerance,
+    this->FailOnProblems, this->RequireGenusZero, this->RepairNonManifold);
 }
