@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapInputFrame.h"
 #include "vtkTubeMapParallelGather.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "vtkTubeMapCoreBridge.h"
 #include "vtkTubeMapSurfaceBridge.h"
@@ -103,5 +104,7 @@ int vtkTubeMapInputFrame::RequestData(
 void vtkTubeMapInputFrame::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "CheckCenterlineUnits: " << this->CheckCenterlineUnits << "\n";
+  tubemap::vtkbridge::PrintProperties(os, indent,
+    "CheckCenterlineUnits",
+    this->CheckCenterlineUnits);
 }

@@ -2,6 +2,7 @@
 #include "vtkTubeMapMapComposition.h"
 
 #include "vtkTubeMapParallelGather.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "vtkTubeMapConformalBridge.h"
 #include "vtkTubeMapCoreBridge.h"
@@ -119,6 +120,7 @@ int vtkTubeMapMapComposition::RequestData(
 void vtkTubeMapMapComposition::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "RepairFolds: " << this->RepairFolds << "\n";
-  os << indent << "FailOnFolds: " << this->FailOnFolds << "\n";
+  tubemap::vtkbridge::PrintProperties(os, indent,
+    "RepairFolds FailOnFolds",
+    this->RepairFolds, this->FailOnFolds);
 }

@@ -27,12 +27,11 @@ vtkTubeMapOutputFrame::vtkTubeMapOutputFrame()
 
 int vtkTubeMapOutputFrame::FillInputPortInformation(int port, vtkInformation* info)
 {
-  this->Superclass::FillInputPortInformation(port, info);
   if (port == 2)
   {
-    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return tubemap::vtkbridge::FillOptionalInputPort(info, "vtkPolyData");
   }
-  return 1;
+  return this->Superclass::FillInputPortInformation(port, info);
 }
 
 int vtkTubeMapOutputFrame::RequestData(
@@ -49,14 +48,16 @@ int vtkTubeMapOutputFrame::RequestData(
     vtkPolyData* frameSource = vtkPolyData::GetData(inputs[1]);
     vtkPolyData* skeleton = inputs[2]->GetNumberOfInformationObjects() > 0
       ? vtkPolyData::GetData(inputs[2]) : nullptr;
-    vtkDataArray* origin = frameSource ? frameSource->GetFieldData()->GetArray(FrameOriginName) : nullptr;
+    vtkDataArray* origin =
+      frameSource ? frameSource->GetFieldData()->GetArray(FrameOriginName) : nullptr;
     if (!map || !origin || origin->GetNumberOfComponents() != 3 ||
       !frameSource->GetFieldData()->GetArray(FrameExponentName))
     {
       throw Error("no frame on input port 1: connect an output of vtkTubeMapInputFrame");
     }
     InputFrame f;
-    f.Origin = Vec3(origin->GetComponent(0, 0), origin->GetComponent(0, 1), origin->GetComponent(0, 2));
+    f.Origin =
+      Vec3(origin->GetComponent(0, 0), origin->GetComponent(0, 1), origin->GetComponent(0, 2));
     f.Exponent = static_cast<int>(GetFigure(frameSource->GetFieldData(), FrameExponentName));
     ViewPlane plane;
     if (f.Translated() && !(skeleton && GetViewPlane(skeleton->GetFieldData(), plane)))
@@ -92,7 +93,8 @@ int vtkTubeMapOutputFrame::RequestData(
       Polyline3 v(static_cast<size_t>(a->GetNumberOfTuples()));
       for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
       {
-        v[static_cast<size_t>(i)] = PointFromFrame(Vec3(a->GetComponent(i, 0), a->GetComponent(i, 1), a->GetComponent(i, 2)), f);
+        const Vec3 q(a->GetComponent(i, 0), a->GetComponent(i, 1), a->GetComponent(i, 2));
+        v[static_cast<size_t>(i)] = PointFromFrame(q, f);
       }
       AddVectorArray(out->GetPointData(), name, v);
     }
@@ -103,8 +105,9 @@ int vtkTubeMapOutputFrame::RequestData(
       Polyline3 v(static_cast<size_t>(a->GetNumberOfTuples()));
       for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
       {
-        v[static_cast<size_t>(i)] = PointFromFrame(Vec3(a->GetComponent(i, 0), a->GetComponent(i, 1),
-          a->GetNumberOfComponents() > 2 ? a->GetComponent(i, 2) : 0.0), scaleOnly);
+        const Vec3 q(a->GetComponent(i, 0), a->GetComponent(i, 1),
+          a->GetNumberOfComponents() > 2 ? a->GetComponent(i, 2) : 0.0);
+        v[static_cast<size_t>(i)] = PointFromFrame(q, scaleOnly);
       }
       AddVectorArray(out->GetPointData(), ArrayNames::RectangleCoordinates, v);
     }

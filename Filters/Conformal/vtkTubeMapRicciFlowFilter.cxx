@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapRicciFlowFilter.h"
 #include "vtkTubeMapParallelGather.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
@@ -25,7 +26,7 @@ int vtkTubeMapRicciFlowFilter::RequestData(
 void vtkTubeMapRicciFlowFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Solver: " << this->Solver << "\n";
-  os << indent << "Tolerance: " << this->Tolerance << "\n";
-  os << indent << "MaxIterations: " << this->MaxIterations << "\n";
+  tubemap::vtkbridge::PrintProperties(os, indent,
+    "Solver Tolerance MaxIterations",
+    this->Solver, this->Tolerance, this->MaxIterations);
 }

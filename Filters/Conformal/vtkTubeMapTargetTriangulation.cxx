@@ -2,6 +2,7 @@
 #include "vtkTubeMapTargetTriangulation.h"
 
 #include "vtkTubeMapParallelGather.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "vtkTubeMapConformalBridge.h"
 #include "vtkTubeMapCoreBridge.h"
@@ -83,7 +84,7 @@ int vtkTubeMapTargetTriangulation::RequestData(
 void vtkTubeMapTargetTriangulation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "MinAngle: " << this->MinAngle << "\n";
-  os << indent << "EdgeFactor: " << this->EdgeFactor << "\n";
-  os << indent << "SplitBoundary: " << this->SplitBoundary << "\n";
+  tubemap::vtkbridge::PrintProperties(os, indent,
+    "MinAngle EdgeFactor SplitBoundary",
+    this->MinAngle, this->EdgeFactor, this->SplitBoundary);
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapBoundaryPlacement.h"
 #include "vtkTubeMapParallelGather.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "vtkTubeMapCoreBridge.h"
 #include "vtkTubeMapSurfaceBridge.h"
@@ -154,9 +155,8 @@ int vtkTubeMapBoundaryPlacement::RequestData(
 void vtkTubeMapBoundaryPlacement::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "RadiusMethod: " << this->RadiusMethod << "\n";
-  os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
-  os << indent << "CorrespondenceSmoothingSegments: " << this->CorrespondenceSmoothingSegments
-     << "\n";
-  os << indent << "Clearance: " << this->Clearance << "\n";
+  tubemap::vtkbridge::PrintProperties(os, indent,
+    "RadiusMethod SmoothingIterations CorrespondenceSmoothingSegments Clearance",
+    this->RadiusMethod, this->SmoothingIterations, this->CorrespondenceSmoothingSegments,
+    this->Clearance);
 }

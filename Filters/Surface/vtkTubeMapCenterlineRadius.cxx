@@ -2,6 +2,7 @@
 #include "vtkTubeMapCenterlineRadius.h"
 
 #include "vtkTubeMapParallelGather.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "vtkTubeMapCoreBridge.h"
 #include "vtkTubeMapSurfaceBridge.h"
@@ -65,5 +66,5 @@ int vtkTubeMapCenterlineRadius::RequestData(
 void vtkTubeMapCenterlineRadius::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "KeepGivenRadius: " << this->KeepGivenRadius << "\n";
+  tubemap::vtkbridge::PrintProperties(os, indent, "KeepGivenRadius", this->KeepGivenRadius);
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapSkeletalCorrespondence.h"
 #include "vtkTubeMapParallelGather.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "vtkTubeMapCoreBridge.h"
 #include "vtkTubeMapSurfaceBridge.h"
@@ -48,6 +49,7 @@ int vtkTubeMapSkeletalCorrespondence::RequestData(
 void vtkTubeMapSkeletalCorrespondence::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
-  os << indent << "SmoothingSegments: " << this->SmoothingSegments << "\n";
+  tubemap::vtkbridge::PrintProperties(os, indent,
+    "SmoothingIterations SmoothingSegments",
+    this->SmoothingIterations, this->SmoothingSegments);
 }

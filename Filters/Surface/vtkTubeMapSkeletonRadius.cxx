@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapSkeletonRadius.h"
 #include "vtkTubeMapParallelGather.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "vtkTubeMapCoreBridge.h"
 #include "vtkTubeMapSurfaceBridge.h"
@@ -74,7 +75,7 @@ int vtkTubeMapSkeletonRadius::RequestData(
 void vtkTubeMapSkeletonRadius::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "RadiusMethod: " << this->RadiusMethod << "\n";
-  os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
-  os << indent << "SlabHalfWidth: " << this->SlabHalfWidth << "\n";
+  tubemap::vtkbridge::PrintProperties(os, indent,
+    "RadiusMethod SmoothingIterations SlabHalfWidth",
+    this->RadiusMethod, this->SmoothingIterations, this->SlabHalfWidth);
 }
