@@ -2,8 +2,10 @@
 #include "vtkTubeMapContextPreservingMap.h"
 #include "vtkTubeMapParallelGather.h"
 
+#include "vtkTubeMapConformalBridge.h"
 #include "vtkTubeMapCoreBridge.h"
 #include "vtkTubeMapSkeletonBridge.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "tubemapArrayNames.h"
 #include "tubemapContextPreservingMap.h"
@@ -90,36 +92,27 @@ vtkTubeMapContextPreservingMap::vtkTubeMapContextPreservingMap()
 
 int vtkTubeMapContextPreservingMap::FillInputPortInformation(int port, vtkInformation* info)
 {
-  if (port == 2)
-  {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
-    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-    return 1;
-  }
-  return this->Superclass::FillInputPortInformation(port, info);
+  // Port 2: the optional view plane source (ViewMode FromInput).
+  return port == 2 ? tubemap::vtkbridge::FillOptionalInputPort(info)
+                   : this->Superclass::FillInputPortInformation(port, info);
 }
 
 int vtkTubeMapContextPreservingMap::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
-  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
-  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
-  if (!parallel.ComputesHere())
-  {
-    return 1;
-  }
-  inputVector = parallel.Inputs();
   using namespace tubemap::vtkbridge;
-  vtkPolyData* mesh = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* centerline = vtkPolyData::GetData(inputVector[1]);
   vtkPolyData* outputs[7];
   for (int i = 0; i < 7; ++i)
   {
     outputs[i] = vtkPolyData::GetData(outputVector, i);
   }
-  return RunRequest(this,
-    { outputs[0], outputs[1], outputs[2], outputs[3], outputs[4], outputs[5], outputs[6] }, [&]() {
+  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  return RunGlobalRequest(this, inputVector, outputVector,
+    { outputs[0], outputs[1], outputs[2], outputs[3], outputs[4], outputs[5], outputs[6] },
+    [&](vtkInformationVector** inputs) {
+    vtkPolyData* mesh = vtkPolyData::GetData(inputs[0]);
+    vtkPolyData* centerline = vtkPolyData::GetData(inputs[1]);
     if (!centerline)
     {
       throw Error("no centerline on input port 1");
@@ -131,7 +124,7 @@ int vtkTubeMapContextPreservingMap::RequestData(
     options.Solver = this->Solver;
     SkeletonLayoutOptions& lo = options.Layout;
     SetLayoutView({ this->ViewMode, this->Right, this->Up, this->ViewDirection, this->UpHint },
-      inputVector[2]->GetNumberOfInformationObjects() > 0 ? vtkDataObject::GetData(inputVector[2], 0)
+      inputs[2]->GetNumberOfInformationObjects() > 0 ? vtkDataObject::GetData(inputs[2], 0)
                                                          : nullptr,
       "input port 2", lo);
     const Skeleton3 c = ToSkeleton3(centerline);
@@ -239,29 +232,7 @@ int vtkTubeMapContextPreservingMap::RequestData(
     solverName->SetName(tubemap::ArrayNames::MapSolver);
     solverName->InsertNextValue(r.Solver);
     fd->AddArray(solverName);
-    AddFigure(fd, tubemap::ArrayNames::MapValid, r.Valid ? 1.0 : 0.0);
-    {
-      vtkNew<vtkStringArray> messages, kinds;
-      messages->SetName(tubemap::ArrayNames::MapDefects);
-      kinds->SetName(tubemap::ArrayNames::MapDefectKinds);
-      vtkNew<vtkDoubleArray> counts, range;
-      counts->SetName(tubemap::ArrayNames::MapDefectCounts);
-      range->SetName(tubemap::ArrayNames::MapDefectArcLength);
-      range->SetNumberOfComponents(2);
-      for (const MapDefect& d : r.Defects)
-      {
-        messages->InsertNextValue(d.Message);
-        kinds->InsertNextValue(d.Kind);
-        counts->InsertNextValue(static_cast<double>(d.Count));
-        range->InsertNextTuple2(d.ArcFrom, d.ArcTo);
-      }
-      for (vtkAbstractArray* a : { static_cast<vtkAbstractArray*>(messages.Get()),
-             static_cast<vtkAbstractArray*>(kinds.Get()), static_cast<vtkAbstractArray*>(counts.Get()),
-             static_cast<vtkAbstractArray*>(range.Get()) })
-      {
-        fd->AddArray(a);
-      }
-    }
+    AddMapDefects(fd, r.Defects);
     if (!r.Valid)
     {
       // The map is still produced (a reader may want to see it), but never silently.
@@ -285,8 +256,7 @@ int vtkTubeMapContextPreservingMap::RequestData(
 void vtkTubeMapContextPreservingMap::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "ViewMode: " << this->ViewMode << "\n";
-  os << indent << "Repair: " << this->Repair << "\n";
-  os << indent << "TargetMinAngle: " << this->TargetMinAngle << "\n";
-  os << indent << "Solver: " << this->Solver << "\n";
+  tubemap::vtkbridge::PrintProperties(os, indent,
+    "ViewMode Repair TargetMinAngle Solver",
+    this->ViewMode, this->Repair, this->TargetMinAngle, this->Solver);
 }

@@ -4,6 +4,7 @@
 
 #include "vtkTubeMapCoreBridge.h"
 #include "vtkTubeMapImagingBridge.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "tubemapArrayNames.h"
 #include "tubemapLumenCenterline.h"
@@ -37,19 +38,14 @@ int vtkTubeMapCenterlineExtraction::RequestUpdateExtent(
 int vtkTubeMapCenterlineExtraction::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
-  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
-  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
-  if (!parallel.ComputesHere())
-  {
-    return 1;
-  }
-  inputVector = parallel.Inputs();
   namespace ib = tubemap::imagingbridge;
   namespace names = tubemap::ArrayNames;
-  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  return tubemap::vtkbridge::RunRequest(this, { output }, [&]() {
+  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  return tubemap::vtkbridge::RunGlobalRequest(
+    this, inputVector, outputVector, { output }, [&](vtkInformationVector** inputs) {
+    vtkImageData* input = vtkImageData::GetData(inputs[0]);
     if (!input)
     {
       throw tubemap::Error("no input mask");
@@ -87,13 +83,9 @@ int vtkTubeMapCenterlineExtraction::RequestData(
 void vtkTubeMapCenterlineExtraction::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "UseGivenEndpoints: " << this->UseGivenEndpoints << "\n";
-  os << indent << "StartPoint: " << this->StartPoint[0] << " " << this->StartPoint[1] << " "
-     << this->StartPoint[2] << "\n";
-  os << indent << "EndPoint: " << this->EndPoint[0] << " " << this->EndPoint[1] << " "
-     << this->EndPoint[2] << "\n";
-  os << indent << "EndpointSearchRadius: " << this->EndpointSearchRadius << "\n";
-  os << indent << "PenaltyExponent: " << this->PenaltyExponent << "\n";
-  os << indent << "SmoothingSigma: " << this->SmoothingSigma << "\n";
-  os << indent << "PointSpacing: " << this->PointSpacing << "\n";
+  tubemap::vtkbridge::PrintProperties(os, indent,
+    "UseGivenEndpoints StartPoint EndPoint EndpointSearchRadius PenaltyExponent "
+    "SmoothingSigma PointSpacing",
+    this->UseGivenEndpoints, this->StartPoint, this->EndPoint, this->EndpointSearchRadius,
+    this->PenaltyExponent, this->SmoothingSigma, this->PointSpacing);
 }

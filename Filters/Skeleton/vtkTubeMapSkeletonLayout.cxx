@@ -4,6 +4,7 @@
 
 #include "vtkTubeMapCoreBridge.h"
 #include "vtkTubeMapSkeletonBridge.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "tubemapArrayNames.h"
 #include "tubemapProjection.h"
@@ -30,40 +31,31 @@ vtkTubeMapSkeletonLayout::vtkTubeMapSkeletonLayout()
 
 int vtkTubeMapSkeletonLayout::FillInputPortInformation(int port, vtkInformation* info)
 {
-  if (port == 1)
-  {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
-    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-    return 1;
-  }
-  return this->Superclass::FillInputPortInformation(port, info);
+  // Port 1: the optional view plane source (ViewMode FromInput).
+  return port == 1 ? tubemap::vtkbridge::FillOptionalInputPort(info)
+                   : this->Superclass::FillInputPortInformation(port, info);
 }
 
 int vtkTubeMapSkeletonLayout::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
-  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
-  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
-  if (!parallel.ComputesHere())
-  {
-    return 1;
-  }
-  inputVector = parallel.Inputs();
   using namespace tubemap;
   using namespace tubemap::vtkbridge;
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* out2D = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* out3D = vtkPolyData::GetData(outputVector, 1);
   vtkPolyData* stages = vtkPolyData::GetData(outputVector, 2);
-  return RunRequest(this, { out2D, out3D, stages }, [&]() {
+  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  return RunGlobalRequest(
+    this, inputVector, outputVector, { out2D, out3D, stages }, [&](vtkInformationVector** inputs) {
+    vtkPolyData* input = vtkPolyData::GetData(inputs[0]);
     const Skeleton3 input3 = ToSkeleton3(input);
     SkeletonLayoutOptions options;
     options.ResampleSpacing = this->Spacing;
     options.RestoreLength = this->RestoreLength;
     options.KeepStages = true;
     SetLayoutView({ this->ViewMode, this->Right, this->Up, this->ViewDirection, this->UpHint },
-      inputVector[1]->GetNumberOfInformationObjects() > 0 ? vtkDataObject::GetData(inputVector[1], 0)
+      inputs[1]->GetNumberOfInformationObjects() > 0 ? vtkDataObject::GetData(inputs[1], 0)
                                                          : nullptr,
       "input port 1", options);
     if (!this->SpaceSections)
@@ -122,8 +114,7 @@ int vtkTubeMapSkeletonLayout::RequestData(
 void vtkTubeMapSkeletonLayout::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "ViewMode: " << this->ViewMode << "\n";
-  os << indent << "Spacing: " << this->Spacing << "\n";
-  os << indent << "SpaceSections: " << this->SpaceSections << "\n";
-  os << indent << "RestoreLength: " << this->RestoreLength << "\n";
+  tubemap::vtkbridge::PrintProperties(os, indent,
+    "ViewMode Spacing SpaceSections RestoreLength",
+    this->ViewMode, this->Spacing, this->SpaceSections, this->RestoreLength);
 }
