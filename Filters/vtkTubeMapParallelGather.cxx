@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapParallelGather.h"
 
+#include "vtkTubeMapCoreBridge.h"
+
 #include <vtkAlgorithm.h>
 #include <vtkDataObject.h>
 #include <vtkInformation.h>
@@ -416,6 +418,20 @@ ParallelInputs::~ParallelInputs()
     }
   }
 #endif
+}
+
+int RunGlobalRequest(vtkAlgorithm* algorithm, vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector, std::initializer_list<vtkDataObject*> outputs,
+  const std::function<void(vtkInformationVector** inputs)>& body, bool finalProgress,
+  const char* prefix)
+{
+  ParallelInputs parallel(algorithm, inputVector, outputVector);
+  if (!parallel.ComputesHere())
+  {
+    return 1;
+  }
+  vtkInformationVector** inputs = parallel.Inputs();
+  return RunRequest(algorithm, outputs, [&]() { body(inputs); }, finalProgress, prefix);
 }
 }
 }

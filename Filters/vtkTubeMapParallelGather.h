@@ -25,9 +25,12 @@
 
 #include <vtkSmartPointer.h>
 
+#include <functional>
+#include <initializer_list>
 #include <vector>
 
 class vtkAlgorithm;
+class vtkDataObject;
 class vtkInformationVector;
 
 namespace tubemap
@@ -70,6 +73,17 @@ private:
   std::vector<vtkInformationVector*> Pointers;
   vtkInformationVector* Outputs = nullptr;
 };
+
+// The RequestData of a filter whose method is global, written once: constructs ParallelInputs
+// first (as it must be), returns 1 on the ranks that do not compute, and otherwise runs `body`
+// with the inputs to compute with (the gathered ones on rank 0, the pipeline's own when not
+// gathering) under RunRequest (vtkTubeMapCoreBridge.h: errors, abort, final progress) with the
+// same `outputs`, `finalProgress` and `prefix`. The image outputs are shared out to the ranks
+// after `body`, as ~ParallelInputs says.
+int RunGlobalRequest(vtkAlgorithm* algorithm, vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector, std::initializer_list<vtkDataObject*> outputs,
+  const std::function<void(vtkInformationVector** inputs)>& body, bool finalProgress = true,
+  const char* prefix = "");
 }
 }
 
