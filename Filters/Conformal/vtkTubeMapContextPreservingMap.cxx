@@ -102,24 +102,19 @@ int vtkTubeMapContextPreservingMap::FillInputPortInformation(int port, vtkInform
 int vtkTubeMapContextPreservingMap::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
-  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
-  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
-  if (!parallel.ComputesHere())
-  {
-    return 1;
-  }
-  inputVector = parallel.Inputs();
   using namespace tubemap::vtkbridge;
-  vtkPolyData* mesh = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* centerline = vtkPolyData::GetData(inputVector[1]);
   vtkPolyData* outputs[7];
   for (int i = 0; i < 7; ++i)
   {
     outputs[i] = vtkPolyData::GetData(outputVector, i);
   }
-  return RunRequest(this,
-    { outputs[0], outputs[1], outputs[2], outputs[3], outputs[4], outputs[5], outputs[6] }, [&]() {
+  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  return RunGlobalRequest(this, inputVector, outputVector,
+    { outputs[0], outputs[1], outputs[2], outputs[3], outputs[4], outputs[5], outputs[6] },
+    [&](vtkInformationVector** inputs) {
+    vtkPolyData* mesh = vtkPolyData::GetData(inputs[0]);
+    vtkPolyData* centerline = vtkPolyData::GetData(inputs[1]);
     if (!centerline)
     {
       throw Error("no centerline on input port 1");
@@ -131,7 +126,7 @@ int vtkTubeMapContextPreservingMap::RequestData(
     options.Solver = this->Solver;
     SkeletonLayoutOptions& lo = options.Layout;
     SetLayoutView({ this->ViewMode, this->Right, this->Up, this->ViewDirection, this->UpHint },
-      inputVector[2]->GetNumberOfInformationObjects() > 0 ? vtkDataObject::GetData(inputVector[2], 0)
+      inputs[2]->GetNumberOfInformationObjects() > 0 ? vtkDataObject::GetData(inputs[2], 0)
                                                          : nullptr,
       "input port 2", lo);
     const Skeleton3 c = ToSkeleton3(centerline);

@@ -37,19 +37,14 @@ int vtkTubeMapCenterlineExtraction::RequestUpdateExtent(
 int vtkTubeMapCenterlineExtraction::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
-  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
-  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
-  if (!parallel.ComputesHere())
-  {
-    return 1;
-  }
-  inputVector = parallel.Inputs();
   namespace ib = tubemap::imagingbridge;
   namespace names = tubemap::ArrayNames;
-  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  return tubemap::vtkbridge::RunRequest(this, { output }, [&]() {
+  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  return tubemap::vtkbridge::RunGlobalRequest(
+    this, inputVector, outputVector, { output }, [&](vtkInformationVector** inputs) {
+    vtkImageData* input = vtkImageData::GetData(inputs[0]);
     if (!input)
     {
       throw tubemap::Error("no input mask");

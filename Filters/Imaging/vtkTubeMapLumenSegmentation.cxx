@@ -48,19 +48,14 @@ int vtkTubeMapLumenSegmentation::RequestUpdateExtent(
 int vtkTubeMapLumenSegmentation::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  namespace ib = tubemap::imagingbridge;
+  vtkImageData* output = vtkImageData::GetData(outputVector);
   // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
   // and the other ranks return empty outputs (vtkTubeMapParallelGather.h); image outputs are
-  // shared out to the ranks by extent when `parallel` goes out of scope.
-  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
-  if (!parallel.ComputesHere())
-  {
-    return 1;
-  }
-  inputVector = parallel.Inputs();
-  namespace ib = tubemap::imagingbridge;
-  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
-  vtkImageData* output = vtkImageData::GetData(outputVector);
-  return tubemap::vtkbridge::RunRequest(this, { output }, [&]() {
+  // shared out to the ranks by extent once the request is done.
+  return tubemap::vtkbridge::RunGlobalRequest(
+    this, inputVector, outputVector, { output }, [&](vtkInformationVector** inputs) {
+    vtkImageData* input = vtkImageData::GetData(inputs[0]);
     tubemap::vtkbridge::EnsureThreadedBackend();
     if (!input)
     {

@@ -92,20 +92,15 @@ struct StepTimer
 int vtkTubeMapLumenSurface::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  namespace ib = tubemap::imagingbridge;
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
   // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
   // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
-  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
-  if (!parallel.ComputesHere())
-  {
-    return 1;
-  }
-  inputVector = parallel.Inputs();
-  namespace ib = tubemap::imagingbridge;
-  vtkImageData* maskImage = vtkImageData::GetData(inputVector[0]);
-  vtkImageData* ctImage =
-    inputVector[1]->GetNumberOfInformationObjects() > 0 ? vtkImageData::GetData(inputVector[1]) : nullptr;
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  return tubemap::vtkbridge::RunRequest(this, { output }, [&]() {
+  return tubemap::vtkbridge::RunGlobalRequest(
+    this, inputVector, outputVector, { output }, [&](vtkInformationVector** inputs) {
+    vtkImageData* maskImage = vtkImageData::GetData(inputs[0]);
+    vtkImageData* ctImage =
+      inputs[1]->GetNumberOfInformationObjects() > 0 ? vtkImageData::GetData(inputs[1]) : nullptr;
     tubemap::vtkbridge::EnsureThreadedBackend();
     StepTimer timer;
     if (!maskImage)

@@ -100,22 +100,17 @@ int vtkTubeMapMapNavigation::FillInputPortInformation(int port, vtkInformation* 
 int vtkTubeMapMapNavigation::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
-  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
-  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
-  if (!parallel.ComputesHere())
-  {
-    return 1;
-  }
-  inputVector = parallel.Inputs();
   namespace names = tubemap::ArrayNames;
-  vtkPolyData* map = vtkPolyData::GetData(inputVector[0]);
-  vtkPointSet* points = inputVector[1]->GetNumberOfInformationObjects() > 0
-    ? vtkPointSet::GetData(inputVector[1])
-    : nullptr;
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->NumberOfValidPoints = this->NumberOfInvalidPoints = 0;
-  return tubemap::vtkbridge::RunRequest(this, { output }, [&]() {
+  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  return tubemap::vtkbridge::RunGlobalRequest(
+    this, inputVector, outputVector, { output }, [&](vtkInformationVector** inputs) {
+    vtkPolyData* map = vtkPolyData::GetData(inputs[0]);
+    vtkPointSet* points = inputs[1]->GetNumberOfInformationObjects() > 0
+      ? vtkPointSet::GetData(inputs[1])
+      : nullptr;
     if (!map || map->GetNumberOfPoints() == 0)
     {
       throw Error("navigation: the map input (port 0) is empty");

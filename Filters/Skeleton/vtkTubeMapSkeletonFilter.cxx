@@ -13,18 +13,13 @@ vtkTubeMapSkeletonFilter::vtkTubeMapSkeletonFilter() = default;
 int vtkTubeMapSkeletonFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
   // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
   // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
-  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
-  if (!parallel.ComputesHere())
-  {
-    return 1;
-  }
-  inputVector = parallel.Inputs();
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  return tubemap::vtkbridge::RunRequest(this, { output }, [&]() {
-    this->Execute(input, output, inputVector);
+  return tubemap::vtkbridge::RunGlobalRequest(
+    this, inputVector, outputVector, { output }, [&](vtkInformationVector** inputs) {
+    vtkPolyData* input = vtkPolyData::GetData(inputs[0]);
+    this->Execute(input, output, inputs);
   });
 }
 

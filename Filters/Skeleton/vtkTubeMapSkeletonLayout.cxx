@@ -42,28 +42,23 @@ int vtkTubeMapSkeletonLayout::FillInputPortInformation(int port, vtkInformation*
 int vtkTubeMapSkeletonLayout::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
-  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
-  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
-  if (!parallel.ComputesHere())
-  {
-    return 1;
-  }
-  inputVector = parallel.Inputs();
   using namespace tubemap;
   using namespace tubemap::vtkbridge;
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* out2D = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* out3D = vtkPolyData::GetData(outputVector, 1);
   vtkPolyData* stages = vtkPolyData::GetData(outputVector, 2);
-  return RunRequest(this, { out2D, out3D, stages }, [&]() {
+  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
+  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
+  return RunGlobalRequest(
+    this, inputVector, outputVector, { out2D, out3D, stages }, [&](vtkInformationVector** inputs) {
+    vtkPolyData* input = vtkPolyData::GetData(inputs[0]);
     const Skeleton3 input3 = ToSkeleton3(input);
     SkeletonLayoutOptions options;
     options.ResampleSpacing = this->Spacing;
     options.RestoreLength = this->RestoreLength;
     options.KeepStages = true;
     SetLayoutView({ this->ViewMode, this->Right, this->Up, this->ViewDirection, this->UpHint },
-      inputVector[1]->GetNumberOfInformationObjects() > 0 ? vtkDataObject::GetData(inputVector[1], 0)
+      inputs[1]->GetNumberOfInformationObjects() > 0 ? vtkDataObject::GetData(inputs[1], 0)
                                                          : nullptr,
       "input port 1", options);
     if (!this->SpaceSections)

@@ -21,18 +21,12 @@ int vtkTubeMapLongEdgeRefinement::RequestData(
 {
   // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
   // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
-  tubemap::vtkbridge::ParallelInputs parallel(this, inputVector, outputVector);
-  if (!parallel.ComputesHere())
-  {
-    return 1;
-  }
-  inputVector = parallel.Inputs();
   using namespace tubemap;
   using namespace tubemap::vtkbridge;
-  vtkPolyData* mesh = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* out = vtkPolyData::GetData(outputVector, 0);
-  try
-  {
+  return RunGlobalRequest(
+    this, inputVector, outputVector, { out }, [&](vtkInformationVector** inputs) {
+    vtkPolyData* mesh = vtkPolyData::GetData(inputs[0]);
     LongEdgeRefinement r;
     if (this->MaxEdgeFactor > 0.0)
     {
@@ -64,15 +58,7 @@ int vtkTubeMapLongEdgeRefinement::RequestData(
     {
       AddFigure(out->GetFieldData(), f.first, f.second);
     }
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro(<< e.what());
-    out->Initialize();
-    return 0;
-  }
-  this->UpdateProgress(1.0);
-  return 1;
+  });
 }
 
 void vtkTubeMapLongEdgeRefinement::PrintSelf(ostream& os, vtkIndent indent)
