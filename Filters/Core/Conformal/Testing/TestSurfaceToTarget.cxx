@@ -4,6 +4,7 @@
 // S2's triangles, boundary Steiner points exactly on D1's sides), the same without boundary
 // splits, exactness on a case with a known answer, refused inputs.
 #include "tubemapConformalTestMeshes.h"
+#include "../../Common/Testing/tubemapTestSupport.h"
 #include "tubemapSurfaceToTarget.h"
 
 #include <gtest/gtest.h>
@@ -12,6 +13,7 @@
 #include <cmath>
 
 using namespace tubemap;
+using testsupport::ErrorMessage;
 
 namespace
 {
@@ -191,30 +193,19 @@ TEST(ConformalSurfaceToTarget, BadInputIsRefused)
 {
   const conformal_test::SlicedDisk d = RandomTube(3, 12, 30);
   const Polyline2 ribbon = conformal_test::RibbonPolygon(d, 14.0, 0.9, 1.0, 7);
-  auto message = [](auto&& f) {
-    try
-    {
-      f();
-    }
-    catch (const Error& e)
-    {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   // Boundary correspondence of the wrong size.
   Polyline2 shorter(ribbon.begin(), ribbon.end() - 1);
-  EXPECT_NE(message([&] { MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, shorter); })
+  EXPECT_NE(ErrorMessage([&] { MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, shorter); })
               .find("correspond one to one"),
     std::string::npos);
   // A NaN coordinate on the surface and in the polygon.
   TriMesh nanMesh = d.Mesh;
   nanMesh.Points[7].y() = std::nan("");
-  EXPECT_NE(message([&] { MapSurfaceToTarget(nanMesh, d.Loop, d.Corners, ribbon); }).find("non-finite"),
+  EXPECT_NE(ErrorMessage([&] { MapSurfaceToTarget(nanMesh, d.Loop, d.Corners, ribbon); }).find("non-finite"),
     std::string::npos);
   Polyline2 nanPoly = ribbon;
   nanPoly[3].x() = std::nan("");
-  EXPECT_NE(message([&] { MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, nanPoly); }).find("non-finite"),
+  EXPECT_NE(ErrorMessage([&] { MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, nanPoly); }).find("non-finite"),
     std::string::npos);
   // A corner that is not on the boundary, and three corners.
   std::vector<Index> corners = d.Corners;
@@ -224,25 +215,25 @@ TEST(ConformalSurfaceToTarget, BadInputIsRefused)
     ++interior;
   }
   corners[2] = interior;
-  EXPECT_NE(message([&] { MapSurfaceToTarget(d.Mesh, d.Loop, corners, ribbon); }).find("not on the boundary"),
+  EXPECT_NE(ErrorMessage([&] { MapSurfaceToTarget(d.Mesh, d.Loop, corners, ribbon); }).find("not on the boundary"),
     std::string::npos);
   std::vector<Index> three(d.Corners.begin(), d.Corners.begin() + 3);
-  EXPECT_NE(message([&] { MapSurfaceToTarget(d.Mesh, d.Loop, three, ribbon); }).find("exactly 4"),
+  EXPECT_NE(ErrorMessage([&] { MapSurfaceToTarget(d.Mesh, d.Loop, three, ribbon); }).find("exactly 4"),
     std::string::npos);
   // Not a disk: the closed tube (genus 0, no boundary) and an annulus (one hole only).
   conformal_test::TubeShape shape;
   const TriMesh closed = conformal_test::CappedTube(shape, 12, 20, 3);
-  EXPECT_NE(message([&] { RicciFlowToRectangle(closed, {}, { 0, 1, 2, 3 }); }).find("closed"),
+  EXPECT_NE(ErrorMessage([&] { RicciFlowToRectangle(closed, {}, { 0, 1, 2, 3 }); }).find("closed"),
     std::string::npos);
   TriMesh annulus = closed;
   annulus.Triangles.pop_back();
   annulus.Triangles.erase(annulus.Triangles.begin());
-  EXPECT_NE(message([&] { RicciFlowToRectangle(annulus, {}, { 0, 1, 2, 3 }); }).find("not a topological disk"),
+  EXPECT_NE(ErrorMessage([&] { RicciFlowToRectangle(annulus, {}, { 0, 1, 2, 3 }); }).find("not a topological disk"),
     std::string::npos);
   // A self-intersecting target polygon.
   Polyline2 crossed = ribbon;
   std::swap(crossed[2], crossed[crossed.size() / 2]);
-  EXPECT_NE(message([&] { MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, crossed); }).find("not simple"),
+  EXPECT_NE(ErrorMessage([&] { MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, crossed); }).find("not simple"),
     std::string::npos);
 }
 

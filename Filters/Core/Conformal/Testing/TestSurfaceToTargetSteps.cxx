@@ -4,6 +4,7 @@
 // one-step code is their chain), and each refuses inputs of the wrong size or a target boundary
 // out of order with an error naming the problem.
 #include "tubemapConformalTestMeshes.h"
+#include "../../Common/Testing/tubemapTestSupport.h"
 #include "tubemapSurfaceToTarget.h"
 
 #include <gtest/gtest.h>
@@ -12,21 +13,11 @@
 #include <string>
 
 using namespace tubemap;
+using testsupport::ErrorMessage;
+using testsupport::NoError;
 
 namespace
 {
-std::string Message(const std::function<void()>& f)
-{
-  try
-  {
-    f();
-  }
-  catch (const Error& e)
-  {
-    return e.what();
-  }
-  return "no error";
-}
 
 conformal_test::SlicedDisk Tube(std::uint32_t seed)
 {
@@ -93,27 +84,27 @@ TEST(ConformalSurfaceToTargetSteps, MismatchedInputsAreRefused)
   // phi2 of a target whose loop skips a polygon vertex.
   TargetTriangulation broken = s2;
   broken.BoundaryLoop.erase(broken.BoundaryLoop.begin() + 3);
-  EXPECT_NE(Message([&] { RicciFlowOfTarget(broken, n, corners); }).find("boundary loop"),
+  EXPECT_NE(ErrorMessage([&] { RicciFlowOfTarget(broken, n, corners); }).find("boundary loop"),
     std::string::npos);
   // Corners that are not on the loop in order.
   std::vector<Index> swapped(d.Corners.begin(), d.Corners.end());
   std::swap(swapped[1], swapped[2]);
-  EXPECT_NE(Message([&] { TargetCornerPositions(d.Loop, swapped); }), "no error");
+  EXPECT_NE(ErrorMessage([&] { TargetCornerPositions(d.Loop, swapped); }), NoError);
   // h with D2 of the wrong size.
   Polyline2 shortD2(phi2.UV.begin(), phi2.UV.end() - 1);
-  EXPECT_NE(Message([&] { DeformTargetOntoRectangle(s2, shortD2, 1, boundaryD1); })
+  EXPECT_NE(ErrorMessage([&] { DeformTargetOntoRectangle(s2, shortD2, 1, boundaryD1); })
               .find("do not match"),
     std::string::npos);
   // The composition with a polygon of another size than the loop, and D2' of another size than
   // the target.
   const DeformedTarget h = DeformTargetOntoRectangle(s2, phi2.UV, phi2.OrientationSign, boundaryD1);
   Polyline2 shortPolygon(polygon.begin(), polygon.end() - 1);
-  EXPECT_NE(Message([&] {
+  EXPECT_NE(ErrorMessage([&] {
     ComposeSurfaceMap(d.Mesh, d.Loop, shortPolygon, phi1.UV, s2.Mesh, h.Positions, 1);
   }).find("must match"),
     std::string::npos);
   Polyline2 shortH(h.Positions.begin(), h.Positions.end() - 1);
-  EXPECT_NE(Message([&] {
+  EXPECT_NE(ErrorMessage([&] {
     ComposeSurfaceMap(d.Mesh, d.Loop, polygon, phi1.UV, s2.Mesh, shortH, 1);
   }).find("must match"),
     std::string::npos);

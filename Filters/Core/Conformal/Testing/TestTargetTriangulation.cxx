@@ -4,6 +4,7 @@
 // speed on a colon-sized ribbon and on the phantom's own target polygon. (The test polygons of
 // the retired Filters/Core/Triangulation helper live here now: combs, spirals, kinked ribbons.)
 #include "../../Common/Testing/tubemapLegacyVtkTriangles.h"
+#include "../../Common/Testing/tubemapTestSupport.h"
 #include "tubemapColonPhantom.h"
 #include "tubemapConformalTestMeshes.h"
 #include "tubemapDiskTopology.h"
@@ -563,15 +564,7 @@ TEST(ConformalTargetTriangulation, ChordsAreSplit)
 TEST(ConformalTargetTriangulation, BadInputIsRefused)
 {
   auto message = [](const Polyline2& p) {
-    try
-    {
-      TriangulateTargetPolygon(p);
-    }
-    catch (const Error& e)
-    {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return testsupport::ErrorMessage([&] { TriangulateTargetPolygon(p); });
   };
   EXPECT_NE(message({ Vec2(0, 0), Vec2(1, 0) }).find("at least 3"), std::string::npos);
   EXPECT_NE(message({ Vec2(0, 0), Vec2(1, 1), Vec2(1, 0), Vec2(0, 1) }).find("not simple"),

@@ -4,6 +4,7 @@
 #include "tubemapLumenCenterline.h"
 
 #include "ImagingTestScene.h"
+#include "../../Common/Testing/tubemapTestSupport.h"
 
 #include <Eigen/Geometry>
 
@@ -15,6 +16,7 @@
 #include <numeric>
 
 using namespace tubemap;
+using testsupport::ErrorMessage;
 using testscene::Scene;
 
 namespace
@@ -77,18 +79,6 @@ void ExpectUniformSpacing(const LumenCenterline& c)
   EXPECT_NEAR(first, 1.0, 0.5 / static_cast<double>(c.Points.size() - 1) + 1e-3);
 }
 
-std::string Message(const std::function<void()>& f)
-{
-  try
-  {
-    f();
-  }
-  catch (const Error& e)
-  {
-    return e.what();
-  }
-  return "(no error)";
-}
 }
 
 TEST(LumenCenterline, FollowsTheAxisOfABentTube)
@@ -154,7 +144,7 @@ TEST(LumenCenterline, GivenEndpoints)
 
   // An end point far from the lumen, and end points in two components.
   o.EndPoint = Vec3(50.0, 40.0, 60.0);
-  EXPECT_NE(Message([&] { ExtractLumenCenterline(mask.data(), g, o); }).find("not within"),
+  EXPECT_NE(ErrorMessage([&] { ExtractLumenCenterline(mask.data(), g, o); }).find("not within"),
     std::string::npos);
   for (Index k = 0; k < g.Dimensions[2]; ++k)
     for (Index j = 0; j < g.Dimensions[1]; ++j)
@@ -167,7 +157,7 @@ TEST(LumenCenterline, GivenEndpoints)
         }
       }
   o.EndPoint = scene.ArcCenter + Vec3(0.0, 0.0, -scene.ArcRadius);
-  EXPECT_NE(Message([&] { ExtractLumenCenterline(mask.data(), g, o); }).find("not connected"),
+  EXPECT_NE(ErrorMessage([&] { ExtractLumenCenterline(mask.data(), g, o); }).find("not connected"),
     std::string::npos);
 }
 
@@ -175,25 +165,25 @@ TEST(LumenCenterline, RefusesBadInput)
 {
   const ImagingGrid g = testscene::AxisGrid(1.0, Vec3::Zero(), Vec3(9.0, 9.0, 9.0));
   std::vector<std::uint8_t> mask(static_cast<size_t>(g.VoxelCount()), 0);
-  EXPECT_NE(Message([&] { ExtractLumenCenterline(mask.data(), g); }).find("no foreground"),
+  EXPECT_NE(ErrorMessage([&] { ExtractLumenCenterline(mask.data(), g); }).find("no foreground"),
     std::string::npos);
   mask[static_cast<size_t>(g.Linear(4, 4, 4))] = 1;
-  EXPECT_NE(Message([&] { ExtractLumenCenterline(mask.data(), g); }).find("single"),
+  EXPECT_NE(ErrorMessage([&] { ExtractLumenCenterline(mask.data(), g); }).find("single"),
     std::string::npos);
-  EXPECT_NE(Message([&] { ExtractLumenCenterline(nullptr, g); }).find("null"), std::string::npos);
+  EXPECT_NE(ErrorMessage([&] { ExtractLumenCenterline(nullptr, g); }).find("null"), std::string::npos);
   CenterlineOptions o;
   o.PenaltyExponent = 0.0;
   mask[static_cast<size_t>(g.Linear(5, 4, 4))] = 1;
-  EXPECT_NE(Message([&] { ExtractLumenCenterline(mask.data(), g, o); }).find("PenaltyExponent"),
+  EXPECT_NE(ErrorMessage([&] { ExtractLumenCenterline(mask.data(), g, o); }).find("PenaltyExponent"),
     std::string::npos);
   o = CenterlineOptions();
   o.UseGivenEndpoints = true;
   o.StartPoint = Vec3(std::nan(""), 0.0, 0.0);
-  EXPECT_NE(Message([&] { ExtractLumenCenterline(mask.data(), g, o); }).find("not finite"),
+  EXPECT_NE(ErrorMessage([&] { ExtractLumenCenterline(mask.data(), g, o); }).find("not finite"),
     std::string::npos);
   ImagingGrid empty = g;
   empty.Dimensions[0] = 0;
-  EXPECT_NE(Message([&] { ExtractLumenCenterline(mask.data(), empty); }).find("empty"),
+  EXPECT_NE(ErrorMessage([&] { ExtractLumenCenterline(mask.data(), empty); }).find("empty"),
     std::string::npos);
 }
 

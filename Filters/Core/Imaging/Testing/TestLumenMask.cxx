@@ -4,6 +4,7 @@
 #include "tubemapLumenMask.h"
 
 #include "ImagingTestScene.h"
+#include "../../Common/Testing/tubemapTestSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -11,6 +12,7 @@
 #include <limits>
 
 using namespace tubemap;
+using testsupport::ErrorMessage;
 using testscene::Scene;
 
 namespace
@@ -42,18 +44,6 @@ double TubeDice(const std::vector<std::uint8_t>& mask, const ImagingGrid& g, con
   return 2.0 * static_cast<double>(both) / static_cast<double>(a + b);
 }
 
-std::string Message(const std::function<void()>& f)
-{
-  try
-  {
-    f();
-  }
-  catch (const Error& e)
-  {
-    return e.what();
-  }
-  return "(no error)";
-}
 }
 
 TEST(LumenMask, KeepsTheColonDropsOutsideAirLungAndBubble)
@@ -142,7 +132,7 @@ TEST(LumenMask, SeedPicksItsComponent)
   mask = SegmentLumen(hu.data(), g, o, &r);
   EXPECT_LT(r.LumenVoxels, 2.5 * ball);
   o.SeedPoint = Vec3(50.0, 60.0, 10.0);
-  EXPECT_NE(Message([&] { SegmentLumen(hu.data(), g, o); }).find("seed point"), std::string::npos);
+  EXPECT_NE(ErrorMessage([&] { SegmentLumen(hu.data(), g, o); }).find("seed point"), std::string::npos);
 }
 
 TEST(LumenMask, RefusesATinyLargestComponent)
@@ -153,7 +143,7 @@ TEST(LumenMask, RefusesATinyLargestComponent)
   scene.HasLung = false;
   const ImagingGrid g = SceneGrid();
   const std::vector<float> hu = testscene::Sample(g, [&](const Vec3& p) { return scene.HU(p); });
-  EXPECT_NE(Message([&] { SegmentLumen(hu.data(), g); }).find("less than MinLumenVolume"),
+  EXPECT_NE(ErrorMessage([&] { SegmentLumen(hu.data(), g); }).find("less than MinLumenVolume"),
     std::string::npos);
   LumenSegmentationOptions o;
   o.MinLumenVolume = 50.0;
@@ -217,36 +207,36 @@ TEST(LumenMask, RefusesBadInput)
 
   // No voxel below -800 HU (e.g. raw unsigned values, or a phantom of tissue only).
   std::vector<float> tissue(hu.size(), 40.0f);
-  EXPECT_NE(Message([&] { SegmentLumen(tissue.data(), g); }).find("no lumen air"), std::string::npos);
+  EXPECT_NE(ErrorMessage([&] { SegmentLumen(tissue.data(), g); }).find("no lumen air"), std::string::npos);
   // All air outside the body.
   std::vector<float> outside = testscene::Sample(g, [&](const Vec3& p) {
     const double bx = (p[0] - 50.0) / 46.0, by = (p[1] - 40.0) / 36.0;
     return bx * bx + by * by < 1.0 ? 40.0 : -1000.0;
   });
-  EXPECT_NE(Message([&] { SegmentLumen(outside.data(), g); }).find("no air inside the body"),
+  EXPECT_NE(ErrorMessage([&] { SegmentLumen(outside.data(), g); }).find("no air inside the body"),
     std::string::npos);
   // Non-finite voxels.
   std::vector<float> nan = hu;
   nan[7] = std::numeric_limits<float>::quiet_NaN();
-  EXPECT_NE(Message([&] { SegmentLumen(nan.data(), g); }).find("non-finite"), std::string::npos);
+  EXPECT_NE(ErrorMessage([&] { SegmentLumen(nan.data(), g); }).find("non-finite"), std::string::npos);
   // Empty grid, null buffer, bad options.
   ImagingGrid empty = g;
   empty.Dimensions[2] = 0;
-  EXPECT_NE(Message([&] { SegmentLumen(hu.data(), empty); }).find("empty"), std::string::npos);
-  EXPECT_NE(Message([&] { SegmentLumen(static_cast<const float*>(nullptr), g); }).find("null"),
+  EXPECT_NE(ErrorMessage([&] { SegmentLumen(hu.data(), empty); }).find("empty"), std::string::npos);
+  EXPECT_NE(ErrorMessage([&] { SegmentLumen(static_cast<const float*>(nullptr), g); }).find("null"),
     std::string::npos);
   LumenSegmentationOptions o;
   o.Connectivity = 4;
-  EXPECT_NE(Message([&] { SegmentLumen(hu.data(), g, o); }).find("connectivity"), std::string::npos);
+  EXPECT_NE(ErrorMessage([&] { SegmentLumen(hu.data(), g, o); }).find("connectivity"), std::string::npos);
   o = LumenSegmentationOptions();
   o.AirThreshold = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_NE(Message([&] { SegmentLumen(hu.data(), g, o); }).find("not finite"), std::string::npos);
+  EXPECT_NE(ErrorMessage([&] { SegmentLumen(hu.data(), g, o); }).find("not finite"), std::string::npos);
   o = LumenSegmentationOptions();
   o.GrowthThreshold = -900.0;
-  EXPECT_NE(Message([&] { SegmentLumen(hu.data(), g, o); }).find("GrowthThreshold"), std::string::npos);
+  EXPECT_NE(ErrorMessage([&] { SegmentLumen(hu.data(), g, o); }).find("GrowthThreshold"), std::string::npos);
   ImagingGrid singular = g;
   singular.Direction.col(2) = singular.Direction.col(0);
-  EXPECT_NE(Message([&] { SegmentLumen(hu.data(), singular); }).find("singular"), std::string::npos);
+  EXPECT_NE(ErrorMessage([&] { SegmentLumen(hu.data(), singular); }).find("singular"), std::string::npos);
 }
 
 TEST(LumenMask, Int16AndDoubleGiveTheSameMask)

@@ -7,6 +7,7 @@
 #include "tubemapError.h"
 #include "tubemapMapNavigation.h"
 #include "tubemapNavigationTestMeshes.h"
+#include "../../Common/Testing/tubemapTestSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -17,6 +18,7 @@
 #include <limits>
 
 using namespace tubemap;
+using testsupport::ErrorMessage;
 
 namespace
 {
@@ -165,29 +167,18 @@ TEST(MapNavigation, OutsideTheMapAndBadInput)
   EXPECT_THROW(nav.RayToMap(pts, Polyline3(2, Vec3(1, 0, 0)), {}), Error);
 
   // Construction errors name the problem.
-  auto message = [](auto&& f) {
-    try
-    {
-      f();
-    }
-    catch (const Error& e)
-    {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  EXPECT_NE(message([&] { MapNavigation(c.Map, c.Surface, c.Camera, {}); }).find("no triangle"),
+  EXPECT_NE(ErrorMessage([&] { MapNavigation(c.Map, c.Surface, c.Camera, {}); }).find("no triangle"),
     std::string::npos);
   Polyline3 shortCamera(c.Camera.begin(), c.Camera.end() - 1);
-  EXPECT_NE(message([&] { MapNavigation(c.Map, c.Surface, shortCamera, c.Triangles); }).find("must match"),
+  EXPECT_NE(ErrorMessage([&] { MapNavigation(c.Map, c.Surface, shortCamera, c.Triangles); }).find("must match"),
     std::string::npos);
   std::vector<Triangle> bad = c.Triangles;
   bad[5][1] = 100000;
-  EXPECT_NE(message([&] { MapNavigation(c.Map, c.Surface, c.Camera, bad); }).find("triangle 5"),
+  EXPECT_NE(ErrorMessage([&] { MapNavigation(c.Map, c.Surface, c.Camera, bad); }).find("triangle 5"),
     std::string::npos);
   Polyline3 nanSurface = c.Surface;
   nanSurface[7].y() = nan;
-  EXPECT_NE(message([&] { MapNavigation(c.Map, nanSurface, c.Camera, c.Triangles); }).find("point 7"),
+  EXPECT_NE(ErrorMessage([&] { MapNavigation(c.Map, nanSurface, c.Camera, c.Triangles); }).find("point 7"),
     std::string::npos);
   MapNavigationOptions negative;
   negative.MapSnapDistance = -1;

@@ -5,6 +5,7 @@
 #include "tubemapProjection.h"
 #include "tubemapResample.h"
 #include "tubemapSkeletonLayout.h"
+#include "../../Common/Testing/tubemapTestSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -13,27 +14,15 @@
 #include <string>
 
 using namespace tubemap;
+using testsupport::ErrorMessage;
 
 namespace
 {
-template <class F>
-std::string ErrorOf(F&& f)
-{
-  try
-  {
-    f();
-  }
-  catch (const Error& e)
-  {
-    return e.what();
-  }
-  return "(no error)";
-}
 
 #define EXPECT_ERROR_CONTAINS(expr, text)                                                          \
   do                                                                                               \
   {                                                                                                \
-    const std::string msg_ = ErrorOf([&] { (void)(expr); });                                       \
+    const std::string msg_ = ErrorMessage([&] { (void)(expr); });                                       \
     EXPECT_NE(msg_.find(text), std::string::npos) << "message: " << msg_;                          \
   } while (0)
 
