@@ -33,7 +33,7 @@ import numpy as np
 import vtk
 from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 
-from tubemap_testing import SKIP
+from tubemap_testing import SKIP, read_polydata
 
 # Cases that expose a defect today: name -> what is wrong (see the report of issue 9).
 KNOWN_DEFECTS = {
@@ -140,13 +140,6 @@ def expect_map(args, out):
 
 
 # ---- input builders -------------------------------------------------------------------------
-def read_poly(path):
-    r = vtk.vtkXMLPolyDataReader()
-    r.SetFileName(path)
-    r.Update()
-    return r.GetOutput()
-
-
 def mesh_arrays(pd):
     pts = vtk_to_numpy(pd.GetPoints().GetData()).astype(np.float64)
     conn = vtk_to_numpy(pd.GetPolys().GetConnectivityArray()).astype(np.int64)
@@ -187,7 +180,7 @@ def write_centerline(path, pts, radius=None):
 
 
 def centerline_arrays(path):
-    pd = read_poly(path)
+    pd = read_polydata(path)
     pts = vtk_to_numpy(pd.GetPoints().GetData()).astype(np.float64).copy()
     r = pd.GetPointData().GetArray("Radius")
     return pts, (vtk_to_numpy(r).astype(np.float64).copy() if r is not None else None)
@@ -319,7 +312,7 @@ def setup(tmp):
     C.mesh = os.path.join(ph, "surface.vtp")
     C.centerline = os.path.join(ph, "centerline.vtp")
     C.dicom = os.path.join(ph, "dicom")
-    C.pts, C.tris = mesh_arrays(read_poly(C.mesh))
+    C.pts, C.tris = mesh_arrays(read_polydata(C.mesh))
     C.cl, C.radius = centerline_arrays(C.centerline)
     C.n = 0
     C.baseline = None
@@ -339,12 +332,12 @@ def baseline():
     if C.baseline is None:
         out = path("baseline")
         expect_map(["map", "--mesh", C.mesh, "--centerline", C.centerline], out)
-        C.baseline = vtk_to_numpy(read_poly(os.path.join(out, "map.vtp")).GetPoints().GetData()).copy()
+        C.baseline = vtk_to_numpy(read_polydata(os.path.join(out, "map.vtp")).GetPoints().GetData()).copy()
     return C.baseline
 
 
 def map_points(out):
-    return vtk_to_numpy(read_poly(os.path.join(out, "map.vtp")).GetPoints().GetData()).copy()
+    return vtk_to_numpy(read_polydata(os.path.join(out, "map.vtp")).GetPoints().GetData()).copy()
 
 
 def mesh_case(pts, tris, code, phrase, extra=None):
@@ -565,7 +558,7 @@ def _():
     require(rep["input"]["cells_triangulated"] == quads and rep["valid"],
             "cells_triangulated %s (%d quads), valid %s" % (rep["input"]["cells_triangulated"], quads, rep["valid"]))
     # The same surface as triangle strips (vtkStripper).
-    pd = read_poly(C.mesh)
+    pd = read_polydata(C.mesh)
     st = vtk.vtkStripper()
     st.SetInputData(pd)
     st.Update()

@@ -14,18 +14,11 @@ import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 import tubemap
 
-from tubemap_testing import check
+from tubemap_testing import check, read_polydata
 
 script = os.path.join(os.environ["TUBEMAP_SOURCE_DIR"], "Examples", "Python", "step_by_step.py")
 cli = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
 check(os.path.exists(cli), "the tubemap command is built (%s)" % cli)
-
-
-def read(path):
-    r = vtk.vtkXMLPolyDataReader()
-    r.SetFileName(path)
-    r.Update()
-    return r.GetOutput()
 
 
 def same_map(name, a, b):
@@ -69,7 +62,7 @@ with tempfile.TemporaryDirectory() as tmp:
         check(res.returncode == 0, "%s: the example runs (%s)" % (name, res.stderr.strip()[-300:]))
         rep = json.loads(res.stdout.strip().splitlines()[-1])
         for f in rep["files"]:
-            d = read(os.path.join(out, f))
+            d = read_polydata(os.path.join(out, f))
             check(d.GetNumberOfPoints() > 0, "%s: %s is written (%d points)" % (name, f, d.GetNumberOfPoints()))
         check(len(rep["files"]) >= 14 and "surface_rectangle.vtp" in rep["files"] and "deformed_target.vtp" in rep["files"],
               "%s: every intermediate is written (%d files)" % (name, len(rep["files"])))
@@ -77,7 +70,7 @@ with tempfile.TemporaryDirectory() as tmp:
         res = subprocess.run([cli, "map", "--mesh", mesh, "--centerline", centerline, "--out", cli_out,
                               "--no-render", "--quiet"], capture_output=True, text=True)
         check(res.returncode == 0, "%s: tubemap map runs (%s)" % (name, res.stderr.strip()[-300:]))
-        same_map(name, read(os.path.join(out, "map.vtp")), read(os.path.join(cli_out, "map.vtp")))
+        same_map(name, read_polydata(os.path.join(out, "map.vtp")), read_polydata(os.path.join(cli_out, "map.vtp")))
 
     res = subprocess.run([sys.executable, script, "--mesh", "/nonexistent.vtp", "--centerline", files["centerline"],
                           "--out", os.path.join(tmp, "bad")], capture_output=True, text=True)

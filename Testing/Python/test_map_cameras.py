@@ -16,19 +16,12 @@ import numpy as np
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy, numpy_to_vtk
 
-from tubemap_testing import SKIP, check
+from tubemap_testing import SKIP, check, read_polydata
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Sweeps"))
 import phantom_case  # noqa: E402
 
 tool = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
-
-
-def read(path):
-    reader = vtk.vtkXMLPolyDataReader() if path.endswith(".vtp") else vtk.vtkPolyDataReader()
-    reader.SetFileName(path)
-    reader.Update()
-    return reader.GetOutput()
 
 
 def run(args):
@@ -37,7 +30,7 @@ def run(args):
 
 
 def judge(name, map_vtp, surface, centerline_points):
-    pd = read(map_vtp)
+    pd = read_polydata(map_vtp)
     cam = vtk_to_numpy(pd.GetPointData().GetArray("CameraPosition")).astype(float)
     x3 = vtk_to_numpy(pd.GetPointData().GetArray("Position3D")).astype(float)
     tri = vtk_to_numpy(pd.GetPolys().GetConnectivityArray()).reshape(-1, 3)
@@ -80,8 +73,8 @@ with tempfile.TemporaryDirectory() as tmp:
     out = os.path.join(tmp, "phantom_map")
     run(["map", "--mesh", os.path.join(ph, "surface.vtp"), "--centerline",
          os.path.join(ph, "centerline.vtp"), "--out", out, "--no-render"])
-    line = vtk_to_numpy(read(os.path.join(ph, "centerline.vtp")).GetPoints().GetData()).astype(float)
-    judge("default phantom", os.path.join(out, "map.vtp"), read(os.path.join(ph, "surface.vtp")), line)
+    line = vtk_to_numpy(read_polydata(os.path.join(ph, "centerline.vtp")).GetPoints().GetData()).astype(float)
+    judge("default phantom", os.path.join(out, "map.vtp"), read_polydata(os.path.join(ph, "surface.vtp")), line)
 
     # Two of the random sweep's phantoms (test_random_phantoms_small.py): seed 13 has a tight bend.
     for seed in (7, 13):
@@ -90,8 +83,8 @@ with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "random%d_map" % seed)
         run(["map", "--mesh", os.path.join(rp, "surface.vtp"), "--centerline",
              os.path.join(rp, "centerline.vtp"), "--out", out, "--no-render"])
-        line = vtk_to_numpy(read(os.path.join(rp, "centerline.vtp")).GetPoints().GetData()).astype(float)
-        judge("random phantom %d" % seed, os.path.join(out, "map.vtp"), read(os.path.join(rp, "surface.vtp")), line)
+        line = vtk_to_numpy(read_polydata(os.path.join(rp, "centerline.vtp")).GetPoints().GetData()).astype(float)
+        judge("random phantom %d" % seed, os.path.join(out, "map.vtp"), read_polydata(os.path.join(rp, "surface.vtp")), line)
 
     colon = os.path.join(os.environ.get("TUBEMAP_DATA_DIR", ""), "gca-colon")
     mesh = os.path.join(colon, "large_intestine_100k.vtk")
@@ -100,7 +93,7 @@ with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "colon_map")
         run(["map", "--mesh", mesh, "--centerline", path, "--out", out, "--no-render"])
         line = np.array(json.load(open(path))["points"], dtype=float)
-        judge("real 100k colon", os.path.join(out, "map.vtp"), read(mesh), line)
+        judge("real 100k colon", os.path.join(out, "map.vtp"), read_polydata(mesh), line)
     else:
         # Every phantom check above passed, but the colon could not be checked: skipped, not passed.
         print("SKIP (part): real colon absent (%s): only the phantom was checked" % colon)

@@ -15,7 +15,7 @@ import numpy as np
 import vtk
 import tubemap
 from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-from tubemap_testing import check
+from tubemap_testing import check, read_polydata
 
 tool = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
 FACES = 10000
@@ -35,13 +35,6 @@ def one_line_error(res, code, what, fragment=""):
 def polyline_length(poly):
     p = vtk_to_numpy(poly.GetPoints().GetData()).astype(float)
     return float(np.linalg.norm(np.diff(p, axis=0), axis=1).sum())
-
-
-def read_vtp(path):
-    r = vtk.vtkXMLPolyDataReader()
-    r.SetFileName(path)
-    r.Update()
-    return r.GetOutput()
 
 
 with tempfile.TemporaryDirectory() as tmp:
@@ -78,10 +71,10 @@ with tempfile.TemporaryDirectory() as tmp:
     faces = rep["surface"]["faces"]
     check(abs(faces - FACES) <= 0.02 * FACES and rep["input"]["faces"] == faces,
           "the surface decimated to %d faces (asked %d) is the map's input" % (faces, FACES))
-    true_line = read_vtp(os.path.join(ph, "centerline.vtp"))
+    true_line = read_polydata(os.path.join(ph, "centerline.vtp"))
     true_length = polyline_length(true_line)
     true_radius = vtk_to_numpy(true_line.GetPointData().GetArray("Radius"))
-    cl = read_vtp(os.path.join(out, "centerline.vtp"))
+    cl = read_polydata(os.path.join(out, "centerline.vtp"))
     length = polyline_length(cl)
     # The extracted path runs on into the end caps (up to a radius at each end) and wiggles a
     # little more than the true one.
@@ -127,7 +120,7 @@ with tempfile.TemporaryDirectory() as tmp:
           "the volume's map has no skeleton or boundary self-intersection")
     check(not os.path.exists(os.path.join(out2, "map.png")), "--no-render writes no map.png")
     for folder, what in ((out, "DICOM (HFS header's supine plane)"), (out2, "MetaImage (coronal plane of LPS)")):
-        fd = read_vtp(os.path.join(folder, "map.vtp")).GetFieldData()
+        fd = read_polydata(os.path.join(folder, "map.vtp")).GetFieldData()
         right = [fd.GetArray("ViewRight").GetComponent(0, k) for k in range(3)]
         up = [fd.GetArray("ViewUp").GetComponent(0, k) for k in range(3)]
         check(np.allclose(right, [1, 0, 0], atol=1e-12) and np.allclose(up, [0, 0, 1], atol=1e-12),

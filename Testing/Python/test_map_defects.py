@@ -18,23 +18,16 @@ import tempfile
 import numpy as np
 import vtk
 from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-from tubemap_testing import SKIP, check
+from tubemap_testing import SKIP, check, read_polydata
 
 TOOL = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
 DATA = os.environ.get("TUBEMAP_DATA_DIR", "")
 ZERO_AREA_RELATIVE = 1e-8  # of the overall map/3D area ratio, as documented for "zero_area_triangles"
 
 
-def read_poly(path):
-    r = vtk.vtkXMLPolyDataReader()
-    r.SetFileName(path)
-    r.Update()
-    return r.GetOutput()
-
-
 def independent_counts(map_path):
     """(flipped, zero-area) triangles of map.vtp: orientation against the majority's sign."""
-    pd = read_poly(map_path)
+    pd = read_polydata(map_path)
     p = vtk_to_numpy(pd.GetPoints().GetData()).astype(np.float64)[:, :2]
     t = vtk_to_numpy(pd.GetPolys().GetConnectivityArray()).astype(np.int64).reshape(-1, 3)
     a, b, c = p[t[:, 0]], p[t[:, 1]], p[t[:, 2]]
@@ -113,7 +106,7 @@ def main():
                               "--spacing", "4", "--noise", "0", "--polyps", "none", "--quiet"],
                              capture_output=True, text=True)
         check(res.returncode == 0, "phantom written (%s)" % res.stderr.strip())
-        pd = read_poly(os.path.join(ph, "centerline.vtp"))
+        pd = read_polydata(os.path.join(ph, "centerline.vtp"))
         pts = vtk_to_numpy(pd.GetPoints().GetData()).astype(np.float64)
         rad = vtk_to_numpy(pd.GetPointData().GetArray("Radius")).astype(np.float64)
         # The last 30 points walked back again: a 180-degree cusp at the end.

@@ -16,16 +16,14 @@ TUBEMAP_INVARIANCE_STRICT=1 makes the known defects fail too.
 import json
 import os
 import shutil
-import subprocess
 import sys
 import tempfile
-import time
 
 import numpy as np
 import vtk
 from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 
-from tubemap_testing import SKIP
+from tubemap_testing import SKIP, read_polydata, run_timed
 
 # Comparisons that fail today: name -> the defect (reported in issue 9, with the figures).
 # Fixed: "scale x1000", "scale x0.001" and "rigid rotation" (round-off decided Dijkstra and
@@ -40,19 +38,7 @@ RELATIVE = 1e-6
 
 
 def run(args, timeout=300):
-    t0 = time.time()
-    try:
-        res = subprocess.run([TOOL] + args + ["--quiet"], capture_output=True, text=True, timeout=timeout)
-    except subprocess.TimeoutExpired:
-        return None, "no exit after %d s" % timeout, time.time() - t0
-    return res.returncode, res.stderr.strip(), time.time() - t0
-
-
-def read_poly(path):
-    r = vtk.vtkXMLPolyDataReader()
-    r.SetFileName(path)
-    r.Update()
-    return r.GetOutput()
+    return run_timed([TOOL] + args + ["--quiet"], timeout)
 
 
 def write_poly(path, pd, pts):
@@ -95,7 +81,7 @@ def the_map(tmp, tag, mesh, centerline, extra, timeout=300):
                          "--no-render"] + extra, timeout)
     if rc != 0:
         return None, "exit %s: %s (%.1f s)" % (rc, err[-300:], secs)
-    pd = read_poly(os.path.join(out, "map.vtp"))
+    pd = read_polydata(os.path.join(out, "map.vtp"))
     rep = json.load(open(os.path.join(out, "report.json")))
     ids = pd.GetPointData().GetArray("OriginalVertexId")
     ids = vtk_to_numpy(ids).astype(np.int64).copy() if ids is not None else None
@@ -223,7 +209,7 @@ def colon_checks(tmp):
         verdict("colon reference map", False, info)
         return
     print("colon reference map: %d points, %s" % (len(ref[0]), info))
-    check_transforms(tmp, "colon ", read_poly(mesh), read_poly(cl), ref, timeout=120)
+    check_transforms(tmp, "colon ", read_polydata(mesh), read_polydata(cl), ref, timeout=120)
 
 
 def main():
@@ -267,7 +253,7 @@ def main():
         # 3. Scaled by 1000 and by 0.001; 4. rigidly rotated, the view plane rotated alike. The
         # x1000 colon is 1.5 km long at the default 1 mm resampling: bounded, a slow run is a
         # finding too.
-        check_transforms(tmp, "", read_poly(mesh), read_poly(cl), base, timeout=30)
+        check_transforms(tmp, "", read_polydata(mesh), read_polydata(cl), base, timeout=30)
 
         # 5. The same on the real colon.
         colon_checks(tmp)

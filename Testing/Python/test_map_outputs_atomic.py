@@ -46,7 +46,7 @@ import time
 
 import vtk
 
-from tubemap_testing import SKIP
+from tubemap_testing import SKIP, read_polydata
 
 TOOL = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
 TIMEOUT = 120         # seconds per run: a coarse map takes about 1 s, 3-4 s rendered at 4096
@@ -196,13 +196,6 @@ def earlier_run():
     return out
 
 
-def read_map(path_):
-    r = vtk.vtkXMLPolyDataReader()
-    r.SetFileName(path_)
-    r.Update()
-    return r.GetOutput()
-
-
 def far_volume():
     """A small CT 5 m away from the phantom: read fine, but it does not enclose the surface, so
     the renderer (after the map is computed) refuses it."""
@@ -339,7 +332,7 @@ def _():
     names = sorted(os.listdir(out))
     require(names == ["map.png", "map.vtp", "notes.txt", "report.json", "skeleton.png", "straight.png"],
             "outputs %s" % names)
-    m = read_map(os.path.join(out, "map.vtp"))
+    m = read_polydata(os.path.join(out, "map.vtp"))
     require(m.GetNumberOfPoints() == C.map_points and m.GetNumberOfPolys() > 0,
             "map.vtp reads back: %d points (expected %d)" % (m.GetNumberOfPoints(), C.map_points))
     require(not temporaries(C.tmp), "temporaries left: %s" % temporaries(C.tmp))
@@ -507,7 +500,7 @@ def main():
         if rc != 0:
             print("FAIL: reference map: %r" % lines)
             sys.exit(1)
-        C.map_points = read_map(os.path.join(ref, "map.vtp")).GetNumberOfPoints()
+        C.map_points = read_polydata(os.path.join(ref, "map.vtp")).GetNumberOfPoints()
         for name, fn in CASES:
             t0 = time.time()
             try:

@@ -1,6 +1,8 @@
 """Helpers shared by TubeMap's Python tests (run by ctest with /usr/bin/python3)."""
 import os
+import subprocess
 import sys
+import time
 
 SKIP = 77  # ctest SKIP_RETURN_CODE
 
@@ -36,6 +38,26 @@ def distances_to_polyline(points, line):
         t = np.clip(((p - a) * ab).sum(2) / l2, 0.0, 1.0)
         out[s:s + 256] = np.linalg.norm(a + t[..., None] * ab - p, axis=2).min(1)
     return out
+
+
+def read_polydata(path):
+    """The vtkPolyData in `path`: XML (.vtp) or, for any other ending, legacy VTK."""
+    import vtk
+    reader = vtk.vtkXMLPolyDataReader() if path.endswith(".vtp") else vtk.vtkPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
+def run_timed(command, timeout):
+    """Runs `command` (a list); (exit code, stripped stderr, seconds), the exit code None when it
+    did not exit within `timeout` seconds."""
+    t0 = time.time()
+    try:
+        res = subprocess.run(command, capture_output=True, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return None, "no exit after %d s" % timeout, time.time() - t0
+    return res.returncode, res.stderr.strip(), time.time() - t0
 
 
 class ErrorCapture:

@@ -29,7 +29,7 @@ import json
 import os
 import random
 import shutil
-import subprocess
+import sys
 import time
 
 import numpy as np
@@ -39,6 +39,10 @@ import vtk
 from vtk.util import numpy_support as ns
 
 import tubemap
+
+# The helpers shared with the ctest tests (Testing/Python/tubemap_testing.py).
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
+from tubemap_testing import read_polydata, run_timed  # noqa: E402
 
 POSITIONS = ["HFS", "HFP", "FFS", "FFP", "HFDL", "HFDR"]
 MM_PER_PIXEL = 0.35
@@ -79,22 +83,6 @@ def reproducer(p, tool="tubemap"):
     return ("%s phantom --out P %s && %s phantom --out C %s && %s map --mesh C/surface.vtp "
             "--centerline C/centerline.vtp --dicom C/dicom --out M --no-render --threads 1"
             % (tool, " ".join(phantom_args(p)), tool, " ".join(phantom_args(p, False)), tool))
-
-
-def _run(tool, args, timeout):
-    t0 = time.time()
-    try:
-        res = subprocess.run([tool] + args, capture_output=True, text=True, timeout=timeout)
-    except subprocess.TimeoutExpired:
-        return None, "no exit after %d s" % timeout, time.time() - t0
-    return res.returncode, res.stderr.strip(), time.time() - t0
-
-
-def read_poly(path):
-    r = vtk.vtkXMLPolyDataReader()
-    r.SetFileName(path)
-    r.Update()
-    return r.GetOutput()
 
 
 def map_points(pd):
@@ -322,7 +310,7 @@ class PolypDome:
 
 def read_centerline(path):
     """Points, ArcLength and Radius of a phantom's centerline.vtp."""
-    pd = read_poly(path)
+    pd = read_polydata(path)
     arr = pd.GetPointData()
     return (map_points(pd), ns.vtk_to_numpy(arr.GetArray(tubemap.arraynames.ArcLength)).astype(float),
             ns.vtk_to_numpy(arr.GetArray(tubemap.arraynames.Radius)).astype(float))
@@ -453,7 +441,7 @@ def run_case(tool, seed, workdir, threads_check=None, timeout=600, keep=False, c
         wp, wc, wm = (os.path.join(workdir, n) for n in ("polyps", "clean", "map"))
         for tag, out, args in (("phantom_polyps", wp, phantom_args(p)),
                                ("phantom_clean", wc, phantom_args(p, False))):
-            rc, err, secs = _run(tool, ["phantom", "--out", out] + args, timeout)
+            rc, err, secs = run_timed([tool] + ["phantom", "--out", out] + args, timeout)
             res["seconds"][tag] = round(secs, 2)
             if rc != 0:
                 fail("%s: exit %s: %s" % (tag, rc, err[-300:]))
@@ -461,7 +449,7 @@ def run_case(tool, seed, workdir, threads_check=None, timeout=600, keep=False, c
         map_args = ["map", "--mesh", os.path.join(wc, "surface.vtp"), "--centerline",
                     os.path.join(wc, "centerline.vtp"), "--dicom", os.path.join(wc, "dicom"),
                     "--no-render", "--quiet"]
-        rc, err, secs = _run(tool, map_args + ["--out", wm, "--threads", "1"], timeout)
+        rc, err, secs = run_timed([tool] + map_args + ["--out", wm, "--threads", "1"], timeout)
         res["seconds"]["map"] = round(secs, 2)
         if rc != 0:
             fail("map: exit %s: %s" % (rc, err[-300:]))
@@ -478,15 +466,15 @@ def run_case(tool, seed, workdir, threads_check=None, timeout=600, keep=False, c
             v = fig[k]
             if v is None or not np.isfinite(float(v)):
                 fail("report.json %s is %s" % (k, v))
-        mesh = read_poly(os.path.join(wm, "map.vtp"))
+        mesh = read_polydata(os.path.join(wm, "map.vtp"))
         if threads_check is not None:
             w2 = os.path.join(workdir, "map_t%d" % threads_check)
-            rc, err, secs = _run(tool, map_args + ["--out", w2, "--threads", str(threads_check)], timeout)
+            rc, err, secs = run_timed([tool] + map_args + ["--out", w2, "--threads", str(threads_check)], timeout)
             res["seconds"]["map_threads_%d" % threads_check] = round(secs, 2)
             if rc != 0:
                 fail("map --threads %d: exit %s: %s" % (threads_check, rc, err[-300:]))
             else:
-                a, b = map_points(mesh), map_points(read_poly(os.path.join(w2, "map.vtp")))
+                a, b = map_points(mesh), map_points(read_polydata(os.path.join(w2, "map.vtp")))
                 same = a.shape == b.shape and bool(np.array_equal(a, b))
                 res["threads_bitwise_identical"] = same
                 if not same:

@@ -30,12 +30,16 @@ import math
 import os
 import random
 import shutil
-import subprocess
+import sys
 import time
 
 import numpy as np
 import vtk
 from vtk.util import numpy_support as ns
+
+# The helpers shared with the ctest tests (Testing/Python/tubemap_testing.py).
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
+from tubemap_testing import read_polydata, run_timed  # noqa: E402
 
 PERTURBATIONS = ["cusp", "loop", "reversed", "resample_0.2", "resample_10", "jitter", "offset",
                  "duplicates"]
@@ -46,14 +50,7 @@ TRUE_SURFACE = ["--rings", "3", "--ring-vertices", "32"]  # the phantom's coarse
 
 
 # ---------------------------------------------------------------- independent defect count
-def read_poly(path):
-    if path.endswith(".vtp"):
-        r = vtk.vtkXMLPolyDataReader()
-    else:
-        r = vtk.vtkPolyDataReader()
-    r.SetFileName(path)
-    r.Update()
-    return r.GetOutput()
+read_poly = read_polydata  # the name the sweeps and tests use
 
 
 def triangles(pd):
@@ -250,12 +247,8 @@ def perturb(kind, pts, rad, rng, offset_fraction=None):
 
 # ---------------------------------------------------------------- running tubemap
 def run_tool(tool, args, timeout):
-    t0 = time.time()
-    try:
-        res = subprocess.run([tool] + args, capture_output=True, text=True, timeout=timeout)
-    except subprocess.TimeoutExpired:
-        return {"rc": None, "stderr": "no exit after %d s" % timeout, "seconds": round(time.time() - t0, 2)}
-    return {"rc": res.returncode, "stderr": res.stderr.strip(), "seconds": round(time.time() - t0, 2)}
+    rc, err, seconds = run_timed([tool] + args, timeout)
+    return {"rc": rc, "stderr": err, "seconds": round(seconds, 2)}
 
 
 def judge_map(out, run):
