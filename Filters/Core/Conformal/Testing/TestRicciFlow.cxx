@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tubemapConformalTestMeshes.h"
+#include "../../Common/Testing/tubemapTestSupport.h"
 #include "tubemapFoldRepair.h"
 #include "tubemapIntrinsicTriangulation.h"
 #include "tubemapQuadrilateralModulus.h"
@@ -13,6 +14,7 @@
 #include <string>
 
 using namespace tubemap;
+using testsupport::ErrorMessage;
 
 namespace
 {
@@ -65,18 +67,6 @@ TEST(ConformalRicciFlow, FrustumModulusConverges)
 
 namespace
 {
-std::string ErrorOf(const std::function<void()>& f)
-{
-  try
-  {
-    f();
-  }
-  catch (const Error& e)
-  {
-    return e.what();
-  }
-  return "no error";
-}
 
 // A cut cylinder bent and bulged smoothly: no holes, analytic-free but smooth.
 conformal_test::SlicedDisk CurvedOpenTube(int around)
@@ -115,21 +105,21 @@ TEST(ConformalRicciFlow, TargetsSatisfyGaussBonnetAndNeedFourCorners)
   std::vector<Index> three(d.Corners.begin(), d.Corners.begin() + 3);
   std::vector<Index> five = d.Corners;
   five.push_back(d.Loop[1]);
-  EXPECT_NE(ErrorOf([&] { RectangleTargetCurvatures(boundary, three); }).find("exactly 4"), std::string::npos);
-  EXPECT_NE(ErrorOf([&] { RicciFlowToRectangle(d.Mesh, d.Loop, five); }).find("exactly 4"), std::string::npos);
+  EXPECT_NE(ErrorMessage([&] { RectangleTargetCurvatures(boundary, three); }).find("exactly 4"), std::string::npos);
+  EXPECT_NE(ErrorMessage([&] { RicciFlowToRectangle(d.Mesh, d.Loop, five); }).find("exactly 4"), std::string::npos);
   std::vector<Index> repeated = { d.Corners[0], d.Corners[0], d.Corners[2], d.Corners[3] };
-  EXPECT_NE(ErrorOf([&] { RicciFlowToRectangle(d.Mesh, d.Loop, repeated); }).find("corner"), std::string::npos);
+  EXPECT_NE(ErrorMessage([&] { RicciFlowToRectangle(d.Mesh, d.Loop, repeated); }).find("corner"), std::string::npos);
   std::vector<Index> unordered = { d.Corners[0], d.Corners[2], d.Corners[1], d.Corners[3] };
-  EXPECT_NE(ErrorOf([&] { RicciFlowToRectangle(d.Mesh, d.Loop, unordered); }).find("loop order"), std::string::npos);
+  EXPECT_NE(ErrorMessage([&] { RicciFlowToRectangle(d.Mesh, d.Loop, unordered); }).find("loop order"), std::string::npos);
   std::vector<Index> interior = d.Corners;
   interior[1] = 2 * 9 + 3; // ring 2 of 0..4: not on the boundary
-  EXPECT_NE(ErrorOf([&] { RicciFlowToRectangle(d.Mesh, d.Loop, interior); }).find("not on the boundary"), std::string::npos);
+  EXPECT_NE(ErrorMessage([&] { RicciFlowToRectangle(d.Mesh, d.Loop, interior); }).find("not on the boundary"), std::string::npos);
   std::vector<Index> badLoop = d.Loop;
   std::swap(badLoop[2], badLoop[3]);
-  EXPECT_NE(ErrorOf([&] { RicciFlowToRectangle(d.Mesh, badLoop, d.Corners); }).find("boundary order"), std::string::npos);
+  EXPECT_NE(ErrorMessage([&] { RicciFlowToRectangle(d.Mesh, badLoop, d.Corners); }).find("boundary order"), std::string::npos);
   badLoop = d.Loop;
   badLoop.pop_back();
-  EXPECT_NE(ErrorOf([&] { RicciFlowToRectangle(d.Mesh, badLoop, d.Corners); }).find("vertices but"), std::string::npos);
+  EXPECT_NE(ErrorMessage([&] { RicciFlowToRectangle(d.Mesh, badLoop, d.Corners); }).find("vertices but"), std::string::npos);
 }
 
 TEST(ConformalRicciFlow, ReversedLoopMirrorsTheMap)
@@ -290,7 +280,7 @@ TEST(ConformalRicciFlow, NonConvergenceIsReported)
   const conformal_test::SlicedDisk d = CurvedOpenTube(16);
   RicciFlowOptions o;
   o.MaxIterations = 1;
-  const std::string msg = ErrorOf([&] { RicciFlowToRectangle(d.Mesh, d.Loop, d.Corners, o); });
+  const std::string msg = ErrorMessage([&] { RicciFlowToRectangle(d.Mesh, d.Loop, d.Corners, o); });
   EXPECT_NE(msg.find("did not converge"), std::string::npos) << msg;
   EXPECT_NE(msg.find("after 1 iterations"), std::string::npos) << msg;
 }

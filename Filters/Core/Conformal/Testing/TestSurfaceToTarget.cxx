@@ -17,18 +17,7 @@ using testsupport::ErrorMessage;
 
 namespace
 {
-conformal_test::SlicedDisk RandomTube(std::uint32_t seed, int around = 16, int rings = 60)
-{
-  conformal_test::TubeShape shape;
-  shape.Length = 12.0;
-  shape.Radius = 1.0;
-  shape.Bend = 0.25;
-  shape.RadiusVariation = 0.35;
-  shape.Folds = 0.12;
-  shape.Seed = seed;
-  const TriMesh closed = conformal_test::CappedTube(shape, around, rings, 4);
-  return conformal_test::SliceAlongShortestPath(closed, 0, 1);
-}
+using conformal_test::RandomSlicedTube;
 
 // The boundary correspondence of a map built with SplitBoundary: S2's boundary loop runs
 // through the polygon vertices in order with Steiner points between them; each Steiner point
@@ -93,7 +82,7 @@ TEST(ConformalSurfaceToTarget, RandomTubesOnRandomRibbonsHaveNoFolds)
   const int cases = 100;
   for (int seed = 1; seed <= cases; ++seed)
   {
-    const conformal_test::SlicedDisk d = RandomTube(static_cast<std::uint32_t>(seed));
+    const conformal_test::SlicedDisk d = RandomSlicedTube(static_cast<std::uint32_t>(seed));
     const Polyline2 ribbon = conformal_test::RibbonPolygon(d, 14.0, 0.9, 1.2, 1000u + seed);
     SurfaceToTargetMap m;
     ASSERT_NO_THROW(m = MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, ribbon)) << "seed " << seed;
@@ -136,7 +125,7 @@ TEST(ConformalSurfaceToTarget, WithoutBoundarySplitsTheTargetBoundaryIsThePolygo
   double minOff = 180, minOn = 180;
   for (int seed = 1; seed <= 10; ++seed)
   {
-    const conformal_test::SlicedDisk d = RandomTube(static_cast<std::uint32_t>(seed));
+    const conformal_test::SlicedDisk d = RandomSlicedTube(static_cast<std::uint32_t>(seed));
     const Polyline2 ribbon = conformal_test::RibbonPolygon(d, 14.0, 0.9, 1.2, 1000u + seed);
     SurfaceToTargetOptions o;
     o.Triangulation.SplitBoundary = false;
@@ -172,7 +161,7 @@ TEST(ConformalSurfaceToTarget, OwnRectangleAsTargetGivesPhi1)
   // When the target polygon is the surface's own rectangle D1 (its boundary vertices at their
   // D1 positions), phi2 is the identity, h is the identity (mean-value weights reproduce affine
   // maps) and f must equal phi1.
-  const conformal_test::SlicedDisk d = RandomTube(5, 12, 30);
+  const conformal_test::SlicedDisk d = RandomSlicedTube(5, 12, 30);
   const RicciFlowResult phi1 = RicciFlowToRectangle(d.Mesh, d.Loop, d.Corners);
   Polyline2 poly(d.Loop.size());
   for (std::size_t k = 0; k < d.Loop.size(); ++k)
@@ -191,7 +180,7 @@ TEST(ConformalSurfaceToTarget, OwnRectangleAsTargetGivesPhi1)
 
 TEST(ConformalSurfaceToTarget, BadInputIsRefused)
 {
-  const conformal_test::SlicedDisk d = RandomTube(3, 12, 30);
+  const conformal_test::SlicedDisk d = RandomSlicedTube(3, 12, 30);
   const Polyline2 ribbon = conformal_test::RibbonPolygon(d, 14.0, 0.9, 1.0, 7);
   // Boundary correspondence of the wrong size.
   Polyline2 shorter(ribbon.begin(), ribbon.end() - 1);
@@ -249,7 +238,7 @@ TEST(ConformalSurfaceToTarget, RandomTubesOnPinchedBentRibbonsHaveNoFolds)
   const int cases = 100;
   for (int seed = 1; seed <= cases; ++seed)
   {
-    const conformal_test::SlicedDisk d = RandomTube(static_cast<std::uint32_t>(seed));
+    const conformal_test::SlicedDisk d = RandomSlicedTube(static_cast<std::uint32_t>(seed));
     const Polyline2 ribbon =
       conformal_test::RibbonPolygon(d, 14.0, 0.9, 1.5, 1000u + seed, 0.7, 4.0);
     SurfaceToTargetMap m;
@@ -287,7 +276,7 @@ TEST(ConformalSurfaceToTarget, ImpossibleCornerTriangleIsNamed)
   // A ribbon so bent at its end that a surface triangle whose three vertices are all polygon
   // vertices (it cuts off a corner) is oriented the wrong way: no straight-line map with this
   // boundary exists, and the error says so instead of returning a folded map.
-  const conformal_test::SlicedDisk d = RandomTube(94);
+  const conformal_test::SlicedDisk d = RandomSlicedTube(94);
   const Polyline2 ribbon = conformal_test::RibbonPolygon(d, 14.0, 0.9, 1.8, 1094u, 0.8, 5.0);
   std::string msg = "no error";
   try

@@ -16,27 +16,11 @@ using namespace tubemap;
 using testsupport::ErrorMessage;
 using testsupport::NoError;
 
-namespace
-{
-
-conformal_test::SlicedDisk Tube(std::uint32_t seed)
-{
-  conformal_test::TubeShape shape;
-  shape.Length = 12.0;
-  shape.Radius = 1.0;
-  shape.Bend = 0.25;
-  shape.RadiusVariation = 0.35;
-  shape.Folds = 0.12;
-  shape.Seed = seed;
-  return conformal_test::SliceAlongShortestPath(conformal_test::CappedTube(shape, 16, 60, 4), 0, 1);
-}
-}
-
 TEST(ConformalSurfaceToTargetSteps, ChainedStepsEqualTheOneCallBitForBit)
 {
   for (std::uint32_t seed : { 2u, 9u })
   {
-    const conformal_test::SlicedDisk d = Tube(seed);
+    const conformal_test::SlicedDisk d = conformal_test::RandomSlicedTube(seed);
     const Polyline2 polygon = conformal_test::RibbonPolygon(d, 14.0, 0.9, 1.0, seed);
     const SurfaceToTargetOptions options;
     const SurfaceToTargetMap one = MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, polygon, options);
@@ -68,7 +52,7 @@ TEST(ConformalSurfaceToTargetSteps, ChainedStepsEqualTheOneCallBitForBit)
 
 TEST(ConformalSurfaceToTargetSteps, MismatchedInputsAreRefused)
 {
-  const conformal_test::SlicedDisk d = Tube(4);
+  const conformal_test::SlicedDisk d = conformal_test::RandomSlicedTube(4);
   const Polyline2 polygon = conformal_test::RibbonPolygon(d, 14.0, 0.9, 1.0, 4);
   const RicciFlowResult phi1 = RicciFlowToRectangle(d.Mesh, d.Loop, d.Corners);
   const TargetTriangulation s2 = TriangulateTargetDomain(polygon);

@@ -60,6 +60,10 @@ TriMesh CappedTube(const TubeShape& shape, int around, int rings, int capRings,
 // vertex), cut along the path (its left side gets the duplicated vertices).
 SlicedDisk SliceAlongShortestPath(const TriMesh& closed, Index start, Index end);
 
+// The random colon-like tube of the surface-to-target tests (length 12, radius 1, bend 0.25,
+// radius variation 0.35, folds 0.12, seeded), capped with 4 rings and sliced from pole to pole.
+SlicedDisk RandomSlicedTube(std::uint32_t seed, int around = 16, int rings = 60);
+
 // A ribbon of half-width halfWidth(s) around a random smooth skeleton of length `length`
 // (seeded; maxTurn bounds the tangent's angle, radians), whose boundary corresponds vertex for
 // vertex with disk.Loop: long-side vertices at their LoopParameter along the skeleton, offset

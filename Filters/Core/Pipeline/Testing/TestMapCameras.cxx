@@ -3,6 +3,7 @@
 // centerline, set back from its ends, and refusing bad input.
 #include "tubemapError.h"
 #include "tubemapMapCameras.h"
+#include "../../Common/Testing/tubemapTestSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -13,6 +14,7 @@
 #include <utility>
 
 using namespace tubemap;
+using testsupport::ErrorMessage;
 
 namespace
 {
@@ -189,35 +191,24 @@ TEST(MapCameras, BadInputIsRefused)
 {
   const RectangleMesh m = Rectangle(10, 3, 100.0, 30.0, 50.0, false);
   const Polyline3 line = BentLine(50.0, 30.0);
-  auto message = [](auto&& f) {
-    try
-    {
-      f();
-    }
-    catch (const Error& e)
-    {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
-  EXPECT_NE(message([&] { AssignMapCameras({}, m.Loop, m.Parameter, line); }).find("needs"),
+  EXPECT_NE(ErrorMessage([&] { AssignMapCameras({}, m.Loop, m.Parameter, line); }).find("needs"),
     std::string::npos);
-  EXPECT_NE(message([&] { AssignMapCameras(m.Positions, m.Loop, m.Parameter, Polyline3(1)); })
+  EXPECT_NE(ErrorMessage([&] { AssignMapCameras(m.Positions, m.Loop, m.Parameter, Polyline3(1)); })
               .find("centerline"),
     std::string::npos);
   std::vector<Index> badLoop = m.Loop;
   badLoop[2] = 100000;
-  EXPECT_NE(message([&] { AssignMapCameras(m.Positions, badLoop, m.Parameter, line); })
+  EXPECT_NE(ErrorMessage([&] { AssignMapCameras(m.Positions, badLoop, m.Parameter, line); })
               .find("out of range"),
     std::string::npos);
   std::vector<double> nanParameter = m.Parameter;
   nanParameter[static_cast<size_t>(m.Loop[3])] = std::nan("");
-  EXPECT_NE(message([&] { AssignMapCameras(m.Positions, m.Loop, nanParameter, line); })
+  EXPECT_NE(ErrorMessage([&] { AssignMapCameras(m.Positions, m.Loop, nanParameter, line); })
               .find("no skeleton parameter"),
     std::string::npos);
   Polyline2 nanPositions = m.Positions;
   nanPositions[7] = Vec2(std::nan(""), 0.0);
-  EXPECT_NE(message([&] { AssignMapCameras(nanPositions, m.Loop, m.Parameter, line); })
+  EXPECT_NE(ErrorMessage([&] { AssignMapCameras(nanPositions, m.Loop, m.Parameter, line); })
               .find("vertex 7"),
     std::string::npos);
   Polyline2 flat = m.Positions;
@@ -225,16 +216,16 @@ TEST(MapCameras, BadInputIsRefused)
   {
     p.x() = 5.0;
   }
-  EXPECT_NE(message([&] { AssignMapCameras(flat, m.Loop, m.Parameter, line); }).find("degenerate"),
+  EXPECT_NE(ErrorMessage([&] { AssignMapCameras(flat, m.Loop, m.Parameter, line); }).find("degenerate"),
     std::string::npos);
   MapCameraOptions negative;
   negative.EndSetback = -1.0;
-  EXPECT_NE(message([&] { AssignMapCameras(m.Positions, m.Loop, m.Parameter, line, negative); })
+  EXPECT_NE(ErrorMessage([&] { AssignMapCameras(m.Positions, m.Loop, m.Parameter, line, negative); })
               .find("setbacks"),
     std::string::npos);
   MapCameraOptions badSmoothing;
   badSmoothing.SmoothingLength = std::nan("");
-  EXPECT_NE(message([&] { AssignMapCameras(m.Positions, m.Loop, m.Parameter, line, badSmoothing); })
+  EXPECT_NE(ErrorMessage([&] { AssignMapCameras(m.Positions, m.Loop, m.Parameter, line, badSmoothing); })
               .find("smoothing length"),
     std::string::npos);
 }
