@@ -33,7 +33,7 @@ import numpy as np
 import vtk
 from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 
-from tubemap_testing import SKIP, read_polydata
+from tubemap_testing import SKIP, CaseFailure, read_polydata, run_case
 
 # Cases that expose a defect today: name -> what is wrong (see the report of issue 9).
 KNOWN_DEFECTS = {
@@ -63,10 +63,6 @@ def sanitizer_exit_code():
 
 
 SANITIZER_EXIT = sanitizer_exit_code()
-
-class CaseFailure(Exception):
-    pass
-
 
 def require(cond, message):
     if not cond:
@@ -340,6 +336,14 @@ def map_points(out):
     return vtk_to_numpy(read_polydata(os.path.join(out, "map.vtp")).GetPoints().GetData()).copy()
 
 
+def expect_clean_map(mesh_file):
+    """The defects of mesh_file are repaired away: a successful map with the clean map's points."""
+    out = outdir()
+    expect_map(["map", "--mesh", mesh_file, "--centerline", C.centerline], out)
+    m = map_points(out)
+    require(m.shape == baseline().shape, "map has %d points, the clean map %d" % (len(m), len(baseline())))
+
+
 def mesh_case(pts, tris, code, phrase, extra=None):
     f = write_poly(path("mesh.vtp"), pts, tris)
     return expect_refusal(["map", "--mesh", f, "--centerline", C.centerline] + (extra or []),
@@ -586,10 +590,7 @@ def _():
     pts = np.vstack([C.pts, C.pts])
     tris = C.tris.copy()
     tris[::2] += n  # every other face uses the copies: merging restores the clean mesh
-    out = outdir()
-    expect_map(["map", "--mesh", write_poly(path("dup.vtp"), pts, tris), "--centerline", C.centerline], out)
-    m = map_points(out)
-    require(m.shape == baseline().shape, "map has %d points, the clean map %d" % (len(m), len(baseline())))
+    expect_clean_map(write_poly(path("dup.vtp"), pts, tris))
 
 
 @case("zero-area triangles (dropped)")
@@ -603,10 +604,7 @@ def _():
         extra_tris.append([a, b, n + k])
     pts = np.vstack([C.pts, np.array(extra_pts)])
     tris = np.vstack([C.tris, np.array(extra_tris)])
-    out = outdir()
-    expect_map(["map", "--mesh", write_poly(path("slivers.vtp"), pts, tris), "--centerline", C.centerline], out)
-    m = map_points(out)
-    require(m.shape == baseline().shape, "map has %d points, the clean map %d" % (len(m), len(baseline())))
+    expect_clean_map(write_poly(path("slivers.vtp"), pts, tris))
 
 
 @case("4-triangle mesh (tetrahedron)")
@@ -1143,16 +1141,10 @@ def main():
                 print("KNOWN DEFECT (skipped): %s: %s" % (name, KNOWN_DEFECTS[name]))
                 skipped.append(name)
                 continue
-            t0 = time.time()
-            try:
-                fn()
+            if run_case(name, fn, "FAIL (known defect)" if name in KNOWN_DEFECTS else "FAIL"):
                 passed += 1
-                print("ok: %s (%.1f s)" % (name, time.time() - t0))
-            except CaseFailure as e:
-                tag = "FAIL (known defect)" if name in KNOWN_DEFECTS else "FAIL"
-                print("%s: %s: %s (%.1f s)" % (tag, name, e, time.time() - t0))
-                if name not in KNOWN_DEFECTS:
-                    failed.append(name)
+            elif name not in KNOWN_DEFECTS:
+                failed.append(name)
             sys.stdout.flush()
     finally:
         shutil.rmtree(tmp, ignore_errors=True)

@@ -21,9 +21,9 @@ import tempfile
 
 import numpy as np
 import vtk
-from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtk.util.numpy_support import vtk_to_numpy
 
-from tubemap_testing import SKIP, read_polydata, run_timed
+from tubemap_testing import SKIP, read_polydata, run_timed, with_points
 
 # Comparisons that fail today: name -> the defect (reported in issue 9, with the figures).
 # Fixed: "scale x1000", "scale x0.001" and "rigid rotation" (round-off decided Dijkstra and
@@ -42,12 +42,7 @@ def run(args, timeout=300):
 
 
 def write_poly(path, pd, pts):
-    out = vtk.vtkPolyData()
-    out.DeepCopy(pd)
-    p = vtk.vtkPoints()
-    p.SetDataTypeToDouble()
-    p.SetData(numpy_to_vtk(np.ascontiguousarray(pts, dtype=np.float64), deep=True))
-    out.SetPoints(p)
+    out = with_points(pd, pts)
     w = vtk.vtkXMLPolyDataWriter()
     w.SetFileName(path)
     w.SetInputData(out)

@@ -46,17 +46,13 @@ import time
 
 import vtk
 
-from tubemap_testing import SKIP, read_polydata
+from tubemap_testing import SKIP, CaseFailure, read_polydata, run_case
 
 TOOL = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
 TIMEOUT = 120         # seconds per run: a coarse map takes about 1 s, 3-4 s rendered at 4096
 REFUSE_SECONDS = 10   # an up-front refusal reads no input beyond the folder checks
 STAGING = ".tubemap-staging-"
 SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
-
-
-class CaseFailure(Exception):
-    pass
 
 
 def require(cond, message):
@@ -502,13 +498,9 @@ def main():
             sys.exit(1)
         C.map_points = read_polydata(os.path.join(ref, "map.vtp")).GetNumberOfPoints()
         for name, fn in CASES:
-            t0 = time.time()
-            try:
-                fn()
+            if run_case(name, fn):
                 passed += 1
-                print("ok: %s (%.1f s)" % (name, time.time() - t0))
-            except CaseFailure as e:
-                print("FAIL: %s: %s (%.1f s)" % (name, e, time.time() - t0))
+            else:
                 failed.append(name)
             sys.stdout.flush()
     finally:

@@ -26,7 +26,7 @@ import sys
 import tempfile
 import time
 
-from tubemap_testing import SKIP
+from tubemap_testing import SKIP, finish
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Sweeps"))
 import phantom_case  # noqa: E402
@@ -72,10 +72,6 @@ try:
 finally:
     shutil.rmtree(tmp, ignore_errors=True)
 print("total %.1f s" % (time.time() - t0))
-for f in failures:
-    print("FAIL: " + f)
-if failures:
-    sys.exit(1)
-print("ok: %d random phantoms: exit 0, zero flipped triangles, zero skeleton and boundary self-intersections, "
-      "every polyp visible in its predicted footprint, nothing above the noise level elsewhere, the rule fails "
-      "for polyps moved +-3 mm, --threads 1 and 2 bitwise identical" % len(CASES))
+finish(failures, "%d random phantoms: exit 0, zero flipped triangles, zero skeleton and boundary self-intersections, "
+                 "every polyp visible in its predicted footprint, nothing above the noise level elsewhere, the rule fails "
+                 "for polyps moved +-3 mm, --threads 1 and 2 bitwise identical" % len(CASES))

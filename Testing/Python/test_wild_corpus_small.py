@@ -25,7 +25,7 @@ import numpy as np
 import vtk
 from vtk.util import numpy_support as ns
 
-from tubemap_testing import SKIP
+from tubemap_testing import SKIP, finish, with_points
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Sweeps"))
 import wild_case  # noqa: E402
@@ -69,12 +69,7 @@ def control(map_path, tmp):
     p[a] = p[b]                      # the triangles on edge a-b collapse
     u, v = t[2 * len(t) // 3][:2]    # swapping two vertices folds their triangles
     p[[u, v]] = p[[v, u]]
-    out = vtk.vtkPolyData()
-    out.DeepCopy(pd)
-    pts = vtk.vtkPoints()
-    pts.SetDataTypeToDouble()
-    pts.SetData(ns.numpy_to_vtk(np.ascontiguousarray(p), deep=True))
-    out.SetPoints(pts)
+    out = with_points(pd, p)
     w = vtk.vtkXMLPolyDataWriter()
     bad = os.path.join(tmp, "control.vtp")
     w.SetFileName(bad)
@@ -128,9 +123,5 @@ try:
 finally:
     shutil.rmtree(tmp, ignore_errors=True)
 print("total %.1f s" % (time.time() - t0))
-for f in failures:
-    print("FAIL: " + f)
-if failures:
-    sys.exit(1)
-print("ok: %d wild-corpus cases: no crash or hang, report.json's verdict matches the independent count, "
-      "every known-clean map clean; the independent count sees the control's defects" % len(CASES))
+finish(failures, "%d wild-corpus cases: no crash or hang, report.json's verdict matches the independent count, "
+                 "every known-clean map clean; the independent count sees the control's defects" % len(CASES))

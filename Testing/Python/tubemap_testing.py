@@ -25,6 +25,32 @@ def check(condition, message):
     print("ok: " + message)
 
 
+def finish(failures, ok_message):
+    """Ends a test that collects its failures: prints each as FAIL and exits 1, or prints ok."""
+    for f in failures:
+        print("FAIL: " + f)
+    if failures:
+        sys.exit(1)
+    print("ok: " + ok_message)
+
+
+class CaseFailure(Exception):
+    """A case of a catalogue test (a list of named cases) that does not hold."""
+
+
+def run_case(name, fn, fail_tag="FAIL"):
+    """Runs one case of a catalogue: True when fn() returns, False (printed with `fail_tag`) when
+    it raises CaseFailure; each outcome printed with its time."""
+    t0 = time.time()
+    try:
+        fn()
+    except CaseFailure as e:
+        print("%s: %s: %s (%.1f s)" % (fail_tag, name, e, time.time() - t0))
+        return False
+    print("ok: %s (%.1f s)" % (name, time.time() - t0))
+    return True
+
+
 def distances_to_polyline(points, line):
     """Distance from each point (n x 3) to the polyline `line` (segments between consecutive
     points), in blocks of 256 points to bound the memory."""
@@ -47,6 +73,21 @@ def read_polydata(path):
     reader.SetFileName(path)
     reader.Update()
     return reader.GetOutput()
+
+
+def with_points(pd, points):
+    """A deep copy of the vtkPolyData `pd` with its points replaced by `points` (n x 3, stored as
+    doubles)."""
+    import numpy as np
+    import vtk
+    from vtk.util.numpy_support import numpy_to_vtk
+    out = vtk.vtkPolyData()
+    out.DeepCopy(pd)
+    p = vtk.vtkPoints()
+    p.SetDataTypeToDouble()
+    p.SetData(numpy_to_vtk(np.ascontiguousarray(points, dtype=np.float64), deep=True))
+    out.SetPoints(p)
+    return out
 
 
 def run_timed(command, timeout):

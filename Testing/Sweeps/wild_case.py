@@ -39,7 +39,7 @@ from vtk.util import numpy_support as ns
 
 # The helpers shared with the ctest tests (Testing/Python/tubemap_testing.py).
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
-from tubemap_testing import read_polydata, run_timed  # noqa: E402
+from tubemap_testing import read_polydata, run_timed, with_points  # noqa: E402,F401
 
 PERTURBATIONS = ["cusp", "loop", "reversed", "resample_0.2", "resample_10", "jitter", "offset",
                  "duplicates"]

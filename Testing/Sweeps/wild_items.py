@@ -66,12 +66,7 @@ def colon_variant(kind, src, path):
     if kind == "noise0.4":
         p = ns.vtk_to_numpy(pd.GetPoints().GetData()).astype(np.float64)
         p = p + np.random.default_rng(4).normal(0.0, 0.4, p.shape)
-        out = vtk.vtkPolyData()
-        out.DeepCopy(pd)
-        pts = vtk.vtkPoints()
-        pts.SetDataTypeToDouble()
-        pts.SetData(ns.numpy_to_vtk(np.ascontiguousarray(p), deep=True))
-        out.SetPoints(pts)
+        out = wild_case.with_points(pd, p)
     elif kind == "loop-quadric":
         tri = vtk.vtkTriangleFilter()
         tri.SetInputData(pd)
