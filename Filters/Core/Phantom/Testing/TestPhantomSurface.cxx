@@ -15,12 +15,6 @@ using namespace tubemap::phantomtest;
 
 namespace
 {
-const ColonPhantom& DefaultPhantom()
-{
-  static const ColonPhantom phantom;
-  return phantom;
-}
-
 const PhantomSurface& DefaultSurface()
 {
   static const PhantomSurface surface = DefaultPhantom().SurfaceWithAttributes();

@@ -17,12 +17,6 @@ using namespace tubemap::phantomtest;
 
 namespace
 {
-const ColonPhantom& DefaultPhantom()
-{
-  static const ColonPhantom phantom;
-  return phantom;
-}
-
 // The default 1 mm grid, sampled once for the whole suite.
 struct DefaultVolume
 {

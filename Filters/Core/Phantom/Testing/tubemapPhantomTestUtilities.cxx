@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tubemapPhantomTestUtilities.h"
 
+#include "tubemapColonPhantom.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -14,6 +16,12 @@ namespace tubemap
 {
 namespace phantomtest
 {
+const ColonPhantom& DefaultPhantom()
+{
+  static const ColonPhantom phantom;
+  return phantom;
+}
+
 namespace
 {
 struct HalfEdge

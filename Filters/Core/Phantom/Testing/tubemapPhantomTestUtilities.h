@@ -7,6 +7,11 @@
 
 #include "tubemapTypes.h"
 
+namespace tubemap
+{
+class ColonPhantom;
+}
+
 #include <string>
 #include <utility>
 #include <vector>
@@ -15,6 +20,9 @@ namespace tubemap
 {
 namespace phantomtest
 {
+// The default phantom, built once for all the tests of an executable.
+const ColonPhantom& DefaultPhantom();
+
 struct MeshTopology
 {
   Index Vertices = 0;        // referenced vertices

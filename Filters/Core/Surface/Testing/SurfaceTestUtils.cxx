@@ -130,6 +130,16 @@ Polyline3 ResampleByArcLength(const Polyline3& line, std::size_t count)
   return out;
 }
 
+Polyline3 ResampleEveryMillimetre(const Polyline3& line)
+{
+  double len = 0.0;
+  for (std::size_t i = 1; i < line.size(); ++i)
+  {
+    len += (line[i] - line[i - 1]).norm();
+  }
+  return ResampleByArcLength(line, static_cast<std::size_t>(std::lround(len)) + 1);
+}
+
 TriMesh MakeTube(
   const Polyline3& axis, const std::function<double(double)>& radius, int around, int capRings)
 {

@@ -29,6 +29,9 @@ Polyline3 ReadMidlinePoints(const std::string& path);
 
 // Resamples a polyline to count points at equal arc-length steps (first and last kept).
 Polyline3 ResampleByArcLength(const Polyline3& line, std::size_t count);
+// The same with one point per millimetre of length (round(length) + 1 points): the centerline
+// the tests use when the skeleton part is not built.
+Polyline3 ResampleEveryMillimetre(const Polyline3& line);
 
 // A closed tube around `axis` (equally spaced points, at least 2) with radius radius(s) at
 // arc length s, `around` vertices per ring, rings at every axis point, hemispherical caps of

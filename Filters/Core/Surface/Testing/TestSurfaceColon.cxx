@@ -90,12 +90,7 @@ void RunColon(const std::string& file, Index expectedPoints)
   const SkeletonLayoutResult first = ComputeSkeletonLayout(midline, {}, layoutOptions);
   centerline = first.Resampled.Points;
 #else
-  double len = 0.0;
-  for (std::size_t i = 1; i < midline.size(); ++i)
-  {
-    len += (midline[i] - midline[i - 1]).norm();
-  }
-  centerline = ResampleByArcLength(midline, static_cast<std::size_t>(std::lround(len)) + 1);
+  centerline = ResampleEveryMillimetre(midline);
 #endif
 
   // Slicing, correspondence, radius.

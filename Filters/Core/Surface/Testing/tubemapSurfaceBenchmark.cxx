@@ -67,12 +67,7 @@ int main(int argc, char** argv)
 #ifdef TUBEMAP_SURFACE_HAVE_SKELETON_LAYOUT
     centerline = ComputeSkeletonLayout(midline).Resampled.Points;
 #else
-    double len = 0.0;
-    for (std::size_t i = 1; i < midline.size(); ++i)
-    {
-      len += (midline[i] - midline[i - 1]).norm();
-    }
-    centerline = ResampleByArcLength(midline, static_cast<std::size_t>(std::lround(len)) + 1);
+    centerline = ResampleEveryMillimetre(midline);
 #endif
     SlicedSurface s;
     SkeletalCorrespondence c;
