@@ -11,11 +11,15 @@ the client (--client PORT OUT)."""
 import os
 import shutil
 import signal
-import socket
 import subprocess
 import sys
 import tempfile
 import time
+
+# The port helpers of the MPI launcher (Testing/Scripts/run_mpi_pvbatch.py), which starts a
+# pvserver the same way.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Scripts"))
+from run_mpi_pvbatch import free_port, listening  # noqa: E402
 
 
 def check(cond, msg):
@@ -61,28 +65,6 @@ def client(port, out):
     check(polyps.GetNumberOfPoints() == 3, "fetched only the 3 polyp points placed on the map")
     Disconnect()
     print("ok: disconnected")
-
-
-def free_port():
-    s = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
-    s.bind(("127.0.0.1", 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
-
-
-def listening(port):
-    """Whether some socket listens on the TCP port (Linux /proc/net/tcp, tcp6)."""
-    for name in ("/proc/net/tcp", "/proc/net/tcp6"):
-        try:
-            with open(name) as f:
-                for row in f.readlines()[1:]:
-                    cols = row.split()
-                    if int(cols[1].rsplit(":", 1)[1], 16) == port and cols[3] == "0A":
-                        return True
-        except OSError:
-            pass
-    return False
 
 
 def die_with_parent():

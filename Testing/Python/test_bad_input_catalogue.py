@@ -939,22 +939,23 @@ def _():
     dicom_case(d, 3, "truncated")
 
 
-def totalseg_copy(name):
+def totalseg_slice(name):
+    """A copy `name` of the TotalSegmentator DICOM series and the path of its 8th slice (to
+    corrupt), or None with the case skipped when the shared data is absent."""
     src = os.path.join(DATA, "totalseg-ct", "dicom")
     if not os.path.isdir(src):
+        skip_case("no totalseg-ct/dicom in the shared data")
         return None
     d = path(name)
-    return d, copy_folder(src, d)
+    return d, os.path.join(d, copy_folder(src, d)[7])
 
 
 @case("corrupt JPEG 2000 slice (truncated)")
 def _():
-    got = totalseg_copy("j2k_truncated")
+    got = totalseg_slice("j2k_truncated")
     if got is None:
-        skip_case("no totalseg-ct/dicom in the shared data")
         return
-    d, files = got
-    f = os.path.join(d, files[7])
+    d, f = got
     with open(f, "r+b") as h:
         h.truncate(os.path.getsize(f) * 2 // 3)
     dicom_case(d, 3, "truncated")
@@ -962,12 +963,10 @@ def _():
 
 @case("corrupt JPEG 2000 slice (codestream overwritten)")
 def _():
-    got = totalseg_copy("j2k_garbage")
+    got = totalseg_slice("j2k_garbage")
     if got is None:
-        skip_case("no totalseg-ct/dicom in the shared data")
         return
-    d, files = got
-    f = os.path.join(d, files[7])
+    d, f = got
     data = bytearray(open(f, "rb").read())
     soc = data.find(b"\xff\x4f\xff\x51")  # JPEG 2000 codestream start (SOC, SIZ)
     require(soc > 0, "no JPEG 2000 codestream found in %s" % f)

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -56,6 +57,14 @@ Polyline2 Planar(const TriMesh& m)
     p[i] = m.Points[i].head<2>();
   }
   return p;
+}
+
+// Fixed flags of the rectangle's vertices: its boundary vertices (the first ones) fixed.
+std::vector<char> BoundaryFixed(const TargetTriangulation& d2)
+{
+  std::vector<char> fixed(d2.Mesh.Points.size(), 0);
+  std::fill(fixed.begin(), fixed.begin() + d2.BoundaryVertexCount, 1);
+  return fixed;
 }
 }
 
@@ -139,11 +148,7 @@ TEST(ConformalFoldRepair, UntanglesAFoldedGrid)
   const TargetTriangulation d2 = RectangleMesh(3.0, 1.0);
   Polyline2 pos = Planar(d2.Mesh);
   const Index nb = d2.BoundaryVertexCount;
-  std::vector<char> fixed(pos.size(), 0);
-  for (Index i = 0; i < nb; ++i)
-  {
-    fixed[i] = 1;
-  }
+  const std::vector<char> fixed = BoundaryFixed(d2);
   // Throw a few interior vertices across their neighbours.
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> U(-0.15, 0.15);
@@ -174,11 +179,7 @@ TEST(ConformalFoldUntangling, InflatesACrushedRegionAndKeepsTheBoundary)
   const TargetTriangulation d2 = RectangleMesh(3.0, 1.0);
   Polyline2 pos = Planar(d2.Mesh);
   const Index nb = d2.BoundaryVertexCount;
-  std::vector<char> fixed(pos.size(), 0);
-  for (Index i = 0; i < nb; ++i)
-  {
-    fixed[i] = 1;
-  }
+  const std::vector<char> fixed = BoundaryFixed(d2);
   const std::vector<Triangle>& tris = d2.Mesh.Triangles;
   std::vector<Eigen::Matrix2d> reference(tris.size());
   for (std::size_t f = 0; f < tris.size(); ++f)

@@ -34,6 +34,20 @@ double Median(std::vector<double> v)
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
+// The median relative error of the radius against the tube's true radius (where it has one).
+double MedianRelativeRadiusError(const SkeletonRadius& r, const TubeCase& tube)
+{
+  std::vector<double> rel;
+  for (std::size_t j = 0; j < r.Radius.size(); ++j)
+  {
+    if (!std::isnan(tube.TrueRadius[j]))
+    {
+      rel.push_back(std::abs(r.Radius[j] - tube.TrueRadius[j]) / tube.TrueRadius[j]);
+    }
+  }
+  return Median(rel);
+}
+
 // Nearest fractional index on a polyline (by projection onto each segment).
 double ProjectOnPolyline(const Polyline3& line, const Vec3& p)
 {
@@ -347,16 +361,8 @@ TEST(SurfaceRadius, ConstantTube)
     o.Method = method;
     const SkeletonRadius r = ComputeSkeletonRadius(s, c, tube.Centerline, o);
     ASSERT_EQ(r.Radius.size(), tube.Centerline.size());
-    std::vector<double> rel;
-    for (std::size_t j = 0; j < r.Radius.size(); ++j)
-    {
-      if (!std::isnan(tube.TrueRadius[j]))
-      {
-        rel.push_back(std::abs(r.Radius[j] - tube.TrueRadius[j]) / tube.TrueRadius[j]);
-      }
-    }
     const double tol = method == RadiusOptions::Estimator::SlabMedian ? 0.02 : 0.15;
-    EXPECT_LT(Median(rel), tol) << "method " << static_cast<int>(method);
+    EXPECT_LT(MedianRelativeRadiusError(r, tube), tol) << "method " << static_cast<int>(method);
     EXPECT_GT(r.SampledPoints, 0);
   }
 }
@@ -372,16 +378,8 @@ TEST(SurfaceRadius, VaryingTube)
     RadiusOptions o;
     o.Method = method;
     const SkeletonRadius r = ComputeSkeletonRadius(s, c, tube.Centerline, o);
-    std::vector<double> rel;
-    for (std::size_t j = 0; j < r.Radius.size(); ++j)
-    {
-      if (!std::isnan(tube.TrueRadius[j]))
-      {
-        rel.push_back(std::abs(r.Radius[j] - tube.TrueRadius[j]) / tube.TrueRadius[j]);
-      }
-    }
     const double tol = method == RadiusOptions::Estimator::SlabMedian ? 0.05 : 0.15;
-    EXPECT_LT(Median(rel), tol) << "method " << static_cast<int>(method);
+    EXPECT_LT(MedianRelativeRadiusError(r, tube), tol) << "method " << static_cast<int>(method);
   }
 }
 
