@@ -7,6 +7,7 @@
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
+#include <vtkInformation.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -307,6 +308,13 @@ ProgressCallback MakeProgress(vtkAlgorithm* algorithm, double from, double to)
     return algorithm->GetAbortExecute() == 0;
   };
 }
+int FillOptionalInputPort(vtkInformation* info, const char* dataType)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), dataType);
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}
+
 int RunRequest(vtkAlgorithm* algorithm, std::initializer_list<vtkDataObject*> outputs,
   const std::function<void()>& body, bool finalProgress, const char* prefix)
 {

@@ -21,6 +21,7 @@ class vtkAlgorithm;
 class vtkDataArray;
 class vtkDataObject;
 class vtkFieldData;
+class vtkInformation;
 class vtkPointData;
 class vtkPolyData;
 
@@ -55,6 +56,10 @@ void AddVectorArray(vtkPointData* pd, const char* name, const Polyline3& values)
 void AddFigure(vtkFieldData* fd, const char* name, double value);
 // A figure added by AddFigure, or `fallback` when absent.
 double GetFigure(vtkFieldData* fd, const char* name, double fallback = 0.0);
+
+// What FillInputPortInformation sets for an optional input port (the layout filters' view
+// plane source, the lumen surface's CT): the required data type and INPUT_IS_OPTIONAL. Returns 1.
+int FillOptionalInputPort(vtkInformation* info, const char* dataType = "vtkDataObject");
 
 // ParaView's VTK defaults its SMP backend to Sequential (one thread): switch to STDThread when
 // the current backend is Sequential, unless VTK_SMP_BACKEND_IN_USE asks for it explicitly. The
