@@ -2,6 +2,7 @@
 #include "vtkTubeMapDICOMSeriesReader.h"
 
 #include "vtkTubeMapITKBridge.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "tubemapDICOMFileScan.h"
 
@@ -787,8 +788,7 @@ int vtkTubeMapDICOMSeriesReader::RequestData(
 void vtkTubeMapDICOMSeriesReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "DirectoryName: " << this->DirectoryName << "\n";
-  os << indent << "SeriesInstanceUID: " << this->SeriesInstanceUID << "\n";
-  os << indent << "RequireCT: " << this->RequireCT << "\n";
-  os << indent << "GantryTilt: " << this->GantryTilt << "\n";
+  tubemap::vtkbridge::PrintProperties(os, indent,
+    "DirectoryName SeriesInstanceUID RequireCT GantryTilt",
+    this->DirectoryName, this->SeriesInstanceUID, this->RequireCT, this->GantryTilt);
 }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapDICOMSeriesWriter.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
@@ -230,8 +231,7 @@ void vtkTubeMapDICOMSeriesWriter::WriteData()
 void vtkTubeMapDICOMSeriesWriter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "DirectoryName: " << this->DirectoryName << "\n";
-  os << indent << "PatientPosition: " << this->PatientPosition << "\n";
-  os << indent << "SeriesDescription: " << this->SeriesDescription << "\n";
-  os << indent << "UIDSeed: " << this->UIDSeed << "\n";
+  tubemap::vtkbridge::PrintProperties(os, indent,
+    "DirectoryName PatientPosition SeriesDescription UIDSeed",
+    this->DirectoryName, this->PatientPosition, this->SeriesDescription, this->UIDSeed);
 }

@@ -4,6 +4,7 @@
 
 #include "vtkTubeMapCoreBridge.h"
 #include "vtkTubeMapSkeletonBridge.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "tubemapArrayNames.h"
 #include "tubemapContextPreservingMap.h"
@@ -90,13 +91,9 @@ vtkTubeMapContextPreservingMap::vtkTubeMapContextPreservingMap()
 
 int vtkTubeMapContextPreservingMap::FillInputPortInformation(int port, vtkInformation* info)
 {
-  if (port == 2)
-  {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
-    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-    return 1;
-  }
-  return this->Superclass::FillInputPortInformation(port, info);
+  // Port 2: the optional view plane source (ViewMode FromInput).
+  return port == 2 ? tubemap::vtkbridge::FillOptionalInputPort(info)
+                   : this->Superclass::FillInputPortInformation(port, info);
 }
 
 int vtkTubeMapContextPreservingMap::RequestData(
@@ -280,8 +277,7 @@ int vtkTubeMapContextPreservingMap::RequestData(
 void vtkTubeMapContextPreservingMap::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "ViewMode: " << this->ViewMode << "\n";
-  os << indent << "Repair: " << this->Repair << "\n";
-  os << indent << "TargetMinAngle: " << this->TargetMinAngle << "\n";
-  os << indent << "Solver: " << this->Solver << "\n";
+  tubemap::vtkbridge::PrintProperties(os, indent,
+    "ViewMode Repair TargetMinAngle Solver",
+    this->ViewMode, this->Repair, this->TargetMinAngle, this->Solver);
 }

@@ -4,6 +4,7 @@
 
 #include "vtkTubeMapCoreBridge.h"
 #include "vtkTubeMapImagingBridge.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "tubemapArrayNames.h"
 #include "tubemapLumenCenterline.h"
@@ -82,13 +83,9 @@ int vtkTubeMapCenterlineExtraction::RequestData(
 void vtkTubeMapCenterlineExtraction::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "UseGivenEndpoints: " << this->UseGivenEndpoints << "\n";
-  os << indent << "StartPoint: " << this->StartPoint[0] << " " << this->StartPoint[1] << " "
-     << this->StartPoint[2] << "\n";
-  os << indent << "EndPoint: " << this->EndPoint[0] << " " << this->EndPoint[1] << " "
-     << this->EndPoint[2] << "\n";
-  os << indent << "EndpointSearchRadius: " << this->EndpointSearchRadius << "\n";
-  os << indent << "PenaltyExponent: " << this->PenaltyExponent << "\n";
-  os << indent << "SmoothingSigma: " << this->SmoothingSigma << "\n";
-  os << indent << "PointSpacing: " << this->PointSpacing << "\n";
+  tubemap::vtkbridge::PrintProperties(os, indent,
+    "UseGivenEndpoints StartPoint EndPoint EndpointSearchRadius PenaltyExponent "
+    "SmoothingSigma PointSpacing",
+    this->UseGivenEndpoints, this->StartPoint, this->EndPoint, this->EndpointSearchRadius,
+    this->PenaltyExponent, this->SmoothingSigma, this->PointSpacing);
 }

@@ -4,6 +4,7 @@
 
 #include "vtkTubeMapCoreBridge.h"
 #include "vtkTubeMapImagingBridge.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "tubemapArrayNames.h"
 #include "tubemapLumenMask.h"
@@ -149,20 +150,12 @@ int vtkTubeMapLumenSegmentation::RequestData(
 void vtkTubeMapLumenSegmentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "AirThreshold: " << this->AirThreshold << "\n";
-  os << indent << "Connectivity: " << this->Connectivity << "\n";
-  os << indent << "RemoveOutsideAir: " << this->RemoveOutsideAir << "\n";
-  os << indent << "RemoveLungs: " << this->RemoveLungs << "\n";
-  os << indent << "LungMeanHU: " << this->LungMeanHU << "\n";
-  os << indent << "TaggedFluid: " << this->TaggedFluid << "\n";
-  os << indent << "FluidThreshold: " << this->FluidThreshold << "\n";
-  os << indent << "FluidBand: " << this->FluidBand << "\n";
-  os << indent << "MinLumenVolume: " << this->MinLumenVolume << "\n";
-  os << indent << "UseSeedPoint: " << this->UseSeedPoint << "\n";
-  os << indent << "SeedPoint: " << this->SeedPoint[0] << " " << this->SeedPoint[1] << " "
-     << this->SeedPoint[2] << "\n";
-  os << indent << "SeedSearchRadius: " << this->SeedSearchRadius << "\n";
-  os << indent << "GrowthThreshold: " << this->GrowthThreshold << "\n";
-  os << indent << "GrowthIterations: " << this->GrowthIterations << "\n";
-  os << indent << "FillHoles: " << this->FillHoles << "\n";
+  tubemap::vtkbridge::PrintProperties(os, indent,
+    "AirThreshold Connectivity RemoveOutsideAir RemoveLungs LungMeanHU TaggedFluid "
+    "FluidThreshold FluidBand MinLumenVolume UseSeedPoint SeedPoint SeedSearchRadius "
+    "GrowthThreshold GrowthIterations FillHoles",
+    this->AirThreshold, this->Connectivity, this->RemoveOutsideAir, this->RemoveLungs,
+    this->LungMeanHU, this->TaggedFluid, this->FluidThreshold, this->FluidBand,
+    this->MinLumenVolume, this->UseSeedPoint, this->SeedPoint, this->SeedSearchRadius,
+    this->GrowthThreshold, this->GrowthIterations, this->FillHoles);
 }

@@ -4,6 +4,7 @@
 
 #include "vtkTubeMapCoreBridge.h"
 #include "vtkTubeMapImagingBridge.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "tubemapLumenMask.h"
 #include "tubemapMaskSmoothing.h"
@@ -45,11 +46,12 @@ vtkTubeMapLumenSurface::vtkTubeMapLumenSurface()
 
 int vtkTubeMapLumenSurface::FillInputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  // Port 1: the optional CT.
   if (port == 1)
   {
-    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return tubemap::vtkbridge::FillOptionalInputPort(info, "vtkImageData");
   }
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
   return 1;
 }
 
@@ -413,14 +415,10 @@ int vtkTubeMapLumenSurface::RequestData(
 void vtkTubeMapLumenSurface::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "IsosurfaceSource: " << this->IsosurfaceSource << "\n";
-  os << indent << "MaskSmoothing: " << this->MaskSmoothing << "\n";
-  os << indent << "WallValue: " << this->WallValue << "\n";
-  os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
-  os << indent << "PassBand: " << this->PassBand << "\n";
-  os << indent << "TargetFaces: " << this->TargetFaces << "\n";
-  os << indent << "TargetFraction: " << this->TargetFraction << "\n";
-  os << indent << "RepairTopology: " << this->RepairTopology << "\n";
-  os << indent << "DecimationMethod: " << this->DecimationMethod << "\n";
-  os << indent << "SmoothBeforeDecimation: " << this->SmoothBeforeDecimation << "\n";
+  tubemap::vtkbridge::PrintProperties(os, indent,
+    "IsosurfaceSource MaskSmoothing WallValue SmoothingIterations PassBand TargetFaces "
+    "TargetFraction RepairTopology DecimationMethod SmoothBeforeDecimation",
+    this->IsosurfaceSource, this->MaskSmoothing, this->WallValue, this->SmoothingIterations,
+    this->PassBand, this->TargetFaces, this->TargetFraction, this->RepairTopology,
+    this->DecimationMethod, this->SmoothBeforeDecimation);
 }

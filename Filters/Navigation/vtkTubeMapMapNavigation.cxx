@@ -3,6 +3,7 @@
 #include "vtkTubeMapParallelGather.h"
 
 #include "vtkTubeMapCoreBridge.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "tubemapArrayNames.h"
 #include "tubemapMapNavigation.h"
@@ -265,8 +266,7 @@ int vtkTubeMapMapNavigation::RequestData(
 void vtkTubeMapMapNavigation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Mode: " << this->Mode << "\n";
-  os << indent << "MapSnapDistance: " << this->MapSnapDistance << "\n";
-  os << indent << "MaxSurfaceDistance: " << this->MaxSurfaceDistance << "\n";
-  os << indent << "RayDirectionArrayName: " << this->RayDirectionArrayName << "\n";
+  tubemap::vtkbridge::PrintProperties(os, indent,
+    "Mode MapSnapDistance MaxSurfaceDistance RayDirectionArrayName",
+    this->Mode, this->MapSnapDistance, this->MaxSurfaceDistance, this->RayDirectionArrayName);
 }

@@ -4,6 +4,7 @@
 
 #include "vtkTubeMapCoreBridge.h"
 #include "vtkTubeMapSkeletonBridge.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "tubemapArrayNames.h"
 #include "tubemapProjection.h"
@@ -30,13 +31,9 @@ vtkTubeMapSkeletonLayout::vtkTubeMapSkeletonLayout()
 
 int vtkTubeMapSkeletonLayout::FillInputPortInformation(int port, vtkInformation* info)
 {
-  if (port == 1)
-  {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
-    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-    return 1;
-  }
-  return this->Superclass::FillInputPortInformation(port, info);
+  // Port 1: the optional view plane source (ViewMode FromInput).
+  return port == 1 ? tubemap::vtkbridge::FillOptionalInputPort(info)
+                   : this->Superclass::FillInputPortInformation(port, info);
 }
 
 int vtkTubeMapSkeletonLayout::RequestData(
@@ -117,8 +114,7 @@ int vtkTubeMapSkeletonLayout::RequestData(
 void vtkTubeMapSkeletonLayout::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "ViewMode: " << this->ViewMode << "\n";
-  os << indent << "Spacing: " << this->Spacing << "\n";
-  os << indent << "SpaceSections: " << this->SpaceSections << "\n";
-  os << indent << "RestoreLength: " << this->RestoreLength << "\n";
+  tubemap::vtkbridge::PrintProperties(os, indent,
+    "ViewMode Spacing SpaceSections RestoreLength",
+    this->ViewMode, this->Spacing, this->SpaceSections, this->RestoreLength);
 }

@@ -3,6 +3,7 @@
 
 #include "vtkTubeMapCoreBridge.h"
 #include "vtkTubeMapSkeletonBridge.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "tubemapArrayNames.h"
 #include "tubemapAutoView.h"
@@ -24,13 +25,9 @@ vtkTubeMapSkeletonProjection::vtkTubeMapSkeletonProjection()
 
 int vtkTubeMapSkeletonProjection::FillInputPortInformation(int port, vtkInformation* info)
 {
-  if (port == 1)
-  {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
-    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-    return 1;
-  }
-  return this->Superclass::FillInputPortInformation(port, info);
+  // Port 1: the optional view plane source (ViewMode FromInput).
+  return port == 1 ? tubemap::vtkbridge::FillOptionalInputPort(info)
+                   : this->Superclass::FillInputPortInformation(port, info);
 }
 
 void vtkTubeMapSkeletonProjection::Execute(
@@ -71,9 +68,7 @@ void vtkTubeMapSkeletonProjection::Execute(
 void vtkTubeMapSkeletonProjection::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "ViewMode: " << this->ViewMode << "\n";
-  os << indent << "Right: " << this->Right[0] << " " << this->Right[1] << " " << this->Right[2] << "\n";
-  os << indent << "Up: " << this->Up[0] << " " << this->Up[1] << " " << this->Up[2] << "\n";
-  os << indent << "ViewDirection: " << this->ViewDirection[0] << " " << this->ViewDirection[1] << " "
-     << this->ViewDirection[2] << "\n";
+  tubemap::vtkbridge::PrintProperties(os, indent,
+    "ViewMode Right Up ViewDirection",
+    this->ViewMode, this->Right, this->Up, this->ViewDirection);
 }

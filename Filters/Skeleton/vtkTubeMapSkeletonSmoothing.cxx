@@ -3,6 +3,7 @@
 
 #include "vtkTubeMapCoreBridge.h"
 #include "vtkTubeMapSkeletonBridge.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "tubemapSmooth.h"
 
@@ -34,7 +35,7 @@ void vtkTubeMapSkeletonSmoothing::Execute(vtkPolyData* input, vtkPolyData* outpu
 void vtkTubeMapSkeletonSmoothing::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Iterations: " << this->Iterations << "\n";
-  os << indent << "Factor: " << this->Factor << "\n";
-  os << indent << "Method: " << this->Method << "\n";
+  tubemap::vtkbridge::PrintProperties(os, indent,
+    "Iterations Factor Method",
+    this->Iterations, this->Factor, this->Method);
 }

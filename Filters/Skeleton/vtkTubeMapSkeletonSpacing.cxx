@@ -3,6 +3,7 @@
 
 #include "vtkTubeMapCoreBridge.h"
 #include "vtkTubeMapSkeletonBridge.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "tubemapSpacing.h"
 
@@ -33,7 +34,7 @@ void vtkTubeMapSkeletonSpacing::Execute(vtkPolyData* input, vtkPolyData* output,
 void vtkTubeMapSkeletonSpacing::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "RadiusScale: " << this->RadiusScale << "\n";
-  os << indent << "DefaultRadius: " << this->DefaultRadius << "\n";
-  os << indent << "MaxPasses: " << this->MaxPasses << "\n";
+  tubemap::vtkbridge::PrintProperties(os, indent,
+    "RadiusScale DefaultRadius MaxPasses",
+    this->RadiusScale, this->DefaultRadius, this->MaxPasses);
 }

@@ -3,6 +3,7 @@
 
 #include "vtkTubeMapCoreBridge.h"
 #include "vtkTubeMapSkeletonBridge.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "tubemapUntangle.h"
 
@@ -38,6 +39,7 @@ void vtkTubeMapSkeletonUntangling::Execute(vtkPolyData* input, vtkPolyData* outp
 void vtkTubeMapSkeletonUntangling::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "MaxIterations: " << this->MaxIterations << "\n";
-  os << indent << "Fallback: " << this->Fallback << "\n";
+  tubemap::vtkbridge::PrintProperties(os, indent,
+    "MaxIterations Fallback",
+    this->MaxIterations, this->Fallback);
 }

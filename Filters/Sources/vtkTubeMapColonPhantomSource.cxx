@@ -2,6 +2,7 @@
 #include "vtkTubeMapColonPhantomSource.h"
 
 #include "vtkTubeMapCoreBridge.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "tubemapArrayNames.h"
 #include "tubemapPatientOrientation.h"
@@ -269,18 +270,10 @@ int vtkTubeMapColonPhantomSource::RequestData(
 void vtkTubeMapColonPhantomSource::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Seed: " << this->Seed << "\n";
-  os << indent << "PolypDiameters:";
-  for (double d : this->PolypDiameters)
-  {
-    os << " " << d;
-  }
-  os << "\n" << indent << "RingSpacing: " << this->RingSpacing << "\n";
-  os << indent << "VerticesPerRing: " << this->VerticesPerRing << "\n";
-  os << indent << "GenerateVolume: " << this->GenerateVolume << "\n";
-  os << indent << "VolumeSpacing: " << this->VolumeSpacing << "\n";
-  os << indent << "VolumeMargin: " << this->VolumeMargin << "\n";
-  os << indent << "NoiseSigma: " << this->NoiseSigma << "\n";
-  os << indent << "PatientPosition: " << this->PatientPosition << "\n";
-  os << indent << "ObliqueAngle: " << this->ObliqueAngle << "\n";
+  tubemap::vtkbridge::PrintProperties(os, indent,
+    "Seed PolypDiameters RingSpacing VerticesPerRing GenerateVolume VolumeSpacing VolumeMargin "
+    "NoiseSigma PatientPosition ObliqueAngle",
+    this->Seed, this->PolypDiameters, this->RingSpacing, this->VerticesPerRing,
+    this->GenerateVolume, this->VolumeSpacing, this->VolumeMargin, this->NoiseSigma,
+    this->PatientPosition, this->ObliqueAngle);
 }

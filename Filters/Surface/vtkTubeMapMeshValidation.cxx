@@ -3,6 +3,7 @@
 #include "vtkTubeMapParallelGather.h"
 
 #include "vtkTubeMapCoreBridge.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "tubemapMeshValidation.h"
 
@@ -99,7 +100,7 @@ int vtkTubeMapMeshValidation::RequestData(
 void vtkTubeMapMeshValidation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "MergeTolerance: " << this->MergeTolerance << "\n";
-  os << indent << "FailOnProblems: " << this->FailOnProblems << "\n";
-  os << indent << "RequireGenusZero: " << this->RequireGenusZero << "\n";
+  tubemap::vtkbridge::PrintProperties(os, indent,
+    "MergeTolerance FailOnProblems RequireGenusZero",
+    this->MergeTolerance, this->FailOnProblems, this->RequireGenusZero);
 }
