@@ -23,6 +23,7 @@ EXCLUDED = {
     "vtkTubeMapImagingBridge": "private conversion helpers",
     "vtkTubeMapITKBridge": "private conversion helpers (ITK <-> VTK images)",
     "vtkTubeMapParallelGather": "private helper: gathers pieces to rank 0 under MPI (no class)",
+    "vtkTubeMapPrintProperties": "private helper: the property lines of every PrintSelf (no class)",
     "vtkTubeMapOpenGLContext": "private helper: the GPU renderers' OpenGL context (no class)",
     # Shared declarations, not algorithms.
     "vtkTubeMapViewPlane": "the ViewModes enum and view-plane property macros of the skeleton filters",
