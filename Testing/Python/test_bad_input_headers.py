@@ -146,11 +146,9 @@ def direction_of(img):
 
 
 def read_dicom(folder):
-    errors.clear()
     r = tubemap.vtkTubeMapDICOMSeriesReader()
     r.SetDirectoryName(folder)
-    r.Update()
-    return r, r.GetOutput(), errors.text()
+    return (r,) + errors.update(r)
 
 
 # ---- the CLI, by the catalogue's conventions --------------------------------------------------
@@ -332,11 +330,9 @@ try:
         return path
 
     def read_volume(path):
-        errors.clear()
         r = tubemap.vtkTubeMapVolumeReader()
         r.SetFileName(path)
-        r.Update()
-        return r, r.GetOutput(), errors.text()
+        return (r,) + errors.update(r)
 
     ramp = (np.arange(6 * 7 * 8).reshape(6, 7, 8) - 100).astype(np.int16)
     identity = [[1, 0, 0, 10], [0, 1, 0, 20], [0, 0, 1, 30]]

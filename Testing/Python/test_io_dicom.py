@@ -15,24 +15,22 @@ import numpy as np
 import tubemap
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
-from tubemap_testing import ErrorCapture, check
+from tubemap_testing import ErrorCapture, check, vtk_error_messages
 
 errors = ErrorCapture()
 vtk.vtkLogger.SetStderrVerbosity(vtk.vtkLogger.VERBOSITY_OFF)
 
 
 def read(folder, require_ct=False):
-    errors.clear()
     r = tubemap.vtkTubeMapDICOMSeriesReader()
     r.SetDirectoryName(folder)
     r.SetRequireCT(require_ct)
-    r.Update()
-    return r.GetOutput(), errors.text()
+    return errors.update(r)
 
 
 def refused(folder, fragments, what):
     img, err = read(folder)
-    lines = [l.split("): ", 1)[-1].strip() for l in err.splitlines() if "vtkTubeMapDICOMSeriesReader (0x" in l]
+    lines = vtk_error_messages(err, "vtkTubeMapDICOMSeriesReader")
     ok = img.GetNumberOfPoints() == 0 and lines and all(f in lines[0] for f in fragments)
     check(ok, "%s: refused, the error names it: %s" % (what, lines[0] if lines else "(no error in %r)" % err[-300:]))
 

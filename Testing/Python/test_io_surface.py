@@ -42,11 +42,9 @@ def reader_message(err):
 
 
 def read(path):
-    errors.clear()
     r = tubemap.vtkTubeMapSurfaceReader()
     r.SetFileName(path)
-    r.Update()
-    return r.GetOutput(), errors.text()
+    return errors.update(r)
 
 
 # Only the geometry: the writers differ in which arrays they keep.

@@ -13,23 +13,21 @@ import numpy as np
 import vtk
 import tubemap
 from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-from tubemap_testing import ErrorCapture, check
+from tubemap_testing import ErrorCapture, check, vtk_error_messages
 
 errors = ErrorCapture()
 vtk.vtkLogger.SetStderrVerbosity(vtk.vtkLogger.VERBOSITY_OFF)
 
 
 def read(path):
-    errors.clear()
     r = tubemap.vtkTubeMapVolumeReader()
     r.SetFileName(path)
-    r.Update()
-    return r.GetOutput(), errors.text()
+    return errors.update(r)
 
 
 def refused(path, fragment, what):
     img, err = read(path)
-    lines = [l.split("): ", 1)[-1].strip() for l in err.splitlines() if "vtkTubeMapVolumeReader (0x" in l]
+    lines = vtk_error_messages(err, "vtkTubeMapVolumeReader")
     check(img.GetNumberOfPoints() == 0 and lines and os.path.basename(path) in lines[0] and fragment in lines[0],
           "%s refused: %s" % (what, lines[0] if lines else "(no error in %r)" % err[-200:]))
 

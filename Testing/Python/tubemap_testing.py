@@ -117,3 +117,15 @@ class ErrorCapture:
 
     def clear(self):
         self.offset = len(self.window.GetOutput())
+
+    def update(self, algorithm):
+        """Clears, updates `algorithm`: (its output, the errors its update reported)."""
+        self.clear()
+        algorithm.Update()
+        return algorithm.GetOutput(), self.text()
+
+
+def vtk_error_messages(text, class_name):
+    """The messages of the VTK errors in `text` that objects of class_name reported (the text after
+    "class_name (0x...): " in vtkErrorMacro's format)."""
+    return [l.split("): ", 1)[-1].strip() for l in text.splitlines() if class_name + " (0x" in l]

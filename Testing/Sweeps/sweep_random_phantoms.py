@@ -153,15 +153,8 @@ def summarize(results, args, planned, elapsed):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--count", type=int, default=None)
-    ap.add_argument("--start", type=int, default=1)
-    ap.add_argument("--jobs", type=int, default=1)
+    sweep_runner.add_sweep_arguments(ap, None, "sweep_results.jsonl")
     ap.add_argument("--threads-every", type=int, default=10)
-    ap.add_argument("--time-limit", type=float, default=None)
-    ap.add_argument("--tool", default=sweep_runner.default_tool())
-    ap.add_argument("--results", default="sweep_results.jsonl")
-    ap.add_argument("--workdir", default=None)
-    ap.add_argument("--summarize", default=None)
     ap.add_argument("--case", type=int, default=None, help=argparse.SUPPRESS)
     ap.add_argument("--threads-check", type=int, default=None, help=argparse.SUPPRESS)
     ap.add_argument("--keep", action="store_true", help=argparse.SUPPRESS)

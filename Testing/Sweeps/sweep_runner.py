@@ -18,6 +18,20 @@ def default_tool():
     return shutil.which("tubemap") or "tubemap"
 
 
+def add_sweep_arguments(ap, count, results):
+    """The options both sweeps take: which seeds (--count from --start; `count` may be None for
+    "all" when summarizing), how many at once, the time limit, the tool, the results file, the
+    work folder, and --summarize FILE."""
+    ap.add_argument("--count", type=int, default=count)
+    ap.add_argument("--start", type=int, default=1)
+    ap.add_argument("--jobs", type=int, default=1)
+    ap.add_argument("--time-limit", type=float, default=None)
+    ap.add_argument("--tool", default=default_tool())
+    ap.add_argument("--results", default=results)
+    ap.add_argument("--workdir", default=None)
+    ap.add_argument("--summarize", default=None)
+
+
 def check_tool(ap, tool):
     if not (os.path.exists(tool) or shutil.which(tool)):
         ap.error("tubemap not found at %s (source the build's tubemap-env.sh or pass --tool)" % tool)

@@ -116,15 +116,8 @@ def summarize(results, planned, elapsed, jobs):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--count", type=int, default=200)
-    ap.add_argument("--start", type=int, default=1)
-    ap.add_argument("--jobs", type=int, default=1)
+    sweep_runner.add_sweep_arguments(ap, 200, "wild_results.jsonl")
     ap.add_argument("--case-timeout", type=float, default=240.0)
-    ap.add_argument("--time-limit", type=float, default=None)
-    ap.add_argument("--tool", default=sweep_runner.default_tool())
-    ap.add_argument("--results", default="wild_results.jsonl")
-    ap.add_argument("--workdir", default=None)
-    ap.add_argument("--summarize", default=None)
     ap.add_argument("--case", type=int, default=None)
     ap.add_argument("--keep", action="store_true")
     args = ap.parse_args()
