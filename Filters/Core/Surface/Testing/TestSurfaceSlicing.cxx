@@ -350,9 +350,12 @@ TEST(SurfaceCorrespondence, MonotoneAndAccurateOnATube)
   EXPECT_LT(*std::max_element(err.begin(), err.end()), 8.0);
 }
 
-TEST(SurfaceRadius, ConstantTube)
+namespace
 {
-  const TubeCase& tube = GentleTube();
+// Both radius estimators on the sliced tube: one radius per centerline point, sampled, with a
+// median relative error below slabTol (slab median) and cutTol (the paper's cut path).
+void ExpectRadiusWithin(const TubeCase& tube, double slabTol, double cutTol)
+{
   const SlicedSurface s = SliceSurface(tube.Mesh, tube.Centerline);
   const SkeletalCorrespondence c = ComputeSkeletalCorrespondence(s, tube.Centerline);
   for (auto method : { RadiusOptions::Estimator::SlabMedian, RadiusOptions::Estimator::PaperCutPath })
@@ -361,26 +364,22 @@ TEST(SurfaceRadius, ConstantTube)
     o.Method = method;
     const SkeletonRadius r = ComputeSkeletonRadius(s, c, tube.Centerline, o);
     ASSERT_EQ(r.Radius.size(), tube.Centerline.size());
-    const double tol = method == RadiusOptions::Estimator::SlabMedian ? 0.02 : 0.15;
+    const double tol = method == RadiusOptions::Estimator::SlabMedian ? slabTol : cutTol;
     EXPECT_LT(MedianRelativeRadiusError(r, tube), tol) << "method " << static_cast<int>(method);
     EXPECT_GT(r.SampledPoints, 0);
   }
+}
+}
+
+TEST(SurfaceRadius, ConstantTube)
+{
+  ExpectRadiusWithin(GentleTube(), 0.02, 0.15);
 }
 
 TEST(SurfaceRadius, VaryingTube)
 {
   auto radius = [](double s) { return 10.0 + 3.0 * std::sin(2.0 * M_PI * s / 80.0); };
-  const TubeCase tube = MakeArcTube(120.0, 240.0, radius, 40);
-  const SlicedSurface s = SliceSurface(tube.Mesh, tube.Centerline);
-  const SkeletalCorrespondence c = ComputeSkeletalCorrespondence(s, tube.Centerline);
-  for (auto method : { RadiusOptions::Estimator::SlabMedian, RadiusOptions::Estimator::PaperCutPath })
-  {
-    RadiusOptions o;
-    o.Method = method;
-    const SkeletonRadius r = ComputeSkeletonRadius(s, c, tube.Centerline, o);
-    const double tol = method == RadiusOptions::Estimator::SlabMedian ? 0.05 : 0.15;
-    EXPECT_LT(MedianRelativeRadiusError(r, tube), tol) << "method " << static_cast<int>(method);
-  }
+  ExpectRadiusWithin(MakeArcTube(120.0, 240.0, radius, 40), 0.05, 0.15);
 }
 
 TEST(SurfaceMapBoundary, TubePipeline)
