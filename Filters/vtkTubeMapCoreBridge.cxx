@@ -7,6 +7,7 @@
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
+#include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -244,17 +245,31 @@ std::vector<double> GetScalarArray(vtkPointData* pd, const char* name, Index exp
   return values;
 }
 
+void AddIdArray(vtkFieldData* fd, const char* name, const std::vector<Index>& ids)
+{
+  fd->RemoveArray(name);
+  fd->AddArray(MakeArray<vtkIdTypeArray>(name, ids));
+}
+
+bool GetIdArray(vtkFieldData* fd, const char* name, std::vector<Index>& ids)
+{
+  vtkDataArray* a = fd ? fd->GetArray(name) : nullptr;
+  if (!a)
+  {
+    return false;
+  }
+  ids.resize(static_cast<size_t>(a->GetNumberOfTuples()));
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    ids[static_cast<size_t>(i)] = static_cast<Index>(a->GetComponent(i, 0));
+  }
+  return true;
+}
+
 void AddScalarArray(vtkPointData* pd, const char* name, const std::vector<double>& values)
 {
-  vtkNew<vtkDoubleArray> array;
-  array->SetName(name);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-  for (size_t i = 0; i < values.size(); ++i)
-  {
-    array->SetValue(static_cast<vtkIdType>(i), values[i]);
-  }
   pd->RemoveArray(name);
-  pd->AddArray(array);
+  pd->AddArray(MakeArray<vtkDoubleArray>(name, values));
 }
 
 void AddVectorArray(vtkPointData* pd, const char* name, const Polyline3& values)
@@ -276,6 +291,16 @@ void AddFigure(vtkFieldData* fd, const char* name, double value)
   vtkNew<vtkDoubleArray> a;
   a->SetName(name);
   a->InsertNextValue(value);
+  fd->RemoveArray(name);
+  fd->AddArray(a);
+}
+
+void AddFigureVector(vtkFieldData* fd, const char* name, const Vec3& value)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->SetNumberOfComponents(3);
+  a->InsertNextTuple(value.data());
   fd->RemoveArray(name);
   fd->AddArray(a);
 }

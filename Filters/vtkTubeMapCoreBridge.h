@@ -45,6 +45,22 @@ TriMesh ToTriMesh(vtkPolyData* input, Index* triangulatedCells = nullptr);
 // A vtkPolyData with the mesh's points and triangles.
 vtkSmartPointer<vtkPolyData> FromTriMesh(const TriMesh& mesh);
 
+// A one-component VTK array of type ArrayT (vtkDoubleArray, vtkIdTypeArray, vtkIntArray, ...)
+// named `name` holding `values` in order, each converted to the array's value type.
+template <class ArrayT, class Container>
+vtkSmartPointer<ArrayT> MakeArray(const char* name, const Container& values)
+{
+  auto array = vtkSmartPointer<ArrayT>::New();
+  array->SetName(name);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  vtkIdType i = 0;
+  for (const auto& v : values)
+  {
+    array->SetValue(i++, static_cast<typename ArrayT::ValueType>(v));
+  }
+  return array;
+}
+
 // Per-point scalar array by name, or empty when absent. Throws when present with the wrong
 // number of tuples or components.
 std::vector<double> GetScalarArray(vtkPointData* pd, const char* name, Index expectedTuples);
@@ -52,8 +68,16 @@ std::vector<double> GetScalarArray(vtkPointData* pd, const char* name, Index exp
 void AddScalarArray(vtkPointData* pd, const char* name, const std::vector<double>& values);
 void AddVectorArray(vtkPointData* pd, const char* name, const Polyline3& values);
 
+// Ids (vertex or face indices) as a one-component vtkIdTypeArray `name` of field data, added
+// or replaced; GetIdArray reads them back into `ids` and returns false when there is no such
+// array (the caller names what is missing).
+void AddIdArray(vtkFieldData* fd, const char* name, const std::vector<Index>& ids);
+bool GetIdArray(vtkFieldData* fd, const char* name, std::vector<Index>& ids);
+
 // Adds or replaces a one-tuple field-data value (a figure of a step's report).
 void AddFigure(vtkFieldData* fd, const char* name, double value);
+// Adds or replaces a one-tuple, three-component field-data value (a point or direction).
+void AddFigureVector(vtkFieldData* fd, const char* name, const Vec3& value);
 // A figure added by AddFigure, or `fallback` when absent.
 double GetFigure(vtkFieldData* fd, const char* name, double fallback = 0.0);
 

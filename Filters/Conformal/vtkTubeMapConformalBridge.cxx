@@ -74,30 +74,12 @@ double RequireFigure(vtkFieldData* fd, const char* name, const std::string& what
 
 std::vector<Index> RequireIds(vtkFieldData* fd, const char* name, const std::string& what)
 {
-  vtkDataArray* a = fd ? fd->GetArray(name) : nullptr;
-  if (!a)
+  std::vector<Index> ids;
+  if (!GetIdArray(fd, name, ids))
   {
     throw Error(std::string("the input has no field data '") + name + "' (" + what + ")");
   }
-  std::vector<Index> ids(static_cast<size_t>(a->GetNumberOfTuples()));
-  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
-  {
-    ids[static_cast<size_t>(i)] = static_cast<Index>(a->GetComponent(i, 0));
-  }
   return ids;
-}
-
-void AddIdArray(vtkFieldData* fd, const char* name, const std::vector<Index>& ids)
-{
-  vtkNew<vtkIdTypeArray> a;
-  a->SetName(name);
-  a->SetNumberOfTuples(static_cast<vtkIdType>(ids.size()));
-  for (size_t i = 0; i < ids.size(); ++i)
-  {
-    a->SetValue(static_cast<vtkIdType>(i), static_cast<vtkIdType>(ids[i]));
-  }
-  fd->RemoveArray(name);
-  fd->AddArray(a);
 }
 
 vtkSmartPointer<vtkPolyData> FromTargetTriangulation(

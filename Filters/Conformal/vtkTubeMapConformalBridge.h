@@ -32,9 +32,9 @@ void AddPlanarArray(vtkPointData* pd, const char* name, const Polyline2& values)
 vtkSmartPointer<vtkPolyData> WithPlanarPoints(vtkPolyData* mesh, const Polyline2& positions);
 // A one-tuple figure that must be present (throws naming `what` otherwise).
 double RequireFigure(vtkFieldData* fd, const char* name, const std::string& what);
-// Vertex-id field data (vtkIdTypeArray), e.g. BoundaryLoop; throws naming `what` when absent.
+// Vertex-id field data (GetIdArray), e.g. BoundaryLoop; throws naming `what` when absent.
+// (Written with AddIdArray, vtkTubeMapCoreBridge.h.)
 std::vector<Index> RequireIds(vtkFieldData* fd, const char* name, const std::string& what);
-void AddIdArray(vtkFieldData* fd, const char* name, const std::vector<Index>& ids);
 
 // The target triangulation S2 with field data BoundaryLoop, Corners (target ids of the four
 // corners, for phi2), Target.PolygonVertices, the boundary Steiner points (vertex, edge,

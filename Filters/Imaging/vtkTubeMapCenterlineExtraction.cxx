@@ -39,6 +39,8 @@ int vtkTubeMapCenterlineExtraction::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   namespace ib = tubemap::imagingbridge;
+  using tubemap::vtkbridge::AddFigure;
+  using tubemap::vtkbridge::AddFigureVector;
   namespace names = tubemap::ArrayNames;
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
@@ -68,12 +70,12 @@ int vtkTubeMapCenterlineExtraction::RequestData(
     output->GetPointData()->SetActiveScalars(names::Radius);
     output->GetFieldData()->ShallowCopy(input->GetFieldData());
     vtkFieldData* fd = output->GetFieldData();
-    ib::AddFieldNumber(fd, "CenterlineExtraction.Length", c.Length);
-    ib::AddFieldVector(fd, "CenterlineExtraction.StartVoxel", c.Start);
-    ib::AddFieldVector(fd, "CenterlineExtraction.EndVoxel", c.End);
-    ib::AddFieldNumber(fd, "CenterlineExtraction.MaxDistance", c.MaxDistance);
-    ib::AddFieldNumber(fd, "CenterlineExtraction.LumenVoxels", static_cast<double>(c.LumenVoxels));
-    ib::AddFieldNumber(
+    AddFigure(fd, "CenterlineExtraction.Length", c.Length);
+    AddFigureVector(fd, "CenterlineExtraction.StartVoxel", c.Start);
+    AddFigureVector(fd, "CenterlineExtraction.EndVoxel", c.End);
+    AddFigure(fd, "CenterlineExtraction.MaxDistance", c.MaxDistance);
+    AddFigure(fd, "CenterlineExtraction.LumenVoxels", static_cast<double>(c.LumenVoxels));
+    AddFigure(
       fd, "CenterlineExtraction.ComponentVoxels", static_cast<double>(c.ComponentVoxels));
     ib::AddFieldString(fd, "CenterlineExtraction.Summary", c.Summary());
     ib::AddFieldString(fd, "CenterlineExtraction.Timing", c.Timing);

@@ -181,24 +181,6 @@ void AddFieldString(vtkFieldData* fd, const char* name, const std::string& value
   fd->AddArray(a);
 }
 
-void AddFieldNumber(vtkFieldData* fd, const char* name, double value)
-{
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->InsertNextValue(value);
-  fd->RemoveArray(name);
-  fd->AddArray(a);
-}
-
-void AddFieldVector(vtkFieldData* fd, const char* name, const Vec3& value)
-{
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->SetNumberOfComponents(3);
-  a->InsertNextTuple(value.data());
-  fd->RemoveArray(name);
-  fd->AddArray(a);
-}
 void RequestWholeExtent(vtkInformationVector* port)
 {
   vtkInformation* inInfo = port->GetInformationObject(0);

@@ -35,8 +35,7 @@ std::vector<std::uint8_t> BinaryMaskOf(vtkImageData* image);
 // The value of a one-value string array of the field data, or "" when absent.
 std::string FieldString(vtkFieldData* fd, const char* name);
 void AddFieldString(vtkFieldData* fd, const char* name, const std::string& value);
-void AddFieldNumber(vtkFieldData* fd, const char* name, double value);
-void AddFieldVector(vtkFieldData* fd, const char* name, const Vec3& value);
+// (Numbers and vectors: AddFigure and AddFigureVector, vtkTubeMapCoreBridge.h.)
 
 // RequestUpdateExtent of the imaging filters: the whole extent of the input on `port` (their
 // algorithms are global: components, distance transforms, surfaces).

@@ -50,6 +50,7 @@ int vtkTubeMapLumenSegmentation::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   namespace ib = tubemap::imagingbridge;
+  using tubemap::vtkbridge::AddFigure;
   vtkImageData* output = vtkImageData::GetData(outputVector);
   // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
   // and the other ranks return empty outputs (vtkTubeMapParallelGather.h); image outputs are
@@ -131,19 +132,19 @@ int vtkTubeMapLumenSegmentation::RequestData(
     output->GetFieldData()->ShallowCopy(input->GetFieldData());
     vtkFieldData* fd = output->GetFieldData();
     ib::AddFieldString(fd, "LumenSegmentation.Summary", report.Summary());
-    ib::AddFieldNumber(fd, "LumenSegmentation.LumenVoxels", static_cast<double>(report.LumenVoxels));
-    ib::AddFieldNumber(fd, "LumenSegmentation.LumenVolume", report.LumenVolume);
-    ib::AddFieldNumber(fd, "LumenSegmentation.AirVoxels", static_cast<double>(report.AirVoxels));
-    ib::AddFieldNumber(
+    AddFigure(fd, "LumenSegmentation.LumenVoxels", static_cast<double>(report.LumenVoxels));
+    AddFigure(fd, "LumenSegmentation.LumenVolume", report.LumenVolume);
+    AddFigure(fd, "LumenSegmentation.AirVoxels", static_cast<double>(report.AirVoxels));
+    AddFigure(
       fd, "LumenSegmentation.OutsideAirVoxels", static_cast<double>(report.OutsideAirVoxels));
-    ib::AddFieldNumber(fd, "LumenSegmentation.LungVoxels", static_cast<double>(report.LungVoxels));
-    ib::AddFieldNumber(
+    AddFigure(fd, "LumenSegmentation.LungVoxels", static_cast<double>(report.LungVoxels));
+    AddFigure(
       fd, "LumenSegmentation.LungComponents", static_cast<double>(report.LungComponents));
-    ib::AddFieldNumber(fd, "LumenSegmentation.FluidVoxels", static_cast<double>(report.FluidVoxels));
-    ib::AddFieldNumber(
+    AddFigure(fd, "LumenSegmentation.FluidVoxels", static_cast<double>(report.FluidVoxels));
+    AddFigure(
       fd, "LumenSegmentation.CandidateComponents", static_cast<double>(report.CandidateComponents));
-    ib::AddFieldNumber(fd, "LumenSegmentation.GrownVoxels", static_cast<double>(report.GrownVoxels));
-    ib::AddFieldNumber(fd, "LumenSegmentation.FilledVoxels", static_cast<double>(report.FilledVoxels));
+    AddFigure(fd, "LumenSegmentation.GrownVoxels", static_cast<double>(report.GrownVoxels));
+    AddFigure(fd, "LumenSegmentation.FilledVoxels", static_cast<double>(report.FilledVoxels));
   });
 }
 

@@ -95,6 +95,7 @@ int vtkTubeMapLumenSurface::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   namespace ib = tubemap::imagingbridge;
+  using tubemap::vtkbridge::AddFigure;
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
   // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
@@ -378,14 +379,14 @@ int vtkTubeMapLumenSurface::RequestData(
     output->GetFieldData()->ShallowCopy(maskImage->GetFieldData());
     // The mask's own report belongs to the segmentation; keep it, add the surface's.
     vtkFieldData* fd = output->GetFieldData();
-    ib::AddFieldNumber(fd, "LumenSurface.ContourFaces", static_cast<double>(contourFaces));
-    ib::AddFieldNumber(fd, "LumenSurface.Components", pieces);
-    ib::AddFieldNumber(fd, "LumenSurface.SmoothedFaces", static_cast<double>(smoothedFaces));
-    ib::AddFieldNumber(fd, "LumenSurface.DecimatedFaces", static_cast<double>(decimatedFaces));
-    ib::AddFieldNumber(fd, "LumenSurface.Faces", static_cast<double>(output->GetNumberOfPolys()));
-    ib::AddFieldNumber(fd, "LumenSurface.GenusBefore", static_cast<double>(repair.GenusBefore));
-    ib::AddFieldNumber(fd, "LumenSurface.GenusAfter", static_cast<double>(v2.Report.Genus));
-    ib::AddFieldNumber(fd, "LumenSurface.HandlesRepaired", static_cast<double>(repair.Handles.size()));
+    AddFigure(fd, "LumenSurface.ContourFaces", static_cast<double>(contourFaces));
+    AddFigure(fd, "LumenSurface.Components", pieces);
+    AddFigure(fd, "LumenSurface.SmoothedFaces", static_cast<double>(smoothedFaces));
+    AddFigure(fd, "LumenSurface.DecimatedFaces", static_cast<double>(decimatedFaces));
+    AddFigure(fd, "LumenSurface.Faces", static_cast<double>(output->GetNumberOfPolys()));
+    AddFigure(fd, "LumenSurface.GenusBefore", static_cast<double>(repair.GenusBefore));
+    AddFigure(fd, "LumenSurface.GenusAfter", static_cast<double>(v2.Report.Genus));
+    AddFigure(fd, "LumenSurface.HandlesRepaired", static_cast<double>(repair.Handles.size()));
     vtkNew<vtkDoubleArray> loops;
     loops->SetName("LumenSurface.HandleLoopLengths");
     tubemap::Index facesAdded = 0;
@@ -396,7 +397,7 @@ int vtkTubeMapLumenSurface::RequestData(
     }
     fd->RemoveArray(loops->GetName());
     fd->AddArray(loops);
-    ib::AddFieldNumber(fd, "LumenSurface.RepairFacesAdded", static_cast<double>(facesAdded));
+    AddFigure(fd, "LumenSurface.RepairFacesAdded", static_cast<double>(facesAdded));
     ib::AddFieldString(fd, "LumenSurface.Validation", tubemap::FormatMeshReport(v2.Report));
     std::ostringstream rs;
     rs << "genus " << repair.GenusBefore << " -> " << v2.Report.Genus << ", "

@@ -159,12 +159,7 @@ void AddViewPlane(vtkFieldData* fd, const ViewPlane& plane)
     { ArrayNames::ViewUp, plane.Up }, { ArrayNames::ViewNormal, plane.Normal } };
   for (const auto& v : vectors)
   {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(v.first);
-    a->SetNumberOfComponents(3);
-    a->InsertNextTuple(v.second.data());
-    fd->RemoveArray(v.first);
-    fd->AddArray(a);
+    AddFigureVector(fd, v.first, v.second);
   }
 }
 

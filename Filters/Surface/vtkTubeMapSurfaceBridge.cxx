@@ -22,30 +22,16 @@ namespace
 template <typename Container>
 void AddIds(vtkFieldData* fd, const char* name, const Container& ids)
 {
-  vtkNew<vtkIdTypeArray> a;
-  a->SetName(name);
-  a->SetNumberOfTuples(static_cast<vtkIdType>(ids.size()));
-  vtkIdType i = 0;
-  for (auto id : ids)
-  {
-    a->SetValue(i++, static_cast<vtkIdType>(id));
-  }
-  fd->RemoveArray(name);
-  fd->AddArray(a);
+  AddIdArray(fd, name, std::vector<Index>(ids.begin(), ids.end()));
 }
 
 std::vector<Index> GetIds(vtkFieldData* fd, const char* name)
 {
-  vtkDataArray* a = fd ? fd->GetArray(name) : nullptr;
-  if (!a)
+  std::vector<Index> ids;
+  if (!GetIdArray(fd, name, ids))
   {
     throw Error(std::string("the input is not a sliced disk: field data '") + name +
       "' is missing (run vtkTubeMapSurfaceSlicing first)");
-  }
-  std::vector<Index> ids(static_cast<size_t>(a->GetNumberOfTuples()));
-  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
-  {
-    ids[static_cast<size_t>(i)] = static_cast<Index>(a->GetComponent(i, 0));
   }
   return ids;
 }
@@ -53,14 +39,7 @@ std::vector<Index> GetIds(vtkFieldData* fd, const char* name)
 template <typename T, typename ArrayT>
 void AddPointInts(vtkPointData* pd, const char* name, const std::vector<T>& values)
 {
-  vtkNew<ArrayT> a;
-  a->SetName(name);
-  a->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-  for (size_t i = 0; i < values.size(); ++i)
-  {
-    a->SetValue(static_cast<vtkIdType>(i), values[i]);
-  }
-  pd->AddArray(a);
+  pd->AddArray(MakeArray<ArrayT>(name, values));
 }
 
 template <typename T>
