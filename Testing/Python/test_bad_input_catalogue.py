@@ -33,7 +33,7 @@ import numpy as np
 import vtk
 from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 
-from tubemap_testing import SKIP
+from tubemap_testing import SKIP, CaseFailure, read_polydata, run_case
 
 # Cases that expose a defect today: name -> what is wrong (see the report of issue 9).
 KNOWN_DEFECTS = {
@@ -63,10 +63,6 @@ def sanitizer_exit_code():
 
 
 SANITIZER_EXIT = sanitizer_exit_code()
-
-class CaseFailure(Exception):
-    pass
-
 
 def require(cond, message):
     if not cond:
@@ -140,13 +136,6 @@ def expect_map(args, out):
 
 
 # ---- input builders -------------------------------------------------------------------------
-def read_poly(path):
-    r = vtk.vtkXMLPolyDataReader()
-    r.SetFileName(path)
-    r.Update()
-    return r.GetOutput()
-
-
 def mesh_arrays(pd):
     pts = vtk_to_numpy(pd.GetPoints().GetData()).astype(np.float64)
     conn = vtk_to_numpy(pd.GetPolys().GetConnectivityArray()).astype(np.int64)
@@ -187,7 +176,7 @@ def write_centerline(path, pts, radius=None):
 
 
 def centerline_arrays(path):
-    pd = read_poly(path)
+    pd = read_polydata(path)
     pts = vtk_to_numpy(pd.GetPoints().GetData()).astype(np.float64).copy()
     r = pd.GetPointData().GetArray("Radius")
     return pts, (vtk_to_numpy(r).astype(np.float64).copy() if r is not None else None)
@@ -319,7 +308,7 @@ def setup(tmp):
     C.mesh = os.path.join(ph, "surface.vtp")
     C.centerline = os.path.join(ph, "centerline.vtp")
     C.dicom = os.path.join(ph, "dicom")
-    C.pts, C.tris = mesh_arrays(read_poly(C.mesh))
+    C.pts, C.tris = mesh_arrays(read_polydata(C.mesh))
     C.cl, C.radius = centerline_arrays(C.centerline)
     C.n = 0
     C.baseline = None
@@ -339,12 +328,20 @@ def baseline():
     if C.baseline is None:
         out = path("baseline")
         expect_map(["map", "--mesh", C.mesh, "--centerline", C.centerline], out)
-        C.baseline = vtk_to_numpy(read_poly(os.path.join(out, "map.vtp")).GetPoints().GetData()).copy()
+        C.baseline = vtk_to_numpy(read_polydata(os.path.join(out, "map.vtp")).GetPoints().GetData()).copy()
     return C.baseline
 
 
 def map_points(out):
-    return vtk_to_numpy(read_poly(os.path.join(out, "map.vtp")).GetPoints().GetData()).copy()
+    return vtk_to_numpy(read_polydata(os.path.join(out, "map.vtp")).GetPoints().GetData()).copy()
+
+
+def expect_clean_map(mesh_file):
+    """The defects of mesh_file are repaired away: a successful map with the clean map's points."""
+    out = outdir()
+    expect_map(["map", "--mesh", mesh_file, "--centerline", C.centerline], out)
+    m = map_points(out)
+    require(m.shape == baseline().shape, "map has %d points, the clean map %d" % (len(m), len(baseline())))
 
 
 def mesh_case(pts, tris, code, phrase, extra=None):
@@ -565,7 +562,7 @@ def _():
     require(rep["input"]["cells_triangulated"] == quads and rep["valid"],
             "cells_triangulated %s (%d quads), valid %s" % (rep["input"]["cells_triangulated"], quads, rep["valid"]))
     # The same surface as triangle strips (vtkStripper).
-    pd = read_poly(C.mesh)
+    pd = read_polydata(C.mesh)
     st = vtk.vtkStripper()
     st.SetInputData(pd)
     st.Update()
@@ -593,10 +590,7 @@ def _():
     pts = np.vstack([C.pts, C.pts])
     tris = C.tris.copy()
     tris[::2] += n  # every other face uses the copies: merging restores the clean mesh
-    out = outdir()
-    expect_map(["map", "--mesh", write_poly(path("dup.vtp"), pts, tris), "--centerline", C.centerline], out)
-    m = map_points(out)
-    require(m.shape == baseline().shape, "map has %d points, the clean map %d" % (len(m), len(baseline())))
+    expect_clean_map(write_poly(path("dup.vtp"), pts, tris))
 
 
 @case("zero-area triangles (dropped)")
@@ -610,10 +604,7 @@ def _():
         extra_tris.append([a, b, n + k])
     pts = np.vstack([C.pts, np.array(extra_pts)])
     tris = np.vstack([C.tris, np.array(extra_tris)])
-    out = outdir()
-    expect_map(["map", "--mesh", write_poly(path("slivers.vtp"), pts, tris), "--centerline", C.centerline], out)
-    m = map_points(out)
-    require(m.shape == baseline().shape, "map has %d points, the clean map %d" % (len(m), len(baseline())))
+    expect_clean_map(write_poly(path("slivers.vtp"), pts, tris))
 
 
 @case("4-triangle mesh (tetrahedron)")
@@ -948,22 +939,23 @@ def _():
     dicom_case(d, 3, "truncated")
 
 
-def totalseg_copy(name):
+def totalseg_slice(name):
+    """A copy `name` of the TotalSegmentator DICOM series and the path of its 8th slice (to
+    corrupt), or None with the case skipped when the shared data is absent."""
     src = os.path.join(DATA, "totalseg-ct", "dicom")
     if not os.path.isdir(src):
+        skip_case("no totalseg-ct/dicom in the shared data")
         return None
     d = path(name)
-    return d, copy_folder(src, d)
+    return d, os.path.join(d, copy_folder(src, d)[7])
 
 
 @case("corrupt JPEG 2000 slice (truncated)")
 def _():
-    got = totalseg_copy("j2k_truncated")
+    got = totalseg_slice("j2k_truncated")
     if got is None:
-        skip_case("no totalseg-ct/dicom in the shared data")
         return
-    d, files = got
-    f = os.path.join(d, files[7])
+    d, f = got
     with open(f, "r+b") as h:
         h.truncate(os.path.getsize(f) * 2 // 3)
     dicom_case(d, 3, "truncated")
@@ -971,12 +963,10 @@ def _():
 
 @case("corrupt JPEG 2000 slice (codestream overwritten)")
 def _():
-    got = totalseg_copy("j2k_garbage")
+    got = totalseg_slice("j2k_garbage")
     if got is None:
-        skip_case("no totalseg-ct/dicom in the shared data")
         return
-    d, files = got
-    f = os.path.join(d, files[7])
+    d, f = got
     data = bytearray(open(f, "rb").read())
     soc = data.find(b"\xff\x4f\xff\x51")  # JPEG 2000 codestream start (SOC, SIZ)
     require(soc > 0, "no JPEG 2000 codestream found in %s" % f)
@@ -1150,16 +1140,10 @@ def main():
                 print("KNOWN DEFECT (skipped): %s: %s" % (name, KNOWN_DEFECTS[name]))
                 skipped.append(name)
                 continue
-            t0 = time.time()
-            try:
-                fn()
+            if run_case(name, fn, "FAIL (known defect)" if name in KNOWN_DEFECTS else "FAIL"):
                 passed += 1
-                print("ok: %s (%.1f s)" % (name, time.time() - t0))
-            except CaseFailure as e:
-                tag = "FAIL (known defect)" if name in KNOWN_DEFECTS else "FAIL"
-                print("%s: %s: %s (%.1f s)" % (tag, name, e, time.time() - t0))
-                if name not in KNOWN_DEFECTS:
-                    failed.append(name)
+            elif name not in KNOWN_DEFECTS:
+                failed.append(name)
             sys.stdout.flush()
     finally:
         shutil.rmtree(tmp, ignore_errors=True)

@@ -1,6 +1,8 @@
 """Helpers shared by TubeMap's Python tests (run by ctest with /usr/bin/python3)."""
 import os
+import subprocess
 import sys
+import time
 
 SKIP = 77  # ctest SKIP_RETURN_CODE
 
@@ -23,6 +25,32 @@ def check(condition, message):
     print("ok: " + message)
 
 
+def finish(failures, ok_message):
+    """Ends a test that collects its failures: prints each as FAIL and exits 1, or prints ok."""
+    for f in failures:
+        print("FAIL: " + f)
+    if failures:
+        sys.exit(1)
+    print("ok: " + ok_message)
+
+
+class CaseFailure(Exception):
+    """A case of a catalogue test (a list of named cases) that does not hold."""
+
+
+def run_case(name, fn, fail_tag="FAIL"):
+    """Runs one case of a catalogue: True when fn() returns, False (printed with `fail_tag`) when
+    it raises CaseFailure; each outcome printed with its time."""
+    t0 = time.time()
+    try:
+        fn()
+    except CaseFailure as e:
+        print("%s: %s: %s (%.1f s)" % (fail_tag, name, e, time.time() - t0))
+        return False
+    print("ok: %s (%.1f s)" % (name, time.time() - t0))
+    return True
+
+
 def distances_to_polyline(points, line):
     """Distance from each point (n x 3) to the polyline `line` (segments between consecutive
     points), in blocks of 256 points to bound the memory."""
@@ -36,6 +64,41 @@ def distances_to_polyline(points, line):
         t = np.clip(((p - a) * ab).sum(2) / l2, 0.0, 1.0)
         out[s:s + 256] = np.linalg.norm(a + t[..., None] * ab - p, axis=2).min(1)
     return out
+
+
+def read_polydata(path):
+    """The vtkPolyData in `path`: XML (.vtp) or, for any other ending, legacy VTK."""
+    import vtk
+    reader = vtk.vtkXMLPolyDataReader() if path.endswith(".vtp") else vtk.vtkPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
+def with_points(pd, points):
+    """A deep copy of the vtkPolyData `pd` with its points replaced by `points` (n x 3, stored as
+    doubles)."""
+    import numpy as np
+    import vtk
+    from vtk.util.numpy_support import numpy_to_vtk
+    out = vtk.vtkPolyData()
+    out.DeepCopy(pd)
+    p = vtk.vtkPoints()
+    p.SetDataTypeToDouble()
+    p.SetData(numpy_to_vtk(np.ascontiguousarray(points, dtype=np.float64), deep=True))
+    out.SetPoints(p)
+    return out
+
+
+def run_timed(command, timeout):
+    """Runs `command` (a list); (exit code, stripped stderr, seconds), the exit code None when it
+    did not exit within `timeout` seconds."""
+    t0 = time.time()
+    try:
+        res = subprocess.run(command, capture_output=True, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return None, "no exit after %d s" % timeout, time.time() - t0
+    return res.returncode, res.stderr.strip(), time.time() - t0
 
 
 class ErrorCapture:
@@ -54,3 +117,15 @@ class ErrorCapture:
 
     def clear(self):
         self.offset = len(self.window.GetOutput())
+
+    def update(self, algorithm):
+        """Clears, updates `algorithm`: (its output, the errors its update reported)."""
+        self.clear()
+        algorithm.Update()
+        return algorithm.GetOutput(), self.text()
+
+
+def vtk_error_messages(text, class_name):
+    """The messages of the VTK errors in `text` that objects of class_name reported (the text after
+    "class_name (0x...): " in vtkErrorMacro's format)."""
+    return [l.split("): ", 1)[-1].strip() for l in text.splitlines() if class_name + " (0x" in l]

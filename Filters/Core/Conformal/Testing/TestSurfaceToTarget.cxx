@@ -4,6 +4,7 @@
 // S2's triangles, boundary Steiner points exactly on D1's sides), the same without boundary
 // splits, exactness on a case with a known answer, refused inputs.
 #include "tubemapConformalTestMeshes.h"
+#include "../../Common/Testing/tubemapTestSupport.h"
 #include "tubemapSurfaceToTarget.h"
 
 #include <gtest/gtest.h>
@@ -12,21 +13,11 @@
 #include <cmath>
 
 using namespace tubemap;
+using testsupport::ErrorMessage;
 
 namespace
 {
-conformal_test::SlicedDisk RandomTube(std::uint32_t seed, int around = 16, int rings = 60)
-{
-  conformal_test::TubeShape shape;
-  shape.Length = 12.0;
-  shape.Radius = 1.0;
-  shape.Bend = 0.25;
-  shape.RadiusVariation = 0.35;
-  shape.Folds = 0.12;
-  shape.Seed = seed;
-  const TriMesh closed = conformal_test::CappedTube(shape, around, rings, 4);
-  return conformal_test::SliceAlongShortestPath(closed, 0, 1);
-}
+using conformal_test::RandomSlicedTube;
 
 // The boundary correspondence of a map built with SplitBoundary: S2's boundary loop runs
 // through the polygon vertices in order with Steiner points between them; each Steiner point
@@ -91,7 +82,7 @@ TEST(ConformalSurfaceToTarget, RandomTubesOnRandomRibbonsHaveNoFolds)
   const int cases = 100;
   for (int seed = 1; seed <= cases; ++seed)
   {
-    const conformal_test::SlicedDisk d = RandomTube(static_cast<std::uint32_t>(seed));
+    const conformal_test::SlicedDisk d = RandomSlicedTube(static_cast<std::uint32_t>(seed));
     const Polyline2 ribbon = conformal_test::RibbonPolygon(d, 14.0, 0.9, 1.2, 1000u + seed);
     SurfaceToTargetMap m;
     ASSERT_NO_THROW(m = MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, ribbon)) << "seed " << seed;
@@ -134,7 +125,7 @@ TEST(ConformalSurfaceToTarget, WithoutBoundarySplitsTheTargetBoundaryIsThePolygo
   double minOff = 180, minOn = 180;
   for (int seed = 1; seed <= 10; ++seed)
   {
-    const conformal_test::SlicedDisk d = RandomTube(static_cast<std::uint32_t>(seed));
+    const conformal_test::SlicedDisk d = RandomSlicedTube(static_cast<std::uint32_t>(seed));
     const Polyline2 ribbon = conformal_test::RibbonPolygon(d, 14.0, 0.9, 1.2, 1000u + seed);
     SurfaceToTargetOptions o;
     o.Triangulation.SplitBoundary = false;
@@ -170,7 +161,7 @@ TEST(ConformalSurfaceToTarget, OwnRectangleAsTargetGivesPhi1)
   // When the target polygon is the surface's own rectangle D1 (its boundary vertices at their
   // D1 positions), phi2 is the identity, h is the identity (mean-value weights reproduce affine
   // maps) and f must equal phi1.
-  const conformal_test::SlicedDisk d = RandomTube(5, 12, 30);
+  const conformal_test::SlicedDisk d = RandomSlicedTube(5, 12, 30);
   const RicciFlowResult phi1 = RicciFlowToRectangle(d.Mesh, d.Loop, d.Corners);
   Polyline2 poly(d.Loop.size());
   for (std::size_t k = 0; k < d.Loop.size(); ++k)
@@ -189,32 +180,21 @@ TEST(ConformalSurfaceToTarget, OwnRectangleAsTargetGivesPhi1)
 
 TEST(ConformalSurfaceToTarget, BadInputIsRefused)
 {
-  const conformal_test::SlicedDisk d = RandomTube(3, 12, 30);
+  const conformal_test::SlicedDisk d = RandomSlicedTube(3, 12, 30);
   const Polyline2 ribbon = conformal_test::RibbonPolygon(d, 14.0, 0.9, 1.0, 7);
-  auto message = [](auto&& f) {
-    try
-    {
-      f();
-    }
-    catch (const Error& e)
-    {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   // Boundary correspondence of the wrong size.
   Polyline2 shorter(ribbon.begin(), ribbon.end() - 1);
-  EXPECT_NE(message([&] { MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, shorter); })
+  EXPECT_NE(ErrorMessage([&] { MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, shorter); })
               .find("correspond one to one"),
     std::string::npos);
   // A NaN coordinate on the surface and in the polygon.
   TriMesh nanMesh = d.Mesh;
   nanMesh.Points[7].y() = std::nan("");
-  EXPECT_NE(message([&] { MapSurfaceToTarget(nanMesh, d.Loop, d.Corners, ribbon); }).find("non-finite"),
+  EXPECT_NE(ErrorMessage([&] { MapSurfaceToTarget(nanMesh, d.Loop, d.Corners, ribbon); }).find("non-finite"),
     std::string::npos);
   Polyline2 nanPoly = ribbon;
   nanPoly[3].x() = std::nan("");
-  EXPECT_NE(message([&] { MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, nanPoly); }).find("non-finite"),
+  EXPECT_NE(ErrorMessage([&] { MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, nanPoly); }).find("non-finite"),
     std::string::npos);
   // A corner that is not on the boundary, and three corners.
   std::vector<Index> corners = d.Corners;
@@ -224,25 +204,25 @@ TEST(ConformalSurfaceToTarget, BadInputIsRefused)
     ++interior;
   }
   corners[2] = interior;
-  EXPECT_NE(message([&] { MapSurfaceToTarget(d.Mesh, d.Loop, corners, ribbon); }).find("not on the boundary"),
+  EXPECT_NE(ErrorMessage([&] { MapSurfaceToTarget(d.Mesh, d.Loop, corners, ribbon); }).find("not on the boundary"),
     std::string::npos);
   std::vector<Index> three(d.Corners.begin(), d.Corners.begin() + 3);
-  EXPECT_NE(message([&] { MapSurfaceToTarget(d.Mesh, d.Loop, three, ribbon); }).find("exactly 4"),
+  EXPECT_NE(ErrorMessage([&] { MapSurfaceToTarget(d.Mesh, d.Loop, three, ribbon); }).find("exactly 4"),
     std::string::npos);
   // Not a disk: the closed tube (genus 0, no boundary) and an annulus (one hole only).
   conformal_test::TubeShape shape;
   const TriMesh closed = conformal_test::CappedTube(shape, 12, 20, 3);
-  EXPECT_NE(message([&] { RicciFlowToRectangle(closed, {}, { 0, 1, 2, 3 }); }).find("closed"),
+  EXPECT_NE(ErrorMessage([&] { RicciFlowToRectangle(closed, {}, { 0, 1, 2, 3 }); }).find("closed"),
     std::string::npos);
   TriMesh annulus = closed;
   annulus.Triangles.pop_back();
   annulus.Triangles.erase(annulus.Triangles.begin());
-  EXPECT_NE(message([&] { RicciFlowToRectangle(annulus, {}, { 0, 1, 2, 3 }); }).find("not a topological disk"),
+  EXPECT_NE(ErrorMessage([&] { RicciFlowToRectangle(annulus, {}, { 0, 1, 2, 3 }); }).find("not a topological disk"),
     std::string::npos);
   // A self-intersecting target polygon.
   Polyline2 crossed = ribbon;
   std::swap(crossed[2], crossed[crossed.size() / 2]);
-  EXPECT_NE(message([&] { MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, crossed); }).find("not simple"),
+  EXPECT_NE(ErrorMessage([&] { MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, crossed); }).find("not simple"),
     std::string::npos);
 }
 
@@ -258,7 +238,7 @@ TEST(ConformalSurfaceToTarget, RandomTubesOnPinchedBentRibbonsHaveNoFolds)
   const int cases = 100;
   for (int seed = 1; seed <= cases; ++seed)
   {
-    const conformal_test::SlicedDisk d = RandomTube(static_cast<std::uint32_t>(seed));
+    const conformal_test::SlicedDisk d = RandomSlicedTube(static_cast<std::uint32_t>(seed));
     const Polyline2 ribbon =
       conformal_test::RibbonPolygon(d, 14.0, 0.9, 1.5, 1000u + seed, 0.7, 4.0);
     SurfaceToTargetMap m;
@@ -296,7 +276,7 @@ TEST(ConformalSurfaceToTarget, ImpossibleCornerTriangleIsNamed)
   // A ribbon so bent at its end that a surface triangle whose three vertices are all polygon
   // vertices (it cuts off a corner) is oriented the wrong way: no straight-line map with this
   // boundary exists, and the error says so instead of returning a folded map.
-  const conformal_test::SlicedDisk d = RandomTube(94);
+  const conformal_test::SlicedDisk d = RandomSlicedTube(94);
   const Polyline2 ribbon = conformal_test::RibbonPolygon(d, 14.0, 0.9, 1.8, 1094u, 0.8, 5.0);
   std::string msg = "no error";
   try

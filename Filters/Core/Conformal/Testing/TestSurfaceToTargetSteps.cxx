@@ -4,6 +4,7 @@
 // one-step code is their chain), and each refuses inputs of the wrong size or a target boundary
 // out of order with an error naming the problem.
 #include "tubemapConformalTestMeshes.h"
+#include "../../Common/Testing/tubemapTestSupport.h"
 #include "tubemapSurfaceToTarget.h"
 
 #include <gtest/gtest.h>
@@ -12,40 +13,14 @@
 #include <string>
 
 using namespace tubemap;
-
-namespace
-{
-std::string Message(const std::function<void()>& f)
-{
-  try
-  {
-    f();
-  }
-  catch (const Error& e)
-  {
-    return e.what();
-  }
-  return "no error";
-}
-
-conformal_test::SlicedDisk Tube(std::uint32_t seed)
-{
-  conformal_test::TubeShape shape;
-  shape.Length = 12.0;
-  shape.Radius = 1.0;
-  shape.Bend = 0.25;
-  shape.RadiusVariation = 0.35;
-  shape.Folds = 0.12;
-  shape.Seed = seed;
-  return conformal_test::SliceAlongShortestPath(conformal_test::CappedTube(shape, 16, 60, 4), 0, 1);
-}
-}
+using testsupport::ErrorMessage;
+using testsupport::NoError;
 
 TEST(ConformalSurfaceToTargetSteps, ChainedStepsEqualTheOneCallBitForBit)
 {
   for (std::uint32_t seed : { 2u, 9u })
   {
-    const conformal_test::SlicedDisk d = Tube(seed);
+    const conformal_test::SlicedDisk d = conformal_test::RandomSlicedTube(seed);
     const Polyline2 polygon = conformal_test::RibbonPolygon(d, 14.0, 0.9, 1.0, seed);
     const SurfaceToTargetOptions options;
     const SurfaceToTargetMap one = MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, polygon, options);
@@ -77,7 +52,7 @@ TEST(ConformalSurfaceToTargetSteps, ChainedStepsEqualTheOneCallBitForBit)
 
 TEST(ConformalSurfaceToTargetSteps, MismatchedInputsAreRefused)
 {
-  const conformal_test::SlicedDisk d = Tube(4);
+  const conformal_test::SlicedDisk d = conformal_test::RandomSlicedTube(4);
   const Polyline2 polygon = conformal_test::RibbonPolygon(d, 14.0, 0.9, 1.0, 4);
   const RicciFlowResult phi1 = RicciFlowToRectangle(d.Mesh, d.Loop, d.Corners);
   const TargetTriangulation s2 = TriangulateTargetDomain(polygon);
@@ -93,27 +68,27 @@ TEST(ConformalSurfaceToTargetSteps, MismatchedInputsAreRefused)
   // phi2 of a target whose loop skips a polygon vertex.
   TargetTriangulation broken = s2;
   broken.BoundaryLoop.erase(broken.BoundaryLoop.begin() + 3);
-  EXPECT_NE(Message([&] { RicciFlowOfTarget(broken, n, corners); }).find("boundary loop"),
+  EXPECT_NE(ErrorMessage([&] { RicciFlowOfTarget(broken, n, corners); }).find("boundary loop"),
     std::string::npos);
   // Corners that are not on the loop in order.
   std::vector<Index> swapped(d.Corners.begin(), d.Corners.end());
   std::swap(swapped[1], swapped[2]);
-  EXPECT_NE(Message([&] { TargetCornerPositions(d.Loop, swapped); }), "no error");
+  EXPECT_NE(ErrorMessage([&] { TargetCornerPositions(d.Loop, swapped); }), NoError);
   // h with D2 of the wrong size.
   Polyline2 shortD2(phi2.UV.begin(), phi2.UV.end() - 1);
-  EXPECT_NE(Message([&] { DeformTargetOntoRectangle(s2, shortD2, 1, boundaryD1); })
+  EXPECT_NE(ErrorMessage([&] { DeformTargetOntoRectangle(s2, shortD2, 1, boundaryD1); })
               .find("do not match"),
     std::string::npos);
   // The composition with a polygon of another size than the loop, and D2' of another size than
   // the target.
   const DeformedTarget h = DeformTargetOntoRectangle(s2, phi2.UV, phi2.OrientationSign, boundaryD1);
   Polyline2 shortPolygon(polygon.begin(), polygon.end() - 1);
-  EXPECT_NE(Message([&] {
+  EXPECT_NE(ErrorMessage([&] {
     ComposeSurfaceMap(d.Mesh, d.Loop, shortPolygon, phi1.UV, s2.Mesh, h.Positions, 1);
   }).find("must match"),
     std::string::npos);
   Polyline2 shortH(h.Positions.begin(), h.Positions.end() - 1);
-  EXPECT_NE(Message([&] {
+  EXPECT_NE(ErrorMessage([&] {
     ComposeSurfaceMap(d.Mesh, d.Loop, polygon, phi1.UV, s2.Mesh, shortH, 1);
   }).find("must match"),
     std::string::npos);

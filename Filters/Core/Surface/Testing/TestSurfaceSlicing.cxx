@@ -34,6 +34,20 @@ double Median(std::vector<double> v)
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
+// The median relative error of the radius against the tube's true radius (where it has one).
+double MedianRelativeRadiusError(const SkeletonRadius& r, const TubeCase& tube)
+{
+  std::vector<double> rel;
+  for (std::size_t j = 0; j < r.Radius.size(); ++j)
+  {
+    if (!std::isnan(tube.TrueRadius[j]))
+    {
+      rel.push_back(std::abs(r.Radius[j] - tube.TrueRadius[j]) / tube.TrueRadius[j]);
+    }
+  }
+  return Median(rel);
+}
+
 // Nearest fractional index on a polyline (by projection onto each segment).
 double ProjectOnPolyline(const Polyline3& line, const Vec3& p)
 {
@@ -336,9 +350,12 @@ TEST(SurfaceCorrespondence, MonotoneAndAccurateOnATube)
   EXPECT_LT(*std::max_element(err.begin(), err.end()), 8.0);
 }
 
-TEST(SurfaceRadius, ConstantTube)
+namespace
 {
-  const TubeCase& tube = GentleTube();
+// Both radius estimators on the sliced tube: one radius per centerline point, sampled, with a
+// median relative error below slabTol (slab median) and cutTol (the paper's cut path).
+void ExpectRadiusWithin(const TubeCase& tube, double slabTol, double cutTol)
+{
   const SlicedSurface s = SliceSurface(tube.Mesh, tube.Centerline);
   const SkeletalCorrespondence c = ComputeSkeletalCorrespondence(s, tube.Centerline);
   for (auto method : { RadiusOptions::Estimator::SlabMedian, RadiusOptions::Estimator::PaperCutPath })
@@ -347,42 +364,22 @@ TEST(SurfaceRadius, ConstantTube)
     o.Method = method;
     const SkeletonRadius r = ComputeSkeletonRadius(s, c, tube.Centerline, o);
     ASSERT_EQ(r.Radius.size(), tube.Centerline.size());
-    std::vector<double> rel;
-    for (std::size_t j = 0; j < r.Radius.size(); ++j)
-    {
-      if (!std::isnan(tube.TrueRadius[j]))
-      {
-        rel.push_back(std::abs(r.Radius[j] - tube.TrueRadius[j]) / tube.TrueRadius[j]);
-      }
-    }
-    const double tol = method == RadiusOptions::Estimator::SlabMedian ? 0.02 : 0.15;
-    EXPECT_LT(Median(rel), tol) << "method " << static_cast<int>(method);
+    const double tol = method == RadiusOptions::Estimator::SlabMedian ? slabTol : cutTol;
+    EXPECT_LT(MedianRelativeRadiusError(r, tube), tol) << "method " << static_cast<int>(method);
     EXPECT_GT(r.SampledPoints, 0);
   }
+}
+}
+
+TEST(SurfaceRadius, ConstantTube)
+{
+  ExpectRadiusWithin(GentleTube(), 0.02, 0.15);
 }
 
 TEST(SurfaceRadius, VaryingTube)
 {
   auto radius = [](double s) { return 10.0 + 3.0 * std::sin(2.0 * M_PI * s / 80.0); };
-  const TubeCase tube = MakeArcTube(120.0, 240.0, radius, 40);
-  const SlicedSurface s = SliceSurface(tube.Mesh, tube.Centerline);
-  const SkeletalCorrespondence c = ComputeSkeletalCorrespondence(s, tube.Centerline);
-  for (auto method : { RadiusOptions::Estimator::SlabMedian, RadiusOptions::Estimator::PaperCutPath })
-  {
-    RadiusOptions o;
-    o.Method = method;
-    const SkeletonRadius r = ComputeSkeletonRadius(s, c, tube.Centerline, o);
-    std::vector<double> rel;
-    for (std::size_t j = 0; j < r.Radius.size(); ++j)
-    {
-      if (!std::isnan(tube.TrueRadius[j]))
-      {
-        rel.push_back(std::abs(r.Radius[j] - tube.TrueRadius[j]) / tube.TrueRadius[j]);
-      }
-    }
-    const double tol = method == RadiusOptions::Estimator::SlabMedian ? 0.05 : 0.15;
-    EXPECT_LT(Median(rel), tol) << "method " << static_cast<int>(method);
-  }
+  ExpectRadiusWithin(MakeArcTube(120.0, 240.0, radius, 40), 0.05, 0.15);
 }
 
 TEST(SurfaceMapBoundary, TubePipeline)
