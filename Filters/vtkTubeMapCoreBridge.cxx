@@ -327,6 +327,10 @@ int RunRequest(vtkAlgorithm* algorithm, std::initializer_list<vtkDataObject*> ou
       }
     }
   };
+  // ParaView's VTK (9.2) leaves AbortExecute set after an aborted run, so the next run, even
+  // after Modified(), would abort at its first progress: a request starts unaborted, as VTK's
+  // executives used to make it.
+  algorithm->SetAbortExecute(0);
   try
   {
     body();

@@ -324,6 +324,9 @@ bool ParallelInputs::Applies(vtkInformationVector* outputVector)
 ParallelInputs::ParallelInputs(
   vtkAlgorithm* algorithm, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  // A request starts unaborted (RunRequest says why); here too for the filters that construct
+  // ParallelInputs without RunRequest (the map renderers).
+  algorithm->SetAbortExecute(0);
   const int ports = algorithm->GetNumberOfInputPorts();
   this->Pointers.assign(inputVector, inputVector + ports);
 #if VTK_MODULE_ENABLE_VTK_ParallelCore

@@ -11,6 +11,21 @@
 // map is bit-identical to the serial run. Image pieces are assembled into one image. An image
 // computed on rank 0 is delivered to the ranks by extent (~ParallelInputs).
 //
+// Progress and abort under MPI: the work, and so the progress, is rank 0's. Its filter reports
+// ProgressEvents rising from 0 to 1 as in a serial run; the other ranks report only the
+// executive's 0 and 1 around their (immediate) return. AbortExecute is acted on where it is set:
+// an observer of rank 0's filter that sets it stops the computation at the next progress report,
+// rank 0 empties its outputs and returns 1 without a message, and, the other ranks' outputs being
+// empty already, every rank has returned from the same collectives (the gather before the work,
+// the image broadcast of ~ParallelInputs after it) so no rank waits. An abort on another rank
+// has nothing left to stop. ParaView's VTK (9.2) neither re-executes an aborted filter by itself
+// nor clears AbortExecute, so each request clears it first (here and in RunRequest): after an
+// abort, Modified() on every rank (as a property change in ParaView does) re-runs the filter,
+// and its result is bit-identical to an un-aborted run. The executive still reports progress 1
+// after an aborted run (VTK's behaviour, not ours); a filter downstream of an aborted one gets
+// its empty output (the map renderers then report "the flattened mesh is empty", serially too).
+// Testing/ParaView/mpi_abort_worker.py checks this under mpiexec -n 2 and -n 3.
+//
 // Not handled: an upstream that gives every rank the whole mesh while asked for pieces (no such
 // source in TubeMap or ParaView's readers) would be merged into doubled triangles.
 //

@@ -7,6 +7,7 @@ its client (SCRIPT ARGS --connect PORT); the server's ranks must print no error 
 With --expect-error PHRASE, rank 0 (and no other rank) must print an error containing PHRASE.
 
 usage: run_mpi_pvbatch.py NPROCS [--needs FILE] [--server] [--expect-error PHRASE] -- SCRIPT ARGS...
+(SCRIPT may be preceded by pvbatch options, e.g. --symmetric: every rank runs the script.)
 Environment: TUBEMAP_MPIEXEC, TUBEMAP_PVBATCH (the programs), from ctest."""
 import os
 import shutil
