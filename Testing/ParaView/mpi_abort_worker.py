@@ -1,5 +1,5 @@
 """Progress and abort of the global TubeMap filters under MPI: run by `mpiexec -n N pvbatch
---symmetric` through Testing/Scripts/run_mpi_pvbatch.py (which checks that no rank printed an
+--symmetric` (or by `pvbatch --symmetric` alone: the same checks serially) through Testing/Scripts/run_mpi_pvbatch.py (which checks that no rank printed an
 error and that rank 0 printed "ok: done"; its TUBEMAP_MPI_TIMEOUT is the hang guard).
 
 Every rank builds the same plain VTK pipeline (the coarse phantom -> vtkTubeMapContextPreservingMap
@@ -37,7 +37,8 @@ def check(cond, msg):
         sys.exit(1)
 
 
-check(ranks >= 2, "%d ranks under the global controller (pvbatch --symmetric under mpiexec)" % ranks)
+# One rank (pvbatch alone) checks the same serially: no gathering, the abort and the recovery.
+check(controller is not None, "%d rank(s) under the global controller (pvbatch --symmetric)" % ranks)
 
 
 def pipeline():
