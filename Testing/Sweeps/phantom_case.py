@@ -60,6 +60,7 @@ VISIBLE_Q = 1.0 - 0.1 ** 0.5  # V: where the dome rises at least 10 % of its hei
 MAX_CENTROID_MM = 2.0
 MIN_COVERAGE = 0.5
 MIN_VIEW_PX = 20      # a view of a polyp: at least this many pixels of V (2.5 mm^2)
+MAX_CAMERA_JUMP_MM = 10.0  # issue 17.1: the largest camera jump along a map edge
 SHIFT_MM = 3.0          # negative control: the same rule against polyps moved by +-3 mm along s
 SURFACE = ["--rings", "3", "--ring-vertices", "32"]
 
@@ -428,6 +429,14 @@ def judge_polyps(diff, above, feet, diameters, spacing):
         info["iou"] = round(float((V & above).sum()) / float((V | (above & n_img)).sum()), 3)
     return infos, fails, above & ~claimed
 
+def camera_jump_max(mesh):
+    """The largest distance (mm) between the CameraPosition values of a map edge's two ends."""
+    cam = ns.vtk_to_numpy(mesh.GetPointData().GetArray("CameraPosition")).astype(float)
+    cells = ns.vtk_to_numpy(mesh.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    edges = np.concatenate([cells[:, [0, 1]], cells[:, [1, 2]], cells[:, [2, 0]]])
+    return float(np.linalg.norm(cam[edges[:, 0]] - cam[edges[:, 1]], axis=1).max())
+
+
 def _centroid_mm(foot_a, spacing, foot_b):
     """The map distance (mm) between the centroids of two predicted footprints' V (the pixels
     entering a polyp's dome where it rises at least 10 % of its height); None when either is
@@ -488,6 +497,11 @@ def run_case(tool, seed, workdir, threads_check=None, timeout=600, keep=False, c
             if v is None or not np.isfinite(float(v)):
                 fail("report.json %s is %s" % (k, v))
         mesh = read_polydata(os.path.join(wm, "map.vtp"))
+        # Issue 17.1: the camera field is continuous: no map edge joins cameras more than
+        # MAX_CAMERA_JUMP_MM apart (measured here from map.vtp, independently of the C++ bound).
+        fig["camera_jump_max_mm"] = round(camera_jump_max(mesh), 3)
+        if not fig["camera_jump_max_mm"] <= MAX_CAMERA_JUMP_MM:
+            fail("a map edge joins cameras %.2f mm apart (> %g mm)" % (fig["camera_jump_max_mm"], MAX_CAMERA_JUMP_MM))
         if threads_check is not None:
             w2 = os.path.join(workdir, "map_t%d" % threads_check)
             rc, err, secs = run_timed([tool] + map_args + ["--out", w2, "--threads", str(threads_check)], timeout)

@@ -133,6 +133,7 @@ def summarize(results, args, planned, elapsed):
         "worst_coverage": stat("worst_coverage", min),
         "polyps_checked": sum(len(r.get("polyps", [])) for r in results),
         "stray_pixels_total": stat("stray_pixels", sum),
+        "camera_jump_max_mm": stat("camera_jump_max_mm", max),
         "cases_with_a_polyp_seen_twice": sum(1 for r in have if (r["figures"].get("polyp_views_max") or 0) > 1),
         "controls_run": sum(1 for r in results if "control" in r),
         "controls_failing_as_they_must": sum(1 for r in results if "control" in r and all(
