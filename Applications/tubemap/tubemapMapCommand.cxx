@@ -5,6 +5,7 @@
 #include "tubemapCommands.h"
 #include "tubemapOutputTransaction.h"
 #include "tubemapError.h"
+#include "tubemapRibbonWidth.h"
 #include "tubemapSparseSolver.h"
 #include "tubemapStageMemory.h"
 
@@ -288,6 +289,8 @@ Json ReportJson(const MapRunFacts& facts, vtkFieldData* fd)
     { "flipped_triangles", names::MapFlippedTriangles },
     { "conformal_distortion_mean", names::MapDistortionMean },
     { "conformal_distortion_max", names::MapDistortionMax },
+    { "conformal_mean_abs_mu", names::MapMeanAbsBeltrami },
+    { "ribbon_width_factor", names::MapRibbonWidthFactor },
     { "modulus_surface", names::MapModulusSurface },
     { "modulus_target", names::MapModulusTarget },
     { "target_min_angle_deg", names::MapTargetMinAngle },
@@ -395,6 +398,11 @@ Options:
                       instead of repairing it
   --refine-edges F    bisect mesh edges longer than F x the median edge before mapping
                       (default 4: decimators' needles distort the conformal map; 0: off)
+  --ribbon-width K    half-width of the map's boundary ribbon around the 2D skeleton, in radii,
+                      1 to pi (default 1, the paper's: the ribbon is 2r wide for a wall 2 pi r
+                      round, so the map stretches the wall about 3:1 across the skeleton and a
+                      round polyp looks oval; pi or 'pi': nearly conformal, the map wider and
+                      its sections spaced farther apart; report.json ribbon_width_factor)
   --solver NAME       sparse solver of the Ricci flows: default (CHOLMOD when this build has it,
                       else Eigen's LDLT), or one of: @SOLVERS@
   --resolution N      pixels along the map's longer side (default 2048)
@@ -475,6 +483,7 @@ Arguments MapArguments()
   a.AddOption("seed");
   a.AddOption("faces", "75000");
   a.AddOption("refine-edges", "4");
+  a.AddOption("ribbon-width", "1");
   a.AddOption("threads", "0");
   a.AddOption("solver", "default");
   a.AddOption("renderer", "cpu");
@@ -498,6 +507,7 @@ struct MapOptions
   std::string Renderer, Solver, Out, MeshFile, CenterlineFile;
   long long Resolution = 0, Faces = 0, Supersampling = 1;
   double Threshold = 0, RefineEdges = 4;
+  double RibbonWidth = 1; // k, tubemapRibbonWidth.h
   std::vector<double> Seed; // empty: the largest component
 };
 
@@ -565,6 +575,19 @@ MapOptions CheckMapArguments(const Arguments& args)
   {
     throw UsageError("option '--refine-edges' must be 0 (off) or at least 1 (x the median edge), got " +
       args.String("refine-edges"));
+  }
+  if (args.String("ribbon-width") == "pi")
+  {
+    o.RibbonWidth = tubemap::RibbonWidthFactorMax;
+  }
+  else
+  {
+    o.RibbonWidth = args.Double("ribbon-width", -1e300, 1e300);
+    if (!(o.RibbonWidth >= tubemap::RibbonWidthFactorMin && o.RibbonWidth <= tubemap::RibbonWidthFactorMax))
+    {
+      throw UsageError("option '--ribbon-width' must be in [1, pi] (or 'pi'), got " +
+        args.String("ribbon-width"));
+    }
   }
   o.Faces = args.Integer("faces", 0, 100000000);
   if (o.Faces > 0 && o.Faces < 100)
@@ -827,6 +850,7 @@ vtkSmartPointer<vtkTubeMapContextPreservingMap> ComputeMap(const Arguments& args
   map->SetRepair(!args.Flag("no-repair"));
   map->SetSolver(o.Solver.c_str());
   map->SetRefineEdgesLongerThan(o.RefineEdges);
+  map->SetRibbonWidthFactor(o.RibbonWidth);
   const std::string view = args.String("view");
   if (view == "supine")
   {

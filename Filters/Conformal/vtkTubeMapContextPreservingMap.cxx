@@ -121,6 +121,7 @@ int vtkTubeMapContextPreservingMap::RequestData(
     options.Repair = this->Repair;
     options.RefineEdgesLongerThan = this->RefineEdgesLongerThan;
     options.TargetMinAngleDegrees = this->TargetMinAngle;
+    options.RibbonWidthFactor = this->RibbonWidthFactor;
     options.Solver = this->Solver;
     SkeletonLayoutOptions& lo = options.Layout;
     SetLayoutView({ this->ViewMode, this->Right, this->Up, this->ViewDirection, this->UpHint },
@@ -192,6 +193,8 @@ int vtkTubeMapContextPreservingMap::RequestData(
       { tubemap::ArrayNames::MapFlippedTriangles, static_cast<double>(r.FlippedTriangles) },
       { tubemap::ArrayNames::MapDistortionMean, r.DistortionMean },
       { tubemap::ArrayNames::MapDistortionMax, r.DistortionMax },
+      { tubemap::ArrayNames::MapMeanAbsBeltrami, r.MeanAbsBeltrami },
+      { tubemap::ArrayNames::MapRibbonWidthFactor, this->RibbonWidthFactor },
       { tubemap::ArrayNames::MapBoundarySelfIntersections, static_cast<double>(r.BoundarySelfIntersections) },
       { tubemap::ArrayNames::MapAspect, r.MapAspect },
       { tubemap::ArrayNames::MapStraightAspect, r.StraightAspect },
@@ -257,6 +260,6 @@ void vtkTubeMapContextPreservingMap::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   tubemap::vtkbridge::PrintProperties(os, indent,
-    "ViewMode Repair TargetMinAngle Solver",
-    this->ViewMode, this->Repair, this->TargetMinAngle, this->Solver);
+    "ViewMode Repair TargetMinAngle RibbonWidthFactor Solver",
+    this->ViewMode, this->Repair, this->TargetMinAngle, this->RibbonWidthFactor, this->Solver);
 }

@@ -39,7 +39,8 @@
  *   domain's triangulation S2; port 6 the skeleton stages as polylines (cell data Stage: 0
  *   projected, 1 lengthened, 2 untangled, 3 smoothed, 4 spaced, 5 final), for figures.
  * Field data (port 0): Map.ModulusSurface, Map.ModulusTarget, Map.FlippedTriangles,
- * Map.DistortionMean, Map.DistortionMax, Map.BoundarySelfIntersections, Map.MapAspect,
+ * Map.DistortionMean, Map.DistortionMax, Map.MeanAbsBeltrami (mean |mu|), Map.RibbonWidthFactor,
+ * Map.BoundarySelfIntersections, Map.MapAspect,
  * Map.StraightAspect, Map.SkeletonLength3D, Map.SkeletonLength2D, Map.SkeletonIntersections,
  * Map.InputPoints, Map.InputTriangles, Map.InputGenus, Map.RepairHandles, Map.RepairFacesAdded,
  * Map.RepairAreaAffected, Map.RepairNonManifoldEdges, Map.RepairNonManifoldVertices (found in
@@ -54,7 +55,9 @@
  * Parameters: ViewMode (Supine, RightUp, Direction, Automatic, FromInput) with Right, Up,
  * ViewDirection, UpHint as vtkTubeMapSkeletonLayout; Repair (on); RefineEdgesLongerThan (4: edges
  * over 4 x the median edge length are bisected first, a mesh without them is unchanged; 0 off);
- * TargetMinAngle (20 degrees);
+ * TargetMinAngle (20 degrees); RibbonWidthFactor (1: the paper's ribbon of half-width r around the
+ * 2D skeleton; up to pi, tubemapRibbonWidth.h: the spacing makes room for k r and the boundary
+ * is placed at k r; outside [1, pi] an error);
  * Solver ("default": CHOLMOD when built with it, else Eigen's LDLT; or "ldlt", "llt",
  * "cholmod", "cholmod-amd", "cholmod-metis" as the build offers, see tubemapSparseSolver.h), the
  * sparse solver of both Ricci flows; an unknown name is an error listing the available ones.
@@ -102,6 +105,11 @@ public:
   vtkGetMacro(RefineEdgesLongerThan, double);
   vtkSetClampMacro(TargetMinAngle, double, 0.0, 30.0);
   vtkGetMacro(TargetMinAngle, double);
+  // The boundary ribbon's half-width in radii, k in [1, pi] (1, the paper's, by default; pi:
+  // the target's modulus about the surface rectangle's, a nearly conformal map). Not clamped:
+  // a value outside [1, pi] is an error (vtkErrorMacro, empty outputs).
+  vtkSetMacro(RibbonWidthFactor, double);
+  vtkGetMacro(RibbonWidthFactor, double);
   vtkSetStdStringFromCharMacro(Solver);
   vtkGetCharFromStdStringMacro(Solver);
 
@@ -121,6 +129,7 @@ private:
   bool Repair = true;
   double RefineEdgesLongerThan = 4.0;
   double TargetMinAngle = 20.0;
+  double RibbonWidthFactor = 1.0;
   std::string Solver = "default";
 };
 

@@ -53,6 +53,7 @@ int vtkTubeMapSkeletonLayout::RequestData(
     SkeletonLayoutOptions options;
     options.ResampleSpacing = this->Spacing;
     options.RestoreLength = this->RestoreLength;
+    options.Spacing.RibbonWidthFactor = this->RibbonWidthFactor;
     options.KeepStages = true;
     SetLayoutView({ this->ViewMode, this->Right, this->Up, this->ViewDirection, this->UpHint },
       inputs[1]->GetNumberOfInformationObjects() > 0 ? vtkDataObject::GetData(inputs[1], 0)
@@ -115,6 +116,7 @@ void vtkTubeMapSkeletonLayout::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   tubemap::vtkbridge::PrintProperties(os, indent,
-    "ViewMode Spacing SpaceSections RestoreLength",
-    this->ViewMode, this->Spacing, this->SpaceSections, this->RestoreLength);
+    "ViewMode Spacing SpaceSections RestoreLength RibbonWidthFactor",
+    this->ViewMode, this->Spacing, this->SpaceSections, this->RestoreLength,
+    this->RibbonWidthFactor);
 }

@@ -18,7 +18,11 @@
  * Layout.ScaleFactor, Layout.Seconds.
  *
  * Parameters: ViewMode and vectors as vtkTubeMapSkeletonProjection; Spacing (1 mm); SpaceSections
- * (on); RestoreLength (on: rescale the final skeleton so its length equals the 3D length).
+ * (on); RestoreLength (on: rescale the final skeleton so its length equals the 3D length);
+ * RibbonWidthFactor (1): the spacing leaves room for a boundary ribbon of half-width k r, k in
+ * [1, pi] (tubemapRibbonWidth.h, tubemapSpacing.h; Layout.MinClearance is then in units of
+ * k (r_i + r_j)); give vtkTubeMapBoundaryPlacement the same k. Outside [1, pi]: vtkErrorMacro,
+ * empty outputs.
  */
 #ifndef vtkTubeMapSkeletonLayout_h
 #define vtkTubeMapSkeletonLayout_h
@@ -45,6 +49,8 @@ public:
   vtkSetMacro(RestoreLength, bool);
   vtkGetMacro(RestoreLength, bool);
   vtkBooleanMacro(RestoreLength, bool);
+  vtkSetMacro(RibbonWidthFactor, double);
+  vtkGetMacro(RibbonWidthFactor, double);
 
   void SetViewSourceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
@@ -61,6 +67,7 @@ private:
   double Spacing = 1.0;
   bool SpaceSections = true;
   bool RestoreLength = true;
+  double RibbonWidthFactor = 1.0;
 };
 
 #endif

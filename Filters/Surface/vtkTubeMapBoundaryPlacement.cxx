@@ -105,6 +105,7 @@ int vtkTubeMapBoundaryPlacement::RequestData(
     ReportProgress(MakeProgress(this), 0.6);
     BoundaryOptions bo;
     bo.Clearance = this->Clearance;
+    bo.RibbonWidthFactor = this->RibbonWidthFactor;
     const BoundaryPolygon b = PlaceBoundary(s2, radius.Radius, MakeBoundaryLoopInput(sliced, corr), bo);
 
     diskOut->ShallowCopy(disk);
@@ -156,7 +157,7 @@ void vtkTubeMapBoundaryPlacement::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   tubemap::vtkbridge::PrintProperties(os, indent,
-    "RadiusMethod SmoothingIterations CorrespondenceSmoothingSegments Clearance",
+    "RadiusMethod SmoothingIterations CorrespondenceSmoothingSegments Clearance RibbonWidthFactor",
     this->RadiusMethod, this->SmoothingIterations, this->CorrespondenceSmoothingSegments,
-    this->Clearance);
+    this->Clearance, this->RibbonWidthFactor);
 }

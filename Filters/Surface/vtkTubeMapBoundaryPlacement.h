@@ -33,8 +33,11 @@
  * CorrespondenceSmoothingSegments (4, in skeleton segments: the correspondence is smoothed over
  * at least that much of the path whatever the mesh resolution; 0 = SmoothingIterations only;
  * see tubemapSkeletalCorrespondence.h); the first three only apply to what is computed here, not
- * to a correspondence or radius read from the inputs.
- * Failure modes (vtkErrorMacro, empty outputs): missing inputs, a centerline and skeleton of
+ * to a correspondence or radius read from the inputs. RibbonWidthFactor (1, the paper's): the
+ * boundary's half-width in radii, k in [1, pi] (tubemapRibbonWidth.h; pi: the target's modulus
+ * about the surface rectangle's, a nearly conformal map); give vtkTubeMapSkeletonLayout the same
+ * k so that its spacing leaves room, else the ribbon is shrunk locally (Boundary.MeanShrinkFactor).
+ * Failure modes (vtkErrorMacro, empty outputs): a RibbonWidthFactor outside [1, pi], missing inputs, a centerline and skeleton of
  * different sizes, a correspondence computed on another centerline, a radius array of the wrong
  * size or not positive, a 2D skeleton that self-intersects, a polygon still not simple (see
  * tubemapBoundaryPlacement.h). Progress after the correspondence and the radius; an abort
@@ -62,6 +65,9 @@ public:
   vtkGetMacro(CorrespondenceSmoothingSegments, double);
   vtkSetClampMacro(Clearance, double, 0.01, 1.0);
   vtkGetMacro(Clearance, double);
+  // Not clamped: a value outside [1, pi] is an error, not silently another map.
+  vtkSetMacro(RibbonWidthFactor, double);
+  vtkGetMacro(RibbonWidthFactor, double);
 
   void SetCenterline3DConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
   void SetSkeleton2DConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(2, o); }
@@ -78,6 +84,7 @@ private:
   int SmoothingIterations = 10;
   double CorrespondenceSmoothingSegments = 4.0;
   double Clearance = 0.9;
+  double RibbonWidthFactor = 1.0;
 };
 
 #endif

@@ -36,6 +36,10 @@
         <DoubleRangeDomain name="range" min="0.01" max="1" />
         <Documentation>Fraction of the available room a ribbon may use.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="RibbonWidthFactor" label="Ribbon Width Factor" command="SetRibbonWidthFactor" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="1" max="3.141592653589793" />
+        <Documentation>Half-width of the boundary ribbon around the 2D skeleton, in radii, 1 to pi (1: the paper's ribbon, 2r wide for a wall 2 pi r round, which stretches the map about 3:1 across the skeleton; pi: nearly conformal). Give the Skeleton Layout the same value so that its spacing leaves room for the ribbon.</Documentation>
+      </DoubleVectorProperty>
       <Hints><ShowInMenu category="TubeMap" /></Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -47,6 +47,10 @@
         <BooleanDomain name="bool" />
         <Documentation>Rescale the final skeleton to the 3D length.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="RibbonWidthFactor" label="Ribbon Width Factor" command="SetRibbonWidthFactor" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="1" max="3.141592653589793" />
+        <Documentation>The spacing keeps sections apart for a boundary ribbon of this half-width in radii, 1 to pi (the Boundary Placement's Ribbon Width Factor; 1: the paper's).</Documentation>
+      </DoubleVectorProperty>
       <Hints><ShowInMenu category="TubeMap" /></Hints>
     </SourceProxy>
   </ProxyGroup>

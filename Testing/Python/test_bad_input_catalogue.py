@@ -1123,6 +1123,15 @@ def _():
                    outdir(), 2, "--threads")
 
 
+@case("--ribbon-width out of [1, pi] or not a number")
+def _():
+    # Issue 21: the ribbon's half-width in radii; 'pi' is accepted, anything else outside
+    # [1, pi] (just above pi included) is a usage error before any work.
+    for value in ("0.5", "3.1416", "-1", "nan", "inf", "wide"):
+        expect_refusal(["map", "--mesh", C.mesh, "--centerline", C.centerline, "--ribbon-width", value],
+                       outdir(), 2, "--ribbon-width")
+
+
 def main():
     if not os.path.exists(TOOL):
         print("SKIP: %s not built" % TOOL)

@@ -45,7 +45,7 @@ MapQuality ComputeMapQuality(const TriMesh& surface, const Polyline2& map, int o
   {
     total2 += std::abs(area2[f]);
   }
-  double weight = 0, sumDist = 0, sumLog = 0;
+  double weight = 0, sumDist = 0, sumLog = 0, sumMu = 0;
   for (std::size_t f = 0; f < nf; ++f)
   {
     const Triangle& t = surface.Triangles[f];
@@ -82,6 +82,9 @@ MapQuality ComputeMapQuality(const TriMesh& surface, const Polyline2& map, int o
     {
       weight += area3[f];
       sumDist += area3[f] * q.Distortion[f];
+      // |mu| = (K - 1) / (K + 1) = (sigma1 - sigma2) / (sigma1 + sigma2), for the expected
+      // orientation (an unflipped triangle); 1 for a degenerate image.
+      sumMu += area3[f] * (sigmaMax > 0 ? (sigmaMax - sigmaMin) / (sigmaMax + sigmaMin) : 1.0);
       sumLog += area3[f] * std::abs(q.LogAreaRatio[f]);
       q.MaxDistortion = std::max(q.MaxDistortion, q.Distortion[f]);
     }
@@ -90,6 +93,7 @@ MapQuality ComputeMapQuality(const TriMesh& surface, const Polyline2& map, int o
   {
     q.MeanDistortion = sumDist / weight;
     q.MeanAbsLogAreaRatio = sumLog / weight;
+    q.MeanAbsBeltrami = sumMu / weight;
   }
   return q;
 }

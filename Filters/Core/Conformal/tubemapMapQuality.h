@@ -2,7 +2,8 @@
 // Quality of a flattening: per triangle, the conformal distortion sigma1 / sigma2 of the affine
 // map from the 3D triangle to its 2D image (1 for a similarity) and the log area ratio
 // log((A2 / sum A2) / (A3 / sum A3)) (0 where areas are preserved up to the global scale);
-// totals: folded (flipped or degenerate) triangles, area-weighted mean and maximum distortion.
+// totals: folded (flipped or degenerate) triangles, area-weighted mean and maximum distortion,
+// mean |mu| (Beltrami coefficient).
 //
 // Array names for VTK output: tubemap::ArrayNames::ConformalDistortion, LogAreaRatio.
 #ifndef tubemapMapQuality_h
@@ -21,6 +22,9 @@ struct MapQuality
   Index FlippedTriangles = 0;       // image orientation differs from the expected one, or zero area
   Index DegenerateSurfaceTriangles = 0; // zero 3D area: no distortion defined (NaN), not counted
   double MeanDistortion = 0;        // weighted by 3D area, over unflipped triangles
+  // The Beltrami coefficient's modulus |mu| = (K - 1) / (K + 1), K = sigma1 / sigma2 (0 for a
+  // similarity, 1/2 for a 3:1 stretch), mean weighted by 3D area over unflipped triangles.
+  double MeanAbsBeltrami = 0;
   double MaxDistortion = 0;         // over unflipped triangles
   double MeanAbsLogAreaRatio = 0;   // weighted by 3D area, over unflipped triangles
 };

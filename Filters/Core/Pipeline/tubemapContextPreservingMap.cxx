@@ -6,6 +6,7 @@
 #include "tubemapMapCameras.h"
 #include "tubemapMeshPreparation.h"
 #include "tubemapPolygonSimplicity.h"
+#include "tubemapRibbonWidth.h"
 #include "tubemapRicciFlow.h"
 #include "tubemapSurfaceToTarget.h"
 
@@ -361,6 +362,8 @@ ContextPreservingMapResult ComputeContextPreservingMap(const TriMesh& mesh,
   const Polyline3& centerline, const std::vector<double>& radius,
   const ContextPreservingMapOptions& options, const ProgressCallback& progress)
 {
+  // Refused before any work (the layout and the placement would refuse it only later).
+  CheckRibbonWidthFactor(options.RibbonWidthFactor, "ribbon width");
   // Before the mesh is brought to mm: a centerline in other units than its mesh would otherwise
   // be scaled by the mesh's factor and sent on, 1000 times too large or too small.
   if (options.CheckCenterline)
@@ -484,13 +487,17 @@ ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh,
     stage("radius");
   }
 
-  // Skeleton layout (section 3).
-  r.Layout = ComputeSkeletonLayout(centerline, layoutRadius, options.Layout, part(0.08, 0.15));
+  // Skeleton layout (section 3); its spacing makes room for the ribbon's width.
+  SkeletonLayoutOptions layoutOptions = options.Layout;
+  layoutOptions.Spacing.RibbonWidthFactor = options.RibbonWidthFactor;
+  r.Layout = ComputeSkeletonLayout(centerline, layoutRadius, layoutOptions, part(0.08, 0.15));
   stage("skeleton");
 
   // Slicing and boundary placement (section 4).
+  MapBoundaryOptions boundaryOptions = options.Boundary;
+  boundaryOptions.Boundary.RibbonWidthFactor = options.RibbonWidthFactor;
   r.Boundary = ComputeMapBoundary(
-    closed, r.Layout.Resampled.Points, r.Layout.Final.Points, options.Boundary, part(0.15, 0.25));
+    closed, r.Layout.Resampled.Points, r.Layout.Final.Points, boundaryOptions, part(0.15, 0.25));
   r.BoundarySelfIntersections =
     FindPolygonSelfIntersections(r.Boundary.Boundary.Points).Count;
   stage("boundary");
@@ -553,6 +560,7 @@ ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh,
   r.FlippedTriangles = f.Quality.FlippedTriangles;
   r.DistortionMean = f.Quality.MeanDistortion;
   r.DistortionMax = f.Quality.MaxDistortion;
+  r.MeanAbsBeltrami = f.Quality.MeanAbsBeltrami;
   BoundingBoxAspect(r.Map, r.MapAspect);
   BoundingBoxAspect(r.Straight, r.StraightAspect);
 

@@ -54,6 +54,12 @@ struct ContextPreservingMapOptions
   bool CheckCenterline = true;
   SkeletonLayoutOptions Layout;
   MapBoundaryOptions Boundary;
+  // The boundary ribbon's half-width in radii, k in [1, pi] (tubemapRibbonWidth.h; 1: the
+  // paper's). Sets Layout.Spacing.RibbonWidthFactor and Boundary.Boundary.RibbonWidthFactor
+  // (whatever they hold), so the spacing makes room for the ribbon it places; pi makes the
+  // target's modulus about the surface rectangle's (a nearly conformal map). Outside [1, pi]:
+  // tubemap::Error before any work.
+  double RibbonWidthFactor = 1.0;
   double TargetMinAngleDegrees = 20.0; // quality bound of the target triangulation
   // Symmetric sparse solver of both Ricci flows: "default" (CHOLMOD when the build has it, else
   // Eigen's LDLT; the comparison is in tubemapSparseSolver.h) or one of SymmetricSolverNames().
@@ -93,6 +99,7 @@ struct ContextPreservingMapResult
   Index FlippedTriangles = 0;
   double DistortionMean = 0;  // area weighted
   double DistortionMax = 0;
+  double MeanAbsBeltrami = 0; // area-weighted mean |mu| = (K - 1) / (K + 1) (tubemapMapQuality.h)
   Index BoundarySelfIntersections = 0;
   double MapAspect = 0;       // bounding-box long side / short side of the map
   double StraightAspect = 0;  // the same for the straight strip

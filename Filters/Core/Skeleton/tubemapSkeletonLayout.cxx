@@ -131,10 +131,25 @@ SkeletonLayoutResult ComputeSkeletonLayout(const Polyline3& centerline,
   }
   r.Length2D = PolylineLength(last.Points);
   r.IntersectionsAfter = CountSelfIntersections(last.Points);
-  r.MinClearance = MinClearance(
-    last, options.Spacing.DefaultRadius, options.Spacing.NeighbourArcFactor);
-  r.RadiusSegmentViolations = RadiusSegmentViolations(last, options.Spacing.RadiusScale,
-    options.Spacing.DefaultRadius, options.Spacing.NeighbourArcFactor);
+  {
+    // Clearance of the ribbon the spacing made room for: radii taken k times (k = 1: as is).
+    const double k = options.Spacing.RibbonWidthFactor;
+    Skeleton2 wide;
+    const Skeleton2* measured = &last;
+    if (k != 1.0)
+    {
+      wide = last;
+      for (double& x : wide.Radius)
+      {
+        x *= k;
+      }
+      measured = &wide;
+    }
+    r.MinClearance = MinClearance(
+      *measured, k * options.Spacing.DefaultRadius, options.Spacing.NeighbourArcFactor);
+    r.RadiusSegmentViolations = RadiusSegmentViolations(*measured, options.Spacing.RadiusScale,
+      k * options.Spacing.DefaultRadius, options.Spacing.NeighbourArcFactor);
+  }
 
   r.Final = std::move(last);
   if (options.KeepStages)

@@ -83,7 +83,8 @@ struct SkeletonLayoutResult
   Index Iterations = 0;          // untangling corrections
   Index Fallbacks = 0;           // untangling fallback corrections + last-resort use
   bool SpacingApplied = false;
-  double MinClearance = 0.0;     // of the final skeleton, see tubemapSpacing.h
+  double MinClearance = 0.0;     // of the final skeleton, see tubemapSpacing.h (radii x
+                                 // Spacing.RibbonWidthFactor, like the two below)
   Index RadiusSegmentViolations = 0; // of the final skeleton
   LengthenReport Lengthening;
   UntangleReport Untangling;

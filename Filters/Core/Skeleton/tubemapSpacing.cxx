@@ -2,6 +2,7 @@
 #include "tubemapSpacing.h"
 
 #include "tubemapPredicates2D.h"
+#include "tubemapRibbonWidth.h"
 #include "tubemapSelfIntersections.h"
 
 #include <algorithm>
@@ -22,12 +23,18 @@ struct Context
   double Factor;
   double RMax = 0.0;
 
-  Context(const Skeleton2& s, const Polyline2& points, double defaultRadius, double factor)
+  // widthFactor: the radii are taken k times (the boundary ribbon's half-width k r).
+  Context(const Skeleton2& s, const Polyline2& points, double defaultRadius, double factor,
+    double widthFactor = 1.0)
     : P(points)
     , Factor(factor)
   {
     const std::size_t n = points.size();
     this->R = s.Radius.empty() ? std::vector<double>(n, defaultRadius) : s.Radius;
+    for (double& r : this->R)
+    {
+      r *= widthFactor;
+    }
     this->RMax = *std::max_element(this->R.begin(), this->R.end());
     this->UpdateArc();
   }
@@ -533,6 +540,7 @@ void CheckOptions(const SpacingOptions& o)
   {
     throw Error("spacing: MaxStep must be finite and > 0, Tolerance finite and >= 0");
   }
+  CheckRibbonWidthFactor(o.RibbonWidthFactor, "spacing");
 }
 
 Index CountViolations(const Context& c, const SegmentGrid& grid, double scale, double tol)
@@ -636,7 +644,7 @@ Skeleton2 Space(const Skeleton2& input, const SpacingOptions& options, SpacingRe
   Skeleton2 out = input;
   Polyline2& P = out.Points;
   const Index n = static_cast<Index>(P.size());
-  Context c(out, P, options.DefaultRadius, options.NeighbourArcFactor);
+  Context c(out, P, options.DefaultRadius, options.NeighbourArcFactor, options.RibbonWidthFactor);
   report.LengthBefore = PolylineLength(P);
   // Stage 2's step and tolerance are in mean segment lengths, so that the spacing is the same
   // for a skeleton in any unit (with the 1 mm resampling of the layout they are about mm).

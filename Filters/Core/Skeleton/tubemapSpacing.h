@@ -72,6 +72,13 @@
 // Falloff points, moves checked for intersections and for stretching a segment beyond
 // MaxStretch of its length). After stage 1 with Clearance >= 1 it normally has nothing to do.
 //
+// Ribbon width (RibbonWidthFactor k, issue 21): the boundary placement's ribbon is k r wide on
+// each side (tubemapBoundaryPlacement.h), so every rule above takes k r_i as the radius (goal
+// distance Clearance k (r_i + r_j), neighbours within NeighbourArcFactor k (r_i + r_j), falloff
+// FalloffRadii k r_i, stage 2's radius segments); the output's Radius stays the input's. k = 1
+// (default) is the paper's ribbon, bit-identical to before; range [1, pi], else tubemap::Error.
+// The report's clearances and separations are then in units of k (r_i + r_j).
+//
 // Spacing never creates an intersection: every point move is checked exactly.
 //
 // Clearance (reported): for point i and a non-neighbouring segment j, distance(p_i, segment j)
@@ -94,6 +101,7 @@ struct SpacingOptions
   double RadiusScale = 1.0;   // s: half-length of the radius segment in radii (stage 2)
   double DefaultRadius = 0.0; // mm, used when the skeleton has no radii (0: nothing to space)
   double NeighbourArcFactor = 1.5707963267948966; // pi/2
+  double RibbonWidthFactor = 1.0; // k: radii taken k times, in [1, pi] (see above)
 
   // Stage 1 (separation).
   double Clearance = 1.15;         // goal distance in units of r_i + r_j; 0 skips stage 1

@@ -2,6 +2,7 @@
 #include "tubemapBoundaryPlacement.h"
 
 #include "tubemapPolygonSimplicity.h"
+#include "tubemapRibbonWidth.h"
 #include "tubemapSurfacePointGrid.h"
 
 #include <algorithm>
@@ -50,9 +51,17 @@ Vec2 LeftNormal(const Vec2& t)
 }
 }
 
-BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<double>& radius,
+BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<double>& skeletonRadius,
   const BoundaryLoopInput& loop, const BoundaryOptions& options)
 {
+  const double widthFactor = options.RibbonWidthFactor;
+  CheckRibbonWidthFactor(widthFactor, "boundary placement");
+  // The ribbon's half-width before shrinking: k r (k = 1 multiplies exactly, the paper's map).
+  std::vector<double> radius(skeletonRadius);
+  for (double& r : radius)
+  {
+    r *= widthFactor;
+  }
   const Index m = static_cast<Index>(skeleton.size());
   const Index nl = static_cast<Index>(loop.VertexIds.size());
   if (m < 2)
@@ -79,7 +88,7 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
     if (!std::isfinite(radius[j]) || !(radius[j] > 0.0))
     {
       throw Error("radius at skeleton point " + std::to_string(j) + " is " +
-        std::to_string(radius[j]) + "; it must be finite and > 0");
+        std::to_string(skeletonRadius[j]) + "; it must be finite and > 0");
     }
   }
   Index pathVertices = 0;
@@ -301,7 +310,7 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
 
   BoundaryPolygon out;
   out.VertexIds = loop.VertexIds;
-  out.InputRadius = radius;
+  out.InputRadius = skeletonRadius;
   out.Points.resize(static_cast<std::size_t>(nl));
   auto build = [&]() {
     for (Index i = 0; i < nl; ++i)

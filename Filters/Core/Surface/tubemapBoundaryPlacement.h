@@ -74,10 +74,20 @@
 // (the net signed turning over windows of up to +-r around the point, divided by their arc
 // length), so a kink or a zig-zag a few points long does not pinch the ribbon: the exact test of
 // step 3 shrinks where it really overlaps.
+// Width (RibbonWidthFactor k, ours; issue 21): the ribbon's half-width is k r instead of the
+// paper's r (k = 1, the default, bit-identical to it). The paper's ribbon is 2r wide while the
+// wall's circumference is 2 pi r, so the target domain's conformal modulus is about pi times
+// the surface rectangle's and the composed map stretches the wall about 3:1 across the skeleton
+// (a round polyp appears elongated along it); k = pi makes the ribbon as wide as the wall is
+// round, the two moduli then agree and the map is nearly conformal. Every rule below (room
+// limits, neighbours, window) sees k r as the radius; InputRadius stays the given radius and
+// ShrinkFactor is Radius / (k InputRadius). The skeleton layout's spacing has to leave room for
+// the wider ribbon (SpacingOptions::RibbonWidthFactor, the same k), else it is shrunk here.
+// Valid range [1, pi]; outside it (or not finite) tubemap::Error.
 // Parameters: values within 1e-9 of the range outside [0, m - 1] (rounding of the
 // correspondence) are clamped to it.
-// Failure modes (tubemap::Error): sizes that do not match, fewer than 2 skeleton points or 3
-// loop vertices, non-finite input, a radius <= 0, a parameter outside [0, m - 1], a 2D skeleton
+// Failure modes (tubemap::Error): a RibbonWidthFactor outside [1, pi], sizes that do not
+// match, fewer than 2 skeleton points or 3 loop vertices, non-finite input, a radius <= 0, a parameter outside [0, m - 1], a 2D skeleton
 // that itself self-intersects ("untangle it first"), or a polygon still not simple after
 // MaxPasses (the message says when the cut path is too sparse for the skeleton's bends).
 #ifndef tubemapBoundaryPlacement_h
@@ -105,6 +115,7 @@ BoundaryLoopInput MakeBoundaryLoopInput(
 
 struct BoundaryOptions
 {
+  double RibbonWidthFactor = 1.0; // k: half-width k r, in [1, pi] (tubemapRibbonWidth.h)
   bool LimitRadius = true;      // step 1 (room limits); step 3 always runs
   double Clearance = 0.9;       // fraction of the available room used, (0, 1]
   int MaxPasses = 200;
@@ -121,9 +132,9 @@ struct BoundaryPolygon
 {
   Polyline2 Points;             // one per loop vertex, same order as the loop
   std::vector<Index> VertexIds; // disk vertex ids (index into the sliced mesh's points)
-  std::vector<double> InputRadius;  // per skeleton point, mm
-  std::vector<double> Radius;       // after shrinking, mm
-  std::vector<double> ShrinkFactor; // Radius / InputRadius, in (0, 1]
+  std::vector<double> InputRadius;  // per skeleton point, mm (the radius given)
+  std::vector<double> Radius;       // the ribbon's half-width after shrinking, mm
+  std::vector<double> ShrinkFactor; // Radius / (k InputRadius), in (0, 1]
   double MinShrinkFactor = 1.0;     // strongest local shrink (1 = none)
   double MeanShrinkFactor = 1.0;    // mean over skeleton points
   Index ShrunkPoints = 0;           // skeleton points with a factor < 1

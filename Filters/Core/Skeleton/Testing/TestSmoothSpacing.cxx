@@ -274,3 +274,40 @@ TEST(SkeletonSpacing, RotatedOrRescaledInputIsSpacedAlike)
     }
   }
 }
+
+// Issue 21: with RibbonWidthFactor k the sections are kept Clearance k (r_i + r_j) apart (the
+// boundary ribbon's half-width is k r), the output's Radius stays the input's, k = 1 is the
+// default bit for bit, and a factor outside [1, pi] is refused.
+TEST(SkeletonSpacing, RibbonWidthFactorMakesRoomForTheWiderRibbon)
+{
+  const Polyline2 p = Hairpin(120.0, 8.0);
+  const std::vector<double> radius(p.size(), 3.0);
+  const Skeleton2 in = MakeSkeleton2(p, radius);
+  SpacingOptions paper, one;
+  one.RibbonWidthFactor = 1.0;
+  const Skeleton2 a = Space(in, paper), b = Space(in, one);
+  EXPECT_EQ(a.Points, b.Points) << "k = 1 is the default";
+  SpacingOptions wide;
+  wide.RibbonWidthFactor = M_PI;
+  SpacingReport rep;
+  const Skeleton2 w = Space(in, wide, &rep);
+  EXPECT_EQ(CountSelfIntersections(w.Points), 0);
+  EXPECT_EQ(w.Radius, radius) << "the output keeps the input's radius";
+  // In units of k (r_i + r_j): the goal reached, to the tolerance ...
+  EXPECT_GE(rep.SeparationAfter, wide.Clearance * (1.0 - wide.SeparationTolerance) - 1e-12);
+  // ... so in plain radii the legs are pi times as far apart as the default's goal.
+  const std::vector<double> wideRadius(p.size(), M_PI * 3.0);
+  const double sepPlain = MinPointSeparation(MakeSkeleton2(w.Points, wideRadius), 0.0,
+    wide.NeighbourArcFactor, 1.0);
+  EXPECT_GE(sepPlain, wide.Clearance * (1.0 - wide.SeparationTolerance) - 1e-9);
+  EXPECT_LT(MinPointSeparation(MakeSkeleton2(a.Points, wideRadius), 0.0, wide.NeighbourArcFactor,
+              1.0), 1.0) << "the default's spacing leaves no room for ribbons of pi r";
+  std::printf("hairpin, k = pi: %d passes, separation (units of k (r_i + r_j)) %.3f -> %.3f\n",
+    rep.SeparationPasses, rep.SeparationBefore, rep.SeparationAfter);
+  for (const double bad : { 0.5, 3.2, std::nan("") })
+  {
+    SpacingOptions o;
+    o.RibbonWidthFactor = bad;
+    EXPECT_THROW(Space(in, o), Error) << bad;
+  }
+}

@@ -488,3 +488,104 @@ TEST(SurfaceRandom, ChainSkeletonsOfRandomTangledCurvesGiveSimpleBoundaries)
     tangledInputs, chainFailures, ok, refused, refusedWithViolations, minFactor, smoothed);
 }
 #endif
+
+// Issue 21: the ribbon's half-width k r. A straight skeleton has room for any width: the sides
+// lie at +-k r exactly (to the grid), unshrunk; k = 1 is the default's polygon bit for bit; a
+// factor outside [1, pi] is refused.
+TEST(SurfaceBoundary, RibbonWidthFactorScalesTheHalfWidth)
+{
+  Polyline2 skel;
+  std::vector<double> radius;
+  const Index m = 81;
+  for (Index j = 0; j < m; ++j)
+  {
+    skel.emplace_back(2.0 * j, 0.0);
+    radius.push_back(5.0 + 0.05 * j);
+  }
+  std::mt19937_64 rng(21);
+  const BoundaryLoopInput loop = SyntheticLoop(rng, m, 40, 2, 3);
+  const BoundaryPolygon paper = PlaceBoundary(skel, radius, loop);
+  BoundaryOptions one;
+  one.RibbonWidthFactor = 1.0;
+  const BoundaryPolygon same = PlaceBoundary(skel, radius, loop, one);
+  ASSERT_EQ(paper.Points.size(), same.Points.size());
+  for (std::size_t i = 0; i < paper.Points.size(); ++i)
+  {
+    EXPECT_EQ(paper.Points[i], same.Points[i]) << "k = 1 is the paper's polygon, vertex " << i;
+  }
+  for (const double k : { 2.0, M_PI })
+  {
+    BoundaryOptions wide;
+    wide.RibbonWidthFactor = k;
+    const BoundaryPolygon b = PlaceBoundary(skel, radius, loop, wide);
+    EXPECT_EQ(b.MinShrinkFactor, 1.0) << "a straight skeleton needs no shrink, k = " << k;
+    EXPECT_TRUE(IsSimplePolygon(b.Points));
+    EXPECT_EQ(b.InputRadius, radius) << "InputRadius stays the radius given";
+    for (Index j = 0; j < m; ++j)
+    {
+      EXPECT_NEAR(b.Radius[j], k * radius[j], 1e-12 * k * radius[j]);
+    }
+    for (std::size_t i = 0; i < b.Points.size(); ++i)
+    {
+      if (loop.OnPath[i])
+      {
+        const double r = k * (5.0 + 0.05 * loop.Parameter[i]);
+        // To the grid, and the end edges' far corners by up to (3 + 1) / 2 quanta more (see
+        // StraightSkeletonFollowsEquationFour).
+        EXPECT_NEAR(b.Points[i].y(), loop.Side[i] == 0 ? r : -r, 3.0 * b.GridQuantum + 1e-12);
+      }
+    }
+  }
+  for (const double bad : { 0.99, 3.1416, 0.0, -1.0, std::nan(""), HUGE_VAL })
+  {
+    BoundaryOptions o;
+    o.RibbonWidthFactor = bad;
+    try
+    {
+      PlaceBoundary(skel, radius, loop, o);
+      ADD_FAILURE() << "ribbon width factor " << bad << " accepted";
+    }
+    catch (const Error& e)
+    {
+      EXPECT_NE(std::string(e.what()).find("ribbon width factor must be in [1, pi]"), std::string::npos)
+        << e.what();
+    }
+  }
+}
+
+// The shrinking still works for a wide ribbon: a hairpin whose legs are 40 apart cannot hold
+// ribbons of 3 x 10 on each side; the polygon stays simple, shrunk where the legs face only.
+TEST(SurfaceBoundary, WideRibbonShrinksWhereSectionsFace)
+{
+  Polyline2 skel;
+  for (int j = 0; j <= 60; ++j)
+  {
+    skel.emplace_back(2.0 * j, 0.0);
+  }
+  for (int j = 1; j < 32; ++j)
+  {
+    const double a = -M_PI / 2 + M_PI * j / 32.0;
+    skel.emplace_back(120.0 + 20.0 * std::cos(a), 20.0 + 20.0 * std::sin(a));
+  }
+  for (int j = 60; j >= 30; --j)
+  {
+    skel.emplace_back(2.0 * j, 40.0); // the return leg ends at x = 60, over the first's middle
+  }
+  const Index m = static_cast<Index>(skel.size());
+  const std::vector<double> radius(m, 10.0);
+  std::mt19937_64 rng(22);
+  const BoundaryLoopInput loop = SyntheticLoop(rng, m, 200);
+  BoundaryOptions wide;
+  wide.RibbonWidthFactor = 3.0;
+  const BoundaryPolygon b = PlaceBoundary(skel, radius, loop, wide);
+  EXPECT_TRUE(IsSimplePolygon(b.Points));
+  EXPECT_LT(b.MinShrinkFactor, 0.7) << "the legs' ribbons (30 each) cannot both fit in 40";
+  EXPECT_GT(b.ShrinkFactor[0], b.MinShrinkFactor + 0.2)
+    << "the first leg's start, 72 from the other leg, keeps more of k r: the shrink is local";
+  std::printf("wide hairpin, k = 3: min shrink %.3f, at the open end %.3f, mean %.3f\n",
+    b.MinShrinkFactor, b.ShrinkFactor[0], b.MeanShrinkFactor);
+  for (Index j = 0; j < m; ++j)
+  {
+    EXPECT_NEAR(b.Radius[j], 30.0 * b.ShrinkFactor[j], 1e-12);
+  }
+}
