@@ -32,6 +32,7 @@ IMAGES=(
   "docs/images/steps-cameras.png         steps"
   "docs/images/steps-map.png             steps"
   "docs/images/long-edge-refinement-before-after.png long_edges"
+  "docs/images/ribbon-width-phantom.png  ribbon_width"
 )
 
 if [ "${1:-}" = "--list" ]; then
@@ -110,6 +111,9 @@ steps() {
 # steps in red.
 long_edges() {
   /usr/bin/python3 "$root/scripts/doc_image_long_edges.py" "$out/long-edge-refinement-before-after.png"
+}
+ribbon_width() {
+  /usr/bin/python3 "$root/scripts/doc_image_ribbon_width.py" "$out/ribbon-width-phantom.png"
 }
 
 # Each step once, in the order listed. The steps chain their commands with && because set -e

@@ -29,7 +29,7 @@ from vtk.util.numpy_support import vtk_to_numpy
 
 from tubemap_testing import check, read_polydata
 
-TOOL = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
+TOOL = os.path.join(os.environ.get("TUBEMAP_BIN", ""), "tubemap")
 DATA = os.environ.get("TUBEMAP_DATA_DIR", "")
 
 
@@ -97,33 +97,38 @@ def compare(name, mesh, centerline, tmp, bounds):
     return rep
 
 
-with tempfile.TemporaryDirectory() as tmp:
-    ph = os.path.join(tmp, "phantom")
-    res = subprocess.run([TOOL, "phantom", "--out", ph, "--quiet"], capture_output=True, text=True)
-    check(res.returncode == 0, "phantom written (%s)" % res.stderr.strip())
-    mesh, centerline = os.path.join(ph, "surface.vtp"), os.path.join(ph, "centerline.vtp")
-    compare("phantom", mesh, centerline, tmp, (0.16, 0.22))
+def main():
+    with tempfile.TemporaryDirectory() as tmp:
+        ph = os.path.join(tmp, "phantom")
+        res = subprocess.run([TOOL, "phantom", "--out", ph, "--quiet"], capture_output=True, text=True)
+        check(res.returncode == 0, "phantom written (%s)" % res.stderr.strip())
+        mesh, centerline = os.path.join(ph, "surface.vtp"), os.path.join(ph, "centerline.vtp")
+        compare("phantom", mesh, centerline, tmp, (0.16, 0.22))
 
-    # k = 1 is the default, bit for bit (the paper's map).
-    default = os.path.join(tmp, "phantom-default")
-    run_map(default, mesh, centerline)
-    a = vtk_to_numpy(read_polydata(os.path.join(default, "map.vtp")).GetPoints().GetData())
-    b = vtk_to_numpy(read_polydata(os.path.join(tmp, "phantom-1", "map.vtp")).GetPoints().GetData())
-    check(np.array_equal(a, b), "--ribbon-width 1 is the default map bit for bit")
+        # k = 1 is the default, bit for bit (the paper's map).
+        default = os.path.join(tmp, "phantom-default")
+        run_map(default, mesh, centerline)
+        a = vtk_to_numpy(read_polydata(os.path.join(default, "map.vtp")).GetPoints().GetData())
+        b = vtk_to_numpy(read_polydata(os.path.join(tmp, "phantom-1", "map.vtp")).GetPoints().GetData())
+        check(np.array_equal(a, b), "--ribbon-width 1 is the default map bit for bit")
 
-    rows = list(csv.DictReader(open(os.path.join(ph, "polyps.csv"))))
-    check(len(rows) >= 3, "the phantom has its polyps (%d)" % len(rows))
-    asp = {k: polyp_aspects(os.path.join(tmp, "phantom-" + k, "map.vtp"), rows) for k in ("1", "pi")}
-    for row, a1, api in zip(rows, asp["1"], asp["pi"]):
-        print("polyp %s mm: aspect on the map %.2f at k = 1, %.2f at k = pi" % (row["diameter_mm"], a1, api))
-    check(np.mean(asp["1"]) > 2.0, "k = 1: a round polyp is elongated on the map (mean aspect %.2f)"
-          % np.mean(asp["1"]))
-    check(np.mean(asp["pi"]) < 1.6 and all(api < a1 for a1, api in zip(asp["1"], asp["pi"])),
-          "k = pi: every polyp rounder, mean aspect %.2f (k = 1: %.2f)" % (np.mean(asp["pi"]), np.mean(asp["1"])))
+        rows = list(csv.DictReader(open(os.path.join(ph, "polyps.csv"))))
+        check(len(rows) >= 3, "the phantom has its polyps (%d)" % len(rows))
+        asp = {k: polyp_aspects(os.path.join(tmp, "phantom-" + k, "map.vtp"), rows) for k in ("1", "pi")}
+        for row, a1, api in zip(rows, asp["1"], asp["pi"]):
+            print("polyp %s mm: aspect on the map %.2f at k = 1, %.2f at k = pi" % (row["diameter_mm"], a1, api))
+        check(np.mean(asp["1"]) > 2.0, "k = 1: a round polyp is elongated on the map (mean aspect %.2f)"
+              % np.mean(asp["1"]))
+        check(np.mean(asp["pi"]) < 1.6 and all(api < a1 for a1, api in zip(asp["1"], asp["pi"])),
+              "k = pi: every polyp rounder, mean aspect %.2f (k = 1: %.2f)" % (np.mean(asp["pi"]), np.mean(asp["1"])))
 
-    colon_mesh = os.path.join(DATA, "gca-colon", "large_intestine_20k.vtk")
-    colon_path = os.path.join(DATA, "gca-colon", "large_intestine_path.json")
-    if os.path.exists(colon_mesh) and os.path.exists(colon_path):
-        compare("real colon", colon_mesh, colon_path, tmp, (0.40, 0.32))
-    else:
-        print("skipped: the real colon (no gca-colon under TUBEMAP_DATA_DIR)")
+        colon_mesh = os.path.join(DATA, "gca-colon", "large_intestine_20k.vtk")
+        colon_path = os.path.join(DATA, "gca-colon", "large_intestine_path.json")
+        if os.path.exists(colon_mesh) and os.path.exists(colon_path):
+            compare("real colon", colon_mesh, colon_path, tmp, (0.40, 0.32))
+        else:
+            print("skipped: the real colon (no gca-colon under TUBEMAP_DATA_DIR)")
+
+
+if __name__ == "__main__":  # scripts/doc_image_ribbon_width.py imports polyp_aspects
+    main()

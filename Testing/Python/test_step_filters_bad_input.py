@@ -2,7 +2,8 @@
 (and which output to connect) and empty outputs, never a crash or a silent wrong map: a closed
 mesh where a sliced disk is expected, a surface without phi1, a mesh where the boundary
 polygon is expected, outputs of two different pipelines mixed (phantoms of different seeds),
-missing inputs, an unknown solver, a centerline that does not belong to the surface; the
+missing inputs, an unknown solver, a centerline that does not belong to the surface, a ribbon
+width factor outside [1, pi] (boundary placement, layout, one-step map); the
 correspondence, radius, frame and defect steps given what is not theirs; and an abort request
 leaves empty outputs. Each refusal is
 quick (the error comes before any solve)."""
@@ -145,6 +146,25 @@ k.SetInputConnection(0, chain["correspondence"].GetOutputPort())
 k.SetInputConnection(1, other["layout"].GetOutputPort(1))
 k.SetInputConnection(2, other["layout"].GetOutputPort(0))
 refuses(k, "connect the same 3D centerline", "boundary placement given another pipeline's correspondence", (0, 1, 2))
+
+# Issue 21: a ribbon width factor outside [1, pi] is an error in the three filters that take it
+# (not clamped: another map than the one asked for would be silently wrong).
+for width in (0.5, 3.2):
+    k = tubemap.vtkTubeMapBoundaryPlacement()
+    k.SetInputConnection(0, chain["correspondence"].GetOutputPort())
+    k.SetInputConnection(1, chain["layout"].GetOutputPort(1))
+    k.SetInputConnection(2, chain["layout"].GetOutputPort(0))
+    k.SetRibbonWidthFactor(width)
+    refuses(k, "ribbon width factor must be in [1, pi]", "boundary placement, ribbon width %g" % width, (0, 1, 2))
+    k = tubemap.vtkTubeMapSkeletonLayout()
+    k.SetInputConnection(a.GetOutputPort(a.CenterlinePort))
+    k.SetRibbonWidthFactor(width)
+    refuses(k, "ribbon width factor must be in [1, pi]", "skeleton layout, ribbon width %g" % width, (0, 1, 2))
+    k = tubemap.vtkTubeMapContextPreservingMap()
+    k.SetInputConnection(0, a.GetOutputPort(a.SurfacePort))
+    k.SetInputConnection(1, a.GetOutputPort(a.CenterlinePort))
+    k.SetRibbonWidthFactor(width)
+    refuses(k, "ribbon width factor must be in [1, pi]", "one-step map, ribbon width %g" % width, tuple(range(7)))
 
 k = tubemap.vtkTubeMapInputFrame()
 k.SetInputConnection(0, a.GetOutputPort(a.SurfacePort))

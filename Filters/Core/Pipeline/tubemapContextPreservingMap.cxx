@@ -363,7 +363,7 @@ ContextPreservingMapResult ComputeContextPreservingMap(const TriMesh& mesh,
   const ContextPreservingMapOptions& options, const ProgressCallback& progress)
 {
   // Refused before any work (the layout and the placement would refuse it only later).
-  CheckRibbonWidthFactor(options.RibbonWidthFactor, "ribbon width");
+  CheckRibbonWidthFactor(options.RibbonWidthFactor, "map options");
   // Before the mesh is brought to mm: a centerline in other units than its mesh would otherwise
   // be scaled by the mesh's factor and sent on, 1000 times too large or too small.
   if (options.CheckCenterline)
