@@ -206,6 +206,11 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
   double floorFactor = std::clamp(options.MinShrinkFactor, 1e-6, 1.0);
   const double sideSign = options.MirrorSides ? -1.0 : 1.0;
   std::vector<double> f(static_cast<std::size_t>(m), 1.0);
+  // Per-side factors of the curvature room limit for a wider ribbon (k > 1; see the header):
+  // the left (+d) and right (-d) half-widths are f fl r and f fr r. With k = 1 they stay 1 and
+  // the curvature limit goes into f, both sides alike (the paper's symmetric ribbon).
+  const bool oneSidedBends = widthFactor > 1.0;
+  std::vector<double> fl(static_cast<std::size_t>(m), 1.0), fr(static_cast<std::size_t>(m), 1.0);
   std::vector<double> sortedR(radius);
   std::nth_element(sortedR.begin(), sortedR.begin() + m / 2, sortedR.end());
   const double medianR = sortedR[m / 2];
@@ -236,19 +241,31 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
       // Windows [j - h, j + h] for h = 1, 2, 4, ... up to about r / spacing points.
       const Index hmax = std::max<Index>(1, static_cast<Index>(std::lround(radius[j] / spacing)));
       double kappa = 0.0;
+      bool left = true; // the bend's inner side: left (+d) where the net turning is positive
       for (Index h = 1;; h = std::min(2 * h, hmax))
       {
         const Index lo = std::max<Index>(1, j - h), hi = std::min(m - 2, j + h);
-        const double turn = std::abs(turnPrefix[hi + 1] - turnPrefix[lo]);
+        const double net = turnPrefix[hi + 1] - turnPrefix[lo];
+        const double turn = std::abs(net);
         const double len = std::max(arc[hi + 1] - arc[lo - 1], 1e-12) - 0.0;
         // The window spans the segments from lo - 1 to hi + 1; its turning is shared by them.
+        if (turn / len > kappa)
+        {
+          left = net > 0.0;
+        }
         kappa = std::max(kappa, turn / len);
         if (h >= hmax)
         {
           break;
         }
       }
-      if (kappa > 0.0)
+      if (kappa > 0.0 && oneSidedBends)
+      {
+        // Only the inner side can fold: the outer keeps its k r.
+        double& inner = left ? fl[j] : fr[j];
+        inner = std::min(inner, clearance / (kappa * radius[j]));
+      }
+      else if (kappa > 0.0)
       {
         f[j] = std::min(f[j], clearance / (kappa * radius[j]));
       }
@@ -287,24 +304,32 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
       }
     }
     // Smooth without exceeding the limits: running minimum, then running mean.
-    std::vector<double> eroded(f);
-    for (Index j = 0; j < m; ++j)
-    {
-      for (Index k = std::max<Index>(0, j - w); k <= std::min(m - 1, j + w); ++k)
+    auto smoothFactors = [&](std::vector<double>& g) {
+      std::vector<double> eroded(g);
+      for (Index j = 0; j < m; ++j)
       {
-        eroded[j] = std::min(eroded[j], f[k]);
+        for (Index k = std::max<Index>(0, j - w); k <= std::min(m - 1, j + w); ++k)
+        {
+          eroded[j] = std::min(eroded[j], g[k]);
+        }
       }
-    }
-    for (Index j = 0; j < m; ++j)
-    {
-      double sum = 0.0;
-      int c = 0;
-      for (Index k = std::max<Index>(0, j - w); k <= std::min(m - 1, j + w); ++k)
+      for (Index j = 0; j < m; ++j)
       {
-        sum += eroded[k];
-        ++c;
+        double sum = 0.0;
+        int c = 0;
+        for (Index k = std::max<Index>(0, j - w); k <= std::min(m - 1, j + w); ++k)
+        {
+          sum += eroded[k];
+          ++c;
+        }
+        g[j] = std::max(floorFactor, std::min(g[j], sum / c));
       }
-      f[j] = std::max(floorFactor, std::min(f[j], sum / c));
+    };
+    smoothFactors(f);
+    if (oneSidedBends)
+    {
+      smoothFactors(fl);
+      smoothFactors(fr);
     }
   }
 
@@ -323,7 +348,9 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
       const Index k = std::min<Index>(static_cast<Index>(t), m - 2);
       const double a = t - static_cast<double>(k);
       const Vec2 p0 = (1.0 - a) * S[k] + a * S[k + 1];
-      const double r = (1.0 - a) * radius[k] * f[k] + a * radius[k + 1] * f[k + 1];
+      // Side 0 is on the left (+d) unless MirrorSides; fl, fr are 1 for k = 1.
+      const std::vector<double>& g = (loop.Side[i] == 0) == (sideSign > 0.0) ? fl : fr;
+      const double r = (1.0 - a) * radius[k] * f[k] * g[k] + a * radius[k + 1] * f[k + 1] * g[k + 1];
       Vec2 d = (1.0 - a) * normal[k] + a * normal[k + 1];
       d = sideSign * (d.norm() > 1e-12 ? Vec2(d.normalized()) : segNormal[k]);
       out.Points[i] = loop.Side[i] == 0 ? Vec2(p0 + r * d) : Vec2(p0 - r * d);
@@ -538,6 +565,11 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
   out.PlacementSkeleton = std::move(S);
   out.KinkSmoothingSweeps = outDekinkSweeps;
 
+  // With one-sided bends (k > 1) the factor of the mean half-width, f (fl + fr) / 2 (f for k = 1).
+  for (Index j = 0; j < m; ++j)
+  {
+    f[j] *= 0.5 * (fl[j] + fr[j]);
+  }
   out.ShrinkFactor = f;
   out.Radius.resize(static_cast<std::size_t>(m));
   double sum = 0.0;

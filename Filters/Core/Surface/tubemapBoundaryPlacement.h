@@ -80,9 +80,15 @@
 // the surface rectangle's and the composed map stretches the wall about 3:1 across the skeleton
 // (a round polyp appears elongated along it); k = pi makes the ribbon as wide as the wall is
 // round, the two moduli then agree and the map is nearly conformal. Every rule below (room
-// limits, neighbours, window) sees k r as the radius; InputRadius stays the given radius and
-// ShrinkFactor is Radius / (k InputRadius). The skeleton layout's spacing has to leave room for
-// the wider ribbon (SpacingOptions::RibbonWidthFactor, the same k), else it is shrunk here.
+// limits, neighbours, window) sees k r as the radius; InputRadius stays the given radius. The
+// skeleton layout's spacing has to leave room for the wider ribbon (SpacingOptions::
+// RibbonWidthFactor, the same k), else it is shrunk here. Bends: for k > 1 the curvature room
+// limit of step 1 shrinks only the bend's INNER side (the side of the net turning over the window
+// that sets the limit; the outer side cannot fold), with its own factors smoothed like f; a
+// ribbon of pi r cannot follow the colon's flexures otherwise (phantom: mean shrink factor 0.85
+// with both sides shrunk, 0.90 with the inner only; modulus ratio 0.88 -> 0.92). Radius is then
+// the mean of the two half-widths and ShrinkFactor = Radius / (k InputRadius). For k = 1 both
+// sides shrink alike, as the paper's symmetric ribbon (bit-identical to before).
 // Valid range [1, pi]; outside it (or not finite) tubemap::Error.
 // Parameters: values within 1e-9 of the range outside [0, m - 1] (rounding of the
 // correspondence) are clamped to it.
@@ -133,7 +139,7 @@ struct BoundaryPolygon
   Polyline2 Points;             // one per loop vertex, same order as the loop
   std::vector<Index> VertexIds; // disk vertex ids (index into the sliced mesh's points)
   std::vector<double> InputRadius;  // per skeleton point, mm (the radius given)
-  std::vector<double> Radius;       // the ribbon's half-width after shrinking, mm
+  std::vector<double> Radius;       // the ribbon's (mean) half-width after shrinking, mm
   std::vector<double> ShrinkFactor; // Radius / (k InputRadius), in (0, 1]
   double MinShrinkFactor = 1.0;     // strongest local shrink (1 = none)
   double MeanShrinkFactor = 1.0;    // mean over skeleton points
