@@ -12,11 +12,11 @@ Checked on the phantom and, when present, the real colon (gca-colon in TUBEMAP_D
   - the phantom's polyps (polyps.csv): the map's local stretch at each polyp's foot (the
     singular-value ratio of the least-squares affine map from the wall's tangent plane, a disc of
     8 mm, to the map), i.e. the aspect a round polyp takes on the map, nearer 1 at k = pi.
-Issue 21 asked for the ratio within 10 % and mean |mu| <= 0.15 at k = pi. Reached in part
-(measured 2026-12-25: phantom ratio 0.920, mean |mu| 0.176; real colon 0.690, 0.261): where the
-2D skeleton bends tighter than k r the ribbon's inner side is still shrunk locally (mean shrink
-factor 0.90 on the phantom, 0.72 on the colon). The bounds asserted are what the method
-reaches, with a margin; the issue's targets are printed, not asserted."""
+Issue 21 asks for the ratio within 10 % and mean |mu| <= 0.15 at k = pi, asserted on the phantom
+(measured 2026-12-25: ratio 1.004, mean |mu| 0.143). The real colon reaches the ratio (0.903) but
+not the |mu| (0.180; mean shrink factor 0.89: where the 2D skeleton bends tighter than k r the
+ribbon's inner side is still shrunk locally); its bounds are what the method reaches, with a
+margin, and the issue's targets are printed."""
 import csv
 import json
 import math
@@ -103,7 +103,7 @@ def main():
         res = subprocess.run([TOOL, "phantom", "--out", ph, "--quiet"], capture_output=True, text=True)
         check(res.returncode == 0, "phantom written (%s)" % res.stderr.strip())
         mesh, centerline = os.path.join(ph, "surface.vtp"), os.path.join(ph, "centerline.vtp")
-        compare("phantom", mesh, centerline, tmp, (0.10, 0.20))
+        compare("phantom", mesh, centerline, tmp, (0.10, 0.15))
 
         # k = 1 is the default, bit for bit (the paper's map).
         default = os.path.join(tmp, "phantom-default")
@@ -125,7 +125,7 @@ def main():
         colon_mesh = os.path.join(DATA, "gca-colon", "large_intestine_20k.vtk")
         colon_path = os.path.join(DATA, "gca-colon", "large_intestine_path.json")
         if os.path.exists(colon_mesh) and os.path.exists(colon_path):
-            compare("real colon", colon_mesh, colon_path, tmp, (0.36, 0.30))
+            compare("real colon", colon_mesh, colon_path, tmp, (0.12, 0.21))
         else:
             print("skipped: the real colon (no gca-colon under TUBEMAP_DATA_DIR)")
 

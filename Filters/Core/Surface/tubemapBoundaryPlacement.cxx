@@ -138,6 +138,32 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
     }
   }
 
+  // A wider ribbon (k > 1) amplifies the measured radius's point-scale variation (haustra,
+  // a coarse mesh) k times into notches of the boundary, fold-backs that step 3 would shrink
+  // away: the half-width is averaged over +-h points, h ~ k r / 4 of arc (k = 1: as given).
+  if (widthFactor > 1.0)
+  {
+    double length = 0.0;
+    for (Index j = 1; j < m; ++j)
+    {
+      length += (skeleton[j] - skeleton[j - 1]).norm();
+    }
+    const double meanSegment = length / static_cast<double>(m - 1);
+    std::vector<double> prefix(static_cast<std::size_t>(m) + 1, 0.0);
+    for (Index j = 0; j < m; ++j)
+    {
+      prefix[j + 1] = prefix[j] + radius[j];
+    }
+    std::vector<double> averaged(radius);
+    for (Index j = 0; j < m && meanSegment > 0.0; ++j)
+    {
+      const Index h = std::max<Index>(1, static_cast<Index>(std::lround(0.25 * radius[j] / meanSegment)));
+      const Index lo = std::max<Index>(0, j - h), hi = std::min(m - 1, j + h);
+      averaged[j] = (prefix[hi + 1] - prefix[lo]) / static_cast<double>(hi - lo + 1);
+    }
+    radius.swap(averaged);
+  }
+
   // The placement skeleton: the input, smoothed locally only at kinks and where the ribbon
   // cannot be made simple by shrinking (see the header).
   Polyline2 S = skeleton;
@@ -155,9 +181,16 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
       const Vec2 d = S[j + 1] - S[j];
       segNormal[j] = d.norm() > 0.0 ? LeftNormal(d.normalized()) : Vec2(0.0, 1.0);
     }
+    // Tangents: central differences; for a wider ribbon (k > 1) over +-h points, h ~ k r / 4
+    // of arc, so that the offset k r does not amplify the skeleton's point-scale wiggles into
+    // fold-backs and crossings of the polygon (which step 3 would shrink away).
+    const double meanSegment = arc.back() / static_cast<double>(m - 1);
     for (Index j = 0; j < m; ++j)
     {
-      const Vec2 d = S[std::min(j + 1, m - 1)] - S[std::max<Index>(j - 1, 0)];
+      const Index h = widthFactor > 1.0 && meanSegment > 0.0
+        ? std::max<Index>(1, static_cast<Index>(std::lround(0.25 * radius[j] / meanSegment)))
+        : 1;
+      const Vec2 d = S[std::min(j + h, m - 1)] - S[std::max<Index>(j - h, 0)];
       normal[j] = d.norm() > 0.0 ? LeftNormal(d.normalized()) : segNormal[std::min(j, m - 2)];
     }
   };

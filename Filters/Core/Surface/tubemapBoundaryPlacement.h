@@ -82,13 +82,20 @@
 // round, the two moduli then agree and the map is nearly conformal. Every rule below (room
 // limits, neighbours, window) sees k r as the radius; InputRadius stays the given radius. The
 // skeleton layout's spacing has to leave room for the wider ribbon (SpacingOptions::
-// RibbonWidthFactor, the same k), else it is shrunk here. Bends: for k > 1 the curvature room
-// limit of step 1 shrinks only the bend's INNER side (the side of the net turning over the window
-// that sets the limit; the outer side cannot fold), with its own factors smoothed like f; a
-// ribbon of pi r cannot follow the colon's flexures otherwise (phantom: mean shrink factor 0.85
-// with both sides shrunk, 0.90 with the inner only; modulus ratio 0.88 -> 0.92). Radius is then
-// the mean of the two half-widths and ShrinkFactor = Radius / (k InputRadius). For k = 1 both
-// sides shrink alike, as the paper's symmetric ribbon (bit-identical to before).
+// RibbonWidthFactor, the same k), else it is shrunk here. For k > 1 (k = 1 is the paper's
+// placement, bit-identical to before) three changes keep the wide ribbon from being shrunk away,
+// each measured at k = pi (mean shrink factor, target / surface modulus, mean |mu|):
+//   - bends: the curvature room limit of step 1 shrinks only the bend's INNER side (the side of
+//     the net turning over the window that sets the limit; the outer side cannot fold), with its
+//     own factors smoothed like f (phantom 0.85 -> 0.90, modulus ratio 0.88 -> 0.92);
+//   - normals: the tangents are taken over +-h points (h ~ k r / 4 of arc) instead of central
+//     differences, so the offset k r does not amplify the skeleton's point-scale wiggles into
+//     fold-backs (phantom: shrink 0.93, ratio 1.00, mean |mu| 0.145);
+//   - radius: k r is averaged over the same +-h points: the measured radius's point-scale
+//     variation (haustra, a coarse mesh), k times larger, made notches and fold-backs that
+//     step 3 shrank (real colon: shrink 0.73 -> 0.89, ratio 0.69 -> 0.90, mean |mu| 0.27 -> 0.18).
+// Radius is the mean of the two sides' half-widths and ShrinkFactor = Radius / (k InputRadius)
+// (without the averaging of the radius; a local dip of the radius counts as shrink).
 // Valid range [1, pi]; outside it (or not finite) tubemap::Error.
 // Parameters: values within 1e-9 of the range outside [0, m - 1] (rounding of the
 // correspondence) are clamped to it.

@@ -513,23 +513,26 @@ TEST(SurfaceBoundary, RibbonWidthFactorScalesTheHalfWidth)
   {
     EXPECT_EQ(paper.Points[i], same.Points[i]) << "k = 1 is the paper's polygon, vertex " << i;
   }
+  // For k > 1 the half-width is averaged along the skeleton (see the header): a constant radius
+  // stays what it is.
+  const std::vector<double> constant(m, 6.0);
   for (const double k : { 2.0, M_PI })
   {
     BoundaryOptions wide;
     wide.RibbonWidthFactor = k;
-    const BoundaryPolygon b = PlaceBoundary(skel, radius, loop, wide);
+    const BoundaryPolygon b = PlaceBoundary(skel, constant, loop, wide);
     EXPECT_EQ(b.MinShrinkFactor, 1.0) << "a straight skeleton needs no shrink, k = " << k;
     EXPECT_TRUE(IsSimplePolygon(b.Points));
-    EXPECT_EQ(b.InputRadius, radius) << "InputRadius stays the radius given";
+    EXPECT_EQ(b.InputRadius, constant) << "InputRadius stays the radius given";
     for (Index j = 0; j < m; ++j)
     {
-      EXPECT_NEAR(b.Radius[j], k * radius[j], 1e-12 * k * radius[j]);
+      EXPECT_NEAR(b.Radius[j], k * 6.0, 1e-12 * k * 6.0);
     }
     for (std::size_t i = 0; i < b.Points.size(); ++i)
     {
       if (loop.OnPath[i])
       {
-        const double r = k * (5.0 + 0.05 * loop.Parameter[i]);
+        const double r = k * 6.0;
         // To the grid, and the end edges' far corners by up to (3 + 1) / 2 quanta more (see
         // StraightSkeletonFollowsEquationFour).
         EXPECT_NEAR(b.Points[i].y(), loop.Side[i] == 0 ? r : -r, 3.0 * b.GridQuantum + 1e-12);
