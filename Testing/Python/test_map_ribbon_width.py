@@ -9,6 +9,7 @@ Checked on the phantom and, when present, the real colon (gca-colon in TUBEMAP_D
   - k = pi: still 0 skeleton and boundary self-intersections, 0 flipped triangles, a valid map;
     the modulus ratio target / surface and the mean |mu| (report.json conformal_mean_abs_mu,
     area-weighted (K - 1) / (K + 1)) much better than at k = 1, within the bounds below;
+  - the step filters with the same k give the one-step filter's map bit for bit;
   - the phantom's polyps (polyps.csv): the map's local stretch at each polyp's foot (the
     singular-value ratio of the least-squares affine map from the wall's tangent plane, a disc of
     8 mm, to the map), i.e. the aspect a round polyp takes on the map, nearer 1 at k = pi.
@@ -22,6 +23,7 @@ import json
 import math
 import os
 import subprocess
+import sys
 import tempfile
 
 import numpy as np
@@ -121,6 +123,30 @@ def main():
               % np.mean(asp["1"]))
         check(np.mean(asp["pi"]) < 1.6 and all(api < a1 for a1, api in zip(asp["1"], asp["pi"])),
               "k = pi: every polyp rounder, mean aspect %.2f (k = 1: %.2f)" % (np.mean(asp["pi"]), np.mean(asp["1"])))
+
+        # The step filters with the same k (the layout's spacing and the placement) give the
+        # one-step map bit for bit, as at k = 1 (test_step_filters_chain).
+        sys.path.insert(0, os.path.join(os.environ["TUBEMAP_SOURCE_DIR"], "Examples", "Python"))
+        import step_by_step  # noqa: E402
+        import tubemap
+        source = tubemap.vtkTubeMapColonPhantomSource()
+        source.SetGenerateVolume(False)
+        chain = step_by_step.build_chain(source.GetOutputPort(source.SurfacePort),
+                                         source.GetOutputPort(source.CenterlinePort))
+        chain["layout"].SetRibbonWidthFactor(math.pi)
+        chain["boundary"].SetRibbonWidthFactor(math.pi)
+        chain["output_frame"].Update()
+        one = tubemap.vtkTubeMapContextPreservingMap()
+        one.SetInputConnection(0, source.GetOutputPort(source.SurfacePort))
+        one.SetInputConnection(1, source.GetOutputPort(source.CenterlinePort))
+        one.SetRibbonWidthFactor(math.pi)
+        one.Update()
+        a = vtk_to_numpy(chain["output_frame"].GetOutput(0).GetPoints().GetData())
+        b = vtk_to_numpy(one.GetOutput(one.MapPort).GetPoints().GetData())
+        check(a.shape == b.shape and np.array_equal(a, b),
+              "k = pi: the step filters' chain gives the one-step map bit for bit (%d points)" % len(b))
+        check(one.GetOutput(one.MapPort).GetFieldData().GetArray("Map.RibbonWidthFactor").GetValue(0) == math.pi,
+              "the one-step map's field data records Map.RibbonWidthFactor")
 
         colon_mesh = os.path.join(DATA, "gca-colon", "large_intestine_20k.vtk")
         colon_path = os.path.join(DATA, "gca-colon", "large_intestine_path.json")
