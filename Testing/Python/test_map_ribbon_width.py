@@ -14,10 +14,11 @@ Checked on the phantom and, when present, the real colon (gca-colon in TUBEMAP_D
     singular-value ratio of the least-squares affine map from the wall's tangent plane, a disc of
     8 mm, to the map), i.e. the aspect a round polyp takes on the map, nearer 1 at k = pi.
 Issue 21 asks for the ratio within 10 % and mean |mu| <= 0.15 at k = pi, asserted on the phantom
-(measured 2026-12-25: ratio 1.004, mean |mu| 0.143). The real colon reaches the ratio (0.903) but
-not the |mu| (0.180; mean shrink factor 0.89: where the 2D skeleton bends tighter than k r the
-ribbon's inner side is still shrunk locally); its bounds are what the method reaches, with a
-margin, and the issue's targets are printed."""
+(measured 2026-12-25: ratio 0.997, mean |mu| 0.145). The real colon reaches the ratio (0.952) but
+not the |mu| (0.178, with a mean shrink factor of 0.92: the ribbon's width follows the measured
+radius, pi r, not the wall's actual circumference, which for a flattened, haustrated section is
+not 2 pi r); its bounds are what the method reaches, with a margin, and the issue's targets are
+printed."""
 import csv
 import json
 import math
@@ -151,7 +152,7 @@ def main():
         colon_mesh = os.path.join(DATA, "gca-colon", "large_intestine_20k.vtk")
         colon_path = os.path.join(DATA, "gca-colon", "large_intestine_path.json")
         if os.path.exists(colon_mesh) and os.path.exists(colon_path):
-            compare("real colon", colon_mesh, colon_path, tmp, (0.12, 0.21))
+            compare("real colon", colon_mesh, colon_path, tmp, (0.10, 0.21))
         else:
             print("skipped: the real colon (no gca-colon under TUBEMAP_DATA_DIR)")
 

@@ -140,7 +140,7 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
 
   // A wider ribbon (k > 1) amplifies the measured radius's point-scale variation (haustra,
   // a coarse mesh) k times into notches of the boundary, fold-backs that step 3 would shrink
-  // away: the half-width is averaged over +-h points, h ~ k r / 4 of arc (k = 1: as given).
+  // away: the half-width is averaged over +-h points, h ~ k r / 2 of arc (k = 1: as given).
   if (widthFactor > 1.0)
   {
     double length = 0.0;
@@ -157,7 +157,8 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
     std::vector<double> averaged(radius);
     for (Index j = 0; j < m && meanSegment > 0.0; ++j)
     {
-      const Index h = std::max<Index>(1, static_cast<Index>(std::lround(0.25 * radius[j] / meanSegment)));
+      const Index h =
+        std::max<Index>(1, static_cast<Index>(std::lround(0.5 * radius[j] / meanSegment)));
       const Index lo = std::max<Index>(0, j - h), hi = std::min(m - 1, j + h);
       averaged[j] = (prefix[hi + 1] - prefix[lo]) / static_cast<double>(hi - lo + 1);
     }
@@ -181,14 +182,14 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
       const Vec2 d = S[j + 1] - S[j];
       segNormal[j] = d.norm() > 0.0 ? LeftNormal(d.normalized()) : Vec2(0.0, 1.0);
     }
-    // Tangents: central differences; for a wider ribbon (k > 1) over +-h points, h ~ k r / 4
+    // Tangents: central differences; for a wider ribbon (k > 1) over +-h points, h ~ k r / 2
     // of arc, so that the offset k r does not amplify the skeleton's point-scale wiggles into
     // fold-backs and crossings of the polygon (which step 3 would shrink away).
     const double meanSegment = arc.back() / static_cast<double>(m - 1);
     for (Index j = 0; j < m; ++j)
     {
       const Index h = widthFactor > 1.0 && meanSegment > 0.0
-        ? std::max<Index>(1, static_cast<Index>(std::lround(0.25 * radius[j] / meanSegment)))
+        ? std::max<Index>(1, static_cast<Index>(std::lround(0.5 * radius[j] / meanSegment)))
         : 1;
       const Vec2 d = S[std::min(j + h, m - 1)] - S[std::max<Index>(j - h, 0)];
       normal[j] = d.norm() > 0.0 ? LeftNormal(d.normalized()) : segNormal[std::min(j, m - 2)];

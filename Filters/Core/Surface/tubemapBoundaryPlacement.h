@@ -88,12 +88,13 @@
 //   - bends: the curvature room limit of step 1 shrinks only the bend's INNER side (the side of
 //     the net turning over the window that sets the limit; the outer side cannot fold), with its
 //     own factors smoothed like f (phantom 0.85 -> 0.90, modulus ratio 0.88 -> 0.92);
-//   - normals: the tangents are taken over +-h points (h ~ k r / 4 of arc) instead of central
+//   - normals: the tangents are taken over +-h points (h ~ k r / 2 of arc) instead of central
 //     differences, so the offset k r does not amplify the skeleton's point-scale wiggles into
 //     fold-backs (phantom: shrink 0.93, ratio 1.00, mean |mu| 0.145);
 //   - radius: k r is averaged over the same +-h points: the measured radius's point-scale
 //     variation (haustra, a coarse mesh), k times larger, made notches and fold-backs that
-//     step 3 shrank (real colon: shrink 0.73 -> 0.89, ratio 0.69 -> 0.90, mean |mu| 0.27 -> 0.18).
+//     step 3 shrank (real colon: shrink 0.73 -> 0.92, ratio 0.69 -> 0.95, mean |mu| 0.27 ->
+//     0.18; h ~ k r / 4 gave 0.89, 0.90, 0.18).
 // Radius is the mean of the two sides' half-widths and ShrinkFactor = Radius / (k InputRadius)
 // (without the averaging of the radius; a local dip of the radius counts as shrink).
 // Valid range [1, pi]; outside it (or not finite) tubemap::Error.
