@@ -10,6 +10,7 @@ Checked on the phantom and, when present, the real colon (gca-colon in TUBEMAP_D
     the modulus ratio target / surface and the mean |mu| (report.json conformal_mean_abs_mu,
     area-weighted (K - 1) / (K + 1)) much better than at k = 1, within the bounds below;
   - the step filters with the same k give the one-step filter's map bit for bit;
+  - two random phantoms (seeds 7, 11) give valid maps at k = pi (figures printed);
   - the phantom's polyps (polyps.csv): the map's local stretch at each polyp's foot (the
     singular-value ratio of the least-squares affine map from the wall's tangent plane, a disc of
     8 mm, to the map), i.e. the aspect a round polyp takes on the map, nearer 1 at k = pi.
@@ -148,6 +149,23 @@ def main():
               "k = pi: the step filters' chain gives the one-step map bit for bit (%d points)" % len(b))
         check(one.GetOutput(one.MapPort).GetFieldData().GetArray("Map.RibbonWidthFactor").GetValue(0) == math.pi,
               "the one-step map's field data records Map.RibbonWidthFactor")
+
+        # Other phantoms (random seeds; 11 is the worst of 3, 7, 11, 19, 33, 34 measured): still a
+        # valid map at k = pi, 0 self-intersections, 0 flipped triangles; the figures printed
+        # (issue 21's targets are not met on every phantom: seed 11 ratio 0.69, mean |mu| 0.26).
+        for seed in ("7", "11"):
+            ps = os.path.join(tmp, "phantom-seed" + seed)
+            res = subprocess.run([TOOL, "phantom", "--out", ps, "--seed", seed, "--quiet"],
+                                 capture_output=True, text=True)
+            check(res.returncode == 0, "phantom seed %s written (%s)" % (seed, res.stderr.strip()))
+            r = run_map(os.path.join(ps, "map"), os.path.join(ps, "surface.vtp"),
+                        os.path.join(ps, "centerline.vtp"), "--ribbon-width", "pi")
+            check(r["valid"] and r["skeleton_intersections"] == 0 and r["boundary_self_intersections"] == 0
+                  and r["flipped_triangles"] == 0,
+                  "phantom seed %s, k = pi: valid, 0 self-intersections, 0 flipped triangles (modulus ratio "
+                  "%.3f, mean |mu| %.3f, mean shrink %.3f)" % (seed, r["modulus_target"] / r["modulus_surface"],
+                                                              r["conformal_mean_abs_mu"],
+                                                              r["boundary_mean_shrink_factor"]))
 
         colon_mesh = os.path.join(DATA, "gca-colon", "large_intestine_20k.vtk")
         colon_path = os.path.join(DATA, "gca-colon", "large_intestine_path.json")
