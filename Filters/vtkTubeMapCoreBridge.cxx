@@ -340,7 +340,7 @@ int FillOptionalInputPort(vtkInformation* info, const char* dataType)
   return 1;
 }
 
-int RunRequest(vtkAlgorithm* algorithm, std::initializer_list<vtkDataObject*> outputs,
+int RunRequest(vtkAlgorithm* algorithm, const std::vector<vtkDataObject*>& outputs,
   const std::function<void()>& body, bool finalProgress, const char* prefix)
 {
   auto clear = [&outputs]() {

@@ -13,7 +13,6 @@
 #include <vtkSmartPointer.h>
 
 #include <functional>
-#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -99,7 +98,7 @@ ProgressCallback MakeProgress(vtkAlgorithm* algorithm, double from = 0.0, double
 // other exception empties them and is reported as `algorithm`'s VTK error, `prefix` followed by
 // its message, in vtkErrorMacro's format (the CLI and the tests read the text after "): "), and
 // the request fails (0). Otherwise 1, after UpdateProgress(1.0) when finalProgress.
-int RunRequest(vtkAlgorithm* algorithm, std::initializer_list<vtkDataObject*> outputs,
+int RunRequest(vtkAlgorithm* algorithm, const std::vector<vtkDataObject*>& outputs,
   const std::function<void()>& body, bool finalProgress = true, const char* prefix = "");
 }
 }

@@ -424,7 +424,7 @@ ParallelInputs::~ParallelInputs()
 }
 
 int RunGlobalRequest(vtkAlgorithm* algorithm, vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector, std::initializer_list<vtkDataObject*> outputs,
+  vtkInformationVector* outputVector, const std::vector<vtkDataObject*>& outputs,
   const std::function<void(vtkInformationVector** inputs)>& body, bool finalProgress,
   const char* prefix)
 {

@@ -41,7 +41,6 @@
 #include <vtkSmartPointer.h>
 
 #include <functional>
-#include <initializer_list>
 #include <vector>
 
 class vtkAlgorithm;
@@ -96,7 +95,7 @@ private:
 // same `outputs`, `finalProgress` and `prefix`. The image outputs are shared out to the ranks
 // after `body`, as ~ParallelInputs says.
 int RunGlobalRequest(vtkAlgorithm* algorithm, vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector, std::initializer_list<vtkDataObject*> outputs,
+  vtkInformationVector* outputVector, const std::vector<vtkDataObject*>& outputs,
   const std::function<void(vtkInformationVector** inputs)>& body, bool finalProgress = true,
   const char* prefix = "");
 }

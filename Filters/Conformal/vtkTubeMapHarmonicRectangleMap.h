@@ -30,21 +30,21 @@
 
 #include "tubemapFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkTubeMapGlobalFilter.h"
 
-class TUBEMAPFILTERS_EXPORT vtkTubeMapHarmonicRectangleMap : public vtkPolyDataAlgorithm
+class TUBEMAPFILTERS_EXPORT vtkTubeMapHarmonicRectangleMap : public vtkTubeMapGlobalFilter
 {
 public:
   static vtkTubeMapHarmonicRectangleMap* New();
-  vtkTypeMacro(vtkTubeMapHarmonicRectangleMap, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkTubeMapHarmonicRectangleMap, vtkTubeMapGlobalFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   void SetSurfaceConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
 
 protected:
-  vtkTubeMapHarmonicRectangleMap();
+  vtkTubeMapHarmonicRectangleMap() : vtkTubeMapGlobalFilter(2, 2) {}
   ~vtkTubeMapHarmonicRectangleMap() override = default;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:
   vtkTubeMapHarmonicRectangleMap(const vtkTubeMapHarmonicRectangleMap&) = delete;

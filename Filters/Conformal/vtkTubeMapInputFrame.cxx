@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapInputFrame.h"
-#include "vtkTubeMapParallelGather.h"
 #include "vtkTubeMapPrintProperties.h"
 
 #include "vtkTubeMapCoreBridge.h"
@@ -54,51 +53,39 @@ void ToFrame(vtkPolyData* in, vtkPolyData* out, const InputFrame& f)
 }
 }
 
-vtkTubeMapInputFrame::vtkTubeMapInputFrame()
-{
-  this->SetNumberOfInputPorts(2);
-  this->SetNumberOfOutputPorts(2);
-}
-
-int vtkTubeMapInputFrame::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+void vtkTubeMapInputFrame::Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs)
 {
   using namespace tubemap::vtkbridge;
-  vtkPolyData* meshOut = vtkPolyData::GetData(outputVector, 0);
-  vtkPolyData* lineOut = vtkPolyData::GetData(outputVector, 1);
-  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
-  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
-  return RunGlobalRequest(
-    this, inputVector, outputVector, { meshOut, lineOut }, [&](vtkInformationVector** inputs) {
-    vtkPolyData* mesh = vtkPolyData::GetData(inputs[0]);
-    vtkPolyData* centerline = RequirePolyData(inputs, 1, "centerline");
-    const TriMesh m = ToTriMesh(mesh);
-    if (this->CheckCenterlineUnits)
+  vtkPolyData* meshOut = outputs[0];
+  vtkPolyData* lineOut = outputs[1];
+  vtkPolyData* mesh = vtkPolyData::GetData(inputs[0]);
+  vtkPolyData* centerline = RequirePolyData(inputs, 1, "centerline");
+  const TriMesh m = ToTriMesh(mesh);
+  if (this->CheckCenterlineUnits)
+  {
+    // Before any scaling, as the one-step map: the mesh's factor would otherwise carry a
+    // centerline in other units 1000 times too far.
+    const std::string units = tubemap::CheckCenterlineUnits(m, ToPolyline3(centerline));
+    if (!units.empty())
     {
-      // Before any scaling, as the one-step map: the mesh's factor would otherwise carry a
-      // centerline in other units 1000 times too far.
-      const std::string units = tubemap::CheckCenterlineUnits(m, ToPolyline3(centerline));
-      if (!units.empty())
-      {
-        throw Error("centerline: " + units);
-      }
+      throw Error("centerline: " + units);
     }
-    const InputFrame f = ChooseInputFrame(m.Points);
-    ToFrame(mesh, meshOut, f);
-    ToFrame(centerline, lineOut, f);
-    const std::vector<double> r = GetScalarArray(centerline->GetPointData(), ArrayNames::Radius,
-      static_cast<Index>(centerline->GetNumberOfPoints()));
-    if (!r.empty() && f.Exponent != 0)
+  }
+  const InputFrame f = ChooseInputFrame(m.Points);
+  ToFrame(mesh, meshOut, f);
+  ToFrame(centerline, lineOut, f);
+  const std::vector<double> r = GetScalarArray(centerline->GetPointData(), ArrayNames::Radius,
+    static_cast<Index>(centerline->GetNumberOfPoints()));
+  if (!r.empty() && f.Exponent != 0)
+  {
+    std::vector<double> scaled;
+    scaled.reserve(r.size());
+    for (double x : r)
     {
-      std::vector<double> scaled;
-      scaled.reserve(r.size());
-      for (double x : r)
-      {
-        scaled.push_back(ScaleBy(x, f.Exponent));
-      }
-      AddScalarArray(lineOut->GetPointData(), ArrayNames::Radius, scaled);
+      scaled.push_back(ScaleBy(x, f.Exponent));
     }
-  });
+    AddScalarArray(lineOut->GetPointData(), ArrayNames::Radius, scaled);
+  }
 }
 
 void vtkTubeMapInputFrame::PrintSelf(ostream& os, vtkIndent indent)

@@ -24,13 +24,13 @@
 
 #include "tubemapFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkTubeMapGlobalFilter.h"
 
-class TUBEMAPFILTERS_EXPORT vtkTubeMapInputFrame : public vtkPolyDataAlgorithm
+class TUBEMAPFILTERS_EXPORT vtkTubeMapInputFrame : public vtkTubeMapGlobalFilter
 {
 public:
   static vtkTubeMapInputFrame* New();
-  vtkTypeMacro(vtkTubeMapInputFrame, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkTubeMapInputFrame, vtkTubeMapGlobalFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   vtkSetMacro(CheckCenterlineUnits, bool);
@@ -40,9 +40,9 @@ public:
   void SetCenterlineConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
 
 protected:
-  vtkTubeMapInputFrame();
+  vtkTubeMapInputFrame() : vtkTubeMapGlobalFilter(2, 2) {}
   ~vtkTubeMapInputFrame() override = default;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:
   vtkTubeMapInputFrame(const vtkTubeMapInputFrame&) = delete;

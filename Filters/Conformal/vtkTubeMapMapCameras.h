@@ -32,22 +32,22 @@
 
 #include "tubemapFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkTubeMapGlobalFilter.h"
 
-class TUBEMAPFILTERS_EXPORT vtkTubeMapMapCameras : public vtkPolyDataAlgorithm
+class TUBEMAPFILTERS_EXPORT vtkTubeMapMapCameras : public vtkTubeMapGlobalFilter
 {
 public:
   static vtkTubeMapMapCameras* New();
-  vtkTypeMacro(vtkTubeMapMapCameras, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkTubeMapMapCameras, vtkTubeMapGlobalFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   void SetSkeletonConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
   void SetBoundaryConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(2, o); }
 
 protected:
-  vtkTubeMapMapCameras();
+  vtkTubeMapMapCameras() : vtkTubeMapGlobalFilter(3, 2) {}
   ~vtkTubeMapMapCameras() override = default;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:
   vtkTubeMapMapCameras(const vtkTubeMapMapCameras&) = delete;

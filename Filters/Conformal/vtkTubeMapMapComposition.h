@@ -34,13 +34,13 @@
 
 #include "tubemapFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkTubeMapGlobalFilter.h"
 
-class TUBEMAPFILTERS_EXPORT vtkTubeMapMapComposition : public vtkPolyDataAlgorithm
+class TUBEMAPFILTERS_EXPORT vtkTubeMapMapComposition : public vtkTubeMapGlobalFilter
 {
 public:
   static vtkTubeMapMapComposition* New();
-  vtkTypeMacro(vtkTubeMapMapComposition, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkTubeMapMapComposition, vtkTubeMapGlobalFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   vtkSetMacro(RepairFolds, bool);
@@ -53,9 +53,9 @@ public:
   void SetTargetConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
 
 protected:
-  vtkTubeMapMapComposition();
+  vtkTubeMapMapComposition() : vtkTubeMapGlobalFilter(2) {}
   ~vtkTubeMapMapComposition() override = default;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:
   vtkTubeMapMapComposition(const vtkTubeMapMapComposition&) = delete;

@@ -27,22 +27,22 @@
 
 #include "tubemapFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkTubeMapGlobalFilter.h"
 
-class TUBEMAPFILTERS_EXPORT vtkTubeMapMapDefects : public vtkPolyDataAlgorithm
+class TUBEMAPFILTERS_EXPORT vtkTubeMapMapDefects : public vtkTubeMapGlobalFilter
 {
 public:
   static vtkTubeMapMapDefects* New();
-  vtkTypeMacro(vtkTubeMapMapDefects, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkTubeMapMapDefects, vtkTubeMapGlobalFilter);
 
   void SetSkeleton2DConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
   void SetBoundaryConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(2, o); }
   void SetDeformedTargetConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(3, o); }
 
 protected:
-  vtkTubeMapMapDefects();
+  vtkTubeMapMapDefects() : vtkTubeMapGlobalFilter(4) {}
   ~vtkTubeMapMapDefects() override = default;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:
   vtkTubeMapMapDefects(const vtkTubeMapMapDefects&) = delete;

@@ -23,22 +23,22 @@
 
 #include "tubemapFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkTubeMapGlobalFilter.h"
 
-class TUBEMAPFILTERS_EXPORT vtkTubeMapOutputFrame : public vtkPolyDataAlgorithm
+class TUBEMAPFILTERS_EXPORT vtkTubeMapOutputFrame : public vtkTubeMapGlobalFilter
 {
 public:
   static vtkTubeMapOutputFrame* New();
-  vtkTypeMacro(vtkTubeMapOutputFrame, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkTubeMapOutputFrame, vtkTubeMapGlobalFilter);
 
   void SetFrameConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
   void SetSkeleton2DConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(2, o); }
 
 protected:
-  vtkTubeMapOutputFrame();
+  vtkTubeMapOutputFrame() : vtkTubeMapGlobalFilter(3) {}
   ~vtkTubeMapOutputFrame() override = default;
   int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:
   vtkTubeMapOutputFrame(const vtkTubeMapOutputFrame&) = delete;

@@ -30,13 +30,13 @@
 
 #include "tubemapFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkTubeMapGlobalFilter.h"
 
-class TUBEMAPFILTERS_EXPORT vtkTubeMapTargetTriangulation : public vtkPolyDataAlgorithm
+class TUBEMAPFILTERS_EXPORT vtkTubeMapTargetTriangulation : public vtkTubeMapGlobalFilter
 {
 public:
   static vtkTubeMapTargetTriangulation* New();
-  vtkTypeMacro(vtkTubeMapTargetTriangulation, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkTubeMapTargetTriangulation, vtkTubeMapGlobalFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   vtkSetClampMacro(MinAngle, double, 0.0, 34.0);
@@ -48,9 +48,9 @@ public:
   vtkBooleanMacro(SplitBoundary, bool);
 
 protected:
-  vtkTubeMapTargetTriangulation();
+  vtkTubeMapTargetTriangulation() = default;
   ~vtkTubeMapTargetTriangulation() override = default;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:
   vtkTubeMapTargetTriangulation(const vtkTubeMapTargetTriangulation&) = delete;

@@ -27,21 +27,21 @@
 
 #include "tubemapFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkTubeMapGlobalFilter.h"
 
-class TUBEMAPFILTERS_EXPORT vtkTubeMapCenterlineFit : public vtkPolyDataAlgorithm
+class TUBEMAPFILTERS_EXPORT vtkTubeMapCenterlineFit : public vtkTubeMapGlobalFilter
 {
 public:
   static vtkTubeMapCenterlineFit* New();
-  vtkTypeMacro(vtkTubeMapCenterlineFit, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkTubeMapCenterlineFit, vtkTubeMapGlobalFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   void SetCenterlineConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
 
 protected:
-  vtkTubeMapCenterlineFit();
+  vtkTubeMapCenterlineFit() : vtkTubeMapGlobalFilter(2) {}
   ~vtkTubeMapCenterlineFit() override = default;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:
   vtkTubeMapCenterlineFit(const vtkTubeMapCenterlineFit&) = delete;

@@ -25,13 +25,13 @@
 
 #include "tubemapFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkTubeMapGlobalFilter.h"
 
-class TUBEMAPFILTERS_EXPORT vtkTubeMapCenterlineRadius : public vtkPolyDataAlgorithm
+class TUBEMAPFILTERS_EXPORT vtkTubeMapCenterlineRadius : public vtkTubeMapGlobalFilter
 {
 public:
   static vtkTubeMapCenterlineRadius* New();
-  vtkTypeMacro(vtkTubeMapCenterlineRadius, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkTubeMapCenterlineRadius, vtkTubeMapGlobalFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   vtkSetMacro(KeepGivenRadius, bool);
@@ -41,9 +41,9 @@ public:
   void SetCenterlineConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
 
 protected:
-  vtkTubeMapCenterlineRadius();
+  vtkTubeMapCenterlineRadius() : vtkTubeMapGlobalFilter(2) {}
   ~vtkTubeMapCenterlineRadius() override = default;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:
   vtkTubeMapCenterlineRadius(const vtkTubeMapCenterlineRadius&) = delete;

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapLongEdgeRefinement.h"
 
-#include "vtkTubeMapParallelGather.h"
 
 #include "vtkTubeMapCoreBridge.h"
 
@@ -16,49 +15,44 @@
 
 vtkStandardNewMacro(vtkTubeMapLongEdgeRefinement);
 
-int vtkTubeMapLongEdgeRefinement::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+void vtkTubeMapLongEdgeRefinement::Execute(
+  vtkInformationVector** inputs, vtkPolyData* const* outputs)
 {
-  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
-  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
   using namespace tubemap;
   using namespace tubemap::vtkbridge;
-  vtkPolyData* out = vtkPolyData::GetData(outputVector, 0);
-  return RunGlobalRequest(
-    this, inputVector, outputVector, { out }, [&](vtkInformationVector** inputs) {
-    vtkPolyData* mesh = vtkPolyData::GetData(inputs[0]);
-    LongEdgeRefinement r;
-    if (this->MaxEdgeFactor > 0.0)
-    {
-      LongEdgeRefinementOptions o;
-      o.MaxEdgeFactor = this->MaxEdgeFactor;
-      r = RefineLongEdges(ToTriMesh(mesh), o);
-    }
-    if (r.Changed)
-    {
-      out->ShallowCopy(FromTriMesh(r.Mesh));
-    }
-    else
-    {
-      out->ShallowCopy(mesh);
-    }
-    vtkNew<vtkFieldData> fd;
-    fd->DeepCopy(mesh->GetFieldData());
-    out->SetFieldData(fd);
-    const std::pair<const char*, double> figures[] = {
-      { "Refinement.EdgesSplit", static_cast<double>(r.EdgesSplit) },
-      { "Refinement.LongEdgesBefore", static_cast<double>(r.LongEdgesBefore) },
-      { "Refinement.MedianEdgeLength", r.MedianEdgeLength },
-      { "Refinement.Threshold", r.Threshold },
-      { "Refinement.LongestBefore", r.LongestBefore },
-      { "Refinement.LongestAfter", r.LongestAfter },
-      { "Refinement.Changed", r.Changed ? 1.0 : 0.0 },
-    };
-    for (const auto& f : figures)
-    {
-      AddFigure(out->GetFieldData(), f.first, f.second);
-    }
-  });
+  vtkPolyData* out = outputs[0];
+  vtkPolyData* mesh = vtkPolyData::GetData(inputs[0]);
+  LongEdgeRefinement r;
+  if (this->MaxEdgeFactor > 0.0)
+  {
+    LongEdgeRefinementOptions o;
+    o.MaxEdgeFactor = this->MaxEdgeFactor;
+    r = RefineLongEdges(ToTriMesh(mesh), o);
+  }
+  if (r.Changed)
+  {
+    out->ShallowCopy(FromTriMesh(r.Mesh));
+  }
+  else
+  {
+    out->ShallowCopy(mesh);
+  }
+  vtkNew<vtkFieldData> fd;
+  fd->DeepCopy(mesh->GetFieldData());
+  out->SetFieldData(fd);
+  const std::pair<const char*, double> figures[] = {
+    { "Refinement.EdgesSplit", static_cast<double>(r.EdgesSplit) },
+    { "Refinement.LongEdgesBefore", static_cast<double>(r.LongEdgesBefore) },
+    { "Refinement.MedianEdgeLength", r.MedianEdgeLength },
+    { "Refinement.Threshold", r.Threshold },
+    { "Refinement.LongestBefore", r.LongestBefore },
+    { "Refinement.LongestAfter", r.LongestAfter },
+    { "Refinement.Changed", r.Changed ? 1.0 : 0.0 },
+  };
+  for (const auto& f : figures)
+  {
+    AddFigure(out->GetFieldData(), f.first, f.second);
+  }
 }
 
 void vtkTubeMapLongEdgeRefinement::PrintSelf(ostream& os, vtkIndent indent)

@@ -24,13 +24,13 @@
 
 #include "tubemapFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkTubeMapGlobalFilter.h"
 
-class TUBEMAPFILTERS_EXPORT vtkTubeMapLongEdgeRefinement : public vtkPolyDataAlgorithm
+class TUBEMAPFILTERS_EXPORT vtkTubeMapLongEdgeRefinement : public vtkTubeMapGlobalFilter
 {
 public:
   static vtkTubeMapLongEdgeRefinement* New();
-  vtkTypeMacro(vtkTubeMapLongEdgeRefinement, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkTubeMapLongEdgeRefinement, vtkTubeMapGlobalFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   vtkSetClampMacro(MaxEdgeFactor, double, 0.0, 1e6);
@@ -39,7 +39,7 @@ public:
 protected:
   vtkTubeMapLongEdgeRefinement() = default;
   ~vtkTubeMapLongEdgeRefinement() override = default;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:
   vtkTubeMapLongEdgeRefinement(const vtkTubeMapLongEdgeRefinement&) = delete;

@@ -29,13 +29,13 @@
 
 #include "tubemapFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkTubeMapGlobalFilter.h"
 
-class TUBEMAPFILTERS_EXPORT vtkTubeMapMeshValidation : public vtkPolyDataAlgorithm
+class TUBEMAPFILTERS_EXPORT vtkTubeMapMeshValidation : public vtkTubeMapGlobalFilter
 {
 public:
   static vtkTubeMapMeshValidation* New();
-  vtkTypeMacro(vtkTubeMapMeshValidation, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkTubeMapMeshValidation, vtkTubeMapGlobalFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   vtkSetClampMacro(MergeTolerance, double, 0.0, 0.1);
@@ -51,9 +51,9 @@ public:
   vtkBooleanMacro(RepairNonManifold, bool);
 
 protected:
-  vtkTubeMapMeshValidation() = default;
+  vtkTubeMapMeshValidation() : vtkTubeMapGlobalFilter(1, 1, false) {}
   ~vtkTubeMapMeshValidation() override = default;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:
   vtkTubeMapMeshValidation(const vtkTubeMapMeshValidation&) = delete;

@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapSkeletalCorrespondence.h"
-#include "vtkTubeMapParallelGather.h"
 #include "vtkTubeMapPrintProperties.h"
 
 #include "vtkTubeMapCoreBridge.h"
@@ -15,35 +14,25 @@
 
 vtkStandardNewMacro(vtkTubeMapSkeletalCorrespondence);
 
-vtkTubeMapSkeletalCorrespondence::vtkTubeMapSkeletalCorrespondence()
-{
-  this->SetNumberOfInputPorts(2);
-}
-
-int vtkTubeMapSkeletalCorrespondence::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+void vtkTubeMapSkeletalCorrespondence::Execute(
+  vtkInformationVector** inputs, vtkPolyData* const* outputs)
 {
   using namespace tubemap;
   using namespace tubemap::vtkbridge;
-  vtkPolyData* out = vtkPolyData::GetData(outputVector, 0);
-  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
-  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
-  return RunGlobalRequest(
-    this, inputVector, outputVector, { out }, [&](vtkInformationVector** inputs) {
-    vtkPolyData* disk = vtkPolyData::GetData(inputs[0]);
-    vtkPolyData* centerline = RequirePolyData(
-      inputs, 1, "3D centerline", "port 1 of vtkTubeMapSkeletonLayout");
-    const SlicedSurface sliced = ToSlicedSurface(disk);
-    const Polyline3 c3 = ToPolyline3(centerline);
-    ReportProgress(MakeProgress(this), 0.1);
-    CorrespondenceOptions co;
-    co.SmoothingIterations = this->SmoothingIterations;
-    co.SmoothingSkeletonSegments = this->SmoothingSegments;
-    const SkeletalCorrespondence corr = ComputeSkeletalCorrespondence(sliced, c3, co);
-    out->ShallowCopy(disk);
-    vtkFieldData* fd = OwnFieldData(out, disk);
-    AddCorrespondence(out, corr, static_cast<Index>(c3.size()));
-  });
+  vtkPolyData* out = outputs[0];
+  vtkPolyData* disk = vtkPolyData::GetData(inputs[0]);
+  vtkPolyData* centerline = RequirePolyData(
+    inputs, 1, "3D centerline", "port 1 of vtkTubeMapSkeletonLayout");
+  const SlicedSurface sliced = ToSlicedSurface(disk);
+  const Polyline3 c3 = ToPolyline3(centerline);
+  ReportProgress(MakeProgress(this), 0.1);
+  CorrespondenceOptions co;
+  co.SmoothingIterations = this->SmoothingIterations;
+  co.SmoothingSkeletonSegments = this->SmoothingSegments;
+  const SkeletalCorrespondence corr = ComputeSkeletalCorrespondence(sliced, c3, co);
+  out->ShallowCopy(disk);
+  vtkFieldData* fd = OwnFieldData(out, disk);
+  AddCorrespondence(out, corr, static_cast<Index>(c3.size()));
 }
 
 void vtkTubeMapSkeletalCorrespondence::PrintSelf(ostream& os, vtkIndent indent)

@@ -29,13 +29,13 @@
 
 #include "tubemapFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkTubeMapGlobalFilter.h"
 
-class TUBEMAPFILTERS_EXPORT vtkTubeMapSkeletalCorrespondence : public vtkPolyDataAlgorithm
+class TUBEMAPFILTERS_EXPORT vtkTubeMapSkeletalCorrespondence : public vtkTubeMapGlobalFilter
 {
 public:
   static vtkTubeMapSkeletalCorrespondence* New();
-  vtkTypeMacro(vtkTubeMapSkeletalCorrespondence, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkTubeMapSkeletalCorrespondence, vtkTubeMapGlobalFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   vtkSetClampMacro(SmoothingIterations, int, 0, 10000);
@@ -46,9 +46,9 @@ public:
   void SetCenterline3DConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
 
 protected:
-  vtkTubeMapSkeletalCorrespondence();
+  vtkTubeMapSkeletalCorrespondence() : vtkTubeMapGlobalFilter(2) {}
   ~vtkTubeMapSkeletalCorrespondence() override = default;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:
   vtkTubeMapSkeletalCorrespondence(const vtkTubeMapSkeletalCorrespondence&) = delete;

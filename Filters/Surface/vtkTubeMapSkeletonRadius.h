@@ -30,13 +30,13 @@
 
 #include "tubemapFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkTubeMapGlobalFilter.h"
 
-class TUBEMAPFILTERS_EXPORT vtkTubeMapSkeletonRadius : public vtkPolyDataAlgorithm
+class TUBEMAPFILTERS_EXPORT vtkTubeMapSkeletonRadius : public vtkTubeMapGlobalFilter
 {
 public:
   static vtkTubeMapSkeletonRadius* New();
-  vtkTypeMacro(vtkTubeMapSkeletonRadius, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkTubeMapSkeletonRadius, vtkTubeMapGlobalFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   vtkSetClampMacro(RadiusMethod, int, 0, 1);
@@ -49,9 +49,9 @@ public:
   void SetCenterline3DConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
 
 protected:
-  vtkTubeMapSkeletonRadius();
+  vtkTubeMapSkeletonRadius() : vtkTubeMapGlobalFilter(2) {}
   ~vtkTubeMapSkeletonRadius() override = default;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:
   vtkTubeMapSkeletonRadius(const vtkTubeMapSkeletonRadius&) = delete;

@@ -23,13 +23,13 @@
 
 #include "tubemapFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkTubeMapGlobalFilter.h"
 
-class TUBEMAPFILTERS_EXPORT vtkTubeMapSurfaceSlicing : public vtkPolyDataAlgorithm
+class TUBEMAPFILTERS_EXPORT vtkTubeMapSurfaceSlicing : public vtkTubeMapGlobalFilter
 {
 public:
   static vtkTubeMapSurfaceSlicing* New();
-  vtkTypeMacro(vtkTubeMapSurfaceSlicing, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkTubeMapSurfaceSlicing, vtkTubeMapGlobalFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   vtkSetMacro(TargetFarthest, bool);
@@ -39,9 +39,9 @@ public:
   void SetCenterlineConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
 protected:
-  vtkTubeMapSurfaceSlicing();
+  vtkTubeMapSurfaceSlicing() : vtkTubeMapGlobalFilter(2, 1, false) {}
   ~vtkTubeMapSurfaceSlicing() override = default;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:
   vtkTubeMapSurfaceSlicing(const vtkTubeMapSurfaceSlicing&) = delete;

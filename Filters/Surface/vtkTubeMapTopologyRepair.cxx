@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapTopologyRepair.h"
-#include "vtkTubeMapParallelGather.h"
 
 #include "vtkTubeMapCoreBridge.h"
 
@@ -14,48 +13,42 @@
 
 vtkStandardNewMacro(vtkTubeMapTopologyRepair);
 
-int vtkTubeMapTopologyRepair::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+void vtkTubeMapTopologyRepair::Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs)
 {
   using namespace tubemap;
   using namespace tubemap::vtkbridge;
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
-  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
-  return RunGlobalRequest(
-    this, inputVector, outputVector, { output }, [&](vtkInformationVector** inputs) {
-    vtkPolyData* input = vtkPolyData::GetData(inputs[0]);
-    TopologyRepairOptions options;
-    options.MaxHandles = this->MaxHandles;
-    const TopologyRepair r = RepairTopology(ToTriMesh(input), options, MakeProgress(this));
-    if (r.Changed)
-    {
-      output->ShallowCopy(FromTriMesh(r.Mesh));
-      output->GetFieldData()->PassData(input->GetFieldData());
-    }
-    else
-    {
-      output->ShallowCopy(input); // never touch a genus-0 input
-    }
-    double loop = 0.0, area = 0.0;
-    Index facesAdded = 0, verticesAdded = 0;
-    for (const HandleRepair& h : r.Handles)
-    {
-      loop += h.LoopLength;
-      area += h.AreaAffected;
-      facesAdded += h.FacesAdded;
-      verticesAdded += h.VerticesAdded;
-    }
-    vtkFieldData* fd = output->GetFieldData();
-    AddFigure(fd, "Repair.GenusBefore", static_cast<double>(r.GenusBefore));
-    AddFigure(fd, "Repair.GenusAfter", static_cast<double>(r.GenusAfter));
-    AddFigure(fd, "Repair.Handles", static_cast<double>(r.Handles.size()));
-    AddFigure(fd, "Repair.LoopLength", loop);
-    AddFigure(fd, "Repair.FacesAdded", static_cast<double>(facesAdded));
-    AddFigure(fd, "Repair.VerticesAdded", static_cast<double>(verticesAdded));
-    AddFigure(fd, "Repair.AreaAffected", area);
-    AddFigure(fd, "Repair.Changed", r.Changed ? 1.0 : 0.0);
-  }, false);
+  vtkPolyData* output = outputs[0];
+  vtkPolyData* input = vtkPolyData::GetData(inputs[0]);
+  TopologyRepairOptions options;
+  options.MaxHandles = this->MaxHandles;
+  const TopologyRepair r = RepairTopology(ToTriMesh(input), options, MakeProgress(this));
+  if (r.Changed)
+  {
+    output->ShallowCopy(FromTriMesh(r.Mesh));
+    output->GetFieldData()->PassData(input->GetFieldData());
+  }
+  else
+  {
+    output->ShallowCopy(input); // never touch a genus-0 input
+  }
+  double loop = 0.0, area = 0.0;
+  Index facesAdded = 0, verticesAdded = 0;
+  for (const HandleRepair& h : r.Handles)
+  {
+    loop += h.LoopLength;
+    area += h.AreaAffected;
+    facesAdded += h.FacesAdded;
+    verticesAdded += h.VerticesAdded;
+  }
+  vtkFieldData* fd = output->GetFieldData();
+  AddFigure(fd, "Repair.GenusBefore", static_cast<double>(r.GenusBefore));
+  AddFigure(fd, "Repair.GenusAfter", static_cast<double>(r.GenusAfter));
+  AddFigure(fd, "Repair.Handles", static_cast<double>(r.Handles.size()));
+  AddFigure(fd, "Repair.LoopLength", loop);
+  AddFigure(fd, "Repair.FacesAdded", static_cast<double>(facesAdded));
+  AddFigure(fd, "Repair.VerticesAdded", static_cast<double>(verticesAdded));
+  AddFigure(fd, "Repair.AreaAffected", area);
+  AddFigure(fd, "Repair.Changed", r.Changed ? 1.0 : 0.0);
 }
 
 void vtkTubeMapTopologyRepair::PrintSelf(ostream& os, vtkIndent indent)

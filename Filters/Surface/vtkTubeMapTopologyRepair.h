@@ -19,22 +19,22 @@
 
 #include "tubemapFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkTubeMapGlobalFilter.h"
 
-class TUBEMAPFILTERS_EXPORT vtkTubeMapTopologyRepair : public vtkPolyDataAlgorithm
+class TUBEMAPFILTERS_EXPORT vtkTubeMapTopologyRepair : public vtkTubeMapGlobalFilter
 {
 public:
   static vtkTubeMapTopologyRepair* New();
-  vtkTypeMacro(vtkTubeMapTopologyRepair, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkTubeMapTopologyRepair, vtkTubeMapGlobalFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   vtkSetClampMacro(MaxHandles, vtkIdType, 0, 100000);
   vtkGetMacro(MaxHandles, vtkIdType);
 
 protected:
-  vtkTubeMapTopologyRepair() = default;
+  vtkTubeMapTopologyRepair() : vtkTubeMapGlobalFilter(1, 1, false) {}
   ~vtkTubeMapTopologyRepair() override = default;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:
   vtkTubeMapTopologyRepair(const vtkTubeMapTopologyRepair&) = delete;

@@ -29,6 +29,7 @@ EXCLUDED = {
     "vtkTubeMapViewPlane": "the ViewModes enum and view-plane property macros of the skeleton filters",
     # Abstract bases: their concrete subclasses are exposed.
     "vtkTubeMapSkeletonFilter": "abstract base of the skeleton step filters",
+    "vtkTubeMapGlobalFilter": "abstract base of the step filters with a global method",
     "vtkTubeMapRicciFlowFilter": "abstract base of the two Ricci-flow step filters",
     "vtkTubeMapMapRendererBase": "abstract base of the map renderers",
 }

@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkTubeMapGlobalFilter
+ * @brief Abstract base of the step filters whose method is global (it needs the whole surface or
+ * centerline): their RequestData, written once.
+ *
+ * Under ParaView's MPI server rank 0 computes on the gathered pieces and the other ranks return
+ * empty outputs (vtkTubeMapParallelGather.h, RunGlobalRequest). Subclasses implement Execute(),
+ * which fills the vtkPolyData of every output port; a tubemap::Error it throws becomes a
+ * vtkErrorMacro naming the problem and empty outputs; an abort request leaves empty outputs.
+ */
+#ifndef vtkTubeMapGlobalFilter_h
+#define vtkTubeMapGlobalFilter_h
+
+#include "tubemapFiltersModule.h"
+
+#include <vtkPolyDataAlgorithm.h>
+
+class TUBEMAPFILTERS_EXPORT vtkTubeMapGlobalFilter : public vtkPolyDataAlgorithm
+{
+public:
+  vtkTypeMacro(vtkTubeMapGlobalFilter, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+protected:
+  // finalProgress false: the subclass reports its own progress to the end (RunRequest's
+  // finalProgress, vtkTubeMapCoreBridge.h).
+  explicit vtkTubeMapGlobalFilter(
+    int numberOfInputPorts = 1, int numberOfOutputPorts = 1, bool finalProgress = true);
+  ~vtkTubeMapGlobalFilter() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) final;
+  /// Fills `outputs` (one vtkPolyData per output port) from `inputs` (the gathered ones on rank
+  /// 0 under MPI); throws tubemap::Error (as std::exception) on bad input.
+  virtual void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) = 0;
+
+private:
+  vtkTubeMapGlobalFilter(const vtkTubeMapGlobalFilter&) = delete;
+  void operator=(const vtkTubeMapGlobalFilter&) = delete;
+  bool FinalProgress;
+};
+
+#endif
