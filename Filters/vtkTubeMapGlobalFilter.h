@@ -35,6 +35,7 @@ protected:
   virtual void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) = 0;
 
 private:
+  // Deleted here, so for every subclass too.
   vtkTubeMapGlobalFilter(const vtkTubeMapGlobalFilter&) = delete;
   void operator=(const vtkTubeMapGlobalFilter&) = delete;
   bool FinalProgress;

@@ -45,10 +45,6 @@ protected:
   vtkTubeMapHarmonicRectangleMap() : vtkTubeMapGlobalFilter(2, 2) {}
   ~vtkTubeMapHarmonicRectangleMap() override = default;
   void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
-
-private:
-  vtkTubeMapHarmonicRectangleMap(const vtkTubeMapHarmonicRectangleMap&) = delete;
-  void operator=(const vtkTubeMapHarmonicRectangleMap&) = delete;
 };
 
 #endif

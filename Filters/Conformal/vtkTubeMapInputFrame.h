@@ -45,8 +45,6 @@ protected:
   void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:
-  vtkTubeMapInputFrame(const vtkTubeMapInputFrame&) = delete;
-  void operator=(const vtkTubeMapInputFrame&) = delete;
   bool CheckCenterlineUnits = true;
 };
 

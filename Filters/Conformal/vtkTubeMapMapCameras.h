@@ -48,10 +48,6 @@ protected:
   vtkTubeMapMapCameras() : vtkTubeMapGlobalFilter(3, 2) {}
   ~vtkTubeMapMapCameras() override = default;
   void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
-
-private:
-  vtkTubeMapMapCameras(const vtkTubeMapMapCameras&) = delete;
-  void operator=(const vtkTubeMapMapCameras&) = delete;
 };
 
 #endif

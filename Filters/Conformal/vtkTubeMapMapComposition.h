@@ -58,8 +58,6 @@ protected:
   void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:
-  vtkTubeMapMapComposition(const vtkTubeMapMapComposition&) = delete;
-  void operator=(const vtkTubeMapMapComposition&) = delete;
   bool RepairFolds = true;
   bool FailOnFolds = false;
 };

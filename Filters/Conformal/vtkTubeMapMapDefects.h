@@ -43,10 +43,6 @@ protected:
   vtkTubeMapMapDefects() : vtkTubeMapGlobalFilter(4) {}
   ~vtkTubeMapMapDefects() override = default;
   void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
-
-private:
-  vtkTubeMapMapDefects(const vtkTubeMapMapDefects&) = delete;
-  void operator=(const vtkTubeMapMapDefects&) = delete;
 };
 
 #endif

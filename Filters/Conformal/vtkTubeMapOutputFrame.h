@@ -39,10 +39,6 @@ protected:
   ~vtkTubeMapOutputFrame() override = default;
   int FillInputPortInformation(int port, vtkInformation* info) override;
   void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
-
-private:
-  vtkTubeMapOutputFrame(const vtkTubeMapOutputFrame&) = delete;
-  void operator=(const vtkTubeMapOutputFrame&) = delete;
 };
 
 #endif

@@ -46,6 +46,7 @@ protected:
   int MaxIterations = 200;
 
 private:
+  // Deleted here, so for every subclass too.
   vtkTubeMapRicciFlowFilter(const vtkTubeMapRicciFlowFilter&) = delete;
   void operator=(const vtkTubeMapRicciFlowFilter&) = delete;
 };

@@ -43,10 +43,6 @@ protected:
   vtkTubeMapSurfaceRicciFlow() = default;
   ~vtkTubeMapSurfaceRicciFlow() override = default;
   void Flow(vtkPolyData* input, vtkPolyData* out, vtkPolyData* rectangle) override;
-
-private:
-  vtkTubeMapSurfaceRicciFlow(const vtkTubeMapSurfaceRicciFlow&) = delete;
-  void operator=(const vtkTubeMapSurfaceRicciFlow&) = delete;
 };
 
 #endif

@@ -38,10 +38,6 @@ protected:
   vtkTubeMapTargetRicciFlow() = default;
   ~vtkTubeMapTargetRicciFlow() override = default;
   void Flow(vtkPolyData* input, vtkPolyData* out, vtkPolyData* rectangle) override;
-
-private:
-  vtkTubeMapTargetRicciFlow(const vtkTubeMapTargetRicciFlow&) = delete;
-  void operator=(const vtkTubeMapTargetRicciFlow&) = delete;
 };
 
 #endif

@@ -53,8 +53,6 @@ protected:
   void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:
-  vtkTubeMapTargetTriangulation(const vtkTubeMapTargetTriangulation&) = delete;
-  void operator=(const vtkTubeMapTargetTriangulation&) = delete;
   double MinAngle = 20.0;
   double EdgeFactor = 2.0;
   bool SplitBoundary = true;

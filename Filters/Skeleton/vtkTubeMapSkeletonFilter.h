@@ -35,6 +35,7 @@ protected:
   virtual void Execute(vtkPolyData* input, vtkPolyData* output, vtkInformationVector** inputVector) = 0;
 
 private:
+  // Deleted here, so for every subclass too.
   vtkTubeMapSkeletonFilter(const vtkTubeMapSkeletonFilter&) = delete;
   void operator=(const vtkTubeMapSkeletonFilter&) = delete;
 };

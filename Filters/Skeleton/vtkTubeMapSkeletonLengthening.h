@@ -23,10 +23,6 @@ public:
 protected:
   vtkTubeMapSkeletonLengthening() = default;
   void Execute(vtkPolyData* input, vtkPolyData* output, vtkInformationVector**) override;
-
-private:
-  vtkTubeMapSkeletonLengthening(const vtkTubeMapSkeletonLengthening&) = delete;
-  void operator=(const vtkTubeMapSkeletonLengthening&) = delete;
 };
 
 #endif

@@ -46,8 +46,6 @@ protected:
   void Execute(vtkPolyData* input, vtkPolyData* output, vtkInformationVector** inputVector) override;
 
 private:
-  vtkTubeMapSkeletonProjection(const vtkTubeMapSkeletonProjection&) = delete;
-  void operator=(const vtkTubeMapSkeletonProjection&) = delete;
   vtkTubeMapViewPlaneMembers();
 };
 

@@ -32,8 +32,6 @@ protected:
   void Execute(vtkPolyData* input, vtkPolyData* output, vtkInformationVector**) override;
 
 private:
-  vtkTubeMapSkeletonResampling(const vtkTubeMapSkeletonResampling&) = delete;
-  void operator=(const vtkTubeMapSkeletonResampling&) = delete;
   double Spacing = 1.0;
 };
 

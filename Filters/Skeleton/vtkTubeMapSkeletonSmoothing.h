@@ -38,8 +38,6 @@ protected:
   void Execute(vtkPolyData* input, vtkPolyData* output, vtkInformationVector**) override;
 
 private:
-  vtkTubeMapSkeletonSmoothing(const vtkTubeMapSkeletonSmoothing&) = delete;
-  void operator=(const vtkTubeMapSkeletonSmoothing&) = delete;
   int Iterations = 10;
   double Factor = 0.5;
   int Method = Taubin;

@@ -40,8 +40,6 @@ protected:
   void Execute(vtkPolyData* input, vtkPolyData* output, vtkInformationVector**) override;
 
 private:
-  vtkTubeMapSkeletonUntangling(const vtkTubeMapSkeletonUntangling&) = delete;
-  void operator=(const vtkTubeMapSkeletonUntangling&) = delete;
   vtkIdType MaxIterations = 0;
   bool Fallback = true;
 };

@@ -42,10 +42,6 @@ protected:
   vtkTubeMapCenterlineFit() : vtkTubeMapGlobalFilter(2) {}
   ~vtkTubeMapCenterlineFit() override = default;
   void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
-
-private:
-  vtkTubeMapCenterlineFit(const vtkTubeMapCenterlineFit&) = delete;
-  void operator=(const vtkTubeMapCenterlineFit&) = delete;
 };
 
 #endif

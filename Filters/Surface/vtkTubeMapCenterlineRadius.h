@@ -46,8 +46,6 @@ protected:
   void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:
-  vtkTubeMapCenterlineRadius(const vtkTubeMapCenterlineRadius&) = delete;
-  void operator=(const vtkTubeMapCenterlineRadius&) = delete;
   bool KeepGivenRadius = true;
 };
 

@@ -42,8 +42,6 @@ protected:
   void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:
-  vtkTubeMapLongEdgeRefinement(const vtkTubeMapLongEdgeRefinement&) = delete;
-  void operator=(const vtkTubeMapLongEdgeRefinement&) = delete;
   double MaxEdgeFactor = 4.0;
 };
 

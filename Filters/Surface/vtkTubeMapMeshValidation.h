@@ -56,8 +56,6 @@ protected:
   void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:
-  vtkTubeMapMeshValidation(const vtkTubeMapMeshValidation&) = delete;
-  void operator=(const vtkTubeMapMeshValidation&) = delete;
   double MergeTolerance = 1e-7;
   bool FailOnProblems = true;
   bool RequireGenusZero = false;

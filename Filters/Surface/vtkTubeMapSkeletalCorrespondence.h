@@ -51,8 +51,6 @@ protected:
   void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:
-  vtkTubeMapSkeletalCorrespondence(const vtkTubeMapSkeletalCorrespondence&) = delete;
-  void operator=(const vtkTubeMapSkeletalCorrespondence&) = delete;
   int SmoothingIterations = 10;
   double SmoothingSegments = 4.0;
 };

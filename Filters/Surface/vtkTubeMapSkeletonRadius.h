@@ -54,8 +54,6 @@ protected:
   void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:
-  vtkTubeMapSkeletonRadius(const vtkTubeMapSkeletonRadius&) = delete;
-  void operator=(const vtkTubeMapSkeletonRadius&) = delete;
   int RadiusMethod = 0;
   int SmoothingIterations = 10;
   double SlabHalfWidth = 0.0;

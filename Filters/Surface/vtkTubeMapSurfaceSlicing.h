@@ -44,8 +44,6 @@ protected:
   void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:
-  vtkTubeMapSurfaceSlicing(const vtkTubeMapSurfaceSlicing&) = delete;
-  void operator=(const vtkTubeMapSurfaceSlicing&) = delete;
   bool TargetFarthest = false;
 };
 

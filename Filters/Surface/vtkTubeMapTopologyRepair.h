@@ -37,8 +37,6 @@ protected:
   void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:
-  vtkTubeMapTopologyRepair(const vtkTubeMapTopologyRepair&) = delete;
-  void operator=(const vtkTubeMapTopologyRepair&) = delete;
   vtkIdType MaxHandles = 64;
 };
 
