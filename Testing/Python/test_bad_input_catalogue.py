@@ -33,7 +33,7 @@ import numpy as np
 import vtk
 from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 
-from tubemap_testing import SKIP, CaseFailure, read_polydata, run_case
+from tubemap_testing import SKIP, CaseFailure, read_polydata, run_case, volume_image, write_metaimage
 
 # Cases that expose a defect today: name -> what is wrong (see the report of issue 9).
 KNOWN_DEFECTS = {
@@ -986,20 +986,14 @@ def _():
     dicom_case(src, 3, "not CT")
 
 
+def no_air_image():
+    """A CT of soft tissue only (40 HU, 30 x 30 x 40 voxels of 2 mm): no lumen air."""
+    return volume_image(np.full((40, 30, 30), 40.0, dtype=np.float32), (2.0, 2.0, 2.0))
+
+
 @case("CT volume with no lumen air (CLI, from the CT)")
 def _():
-    img = vtk.vtkImageData()
-    img.SetDimensions(30, 30, 40)
-    img.SetSpacing(2.0, 2.0, 2.0)
-    a = numpy_to_vtk(np.full(30 * 30 * 40, 40.0, dtype=np.float32), deep=True)
-    a.SetName("ImageScalars")
-    img.GetPointData().SetScalars(a)
-    f = path("noair.mha")
-    w = vtk.vtkMetaImageWriter()
-    w.SetFileName(f)
-    w.SetInputData(img)
-    w.SetCompression(False)
-    w.Write()
+    f = write_metaimage(no_air_image(), path("noair.mha"))
     expect_refusal(["map", "--volume", f], outdir(), 3, "no lumen air")
 
 
@@ -1014,14 +1008,8 @@ def _():
     from tubemap_testing import ErrorCapture
     errors = ErrorCapture()
     vtk.vtkLogger.SetStderrVerbosity(vtk.vtkLogger.VERBOSITY_OFF)  # checked, not shown
-    img = vtk.vtkImageData()
-    img.SetDimensions(30, 30, 40)
-    img.SetSpacing(2.0, 2.0, 2.0)
-    a = numpy_to_vtk(np.full(30 * 30 * 40, 40.0, dtype=np.float32), deep=True)
-    a.SetName("ImageScalars")
-    img.GetPointData().SetScalars(a)
     seg = tubemap.vtkTubeMapLumenSegmentation()
-    seg.SetInputData(img)
+    seg.SetInputData(no_air_image())
     errors.clear()
     seg.Update()
     text = errors.text()

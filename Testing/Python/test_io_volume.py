@@ -13,7 +13,7 @@ import numpy as np
 import vtk
 import tubemap
 from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-from tubemap_testing import ErrorCapture, check, vtk_error_messages
+from tubemap_testing import ErrorCapture, check, volume_image, vtk_error_messages, write_metaimage
 
 errors = ErrorCapture()
 vtk.vtkLogger.SetStderrVerbosity(vtk.vtkLogger.VERBOSITY_OFF)
@@ -35,19 +35,8 @@ def refused(path, fragment, what):
 tmp = tempfile.mkdtemp(prefix="tubemap-io-volume-")
 try:
     values = np.random.default_rng(1).normal(0.0, 300.0, (12, 10, 8)).astype(np.float32)  # z, y, x
-    img = vtk.vtkImageData()
-    img.SetDimensions(8, 10, 12)
-    img.SetSpacing(0.7, 0.8, 2.5)
-    img.SetOrigin(-120.5, 33.25, -400.0)
-    arr = numpy_to_vtk(values.ravel(), deep=True)
-    arr.SetName("ImageScalars")
-    img.GetPointData().SetScalars(arr)
-    mha = os.path.join(tmp, "ct.mha")
-    w = vtk.vtkMetaImageWriter()
-    w.SetInputData(img)
-    w.SetFileName(mha)
-    w.SetCompression(False)
-    w.Write()
+    img = volume_image(values, (0.7, 0.8, 2.5), (-120.5, 33.25, -400.0))
+    mha = write_metaimage(img, os.path.join(tmp, "ct.mha"))
     back, err = read(mha)
     check(back.GetDimensions() == (8, 10, 12), "MetaImage dimensions %s" % (back.GetDimensions(),))
     check(np.allclose(back.GetSpacing(), (0.7, 0.8, 2.5), atol=1e-6) and np.allclose(back.GetOrigin(), (-120.5, 33.25, -400.0), atol=1e-6),
@@ -79,15 +68,8 @@ try:
               "r = tubemap.vtkTubeMapVolumeReader()\nr.SetFileName(%r)\nr.Update()\n" % garbage)
     res = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True)
     check(res.returncode == 0 and res.stderr.strip() == "", "niftilib's message stays off stderr (%r)" % res.stderr[:120])
-    flat = vtk.vtkImageData()
-    flat.SetDimensions(8, 10, 1)
-    a2 = numpy_to_vtk(np.zeros(80, dtype=np.float32), deep=True)
-    flat.GetPointData().SetScalars(a2)
-    flat_path = os.path.join(tmp, "flat.mha")
-    w = vtk.vtkMetaImageWriter()
-    w.SetInputData(flat)
-    w.SetFileName(flat_path)
-    w.Write()
+    flat = volume_image(np.zeros((1, 10, 8), dtype=np.float32), (1.0, 1.0, 1.0), name=None)
+    flat_path = write_metaimage(flat, os.path.join(tmp, "flat.mha"), compression=True)
     refused(flat_path, "a 3D volume is needed", "a 2D image")
     unknown = os.path.join(tmp, "ct.raw")
     open(unknown, "wb").write(b"\0" * 64)

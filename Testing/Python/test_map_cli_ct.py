@@ -15,7 +15,7 @@ import numpy as np
 import vtk
 import tubemap
 from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-from tubemap_testing import check, read_polydata
+from tubemap_testing import check, read_polydata, volume_image, write_metaimage
 
 tool = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
 FACES = 10000
@@ -98,12 +98,7 @@ with tempfile.TemporaryDirectory() as tmp:
     ct = reader.GetOutput()
     check(all(ct.GetDirectionMatrix().GetElement(i, j) == (1.0 if i == j else 0.0) for i in range(3) for j in range(3)),
           "the HFS phantom's direction matrix is the identity (MetaImage keeps origin and spacing)")
-    mha = os.path.join(tmp, "ct.mha")
-    w = vtk.vtkMetaImageWriter()
-    w.SetInputData(ct)
-    w.SetFileName(mha)
-    w.SetCompression(False)
-    w.Write()
+    mha = write_metaimage(ct, os.path.join(tmp, "ct.mha"))
     seed = cl.GetPoint(cl.GetNumberOfPoints() // 2)
     out2 = os.path.join(tmp, "map_volume")
     res = tubemap_run("map", "--volume", mha, "--out", out2, "--faces", str(FACES), "--no-render",
@@ -128,17 +123,8 @@ with tempfile.TemporaryDirectory() as tmp:
 
     # --- Bad input ------------------------------------------------------------------------------
     z, y, x = np.mgrid[0:30, 0:30, 0:30]
-    solid = vtk.vtkImageData()
-    solid.SetDimensions(30, 30, 30)
-    solid.SetSpacing(2.0, 2.0, 2.0)
-    arr = numpy_to_vtk(np.full(30 * 30 * 30, 40.0, dtype=np.float32), deep=True)
-    arr.SetName("ImageScalars")
-    solid.GetPointData().SetScalars(arr)
-    no_air = os.path.join(tmp, "no_air.mha")
-    w = vtk.vtkMetaImageWriter()
-    w.SetInputData(solid)
-    w.SetFileName(no_air)
-    w.Write()
+    solid = volume_image(np.full((30, 30, 30), 40.0, dtype=np.float32), (2.0, 2.0, 2.0))
+    no_air = write_metaimage(solid, os.path.join(tmp, "no_air.mha"), compression=True)
     res = tubemap_run("map", "--volume", no_air, "--out", os.path.join(tmp, "x"), "--quiet")
     one_line_error(res, 3, "a CT with no air", "no lumen air")
     check(not os.path.exists(os.path.join(tmp, "x")), "nothing written for the CT with no air")

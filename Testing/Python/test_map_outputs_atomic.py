@@ -46,7 +46,7 @@ import time
 
 import vtk
 
-from tubemap_testing import SKIP, CaseFailure, read_polydata, run_case
+from tubemap_testing import SKIP, CaseFailure, read_polydata, run_case, write_metaimage
 
 TOOL = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
 TIMEOUT = 120         # seconds per run: a coarse map takes about 1 s, 3-4 s rendered at 4096
@@ -200,11 +200,7 @@ def far_volume():
     img.SetDimensions(8, 8, 8)
     img.SetOrigin(5000, 5000, 5000)
     img.AllocateScalars(vtk.VTK_SHORT, 1)
-    w = vtk.vtkMetaImageWriter()
-    w.SetFileName(f)
-    w.SetInputData(img)
-    w.SetCompression(False)
-    w.Write()
+    write_metaimage(img, f)
     require(os.path.exists(f), "far volume written")
     return f
 

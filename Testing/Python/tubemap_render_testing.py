@@ -6,6 +6,7 @@ import vtk
 from vtk.util import numpy_support as ns
 
 import tubemap
+from tubemap_testing import volume_image, write_metaimage
 
 
 def flat_tube(polyps=(), **kw):
@@ -93,19 +94,8 @@ def s_tube_scene(folder, reduction=0.6):
         d = np.where(on, np.minimum(d, np.sqrt((np.hypot(xx - cx, zz) - rho) ** 2 + yy ** 2)), d)
     hu = (-1000.0 + 1040.0 / (1.0 + np.exp(-(d - R) / 0.5))).astype(np.float32)
 
-    img = vtk.vtkImageData()
-    img.SetDimensions(*[int(v) for v in n])
-    img.SetOrigin(*lo)
-    img.SetSpacing(sp, sp, sp)
-    a = ns.numpy_to_vtk(hu.ravel(), deep=1)
-    a.SetName("HU")
-    img.GetPointData().SetScalars(a)
-    ct = os.path.join(folder, "ct.mha")
-    w = vtk.vtkMetaImageWriter()
-    w.SetFileName(ct)
-    w.SetInputData(img)
-    w.SetCompression(False)
-    w.Write()
+    img = volume_image(hu, (sp, sp, sp), lo, name="HU")
+    ct = write_metaimage(img, os.path.join(folder, "ct.mha"))
     fe = vtk.vtkFlyingEdges3D()
     fe.SetInputData(img)
     fe.SetValue(0, -500.0)

@@ -75,6 +75,36 @@ def read_polydata(path):
     return reader.GetOutput()
 
 
+def volume_image(values, spacing, origin=None, name="ImageScalars"):
+    """A vtkImageData with `values` (a numpy array indexed z, y, x) as its point scalars, named
+    `name` (unnamed when None)."""
+    import numpy as np
+    import vtk
+    from vtk.util.numpy_support import numpy_to_vtk
+    img = vtk.vtkImageData()
+    img.SetDimensions(*reversed(values.shape))
+    img.SetSpacing(*spacing)
+    if origin is not None:
+        img.SetOrigin(*origin)
+    a = numpy_to_vtk(np.ascontiguousarray(values).ravel(), deep=True)
+    if name is not None:
+        a.SetName(name)
+    img.GetPointData().SetScalars(a)
+    return img
+
+
+def write_metaimage(img, path, compression=False):
+    """Writes the vtkImageData `img` to `path` as MetaImage (uncompressed unless `compression`);
+    returns `path`."""
+    import vtk
+    w = vtk.vtkMetaImageWriter()
+    w.SetInputData(img)
+    w.SetFileName(path)
+    w.SetCompression(compression)
+    w.Write()
+    return path
+
+
 def with_points(pd, points):
     """A deep copy of the vtkPolyData `pd` with its points replaced by `points` (n x 3, stored as
     doubles)."""
