@@ -15,6 +15,7 @@ when there is one, else the shaded mesh), and prints one JSON object with the fi
 Environment: PYTHONPATH must hold the tubemap package (source build-*/tubemap-env.sh).
 """
 import argparse
+import functools
 import json
 import os
 import sys
@@ -22,6 +23,7 @@ import time
 
 import vtk
 import tubemap
+import tubemap_example
 
 
 def reader_for(path, what):
@@ -36,17 +38,8 @@ def reader_for(path, what):
     return r
 
 
-def run(alg, what):
-    """Updates alg; exits with the filter's own error message when it fails."""
-    err = vtk.vtkStringOutputWindow()
-    previous = vtk.vtkOutputWindow.GetInstance()
-    vtk.vtkOutputWindow.SetInstance(err)
-    ok = alg.GetExecutive().Update()
-    vtk.vtkOutputWindow.SetInstance(previous)
-    if not ok:
-        text = [l for l in err.GetOutput().splitlines() if l.strip() and not l.startswith(("ERROR: In", "Warning: In"))]
-        msg = next((l for l in text if l.startswith("vtk")), text[0] if text else "failed")
-        sys.exit("context_preserving_map: %s: %s" % (what, msg.split("): ", 1)[-1]))
+# Updates an algorithm; exits with the filter's own error message when it fails.
+run = functools.partial(tubemap_example.run, program="context_preserving_map")
 
 
 def main():

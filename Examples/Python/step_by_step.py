@@ -32,6 +32,7 @@ intermediates other than map.vtp stay in the frame (mm, near the origin).
 Environment: PYTHONPATH must hold the tubemap package (source build/tubemap-env.sh).
 """
 import argparse
+import functools
 import json
 import os
 import sys
@@ -39,6 +40,7 @@ import time
 
 import vtk
 import tubemap
+import tubemap_example
 
 
 def build_chain(mesh_port, centerline_port):
@@ -126,17 +128,8 @@ INTERMEDIATES = [
 ]
 
 
-def run(alg, what):
-    """Updates alg; exits with the filter's own error message when it fails."""
-    err = vtk.vtkStringOutputWindow()
-    previous = vtk.vtkOutputWindow.GetInstance()
-    vtk.vtkOutputWindow.SetInstance(err)
-    ok = alg.GetExecutive().Update()
-    vtk.vtkOutputWindow.SetInstance(previous)
-    if not ok:
-        text = [l for l in err.GetOutput().splitlines() if l.strip() and not l.startswith(("ERROR: In", "Warning: In"))]
-        msg = next((l for l in text if l.startswith("vtk")), text[0] if text else "failed")
-        sys.exit("step_by_step: %s: %s" % (what, msg.split("): ", 1)[-1]))
+# Updates an algorithm; exits with the filter's own error message when it fails.
+run = functools.partial(tubemap_example.run, program="step_by_step")
 
 
 def main():

@@ -46,14 +46,7 @@ void Triangulator::Flip(int t, int k)
   Tri& B = this->T[u];
   // A = (a, b, c) with a = V[k]; B contains c, b and d.
   const int a = A.V[k], b = A.V[(k + 1) % 3], c = A.V[(k + 2) % 3];
-  int jb = 0;
-  for (int m = 0; m < 3; ++m)
-  {
-    if (B.N[m] == t)
-    {
-      jb = m;
-    }
-  }
+  const int jb = NeighbourIndex(B, t);
   const int d = B.V[jb];
   // Neighbours and flags of the four outer edges.
   const int nCA = A.N[(k + 1) % 3];
@@ -93,14 +86,7 @@ void Triangulator::Legalize(std::vector<std::pair<int, int>>& stack)
       continue;
     }
     const Tri& B = this->T[A.N[k]];
-    int jb = 0;
-    for (int m = 0; m < 3; ++m)
-    {
-      if (B.N[m] == t)
-      {
-        jb = m;
-      }
-    }
+    const int jb = NeighbourIndex(B, t);
     const int d = B.V[jb];
     if (InCircle(this->P[A.V[0]], this->P[A.V[1]], this->P[A.V[2]], this->P[d]) > 0.0)
     {
@@ -199,14 +185,7 @@ void Triangulator::InsertOnEdge(int t, int k, int p, std::vector<std::pair<int, 
   const Tri A = this->T[t];
   const Tri B = this->T[u];
   const int a = A.V[k], b = A.V[(k + 1) % 3], c = A.V[(k + 2) % 3];
-  int jb = 0;
-  for (int m = 0; m < 3; ++m)
-  {
-    if (B.N[m] == t)
-    {
-      jb = m;
-    }
-  }
+  const int jb = NeighbourIndex(B, t);
   const int d = B.V[jb];
   const int nAB = A.N[(k + 2) % 3], nCA = A.N[(k + 1) % 3];
   const char cAB = A.C[(k + 2) % 3], cCA = A.C[(k + 1) % 3];
@@ -555,15 +534,7 @@ void FlipToDelaunay(Triangulator& tr, Index n)
     }
     const Tri& A = tr.T[found];
     const Tri& B = tr.T[A.N[fk]];
-    int jb = 0;
-    for (int m = 0; m < 3; ++m)
-    {
-      if (B.N[m] == found)
-      {
-        jb = m;
-      }
-    }
-    const int d = B.V[jb];
+    const int d = B.V[Triangulator::NeighbourIndex(B, found)];
     if (InCircle(tr.P[A.V[0]], tr.P[A.V[1]], tr.P[A.V[2]], tr.P[d]) > 0.0)
     {
       const int c = A.V[fk];

@@ -40,6 +40,11 @@ public:
   {
     return t.V[0] == v ? 0 : (t.V[1] == v ? 1 : 2);
   }
+  // The index in t.N of the neighbour n (0 when n is not one).
+  static int NeighbourIndex(const Tri& t, int n)
+  {
+    return t.N[2] == n ? 2 : (t.N[1] == n ? 1 : 0);
+  }
   void SetNeighbour(int t, int old, int now);
   void Touch(int t);
 
