@@ -37,10 +37,6 @@ protected:
     std::uint8_t* rgba, float* hits, std::int32_t* triangleIds,
     tubemap::MapRenderStats& stats) override;
 #endif
-
-private:
-  vtkTubeMapMapRayCaster(const vtkTubeMapMapRayCaster&) = delete;
-  void operator=(const vtkTubeMapMapRayCaster&) = delete;
 };
 
 #endif

@@ -216,6 +216,7 @@ protected:
   double LastRenderSeconds = 0.0;
 
 private:
+  // Deleted here, so for every subclass too.
   vtkTubeMapMapRendererBase(const vtkTubeMapMapRendererBase&) = delete;
   void operator=(const vtkTubeMapMapRendererBase&) = delete;
 

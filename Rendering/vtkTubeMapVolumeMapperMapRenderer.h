@@ -156,9 +156,6 @@ protected:
 #endif
 
 private:
-  vtkTubeMapVolumeMapperMapRenderer(const vtkTubeMapVolumeMapperMapRenderer&) = delete;
-  void operator=(const vtkTubeMapVolumeMapperMapRenderer&) = delete;
-
   bool CPUFallback(const tubemap::MapRayCaster& caster, std::uint8_t* rgba, float* hits,
     std::int32_t* triangleIds, tubemap::MapRenderStats& stats, const std::string& why);
 

@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapMapNavigation.h"
-#include "vtkTubeMapParallelGather.h"
 
 #include "vtkTubeMapCoreBridge.h"
 #include "vtkTubeMapPrintProperties.h"
@@ -77,10 +76,9 @@ vtkSmartPointer<vtkDoubleArray> NewArray(const char* name, int components, vtkId
 }
 
 vtkTubeMapMapNavigation::vtkTubeMapMapNavigation()
-  : Internals(new vtkInternals)
+  : vtkTubeMapGlobalFilter(2)
+  , Internals(new vtkInternals)
 {
-  this->SetNumberOfInputPorts(2);
-  this->SetNumberOfOutputPorts(1);
 }
 
 vtkTubeMapMapNavigation::~vtkTubeMapMapNavigation()
@@ -98,169 +96,164 @@ int vtkTubeMapMapNavigation::FillInputPortInformation(int port, vtkInformation* 
   return this->Superclass::FillInputPortInformation(port, info);
 }
 
-int vtkTubeMapMapNavigation::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+void vtkTubeMapMapNavigation::Execute(
+  vtkInformationVector** inputs, vtkPolyData* const* outputs)
 {
   namespace names = tubemap::ArrayNames;
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  vtkPolyData* output = outputs[0];
   this->NumberOfValidPoints = this->NumberOfInvalidPoints = 0;
-  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
-  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
-  return tubemap::vtkbridge::RunGlobalRequest(
-    this, inputVector, outputVector, { output }, [&](vtkInformationVector** inputs) {
-    vtkPolyData* map = vtkPolyData::GetData(inputs[0]);
-    vtkPointSet* points = inputs[1]->GetNumberOfInformationObjects() > 0
-      ? vtkPointSet::GetData(inputs[1])
-      : nullptr;
-    if (!map || map->GetNumberOfPoints() == 0)
+  vtkPolyData* map = vtkPolyData::GetData(inputs[0]);
+  vtkPointSet* points = inputs[1]->GetNumberOfInformationObjects() > 0
+    ? vtkPointSet::GetData(inputs[1])
+    : nullptr;
+  if (!map || map->GetNumberOfPoints() == 0)
+  {
+    throw Error("navigation: the map input (port 0) is empty");
+  }
+  if (!points)
+  {
+    throw Error("navigation: no points on input port 1");
+  }
+  // The search structure: rebuilt only when the map or the parameters changed.
+  vtkInternals& in = *this->Internals;
+  const double maxDistance = this->MaxSurfaceDistance > 0
+    ? this->MaxSurfaceDistance
+    : std::numeric_limits<double>::infinity();
+  if (!in.Navigation || in.Map != map || in.MapTime != map->GetMTime() ||
+    in.Snap != this->MapSnapDistance || in.MaxDistance != maxDistance)
+  {
+    in.Navigation.reset();
+    const vtkIdType n = map->GetNumberOfPoints();
+    const Polyline3 position = GetVectors(map->GetPointData(), names::Position3D, n, "the map");
+    const Polyline3 camera = GetVectors(map->GetPointData(), names::CameraPosition, n, "the map");
+    const TriMesh mesh = vtkbridge::ToTriMesh(map);
+    Polyline2 uv(mesh.Points.size());
+    for (size_t i = 0; i < uv.size(); ++i)
     {
-      throw Error("navigation: the map input (port 0) is empty");
+      uv[i] = mesh.Points[i].head<2>();
     }
-    if (!points)
-    {
-      throw Error("navigation: no points on input port 1");
-    }
-    // The search structure: rebuilt only when the map or the parameters changed.
-    vtkInternals& in = *this->Internals;
-    const double maxDistance = this->MaxSurfaceDistance > 0
-      ? this->MaxSurfaceDistance
-      : std::numeric_limits<double>::infinity();
-    if (!in.Navigation || in.Map != map || in.MapTime != map->GetMTime() ||
-      in.Snap != this->MapSnapDistance || in.MaxDistance != maxDistance)
-    {
-      in.Navigation.reset();
-      const vtkIdType n = map->GetNumberOfPoints();
-      const Polyline3 position = GetVectors(map->GetPointData(), names::Position3D, n, "the map");
-      const Polyline3 camera = GetVectors(map->GetPointData(), names::CameraPosition, n, "the map");
-      const TriMesh mesh = vtkbridge::ToTriMesh(map);
-      Polyline2 uv(mesh.Points.size());
-      for (size_t i = 0; i < uv.size(); ++i)
-      {
-        uv[i] = mesh.Points[i].head<2>();
-      }
-      MapNavigationOptions options;
-      options.MapSnapDistance = this->MapSnapDistance;
-      options.MaxSurfaceDistance = maxDistance;
-      in.Navigation =
-        std::make_unique<MapNavigation>(uv, position, camera, mesh.Triangles, options);
-      in.Map = map;
-      in.MapTime = map->GetMTime();
-      in.Snap = this->MapSnapDistance;
-      in.MaxDistance = maxDistance;
-    }
-    const MapNavigation& navigation = *in.Navigation;
+    MapNavigationOptions options;
+    options.MapSnapDistance = this->MapSnapDistance;
+    options.MaxSurfaceDistance = maxDistance;
+    in.Navigation =
+      std::make_unique<MapNavigation>(uv, position, camera, mesh.Triangles, options);
+    in.Map = map;
+    in.MapTime = map->GetMTime();
+    in.Snap = this->MapSnapDistance;
+    in.MaxDistance = maxDistance;
+  }
+  const MapNavigation& navigation = *in.Navigation;
 
-    const vtkIdType n = points->GetNumberOfPoints();
-    std::vector<MapNavigationHit> hits;
-    Polyline3 query(static_cast<size_t>(n));
+  const vtkIdType n = points->GetNumberOfPoints();
+  std::vector<MapNavigationHit> hits;
+  Polyline3 query(static_cast<size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    points->GetPoint(i, p);
+    query[static_cast<size_t>(i)] = Vec3(p[0], p[1], p[2]);
+  }
+  const ProgressCallback progress = vtkbridge::MakeProgress(this);
+  switch (this->Mode)
+  {
+    case RayToMap:
+    {
+      if (!points->GetPointData()->GetArray(this->RayDirectionArrayName.c_str()))
+      {
+        throw Error("navigation: RayToMap needs the point array " +
+          this->RayDirectionArrayName + " (ray directions) on the points input");
+      }
+      const Polyline3 dirs = GetVectors(points->GetPointData(),
+        this->RayDirectionArrayName.c_str(), n, "the points input");
+      hits = navigation.RayToMap(query, dirs, progress);
+      break;
+    }
+    case MapToSurface:
+    {
+      Polyline2 q(query.size());
+      for (size_t i = 0; i < q.size(); ++i)
+      {
+        q[i] = query[i].head<2>();
+      }
+      hits = navigation.MapToSurface(q, progress);
+      break;
+    }
+    default:
+      hits = navigation.SurfaceToMap(query, progress);
+  }
+
+  // Output: the input's cells (vertices and lines), or one vertex per point.
+  vtkPolyData* inputPoly = vtkPolyData::SafeDownCast(points);
+  if (inputPoly)
+  {
+    output->SetVerts(inputPoly->GetVerts());
+    output->SetLines(inputPoly->GetLines());
+  }
+  if (!inputPoly || (inputPoly->GetNumberOfVerts() == 0 && inputPoly->GetNumberOfLines() == 0))
+  {
+    vtkNew<vtkCellArray> verts;
     for (vtkIdType i = 0; i < n; ++i)
     {
-      double p[3];
-      points->GetPoint(i, p);
-      query[static_cast<size_t>(i)] = Vec3(p[0], p[1], p[2]);
+      verts->InsertNextCell(1, &i);
     }
-    const ProgressCallback progress = vtkbridge::MakeProgress(this);
-    switch (this->Mode)
-    {
-      case RayToMap:
-      {
-        if (!points->GetPointData()->GetArray(this->RayDirectionArrayName.c_str()))
-        {
-          throw Error("navigation: RayToMap needs the point array " +
-            this->RayDirectionArrayName + " (ray directions) on the points input");
-        }
-        const Polyline3 dirs = GetVectors(points->GetPointData(),
-          this->RayDirectionArrayName.c_str(), n, "the points input");
-        hits = navigation.RayToMap(query, dirs, progress);
-        break;
-      }
-      case MapToSurface:
-      {
-        Polyline2 q(query.size());
-        for (size_t i = 0; i < q.size(); ++i)
-        {
-          q[i] = query[i].head<2>();
-        }
-        hits = navigation.MapToSurface(q, progress);
-        break;
-      }
-      default:
-        hits = navigation.SurfaceToMap(query, progress);
-    }
-
-    // Output: the input's cells (vertices and lines), or one vertex per point.
-    vtkPolyData* inputPoly = vtkPolyData::SafeDownCast(points);
-    if (inputPoly)
-    {
-      output->SetVerts(inputPoly->GetVerts());
-      output->SetLines(inputPoly->GetLines());
-    }
-    if (!inputPoly || (inputPoly->GetNumberOfVerts() == 0 && inputPoly->GetNumberOfLines() == 0))
-    {
-      vtkNew<vtkCellArray> verts;
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        verts->InsertNextCell(1, &i);
-      }
-      output->SetVerts(verts);
-    }
-    output->GetPointData()->PassData(points->GetPointData());
-    vtkNew<vtkPoints> outPoints;
-    outPoints->SetDataTypeToDouble();
-    outPoints->SetNumberOfPoints(n);
-    auto inputPoint = NewArray(names::InputPoint, 3, n);
-    auto mapPosition = NewArray(names::MapPosition, 3, n);
-    auto surfacePoint = NewArray(names::SurfacePoint, 3, n);
-    auto cameraPoint = NewArray(names::CameraPosition, 3, n);
-    auto bary = NewArray(names::Barycentric, 3, n);
-    auto distance =
-      NewArray(this->Mode == MapToSurface ? names::MapDistance : names::SurfaceDistance, 1, n);
-    vtkNew<vtkIdTypeArray> triangle;
-    triangle->SetName(names::MapTriangleId);
-    triangle->SetNumberOfTuples(n);
-    vtkNew<vtkUnsignedCharArray> valid;
-    valid->SetName(names::NavigationValid);
-    valid->SetNumberOfTuples(n);
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      const MapNavigationHit& h = hits[static_cast<size_t>(i)];
-      const Vec3 m(h.Map.x(), h.Map.y(), h.Valid ? 0.0 : h.Map.x());
-      const Vec3& q = query[static_cast<size_t>(i)];
-      inputPoint->SetTuple3(i, q.x(), q.y(), q.z());
-      mapPosition->SetTuple3(i, m.x(), m.y(), m.z());
-      surfacePoint->SetTuple3(i, h.Surface.x(), h.Surface.y(), h.Surface.z());
-      cameraPoint->SetTuple3(i, h.Camera.x(), h.Camera.y(), h.Camera.z());
-      bary->SetTuple3(i, h.Barycentric.x(), h.Barycentric.y(), h.Barycentric.z());
-      distance->SetValue(i, h.Distance);
-      triangle->SetValue(i, static_cast<vtkIdType>(h.Triangle));
-      valid->SetValue(i, h.Valid ? 1 : 0);
-      const Vec3& o = this->Mode == MapToSurface ? h.Surface : m;
-      outPoints->SetPoint(i, o.x(), o.y(), o.z());
-      ++(h.Valid ? this->NumberOfValidPoints : this->NumberOfInvalidPoints);
-    }
-    output->SetPoints(outPoints);
-    vtkPointData* pd = output->GetPointData();
-    pd->AddArray(inputPoint);
-    pd->AddArray(mapPosition);
-    pd->AddArray(surfacePoint);
-    pd->AddArray(cameraPoint);
-    pd->AddArray(bary);
-    pd->AddArray(distance);
-    pd->AddArray(triangle);
-    pd->AddArray(valid);
-    vtkbridge::AddFigure(output->GetFieldData(), "Navigation.ValidPoints",
-      static_cast<double>(this->NumberOfValidPoints));
-    vtkbridge::AddFigure(output->GetFieldData(), "Navigation.InvalidPoints",
-      static_cast<double>(this->NumberOfInvalidPoints));
-    if (this->NumberOfInvalidPoints > 0)
-    {
-      vtkWarningMacro(<< this->NumberOfInvalidPoints << " of " << n
-                      << " points could not be mapped ("
-                      << (this->Mode == MapToSurface ? "outside the map"
-                                                     : "no surface point within reach")
-                      << "); they are flagged NavigationValid = 0 with NaN values");
-    }
-  });
+    output->SetVerts(verts);
+  }
+  output->GetPointData()->PassData(points->GetPointData());
+  vtkNew<vtkPoints> outPoints;
+  outPoints->SetDataTypeToDouble();
+  outPoints->SetNumberOfPoints(n);
+  auto inputPoint = NewArray(names::InputPoint, 3, n);
+  auto mapPosition = NewArray(names::MapPosition, 3, n);
+  auto surfacePoint = NewArray(names::SurfacePoint, 3, n);
+  auto cameraPoint = NewArray(names::CameraPosition, 3, n);
+  auto bary = NewArray(names::Barycentric, 3, n);
+  auto distance =
+    NewArray(this->Mode == MapToSurface ? names::MapDistance : names::SurfaceDistance, 1, n);
+  vtkNew<vtkIdTypeArray> triangle;
+  triangle->SetName(names::MapTriangleId);
+  triangle->SetNumberOfTuples(n);
+  vtkNew<vtkUnsignedCharArray> valid;
+  valid->SetName(names::NavigationValid);
+  valid->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const MapNavigationHit& h = hits[static_cast<size_t>(i)];
+    const Vec3 m(h.Map.x(), h.Map.y(), h.Valid ? 0.0 : h.Map.x());
+    const Vec3& q = query[static_cast<size_t>(i)];
+    inputPoint->SetTuple3(i, q.x(), q.y(), q.z());
+    mapPosition->SetTuple3(i, m.x(), m.y(), m.z());
+    surfacePoint->SetTuple3(i, h.Surface.x(), h.Surface.y(), h.Surface.z());
+    cameraPoint->SetTuple3(i, h.Camera.x(), h.Camera.y(), h.Camera.z());
+    bary->SetTuple3(i, h.Barycentric.x(), h.Barycentric.y(), h.Barycentric.z());
+    distance->SetValue(i, h.Distance);
+    triangle->SetValue(i, static_cast<vtkIdType>(h.Triangle));
+    valid->SetValue(i, h.Valid ? 1 : 0);
+    const Vec3& o = this->Mode == MapToSurface ? h.Surface : m;
+    outPoints->SetPoint(i, o.x(), o.y(), o.z());
+    ++(h.Valid ? this->NumberOfValidPoints : this->NumberOfInvalidPoints);
+  }
+  output->SetPoints(outPoints);
+  vtkPointData* pd = output->GetPointData();
+  pd->AddArray(inputPoint);
+  pd->AddArray(mapPosition);
+  pd->AddArray(surfacePoint);
+  pd->AddArray(cameraPoint);
+  pd->AddArray(bary);
+  pd->AddArray(distance);
+  pd->AddArray(triangle);
+  pd->AddArray(valid);
+  vtkbridge::AddFigure(output->GetFieldData(), "Navigation.ValidPoints",
+    static_cast<double>(this->NumberOfValidPoints));
+  vtkbridge::AddFigure(output->GetFieldData(), "Navigation.InvalidPoints",
+    static_cast<double>(this->NumberOfInvalidPoints));
+  if (this->NumberOfInvalidPoints > 0)
+  {
+    vtkWarningMacro(<< this->NumberOfInvalidPoints << " of " << n
+                    << " points could not be mapped ("
+                    << (this->Mode == MapToSurface ? "outside the map"
+                                                   : "no surface point within reach")
+                    << "); they are flagged NavigationValid = 0 with NaN values");
+  }
 }
 
 void vtkTubeMapMapNavigation::PrintSelf(ostream& os, vtkIndent indent)

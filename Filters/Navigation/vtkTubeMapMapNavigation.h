@@ -47,15 +47,15 @@
 
 #include "tubemapFiltersModule.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkTubeMapGlobalFilter.h"
 
 #include <string>
 
-class TUBEMAPFILTERS_EXPORT vtkTubeMapMapNavigation : public vtkPolyDataAlgorithm
+class TUBEMAPFILTERS_EXPORT vtkTubeMapMapNavigation : public vtkTubeMapGlobalFilter
 {
 public:
   static vtkTubeMapMapNavigation* New();
-  vtkTypeMacro(vtkTubeMapMapNavigation, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkTubeMapMapNavigation, vtkTubeMapGlobalFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum Modes
@@ -90,11 +90,9 @@ protected:
   vtkTubeMapMapNavigation();
   ~vtkTubeMapMapNavigation() override;
   int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:
-  vtkTubeMapMapNavigation(const vtkTubeMapMapNavigation&) = delete;
-  void operator=(const vtkTubeMapMapNavigation&) = delete;
   int Mode = SurfaceToMap;
   double MapSnapDistance = 1.0;
   double MaxSurfaceDistance = 0.0;

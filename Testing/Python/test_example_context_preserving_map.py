@@ -10,16 +10,13 @@ import tempfile
 
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
-from tubemap_testing import check
+from tubemap_testing import check, real_colon
 
 script = os.path.join(os.environ["TUBEMAP_SOURCE_DIR"], "Examples", "Python", "context_preserving_map.py")
-colon = os.path.join(os.environ.get("TUBEMAP_DATA_DIR", ""), "gca-colon")
 runs = [("phantom with CT", ["--rings", "4", "--ring-vertices", "32", "--volume-spacing", "1.5"])]
-if os.path.exists(os.path.join(colon, "large_intestine_20k.vtk")):
-    runs.append(("real colon", ["--mesh", os.path.join(colon, "large_intestine_20k.vtk"),
-                                "--centerline", os.path.join(colon, "large_intestine_path.json")]))
-else:
-    print("note: real colon absent (%s), only the phantom is mapped" % colon)
+colon = real_colon("only the phantom is mapped")
+if colon:
+    runs.append(("real colon", ["--mesh", colon[0], "--centerline", colon[1]]))
 
 with tempfile.TemporaryDirectory() as tmp:
     for name, extra in runs:

@@ -14,7 +14,7 @@ import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 import tubemap
 
-from tubemap_testing import check, read_polydata
+from tubemap_testing import check, read_polydata, real_colon
 
 script = os.path.join(os.environ["TUBEMAP_SOURCE_DIR"], "Examples", "Python", "step_by_step.py")
 cli = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
@@ -48,12 +48,9 @@ with tempfile.TemporaryDirectory() as tmp:
         w.SetFileName(files[what])
         w.Write()
     runs = [("phantom", files["surface"], files["centerline"])]
-    colon = os.path.join(os.environ.get("TUBEMAP_DATA_DIR", ""), "gca-colon")
-    if os.path.exists(os.path.join(colon, "large_intestine_20k.vtk")):
-        runs.append(("real colon", os.path.join(colon, "large_intestine_20k.vtk"),
-                     os.path.join(colon, "large_intestine_path.json")))
-    else:
-        print("note: the real colon is absent (%s); only the phantom is compared" % colon)
+    colon = real_colon("only the phantom is compared")
+    if colon:
+        runs.append(("real colon",) + colon)
 
     for name, mesh, centerline in runs:
         out = os.path.join(tmp, name.replace(" ", "_"))

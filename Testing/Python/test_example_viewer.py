@@ -10,17 +10,14 @@ import tempfile
 import numpy as np
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
-from tubemap_testing import check
+from tubemap_testing import check, real_colon
 
 viewer = os.path.join(os.environ["TUBEMAP_BIN"], "TubeMapViewer")
 check(os.path.exists(viewer), "the viewer is built (%s)" % viewer)
-colon = os.path.join(os.environ.get("TUBEMAP_DATA_DIR", ""), "gca-colon")
 runs = [("phantom", ["--rings", "4", "--ring-vertices", "32", "--volume-spacing", "1.5"])]
-if os.path.exists(os.path.join(colon, "large_intestine_20k.vtk")):
-    runs.append(("real colon", ["--mesh", os.path.join(colon, "large_intestine_20k.vtk"),
-                                "--centerline", os.path.join(colon, "large_intestine_path.json")]))
-else:
-    print("note: real colon absent (%s), only the phantom is shown" % colon)
+colon = real_colon("only the phantom is shown")
+if colon:
+    runs.append(("real colon", ["--mesh", colon[0], "--centerline", colon[1]]))
 background = np.array([0.1, 0.1, 0.12]) * 255
 
 with tempfile.TemporaryDirectory() as tmp:

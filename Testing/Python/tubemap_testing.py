@@ -17,6 +17,17 @@ def data_path(*parts):
     return path
 
 
+def real_colon(note):
+    """The real 20k colon's (surface, midline JSON) paths in ../shared/data, or None, after
+    printing "note: the real colon is absent (<folder>); <note>", when it is absent."""
+    colon = os.path.join(os.environ.get("TUBEMAP_DATA_DIR", ""), "gca-colon")
+    mesh = os.path.join(colon, "large_intestine_20k.vtk")
+    if not os.path.exists(mesh):
+        print("note: the real colon is absent (%s); %s" % (colon, note))
+        return None
+    return mesh, os.path.join(colon, "large_intestine_path.json")
+
+
 def check(condition, message):
     """Fails the test with a message naming the property that does not hold."""
     if not condition:
