@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapContextPreservingMap.h"
-#include "vtkTubeMapParallelGather.h"
 
 #include "vtkTubeMapConformalBridge.h"
 #include "vtkTubeMapCoreBridge.h"
@@ -84,12 +83,6 @@ vtkSmartPointer<vtkPolyData> MapMesh(const ContextPreservingMapResult& r, const 
 }
 }
 
-vtkTubeMapContextPreservingMap::vtkTubeMapContextPreservingMap()
-{
-  this->SetNumberOfInputPorts(3);
-  this->SetNumberOfOutputPorts(7);
-}
-
 int vtkTubeMapContextPreservingMap::FillInputPortInformation(int port, vtkInformation* info)
 {
   // Port 2: the optional view plane source (ViewMode FromInput).
@@ -97,160 +90,149 @@ int vtkTubeMapContextPreservingMap::FillInputPortInformation(int port, vtkInform
                    : this->Superclass::FillInputPortInformation(port, info);
 }
 
-int vtkTubeMapContextPreservingMap::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+void vtkTubeMapContextPreservingMap::Execute(
+  vtkInformationVector** inputs, vtkPolyData* const* outputs)
 {
   using namespace tubemap::vtkbridge;
-  vtkPolyData* outputs[7];
-  for (int i = 0; i < 7; ++i)
+  vtkPolyData* mesh = vtkPolyData::GetData(inputs[0]);
+  vtkPolyData* centerline = vtkPolyData::GetData(inputs[1]);
+  if (!centerline)
   {
-    outputs[i] = vtkPolyData::GetData(outputVector, i);
+    throw Error("no centerline on input port 1");
   }
-  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
-  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
-  return RunGlobalRequest(this, inputVector, outputVector,
-    { outputs[0], outputs[1], outputs[2], outputs[3], outputs[4], outputs[5], outputs[6] },
-    [&](vtkInformationVector** inputs) {
-    vtkPolyData* mesh = vtkPolyData::GetData(inputs[0]);
-    vtkPolyData* centerline = vtkPolyData::GetData(inputs[1]);
-    if (!centerline)
-    {
-      throw Error("no centerline on input port 1");
-    }
-    ContextPreservingMapOptions options;
-    options.Repair = this->Repair;
-    options.RefineEdgesLongerThan = this->RefineEdgesLongerThan;
-    options.TargetMinAngleDegrees = this->TargetMinAngle;
-    options.Solver = this->Solver;
-    SkeletonLayoutOptions& lo = options.Layout;
-    SetLayoutView({ this->ViewMode, this->Right, this->Up, this->ViewDirection, this->UpHint },
-      inputs[2]->GetNumberOfInformationObjects() > 0 ? vtkDataObject::GetData(inputs[2], 0)
-                                                         : nullptr,
-      "input port 2", lo);
-    const Skeleton3 c = ToSkeleton3(centerline);
-    Index triangulated = 0;
-    const TriMesh triangles = ToTriMesh(mesh, &triangulated);
-    const ContextPreservingMapResult r =
-      ComputeContextPreservingMap(triangles, c.Points, c.Radius, options, MakeProgress(this));
+  ContextPreservingMapOptions options;
+  options.Repair = this->Repair;
+  options.RefineEdgesLongerThan = this->RefineEdgesLongerThan;
+  options.TargetMinAngleDegrees = this->TargetMinAngle;
+  options.Solver = this->Solver;
+  SkeletonLayoutOptions& lo = options.Layout;
+  SetLayoutView({ this->ViewMode, this->Right, this->Up, this->ViewDirection, this->UpHint },
+    inputs[2]->GetNumberOfInformationObjects() > 0 ? vtkDataObject::GetData(inputs[2], 0)
+                                                       : nullptr,
+    "input port 2", lo);
+  const Skeleton3 c = ToSkeleton3(centerline);
+  Index triangulated = 0;
+  const TriMesh triangles = ToTriMesh(mesh, &triangulated);
+  const ContextPreservingMapResult r =
+    ComputeContextPreservingMap(triangles, c.Points, c.Radius, options, MakeProgress(this));
 
-    outputs[MapPort]->ShallowCopy(MapMesh(r, r.Map));
-    outputs[RectanglePort]->ShallowCopy(MapMesh(r, r.Rectangle));
-    outputs[StraightPort]->ShallowCopy(MapMesh(r, r.Straight));
-    Skeleton2 skeleton = r.Layout.Final;
-    skeleton.Radius = r.Boundary.Boundary.Radius;
-    outputs[SkeletonPort]->ShallowCopy(FromSkeleton(skeleton));
+  outputs[MapPort]->ShallowCopy(MapMesh(r, r.Map));
+  outputs[RectanglePort]->ShallowCopy(MapMesh(r, r.Rectangle));
+  outputs[StraightPort]->ShallowCopy(MapMesh(r, r.Straight));
+  Skeleton2 skeleton = r.Layout.Final;
+  skeleton.Radius = r.Boundary.Boundary.Radius;
+  outputs[SkeletonPort]->ShallowCopy(FromSkeleton(skeleton));
+  {
+    vtkNew<vtkPoints> pts;
+    pts->SetDataTypeToDouble();
+    vtkNew<vtkCellArray> poly;
+    poly->InsertNextCell(static_cast<vtkIdType>(r.Boundary.Boundary.Points.size()));
+    for (const Vec2& p : r.Boundary.Boundary.Points)
     {
-      vtkNew<vtkPoints> pts;
-      pts->SetDataTypeToDouble();
-      vtkNew<vtkCellArray> poly;
-      poly->InsertNextCell(static_cast<vtkIdType>(r.Boundary.Boundary.Points.size()));
-      for (const Vec2& p : r.Boundary.Boundary.Points)
-      {
-        poly->InsertCellPoint(pts->InsertNextPoint(p.x(), p.y(), 0.0));
-      }
-      outputs[BoundaryPort]->SetPoints(pts);
-      outputs[BoundaryPort]->SetPolys(poly);
+      poly->InsertCellPoint(pts->InsertNextPoint(p.x(), p.y(), 0.0));
     }
-    outputs[TargetPort]->ShallowCopy(FromTriMesh(r.Target));
+    outputs[BoundaryPort]->SetPoints(pts);
+    outputs[BoundaryPort]->SetPolys(poly);
+  }
+  outputs[TargetPort]->ShallowCopy(FromTriMesh(r.Target));
+  {
+    vtkNew<vtkPoints> pts;
+    pts->SetDataTypeToDouble();
+    vtkNew<vtkCellArray> lines;
+    vtkNew<vtkIntArray> stage;
+    stage->SetName(tubemap::ArrayNames::Stage);
+    const Skeleton2* list[] = { &r.Layout.Projected, &r.Layout.Lengthened, &r.Layout.Untangled,
+      &r.Layout.Smoothed, &r.Layout.Spaced, &r.Layout.Final };
+    for (int k = 0; k < 6; ++k)
     {
-      vtkNew<vtkPoints> pts;
-      pts->SetDataTypeToDouble();
-      vtkNew<vtkCellArray> lines;
-      vtkNew<vtkIntArray> stage;
-      stage->SetName(tubemap::ArrayNames::Stage);
-      const Skeleton2* list[] = { &r.Layout.Projected, &r.Layout.Lengthened, &r.Layout.Untangled,
-        &r.Layout.Smoothed, &r.Layout.Spaced, &r.Layout.Final };
-      for (int k = 0; k < 6; ++k)
+      if (list[k]->Points.empty())
       {
-        if (list[k]->Points.empty())
-        {
-          continue;
-        }
-        lines->InsertNextCell(static_cast<vtkIdType>(list[k]->Points.size()));
-        for (const Vec2& p : list[k]->Points)
-        {
-          lines->InsertCellPoint(pts->InsertNextPoint(p.x(), p.y(), 0.0));
-        }
-        stage->InsertNextValue(k);
+        continue;
       }
-      outputs[StagesPort]->SetPoints(pts);
-      outputs[StagesPort]->SetLines(lines);
-      outputs[StagesPort]->GetCellData()->AddArray(stage);
+      lines->InsertNextCell(static_cast<vtkIdType>(list[k]->Points.size()));
+      for (const Vec2& p : list[k]->Points)
+      {
+        lines->InsertCellPoint(pts->InsertNextPoint(p.x(), p.y(), 0.0));
+      }
+      stage->InsertNextValue(k);
     }
+    outputs[StagesPort]->SetPoints(pts);
+    outputs[StagesPort]->SetLines(lines);
+    outputs[StagesPort]->GetCellData()->AddArray(stage);
+  }
 
-    vtkFieldData* fd = outputs[MapPort]->GetFieldData();
-    AddViewPlane(fd, r.Layout.Plane);
-    double repairFaces = 0, repairArea = 0;
-    for (const HandleRepair& h : r.Repair.Handles)
-    {
-      repairFaces += static_cast<double>(h.FacesAdded);
-      repairArea += h.AreaAffected;
-    }
-    const std::pair<const char*, double> figures[] = {
-      { tubemap::ArrayNames::MapModulusSurface, r.ModulusSurface },
-      { tubemap::ArrayNames::MapModulusTarget, r.ModulusTarget },
-      { tubemap::ArrayNames::MapFlippedTriangles, static_cast<double>(r.FlippedTriangles) },
-      { tubemap::ArrayNames::MapDistortionMean, r.DistortionMean },
-      { tubemap::ArrayNames::MapDistortionMax, r.DistortionMax },
-      { tubemap::ArrayNames::MapBoundarySelfIntersections, static_cast<double>(r.BoundarySelfIntersections) },
-      { tubemap::ArrayNames::MapAspect, r.MapAspect },
-      { tubemap::ArrayNames::MapStraightAspect, r.StraightAspect },
-      { tubemap::ArrayNames::MapSkeletonLength3D, r.Layout.Length3D },
-      { tubemap::ArrayNames::MapSkeletonLength2D, r.Layout.Length2D },
-      { tubemap::ArrayNames::MapSkeletonIntersections, static_cast<double>(r.Layout.IntersectionsAfter) },
-      { tubemap::ArrayNames::MapInputPoints, static_cast<double>(r.Input.InputPoints) },
-      { tubemap::ArrayNames::MapInputTriangles, static_cast<double>(r.Input.InputTriangles) },
-      { tubemap::ArrayNames::MapInputGenus, static_cast<double>(r.Input.Genus) },
-      { tubemap::ArrayNames::MapRepairHandles, static_cast<double>(r.Repair.Handles.size()) },
-      { tubemap::ArrayNames::MapRepairFacesAdded, repairFaces },
-      { tubemap::ArrayNames::MapRepairAreaAffected, repairArea },
-      { tubemap::ArrayNames::MapRepairNonManifoldEdges, static_cast<double>(r.NonManifold.NonManifoldEdges) },
-      { tubemap::ArrayNames::MapRepairNonManifoldVertices, static_cast<double>(r.NonManifold.NonManifoldVertices) },
-      { tubemap::ArrayNames::MapRepairFinTriangles, static_cast<double>(r.NonManifold.FinTrianglesRemoved) },
-      { tubemap::ArrayNames::MapRepairVerticesSplit, static_cast<double>(r.NonManifold.VerticesSplit) },
-      { tubemap::ArrayNames::MapRefinementEdgesSplit, static_cast<double>(r.Refinement.EdgesSplit) },
-      { tubemap::ArrayNames::MapInputCellsTriangulated, static_cast<double>(triangulated) },
-      { tubemap::ArrayNames::MapTargetMinAngle, r.TargetMinAngle },
-      { tubemap::ArrayNames::MapBoundaryMinShrinkFactor, r.Boundary.Boundary.MinShrinkFactor },
-      { tubemap::ArrayNames::MapBoundaryMeanShrinkFactor, r.Boundary.Boundary.MeanShrinkFactor },
-      { tubemap::ArrayNames::MapUnitScale, r.UnitScale },
-      { tubemap::ArrayNames::MapCenterlineInsideFraction, r.Fit.InsideFraction },
-      { tubemap::ArrayNames::MapCenterlineCoverage, r.Fit.Coverage },
-      { tubemap::ArrayNames::MapCenterlineTypicalRadius, r.Fit.TypicalRadius },
-      { tubemap::ArrayNames::MapCenterlineTrimmedStart, r.Fit.TrimStart },
-      { tubemap::ArrayNames::MapCenterlineTrimmedEnd, r.Fit.TrimEnd },
-      { tubemap::ArrayNames::MapCenterlineRetracedStart, r.Fit.RetracedStart },
-      { tubemap::ArrayNames::MapCenterlineRetracedEnd, r.Fit.RetracedEnd },
-      { tubemap::ArrayNames::MapCenterlineSmoothingPasses, static_cast<double>(r.Smoothing.Passes) },
-      { tubemap::ArrayNames::MapCenterlineLengthBeforeSmoothing, r.Smoothing.LengthBefore },
-    };
-    for (const auto& f : figures)
-    {
-      AddFigure(fd, f.first, f.second);
-    }
-    vtkNew<vtkStringArray> solverName;
-    solverName->SetName(tubemap::ArrayNames::MapSolver);
-    solverName->InsertNextValue(r.Solver);
-    fd->AddArray(solverName);
-    AddMapDefects(fd, r.Defects);
-    if (!r.Valid)
-    {
-      // The map is still produced (a reader may want to see it), but never silently.
-      vtkWarningMacro(<< "the map is defective: " << DescribeMapDefects(r.Defects)
-                      << " (field data " << tubemap::ArrayNames::MapValid << " = 0)");
-    }
-    for (const auto& s : r.StageSeconds)
-    {
-      AddFigure(fd, (std::string(tubemap::ArrayNames::StagePrefix) + s.first).c_str(), s.second);
-    }
-    for (const auto& s : r.StageMiB)
-    {
-      AddFigure(fd, (std::string(tubemap::ArrayNames::StageStartMiBPrefix) + s.first).c_str(),
-        s.second.StartMiB);
-      AddFigure(fd, (std::string(tubemap::ArrayNames::StagePeakMiBPrefix) + s.first).c_str(),
-        s.second.PeakMiB);
-    }
-  });
+  vtkFieldData* fd = outputs[MapPort]->GetFieldData();
+  AddViewPlane(fd, r.Layout.Plane);
+  double repairFaces = 0, repairArea = 0;
+  for (const HandleRepair& h : r.Repair.Handles)
+  {
+    repairFaces += static_cast<double>(h.FacesAdded);
+    repairArea += h.AreaAffected;
+  }
+  const std::pair<const char*, double> figures[] = {
+    { tubemap::ArrayNames::MapModulusSurface, r.ModulusSurface },
+    { tubemap::ArrayNames::MapModulusTarget, r.ModulusTarget },
+    { tubemap::ArrayNames::MapFlippedTriangles, static_cast<double>(r.FlippedTriangles) },
+    { tubemap::ArrayNames::MapDistortionMean, r.DistortionMean },
+    { tubemap::ArrayNames::MapDistortionMax, r.DistortionMax },
+    { tubemap::ArrayNames::MapBoundarySelfIntersections, static_cast<double>(r.BoundarySelfIntersections) },
+    { tubemap::ArrayNames::MapAspect, r.MapAspect },
+    { tubemap::ArrayNames::MapStraightAspect, r.StraightAspect },
+    { tubemap::ArrayNames::MapSkeletonLength3D, r.Layout.Length3D },
+    { tubemap::ArrayNames::MapSkeletonLength2D, r.Layout.Length2D },
+    { tubemap::ArrayNames::MapSkeletonIntersections, static_cast<double>(r.Layout.IntersectionsAfter) },
+    { tubemap::ArrayNames::MapInputPoints, static_cast<double>(r.Input.InputPoints) },
+    { tubemap::ArrayNames::MapInputTriangles, static_cast<double>(r.Input.InputTriangles) },
+    { tubemap::ArrayNames::MapInputGenus, static_cast<double>(r.Input.Genus) },
+    { tubemap::ArrayNames::MapRepairHandles, static_cast<double>(r.Repair.Handles.size()) },
+    { tubemap::ArrayNames::MapRepairFacesAdded, repairFaces },
+    { tubemap::ArrayNames::MapRepairAreaAffected, repairArea },
+    { tubemap::ArrayNames::MapRepairNonManifoldEdges, static_cast<double>(r.NonManifold.NonManifoldEdges) },
+    { tubemap::ArrayNames::MapRepairNonManifoldVertices, static_cast<double>(r.NonManifold.NonManifoldVertices) },
+    { tubemap::ArrayNames::MapRepairFinTriangles, static_cast<double>(r.NonManifold.FinTrianglesRemoved) },
+    { tubemap::ArrayNames::MapRepairVerticesSplit, static_cast<double>(r.NonManifold.VerticesSplit) },
+    { tubemap::ArrayNames::MapRefinementEdgesSplit, static_cast<double>(r.Refinement.EdgesSplit) },
+    { tubemap::ArrayNames::MapInputCellsTriangulated, static_cast<double>(triangulated) },
+    { tubemap::ArrayNames::MapTargetMinAngle, r.TargetMinAngle },
+    { tubemap::ArrayNames::MapBoundaryMinShrinkFactor, r.Boundary.Boundary.MinShrinkFactor },
+    { tubemap::ArrayNames::MapBoundaryMeanShrinkFactor, r.Boundary.Boundary.MeanShrinkFactor },
+    { tubemap::ArrayNames::MapUnitScale, r.UnitScale },
+    { tubemap::ArrayNames::MapCenterlineInsideFraction, r.Fit.InsideFraction },
+    { tubemap::ArrayNames::MapCenterlineCoverage, r.Fit.Coverage },
+    { tubemap::ArrayNames::MapCenterlineTypicalRadius, r.Fit.TypicalRadius },
+    { tubemap::ArrayNames::MapCenterlineTrimmedStart, r.Fit.TrimStart },
+    { tubemap::ArrayNames::MapCenterlineTrimmedEnd, r.Fit.TrimEnd },
+    { tubemap::ArrayNames::MapCenterlineRetracedStart, r.Fit.RetracedStart },
+    { tubemap::ArrayNames::MapCenterlineRetracedEnd, r.Fit.RetracedEnd },
+    { tubemap::ArrayNames::MapCenterlineSmoothingPasses, static_cast<double>(r.Smoothing.Passes) },
+    { tubemap::ArrayNames::MapCenterlineLengthBeforeSmoothing, r.Smoothing.LengthBefore },
+  };
+  for (const auto& f : figures)
+  {
+    AddFigure(fd, f.first, f.second);
+  }
+  vtkNew<vtkStringArray> solverName;
+  solverName->SetName(tubemap::ArrayNames::MapSolver);
+  solverName->InsertNextValue(r.Solver);
+  fd->AddArray(solverName);
+  AddMapDefects(fd, r.Defects);
+  if (!r.Valid)
+  {
+    // The map is still produced (a reader may want to see it), but never silently.
+    vtkWarningMacro(<< "the map is defective: " << DescribeMapDefects(r.Defects)
+                    << " (field data " << tubemap::ArrayNames::MapValid << " = 0)");
+  }
+  for (const auto& s : r.StageSeconds)
+  {
+    AddFigure(fd, (std::string(tubemap::ArrayNames::StagePrefix) + s.first).c_str(), s.second);
+  }
+  for (const auto& s : r.StageMiB)
+  {
+    AddFigure(fd, (std::string(tubemap::ArrayNames::StageStartMiBPrefix) + s.first).c_str(),
+      s.second.StartMiB);
+    AddFigure(fd, (std::string(tubemap::ArrayNames::StagePeakMiBPrefix) + s.first).c_str(),
+      s.second.PeakMiB);
+  }
 }
 
 void vtkTubeMapContextPreservingMap::PrintSelf(ostream& os, vtkIndent indent)

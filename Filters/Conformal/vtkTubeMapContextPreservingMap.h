@@ -71,15 +71,15 @@
 
 #include "vtkTubeMapViewPlane.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkTubeMapGlobalFilter.h"
 
 #include <string>
 
-class TUBEMAPFILTERS_EXPORT vtkTubeMapContextPreservingMap : public vtkPolyDataAlgorithm
+class TUBEMAPFILTERS_EXPORT vtkTubeMapContextPreservingMap : public vtkTubeMapGlobalFilter
 {
 public:
   static vtkTubeMapContextPreservingMap* New();
-  vtkTypeMacro(vtkTubeMapContextPreservingMap, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkTubeMapContextPreservingMap, vtkTubeMapGlobalFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   vtkTubeMapViewPlaneProperties();
@@ -109,14 +109,12 @@ public:
   void SetViewSourceConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(2, o); }
 
 protected:
-  vtkTubeMapContextPreservingMap();
+  vtkTubeMapContextPreservingMap() : vtkTubeMapGlobalFilter(3, 7) {}
   ~vtkTubeMapContextPreservingMap() override = default;
   int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:
-  vtkTubeMapContextPreservingMap(const vtkTubeMapContextPreservingMap&) = delete;
-  void operator=(const vtkTubeMapContextPreservingMap&) = delete;
   vtkTubeMapViewPlaneMembers();
   bool Repair = true;
   double RefineEdgesLongerThan = 4.0;

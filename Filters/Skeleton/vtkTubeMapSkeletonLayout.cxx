@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapSkeletonLayout.h"
-#include "vtkTubeMapParallelGather.h"
 
 #include "vtkTubeMapCoreBridge.h"
 #include "vtkTubeMapSkeletonBridge.h"
@@ -23,12 +22,6 @@
 
 vtkStandardNewMacro(vtkTubeMapSkeletonLayout);
 
-vtkTubeMapSkeletonLayout::vtkTubeMapSkeletonLayout()
-{
-  this->SetNumberOfInputPorts(2);
-  this->SetNumberOfOutputPorts(3);
-}
-
 int vtkTubeMapSkeletonLayout::FillInputPortInformation(int port, vtkInformation* info)
 {
   // Port 1: the optional view plane source (ViewMode FromInput).
@@ -36,79 +29,74 @@ int vtkTubeMapSkeletonLayout::FillInputPortInformation(int port, vtkInformation*
                    : this->Superclass::FillInputPortInformation(port, info);
 }
 
-int vtkTubeMapSkeletonLayout::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+void vtkTubeMapSkeletonLayout::Execute(
+  vtkInformationVector** inputs, vtkPolyData* const* outputs)
 {
   using namespace tubemap;
   using namespace tubemap::vtkbridge;
-  vtkPolyData* out2D = vtkPolyData::GetData(outputVector, 0);
-  vtkPolyData* out3D = vtkPolyData::GetData(outputVector, 1);
-  vtkPolyData* stages = vtkPolyData::GetData(outputVector, 2);
-  // The method is global: under ParaView's MPI server rank 0 computes on the gathered pieces
-  // and the other ranks return empty outputs (vtkTubeMapParallelGather.h).
-  return RunGlobalRequest(
-    this, inputVector, outputVector, { out2D, out3D, stages }, [&](vtkInformationVector** inputs) {
-    vtkPolyData* input = vtkPolyData::GetData(inputs[0]);
-    const Skeleton3 input3 = ToSkeleton3(input);
-    SkeletonLayoutOptions options;
-    options.ResampleSpacing = this->Spacing;
-    options.RestoreLength = this->RestoreLength;
-    options.KeepStages = true;
-    SetLayoutView({ this->ViewMode, this->Right, this->Up, this->ViewDirection, this->UpHint },
-      inputs[1]->GetNumberOfInformationObjects() > 0 ? vtkDataObject::GetData(inputs[1], 0)
-                                                         : nullptr,
-      "input port 1", options);
-    if (!this->SpaceSections)
+  vtkPolyData* out2D = outputs[0];
+  vtkPolyData* out3D = outputs[1];
+  vtkPolyData* stages = outputs[2];
+  vtkPolyData* input = vtkPolyData::GetData(inputs[0]);
+  const Skeleton3 input3 = ToSkeleton3(input);
+  SkeletonLayoutOptions options;
+  options.ResampleSpacing = this->Spacing;
+  options.RestoreLength = this->RestoreLength;
+  options.KeepStages = true;
+  SetLayoutView({ this->ViewMode, this->Right, this->Up, this->ViewDirection, this->UpHint },
+    inputs[1]->GetNumberOfInformationObjects() > 0 ? vtkDataObject::GetData(inputs[1], 0)
+                                                       : nullptr,
+    "input port 1", options);
+  if (!this->SpaceSections)
+  {
+    options.Spacing.MaxPasses = 0;
+  }
+  const SkeletonLayoutResult r =
+    ComputeSkeletonLayout(input3.Points, input3.Radius, options, MakeProgress(this));
+
+  out2D->ShallowCopy(FromSkeleton(r.Final));
+  AddVectorArray(out2D->GetPointData(), ArrayNames::Position3D, r.Resampled.Points);
+  PassFieldData(input, out2D);
+  vtkFieldData* fd = out2D->GetFieldData();
+  AddViewPlane(fd, r.Plane);
+  AddFigure(fd, "Layout.Length3D", r.Length3D);
+  AddFigure(fd, "Layout.Length2D", r.Length2D);
+  AddFigure(fd, "Layout.IntersectionsProjected", static_cast<double>(r.IntersectionsProjected));
+  AddFigure(fd, "Layout.IntersectionsBefore", static_cast<double>(r.IntersectionsBefore));
+  AddFigure(fd, "Layout.IntersectionsAfter", static_cast<double>(r.IntersectionsAfter));
+  AddFigure(fd, "Layout.Iterations", static_cast<double>(r.Iterations));
+  AddFigure(fd, "Layout.Fallbacks", static_cast<double>(r.Fallbacks));
+  AddFigure(fd, "Layout.MinClearance", r.MinClearance);
+  AddFigure(fd, "Layout.ScaleFactor", r.ScaleFactor);
+  AddFigure(fd, "Layout.Seconds", r.Seconds);
+
+  out3D->ShallowCopy(FromSkeleton(r.Resampled));
+  AddViewPlane(out3D->GetFieldData(), r.Plane);
+
+  // Stages as separate polylines, for figures.
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkIntArray> stageId;
+  stageId->SetName(tubemap::ArrayNames::Stage);
+  const Skeleton2* list[] = { &r.Projected, &r.Lengthened, &r.Untangled, &r.Smoothed, &r.Spaced,
+    &r.Final };
+  for (int s = 0; s < 6; ++s)
+  {
+    if (list[s]->Points.empty())
     {
-      options.Spacing.MaxPasses = 0;
+      continue;
     }
-    const SkeletonLayoutResult r =
-      ComputeSkeletonLayout(input3.Points, input3.Radius, options, MakeProgress(this));
-
-    out2D->ShallowCopy(FromSkeleton(r.Final));
-    AddVectorArray(out2D->GetPointData(), ArrayNames::Position3D, r.Resampled.Points);
-    PassFieldData(input, out2D);
-    vtkFieldData* fd = out2D->GetFieldData();
-    AddViewPlane(fd, r.Plane);
-    AddFigure(fd, "Layout.Length3D", r.Length3D);
-    AddFigure(fd, "Layout.Length2D", r.Length2D);
-    AddFigure(fd, "Layout.IntersectionsProjected", static_cast<double>(r.IntersectionsProjected));
-    AddFigure(fd, "Layout.IntersectionsBefore", static_cast<double>(r.IntersectionsBefore));
-    AddFigure(fd, "Layout.IntersectionsAfter", static_cast<double>(r.IntersectionsAfter));
-    AddFigure(fd, "Layout.Iterations", static_cast<double>(r.Iterations));
-    AddFigure(fd, "Layout.Fallbacks", static_cast<double>(r.Fallbacks));
-    AddFigure(fd, "Layout.MinClearance", r.MinClearance);
-    AddFigure(fd, "Layout.ScaleFactor", r.ScaleFactor);
-    AddFigure(fd, "Layout.Seconds", r.Seconds);
-
-    out3D->ShallowCopy(FromSkeleton(r.Resampled));
-    AddViewPlane(out3D->GetFieldData(), r.Plane);
-
-    // Stages as separate polylines, for figures.
-    vtkNew<vtkPoints> points;
-    points->SetDataTypeToDouble();
-    vtkNew<vtkCellArray> lines;
-    vtkNew<vtkIntArray> stageId;
-    stageId->SetName(tubemap::ArrayNames::Stage);
-    const Skeleton2* list[] = { &r.Projected, &r.Lengthened, &r.Untangled, &r.Smoothed, &r.Spaced,
-      &r.Final };
-    for (int s = 0; s < 6; ++s)
+    lines->InsertNextCell(static_cast<vtkIdType>(list[s]->Points.size()));
+    for (const Vec2& p : list[s]->Points)
     {
-      if (list[s]->Points.empty())
-      {
-        continue;
-      }
-      lines->InsertNextCell(static_cast<vtkIdType>(list[s]->Points.size()));
-      for (const Vec2& p : list[s]->Points)
-      {
-        lines->InsertCellPoint(points->InsertNextPoint(p.x(), p.y(), 0.0));
-      }
-      stageId->InsertNextValue(s);
+      lines->InsertCellPoint(points->InsertNextPoint(p.x(), p.y(), 0.0));
     }
-    stages->SetPoints(points);
-    stages->SetLines(lines);
-    stages->GetCellData()->AddArray(stageId);
-  });
+    stageId->InsertNextValue(s);
+  }
+  stages->SetPoints(points);
+  stages->SetLines(lines);
+  stages->GetCellData()->AddArray(stageId);
 }
 
 void vtkTubeMapSkeletonLayout::PrintSelf(ostream& os, vtkIndent indent)

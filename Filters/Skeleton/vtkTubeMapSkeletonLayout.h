@@ -27,13 +27,13 @@
 
 #include "vtkTubeMapViewPlane.h"
 
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkTubeMapGlobalFilter.h"
 
-class TUBEMAPFILTERS_EXPORT vtkTubeMapSkeletonLayout : public vtkPolyDataAlgorithm
+class TUBEMAPFILTERS_EXPORT vtkTubeMapSkeletonLayout : public vtkTubeMapGlobalFilter
 {
 public:
   static vtkTubeMapSkeletonLayout* New();
-  vtkTypeMacro(vtkTubeMapSkeletonLayout, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkTubeMapSkeletonLayout, vtkTubeMapGlobalFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   vtkTubeMapViewPlaneProperties();
@@ -49,14 +49,12 @@ public:
   void SetViewSourceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
 protected:
-  vtkTubeMapSkeletonLayout();
+  vtkTubeMapSkeletonLayout() : vtkTubeMapGlobalFilter(2, 3) {}
   ~vtkTubeMapSkeletonLayout() override = default;
   int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:
-  vtkTubeMapSkeletonLayout(const vtkTubeMapSkeletonLayout&) = delete;
-  void operator=(const vtkTubeMapSkeletonLayout&) = delete;
   vtkTubeMapViewPlaneMembers();
   double Spacing = 1.0;
   bool SpaceSections = true;
