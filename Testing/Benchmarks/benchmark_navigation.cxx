@@ -14,6 +14,7 @@
 // so CPU time is the steadier figure), then one JSON record with the medians.
 #include "tubemapMapNavigation.h"
 #include "../../Filters/Core/Pipeline/Testing/tubemapNavigationTestMeshes.h"
+#include "tubemapConstants.h"
 
 #include <algorithm>
 #include <chrono>
@@ -30,8 +31,6 @@ using namespace tubemap;
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
-
 using navigation_test::Cylinder;
 using navigation_test::Lcg;
 using navigation_test::MakeCylinder;

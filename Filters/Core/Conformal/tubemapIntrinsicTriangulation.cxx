@@ -3,6 +3,7 @@
 
 #include "tubemapConformalThreads.h"
 #include "tubemapError.h"
+#include "tubemapConstants.h"
 
 #include <algorithm>
 #include <array>
@@ -13,7 +14,6 @@ namespace tubemap
 {
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
 // Opposite angle above which a boundary edge is split (0.8 pi = 144 degrees).
 constexpr double SplitAngle = 0.8 * Pi;
 

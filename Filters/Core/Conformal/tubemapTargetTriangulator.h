@@ -8,6 +8,7 @@
 #define tubemapTargetTriangulator_h
 
 #include "tubemapTypes.h"
+#include "tubemapConstants.h"
 
 #include <array>
 #include <utility>
@@ -17,8 +18,6 @@ namespace tubemap
 {
 namespace target
 {
-constexpr double Pi = 3.14159265358979323846;
-
 struct Tri
 {
   std::array<int, 3> V;  // counter-clockwise

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tubemapPhantomSurface.h"
+#include "tubemapConstants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,8 +10,6 @@ namespace tubemap
 {
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
-
 // Zips ring A (nA vertices from firstA, angles 2 pi i / nA) to ring B (nB vertices from firstB),
 // A before B along the tangent; emits nA + nB outward triangles. Angles are compared exactly
 // in integers: (i + 1) / nA <= (j + 1) / nB.
@@ -74,7 +73,7 @@ PhantomSurface BuildPhantomSurface(const PhantomCenterline& centerline, const Ph
   std::vector<double> cosT(V), sinT(V), theta(V);
   for (Index j = 0; j < V; ++j)
   {
-    theta[j] = 2.0 * kPi * static_cast<double>(j) / static_cast<double>(V);
+    theta[j] = 2.0 * Pi * static_cast<double>(j) / static_cast<double>(V);
     cosT[j] = std::cos(theta[j]);
     sinT[j] = std::sin(theta[j]);
   }
@@ -88,15 +87,15 @@ PhantomSurface BuildPhantomSurface(const PhantomCenterline& centerline, const Ph
   };
   auto capLayout = [&](double R) {
     std::vector<CapRing> caps;
-    const Index M = std::max<Index>(2, static_cast<Index>(std::llround(0.5 * kPi * R / ds)));
-    const double meridian = 0.5 * kPi * R / static_cast<double>(M);
+    const Index M = std::max<Index>(2, static_cast<Index>(std::llround(0.5 * Pi * R / ds)));
+    const double meridian = 0.5 * Pi * R / static_cast<double>(M);
     Index count = V;
     for (Index m = 1; m < M; ++m)
     {
-      const double phi = 0.5 * kPi * static_cast<double>(m) / static_cast<double>(M);
+      const double phi = 0.5 * Pi * static_cast<double>(m) / static_cast<double>(M);
       const double rho = R * std::cos(phi);
       while (count % 2 == 0 && count / 2 >= 6 &&
-        2.0 * kPi * rho / static_cast<double>(count / 2) <= 1.5 * meridian)
+        2.0 * Pi * rho / static_cast<double>(count / 2) <= 1.5 * meridian)
       {
         count /= 2;
       }
@@ -160,7 +159,7 @@ PhantomSurface BuildPhantomSurface(const PhantomCenterline& centerline, const Ph
       first.push_back(next);
       for (Index j = 0; j < c.Count; ++j)
       {
-        const double t = 2.0 * kPi * static_cast<double>(j) / static_cast<double>(c.Count);
+        const double t = 2.0 * Pi * static_cast<double>(j) / static_cast<double>(c.Count);
         out.Mesh.Points[next] = f.Origin + sign * c.Z * f.Tangent +
           c.Rho * (std::cos(t) * f.Normal + std::sin(t) * f.Binormal);
         out.VertexArcLength[next] = end == 0 ? -c.Z : length + c.Z;

@@ -3,6 +3,7 @@
 
 #include "tubemapError.h"
 #include "tubemapPhantomRandom.h"
+#include "tubemapConstants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +13,6 @@ namespace tubemap
 {
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kBucket = 0.5;        // mm, bucket size of the fold / polyp look-up tables
 constexpr double kPolypEndMargin = 50; // mm from either end of the centerline
 constexpr double kFoldEndMargin = 40;  // mm from the cecum's end (plus the half width)
@@ -20,14 +20,14 @@ constexpr double kFoldEndMargin = 40;  // mm from the cecum's end (plus the half
 double WrapAngle(double a)
 {
   // to (-pi, pi]
-  a = std::fmod(a, 2.0 * kPi);
-  if (a <= -kPi)
+  a = std::fmod(a, 2.0 * Pi);
+  if (a <= -Pi)
   {
-    a += 2.0 * kPi;
+    a += 2.0 * Pi;
   }
-  else if (a > kPi)
+  else if (a > Pi)
   {
-    a -= 2.0 * kPi;
+    a -= 2.0 * Pi;
   }
   return a;
 }
@@ -52,7 +52,7 @@ PhantomWall::PhantomWall(const PhantomCenterline& centerline, const PhantomParam
       HaustralFold fold;
       fold.ArcLength = s;
       fold.Depth = parameters.FoldDepth * rng.Uniform(0.75, 1.25);
-      fold.Phase = rng.Uniform(0.0, 2.0 * kPi / 3.0);
+      fold.Phase = rng.Uniform(0.0, 2.0 * Pi / 3.0);
       this->FoldList.push_back(fold);
       s += rng.Uniform(parameters.FoldSpacingMin, parameters.FoldSpacingMax);
     }
@@ -94,7 +94,7 @@ PhantomWall::PhantomWall(const PhantomCenterline& centerline, const PhantomParam
       for (int attempt = 0; attempt < 10000 && !placed && hi > lo; ++attempt)
       {
         const double s = rng.Uniform(lo, hi);
-        const double theta = rng.Uniform(0.0, 2.0 * kPi);
+        const double theta = rng.Uniform(0.0, 2.0 * Pi);
         bool ok = true;
         for (const Polyp& q : this->PolypList)
         {
@@ -173,8 +173,8 @@ double PhantomWall::FoldTerm(double s, double c, double sn, double* dfds, double
   const double cosd = c3 * this->FoldCos3[k] + s3 * this->FoldSin3[k];  // cos(3(theta - phi))
   const double sind = s3 * this->FoldCos3[k] - c3 * this->FoldSin3[k];  // sin(3(theta - phi))
   const double angular = 0.7 + 0.3 * cosd;
-  const double along = 0.5 * (1.0 + std::cos(kPi * x));
-  const double dalong = -0.5 * kPi * std::sin(kPi * x) / this->HalfWidth;
+  const double along = 0.5 * (1.0 + std::cos(Pi * x));
+  const double dalong = -0.5 * Pi * std::sin(Pi * x) / this->HalfWidth;
   *dfds = fold.Depth * angular * dalong;
   *dfdtheta = fold.Depth * (-0.9 * sind) * along;
   return fold.Depth * angular * along;

@@ -2,6 +2,7 @@
 #include "tubemapAutoView.h"
 
 #include "tubemapSelfIntersections.h"
+#include "tubemapConstants.h"
 
 #include <Eigen/Geometry>
 
@@ -13,8 +14,6 @@ namespace tubemap
 {
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
-
 // Sum of radius overlaps between non-neighbouring points (see header), with a point grid.
 double Overlap(const Polyline2& p, const std::vector<double>& radius, double defaultRadius,
   const std::vector<double>& arc, double factor)

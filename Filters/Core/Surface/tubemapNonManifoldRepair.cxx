@@ -2,6 +2,7 @@
 #include "tubemapNonManifoldRepair.h"
 
 #include "tubemapSurfaceUnionFind.h"
+#include "tubemapConstants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,8 +13,6 @@ namespace tubemap
 {
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
-
 using UnionFind = surface::MinUnionFind; // tubemapSurfaceUnionFind.h
 
 // Slot s = 3 f + k is the directed edge Triangles[f][k] -> Triangles[f][(k + 1) % 3].
@@ -413,7 +412,7 @@ NonManifoldRepair RepairNonManifold(const TriMesh& mesh, const NonManifoldRepair
         e2 = d.cross(e1);
       }
       const double angle = std::atan2(u.dot(e2), u.dot(e1));
-      around.push_back({ angle < 0.0 ? angle + 2.0 * kPi : angle, s,
+      around.push_back({ angle < 0.0 ? angle + 2.0 * Pi : angle, s,
         Normal(mesh, t).dot(d.cross(u)) < 0.0 });
     }
     std::sort(around.begin(), around.end(),

@@ -9,6 +9,7 @@
 #include "tubemapPlanarTriangleLocator.h"
 #include "tubemapStraightenedMaps.h"
 #include "tubemapTargetTriangulation.h"
+#include "tubemapConstants.h"
 
 #include <gtest/gtest.h>
 
@@ -21,8 +22,6 @@ using namespace tubemap;
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
-
 // A refined triangulation of the rectangle [0, w] x [0, h] with 8 x 3 boundary points per unit.
 TargetTriangulation RectangleMesh(double w, double h)
 {

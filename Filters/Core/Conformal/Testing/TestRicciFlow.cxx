@@ -5,6 +5,7 @@
 #include "tubemapIntrinsicTriangulation.h"
 #include "tubemapQuadrilateralModulus.h"
 #include "tubemapRicciFlow.h"
+#include "tubemapConstants.h"
 
 #include <gtest/gtest.h>
 
@@ -16,10 +17,6 @@
 using namespace tubemap;
 using testsupport::ErrorMessage;
 
-namespace
-{
-constexpr double Pi = 3.14159265358979323846;
-}
 
 TEST(ConformalRicciFlow, LobachevskyIdentities)
 {
@@ -67,7 +64,6 @@ TEST(ConformalRicciFlow, FrustumModulusConverges)
 
 namespace
 {
-
 // A cut cylinder bent and bulged smoothly: no holes, analytic-free but smooth.
 conformal_test::SlicedDisk CurvedOpenTube(int around)
 {

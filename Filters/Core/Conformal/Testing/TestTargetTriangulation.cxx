@@ -14,6 +14,7 @@
 #include "tubemapSkeletonLayout.h"
 #include "tubemapTargetTriangulation.h"
 #include "tubemapTopologyRepair.h"
+#include "tubemapConstants.h"
 
 #include <gtest/gtest.h>
 
@@ -29,8 +30,6 @@ using namespace tubemap;
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
-
 double PolygonArea(const Polyline2& p)
 {
   double a = 0; // relative to p[0]: exact enough far from the origin too

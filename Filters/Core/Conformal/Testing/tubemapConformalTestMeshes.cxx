@@ -3,6 +3,7 @@
 
 #include "tubemapDiskTopology.h"
 #include "tubemapError.h"
+#include "tubemapConstants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,8 +18,6 @@ namespace conformal_test
 {
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
-
 SlicedDisk CutSurfaceOfRevolution(int around, int rings, const std::function<double(double)>& radius,
   const std::function<double(double)>& z)
 {

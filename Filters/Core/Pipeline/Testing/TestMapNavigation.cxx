@@ -8,6 +8,7 @@
 #include "tubemapMapNavigation.h"
 #include "tubemapNavigationTestMeshes.h"
 #include "../../Common/Testing/tubemapTestSupport.h"
+#include "tubemapConstants.h"
 
 #include <gtest/gtest.h>
 
@@ -22,8 +23,6 @@ using testsupport::ErrorMessage;
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
-
 using navigation_test::Cylinder;
 using navigation_test::Lcg;
 using navigation_test::MakeCylinder;

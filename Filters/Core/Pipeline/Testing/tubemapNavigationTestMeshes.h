@@ -5,6 +5,7 @@
 #define tubemapNavigationTestMeshes_h
 
 #include "tubemapTypes.h"
+#include "tubemapConstants.h"
 
 #include <cmath>
 #include <cstdint>
@@ -25,7 +26,6 @@ struct Cylinder
 
 inline Cylinder MakeCylinder(int nx, int ny, double R, double h)
 {
-  constexpr double Pi = 3.14159265358979323846;
   Cylinder c;
   for (int j = 0; j <= ny; ++j)
   {

@@ -6,6 +6,7 @@
 #include "tubemapError.h"
 #include "tubemapPolygonSimplicity.h"
 #include "tubemapPredicates2D.h"
+#include "tubemapConstants.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -20,8 +21,6 @@ namespace surface_test
 {
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
-
 void OrientOutward(TriMesh& mesh)
 {
   double vol = 0.0;
@@ -172,7 +171,7 @@ TriMesh MakeTube(
     std::vector<Index> ring;
     for (int a = 0; a < around; ++a)
     {
-      const double th = 2.0 * kPi * a / around;
+      const double th = 2.0 * Pi * a / around;
       ring.push_back(static_cast<Index>(mesh.Points.size()));
       mesh.Points.push_back(c + r * (std::cos(th) * uu + std::sin(th) * vv));
     }
@@ -183,7 +182,7 @@ TriMesh MakeTube(
   mesh.Points.push_back(axis[0] - r0 * tangent[0]);
   for (int k = capRings - 1; k >= 1; --k)
   {
-    const double phi = 0.5 * kPi * k / capRings;
+    const double phi = 0.5 * Pi * k / capRings;
     addRing(axis[0] - r0 * std::sin(phi) * tangent[0], u[0], v[0], r0 * std::cos(phi));
   }
   for (std::size_t i = 0; i < n; ++i)
@@ -192,7 +191,7 @@ TriMesh MakeTube(
   }
   for (int k = 1; k < capRings; ++k)
   {
-    const double phi = 0.5 * kPi * k / capRings;
+    const double phi = 0.5 * Pi * k / capRings;
     addRing(axis[n - 1] + r1 * std::sin(phi) * tangent[n - 1], u[n - 1], v[n - 1],
       r1 * std::cos(phi));
   }
@@ -223,10 +222,10 @@ TriMesh MakeTorus(double R, double r, int nu, int nv)
   auto id = [&](int i, int j) { return static_cast<Index>((i % nu) * nv + (j % nv)); };
   for (int i = 0; i < nu; ++i)
   {
-    const double uu = 2.0 * kPi * i / nu;
+    const double uu = 2.0 * Pi * i / nu;
     for (int j = 0; j < nv; ++j)
     {
-      const double vv = 2.0 * kPi * j / nv;
+      const double vv = 2.0 * Pi * j / nv;
       mesh.Points.emplace_back(
         (R + r * std::cos(vv)) * std::cos(uu), (R + r * std::cos(vv)) * std::sin(uu), r * std::sin(vv));
     }
@@ -356,7 +355,7 @@ Polyline2 RandomSmoothCurve(std::mt19937_64& rng, std::size_t count, double step
     {
       amp[k] = Uniform(rng) * 2.0 - 1.0;
       freq[k] = 0.5 + Uniform(rng) * 4.0;
-      phase[k] = Uniform(rng) * 2.0 * kPi;
+      phase[k] = Uniform(rng) * 2.0 * Pi;
     }
     std::vector<double> kappa(count, 0.0);
     double turn = 0.0;
@@ -365,13 +364,13 @@ Polyline2 RandomSmoothCurve(std::mt19937_64& rng, std::size_t count, double step
       const double x = static_cast<double>(i) / static_cast<double>(count - 1);
       for (int k = 0; k < waves; ++k)
       {
-        kappa[i] += amp[k] * std::sin(2.0 * kPi * freq[k] * x + phase[k]);
+        kappa[i] += amp[k] * std::sin(2.0 * Pi * freq[k] * x + phase[k]);
       }
       turn += std::abs(kappa[i]);
     }
     const double scale = turn > 0.0 ? maxTurn * (0.3 + 0.7 * Uniform(rng)) / turn : 0.0;
     Polyline2 p(count);
-    double heading = Uniform(rng) * 2.0 * kPi;
+    double heading = Uniform(rng) * 2.0 * Pi;
     p[0] = Vec2(Uniform(rng) * 10.0, Uniform(rng) * 10.0);
     for (std::size_t i = 1; i < count; ++i)
     {
@@ -436,7 +435,7 @@ TubeCase MakeArcTube(double R, double L, const std::function<double(double)>& ra
   };
   TubeCase c;
   c.Length = L;
-  const double ds = 2.0 * kPi * radius(0.0) / around;
+  const double ds = 2.0 * Pi * radius(0.0) / around;
   const int rings = std::max(2, static_cast<int>(std::lround(L / ds)) + 1);
   Polyline3 axis;
   for (int i = 0; i < rings; ++i)

@@ -5,6 +5,7 @@
 #include "SurfaceTestUtils.h"
 #include "tubemapMeshValidation.h"
 #include "tubemapNonManifoldRepair.h"
+#include "tubemapConstants.h"
 
 #include <gtest/gtest.h>
 
@@ -20,8 +21,6 @@ using namespace tubemap::surface_test;
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
-
 // The repaired mesh is closed, edge- and vertex-manifold, consistently and outward oriented,
 // with `components` components of total genus `genus`, and nothing for validation to clean.
 void ExpectClosedManifold(const TriMesh& m, Index components, Index genus)
@@ -111,10 +110,10 @@ TriMesh PinchedTorus(double R, double r, int nu, int nv)
   };
   for (int i = 1; i < nu; ++i)
   {
-    const double u = 2.0 * kPi * i / nu, ri = r * std::sin(0.5 * u);
+    const double u = 2.0 * Pi * i / nu, ri = r * std::sin(0.5 * u);
     for (int j = 0; j < nv; ++j)
     {
-      const double v = 2.0 * kPi * j / nv;
+      const double v = 2.0 * Pi * j / nv;
       m.Points.emplace_back(
         (R + ri * std::cos(v)) * std::cos(u), (R + ri * std::cos(v)) * std::sin(u), ri * std::sin(v));
     }
