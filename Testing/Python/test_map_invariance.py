@@ -229,21 +229,19 @@ def main():
         ref = base[0]
         print("reference map: %d points, %s" % (len(ref), info))
 
-        # 1. Same input twice.
-        again, info = the_map(tmp, "t1b", mesh, cl, view + ["--threads", "1"])
-        if again is None:
-            verdict("same input twice", False, info)
-        else:
-            same, rel, text = describe(base, again)
-            verdict("same input twice", same, text)
+        def identical(name, tag, threads):
+            """The map of the same input with --threads `threads` equals the reference bit for bit."""
+            other, info = the_map(tmp, tag, mesh, cl, view + ["--threads", threads])
+            if other is None:
+                verdict(name, False, info)
+            else:
+                same, rel, text = describe(base, other)
+                verdict(name, same, text)
 
+        # 1. Same input twice.
+        identical("same input twice", "t1b", "1")
         # 2. One thread against two.
-        two, info = the_map(tmp, "t2", mesh, cl, view + ["--threads", "2"])
-        if two is None:
-            verdict("--threads 1 vs 2", False, info)
-        else:
-            same, rel, text = describe(base, two)
-            verdict("--threads 1 vs 2", same, text)
+        identical("--threads 1 vs 2", "t2", "2")
 
         # 3. Scaled by 1000 and by 0.001; 4. rigidly rotated, the view plane rotated alike. The
         # x1000 colon is 1.5 km long at the default 1 mm resampling: bounded, a slow run is a

@@ -23,12 +23,24 @@ cpm.Update()
 m = cpm.GetOutput(0)
 check(m.GetNumberOfCells() > 1000, "the map has %d triangles" % m.GetNumberOfCells())
 
+
+def navigate(points, mode, update=True):
+    """A navigation filter on the map with `points` (an output port or a data set) in `mode`
+    (SurfaceToMap, MapToSurface or RayToMap); updated unless `update` is False."""
+    f = tubemap.vtkTubeMapMapNavigation()
+    f.SetInputConnection(0, cpm.GetOutputPort(0))
+    if isinstance(points, vtk.vtkAlgorithmOutput):
+        f.SetInputConnection(1, points)
+    else:
+        f.SetInputData(1, points)
+    getattr(f, "SetModeTo" + mode)()
+    if update:
+        f.Update()
+    return f
+
+
 # Polyps: 3D -> map.
-nav = tubemap.vtkTubeMapMapNavigation()
-nav.SetInputConnection(0, cpm.GetOutputPort(0))
-nav.SetInputConnection(1, src.GetOutputPort(2))
-nav.SetModeToSurfaceToMap()
-nav.Update()
+nav = navigate(src.GetOutputPort(2), "SurfaceToMap")
 onmap = vtk.vtkPolyData()
 onmap.DeepCopy(nav.GetOutput())
 pd = onmap.GetPointData()
@@ -50,11 +62,7 @@ b = m.GetBounds()
 check(all(b[0] <= p[0] <= b[1] and b[2] <= p[1] <= b[3] for p in pts), "the map points lie inside the map's bounds")
 
 # ... and back: map -> 3D.
-back = tubemap.vtkTubeMapMapNavigation()
-back.SetInputConnection(0, cpm.GetOutputPort(0))
-back.SetInputData(1, onmap)
-back.SetModeToMapToSurface()
-back.Update()
+back = navigate(onmap, "MapToSurface")
 bo = back.GetOutput()
 bpts = vtk_to_numpy(bo.GetPoints().GetData())
 err = np.linalg.norm(bpts - surf, axis=1)
@@ -93,11 +101,7 @@ path.DeepCopy(cl)
 rd = numpy_to_vtk(np.ascontiguousarray(away), deep=True)
 rd.SetName("RayDirection")
 path.GetPointData().AddArray(rd)
-fly = tubemap.vtkTubeMapMapNavigation()
-fly.SetInputConnection(0, cpm.GetOutputPort(0))
-fly.SetInputData(1, path)
-fly.SetModeToRayToMap()
-fly.Update()
+fly = navigate(path, "RayToMap")
 fo = fly.GetOutput()
 check(fo.GetNumberOfLines() == 1, "the path stays one polyline on the map")
 fv = vtk_to_numpy(fo.GetPointData().GetArray("NavigationValid"))
@@ -142,19 +146,12 @@ bad.Update()
 check("Position3D" in errors.text() and bad.GetOutput().GetNumberOfPoints() == 0,
       "a map without Position3D is refused by name (%r)" % errors.text().strip()[-160:])
 errors.clear()
-nodir = tubemap.vtkTubeMapMapNavigation()
-nodir.SetInputConnection(0, cpm.GetOutputPort(0))
-nodir.SetInputConnection(1, src.GetOutputPort(2))
-nodir.SetModeToRayToMap()
-nodir.Update()
+nodir = navigate(src.GetOutputPort(2), "RayToMap")
 check("RayDirection" in errors.text() and nodir.GetOutput().GetNumberOfPoints() == 0,
       "the ray mode without directions is refused by name (%r)" % errors.text().strip()[-160:])
 
 # Abort: the filter stops and leaves an empty output.
-ab = tubemap.vtkTubeMapMapNavigation()
-ab.SetInputConnection(0, cpm.GetOutputPort(0))
-ab.SetInputData(1, path)
-ab.SetModeToRayToMap()
+ab = navigate(path, "RayToMap", update=False)
 ab.AddObserver("ProgressEvent", lambda o, e: o.SetAbortExecute(1))
 ab.Update()
 check(ab.GetOutput().GetNumberOfPoints() == 0, "an aborted run leaves an empty output")
