@@ -18,7 +18,7 @@ import tempfile
 import numpy as np
 import vtk
 from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-from tubemap_testing import SKIP, check, read_polydata
+from tubemap_testing import SKIP, check, polyline_data, read_polydata
 
 TOOL = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
 DATA = os.environ.get("TUBEMAP_DATA_DIR", "")
@@ -81,16 +81,7 @@ def run_case(name, args, out):
 
 
 def write_centerline(path, pts, radius):
-    pd = vtk.vtkPolyData()
-    p = vtk.vtkPoints()
-    p.SetData(numpy_to_vtk(np.ascontiguousarray(pts), deep=True))
-    pd.SetPoints(p)
-    lines = vtk.vtkCellArray()
-    lines.InsertNextCell(len(pts), list(range(len(pts))))
-    pd.SetLines(lines)
-    a = numpy_to_vtk(np.ascontiguousarray(radius), deep=True)
-    a.SetName("Radius")
-    pd.GetPointData().AddArray(a)
+    pd = polyline_data(pts, radius)
     w = vtk.vtkXMLPolyDataWriter()
     w.SetFileName(path)
     w.SetInputData(pd)

@@ -18,7 +18,7 @@ import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 import tubemap
 
-from tubemap_testing import SKIP, check
+from tubemap_testing import SKIP, check, polyline_data
 
 sys.path.insert(0, os.path.join(os.environ["TUBEMAP_SOURCE_DIR"], "Examples", "Python"))
 import step_by_step  # noqa: E402
@@ -153,18 +153,7 @@ d1 = (P[-1] - P[-2]) / np.linalg.norm(P[-1] - P[-2])
 
 
 def polyline(points, radius):
-    pd = vtk.vtkPolyData()
-    p = vtk.vtkPoints()
-    p.SetData(numpy_to_vtk(np.ascontiguousarray(points), deep=True))
-    pd.SetPoints(p)
-    lines = vtk.vtkCellArray()
-    lines.InsertNextCell(len(points))
-    for i in range(len(points)):
-        lines.InsertCellPoint(i)
-    pd.SetLines(lines)
-    a = numpy_to_vtk(np.ascontiguousarray(radius), deep=True)
-    a.SetName("Radius")
-    pd.GetPointData().AddArray(a)
+    pd = polyline_data(points, radius)
     producer = vtk.vtkTrivialProducer()
     producer.SetOutput(pd)
     return producer

@@ -6,7 +6,7 @@ import vtk
 from vtk.util import numpy_support as ns
 
 import tubemap
-from tubemap_testing import volume_image, write_metaimage
+from tubemap_testing import polyline_data, volume_image, write_metaimage
 
 
 def flat_tube(polyps=(), **kw):
@@ -113,15 +113,7 @@ def s_tube_scene(folder, reduction=0.6):
     sw.SetFileName(surface)
     sw.SetInputData(clean.GetOutput())
     sw.Write()
-    line = vtk.vtkPolyData()
-    vp = vtk.vtkPoints()
-    vp.SetData(ns.numpy_to_vtk(P, deep=1))
-    line.SetPoints(vp)
-    cells = vtk.vtkCellArray()
-    cells.InsertNextCell(len(P))
-    for i in range(len(P)):
-        cells.InsertCellPoint(i)
-    line.SetLines(cells)
+    line = polyline_data(P)
     centerline = os.path.join(folder, "centerline.vtp")
     cw = vtk.vtkXMLPolyDataWriter()
     cw.SetFileName(centerline)

@@ -104,6 +104,26 @@ def volume_image(values, spacing, origin=None, name="ImageScalars"):
     return img
 
 
+def polyline_data(points, radius=None):
+    """A vtkPolyData of one polyline through `points` (n x 3, their dtype kept), with the point
+    array Radius when `radius` is given."""
+    import numpy as np
+    import vtk
+    from vtk.util.numpy_support import numpy_to_vtk
+    pd = vtk.vtkPolyData()
+    p = vtk.vtkPoints()
+    p.SetData(numpy_to_vtk(np.ascontiguousarray(points), deep=True))
+    pd.SetPoints(p)
+    lines = vtk.vtkCellArray()
+    lines.InsertNextCell(len(points), list(range(len(points))))
+    pd.SetLines(lines)
+    if radius is not None:
+        a = numpy_to_vtk(np.ascontiguousarray(radius), deep=True)
+        a.SetName("Radius")
+        pd.GetPointData().AddArray(a)
+    return pd
+
+
 def write_metaimage(img, path, compression=False):
     """Writes the vtkImageData `img` to `path` as MetaImage (uncompressed unless `compression`);
     returns `path`."""
