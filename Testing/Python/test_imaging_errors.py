@@ -40,6 +40,13 @@ def expect_error(algorithm, fragment, what):
           % (what, lines[0].split("): ", 1)[-1].strip() if lines else "(no such error in: %r)" % text[-300:]))
 
 
+def refused(cls, data, fragment, what):
+    """A new `cls` filter on `data`: expect_error."""
+    algorithm = cls()
+    algorithm.SetInputData(data)
+    expect_error(algorithm, fragment, what)
+
+
 def body_with_air(air=True):
     """A soft-tissue block with an air tube inside, 2 mm voxels."""
     z, y, x = np.mgrid[0:40, 0:30, 0:30]
@@ -49,27 +56,19 @@ def body_with_air(air=True):
     return v
 
 
-seg = tubemap.vtkTubeMapLumenSegmentation()
-seg.SetInputData(vtk.vtkImageData())
-expect_error(seg, "empty", "segmentation of an empty volume")
+refused(tubemap.vtkTubeMapLumenSegmentation, vtk.vtkImageData(), "empty", "segmentation of an empty volume")
 
-seg = tubemap.vtkTubeMapLumenSegmentation()
-seg.SetInputData(image(body_with_air(air=False)))
-expect_error(seg, "no lumen air", "segmentation of a volume without air")
+refused(tubemap.vtkTubeMapLumenSegmentation, image(body_with_air(air=False)), "no lumen air", "segmentation of a volume without air")
 
 raw = image((body_with_air() + 1024.0).astype(np.uint16))  # unrescaled CT: no value below 0
-seg = tubemap.vtkTubeMapLumenSegmentation()
-seg.SetInputData(raw)
-expect_error(seg, "Hounsfield", "segmentation of raw (unrescaled) values")
+refused(tubemap.vtkTubeMapLumenSegmentation, raw, "Hounsfield", "segmentation of raw (unrescaled) values")
 
 mr = image(body_with_air())
 modality = vtk.vtkStringArray()
 modality.SetName("Modality")
 modality.InsertNextValue("MR")
 mr.GetFieldData().AddArray(modality)
-seg = tubemap.vtkTubeMapLumenSegmentation()
-seg.SetInputData(mr)
-expect_error(seg, "modality is 'MR'", "segmentation of an MR volume")
+refused(tubemap.vtkTubeMapLumenSegmentation, mr, "modality is 'MR'", "segmentation of an MR volume")
 
 mr_dicom = os.path.join(os.environ.get("TUBEMAP_DATA_DIR", ""), "dicom-orientation")
 series = sorted(d for d in os.listdir(mr_dicom)) if os.path.isdir(mr_dicom) else []
@@ -86,9 +85,7 @@ else:
 
 nan = body_with_air()
 nan[3, 4, 5] = np.nan
-seg = tubemap.vtkTubeMapLumenSegmentation()
-seg.SetInputData(image(nan))
-expect_error(seg, "non-finite", "segmentation of a volume with NaN")
+refused(tubemap.vtkTubeMapLumenSegmentation, image(nan), "non-finite", "segmentation of a volume with NaN")
 
 seg = tubemap.vtkTubeMapLumenSegmentation()
 seg.SetInputData(image(body_with_air()))
@@ -103,28 +100,16 @@ seg.Update()
 check(seg.GetOutput().GetPointData().GetScalars().GetRange()[1] == 1, "the block's air tube is segmented")
 
 empty_mask = image(np.zeros((20, 20, 20), dtype=np.uint8), name="LumenMask")
-surf = tubemap.vtkTubeMapLumenSurface()
-surf.SetInputData(empty_mask)
-expect_error(surf, "no foreground", "surface of a mask with no foreground")
-cl = tubemap.vtkTubeMapCenterlineExtraction()
-cl.SetInputData(empty_mask)
-expect_error(cl, "no foreground", "centerline of a mask with no foreground")
-cl = tubemap.vtkTubeMapCenterlineExtraction()
-cl.SetInputData(vtk.vtkImageData())
-expect_error(cl, "empty", "centerline of an empty volume")
+refused(tubemap.vtkTubeMapLumenSurface, empty_mask, "no foreground", "surface of a mask with no foreground")
+refused(tubemap.vtkTubeMapCenterlineExtraction, empty_mask, "no foreground", "centerline of a mask with no foreground")
+refused(tubemap.vtkTubeMapCenterlineExtraction, vtk.vtkImageData(), "empty", "centerline of an empty volume")
 ct_block = image(body_with_air())
-cl = tubemap.vtkTubeMapCenterlineExtraction()
-cl.SetInputData(ct_block)
-expect_error(cl, "not a binary mask", "centerline of a CT instead of a mask")
-surf = tubemap.vtkTubeMapLumenSurface()
-surf.SetInputData(ct_block)
-expect_error(surf, "not a binary mask", "surface of a CT instead of a mask")
+refused(tubemap.vtkTubeMapCenterlineExtraction, ct_block, "not a binary mask", "centerline of a CT instead of a mask")
+refused(tubemap.vtkTubeMapLumenSurface, ct_block, "not a binary mask", "surface of a CT instead of a mask")
 
 speck = np.full((40, 30, 30), 40.0, dtype=np.float32)
 speck[20, 15, 15] = -1000.0  # one noisy voxel below -800 HU: no colon
-seg_speck = tubemap.vtkTubeMapLumenSegmentation()
-seg_speck.SetInputData(image(speck))
-expect_error(seg_speck, "MinLumenVolume", "segmentation of a body with one air voxel")
+refused(tubemap.vtkTubeMapLumenSegmentation, image(speck), "MinLumenVolume", "segmentation of a body with one air voxel")
 
 cl = tubemap.vtkTubeMapCenterlineExtraction()
 cl.SetInputConnection(seg.GetOutputPort())
