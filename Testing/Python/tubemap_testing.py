@@ -17,6 +17,17 @@ def data_path(*parts):
     return path
 
 
+def real_colon(note):
+    """The real 20k colon's (surface, midline JSON) paths in ../shared/data, or None, after
+    printing "note: the real colon is absent (<folder>); <note>", when it is absent."""
+    colon = os.path.join(os.environ.get("TUBEMAP_DATA_DIR", ""), "gca-colon")
+    mesh = os.path.join(colon, "large_intestine_20k.vtk")
+    if not os.path.exists(mesh):
+        print("note: the real colon is absent (%s); %s" % (colon, note))
+        return None
+    return mesh, os.path.join(colon, "large_intestine_path.json")
+
+
 def check(condition, message):
     """Fails the test with a message naming the property that does not hold."""
     if not condition:
@@ -73,6 +84,56 @@ def read_polydata(path):
     reader.SetFileName(path)
     reader.Update()
     return reader.GetOutput()
+
+
+def volume_image(values, spacing, origin=None, name="ImageScalars"):
+    """A vtkImageData with `values` (a numpy array indexed z, y, x) as its point scalars, named
+    `name` (unnamed when None)."""
+    import numpy as np
+    import vtk
+    from vtk.util.numpy_support import numpy_to_vtk
+    img = vtk.vtkImageData()
+    img.SetDimensions(*reversed(values.shape))
+    img.SetSpacing(*spacing)
+    if origin is not None:
+        img.SetOrigin(*origin)
+    a = numpy_to_vtk(np.ascontiguousarray(values).ravel(), deep=True)
+    if name is not None:
+        a.SetName(name)
+    img.GetPointData().SetScalars(a)
+    return img
+
+
+def polyline_data(points, radius=None):
+    """A vtkPolyData of one polyline through `points` (n x 3, their dtype kept), with the point
+    array Radius when `radius` is given."""
+    import numpy as np
+    import vtk
+    from vtk.util.numpy_support import numpy_to_vtk
+    pd = vtk.vtkPolyData()
+    p = vtk.vtkPoints()
+    p.SetData(numpy_to_vtk(np.ascontiguousarray(points), deep=True))
+    pd.SetPoints(p)
+    lines = vtk.vtkCellArray()
+    lines.InsertNextCell(len(points), list(range(len(points))))
+    pd.SetLines(lines)
+    if radius is not None:
+        a = numpy_to_vtk(np.ascontiguousarray(radius), deep=True)
+        a.SetName("Radius")
+        pd.GetPointData().AddArray(a)
+    return pd
+
+
+def write_metaimage(img, path, compression=False):
+    """Writes the vtkImageData `img` to `path` as MetaImage (uncompressed unless `compression`);
+    returns `path`."""
+    import vtk
+    w = vtk.vtkMetaImageWriter()
+    w.SetInputData(img)
+    w.SetFileName(path)
+    w.SetCompression(compression)
+    w.Write()
+    return path
 
 
 def with_points(pd, points):

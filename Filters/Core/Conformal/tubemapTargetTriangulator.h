@@ -8,6 +8,7 @@
 #define tubemapTargetTriangulator_h
 
 #include "tubemapTypes.h"
+#include "tubemapConstants.h"
 
 #include <array>
 #include <utility>
@@ -17,8 +18,6 @@ namespace tubemap
 {
 namespace target
 {
-constexpr double Pi = 3.14159265358979323846;
-
 struct Tri
 {
   std::array<int, 3> V;  // counter-clockwise
@@ -39,6 +38,11 @@ public:
   static int Index3(const Tri& t, int v)
   {
     return t.V[0] == v ? 0 : (t.V[1] == v ? 1 : 2);
+  }
+  // The index in t.N of the neighbour n (0 when n is not one).
+  static int NeighbourIndex(const Tri& t, int n)
+  {
+    return t.N[2] == n ? 2 : (t.N[1] == n ? 1 : 0);
   }
   void SetNeighbour(int t, int old, int now);
   void Touch(int t);
