@@ -16,9 +16,8 @@ namespace tubemap
 namespace
 {
 constexpr double Pi = 3.14159265358979323846;
-// Stale-factor inexact Newton (see the Newton loop): tried when the last step was a full Newton
-// step (the quadratic model was good, so the Hessian changes slowly) and right after boundary
-// splits; CG stops at ForcingFactor times the curvature error (relative residual of the linear
+// Stale-factor inexact Newton (see the Newton loop): tried at every undamped step once a factor
+// exists; CG stops at ForcingFactor times the curvature error (relative residual of the linear
 // system), and gives up after StaleFactorMaxCG iterations (one CG iteration costs about a seventh
 // of a factorization at 220k vertices).
 constexpr double ForcingFactor = 0.1;
@@ -29,6 +28,9 @@ constexpr double ForcingFactor = 0.1;
 // phantom: 10 -> 9 steps; its 210k-vertex target domain: 19 -> 14).
 constexpr double SplitResidual = 1e-2;
 constexpr int StaleFactorMaxCG = 12;
+// Largest undamped Newton step (max |du|) tried whole before the capped line search; e^10 in
+// the lengths keeps the trial's exp() of log-length differences far from overflow.
+constexpr double FullStepLimit = 20.0;
 
 double Now()
 {
@@ -47,37 +49,85 @@ public:
 
   // Pattern of the current edges, plus (when the size is unchanged) every entry of the previous
   // pattern: edges flipped away stay as explicit zeros, so flipping back needs no new analysis.
+  // Built column by column (counting sort, then a sort and unique per column): Eigen's
+  // setFromTriplets took 17 % of the flow on the 100k colon (issue 21).
   void Build(const IntrinsicTriangulation& it, Index pinned)
   {
     const Index nv = it.VertexCount();
-    std::vector<Eigen::Triplet<double, int>> trip;
-    trip.reserve(it.HalfEdgeCount() + nv + this->H.nonZeros());
-    if (this->H.rows() == nv)
+    const Index nh = it.HalfEdgeCount();
+    const bool keepOld = this->H.rows() == nv;
+    std::vector<int> start(nv + 1, 0);
+    for (Index v = 0; v < nv; ++v)
     {
-      for (int c = 0; c < this->H.outerSize(); ++c)
+      ++start[v + 1]; // the diagonal
+    }
+    for (Index h = 0; h < nh; ++h)
+    {
+      const Index a = it.OriginOf(h), b = it.TargetOf(h);
+      if (a != pinned && b != pinned && a != b)
       {
-        for (SparseMatrix::InnerIterator e(this->H, c); e; ++e)
+        ++start[std::min(a, b) + 1];
+      }
+    }
+    if (keepOld)
+    {
+      const int* outer = this->H.outerIndexPtr();
+      for (Index c = 0; c < nv; ++c)
+      {
+        start[c + 1] += outer[c + 1] - outer[c];
+      }
+    }
+    for (Index c = 0; c < nv; ++c)
+    {
+      start[c + 1] += start[c];
+    }
+    std::vector<int> rows(static_cast<std::size_t>(start[nv]));
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (Index v = 0; v < nv; ++v)
+    {
+      rows[fill[v]++] = static_cast<int>(v);
+    }
+    for (Index h = 0; h < nh; ++h)
+    {
+      const Index a = it.OriginOf(h), b = it.TargetOf(h);
+      if (a != pinned && b != pinned && a != b)
+      {
+        rows[fill[std::min(a, b)]++] = static_cast<int>(std::max(a, b));
+      }
+    }
+    if (keepOld)
+    {
+      const int* outer = this->H.outerIndexPtr();
+      const int* inner = this->H.innerIndexPtr();
+      for (Index c = 0; c < nv; ++c)
+      {
+        for (int e = outer[c]; e < outer[c + 1]; ++e)
         {
-          trip.emplace_back(static_cast<int>(e.row()), c, 0.0);
+          rows[fill[c]++] = inner[e];
         }
       }
     }
-    for (Index v = 0; v < nv; ++v)
+    // Sort and deduplicate each column in place, compacting towards the front.
+    int nnz = 0;
+    std::vector<int> outer(nv + 1, 0);
+    for (Index c = 0; c < nv; ++c)
     {
-      trip.emplace_back(static_cast<int>(v), static_cast<int>(v), 0.0);
-    }
-    for (Index h = 0; h < it.HalfEdgeCount(); ++h)
-    {
-      const Index a = it.OriginOf(h), b = it.TargetOf(h);
-      if (a == pinned || b == pinned || a == b)
+      int* b = rows.data() + start[c];
+      int* e = rows.data() + start[c + 1];
+      std::sort(b, e);
+      e = std::unique(b, e);
+      outer[c] = nnz;
+      for (int* p = b; p != e; ++p)
       {
-        continue;
+        rows[nnz++] = *p;
       }
-      trip.emplace_back(static_cast<int>(std::max(a, b)), static_cast<int>(std::min(a, b)), 0.0);
     }
+    outer[nv] = nnz;
     this->H = SparseMatrix(static_cast<int>(nv), static_cast<int>(nv));
-    this->H.setFromTriplets(trip.begin(), trip.end(), [](double a, double) { return a; });
-    this->H.makeCompressed();
+    this->H.resizeNonZeros(nnz);
+    std::copy(outer.begin(), outer.end(), this->H.outerIndexPtr());
+    std::copy(rows.begin(), rows.begin() + nnz, this->H.innerIndexPtr());
+    std::fill(this->H.valuePtr(), this->H.valuePtr() + nnz, 0.0);
     this->DiagonalEntry.resize(nv);
     for (Index v = 0; v < nv; ++v)
     {
@@ -293,8 +343,7 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
   bool haveFactor = false;     // the solver holds a numeric factorization (of size factorSize)
   Index factorSize = 0;
   bool patternStale = true;
-  bool justSplit = false;     // boundary splits were made since the last step
-  bool lastStepFull = false;  // the last step was a full undamped Newton step
+  bool fullTrials = true;     // whole Newton steps beyond the cap may be tried (see below)
   double damping = 0.0;
   int splitRounds = 0;
   double firstResidual = -1.0;
@@ -352,7 +401,6 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
           theta[v] = Pi; // a boundary vertex on a straight side
         }
         analyzed = false;
-        justSplit = true; // the Newton matrix changed in a few rows: the old factor still fits
         continue;
       }
       splitRounds = 8;
@@ -423,15 +471,15 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
     rec.Degenerate = degenerate;
     const double tls = Now();
     double tFactor = 0.0;
-    // Near the solution the Newton matrix changes little from step to step (and a boundary split
-    // changes it in a few rows only), so the last factorization preconditions CG on the current
-    // one instead of a new factorization (inexact Newton: the linear residual is at most
-    // ForcingFactor times the curvature error, so convergence stays fast). A fresh factorization
-    // is made when CG does not converge within StaleFactorMaxCG iterations, when the last step
-    // needed a line search (still far from the solution), or when the step needs damping.
-    bool tryStaleFactor = options.ReuseFactorization && haveFactor && nvi >= factorSize &&
-      (lastStepFull || justSplit);
-    justSplit = false;
+    // The Newton matrix changes little from step to step (and a boundary split changes it in a
+    // few rows only), so the last factorization preconditions CG on the current one instead of
+    // a new factorization (inexact Newton: the linear residual is at most ForcingFactor times the
+    // curvature error, so convergence stays fast). A fresh factorization is made when CG does not
+    // converge within StaleFactorMaxCG iterations or when the step needs damping. Tried at every
+    // step (issue 21), not only after full steps and splits as before: the capped first steps
+    // of the 1.62M phantom converged in 3-6 CG iterations too (5 -> 2 factorizations, 27.6 ->
+    // 20.1 s CPU for the flow; 4 -> 2 on the 109k phantom, 5 -> 2 at 436k).
+    bool tryStaleFactor = options.ReuseFactorization && haveFactor && nvi >= factorSize;
     for (int attempt = 0; attempt < 40 && !accepted; ++attempt)
     {
       for (Index v = 0; v < nvi; ++v)
@@ -492,7 +540,41 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
       // Cap the step: where triangles are degenerate the energy is linear in u (zero Hessian)
       // and Newton steps are unbounded; 2 in u is a factor e in the lengths.
       const double maxStep = d.cwiseAbs().maxCoeff();
-      double t = std::min(1.0, 2.0 / maxStep);
+      const double tCap = std::min(1.0, 2.0 / maxStep);
+      if (fullTrials && tCap < 1.0 && damping == 0.0 && maxStep <= FullStepLimit &&
+        options.DelaunayFlips)
+      {
+        // But first the whole undamped Newton step, on a copy flipped to Delaunay for the new
+        // metric: it is taken when, so flipped, it lowers the max curvature error and makes no
+        // triangle degenerate. From u = 0 the sliced colon's first step is 9 in u at the
+        // one-face holes; the cap cut it into four short steps with a fresh factorization each
+        // (issue 21: 7 -> 5 Newton steps, 4 -> 1 factorizations on the 100k colon). Judged
+        // before the flips it misled: on the 1.62M phantom it lowered the error there, but
+        // after the flips the error was higher, 3 triangles degenerate, 10 steps instead of 8.
+        // Once refused it is not tried again (a refusal costs a copy, the flips and the angles).
+        uTrial = u + d;
+        IntrinsicTriangulation trial = it;
+        const double tf = Now();
+        const Index trialFlips = trial.FlipToDelaunay(uTrial, maxFlips, false);
+        result.FlipSeconds += Now() - tf;
+        const Index trialDegenerate = trial.ComputeAngles(uTrial, angleTrial, nullptr);
+        gTrial = theta;
+        for (Index h = 0; h < trial.HalfEdgeCount(); ++h)
+        {
+          gTrial[trial.OriginOf(h)] -= angleTrial[h];
+        }
+        if (gTrial.cwiseAbs().maxCoeff() < residual && trialDegenerate <= degenerate)
+        {
+          it = std::move(trial);
+          result.IntrinsicFlips += trialFlips;
+          patternStale = patternStale || trialFlips > 0;
+          accepted = true;
+          rec.Step = 1.0;
+          break;
+        }
+        fullTrials = false;
+      }
+      double t = tCap;
       for (int ls = 0; ls < 8 && !accepted; ++ls, t *= 0.5)
       {
         uTrial = u + t * d;
@@ -546,7 +628,6 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
     }
     result.LineSearchSeconds += Now() - tls - tFactor;
     rec.Damping = damping;
-    lastStepFull = rec.Step == 1.0 && damping == 0.0;
     rec.Seconds = Now() - tIteration;
     result.Trace.push_back(rec);
     u.swap(uTrial);

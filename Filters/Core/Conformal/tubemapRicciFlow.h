@@ -23,13 +23,16 @@
 // the energy's round-off, the maximum curvature error decides instead). The symbolic
 // factorization is reused between steps: the pattern keeps every vertex pair seen so far and is
 // analysed again only when a flip creates a new pair or a split adds a vertex (the AMD ordering
-// is kept too, see tubemapSparseSolver.h). Inexact Newton near the solution
-// (ReuseFactorization, default on): after a full undamped step, and after boundary splits, the
-// step is solved by conjugate gradients on the current Hessian preconditioned by the last
-// factorization (the Hessian changes little between such steps, or in a few rows only after a
-// split), to a linear residual of 0.1 times the curvature error; a fresh factorization is made
+// is kept too, see tubemapSparseSolver.h). Inexact Newton (ReuseFactorization, default on): every
+// undamped step is first solved by conjugate gradients on the current Hessian preconditioned by
+// the last factorization (the Hessian changes little between steps, or in a few rows only after
+// a split), to a linear residual of 0.1 times the curvature error; a fresh factorization is made
 // when CG needs more than 12 iterations. On the 1.62M-face phantom that took 10 factorizations
-// down to 3 (35 CG iterations in 6 solves), with the same map to ~1e-12 (TestRicciFlowPhantom).
+// down to 2 (28 CG iterations in 6 solves), with the same map to ~1e-12 (TestRicciFlowPhantom).
+// Step length: an undamped Newton step longer than 2 in u is first tried whole on a copy
+// flipped to Delaunay for the new metric, and taken if that lowers the max curvature error
+// without new degenerate triangles (once refused, not tried again); otherwise it is capped
+// (below) and backtracked. On the 100k colon: 7 -> 5 Newton steps, 4 -> 1 factorizations.
 // Gauge: u of vertex 0 stays 0. The per-triangle loops
 // (angles, energies, Delaunay tests) run on Threads threads.
 //

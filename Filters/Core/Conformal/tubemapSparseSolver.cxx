@@ -174,6 +174,59 @@ private:
   int Saved = 1;
 };
 
+// CHOLMOD's supernodal kernels (Debian's libcholmod3) run OpenMP regions with a fixed team of 4
+// threads: on 2 cores shared with other work the team's barriers made a factorization at 436k
+// faces take 6.3 s of wall time instead of 3.7 s with one thread. OpenMP's dynamic adjustment
+// (omp_set_dynamic, a per-thread setting) is switched on for the duration of a CHOLMOD call and
+// restored after: the runtime then sizes each team to the idle cores. Those regions only zero,
+// scatter and assemble disjoint entries, so the factor does not depend on the team size. Looked
+// up at run time, like the BLAS calls above: nothing links against libgomp itself.
+class DynamicOpenMPThreads
+{
+public:
+  DynamicOpenMPThreads()
+  {
+    static const Functions f = Lookup();
+    if (f.Get && f.Set)
+    {
+      this->Set = f.Set;
+      this->Saved = f.Get();
+      if (!this->Saved)
+      {
+        f.Set(1);
+      }
+    }
+  }
+  ~DynamicOpenMPThreads()
+  {
+    if (this->Set && !this->Saved)
+    {
+      this->Set(0);
+    }
+  }
+  DynamicOpenMPThreads(const DynamicOpenMPThreads&) = delete;
+  DynamicOpenMPThreads& operator=(const DynamicOpenMPThreads&) = delete;
+
+private:
+  struct Functions
+  {
+    int (*Get)() = nullptr;
+    void (*Set)(int) = nullptr;
+  };
+  static Functions Lookup()
+  {
+    Functions f;
+    f.Get = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "omp_get_dynamic"));
+    f.Set = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "omp_set_dynamic"));
+    return f;
+  }
+  void (*Set)(int) = nullptr;
+  int Saved = 1;
+};
+
+// Rows from which CHOLMOD's supernodal factorization is used (simplicial below; see the header).
+constexpr Eigen::Index SupernodalMinimumRows = 100000;
+
 class CholmodSolver final : public SparseLinearSolver
 {
 public:
@@ -191,7 +244,13 @@ public:
   bool LowerTriangleOnly() const override { return true; }
   void AnalyzePattern(const SparseMatrix& A) override
   {
+    // Simplicial below SupernodalMinimumRows (see the header): CHOLMOD's supernodal numeric
+    // factorization opens an OpenMP region per supernode, which at 49k rows cost more than the
+    // arithmetic (0.13-0.23 s per factorization against 0.04-0.07 s simplicial, issue 21).
+    this->Solver.setMode(A.rows() < SupernodalMinimumRows ? Eigen::CholmodSimplicialLLt
+                                                          : Eigen::CholmodSupernodalLLt);
     const SingleThreadedBlas blas;
+    const DynamicOpenMPThreads omp;
     this->Solver.analyzePattern(A);
     if (this->Solver.info() != Eigen::Success)
     {
@@ -206,6 +265,7 @@ public:
       return false;
     }
     const SingleThreadedBlas blas;
+    const DynamicOpenMPThreads omp;
     this->Solver.factorize(A);
     return this->Solver.info() == Eigen::Success;
   }
@@ -216,7 +276,7 @@ public:
   }
 
 private:
-  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> Solver;
+  Eigen::CholmodDecomposition<SparseMatrix, Eigen::Lower> Solver;
 };
 #endif
 

@@ -203,15 +203,68 @@ int main(int argc, char** argv)
       sliced.Mesh, SMP::Discrete_conformal_map_parameterizer_3<Mesh, SquareBorder>(SquareBorder(c0, c1, c2, c3)));
     const Scored lscm = RunCGAL("CGAL LSCM, free border", sliced.Mesh, SMP::LSCM_parameterizer_3<Mesh>());
 
+    // Corners exact: the layout snaps them to the rectangle's corners; checked bit for bit.
+    const Vec2 ideal[4] = { Vec2(0, 0), Vec2(flow.Width, 0), Vec2(flow.Width, flow.Height),
+      Vec2(0, flow.Height) };
+    bool cornersExact = true;
+    for (int c = 0; c < 4; ++c)
+    {
+      cornersExact = cornersExact && flow.UV[sliced.Corners[c]] == ideal[c];
+    }
+    // Issue 21 target 1: Ricci flow / LSCM wall time in the same run (the machine is shared, so
+    // only a ratio of one run means something), with the load it ran under.
+    double load[3] = { -1, -1, -1 };
+    if (std::FILE* f = std::fopen("/proc/loadavg", "r"))
+    {
+      if (std::fscanf(f, "%lf %lf %lf", &load[0], &load[1], &load[2]) != 3)
+      {
+        load[0] = load[1] = load[2] = -1;
+      }
+      std::fclose(f);
+    }
+    const double ratio = lscm.Ok && lscm.Seconds > 0 ? ricci.Seconds / lscm.Seconds : -1.0;
+
     Print(ricci);
-    std::printf("      (%d Newton iterations, residual %.2e, modulus %.5f)\n", flow.Iterations,
-      flow.CurvatureResidual, flow.Modulus);
+    std::printf("      (%d Newton iterations, residual %.2e, modulus %.5f, corners exact %s)\n",
+      flow.Iterations, flow.CurvatureResidual, flow.Modulus, cornersExact ? "yes" : "NO");
+    std::printf("      (inside: analyse %.3f s x%lld, factorize %.3f s x%lld, stale-factor CG %.3f s "
+                "x%lld, flips %.3f s, line search %.3f s, layout %.3f s, other %.3f s)\n",
+      flow.AnalyzeSeconds, static_cast<long long>(flow.PatternAnalyses), flow.FactorizeSeconds,
+      static_cast<long long>(flow.Factorizations), flow.StaleFactorSeconds,
+      static_cast<long long>(flow.StaleFactorSolves), flow.FlipSeconds, flow.LineSearchSeconds,
+      flow.LayoutSeconds,
+      flow.Seconds - flow.AnalyzeSeconds - flow.FactorizeSeconds - flow.StaleFactorSeconds -
+        flow.FlipSeconds - flow.LineSearchSeconds - flow.LayoutSeconds);
+    for (std::size_t k = 0; k < flow.Trace.size(); ++k)
+    {
+      const RicciFlowResult::Iteration& r = flow.Trace[k];
+      std::printf("      step %2zu: residual %.2e flips %lld splits %lld factorizations %d CG %d "
+                  "t %.3g damping %.2g  %.3f s\n",
+        k, r.Residual, static_cast<long long>(r.Flips), static_cast<long long>(r.Splits),
+        r.Factorizations, r.CGIterations, r.Step, r.Damping, r.Seconds);
+    }
     Print(dcm);
     Print(lscm);
+    std::printf("   Ricci flow / LSCM wall time: %.3f (load %.2f %.2f %.2f)\n", ratio, load[0], load[1],
+      load[2]);
+    char ricciDetail[768];
+    std::snprintf(ricciDetail, sizeof(ricciDetail),
+      "{\"newton_iterations\":%d,\"residual\":%.3g,\"corners_exact\":%s,\"folded_before_repair\":%lld,"
+      "\"pattern_analyses\":%lld,\"factorizations\":%lld,\"stale_factor_solves\":%lld,"
+      "\"analyze_seconds\":%.4f,\"factorize_seconds\":%.4f,\"stale_factor_seconds\":%.4f,"
+      "\"flip_seconds\":%.4f,\"line_search_seconds\":%.4f,\"layout_seconds\":%.4f,"
+      "\"flow_seconds\":%.4f}",
+      flow.Iterations, flow.CurvatureResidual, cornersExact ? "true" : "false",
+      static_cast<long long>(flow.FoldedTrianglesBeforeRepair),
+      static_cast<long long>(flow.PatternAnalyses), static_cast<long long>(flow.Factorizations),
+      static_cast<long long>(flow.StaleFactorSolves), flow.AnalyzeSeconds, flow.FactorizeSeconds,
+      flow.StaleFactorSeconds, flow.FlipSeconds, flow.LineSearchSeconds, flow.LayoutSeconds,
+      flow.Seconds);
     std::printf("{\"benchmark\":\"cgal_comparison\",\"faces\":%zu,\"vertices\":%zu,\"cgal\":\"%s\","
-                "\"methods\":[%s,%s,%s]}\n",
+                "\"methods\":[%s,%s,%s],\"ricci\":%s,\"ricci_over_lscm\":%.4f,"
+                "\"loadavg\":[%.2f,%.2f,%.2f]}\n",
       sliced.Mesh.Triangles.size(), sliced.Mesh.Points.size(), CGAL_VERSION_STR, Json(ricci).c_str(),
-      Json(dcm).c_str(), Json(lscm).c_str());
+      Json(dcm).c_str(), Json(lscm).c_str(), ricciDetail, ratio, load[0], load[1], load[2]);
   }
   catch (const Error& e)
   {
