@@ -216,3 +216,47 @@ TEST(SparseSolver, RicciFlowSameRectangleWithEverySolver)
     }
   }
 }
+
+TEST(SparseSolver, CholmodSupernodalAndSimplicialAgree)
+{
+  // MakeCholmodSolver switches from simplicial to supernodal at CholmodSupernodalMinimumRows
+  // (issue 21); the test matrices are smaller, so both modes are forced here: threshold 0
+  // (always supernodal) and one above every size (always simplicial).
+  if (!HaveCholmod())
+  {
+    GTEST_SKIP() << "built without CHOLMOD";
+  }
+  const SparseMatrix lower = GridLaplacianLower(60);
+  const SparseMatrix full = lower.selfadjointView<Eigen::Lower>();
+  Eigen::MatrixXd b(lower.rows(), 1);
+  for (Eigen::Index i = 0; i < b.rows(); ++i)
+  {
+    b(i, 0) = std::cos(0.02 * i);
+  }
+  SparseMatrix nan = lower;
+  nan.valuePtr()[nan.nonZeros() / 2] = std::numeric_limits<double>::quiet_NaN();
+  const Grid g = MakeGrid(40, 20, 2.0, 1.0);
+  Eigen::MatrixXd x[2];
+  double modulus[2] = { 0, 0 };
+  for (int mode = 0; mode < 2; ++mode)
+  {
+    SCOPED_TRACE(mode == 0 ? "supernodal" : "simplicial");
+    const Eigen::Index threshold = mode == 0 ? 0 : std::numeric_limits<Eigen::Index>::max();
+    auto s = MakeCholmodSolver("auto", threshold);
+    s->AnalyzePattern(lower);
+    EXPECT_FALSE(s->Factorize(-1.0 * lower)) << "negative definite accepted";
+    EXPECT_FALSE(s->Factorize(nan)) << "NaN entry accepted";
+    ASSERT_TRUE(s->Factorize(lower));
+    x[mode] = s->Solve(b);
+    EXPECT_LT((full * x[mode] - b).norm() / b.norm(), 1e-12);
+    RicciFlowOptions options;
+    options.Solver = [threshold] { return MakeCholmodSolver("auto", threshold); };
+    options.Threads = 1;
+    const RicciFlowResult r = RicciFlowToRectangle(g.Mesh, g.Loop, g.Corners, options);
+    EXPECT_LE(r.CurvatureResidual, options.Tolerance);
+    EXPECT_NEAR(r.Modulus, 0.5, 1e-6);
+    modulus[mode] = r.Modulus;
+  }
+  EXPECT_LT((x[0] - x[1]).norm() / x[1].norm(), 1e-10);
+  EXPECT_NEAR(modulus[0], modulus[1], 1e-9 * modulus[1]);
+}

@@ -552,18 +552,27 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
         // before the flips it misled: on the 1.62M phantom it lowered the error there, but
         // after the flips the error was higher, 3 triangles degenerate, 10 steps instead of 8.
         // Once refused it is not tried again (a refusal costs a copy, the flips and the angles).
+        // The trial's flips are bounded by the half-edge count (the colon's took 604 for 290k
+        // half-edges, the phantom's 89k for 4.9M): a step that needs more is refused, so a wild
+        // step cannot spend the flow's whole flip budget (caps of 8 instead of 2 in u made the
+        // 436k phantom flow run for minutes).
         uTrial = u + d;
         IntrinsicTriangulation trial = it;
         const double tf = Now();
-        const Index trialFlips = trial.FlipToDelaunay(uTrial, maxFlips, false);
+        const Index trialFlipLimit = trial.HalfEdgeCount();
+        const Index trialFlips = trial.FlipToDelaunay(uTrial, trialFlipLimit, false);
         result.FlipSeconds += Now() - tf;
-        const Index trialDegenerate = trial.ComputeAngles(uTrial, angleTrial, nullptr);
-        gTrial = theta;
-        for (Index h = 0; h < trial.HalfEdgeCount(); ++h)
+        Index trialDegenerate = degenerate + 1;
+        if (trialFlips < trialFlipLimit)
         {
-          gTrial[trial.OriginOf(h)] -= angleTrial[h];
+          trialDegenerate = trial.ComputeAngles(uTrial, angleTrial, nullptr);
+          gTrial = theta;
+          for (Index h = 0; h < trial.HalfEdgeCount(); ++h)
+          {
+            gTrial[trial.OriginOf(h)] -= angleTrial[h];
+          }
         }
-        if (gTrial.cwiseAbs().maxCoeff() < residual && trialDegenerate <= degenerate)
+        if (trialDegenerate <= degenerate && gTrial.cwiseAbs().maxCoeff() < residual)
         {
           it = std::move(trial);
           result.IntrinsicFlips += trialFlips;

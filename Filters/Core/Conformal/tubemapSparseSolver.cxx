@@ -224,13 +224,11 @@ private:
   int Saved = 1;
 };
 
-// Rows from which CHOLMOD's supernodal factorization is used (simplicial below; see the header).
-constexpr Eigen::Index SupernodalMinimumRows = 100000;
-
 class CholmodSolver final : public SparseLinearSolver
 {
 public:
-  explicit CholmodSolver(int ordering)
+  CholmodSolver(int ordering, Eigen::Index supernodalMinimumRows)
+    : SupernodalMinimumRows(supernodalMinimumRows)
   {
     cholmod_common& c = this->Solver.cholmod();
     if (ordering >= 0)
@@ -247,8 +245,8 @@ public:
     // Simplicial below SupernodalMinimumRows (see the header): CHOLMOD's supernodal numeric
     // factorization opens an OpenMP region per supernode, which at 49k rows cost more than the
     // arithmetic (0.13-0.23 s per factorization against 0.04-0.07 s simplicial, issue 21).
-    this->Solver.setMode(A.rows() < SupernodalMinimumRows ? Eigen::CholmodSimplicialLLt
-                                                          : Eigen::CholmodSupernodalLLt);
+    this->Solver.setMode(A.rows() < this->SupernodalMinimumRows ? Eigen::CholmodSimplicialLLt
+                                                                : Eigen::CholmodSupernodalLLt);
     const SingleThreadedBlas blas;
     const DynamicOpenMPThreads omp;
     this->Solver.analyzePattern(A);
@@ -276,6 +274,7 @@ public:
   }
 
 private:
+  Eigen::Index SupernodalMinimumRows;
   Eigen::CholmodDecomposition<SparseMatrix, Eigen::Lower> Solver;
 };
 #endif
@@ -447,24 +446,26 @@ bool HaveCholmod()
 #endif
 }
 
-std::unique_ptr<SparseLinearSolver> MakeCholmodSolver(const std::string& ordering)
+std::unique_ptr<SparseLinearSolver> MakeCholmodSolver(
+  const std::string& ordering, Eigen::Index supernodalMinimumRows)
 {
 #ifdef TUBEMAP_HAVE_CHOLMOD
   if (ordering == "auto")
   {
-    return std::make_unique<CholmodSolver>(-1);
+    return std::make_unique<CholmodSolver>(-1, supernodalMinimumRows);
   }
   if (ordering == "amd")
   {
-    return std::make_unique<CholmodSolver>(CHOLMOD_AMD);
+    return std::make_unique<CholmodSolver>(CHOLMOD_AMD, supernodalMinimumRows);
   }
   if (ordering == "metis")
   {
-    return std::make_unique<CholmodSolver>(CHOLMOD_METIS);
+    return std::make_unique<CholmodSolver>(CHOLMOD_METIS, supernodalMinimumRows);
   }
   throw Error("unknown CHOLMOD ordering '" + ordering + "'; use auto, amd or metis");
 #else
   (void)ordering;
+  (void)supernodalMinimumRows;
   throw Error("CHOLMOD is not available: TubeMap was built without SuiteSparse (libsuitesparse-dev)");
 #endif
 }

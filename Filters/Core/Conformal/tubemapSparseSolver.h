@@ -56,8 +56,13 @@ std::unique_ptr<SparseLinearSolver> MakeLDLTSolver();
 // rule as MakeLDLTSolver. Offered for comparison (benchmark_solvers); about as fast as LDLT.
 std::unique_ptr<SparseLinearSolver> MakeLLTSolver();
 
-// CHOLMOD (SuiteSparse) supernodal Cholesky, through Eigen::CholmodSupernodalLLT, lower triangle
-// only. Compiled in only when CMake found CHOLMOD (TUBEMAP_HAVE_CHOLMOD, private to the core);
+// CHOLMOD (SuiteSparse) Cholesky LL', through Eigen::CholmodDecomposition, lower triangle only:
+// supernodal from supernodalMinimumRows rows, simplicial below (issue 21: at 49k rows, the sliced
+// 100k colon, Debian's CHOLMOD 3.0.14 spent more in the OpenMP regions it opens per supernode
+// than in arithmetic: 0.13-0.23 s per factorization against 0.04-0.07 s simplicial; at 218k rows
+// simplicial was still no slower under load, so the switch sits at 100k rows, measured on the
+// shared machine only). During each CHOLMOD call OpenMP's dynamic team sizing is on (see the
+// .cxx). Compiled in only when CMake found CHOLMOD (TUBEMAP_HAVE_CHOLMOD, private to the core);
 // HaveCholmod() says whether it was. The ordering is CHOLMOD's own, computed again at every
 // AnalyzePattern (it is fast: a few percent of one factorization):
 //   "auto"  CHOLMOD's default (AMD, and METIS as well when AMD's fill is high; the smaller wins),
@@ -68,7 +73,9 @@ std::unique_ptr<SparseLinearSolver> MakeLLTSolver();
 // (OpenBLAS on the CI image, scripts/setup.sh), held to one thread during each call.
 // Throws tubemap::Error when CHOLMOD is not compiled in or the ordering name is unknown.
 bool HaveCholmod();
-std::unique_ptr<SparseLinearSolver> MakeCholmodSolver(const std::string& ordering = "auto");
+constexpr Eigen::Index CholmodSupernodalMinimumRows = 100000;
+std::unique_ptr<SparseLinearSolver> MakeCholmodSolver(const std::string& ordering = "auto",
+  Eigen::Index supernodalMinimumRows = CholmodSupernodalMinimumRows);
 
 // Experimental, superseded by RicciFlowOptions::ReuseFactorization (which decides per Newton
 // step when an old factor is good enough): wraps `inner` (an SPD solver factory) so that the
