@@ -121,7 +121,9 @@ std::string DefaultSymmetricSolverName();
 // took 34 s of CPU at 1.62M (spinning threads), hence the one thread. With the reference BLAS
 // (before OpenBLAS was installed; fresh factorization every step) the two tied at 1.62M (110.9 s
 // ldlt, 110.7 s cholmod wall, 10 factorizations each). METIS ("cholmod-metis") costs 3 s per
-// analysis at 436k for a factor only about 15 % cheaper.
+// analysis at 436k for a factor only about 15 % cheaper. Since issue 21 (2026-12-25) CHOLMOD is
+// simplicial below CholmodSupernodalMinimumRows and runs its OpenMP regions with dynamic teams,
+// and the flow needs fewer factorizations: the table above is history (see the Conformal README).
 std::unique_ptr<SparseLinearSolver> MakeDefaultSymmetricSolver();
 
 // Eigen::SparseLU with COLAMD ordering: general square matrices (the non-symmetric mean-value
