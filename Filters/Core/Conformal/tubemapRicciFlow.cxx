@@ -471,6 +471,7 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
     rec.Degenerate = degenerate;
     const double tls = Now();
     double tFactor = 0.0;
+    double tTrialFlips = 0.0; // counted in FlipSeconds, not in LineSearchSeconds
     // The Newton matrix changes little from step to step (and a boundary split changes it in a
     // few rows only), so the last factorization preconditions CG on the current one instead of
     // a new factorization (inexact Newton: the linear residual is at most ForcingFactor times the
@@ -561,7 +562,8 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
         const double tf = Now();
         const Index trialFlipLimit = trial.HalfEdgeCount();
         const Index trialFlips = trial.FlipToDelaunay(uTrial, trialFlipLimit, false);
-        result.FlipSeconds += Now() - tf;
+        tTrialFlips = Now() - tf;
+        result.FlipSeconds += tTrialFlips;
         Index trialDegenerate = degenerate + 1;
         if (trialFlips < trialFlipLimit)
         {
@@ -635,7 +637,7 @@ RicciFlowResult RicciFlowToRectangle(const TriMesh& mesh, const std::vector<Inde
           << residual << ", tolerance " << options.Tolerance << ")";
       throw Error(msg.str());
     }
-    result.LineSearchSeconds += Now() - tls - tFactor;
+    result.LineSearchSeconds += Now() - tls - tFactor - tTrialFlips;
     rec.Damping = damping;
     rec.Seconds = Now() - tIteration;
     result.Trace.push_back(rec);
