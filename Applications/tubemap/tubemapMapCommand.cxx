@@ -86,7 +86,10 @@ void StagePolyData(OutputTransaction& output, const std::string& name, vtkPolyDa
     vtkNew<vtkXMLPolyDataWriter> w;
     w->SetInputData(data);
     w->WriteToOutputStringOn();
-    w->SetDataModeToBinary();
+    // Appended raw data, not inline base64: encoding the 97k-face colon map.vtp took 0.14 s
+    // inline and 0.023 s appended (7.5 MB instead of 10.0 MB), on the loaded 2-core machine.
+    w->SetDataModeToAppended();
+    w->EncodeAppendedDataOff();
     // LZ4 rather than VTK's default zlib: the 1.6M-face map.vtp took 6.8 s to write with zlib
     // and 2.1 s with LZ4 (133 MB instead of 102 MB; reading is as fast), on the loaded 2-core
     // machine.
@@ -108,6 +111,9 @@ void StagePNG(OutputTransaction& output, const std::string& name, vtkImageData* 
   vtkNew<vtkPNGWriter> w;
   w->SetInputData(image);
   w->WriteToMemoryOn();
+  // zlib level 1 instead of VTK's 5: the 2048-pixel map.png encoded in 0.17 s instead of 0.30 s,
+  // 21 % larger (the pixels are the same).
+  w->SetCompressionLevel(1);
   w->Write();
   vtkUnsignedCharArray* bytes = w->GetResult();
   if (w->GetErrorCode() != 0 || !bytes || bytes->GetNumberOfValues() == 0)

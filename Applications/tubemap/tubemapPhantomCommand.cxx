@@ -54,7 +54,11 @@ void WritePolyData(vtkPolyData* data, const std::string& path)
   vtkNew<vtkXMLPolyDataWriter> w;
   w->SetInputData(data);
   w->SetFileName(tmp.c_str());
-  w->SetDataModeToBinary();
+  // Appended raw LZ4, as map.vtp: `tubemap map` reads these, and decoding base64 zlib was a
+  // large part of its read time for the 1.6M-face surface.
+  w->SetDataModeToAppended();
+  w->EncodeAppendedDataOff();
+  w->SetCompressorTypeToLZ4();
   if (w->Write() != 1 || w->GetErrorCode() != 0)
   {
     std::remove(tmp.c_str());
