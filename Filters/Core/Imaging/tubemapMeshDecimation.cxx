@@ -108,6 +108,7 @@ public:
     // First in, first out within a bucket: ties (regular meshes) are then taken in the order
     // they were found instead of piling up around the latest collapse.
     Bucket& bucket = this->Buckets[b];
+    this->Last = &bucket;
     const Candidate c = bucket.Items[bucket.Head++];
     if (bucket.Head == bucket.Items.size())
     {
@@ -123,6 +124,16 @@ public:
     }
     --this->Count;
     return c;
+  }
+  // The entry `k` places behind the next one of the bucket popped last, or null: most pops come
+  // from that bucket, so its entries can be prefetched before they are popped.
+  const Candidate* Ahead(size_t k) const
+  {
+    if (!this->Last || this->Last->Head + k >= this->Last->Items.size())
+    {
+      return nullptr;
+    }
+    return &this->Last->Items[this->Last->Head + k];
   }
 
 private:
@@ -150,7 +161,20 @@ private:
   std::vector<Bucket> Buckets;
   std::vector<std::uint64_t> NonEmpty; // one bit per bucket
   size_t Count = 0;
-};}
+  const Bucket* Last = nullptr;
+};
+
+// What the queue's stale test and the retries read of a vertex, together: one cache line
+// instead of three arrays (most of the millions of popped entries are stale, each tested on
+// two random vertices).
+struct VertexState
+{
+  std::uint16_t Stamp = 0;
+  std::uint8_t Alive = 1;
+  std::uint8_t Refused = 0; // has a refused edge
+  std::uint8_t Boundary = 0;
+};
+}
 
 TriMesh LargestComponent(const TriMesh& mesh, Index* pieces)
 {
@@ -258,6 +282,25 @@ TriMesh DecimateMesh(const TriMesh& mesh, const DecimationOptions& options,
   std::vector<Vec3> P(mesh.Points.begin(), mesh.Points.end());
   std::vector<std::array<std::int32_t, 3>> F(static_cast<size_t>(nf));
   std::vector<std::vector<std::int32_t>> vf(static_cast<size_t>(nv));
+  {
+    // Each list sized once (a few growths per vertex were millions of allocations).
+    std::vector<std::int32_t> degree(static_cast<size_t>(nv), 0);
+    for (const Triangle& t : mesh.Triangles)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const Index v = t[static_cast<size_t>(c)];
+        if (v >= 0 && v < nv)
+        {
+          ++degree[static_cast<size_t>(v)];
+        }
+      }
+    }
+    for (Index v = 0; v < nv; ++v)
+    {
+      vf[static_cast<size_t>(v)].reserve(static_cast<size_t>(degree[static_cast<size_t>(v)]));
+    }
+  }
   for (Index f = 0; f < nf; ++f)
   {
     for (int c = 0; c < 3; ++c)
@@ -272,9 +315,7 @@ TriMesh DecimateMesh(const TriMesh& mesh, const DecimationOptions& options,
     }
   }
   std::vector<std::uint8_t> faceAlive(static_cast<size_t>(nf), 1);
-  std::vector<std::uint8_t> vertexAlive(static_cast<size_t>(nv), 1);
-  std::vector<std::uint16_t> stamp(static_cast<size_t>(nv), 0);
-  std::vector<std::uint8_t> refused(static_cast<size_t>(nv), 0); // has a refused edge
+  std::vector<VertexState> state(static_cast<size_t>(nv));
   std::vector<Quadric> Q(static_cast<size_t>(nv));
   for (Index f = 0; f < nf; ++f)
   {
@@ -314,8 +355,9 @@ TriMesh DecimateMesh(const TriMesh& mesh, const DecimationOptions& options,
   };
   // A vertex is on a boundary when some edge around it has one face: each neighbour then
   // appears once instead of twice in its faces.
+  std::vector<std::int32_t> seen;
   auto onBoundary = [&](std::int32_t v) {
-    std::vector<std::int32_t> seen;
+    seen.clear();
     for (std::int32_t f : vf[static_cast<size_t>(v)])
     {
       for (std::int32_t w : F[static_cast<size_t>(f)])
@@ -342,10 +384,9 @@ TriMesh DecimateMesh(const TriMesh& mesh, const DecimationOptions& options,
     }
     return false;
   };
-  std::vector<std::uint8_t> boundary(static_cast<size_t>(nv), 0);
   for (Index v = 0; v < nv; ++v)
   {
-    boundary[static_cast<size_t>(v)] = onBoundary(static_cast<std::int32_t>(v)) ? 1 : 0;
+    state[static_cast<size_t>(v)].Boundary = onBoundary(static_cast<std::int32_t>(v)) ? 1 : 0;
   }
 
   auto placement = [&](std::int32_t u, std::int32_t v, Vec3& x) -> double {
@@ -387,13 +428,14 @@ TriMesh DecimateMesh(const TriMesh& mesh, const DecimationOptions& options,
 
   CostBuckets heap;
   auto push = [&](std::int32_t u, std::int32_t v) {
-    if (boundary[static_cast<size_t>(u)] || boundary[static_cast<size_t>(v)])
+    const VertexState& su = state[static_cast<size_t>(u)];
+    const VertexState& sv = state[static_cast<size_t>(v)];
+    if (su.Boundary || sv.Boundary)
     {
       return;
     }
     Vec3 x;
-    const Candidate c{ static_cast<float>(placement(u, v, x)), u, v, stamp[static_cast<size_t>(u)],
-      stamp[static_cast<size_t>(v)] };
+    const Candidate c{ static_cast<float>(placement(u, v, x)), u, v, su.Stamp, sv.Stamp };
     heap.Push(c);
   };
   for (Index f = 0; f < nf; ++f)
@@ -416,9 +458,30 @@ TriMesh DecimateMesh(const TriMesh& mesh, const DecimationOptions& options,
   while (faces > options.TargetFaces && !heap.Empty())
   {
     const Candidate cand = heap.Pop();
+    // Prefetches (the loop is bound by cache misses): the vertex states of an entry 16 pops
+    // ahead, and, 4 pops ahead, the face list and the geometry of an entry that looks current.
+    if (const Candidate* far = heap.Ahead(16))
+    {
+      __builtin_prefetch(&state[static_cast<size_t>(far->U)]);
+      __builtin_prefetch(&state[static_cast<size_t>(far->V)]);
+      __builtin_prefetch(&vf[static_cast<size_t>(far->U)]);
+    }
+    if (const Candidate* near = heap.Ahead(4))
+    {
+      const VertexState& nu = state[static_cast<size_t>(near->U)];
+      if (nu.Alive && nu.Stamp == near->StampU)
+      {
+        __builtin_prefetch(vf[static_cast<size_t>(near->U)].data());
+        __builtin_prefetch(&P[static_cast<size_t>(near->U)]);
+        __builtin_prefetch(&P[static_cast<size_t>(near->V)]);
+        __builtin_prefetch(&Q[static_cast<size_t>(near->U)]);
+        __builtin_prefetch(&Q[static_cast<size_t>(near->V)]);
+      }
+    }
     const std::int32_t u = cand.U, v = cand.V;
-    if (!vertexAlive[static_cast<size_t>(u)] || !vertexAlive[static_cast<size_t>(v)] ||
-      stamp[static_cast<size_t>(u)] != cand.StampU || stamp[static_cast<size_t>(v)] != cand.StampV)
+    const VertexState& su = state[static_cast<size_t>(u)];
+    const VertexState& sv = state[static_cast<size_t>(v)];
+    if (!su.Alive || !sv.Alive || su.Stamp != cand.StampU || sv.Stamp != cand.StampV)
     {
       continue; // stale
     }
@@ -471,7 +534,7 @@ TriMesh DecimateMesh(const TriMesh& mesh, const DecimationOptions& options,
     if (!topologyOk)
     {
       ++report.RefusedTopology;
-      refused[static_cast<size_t>(u)] = refused[static_cast<size_t>(v)] = 1;
+      state[static_cast<size_t>(u)].Refused = state[static_cast<size_t>(v)].Refused = 1;
       continue;
     }
     // Geometry: no flip around both end points, and no new sliver: the worst quality of the
@@ -520,7 +583,7 @@ TriMesh DecimateMesh(const TriMesh& mesh, const DecimationOptions& options,
     if (!geometryOk)
     {
       ++report.RefusedGeometry;
-      refused[static_cast<size_t>(u)] = refused[static_cast<size_t>(v)] = 1;
+      state[static_cast<size_t>(u)].Refused = state[static_cast<size_t>(v)].Refused = 1;
       continue;
     }
 
@@ -548,10 +611,10 @@ TriMesh DecimateMesh(const TriMesh& mesh, const DecimationOptions& options,
     }
     vf[static_cast<size_t>(v)].clear();
     vf[static_cast<size_t>(v)].shrink_to_fit();
-    vertexAlive[static_cast<size_t>(v)] = 0;
+    state[static_cast<size_t>(v)].Alive = 0;
     P[static_cast<size_t>(u)] = x;
     Q[static_cast<size_t>(u)] += Q[static_cast<size_t>(v)];
-    ++stamp[static_cast<size_t>(u)];
+    ++state[static_cast<size_t>(u)].Stamp;
     faces -= 2;
     ++report.Collapses;
     report.MaxQuadricError = std::max(report.MaxQuadricError, cost);
@@ -564,9 +627,9 @@ TriMesh DecimateMesh(const TriMesh& mesh, const DecimationOptions& options,
     }
     for (std::int32_t w : nbU)
     {
-      if (refused[static_cast<size_t>(w)])
+      if (state[static_cast<size_t>(w)].Refused)
       {
-        refused[static_cast<size_t>(w)] = 0;
+        state[static_cast<size_t>(w)].Refused = 0;
         neighbours(w, nbV);
         for (std::int32_t z : nbV)
         {
