@@ -129,9 +129,9 @@ int vtkTubeMapContextPreservingMap::RequestData(
       "input port 2", lo);
     const Skeleton3 c = ToSkeleton3(centerline);
     Index triangulated = 0;
-    const TriMesh triangles = ToTriMesh(mesh, &triangulated);
-    const ContextPreservingMapResult r =
-      ComputeContextPreservingMap(triangles, c.Points, c.Radius, options, MakeProgress(this));
+    TriMesh triangles = ToTriMesh(mesh, &triangulated);
+    const ContextPreservingMapResult r = ComputeContextPreservingMap(
+      std::move(triangles), c.Points, c.Radius, options, MakeProgress(this));
 
     outputs[MapPort]->ShallowCopy(MapMesh(r, r.Map));
     outputs[RectanglePort]->ShallowCopy(MapMesh(r, r.Rectangle));

@@ -208,7 +208,7 @@ Polyline2 ComposeRectangleMaps(const TriMesh& s1, const Polyline2& d1,
 
 namespace
 {
-ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh, const Polyline3& centerline,
+ContextPreservingMapResult ComputeInMillimetres(TriMesh mesh, const Polyline3& centerline,
   const std::vector<double>& radius, const ContextPreservingMapOptions& options,
   const ProgressCallback& progress);
 
@@ -307,22 +307,22 @@ void ScaleResult(ContextPreservingMapResult& r, int f)
 namespace
 {
 // Every length is brought to mm (MillimetreExponent), the map computed, and scaled back.
-ContextPreservingMapResult ComputeScaled(const TriMesh& mesh, const Polyline3& centerline,
+// The mesh is taken by value and scaled in place (no second copy).
+ContextPreservingMapResult ComputeScaled(TriMesh mesh, const Polyline3& centerline,
   const std::vector<double>& radius, const ContextPreservingMapOptions& options,
   const ProgressCallback& progress)
 {
   const int k = MillimetreExponent(mesh.Points);
   if (k == 0)
   {
-    return ComputeInMillimetres(mesh, centerline, radius, options, progress);
+    return ComputeInMillimetres(std::move(mesh), centerline, radius, options, progress);
   }
-  TriMesh m = mesh;
-  ScalePoints(m.Points, k);
+  ScalePoints(mesh.Points, k);
   Polyline3 c = centerline;
   ScalePoints(c, k);
   std::vector<double> rad = radius;
   ScaleValues(rad, k);
-  ContextPreservingMapResult r = ComputeInMillimetres(m, c, rad, options, progress);
+  ContextPreservingMapResult r = ComputeInMillimetres(std::move(mesh), c, rad, options, progress);
   ScaleResult(r, -k);
   r.UnitScale = ScaleBy(1.0, k);
   return r;
@@ -361,6 +361,13 @@ ContextPreservingMapResult ComputeContextPreservingMap(const TriMesh& mesh,
   const Polyline3& centerline, const std::vector<double>& radius,
   const ContextPreservingMapOptions& options, const ProgressCallback& progress)
 {
+  return ComputeContextPreservingMap(TriMesh(mesh), centerline, radius, options, progress);
+}
+
+ContextPreservingMapResult ComputeContextPreservingMap(TriMesh&& mesh,
+  const Polyline3& centerline, const std::vector<double>& radius,
+  const ContextPreservingMapOptions& options, const ProgressCallback& progress)
+{
   // Before the mesh is brought to mm: a centerline in other units than its mesh would otherwise
   // be scaled by the mesh's factor and sent on, 1000 times too large or too small.
   if (options.CheckCenterline)
@@ -375,8 +382,7 @@ ContextPreservingMapResult ComputeContextPreservingMap(const TriMesh& mesh,
   if (frame.Translated())
   {
     const Vec3& centre = frame.Origin;
-    TriMesh m = mesh;
-    for (Vec3& p : m.Points)
+    for (Vec3& p : mesh.Points)
     {
       p -= centre;
     }
@@ -385,17 +391,17 @@ ContextPreservingMapResult ComputeContextPreservingMap(const TriMesh& mesh,
     {
       p -= centre;
     }
-    ContextPreservingMapResult r = ComputeScaled(m, c, radius, options, progress);
+    ContextPreservingMapResult r = ComputeScaled(std::move(mesh), c, radius, options, progress);
     TranslateResult(r, centre);
     r.FrameOrigin = centre;
     return r;
   }
-  return ComputeScaled(mesh, centerline, radius, options, progress);
+  return ComputeScaled(std::move(mesh), centerline, radius, options, progress);
 }
 
 namespace
 {
-ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh,
+ContextPreservingMapResult ComputeInMillimetres(TriMesh mesh,
   const Polyline3& inputCenterline, const std::vector<double>& inputRadius,
   const ContextPreservingMapOptions& options, const ProgressCallback& progress)
 {
@@ -422,6 +428,7 @@ ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh,
   // Mesh preparation. Isolated non-manifold edges and vertices (decimators leave them) are
   // repaired like handles; r.Input stays the report of the input as given.
   PreparedMesh prepared = ValidateAndRepairNonManifold(mesh, options.Repair, {}, part(0.0, 0.03));
+  mesh = TriMesh(); // the validated copy replaces the input from here on
   r.Input = prepared.Input;
   r.NonManifold = std::move(prepared.NonManifold);
   MeshValidation& validation = prepared.Validation;
@@ -434,7 +441,9 @@ ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh,
     throw Error("input mesh: " + problems + after);
   }
   stage("validation");
-  TriMesh closed = validation.Mesh;
+  // Moved, not copied: the validated mesh is not used again (one copy less of a large mesh
+  // held through the Ricci flows).
+  TriMesh closed = std::move(validation.Mesh);
   if (options.Repair)
   {
     r.Repair = RepairTopology(closed, {}, part(0.03, 0.08));
@@ -493,6 +502,7 @@ ContextPreservingMapResult ComputeInMillimetres(const TriMesh& mesh,
     closed, r.Layout.Resampled.Points, r.Layout.Final.Points, options.Boundary, part(0.15, 0.25));
   r.BoundarySelfIntersections =
     FindPolygonSelfIntersections(r.Boundary.Boundary.Points).Count;
+  closed = TriMesh(); // the sliced mesh replaces it from here on: freed before the flows
   stage("boundary");
   const SlicedSurface& s1 = r.Boundary.Sliced;
   const std::vector<Index>& loop = s1.BoundaryLoop;

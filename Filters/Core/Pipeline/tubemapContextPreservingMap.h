@@ -129,6 +129,11 @@ struct ContextPreservingMapResult
 ContextPreservingMapResult ComputeContextPreservingMap(const TriMesh& mesh,
   const Polyline3& centerline, const std::vector<double>& radius = {},
   const ContextPreservingMapOptions& options = {}, const ProgressCallback& progress = {});
+// The same, consuming the mesh: it is freed once validated, so a large input is not held
+// through the Ricci flows (the peak memory of the map).
+ContextPreservingMapResult ComputeContextPreservingMap(TriMesh&& mesh,
+  const Polyline3& centerline, const std::vector<double>& radius = {},
+  const ContextPreservingMapOptions& options = {}, const ProgressCallback& progress = {});
 
 // An alternative composition, kept for comparison and tests: h computed on S1's mesh (D1 -> D2'
 // with the boundary correspondence) and each h-image located in S2's D2 layout. S1 with its D1
