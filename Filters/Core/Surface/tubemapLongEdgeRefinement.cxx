@@ -61,8 +61,10 @@ LongEdgeRefinement RefineLongEdges(const TriMesh& mesh, const LongEdgeRefinement
   }
   LongEdgeRefinement r;
   r.Mesh = mesh;
-  std::unordered_map<std::uint64_t, std::vector<Index>> edgeFaces;
-  edgeFaces.reserve(3 * mesh.Triangles.size() / 2 + 16);
+  // The edges' lengths from a sorted key list: most meshes have no long edge, and the edge-face
+  // map below (an allocation per edge) cost seconds on a 1.6M-face mesh for the median alone.
+  std::vector<std::uint64_t> keys;
+  keys.reserve(3 * mesh.Triangles.size());
   for (std::size_t f = 0; f < mesh.Triangles.size(); ++f)
   {
     const Triangle& t = mesh.Triangles[f];
@@ -76,21 +78,25 @@ LongEdgeRefinement RefineLongEdges(const TriMesh& mesh, const LongEdgeRefinement
     }
     for (int i = 0; i < 3; ++i)
     {
-      edgeFaces[Key(t[i], t[(i + 1) % 3])].push_back(static_cast<Index>(f));
+      keys.push_back(Key(t[i], t[(i + 1) % 3]));
     }
   }
-  if (edgeFaces.empty())
+  if (keys.empty())
   {
     return r;
   }
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
   std::vector<double> lengths;
-  lengths.reserve(edgeFaces.size());
-  for (const auto& e : edgeFaces)
+  lengths.reserve(keys.size());
+  for (const std::uint64_t k : keys)
   {
-    const Index a = static_cast<Index>(e.first >> 32);
-    const Index b = static_cast<Index>(e.first & 0xffffffffu);
+    const Index a = static_cast<Index>(k >> 32);
+    const Index b = static_cast<Index>(k & 0xffffffffu);
     lengths.push_back((mesh.Points[a] - mesh.Points[b]).norm());
   }
+  keys = std::vector<std::uint64_t>();
+  // The largest and the median are values, whatever the order of the edges.
   r.LongestBefore = *std::max_element(lengths.begin(), lengths.end());
   std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
   r.MedianEdgeLength = lengths[lengths.size() / 2];
@@ -99,6 +105,18 @@ LongEdgeRefinement RefineLongEdges(const TriMesh& mesh, const LongEdgeRefinement
   if (!(r.LongestBefore > r.Threshold))
   {
     return r;
+  }
+  lengths = std::vector<double>();
+
+  std::unordered_map<std::uint64_t, std::vector<Index>> edgeFaces;
+  edgeFaces.reserve(3 * mesh.Triangles.size() / 2 + 16);
+  for (std::size_t f = 0; f < mesh.Triangles.size(); ++f)
+  {
+    const Triangle& t = mesh.Triangles[f];
+    for (int i = 0; i < 3; ++i)
+    {
+      edgeFaces[Key(t[i], t[(i + 1) % 3])].push_back(static_cast<Index>(f));
+    }
   }
 
   Polyline3& P = r.Mesh.Points;
