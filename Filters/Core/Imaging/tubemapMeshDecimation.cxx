@@ -556,7 +556,6 @@ TriMesh DecimateMesh(const TriMesh& mesh, const DecimationOptions& options,
           before[c] = P[static_cast<size_t>(t[static_cast<size_t>(c)])];
           after[c] = (t[static_cast<size_t>(c)] == u || t[static_cast<size_t>(c)] == v) ? x : before[c];
         }
-        worstBefore = std::min(worstBefore, Quality(before[0], before[1], before[2]));
         if (f == edgeFaces[0] || f == edgeFaces[1])
         {
           continue; // removed by the collapse
@@ -576,9 +575,19 @@ TriMesh DecimateMesh(const TriMesh& mesh, const DecimationOptions& options,
         break;
       }
     }
-    if (geometryOk && worstAfter < options.MinTriangleQuality && worstAfter < worstBefore)
+    if (geometryOk && worstAfter < options.MinTriangleQuality)
     {
-      geometryOk = false;
+      // The quality before is needed only now (rarely): the same faces, in the same order.
+      for (std::int32_t w : { u, v })
+      {
+        for (std::int32_t f : vf[static_cast<size_t>(w)])
+        {
+          const auto& t = F[static_cast<size_t>(f)];
+          worstBefore = std::min(worstBefore,
+            Quality(P[static_cast<size_t>(t[0])], P[static_cast<size_t>(t[1])], P[static_cast<size_t>(t[2])]));
+        }
+      }
+      geometryOk = !(worstAfter < worstBefore);
     }
     if (!geometryOk)
     {
