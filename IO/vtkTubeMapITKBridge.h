@@ -57,8 +57,9 @@ private:
   int Saved = -1;
 };
 
-// Copies voxels, origin, spacing and direction matrix (patient LPS world coordinates) into
-// `output`; the scalars are a float array named `scalarName`.
+// Moves the voxels (the buffer itself when the image owns it: the image must not be used
+// afterwards) and copies origin, spacing and direction matrix (patient LPS world coordinates)
+// into `output`; the scalars are a float array named `scalarName`.
 void ToVTK(HUImage* image, vtkImageData* output, const char* scalarName);
 
 // What both readers' RequestInformation publish about the volume they read (`image`): whole
