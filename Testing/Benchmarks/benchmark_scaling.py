@@ -51,7 +51,14 @@ peaks' slopes (0.4-0.7) are below 1 because each includes the 75-80 MiB resident
 measurable. triangulation, ricci_target and metrics grow 0: they fit in what was already resident
 (heap ricci_surface freed and glibc kept). wait4's ru_maxrss said 914 MiB at 1.62M: lowered by the
 --stage-memory resets, which is why the process peak is report.json's peak_rss_mib.
-docs/images/scaling.png is this run (seconds, peak and growth per stage).
+docs/images/scaling.png was this run (seconds, peak and growth per stage) until 2026-12-25.
+Re-measured 2026-12-25 05:53 UTC at 5a42bae (issue 21, pipeperf branch: input consumed and
+intermediate meshes freed before the flows, sorted-key long-edge pass; Ricci flow unchanged),
+the 2-core machine loaded by other builds (1-minute load 6.8-7.5: wall times 2-4 times the
+idle ones): 1.62M faces 111.8 s wall / 51.1 s CPU, process peak 1563 MiB (1736 MiB with main's
+build at 6796eb9 in the same hour, the same phantom); repair peak 661 -> 389 MiB, boundary 772 -> 659
+MiB; 0 flipped triangles at every level. docs/images/scaling.png is now that run (the load is in
+its title); Testing/Benchmarks/results-2026-12-25-pipeperf.json has the record.
 History at 1.62M faces: 160.8 s wall, 1811 MiB (2026-12-14, Eigen LDLT refactored every Newton
 step, zlib output); 47.0 s (CHOLMOD, stale factor, LZ4); 40.9 s at 308b270 but with 6 flipped
 triangles after the spacing change c6cd088, which the correspondence smoothing (c105e47) removed.
@@ -233,7 +240,11 @@ def plot(record, path):
     ax.set_yscale("log")
     ax.set_xlabel("faces of the closed phantom surface")
     ax.set_ylabel("seconds")
-    ax.set_title(f"tubemap map --no-render, per stage ({record['threads']} threads)")
+    # The machine's load belongs with every figure: timings on the shared 2-core machine vary
+    # several-fold with it.
+    loads = [c["load_average_1min_after"] for c in ok if "load_average_1min_after" in c]
+    load = f", load {min(loads):.1f}-{max(loads):.1f}" if loads else ""
+    ax.set_title(f"tubemap map --no-render, per stage ({record['threads']} threads{load})")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7, loc="upper left")
     # Memory per stage (tubemapStageMemory.h): the peak resident during the stage, and its
