@@ -257,33 +257,15 @@ LumenCenterline ExtractLumenCenterline(const std::uint8_t* mask, const ImagingGr
   // --- 1. Distance from boundary, turned into the penalty P = (Dmax / D)^p in place. ------------
   std::vector<float> pen = DistanceToBackground(in.data(), cd, grid.Spacing, threads,
     [&](double f) { return !progress || progress(0.3 * f); });
-  // The deepest voxel: the first of the largest distance (chunks reduced in a fixed way, so
-  // the same voxel whatever the thread count).
   double dmax = 0.0;
   Index deepest = -1;
+  for (Index v = 0; v < cn; ++v)
   {
-    std::mutex m;
-    ImagingParallelFor(
-      cn,
-      [&](Index v0, Index v1) {
-        double best = 0.0;
-        Index at = -1;
-        for (Index v = v0; v < v1; ++v)
-        {
-          if (pen[static_cast<size_t>(v)] > best)
-          {
-            best = pen[static_cast<size_t>(v)];
-            at = v;
-          }
-        }
-        std::lock_guard<std::mutex> lock(m);
-        if (at >= 0 && (best > dmax || (best == dmax && (deepest < 0 || at < deepest))))
-        {
-          dmax = best;
-          deepest = at;
-        }
-      },
-      threads);
+    if (pen[static_cast<size_t>(v)] > dmax)
+    {
+      dmax = pen[static_cast<size_t>(v)];
+      deepest = v;
+    }
   }
   const double p = options.PenaltyExponent;
   ImagingParallelFor(
@@ -331,9 +313,6 @@ LumenCenterline ExtractLumenCenterline(const std::uint8_t* mask, const ImagingGr
   }
 
   std::vector<float> dist(static_cast<size_t>(cn), std::numeric_limits<float>::infinity());
-  // The voxels a sweep gave a distance: the next sweep resets those alone (the lumen is a few
-  // percent of the crop, whose distance array is hundreds of MB).
-  std::vector<std::uint32_t> touched;
   // Single-source shortest paths over the 26-connected lumen from `root`: a step costs its length
   // (penalized = false: the geodesic distance of the end-point sweep) or its length times the
   // mean penalty of its two voxels. Stops once `target` (>= 0) is settled; otherwise runs over the
@@ -351,33 +330,17 @@ LumenCenterline ExtractLumenCenterline(const std::uint8_t* mask, const ImagingGr
     stepMax = std::max(stepMax, stepLength[n]);
   }
   float penMax = 1.0f;
+  for (Index v = 0; v < cn; ++v)
   {
-    std::mutex m;
-    ImagingParallelFor(
-      cn,
-      [&](Index v0, Index v1) {
-        float chunkMax = 1.0f;
-        for (Index v = v0; v < v1; ++v)
-        {
-          if (in[static_cast<size_t>(v)])
-          {
-            chunkMax = std::max(chunkMax, pen[static_cast<size_t>(v)]);
-          }
-        }
-        std::lock_guard<std::mutex> lock(m);
-        penMax = std::max(penMax, chunkMax);
-      },
-      threads);
+    if (in[static_cast<size_t>(v)])
+    {
+      penMax = std::max(penMax, pen[static_cast<size_t>(v)]);
+    }
   }
   auto shortest = [&](Index root, bool penalized, Index target, Index& settled, double p0,
                     double p1) -> Index {
     using Entry = std::pair<float, std::uint32_t>;
-    for (std::uint32_t v : touched)
-    {
-      dist[v] = std::numeric_limits<float>::infinity();
-    }
-    touched.clear();
-    touched.push_back(static_cast<std::uint32_t>(root));
+    std::fill(dist.begin(), dist.end(), std::numeric_limits<float>::infinity());
     settled = 0;
     Index farthest = root;
     float farthestDist = 0.0f;
@@ -409,10 +372,6 @@ LumenCenterline ExtractLumenCenterline(const std::uint8_t* mask, const ImagingGr
         const float nd = du + static_cast<float>(w);
         if (nd < dist[static_cast<size_t>(v)])
         {
-          if (std::isinf(dist[static_cast<size_t>(v)]))
-          {
-            touched.push_back(static_cast<std::uint32_t>(v));
-          }
           dist[static_cast<size_t>(v)] = nd;
           push(v, nd);
         }
