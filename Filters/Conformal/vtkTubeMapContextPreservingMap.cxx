@@ -9,6 +9,8 @@
 #include "tubemapArrayNames.h"
 #include "tubemapContextPreservingMap.h"
 
+#include <utility>
+
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
