@@ -125,104 +125,74 @@ using LLTSolver = SimplicialSolver<
   Eigen::SimplicialLLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>>, false>;
 
 #ifdef TUBEMAP_HAVE_CHOLMOD
-// CHOLMOD's supernodal kernels call the system BLAS. When that is OpenBLAS (Debian's
-// libopenblas0-pthread), its threads are set to one for the duration of a CHOLMOD call and
-// restored after: with two threads the 1.62M-face flow took 34 s of CPU instead of 20.6 s (its
-// threads spin) and threaded BLAS sums need not be reproducible bit for bit. The functions are
-// looked up at run time, so nothing links against OpenBLAS, and the caller's own BLAS threads
-// (numpy in the same Python process) are left as they were.
-class SingleThreadedBlas
+// A process-wide integer setting of a library that CHOLMOD uses, read and written through
+// functions looked up at run time (nothing links against those libraries): set to Value for the
+// scope of a CHOLMOD call and restored after, so the caller's own setting is left as it was.
+class ScopedRuntimeSetting
 {
 public:
-  SingleThreadedBlas()
-  {
-    static const Functions f = Lookup();
-    if (f.Get && f.Set)
-    {
-      this->Set = f.Set;
-      this->Saved = f.Get();
-      if (this->Saved != 1)
-      {
-        f.Set(1);
-      }
-    }
-  }
-  ~SingleThreadedBlas()
-  {
-    if (this->Set && this->Saved != 1)
-    {
-      this->Set(this->Saved);
-    }
-  }
-  SingleThreadedBlas(const SingleThreadedBlas&) = delete;
-  SingleThreadedBlas& operator=(const SingleThreadedBlas&) = delete;
-
-private:
   struct Functions
   {
     int (*Get)() = nullptr;
     void (*Set)(int) = nullptr;
   };
-  static Functions Lookup()
+  static Functions Lookup(const char* getName, const char* setName)
   {
     Functions f;
-    f.Get = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
-    f.Set = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+    f.Get = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, getName));
+    f.Set = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, setName));
     return f;
   }
-  void (*Set)(int) = nullptr;
-  int Saved = 1;
+  ScopedRuntimeSetting(const Functions& f, int value)
+  {
+    if (f.Get && f.Set)
+    {
+      this->Saved = f.Get();
+      if (this->Saved != value)
+      {
+        this->Set = f.Set;
+        f.Set(value);
+      }
+    }
+  }
+  ~ScopedRuntimeSetting()
+  {
+    if (this->Set)
+    {
+      this->Set(this->Saved);
+    }
+  }
+  ScopedRuntimeSetting(const ScopedRuntimeSetting&) = delete;
+  ScopedRuntimeSetting& operator=(const ScopedRuntimeSetting&) = delete;
+
+private:
+  void (*Set)(int) = nullptr; // set only when the value was changed
+  int Saved = 0;
 };
+
+// CHOLMOD's supernodal kernels call the system BLAS. When that is OpenBLAS (Debian's
+// libopenblas0-pthread), its threads are set to one for the duration of a CHOLMOD call: with two
+// threads the 1.62M-face flow took 34 s of CPU instead of 20.6 s (its threads spin) and threaded
+// BLAS sums need not be reproducible bit for bit. The caller's own BLAS threads (numpy in the
+// same Python process) are restored after.
+const ScopedRuntimeSetting::Functions& OpenBlasThreads()
+{
+  static const auto f =
+    ScopedRuntimeSetting::Lookup("openblas_get_num_threads", "openblas_set_num_threads");
+  return f;
+}
 
 // CHOLMOD's supernodal kernels (Debian's libcholmod3) run OpenMP regions with a fixed team of 4
 // threads: on 2 cores shared with other work the team's barriers made a factorization at 436k
 // faces take 6.3 s of wall time instead of 3.7 s with one thread. OpenMP's dynamic adjustment
 // (omp_set_dynamic, a per-thread setting) is switched on for the duration of a CHOLMOD call and
 // restored after: the runtime then sizes each team to the idle cores. Those regions only zero,
-// scatter and assemble disjoint entries, so the factor does not depend on the team size. Looked
-// up at run time, like the BLAS calls above: nothing links against libgomp itself.
-class DynamicOpenMPThreads
+// scatter and assemble disjoint entries, so the factor does not depend on the team size.
+const ScopedRuntimeSetting::Functions& OpenMPDynamic()
 {
-public:
-  DynamicOpenMPThreads()
-  {
-    static const Functions f = Lookup();
-    if (f.Get && f.Set)
-    {
-      this->Set = f.Set;
-      this->Saved = f.Get();
-      if (!this->Saved)
-      {
-        f.Set(1);
-      }
-    }
-  }
-  ~DynamicOpenMPThreads()
-  {
-    if (this->Set && !this->Saved)
-    {
-      this->Set(0);
-    }
-  }
-  DynamicOpenMPThreads(const DynamicOpenMPThreads&) = delete;
-  DynamicOpenMPThreads& operator=(const DynamicOpenMPThreads&) = delete;
-
-private:
-  struct Functions
-  {
-    int (*Get)() = nullptr;
-    void (*Set)(int) = nullptr;
-  };
-  static Functions Lookup()
-  {
-    Functions f;
-    f.Get = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "omp_get_dynamic"));
-    f.Set = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "omp_set_dynamic"));
-    return f;
-  }
-  void (*Set)(int) = nullptr;
-  int Saved = 1;
-};
+  static const auto f = ScopedRuntimeSetting::Lookup("omp_get_dynamic", "omp_set_dynamic");
+  return f;
+}
 
 class CholmodSolver final : public SparseLinearSolver
 {
@@ -247,8 +217,8 @@ public:
     // arithmetic (0.13-0.23 s per factorization against 0.04-0.07 s simplicial, issue 21).
     this->Solver.setMode(A.rows() < this->SupernodalMinimumRows ? Eigen::CholmodSimplicialLLt
                                                                 : Eigen::CholmodSupernodalLLt);
-    const SingleThreadedBlas blas;
-    const DynamicOpenMPThreads omp;
+    const ScopedRuntimeSetting blas(OpenBlasThreads(), 1);
+    const ScopedRuntimeSetting omp(OpenMPDynamic(), 1);
     this->Solver.analyzePattern(A);
     if (this->Solver.info() != Eigen::Success)
     {
@@ -262,14 +232,14 @@ public:
     {
       return false;
     }
-    const SingleThreadedBlas blas;
-    const DynamicOpenMPThreads omp;
+    const ScopedRuntimeSetting blas(OpenBlasThreads(), 1);
+    const ScopedRuntimeSetting omp(OpenMPDynamic(), 1);
     this->Solver.factorize(A);
     return this->Solver.info() == Eigen::Success;
   }
   Eigen::MatrixXd Solve(const Eigen::MatrixXd& b) const override
   {
-    const SingleThreadedBlas blas;
+    const ScopedRuntimeSetting blas(OpenBlasThreads(), 1);
     return this->Solver.solve(b);
   }
 
