@@ -16,10 +16,13 @@ Checked on the phantom and, when present, the real colon (gca-colon in TUBEMAP_D
     8 mm, to the map), i.e. the aspect a round polyp takes on the map, nearer 1 at k = pi.
 Issue 21 asks for the ratio within 10 % and mean |mu| <= 0.15 at k = pi, asserted on the phantom
 (measured 2026-12-25: ratio 0.997, mean |mu| 0.145). The real colon reaches the ratio (0.952) but
-not the |mu| (0.178, with a mean shrink factor of 0.92: the ribbon's width follows the measured
-radius, pi r, not the wall's actual circumference, which for a flattened, haustrated section is
-not 2 pi r); its bounds are what the method reaches, with a margin, and the issue's targets are
-printed."""
+not the |mu| (0.178, with a mean shrink factor of 0.92). Measured 2026-12-25 (helper ribbon2): a
+half-width matched to the measured cross-section perimeter gives 0.179, a finer target 0.175, the
+surface's own rectangle map has 0.048; the rest comes from the boundary correspondence (each
+boundary vertex at its skeleton parameter: the two rectangles' coordinates along the tube drift
+apart by up to one circumference, and the map between them stretches along or across the
+skeleton; sliding the vertices to match gives 0.065, but moves them 29 mm on average). Its bounds
+are what the method reaches, with a margin, and the issue's targets are printed."""
 import csv
 import json
 import math
