@@ -72,36 +72,31 @@ print("phantom CT: %d x %d x %d = %.1f M voxels at %.3f mm: %.2f s (not part of 
       % (dims[0], dims[1], dims[2], dims[0] * dims[1] * dims[2] / 1e6, spacing, stages["phantom"]))
 print("peak memory after the phantom: %.0f MB" % peak_mb())
 
-t = time.time()
-seg = tubemap.vtkTubeMapLumenSegmentation()
-seg.SetInputData(ct)
-seg.Update()
-mask = seg.GetOutput()
-stages["segmentation"] = time.time() - t
-if mask.GetNumberOfPoints() == 0:
-    sys.exit("segmentation failed")
+
+def run_stage(name, algorithm, data, produced):
+    """Runs one imaging filter on data, timed into stages[name]; exits when its output is empty
+    (produced(output) == 0)."""
+    t = time.time()
+    algorithm.SetInputData(data)
+    algorithm.Update()
+    output = algorithm.GetOutput()
+    stages[name] = time.time() - t
+    if produced(output) == 0:
+        sys.exit("%s failed" % name)
+    return output
+
+
+mask = run_stage("segmentation", tubemap.vtkTubeMapLumenSegmentation(), ct,
+                 lambda d: d.GetNumberOfPoints())
 print("segmentation: %.2f s (%s)" % (stages["segmentation"], field(mask, "LumenSegmentation.Summary")))
 
-t = time.time()
-surf = tubemap.vtkTubeMapLumenSurface()
-surf.SetInputData(mask)
-surf.Update()
-mesh = surf.GetOutput()
-stages["surface"] = time.time() - t
-if mesh.GetNumberOfPolys() == 0:
-    sys.exit("surface failed")
+mesh = run_stage("surface", tubemap.vtkTubeMapLumenSurface(), mask, lambda d: d.GetNumberOfPolys())
 print("surface: %.2f s: %d contour faces -> %d faces, genus %d; %s"
       % (stages["surface"], field(mesh, "LumenSurface.ContourFaces"), mesh.GetNumberOfPolys(),
          field(mesh, "LumenSurface.GenusAfter"), field(mesh, "LumenSurface.Timing")))
 
-t = time.time()
-cl = tubemap.vtkTubeMapCenterlineExtraction()
-cl.SetInputData(mask)
-cl.Update()
-line = cl.GetOutput()
-stages["centerline"] = time.time() - t
-if line.GetNumberOfPoints() == 0:
-    sys.exit("centerline failed")
+line = run_stage("centerline", tubemap.vtkTubeMapCenterlineExtraction(), mask,
+                 lambda d: d.GetNumberOfPoints())
 print("centerline: %.2f s (%s; %s)" % (stages["centerline"], field(line, "CenterlineExtraction.Summary"),
                                        field(line, "CenterlineExtraction.Timing")))
 
