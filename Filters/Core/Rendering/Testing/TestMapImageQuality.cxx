@@ -63,21 +63,33 @@ Steps CountSteps(const MapImage& im, double uMin, double uMax, double near = 0.5
   }
   return out;
 }
-}
 
-TEST(MapImageQuality, SmoothBentTubeHasNoBrightnessSteps)
+// Half a circle of bend radius 45 mm, tube radius 14 mm (the bends of issue 17's S), the scene
+// of the step tests.
+MapTestSceneOptions BentTubeOptions()
 {
-  // Half a circle of bend radius 45 mm, tube radius 14 mm (the bends of issue 17's S).
   MapTestSceneOptions o;
   o.Radius = 14.0;
   o.BendRadius = 45.0;
   o.Length = M_PI * 45.0;
   o.Jitter = 0.3;
+  return o;
+}
+
+MapImage RenderAt(const MapTestScene& scene, const MapVolume& volume, int longerSidePixels)
+{
+  MapRenderOptions r;
+  r.LongerSidePixels = longerSidePixels;
+  return RenderMap(scene.Map, &volume, r, 2);
+}
+}
+
+TEST(MapImageQuality, SmoothBentTubeHasNoBrightnessSteps)
+{
+  const MapTestSceneOptions o = BentTubeOptions();
   const MapTestScene scene = MakeMapTestScene(o);
   const MapVolume volume = scene.Volume();
-  MapRenderOptions r;
-  r.LongerSidePixels = 1024;
-  const MapImage im = RenderMap(scene.Map, &volume, r, 2);
+  const MapImage im = RenderAt(scene, volume, 1024);
   // Away from the scene's ends (10 mm), where the rays leave the volume's box.
   const Steps s = CountSteps(im, 10.0, o.Length - 10.0);
   std::printf("bent tube: %ld pairs, %ld steps > 8/255 (%.1f per million)\n", s.Pairs, s.Large,
@@ -94,9 +106,7 @@ TEST(MapImageQuality, StraightCylinderSeenFromItsAxisIsUniform)
   o.Jitter = 0.3;
   const MapTestScene scene = MakeMapTestScene(o);
   const MapVolume volume = scene.Volume();
-  MapRenderOptions r;
-  r.LongerSidePixels = 800;
-  const MapImage im = RenderMap(scene.Map, &volume, r, 2);
+  const MapImage im = RenderAt(scene, volume, 800);
   // Away from the ends (20 mm): every pixel within 2/255 of the median colour.
   std::vector<int> reds;
   std::vector<long> kept;
@@ -132,16 +142,12 @@ TEST(MapImageQuality, SupersamplingAveragesRaysAndKeepsTheImageGeometry)
   // image (exactly the same on a uniform wall) and the step count does not grow; the map's
   // outline gets partial coverage (anti-aliasing); HitPoint is the centre ray's, i.e. the
   // single-ray image's own (sub-pixel centre 1,1 of 3 x 3 is the pixel centre).
-  MapTestSceneOptions o;
-  o.Radius = 14.0;
-  o.BendRadius = 45.0;
-  o.Length = M_PI * 45.0;
-  o.Jitter = 0.3;
+  const MapTestSceneOptions o = BentTubeOptions();
   const MapTestScene scene = MakeMapTestScene(o);
   const MapVolume volume = scene.Volume();
+  const MapImage one = RenderAt(scene, volume, 400);
   MapRenderOptions r;
   r.LongerSidePixels = 400;
-  const MapImage one = RenderMap(scene.Map, &volume, r, 2);
   r.Supersampling = 3;
   const MapImage three = RenderMap(scene.Map, &volume, r, 2);
   ASSERT_EQ(three.Geometry.Width, one.Geometry.Width);
