@@ -25,7 +25,7 @@ import tubemap
 
 # The transfer functions of the render tests (one definition).
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Testing", "Python"))
-from tubemap_render_testing import dvr_functions  # noqa: E402
+from tubemap_render_testing import benchmark_renderer, benchmark_tube, best_update_seconds, dvr_functions  # noqa: E402,E501
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--repeat", type=int, default=2)
@@ -35,38 +35,15 @@ ap.add_argument("--frames", type=int, default=3)
 args = ap.parse_args()
 
 t0 = time.time()
-src = tubemap.vtkTubeMapFlatTubeSource()
-src.SetRadius(20.0)
-src.SetLength(380.0)
-src.SetBendRadius(400.0)
-src.SetWallThickness(4.0)
-src.SetSpacing(0.7, 0.7, 1.0)
-src.SetDimensions(512, 512, 400)
-src.SetNoiseAmplitude(20.0)
-for p in ((60.0, 1.0, 6.0), (200.0, 4.0, 10.0), (320.0, 2.5, 4.0)):
-    src.AddPolyp(*p)
-src.Update()
+src = benchmark_tube((512, 512, 400), (0.7, 0.7, 1.0))  # 380 mm long, all three polyps
 setup = time.time() - t0
 
-ctf, otf = dvr_functions()
+functions = dvr_functions() if args.dvr else None
 
 
 def run(cls):
-    r = cls()
-    r.SetInputConnection(0, src.GetOutputPort(0))
-    r.SetVolumeConnection(src.GetOutputPort(1))
-    r.SetLongerSidePixels(2048)
-    if args.dvr:
-        r.SetModeToDirectVolume()
-        r.SetColorTransferFunction(ctf)
-        r.SetScalarOpacity(otf)
-    best_total, best_render = 1e300, 1e300
-    for _ in range(args.repeat):
-        r.Modified()
-        t = time.time()
-        r.Update()
-        best_total = min(best_total, time.time() - t)
-        best_render = min(best_render, r.GetLastRenderSeconds())
+    r = benchmark_renderer(cls, src, 2048, functions)
+    best_total, best_render, _ = best_update_seconds(r, args.repeat)
     return r, best_total, best_render
 
 

@@ -30,7 +30,7 @@ import tubemap
 
 # The transfer functions of the render tests (one definition).
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Testing", "Python"))
-from tubemap_render_testing import dvr_functions  # noqa: E402
+from tubemap_render_testing import benchmark_renderer, benchmark_tube, best_update_seconds, dvr_functions  # noqa: E402,E501
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--pixels", type=int, default=1024)
@@ -46,48 +46,20 @@ args = ap.parse_args()
 t0 = time.time()
 nx, ny, nz = args.volume
 sp = (0.7 * 512 / nx, 0.7 * 512 / ny, 1.0 * 400 / nz)
-src = tubemap.vtkTubeMapFlatTubeSource()
-src.SetRadius(20.0)
-src.SetLength(0.95 * nz * sp[2])
-src.SetBendRadius(400.0)
-src.SetWallThickness(4.0)
-src.SetSpacing(*sp)
-src.SetDimensions(nx, ny, nz)
-src.SetNoiseAmplitude(20.0)
-for p in ((60.0, 1.0, 6.0), (200.0, 4.0, 10.0), (320.0, 2.5, 4.0)):
-    if p[0] < 0.9 * nz * sp[2]:
-        src.AddPolyp(*p)
-src.Update()
+src = benchmark_tube((nx, ny, nz), sp)
 setup = time.time() - t0
 
 ctf, otf = dvr_functions()
 
 
 def make(cls):
-    r = cls()
-    r.SetInputConnection(0, src.GetOutputPort(0))
-    r.SetVolumeConnection(src.GetOutputPort(1))
-    r.SetLongerSidePixels(args.pixels)
-    r.SetSobelGradient(args.gradient == "sobel")
-    if args.dvr:
-        r.SetModeToDirectVolume()
-        r.SetColorTransferFunction(ctf)
-        r.SetScalarOpacity(otf)
-    return r
+    return benchmark_renderer(cls, src, args.pixels, (ctf, otf) if args.dvr else None,
+                              SobelGradient=args.gradient == "sobel")
 
 
 def timed(r):
     """Best of --repeat updates: (seconds per update, rendering seconds, GPU-pass seconds)."""
-    best_total, best_render, best_gpu = 1e300, 1e300, 1e300
-    for _ in range(args.repeat):
-        r.Modified()
-        t = time.time()
-        r.Update()
-        best_total = min(best_total, time.time() - t)
-        best_render = min(best_render, r.GetLastRenderSeconds())
-        if hasattr(r, "GetLastGPUSeconds"):
-            best_gpu = min(best_gpu, r.GetLastGPUSeconds())
-    timed.gpu = best_gpu
+    best_total, best_render, timed.gpu = best_update_seconds(r, args.repeat)
     return best_total, best_render
 
 

@@ -62,6 +62,51 @@ def dvr_functions():
     return ctf, otf
 
 
+def benchmark_tube(dimensions, spacing):
+    """The CT of the render benchmarks (Rendering/Benchmarks), updated: a bent tube of radius
+    20 mm (bend radius 400 mm, 4 mm wall, 20 HU noise) over 0.95 of the grid's z extent, with
+    the three polyps that lie within 0.9 of it."""
+    nz = dimensions[2]
+    polyps = [p for p in ((60.0, 1.0, 6.0), (200.0, 4.0, 10.0), (320.0, 2.5, 4.0))
+              if p[0] < 0.9 * nz * spacing[2]]
+    return flat_tube(polyps, Radius=20.0, Length=0.95 * nz * spacing[2], BendRadius=400.0,
+                     WallThickness=4.0, Spacing=tuple(spacing), Dimensions=tuple(dimensions),
+                     NoiseAmplitude=20.0)
+
+
+def benchmark_renderer(cls, source, pixels, functions=None, **kw):
+    """A map renderer of class cls (not updated) on benchmark_tube's mesh and CT, pixels on the
+    longer side, Set<Name>(value) for each keyword; in direct volume rendering with the
+    (colour, opacity) transfer functions when they are given."""
+    r = cls()
+    r.SetInputConnection(0, source.GetOutputPort(0))
+    r.SetVolumeConnection(source.GetOutputPort(1))
+    r.SetLongerSidePixels(pixels)
+    for k, v in kw.items():
+        getattr(r, "Set" + k)(v)
+    if functions is not None:
+        r.SetModeToDirectVolume()
+        r.SetColorTransferFunction(functions[0])
+        r.SetScalarOpacity(functions[1])
+    return r
+
+
+def best_update_seconds(r, repeat):
+    """Best of repeat forced updates of the map renderer r: (seconds per update, rendering
+    seconds, GPU-pass seconds; the last 1e300 where r has no GPU pass)."""
+    import time
+    best_total, best_render, best_gpu = 1e300, 1e300, 1e300
+    for _ in range(repeat):
+        r.Modified()
+        t = time.time()
+        r.Update()
+        best_total = min(best_total, time.time() - t)
+        best_render = min(best_render, r.GetLastRenderSeconds())
+        if hasattr(r, "GetLastGPUSeconds"):
+            best_gpu = min(best_gpu, r.GetLastGPUSeconds())
+    return best_total, best_render, best_gpu
+
+
 def s_tube_scene(folder, reduction=0.6):
     """The smooth-wall scene of test_render_smooth_wall.py (issue 17.2), written into folder: a
     noise-free S-shaped tube (two half circles in the coronal x-z plane, tube radius 14 mm, bend
