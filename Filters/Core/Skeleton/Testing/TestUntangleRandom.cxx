@@ -149,6 +149,23 @@ Skeleton2 LengthenedTangle(std::uint64_t seed, Index& crossings)
   const Skeleton3 s = Resample(MakeSkeleton3(c), 1.0);
   return Lengthen(s, Project(s, SupineViewPlane()));
 }
+
+// Calls check(seed, skeleton) on the lengthened tangles of seeds 1..40, the set of the option
+// tests; stops at the first fatal failure, so that a call wrapped in ASSERT_NO_FATAL_FAILURE
+// ends the test there as an ASSERT in a plain loop would.
+template <class Check>
+void ForFortyTangles(Check&& check)
+{
+  for (std::uint64_t seed = 1; seed <= 40; ++seed)
+  {
+    Index crossings = 0;
+    check(seed, LengthenedTangle(seed, crossings));
+    if (::testing::Test::HasFatalFailure())
+    {
+      return;
+    }
+  }
+}
 }
 
 TEST(SkeletonUntangle, ForcedStallsUseTheFallbackAndStillFinish)
@@ -156,20 +173,17 @@ TEST(SkeletonUntangle, ForcedStallsUseTheFallbackAndStillFinish)
   // StallRepeats = 0: every repeated intersection set counts as a stall, so the fallback's
   // lateral/uphill path is exercised on every curve.
   Index stalls = 0;
-  for (std::uint64_t seed = 1; seed <= 40; ++seed)
-  {
-    Index crossings = 0;
-    const Skeleton2 in = LengthenedTangle(seed, crossings);
-    UntangleOptions o;
-    o.StallRepeats = 0;
-    o.StallWindow = 1;
+  UntangleOptions o;
+  o.StallRepeats = 0;
+  o.StallWindow = 1;
+  ASSERT_NO_FATAL_FAILURE(ForFortyTangles([&](std::uint64_t seed, const Skeleton2& in) {
     UntangleReport rep;
     const Skeleton2 out = Untangle(in, o, &rep);
     ASSERT_EQ(rep.FinalIntersections, 0) << "seed " << seed;
     ASSERT_EQ(CountSelfIntersections(out.Points), 0) << "seed " << seed;
     ASSERT_LE(rep.Iterations, rep.IterationBound);
     stalls += rep.Stalls;
-  }
+  }));
   EXPECT_GT(stalls, 0);
 }
 
@@ -210,13 +224,10 @@ TEST(SkeletonUntangle, PaperOnlyModeStopsAtTheBound)
   // Without the fallback only the paper's choice is applied; the loop ends at the bound or
   // when nothing is left, and reports what remains (never more iterations than the bound).
   Index remaining = 0, solved = 0;
-  for (std::uint64_t seed = 1; seed <= 40; ++seed)
-  {
-    Index crossings = 0;
-    const Skeleton2 in = LengthenedTangle(seed, crossings);
-    UntangleOptions o;
-    o.Fallback = false;
-    o.MaxIterations = 300;
+  UntangleOptions o;
+  o.Fallback = false;
+  o.MaxIterations = 300;
+  ASSERT_NO_FATAL_FAILURE(ForFortyTangles([&](std::uint64_t, const Skeleton2& in) {
     UntangleReport rep;
     const Skeleton2 out = Untangle(in, o, &rep);
     ASSERT_LE(rep.Iterations, 300);
@@ -225,7 +236,7 @@ TEST(SkeletonUntangle, PaperOnlyModeStopsAtTheBound)
     ASSERT_EQ(rep.UnbendFactor, 1.0);
     remaining += rep.FinalIntersections > 0 ? 1 : 0;
     solved += rep.FinalIntersections == 0 ? 1 : 0;
-  }
+  }));
   std::printf("paper-only untangling (bound 300): %lld of 40 curves solved, %lld left with "
               "intersections\n", static_cast<long long>(solved), static_cast<long long>(remaining));
   EXPECT_GT(solved, 0);
@@ -306,12 +317,9 @@ TEST(SkeletonUntangle, StrictPaperOrderAlsoFinishes)
   // count, the fallback only at stalls. It also ends without intersections, in more
   // corrections than the default (which first looks for a correction that helps).
   Index strictIterations = 0, defaultIterations = 0;
-  for (std::uint64_t seed = 1; seed <= 40; ++seed)
-  {
-    Index crossings = 0;
-    const Skeleton2 in = LengthenedTangle(seed, crossings);
-    UntangleOptions strict;
-    strict.GuardPaperChoice = false;
+  UntangleOptions strict;
+  strict.GuardPaperChoice = false;
+  ASSERT_NO_FATAL_FAILURE(ForFortyTangles([&](std::uint64_t seed, const Skeleton2& in) {
     UntangleReport a, b;
     Untangle(in, strict, &a);
     Untangle(in, {}, &b);
@@ -319,7 +327,7 @@ TEST(SkeletonUntangle, StrictPaperOrderAlsoFinishes)
     ASSERT_LE(a.Iterations, a.IterationBound);
     strictIterations += a.Iterations;
     defaultIterations += b.Iterations;
-  }
+  }));
   std::printf("40 curves: %lld corrections in the strict paper order, %lld with the guard\n",
     static_cast<long long>(strictIterations), static_cast<long long>(defaultIterations));
 }
