@@ -364,21 +364,21 @@ def _():
         subprocess.run(["umount", mnt], capture_output=True)
 
 
-def strace_prefix(injection):
-    """strace injecting a fault into the tool's rename calls, or None (the case is then skipped)
-    where strace is missing or may not trace."""
+def strace_prefix(injection, skipped):
+    """strace injecting a fault into the tool's rename calls, or None where strace is missing or
+    may not trace: the case is then skipped (reported as skipped, what it would have checked)."""
     strace = shutil.which("strace")
     if not strace or subprocess.run([strace, "-o", os.devnull, "true"], capture_output=True).returncode:
+        C.skipped.append(skipped + " (no usable strace)")
+        print("  SKIP: strace missing or not allowed to trace")
         return None
     return [strace, "-o", os.devnull, "-f", "-e", "trace=rename", "-e", "inject=rename:" + injection]
 
 
 @case("a rename failing in the middle of the commit: the replaced files are put back")
 def _():
-    prefix = strace_prefix("error=EIO:when=2")  # map.vtp moves, skeleton.png fails
+    prefix = strace_prefix("error=EIO:when=2", "rename failure")  # map.vtp moves, skeleton.png fails
     if prefix is None:
-        C.skipped.append("rename failure (no usable strace)")
-        print("  SKIP: strace missing or not allowed to trace")
         return
     out = earlier_run()
     before = snapshot(out)
@@ -394,10 +394,8 @@ def _():
 
 @case("SIGINT during the commit: the renames finish, exit 130, the outputs complete")
 def _():
-    prefix = strace_prefix("delay_enter=1500000:when=1")  # the first rename waits 1.5 s
+    prefix = strace_prefix("delay_enter=1500000:when=1", "signal during the commit")  # the first rename waits 1.5 s
     if prefix is None:
-        C.skipped.append("signal during the commit (no usable strace)")
-        print("  SKIP: strace missing or not allowed to trace")
         return
     out = earlier_run()
     before = snapshot(out)
