@@ -30,6 +30,15 @@ ProgressCallback Part(const ProgressCallback& cb, double from, double to)
   return [cb, from, to](double f) { return cb(from + (to - from) * f); };
 }
 
+// Moves a flow's rectangle positions out of its statistics (kept once, beside them) and takes
+// its modulus: the same for phi1 and phi2.
+void TakeRectangle(RicciFlowResult& flow, Polyline2& positions, double& modulus)
+{
+  positions = std::move(flow.UV);
+  flow.UV.clear();
+  modulus = flow.Modulus;
+}
+
 // Triangles of f that are not folded but have at most relativeArea x the mean |area| (0 when
 // relativeArea <= 0).
 Index CountDegenerateTriangles(const std::vector<Triangle>& triangles, const Polyline2& pos,
@@ -581,9 +590,7 @@ SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<
   double t0 = Now();
   r.SurfaceFlow = RicciFlowToRectangle(surface, boundaryLoop, corners, options.SurfaceFlow,
     Part(progress, 0.0, 0.45));
-  r.RectanglePositions = std::move(r.SurfaceFlow.UV);
-  r.SurfaceFlow.UV.clear();
-  r.SurfaceModulus = r.SurfaceFlow.Modulus;
+  TakeRectangle(r.SurfaceFlow, r.RectanglePositions, r.SurfaceModulus);
   r.Seconds.SurfaceFlow = Now() - t0;
   r.Memory.SurfaceFlow = memory.Lap();
 
@@ -597,9 +604,7 @@ SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<
   t0 = Now();
   r.TargetFlow =
     RicciFlowOfTarget(r.Target, nb, cornerPos, options.TargetFlow, Part(progress, 0.5, 0.75));
-  r.TargetRectanglePositions = std::move(r.TargetFlow.UV);
-  r.TargetFlow.UV.clear();
-  r.TargetModulus = r.TargetFlow.Modulus;
+  TakeRectangle(r.TargetFlow, r.TargetRectanglePositions, r.TargetModulus);
   r.Seconds.TargetFlow = Now() - t0;
   r.Memory.TargetFlow = memory.Lap();
 
