@@ -172,14 +172,7 @@ def main():
                          list(range(args.start, args.start + args.count)), 0.0)
     if args.count is None:
         args.count = 200
-    if args.count < 1 or args.jobs < 1:
-        ap.error("--count and --jobs must be at least 1")
-    sweep_runner.check_tool(ap, args.tool)
-    planned = list(range(args.start, args.start + args.count))
-    root = args.workdir or tempfile.mkdtemp(prefix="tubemap-sweep-")
-    t0 = time.time()
-    print("sweep: seeds %d..%d, %d job(s), tool %s" % (planned[0], planned[-1], args.jobs, args.tool))
-    sys.stdout.flush()
+    planned, root, t0 = sweep_runner.start_sweep(ap, args, "sweep", "tubemap-sweep-")
 
     def report(r):
         fg = r.get("figures", {})

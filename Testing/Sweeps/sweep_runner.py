@@ -8,6 +8,7 @@ import os
 import shutil
 import subprocess
 import sys
+import tempfile
 import time
 
 
@@ -35,6 +36,20 @@ def add_sweep_arguments(ap, count, results):
 def check_tool(ap, tool):
     if not (os.path.exists(tool) or shutil.which(tool)):
         ap.error("tubemap not found at %s (source the build's tubemap-env.sh or pass --tool)" % tool)
+
+
+def start_sweep(ap, args, label, prefix):
+    """Checks --count, --jobs and the tool, makes the work folder (--workdir or a temporary one
+    named prefix...) and prints the sweep's first line: (planned seeds, work folder, start time)."""
+    if args.count < 1 or args.jobs < 1:
+        ap.error("--count and --jobs must be at least 1")
+    check_tool(ap, args.tool)
+    planned = list(range(args.start, args.start + args.count))
+    root = args.workdir or tempfile.mkdtemp(prefix=prefix)
+    t0 = time.time()
+    print("%s: seeds %d..%d, %d job(s), tool %s" % (label, planned[0], planned[-1], args.jobs, args.tool))
+    sys.stdout.flush()
+    return planned, root, t0
 
 
 def launch(cmd, seed, timeout, died):

@@ -134,14 +134,7 @@ def main():
         for r in results:
             print(line(r))
         return summarize(results, seeds, 0.0, None)
-    if args.count < 1 or args.jobs < 1:
-        ap.error("--count and --jobs must be at least 1")
-    sweep_runner.check_tool(ap, args.tool)
-    planned = list(range(args.start, args.start + args.count))
-    root = args.workdir or tempfile.mkdtemp(prefix="tubemap-wild-")
-    t0 = time.time()
-    print("wild sweep: seeds %d..%d, %d job(s), tool %s" % (planned[0], planned[-1], args.jobs, args.tool))
-    sys.stdout.flush()
+    planned, root, t0 = sweep_runner.start_sweep(ap, args, "wild sweep", "tubemap-wild-")
     results = sweep_runner.run_pool(planned, args.jobs, args.time_limit, args.results,
                                     lambda seed: launch(args, seed, root), lambda r: print(line(r)))
     if not args.workdir:
