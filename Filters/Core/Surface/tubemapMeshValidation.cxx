@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tubemapMeshValidation.h"
 
+#include "tubemapSurfaceOrientationFill.h"
 #include "tubemapSurfaceUnionFind.h"
 
 #include <algorithm>
@@ -385,38 +386,16 @@ MeshValidation ValidateMesh(
       std::vector<Index> members;
       bool closed = true;
       bool orientable = true;
-      faceComponent[f0] = comp;
-      stack.push_back(f0);
-      while (!stack.empty())
-      {
-        const Index f = stack.back();
-        stack.pop_back();
-        members.push_back(f);
-        for (int k = 0; k < 3; ++k)
-        {
-          const Index s = 3 * f + k;
-          const Index m = mate[s];
-          if (m < 0)
+      surface::FillOrientation(tris, mate, f0, flip, stack, members,
+        [&](Index g) {
+          if (faceComponent[g] >= 0)
           {
-            closed = false;
-            continue;
+            return false;
           }
-          const Index g = m / 3;
-          // Same traversal direction means the two faces disagree unless exactly one flips.
-          const char same = slotFrom(s) == slotFrom(m) ? 1 : 0;
-          const char want = static_cast<char>(flip[f] ^ same);
-          if (faceComponent[g] < 0)
-          {
-            faceComponent[g] = comp;
-            flip[g] = want;
-            stack.push_back(g);
-          }
-          else if (flip[g] != want)
-          {
-            orientable = false;
-          }
-        }
-      }
+          faceComponent[g] = comp;
+          return true;
+        },
+        [&] { closed = false; }, [&] { orientable = false; });
       if (!orientable)
       {
         rep.Orientable = false;

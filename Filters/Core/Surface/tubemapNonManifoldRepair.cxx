@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tubemapNonManifoldRepair.h"
 
+#include "tubemapSurfaceOrientationFill.h"
 #include "tubemapSurfaceUnionFind.h"
 #include "tubemapConstants.h"
 
@@ -291,33 +292,16 @@ NonManifoldRepair RepairNonManifold(const TriMesh& mesh, const NonManifoldRepair
         continue;
       }
       members.clear();
-      seen[f0] = 1;
-      stack.push_back(f0);
-      while (!stack.empty())
-      {
-        const Index f = stack.back();
-        stack.pop_back();
-        members.push_back(f);
-        for (int k = 0; k < 3; ++k)
-        {
-          const Index s = 3 * f + k, m = mate[s];
-          if (m < 0)
+      surface::FillOrientation(tris, mate, f0, flip, stack, members,
+        [&](Index g) {
+          if (seen[g])
           {
-            continue;
+            return false;
           }
-          const char want = static_cast<char>(flip[f] ^ (From(tris, s) == From(tris, m) ? 1 : 0));
-          if (!seen[m / 3])
-          {
-            seen[m / 3] = 1;
-            flip[m / 3] = want;
-            stack.push_back(m / 3);
-          }
-          else if (flip[m / 3] != want)
-          {
-            throw Error("non-manifold repair: the mesh is not orientable");
-          }
-        }
-      }
+          seen[g] = 1;
+          return true;
+        },
+        [] {}, [] { throw Error("non-manifold repair: the mesh is not orientable"); });
       // The volume is defined only when the sheet's border (its faces' edges without a mate)
       // cancels out, as along an edge where two walls touch; a sheet bounded by a loop of such
       // edges, or open, keeps the input's orientation of its first face.
