@@ -182,6 +182,21 @@ std::string Name(const char* what, size_t i)
   s << what << " " << i;
   return s.str();
 }
+
+// The batch form of a query: query(i) for i in [0, n), progress every 4096 queries.
+template <class Query>
+std::vector<MapNavigationHit> Batch(size_t n, const ProgressCallback& progress, Query&& query)
+{
+  std::vector<MapNavigationHit> out(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    if (i % 4096 == 0)
+      ReportProgress(progress, static_cast<double>(i) / static_cast<double>(n));
+    out[i] = query(i);
+  }
+  ReportProgress(progress, 1.0);
+  return out;
+}
 }
 
 struct MapNavigation::Impl
@@ -577,15 +592,7 @@ MapNavigationHit MapNavigation::MapToSurface(const Vec2& q) const
 std::vector<MapNavigationHit> MapNavigation::SurfaceToMap(
   const Polyline3& points, const ProgressCallback& progress) const
 {
-  std::vector<MapNavigationHit> out(points.size());
-  for (size_t i = 0; i < points.size(); ++i)
-  {
-    if (i % 4096 == 0)
-      ReportProgress(progress, static_cast<double>(i) / static_cast<double>(points.size()));
-    out[i] = SurfaceToMap(points[i]);
-  }
-  ReportProgress(progress, 1.0);
-  return out;
+  return Batch(points.size(), progress, [&](size_t i) { return SurfaceToMap(points[i]); });
 }
 
 std::vector<MapNavigationHit> MapNavigation::RayToMap(
@@ -598,28 +605,13 @@ std::vector<MapNavigationHit> MapNavigation::RayToMap(
       << " directions";
     throw Error(s.str());
   }
-  std::vector<MapNavigationHit> out(origins.size());
-  for (size_t i = 0; i < origins.size(); ++i)
-  {
-    if (i % 4096 == 0)
-      ReportProgress(progress, static_cast<double>(i) / static_cast<double>(origins.size()));
-    out[i] = RayToMap(origins[i], directions[i]);
-  }
-  ReportProgress(progress, 1.0);
-  return out;
+  return Batch(
+    origins.size(), progress, [&](size_t i) { return RayToMap(origins[i], directions[i]); });
 }
 
 std::vector<MapNavigationHit> MapNavigation::MapToSurface(
   const Polyline2& points, const ProgressCallback& progress) const
 {
-  std::vector<MapNavigationHit> out(points.size());
-  for (size_t i = 0; i < points.size(); ++i)
-  {
-    if (i % 4096 == 0)
-      ReportProgress(progress, static_cast<double>(i) / static_cast<double>(points.size()));
-    out[i] = MapToSurface(points[i]);
-  }
-  ReportProgress(progress, 1.0);
-  return out;
+  return Batch(points.size(), progress, [&](size_t i) { return MapToSurface(points[i]); });
 }
 }
