@@ -46,6 +46,32 @@ struct TrackingIterator
   bool operator!=(const TrackingIterator& o) const { return this->P != o.P; }
 };
 
+// nlohmann's words for lexer errors that need no context, in the order they are tried, and the
+// project's words for them; nullptr where none matches.
+const char* LexerMessage(const std::string& what)
+{
+  static const char* const words[][2] = {
+    { "expected digit after '.'", "invalid number (no digit after '.')" },
+    { "after exponent", "invalid number (no digit in the exponent)" },
+    { "invalid number", "invalid number" },
+    { "control character", "control character in a string" },
+    { "after backslash", "invalid escape in a string" },
+    { "surrogate", "unpaired surrogate in \\u escape" },
+    { "4 hex digits", "invalid hex digit in \\u escape" },
+    { "missing closing quote", "unterminated string" },
+    { "ill-formed UTF-8", "invalid UTF-8 in a string" },
+    { "expected string literal", "expected a key (a string)" },
+  };
+  for (const auto& w : words)
+  {
+    if (what.find(w[0]) != std::string::npos)
+    {
+      return w[1];
+    }
+  }
+  return nullptr;
+}
+
 // The midline's structure checked on nlohmann-json's SAX events (no document tree is built, so
 // memory stays proportional to the points). nlohmann checks the JSON grammar (numbers, escapes,
 // surrogates, UTF-8, control characters, trailing text); this checks nesting depth, duplicate
@@ -173,45 +199,9 @@ public:
     {
       message = "invalid number (leading zero)";
     }
-    else if (what.find("expected digit after '.'") != std::string::npos)
+    else if (const char* lexer = LexerMessage(what))
     {
-      message = "invalid number (no digit after '.')";
-    }
-    else if (what.find("after exponent") != std::string::npos)
-    {
-      message = "invalid number (no digit in the exponent)";
-    }
-    else if (what.find("invalid number") != std::string::npos)
-    {
-      message = "invalid number";
-    }
-    else if (what.find("control character") != std::string::npos)
-    {
-      message = "control character in a string";
-    }
-    else if (what.find("after backslash") != std::string::npos)
-    {
-      message = "invalid escape in a string";
-    }
-    else if (what.find("surrogate") != std::string::npos)
-    {
-      message = "unpaired surrogate in \\u escape";
-    }
-    else if (what.find("4 hex digits") != std::string::npos)
-    {
-      message = "invalid hex digit in \\u escape";
-    }
-    else if (what.find("missing closing quote") != std::string::npos)
-    {
-      message = "unterminated string";
-    }
-    else if (what.find("ill-formed UTF-8") != std::string::npos)
-    {
-      message = "invalid UTF-8 in a string";
-    }
-    else if (what.find("expected string literal") != std::string::npos)
-    {
-      message = "expected a key (a string)";
+      message = lexer;
     }
     else if (what.find("invalid literal") != std::string::npos && this->Depth == 1 && this->Key == Field::N)
     {
