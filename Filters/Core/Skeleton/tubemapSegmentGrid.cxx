@@ -77,32 +77,32 @@ void SegmentGrid::Build(const Polyline2& points, bool closed, double cellSize, d
   }
 }
 
-int SegmentGrid::CellX(double x) const
+namespace
 {
-  const double v = (x - this->X0) * this->InvH;
+// The cell of coordinate v (in cell units from the grid's origin) among n, clamped to
+// [0, n - 1]; NaN gives 0.
+int ClampedCell(double v, int n)
+{
   if (!(v > 0.0))
   {
     return 0;
   }
-  if (v >= this->NX - 1)
+  if (v >= n - 1)
   {
-    return this->NX - 1;
+    return n - 1;
   }
   return static_cast<int>(v);
+}
+}
+
+int SegmentGrid::CellX(double x) const
+{
+  return ClampedCell((x - this->X0) * this->InvH, this->NX);
 }
 
 int SegmentGrid::CellY(double y) const
 {
-  const double v = (y - this->Y0) * this->InvH;
-  if (!(v > 0.0))
-  {
-    return 0;
-  }
-  if (v >= this->NY - 1)
-  {
-    return this->NY - 1;
-  }
-  return static_cast<int>(v);
+  return ClampedCell((y - this->Y0) * this->InvH, this->NY);
 }
 
 std::uint32_t SegmentGrid::NextStamp() const
