@@ -176,49 +176,38 @@ DiskTopology BuildDiskTopology(const TriMesh& mesh, const std::string& what)
   // Connected components (faces through twins).
   {
     std::vector<char> seen(nf, 0);
-    std::vector<Index> stack{ 0 };
-    seen[0] = 1;
-    Index reached = 1;
-    while (!stack.empty())
-    {
-      const Index f = stack.back();
-      stack.pop_back();
-      for (int k = 0; k < 3; ++k)
+    std::vector<Index> stack;
+    // Marks the faces of f0's component as seen; returns how many there are.
+    const auto fill = [&](Index f0) {
+      stack.push_back(f0);
+      seen[f0] = 1;
+      Index reached = 1;
+      while (!stack.empty())
       {
-        const Index t = topo.Twin[3 * f + k];
-        if (t >= 0 && !seen[t / 3])
+        const Index f = stack.back();
+        stack.pop_back();
+        for (int k = 0; k < 3; ++k)
         {
-          seen[t / 3] = 1;
-          ++reached;
-          stack.push_back(t / 3);
+          const Index t = topo.Twin[3 * f + k];
+          if (t >= 0 && !seen[t / 3])
+          {
+            seen[t / 3] = 1;
+            ++reached;
+            stack.push_back(t / 3);
+          }
         }
       }
-    }
-    if (reached != nf)
+      return reached;
+    };
+    if (fill(0) != nf)
     {
       Index components = 1;
       for (Index f = 0; f < nf; ++f)
       {
-        if (seen[f])
+        if (!seen[f])
         {
-          continue;
-        }
-        ++components;
-        stack.push_back(f);
-        seen[f] = 1;
-        while (!stack.empty())
-        {
-          const Index g = stack.back();
-          stack.pop_back();
-          for (int k = 0; k < 3; ++k)
-          {
-            const Index t = topo.Twin[3 * g + k];
-            if (t >= 0 && !seen[t / 3])
-            {
-              seen[t / 3] = 1;
-              stack.push_back(t / 3);
-            }
-          }
+          ++components;
+          fill(f);
         }
       }
       throw Error(what + " has " + std::to_string(components) +

@@ -876,3 +876,26 @@ TEST(ConformalTargetTriangulation, RealColonTargetDomain)
   o.SplitBoundary = true;
   CheckQuality(s2, "real colon S2, SplitBoundary", o);
 }
+
+TEST(DiskTopology, DisconnectedMeshIsRefusedWithItsComponentCount)
+{
+  // Three separate triangles: the first face reaches only itself, the count finds all three.
+  TriMesh m;
+  for (int c = 0; c < 3; ++c)
+  {
+    const Index b = static_cast<Index>(m.Points.size());
+    m.Points.emplace_back(10.0 * c, 0.0, 0.0);
+    m.Points.emplace_back(10.0 * c + 1.0, 0.0, 0.0);
+    m.Points.emplace_back(10.0 * c, 1.0, 0.0);
+    m.Triangles.push_back({ b, b + 1, b + 2 });
+  }
+  try
+  {
+    BuildDiskTopology(m, "the disk");
+    FAIL() << "a mesh of three components was accepted";
+  }
+  catch (const Error& e)
+  {
+    EXPECT_STREQ(e.what(), "the disk has 3 connected components; a single disk is needed");
+  }
+}
