@@ -338,7 +338,8 @@ TriMesh DecimateMesh(const TriMesh& mesh, const DecimationOptions& options,
   // Scratch for the neighbourhood checks.
   std::vector<std::int32_t> nbU, nbV, common;
 
-  auto neighbours = [&](std::int32_t v, std::vector<std::int32_t>& out) {
+  // The other vertices of v's faces, sorted, each as often as it occurs.
+  auto aroundSorted = [&](std::int32_t v, std::vector<std::int32_t>& out) {
     out.clear();
     for (std::int32_t f : vf[static_cast<size_t>(v)])
     {
@@ -351,24 +352,16 @@ TriMesh DecimateMesh(const TriMesh& mesh, const DecimationOptions& options,
       }
     }
     std::sort(out.begin(), out.end());
+  };
+  auto neighbours = [&](std::int32_t v, std::vector<std::int32_t>& out) {
+    aroundSorted(v, out);
     out.erase(std::unique(out.begin(), out.end()), out.end());
   };
   // A vertex is on a boundary when some edge around it has one face: each neighbour then
   // appears once instead of twice in its faces.
   std::vector<std::int32_t> seen;
   auto onBoundary = [&](std::int32_t v) {
-    seen.clear();
-    for (std::int32_t f : vf[static_cast<size_t>(v)])
-    {
-      for (std::int32_t w : F[static_cast<size_t>(f)])
-      {
-        if (w != v)
-        {
-          seen.push_back(w);
-        }
-      }
-    }
-    std::sort(seen.begin(), seen.end());
+    aroundSorted(v, seen);
     for (size_t i = 0; i < seen.size();)
     {
       size_t j = i;
