@@ -147,25 +147,27 @@ std::vector<MapDefect> FindMapDefects(const MapDefectInput& in)
     out.push_back(Make("zero_area_triangles", zero, std::isfinite(za) ? za : -1, zb,
       "zero-area map triangles (wall collapsed to nothing)"));
   }
-  if (in.SkeletonSelfIntersections > 0)
+  // Counts of the 2D construction: no place on the skeleton (-1, -1).
+  const struct
   {
-    out.push_back(Make("skeleton_self_intersections", in.SkeletonSelfIntersections, -1, -1,
-      "self-intersections of the 2D skeleton"));
-  }
-  if (in.BoundarySelfIntersections > 0)
+    const char* Kind;
+    Index Count;
+    const char* What;
+  } counted[] = {
+    { "skeleton_self_intersections", in.SkeletonSelfIntersections,
+      "self-intersections of the 2D skeleton" },
+    { "boundary_self_intersections", in.BoundarySelfIntersections,
+      "self-intersections of the 2D boundary" },
+    { "rectangle_folds", in.RectangleFolds,
+      "folded triangles left in the surface's Ricci-flow rectangle" },
+    { "target_folds", in.TargetFolds, "folded triangles left in the deformed target domain" },
+  };
+  for (const auto& c : counted)
   {
-    out.push_back(Make("boundary_self_intersections", in.BoundarySelfIntersections, -1, -1,
-      "self-intersections of the 2D boundary"));
-  }
-  if (in.RectangleFolds > 0)
-  {
-    out.push_back(Make("rectangle_folds", in.RectangleFolds, -1, -1,
-      "folded triangles left in the surface's Ricci-flow rectangle"));
-  }
-  if (in.TargetFolds > 0)
-  {
-    out.push_back(Make("target_folds", in.TargetFolds, -1, -1,
-      "folded triangles left in the deformed target domain"));
+    if (c.Count > 0)
+    {
+      out.push_back(Make(c.Kind, c.Count, -1, -1, c.What));
+    }
   }
   return out;
 }
