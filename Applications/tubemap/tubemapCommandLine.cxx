@@ -24,6 +24,21 @@ namespace tubemap
 {
 namespace cli
 {
+namespace
+{
+// A parsed number of option --name outside [lo, hi] is a usage error that says the range.
+template <class T>
+void CheckRange(const std::string& name, T v, T lo, T hi)
+{
+  if (v < lo || v > hi)
+  {
+    std::ostringstream msg;
+    msg << "option '--" << name << "' must be in [" << lo << ", " << hi << "], got " << v;
+    throw UsageError(msg.str());
+  }
+}
+}
+
 void Arguments::AddOption(const std::string& name, const std::string& defaultValue)
 {
   this->Values[name] = defaultValue;
@@ -110,12 +125,7 @@ double Arguments::Double(const std::string& name, double lo, double hi) const
   {
     throw UsageError("option '--" + name + "' needs a number, got '" + s + "'");
   }
-  if (v < lo || v > hi)
-  {
-    std::ostringstream msg;
-    msg << "option '--" << name << "' must be in [" << lo << ", " << hi << "], got " << v;
-    throw UsageError(msg.str());
-  }
+  CheckRange(name, v, lo, hi);
   return v;
 }
 
@@ -129,12 +139,7 @@ long long Arguments::Integer(const std::string& name, long long lo, long long hi
   {
     throw UsageError("option '--" + name + "' needs an integer, got '" + s + "'");
   }
-  if (v < lo || v > hi)
-  {
-    std::ostringstream msg;
-    msg << "option '--" << name << "' must be in [" << lo << ", " << hi << "], got " << v;
-    throw UsageError(msg.str());
-  }
+  CheckRange(name, v, lo, hi);
   return v;
 }
 
