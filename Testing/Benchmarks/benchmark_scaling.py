@@ -59,11 +59,21 @@ idle ones): 1.62M faces 111.8 s wall / 51.1 s CPU, process peak 1563 MiB (1736 M
 build at 6796eb9 in the same hour, the same phantom); repair peak 661 -> 389 MiB, boundary 772 -> 659
 MiB; 0 flipped triangles at every level. docs/images/scaling.png is now that run (the load is in
 its title); Testing/Benchmarks/results-2026-12-25-pipeperf.json has the record.
+Re-measured 2026-12-25 08:10 UTC at 0709d35 (after issue 21's Ricci flow change: 5 Newton steps,
+1 factorization, CHOLMOD simplicial below 100k rows), load 3.7-6.1 from helpers' builds:
+  level   faces       wall     CPU      process peak   flipped triangles
+  25k     27,244      2.12 s   0.92 s   122 MiB        0
+  100k    108,948     4.97 s   2.32 s   167 MiB        0
+  400k    435,820     17.15 s  10.28 s  415 MiB        0
+  1.5M    1,619,996   79.06 s  36.70 s  1365 MiB       0
+(an idle-er run of the 1.5M level alone at load 3.2: 66.98 s wall, 39.68 s CPU, 1365 MiB).
+docs/images/scaling.png is this run; Testing/Benchmarks/results-2026-12-25-scaling.json the record.
 History at 1.62M faces: 160.8 s wall, 1811 MiB (2026-12-14, Eigen LDLT refactored every Newton
 step, zlib output); 47.0 s (CHOLMOD, stale factor, LZ4); 40.9 s at 308b270 but with 6 flipped
 triangles after the spacing change c6cd088, which the correspondence smoothing (c105e47) removed.
 
-Issue target: 1.5M faces end to end <= 60 s on 2 cores and <= 6 GB peak.
+Issue 9's target: 1.5M faces end to end <= 60 s on 2 cores and <= 6 GB peak (target_1_5M).
+Issue 21's: <= 10 s and <= 1 GB (target_issue21, judged on wall and on CPU time): not met.
 
 Usage (after `. build-<part>/tubemap-env.sh`, or with --tubemap):
   /usr/bin/python3 Testing/Benchmarks/benchmark_scaling.py [--levels 25k,100k,400k,1.5M]
@@ -92,8 +102,10 @@ LEVELS = {
     "1.5M": (0.43, 224),
 }
 TARGET_FACES = 1.5e6
-TARGET_SECONDS = 60.0
+TARGET_SECONDS = 60.0          # issue 9
 TARGET_MIB = 6 * 1024.0
+ISSUE21_SECONDS = 10.0         # issue 21, item 2: 1.62M faces end to end on 2 cores
+ISSUE21_MIB = 1024.0
 MIN_STAGE_SECONDS = 0.05  # stages shorter than this are left out of the slope fit
 MIN_STAGE_GROWTH_MIB = 1.0  # stage memory growths below this are left out of the slope fit
 
@@ -236,6 +248,8 @@ def plot(record, path):
     ax.axhline(TARGET_SECONDS, color="r", ls="--", lw=1)
     ax.axvline(TARGET_FACES, color="r", ls=":", lw=1)
     ax.text(TARGET_FACES, TARGET_SECONDS, " target 60 s at 1.5M", color="r", va="bottom", ha="right")
+    ax.axhline(ISSUE21_SECONDS, color="m", ls="--", lw=1)
+    ax.text(TARGET_FACES, ISSUE21_SECONDS, " issue 21: 10 s", color="m", va="bottom", ha="right")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("faces of the closed phantom surface")
@@ -255,6 +269,8 @@ def plot(record, path):
             label=f"whole process (slope {k:.2f})" if k is not None else "whole process")
     am.axhline(TARGET_MIB, color="r", ls="--", lw=1)
     am.text(faces[-1], TARGET_MIB, "target 6 GB ", color="r", va="bottom", ha="right")
+    am.axhline(ISSUE21_MIB, color="m", ls="--", lw=1)
+    am.text(faces[-1], ISSUE21_MIB, "issue 21: 1 GB ", color="m", va="bottom", ha="right")
     for s in stages:
         pts = [(c["faces"], c["stage_peak_mib"][s]) for c in ok if known(c, s)]
         if pts:
@@ -373,6 +389,11 @@ def main():
                                  "peak_rss_mib": c["map_peak_rss_mib"],
                                  "seconds_ok": c["map_wall_s"] <= TARGET_SECONDS,
                                  "memory_ok": c["map_peak_rss_mib"] <= TARGET_MIB}
+        # Wall time on a shared machine is load-bound; CPU time is the steadier figure.
+        record["target_issue21"] = {"seconds": ISSUE21_SECONDS, "mib": ISSUE21_MIB,
+                                    "wall_ok": c["map_wall_s"] <= ISSUE21_SECONDS,
+                                    "cpu_ok": (c.get("map_cpu_s") or 1e9) <= ISSUE21_SECONDS,
+                                    "memory_ok": c["map_peak_rss_mib"] <= ISSUE21_MIB}
     print("\n".join(memory_table(record)), file=sys.stderr)
     print(json.dumps(record))
     if args.json:
