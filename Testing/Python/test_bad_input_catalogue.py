@@ -629,6 +629,14 @@ def _():
     require(err < 1e-6, "map in metres x 1000 differs from the mm map by %.3g relative" % err)
 
 
+@case("mesh and centerline in metres, radius array left in mm (folded the map)")
+def _():
+    f = write_poly(path("m_mesh_r.vtp"), C.pts / 1000.0, C.tris)
+    cl = write_centerline(path("m_cl_mm_r.vtp"), C.cl / 1000.0, C.radius)
+    expect_refusal(["map", "--mesh", f, "--centerline", cl], outdir(), 1,
+                   ("radius array", "factor of 1000"))
+
+
 @case("centerline outside the mesh")
 def _():
     cl = write_centerline(path("outside.vtp"), C.cl + [0.0, 0.0, 800.0], C.radius)

@@ -253,6 +253,64 @@ Placement Place(const Samples& s, const InsideTest& inside, const surface::Point
 }
 }
 
+namespace
+{
+struct UnitFactor
+{
+  double Factor;
+  const char* Pair;
+};
+
+// The unit conversion a ratio of sizes is within 25 % of, or null.
+const UnitFactor* NearUnitFactor(double ratio)
+{
+  static const UnitFactor units[] = { { 1000.0, "mm against m" }, { 25.4, "mm against inch" },
+    { 10.0, "mm against cm" } };
+  for (const UnitFactor& unit : units)
+  {
+    if (std::abs(ratio / unit.Factor - 1.0) <= 0.25)
+    {
+      return &unit;
+    }
+  }
+  return nullptr;
+}
+}
+
+std::string CheckRadiusUnits(
+  const std::vector<double>& radius, double typicalRadius, const CenterlineFitOptions& options)
+{
+  std::vector<double> r;
+  r.reserve(radius.size());
+  for (double x : radius)
+  {
+    if (std::isfinite(x) && x > 0.0)
+    {
+      r.push_back(x);
+    }
+  }
+  if (r.empty() || !(typicalRadius > 0.0) || !std::isfinite(typicalRadius))
+  {
+    return {};
+  }
+  const double median = Median(std::move(r));
+  const double ratio = std::max(median, typicalRadius) / std::min(median, typicalRadius);
+  if (ratio <= options.MaxRadiusRatio)
+  {
+    return {};
+  }
+  // The ratio only: the two medians are in the frame the map works in (mm), not the input's.
+  std::string msg = Format("its radius array is %.4g times the surface's distance from it (median "
+                           "radius against median wall distance)",
+    median / typicalRadius);
+  if (const UnitFactor* unit = NearUnitFactor(ratio))
+  {
+    return msg + Format(": a factor of %g, so the radius is probably in other units than the points (",
+                   unit->Factor) + unit->Pair + "); scale the radius array with the points";
+  }
+  return msg + ": the radius array does not describe this tube (another centerline's, or not a radius)";
+}
+
 std::string CheckCenterlineUnits(
   const TriMesh& mesh, const Polyline3& centerline, const CenterlineFitOptions& options)
 {
@@ -282,21 +340,13 @@ std::string CheckCenterlineUnits(
   const char* smaller = dc > dm ? "surface" : "centerline";
   std::string msg = Format("the centerline's extent (%.4g) is %.4g times the surface's (%.4g)",
     dc, dc > dm ? ratio : 1.0 / ratio, dm);
-  struct Unit
+  const UnitFactor* unit = NearUnitFactor(ratio);
+  if (unit && (!smallerCenterline || unit->Factor == 1000.0))
   {
-    double Factor;
-    const char* Pair;
-  };
-  for (const Unit& unit : { Unit{ 1000.0, "mm against m" }, Unit{ 25.4, "mm against inch" },
-         Unit{ 10.0, "mm against cm" } })
-  {
-    if (std::abs(ratio / unit.Factor - 1.0) <= 0.25 && (!smallerCenterline || unit.Factor == 1000.0))
-    {
-      msg += Format(": a factor of %g, so the two are probably in different units (", unit.Factor) +
-        unit.Pair + "; the " + larger + " in the smaller unit); scale the " + smaller + " or the " +
-        larger + " so both use the same unit";
-      return msg;
-    }
+    msg += Format(": a factor of %g, so the two are probably in different units (", unit->Factor) +
+      unit->Pair + "; the " + larger + " in the smaller unit); scale the " + smaller + " or the " +
+      larger + " so both use the same unit";
+    return msg;
   }
   if (smallerCenterline && ratio < 500.0)
   {
@@ -690,6 +740,11 @@ FittedCenterline FitCenterlineToSurface(const TriMesh& closedMesh, const Polylin
   if (!out.Fit.Problem.empty())
   {
     throw Error("centerline: " + out.Fit.Problem);
+  }
+  const std::string radiusProblem = CheckRadiusUnits(out.Radius, out.Fit.TypicalRadius);
+  if (!radiusProblem.empty())
+  {
+    throw Error("centerline: " + radiusProblem);
   }
   if (out.Fit.TrimStart > 0.0 || out.Fit.TrimEnd > 0.0)
   {

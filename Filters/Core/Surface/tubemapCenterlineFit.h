@@ -64,6 +64,7 @@ struct CenterlineFitOptions
   double MinCoverage = 0.8;           // centerline length / (length + overhangs)
   double MaxSegmentToNeighbour = MaxSegmentToNeighbourRatio; // tubemapPolylineOrder.h
   double MaxExtentRatio = 5.0;        // CheckCenterlineUnits: bounding-box diagonals' ratio
+  double MaxRadiusRatio = 4.0;        // CheckRadiusUnits: median radius / typical radius, or back
   double MaxTrimFraction = 0.25;      // of the length: end tails outside that may be trimmed
 };
 
@@ -90,6 +91,16 @@ struct CenterlineFit
 // Empty when the extents agree; otherwise the message naming the mismatch.
 std::string CheckCenterlineUnits(
   const TriMesh& mesh, const Polyline3& centerline, const CenterlineFitOptions& options = {});
+
+// A radius array given with the centerline (VMTK's MaximumInscribedSphereRadius, a phantom's
+// Radius) against the surface: its median over the positive finite values against the fit's
+// TypicalRadius (the median wall distance). An inscribed radius is at most the wall distance and
+// rarely below half of it, so a ratio beyond MaxRadiusRatio either way is an array in other units
+// than the points (points scaled to metres, the array left in mm: the spacing and the ribbon
+// would use radii 1000 times the tube's and fold the map); named as a unit factor when within
+// 25 % of 10, 25.4 or 1000. Empty when it agrees, or when there is no radius or no typical radius.
+std::string CheckRadiusUnits(const std::vector<double>& radius, double typicalRadius,
+  const CenterlineFitOptions& options = {});
 
 // closedMesh: closed, consistently oriented (validated); centerline: >= 2 points.
 CenterlineFit CheckCenterlineFit(const TriMesh& closedMesh, const Polyline3& centerline,
@@ -120,7 +131,8 @@ Polyline3 TrimCenterline(const Polyline3& centerline, std::vector<double>& radiu
 
 // The centerline step of the pipeline (ComputeContextPreservingMap and vtkTubeMapCenterlineFit
 // run it): with checkUnits, CheckCenterlineUnits first; then CheckCenterlineFit, whose problem
-// throws tubemap::Error("centerline: " + problem); end tails outside the surface trimmed
+// throws tubemap::Error("centerline: " + problem), and CheckRadiusUnits (always: the ratio does
+// not depend on the frame), whose problem throws alike; end tails outside the surface trimmed
 // (TrimCenterline, the radius alike; fewer than 3 points left throws); and a rough centerline
 // smoothed (SmoothRoughCenterline) unless the smoothed one fits worse. Changed says whether
 // Points differ from the input (trimmed or smoothed).

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <random>
 
 using namespace tubemap;
@@ -108,6 +109,39 @@ TEST(CenterlineFit, UnitsAreNamed)
   }
   EXPECT_EQ(CheckCenterlineUnits(t.Mesh, inCm), "");
   EXPECT_FALSE(CheckCenterlineFit(t.Mesh, inCm).Problem.empty());
+}
+
+// A radius array in other units than the points (a mesh and centerline scaled to metres, the
+// Radius array left in mm): the spacing and the ribbon would use radii 1000 times the tube's and
+// fold the map (found by the coverage work: exit 4, 108 flipped triangles). The bound's reason:
+// an inscribed radius lies between about half the wall distance and the wall distance.
+TEST(CenterlineFit, RadiusInOtherUnitsIsRefused)
+{
+  const TubeCase t = Tube(); // radius 12 mm
+  EXPECT_EQ(CheckRadiusUnits(std::vector<double>(t.Centerline.size(), 12.0), 12.0), "");
+  EXPECT_EQ(CheckRadiusUnits(std::vector<double>(t.Centerline.size(), 6.0), 12.0), "");
+  EXPECT_EQ(CheckRadiusUnits({}, 12.0), "");
+  const std::string m = CheckRadiusUnits(std::vector<double>(t.Centerline.size(), 12000.0), 12.0);
+  EXPECT_TRUE(Contains(m, "factor of 1000") && Contains(m, "mm against m")) << m;
+  const std::string cm = CheckRadiusUnits(std::vector<double>(t.Centerline.size(), 1.2), 12.0);
+  EXPECT_TRUE(Contains(cm, "factor of 10")) << cm;
+  EXPECT_TRUE(Contains(CheckRadiusUnits(std::vector<double>(t.Centerline.size(), 70.0), 12.0),
+    "does not describe this tube"));
+  // Non-positive and non-finite entries do not count (validation names them elsewhere).
+  std::vector<double> mixed(t.Centerline.size(), 12.0);
+  mixed[0] = -1.0;
+  mixed[1] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(CheckRadiusUnits(mixed, 12.0), "");
+  // The pipeline step throws it.
+  try
+  {
+    FitCenterlineToSurface(t.Mesh, t.Centerline, std::vector<double>(t.Centerline.size(), 12000.0));
+    ADD_FAILURE() << "a radius 1000 times the tube's was accepted";
+  }
+  catch (const Error& e)
+  {
+    EXPECT_TRUE(Contains(e.what(), "centerline: its radius array")) << e.what();
+  }
 }
 
 TEST(CenterlineFit, MirroredFrameIsNamed)
