@@ -297,6 +297,12 @@ Json ReportJson(const MapRunFacts& facts, vtkFieldData* fd)
     { "conformal_distortion_max", names::MapDistortionMax },
     { "conformal_mean_abs_mu", names::MapMeanAbsBeltrami },
     { "ribbon_width_factor", names::MapRibbonWidthFactor },
+    { "boundary_slide", names::MapBoundarySlide },
+    { "boundary_slide_max_mm", names::MapBoundarySlideMax },
+    { "boundary_slide_mean_mm", names::MapBoundarySlideMean },
+    { "boundary_width_factor_min", names::MapBoundaryWidthFactorMin },
+    { "boundary_width_factor_max", names::MapBoundaryWidthFactorMax },
+    { "boundary_slide_fallback", names::MapBoundarySlideFallback },
     { "modulus_surface", names::MapModulusSurface },
     { "modulus_target", names::MapModulusTarget },
     { "target_min_angle_deg", names::MapTargetMinAngle },
@@ -409,6 +415,13 @@ Options:
                       round, so the map stretches the wall about 3:1 across the skeleton and a
                       round polyp looks oval; pi or 'pi': nearly conformal, the map wider and
                       its sections spaced farther apart; report.json ribbon_width_factor)
+  --boundary-slide F  match the boundary to the surface's conformal coordinate: the ribbon's
+                      width follows the surface's conformal length (factors 1/2 to 2) and each
+                      boundary vertex's skeleton position slides by at most F local radii
+                      towards the one its coordinate asks for (default 0: the paper's
+                      correspondence and width; 1 with --ribbon-width pi: less distortion;
+                      report.json boundary_slide, boundary_slide_max_mm / _mean_mm,
+                      boundary_width_factor_min / _max, boundary_slide_fallback)
   --solver NAME       sparse solver of the Ricci flows: default (CHOLMOD when this build has it,
                       else Eigen's LDLT), or one of: @SOLVERS@
   --resolution N      pixels along the map's longer side (default 2048)
@@ -490,6 +503,7 @@ Arguments MapArguments()
   a.AddOption("faces", "75000");
   a.AddOption("refine-edges", "4");
   a.AddOption("ribbon-width", "1");
+  a.AddOption("boundary-slide", "0");
   a.AddOption("threads", "0");
   a.AddOption("solver", "default");
   a.AddOption("renderer", "cpu");
@@ -514,6 +528,7 @@ struct MapOptions
   long long Resolution = 0, Faces = 0, Supersampling = 1;
   double Threshold = 0, RefineEdges = 4;
   double RibbonWidth = 1; // k, tubemapRibbonWidth.h
+  double BoundarySlide = 0; // local radii, tubemapBoundarySlide.h
   std::vector<double> Seed; // empty: the largest component
 };
 
@@ -595,6 +610,7 @@ MapOptions CheckMapArguments(const Arguments& args)
         args.String("ribbon-width"));
     }
   }
+  o.BoundarySlide = args.Double("boundary-slide", 0.0, 1e6);
   o.Faces = args.Integer("faces", 0, 100000000);
   if (o.Faces > 0 && o.Faces < 100)
   {
@@ -857,6 +873,7 @@ vtkSmartPointer<vtkTubeMapContextPreservingMap> ComputeMap(const Arguments& args
   map->SetSolver(o.Solver.c_str());
   map->SetRefineEdgesLongerThan(o.RefineEdges);
   map->SetRibbonWidthFactor(o.RibbonWidth);
+  map->SetBoundarySlide(o.BoundarySlide);
   const std::string view = args.String("view");
   if (view == "supine")
   {

@@ -107,6 +107,7 @@ void vtkTubeMapContextPreservingMap::Execute(
   options.RefineEdgesLongerThan = this->RefineEdgesLongerThan;
   options.TargetMinAngleDegrees = this->TargetMinAngle;
   options.RibbonWidthFactor = this->RibbonWidthFactor;
+  options.BoundarySlideRadii = this->BoundarySlide;
   options.Solver = this->Solver;
   SkeletonLayoutOptions& lo = options.Layout;
   SetLayoutView({ this->ViewMode, this->Right, this->Up, this->ViewDirection, this->UpHint },
@@ -180,6 +181,12 @@ void vtkTubeMapContextPreservingMap::Execute(
     { tubemap::ArrayNames::MapDistortionMax, r.DistortionMax },
     { tubemap::ArrayNames::MapMeanAbsBeltrami, r.MeanAbsBeltrami },
     { tubemap::ArrayNames::MapRibbonWidthFactor, this->RibbonWidthFactor },
+    { tubemap::ArrayNames::MapBoundarySlide, this->BoundarySlide },
+    { tubemap::ArrayNames::MapBoundarySlideMax, r.Slide.MaxSlide },
+    { tubemap::ArrayNames::MapBoundarySlideMean, r.Slide.MeanSlide },
+    { tubemap::ArrayNames::MapBoundaryWidthFactorMin, r.Slide.MinWidthFactor },
+    { tubemap::ArrayNames::MapBoundaryWidthFactorMax, r.Slide.MaxWidthFactor },
+    { tubemap::ArrayNames::MapBoundarySlideFallback, static_cast<double>(r.Slide.Fallback) },
     { tubemap::ArrayNames::MapBoundarySelfIntersections, static_cast<double>(r.BoundarySelfIntersections) },
     { tubemap::ArrayNames::MapAspect, r.MapAspect },
     { tubemap::ArrayNames::MapStraightAspect, r.StraightAspect },
@@ -244,6 +251,7 @@ void vtkTubeMapContextPreservingMap::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   tubemap::vtkbridge::PrintProperties(os, indent,
-    "ViewMode Repair TargetMinAngle RibbonWidthFactor Solver",
-    this->ViewMode, this->Repair, this->TargetMinAngle, this->RibbonWidthFactor, this->Solver);
+    "ViewMode Repair TargetMinAngle RibbonWidthFactor BoundarySlide Solver",
+    this->ViewMode, this->Repair, this->TargetMinAngle, this->RibbonWidthFactor,
+    this->BoundarySlide, this->Solver);
 }

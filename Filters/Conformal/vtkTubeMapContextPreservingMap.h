@@ -110,6 +110,11 @@ public:
   // a value outside [1, pi] is an error (vtkErrorMacro, empty outputs).
   vtkSetMacro(RibbonWidthFactor, double);
   vtkGetMacro(RibbonWidthFactor, double);
+  // The boundary matched to the surface's conformal coordinate (tubemapBoundarySlide.h): the
+  // bound of the correspondence's slide in local radii; > 0 also matches the ribbon's width.
+  // 0 (default): the paper's correspondence and width. Not clamped: negative is an error.
+  vtkSetMacro(BoundarySlide, double);
+  vtkGetMacro(BoundarySlide, double);
   vtkSetStdStringFromCharMacro(Solver);
   vtkGetCharFromStdStringMacro(Solver);
 
@@ -128,6 +133,7 @@ private:
   double RefineEdgesLongerThan = 4.0;
   double TargetMinAngle = 20.0;
   double RibbonWidthFactor = 1.0;
+  double BoundarySlide = 0.0;
   std::string Solver = "default";
 };
 

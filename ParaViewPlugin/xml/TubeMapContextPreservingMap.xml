@@ -64,6 +64,10 @@
         <DoubleRangeDomain name="range" min="1" max="3.141592653589793" />
         <Documentation>Half-width of the map's boundary ribbon around the 2D skeleton, in radii, 1 to pi. 1 (the paper's): the ribbon is 2r wide for a wall 2 pi r round, so the map stretches the wall about 3:1 across the skeleton and a round polyp looks oval; pi: the target's modulus about the surface's, a nearly conformal map, wider and with its sections spaced farther apart.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="BoundarySlide" label="Boundary Slide" command="SetBoundarySlide" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="4" />
+        <Documentation>Match the map's boundary to the surface's own conformal coordinate: the ribbon's width follows the surface's conformal length (factors 1/2 to 2) and each boundary vertex's skeleton position slides along the skeleton by at most this many local radii towards the one its coordinate asks for. 0 (default): the paper's correspondence and width. With Ribbon Width Factor pi, 1 lowers the distortion (real colon: mean |mu| 0.18 to 0.11).</Documentation>
+      </DoubleVectorProperty>
       <StringVectorProperty name="Solver" label="Sparse Solver" command="SetSolver" number_of_elements="1" default_values="default">
         <StringListDomain name="list"><String value="default" /><String value="ldlt" /><String value="llt" /><String value="cholmod" /><String value="cholmod-amd" /><String value="cholmod-metis" /></StringListDomain>
         <Documentation>Sparse solver of both Ricci flows: default (CHOLMOD when built with it, else Eigen's LDLT), or a named one (the cholmod ones only when the build has CHOLMOD).</Documentation>

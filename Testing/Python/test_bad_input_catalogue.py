@@ -1120,6 +1120,14 @@ def _():
                        outdir(), 2, "--ribbon-width")
 
 
+@case("--boundary-slide negative or not a number")
+def _():
+    # Issue 21: the bound of the boundary correspondence's slide in local radii, >= 0.
+    for value in ("-0.5", "nan", "inf", "far"):
+        expect_refusal(["map", "--mesh", C.mesh, "--centerline", C.centerline, "--boundary-slide", value],
+                       outdir(), 2, "--boundary-slide")
+
+
 def main():
     if not os.path.exists(TOOL):
         print("SKIP: %s not built" % TOOL)

@@ -104,6 +104,34 @@ def compare(name, mesh, centerline, tmp, bounds):
     return rep
 
 
+def conformal_boundary(name, mesh, centerline, tmp, bounds):
+    """k = pi with --boundary-slide 1 (the boundary matched to the surface's conformal coordinate,
+    tubemapBoundarySlide.h): a valid map with 0 self-intersections and 0 flipped triangles, the
+    slide and width applied (no fallback), the slides within one local radius (the largest
+    radius of these inputs is under 30 mm), the modulus ratio within bounds[0] of 1 and mean
+    |mu| <= bounds[1]."""
+    r = run_map(os.path.join(tmp, name.replace(" ", "-") + "-slide"), mesh, centerline,
+                "--ribbon-width", "pi", "--boundary-slide", "1")
+    ratio = r["modulus_target"] / r["modulus_surface"]
+    print("%s, k = pi, --boundary-slide 1: ratio %.3f, mean |mu| %.3f, slide max %.1f mean %.1f mm, "
+          "width factors %.2f .. %.2f, mean shrink %.3f"
+          % (name, ratio, r["conformal_mean_abs_mu"], r["boundary_slide_max_mm"],
+             r["boundary_slide_mean_mm"], r["boundary_width_factor_min"],
+             r["boundary_width_factor_max"], r["boundary_mean_shrink_factor"]))
+    check(r["valid"] and r["skeleton_intersections"] == 0 and r["boundary_self_intersections"] == 0
+          and r["flipped_triangles"] == 0,
+          "%s, --boundary-slide 1: a valid map, 0 skeleton / boundary self-intersections, 0 flipped "
+          "triangles" % name)
+    check(r["boundary_slide"] == 1 and r["boundary_slide_fallback"] == 0
+          and 0 < r["boundary_slide_mean_mm"] <= r["boundary_slide_max_mm"] <= 30.0,
+          "%s: the slide applied and bounded (fallback %d, max %.1f mm)"
+          % (name, r["boundary_slide_fallback"], r["boundary_slide_max_mm"]))
+    check(abs(ratio - 1) <= bounds[0] and r["conformal_mean_abs_mu"] <= bounds[1],
+          "%s, --boundary-slide 1: modulus ratio %.3f within %.0f %% of 1, mean |mu| %.3f <= %.2f"
+          % (name, ratio, 100 * bounds[0], r["conformal_mean_abs_mu"], bounds[1]))
+    return r
+
+
 def main():
     with tempfile.TemporaryDirectory() as tmp:
         ph = os.path.join(tmp, "phantom")
@@ -111,6 +139,7 @@ def main():
         check(res.returncode == 0, "phantom written (%s)" % res.stderr.strip())
         mesh, centerline = os.path.join(ph, "surface.vtp"), os.path.join(ph, "centerline.vtp")
         compare("phantom", mesh, centerline, tmp, (0.10, 0.15))
+        conformal_boundary("phantom", mesh, centerline, tmp, (0.10, 0.10))
 
         # k = 1 is the default, bit for bit (the paper's map).
         default = os.path.join(tmp, "phantom-default")
@@ -174,6 +203,14 @@ def main():
         colon_path = os.path.join(DATA, "gca-colon", "large_intestine_path.json")
         if os.path.exists(colon_mesh) and os.path.exists(colon_path):
             compare("real colon", colon_mesh, colon_path, tmp, (0.10, 0.21))
+            # Issue 21's targets, reached with the boundary matched to the surface's conformal
+            # coordinate: on the 20k and the 100k mesh.
+            conformal_boundary("real colon 20k", colon_mesh, colon_path, tmp, (0.10, 0.15))
+            colon_100k = os.path.join(DATA, "gca-colon", "large_intestine_100k.vtk")
+            if os.path.exists(colon_100k):
+                conformal_boundary("real colon 100k", colon_100k, colon_path, tmp, (0.10, 0.15))
+            else:
+                print("skipped: the real colon's 100k mesh (not under TUBEMAP_DATA_DIR)")
         else:
             print("skipped: the real colon (no gca-colon under TUBEMAP_DATA_DIR)")
 

@@ -110,6 +110,15 @@ constexpr const char* MapDistortionMean = "Map.DistortionMean";
 constexpr const char* MapDistortionMax = "Map.DistortionMax";
 constexpr const char* MapMeanAbsBeltrami = "Map.MeanAbsBeltrami"; // mean |mu|, tubemapMapQuality.h
 constexpr const char* MapRibbonWidthFactor = "Map.RibbonWidthFactor"; // k, tubemapRibbonWidth.h
+// The boundary matched to the surface's conformal coordinate (tubemapBoundarySlide.h): the
+// slide's bound in local radii (0: off), the largest and mean slide (mm), the ribbon's width
+// factors and the fallback (0: applied, 1: slide dropped, 2: both dropped).
+constexpr const char* MapBoundarySlide = "Map.BoundarySlide";
+constexpr const char* MapBoundarySlideMax = "Map.BoundarySlideMax";
+constexpr const char* MapBoundarySlideMean = "Map.BoundarySlideMean";
+constexpr const char* MapBoundaryWidthFactorMin = "Map.BoundaryWidthFactorMin";
+constexpr const char* MapBoundaryWidthFactorMax = "Map.BoundaryWidthFactorMax";
+constexpr const char* MapBoundarySlideFallback = "Map.BoundarySlideFallback";
 constexpr const char* MapBoundarySelfIntersections = "Map.BoundarySelfIntersections";
 constexpr const char* MapAspect = "Map.MapAspect";
 constexpr const char* MapStraightAspect = "Map.StraightAspect";

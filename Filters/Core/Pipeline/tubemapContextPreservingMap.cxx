@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tubemapContextPreservingMap.h"
 
+#include "tubemapBoundarySlide.h"
 #include "tubemapHarmonicMap.h"
 #include "tubemapInputFrame.h"
 #include "tubemapMapCameras.h"
@@ -371,6 +372,11 @@ ContextPreservingMapResult ComputeContextPreservingMap(TriMesh&& mesh,
 {
   // Refused before any work (the layout and the placement would refuse it only later).
   CheckRibbonWidthFactor(options.RibbonWidthFactor, "map options");
+  if (!(std::isfinite(options.BoundarySlideRadii) && options.BoundarySlideRadii >= 0.0))
+  {
+    throw Error("map options: boundary slide must be finite and >= 0 local radii, got " +
+      std::to_string(options.BoundarySlideRadii));
+  }
   // Before the mesh is brought to mm: a centerline in other units than its mesh would otherwise
   // be scaled by the mesh's factor and sent on, 1000 times too large or too small.
   if (options.CheckCenterline)
@@ -507,10 +513,7 @@ ContextPreservingMapResult ComputeInMillimetres(TriMesh mesh,
   boundaryOptions.Boundary.RibbonWidthFactor = options.RibbonWidthFactor;
   r.Boundary = ComputeMapBoundary(
     closed, r.Layout.Resampled.Points, r.Layout.Final.Points, boundaryOptions, part(0.15, 0.25));
-  r.BoundarySelfIntersections =
-    FindPolygonSelfIntersections(r.Boundary.Boundary.Points).Count;
   closed = TriMesh(); // the sliced mesh replaces it from here on: freed before the flows
-  stage("boundary");
   const SlicedSurface& s1 = r.Boundary.Sliced;
   const std::vector<Index>& loop = s1.BoundaryLoop;
   const std::vector<Index> corners1(s1.Corners.begin(), s1.Corners.end());
@@ -523,6 +526,79 @@ ContextPreservingMapResult ComputeInMillimetres(TriMesh mesh,
   so.SurfaceFlow.Solver = SymmetricSolverFactory(options.Solver);
   so.TargetFlow.Solver = so.SurfaceFlow.Solver;
   r.Solver = options.Solver == "default" ? DefaultSymmetricSolverName() : options.Solver;
+
+  // The boundary matched to the surface's conformal coordinate (ours, issue 21,
+  // tubemapBoundarySlide.h): phi1 and the first polygon's phi2 give the ribbon's width factor;
+  // the widened or narrowed polygon's phi2 gives each cut-path vertex the skeleton position its
+  // own coordinate asks for, within the bound; the polygon is placed again there (the
+  // correspondence, the radius and the cameras keep the paper's).
+  if (options.BoundarySlideRadii > 0.0)
+  {
+    const RicciFlowResult phi1 = RicciFlowToRectangle(s1.Mesh, loop, corners1, so.SurfaceFlow);
+    const Index n = static_cast<Index>(loop.size());
+    std::vector<double> c1(loop.size()), c2(loop.size());
+    for (Index i = 0; i < n; ++i)
+    {
+      c1[i] = phi1.UV[loop[i]].x() / phi1.Width;
+    }
+    const std::vector<Index> targetCorners = TargetCornerPositions(loop, corners1);
+    auto targetCoordinate = [&]() {
+      const TargetTriangulation s2 = TriangulateTargetDomain(r.Boundary.Boundary.Points, so);
+      const RicciFlowResult phi2 = RicciFlowOfTarget(s2, n, targetCorners, so.TargetFlow);
+      for (Index i = 0; i < n; ++i)
+      {
+        c2[i] = phi2.UV[i].x() / phi2.Width;
+      }
+    };
+    const Polyline3& centre = r.Layout.Resampled.Points;
+    std::vector<double> arc(centre.size(), 0.0);
+    for (std::size_t j = 1; j < centre.size(); ++j)
+    {
+      arc[j] = arc[j - 1] + (centre[j] - centre[j - 1]).norm();
+    }
+    const std::vector<double>& radius = r.Boundary.Radius.Radius;
+    BoundaryLoopInput in = MakeBoundaryLoopInput(s1, r.Boundary.Correspondence);
+    targetCoordinate();
+    std::vector<double> width = ConformalWidthFactor(in, c1, c2, arc, radius);
+    for (std::size_t j = 0; j < width.size(); ++j)
+    {
+      width[j] *= radius[j];
+    }
+    // A placement that fails (the slid cut-path vertices too sparse to follow a tight bend, seen
+    // on a random phantom) falls back to the last polygon that did not, and says so
+    // (Slide.Fallback: 1 the slide dropped, 2 the width factor too: the paper's polygon).
+    r.Slide.Fallback = 2;
+    try
+    {
+      r.Boundary.Boundary = PlaceBoundary(r.Layout.Final.Points, width, in, boundaryOptions.Boundary);
+      r.Slide.Fallback = 1;
+      targetCoordinate();
+      BoundarySlideOptions sl;
+      sl.MaxSlideRadii = options.BoundarySlideRadii;
+      BoundarySlide slide = SlideBoundaryParameters(in, c1, c2, arc, radius, sl);
+      in.Parameter = slide.Parameter;
+      r.Boundary.Boundary = PlaceBoundary(r.Layout.Final.Points, width, in, boundaryOptions.Boundary);
+      r.Slide = std::move(slide);
+    }
+    catch (const Error&)
+    {
+      if (r.Slide.Fallback == 2)
+      {
+        width = radius;
+      }
+    }
+    if (r.Slide.Fallback != 2)
+    {
+      for (std::size_t j = 0; j < width.size(); ++j)
+      {
+        r.Slide.MinWidthFactor = std::min(r.Slide.MinWidthFactor, width[j] / radius[j]);
+        r.Slide.MaxWidthFactor = std::max(r.Slide.MaxWidthFactor, width[j] / radius[j]);
+      }
+    }
+  }
+  r.BoundarySelfIntersections =
+    FindPolygonSelfIntersections(r.Boundary.Boundary.Points).Count;
+  stage("boundary");
   const SurfaceToTargetMap f = MapSurfaceToTarget(
     s1.Mesh, loop, corners1, r.Boundary.Boundary.Points, so, part(0.25, 0.92));
   r.Map = f.Positions;

@@ -24,6 +24,7 @@
 #ifndef tubemapContextPreservingMap_h
 #define tubemapContextPreservingMap_h
 
+#include "tubemapBoundarySlide.h"
 #include "tubemapCenterlineFit.h"
 #include "tubemapError.h"
 #include "tubemapLongEdgeRefinement.h"
@@ -60,6 +61,11 @@ struct ContextPreservingMapOptions
   // target's modulus about the surface rectangle's (a nearly conformal map). Outside [1, pi]:
   // tubemap::Error before any work.
   double RibbonWidthFactor = 1.0;
+  // Bounded slide of the boundary correspondence (tubemapBoundarySlide.h; ours, issue 21): each
+  // cut-path vertex may move along the skeleton towards the position its conformal coordinate
+  // asks for, by at most this many local radii of arc length. 0 (default): the paper's
+  // correspondence, bit for bit. Negative or not finite: tubemap::Error before any work.
+  double BoundarySlideRadii = 0.0;
   double TargetMinAngleDegrees = 20.0; // quality bound of the target triangulation
   // Symmetric sparse solver of both Ricci flows: "default" (CHOLMOD when the build has it, else
   // Eigen's LDLT; the comparison is in tubemapSparseSolver.h) or one of SymmetricSolverNames().
@@ -77,6 +83,7 @@ struct ContextPreservingMapResult
   CenterlineSmoothing Smoothing; // a rough centerline smoothed (Passes > 0), tubemapCenterlineFit.h
   SkeletonLayoutResult Layout;
   MapBoundary Boundary;      // Sliced (S1), Correspondence, Radius, Boundary (S2's polygon)
+  BoundarySlide Slide;       // the slid parameters and slide figures (BoundarySlideRadii > 0)
 
   // Per vertex of the sliced mesh (Boundary.Sliced.Mesh):
   Polyline2 Map;             // f: the context preserving map, mm
