@@ -22,7 +22,12 @@ surface's own rectangle map has 0.048; the rest comes from the boundary correspo
 boundary vertex at its skeleton parameter: the two rectangles' coordinates along the tube drift
 apart by up to one circumference, and the map between them stretches along or across the
 skeleton; sliding the vertices to match gives 0.065, but moves them 29 mm on average). Its bounds
-are what the method reaches, with a margin, and the issue's targets are printed."""
+are what the method reaches, with a margin, and the issue's targets are printed.
+--boundary-slide 1 (tubemapBoundarySlide.h: the ribbon's width scaled by the surface's conformal
+rate, each cut-path vertex slid by at most one local radius towards its conformal coordinate)
+reaches the issue's targets: asserted on the phantom (measured 2026-12-25: ratio 1.000, mean
+|mu| 0.072, bound 0.10) and on the real colon's 20k and 100k meshes (ratio 0.935 and 0.916,
+mean |mu| 0.111 and 0.140, bound 0.15; slides 7.3 and 9.2 mm on average, at most 22.7 mm)."""
 import csv
 import json
 import math

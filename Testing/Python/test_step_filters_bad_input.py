@@ -166,6 +166,14 @@ for width in (0.5, 3.2):
     k.SetRibbonWidthFactor(width)
     refuses(k, "ribbon width factor must be in [1, pi]", "one-step map, ribbon width %g" % width, tuple(range(7)))
 
+# The bound of the boundary's slide (tubemapBoundarySlide.h) is >= 0 local radii, not clamped.
+for bound in (-1.0, float("nan")):
+    k = tubemap.vtkTubeMapContextPreservingMap()
+    k.SetInputConnection(0, a.GetOutputPort(a.SurfacePort))
+    k.SetInputConnection(1, a.GetOutputPort(a.CenterlinePort))
+    k.SetBoundarySlide(bound)
+    refuses(k, "boundary slide must be finite and >= 0", "one-step map, boundary slide %g" % bound, tuple(range(7)))
+
 k = tubemap.vtkTubeMapInputFrame()
 k.SetInputConnection(0, a.GetOutputPort(a.SurfacePort))
 t = vtk.vtkTransform()
