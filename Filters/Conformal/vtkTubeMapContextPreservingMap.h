@@ -40,6 +40,8 @@
  *   projected, 1 lengthened, 2 untangled, 3 smoothed, 4 spaced, 5 final), for figures.
  * Field data (port 0): Map.ModulusSurface, Map.ModulusTarget, Map.FlippedTriangles,
  * Map.DistortionMean, Map.DistortionMax, Map.MeanAbsBeltrami (mean |mu|), Map.RibbonWidthFactor,
+ * Map.BoundarySlide, Map.BoundarySlideMax, Map.BoundarySlideMean, Map.BoundaryWidthFactorMin,
+ * Map.BoundaryWidthFactorMax, Map.BoundarySlideFallback (tubemapBoundarySlide.h),
  * Map.BoundarySelfIntersections, Map.MapAspect,
  * Map.StraightAspect, Map.SkeletonLength3D, Map.SkeletonLength2D, Map.SkeletonIntersections,
  * Map.InputPoints, Map.InputTriangles, Map.InputGenus, Map.RepairHandles, Map.RepairFacesAdded,
@@ -57,7 +59,9 @@
  * over 4 x the median edge length are bisected first, a mesh without them is unchanged; 0 off);
  * TargetMinAngle (20 degrees); RibbonWidthFactor (1: the paper's ribbon of half-width r around the
  * 2D skeleton; up to pi, tubemapRibbonWidth.h: the spacing makes room for k r and the boundary
- * is placed at k r; outside [1, pi] an error);
+ * is placed at k r; outside [1, pi] an error); BoundarySlide (0: the paper's correspondence;
+ * F > 0: the boundary matched to the surface's conformal coordinate, slides of at most F local
+ * radii, tubemapBoundarySlide.h; not in the step filters; negative an error);
  * Solver ("default": CHOLMOD when built with it, else Eigen's LDLT; or "ldlt", "llt",
  * "cholmod", "cholmod-amd", "cholmod-metis" as the build offers, see tubemapSparseSolver.h), the
  * sparse solver of both Ricci flows; an unknown name is an error listing the available ones.

@@ -112,11 +112,15 @@ def compare(name, mesh, centerline, tmp, bounds):
 def conformal_boundary(name, mesh, centerline, tmp, bounds):
     """k = pi with --boundary-slide 1 (the boundary matched to the surface's conformal coordinate,
     tubemapBoundarySlide.h): a valid map with 0 self-intersections and 0 flipped triangles, the
-    slide and width applied (no fallback), the slides within one local radius (the largest
-    radius of these inputs is under 30 mm), the modulus ratio within bounds[0] of 1 and mean
-    |mu| <= bounds[1]."""
-    r = run_map(os.path.join(tmp, name.replace(" ", "-") + "-slide"), mesh, centerline,
-                "--ribbon-width", "pi", "--boundary-slide", "1")
+    slide and width applied (no fallback), no slide longer than the wall's largest distance
+    from its camera (the skeleton point it is seen from: above every local radius; the bound
+    of each slide itself is checked by TestBoundarySlide), the modulus ratio within bounds[0]
+    of 1 and mean |mu| <= bounds[1]."""
+    out = os.path.join(tmp, name.replace(" ", "-") + "-slide")
+    r = run_map(out, mesh, centerline, "--ribbon-width", "pi", "--boundary-slide", "1")
+    m = read_polydata(os.path.join(out, "map.vtp"))
+    reach = float(np.linalg.norm(vtk_to_numpy(m.GetPointData().GetArray("Position3D"))
+                                 - vtk_to_numpy(m.GetPointData().GetArray("CameraPosition")), axis=1).max())
     ratio = r["modulus_target"] / r["modulus_surface"]
     print("%s, k = pi, --boundary-slide 1: ratio %.3f, mean |mu| %.3f, slide max %.1f mean %.1f mm, "
           "width factors %.2f .. %.2f, mean shrink %.3f"
@@ -128,9 +132,9 @@ def conformal_boundary(name, mesh, centerline, tmp, bounds):
           "%s, --boundary-slide 1: a valid map, 0 skeleton / boundary self-intersections, 0 flipped "
           "triangles" % name)
     check(r["boundary_slide"] == 1 and r["boundary_slide_fallback"] == 0
-          and 0 < r["boundary_slide_mean_mm"] <= r["boundary_slide_max_mm"] <= 30.0,
-          "%s: the slide applied and bounded (fallback %d, max %.1f mm)"
-          % (name, r["boundary_slide_fallback"], r["boundary_slide_max_mm"]))
+          and 0 < r["boundary_slide_mean_mm"] <= r["boundary_slide_max_mm"] <= reach,
+          "%s: the slide applied and bounded (fallback %d, max %.1f mm, wall to camera at most %.1f mm)"
+          % (name, r["boundary_slide_fallback"], r["boundary_slide_max_mm"], reach))
     check(abs(ratio - 1) <= bounds[0] and r["conformal_mean_abs_mu"] <= bounds[1],
           "%s, --boundary-slide 1: modulus ratio %.3f within %.0f %% of 1, mean |mu| %.3f <= %.2f"
           % (name, ratio, 100 * bounds[0], r["conformal_mean_abs_mu"], bounds[1]))
