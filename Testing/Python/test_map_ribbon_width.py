@@ -207,6 +207,20 @@ def main():
                   "%.3f, mean |mu| %.3f, mean shrink %.3f)" % (seed, r["modulus_target"] / r["modulus_surface"],
                                                               r["conformal_mean_abs_mu"],
                                                               r["boundary_mean_shrink_factor"]))
+        # Seed 11's tight bends: with slides of at most half a radius the slid polygon could not
+        # be placed (its cut-path vertices too sparse for a bend; measured 2026-12-25: fallback
+        # 1); whichever way, a valid map and a report that says which polygon it is on.
+        r = run_map(os.path.join(ps, "map-slide"), os.path.join(ps, "surface.vtp"),
+                    os.path.join(ps, "centerline.vtp"), "--ribbon-width", "pi", "--boundary-slide", "0.5")
+        fb = r["boundary_slide_fallback"]
+        consistent = ((fb == 0 and r["boundary_slide_max_mm"] > 0) or
+                      (fb == 1 and r["boundary_slide_max_mm"] == 0 and r["boundary_width_factor_min"] < 1) or
+                      (fb == 2 and r["boundary_slide_max_mm"] == 0 and r["boundary_width_factor_min"] == 1))
+        check(r["valid"] and r["flipped_triangles"] == 0 and r["boundary_self_intersections"] == 0
+              and consistent,
+              "phantom seed 11, --boundary-slide 0.5: a valid map, report consistent with its fallback "
+              "(fallback %d, slide max %.1f mm, width factors from %.2f, mean |mu| %.3f)"
+              % (fb, r["boundary_slide_max_mm"], r["boundary_width_factor_min"], r["conformal_mean_abs_mu"]))
 
         colon_mesh = os.path.join(DATA, "gca-colon", "large_intestine_20k.vtk")
         colon_path = os.path.join(DATA, "gca-colon", "large_intestine_path.json")
