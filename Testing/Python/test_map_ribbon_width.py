@@ -22,7 +22,12 @@ surface's own rectangle map has 0.048; the rest comes from the boundary correspo
 boundary vertex at its skeleton parameter: the two rectangles' coordinates along the tube drift
 apart by up to one circumference, and the map between them stretches along or across the
 skeleton; sliding the vertices to match gives 0.065, but moves them 29 mm on average). Its bounds
-are what the method reaches, with a margin, and the issue's targets are printed."""
+are what the method reaches, with a margin, and the issue's targets are printed.
+--boundary-slide 1 (tubemapBoundarySlide.h: the ribbon's width scaled by the surface's conformal
+rate, each cut-path vertex slid by at most one local radius towards its conformal coordinate)
+reaches the issue's targets: asserted on the phantom (measured 2026-12-25: ratio 1.000, mean
+|mu| 0.072, bound 0.10) and on the real colon's 20k and 100k meshes (ratio 0.935 and 0.916,
+mean |mu| 0.111 and 0.140, bound 0.15; slides 7.3 and 9.2 mm on average, at most 22.7 mm)."""
 import csv
 import json
 import math
@@ -104,6 +109,38 @@ def compare(name, mesh, centerline, tmp, bounds):
     return rep
 
 
+def conformal_boundary(name, mesh, centerline, tmp, bounds):
+    """k = pi with --boundary-slide 1 (the boundary matched to the surface's conformal coordinate,
+    tubemapBoundarySlide.h): a valid map with 0 self-intersections and 0 flipped triangles, the
+    slide and width applied (no fallback), no slide longer than the wall's largest distance
+    from its camera (the skeleton point it is seen from: above every local radius; the bound
+    of each slide itself is checked by TestBoundarySlide), the modulus ratio within bounds[0]
+    of 1 and mean |mu| <= bounds[1]."""
+    out = os.path.join(tmp, name.replace(" ", "-") + "-slide")
+    r = run_map(out, mesh, centerline, "--ribbon-width", "pi", "--boundary-slide", "1")
+    m = read_polydata(os.path.join(out, "map.vtp"))
+    reach = float(np.linalg.norm(vtk_to_numpy(m.GetPointData().GetArray("Position3D"))
+                                 - vtk_to_numpy(m.GetPointData().GetArray("CameraPosition")), axis=1).max())
+    ratio = r["modulus_target"] / r["modulus_surface"]
+    print("%s, k = pi, --boundary-slide 1: ratio %.3f, mean |mu| %.3f, slide max %.1f mean %.1f mm, "
+          "width factors %.2f .. %.2f, mean shrink %.3f"
+          % (name, ratio, r["conformal_mean_abs_mu"], r["boundary_slide_max_mm"],
+             r["boundary_slide_mean_mm"], r["boundary_width_factor_min"],
+             r["boundary_width_factor_max"], r["boundary_mean_shrink_factor"]))
+    check(r["valid"] and r["skeleton_intersections"] == 0 and r["boundary_self_intersections"] == 0
+          and r["flipped_triangles"] == 0,
+          "%s, --boundary-slide 1: a valid map, 0 skeleton / boundary self-intersections, 0 flipped "
+          "triangles" % name)
+    check(r["boundary_slide"] == 1 and r["boundary_slide_fallback"] == 0
+          and 0 < r["boundary_slide_mean_mm"] <= r["boundary_slide_max_mm"] <= reach,
+          "%s: the slide applied and bounded (fallback %d, max %.1f mm, wall to camera at most %.1f mm)"
+          % (name, r["boundary_slide_fallback"], r["boundary_slide_max_mm"], reach))
+    check(abs(ratio - 1) <= bounds[0] and r["conformal_mean_abs_mu"] <= bounds[1],
+          "%s, --boundary-slide 1: modulus ratio %.3f within %.0f %% of 1, mean |mu| %.3f <= %.2f"
+          % (name, ratio, 100 * bounds[0], r["conformal_mean_abs_mu"], bounds[1]))
+    return r
+
+
 def main():
     with tempfile.TemporaryDirectory() as tmp:
         ph = os.path.join(tmp, "phantom")
@@ -111,6 +148,7 @@ def main():
         check(res.returncode == 0, "phantom written (%s)" % res.stderr.strip())
         mesh, centerline = os.path.join(ph, "surface.vtp"), os.path.join(ph, "centerline.vtp")
         compare("phantom", mesh, centerline, tmp, (0.10, 0.15))
+        conformal_boundary("phantom", mesh, centerline, tmp, (0.10, 0.10))
 
         # k = 1 is the default, bit for bit (the paper's map).
         default = os.path.join(tmp, "phantom-default")
@@ -169,11 +207,33 @@ def main():
                   "%.3f, mean |mu| %.3f, mean shrink %.3f)" % (seed, r["modulus_target"] / r["modulus_surface"],
                                                               r["conformal_mean_abs_mu"],
                                                               r["boundary_mean_shrink_factor"]))
+        # Seed 11's tight bends: with slides of at most half a radius the slid polygon could not
+        # be placed (its cut-path vertices too sparse for a bend; measured 2026-12-25: fallback
+        # 1); whichever way, a valid map and a report that says which polygon it is on.
+        r = run_map(os.path.join(ps, "map-slide"), os.path.join(ps, "surface.vtp"),
+                    os.path.join(ps, "centerline.vtp"), "--ribbon-width", "pi", "--boundary-slide", "0.5")
+        fb = r["boundary_slide_fallback"]
+        consistent = ((fb == 0 and r["boundary_slide_max_mm"] > 0) or
+                      (fb == 1 and r["boundary_slide_max_mm"] == 0 and r["boundary_width_factor_min"] < 1) or
+                      (fb == 2 and r["boundary_slide_max_mm"] == 0 and r["boundary_width_factor_min"] == 1))
+        check(r["valid"] and r["flipped_triangles"] == 0 and r["boundary_self_intersections"] == 0
+              and consistent,
+              "phantom seed 11, --boundary-slide 0.5: a valid map, report consistent with its fallback "
+              "(fallback %d, slide max %.1f mm, width factors from %.2f, mean |mu| %.3f)"
+              % (fb, r["boundary_slide_max_mm"], r["boundary_width_factor_min"], r["conformal_mean_abs_mu"]))
 
         colon_mesh = os.path.join(DATA, "gca-colon", "large_intestine_20k.vtk")
         colon_path = os.path.join(DATA, "gca-colon", "large_intestine_path.json")
         if os.path.exists(colon_mesh) and os.path.exists(colon_path):
             compare("real colon", colon_mesh, colon_path, tmp, (0.10, 0.21))
+            # Issue 21's targets, reached with the boundary matched to the surface's conformal
+            # coordinate: on the 20k and the 100k mesh.
+            conformal_boundary("real colon 20k", colon_mesh, colon_path, tmp, (0.10, 0.15))
+            colon_100k = os.path.join(DATA, "gca-colon", "large_intestine_100k.vtk")
+            if os.path.exists(colon_100k):
+                conformal_boundary("real colon 100k", colon_100k, colon_path, tmp, (0.10, 0.15))
+            else:
+                print("skipped: the real colon's 100k mesh (not under TUBEMAP_DATA_DIR)")
         else:
             print("skipped: the real colon (no gca-colon under TUBEMAP_DATA_DIR)")
 
