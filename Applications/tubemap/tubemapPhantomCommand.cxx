@@ -2,8 +2,13 @@
 // `tubemap phantom`: writes the synthetic colon phantom (DICOM CT, centerline, surface, polyps).
 #include "tubemapCommands.h"
 
+#include "tubemapArrayNames.h"
+#include "tubemapColonPhantom.h"
 #include "vtkTubeMapColonPhantomSource.h"
 #include "vtkTubeMapDICOMSeriesWriter.h"
+#include "vtkTubeMapPhantomOutputs.h"
+
+#include <vtkDoubleArray.h>
 
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
@@ -44,6 +49,11 @@ Options:
   --rings MM            distance between surface vertex rings (default 2)
   --ring-vertices N     vertices per ring (default 48)
   --no-dicom            skip the volume and the DICOM series
+  --prone-pair          two scans of one colon: DIR/supine/ (HFS) and DIR/prone/ (HFP), the
+                        prone colon deformed (transverse and sigmoid moved by up to 50 mm,
+                        stretch up to 14 %, radius change up to 20 %, twist up to 60 degrees;
+                        polyps carried with the wall, same ids); supine/surface.vtp gets the
+                        point array ProneCorrespondence, each vertex's true prone position
   --quiet               no progress output
   --threads N           worker threads
 )";
@@ -65,6 +75,91 @@ void WritePolyData(vtkPolyData* data, const std::string& path)
     throw InputError("cannot write '" + path + "'");
   }
   CommitFile(tmp, path);
+}
+
+// One phantom folder: surface.vtp, centerline.vtp, polyps.csv and (with a volume) dicom/.
+void WritePhantomFolder(const std::string& out, vtkPolyData* surface, vtkPolyData* centerline,
+  vtkPolyData* polypData, vtkImageData* volume, const std::string& position, unsigned int uidSeed,
+  Progress& progress)
+{
+  WritePolyData(surface, out + "/surface.vtp");
+  WritePolyData(centerline, out + "/centerline.vtp");
+
+  // polyps.csv from the polyp output (points with PolypId and PolypDiameter).
+  std::ostringstream csv;
+  csv << "id,diameter_mm,x,y,z\n" << std::setprecision(10);
+  vtkDataArray* ids = polypData->GetPointData()->GetArray(ArrayNames::PolypId);
+  vtkDataArray* diam = polypData->GetPointData()->GetArray(ArrayNames::PolypDiameter);
+  for (vtkIdType i = 0; i < polypData->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    polypData->GetPoint(i, p);
+    csv << static_cast<int>(ids->GetComponent(i, 0)) << "," << diam->GetComponent(i, 0) << ","
+        << p[0] << "," << p[1] << "," << p[2] << "\n";
+  }
+  WriteFileAtomically(out + "/polyps.csv", csv.str());
+
+  if (volume)
+  {
+    // Written into a temporary folder, renamed when every slice is there.
+    const std::string final = out + "/dicom";
+    const std::string tmp = out + "/.part-dicom";
+    std::filesystem::remove_all(tmp);
+    vtkNew<vtkTubeMapDICOMSeriesWriter> writer;
+    writer->SetInputData(volume);
+    writer->SetDirectoryName(tmp.c_str());
+    writer->SetPatientPosition(position.c_str());
+    writer->SetUIDSeed(uidSeed);
+    progress.Watch(writer, "dicom");
+    ClearVTKError();
+    if (writer->Write() != 1 || writer->GetErrorCode() != 0 || !LastVTKError().empty())
+    {
+      std::filesystem::remove_all(tmp);
+      throw InputError("dicom: " + LastVTKError());
+    }
+    progress.Finish("dicom");
+    std::filesystem::remove_all(final);
+    std::filesystem::rename(tmp, final);
+  }
+}
+
+// The prone scan of the phantom and the supine surface's correspondence array (issue 22): the
+// core's prone phantom (tubemapPhantomDeformation.h) through the source's output code, so
+// both folders have the same layout, arrays and grid rules.
+void WriteProneScan(const std::string& out, unsigned int seed, const std::vector<double>& polyps,
+  const vtkbridge::PhantomOutputOptions& options, vtkPolyData* supineSurface, Progress& progress)
+{
+  PhantomParameters p;
+  p.Seed = seed;
+  p.PolypDiameters = polyps;
+  const ColonPhantom supine(p);
+  const ColonPhantom prone = supine.Prone();
+  const PhantomSurface surface =
+    supine.SurfaceWithAttributes(options.RingSpacing, options.VerticesPerRing);
+  const Polyline3 mapped = prone.CorrespondingSurfacePoints(surface);
+  if (static_cast<vtkIdType>(mapped.size()) != supineSurface->GetNumberOfPoints())
+  {
+    throw std::runtime_error("phantom: the prone correspondence does not match the supine surface");
+  }
+  vtkNew<vtkDoubleArray> correspondence;
+  correspondence->SetName(ArrayNames::ProneCorrespondence);
+  correspondence->SetNumberOfComponents(3);
+  correspondence->SetNumberOfTuples(static_cast<vtkIdType>(mapped.size()));
+  for (std::size_t i = 0; i < mapped.size(); ++i)
+  {
+    correspondence->SetTuple(static_cast<vtkIdType>(i), mapped[i].data());
+  }
+  supineSurface->GetPointData()->AddArray(correspondence);
+
+  vtkNew<vtkPolyData> surfaceOut, centerlineOut, polypsOut;
+  vtkNew<vtkImageData> volumeOut;
+  vtkbridge::FillPhantomOutputs(prone.CenterlineModel(), prone.Wall(), p, options, surfaceOut,
+    centerlineOut, polypsOut, volumeOut);
+  progress.Finish("prone phantom");
+  // Another UID seed: the prone series is a second series (PatientID follows the seed).
+  WritePhantomFolder(out, surfaceOut, centerlineOut, polypsOut,
+    options.GenerateVolume ? volumeOut.GetPointer() : nullptr, options.PatientPosition,
+    seed ^ 0x80000000u, progress);
 }
 }
 
@@ -99,6 +194,7 @@ Arguments PhantomArguments()
   a.AddOption("ring-vertices", "48");
   a.AddOption("threads", "0");
   a.AddFlag("no-dicom");
+  a.AddFlag("prone-pair");
   a.AddFlag("quiet");
   return a;
 }
@@ -130,6 +226,11 @@ int RunPhantom(const Arguments& args)
   const double rings = args.Double("rings", 0.1, 20.0);
   const long long ringVertices = args.Integer("ring-vertices", 8, 4096);
   const bool dicom = !args.Flag("no-dicom");
+  const bool pair = args.Flag("prone-pair");
+  if (pair && position != "HFS")
+  {
+    throw UsageError("'--prone-pair' writes an HFS and an HFP scan; drop '--position'");
+  }
   CheckOutputFolder(out);
   Progress progress(args.Flag("quiet"));
 
@@ -158,47 +259,34 @@ int RunPhantom(const Arguments& args)
   }
   progress.Finish("phantom");
 
-  WritePolyData(source->GetOutput(vtkTubeMapColonPhantomSource::SurfacePort), out + "/surface.vtp");
-  WritePolyData(
-    source->GetOutput(vtkTubeMapColonPhantomSource::CenterlinePort), out + "/centerline.vtp");
-
-  // polyps.csv from the polyp output (points with PolypId and PolypDiameter).
-  vtkPolyData* polypData = source->GetOutput(vtkTubeMapColonPhantomSource::PolypsPort);
-  std::ostringstream csv;
-  csv << "id,diameter_mm,x,y,z\n" << std::setprecision(10);
-  vtkDataArray* ids = polypData->GetPointData()->GetArray("PolypId");
-  vtkDataArray* diam = polypData->GetPointData()->GetArray("PolypDiameter");
-  for (vtkIdType i = 0; i < polypData->GetNumberOfPoints(); ++i)
+  const std::string supineOut = pair ? out + "/supine" : out;
+  if (pair)
   {
-    double p[3];
-    polypData->GetPoint(i, p);
-    csv << static_cast<int>(ids->GetComponent(i, 0)) << "," << diam->GetComponent(i, 0) << ","
-        << p[0] << "," << p[1] << "," << p[2] << "\n";
-  }
-  WriteFileAtomically(out + "/polyps.csv", csv.str());
-
-  if (dicom)
-  {
-    // Written into a temporary folder, renamed when every slice is there.
-    const std::string final = out + "/dicom";
-    const std::string tmp = out + "/.part-dicom";
-    std::filesystem::remove_all(tmp);
-    vtkNew<vtkTubeMapDICOMSeriesWriter> writer;
-    writer->SetInputConnection(source->GetOutputPort(vtkTubeMapColonPhantomSource::VolumePort));
-    writer->SetDirectoryName(tmp.c_str());
-    writer->SetPatientPosition(position.c_str());
-    writer->SetUIDSeed(static_cast<unsigned int>(seed));
-    progress.Watch(writer, "dicom");
-    ClearVTKError();
-    if (writer->Write() != 1 || writer->GetErrorCode() != 0 || !LastVTKError().empty())
+    vtkbridge::PhantomOutputOptions options;
+    options.RingSpacing = rings;
+    options.VerticesPerRing = static_cast<int>(ringVertices);
+    options.GenerateVolume = dicom;
+    options.VolumeSpacing = spacing;
+    options.VolumeMargin = source->GetVolumeMargin();
+    options.NoiseSigma = noise;
+    options.PatientPosition = "HFP";
+    options.ObliqueAngle = oblique;
+    MakeDirectories(out + "/prone");
+    try
     {
-      std::filesystem::remove_all(tmp);
-      throw InputError("dicom: " + LastVTKError());
+      WriteProneScan(out + "/prone", static_cast<unsigned int>(seed), polyps, options,
+        source->GetOutput(vtkTubeMapColonPhantomSource::SurfacePort), progress);
     }
-    progress.Finish("dicom");
-    std::filesystem::remove_all(final);
-    std::filesystem::rename(tmp, final);
+    catch (const Error& e)
+    {
+      throw std::runtime_error(std::string("phantom: prone scan: ") + e.what());
+    }
+    MakeDirectories(supineOut);
   }
+  WritePhantomFolder(supineOut, source->GetOutput(vtkTubeMapColonPhantomSource::SurfacePort),
+    source->GetOutput(vtkTubeMapColonPhantomSource::CenterlinePort),
+    source->GetOutput(vtkTubeMapColonPhantomSource::PolypsPort),
+    dicom ? source->GetVolume() : nullptr, position, static_cast<unsigned int>(seed), progress);
   if (!args.Flag("quiet"))
   {
     std::fprintf(stderr, "tubemap: phantom written to %s\n", out.c_str());

@@ -67,6 +67,9 @@ constexpr const char* EstimatedRadius = "EstimatedRadius";
 // Phantom.
 constexpr const char* PolypId = "PolypId";
 constexpr const char* PolypDiameter = "PolypDiameter"; // mm
+// Supine surface of a `tubemap phantom --prone-pair`: each vertex's true position in the prone
+// scan (patient LPS mm, 3 components), the ground truth of `tubemap register`.
+constexpr const char* ProneCorrespondence = "ProneCorrespondence";
 
 // Quality metrics (cell data).
 constexpr const char* ConformalDistortion = "ConformalDistortion"; // sigma1 / sigma2

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <new>
 #include <string>
+#include <utility>
 
 namespace tubemap
 {
@@ -13,7 +14,11 @@ namespace tubemap
 struct ColonPhantom::State
 {
   PhantomParameters Parameters;
+  std::shared_ptr<const State> Supine; // a prone phantom's supine one, else null
+  PhantomDeformation Deformation;
+  double DeformationScale = 0.0;
   PhantomCenterline Centerline;
+  PhantomMaterialMap Map;
   PhantomWall Wall;
   PhantomVolumeSampler Sampler;
   Vec3 Lo, Hi;
@@ -24,9 +29,29 @@ struct ColonPhantom::State
     , Wall(this->Centerline, p)
     , Sampler(this->Centerline, this->Wall, p)
   {
+    this->ComputeBounds();
+  }
+
+  // The prone scan of supine (the wall refers to the supine wall, kept alive by Supine).
+  explicit State(const std::shared_ptr<const State>& supine)
+    : Parameters(supine->Parameters)
+    , Supine(supine)
+    , Deformation(DrawProneDeformation(
+        supine->Parameters.Seed, supine->Centerline.ControlPoints().size()))
+    , Centerline(BuildProneCenterline(supine->Centerline, this->Deformation,
+        supine->Parameters.WallThickness, this->DeformationScale))
+    , Map(supine->Centerline, this->Centerline, this->Deformation)
+    , Wall(this->Centerline, supine->Wall, this->Map)
+    , Sampler(this->Centerline, this->Wall, supine->Parameters)
+  {
+    this->ComputeBounds();
+  }
+
+  void ComputeBounds()
+  {
     // Bounds: every sweep sample's disc of radius R + wall thickness, and the two end caps'
     // spheres (a conservative box: discs are bounded by spheres).
-    const double t = p.WallThickness;
+    const double t = this->Parameters.WallThickness;
     const Polyline3& pts = this->Centerline.SamplePoints();
     const double h = this->Centerline.SampleSpacing();
     this->Lo = pts[0];
@@ -162,5 +187,88 @@ void ColonPhantom::Bounds(Vec3& lo, Vec3& hi) const
 VolumeGrid ColonPhantom::DefaultGrid(double spacing, double margin) const
 {
   return AxisAlignedVolumeGrid(this->Impl->Lo, this->Impl->Hi, spacing, margin);
+}
+}
+
+namespace tubemap
+{
+ColonPhantom::ColonPhantom(std::shared_ptr<const State> state)
+  : Impl(std::move(state))
+{
+}
+
+ColonPhantom ColonPhantom::Prone() const
+{
+  if (this->IsProne())
+  {
+    throw Error("phantom: Prone() of a phantom that is already the prone scan");
+  }
+  return ColonPhantom(std::make_shared<const State>(this->Impl));
+}
+
+bool ColonPhantom::IsProne() const
+{
+  return this->Impl->Supine != nullptr;
+}
+
+double ColonPhantom::DeformationScale() const
+{
+  return this->Impl->DeformationScale;
+}
+
+const PhantomMaterialMap& ColonPhantom::MaterialMap() const
+{
+  return this->Impl->Map;
+}
+
+Vec3 ColonPhantom::CorrespondingPoint(double supineArc, double supineAngle, double offset) const
+{
+  const State& st = *this->Impl;
+  const double sp = st.Map.ToProne(supineArc);
+  const double theta = supineAngle + st.Map.Twist(supineArc);
+  const PhantomFrame f = st.Centerline.FrameAt(sp);
+  const double r = st.Wall.Radius(sp, theta);
+  return f.Origin + (r + offset) * (std::cos(theta) * f.Normal + std::sin(theta) * f.Binormal);
+}
+
+Polyline3 ColonPhantom::CorrespondingSurfacePoints(const PhantomSurface& supine) const
+{
+  if (!this->IsProne())
+  {
+    throw Error("phantom: CorrespondingSurfacePoints needs the prone phantom");
+  }
+  const State& st = *this->Impl;
+  const PhantomCenterline& sc = st.Supine->Centerline;
+  const Index n = static_cast<Index>(supine.Mesh.Points.size());
+  if (static_cast<Index>(supine.VertexArcLength.size()) != n ||
+    static_cast<Index>(supine.VertexAngle.size()) != n)
+  {
+    throw Error("phantom: the supine surface has no arc length / angle per vertex");
+  }
+  Polyline3 out(static_cast<std::size_t>(n));
+  const double L = sc.Length();
+  for (Index i = 0; i < n; ++i)
+  {
+    const double s = supine.VertexArcLength[i];
+    const double theta = supine.VertexAngle[i];
+    if (i < supine.BodyVertexCount)
+    {
+      out[i] = this->CorrespondingPoint(s, theta);
+      continue;
+    }
+    // Cap vertex: keep its place on the hemisphere, scaled by the end radius' change.
+    const bool anus = s < 0.5 * L;
+    const double end = anus ? 0.0 : L;
+    const PhantomFrame f = sc.FrameAt(end);
+    const Vec3 v = supine.Mesh.Points[i] - f.Origin;
+    const double z = v.dot(f.Tangent);
+    const double rho = (v - z * f.Tangent).norm();
+    const double proneEnd = anus ? 0.0 : st.Centerline.Length();
+    const PhantomFrame g = st.Centerline.FrameAt(proneEnd);
+    const double k = st.Centerline.RadiusAt(proneEnd) / sc.RadiusAt(end);
+    const double t = theta + st.Map.Twist(end);
+    out[i] = g.Origin + k * (z * g.Tangent + rho * (std::cos(t) * g.Normal + std::sin(t) * g.Binormal));
+  }
+  return out;
 }
 }

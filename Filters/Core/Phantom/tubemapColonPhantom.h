@@ -28,6 +28,7 @@
 
 #include "tubemapError.h"
 #include "tubemapPhantomCenterline.h"
+#include "tubemapPhantomDeformation.h"
 #include "tubemapPhantomParameters.h"
 #include "tubemapPhantomSurface.h"
 #include "tubemapPhantomVolume.h"
@@ -100,8 +101,28 @@ public:
   // isotropic spacing (default 1 mm). Throws tubemap::Error for spacing <= 0 or margin < 0.
   VolumeGrid DefaultGrid(double spacing = 1.0, double margin = 20.0) const;
 
+  // --- Prone scan (issue 22; the model is in tubemapPhantomDeformation.h) ---------------------
+  // The same colon scanned prone: this phantom's seeded deformation. Throws tubemap::Error when
+  // called on a prone phantom.
+  ColonPhantom Prone() const;
+  bool IsProne() const;
+  // The fraction of the drawn displacement and radius change the prone centerline uses (1 = all,
+  // less when a guarantee failed; see BuildProneCenterline); 0 for a supine phantom.
+  double DeformationScale() const;
+  // Supine <-> prone arc length and twist; the identity for a supine phantom.
+  const PhantomMaterialMap& MaterialMap() const;
+  // Where the supine material point at tube coordinates (arc length s, angle theta) lying
+  // `offset` mm outside the supine lumen surface (radially) is in this phantom (the identity
+  // for a supine phantom). A polyp's centre is at offset H / 2 below its apex (Polyp).
+  Vec3 CorrespondingPoint(double supineArc, double supineAngle, double offset = 0.0) const;
+  // The position in this phantom of every vertex of a surface of the supine phantom (body
+  // vertices by their arc length and angle, cap vertices with their end's frame, twist and
+  // radius change). Throws tubemap::Error for a supine phantom.
+  Polyline3 CorrespondingSurfacePoints(const PhantomSurface& supineSurface) const;
+
 private:
   struct State;
+  explicit ColonPhantom(std::shared_ptr<const State> state);
   std::shared_ptr<const State> Impl;
 };
 }

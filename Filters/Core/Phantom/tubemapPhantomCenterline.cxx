@@ -228,6 +228,25 @@ PhantomCenterline::PhantomCenterline(const PhantomParameters& parameters)
     ")");
 }
 
+PhantomCenterline::PhantomCenterline(
+  const Polyline3& controls, const std::vector<double>& radii, double wallThickness)
+{
+  if (static_cast<int>(controls.size()) != kControlCount ||
+    static_cast<int>(radii.size()) != kControlCount)
+  {
+    throw Error("phantom centerline: " + std::to_string(controls.size()) + " control points and " +
+      std::to_string(radii.size()) + " radii given, the layout has " +
+      std::to_string(kControlCount));
+  }
+  Spline spline;
+  spline.Setup(controls);
+  std::string failure;
+  if (!this->Build(controls, radii, spline.Length(), wallThickness, failure))
+  {
+    throw Error("phantom centerline: the given control points fail a guarantee (" + failure + ")");
+  }
+}
+
 bool PhantomCenterline::Build(const Polyline3& rawControls, const std::vector<double>& radii,
   double targetLength, double wallThickness, std::string& failure)
 {

@@ -70,6 +70,12 @@ public:
   // Builds and verifies the centerline; throws tubemap::Error on invalid parameters or when no
   // attempt satisfies the guarantees (see above).
   explicit PhantomCenterline(const PhantomParameters& parameters);
+  // A centerline through given control points (one per anatomical layout point, as
+  // ControlPoints()) with given radii, at the spline's own length (no jitter, no scaling): the
+  // prone phantom's deformed centerline (tubemapPhantomDeformation.h). Throws tubemap::Error for
+  // a wrong number of points or when a guarantee above fails (the message names it).
+  PhantomCenterline(const Polyline3& controls, const std::vector<double>& radii,
+    double wallThickness);
 
   // Total arc length of the spline, mm: the arc-length parameter s of every ground truth (folds,
   // polyps, surface vertices). The public 1 mm polyline's chords are shorter than the arcs they
@@ -108,6 +114,9 @@ public:
   // The jittered, scaled control points and their radii (diagnostics, tests).
   const Polyline3& ControlPoints() const { return this->Controls; }
   const std::vector<double>& ControlRadii() const { return this->ControlRadius; }
+  // Arc length of each control point's knot (the start of spline segment k; the last knot is
+  // the end): where R(s) takes the control radii, and what the prone material map anchors.
+  const std::vector<double>& KnotArcLengths() const { return this->KnotArcLength; }
 
   // Diagnostics of the accepted attempt: its number (0 = full jitter), the smallest ratio
   // curvature radius / max(1.2 R, R + WallThickness + 1) (>= 1.03), the smallest

@@ -182,6 +182,10 @@ double PhantomWall::FoldTerm(double s, double c, double sn, double* dfds, double
 
 PhantomWallSample PhantomWall::Evaluate(double s, double c, double sn) const
 {
+  if (this->Material)
+  {
+    return this->EvaluateDeformed(s, c, sn);
+  }
   const double length = this->Centerline->Length();
   s = std::min(std::max(s, 0.0), length);
   double dR = 0.0;
@@ -195,33 +199,115 @@ PhantomWallSample PhantomWall::Evaluate(double s, double c, double sn) const
   out.BaseRadius = out.Radius;
   out.BaseDrDs = out.DrDs;
   out.BaseDrDtheta = out.DrDtheta;
-  if (!this->PolypList.empty())
+  double hs, ht;
+  const double h = this->PolypTerm(s, c, sn, &hs, &ht, &out.PolypId);
+  if (out.PolypId >= 0)
   {
-    const long b = std::min(static_cast<long>(this->PolypBucket.size()) - 1,
-      std::max(0L, static_cast<long>(std::floor(s / kBucket))));
-    const int k = this->PolypBucket[b];
-    if (k >= 0)
-    {
-      const Polyp& p = this->PolypList[k];
-      const double a = p.Diameter;
-      const double ds = s - p.ArcLength;
-      if (std::abs(ds) < a)
-      {
-        const double rp = this->PolypWallRadius[k];
-        const double dtheta = WrapAngle(std::atan2(sn, c) - p.Angle);
-        const double w = rp * dtheta;
-        const double q = (ds * ds + w * w) / (a * a);
-        if (q < 1.0)
-        {
-          const double h = p.Height * (1.0 - q) * (1.0 - q);
-          const double dhdq = -2.0 * p.Height * (1.0 - q);
-          out.Radius -= h;
-          out.DrDs -= dhdq * 2.0 * ds / (a * a);
-          out.DrDtheta -= dhdq * 2.0 * w * rp / (a * a);
-          out.PolypId = p.Id;
-        }
-      }
-    }
+    out.Radius -= h;
+    out.DrDs -= hs;
+    out.DrDtheta -= ht;
+  }
+  return out;
+}
+
+double PhantomWall::PolypTerm(
+  double s, double c, double sn, double* dhds, double* dhdtheta, int* id) const
+{
+  *dhds = 0.0;
+  *dhdtheta = 0.0;
+  *id = -1;
+  if (this->PolypList.empty())
+  {
+    return 0.0;
+  }
+  const long b = std::min(static_cast<long>(this->PolypBucket.size()) - 1,
+    std::max(0L, static_cast<long>(std::floor(s / kBucket))));
+  const int k = this->PolypBucket[b];
+  if (k < 0)
+  {
+    return 0.0;
+  }
+  const Polyp& p = this->PolypList[k];
+  const double a = p.Diameter;
+  const double ds = s - p.ArcLength;
+  if (!(std::abs(ds) < a))
+  {
+    return 0.0;
+  }
+  const double rp = this->PolypWallRadius[k];
+  const double dtheta = WrapAngle(std::atan2(sn, c) - p.Angle);
+  const double w = rp * dtheta;
+  const double q = (ds * ds + w * w) / (a * a);
+  if (!(q < 1.0))
+  {
+    return 0.0;
+  }
+  const double dhdq = -2.0 * p.Height * (1.0 - q);
+  *dhds = dhdq * 2.0 * ds / (a * a);
+  *dhdtheta = dhdq * 2.0 * w * rp / (a * a);
+  *id = p.Id;
+  return p.Height * (1.0 - q) * (1.0 - q);
+}
+
+PhantomWall::PhantomWall(
+  const PhantomCenterline& centerline, const PhantomWall& material, const PhantomMaterialMap& map)
+  : Centerline(&centerline)
+  , HalfWidth(material.HalfWidth)
+  , Material(&material)
+  , Map(&map)
+{
+  for (const HaustralFold& f : material.Folds())
+  {
+    HaustralFold g = f;
+    g.ArcLength = map.ToProne(f.ArcLength);
+    g.Phase = f.Phase + map.Twist(f.ArcLength);
+    this->FoldList.push_back(g);
+  }
+  for (const Polyp& q : material.Polyps())
+  {
+    Polyp p = q;
+    p.ArcLength = map.ToProne(q.ArcLength);
+    p.Angle = std::fmod(q.Angle + map.Twist(q.ArcLength) + 4.0 * Pi, 2.0 * Pi);
+    const PhantomFrame f = centerline.FrameAt(p.ArcLength);
+    const Vec3 u = std::cos(p.Angle) * f.Normal + std::sin(p.Angle) * f.Binormal;
+    const double wall = this->RadiusWithoutPolyps(p.ArcLength, p.Angle);
+    p.Base = f.Origin + wall * u;
+    p.Apex = f.Origin + (wall - p.Height) * u;
+    p.Center = f.Origin + (wall - 0.5 * p.Height) * u;
+    this->PolypList.push_back(p);
+  }
+}
+
+// r'(s', theta') = R'(s') (1 - f(s, theta)) - h(s, theta), s = S(s'), theta = theta' - tau(s):
+// the chain rule gives d/ds' = S' (d/ds - tau' d/dtheta) on the material terms.
+PhantomWallSample PhantomWall::EvaluateDeformed(double sp, double cp, double snp) const
+{
+  const double length = this->Centerline->Length();
+  sp = std::min(std::max(sp, 0.0), length);
+  double dSds = 1.0, dTau = 0.0;
+  const double s = this->Map->ToSupine(sp, &dSds);
+  const double tau = this->Map->Twist(s, &dTau);
+  const double ct = std::cos(tau), st = std::sin(tau);
+  const double c = cp * ct + snp * st; // cos(theta' - tau)
+  const double sn = snp * ct - cp * st;
+  double dR = 0.0;
+  const double R = this->Centerline->RadiusAt(sp, &dR);
+  double fs, ft;
+  const double f = this->Material->FoldTerm(s, c, sn, &fs, &ft);
+  PhantomWallSample out;
+  out.Radius = R * (1.0 - f);
+  out.DrDs = dR * (1.0 - f) - R * dSds * (fs - dTau * ft);
+  out.DrDtheta = -R * ft;
+  out.BaseRadius = out.Radius;
+  out.BaseDrDs = out.DrDs;
+  out.BaseDrDtheta = out.DrDtheta;
+  double hs, ht;
+  const double h = this->Material->PolypTerm(s, c, sn, &hs, &ht, &out.PolypId);
+  if (out.PolypId >= 0)
+  {
+    out.Radius -= h;
+    out.DrDs -= dSds * (hs - dTau * ht);
+    out.DrDtheta -= ht;
   }
   return out;
 }
@@ -233,6 +319,10 @@ double PhantomWall::Radius(double s, double theta) const
 
 double PhantomWall::RadiusWithoutPolyps(double s, double theta) const
 {
+  if (this->Material)
+  {
+    return this->EvaluateDeformed(s, std::cos(theta), std::sin(theta)).BaseRadius;
+  }
   const double length = this->Centerline->Length();
   s = std::min(std::max(s, 0.0), length);
   double fs, ft;

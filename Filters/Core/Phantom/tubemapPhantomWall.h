@@ -29,6 +29,7 @@
 #define tubemapPhantomWall_h
 
 #include "tubemapPhantomCenterline.h"
+#include "tubemapPhantomDeformation.h"
 #include "tubemapPhantomParameters.h"
 #include "tubemapTypes.h"
 
@@ -77,6 +78,12 @@ public:
   // tubemap::Error for invalid parameters and when the polyps cannot be placed (too many for the
   // colon's length).
   PhantomWall(const PhantomCenterline& centerline, const PhantomParameters& parameters);
+  // The prone wall (tubemapPhantomDeformation.h): material's folds and polyps carried onto the
+  // deformed centerline by map, r'(s', theta') = R'(s') (1 - fold(s, theta)) - polyp(s, theta)
+  // with s = map.ToSupine(s'), theta = theta' - map.Twist(s). Keeps pointers to both, which must
+  // outlive the wall. Folds() and Polyps() are given in the prone centerline's coordinates.
+  PhantomWall(const PhantomCenterline& centerline, const PhantomWall& material,
+    const PhantomMaterialMap& map);
 
   // r(s, theta) with derivatives; theta given as (cos theta, sin theta), which must be a unit
   // vector. s outside [0, Length] is clamped.
@@ -90,6 +97,13 @@ public:
 
 private:
   double FoldTerm(double s, double c, double sn, double* dfds, double* dfdtheta) const;
+  // The polyp dome's height h(s, theta) (0 outside every dome) and its partial derivatives;
+  // id receives the polyp or -1.
+  double PolypTerm(double s, double c, double sn, double* dhds, double* dhdtheta, int* id) const;
+  PhantomWallSample EvaluateDeformed(double s, double c, double sn) const;
+
+  const PhantomWall* Material = nullptr; // the supine wall, for a prone one
+  const PhantomMaterialMap* Map = nullptr;
 
   const PhantomCenterline* Centerline = nullptr;
   double HalfWidth = 6.0;
