@@ -1,0 +1,472 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "tubemapSupineProneRegistration.h"
+
+#include "tubemapConstants.h"
+#include "tubemapError.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace tubemap
+{
+namespace
+{
+constexpr double kFoldSmoothing = 15.0;   // mm, sigma of the ring mean's trend
+constexpr double kCurvatureSmoothing = 5.0; // mm
+constexpr double kBand = 0.12;            // fraction of the length around the diagonal
+constexpr double kRadiusWeight = 0.5;
+constexpr double kCurvatureWeight = 0.25;
+constexpr double kWindowStep = 4.0;       // mm between angular windows
+constexpr int kWindowHalf = 6;            // bins each side of a window's centre
+constexpr int kOffsets = 72;              // candidate angular offsets (5 degrees)
+constexpr double kTransitionCost = 0.05;  // per window per (offset step)^2
+constexpr double kVariationScale = 0.5;   // mm of RMS angular variation that counts fully
+constexpr double kOffsetSmoothing = 8.0;  // mm
+
+// Gaussian smoothing of a 1-step profile, sigma in samples, clamped at the ends.
+std::vector<double> Smooth(const std::vector<double>& v, double sigma)
+{
+  const int n = static_cast<int>(v.size());
+  const int reach = static_cast<int>(std::ceil(3.0 * sigma));
+  std::vector<double> kernel(static_cast<std::size_t>(2 * reach + 1));
+  for (int k = -reach; k <= reach; ++k)
+  {
+    kernel[static_cast<std::size_t>(k + reach)] = std::exp(-0.5 * k * k / (sigma * sigma));
+  }
+  std::vector<double> out(v.size());
+  for (int i = 0; i < n; ++i)
+  {
+    double s = 0.0, w = 0.0;
+    for (int k = -reach; k <= reach; ++k)
+    {
+      const int j = i + k;
+      if (j < 0 || j >= n)
+      {
+        continue;
+      }
+      s += kernel[static_cast<std::size_t>(k + reach)] * v[static_cast<std::size_t>(j)];
+      w += kernel[static_cast<std::size_t>(k + reach)];
+    }
+    out[static_cast<std::size_t>(i)] = s / w;
+  }
+  return out;
+}
+
+void ZScore(std::vector<double>& v)
+{
+  double m = 0.0;
+  for (double x : v)
+  {
+    m += x;
+  }
+  m /= static_cast<double>(v.size());
+  double s = 0.0;
+  for (double x : v)
+  {
+    s += (x - m) * (x - m);
+  }
+  s = std::sqrt(s / static_cast<double>(v.size()));
+  for (double& x : v)
+  {
+    x = s > 1e-12 ? (x - m) / s : 0.0;
+  }
+}
+
+// Linear interpolation of a per-bin profile at a fractional bin.
+double Sample(const std::vector<double>& v, double x)
+{
+  x = std::min(std::max(x, 0.0), static_cast<double>(v.size() - 1));
+  const std::size_t i = std::min(static_cast<std::size_t>(x), v.size() - 1);
+  const std::size_t j = std::min(i + 1, v.size() - 1);
+  const double f = x - static_cast<double>(i);
+  return (1.0 - f) * v[i] + f * v[j];
+}
+
+struct Features
+{
+  std::vector<double> Fold, LogRadius, Curvature;
+};
+
+Features MakeFeatures(const WallProfile& wall, const TubeCoordinates& tube)
+{
+  Features f;
+  const std::vector<double>& mean = wall.RingMean();
+  const std::vector<double> trend = Smooth(mean, kFoldSmoothing / wall.ArcStep());
+  f.Fold.resize(mean.size());
+  f.LogRadius.resize(mean.size());
+  for (std::size_t i = 0; i < mean.size(); ++i)
+  {
+    f.Fold[i] = trend[i] > 0.0 ? mean[i] / trend[i] - 1.0 : 0.0;
+    f.LogRadius[i] = std::log(std::max(trend[i], 1e-3));
+  }
+  // Curvature at the bins from the polyline's points.
+  const std::vector<double> k = tube.Curvature();
+  const std::vector<double>& arcs = tube.ArcLengths();
+  f.Curvature.resize(mean.size());
+  std::size_t p = 0;
+  for (std::size_t i = 0; i < mean.size(); ++i)
+  {
+    const double s = static_cast<double>(i) * wall.ArcStep();
+    while (p + 2 < arcs.size() && arcs[p + 1] < s)
+    {
+      ++p;
+    }
+    const double span = arcs[p + 1] - arcs[p];
+    const double t = span > 0.0 ? std::min(std::max((s - arcs[p]) / span, 0.0), 1.0) : 0.0;
+    f.Curvature[i] = (1.0 - t) * k[p] + t * k[p + 1];
+  }
+  f.Curvature = Smooth(f.Curvature, kCurvatureSmoothing / wall.ArcStep());
+  ZScore(f.Fold);
+  ZScore(f.LogRadius);
+  ZScore(f.Curvature);
+  return f;
+}
+
+double Pearson(const std::vector<double>& a, const std::vector<double>& b)
+{
+  const double n = static_cast<double>(a.size());
+  double ma = 0.0, mb = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+  {
+    ma += a[i];
+    mb += b[i];
+  }
+  ma /= n;
+  mb /= n;
+  double sab = 0.0, saa = 0.0, sbb = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+  {
+    sab += (a[i] - ma) * (b[i] - mb);
+    saa += (a[i] - ma) * (a[i] - ma);
+    sbb += (b[i] - mb) * (b[i] - mb);
+  }
+  return saa > 0.0 && sbb > 0.0 ? sab / std::sqrt(saa * sbb) : 0.0;
+}
+}
+
+SupineProneRegistration::SupineProneRegistration(const Polyline3& supineCenterline,
+  const Polyline3& supineWall, const Polyline3& proneCenterline, const Polyline3& proneWall)
+  : SupineAxis(supineCenterline)
+  , ProneAxis(proneCenterline)
+  , SupineWallProfile(this->SupineAxis, supineWall)
+  , ProneWallProfile(this->ProneAxis, proneWall)
+{
+  this->Q.LengthRatio = this->ProneAxis.Length() / this->SupineAxis.Length();
+  this->MatchArcs();
+  this->MatchAngles();
+  std::ostringstream why;
+  if (this->Q.LengthRatio < RegistrationQuality::MinimumLengthRatio ||
+    this->Q.LengthRatio > RegistrationQuality::MaximumLengthRatio)
+  {
+    why << "the centerline lengths differ by a factor " << this->Q.LengthRatio
+        << " (outside [0.8, 1.25]); ";
+  }
+  if (this->Q.PathCost > RegistrationQuality::MaximumPathCost)
+  {
+    why << "the profiles along the path differ (mean warping cost " << this->Q.PathCost
+        << " > 0.15); ";
+  }
+  if (this->Q.ProfileCorrelation < RegistrationQuality::MinimumProfileCorrelation)
+  {
+    why << "the fold profiles correlate " << this->Q.ProfileCorrelation
+        << " after the path match (< 0.5); ";
+  }
+  if (this->Q.AngularCorrelation < RegistrationQuality::MinimumAngularCorrelation)
+  {
+    why << "the walls' angular profiles correlate " << this->Q.AngularCorrelation
+        << " (< 0.5); ";
+  }
+  this->Q.Reason = why.str();
+  if (!this->Q.Reason.empty())
+  {
+    this->Q.Reason.resize(this->Q.Reason.size() - 2);
+    this->Q.LowConfidence = true;
+  }
+  this->Elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - this->Start).count();
+}
+
+void SupineProneRegistration::MatchArcs()
+{
+  const Features a = MakeFeatures(this->SupineWallProfile, this->SupineAxis);
+  const Features b = MakeFeatures(this->ProneWallProfile, this->ProneAxis);
+  const int n = static_cast<int>(a.Fold.size());
+  const int m = static_cast<int>(b.Fold.size());
+  const double inf = std::numeric_limits<double>::infinity();
+  const double slope = static_cast<double>(m - 1) / static_cast<double>(n - 1);
+  const double band = kBand * std::max(n, m);
+  auto cost = [&](int i, int j) {
+    const double d0 = a.Fold[i] - b.Fold[j];
+    const double d1 = a.LogRadius[i] - b.LogRadius[j];
+    const double d2 = a.Curvature[i] - b.Curvature[j];
+    return d0 * d0 + kRadiusWeight * d1 * d1 + kCurvatureWeight * d2 * d2;
+  };
+  std::vector<double> D(static_cast<std::size_t>(n) * m, inf);
+  std::vector<unsigned char> from(static_cast<std::size_t>(n) * m, 0);
+  auto at = [&](int i, int j) -> double& { return D[static_cast<std::size_t>(i) * m + j]; };
+  for (int i = 0; i < n; ++i)
+  {
+    const int jc = static_cast<int>(std::lround(i * slope));
+    const int j0 = std::max(0, static_cast<int>(jc - band));
+    const int j1 = std::min(m - 1, static_cast<int>(jc + band));
+    for (int j = j0; j <= j1; ++j)
+    {
+      const double c = cost(i, j);
+      if (i == 0 && j == 0)
+      {
+        at(i, j) = c;
+        continue;
+      }
+      double best = inf;
+      unsigned char step = 0;
+      if (i >= 1 && j >= 1 && at(i - 1, j - 1) < best)
+      {
+        best = at(i - 1, j - 1);
+        step = 1;
+      }
+      if (i >= 1 && j >= 2 && at(i - 1, j - 2) + cost(i, j - 1) < best)
+      {
+        best = at(i - 1, j - 2) + cost(i, j - 1);
+        step = 2;
+      }
+      if (i >= 2 && j >= 1 && at(i - 2, j - 1) + cost(i - 1, j) < best)
+      {
+        best = at(i - 2, j - 1) + cost(i - 1, j);
+        step = 3;
+      }
+      if (step != 0)
+      {
+        at(i, j) = best + c;
+        from[static_cast<std::size_t>(i) * m + j] = step;
+      }
+    }
+  }
+  if (!std::isfinite(at(n - 1, m - 1)))
+  {
+    throw Error("registration: the centerlines cannot be matched along the path (their lengths "
+                "differ by more than a factor 2)");
+  }
+  // Back-track; every supine bin on the path gets the mean of its prone bins.
+  std::vector<double> sum(static_cast<std::size_t>(n), 0.0), count(static_cast<std::size_t>(n), 0.0);
+  int i = n - 1, j = m - 1, cells = 0;
+  double total = 0.0;
+  auto visit = [&](int ii, int jj) {
+    sum[static_cast<std::size_t>(ii)] += jj;
+    count[static_cast<std::size_t>(ii)] += 1.0;
+    total += cost(ii, jj);
+    ++cells;
+  };
+  while (true)
+  {
+    visit(i, j);
+    if (i == 0 && j == 0)
+    {
+      break;
+    }
+    const unsigned char step = from[static_cast<std::size_t>(i) * m + j];
+    if (step == 1)
+    {
+      --i;
+      --j;
+    }
+    else if (step == 2)
+    {
+      visit(i, j - 1);
+      --i;
+      j -= 2;
+    }
+    else
+    {
+      visit(i - 1, j);
+      i -= 2;
+      --j;
+    }
+  }
+  this->Q.PathCost = total / cells;
+  std::vector<double> map(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k)
+  {
+    map[static_cast<std::size_t>(k)] = sum[static_cast<std::size_t>(k)] / count[static_cast<std::size_t>(k)];
+  }
+  map = Smooth(map, 3.0 / this->SupineWallProfile.ArcStep());
+  for (int k = 1; k < n; ++k)
+  {
+    map[static_cast<std::size_t>(k)] = std::max(map[static_cast<std::size_t>(k)], map[static_cast<std::size_t>(k - 1)]);
+  }
+  this->ArcMap.resize(map.size());
+  std::vector<double> warped(map.size());
+  for (std::size_t k = 0; k < map.size(); ++k)
+  {
+    this->ArcMap[k] = map[k] * this->ProneWallProfile.ArcStep();
+    warped[k] = Sample(b.Fold, map[k]);
+  }
+  this->Q.ProfileCorrelation = Pearson(a.Fold, warped);
+}
+
+void SupineProneRegistration::MatchAngles()
+{
+  const WallProfile& A = this->SupineWallProfile;
+  const WallProfile& B = this->ProneWallProfile;
+  const int nAng = A.AngleBins();
+  const double da = 2.0 * Pi / nAng;
+  const double dOff = 2.0 * Pi / kOffsets;
+  const int windows = std::max(1, static_cast<int>(this->SupineAxis.Length() / kWindowStep) + 1);
+  std::vector<std::vector<double>> corr(static_cast<std::size_t>(windows),
+    std::vector<double>(kOffsets, 0.0));
+  std::vector<double> weight(static_cast<std::size_t>(windows), 0.0);
+  this->OffsetArc.resize(static_cast<std::size_t>(windows));
+  std::vector<double> av(static_cast<std::size_t>(nAng)), bv(static_cast<std::size_t>(nAng));
+  for (int w = 0; w < windows; ++w)
+  {
+    const double centre = std::min(w * kWindowStep, this->SupineAxis.Length());
+    this->OffsetArc[static_cast<std::size_t>(w)] = centre;
+    const int ic = static_cast<int>(std::lround(centre / A.ArcStep()));
+    double aa = 0.0, bb = 0.0;
+    int samples = 0;
+    std::vector<double>& c = corr[static_cast<std::size_t>(w)];
+    for (int i = std::max(0, ic - kWindowHalf); i <= std::min(A.ArcBins() - 1, ic + kWindowHalf); ++i)
+    {
+      const double sp = this->ArcMap[static_cast<std::size_t>(i)];
+      const double meanA = A.RingMean()[static_cast<std::size_t>(i)];
+      double meanB = 0.0;
+      for (int j = 0; j < nAng; ++j)
+      {
+        av[static_cast<std::size_t>(j)] = A.Bin(i, j) - meanA;
+        meanB += B.Radius(sp, j * da);
+      }
+      meanB /= nAng;
+      for (int k = 0; k < kOffsets; ++k)
+      {
+        double s = 0.0;
+        for (int j = 0; j < nAng; ++j)
+        {
+          s += av[static_cast<std::size_t>(j)] * (B.Radius(sp, j * da + k * dOff) - meanB);
+        }
+        c[static_cast<std::size_t>(k)] += s;
+      }
+      for (int j = 0; j < nAng; ++j)
+      {
+        const double x = B.Radius(sp, j * da) - meanB;
+        aa += av[static_cast<std::size_t>(j)] * av[static_cast<std::size_t>(j)];
+        bb += x * x;
+      }
+      samples += nAng;
+    }
+    const double norm = std::sqrt(aa * bb);
+    for (double& x : c)
+    {
+      x = norm > 0.0 ? x / norm : 0.0;
+    }
+    const double rms = samples > 0 ? std::sqrt(std::min(aa, bb) / samples) : 0.0;
+    weight[static_cast<std::size_t>(w)] = std::min(1.0, rms / kVariationScale);
+  }
+
+  // Viterbi: maximize sum weight * corr - transition costs, from offset 0.
+  auto circ = [](int k) {
+    k = ((k % kOffsets) + kOffsets) % kOffsets;
+    return std::min(k, kOffsets - k);
+  };
+  std::vector<double> score(kOffsets), next(kOffsets);
+  std::vector<std::vector<int>> back(static_cast<std::size_t>(windows), std::vector<int>(kOffsets, 0));
+  for (int k = 0; k < kOffsets; ++k)
+  {
+    const double d = circ(k);
+    score[static_cast<std::size_t>(k)] = weight[0] * corr[0][static_cast<std::size_t>(k)] - kTransitionCost * d * d;
+  }
+  for (int w = 1; w < windows; ++w)
+  {
+    for (int k = 0; k < kOffsets; ++k)
+    {
+      double best = -std::numeric_limits<double>::infinity();
+      int arg = k;
+      for (int q = 0; q < kOffsets; ++q)
+      {
+        const double d = circ(k - q);
+        const double v = score[static_cast<std::size_t>(q)] - kTransitionCost * d * d;
+        if (v > best)
+        {
+          best = v;
+          arg = q;
+        }
+      }
+      next[static_cast<std::size_t>(k)] = best + weight[static_cast<std::size_t>(w)] * corr[static_cast<std::size_t>(w)][static_cast<std::size_t>(k)];
+      back[static_cast<std::size_t>(w)][static_cast<std::size_t>(k)] = arg;
+    }
+    score.swap(next);
+  }
+  std::vector<int> state(static_cast<std::size_t>(windows));
+  state[static_cast<std::size_t>(windows - 1)] = static_cast<int>(
+    std::max_element(score.begin(), score.end()) - score.begin());
+  for (int w = windows - 1; w > 0; --w)
+  {
+    state[static_cast<std::size_t>(w - 1)] = back[static_cast<std::size_t>(w)][static_cast<std::size_t>(state[static_cast<std::size_t>(w)])];
+  }
+  // Refine (parabola), unwrap, smooth with the windows' weights.
+  std::vector<double> off(static_cast<std::size_t>(windows));
+  double agreement = 0.0, wsum = 0.0;
+  for (int w = 0; w < windows; ++w)
+  {
+    const std::vector<double>& c = corr[static_cast<std::size_t>(w)];
+    const int k = state[static_cast<std::size_t>(w)];
+    const double cm = c[static_cast<std::size_t>((k + kOffsets - 1) % kOffsets)];
+    const double c0 = c[static_cast<std::size_t>(k)];
+    const double cp = c[static_cast<std::size_t>((k + 1) % kOffsets)];
+    const double den = cm - 2.0 * c0 + cp;
+    const double frac = den < 0.0 ? std::min(0.5, std::max(-0.5, 0.5 * (cm - cp) / den)) : 0.0;
+    off[static_cast<std::size_t>(w)] = (k + frac) * dOff;
+    agreement += weight[static_cast<std::size_t>(w)] * c0;
+    wsum += weight[static_cast<std::size_t>(w)];
+  }
+  this->Q.AngularCorrelation = wsum > 0.0 ? agreement / wsum : 0.0;
+  for (int w = 1; w < windows; ++w)
+  {
+    double d = off[static_cast<std::size_t>(w)] - off[static_cast<std::size_t>(w - 1)];
+    d -= 2.0 * Pi * std::round(d / (2.0 * Pi));
+    off[static_cast<std::size_t>(w)] = off[static_cast<std::size_t>(w - 1)] + d;
+  }
+  if (off[0] > Pi)
+  {
+    for (double& x : off)
+    {
+      x -= 2.0 * Pi;
+    }
+  }
+  const double sigma = kOffsetSmoothing / kWindowStep;
+  const int reach = static_cast<int>(std::ceil(3.0 * sigma));
+  this->Offset.resize(static_cast<std::size_t>(windows));
+  for (int w = 0; w < windows; ++w)
+  {
+    double s = 0.0, ws = 0.0;
+    for (int q = std::max(0, w - reach); q <= std::min(windows - 1, w + reach); ++q)
+    {
+      const double g = std::exp(-0.5 * (q - w) * (q - w) / (sigma * sigma)) *
+        (weight[static_cast<std::size_t>(q)] + 1e-3);
+      s += g * off[static_cast<std::size_t>(q)];
+      ws += g;
+    }
+    this->Offset[static_cast<std::size_t>(w)] = s / ws;
+  }
+}
+
+double SupineProneRegistration::ProneArc(double supineArc) const
+{
+  return Sample(this->ArcMap, supineArc / this->SupineWallProfile.ArcStep());
+}
+
+double SupineProneRegistration::AngleOffset(double supineArc) const
+{
+  return Sample(this->Offset, supineArc / kWindowStep);
+}
+
+Vec3 SupineProneRegistration::Predict(const Vec3& supinePoint) const
+{
+  const TubePoint t = this->SupineAxis.Project(supinePoint);
+  const double depth = t.Distance - this->SupineWallProfile.Radius(t.Arc, t.Angle);
+  const double sp = this->ProneArc(t.Arc);
+  const double ap = t.Angle + this->AngleOffset(t.Arc);
+  const double r = this->ProneWallProfile.Radius(sp, ap);
+  return this->ProneAxis.Point(sp, ap, std::max(0.0, r + depth));
+}
+}

@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Supine-prone registration of one colon (issue 22), first version: both scans in tube
+// coordinates around their centerlines (tubemapTubeCoordinates.h), matched along the path by
+// their wall profiles, then around it, then point by point.
+//
+//  1. Wall profiles (tubemapWallProfile.h): r(s, theta) of each scan on 1 mm x 10 degree bins.
+//  2. Along the path: dynamic time warping of three profiles per 1 mm bin, each z-scored per scan
+//     so a global distension change does not count: the fold signal (ring mean radius over its
+//     15 mm Gaussian mean, minus 1: the haustral folds as dips, fixed to the wall, the densest
+//     landmarks), the log of the smoothed radius (wide cecum, narrow sigmoid; weight 0.5) and
+//     the smoothed curvature (flexures; weight 0.25, low because the mobile parts bend
+//     differently when they move). Steps (1,1), (1,2), (2,1) (local stretch between 1/2 and 2),
+//     within a band of 12 % of the length around the diagonal; ends matched to ends. The path
+//     gives s' = S(s), smoothed (3 mm) and made non-decreasing.
+//  3. Around the path: windows of 13 mm every 4 mm of the supine arc; in each, the circular
+//     cross-correlation of the two walls' angular variation (the ring mean removed) over 72
+//     candidate offsets (5 degrees), the prone wall sampled at S(s). Folds are three-lobed and
+//     give three equal peaks, so the offsets are chosen jointly by a Viterbi path that pays
+//     0.05 per window per (offset step)^2 and starts from 0 (both frames start anterior at the
+//     anus, tubemapTubeCoordinates.h): continuity picks the right lobe. The chosen offsets are
+//     refined by a parabola and smoothed (8 mm, weighted by each window's angular variation).
+//  4. A supine point (s, theta, d) -> (S(s), theta + delta(s)) at the same depth relative to
+//     the wall: c'(s') + (r'(s', theta') + d - r(s, theta)) u'(theta').
+// Confidence (Quality): low when the length ratio is outside [0.8, 1.25], when the mean local
+// cost along the warping path exceeds MaximumPathCost (0.15; the three profiles are z-scored,
+// so unrelated profiles cost about 3.5 unwarped), or when the fold signals or the angular
+// profiles correlate below 0.5 after the match. Measured on phantom pairs
+// (TestRegistration): one colon supine/prone costs 0.03-0.06, two colons of different seeds
+// 0.3-0.4 (the warp still lines up most folds, so their correlations stay at 0.8-0.9: the
+// cost, not the correlation, separates them).
+#ifndef tubemapSupineProneRegistration_h
+#define tubemapSupineProneRegistration_h
+
+#include "tubemapTubeCoordinates.h"
+#include "tubemapTypes.h"
+#include "tubemapWallProfile.h"
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+namespace tubemap
+{
+struct RegistrationQuality
+{
+  double LengthRatio = 1.0;         // prone / supine centerline length
+  double ProfileCorrelation = 0.0;  // Pearson, supine fold signal vs prone fold signal at S(s)
+  double AngularCorrelation = 0.0;  // weighted mean normalized cross-correlation at delta(s)
+  double PathCost = 0.0;            // mean local cost along the warping path (z-scored units)
+  bool LowConfidence = false;
+  std::string Reason;               // why LowConfidence (empty otherwise)
+
+  static constexpr double MinimumLengthRatio = 0.8;
+  static constexpr double MaximumLengthRatio = 1.25;
+  static constexpr double MinimumProfileCorrelation = 0.5;
+  static constexpr double MinimumAngularCorrelation = 0.5;
+  static constexpr double MaximumPathCost = 0.15;
+};
+
+class SupineProneRegistration
+{
+public:
+  // centerlines: anus -> cecum in both scans; walls: the lumen surface vertices. Throws
+  // tubemap::Error naming the problem (a centerline or a wall that cannot be used).
+  SupineProneRegistration(const Polyline3& supineCenterline, const Polyline3& supineWall,
+    const Polyline3& proneCenterline, const Polyline3& proneWall);
+
+  // The predicted prone position of a supine point (on or near the wall, e.g. a polyp centre).
+  Vec3 Predict(const Vec3& supinePoint) const;
+  // s' = S(s) and delta(s), radians.
+  double ProneArc(double supineArc) const;
+  double AngleOffset(double supineArc) const;
+
+  const RegistrationQuality& Quality() const { return this->Q; }
+  const TubeCoordinates& SupineTube() const { return this->SupineAxis; }
+  const TubeCoordinates& ProneTube() const { return this->ProneAxis; }
+  double Seconds() const { return this->Elapsed; }
+
+private:
+  void MatchArcs();
+  void MatchAngles();
+
+  std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now(); // first member
+
+  TubeCoordinates SupineAxis;
+  TubeCoordinates ProneAxis;
+  WallProfile SupineWallProfile;
+  WallProfile ProneWallProfile;
+  std::vector<double> ArcMap;      // S at each supine bin (mm)
+  std::vector<double> OffsetArc;   // window centres (supine mm)
+  std::vector<double> Offset;      // delta at each window (radians, unwrapped)
+  RegistrationQuality Q;
+  double Elapsed = 0.0;
+};
+}
+
+#endif
