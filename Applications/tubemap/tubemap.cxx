@@ -26,6 +26,8 @@ Usage:
                                          the map of a given surface and centerline
   tubemap batch MANIFEST --out DIR [--jobs N] [--retry-failed]
                                          the maps of a cohort (also under mpiexec -n K)
+  tubemap register --supine DIR --prone DIR --out DIR [--points F]
+                                         supine-prone registration of one colon
   tubemap help COMMAND                   options of one command
   tubemap --help | --version
 
@@ -39,6 +41,9 @@ Commands:
   batch     Runs map for every study of a CSV or JSON manifest, each into DIR/ID/, with
             DIR/summary.csv and summary.json; resumable; N studies at once, and across
             machines under mpiexec (see `tubemap help batch`).
+  register  Registers the supine and prone scans of one colon (phantom-style or map folders)
+            and writes registration.json: each supine polyp's predicted prone position,
+            residuals, a confidence flag and timing (see `tubemap help register`).
 
 Common options:
   --quiet          no progress output
@@ -132,6 +137,13 @@ int main(int argc, char* argv[])
     if (command == "batch")
     {
       return RunBatch(args);
+    }
+    if (command == "register")
+    {
+      Arguments a = RegisterArguments();
+      a.Parse(args);
+      SelectThreads(a.Integer("threads", 0, 1024));
+      return RunRegister(a);
     }
     if (command == "map")
     {

@@ -25,6 +25,10 @@ int RunMap(const Arguments& args);
 // tubemap batch refuses a manifest row that `tubemap map` would refuse as a command line.
 void CheckMapCommandLine(const Arguments& args);
 
+std::string RegisterCommandHelp();
+Arguments RegisterArguments();
+int RunRegister(const Arguments& args);
+
 std::string BatchCommandHelp();
 // `tubemap batch MANIFEST --out DIR ...`: `args` are the words after "batch".
 int RunBatch(const std::vector<std::string>& args);

@@ -177,6 +177,10 @@ std::string CommandHelp(const std::string& command)
   {
     return BatchCommandHelp();
   }
+  if (command == "register")
+  {
+    return RegisterCommandHelp();
+  }
   return std::string();
 }
 

@@ -167,7 +167,7 @@ SupineProneRegistration::SupineProneRegistration(const Polyline3& supineCenterli
   if (this->Q.PathCost > RegistrationQuality::MaximumPathCost)
   {
     why << "the profiles along the path differ (mean warping cost " << this->Q.PathCost
-        << " > 0.15); ";
+        << " > " << RegistrationQuality::MaximumPathCost << "); ";
   }
   if (this->Q.ProfileCorrelation < RegistrationQuality::MinimumProfileCorrelation)
   {

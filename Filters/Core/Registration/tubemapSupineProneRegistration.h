@@ -22,10 +22,11 @@
 //  4. A supine point (s, theta, d) -> (S(s), theta + delta(s)) at the same depth relative to
 //     the wall: c'(s') + (r'(s', theta') + d - r(s, theta)) u'(theta').
 // Confidence (Quality): low when the length ratio is outside [0.8, 1.25], when the mean local
-// cost along the warping path exceeds MaximumPathCost (0.15; the three profiles are z-scored,
+// cost along the warping path exceeds MaximumPathCost (0.2; the three profiles are z-scored,
 // so unrelated profiles cost about 3.5 unwarped), or when the fold signals or the angular
 // profiles correlate below 0.5 after the match. Measured on phantom pairs
-// (TestRegistration): one colon supine/prone costs 0.03-0.06, two colons of different seeds
+// (TestRegistration): one colon supine/prone costs 0.03-0.06 (0.11 through map folders, whose
+// skeleton is the map's smoothed one), two colons of different seeds
 // 0.3-0.4 (the warp still lines up most folds, so their correlations stay at 0.8-0.9: the
 // cost, not the correlation, separates them).
 #ifndef tubemapSupineProneRegistration_h
@@ -54,7 +55,7 @@ struct RegistrationQuality
   static constexpr double MaximumLengthRatio = 1.25;
   static constexpr double MinimumProfileCorrelation = 0.5;
   static constexpr double MinimumAngularCorrelation = 0.5;
-  static constexpr double MaximumPathCost = 0.15;
+  static constexpr double MaximumPathCost = 0.2;
 };
 
 class SupineProneRegistration

@@ -1,0 +1,475 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// `tubemap register`: supine-prone registration of one colon (issue 22), through the core's
+// SupineProneRegistration (Filters/Core/Registration).
+#include "tubemapCommands.h"
+
+#include "tubemapArrayNames.h"
+#include "tubemapError.h"
+#include "tubemapSupineProneRegistration.h"
+
+#include <vtkCellArray.h>
+#include <vtkDataArray.h>
+#include <vtkIdList.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+namespace tubemap
+{
+namespace cli
+{
+namespace
+{
+using Json = nlohmann::ordered_json;
+namespace fs = std::filesystem;
+
+const char* const kRegisterHelp = R"(tubemap register --supine DIR --prone DIR --out DIR [options]
+
+Registers the supine and the prone scan of one colon and predicts, for points of the supine
+wall (polyps), where they are in the prone scan. Each DIR is either
+  - a phantom-style folder: surface.vtp (the lumen surface) and centerline.vtp (anus -> cecum),
+    polyps.csv optional (id,diameter_mm,x,y,z: as `tubemap phantom` writes), or
+  - a map folder written by `tubemap map` (map.vtp: the wall from Position3D, the centerline from
+    CameraPosition ordered by SkeletonParameter), polyps.csv optional.
+A folder with only a CT is refused: run `tubemap map` on it first.
+
+Method (first version): both walls in tube coordinates around their centerlines (arc length,
+angle in a rotation-minimizing frame starting anterior at the anus, distance); the arc lengths
+matched by dynamic time warping of the fold, radius and curvature profiles, the angles by
+windowed circular cross-correlation of the walls' angular profiles along a smooth offset path;
+a supine point keeps its depth below the wall. Confidence is low (registration.json
+"confidence": {"low": true, "reason": ...}, a warning on stderr, exit 0) when the centerline
+lengths differ by more than a factor 1.25, when the mean warping cost exceeds 0.2 (z-scored
+profiles; one colon supine/prone costs about 0.05, 0.11 through map folders, two different
+colons 0.3-0.4), or when the
+fold or angular profiles correlate below 0.5 after the match.
+
+Writes DIR/registration.json: "polyps" [{id, supine_lps, prone_predicted_lps, and when the prone
+polyps.csv has the id: prone_true_lps, error_mm}], "points" (the same for --points), "residuals"
+(warping cost, correlations, length ratio, polyp errors, and the dense wall error when the
+supine surface has the ProneCorrespondence array of `tubemap phantom --prone-pair`), "confidence",
+"timing".
+
+Options:
+  --supine DIR      the supine scan's folder (required)
+  --prone DIR       the prone scan's folder (required)
+  --out DIR         output folder (created; required)
+  --points FILE     more supine points: CSV with a header naming x, y, z (and optionally id)
+  --quiet           no progress output
+  --threads N       worker threads (accepted for symmetry; the registration is serial)
+)";
+
+struct Scan
+{
+  std::string Folder;
+  std::string Kind; // "phantom" or "map"
+  Polyline3 Centerline;
+  Polyline3 Wall;
+  vtkSmartPointer<vtkPolyData> Surface; // phantom-style folders only
+  std::map<int, Vec3> Polyps;
+};
+
+vtkSmartPointer<vtkPolyData> ReadVTP(const std::string& path)
+{
+  vtkNew<vtkXMLPolyDataReader> r;
+  r->SetFileName(path.c_str());
+  ClearVTKError();
+  r->Update();
+  const std::string err = LastVTKError();
+  if (r->GetErrorCode() != 0 || !err.empty() || r->GetOutput()->GetNumberOfPoints() == 0)
+  {
+    throw InputError("cannot read '" + path + "'" + (err.empty() ? std::string(": no points") : ": " + err));
+  }
+  vtkSmartPointer<vtkPolyData> out = r->GetOutput();
+  return out;
+}
+
+Polyline3 Points(vtkPolyData* data)
+{
+  Polyline3 p(static_cast<std::size_t>(data->GetNumberOfPoints()));
+  for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
+  {
+    data->GetPoint(i, p[static_cast<std::size_t>(i)].data());
+  }
+  return p;
+}
+
+// The centerline in its first polyline's order (else the points' order).
+Polyline3 CenterlinePoints(vtkPolyData* data)
+{
+  vtkCellArray* lines = data->GetLines();
+  if (lines && lines->GetNumberOfCells() > 0)
+  {
+    vtkNew<vtkIdList> ids;
+    lines->GetCellAtId(0, ids);
+    if (ids->GetNumberOfIds() >= 2)
+    {
+      Polyline3 p(static_cast<std::size_t>(ids->GetNumberOfIds()));
+      for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
+      {
+        data->GetPoint(ids->GetId(i), p[static_cast<std::size_t>(i)].data());
+      }
+      return p;
+    }
+  }
+  return Points(data);
+}
+
+// A CSV with a header: the rows' (id, x, y, z); ids are the row numbers without an id column.
+std::vector<std::pair<int, Vec3>> ReadPointsCSV(const std::string& path)
+{
+  std::ifstream in(path);
+  if (!in)
+  {
+    throw InputError("cannot read '" + path + "'");
+  }
+  std::string line;
+  if (!std::getline(in, line))
+  {
+    throw InputError("'" + path + "' is empty (a header naming x, y, z is needed)");
+  }
+  auto split = [](const std::string& s) {
+    std::vector<std::string> f;
+    std::stringstream ss(s);
+    std::string x;
+    while (std::getline(ss, x, ','))
+    {
+      x.erase(0, x.find_first_not_of(" \t\r"));
+      x.erase(x.find_last_not_of(" \t\r") + 1);
+      f.push_back(x);
+    }
+    return f;
+  };
+  const std::vector<std::string> header = split(line);
+  int cx = -1, cy = -1, cz = -1, cid = -1;
+  for (std::size_t k = 0; k < header.size(); ++k)
+  {
+    const std::string& h = header[k];
+    const int column = static_cast<int>(k);
+    if (h == "x")
+    {
+      cx = column;
+    }
+    else if (h == "y")
+    {
+      cy = column;
+    }
+    else if (h == "z")
+    {
+      cz = column;
+    }
+    else if (h == "id")
+    {
+      cid = column;
+    }
+  }
+  if (cx < 0 || cy < 0 || cz < 0)
+  {
+    throw InputError("'" + path + "': the header must name the columns x, y and z");
+  }
+  std::vector<std::pair<int, Vec3>> out;
+  int row = 0;
+  while (std::getline(in, line))
+  {
+    if (line.find_first_not_of(" \t\r") == std::string::npos)
+    {
+      continue;
+    }
+    ++row;
+    const std::vector<std::string> f = split(line);
+    auto number = [&](int c) {
+      if (c >= static_cast<int>(f.size()))
+      {
+        throw InputError("'" + path + "' row " + std::to_string(row) + ": missing column");
+      }
+      char* end = nullptr;
+      const double v = std::strtod(f[static_cast<std::size_t>(c)].c_str(), &end);
+      if (end == f[static_cast<std::size_t>(c)].c_str() || *end != '\0' || !std::isfinite(v))
+      {
+        throw InputError("'" + path + "' row " + std::to_string(row) + ": '" +
+          f[static_cast<std::size_t>(c)] + "' is not a finite number");
+      }
+      return v;
+    };
+    const Vec3 p(number(cx), number(cy), number(cz));
+    const int id = cid >= 0 ? static_cast<int>(std::lround(number(cid))) : row - 1;
+    out.emplace_back(id, p);
+  }
+  return out;
+}
+
+// Map folder: the wall from Position3D, the centerline from the skeleton points of the
+// vertices (CameraPosition) averaged per 1 mm of SkeletonParameter.
+void ReadMapFolder(Scan& scan, const std::string& file)
+{
+  vtkSmartPointer<vtkPolyData> map = ReadVTP(file);
+  vtkDataArray* pos = map->GetPointData()->GetArray(ArrayNames::Position3D);
+  vtkDataArray* cam = map->GetPointData()->GetArray(ArrayNames::CameraPosition);
+  vtkDataArray* par = map->GetPointData()->GetArray(ArrayNames::SkeletonParameter);
+  if (!pos || !cam || !par || pos->GetNumberOfComponents() != 3 || cam->GetNumberOfComponents() != 3)
+  {
+    throw InputError("'" + file + "' has no Position3D, CameraPosition and SkeletonParameter "
+                     "point arrays (not a map of `tubemap map`)");
+  }
+  const vtkIdType n = map->GetNumberOfPoints();
+  double lo = par->GetRange()[0], hi = par->GetRange()[1];
+  if (!(hi - lo > 3.0))
+  {
+    throw InputError("'" + file + "': its skeleton is shorter than 3 mm");
+  }
+  const std::size_t bins = static_cast<std::size_t>(std::ceil(hi - lo)) + 1;
+  std::vector<Vec3> sum(bins, Vec3::Zero());
+  std::vector<double> count(bins, 0.0);
+  scan.Wall.resize(static_cast<std::size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    pos->GetTuple(i, scan.Wall[static_cast<std::size_t>(i)].data());
+    Vec3 c;
+    cam->GetTuple(i, c.data());
+    const std::size_t b = std::min(bins - 1,
+      static_cast<std::size_t>(std::lround(par->GetComponent(i, 0) - lo)));
+    sum[b] += c;
+    count[b] += 1.0;
+  }
+  Polyline3 raw;
+  for (std::size_t b = 0; b < bins; ++b)
+  {
+    if (count[b] > 0.0)
+    {
+      raw.push_back(sum[b] / count[b]);
+    }
+  }
+  // The bins see the skeleton at the rings' spacing, so the averaged points zigzag by a
+  // fraction of a mm; a Gaussian of 3 points keeps that out of the curvature profile.
+  constexpr int kReach = 9;
+  constexpr double kSigma = 3.0;
+  const int m = static_cast<int>(raw.size());
+  for (int i = 0; i < m; ++i)
+  {
+    Vec3 acc = Vec3::Zero();
+    double w = 0.0;
+    for (int k = std::max(0, i - kReach); k <= std::min(m - 1, i + kReach); ++k)
+    {
+      const double g = std::exp(-0.5 * (k - i) * (k - i) / (kSigma * kSigma));
+      acc += g * raw[static_cast<std::size_t>(k)];
+      w += g;
+    }
+    scan.Centerline.push_back(acc / w);
+  }
+}
+
+Scan ReadScan(const std::string& folder, const std::string& role)
+{
+  Scan scan;
+  scan.Folder = folder;
+  if (!fs::is_directory(folder))
+  {
+    throw InputError("the " + role + " folder '" + folder + "' does not exist");
+  }
+  const std::string map = folder + "/map.vtp";
+  const std::string surface = folder + "/surface.vtp";
+  const std::string centerline = folder + "/centerline.vtp";
+  if (fs::exists(surface) && fs::exists(centerline))
+  {
+    scan.Kind = "phantom";
+    scan.Surface = ReadVTP(surface);
+    scan.Wall = Points(scan.Surface);
+    scan.Centerline = CenterlinePoints(ReadVTP(centerline));
+  }
+  else if (fs::exists(map))
+  {
+    scan.Kind = "map";
+    ReadMapFolder(scan, map);
+  }
+  else if (fs::exists(folder + "/dicom"))
+  {
+    throw InputError("the " + role + " folder '" + folder + "' has only a CT: run `tubemap map` "
+                     "on it and register the map folder");
+  }
+  else
+  {
+    throw InputError("the " + role + " folder '" + folder + "' has neither surface.vtp and "
+                     "centerline.vtp nor map.vtp");
+  }
+  if (fs::exists(folder + "/polyps.csv"))
+  {
+    for (const auto& p : ReadPointsCSV(folder + "/polyps.csv"))
+    {
+      scan.Polyps[p.first] = p.second;
+    }
+  }
+  return scan;
+}
+
+Json Lps(const Vec3& p)
+{
+  return Json::array({ p.x(), p.y(), p.z() });
+}
+
+double Quantile(std::vector<double> v, double q)
+{
+  if (v.empty())
+  {
+    return 0.0;
+  }
+  std::sort(v.begin(), v.end());
+  const double x = q * static_cast<double>(v.size() - 1);
+  const std::size_t i = static_cast<std::size_t>(x);
+  const std::size_t j = std::min(i + 1, v.size() - 1);
+  return v[i] + (x - static_cast<double>(i)) * (v[j] - v[i]);
+}
+}
+
+std::string RegisterCommandHelp()
+{
+  return kRegisterHelp;
+}
+
+Arguments RegisterArguments()
+{
+  Arguments a;
+  a.AddOption("supine");
+  a.AddOption("prone");
+  a.AddOption("out");
+  a.AddOption("points");
+  a.AddOption("threads", "0");
+  a.AddFlag("quiet");
+  return a;
+}
+
+int RunRegister(const Arguments& args)
+{
+  for (const char* required : { "supine", "prone", "out" })
+  {
+    if (!args.Has(required))
+    {
+      throw UsageError(std::string("tubemap register needs --") + required + " DIR");
+    }
+  }
+  const std::string out = args.String("out");
+  const bool quiet = args.Flag("quiet");
+  CheckOutputFolder(out);
+  const auto t0 = std::chrono::steady_clock::now();
+  const Scan supine = ReadScan(args.String("supine"), "supine");
+  const Scan prone = ReadScan(args.String("prone"), "prone");
+  std::vector<std::pair<int, Vec3>> extra;
+  if (args.Has("points"))
+  {
+    extra = ReadPointsCSV(args.String("points"));
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+  std::unique_ptr<SupineProneRegistration> reg;
+  try
+  {
+    reg = std::make_unique<SupineProneRegistration>(
+      supine.Centerline, supine.Wall, prone.Centerline, prone.Wall);
+  }
+  catch (const Error& e)
+  {
+    throw InputError(e.what());
+  }
+  const RegistrationQuality& q = reg->Quality();
+
+  Json doc;
+  doc["supine"] = { { "folder", supine.Folder }, { "kind", supine.Kind },
+    { "centerline_length_mm", reg->SupineTube().Length() },
+    { "wall_points", supine.Wall.size() } };
+  doc["prone"] = { { "folder", prone.Folder }, { "kind", prone.Kind },
+    { "centerline_length_mm", reg->ProneTube().Length() }, { "wall_points", prone.Wall.size() } };
+  doc["method"] = "tube coordinates; arc by dynamic time warping of fold, radius and curvature "
+                  "profiles; angle by windowed circular cross-correlation on a Viterbi path";
+  std::vector<double> polypErrors;
+  Json polyps = Json::array();
+  for (const auto& p : supine.Polyps)
+  {
+    Json e = { { "id", p.first }, { "supine_lps", Lps(p.second) },
+      { "prone_predicted_lps", Lps(reg->Predict(p.second)) } };
+    auto truth = prone.Polyps.find(p.first);
+    if (truth != prone.Polyps.end())
+    {
+      const double err = (reg->Predict(p.second) - truth->second).norm();
+      e["prone_true_lps"] = Lps(truth->second);
+      e["error_mm"] = err;
+      polypErrors.push_back(err);
+    }
+    polyps.push_back(e);
+  }
+  doc["polyps"] = polyps;
+  Json points = Json::array();
+  for (const auto& p : extra)
+  {
+    points.push_back({ { "id", p.first }, { "supine_lps", Lps(p.second) },
+      { "prone_predicted_lps", Lps(reg->Predict(p.second)) } });
+  }
+  doc["points"] = points;
+
+  Json residuals = { { "warping_cost", q.PathCost },
+    { "fold_profile_correlation", q.ProfileCorrelation },
+    { "angular_correlation", q.AngularCorrelation }, { "length_ratio", q.LengthRatio } };
+  if (!polypErrors.empty())
+  {
+    residuals["polyp_error_median_mm"] = Quantile(polypErrors, 0.5);
+    residuals["polyp_error_p95_mm"] = Quantile(polypErrors, 0.95);
+    residuals["polyp_error_max_mm"] = *std::max_element(polypErrors.begin(), polypErrors.end());
+  }
+  // The dense wall error against the phantom's ground truth (every 7th vertex: the mean is
+  // stable to 0.01 mm and it keeps the run short).
+  vtkDataArray* truth = supine.Surface
+    ? supine.Surface->GetPointData()->GetArray(ArrayNames::ProneCorrespondence)
+    : nullptr;
+  if (truth && truth->GetNumberOfComponents() == 3)
+  {
+    std::vector<double> e;
+    for (std::size_t i = 0; i < supine.Wall.size(); i += 7)
+    {
+      Vec3 t;
+      truth->GetTuple(static_cast<vtkIdType>(i), t.data());
+      e.push_back((reg->Predict(supine.Wall[i]) - t).norm());
+    }
+    double m = 0.0;
+    for (double x : e)
+    {
+      m += x;
+    }
+    residuals["dense_error_mean_mm"] = m / static_cast<double>(e.size());
+    residuals["dense_error_p95_mm"] = Quantile(e, 0.95);
+    residuals["dense_points"] = e.size();
+  }
+  doc["residuals"] = residuals;
+  doc["confidence"] = { { "low", q.LowConfidence }, { "reason", q.Reason },
+    { "rule", "low when the length ratio is outside [0.8, 1.25], the warping cost > 0.2, or "
+              "the fold or angular correlation < 0.5" } };
+  const auto t2 = std::chrono::steady_clock::now();
+  doc["timing"] = { { "read_s", std::chrono::duration<double>(t1 - t0).count() },
+    { "register_s", reg->Seconds() },
+    { "total_s", std::chrono::duration<double>(t2 - t0).count() } };
+
+  MakeDirectories(out);
+  WriteFileAtomically(out + "/registration.json", doc.dump(2) + "\n");
+  if (q.LowConfidence)
+  {
+    std::fprintf(stderr, "tubemap: warning: low-confidence registration: %s\n", q.Reason.c_str());
+  }
+  if (!quiet)
+  {
+    std::fprintf(stderr, "tubemap: registration written to %s/registration.json (%.2f s)\n",
+      out.c_str(), std::chrono::duration<double>(t2 - t0).count());
+  }
+  return ExitOk;
+}
+}
+}
