@@ -463,6 +463,19 @@ double SupineProneRegistration::AngleOffset(double supineArc) const
 Vec3 SupineProneRegistration::Predict(const Vec3& supinePoint) const
 {
   const TubePoint t = this->SupineAxis.Project(supinePoint);
+  if (t.Beyond > 0.0)
+  {
+    // Past an end (a cap): the same place in the end's frame, scaled by the end rings' radii.
+    const bool first = t.Arc < 0.5 * this->SupineAxis.Length();
+    const double sp = first ? 0.0 : this->ProneAxis.Length();
+    const double ap = t.Angle + this->AngleOffset(t.Arc);
+    const double k = this->ProneWallProfile.RingMean()[first ? 0 : this->ProneWallProfile.RingMean().size() - 1] /
+      this->SupineWallProfile.RingMean()[first ? 0 : this->SupineWallProfile.RingMean().size() - 1];
+    Vec3 o, tt, n, b;
+    this->ProneAxis.Frame(sp, o, tt, n, b);
+    return o + k * ((first ? -t.Beyond : t.Beyond) * tt +
+      t.Distance * (std::cos(ap) * n + std::sin(ap) * b));
+  }
   const double depth = t.Distance - this->SupineWallProfile.Radius(t.Arc, t.Angle);
   const double sp = this->ProneArc(t.Arc);
   const double ap = t.Angle + this->AngleOffset(t.Arc);

@@ -1,0 +1,191 @@
+"""Supine and prone (issue 22) through the CLI: `tubemap phantom --prone-pair` writes two valid
+phantom folders of one colon with the true correspondence, and `tubemap register` predicts the
+prone polyps within the issue's accuracy (median <= 5 mm, 95th percentile <= 15 mm), through
+phantom-style folders and through map folders, flags two different colons as low confidence
+and refuses unusable input the catalogue's way (exit code, one stderr line with a phrase,
+nothing in --out, time bound).
+
+Rule of the flag (tubemapSupineProneRegistration.h): low when the centerline length ratio is
+outside [0.8, 1.25], the mean warping cost exceeds 0.2, or the fold or angular correlation is
+below 0.5 after the match.
+"""
+import json
+import os
+import shutil
+import sys
+import tempfile
+
+import numpy as np
+from vtk.util.numpy_support import vtk_to_numpy
+
+from tubemap_testing import CaseFailure, read_polydata, run_case, run_timed
+
+TOOL = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
+TIMEOUT = 120
+SEEDS = (1, 2, 3)
+
+
+def require(cond, message):
+    if not cond:
+        raise CaseFailure(message)
+
+
+def run_ok(args):
+    code, err, secs = run_timed([TOOL] + args + ["--quiet"], TIMEOUT)
+    require(code == 0, "%s: exit %s: %s" % (" ".join(args[:2]), code, err))
+    return err, secs
+
+
+def read_polyps(path):
+    rows = {}
+    with open(path) as f:
+        next(f)
+        for line in f:
+            i, d, x, y, z = line.strip().split(",")
+            rows[int(i)] = (float(d), np.array([float(x), float(y), float(z)]))
+    return rows
+
+
+def main():
+    tmp = tempfile.mkdtemp(prefix="tubemap-prone-")
+    pairs = {}
+    try:
+        def pair_folders():
+            # One pair with its CTs (coarse voxels: the volume path is the same at any spacing).
+            for seed in SEEDS:
+                out = os.path.join(tmp, "pair%d" % seed)
+                extra = ["--spacing", "2.5"] if seed == 1 else ["--no-dicom"]
+                run_ok(["phantom", "--out", out, "--seed", str(seed), "--prone-pair"] + extra)
+                sup, pro = os.path.join(out, "supine"), os.path.join(out, "prone")
+                for d in (sup, pro):
+                    for f in ("surface.vtp", "centerline.vtp", "polyps.csv"):
+                        require(os.path.isfile(os.path.join(d, f)), "missing %s/%s" % (d, f))
+                ps, pp = read_polyps(os.path.join(sup, "polyps.csv")), read_polyps(os.path.join(pro, "polyps.csv"))
+                require(sorted(ps) == sorted(pp), "seed %d: polyp ids %s vs %s" % (seed, sorted(ps), sorted(pp)))
+                moved = [np.linalg.norm(ps[i][1] - pp[i][1]) for i in ps]
+                require(max(moved) > 5.0, "seed %d: the prone polyps did not move (%s)" % (seed, moved))
+                require(all(ps[i][0] == pp[i][0] for i in ps), "seed %d: polyp diameters differ" % seed)
+                s = read_polydata(os.path.join(sup, "surface.vtp"))
+                corr = s.GetPointData().GetArray("ProneCorrespondence")
+                require(corr is not None and corr.GetNumberOfComponents() == 3
+                        and corr.GetNumberOfTuples() == s.GetNumberOfPoints(),
+                        "seed %d: supine surface lacks the 3-component ProneCorrespondence array" % seed)
+                # The correspondence puts the supine wall onto the prone wall: every mapped point
+                # is within a ring spacing of a prone vertex.
+                import vtk
+                p = read_polydata(os.path.join(pro, "surface.vtp"))
+                loc = vtk.vtkStaticPointLocator()
+                loc.SetDataSet(p)
+                loc.BuildLocator()
+                mapped = vtk_to_numpy(corr)[::50]
+                prone_pts = vtk_to_numpy(p.GetPoints().GetData())
+                far = max(np.linalg.norm(prone_pts[loc.FindClosestPoint(q)] - q) for q in mapped)
+                require(far < 4.0, "seed %d: a mapped supine vertex is %.2f mm from the prone wall" % (seed, far))
+                if seed == 1:
+                    for d, pos in ((sup, b"HFS"), (pro, b"HFP")):
+                        slices = sorted(os.listdir(os.path.join(d, "dicom")))
+                        require(len(slices) > 10, "%s: %d DICOM slices" % (d, len(slices)))
+                        with open(os.path.join(d, "dicom", slices[0]), "rb") as f:
+                            require(pos in f.read(), "%s: PatientPosition %s not in the DICOM" % (d, pos))
+                pairs[seed] = (sup, pro)
+            print("prone pairs written for seeds %s" % (SEEDS,))
+
+        def accuracy():
+            errors, secs = [], []
+            for seed, (sup, pro) in sorted(pairs.items()):
+                out = os.path.join(tmp, "reg%d" % seed)
+                run_ok(["register", "--supine", sup, "--prone", pro, "--out", out])
+                doc = json.load(open(os.path.join(out, "registration.json")))
+                require(not doc["confidence"]["low"], "seed %d: low confidence: %s" % (seed, doc["confidence"]["reason"]))
+                ids = sorted(p["id"] for p in doc["polyps"])
+                require(ids == sorted(read_polyps(os.path.join(sup, "polyps.csv"))), "seed %d: polyps %s" % (seed, ids))
+                for p in doc["polyps"]:
+                    require(len(p["supine_lps"]) == 3 and len(p["prone_predicted_lps"]) == 3, "seed %d: malformed polyp entry" % seed)
+                    errors.append(p["error_mm"])
+                secs.append(doc["timing"]["total_s"])
+                r = doc["residuals"]
+                print("seed %d: polyp errors %s mm; dense mean %.2f mm p95 %.2f mm; cost %.3f; %.2f s"
+                      % (seed, " ".join("%.2f" % p["error_mm"] for p in doc["polyps"]),
+                         r["dense_error_mean_mm"], r["dense_error_p95_mm"], r["warping_cost"], doc["timing"]["total_s"]))
+            med, p95 = np.median(errors), np.percentile(errors, 95)
+            print("polyp error over %d polyps: median %.2f mm, p95 %.2f mm (target median <= 5, p95 <= 15); "
+                  "slowest pair %.2f s" % (len(errors), med, p95, max(secs)))
+            require(med <= 5.0 and p95 <= 15.0, "polyp error median %.2f / p95 %.2f mm misses the target" % (med, p95))
+            require(max(secs) <= 10.0, "a pair took %.1f s (target 10 s)" % max(secs))
+
+        def map_folders():
+            sup, pro = pairs[1]
+            maps = []
+            for d, name in ((sup, "map_supine"), (pro, "map_prone")):
+                m = os.path.join(tmp, name)
+                run_ok(["map", "--mesh", os.path.join(d, "surface.vtp"), "--centerline",
+                        os.path.join(d, "centerline.vtp"), "--out", m])
+                shutil.copy(os.path.join(d, "polyps.csv"), m)
+                maps.append(m)
+            out = os.path.join(tmp, "reg_maps")
+            run_ok(["register", "--supine", maps[0], "--prone", maps[1], "--out", out])
+            doc = json.load(open(os.path.join(out, "registration.json")))
+            require(doc["supine"]["kind"] == "map", "the map folder was not read as one")
+            require(not doc["confidence"]["low"], "map folders: low confidence: %s" % doc["confidence"]["reason"])
+            errs = [p["error_mm"] for p in doc["polyps"]]
+            print("map folders, seed 1: polyp errors %s mm, cost %.3f" % (" ".join("%.2f" % e for e in errs), doc["residuals"]["warping_cost"]))
+            require(np.median(errs) <= 5.0, "map folders: polyp error median %.2f mm" % np.median(errs))
+
+        def different_colons():
+            # Supine of one phantom, prone of another: a confident match would be wrong.
+            for a, b in ((1, 2), (3, 1)):
+                out = os.path.join(tmp, "reg_%d_%d" % (a, b))
+                code, err, _ = run_timed([TOOL, "register", "--supine", pairs[a][0], "--prone", pairs[b][1],
+                                          "--out", out, "--quiet"], TIMEOUT)
+                require(code == 0, "different colons %d/%d: exit %s: %s" % (a, b, code, err))
+                doc = json.load(open(os.path.join(out, "registration.json")))
+                require(doc["confidence"]["low"], "different colons %d/%d: not flagged (cost %.3f)" % (a, b, doc["residuals"]["warping_cost"]))
+                lines = [l for l in err.splitlines() if l.strip()]
+                require(len(lines) == 1 and lines[0].startswith("tubemap: warning: low-confidence"),
+                        "different colons %d/%d: stderr %r" % (a, b, err))
+                print("different colons %d/%d flagged: %s" % (a, b, doc["confidence"]["reason"]))
+
+        def bad_input():
+            sup, pro = pairs[1]
+            empty = os.path.join(tmp, "empty")
+            os.makedirs(empty)
+            ct_only = os.path.join(tmp, "ct_only")
+            os.makedirs(ct_only)
+            shutil.copytree(os.path.join(pro, "dicom"), os.path.join(ct_only, "dicom"))
+            bad_csv = os.path.join(tmp, "bad.csv")
+            with open(bad_csv, "w") as f:
+                f.write("id,x,y,z\n0,1,2,oops\n")
+            cases = [
+                (["--supine", sup], 2, "needs --prone"),
+                (["--supine", empty, "--prone", pro], 3, "neither surface.vtp"),
+                (["--supine", sup, "--prone", ct_only], 3, "has only a ct"),
+                (["--supine", os.path.join(tmp, "absent"), "--prone", pro], 3, "does not exist"),
+                (["--supine", sup, "--prone", pro, "--points", bad_csv], 3, "not a finite number"),
+            ]
+            for k, (args, want, phrase) in enumerate(cases):
+                out = os.path.join(tmp, "bad_out%d" % k)
+                code, err, secs = run_timed([TOOL, "register"] + args + ["--out", out], 60)
+                lines = [l for l in err.splitlines() if l.strip()]
+                require(code == want, "case %d: exit %s, expected %d (%s)" % (k, code, want, err))
+                require(len(lines) == 1 and lines[0].startswith("tubemap: error: ")
+                        and phrase in lines[0].lower(), "case %d: stderr %r lacks %r" % (k, err, phrase))
+                require(not os.path.exists(out), "case %d: left %s" % (k, out))
+            code, err, _ = run_timed([TOOL, "phantom", "--out", os.path.join(tmp, "x"), "--prone-pair",
+                                      "--position", "FFS"], 60)
+            require(code == 2 and "drop '--position'" in err, "--prone-pair --position FFS: %s %s" % (code, err))
+            print("bad input: %d register cases and one phantom case refused" % len(cases))
+
+        results = [run_case(n, f) for n, f in (("prone pair folders", pair_folders),)]
+        if all(results):
+            results += [run_case(n, f) for n, f in (("accuracy", accuracy), ("map folders", map_folders),
+                                                    ("different colons", different_colons),
+                                                    ("bad input", bad_input))]
+        if not all(results):
+            sys.exit(1)
+        print("ok: supine-prone pairs and their registration")
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    main()
