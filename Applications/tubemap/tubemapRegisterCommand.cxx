@@ -53,10 +53,9 @@ matched by dynamic time warping of the fold, radius and curvature profiles, the 
 windowed circular cross-correlation of the walls' angular profiles along a smooth offset path;
 a supine point keeps its depth below the wall. Confidence is low (registration.json
 "confidence": {"low": true, "reason": ...}, a warning on stderr, exit 0) when the centerline
-lengths differ by more than a factor 1.25, when the mean warping cost exceeds 0.2 (z-scored
-profiles; one colon supine/prone costs about 0.05, 0.11 through map folders, two different
-colons 0.3-0.4), or when the
-fold or angular profiles correlate below 0.5 after the match.
+lengths differ by more than a factor 1.25, when the mean fold + radius warping cost exceeds
+0.2 (z-scored profiles; one colon supine/prone costs 0.04-0.13, two different colons about
+0.33), when the fold profiles correlate below 0.5 or the angular profiles below 0.3.
 
 Writes DIR/registration.json: "polyps" [{id, supine_lps, prone_predicted_lps, and when the prone
 polyps.csv has the id: prone_true_lps, error_mm}], "points" (the same for --points), "residuals"
@@ -418,6 +417,8 @@ int RunRegister(const Arguments& args)
   doc["points"] = points;
 
   Json residuals = { { "warping_cost", q.PathCost },
+    { "warping_cost_terms", { { "fold", q.FoldCost }, { "radius", q.RadiusCost },
+                              { "curvature", q.CurvatureCost } } },
     { "fold_profile_correlation", q.ProfileCorrelation },
     { "angular_correlation", q.AngularCorrelation }, { "length_ratio", q.LengthRatio } };
   if (!polypErrors.empty())
@@ -451,8 +452,8 @@ int RunRegister(const Arguments& args)
   }
   doc["residuals"] = residuals;
   doc["confidence"] = { { "low", q.LowConfidence }, { "reason", q.Reason },
-    { "rule", "low when the length ratio is outside [0.8, 1.25], the warping cost > 0.2, or "
-              "the fold or angular correlation < 0.5" } };
+    { "rule", "low when the length ratio is outside [0.8, 1.25], the fold + radius warping "
+              "cost > 0.2, the fold correlation < 0.5 or the angular correlation < 0.3" } };
   const auto t2 = std::chrono::steady_clock::now();
   doc["timing"] = { { "read_s", std::chrono::duration<double>(t1 - t0).count() },
     { "register_s", reg->Seconds() },

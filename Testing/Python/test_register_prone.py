@@ -6,8 +6,8 @@ and refuses unusable input the catalogue's way (exit code, one stderr line with 
 nothing in --out, time bound).
 
 Rule of the flag (tubemapSupineProneRegistration.h): low when the centerline length ratio is
-outside [0.8, 1.25], the mean warping cost exceeds 0.2, or the fold or angular correlation is
-below 0.5 after the match.
+outside [0.8, 1.25], the mean fold + radius warping cost exceeds 0.2, the fold correlation is
+below 0.5 or the angular correlation below 0.3 after the match.
 """
 import json
 import os
@@ -139,7 +139,9 @@ def main():
                                           "--out", out, "--quiet"], TIMEOUT)
                 require(code == 0, "different colons %d/%d: exit %s: %s" % (a, b, code, err))
                 doc = json.load(open(os.path.join(out, "registration.json")))
-                require(doc["confidence"]["low"], "different colons %d/%d: not flagged (cost %.3f)" % (a, b, doc["residuals"]["warping_cost"]))
+                t = doc["residuals"]["warping_cost_terms"]
+                require(doc["confidence"]["low"], "different colons %d/%d: not flagged (fold + radius cost %.3f)"
+                        % (a, b, t["fold"] + t["radius"]))
                 lines = [l for l in err.splitlines() if l.strip()]
                 require(len(lines) == 1 and lines[0].startswith("tubemap: warning: low-confidence"),
                         "different colons %d/%d: stderr %r" % (a, b, err))

@@ -22,7 +22,7 @@ constexpr double kCurvatureWeight = 0.25;
 constexpr double kWindowStep = 4.0;       // mm between angular windows
 constexpr int kWindowHalf = 6;            // bins each side of a window's centre
 constexpr int kOffsets = 72;              // candidate angular offsets (5 degrees)
-constexpr double kTransitionCost = 0.05;  // per window per (offset step)^2
+constexpr double kTransitionCost = 0.3;   // per window per (offset step)^2
 constexpr double kVariationScale = 0.5;   // mm of RMS angular variation that counts fully
 constexpr double kOffsetSmoothing = 8.0;  // mm
 
@@ -164,10 +164,13 @@ SupineProneRegistration::SupineProneRegistration(const Polyline3& supineCenterli
     why << "the centerline lengths differ by a factor " << this->Q.LengthRatio
         << " (outside [0.8, 1.25]); ";
   }
-  if (this->Q.PathCost > RegistrationQuality::MaximumPathCost)
+  // The wall's own profiles only: the curvature changes when the mobile parts move, and an
+  // extracted centerline's curvature is noisy at its ends.
+  const double material = this->Q.FoldCost + this->Q.RadiusCost;
+  if (material > RegistrationQuality::MaximumPathCost)
   {
-    why << "the profiles along the path differ (mean warping cost " << this->Q.PathCost
-        << " > " << RegistrationQuality::MaximumPathCost << "); ";
+    why << "the wall profiles along the path differ (mean fold + radius warping cost "
+        << material << " > " << RegistrationQuality::MaximumPathCost << "); ";
   }
   if (this->Q.ProfileCorrelation < RegistrationQuality::MinimumProfileCorrelation)
   {
@@ -177,7 +180,7 @@ SupineProneRegistration::SupineProneRegistration(const Polyline3& supineCenterli
   if (this->Q.AngularCorrelation < RegistrationQuality::MinimumAngularCorrelation)
   {
     why << "the walls' angular profiles correlate " << this->Q.AngularCorrelation
-        << " (< 0.5); ";
+        << " (< " << RegistrationQuality::MinimumAngularCorrelation << "); ";
   }
   this->Q.Reason = why.str();
   if (!this->Q.Reason.empty())
@@ -226,14 +229,17 @@ void SupineProneRegistration::MatchArcs()
         best = at(i - 1, j - 1);
         step = 1;
       }
-      if (i >= 1 && j >= 2 && at(i - 1, j - 2) + cost(i, j - 1) < best)
+      // (2,3) and (3,2) through their intermediate cells: local stretch within [2/3, 3/2],
+      // wide for the 15 % of a real colon, narrow enough that unrelated fold sequences do not
+      // line up (a freer warp matches most folds of any colon to some fold of another).
+      if (i >= 2 && j >= 3 && at(i - 2, j - 3) + cost(i - 1, j - 2) + cost(i, j - 1) < best)
       {
-        best = at(i - 1, j - 2) + cost(i, j - 1);
+        best = at(i - 2, j - 3) + cost(i - 1, j - 2) + cost(i, j - 1);
         step = 2;
       }
-      if (i >= 2 && j >= 1 && at(i - 2, j - 1) + cost(i - 1, j) < best)
+      if (i >= 3 && j >= 2 && at(i - 3, j - 2) + cost(i - 2, j - 1) + cost(i - 1, j) < best)
       {
-        best = at(i - 2, j - 1) + cost(i - 1, j);
+        best = at(i - 3, j - 2) + cost(i - 2, j - 1) + cost(i - 1, j);
         step = 3;
       }
       if (step != 0)
@@ -246,16 +252,23 @@ void SupineProneRegistration::MatchArcs()
   if (!std::isfinite(at(n - 1, m - 1)))
   {
     throw Error("registration: the centerlines cannot be matched along the path (their lengths "
-                "differ by more than a factor 2)");
+                "differ by more than a factor 1.5)");
   }
   // Back-track; every supine bin on the path gets the mean of its prone bins.
   std::vector<double> sum(static_cast<std::size_t>(n), 0.0), count(static_cast<std::size_t>(n), 0.0);
   int i = n - 1, j = m - 1, cells = 0;
   double total = 0.0;
+  double terms[3] = { 0.0, 0.0, 0.0 };
   auto visit = [&](int ii, int jj) {
     sum[static_cast<std::size_t>(ii)] += jj;
     count[static_cast<std::size_t>(ii)] += 1.0;
     total += cost(ii, jj);
+    const double d0 = a.Fold[ii] - b.Fold[jj];
+    const double d1 = a.LogRadius[ii] - b.LogRadius[jj];
+    const double d2 = a.Curvature[ii] - b.Curvature[jj];
+    terms[0] += d0 * d0;
+    terms[1] += kRadiusWeight * d1 * d1;
+    terms[2] += kCurvatureWeight * d2 * d2;
     ++cells;
   };
   while (true)
@@ -274,17 +287,22 @@ void SupineProneRegistration::MatchArcs()
     else if (step == 2)
     {
       visit(i, j - 1);
-      --i;
-      j -= 2;
+      visit(i - 1, j - 2);
+      i -= 2;
+      j -= 3;
     }
     else
     {
       visit(i - 1, j);
-      i -= 2;
-      --j;
+      visit(i - 2, j - 1);
+      i -= 3;
+      j -= 2;
     }
   }
   this->Q.PathCost = total / cells;
+  this->Q.FoldCost = terms[0] / cells;
+  this->Q.RadiusCost = terms[1] / cells;
+  this->Q.CurvatureCost = terms[2] / cells;
   std::vector<double> map(static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k)
   {
@@ -416,8 +434,10 @@ void SupineProneRegistration::MatchAngles()
     const double den = cm - 2.0 * c0 + cp;
     const double frac = den < 0.0 ? std::min(0.5, std::max(-0.5, 0.5 * (cm - cp) / den)) : 0.0;
     off[static_cast<std::size_t>(w)] = (k + frac) * dOff;
-    agreement += weight[static_cast<std::size_t>(w)] * c0;
-    wsum += weight[static_cast<std::size_t>(w)];
+    // Squared weights: the windows with folds dominate, not the many with noise only.
+    const double w2 = weight[static_cast<std::size_t>(w)] * weight[static_cast<std::size_t>(w)];
+    agreement += w2 * c0;
+    wsum += w2;
   }
   this->Q.AngularCorrelation = wsum > 0.0 ? agreement / wsum : 0.0;
   for (int w = 1; w < windows; ++w)

@@ -9,7 +9,7 @@
 //     15 mm Gaussian mean, minus 1: the haustral folds as dips, fixed to the wall, the densest
 //     landmarks), the log of the smoothed radius (wide cecum, narrow sigmoid; weight 0.5) and
 //     the smoothed curvature (flexures; weight 0.25, low because the mobile parts bend
-//     differently when they move). Steps (1,1), (1,2), (2,1) (local stretch between 1/2 and 2),
+//     differently when they move). Steps (1,1), (2,3), (3,2) (local stretch between 2/3 and 3/2),
 //     within a band of 12 % of the length around the diagonal; ends matched to ends. The path
 //     gives s' = S(s), smoothed (3 mm) and made non-decreasing.
 //  3. Around the path: windows of 13 mm every 4 mm of the supine arc; in each, the circular
@@ -21,14 +21,18 @@
 //     refined by a parabola and smoothed (8 mm, weighted by each window's angular variation).
 //  4. A supine point (s, theta, d) -> (S(s), theta + delta(s)) at the same depth relative to
 //     the wall: c'(s') + (r'(s', theta') + d - r(s, theta)) u'(theta').
-// Confidence (Quality): low when the length ratio is outside [0.8, 1.25], when the mean local
-// cost along the warping path exceeds MaximumPathCost (0.2; the three profiles are z-scored,
-// so unrelated profiles cost about 3.5 unwarped), or when the fold signals or the angular
-// profiles correlate below 0.5 after the match. Measured on phantom pairs
-// (TestRegistration): one colon supine/prone costs 0.03-0.06 (0.11 through map folders, whose
-// skeleton is the map's smoothed one), two colons of different seeds
-// 0.3-0.4 (the warp still lines up most folds, so their correlations stay at 0.8-0.9: the
-// cost, not the correlation, separates them).
+// Confidence (Quality): low when the length ratio is outside [0.8, 1.25], when the mean fold +
+// radius cost along the warping path exceeds MaximumPathCost (0.2; the profiles are z-scored, so
+// unrelated profiles cost about 1.5 unwarped; the curvature term is left out of the rule
+// because the mobile parts bend differently when they move and an extracted centerline's
+// curvature is noisy at its ends), when the fold signals correlate below 0.5 after the match,
+// or when the angular correlation (windows weighted by their squared weight) is below 0.3 (a
+// wall without folds or features). Measured (TestRegistration, test_register_prone.py, one
+// phantom pair through CT-extracted maps): one colon supine/prone costs 0.04-0.06 (0.13
+// through map folders, whose skeleton is the map's smoothed one; 0.05 from surfaces extracted
+// from the CTs), two colons of different seeds 0.33-0.36; their fold correlations stay at
+// 0.8-0.85 and their angular correlations at 0.64-0.70 (same colon 0.53 from the CTs, 0.98
+// from the phantom surfaces), so the cost, not the correlations, separates them.
 #ifndef tubemapSupineProneRegistration_h
 #define tubemapSupineProneRegistration_h
 
@@ -48,13 +52,15 @@ struct RegistrationQuality
   double ProfileCorrelation = 0.0;  // Pearson, supine fold signal vs prone fold signal at S(s)
   double AngularCorrelation = 0.0;  // weighted mean normalized cross-correlation at delta(s)
   double PathCost = 0.0;            // mean local cost along the warping path (z-scored units)
+  // Its three terms (weighted): fold signal, log radius, curvature.
+  double FoldCost = 0.0, RadiusCost = 0.0, CurvatureCost = 0.0;
   bool LowConfidence = false;
   std::string Reason;               // why LowConfidence (empty otherwise)
 
   static constexpr double MinimumLengthRatio = 0.8;
   static constexpr double MaximumLengthRatio = 1.25;
   static constexpr double MinimumProfileCorrelation = 0.5;
-  static constexpr double MinimumAngularCorrelation = 0.5;
+  static constexpr double MinimumAngularCorrelation = 0.3;
   static constexpr double MaximumPathCost = 0.2;
 };
 

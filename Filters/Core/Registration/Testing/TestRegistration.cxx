@@ -116,9 +116,9 @@ TEST(SupineProneRegistration, PolypAccuracyOnPhantomPairs)
       all.push_back(e);
     }
     std::printf(" mm; dense mean %.2f p95 %.2f mm; profile corr %.3f angular corr %.3f "
-                "path cost %.3f; %.2f s\n",
+                "fold + radius cost %.3f; %.2f s\n",
       r.DenseMean, r.DenseP95, r.Quality.ProfileCorrelation, r.Quality.AngularCorrelation,
-      r.Quality.PathCost, r.Seconds);
+      r.Quality.FoldCost + r.Quality.RadiusCost, r.Seconds);
     EXPECT_FALSE(r.Quality.LowConfidence) << r.Quality.Reason;
   }
   const double median = Percentile(all, 0.5);
@@ -136,11 +136,35 @@ TEST(SupineProneRegistration, DifferentColonsAreLowConfidence)
     const ColonPhantom a = Supine(static_cast<std::uint64_t>(pair.first));
     const ColonPhantom b = Supine(static_cast<std::uint64_t>(pair.second)).Prone();
     const PairResult r = RegisterPair(a, b, false);
-    std::printf("seeds %d / %d: profile corr %.3f angular corr %.3f path cost %.3f: %s\n",
+    std::printf("seeds %d / %d: profile corr %.3f angular corr %.3f fold + radius cost %.3f: %s\n",
       pair.first, pair.second, r.Quality.ProfileCorrelation, r.Quality.AngularCorrelation,
-      r.Quality.PathCost, r.Quality.Reason.c_str());
+      r.Quality.FoldCost + r.Quality.RadiusCost, r.Quality.Reason.c_str());
     EXPECT_TRUE(r.Quality.LowConfidence);
   }
+}
+
+TEST(SupineProneRegistration, AFoldlessTubeIsLowConfidence)
+{
+  // Another organ: a smooth straight tube of the colon's length and typical radius (no folds,
+  // no flexures) against the colon's prone scan.
+  const ColonPhantom prone = Supine(1).Prone();
+  const TriMesh pm = prone.Surface();
+  Polyline3 axis, wall;
+  const double length = prone.Length();
+  for (int i = 0; i <= static_cast<int>(length); ++i)
+  {
+    axis.push_back(Vec3(0, 0, i));
+    for (int j = 0; j < 48; ++j)
+    {
+      const double a = 2.0 * Pi * j / 48.0;
+      wall.push_back(Vec3(20.0 * std::cos(a), 20.0 * std::sin(a), i));
+    }
+  }
+  SupineProneRegistration reg(axis, wall, prone.Centerline(), pm.Points);
+  std::printf("tube / colon: fold + radius cost %.3f, angular corr %.3f: %s\n",
+    reg.Quality().FoldCost + reg.Quality().RadiusCost, reg.Quality().AngularCorrelation,
+    reg.Quality().Reason.c_str());
+  EXPECT_TRUE(reg.Quality().LowConfidence);
 }
 
 TEST(SupineProneRegistration, BadInputThrows)
