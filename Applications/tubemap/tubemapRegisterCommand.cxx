@@ -43,8 +43,10 @@ Registers the supine and the prone scan of one colon and predicts, for points of
 wall (polyps), where they are in the prone scan. Each DIR is either
   - a phantom-style folder: surface.vtp (the lumen surface) and centerline.vtp (anus -> cecum),
     polyps.csv optional (id,diameter_mm,x,y,z: as `tubemap phantom` writes), or
-  - a map folder written by `tubemap map` (map.vtp: the wall from Position3D, the centerline from
-    CameraPosition ordered by SkeletonParameter), polyps.csv optional.
+  - a map folder written by `tubemap map`: the surface and centerline named in its report.json
+    when they are .vtp files that still exist, else the wall from map.vtp's Position3D and the
+    centerline from its CameraPosition ordered by SkeletonParameter (less accurate: the map's
+    skeleton is smoothed at the bends); polyps.csv optional.
 A folder with only a CT is refused: run `tubemap map` on it first.
 
 Method (first version): both walls in tube coordinates around their centerlines (arc length,
@@ -291,8 +293,37 @@ Scan ReadScan(const std::string& folder, const std::string& role)
   }
   else if (fs::exists(map))
   {
-    scan.Kind = "map";
-    ReadMapFolder(scan, map);
+    // The surface and centerline the map was made from, when report.json names them and they
+    // are still there: the map's own skeleton is smoothed at the bends, which blurs the wall's
+    // profiles (measured on phantom pairs: fold + radius cost 0.15-0.38 and one polyp 22 mm off,
+    // against 0.04-0.16 and <= 4 mm from the inputs).
+    std::string mesh, line;
+    try
+    {
+      std::ifstream in(folder + "/report.json");
+      const Json report = Json::parse(in);
+      mesh = report.at("input").at("mesh").get<std::string>();
+      line = report.at("input").at("centerline").get<std::string>();
+    }
+    catch (const std::exception&)
+    {
+      mesh.clear();
+    }
+    auto isVTP = [](const std::string& f) {
+      return f.size() > 4 && f.compare(f.size() - 4, 4, ".vtp") == 0 && fs::exists(f);
+    };
+    if (isVTP(mesh) && isVTP(line))
+    {
+      scan.Kind = "map (its input surface and centerline)";
+      scan.Surface = ReadVTP(mesh);
+      scan.Wall = Points(scan.Surface);
+      scan.Centerline = CenterlinePoints(ReadVTP(line));
+    }
+    else
+    {
+      scan.Kind = "map";
+      ReadMapFolder(scan, map);
+    }
   }
   else if (fs::exists(folder + "/dicom"))
   {

@@ -122,14 +122,28 @@ def main():
                         os.path.join(d, "centerline.vtp"), "--out", m])
                 shutil.copy(os.path.join(d, "polyps.csv"), m)
                 maps.append(m)
-            out = os.path.join(tmp, "reg_maps")
-            run_ok(["register", "--supine", maps[0], "--prone", maps[1], "--out", out])
-            doc = json.load(open(os.path.join(out, "registration.json")))
-            require(doc["supine"]["kind"] == "map", "the map folder was not read as one")
-            require(not doc["confidence"]["low"], "map folders: low confidence: %s" % doc["confidence"]["reason"])
-            errs = [p["error_mm"] for p in doc["polyps"]]
-            print("map folders, seed 1: polyp errors %s mm, cost %.3f" % (" ".join("%.2f" % e for e in errs), doc["residuals"]["warping_cost"]))
-            require(np.median(errs) <= 5.0, "map folders: polyp error median %.2f mm" % np.median(errs))
+            # Through report.json's input surface and centerline; then from map.vtp alone (the
+            # map's smoothed skeleton: less accurate, its confidence is printed, not asserted).
+            bare = []
+            for m in maps:
+                b = m + "_bare"
+                os.makedirs(b)
+                for f in ("map.vtp", "polyps.csv"):
+                    shutil.copy(os.path.join(m, f), b)
+                bare.append(b)
+            for label, (s_dir, p_dir), kind in (("map folders", maps, "map (its input surface and centerline)"),
+                                                ("map.vtp only", bare, "map")):
+                out = os.path.join(tmp, "reg_" + label.replace(" ", "_").replace(".", "_"))
+                run_ok(["register", "--supine", s_dir, "--prone", p_dir, "--out", out])
+                doc = json.load(open(os.path.join(out, "registration.json")))
+                require(doc["supine"]["kind"] == kind, "%s read as %r" % (label, doc["supine"]["kind"]))
+                errs = [p["error_mm"] for p in doc["polyps"]]
+                t = doc["residuals"]["warping_cost_terms"]
+                print("%s, seed 1: polyp errors %s mm, fold + radius cost %.3f, low confidence %s"
+                      % (label, " ".join("%.2f" % e for e in errs), t["fold"] + t["radius"], doc["confidence"]["low"]))
+                if kind != "map":
+                    require(not doc["confidence"]["low"], "%s: low confidence: %s" % (label, doc["confidence"]["reason"]))
+                require(np.median(errs) <= 5.0, "%s: polyp error median %.2f mm" % (label, np.median(errs)))
 
         def different_colons():
             # Supine of one phantom, prone of another: a confident match would be wrong.

@@ -17,6 +17,7 @@ struct ColonPhantom::State
   std::shared_ptr<const State> Supine; // a prone phantom's supine one, else null
   PhantomDeformation Deformation;
   double DeformationScale = 0.0;
+  double RadiusScale = 0.0;
   PhantomCenterline Centerline;
   PhantomMaterialMap Map;
   PhantomWall Wall;
@@ -39,7 +40,7 @@ struct ColonPhantom::State
     , Deformation(DrawProneDeformation(
         supine->Parameters.Seed, supine->Centerline.ControlPoints().size()))
     , Centerline(BuildProneCenterline(supine->Centerline, this->Deformation,
-        supine->Parameters.WallThickness, this->DeformationScale))
+        supine->Parameters.WallThickness, this->DeformationScale, &this->RadiusScale))
     , Map(supine->Centerline, this->Centerline, this->Deformation)
     , Wall(this->Centerline, supine->Wall, this->Map)
     , Sampler(this->Centerline, this->Wall, supine->Parameters)
@@ -204,6 +205,11 @@ ColonPhantom ColonPhantom::Prone() const
     throw Error("phantom: Prone() of a phantom that is already the prone scan");
   }
   return ColonPhantom(std::make_shared<const State>(this->Impl));
+}
+
+double ColonPhantom::RadiusChangeScale() const
+{
+  return this->Impl->RadiusScale;
 }
 
 bool ColonPhantom::IsProne() const

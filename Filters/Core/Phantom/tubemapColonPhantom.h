@@ -109,6 +109,8 @@ public:
   // The fraction of the drawn displacement and radius change the prone centerline uses (1 = all,
   // less when a guarantee failed; see BuildProneCenterline); 0 for a supine phantom.
   double DeformationScale() const;
+  // The same for the radius change (tried 1, 0.5, 0 for each displacement scale).
+  double RadiusChangeScale() const;
   // Supine <-> prone arc length and twist; the identity for a supine phantom.
   const PhantomMaterialMap& MaterialMap() const;
   // Where the supine material point at tube coordinates (arc length s, angle theta) lying

@@ -16,6 +16,7 @@ namespace
 constexpr std::size_t kSigmoidFirst = 3, kSigmoidLast = 9;
 constexpr std::size_t kTransverseFirst = 16, kTransverseLast = 24;
 constexpr double kScales[] = { 1.0, 0.75, 0.5, 0.25, 0.0 };
+constexpr double kRadiusScales[] = { 1.0, 0.5, 0.0 };
 constexpr double kDegree = Pi / 180.0;
 
 double Smootherstep(double w, double* derivative)
@@ -112,7 +113,8 @@ PhantomDeformation DrawProneDeformation(std::uint64_t seed, std::size_t controlC
 }
 
 PhantomCenterline BuildProneCenterline(const PhantomCenterline& supine,
-  const PhantomDeformation& deformation, double wallThickness, double& acceptedScale)
+  const PhantomDeformation& deformation, double wallThickness, double& acceptedScale,
+  double* acceptedRadiusScale)
 {
   const Polyline3& controls = supine.ControlPoints();
   const std::vector<double>& radii = supine.ControlRadii();
@@ -121,40 +123,52 @@ PhantomCenterline BuildProneCenterline(const PhantomCenterline& supine,
   {
     throw Error("prone deformation: drawn for another number of control points");
   }
-  const std::vector<double>& supineKnots = supine.KnotArcLengths();
+  const std::vector<PhantomSegment>& supineParts = supine.Segments();
+  // The displacement matters most (the centimetres), so for each displacement scale
+  // the radius change is shrunk first: a wider lumen is what fails the curvature guarantee at
+  // the tight flexures.
   for (double scale : kScales)
   {
-    Polyline3 moved(controls.size());
-    std::vector<double> r(radii.size());
-    for (std::size_t k = 0; k < controls.size(); ++k)
+    for (double radiusScale : kRadiusScales)
     {
-      moved[k] = controls[k] + scale * deformation.Displacement[k];
-      r[k] = std::min(std::max(radii[k] * (1.0 + scale * (deformation.RadiusFactor[k] - 1.0)),
-                        12.0), 35.0);
-    }
-    try
-    {
-      PhantomCenterline prone(moved, r, wallThickness);
-      const std::vector<double>& proneKnots = prone.KnotArcLengths();
-      bool stretchOk = true;
-      for (std::size_t k = 0; k + 1 < proneKnots.size(); ++k)
+      Polyline3 moved(controls.size());
+      std::vector<double> r(radii.size());
+      for (std::size_t k = 0; k < controls.size(); ++k)
       {
-        const double ratio =
-          (proneKnots[k + 1] - proneKnots[k]) / (supineKnots[k + 1] - supineKnots[k]);
-        stretchOk = stretchOk && ratio >= PhantomDeformation::MinimumStretch &&
-          ratio <= PhantomDeformation::MaximumStretch;
+        moved[k] = controls[k] + scale * deformation.Displacement[k];
+        r[k] = std::min(
+          std::max(radii[k] * (1.0 + radiusScale * (deformation.RadiusFactor[k] - 1.0)), 12.0),
+          35.0);
       }
-      if (stretchOk || scale == 0.0)
+      const bool last = scale == 0.0 && radiusScale == 0.0;
+      try
       {
-        acceptedScale = scale;
-        return prone;
+        PhantomCenterline prone(moved, r, wallThickness);
+        const std::vector<PhantomSegment>& proneParts = prone.Segments();
+        bool stretchOk = proneParts.size() == supineParts.size();
+        for (std::size_t k = 0; stretchOk && k < proneParts.size(); ++k)
+        {
+          const double ratio = (proneParts[k].End - proneParts[k].Begin) /
+            (supineParts[k].End - supineParts[k].Begin);
+          stretchOk = ratio >= PhantomDeformation::MinimumStretch &&
+            ratio <= PhantomDeformation::MaximumStretch;
+        }
+        if (stretchOk || last)
+        {
+          acceptedScale = scale;
+          if (acceptedRadiusScale)
+          {
+            *acceptedRadiusScale = radiusScale;
+          }
+          return prone;
+        }
       }
-    }
-    catch (const Error&)
-    {
-      if (scale == 0.0)
+      catch (const Error&)
       {
-        throw;
+        if (last)
+        {
+          throw;
+        }
       }
     }
   }
@@ -163,17 +177,24 @@ PhantomCenterline BuildProneCenterline(const PhantomCenterline& supine,
 
 PhantomMaterialMap::PhantomMaterialMap(const PhantomCenterline& supine,
   const PhantomCenterline& prone, const PhantomDeformation& deformation)
-  : SupineKnots(supine.KnotArcLengths())
-  , ProneKnots(prone.KnotArcLengths())
+  : TwistKnots(supine.KnotArcLengths())
   , TwistAtKnot(deformation.Twist)
 {
-  if (this->SupineKnots.size() != this->ProneKnots.size() ||
-    this->TwistAtKnot.size() != this->SupineKnots.size() ||
-    deformation.Slide.size() + 1 != this->SupineKnots.size())
+  const std::vector<PhantomSegment>& a = supine.Segments();
+  const std::vector<PhantomSegment>& b = prone.Segments();
+  if (a.size() != b.size() || a.empty() || deformation.Slide.size() < a.size() ||
+    this->TwistAtKnot.size() != this->TwistKnots.size())
   {
     throw Error("prone material map: the two centerlines have different layouts");
   }
-  this->Slide.resize(deformation.Slide.size());
+  for (std::size_t k = 0; k < a.size(); ++k)
+  {
+    this->SupineKnots.push_back(a[k].Begin);
+    this->ProneKnots.push_back(b[k].Begin);
+  }
+  this->SupineKnots.push_back(supine.Length());
+  this->ProneKnots.push_back(prone.Length());
+  this->Slide.resize(a.size());
   for (std::size_t k = 0; k < this->Slide.size(); ++k)
   {
     // ds'/ds = ratio / (1 + b cos(2 pi w')): keep both extremes inside the stretch bounds.
@@ -247,11 +268,11 @@ double PhantomMaterialMap::Twist(double supineArc, double* derivative) const
     }
     return 0.0;
   }
-  const double s = std::min(std::max(supineArc, 0.0), this->SupineKnots.back());
-  const std::size_t k = Interval(this->SupineKnots, s);
-  const double dK = this->SupineKnots[k + 1] - this->SupineKnots[k];
+  const double s = std::min(std::max(supineArc, 0.0), this->TwistKnots.back());
+  const std::size_t k = Interval(this->TwistKnots, s);
+  const double dK = this->TwistKnots[k + 1] - this->TwistKnots[k];
   double dw = 0.0;
-  const double w = Smootherstep((s - this->SupineKnots[k]) / dK, &dw);
+  const double w = Smootherstep((s - this->TwistKnots[k]) / dK, &dw);
   const double t0 = this->TwistAtKnot[k];
   const double t1 = this->TwistAtKnot[k + 1];
   if (derivative)

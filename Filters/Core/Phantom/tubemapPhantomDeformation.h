@@ -14,11 +14,13 @@
 //  - Radius: each control radius is multiplied by a seeded factor (a global distension change in
 //    [0.9, 1.1] times a local one in [0.92, 1.08], clamped to [0.8, 1.2]; radii clamped to
 //    [12, 35] mm as the phantom's).
-//  - Material along the path: knot k of the supine centerline (KnotArcLengths) goes to knot k
-//    of the prone one (the wall moves with its control point); inside spline segment k the
-//    prone-to-supine map is s = K_k + dK_k (w' + b_k sin(2 pi w') / (2 pi)), w' the fraction of
-//    the prone segment, b_k seeded and clamped so that the stretch ds'/ds stays in
-//    [MinimumStretch, MaximumStretch] = [0.86, 1.14] (the 15 % with a margin).
+//  - Material along the path: the start of each anatomical part (PhantomCenterline::Segments:
+//    rectum, sigmoid, ..., cecum) and the end stay anchored (the flexures and the rectum are
+//    fixed); inside part k the prone-to-supine map is s = K_k + dK_k (w' + b_k sin(2 pi w') /
+//    (2 pi)), w' the fraction of the prone part, b_k seeded and clamped so that the stretch
+//    ds'/ds stays in [MinimumStretch, MaximumStretch] = [0.86, 1.14] (the 15 % with a
+//    margin): a mobile part's change of length is spread along it, as its wall is not tied to
+//    the spline's control points.
 //  - Twist: the wall turns about the centerline by tau(s) (material arc length s): 0 along the
 //    rectum, a seeded 15-35 degrees ramped in along the sigmoid, another ramped in along the
 //    transverse colon, clamped to +-MaximumTwist (60 degrees), interpolated between knots with
@@ -28,9 +30,9 @@
 //    are carried in material coordinates; a polyp keeps its height H (solid tissue) and its
 //    footprint follows the wall's stretch.
 // If a deformed centerline fails a phantom guarantee (curvature, separation, sigmoid crossing) or
-// the stretch bound, the displacement and the radius change are shrunk (1, 0.75, 0.5, 0.25, 0),
-// deterministically; at 0 the prone centerline is the supine one (always valid), twist and slide
-// remain.
+// a part's length changes by more than the stretch bound, the radius change (1, 0.5, 0) and then
+// the displacement (1, 0.75, 0.5, 0.25, 0) are shrunk, deterministically; at 0 the prone
+// centerline is the supine one (always valid), twist and slide remain.
 //
 // Correspondence: the supine material point at tube coordinates (s, theta) lying `offset` mm
 // outside the lumen surface along the radial direction is, prone, at
@@ -54,7 +56,8 @@ struct PhantomDeformation
   Polyline3 Displacement;           // mm, per control point (full amplitude)
   std::vector<double> RadiusFactor; // per control point (full amplitude)
   std::vector<double> Twist;        // radians, per control point (knot)
-  std::vector<double> Slide;        // b_k per spline segment, before the stretch clamp
+  std::vector<double> Slide;        // b_k per anatomical part (the first Segments().size()
+                                    // entries), before the stretch clamp
 
   static constexpr double MaximumDisplacement = 50.0;    // mm
   static constexpr double MinimumStretch = 0.86;         // ds'/ds
@@ -69,10 +72,12 @@ struct PhantomDeformation
 PhantomDeformation DrawProneDeformation(std::uint64_t seed, std::size_t controlCount);
 
 // The deformed centerline: the supine one's control points and radii with `scale` x the
-// displacement and the radius change, for the first scale of (1, 0.75, 0.5, 0.25, 0) that
-// passes the phantom's guarantees and the stretch bound. acceptedScale receives it.
+// displacement and `radiusScale` x the radius change, for the first (scale, radiusScale) of
+// (1, 0.75, 0.5, 0.25, 0) x (1, 0.5, 0) that passes the phantom's guarantees and the stretch
+// bound. acceptedScale (and acceptedRadiusScale when given) receive them.
 PhantomCenterline BuildProneCenterline(const PhantomCenterline& supine,
-  const PhantomDeformation& deformation, double wallThickness, double& acceptedScale);
+  const PhantomDeformation& deformation, double wallThickness, double& acceptedScale,
+  double* acceptedRadiusScale = nullptr);
 
 // The material map between the supine and the prone centerline's arc lengths and the twist.
 // Default-constructed: the identity (the supine phantom itself).
@@ -97,9 +102,10 @@ public:
   double ProneLength() const { return this->ProneKnots.empty() ? 0.0 : this->ProneKnots.back(); }
 
 private:
-  std::vector<double> SupineKnots; // K_k
+  std::vector<double> SupineKnots; // anchors K_k: the anatomical parts' starts and the end
   std::vector<double> ProneKnots;  // K'_k
-  std::vector<double> Slide;       // b_k, clamped
+  std::vector<double> Slide;       // b_k per part, clamped
+  std::vector<double> TwistKnots;  // the supine centerline's knots (KnotArcLengths)
   std::vector<double> TwistAtKnot; // tau_k
 };
 }

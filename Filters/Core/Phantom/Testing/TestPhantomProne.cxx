@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 using namespace tubemap;
 using namespace tubemap::phantomtest;
@@ -119,12 +120,26 @@ TEST(PhantomProne, DeformationWithinTheStatedBounds)
         supine.CenterlineModel().FrameAt(ks[k]).Origin).norm();
       EXPECT_LE(d, 50.0 + 1e-6) << "knot " << k;
       largestDisplacement = std::max(largestDisplacement, d);
-      EXPECT_NEAR(kp[k], map.ToProne(ks[k]), 1e-9);
-      const double ratio =
-        prone.CenterlineModel().RadiusAt(kp[k]) / supine.CenterlineModel().RadiusAt(ks[k]);
-      EXPECT_GE(ratio, 0.8 - 1e-12);
-      EXPECT_LE(ratio, 1.2 + 1e-12);
     }
+    // The anatomical parts' ends are anchored; the radius at every material point changes by
+    // at most 20 %.
+    for (std::size_t k = 0; k < supine.Segments().size(); ++k)
+    {
+      EXPECT_NEAR(prone.Segments()[k].Begin, map.ToProne(supine.Segments()[k].Begin), 1e-9);
+    }
+    double lo = 2.0, hi = 0.0;
+    for (double s = 0.0; s <= L; s += 1.0)
+    {
+      const double ratio = prone.CenterlineModel().RadiusAt(map.ToProne(s)) /
+        supine.CenterlineModel().RadiusAt(s);
+      lo = std::min(lo, ratio);
+      hi = std::max(hi, ratio);
+    }
+    std::printf("seed %d: radius ratio %.3f..%.3f, stretch %.3f..%.3f, scales %.2f %.2f\n",
+      static_cast<int>(seed), lo, hi, map.MinimumStretch(), map.MaximumStretch(),
+      prone.DeformationScale(), prone.RadiusChangeScale());
+    EXPECT_GE(lo, 0.8);
+    EXPECT_LE(hi, 1.2);
   }
   // Not a trivial deformation.
   EXPECT_GT(largestDisplacement, 15.0);
