@@ -25,6 +25,8 @@ EXCLUDED = {
     "vtkTubeMapParallelGather": "private helper: gathers pieces to rank 0 under MPI (no class)",
     "vtkTubeMapPrintProperties": "private helper: the property lines of every PrintSelf (no class)",
     "vtkTubeMapOpenGLContext": "private helper: the GPU renderers' OpenGL context (no class)",
+    "vtkTubeMapPhantomOutputs": "private helper: the phantom source's outputs, shared with "
+                                "`tubemap phantom --prone-pair` (no class)",
     # Shared declarations, not algorithms.
     "vtkTubeMapViewPlane": "the ViewModes enum and view-plane property macros of the skeleton filters",
     # Abstract bases: their concrete subclasses are exposed.
