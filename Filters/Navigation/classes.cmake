@@ -1,1 +1,1 @@
-set(_part_classes vtkTubeMapMapNavigation)
+set(_part_classes vtkTubeMapMapNavigation vtkTubeMapSupineProneRegistration)

@@ -70,6 +70,18 @@ constexpr const char* PolypDiameter = "PolypDiameter"; // mm
 // Supine surface of a `tubemap phantom --prone-pair`: each vertex's true position in the prone
 // scan (patient LPS mm, 3 components), the ground truth of `tubemap register`.
 constexpr const char* ProneCorrespondence = "ProneCorrespondence";
+// vtkTubeMapSupineProneRegistration: point data of its surface output (each supine vertex's
+// predicted prone position, mm) and of its points output (the supine input point); field data
+// of the surface output (tubemapSupineProneRegistration.h, RegistrationQuality).
+constexpr const char* ProneRegisteredPosition = "ProneRegisteredPosition";
+constexpr const char* SupinePosition = "SupinePosition";
+constexpr const char* RegistrationFoldRadiusCost = "Registration.FoldRadiusCost";
+constexpr const char* RegistrationWarpingCost = "Registration.WarpingCost";
+constexpr const char* RegistrationFoldCorrelation = "Registration.FoldCorrelation";
+constexpr const char* RegistrationAngularCorrelation = "Registration.AngularCorrelation";
+constexpr const char* RegistrationLengthRatio = "Registration.LengthRatio";
+constexpr const char* RegistrationLowConfidence = "Registration.LowConfidence"; // 1 or 0
+constexpr const char* RegistrationSeconds = "Registration.Seconds";
 
 // Quality metrics (cell data).
 constexpr const char* ConformalDistortion = "ConformalDistortion"; // sigma1 / sigma2
