@@ -451,7 +451,8 @@ int RunRegister(const Arguments& args)
     { "warping_cost_terms", { { "fold", q.FoldCost }, { "radius", q.RadiusCost },
                               { "curvature", q.CurvatureCost } } },
     { "fold_profile_correlation", q.ProfileCorrelation },
-    { "angular_correlation", q.AngularCorrelation }, { "length_ratio", q.LengthRatio } };
+    { "angular_correlation", q.AngularCorrelation }, { "length_ratio", q.LengthRatio },
+    { "prone_centerline_reversed", q.ProneReversed } };
   if (!polypErrors.empty())
   {
     residuals["polyp_error_median_mm"] = Quantile(polypErrors, 0.5);

@@ -25,6 +25,7 @@ constexpr int kOffsets = 72;              // candidate angular offsets (5 degree
 constexpr double kTransitionCost = 0.3;   // per window per (offset step)^2
 constexpr double kVariationScale = 0.5;   // mm of RMS angular variation that counts fully
 constexpr double kOffsetSmoothing = 8.0;  // mm
+constexpr double kOrientationSmoothing = 30.0; // bins (mm): the gross radius profile
 
 // Gaussian smoothing of a 1-step profile, sigma in samples, clamped at the ends.
 std::vector<double> Smooth(const std::vector<double>& v, double sigma)
@@ -155,6 +156,27 @@ SupineProneRegistration::SupineProneRegistration(const Polyline3& supineCenterli
   , ProneWallProfile(this->ProneAxis, proneWall)
 {
   this->Q.LengthRatio = this->ProneAxis.Length() / this->SupineAxis.Length();
+  // Orientation: the radius profile is far from symmetric (cecum 29-34 mm, sigmoid 12-16 mm), so
+  // a prone centerline given cecum -> anus correlates better reversed; it is then reversed (and
+  // its frame restarted at the anus) before anything else.
+  {
+    const std::vector<double> a = Smooth(this->SupineWallProfile.RingMean(), kOrientationSmoothing);
+    const std::vector<double> b = Smooth(this->ProneWallProfile.RingMean(), kOrientationSmoothing);
+    std::vector<double> forward(a.size()), backward(a.size());
+    const double scale = static_cast<double>(b.size() - 1) / static_cast<double>(a.size() - 1);
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+      forward[i] = Sample(b, static_cast<double>(i) * scale);
+      backward[i] = Sample(b, static_cast<double>(b.size() - 1) - static_cast<double>(i) * scale);
+    }
+    if (Pearson(a, backward) > Pearson(a, forward))
+    {
+      Polyline3 reversed(proneCenterline.rbegin(), proneCenterline.rend());
+      this->ProneAxis = TubeCoordinates(reversed);
+      this->ProneWallProfile = WallProfile(this->ProneAxis, proneWall);
+      this->Q.ProneReversed = true;
+    }
+  }
   this->MatchArcs();
   this->MatchAngles();
   std::ostringstream why;

@@ -4,6 +4,8 @@
 // their wall profiles, then around it, then point by point.
 //
 //  1. Wall profiles (tubemapWallProfile.h): r(s, theta) of each scan on 1 mm x 10 degree bins.
+//     A prone centerline given the other way round (its smoothed radius profile correlates
+//     better with the supine one reversed) is reversed first (Quality().ProneReversed).
 //  2. Along the path: dynamic time warping of three profiles per 1 mm bin, each z-scored per scan
 //     so a global distension change does not count: the fold signal (ring mean radius over its
 //     15 mm Gaussian mean, minus 1: the haustral folds as dips, fixed to the wall, the densest
@@ -54,6 +56,7 @@ struct RegistrationQuality
   double PathCost = 0.0;            // mean local cost along the warping path (z-scored units)
   // Its three terms (weighted): fold signal, log radius, curvature.
   double FoldCost = 0.0, RadiusCost = 0.0, CurvatureCost = 0.0;
+  bool ProneReversed = false;       // the prone centerline was given cecum -> anus
   bool LowConfidence = false;
   std::string Reason;               // why LowConfidence (empty otherwise)
 

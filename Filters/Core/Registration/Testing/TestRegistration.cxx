@@ -143,6 +143,25 @@ TEST(SupineProneRegistration, DifferentColonsAreLowConfidence)
   }
 }
 
+TEST(SupineProneRegistration, AReversedProneCenterlineIsTurnedRound)
+{
+  const ColonPhantom supine = Supine(2);
+  const ColonPhantom prone = supine.Prone();
+  const PhantomSurface ss = supine.SurfaceWithAttributes();
+  const TriMesh pm = prone.Surface();
+  const Polyline3 forward = prone.Centerline();
+  const Polyline3 backward(forward.rbegin(), forward.rend());
+  const SupineProneRegistration a(supine.Centerline(), ss.Mesh.Points, forward, pm.Points);
+  const SupineProneRegistration b(supine.Centerline(), ss.Mesh.Points, backward, pm.Points);
+  EXPECT_FALSE(a.Quality().ProneReversed);
+  EXPECT_TRUE(b.Quality().ProneReversed);
+  EXPECT_FALSE(b.Quality().LowConfidence) << b.Quality().Reason;
+  for (std::size_t k = 0; k < supine.Polyps().size(); ++k)
+  {
+    EXPECT_LT((b.Predict(supine.Polyps()[k].Center) - prone.Polyps()[k].Center).norm(), 5.0);
+  }
+}
+
 TEST(SupineProneRegistration, AFoldlessTubeIsLowConfidence)
 {
   // Another organ: a smooth straight tube of the colon's length and typical radius (no folds,
