@@ -5,11 +5,14 @@
 
 #include "tubemapArrayNames.h"
 #include "tubemapError.h"
+#include "tubemapMapNavigation.h"
 #include "tubemapSupineProneRegistration.h"
 
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
 #include <vtkIdList.h>
+#include <vtkImageData.h>
+#include <vtkPNGWriter.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -59,7 +62,9 @@ lengths differ by more than a factor 1.25, when the mean fold + radius warping c
 0.2 (z-scored profiles; one colon supine/prone costs 0.04-0.13, two different colons about
 0.33), when the fold profiles correlate below 0.5 or the angular profiles below 0.3.
 
-Writes DIR/registration.json: "polyps" [{id, supine_lps, prone_predicted_lps, and when the prone
+Writes DIR/registration.json and, when both folders hold a map (map.vtp), DIR/side_by_side.png
+(the supine map above the prone map, each supine polyp or point linked to its predicted prone
+position). registration.json: "polyps" [{id, supine_lps, prone_predicted_lps, and when the prone
 polyps.csv has the id: prone_true_lps, error_mm}], "points" (the same for --points), "residuals"
 (warping cost, correlations, length ratio, polyp errors, and the dense wall error when the
 supine surface has the ProneCorrespondence array of `tubemap phantom --prone-pair`), "confidence",
@@ -345,6 +350,243 @@ Scan ReadScan(const std::string& folder, const std::string& role)
   return scan;
 }
 
+// The map of a map folder, for side_by_side.png: the 2D triangles, their 3D positions (for the
+// shading and the navigation) and the navigation 3D -> map.
+struct MapView
+{
+  Polyline2 UV;
+  Polyline3 Position;
+  Polyline3 Camera;
+  std::vector<double> Arc; // SkeletonParameter
+  double ArcMin = 0.0, ArcMax = 0.0;
+  std::vector<Triangle> Triangles;
+  std::unique_ptr<MapNavigation> Navigation;
+};
+
+std::unique_ptr<MapView> ReadMapView(const std::string& folder)
+{
+  const std::string file = folder + "/map.vtp";
+  if (!fs::exists(file))
+  {
+    return nullptr;
+  }
+  vtkSmartPointer<vtkPolyData> map = ReadVTP(file);
+  vtkDataArray* pos = map->GetPointData()->GetArray(ArrayNames::Position3D);
+  vtkDataArray* cam = map->GetPointData()->GetArray(ArrayNames::CameraPosition);
+  vtkDataArray* par = map->GetPointData()->GetArray(ArrayNames::SkeletonParameter);
+  if (!pos || !cam || !par || pos->GetNumberOfComponents() != 3 || cam->GetNumberOfComponents() != 3)
+  {
+    return nullptr;
+  }
+  auto view = std::make_unique<MapView>();
+  view->ArcMin = par->GetRange()[0];
+  view->ArcMax = par->GetRange()[1];
+  if (!(view->ArcMax - view->ArcMin < 1e5))
+  {
+    return nullptr;
+  }
+  for (vtkIdType i = 0; i < map->GetNumberOfPoints(); ++i)
+  {
+    view->Arc.push_back(par->GetComponent(i, 0));
+  }
+  Polyline3 camera(static_cast<std::size_t>(map->GetNumberOfPoints()));
+  for (vtkIdType i = 0; i < map->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    map->GetPoint(i, p);
+    view->UV.emplace_back(p[0], p[1]);
+    Vec3 q;
+    pos->GetTuple(i, q.data());
+    view->Position.push_back(q);
+    cam->GetTuple(i, camera[static_cast<std::size_t>(i)].data());
+  }
+  vtkCellArray* polys = map->GetPolys();
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; polys && c < polys->GetNumberOfCells(); ++c)
+  {
+    polys->GetCellAtId(c, ids);
+    if (ids->GetNumberOfIds() == 3)
+    {
+      view->Triangles.push_back({ ids->GetId(0), ids->GetId(1), ids->GetId(2) });
+    }
+  }
+  if (view->Triangles.empty())
+  {
+    return nullptr;
+  }
+  view->Navigation = std::make_unique<MapNavigation>(view->UV, view->Position, camera, view->Triangles);
+  view->Camera = camera;
+  return view;
+}
+
+// side_by_side.png: the supine map above the prone map at 1 pixel per mm, shaded by the wall's
+// distance from its camera point high-passed over 20 mm along the skeleton (folds show as darker
+// bands), each supine point (polyp)
+// a red mark on the supine map linked by a yellow line to its predicted prone position on the
+// prone map. Returns the number of linked points.
+int WriteSideBySide(const std::string& path, const MapView& a, const MapView& b,
+  const Polyline3& supinePoints, const Polyline3& pronePoints)
+{
+  constexpr double kPixel = 1.0; // mm
+  constexpr int kGap = 20;       // pixels between the maps
+  auto box = [](const MapView& m, Vec2& lo, Vec2& hi) {
+    lo = hi = m.UV[0];
+    for (const Vec2& p : m.UV)
+    {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  };
+  Vec2 loA, hiA, loB, hiB;
+  box(a, loA, hiA);
+  box(b, loB, hiB);
+  const int width = static_cast<int>(std::ceil(std::max(hiA.x() - loA.x(), hiB.x() - loB.x()) / kPixel)) + 2;
+  const int hA = static_cast<int>(std::ceil((hiA.y() - loA.y()) / kPixel)) + 2;
+  const int hB = static_cast<int>(std::ceil((hiB.y() - loB.y()) / kPixel)) + 2;
+  const int height = hA + kGap + hB;
+  if (width > 20000 || height > 20000)
+  {
+    return -1; // not a colon's map (a caller's bug would otherwise allocate gigabytes)
+  }
+  std::vector<unsigned char> rgb(static_cast<std::size_t>(width) * height * 3, 255);
+  auto put = [&](int x, int y, unsigned char r, unsigned char g, unsigned char bl) {
+    if (x >= 0 && y >= 0 && x < width && y < height)
+    {
+      // VTK images start at the bottom row: flip so the supine map is on top.
+      const std::size_t k = (static_cast<std::size_t>(height - 1 - y) * width + x) * 3;
+      rgb[k] = r;
+      rgb[k + 1] = g;
+      rgb[k + 2] = bl;
+    }
+  };
+  auto toPixel = [&](const Vec2& uv, const Vec2& lo, int top) {
+    return Vec2((uv.x() - lo.x()) / kPixel + 1.0, top + (uv.y() - lo.y()) / kPixel + 1.0);
+  };
+  auto paint = [&](const MapView& m, const Vec2& lo, int top) {
+    // Shade: the wall's distance from its camera (skeleton) point, the local radius, which the
+    // folds reduce.
+    std::vector<double> shade(m.UV.size(), 0.0);
+    double mn = 1e300, mx = -1e300;
+    for (std::size_t i = 0; i < m.UV.size(); ++i)
+    {
+      shade[i] = (m.Position[i] - m.Camera[i]).norm();
+    }
+    // High-pass along the skeleton (SkeletonParameter, 1 mm bins, +-10 mm) so the gross
+    // anatomy (a wide cecum) does not swamp the folds.
+    const int bins = static_cast<int>(std::ceil(m.ArcMax - m.ArcMin)) + 1;
+    std::vector<double> binSum(static_cast<std::size_t>(bins), 0.0), binCount(static_cast<std::size_t>(bins), 0.0);
+    auto binOf = [&](std::size_t i) {
+      return std::min(bins - 1, std::max(0, static_cast<int>(std::lround(m.Arc[i] - m.ArcMin))));
+    };
+    for (std::size_t i = 0; i < m.UV.size(); ++i)
+    {
+      binSum[static_cast<std::size_t>(binOf(i))] += shade[i];
+      binCount[static_cast<std::size_t>(binOf(i))] += 1.0;
+    }
+    std::vector<double> trend(static_cast<std::size_t>(bins), 0.0);
+    for (int k = 0; k < bins; ++k)
+    {
+      double su = 0.0, co = 0.0;
+      for (int q = std::max(0, k - 10); q <= std::min(bins - 1, k + 10); ++q)
+      {
+        su += binSum[static_cast<std::size_t>(q)];
+        co += binCount[static_cast<std::size_t>(q)];
+      }
+      trend[static_cast<std::size_t>(k)] = co > 0.0 ? su / co : 0.0;
+    }
+    std::vector<double> local(m.UV.size(), 0.0);
+    for (std::size_t i = 0; i < m.UV.size(); ++i)
+    {
+      local[i] = shade[i] - trend[static_cast<std::size_t>(binOf(i))];
+    }
+    for (double v : local)
+    {
+      mn = std::min(mn, v);
+      mx = std::max(mx, v);
+    }
+    const double span = std::max(1e-9, std::min(mx, 3.0) - std::max(mn, -3.0));
+    for (const Triangle& t : m.Triangles)
+    {
+      const Vec2 p0 = toPixel(m.UV[t[0]], lo, top), p1 = toPixel(m.UV[t[1]], lo, top),
+                 p2 = toPixel(m.UV[t[2]], lo, top);
+      const double det = (p1 - p0).x() * (p2 - p0).y() - (p1 - p0).y() * (p2 - p0).x();
+      if (std::abs(det) < 1e-12)
+      {
+        continue;
+      }
+      const int x0 = static_cast<int>(std::floor(std::min({ p0.x(), p1.x(), p2.x() })));
+      const int x1 = static_cast<int>(std::ceil(std::max({ p0.x(), p1.x(), p2.x() })));
+      const int y0 = static_cast<int>(std::floor(std::min({ p0.y(), p1.y(), p2.y() })));
+      const int y1 = static_cast<int>(std::ceil(std::max({ p0.y(), p1.y(), p2.y() })));
+      for (int y = y0; y <= y1; ++y)
+      {
+        for (int x = x0; x <= x1; ++x)
+        {
+          const Vec2 q(x + 0.5, y + 0.5);
+          const double l1 = ((q - p0).x() * (p2 - p0).y() - (q - p0).y() * (p2 - p0).x()) / det;
+          const double l2 = ((p1 - p0).x() * (q - p0).y() - (p1 - p0).y() * (q - p0).x()) / det;
+          if (l1 < 0.0 || l2 < 0.0 || l1 + l2 > 1.0)
+          {
+            continue;
+          }
+          const double v = (1.0 - l1 - l2) * local[t[0]] + l1 * local[t[1]] + l2 * local[t[2]];
+          const double g = std::min(1.0, std::max(0.0, (v - std::max(mn, -3.0)) / span));
+          const auto c = static_cast<unsigned char>(60 + 170 * g);
+          put(x, y, c, c, c);
+        }
+      }
+    }
+  };
+  paint(a, loA, 0);
+  paint(b, loB, hA + kGap);
+  auto line = [&](Vec2 p, Vec2 q) {
+    const int n = static_cast<int>(std::ceil((q - p).norm())) + 1;
+    for (int k = 0; k <= n; ++k)
+    {
+      const Vec2 r = p + (q - p) * (static_cast<double>(k) / n);
+      put(static_cast<int>(r.x()), static_cast<int>(r.y()), 255, 210, 0);
+    }
+  };
+  auto mark = [&](const Vec2& p) {
+    for (int d = -4; d <= 4; ++d)
+    {
+      put(static_cast<int>(p.x()) + d, static_cast<int>(p.y()), 230, 20, 20);
+      put(static_cast<int>(p.x()), static_cast<int>(p.y()) + d, 230, 20, 20);
+    }
+  };
+  int linked = 0;
+  for (std::size_t i = 0; i < supinePoints.size(); ++i)
+  {
+    const MapNavigationHit ha = a.Navigation->SurfaceToMap(supinePoints[i]);
+    const MapNavigationHit hb = b.Navigation->SurfaceToMap(pronePoints[i]);
+    if (!ha.Valid || !hb.Valid)
+    {
+      continue;
+    }
+    const Vec2 pa = toPixel(ha.Map, loA, 0), pb = toPixel(hb.Map, loB, hA + kGap);
+    line(pa, pb);
+    mark(pa);
+    mark(pb);
+    ++linked;
+  }
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(width, height, 1);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  std::copy(rgb.begin(), rgb.end(), static_cast<unsigned char*>(image->GetScalarPointer()));
+  const std::string tmp = TemporaryName(path);
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName(tmp.c_str());
+  writer->Write();
+  if (writer->GetErrorCode() != 0)
+  {
+    std::remove(tmp.c_str());
+    throw InputError("cannot write '" + path + "'");
+  }
+  CommitFile(tmp, path);
+  return linked;
+}
+
 Json Lps(const Vec3& p)
 {
   return Json::array({ p.x(), p.y(), p.z() });
@@ -491,7 +733,32 @@ int RunRegister(const Arguments& args)
     { "register_s", reg->Seconds() },
     { "total_s", std::chrono::duration<double>(t2 - t0).count() } };
 
+  // side_by_side.png when both folders hold a map.
+  std::unique_ptr<MapView> supineMap = ReadMapView(supine.Folder);
+  std::unique_ptr<MapView> proneMap = supineMap ? ReadMapView(prone.Folder) : nullptr;
   MakeDirectories(out);
+  if (supineMap && proneMap)
+  {
+    Polyline3 from, to;
+    for (const auto& p : supine.Polyps)
+    {
+      from.push_back(p.second);
+      to.push_back(reg->Predict(p.second));
+    }
+    for (const auto& p : extra)
+    {
+      from.push_back(p.second);
+      to.push_back(reg->Predict(p.second));
+    }
+    const int linked = WriteSideBySide(out + "/side_by_side.png", *supineMap, *proneMap, from, to);
+    doc["side_by_side"] = { { "file", linked >= 0 ? "side_by_side.png" : "" },
+      { "linked_points", std::max(0, linked) } };
+  }
+  else
+  {
+    doc["side_by_side"] = { { "file", "" },
+      { "note", "side_by_side.png needs a map folder (map.vtp) for both scans" } };
+  }
   WriteFileAtomically(out + "/registration.json", doc.dump(2) + "\n");
   if (q.LowConfidence)
   {

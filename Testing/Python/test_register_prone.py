@@ -1,7 +1,7 @@
 """Supine and prone (issue 22) through the CLI: `tubemap phantom --prone-pair` writes two valid
 phantom folders of one colon with the true correspondence, and `tubemap register` predicts the
 prone polyps within the issue's accuracy (median <= 5 mm, 95th percentile <= 15 mm), through
-phantom-style folders and through map folders, flags two different colons as low confidence
+phantom-style folders and through map folders (with side_by_side.png), flags two different colons as low confidence
 and refuses unusable input the catalogue's way (exit code, one stderr line with a phrase,
 nothing in --out, time bound).
 
@@ -97,6 +97,8 @@ def main():
                 run_ok(["register", "--supine", sup, "--prone", pro, "--out", out])
                 doc = json.load(open(os.path.join(out, "registration.json")))
                 require(not doc["confidence"]["low"], "seed %d: low confidence: %s" % (seed, doc["confidence"]["reason"]))
+                require(not os.path.exists(os.path.join(out, "side_by_side.png")) and doc["side_by_side"]["file"] == "",
+                        "seed %d: no map, no side_by_side.png" % seed)
                 ids = sorted(p["id"] for p in doc["polyps"])
                 require(ids == sorted(read_polyps(os.path.join(sup, "polyps.csv"))), "seed %d: polyps %s" % (seed, ids))
                 for p in doc["polyps"]:
@@ -143,6 +145,15 @@ def main():
                       % (label, " ".join("%.2f" % e for e in errs), t["fold"] + t["radius"], doc["confidence"]["low"]))
                 if kind != "map":
                     require(not doc["confidence"]["low"], "%s: low confidence: %s" % (label, doc["confidence"]["reason"]))
+                png = os.path.join(out, "side_by_side.png")
+                require(os.path.isfile(png) and doc["side_by_side"]["linked_points"] == len(errs),
+                        "%s: side_by_side.png with %d linked points (%s)" % (label, len(errs), doc["side_by_side"]))
+                import vtk
+                r = vtk.vtkPNGReader()
+                r.SetFileName(png)
+                r.Update()
+                dims = r.GetOutput().GetDimensions()
+                require(dims[0] > 200 and dims[1] > 200, "%s: side_by_side.png is %s pixels" % (label, dims))
                 require(np.median(errs) <= 5.0, "%s: polyp error median %.2f mm" % (label, np.median(errs)))
 
         def different_colons():
