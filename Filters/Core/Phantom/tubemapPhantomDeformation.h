@@ -10,10 +10,13 @@
 //    to the table in the prone position), tapered by sin() towards the flexures and the rectum,
 //    which stay put (they are fixed to the retroperitoneum). The B-spline on the moved points is
 //    taken at its own length: every point of the centerline moves by at most the largest control
-//    displacement (a B-spline point is a convex combination of control points), <= 50 mm.
+//    displacement (a B-spline point is a convex combination of control points), <= 50 mm; a
+//    material cross-section's centre also slides along the path (below), measured <= 48.1 mm
+//    over seeds 1-50 (not guaranteed by construction; TestPhantomProne checks seeds 1-3).
 //  - Radius: each control radius is multiplied by a seeded factor (a global distension change in
 //    [0.9, 1.1] times a local one in [0.92, 1.08], clamped to [0.8, 1.2]; radii clamped to
-//    [12, 35] mm as the phantom's).
+//    [12, 35] mm as the phantom's). At a material point the ratio R'(s')/R(s) differs from the
+//    factor where R varies along the path: measured 0.835-1.183 over seeds 1-50.
 //  - Material along the path: the start of each anatomical part (PhantomCenterline::Segments:
 //    rectum, sigmoid, ..., cecum) and the end stay anchored (the flexures and the rectum are
 //    fixed); inside part k the prone-to-supine map is s = K_k + dK_k (w' + b_k sin(2 pi w') /

@@ -127,9 +127,13 @@ TEST(PhantomProne, DeformationWithinTheStatedBounds)
     {
       EXPECT_NEAR(prone.Segments()[k].Begin, map.ToProne(supine.Segments()[k].Begin), 1e-9);
     }
-    double lo = 2.0, hi = 0.0;
+    double lo = 2.0, hi = 0.0, moved = 0.0;
     for (double s = 0.0; s <= L; s += 1.0)
     {
+      // The centerline point of each material cross-section moves by at most 50 mm too (the
+      // knots' bound plus the slide along the path; measured <= 48.1 mm over seeds 1-50).
+      moved = std::max(moved, (prone.CenterlineModel().FrameAt(map.ToProne(s)).Origin -
+                                supine.CenterlineModel().FrameAt(s).Origin).norm());
       const double ratio = prone.CenterlineModel().RadiusAt(map.ToProne(s)) /
         supine.CenterlineModel().RadiusAt(s);
       lo = std::min(lo, ratio);
@@ -140,6 +144,7 @@ TEST(PhantomProne, DeformationWithinTheStatedBounds)
       prone.DeformationScale(), prone.RadiusChangeScale());
     EXPECT_GE(lo, 0.8);
     EXPECT_LE(hi, 1.2);
+    EXPECT_LE(moved, 50.0);
   }
   // Not a trivial deformation.
   EXPECT_GT(largestDisplacement, 15.0);
