@@ -26,6 +26,8 @@ Usage:
                                          the map of a given surface and centerline
   tubemap batch MANIFEST --out DIR [--jobs N] [--retry-failed]
                                          the maps of a cohort (also under mpiexec -n K)
+  tubemap flythrough --map DIR --out DIR [options]
+                                         fly-through cameras of a map folder's colon
   tubemap help COMMAND                   options of one command
   tubemap --help | --version
 
@@ -36,6 +38,8 @@ Commands:
   map       Flattens the surface (given, or extracted from the CT) into the context
             preserving map and writes map.vtp, map.png, skeleton.png, straight.png and
             report.json to DIR (see `tubemap help map` for every option).
+  flythrough Writes the endoluminal fly-through cameras along the centerline of a map
+            folder, antegrade.vtp and retrograde.vtp (see `tubemap help flythrough`).
   batch     Runs map for every study of a CSV or JSON manifest, each into DIR/ID/, with
             DIR/summary.csv and summary.json; resumable; N studies at once, and across
             machines under mpiexec (see `tubemap help batch`).
@@ -139,6 +143,13 @@ int main(int argc, char* argv[])
       a.Parse(args);
       SelectThreads(a.Integer("threads", 0, 1024));
       return RunMap(a);
+    }
+    if (command == "flythrough")
+    {
+      Arguments a = FlyThroughArguments();
+      a.Parse(args);
+      SelectThreads(a.Integer("threads", 0, 1024));
+      return RunFlyThrough(a);
     }
     throw UsageError("unknown command '" + command + "' (see tubemap --help)");
   }

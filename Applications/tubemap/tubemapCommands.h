@@ -8,6 +8,9 @@
 #include <string>
 #include <vector>
 
+class vtkImageData;
+class vtkPolyData;
+
 namespace tubemap
 {
 namespace cli
@@ -24,6 +27,16 @@ int RunMap(const Arguments& args);
 // The command-line checks of `tubemap map` (UsageError), without its checks of the input files:
 // tubemap batch refuses a manifest row that `tubemap map` would refuse as a command line.
 void CheckMapCommandLine(const Arguments& args);
+
+// `tubemap flythrough` (tubemapReadingCommands.cxx, issue 23).
+std::string FlyThroughCommandHelp();
+Arguments FlyThroughArguments();
+int RunFlyThrough(const Arguments& args);
+
+class OutputTransaction;
+// `data` as appended raw LZ4 .vtp, `image` as PNG, staged into `output` (tubemapMapCommand.cxx).
+void StagePolyData(OutputTransaction& output, const std::string& name, vtkPolyData* data);
+void StagePNG(OutputTransaction& output, const std::string& name, vtkImageData* image);
 
 std::string BatchCommandHelp();
 // `tubemap batch MANIFEST --out DIR ...`: `args` are the words after "batch".

@@ -76,9 +76,11 @@ void Run(vtkAlgorithm* a, const std::string& stage)
     throw std::runtime_error(stage + ": " + err);
   }
 }
+}
 
 // The writers encode in memory and the transaction writes the bytes with checked calls: VTK's
-// XML writer, writing a file itself, crashed (signal 11) on a full disk.
+// XML writer, writing a file itself, crashed (signal 11) on a full disk. (Also used by the
+// reading commands, tubemapCommands.h.)
 void StagePolyData(OutputTransaction& output, const std::string& name, vtkPolyData* data)
 {
   std::string bytes;
@@ -126,6 +128,8 @@ void StagePNG(OutputTransaction& output, const std::string& name, vtkImageData* 
   output.Stage(name, bytes->GetPointer(0), static_cast<std::size_t>(bytes->GetNumberOfValues()));
 }
 
+namespace
+{
 // The stage figure (paper Figures 3 and 5): projected, lengthened, untangled, smoothed, spaced
 // and final skeletons side by side, each scaled into its own panel, with the map's boundary
 // drawn around the final one.

@@ -82,6 +82,10 @@ std::string CommandHelp(const std::string& command)
   {
     return BatchCommandHelp();
   }
+  if (command == "flythrough")
+  {
+    return FlyThroughCommandHelp();
+  }
   return std::string();
 }
 

@@ -102,6 +102,17 @@ constexpr const char* NavigationValid = "NavigationValid"; // 1 = found, 0 = inv
 constexpr const char* InputPoint = "InputPoint";           // the query point as given
 constexpr const char* RayDirection = "RayDirection";       // default input array of the ray mode
 
+// Fly-through camera paths (vtkTubeMapFlyThroughPath, tubemap flythrough): polyline point data
+// (ArcLength too, mm from the centerline's first point) and field data.
+constexpr const char* CameraDirection = "CameraDirection";     // unit view direction
+constexpr const char* CameraUp = "CameraUp";                   // unit, perpendicular to it
+constexpr const char* CameraFieldOfView = "CameraFieldOfView"; // full cone angle, degrees
+constexpr const char* CameraClearance = "CameraClearance";     // mm to the wall, NaN: no wall
+constexpr const char* FlyThroughAntegrade = "FlyThrough.Antegrade"; // 1 antegrade, 0 retrograde
+constexpr const char* FlyThroughMaxTurn = "FlyThrough.MaxTurnDegreesPerMM"; // measured
+constexpr const char* FlyThroughMinClearance = "FlyThrough.MinClearance";   // mm
+constexpr const char* FlyThroughClearanceViolations = "FlyThrough.ClearanceViolations";
+constexpr const char* FlyThroughTrimmedFrames = "FlyThrough.TrimmedFrames";
 // Field data of the whole map (vtkTubeMapContextPreservingMap), read by the CLI's report.json.
 constexpr const char* MapModulusSurface = "Map.ModulusSurface";
 constexpr const char* MapModulusTarget = "Map.ModulusTarget";

@@ -1,0 +1,1 @@
+set(_part_classes vtkTubeMapFlyThroughPath)
