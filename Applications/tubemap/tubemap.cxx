@@ -28,6 +28,8 @@ Usage:
                                          the maps of a cohort (also under mpiexec -n K)
   tubemap flythrough --map DIR --out DIR [options]
                                          fly-through cameras of a map folder's colon
+  tubemap coverage --map DIR --out DIR [--fov DEG] [--min-patch MM2]
+                                         which wall the fly-through shows; unseen patches
   tubemap help COMMAND                   options of one command
   tubemap --help | --version
 
@@ -40,6 +42,9 @@ Commands:
             report.json to DIR (see `tubemap help map` for every option).
   flythrough Writes the endoluminal fly-through cameras along the centerline of a map
             folder, antegrade.vtp and retrograde.vtp (see `tubemap help flythrough`).
+  coverage  Which parts of the wall the fly-through shows in each direction (occlusion by
+            folds): coverage.json (fractions, unseen patches with a camera that sees each),
+            coverage.png (the map painted by visibility), coverage.vtp.
   batch     Runs map for every study of a CSV or JSON manifest, each into DIR/ID/, with
             DIR/summary.csv and summary.json; resumable; N studies at once, and across
             machines under mpiexec (see `tubemap help batch`).
@@ -144,12 +149,12 @@ int main(int argc, char* argv[])
       SelectThreads(a.Integer("threads", 0, 1024));
       return RunMap(a);
     }
-    if (command == "flythrough")
+    if (command == "flythrough" || command == "coverage")
     {
-      Arguments a = FlyThroughArguments();
+      Arguments a = command == "coverage" ? CoverageArguments() : FlyThroughArguments();
       a.Parse(args);
       SelectThreads(a.Integer("threads", 0, 1024));
-      return RunFlyThrough(a);
+      return command == "coverage" ? RunCoverage(a) : RunFlyThrough(a);
     }
     throw UsageError("unknown command '" + command + "' (see tubemap --help)");
   }

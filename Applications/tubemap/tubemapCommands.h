@@ -28,10 +28,13 @@ int RunMap(const Arguments& args);
 // tubemap batch refuses a manifest row that `tubemap map` would refuse as a command line.
 void CheckMapCommandLine(const Arguments& args);
 
-// `tubemap flythrough` (tubemapReadingCommands.cxx, issue 23).
+// `tubemap flythrough` and `tubemap coverage` (tubemapReadingCommands.cxx, issue 23).
 std::string FlyThroughCommandHelp();
 Arguments FlyThroughArguments();
 int RunFlyThrough(const Arguments& args);
+std::string CoverageCommandHelp();
+Arguments CoverageArguments();
+int RunCoverage(const Arguments& args);
 
 class OutputTransaction;
 // `data` as appended raw LZ4 .vtp, `image` as PNG, staged into `output` (tubemapMapCommand.cxx).

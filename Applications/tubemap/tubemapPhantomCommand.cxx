@@ -86,6 +86,10 @@ std::string CommandHelp(const std::string& command)
   {
     return FlyThroughCommandHelp();
   }
+  if (command == "coverage")
+  {
+    return CoverageCommandHelp();
+  }
   return std::string();
 }
 

@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// `tubemap flythrough` (issue 23): the endoluminal fly-through of a map folder's colon in both
-// directions.
+// `tubemap flythrough` and `tubemap coverage` (issue 23): the endoluminal fly-through of a map
+// folder's colon in both directions, and which parts of its wall that fly-through shows.
 #include "tubemapCommands.h"
 #include "tubemapOutputTransaction.h"
 
 #include "tubemapArrayNames.h"
+#include "tubemapCoverageImage.h"
 #include "tubemapError.h"
 #include "tubemapFlyThrough.h"
+#include "tubemapWallCoverage.h"
 
 #include "vtkTubeMapFlyThroughPath.h"
 #include "vtkTubeMapMidlineJSONReader.h"
@@ -76,6 +78,43 @@ Options:
   --look-ahead MM      0 to 500 (default 15)
   --quiet              no progress output
   --threads N          worker threads
+)";
+
+const char* const kCoverageHelp = R"(tubemap coverage --map DIR --out DIR [--fov DEG] [--min-patch MM2] [options]
+
+Which parts of the colon wall the fly-through (as `tubemap flythrough` makes it) shows. A face
+is seen from a camera when its centroid is within --view-distance, inside the camera's view cone
+(--fov), faces the camera, and no other wall triangle is in between (CPU ray casting against the
+wall with a bounding volume hierarchy; the occlusion by folds). Unseen faces that share edges
+form the unseen patches (across the map's seam).
+
+Writes to --out:
+  coverage.json    coverage_antegrade, coverage_retrograde (fractions of the wall area seen in
+                   each direction), coverage_both (seen in at least one: the reading of both
+                   directions), seen_in_both_directions, wall_area_mm2, unseen_area_mm2, and
+                   unseen_patches (largest first, those of at least --min-patch mm2): area_mm2,
+                   map_xy (on the map, map.vtp's coordinates), position_3d (a wall point of the
+                   patch), faces, camera (a centerline camera that sees position_3d:
+                   position, direction, up, fov_deg, path, index, arc_length_mm,
+                   line_of_sight; false when no path position has a line of sight to it)
+  coverage.png     the map painted by visibility: grey-green both directions, blue antegrade
+                   only, yellow retrograde only, red unseen
+  coverage.vtp     the wall in 3D (mm) with cell data Visibility (0 unseen, 1 antegrade,
+                   2 retrograde, 3 both) and UnseenPatchId (index in unseen_patches, -1)
+  antegrade.vtp, retrograde.vtp   the cameras used (see `tubemap help flythrough`)
+
+Options:
+  --map DIR            a `tubemap map` output folder (required)
+  --out DIR            output folder (created; required)
+  --fov DEG            full angle of the view cone, 1 to 179 (default 90)
+  --min-patch MM2      smallest unseen patch listed, 0 to 1e9 (default 10)
+  --view-distance MM   farthest wall that counts as seen, 1 to 1000 (default 60)
+  --step MM            camera spacing, 0.05 to 50 (default 1)
+  --max-turn DEG       largest change of view direction per mm, 0.01 to 90 (default 3)
+  --look-ahead MM      0 to 500 (default 15)
+  --image-size N       longer side of coverage.png in pixels, 64 to 8192 (default 2048)
+  --quiet              no summary line
+  --threads N          worker threads (default: all cores)
 )";
 
 // What a map folder gives the reading commands, in mm.
@@ -296,6 +335,32 @@ void RunFilter(vtkTubeMapFlyThroughPath* f)
   }
 }
 
+reading::CameraPath ToCameraPath(vtkPolyData* p, bool antegrade)
+{
+  reading::CameraPath path;
+  path.Antegrade = antegrade;
+  vtkDataArray* dir = p->GetPointData()->GetArray(names::CameraDirection);
+  vtkDataArray* up = p->GetPointData()->GetArray(names::CameraUp);
+  vtkDataArray* fov = p->GetPointData()->GetArray(names::CameraFieldOfView);
+  vtkDataArray* arc = p->GetPointData()->GetArray(names::ArcLength);
+  for (vtkIdType i = 0; i < p->GetNumberOfPoints(); ++i)
+  {
+    reading::CameraFrame f;
+    p->GetPoint(i, f.Position.data());
+    dir->GetTuple(i, f.Direction.data());
+    up->GetTuple(i, f.Up.data());
+    f.FieldOfViewDegrees = fov->GetComponent(i, 0);
+    f.ArcLength = arc->GetComponent(i, 0);
+    path.Frames.push_back(f);
+  }
+  return path;
+}
+
+Json Vector(const Vec3& v)
+{
+  return Json::array({ v.x(), v.y(), v.z() });
+}
+
 void Summary(bool quiet, const char* line)
 {
   if (!quiet)
@@ -310,10 +375,25 @@ std::string FlyThroughCommandHelp()
   return kFlyThroughHelp;
 }
 
+std::string CoverageCommandHelp()
+{
+  return kCoverageHelp;
+}
+
 Arguments FlyThroughArguments()
 {
   Arguments a;
   AddFlyThroughOptions(a);
+  return a;
+}
+
+Arguments CoverageArguments()
+{
+  Arguments a;
+  AddFlyThroughOptions(a);
+  a.AddOption("min-patch", "10");
+  a.AddOption("view-distance", "60");
+  a.AddOption("image-size", "2048");
   return a;
 }
 
@@ -333,5 +413,145 @@ int RunFlyThrough(const Arguments& args)
   return ExitOk;
 }
 
+int RunCoverage(const Arguments& args)
+{
+  const double minPatch = args.Double("min-patch", 0.0, 1e9);
+  const double viewDistance = args.Double("view-distance", 1.0, 1000.0);
+  const long long imageSize = args.Integer("image-size", 64, 8192);
+  const long long threads = args.Integer("threads", 0, 1024);
+  FlyThroughRun run = MakeFlyThrough(args, "coverage");
+  OutputTransaction output(args.String("out"),
+    { "coverage.json", "coverage.png", "coverage.vtp", "antegrade.vtp", "retrograde.vtp" });
+  RunFilter(run.Filter);
+  const reading::CameraPath ante = ToCameraPath(run.Filter->GetOutput(0), true);
+  const reading::CameraPath retro = ToCameraPath(run.Filter->GetOutput(1), false);
+
+  // The wall as the core sees it: map.vtp's triangles at their 3D positions, the seam's
+  // duplicated vertices identified through OriginalVertexId.
+  vtkPolyData* map = run.Folder.Map;
+  TriMesh wall, flat;
+  {
+    vtkPoints* p = run.Folder.Wall->GetPoints();
+    for (vtkIdType i = 0; i < p->GetNumberOfPoints(); ++i)
+    {
+      double x[3], u[3];
+      p->GetPoint(i, x);
+      map->GetPoint(i, u);
+      wall.Points.emplace_back(x[0], x[1], x[2]);
+      flat.Points.emplace_back(u[0], u[1], 0.0);
+    }
+    vtkCellArray* polys = map->GetPolys();
+    vtkNew<vtkIdList> ids;
+    polys->InitTraversal();
+    while (polys->GetNextCell(ids))
+    {
+      if (ids->GetNumberOfIds() != 3)
+      {
+        throw InputError("map.vtp has a cell of " + std::to_string(ids->GetNumberOfIds()) +
+          " points (a map has triangles only)");
+      }
+      wall.Triangles.push_back({ ids->GetId(0), ids->GetId(1), ids->GetId(2) });
+    }
+    flat.Triangles = wall.Triangles;
+  }
+  std::vector<Index> identity;
+  if (vtkDataArray* o = map->GetPointData()->GetArray(names::OriginalVertexId))
+  {
+    for (vtkIdType i = 0; i < o->GetNumberOfTuples(); ++i)
+    {
+      identity.push_back(static_cast<Index>(o->GetComponent(i, 0)));
+    }
+  }
+  reading::CoverageOptions co;
+  co.ViewDistanceMM = viewDistance;
+  co.MinPatchAreaMM2 = minPatch;
+  co.Threads = static_cast<int>(threads);
+  reading::CoverageResult r;
+  reading::CoverageImage image;
+  try
+  {
+    r = reading::ComputeWallCoverage(wall, ante, retro, co, identity);
+    image = reading::PaintCoverageMap(flat, r.State, static_cast<int>(imageSize));
+  }
+  catch (const Error& e)
+  {
+    throw std::runtime_error(std::string("coverage: ") + e.what());
+  }
+
+  Json j;
+  j["map"] = args.String("map");
+  j["fov_deg"] = args.Double("fov", 1.0, 179.0);
+  j["view_distance_mm"] = viewDistance;
+  j["min_patch_mm2"] = minPatch;
+  j["cameras_antegrade"] = ante.Frames.size();
+  j["cameras_retrograde"] = retro.Frames.size();
+  j["faces"] = wall.Triangles.size();
+  j["wall_area_mm2"] = r.TotalArea;
+  j["coverage_antegrade"] = r.FractionAntegrade;
+  j["coverage_retrograde"] = r.FractionRetrograde;
+  j["coverage_both"] = r.FractionEither;
+  j["seen_in_both_directions"] = r.FractionBoth;
+  j["unseen_area_mm2"] = r.TotalArea - r.AreaEither;
+  j["rays"] = r.RaysCast;
+  j["seconds"] = r.Seconds;
+  Json patches = Json::array();
+  std::vector<int> patchId(wall.Triangles.size(), -1);
+  for (size_t k = 0; k < r.Patches.size(); ++k)
+  {
+    const reading::UnseenPatch& p = r.Patches[k];
+    const Triangle& t = flat.Triangles[static_cast<size_t>(p.Face)];
+    const Vec3 xy = (flat.Points[static_cast<size_t>(t[0])] + flat.Points[static_cast<size_t>(t[1])] +
+                      flat.Points[static_cast<size_t>(t[2])]) / 3.0;
+    for (Index f : p.Faces)
+    {
+      patchId[static_cast<size_t>(f)] = static_cast<int>(k);
+    }
+    patches.push_back({ { "area_mm2", p.Area }, { "map_xy", Json::array({ xy.x(), xy.y() }) },
+      { "position_3d", Vector(p.Position) }, { "faces", p.Faces.size() },
+      { "camera",
+        { { "position", Vector(p.Camera.Position) }, { "direction", Vector(p.Camera.Direction) },
+          { "up", Vector(p.Camera.Up) }, { "fov_deg", p.Camera.FieldOfViewDegrees },
+          { "path", p.CameraAntegrade ? "antegrade" : "retrograde" }, { "index", p.CameraIndex },
+          { "arc_length_mm", p.Camera.ArcLength }, { "line_of_sight", p.LineOfSight } } } });
+  }
+  j["unseen_patches"] = std::move(patches);
+
+  auto wallOut = vtkSmartPointer<vtkPolyData>::New();
+  wallOut->ShallowCopy(run.Folder.Wall);
+  {
+    vtkNew<vtkUnsignedCharArray> vis;
+    vis->SetName(names::Visibility);
+    vis->SetNumberOfTuples(static_cast<vtkIdType>(r.State.size()));
+    vtkNew<vtkIntArray> pid;
+    pid->SetName(names::UnseenPatchId);
+    pid->SetNumberOfTuples(static_cast<vtkIdType>(r.State.size()));
+    for (size_t f = 0; f < r.State.size(); ++f)
+    {
+      vis->SetValue(static_cast<vtkIdType>(f), r.State[f]);
+      pid->SetValue(static_cast<vtkIdType>(f), patchId[f]);
+    }
+    wallOut->GetCellData()->AddArray(vis);
+    wallOut->GetCellData()->AddArray(pid);
+  }
+  vtkNew<vtkImageData> png;
+  png->SetDimensions(image.Geometry.Width, image.Geometry.Height, 1);
+  png->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
+  std::memcpy(png->GetScalarPointer(), image.RGBA.data(), image.RGBA.size());
+
+  output.Stage("coverage.json", j.dump(2) + "\n");
+  StagePNG(output, "coverage.png", png);
+  StagePolyData(output, "coverage.vtp", wallOut);
+  StagePolyData(output, "antegrade.vtp", run.Filter->GetOutput(0));
+  StagePolyData(output, "retrograde.vtp", run.Filter->GetOutput(1));
+  output.Commit();
+  char line[320];
+  std::snprintf(line, sizeof(line),
+    "coverage: antegrade %.1f %%, retrograde %.1f %%, both directions %.1f %%, %zu unseen patches "
+    "of at least %g mm2 (%.2f s) written to %s",
+    100 * r.FractionAntegrade, 100 * r.FractionRetrograde, 100 * r.FractionEither,
+    r.Patches.size(), minPatch, r.Seconds, output.Folder().c_str());
+  Summary(args.Flag("quiet"), line);
+  return ExitOk;
+}
 }
 }

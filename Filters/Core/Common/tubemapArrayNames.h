@@ -113,6 +113,10 @@ constexpr const char* FlyThroughMaxTurn = "FlyThrough.MaxTurnDegreesPerMM"; // m
 constexpr const char* FlyThroughMinClearance = "FlyThrough.MinClearance";   // mm
 constexpr const char* FlyThroughClearanceViolations = "FlyThrough.ClearanceViolations";
 constexpr const char* FlyThroughTrimmedFrames = "FlyThrough.TrimmedFrames";
+// Wall coverage (tubemap coverage's coverage.vtp) cell data.
+constexpr const char* Visibility = "Visibility";       // 0 unseen, 1 antegrade, 2 retrograde, 3 both
+constexpr const char* UnseenPatchId = "UnseenPatchId"; // index into coverage.json's list, -1 none
+
 // Field data of the whole map (vtkTubeMapContextPreservingMap), read by the CLI's report.json.
 constexpr const char* MapModulusSurface = "Map.ModulusSurface";
 constexpr const char* MapModulusTarget = "Map.ModulusTarget";
