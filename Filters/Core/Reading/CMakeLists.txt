@@ -9,4 +9,11 @@ target_sources(tubemapCore PRIVATE
 
 tubemap_core_test(tubemapReadingTests SOURCES
   Testing/TestFlyThrough.cxx
-  Testing/TestWallCoverage.cxx)
+  Testing/TestWallCoverage.cxx
+  Testing/TestAnnularFold.cxx)
+
+# Not a test: coverage of the real 100k-face colon from 1,500 cameras (issue 23: <= 5 s on 2 cores).
+add_executable(tubemapCoverageBenchmark Testing/tubemapCoverageBenchmark.cxx)
+target_link_libraries(tubemapCoverageBenchmark PRIVATE tubemapCore)
+target_include_directories(tubemapCoverageBenchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../Common/Testing)
+target_compile_definitions(tubemapCoverageBenchmark PRIVATE "TUBEMAP_DATA_DIR=\"${TUBEMAP_DATA_DIR}\"")

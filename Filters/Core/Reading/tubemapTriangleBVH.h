@@ -5,7 +5,7 @@
 // Why a BVH and not the surface part's uniform PointGrid: occlusion needs segment-triangle
 // tests along rays of up to 100 mm through a colon whose triangles vary in size by 100 x
 // (decimated meshes); a median-split BVH adapts to that and to the long, thin, curved lumen,
-// where a uniform grid of the bounding box is mostly empty cells.
+// where a uniform grid of the bounding box is mostly empty cells. Figures: README.md.
 //
 // Construction: split on the longest axis of the centroids' box at the median (nth_element),
 // leaves of at most 4 triangles. Queries are const and thread-safe.

@@ -16,8 +16,8 @@
 // degree) fields of view, where a perspective depth buffer needs a cube map and a resolution
 // fine enough that small faces behind folds do not fall between pixels; ray casting tests the
 // face itself, and a face stops being tested once a camera of each direction has seen it, so
-// the cost goes to the faces that are actually hard to see. Measured (tubemapCoverageBenchmark):
-// see Filters/Core/Reading/README.md.
+// the cost goes to the faces that are actually hard to see. Measured (tubemapCoverageBenchmark,
+// the real 100k-face colon from 1,500 cameras): 1.85 s on the loaded 2-core machine; README.md.
 //
 // The orientation of the normals (the mesh's winding is assumed consistent) is chosen so that
 // most of the wall area, by area, faces its nearest camera: the cameras are inside the lumen.
