@@ -101,6 +101,42 @@ try:
         if [p["area_mm2"] for p in j2["unseen_patches"]] != want:
             failures.append("--min-patch 50 lists %d patches, expected %d" % (len(j2["unseen_patches"]), len(want)))
 
+    # Units: the same phantom in metres maps to a map in metres (Map.UnitScale 1000); coverage
+    # works in mm, so the fractions agree with the mm map's and coverage.vtp is in mm.
+    mdir = os.path.join(tmp, "metres")
+    os.makedirs(mdir)
+    for name in ("surface.vtp", "centerline.vtp"):
+        pd = read_polydata(os.path.join(ph, name))
+        tf = vtk.vtkTransform()
+        tf.Scale(1e-3, 1e-3, 1e-3)
+        f = vtk.vtkTransformPolyDataFilter()
+        f.SetTransform(tf)
+        f.SetOutputPointsPrecision(vtk.vtkAlgorithm.DOUBLE_PRECISION)
+        f.SetInputData(pd)
+        w = vtk.vtkXMLPolyDataWriter()
+        w.SetInputConnection(f.GetOutputPort())
+        w.SetFileName(os.path.join(mdir, name))
+        w.Write()
+    rc, lines, _ = tubemap(["map", "--mesh", os.path.join(mdir, "surface.vtp"), "--centerline",
+                            os.path.join(mdir, "centerline.vtp"), "--out", os.path.join(mdir, "map"),
+                            "--quiet", "--no-render"])
+    # Exit 4 (a defective map, written) would not matter here: the coverage uses map.vtp's 3D
+    # positions, which are the mesh's whatever the 2D map.
+    if rc not in (0, 4):
+        failures.append("map of the phantom in metres: exit %d %r" % (rc, lines))
+    else:
+        outm = os.path.join(tmp, "covm")
+        rc, lines, _ = tubemap(["coverage", "--map", os.path.join(mdir, "map"), "--out", outm, "--min-patch", "5", "--quiet"])
+        jm = json.load(open(os.path.join(outm, "coverage.json"))) if rc == 0 else None
+        if rc != 0:
+            failures.append("coverage of the metre map: exit %d %r" % (rc, lines))
+        else:
+            for k in ("coverage_antegrade", "coverage_retrograde", "coverage_both", "wall_area_mm2"):
+                rel_err = abs(jm[k] - j[k]) / max(abs(j[k]), 1e-12)
+                print("metres vs mm: %s %.6f vs %.6f" % (k, jm[k], j[k]))
+                if rel_err > 2e-3:
+                    failures.append("metre map: %s %.6f, mm map %.6f" % (k, jm[k], j[k]))
+
     # Bad input.
     notmap = os.path.join(tmp, "notmap")
     os.makedirs(notmap)

@@ -60,6 +60,28 @@ try:
         else:
             failures.append("antegrade %d and retrograde %d cameras" % (len(a[0]), len(r[0])))
 
+    # Where the centerline comes from: DIR/centerline.vtp first (a CT run's folder), else
+    # report.json's input.centerline, a relative path tried relative to DIR.
+    if rc == 0:
+        ct_like = os.path.join(tmp, "ctlike")
+        os.makedirs(ct_like)
+        shutil.copy(os.path.join(mapdir, "map.vtp"), ct_like)
+        shutil.copy(os.path.join(ph, "centerline.vtp"), ct_like)
+        rel = os.path.join(tmp, "rel")
+        os.makedirs(os.path.join(rel, "in"))
+        shutil.copy(os.path.join(mapdir, "map.vtp"), rel)
+        shutil.copy(os.path.join(ph, "centerline.vtp"), os.path.join(rel, "in", "c.vtp"))
+        open(os.path.join(rel, "report.json"), "w").write('{"input": {"centerline": "in/c.vtp"}}')
+        for folder in (ct_like, rel):
+            o = os.path.join(tmp, "fly-" + os.path.basename(folder))
+            rc2, lines2, _ = tubemap(["flythrough", "--map", folder, "--out", o, "--quiet", "--max-turn", "2", "--step", "0.5"])
+            if rc2 != 0 or lines2:
+                failures.append("%s: exit %d %r" % (os.path.basename(folder), rc2, lines2))
+            elif np.abs(camera_path(os.path.join(o, "antegrade.vtp"))[0] - paths["antegrade"][0]).max() > 1e-9:
+                failures.append("%s: other cameras than from report.json's centerline" % os.path.basename(folder))
+            else:
+                print("ok: the centerline of %s found" % os.path.basename(folder))
+
     # Bad input (catalogue conventions).
     notmap = os.path.join(tmp, "notmap")
     os.makedirs(notmap)
