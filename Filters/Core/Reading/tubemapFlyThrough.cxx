@@ -2,6 +2,7 @@
 #include "tubemapFlyThrough.h"
 
 #include "tubemapError.h"
+#include "tubemapReadingNumber.h"
 #include "tubemapTriangleBVH.h"
 
 #include <algorithm>
@@ -21,19 +22,19 @@ void CheckOptions(const FlyThroughOptions& o)
 {
   if (!(o.StepMM > 0) || !std::isfinite(o.StepMM))
   {
-    throw Error("fly-through step must be positive, got " + std::to_string(o.StepMM));
+    throw Error("fly-through step must be positive, got " + Number(o.StepMM));
   }
   if (!(o.FieldOfViewDegrees > 0 && o.FieldOfViewDegrees < 180))
   {
-    throw Error("field of view must be in (0, 180) degrees, got " + std::to_string(o.FieldOfViewDegrees));
+    throw Error("field of view must be in (0, 180) degrees, got " + Number(o.FieldOfViewDegrees));
   }
   if (!(o.MaxTurnDegreesPerMM > 0) || !std::isfinite(o.MaxTurnDegreesPerMM))
   {
-    throw Error("maximum turn must be positive, got " + std::to_string(o.MaxTurnDegreesPerMM));
+    throw Error("maximum turn must be positive, got " + Number(o.MaxTurnDegreesPerMM));
   }
   if (!(o.LookAheadMM >= 0) || !std::isfinite(o.LookAheadMM))
   {
-    throw Error("look-ahead must be >= 0, got " + std::to_string(o.LookAheadMM));
+    throw Error("look-ahead must be >= 0, got " + Number(o.LookAheadMM));
   }
   if (!(o.UpHint.allFinite() && o.UpHint.norm() > 0))
   {
@@ -114,8 +115,8 @@ CameraPath ComputeCameraPath(
   const double length = arc.back();
   if (!(length >= o.StepMM))
   {
-    throw Error("centerline is " + std::to_string(length) + " mm long, shorter than the step of " +
-      std::to_string(o.StepMM) + " mm");
+    throw Error("centerline is " + Number(length) + " mm long, shorter than the step of " +
+      Number(o.StepMM) + " mm");
   }
   // Even spacing of at most StepMM between the first and the last point.
   const Index n = static_cast<Index>(std::ceil(length / o.StepMM - 1e-9)) + 1;
@@ -179,7 +180,7 @@ CameraPath ComputeCameraPath(
     }
     if (first == last)
     {
-      throw Error("every fly-through camera is within " + std::to_string(o.MinClearanceMM) +
+      throw Error("every fly-through camera is within " + Number(o.MinClearanceMM) +
         " mm of the wall (is the centerline inside the surface?)");
     }
     path.TrimmedFrames = static_cast<Index>(first + (path.Frames.size() - last));

@@ -2,6 +2,7 @@
 #include "tubemapWallCoverage.h"
 
 #include "tubemapError.h"
+#include "tubemapReadingNumber.h"
 #include "tubemapSurfacePointGrid.h"
 #include "tubemapTriangleBVH.h"
 
@@ -44,7 +45,7 @@ void CheckCamera(const CameraFrame& c, const char* path, size_t i)
   if (!(c.FieldOfViewDegrees > 0 && c.FieldOfViewDegrees < 180))
   {
     throw Error(where + " has a field of view outside (0, 180) degrees: " +
-      std::to_string(c.FieldOfViewDegrees));
+      Number(c.FieldOfViewDegrees));
   }
 }
 }
@@ -125,11 +126,11 @@ CoverageResult ComputeWallCoverage(const TriMesh& wall, const CameraPath& antegr
   }
   if (!(options.ViewDistanceMM > 0) || !std::isfinite(options.ViewDistanceMM))
   {
-    throw Error("view distance must be positive, got " + std::to_string(options.ViewDistanceMM));
+    throw Error("view distance must be positive, got " + Number(options.ViewDistanceMM));
   }
   if (!(options.MinPatchAreaMM2 >= 0))
   {
-    throw Error("minimum patch area must be >= 0, got " + std::to_string(options.MinPatchAreaMM2));
+    throw Error("minimum patch area must be >= 0, got " + Number(options.MinPatchAreaMM2));
   }
   if (!vertexIdentity.empty() && vertexIdentity.size() != wall.Points.size())
   {
