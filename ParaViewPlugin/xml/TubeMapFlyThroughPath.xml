@@ -1,7 +1,7 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
     <SourceProxy name="TubeMapFlyThroughPath" class="vtkTubeMapFlyThroughPath"
-                 label="TubeMap Fly-Through Path">
+                 label="TubeMap Fly Through Path">
       <Documentation short_help="Endoluminal fly-through cameras along the centerline, antegrade and retrograde.">
         Cameras on the centerline every Step mm, in both directions. Each looks towards the
         centerline Look Ahead mm farther on, turning by at most Max Turn degrees per mm; its up
