@@ -6,13 +6,16 @@
 
 #include "tubemapArrayNames.h"
 #include "tubemapCoverageImage.h"
+#include "tubemapEndoluminalView.h"
 #include "tubemapError.h"
 #include "tubemapFlyThrough.h"
 #include "tubemapWallCoverage.h"
 
+#include "vtkTubeMapDICOMSeriesReader.h"
 #include "vtkTubeMapFlyThroughPath.h"
 #include "vtkTubeMapMidlineJSONReader.h"
 #include "vtkTubeMapSurfaceReader.h"
+#include "vtkTubeMapVolumeReader.h"
 
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
@@ -21,10 +24,12 @@
 #include <vtkIdTypeArray.h>
 #include <vtkImageData.h>
 #include <vtkIntArray.h>
+#include <vtkMatrix3x3.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkCellData.h>
 #include <vtkPoints.h>
+#include <vtkShortArray.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
@@ -32,6 +37,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -68,6 +74,10 @@ Writes to --out:
   antegrade.vtp    one polyline through the camera positions, point data CameraDirection,
   retrograde.vtp   CameraUp, CameraFieldOfView (degrees), ArcLength (mm from the centerline's
                    first point), CameraClearance (mm to the wall)
+  antegrade_NNNN.png, retrograde_NNNN.png
+                   with --frames N: N endoluminal views per direction, evenly spaced along the
+                   path (NNNN: the camera's index), ray cast through the map's CT (report.json
+                   input.ct) to the -500 HU wall, headlight shading, black beyond 150 mm
 
 Options:
   --map DIR            a `tubemap map` output folder (required)
@@ -76,6 +86,8 @@ Options:
   --step MM            camera spacing, 0.05 to 50 (default 1)
   --max-turn DEG       largest change of view direction per mm, 0.01 to 90 (default 3)
   --look-ahead MM      0 to 500 (default 15)
+  --frames N           endoluminal views per direction, 0 to 1000 (default 0: none)
+  --frame-size PX      their width and height, 32 to 2048 (default 256)
   --quiet              no progress output
   --threads N          worker threads
 )";
@@ -279,6 +291,98 @@ MapFolder ReadMapFolder(const std::string& dir)
   return m;
 }
 
+// The map's CT (report.json input.ct: a DICOM folder or a volume file) as the renderer's grid;
+// `keep` holds the image the grid points into.
+MapVolume ReadMapCT(const std::string& dir, vtkSmartPointer<vtkImageData>& keep, std::vector<float>& converted)
+{
+  const std::string reportPath = (fs::path(dir) / "report.json").string();
+  std::ifstream in(reportPath);
+  nlohmann::json report;
+  try
+  {
+    if (!in)
+    {
+      throw std::runtime_error("missing");
+    }
+    in >> report;
+  }
+  catch (const std::exception&)
+  {
+    throw InputError("--frames needs the map's CT, named in '" + reportPath + "', which cannot be read");
+  }
+  const auto input = report.find("input");
+  if (input == report.end() || !input->is_object() || !input->contains("ct") || !(*input)["ct"].is_string())
+  {
+    throw InputError("--frames needs the map's CT, but '" + reportPath + "' names none (input.ct)");
+  }
+  std::string ct = (*input)["ct"].get<std::string>();
+  std::error_code ec;
+  if (!fs::exists(ct, ec) && fs::path(ct).is_relative() && fs::exists(fs::path(dir) / ct, ec))
+  {
+    ct = (fs::path(dir) / ct).string();
+  }
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (fs::is_directory(ct, ec))
+  {
+    auto r = vtkSmartPointer<vtkTubeMapDICOMSeriesReader>::New();
+    r->SetDirectoryName(ct.c_str());
+    reader = r;
+  }
+  else if (fs::is_regular_file(ct, ec))
+  {
+    auto r = vtkSmartPointer<vtkTubeMapVolumeReader>::New();
+    r->SetFileName(ct.c_str());
+    reader = r;
+  }
+  else
+  {
+    throw InputError("the map's CT '" + ct + "' (" + reportPath + ", input.ct) is missing");
+  }
+  ClearVTKError();
+  reader->Update();
+  const std::string err = LastVTKError();
+  auto* image = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
+  vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
+  if (!err.empty() || !scalars)
+  {
+    throw InputError("cannot read the map's CT '" + ct + "'" + (err.empty() ? std::string() : ": " + err));
+  }
+  keep = image;
+  int ext[6];
+  image->GetExtent(ext);
+  const std::array<int, 3> dims = { ext[1] - ext[0] + 1, ext[3] - ext[2] + 1, ext[5] - ext[4] + 1 };
+  double origin[3];
+  image->TransformIndexToPhysicalPoint(ext[0], ext[2], ext[4], origin);
+  Eigen::Matrix3d direction;
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      direction(r, c) = image->GetDirectionMatrix()->GetElement(r, c);
+    }
+  }
+  const double* sp = image->GetSpacing();
+  const Vec3 o(origin[0], origin[1], origin[2]), spacing(sp[0], sp[1], sp[2]);
+  try
+  {
+    // DICOM CT is int16 (sampled in place); any other type is converted to float.
+    if (auto* s16 = vtkShortArray::FastDownCast(scalars))
+    {
+      return MapVolume(dims, o, spacing, direction, s16->GetPointer(0), MapVoxelType::Int16);
+    }
+    converted.resize(static_cast<size_t>(scalars->GetNumberOfTuples()));
+    for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
+    {
+      converted[static_cast<size_t>(i)] = static_cast<float>(scalars->GetComponent(i, 0));
+    }
+    return MapVolume(dims, o, spacing, direction, converted.data(), MapVoxelType::Float32);
+  }
+  catch (const Error& e)
+  {
+    throw InputError("the map's CT '" + ct + "': " + e.what());
+  }
+}
+
 void AddFlyThroughOptions(Arguments& a)
 {
   a.AddOption("map");
@@ -384,6 +488,8 @@ Arguments FlyThroughArguments()
 {
   Arguments a;
   AddFlyThroughOptions(a);
+  a.AddOption("frames", "0");
+  a.AddOption("frame-size", "256");
   return a;
 }
 
@@ -399,16 +505,75 @@ Arguments CoverageArguments()
 
 int RunFlyThrough(const Arguments& args)
 {
+  const long long frames = args.Integer("frames", 0, 1000);
+  const long long frameSize = args.Integer("frame-size", 32, 2048);
   FlyThroughRun run = MakeFlyThrough(args, "flythrough");
-  OutputTransaction output(args.String("out"), { "antegrade.vtp", "retrograde.vtp" });
+  CheckOutputFolder(args.String("out")); // before the computation, as every command
+  vtkSmartPointer<vtkImageData> ctImage;
+  std::vector<float> ctValues;
+  MapVolume ct;
+  if (frames > 0)
+  {
+    ct = ReadMapCT(args.String("map"), ctImage, ctValues);
+  }
+  // The frames' names depend on the camera counts: the paths are computed before the output
+  // transaction opens (nothing is written before it either way).
   RunFilter(run.Filter);
+  std::vector<std::string> names = { "antegrade.vtp", "retrograde.vtp" };
+  std::vector<std::pair<std::string, reading::CameraFrame>> views;
+  for (int port = 0; port < 2 && frames > 0; ++port)
+  {
+    const reading::CameraPath path = ToCameraPath(run.Filter->GetOutput(port), port == 0);
+    const long long n = static_cast<long long>(path.Frames.size());
+    const long long count = std::min(frames, n);
+    for (long long k = 0; k < count; ++k)
+    {
+      const long long index = count == 1 ? 0 : (k * (n - 1) + (count - 1) / 2) / (count - 1);
+      char name[64];
+      std::snprintf(name, sizeof(name), "%s_%04lld.png", port == 0 ? "antegrade" : "retrograde", index);
+      if (std::find(names.begin(), names.end(), name) == names.end())
+      {
+        names.push_back(name);
+        views.emplace_back(name, path.Frames[static_cast<size_t>(index)]);
+      }
+    }
+  }
+  OutputTransaction output(args.String("out"), names);
   StagePolyData(output, "antegrade.vtp", run.Filter->GetOutput(0));
   StagePolyData(output, "retrograde.vtp", run.Filter->GetOutput(1));
+  reading::EndoluminalViewOptions vo;
+  vo.Size = static_cast<int>(frameSize);
+  vo.Threads = static_cast<int>(args.Integer("threads", 0, 1024));
+  for (const auto& [name, camera] : views)
+  {
+    std::vector<std::uint8_t> rgba;
+    try
+    {
+      rgba = reading::RenderEndoluminalView(ct, camera, vo);
+    }
+    catch (const Error& e)
+    {
+      throw std::runtime_error(std::string("endoluminal view: ") + e.what());
+    }
+    vtkNew<vtkImageData> png;
+    png->SetDimensions(vo.Size, vo.Size, 1);
+    png->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
+    // PNG rows go top down from VTK's row 0 = the bottom: flip so the camera's up is up.
+    auto* dst = static_cast<std::uint8_t*>(png->GetScalarPointer());
+    const size_t rowBytes = static_cast<size_t>(vo.Size) * 4;
+    for (int r = 0; r < vo.Size; ++r)
+    {
+      std::memcpy(dst + static_cast<size_t>(vo.Size - 1 - r) * rowBytes, rgba.data() + static_cast<size_t>(r) * rowBytes, rowBytes);
+    }
+    StagePNG(output, name, png);
+  }
   output.Commit();
   char line[256];
-  std::snprintf(line, sizeof(line), "flythrough: %lld + %lld cameras written to %s",
+  std::snprintf(line, sizeof(line), "flythrough: %lld + %lld cameras%s written to %s",
     static_cast<long long>(run.Filter->GetOutput(0)->GetNumberOfPoints()),
-    static_cast<long long>(run.Filter->GetOutput(1)->GetNumberOfPoints()), output.Folder().c_str());
+    static_cast<long long>(run.Filter->GetOutput(1)->GetNumberOfPoints()),
+    views.empty() ? "" : (", " + std::to_string(views.size()) + " endoluminal views").c_str(),
+    output.Folder().c_str());
   Summary(args.Flag("quiet"), line);
   return ExitOk;
 }

@@ -5,12 +5,14 @@ target_sources(tubemapCore PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/tubemapTriangleBVH.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/tubemapFlyThrough.cxx
   ${CMAKE_CURRENT_SOURCE_DIR}/tubemapWallCoverage.cxx
-  ${CMAKE_CURRENT_SOURCE_DIR}/tubemapCoverageImage.cxx)
+  ${CMAKE_CURRENT_SOURCE_DIR}/tubemapCoverageImage.cxx
+  ${CMAKE_CURRENT_SOURCE_DIR}/tubemapEndoluminalView.cxx)
 
 tubemap_core_test(tubemapReadingTests SOURCES
   Testing/TestFlyThrough.cxx
   Testing/TestWallCoverage.cxx
-  Testing/TestAnnularFold.cxx)
+  Testing/TestAnnularFold.cxx
+  Testing/TestEndoluminalView.cxx)
 
 # Not a test: coverage of the real 100k-face colon from 1,500 cameras (issue 23: <= 5 s on 2 cores).
 add_executable(tubemapCoverageBenchmark Testing/tubemapCoverageBenchmark.cxx)
