@@ -28,6 +28,10 @@ Usage:
                                          the maps of a cohort (also under mpiexec -n K)
   tubemap register --supine DIR --prone DIR --out DIR [--points F]
                                          supine-prone registration of one colon
+  tubemap flythrough --map DIR --out DIR [options]
+                                         fly-through cameras of a map folder's colon
+  tubemap coverage --map DIR --out DIR [--fov DEG] [--min-patch MM2]
+                                         which wall the fly-through shows; unseen patches
   tubemap help COMMAND                   options of one command
   tubemap --help | --version
 
@@ -38,6 +42,11 @@ Commands:
   map       Flattens the surface (given, or extracted from the CT) into the context
             preserving map and writes map.vtp, map.png, skeleton.png, straight.png and
             report.json to DIR (see `tubemap help map` for every option).
+  flythrough Writes the endoluminal fly-through cameras along the centerline of a map
+            folder, antegrade.vtp and retrograde.vtp (see `tubemap help flythrough`).
+  coverage  Which parts of the wall the fly-through shows in each direction (occlusion by
+            folds): coverage.json (fractions, unseen patches with a camera that sees each),
+            coverage.png (the map painted by visibility), coverage.vtp.
   batch     Runs map for every study of a CSV or JSON manifest, each into DIR/ID/, with
             DIR/summary.csv and summary.json; resumable; N studies at once, and across
             machines under mpiexec (see `tubemap help batch`).
@@ -151,6 +160,13 @@ int main(int argc, char* argv[])
       a.Parse(args);
       SelectThreads(a.Integer("threads", 0, 1024));
       return RunMap(a);
+    }
+    if (command == "flythrough" || command == "coverage")
+    {
+      Arguments a = command == "coverage" ? CoverageArguments() : FlyThroughArguments();
+      a.Parse(args);
+      SelectThreads(a.Integer("threads", 0, 1024));
+      return command == "coverage" ? RunCoverage(a) : RunFlyThrough(a);
     }
     throw UsageError("unknown command '" + command + "' (see tubemap --help)");
   }

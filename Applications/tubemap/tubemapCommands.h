@@ -8,6 +8,9 @@
 #include <string>
 #include <vector>
 
+class vtkImageData;
+class vtkPolyData;
+
 namespace tubemap
 {
 namespace cli
@@ -28,6 +31,18 @@ void CheckMapCommandLine(const Arguments& args);
 std::string RegisterCommandHelp();
 Arguments RegisterArguments();
 int RunRegister(const Arguments& args);
+// `tubemap flythrough` and `tubemap coverage` (tubemapReadingCommands.cxx, issue 23).
+std::string FlyThroughCommandHelp();
+Arguments FlyThroughArguments();
+int RunFlyThrough(const Arguments& args);
+std::string CoverageCommandHelp();
+Arguments CoverageArguments();
+int RunCoverage(const Arguments& args);
+
+class OutputTransaction;
+// `data` as appended raw LZ4 .vtp, `image` as PNG, staged into `output` (tubemapMapCommand.cxx).
+void StagePolyData(OutputTransaction& output, const std::string& name, vtkPolyData* data);
+void StagePNG(OutputTransaction& output, const std::string& name, vtkImageData* image);
 
 std::string BatchCommandHelp();
 // `tubemap batch MANIFEST --out DIR ...`: `args` are the words after "batch".

@@ -181,6 +181,14 @@ std::string CommandHelp(const std::string& command)
   {
     return RegisterCommandHelp();
   }
+  if (command == "flythrough")
+  {
+    return FlyThroughCommandHelp();
+  }
+  if (command == "coverage")
+  {
+    return CoverageCommandHelp();
+  }
   return std::string();
 }
 

@@ -1,0 +1,21 @@
+# Reading part of the core (issue 23): the endoluminal fly-through cameras along the centerline,
+# antegrade and retrograde, and which parts of the wall they show (occlusion by folds, unseen
+# patches), with the map painted by visibility.
+target_sources(tubemapCore PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/tubemapTriangleBVH.cxx
+  ${CMAKE_CURRENT_SOURCE_DIR}/tubemapFlyThrough.cxx
+  ${CMAKE_CURRENT_SOURCE_DIR}/tubemapWallCoverage.cxx
+  ${CMAKE_CURRENT_SOURCE_DIR}/tubemapCoverageImage.cxx
+  ${CMAKE_CURRENT_SOURCE_DIR}/tubemapEndoluminalView.cxx)
+
+tubemap_core_test(tubemapReadingTests SOURCES
+  Testing/TestFlyThrough.cxx
+  Testing/TestWallCoverage.cxx
+  Testing/TestAnnularFold.cxx
+  Testing/TestEndoluminalView.cxx)
+
+# Not a test: coverage of the real 100k-face colon from 1,500 cameras (issue 23: <= 5 s on 2 cores).
+add_executable(tubemapCoverageBenchmark Testing/tubemapCoverageBenchmark.cxx)
+target_link_libraries(tubemapCoverageBenchmark PRIVATE tubemapCore)
+target_include_directories(tubemapCoverageBenchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../Common/Testing)
+target_compile_definitions(tubemapCoverageBenchmark PRIVATE "TUBEMAP_DATA_DIR=\"${TUBEMAP_DATA_DIR}\"")
