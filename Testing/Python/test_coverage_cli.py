@@ -113,16 +113,23 @@ try:
         f.SetTransform(tf)
         f.SetOutputPointsPrecision(vtk.vtkAlgorithm.DOUBLE_PRECISION)
         f.SetInputData(pd)
+        f.Update()
+        scaled = f.GetOutput()
+        # The transform scales the points only; the centerline's lengths (Radius, ArcLength) are
+        # scaled alike, as a tool writing metres would (a Radius left in mm is refused).
+        for name_ in ("Radius", "ArcLength"):
+            a = scaled.GetPointData().GetArray(name_)
+            if a is not None:
+                for i in range(a.GetNumberOfTuples()):
+                    a.SetValue(i, a.GetValue(i) * 1e-3)
         w = vtk.vtkXMLPolyDataWriter()
-        w.SetInputConnection(f.GetOutputPort())
+        w.SetInputData(scaled)
         w.SetFileName(os.path.join(mdir, name))
         w.Write()
     rc, lines, _ = tubemap(["map", "--mesh", os.path.join(mdir, "surface.vtp"), "--centerline",
                             os.path.join(mdir, "centerline.vtp"), "--out", os.path.join(mdir, "map"),
                             "--quiet", "--no-render"])
-    # Exit 4 (a defective map, written) would not matter here: the coverage uses map.vtp's 3D
-    # positions, which are the mesh's whatever the 2D map.
-    if rc not in (0, 4):
+    if rc != 0:
         failures.append("map of the phantom in metres: exit %d %r" % (rc, lines))
     else:
         outm = os.path.join(tmp, "covm")
