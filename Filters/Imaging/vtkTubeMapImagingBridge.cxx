@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapImagingBridge.h"
 
+#include "tubemapHugePages.h"
+
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -95,7 +97,7 @@ std::vector<std::uint8_t> BinaryMaskOf(vtkImageData* image)
   GridOf(image);
   vtkDataArray* a = ScalarsOf(image, "mask");
   const vtkIdType n = a->GetNumberOfTuples();
-  std::vector<std::uint8_t> mask(static_cast<size_t>(n));
+  std::vector<std::uint8_t> mask = tubemap::LargeVector(static_cast<size_t>(n), std::uint8_t(0));
   // The first nonzero value is "foreground"; any other nonzero value means this is not a mask.
   double on = 0.0;
   for (vtkIdType v = 0; v < n; ++v)

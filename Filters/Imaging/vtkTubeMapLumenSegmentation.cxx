@@ -7,6 +7,7 @@
 #include "vtkTubeMapPrintProperties.h"
 
 #include "tubemapArrayNames.h"
+#include "tubemapHugePages.h"
 #include "tubemapLumenMask.h"
 
 #include <vtkDoubleArray.h>
@@ -127,6 +128,7 @@ int vtkTubeMapLumenSegmentation::RequestData(
     vtkNew<vtkUnsignedCharArray> out;
     out->SetName(tubemap::ArrayNames::LumenMask);
     out->SetNumberOfTuples(static_cast<vtkIdType>(mask.size()));
+    tubemap::AdviseHugePages(out->GetPointer(0), mask.size());
     std::copy(mask.begin(), mask.end(), out->GetPointer(0));
     output->GetPointData()->SetScalars(out);
     output->GetFieldData()->ShallowCopy(input->GetFieldData());

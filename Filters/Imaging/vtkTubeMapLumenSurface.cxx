@@ -6,6 +6,7 @@
 #include "vtkTubeMapImagingBridge.h"
 #include "vtkTubeMapPrintProperties.h"
 
+#include "tubemapHugePages.h"
 #include "tubemapLumenMask.h"
 #include "tubemapMaskSmoothing.h"
 #include "tubemapMeshDecimation.h"
@@ -184,6 +185,7 @@ int vtkTubeMapLumenSurface::RequestData(
                          fz = extent[5] - extent[4] + 1;
     values->SetNumberOfTuples(static_cast<vtkIdType>(fx * fy * fz));
     float* fv = values->GetPointer(0);
+    tubemap::AdviseHugePages(fv, static_cast<size_t>(fx * fy * fz) * sizeof(float));
     const std::array<tubemap::Index, 3> boxLo{ { extent[0], extent[2], extent[4] } };
     if (useCT)
     {

@@ -7,7 +7,8 @@ target_sources(tubemapCore PRIVATE
   tubemapDistanceTransform.cxx
   tubemapLumenCenterline.cxx
   tubemapMeshDecimation.cxx
-  tubemapMaskSmoothing.cxx)
+  tubemapMaskSmoothing.cxx
+  tubemapHugePages.cxx)
 
 # Named imaging.<Suite>.<Name> (not core.) so that `ctest -R imaging` runs the whole imaging chain.
 tubemap_core_test(tubemapImagingTests PREFIX "imaging." SOURCES
@@ -16,4 +17,5 @@ tubemap_core_test(tubemapImagingTests PREFIX "imaging." SOURCES
   Testing/TestLumenMask.cxx
   Testing/TestLumenCenterline.cxx
   Testing/TestMeshDecimation.cxx
-  Testing/TestMaskSmoothing.cxx)
+  Testing/TestMaskSmoothing.cxx
+  Testing/TestHugePages.cxx)

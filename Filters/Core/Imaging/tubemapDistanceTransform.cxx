@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tubemapDistanceTransform.h"
 
+#include "tubemapHugePages.h"
 #include "tubemapImagingGrid.h"
 
 #include <algorithm>
@@ -83,7 +84,7 @@ std::vector<float> DistanceToBackground(const std::uint8_t* mask, const std::arr
     threads = ImagingThreadCount();
   }
   const Index nx = dims[0], ny = dims[1], nz = dims[2];
-  std::vector<float> g(static_cast<size_t>(nx * ny * nz), 0.0f);
+  std::vector<float> g = LargeVector(static_cast<size_t>(nx * ny * nz), 0.0f);
   ReportProgress(progress, 0.0);
 
   // Pass 1 (i): distance in voxels to the nearest background voxel of the row.

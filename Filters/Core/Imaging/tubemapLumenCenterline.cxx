@@ -2,6 +2,7 @@
 #include "tubemapLumenCenterline.h"
 
 #include "tubemapDistanceTransform.h"
+#include "tubemapHugePages.h"
 
 #include <algorithm>
 #include <atomic>
@@ -224,7 +225,7 @@ LumenCenterline ExtractLumenCenterline(const std::uint8_t* mask, const ImagingGr
   const std::array<Index, 3> cd{ { hi[0] - lo[0] + 3, hi[1] - lo[1] + 3, hi[2] - lo[2] + 3 } };
   const Index cx = cd[0], cxy = cd[0] * cd[1];
   const Index cn = cxy * cd[2];
-  std::vector<std::uint8_t> in(static_cast<size_t>(cn), 0);
+  std::vector<std::uint8_t> in = LargeVector(static_cast<size_t>(cn), std::uint8_t(0));
   ImagingParallelFor(
     hi[2] - lo[2] + 1,
     [&](Index t0, Index t1) {
@@ -312,7 +313,7 @@ LumenCenterline ExtractLumenCenterline(const std::uint8_t* mask, const ImagingGr
     }
   }
 
-  std::vector<float> dist(static_cast<size_t>(cn), std::numeric_limits<float>::infinity());
+  std::vector<float> dist = LargeVector(static_cast<size_t>(cn), std::numeric_limits<float>::infinity());
   // Single-source shortest paths over the 26-connected lumen from `root`: a step costs its length
   // (penalized = false: the geodesic distance of the end-point sweep) or its length times the
   // mean penalty of its two voxels. Stops once `target` (>= 0) is settled; otherwise runs over the

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tubemapLumenMask.h"
 
+#include "tubemapHugePages.h"
 #include "tubemapVoxelRuns.h"
 
 #include <algorithm>
@@ -308,7 +309,7 @@ std::vector<std::uint8_t> SegmentImpl(const T* hu, const ImagingGrid& grid,
         << " lung; no lumen is left";
     throw Error(msg.str());
   }
-  std::vector<std::uint8_t> mask(static_cast<size_t>(nvox), 0);
+  std::vector<std::uint8_t> mask = LargeVector(static_cast<size_t>(nvox), std::uint8_t(0));
   PaintRuns(air, &airComps, &candidate, mask.data(), 1, threads);
   air = VoxelRuns();
   airComps = RunComponents();
