@@ -16,6 +16,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <mutex>
 #include <sstream>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -197,6 +198,13 @@ std::string& LastError()
   return last;
 }
 
+// The map command runs the surface and the centerline on two threads: both may report.
+std::mutex& LastErrorMutex()
+{
+  static std::mutex m;
+  return m;
+}
+
 // Keeps VTK's messages off the terminal: the tool reports failures itself in one line.
 class QuietOutputWindow : public vtkOutputWindow
 {
@@ -209,6 +217,7 @@ public:
     // returned failure for request: <information dump>", which says less and must not
     // replace it.
     std::string message = Clean(text);
+    std::lock_guard<std::mutex> lock(LastErrorMutex());
     const auto failure = message.find(" returned failure for request");
     if (failure != std::string::npos)
     {
@@ -272,11 +281,13 @@ void InstallQuietOutputWindow()
 
 std::string LastVTKError()
 {
+  std::lock_guard<std::mutex> lock(LastErrorMutex());
   return LastError();
 }
 
 void ClearVTKError()
 {
+  std::lock_guard<std::mutex> lock(LastErrorMutex());
   LastError().clear();
 }
 

@@ -22,6 +22,7 @@
 
 #include <vtkAbstractArray.h>
 #include <vtkCellArray.h>
+#include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
@@ -31,6 +32,7 @@
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
 #include <vtkSmartPointer.h>
 #include <vtkVariant.h>
 #include <vtkStringArray.h>
@@ -48,6 +50,7 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <thread>
 
 namespace tubemap
 {
@@ -772,15 +775,91 @@ MapInputs ExtractFromCT(const Arguments& args, const MapOptions& o, vtkAlgorithm
     { "summary", FieldString(sfd, "LumenSegmentation.Summary") } };
 
   auto surface = vtkSmartPointer<vtkTubeMapLumenSurface>::New();
-  surface->SetInputConnection(seg->GetOutputPort());
   if (o.Faces > 0)
   {
     surface->SetTargetFaces(static_cast<vtkIdType>(o.Faces));
   }
-  progress.Watch(surface, "surface");
-  Run(surface, "surface");
-  progress.Finish("surface");
-  const double tSurface = clock.Lap("surface");
+  auto centerline = vtkSmartPointer<vtkTubeMapCenterlineExtraction>::New();
+  // The surface and the centerline read only the mask, and their slow parts (the decimation,
+  // the Dijkstra sweeps) are serial: they run at once, the centerline on a second thread, so
+  // on 2 cores the pair takes about as long as the slower one instead of the sum (issue 21).
+  // Each reads its own shallow copy of the mask (SetInputData), so the two pipelines share no
+  // information object; one progress bar (the surface's). The mesh, the centerline and the map
+  // are the same as one after the other (the surface's point normals, from vtkPolyDataNormals,
+  // vary in their last bits from run to run either way). When either fails, both run again one after the other below, so the error names
+  // its stage as a serial run does.
+  double tSurface = 0.0, tCenterline = 0.0;
+  bool concurrent = false;
+  {
+    for (vtkAlgorithm* a : { static_cast<vtkAlgorithm*>(surface), static_cast<vtkAlgorithm*>(centerline) })
+    {
+      auto mask = vtkSmartPointer<vtkImageData>::New();
+      mask->ShallowCopy(seg->GetOutput());
+      a->SetInputDataObject(0, mask);
+    }
+    progress.Watch(surface, "surface and centerline");
+    ClearVTKError();
+    // VTK runs a vtkSMPTools loop serially while another thread is inside one unless nested
+    // parallelism is on: with it on, each stage's loops are threaded as when it runs alone.
+    const bool nested = vtkSMPTools::GetNestedParallelism();
+    vtkSMPTools::SetNestedParallelism(true);
+    const double t0 = Now();
+    bool thrown = false; // an exception out of Update (the filters catch their own): run again
+    std::thread worker([&]() {
+      try
+      {
+        centerline->Update();
+      }
+      catch (...)
+      {
+        thrown = true;
+      }
+      tCenterline = Now() - t0;
+    });
+    try
+    {
+      surface->Update();
+    }
+    catch (...)
+    {
+      worker.join();
+      vtkSMPTools::SetNestedParallelism(nested);
+      throw;
+    }
+    tSurface = Now() - t0;
+    worker.join();
+    vtkSMPTools::SetNestedParallelism(nested);
+    concurrent = !thrown && LastVTKError().empty() && surface->GetOutput()->GetNumberOfPolys() > 0 &&
+      centerline->GetOutput()->GetNumberOfPoints() > 0;
+    if (concurrent)
+    {
+      progress.Finish("surface and centerline");
+    }
+    else
+    {
+      surface->RemoveObservers(vtkCommand::ProgressEvent);
+    }
+  }
+  if (concurrent)
+  {
+    // Each stage's own seconds; their overlap is surface_and_centerline_total (wall), and the
+    // memory of the pair is given to each.
+    const double wall = clock.Lap("surface");
+    clock.Seconds.back().second = tSurface;
+    clock.Seconds.emplace_back("centerline", tCenterline);
+    clock.Memory.push_back({ "centerline", clock.Memory.back().second });
+    clock.Seconds.emplace_back("surface_and_centerline", wall);
+    clock.Memory.push_back({ "surface_and_centerline", clock.Memory.back().second });
+  }
+  else
+  {
+    surface->SetInputConnection(seg->GetOutputPort());
+    centerline->SetInputConnection(seg->GetOutputPort());
+    progress.Watch(surface, "surface");
+    Run(surface, "surface");
+    progress.Finish("surface");
+    tSurface = clock.Lap("surface");
+  }
   vtkFieldData* mfd = surface->GetOutput()->GetFieldData();
   in.Surface = { { "contour_faces", Number(FieldNumber(mfd, "LumenSurface.ContourFaces")) },
     { "faces", Number(FieldNumber(mfd, "LumenSurface.Faces")) },
@@ -789,12 +868,13 @@ MapInputs ExtractFromCT(const Arguments& args, const MapOptions& o, vtkAlgorithm
     { "handles_repaired", Number(FieldNumber(mfd, "LumenSurface.HandlesRepaired")) },
     { "seconds", Number(tSurface) }, { "timing", FieldString(mfd, "LumenSurface.Timing") } };
 
-  auto centerline = vtkSmartPointer<vtkTubeMapCenterlineExtraction>::New();
-  centerline->SetInputConnection(seg->GetOutputPort());
-  progress.Watch(centerline, "centerline");
-  Run(centerline, "centerline");
-  progress.Finish("centerline");
-  const double tCenterline = clock.Lap("centerline");
+  if (!concurrent)
+  {
+    progress.Watch(centerline, "centerline");
+    Run(centerline, "centerline");
+    progress.Finish("centerline");
+    tCenterline = clock.Lap("centerline");
+  }
   vtkPolyData* line = centerline->GetOutput();
   in.CenterlineExtraction = { { "points", line->GetNumberOfPoints() },
     { "length_mm", Number(FieldNumber(line->GetFieldData(), "CenterlineExtraction.Length")) },
