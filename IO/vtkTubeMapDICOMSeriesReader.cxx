@@ -5,6 +5,7 @@
 #include "vtkTubeMapPrintProperties.h"
 
 #include "tubemapDICOMFileScan.h"
+#include "tubemapHugePages.h"
 
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -13,6 +14,7 @@
 #include <vtkInformationVector.h>
 #include <vtkMatrix3x3.h>
 #include <vtkObjectFactory.h>
+#include <vtkSMPTools.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkStringArray.h>
 
@@ -28,6 +30,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -36,6 +39,8 @@
 #include <filesystem>
 #include <iomanip>
 #include <map>
+#include <mutex>
+#include <thread>
 #include <fstream>
 #include <sstream>
 #include <sys/stat.h>
@@ -415,6 +420,90 @@ tubemap::itkbridge::HUImage::Pointer Deshear(tubemap::itkbridge::HUImage* stack,
 }
 }
 
+namespace
+{
+// The pixels of a series, as itk::ImageSeriesReader reads them, with the slices decoded on
+// several threads (issue 21: the series reader decodes one file after the other, and a
+// 632-slice CT spent most of its reading time there and in first-touch page faults). The
+// geometry (size, origin, spacing, direction) is the series reader's own
+// (UpdateOutputInformation reads only headers); each slice is read by an ImageFileReader, the
+// reader the series reader itself runs per file, so the voxels are the same bits; slice i goes
+// to z index i. The volume is allocated once, advised onto huge pages before it is written. The
+// first failure (an undecodable slice, a slice of another size) is rethrown after all threads
+// stop.
+tubemap::itkbridge::HUImage::Pointer ReadSlices(const std::vector<std::string>& files)
+{
+  using Image = tubemap::itkbridge::HUImage;
+  auto geometry = itk::ImageSeriesReader<Image>::New();
+  geometry->SetImageIO(itk::GDCMImageIO::New());
+  geometry->SetFileNames(files);
+  geometry->UpdateOutputInformation();
+  Image::Pointer volume = Image::New();
+  volume->CopyInformation(geometry->GetOutput());
+  const Image::RegionType region = geometry->GetOutput()->GetLargestPossibleRegion();
+  volume->SetRegions(region);
+  volume->Allocate();
+  const Image::SizeType size = region.GetSize();
+  const size_t sliceVoxels = size[0] * size[1];
+  if (size[2] != files.size())
+  {
+    itkGenericExceptionMacro("the series has " << files.size() << " files but " << size[2] << " slices");
+  }
+  tubemap::AdviseHugePages(volume->GetBufferPointer(), sliceVoxels * size[2] * sizeof(Image::PixelType));
+  const int threads = std::max(1, std::min<int>(vtkSMPTools::GetEstimatedNumberOfThreads(),
+                                    static_cast<int>(files.size())));
+  std::atomic<size_t> next{ 0 };
+  std::exception_ptr failure;
+  std::mutex failureMutex;
+  auto work = [&]() {
+    for (size_t i = next++; i < files.size(); i = next++)
+    {
+      try
+      {
+        auto one = itk::ImageFileReader<Image>::New();
+        one->SetImageIO(itk::GDCMImageIO::New());
+        one->SetFileName(files[i]);
+        one->Update();
+        const Image::SizeType s = one->GetOutput()->GetLargestPossibleRegion().GetSize();
+        if (s[0] != size[0] || s[1] != size[1] || s[2] != 1)
+        {
+          itkGenericExceptionMacro("slice '" << files[i] << "' is " << s[0] << " x " << s[1] << " x "
+                                            << s[2] << " voxels, not " << size[0] << " x " << size[1]);
+        }
+        std::copy(one->GetOutput()->GetBufferPointer(),
+          one->GetOutput()->GetBufferPointer() + sliceVoxels,
+          volume->GetBufferPointer() + i * sliceVoxels);
+      }
+      catch (...)
+      {
+        std::lock_guard<std::mutex> lock(failureMutex);
+        if (!failure)
+        {
+          failure = std::current_exception();
+        }
+        next = files.size(); // the others stop at their next slice
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t)
+  {
+    pool.emplace_back(work);
+  }
+  work();
+  for (std::thread& th : pool)
+  {
+    th.join();
+  }
+  if (failure)
+  {
+    std::rethrow_exception(failure);
+  }
+  return volume;
+}
+
+}
+
 struct vtkTubeMapDICOMSeriesReader::Internals
 {
   std::vector<std::pair<std::string, int>> Series; // uid, file count (largest first)
@@ -680,15 +769,11 @@ bool vtkTubeMapDICOMSeriesReader::ReadSeries()
     }
     this->GantryTilt = tilted ? shear.Degrees : 0.0;
 
-    using Reader = itk::ImageSeriesReader<tubemap::itkbridge::HUImage>;
-    auto reader = Reader::New();
+    tubemap::itkbridge::HUImage::Pointer image;
     try
     {
-      auto io = itk::GDCMImageIO::New();
-      reader->SetImageIO(io);
-      reader->SetFileNames(files);
       tubemap::itkbridge::SilencedStderr silenced;
-      reader->Update();
+      image = ReadSlices(files);
     }
     catch (const itk::ExceptionObject& e)
     {
@@ -720,7 +805,6 @@ bool vtkTubeMapDICOMSeriesReader::ReadSeries()
       return false;
     }
     this->UpdateProgress(0.9);
-    tubemap::itkbridge::HUImage::Pointer image = reader->GetOutput();
     if (tilted)
     {
       image = Deshear(image, shear, positions.front());
