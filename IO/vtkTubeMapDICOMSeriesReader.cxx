@@ -456,12 +456,17 @@ tubemap::itkbridge::HUImage::Pointer ReadSlices(const std::vector<std::string>& 
   std::exception_ptr failure;
   std::mutex failureMutex;
   auto work = [&]() {
+    // One reader per thread: its output buffer is reused from slice to slice.
+    itk::ImageFileReader<Image>::Pointer one;
     for (size_t i = next++; i < files.size(); i = next++)
     {
       try
       {
-        auto one = itk::ImageFileReader<Image>::New();
-        one->SetImageIO(itk::GDCMImageIO::New());
+        if (!one)
+        {
+          one = itk::ImageFileReader<Image>::New();
+          one->SetImageIO(itk::GDCMImageIO::New());
+        }
         one->SetFileName(files[i]);
         one->Update();
         const Image::SizeType s = one->GetOutput()->GetLargestPossibleRegion().GetSize();
@@ -485,12 +490,15 @@ tubemap::itkbridge::HUImage::Pointer ReadSlices(const std::vector<std::string>& 
       }
     }
   };
+  // All on worker threads, the calling thread waiting: the per-slice buffers of ITK and GDCM
+  // then come from the threads' own malloc arenas, which keep them from slice to slice, where
+  // the main arena gave them back and faulted them in again (632 slices: 232k minor faults and
+  // 3.3-4.0 s of CPU on one thread in the calling thread, 83-88k and 1.7-2.0 s on two workers).
   std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t)
+  for (int t = 0; t < threads; ++t)
   {
     pool.emplace_back(work);
   }
-  work();
   for (std::thread& th : pool)
   {
     th.join();

@@ -11,8 +11,14 @@ Testing/Benchmarks/results-2026-12-25-pipeperf.json).
 
     . build-imaging/tubemap-env.sh
     /usr/bin/python3 Testing/Benchmarks/benchmark_imaging.py [--voxels N] [--spacing MM] [--threads T]
+        [--dicom DIR]
 
 --threads sets VTK_SMP_MAX_THREADS (the imaging filters' thread count) before TubeMap is loaded.
+--dicom reads the CT from a DICOM series (e.g. `tubemap phantom --spacing 0.7362`'s) instead of
+the phantom source, timed as the stage "read". Every stage also reports the process's CPU seconds
+(all threads) and minor page faults (getrusage), which follow the other programs' load far less
+than wall time on a shared machine. Stages run one after the other here: `tubemap map` runs the
+surface and the centerline at once (Testing/Benchmarks/benchmark_ct.py measures that).
 """
 import argparse
 import json
@@ -27,6 +33,7 @@ parser.add_argument("--voxels", type=float, default=512 * 512 * 400,
 parser.add_argument("--spacing", type=float, default=0.0, help="voxel size in mm (overrides --voxels)")
 parser.add_argument("--threads", type=int, default=0, help="VTK_SMP_MAX_THREADS (default: unchanged)")
 parser.add_argument("--noise", type=float, default=20.0, help="phantom noise, HU")
+parser.add_argument("--dicom", help="read the CT from this DICOM series instead of the phantom source")
 args = parser.parse_args()
 if args.threads > 0:
     os.environ["VTK_SMP_MAX_THREADS"] = str(args.threads)
@@ -48,7 +55,7 @@ def field(data, name):
 
 
 spacing = args.spacing
-if spacing <= 0:
+if spacing <= 0 and not args.dicom:
     probe = tubemap.vtkTubeMapColonPhantomSource()
     probe.SetVolumeSpacing(2.0)
     probe.UpdateInformation()
@@ -60,27 +67,52 @@ if spacing <= 0:
     spacing = (volume_mm3 / args.voxels) ** (1.0 / 3.0)
 
 stages = {}
+cpu = {}
+faults = {}
+
+
+def usage():
+    r = resource.getrusage(resource.RUSAGE_SELF)
+    return r.ru_utime + r.ru_stime, r.ru_minflt
+
+
 t = time.time()
-src = tubemap.vtkTubeMapColonPhantomSource()
-src.SetVolumeSpacing(spacing)
-src.SetNoiseSigma(args.noise)
-src.Update(3)
-ct = src.GetVolume()
-stages["phantom"] = time.time() - t
+c0, f0 = usage()
+if args.dicom:
+    reader = tubemap.vtkTubeMapDICOMSeriesReader()
+    reader.SetDirectoryName(args.dicom)
+    reader.Update()
+    ct = reader.GetOutput()
+    first = "read"
+    spacing = ct.GetSpacing()[0]
+else:
+    src = tubemap.vtkTubeMapColonPhantomSource()
+    src.SetVolumeSpacing(spacing)
+    src.SetNoiseSigma(args.noise)
+    src.Update(3)
+    ct = src.GetVolume()
+    first = "phantom"
+stages[first] = time.time() - t
+c1, f1 = usage()
+cpu[first], faults[first] = c1 - c0, f1 - f0
 dims = ct.GetDimensions()
-print("phantom CT: %d x %d x %d = %.1f M voxels at %.3f mm: %.2f s (not part of the target)"
-      % (dims[0], dims[1], dims[2], dims[0] * dims[1] * dims[2] / 1e6, spacing, stages["phantom"]))
-print("peak memory after the phantom: %.0f MB" % peak_mb())
+print("%s CT: %d x %d x %d = %.1f M voxels at %.3f mm: %.2f s%s"
+      % (first, dims[0], dims[1], dims[2], dims[0] * dims[1] * dims[2] / 1e6, spacing, stages[first],
+         " (not part of the target)" if first == "phantom" else ""))
+print("peak memory after the CT: %.0f MB" % peak_mb())
 
 
 def run_stage(name, algorithm, data, produced):
     """Runs one imaging filter on data, timed into stages[name]; exits when its output is empty
     (produced(output) == 0)."""
     t = time.time()
+    c0, f0 = usage()
     algorithm.SetInputData(data)
     algorithm.Update()
     output = algorithm.GetOutput()
     stages[name] = time.time() - t
+    c1, f1 = usage()
+    cpu[name], faults[name] = c1 - c0, f1 - f0
     if produced(output) == 0:
         sys.exit("%s failed" % name)
     return output
@@ -110,10 +142,15 @@ print(json.dumps({
     "spacing_mm": round(spacing, 4),
     "threads": int(os.environ.get("VTK_SMP_MAX_THREADS", "0") or 0) or os.cpu_count(),
     "seconds": {k: round(v, 3) for k, v in stages.items()},
+    "cpu_seconds": {k: round(v, 3) for k, v in cpu.items()},
+    "minor_faults": faults,
+    "load_1_5_15": [round(x, 2) for x in os.getloadavg()],
     "pipeline_seconds": round(pipeline, 3),
     "peak_memory_mb": round(peak, 1),
     "contour_faces": int(field(mesh, "LumenSurface.ContourFaces")),
     "faces": mesh.GetNumberOfPolys(),
     "centerline_points": line.GetNumberOfPoints(),
     "centerline_length_mm": round(field(line, "CenterlineExtraction.Length"), 1),
+    "surface_timing": field(mesh, "LumenSurface.Timing"),
+    "centerline_timing": field(line, "CenterlineExtraction.Timing"),
 }))
