@@ -16,6 +16,7 @@
 #include <vtkStringArray.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <sstream>
@@ -100,18 +101,30 @@ std::vector<std::uint8_t> BinaryMaskOf(vtkImageData* image)
   std::vector<std::uint8_t> mask = tubemap::LargeVector(static_cast<size_t>(n), std::uint8_t(0));
   // The first nonzero value is "foreground"; any other nonzero value means this is not a mask.
   double on = 0.0;
-  for (vtkIdType v = 0; v < n; ++v)
+  auto* bytes = vtkUnsignedCharArray::SafeDownCast(a);
+  if (bytes)
   {
-    const double x = a->GetComponent(v, 0);
-    if (x != 0.0)
+    // The segmentation's output: searched on the bytes (the voxels before a colon's first one
+    // are tens of millions of virtual GetComponent calls).
+    const unsigned char* in = bytes->GetPointer(0);
+    const unsigned char* first = std::find_if(in, in + n, [](unsigned char c) { return c != 0; });
+    on = first != in + n ? static_cast<double>(*first) : 0.0;
+  }
+  else
+  {
+    for (vtkIdType v = 0; v < n; ++v)
     {
-      on = x;
-      break;
+      const double x = a->GetComponent(v, 0);
+      if (x != 0.0)
+      {
+        on = x;
+        break;
+      }
     }
   }
   std::atomic<bool> other{ false };
   std::atomic<bool> nan{ false };
-  if (auto* bytes = vtkUnsignedCharArray::SafeDownCast(a))
+  if (bytes)
   {
     const unsigned char* in = bytes->GetPointer(0);
     const unsigned char onByte = static_cast<unsigned char>(on);

@@ -36,6 +36,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <sstream>
 
 vtkStandardNewMacro(vtkTubeMapLumenSurface);
@@ -115,32 +116,43 @@ int vtkTubeMapLumenSurface::RequestData(
     const std::vector<std::uint8_t> mask = ib::BinaryMaskOf(maskImage);
     const tubemap::Index nx = grid.Dimensions[0], ny = grid.Dimensions[1], nz = grid.Dimensions[2];
 
-    // Bounding box of the lumen.
+    // Bounding box of the lumen, slabs of slices on the threads (a serial scan of the
+    // 100-million-voxel mask was on the surface's critical path).
     tubemap::Index lo[3] = { nx, ny, nz }, hi[3] = { -1, -1, -1 };
-    for (tubemap::Index k = 0; k < nz; ++k)
-    {
-      for (tubemap::Index j = 0; j < ny; ++j)
+    std::mutex boxMutex;
+    tubemap::ImagingParallelFor(nz, [&](tubemap::Index k0, tubemap::Index k1) {
+      tubemap::Index l[3] = { nx, ny, nz }, h[3] = { -1, -1, -1 };
+      for (tubemap::Index k = k0; k < k1; ++k)
       {
-        const std::uint8_t* row = mask.data() + nx * (j + ny * k);
-        const std::uint8_t* first = std::find(row, row + nx, 1);
-        if (first == row + nx)
+        for (tubemap::Index j = 0; j < ny; ++j)
         {
-          continue;
+          const std::uint8_t* row = mask.data() + nx * (j + ny * k);
+          const std::uint8_t* first = std::find(row, row + nx, 1);
+          if (first == row + nx)
+          {
+            continue;
+          }
+          const tubemap::Index i0 = first - row;
+          tubemap::Index i1 = nx - 1;
+          while (!row[i1])
+          {
+            --i1;
+          }
+          l[0] = std::min(l[0], i0);
+          h[0] = std::max(h[0], i1);
+          l[1] = std::min(l[1], j);
+          h[1] = std::max(h[1], j);
+          l[2] = std::min(l[2], k);
+          h[2] = std::max(h[2], k);
         }
-        const tubemap::Index i0 = first - row;
-        tubemap::Index i1 = nx - 1;
-        while (!row[i1])
-        {
-          --i1;
-        }
-        lo[0] = std::min(lo[0], i0);
-        hi[0] = std::max(hi[0], i1);
-        lo[1] = std::min(lo[1], j);
-        hi[1] = std::max(hi[1], j);
-        lo[2] = std::min(lo[2], k);
-        hi[2] = std::max(hi[2], k);
       }
-    }
+      std::lock_guard<std::mutex> lock(boxMutex);
+      for (int a = 0; a < 3; ++a)
+      {
+        lo[a] = std::min(lo[a], l[a]);
+        hi[a] = std::max(hi[a], h[a]);
+      }
+    });
     if (hi[0] < 0)
     {
       throw tubemap::Error("mask has no foreground voxel (no lumen to contour)");
