@@ -113,7 +113,7 @@ int vtkTubeMapLumenSurface::RequestData(
       throw tubemap::Error("no input mask");
     }
     const tubemap::ImagingGrid grid = ib::GridOf(maskImage);
-    const std::vector<std::uint8_t> mask = ib::BinaryMaskOf(maskImage);
+    std::vector<std::uint8_t> mask = ib::BinaryMaskOf(maskImage);
     const tubemap::Index nx = grid.Dimensions[0], ny = grid.Dimensions[1], nz = grid.Dimensions[2];
 
     // Bounding box of the lumen, slabs of slices on the threads (a serial scan of the
@@ -232,6 +232,9 @@ int vtkTubeMapLumenSurface::RequestData(
         this->MaskSmoothing, fv);
     }
     field->GetPointData()->SetScalars(values);
+    // The mask's copy is not needed past the field: freed before the contour and the decimation
+    // (a grid's worth of bytes less at the peak, when tubemap map runs the centerline beside).
+    std::vector<std::uint8_t>().swap(mask);
     timer.Lap(useCT ? "field" : "mask smoothing");
     StepProgress(this, 0.2);
 

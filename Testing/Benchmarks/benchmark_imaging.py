@@ -7,7 +7,7 @@ as in the paper) and vtkTubeMapCenterlineExtraction run, each timed. Prints one 
 the peak resident memory of the process (resource.getrusage, which includes the phantom's own
 volume), and one JSON line. Targets: pipeline (segmentation + surface + centerline) <= 20 s on
 2 cores, peak memory <= 3 GB; issue 21: <= 4 s (not met, see
-Testing/Benchmarks/results-2026-12-25-pipeperf.json).
+Testing/Benchmarks/results-2026-12-25-pipeperf.json and results-2026-12-25-ct.json).
 
     . build-imaging/tubemap-env.sh
     /usr/bin/python3 Testing/Benchmarks/benchmark_imaging.py [--voxels N] [--spacing MM] [--threads T]
