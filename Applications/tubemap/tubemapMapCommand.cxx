@@ -782,14 +782,16 @@ MapInputs ExtractFromCT(const Arguments& args, const MapOptions& o, vtkAlgorithm
   auto centerline = vtkSmartPointer<vtkTubeMapCenterlineExtraction>::New();
   // The surface and the centerline read only the mask, and their slow parts (the decimation,
   // the Dijkstra sweeps) are serial: they run at once, the centerline on a second thread, so
-  // on 2 cores the pair takes about as long as the slower one instead of the sum (issue 21).
-  // Each reads its own shallow copy of the mask (SetInputData), so the two pipelines share no
-  // information object; one progress bar (the surface's). The mesh, the centerline and the map
-  // are the same as one after the other (the surface's point normals, from vtkPolyDataNormals,
-  // vary in their last bits from run to run either way). When either fails, both run again one after the other below, so the error names
-  // its stage as a serial run does.
+  // on 2 cores the pair takes about as long as the slower one instead of the sum (issue 21);
+  // with --threads 1, one after the other. Each reads its own shallow copy of the mask
+  // (SetInputData), so the two pipelines share no information object; one progress bar (the
+  // surface's). The mesh, the centerline and the map are the same as one after the other (the
+  // surface's point normals, from vtkPolyDataNormals, vary in their last bits from run to run
+  // either way). When either fails, both run again one after the other below, so the error
+  // names its stage as a serial run does.
   double tSurface = 0.0, tCenterline = 0.0;
   bool concurrent = false;
+  if (vtkSMPTools::GetEstimatedNumberOfThreads() > 1)
   {
     for (vtkAlgorithm* a : { static_cast<vtkAlgorithm*>(surface), static_cast<vtkAlgorithm*>(centerline) })
     {

@@ -3,7 +3,8 @@ the reader's slices decoded on 1 and on 3 threads are the same voxels, origin, s
 direction; `tubemap map --dicom`, which runs the surface and the centerline at once on two
 threads, writes the same surface (points and faces) and the same centerline (points, Radius,
 ArcLength) as the three filters run one after the other in this process, and its report has
-each stage's seconds plus their wall time together (surface_and_centerline_total)."""
+each stage's seconds plus their wall time together (surface_and_centerline_total); with
+--threads 1 they run one after the other, with the same files."""
 import json
 import os
 import subprocess
@@ -93,3 +94,17 @@ with tempfile.TemporaryDirectory() as tmp:
         check(same(vtk_to_numpy(cli_line.GetPointData().GetArray(name)),
                    vtk_to_numpy(ser_line.GetPointData().GetArray(name))),
               "the centerline's %s is the serial one" % name)
+
+    # --threads 1: one after the other, the same files.
+    out1 = os.path.join(tmp, "map1")
+    res = subprocess.run([tool, "map", "--dicom", dicom, "--out", out1, "--faces", str(FACES), "--no-render",
+                          "--quiet", "--threads", "1"], capture_output=True, text=True)
+    check(res.returncode == 0, "tubemap map --dicom --threads 1 runs (%s)" % res.stderr.strip())
+    st1 = json.load(open(os.path.join(out1, "report.json")))["stages"]
+    check("surface_and_centerline_total" not in st1 and "surface" in st1 and "centerline" in st1,
+          "--threads 1 runs the surface and the centerline one after the other (%s)" % sorted(st1))
+    one_surface = read_polydata(os.path.join(out1, "surface.vtp"))
+    one_line = read_polydata(os.path.join(out1, "centerline.vtp"))
+    check(same(vtk_to_numpy(one_surface.GetPoints().GetData()), vtk_to_numpy(cli_surface.GetPoints().GetData()))
+          and same(vtk_to_numpy(one_line.GetPoints().GetData()), vtk_to_numpy(cli_line.GetPoints().GetData())),
+          "--threads 1 writes the same surface points and centerline")
