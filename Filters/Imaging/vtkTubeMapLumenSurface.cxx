@@ -6,6 +6,7 @@
 #include "vtkTubeMapImagingBridge.h"
 #include "vtkTubeMapPrintProperties.h"
 
+#include "tubemapHugePages.h"
 #include "tubemapLumenMask.h"
 #include "tubemapMaskSmoothing.h"
 #include "tubemapMeshDecimation.h"
@@ -35,6 +36,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <sstream>
 
 vtkStandardNewMacro(vtkTubeMapLumenSurface);
@@ -111,35 +113,46 @@ int vtkTubeMapLumenSurface::RequestData(
       throw tubemap::Error("no input mask");
     }
     const tubemap::ImagingGrid grid = ib::GridOf(maskImage);
-    const std::vector<std::uint8_t> mask = ib::BinaryMaskOf(maskImage);
+    std::vector<std::uint8_t> mask = ib::BinaryMaskOf(maskImage);
     const tubemap::Index nx = grid.Dimensions[0], ny = grid.Dimensions[1], nz = grid.Dimensions[2];
 
-    // Bounding box of the lumen.
+    // Bounding box of the lumen, slabs of slices on the threads (a serial scan of the
+    // 100-million-voxel mask was on the surface's critical path).
     tubemap::Index lo[3] = { nx, ny, nz }, hi[3] = { -1, -1, -1 };
-    for (tubemap::Index k = 0; k < nz; ++k)
-    {
-      for (tubemap::Index j = 0; j < ny; ++j)
+    std::mutex boxMutex;
+    tubemap::ImagingParallelFor(nz, [&](tubemap::Index k0, tubemap::Index k1) {
+      tubemap::Index l[3] = { nx, ny, nz }, h[3] = { -1, -1, -1 };
+      for (tubemap::Index k = k0; k < k1; ++k)
       {
-        const std::uint8_t* row = mask.data() + nx * (j + ny * k);
-        const std::uint8_t* first = std::find(row, row + nx, 1);
-        if (first == row + nx)
+        for (tubemap::Index j = 0; j < ny; ++j)
         {
-          continue;
+          const std::uint8_t* row = mask.data() + nx * (j + ny * k);
+          const std::uint8_t* first = std::find(row, row + nx, 1);
+          if (first == row + nx)
+          {
+            continue;
+          }
+          const tubemap::Index i0 = first - row;
+          tubemap::Index i1 = nx - 1;
+          while (!row[i1])
+          {
+            --i1;
+          }
+          l[0] = std::min(l[0], i0);
+          h[0] = std::max(h[0], i1);
+          l[1] = std::min(l[1], j);
+          h[1] = std::max(h[1], j);
+          l[2] = std::min(l[2], k);
+          h[2] = std::max(h[2], k);
         }
-        const tubemap::Index i0 = first - row;
-        tubemap::Index i1 = nx - 1;
-        while (!row[i1])
-        {
-          --i1;
-        }
-        lo[0] = std::min(lo[0], i0);
-        hi[0] = std::max(hi[0], i1);
-        lo[1] = std::min(lo[1], j);
-        hi[1] = std::max(hi[1], j);
-        lo[2] = std::min(lo[2], k);
-        hi[2] = std::max(hi[2], k);
       }
-    }
+      std::lock_guard<std::mutex> lock(boxMutex);
+      for (int a = 0; a < 3; ++a)
+      {
+        lo[a] = std::min(lo[a], l[a]);
+        hi[a] = std::max(hi[a], h[a]);
+      }
+    });
     if (hi[0] < 0)
     {
       throw tubemap::Error("mask has no foreground voxel (no lumen to contour)");
@@ -184,6 +197,7 @@ int vtkTubeMapLumenSurface::RequestData(
                          fz = extent[5] - extent[4] + 1;
     values->SetNumberOfTuples(static_cast<vtkIdType>(fx * fy * fz));
     float* fv = values->GetPointer(0);
+    tubemap::AdviseHugePages(fv, static_cast<size_t>(fx * fy * fz) * sizeof(float));
     const std::array<tubemap::Index, 3> boxLo{ { extent[0], extent[2], extent[4] } };
     if (useCT)
     {
@@ -218,6 +232,9 @@ int vtkTubeMapLumenSurface::RequestData(
         this->MaskSmoothing, fv);
     }
     field->GetPointData()->SetScalars(values);
+    // The mask's copy is not needed past the field: freed before the contour and the decimation
+    // (a grid's worth of bytes less at the peak, when tubemap map runs the centerline beside).
+    std::vector<std::uint8_t>().swap(mask);
     timer.Lap(useCT ? "field" : "mask smoothing");
     StepProgress(this, 0.2);
 
