@@ -13,14 +13,14 @@
 #define vtkTubeMapGlobalFilter_h
 
 #include "tubemapFiltersModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include <vtkPolyDataAlgorithm.h>
 
 class TUBEMAPFILTERS_EXPORT vtkTubeMapGlobalFilter : public vtkPolyDataAlgorithm
 {
 public:
-  vtkTypeMacro(vtkTubeMapGlobalFilter, vtkPolyDataAlgorithm);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAbstractMacro(vtkTubeMapGlobalFilter, vtkPolyDataAlgorithm);
 
 protected:
   // finalProgress false: the subclass reports its own progress to the end (RunRequest's

@@ -8,7 +8,7 @@
 #ifndef vtkTubeMapViewPlane_h
 #define vtkTubeMapViewPlane_h
 
-#include <vtkSetGet.h>
+#include "vtkTubeMapSetGet.h"
 
 #define vtkTubeMapViewPlaneProperties()                                                            \
   enum ViewModes                                                                                   \
@@ -19,16 +19,11 @@
     Automatic = 3,                                                                                 \
     FromInput = 4                                                                                  \
   };                                                                                               \
-  vtkSetClampMacro(ViewMode, int, Supine, FromInput);                                              \
-  vtkGetMacro(ViewMode, int);                                                                      \
-  vtkSetVector3Macro(Right, double);                                                               \
-  vtkGetVector3Macro(Right, double);                                                               \
-  vtkSetVector3Macro(Up, double);                                                                  \
-  vtkGetVector3Macro(Up, double);                                                                  \
-  vtkSetVector3Macro(ViewDirection, double);                                                       \
-  vtkGetVector3Macro(ViewDirection, double);                                                       \
-  vtkSetVector3Macro(UpHint, double);                                                              \
-  vtkGetVector3Macro(UpHint, double)
+  vtkTubeMapSetGetClampMacro(ViewMode, int, Supine, FromInput);                                    \
+  vtkTubeMapSetGetVector3Macro(Right, double);                                                     \
+  vtkTubeMapSetGetVector3Macro(Up, double);                                                        \
+  vtkTubeMapSetGetVector3Macro(ViewDirection, double);                                             \
+  vtkTubeMapSetGetVector3Macro(UpHint, double)
 
 #define vtkTubeMapViewPlaneMembers()                                                               \
   int ViewMode = Supine;                                                                           \

@@ -65,6 +65,7 @@
 #define vtkTubeMapDICOMSeriesReader_h
 
 #include "tubemapIOModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include <vtkImageAlgorithm.h>
 #include <vtkNew.h>
@@ -77,17 +78,11 @@ class vtkImageData;
 class TUBEMAPIO_EXPORT vtkTubeMapDICOMSeriesReader : public vtkImageAlgorithm
 {
 public:
-  static vtkTubeMapDICOMSeriesReader* New();
-  vtkTypeMacro(vtkTubeMapDICOMSeriesReader, vtkImageAlgorithm);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapDICOMSeriesReader, vtkImageAlgorithm);
 
-  vtkSetStdStringFromCharMacro(DirectoryName);
-  vtkGetCharFromStdStringMacro(DirectoryName);
-  vtkSetStdStringFromCharMacro(SeriesInstanceUID);
-  vtkGetCharFromStdStringMacro(SeriesInstanceUID);
-  vtkSetMacro(RequireCT, bool);
-  vtkGetMacro(RequireCT, bool);
-  vtkBooleanMacro(RequireCT, bool);
+  vtkTubeMapSetGetStringMacro(DirectoryName);
+  vtkTubeMapSetGetStringMacro(SeriesInstanceUID);
+  vtkTubeMapSetGetBooleanMacro(RequireCT);
 
   /// The series found in the folder by the last UpdateInformation(), largest first.
   int GetNumberOfSeries();

@@ -29,6 +29,7 @@
 #define vtkTubeMapDICOMSeriesWriter_h
 
 #include "tubemapIOModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include <vtkWriter.h>
 
@@ -39,18 +40,12 @@ class vtkImageData;
 class TUBEMAPIO_EXPORT vtkTubeMapDICOMSeriesWriter : public vtkWriter
 {
 public:
-  static vtkTubeMapDICOMSeriesWriter* New();
-  vtkTypeMacro(vtkTubeMapDICOMSeriesWriter, vtkWriter);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapDICOMSeriesWriter, vtkWriter);
 
-  vtkSetStdStringFromCharMacro(DirectoryName);
-  vtkGetCharFromStdStringMacro(DirectoryName);
-  vtkSetStdStringFromCharMacro(PatientPosition);
-  vtkGetCharFromStdStringMacro(PatientPosition);
-  vtkSetStdStringFromCharMacro(SeriesDescription);
-  vtkGetCharFromStdStringMacro(SeriesDescription);
-  vtkSetMacro(UIDSeed, unsigned int);
-  vtkGetMacro(UIDSeed, unsigned int);
+  vtkTubeMapSetGetStringMacro(DirectoryName);
+  vtkTubeMapSetGetStringMacro(PatientPosition);
+  vtkTubeMapSetGetStringMacro(SeriesDescription);
+  vtkTubeMapSetGetMacro(UIDSeed, unsigned int);
 
   /// The SeriesInstanceUID of the last series written.
   const char* GetSeriesInstanceUID() { return this->WrittenSeriesUID.c_str(); }

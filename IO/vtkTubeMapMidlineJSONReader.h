@@ -18,6 +18,7 @@
 #define vtkTubeMapMidlineJSONReader_h
 
 #include "tubemapIOModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include <vtkPolyDataAlgorithm.h>
 
@@ -26,12 +27,9 @@
 class TUBEMAPIO_EXPORT vtkTubeMapMidlineJSONReader : public vtkPolyDataAlgorithm
 {
 public:
-  static vtkTubeMapMidlineJSONReader* New();
-  vtkTypeMacro(vtkTubeMapMidlineJSONReader, vtkPolyDataAlgorithm);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapMidlineJSONReader, vtkPolyDataAlgorithm);
 
-  vtkSetStdStringFromCharMacro(FileName);
-  vtkGetCharFromStdStringMacro(FileName);
+  vtkTubeMapSetGetStringMacro(FileName);
 
 protected:
   vtkTubeMapMidlineJSONReader();

@@ -17,6 +17,7 @@
 #define vtkTubeMapSurfaceReader_h
 
 #include "tubemapIOModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include <vtkPolyDataAlgorithm.h>
 
@@ -25,12 +26,9 @@
 class TUBEMAPIO_EXPORT vtkTubeMapSurfaceReader : public vtkPolyDataAlgorithm
 {
 public:
-  static vtkTubeMapSurfaceReader* New();
-  vtkTypeMacro(vtkTubeMapSurfaceReader, vtkPolyDataAlgorithm);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapSurfaceReader, vtkPolyDataAlgorithm);
 
-  vtkSetStdStringFromCharMacro(FileName);
-  vtkGetCharFromStdStringMacro(FileName);
+  vtkTubeMapSetGetStringMacro(FileName);
 
   /// True when the extension is one this reader handles.
   static bool CanReadFile(const char* fileName);

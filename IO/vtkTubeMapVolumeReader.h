@@ -29,6 +29,7 @@
 #define vtkTubeMapVolumeReader_h
 
 #include "tubemapIOModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include <vtkImageAlgorithm.h>
 #include <vtkNew.h>
@@ -40,12 +41,9 @@ class vtkImageData;
 class TUBEMAPIO_EXPORT vtkTubeMapVolumeReader : public vtkImageAlgorithm
 {
 public:
-  static vtkTubeMapVolumeReader* New();
-  vtkTypeMacro(vtkTubeMapVolumeReader, vtkImageAlgorithm);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapVolumeReader, vtkImageAlgorithm);
 
-  vtkSetStdStringFromCharMacro(FileName);
-  vtkGetCharFromStdStringMacro(FileName);
+  vtkTubeMapSetGetStringMacro(FileName);
 
   /// True when the extension is one this reader handles.
   static bool CanReadFile(const char* fileName);

@@ -29,6 +29,7 @@
 #define vtkTubeMapFlatTubeSource_h
 
 #include "tubemapRenderingModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include <vtkPolyDataAlgorithm.h>
 
@@ -39,41 +40,25 @@ class vtkImageData;
 class TUBEMAPRENDERING_EXPORT vtkTubeMapFlatTubeSource : public vtkPolyDataAlgorithm
 {
 public:
-  static vtkTubeMapFlatTubeSource* New();
-  vtkTypeMacro(vtkTubeMapFlatTubeSource, vtkPolyDataAlgorithm);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapFlatTubeSource, vtkPolyDataAlgorithm);
 
-  vtkSetMacro(Radius, double);
-  vtkGetMacro(Radius, double);
-  vtkSetMacro(Length, double);
-  vtkGetMacro(Length, double);
-  vtkSetMacro(BendRadius, double);
-  vtkGetMacro(BendRadius, double);
-  vtkSetMacro(WallThickness, double);
-  vtkGetMacro(WallThickness, double);
-  vtkSetMacro(EdgeWidth, double);
-  vtkGetMacro(EdgeWidth, double);
-  vtkSetMacro(AxialSegments, int);
-  vtkGetMacro(AxialSegments, int);
-  vtkSetMacro(AngularSegments, int);
-  vtkGetMacro(AngularSegments, int);
-  vtkSetMacro(Jitter, double);
-  vtkGetMacro(Jitter, double);
-  vtkSetVector3Macro(Spacing, double);
-  vtkGetVector3Macro(Spacing, double);
-  vtkSetVector3Macro(Dimensions, int);
-  vtkGetVector3Macro(Dimensions, int);
+  vtkTubeMapSetGetMacro(Radius, double);
+  vtkTubeMapSetGetMacro(Length, double);
+  vtkTubeMapSetGetMacro(BendRadius, double);
+  vtkTubeMapSetGetMacro(WallThickness, double);
+  vtkTubeMapSetGetMacro(EdgeWidth, double);
+  vtkTubeMapSetGetMacro(AxialSegments, int);
+  vtkTubeMapSetGetMacro(AngularSegments, int);
+  vtkTubeMapSetGetMacro(Jitter, double);
+  vtkTubeMapSetGetVector3Macro(Spacing, double);
+  vtkTubeMapSetGetVector3Macro(Dimensions, int);
   void SetDirection(const double d[9]);
   void SetDirection(double d0, double d1, double d2, double d3, double d4, double d5, double d6,
     double d7, double d8);
   vtkGetVectorMacro(Direction, double, 9);
-  vtkSetMacro(NoiseAmplitude, double);
-  vtkGetMacro(NoiseAmplitude, double);
-  vtkSetMacro(Seed, int);
-  vtkGetMacro(Seed, int);
-  vtkSetMacro(GenerateVolume, bool);
-  vtkGetMacro(GenerateVolume, bool);
-  vtkBooleanMacro(GenerateVolume, bool);
+  vtkTubeMapSetGetMacro(NoiseAmplitude, double);
+  vtkTubeMapSetGetMacro(Seed, int);
+  vtkTubeMapSetGetBooleanMacro(GenerateVolume);
 
   void AddPolyp(double arcLength, double angle, double diameter);
   void RemoveAllPolyps();

@@ -19,14 +19,13 @@
 #define vtkTubeMapMapRayCaster_h
 
 #include "tubemapRenderingModule.h"
+#include "vtkTubeMapSetGet.h"
 #include "vtkTubeMapMapRendererBase.h"
 
 class TUBEMAPRENDERING_EXPORT vtkTubeMapMapRayCaster : public vtkTubeMapMapRendererBase
 {
 public:
-  static vtkTubeMapMapRayCaster* New();
-  vtkTypeMacro(vtkTubeMapMapRayCaster, vtkTubeMapMapRendererBase);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapMapRayCaster, vtkTubeMapMapRendererBase);
 
 protected:
   vtkTubeMapMapRayCaster() = default;

@@ -55,6 +55,7 @@
 #define vtkTubeMapMapRendererBase_h
 
 #include "tubemapRenderingModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include <vtkImageAlgorithm.h>
 #include <vtkSmartPointer.h>
@@ -78,8 +79,7 @@ struct MapRenderStats;
 class TUBEMAPRENDERING_EXPORT vtkTubeMapMapRendererBase : public vtkImageAlgorithm
 {
 public:
-  vtkTypeMacro(vtkTubeMapMapRendererBase, vtkImageAlgorithm);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAbstractMacro(vtkTubeMapMapRendererBase, vtkImageAlgorithm);
 
   enum Modes
   {
@@ -93,74 +93,46 @@ public:
   void SetVolumeData(vtkImageData* volume);
   void SetVolumeConnection(vtkAlgorithmOutput* output);
 
-  vtkSetClampMacro(Mode, int, Isosurface, MeshCurvature);
-  vtkGetMacro(Mode, int);
+  vtkTubeMapSetGetClampMacro(Mode, int, Isosurface, MeshCurvature);
   void SetModeToIsosurface() { this->SetMode(Isosurface); }
   void SetModeToDirectVolume() { this->SetMode(DirectVolume); }
   void SetModeToMeshShading() { this->SetMode(MeshShading); }
   void SetModeToMeshCurvature() { this->SetMode(MeshCurvature); }
 
-  vtkSetMacro(WallValue, double);
-  vtkGetMacro(WallValue, double);
-  vtkSetClampMacro(MmPerPixel, double, 0.0, 1e6);
-  vtkGetMacro(MmPerPixel, double);
-  vtkSetClampMacro(LongerSidePixels, int, 2, 32768);
-  vtkGetMacro(LongerSidePixels, int);
-  vtkSetClampMacro(Supersampling, int, 1, 4);
-  vtkGetMacro(Supersampling, int);
-  vtkSetClampMacro(MarginPixels, int, 0, 4096);
-  vtkGetMacro(MarginPixels, int);
-  vtkSetClampMacro(StepFactor, double, 0.01, 0.5);
-  vtkGetMacro(StepFactor, double);
-  vtkSetClampMacro(RefineSteps, int, 0, 16);
-  vtkGetMacro(RefineSteps, int);
-  vtkSetClampMacro(FarFactor, double, 0.0, 100.0);
-  vtkGetMacro(FarFactor, double);
-  vtkSetClampMacro(FarOffset, double, 0.0, 1e4);
-  vtkGetMacro(FarOffset, double);
+  vtkTubeMapSetGetMacro(WallValue, double);
+  vtkTubeMapSetGetClampMacro(MmPerPixel, double, 0.0, 1e6);
+  vtkTubeMapSetGetClampMacro(LongerSidePixels, int, 2, 32768);
+  vtkTubeMapSetGetClampMacro(Supersampling, int, 1, 4);
+  vtkTubeMapSetGetClampMacro(MarginPixels, int, 0, 4096);
+  vtkTubeMapSetGetClampMacro(StepFactor, double, 0.01, 0.5);
+  vtkTubeMapSetGetClampMacro(RefineSteps, int, 0, 16);
+  vtkTubeMapSetGetClampMacro(FarFactor, double, 0.0, 100.0);
+  vtkTubeMapSetGetClampMacro(FarOffset, double, 0.0, 1e4);
 
-  vtkSetClampMacro(Ambient, double, 0.0, 10.0);
-  vtkGetMacro(Ambient, double);
-  vtkSetClampMacro(Diffuse, double, 0.0, 10.0);
-  vtkGetMacro(Diffuse, double);
-  vtkSetClampMacro(Specular, double, 0.0, 10.0);
-  vtkGetMacro(Specular, double);
-  vtkSetClampMacro(SpecularPower, double, 0.0, 1000.0);
-  vtkGetMacro(SpecularPower, double);
-  vtkSetVector3Macro(SurfaceColor, double);
-  vtkGetVector3Macro(SurfaceColor, double);
-  vtkSetVector3Macro(Background, double);
-  vtkGetVector3Macro(Background, double);
+  vtkTubeMapSetGetClampMacro(Ambient, double, 0.0, 10.0);
+  vtkTubeMapSetGetClampMacro(Diffuse, double, 0.0, 10.0);
+  vtkTubeMapSetGetClampMacro(Specular, double, 0.0, 10.0);
+  vtkTubeMapSetGetClampMacro(SpecularPower, double, 0.0, 1000.0);
+  vtkTubeMapSetGetVector3Macro(SurfaceColor, double);
+  vtkTubeMapSetGetVector3Macro(Background, double);
 
   void SetColorTransferFunction(vtkColorTransferFunction* f);
   vtkColorTransferFunction* GetColorTransferFunction();
   void SetScalarOpacity(vtkPiecewiseFunction* f);
   vtkPiecewiseFunction* GetScalarOpacity();
-  vtkSetClampMacro(OpacityUnitDistance, double, 1e-6, 1e6);
-  vtkGetMacro(OpacityUnitDistance, double);
-  vtkSetMacro(ShadeVolume, bool);
-  vtkGetMacro(ShadeVolume, bool);
-  vtkBooleanMacro(ShadeVolume, bool);
-  vtkSetClampMacro(EarlyTermination, double, 0.01, 1.0);
-  vtkGetMacro(EarlyTermination, double);
+  vtkTubeMapSetGetClampMacro(OpacityUnitDistance, double, 1e-6, 1e6);
+  vtkTubeMapSetGetBooleanMacro(ShadeVolume);
+  vtkTubeMapSetGetClampMacro(EarlyTermination, double, 0.01, 1.0);
   // Shading gradient: a Sobel gradient (on, default: smooth shading of a smooth wall) or central
   // differences (off: VTK's volume mapper's own, cheaper on the GPU). The volume-mapper renderer
   // replaces the mapper's gradient by the same Sobel gradient when shading with 1D transfer
   // functions; with 2D ones it keeps the mapper's central differences.
-  vtkSetMacro(SobelGradient, bool);
-  vtkGetMacro(SobelGradient, bool);
-  vtkBooleanMacro(SobelGradient, bool);
-  vtkSetClampMacro(CurvatureRange, double, 0.0, 1e6);
-  vtkGetMacro(CurvatureRange, double);
-  vtkSetClampMacro(MaxOutsideFraction, double, 0.0, 1.0);
-  vtkGetMacro(MaxOutsideFraction, double);
+  vtkTubeMapSetGetBooleanMacro(SobelGradient);
+  vtkTubeMapSetGetClampMacro(CurvatureRange, double, 0.0, 1e6);
+  vtkTubeMapSetGetClampMacro(MaxOutsideFraction, double, 0.0, 1.0);
 
-  vtkSetMacro(GenerateHitPoints, bool);
-  vtkGetMacro(GenerateHitPoints, bool);
-  vtkBooleanMacro(GenerateHitPoints, bool);
-  vtkSetMacro(GenerateTriangleIds, bool);
-  vtkGetMacro(GenerateTriangleIds, bool);
-  vtkBooleanMacro(GenerateTriangleIds, bool);
+  vtkTubeMapSetGetBooleanMacro(GenerateHitPoints);
+  vtkTubeMapSetGetBooleanMacro(GenerateTriangleIds);
 
   vtkGetMacro(NumberOfMapPixels, vtkIdType);
   vtkGetMacro(NumberOfFallbackPixels, vtkIdType);

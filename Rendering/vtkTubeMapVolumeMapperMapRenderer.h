@@ -93,6 +93,7 @@
 #define vtkTubeMapVolumeMapperMapRenderer_h
 
 #include "tubemapRenderingModule.h"
+#include "vtkTubeMapSetGet.h"
 #include "vtkTubeMapMapRendererBase.h"
 
 #include <string>
@@ -103,9 +104,7 @@ class vtkTubeMapVolumeMapperInternals;
 class TUBEMAPRENDERING_EXPORT vtkTubeMapVolumeMapperMapRenderer : public vtkTubeMapMapRendererBase
 {
 public:
-  static vtkTubeMapVolumeMapperMapRenderer* New();
-  vtkTypeMacro(vtkTubeMapVolumeMapperMapRenderer, vtkTubeMapMapRendererBase);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapVolumeMapperMapRenderer, vtkTubeMapMapRendererBase);
 
   /// The volume property that drives the image. When none is set (default), one is built from
   /// the base class's parameters (SurfaceColor, lighting, WallValue; ColorTransferFunction,
@@ -117,10 +116,8 @@ public:
 
   /// Largest tile width (pixels) and band height (rows) rendered at once; progress is reported
   /// and abort checked after each band. Defaults 2048 and 256.
-  vtkSetClampMacro(TileSize, int, 16, 16384);
-  vtkGetMacro(TileSize, int);
-  vtkSetClampMacro(BandRows, int, 1, 16384);
-  vtkGetMacro(BandRows, int);
+  vtkTubeMapSetGetClampMacro(TileSize, int, 16, 16384);
+  vtkTubeMapSetGetClampMacro(BandRows, int, 1, 16384);
 
   /// True when the last run fell back to the CPU core (another VTK version, or the shader did
   /// not build); the warning names the reason.

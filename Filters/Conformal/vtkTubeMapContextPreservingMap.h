@@ -71,6 +71,7 @@
 #define vtkTubeMapContextPreservingMap_h
 
 #include "tubemapFiltersModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include "vtkTubeMapViewPlane.h"
 
@@ -81,9 +82,7 @@
 class TUBEMAPFILTERS_EXPORT vtkTubeMapContextPreservingMap : public vtkTubeMapGlobalFilter
 {
 public:
-  static vtkTubeMapContextPreservingMap* New();
-  vtkTypeMacro(vtkTubeMapContextPreservingMap, vtkTubeMapGlobalFilter);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapContextPreservingMap, vtkTubeMapGlobalFilter);
 
   vtkTubeMapViewPlaneProperties();
   enum Ports
@@ -96,15 +95,11 @@ public:
     TargetPort = 5,
     StagesPort = 6
   };
-  vtkSetMacro(Repair, bool);
-  vtkGetMacro(Repair, bool);
-  vtkBooleanMacro(Repair, bool);
+  vtkTubeMapSetGetBooleanMacro(Repair);
   // Edges longer than this x the median edge length are bisected before mapping (decimators'
   // needles distort the discrete conformal map; tubemapLongEdgeRefinement.h). 0 = off.
-  vtkSetClampMacro(RefineEdgesLongerThan, double, 0.0, 1e6);
-  vtkGetMacro(RefineEdgesLongerThan, double);
-  vtkSetClampMacro(TargetMinAngle, double, 0.0, 30.0);
-  vtkGetMacro(TargetMinAngle, double);
+  vtkTubeMapSetGetClampMacro(RefineEdgesLongerThan, double, 0.0, 1e6);
+  vtkTubeMapSetGetClampMacro(TargetMinAngle, double, 0.0, 30.0);
   // The boundary ribbon's half-width in radii, k in [1, pi] (1, the paper's, by default; pi:
   // the target's modulus about the surface rectangle's, a nearly conformal map). Not clamped:
   // a value outside [1, pi] is an error (vtkErrorMacro, empty outputs).

@@ -29,15 +29,14 @@
 #define vtkTubeMapHarmonicRectangleMap_h
 
 #include "tubemapFiltersModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include "vtkTubeMapGlobalFilter.h"
 
 class TUBEMAPFILTERS_EXPORT vtkTubeMapHarmonicRectangleMap : public vtkTubeMapGlobalFilter
 {
 public:
-  static vtkTubeMapHarmonicRectangleMap* New();
-  vtkTypeMacro(vtkTubeMapHarmonicRectangleMap, vtkTubeMapGlobalFilter);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapHarmonicRectangleMap, vtkTubeMapGlobalFilter);
 
   void SetSurfaceConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
 

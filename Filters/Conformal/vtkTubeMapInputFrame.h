@@ -23,19 +23,16 @@
 #define vtkTubeMapInputFrame_h
 
 #include "tubemapFiltersModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include "vtkTubeMapGlobalFilter.h"
 
 class TUBEMAPFILTERS_EXPORT vtkTubeMapInputFrame : public vtkTubeMapGlobalFilter
 {
 public:
-  static vtkTubeMapInputFrame* New();
-  vtkTypeMacro(vtkTubeMapInputFrame, vtkTubeMapGlobalFilter);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapInputFrame, vtkTubeMapGlobalFilter);
 
-  vtkSetMacro(CheckCenterlineUnits, bool);
-  vtkGetMacro(CheckCenterlineUnits, bool);
-  vtkBooleanMacro(CheckCenterlineUnits, bool);
+  vtkTubeMapSetGetBooleanMacro(CheckCenterlineUnits);
 
   void SetCenterlineConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
 

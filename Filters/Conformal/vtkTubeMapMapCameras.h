@@ -31,15 +31,14 @@
 #define vtkTubeMapMapCameras_h
 
 #include "tubemapFiltersModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include "vtkTubeMapGlobalFilter.h"
 
 class TUBEMAPFILTERS_EXPORT vtkTubeMapMapCameras : public vtkTubeMapGlobalFilter
 {
 public:
-  static vtkTubeMapMapCameras* New();
-  vtkTypeMacro(vtkTubeMapMapCameras, vtkTubeMapGlobalFilter);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapMapCameras, vtkTubeMapGlobalFilter);
 
   void SetSkeletonConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
   void SetBoundaryConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(2, o); }

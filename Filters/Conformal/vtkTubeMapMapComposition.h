@@ -33,22 +33,17 @@
 #define vtkTubeMapMapComposition_h
 
 #include "tubemapFiltersModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include "vtkTubeMapGlobalFilter.h"
 
 class TUBEMAPFILTERS_EXPORT vtkTubeMapMapComposition : public vtkTubeMapGlobalFilter
 {
 public:
-  static vtkTubeMapMapComposition* New();
-  vtkTypeMacro(vtkTubeMapMapComposition, vtkTubeMapGlobalFilter);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapMapComposition, vtkTubeMapGlobalFilter);
 
-  vtkSetMacro(RepairFolds, bool);
-  vtkGetMacro(RepairFolds, bool);
-  vtkBooleanMacro(RepairFolds, bool);
-  vtkSetMacro(FailOnFolds, bool);
-  vtkGetMacro(FailOnFolds, bool);
-  vtkBooleanMacro(FailOnFolds, bool);
+  vtkTubeMapSetGetBooleanMacro(RepairFolds);
+  vtkTubeMapSetGetBooleanMacro(FailOnFolds);
 
   void SetTargetConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
 

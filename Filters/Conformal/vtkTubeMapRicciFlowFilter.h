@@ -16,6 +16,7 @@
 #define vtkTubeMapRicciFlowFilter_h
 
 #include "tubemapFiltersModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include <vtkPolyDataAlgorithm.h>
 
@@ -24,15 +25,11 @@
 class TUBEMAPFILTERS_EXPORT vtkTubeMapRicciFlowFilter : public vtkPolyDataAlgorithm
 {
 public:
-  vtkTypeMacro(vtkTubeMapRicciFlowFilter, vtkPolyDataAlgorithm);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAbstractMacro(vtkTubeMapRicciFlowFilter, vtkPolyDataAlgorithm);
 
-  vtkSetStdStringFromCharMacro(Solver);
-  vtkGetCharFromStdStringMacro(Solver);
-  vtkSetClampMacro(Tolerance, double, 1e-14, 1.0);
-  vtkGetMacro(Tolerance, double);
-  vtkSetClampMacro(MaxIterations, int, 1, 100000);
-  vtkGetMacro(MaxIterations, int);
+  vtkTubeMapSetGetStringMacro(Solver);
+  vtkTubeMapSetGetClampMacro(Tolerance, double, 1e-14, 1.0);
+  vtkTubeMapSetGetClampMacro(MaxIterations, int, 1, 100000);
 
 protected:
   vtkTubeMapRicciFlowFilter();

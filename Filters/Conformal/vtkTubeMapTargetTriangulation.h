@@ -29,23 +29,18 @@
 #define vtkTubeMapTargetTriangulation_h
 
 #include "tubemapFiltersModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include "vtkTubeMapGlobalFilter.h"
 
 class TUBEMAPFILTERS_EXPORT vtkTubeMapTargetTriangulation : public vtkTubeMapGlobalFilter
 {
 public:
-  static vtkTubeMapTargetTriangulation* New();
-  vtkTypeMacro(vtkTubeMapTargetTriangulation, vtkTubeMapGlobalFilter);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapTargetTriangulation, vtkTubeMapGlobalFilter);
 
-  vtkSetClampMacro(MinAngle, double, 0.0, 34.0);
-  vtkGetMacro(MinAngle, double);
-  vtkSetClampMacro(EdgeFactor, double, 0.0, 1e6);
-  vtkGetMacro(EdgeFactor, double);
-  vtkSetMacro(SplitBoundary, bool);
-  vtkGetMacro(SplitBoundary, bool);
-  vtkBooleanMacro(SplitBoundary, bool);
+  vtkTubeMapSetGetClampMacro(MinAngle, double, 0.0, 34.0);
+  vtkTubeMapSetGetClampMacro(EdgeFactor, double, 0.0, 1e6);
+  vtkTubeMapSetGetBooleanMacro(SplitBoundary);
 
 protected:
   vtkTubeMapTargetTriangulation() = default;

@@ -36,31 +36,22 @@
 #define vtkTubeMapCenterlineExtraction_h
 
 #include "tubemapImagingModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include <vtkPolyDataAlgorithm.h>
 
 class TUBEMAPIMAGING_EXPORT vtkTubeMapCenterlineExtraction : public vtkPolyDataAlgorithm
 {
 public:
-  static vtkTubeMapCenterlineExtraction* New();
-  vtkTypeMacro(vtkTubeMapCenterlineExtraction, vtkPolyDataAlgorithm);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapCenterlineExtraction, vtkPolyDataAlgorithm);
 
-  vtkSetMacro(UseGivenEndpoints, bool);
-  vtkGetMacro(UseGivenEndpoints, bool);
-  vtkBooleanMacro(UseGivenEndpoints, bool);
-  vtkSetVector3Macro(StartPoint, double);
-  vtkGetVector3Macro(StartPoint, double);
-  vtkSetVector3Macro(EndPoint, double);
-  vtkGetVector3Macro(EndPoint, double);
-  vtkSetClampMacro(EndpointSearchRadius, double, 0.0, 1000.0);
-  vtkGetMacro(EndpointSearchRadius, double);
-  vtkSetClampMacro(PenaltyExponent, double, 0.01, 16.0);
-  vtkGetMacro(PenaltyExponent, double);
-  vtkSetClampMacro(SmoothingSigma, double, 0.0, 100.0);
-  vtkGetMacro(SmoothingSigma, double);
-  vtkSetClampMacro(PointSpacing, double, 0.01, 100.0);
-  vtkGetMacro(PointSpacing, double);
+  vtkTubeMapSetGetBooleanMacro(UseGivenEndpoints);
+  vtkTubeMapSetGetVector3Macro(StartPoint, double);
+  vtkTubeMapSetGetVector3Macro(EndPoint, double);
+  vtkTubeMapSetGetClampMacro(EndpointSearchRadius, double, 0.0, 1000.0);
+  vtkTubeMapSetGetClampMacro(PenaltyExponent, double, 0.01, 16.0);
+  vtkTubeMapSetGetClampMacro(SmoothingSigma, double, 0.0, 100.0);
+  vtkTubeMapSetGetClampMacro(PointSpacing, double, 0.01, 100.0);
 
 protected:
   vtkTubeMapCenterlineExtraction();

@@ -41,51 +41,30 @@
 #define vtkTubeMapLumenSegmentation_h
 
 #include "tubemapImagingModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include <vtkImageAlgorithm.h>
 
 class TUBEMAPIMAGING_EXPORT vtkTubeMapLumenSegmentation : public vtkImageAlgorithm
 {
 public:
-  static vtkTubeMapLumenSegmentation* New();
-  vtkTypeMacro(vtkTubeMapLumenSegmentation, vtkImageAlgorithm);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapLumenSegmentation, vtkImageAlgorithm);
 
-  vtkSetMacro(AirThreshold, double);
-  vtkGetMacro(AirThreshold, double);
-  vtkSetMacro(Connectivity, int);
-  vtkGetMacro(Connectivity, int);
-  vtkSetMacro(RemoveOutsideAir, bool);
-  vtkGetMacro(RemoveOutsideAir, bool);
-  vtkBooleanMacro(RemoveOutsideAir, bool);
-  vtkSetMacro(RemoveLungs, bool);
-  vtkGetMacro(RemoveLungs, bool);
-  vtkBooleanMacro(RemoveLungs, bool);
-  vtkSetMacro(LungMeanHU, double);
-  vtkGetMacro(LungMeanHU, double);
-  vtkSetMacro(TaggedFluid, bool);
-  vtkGetMacro(TaggedFluid, bool);
-  vtkBooleanMacro(TaggedFluid, bool);
-  vtkSetMacro(FluidThreshold, double);
-  vtkGetMacro(FluidThreshold, double);
-  vtkSetClampMacro(FluidBand, int, 0, 16);
-  vtkGetMacro(FluidBand, int);
-  vtkSetClampMacro(MinLumenVolume, double, 0.0, 1e12);
-  vtkGetMacro(MinLumenVolume, double);
-  vtkSetMacro(UseSeedPoint, bool);
-  vtkGetMacro(UseSeedPoint, bool);
-  vtkBooleanMacro(UseSeedPoint, bool);
-  vtkSetVector3Macro(SeedPoint, double);
-  vtkGetVector3Macro(SeedPoint, double);
-  vtkSetClampMacro(SeedSearchRadius, double, 0.0, 1000.0);
-  vtkGetMacro(SeedSearchRadius, double);
-  vtkSetMacro(GrowthThreshold, double);
-  vtkGetMacro(GrowthThreshold, double);
-  vtkSetClampMacro(GrowthIterations, int, 0, 16);
-  vtkGetMacro(GrowthIterations, int);
-  vtkSetMacro(FillHoles, bool);
-  vtkGetMacro(FillHoles, bool);
-  vtkBooleanMacro(FillHoles, bool);
+  vtkTubeMapSetGetMacro(AirThreshold, double);
+  vtkTubeMapSetGetMacro(Connectivity, int);
+  vtkTubeMapSetGetBooleanMacro(RemoveOutsideAir);
+  vtkTubeMapSetGetBooleanMacro(RemoveLungs);
+  vtkTubeMapSetGetMacro(LungMeanHU, double);
+  vtkTubeMapSetGetBooleanMacro(TaggedFluid);
+  vtkTubeMapSetGetMacro(FluidThreshold, double);
+  vtkTubeMapSetGetClampMacro(FluidBand, int, 0, 16);
+  vtkTubeMapSetGetClampMacro(MinLumenVolume, double, 0.0, 1e12);
+  vtkTubeMapSetGetBooleanMacro(UseSeedPoint);
+  vtkTubeMapSetGetVector3Macro(SeedPoint, double);
+  vtkTubeMapSetGetClampMacro(SeedSearchRadius, double, 0.0, 1000.0);
+  vtkTubeMapSetGetMacro(GrowthThreshold, double);
+  vtkTubeMapSetGetClampMacro(GrowthIterations, int, 0, 16);
+  vtkTubeMapSetGetBooleanMacro(FillHoles);
 
 protected:
   vtkTubeMapLumenSegmentation();

@@ -55,15 +55,14 @@
 #define vtkTubeMapLumenSurface_h
 
 #include "tubemapImagingModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include <vtkPolyDataAlgorithm.h>
 
 class TUBEMAPIMAGING_EXPORT vtkTubeMapLumenSurface : public vtkPolyDataAlgorithm
 {
 public:
-  static vtkTubeMapLumenSurface* New();
-  vtkTypeMacro(vtkTubeMapLumenSurface, vtkPolyDataAlgorithm);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapLumenSurface, vtkPolyDataAlgorithm);
 
   enum IsosurfaceSources
   {
@@ -79,28 +78,16 @@ public:
   /// The CT for IsosurfaceSource = CT (optional port 1).
   void SetVolumeConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
-  vtkSetClampMacro(IsosurfaceSource, int, Mask, CT);
-  vtkGetMacro(IsosurfaceSource, int);
-  vtkSetClampMacro(MaskSmoothing, double, 0.0, 10.0);
-  vtkGetMacro(MaskSmoothing, double);
-  vtkSetMacro(WallValue, double);
-  vtkGetMacro(WallValue, double);
-  vtkSetClampMacro(SmoothingIterations, int, 0, 1000);
-  vtkGetMacro(SmoothingIterations, int);
-  vtkSetClampMacro(PassBand, double, 0.001, 2.0);
-  vtkGetMacro(PassBand, double);
-  vtkSetClampMacro(TargetFaces, vtkIdType, 0, VTK_ID_MAX);
-  vtkGetMacro(TargetFaces, vtkIdType);
-  vtkSetClampMacro(TargetFraction, double, 0.0001, 1.0);
-  vtkGetMacro(TargetFraction, double);
-  vtkSetMacro(RepairTopology, bool);
-  vtkGetMacro(RepairTopology, bool);
-  vtkBooleanMacro(RepairTopology, bool);
-  vtkSetClampMacro(DecimationMethod, int, TubeMapQuadric, VTKQuadric);
-  vtkGetMacro(DecimationMethod, int);
-  vtkSetMacro(SmoothBeforeDecimation, bool);
-  vtkGetMacro(SmoothBeforeDecimation, bool);
-  vtkBooleanMacro(SmoothBeforeDecimation, bool);
+  vtkTubeMapSetGetClampMacro(IsosurfaceSource, int, Mask, CT);
+  vtkTubeMapSetGetClampMacro(MaskSmoothing, double, 0.0, 10.0);
+  vtkTubeMapSetGetMacro(WallValue, double);
+  vtkTubeMapSetGetClampMacro(SmoothingIterations, int, 0, 1000);
+  vtkTubeMapSetGetClampMacro(PassBand, double, 0.001, 2.0);
+  vtkTubeMapSetGetClampMacro(TargetFaces, vtkIdType, 0, VTK_ID_MAX);
+  vtkTubeMapSetGetClampMacro(TargetFraction, double, 0.0001, 1.0);
+  vtkTubeMapSetGetBooleanMacro(RepairTopology);
+  vtkTubeMapSetGetClampMacro(DecimationMethod, int, TubeMapQuadric, VTKQuadric);
+  vtkTubeMapSetGetBooleanMacro(SmoothBeforeDecimation);
 
 protected:
   vtkTubeMapLumenSurface();

@@ -46,6 +46,7 @@
 #define vtkTubeMapMapNavigation_h
 
 #include "tubemapFiltersModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include "vtkTubeMapGlobalFilter.h"
 
@@ -54,9 +55,7 @@
 class TUBEMAPFILTERS_EXPORT vtkTubeMapMapNavigation : public vtkTubeMapGlobalFilter
 {
 public:
-  static vtkTubeMapMapNavigation* New();
-  vtkTypeMacro(vtkTubeMapMapNavigation, vtkTubeMapGlobalFilter);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapMapNavigation, vtkTubeMapGlobalFilter);
 
   enum Modes
   {
@@ -64,18 +63,14 @@ public:
     RayToMap = 1,
     MapToSurface = 2
   };
-  vtkSetClampMacro(Mode, int, SurfaceToMap, MapToSurface);
-  vtkGetMacro(Mode, int);
+  vtkTubeMapSetGetClampMacro(Mode, int, SurfaceToMap, MapToSurface);
   void SetModeToSurfaceToMap() { this->SetMode(SurfaceToMap); }
   void SetModeToRayToMap() { this->SetMode(RayToMap); }
   void SetModeToMapToSurface() { this->SetMode(MapToSurface); }
 
-  vtkSetClampMacro(MapSnapDistance, double, 0.0, 1e6);
-  vtkGetMacro(MapSnapDistance, double);
-  vtkSetClampMacro(MaxSurfaceDistance, double, 0.0, 1e12);
-  vtkGetMacro(MaxSurfaceDistance, double);
-  vtkSetStdStringFromCharMacro(RayDirectionArrayName);
-  vtkGetCharFromStdStringMacro(RayDirectionArrayName);
+  vtkTubeMapSetGetClampMacro(MapSnapDistance, double, 0.0, 1e6);
+  vtkTubeMapSetGetClampMacro(MaxSurfaceDistance, double, 0.0, 1e12);
+  vtkTubeMapSetGetStringMacro(RayDirectionArrayName);
 
   /// The map (port 0) and the points (port 1).
   void SetMapConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(0, o); }

@@ -17,14 +17,14 @@
 #define vtkTubeMapSkeletonFilter_h
 
 #include "tubemapFiltersModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include <vtkPolyDataAlgorithm.h>
 
 class TUBEMAPFILTERS_EXPORT vtkTubeMapSkeletonFilter : public vtkPolyDataAlgorithm
 {
 public:
-  vtkTypeMacro(vtkTubeMapSkeletonFilter, vtkPolyDataAlgorithm);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAbstractMacro(vtkTubeMapSkeletonFilter, vtkPolyDataAlgorithm);
 
 protected:
   vtkTubeMapSkeletonFilter();

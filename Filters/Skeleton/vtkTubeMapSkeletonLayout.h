@@ -28,6 +28,7 @@
 #define vtkTubeMapSkeletonLayout_h
 
 #include "tubemapFiltersModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include "vtkTubeMapViewPlane.h"
 
@@ -36,21 +37,13 @@
 class TUBEMAPFILTERS_EXPORT vtkTubeMapSkeletonLayout : public vtkTubeMapGlobalFilter
 {
 public:
-  static vtkTubeMapSkeletonLayout* New();
-  vtkTypeMacro(vtkTubeMapSkeletonLayout, vtkTubeMapGlobalFilter);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapSkeletonLayout, vtkTubeMapGlobalFilter);
 
   vtkTubeMapViewPlaneProperties();
-  vtkSetClampMacro(Spacing, double, 1e-6, 1e6);
-  vtkGetMacro(Spacing, double);
-  vtkSetMacro(SpaceSections, bool);
-  vtkGetMacro(SpaceSections, bool);
-  vtkBooleanMacro(SpaceSections, bool);
-  vtkSetMacro(RestoreLength, bool);
-  vtkGetMacro(RestoreLength, bool);
-  vtkBooleanMacro(RestoreLength, bool);
-  vtkSetMacro(RibbonWidthFactor, double);
-  vtkGetMacro(RibbonWidthFactor, double);
+  vtkTubeMapSetGetClampMacro(Spacing, double, 1e-6, 1e6);
+  vtkTubeMapSetGetBooleanMacro(SpaceSections);
+  vtkTubeMapSetGetBooleanMacro(RestoreLength);
+  vtkTubeMapSetGetMacro(RibbonWidthFactor, double);
 
   void SetViewSourceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 

@@ -25,15 +25,14 @@
 #ifndef vtkTubeMapSkeletonProjection_h
 #define vtkTubeMapSkeletonProjection_h
 
+#include "vtkTubeMapSetGet.h"
 #include "vtkTubeMapSkeletonFilter.h"
 #include "vtkTubeMapViewPlane.h"
 
 class TUBEMAPFILTERS_EXPORT vtkTubeMapSkeletonProjection : public vtkTubeMapSkeletonFilter
 {
 public:
-  static vtkTubeMapSkeletonProjection* New();
-  vtkTypeMacro(vtkTubeMapSkeletonProjection, vtkTubeMapSkeletonFilter);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapSkeletonProjection, vtkTubeMapSkeletonFilter);
 
   vtkTubeMapViewPlaneProperties();
 

@@ -15,17 +15,15 @@
 #ifndef vtkTubeMapSkeletonResampling_h
 #define vtkTubeMapSkeletonResampling_h
 
+#include "vtkTubeMapSetGet.h"
 #include "vtkTubeMapSkeletonFilter.h"
 
 class TUBEMAPFILTERS_EXPORT vtkTubeMapSkeletonResampling : public vtkTubeMapSkeletonFilter
 {
 public:
-  static vtkTubeMapSkeletonResampling* New();
-  vtkTypeMacro(vtkTubeMapSkeletonResampling, vtkTubeMapSkeletonFilter);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapSkeletonResampling, vtkTubeMapSkeletonFilter);
 
-  vtkSetClampMacro(Spacing, double, 1e-6, 1e6);
-  vtkGetMacro(Spacing, double);
+  vtkTubeMapSetGetClampMacro(Spacing, double, 1e-6, 1e6);
 
 protected:
   vtkTubeMapSkeletonResampling() = default;

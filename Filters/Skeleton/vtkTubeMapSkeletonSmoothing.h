@@ -12,26 +12,22 @@
 #ifndef vtkTubeMapSkeletonSmoothing_h
 #define vtkTubeMapSkeletonSmoothing_h
 
+#include "vtkTubeMapSetGet.h"
 #include "vtkTubeMapSkeletonFilter.h"
 
 class TUBEMAPFILTERS_EXPORT vtkTubeMapSkeletonSmoothing : public vtkTubeMapSkeletonFilter
 {
 public:
-  static vtkTubeMapSkeletonSmoothing* New();
-  vtkTypeMacro(vtkTubeMapSkeletonSmoothing, vtkTubeMapSkeletonFilter);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapSkeletonSmoothing, vtkTubeMapSkeletonFilter);
 
   enum Methods
   {
     Laplacian = 0,
     Taubin = 1
   };
-  vtkSetClampMacro(Iterations, int, 0, 100000);
-  vtkGetMacro(Iterations, int);
-  vtkSetClampMacro(Factor, double, 1e-6, 1.0);
-  vtkGetMacro(Factor, double);
-  vtkSetClampMacro(Method, int, Laplacian, Taubin);
-  vtkGetMacro(Method, int);
+  vtkTubeMapSetGetClampMacro(Iterations, int, 0, 100000);
+  vtkTubeMapSetGetClampMacro(Factor, double, 1e-6, 1.0);
+  vtkTubeMapSetGetClampMacro(Method, int, Laplacian, Taubin);
 
 protected:
   vtkTubeMapSkeletonSmoothing() = default;

@@ -16,21 +16,17 @@
 #ifndef vtkTubeMapSkeletonSpacing_h
 #define vtkTubeMapSkeletonSpacing_h
 
+#include "vtkTubeMapSetGet.h"
 #include "vtkTubeMapSkeletonFilter.h"
 
 class TUBEMAPFILTERS_EXPORT vtkTubeMapSkeletonSpacing : public vtkTubeMapSkeletonFilter
 {
 public:
-  static vtkTubeMapSkeletonSpacing* New();
-  vtkTypeMacro(vtkTubeMapSkeletonSpacing, vtkTubeMapSkeletonFilter);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapSkeletonSpacing, vtkTubeMapSkeletonFilter);
 
-  vtkSetClampMacro(RadiusScale, double, 0.0, 100.0);
-  vtkGetMacro(RadiusScale, double);
-  vtkSetClampMacro(DefaultRadius, double, 0.0, 1e6);
-  vtkGetMacro(DefaultRadius, double);
-  vtkSetClampMacro(MaxPasses, int, 0, 100000);
-  vtkGetMacro(MaxPasses, int);
+  vtkTubeMapSetGetClampMacro(RadiusScale, double, 0.0, 100.0);
+  vtkTubeMapSetGetClampMacro(DefaultRadius, double, 0.0, 1e6);
+  vtkTubeMapSetGetClampMacro(MaxPasses, int, 0, 100000);
 
 protected:
   vtkTubeMapSkeletonSpacing() = default;

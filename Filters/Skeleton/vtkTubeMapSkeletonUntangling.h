@@ -20,20 +20,16 @@
 #ifndef vtkTubeMapSkeletonUntangling_h
 #define vtkTubeMapSkeletonUntangling_h
 
+#include "vtkTubeMapSetGet.h"
 #include "vtkTubeMapSkeletonFilter.h"
 
 class TUBEMAPFILTERS_EXPORT vtkTubeMapSkeletonUntangling : public vtkTubeMapSkeletonFilter
 {
 public:
-  static vtkTubeMapSkeletonUntangling* New();
-  vtkTypeMacro(vtkTubeMapSkeletonUntangling, vtkTubeMapSkeletonFilter);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapSkeletonUntangling, vtkTubeMapSkeletonFilter);
 
-  vtkSetClampMacro(MaxIterations, vtkIdType, 0, VTK_ID_MAX);
-  vtkGetMacro(MaxIterations, vtkIdType);
-  vtkSetMacro(Fallback, bool);
-  vtkGetMacro(Fallback, bool);
-  vtkBooleanMacro(Fallback, bool);
+  vtkTubeMapSetGetClampMacro(MaxIterations, vtkIdType, 0, VTK_ID_MAX);
+  vtkTubeMapSetGetBooleanMacro(Fallback);
 
 protected:
   vtkTubeMapSkeletonUntangling() = default;

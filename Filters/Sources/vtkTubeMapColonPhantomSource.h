@@ -38,6 +38,7 @@
 #define vtkTubeMapColonPhantomSource_h
 
 #include "tubemapFiltersModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include <vtkPolyDataAlgorithm.h>
 
@@ -49,9 +50,7 @@ class vtkImageData;
 class TUBEMAPFILTERS_EXPORT vtkTubeMapColonPhantomSource : public vtkPolyDataAlgorithm
 {
 public:
-  static vtkTubeMapColonPhantomSource* New();
-  vtkTypeMacro(vtkTubeMapColonPhantomSource, vtkPolyDataAlgorithm);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapColonPhantomSource, vtkPolyDataAlgorithm);
 
   enum Ports
   {
@@ -61,32 +60,22 @@ public:
     VolumePort = 3
   };
 
-  vtkSetMacro(Seed, unsigned int);
-  vtkGetMacro(Seed, unsigned int);
+  vtkTubeMapSetGetMacro(Seed, unsigned int);
 
   void AddPolypDiameter(double diameter);
   void RemoveAllPolypDiameters();
   int GetNumberOfPolypDiameters() { return static_cast<int>(this->PolypDiameters.size()); }
   double GetPolypDiameter(int i);
 
-  vtkSetClampMacro(RingSpacing, double, 0.1, 20.0);
-  vtkGetMacro(RingSpacing, double);
-  vtkSetClampMacro(VerticesPerRing, int, 8, 4096);
-  vtkGetMacro(VerticesPerRing, int);
+  vtkTubeMapSetGetClampMacro(RingSpacing, double, 0.1, 20.0);
+  vtkTubeMapSetGetClampMacro(VerticesPerRing, int, 8, 4096);
 
-  vtkSetMacro(GenerateVolume, bool);
-  vtkGetMacro(GenerateVolume, bool);
-  vtkBooleanMacro(GenerateVolume, bool);
-  vtkSetClampMacro(VolumeSpacing, double, 0.1, 10.0);
-  vtkGetMacro(VolumeSpacing, double);
-  vtkSetClampMacro(VolumeMargin, double, 0.0, 200.0);
-  vtkGetMacro(VolumeMargin, double);
-  vtkSetClampMacro(NoiseSigma, double, 0.0, 1000.0);
-  vtkGetMacro(NoiseSigma, double);
-  vtkSetStdStringFromCharMacro(PatientPosition);
-  vtkGetCharFromStdStringMacro(PatientPosition);
-  vtkSetClampMacro(ObliqueAngle, double, -89.0, 89.0);
-  vtkGetMacro(ObliqueAngle, double);
+  vtkTubeMapSetGetBooleanMacro(GenerateVolume);
+  vtkTubeMapSetGetClampMacro(VolumeSpacing, double, 0.1, 10.0);
+  vtkTubeMapSetGetClampMacro(VolumeMargin, double, 0.0, 200.0);
+  vtkTubeMapSetGetClampMacro(NoiseSigma, double, 0.0, 1000.0);
+  vtkTubeMapSetGetStringMacro(PatientPosition);
+  vtkTubeMapSetGetClampMacro(ObliqueAngle, double, -89.0, 89.0);
 
   /// Convenience for the outputs' types.
   vtkPolyData* GetSurface() { return this->GetOutput(SurfacePort); }

@@ -47,27 +47,21 @@
 #define vtkTubeMapBoundaryPlacement_h
 
 #include "tubemapFiltersModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include <vtkPolyDataAlgorithm.h>
 
 class TUBEMAPFILTERS_EXPORT vtkTubeMapBoundaryPlacement : public vtkPolyDataAlgorithm
 {
 public:
-  static vtkTubeMapBoundaryPlacement* New();
-  vtkTypeMacro(vtkTubeMapBoundaryPlacement, vtkPolyDataAlgorithm);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapBoundaryPlacement, vtkPolyDataAlgorithm);
 
-  vtkSetClampMacro(RadiusMethod, int, 0, 1);
-  vtkGetMacro(RadiusMethod, int);
-  vtkSetClampMacro(SmoothingIterations, int, 0, 10000);
-  vtkGetMacro(SmoothingIterations, int);
-  vtkSetClampMacro(CorrespondenceSmoothingSegments, double, 0.0, 1000.0);
-  vtkGetMacro(CorrespondenceSmoothingSegments, double);
-  vtkSetClampMacro(Clearance, double, 0.01, 1.0);
-  vtkGetMacro(Clearance, double);
+  vtkTubeMapSetGetClampMacro(RadiusMethod, int, 0, 1);
+  vtkTubeMapSetGetClampMacro(SmoothingIterations, int, 0, 10000);
+  vtkTubeMapSetGetClampMacro(CorrespondenceSmoothingSegments, double, 0.0, 1000.0);
+  vtkTubeMapSetGetClampMacro(Clearance, double, 0.01, 1.0);
   // Not clamped: a value outside [1, pi] is an error, not silently another map.
-  vtkSetMacro(RibbonWidthFactor, double);
-  vtkGetMacro(RibbonWidthFactor, double);
+  vtkTubeMapSetGetMacro(RibbonWidthFactor, double);
 
   void SetCenterline3DConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
   void SetSkeleton2DConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(2, o); }

@@ -26,15 +26,14 @@
 #define vtkTubeMapCenterlineFit_h
 
 #include "tubemapFiltersModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include "vtkTubeMapGlobalFilter.h"
 
 class TUBEMAPFILTERS_EXPORT vtkTubeMapCenterlineFit : public vtkTubeMapGlobalFilter
 {
 public:
-  static vtkTubeMapCenterlineFit* New();
-  vtkTypeMacro(vtkTubeMapCenterlineFit, vtkTubeMapGlobalFilter);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapCenterlineFit, vtkTubeMapGlobalFilter);
 
   void SetCenterlineConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
 

@@ -24,19 +24,16 @@
 #define vtkTubeMapCenterlineRadius_h
 
 #include "tubemapFiltersModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include "vtkTubeMapGlobalFilter.h"
 
 class TUBEMAPFILTERS_EXPORT vtkTubeMapCenterlineRadius : public vtkTubeMapGlobalFilter
 {
 public:
-  static vtkTubeMapCenterlineRadius* New();
-  vtkTypeMacro(vtkTubeMapCenterlineRadius, vtkTubeMapGlobalFilter);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapCenterlineRadius, vtkTubeMapGlobalFilter);
 
-  vtkSetMacro(KeepGivenRadius, bool);
-  vtkGetMacro(KeepGivenRadius, bool);
-  vtkBooleanMacro(KeepGivenRadius, bool);
+  vtkTubeMapSetGetBooleanMacro(KeepGivenRadius);
 
   void SetCenterlineConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
 

@@ -23,18 +23,16 @@
 #define vtkTubeMapLongEdgeRefinement_h
 
 #include "tubemapFiltersModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include "vtkTubeMapGlobalFilter.h"
 
 class TUBEMAPFILTERS_EXPORT vtkTubeMapLongEdgeRefinement : public vtkTubeMapGlobalFilter
 {
 public:
-  static vtkTubeMapLongEdgeRefinement* New();
-  vtkTypeMacro(vtkTubeMapLongEdgeRefinement, vtkTubeMapGlobalFilter);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapLongEdgeRefinement, vtkTubeMapGlobalFilter);
 
-  vtkSetClampMacro(MaxEdgeFactor, double, 0.0, 1e6);
-  vtkGetMacro(MaxEdgeFactor, double);
+  vtkTubeMapSetGetClampMacro(MaxEdgeFactor, double, 0.0, 1e6);
 
 protected:
   vtkTubeMapLongEdgeRefinement() = default;

@@ -28,27 +28,19 @@
 #define vtkTubeMapMeshValidation_h
 
 #include "tubemapFiltersModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include "vtkTubeMapGlobalFilter.h"
 
 class TUBEMAPFILTERS_EXPORT vtkTubeMapMeshValidation : public vtkTubeMapGlobalFilter
 {
 public:
-  static vtkTubeMapMeshValidation* New();
-  vtkTypeMacro(vtkTubeMapMeshValidation, vtkTubeMapGlobalFilter);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapMeshValidation, vtkTubeMapGlobalFilter);
 
-  vtkSetClampMacro(MergeTolerance, double, 0.0, 0.1);
-  vtkGetMacro(MergeTolerance, double);
-  vtkSetMacro(FailOnProblems, bool);
-  vtkGetMacro(FailOnProblems, bool);
-  vtkBooleanMacro(FailOnProblems, bool);
-  vtkSetMacro(RequireGenusZero, bool);
-  vtkGetMacro(RequireGenusZero, bool);
-  vtkBooleanMacro(RequireGenusZero, bool);
-  vtkSetMacro(RepairNonManifold, bool);
-  vtkGetMacro(RepairNonManifold, bool);
-  vtkBooleanMacro(RepairNonManifold, bool);
+  vtkTubeMapSetGetClampMacro(MergeTolerance, double, 0.0, 0.1);
+  vtkTubeMapSetGetBooleanMacro(FailOnProblems);
+  vtkTubeMapSetGetBooleanMacro(RequireGenusZero);
+  vtkTubeMapSetGetBooleanMacro(RepairNonManifold);
 
 protected:
   vtkTubeMapMeshValidation() : vtkTubeMapGlobalFilter(1, 1, false) {}

@@ -28,20 +28,17 @@
 #define vtkTubeMapSkeletalCorrespondence_h
 
 #include "tubemapFiltersModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include "vtkTubeMapGlobalFilter.h"
 
 class TUBEMAPFILTERS_EXPORT vtkTubeMapSkeletalCorrespondence : public vtkTubeMapGlobalFilter
 {
 public:
-  static vtkTubeMapSkeletalCorrespondence* New();
-  vtkTypeMacro(vtkTubeMapSkeletalCorrespondence, vtkTubeMapGlobalFilter);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapSkeletalCorrespondence, vtkTubeMapGlobalFilter);
 
-  vtkSetClampMacro(SmoothingIterations, int, 0, 10000);
-  vtkGetMacro(SmoothingIterations, int);
-  vtkSetClampMacro(SmoothingSegments, double, 0.0, 1000.0);
-  vtkGetMacro(SmoothingSegments, double);
+  vtkTubeMapSetGetClampMacro(SmoothingIterations, int, 0, 10000);
+  vtkTubeMapSetGetClampMacro(SmoothingSegments, double, 0.0, 1000.0);
 
   void SetCenterline3DConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
 

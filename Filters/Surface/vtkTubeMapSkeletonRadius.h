@@ -29,22 +29,18 @@
 #define vtkTubeMapSkeletonRadius_h
 
 #include "tubemapFiltersModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include "vtkTubeMapGlobalFilter.h"
 
 class TUBEMAPFILTERS_EXPORT vtkTubeMapSkeletonRadius : public vtkTubeMapGlobalFilter
 {
 public:
-  static vtkTubeMapSkeletonRadius* New();
-  vtkTypeMacro(vtkTubeMapSkeletonRadius, vtkTubeMapGlobalFilter);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapSkeletonRadius, vtkTubeMapGlobalFilter);
 
-  vtkSetClampMacro(RadiusMethod, int, 0, 1);
-  vtkGetMacro(RadiusMethod, int);
-  vtkSetClampMacro(SmoothingIterations, int, 0, 10000);
-  vtkGetMacro(SmoothingIterations, int);
-  vtkSetClampMacro(SlabHalfWidth, double, 0.0, 1e6);
-  vtkGetMacro(SlabHalfWidth, double);
+  vtkTubeMapSetGetClampMacro(RadiusMethod, int, 0, 1);
+  vtkTubeMapSetGetClampMacro(SmoothingIterations, int, 0, 10000);
+  vtkTubeMapSetGetClampMacro(SlabHalfWidth, double, 0.0, 1e6);
 
   void SetCenterline3DConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
 

@@ -22,19 +22,16 @@
 #define vtkTubeMapSurfaceSlicing_h
 
 #include "tubemapFiltersModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include "vtkTubeMapGlobalFilter.h"
 
 class TUBEMAPFILTERS_EXPORT vtkTubeMapSurfaceSlicing : public vtkTubeMapGlobalFilter
 {
 public:
-  static vtkTubeMapSurfaceSlicing* New();
-  vtkTypeMacro(vtkTubeMapSurfaceSlicing, vtkTubeMapGlobalFilter);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapSurfaceSlicing, vtkTubeMapGlobalFilter);
 
-  vtkSetMacro(TargetFarthest, bool);
-  vtkGetMacro(TargetFarthest, bool);
-  vtkBooleanMacro(TargetFarthest, bool);
+  vtkTubeMapSetGetBooleanMacro(TargetFarthest);
 
   void SetCenterlineConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 

@@ -18,18 +18,16 @@
 #define vtkTubeMapTopologyRepair_h
 
 #include "tubemapFiltersModule.h"
+#include "vtkTubeMapSetGet.h"
 
 #include "vtkTubeMapGlobalFilter.h"
 
 class TUBEMAPFILTERS_EXPORT vtkTubeMapTopologyRepair : public vtkTubeMapGlobalFilter
 {
 public:
-  static vtkTubeMapTopologyRepair* New();
-  vtkTypeMacro(vtkTubeMapTopologyRepair, vtkTubeMapGlobalFilter);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapTopologyRepair, vtkTubeMapGlobalFilter);
 
-  vtkSetClampMacro(MaxHandles, vtkIdType, 0, 100000);
-  vtkGetMacro(MaxHandles, vtkIdType);
+  vtkTubeMapSetGetClampMacro(MaxHandles, vtkIdType, 0, 100000);
 
 protected:
   vtkTubeMapTopologyRepair() : vtkTubeMapGlobalFilter(1, 1, false) {}

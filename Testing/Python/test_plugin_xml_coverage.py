@@ -27,6 +27,7 @@ EXCLUDED = {
     "vtkTubeMapOpenGLContext": "private helper: the GPU renderers' OpenGL context (no class)",
     # Shared declarations, not algorithms.
     "vtkTubeMapViewPlane": "the ViewModes enum and view-plane property macros of the skeleton filters",
+    "vtkTubeMapSetGet": "the declaration macros of every class (New/type/PrintSelf, accessors)",
     # Abstract bases: their concrete subclasses are exposed.
     "vtkTubeMapSkeletonFilter": "abstract base of the skeleton step filters",
     "vtkTubeMapGlobalFilter": "abstract base of the step filters with a global method",
