@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The property lines of every TubeMap PrintSelf ("<indent>Name: value"), written once.
+// The property lines of every TubeMap PrintSelf ("<indent>Name: value"), written once, and the
+// .cxx side of vtkTubeMapSetGet.h's class opening: vtkTubeMapDefineAlgorithmMacro.
 //
 // Private to TubeMap's modules (not wrapped, not installed); header-only and VTK-core only, so
 // that IO and Rendering can use it as well as the filters.
@@ -7,7 +8,9 @@
 #define vtkTubeMapPrintProperties_h
 
 #include <vtkIndent.h>
+#include <vtkObjectFactory.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <ostream>
 #include <sstream>
@@ -46,12 +49,14 @@ void PrintValue(std::ostream& os, const std::vector<T>& values)
 }
 
 // Prints "<indent>Name: value\n" for each value; `names` lists the properties' names separated
-// by spaces, in the order of `values`, e.g.
+// by spaces or commas, in the order of `values`, e.g.
 //   PrintProperties(os, indent, "Iterations Factor", this->Iterations, this->Factor);
 template <class... Values>
 void PrintProperties(std::ostream& os, vtkIndent indent, const char* names, const Values&... values)
 {
-  std::istringstream list(names);
+  std::string spaced(names);
+  std::replace(spaced.begin(), spaced.end(), ',', ' ');
+  std::istringstream list(spaced);
   std::string name;
   auto line = [&](const auto& value) {
     list >> name;
@@ -63,5 +68,22 @@ void PrintProperties(std::ostream& os, vtkIndent indent, const char* names, cons
 }
 }
 }
+
+// The definitions that go with vtkTubeMapSetGet.h's vtkTubeMapDeclareAbstractMacro and
+// vtkTubeMapDeclareAlgorithmMacro: PrintSelf prints the superclass's lines, then
+// "<indent>Name: value" for each member listed (one or more, by name: RadiusMethod, not
+// this->RadiusMethod); vtkTubeMapDefineAlgorithmMacro adds New() (vtkStandardNewMacro), e.g.
+//   vtkTubeMapDefineAlgorithmMacro(vtkTubeMapSkeletonRadius, RadiusMethod, SmoothingIterations);
+// A class whose PrintSelf prints anything else writes it out instead.
+#define vtkTubeMapDefinePrintSelfMacro(thisClass, ...)                                             \
+  void thisClass::PrintSelf(ostream& os, vtkIndent indent)                                         \
+  {                                                                                                \
+    this->Superclass::PrintSelf(os, indent);                                                       \
+    ::tubemap::vtkbridge::PrintProperties(os, indent, #__VA_ARGS__, __VA_ARGS__);                  \
+  }
+
+#define vtkTubeMapDefineAlgorithmMacro(thisClass, ...)                                             \
+  vtkStandardNewMacro(thisClass);                                                                  \
+  vtkTubeMapDefinePrintSelfMacro(thisClass, __VA_ARGS__)
 
 #endif

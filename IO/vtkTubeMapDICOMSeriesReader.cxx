@@ -42,7 +42,8 @@
 #include <utility>
 #include <vector>
 
-vtkStandardNewMacro(vtkTubeMapDICOMSeriesReader);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapDICOMSeriesReader, DirectoryName, SeriesInstanceUID,
+  RequireCT, GantryTilt);
 
 using tubemap::ScanDICOMFile;
 using FileScan = tubemap::DICOMFileScan;
@@ -783,12 +784,4 @@ int vtkTubeMapDICOMSeriesReader::RequestData(
   }
   output->ShallowCopy(this->Cache);
   return 1;
-}
-
-void vtkTubeMapDICOMSeriesReader::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  tubemap::vtkbridge::PrintProperties(os, indent,
-    "DirectoryName SeriesInstanceUID RequireCT GantryTilt",
-    this->DirectoryName, this->SeriesInstanceUID, this->RequireCT, this->GantryTilt);
 }

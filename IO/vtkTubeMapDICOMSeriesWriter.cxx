@@ -24,7 +24,8 @@
 #include <sys/stat.h>
 #include <vector>
 
-vtkStandardNewMacro(vtkTubeMapDICOMSeriesWriter);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapDICOMSeriesWriter, DirectoryName, PatientPosition,
+  SeriesDescription, UIDSeed);
 
 namespace
 {
@@ -226,12 +227,4 @@ void vtkTubeMapDICOMSeriesWriter::WriteData()
   }
   this->WrittenSeriesUID = seriesUID;
   this->UpdateProgress(1.0);
-}
-
-void vtkTubeMapDICOMSeriesWriter::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  tubemap::vtkbridge::PrintProperties(os, indent,
-    "DirectoryName PatientPosition SeriesDescription UIDSeed",
-    this->DirectoryName, this->PatientPosition, this->SeriesDescription, this->UIDSeed);
 }

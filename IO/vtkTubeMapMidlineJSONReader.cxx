@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapMidlineJSONReader.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "vtkTubeMapCoreBridge.h"
 
@@ -12,7 +13,7 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
-vtkStandardNewMacro(vtkTubeMapMidlineJSONReader);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapMidlineJSONReader, FileName);
 
 vtkTubeMapMidlineJSONReader::vtkTubeMapMidlineJSONReader()
 {
@@ -60,10 +61,4 @@ int vtkTubeMapMidlineJSONReader::RequestData(
     return 0;
   }
   return 1;
-}
-
-void vtkTubeMapMidlineJSONReader::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  os << indent << "FileName: " << this->FileName << "\n";
 }

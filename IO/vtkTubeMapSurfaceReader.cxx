@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapSurfaceReader.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
@@ -29,7 +30,7 @@
 #include <fstream>
 #include <sstream>
 
-vtkStandardNewMacro(vtkTubeMapSurfaceReader);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapSurfaceReader, FileName);
 
 namespace
 {
@@ -719,10 +720,4 @@ int vtkTubeMapSurfaceReader::RequestData(
   }
   output->ShallowCopy(data);
   return 1;
-}
-
-void vtkTubeMapSurfaceReader::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  os << indent << "FileName: " << this->FileName << "\n";
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapMapRendererBase.h"
 #include "vtkTubeMapParallelGather.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "tubemapArrayNames.h"
 #include "tubemapMapRayCaster.h"
@@ -425,26 +426,18 @@ void vtkTubeMapMapRendererBase::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   static const char* modes[] = { "Isosurface", "DirectVolume", "MeshShading", "MeshCurvature" };
   os << indent << "Mode: " << modes[this->Mode] << "\n";
-  os << indent << "WallValue: " << this->WallValue << "\n";
-  os << indent << "MmPerPixel: " << this->MmPerPixel << "\n";
-  os << indent << "LongerSidePixels: " << this->LongerSidePixels << "\n";
-  os << indent << "Supersampling: " << this->Supersampling << "\n";
-  os << indent << "MarginPixels: " << this->MarginPixels << "\n";
-  os << indent << "StepFactor: " << this->StepFactor << "\n";
-  os << indent << "RefineSteps: " << this->RefineSteps << "\n";
+  tubemap::vtkbridge::PrintProperties(os, indent,
+    "WallValue MmPerPixel LongerSidePixels Supersampling MarginPixels StepFactor RefineSteps",
+    this->WallValue, this->MmPerPixel, this->LongerSidePixels, this->Supersampling,
+    this->MarginPixels, this->StepFactor, this->RefineSteps);
   os << indent << "FarFactor: " << this->FarFactor << ", FarOffset: " << this->FarOffset << "\n";
   os << indent << "Ambient / Diffuse / Specular / SpecularPower: " << this->Ambient << " / "
      << this->Diffuse << " / " << this->Specular << " / " << this->SpecularPower << "\n";
-  os << indent << "SurfaceColor: " << this->SurfaceColor[0] << " " << this->SurfaceColor[1] << " "
-     << this->SurfaceColor[2] << "\n";
-  os << indent << "OpacityUnitDistance: " << this->OpacityUnitDistance << "\n";
-  os << indent << "ShadeVolume: " << this->ShadeVolume << "\n";
-  os << indent << "EarlyTermination: " << this->EarlyTermination << "\n";
-  os << indent << "SobelGradient: " << this->SobelGradient << "\n";
-  os << indent << "CurvatureRange: " << this->CurvatureRange << "\n";
-  os << indent << "MaxOutsideFraction: " << this->MaxOutsideFraction << "\n";
-  os << indent << "GenerateHitPoints: " << this->GenerateHitPoints << "\n";
-  os << indent << "GenerateTriangleIds: " << this->GenerateTriangleIds << "\n";
-  os << indent << "NumberOfMapPixels: " << this->NumberOfMapPixels << "\n";
-  os << indent << "NumberOfFallbackPixels: " << this->NumberOfFallbackPixels << "\n";
+  tubemap::vtkbridge::PrintProperties(os, indent,
+    "SurfaceColor OpacityUnitDistance ShadeVolume EarlyTermination SobelGradient CurvatureRange "
+    "MaxOutsideFraction GenerateHitPoints GenerateTriangleIds NumberOfMapPixels "
+    "NumberOfFallbackPixels",
+    this->SurfaceColor, this->OpacityUnitDistance, this->ShadeVolume, this->EarlyTermination,
+    this->SobelGradient, this->CurvatureRange, this->MaxOutsideFraction, this->GenerateHitPoints,
+    this->GenerateTriangleIds, this->NumberOfMapPixels, this->NumberOfFallbackPixels);
 }

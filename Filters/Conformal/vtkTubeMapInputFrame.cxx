@@ -19,7 +19,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
-vtkStandardNewMacro(vtkTubeMapInputFrame);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapInputFrame, CheckCenterlineUnits);
 
 namespace
 {
@@ -86,12 +86,4 @@ void vtkTubeMapInputFrame::Execute(vtkInformationVector** inputs, vtkPolyData* c
     }
     AddScalarArray(lineOut->GetPointData(), ArrayNames::Radius, scaled);
   }
-}
-
-void vtkTubeMapInputFrame::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  tubemap::vtkbridge::PrintProperties(os, indent,
-    "CheckCenterlineUnits",
-    this->CheckCenterlineUnits);
 }

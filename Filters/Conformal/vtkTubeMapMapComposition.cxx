@@ -20,7 +20,7 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
-vtkStandardNewMacro(vtkTubeMapMapComposition);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapMapComposition, RepairFolds, FailOnFolds);
 
 void vtkTubeMapMapComposition::Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs)
 {
@@ -103,12 +103,4 @@ void vtkTubeMapMapComposition::Execute(vtkInformationVector** inputs, vtkPolyDat
     vtkWarningMacro(<< c.FoldedTriangles << " surface triangle(s) remain folded in the map ("
                     << names::CompositionFoldedTriangles << ")");
   }
-}
-
-void vtkTubeMapMapComposition::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  tubemap::vtkbridge::PrintProperties(os, indent,
-    "RepairFolds FailOnFolds",
-    this->RepairFolds, this->FailOnFolds);
 }

@@ -23,10 +23,4 @@ int vtkTubeMapRicciFlowFilter::RequestData(
     [&](vtkInformationVector** inputs) { this->Flow(vtkPolyData::GetData(inputs[0]), out, rect); });
 }
 
-void vtkTubeMapRicciFlowFilter::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  tubemap::vtkbridge::PrintProperties(os, indent,
-    "Solver Tolerance MaxIterations",
-    this->Solver, this->Tolerance, this->MaxIterations);
-}
+vtkTubeMapDefinePrintSelfMacro(vtkTubeMapRicciFlowFilter, Solver, Tolerance, MaxIterations);

@@ -19,7 +19,7 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
-vtkStandardNewMacro(vtkTubeMapTargetTriangulation);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapTargetTriangulation, MinAngle, EdgeFactor, SplitBoundary);
 
 void vtkTubeMapTargetTriangulation::Execute(
   vtkInformationVector** inputs, vtkPolyData* const* outputs)
@@ -71,12 +71,4 @@ void vtkTubeMapTargetTriangulation::Execute(
   const std::vector<Index> cornerPositions = TargetCornerPositions(loop, corners);
   const TargetTriangulation t = TriangulateTargetDomain(points, options, MakeProgress(this));
   out->ShallowCopy(FromTargetTriangulation(t, cornerPositions));
-}
-
-void vtkTubeMapTargetTriangulation::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  tubemap::vtkbridge::PrintProperties(os, indent,
-    "MinAngle EdgeFactor SplitBoundary",
-    this->MinAngle, this->EdgeFactor, this->SplitBoundary);
 }

@@ -18,7 +18,8 @@
 #include <vtkPolyData.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 
-vtkStandardNewMacro(vtkTubeMapCenterlineExtraction);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapCenterlineExtraction, UseGivenEndpoints, StartPoint,
+  EndPoint, EndpointSearchRadius, PenaltyExponent, SmoothingSigma, PointSpacing);
 
 vtkTubeMapCenterlineExtraction::vtkTubeMapCenterlineExtraction() = default;
 
@@ -80,14 +81,4 @@ int vtkTubeMapCenterlineExtraction::RequestData(
     ib::AddFieldString(fd, "CenterlineExtraction.Summary", c.Summary());
     ib::AddFieldString(fd, "CenterlineExtraction.Timing", c.Timing);
   });
-}
-
-void vtkTubeMapCenterlineExtraction::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  tubemap::vtkbridge::PrintProperties(os, indent,
-    "UseGivenEndpoints StartPoint EndPoint EndpointSearchRadius PenaltyExponent "
-    "SmoothingSigma PointSpacing",
-    this->UseGivenEndpoints, this->StartPoint, this->EndPoint, this->EndpointSearchRadius,
-    this->PenaltyExponent, this->SmoothingSigma, this->PointSpacing);
 }

@@ -26,7 +26,9 @@
 #include <algorithm>
 #include <cctype>
 
-vtkStandardNewMacro(vtkTubeMapLumenSegmentation);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapLumenSegmentation, AirThreshold, Connectivity,
+  RemoveOutsideAir, RemoveLungs, LungMeanHU, TaggedFluid, FluidThreshold, FluidBand, MinLumenVolume,
+  UseSeedPoint, SeedPoint, SeedSearchRadius, GrowthThreshold, GrowthIterations, FillHoles);
 
 vtkTubeMapLumenSegmentation::vtkTubeMapLumenSegmentation() = default;
 
@@ -146,17 +148,4 @@ int vtkTubeMapLumenSegmentation::RequestData(
     AddFigure(fd, "LumenSegmentation.GrownVoxels", static_cast<double>(report.GrownVoxels));
     AddFigure(fd, "LumenSegmentation.FilledVoxels", static_cast<double>(report.FilledVoxels));
   });
-}
-
-void vtkTubeMapLumenSegmentation::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  tubemap::vtkbridge::PrintProperties(os, indent,
-    "AirThreshold Connectivity RemoveOutsideAir RemoveLungs LungMeanHU TaggedFluid "
-    "FluidThreshold FluidBand MinLumenVolume UseSeedPoint SeedPoint SeedSearchRadius "
-    "GrowthThreshold GrowthIterations FillHoles",
-    this->AirThreshold, this->Connectivity, this->RemoveOutsideAir, this->RemoveLungs,
-    this->LungMeanHU, this->TaggedFluid, this->FluidThreshold, this->FluidBand,
-    this->MinLumenVolume, this->UseSeedPoint, this->SeedPoint, this->SeedSearchRadius,
-    this->GrowthThreshold, this->GrowthIterations, this->FillHoles);
 }

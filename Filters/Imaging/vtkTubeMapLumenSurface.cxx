@@ -37,7 +37,9 @@
 #include <cmath>
 #include <sstream>
 
-vtkStandardNewMacro(vtkTubeMapLumenSurface);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapLumenSurface, IsosurfaceSource, MaskSmoothing, WallValue,
+  SmoothingIterations, PassBand, TargetFaces, TargetFraction, RepairTopology, DecimationMethod,
+  SmoothBeforeDecimation);
 
 vtkTubeMapLumenSurface::vtkTubeMapLumenSurface()
 {
@@ -411,15 +413,4 @@ int vtkTubeMapLumenSurface::RequestData(
     timer.Lap("output");
     ib::AddFieldString(fd, "LumenSurface.Timing", timer.Text.str());
   });
-}
-
-void vtkTubeMapLumenSurface::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  tubemap::vtkbridge::PrintProperties(os, indent,
-    "IsosurfaceSource MaskSmoothing WallValue SmoothingIterations PassBand TargetFaces "
-    "TargetFraction RepairTopology DecimationMethod SmoothBeforeDecimation",
-    this->IsosurfaceSource, this->MaskSmoothing, this->WallValue, this->SmoothingIterations,
-    this->PassBand, this->TargetFaces, this->TargetFraction, this->RepairTopology,
-    this->DecimationMethod, this->SmoothBeforeDecimation);
 }

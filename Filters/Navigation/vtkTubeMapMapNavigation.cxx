@@ -26,7 +26,8 @@
 #include <memory>
 #include <sstream>
 
-vtkStandardNewMacro(vtkTubeMapMapNavigation);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapMapNavigation, Mode, MapSnapDistance, MaxSurfaceDistance,
+  RayDirectionArrayName);
 
 class vtkTubeMapMapNavigation::vtkInternals
 {
@@ -254,12 +255,4 @@ void vtkTubeMapMapNavigation::Execute(
                                                    : "no surface point within reach")
                     << "); they are flagged NavigationValid = 0 with NaN values");
   }
-}
-
-void vtkTubeMapMapNavigation::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  tubemap::vtkbridge::PrintProperties(os, indent,
-    "Mode MapSnapDistance MaxSurfaceDistance RayDirectionArrayName",
-    this->Mode, this->MapSnapDistance, this->MaxSurfaceDistance, this->RayDirectionArrayName);
 }

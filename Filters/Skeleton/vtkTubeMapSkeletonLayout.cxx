@@ -20,7 +20,8 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
-vtkStandardNewMacro(vtkTubeMapSkeletonLayout);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapSkeletonLayout, ViewMode, Spacing, SpaceSections,
+  RestoreLength, RibbonWidthFactor);
 
 int vtkTubeMapSkeletonLayout::FillInputPortInformation(int port, vtkInformation* info)
 {
@@ -98,13 +99,4 @@ void vtkTubeMapSkeletonLayout::Execute(
   stages->SetPoints(points);
   stages->SetLines(lines);
   stages->GetCellData()->AddArray(stageId);
-}
-
-void vtkTubeMapSkeletonLayout::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  tubemap::vtkbridge::PrintProperties(os, indent,
-    "ViewMode Spacing SpaceSections RestoreLength RibbonWidthFactor",
-    this->ViewMode, this->Spacing, this->SpaceSections, this->RestoreLength,
-    this->RibbonWidthFactor);
 }

@@ -16,7 +16,7 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
-vtkStandardNewMacro(vtkTubeMapSkeletonProjection);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapSkeletonProjection, ViewMode, Right, Up, ViewDirection);
 
 vtkTubeMapSkeletonProjection::vtkTubeMapSkeletonProjection()
 {
@@ -63,12 +63,4 @@ void vtkTubeMapSkeletonProjection::Execute(
       static_cast<double>(autoView.Score.Intersections));
     AddFigure(output->GetFieldData(), "Projection.Overlap", autoView.Score.Overlap);
   }
-}
-
-void vtkTubeMapSkeletonProjection::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  tubemap::vtkbridge::PrintProperties(os, indent,
-    "ViewMode Right Up ViewDirection",
-    this->ViewMode, this->Right, this->Up, this->ViewDirection);
 }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapSkeletonResampling.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "vtkTubeMapSkeletonBridge.h"
 
@@ -8,7 +9,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
-vtkStandardNewMacro(vtkTubeMapSkeletonResampling);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapSkeletonResampling, Spacing);
 
 void vtkTubeMapSkeletonResampling::Execute(vtkPolyData* input, vtkPolyData* output, vtkInformationVector**)
 {
@@ -16,10 +17,4 @@ void vtkTubeMapSkeletonResampling::Execute(vtkPolyData* input, vtkPolyData* outp
   const tubemap::Skeleton3 out = tubemap::Resample(ToSkeleton3(input), this->Spacing);
   output->ShallowCopy(FromSkeleton(out));
   PassFieldData(input, output);
-}
-
-void vtkTubeMapSkeletonResampling::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  os << indent << "Spacing: " << this->Spacing << "\n";
 }

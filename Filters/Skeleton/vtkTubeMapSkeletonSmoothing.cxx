@@ -11,7 +11,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
-vtkStandardNewMacro(vtkTubeMapSkeletonSmoothing);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapSkeletonSmoothing, Iterations, Factor, Method);
 
 void vtkTubeMapSkeletonSmoothing::Execute(vtkPolyData* input, vtkPolyData* output, vtkInformationVector**)
 {
@@ -30,12 +30,4 @@ void vtkTubeMapSkeletonSmoothing::Execute(vtkPolyData* input, vtkPolyData* outpu
   AddFigure(fd, "Smoothing.MovesRejected", static_cast<double>(r.MovesRejected));
   AddFigure(fd, "Smoothing.LengthBefore", r.LengthBefore);
   AddFigure(fd, "Smoothing.LengthAfter", r.LengthAfter);
-}
-
-void vtkTubeMapSkeletonSmoothing::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  tubemap::vtkbridge::PrintProperties(os, indent,
-    "Iterations Factor Method",
-    this->Iterations, this->Factor, this->Method);
 }

@@ -11,7 +11,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
-vtkStandardNewMacro(vtkTubeMapSkeletonSpacing);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapSkeletonSpacing, RadiusScale, DefaultRadius, MaxPasses);
 
 void vtkTubeMapSkeletonSpacing::Execute(vtkPolyData* input, vtkPolyData* output, vtkInformationVector**)
 {
@@ -29,12 +29,4 @@ void vtkTubeMapSkeletonSpacing::Execute(vtkPolyData* input, vtkPolyData* output,
   AddFigure(fd, "Spacing.ViolationsAfter", static_cast<double>(r.ViolationsAfter));
   AddFigure(fd, "Spacing.MinClearanceBefore", r.MinClearanceBefore);
   AddFigure(fd, "Spacing.MinClearanceAfter", r.MinClearanceAfter);
-}
-
-void vtkTubeMapSkeletonSpacing::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  tubemap::vtkbridge::PrintProperties(os, indent,
-    "RadiusScale DefaultRadius MaxPasses",
-    this->RadiusScale, this->DefaultRadius, this->MaxPasses);
 }

@@ -11,7 +11,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
-vtkStandardNewMacro(vtkTubeMapSkeletonUntangling);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapSkeletonUntangling, MaxIterations, Fallback);
 
 void vtkTubeMapSkeletonUntangling::Execute(vtkPolyData* input, vtkPolyData* output, vtkInformationVector**)
 {
@@ -34,12 +34,4 @@ void vtkTubeMapSkeletonUntangling::Execute(vtkPolyData* input, vtkPolyData* outp
   AddFigure(fd, "Untangling.FallbackCorrections", static_cast<double>(r.FallbackCorrections));
   AddFigure(fd, "Untangling.LengthBefore", r.LengthBefore);
   AddFigure(fd, "Untangling.LengthAfter", r.LengthAfter);
-}
-
-void vtkTubeMapSkeletonUntangling::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  tubemap::vtkbridge::PrintProperties(os, indent,
-    "MaxIterations Fallback",
-    this->MaxIterations, this->Fallback);
 }

@@ -31,7 +31,9 @@
 #include <limits>
 #include <sstream>
 
-vtkStandardNewMacro(vtkTubeMapColonPhantomSource);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapColonPhantomSource, Seed, PolypDiameters, RingSpacing,
+  VerticesPerRing, GenerateVolume, VolumeSpacing, VolumeMargin, NoiseSigma, PatientPosition,
+  ObliqueAngle);
 
 namespace
 {
@@ -265,15 +267,4 @@ int vtkTubeMapColonPhantomSource::RequestData(
       }
     }
   }, true, "phantom: ");
-}
-
-void vtkTubeMapColonPhantomSource::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  tubemap::vtkbridge::PrintProperties(os, indent,
-    "Seed PolypDiameters RingSpacing VerticesPerRing GenerateVolume VolumeSpacing VolumeMargin "
-    "NoiseSigma PatientPosition ObliqueAngle",
-    this->Seed, this->PolypDiameters, this->RingSpacing, this->VerticesPerRing,
-    this->GenerateVolume, this->VolumeSpacing, this->VolumeMargin, this->NoiseSigma,
-    this->PatientPosition, this->ObliqueAngle);
 }

@@ -24,7 +24,8 @@
 
 #include <cmath>
 
-vtkStandardNewMacro(vtkTubeMapBoundaryPlacement);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapBoundaryPlacement, RadiusMethod, SmoothingIterations,
+  CorrespondenceSmoothingSegments, Clearance, RibbonWidthFactor);
 
 vtkTubeMapBoundaryPlacement::vtkTubeMapBoundaryPlacement()
 {
@@ -151,13 +152,4 @@ int vtkTubeMapBoundaryPlacement::RequestData(
     AddScalarArray(skeletonOut->GetPointData(), ArrayNames::EstimatedRadius, radius.Radius);
     AddVectorArray(skeletonOut->GetPointData(), ArrayNames::Position3D, c3); // for the cameras
   });
-}
-
-void vtkTubeMapBoundaryPlacement::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  tubemap::vtkbridge::PrintProperties(os, indent,
-    "RadiusMethod SmoothingIterations CorrespondenceSmoothingSegments Clearance RibbonWidthFactor",
-    this->RadiusMethod, this->SmoothingIterations, this->CorrespondenceSmoothingSegments,
-    this->Clearance, this->RibbonWidthFactor);
 }

@@ -19,7 +19,7 @@
 
 #include <cmath>
 
-vtkStandardNewMacro(vtkTubeMapCenterlineRadius);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapCenterlineRadius, KeepGivenRadius);
 
 void vtkTubeMapCenterlineRadius::Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs)
 {
@@ -49,10 +49,4 @@ void vtkTubeMapCenterlineRadius::Execute(vtkInformationVector** inputs, vtkPolyD
     AddScalarArray(out->GetPointData(), ArrayNames::Radius, r);
   }
   AddFigure(out->GetFieldData(), "CenterlineRadius.Measured", measure ? 1.0 : 0.0);
-}
-
-void vtkTubeMapCenterlineRadius::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  tubemap::vtkbridge::PrintProperties(os, indent, "KeepGivenRadius", this->KeepGivenRadius);
 }

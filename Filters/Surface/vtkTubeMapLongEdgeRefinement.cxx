@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapLongEdgeRefinement.h"
+#include "vtkTubeMapPrintProperties.h"
 
 
 #include "vtkTubeMapCoreBridge.h"
@@ -13,7 +14,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
-vtkStandardNewMacro(vtkTubeMapLongEdgeRefinement);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapLongEdgeRefinement, MaxEdgeFactor);
 
 void vtkTubeMapLongEdgeRefinement::Execute(
   vtkInformationVector** inputs, vtkPolyData* const* outputs)
@@ -53,10 +54,4 @@ void vtkTubeMapLongEdgeRefinement::Execute(
   {
     AddFigure(out->GetFieldData(), f.first, f.second);
   }
-}
-
-void vtkTubeMapLongEdgeRefinement::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  os << indent << "MaxEdgeFactor: " << this->MaxEdgeFactor << "\n";
 }

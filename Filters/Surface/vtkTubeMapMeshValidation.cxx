@@ -15,7 +15,8 @@
 #include <vtkStringArray.h>
 #include <vtkTriangleFilter.h>
 
-vtkStandardNewMacro(vtkTubeMapMeshValidation);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapMeshValidation, MergeTolerance, FailOnProblems,
+  RequireGenusZero, RepairNonManifold);
 
 void vtkTubeMapMeshValidation::Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs)
 {
@@ -102,12 +103,4 @@ void vtkTubeMapMeshValidation::Execute(vtkInformationVector** inputs, vtkPolyDat
   text->InsertNextValue(problems);
   fd->RemoveArray("Validation.Problems");
   fd->AddArray(text);
-}
-
-void vtkTubeMapMeshValidation::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  tubemap::vtkbridge::PrintProperties(os, indent,
-    "MergeTolerance FailOnProblems RequireGenusZero RepairNonManifold", this->MergeTolerance,
-    this->FailOnProblems, this->RequireGenusZero, this->RepairNonManifold);
 }

@@ -12,7 +12,8 @@
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
-vtkStandardNewMacro(vtkTubeMapSkeletalCorrespondence);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapSkeletalCorrespondence, SmoothingIterations,
+  SmoothingSegments);
 
 void vtkTubeMapSkeletalCorrespondence::Execute(
   vtkInformationVector** inputs, vtkPolyData* const* outputs)
@@ -33,12 +34,4 @@ void vtkTubeMapSkeletalCorrespondence::Execute(
   out->ShallowCopy(disk);
   vtkFieldData* fd = OwnFieldData(out, disk);
   AddCorrespondence(out, corr, static_cast<Index>(c3.size()));
-}
-
-void vtkTubeMapSkeletalCorrespondence::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  tubemap::vtkbridge::PrintProperties(os, indent,
-    "SmoothingIterations SmoothingSegments",
-    this->SmoothingIterations, this->SmoothingSegments);
 }

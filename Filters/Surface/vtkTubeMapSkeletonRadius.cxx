@@ -18,7 +18,8 @@
 
 #include <cmath>
 
-vtkStandardNewMacro(vtkTubeMapSkeletonRadius);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapSkeletonRadius, RadiusMethod, SmoothingIterations,
+  SlabHalfWidth);
 
 void vtkTubeMapSkeletonRadius::Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs)
 {
@@ -58,12 +59,4 @@ void vtkTubeMapSkeletonRadius::Execute(vtkInformationVector** inputs, vtkPolyDat
   AddFigure(fd, "Radius.SampledPoints", static_cast<double>(radius.SampledPoints));
   AddFigure(fd, "Radius.InterpolatedPoints", static_cast<double>(radius.InterpolatedPoints));
   AddFigure(fd, "Radius.Method", static_cast<double>(this->RadiusMethod));
-}
-
-void vtkTubeMapSkeletonRadius::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  tubemap::vtkbridge::PrintProperties(os, indent,
-    "RadiusMethod SmoothingIterations SlabHalfWidth",
-    this->RadiusMethod, this->SmoothingIterations, this->SlabHalfWidth);
 }

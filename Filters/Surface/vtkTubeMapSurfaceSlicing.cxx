@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapSurfaceSlicing.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "vtkTubeMapCoreBridge.h"
 #include "vtkTubeMapSurfaceBridge.h"
@@ -9,7 +10,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
-vtkStandardNewMacro(vtkTubeMapSurfaceSlicing);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapSurfaceSlicing, TargetFarthest);
 
 void vtkTubeMapSurfaceSlicing::Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs)
 {
@@ -28,10 +29,4 @@ void vtkTubeMapSurfaceSlicing::Execute(vtkInformationVector** inputs, vtkPolyDat
   const SlicedSurface s =
     SliceSurface(ToTriMesh(mesh), ToPolyline3(centerline), options, MakeProgress(this));
   output->ShallowCopy(FromSlicedSurface(s));
-}
-
-void vtkTubeMapSurfaceSlicing::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  os << indent << "TargetFarthest: " << this->TargetFarthest << "\n";
 }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapTopologyRepair.h"
+#include "vtkTubeMapPrintProperties.h"
 
 #include "vtkTubeMapCoreBridge.h"
 
@@ -11,7 +12,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
-vtkStandardNewMacro(vtkTubeMapTopologyRepair);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapTopologyRepair, MaxHandles);
 
 void vtkTubeMapTopologyRepair::Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs)
 {
@@ -49,10 +50,4 @@ void vtkTubeMapTopologyRepair::Execute(vtkInformationVector** inputs, vtkPolyDat
   AddFigure(fd, "Repair.VerticesAdded", static_cast<double>(verticesAdded));
   AddFigure(fd, "Repair.AreaAffected", area);
   AddFigure(fd, "Repair.Changed", r.Changed ? 1.0 : 0.0);
-}
-
-void vtkTubeMapTopologyRepair::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  os << indent << "MaxHandles: " << this->MaxHandles << "\n";
 }
