@@ -4,6 +4,7 @@
 #include "vtkTubeMapITKBridge.h"
 #include "vtkTubeMapPrintProperties.h"
 
+#include "tubemapConstants.h"
 #include "tubemapDICOMFileScan.h"
 
 #include <vtkDoubleArray.h>
@@ -298,7 +299,7 @@ SliceShear MeasureShear(const std::vector<std::array<double, 3>>& positions, con
     h[a] = d[a] - out.Step * out.Normal[a];
   }
   const double shift = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
-  out.Degrees = std::atan2(shift, std::abs(out.Step)) * 180.0 / 3.14159265358979323846;
+  out.Degrees = std::atan2(shift, std::abs(out.Step)) * 180.0 / tubemap::Pi;
   out.Drift = shift * static_cast<double>(count - 1);
   // Every slice on the line from the first to the last: a constant tilt shifts each slice in
   // its plane in proportion to its distance along the normal (the slices may be a little

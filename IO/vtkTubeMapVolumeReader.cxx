@@ -3,6 +3,8 @@
 
 #include "vtkTubeMapITKBridge.h"
 
+#include "tubemapConstants.h"
+
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkImageData.h>
@@ -279,7 +281,7 @@ bool vtkTubeMapVolumeReader::ReadNIfTI()
       vtkErrorMacro("volume file '" << name << "': its " << which.str() << " is sheared: voxel "
                                     << "axes " << "ijk"[lo] << " and " << "ijk"[hi] << " meet at "
                                     << std::acos(std::max(-1.0, std::min(1.0, cosine))) * 180.0 /
-                                         3.14159265358979323846
+                                         tubemap::Pi
                                     << " degrees, not 90; an orthogonal voxel grid is needed "
                                        "(resample the volume first)");
       return false;

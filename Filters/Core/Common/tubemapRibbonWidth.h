@@ -7,6 +7,7 @@
 #ifndef tubemapRibbonWidth_h
 #define tubemapRibbonWidth_h
 
+#include "tubemapConstants.h"
 #include "tubemapError.h"
 
 #include <sstream>
@@ -14,7 +15,7 @@
 namespace tubemap
 {
 constexpr double RibbonWidthFactorMin = 1.0;
-constexpr double RibbonWidthFactorMax = 3.14159265358979323846;
+constexpr double RibbonWidthFactorMax = Pi;
 
 // Throws tubemap::Error naming `what` for a factor outside [1, pi] or not finite.
 inline void CheckRibbonWidthFactor(double k, const char* what)

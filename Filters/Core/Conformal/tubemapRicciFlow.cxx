@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tubemapRicciFlow.h"
 
+#include "tubemapConstants.h"
 #include "tubemapDiskTopology.h"
 #include "tubemapFoldRepair.h"
 #include "tubemapHarmonicMap.h"
@@ -15,7 +16,6 @@ namespace tubemap
 {
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
 // Stale-factor inexact Newton (see the Newton loop): tried at every undamped step once a factor
 // exists; CG stops at ForcingFactor times the curvature error (relative residual of the linear
 // system), and gives up after StaleFactorMaxCG iterations (one CG iteration costs about a seventh

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tubemapMapTestScene.h"
 
+#include "tubemapConstants.h"
 #include "tubemapError.h"
 
 #include <Eigen/Geometry>
@@ -15,8 +16,6 @@ namespace tubemap
 {
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
-
 inline double Sigmoid(double x)
 {
   if (x > 40.0)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tubemapSpacing.h"
 
+#include "tubemapConstants.h"
 #include "tubemapPredicates2D.h"
 #include "tubemapRibbonWidth.h"
 #include "tubemapSelfIntersections.h"
@@ -119,8 +120,6 @@ Hits RadiusSegmentHits(const Context& c, const SegmentGrid& grid, Index i, doubl
   });
   return h;
 }
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Uniform grid over points (rebuilt every pass: O(n), counting sort by cell).
 class PointGrid
@@ -389,7 +388,7 @@ void Separate(Polyline2& P, const std::vector<double>& R, const std::vector<doub
       const int F = width[i];
       for (Index j = std::max<Index>(0, i - F); j <= std::min(n - 1, i + F); ++j)
       {
-        const double w = 0.5 + 0.5 * std::cos(kPi * static_cast<double>(std::abs(i - j)) / (F + 1));
+        const double w = 0.5 + 0.5 * std::cos(Pi * static_cast<double>(std::abs(i - j)) / (F + 1));
         move[j] += w * pi;
         msum[j] += w * pn;
         mmax[j] = std::max(mmax[j], pn);

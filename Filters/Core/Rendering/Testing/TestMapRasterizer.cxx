@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The map rasterizer: every pixel centre inside the map is covered exactly once.
+#include "tubemapConstants.h"
 #include "tubemapError.h"
 #include "tubemapMapRasterizer.h"
 
@@ -12,8 +13,6 @@ using namespace tubemap;
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
-
 // Coverage count per pixel of the whole image.
 std::vector<int> Coverage(const MapRasterizer& r)
 {

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The map ray caster on synthetic unrolled tubes with known answers.
+#include "tubemapConstants.h"
 #include "tubemapError.h"
 #include "tubemapMapRayCaster.h"
 #include "tubemapMapTestScene.h"
@@ -14,8 +15,6 @@ using namespace tubemap;
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
-
 // Radius at which the noise-free profile crosses `wall` (bisection on the analytic value).
 double IsoRadius(const MapTestSceneOptions& o, double wall)
 {
