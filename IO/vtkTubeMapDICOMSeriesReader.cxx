@@ -762,16 +762,8 @@ bool vtkTubeMapDICOMSeriesReader::ReadSeries()
 int vtkTubeMapDICOMSeriesReader::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  if (this->ReadTime < this->GetMTime() || this->Cache->GetNumberOfPoints() == 0)
-  {
-    if (!this->ReadSeries())
-    {
-      return 0;
-    }
-    this->ReadTime = this->GetMTime();
-  }
-  tubemap::itkbridge::SetImageInformation(outputVector, this->Cache);
-  return 1;
+  return tubemap::itkbridge::RequestCachedInformation(
+    this, this->ReadTime, this->Cache, outputVector, [this] { return this->ReadSeries(); });
 }
 
 int vtkTubeMapDICOMSeriesReader::RequestData(

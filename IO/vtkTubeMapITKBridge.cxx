@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapITKBridge.h"
 
+#include <vtkAlgorithm.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkInformation.h>
@@ -60,6 +61,21 @@ void SetImageInformation(vtkInformationVector* outputVector, vtkImageData* image
   outInfo->Set(vtkDataObject::ORIGIN(), image->GetOrigin(), 3);
   outInfo->Set(vtkDataObject::DIRECTION(), image->GetDirectionMatrix()->GetData(), 9);
   vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 1);
+}
+
+int RequestCachedInformation(vtkAlgorithm* reader, vtkMTimeType& readTime, vtkImageData* cache,
+  vtkInformationVector* outputVector, const std::function<bool()>& read)
+{
+  if (readTime < reader->GetMTime() || cache->GetNumberOfPoints() == 0)
+  {
+    if (!read())
+    {
+      return 0;
+    }
+    readTime = reader->GetMTime();
+  }
+  SetImageInformation(outputVector, cache);
+  return 1;
 }
 }
 }

@@ -5,10 +5,14 @@
 
 #include <itkImage.h>
 
+#include <vtkType.h>
+
 #include <cstdio>
 #include <fcntl.h>
+#include <functional>
 #include <unistd.h>
 
+class vtkAlgorithm;
 class vtkImageData;
 class vtkInformationVector;
 
@@ -65,6 +69,12 @@ void ToVTK(HUImage* image, vtkImageData* output, const char* scalarName);
 // What both readers' RequestInformation publish about the volume they read (`image`): whole
 // extent, spacing, origin, direction and one float scalar.
 void SetImageInformation(vtkInformationVector* outputVector, vtkImageData* image);
+
+// Both readers' RequestInformation: calls `read` (which fills `cache` or reports its own error
+// and returns false) when `reader` changed since `readTime` or nothing is cached, then publishes
+// the cached volume (SetImageInformation). Returns RequestInformation's result.
+int RequestCachedInformation(vtkAlgorithm* reader, vtkMTimeType& readTime, vtkImageData* cache,
+  vtkInformationVector* outputVector, const std::function<bool()>& read);
 }
 }
 

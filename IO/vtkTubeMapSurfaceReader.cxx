@@ -549,6 +549,15 @@ std::string NonFinitePoint(vtkPolyData* data)
   return std::string();
 }
 
+// A VTK file reader of `fileName` (not run yet).
+template <class Reader>
+vtkSmartPointer<vtkAlgorithm> NewFileReader(const std::string& fileName)
+{
+  auto reader = vtkSmartPointer<Reader>::New();
+  reader->SetFileName(fileName.c_str());
+  return reader;
+}
+
 // What the file readers do not check, and what would make later stages read out of bounds or
 // compute with NaN: every coordinate finite, every cell's point ids in range, at least one
 // polygon or line (a point cloud is neither a surface nor a centerline).
@@ -625,11 +634,10 @@ int vtkTubeMapSurfaceReader::RequestData(
   }
   const std::string ext = Extension(this->FileName);
   vtkSmartPointer<vtkAlgorithm> reader;
+  std::string problem; // what the format's own check found in the file (empty: nothing)
   if (ext == "vtp")
   {
-    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    r->SetFileName(this->FileName.c_str());
-    reader = r;
+    reader = NewFileReader<vtkXMLPolyDataReader>(this->FileName);
   }
   else if (ext == "vtk")
   {
@@ -644,44 +652,28 @@ int vtkTubeMapSurfaceReader::RequestData(
   }
   else if (ext == "stl")
   {
-    const std::string problem = CheckBinarySTL(this->FileName);
-    if (!problem.empty())
-    {
-      vtkErrorMacro("surface file '" << this->FileName << "' is malformed: " << problem);
-      return 0;
-    }
-    auto r = vtkSmartPointer<vtkSTLReader>::New();
-    r->SetFileName(this->FileName.c_str());
-    reader = r;
+    problem = CheckBinarySTL(this->FileName);
+    reader = NewFileReader<vtkSTLReader>(this->FileName);
   }
   else if (ext == "obj")
   {
-    const std::string problem = CheckOBJVertices(this->FileName);
-    if (!problem.empty())
-    {
-      vtkErrorMacro("surface file '" << this->FileName << "' is malformed: " << problem);
-      return 0;
-    }
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(this->FileName.c_str());
-    reader = r;
+    problem = CheckOBJVertices(this->FileName);
+    reader = NewFileReader<vtkOBJReader>(this->FileName);
   }
   else if (ext == "ply")
   {
-    const std::string problem = PLYCheck().Run(this->FileName);
-    if (!problem.empty())
-    {
-      vtkErrorMacro("surface file '" << this->FileName << "' is malformed: " << problem);
-      return 0;
-    }
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(this->FileName.c_str());
-    reader = r;
+    problem = PLYCheck().Run(this->FileName);
+    reader = NewFileReader<vtkPLYReader>(this->FileName);
   }
   else
   {
     vtkErrorMacro("surface file '" << this->FileName << "' has an unknown extension '" << ext
                                    << "' (expected vtp, vtk, stl, obj or ply)");
+    return 0;
+  }
+  if (!problem.empty())
+  {
+    vtkErrorMacro("surface file '" << this->FileName << "' is malformed: " << problem);
     return 0;
   }
   // The VTK readers report parse errors through the output window and an error code; a
@@ -712,7 +704,7 @@ int vtkTubeMapSurfaceReader::RequestData(
                                    << (failed->Message.empty() ? "" : ")"));
     return 0;
   }
-  const std::string problem = CheckPolyData(data);
+  problem = CheckPolyData(data);
   if (!problem.empty())
   {
     vtkErrorMacro("surface file '" << this->FileName << "' is malformed: " << problem);

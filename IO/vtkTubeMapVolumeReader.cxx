@@ -350,16 +350,8 @@ bool vtkTubeMapVolumeReader::ReadNIfTI()
 int vtkTubeMapVolumeReader::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  if (this->ReadTime < this->GetMTime() || this->Cache->GetNumberOfPoints() == 0)
-  {
-    if (!this->Read())
-    {
-      return 0;
-    }
-    this->ReadTime = this->GetMTime();
-  }
-  tubemap::itkbridge::SetImageInformation(outputVector, this->Cache);
-  return 1;
+  return tubemap::itkbridge::RequestCachedInformation(
+    this, this->ReadTime, this->Cache, outputVector, [this] { return this->Read(); });
 }
 
 int vtkTubeMapVolumeReader::RequestData(
