@@ -4,6 +4,7 @@
 #include "vtkTubeMapITKBridge.h"
 #include "vtkTubeMapPrintProperties.h"
 
+#include "tubemapConstants.h"
 #include "tubemapDICOMFileScan.h"
 #include "tubemapHugePages.h"
 
@@ -47,7 +48,8 @@
 #include <utility>
 #include <vector>
 
-vtkStandardNewMacro(vtkTubeMapDICOMSeriesReader);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapDICOMSeriesReader, DirectoryName, SeriesInstanceUID,
+  RequireCT, GantryTilt);
 
 using tubemap::ScanDICOMFile;
 using FileScan = tubemap::DICOMFileScan;
@@ -302,7 +304,7 @@ SliceShear MeasureShear(const std::vector<std::array<double, 3>>& positions, con
     h[a] = d[a] - out.Step * out.Normal[a];
   }
   const double shift = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
-  out.Degrees = std::atan2(shift, std::abs(out.Step)) * 180.0 / 3.14159265358979323846;
+  out.Degrees = std::atan2(shift, std::abs(out.Step)) * 180.0 / tubemap::Pi;
   out.Drift = shift * static_cast<double>(count - 1);
   // Every slice on the line from the first to the last: a constant tilt shifts each slice in
   // its plane in proportion to its distance along the normal (the slices may be a little
@@ -852,16 +854,8 @@ bool vtkTubeMapDICOMSeriesReader::ReadSeries()
 int vtkTubeMapDICOMSeriesReader::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  if (this->ReadTime < this->GetMTime() || this->Cache->GetNumberOfPoints() == 0)
-  {
-    if (!this->ReadSeries())
-    {
-      return 0;
-    }
-    this->ReadTime = this->GetMTime();
-  }
-  tubemap::itkbridge::SetImageInformation(outputVector, this->Cache);
-  return 1;
+  return tubemap::itkbridge::RequestCachedInformation(
+    this, this->ReadTime, this->Cache, outputVector, [this] { return this->ReadSeries(); });
 }
 
 int vtkTubeMapDICOMSeriesReader::RequestData(
@@ -875,12 +869,4 @@ int vtkTubeMapDICOMSeriesReader::RequestData(
   }
   output->ShallowCopy(this->Cache);
   return 1;
-}
-
-void vtkTubeMapDICOMSeriesReader::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  tubemap::vtkbridge::PrintProperties(os, indent,
-    "DirectoryName SeriesInstanceUID RequireCT GantryTilt",
-    this->DirectoryName, this->SeriesInstanceUID, this->RequireCT, this->GantryTilt);
 }

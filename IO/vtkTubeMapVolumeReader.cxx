@@ -3,6 +3,8 @@
 
 #include "vtkTubeMapITKBridge.h"
 
+#include "tubemapConstants.h"
+
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkImageData.h>
@@ -279,7 +281,7 @@ bool vtkTubeMapVolumeReader::ReadNIfTI()
       vtkErrorMacro("volume file '" << name << "': its " << which.str() << " is sheared: voxel "
                                     << "axes " << "ijk"[lo] << " and " << "ijk"[hi] << " meet at "
                                     << std::acos(std::max(-1.0, std::min(1.0, cosine))) * 180.0 /
-                                         3.14159265358979323846
+                                         tubemap::Pi
                                     << " degrees, not 90; an orthogonal voxel grid is needed "
                                        "(resample the volume first)");
       return false;
@@ -348,16 +350,8 @@ bool vtkTubeMapVolumeReader::ReadNIfTI()
 int vtkTubeMapVolumeReader::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  if (this->ReadTime < this->GetMTime() || this->Cache->GetNumberOfPoints() == 0)
-  {
-    if (!this->Read())
-    {
-      return 0;
-    }
-    this->ReadTime = this->GetMTime();
-  }
-  tubemap::itkbridge::SetImageInformation(outputVector, this->Cache);
-  return 1;
+  return tubemap::itkbridge::RequestCachedInformation(
+    this, this->ReadTime, this->Cache, outputVector, [this] { return this->Read(); });
 }
 
 int vtkTubeMapVolumeReader::RequestData(

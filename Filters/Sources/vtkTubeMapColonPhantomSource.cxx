@@ -18,7 +18,9 @@
 
 #include <sstream>
 
-vtkStandardNewMacro(vtkTubeMapColonPhantomSource);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapColonPhantomSource, Seed, PolypDiameters, RingSpacing,
+  VerticesPerRing, GenerateVolume, VolumeSpacing, VolumeMargin, NoiseSigma, PatientPosition,
+  ObliqueAngle);
 
 namespace
 {
@@ -151,15 +153,4 @@ int vtkTubeMapColonPhantomSource::RequestData(
       tubemap::vtkbridge::MakeProgress(this, 0.05, 0.05 + surfaceShare),
       tubemap::vtkbridge::MakeProgress(this, 0.05 + surfaceShare, 1.0));
   }, true, "phantom: ");
-}
-
-void vtkTubeMapColonPhantomSource::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  tubemap::vtkbridge::PrintProperties(os, indent,
-    "Seed PolypDiameters RingSpacing VerticesPerRing GenerateVolume VolumeSpacing VolumeMargin "
-    "NoiseSigma PatientPosition ObliqueAngle",
-    this->Seed, this->PolypDiameters, this->RingSpacing, this->VerticesPerRing,
-    this->GenerateVolume, this->VolumeSpacing, this->VolumeMargin, this->NoiseSigma,
-    this->PatientPosition, this->ObliqueAngle);
 }
