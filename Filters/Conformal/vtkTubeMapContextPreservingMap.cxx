@@ -27,7 +27,8 @@
 
 #include <string>
 
-vtkStandardNewMacro(vtkTubeMapContextPreservingMap);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapContextPreservingMap, ViewMode, Repair, TargetMinAngle,
+  RibbonWidthFactor, BoundarySlide, Solver);
 
 namespace
 {
@@ -247,11 +248,3 @@ void vtkTubeMapContextPreservingMap::Execute(
   }
 }
 
-void vtkTubeMapContextPreservingMap::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  tubemap::vtkbridge::PrintProperties(os, indent,
-    "ViewMode Repair TargetMinAngle RibbonWidthFactor BoundarySlide Solver",
-    this->ViewMode, this->Repair, this->TargetMinAngle, this->RibbonWidthFactor,
-    this->BoundarySlide, this->Solver);
-}

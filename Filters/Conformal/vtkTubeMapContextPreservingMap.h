@@ -107,15 +107,12 @@ public:
   // The boundary ribbon's half-width in radii, k in [1, pi] (1, the paper's, by default; pi:
   // the target's modulus about the surface rectangle's, a nearly conformal map). Not clamped:
   // a value outside [1, pi] is an error (vtkErrorMacro, empty outputs).
-  vtkSetMacro(RibbonWidthFactor, double);
-  vtkGetMacro(RibbonWidthFactor, double);
+  vtkTubeMapSetGetMacro(RibbonWidthFactor, double);
   // The boundary matched to the surface's conformal coordinate (tubemapBoundarySlide.h): the
   // bound of the correspondence's slide in local radii; > 0 also matches the ribbon's width.
   // 0 (default): the paper's correspondence and width. Not clamped: negative is an error.
-  vtkSetMacro(BoundarySlide, double);
-  vtkGetMacro(BoundarySlide, double);
-  vtkSetStdStringFromCharMacro(Solver);
-  vtkGetCharFromStdStringMacro(Solver);
+  vtkTubeMapSetGetMacro(BoundarySlide, double);
+  vtkTubeMapSetGetStringMacro(Solver);
 
   void SetCenterlineConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
   void SetViewSourceConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(2, o); }

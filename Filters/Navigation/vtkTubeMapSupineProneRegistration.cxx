@@ -19,7 +19,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
-vtkStandardNewMacro(vtkTubeMapSupineProneRegistration);
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapSupineProneRegistration, LowConfidence);
 
 namespace
 {
@@ -139,8 +139,3 @@ void vtkTubeMapSupineProneRegistration::Execute(
   }
 }
 
-void vtkTubeMapSupineProneRegistration::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  tubemap::vtkbridge::PrintProperties(os, indent, "LowConfidence", this->LowConfidence);
-}

@@ -30,13 +30,12 @@
 
 #include "tubemapFiltersModule.h"
 #include "vtkTubeMapGlobalFilter.h"
+#include "vtkTubeMapSetGet.h"
 
 class TUBEMAPFILTERS_EXPORT vtkTubeMapSupineProneRegistration : public vtkTubeMapGlobalFilter
 {
 public:
-  static vtkTubeMapSupineProneRegistration* New();
-  vtkTypeMacro(vtkTubeMapSupineProneRegistration, vtkTubeMapGlobalFilter);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapSupineProneRegistration, vtkTubeMapGlobalFilter);
 
   void SetSupineSurfaceConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(0, o); }
   void SetSupineCenterlineConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }

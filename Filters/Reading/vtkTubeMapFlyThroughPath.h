@@ -29,13 +29,12 @@
 #include "tubemapFiltersModule.h"
 
 #include "vtkTubeMapGlobalFilter.h"
+#include "vtkTubeMapSetGet.h"
 
 class TUBEMAPFILTERS_EXPORT vtkTubeMapFlyThroughPath : public vtkTubeMapGlobalFilter
 {
 public:
-  static vtkTubeMapFlyThroughPath* New();
-  vtkTypeMacro(vtkTubeMapFlyThroughPath, vtkTubeMapGlobalFilter);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapFlyThroughPath, vtkTubeMapGlobalFilter);
 
   enum Ports
   {
@@ -43,18 +42,12 @@ public:
     RetrogradePort = 1
   };
 
-  vtkSetClampMacro(Step, double, 1e-3, 1e3);
-  vtkGetMacro(Step, double);
-  vtkSetClampMacro(FieldOfView, double, 1.0, 179.0);
-  vtkGetMacro(FieldOfView, double);
-  vtkSetClampMacro(MaxTurn, double, 1e-3, 180.0);
-  vtkGetMacro(MaxTurn, double);
-  vtkSetClampMacro(LookAhead, double, 0.0, 1e3);
-  vtkGetMacro(LookAhead, double);
-  vtkSetClampMacro(MinClearance, double, 0.0, 1e3);
-  vtkGetMacro(MinClearance, double);
-  vtkSetVector3Macro(UpHint, double);
-  vtkGetVector3Macro(UpHint, double);
+  vtkTubeMapSetGetClampMacro(Step, double, 1e-3, 1e3);
+  vtkTubeMapSetGetClampMacro(FieldOfView, double, 1.0, 179.0);
+  vtkTubeMapSetGetClampMacro(MaxTurn, double, 1e-3, 180.0);
+  vtkTubeMapSetGetClampMacro(LookAhead, double, 0.0, 1e3);
+  vtkTubeMapSetGetClampMacro(MinClearance, double, 0.0, 1e3);
+  vtkTubeMapSetGetVector3Macro(UpHint, double);
 
   /// The optional wall surface (port 1).
   void SetWallConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
