@@ -11,6 +11,7 @@
 #include <vtkInformation.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
+#include <vtkPointSet.h>
 #include <vtkPolyData.h>
 #include <vtkPolygon.h>
 #include <vtkTriangleStrip.h>
@@ -105,6 +106,16 @@ vtkSmartPointer<vtkPolyData> FromPolyline(const Polyline2& points)
   return PolylineFrom(points);
 }
 
+Polyline3 PointsOf(vtkPointSet* data)
+{
+  Polyline3 points(data ? static_cast<size_t>(data->GetNumberOfPoints()) : 0);
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    data->GetPoint(static_cast<vtkIdType>(i), points[i].data());
+  }
+  return points;
+}
+
 TriMesh ToTriMesh(vtkPolyData* input, Index* triangulatedCells)
 {
   TriMesh mesh;
@@ -112,14 +123,7 @@ TriMesh ToTriMesh(vtkPolyData* input, Index* triangulatedCells)
   {
     throw Error("the surface input is empty (no points)");
   }
-  const vtkIdType n = input->GetNumberOfPoints();
-  mesh.Points.resize(static_cast<size_t>(n));
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    double p[3];
-    input->GetPoint(i, p);
-    mesh.Points[static_cast<size_t>(i)] = Vec3(p[0], p[1], p[2]);
-  }
+  mesh.Points = PointsOf(input);
   vtkCellArray* polys = input->GetPolys();
   vtkCellArray* strips = input->GetStrips();
   const vtkIdType polyCount = polys ? polys->GetNumberOfCells() : 0;

@@ -22,6 +22,7 @@ class vtkDataObject;
 class vtkFieldData;
 class vtkInformation;
 class vtkPointData;
+class vtkPointSet;
 class vtkPolyData;
 
 namespace tubemap
@@ -31,6 +32,9 @@ namespace vtkbridge
 // The points of the single polyline in `input`, in order. Throws tubemap::Error naming the
 // problem when the input has no points, no line cell, or more than one polyline.
 Polyline3 ToPolyline3(vtkPolyData* input, std::vector<Index>* pointIds = nullptr);
+
+// Every point of `data` in id order, whatever its cells (none: an empty Polyline3).
+Polyline3 PointsOf(vtkPointSet* data);
 
 // A vtkPolyData holding one polyline through `points` (2D points get z = 0).
 vtkSmartPointer<vtkPolyData> FromPolyline(const Polyline3& points);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapMidlineJSONReader.h"
 #include "vtkTubeMapPrintProperties.h"
+#include "vtkTubeMapSurfaceReader.h"
 
 #include "vtkTubeMapCoreBridge.h"
 
@@ -14,6 +15,20 @@
 #include <vtkPolyData.h>
 
 vtkTubeMapDefineAlgorithmMacro(vtkTubeMapMidlineJSONReader, FileName);
+
+vtkPolyDataAlgorithm* vtkTubeMapMidlineJSONReader::NewCenterlineReader(const char* fileName)
+{
+  const std::string name = fileName ? fileName : "";
+  if (name.size() >= 5 && name.compare(name.size() - 5, 5, ".json") == 0)
+  {
+    vtkTubeMapMidlineJSONReader* r = vtkTubeMapMidlineJSONReader::New();
+    r->SetFileName(fileName);
+    return r;
+  }
+  vtkTubeMapSurfaceReader* r = vtkTubeMapSurfaceReader::New();
+  r->SetFileName(fileName);
+  return r;
+}
 
 vtkTubeMapMidlineJSONReader::vtkTubeMapMidlineJSONReader()
 {

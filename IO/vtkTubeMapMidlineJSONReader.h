@@ -13,6 +13,11 @@
  * Failure modes (vtkErrorMacro, empty output): no file name, a missing file, malformed JSON,
  * wrong types, "n" disagreeing with the point count, NaN or infinite coordinates, fewer than 2
  * points — each named in the message with its position in the file where known.
+ *
+ * NewCenterlineReader(fileName): the reader a centerline file needs, so that the CLI, the
+ * viewer and the examples choose it one way: this class for a midline JSON (a name ending in
+ * .json), else vtkTubeMapSurfaceReader (a polyline in any surface format it reads), with the
+ * file name set. The caller owns it (New semantics).
  */
 #ifndef vtkTubeMapMidlineJSONReader_h
 #define vtkTubeMapMidlineJSONReader_h
@@ -21,6 +26,7 @@
 #include "vtkTubeMapSetGet.h"
 
 #include <vtkPolyDataAlgorithm.h>
+#include <vtkWrappingHints.h>
 
 #include <string>
 
@@ -30,6 +36,8 @@ public:
   vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapMidlineJSONReader, vtkPolyDataAlgorithm);
 
   vtkTubeMapSetGetStringMacro(FileName);
+
+  VTK_NEWINSTANCE static vtkPolyDataAlgorithm* NewCenterlineReader(const char* fileName);
 
 protected:
   vtkTubeMapMidlineJSONReader();

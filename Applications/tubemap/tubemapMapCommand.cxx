@@ -63,11 +63,6 @@ double Now()
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-bool EndsWith(const std::string& s, const std::string& e)
-{
-  return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
-}
-
 // Runs an algorithm; throws with `stage` and VTK's last error message when it fails.
 void Run(vtkAlgorithm* a, const std::string& stage)
 {
@@ -920,19 +915,8 @@ MapInputs ReadMeshAndCenterline(const MapOptions& o, StageClock& clock)
   {
     throw InputError(e.what());
   }
-  vtkSmartPointer<vtkAlgorithm> centerlineReader;
-  if (EndsWith(o.CenterlineFile, ".json"))
-  {
-    auto r = vtkSmartPointer<vtkTubeMapMidlineJSONReader>::New();
-    r->SetFileName(o.CenterlineFile.c_str());
-    centerlineReader = r;
-  }
-  else
-  {
-    auto r = vtkSmartPointer<vtkTubeMapSurfaceReader>::New();
-    r->SetFileName(o.CenterlineFile.c_str());
-    centerlineReader = r;
-  }
+  vtkSmartPointer<vtkAlgorithm> centerlineReader =
+    vtkSmartPointer<vtkPolyDataAlgorithm>::Take(vtkTubeMapMidlineJSONReader::NewCenterlineReader(o.CenterlineFile.c_str()));
   try
   {
     Run(centerlineReader, "centerline");

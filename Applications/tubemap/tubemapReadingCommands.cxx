@@ -14,7 +14,6 @@
 #include "vtkTubeMapDICOMSeriesReader.h"
 #include "vtkTubeMapFlyThroughPath.h"
 #include "vtkTubeMapMidlineJSONReader.h"
-#include "vtkTubeMapSurfaceReader.h"
 #include "vtkTubeMapVolumeReader.h"
 
 #include <vtkCellArray.h>
@@ -160,19 +159,8 @@ vtkSmartPointer<vtkPolyData> Scaled(vtkPolyData* in, double scale)
 
 vtkSmartPointer<vtkPolyData> ReadCenterline(const std::string& path)
 {
-  vtkSmartPointer<vtkAlgorithm> reader;
-  if (path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0)
-  {
-    auto r = vtkSmartPointer<vtkTubeMapMidlineJSONReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else
-  {
-    auto r = vtkSmartPointer<vtkTubeMapSurfaceReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
+  vtkSmartPointer<vtkAlgorithm> reader = vtkSmartPointer<vtkPolyDataAlgorithm>::Take(
+    vtkTubeMapMidlineJSONReader::NewCenterlineReader(path.c_str()));
   ClearVTKError();
   reader->Update();
   const std::string err = LastVTKError();

@@ -7,6 +7,7 @@
 #include "tubemapError.h"
 #include "tubemapMapNavigation.h"
 #include "tubemapSupineProneRegistration.h"
+#include "vtkTubeMapCoreBridge.h"
 
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
@@ -104,16 +105,6 @@ vtkSmartPointer<vtkPolyData> ReadVTP(const std::string& path)
   return out;
 }
 
-Polyline3 Points(vtkPolyData* data)
-{
-  Polyline3 p(static_cast<std::size_t>(data->GetNumberOfPoints()));
-  for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
-  {
-    data->GetPoint(i, p[static_cast<std::size_t>(i)].data());
-  }
-  return p;
-}
-
 // The centerline in its first polyline's order (else the points' order).
 Polyline3 CenterlinePoints(vtkPolyData* data)
 {
@@ -132,7 +123,7 @@ Polyline3 CenterlinePoints(vtkPolyData* data)
       return p;
     }
   }
-  return Points(data);
+  return vtkbridge::PointsOf(data);
 }
 
 // A CSV with a header: the rows' (id, x, y, z); ids are the row numbers without an id column.
@@ -293,7 +284,7 @@ Scan ReadScan(const std::string& folder, const std::string& role)
   {
     scan.Kind = "phantom";
     scan.Surface = ReadVTP(surface);
-    scan.Wall = Points(scan.Surface);
+    scan.Wall = vtkbridge::PointsOf(scan.Surface);
     scan.Centerline = CenterlinePoints(ReadVTP(centerline));
   }
   else if (fs::exists(map))
@@ -321,7 +312,7 @@ Scan ReadScan(const std::string& folder, const std::string& role)
     {
       scan.Kind = "map (its input surface and centerline)";
       scan.Surface = ReadVTP(mesh);
-      scan.Wall = Points(scan.Surface);
+      scan.Wall = vtkbridge::PointsOf(scan.Surface);
       scan.Centerline = CenterlinePoints(ReadVTP(line));
     }
     else

@@ -111,19 +111,7 @@ int main(int argc, char* argv[])
     auto surfaceReader = vtkSmartPointer<vtkTubeMapSurfaceReader>::New();
     surfaceReader->SetFileName(argv[1]);
     meshSource = surfaceReader;
-    const std::string c = argv[2];
-    if (c.size() > 5 && c.compare(c.size() - 5, 5, ".json") == 0)
-    {
-      auto json = vtkSmartPointer<vtkTubeMapMidlineJSONReader>::New();
-      json->SetFileName(argv[2]);
-      centerlineSource = json;
-    }
-    else
-    {
-      auto reader = vtkSmartPointer<vtkTubeMapSurfaceReader>::New();
-      reader->SetFileName(argv[2]);
-      centerlineSource = reader;
-    }
+    centerlineSource = vtkSmartPointer<vtkPolyDataAlgorithm>::Take(vtkTubeMapMidlineJSONReader::NewCenterlineReader(argv[2]));
     mesh = meshSource->GetOutputPort();
     centerline = centerlineSource->GetOutputPort();
   }

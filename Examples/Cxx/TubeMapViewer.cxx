@@ -260,18 +260,7 @@ int main(int argc, char* argv[])
     mesh->SetFileName(args.Get("mesh").c_str());
     meshSource = mesh;
     const std::string c = args.Get("centerline");
-    if (c.size() > 5 && c.substr(c.size() - 5) == ".json")
-    {
-      auto r = vtkSmartPointer<vtkTubeMapMidlineJSONReader>::New();
-      r->SetFileName(c.c_str());
-      centerlineSource = r;
-    }
-    else
-    {
-      auto r = vtkSmartPointer<vtkTubeMapSurfaceReader>::New();
-      r->SetFileName(c.c_str());
-      centerlineSource = r;
-    }
+    centerlineSource = vtkSmartPointer<vtkPolyDataAlgorithm>::Take(vtkTubeMapMidlineJSONReader::NewCenterlineReader(c.c_str()));
     if (args.Has("volume"))
     {
       auto r = vtkSmartPointer<vtkTubeMapVolumeReader>::New();

@@ -38,16 +38,6 @@ vtkPolyData* RequiredInput(vtkInformationVector** inputs, int port, const char* 
   return d;
 }
 
-Polyline3 PointsOf(vtkPointSet* d)
-{
-  Polyline3 p(static_cast<std::size_t>(d->GetNumberOfPoints()));
-  for (vtkIdType i = 0; i < d->GetNumberOfPoints(); ++i)
-  {
-    d->GetPoint(i, p[static_cast<std::size_t>(i)].data());
-  }
-  return p;
-}
-
 vtkSmartPointer<vtkDoubleArray> VectorArray(const char* name, const Polyline3& v)
 {
   auto a = vtkSmartPointer<vtkDoubleArray>::New();
@@ -87,9 +77,9 @@ void vtkTubeMapSupineProneRegistration::Execute(
   vtkPolyData* supineLine = RequiredInput(inputs, 1, "supine centerline");
   vtkPolyData* proneSurface = RequiredInput(inputs, 2, "prone surface");
   vtkPolyData* proneLine = RequiredInput(inputs, 3, "prone centerline");
-  const Polyline3 supineWall = PointsOf(supineSurface);
+  const Polyline3 supineWall = vtkbridge::PointsOf(supineSurface);
   const SupineProneRegistration reg(vtkbridge::ToPolyline3(supineLine), supineWall,
-    vtkbridge::ToPolyline3(proneLine), PointsOf(proneSurface));
+    vtkbridge::ToPolyline3(proneLine), vtkbridge::PointsOf(proneSurface));
   this->UpdateProgress(0.5);
 
   Polyline3 predicted(supineWall.size());
@@ -120,7 +110,7 @@ void vtkTubeMapSupineProneRegistration::Execute(
     : nullptr;
   if (points && points->GetNumberOfPoints() > 0)
   {
-    const Polyline3 supine = PointsOf(points);
+    const Polyline3 supine = vtkbridge::PointsOf(points);
     Polyline3 moved(supine.size());
     vtkNew<vtkPoints> pts;
     pts->SetDataTypeToDouble();

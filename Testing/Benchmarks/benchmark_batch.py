@@ -38,11 +38,10 @@ import os
 import shutil
 import subprocess
 import sys
-import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from benchmark_end_to_end import find_tool  # noqa: E402  (one way to find the tool)
+from benchmark_end_to_end import find_tool, scratch_folder  # noqa: E402  (one copy of each)
 
 SIZES = [("25k", ["--rings", "4", "--ring-vertices", "32"]),
          ("63k", ["--rings", "2", "--ring-vertices", "48"])]
@@ -98,9 +97,7 @@ def main():
     ap.add_argument("--json")
     a = ap.parse_args()
     tool = find_tool(a.tubemap)
-    tmp = a.keep or tempfile.mkdtemp(prefix="tubemap-batch-bench-")
-    os.makedirs(tmp, exist_ok=True)
-    try:
+    with scratch_folder(a.keep, "tubemap-batch-bench-") as tmp:
         manifest, ids = make_cohort(tool, tmp, a.studies, a.resolution)
         record = {"benchmark": "batch", "studies": a.studies, "resolution": int(a.resolution),
                   "cores": os.cpu_count(), "runs": []}
@@ -133,9 +130,6 @@ def main():
         if a.json:
             with open(a.json, "w") as f:
                 f.write(text + "\n")
-    finally:
-        if not a.keep:
-            shutil.rmtree(tmp, ignore_errors=True)
 
 
 if __name__ == "__main__":

@@ -28,8 +28,10 @@ import os
 import shutil
 import subprocess
 import sys
-import tempfile
 import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from benchmark_end_to_end import scratch_folder  # noqa: E402  (one copy)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -86,10 +88,8 @@ def main():
     ap.add_argument("--keep", help="keep the outputs in this folder")
     args = ap.parse_args()
     builds = [("baseline", args.baseline), ("branch", args.tubemap)]
-    work = args.keep or tempfile.mkdtemp(prefix="tubemap-bench-ct-")
-    os.makedirs(work, exist_ok=True)
     record = {"benchmark": "ct", "cpus": os.cpu_count(), "builds": dict(builds), "runs": [], "summary": {}}
-    try:
+    with scratch_folder(args.keep, "tubemap-bench-ct-") as work:
         cases = args.cases.split(",")
         dicom = args.dicom
         if "ct" in cases and not dicom:
@@ -161,9 +161,6 @@ def main():
             summary["branch_best_s"] = best
             summary["meets_target"] = best is not None and best <= summary["target_s"]
             record["summary"][case] = summary
-    finally:
-        if not args.keep:
-            shutil.rmtree(work, ignore_errors=True)
     print(json.dumps(record, indent=1))
     return 0 if all(x.get("exit", 0) == 0 for x in record["runs"]) else 1
 

@@ -17,6 +17,7 @@ Usage (after `. build-<part>/tubemap-env.sh`, or with --tubemap):
       [--keep DIR] [--tubemap PATH]
 """
 import argparse
+import contextlib
 import json
 import os
 import re
@@ -100,6 +101,19 @@ def case_record(name, argv, out, env, target, extra=None):
     return rec
 
 
+@contextlib.contextmanager
+def scratch_folder(keep, prefix):
+    """A benchmark's work folder: `keep` when given (made if missing, left in place), else a new
+    temporary folder, removed when the block ends however it ends."""
+    work = keep or tempfile.mkdtemp(prefix=prefix)
+    os.makedirs(work, exist_ok=True)
+    try:
+        yield work
+    finally:
+        if not keep:
+            shutil.rmtree(work, ignore_errors=True)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--cases", default="colon,phantom")
@@ -117,12 +131,10 @@ def main():
     common = ["--resolution", str(args.resolution)]
     if args.threads > 0:
         common += ["--threads", str(args.threads)]
-    work = args.keep or tempfile.mkdtemp(prefix="tubemap-bench-")
-    os.makedirs(work, exist_ok=True)
     record = {"benchmark": "end_to_end", "tool": tool, "cpus": os.cpu_count(),
               "load_average_1min": round(os.getloadavg()[0], 2),
               "threads": args.threads or None, "cases": []}
-    try:
+    with scratch_folder(args.keep, "tubemap-bench-") as work:
         for case in args.cases.split(","):
             if case == "colon":
                 colon = os.path.join(data_dir(), "gca-colon")
@@ -152,9 +164,6 @@ def main():
                                                     "dicom_slices": len(os.listdir(os.path.join(ph, "dicom")))}))
             else:
                 sys.exit("benchmark: unknown case '%s' (colon, phantom)" % case)
-    finally:
-        if not args.keep:
-            shutil.rmtree(work, ignore_errors=True)
     print(json.dumps(record, indent=1))
     return 0 if all(c.get("exit", 0) == 0 for c in record["cases"]) else 1
 

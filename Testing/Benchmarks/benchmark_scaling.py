@@ -89,11 +89,10 @@ import os
 import shutil
 import subprocess
 import sys
-import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from benchmark_end_to_end import find_tool  # noqa: E402  (one way to find the tool)
+from benchmark_end_to_end import find_tool, scratch_folder  # noqa: E402  (one copy of each)
 
 LEVELS = {
     "25k": (3.2, 28),
@@ -320,10 +319,8 @@ def main():
         for l in levels:
             if l not in LEVELS:
                 sys.exit(f"benchmark_scaling: unknown level {l!r}; use {','.join(LEVELS)}")
-        work = args.keep or tempfile.mkdtemp(prefix="tubemap-scaling-")
-        os.makedirs(work, exist_ok=True)
         cases = []
-        try:
+        with scratch_folder(args.keep, "tubemap-scaling-") as work:
             for l in levels:
                 rings, nv = LEVELS[l]
                 case = {"level": l, "rings_mm": rings, "ring_vertices": nv}
@@ -376,9 +373,6 @@ def main():
                       f"peak {case['map_peak_rss_mib']:.0f} MiB load {os.getloadavg()[0]:.1f}",
                       file=sys.stderr)
                 cases.append(case)
-        finally:
-            if not args.keep:
-                shutil.rmtree(work, ignore_errors=True)
         record = {"benchmark": "scaling", "tool": tool, "threads": args.threads,
                   "cpus": os.cpu_count(), "cases": cases}
         record["slopes"] = fit(cases)

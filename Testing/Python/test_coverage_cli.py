@@ -12,7 +12,7 @@ import numpy as np
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
-from tubemap_reading_testing import phantom_map, refusal, tubemap
+from tubemap_reading_testing import check_refusals, phantom_map, tubemap
 from tubemap_testing import finish, read_polydata
 
 tmp = tempfile.mkdtemp(prefix="tubemap-coverage-")
@@ -158,10 +158,7 @@ try:
         (["coverage", "--map", mapdir, "--view-distance", "0"], 2, "--view-distance"),
         (["coverage", "--out-of-range"], 2, "unknown option"),
     ]
-    for k, (args, code, phrase) in enumerate(cases):
-        why = refusal(args, os.path.join(tmp, "bad%d" % k), code, phrase)
-        if why:
-            failures.append("%s: %s" % (" ".join(args[1:]), why))
+    check_refusals(cases, tmp, failures, lambda args: " ".join(args[1:]))
 finally:
     shutil.rmtree(tmp, ignore_errors=True)
 finish(failures, "tubemap coverage: outputs consistent, --min-patch filters, bad input refused")

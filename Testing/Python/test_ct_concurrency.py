@@ -15,7 +15,7 @@ import numpy as np
 import vtk
 import tubemap
 from vtk.util.numpy_support import vtk_to_numpy
-from tubemap_testing import check, read_polydata
+from tubemap_testing import check, imaging_chain, read_polydata
 
 tool = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
 FACES = 10000
@@ -64,14 +64,8 @@ with tempfile.TemporaryDirectory() as tmp:
     # The same stages one after the other in this process.
     reader = tubemap.vtkTubeMapDICOMSeriesReader()
     reader.SetDirectoryName(dicom)
-    seg = tubemap.vtkTubeMapLumenSegmentation()
-    seg.SetInputConnection(reader.GetOutputPort())
-    surface = tubemap.vtkTubeMapLumenSurface()
-    surface.SetInputConnection(seg.GetOutputPort())
-    surface.SetTargetFaces(FACES)
+    _, surface, line = imaging_chain(port=reader.GetOutputPort(), target_faces=FACES)
     surface.Update()
-    line = tubemap.vtkTubeMapCenterlineExtraction()
-    line.SetInputConnection(seg.GetOutputPort())
     line.Update()
 
     def same(a, b):

@@ -10,7 +10,7 @@ import tempfile
 import numpy as np
 from vtk.util.numpy_support import vtk_to_numpy
 
-from tubemap_reading_testing import camera_path, phantom_map, refusal, tubemap
+from tubemap_reading_testing import camera_path, check_refusals, phantom_map, tubemap
 from tubemap_testing import distances_to_polyline, finish, read_polydata
 
 tmp = tempfile.mkdtemp(prefix="tubemap-flythrough-")
@@ -105,10 +105,7 @@ try:
         (["flythrough", "--map", mapdir, "--frobnicate", "1"], 2, "unknown option"),
         (["flythrough"], 2, "needs --map"),
     ]
-    for k, (args, code, phrase) in enumerate(cases):
-        why = refusal(args, os.path.join(tmp, "bad%d" % k), code, phrase)
-        if why:
-            failures.append("%s: %s" % (" ".join(args[1:3]) or args[0], why))
+    check_refusals(cases, tmp, failures, lambda args: " ".join(args[1:3]) or args[0])
     rc, lines, _ = tubemap(["flythrough", "--map", mapdir, "--out", os.path.join(afile, "x"), "--quiet"])
     if rc != 3 or len(lines) != 1 or not lines[0].startswith("tubemap: error: "):
         failures.append("--out under a file: exit %d %r" % (rc, lines))

@@ -11,7 +11,7 @@ import numpy as np
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
-from tubemap_reading_testing import phantom_map, refusal, tubemap
+from tubemap_reading_testing import check_refusals, phantom_map, tubemap
 from tubemap_testing import finish
 
 tmp = tempfile.mkdtemp(prefix="tubemap-frames-")
@@ -55,13 +55,11 @@ try:
             failures.append("%s missing: the first camera of each path is a frame" % n)
     # Refusals.
     _, nodicom = phantom_map(os.path.join(tmp, "noct"))
-    for k, (args, code, phrase) in enumerate([
-            (["flythrough", "--map", nodicom, "--frames", "2"], 3, "names none"),
-            (["flythrough", "--map", mapdir, "--frames", "2", "--frame-size", "10"], 2, "--frame-size"),
-            (["flythrough", "--map", mapdir, "--frames", "-1"], 2, "--frames")]):
-        why = refusal(args, os.path.join(tmp, "bad%d" % k), code, phrase)
-        if why:
-            failures.append("%s: %s" % (" ".join(args[3:]), why))
+    check_refusals([
+        (["flythrough", "--map", nodicom, "--frames", "2"], 3, "names none"),
+        (["flythrough", "--map", mapdir, "--frames", "2", "--frame-size", "10"], 2, "--frame-size"),
+        (["flythrough", "--map", mapdir, "--frames", "-1"], 2, "--frames")],
+        tmp, failures, lambda args: " ".join(args[3:]))
 finally:
     shutil.rmtree(tmp, ignore_errors=True)
 finish(failures, "tubemap flythrough --frames: endoluminal views through the CT; refusals")

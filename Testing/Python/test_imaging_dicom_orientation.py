@@ -16,7 +16,7 @@ import numpy as np
 import vtk
 import tubemap
 from vtk.util.numpy_support import vtk_to_numpy
-from tubemap_testing import check, distances_to_polyline
+from tubemap_testing import check, distances_to_polyline, imaging_chain
 
 SPACING = 1.5
 
@@ -75,10 +75,7 @@ try:
         t = time.time()
         reader = tubemap.vtkTubeMapDICOMSeriesReader()
         reader.SetDirectoryName(dicom)
-        seg = tubemap.vtkTubeMapLumenSegmentation()
-        seg.SetInputConnection(reader.GetOutputPort())
-        cl = tubemap.vtkTubeMapCenterlineExtraction()
-        cl.SetInputConnection(seg.GetOutputPort())
+        _, surf, cl = imaging_chain(port=reader.GetOutputPort())
         cl.Update()
         line = cl.GetOutput()
         check(line.GetNumberOfPoints() > 1000, tag + ": centerline of %d points" % line.GetNumberOfPoints())
@@ -88,8 +85,6 @@ try:
               % (tag, written, time.time() - t, ct.GetDimensions(),
                  [[round(d.GetElement(i, j), 3) for j in range(3)] for i in range(3)]))
         if any(abs(d.GetElement(i, j) - (i == j)) > 1e-9 for i in range(3) for j in range(3)):
-            surf = tubemap.vtkTubeMapLumenSurface()
-            surf.SetInputConnection(seg.GetOutputPort())
             surf.Update()
             dist = surface_distance(surf.GetOutput(), locator)
             check(surf.GetOutput().GetNumberOfPolys() > 1000 and dist.mean() < 0.5 * SPACING,

@@ -9,7 +9,7 @@ import numpy as np
 import vtk
 import tubemap
 from vtk.util.numpy_support import vtk_to_numpy
-from tubemap_testing import check, distances_to_polyline
+from tubemap_testing import check, distances_to_polyline, imaging_chain
 
 SPACING = 1.5
 
@@ -164,12 +164,7 @@ voi.SetInputData(ct)
 voi.SetVOI(10, dims[0] - 1, 5, dims[1] - 1, int(0.3 * dims[2]), dims[2] - 1)
 voi.Update()
 cropped = voi.GetOutput()
-seg2 = tubemap.vtkTubeMapLumenSegmentation()
-seg2.SetInputData(cropped)
-surf2 = tubemap.vtkTubeMapLumenSurface()
-surf2.SetInputConnection(seg2.GetOutputPort())
-cl2 = tubemap.vtkTubeMapCenterlineExtraction()
-cl2.SetInputConnection(seg2.GetOutputPort())
+seg2, surf2, cl2 = imaging_chain(data=cropped)
 surf2.Update()
 cl2.Update()
 check(seg2.GetOutput().GetExtent() == cropped.GetExtent(), "cropped CT (extent %s): the mask keeps the extent"

@@ -60,3 +60,12 @@ def refusal(args, out, code, phrase):
         return "took %.0f s" % secs
     print("  exit %d: %s" % (rc, lines[0]))
     return None
+
+
+def check_refusals(cases, tmp, failures, label):
+    """Runs each (args, exit code, phrase) case with its own --out under tmp (refusal above) and
+    appends what is wrong to failures, each named by label(args)."""
+    for k, (args, code, phrase) in enumerate(cases):
+        why = refusal(args, os.path.join(tmp, "bad%d" % k), code, phrase)
+        if why:
+            failures.append("%s: %s" % (label(args), why))

@@ -86,6 +86,24 @@ def read_polydata(path):
     return reader.GetOutput()
 
 
+def imaging_chain(port=None, data=None, target_faces=None):
+    """The CT-to-mesh filters chained as `tubemap map --dicom` chains them, on an image given as
+    an output port or as data: (segmentation, surface, centerline), not yet updated."""
+    import tubemap
+    seg = tubemap.vtkTubeMapLumenSegmentation()
+    if port is not None:
+        seg.SetInputConnection(port)
+    else:
+        seg.SetInputData(data)
+    surface = tubemap.vtkTubeMapLumenSurface()
+    surface.SetInputConnection(seg.GetOutputPort())
+    if target_faces:
+        surface.SetTargetFaces(target_faces)
+    line = tubemap.vtkTubeMapCenterlineExtraction()
+    line.SetInputConnection(seg.GetOutputPort())
+    return seg, surface, line
+
+
 def volume_image(values, spacing, origin=None, name="ImageScalars"):
     """A vtkImageData with `values` (a numpy array indexed z, y, x) as its point scalars, named
     `name` (unnamed when None)."""

@@ -1,14 +1,7 @@
 # Imaging part of the core (the preprocessing of paper section 6: CT to lumen mask, surface and
 # centerline), VTK-free and ITK-free; the VTK filters over it are in Filters/Imaging.
-target_sources(tubemapCore PRIVATE
-  tubemapImagingGrid.cxx
-  tubemapVoxelRuns.cxx
-  tubemapLumenMask.cxx
-  tubemapDistanceTransform.cxx
-  tubemapLumenCenterline.cxx
-  tubemapMeshDecimation.cxx
-  tubemapMaskSmoothing.cxx
-  tubemapHugePages.cxx)
+tubemap_core_sources(tubemapImagingGrid tubemapVoxelRuns tubemapLumenMask tubemapDistanceTransform
+  tubemapLumenCenterline tubemapMeshDecimation tubemapMaskSmoothing tubemapHugePages)
 
 # Named imaging.<Suite>.<Name> (not core.) so that `ctest -R imaging` runs the whole imaging chain.
 tubemap_core_test(tubemapImagingTests PREFIX "imaging." SOURCES

@@ -3,6 +3,7 @@
 
 #include "tubemapError.h"
 #include "tubemapPhantomRandom.h"
+#include "tubemapRotationMinimizingFrame.h"
 
 #include <algorithm>
 #include <cmath>
@@ -296,36 +297,7 @@ bool PhantomCenterline::Build(const Polyline3& rawControls, const std::vector<do
   this->SweepPoints.back() = controls.back();
 
   // Rotation-minimizing frame by double reflection.
-  {
-    const Vec3& t0 = this->SweepTangents[0];
-    Vec3 n0 = -Vec3::UnitY() - (-Vec3::UnitY()).dot(t0) * t0;
-    if (n0.norm() < 1e-3)
-    {
-      n0 = Vec3::UnitX() - Vec3::UnitX().dot(t0) * t0;
-    }
-    this->SweepNormals[0] = n0.normalized();
-    for (Index i = 0; i < sweepSegments; ++i)
-    {
-      const Vec3 v1 = this->SweepPoints[i + 1] - this->SweepPoints[i];
-      const double c1 = v1.squaredNorm();
-      Vec3 r = this->SweepNormals[i];
-      Vec3 t = this->SweepTangents[i];
-      if (c1 > 0.0)
-      {
-        r -= (2.0 / c1) * v1.dot(r) * v1;
-        t -= (2.0 / c1) * v1.dot(t) * v1;
-      }
-      const Vec3 v2 = this->SweepTangents[i + 1] - t;
-      const double c2 = v2.squaredNorm();
-      if (c2 > 1e-30)
-      {
-        r -= (2.0 / c2) * v2.dot(r) * v2;
-      }
-      const Vec3& tn = this->SweepTangents[i + 1];
-      r -= r.dot(tn) * tn;
-      this->SweepNormals[i + 1] = r.normalized();
-    }
-  }
+  this->SweepNormals = RotationMinimizingNormals(this->SweepPoints, this->SweepTangents);
 
   // Public 1 mm centerline.
   this->PublicPoints.resize(publicSegments + 1);

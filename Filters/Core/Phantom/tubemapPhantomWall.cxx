@@ -31,6 +31,14 @@ double WrapAngle(double a)
   }
   return a;
 }
+
+// The fold or polyp index a look-up table holds for arc length s (-1: none), s clamped to it.
+int BucketEntry(const std::vector<int>& bucket, double s)
+{
+  const long b = std::min(static_cast<long>(bucket.size()) - 1,
+    std::max(0L, static_cast<long>(std::floor(s / kBucket))));
+  return bucket[b];
+}
 }
 
 PhantomWall::PhantomWall(const PhantomCenterline& centerline, const PhantomParameters& parameters)
@@ -154,9 +162,7 @@ double PhantomWall::FoldTerm(double s, double c, double sn, double* dfds, double
   {
     return 0.0;
   }
-  const long b = std::min(static_cast<long>(this->FoldBucket.size()) - 1,
-    std::max(0L, static_cast<long>(std::floor(s / kBucket))));
-  const int k = this->FoldBucket[b];
+  const int k = BucketEntry(this->FoldBucket, s);
   if (k < 0)
   {
     return 0.0;
@@ -220,9 +226,7 @@ double PhantomWall::PolypTerm(
   {
     return 0.0;
   }
-  const long b = std::min(static_cast<long>(this->PolypBucket.size()) - 1,
-    std::max(0L, static_cast<long>(std::floor(s / kBucket))));
-  const int k = this->PolypBucket[b];
+  const int k = BucketEntry(this->PolypBucket, s);
   if (k < 0)
   {
     return 0.0;

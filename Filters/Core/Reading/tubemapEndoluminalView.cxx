@@ -3,13 +3,13 @@
 
 #include "tubemapError.h"
 #include "tubemapReadingNumber.h"
+#include "tubemapThreads.h"
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <limits>
 #include <string>
-#include <thread>
 
 namespace tubemap
 {
@@ -85,18 +85,7 @@ std::vector<std::uint8_t> RenderEndoluminalView(
       }
     }
   };
-  int threads = o.Threads > 0 ? o.Threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::max(1, std::min(threads, 256));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t)
-  {
-    pool.emplace_back(work);
-  }
-  work();
-  for (std::thread& t : pool)
-  {
-    t.join();
-  }
+  RunOnThreads(WorkerThreadCount(o.Threads), work);
   return rgba;
 }
 }

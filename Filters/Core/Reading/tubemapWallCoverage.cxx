@@ -4,6 +4,7 @@
 #include "tubemapError.h"
 #include "tubemapReadingNumber.h"
 #include "tubemapSurfacePointGrid.h"
+#include "tubemapThreads.h"
 #include "tubemapTriangleBVH.h"
 
 #include <algorithm>
@@ -13,7 +14,6 @@
 #include <limits>
 #include <numeric>
 #include <string>
-#include <thread>
 #include <utility>
 
 namespace tubemap
@@ -227,21 +227,7 @@ CoverageResult ComputeWallCoverage(const TriMesh& wall, const CameraPath& antegr
     }
     rays += myRays;
   };
-  int threads = options.Threads > 0 ? options.Threads
-                                    : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::max(1, std::min(threads, 256));
-  {
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t)
-    {
-      pool.emplace_back(work);
-    }
-    work();
-    for (std::thread& t : pool)
-    {
-      t.join();
-    }
-  }
+  RunOnThreads(WorkerThreadCount(options.Threads), work);
   r.RaysCast = rays.load();
 
   for (Index f = 0; f < nf; ++f)

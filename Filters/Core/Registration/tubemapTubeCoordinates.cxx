@@ -2,6 +2,7 @@
 #include "tubemapTubeCoordinates.h"
 
 #include "tubemapConstants.h"
+#include "tubemapRotationMinimizingFrame.h"
 
 #include <algorithm>
 #include <cmath>
@@ -41,34 +42,7 @@ TubeCoordinates::TubeCoordinates(const Polyline3& centerline)
     const Vec3 d = this->P[std::min(i + 1, n - 1)] - this->P[i > 0 ? i - 1 : 0];
     this->T[i] = d.norm() > 0.0 ? d.normalized() : (i > 0 ? this->T[i - 1] : Vec3::UnitZ());
   }
-  this->N.resize(n);
-  Vec3 n0 = -Vec3::UnitY() - (-Vec3::UnitY()).dot(this->T[0]) * this->T[0];
-  if (n0.norm() < 1e-3)
-  {
-    n0 = Vec3::UnitX() - Vec3::UnitX().dot(this->T[0]) * this->T[0];
-  }
-  this->N[0] = n0.normalized();
-  for (std::size_t i = 0; i + 1 < n; ++i)
-  {
-    // Double reflection: exact for circular arcs, second order otherwise.
-    const Vec3 v1 = this->P[i + 1] - this->P[i];
-    const double c1 = v1.squaredNorm();
-    Vec3 r = this->N[i];
-    Vec3 t = this->T[i];
-    if (c1 > 0.0)
-    {
-      r -= (2.0 / c1) * v1.dot(r) * v1;
-      t -= (2.0 / c1) * v1.dot(t) * v1;
-    }
-    const Vec3 v2 = this->T[i + 1] - t;
-    const double c2 = v2.squaredNorm();
-    if (c2 > 1e-30)
-    {
-      r -= (2.0 / c2) * v2.dot(r) * v2;
-    }
-    r -= r.dot(this->T[i + 1]) * this->T[i + 1];
-    this->N[i + 1] = r.normalized();
-  }
+  this->N = RotationMinimizingNormals(this->P, this->T);
 }
 
 void TubeCoordinates::Frame(

@@ -47,14 +47,7 @@ TEST(PhantomProne, IsAValidPhantom)
     }
     // The surface: closed, manifold, oriented, genus 0, without self-intersections.
     const PhantomSurface s = prone.SurfaceWithAttributes();
-    const MeshTopology t = AnalyzeTopology(s.Mesh);
-    EXPECT_EQ(0, t.BoundaryEdges);
-    EXPECT_EQ(0, t.NonManifoldEdges);
-    EXPECT_EQ(0, t.NonManifoldVertices);
-    EXPECT_EQ(0, t.InconsistentEdges);
-    EXPECT_EQ(1, t.Components);
-    EXPECT_EQ(2, t.EulerCharacteristic());
-    EXPECT_GT(SignedVolume(s.Mesh), 0.0);
+    ExpectClosedGenus0(s.Mesh);
     EXPECT_TRUE(SelfIntersections(s.Mesh, 5).empty());
     // The volume's lumen boundary passes through the mesh (as for the supine phantom).
     double worst = 0.0;

@@ -20,21 +20,6 @@ const PhantomSurface& DefaultSurface()
   static const PhantomSurface surface = DefaultPhantom().SurfaceWithAttributes();
   return surface;
 }
-
-void ExpectClosedGenus0(const TriMesh& mesh)
-{
-  const MeshTopology t = AnalyzeTopology(mesh);
-  EXPECT_EQ(0, t.BoundaryEdges);
-  EXPECT_EQ(0, t.NonManifoldEdges);
-  EXPECT_EQ(0, t.NonManifoldVertices);
-  EXPECT_EQ(0, t.InconsistentEdges);
-  EXPECT_EQ(0, t.DegenerateFaces);
-  EXPECT_EQ(0, t.UnusedVertices);
-  EXPECT_EQ(1, t.Components);
-  EXPECT_EQ(2, t.EulerCharacteristic());
-  EXPECT_EQ(2 * t.Edges, 3 * t.Faces);
-  EXPECT_GT(SignedVolume(mesh), 0.0);
-}
 }
 
 TEST(PhantomSurface, DefaultMeshIsClosedManifoldGenus0)

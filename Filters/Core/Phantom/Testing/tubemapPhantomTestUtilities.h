@@ -40,6 +40,10 @@ struct MeshTopology
 
 MeshTopology AnalyzeTopology(const TriMesh& mesh);
 
+// gtest expectations: one closed, manifold, consistently and outward oriented genus-0 surface
+// without degenerate faces or unused vertices (every phantom surface, supine or prone).
+void ExpectClosedGenus0(const TriMesh& mesh);
+
 // Signed enclosed volume (positive for outward normals), mm^3.
 double SignedVolume(const TriMesh& mesh);
 

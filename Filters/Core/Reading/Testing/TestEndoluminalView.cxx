@@ -3,11 +3,13 @@
 // each ray hits, the headlight shading, and the named errors.
 #include "tubemapEndoluminalView.h"
 
+#include "../../Common/Testing/tubemapTestSupport.h"
 #include "tubemapError.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 using namespace tubemap;
 using namespace tubemap::reading;
@@ -91,16 +93,9 @@ TEST(EndoluminalView, BadInputIsNamed)
 {
   const MapVolume ct = AirTube();
   const CameraFrame c = Camera(Vec3(0, 0, 20), Vec3(0, 0, 1), Vec3(0, 1, 0), 90);
-  auto fails = [](auto fn, const char* phrase) {
-    try
-    {
-      fn();
-      ADD_FAILURE() << "no error for " << phrase;
-    }
-    catch (const Error& e)
-    {
-      EXPECT_NE(std::string(e.what()).find(phrase), std::string::npos) << e.what();
-    }
+  auto fails = [](const std::function<void()>& fn, const char* phrase) {
+    const std::string m = testsupport::ErrorMessage(fn);
+    EXPECT_NE(m.find(phrase), std::string::npos) << phrase << ": " << m;
   };
   fails([&] { RenderEndoluminalView(MapVolume(), c); }, "no CT");
   EndoluminalViewOptions o;

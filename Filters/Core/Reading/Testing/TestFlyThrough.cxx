@@ -3,6 +3,7 @@
 // no roll, both directions, clearance against the wall, and the named errors.
 #include "tubemapFlyThrough.h"
 
+#include "../../Common/Testing/tubemapTestSupport.h"
 #include "tubemapError.h"
 #include "tubemapReadingTestMeshes.h"
 
@@ -159,15 +160,8 @@ TEST(FlyThrough, BadInputIsNamed)
 {
   const Polyline3 c = LShape();
   auto fails = [&](const Polyline3& line, FlyThroughOptions o, const char* phrase) {
-    try
-    {
-      ComputeFlyThrough(line, nullptr, o);
-      ADD_FAILURE() << "no error for " << phrase;
-    }
-    catch (const Error& e)
-    {
-      EXPECT_NE(std::string(e.what()).find(phrase), std::string::npos) << e.what();
-    }
+    const std::string m = testsupport::ErrorMessage([&] { ComputeFlyThrough(line, nullptr, o); });
+    EXPECT_NE(m.find(phrase), std::string::npos) << phrase << ": " << m;
   };
   FlyThroughOptions o;
   fails(Polyline3{ Vec3(0, 0, 0) }, o, "at least 2");
@@ -189,13 +183,7 @@ TEST(FlyThrough, BadInputIsNamed)
   fails(c, o, "up hint");
   // A centerline lying on the wall (along a line of ring vertices): no camera is 1 mm away.
   const TriMesh wall = readingtest::Tube(0, 100, 100, 64, [](double) { return 10.0; });
-  try
-  {
-    ComputeCameraPath(Polyline3{ Vec3(10, 0, 10), Vec3(10, 0, 90) }, &wall, {});
-    ADD_FAILURE() << "no error for a centerline on the wall";
-  }
-  catch (const Error& e)
-  {
-    EXPECT_NE(std::string(e.what()).find("within"), std::string::npos) << e.what();
-  }
+  const std::string m = testsupport::ErrorMessage(
+    [&] { ComputeCameraPath(Polyline3{ Vec3(10, 0, 10), Vec3(10, 0, 90) }, &wall, {}); });
+  EXPECT_NE(m.find("within"), std::string::npos) << "a centerline on the wall: " << m;
 }

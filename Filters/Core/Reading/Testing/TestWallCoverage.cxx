@@ -5,6 +5,7 @@
 #include "tubemapWallCoverage.h"
 
 #include "tubemapCoverageImage.h"
+#include "../../Common/Testing/tubemapTestSupport.h"
 #include "tubemapError.h"
 #include "tubemapReadingTestMeshes.h"
 #include "tubemapTriangleBVH.h"
@@ -12,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <random>
 
@@ -275,16 +277,9 @@ TEST(WallCoverage, BadInputIsNamed)
 {
   const TriMesh tube = readingtest::Tube(0, 40, 40, 16, [](double) { return 10.0; });
   const CameraPath ante = readingtest::AxisPath(1, 30, 1, 90);
-  auto fails = [](auto fn, const char* phrase) {
-    try
-    {
-      fn();
-      ADD_FAILURE() << "no error for " << phrase;
-    }
-    catch (const Error& e)
-    {
-      EXPECT_NE(std::string(e.what()).find(phrase), std::string::npos) << e.what();
-    }
+  auto fails = [](const std::function<void()>& fn, const char* phrase) {
+    const std::string m = testsupport::ErrorMessage(fn);
+    EXPECT_NE(m.find(phrase), std::string::npos) << phrase << ": " << m;
   };
   fails([&] { ComputeWallCoverage(TriMesh{}, ante, {}); }, "no faces");
   fails([&] { ComputeWallCoverage(tube, CameraPath{}, CameraPath{}); }, "no camera");
