@@ -113,7 +113,8 @@ def main():
             print("polyp error over %d polyps: median %.2f mm, p95 %.2f mm (target median <= 5, p95 <= 15); "
                   "slowest pair %.2f s" % (len(errors), med, p95, max(secs)))
             require(med <= 5.0 and p95 <= 15.0, "polyp error median %.2f / p95 %.2f mm misses the target" % (med, p95))
-            require(max(secs) <= 10.0, "a pair took %.1f s (target 10 s)" % max(secs))
+            # Speed (issue 22: <= 10 s a pair) is a benchmark figure, not asserted here (issue 20):
+            # Testing/Sweeps/supine-prone-*.jsonl record it; ctest's TIMEOUT guards against a hang.
 
         def map_folders():
             sup, pro = pairs[1]
