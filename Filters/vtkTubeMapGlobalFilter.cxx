@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapGlobalFilter.h"
+#include "vtkTubeMapCoreBridge.h"
 #include "vtkTubeMapParallelGather.h"
 
 #include <vtkInformation.h>
@@ -14,6 +15,23 @@ vtkTubeMapGlobalFilter::vtkTubeMapGlobalFilter(
 {
   this->SetNumberOfInputPorts(numberOfInputPorts);
   this->SetNumberOfOutputPorts(numberOfOutputPorts);
+}
+
+void vtkTubeMapGlobalFilter::SetOptionalInputPort(int port, const char* dataType)
+{
+  this->OptionalInputPorts.emplace_back(port, dataType);
+}
+
+int vtkTubeMapGlobalFilter::FillInputPortInformation(int port, vtkInformation* info)
+{
+  for (const auto& p : this->OptionalInputPorts)
+  {
+    if (p.first == port)
+    {
+      return tubemap::vtkbridge::FillOptionalInputPort(info, p.second.c_str());
+    }
+  }
+  return this->Superclass::FillInputPortInformation(port, info);
 }
 
 int vtkTubeMapGlobalFilter::RequestData(

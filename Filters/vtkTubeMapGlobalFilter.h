@@ -17,6 +17,10 @@
 
 #include <vtkPolyDataAlgorithm.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 class TUBEMAPFILTERS_EXPORT vtkTubeMapGlobalFilter : public vtkPolyDataAlgorithm
 {
 public:
@@ -30,6 +34,10 @@ protected:
   ~vtkTubeMapGlobalFilter() override = default;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) final;
+  /// Marks input `port` optional, of `dataType` (the subclass's constructor calls it); every
+  /// other port requires a vtkPolyData.
+  void SetOptionalInputPort(int port, const char* dataType = "vtkDataObject");
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   /// Fills `outputs` (one vtkPolyData per output port) from `inputs` (the gathered ones on rank
   /// 0 under MPI); throws tubemap::Error (as std::exception) on bad input.
   virtual void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) = 0;
@@ -39,6 +47,7 @@ private:
   vtkTubeMapGlobalFilter(const vtkTubeMapGlobalFilter&) = delete;
   void operator=(const vtkTubeMapGlobalFilter&) = delete;
   bool FinalProgress;
+  std::vector<std::pair<int, std::string>> OptionalInputPorts;
 };
 
 #endif

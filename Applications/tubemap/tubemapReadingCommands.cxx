@@ -14,6 +14,7 @@
 #include "vtkTubeMapDICOMSeriesReader.h"
 #include "vtkTubeMapFlyThroughPath.h"
 #include "vtkTubeMapMidlineJSONReader.h"
+#include "vtkTubeMapReadingBridge.h"
 #include "vtkTubeMapVolumeReader.h"
 
 #include <vtkCellArray.h>
@@ -22,7 +23,6 @@
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkImageData.h>
-#include <vtkIntArray.h>
 #include <vtkMatrix3x3.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -31,7 +31,6 @@
 #include <vtkShortArray.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
-#include <vtkUnsignedCharArray.h>
 #include <vtkXMLPolyDataReader.h>
 
 #include <nlohmann/json.hpp>
@@ -427,27 +426,6 @@ void RunFilter(vtkTubeMapFlyThroughPath* f)
   }
 }
 
-reading::CameraPath ToCameraPath(vtkPolyData* p, bool antegrade)
-{
-  reading::CameraPath path;
-  path.Antegrade = antegrade;
-  vtkDataArray* dir = p->GetPointData()->GetArray(names::CameraDirection);
-  vtkDataArray* up = p->GetPointData()->GetArray(names::CameraUp);
-  vtkDataArray* fov = p->GetPointData()->GetArray(names::CameraFieldOfView);
-  vtkDataArray* arc = p->GetPointData()->GetArray(names::ArcLength);
-  for (vtkIdType i = 0; i < p->GetNumberOfPoints(); ++i)
-  {
-    reading::CameraFrame f;
-    p->GetPoint(i, f.Position.data());
-    dir->GetTuple(i, f.Direction.data());
-    up->GetTuple(i, f.Up.data());
-    f.FieldOfViewDegrees = fov->GetComponent(i, 0);
-    f.ArcLength = arc->GetComponent(i, 0);
-    path.Frames.push_back(f);
-  }
-  return path;
-}
-
 Json Vector(const Vec3& v)
 {
   return Json::array({ v.x(), v.y(), v.z() });
@@ -511,7 +489,7 @@ int RunFlyThrough(const Arguments& args)
   std::vector<std::pair<std::string, reading::CameraFrame>> views;
   for (int port = 0; port < 2 && frames > 0; ++port)
   {
-    const reading::CameraPath path = ToCameraPath(run.Filter->GetOutput(port), port == 0);
+    const reading::CameraPath path = vtkbridge::ToCameraPath(run.Filter->GetOutput(port), port == 0);
     const long long n = static_cast<long long>(path.Frames.size());
     const long long count = std::min(frames, n);
     for (long long k = 0; k < count; ++k)
@@ -576,8 +554,8 @@ int RunCoverage(const Arguments& args)
   OutputTransaction output(args.String("out"),
     { "coverage.json", "coverage.png", "coverage.vtp", "antegrade.vtp", "retrograde.vtp" });
   RunFilter(run.Filter);
-  const reading::CameraPath ante = ToCameraPath(run.Filter->GetOutput(0), true);
-  const reading::CameraPath retro = ToCameraPath(run.Filter->GetOutput(1), false);
+  const reading::CameraPath ante = vtkbridge::ToCameraPath(run.Filter->GetOutput(0), true);
+  const reading::CameraPath retro = vtkbridge::ToCameraPath(run.Filter->GetOutput(1), false);
 
   // The wall as the core sees it: map.vtp's triangles at their 3D positions, the seam's
   // duplicated vertices identified through OriginalVertexId.
@@ -648,17 +626,12 @@ int RunCoverage(const Arguments& args)
   j["rays"] = r.RaysCast;
   j["seconds"] = r.Seconds;
   Json patches = Json::array();
-  std::vector<int> patchId(wall.Triangles.size(), -1);
   for (size_t k = 0; k < r.Patches.size(); ++k)
   {
     const reading::UnseenPatch& p = r.Patches[k];
     const Triangle& t = flat.Triangles[static_cast<size_t>(p.Face)];
     const Vec3 xy = (flat.Points[static_cast<size_t>(t[0])] + flat.Points[static_cast<size_t>(t[1])] +
                       flat.Points[static_cast<size_t>(t[2])]) / 3.0;
-    for (Index f : p.Faces)
-    {
-      patchId[static_cast<size_t>(f)] = static_cast<int>(k);
-    }
     patches.push_back({ { "area_mm2", p.Area }, { "map_xy", Json::array({ xy.x(), xy.y() }) },
       { "position_3d", Vector(p.Position) }, { "faces", p.Faces.size() },
       { "camera",
@@ -671,21 +644,7 @@ int RunCoverage(const Arguments& args)
 
   auto wallOut = vtkSmartPointer<vtkPolyData>::New();
   wallOut->ShallowCopy(run.Folder.Wall);
-  {
-    vtkNew<vtkUnsignedCharArray> vis;
-    vis->SetName(names::Visibility);
-    vis->SetNumberOfTuples(static_cast<vtkIdType>(r.State.size()));
-    vtkNew<vtkIntArray> pid;
-    pid->SetName(names::UnseenPatchId);
-    pid->SetNumberOfTuples(static_cast<vtkIdType>(r.State.size()));
-    for (size_t f = 0; f < r.State.size(); ++f)
-    {
-      vis->SetValue(static_cast<vtkIdType>(f), r.State[f]);
-      pid->SetValue(static_cast<vtkIdType>(f), patchId[f]);
-    }
-    wallOut->GetCellData()->AddArray(vis);
-    wallOut->GetCellData()->AddArray(pid);
-  }
+  vtkbridge::AddCoverageArrays(wallOut->GetCellData(), r);
   vtkNew<vtkImageData> png;
   png->SetDimensions(image.Geometry.Width, image.Geometry.Height, 1);
   png->AllocateScalars(VTK_UNSIGNED_CHAR, 4);

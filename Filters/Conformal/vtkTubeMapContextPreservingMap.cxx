@@ -86,13 +86,6 @@ vtkSmartPointer<vtkPolyData> MapMesh(const ContextPreservingMapResult& r, const 
 }
 }
 
-int vtkTubeMapContextPreservingMap::FillInputPortInformation(int port, vtkInformation* info)
-{
-  // Port 2: the optional view plane source (ViewMode FromInput).
-  return port == 2 ? tubemap::vtkbridge::FillOptionalInputPort(info)
-                   : this->Superclass::FillInputPortInformation(port, info);
-}
-
 void vtkTubeMapContextPreservingMap::Execute(
   vtkInformationVector** inputs, vtkPolyData* const* outputs)
 {

@@ -118,9 +118,12 @@ public:
   void SetViewSourceConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(2, o); }
 
 protected:
-  vtkTubeMapContextPreservingMap() : vtkTubeMapGlobalFilter(3, 7) {}
+  vtkTubeMapContextPreservingMap() : vtkTubeMapGlobalFilter(3, 7)
+  {
+    // Port 2: the optional view plane source (ViewMode FromInput).
+    this->SetOptionalInputPort(2);
+  }
   ~vtkTubeMapContextPreservingMap() override = default;
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:

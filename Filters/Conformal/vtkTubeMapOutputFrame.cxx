@@ -19,15 +19,6 @@
 
 vtkStandardNewMacro(vtkTubeMapOutputFrame);
 
-int vtkTubeMapOutputFrame::FillInputPortInformation(int port, vtkInformation* info)
-{
-  if (port == 2)
-  {
-    return tubemap::vtkbridge::FillOptionalInputPort(info, "vtkPolyData");
-  }
-  return this->Superclass::FillInputPortInformation(port, info);
-}
-
 void vtkTubeMapOutputFrame::Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs)
 {
   using namespace tubemap;

@@ -35,9 +35,11 @@ public:
   void SetSkeleton2DConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(2, o); }
 
 protected:
-  vtkTubeMapOutputFrame() : vtkTubeMapGlobalFilter(3) {}
+  vtkTubeMapOutputFrame() : vtkTubeMapGlobalFilter(3)
+  {
+    this->SetOptionalInputPort(2, "vtkPolyData");
+  }
   ~vtkTubeMapOutputFrame() override = default;
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 };
 

@@ -1,1 +1,1 @@
-set(_part_classes vtkTubeMapFlyThroughPath)
+set(_part_classes vtkTubeMapFlyThroughPath vtkTubeMapWallCoverage)

@@ -66,13 +66,8 @@ void FillPath(const tubemap::reading::CameraPath& path, vtkPolyData* out)
 vtkTubeMapFlyThroughPath::vtkTubeMapFlyThroughPath()
   : vtkTubeMapGlobalFilter(2, 2)
 {
-}
-
-int vtkTubeMapFlyThroughPath::FillInputPortInformation(int port, vtkInformation* info)
-{
   // Port 1: the optional wall, for the clearance.
-  return port == 1 ? tubemap::vtkbridge::FillOptionalInputPort(info, "vtkPolyData")
-                   : this->Superclass::FillInputPortInformation(port, info);
+  this->SetOptionalInputPort(1, "vtkPolyData");
 }
 
 void vtkTubeMapFlyThroughPath::Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs)

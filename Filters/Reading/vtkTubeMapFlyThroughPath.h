@@ -56,7 +56,6 @@ public:
 protected:
   vtkTubeMapFlyThroughPath();
   ~vtkTubeMapFlyThroughPath() override = default;
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:

@@ -23,13 +23,6 @@
 vtkTubeMapDefineAlgorithmMacro(vtkTubeMapSkeletonLayout, ViewMode, Spacing, SpaceSections,
   RestoreLength, RibbonWidthFactor);
 
-int vtkTubeMapSkeletonLayout::FillInputPortInformation(int port, vtkInformation* info)
-{
-  // Port 1: the optional view plane source (ViewMode FromInput).
-  return port == 1 ? tubemap::vtkbridge::FillOptionalInputPort(info)
-                   : this->Superclass::FillInputPortInformation(port, info);
-}
-
 void vtkTubeMapSkeletonLayout::Execute(
   vtkInformationVector** inputs, vtkPolyData* const* outputs)
 {

@@ -48,9 +48,12 @@ public:
   void SetViewSourceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
 protected:
-  vtkTubeMapSkeletonLayout() : vtkTubeMapGlobalFilter(2, 3) {}
+  vtkTubeMapSkeletonLayout() : vtkTubeMapGlobalFilter(2, 3)
+  {
+    // Port 1: the optional view plane source (ViewMode FromInput).
+    this->SetOptionalInputPort(1);
+  }
   ~vtkTubeMapSkeletonLayout() override = default;
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;
 
 private:

@@ -1,4 +1,4 @@
-# pvbatch: the plugin's XML for TubeMap Fly-Through Path (issue 23) loads, and on the phantom its
+# pvbatch: the plugin's XML for TubeMap Fly-Through Path and Wall Coverage (issue 23) loads, and on the phantom its
 # two outputs (Antegrade, Retrograde) are the fly-through cameras with their frame arrays.
 import os
 import sys
@@ -30,3 +30,16 @@ for port, name in ((0, "Antegrade"), (1, "Retrograde")):
     check(clearance.min() >= 1.0, "%s: clearance >= 1 mm (min %.2f)" % (name, clearance.min()))
     check(d.GetFieldData().GetArray("FlyThrough.Antegrade").GetValue(0) == (1 - port),
           "%s: FlyThrough.Antegrade" % name)
+
+# TubeMap Wall Coverage on the phantom's own surface, from both paths.
+cov = TubeMapWallCoverage(Input=OutputPort(src, 0), Antegrade=OutputPort(fly, 0),
+                          Retrograde=OutputPort(fly, 1), MinPatchArea=5.0)
+cov.UpdatePipeline()
+c = servermanager.Fetch(cov)
+vis = c.GetCellData().GetArray("Visibility")
+check(vis is not None and vis.GetNumberOfTuples() == c.GetNumberOfCells() > 0,
+      "Wall Coverage: Visibility on every face (%d)" % c.GetNumberOfCells())
+fig = lambda n: c.GetFieldData().GetArray(n).GetValue(0)
+ante, retro, both = fig("Coverage.Antegrade"), fig("Coverage.Retrograde"), fig("Coverage.Both")
+check(0.5 < max(ante, retro) <= both <= 1.0,
+      "Wall Coverage: both directions %.3f >= either (%.3f, %.3f)" % (both, ante, retro))

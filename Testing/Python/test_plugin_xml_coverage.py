@@ -20,6 +20,7 @@ EXCLUDED = {
     "vtkTubeMapSkeletonBridge": "private conversion helpers",
     "vtkTubeMapSurfaceBridge": "private conversion helpers",
     "vtkTubeMapConformalBridge": "private conversion helpers",
+    "vtkTubeMapReadingBridge": "private conversion helpers (camera paths)",
     "vtkTubeMapImagingBridge": "private conversion helpers",
     "vtkTubeMapITKBridge": "private conversion helpers (ITK <-> VTK images)",
     "vtkTubeMapParallelGather": "private helper: gathers pieces to rank 0 under MPI (no class)",

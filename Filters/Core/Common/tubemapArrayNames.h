@@ -131,6 +131,12 @@ constexpr const char* FlyThroughTrimmedFrames = "FlyThrough.TrimmedFrames";
 // Wall coverage (tubemap coverage's coverage.vtp) cell data.
 constexpr const char* Visibility = "Visibility";       // 0 unseen, 1 antegrade, 2 retrograde, 3 both
 constexpr const char* UnseenPatchId = "UnseenPatchId"; // index into coverage.json's list, -1 none
+// vtkTubeMapWallCoverage field data: fractions of the wall's area, and the patch count.
+constexpr const char* CoverageAntegrade = "Coverage.Antegrade";
+constexpr const char* CoverageRetrograde = "Coverage.Retrograde";
+constexpr const char* CoverageEither = "Coverage.Both";            // seen in at least one direction
+constexpr const char* CoverageBothDirections = "Coverage.BothDirections"; // seen in each
+constexpr const char* CoverageUnseenPatches = "Coverage.UnseenPatches";
 
 // Field data of the whole map (vtkTubeMapContextPreservingMap), read by the CLI's report.json.
 constexpr const char* MapModulusSurface = "Map.ModulusSurface";
