@@ -2,7 +2,7 @@
 // A bounding volume hierarchy over a triangle mesh for the reading tools' visibility queries:
 // "is the segment from a camera to a wall point blocked?" and "how far is the nearest wall?".
 //
-// Why a BVH and not the surface part's uniform PointGrid: occlusion needs segment-triangle
+// Why a BVH and not the common uniform PointGrid: occlusion needs segment-triangle
 // tests along rays of up to 100 mm through a colon whose triangles vary in size by 100 x
 // (decimated meshes); a median-split BVH adapts to that and to the long, thin, curved lumen,
 // where a uniform grid of the bounding box is mostly empty cells. Figures: README.md.

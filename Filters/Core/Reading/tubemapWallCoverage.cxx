@@ -3,7 +3,7 @@
 
 #include "tubemapError.h"
 #include "tubemapReadingNumber.h"
-#include "tubemapSurfacePointGrid.h"
+#include "tubemapPointGrid.h"
 #include "tubemapThreads.h"
 #include "tubemapTriangleBVH.h"
 
@@ -95,7 +95,7 @@ WallFaces ComputeWallFaces(const TriMesh& wall, const Polyline3& insidePoints)
   }
   if (!insidePoints.empty())
   {
-    const surface::PointGrid grid(insidePoints);
+    const PointGrid grid(insidePoints);
     double facing = 0;
     for (size_t t = 0; t < n; ++t)
     {
@@ -161,7 +161,7 @@ CoverageResult ComputeWallCoverage(const TriMesh& wall, const CameraPath& antegr
   }
   const WallFaces faces = ComputeWallFaces(wall, positions);
   const TriangleBVH bvh(wall.Points, wall.Triangles);
-  const surface::PointGrid grid(positions);
+  const PointGrid grid(positions);
   std::vector<double> cosHalf(cams.size());
   for (size_t i = 0; i < cams.size(); ++i)
   {

@@ -2,6 +2,7 @@
 #include "tubemapSpacing.h"
 
 #include "tubemapConstants.h"
+#include "tubemapPointGrid.h"
 #include "tubemapPredicates2D.h"
 #include "tubemapRibbonWidth.h"
 #include "tubemapSelfIntersections.h"
@@ -121,80 +122,6 @@ Hits RadiusSegmentHits(const Context& c, const SegmentGrid& grid, Index i, doubl
   return h;
 }
 
-// Uniform grid over points (rebuilt every pass: O(n), counting sort by cell).
-class PointGrid
-{
-public:
-  void Build(const Polyline2& p, double cell)
-  {
-    const Index n = static_cast<Index>(p.size());
-    Vec2 lo = p[0], hi = p[0];
-    for (const Vec2& q : p)
-    {
-      lo = lo.cwiseMin(q);
-      hi = hi.cwiseMax(q);
-    }
-    const double extent = std::max(hi.x() - lo.x(), hi.y() - lo.y());
-    // At most about 2048 x 2048 cells, whatever the radius.
-    this->H = std::max({ cell, extent / 2048.0, 1e-12 });
-    this->X0 = lo.x();
-    this->Y0 = lo.y();
-    this->NX = static_cast<int>((hi.x() - lo.x()) / this->H) + 1;
-    this->NY = static_cast<int>((hi.y() - lo.y()) / this->H) + 1;
-    this->Start.assign(static_cast<std::size_t>(this->NX) * this->NY + 1, 0);
-    this->CellOf.resize(static_cast<std::size_t>(n));
-    for (Index i = 0; i < n; ++i)
-    {
-      const std::size_t c = static_cast<std::size_t>(this->CY(p[i].y())) * this->NX + this->CX(p[i].x());
-      this->CellOf[i] = c;
-      ++this->Start[c + 1];
-    }
-    for (std::size_t c = 1; c < this->Start.size(); ++c)
-    {
-      this->Start[c] += this->Start[c - 1];
-    }
-    this->Items.resize(static_cast<std::size_t>(n));
-    std::vector<Index> fill(this->Start.begin(), this->Start.end() - 1);
-    for (Index i = 0; i < n; ++i)
-    {
-      this->Items[fill[this->CellOf[i]]++] = i;
-    }
-  }
-
-  // Calls f(j) for every point in the cells meeting the box centre +- reach.
-  template <class F>
-  void Visit(const Vec2& centre, double reach, F&& f) const
-  {
-    const int x0 = this->CX(centre.x() - reach), x1 = this->CX(centre.x() + reach);
-    const int y0 = this->CY(centre.y() - reach), y1 = this->CY(centre.y() + reach);
-    for (int y = y0; y <= y1; ++y)
-    {
-      for (int x = x0; x <= x1; ++x)
-      {
-        const std::size_t c = static_cast<std::size_t>(y) * this->NX + x;
-        for (Index k = this->Start[c]; k < this->Start[c + 1]; ++k)
-        {
-          f(this->Items[k]);
-        }
-      }
-    }
-  }
-
-private:
-  int CX(double x) const
-  {
-    return std::clamp(static_cast<int>(std::floor((x - this->X0) / this->H)), 0, this->NX - 1);
-  }
-  int CY(double y) const
-  {
-    return std::clamp(static_cast<int>(std::floor((y - this->Y0) / this->H)), 0, this->NY - 1);
-  }
-  double X0 = 0.0, Y0 = 0.0, H = 1.0;
-  int NX = 1, NY = 1;
-  std::vector<Index> Start, Items;
-  std::vector<std::size_t> CellOf;
-};
-
 // Visits every non-neighbouring point pair (i < j) closer than goal * (r_i + r_j), with the
 // neighbour rule on the arc length `arc`; f(i, j, distance, wanted distance).
 template <class F>
@@ -241,9 +168,8 @@ double PointSeparation(const Polyline2& P, const std::vector<double>& R,
   {
     return std::numeric_limits<double>::infinity();
   }
-  PointGrid grid;
   const double cap = std::max(goal, ClearanceCap);
-  grid.Build(P, cap * 2.0 * rmax);
+  const PointGrid grid(P, cap * 2.0 * rmax);
   double best = ClearanceCap;
   VisitClosePairs(P, R, arc, rmax, factor, cap, grid, [&](Index i, Index j, double d, double) {
     const double ratio = d / (R[i] + R[j]);
@@ -280,7 +206,6 @@ void Separate(Polyline2& P, const std::vector<double>& R, const std::vector<doub
   {
     width[i] = static_cast<int>(std::clamp(std::lround(o.FalloffRadii * R[i] / meanSeg), 2L, 400L));
   }
-  PointGrid pgrid;
   std::vector<Vec2> acc(static_cast<std::size_t>(n)), move(static_cast<std::size_t>(n)),
     tangent(static_cast<std::size_t>(n));
   std::vector<double> wsum(static_cast<std::size_t>(n)), msum(static_cast<std::size_t>(n)),
@@ -323,7 +248,7 @@ void Separate(Polyline2& P, const std::vector<double>& R, const std::vector<doub
     ReportProgress(progress, 0.9 * pass / o.SeparationPasses);
     // 1. Pushes, along the normal (a tangential push only stretches or folds the chain; the
     //    length projection slides it instead).
-    pgrid.Build(P, cell);
+    const PointGrid pgrid(P, cell);
     for (Index i = 0; i < n; ++i)
     {
       const Vec2 t = P[std::min(i + 1, n - 1)] - P[std::max<Index>(i - 1, 0)];

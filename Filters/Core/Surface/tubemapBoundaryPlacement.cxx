@@ -3,7 +3,7 @@
 
 #include "tubemapPolygonSimplicity.h"
 #include "tubemapRibbonWidth.h"
-#include "tubemapSurfacePointGrid.h"
+#include "tubemapPointGrid.h"
 
 #include <algorithm>
 #include <cmath>
@@ -310,7 +310,7 @@ BoundaryPolygon PlaceBoundary(const Polyline2& skeleton, const std::vector<doubl
     {
       pts[j] = Vec3(S[j].x(), S[j].y(), 0.0);
     }
-    const surface::PointGrid grid(pts);
+    const PointGrid grid(pts);
     const double rmax = *std::max_element(radius.begin(), radius.end());
     std::vector<Index> near;
     for (Index j = 0; j < m; ++j)

@@ -4,7 +4,7 @@
 #include "tubemapError.h"
 #include "tubemapMedian.h"
 #include "tubemapPolylineOrder.h"
-#include "tubemapSurfacePointGrid.h"
+#include "tubemapPointGrid.h"
 
 #include <algorithm>
 #include <cmath>
@@ -212,7 +212,7 @@ struct Placement
   double InsideFraction = 0;
 };
 
-Placement Place(const Samples& s, const InsideTest& inside, const surface::PointGrid& vertices,
+Placement Place(const Samples& s, const InsideTest& inside, const PointGrid& vertices,
   double tolerance)
 {
   Placement p;
@@ -393,7 +393,7 @@ CenterlineFit CheckCenterlineFit(
   const Samples& s = samples;
   fit.Samples = static_cast<Index>(s.Points.size());
   const InsideTest inside(closedMesh);
-  const surface::PointGrid vertices(closedMesh.Points);
+  const PointGrid vertices(closedMesh.Points);
   const Placement p = Place(s, inside, vertices, options.OutsideTolerance);
   fit.InsideFraction = p.InsideFraction;
   fit.TypicalRadius = p.TypicalRadius;
@@ -477,7 +477,7 @@ CenterlineFit CheckCenterlineFit(
   size_t keepFrom = trimmed ? i0 : 0, keepTo = trimmed ? i1 : s.Points.size() - 1;
   {
     const double R = std::max(p.TypicalRadius, step);
-    const surface::PointGrid all(s.Points);
+    const PointGrid all(s.Points);
     std::vector<Index> near;
     auto retraced = [&](size_t k, bool atEnd) {
       near.clear();
@@ -576,7 +576,7 @@ CenterlineFit CheckCenterlineFit(
       kept.Arc.assign(s.Arc.begin() + static_cast<long>(keepFrom), s.Arc.begin() + static_cast<long>(keepTo) + 1);
     }
     const Samples& s = cut ? kept : samples;
-    const surface::PointGrid sampleGrid(s.Points);
+    const PointGrid sampleGrid(s.Points);
     const size_t last = s.Points.size() - 1;
     auto direction = [&](size_t end, size_t towards) {
       // Outward tangent from the samples within one typical radius of the end (a stable chord).

@@ -2,7 +2,7 @@
 #include "tubemapSkeletalCorrespondence.h"
 #include "tubemapSkeletalCorrespondenceRecord.h"
 
-#include "tubemapSurfacePointGrid.h"
+#include "tubemapPointGrid.h"
 
 #include <algorithm>
 #include <cmath>
@@ -128,7 +128,7 @@ SkeletalCorrespondence ComputeSkeletalCorrespondence(
   {
     pathPoints[i] = sliced.Mesh.Points[path[i]];
   }
-  const surface::PointGrid grid(pathPoints);
+  const PointGrid grid(pathPoints);
   std::vector<double> sum(static_cast<std::size_t>(n), 0.0);
   std::vector<double> count(static_cast<std::size_t>(n), 0.0);
   for (Index j = 0; j < m; ++j)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tubemapSkeletonRadius.h"
 
-#include "tubemapSurfacePointGrid.h"
+#include "tubemapPointGrid.h"
 
 #include <algorithm>
 #include <cmath>
@@ -70,7 +70,7 @@ SkeletonRadius ComputeSkeletonRadius(const SlicedSurface& sliced,
       }
     }
     const double half = options.SlabHalfWidth > 0.0 ? options.SlabHalfWidth : total / (m - 1);
-    const surface::PointGrid grid(centerline);
+    const PointGrid grid(centerline);
     std::vector<std::vector<double>> samples(static_cast<std::size_t>(m));
     // The closed surface's vertices: all disk vertices except the duplicates.
     const Index nv = sliced.ClosedMeshPoints > 0

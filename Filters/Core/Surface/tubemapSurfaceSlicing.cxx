@@ -2,7 +2,7 @@
 #include "tubemapSurfaceSlicing.h"
 
 #include "tubemapSurfaceHalfEdges.h"
-#include "tubemapSurfacePointGrid.h"
+#include "tubemapPointGrid.h"
 
 #include <algorithm>
 #include <cmath>
@@ -180,7 +180,7 @@ SlicedSurface SliceSurface(const TriMesh& closedMesh, const Polyline3& centerlin
   }
 
   // 1. End vertices, and the check that the centerline is near the surface at all.
-  const surface::PointGrid grid(closedMesh.Points);
+  const PointGrid grid(closedMesh.Points);
   Vec3 lo = closedMesh.Points[0], hi = closedMesh.Points[0];
   for (const Vec3& p : closedMesh.Points)
   {

@@ -1,22 +1,22 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// A uniform grid over a fixed set of 3D points for exact nearest-neighbour and radius queries.
-// Internal helper of the Surface part (namespace tubemap::surface); 2D points use z = 0.
+// A uniform grid over a fixed set of 3D points for exact nearest-neighbour and radius queries,
+// shared by the surface part (nearest wall vertex, skeleton point, boundary vertex), the reading
+// part and the skeleton spacing (close point pairs of the 2D skeleton: 2D points use z = 0).
 //
-// The cell size is chosen so that the grid has about one cell per point inside the points'
+// By default the cell size is chosen so that the grid has about one cell per point inside the points'
 // bounding box (at most 2^21 cells per axis). Queries anywhere in space are exact: a query
 // outside the box starts at its projection onto the box, and the search stops once the ring of
 // cells still to visit cannot hold anything closer than the best point found (projection onto
 // a convex box never increases distances, so the ring bound stays valid).
-#ifndef tubemapSurfacePointGrid_h
-#define tubemapSurfacePointGrid_h
+#ifndef tubemapPointGrid_h
+#define tubemapPointGrid_h
 
 #include "tubemapTypes.h"
 
+#include <utility>
 #include <vector>
 
 namespace tubemap
-{
-namespace surface
 {
 class PointGrid
 {
@@ -26,6 +26,13 @@ public:
   // Bins `points` (finite coordinates expected; the grid keeps a copy). An empty set is allowed:
   // every query then returns -1.
   explicit PointGrid(const Polyline3& points);
+
+  // Bins `points` in cells of about `cell` (the caller's search reach, so that a Visit touches
+  // few cells): the cell is widened to keep at most 2048 cells along the longest axis.
+  PointGrid(const Polyline3& points, double cell);
+
+  // The same for 2D points (z = 0).
+  PointGrid(const Polyline2& points, double cell);
 
   Index Size() const { return static_cast<Index>(this->Points.size()); }
 
@@ -44,7 +51,43 @@ public:
   // Appends to `out` the indices of all points within `radius` of q (unordered).
   void WithinRadius(const Vec3& q, double radius, std::vector<Index>& out) const;
 
+  // Calls f(i) for every point binned in the cells that meet the box q +- reach (a superset of
+  // the points within reach: the caller tests distances), cell by cell in z, y, x order and by
+  // increasing index inside a cell, so the visiting order depends on the grid only.
+  template <class F>
+  void Visit(const Vec3& q, double reach, F&& f) const
+  {
+    if (this->Points.empty() || !(reach >= 0.0))
+    {
+      return;
+    }
+    long long x0, y0, z0, x1, y1, z1;
+    this->CellOf(q - Vec3::Constant(reach), x0, y0, z0);
+    this->CellOf(q + Vec3::Constant(reach), x1, y1, z1);
+    for (long long z = z0; z <= z1; ++z)
+    {
+      for (long long y = y0; y <= y1; ++y)
+      {
+        for (long long x = x0; x <= x1; ++x)
+        {
+          const long long c = (z * this->NY + y) * this->NX + x;
+          for (Index k = this->CellStart[c]; k < this->CellStart[c + 1]; ++k)
+          {
+            f(this->Sorted[k]);
+          }
+        }
+      }
+    }
+  }
+  template <class F>
+  void Visit(const Vec2& q, double reach, F&& f) const
+  {
+    this->Visit(Vec3(q.x(), q.y(), 0.0), reach, std::forward<F>(f));
+  }
+
 private:
+  // Bins this->Points in cells of size h (set Origin first).
+  void Bin(double h);
   void CellOf(const Vec3& p, long long& x, long long& y, long long& z) const;
 
   Polyline3 Points;
@@ -55,7 +98,6 @@ private:
   std::vector<Index> CellStart; // CSR: points of cell c are Sorted[CellStart[c] .. CellStart[c+1])
   std::vector<Index> Sorted;
 };
-}
 }
 
 #endif

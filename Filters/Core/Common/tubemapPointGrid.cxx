@@ -1,13 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "tubemapSurfacePointGrid.h"
+#include "tubemapPointGrid.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace tubemap
-{
-namespace surface
 {
 PointGrid::PointGrid(const Polyline3& points)
   : Points(points)
@@ -48,6 +46,7 @@ PointGrid::PointGrid(const Polyline3& points)
   {
     h = 1.0;
   }
+  this->Origin = lo;
   // Thin axes (nearly flat sets) can still make too many cells: grow the cell until the grid
   // has at most about two cells per point.
   auto cellCount = [&](double hh) {
@@ -63,9 +62,76 @@ PointGrid::PointGrid(const Polyline3& points)
   {
     h *= 1.25;
   }
+  this->Bin(h);
+}
+
+namespace
+{
+Polyline3 Lift(const Polyline2& points)
+{
+  Polyline3 out(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    out[i] = Vec3(points[i].x(), points[i].y(), 0.0);
+  }
+  return out;
+}
+}
+
+PointGrid::PointGrid(const Polyline3& points, double cell)
+  : Points(points)
+{
+  if (points.empty())
+  {
+    this->CellStart.assign(2, 0);
+    return;
+  }
+  Vec3 lo = points[0], hi = points[0];
+  for (const Vec3& p : points)
+  {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  this->Origin = lo;
+  const Vec3 ext = hi - lo;
+  double h = std::max({ cell, ext.maxCoeff() / 2048.0, 1e-12 });
+  if (!std::isfinite(h))
+  {
+    h = 1.0;
+  }
+  // 2048 cells along each of three axes would be billions: cap the count (2D sets never reach it).
+  auto cellCount = [&](double hh) {
+    double c = 1.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      c *= std::floor(ext[a] / hh) + 1.0;
+    }
+    return c;
+  };
+  while (cellCount(h) > 8.0 * 1024.0 * 1024.0)
+  {
+    h *= 1.25;
+  }
+  this->Bin(h);
+}
+
+PointGrid::PointGrid(const Polyline2& points, double cell)
+  : PointGrid(Lift(points), cell)
+{
+}
+
+void PointGrid::Bin(double h)
+{
+  const Index n = static_cast<Index>(this->Points.size());
+  const Polyline3& points = this->Points;
+  Vec3 hi = this->Origin;
+  for (const Vec3& p : points)
+  {
+    hi = hi.cwiseMax(p);
+  }
+  const Vec3 ext = hi - this->Origin;
   this->H = h;
   this->InvH = 1.0 / h;
-  this->Origin = lo;
   this->NX = std::max<long long>(1, static_cast<long long>(std::floor(ext.x() * this->InvH)) + 1);
   this->NY = std::max<long long>(1, static_cast<long long>(std::floor(ext.y() * this->InvH)) + 1);
   this->NZ = std::max<long long>(1, static_cast<long long>(std::floor(ext.z() * this->InvH)) + 1);
@@ -233,6 +299,5 @@ void PointGrid::WithinRadius(const Vec3& q, double radius, std::vector<Index>& o
       }
     }
   }
-}
 }
 }
