@@ -196,14 +196,27 @@ Arguments PhantomArguments()
 {
   Arguments a;
   a.AddOption("out");
-  a.AddOption("seed", "1");
-  a.AddOption("polyps", "4,6,10");
-  a.AddOption("position", "HFS");
-  a.AddOption("oblique", "0");
-  a.AddOption("spacing", "0.8");
-  a.AddOption("noise", "20");
-  a.AddOption("rings", "2");
-  a.AddOption("ring-vertices", "48");
+  // The defaults are the source's (vtkTubeMapPhantomOutputs.h, tubemapPhantomParameters.h).
+  const PhantomParameters parameters;
+  const vtkbridge::PhantomOutputOptions options;
+  auto text = [](double v) {
+    std::ostringstream os;
+    os << v;
+    return os.str();
+  };
+  std::string polyps;
+  for (double d : parameters.PolypDiameters)
+  {
+    polyps += (polyps.empty() ? "" : ",") + text(d);
+  }
+  a.AddOption("seed", text(static_cast<double>(parameters.Seed)));
+  a.AddOption("polyps", polyps);
+  a.AddOption("position", options.PatientPosition);
+  a.AddOption("oblique", text(options.ObliqueAngle));
+  a.AddOption("spacing", text(options.VolumeSpacing));
+  a.AddOption("noise", text(options.NoiseSigma));
+  a.AddOption("rings", text(options.RingSpacing));
+  a.AddOption("ring-vertices", text(options.VerticesPerRing));
   a.AddOption("threads", "0");
   a.AddFlag("no-dicom");
   a.AddFlag("prone-pair");
@@ -275,14 +288,8 @@ int RunPhantom(const Arguments& args)
   if (pair)
   {
     vtkbridge::PhantomOutputOptions options;
-    options.RingSpacing = rings;
-    options.VerticesPerRing = static_cast<int>(ringVertices);
-    options.GenerateVolume = dicom;
-    options.VolumeSpacing = spacing;
-    options.VolumeMargin = source->GetVolumeMargin();
-    options.NoiseSigma = noise;
+    source->GetOutputOptions(options);
     options.PatientPosition = "HFP";
-    options.ObliqueAngle = oblique;
     MakeDirectories(out + "/prone");
     try
     {

@@ -38,6 +38,31 @@ vtkTubeMapColonPhantomSource::vtkTubeMapColonPhantomSource()
 {
   this->SetNumberOfInputPorts(0);
   this->SetNumberOfOutputPorts(4);
+  const tubemap::PhantomParameters parameters;
+  this->Seed = static_cast<unsigned int>(parameters.Seed);
+  this->PolypDiameters = parameters.PolypDiameters;
+  const tubemap::vtkbridge::PhantomOutputOptions options;
+  this->RingSpacing = options.RingSpacing;
+  this->VerticesPerRing = options.VerticesPerRing;
+  this->GenerateVolume = options.GenerateVolume;
+  this->VolumeSpacing = options.VolumeSpacing;
+  this->VolumeMargin = options.VolumeMargin;
+  this->NoiseSigma = options.NoiseSigma;
+  this->PatientPosition = options.PatientPosition;
+  this->ObliqueAngle = options.ObliqueAngle;
+}
+
+void vtkTubeMapColonPhantomSource::GetOutputOptions(
+  tubemap::vtkbridge::PhantomOutputOptions& options) const
+{
+  options.RingSpacing = this->RingSpacing;
+  options.VerticesPerRing = this->VerticesPerRing;
+  options.GenerateVolume = this->GenerateVolume;
+  options.VolumeSpacing = this->VolumeSpacing;
+  options.VolumeMargin = this->VolumeMargin;
+  options.NoiseSigma = this->NoiseSigma;
+  options.PatientPosition = this->PatientPosition;
+  options.ObliqueAngle = this->ObliqueAngle;
 }
 
 void vtkTubeMapColonPhantomSource::AddPolypDiameter(double diameter)
@@ -139,14 +164,7 @@ int vtkTubeMapColonPhantomSource::RequestData(
     const tubemap::PhantomWall wall(centerline, p);
     this->UpdateProgress(0.05);
     tubemap::vtkbridge::PhantomOutputOptions options;
-    options.RingSpacing = this->RingSpacing;
-    options.VerticesPerRing = this->VerticesPerRing;
-    options.GenerateVolume = this->GenerateVolume;
-    options.VolumeSpacing = this->VolumeSpacing;
-    options.VolumeMargin = this->VolumeMargin;
-    options.NoiseSigma = this->NoiseSigma;
-    options.PatientPosition = this->PatientPosition;
-    options.ObliqueAngle = this->ObliqueAngle;
+    this->GetOutputOptions(options);
     const double surfaceShare = this->GenerateVolume ? 0.3 : 0.95;
     tubemap::vtkbridge::FillPhantomOutputs(centerline, wall, p, options, surfaceOut,
       centerlineOut, polypsOut, volumeOut,

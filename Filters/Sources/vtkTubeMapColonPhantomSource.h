@@ -46,6 +46,13 @@
 #include <vector>
 
 class vtkImageData;
+namespace tubemap
+{
+namespace vtkbridge
+{
+struct PhantomOutputOptions;
+}
+}
 
 class TUBEMAPFILTERS_EXPORT vtkTubeMapColonPhantomSource : public vtkPolyDataAlgorithm
 {
@@ -64,6 +71,12 @@ public:
 
   void AddPolypDiameter(double diameter);
   void RemoveAllPolypDiameters();
+
+#ifndef __VTK_WRAP__
+  /// The surface and volume settings above, as vtkTubeMapPhantomOutputs.h takes them (the
+  /// prone scan of `tubemap phantom --prone-pair` is written with the same settings).
+  void GetOutputOptions(tubemap::vtkbridge::PhantomOutputOptions& options) const;
+#endif
   int GetNumberOfPolypDiameters() { return static_cast<int>(this->PolypDiameters.size()); }
   double GetPolypDiameter(int i);
 
@@ -95,16 +108,18 @@ private:
   vtkTubeMapColonPhantomSource(const vtkTubeMapColonPhantomSource&) = delete;
   void operator=(const vtkTubeMapColonPhantomSource&) = delete;
 
-  unsigned int Seed = 1;
-  std::vector<double> PolypDiameters{ 4.0, 6.0, 10.0 };
-  double RingSpacing = 2.0;
-  int VerticesPerRing = 48;
-  bool GenerateVolume = true;
-  double VolumeSpacing = 0.8;
-  double VolumeMargin = 20.0;
-  double NoiseSigma = 20.0;
-  std::string PatientPosition = "HFS";
-  double ObliqueAngle = 0.0;
+  // Defaults from tubemap::PhantomParameters and tubemap::vtkbridge::PhantomOutputOptions (set
+  // in the constructor, so that they are defined once).
+  unsigned int Seed;
+  std::vector<double> PolypDiameters;
+  double RingSpacing;
+  int VerticesPerRing;
+  bool GenerateVolume;
+  double VolumeSpacing;
+  double VolumeMargin;
+  double NoiseSigma;
+  std::string PatientPosition;
+  double ObliqueAngle;
 };
 
 #endif

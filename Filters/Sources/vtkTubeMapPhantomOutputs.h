@@ -22,10 +22,11 @@ namespace tubemap
 {
 namespace vtkbridge
 {
+// The defaults of vtkTubeMapColonPhantomSource and `tubemap phantom` are defined here only.
 struct PhantomOutputOptions
 {
-  double RingSpacing = 2.0;
-  int VerticesPerRing = 48;
+  double RingSpacing = PhantomParameters::DefaultRingSpacing;
+  int VerticesPerRing = PhantomParameters::DefaultVerticesPerRing;
   bool GenerateVolume = true;
   double VolumeSpacing = 0.8;
   double VolumeMargin = 20.0;

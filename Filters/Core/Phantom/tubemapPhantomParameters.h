@@ -57,9 +57,11 @@ struct PhantomParameters
   // --- Surface resolution -----------------------------------------------------------------------
   // Distance between vertex rings along the centerline, mm (the exact spacing is
   // Length / round(Length / RingSpacing)). Must be in [0.1, 20].
-  double RingSpacing = 2.0;
+  static constexpr double DefaultRingSpacing = 2.0;
+  double RingSpacing = DefaultRingSpacing;
   // Vertices per ring; must be in [8, 4096].
-  int VerticesPerRing = 48;
+  static constexpr int DefaultVerticesPerRing = 48;
+  int VerticesPerRing = DefaultVerticesPerRing;
 
   // --- Volume -----------------------------------------------------------------------------------
   double AirHU = -1000.0; // lumen (insufflated air)
