@@ -6,9 +6,10 @@ One case per observation of the issue, each on a coarse phantom, asserting: the 
 non-empty stderr line starting "tubemap: error: " that names the problem, --out unchanged (the
 recursive listing with every file's SHA-256 and every link's target, taken before and after; a
 folder that did not exist still does not), no temporary left (no .tubemap-staging-* or .part-*
-anywhere under the test folder), and the run ended within its time bound (a refusal that needs
-no computation within REFUSE_SECONDS). A signal exit (negative return code) or a hang is a
-failure, never a pass.
+anywhere under the test folder). No case times the tool (issue 20: speed is the benchmarks'
+figure): a run that does not end within TIMEOUT is a hang, and a signal exit (negative return
+code) or a hang is a failure, never a pass. "Refused at once" is checked by order, not by the
+clock: the second of two runs must be refused while the first is still running.
 
   rendering stage refusal   --volume of a CT that does not enclose the surface: the map is
                             computed, the ray caster refuses (exit 1); a pre-existing map.vtp,
@@ -49,8 +50,7 @@ import vtk
 from tubemap_testing import SKIP, CaseFailure, read_polydata, run_case, write_metaimage
 
 TOOL = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
-TIMEOUT = 120         # seconds per run: a coarse map takes about 1 s, 3-4 s rendered at 4096
-REFUSE_SECONDS = 10   # an up-front refusal reads no input beyond the folder checks
+TIMEOUT = 120         # hang guard per run: a coarse map takes about 1 s, 3-4 s rendered at 4096
 STAGING = ".tubemap-staging-"
 SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
 
@@ -148,14 +148,13 @@ def check_unchanged(out, before):
     require(not left, "temporaries left: %s" % left)
 
 
-def expect_refusal(args, out, code, phrases, seconds=TIMEOUT, preexec=default_signals):
+def expect_refusal(args, out, code, phrases, preexec=default_signals):
     """A refused run into `out`: code, one error line with every phrase, `out` unchanged."""
     before = snapshot(out)
-    rc, lines, secs = run(args + ["--out", out, "--quiet"], preexec=preexec)
+    rc, lines, _ = run(args + ["--out", out, "--quiet"], preexec=preexec)
     require(rc == code, "exit %d, expected %d; stderr %r" % (rc, code, lines[-3:]))
     check_error_line(lines, phrases)
     check_unchanged(out, before)
-    require(secs < seconds, "refused after %.1f s, expected under %d s" % (secs, seconds))
 
 
 class Context:
@@ -241,8 +240,7 @@ def _():
     out = earlier_run()
     os.remove(os.path.join(out, "report.json"))
     os.mkdir(os.path.join(out, "report.json"))
-    expect_refusal(map_args(), out, 3, ("report.json", "a folder of that name is in the way"),
-                   seconds=REFUSE_SECONDS)
+    expect_refusal(map_args(), out, 3, ("report.json", "a folder of that name is in the way"))
 
 
 @case("a folder named map.png made while the run computes: refused at the commit")
@@ -266,12 +264,10 @@ def interrupt(sig, code, name):
     # map.vtp and skeleton.png are staged, the 4096-pixel map.png is rendering (about 2 s).
     wait_for(staged(out, proc, "skeleton.png"), proc, "skeleton.png staged")
     proc.send_signal(sig)
-    t0 = time.time()
     rc, lines = finish(proc)
     require(rc == code, "exit %d, expected %d; stderr %r" % (rc, code, lines[-3:]))
     check_error_line(lines, ("interrupted by " + name, "left as it was"))
     check_unchanged(out, before)
-    require(time.time() - t0 < REFUSE_SECONDS, "exited %.1f s after the signal" % (time.time() - t0))
 
 
 @case("SIGINT while writing: exit 130, nothing left")
@@ -303,7 +299,7 @@ def _():
     fd = os.open(out, os.O_RDONLY)
     try:
         fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)  # what a running tubemap holds
-        expect_refusal(map_args(), out, 3, ("in use by another tubemap run",), seconds=REFUSE_SECONDS)
+        expect_refusal(map_args(), out, 3, ("in use by another tubemap run",))
     finally:
         os.close(fd)
 
@@ -313,12 +309,14 @@ def _():
     out = earlier_run()
     first = start(map_args("--resolution", "4096", "--quiet", "--out", out))
     wait_for(staged(out, first), first, "the first run's staging folder")
-    rc, lines, secs = run(map_args("--quiet", "--out", out))
+    rc, lines, _ = run(map_args("--quiet", "--out", out))
     still_running = first.poll() is None
     require(rc == 3, "second run: exit %d, expected 3 (first run still running: %s); stderr %r"
             % (rc, still_running, lines[-3:]))
     check_error_line(lines, ("in use by another tubemap run",))
-    require(secs < REFUSE_SECONDS, "second run refused after %.1f s" % secs)
+    # Refused, not queued: a second run that waited for the lock would return only after the
+    # first one ended.
+    require(still_running, "the second run returned only after the first one had ended")
     rc, lines = finish(first)
     require(rc == 0 and not lines, "first run: exit %d %r" % (rc, lines))
     names = sorted(os.listdir(out))
@@ -382,14 +380,12 @@ def _():
         return
     out = earlier_run()
     before = snapshot(out)
-    t0 = time.time()
     res = subprocess.run(prefix + [TOOL] + map_args("--no-render", "--quiet", "--out", out),
                          capture_output=True, text=True, timeout=TIMEOUT, preexec_fn=default_signals)
     lines = [l for l in res.stderr.splitlines() if l.strip()]
     require(res.returncode == 3, "exit %d, expected 3; stderr %r" % (res.returncode, lines[-3:]))
     check_error_line(lines, ("skeleton.png", "into place", "left as it was"))
     check_unchanged(out, before)
-    require(time.time() - t0 < TIMEOUT, "bounded")
 
 
 @case("SIGINT during the commit: the renames finish, exit 130, the outputs complete")
@@ -426,7 +422,7 @@ def _():
 def _():
     out = path("dangling")
     os.symlink(os.path.join(C.tmp, "nowhere", "out"), out)
-    expect_refusal(map_args(), out, 3, ("symbolic link", "does not exist"), seconds=REFUSE_SECONDS)
+    expect_refusal(map_args(), out, 3, ("symbolic link", "does not exist"))
 
 
 @case("--out a symbolic link to a file: refused up front")
@@ -436,7 +432,7 @@ def _():
         f.write("x\n")
     out = path("link_to_file")
     os.symlink(target, out)
-    expect_refusal(map_args(), out, 3, ("symbolic link", "not a folder"), seconds=REFUSE_SECONDS)
+    expect_refusal(map_args(), out, 3, ("symbolic link", "not a folder"))
 
 
 @case("control: a successful run replaces an earlier run's outputs, keeps the user's files")

@@ -217,13 +217,12 @@ with tempfile.TemporaryDirectory() as tmp:
         tris.append([a, b, len(pts) - 1])
     bad = write(polydata(np.array(pts), polys=tris), os.path.join(tmp, "fins.vtp"))
     out = os.path.join(tmp, "fins")
-    res, secs = run(["map", "--mesh", bad, "--centerline", os.path.join(ph, "centerline.vtp"), "--out", out, "--quiet"])
+    res, _ = run(["map", "--mesh", bad, "--centerline", os.path.join(ph, "centerline.vtp"), "--out", out, "--quiet"])
     lines = [l for l in res.stderr.splitlines() if l.strip()]
     check(res.returncode == 1 and len(lines) == 1 and lines[0].startswith("tubemap: error: ")
           and "non-manifold edges: 60 of" in lines[0] and "re-meshing" in lines[0],
           "60 non-manifold edges: exit 1, one line naming them (%d: %r)" % (res.returncode, lines[:3]))
     check(not os.path.exists(out) or not os.listdir(out), "nothing left in --out")
-    check(secs < 60, "refused in %.1f s" % secs)
 
     # The real colon decimated by vtkQuadricDecimation to 8k faces (issue 15: one edge with a
     # third, dangling face), mapped against its midline.

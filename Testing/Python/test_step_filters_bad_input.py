@@ -9,7 +9,6 @@ leaves empty outputs. Each refusal is
 quick (the error comes before any solve)."""
 import os
 import sys
-import time
 
 import vtk
 import tubemap
@@ -29,14 +28,11 @@ def message(err):
 
 def refuses(alg, phrase, what, ports=(0,)):
     errors.clear()
-    t = time.time()
     ok = alg.GetExecutive().Update()
-    seconds = time.time() - t
     err = errors.text()
     empty = all(alg.GetOutputDataObject(p).GetNumberOfPoints() == 0 for p in ports)
     check(ok == 0 and empty and phrase in err,
           "%s: refused with '%s' and empty outputs (%r)" % (what, phrase, message(err)))
-    check(seconds < 30, "%s: refused in %.1f s" % (what, seconds))
 
 
 def phantom(seed):
