@@ -291,6 +291,11 @@ void ClearVTKError()
   LastError().clear();
 }
 
+void PrintWarning(const std::string& text)
+{
+  std::fprintf(stderr, "tubemap: warning: %s\n", text.c_str());
+}
+
 Progress::Progress(bool quiet)
   : Quiet(quiet)
   , Terminal(isatty(STDERR_FILENO) != 0)

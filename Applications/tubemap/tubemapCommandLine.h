@@ -84,6 +84,10 @@ void InstallQuietOutputWindow();
 std::string LastVTKError();
 void ClearVTKError();
 
+// One line "tubemap: warning: <text>" on stderr, quiet or not: a result that is valid but not
+// what the user may think it is (part of the colon mapped, a low-confidence registration).
+void PrintWarning(const std::string& text);
+
 // Shows progress of `algorithm` as a bar on a terminal ("stage  42%  3.1 s"), as plain lines
 // otherwise, or not at all when quiet.
 class Progress

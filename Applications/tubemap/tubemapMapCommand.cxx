@@ -18,6 +18,7 @@
 #include "vtkTubeMapVolumeMapperMapRenderer.h"
 #include "vtkTubeMapMidlineJSONReader.h"
 #include "vtkTubeMapSurfaceReader.h"
+#include "vtkTubeMapColonSegments.h"
 #include "vtkTubeMapVolumeReader.h"
 
 #include <vtkAbstractArray.h>
@@ -205,6 +206,7 @@ struct MapRunFacts
   std::string Source;                 // "dicom", "volume" or "mesh"
   std::string Mesh, Centerline, CT;   // input paths; empty: not given
   Json Segmentation, Surface, CenterlineExtraction; // the CT stages; null: none
+  Json ColonSegments; // --colon-label; null: none
   // How the CT's geometry was read: "dicom" (gantry tilt in degrees, 0: none, resampled onto
   // an orthogonal grid when not 0) or a volume file's rule (e.g. NIfTI "sform"); empty: no CT.
   std::string CTGeometry;
@@ -237,6 +239,10 @@ Json ReportJson(const MapRunFacts& facts, vtkFieldData* fd)
     j["segmentation"] = facts.Segmentation;
     j["surface"] = facts.Surface;
     j["centerline"] = facts.CenterlineExtraction;
+  }
+  if (!facts.ColonSegments.is_null())
+  {
+    j["colon_segments"] = facts.ColonSegments;
   }
   j["repair"] = { { "enabled", facts.Repair }, { "handles", Number(fig(names::MapRepairHandles)) },
     { "faces_added", Number(fig(names::MapRepairFacesAdded)) },
@@ -393,6 +399,15 @@ CT options (used when the surface and centerline are extracted from the CT):
   --threshold HU      air threshold of the segmentation (default -800)
   --seed X,Y,Z        keep the air component at (or within 10 mm of) this point, patient LPS mm
                       (default: the largest component that is neither outside air nor lung)
+  --colon-label FILE[:N]
+                      a colon label (NIfTI, NRRD, MetaImage; voxels equal to N, or any nonzero
+                      voxel without :N; e.g. TotalSegmentator's label 20), on the CT's grid or
+                      any other: the colon's air segments are found along the label's
+                      centerline, in colon order, and the one covering the longest stretch of
+                      the colon is mapped (instead of the largest air component). report.json
+                      colon_segments lists every segment, the gaps between them and the
+                      fraction of the colon's length mapped; a warning line says when the map
+                      shows part of the colon only. Not with --seed
   --tagged-fluid      electronic cleansing: bright tagged fluid (> 200 HU) touching the air
                       counts as lumen
   --faces N           faces of the decimated surface (default 75000, about 5 % of the
@@ -502,6 +517,7 @@ Arguments MapArguments()
   a.AddOption("supersampling", "1");
   a.AddOption("threshold", "-800");
   a.AddOption("seed");
+  a.AddOption("colon-label");
   a.AddOption("faces", "75000");
   a.AddOption("refine-edges", "4");
   a.AddOption("ribbon-width", "1");
@@ -532,6 +548,8 @@ struct MapOptions
   double RibbonWidth = 1; // k, tubemapRibbonWidth.h
   double BoundarySlide = 0; // local radii, tubemapBoundarySlide.h
   std::vector<double> Seed; // empty: the largest component
+  std::string ColonLabelFile; // --colon-label FILE[:N]; empty: none
+  int ColonLabelValue = -1;   // N; -1: any nonzero voxel
 };
 
 MapOptions CheckMapArguments(const Arguments& args)
@@ -558,7 +576,7 @@ MapOptions CheckMapArguments(const Arguments& args)
   }
   if (!o.FromCT)
   {
-    for (const char* option : { "seed", "threshold", "faces", "tagged-fluid" })
+    for (const char* option : { "seed", "threshold", "faces", "tagged-fluid", "colon-label" })
     {
       if (args.Has(option))
       {
@@ -625,6 +643,31 @@ MapOptions CheckMapArguments(const Arguments& args)
     {
       throw UsageError("option '--seed' needs three numbers x,y,z (patient LPS mm)");
     }
+  }
+  if (args.Has("colon-label"))
+  {
+    if (args.Has("seed"))
+    {
+      throw UsageError("give either --colon-label (the longest colon segment is kept) or --seed, not both");
+    }
+    std::string file = args.String("colon-label");
+    const std::size_t colon = file.rfind(':');
+    if (colon != std::string::npos && colon + 1 < file.size() &&
+      file.find_first_not_of("0123456789", colon + 1) == std::string::npos)
+    {
+      const std::string value = file.substr(colon + 1);
+      if (value.size() > 9)
+      {
+        throw UsageError("option '--colon-label': label value '" + value + "' is too large");
+      }
+      o.ColonLabelValue = std::stoi(value);
+      file = file.substr(0, colon);
+    }
+    if (!std::filesystem::exists(file))
+    {
+      throw InputError("colon label file '" + file + "' does not exist");
+    }
+    o.ColonLabelFile = file;
   }
   o.Out = args.String("out");
   o.MeshFile = args.String("mesh");
@@ -726,6 +769,7 @@ struct MapInputs
 {
   vtkSmartPointer<vtkAlgorithm> Mesh, Centerline;
   Json Segmentation, Surface, CenterlineExtraction;
+  Json ColonSegments; // null without --colon-label
 };
 
 double FieldNumber(vtkFieldData* fd, const char* name)
@@ -739,6 +783,127 @@ std::string FieldString(vtkFieldData* fd, const char* name)
 {
   vtkStringArray* a = fd ? vtkStringArray::SafeDownCast(fd->GetAbstractArray(name)) : nullptr;
   return a && a->GetNumberOfValues() > 0 ? a->GetValue(0) : std::string();
+}
+
+// --colon-label: the colon's air segments along the label (vtkTubeMapColonSegments), as
+// report.json's colon_segments block ("mapped_segment" set by MarkMappedSegment).
+Json FindColonSegments(const MapOptions& o, vtkAlgorithm* volumeReader, Progress& progress,
+  StageClock& clock)
+{
+  namespace names = tubemap::ArrayNames;
+  auto label = vtkSmartPointer<vtkTubeMapVolumeReader>::New();
+  label->SetFileName(o.ColonLabelFile.c_str());
+  try
+  {
+    Run(label, "colon label");
+  }
+  catch (const std::exception& e)
+  {
+    throw InputError(e.what());
+  }
+  auto segments = vtkSmartPointer<vtkTubeMapColonSegments>::New();
+  segments->SetInputConnection(0, volumeReader->GetOutputPort());
+  segments->SetLabelConnection(label->GetOutputPort());
+  segments->SetLabelValue(o.ColonLabelValue);
+  segments->SetAirThreshold(o.Threshold);
+  progress.Watch(segments, "colon segments");
+  try
+  {
+    Run(segments, "colon segments");
+  }
+  catch (const std::exception& e)
+  {
+    // A label without colon voxels or without air: the input is unusable, not a failed step.
+    throw InputError(e.what());
+  }
+  progress.Finish("colon segments");
+  const double seconds = clock.Lap("colon_segments");
+  vtkFieldData* fd = segments->GetOutput()->GetFieldData();
+  auto values = [fd](const char* name) {
+    std::vector<double> v;
+    vtkDataArray* a = fd->GetArray(name);
+    for (vtkIdType i = 0; a && i < a->GetNumberOfTuples(); ++i)
+    {
+      v.push_back(a->GetComponent(i, 0));
+    }
+    return v;
+  };
+  const std::vector<double> start = values(names::ColonSegmentsStartArc),
+                            end = values(names::ColonSegmentsEndArc),
+                            volume = values(names::ColonSegmentsVolume),
+                            gapStart = values(names::ColonGapsStartArc),
+                            gapEnd = values(names::ColonGapsEndArc),
+                            bridgeStart = values(names::ColonBridgesStartArc),
+                            bridgeEnd = values(names::ColonBridgesEndArc);
+  vtkDataArray* seeds = fd->GetArray(names::ColonSegmentsSeedPoint);
+  const double length = FieldNumber(fd, names::ColonSegmentsColonLength);
+  Json list = Json::array(), gaps = Json::array(), bridges = Json::array();
+  for (std::size_t i = 0; i < start.size(); ++i)
+  {
+    double p[3];
+    seeds->GetTuple(static_cast<vtkIdType>(i), p);
+    list.push_back({ { "index", i }, { "start_arc_mm", Number(start[i]) },
+      { "end_arc_mm", Number(end[i]) }, { "length_mm", Number(end[i] - start[i]) },
+      { "volume_ml", Number(volume[i] / 1000.0) },
+      { "seed_lps", Json::array({ Number(p[0]), Number(p[1]), Number(p[2]) }) },
+      { "mapped", false } });
+  }
+  for (std::size_t i = 0; i < gapStart.size(); ++i)
+  {
+    gaps.push_back({ { "start_arc_mm", Number(gapStart[i]) }, { "end_arc_mm", Number(gapEnd[i]) },
+      { "length_mm", Number(gapEnd[i] - gapStart[i]) } });
+  }
+  for (std::size_t i = 0; i < bridgeStart.size(); ++i)
+  {
+    bridges.push_back({ { "start_arc_mm", Number(bridgeStart[i]) },
+      { "end_arc_mm", Number(bridgeEnd[i]) } });
+  }
+  Json j = { { "label", o.ColonLabelFile },
+    { "label_value", o.ColonLabelValue < 0 ? Json("nonzero") : Json(o.ColonLabelValue) },
+    { "colon_length_mm", Number(length) },
+    { "label_pieces", Number(FieldNumber(fd, names::ColonSegmentsLabelPieces)) },
+    { "bridges", bridges }, { "segments", list }, { "gaps", gaps },
+    { "small_air_components", Number(FieldNumber(fd, names::ColonSegmentsSmallComponents)) },
+    { "air_length_fraction", Number(FieldNumber(fd, names::ColonSegmentsAirLengthFraction)) },
+    { "mapped_segment", nullptr }, { "mapped_length_fraction", nullptr },
+    { "seconds", Number(seconds) } };
+  return j;
+}
+
+// The colon segments to try for the map, the longest stretch first.
+std::vector<std::size_t> SegmentsByLength(const Json& colon)
+{
+  std::vector<std::size_t> order(colon["segments"].size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+  {
+    order[i] = i;
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return colon["segments"][a]["length_mm"].get<double>() > colon["segments"][b]["length_mm"].get<double>();
+  });
+  return order;
+}
+
+// Marks segment `mapped` in colon_segments and warns when the map is not the whole colon.
+void MarkMappedSegment(Json& colon, std::size_t mapped)
+{
+  const double length = colon["colon_length_mm"].get<double>();
+  Json& segments = colon["segments"];
+  for (std::size_t i = 0; i < segments.size(); ++i)
+  {
+    segments[i]["mapped"] = i == mapped;
+  }
+  const double fraction = length > 0.0 ? segments[mapped]["length_mm"].get<double>() / length : 0.0;
+  colon["mapped_segment"] = mapped;
+  colon["mapped_length_fraction"] = Number(fraction);
+  if (segments.size() > 1 || fraction < 0.9)
+  {
+    // Not an error (the map of one segment is valid), but the map is not the whole colon.
+    PrintWarning("the map shows colon segment " + std::to_string(mapped + 1) + " of " +
+      std::to_string(segments.size()) + ", " + std::to_string(static_cast<int>(std::lround(100.0 * fraction))) +
+      " % of the colon label's " + std::to_string(static_cast<int>(std::lround(length))) +
+      " mm (report.json colon_segments)");
+  }
 }
 
 MapInputs ExtractFromCT(const Arguments& args, const MapOptions& o, vtkAlgorithm* volumeReader,
@@ -755,16 +920,53 @@ MapInputs ExtractFromCT(const Arguments& args, const MapOptions& o, vtkAlgorithm
     seg->UseSeedPointOn();
     seg->SetSeedPoint(o.Seed[0], o.Seed[1], o.Seed[2]);
   }
-  progress.Watch(seg, "segmentation");
-  try
+  // With a colon label: the segments by the length of colon they cover, the first that the
+  // segmentation keeps (a segment joined to the outside air or a lung in the CT is removed with
+  // it, and its seed is then not lumen).
+  std::vector<std::size_t> candidates{ 0 };
+  if (!o.ColonLabelFile.empty())
   {
-    Run(seg, "segmentation");
+    in.ColonSegments = FindColonSegments(o, volumeReader, progress, clock);
+    candidates = SegmentsByLength(in.ColonSegments);
   }
-  catch (const std::exception& e)
+  Json rejected = Json::array();
+  progress.Watch(seg, "segmentation");
+  for (std::size_t c = 0; c < candidates.size(); ++c)
   {
-    // The CT has no lumen to map (no air, all outside or in the lungs, a wrong seed): the
-    // input is unusable for this command, not a failed computation.
-    throw InputError(e.what());
+    if (!o.ColonLabelFile.empty())
+    {
+      const Json& seed = in.ColonSegments["segments"][candidates[c]]["seed_lps"];
+      seg->UseSeedPointOn();
+      seg->SetSeedPoint(seed[0].get<double>(), seed[1].get<double>(), seed[2].get<double>());
+    }
+    try
+    {
+      Run(seg, "segmentation");
+      break;
+    }
+    catch (const std::exception& e)
+    {
+      const std::string what = e.what();
+      if (!o.ColonLabelFile.empty() && what.find("is not in lumen air") != std::string::npos)
+      {
+        rejected.push_back({ { "index", candidates[c] }, { "reason", what } });
+        if (c + 1 < candidates.size())
+        {
+          continue;
+        }
+        throw InputError("colon label: none of its " + std::to_string(candidates.size()) +
+          " air segments is lumen in the CT (each is joined to the outside air or a lung, or is "
+          "not air after the segmentation's threshold)");
+      }
+      // The CT has no lumen to map (no air, all outside or in the lungs, a wrong seed): the
+      // input is unusable for this command, not a failed computation.
+      throw InputError(what);
+    }
+  }
+  if (!o.ColonLabelFile.empty())
+  {
+    in.ColonSegments["rejected_segments"] = rejected;
+    MarkMappedSegment(in.ColonSegments, candidates[rejected.size()]);
   }
   progress.Finish("segmentation");
   const double tSegmentation = clock.Lap("segmentation");
@@ -776,7 +978,7 @@ MapInputs ExtractFromCT(const Arguments& args, const MapOptions& o, vtkAlgorithm
   in.Segmentation = { { "voxels", Number(FieldNumber(sfd, "LumenSegmentation.LumenVoxels")) },
     { "volume_ml", Number(FieldNumber(sfd, "LumenSegmentation.LumenVolume") / 1000.0) },
     { "threshold_hu", Number(o.Threshold) }, { "components_kept", 1 },
-    { "kept_by", o.Seed.empty() ? "largest" : "seed" },
+    { "kept_by", !o.ColonLabelFile.empty() ? "colon label" : o.Seed.empty() ? "largest" : "seed" },
     { "seed",
       o.Seed.empty() ? Json(nullptr)
                      : Json::array({ Number(o.Seed[0]), Number(o.Seed[1]), Number(o.Seed[2]) }) },
@@ -1066,6 +1268,7 @@ void StageReport(OutputTransaction& output, const Arguments& args, const MapOpti
     facts.Segmentation = std::move(in.Segmentation);
     facts.Surface = std::move(in.Surface);
     facts.CenterlineExtraction = std::move(in.CenterlineExtraction);
+    facts.ColonSegments = std::move(in.ColonSegments);
   }
   facts.Repair = !args.Flag("no-repair");
   facts.Seconds = clock.Seconds;

@@ -753,7 +753,7 @@ int RunRegister(const Arguments& args)
   WriteFileAtomically(out + "/registration.json", doc.dump(2) + "\n");
   if (q.LowConfidence)
   {
-    std::fprintf(stderr, "tubemap: warning: low-confidence registration: %s\n", q.Reason.c_str());
+    PrintWarning("low-confidence registration: " + q.Reason);
   }
   if (!quiet)
   {

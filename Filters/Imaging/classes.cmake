@@ -5,4 +5,5 @@
 set(_part_classes
   vtkTubeMapLumenSegmentation
   vtkTubeMapLumenSurface
-  vtkTubeMapCenterlineExtraction)
+  vtkTubeMapCenterlineExtraction
+  vtkTubeMapColonSegments)

@@ -7,6 +7,12 @@
 
 #include "tubemapImagingGrid.h"
 
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFloatArray.h>
+#include <vtkSMPTools.h>
+#include <vtkShortArray.h>
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -36,6 +42,37 @@ std::vector<std::uint8_t> BinaryMaskOf(vtkImageData* image);
 std::string FieldString(vtkFieldData* fd, const char* name);
 void AddFieldString(vtkFieldData* fd, const char* name, const std::string& value);
 // (Numbers and vectors: AddFigure and AddFigureVector, vtkTubeMapCoreBridge.h.)
+
+// Calls f(values) with the CT's one-component scalars as a float, int16 or double pointer
+// (the types the imaging core reads without a copy), or with a float copy of any other type.
+template <class F>
+void WithHounsfieldValues(vtkDataArray* scalars, F&& f)
+{
+  if (auto* fa = vtkFloatArray::SafeDownCast(scalars))
+  {
+    f(static_cast<const float*>(fa->GetPointer(0)));
+  }
+  else if (auto* sa = vtkShortArray::SafeDownCast(scalars))
+  {
+    f(reinterpret_cast<const std::int16_t*>(sa->GetPointer(0)));
+  }
+  else if (auto* da = vtkDoubleArray::SafeDownCast(scalars))
+  {
+    f(static_cast<const double*>(da->GetPointer(0)));
+  }
+  else
+  {
+    const vtkIdType n = scalars->GetNumberOfTuples();
+    std::vector<float> copy(static_cast<std::size_t>(n));
+    vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType v = b; v < e; ++v)
+      {
+        copy[static_cast<std::size_t>(v)] = static_cast<float>(scalars->GetComponent(v, 0));
+      }
+    });
+    f(static_cast<const float*>(copy.data()));
+  }
+}
 
 // RequestUpdateExtent of the imaging filters: the whole extent of the input on `port` (their
 // algorithms are global: components, distance transforms, surfaces).

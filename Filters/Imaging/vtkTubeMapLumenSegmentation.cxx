@@ -97,31 +97,9 @@ int vtkTubeMapLumenSegmentation::RequestData(
     tubemap::LumenSegmentationReport report;
     const tubemap::ProgressCallback progress = tubemap::vtkbridge::MakeProgress(this);
     std::vector<std::uint8_t> mask;
-    if (auto* f = vtkFloatArray::SafeDownCast(scalars))
-    {
-      mask = tubemap::SegmentLumen(f->GetPointer(0), grid, o, &report, progress);
-    }
-    else if (auto* s = vtkShortArray::SafeDownCast(scalars))
-    {
-      mask = tubemap::SegmentLumen(
-        reinterpret_cast<const std::int16_t*>(s->GetPointer(0)), grid, o, &report, progress);
-    }
-    else if (auto* d = vtkDoubleArray::SafeDownCast(scalars))
-    {
-      mask = tubemap::SegmentLumen(d->GetPointer(0), grid, o, &report, progress);
-    }
-    else
-    {
-      const vtkIdType n = scalars->GetNumberOfTuples();
-      std::vector<float> copy(static_cast<size_t>(n));
-      vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
-        for (vtkIdType v = b; v < e; ++v)
-        {
-          copy[static_cast<size_t>(v)] = static_cast<float>(scalars->GetComponent(v, 0));
-        }
-      });
-      mask = tubemap::SegmentLumen(copy.data(), grid, o, &report, progress);
-    }
+    ib::WithHounsfieldValues(scalars, [&](const auto* hu) {
+      mask = tubemap::SegmentLumen(hu, grid, o, &report, progress);
+    });
 
     output->SetExtent(input->GetExtent());
     output->SetOrigin(input->GetOrigin());

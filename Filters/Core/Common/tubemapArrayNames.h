@@ -101,6 +101,24 @@ constexpr const char* Stage = "Stage"; // 0 projected, 1 lengthened, 2 untangled
 // Lumen segmentation point data (vtkTubeMapLumenSegmentation).
 constexpr const char* LumenMask = "LumenMask"; // unsigned char, 1 = lumen
 
+// The colon's air segments (vtkTubeMapColonSegments, `tubemap map --colon-label`): point data of
+// the colon label's centerline and field data (one value per segment or gap, colon order).
+constexpr const char* ColonSegmentId = "ColonSegmentId"; // int, the segment over a point, -1 in a gap
+constexpr const char* ColonSegmentsStartArc = "ColonSegments.StartArc"; // mm along the centerline
+constexpr const char* ColonSegmentsEndArc = "ColonSegments.EndArc";
+constexpr const char* ColonSegmentsVolume = "ColonSegments.Volume"; // mm^3
+constexpr const char* ColonSegmentsSeedPoint = "ColonSegments.SeedPoint"; // 3 components, world mm
+constexpr const char* ColonGapsStartArc = "ColonSegments.GapStartArc";
+constexpr const char* ColonGapsEndArc = "ColonSegments.GapEndArc";
+constexpr const char* ColonSegmentsColonLength = "ColonSegments.ColonLength"; // mm
+constexpr const char* ColonSegmentsAirLengthFraction = "ColonSegments.AirLengthFraction";
+constexpr const char* ColonSegmentsLongest = "ColonSegments.LongestSegment"; // index
+constexpr const char* ColonSegmentsSmallComponents = "ColonSegments.SmallComponents";
+constexpr const char* ColonSegmentsLabelVoxels = "ColonSegments.LabelVoxels";
+constexpr const char* ColonSegmentsLabelPieces = "ColonSegments.LabelPieces";
+constexpr const char* ColonBridgesStartArc = "ColonSegments.BridgeStartArc"; // straight bridges
+constexpr const char* ColonBridgesEndArc = "ColonSegments.BridgeEndArc";     // between label pieces
+
 // Rendered map image point data (the ray casters).
 constexpr const char* RGBA = "RGBA";             // unsigned char x 4, alpha 0 outside the map
 constexpr const char* HitPoint = "HitPoint";     // float x 3, the 3D point a pixel shows
