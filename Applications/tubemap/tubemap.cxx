@@ -52,7 +52,8 @@ Commands:
             machines under mpiexec (see `tubemap help batch`).
   register  Registers the supine and prone scans of one colon (phantom-style or map folders)
             and writes registration.json: each supine polyp's predicted prone position,
-            residuals, a confidence flag and timing (see `tubemap help register`).
+            residuals, a confidence flag and timing; for two map folders also side_by_side.png
+            and both maps with each vertex's counterpart (see `tubemap help register`).
 
 Common options:
   --quiet          no progress output

@@ -5,17 +5,21 @@
 
 #include "tubemapArrayNames.h"
 #include "tubemapError.h"
+#include "tubemapMapCorrespondence.h"
 #include "tubemapMapNavigation.h"
+#include "tubemapOutputTransaction.h"
 #include "tubemapSupineProneRegistration.h"
 #include "vtkTubeMapCoreBridge.h"
 
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkIdList.h>
 #include <vtkImageData.h>
-#include <vtkPNGWriter.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 #include <vtkXMLPolyDataReader.h>
@@ -65,7 +69,16 @@ lengths differ by more than a factor 1.25, when the mean fold + radius warping c
 
 Writes DIR/registration.json and, when both folders hold a map (map.vtp), DIR/side_by_side.png
 (the supine map above the prone map, each supine polyp or point linked to its predicted prone
-position). registration.json: "polyps" [{id, supine_lps, prone_predicted_lps, and when the prone
+position) and DIR/supine_map.vtp, DIR/prone_map.vtp: copies of the two maps (every array kept;
+the folders' map.vtp are not changed) with, for every map vertex, its registered counterpart in
+the other scan: point data RegisteredPosition3D (the other wall's point, mm), RegisteredMapPosition
+((u, v, 0) in the other map), RegisteredWallDistance (mm from the carried point to the other
+wall) and RegistrationValid (1, or 0 with NaN values: carried farther than 5 mm from the other
+wall), field data Registration.ValidFraction and the confidence figures. Supine -> prone is the
+registration's prediction, prone -> supine its exact inverse (the same match, undone); each
+carried point goes to the nearest point of the other map's wall and its (u, v) there. The
+navigation filter's MapToMap mode (vtkTubeMapMapNavigation) reads these maps: a point on one
+map to the other map and the other wall. registration.json: "polyps" [{id, supine_lps, prone_predicted_lps, and when the prone
 polyps.csv has the id: prone_true_lps, error_mm}], "points" (the same for --points), "residuals"
 (warping cost, correlations, length ratio, polyp errors, and the dense wall error when the
 supine surface has the ProneCorrespondence array of `tubemap phantom --prone-pair`), "confidence",
@@ -77,7 +90,7 @@ Options:
   --out DIR         output folder (created; required)
   --points FILE     more supine points: CSV with a header naming x, y, z (and optionally id)
   --quiet           no progress output
-  --threads N       worker threads (accepted for symmetry; the registration is serial)
+  --threads N       worker threads of the maps' correspondence (the registration is serial)
 )";
 
 struct Scan
@@ -352,6 +365,7 @@ struct MapView
   double ArcMin = 0.0, ArcMax = 0.0;
   std::vector<Triangle> Triangles;
   std::unique_ptr<MapNavigation> Navigation;
+  vtkSmartPointer<vtkPolyData> Data; // as read: the correspondence goes on a shallow copy
 };
 
 std::unique_ptr<MapView> ReadMapView(const std::string& folder)
@@ -407,6 +421,7 @@ std::unique_ptr<MapView> ReadMapView(const std::string& folder)
   }
   view->Navigation = std::make_unique<MapNavigation>(view->UV, view->Position, camera, view->Triangles);
   view->Camera = camera;
+  view->Data = map;
   return view;
 }
 
@@ -414,10 +429,12 @@ std::unique_ptr<MapView> ReadMapView(const std::string& folder)
 // distance from its camera point high-passed over 20 mm along the skeleton (folds show as darker
 // bands), each supine point (polyp)
 // a red mark on the supine map linked by a yellow line to its predicted prone position on the
-// prone map. Returns the number of linked points.
-int WriteSideBySide(const std::string& path, const MapView& a, const MapView& b,
-  const Polyline3& supinePoints, const Polyline3& pronePoints)
+// prone map. Returns the image (null when the maps are too large to be a colon's) and the
+// number of linked points.
+vtkSmartPointer<vtkImageData> RenderSideBySide(const MapView& a, const MapView& b,
+  const Polyline3& supinePoints, const Polyline3& pronePoints, int& linked)
 {
+  linked = 0;
   constexpr double kPixel = 1.0; // mm
   constexpr int kGap = 20;       // pixels between the maps
   auto box = [](const MapView& m, Vec2& lo, Vec2& hi) {
@@ -437,7 +454,7 @@ int WriteSideBySide(const std::string& path, const MapView& a, const MapView& b,
   const int height = hA + kGap + hB;
   if (width > 20000 || height > 20000)
   {
-    return -1; // not a colon's map (a caller's bug would otherwise allocate gigabytes)
+    return nullptr; // not a colon's map (a caller's bug would otherwise allocate gigabytes)
   }
   std::vector<unsigned char> rgb(static_cast<std::size_t>(width) * height * 3, 255);
   auto put = [&](int x, int y, unsigned char r, unsigned char g, unsigned char bl) {
@@ -545,7 +562,6 @@ int WriteSideBySide(const std::string& path, const MapView& a, const MapView& b,
       put(static_cast<int>(p.x()), static_cast<int>(p.y()) + d, 230, 20, 20);
     }
   };
-  int linked = 0;
   for (std::size_t i = 0; i < supinePoints.size(); ++i)
   {
     const MapNavigationHit ha = a.Navigation->SurfaceToMap(supinePoints[i]);
@@ -560,22 +576,54 @@ int WriteSideBySide(const std::string& path, const MapView& a, const MapView& b,
     mark(pb);
     ++linked;
   }
-  vtkNew<vtkImageData> image;
+  auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(width, height, 1);
   image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
   std::copy(rgb.begin(), rgb.end(), static_cast<unsigned char*>(image->GetScalarPointer()));
-  const std::string tmp = TemporaryName(path);
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputData(image);
-  writer->SetFileName(tmp.c_str());
-  writer->Write();
-  if (writer->GetErrorCode() != 0)
+  return image;
+}
+
+// A copy of a map (every array kept) with its vertices' correspondence to the other scan.
+vtkSmartPointer<vtkPolyData> WithCorrespondence(
+  const MapView& view, const MapCorrespondence& c, const RegistrationQuality& q)
+{
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->ShallowCopy(view.Data); // new point and field data objects: the map read stays as it was
+  const vtkIdType n = static_cast<vtkIdType>(c.Valid.size());
+  auto vectors = [n](const char* name) {
+    auto a = vtkSmartPointer<vtkDoubleArray>::New();
+    a->SetName(name);
+    a->SetNumberOfComponents(3);
+    a->SetNumberOfTuples(n);
+    return a;
+  };
+  auto position = vectors(ArrayNames::RegisteredPosition3D);
+  auto uv = vectors(ArrayNames::RegisteredMapPosition);
+  vtkNew<vtkDoubleArray> distance;
+  distance->SetName(ArrayNames::RegisteredWallDistance);
+  distance->SetNumberOfTuples(n);
+  vtkNew<vtkUnsignedCharArray> valid;
+  valid->SetName(ArrayNames::RegistrationValid);
+  valid->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i)
   {
-    std::remove(tmp.c_str());
-    throw InputError("cannot write '" + path + "'");
+    const std::size_t k = static_cast<std::size_t>(i);
+    position->SetTuple(i, c.Position3D[k].data());
+    const Vec2& m = c.MapPosition[k];
+    uv->SetTuple3(i, m.x(), m.y(), c.Valid[k] ? 0.0 : m.x()); // NaN throughout when invalid
+    distance->SetValue(i, c.WallDistance[k]);
+    valid->SetValue(i, c.Valid[k]);
   }
-  CommitFile(tmp, path);
-  return linked;
+  vtkPointData* pd = copy->GetPointData();
+  pd->AddArray(position);
+  pd->AddArray(uv);
+  pd->AddArray(distance);
+  pd->AddArray(valid);
+  vtkFieldData* fd = copy->GetFieldData();
+  vtkbridge::AddFigure(fd, ArrayNames::RegistrationValidFraction, c.ValidFraction());
+  vtkbridge::AddFigure(fd, ArrayNames::RegistrationFoldRadiusCost, q.FoldCost + q.RadiusCost);
+  vtkbridge::AddFigure(fd, ArrayNames::RegistrationLowConfidence, q.LowConfidence ? 1.0 : 0.0);
+  return copy;
 }
 
 Json Lps(const Vec3& p)
@@ -724,10 +772,15 @@ int RunRegister(const Arguments& args)
     { "register_s", reg->Seconds() },
     { "total_s", std::chrono::duration<double>(t2 - t0).count() } };
 
-  // side_by_side.png when both folders hold a map.
+  // side_by_side.png and the maps' correspondence when both folders hold a map.
   std::unique_ptr<MapView> supineMap = ReadMapView(supine.Folder);
   std::unique_ptr<MapView> proneMap = supineMap ? ReadMapView(prone.Folder) : nullptr;
-  MakeDirectories(out);
+  std::vector<std::string> names = { "registration.json" };
+  if (supineMap && proneMap)
+  {
+    names.insert(names.end(), { "side_by_side.png", "supine_map.vtp", "prone_map.vtp" });
+  }
+  OutputTransaction output(out, names);
   if (supineMap && proneMap)
   {
     Polyline3 from, to;
@@ -741,16 +794,42 @@ int RunRegister(const Arguments& args)
       from.push_back(p.second);
       to.push_back(reg->Predict(p.second));
     }
-    const int linked = WriteSideBySide(out + "/side_by_side.png", *supineMap, *proneMap, from, to);
-    doc["side_by_side"] = { { "file", linked >= 0 ? "side_by_side.png" : "" },
-      { "linked_points", std::max(0, linked) } };
+    int linked = 0;
+    const vtkSmartPointer<vtkImageData> image = RenderSideBySide(*supineMap, *proneMap, from, to, linked);
+    if (!image)
+    {
+      throw InputError("the maps are too large for side_by_side.png (more than 20000 mm across): "
+                       "not maps of a colon");
+    }
+    StagePNG(output, "side_by_side.png", image);
+    doc["side_by_side"] = { { "file", "side_by_side.png" }, { "linked_points", linked } };
+
+    const auto c0 = std::chrono::steady_clock::now();
+    MapCorrespondenceOptions options;
+    options.Threads = static_cast<int>(args.Integer("threads", 0, 1024));
+    const MapCorrespondence toProne = CorrespondMapVertices(*reg,
+      RegistrationDirection::SupineToProne, supineMap->Position, *proneMap->Navigation, options);
+    const MapCorrespondence toSupine = CorrespondMapVertices(*reg,
+      RegistrationDirection::ProneToSupine, proneMap->Position, *supineMap->Navigation, options);
+    const double correspondenceSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+    StagePolyData(output, "supine_map.vtp", WithCorrespondence(*supineMap, toProne, q));
+    StagePolyData(output, "prone_map.vtp", WithCorrespondence(*proneMap, toSupine, q));
+    doc["map_correspondence"] = { { "files", { "supine_map.vtp", "prone_map.vtp" } },
+      { "supine_valid_fraction", toProne.ValidFraction() },
+      { "prone_valid_fraction", toSupine.ValidFraction() },
+      { "max_wall_distance_mm", options.MaxWallDistance },
+      { "method", "supine -> prone: the prediction; prone -> supine: its exact inverse; each "
+                  "carried vertex to the nearest point of the other map's wall" } };
+    doc["timing"]["correspondence_s"] = correspondenceSeconds;
   }
   else
   {
     doc["side_by_side"] = { { "file", "" },
       { "note", "side_by_side.png needs a map folder (map.vtp) for both scans" } };
   }
-  WriteFileAtomically(out + "/registration.json", doc.dump(2) + "\n");
+  output.Stage("registration.json", doc.dump(2) + "\n");
+  output.Commit();
   if (q.LowConfidence)
   {
     std::fprintf(stderr, "tubemap: warning: low-confidence registration: %s\n", q.Reason.c_str());

@@ -5,6 +5,7 @@
 #include "vtkTubeMapPrintProperties.h"
 
 #include "tubemapArrayNames.h"
+#include "tubemapMapCorrespondence.h"
 #include "tubemapMapNavigation.h"
 
 #include <vtkCellArray.h>
@@ -33,6 +34,7 @@ class vtkTubeMapMapNavigation::vtkInternals
 {
 public:
   std::unique_ptr<tubemap::MapNavigation> Navigation;
+  std::vector<tubemap::Triangle> Triangles; // the map's, for MapToMap's corners
   vtkPolyData* Map = nullptr; // identity of the map the search structure was built for
   vtkMTimeType MapTime = 0;
   double Snap = -1, MaxDistance = -1;
@@ -117,6 +119,34 @@ void vtkTubeMapMapNavigation::Execute(
   }
   // The search structure: rebuilt only when the map or the parameters changed.
   vtkInternals& in = *this->Internals;
+  this->NumberOfRegisteredPoints = 0;
+  // MapToMap: the map's correspondence (`tubemap register`), checked before any work.
+  MapCorrespondence correspondence;
+  if (this->Mode == MapToMap)
+  {
+    const vtkIdType nm = map->GetNumberOfPoints();
+    vtkPointData* mpd = map->GetPointData();
+    if (!mpd->GetArray(names::RegisteredPosition3D) || !mpd->GetArray(names::RegisteredMapPosition) ||
+      !mpd->GetArray(names::RegistrationValid))
+    {
+      throw Error(std::string("navigation: MapToMap needs the map's point arrays ") +
+        names::RegisteredPosition3D + ", " + names::RegisteredMapPosition + " and " +
+        names::RegistrationValid + " (supine_map.vtp or prone_map.vtp of `tubemap register`)");
+    }
+    correspondence.Position3D = GetVectors(mpd, names::RegisteredPosition3D, nm, "the map");
+    const Polyline3 other = GetVectors(mpd, names::RegisteredMapPosition, nm, "the map");
+    vtkDataArray* valid = mpd->GetArray(names::RegistrationValid);
+    if (valid->GetNumberOfComponents() != 1 || valid->GetNumberOfTuples() != nm)
+    {
+      throw Error(std::string("navigation: the map's ") + names::RegistrationValid +
+        " array needs 1 component and one tuple per map point");
+    }
+    for (vtkIdType i = 0; i < nm; ++i)
+    {
+      correspondence.MapPosition.push_back(other[static_cast<size_t>(i)].head<2>());
+      correspondence.Valid.push_back(valid->GetComponent(i, 0) != 0.0 ? 1 : 0);
+    }
+  }
   const double maxDistance = this->MaxSurfaceDistance > 0
     ? this->MaxSurfaceDistance
     : std::numeric_limits<double>::infinity();
@@ -138,6 +168,7 @@ void vtkTubeMapMapNavigation::Execute(
     options.MaxSurfaceDistance = maxDistance;
     in.Navigation =
       std::make_unique<MapNavigation>(uv, position, camera, mesh.Triangles, options);
+    in.Triangles = mesh.Triangles;
     in.Map = map;
     in.MapTime = map->GetMTime();
     in.Snap = this->MapSnapDistance;
@@ -170,6 +201,7 @@ void vtkTubeMapMapNavigation::Execute(
       break;
     }
     case MapToSurface:
+    case MapToMap:
     {
       Polyline2 q(query.size());
       for (size_t i = 0; i < q.size(); ++i)
@@ -208,14 +240,26 @@ void vtkTubeMapMapNavigation::Execute(
   auto surfacePoint = NewArray(names::SurfacePoint, 3, n);
   auto cameraPoint = NewArray(names::CameraPosition, 3, n);
   auto bary = NewArray(names::Barycentric, 3, n);
-  auto distance =
-    NewArray(this->Mode == MapToSurface ? names::MapDistance : names::SurfaceDistance, 1, n);
+  const bool toMap = this->Mode == MapToMap;
+  const bool onMap = this->Mode == MapToSurface || toMap; // the queries are map points
+  auto distance = NewArray(onMap ? names::MapDistance : names::SurfaceDistance, 1, n);
   vtkNew<vtkIdTypeArray> triangle;
   triangle->SetName(names::MapTriangleId);
   triangle->SetNumberOfTuples(n);
   vtkNew<vtkUnsignedCharArray> valid;
   valid->SetName(names::NavigationValid);
   valid->SetNumberOfTuples(n);
+  vtkSmartPointer<vtkDoubleArray> otherMap, otherSurface;
+  vtkNew<vtkUnsignedCharArray> registered, acrossCut;
+  if (toMap)
+  {
+    otherMap = NewArray(names::RegisteredMapPosition, 3, n);
+    otherSurface = NewArray(names::RegisteredPosition3D, 3, n);
+    registered->SetName(names::RegistrationValid);
+    registered->SetNumberOfTuples(n);
+    acrossCut->SetName(names::RegistrationAcrossCut);
+    acrossCut->SetNumberOfTuples(n);
+  }
   for (vtkIdType i = 0; i < n; ++i)
   {
     const MapNavigationHit& h = hits[static_cast<size_t>(i)];
@@ -229,7 +273,18 @@ void vtkTubeMapMapNavigation::Execute(
     distance->SetValue(i, h.Distance);
     triangle->SetValue(i, static_cast<vtkIdType>(h.Triangle));
     valid->SetValue(i, h.Valid ? 1 : 0);
-    const Vec3& o = this->Mode == MapToSurface ? h.Surface : m;
+    Vec3 o = this->Mode == MapToSurface ? h.Surface : m;
+    if (toMap)
+    {
+      const MapToMapHit r = CarryMapPoint(h, in.Triangles, correspondence);
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      o = Vec3(r.OtherMap.x(), r.OtherMap.y(), r.Valid ? 0.0 : nan);
+      otherMap->SetTuple3(i, o.x(), o.y(), o.z());
+      otherSurface->SetTuple3(i, r.OtherSurface.x(), r.OtherSurface.y(), r.OtherSurface.z());
+      registered->SetValue(i, r.Valid ? 1 : 0);
+      acrossCut->SetValue(i, r.AcrossCut ? 1 : 0);
+      this->NumberOfRegisteredPoints += r.Valid ? 1 : 0;
+    }
     outPoints->SetPoint(i, o.x(), o.y(), o.z());
     ++(h.Valid ? this->NumberOfValidPoints : this->NumberOfInvalidPoints);
   }
@@ -243,6 +298,15 @@ void vtkTubeMapMapNavigation::Execute(
   pd->AddArray(distance);
   pd->AddArray(triangle);
   pd->AddArray(valid);
+  if (toMap)
+  {
+    pd->AddArray(otherMap);
+    pd->AddArray(otherSurface);
+    pd->AddArray(registered);
+    pd->AddArray(acrossCut);
+    vtkbridge::AddFigure(output->GetFieldData(), "Navigation.RegisteredPoints",
+      static_cast<double>(this->NumberOfRegisteredPoints));
+  }
   vtkbridge::AddFigure(output->GetFieldData(), "Navigation.ValidPoints",
     static_cast<double>(this->NumberOfValidPoints));
   vtkbridge::AddFigure(output->GetFieldData(), "Navigation.InvalidPoints",
@@ -251,8 +315,15 @@ void vtkTubeMapMapNavigation::Execute(
   {
     vtkWarningMacro(<< this->NumberOfInvalidPoints << " of " << n
                     << " points could not be mapped ("
-                    << (this->Mode == MapToSurface ? "outside the map"
+                    << (onMap ? "outside the map"
                                                    : "no surface point within reach")
                     << "); they are flagged NavigationValid = 0 with NaN values");
+  }
+  if (toMap && this->NumberOfRegisteredPoints < this->NumberOfValidPoints)
+  {
+    vtkWarningMacro(<< (this->NumberOfValidPoints - this->NumberOfRegisteredPoints) << " of " << n
+                    << " points have no registered counterpart (a corner of their triangle has "
+                    << names::RegistrationValid << " = 0); they are flagged "
+                    << names::RegistrationValid << " = 0 with NaN values");
   }
 }

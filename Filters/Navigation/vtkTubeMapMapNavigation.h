@@ -14,13 +14,24 @@
  *   section 5.3).
  * - port 1, vtkPointSet: the points to map. SurfaceToMap and RayToMap read their 3D coordinates
  *   (mm, the surface's frame); RayToMap also reads the 3-component point array named
- *   RayDirectionArrayName (default "RayDirection"); MapToSurface reads (x, y) as a map position
- *   (z is ignored). A vtkPolyData keeps its vertices and lines (a path stays a polyline); any
+ *   RayDirectionArrayName (default "RayDirection"); MapToSurface and MapToMap read (x, y) as a
+ *   map position (z is ignored). A vtkPolyData keeps its vertices and lines (a path stays a polyline); any
  *   other point set gets one vertex per point.
  *
  * Output, vtkPolyData, one point per input point in input order, the input's point data passed:
  * - SurfaceToMap (0, default) and RayToMap (1): points at the map position (u, v, 0).
  * - MapToSurface (2): points at the 3D surface point.
+ * - MapToMap (3): a point on one map of a supine/prone pair to the other map and the other
+ *   scan's wall. The map must carry the correspondence of `tubemap register` (its
+ *   supine_map.vtp or prone_map.vtp: point data RegisteredPosition3D, RegisteredMapPosition,
+ *   RegistrationValid). Points at the other map's position (u, v, 0); point data added besides
+ *   those of MapToSurface: RegisteredMapPosition, RegisteredPosition3D (the other wall's point),
+ *   RegistrationValid (1: the point is on this map and its triangle's corners all have a valid
+ *   correspondence; 0: NaN values) and RegistrationAcrossCut (1: the triangle straddles the other
+ *   map's cut, its heaviest corner's (u, v) is used). The corners' correspondences are
+ *   interpolated with the point's barycentric weights (tubemap::CarryMapPoint,
+ *   Filters/Core/Registration/tubemapMapCorrespondence.h). Field data also
+ *   Navigation.RegisteredPoints.
  * Point data added: InputPoint (the query point), MapPosition (u, v, 0), SurfacePoint (3D),
  * CameraPosition (the interpolated camera), MapTriangleId (the map triangle, -1 when invalid),
  * Barycentric (3 weights of that triangle), SurfaceDistance (3D modes: query to surface point,
@@ -34,7 +45,8 @@
  *
  * Failure modes (vtkErrorMacro naming the problem, empty output): no map or no points input, a
  * map without Position3D or CameraPosition (or with the wrong component count), cells other than
- * triangles, a non-finite map position, RayToMap without the direction array. Points that cannot
+ * triangles, a non-finite map position, RayToMap without the direction array, MapToMap on a map
+ * without the correspondence arrays (or with the wrong component counts). Points that cannot
  * be mapped (outside the map, a ray that hits nothing, farther than MaxSurfaceDistance, NaN) do
  * not fail the run: they are flagged NavigationValid = 0 and a warning gives their count.
  *
@@ -61,12 +73,14 @@ public:
   {
     SurfaceToMap = 0,
     RayToMap = 1,
-    MapToSurface = 2
+    MapToSurface = 2,
+    MapToMap = 3
   };
-  vtkTubeMapSetGetClampMacro(Mode, int, SurfaceToMap, MapToSurface);
+  vtkTubeMapSetGetClampMacro(Mode, int, SurfaceToMap, MapToMap);
   void SetModeToSurfaceToMap() { this->SetMode(SurfaceToMap); }
   void SetModeToRayToMap() { this->SetMode(RayToMap); }
   void SetModeToMapToSurface() { this->SetMode(MapToSurface); }
+  void SetModeToMapToMap() { this->SetMode(MapToMap); }
 
   vtkTubeMapSetGetClampMacro(MapSnapDistance, double, 0.0, 1e6);
   vtkTubeMapSetGetClampMacro(MaxSurfaceDistance, double, 0.0, 1e12);
@@ -80,6 +94,8 @@ public:
   /// Counts of the last run.
   vtkGetMacro(NumberOfValidPoints, vtkIdType);
   vtkGetMacro(NumberOfInvalidPoints, vtkIdType);
+  /// MapToMap: the points with a valid correspondence in the last run.
+  vtkGetMacro(NumberOfRegisteredPoints, vtkIdType);
 
 protected:
   vtkTubeMapMapNavigation();
@@ -94,6 +110,7 @@ private:
   std::string RayDirectionArrayName = "RayDirection";
   vtkIdType NumberOfValidPoints = 0;
   vtkIdType NumberOfInvalidPoints = 0;
+  vtkIdType NumberOfRegisteredPoints = 0;
   class vtkInternals;
   vtkInternals* Internals;
 };

@@ -8,9 +8,14 @@
         map with the same barycentric coordinates in the same triangle. Ray To Map: the same
         with the first surface hit of a ray (point array Ray Direction). Map To Surface: a map
         point (x, y) goes to its 3D surface point; the camera (skeleton point) is interpolated
-        too. Output point data: InputPoint, MapPosition, SurfacePoint, CameraPosition,
-        MapTriangleId, Barycentric, SurfaceDistance or MapDistance, NavigationValid (0 for
-        points outside the map or without a surface hit; their values are NaN).
+        too. Map To Map: a point on one map of a supine/prone pair goes to the other map and the
+        other scan's wall; the map must be supine_map.vtp or prone_map.vtp of `tubemap register`
+        (point arrays RegisteredPosition3D, RegisteredMapPosition, RegistrationValid), the output
+        points lie at the other map's position and carry RegisteredMapPosition,
+        RegisteredPosition3D, RegistrationValid and RegistrationAcrossCut. Output point data:
+        InputPoint, MapPosition, SurfacePoint, CameraPosition, MapTriangleId, Barycentric,
+        SurfaceDistance or MapDistance, NavigationValid (0 for points outside the map or without
+        a surface hit; their values are NaN).
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
@@ -21,11 +26,11 @@
       <InputProperty name="Points" port_index="1" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkPointSet" /></DataTypeDomain>
-        <Documentation>The points to map: 3D points in the surface's frame (mm), or map points (x, y) for Map To Surface. A polyline stays a polyline.</Documentation>
+        <Documentation>The points to map: 3D points in the surface's frame (mm), or map points (x, y) for Map To Surface and Map To Map. A polyline stays a polyline.</Documentation>
       </InputProperty>
       <IntVectorProperty name="Mode" label="Mode" command="SetMode" number_of_elements="1" default_values="0">
-        <EnumerationDomain name="enum"><Entry value="0" text="Surface To Map" /><Entry value="1" text="Ray To Map" /><Entry value="2" text="Map To Surface" /></EnumerationDomain>
-        <Documentation>Surface To Map: nearest surface point. Ray To Map: first hit of the ray along the Ray Direction array. Map To Surface: map point to the 3D surface point and its camera.</Documentation>
+        <EnumerationDomain name="enum"><Entry value="0" text="Surface To Map" /><Entry value="1" text="Ray To Map" /><Entry value="2" text="Map To Surface" /><Entry value="3" text="Map To Map" /></EnumerationDomain>
+        <Documentation>Surface To Map: nearest surface point. Ray To Map: first hit of the ray along the Ray Direction array. Map To Surface: map point to the 3D surface point and its camera. Map To Map: map point to the other scan's map and wall (a map with the correspondence of tubemap register).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="MapSnapDistance" label="Map Snap Distance" command="SetMapSnapDistance" number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0" max="100" />

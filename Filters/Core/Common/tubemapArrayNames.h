@@ -82,6 +82,16 @@ constexpr const char* RegistrationAngularCorrelation = "Registration.AngularCorr
 constexpr const char* RegistrationLengthRatio = "Registration.LengthRatio";
 constexpr const char* RegistrationLowConfidence = "Registration.LowConfidence"; // 1 or 0
 constexpr const char* RegistrationSeconds = "Registration.Seconds";
+// The register output's supine_map.vtp / prone_map.vtp point data (tubemapMapCorrespondence.h):
+// each map vertex's registered counterpart in the other scan, and the map-to-map mode of
+// vtkTubeMapMapNavigation (its output point data, RegistrationAcrossCut too).
+constexpr const char* RegisteredPosition3D = "RegisteredPosition3D";   // the other wall's point, mm
+constexpr const char* RegisteredMapPosition = "RegisteredMapPosition"; // (u, v, 0) in the other map
+constexpr const char* RegisteredWallDistance = "RegisteredWallDistance"; // carried point to the other wall, mm
+constexpr const char* RegistrationValid = "RegistrationValid";         // 1 valid, 0 not (the others NaN)
+constexpr const char* RegistrationAcrossCut = "RegistrationAcrossCut"; // 1: the other map's cut (see the core)
+// Field data of those maps: the fraction of valid vertices.
+constexpr const char* RegistrationValidFraction = "Registration.ValidFraction";
 
 // Quality metrics (cell data).
 constexpr const char* ConformalDistortion = "ConformalDistortion"; // sigma1 / sigma2

@@ -502,26 +502,69 @@ double SupineProneRegistration::AngleOffset(double supineArc) const
   return Sample(this->Offset, supineArc / kWindowStep);
 }
 
+double SupineProneRegistration::SupineArc(double proneArc) const
+{
+  // ArcMap is S on the supine bins, piecewise linear and non-decreasing: the supine arcs where
+  // it reaches proneArc form an interval [lo, hi] (a point unless S is flat there); its middle.
+  const std::vector<double>& S = this->ArcMap;
+  const double step = this->SupineWallProfile.ArcStep();
+  const double x = std::min(std::max(proneArc, S.front()), S.back());
+  auto crossing = [&](std::vector<double>::const_iterator it) {
+    // it: the first bin with S > x (upper) or S >= x (lower); interpolate in the segment before.
+    const std::size_t k = static_cast<std::size_t>(it - S.begin());
+    if (k == 0)
+    {
+      return 0.0;
+    }
+    if (k >= S.size())
+    {
+      return static_cast<double>(S.size() - 1) * step;
+    }
+    const double span = S[k] - S[k - 1];
+    const double f = span > 0.0 ? (x - S[k - 1]) / span : 1.0;
+    return (static_cast<double>(k - 1) + std::min(std::max(f, 0.0), 1.0)) * step;
+  };
+  const double lo = crossing(std::lower_bound(S.begin(), S.end(), x));
+  const double hi = crossing(std::upper_bound(S.begin(), S.end(), x));
+  return std::min(0.5 * (lo + hi), this->SupineAxis.Length());
+}
+
 Vec3 SupineProneRegistration::Predict(const Vec3& supinePoint) const
 {
-  const TubePoint t = this->SupineAxis.Project(supinePoint);
+  return this->Carry(supinePoint, true);
+}
+
+Vec3 SupineProneRegistration::PredictSupine(const Vec3& pronePoint) const
+{
+  return this->Carry(pronePoint, false);
+}
+
+Vec3 SupineProneRegistration::Carry(const Vec3& point, bool toProne) const
+{
+  const TubeCoordinates& fromAxis = toProne ? this->SupineAxis : this->ProneAxis;
+  const TubeCoordinates& toAxis = toProne ? this->ProneAxis : this->SupineAxis;
+  const WallProfile& fromWall = toProne ? this->SupineWallProfile : this->ProneWallProfile;
+  const WallProfile& toWall = toProne ? this->ProneWallProfile : this->SupineWallProfile;
+  // delta is a function of the supine arc, added supine -> prone, subtracted back.
+  const double sign = toProne ? 1.0 : -1.0;
+  const TubePoint t = fromAxis.Project(point);
   if (t.Beyond > 0.0)
   {
     // Past an end (a cap): the same place in the end's frame, scaled by the end rings' radii.
-    const bool first = t.Arc < 0.5 * this->SupineAxis.Length();
-    const double sp = first ? 0.0 : this->ProneAxis.Length();
-    const double ap = t.Angle + this->AngleOffset(t.Arc);
-    const double k = this->ProneWallProfile.RingMean()[first ? 0 : this->ProneWallProfile.RingMean().size() - 1] /
-      this->SupineWallProfile.RingMean()[first ? 0 : this->SupineWallProfile.RingMean().size() - 1];
+    const bool first = t.Arc < 0.5 * fromAxis.Length();
+    const double sp = first ? 0.0 : toAxis.Length();
+    const double ap = t.Angle + sign * this->AngleOffset(first ? 0.0 : this->SupineAxis.Length());
+    const double k = toWall.RingMean()[first ? 0 : toWall.RingMean().size() - 1] /
+      fromWall.RingMean()[first ? 0 : fromWall.RingMean().size() - 1];
     Vec3 o, tt, n, b;
-    this->ProneAxis.Frame(sp, o, tt, n, b);
+    toAxis.Frame(sp, o, tt, n, b);
     return o + k * ((first ? -t.Beyond : t.Beyond) * tt +
       t.Distance * (std::cos(ap) * n + std::sin(ap) * b));
   }
-  const double depth = t.Distance - this->SupineWallProfile.Radius(t.Arc, t.Angle);
-  const double sp = this->ProneArc(t.Arc);
-  const double ap = t.Angle + this->AngleOffset(t.Arc);
-  const double r = this->ProneWallProfile.Radius(sp, ap);
-  return this->ProneAxis.Point(sp, ap, std::max(0.0, r + depth));
+  const double depth = t.Distance - fromWall.Radius(t.Arc, t.Angle);
+  const double sp = toProne ? this->ProneArc(t.Arc) : this->SupineArc(t.Arc);
+  const double ap = t.Angle + sign * this->AngleOffset(toProne ? t.Arc : sp);
+  const double r = toWall.Radius(sp, ap);
+  return toAxis.Point(sp, ap, std::max(0.0, r + depth));
 }
 }

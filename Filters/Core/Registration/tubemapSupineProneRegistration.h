@@ -77,9 +77,17 @@ public:
 
   // The predicted prone position of a supine point (on or near the wall, e.g. a polyp centre).
   Vec3 Predict(const Vec3& supinePoint) const;
+  // The other way, the exact inverse of the same match (not a second registration with the
+  // roles swapped, which would give a different, inconsistent match): a prone point
+  // (s', theta', d) -> (S^-1(s'), theta' - delta(S^-1(s'))) at the same depth relative to the
+  // wall. S is non-decreasing; where it is flat (a supine stretch matched to one prone bin)
+  // S^-1 takes the middle of that stretch.
+  Vec3 PredictSupine(const Vec3& pronePoint) const;
   // s' = S(s) and delta(s), radians.
   double ProneArc(double supineArc) const;
   double AngleOffset(double supineArc) const;
+  // s = S^-1(s'), clamped to [0, supine length].
+  double SupineArc(double proneArc) const;
 
   const RegistrationQuality& Quality() const { return this->Q; }
   const TubeCoordinates& SupineTube() const { return this->SupineAxis; }
@@ -89,6 +97,8 @@ public:
 private:
   void MatchArcs();
   void MatchAngles();
+  // Predict (toProne) and PredictSupine: one formula, the roles of the scans swapped.
+  Vec3 Carry(const Vec3& point, bool toProne) const;
 
   std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now(); // first member
 

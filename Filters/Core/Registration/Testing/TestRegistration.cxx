@@ -203,3 +203,44 @@ TEST(SupineProneRegistration, BadInputThrows)
   nan[5].x() = std::nan("");
   EXPECT_THROW(SupineProneRegistration(nan, m.Points, ph.Centerline(), m.Points), Error);
 }
+
+TEST(SupineProneRegistration, PredictSupineInvertsPredict)
+{
+  // Prone -> supine is the same match undone (S^-1, -delta), so a supine wall point carried to
+  // the prone scan and back returns where it started, up to the projection onto the centerline
+  // (the carried point lies in the normal plane of the interpolated frame, the projection takes
+  // the polyline's nearest point: a fraction of a mm at most).
+  const ColonPhantom supine = Supine(3);
+  const ColonPhantom prone = supine.Prone();
+  const PhantomSurface ss = supine.SurfaceWithAttributes();
+  const TriMesh pm = prone.Surface();
+  const SupineProneRegistration reg(supine.Centerline(), ss.Mesh.Points, prone.Centerline(), pm.Points);
+  std::vector<double> back, arcs;
+  for (Index i = 0; i < ss.BodyVertexCount; i += 13)
+  {
+    const Vec3& p = ss.Mesh.Points[static_cast<std::size_t>(i)];
+    back.push_back((reg.PredictSupine(reg.Predict(p)) - p).norm());
+  }
+  for (double s = 0.0; s <= reg.SupineTube().Length(); s += 5.0)
+  {
+    arcs.push_back(std::abs(reg.SupineArc(reg.ProneArc(s)) - s));
+  }
+  // The other way against the ground truth: each prone polyp to the supine scan.
+  std::vector<double> polyps;
+  for (std::size_t k = 0; k < supine.Polyps().size(); ++k)
+  {
+    polyps.push_back((reg.PredictSupine(prone.Polyps()[k].Center) - supine.Polyps()[k].Center).norm());
+  }
+  std::printf("supine -> prone -> supine: median %.3f mm, p95 %.3f mm, max %.2f mm over %zu "
+              "wall points; S^-1(S(s)) - s max %.3f mm; prone polyps -> supine: median %.2f, "
+              "max %.2f mm\n", Percentile(back, 0.5), Percentile(back, 0.95),
+    *std::max_element(back.begin(), back.end()), back.size(),
+    *std::max_element(arcs.begin(), arcs.end()), Percentile(polyps, 0.5),
+    *std::max_element(polyps.begin(), polyps.end()));
+  // Measured (seed 3): median and p95 0.000 mm, max 0.45 mm.
+  EXPECT_LT(Percentile(back, 0.5), 0.1);
+  EXPECT_LT(Percentile(back, 0.95), 1.0);
+  EXPECT_LT(*std::max_element(arcs.begin(), arcs.end()), 1.0);
+  EXPECT_LE(Percentile(polyps, 0.5), 5.0);
+  EXPECT_LE(Percentile(polyps, 0.95), 15.0);
+}
