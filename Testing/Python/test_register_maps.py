@@ -139,6 +139,16 @@ try:
                                                array(o, "RegistrationAcrossCut").sum()))
     check(np.allclose(vtk_to_numpy(o.GetPoints().GetData())[ok][:, :2], array(o, "RegisteredMapPosition")[ok][:, :2]),
           "MapToMap's points are at the other map's (u, v)")
+    # Its (u, v) and its 3D point agree: the supine map at that (u, v) is that wall point, also
+    # for the triangles across the supine map's cut (their heaviest corner's (u, v)).
+    cut = array(o, "RegistrationAcrossCut")[ok] == 1
+    there = array(navigate(regs["supine"], array(o, "RegisteredMapPosition")[ok], "MapToSurface").GetOutput(),
+                  "SurfacePoint")
+    gap = np.linalg.norm(there - array(o, "RegisteredPosition3D")[ok], axis=1)
+    check(np.median(gap) < 0.2 and np.percentile(gap, 95) < 1.0 and cut.sum() > 0 and gap[cut].max() < 3.0,
+          "the supine map at MapToMap's (u, v) is its RegisteredPosition3D: median %.3f mm, p95 %.3f mm; "
+          "across the cut (%d points) max %.2f mm (< 3: an edge)" % (np.median(gap), np.percentile(gap, 95),
+                                                                   cut.sum(), gap[cut].max() if cut.any() else 0))
 
     # The supine polyps: on the supine map, then to the prone wall through the map.
     polyps = {int(e["id"]): e for e in doc["polyps"]}
