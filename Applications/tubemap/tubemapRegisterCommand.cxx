@@ -78,11 +78,14 @@ wall), field data Registration.ValidFraction and the confidence figures. Supine 
 registration's prediction, prone -> supine its exact inverse (the same match, undone); each
 carried point goes to the nearest point of the other map's wall and its (u, v) there. The
 navigation filter's MapToMap mode (vtkTubeMapMapNavigation) reads these maps: a point on one
-map to the other map and the other wall. registration.json: "polyps" [{id, supine_lps, prone_predicted_lps, and when the prone
+map to the other map and the other wall.
+
+registration.json: "polyps" [{id, supine_lps, prone_predicted_lps, and when the prone
 polyps.csv has the id: prone_true_lps, error_mm}], "points" (the same for --points), "residuals"
 (warping cost, correlations, length ratio, polyp errors, and the dense wall error when the
 supine surface has the ProneCorrespondence array of `tubemap phantom --prone-pair`), "confidence",
-"timing".
+"map_correspondence" (with the maps: their files and valid fractions), "timing" (register_s, and
+correspondence_s for the maps' arrays).
 
 Options:
   --supine DIR      the supine scan's folder (required)
