@@ -159,6 +159,8 @@ TEST(SupineProneRegistration, AReversedProneCenterlineIsTurnedRound)
   for (std::size_t k = 0; k < supine.Polyps().size(); ++k)
   {
     EXPECT_LT((b.Predict(supine.Polyps()[k].Center) - prone.Polyps()[k].Center).norm(), 5.0);
+    // The inverse works on the turned-round prone axis too.
+    EXPECT_LT((b.PredictSupine(prone.Polyps()[k].Center) - supine.Polyps()[k].Center).norm(), 5.0);
   }
 }
 
