@@ -97,8 +97,9 @@ def main():
                 run_ok(["register", "--supine", sup, "--prone", pro, "--out", out])
                 doc = json.load(open(os.path.join(out, "registration.json")))
                 require(not doc["confidence"]["low"], "seed %d: low confidence: %s" % (seed, doc["confidence"]["reason"]))
-                require(not os.path.exists(os.path.join(out, "side_by_side.png")) and doc["side_by_side"]["file"] == "",
-                        "seed %d: no map, no side_by_side.png" % seed)
+                require(not any(os.path.exists(os.path.join(out, f)) for f in ("side_by_side.png", "supine_map.vtp", "prone_map.vtp"))
+                        and doc["side_by_side"]["file"] == "" and "map_correspondence" not in doc,
+                        "seed %d: no map, no side_by_side.png and no maps' correspondence" % seed)
                 ids = sorted(p["id"] for p in doc["polyps"])
                 require(ids == sorted(read_polyps(os.path.join(sup, "polyps.csv"))), "seed %d: polyps %s" % (seed, ids))
                 for p in doc["polyps"]:
