@@ -198,5 +198,56 @@
       </DoubleVectorProperty>
       <Hints><ShowInMenu category="TubeMap" /></Hints>
     </SourceProxy>
+    <SourceProxy name="TubeMapColonSegments" class="vtkTubeMapColonSegments"
+                 label="TubeMap Colon Segments">
+      <Documentation short_help="The colon's air segments in colon order, from a CT and a colon label."
+                     long_help="Centerline of the colon label (pieces chained by straight bridges), air components within the label margin, each segment's interval along the colon and the gaps.">
+        Where a collapsed or fluid-filled stretch splits the lumen: the colon label's centerline
+        (rectum first; a label in pieces is chained by straight bridges), the air components
+        within Label Margin of the label of at least Min Segment Volume, each one's interval of
+        arc length along the colon, and the gaps. Output: the centerline with Radius, ArcLength
+        and ColonSegmentId point data; field data ColonSegments.* (one value per segment, gap or
+        bridge, in colon order).
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkImageData" /></DataTypeDomain>
+        <Documentation>The CT in Hounsfield units.</Documentation>
+      </InputProperty>
+      <InputProperty name="Label" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkImageData" /></DataTypeDomain>
+        <Documentation>The colon label (any grid: sampled onto the CT's by the nearest voxel).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="LabelValue" label="Label Value" command="SetLabelValue" number_of_elements="1" default_values="-1">
+        <IntRangeDomain name="range" min="-1" max="1073741824" />
+        <Documentation>The colon's value in the label (e.g. 20 in TotalSegmentator's); -1: every nonzero voxel.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="AirThreshold" label="Air Threshold" command="SetAirThreshold" number_of_elements="1" default_values="-800">
+        <DoubleRangeDomain name="range" min="-2000" max="2000" />
+        <Documentation>Air is below this, HU.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LabelMargin" label="Label Margin" command="SetLabelMargin" number_of_elements="1" default_values="3">
+        <DoubleRangeDomain name="range" min="0" max="50" />
+        <Documentation>Air within about this distance of the label counts as colon air, mm.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinSegmentVolume" label="Min Segment Volume" command="SetMinSegmentVolume" number_of_elements="1" default_values="1000">
+        <DoubleRangeDomain name="range" min="0" max="1e9" />
+        <Documentation>Smaller air pockets are not segments, mm^3.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaxArcJump" label="Max Arc Jump" command="SetMaxArcJump" number_of_elements="1" default_values="10">
+        <DoubleRangeDomain name="range" min="0.01" max="10000" />
+        <Documentation>A segment's interval is its longest run of arc lengths without a jump above this, mm.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinGap" label="Min Gap" command="SetMinGap" number_of_elements="1" default_values="5">
+        <DoubleRangeDomain name="range" min="0" max="10000" />
+        <Documentation>Shorter uncovered stretches are not reported as gaps, mm.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinLabelPieceVolume" label="Min Label Piece Volume" command="SetMinLabelPieceVolume" number_of_elements="1" default_values="5000">
+        <DoubleRangeDomain name="range" min="0" max="1e9" />
+        <Documentation>Smaller pieces of the label are left out of the centerline, mm^3.</Documentation>
+      </DoubleVectorProperty>
+      <Hints><ShowInMenu category="TubeMap" /></Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>
