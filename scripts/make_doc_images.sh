@@ -23,6 +23,7 @@ IMAGES=(
   "docs/images/paraview-map-phantom.png  paraview"
   "docs/images/paraview-map-real-colon.png paraview"
   "docs/images/tubemap-viewer.png        viewer"
+  "docs/images/tubemap-viewer-reading.png viewer"
   "docs/images/paraview-step-by-step.png steps"
   "docs/images/steps-sliced-disk.png     steps"
   "docs/images/steps-surface-rectangle.png steps"
@@ -97,7 +98,8 @@ paraview() {
   cp "$scratch/pv/real_colon.png" "$out/paraview-map-real-colon.png"
 }
 viewer() {
-  xvfb TubeMapViewer --size 1200x600 --offscreen "$out/tubemap-viewer.png"
+  xvfb TubeMapViewer --size 1200x600 --offscreen "$out/tubemap-viewer.png" &&
+  xvfb TubeMapViewer --reading --next-patch 1 --size 1200x800 --offscreen "$out/tubemap-viewer-reading.png"
 }
 # The step-by-step chain's six intermediates (docs/paraview.md), drawn by its pvpython example:
 # side by side, and (--each) each alone at 600 x 400 with the cameras (steps-*.png).

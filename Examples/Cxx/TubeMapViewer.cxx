@@ -8,20 +8,35 @@
 // the skeleton point of section 5.3, and looks at the surface point); click the surface to see
 // where that point is on the map. Both show a yellow marker.
 //
+// --reading: the reading layout (issue 23; vtkTubeMapReadingViews.h): the map, the endoluminal
+// view at the current point's camera and the axial, coronal and sagittal CT planes through it,
+// linked (right click in any of them moves all); the fly-through's unseen patches
+// (vtkTubeMapWallCoverage, largest first) listed on the map, keys n / p jump to the next /
+// previous one. Scripted (for the test, with --offscreen), in this order: --pick-map U,V,
+// --pick-surface X,Y,Z, --next-patch K (K times NextPatch), --keys STR (key presses through the
+// interactor, e.g. nnp), --click X,Y (a right click at that window pixel, origin bottom left,
+// through the interactor), --state OUT.json (the views as rendered).
+//
 //   TubeMapViewer                                   the phantom (seed 1) with its CT
 //   TubeMapViewer --mesh S.vtk --centerline C.json [--volume CT.nii.gz | --dicom DIR]
 //   options: --seed N --rings MM --ring-vertices N --volume-spacing MM --no-volume (phantom)
 //            --resolution PX (map image, default 1024) --size WxH (window, default 1400x700)
 //            --offscreen OUT.png (render once offscreen, write the window to OUT.png, exit)
+//            --reading [--min-patch MM2 (default 10)] [--no-coverage] [--pick-map U,V]
+//            [--pick-surface X,Y,Z] [--next-patch K] [--keys STR] [--click X,Y] [--state OUT.json]
 // Exit codes: 0 success, 1 a pipeline error (the filter's message on stderr), 2 bad arguments.
+#include <tubemapArrayNames.h>
 #include <vtkTubeMapColonPhantomSource.h>
 #include <vtkTubeMapContextPreservingMap.h>
 #include <vtkTubeMapDICOMSeriesReader.h>
+#include <vtkTubeMapFlyThroughPath.h>
 #include <vtkTubeMapMapNavigation.h>
 #include <vtkTubeMapMapRayCaster.h>
 #include <vtkTubeMapMidlineJSONReader.h>
+#include "vtkTubeMapReadingViews.h"
 #include <vtkTubeMapSurfaceReader.h>
 #include <vtkTubeMapVolumeReader.h>
+#include <vtkTubeMapWallCoverage.h>
 
 #include <vtkActor.h>
 #include <vtkAlgorithmOutput.h>
@@ -57,6 +72,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <map>
 #include <string>
 
@@ -79,7 +95,9 @@ struct Args
   std::fprintf(stderr,
     "usage: TubeMapViewer [--mesh FILE --centerline FILE [--volume FILE | --dicom DIR]]\n"
     "       [--seed N] [--rings MM] [--ring-vertices N] [--volume-spacing MM] [--no-volume]\n"
-    "       [--resolution PX] [--size WxH] [--offscreen OUT.png]\n");
+    "       [--resolution PX] [--size WxH] [--offscreen OUT.png]\n"
+    "       [--reading [--min-patch MM2] [--no-coverage] [--pick-map U,V] [--pick-surface X,Y,Z]\n"
+    "        [--next-patch K] [--keys STR] [--click X,Y] [--state OUT.json]]\n");
   std::exit(2);
 }
 
@@ -93,6 +111,21 @@ double Number(const Args& a, const std::string& k, double d)
   if (s.empty() || *end != '\0' || !std::isfinite(v))
     Usage("--" + k + " needs a number, got '" + s + "'");
   return v;
+}
+
+// "--k A,B[,C]": exactly n comma-separated finite numbers.
+void Numbers(const Args& a, const std::string& k, int n, double* out)
+{
+  const std::string s = a.Get(k);
+  const char* c = s.c_str();
+  for (int i = 0; i < n; ++i)
+  {
+    char* end = nullptr;
+    out[i] = std::strtod(c, &end);
+    if (end == c || !std::isfinite(out[i]) || *end != (i + 1 < n ? ',' : '\0'))
+      Usage("--" + k + " needs " + std::to_string(n) + " numbers separated by commas, got '" + s + "'");
+    c = end + 1;
+  }
 }
 
 // Updates an algorithm; on failure prints the filter's message as one line and exits 1.
@@ -116,21 +149,19 @@ void Run(vtkAlgorithm* alg, const char* what, vtkStringOutputWindow* log)
   }
 }
 
+// What an (updated) output port holds.
+template <class T>
+T* DataOf(vtkAlgorithmOutput* port)
+{
+  return T::SafeDownCast(port->GetProducer()->GetOutputDataObject(port->GetIndex()));
+}
+
+// Spheres at the points of `points` (the polyps, the "you are here" marker), as the reading
+// views draw them; the data object is the filter's output, updated in place by Run().
 vtkSmartPointer<vtkActor> Markers(vtkAlgorithmOutput* points, double radius, double r, double g, double b)
 {
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetRadius(radius);
-  sphere->SetThetaResolution(16);
-  sphere->SetPhiResolution(12);
-  vtkNew<vtkGlyph3DMapper> mapper;
-  mapper->SetInputConnection(points);
-  mapper->SetSourceConnection(sphere->GetOutputPort());
-  mapper->ScalingOff();
-  mapper->ScalarVisibilityOff();
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetColor(r, g, b);
-  return actor;
+  const double rgb[3] = { r, g, b };
+  return vtkTubeMapReadingViews::NewMarkers(DataOf<vtkPolyData>(points), radius, rgb);
 }
 
 // What the click callback needs.
@@ -204,6 +235,204 @@ void OnClick(vtkObject*, unsigned long, void* clientData, void*)
   }
   v->Interactor->Render();
 }
+
+// The map's middle triangle's centre: where the "you are here" marker starts.
+void MapStart(vtkPolyData* map, double c[3])
+{
+  double a[3];
+  c[0] = c[1] = c[2] = 0.0;
+  vtkCell* cell = map->GetCell(map->GetNumberOfCells() / 2);
+  for (int k = 0; k < 3; ++k)
+  {
+    map->GetPoint(cell->GetPointId(k), a);
+    for (int j = 0; j < 2; ++j)
+      c[j] += a[j] / 3.0;
+  }
+}
+
+// What the reading layout's click and key callbacks need.
+struct Reading
+{
+  vtkTubeMapReadingViews* Views = nullptr;
+  vtkRenderWindowInteractor* Interactor = nullptr;
+  vtkCallbackCommand* Click = nullptr;
+  vtkCallbackCommand* Key = nullptr;
+  bool LastClickMoved = false; // for --click: whether the click moved the views
+};
+
+void OnReadingClick(vtkObject*, unsigned long, void* clientData, void*)
+{
+  Reading* r = static_cast<Reading*>(clientData);
+  r->Click->SetAbortFlag(1);
+  int xy[2];
+  r->Interactor->GetEventPosition(xy);
+  // A miss, or a point off the map or the wall, moves nothing.
+  r->LastClickMoved = r->Views->ClickAt(xy[0], xy[1]);
+  r->Interactor->Render();
+}
+
+void OnReadingKey(vtkObject*, unsigned long, void* clientData, void*)
+{
+  Reading* r = static_cast<Reading*>(clientData);
+  const char key = r->Interactor->GetKeyCode();
+  if (key != 'n' && key != 'p')
+    return;
+  r->Key->SetAbortFlag(1); // the style's own 'p' (pick) is not wanted here
+  if (key == 'n')
+    r->Views->NextPatch();
+  else
+    r->Views->PreviousPatch();
+  r->Interactor->Render();
+}
+
+// --offscreen: writes the rendered window to the PNG; the exit code (1: it cannot).
+int WriteOffscreen(vtkRenderWindow* window, const Args& args)
+{
+  const std::string path = args.Get("offscreen");
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  vtkNew<vtkPNGWriter> png;
+  png->SetInputConnection(grab->GetOutputPort());
+  png->SetFileName(path.c_str());
+  png->Write();
+  if (png->GetErrorCode() != 0)
+  {
+    std::fprintf(stderr, "TubeMapViewer: error: cannot write '%s'\n", path.c_str());
+    return 1;
+  }
+  const int* size = window->GetSize();
+  std::printf("wrote %s (%dx%d)\n", path.c_str(), size[0], size[1]);
+  return 0;
+}
+
+// The reading layout (--reading): coverage, the five linked views, the scripted hooks, then the
+// offscreen image or the interactive window.
+int RunReading(const Args& args, vtkTubeMapContextPreservingMap* cpm, vtkAlgorithmOutput* meshPort,
+  vtkAlgorithmOutput* centerlinePort, vtkAlgorithmOutput* polypPort, vtkAlgorithmOutput* volumePort,
+  vtkImageData* mapImage, int width, int height, vtkStringOutputWindow* log)
+{
+  vtkAlgorithmOutput* mapPort = cpm->GetOutputPort(vtkTubeMapContextPreservingMap::MapPort);
+  vtkNew<vtkTubeMapReadingViews> views;
+  views->SetMap(cpm->GetOutput(vtkTubeMapContextPreservingMap::MapPort));
+  views->SetMapImage(mapImage);
+  if (volumePort)
+    views->SetVolume(DataOf<vtkImageData>(volumePort));
+  // The fly-through both ways and what it does not show.
+  vtkNew<vtkTubeMapFlyThroughPath> fly;
+  vtkNew<vtkTubeMapWallCoverage> coverage;
+  if (!args.Has("no-coverage"))
+  {
+    fly->SetInputConnection(0, centerlinePort);
+    fly->SetWallConnection(meshPort);
+    coverage->SetInputConnection(0, mapPort);
+    coverage->SetAntegradeConnection(fly->GetOutputPort(vtkTubeMapFlyThroughPath::AntegradePort));
+    coverage->SetRetrogradeConnection(fly->GetOutputPort(vtkTubeMapFlyThroughPath::RetrogradePort));
+    coverage->SetMinPatchArea(Number(args, "min-patch", 10.0));
+    Run(coverage, "coverage", log);
+    views->SetCoverage(coverage->GetOutput(vtkTubeMapWallCoverage::WallPort),
+      coverage->GetOutput(vtkTubeMapWallCoverage::UnseenPatchesPort));
+    vtkFieldData* figures = coverage->GetOutput()->GetFieldData();
+    std::printf("coverage: both directions %.1f %%, %d unseen patches\n",
+      100 * figures->GetArray(tubemap::ArrayNames::CoverageEither)->GetComponent(0, 0),
+      views->GetNumberOfPatches());
+  }
+  vtkNew<vtkTubeMapMapNavigation> polypsOnMap;
+  if (polypPort)
+  {
+    polypsOnMap->SetInputConnection(0, mapPort);
+    polypsOnMap->SetInputConnection(1, polypPort);
+    Run(polypsOnMap, "navigation", log);
+    views->SetLandmarks(DataOf<vtkPolyData>(polypPort), polypsOnMap->GetOutput());
+  }
+
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(width, height);
+  window->SetWindowName("TubeMap reading: map | endoluminal | axial, coronal, sagittal");
+  double start[3];
+  MapStart(cpm->GetOutput(vtkTubeMapContextPreservingMap::MapPort), start);
+  if (!views->Build(window, start[0], start[1]))
+  {
+    std::fprintf(stderr, "TubeMapViewer: error: reading views: %s\n", views->GetErrorMessage().c_str());
+    return 1;
+  }
+  // The interactor's bindings (also offscreen, where --keys and --click go through them; it is
+  // started only on screen).
+  if (args.Has("offscreen"))
+    window->SetOffScreenRendering(1);
+  vtkNew<vtkRenderWindowInteractor> interactor;
+  vtkNew<vtkInteractorStyleTrackballCamera> style;
+  interactor->SetInteractorStyle(style);
+  interactor->SetRenderWindow(window);
+  vtkNew<vtkCallbackCommand> click, key;
+  Reading r{ views, interactor, click, key };
+  click->SetCallback(OnReadingClick);
+  click->SetClientData(&r);
+  key->SetCallback(OnReadingKey);
+  key->SetClientData(&r);
+  interactor->AddObserver(vtkCommand::RightButtonPressEvent, click, 1.0);
+  interactor->AddObserver(vtkCommand::CharEvent, key, 1.0);
+
+  // The scripted hooks, in this order; a point off the map (or far from the wall) is refused.
+  double q[3];
+  if (args.Has("pick-map"))
+  {
+    Numbers(args, "pick-map", 2, q);
+    if (!views->PickMap(q[0], q[1]))
+      Usage("--pick-map: " + views->GetErrorMessage());
+  }
+  if (args.Has("pick-surface"))
+  {
+    Numbers(args, "pick-surface", 3, q);
+    if (!views->PickSurface(q))
+      Usage("--pick-surface: " + views->GetErrorMessage());
+  }
+  if (args.Has("next-patch"))
+  {
+    const double k = Number(args, "next-patch", 1);
+    if (k < 1 || k != std::floor(k) || k > 1e6)
+      Usage("--next-patch needs a whole number of at least 1");
+    if (views->GetNumberOfPatches() == 0)
+      Usage("--next-patch: there is no unseen patch (of at least --min-patch mm2, coverage on)");
+    for (int i = 0; i < static_cast<int>(k); ++i)
+      views->NextPatch();
+  }
+
+  for (char c : args.Get("keys"))
+  {
+    // Key presses as the interactor delivers them (n / p: the patches).
+    interactor->SetKeyCode(c);
+    interactor->InvokeEvent(vtkCommand::CharEvent);
+  }
+  window->Render();
+  if (args.Has("click"))
+  {
+    // A right click at that window pixel (origin bottom left) through the interactor; the
+    // picker needs the rendered window.
+    Numbers(args, "click", 2, q);
+    interactor->SetEventPosition(static_cast<int>(q[0]), static_cast<int>(q[1]));
+    interactor->InvokeEvent(vtkCommand::RightButtonPressEvent);
+    if (!r.LastClickMoved)
+      Usage("--click: " + views->GetErrorMessage());
+    window->Render();
+  }
+  if (args.Has("state"))
+  {
+    std::ofstream f(args.Get("state"));
+    f << views->StateJSON();
+    if (!f)
+    {
+      std::fprintf(stderr, "TubeMapViewer: error: cannot write '%s'\n", args.Get("state").c_str());
+      return 1;
+    }
+  }
+  if (args.Has("offscreen"))
+    return WriteOffscreen(window, args);
+  interactor->Initialize();
+  window->Render();
+  interactor->Start();
+  return 0;
+}
 }
 
 int main(int argc, char* argv[])
@@ -221,13 +450,14 @@ int main(int argc, char* argv[])
                   "comment at the top of Examples/Cxx/TubeMapViewer.cxx.\n");
       return 0;
     }
-    if (k == "no-volume")
+    if (k == "no-volume" || k == "reading" || k == "no-coverage")
     {
       args.Values[k] = "1";
       continue;
     }
     static const char* known[] = { "mesh", "centerline", "volume", "dicom", "seed", "rings",
-      "ring-vertices", "volume-spacing", "resolution", "size", "offscreen" };
+      "ring-vertices", "volume-spacing", "resolution", "size", "offscreen", "min-patch", "pick-map",
+      "pick-surface", "next-patch", "keys", "click", "state" };
     bool ok = false;
     for (const char* n : known)
       ok = ok || k == n;
@@ -239,6 +469,10 @@ int main(int argc, char* argv[])
   }
   if (args.Has("mesh") != args.Has("centerline"))
     Usage("--mesh and --centerline go together");
+  for (const char* k :
+    { "min-patch", "no-coverage", "pick-map", "pick-surface", "next-patch", "keys", "click", "state" })
+    if (args.Has(k) && !args.Has("reading"))
+      Usage(std::string("--") + k + " needs --reading");
   int width = 1400, height = 700;
   if (args.Has("size") && std::sscanf(args.Get("size").c_str(), "%dx%d", &width, &height) != 2)
     Usage("--size needs WxH, e.g. 1400x700");
@@ -320,6 +554,9 @@ int main(int argc, char* argv[])
     caster->SetModeToMeshShading();
   caster->SetLongerSidePixels(static_cast<int>(Number(args, "resolution", 1024)));
   Run(caster, "rendering the map", log);
+  if (args.Has("reading"))
+    return RunReading(args, cpm, meshPort, centerlinePort, polypPort, volumePort, caster->GetOutput(),
+      width, height, log);
 
   // Left: the 3D surface.
   vtkNew<vtkRenderer> left, right;
@@ -363,15 +600,8 @@ int main(int argc, char* argv[])
   vtkNew<vtkPolyData> mapQuery, surfaceQuery;
   {
     // Start the "you are here" marker at the centre of the map's middle triangle.
-    double c[3] = { 0, 0, 0 }, a[3];
-    vtkIdType t = map->GetNumberOfCells() / 2;
-    vtkCell* cell = map->GetCell(t);
-    for (int k = 0; k < 3; ++k)
-    {
-      map->GetPoint(cell->GetPointId(k), a);
-      for (int j = 0; j < 2; ++j)
-        c[j] += a[j] / 3.0;
-    }
+    double c[3];
+    MapStart(map, c);
     SetSinglePoint(mapQuery, c);
   }
   vtkNew<vtkTubeMapMapNavigation> toSurface, toMap;
@@ -421,20 +651,7 @@ int main(int argc, char* argv[])
   {
     window->SetOffScreenRendering(1);
     window->Render();
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(window);
-    grab->ReadFrontBufferOff();
-    vtkNew<vtkPNGWriter> png;
-    png->SetInputConnection(grab->GetOutputPort());
-    png->SetFileName(args.Get("offscreen").c_str());
-    png->Write();
-    if (png->GetErrorCode() != 0)
-    {
-      std::fprintf(stderr, "TubeMapViewer: error: cannot write '%s'\n", args.Get("offscreen").c_str());
-      return 1;
-    }
-    std::printf("wrote %s (%dx%d)\n", args.Get("offscreen").c_str(), width, height);
-    return 0;
+    return WriteOffscreen(window, args);
   }
 
   vtkNew<vtkRenderWindowInteractor> interactor;

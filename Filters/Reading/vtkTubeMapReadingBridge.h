@@ -10,6 +10,7 @@
 #include "tubemapWallCoverage.h"
 
 class vtkCellData;
+class vtkPoints;
 class vtkPolyData;
 
 namespace tubemap
@@ -25,6 +26,14 @@ TUBEMAPFILTERS_EXPORT reading::CameraPath ToCameraPath(
 // The coverage's per-face result as cell data: Visibility (unsigned char, FaceVisibility) and
 // UnseenPatchId (int: the index of the face's patch in r.Patches, -1 none).
 TUBEMAPFILTERS_EXPORT void AddCoverageArrays(vtkCellData* cells, const reading::CoverageResult& r);
+
+// The unseen patches of `r` as one vertex per patch (largest first) at its wall point, with the
+// point arrays named in tubemapArrayNames.h (UnseenPatchArea, MapPosition, the camera's
+// CameraPosition, CameraDirection, CameraUp, CameraFieldOfView, ArcLength, ...). `flat`: the
+// wall's map positions (point for point), whose face centroid is the patch's MapPosition, as
+// coverage.json's map_xy; nullptr (not a map): MapPosition NaN.
+TUBEMAPFILTERS_EXPORT void PatchesToPolyData(
+  const reading::CoverageResult& r, const TriMesh& wall, vtkPoints* flat, vtkPolyData* out);
 }
 }
 

@@ -23,7 +23,7 @@
 vtkTubeMapDefineAlgorithmMacro(vtkTubeMapWallCoverage, ViewDistance, MinPatchArea);
 
 vtkTubeMapWallCoverage::vtkTubeMapWallCoverage()
-  : vtkTubeMapGlobalFilter(3, 1)
+  : vtkTubeMapGlobalFilter(3, 2)
 {
   // Port 2: the optional retrograde path.
   this->SetOptionalInputPort(2, "vtkPolyData");
@@ -92,4 +92,7 @@ void vtkTubeMapWallCoverage::Execute(vtkInformationVector** inputs, vtkPolyData*
   vtkbridge::AddFigure(fd, names::CoverageEither, r.FractionEither);
   vtkbridge::AddFigure(fd, names::CoverageBothDirections, r.FractionBoth);
   vtkbridge::AddFigure(fd, names::CoverageUnseenPatches, static_cast<double>(r.Patches.size()));
+  // A map's own points are its (u, v, 0) positions: the patches' MapPosition.
+  vtkbridge::PatchesToPolyData(r, wall,
+    wallData->GetPointData()->GetArray(names::Position3D) ? wallData->GetPoints() : nullptr, outputs[1]);
 }

@@ -18,12 +18,20 @@
  *    with CameraDirection, CameraUp, CameraFieldOfView).
  *  - port 2 (optional), vtkPolyData: the retrograde cameras (its output 1).
  *
- * Output (vtkPolyData): the wall as given (its points, cells and arrays), plus cell data
+ * Output 0 (WallPort, vtkPolyData): the wall as given (its points, cells and arrays), plus cell data
  * Visibility (0 unseen, 1 antegrade, 2 retrograde, 3 both; unsigned char) and UnseenPatchId
  * (index of the face's unseen patch of at least MinPatchArea, largest first; -1 none); field data
  * Coverage.Antegrade, Coverage.Retrograde, Coverage.Both (seen in at least one direction),
  * Coverage.BothDirections (seen in each) as fractions of the wall's area, and
  * Coverage.UnseenPatches. Names in tubemapArrayNames.h.
+ *
+ * Output 1 (UnseenPatchesPort, vtkPolyData): one vertex per unseen patch, largest first (the
+ * index is the faces' UnseenPatchId), at its wall point, with point data UnseenPatchArea (mm^2),
+ * UnseenPatchFace, UnseenPatchFaceCount, MapPosition (the centroid of that face on the map, as
+ * coverage.json's map_xy; NaN when the wall is not a map), and the camera that sees it:
+ * CameraPosition, CameraDirection, CameraUp, CameraFieldOfView, ArcLength,
+ * UnseenPatchLineOfSight (0: no path position has a line of sight, the nearest is aimed at it),
+ * UnseenPatchAntegrade (1: from the antegrade path). What coverage.json's unseen_patches list.
  *
  * Parameters: ViewDistance (mm, default 60, in (0, 1e4]); MinPatchArea (mm^2, default 10, in
  * [0, 1e9]).
@@ -44,6 +52,12 @@ class TUBEMAPFILTERS_EXPORT vtkTubeMapWallCoverage : public vtkTubeMapGlobalFilt
 {
 public:
   vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapWallCoverage, vtkTubeMapGlobalFilter);
+
+  enum Ports
+  {
+    WallPort = 0,
+    UnseenPatchesPort = 1
+  };
 
   vtkTubeMapSetGetClampMacro(ViewDistance, double, 1e-3, 1e4);
   vtkTubeMapSetGetClampMacro(MinPatchArea, double, 0.0, 1e9);

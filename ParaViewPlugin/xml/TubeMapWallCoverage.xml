@@ -2,6 +2,8 @@
   <ProxyGroup name="filters">
     <SourceProxy name="TubeMapWallCoverage" class="vtkTubeMapWallCoverage"
                  label="TubeMap Wall Coverage">
+      <OutputPort name="Wall" index="0" />
+      <OutputPort name="UnseenPatches" index="1" />
       <Documentation short_help="Which parts of the wall a fly-through shows; the unseen patches.">
         A face is seen from a camera within View Distance, inside its view cone, facing it, with
         no wall triangle between (occlusion by folds, by ray casting). A map (map.vtp) is taken
@@ -9,6 +11,9 @@
         can be shown on the map and on the 3D surface. Output cell data: Visibility (0 unseen,
         1 antegrade, 2 retrograde, 3 both), UnseenPatchId (-1 none); field data Coverage.Antegrade,
         Coverage.Retrograde, Coverage.Both, Coverage.BothDirections, Coverage.UnseenPatches.
+        Output UnseenPatches: one point per unseen patch (largest first) on the wall, with its
+        area (UnseenPatchArea), map position (MapPosition) and a camera that sees it
+        (CameraPosition, CameraDirection, CameraUp, CameraFieldOfView).
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>

@@ -1,7 +1,7 @@
 """vtkTubeMapWallCoverage (issue 23) from Python, against `tubemap coverage` on the same map and
 the same cameras: the filter reads map.vtp at its 3D positions with its seam joined, so its
-Visibility per face and its coverage fractions must equal the CLI's coverage.vtp and
-coverage.json exactly (both run the one core function; the core's own correctness is checked by
+Visibility per face, its coverage fractions and its UnseenPatches output (area, wall point, map
+position, camera of each patch) must equal the CLI's coverage.vtp and coverage.json exactly (both run the one core function; the core's own correctness is checked by
 TestWallCoverage, TestAnnularFold and test_coverage_phantom's independent ray test). A larger
 View Distance sees at least as much; bad input (a path without the camera arrays, no antegrade
 camera, a wall of quads) is refused with a message naming the problem and an empty output."""
@@ -52,6 +52,29 @@ try:
     check(int(fig("Coverage.UnseenPatches")) == len(ref["unseen_patches"]) == int(pid.max()) + 1,
           "%d unseen patches, as in coverage.json (%d)" % (int(fig("Coverage.UnseenPatches")), len(ref["unseen_patches"])))
     check(np.all(vis[pid >= 0] == 0), "every face of a numbered patch is unseen")
+
+    # Output 1: one point per patch, what coverage.json's unseen_patches lists, in its order.
+    pp = f.GetOutput(1)
+    pa = lambda n: vtk_to_numpy(pp.GetPointData().GetArray(n)).astype(np.float64)
+    rp = ref["unseen_patches"]
+    check(pp.GetNumberOfPoints() == len(rp) == pp.GetNumberOfVerts(), "UnseenPatches: one vertex per patch (%d)"
+          % pp.GetNumberOfPoints())
+    pos = vtk_to_numpy(pp.GetPoints().GetData()).astype(np.float64)
+    for name, got, key in ((("position", pos, lambda q: q["position_3d"])),
+                           ("area", pa("UnseenPatchArea"), lambda q: q["area_mm2"]),
+                           ("map position", pa("MapPosition")[:, :2], lambda q: q["map_xy"]),
+                           ("faces", pa("UnseenPatchFaceCount"), lambda q: q["faces"]),
+                           ("camera", pa("CameraPosition"), lambda q: q["camera"]["position"]),
+                           ("direction", pa("CameraDirection"), lambda q: q["camera"]["direction"]),
+                           ("up", pa("CameraUp"), lambda q: q["camera"]["up"]),
+                           ("field of view", pa("CameraFieldOfView"), lambda q: q["camera"]["fov_deg"]),
+                           ("line of sight", pa("UnseenPatchLineOfSight"), lambda q: float(q["camera"]["line_of_sight"])),
+                           ("path", pa("UnseenPatchAntegrade"), lambda q: float(q["camera"]["path"] == "antegrade"))):
+        want = np.array([key(q) for q in rp], dtype=np.float64)
+        check(got.shape == want.shape and np.allclose(got, want, rtol=0, atol=1e-9),
+              "UnseenPatches: %s equals coverage.json's, patch for patch" % name)
+    check(np.all(pid[pa("UnseenPatchFace").astype(int)] == np.arange(len(rp))),
+          "UnseenPatches: each patch's face carries its UnseenPatchId")
     check(fig("Coverage.Both") >= max(fig("Coverage.Antegrade"), fig("Coverage.Retrograde")),
           "both directions cover at least either")
 

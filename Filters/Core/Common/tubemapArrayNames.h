@@ -137,6 +137,14 @@ constexpr const char* CoverageRetrograde = "Coverage.Retrograde";
 constexpr const char* CoverageEither = "Coverage.Both";            // seen in at least one direction
 constexpr const char* CoverageBothDirections = "Coverage.BothDirections"; // seen in each
 constexpr const char* CoverageUnseenPatches = "Coverage.UnseenPatches";
+// vtkTubeMapWallCoverage's second output, one vertex per unseen patch (largest first) at its
+// wall point, with MapPosition (NaN unless the wall is a map), CameraPosition, CameraDirection,
+// CameraUp, CameraFieldOfView, ArcLength (the camera that sees it) and these.
+constexpr const char* UnseenPatchArea = "UnseenPatchArea";           // mm^2
+constexpr const char* UnseenPatchFace = "UnseenPatchFace";           // the wall face of its point
+constexpr const char* UnseenPatchFaceCount = "UnseenPatchFaceCount"; // faces in the patch
+constexpr const char* UnseenPatchLineOfSight = "UnseenPatchLineOfSight"; // 1: the camera sees it
+constexpr const char* UnseenPatchAntegrade = "UnseenPatchAntegrade"; // 1: camera from the antegrade path
 
 // Field data of the whole map (vtkTubeMapContextPreservingMap), read by the CLI's report.json.
 constexpr const char* MapModulusSurface = "Map.ModulusSurface";
