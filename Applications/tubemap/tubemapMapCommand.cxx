@@ -788,7 +788,7 @@ std::string FieldString(vtkFieldData* fd, const char* name)
 // --colon-label: the colon's air segments along the label (vtkTubeMapColonSegments), as
 // report.json's colon_segments block ("mapped_segment" set by MarkMappedSegment).
 Json FindColonSegments(const MapOptions& o, vtkAlgorithm* volumeReader, Progress& progress,
-  StageClock& clock)
+  StageClock& clock, vtkSmartPointer<vtkAlgorithm>& region)
 {
   namespace names = tubemap::ArrayNames;
   auto label = vtkSmartPointer<vtkTubeMapVolumeReader>::New();
@@ -801,6 +801,7 @@ Json FindColonSegments(const MapOptions& o, vtkAlgorithm* volumeReader, Progress
   {
     throw InputError(e.what());
   }
+  region = label;
   auto segments = vtkSmartPointer<vtkTubeMapColonSegments>::New();
   segments->SetInputConnection(0, volumeReader->GetOutputPort());
   segments->SetLabelConnection(label->GetOutputPort());
@@ -926,8 +927,12 @@ MapInputs ExtractFromCT(const Arguments& args, const MapOptions& o, vtkAlgorithm
   std::vector<std::size_t> candidates{ 0 };
   if (!o.ColonLabelFile.empty())
   {
-    in.ColonSegments = FindColonSegments(o, volumeReader, progress, clock);
+    vtkSmartPointer<vtkAlgorithm> region;
+    in.ColonSegments = FindColonSegments(o, volumeReader, progress, clock, region);
     candidates = SegmentsByLength(in.ColonSegments);
+    // The lumen's air only near the label: gas the label leaves out cannot join it.
+    seg->SetRegionConnection(region->GetOutputPort());
+    seg->SetRegionValue(o.ColonLabelValue);
   }
   Json rejected = Json::array();
   progress.Watch(seg, "segmentation");

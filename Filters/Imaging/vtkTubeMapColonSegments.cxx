@@ -94,20 +94,8 @@ int vtkTubeMapColonSegments::RequestData(
     }
     const tubemap::ImagingGrid grid = ib::GridOf(ct);
     vtkDataArray* hu = ib::ScalarsOf(ct, "input CT");
-    const tubemap::ImagingGrid labelGrid = ib::GridOf(labelImage);
-    vtkDataArray* labels = ib::ScalarsOf(labelImage, "colon label");
-    const vtkIdType nl = labels->GetNumberOfTuples();
-    std::vector<std::uint8_t> own(static_cast<std::size_t>(nl), 0);
-    const double want = this->LabelValue;
-    const bool anyNonzero = this->LabelValue < 0;
-    vtkSMPTools::For(0, nl, [&](vtkIdType b, vtkIdType e) {
-      for (vtkIdType v = b; v < e; ++v)
-      {
-        const double x = labels->GetComponent(v, 0);
-        own[static_cast<std::size_t>(v)] = (anyNonzero ? x != 0.0 : x == want) ? 1 : 0;
-      }
-    });
-    const std::vector<std::uint8_t> colon = tubemap::ResampleMaskNearest(own.data(), labelGrid, grid);
+    const std::vector<std::uint8_t> colon =
+      ib::LabelMaskOn(labelImage, this->LabelValue, grid, "colon label");
     tubemap::ColonSegmentsOptions o;
     o.AirThreshold = this->AirThreshold;
     o.LabelMargin = this->LabelMargin;

@@ -196,6 +196,24 @@ void AddFieldString(vtkFieldData* fd, const char* name, const std::string& value
   fd->AddArray(a);
 }
 
+std::vector<std::uint8_t> LabelMaskOn(vtkImageData* label, int value, const ImagingGrid& grid,
+  const char* what)
+{
+  vtkDataArray* values = ScalarsOf(label, what);
+  const vtkIdType n = values->GetNumberOfTuples();
+  std::vector<std::uint8_t> own(static_cast<std::size_t>(n), 0);
+  const bool anyNonzero = value < 0;
+  const double want = value;
+  vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType v = b; v < e; ++v)
+    {
+      const double x = values->GetComponent(v, 0);
+      own[static_cast<std::size_t>(v)] = (anyNonzero ? x != 0.0 : x == want) ? 1 : 0;
+    }
+  });
+  return ResampleMaskNearest(own.data(), GridOf(label), grid);
+}
+
 void RequestWholeExtent(vtkInformationVector* port)
 {
   vtkInformation* inInfo = port->GetInformationObject(0);

@@ -43,6 +43,11 @@ std::string FieldString(vtkFieldData* fd, const char* name);
 void AddFieldString(vtkFieldData* fd, const char* name, const std::string& value);
 // (Numbers and vectors: AddFigure and AddFigureVector, vtkTubeMapCoreBridge.h.)
 
+// A label map as a mask on `grid` (the CT's): 1 where the label's scalars equal `value` (any
+// nonzero value when value < 0), sampled by the nearest voxel when the label has another grid.
+std::vector<std::uint8_t> LabelMaskOn(vtkImageData* label, int value, const ImagingGrid& grid,
+  const char* what);
+
 // Calls f(values) with the CT's one-component scalars as a float, int16 or double pointer
 // (the types the imaging core reads without a copy), or with a float copy of any other type.
 template <class F>

@@ -29,9 +29,24 @@
 
 vtkTubeMapDefineAlgorithmMacro(vtkTubeMapLumenSegmentation, AirThreshold, Connectivity,
   RemoveOutsideAir, RemoveLungs, LungMeanHU, TaggedFluid, FluidThreshold, FluidBand, MinLumenVolume,
-  UseSeedPoint, SeedPoint, SeedSearchRadius, GrowthThreshold, GrowthIterations, FillHoles);
+  UseSeedPoint, SeedPoint, SeedSearchRadius, GrowthThreshold, GrowthIterations, FillHoles,
+  RegionMargin);
 
-vtkTubeMapLumenSegmentation::vtkTubeMapLumenSegmentation() = default;
+vtkTubeMapLumenSegmentation::vtkTubeMapLumenSegmentation()
+  : RegionMargin(tubemap::DefaultColonLabelMargin)
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+int vtkTubeMapLumenSegmentation::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    return tubemap::vtkbridge::FillOptionalInputPort(info, "vtkImageData");
+  }
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
 
 int vtkTubeMapLumenSegmentation::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
@@ -46,6 +61,7 @@ int vtkTubeMapLumenSegmentation::RequestUpdateExtent(
 {
   // Components are global: always the whole volume.
   tubemap::imagingbridge::RequestWholeExtent(inputVector[0]);
+  tubemap::imagingbridge::RequestWholeExtent(inputVector[1]);
   return 1;
 }
 
@@ -94,6 +110,13 @@ int vtkTubeMapLumenSegmentation::RequestData(
     o.GrowthThreshold = this->GrowthThreshold;
     o.GrowthIterations = this->GrowthIterations;
     o.FillHoles = this->FillHoles;
+    std::vector<std::uint8_t> region;
+    if (vtkImageData* roi = vtkImageData::GetData(inputs[1]))
+    {
+      region = ib::LabelMaskOn(roi, this->RegionValue, grid, "region");
+      o.Region = region.data();
+      o.RegionMargin = this->RegionMargin;
+    }
     tubemap::LumenSegmentationReport report;
     const tubemap::ProgressCallback progress = tubemap::vtkbridge::MakeProgress(this);
     std::vector<std::uint8_t> mask;

@@ -28,7 +28,13 @@
  * cleansing); FluidThreshold (200 HU); FluidBand (2 voxels); MinLumenVolume (1000 mm^3, i.e. 1 mL,
  * for the automatic choice); UseSeedPoint (off); SeedPoint (world
  * mm); SeedSearchRadius (10 mm); GrowthThreshold (-500 HU); GrowthIterations (1, 0 = off);
- * FillHoles (on). Threads: VTK_SMP_MAX_THREADS when set, else all cores.
+ * FillHoles (on); RegionMargin (3 mm). Threads: VTK_SMP_MAX_THREADS when set, else all cores.
+ *
+ * Optional input port 1 (vtkImageData, one-component scalars: voxels equal to RegionValue, or
+ * every nonzero voxel when RegionValue < 0 (default -1); any grid, sampled onto the CT's by the
+ * nearest voxel): a region of interest such as a colon label (TotalSegmentator: value 20): air and fluid count only within about
+ * RegionMargin mm of it, so gas joined to the outside air or a neighbouring loop through a leak
+ * outside the region is cut there (tubemapLumenMask.h).
  *
  * Failure modes (vtkErrorMacro, empty output, RequestData returns 0): no input or an empty
  * volume; scalars missing or with several components; a Modality other than CT ("input modality
@@ -63,6 +69,12 @@ public:
   vtkTubeMapSetGetVector3Macro(SeedPoint, double);
   vtkTubeMapSetGetClampMacro(SeedSearchRadius, double, 0.0, 1000.0);
   vtkTubeMapSetGetMacro(GrowthThreshold, double);
+  vtkTubeMapSetGetClampMacro(RegionValue, int, -1, 1 << 30);
+  vtkTubeMapSetGetClampMacro(RegionMargin, double, 0.0, 50.0);
+
+  /// The optional region of interest (port 1).
+  void SetRegionConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
+  void SetRegionData(vtkDataObject* d) { this->SetInputData(1, d); }
   vtkTubeMapSetGetClampMacro(GrowthIterations, int, 0, 16);
   vtkTubeMapSetGetBooleanMacro(FillHoles);
 
@@ -70,6 +82,7 @@ protected:
   vtkTubeMapLumenSegmentation();
   ~vtkTubeMapLumenSegmentation() override = default;
 
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -93,6 +106,8 @@ private:
   double GrowthThreshold = -500.0;
   int GrowthIterations = 1;
   bool FillHoles = true;
+  int RegionValue = -1;
+  double RegionMargin; // tubemap::DefaultColonLabelMargin, set in the constructor
 };
 
 #endif

@@ -39,6 +39,7 @@
 
 #include "tubemapImagingGrid.h"
 #include "tubemapLumenCenterline.h"
+#include "tubemapLumenMask.h"
 
 #include <cstdint>
 #include <utility>
@@ -50,7 +51,7 @@ struct ColonSegmentsOptions
 {
   double AirThreshold = -800.0;    // HU, as the lumen segmentation's default
   int Connectivity = 26;           // 6, 18 or 26
-  double LabelMargin = 3.0;        // mm
+  double LabelMargin = DefaultColonLabelMargin; // mm
   double MinSegmentVolume = 1000.0; // mm^3 (1 mL): smaller pockets are not segments
   double MaxArcJump = 10.0;        // mm, see step 3
   double MinGap = 5.0;             // mm
@@ -101,11 +102,6 @@ ColonSegments FindColonSegments(const double* hu, const std::uint8_t* colon,
   const ImagingGrid& grid, const ColonSegmentsOptions& options = {},
   const ProgressCallback& progress = {});
 
-// A mask on grid `from` sampled onto grid `to` (nearest voxel, in world coordinates; outside
-// `from`: 0), so that a label given on another grid than the CT (TotalSegmentator's 3 mm grid
-// beside a finer CT) can be used. Returns the mask itself when the grids are the same.
-std::vector<std::uint8_t> ResampleMaskNearest(const std::uint8_t* mask, const ImagingGrid& from,
-  const ImagingGrid& to);
 }
 
 #endif

@@ -140,4 +140,37 @@ void ImagingParallelFor(Index count, const std::function<void(Index, Index)>& bo
     std::rethrow_exception(failure);
   }
 }
+
+std::vector<std::uint8_t> ResampleMaskNearest(const std::uint8_t* mask, const ImagingGrid& from,
+  const ImagingGrid& to)
+{
+  from.Validate();
+  to.Validate();
+  const Index n = to.VoxelCount();
+  if (from.Dimensions == to.Dimensions && (from.Origin - to.Origin).norm() < 1e-6 &&
+    (from.Spacing - to.Spacing).norm() < 1e-9 && (from.Direction - to.Direction).norm() < 1e-9)
+  {
+    return std::vector<std::uint8_t>(mask, mask + n);
+  }
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(n), 0);
+  const std::array<Index, 3>& fd = from.Dimensions;
+  ImagingParallelFor(to.Dimensions[2], [&](Index k0, Index k1) {
+    for (Index k = k0; k < k1; ++k)
+    {
+      for (Index j = 0; j < to.Dimensions[1]; ++j)
+      {
+        for (Index i = 0; i < to.Dimensions[0]; ++i)
+        {
+          const Vec3 c = from.ContinuousIndex(to.Point(i, j, k));
+          const long long a = std::llround(c[0]), b = std::llround(c[1]), d = std::llround(c[2]);
+          if (a >= 0 && b >= 0 && d >= 0 && a < fd[0] && b < fd[1] && d < fd[2])
+          {
+            out[static_cast<std::size_t>(to.Linear(i, j, k))] = mask[from.Linear(a, b, d)] ? 1 : 0;
+          }
+        }
+      }
+    }
+  });
+  return out;
+}
 }

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <vector>
 #include <cstdint>
 #include <functional>
 
@@ -60,6 +61,12 @@ int ImagingThreadCount();
 // rethrown in the caller after every thread has joined.
 void ImagingParallelFor(
   Index count, const std::function<void(Index, Index)>& body, int threads = 0);
+
+// A mask on grid `from` sampled onto grid `to` (nearest voxel, in world coordinates; outside
+// `from`: 0), so that a label given on another grid than the CT (TotalSegmentator's 3 mm grid
+// beside a finer CT) can be used. Returns the mask itself when the grids are the same.
+std::vector<std::uint8_t> ResampleMaskNearest(const std::uint8_t* mask, const ImagingGrid& from,
+  const ImagingGrid& to);
 }
 
 #endif

@@ -70,10 +70,23 @@ void DilateBits(std::uint8_t* mask, const std::array<Index, 3>& dims, int radius
   }
 }
 
+void DilateByMargin(std::uint8_t* mask, const ImagingGrid& grid, double margin, int threads)
+{
+  const int radius = static_cast<int>(std::ceil(margin / grid.Spacing.maxCoeff() - 1e-9));
+  if (radius > 0)
+  {
+    DilateBits(mask, grid.Dimensions, radius, threads);
+  }
+}
+
 namespace
 {
 void CheckOptions(const LumenSegmentationOptions& o)
 {
+  if (!(o.RegionMargin >= 0.0 && o.RegionMargin <= 50.0))
+  {
+    throw Error("lumen segmentation: RegionMargin must be in [0, 50] mm");
+  }
   auto finite = [](double v, const char* name) {
     if (!std::isfinite(v))
     {
@@ -213,9 +226,17 @@ std::vector<std::uint8_t> SegmentImpl(const T* hu, const ImagingGrid& grid,
   ReportProgress(progress, 0.05);
 
   // --- 1-2. Air and its components. -----------------------------------------------------------
+  std::vector<std::uint8_t> region;
+  if (options.Region)
+  {
+    region.assign(options.Region, options.Region + nvox);
+    DilateByMargin(region.data(), grid, options.RegionMargin, threads);
+  }
+  const std::uint8_t* roi = options.Region ? region.data() : nullptr;
   const float airThreshold = static_cast<float>(options.AirThreshold);
-  VoxelRuns air = ExtractRuns(
-    dims, [&](Index v) { return static_cast<float>(hu[v]) < airThreshold; }, threads);
+  VoxelRuns air = ExtractRuns(dims,
+    [&](Index v) { return static_cast<float>(hu[v]) < airThreshold && (!roi || roi[v] != 0); },
+    threads);
   ReportProgress(progress, 0.2);
   RunComponents airComps = LabelRuns(air, options.Connectivity);
   report.AirComponents = airComps.Components;
@@ -319,8 +340,9 @@ std::vector<std::uint8_t> SegmentImpl(const T* hu, const ImagingGrid& grid,
   if (options.TaggedFluid)
   {
     const float fluidThreshold = static_cast<float>(options.FluidThreshold);
-    VoxelRuns fluid = ExtractRuns(
-      dims, [&](Index v) { return static_cast<float>(hu[v]) > fluidThreshold; }, threads);
+    VoxelRuns fluid = ExtractRuns(dims,
+      [&](Index v) { return static_cast<float>(hu[v]) > fluidThreshold && (!roi || roi[v] != 0); },
+      threads);
     RunComponents fluidComps = LabelRuns(fluid, options.Connectivity);
     std::vector<std::uint8_t> work(mask);
     DilateBits(work.data(), dims, options.FluidBand, threads);

@@ -58,6 +58,11 @@
 
 namespace tubemap
 {
+// Air within about this distance of a colon label counts as colon air, mm: a label drawn on the
+// wall's inner edge still holds its lumen's partial-volume rim (LumenSegmentationOptions::
+// RegionMargin, ColonSegmentsOptions::LabelMargin).
+constexpr double DefaultColonLabelMargin = 3.0;
+
 struct LumenSegmentationOptions
 {
   double AirThreshold = -800.0; // HU
@@ -75,6 +80,11 @@ struct LumenSegmentationOptions
   double GrowthThreshold = -500.0; // HU
   int GrowthIterations = 1;
   bool FillHoles = true;
+  // Region of interest (optional, grid.VoxelCount() bytes; nonzero = allowed): air and fluid
+  // only within about RegionMargin mm of it (a colon label: gas joined to the outside air or a
+  // neighbouring loop through a leak the label excludes is cut there). Null: the whole CT.
+  const std::uint8_t* Region = nullptr;
+  double RegionMargin = DefaultColonLabelMargin; // mm, see DilateByMargin
   int Threads = 0; // 0: ImagingThreadCount()
 };
 
@@ -114,6 +124,10 @@ std::vector<std::uint8_t> SegmentLumen(const double* hu, const ImagingGrid& grid
 // the bitwise OR of the (2 radius + 1)^3 voxels around it (clipped at the border). Separable:
 // three passes of 2 radius + 1 reads per voxel.
 void DilateBits(std::uint8_t* mask, const std::array<Index, 3>& dims, int radius, int threads = 0);
+
+// DilateBits by ceil(margin / the grid's largest spacing) voxels (none for margin 0): at most
+// `margin` mm along the coarsest axis, a little less along finer ones.
+void DilateByMargin(std::uint8_t* mask, const ImagingGrid& grid, double margin, int threads = 0);
 }
 
 #endif
