@@ -11,6 +11,7 @@
 #include <vtkDoubleArray.h>
 
 #include <vtkDataArray.h>
+#include <vtkFieldData.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -37,11 +38,19 @@ folds; sessile polyps) in patient LPS coordinates and writes to DIR:
   centerline.vtp    the true centerline, about 1 mm spacing, point array Radius (mm)
   surface.vtp       the lumen surface: closed, manifold, genus 0
   polyps.csv        id,diameter_mm,x,y,z (polyp centres, patient LPS mm)
+  collapsed.csv     with --collapse N: id,start_arc_mm,end_arc_mm,start_x,start_y,start_z,
+                    end_x,end_y,end_z (where the lumen is closed, arc along centerline.vtp)
 
 Options:
   --out DIR             output folder (created; required)
   --seed N              random seed (default 1); the same seed gives the same files
   --polyps LIST         polyp diameters in mm, comma separated, or "none" (default 4,6,10)
+  --collapse N          close the lumen in N segments (default 0; at most 5: one per 200 mm of
+                        the shortest, 1200 mm colon less 100 mm at either end), each 20-50 mm,
+                        seeded, away from the ends and the polyps: soft tissue there in the CT, so
+                        its air splits into N + 1 pieces. surface.vtp stays the whole, uncollapsed
+                        lumen and centerline.vtp the whole centerline (through the collapses),
+                        with the point array Collapsed (1 in a collapse, else 0)
   --position POS        PatientPosition: HFS, HFP, FFS, FFP, HFDL, HFDR (default HFS)
   --oblique DEG         tilt the slices about the row direction (default 0)
   --spacing MM          isotropic voxel spacing of the CT (default 0.8)
@@ -98,6 +107,24 @@ void WritePhantomFolder(const std::string& out, vtkPolyData* surface, vtkPolyDat
         << p[0] << "," << p[1] << "," << p[2] << "\n";
   }
   WriteFileAtomically(out + "/polyps.csv", csv.str());
+
+  // collapsed.csv from the centerline's field data, only for a phantom with collapses.
+  if (vtkDataArray* sites = centerline->GetFieldData()->GetArray(ArrayNames::CollapsedSegments))
+  {
+    std::ostringstream rows;
+    rows << "id,start_arc_mm,end_arc_mm,start_x,start_y,start_z,end_x,end_y,end_z\n"
+         << std::setprecision(10);
+    for (vtkIdType i = 0; i < sites->GetNumberOfTuples(); ++i)
+    {
+      rows << i;
+      for (int c = 0; c < sites->GetNumberOfComponents(); ++c)
+      {
+        rows << "," << sites->GetComponent(i, c);
+      }
+      rows << "\n";
+    }
+    WriteFileAtomically(out + "/collapsed.csv", rows.str());
+  }
 
   if (volume)
   {
@@ -211,6 +238,7 @@ Arguments PhantomArguments()
   }
   a.AddOption("seed", text(static_cast<double>(parameters.Seed)));
   a.AddOption("polyps", polyps);
+  a.AddOption("collapse", text(parameters.CollapsedSegments));
   a.AddOption("position", options.PatientPosition);
   a.AddOption("oblique", text(options.ObliqueAngle));
   a.AddOption("spacing", text(options.VolumeSpacing));
@@ -245,6 +273,17 @@ int RunPhantom(const Arguments& args)
   }
   const long long seed = args.Integer("seed", 0, 4294967295LL);
   const std::vector<double> polyps = args.DoubleList("polyps", 1e-3, 12.0);
+  const long long collapse = args.Integer("collapse", 0, 1000000);
+  if (collapse > PhantomParameters::MaximumCollapsedSegments)
+  {
+    std::ostringstream msg;
+    msg << "option '--collapse' is " << collapse << "; at most "
+        << PhantomParameters::MaximumCollapsedSegments << " segments can collapse (one per "
+        << PhantomParameters::CollapseSlot << " mm of the shortest colon, "
+        << PhantomParameters::MinimumLength << " mm, less "
+        << PhantomParameters::CollapseEndClearance << " mm at either end)";
+    throw UsageError(msg.str());
+  }
   const double oblique = args.Double("oblique", -60.0, 60.0);
   const double spacing = args.Double("spacing", 0.1, 5.0);
   const double noise = args.Double("noise", 0.0, 500.0);
@@ -252,6 +291,10 @@ int RunPhantom(const Arguments& args)
   const long long ringVertices = args.Integer("ring-vertices", 8, 4096);
   const bool dicom = !args.Flag("no-dicom");
   const bool pair = args.Flag("prone-pair");
+  if (pair && collapse > 0)
+  {
+    throw UsageError("'--collapse' is not supported with '--prone-pair'");
+  }
   if (pair && position != "HFS")
   {
     throw UsageError("'--prone-pair' writes an HFS and an HFP scan; drop '--position'");
@@ -267,6 +310,7 @@ int RunPhantom(const Arguments& args)
   {
     source->AddPolypDiameter(d);
   }
+  source->SetCollapsedSegments(static_cast<int>(collapse));
   source->SetPatientPosition(position.c_str());
   source->SetObliqueAngle(oblique);
   source->SetVolumeSpacing(spacing);

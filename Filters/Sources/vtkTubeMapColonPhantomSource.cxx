@@ -18,17 +18,19 @@
 
 #include <sstream>
 
-vtkTubeMapDefineAlgorithmMacro(vtkTubeMapColonPhantomSource, Seed, PolypDiameters, RingSpacing,
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapColonPhantomSource, Seed, PolypDiameters, CollapsedSegments, RingSpacing,
   VerticesPerRing, GenerateVolume, VolumeSpacing, VolumeMargin, NoiseSigma, PatientPosition,
   ObliqueAngle);
 
 namespace
 {
-tubemap::PhantomParameters MakeParameters(unsigned int seed, const std::vector<double>& polyps)
+tubemap::PhantomParameters MakeParameters(
+  unsigned int seed, const std::vector<double>& polyps, int collapsedSegments)
 {
   tubemap::PhantomParameters p;
   p.Seed = seed;
   p.PolypDiameters = polyps;
+  p.CollapsedSegments = collapsedSegments;
   return p;
 }
 
@@ -41,6 +43,7 @@ vtkTubeMapColonPhantomSource::vtkTubeMapColonPhantomSource()
   const tubemap::PhantomParameters parameters;
   this->Seed = static_cast<unsigned int>(parameters.Seed);
   this->PolypDiameters = parameters.PolypDiameters;
+  this->CollapsedSegments = parameters.CollapsedSegments;
   const tubemap::vtkbridge::PhantomOutputOptions options;
   this->RingSpacing = options.RingSpacing;
   this->VerticesPerRing = options.VerticesPerRing;
@@ -109,7 +112,7 @@ int vtkTubeMapColonPhantomSource::RequestInformation(
   {
     try
     {
-      const tubemap::PhantomParameters p = MakeParameters(this->Seed, this->PolypDiameters);
+      const tubemap::PhantomParameters p = MakeParameters(this->Seed, this->PolypDiameters, this->CollapsedSegments);
       tubemap::ValidatePhantomParameters(p);
       const tubemap::PhantomCenterline centerline(p);
       const tubemap::VolumeGrid grid = tubemap::vtkbridge::PhantomScannerGrid(centerline, p, this->PatientPosition,
@@ -154,7 +157,7 @@ int vtkTubeMapColonPhantomSource::RequestData(
   vtkImageData* volumeOut = vtkImageData::GetData(outputVector, VolumePort);
   return tubemap::vtkbridge::RunRequest(
     this, { surfaceOut, centerlineOut, polypsOut, volumeOut }, [&]() {
-    const tubemap::PhantomParameters p = MakeParameters(this->Seed, this->PolypDiameters);
+    const tubemap::PhantomParameters p = MakeParameters(this->Seed, this->PolypDiameters, this->CollapsedSegments);
     tubemap::ValidatePhantomParameters(p);
     if (!tubemap::IsKnownPatientPosition(this->PatientPosition))
     {

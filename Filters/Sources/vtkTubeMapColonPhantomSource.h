@@ -15,7 +15,9 @@
  * - port 0 (SurfacePort), vtkPolyData: the lumen surface, triangles, closed, manifold, genus 0,
  *   outward (away from the lumen axis) orientation. Point data: PolypId (-1 off polyps).
  * - port 1 (CenterlinePort), vtkPolyData: one polyline, about 1 mm spacing, from the anus to the
- *   cecum. Point data: Radius (mm), ArcLength (mm).
+ *   cecum, the whole colon (collapsed parts included). Point data: Radius (mm), ArcLength (mm);
+ *   with collapsed segments also Collapsed (1 in a collapse, else 0) and the field data
+ *   CollapsedSegments (per collapse: start and end arc length, start and end point).
  * - port 2 (PolypsPort), vtkPolyData: one vertex per polyp at its centre. Point data: PolypId,
  *   PolypDiameter (mm).
  * - port 3 (VolumePort), vtkImageData: a CT-like volume in HU (float scalars "ImageScalars"):
@@ -27,7 +29,9 @@
  *   data: PatientPosition and the supine view plane (ViewRight, ViewUp, ViewNormal).
  *
  * Parameters (defaults): Seed (1); polyp diameters in mm (4, 6, 10; AddPolypDiameter /
- * RemoveAllPolypDiameters; each in (0, 12]); RingSpacing (2 mm) and VerticesPerRing (48) of the
+ * RemoveAllPolypDiameters; each in (0, 12]); CollapsedSegments (0; at most 5: the lumen is
+ * soft tissue over 20-50 mm at each, so the volume's air splits into N + 1 pieces; the surface
+ * stays the whole, uncollapsed lumen); RingSpacing (2 mm) and VerticesPerRing (48) of the
  * surface; GenerateVolume (on); VolumeSpacing (0.8 mm); VolumeMargin (20 mm); NoiseSigma
  * (20 HU); PatientPosition ("HFS"); ObliqueAngle (0 degrees).
  *
@@ -68,6 +72,9 @@ public:
   };
 
   vtkTubeMapSetGetMacro(Seed, unsigned int);
+  /// Collapsed segments (0 to 5): the lumen closed in the volume (tubemapPhantomCollapse.h).
+  /// Validated by the core (an error names the rule), not clamped.
+  vtkTubeMapSetGetMacro(CollapsedSegments, int);
 
   void AddPolypDiameter(double diameter);
   void RemoveAllPolypDiameters();
@@ -112,6 +119,7 @@ private:
   // in the constructor, so that they are defined once).
   unsigned int Seed;
   std::vector<double> PolypDiameters;
+  int CollapsedSegments;
   double RingSpacing;
   int VerticesPerRing;
   bool GenerateVolume;

@@ -5,6 +5,7 @@
 
 #include "tubemapArrayNames.h"
 #include "tubemapPatientOrientation.h"
+#include "tubemapPhantomCollapse.h"
 #include "tubemapPhantomSurface.h"
 
 #include <vtkCellArray.h>
@@ -19,6 +20,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <cmath>
 #include <limits>
@@ -55,6 +57,45 @@ VolumeGrid PhantomScannerGrid(const PhantomCenterline& centerline,
   return grid;
 }
 
+namespace
+{
+// The ground truth of the collapsed segments on the centerline (tubemapArrayNames.h); nothing
+// without collapses, so such a centerline is the one written before issue 24.
+void AddCollapseArrays(const PhantomCenterline& centerline,
+  const std::vector<PhantomCollapse>& collapses, vtkPolyData* centerlineOut)
+{
+  if (collapses.empty())
+  {
+    return;
+  }
+  const std::vector<double>& arc = centerline.ArcLength();
+  vtkNew<vtkUnsignedCharArray> closed;
+  closed->SetName(ArrayNames::Collapsed);
+  closed->SetNumberOfTuples(static_cast<vtkIdType>(arc.size()));
+  for (std::size_t i = 0; i < arc.size(); ++i)
+  {
+    bool in = false;
+    for (const PhantomCollapse& c : collapses)
+    {
+      in = in || (arc[i] >= c.StartArc && arc[i] <= c.EndArc);
+    }
+    closed->SetValue(static_cast<vtkIdType>(i), in ? 1 : 0);
+  }
+  centerlineOut->GetPointData()->AddArray(closed);
+  vtkNew<vtkDoubleArray> sites;
+  sites->SetName(ArrayNames::CollapsedSegments);
+  sites->SetNumberOfComponents(8);
+  for (const PhantomCollapse& c : collapses)
+  {
+    const Vec3 a = centerline.FrameAt(c.StartArc).Origin;
+    const Vec3 b = centerline.FrameAt(c.EndArc).Origin;
+    const double row[8] = { c.StartArc, c.EndArc, a.x(), a.y(), a.z(), b.x(), b.y(), b.z() };
+    sites->InsertNextTuple(row);
+  }
+  centerlineOut->GetFieldData()->AddArray(sites);
+}
+}
+
 void FillPhantomOutputs(const PhantomCenterline& centerline, const PhantomWall& wall,
   const PhantomParameters& p, const PhantomOutputOptions& options, vtkPolyData* surfaceOut,
   vtkPolyData* centerlineOut, vtkPolyData* polypsOut, vtkImageData* volumeOut,
@@ -81,6 +122,7 @@ void FillPhantomOutputs(const PhantomCenterline& centerline, const PhantomWall& 
   AddScalarArray(
     centerlineOut->GetPointData(), names::ArcLength, centerline.ArcLength());
   centerlineOut->GetPointData()->SetActiveScalars(names::Radius);
+  AddCollapseArrays(centerline, PlacePhantomCollapses(centerline, wall.Polyps(), p), centerlineOut);
 
   // Polyps.
   vtkNew<vtkPoints> polypPoints;

@@ -27,6 +27,13 @@
         <DoubleRangeDomain name="range" min="0.1" max="12" />
         <Documentation>One sessile polyp per value, its diameter in mm (at most 12).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="CollapsedSegments" label="Collapsed Segments"
+                         command="SetCollapsedSegments" number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="5" />
+        <Documentation>Segments where the lumen is closed (soft tissue over 20-50 mm in the
+        volume, seeded, away from the ends and the polyps): the volume's air splits into N + 1
+        pieces. The surface stays the whole lumen; the centerline gets Collapsed (0/1).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="RingSpacing" label="Ring Spacing" command="SetRingSpacing"
                             number_of_elements="1" default_values="2">
         <DoubleRangeDomain name="range" min="0.1" max="20" />

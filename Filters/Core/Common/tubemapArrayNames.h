@@ -67,6 +67,12 @@ constexpr const char* EstimatedRadius = "EstimatedRadius";
 // Phantom.
 constexpr const char* PolypId = "PolypId";
 constexpr const char* PolypDiameter = "PolypDiameter"; // mm
+// Centerline of a phantom with collapsed segments (issue 24, tubemapPhantomCollapse.h): point
+// data, 1 where the lumen is closed (the arc length lies in a collapse), else 0; field data, one
+// tuple per collapse: start and end arc length (mm), start point, end point (patient LPS mm), the
+// columns of DIR/collapsed.csv. Neither is there without collapses.
+constexpr const char* Collapsed = "Collapsed";
+constexpr const char* CollapsedSegments = "CollapsedSegments";
 // Supine surface of a `tubemap phantom --prone-pair`: each vertex's true position in the prone
 // scan (patient LPS mm, 3 components), the ground truth of `tubemap register`.
 constexpr const char* ProneCorrespondence = "ProneCorrespondence";

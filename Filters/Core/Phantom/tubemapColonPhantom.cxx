@@ -121,6 +121,11 @@ const PhantomWall& ColonPhantom::Wall() const
   return this->Impl->Wall;
 }
 
+const std::vector<PhantomCollapse>& ColonPhantom::Collapses() const
+{
+  return this->Impl->Sampler.Collapses();
+}
+
 TriMesh ColonPhantom::Surface(const ProgressCallback& progress) const
 {
   return this->SurfaceWithAttributes(progress).Mesh;
@@ -203,6 +208,10 @@ ColonPhantom ColonPhantom::Prone() const
   if (this->IsProne())
   {
     throw Error("phantom: Prone() of a phantom that is already the prone scan");
+  }
+  if (this->Impl->Parameters.CollapsedSegments > 0)
+  {
+    throw Error("phantom: the prone scan of a phantom with collapsed segments is not supported");
   }
   return ColonPhantom(std::make_shared<const State>(this->Impl));
 }

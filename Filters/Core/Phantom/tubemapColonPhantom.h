@@ -28,6 +28,7 @@
 
 #include "tubemapError.h"
 #include "tubemapPhantomCenterline.h"
+#include "tubemapPhantomCollapse.h"
 #include "tubemapPhantomDeformation.h"
 #include "tubemapPhantomParameters.h"
 #include "tubemapPhantomSurface.h"
@@ -68,6 +69,9 @@ public:
   const std::vector<Polyp>& Polyps() const;
   const std::vector<HaustralFold>& Folds() const;
   const PhantomWall& Wall() const;
+  // Collapsed segments (PhantomParameters::CollapsedSegments, tubemapPhantomCollapse.h), in arc
+  // order: closed in the volume; the surface and the centerline stay those of the whole colon.
+  const std::vector<PhantomCollapse>& Collapses() const;
 
   // --- Surface ----------------------------------------------------------------------------------
   // The lumen surface at the parameters' RingSpacing and VerticesPerRing (about 3 ms per 10k
@@ -103,7 +107,7 @@ public:
 
   // --- Prone scan (issue 22; the model is in tubemapPhantomDeformation.h) ---------------------
   // The same colon scanned prone: this phantom's seeded deformation. Throws tubemap::Error when
-  // called on a prone phantom.
+  // called on a prone phantom or on one with collapsed segments (not carried to the prone scan).
   ColonPhantom Prone() const;
   bool IsProne() const;
   // The fraction of the drawn displacement and radius change the prone centerline uses (1 = all,

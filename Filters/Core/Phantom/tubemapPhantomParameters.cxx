@@ -84,6 +84,16 @@ void ValidatePhantomParameters(const PhantomParameters& p)
     throw Error("phantom has " + std::to_string(p.PolypDiameters.size()) +
       " polyps; at most 32 are supported");
   }
+  if (p.CollapsedSegments < 0 || p.CollapsedSegments > PhantomParameters::MaximumCollapsedSegments)
+  {
+    std::ostringstream msg;
+    msg << "phantom parameter CollapsedSegments = " << p.CollapsedSegments << " is outside [0, "
+        << PhantomParameters::MaximumCollapsedSegments << "] (one collapse per "
+        << PhantomParameters::CollapseSlot << " mm of the shortest colon, "
+        << PhantomParameters::MinimumLength << " mm, less "
+        << PhantomParameters::CollapseEndClearance << " mm at either end)";
+    throw Error(msg.str());
+  }
   RequireRange("RingSpacing", p.RingSpacing, 0.1, 20.0);
   if (p.VerticesPerRing < 8 || p.VerticesPerRing > 4096)
   {

@@ -54,6 +54,23 @@ struct PhantomParameters
   // and angle) are seeded, at least 50 mm from either end and 30 mm apart along the centerline.
   std::vector<double> PolypDiameters{ 4.0, 6.0, 10.0 };
 
+  // --- Collapsed segments (issue 24; tubemapPhantomCollapse.h) ---------------------------------
+  // Stretches where the lumen is closed (soft tissue in the CT, the surface mesh unchanged), so
+  // the CT's air splits into CollapsedSegments + 1 pieces. At most MaximumCollapsedSegments: one
+  // per CollapseSlot mm of the part of the shortest colon (MinimumLength) that lies
+  // CollapseEndClearance mm from either end.
+  int CollapsedSegments = 0;
+  static constexpr double CollapseEndClearance = 100.0; // mm from the anus and the cecum's end
+  static constexpr double CollapseSlot = 200.0;         // mm of centerline per collapse
+  static constexpr int MaximumCollapsedSegments =
+    static_cast<int>((MinimumLength - 2.0 * CollapseEndClearance) / CollapseSlot);
+  static constexpr double MinimumCollapseLength = 20.0; // mm, fully closed part
+  static constexpr double MaximumCollapseLength = 50.0;
+  static constexpr double CollapseTaper = 2.0;   // mm over which the lumen closes at each end
+  static constexpr double CollapseGap = 60.0;    // mm of open lumen at least between collapses
+  static constexpr double CollapsePolypClearance = 20.0; // mm between a taper and a polyp's foot
+  static constexpr double CollapseClosure = 3.0; // mm the closed lumen lies inside the tissue
+
   // --- Surface resolution -----------------------------------------------------------------------
   // Distance between vertex rings along the centerline, mm (the exact spacing is
   // Length / round(Length / RingSpacing)). Must be in [0.1, 20].

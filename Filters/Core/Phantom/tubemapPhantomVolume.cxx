@@ -273,6 +273,8 @@ struct Distances
 {
   double F = kInf;  // to the lumen surface
   double Fb = kInf; // to the wall without polyps
+  double Arc = 0.0;    // the slab's arc length, mm
+  double Radius = 0.0; // r(s, theta) there, mm
 };
 
 // F(x) for the part of the colon reached by walking from sweep sample `hint`; +inf when the
@@ -294,8 +296,9 @@ Distances PartDistance(const PhantomCenterline& cl, const PhantomWall& wall, con
     {
       if (i == last)
       {
-        const double F = (x - P[last]).norm() - cl.RadiusAt(cl.Length()); // cecum cap
-        return { F, F };
+        const double R = cl.RadiusAt(cl.Length());
+        const double F = (x - P[last]).norm() - R; // cecum cap
+        return { F, F, cl.Length(), R };
       }
       fn = f(i + 1);
       if (fn < 0.0)
@@ -316,8 +319,9 @@ Distances PartDistance(const PhantomCenterline& cl, const PhantomWall& wall, con
     {
       if (i == 0)
       {
-        const double F = (x - P[0]).norm() - cl.RadiusAt(0.0); // anus cap
-        return { F, F };
+        const double R = cl.RadiusAt(0.0);
+        const double F = (x - P[0]).norm() - R; // anus cap
+        return { F, F, 0.0, R };
       }
       fn = fi;
       --i;
@@ -370,6 +374,8 @@ Distances PartDistance(const PhantomCenterline& cl, const PhantomWall& wall, con
   const double invd = 1.0 / std::max(d, std::max(0.5 * w.Radius, 1e-3));
   const double gt = w.DrDtheta * invd;
   Distances out;
+  out.Arc = arc;
+  out.Radius = w.Radius;
   out.F = (d - w.Radius) / std::sqrt(1.0 + w.DrDs * w.DrDs + gt * gt);
   if (w.PolypId < 0)
   {
@@ -383,9 +389,11 @@ Distances PartDistance(const PhantomCenterline& cl, const PhantomWall& wall, con
   return out;
 }
 
-// The nearest part of the colon wins (their walls never touch).
+// The nearest part of the colon wins (their walls never touch); then a collapse closes its
+// lumen (tubemapPhantomCollapse.h): chosen before, so the part is picked by its open lumen.
 inline Distances Distance(const PhantomCenterline& cl, const PhantomWall& wall,
-  const PhantomVolumeSampler::Accelerator& acc, const Vec3& x)
+  const std::vector<PhantomCollapse>& collapses, const PhantomVolumeSampler::Accelerator& acc,
+  const Vec3& x)
 {
   const std::int32_t* b;
   const std::int32_t* e;
@@ -401,6 +409,15 @@ inline Distances Distance(const PhantomCenterline& cl, const PhantomWall& wall,
     if (best.F < -acc.Band)
     {
       break; // deep in one part's lumen: no other part can be near
+    }
+  }
+  if (!collapses.empty() && best.F != kInf)
+  {
+    const double w = PhantomCollapseWeight(collapses, best.Arc);
+    if (w > 0.0)
+    {
+      // Fb (the wall's outer side) stays: the closed lumen is tissue, not fat.
+      best.F += w * (best.Radius + PhantomParameters::CollapseClosure);
     }
   }
   return best;
@@ -514,6 +531,7 @@ PhantomVolumeSampler::PhantomVolumeSampler(const PhantomCenterline& centerline,
   , Parameters(parameters)
 {
   ValidatePhantomParameters(parameters);
+  this->CollapseList = PlacePhantomCollapses(centerline, wall.Polyps(), parameters);
 }
 
 PhantomVolumeSampler::~PhantomVolumeSampler() = default;
@@ -538,7 +556,7 @@ double PhantomVolumeSampler::LumenDistance(const Vec3& point) const
     throw Error("phantom volume: the query point is not finite");
   }
   auto acc = this->GetAccelerator(this->Parameters.WallThickness + 10.0);
-  return Distance(this->Centerline, this->Wall, *acc, point).F;
+  return Distance(this->Centerline, this->Wall, this->CollapseList, *acc, point).F;
 }
 
 double PhantomVolumeSampler::SampleHU(const Vec3& point, double voxelSize) const
@@ -555,7 +573,7 @@ double PhantomVolumeSampler::SampleHU(const Vec3& point, double voxelSize) const
   }
   const Profile prof(this->Parameters, this->Parameters.PartialVolumeSigma * voxelSize);
   auto acc = this->GetAccelerator(prof.FatBeyond + 1.0);
-  const Distances d = Distance(this->Centerline, this->Wall, *acc, point);
+  const Distances d = Distance(this->Centerline, this->Wall, this->CollapseList, *acc, point);
   return prof.HU(d.F, d.Fb);
 }
 
@@ -592,6 +610,7 @@ void PhantomVolumeSampler::SampleImpl(
   const Accelerator& acc = *accPtr;
   const PhantomCenterline& cl = this->Centerline;
   const PhantomWall& wall = this->Wall;
+  const std::vector<PhantomCollapse>& collapses = this->CollapseList;
 
   const Index nx = grid.Dimensions[0], ny = grid.Dimensions[1], nz = grid.Dimensions[2];
   const Vec3 ax = grid.Direction.col(0) * grid.Spacing[0];
@@ -610,7 +629,7 @@ void PhantomVolumeSampler::SampleImpl(
       for (Index i = 0; i < nx; ++i)
       {
         const Vec3 x = row + static_cast<double>(i) * ax;
-        const Distances d = Distance(cl, wall, acc, x);
+        const Distances d = Distance(cl, wall, collapses, acc, x);
         double value = d.Fb == kInf ? prof.Fat : prof.HU(d.F, d.Fb);
         if (noiseSigma > 0.0)
         {

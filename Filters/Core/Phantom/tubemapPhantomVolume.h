@@ -24,6 +24,8 @@
 // thickness T, never fat inside), and delta solved so that HU = SurfaceHU exactly where F = 0
 // (away from polyps): the SurfaceHU (-500) isosurface of the continuous volume is the mesh.
 // Values are exactly FatHU where Fb > T + 6 sigma and exactly AirHU where F < delta - 6 sigma.
+// Collapsed segments (PhantomParameters::CollapsedSegments, tubemapPhantomCollapse.h) raise F
+// of the chosen part by w(s) (r + CollapseClosure), closing the lumen; Fb is unchanged.
 // Optional noise: independent Gaussian noise of standard deviation noiseSigma HU per voxel,
 // seeded by (PhantomParameters::Seed, voxel index), hence identical for any thread count.
 //
@@ -35,6 +37,7 @@
 
 #include "tubemapError.h"
 #include "tubemapPhantomCenterline.h"
+#include "tubemapPhantomCollapse.h"
 #include "tubemapPhantomParameters.h"
 #include "tubemapPhantomWall.h"
 #include "tubemapTypes.h"
@@ -99,9 +102,11 @@ public:
 
   // The noise-free value at one point, as a grid of the given voxel size (mm) would sample it.
   double SampleHU(const Vec3& point, double voxelSize = 1.0) const;
-  // F(x) of the model above, mm (negative in the lumen); +infinity farther than about
-  // WallThickness + 10 mm from the lumen surface.
+  // F(x) of the model above, mm (negative in the lumen, positive in a collapsed one); +infinity
+  // farther than about WallThickness + 10 mm from the lumen surface.
   double LumenDistance(const Vec3& point) const;
+  // The parameters' collapsed segments (PlacePhantomCollapses), closed in the volume.
+  const std::vector<PhantomCollapse>& Collapses() const { return this->CollapseList; }
 
   struct Accelerator;
 
@@ -114,6 +119,7 @@ private:
   const PhantomCenterline& Centerline;
   const PhantomWall& Wall;
   PhantomParameters Parameters;
+  std::vector<PhantomCollapse> CollapseList;
   mutable std::mutex CacheMutex;
   mutable std::shared_ptr<const Accelerator> Cache;
 };
