@@ -40,6 +40,8 @@ folds; sessile polyps) in patient LPS coordinates and writes to DIR:
   polyps.csv        id,diameter_mm,x,y,z (polyp centres, patient LPS mm)
   collapsed.csv     with --collapse N: id,start_arc_mm,end_arc_mm,start_x,start_y,start_z,
                     end_x,end_y,end_z (where the lumen is closed, arc along centerline.vtp)
+  fluid.csv         with --fluid N: id,start_arc_mm,end_arc_mm,fill,start_x,...,end_z (fill:
+                    the fraction of the lumen's diameter under fluid in the pool's middle)
 
 Options:
   --out DIR             output folder (created; required)
@@ -51,6 +53,11 @@ Options:
                         its air splits into N + 1 pieces. surface.vtp stays the whole, uncollapsed
                         lumen and centerline.vtp the whole centerline (through the collapses),
                         with the point array Collapsed (1 in a collapse, else 0)
+  --fluid N             N pools of tagged fluid (default 0; at most 3), 30-60 mm each, seeded,
+                        lying posterior (the scan is supine; HFS or FFS only); the first fills
+                        the lumen completely, so it splits the air too; centerline.vtp gets the
+                        point array FluidFill (filled fraction of the diameter)
+  --fluid-hu HU         the tagged fluid's density (default 500; 200 to 1500)
   --position POS        PatientPosition: HFS, HFP, FFS, FFP, HFDL, HFDR (default HFS)
   --oblique DEG         tilt the slices about the row direction (default 0)
   --spacing MM          isotropic voxel spacing of the CT (default 0.8)
@@ -86,6 +93,30 @@ void WritePolyData(vtkPolyData* data, const std::string& path)
   CommitFile(tmp, path);
 }
 
+// A CSV of the centerline's site table (vtkTubeMapPhantomOutputs.cxx): the row number, then the
+// tuple; nothing when the centerline has no such table.
+void WriteSiteTable(
+  vtkPolyData* centerline, const char* name, const char* header, const std::string& path)
+{
+  vtkDataArray* sites = centerline->GetFieldData()->GetArray(name);
+  if (!sites)
+  {
+    return;
+  }
+  std::ostringstream rows;
+  rows << header << "\n" << std::setprecision(10);
+  for (vtkIdType i = 0; i < sites->GetNumberOfTuples(); ++i)
+  {
+    rows << i;
+    for (int c = 0; c < sites->GetNumberOfComponents(); ++c)
+    {
+      rows << "," << sites->GetComponent(i, c);
+    }
+    rows << "\n";
+  }
+  WriteFileAtomically(path, rows.str());
+}
+
 // One phantom folder: surface.vtp, centerline.vtp, polyps.csv and (with a volume) dicom/.
 void WritePhantomFolder(const std::string& out, vtkPolyData* surface, vtkPolyData* centerline,
   vtkPolyData* polypData, vtkImageData* volume, const std::string& position, unsigned int uidSeed,
@@ -108,23 +139,12 @@ void WritePhantomFolder(const std::string& out, vtkPolyData* surface, vtkPolyDat
   }
   WriteFileAtomically(out + "/polyps.csv", csv.str());
 
-  // collapsed.csv from the centerline's field data, only for a phantom with collapses.
-  if (vtkDataArray* sites = centerline->GetFieldData()->GetArray(ArrayNames::CollapsedSegments))
-  {
-    std::ostringstream rows;
-    rows << "id,start_arc_mm,end_arc_mm,start_x,start_y,start_z,end_x,end_y,end_z\n"
-         << std::setprecision(10);
-    for (vtkIdType i = 0; i < sites->GetNumberOfTuples(); ++i)
-    {
-      rows << i;
-      for (int c = 0; c < sites->GetNumberOfComponents(); ++c)
-      {
-        rows << "," << sites->GetComponent(i, c);
-      }
-      rows << "\n";
-    }
-    WriteFileAtomically(out + "/collapsed.csv", rows.str());
-  }
+  // collapsed.csv and fluid.csv from the centerline's field data, only when there are sites.
+  WriteSiteTable(centerline, ArrayNames::CollapsedSegments,
+    "id,start_arc_mm,end_arc_mm,start_x,start_y,start_z,end_x,end_y,end_z", out + "/collapsed.csv");
+  WriteSiteTable(centerline, ArrayNames::FluidPools,
+    "id,start_arc_mm,end_arc_mm,fill,start_x,start_y,start_z,end_x,end_y,end_z",
+    out + "/fluid.csv");
 
   if (volume)
   {
@@ -239,6 +259,8 @@ Arguments PhantomArguments()
   a.AddOption("seed", text(static_cast<double>(parameters.Seed)));
   a.AddOption("polyps", polyps);
   a.AddOption("collapse", text(parameters.CollapsedSegments));
+  a.AddOption("fluid", text(parameters.FluidPools));
+  a.AddOption("fluid-hu", text(parameters.FluidHU));
   a.AddOption("position", options.PatientPosition);
   a.AddOption("oblique", text(options.ObliqueAngle));
   a.AddOption("spacing", text(options.VolumeSpacing));
@@ -291,9 +313,16 @@ int RunPhantom(const Arguments& args)
   const long long ringVertices = args.Integer("ring-vertices", 8, 4096);
   const bool dicom = !args.Flag("no-dicom");
   const bool pair = args.Flag("prone-pair");
-  if (pair && collapse > 0)
+  const long long fluid = args.Integer("fluid", 0, PhantomParameters::MaximumFluidPools);
+  const double fluidHU = args.Double("fluid-hu", 200.0, 1500.0);
+  if (pair && (collapse > 0 || fluid > 0))
   {
-    throw UsageError("'--collapse' is not supported with '--prone-pair'");
+    throw UsageError("'--collapse' and '--fluid' are not supported with '--prone-pair'");
+  }
+  if (fluid > 0 && position != "HFS" && position != "FFS")
+  {
+    throw UsageError("'--fluid' pools lie posterior, as in a supine scan: use '--position' HFS "
+                     "or FFS");
   }
   if (pair && position != "HFS")
   {
@@ -311,6 +340,8 @@ int RunPhantom(const Arguments& args)
     source->AddPolypDiameter(d);
   }
   source->SetCollapsedSegments(static_cast<int>(collapse));
+  source->SetFluidPools(static_cast<int>(fluid));
+  source->SetFluidHU(fluidHU);
   source->SetPatientPosition(position.c_str());
   source->SetObliqueAngle(oblique);
   source->SetVolumeSpacing(spacing);

@@ -18,19 +18,22 @@
 
 #include <sstream>
 
-vtkTubeMapDefineAlgorithmMacro(vtkTubeMapColonPhantomSource, Seed, PolypDiameters, CollapsedSegments, RingSpacing,
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapColonPhantomSource, Seed, PolypDiameters, CollapsedSegments, FluidPools, FluidHU, RingSpacing,
   VerticesPerRing, GenerateVolume, VolumeSpacing, VolumeMargin, NoiseSigma, PatientPosition,
   ObliqueAngle);
 
 namespace
 {
 tubemap::PhantomParameters MakeParameters(
-  unsigned int seed, const std::vector<double>& polyps, int collapsedSegments)
+  unsigned int seed, const std::vector<double>& polyps, int collapsedSegments, int fluidPools,
+  double fluidHU)
 {
   tubemap::PhantomParameters p;
   p.Seed = seed;
   p.PolypDiameters = polyps;
   p.CollapsedSegments = collapsedSegments;
+  p.FluidPools = fluidPools;
+  p.FluidHU = fluidHU;
   return p;
 }
 
@@ -44,6 +47,8 @@ vtkTubeMapColonPhantomSource::vtkTubeMapColonPhantomSource()
   this->Seed = static_cast<unsigned int>(parameters.Seed);
   this->PolypDiameters = parameters.PolypDiameters;
   this->CollapsedSegments = parameters.CollapsedSegments;
+  this->FluidPools = parameters.FluidPools;
+  this->FluidHU = parameters.FluidHU;
   const tubemap::vtkbridge::PhantomOutputOptions options;
   this->RingSpacing = options.RingSpacing;
   this->VerticesPerRing = options.VerticesPerRing;
@@ -112,7 +117,8 @@ int vtkTubeMapColonPhantomSource::RequestInformation(
   {
     try
     {
-      const tubemap::PhantomParameters p = MakeParameters(this->Seed, this->PolypDiameters, this->CollapsedSegments);
+      const tubemap::PhantomParameters p = MakeParameters(
+        this->Seed, this->PolypDiameters, this->CollapsedSegments, this->FluidPools, this->FluidHU);
       tubemap::ValidatePhantomParameters(p);
       const tubemap::PhantomCenterline centerline(p);
       const tubemap::VolumeGrid grid = tubemap::vtkbridge::PhantomScannerGrid(centerline, p, this->PatientPosition,
@@ -157,7 +163,8 @@ int vtkTubeMapColonPhantomSource::RequestData(
   vtkImageData* volumeOut = vtkImageData::GetData(outputVector, VolumePort);
   return tubemap::vtkbridge::RunRequest(
     this, { surfaceOut, centerlineOut, polypsOut, volumeOut }, [&]() {
-    const tubemap::PhantomParameters p = MakeParameters(this->Seed, this->PolypDiameters, this->CollapsedSegments);
+    const tubemap::PhantomParameters p = MakeParameters(
+        this->Seed, this->PolypDiameters, this->CollapsedSegments, this->FluidPools, this->FluidHU);
     tubemap::ValidatePhantomParameters(p);
     if (!tubemap::IsKnownPatientPosition(this->PatientPosition))
     {

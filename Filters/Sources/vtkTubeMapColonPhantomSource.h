@@ -17,7 +17,8 @@
  * - port 1 (CenterlinePort), vtkPolyData: one polyline, about 1 mm spacing, from the anus to the
  *   cecum, the whole colon (collapsed parts included). Point data: Radius (mm), ArcLength (mm);
  *   with collapsed segments also Collapsed (1 in a collapse, else 0) and the field data
- *   CollapsedSegments (per collapse: start and end arc length, start and end point).
+ *   CollapsedSegments (per collapse: start and end arc length, start and end point); with fluid
+ *   pools FluidFill (filled fraction of the diameter) and FluidPools (start, end, fill, points).
  * - port 2 (PolypsPort), vtkPolyData: one vertex per polyp at its centre. Point data: PolypId,
  *   PolypDiameter (mm).
  * - port 3 (VolumePort), vtkImageData: a CT-like volume in HU (float scalars "ImageScalars"):
@@ -75,6 +76,10 @@ public:
   /// Collapsed segments (0 to 5): the lumen closed in the volume (tubemapPhantomCollapse.h).
   /// Validated by the core (an error names the rule), not clamped.
   vtkTubeMapSetGetMacro(CollapsedSegments, int);
+  /// Tagged-fluid pools (0 to 3) at FluidHU (200 to 1500, default 500) in the posterior
+  /// (supine) part of the lumen, pool 0 filling it (tubemapPhantomFluid.h). Validated by the core.
+  vtkTubeMapSetGetMacro(FluidPools, int);
+  vtkTubeMapSetGetMacro(FluidHU, double);
 
   void AddPolypDiameter(double diameter);
   void RemoveAllPolypDiameters();
@@ -120,6 +125,8 @@ private:
   unsigned int Seed;
   std::vector<double> PolypDiameters;
   int CollapsedSegments;
+  int FluidPools;
+  double FluidHU;
   double RingSpacing;
   int VerticesPerRing;
   bool GenerateVolume;

@@ -6,6 +6,7 @@
 #include "tubemapArrayNames.h"
 #include "tubemapPatientOrientation.h"
 #include "tubemapPhantomCollapse.h"
+#include "tubemapPhantomFluid.h"
 #include "tubemapPhantomSurface.h"
 
 #include <vtkCellArray.h>
@@ -59,40 +60,72 @@ VolumeGrid PhantomScannerGrid(const PhantomCenterline& centerline,
 
 namespace
 {
-// The ground truth of the collapsed segments on the centerline (tubemapArrayNames.h); nothing
-// without collapses, so such a centerline is the one written before issue 24.
-void AddCollapseArrays(const PhantomCenterline& centerline,
-  const std::vector<PhantomCollapse>& collapses, vtkPolyData* centerlineOut)
+// One tuple per site: start and end arc length, extra values, start and end point (the columns of
+// the CLI's collapsed.csv / fluid.csv).
+void AddSiteTable(const PhantomCenterline& centerline, const char* name,
+  const std::vector<std::vector<double>>& sites, vtkPolyData* centerlineOut)
 {
-  if (collapses.empty())
+  vtkNew<vtkDoubleArray> table;
+  table->SetName(name);
+  table->SetNumberOfComponents(static_cast<int>(sites.front().size()) + 6);
+  for (const std::vector<double>& site : sites)
   {
-    return;
+    std::vector<double> row = site;
+    for (const double s : { site[0], site[1] })
+    {
+      const Vec3 p = centerline.FrameAt(s).Origin;
+      row.insert(row.end(), { p.x(), p.y(), p.z() });
+    }
+    table->InsertNextTuple(row.data());
   }
+  centerlineOut->GetFieldData()->AddArray(table);
+}
+
+// The ground truth of the collapsed segments and fluid pools on the centerline
+// (tubemapArrayNames.h); nothing without them, so such a centerline is the one written before
+// issue 24.
+void AddClosureArrays(const PhantomCenterline& centerline,
+  const std::vector<PhantomCollapse>& collapses, const std::vector<PhantomFluidPool>& pools,
+  vtkPolyData* centerlineOut)
+{
   const std::vector<double>& arc = centerline.ArcLength();
-  vtkNew<vtkUnsignedCharArray> closed;
-  closed->SetName(ArrayNames::Collapsed);
-  closed->SetNumberOfTuples(static_cast<vtkIdType>(arc.size()));
-  for (std::size_t i = 0; i < arc.size(); ++i)
+  if (!collapses.empty())
   {
-    bool in = false;
+    vtkNew<vtkUnsignedCharArray> closed;
+    closed->SetName(ArrayNames::Collapsed);
+    closed->SetNumberOfTuples(static_cast<vtkIdType>(arc.size()));
+    std::vector<std::vector<double>> sites;
     for (const PhantomCollapse& c : collapses)
     {
-      in = in || (arc[i] >= c.StartArc && arc[i] <= c.EndArc);
+      sites.push_back({ c.StartArc, c.EndArc });
     }
-    closed->SetValue(static_cast<vtkIdType>(i), in ? 1 : 0);
+    for (std::size_t i = 0; i < arc.size(); ++i)
+    {
+      bool in = false;
+      for (const PhantomCollapse& c : collapses)
+      {
+        in = in || (arc[i] >= c.StartArc && arc[i] <= c.EndArc);
+      }
+      closed->SetValue(static_cast<vtkIdType>(i), in ? 1 : 0);
+    }
+    centerlineOut->GetPointData()->AddArray(closed);
+    AddSiteTable(centerline, ArrayNames::CollapsedSegments, sites, centerlineOut);
   }
-  centerlineOut->GetPointData()->AddArray(closed);
-  vtkNew<vtkDoubleArray> sites;
-  sites->SetName(ArrayNames::CollapsedSegments);
-  sites->SetNumberOfComponents(8);
-  for (const PhantomCollapse& c : collapses)
+  if (!pools.empty())
   {
-    const Vec3 a = centerline.FrameAt(c.StartArc).Origin;
-    const Vec3 b = centerline.FrameAt(c.EndArc).Origin;
-    const double row[8] = { c.StartArc, c.EndArc, a.x(), a.y(), a.z(), b.x(), b.y(), b.z() };
-    sites->InsertNextTuple(row);
+    std::vector<double> fill(arc.size());
+    for (std::size_t i = 0; i < arc.size(); ++i)
+    {
+      fill[i] = PhantomFluidFill(pools, arc[i]);
+    }
+    AddScalarArray(centerlineOut->GetPointData(), ArrayNames::FluidFill, fill);
+    std::vector<std::vector<double>> sites;
+    for (const PhantomFluidPool& q : pools)
+    {
+      sites.push_back({ q.StartArc, q.EndArc, q.Fill });
+    }
+    AddSiteTable(centerline, ArrayNames::FluidPools, sites, centerlineOut);
   }
-  centerlineOut->GetFieldData()->AddArray(sites);
 }
 }
 
@@ -122,7 +155,9 @@ void FillPhantomOutputs(const PhantomCenterline& centerline, const PhantomWall& 
   AddScalarArray(
     centerlineOut->GetPointData(), names::ArcLength, centerline.ArcLength());
   centerlineOut->GetPointData()->SetActiveScalars(names::Radius);
-  AddCollapseArrays(centerline, PlacePhantomCollapses(centerline, wall.Polyps(), p), centerlineOut);
+  const std::vector<PhantomCollapse> collapses = PlacePhantomCollapses(centerline, wall.Polyps(), p);
+  AddClosureArrays(centerline, collapses,
+    PlacePhantomFluidPools(centerline, wall.Polyps(), collapses, p), centerlineOut);
 
   // Polyps.
   vtkNew<vtkPoints> polypPoints;

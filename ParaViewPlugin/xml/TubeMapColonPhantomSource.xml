@@ -34,6 +34,18 @@
         volume, seeded, away from the ends and the polyps): the volume's air splits into N + 1
         pieces. The surface stays the whole lumen; the centerline gets Collapsed (0/1).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="FluidPools" label="Fluid Pools" command="SetFluidPools"
+                         number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="3" />
+        <Documentation>Pools of tagged fluid (30-60 mm, seeded) in the posterior, gravity-dependent
+        part of the lumen of the supine scan; the first fills the lumen completely. The centerline
+        gets FluidFill.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="FluidHU" label="Fluid HU" command="SetFluidHU"
+                            number_of_elements="1" default_values="500">
+        <DoubleRangeDomain name="range" min="200" max="1500" />
+        <Documentation>The tagged fluid's density, HU.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="RingSpacing" label="Ring Spacing" command="SetRingSpacing"
                             number_of_elements="1" default_values="2">
         <DoubleRangeDomain name="range" min="0.1" max="20" />

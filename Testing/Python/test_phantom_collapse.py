@@ -23,15 +23,17 @@ AIR_BELOW = -800.0   # HU, tubemap's lumen threshold
 LARGE_MM3 = 1000.0   # a component of at least this volume counts (an air segment has > 20000)
 TOLERANCE = 2.0      # mm, collapse ends against the centerline's air
 SPACING = 1.0        # mm, CT voxels
+POOL_TAPER = 8.0     # mm, PhantomParameters::PoolTaper
 tool = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
 COLLAPSED = tubemap.arraynames.Collapsed
 SITES = tubemap.arraynames.CollapsedSegments
 
 
-def phantom(seed, collapses):
+def phantom(seed, collapses, pools=0):
     s = tubemap.vtkTubeMapColonPhantomSource()
     s.SetSeed(seed)
     s.SetCollapsedSegments(collapses)
+    s.SetFluidPools(pools)
     s.SetVolumeSpacing(SPACING)
     s.Update()
     return s
@@ -102,8 +104,45 @@ def centerline_labels(volume, labels, centerline):
     return out
 
 
-def check_case(seed, n):
-    src = phantom(seed, n)
+def merge_full_pools(seed, src, sites, pools):
+    """Checks the pools' records and content; returns the collapses plus the full pools' closed
+    stretch (where the fluid level has passed the axis: f > 1/2, PoolTaper / 2 inside each end),
+    in arc order: a full pool splits the air as a collapse does."""
+    centerline = src.GetCenterline()
+    table = centerline.GetFieldData().GetArray(tubemap.arraynames.FluidPools)
+    check(table is not None and table.GetNumberOfTuples() == pools,
+          "seed %d: the centerline records %d fluid pools" % (seed, pools))
+    rows = [[table.GetComponent(k, c) for c in range(3)] for k in range(pools)]
+    check(sum(1 for r in rows if r[2] == 1.0) == 1, "seed %d: one pool is full %s" % (seed, rows))
+    fill = vtk_to_numpy(centerline.GetPointData().GetArray(tubemap.arraynames.FluidFill))
+    arc = vtk_to_numpy(centerline.GetPointData().GetArray("ArcLength"))
+    for a, b, f in rows:
+        inside = (arc >= a) & (arc <= b)
+        check(np.all(fill[~inside & (np.abs(arc - a) < 20) & (np.abs(arc - b) < 20)] == 0) and
+              abs(fill[inside].max() - f) < 1e-9, "seed %d: FluidFill peaks at %.2f in [%.1f, %.1f]"
+              % (seed, f, a, b))
+        # Tagged fluid (> 200 HU, tubemap's fluid threshold) at the pool's middle, posterior.
+        mid = np.argmin(np.abs(arc - 0.5 * (a + b)))
+        c = np.array(centerline.GetPoint(int(mid)))
+        R = centerline.GetPointData().GetArray("Radius").GetValue(int(mid))
+        probe = [volume_hu(src.GetVolume(), c + np.array([0.0, h, 0.0])) for h in np.arange(0, R, 0.5)]
+        check(max(probe) > 200.0, "seed %d: pool at %.0f mm holds fluid posterior (max %.0f HU)"
+              % (seed, 0.5 * (a + b), max(probe)))
+    half = 0.5 * POOL_TAPER
+    closures = list(sites) + [(a + half, b - half) for a, b, f in rows if f == 1.0]
+    return sorted(closures)
+
+
+def volume_hu(volume, p):
+    ijk = [0.0, 0.0, 0.0]
+    volume.TransformPhysicalPointToContinuousIndex(list(p), ijk)
+    dims = volume.GetDimensions()
+    a, b, c = (int(round(v)) for v in ijk)
+    return volume.GetPointData().GetScalars().GetValue(a + dims[0] * (b + dims[1] * c))
+
+
+def check_case(seed, n, pools=0):
+    src = phantom(seed, n, pools)
     centerline = src.GetCenterline()
     sites_array = centerline.GetFieldData().GetArray(SITES)
     check(sites_array is not None and sites_array.GetNumberOfTuples() == n,
@@ -121,6 +160,9 @@ def check_case(seed, n):
           "seed %d, %d collapses: the Collapsed array is 1 exactly in the recorded intervals" % (seed, n))
 
     volume = src.GetVolume()
+    if pools:
+        sites = merge_full_pools(seed, src, sites, pools)
+        n = len(sites)
     labels, large = air_components(volume)
     check(len(large) == n + 1, "seed %d, %d collapses: %d large air components (%s voxels), "
           "expected %d" % (seed, n, len(large), large, n + 1))
@@ -164,6 +206,11 @@ worst = 0.0
 for seed, n in ((3, 1), (3, 2), (3, 3), (7, 1), (7, 2), (7, 3)):
     worst = max(worst, check_case(seed, n))
 print("figure: worst collapse end error %.2f mm" % worst)
+# Tagged fluid: one collapse and two pools (one full) split the air into 3 pieces.
+worst = 0.0
+for seed in (3, 7):
+    worst = max(worst, check_case(seed, 1, pools=2))
+print("figure: worst closure end error with fluid %.2f mm" % worst)
 
 # The command line: collapsed.csv as the centerline records it; nothing new without collapses.
 with tempfile.TemporaryDirectory() as tmp:
@@ -199,7 +246,7 @@ with tempfile.TemporaryDirectory() as tmp:
     res = subprocess.run([tool, "phantom", "--out", plain, "--seed", "7", "--collapse", "0",
                           "--no-dicom", "--quiet"], capture_output=True, text=True, timeout=120)
     check(res.returncode == 0, "tubemap phantom --collapse 0 exits 0")
-    check(sorted(os.listdir(plain)) == ["centerline.vtp", "polyps.csv", "surface.vtp"],
+    check(sorted(os.listdir(plain)) == ["centerline.vtp", "polyps.csv", "surface.vtp"],  # no csv
           "--collapse 0 writes the files of a phantom without collapses (%s)" % sorted(os.listdir(plain)))
     reader.SetFileName(os.path.join(plain, "centerline.vtp"))
     reader.Update()
@@ -222,6 +269,26 @@ with tempfile.TemporaryDirectory() as tmp:
         check(res.returncode == 2 and len(lines) == 1 and lines[0].startswith("tubemap: error:")
               and "--collapse" in lines[0] and not os.path.exists(bad),
               "--collapse %s refused: exit %d, %r" % (value, res.returncode, res.stderr.strip()))
+    for args, phrase in ((["--fluid", "4"], "--fluid"), (["--fluid", "1", "--position", "HFP"], "supine"),
+                         (["--fluid", "1", "--fluid-hu", "50"], "--fluid-hu")):
+        bad = os.path.join(tmp, "badfluid")
+        res = subprocess.run([tool, "phantom", "--out", bad, "--no-dicom"] + args,
+                             capture_output=True, text=True, timeout=60)
+        lines = res.stderr.strip().splitlines()
+        check(res.returncode == 2 and len(lines) == 1 and phrase in lines[0] and not os.path.exists(bad),
+              "%s refused: exit %d, %r" % (" ".join(args), res.returncode, res.stderr.strip()))
+    fl = os.path.join(tmp, "fl")
+    res = subprocess.run([tool, "phantom", "--out", fl, "--seed", "7", "--collapse", "1", "--fluid", "2",
+                          "--no-dicom", "--quiet"], capture_output=True, text=True, timeout=120)
+    with open(os.path.join(fl, "fluid.csv")) as f:
+        rows = list(csv.DictReader(f))
+    reader.SetFileName(os.path.join(fl, "centerline.vtp"))
+    reader.Update()
+    table = reader.GetOutput().GetFieldData().GetArray(tubemap.arraynames.FluidPools)
+    check(res.returncode == 0 and len(rows) == 2 and
+          all(abs(float(rows[k][key]) - table.GetComponent(k, c)) < 1e-6 for k in range(2)
+              for c, key in enumerate(["start_arc_mm", "end_arc_mm", "fill", "start_x"])),
+          "fluid.csv matches the centerline's FluidPools")
     res = subprocess.run([tool, "phantom", "--out", os.path.join(tmp, "pp"), "--collapse", "1",
                           "--prone-pair", "--no-dicom"], capture_output=True, text=True, timeout=60)
     check(res.returncode == 2 and "--prone-pair" in res.stderr,

@@ -73,6 +73,11 @@ constexpr const char* PolypDiameter = "PolypDiameter"; // mm
 // columns of DIR/collapsed.csv. Neither is there without collapses.
 constexpr const char* Collapsed = "Collapsed";
 constexpr const char* CollapsedSegments = "CollapsedSegments";
+// The same for tagged-fluid pools (tubemapPhantomFluid.h): point data, the filled fraction of the
+// lumen's diameter (0 outside a pool, 1 where it is full); field data, per pool: start and end
+// arc length, fill, start point, end point (DIR/fluid.csv).
+constexpr const char* FluidFill = "FluidFill";
+constexpr const char* FluidPools = "FluidPools";
 // Supine surface of a `tubemap phantom --prone-pair`: each vertex's true position in the prone
 // scan (patient LPS mm, 3 components), the ground truth of `tubemap register`.
 constexpr const char* ProneCorrespondence = "ProneCorrespondence";

@@ -126,6 +126,11 @@ const std::vector<PhantomCollapse>& ColonPhantom::Collapses() const
   return this->Impl->Sampler.Collapses();
 }
 
+const std::vector<PhantomFluidPool>& ColonPhantom::FluidPools() const
+{
+  return this->Impl->Sampler.FluidPools();
+}
+
 TriMesh ColonPhantom::Surface(const ProgressCallback& progress) const
 {
   return this->SurfaceWithAttributes(progress).Mesh;
@@ -209,9 +214,10 @@ ColonPhantom ColonPhantom::Prone() const
   {
     throw Error("phantom: Prone() of a phantom that is already the prone scan");
   }
-  if (this->Impl->Parameters.CollapsedSegments > 0)
+  if (this->Impl->Parameters.CollapsedSegments > 0 || this->Impl->Parameters.FluidPools > 0)
   {
-    throw Error("phantom: the prone scan of a phantom with collapsed segments is not supported");
+    throw Error("phantom: the prone scan of a phantom with collapsed segments or fluid pools is "
+                "not supported");
   }
   return ColonPhantom(std::make_shared<const State>(this->Impl));
 }

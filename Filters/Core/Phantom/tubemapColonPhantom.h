@@ -72,6 +72,8 @@ public:
   // Collapsed segments (PhantomParameters::CollapsedSegments, tubemapPhantomCollapse.h), in arc
   // order: closed in the volume; the surface and the centerline stay those of the whole colon.
   const std::vector<PhantomCollapse>& Collapses() const;
+  // Tagged-fluid pools (PhantomParameters::FluidPools, tubemapPhantomFluid.h), in arc order.
+  const std::vector<PhantomFluidPool>& FluidPools() const;
 
   // --- Surface ----------------------------------------------------------------------------------
   // The lumen surface at the parameters' RingSpacing and VerticesPerRing (about 3 ms per 10k
@@ -107,7 +109,8 @@ public:
 
   // --- Prone scan (issue 22; the model is in tubemapPhantomDeformation.h) ---------------------
   // The same colon scanned prone: this phantom's seeded deformation. Throws tubemap::Error when
-  // called on a prone phantom or on one with collapsed segments (not carried to the prone scan).
+  // called on a prone phantom or on one with collapsed segments or fluid pools (not carried to
+  // the prone scan).
   ColonPhantom Prone() const;
   bool IsProne() const;
   // The fraction of the drawn displacement and radius change the prone centerline uses (1 = all,

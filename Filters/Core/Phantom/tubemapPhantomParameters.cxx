@@ -94,6 +94,12 @@ void ValidatePhantomParameters(const PhantomParameters& p)
         << PhantomParameters::CollapseEndClearance << " mm at either end)";
     throw Error(msg.str());
   }
+  if (p.FluidPools < 0 || p.FluidPools > PhantomParameters::MaximumFluidPools)
+  {
+    throw Error("phantom parameter FluidPools = " + std::to_string(p.FluidPools) +
+      " is outside [0, " + std::to_string(PhantomParameters::MaximumFluidPools) + "]");
+  }
+  RequireRange("FluidHU", p.FluidHU, 200.0, 1500.0);
   RequireRange("RingSpacing", p.RingSpacing, 0.1, 20.0);
   if (p.VerticesPerRing < 8 || p.VerticesPerRing > 4096)
   {

@@ -71,6 +71,18 @@ struct PhantomParameters
   static constexpr double CollapsePolypClearance = 20.0; // mm between a taper and a polyp's foot
   static constexpr double CollapseClosure = 3.0; // mm the closed lumen lies inside the tissue
 
+  // --- Tagged-fluid pools (issue 24; tubemapPhantomFluid.h) ------------------------------------
+  // Pools of fluid at FluidHU in the posterior (gravity-dependent, supine) part of the lumen;
+  // one fills the lumen completely. At most MaximumFluidPools.
+  int FluidPools = 0;
+  static constexpr int MaximumFluidPools = 3;
+  double FluidHU = 500.0; // must be in [200, 1500]
+  static constexpr double MinimumPoolLength = 30.0; // mm
+  static constexpr double MaximumPoolLength = 60.0;
+  static constexpr double PoolTaper = 8.0;       // mm over which a pool's depth rises at each end
+  static constexpr double PoolClearance = 30.0;  // mm from collapses, polyps and other pools
+  static constexpr double PoolClosure = 3.0;     // mm a full pool's level lies above the lumen
+
   // --- Surface resolution -----------------------------------------------------------------------
   // Distance between vertex rings along the centerline, mm (the exact spacing is
   // Length / round(Length / RingSpacing)). Must be in [0.1, 20].

@@ -71,8 +71,10 @@ struct Profile
     this->AirBelow = std::min(this->Delta, 0.0) - 6.0 * sigma;
   }
 
-  // F: distance to the lumen surface; Fb: to the wall without polyps (Fb <= F).
-  double HU(double F, double Fb) const
+  // F: distance to the lumen surface; Fb: to the wall without polyps (Fb <= F); lumen: the
+  // lumen's content (Air, or a blend with tagged fluid).
+  double HU(double F, double Fb) const { return this->HU(F, Fb, this->Air); }
+  double HU(double F, double Fb, double lumen) const
   {
     if (Fb >= this->FatBeyond)
     {
@@ -80,11 +82,18 @@ struct Profile
     }
     if (F <= this->AirBelow)
     {
-      return this->Air;
+      return lumen;
     }
     const double inv = 1.0 / this->Sigma;
-    return this->Air + (this->Wall - this->Air) * Phi((F - this->Delta) * inv) +
+    return lumen + (this->Wall - lumen) * Phi((F - this->Delta) * inv) +
       (this->Fat - this->Wall) * Phi((Fb - this->Thickness) * inv);
+  }
+  // The lumen's content where the fluid level lies `depth` mm above x (see Distances).
+  double Lumen(double depth, double fluid) const
+  {
+    return depth == -std::numeric_limits<double>::infinity()
+      ? this->Air
+      : this->Air + (fluid - this->Air) * Phi(depth / this->Sigma);
   }
 };
 }
@@ -275,6 +284,9 @@ struct Distances
   double Fb = kInf; // to the wall without polyps
   double Arc = 0.0;    // the slab's arc length, mm
   double Radius = 0.0; // r(s, theta) there, mm
+  double Height = 0.0; // (x - c(s)) . gravity, mm
+  // In a fluid pool: how far x lies below the fluid level, mm (negative above it); -inf outside.
+  double FluidDepth = -kInf;
 };
 
 // F(x) for the part of the colon reached by walking from sweep sample `hint`; +inf when the
@@ -298,7 +310,7 @@ Distances PartDistance(const PhantomCenterline& cl, const PhantomWall& wall, con
       {
         const double R = cl.RadiusAt(cl.Length());
         const double F = (x - P[last]).norm() - R; // cecum cap
-        return { F, F, cl.Length(), R };
+        return { F, F, cl.Length(), R, 0.0, -kInf };
       }
       fn = f(i + 1);
       if (fn < 0.0)
@@ -321,7 +333,7 @@ Distances PartDistance(const PhantomCenterline& cl, const PhantomWall& wall, con
       {
         const double R = cl.RadiusAt(0.0);
         const double F = (x - P[0]).norm() - R; // anus cap
-        return { F, F, 0.0, R };
+        return { F, F, 0.0, R, 0.0, -kInf };
       }
       fn = fi;
       --i;
@@ -376,6 +388,7 @@ Distances PartDistance(const PhantomCenterline& cl, const PhantomWall& wall, con
   Distances out;
   out.Arc = arc;
   out.Radius = w.Radius;
+  out.Height = (x - fr.Origin).dot(PhantomGravity());
   out.F = (d - w.Radius) / std::sqrt(1.0 + w.DrDs * w.DrDs + gt * gt);
   if (w.PolypId < 0)
   {
@@ -392,8 +405,8 @@ Distances PartDistance(const PhantomCenterline& cl, const PhantomWall& wall, con
 // The nearest part of the colon wins (their walls never touch); then a collapse closes its
 // lumen (tubemapPhantomCollapse.h): chosen before, so the part is picked by its open lumen.
 inline Distances Distance(const PhantomCenterline& cl, const PhantomWall& wall,
-  const std::vector<PhantomCollapse>& collapses, const PhantomVolumeSampler::Accelerator& acc,
-  const Vec3& x)
+  const std::vector<PhantomCollapse>& collapses, const std::vector<PhantomFluidPool>& pools,
+  const PhantomVolumeSampler::Accelerator& acc, const Vec3& x)
 {
   const std::int32_t* b;
   const std::int32_t* e;
@@ -418,6 +431,16 @@ inline Distances Distance(const PhantomCenterline& cl, const PhantomWall& wall,
     {
       // Fb (the wall's outer side) stays: the closed lumen is tissue, not fat.
       best.F += w * (best.Radius + PhantomParameters::CollapseClosure);
+    }
+  }
+  if (!pools.empty() && best.F != kInf)
+  {
+    const double f = PhantomFluidFill(pools, best.Arc);
+    if (f > 0.0)
+    {
+      const double level =
+        (cl.RadiusAt(best.Arc) + PhantomParameters::PoolClosure) * (1.0 - 2.0 * f);
+      best.FluidDepth = best.Height - level;
     }
   }
   return best;
@@ -532,6 +555,8 @@ PhantomVolumeSampler::PhantomVolumeSampler(const PhantomCenterline& centerline,
 {
   ValidatePhantomParameters(parameters);
   this->CollapseList = PlacePhantomCollapses(centerline, wall.Polyps(), parameters);
+  this->PoolList =
+    PlacePhantomFluidPools(centerline, wall.Polyps(), this->CollapseList, parameters);
 }
 
 PhantomVolumeSampler::~PhantomVolumeSampler() = default;
@@ -556,7 +581,7 @@ double PhantomVolumeSampler::LumenDistance(const Vec3& point) const
     throw Error("phantom volume: the query point is not finite");
   }
   auto acc = this->GetAccelerator(this->Parameters.WallThickness + 10.0);
-  return Distance(this->Centerline, this->Wall, this->CollapseList, *acc, point).F;
+  return Distance(this->Centerline, this->Wall, this->CollapseList, this->PoolList, *acc, point).F;
 }
 
 double PhantomVolumeSampler::SampleHU(const Vec3& point, double voxelSize) const
@@ -573,8 +598,8 @@ double PhantomVolumeSampler::SampleHU(const Vec3& point, double voxelSize) const
   }
   const Profile prof(this->Parameters, this->Parameters.PartialVolumeSigma * voxelSize);
   auto acc = this->GetAccelerator(prof.FatBeyond + 1.0);
-  const Distances d = Distance(this->Centerline, this->Wall, this->CollapseList, *acc, point);
-  return prof.HU(d.F, d.Fb);
+  const Distances d = Distance(this->Centerline, this->Wall, this->CollapseList, this->PoolList, *acc, point);
+  return prof.HU(d.F, d.Fb, prof.Lumen(d.FluidDepth, this->Parameters.FluidHU));
 }
 
 void PhantomVolumeSampler::Sample(
@@ -611,6 +636,8 @@ void PhantomVolumeSampler::SampleImpl(
   const PhantomCenterline& cl = this->Centerline;
   const PhantomWall& wall = this->Wall;
   const std::vector<PhantomCollapse>& collapses = this->CollapseList;
+  const std::vector<PhantomFluidPool>& pools = this->PoolList;
+  const double fluidHU = this->Parameters.FluidHU;
 
   const Index nx = grid.Dimensions[0], ny = grid.Dimensions[1], nz = grid.Dimensions[2];
   const Vec3 ax = grid.Direction.col(0) * grid.Spacing[0];
@@ -629,8 +656,10 @@ void PhantomVolumeSampler::SampleImpl(
       for (Index i = 0; i < nx; ++i)
       {
         const Vec3 x = row + static_cast<double>(i) * ax;
-        const Distances d = Distance(cl, wall, collapses, acc, x);
-        double value = d.Fb == kInf ? prof.Fat : prof.HU(d.F, d.Fb);
+        const Distances d = Distance(cl, wall, collapses, pools, acc, x);
+        double value = d.Fb == kInf ? prof.Fat
+          : pools.empty()             ? prof.HU(d.F, d.Fb)
+                                      : prof.HU(d.F, d.Fb, prof.Lumen(d.FluidDepth, fluidHU));
         if (noiseSigma > 0.0)
         {
           // Box-Muller on a counter-based hash: voxel pairs (2m, 2m+1) share one draw.

@@ -26,6 +26,8 @@
 // Values are exactly FatHU where Fb > T + 6 sigma and exactly AirHU where F < delta - 6 sigma.
 // Collapsed segments (PhantomParameters::CollapsedSegments, tubemapPhantomCollapse.h) raise F
 // of the chosen part by w(s) (r + CollapseClosure), closing the lumen; Fb is unchanged.
+// Tagged-fluid pools (tubemapPhantomFluid.h) replace AirHU in the formula by the lumen content
+// AirHU + (FluidHU - AirHU) Phi(depth below the fluid level / sigma).
 // Optional noise: independent Gaussian noise of standard deviation noiseSigma HU per voxel,
 // seeded by (PhantomParameters::Seed, voxel index), hence identical for any thread count.
 //
@@ -38,6 +40,7 @@
 #include "tubemapError.h"
 #include "tubemapPhantomCenterline.h"
 #include "tubemapPhantomCollapse.h"
+#include "tubemapPhantomFluid.h"
 #include "tubemapPhantomParameters.h"
 #include "tubemapPhantomWall.h"
 #include "tubemapTypes.h"
@@ -107,6 +110,8 @@ public:
   double LumenDistance(const Vec3& point) const;
   // The parameters' collapsed segments (PlacePhantomCollapses), closed in the volume.
   const std::vector<PhantomCollapse>& Collapses() const { return this->CollapseList; }
+  // The parameters' tagged-fluid pools (PlacePhantomFluidPools): FluidHU below their level.
+  const std::vector<PhantomFluidPool>& FluidPools() const { return this->PoolList; }
 
   struct Accelerator;
 
@@ -120,6 +125,7 @@ private:
   const PhantomWall& Wall;
   PhantomParameters Parameters;
   std::vector<PhantomCollapse> CollapseList;
+  std::vector<PhantomFluidPool> PoolList;
   mutable std::mutex CacheMutex;
   mutable std::shared_ptr<const Accelerator> Cache;
 };

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace tubemap;
@@ -152,4 +153,79 @@ TEST(PhantomCollapse, BadCounts)
   }
   // The prone scan does not carry collapses yet: refused, not silently dropped.
   EXPECT_THROW(Collapsed(2, 1).Prone(), Error);
+}
+
+TEST(PhantomFluid, PlacementAndContent)
+{
+  using P = PhantomParameters;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed)
+  {
+    PhantomParameters p;
+    p.Seed = seed;
+    p.CollapsedSegments = 2;
+    p.FluidPools = P::MaximumFluidPools;
+    const ColonPhantom ph(p);
+    const std::vector<PhantomFluidPool>& pools = ph.FluidPools();
+    ASSERT_EQ(static_cast<int>(pools.size()), P::MaximumFluidPools);
+    int full = 0;
+    for (std::size_t k = 0; k < pools.size(); ++k)
+    {
+      SCOPED_TRACE("seed " + std::to_string(seed) + " pool " + std::to_string(k));
+      const PhantomFluidPool& q = pools[k];
+      EXPECT_EQ(q.Id, static_cast<int>(k));
+      EXPECT_GE(q.EndArc - q.StartArc, P::MinimumPoolLength);
+      EXPECT_LE(q.EndArc - q.StartArc, P::MaximumPoolLength);
+      EXPECT_GE(q.StartArc, P::CollapseEndClearance);
+      EXPECT_LE(q.EndArc, ph.Length() - P::CollapseEndClearance);
+      if (k > 0)
+      {
+        EXPECT_GE(q.StartArc - pools[k - 1].EndArc, P::PoolClearance);
+      }
+      for (const PhantomCollapse& c : ph.Collapses())
+      {
+        EXPECT_TRUE(q.EndArc + P::PoolClearance <= c.StartArc - P::CollapseTaper ||
+          c.EndArc + P::CollapseTaper + P::PoolClearance <= q.StartArc);
+      }
+      full += q.Fill == 1.0 ? 1 : 0;
+      if (q.Fill < 1.0)
+      {
+        EXPECT_GE(q.Fill, 0.3);
+        EXPECT_LE(q.Fill, 0.6);
+      }
+      // The pool's middle: fluid below the level (posterior), air above it unless full.
+      const double s = 0.5 * (q.StartArc + q.EndArc);
+      const PhantomFrame f = ph.CenterlineModel().FrameAt(s);
+      const double R = ph.CenterlineModel().RadiusAt(s);
+      const Vec3 g = PhantomGravity();
+      const Vec3 down = (g - g.dot(f.Tangent) * f.Tangent).normalized();
+      const Vec3 high = f.Origin - 0.45 * R * down;
+      // Fluid at the bottom of the lumen: the most on the way down to the wall is at least half
+      // FluidHU (a shallow pool over a fold is only a few blurred millimetres deep).
+      double deepest = p.AirHU;
+      for (double h = 0.0; h < R; h += 0.25)
+      {
+        deepest = std::max(deepest, ph.SampleHU(f.Origin + h * down, 1.0));
+      }
+      EXPECT_GE(deepest, 0.5 * p.FluidHU);
+      if (q.Fill == 1.0)
+      {
+        EXPECT_NEAR(ph.SampleHU(f.Origin, 1.0), p.FluidHU, 1.0);
+        EXPECT_NEAR(ph.SampleHU(high, 1.0), p.FluidHU, 1.0);
+      }
+      else
+      {
+        EXPECT_LT(ph.SampleHU(high, 1.0), -800.0); // air (tubemap's lumen threshold)
+      }
+      // Outside the pool: air on the axis.
+      EXPECT_NEAR(
+        ph.SampleHU(ph.CenterlineModel().FrameAt(q.StartArc - 2.0).Origin, 1.0), p.AirHU, 1.0);
+    }
+    EXPECT_EQ(full, 1);
+  }
+  PhantomParameters bad;
+  bad.FluidPools = 4;
+  EXPECT_THROW(ColonPhantom{ bad }, Error);
+  bad.FluidPools = 1;
+  bad.FluidHU = 100.0;
+  EXPECT_THROW(ColonPhantom{ bad }, Error);
 }
