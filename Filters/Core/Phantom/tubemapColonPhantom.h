@@ -96,8 +96,8 @@ public:
     const ProgressCallback& progress = {}) const;
   // The noise-free HU at one point as a grid of voxelSize mm would sample it.
   double SampleHU(const Vec3& point, double voxelSize = 1.0) const;
-  // Approximate signed distance to the lumen surface, mm (negative inside the lumen); +infinity
-  // farther than about WallThickness + 10 mm from it.
+  // Approximate signed distance to the lumen surface, mm (negative inside the lumen, positive in
+  // a collapsed part of it); +infinity farther than about WallThickness + 10 mm from it.
   double LumenDistance(const Vec3& point) const;
 
   // Axis-aligned box of the lumen surface with its wall (every point of the colon, caps
