@@ -3,7 +3,9 @@ the rule of tubemap's lumen segmentation) splits into exactly N + 1 large compon
 k holds the centerline between collapse k - 1 and collapse k, and the centerline has no air
 exactly in the recorded collapses (within 2 mm at each end); `tubemap phantom --collapse N`
 writes collapsed.csv with those intervals; without collapses nothing new is written; a count
-above the rule is refused (exit 2, one line). The components are computed here with VTK's image
+above the rule is refused (exit 2, one line). Tagged-fluid pools (--fluid): recorded on the
+centerline and in fluid.csv, fluid (> 200 HU) at the bottom of each pool, and the full pool
+splits the air like a collapse (its closed stretch counted with the collapses in the messages). The components are computed here with VTK's image
 connectivity on the thresholded volume, independently of tubemap's segmentation. The phantom
 has no body outline (fat fills the box), so all of the volume's air is lumen."""
 import csv
