@@ -28,6 +28,7 @@
 
 #include "tubemapError.h"
 #include "tubemapPhantomCenterline.h"
+#include "tubemapPhantomCollapse.h"
 #include "tubemapPhantomDeformation.h"
 #include "tubemapPhantomParameters.h"
 #include "tubemapPhantomSurface.h"
@@ -68,6 +69,11 @@ public:
   const std::vector<Polyp>& Polyps() const;
   const std::vector<HaustralFold>& Folds() const;
   const PhantomWall& Wall() const;
+  // Collapsed segments (PhantomParameters::CollapsedSegments, tubemapPhantomCollapse.h), in arc
+  // order: closed in the volume; the surface and the centerline stay those of the whole colon.
+  const std::vector<PhantomCollapse>& Collapses() const;
+  // Tagged-fluid pools (PhantomParameters::FluidPools, tubemapPhantomFluid.h), in arc order.
+  const std::vector<PhantomFluidPool>& FluidPools() const;
 
   // --- Surface ----------------------------------------------------------------------------------
   // The lumen surface at the parameters' RingSpacing and VerticesPerRing (about 3 ms per 10k
@@ -90,8 +96,8 @@ public:
     const ProgressCallback& progress = {}) const;
   // The noise-free HU at one point as a grid of voxelSize mm would sample it.
   double SampleHU(const Vec3& point, double voxelSize = 1.0) const;
-  // Approximate signed distance to the lumen surface, mm (negative inside the lumen); +infinity
-  // farther than about WallThickness + 10 mm from it.
+  // Approximate signed distance to the lumen surface, mm (negative inside the lumen, positive in
+  // a collapsed part of it); +infinity farther than about WallThickness + 10 mm from it.
   double LumenDistance(const Vec3& point) const;
 
   // Axis-aligned box of the lumen surface with its wall (every point of the colon, caps
@@ -103,7 +109,8 @@ public:
 
   // --- Prone scan (issue 22; the model is in tubemapPhantomDeformation.h) ---------------------
   // The same colon scanned prone: this phantom's seeded deformation. Throws tubemap::Error when
-  // called on a prone phantom.
+  // called on a prone phantom or on one with collapsed segments or fluid pools (not carried to
+  // the prone scan).
   ColonPhantom Prone() const;
   bool IsProne() const;
   // The fraction of the drawn displacement and radius change the prone centerline uses (1 = all,
