@@ -785,6 +785,11 @@ std::string FieldString(vtkFieldData* fd, const char* name)
   return a && a->GetNumberOfValues() > 0 ? a->GetValue(0) : std::string();
 }
 
+// A left-out air component at least this large, and this fraction of the kept one, is warned
+// about (a gas bubble in the small bowel is a few mL; a colon segment tens to hundreds).
+constexpr double kOtherLumenWarningMl = 20.0;
+constexpr double kOtherLumenWarningFraction = 0.1;
+
 // --colon-label: the colon's air segments along the label (vtkTubeMapColonSegments), as
 // report.json's colon_segments block ("mapped_segment" set by MarkMappedSegment).
 Json FindColonSegments(const MapOptions& o, vtkAlgorithm* volumeReader, Progress& progress,
@@ -980,6 +985,19 @@ MapInputs ExtractFromCT(const Arguments& args, const MapOptions& o, vtkAlgorithm
   {
     throw InputError("segmentation: no lumen voxel was found in the CT");
   }
+  // The candidates' volumes (before growth and filling): a large air component left out is
+  // likely more colon (a collapsed or fluid-filled stretch between them), which the map lacks.
+  const double voxelMl = FieldNumber(sfd, "LumenSegmentation.LumenVolume") / 1000.0 /
+    FieldNumber(sfd, "LumenSegmentation.LumenVoxels");
+  const double keptMl = voxelMl * FieldNumber(sfd, "LumenSegmentation.KeptComponentVoxels");
+  const double runnerUpMl = voxelMl * FieldNumber(sfd, "LumenSegmentation.RunnerUpComponentVoxels");
+  if (o.ColonLabelFile.empty() && o.Seed.empty() &&
+    runnerUpMl >= std::max(kOtherLumenWarningMl, kOtherLumenWarningFraction * keptMl))
+  {
+    PrintWarning("the map shows the largest air component (" + std::to_string(std::lround(keptMl)) +
+      " mL); another of " + std::to_string(std::lround(runnerUpMl)) +
+      " mL is left out, so part of the colon may be missing (give --colon-label, or --seed)");
+  }
   in.Segmentation = { { "voxels", Number(FieldNumber(sfd, "LumenSegmentation.LumenVoxels")) },
     { "volume_ml", Number(FieldNumber(sfd, "LumenSegmentation.LumenVolume") / 1000.0) },
     { "threshold_hu", Number(o.Threshold) }, { "components_kept", 1 },
@@ -988,6 +1006,7 @@ MapInputs ExtractFromCT(const Arguments& args, const MapOptions& o, vtkAlgorithm
       o.Seed.empty() ? Json(nullptr)
                      : Json::array({ Number(o.Seed[0]), Number(o.Seed[1]), Number(o.Seed[2]) }) },
     { "candidate_components", Number(FieldNumber(sfd, "LumenSegmentation.CandidateComponents")) },
+    { "kept_component_ml", Number(keptMl) }, { "runner_up_component_ml", Number(runnerUpMl) },
     { "air_voxels", Number(FieldNumber(sfd, "LumenSegmentation.AirVoxels")) },
     { "outside_air_voxels", Number(FieldNumber(sfd, "LumenSegmentation.OutsideAirVoxels")) },
     { "lung_voxels", Number(FieldNumber(sfd, "LumenSegmentation.LungVoxels")) },

@@ -148,6 +148,10 @@ int vtkTubeMapLumenSegmentation::RequestData(
     AddFigure(fd, "LumenSegmentation.FluidVoxels", static_cast<double>(report.FluidVoxels));
     AddFigure(
       fd, "LumenSegmentation.CandidateComponents", static_cast<double>(report.CandidateComponents));
+    AddFigure(fd, "LumenSegmentation.KeptComponentVoxels",
+      static_cast<double>(report.KeptComponentVoxels));
+    AddFigure(fd, "LumenSegmentation.RunnerUpComponentVoxels",
+      static_cast<double>(report.RunnerUpComponentVoxels));
     AddFigure(fd, "LumenSegmentation.GrownVoxels", static_cast<double>(report.GrownVoxels));
     AddFigure(fd, "LumenSegmentation.FilledVoxels", static_cast<double>(report.FilledVoxels));
   });

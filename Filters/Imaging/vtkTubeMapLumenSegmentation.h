@@ -13,7 +13,8 @@
  * char point scalars "LumenMask": 1 = lumen, 0 = not. The input's field data is passed on (the
  * view plane, PatientPosition, Modality) and the report added: LumenSegmentation.Summary
  * (string), LumenSegmentation.LumenVoxels, .LumenVolume (mm^3), .AirVoxels, .OutsideAirVoxels,
- * .LungVoxels, .LungComponents, .FluidVoxels, .CandidateComponents, .GrownVoxels,
+ * .LungVoxels, .LungComponents, .FluidVoxels, .CandidateComponents, .KeptComponentVoxels,
+ * .RunnerUpComponentVoxels (the largest candidate left out: more colon?), .GrownVoxels,
  * .FilledVoxels.
  *
  * The rule (tubemapLumenMask.h has the details): air below AirThreshold; minus air components

@@ -45,6 +45,10 @@ def run_case(name, args, out):
     res = subprocess.run([TOOL, "map"] + args + ["--out", out, "--quiet", "--no-render"],
                          capture_output=True, text=True, timeout=300)
     lines = [l for l in res.stderr.splitlines() if l.strip()]
+    # A CT whose largest air component leaves another large one out gets one warning line
+    # (issue 24: part of the colon may be missing); it is not a defect of the map.
+    warnings = [l for l in lines if l.startswith("tubemap: warning: ") and "part of the colon may be missing" in l]
+    lines = [l for l in lines if l not in warnings]
     check(res.returncode in (0, 4), "%s: exit %d is 0 or 4 (%r)" % (name, res.returncode, lines[-2:]))
     rep = json.load(open(os.path.join(out, "report.json")))
     flipped, zero, valid_field = independent_counts(os.path.join(out, "map.vtp"))

@@ -473,6 +473,14 @@ std::vector<std::uint8_t> SegmentImpl(const T* hu, const ImagingGrid& grid,
       }
     }
     report.KeptComponentVoxels = comps.ComponentVoxels[static_cast<size_t>(keep)];
+    for (Index c = 0; c < comps.Components; ++c)
+    {
+      if (c != keep)
+      {
+        report.RunnerUpComponentVoxels =
+          std::max(report.RunnerUpComponentVoxels, comps.ComponentVoxels[static_cast<size_t>(c)]);
+      }
+    }
     std::vector<std::uint8_t> selected(static_cast<size_t>(comps.Components), 0);
     selected[static_cast<size_t>(keep)] = 1;
     std::fill(mask.begin(), mask.end(), 0);

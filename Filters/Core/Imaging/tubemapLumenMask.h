@@ -99,6 +99,7 @@ struct LumenSegmentationReport
   Index FluidVoxels = 0;        // fluid and interface band added in step 5
   Index CandidateComponents = 0; // components left for step 6
   Index KeptComponentVoxels = 0; // size of the chosen component
+  Index RunnerUpComponentVoxels = 0; // the largest candidate not kept (0: none): other lumen?
   Index GrownVoxels = 0;        // step 7
   Index FilledVoxels = 0;       // step 8
   Index LumenVoxels = 0;        // final
