@@ -84,14 +84,7 @@ int vtkTubeMapColonSegments::RequestData(
     {
       throw tubemap::Error("no colon label (input port 1)");
     }
-    std::string modality = ib::FieldString(ct->GetFieldData(), "Modality");
-    modality.erase(std::remove_if(modality.begin(), modality.end(),
-                     [](unsigned char c) { return std::isspace(c) != 0; }),
-      modality.end());
-    if (!modality.empty() && modality != "CT")
-    {
-      throw tubemap::Error("input modality is '" + modality + "'; colon segments need a CT in HU");
-    }
+    ib::RequireCTModality(ct, "the colon segments");
     const tubemap::ImagingGrid grid = ib::GridOf(ct);
     vtkDataArray* hu = ib::ScalarsOf(ct, "input CT");
     const std::vector<std::uint8_t> colon =

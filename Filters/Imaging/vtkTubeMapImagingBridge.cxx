@@ -12,6 +12,7 @@
 #include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkMatrix3x3.h>
 #include <vtkPointData.h>
+#include <cctype>
 #include <vtkSMPTools.h>
 #include <vtkStringArray.h>
 #include <vtkUnsignedCharArray.h>
@@ -194,6 +195,19 @@ void AddFieldString(vtkFieldData* fd, const char* name, const std::string& value
   a->InsertNextValue(value);
   fd->RemoveArray(name);
   fd->AddArray(a);
+}
+
+void RequireCTModality(vtkImageData* image, const char* who)
+{
+  std::string modality = FieldString(image->GetFieldData(), "Modality");
+  modality.erase(std::remove_if(modality.begin(), modality.end(),
+                   [](unsigned char c) { return std::isspace(c) != 0; }),
+    modality.end());
+  if (!modality.empty() && modality != "CT")
+  {
+    throw Error("input modality is '" + modality + "'; " + who +
+      " needs a CT in Hounsfield units (Modality CT)");
+  }
 }
 
 std::vector<std::uint8_t> LabelMaskOn(vtkImageData* label, int value, const ImagingGrid& grid,

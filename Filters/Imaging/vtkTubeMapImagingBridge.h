@@ -79,6 +79,11 @@ void WithHounsfieldValues(vtkDataArray* scalars, F&& f)
   }
 }
 
+// Throws tubemap::Error when the image's field data names a Modality other than CT ("input
+// modality is 'MR'; <who> needs a CT in Hounsfield units (Modality CT)"); none given is taken
+// as CT.
+void RequireCTModality(vtkImageData* image, const char* who);
+
 // RequestUpdateExtent of the imaging filters: the whole extent of the input on `port` (their
 // algorithms are global: components, distance transforms, surfaces).
 void RequestWholeExtent(vtkInformationVector* port);

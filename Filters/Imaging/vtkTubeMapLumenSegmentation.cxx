@@ -82,15 +82,7 @@ int vtkTubeMapLumenSegmentation::RequestData(
     {
       throw tubemap::Error("no input volume");
     }
-    std::string modality = ib::FieldString(input->GetFieldData(), "Modality");
-    modality.erase(std::remove_if(modality.begin(), modality.end(),
-                     [](unsigned char c) { return std::isspace(c) != 0; }),
-      modality.end());
-    if (!modality.empty() && modality != "CT")
-    {
-      throw tubemap::Error("input modality is '" + modality +
-        "'; lumen segmentation needs a CT in Hounsfield units (Modality CT)");
-    }
+    ib::RequireCTModality(input, "lumen segmentation");
     const tubemap::ImagingGrid grid = ib::GridOf(input);
     vtkDataArray* scalars = ib::ScalarsOf(input, "input volume");
 

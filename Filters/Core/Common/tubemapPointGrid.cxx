@@ -7,6 +7,19 @@
 
 namespace tubemap
 {
+namespace
+{
+void Box(const Polyline3& points, Vec3& lo, Vec3& hi)
+{
+  lo = hi = points[0];
+  for (const Vec3& p : points)
+  {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+}
+}
+
 PointGrid::PointGrid(const Polyline3& points)
   : Points(points)
 {
@@ -16,12 +29,8 @@ PointGrid::PointGrid(const Polyline3& points)
     this->CellStart.assign(2, 0);
     return;
   }
-  Vec3 lo = points[0], hi = points[0];
-  for (const Vec3& p : points)
-  {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
+  Vec3 lo, hi;
+  Box(points, lo, hi);
   const Vec3 ext = hi - lo;
   const double maxExt = ext.maxCoeff();
   // Cell size from the non-degenerate axes only, so flat (2D) and straight point sets still get
@@ -86,12 +95,8 @@ PointGrid::PointGrid(const Polyline3& points, double cell)
     this->CellStart.assign(2, 0);
     return;
   }
-  Vec3 lo = points[0], hi = points[0];
-  for (const Vec3& p : points)
-  {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
+  Vec3 lo, hi;
+  Box(points, lo, hi);
   this->Origin = lo;
   const Vec3 ext = hi - lo;
   double h = std::max({ cell, ext.maxCoeff() / 2048.0, 1e-12 });
