@@ -5,10 +5,15 @@
 
 #include <vtkSMPTools.h>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <limits>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -98,6 +103,20 @@ void SelectThreads(long long threads)
 int main(int argc, char* argv[])
 {
   using namespace tubemap::cli;
+#if defined(__GLIBC__)
+  // glibc serves every block above 32 MiB (its adaptive mmap threshold's ceiling) with mmap and
+  // returns it on free, so each large vector, sparse factor and voxel buffer of a run is page-
+  // faulted and zeroed afresh: a quarter of the CPU of a 400k-face map (issue 21). Keeping
+  // freed memory in the heap for reuse instead: 0.74-0.80 of the CPU seconds at 436k faces,
+  // peak RSS +1 %, maps byte-identical. A process-wide choice, so it is made here, for the tool
+  // only (library users keep their allocator). TUBEMAP_DEFAULT_MALLOC=1 turns it off.
+  const char* keep = std::getenv("TUBEMAP_DEFAULT_MALLOC");
+  if (!keep || std::strcmp(keep, "1") != 0)
+  {
+    mallopt(M_MMAP_MAX, 0);
+    mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+  }
+#endif
   InstallQuietOutputWindow();
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h")
