@@ -1,9 +1,8 @@
 """`tubemap map --colon-label` (issue 24, item 1): the colon's air segments in colon order.
 
 1. The collapsed phantom (`tubemap phantom --collapse 2`), its CT alone plus a colon label made
-   here from its uncollapsed surface.vtp (the sign of vtkImplicitPolyDataDistance on a 3 mm
-   grid of its own, as a TotalSegmentator label beside a finer CT; independent of the code
-   under test): colon_segments lists 3 segments in colon
+   here from the same phantom without collapses (its 3 mm CT below -500 HU: a grid of its own,
+   as a TotalSegmentator label beside a finer CT; independent of the code under test): colon_segments lists 3 segments in colon
    order and 2 gaps; each gap, taken to the true centerline through its end points, matches
    collapsed.csv within 5 mm (the issue's bound); the mapped segment is the one covering the
    longest stretch and the map is fold-free; a warning line says the map is part of the colon.
@@ -46,28 +45,27 @@ def report(out):
         return json.load(f)
 
 
-def label_from_surface(surface_file, spacing=3.0):
-    """The lumen of surface.vtp as a 0/1 image on its own axis-aligned 3 mm grid (as a
-    TotalSegmentator label: another grid than the CT's): the sign of vtkImplicitPolyDataDistance
-    sampled by vtkSampleFunction."""
-    surface = read_polydata(surface_file)
-    lo, hi = np.array(surface.GetBounds()[0::2]) - 6.0, np.array(surface.GetBounds()[1::2]) + 6.0
-    dims = [int(np.ceil((hi[i] - lo[i]) / spacing)) + 1 for i in range(3)]
-    distance = vtk.vtkImplicitPolyDataDistance()
-    distance.SetInput(surface)
-    sample = vtk.vtkSampleFunction()
-    sample.SetImplicitFunction(distance)
-    sample.SetModelBounds(lo[0], lo[0] + (dims[0] - 1) * spacing, lo[1], lo[1] + (dims[1] - 1) * spacing,
-                          lo[2], lo[2] + (dims[2] - 1) * spacing)
-    sample.SetSampleDimensions(dims)
-    sample.ComputeNormalsOff()
-    sample.Update()
-    d = vtk_to_numpy(sample.GetOutput().GetPointData().GetScalars())
+def label_of_uncollapsed_phantom(folder):
+    """A colon label of the same phantom without its collapses: `tubemap phantom` with the same
+    seed and no --collapse at 3 mm (another grid than the mapped CT's, as a TotalSegmentator
+    label), its CT's voxels below -500 HU (the lumen; no body outline, so no other air). Made
+    without the code under test."""
+    rc, lines = run(["phantom", "--out", folder, "--seed", "3", "--spacing", "3", "--rings", "3",
+                     "--ring-vertices", "24", "--polyps", "none", "--quiet"])
+    check(rc == 0 and not lines, "the uncollapsed phantom for the label (exit %d %r)" % (rc, lines[:2]))
+    r = tubemap.vtkTubeMapDICOMSeriesReader()
+    r.SetDirectoryName(os.path.join(folder, "dicom"))
+    r.Update()
+    ct = r.GetOutput()
+    m = ct.GetDirectionMatrix()
+    check(all(m.GetElement(i, j) == (1.0 if i == j else 0.0) for i in range(3) for j in range(3)),
+          "the label's CT is axial HFS (identity direction: MetaImage keeps origin and spacing)")
     img = vtk.vtkImageData()
-    img.SetDimensions(dims)
-    img.SetSpacing(spacing, spacing, spacing)
-    img.SetOrigin(*lo)
-    values = numpy_to_vtk((d < 0).astype(np.uint8), deep=True)
+    img.SetDimensions(ct.GetDimensions())
+    img.SetSpacing(ct.GetSpacing())
+    img.SetOrigin(ct.GetOrigin())
+    hu = vtk_to_numpy(ct.GetPointData().GetScalars())
+    values = numpy_to_vtk((hu < -500).astype(np.uint8), deep=True)
     values.SetName("label")
     img.GetPointData().SetScalars(values)
     return img
@@ -80,13 +78,13 @@ def true_arc(points, arc, p):
 
 # --- 1. The collapsed phantom -------------------------------------------------------------
 ph = os.path.join(tmp, "phantom")
-rc, lines = run(["phantom", "--out", ph, "--seed", "3", "--collapse", "2", "--spacing", "1.2",
+rc, lines = run(["phantom", "--out", ph, "--seed", "3", "--collapse", "2", "--spacing", "1.6",
                  "--rings", "3", "--ring-vertices", "24", "--quiet"])
 check(rc == 0 and not lines, "collapsed phantom written (exit %d %r)" % (rc, lines[:2]))
-label = label_from_surface(os.path.join(ph, "surface.vtp"))
+label = label_of_uncollapsed_phantom(os.path.join(tmp, "phantom_uncollapsed"))
 label_file = write_metaimage(label, os.path.join(tmp, "label.mha"), compression=True)
 volume_ml = vtk_to_numpy(label.GetPointData().GetScalars()).sum() * 27.0 / 1000.0
-check(volume_ml > 300.0, "the label from the uncollapsed surface holds the lumen (%.0f mL)" % volume_ml)
+check(volume_ml > 300.0, "the label from the uncollapsed phantom holds the lumen (%.0f mL)" % volume_ml)
 
 out = os.path.join(tmp, "map_phantom")
 rc, lines = run(["map", "--dicom", os.path.join(ph, "dicom"), "--colon-label", label_file + ":1",
