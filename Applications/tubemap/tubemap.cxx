@@ -6,6 +6,9 @@
 #include <vtkSMPTools.h>
 
 #include <cstdio>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <cstdlib>
 #include <cstring>
 #include <exception>
@@ -98,6 +101,14 @@ void SelectThreads(long long threads)
 int main(int argc, char* argv[])
 {
   using namespace tubemap::cli;
+#if defined(__GLIBC__)
+  // The stages allocate and free the mesh's arrays (tens of MB) over and over; glibc's defaults
+  // hand each back to the kernel (munmap, heap trimming) and the next stage faults the pages in
+  // again: about 12 % of the colon map's CPU was page faults. Blocks below 32 MiB come from the
+  // heap and up to 1 GiB of freed heap is kept: 6 % less CPU on the 100k colon (issue 21).
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
   InstallQuietOutputWindow();
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h")

@@ -4,6 +4,7 @@
 #include "tubemapArrayNames.h"
 #include "tubemapCommands.h"
 #include "tubemapOutputTransaction.h"
+#include "tubemapPNGEncoder.h"
 #include "tubemapError.h"
 #include "tubemapRibbonWidth.h"
 #include "tubemapSparseSolver.h"
@@ -49,6 +50,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <filesystem>
 #include <limits>
 #include <thread>
@@ -77,39 +79,45 @@ void Run(vtkAlgorithm* a, const std::string& stage)
 }
 }
 
-// The writers encode in memory and the transaction writes the bytes with checked calls: VTK's
-// XML writer, writing a file itself, crashed (signal 11) on a full disk. (Also used by the
-// reading commands, tubemapCommands.h.)
-void StagePolyData(OutputTransaction& output, const std::string& name, vtkPolyData* data)
+namespace
 {
-  std::string bytes;
+// `data` as .vtp bytes; `path` names the file in the error. Does not clear VTK's last error, so
+// it can run beside a pipeline on another thread (EncodeMapFiles).
+std::string EncodePolyData(const std::string& path, vtkPolyData* data)
+{
+  vtkNew<vtkXMLPolyDataWriter> w;
+  w->SetInputData(data);
+  w->WriteToOutputStringOn();
+  // Appended raw data, not inline base64: encoding the 97k-face colon map.vtp took 0.14 s
+  // inline and 0.023 s appended (7.5 MB instead of 10.0 MB), on the loaded 2-core machine.
+  w->SetDataModeToAppended();
+  w->EncodeAppendedDataOff();
+  // LZ4 rather than VTK's default zlib: the 1.6M-face map.vtp took 6.8 s to write with zlib
+  // and 2.1 s with LZ4 (133 MB instead of 102 MB; reading is as fast), on the loaded 2-core
+  // machine.
+  w->SetCompressorTypeToLZ4();
+  if (w->Write() != 1 || w->GetErrorCode() != 0)
   {
-    ClearVTKError();
-    vtkNew<vtkXMLPolyDataWriter> w;
-    w->SetInputData(data);
-    w->WriteToOutputStringOn();
-    // Appended raw data, not inline base64: encoding the 97k-face colon map.vtp took 0.14 s
-    // inline and 0.023 s appended (7.5 MB instead of 10.0 MB), on the loaded 2-core machine.
-    w->SetDataModeToAppended();
-    w->EncodeAppendedDataOff();
-    // LZ4 rather than VTK's default zlib: the 1.6M-face map.vtp took 6.8 s to write with zlib
-    // and 2.1 s with LZ4 (133 MB instead of 102 MB; reading is as fast), on the loaded 2-core
-    // machine.
-    w->SetCompressorTypeToLZ4();
-    if (w->Write() != 1 || w->GetErrorCode() != 0)
-    {
-      const std::string err = LastVTKError();
-      throw std::runtime_error("cannot encode '" + output.FinalPath(name) + "'" +
-        (err.empty() ? std::string() : ": " + err));
-    }
-    bytes = w->GetOutputString();
-  } // the writer's own copy is freed before the bytes are written
-  output.Stage(name, bytes);
+    const std::string err = LastVTKError();
+    throw std::runtime_error("cannot encode '" + path + "'" + (err.empty() ? std::string() : ": " + err));
+  }
+  return w->GetOutputString();
 }
 
-void StagePNG(OutputTransaction& output, const std::string& name, vtkImageData* image)
+// `image` as PNG bytes (tubemapPNGEncoder.h; vtkPNGWriter for any other pixel type).
+std::string EncodePNG(const std::string& path, vtkImageData* image)
 {
-  ClearVTKError();
+  if (PNGEncoder::Accepts(image))
+  {
+    try
+    {
+      return PNGEncoder::Encode(image);
+    }
+    catch (const std::exception& e)
+    {
+      throw std::runtime_error("cannot encode '" + path + "': " + e.what());
+    }
+  }
   vtkNew<vtkPNGWriter> w;
   w->SetInputData(image);
   w->WriteToMemoryOn();
@@ -121,10 +129,27 @@ void StagePNG(OutputTransaction& output, const std::string& name, vtkImageData* 
   if (w->GetErrorCode() != 0 || !bytes || bytes->GetNumberOfValues() == 0)
   {
     const std::string err = LastVTKError();
-    throw std::runtime_error("cannot encode '" + output.FinalPath(name) + "'" +
-      (err.empty() ? std::string() : ": " + err));
+    throw std::runtime_error("cannot encode '" + path + "'" + (err.empty() ? std::string() : ": " + err));
   }
-  output.Stage(name, bytes->GetPointer(0), static_cast<std::size_t>(bytes->GetNumberOfValues()));
+  return std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
+    static_cast<std::size_t>(bytes->GetNumberOfValues()));
+}
+}
+
+// The writers encode in memory and the transaction writes the bytes with checked calls: VTK's
+// XML writer, writing a file itself, crashed (signal 11) on a full disk. (Also used by the
+// reading commands, tubemapCommands.h.)
+void StagePolyData(OutputTransaction& output, const std::string& name, vtkPolyData* data)
+{
+  ClearVTKError();
+  // The encoder's own copy is freed before the bytes are written.
+  output.Stage(name, EncodePolyData(output.FinalPath(name), data));
+}
+
+void StagePNG(OutputTransaction& output, const std::string& name, vtkImageData* image)
+{
+  ClearVTKError();
+  output.Stage(name, EncodePNG(output.FinalPath(name), image));
 }
 
 namespace
@@ -1184,28 +1209,141 @@ vtkSmartPointer<vtkTubeMapContextPreservingMap> ComputeMap(const Arguments& args
   return map;
 }
 
-// map.vtp, the CT's surface and centerline when extracted, and skeleton.png.
-void StageMapFiles(OutputTransaction& output, const MapOptions& o, const MapInputs& in,
-  vtkTubeMapContextPreservingMap* map)
+// map.vtp, the CT's surface and centerline when extracted, and skeleton.png, encoded and then
+// staged. With more than one thread (vtkSMPTools) they are encoded on a second thread while the
+// main one renders the straight maps (issue 21): the encoding is serial (0.12 s of CPU for the
+// 100k colon) and so is much of each rendering, so on 2 cores the pair takes about as long as the
+// longer. The two touch different data objects (the map filter's MapPort, StagesPort and
+// BoundaryPort here; StraightPort and RectanglePort there), and the files are the same bytes
+// either way. map.png is rendered after Finish(), so nothing reads MapPort on two threads.
+class MapFileEncoding
 {
-  StagePolyData(output, "map.vtp", map->GetOutput(vtkTubeMapContextPreservingMap::MapPort));
-  if (o.FromCT)
+public:
+  MapFileEncoding(OutputTransaction& output, const MapOptions& o, const MapInputs& in,
+    vtkTubeMapContextPreservingMap* map, bool concurrent)
+    : Output(output)
   {
-    StagePolyData(output, "surface.vtp", vtkPolyData::SafeDownCast(in.Mesh->GetOutputDataObject(0)));
-    StagePolyData(output, "centerline.vtp",
-      vtkPolyData::SafeDownCast(in.Centerline->GetOutputDataObject(0)));
+    this->Add("map.vtp", map->GetOutput(vtkTubeMapContextPreservingMap::MapPort));
+    if (o.FromCT)
+    {
+      this->Add("surface.vtp", vtkPolyData::SafeDownCast(in.Mesh->GetOutputDataObject(0)));
+      this->Add("centerline.vtp", vtkPolyData::SafeDownCast(in.Centerline->GetOutputDataObject(0)));
+    }
+    this->Stages = map->GetOutput(vtkTubeMapContextPreservingMap::StagesPort);
+    this->Boundary = map->GetOutput(vtkTubeMapContextPreservingMap::BoundaryPort);
+    this->SkeletonPath = output.FinalPath("skeleton.png");
+    ClearVTKError();
+    this->IsConcurrent = concurrent;
+    if (concurrent)
+    {
+      this->Worker = std::thread([this]() { this->Encode(); });
+    }
+    else
+    {
+      this->Encode();
+    }
   }
-  StagePNG(output, "skeleton.png",
-    SkeletonFigure(map->GetOutput(vtkTubeMapContextPreservingMap::StagesPort),
-      map->GetOutput(vtkTubeMapContextPreservingMap::BoundaryPort)));
-}
+  ~MapFileEncoding() { this->Join(); }
+  bool Concurrent() const { return this->IsConcurrent; }
+  MapFileEncoding(const MapFileEncoding&) = delete;
+  MapFileEncoding& operator=(const MapFileEncoding&) = delete;
+
+  // Waits for the encoding, rethrows its error, stages the files.
+  void Finish()
+  {
+    this->Join();
+    if (this->Failure)
+    {
+      std::rethrow_exception(this->Failure);
+    }
+    for (File& f : this->Files)
+    {
+      this->Output.Stage(f.Name, f.Bytes);
+      f.Bytes = std::string();
+    }
+    this->Output.Stage("skeleton.png", this->SkeletonBytes);
+    this->SkeletonBytes = std::string();
+  }
+
+private:
+  struct File
+  {
+    std::string Name, Path;
+    vtkPolyData* Data = nullptr;
+    std::string Bytes;
+  };
+  void Add(const char* name, vtkPolyData* data)
+  {
+    this->Files.push_back({ name, this->Output.FinalPath(name), data, std::string() });
+  }
+  // Never throws (it may run on the worker): the first error is kept for Finish().
+  void Encode()
+  {
+    try
+    {
+      for (File& f : this->Files)
+      {
+        f.Bytes = EncodePolyData(f.Path, f.Data);
+      }
+      this->SkeletonBytes = EncodePNG(this->SkeletonPath, SkeletonFigure(this->Stages, this->Boundary));
+    }
+    catch (...)
+    {
+      this->Failure = std::current_exception();
+    }
+  }
+  void Join()
+  {
+    if (this->Worker.joinable())
+    {
+      this->Worker.join();
+    }
+  }
+
+  OutputTransaction& Output;
+  std::vector<File> Files;
+  vtkPolyData* Stages = nullptr;
+  vtkPolyData* Boundary = nullptr;
+  std::string SkeletonPath, SkeletonBytes;
+  std::exception_ptr Failure;
+  bool IsConcurrent = false;
+  std::thread Worker;
+};
 
 // Rendering (paper section 5.3): map.png and straight.png, through the CT when given, else the
 // mesh's shading.
-void RenderMap(OutputTransaction& output, const MapOptions& o, vtkTubeMapContextPreservingMap* map,
-  vtkAlgorithm* volumeReader, Progress& progress, StageClock& clock)
+class MapRendering
 {
-  auto render = [&](vtkPolyData* mesh, const std::string& stage) {
+public:
+  MapRendering(const MapOptions& o, vtkAlgorithm* volumeReader, Progress& progress)
+    : Options(o)
+    , VolumeReader(volumeReader)
+    , Prog(progress)
+  {
+  }
+
+  // map.png.
+  void Map(OutputTransaction& output, vtkTubeMapContextPreservingMap* map)
+  {
+    StagePNG(output, "map.png", this->Render(map->GetOutput(vtkTubeMapContextPreservingMap::MapPort), "rendering map"));
+  }
+
+  // straight.png: the straight strip above the rectangle.
+  void Straight(OutputTransaction& output, vtkTubeMapContextPreservingMap* map)
+  {
+    vtkNew<vtkImageAppend> stack;
+    stack->SetAppendAxis(1);
+    stack->PreserveExtentsOff();
+    stack->AddInputData(this->Render(map->GetOutput(vtkTubeMapContextPreservingMap::StraightPort), "rendering strip"));
+    stack->AddInputData(this->Render(map->GetOutput(vtkTubeMapContextPreservingMap::RectanglePort), "rendering rectangle"));
+    stack->Update();
+    StagePNG(output, "straight.png", stack->GetOutput());
+  }
+
+private:
+  vtkSmartPointer<vtkImageData> Render(vtkPolyData* mesh, const std::string& stage)
+  {
+    const MapOptions& o = this->Options;
     vtkSmartPointer<vtkTubeMapMapRendererBase> caster;
     if (o.Renderer == "gpu" || o.Renderer == "volume-mapper")
     {
@@ -1216,9 +1354,9 @@ void RenderMap(OutputTransaction& output, const MapOptions& o, vtkTubeMapContext
       caster = vtkSmartPointer<vtkTubeMapMapRayCaster>::New();
     }
     caster->SetInputData(0, mesh);
-    if (volumeReader)
+    if (this->VolumeReader)
     {
-      caster->SetInputConnection(1, volumeReader->GetOutputPort());
+      caster->SetInputConnection(1, this->VolumeReader->GetOutputPort());
     }
     else
     {
@@ -1226,24 +1364,18 @@ void RenderMap(OutputTransaction& output, const MapOptions& o, vtkTubeMapContext
     }
     caster->SetLongerSidePixels(static_cast<int>(o.Resolution));
     caster->SetSupersampling(static_cast<int>(o.Supersampling));
-    progress.Watch(caster, stage);
+    this->Prog.Watch(caster, stage);
     Run(caster, stage);
-    progress.Finish(stage);
+    this->Prog.Finish(stage);
     auto image = vtkSmartPointer<vtkImageData>::New();
     image->DeepCopy(caster->GetOutput());
     return image;
-  };
-  StagePNG(output, "map.png", render(map->GetOutput(vtkTubeMapContextPreservingMap::MapPort), "rendering map"));
-  clock.Lap("render");
-  vtkNew<vtkImageAppend> stack;
-  stack->SetAppendAxis(1);
-  stack->PreserveExtentsOff();
-  stack->AddInputData(render(map->GetOutput(vtkTubeMapContextPreservingMap::StraightPort), "rendering strip"));
-  stack->AddInputData(render(map->GetOutput(vtkTubeMapContextPreservingMap::RectanglePort), "rendering rectangle"));
-  stack->Update();
-  StagePNG(output, "straight.png", stack->GetOutput());
-  clock.Lap("render_straight");
-}
+  }
+
+  const MapOptions& Options;
+  vtkAlgorithm* VolumeReader;
+  Progress& Prog;
+};
 
 // report.json, staged last: it describes the files staged before it.
 void StageReport(OutputTransaction& output, const Arguments& args, const MapOptions& o,
@@ -1293,10 +1425,33 @@ int RunMap(const Arguments& args)
   MapInputs in = o.FromCT ? ExtractFromCT(args, o, volumeReader, progress, clock)
                           : ReadMeshAndCenterline(o, clock);
   const auto map = ComputeMap(args, o, in, volumeReader, progress, clock);
-  StageMapFiles(output, o, in, map);
-  if (!args.Flag("no-render"))
+  // The files and the straight maps at once where there are threads (MapFileEncoding);
+  // map_files_total is then the wait for the encoding after the straight maps. --threads 1:
+  // the files, map.png, straight.png, one after the other.
+  const bool render = !args.Flag("no-render");
+  MapRendering rendering(o, volumeReader, progress);
+  MapFileEncoding files(output, o, in, map, render && vtkSMPTools::GetEstimatedNumberOfThreads() > 1);
+  if (render)
   {
-    RenderMap(output, o, map, volumeReader, progress, clock);
+    if (files.Concurrent())
+    {
+      rendering.Straight(output, map);
+      clock.Lap("render_straight");
+    }
+    files.Finish();
+    clock.Lap("map_files");
+    rendering.Map(output, map);
+    clock.Lap("render");
+    if (!files.Concurrent())
+    {
+      rendering.Straight(output, map);
+      clock.Lap("render_straight");
+    }
+  }
+  else
+  {
+    files.Finish();
+    clock.Lap("map_files");
   }
   vtkFieldData* mapFields = map->GetOutput(vtkTubeMapContextPreservingMap::MapPort)->GetFieldData();
   StageReport(output, args, o, in, volumeReader, clock, mapFields);

@@ -100,12 +100,24 @@ std::vector<Index> WeldPoints(
     const std::int64_t cx = static_cast<std::int64_t>(std::floor((p[0] - lo[0]) / cell));
     const std::int64_t cy = static_cast<std::int64_t>(std::floor((p[1] - lo[1]) / cell));
     const std::int64_t cz = static_cast<std::int64_t>(std::floor((p[2] - lo[2]) / cell));
-    Index found = -1;
-    for (int dz = -1; dz <= 1 && found < 0; ++dz)
+    // Only the neighbour cells that the ball of radius tol around p reaches (2 of 3 per axis
+    // but rarely 3): the others hold no point within tol, so the first one found, in the same
+    // cell order, is the same. The margin covers rounding. A third of the hash look-ups: the
+    // weld was most of the mesh shading's set-up, done once per rendered map (issue 21).
+    int from[3], to[3];
+    const std::int64_t c[3] = { cx, cy, cz };
+    for (int d = 0; d < 3; ++d)
     {
-      for (int dy = -1; dy <= 1 && found < 0; ++dy)
+      const double reach = 1.01 * tol;
+      from[d] = static_cast<std::int64_t>(std::floor((p[d] - reach - lo[d]) / cell)) < c[d] ? -1 : 0;
+      to[d] = static_cast<std::int64_t>(std::floor((p[d] + reach - lo[d]) / cell)) > c[d] ? 1 : 0;
+    }
+    Index found = -1;
+    for (int dz = from[2]; dz <= to[2] && found < 0; ++dz)
+    {
+      for (int dy = from[1]; dy <= to[1] && found < 0; ++dy)
       {
-        for (int dx = -1; dx <= 1 && found < 0; ++dx)
+        for (int dx = from[0]; dx <= to[0] && found < 0; ++dx)
         {
           auto it = grid.find(CellKey(cx + dx, cy + dy, cz + dz));
           if (it == grid.end())

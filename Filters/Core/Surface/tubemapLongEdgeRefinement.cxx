@@ -108,25 +108,70 @@ LongEdgeRefinement RefineLongEdges(const TriMesh& mesh, const LongEdgeRefinement
   }
   lengths = std::vector<double>();
 
-  std::unordered_map<std::uint64_t, std::vector<Index>> edgeFaces;
-  edgeFaces.reserve(3 * mesh.Triangles.size() / 2 + 16);
+  // Each edge's faces, in face order, from a sorted (edge, face) list; an edge's list is copied
+  // into `local` when a split first touches it (a map entry per edge of the whole mesh took
+  // 0.07 s on the 97k-face colon, which has 2 long edges). A dead entry: an edge split already.
+  struct EdgeFace
+  {
+    std::uint64_t Edge;
+    Index Face;
+    bool operator<(const EdgeFace& o) const
+    {
+      return this->Edge != o.Edge ? this->Edge < o.Edge : this->Face < o.Face;
+    }
+  };
+  std::vector<EdgeFace> pairs;
+  pairs.reserve(3 * mesh.Triangles.size());
   for (std::size_t f = 0; f < mesh.Triangles.size(); ++f)
   {
     const Triangle& t = mesh.Triangles[f];
     for (int i = 0; i < 3; ++i)
     {
-      edgeFaces[Key(t[i], t[(i + 1) % 3])].push_back(static_cast<Index>(f));
+      pairs.push_back({ Key(t[i], t[(i + 1) % 3]), static_cast<Index>(f) });
     }
   }
+  std::sort(pairs.begin(), pairs.end());
+  struct Faces
+  {
+    bool Alive = true;
+    std::vector<Index> List;
+  };
+  std::unordered_map<std::uint64_t, Faces> local;
+  // The faces of edge k (created empty when `create` and the edge is new); null: no such edge.
+  const auto faces = [&](std::uint64_t k, bool create) -> Faces* {
+    auto it = local.find(k);
+    if (it == local.end())
+    {
+      const auto lo = std::lower_bound(pairs.begin(), pairs.end(), EdgeFace{ k, 0 });
+      if ((lo == pairs.end() || lo->Edge != k) && !create)
+      {
+        return nullptr;
+      }
+      it = local.emplace(k, Faces()).first;
+      for (auto p = lo; p != pairs.end() && p->Edge == k; ++p)
+      {
+        it->second.List.push_back(p->Face);
+      }
+    }
+    if (create)
+    {
+      it->second.Alive = true; // (a split edge is never made again: its faces are gone)
+    }
+    return it->second.Alive ? &it->second : nullptr;
+  };
 
   Polyline3& P = r.Mesh.Points;
   std::vector<Triangle>& T = r.Mesh.Triangles;
   const auto length = [&](Index a, Index b) { return (P[a] - P[b]).norm(); };
   std::priority_queue<Candidate> heap;
-  for (const auto& e : edgeFaces)
+  for (std::size_t i = 0; i < pairs.size(); ++i)
   {
-    const Index a = static_cast<Index>(e.first >> 32);
-    const Index b = static_cast<Index>(e.first & 0xffffffffu);
+    if (i > 0 && pairs[i].Edge == pairs[i - 1].Edge)
+    {
+      continue;
+    }
+    const Index a = static_cast<Index>(pairs[i].Edge >> 32);
+    const Index b = static_cast<Index>(pairs[i].Edge & 0xffffffffu);
     const double l = length(a, b);
     if (l > r.Threshold)
     {
@@ -143,15 +188,15 @@ LongEdgeRefinement RefineLongEdges(const TriMesh& mesh, const LongEdgeRefinement
     }
   };
   const auto replaceFace = [&](Index a, Index b, Index from, Index to) {
-    std::vector<Index>& fs = edgeFaces[Key(a, b)];
+    std::vector<Index>& fs = faces(Key(a, b), true)->List;
     std::replace(fs.begin(), fs.end(), from, to);
   };
   while (!heap.empty())
   {
     const Candidate c = heap.top();
     heap.pop();
-    const auto it = edgeFaces.find(Key(c.A, c.B));
-    if (it == edgeFaces.end())
+    Faces* split = faces(Key(c.A, c.B), false);
+    if (!split)
     {
       continue; // split already
     }
@@ -160,12 +205,13 @@ LongEdgeRefinement RefineLongEdges(const TriMesh& mesh, const LongEdgeRefinement
       throw Error("long-edge refinement: more than " + std::to_string(static_cast<Index>(maxNew)) +
         " vertices added without reaching the edge-length bound");
     }
-    const std::vector<Index> faces = it->second;
-    edgeFaces.erase(it);
+    const std::vector<Index> around = std::move(split->List);
+    split->List.clear();
+    split->Alive = false;
     const Index m = static_cast<Index>(P.size());
     P.push_back(0.5 * (P[c.A] + P[c.B]));
     ++r.EdgesSplit;
-    for (const Index f : faces)
+    for (const Index f : around)
     {
       // Rotate f to (p, q, s) with (p, q) the split edge in f's own order.
       Triangle t = T[static_cast<std::size_t>(f)];
@@ -177,9 +223,9 @@ LongEdgeRefinement RefineLongEdges(const TriMesh& mesh, const LongEdgeRefinement
       const Index g = static_cast<Index>(T.size());
       T[static_cast<std::size_t>(f)] = { p, m, s };
       T.push_back({ m, q, s });
-      edgeFaces[Key(p, m)].push_back(f);
-      edgeFaces[Key(m, q)].push_back(g);
-      std::vector<Index>& ms = edgeFaces[Key(m, s)];
+      faces(Key(p, m), true)->List.push_back(f);
+      faces(Key(m, q), true)->List.push_back(g);
+      std::vector<Index>& ms = faces(Key(m, s), true)->List;
       ms.push_back(f);
       ms.push_back(g);
       replaceFace(q, s, f, g);
@@ -189,11 +235,24 @@ LongEdgeRefinement RefineLongEdges(const TriMesh& mesh, const LongEdgeRefinement
     push(m, c.B);
   }
   r.Changed = r.EdgesSplit > 0;
+  // The longest edge left: the input's edges not split, and the new ones.
   double longest = 0.0;
-  for (const auto& e : edgeFaces)
+  for (std::size_t i = 0; i < pairs.size(); ++i)
   {
-    longest = std::max(longest,
-      length(static_cast<Index>(e.first >> 32), static_cast<Index>(e.first & 0xffffffffu)));
+    const std::uint64_t k = pairs[i].Edge;
+    if ((i > 0 && k == pairs[i - 1].Edge) || local.count(k))
+    {
+      continue;
+    }
+    longest = std::max(longest, length(static_cast<Index>(k >> 32), static_cast<Index>(k & 0xffffffffu)));
+  }
+  for (const auto& e : local)
+  {
+    if (e.second.Alive)
+    {
+      longest = std::max(longest,
+        length(static_cast<Index>(e.first >> 32), static_cast<Index>(e.first & 0xffffffffu)));
+    }
   }
   r.LongestAfter = longest;
   return r;
