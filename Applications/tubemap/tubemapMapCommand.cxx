@@ -1328,8 +1328,8 @@ public:
     StagePNG(output, "map.png", this->Render(map->GetOutput(vtkTubeMapContextPreservingMap::MapPort), "rendering map"));
   }
 
-  // straight.png: the straight strip above the rectangle.
-  void Straight(OutputTransaction& output, vtkTubeMapContextPreservingMap* map)
+  // straight.png's picture: the straight strip above the rectangle.
+  vtkSmartPointer<vtkImageData> Straight(vtkTubeMapContextPreservingMap* map)
   {
     vtkNew<vtkImageAppend> stack;
     stack->SetAppendAxis(1);
@@ -1337,7 +1337,9 @@ public:
     stack->AddInputData(this->Render(map->GetOutput(vtkTubeMapContextPreservingMap::StraightPort), "rendering strip"));
     stack->AddInputData(this->Render(map->GetOutput(vtkTubeMapContextPreservingMap::RectanglePort), "rendering rectangle"));
     stack->Update();
-    StagePNG(output, "straight.png", stack->GetOutput());
+    auto image = vtkSmartPointer<vtkImageData>::New();
+    image->ShallowCopy(stack->GetOutput());
+    return image;
   }
 
 private:
@@ -1425,33 +1427,47 @@ int RunMap(const Arguments& args)
   MapInputs in = o.FromCT ? ExtractFromCT(args, o, volumeReader, progress, clock)
                           : ReadMeshAndCenterline(o, clock);
   const auto map = ComputeMap(args, o, in, volumeReader, progress, clock);
-  // The files and the straight maps at once where there are threads (MapFileEncoding);
-  // map_files_total is then the wait for the encoding after the straight maps. --threads 1:
-  // the files, map.png, straight.png, one after the other.
+  // The files and the straight maps at once where there are threads (MapFileEncoding), else the
+  // files, map.png and straight.png one after the other (--threads 1). Either way the files are
+  // staged in that order and a failure names what a serial run names: a failed straight map is
+  // reported only after map.png (whose failure comes first), as it would come after it.
+  // map_files_total is the wait for the encoding after the straight maps when concurrent.
   const bool render = !args.Flag("no-render");
   MapRendering rendering(o, volumeReader, progress);
   MapFileEncoding files(output, o, in, map, render && vtkSMPTools::GetEstimatedNumberOfThreads() > 1);
+  vtkSmartPointer<vtkImageData> straight;
+  std::exception_ptr straightFailure;
+  if (files.Concurrent())
+  {
+    try
+    {
+      straight = rendering.Straight(map);
+    }
+    catch (...)
+    {
+      straightFailure = std::current_exception();
+    }
+    clock.Lap("render_straight");
+  }
+  files.Finish();
+  clock.Lap("map_files");
   if (render)
   {
-    if (files.Concurrent())
-    {
-      rendering.Straight(output, map);
-      clock.Lap("render_straight");
-    }
-    files.Finish();
-    clock.Lap("map_files");
     rendering.Map(output, map);
     clock.Lap("render");
+    if (straightFailure)
+    {
+      std::rethrow_exception(straightFailure);
+    }
+    if (!straight)
+    {
+      straight = rendering.Straight(map);
+    }
+    StagePNG(output, "straight.png", straight);
     if (!files.Concurrent())
     {
-      rendering.Straight(output, map);
       clock.Lap("render_straight");
     }
-  }
-  else
-  {
-    files.Finish();
-    clock.Lap("map_files");
   }
   vtkFieldData* mapFields = map->GetOutput(vtkTubeMapContextPreservingMap::MapPort)->GetFieldData();
   StageReport(output, args, o, in, volumeReader, clock, mapFields);
