@@ -21,6 +21,7 @@
 #include <vtkIntArray.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
+#include <vtkSMPTools.h>
 #include <vtkStringArray.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -103,6 +104,8 @@ void vtkTubeMapContextPreservingMap::Execute(
   options.RibbonWidthFactor = this->RibbonWidthFactor;
   options.BoundarySlideRadii = this->BoundarySlide;
   options.Solver = this->Solver;
+  // A second thread where VTK has more than one (--threads 1: none).
+  options.ConcurrentTarget = vtkSMPTools::GetEstimatedNumberOfThreads() > 1;
   SkeletonLayoutOptions& lo = options.Layout;
   SetLayoutView({ this->ViewMode, this->Right, this->Up, this->ViewDirection, this->UpHint },
     inputs[2]->GetNumberOfInformationObjects() > 0 ? vtkDataObject::GetData(inputs[2], 0)

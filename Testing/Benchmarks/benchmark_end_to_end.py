@@ -11,10 +11,18 @@ Cases:
            segmentation, surface (75k faces), centerline, map and a 2048-pixel render through
            the CT. Target <= 30 s. The phantom's generation is not timed.
 
+With --baseline OTHER_TUBEMAP (issue 21.3: the colon to map and render in <= 1.0 s on 2 cores),
+the colon case instead runs the baseline and this tubemap alternately --repeat times (default 5)
+and records, for each, the median wall and CPU (user + sys) seconds, the load average, the ratio
+to the baseline and whether the outputs are the same: map.vtp's points, cells and every point
+and cell array bit for bit, and the PNGs pixel for pixel (needs VTK's Python module, e.g.
+/usr/bin/python3 on Debian; otherwise "outputs_identical": null). On a loaded machine only the
+ratios mean much.
+
 Usage (after `. build-<part>/tubemap-env.sh`, or with --tubemap):
   /usr/bin/python3 Testing/Benchmarks/benchmark_end_to_end.py [--cases colon,phantom]
       [--threads N] [--resolution 2048] [--faces N] [--spacing MM] [--phantom-seed N]
-      [--keep DIR] [--tubemap PATH]
+      [--keep DIR] [--tubemap PATH] [--baseline PATH [--repeat N]]
 """
 import argparse
 import contextlib
@@ -22,14 +30,16 @@ import json
 import os
 import re
 import shutil
+import statistics
 import subprocess
 import sys
 import tempfile
 import time
 
 
-def run(argv, env):
-    """Runs argv; returns (exit code, wall seconds, peak RSS in MiB of that process, stderr)."""
+def run(argv, env, cpu=None):
+    """Runs argv; returns (exit code, wall seconds, peak RSS in MiB of that process, stderr).
+    `cpu`, a list, gets the process's user + sys seconds appended."""
     t0 = time.monotonic()
     proc = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=env)
     # Read stderr before waiting so a chatty child cannot block on a full pipe.
@@ -37,6 +47,8 @@ def run(argv, env):
     _, status, usage = os.wait4(proc.pid, 0)
     proc.returncode = os.waitstatus_to_exitcode(status)
     wall = time.monotonic() - t0
+    if cpu is not None:
+        cpu.append(usage.ru_utime + usage.ru_stime)
     return proc.returncode, wall, usage.ru_maxrss / 1024.0, err
 
 
@@ -114,6 +126,98 @@ def scratch_folder(keep, prefix):
             shutil.rmtree(work, ignore_errors=True)
 
 
+def same_outputs(a, b):
+    """None when VTK's Python module is missing; else the list of what differs between the map
+    folders a and b (empty: map.vtp's points, cells and point/cell arrays bit-identical, the
+    PNGs pixel-identical). Field data is not compared: it holds the stage seconds."""
+    try:
+        import numpy as np
+        import vtk
+        from vtk.util.numpy_support import vtk_to_numpy
+    except ImportError:
+        return None
+    def read(path, reader):
+        r = reader()
+        r.SetFileName(path)
+        r.Update()
+        return r.GetOutput()
+    def arr(x):
+        return None if x is None else vtk_to_numpy(x)
+    def equal(x, y):
+        return x is not None and y is not None and x.dtype == y.dtype and np.array_equal(x, y, equal_nan=x.dtype.kind == "f")
+    diff = []
+    ma, mb = (read(os.path.join(d, "map.vtp"), vtk.vtkXMLPolyDataReader) for d in (a, b))
+    if not equal(arr(ma.GetPoints().GetData()), arr(mb.GetPoints().GetData())):
+        diff.append("points")
+    for cells in ("GetPolys", "GetLines", "GetVerts", "GetStrips"):
+        ca, cb = getattr(ma, cells)(), getattr(mb, cells)()
+        if not (equal(arr(ca.GetConnectivityArray()), arr(cb.GetConnectivityArray())) and
+                equal(arr(ca.GetOffsetsArray()), arr(cb.GetOffsetsArray()))):
+            diff.append(cells[3:].lower())
+    for part in ("GetPointData", "GetCellData"):
+        da, db = getattr(ma, part)(), getattr(mb, part)()
+        names = lambda d: sorted(d.GetAbstractArray(i).GetName() for i in range(d.GetNumberOfArrays()))
+        if names(da) != names(db):
+            diff.append(part[3:] + " array names")
+        for name in names(da):
+            if not equal(arr(da.GetArray(name)), arr(db.GetArray(name))):
+                diff.append(part[3:] + " " + name)
+    for png in ("map.png", "skeleton.png", "straight.png"):
+        ia, ib = (read(os.path.join(d, png), vtk.vtkPNGReader) for d in (a, b))
+        if ia.GetDimensions() != ib.GetDimensions() or not equal(
+                arr(ia.GetPointData().GetScalars()), arr(ib.GetPointData().GetScalars())):
+            diff.append(png)
+    return diff
+
+
+def alternate(tools, make_argv, work, env, repeat):
+    """Runs each tool's argv (make_argv(tool, out)) in turn, `repeat` rounds; returns per tool the
+    walls, CPU seconds, exit codes and its last output folder."""
+    res = {label: {"wall_s": [], "cpu_s": [], "exit": [], "out": os.path.join(work, label)}
+           for label, _ in tools}
+    for _ in range(repeat):
+        for label, tool in tools:
+            out = res[label]["out"]
+            shutil.rmtree(out, ignore_errors=True)
+            code, wall, _, _ = run(make_argv(tool, out), env, res[label]["cpu_s"])
+            res[label]["wall_s"].append(round(wall, 3))
+            res[label]["exit"].append(code)
+    return res
+
+
+def colon_against_baseline(tool, baseline, mesh, midline, common, work, env, repeat):
+    """The colon case, baseline and tool alternately (issue 21.3's target: <= 1.0 s)."""
+    load_before = os.getloadavg()[0]
+    argv = lambda t, out: [t, "map", "--mesh", mesh, "--centerline", midline, "--out", out,
+                           "--quiet"] + common
+    res = alternate([("baseline", baseline), ("tubemap", tool)], argv, work, env, repeat)
+    rec = {"case": "colon_100k_vs_baseline", "baseline": baseline, "repeat": repeat,
+           "load_average_1min_before": round(load_before, 2),
+           "load_average_1min_after": round(os.getloadavg()[0], 2), "target_s": 1.0}
+    for label, r in res.items():
+        rec[label] = {"wall_s": r["wall_s"], "cpu_s": [round(c, 3) for c in r["cpu_s"]],
+                      "exit": r["exit"], "median_wall_s": round(statistics.median(r["wall_s"]), 3),
+                      "median_cpu_s": round(statistics.median(r["cpu_s"]), 3)}
+        report = os.path.join(r["out"], "report.json")
+        if os.path.exists(report):
+            rec[label]["stages_s"] = json.load(open(report)).get("stages", {})
+    b, t = rec["baseline"], rec["tubemap"]
+    rec["wall_ratio"] = round(t["median_wall_s"] / b["median_wall_s"], 3)
+    rec["cpu_ratio"] = round(t["median_cpu_s"] / b["median_cpu_s"], 3)
+    rec["exit"] = max(max(b["exit"]), max(t["exit"]))
+    rec["meets_target"] = rec["exit"] == 0 and t["median_wall_s"] <= 1.0
+    diff = same_outputs(res["baseline"]["out"], res["tubemap"]["out"]) if rec["exit"] == 0 else ["a run failed"]
+    rec["outputs_identical"] = None if diff is None else not diff
+    if diff:
+        rec["outputs_differ"] = diff
+    print("colon 100k, %d alternate runs, load %.2f -> %.2f: baseline %.3f s wall %.3f s CPU, "
+          "tubemap %.3f s wall %.3f s CPU (ratio %.3f wall, %.3f CPU); outputs identical: %s"
+          % (repeat, load_before, os.getloadavg()[0], b["median_wall_s"], b["median_cpu_s"],
+             t["median_wall_s"], t["median_cpu_s"], rec["wall_ratio"], rec["cpu_ratio"],
+             rec["outputs_identical"]), file=sys.stderr)
+    return rec
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--cases", default="colon,phantom")
@@ -124,6 +228,8 @@ def main():
     ap.add_argument("--phantom-seed", type=int, default=1, help="phantom random seed (default 1)")
     ap.add_argument("--keep", help="keep the outputs in this folder")
     ap.add_argument("--tubemap", help="path of the tubemap executable")
+    ap.add_argument("--baseline", help="colon case: another tubemap to compare with, run alternately")
+    ap.add_argument("--repeat", type=int, default=5, help="alternate runs of each with --baseline")
     args = ap.parse_args()
     tool = find_tool(args.tubemap)
     env = dict(os.environ)
@@ -142,6 +248,10 @@ def main():
                 midline = os.path.join(colon, "large_intestine_path.json")
                 if not (os.path.exists(mesh) and os.path.exists(midline)):
                     record["cases"].append({"case": "colon", "skipped": "no data at %s" % colon})
+                    continue
+                if args.baseline:
+                    record["cases"].append(colon_against_baseline(
+                        tool, args.baseline, mesh, midline, common, work, env, args.repeat))
                     continue
                 out = os.path.join(work, "colon")
                 argv = [tool, "map", "--mesh", mesh, "--centerline", midline, "--out", out] + common

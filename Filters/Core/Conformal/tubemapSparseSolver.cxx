@@ -499,4 +499,12 @@ std::unique_ptr<SparseLinearSolver> MakeLUSolver()
 {
   return std::make_unique<LUSolver>();
 }
+
+void WithSingleThreadedBlas(const std::function<void()>& work)
+{
+#ifdef TUBEMAP_HAVE_CHOLMOD
+  const ScopedRuntimeSetting blas(OpenBlasThreads(), 1);
+#endif
+  work();
+}
 }

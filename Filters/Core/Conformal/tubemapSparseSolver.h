@@ -129,6 +129,12 @@ std::unique_ptr<SparseLinearSolver> MakeDefaultSymmetricSolver();
 // Eigen::SparseLU with COLAMD ordering: general square matrices (the non-symmetric mean-value
 // harmonic maps), full matrix.
 std::unique_ptr<SparseLinearSolver> MakeLUSolver();
+
+// Runs work() with the system BLAS (OpenBLAS, when loaded) held to one thread throughout and
+// restored after, for solvers used on two threads at once: each CHOLMOD call sets one thread and
+// restores the caller's count after, and two threads restoring it in turn could let the other's
+// call run threaded (threaded BLAS sums need not be reproducible bit for bit).
+void WithSingleThreadedBlas(const std::function<void()>& work);
 }
 
 #endif

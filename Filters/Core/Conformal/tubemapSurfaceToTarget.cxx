@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
+#include <thread>
 
 namespace tubemap
 {
@@ -588,25 +590,71 @@ SurfaceToTargetMap MapSurfaceToTarget(const TriMesh& surface, const std::vector<
 
   // 1. phi1: S1 -> D1.
   double t0 = Now();
-  r.SurfaceFlow = RicciFlowToRectangle(surface, boundaryLoop, corners, options.SurfaceFlow,
-    Part(progress, 0.0, 0.45));
-  TakeRectangle(r.SurfaceFlow, r.RectanglePositions, r.SurfaceModulus);
-  r.Seconds.SurfaceFlow = Now() - t0;
-  r.Memory.SurfaceFlow = memory.Lap();
-
-  // 2. S2: constrained Delaunay triangulation of the polygon.
-  t0 = Now();
-  r.Target = TriangulateTargetDomain(targetPolygon, options, Part(progress, 0.45, 0.5));
-  r.Seconds.Triangulation = Now() - t0;
-  r.Memory.Triangulation = memory.Lap();
-
-  // 3. phi2: S2 -> D2, with the corners at the loop positions of S1's corners.
-  t0 = Now();
-  r.TargetFlow =
-    RicciFlowOfTarget(r.Target, nb, cornerPos, options.TargetFlow, Part(progress, 0.5, 0.75));
-  TakeRectangle(r.TargetFlow, r.TargetRectanglePositions, r.TargetModulus);
-  r.Seconds.TargetFlow = Now() - t0;
-  r.Memory.TargetFlow = memory.Lap();
+  const auto surfaceFlow = [&](const ProgressCallback& part) {
+    r.SurfaceFlow = RicciFlowToRectangle(surface, boundaryLoop, corners, options.SurfaceFlow, part);
+    TakeRectangle(r.SurfaceFlow, r.RectanglePositions, r.SurfaceModulus);
+    r.Seconds.SurfaceFlow = Now() - t0;
+    r.Memory.SurfaceFlow = memory.Lap();
+  };
+  // 2. S2: constrained Delaunay triangulation of the polygon; 3. phi2: S2 -> D2, with the
+  // corners at the loop positions of S1's corners. Their memory is measured when they run
+  // alone (`meter`; otherwise unknown, -1: phi1's figures include it).
+  const auto targetFlow = [&](const ProgressCallback& triangulation, const ProgressCallback& flow,
+                            StageMemoryMeter* meter) {
+    double t = Now();
+    r.Target = TriangulateTargetDomain(targetPolygon, options, triangulation);
+    r.Seconds.Triangulation = Now() - t;
+    if (meter)
+    {
+      r.Memory.Triangulation = meter->Lap();
+    }
+    t = Now();
+    r.TargetFlow = RicciFlowOfTarget(r.Target, nb, cornerPos, options.TargetFlow, flow);
+    TakeRectangle(r.TargetFlow, r.TargetRectanglePositions, r.TargetModulus);
+    r.Seconds.TargetFlow = Now() - t;
+    if (meter)
+    {
+      r.Memory.TargetFlow = meter->Lap();
+    }
+  };
+  if (options.ConcurrentTarget)
+  {
+    // The worker reports no progress (the callback is the caller's, for one thread). A failure
+    // of phi1 is thrown first, as one after the other would.
+    WithSingleThreadedBlas([&]() {
+      std::exception_ptr failure;
+      std::thread worker([&]() {
+        try
+        {
+          targetFlow({}, {}, nullptr);
+        }
+        catch (...)
+        {
+          failure = std::current_exception();
+        }
+      });
+      try
+      {
+        surfaceFlow(Part(progress, 0.0, 0.45));
+      }
+      catch (...)
+      {
+        worker.join();
+        throw;
+      }
+      worker.join();
+      if (failure)
+      {
+        std::rethrow_exception(failure);
+      }
+    });
+    ReportProgress(progress, 0.75);
+  }
+  else
+  {
+    surfaceFlow(Part(progress, 0.0, 0.45));
+    targetFlow(Part(progress, 0.45, 0.5), Part(progress, 0.5, 0.75), &memory);
+  }
 
   // 4. h^-1: D2 -> D2'.
   t0 = Now();

@@ -96,6 +96,10 @@ struct SurfaceToTargetOptions
   FoldUntangleOptions Untangling; // patches for folds the local repair leaves (tubemapFoldUntangling.h)
   bool ThrowOnFolds = true;
   SparseSolverFactory HarmonicSolver; // general (LU-type) solver for h; empty = MakeLUSolver()
+  // MapSurfaceToTarget: S2 and phi2 (they need the polygon only) on a second thread while phi1
+  // runs, the same result (issue 21: 0.07 s of the colon's 0.5 s flows overlap). Their progress
+  // is then reported after phi1's, and phi1's memory figures include theirs.
+  bool ConcurrentTarget = false;
 };
 
 struct SurfaceToTargetMap

@@ -523,6 +523,7 @@ ContextPreservingMapResult ComputeInMillimetres(TriMesh mesh,
   SurfaceToTargetOptions so;
   so.Triangulation.MinAngleDegrees = options.TargetMinAngleDegrees;
   so.ThrowOnFolds = false; // folds are counted and reported, never hidden
+  so.ConcurrentTarget = options.ConcurrentTarget;
   so.SurfaceFlow.Solver = SymmetricSolverFactory(options.Solver);
   so.TargetFlow.Solver = so.SurfaceFlow.Solver;
   r.Solver = options.Solver == "default" ? DefaultSymmetricSolverName() : options.Solver;

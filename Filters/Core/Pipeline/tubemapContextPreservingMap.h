@@ -71,6 +71,9 @@ struct ContextPreservingMapOptions
   // Eigen's LDLT; the comparison is in tubemapSparseSolver.h) or one of SymmetricSolverNames().
   // An unknown name throws tubemap::Error listing the available ones.
   std::string Solver = "default";
+  // The target's triangulation and Ricci flow beside the surface's, on a second thread
+  // (SurfaceToTargetOptions::ConcurrentTarget): the same map.
+  bool ConcurrentTarget = false;
 };
 
 struct ContextPreservingMapResult
