@@ -226,6 +226,49 @@ TEST(ConformalSurfaceToTarget, BadInputIsRefused)
     std::string::npos);
 }
 
+TEST(ConformalSurfaceToTarget, ConcurrentTargetGivesTheSameMapAndErrors)
+{
+  // ConcurrentTarget (S2 and phi2 on a second thread beside phi1): the same bits as one after
+  // the other, and a failure named as one after the other names it (the surface's first).
+  for (int seed = 1; seed <= 4; ++seed)
+  {
+    const conformal_test::SlicedDisk d = RandomSlicedTube(static_cast<std::uint32_t>(seed));
+    const Polyline2 ribbon = conformal_test::RibbonPolygon(d, 14.0, 0.9, 1.2, 2000u + seed);
+    SurfaceToTargetOptions serial, concurrent;
+    concurrent.ConcurrentTarget = true;
+    const SurfaceToTargetMap a = MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, ribbon, serial);
+    const SurfaceToTargetMap b = MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, ribbon, concurrent);
+    ASSERT_EQ(a.Positions.size(), b.Positions.size()) << "seed " << seed;
+    for (std::size_t i = 0; i < a.Positions.size(); ++i)
+    {
+      ASSERT_EQ(a.Positions[i], b.Positions[i]) << "seed " << seed << ", vertex " << i;
+      ASSERT_EQ(a.RectanglePositions[i], b.RectanglePositions[i]) << "seed " << seed;
+    }
+    EXPECT_EQ(a.Target.Mesh.Triangles, b.Target.Mesh.Triangles) << "seed " << seed;
+    EXPECT_EQ(a.TargetRectanglePositions, b.TargetRectanglePositions) << "seed " << seed;
+    EXPECT_EQ(a.SurfaceModulus, b.SurfaceModulus) << "seed " << seed;
+    EXPECT_EQ(a.TargetModulus, b.TargetModulus) << "seed " << seed;
+    EXPECT_EQ(a.FoldedTriangles, b.FoldedTriangles) << "seed " << seed;
+  }
+  const conformal_test::SlicedDisk d = RandomSlicedTube(3, 12, 30);
+  const Polyline2 ribbon = conformal_test::RibbonPolygon(d, 14.0, 0.9, 1.0, 7);
+  SurfaceToTargetOptions concurrent;
+  concurrent.ConcurrentTarget = true;
+  // The target fails alone (a self-intersecting polygon), then both fail: the surface's error.
+  Polyline2 crossed = ribbon;
+  std::swap(crossed[2], crossed[crossed.size() / 2]);
+  EXPECT_NE(ErrorMessage([&] { MapSurfaceToTarget(d.Mesh, d.Loop, d.Corners, crossed, concurrent); })
+              .find("not simple"),
+    std::string::npos);
+  TriMesh nanMesh = d.Mesh;
+  nanMesh.Points[7].y() = std::nan("");
+  const std::string serialError =
+    ErrorMessage([&] { MapSurfaceToTarget(nanMesh, d.Loop, d.Corners, crossed); });
+  EXPECT_NE(serialError.find("non-finite"), std::string::npos) << serialError;
+  EXPECT_EQ(ErrorMessage([&] { MapSurfaceToTarget(nanMesh, d.Loop, d.Corners, crossed, concurrent); }),
+    serialError);
+}
+
 TEST(ConformalSurfaceToTarget, RandomTubesOnPinchedBentRibbonsHaveNoFolds)
 {
   // 100 random smooth tube deformations onto random non-convex bent ribbons whose width varies
