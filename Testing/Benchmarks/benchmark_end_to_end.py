@@ -179,9 +179,11 @@ def alternate(tools, make_argv, work, env, repeat):
         for label, tool in tools:
             out = res[label]["out"]
             shutil.rmtree(out, ignore_errors=True)
-            code, wall, _, _ = run(make_argv(tool, out), env, res[label]["cpu_s"])
+            code, wall, _, err = run(make_argv(tool, out), env, res[label]["cpu_s"])
             res[label]["wall_s"].append(round(wall, 3))
             res[label]["exit"].append(code)
+            if code != 0:
+                res[label]["error"] = (err.strip().splitlines() or ["exit %d" % code])[-1]
     return res
 
 
@@ -196,7 +198,8 @@ def colon_against_baseline(tool, baseline, mesh, midline, common, work, env, rep
            "load_average_1min_after": round(os.getloadavg()[0], 2), "target_s": 1.0}
     for label, r in res.items():
         rec[label] = {"wall_s": r["wall_s"], "cpu_s": [round(c, 3) for c in r["cpu_s"]],
-                      "exit": r["exit"], "median_wall_s": round(statistics.median(r["wall_s"]), 3),
+                      "exit": r["exit"], "error": r.get("error"),
+                      "median_wall_s": round(statistics.median(r["wall_s"]), 3),
                       "median_cpu_s": round(statistics.median(r["cpu_s"]), 3)}
         report = os.path.join(r["out"], "report.json")
         if os.path.exists(report):
