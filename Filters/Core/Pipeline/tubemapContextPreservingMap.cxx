@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tubemapContextPreservingMap.h"
 
+#include "tubemapStageMemory.h"
+
 #include "tubemapBoundarySlide.h"
 #include "tubemapHarmonicMap.h"
 #include "tubemapInputFrame.h"
@@ -523,7 +525,9 @@ ContextPreservingMapResult ComputeInMillimetres(TriMesh mesh,
   SurfaceToTargetOptions so;
   so.Triangulation.MinAngleDegrees = options.TargetMinAngleDegrees;
   so.ThrowOnFolds = false; // folds are counted and reported, never hidden
-  so.ConcurrentTarget = options.ConcurrentTarget;
+  // Each stage's resident memory (--stage-memory) is measured with the stages one after the
+  // other: beside phi1 the target's figures would be unknown.
+  so.ConcurrentTarget = options.ConcurrentTarget && !StageMemoryMeter::IsEnabled();
   so.SurfaceFlow.Solver = SymmetricSolverFactory(options.Solver);
   so.TargetFlow.Solver = so.SurfaceFlow.Solver;
   r.Solver = options.Solver == "default" ? DefaultSymmetricSolverName() : options.Solver;
