@@ -30,6 +30,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -55,7 +56,10 @@ wall (polyps), where they are in the prone scan. Each DIR is either
     when they are .vtp files that still exist, else the wall from map.vtp's Position3D and the
     centerline from its CameraPosition ordered by SkeletonParameter (less accurate: the map's
     skeleton is smoothed at the bends); polyps.csv optional.
-A folder with only a CT is refused: run `tubemap map` on it first.
+  - a folder with only a CT, as `tubemap map` takes it: dicom/ (a DICOM series) or one volume
+    file (.nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd); the lumen surface and centerline are
+    extracted as `tubemap map --dicom/--volume` does (its default CT options), into a temporary
+    folder removed afterwards; polyps.csv optional.
 
 Method (first version): both walls in tube coordinates around their centerlines (arc length,
 angle in a rotation-minimizing frame starting anterior at the anus, distance); the arc lengths
@@ -285,6 +289,65 @@ void ReadMapFolder(Scan& scan, const std::string& file)
   }
 }
 
+// A folder's CT when it holds only one: dicom/, or the one volume file; "" when none. Two
+// volume files are refused (which one is meant is not known).
+std::string CTOfFolder(const std::string& folder, const std::string& role)
+{
+  if (fs::is_directory(folder + "/dicom"))
+  {
+    return folder + "/dicom";
+  }
+  std::vector<std::string> volumes;
+  for (const auto& e : fs::directory_iterator(folder))
+  {
+    const std::string name = e.path().filename().string();
+    for (const char* ext : { ".nii", ".nii.gz", ".nrrd", ".nhdr", ".mha", ".mhd" })
+    {
+      const std::string x = ext;
+      if (e.is_regular_file() && name.size() > x.size() &&
+        name.compare(name.size() - x.size(), x.size(), x) == 0)
+      {
+        volumes.push_back(e.path().string());
+      }
+    }
+  }
+  if (volumes.size() > 1)
+  {
+    throw InputError("the " + role + " folder '" + folder + "' holds " +
+      std::to_string(volumes.size()) + " volume files: keep the CT only");
+  }
+  return volumes.empty() ? std::string() : volumes[0];
+}
+
+// A fresh folder under the system's temporary folder, removed with everything in it.
+struct TemporaryFolder
+{
+  std::string Path;
+  TemporaryFolder()
+  {
+    for (int attempt = 0; attempt < 100 && this->Path.empty(); ++attempt)
+    {
+      const fs::path p = fs::temp_directory_path() /
+        ("tubemap-register-" + std::to_string(::getpid()) + "-" + std::to_string(attempt));
+      if (fs::create_directory(p))
+      {
+        this->Path = p.string();
+      }
+    }
+    if (this->Path.empty())
+    {
+      throw std::runtime_error("cannot create a temporary folder for the CT extraction");
+    }
+  }
+  ~TemporaryFolder()
+  {
+    std::error_code ec;
+    fs::remove_all(this->Path, ec);
+  }
+  TemporaryFolder(const TemporaryFolder&) = delete;
+  TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+};
+
 Scan ReadScan(const std::string& folder, const std::string& role)
 {
   Scan scan;
@@ -337,15 +400,29 @@ Scan ReadScan(const std::string& folder, const std::string& role)
       ReadMapFolder(scan, map);
     }
   }
-  else if (fs::exists(folder + "/dicom"))
+  else if (const std::string ct = CTOfFolder(folder, role); !ct.empty())
   {
-    throw InputError("the " + role + " folder '" + folder + "' has only a CT: run `tubemap map` "
-                     "on it and register the map folder");
+    // Only a CT: the surface and centerline of `tubemap map` from it (the same extraction,
+    // run in-process into a temporary folder; the map itself is not needed).
+    TemporaryFolder work;
+    Arguments map = MapArguments();
+    map.Parse({ fs::is_directory(ct) ? "--dicom" : "--volume", ct, "--out", work.Path + "/map",
+      "--no-render", "--quiet" });
+    const int rc = RunMap(map);
+    if (rc != 0 && rc != 4) // 4: the map has defects; its surface and centerline are sound
+    {
+      throw std::runtime_error("the " + role + " CT: the surface and centerline extraction "
+        "failed (tubemap map exit " + std::to_string(rc) + ")");
+    }
+    scan.Kind = "CT (surface and centerline extracted)";
+    scan.Surface = ReadVTP(work.Path + "/map/surface.vtp");
+    scan.Wall = vtkbridge::PointsOf(scan.Surface);
+    scan.Centerline = CenterlinePoints(ReadVTP(work.Path + "/map/centerline.vtp"));
   }
   else
   {
     throw InputError("the " + role + " folder '" + folder + "' has neither surface.vtp and "
-                     "centerline.vtp nor map.vtp");
+                     "centerline.vtp, nor map.vtp, nor a CT (dicom/ or a volume file)");
   }
   if (fs::exists(folder + "/polyps.csv"))
   {

@@ -178,16 +178,17 @@ def main():
             sup, pro = pairs[1]
             empty = os.path.join(tmp, "empty")
             os.makedirs(empty)
-            ct_only = os.path.join(tmp, "ct_only")
-            os.makedirs(ct_only)
-            shutil.copytree(os.path.join(pro, "dicom"), os.path.join(ct_only, "dicom"))
+            two_volumes = os.path.join(tmp, "two_volumes")
+            os.makedirs(two_volumes)
+            for name in ("a.nii.gz", "b.mha"):
+                open(os.path.join(two_volumes, name), "w").close()
             bad_csv = os.path.join(tmp, "bad.csv")
             with open(bad_csv, "w") as f:
                 f.write("id,x,y,z\n0,1,2,oops\n")
             cases = [
                 (["--supine", sup], 2, "needs --prone"),
                 (["--supine", empty, "--prone", pro], 3, "neither surface.vtp"),
-                (["--supine", sup, "--prone", ct_only], 3, "has only a ct"),
+                (["--supine", sup, "--prone", two_volumes], 3, "2 volume files"),
                 (["--supine", os.path.join(tmp, "absent"), "--prone", pro], 3, "does not exist"),
                 (["--supine", sup, "--prone", pro, "--points", bad_csv], 3, "not a finite number"),
             ]
@@ -204,10 +205,39 @@ def main():
             require(code == 2 and "drop '--position'" in err, "--prone-pair --position FFS: %s %s" % (code, err))
             print("bad input: %d register cases and one phantom case refused" % len(cases))
 
+        def ct_folders():
+            # Folders with only a CT (and polyps.csv): the surface and centerline are extracted
+            # as `tubemap map` does. Accuracy is printed, not bounded: on CT-extracted walls it
+            # is below the phantom-surface figures (issue 22 stays open on it).
+            sup, pro = pairs[1]
+            folders = []
+            for d in (sup, pro):
+                f = os.path.join(tmp, "ct_" + os.path.basename(d))
+                os.makedirs(f)
+                shutil.copytree(os.path.join(d, "dicom"), os.path.join(f, "dicom"))
+                shutil.copy(os.path.join(d, "polyps.csv"), f)
+                folders.append(f)
+            before = set(n for n in os.listdir(tempfile.gettempdir()) if n.startswith("tubemap-register-"))
+            out = os.path.join(tmp, "reg_ct")
+            run_ok(["register", "--supine", folders[0], "--prone", folders[1], "--out", out])
+            with open(os.path.join(out, "registration.json")) as f:
+                reg = json.load(f)
+            require(reg["supine"]["kind"].startswith("CT") and reg["prone"]["kind"].startswith("CT"),
+                    "both scans read as CTs: %s, %s" % (reg["supine"]["kind"], reg["prone"]["kind"]))
+            truth = read_polyps(os.path.join(pro, "polyps.csv"))
+            require(len(reg["polyps"]) == len(truth), "every polyp predicted")
+            errors = [float(np.linalg.norm(np.array(p["prone_predicted_lps"]) - truth[p["id"]][1]))
+                      for p in reg["polyps"]]
+            after = set(n for n in os.listdir(tempfile.gettempdir()) if n.startswith("tubemap-register-"))
+            require(after <= before, "the temporary extraction folders are removed: %s" % sorted(after - before))
+            print("CT folders: polyp errors %s mm (true prone polyps.csv), confidence low %s"
+                  % ([round(e, 1) for e in errors], reg["confidence"]["low"]))
+
         results = [run_case(n, f) for n, f in (("prone pair folders", pair_folders),)]
         if all(results):
             results += [run_case(n, f) for n, f in (("accuracy", accuracy), ("map folders", map_folders),
                                                     ("different colons", different_colons),
+                                                    ("CT folders", ct_folders),
                                                     ("bad input", bad_input))]
         if not all(results):
             sys.exit(1)
