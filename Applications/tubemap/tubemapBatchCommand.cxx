@@ -142,9 +142,8 @@ int AvailableCores()
 Arguments BatchArguments()
 {
   Arguments a = MapArguments();
-  a.AddOption("jobs", "1");
-  a.AddOption("timeout", "0");
-  a.AddFlag("retry-failed");
+  a.AddOptions("jobs=1 timeout=0");
+  a.AddFlags("retry-failed");
   return a;
 }
 

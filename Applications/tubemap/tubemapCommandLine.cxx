@@ -52,6 +52,27 @@ void Arguments::AddFlag(const std::string& name)
   this->IsFlag[name] = true;
 }
 
+void Arguments::AddOptions(const std::string& table)
+{
+  std::istringstream in(table);
+  std::string entry;
+  while (in >> entry)
+  {
+    const std::size_t eq = entry.find('=');
+    this->AddOption(entry.substr(0, eq), eq == std::string::npos ? "" : entry.substr(eq + 1));
+  }
+}
+
+void Arguments::AddFlags(const std::string& names)
+{
+  std::istringstream in(names);
+  std::string name;
+  while (in >> name)
+  {
+    this->AddFlag(name);
+  }
+}
+
 void Arguments::Parse(const std::vector<std::string>& args)
 {
   for (size_t i = 0; i < args.size(); ++i)

@@ -56,6 +56,11 @@ class Arguments
 public:
   void AddOption(const std::string& name, const std::string& defaultValue = std::string());
   void AddFlag(const std::string& name);
+  // A table of options in one string: names separated by spaces, each "name" (no default) or
+  // "name=default" (a default holds no space), e.g. "out fov=90 threads=0".
+  void AddOptions(const std::string& table);
+  // Flags named in one string, separated by spaces: "quiet no-render".
+  void AddFlags(const std::string& names);
   // Throws UsageError for an unknown option, a missing value or a stray positional argument.
   void Parse(const std::vector<std::string>& args);
 

@@ -77,6 +77,19 @@ void Run(vtkAlgorithm* a, const std::string& stage)
     throw std::runtime_error(stage + ": " + err);
   }
 }
+
+// Run for a step that reads or checks the user's input: its failure is an input error (exit 3).
+void RunOnInput(vtkAlgorithm* a, const std::string& stage)
+{
+  try
+  {
+    Run(a, stage);
+  }
+  catch (const std::exception& e)
+  {
+    throw InputError(e.what());
+  }
+}
 }
 
 namespace
@@ -531,31 +544,10 @@ std::string MapCommandHelp()
 Arguments MapArguments()
 {
   Arguments a;
-  a.AddOption("mesh");
-  a.AddOption("centerline");
-  a.AddOption("dicom");
-  a.AddOption("volume");
-  a.AddOption("series");
-  a.AddOption("out");
-  a.AddOption("view", "supine");
-  a.AddOption("resolution", "2048");
-  a.AddOption("supersampling", "1");
-  a.AddOption("threshold", "-800");
-  a.AddOption("seed");
-  a.AddOption("colon-label");
-  a.AddOption("faces", "75000");
-  a.AddOption("refine-edges", "4");
-  a.AddOption("ribbon-width", "1");
-  a.AddOption("boundary-slide", "0");
-  a.AddOption("threads", "0");
-  a.AddOption("solver", "default");
-  a.AddOption("renderer", "cpu");
-  a.AddFlag("tagged-fluid");
-  a.AddFlag("allow-non-ct");
-  a.AddFlag("no-repair");
-  a.AddFlag("no-render");
-  a.AddFlag("stage-memory");
-  a.AddFlag("quiet");
+  a.AddOptions("mesh centerline dicom volume series out view=supine resolution=2048 "
+    "supersampling=1 threshold=-800 seed colon-label faces=75000 refine-edges=4 ribbon-width=1 "
+    "boundary-slide=0 threads=0 solver=default renderer=cpu");
+  a.AddFlags("tagged-fluid allow-non-ct no-repair no-render stage-memory quiet");
   return a;
 }
 
@@ -823,14 +815,7 @@ Json FindColonSegments(const MapOptions& o, vtkAlgorithm* volumeReader, Progress
   namespace names = tubemap::ArrayNames;
   auto label = vtkSmartPointer<vtkTubeMapVolumeReader>::New();
   label->SetFileName(o.ColonLabelFile.c_str());
-  try
-  {
-    Run(label, "colon label");
-  }
-  catch (const std::exception& e)
-  {
-    throw InputError(e.what());
-  }
+  RunOnInput(label, "colon label");
   region = label;
   auto segments = vtkSmartPointer<vtkTubeMapColonSegments>::New();
   segments->SetInputConnection(0, volumeReader->GetOutputPort());
@@ -838,15 +823,8 @@ Json FindColonSegments(const MapOptions& o, vtkAlgorithm* volumeReader, Progress
   segments->SetLabelValue(o.ColonLabelValue);
   segments->SetAirThreshold(o.Threshold);
   progress.Watch(segments, "colon segments");
-  try
-  {
-    Run(segments, "colon segments");
-  }
-  catch (const std::exception& e)
-  {
-    // A label without colon voxels or without air: the input is unusable, not a failed step.
-    throw InputError(e.what());
-  }
+  // A label without colon voxels or without air: the input is unusable, not a failed step.
+  RunOnInput(segments, "colon segments");
   progress.Finish("colon segments");
   const double seconds = clock.Lap("colon_segments");
   vtkFieldData* fd = segments->GetOutput()->GetFieldData();
@@ -1158,24 +1136,10 @@ MapInputs ReadMeshAndCenterline(const MapOptions& o, StageClock& clock)
   MapInputs in;
   auto meshReader = vtkSmartPointer<vtkTubeMapSurfaceReader>::New();
   meshReader->SetFileName(o.MeshFile.c_str());
-  try
-  {
-    Run(meshReader, "mesh");
-  }
-  catch (const std::exception& e)
-  {
-    throw InputError(e.what());
-  }
+  RunOnInput(meshReader, "mesh");
   vtkSmartPointer<vtkAlgorithm> centerlineReader =
     vtkSmartPointer<vtkPolyDataAlgorithm>::Take(vtkTubeMapMidlineJSONReader::NewCenterlineReader(o.CenterlineFile.c_str()));
-  try
-  {
-    Run(centerlineReader, "centerline");
-  }
-  catch (const std::exception& e)
-  {
-    throw InputError(e.what());
-  }
+  RunOnInput(centerlineReader, "centerline");
   in.Mesh = meshReader;
   in.Centerline = centerlineReader;
   clock.Lap("read");

@@ -136,22 +136,28 @@ struct MapFolder
   double UnitScale = 1.0;
 };
 
+// The 3-component tuples of `xyz` times scale, as double points.
+vtkSmartPointer<vtkPoints> ScaledPoints(vtkDataArray* xyz, double scale)
+{
+  auto p = vtkSmartPointer<vtkPoints>::New();
+  p->SetDataTypeToDouble();
+  p->SetNumberOfPoints(xyz->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < xyz->GetNumberOfTuples(); ++i)
+  {
+    double x[3];
+    xyz->GetTuple(i, x);
+    p->SetPoint(i, scale * x[0], scale * x[1], scale * x[2]);
+  }
+  return p;
+}
+
 vtkSmartPointer<vtkPolyData> Scaled(vtkPolyData* in, double scale)
 {
   auto out = vtkSmartPointer<vtkPolyData>::New();
   out->ShallowCopy(in);
-  if (scale != 1.0)
+  if (scale != 1.0 && in->GetPoints())
   {
-    vtkNew<vtkPoints> p;
-    p->SetDataTypeToDouble();
-    p->SetNumberOfPoints(in->GetNumberOfPoints());
-    for (vtkIdType i = 0; i < in->GetNumberOfPoints(); ++i)
-    {
-      double x[3];
-      in->GetPoint(i, x);
-      p->SetPoint(i, scale * x[0], scale * x[1], scale * x[2]);
-    }
-    out->SetPoints(p);
+    out->SetPoints(ScaledPoints(in->GetPoints()->GetData(), scale));
   }
   return out;
 }
@@ -216,16 +222,7 @@ MapFolder ReadMapFolder(const std::string& dir)
   }
   {
     auto wall = vtkSmartPointer<vtkPolyData>::New();
-    vtkNew<vtkPoints> pts;
-    pts->SetDataTypeToDouble();
-    pts->SetNumberOfPoints(p3->GetNumberOfTuples());
-    for (vtkIdType i = 0; i < p3->GetNumberOfTuples(); ++i)
-    {
-      double x[3];
-      p3->GetTuple(i, x);
-      pts->SetPoint(i, m.UnitScale * x[0], m.UnitScale * x[1], m.UnitScale * x[2]);
-    }
-    wall->SetPoints(pts);
+    wall->SetPoints(ScaledPoints(p3, m.UnitScale));
     wall->SetPolys(m.Map->GetPolys());
     m.Wall = wall;
   }
@@ -372,14 +369,8 @@ MapVolume ReadMapCT(const std::string& dir, vtkSmartPointer<vtkImageData>& keep,
 
 void AddFlyThroughOptions(Arguments& a)
 {
-  a.AddOption("map");
-  a.AddOption("out");
-  a.AddOption("fov", "90");
-  a.AddOption("step", "1");
-  a.AddOption("max-turn", "3");
-  a.AddOption("look-ahead", "15");
-  a.AddOption("threads", "0");
-  a.AddFlag("quiet");
+  a.AddOptions("map out fov=90 step=1 max-turn=3 look-ahead=15 threads=0");
+  a.AddFlags("quiet");
 }
 
 // Reads the options and the map folder (no output yet), runs the fly-through filter.
@@ -463,9 +454,7 @@ Arguments CoverageArguments()
 {
   Arguments a;
   AddFlyThroughOptions(a);
-  a.AddOption("min-patch", "10");
-  a.AddOption("view-distance", "60");
-  a.AddOption("image-size", "2048");
+  a.AddOptions("min-patch=10 view-distance=60 image-size=2048");
   return a;
 }
 

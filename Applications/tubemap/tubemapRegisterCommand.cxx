@@ -733,12 +733,8 @@ std::string RegisterCommandHelp()
 Arguments RegisterArguments()
 {
   Arguments a;
-  a.AddOption("supine");
-  a.AddOption("prone");
-  a.AddOption("out");
-  a.AddOption("points");
-  a.AddOption("threads", "0");
-  a.AddFlag("quiet");
+  a.AddOptions("supine prone out points threads=0");
+  a.AddFlags("quiet");
   return a;
 }
 

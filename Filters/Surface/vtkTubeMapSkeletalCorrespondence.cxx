@@ -22,8 +22,7 @@ void vtkTubeMapSkeletalCorrespondence::Execute(
   using namespace tubemap::vtkbridge;
   vtkPolyData* out = outputs[0];
   vtkPolyData* disk = vtkPolyData::GetData(inputs[0]);
-  vtkPolyData* centerline = RequirePolyData(
-    inputs, 1, "3D centerline", "port 1 of vtkTubeMapSkeletonLayout");
+  vtkPolyData* centerline = RequireCenterline3D(inputs);
   const SlicedSurface sliced = ToSlicedSurface(disk);
   const Polyline3 c3 = ToPolyline3(centerline);
   ReportProgress(MakeProgress(this), 0.1);

@@ -27,8 +27,7 @@ void vtkTubeMapSkeletonRadius::Execute(vtkInformationVector** inputs, vtkPolyDat
   using namespace tubemap::vtkbridge;
   vtkPolyData* out = outputs[0];
   vtkPolyData* disk = vtkPolyData::GetData(inputs[0]);
-  vtkPolyData* centerline = RequirePolyData(
-    inputs, 1, "3D centerline", "port 1 of vtkTubeMapSkeletonLayout");
+  vtkPolyData* centerline = RequireCenterline3D(inputs);
   if (!HasCorrespondence(disk))
   {
     throw Error("the disk on port 0 has no skeletal correspondence; connect "

@@ -137,6 +137,11 @@ vtkPolyData* RequirePolyData(
   return data;
 }
 
+vtkPolyData* RequireCenterline3D(vtkInformationVector** inputs)
+{
+  return RequirePolyData(inputs, 1, "3D centerline", "port 1 of vtkTubeMapSkeletonLayout");
+}
+
 vtkFieldData* OwnFieldData(vtkPolyData* out, vtkPolyData* from)
 {
   vtkNew<vtkFieldData> fd;

@@ -34,6 +34,8 @@ vtkSmartPointer<vtkPolyData> FromSlicedSurface(const SlicedSurface& sliced);
 // there.
 vtkPolyData* RequirePolyData(vtkInformationVector** inputs, int port, const std::string& what,
   const std::string& hint = "");
+// The 3D centerline on input port 1 of the steps that take one beside the disk.
+vtkPolyData* RequireCenterline3D(vtkInformationVector** inputs);
 
 // Gives `out` (a shallow copy of an input) field data of its own, a deep copy of `from`'s, and
 // returns it: a step's figures must not land in the upstream data's field data.

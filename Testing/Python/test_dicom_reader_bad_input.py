@@ -7,13 +7,10 @@ import subprocess
 import tempfile
 
 import tubemap
-from tubemap_testing import ErrorCapture, check
+from tubemap_testing import ErrorCapture, check, phantom_source
 
 errors = ErrorCapture()
-src = tubemap.vtkTubeMapColonPhantomSource()
-src.SetVolumeSpacing(4.0)
-src.SetNoiseSigma(0.0)
-src.Update()
+src = phantom_source(VolumeSpacing=4.0, NoiseSigma=0.0)
 vol = src.GetVolume()
 
 

@@ -16,7 +16,7 @@ import numpy as np
 import vtk
 import tubemap
 from vtk.util.numpy_support import vtk_to_numpy
-from tubemap_testing import check, distances_to_polyline, imaging_chain
+from tubemap_testing import check, distances_to_polyline, imaging_chain, phantom_source
 
 SPACING = 1.5
 
@@ -53,10 +53,7 @@ try:
                             "--position", position, "--oblique", str(oblique), "--quiet"], check=True)
             dicom = os.path.join(folder, "dicom")
         else:
-            src = tubemap.vtkTubeMapColonPhantomSource()
-            src.SetVolumeSpacing(SPACING)
-            src.SetPatientPosition(position)
-            src.Update()
+            src = phantom_source(VolumeSpacing=SPACING, PatientPosition=position)
             if truth is None:
                 truth = vtk_to_numpy(src.GetCenterline().GetPoints().GetData()).astype(float)
                 true_surface = vtk.vtkPolyData()

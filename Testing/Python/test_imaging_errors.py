@@ -10,7 +10,7 @@ import numpy as np
 import vtk
 import tubemap
 from vtk.util.numpy_support import numpy_to_vtk
-from tubemap_testing import SKIP, ErrorCapture, check
+from tubemap_testing import SKIP, ErrorCapture, check, phantom_source
 
 SKIPPED_PARTS = []  # parts that could not run here: the test then exits as skipped (77)
 
@@ -126,9 +126,7 @@ surf.SetInputData(1, image(body_with_air()[:, :, :20]))
 expect_error(surf, "not on the mask's grid", "surface from a CT on another grid")
 
 # Abort: the progress observer asks to stop; the output is empty and nothing is reported as an error.
-src = tubemap.vtkTubeMapColonPhantomSource()
-src.SetVolumeSpacing(3.0)
-src.Update()
+src = phantom_source(VolumeSpacing=3.0)
 for make in (tubemap.vtkTubeMapLumenSegmentation, tubemap.vtkTubeMapCenterlineExtraction,
              tubemap.vtkTubeMapLumenSurface):
     f = make()

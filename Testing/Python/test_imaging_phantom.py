@@ -9,16 +9,13 @@ import numpy as np
 import vtk
 import tubemap
 from vtk.util.numpy_support import vtk_to_numpy
-from tubemap_testing import check, distances_to_polyline, imaging_chain
+from tubemap_testing import check, distances_to_polyline, imaging_chain, phantom_source
 
 SPACING = 1.5
 
 
 def phantom(noise):
-    src = tubemap.vtkTubeMapColonPhantomSource()
-    src.SetVolumeSpacing(SPACING)
-    src.SetNoiseSigma(noise)
-    src.Update()
+    src = phantom_source(VolumeSpacing=SPACING, NoiseSigma=noise)
     return src
 
 

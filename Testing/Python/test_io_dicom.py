@@ -15,7 +15,7 @@ import numpy as np
 import tubemap
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
-from tubemap_testing import ErrorCapture, check, vtk_error_messages
+from tubemap_testing import ErrorCapture, check, vtk_error_messages, phantom_source
 
 errors = ErrorCapture()
 vtk.vtkLogger.SetStderrVerbosity(vtk.vtkLogger.VERBOSITY_OFF)
@@ -51,10 +51,7 @@ def cut(path, nbytes):
 tmp = tempfile.mkdtemp(prefix="tubemap-io-dicom-")
 try:
     # --- Uncompressed: the phantom, coarse ------------------------------------------------------
-    src = tubemap.vtkTubeMapColonPhantomSource()
-    src.SetVolumeSpacing(4.0)
-    src.SetNoiseSigma(0.0)
-    src.Update()
+    src = phantom_source(VolumeSpacing=4.0, NoiseSigma=0.0)
     good = os.path.join(tmp, "good")
     w = tubemap.vtkTubeMapDICOMSeriesWriter()
     w.SetInputData(src.GetVolume())

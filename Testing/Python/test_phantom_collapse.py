@@ -19,7 +19,7 @@ import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
 import tubemap
-from tubemap_testing import check
+from tubemap_testing import check, phantom_source
 
 AIR_BELOW = -800.0   # HU, tubemap's lumen threshold
 LARGE_MM3 = 1000.0   # a component of at least this volume counts (an air segment has > 20000)
@@ -32,12 +32,8 @@ SITES = tubemap.arraynames.CollapsedSegments
 
 
 def phantom(seed, collapses, pools=0):
-    s = tubemap.vtkTubeMapColonPhantomSource()
-    s.SetSeed(seed)
-    s.SetCollapsedSegments(collapses)
-    s.SetFluidPools(pools)
-    s.SetVolumeSpacing(SPACING)
-    s.Update()
+    s = phantom_source(Seed=seed, CollapsedSegments=collapses, FluidPools=pools,
+                       VolumeSpacing=SPACING)
     return s
 
 

@@ -9,18 +9,14 @@ import tempfile
 import numpy as np
 import tubemap
 from vtk.util.numpy_support import vtk_to_numpy
-from tubemap_testing import check
+from tubemap_testing import check, phantom_source
 
 tmp = tempfile.mkdtemp(prefix="tubemap-dicom-")
 try:
     for position, oblique in (("HFS", 0.0), ("FFS", 0.0), ("HFP", 0.0), ("HFS", 20.0)):
-        src = tubemap.vtkTubeMapColonPhantomSource()
-        src.SetSeed(5)
-        src.SetVolumeSpacing(2.5)  # coarse: the test is about geometry and values
-        src.SetNoiseSigma(10.0)
-        src.SetPatientPosition(position)
-        src.SetObliqueAngle(oblique)
-        src.Update()
+        # coarse: the test is about geometry and values
+        src = phantom_source(Seed=5, VolumeSpacing=2.5, NoiseSigma=10.0, PatientPosition=position,
+                             ObliqueAngle=oblique)
         vol = src.GetVolume()
         folder = os.path.join(tmp, "%s_%g" % (position, oblique))
         w = tubemap.vtkTubeMapDICOMSeriesWriter()

@@ -32,7 +32,7 @@ import numpy as np
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 import tubemap
-from tubemap_testing import check, real_colon
+from tubemap_testing import check, real_colon, phantom_source
 
 viewer = os.path.join(os.environ["TUBEMAP_BIN"], "TubeMapViewer")
 check(os.path.exists(viewer), "the viewer is built (%s)" % viewer)
@@ -62,13 +62,8 @@ def dist(a, b):
 
 def phantom_ct():
     """The viewer's phantom CT, made again here (the same source and options)."""
-    src = tubemap.vtkTubeMapColonPhantomSource()
-    src.SetSeed(1)
-    src.SetRingSpacing(4.0)
-    src.SetVerticesPerRing(32)
-    src.SetVolumeSpacing(1.5)
-    src.SetGenerateVolume(True)
-    src.Update()
+    src = phantom_source(Seed=1, RingSpacing=4.0, VerticesPerRing=32, VolumeSpacing=1.5,
+                         GenerateVolume=True)
     return src.GetOutputDataObject(3)
 
 

@@ -13,7 +13,7 @@ import sys
 import vtk
 import tubemap
 
-from tubemap_testing import ErrorCapture, check
+from tubemap_testing import ErrorCapture, check, phantom_source
 
 sys.path.insert(0, os.path.join(os.environ["TUBEMAP_SOURCE_DIR"], "Examples", "Python"))
 import step_by_step  # noqa: E402
@@ -36,10 +36,7 @@ def refuses(alg, phrase, what, ports=(0,)):
 
 
 def phantom(seed):
-    p = tubemap.vtkTubeMapColonPhantomSource()
-    p.SetSeed(seed)
-    p.SetGenerateVolume(False)
-    p.Update()
+    p = phantom_source(Seed=seed, GenerateVolume=False)
     return p
 
 

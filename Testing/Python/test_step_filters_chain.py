@@ -18,7 +18,7 @@ import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 import tubemap
 
-from tubemap_testing import SKIP, check, polyline_data
+from tubemap_testing import SKIP, check, polyline_data, phantom_source
 
 sys.path.insert(0, os.path.join(os.environ["TUBEMAP_SOURCE_DIR"], "Examples", "Python"))
 import step_by_step  # noqa: E402
@@ -115,9 +115,7 @@ def compare(name, mesh_port, centerline_port, other_ports=True):
     return chain
 
 
-phantom = tubemap.vtkTubeMapColonPhantomSource()
-phantom.SetGenerateVolume(False)
-phantom.Update()
+phantom = phantom_source(GenerateVolume=False)
 first = compare("phantom", phantom.GetOutputPort(phantom.SurfacePort), phantom.GetOutputPort(phantom.CenterlinePort))
 
 # The defect step sees a broken map: one interior vertex of the map thrown across it flips its

@@ -23,7 +23,7 @@ import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 import tubemap
 
-from tubemap_testing import check
+from tubemap_testing import check, phantom_source
 
 sys.path.insert(0, os.path.join(os.environ["TUBEMAP_SOURCE_DIR"], "Examples", "Python"))
 import step_by_step  # noqa: E402
@@ -103,9 +103,7 @@ def run(name, mesh_port, centerline_port, target_ratio=None):
         check(counts[step] == 3, "%s: the target angle change re-runs %s (%d runs)" % (name, step, counts[step]))
 
 
-phantom = tubemap.vtkTubeMapColonPhantomSource()
-phantom.SetGenerateVolume(False)
-phantom.Update()
+phantom = phantom_source(GenerateVolume=False)
 run("phantom", phantom.GetOutputPort(phantom.SurfacePort), phantom.GetOutputPort(phantom.CenterlinePort))
 
 colon = os.path.join(os.environ.get("TUBEMAP_DATA_DIR", ""), "gca-colon")

@@ -22,7 +22,7 @@ import vtk
 from vtk.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray, vtk_to_numpy
 import tubemap
 
-from tubemap_testing import ErrorCapture, check
+from tubemap_testing import ErrorCapture, check, phantom_source
 
 errors = ErrorCapture()
 
@@ -87,9 +87,7 @@ def update(alg, what):
     return alg.GetOutputDataObject(0)
 
 
-phantom = tubemap.vtkTubeMapColonPhantomSource()
-phantom.SetGenerateVolume(False)
-phantom.Update()
+phantom = phantom_source(GenerateVolume=False)
 surface = phantom.GetOutput(phantom.SurfacePort)
 P, T = pts(surface), tris(surface)
 

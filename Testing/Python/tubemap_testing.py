@@ -62,6 +62,17 @@ def run_case(name, fn, fail_tag="FAIL"):
     return True
 
 
+def phantom_source(**settings):
+    """An updated vtkTubeMapColonPhantomSource, Set<Name>(value) called for each setting
+    (phantom_source(Seed=2, GenerateVolume=False))."""
+    import tubemap
+    source = tubemap.vtkTubeMapColonPhantomSource()
+    for name, value in settings.items():
+        getattr(source, "Set" + name)(value)
+    source.Update()
+    return source
+
+
 def distances_to_polyline(points, line):
     """Distance from each point (n x 3) to the polyline `line` (segments between consecutive
     points), in blocks of 256 points to bound the memory."""

@@ -132,10 +132,9 @@ std::vector<float> DistanceToBackground(const std::uint8_t* mask, const std::arr
   const Index blocks = (nx + B - 1) / B;
   for (int axis = 1; axis <= 2; ++axis)
   {
-    const Index len = axis == 1 ? ny : nz;
-    const Index stride = axis == 1 ? nx : nx * ny;
-    const Index others = axis == 1 ? nz : ny;
-    const Index otherStride = axis == 1 ? nx * ny : nx;
+    const ImagingLinePass pass = LinePassAlong(axis, nx, ny, nz);
+    const Index len = pass.Length, stride = pass.Stride, others = pass.Lines,
+                otherStride = pass.LineStride;
     const double w = spacing[axis] * spacing[axis];
     ImagingParallelFor(
       others * blocks,

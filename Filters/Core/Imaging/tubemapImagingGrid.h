@@ -62,6 +62,18 @@ int ImagingThreadCount();
 void ImagingParallelFor(
   Index count, const std::function<void(Index, Index)>& body, int threads = 0);
 
+// The lines of an nx x ny x nz voxel block along axis 1 (j) or 2 (k), as the separable passes
+// (distance transform, mask smoothing) walk them: Length voxels Stride apart, Lines of them
+// LineStride apart (the other axis; the i axis is split into column blocks by the caller).
+struct ImagingLinePass
+{
+  Index Length, Stride, Lines, LineStride;
+};
+inline ImagingLinePass LinePassAlong(int axis, Index nx, Index ny, Index nz)
+{
+  return axis == 1 ? ImagingLinePass{ ny, nx, nz, nx * ny } : ImagingLinePass{ nz, nx * ny, ny, nx };
+}
+
 // A mask on grid `from` sampled onto grid `to` (nearest voxel, in world coordinates; outside
 // `from`: 0), so that a label given on another grid than the CT (TotalSegmentator's 3 mm grid
 // beside a finer CT) can be used. Returns the mask itself when the grids are the same.

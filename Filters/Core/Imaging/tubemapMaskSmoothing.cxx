@@ -123,10 +123,9 @@ void SmoothMask(const std::uint8_t* mask, const std::array<Index, 3>& dims,
   const Index blocks = (bx + B - 1) / B;
   for (int axis = 1; axis <= 2; ++axis)
   {
-    const Index len = axis == 1 ? by : bz;
-    const Index stride = axis == 1 ? bx : bx * by;
-    const Index others = axis == 1 ? bz : by;
-    const Index otherStride = axis == 1 ? bx * by : bx;
+    const ImagingLinePass pass = LinePassAlong(axis, bx, by, bz);
+    const Index len = pass.Length, stride = pass.Stride, others = pass.Lines,
+                otherStride = pass.LineStride;
     const float insideIn = axis == 1 ? inside1 : inside2;
     const float insideOut = axis == 1 ? inside2 : inside3;
     ImagingParallelFor(

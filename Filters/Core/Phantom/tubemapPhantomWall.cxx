@@ -33,8 +33,13 @@ double WrapAngle(double a)
 }
 
 // The fold or polyp index a look-up table holds for arc length s (-1: none), s clamped to it.
+// -1 where no entry covers s (every bucket is -1 when the list is empty).
 int BucketEntry(const std::vector<int>& bucket, double s)
 {
+  if (bucket.empty())
+  {
+    return -1;
+  }
   const long b = std::min(static_cast<long>(bucket.size()) - 1,
     std::max(0L, static_cast<long>(std::floor(s / kBucket))));
   return bucket[b];
@@ -139,12 +144,7 @@ PhantomWall::PhantomWall(const PhantomCenterline& centerline, const PhantomParam
   {
     const double rp = centerline.RadiusAt(p.ArcLength);
     this->PolypWallRadius.push_back(rp);
-    const PhantomFrame f = centerline.FrameAt(p.ArcLength);
-    const Vec3 u = std::cos(p.Angle) * f.Normal + std::sin(p.Angle) * f.Binormal;
-    const double wall = this->RadiusWithoutPolyps(p.ArcLength, p.Angle);
-    p.Base = f.Origin + wall * u;
-    p.Apex = f.Origin + (wall - p.Height) * u;
-    p.Center = f.Origin + (wall - 0.5 * p.Height) * u;
+    this->PlacePolyp(p, centerline);
   }
   for (std::size_t k = 0; k < this->PolypList.size(); ++k)
   {
@@ -154,14 +154,20 @@ PhantomWall::PhantomWall(const PhantomCenterline& centerline, const PhantomParam
   }
 }
 
+void PhantomWall::PlacePolyp(Polyp& p, const PhantomCenterline& centerline) const
+{
+  const PhantomFrame f = centerline.FrameAt(p.ArcLength);
+  const Vec3 u = std::cos(p.Angle) * f.Normal + std::sin(p.Angle) * f.Binormal;
+  const double wall = this->RadiusWithoutPolyps(p.ArcLength, p.Angle);
+  p.Base = f.Origin + wall * u;
+  p.Apex = f.Origin + (wall - p.Height) * u;
+  p.Center = f.Origin + (wall - 0.5 * p.Height) * u;
+}
+
 double PhantomWall::FoldTerm(double s, double c, double sn, double* dfds, double* dfdtheta) const
 {
   *dfds = 0.0;
   *dfdtheta = 0.0;
-  if (this->FoldList.empty())
-  {
-    return 0.0;
-  }
   const int k = BucketEntry(this->FoldBucket, s);
   if (k < 0)
   {
@@ -222,10 +228,6 @@ double PhantomWall::PolypTerm(
   *dhds = 0.0;
   *dhdtheta = 0.0;
   *id = -1;
-  if (this->PolypList.empty())
-  {
-    return 0.0;
-  }
   const int k = BucketEntry(this->PolypBucket, s);
   if (k < 0)
   {
@@ -272,12 +274,7 @@ PhantomWall::PhantomWall(
     Polyp p = q;
     p.ArcLength = map.ToProne(q.ArcLength);
     p.Angle = std::fmod(q.Angle + map.Twist(q.ArcLength) + 4.0 * Pi, 2.0 * Pi);
-    const PhantomFrame f = centerline.FrameAt(p.ArcLength);
-    const Vec3 u = std::cos(p.Angle) * f.Normal + std::sin(p.Angle) * f.Binormal;
-    const double wall = this->RadiusWithoutPolyps(p.ArcLength, p.Angle);
-    p.Base = f.Origin + wall * u;
-    p.Apex = f.Origin + (wall - p.Height) * u;
-    p.Center = f.Origin + (wall - 0.5 * p.Height) * u;
+    this->PlacePolyp(p, centerline);
     this->PolypList.push_back(p);
   }
 }

@@ -96,6 +96,8 @@ public:
   const std::vector<Polyp>& Polyps() const { return this->PolypList; }
 
 private:
+  // Sets p's Base, Apex and Center on the wall at its (ArcLength, Angle).
+  void PlacePolyp(Polyp& p, const PhantomCenterline& centerline) const;
   double FoldTerm(double s, double c, double sn, double* dfds, double* dfdtheta) const;
   // The polyp dome's height h(s, theta) (0 outside every dome) and its partial derivatives;
   // id receives the polyp or -1.

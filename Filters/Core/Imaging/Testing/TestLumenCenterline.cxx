@@ -79,19 +79,28 @@ void ExpectUniformSpacing(const LumenCenterline& c)
   EXPECT_NEAR(first, 1.0, 0.5 / static_cast<double>(c.Points.size() - 1) + 1e-3);
 }
 
+// The centerline of the scene's tube on g, checked against the tube's axis: mean and largest
+// distance and the median radius error (mm) below the bounds, over more than 100 points.
+LumenCenterline ExpectFollowsAxis(
+  const ImagingGrid& g, const Scene& scene, double mean, double max, double radiusError)
+{
+  const std::vector<std::uint8_t> mask = TubeMask(g, scene);
+  const LumenCenterline c = ExtractLumenCenterline(mask.data(), g);
+  const Accuracy a = Measure(c, scene, scene.TubeRadius);
+  EXPECT_LT(a.Mean, mean) << c.Summary();
+  EXPECT_LT(a.Max, max) << c.Summary();
+  EXPECT_LT(a.RadiusMedianError, radiusError);
+  EXPECT_GT(a.Used, 100);
+  return c;
+}
+
 }
 
 TEST(LumenCenterline, FollowsTheAxisOfABentTube)
 {
   Scene scene;
   const ImagingGrid g = testscene::AxisGrid(0.8, Vec3(10.0, 20.0, -8.0), Vec3(90.0, 60.0, 62.0));
-  const std::vector<std::uint8_t> mask = TubeMask(g, scene);
-  const LumenCenterline c = ExtractLumenCenterline(mask.data(), g);
-  const Accuracy a = Measure(c, scene, scene.TubeRadius);
-  EXPECT_LT(a.Mean, 0.4) << c.Summary();
-  EXPECT_LT(a.Max, 1.2) << c.Summary();
-  EXPECT_LT(a.RadiusMedianError, 0.25);
-  EXPECT_GT(a.Used, 100);
+  const LumenCenterline c = ExpectFollowsAxis(g, scene, 0.4, 1.2, 0.25);
   // Tip to tip: the axis plus the two hemispherical caps.
   EXPECT_NEAR(c.Length, scene.AxisLength() + 2.0 * scene.TubeRadius, 0.03 * scene.AxisLength());
   ExpectUniformSpacing(c);
@@ -117,12 +126,7 @@ TEST(LumenCenterline, OrientedAnisotropicGridGivesTheSameWorldCurve)
   }
   const Vec3 centre(50.0, 40.0, 26.0);
   g.Origin = centre - g.Direction * Vec3::Constant(half);
-  const std::vector<std::uint8_t> mask = TubeMask(g, scene);
-  const LumenCenterline c = ExtractLumenCenterline(mask.data(), g);
-  const Accuracy a = Measure(c, scene, scene.TubeRadius);
-  EXPECT_LT(a.Mean, 0.5) << c.Summary();
-  EXPECT_LT(a.Max, 1.5) << c.Summary();
-  EXPECT_LT(a.RadiusMedianError, 0.5);
+  const LumenCenterline c = ExpectFollowsAxis(g, scene, 0.5, 1.5, 0.5);
   ExpectUniformSpacing(c);
 }
 

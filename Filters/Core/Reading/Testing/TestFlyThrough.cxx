@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 
 using namespace tubemap;
@@ -167,20 +168,20 @@ TEST(FlyThrough, BadInputIsNamed)
   fails(Polyline3{ Vec3(0, 0, 0) }, o, "at least 2");
   fails(Polyline3{ Vec3(0, 0, 0), Vec3(0, 0, std::nan("")) }, o, "not finite");
   fails(Polyline3{ Vec3(0, 0, 0), Vec3(0, 0, 0.5) }, o, "shorter than the step");
-  o.FieldOfViewDegrees = 180;
-  fails(c, o, "field of view");
-  o = {};
-  o.FieldOfViewDegrees = 0;
-  fails(c, o, "field of view");
-  o = {};
-  o.StepMM = 0;
-  fails(c, o, "step");
-  o = {};
-  o.MaxTurnDegreesPerMM = 0;
-  fails(c, o, "maximum turn");
-  o = {};
-  o.UpHint = Vec3::Zero();
-  fails(c, o, "up hint");
+  // One bad option at a time, each from the defaults.
+  const std::vector<std::pair<std::function<void(FlyThroughOptions&)>, const char*>> badOptions = {
+    { [](FlyThroughOptions& b) { b.FieldOfViewDegrees = 180; }, "field of view" },
+    { [](FlyThroughOptions& b) { b.FieldOfViewDegrees = 0; }, "field of view" },
+    { [](FlyThroughOptions& b) { b.StepMM = 0; }, "step" },
+    { [](FlyThroughOptions& b) { b.MaxTurnDegreesPerMM = 0; }, "maximum turn" },
+    { [](FlyThroughOptions& b) { b.UpHint = Vec3::Zero(); }, "up hint" },
+  };
+  for (const auto& bad : badOptions)
+  {
+    FlyThroughOptions b;
+    bad.first(b);
+    fails(c, b, bad.second);
+  }
   // A centerline lying on the wall (along a line of ring vertices): no camera is 1 mm away.
   const TriMesh wall = readingtest::Tube(0, 100, 100, 64, [](double) { return 10.0; });
   const std::string m = testsupport::ErrorMessage(

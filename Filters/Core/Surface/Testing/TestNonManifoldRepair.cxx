@@ -13,7 +13,9 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <map>
 #include <set>
+#include <sstream>
 #include <string>
 
 using namespace tubemap;
@@ -21,6 +23,27 @@ using namespace tubemap::surface_test;
 
 namespace
 {
+// Checks the repair's counters named in `expected`, "Name=value" separated by spaces (the
+// member names of NonManifoldRepair), e.g. "NonManifoldEdges=1 FinsRemoved=1".
+void ExpectCounts(const NonManifoldRepair& r, const std::string& expected)
+{
+  const std::map<std::string, Index> counts = { { "NonManifoldEdges", r.NonManifoldEdges },
+    { "NonManifoldVertices", r.NonManifoldVertices },
+    { "LoneNonManifoldVertices", r.LoneNonManifoldVertices }, { "FinsRemoved", r.FinsRemoved },
+    { "FinTrianglesRemoved", r.FinTrianglesRemoved }, { "EdgesSplit", r.EdgesSplit },
+    { "VerticesSplit", r.VerticesSplit }, { "VerticesAdded", r.VerticesAdded },
+    { "PointsRemoved", r.PointsRemoved } };
+  std::istringstream in(expected);
+  std::string item;
+  while (in >> item)
+  {
+    const std::size_t eq = item.find('=');
+    const auto it = counts.find(item.substr(0, eq));
+    ASSERT_TRUE(eq != std::string::npos && it != counts.end()) << "bad expectation " << item;
+    EXPECT_EQ(it->second, std::stoll(item.substr(eq + 1))) << it->first;
+  }
+}
+
 // The repaired mesh is closed, edge- and vertex-manifold, consistently and outward oriented,
 // with `components` components of total genus `genus`, and nothing for validation to clean.
 void ExpectClosedManifold(const TriMesh& m, Index components, Index genus)
@@ -163,14 +186,9 @@ TEST(NonManifoldRepair, FinTriangleIsRemoved)
 
   const NonManifoldRepair r = RepairNonManifold(m);
   EXPECT_TRUE(r.Changed);
-  EXPECT_EQ(r.NonManifoldEdges, 1);
   EXPECT_EQ(r.NonManifoldVertices, before.NonManifoldVertices);
-  EXPECT_EQ(r.LoneNonManifoldVertices, 0);
-  EXPECT_EQ(r.FinsRemoved, 1);
-  EXPECT_EQ(r.FinTrianglesRemoved, 1);
-  EXPECT_EQ(r.PointsRemoved, 1);
-  EXPECT_EQ(r.EdgesSplit, 0);
-  EXPECT_EQ(r.VerticesSplit, 0);
+  ExpectCounts(r, "NonManifoldEdges=1 LoneNonManifoldVertices=0 FinsRemoved=1 "
+                  "FinTrianglesRemoved=1 PointsRemoved=1 EdgesSplit=0 VerticesSplit=0");
   ExpectClosedManifold(r.Mesh, 1, 0);
   // Exactly the box again (its points are first, so ids are kept).
   ASSERT_EQ(r.Mesh.Points.size(), box.Points.size());
@@ -206,11 +224,8 @@ TEST(NonManifoldRepair, FlapOfTwoTrianglesAndFinToAnExistingVertexAreRemoved)
   const NonManifoldRepair r = RepairNonManifold(m);
   EXPECT_EQ(r.NonManifoldEdges, 2);
   EXPECT_GE(r.NonManifoldVertices, 5); // the ends of both edges and the apex
-  EXPECT_EQ(r.LoneNonManifoldVertices, 1);
-  EXPECT_EQ(r.FinsRemoved, 2);
-  EXPECT_EQ(r.FinTrianglesRemoved, 3);
-  EXPECT_EQ(r.PointsRemoved, 2);
-  EXPECT_EQ(r.VerticesSplit, 0);
+  ExpectCounts(r, "LoneNonManifoldVertices=1 FinsRemoved=2 "
+    "FinTrianglesRemoved=3 PointsRemoved=2 VerticesSplit=0");
   ExpectClosedManifold(r.Mesh, 1, 0);
   EXPECT_EQ(FaceSet(r.Mesh), FaceSet(box));
 }
@@ -240,13 +255,8 @@ TEST(NonManifoldRepair, TwoTubesTouchingAlongAnEdgeAreSplitApart)
     EXPECT_EQ(before.NonManifoldVertices, 4);
     const NonManifoldRepair r = RepairNonManifold(*m);
     EXPECT_TRUE(r.Changed);
-    EXPECT_EQ(r.NonManifoldEdges, 3);
-    EXPECT_EQ(r.NonManifoldVertices, 4);
-    EXPECT_EQ(r.LoneNonManifoldVertices, 0);
-    EXPECT_EQ(r.FinTrianglesRemoved, 0);
-    EXPECT_EQ(r.EdgesSplit, 3);
-    EXPECT_EQ(r.VerticesSplit, 4);
-    EXPECT_EQ(r.VerticesAdded, 4);
+    ExpectCounts(r, "NonManifoldEdges=3 NonManifoldVertices=4 LoneNonManifoldVertices=0 "
+      "FinTrianglesRemoved=0 EdgesSplit=3 VerticesSplit=4 VerticesAdded=4");
     EXPECT_EQ(r.Mesh.Points.size(), m->Points.size() + 4);
     EXPECT_EQ(r.Mesh.Triangles.size(), m->Triangles.size());
     // Two separate closed tubes, no longer touching.
@@ -275,11 +285,8 @@ TEST(NonManifoldRepair, TubeTouchingItselfAlongAnEdgeIsOpenedNotFused)
   }
   const TriMesh m = MakeVoxelSurface(voxels, 1);
   const NonManifoldRepair r = RepairNonManifold(m);
-  EXPECT_EQ(r.NonManifoldEdges, 2);
-  EXPECT_EQ(r.NonManifoldVertices, 3);
-  EXPECT_EQ(r.EdgesSplit, 2);
-  EXPECT_EQ(r.VerticesSplit, 3);
-  EXPECT_EQ(r.VerticesAdded, 3);
+  ExpectCounts(r, "NonManifoldEdges=2 NonManifoldVertices=3 "
+    "EdgesSplit=2 VerticesSplit=3 VerticesAdded=3");
   ExpectClosedManifold(r.Mesh, 1, 0);
 }
 
@@ -291,11 +298,8 @@ TEST(NonManifoldRepair, TwoClosedSurfacesSharingAVertexAreSeparated)
   EXPECT_EQ(before.NonManifoldEdges, 0);
   EXPECT_EQ(before.NonManifoldVertices, 1);
   const NonManifoldRepair r = RepairNonManifold(m);
-  EXPECT_EQ(r.NonManifoldEdges, 0);
-  EXPECT_EQ(r.NonManifoldVertices, 1);
-  EXPECT_EQ(r.LoneNonManifoldVertices, 1);
-  EXPECT_EQ(r.VerticesSplit, 1);
-  EXPECT_EQ(r.VerticesAdded, 1);
+  ExpectCounts(r, "NonManifoldEdges=0 NonManifoldVertices=1 "
+    "LoneNonManifoldVertices=1 VerticesSplit=1 VerticesAdded=1");
   EXPECT_EQ(r.Mesh.Points.size(), m.Points.size() + 1);
   ExpectClosedManifold(r.Mesh, 2, 0);
   const auto low = [](const Vec3& c) { return c.sum() < 3.0; }; // the cube at the origin
@@ -312,10 +316,8 @@ TEST(NonManifoldRepair, BowTieVertexOfOneSurfaceIsSplit)
   EXPECT_EQ(before.NonManifoldVertices, 1);
   EXPECT_EQ(before.BoundaryEdges, 0);
   const NonManifoldRepair r = RepairNonManifold(m);
-  EXPECT_EQ(r.NonManifoldVertices, 1);
-  EXPECT_EQ(r.LoneNonManifoldVertices, 1);
-  EXPECT_EQ(r.VerticesSplit, 1);
-  EXPECT_EQ(r.VerticesAdded, 1);
+  ExpectCounts(r, "NonManifoldVertices=1 LoneNonManifoldVertices=1 "
+    "VerticesSplit=1 VerticesAdded=1");
   ExpectClosedManifold(r.Mesh, 1, 0); // the glued sphere, unglued
   // The two apexes moved apart, each into its own cone.
   const Vec3& p0 = r.Mesh.Points[0];
