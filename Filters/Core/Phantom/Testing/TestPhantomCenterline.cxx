@@ -13,6 +13,13 @@ using namespace tubemap;
 
 namespace
 {
+PhantomParameters Seeded(std::uint64_t seed)
+{
+  PhantomParameters p;
+  p.Seed = seed;
+  return p;
+}
+
 double PolylineLength(const Polyline3& p)
 {
   double l = 0.0;
@@ -86,9 +93,7 @@ TEST(PhantomCenterline, LengthRadiusAndSpacing)
 {
   for (std::uint64_t seed = 1; seed <= 40; ++seed)
   {
-    PhantomParameters p;
-    p.Seed = seed;
-    const ColonPhantom ph(p);
+    const ColonPhantom ph(Seeded(seed));
     SCOPED_TRACE("seed " + std::to_string(seed));
     EXPECT_GE(ph.Length(), 1200.0);
     EXPECT_LE(ph.Length(), 1600.0);
@@ -154,9 +159,7 @@ TEST(PhantomCenterline, AnatomyInPatientCoordinates)
 {
   for (std::uint64_t seed : { 1, 2, 5, 11 })
   {
-    PhantomParameters p;
-    p.Seed = seed;
-    const ColonPhantom ph(p);
+    const ColonPhantom ph(Seeded(seed));
     SCOPED_TRACE("seed " + std::to_string(seed));
     const auto& pts = ph.Centerline();
     ASSERT_EQ(8u, ph.Segments().size());
@@ -256,9 +259,7 @@ TEST(PhantomCenterline, CurvatureRadiusAtLeast1_2TimesTheRadius)
 {
   for (std::uint64_t seed = 1; seed <= 10; ++seed)
   {
-    PhantomParameters p;
-    p.Seed = seed;
-    const ColonPhantom ph(p);
+    const ColonPhantom ph(Seeded(seed));
     const auto& pts = ph.Centerline();
     double worst = 1e300;
     for (std::size_t i = 1; i + 1 < pts.size(); ++i)
@@ -279,13 +280,11 @@ TEST(PhantomCenterline, NonNeighbouringPartsStayApart)
   // more than 2 (R_i + R_j) apart along the curve.
   for (std::uint64_t seed = 1; seed <= 8; ++seed)
   {
-    PhantomParameters p;
-    p.Seed = seed;
-    const ColonPhantom ph(p);
+    const ColonPhantom ph(Seeded(seed));
     const auto& pts = ph.Centerline();
     const auto& r = ph.Radius();
     const auto& s = ph.CenterlineArcLength();
-    const double t = p.WallThickness;
+    const double t = PhantomParameters().WallThickness;
     double worst = 1e300;
     for (std::size_t i = 0; i < pts.size(); ++i)
     {
@@ -307,9 +306,7 @@ TEST(PhantomCenterline, SigmoidCrossesItselfInTheFrontalProjectionOnly)
 {
   for (std::uint64_t seed = 1; seed <= 10; ++seed)
   {
-    PhantomParameters p;
-    p.Seed = seed;
-    const ColonPhantom ph(p);
+    const ColonPhantom ph(Seeded(seed));
     const auto& pts = ph.Centerline();
     std::size_t i0, i1;
     SegmentRange(ph, "sigmoid", i0, i1);
@@ -329,7 +326,7 @@ TEST(PhantomCenterline, SigmoidCrossesItselfInTheFrontalProjectionOnly)
         // in y, and the walls clear each other in 3D.
         const double ri = ph.Radius()[i], rj = ph.Radius()[j];
         EXPECT_GE(std::abs(pts[i].y() - pts[j].y()), ri + rj);
-        EXPECT_GE((pts[i] - pts[j]).norm(), ri + rj + 2.0 * p.WallThickness);
+        EXPECT_GE((pts[i] - pts[j]).norm(), ri + rj + 2.0 * PhantomParameters().WallThickness);
       }
     }
     EXPECT_GE(crossings, 1) << "seed " << seed;

@@ -18,6 +18,16 @@ namespace
 {
 __extension__ typedef __int128 Int128; // exact reference determinants (GCC, Clang)
 
+// m skeleton points 2 apart along x, radius 5 + growth j at point j.
+void StraightSkeleton(Index m, double growth, Polyline2* skel, std::vector<double>* radius)
+{
+  for (Index j = 0; j < m; ++j)
+  {
+    skel->emplace_back(2.0 * static_cast<double>(j), 0.0);
+    radius->push_back(5.0 + growth * static_cast<double>(j));
+  }
+}
+
 // A loop like SliceSurface's: side 0 forward, the end hole, side 1 backward, the start hole.
 BoundaryLoopInput SyntheticLoop(
   std::mt19937_64& rng, Index m, Index pathCount, int startHole = 2, int endHole = 2)
@@ -166,14 +176,10 @@ TEST(SurfacePolygon, GridMatchesBruteForce)
 
 TEST(SurfaceBoundary, StraightSkeletonFollowsEquationFour)
 {
+  const Index m = 51;
   Polyline2 skel;
   std::vector<double> radius;
-  const Index m = 51;
-  for (Index j = 0; j < m; ++j)
-  {
-    skel.emplace_back(2.0 * j, 0.0);
-    radius.push_back(5.0 + 0.1 * j);
-  }
+  StraightSkeleton(m, 0.1, &skel, &radius);
   std::mt19937_64 rng(3);
   const BoundaryLoopInput loop = SyntheticLoop(rng, m, 30, 2, 3);
   const BoundaryPolygon b = PlaceBoundary(skel, radius, loop);
@@ -494,14 +500,10 @@ TEST(SurfaceRandom, ChainSkeletonsOfRandomTangledCurvesGiveSimpleBoundaries)
 // factor outside [1, pi] is refused.
 TEST(SurfaceBoundary, RibbonWidthFactorScalesTheHalfWidth)
 {
+  const Index m = 81;
   Polyline2 skel;
   std::vector<double> radius;
-  const Index m = 81;
-  for (Index j = 0; j < m; ++j)
-  {
-    skel.emplace_back(2.0 * j, 0.0);
-    radius.push_back(5.0 + 0.05 * j);
-  }
+  StraightSkeleton(m, 0.05, &skel, &radius);
   std::mt19937_64 rng(21);
   const BoundaryLoopInput loop = SyntheticLoop(rng, m, 40, 2, 3);
   const BoundaryPolygon paper = PlaceBoundary(skel, radius, loop);
