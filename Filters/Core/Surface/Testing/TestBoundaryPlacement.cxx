@@ -18,16 +18,6 @@ namespace
 {
 __extension__ typedef __int128 Int128; // exact reference determinants (GCC, Clang)
 
-// m skeleton points 2 apart along x, radius 5 + growth j at point j.
-void StraightSkeleton(Index m, double growth, Polyline2* skel, std::vector<double>* radius)
-{
-  for (Index j = 0; j < m; ++j)
-  {
-    skel->emplace_back(2.0 * static_cast<double>(j), 0.0);
-    radius->push_back(5.0 + growth * static_cast<double>(j));
-  }
-}
-
 // A loop like SliceSurface's: side 0 forward, the end hole, side 1 backward, the start hole.
 BoundaryLoopInput SyntheticLoop(
   std::mt19937_64& rng, Index m, Index pathCount, int startHole = 2, int endHole = 2)
@@ -67,6 +57,20 @@ BoundaryLoopInput SyntheticLoop(
     add(0.0, 0, 0);
   }
   return in;
+}
+
+// m skeleton points 2 apart along x, radius 5 + growth j at point j, and a synthetic loop of
+// pathCount cut-path vertices around it (holes of 2 and 3 vertices), seeded.
+BoundaryLoopInput StraightSkeleton(Index m, double growth, unsigned seed, Index pathCount,
+  Polyline2* skel, std::vector<double>* radius)
+{
+  for (Index j = 0; j < m; ++j)
+  {
+    skel->emplace_back(2.0 * static_cast<double>(j), 0.0);
+    radius->push_back(5.0 + growth * static_cast<double>(j));
+  }
+  std::mt19937_64 rng(seed);
+  return SyntheticLoop(rng, m, pathCount, 2, 3);
 }
 
 Polyline2 Polygon(std::initializer_list<std::pair<double, double>> pts)
@@ -179,9 +183,7 @@ TEST(SurfaceBoundary, StraightSkeletonFollowsEquationFour)
   const Index m = 51;
   Polyline2 skel;
   std::vector<double> radius;
-  StraightSkeleton(m, 0.1, &skel, &radius);
-  std::mt19937_64 rng(3);
-  const BoundaryLoopInput loop = SyntheticLoop(rng, m, 30, 2, 3);
+  const BoundaryLoopInput loop = StraightSkeleton(m, 0.1, 3, 30, &skel, &radius);
   const BoundaryPolygon b = PlaceBoundary(skel, radius, loop);
   EXPECT_EQ(b.MinShrinkFactor, 1.0);
   EXPECT_TRUE(IsSimplePolygon(b.Points));
@@ -503,9 +505,7 @@ TEST(SurfaceBoundary, RibbonWidthFactorScalesTheHalfWidth)
   const Index m = 81;
   Polyline2 skel;
   std::vector<double> radius;
-  StraightSkeleton(m, 0.05, &skel, &radius);
-  std::mt19937_64 rng(21);
-  const BoundaryLoopInput loop = SyntheticLoop(rng, m, 40, 2, 3);
+  const BoundaryLoopInput loop = StraightSkeleton(m, 0.05, 21, 40, &skel, &radius);
   const BoundaryPolygon paper = PlaceBoundary(skel, radius, loop);
   BoundaryOptions one;
   one.RibbonWidthFactor = 1.0;
