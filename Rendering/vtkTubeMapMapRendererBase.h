@@ -81,13 +81,7 @@ class TUBEMAPRENDERING_EXPORT vtkTubeMapMapRendererBase : public vtkImageAlgorit
 public:
   vtkTubeMapDeclareAbstractMacro(vtkTubeMapMapRendererBase, vtkImageAlgorithm);
 
-  enum Modes
-  {
-    Isosurface = 0,
-    DirectVolume = 1,
-    MeshShading = 2,
-    MeshCurvature = 3
-  };
+  enum Modes { Isosurface = 0, DirectVolume = 1, MeshShading = 2, MeshCurvature = 3 };
 
   /// The volume (port 1).
   void SetVolumeData(vtkImageData* volume);

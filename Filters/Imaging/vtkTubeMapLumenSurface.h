@@ -64,11 +64,7 @@ class TUBEMAPIMAGING_EXPORT vtkTubeMapLumenSurface : public vtkPolyDataAlgorithm
 public:
   vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapLumenSurface, vtkPolyDataAlgorithm);
 
-  enum IsosurfaceSources
-  {
-    Mask = 0,
-    CT = 1
-  };
+  enum IsosurfaceSources { Mask = 0, CT = 1 };
   enum DecimationMethods
   {
     TubeMapQuadric = 0, ///< topology-preserving quadric collapses (tubemapMeshDecimation.h)

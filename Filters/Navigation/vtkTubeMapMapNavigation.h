@@ -69,13 +69,7 @@ class TUBEMAPFILTERS_EXPORT vtkTubeMapMapNavigation : public vtkTubeMapGlobalFil
 public:
   vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapMapNavigation, vtkTubeMapGlobalFilter);
 
-  enum Modes
-  {
-    SurfaceToMap = 0,
-    RayToMap = 1,
-    MapToSurface = 2,
-    MapToMap = 3
-  };
+  enum Modes { SurfaceToMap = 0, RayToMap = 1, MapToSurface = 2, MapToMap = 3 };
   vtkTubeMapSetGetClampMacro(Mode, int, SurfaceToMap, MapToMap);
   void SetModeToSurfaceToMap() { this->SetMode(SurfaceToMap); }
   void SetModeToRayToMap() { this->SetMode(RayToMap); }

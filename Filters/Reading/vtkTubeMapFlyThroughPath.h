@@ -36,11 +36,7 @@ class TUBEMAPFILTERS_EXPORT vtkTubeMapFlyThroughPath : public vtkTubeMapGlobalFi
 public:
   vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapFlyThroughPath, vtkTubeMapGlobalFilter);
 
-  enum Ports
-  {
-    AntegradePort = 0,
-    RetrogradePort = 1
-  };
+  enum Ports { AntegradePort = 0, RetrogradePort = 1 };
 
   vtkTubeMapSetGetClampMacro(Step, double, 1e-3, 1e3);
   vtkTubeMapSetGetClampMacro(FieldOfView, double, 1.0, 179.0);

@@ -53,11 +53,7 @@ class TUBEMAPFILTERS_EXPORT vtkTubeMapWallCoverage : public vtkTubeMapGlobalFilt
 public:
   vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapWallCoverage, vtkTubeMapGlobalFilter);
 
-  enum Ports
-  {
-    WallPort = 0,
-    UnseenPatchesPort = 1
-  };
+  enum Ports { WallPort = 0, UnseenPatchesPort = 1 };
 
   vtkTubeMapSetGetClampMacro(ViewDistance, double, 1e-3, 1e4);
   vtkTubeMapSetGetClampMacro(MinPatchArea, double, 0.0, 1e9);

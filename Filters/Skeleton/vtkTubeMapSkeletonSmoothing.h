@@ -20,11 +20,7 @@ class TUBEMAPFILTERS_EXPORT vtkTubeMapSkeletonSmoothing : public vtkTubeMapSkele
 public:
   vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapSkeletonSmoothing, vtkTubeMapSkeletonFilter);
 
-  enum Methods
-  {
-    Laplacian = 0,
-    Taubin = 1
-  };
+  enum Methods { Laplacian = 0, Taubin = 1 };
   vtkTubeMapSetGetClampMacro(Iterations, int, 0, 100000);
   vtkTubeMapSetGetClampMacro(Factor, double, 1e-6, 1.0);
   vtkTubeMapSetGetClampMacro(Method, int, Laplacian, Taubin);

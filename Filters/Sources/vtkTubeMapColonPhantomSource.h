@@ -64,13 +64,7 @@ class TUBEMAPFILTERS_EXPORT vtkTubeMapColonPhantomSource : public vtkPolyDataAlg
 public:
   vtkTubeMapDeclareAlgorithmMacro(vtkTubeMapColonPhantomSource, vtkPolyDataAlgorithm);
 
-  enum Ports
-  {
-    SurfacePort = 0,
-    CenterlinePort = 1,
-    PolypsPort = 2,
-    VolumePort = 3
-  };
+  enum Ports { SurfacePort = 0, CenterlinePort = 1, PolypsPort = 2, VolumePort = 3 };
 
   vtkTubeMapSetGetMacro(Seed, unsigned int);
   /// Collapsed segments (0 to 5): the lumen closed in the volume (tubemapPhantomCollapse.h).
