@@ -337,6 +337,22 @@ ProgressCallback MakeProgress(vtkAlgorithm* algorithm, double from, double to)
     return algorithm->GetAbortExecute() == 0;
   };
 }
+bool UpstreamAborted(vtkAlgorithm* algorithm)
+{
+  for (int port = 0; port < algorithm->GetNumberOfInputPorts(); ++port)
+  {
+    for (int c = 0; c < algorithm->GetNumberOfInputConnections(port); ++c)
+    {
+      vtkAlgorithm* upstream = algorithm->GetInputAlgorithm(port, c);
+      if (upstream && upstream->GetAbortExecute())
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 int FillOptionalInputPort(vtkInformation* info, const char* dataType)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), dataType);

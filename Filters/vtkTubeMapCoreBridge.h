@@ -97,6 +97,11 @@ int EnsureThreadedBackend();
 // (so the core throws tubemap::Aborted) once the user asked the algorithm to abort.
 ProgressCallback MakeProgress(vtkAlgorithm* algorithm, double from = 0.0, double to = 1.0);
 
+// True when an algorithm feeding one of `algorithm`'s inputs has AbortExecute set: the user
+// aborted it, its output is empty or partial, and a step downstream should stop quietly (an
+// error about its empty input would blame the data for the user's abort).
+bool UpstreamAborted(vtkAlgorithm* algorithm);
+
 // The error forwarding of every TubeMap RequestData, written once: runs `body`. When the user
 // aborted (tubemap::Aborted) the outputs are emptied and the request still succeeds (1); any
 // other exception empties them and is reported as `algorithm`'s VTK error, `prefix` followed by

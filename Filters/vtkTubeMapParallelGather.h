@@ -23,7 +23,8 @@
 // abort, Modified() on every rank (as a property change in ParaView does) re-runs the filter,
 // and its result is bit-identical to an un-aborted run. The executive still reports progress 1
 // after an aborted run (VTK's behaviour, not ours); a filter downstream of an aborted one gets
-// its empty output (the map renderers then report "the flattened mesh is empty", serially too).
+// its empty output (the map renderers then stop without an error and set their own
+// AbortExecute: vtkbridge::UpstreamAborted).
 // Testing/ParaView/mpi_abort_worker.py checks this under mpiexec -n 2 and -n 3.
 //
 // Not handled: an upstream that gives every rank the whole mesh while asked for pieces (no such

@@ -218,6 +218,13 @@ int vtkTubeMapMapRendererBase::RequestData(
   output->Initialize();
   this->NumberOfMapPixels = this->NumberOfFallbackPixels = this->NumberOfLowOpacityPixels = 0;
   this->LastRenderSeconds = 0.0;
+  if (tubemap::vtkbridge::UpstreamAborted(this))
+  {
+    // The map (or another input) was aborted: stop as it did, without an error, and pass the
+    // abort on downstream. Only the computing rank is here, after the collectives.
+    this->SetAbortExecute(1);
+    return 1;
+  }
   vtkPolyData* mesh = vtkPolyData::GetData(inputVector[0]);
   vtkImageData* volumeData =
     inputVector[1]->GetNumberOfInformationObjects() > 0 ? vtkImageData::GetData(inputVector[1]) : nullptr;

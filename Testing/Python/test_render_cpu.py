@@ -149,6 +149,25 @@ check(r.GetOutput().GetNumberOfPoints() == 0, "abort: empty output")
 # 6. Bad input gives a clear error.
 errors = ErrorCapture()
 
+# 5b. A renderer downstream of an aborted map stops without an error ("the flattened mesh is
+# empty" would blame the input for the user's abort) and passes the abort on.
+phantom = tubemap.vtkTubeMapColonPhantomSource()
+phantom.SetRingSpacing(6.0)
+phantom.SetVerticesPerRing(24)
+phantom.SetGenerateVolume(False)
+cpm = tubemap.vtkTubeMapContextPreservingMap()
+cpm.SetInputConnection(0, phantom.GetOutputPort(0))
+cpm.SetInputConnection(1, phantom.GetOutputPort(1))
+cpm.AddObserver("ProgressEvent", lambda o, e: o.SetAbortExecute(1) if o.GetProgress() > 0.05 else None)
+r = tubemap.vtkTubeMapMapRayCaster()
+r.SetInputConnection(0, cpm.GetOutputPort(0))
+r.SetVolumeConnection(plain.GetOutputPort(1))
+errors.clear()
+r.Update()
+check(cpm.GetOutput().GetNumberOfPoints() == 0 and r.GetOutput().GetNumberOfPoints() == 0
+      and errors.text() == "" and r.GetAbortExecute() == 1,
+      "after the map's abort the renderer stops quietly: %r" % errors.text()[-120:])
+
 
 def fails(r, text, what):
     errors.clear()
