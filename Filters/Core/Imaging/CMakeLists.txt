@@ -2,7 +2,7 @@
 # centerline), VTK-free and ITK-free; the VTK filters over it are in Filters/Imaging.
 tubemap_core_sources(tubemapImagingGrid tubemapVoxelRuns tubemapLumenMask tubemapDistanceTransform
   tubemapLumenCenterline tubemapMeshDecimation tubemapMaskSmoothing tubemapHugePages
-  tubemapColonSegments)
+  tubemapColonSegments tubemapColonCourse)
 
 # Named imaging.<Suite>.<Name> (not core.) so that `ctest -R imaging` runs the whole imaging chain.
 tubemap_core_test(tubemapImagingTests PREFIX "imaging." SOURCES
@@ -13,4 +13,5 @@ tubemap_core_test(tubemapImagingTests PREFIX "imaging." SOURCES
   Testing/TestMeshDecimation.cxx
   Testing/TestMaskSmoothing.cxx
   Testing/TestHugePages.cxx
-  Testing/TestColonSegments.cxx)
+  Testing/TestColonSegments.cxx
+  Testing/TestColonCourse.cxx)

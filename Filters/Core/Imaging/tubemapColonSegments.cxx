@@ -193,6 +193,135 @@ std::pair<double, double> MainStretch(std::vector<float>& v, double maxJump)
 }
 }
 
+void PlaceColonSegments(const VoxelRuns& air, const RunComponents& comps,
+  const std::vector<Index>& segmentOf, const ImagingGrid& grid, double maxArcJump, double minGap,
+  ColonSegments& out, const ProgressCallback& progress)
+{
+  const std::array<Index, 3>& dims = grid.Dimensions;
+  const Polyline3& cl = out.Centerline.Points;
+  const std::vector<double>& arc = out.Centerline.ArcLength;
+  // 3. Arc lengths of the segments' voxels: samples about every 1.5 mm along each axis are
+  // enough for the quantiles, and keep the nearest-point queries to a few per cubic
+  // centimetre on fine CTs.
+  int stride[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    stride[a] = std::max(1, static_cast<int>(std::floor(1.5 / grid.Spacing[a])));
+  }
+  const PointGrid nearest(cl);
+  std::vector<std::vector<float>> arcs(out.Segments.size());
+  std::vector<std::vector<Vec3, Eigen::aligned_allocator<Vec3>>> where(out.Segments.size());
+  // A seed must stay in its component whatever the segmentation's later steps do at the edges:
+  // prefer voxels off the grid's faces whose 6 neighbours are colon air too.
+  std::vector<std::vector<char>> interior(out.Segments.size());
+  auto isAir = [&](Index i, Index j, Index k) { return air.Find(i, j, k) >= 0; };
+  auto isInterior = [&](Index i, Index j, Index k) {
+    if (i <= 0 || j <= 0 || k <= 0 || i >= dims[0] - 1 || j >= dims[1] - 1 || k >= dims[2] - 1)
+    {
+      return false;
+    }
+    return isAir(i - 1, j, k) && isAir(i + 1, j, k) && isAir(i, j - 1, k) && isAir(i, j + 1, k) &&
+      isAir(i, j, k - 1) && isAir(i, j, k + 1);
+  };
+  const Index ny = dims[1];
+  for (Index line = 0; line < air.Lines(); ++line)
+  {
+    const Index j = line % ny, k = line / ny;
+    if (j % stride[1] != 0 || k % stride[2] != 0)
+    {
+      continue;
+    }
+    for (Index r = air.LineStart[line]; r < air.LineStart[line + 1]; ++r)
+    {
+      const Index s = segmentOf[comps.RunComponent[static_cast<std::size_t>(r)]];
+      if (s < 0)
+      {
+        continue;
+      }
+      for (Index i = air.Begin[r]; i < air.End[r]; ++i)
+      {
+        if (i % stride[0] != 0 && i != air.Begin[r])
+        {
+          continue;
+        }
+        const Vec3 p = grid.Point(i, j, k);
+        arcs[s].push_back(static_cast<float>(arc[nearest.Nearest(p)]));
+        where[s].push_back(p);
+        interior[s].push_back(isInterior(i, j, k) ? 1 : 0);
+      }
+    }
+    if ((line & 1023) == 0)
+    {
+      ReportProgress(progress, 0.85 * static_cast<double>(line) / air.Lines());
+    }
+  }
+  for (std::size_t s = 0; s < out.Segments.size(); ++s)
+  {
+    ColonSegment& seg = out.Segments[s];
+    if (arcs[s].empty())
+    {
+      // Every voxel between the sampled lines (a thin pocket): its first voxel stands for it.
+      for (Index line = 0; line < air.Lines() && arcs[s].empty(); ++line)
+      {
+        for (Index r = air.LineStart[line]; r < air.LineStart[line + 1]; ++r)
+        {
+          if (segmentOf[comps.RunComponent[static_cast<std::size_t>(r)]] == static_cast<Index>(s))
+          {
+            const Vec3 p = grid.Point(air.Begin[r], line % ny, line / ny);
+            arcs[s].push_back(static_cast<float>(arc[nearest.Nearest(p)]));
+            where[s].push_back(p);
+            interior[s].push_back(0);
+            break;
+          }
+        }
+      }
+    }
+    std::vector<float> sorted = arcs[s];
+    const std::pair<double, double> stretch = MainStretch(sorted, maxArcJump);
+    seg.StartArc = stretch.first;
+    seg.EndArc = stretch.second;
+    const double middle = 0.5 * (seg.StartArc + seg.EndArc);
+    std::size_t best = 0;
+    for (std::size_t q = 1; q < arcs[s].size(); ++q)
+    {
+      const bool better = interior[s][q] != interior[s][best]
+        ? interior[s][q] > interior[s][best]
+        : std::abs(arcs[s][q] - middle) < std::abs(arcs[s][best] - middle);
+      if (better)
+      {
+        best = q;
+      }
+    }
+    seg.SeedPoint = where[s][best];
+  }
+  std::stable_sort(out.Segments.begin(), out.Segments.end(),
+    [](const ColonSegment& a, const ColonSegment& b) {
+      return a.StartArc + a.EndArc < b.StartArc + b.EndArc;
+    });
+
+  // 4. Gaps: the uncovered parts of [0, L].
+  std::vector<std::pair<double, double>> iv;
+  for (const ColonSegment& s : out.Segments)
+  {
+    iv.emplace_back(s.StartArc, s.EndArc);
+  }
+  std::sort(iv.begin(), iv.end());
+  double reach = 0.0;
+  for (const auto& p : iv)
+  {
+    if (p.first - reach >= minGap)
+    {
+      out.Gaps.push_back({ reach, p.first });
+    }
+    reach = std::max(reach, p.second);
+  }
+  if (out.ColonLength() - reach >= minGap)
+  {
+    out.Gaps.push_back({ reach, out.ColonLength() });
+  }
+  ReportProgress(progress, 1.0);
+}
+
 template <class T>
 ColonSegments FindImpl(const T* hu, const std::uint8_t* colon, const ImagingGrid& grid,
   const ColonSegmentsOptions& options, const ProgressCallback& progress)
@@ -280,8 +409,6 @@ ColonSegments FindImpl(const T* hu, const std::uint8_t* colon, const ImagingGrid
     out.LabelPieces = static_cast<Index>(lines.size());
     out.Centerline = ChainPieces(lines, out.Bridges);
   }
-  const Polyline3& cl = out.Centerline.Points;
-  const std::vector<double>& arc = out.Centerline.ArcLength;
 
   // 2. Air within the margin of the label, in components.
   DilateByMargin(label.data(), grid, options.LabelMargin, options.Threads);
@@ -318,128 +445,8 @@ ColonSegments FindImpl(const T* hu, const std::uint8_t* colon, const ImagingGrid
     throw Error(msg.str());
   }
 
-  // 3. Arc lengths of the segments' voxels: samples about every 1.5 mm along each axis are
-  // enough for the quantiles, and keep the nearest-point queries to a few per cubic
-  // centimetre on fine CTs.
-  int stride[3];
-  for (int a = 0; a < 3; ++a)
-  {
-    stride[a] = std::max(1, static_cast<int>(std::floor(1.5 / grid.Spacing[a])));
-  }
-  const PointGrid nearest(cl);
-  std::vector<std::vector<float>> arcs(out.Segments.size());
-  std::vector<std::vector<Vec3, Eigen::aligned_allocator<Vec3>>> where(out.Segments.size());
-  // A seed must stay in its component whatever the segmentation's later steps do at the edges:
-  // prefer voxels off the grid's faces whose 6 neighbours are colon air too.
-  std::vector<std::vector<char>> interior(out.Segments.size());
-  auto isAir = [&](Index i, Index j, Index k) {
-    const Index v = grid.Linear(i, j, k);
-    return m[v] != 0 && static_cast<double>(hu[v]) < threshold;
-  };
-  auto isInterior = [&](Index i, Index j, Index k) {
-    if (i <= 0 || j <= 0 || k <= 0 || i >= dims[0] - 1 || j >= dims[1] - 1 || k >= dims[2] - 1)
-    {
-      return false;
-    }
-    return isAir(i - 1, j, k) && isAir(i + 1, j, k) && isAir(i, j - 1, k) && isAir(i, j + 1, k) &&
-      isAir(i, j, k - 1) && isAir(i, j, k + 1);
-  };
-  const Index ny = dims[1];
-  for (Index line = 0; line < air.Lines(); ++line)
-  {
-    const Index j = line % ny, k = line / ny;
-    if (j % stride[1] != 0 || k % stride[2] != 0)
-    {
-      continue;
-    }
-    for (Index r = air.LineStart[line]; r < air.LineStart[line + 1]; ++r)
-    {
-      const Index s = segmentOf[comps.RunComponent[static_cast<std::size_t>(r)]];
-      if (s < 0)
-      {
-        continue;
-      }
-      for (Index i = air.Begin[r]; i < air.End[r]; ++i)
-      {
-        if (i % stride[0] != 0 && i != air.Begin[r])
-        {
-          continue;
-        }
-        const Vec3 p = grid.Point(i, j, k);
-        arcs[s].push_back(static_cast<float>(arc[nearest.Nearest(p)]));
-        where[s].push_back(p);
-        interior[s].push_back(isInterior(i, j, k) ? 1 : 0);
-      }
-    }
-    if ((line & 1023) == 0)
-    {
-      ReportProgress(progress, 0.7 + 0.25 * static_cast<double>(line) / air.Lines());
-    }
-  }
-  for (std::size_t s = 0; s < out.Segments.size(); ++s)
-  {
-    ColonSegment& seg = out.Segments[s];
-    if (arcs[s].empty())
-    {
-      // Every voxel between the sampled lines (a thin pocket): its first voxel stands for it.
-      for (Index line = 0; line < air.Lines() && arcs[s].empty(); ++line)
-      {
-        for (Index r = air.LineStart[line]; r < air.LineStart[line + 1]; ++r)
-        {
-          if (segmentOf[comps.RunComponent[static_cast<std::size_t>(r)]] == static_cast<Index>(s))
-          {
-            const Vec3 p = grid.Point(air.Begin[r], line % ny, line / ny);
-            arcs[s].push_back(static_cast<float>(arc[nearest.Nearest(p)]));
-            where[s].push_back(p);
-            interior[s].push_back(0);
-            break;
-          }
-        }
-      }
-    }
-    std::vector<float> sorted = arcs[s];
-    const std::pair<double, double> stretch = MainStretch(sorted, options.MaxArcJump);
-    seg.StartArc = stretch.first;
-    seg.EndArc = stretch.second;
-    const double middle = 0.5 * (seg.StartArc + seg.EndArc);
-    std::size_t best = 0;
-    for (std::size_t q = 1; q < arcs[s].size(); ++q)
-    {
-      const bool better = interior[s][q] != interior[s][best]
-        ? interior[s][q] > interior[s][best]
-        : std::abs(arcs[s][q] - middle) < std::abs(arcs[s][best] - middle);
-      if (better)
-      {
-        best = q;
-      }
-    }
-    seg.SeedPoint = where[s][best];
-  }
-  std::stable_sort(out.Segments.begin(), out.Segments.end(),
-    [](const ColonSegment& a, const ColonSegment& b) {
-      return a.StartArc + a.EndArc < b.StartArc + b.EndArc;
-    });
-
-  // 4. Gaps: the uncovered parts of [0, L].
-  std::vector<std::pair<double, double>> iv;
-  for (const ColonSegment& s : out.Segments)
-  {
-    iv.emplace_back(s.StartArc, s.EndArc);
-  }
-  std::sort(iv.begin(), iv.end());
-  double reach = 0.0;
-  for (const auto& p : iv)
-  {
-    if (p.first - reach >= options.MinGap)
-    {
-      out.Gaps.push_back({ reach, p.first });
-    }
-    reach = std::max(reach, p.second);
-  }
-  if (out.ColonLength() - reach >= options.MinGap)
-  {
-    out.Gaps.push_back({ reach, out.ColonLength() });
-  }
+  PlaceColonSegments(air, comps, segmentOf, grid, options.MaxArcJump, options.MinGap, out,
+    sub(0.7, 1.0));
   ReportProgress(progress, 1.0);
   return out;
 }

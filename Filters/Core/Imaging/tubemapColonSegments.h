@@ -40,6 +40,7 @@
 #include "tubemapImagingGrid.h"
 #include "tubemapLumenCenterline.h"
 #include "tubemapLumenMask.h"
+#include "tubemapVoxelRuns.h"
 
 #include <cstdint>
 #include <utility>
@@ -81,10 +82,16 @@ struct ColonSegments
   LumenCenterline Centerline;           // of the label
   Index LabelVoxels = 0;
   Index LabelPieces = 0;                // label pieces chained into the centerline
-  std::vector<std::pair<double, double>> Bridges; // arc intervals of the straight bridges, mm
+  // Arc intervals, mm, of the parts of the centerline no lumen gives: the straight bridges
+  // between label pieces, or the crossings of tissue between air components (tubemapColonCourse).
+  std::vector<std::pair<double, double>> Bridges;
   std::vector<ColonSegment> Segments;   // colon order (rectum first)
   std::vector<ColonGap> Gaps;           // colon order
   Index SmallComponents = 0;            // air components in the label below MinSegmentVolume
+  // From the CT alone (tubemapColonCourse.h): candidate air components the chain did not reach
+  // (lungs, stomach, small bowel pockets), and their volume, mm^3. 0 with a label.
+  Index LeftOutComponents = 0;
+  double LeftOutVolume = 0.0;
   double ColonLength() const { return this->Centerline.Length; }
   // Sum of the segments' interval lengths, overlaps counted once, over the colon length.
   double AirLengthFraction() const;
@@ -102,6 +109,15 @@ ColonSegments FindColonSegments(const double* hu, const std::uint8_t* colon,
   const ImagingGrid& grid, const ColonSegmentsOptions& options = {},
   const ProgressCallback& progress = {});
 
+// Steps 3-4 above on a given centerline (shared with tubemapColonCourse, so that both define a
+// segment's interval and the gaps alike). On entry out.Centerline is set and out.Segments holds
+// one segment per selected component of `components` (the labelling of `air`): segmentOf[c] is
+// its index, -1 for the other components; Voxels and Volume are the caller's. Sets each
+// segment's StartArc, EndArc and SeedPoint, sorts the segments in colon order and appends the
+// gaps of at least minGap mm to out.Gaps.
+void PlaceColonSegments(const VoxelRuns& air, const RunComponents& components,
+  const std::vector<Index>& segmentOf, const ImagingGrid& grid, double maxArcJump, double minGap,
+  ColonSegments& out, const ProgressCallback& progress = {});
 }
 
 #endif

@@ -165,9 +165,8 @@ Box RunsBox(const VoxelRuns& runs, const RunComponents* comps, const std::vector
 }
 
 template <class T>
-std::vector<std::uint8_t> SegmentImpl(const T* hu, const ImagingGrid& grid,
-  const LumenSegmentationOptions& options, LumenSegmentationReport* reportOut,
-  const ProgressCallback& progress)
+BodyAir BodyAirImpl(const T* hu, const ImagingGrid& grid, const LumenSegmentationOptions& options,
+  LumenSegmentationReport& report, const ProgressCallback& progress)
 {
   grid.Validate();
   CheckOptions(options);
@@ -179,7 +178,6 @@ std::vector<std::uint8_t> SegmentImpl(const T* hu, const ImagingGrid& grid,
   const auto& dims = grid.Dimensions;
   const Index nx = dims[0], ny = dims[1], nz = dims[2];
   const Index nvox = grid.VoxelCount();
-  LumenSegmentationReport report;
   ReportProgress(progress, 0.0);
 
   // --- Values: finite, and their range for the error messages. -------------------------------
@@ -226,7 +224,8 @@ std::vector<std::uint8_t> SegmentImpl(const T* hu, const ImagingGrid& grid,
   ReportProgress(progress, 0.05);
 
   // --- 1-2. Air and its components. -----------------------------------------------------------
-  std::vector<std::uint8_t> region;
+  BodyAir out;
+  std::vector<std::uint8_t>& region = out.Region;
   if (options.Region)
   {
     region.assign(options.Region, options.Region + nvox);
@@ -234,11 +233,13 @@ std::vector<std::uint8_t> SegmentImpl(const T* hu, const ImagingGrid& grid,
   }
   const std::uint8_t* roi = options.Region ? region.data() : nullptr;
   const float airThreshold = static_cast<float>(options.AirThreshold);
-  VoxelRuns air = ExtractRuns(dims,
+  out.Air = ExtractRuns(dims,
     [&](Index v) { return static_cast<float>(hu[v]) < airThreshold && (!roi || roi[v] != 0); },
     threads);
+  const VoxelRuns& air = out.Air;
   ReportProgress(progress, 0.2);
-  RunComponents airComps = LabelRuns(air, options.Connectivity);
+  out.Components = LabelRuns(air, options.Connectivity);
+  const RunComponents& airComps = out.Components;
   report.AirComponents = airComps.Components;
   for (Index c : airComps.ComponentVoxels)
   {
@@ -303,7 +304,9 @@ std::vector<std::uint8_t> SegmentImpl(const T* hu, const ImagingGrid& grid,
       }
     }
   }
-  std::vector<std::uint8_t> candidate(static_cast<size_t>(C), 1);
+  std::vector<std::uint8_t>& candidate = out.Inside;
+  candidate.assign(static_cast<size_t>(C), 1);
+  out.Outside = lateral;
   for (Index c = 0; c < C; ++c)
   {
     const Index voxels = airComps.ComponentVoxels[static_cast<size_t>(c)];
@@ -330,10 +333,25 @@ std::vector<std::uint8_t> SegmentImpl(const T* hu, const ImagingGrid& grid,
         << " lung; no lumen is left";
     throw Error(msg.str());
   }
+  return out;
+}
+
+template <class T>
+std::vector<std::uint8_t> SegmentImpl(const T* hu, const ImagingGrid& grid,
+  const LumenSegmentationOptions& options, LumenSegmentationReport* reportOut,
+  const ProgressCallback& progress)
+{
+  LumenSegmentationReport report;
+  BodyAir body = BodyAirImpl(hu, grid, options, report, progress);
+  const int threads = options.Threads > 0 ? options.Threads : ImagingThreadCount();
+  const auto& dims = grid.Dimensions;
+  const Index nx = dims[0], ny = dims[1], nz = dims[2];
+  const Index nvox = grid.VoxelCount();
+  const std::uint8_t* roi = options.Region ? body.Region.data() : nullptr;
   std::vector<std::uint8_t> mask = LargeVector(static_cast<size_t>(nvox), std::uint8_t(0));
-  PaintRuns(air, &airComps, &candidate, mask.data(), 1, threads);
-  air = VoxelRuns();
-  airComps = RunComponents();
+  PaintRuns(body.Air, &body.Components, &body.Inside, mask.data(), 1, threads);
+  body.Air = VoxelRuns();
+  body.Components = RunComponents();
   ReportProgress(progress, 0.4);
 
   // --- 5. Tagged fluid. -------------------------------------------------------------------------
@@ -607,6 +625,27 @@ std::vector<std::uint8_t> SegmentImpl(const T* hu, const ImagingGrid& grid,
   ReportProgress(progress, 1.0);
   return mask;
 }
+}
+
+BodyAir FindBodyAir(const float* hu, const ImagingGrid& grid,
+  const LumenSegmentationOptions& options, LumenSegmentationReport& report,
+  const ProgressCallback& progress)
+{
+  return BodyAirImpl(hu, grid, options, report, progress);
+}
+
+BodyAir FindBodyAir(const std::int16_t* hu, const ImagingGrid& grid,
+  const LumenSegmentationOptions& options, LumenSegmentationReport& report,
+  const ProgressCallback& progress)
+{
+  return BodyAirImpl(hu, grid, options, report, progress);
+}
+
+BodyAir FindBodyAir(const double* hu, const ImagingGrid& grid,
+  const LumenSegmentationOptions& options, LumenSegmentationReport& report,
+  const ProgressCallback& progress)
+{
+  return BodyAirImpl(hu, grid, options, report, progress);
 }
 
 std::vector<std::uint8_t> SegmentLumen(const float* hu, const ImagingGrid& grid,

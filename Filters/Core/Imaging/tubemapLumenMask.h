@@ -51,6 +51,7 @@
 #define tubemapLumenMask_h
 
 #include "tubemapImagingGrid.h"
+#include "tubemapVoxelRuns.h"
 
 #include <cstdint>
 #include <string>
@@ -119,6 +120,28 @@ std::vector<std::uint8_t> SegmentLumen(const std::int16_t* hu, const ImagingGrid
   const ProgressCallback& progress = {});
 std::vector<std::uint8_t> SegmentLumen(const double* hu, const ImagingGrid& grid,
   const LumenSegmentationOptions& options = {}, LumenSegmentationReport* report = nullptr,
+  const ProgressCallback& progress = {});
+
+// Steps 1-4 of the rule, with the value checks and errors above up to "no air inside the body":
+// the air, its components, and which of them lie inside the body. SegmentLumen goes on from it;
+// the colon course (tubemapColonCourse.h) takes the inside components as its candidates and
+// the outside air as the outside of the body. Fills report's counts of steps 1-4.
+struct BodyAir
+{
+  VoxelRuns Air;                     // voxels below AirThreshold (within the region when given)
+  RunComponents Components;          // of Air (options.Connectivity)
+  std::vector<std::uint8_t> Inside;  // per component: 1 = inside the body (steps 3-4 keep it)
+  std::vector<std::uint8_t> Outside; // per component: 1 = touches a lateral face (step 3)
+  std::vector<std::uint8_t> Region;  // options.Region dilated by RegionMargin (empty: none)
+};
+BodyAir FindBodyAir(const float* hu, const ImagingGrid& grid,
+  const LumenSegmentationOptions& options, LumenSegmentationReport& report,
+  const ProgressCallback& progress = {});
+BodyAir FindBodyAir(const std::int16_t* hu, const ImagingGrid& grid,
+  const LumenSegmentationOptions& options, LumenSegmentationReport& report,
+  const ProgressCallback& progress = {});
+BodyAir FindBodyAir(const double* hu, const ImagingGrid& grid,
+  const LumenSegmentationOptions& options, LumenSegmentationReport& report,
   const ProgressCallback& progress = {});
 
 // Box (chessboard) dilation of every bit plane of `mask` by `radius` voxels: each voxel becomes

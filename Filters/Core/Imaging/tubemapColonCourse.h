@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The colon's air segments in colon order from the CT alone, without a label (issue 24, item 1;
+// VTK-free, ITK-free). The same result as tubemapColonSegments.h, so that what is built on a
+// labelled colon works on an unlabelled CT too.
+//
+// A collapsed or fluid-filled stretch splits the lumen into several air components. Without a
+// label nothing says which components are colon and in which order, so the colon's course is
+// followed from component to component through the tissue between them:
+//   1. Candidates: the air components inside the body (FindBodyAir, tubemapLumenMask.h: below
+//      AirThreshold, not outside air, not lungs) of at least MinSegmentVolume; smaller ones are
+//      counted (SmallComponents) and cost as air when a crossing passes them (residual gas in a
+//      collapsed stretch marks its course). Each candidate gets its centerline
+//      (tubemapLumenCenterline: tip to tip, the lower tip first); one without (too small for a
+//      path) cannot be chained.
+//   2. The chain starts at the candidate with the lowest tip (world z: the feet; the rectum), from
+//      that tip. From the chain's end tip E a minimal-cost path (Dijkstra over the 26-connected
+//      voxels within MaxBridgeLength mm of E along each axis) runs through the tissue: a step
+//      costs its length times the mean of its two voxels' costs per mm,
+//        AirCost below AirThreshold, rising linearly to 1 at SoftTissueHU (fat about 0.9, so the
+//        fat around the colon is no detour), then linearly to 3 at BoneThreshold;
+//        impassable: BoneThreshold and above, the air outside the body and in the lungs, and the
+//        candidates' air (a crossing reaches a candidate at a tip, not through its side).
+//      The path ends where it reaches an unused candidate within TipReach mm of one of its two
+//      tips. Of these hits the best has the least cost x (1 + DirectionWeight ((1 - cos a) +
+//      (1 - cos b)) / 4), a the angle between the chain's direction at E (over its last 10 mm)
+//      and E -> tip, b between E -> tip and the candidate's direction into itself from that tip:
+//      the colon goes on where it was heading. The search stops at a cost of MaxBridgeLength
+//      (mm of soft tissue), or when no hit can beat the best one. The best hit's candidate is
+//      chained from that tip, joined by the path (smoothed as a centerline, SmoothingSigma 2 mm,
+//      1 mm points; its radius interpolated between the two tips); the chain goes on from the
+//      candidate's other tip. No hit: the chain ends. Unreached candidates (lungs' remnants,
+//      stomach, small bowel pockets) are left out and counted (LeftOutComponents, Volume).
+//   3. The chain's centerline is ColonSegments::Centerline, the paths' arc intervals are the
+//      Bridges; the segments' intervals, seed points and the gaps are then placed on it exactly
+//      as FindColonSegments places them on a label's (PlaceColonSegments, steps 3-4 there):
+//      a crossing is a gap when at least MinGap mm long.
+// The chain is greedy: a wrong turn (a stomach or a small bowel loop nearer, in cost and
+// direction, than the colon's next segment) is not undone, and the colon's course is not
+// checked against anatomy beyond "rectum lowest".
+//
+// Failure modes (tubemap::Error, "colon course: ..."): an invalid grid, a null CT, non-finite
+// voxels, no voxel below AirThreshold, no air inside the body, fewer than two candidates ("only
+// one air component of at least 1 mL inside the body: nothing to chain"), no candidate with a
+// centerline, invalid options. tubemap::Aborted from the callback.
+// Cost: the body air (a few streaming passes), one centerline per candidate (its box), one
+// Dijkstra per chain step over at most (2 MaxBridgeLength / spacing)^3 voxels, usually the few
+// centimetres to the next tip.
+#ifndef tubemapColonCourse_h
+#define tubemapColonCourse_h
+
+#include "tubemapColonSegments.h"
+
+namespace tubemap
+{
+struct ColonCourseOptions
+{
+  double AirThreshold = -800.0;      // HU, as the lumen segmentation's default
+  int Connectivity = 26;             // 6, 18 or 26
+  double MinSegmentVolume = 1000.0;  // mm^3: smaller pockets are not candidates
+  double MaxBridgeLength = 100.0;    // mm (of soft tissue): the longest crossing
+  double AirCost = 0.1;              // cost per mm in air (soft tissue: 1)
+  double SoftTissueHU = 0.0;         // HU, see step 2
+  double BoneThreshold = 300.0;      // HU: impassable at and above
+  double DirectionWeight = 1.0;      // see step 2
+  double TipReach = 5.0;             // mm
+  double MaxArcJump = 10.0;          // mm, as ColonSegmentsOptions
+  double MinGap = 5.0;               // mm
+  int Threads = 0;                   // 0: ImagingThreadCount()
+};
+
+// hu has grid.VoxelCount() values (i fastest). LabelVoxels and LabelPieces of the result are 0.
+ColonSegments FindColonCourse(const float* hu, const ImagingGrid& grid,
+  const ColonCourseOptions& options = {}, const ProgressCallback& progress = {});
+ColonSegments FindColonCourse(const std::int16_t* hu, const ImagingGrid& grid,
+  const ColonCourseOptions& options = {}, const ProgressCallback& progress = {});
+ColonSegments FindColonCourse(const double* hu, const ImagingGrid& grid,
+  const ColonCourseOptions& options = {}, const ProgressCallback& progress = {});
+}
+
+#endif
