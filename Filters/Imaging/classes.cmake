@@ -6,4 +6,5 @@ set(_part_classes
   vtkTubeMapLumenSegmentation
   vtkTubeMapLumenSurface
   vtkTubeMapCenterlineExtraction
-  vtkTubeMapColonSegments)
+  vtkTubeMapColonSegments
+  vtkTubeMapColonCourse)

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTubeMapImagingBridge.h"
 
+#include "tubemapArrayNames.h"
+#include "tubemapColonSegments.h"
 #include "tubemapHugePages.h"
+#include "vtkTubeMapCoreBridge.h"
 
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
@@ -11,7 +14,9 @@
 #include <vtkInformationVector.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkMatrix3x3.h>
+#include <vtkIntArray.h>
 #include <vtkPointData.h>
+#include <vtkPolyData.h>
 #include <cctype>
 #include <vtkSMPTools.h>
 #include <vtkStringArray.h>
@@ -236,6 +241,80 @@ void RequestWholeExtent(vtkInformationVector* port)
     inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
       inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
   }
+}
+
+namespace
+{
+vtkSmartPointer<vtkDoubleArray> Values(const char* name, int components)
+{
+  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  return a;
+}
+}
+
+void WriteColonSegments(const ColonSegments& r, vtkImageData* ct, vtkPolyData* output)
+{
+  namespace names = tubemap::ArrayNames;
+  using tubemap::vtkbridge::AddFigure;
+  output->ShallowCopy(tubemap::vtkbridge::FromPolyline(r.Centerline.Points));
+  tubemap::vtkbridge::AddScalarArray(output->GetPointData(), names::Radius, r.Centerline.Radius);
+  tubemap::vtkbridge::AddScalarArray(output->GetPointData(), names::ArcLength, r.Centerline.ArcLength);
+  vtkNew<vtkIntArray> id;
+  id->SetName(names::ColonSegmentId);
+  id->SetNumberOfTuples(static_cast<vtkIdType>(r.Centerline.Points.size()));
+  for (std::size_t i = 0; i < r.Centerline.Points.size(); ++i)
+  {
+    int which = -1;
+    for (std::size_t s = 0; s < r.Segments.size() && which < 0; ++s)
+    {
+      if (r.Centerline.ArcLength[i] >= r.Segments[s].StartArc &&
+        r.Centerline.ArcLength[i] <= r.Segments[s].EndArc)
+      {
+        which = static_cast<int>(s);
+      }
+    }
+    id->SetValue(static_cast<vtkIdType>(i), which);
+  }
+  output->GetPointData()->AddArray(id);
+  output->GetPointData()->SetActiveScalars(names::Radius);
+  output->GetFieldData()->ShallowCopy(ct->GetFieldData());
+  vtkFieldData* fd = output->GetFieldData();
+  auto start = Values(names::ColonSegmentsStartArc, 1), end = Values(names::ColonSegmentsEndArc, 1),
+       volume = Values(names::ColonSegmentsVolume, 1), seed = Values(names::ColonSegmentsSeedPoint, 3);
+  for (const tubemap::ColonSegment& s : r.Segments)
+  {
+    start->InsertNextValue(s.StartArc);
+    end->InsertNextValue(s.EndArc);
+    volume->InsertNextValue(s.Volume);
+    seed->InsertNextTuple3(s.SeedPoint.x(), s.SeedPoint.y(), s.SeedPoint.z());
+  }
+  auto gapStart = Values(names::ColonGapsStartArc, 1), gapEnd = Values(names::ColonGapsEndArc, 1);
+  for (const tubemap::ColonGap& g : r.Gaps)
+  {
+    gapStart->InsertNextValue(g.StartArc);
+    gapEnd->InsertNextValue(g.EndArc);
+  }
+  auto bridgeStart = Values(names::ColonBridgesStartArc, 1), bridgeEnd = Values(names::ColonBridgesEndArc, 1);
+  for (const auto& b : r.Bridges)
+  {
+    bridgeStart->InsertNextValue(b.first);
+    bridgeEnd->InsertNextValue(b.second);
+  }
+  for (vtkDoubleArray* a : { start.Get(), end.Get(), volume.Get(), seed.Get(), gapStart.Get(),
+         gapEnd.Get(), bridgeStart.Get(), bridgeEnd.Get() })
+  {
+    fd->AddArray(a);
+  }
+  AddFigure(fd, names::ColonSegmentsColonLength, r.ColonLength());
+  AddFigure(fd, names::ColonSegmentsAirLengthFraction, r.AirLengthFraction());
+  AddFigure(fd, names::ColonSegmentsLongest, static_cast<double>(r.LongestSegment()));
+  AddFigure(fd, names::ColonSegmentsSmallComponents, static_cast<double>(r.SmallComponents));
+  AddFigure(fd, names::ColonSegmentsLabelVoxels, static_cast<double>(r.LabelVoxels));
+  AddFigure(fd, names::ColonSegmentsLabelPieces, static_cast<double>(r.LabelPieces));
+  AddFigure(fd, names::ColonSegmentsLeftOutComponents, static_cast<double>(r.LeftOutComponents));
+  AddFigure(fd, names::ColonSegmentsLeftOutVolume, r.LeftOutVolume);
 }
 }
 }

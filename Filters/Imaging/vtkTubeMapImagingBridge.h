@@ -21,9 +21,12 @@ class vtkDataArray;
 class vtkFieldData;
 class vtkImageData;
 class vtkInformationVector;
+class vtkPolyData;
 
 namespace tubemap
 {
+struct ColonSegments;
+
 namespace imagingbridge
 {
 // The grid of an image: dimensions, origin, spacing, direction matrix. Throws tubemap::Error
@@ -83,6 +86,11 @@ void WithHounsfieldValues(vtkDataArray* scalars, F&& f)
 // modality is 'MR'; <who> needs a CT in Hounsfield units (Modality CT)"); none given is taken
 // as CT.
 void RequireCTModality(vtkImageData* image, const char* who);
+
+// The output of vtkTubeMapColonSegments and vtkTubeMapColonCourse (their headers list it): the
+// colon centerline with Radius, ArcLength and ColonSegmentId point data, the CT's field data
+// and the ColonSegments.* figures and per-segment, per-gap and per-bridge values.
+void WriteColonSegments(const ColonSegments& r, vtkImageData* ct, vtkPolyData* output);
 
 // RequestUpdateExtent of the imaging filters: the whole extent of the input on `port` (their
 // algorithms are global: components, distance transforms, surfaces).

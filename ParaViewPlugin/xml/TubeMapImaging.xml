@@ -249,5 +249,63 @@
       </DoubleVectorProperty>
       <Hints><ShowInMenu category="TubeMap" /></Hints>
     </SourceProxy>
+    <SourceProxy name="TubeMapColonCourse" class="vtkTubeMapColonCourse"
+                 label="TubeMap Colon Course">
+      <Documentation short_help="The colon's air segments in colon order, from the CT alone."
+                     long_help="Air components inside the body chained from the rectum by minimal-cost crossings through tissue; each segment's interval along the chained centerline and the gaps.">
+        Where a collapsed or fluid-filled stretch splits the lumen and no colon label is at hand:
+        the air components inside the body of at least Min Segment Volume, chained from the one
+        with the lowest tip (the rectum) by minimal-cost paths through the tissue between their
+        end faces (air cheap, soft tissue moderate, bone and outside air impassable), each
+        one's interval of arc length along the chained centerline, and the gaps. Components the
+        chain does not reach are left out and counted. Output as TubeMap Colon Segments'.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkImageData" /></DataTypeDomain>
+        <Documentation>The CT in Hounsfield units.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="AirThreshold" label="Air Threshold" command="SetAirThreshold" number_of_elements="1" default_values="-800">
+        <DoubleRangeDomain name="range" min="-2000" max="2000" />
+        <Documentation>Air is below this, HU.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinSegmentVolume" label="Min Segment Volume" command="SetMinSegmentVolume" number_of_elements="1" default_values="1000">
+        <DoubleRangeDomain name="range" min="0" max="1e9" />
+        <Documentation>Smaller air pockets are not candidates, mm^3.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaxBridgeLength" label="Max Bridge Length" command="SetMaxBridgeLength" number_of_elements="1" default_values="100">
+        <DoubleRangeDomain name="range" min="0.01" max="1000" />
+        <Documentation>The longest crossing of tissue between two air components, mm of soft tissue.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="AirCost" label="Air Cost" command="SetAirCost" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0.001" max="1" />
+        <Documentation>Cost per mm of a crossing in air (soft tissue: 1).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SoftTissueHU" label="Soft Tissue HU" command="SetSoftTissueHU" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="-2000" max="2000" />
+        <Documentation>The cost per mm rises from Air Cost at the air threshold to 1 here, then to 3 at the bone threshold, HU.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="BoneThreshold" label="Bone Threshold" command="SetBoneThreshold" number_of_elements="1" default_values="300">
+        <DoubleRangeDomain name="range" min="-2000" max="4000" />
+        <Documentation>Crossings do not pass voxels at or above this, HU.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DirectionWeight" label="Direction Weight" command="SetDirectionWeight" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="100" />
+        <Documentation>How much a turn away from the colon's heading raises a crossing's cost (0: none).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TipReach" label="Tip Reach" command="SetTipReach" number_of_elements="1" default_values="5">
+        <DoubleRangeDomain name="range" min="0" max="100" />
+        <Documentation>A crossing enters an air component within this of its end face, mm.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaxArcJump" label="Max Arc Jump" command="SetMaxArcJump" number_of_elements="1" default_values="10">
+        <DoubleRangeDomain name="range" min="0.01" max="10000" />
+        <Documentation>A segment's interval is its longest run of arc lengths without a jump above this, mm.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinGap" label="Min Gap" command="SetMinGap" number_of_elements="1" default_values="5">
+        <DoubleRangeDomain name="range" min="0" max="10000" />
+        <Documentation>Shorter uncovered stretches are not reported as gaps, mm.</Documentation>
+      </DoubleVectorProperty>
+      <Hints><ShowInMenu category="TubeMap" /></Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -139,6 +139,10 @@ constexpr const char* ColonSegmentsLabelVoxels = "ColonSegments.LabelVoxels";
 constexpr const char* ColonSegmentsLabelPieces = "ColonSegments.LabelPieces";
 constexpr const char* ColonBridgesStartArc = "ColonSegments.BridgeStartArc"; // straight bridges
 constexpr const char* ColonBridgesEndArc = "ColonSegments.BridgeEndArc";     // between label pieces
+// (vtkTubeMapColonCourse: the crossings of tissue). Candidate air components the CT-only chain
+// did not reach, and their volume (mm^3); 0 with a label.
+constexpr const char* ColonSegmentsLeftOutComponents = "ColonSegments.LeftOutComponents";
+constexpr const char* ColonSegmentsLeftOutVolume = "ColonSegments.LeftOutVolume";
 
 // Rendered map image point data (the ray casters).
 constexpr const char* RGBA = "RGBA";             // unsigned char x 4, alpha 0 outside the map

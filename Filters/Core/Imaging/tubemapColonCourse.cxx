@@ -64,6 +64,11 @@ void CheckOptions(const ColonCourseOptions& o)
 constexpr std::uint8_t Free = 0;      // cost from its HU
 constexpr std::uint8_t Blocked = 1;   // outside air, lungs
 constexpr std::uint8_t Candidate = 2; // a candidate's air: only its tips are entered
+constexpr std::uint8_t Wall = 3;      // within WallMargin of a candidate: at least soft tissue's cost
+// The partial-volume rim around a candidate's air is between air and tissue in HU, so it would
+// be a cheap corridor around the lumen's side to its far end; within this of a candidate's air
+// (DilateByMargin) a crossing costs at least as much as soft tissue.
+constexpr double WallMargin = 3.0; // mm
 constexpr double DirectionSpan = 10.0; // mm of centerline that give a tip's direction
 
 struct Piece
@@ -191,7 +196,19 @@ public:
         }
   }
 
-  // Cost per mm of voxel v, < 0 where impassable (step 2).
+  // Cost per mm of voxel v of class c (Free or Wall; a candidate's voxel: air), < 0 where
+  // impassable.
+  double Cost(Index v, std::uint8_t c) const
+  {
+    if (c == Candidate)
+    {
+      return this->O.AirCost;
+    }
+    const double cost = this->Cost(v);
+    return c == Wall && cost >= 0.0 ? std::max(1.0, cost) : cost;
+  }
+
+  // Cost per mm of voxel v from its HU, < 0 where impassable (step 2).
   double Cost(Index v) const
   {
     const double h = static_cast<double>(this->HU[v]);
@@ -275,7 +292,8 @@ public:
       const Index ui = lo[0] + static_cast<Index>(u % n[0]);
       const Index uj = lo[1] + static_cast<Index>((u / n[0]) % n[1]);
       const Index uk = lo[2] + static_cast<Index>(u / (n[0] * n[1]));
-      const double cu = this->Cost(this->Grid.Linear(ui, uj, uk));
+      const Index uv = this->Grid.Linear(ui, uj, uk);
+      const double cu = this->Cost(uv, this->Class[static_cast<std::size_t>(uv)]);
       for (int q = 0; q < 26; ++q)
       {
         const Index vi = ui + this->D[q][0], vj = uj + this->D[q][1], vk = uk + this->D[q][2];
@@ -298,7 +316,7 @@ public:
           }
           continue;
         }
-        const double cv = this->Cost(vv);
+        const double cv = this->Cost(vv, c);
         if (cv < 0.0)
         {
           continue;
@@ -566,6 +584,16 @@ ColonSegments CourseImpl(const T* hu, const ImagingGrid& grid, const ColonCourse
       candidate[static_cast<std::size_t>(c)] = pieceOf[static_cast<std::size_t>(c)] >= 0 ? 1 : 0;
     }
     PaintRuns(body.Air, &body.Components, &blocked, cls.data(), Blocked, threads);
+    std::vector<std::uint8_t> near(cls.size(), 0);
+    PaintRuns(body.Air, &body.Components, &candidate, near.data(), 1, threads);
+    DilateByMargin(near.data(), grid, WallMargin, threads);
+    for (std::size_t v = 0; v < cls.size(); ++v)
+    {
+      if (near[v] && cls[v] == Free)
+      {
+        cls[v] = Wall;
+      }
+    }
     PaintRuns(body.Air, &body.Components, &candidate, cls.data(), Candidate, threads);
   }
   // The lowest tip first (the centerline runs from its lower tip). `dropEnd`: the points of
@@ -667,8 +695,17 @@ ColonSegments CourseImpl(const T* hu, const ImagingGrid& grid, const ColonCourse
         static_cast<double>(body.Components.ComponentVoxels[static_cast<std::size_t>(p.Component)]) * voxelVolume;
     }
   }
-  PlaceColonSegments(body.Air, body.Components, segmentOf, grid, options.MaxArcJump, options.MinGap,
-    out, range(0.9, 1.0));
+  // The seed points as with a label; the intervals from the chain itself: a crossing may run
+  // beside its segments' air (along a tapered end, through the fat beside a face), where their
+  // voxels' nearest centerline points would stretch them over the crossing.
+  ProjectColonSegments(body.Air, body.Components, segmentOf, grid, options.MaxArcJump, out,
+    range(0.9, 1.0));
+  for (std::size_t q = 0; q < out.Segments.size(); ++q)
+  {
+    out.Segments[q].StartArc = q == 0 ? 0.0 : out.Bridges[q - 1].second;
+    out.Segments[q].EndArc = q + 1 == out.Segments.size() ? out.ColonLength() : out.Bridges[q].first;
+  }
+  OrderColonSegments(out, options.MinGap);
   ReportProgress(progress, 1.0);
   return out;
 }

@@ -13,27 +13,38 @@
 //      (tubemapLumenCenterline: tip to tip, the lower tip first); one without (too small for a
 //      path) cannot be chained.
 //   2. The chain starts at the candidate with the lowest tip (world z: the feet; the rectum), from
-//      that tip. From the chain's end tip E a minimal-cost path (Dijkstra over the 26-connected
-//      voxels within MaxBridgeLength mm of E along each axis) runs through the tissue: a step
-//      costs its length times the mean of its two voxels' costs per mm,
+//      that tip. Where a crossing joins a candidate, its centerline's hook from the tip on the
+//      wall to the axis is cut (1.5 median radii of arc); the crossing starts at the chain's cut
+//      end E and leaves through the candidate's end face: its voxels within 2.5 radii +
+//      TipReach of E and within 45 degrees of the chain's direction at E (over its last 10 mm),
+//      not the lumen's side (a neighbouring loop beside the tip is not the colon's course).
+//      From there a minimal-cost path (Dijkstra over the 26-connected voxels within
+//      MaxBridgeLength mm of E along each axis, the start at AirCost x its distance from E)
+//      runs through the tissue: a step costs its length times the mean of its two voxels'
+//      costs per mm,
 //        AirCost below AirThreshold, rising linearly to 1 at SoftTissueHU (fat about 0.9, so the
 //        fat around the colon is no detour), then linearly to 3 at BoneThreshold;
 //        impassable: BoneThreshold and above, the air outside the body and in the lungs, and the
-//        candidates' air (a crossing reaches a candidate at a tip, not through its side).
-//      The path ends where it reaches an unused candidate within TipReach mm of one of its two
-//      tips. Of these hits the best has the least cost x (1 + DirectionWeight ((1 - cos a) +
-//      (1 - cos b)) / 4), a the angle between the chain's direction at E (over its last 10 mm)
-//      and E -> tip, b between E -> tip and the candidate's direction into itself from that tip:
-//      the colon goes on where it was heading. The search stops at a cost of MaxBridgeLength
-//      (mm of soft tissue), or when no hit can beat the best one. The best hit's candidate is
-//      chained from that tip, joined by the path (smoothed as a centerline, SmoothingSigma 2 mm,
-//      1 mm points; its radius interpolated between the two tips); the chain goes on from the
-//      candidate's other tip. No hit: the chain ends. Unreached candidates (lungs' remnants,
-//      stomach, small bowel pockets) are left out and counted (LeftOutComponents, Volume).
-//   3. The chain's centerline is ColonSegments::Centerline, the paths' arc intervals are the
-//      Bridges; the segments' intervals, seed points and the gaps are then placed on it exactly
-//      as FindColonSegments places them on a label's (PlaceColonSegments, steps 3-4 there):
-//      a crossing is a gap when at least MinGap mm long.
+//        candidates' air (a crossing reaches a candidate through an end face, not its side).
+//      It ends on an unused candidate's end face (the same cone about either cut tip Q), the
+//      cost completed by AirCost x the distance to Q. Of these hits the best has the least
+//      cost x (1 + DirectionWeight ((1 - cos a) + (1 - cos b)) / 4), a the angle between the
+//      chain's direction at E and E -> Q, b between E -> Q and the candidate's direction into
+//      itself from Q: the colon goes on where it was heading. The search stops at a cost of
+//      MaxBridgeLength (mm of soft tissue), or when no hit can beat the best one. The best
+//      hit's candidate is chained from Q, joined by the path E, the voxels, Q (smoothed as a
+//      centerline, sigma 2 mm, 1 mm points; its radius interpolated between E's and Q's); the
+//      chain goes on from the candidate's other tip. No hit: the chain ends. Unreached
+//      candidates (lungs' remnants, stomach, small bowel pockets) are left out and counted
+//      (LeftOutComponents, LeftOutVolume).
+//   3. The chain's centerline is ColonSegments::Centerline; the Bridges are the crossings' tissue
+//      parts (between the two faces' voxels). A segment's interval is its part of the chain:
+//      from the previous bridge's end (0 for the first) to the next bridge's start (the colon
+//      length for the last), not the arcs its voxels are nearest to as with a label: a crossing
+//      may run beside its segments' air (a tapered end, the fat beside a face), whose voxels
+//      would stretch the interval over it. The seed points are chosen as FindColonSegments
+//      chooses them (ProjectColonSegments), the gaps are the bridges of at least MinGap mm
+//      (OrderColonSegments).
 // The chain is greedy: a wrong turn (a stomach or a small bowel loop nearer, in cost and
 // direction, than the colon's next segment) is not undone, and the colon's course is not
 // checked against anatomy beyond "rectum lowest".

@@ -193,8 +193,8 @@ std::pair<double, double> MainStretch(std::vector<float>& v, double maxJump)
 }
 }
 
-void PlaceColonSegments(const VoxelRuns& air, const RunComponents& comps,
-  const std::vector<Index>& segmentOf, const ImagingGrid& grid, double maxArcJump, double minGap,
+void ProjectColonSegments(const VoxelRuns& air, const RunComponents& comps,
+  const std::vector<Index>& segmentOf, const ImagingGrid& grid, double maxArcJump,
   ColonSegments& out, const ProgressCallback& progress)
 {
   const std::array<Index, 3>& dims = grid.Dimensions;
@@ -294,6 +294,11 @@ void PlaceColonSegments(const VoxelRuns& air, const RunComponents& comps,
     }
     seg.SeedPoint = where[s][best];
   }
+  ReportProgress(progress, 1.0);
+}
+
+void OrderColonSegments(ColonSegments& out, double minGap)
+{
   std::stable_sort(out.Segments.begin(), out.Segments.end(),
     [](const ColonSegment& a, const ColonSegment& b) {
       return a.StartArc + a.EndArc < b.StartArc + b.EndArc;
@@ -319,7 +324,14 @@ void PlaceColonSegments(const VoxelRuns& air, const RunComponents& comps,
   {
     out.Gaps.push_back({ reach, out.ColonLength() });
   }
-  ReportProgress(progress, 1.0);
+}
+
+void PlaceColonSegments(const VoxelRuns& air, const RunComponents& comps,
+  const std::vector<Index>& segmentOf, const ImagingGrid& grid, double maxArcJump, double minGap,
+  ColonSegments& out, const ProgressCallback& progress)
+{
+  ProjectColonSegments(air, comps, segmentOf, grid, maxArcJump, out, progress);
+  OrderColonSegments(out, minGap);
 }
 
 template <class T>

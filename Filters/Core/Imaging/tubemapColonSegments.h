@@ -110,14 +110,19 @@ ColonSegments FindColonSegments(const double* hu, const std::uint8_t* colon,
   const ProgressCallback& progress = {});
 
 // Steps 3-4 above on a given centerline (shared with tubemapColonCourse, so that both define a
-// segment's interval and the gaps alike). On entry out.Centerline is set and out.Segments holds
-// one segment per selected component of `components` (the labelling of `air`): segmentOf[c] is
-// its index, -1 for the other components; Voxels and Volume are the caller's. Sets each
-// segment's StartArc, EndArc and SeedPoint, sorts the segments in colon order and appends the
-// gaps of at least minGap mm to out.Gaps.
+// segment's interval, its seed point and the gaps alike). On entry out.Centerline is set and
+// out.Segments holds one segment per selected component of `components` (the labelling of
+// `air`): segmentOf[c] is its index, -1 for the other components; Voxels and Volume are the
+// caller's. PlaceColonSegments = ProjectColonSegments (step 3: each segment's StartArc, EndArc
+// and SeedPoint, the segments' order unchanged) + OrderColonSegments (the segments sorted in
+// colon order, the gaps of at least minGap mm appended to out.Gaps).
 void PlaceColonSegments(const VoxelRuns& air, const RunComponents& components,
   const std::vector<Index>& segmentOf, const ImagingGrid& grid, double maxArcJump, double minGap,
   ColonSegments& out, const ProgressCallback& progress = {});
+void ProjectColonSegments(const VoxelRuns& air, const RunComponents& components,
+  const std::vector<Index>& segmentOf, const ImagingGrid& grid, double maxArcJump,
+  ColonSegments& out, const ProgressCallback& progress = {});
+void OrderColonSegments(ColonSegments& out, double minGap);
 }
 
 #endif

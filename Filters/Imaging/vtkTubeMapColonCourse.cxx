@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkTubeMapColonCourse.h"
+#include "vtkTubeMapParallelGather.h"
+
+#include "vtkTubeMapCoreBridge.h"
+#include "vtkTubeMapImagingBridge.h"
+#include "vtkTubeMapPrintProperties.h"
+
+#include "tubemapColonCourse.h"
+
+#include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+
+vtkTubeMapDefineAlgorithmMacro(vtkTubeMapColonCourse, AirThreshold, MinSegmentVolume,
+  MaxBridgeLength, AirCost, SoftTissueHU, BoneThreshold, DirectionWeight, TipReach, MaxArcJump,
+  MinGap);
+
+vtkTubeMapColonCourse::vtkTubeMapColonCourse()
+{
+  const tubemap::ColonCourseOptions o;
+  this->AirThreshold = o.AirThreshold;
+  this->MinSegmentVolume = o.MinSegmentVolume;
+  this->MaxBridgeLength = o.MaxBridgeLength;
+  this->AirCost = o.AirCost;
+  this->SoftTissueHU = o.SoftTissueHU;
+  this->BoneThreshold = o.BoneThreshold;
+  this->DirectionWeight = o.DirectionWeight;
+  this->TipReach = o.TipReach;
+  this->MaxArcJump = o.MaxArcJump;
+  this->MinGap = o.MinGap;
+}
+
+int vtkTubeMapColonCourse::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+int vtkTubeMapColonCourse::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  tubemap::imagingbridge::RequestWholeExtent(inputVector[0]);
+  return 1;
+}
+
+int vtkTubeMapColonCourse::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  namespace ib = tubemap::imagingbridge;
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  return tubemap::vtkbridge::RunGlobalRequest(
+    this, inputVector, outputVector, { output }, [&](vtkInformationVector** inputs) {
+    vtkImageData* ct = vtkImageData::GetData(inputs[0]);
+    tubemap::vtkbridge::EnsureThreadedBackend();
+    if (!ct)
+    {
+      throw tubemap::Error("no input CT");
+    }
+    ib::RequireCTModality(ct, "the colon course");
+    const tubemap::ImagingGrid grid = ib::GridOf(ct);
+    vtkDataArray* hu = ib::ScalarsOf(ct, "input CT");
+    tubemap::ColonCourseOptions o;
+    o.AirThreshold = this->AirThreshold;
+    o.MinSegmentVolume = this->MinSegmentVolume;
+    o.MaxBridgeLength = this->MaxBridgeLength;
+    o.AirCost = this->AirCost;
+    o.SoftTissueHU = this->SoftTissueHU;
+    o.BoneThreshold = this->BoneThreshold;
+    o.DirectionWeight = this->DirectionWeight;
+    o.TipReach = this->TipReach;
+    o.MaxArcJump = this->MaxArcJump;
+    o.MinGap = this->MinGap;
+    tubemap::ColonSegments r;
+    const tubemap::ProgressCallback progress = tubemap::vtkbridge::MakeProgress(this);
+    ib::WithHounsfieldValues(hu, [&](const auto* values) {
+      r = tubemap::FindColonCourse(values, grid, o, progress);
+    });
+    ib::WriteColonSegments(r, ct, output);
+  });
+}
