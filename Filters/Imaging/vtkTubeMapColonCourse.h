@@ -21,7 +21,7 @@
  * .LabelVoxels and .LabelPieces are 0.
  *
  * Parameters (defaults, tubemap::ColonCourseOptions): AirThreshold (-800 HU); MinSegmentVolume
- * (1000 mm^3); MaxBridgeLength (100 mm); AirCost (0.1); SoftTissueHU (0); BoneThreshold
+ * (5000 mm^3); MaxBridgeLength (100 mm); AirCost (0.1); SoftTissueHU (0); BoneThreshold
  * (300 HU); DirectionWeight (1); TipReach (5 mm); MaxArcJump (10 mm); MinGap (5 mm).
  *
  * Failure modes (vtkErrorMacro naming the problem, empty output): a missing or empty CT, a

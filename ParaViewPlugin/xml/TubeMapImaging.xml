@@ -269,9 +269,9 @@
         <DoubleRangeDomain name="range" min="-2000" max="2000" />
         <Documentation>Air is below this, HU.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="MinSegmentVolume" label="Min Segment Volume" command="SetMinSegmentVolume" number_of_elements="1" default_values="1000">
+      <DoubleVectorProperty name="MinSegmentVolume" label="Min Segment Volume" command="SetMinSegmentVolume" number_of_elements="1" default_values="5000">
         <DoubleRangeDomain name="range" min="0" max="1e9" />
-        <Documentation>Smaller air pockets are not candidates, mm^3.</Documentation>
+        <Documentation>Smaller air pockets are not candidates (a crossing still passes them as air), mm^3.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MaxBridgeLength" label="Max Bridge Length" command="SetMaxBridgeLength" number_of_elements="1" default_values="100">
         <DoubleRangeDomain name="range" min="0.01" max="1000" />

@@ -7,11 +7,13 @@ order without a colon label, the air components chained through the collapsed st
    so nothing is left out; the output has the arrays of vtkTubeMapColonSegments' output.
 2. Refusals: a CT without air, a CT with one air component only, a non-CT modality: an empty
    output and an error naming the problem.
-3. The real TotalSegmentator CT (example_ct_sm.nii.gz, 30 slices of 3 mm) beside its colon
-   label (label 20 of example_seg.nii.gz, on its grid; not an input): how many of the label's
-   air segments the chain holds, how many chained components lie outside the label, the
-   fraction of the label's centerline the chain covers; printed for the closing note, and
-   checked only for what holds today (at least one label segment found).
+3. The real TotalSegmentator CTs (example_ct_sm.nii.gz, 30 slices of 3 mm, and example_ct.nii.gz,
+   112 slices) beside the colon label (label 20 of example_seg.nii.gz or the binary
+   example_seg_fast_colon.nii.gz, on example_ct_sm's grid, example_ct's slices 82-111; not an
+   input): how many of the label's air segments the chain holds, how many chained components
+   are not colon, the fraction of the label's centerline within 10 mm of the chain; printed for
+   the closing note, and checked only for what holds today on example_ct_sm (every label air
+   segment chained, nothing else).
 Skipped (exit 77) only when the real data is absent and parts 1-2 passed."""
 import csv
 import os
@@ -21,7 +23,7 @@ import tempfile
 
 import numpy as np
 import vtk
-from vtk.util.numpy_support import vtk_to_numpy
+from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 
 import tubemap
 from tubemap_testing import SKIP, ErrorCapture, check, read_polydata, volume_image
@@ -29,7 +31,6 @@ from tubemap_testing import SKIP, ErrorCapture, check, read_polydata, volume_ima
 tool = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
 GAP_BOUND = 5.0  # mm, issue 24
 tmp = tempfile.mkdtemp(prefix="tubemap-colon-course-")
-names = tubemap.arraynames if hasattr(tubemap, "arraynames") else None
 errors = ErrorCapture()
 
 
@@ -129,57 +130,80 @@ def read_volume(name):
     return r.GetOutput()
 
 
-ct = read_volume("example_ct_sm.nii.gz")
-out, text = course(ct)
-check(out.GetNumberOfPoints() > 0, "the real CT: a chain (%r)" % text[-300:])
-# The label's segments (vtkTubeMapColonSegments with label 20) against the chain's: a chained
-# segment is the label's when its seed point lies in the label's air segment mask, i.e. within
-# the label (dilated by its margin, as vtkTubeMapColonSegments takes colon air).
-labelled = tubemap.vtkTubeMapColonSegments()
-labelled.SetInputData(ct)
-seg = read_volume("example_seg.nii.gz")
-labelled.SetLabelData(seg)
-labelled.SetLabelValue(20)
-lout, ltext = errors.update(labelled)
-check(lout.GetNumberOfPoints() > 0, "the label's segments (%r)" % ltext[-200:])
-dims = seg.GetDimensions()
-lab = vtk_to_numpy(seg.GetPointData().GetScalars()).reshape(dims[2], dims[1], dims[0]) == 20
-grow = vtk.vtkImageData()
-d = 1  # voxels: the label's 3 mm margin on its grid
+def voxels(img):
+    d = img.GetDimensions()
+    return vtk_to_numpy(img.GetPointData().GetScalars()).reshape(d[2], d[1], d[0])
 
 
-def in_label(p):
-    ijk = [0, 0, 0]
-    pc = [0.0, 0.0, 0.0]
-    if seg.ComputeStructuredCoordinates(p, ijk, pc) == 0:
-        return False
-    i, j, k = [int(round(ijk[a] + pc[a])) for a in range(3)]
-    return bool(lab[max(0, k - d):k + d + 1, max(0, j - d):j + d + 1, max(0, i - d):i + d + 1].any())
+def voxel_of(img, p):
+    ijk, pc = [0, 0, 0], [0.0, 0.0, 0.0]
+    img.ComputeStructuredCoordinates(p, ijk, pc)
+    return tuple(int(round(ijk[a] + pc[a])) for a in (2, 1, 0))
 
 
-fd, lfd = out.GetFieldData(), lout.GetFieldData()
-seeds = vtk_to_numpy(fd.GetArray("ColonSegments.SeedPoint")).reshape(-1, 3)
-lseeds = vtk_to_numpy(lfd.GetArray("ColonSegments.SeedPoint")).reshape(-1, 3)
-volumes = field(fd, "ColonSegments.Volume") / 1000.0
-inside = [in_label(p) for p in seeds]
-# A label segment is found when a chained segment's seed lies in the same air component: its
-# seed is within the chained segment's volume, so compare their nearest air seeds by distance
-# along the chain's and the label's centerlines: the label segment's seed within 15 mm of a
-# chained segment in the label.
-lp = vtk_to_numpy(out.GetPoints().GetData())
-found = sum(1 for q in lseeds if any(inside[s] and np.min(np.linalg.norm(lp - q, axis=1)) < 15.0
-                                     for s in range(len(seeds))))
-# Coverage: label centerline points within 10 mm of a chained point in an air segment or crossing.
-lcl = vtk_to_numpy(lout.GetPoints().GetData())
-near = np.array([np.min(np.linalg.norm(lp - q, axis=1)) for q in lcl])
-llen = lfd.GetArray("ColonSegments.ColonLength").GetValue(0)
-steps = np.linalg.norm(np.diff(lcl, axis=0), axis=1)
-covered = float(np.sum(steps[(near[1:] < 10.0) & (near[:-1] < 10.0)]) / llen) if llen > 0 else 0.0
-left = field(fd, "ColonSegments.LeftOutComponents")[0]
-print("example_ct_sm: chain %.0f mm, %d segments (%s mL), %d in the label, %d outside it; %d left out "
-      "(%.0f mL); the label's %d air segments: %d found; label centerline %.0f mm, %.2f within 10 mm of the chain"
-      % (field(fd, "ColonSegments.ColonLength")[0], len(seeds), [round(v, 1) for v in volumes], sum(inside),
-         len(seeds) - sum(inside), left, field(fd, "ColonSegments.LeftOutVolume")[0] / 1000.0, len(lseeds), found,
-         llen, covered))
-check(found >= 1, "at least one of the label's air segments is in the chain")
+def evaluate(name, ct, colon, slab):
+    """The chain on `ct` against the colon label `colon` (bool, z y x, on ct's grid; known on
+    the slices `slab` only). A chained segment's air component is the lumen segmentation's
+    component at its seed point (no growth, no hole filling); it is colon when at least half of
+    its voxels in the slab are in the label. A label air segment (vtkTubeMapColonSegments) is
+    found when its seed lies in a chained segment's component. Coverage: the fraction of the
+    label's centerline length within 10 mm of the chained centerline."""
+    out, text = course(ct)
+    check(out.GetNumberOfPoints() > 0, "%s: a chain (%r)" % (name, text.strip().splitlines()[-1:]))
+    fd = out.GetFieldData()
+    seeds = vtk_to_numpy(fd.GetArray("ColonSegments.SeedPoint")).reshape(-1, 3)
+    masks = []
+    for p in seeds:
+        s = tubemap.vtkTubeMapLumenSegmentation()
+        s.SetInputData(ct)
+        s.UseSeedPointOn()
+        s.SetSeedPoint(*p)
+        s.SetGrowthIterations(0)
+        s.FillHolesOff()
+        s.Update()
+        masks.append(voxels(s.GetOutput()) != 0)
+    share = [float((m & colon).sum()) / max(1, m[slab].sum()) for m in masks]
+    label = vtk.vtkImageData()
+    label.CopyStructure(ct)
+    values = numpy_to_vtk(colon.astype(np.uint8).ravel(), deep=True)
+    values.SetName("label")
+    label.GetPointData().SetScalars(values)
+    lf = tubemap.vtkTubeMapColonSegments()
+    lf.SetInputData(ct)
+    lf.SetLabelData(label)
+    lout, ltext = errors.update(lf)
+    check(lout.GetNumberOfPoints() > 0, "%s: the label's segments (%r)" % (name, ltext.strip().splitlines()[-1:]))
+    lseeds = vtk_to_numpy(lout.GetFieldData().GetArray("ColonSegments.SeedPoint")).reshape(-1, 3)
+    found = sum(1 for q in lseeds if any(m[voxel_of(ct, q)] for m in masks))
+    chain = vtk_to_numpy(out.GetPoints().GetData())
+    line = vtk_to_numpy(lout.GetPoints().GetData())
+    near = np.array([np.min(np.linalg.norm(chain - q, axis=1)) for q in line]) < 10.0
+    steps = np.linalg.norm(np.diff(line, axis=0), axis=1)
+    covered = float(np.sum(steps[near[1:] & near[:-1]]) / np.sum(steps))
+    wrong = sum(1 for c in share if c < 0.5)
+    print("%s: chain %.0f mm, %d segments %s mL (label share %s), %d left out (%.1f mL), %d small; the label's %d air "
+          "segments: %d found; %d chained components not colon; the label's centerline (%.0f mm): %.2f within 10 mm "
+          "of the chain" % (name, fd.GetArray("ColonSegments.ColonLength").GetValue(0), len(seeds),
+                            [round(v / 1000.0, 1) for v in field(fd, "ColonSegments.Volume")], [round(c, 2) for c in share],
+                            field(fd, "ColonSegments.LeftOutComponents")[0],
+                            field(fd, "ColonSegments.LeftOutVolume")[0] / 1000.0,
+                            field(fd, "ColonSegments.SmallComponents")[0], len(lseeds), found, wrong, np.sum(steps), covered))
+    return found, len(lseeds), wrong, covered
+
+
+sm = read_volume("example_ct_sm.nii.gz")
+seg = voxels(read_volume("example_seg.nii.gz"))
+everywhere = np.s_[:]
+found, total, wrong, covered = evaluate("example_ct_sm, label 20", sm, seg == 20, everywhere)
+# Today: both of the label's air segments are chained and nothing else. Not an independent
+# check: ColonCourseOptions::MinSegmentVolume (5 mL) was chosen on this CT, where 1 mL also
+# chains a 3.1 mL stomach and a 1.7 mL duodenum pocket beside the transverse colon.
+check(found == total and wrong == 0,
+      "example_ct_sm: all %d of the label's air segments chained, %d non-colon components" % (total, wrong))
+evaluate("example_ct_sm, example_seg_fast_colon", sm, voxels(read_volume("example_seg_fast_colon.nii.gz")) != 0, everywhere)
+# example_ct.nii.gz: the label's voxels are its slices 82-111 (test_colon_segments.py's note).
+full = read_volume("example_ct.nii.gz")
+colon = np.zeros(voxels(full).shape, dtype=bool)
+colon[82:112] = seg == 20
+evaluate("example_ct, label 20 on slices 82-111", full, colon, np.s_[82:112])
 print("ok: colon course")

@@ -611,13 +611,16 @@ ColonSegments CourseImpl(const T* hu, const ImagingGrid& grid, const ColonCourse
     const auto& d = grid.Dimensions;
     return grid.Point(v % d[0], (v / d[0]) % d[1], v / (d[0] * d[1]));
   };
-  for (std::size_t step = 1; step < pieces.size(); ++step)
+  std::size_t steps = 1;
+  // Chains from the chain's last piece on while a hit is found.
+  auto extend = [&]() {
+  for (; steps < pieces.size(); ++steps)
   {
     const std::size_t endIndex = chain.Points.size() - 1 - dropEnd;
     const Vec3 end = chain.Points[endIndex];
     const Vec3 heading = -Into(chain.Points, endIndex, -1, DirectionSpan);
     const Hit hit = search.Search(end, chain.Radius[endIndex], order.back(), heading, path);
-    ReportProgress(progress, 0.6 + 0.3 * step / pieces.size());
+    ReportProgress(progress, 0.6 + 0.3 * steps / pieces.size());
     if (!hit.Found)
     {
       break;
@@ -659,6 +662,27 @@ ColonSegments CourseImpl(const T* hu, const ImagingGrid& grid, const ColonCourse
     dropEnd = next.Line.Points.size() - 1 - next.Tail;
     order.push_back(hit.PieceIndex);
   }
+  };
+  auto reverseChain = [&]() {
+    const std::size_t n = chain.Points.size();
+    std::reverse(chain.Points.begin(), chain.Points.end());
+    std::reverse(chain.Radius.begin(), chain.Radius.end());
+    std::reverse(chain.VoxelPath.begin(), chain.VoxelPath.end());
+    for (auto& b : bridges)
+    {
+      b = { { n - 1 - b.first.second, n - 1 - b.first.first },
+        { 1.0 - b.second.second, 1.0 - b.second.first } };
+    }
+    std::reverse(bridges.begin(), bridges.end());
+    std::reverse(order.begin(), order.end());
+  };
+  extend();
+  // Then backwards from the first piece's other tip (the lowest tip need not be an end of the
+  // colon's air: a CT slab cuts the colon, a rectum may be collapsed), prepended.
+  reverseChain();
+  dropEnd = pieces[first].Head;
+  extend();
+  reverseChain();
   chain.ArcLength.assign(chain.Points.size(), 0.0);
   for (std::size_t i = 1; i < chain.Points.size(); ++i)
   {

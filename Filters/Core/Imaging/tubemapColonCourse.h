@@ -34,7 +34,9 @@
 //      MaxBridgeLength (mm of soft tissue), or when no hit can beat the best one. The best
 //      hit's candidate is chained from Q, joined by the path E, the voxels, Q (smoothed as a
 //      centerline, sigma 2 mm, 1 mm points; its radius interpolated between E's and Q's); the
-//      chain goes on from the candidate's other tip. No hit: the chain ends. Unreached
+//      chain goes on from the candidate's other tip. No hit: the chain ends there, and is then
+//      extended the same way from the first candidate's other tip (the lowest tip need not be
+//      an end of the colon's air: a CT slab cuts the colon), that part prepended. Unreached
 //      candidates (lungs' remnants, stomach, small bowel pockets) are left out and counted
 //      (LeftOutComponents, LeftOutVolume).
 //   3. The chain's centerline is ColonSegments::Centerline; the Bridges are the crossings' tissue
@@ -51,7 +53,7 @@
 //
 // Failure modes (tubemap::Error, "colon course: ..."): an invalid grid, a null CT, non-finite
 // voxels, no voxel below AirThreshold, no air inside the body, fewer than two candidates ("only
-// one air component of at least 1 mL inside the body: nothing to chain"), no candidate with a
+// one air component of at least 5 mL inside the body: nothing to chain"), no candidate with a
 // centerline, invalid options. tubemap::Aborted from the callback.
 // Cost: the body air (a few streaming passes), one centerline per candidate (its box), one
 // Dijkstra per chain step over at most (2 MaxBridgeLength / spacing)^3 voxels, usually the few
@@ -67,7 +69,12 @@ struct ColonCourseOptions
 {
   double AirThreshold = -800.0;      // HU, as the lumen segmentation's default
   int Connectivity = 26;             // 6, 18 or 26
-  double MinSegmentVolume = 1000.0;  // mm^3: smaller pockets are not candidates
+  // mm^3 (5 mL, about 3 cm of a 15 mm-radius colon): smaller pockets are not candidates.
+  // Without a label they are the usual distractors (stomach, duodenum, small bowel gas), and
+  // they need not be candidates to help: a crossing passes them at AirCost. On the
+  // TotalSegmentator example_ct_sm, 1 mL chains a 3.1 mL stomach and a 1.7 mL duodenum pocket
+  // between the two colon segments, 5 mL the two colon segments alone (one CT: not validated).
+  double MinSegmentVolume = 5000.0;
   double MaxBridgeLength = 100.0;    // mm (of soft tissue): the longest crossing
   double AirCost = 0.1;              // cost per mm in air (soft tissue: 1)
   double SoftTissueHU = 0.0;         // HU, see step 2

@@ -140,7 +140,7 @@ TEST(ColonCourse, Refusals)
     std::string::npos);
   const Colon whole = MakeColon({}, 2.5);
   EXPECT_NE(ErrorMessage([&] { FindColonCourse(whole.HU.data(), whole.Grid); })
-              .find("only one air component of at least 1 mL inside the body"),
+              .find("only one air component of at least 5 mL inside the body"),
     std::string::npos);
   ImagingGrid empty = c.Grid;
   empty.Dimensions = { { 0, 4, 4 } };
