@@ -53,15 +53,8 @@ int vtkTubeMapColonCourse::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   return tubemap::vtkbridge::RunGlobalRequest(
     this, inputVector, outputVector, { output }, [&](vtkInformationVector** inputs) {
-    vtkImageData* ct = vtkImageData::GetData(inputs[0]);
     tubemap::vtkbridge::EnsureThreadedBackend();
-    if (!ct)
-    {
-      throw tubemap::Error("no input CT");
-    }
-    ib::RequireCTModality(ct, "the colon course");
-    const tubemap::ImagingGrid grid = ib::GridOf(ct);
-    vtkDataArray* hu = ib::ScalarsOf(ct, "input CT");
+    const ib::CTInput in = ib::ReadCTInput(inputs[0], "the colon course");
     tubemap::ColonCourseOptions o;
     o.AirThreshold = this->AirThreshold;
     o.MinSegmentVolume = this->MinSegmentVolume;
@@ -75,9 +68,9 @@ int vtkTubeMapColonCourse::RequestData(
     o.MinGap = this->MinGap;
     tubemap::ColonSegments r;
     const tubemap::ProgressCallback progress = tubemap::vtkbridge::MakeProgress(this);
-    ib::WithHounsfieldValues(hu, [&](const auto* values) {
-      r = tubemap::FindColonCourse(values, grid, o, progress);
+    ib::WithHounsfieldValues(in.HU, [&](const auto* values) {
+      r = tubemap::FindColonCourse(values, in.Grid, o, progress);
     });
-    ib::WriteColonSegments(r, ct, output);
+    ib::WriteColonSegments(r, in.Image, output);
   });
 }

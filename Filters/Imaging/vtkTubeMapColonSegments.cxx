@@ -54,20 +54,14 @@ int vtkTubeMapColonSegments::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   return tubemap::vtkbridge::RunGlobalRequest(
     this, inputVector, outputVector, { output }, [&](vtkInformationVector** inputs) {
-    vtkImageData* ct = vtkImageData::GetData(inputs[0]);
     vtkImageData* labelImage = vtkImageData::GetData(inputs[1]);
     tubemap::vtkbridge::EnsureThreadedBackend();
-    if (!ct)
-    {
-      throw tubemap::Error("no input CT");
-    }
+    const ib::CTInput in = ib::ReadCTInput(inputs[0], "the colon segments");
     if (!labelImage)
     {
       throw tubemap::Error("no colon label (input port 1)");
     }
-    ib::RequireCTModality(ct, "the colon segments");
-    const tubemap::ImagingGrid grid = ib::GridOf(ct);
-    vtkDataArray* hu = ib::ScalarsOf(ct, "input CT");
+    const tubemap::ImagingGrid& grid = in.Grid;
     const std::vector<std::uint8_t> colon =
       ib::LabelMaskOn(labelImage, this->LabelValue, grid, "colon label");
     tubemap::ColonSegmentsOptions o;
@@ -79,10 +73,10 @@ int vtkTubeMapColonSegments::RequestData(
     o.MinLabelPieceVolume = this->MinLabelPieceVolume;
     tubemap::ColonSegments r;
     const tubemap::ProgressCallback progress = tubemap::vtkbridge::MakeProgress(this);
-    ib::WithHounsfieldValues(hu, [&](const auto* values) {
+    ib::WithHounsfieldValues(in.HU, [&](const auto* values) {
       r = tubemap::FindColonSegments(values, colon.data(), grid, o, progress);
     });
 
-    ib::WriteColonSegments(r, ct, output);
+    ib::WriteColonSegments(r, in.Image, output);
   });
 }

@@ -254,6 +254,20 @@ vtkSmartPointer<vtkDoubleArray> Values(const char* name, int components)
 }
 }
 
+CTInput ReadCTInput(vtkInformationVector* port, const char* who)
+{
+  CTInput in;
+  in.Image = vtkImageData::GetData(port);
+  if (!in.Image)
+  {
+    throw Error("no input CT");
+  }
+  RequireCTModality(in.Image, who);
+  in.Grid = GridOf(in.Image);
+  in.HU = ScalarsOf(in.Image, "input CT");
+  return in;
+}
+
 void WriteColonSegments(const ColonSegments& r, vtkImageData* ct, vtkPolyData* output)
 {
   namespace names = tubemap::ArrayNames;

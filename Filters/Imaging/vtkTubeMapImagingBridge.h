@@ -87,6 +87,17 @@ void WithHounsfieldValues(vtkDataArray* scalars, F&& f)
 // as CT.
 void RequireCTModality(vtkImageData* image, const char* who);
 
+// The CT on an imaging filter's input port: the image (a Modality other than CT refused, naming
+// `who`, see RequireCTModality), its grid and its one-component scalars. Throws tubemap::Error
+// ("no input CT", an empty volume, no or several-component scalars).
+struct CTInput
+{
+  vtkImageData* Image = nullptr;
+  ImagingGrid Grid;
+  vtkDataArray* HU = nullptr;
+};
+CTInput ReadCTInput(vtkInformationVector* port, const char* who);
+
 // The output of vtkTubeMapColonSegments and vtkTubeMapColonCourse (their headers list it): the
 // colon centerline with Radius, ArcLength and ColonSegmentId point data, the CT's field data
 // and the ColonSegments.* figures and per-segment, per-gap and per-bridge values.

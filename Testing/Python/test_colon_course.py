@@ -15,7 +15,6 @@ order without a colon label, the air components chained through the collapsed st
    the closing note, and checked only for what holds today on example_ct_sm (every label air
    segment chained, nothing else).
 Skipped (exit 77) only when the real data is absent and parts 1-2 passed."""
-import csv
 import os
 import subprocess
 import sys
@@ -26,7 +25,8 @@ import vtk
 from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 
 import tubemap
-from tubemap_testing import SKIP, ErrorCapture, check, read_polydata, volume_image
+from tubemap_testing import (SKIP, ErrorCapture, check, image_voxels, phantom_collapses, read_volume, true_arc_at,
+                             volume_image)
 
 tool = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
 GAP_BOUND = 5.0  # mm, issue 24
@@ -54,10 +54,6 @@ def read_dicom(folder):
     return r.GetOutput()
 
 
-def nearest_arc(points, arc, p):
-    return float(arc[np.argmin(np.linalg.norm(points - p, axis=1))])
-
-
 # --- 1. The collapsed phantoms --------------------------------------------------------------
 for n in (1, 2, 3):
     ph = os.path.join(tmp, "phantom%d" % n)
@@ -76,11 +72,7 @@ for n in (1, 2, 3):
         check(out.GetPointData().GetArray(a) is not None, "point data %s" % a)
     lp = vtk_to_numpy(out.GetPoints().GetData())
     la = vtk_to_numpy(out.GetPointData().GetArray("ArcLength"))
-    truth = read_polydata(os.path.join(ph, "centerline.vtp"))
-    tp = vtk_to_numpy(truth.GetPoints().GetData())
-    ta = vtk_to_numpy(truth.GetPointData().GetArray("ArcLength"))
-    with open(os.path.join(ph, "collapsed.csv")) as f:
-        collapsed = sorted((float(r["start_arc_mm"]), float(r["end_arc_mm"])) for r in csv.DictReader(f))
+    tp, ta, collapsed = phantom_collapses(ph)
     print("collapse %d: chain %.0f mm (true %.0f), segments %s, gaps %s, bridges %s, left out %d; collapsed %s" % (
         n, la[-1], ta[-1], [(round(a), round(b)) for a, b in zip(start, end)],
         [(round(a), round(b)) for a, b in zip(gs, ge)], [(round(a), round(b)) for a, b in zip(bs, be)], left,
@@ -91,8 +83,7 @@ for n in (1, 2, 3):
     check(all(end[i] <= start[i + 1] for i in range(n)), "collapse %d: segments in colon order" % n)
     check(left == 0, "collapse %d: nothing left out (the phantom holds no other air)" % n)
     for (g0, g1), (a, b) in zip(zip(gs, ge), collapsed):
-        ga = nearest_arc(tp, ta, lp[np.argmin(np.abs(la - g0))])
-        gb = nearest_arc(tp, ta, lp[np.argmin(np.abs(la - g1))])
+        ga, gb = true_arc_at(tp, ta, lp, la, g0), true_arc_at(tp, ta, lp, la, g1)
         check(abs(ga - a) <= GAP_BOUND and abs(gb - b) <= GAP_BOUND,
               "collapse %d: gap %.1f-%.1f mm on the true centerline, collapse %.1f-%.1f (within %g mm)"
               % (n, ga, gb, a, b, GAP_BOUND))
@@ -123,18 +114,6 @@ if not os.path.exists(os.path.join(folder, "example_ct_sm.nii.gz")):
     sys.exit(SKIP)
 
 
-def read_volume(name):
-    r = tubemap.vtkTubeMapVolumeReader()
-    r.SetFileName(os.path.join(folder, name))
-    r.Update()
-    return r.GetOutput()
-
-
-def voxels(img):
-    d = img.GetDimensions()
-    return vtk_to_numpy(img.GetPointData().GetScalars()).reshape(d[2], d[1], d[0])
-
-
 def voxel_of(img, p):
     ijk, pc = [0, 0, 0], [0.0, 0.0, 0.0]
     img.ComputeStructuredCoordinates(p, ijk, pc)
@@ -161,7 +140,7 @@ def evaluate(name, ct, colon, slab):
         s.SetGrowthIterations(0)
         s.FillHolesOff()
         s.Update()
-        masks.append(voxels(s.GetOutput()) != 0)
+        masks.append(image_voxels(s.GetOutput()) != 0)
     share = [float((m & colon).sum()) / max(1, m[slab].sum()) for m in masks]
     label = vtk.vtkImageData()
     label.CopyStructure(ct)
@@ -191,8 +170,8 @@ def evaluate(name, ct, colon, slab):
     return found, len(lseeds), wrong, covered
 
 
-sm = read_volume("example_ct_sm.nii.gz")
-seg = voxels(read_volume("example_seg.nii.gz"))
+sm = read_volume(os.path.join(folder, "example_ct_sm.nii.gz"))
+seg = image_voxels(read_volume(os.path.join(folder, "example_seg.nii.gz")))
 everywhere = np.s_[:]
 found, total, wrong, covered = evaluate("example_ct_sm, label 20", sm, seg == 20, everywhere)
 # Today: both of the label's air segments are chained and nothing else. Not an independent
@@ -200,10 +179,10 @@ found, total, wrong, covered = evaluate("example_ct_sm, label 20", sm, seg == 20
 # chains a 3.1 mL stomach and a 1.7 mL duodenum pocket beside the transverse colon.
 check(found == total and wrong == 0,
       "example_ct_sm: all %d of the label's air segments chained, %d non-colon components" % (total, wrong))
-evaluate("example_ct_sm, example_seg_fast_colon", sm, voxels(read_volume("example_seg_fast_colon.nii.gz")) != 0, everywhere)
+evaluate("example_ct_sm, example_seg_fast_colon", sm, image_voxels(read_volume(os.path.join(folder, "example_seg_fast_colon.nii.gz"))) != 0, everywhere)
 # example_ct.nii.gz: the label's voxels are its slices 82-111 (test_colon_segments.py's note).
-full = read_volume("example_ct.nii.gz")
-colon = np.zeros(voxels(full).shape, dtype=bool)
+full = read_volume(os.path.join(folder, "example_ct.nii.gz"))
+colon = np.zeros(image_voxels(full).shape, dtype=bool)
 colon[82:112] = seg == 20
 evaluate("example_ct, label 20 on slices 82-111", full, colon, np.s_[82:112])
 print("ok: colon course")

@@ -15,7 +15,6 @@
 3. Refusals: a label value with no voxel, --colon-label with --seed or with --mesh, a missing
    label file: the exit code and one error line naming the problem.
 Skipped (exit 77) only when the real data is absent and the phantom part passed."""
-import csv
 import json
 import os
 import subprocess
@@ -27,7 +26,7 @@ import vtk
 from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 
 import tubemap
-from tubemap_testing import SKIP, check, read_polydata, write_metaimage
+from tubemap_testing import SKIP, check, phantom_collapses, true_arc_at, write_metaimage
 
 tool = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
 GAP_BOUND = 5.0  # mm, issue 24
@@ -71,11 +70,6 @@ def label_of_uncollapsed_phantom(folder):
     return img
 
 
-def true_arc(points, arc, p):
-    """Arc length of the true centerline's point nearest p."""
-    return float(arc[np.argmin(np.linalg.norm(points - p, axis=1))])
-
-
 # --- 1. The collapsed phantom -------------------------------------------------------------
 ph = os.path.join(tmp, "phantom")
 rc, lines = run(["phantom", "--out", ph, "--seed", "3", "--collapse", "2", "--spacing", "1.6",
@@ -116,14 +110,10 @@ seg_filter.Update()
 line = seg_filter.GetOutput()
 lp = vtk_to_numpy(line.GetPoints().GetData())
 la = vtk_to_numpy(line.GetPointData().GetArray("ArcLength"))
-truth = read_polydata(os.path.join(ph, "centerline.vtp"))
-tp = vtk_to_numpy(truth.GetPoints().GetData())
-ta = vtk_to_numpy(truth.GetPointData().GetArray("ArcLength"))
-with open(os.path.join(ph, "collapsed.csv")) as f:
-    collapsed = [(float(r["start_arc_mm"]), float(r["end_arc_mm"])) for r in csv.DictReader(f)]
-for g, (a, b) in zip(gaps, sorted(collapsed)):
-    ga = true_arc(tp, ta, lp[np.argmin(np.abs(la - g["start_arc_mm"]))])
-    gb = true_arc(tp, ta, lp[np.argmin(np.abs(la - g["end_arc_mm"]))])
+tp, ta, collapsed = phantom_collapses(ph)
+for g, (a, b) in zip(gaps, collapsed):
+    ga = true_arc_at(tp, ta, lp, la, g["start_arc_mm"])
+    gb = true_arc_at(tp, ta, lp, la, g["end_arc_mm"])
     check(abs(ga - a) <= GAP_BOUND and abs(gb - b) <= GAP_BOUND,
           "gap %.1f-%.1f mm on the true centerline, collapse %.1f-%.1f (within %g mm)" % (ga, gb, a, b, GAP_BOUND))
 

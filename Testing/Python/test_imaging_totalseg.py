@@ -17,7 +17,7 @@ import numpy as np
 import vtk
 import tubemap
 from vtk.util.numpy_support import vtk_to_numpy
-from tubemap_testing import SKIP, check, data_path
+from tubemap_testing import SKIP, check, data_path, image_voxels, read_volume
 
 SKIPPED_PARTS = []  # parts that could not run here: the test then exits as skipped (77)
 
@@ -26,15 +26,10 @@ folder = os.path.dirname(data_path("totalseg-ct", "example_ct.nii.gz"))
 
 
 def read(name):
-    r = tubemap.vtkTubeMapVolumeReader()
-    r.SetFileName(os.path.join(folder, name))
-    r.Update()
-    return r.GetOutput()
+    return read_volume(os.path.join(folder, name))
 
 
-def voxels(image):
-    d = image.GetDimensions()
-    return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(d[2], d[1], d[0])
+voxels = image_voxels
 
 
 ct_image = read("example_ct.nii.gz")

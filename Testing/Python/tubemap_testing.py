@@ -86,6 +86,42 @@ def read_polydata(path):
     return reader.GetOutput()
 
 
+def read_volume(path):
+    """The vtkImageData of a volume file (NIfTI, MetaImage, ...) read by vtkTubeMapVolumeReader."""
+    import tubemap
+    reader = tubemap.vtkTubeMapVolumeReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
+def image_voxels(image):
+    """The one-component point scalars of a vtkImageData as a numpy array indexed z, y, x."""
+    from vtk.util.numpy_support import vtk_to_numpy
+    d = image.GetDimensions()
+    return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(d[2], d[1], d[0])
+
+
+def phantom_collapses(folder):
+    """The truth of a `tubemap phantom --collapse N` folder: its centerline's points and ArcLength
+    (centerline.vtp, through the collapses) and collapsed.csv's (start, end) arcs, sorted."""
+    import csv
+    from vtk.util.numpy_support import vtk_to_numpy
+    truth = read_polydata(os.path.join(folder, "centerline.vtp"))
+    with open(os.path.join(folder, "collapsed.csv")) as f:
+        collapsed = sorted((float(r["start_arc_mm"]), float(r["end_arc_mm"])) for r in csv.DictReader(f))
+    return (vtk_to_numpy(truth.GetPoints().GetData()), vtk_to_numpy(truth.GetPointData().GetArray("ArcLength")),
+            collapsed)
+
+
+def true_arc_at(truth_points, truth_arc, line_points, line_arc, a):
+    """The true arc length at arc `a` of an extracted centerline (line_points, line_arc): that of
+    the true centerline's point nearest the line's point nearest to arc a."""
+    import numpy as np
+    p = line_points[np.argmin(np.abs(line_arc - a))]
+    return float(truth_arc[np.argmin(np.linalg.norm(truth_points - p, axis=1))])
+
+
 def imaging_chain(port=None, data=None, target_faces=None):
     """The CT-to-mesh filters chained as `tubemap map --dicom` chains them, on an image given as
     an output port or as data: (segmentation, surface, centerline), not yet updated."""
