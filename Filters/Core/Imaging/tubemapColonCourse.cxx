@@ -81,7 +81,6 @@ struct Piece
   // the piece from there.
   std::size_t Head = 0, Tail = 0;
   Vec3 InFront = Vec3::Zero(), InBack = Vec3::Zero();
-  Index Points() const { return static_cast<Index>(this->Line.Points.size()); }
 };
 
 // Unit direction from point `from` of `points` to the point about `span` mm on, towards the

@@ -56,8 +56,10 @@
 // one air component of at least 5 mL inside the body: nothing to chain"), no candidate with a
 // centerline, invalid options. tubemap::Aborted from the callback.
 // Cost: the body air (a few streaming passes), one centerline per candidate (its box), one
-// Dijkstra per chain step over at most (2 MaxBridgeLength / spacing)^3 voxels, usually the few
-// centimetres to the next tip.
+// Dijkstra per chain step over at most the box (2 (MaxBridgeLength + 2.5 radii + TipReach) /
+// spacing)^3, usually the few centimetres to the next face (TotalSegmentator example_ct, 3 mm:
+// 0.4 s; the 1.6 mm phantom: 2.1 s, at a load of 7 on 2 cores). Memory: two bytes per CT voxel
+// (the voxel classes, a dilation) and five per box voxel (at 0.8 mm about 170 MB).
 #ifndef tubemapColonCourse_h
 #define tubemapColonCourse_h
 

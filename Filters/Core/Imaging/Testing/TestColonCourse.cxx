@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <vector>
 
@@ -141,6 +142,13 @@ TEST(ColonCourse, Refusals)
   const Colon whole = MakeColon({}, 2.5);
   EXPECT_NE(ErrorMessage([&] { FindColonCourse(whole.HU.data(), whole.Grid); })
               .find("only one air component of at least 5 mL inside the body"),
+    std::string::npos);
+  // Air only along a side of the volume: outside the body.
+  Colon outside = MakeColon({}, 2.5);
+  std::fill(outside.HU.begin(), outside.HU.end(), 40.0f);
+  Paint(outside, -1000.0f, [&](const Vec3& p) { return p.x() < -Half - R - 4.0; });
+  EXPECT_NE(ErrorMessage([&] { FindColonCourse(outside.HU.data(), outside.Grid); })
+              .find("colon course: no air inside the body"),
     std::string::npos);
   ImagingGrid empty = c.Grid;
   empty.Dimensions = { { 0, 4, 4 } };
