@@ -20,9 +20,18 @@
 #include "vtkTubeMapMidlineJSONReader.h"
 #include "vtkTubeMapSurfaceReader.h"
 #include "vtkTubeMapColonSegments.h"
+#include "vtkTubeMapSkeletonLayout.h"
 #include "vtkTubeMapVolumeReader.h"
 
 #include <vtkAbstractArray.h>
+#include <vtkAppendPolyData.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkMath.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkTrivialProducer.h>
 #include <vtkCellArray.h>
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
@@ -232,6 +241,7 @@ struct MapRunFacts
   std::string Mesh, Centerline, CT;   // input paths; empty: not given
   Json Segmentation, Surface, CenterlineExtraction; // the CT stages; null: none
   Json ColonSegments; // --colon-label; null: none
+  Json Segments, Gaps, WholeColon; // --whole-colon; null: none
   // How the CT's geometry was read: "dicom" (gantry tilt in degrees, 0: none, resampled onto
   // an orthogonal grid when not 0) or a volume file's rule (e.g. NIfTI "sform"); empty: no CT.
   std::string CTGeometry;
@@ -268,6 +278,12 @@ Json ReportJson(const MapRunFacts& facts, vtkFieldData* fd)
   if (!facts.ColonSegments.is_null())
   {
     j["colon_segments"] = facts.ColonSegments;
+  }
+  if (!facts.Segments.is_null())
+  {
+    j["whole_colon"] = facts.WholeColon;
+    j["segments"] = facts.Segments;
+    j["gaps"] = facts.Gaps;
   }
   j["repair"] = { { "enabled", facts.Repair }, { "handles", Number(fig(names::MapRepairHandles)) },
     { "faces_added", Number(fig(names::MapRepairFacesAdded)) },
@@ -551,6 +567,7 @@ Arguments MapArguments()
   a.AddOption("solver", "default");
   a.AddOption("renderer", "cpu");
   a.AddFlag("tagged-fluid");
+  a.AddFlag("whole-colon");
   a.AddFlag("allow-non-ct");
   a.AddFlag("no-repair");
   a.AddFlag("no-render");
@@ -575,6 +592,7 @@ struct MapOptions
   std::vector<double> Seed; // empty: the largest component
   std::string ColonLabelFile; // --colon-label FILE[:N]; empty: none
   int ColonLabelValue = -1;   // N; -1: any nonzero voxel
+  bool WholeColon = false;    // --whole-colon: every segment on one map
 };
 
 MapOptions CheckMapArguments(const Arguments& args)
@@ -694,6 +712,12 @@ MapOptions CheckMapArguments(const Arguments& args)
     }
     o.ColonLabelFile = file;
   }
+  o.WholeColon = args.Flag("whole-colon");
+  if (o.WholeColon && o.ColonLabelFile.empty())
+  {
+    throw UsageError("option '--whole-colon' needs --colon-label FILE[:N] (the colon's course "
+                     "through its collapsed parts)");
+  }
   o.Out = args.String("out");
   o.MeshFile = args.String("mesh");
   o.CenterlineFile = args.String("centerline");
@@ -722,9 +746,17 @@ std::vector<std::string> MapOutputNames(const Arguments& args, const MapOptions&
   {
     names.insert(names.end(), { "surface.vtp", "centerline.vtp" });
   }
+  if (o.WholeColon)
+  {
+    names.push_back("gaps.vtp");
+  }
   if (!args.Flag("no-render"))
   {
-    names.insert(names.end(), { "map.png", "straight.png" });
+    names.push_back("map.png");
+    if (!o.WholeColon)
+    {
+      names.push_back("straight.png");
+    }
   }
   return names;
 }
@@ -818,7 +850,8 @@ constexpr double kOtherLumenWarningFraction = 0.1;
 // --colon-label: the colon's air segments along the label (vtkTubeMapColonSegments), as
 // report.json's colon_segments block ("mapped_segment" set by MarkMappedSegment).
 Json FindColonSegments(const MapOptions& o, vtkAlgorithm* volumeReader, Progress& progress,
-  StageClock& clock, vtkSmartPointer<vtkAlgorithm>& region)
+  StageClock& clock, vtkSmartPointer<vtkAlgorithm>& region,
+  vtkSmartPointer<vtkAlgorithm>* colonCenterline = nullptr)
 {
   namespace names = tubemap::ArrayNames;
   auto label = vtkSmartPointer<vtkTubeMapVolumeReader>::New();
@@ -849,6 +882,10 @@ Json FindColonSegments(const MapOptions& o, vtkAlgorithm* volumeReader, Progress
   }
   progress.Finish("colon segments");
   const double seconds = clock.Lap("colon_segments");
+  if (colonCenterline)
+  {
+    *colonCenterline = segments;
+  }
   vtkFieldData* fd = segments->GetOutput()->GetFieldData();
   auto values = [fd](const char* name) {
     std::vector<double> v;
@@ -937,8 +974,17 @@ void MarkMappedSegment(Json& colon, std::size_t mapped)
   }
 }
 
+// --whole-colon: the colon segment to extract (instead of the longest that is lumen), from the
+// colon_segments block found once, with the label as the segmentation's region.
+struct ColonSegmentChoice
+{
+  const Json* Colon = nullptr; // null: choose as without --whole-colon
+  vtkAlgorithm* Region = nullptr;
+  std::size_t Index = 0;
+};
+
 MapInputs ExtractFromCT(const Arguments& args, const MapOptions& o, vtkAlgorithm* volumeReader,
-  Progress& progress, StageClock& clock)
+  Progress& progress, StageClock& clock, const ColonSegmentChoice& choice = {})
 {
   MapInputs in;
   clock.Lap("read");
@@ -955,7 +1001,13 @@ MapInputs ExtractFromCT(const Arguments& args, const MapOptions& o, vtkAlgorithm
   // segmentation keeps (a segment joined to the outside air or a lung in the CT is removed with
   // it, and its seed is then not lumen).
   std::vector<std::size_t> candidates{ 0 };
-  if (!o.ColonLabelFile.empty())
+  if (choice.Colon)
+  {
+    candidates = { choice.Index };
+    seg->SetRegionConnection(choice.Region->GetOutputPort());
+    seg->SetRegionValue(o.ColonLabelValue);
+  }
+  else if (!o.ColonLabelFile.empty())
   {
     vtkSmartPointer<vtkAlgorithm> region;
     in.ColonSegments = FindColonSegments(o, volumeReader, progress, clock, region);
@@ -970,7 +1022,8 @@ MapInputs ExtractFromCT(const Arguments& args, const MapOptions& o, vtkAlgorithm
   {
     if (!o.ColonLabelFile.empty())
     {
-      const Json& seed = in.ColonSegments["segments"][candidates[c]]["seed_lps"];
+      const Json& seed =
+        (choice.Colon ? *choice.Colon : in.ColonSegments)["segments"][candidates[c]]["seed_lps"];
       seg->UseSeedPointOn();
       seg->SetSeedPoint(seed[0].get<double>(), seed[1].get<double>(), seed[2].get<double>());
     }
@@ -998,7 +1051,7 @@ MapInputs ExtractFromCT(const Arguments& args, const MapOptions& o, vtkAlgorithm
       throw InputError(what);
     }
   }
-  if (!o.ColonLabelFile.empty())
+  if (!o.ColonLabelFile.empty() && !choice.Colon)
   {
     in.ColonSegments["rejected_segments"] = rejected;
     MarkMappedSegment(in.ColonSegments, candidates[rejected.size()]);
@@ -1182,31 +1235,23 @@ MapInputs ReadMeshAndCenterline(const MapOptions& o, StageClock& clock)
   return in;
 }
 
-// The map (paper sections 3 to 5.2), run.
-vtkSmartPointer<vtkTubeMapContextPreservingMap> ComputeMap(const Arguments& args,
-  const MapOptions& o, const MapInputs& in, vtkAlgorithm* volumeReader, Progress& progress,
-  StageClock& clock)
+// --view on a filter with the view plane properties (vtkTubeMapViewPlane.h): the map, or the
+// whole colon's skeleton layout.
+template <class Filter>
+void SetMapView(const Arguments& args, vtkAlgorithm* volumeReader, Filter* filter)
 {
-  auto map = vtkSmartPointer<vtkTubeMapContextPreservingMap>::New();
-  map->SetInputConnection(0, in.Mesh->GetOutputPort());
-  map->SetInputConnection(1, in.Centerline->GetOutputPort());
-  map->SetRepair(!args.Flag("no-repair"));
-  map->SetSolver(o.Solver.c_str());
-  map->SetRefineEdgesLongerThan(o.RefineEdges);
-  map->SetRibbonWidthFactor(o.RibbonWidth);
-  map->SetBoundarySlide(o.BoundarySlide);
   const std::string view = args.String("view");
   if (view == "supine")
   {
     if (volumeReader)
     {
-      map->SetViewSourceConnection(volumeReader->GetOutputPort());
-      map->SetViewMode(vtkTubeMapContextPreservingMap::FromInput);
+      filter->SetViewSourceConnection(volumeReader->GetOutputPort());
+      filter->SetViewMode(Filter::FromInput);
     }
   }
   else if (view == "auto")
   {
-    map->SetViewMode(vtkTubeMapContextPreservingMap::Automatic);
+    filter->SetViewMode(Filter::Automatic);
   }
   else
   {
@@ -1218,9 +1263,33 @@ vtkSmartPointer<vtkTubeMapContextPreservingMap> ComputeMap(const Arguments& args
     {
       throw UsageError("option '--view' must be supine, auto or six numbers rx,ry,rz,ux,uy,uz");
     }
-    map->SetViewMode(vtkTubeMapContextPreservingMap::RightUp);
-    map->SetRight(vec[0], vec[1], vec[2]);
-    map->SetUp(vec[3], vec[4], vec[5]);
+    filter->SetViewMode(Filter::RightUp);
+    filter->SetRight(vec[0], vec[1], vec[2]);
+    filter->SetUp(vec[3], vec[4], vec[5]);
+  }
+}
+
+// The map (paper sections 3 to 5.2), run.
+// placed (--whole-colon): the segment's stretch of the whole colon's 2D skeleton, laid out by
+// `layout` (whose view plane the map then takes).
+vtkSmartPointer<vtkTubeMapContextPreservingMap> ComputeMap(const Arguments& args,
+  const MapOptions& o, const MapInputs& in, vtkAlgorithm* volumeReader, Progress& progress,
+  StageClock& clock, vtkAlgorithm* placed = nullptr, vtkAlgorithm* layout = nullptr)
+{
+  auto map = vtkSmartPointer<vtkTubeMapContextPreservingMap>::New();
+  map->SetInputConnection(0, in.Mesh->GetOutputPort());
+  map->SetInputConnection(1, in.Centerline->GetOutputPort());
+  map->SetRepair(!args.Flag("no-repair"));
+  map->SetSolver(o.Solver.c_str());
+  map->SetRefineEdgesLongerThan(o.RefineEdges);
+  map->SetRibbonWidthFactor(o.RibbonWidth);
+  map->SetBoundarySlide(o.BoundarySlide);
+  SetMapView(args, volumeReader, map.Get());
+  if (placed)
+  {
+    map->SetPlacedSkeletonConnection(placed->GetOutputPort());
+    map->SetViewSourceConnection(layout->GetOutputPort(0));
+    map->SetViewMode(vtkTubeMapContextPreservingMap::FromInput);
   }
   progress.Watch(map, "flattening");
   Run(map, "map");
@@ -1346,6 +1415,12 @@ public:
   {
   }
 
+  // The picture of one map mesh (--whole-colon: all segments at once).
+  vtkSmartPointer<vtkImageData> Picture(vtkPolyData* mesh, const std::string& stage)
+  {
+    return this->Render(mesh, stage);
+  }
+
   // map.png.
   void Map(OutputTransaction& output, vtkTubeMapContextPreservingMap* map)
   {
@@ -1404,8 +1479,15 @@ private:
 };
 
 // report.json, staged last: it describes the files staged before it.
+// --whole-colon's report blocks (null without it).
+struct WholeColonReport
+{
+  Json Summary, Segments, Gaps;
+};
+
 void StageReport(OutputTransaction& output, const Arguments& args, const MapOptions& o,
-  MapInputs& in, vtkAlgorithm* volumeReader, const StageClock& clock, vtkFieldData* mapFields)
+  MapInputs& in, vtkAlgorithm* volumeReader, const StageClock& clock, vtkFieldData* mapFields,
+  WholeColonReport whole = {})
 {
   MapRunFacts facts;
   facts.Source = o.FromCT ? (args.Has("dicom") ? "dicom" : "volume") : "mesh";
@@ -1428,10 +1510,512 @@ void StageReport(OutputTransaction& output, const Arguments& args, const MapOpti
     facts.CenterlineExtraction = std::move(in.CenterlineExtraction);
     facts.ColonSegments = std::move(in.ColonSegments);
   }
+  facts.WholeColon = std::move(whole.Summary);
+  facts.Segments = std::move(whole.Segments);
+  facts.Gaps = std::move(whole.Gaps);
   facts.Repair = !args.Flag("no-repair");
   facts.Seconds = clock.Seconds;
   facts.Memory = clock.Memory;
   output.Stage("report.json", ReportJson(facts, mapFields).dump(2) + "\n");
+}
+}
+
+// --whole-colon (issue 24): every air segment of the colon on one map. The colon label's
+// complete centerline (through the collapsed parts) is laid out once as a map's centerline is
+// (vtkTubeMapSkeletonLayout: projection, lengthening, untangling, spacing; the 2D length is the
+// 3D length); each segment is extracted and mapped as a single tube (ExtractFromCT,
+// ComputeMap) with its stretch of that 2D skeleton, between its start and end arc, as its
+// placed skeleton, so its target domain is the ribbon there and the segments lie in colon
+// order on one map. The gaps are the 2D skeleton's stretches between them (gaps.vtp, dashed in
+// map.png), as long on the map as along the colon's centerline.
+namespace
+{
+// The whole colon's 2D skeleton (layout port 0) between colon arcs a and b (mm; a > b: from b
+// back to a), as a polyline with Position3D and ArcLength (colon arc) point data. The 2D points
+// are taken at 2D arc length (arc2, the skeleton's own, scaled to the colon's length: the
+// layout's is its 3D length, but locally untangling and spacing stretch or shrink it by up to
+// a fifth, seen on the phantom's sigmoid), so each stretch is on the map as long as along the
+// colon; Position3D at 3D arc length (arc3).
+vtkSmartPointer<vtkPolyData> SkeletonStretch(vtkPolyData* skeleton, const std::vector<double>& arc2,
+  const std::vector<double>& arc3, double a, double b)
+{
+  namespace names = tubemap::ArrayNames;
+  vtkDataArray* p3 = skeleton->GetPointData()->GetArray(names::Position3D);
+  const double lo = std::min(a, b), hi = std::max(a, b);
+  // The point at arc s of a polyline given by `get` and its cumulative arc `arc`.
+  auto interpolate = [](const std::vector<double>& arc, double s, auto get, double* out) {
+    const std::size_t k = static_cast<std::size_t>(
+      std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(arc.size()) - 1,
+        std::max<std::ptrdiff_t>(1, std::upper_bound(arc.begin(), arc.end(), s) - arc.begin())));
+    const double span = arc[k] - arc[k - 1];
+    const double t = span > 0.0 ? std::min(1.0, std::max(0.0, (s - arc[k - 1]) / span)) : 0.0;
+    double u[3], v[3];
+    get(static_cast<vtkIdType>(k - 1), u);
+    get(static_cast<vtkIdType>(k), v);
+    for (int c = 0; c < 3; ++c)
+    {
+      out[c] = u[c] + t * (v[c] - u[c]);
+    }
+  };
+  std::vector<double> samples{ lo };
+  for (double s : arc2)
+  {
+    if (s > lo && s < hi)
+    {
+      samples.push_back(s);
+    }
+  }
+  samples.push_back(hi);
+  if (a > b)
+  {
+    std::reverse(samples.begin(), samples.end());
+  }
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkDoubleArray> position, arcLength;
+  position->SetName(names::Position3D);
+  position->SetNumberOfComponents(3);
+  arcLength->SetName(names::ArcLength);
+  vtkNew<vtkCellArray> line;
+  line->InsertNextCell(static_cast<vtkIdType>(samples.size()));
+  for (double s : samples)
+  {
+    double x[3], y[3];
+    interpolate(arc2, s, [skeleton](vtkIdType i, double* p) { skeleton->GetPoint(i, p); }, x);
+    interpolate(arc3, s, [p3](vtkIdType i, double* p) { p3->GetTuple(i, p); }, y);
+    line->InsertCellPoint(points->InsertNextPoint(x[0], x[1], 0.0));
+    position->InsertNextTuple(y);
+    arcLength->InsertNextValue(s);
+  }
+  out->SetPoints(points);
+  out->SetLines(line);
+  out->GetPointData()->AddArray(position);
+  out->GetPointData()->AddArray(arcLength);
+  return out;
+}
+
+double PolylineLength2D(vtkPolyData* line)
+{
+  double length = 0.0;
+  for (vtkIdType i = 1; i < line->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    line->GetPoint(i - 1, p);
+    line->GetPoint(i, q);
+    length += std::hypot(q[0] - p[0], q[1] - p[1]);
+  }
+  return length;
+}
+
+// Marks every point and cell of `data` as colon segment k (ArrayNames::ColonSegmentId).
+void MarkSegment(vtkPolyData* data, int k)
+{
+  for (vtkDataSetAttributes* a : { static_cast<vtkDataSetAttributes*>(data->GetPointData()),
+         static_cast<vtkDataSetAttributes*>(data->GetCellData()) })
+  {
+    vtkNew<vtkIntArray> id;
+    id->SetName(tubemap::ArrayNames::ColonSegmentId);
+    const vtkIdType n = a == data->GetPointData() ? data->GetNumberOfPoints() : data->GetNumberOfCells();
+    id->SetNumberOfValues(n);
+    id->Fill(k);
+    a->AddArray(id);
+  }
+}
+
+// The wall's area (Position3D) and the map's area (the points) of a map mesh, mm^2.
+std::pair<double, double> MapAreas(vtkPolyData* map)
+{
+  vtkDataArray* p3 = map->GetPointData()->GetArray(tubemap::ArrayNames::Position3D);
+  double wall = 0.0, flat = 0.0;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < map->GetNumberOfCells(); ++c)
+  {
+    map->GetCellPoints(c, ids);
+    if (ids->GetNumberOfIds() != 3)
+    {
+      continue;
+    }
+    double m[3][3], e1[3], e2[3], n[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      p3->GetTuple(ids->GetId(k), m[k]);
+    }
+    vtkMath::Subtract(m[1], m[0], e1);
+    vtkMath::Subtract(m[2], m[0], e2);
+    vtkMath::Cross(e1, e2, n);
+    wall += 0.5 * vtkMath::Norm(n);
+    double u[3], v[3], w[3];
+    map->GetPoint(ids->GetId(0), u);
+    map->GetPoint(ids->GetId(1), v);
+    map->GetPoint(ids->GetId(2), w);
+    flat += 0.5 * std::fabs((v[0] - u[0]) * (w[1] - u[1]) - (v[1] - u[1]) * (w[0] - u[0]));
+  }
+  return { wall, flat };
+}
+
+void SetFigure(vtkFieldData* fd, const char* name, const std::vector<double>& values)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  for (double v : values)
+  {
+    a->InsertNextValue(v);
+  }
+  fd->AddArray(a);
+}
+
+// Dashes (4 mm drawn, 3 mm left out) along each gap polyline into map.png, in map mm through the
+// image's origin and spacing (the renderers' output geometry); parts outside the image are
+// left out.
+void DrawGapMarkers(vtkImageData* image, vtkPolyData* gaps)
+{
+  if (!image || image->GetScalarType() != VTK_UNSIGNED_CHAR)
+  {
+    return;
+  }
+  double origin[3], spacing[3];
+  int extent[6];
+  image->GetOrigin(origin);
+  image->GetSpacing(spacing);
+  image->GetExtent(extent);
+  const int comps = image->GetNumberOfScalarComponents();
+  const unsigned char ink[4] = { 230, 40, 40, 255 };
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < gaps->GetNumberOfCells(); ++c)
+  {
+    gaps->GetCellPoints(c, ids);
+    double along = 0.0;
+    for (vtkIdType i = 1; i < ids->GetNumberOfIds(); ++i)
+    {
+      double p[3], q[3];
+      gaps->GetPoint(ids->GetId(i - 1), p);
+      gaps->GetPoint(ids->GetId(i), q);
+      const double length = std::hypot(q[0] - p[0], q[1] - p[1]);
+      const int steps = std::max(1, static_cast<int>(std::ceil(length / (0.5 * spacing[0]))));
+      for (int s = 0; s <= steps; ++s)
+      {
+        const double t = static_cast<double>(s) / steps;
+        if (std::fmod(along + t * length, 7.0) > 4.0)
+        {
+          continue;
+        }
+        const int x = static_cast<int>(std::lround((p[0] + t * (q[0] - p[0]) - origin[0]) / spacing[0]));
+        const int y = static_cast<int>(std::lround((p[1] + t * (q[1] - p[1]) - origin[1]) / spacing[1]));
+        for (int dx = -1; dx <= 1; ++dx)
+        {
+          for (int dy = -1; dy <= 1; ++dy)
+          {
+            const int i = x + dx, j = y + dy;
+            if (i < extent[0] || i > extent[1] || j < extent[2] || j > extent[3])
+            {
+              continue;
+            }
+            auto* pixel = static_cast<unsigned char*>(image->GetScalarPointer(i, j, extent[4]));
+            for (int k = 0; k < comps && k < 4; ++k)
+            {
+              pixel[k] = ink[k];
+            }
+          }
+        }
+      }
+      along += length;
+    }
+  }
+}
+
+// One colon segment's map (or why there is none).
+struct SegmentMap
+{
+  std::size_t Index = 0;
+  double Start = 0, End = 0;
+  vtkSmartPointer<vtkPolyData> Map, Surface;
+  MapInputs In;
+  std::string Failure;
+};
+
+int RunWholeColonMap(const Arguments& args, const MapOptions& o, OutputTransaction& output,
+  Progress& progress, StageClock& clock, vtkAlgorithm* volumeReader)
+{
+  namespace names = tubemap::ArrayNames;
+  vtkSmartPointer<vtkAlgorithm> region, colonLine;
+  Json colon = FindColonSegments(o, volumeReader, progress, clock, region, &colonLine);
+
+  auto layout = vtkSmartPointer<vtkTubeMapSkeletonLayout>::New();
+  layout->SetInputConnection(colonLine->GetOutputPort());
+  layout->SetRibbonWidthFactor(o.RibbonWidth);
+  SetMapView(args, volumeReader, layout.Get());
+  progress.Watch(layout, "colon layout");
+  Run(layout, "colon layout");
+  progress.Finish("colon layout");
+  clock.Lap("colon_layout");
+  vtkPolyData* skeleton = layout->GetOutput(0);
+  vtkDataArray* resampledArc = layout->GetOutput(1)->GetPointData()->GetArray(names::ArcLength);
+  if (!resampledArc || resampledArc->GetNumberOfTuples() != skeleton->GetNumberOfPoints() ||
+    skeleton->GetNumberOfPoints() < 2)
+  {
+    throw std::runtime_error("colon layout: the laid-out skeleton has no arc length");
+  }
+  // The layout's 1 mm resampling shortens bends by a little: its arc is scaled to the label
+  // centerline's, in which the segments' intervals are given.
+  const double colonLength = colon["colon_length_mm"].get<double>();
+  const std::size_t points = static_cast<std::size_t>(skeleton->GetNumberOfPoints());
+  std::vector<double> arc(points), arc2(points, 0.0);
+  for (std::size_t i = 0; i < points; ++i)
+  {
+    arc[i] = resampledArc->GetComponent(static_cast<vtkIdType>(i), 0);
+    if (i > 0)
+    {
+      double p[3], q[3];
+      skeleton->GetPoint(static_cast<vtkIdType>(i - 1), p);
+      skeleton->GetPoint(static_cast<vtkIdType>(i), q);
+      arc2[i] = arc2[i - 1] + std::hypot(q[0] - p[0], q[1] - p[1]);
+    }
+  }
+  for (std::vector<double>* a : { &arc, &arc2 })
+  {
+    const double scale = colonLength / a->back();
+    for (double& x : *a)
+    {
+      x *= scale;
+    }
+  }
+
+  std::vector<SegmentMap> maps;
+  const std::size_t count = colon["segments"].size();
+  for (std::size_t k = 0; k < count; ++k)
+  {
+    SegmentMap m;
+    m.Index = k;
+    m.Start = colon["segments"][k]["start_arc_mm"].get<double>();
+    m.End = colon["segments"][k]["end_arc_mm"].get<double>();
+    try
+    {
+      m.In = ExtractFromCT(args, o, volumeReader, progress, clock, { &colon, region, k });
+      // The stretch runs the way the segment's own centerline does (its tips in either order).
+      vtkPolyData* own = vtkPolyData::SafeDownCast(m.In.Centerline->GetOutputDataObject(0));
+      vtkSmartPointer<vtkPolyData> stretch = SkeletonStretch(skeleton, arc2, arc, m.Start, m.End);
+      vtkDataArray* p3 = stretch->GetPointData()->GetArray(names::Position3D);
+      double first[3], last[3], a[3], b[3];
+      own->GetPoint(0, first);
+      own->GetPoint(own->GetNumberOfPoints() - 1, last);
+      p3->GetTuple(0, a);
+      p3->GetTuple(p3->GetNumberOfTuples() - 1, b);
+      auto dist = [](const double* x, const double* y) {
+        return std::sqrt(vtkMath::Distance2BetweenPoints(x, y));
+      };
+      if (dist(first, b) + dist(last, a) < dist(first, a) + dist(last, b))
+      {
+        stretch = SkeletonStretch(skeleton, arc2, arc, m.End, m.Start);
+      }
+      vtkNew<vtkTrivialProducer> placed;
+      placed->SetOutput(stretch);
+      const auto map = ComputeMap(args, o, m.In, volumeReader, progress, clock, placed, layout);
+      m.Map = vtkSmartPointer<vtkPolyData>::New();
+      m.Map->DeepCopy(map->GetOutput(vtkTubeMapContextPreservingMap::MapPort));
+      MarkSegment(m.Map, static_cast<int>(k));
+      m.Surface = vtkSmartPointer<vtkPolyData>::New();
+      m.Surface->DeepCopy(vtkPolyData::SafeDownCast(m.In.Mesh->GetOutputDataObject(0)));
+      MarkSegment(m.Surface, static_cast<int>(k));
+      m.In.Mesh = nullptr; // the pipelines' memory is freed; the copies are kept
+      m.In.Centerline = nullptr;
+    }
+    catch (const UsageError&)
+    {
+      throw;
+    }
+    catch (const std::exception& e)
+    {
+      // One segment that cannot be mapped (not lumen in the CT, a surface the map refuses) is
+      // left off the map and reported; the others are still mapped.
+      m.Failure = e.what();
+      m.Map = nullptr;
+    }
+    maps.push_back(std::move(m));
+  }
+
+  vtkNew<vtkAppendPolyData> mapAppend, surfaceAppend;
+  Json segments = Json::array();
+  const SegmentMap* firstMapped = nullptr;
+  double mappedLength = 0.0, flipped = 0.0;
+  bool valid = true;
+  vtkNew<vtkStringArray> defectMessages, defectKinds;
+  defectMessages->SetName(names::MapDefects);
+  defectKinds->SetName(names::MapDefectKinds);
+  vtkNew<vtkDoubleArray> defectCounts, defectRange;
+  defectCounts->SetName(names::MapDefectCounts);
+  defectRange->SetName(names::MapDefectArcLength);
+  defectRange->SetNumberOfComponents(2);
+  std::vector<double> mappedStart, mappedEnd;
+  for (const SegmentMap& m : maps)
+  {
+    Json entry = { { "index", m.Index }, { "length_mm", Number(m.End - m.Start) },
+      { "area_mm2", nullptr }, { "map_area_mm2", nullptr }, { "flipped_triangles", nullptr },
+      { "start_arc_mm", Number(m.Start) }, { "end_arc_mm", Number(m.End) },
+      { "mapped", m.Map != nullptr } };
+    colon["segments"][m.Index]["mapped"] = m.Map != nullptr;
+    if (!m.Map)
+    {
+      entry["failure"] = m.Failure;
+      segments.push_back(entry);
+      continue;
+    }
+    firstMapped = firstMapped ? firstMapped : &m;
+    vtkFieldData* fd = m.Map->GetFieldData();
+    const std::pair<double, double> areas = MapAreas(m.Map);
+    entry["area_mm2"] = Number(areas.first);
+    entry["map_area_mm2"] = Number(areas.second);
+    entry["flipped_triangles"] = Number(FieldNumber(fd, names::MapFlippedTriangles));
+    entry["valid"] = FieldNumber(fd, names::MapValid) == 1.0;
+    entry["faces"] = Number(static_cast<double>(m.Map->GetNumberOfCells()));
+    entry["segmentation"] = m.In.Segmentation;
+    entry["centerline"] = m.In.CenterlineExtraction;
+    segments.push_back(entry);
+    mappedLength += m.End - m.Start;
+    mappedStart.push_back(m.Start);
+    mappedEnd.push_back(m.End);
+    flipped += FieldNumber(fd, names::MapFlippedTriangles);
+    valid = valid && FieldNumber(fd, names::MapValid) == 1.0;
+    auto* messages = vtkStringArray::SafeDownCast(fd->GetAbstractArray(names::MapDefects));
+    auto* kinds = vtkStringArray::SafeDownCast(fd->GetAbstractArray(names::MapDefectKinds));
+    vtkDataArray* counts = fd->GetArray(names::MapDefectCounts);
+    vtkDataArray* range = fd->GetArray(names::MapDefectArcLength);
+    for (vtkIdType i = 0; messages && i < messages->GetNumberOfValues(); ++i)
+    {
+      defectMessages->InsertNextValue("colon segment " + std::to_string(m.Index + 1) + ": " + messages->GetValue(i));
+      defectKinds->InsertNextValue(kinds ? kinds->GetValue(i) : std::string());
+      defectCounts->InsertNextValue(counts ? counts->GetComponent(i, 0) : 0.0);
+      defectRange->InsertNextTuple2(range ? range->GetComponent(i, 0) : -1.0, range ? range->GetComponent(i, 1) : -1.0);
+    }
+    mapAppend->AddInputData(m.Map);
+    surfaceAppend->AddInputData(m.Surface);
+  }
+  if (!firstMapped)
+  {
+    throw InputError("whole colon: none of the " + std::to_string(count) +
+      " colon segments could be mapped (segment 1: " + maps.front().Failure + ")");
+  }
+  mapAppend->Update();
+  surfaceAppend->Update();
+  auto wholeMap = vtkSmartPointer<vtkPolyData>::New();
+  wholeMap->ShallowCopy(mapAppend->GetOutput());
+  // The figures of the first mapped segment, then the whole map's own.
+  vtkNew<vtkFieldData> fd;
+  fd->DeepCopy(firstMapped->Map->GetFieldData());
+  SetFigure(fd, names::MapFlippedTriangles, { flipped });
+  SetFigure(fd, names::MapValid, { valid ? 1.0 : 0.0 });
+  SetFigure(fd, names::MapSkeletonLength3D, { colonLength });
+  SetFigure(fd, names::MapSkeletonLength2D, { PolylineLength2D(skeleton) });
+  fd->AddArray(defectMessages);
+  fd->AddArray(defectKinds);
+  fd->AddArray(defectCounts);
+  fd->AddArray(defectRange);
+  SetFigure(fd, names::ColonSegmentsStartArc, mappedStart);
+  SetFigure(fd, names::ColonSegmentsEndArc, mappedEnd);
+
+  // The gaps: the colon's own (collapsed or fluid-filled parts, its ends beyond the first and
+  // last segment) and the stretches of segments that could not be mapped.
+  struct Gap
+  {
+    double Start, End;
+    bool Unmapped;
+  };
+  std::vector<Gap> gapList;
+  for (const Json& g : colon["gaps"])
+  {
+    gapList.push_back({ g["start_arc_mm"].get<double>(), g["end_arc_mm"].get<double>(), false });
+  }
+  for (const SegmentMap& m : maps)
+  {
+    if (!m.Map)
+    {
+      gapList.push_back({ m.Start, m.End, true });
+    }
+  }
+  std::sort(gapList.begin(), gapList.end(), [](const Gap& a, const Gap& b) { return a.Start < b.Start; });
+  vtkNew<vtkAppendPolyData> gapAppend;
+  Json gaps = Json::array();
+  std::vector<double> gapStart, gapEnd;
+  for (std::size_t g = 0; g < gapList.size(); ++g)
+  {
+    vtkSmartPointer<vtkPolyData> line = SkeletonStretch(skeleton, arc2, arc, gapList[g].Start, gapList[g].End);
+    vtkNew<vtkIntArray> id;
+    id->SetName(names::ColonSegmentId);
+    id->InsertNextValue(-1);
+    line->GetCellData()->AddArray(id);
+    gapAppend->AddInputData(line);
+    gapStart.push_back(gapList[g].Start);
+    gapEnd.push_back(gapList[g].End);
+    gaps.push_back({ { "start_arc_mm", Number(gapList[g].Start) },
+      { "end_arc_mm", Number(gapList[g].End) },
+      { "length_mm", Number(gapList[g].End - gapList[g].Start) },
+      { "map_length_mm", Number(PolylineLength2D(line)) },
+      { "kind", gapList[g].Unmapped ? "unmapped segment" : "no air" } });
+  }
+  auto gapLines = vtkSmartPointer<vtkPolyData>::New();
+  if (!gapList.empty())
+  {
+    gapAppend->Update();
+    gapLines->ShallowCopy(gapAppend->GetOutput());
+  }
+  SetFigure(fd, names::ColonGapsStartArc, gapStart);
+  SetFigure(fd, names::ColonGapsEndArc, gapEnd);
+  SetFigure(gapLines->GetFieldData(), names::ColonGapsStartArc, gapStart);
+  SetFigure(gapLines->GetFieldData(), names::ColonGapsEndArc, gapEnd);
+  wholeMap->SetFieldData(fd);
+
+  const double fraction = colonLength > 0.0 ? mappedLength / colonLength : 0.0;
+  colon["mapped_segment"] = nullptr;
+  colon["mapped_length_fraction"] = Number(fraction);
+  std::size_t mappedCount = 0;
+  for (const SegmentMap& m : maps)
+  {
+    mappedCount += m.Map ? 1 : 0;
+  }
+  if (mappedCount < count)
+  {
+    PrintWarning("the whole-colon map shows " + std::to_string(mappedCount) + " of " +
+      std::to_string(count) + " colon segments (report.json segments: failure)");
+  }
+
+  StagePolyData(output, "map.vtp", wholeMap);
+  StagePolyData(output, "surface.vtp", surfaceAppend->GetOutput());
+  StagePolyData(output, "centerline.vtp", vtkPolyData::SafeDownCast(colonLine->GetOutputDataObject(0)));
+  StagePolyData(output, "gaps.vtp", gapLines);
+  StagePNG(output, "skeleton.png", SkeletonFigure(layout->GetOutput(2), nullptr));
+  clock.Lap("map_files");
+  if (!args.Flag("no-render"))
+  {
+    MapRendering rendering(o, volumeReader, progress);
+    vtkSmartPointer<vtkImageData> picture = rendering.Picture(wholeMap, "rendering map");
+    DrawGapMarkers(picture, gapLines);
+    StagePNG(output, "map.png", picture);
+    clock.Lap("render");
+  }
+  MapInputs in = std::move(const_cast<SegmentMap*>(firstMapped)->In);
+  in.ColonSegments = colon;
+  Json whole = { { "colon_length_mm", Number(colonLength) },
+    { "segments_total", count }, { "segments_mapped", mappedCount },
+    { "mapped_length_mm", Number(mappedLength) }, { "mapped_length_fraction", Number(fraction) },
+    { "skeleton_length_2d_mm", Number(PolylineLength2D(skeleton)) },
+    { "flipped_triangles", Number(flipped) } };
+  StageReport(output, args, o, in, volumeReader, clock, fd, { whole, segments, gaps });
+  output.Commit();
+  const std::string defects = DefectLine(fd);
+  if (!defects.empty())
+  {
+    std::fprintf(stderr,
+      "tubemap: error: the map is defective: %s (written to %s, marked \"valid\": false in "
+      "report.json)\n",
+      defects.c_str(), o.Out.c_str());
+    return ExitDefectiveMap;
+  }
+  if (!args.Flag("quiet"))
+  {
+    std::fprintf(stderr, "tubemap: whole-colon map (%zu of %zu segments) written to %s\n",
+      mappedCount, count, o.Out.c_str());
+  }
+  return ExitOk;
 }
 }
 
@@ -1448,6 +2032,10 @@ int RunMap(const Arguments& args)
   StageClock clock;
 
   const vtkSmartPointer<vtkAlgorithm> volumeReader = ReadCT(args, progress);
+  if (o.WholeColon)
+  {
+    return RunWholeColonMap(args, o, output, progress, clock, volumeReader);
+  }
   MapInputs in = o.FromCT ? ExtractFromCT(args, o, volumeReader, progress, clock)
                           : ReadMeshAndCenterline(o, clock);
   const auto map = ComputeMap(args, o, in, volumeReader, progress, clock);

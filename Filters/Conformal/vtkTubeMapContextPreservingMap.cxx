@@ -111,7 +111,21 @@ void vtkTubeMapContextPreservingMap::Execute(
     inputs[2]->GetNumberOfInformationObjects() > 0 ? vtkDataObject::GetData(inputs[2], 0)
                                                        : nullptr,
     "input port 2", lo);
-  const Skeleton3 c = ToSkeleton3(centerline);
+  if (inputs[3]->GetNumberOfInformationObjects() > 0)
+  {
+    vtkPolyData* placed = vtkPolyData::GetData(inputs[3]);
+    if (!placed || placed->GetNumberOfPoints() < 2)
+    {
+      throw Error("the placed skeleton on input port 3 needs a polyline of at least 2 points");
+    }
+    for (vtkIdType i = 0; i < placed->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      placed->GetPoint(i, p);
+      lo.Placed.emplace_back(p[0], p[1]);
+    }
+  }
+    const Skeleton3 c = ToSkeleton3(centerline);
   Index triangulated = 0;
   TriMesh triangles = ToTriMesh(mesh, &triangulated);
   const ContextPreservingMapResult r = ComputeContextPreservingMap(

@@ -27,7 +27,10 @@
  * Inputs: port 0 the closed surface mesh (mm; polygons and strips are triangulated); port 1 the 3D centerline (one
  * polyline in the same frame; Radius point array optional); optional port 2 a data set whose
  * field data carries the view plane (ViewRight, ViewUp; e.g. vtkTubeMapDICOMSeriesReader's
- * volume), used when ViewMode is FromInput.
+ * volume), used when ViewMode is FromInput; optional port 3 a placed 2D skeleton (one polyline,
+ * points (x, y, *) in map mm): the map's skeleton is this polyline instead of a layout of the
+ * centerline (tubemap::SkeletonLayoutOptions::Placed; ours, issue 24: a colon segment mapped
+ * onto its stretch of the whole colon's layout), so the map lies where the polyline does.
  * Outputs (all with the sliced mesh's connectivity unless noted):
  * - port 0 the map: points (x, y, 0) in mm. Point data: Position3D (original 3D position),
  *   CameraPosition (the ray origin of section 5.3), SkeletonParameter (mm along the centerline),
@@ -116,12 +119,15 @@ public:
 
   void SetCenterlineConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(1, o); }
   void SetViewSourceConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(2, o); }
+  void SetPlacedSkeletonConnection(vtkAlgorithmOutput* o) { this->SetInputConnection(3, o); }
 
 protected:
-  vtkTubeMapContextPreservingMap() : vtkTubeMapGlobalFilter(3, 7)
+  vtkTubeMapContextPreservingMap() : vtkTubeMapGlobalFilter(4, 7)
   {
-    // Port 2: the optional view plane source (ViewMode FromInput).
+    // Port 2: the optional view plane source (ViewMode FromInput); port 3: the optional placed
+    // skeleton.
     this->SetOptionalInputPort(2);
+    this->SetOptionalInputPort(3);
   }
   ~vtkTubeMapContextPreservingMap() override = default;
   void Execute(vtkInformationVector** inputs, vtkPolyData* const* outputs) override;

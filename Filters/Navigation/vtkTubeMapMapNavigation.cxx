@@ -16,6 +16,8 @@
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkObjectFactory.h>
+#include <vtkIntArray.h>
+#include <vtkCellData.h>
 #include <vtkPointData.h>
 #include <vtkPointSet.h>
 #include <vtkPoints.h>
@@ -290,6 +292,21 @@ void vtkTubeMapMapNavigation::Execute(
   }
   output->SetPoints(outPoints);
   vtkPointData* pd = output->GetPointData();
+  // A whole-colon map (`tubemap map --whole-colon`) says which colon segment each triangle
+  // shows: each point gets its triangle's (-1 when invalid).
+  vtkDataArray* segment = map->GetCellData()->GetArray(names::ColonSegmentId);
+  if (segment && segment->GetNumberOfTuples() == map->GetNumberOfCells())
+  {
+    vtkNew<vtkIntArray> pointSegment;
+    pointSegment->SetName(names::ColonSegmentId);
+    pointSegment->SetNumberOfValues(n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      const Index t = hits[static_cast<size_t>(i)].Triangle;
+      pointSegment->SetValue(i, t < 0 ? -1 : static_cast<int>(segment->GetComponent(t, 0)));
+    }
+    pd->AddArray(pointSegment);
+  }
   pd->AddArray(inputPoint);
   pd->AddArray(mapPosition);
   pd->AddArray(surfacePoint);

@@ -37,7 +37,9 @@
  * Barycentric (3 weights of that triangle), SurfaceDistance (3D modes: query to surface point,
  * mm; the ray length in RayToMap) or MapDistance (MapToSurface: 0 inside the map, the snap
  * distance otherwise), NavigationValid (1 found, 0 not; an invalid point's coordinates and values
- * are NaN). Field data: Navigation.ValidPoints, Navigation.InvalidPoints.
+ * are NaN); on a whole-colon map (cell data ColonSegmentId, `tubemap map --whole-colon`) also
+ * ColonSegmentId, the colon segment of the point's triangle (-1 when invalid). Field data:
+ * Navigation.ValidPoints, Navigation.InvalidPoints.
  *
  * Parameters: Mode (SurfaceToMap); MapSnapDistance (1 mm: map points outside the map but this
  * close snap onto it); MaxSurfaceDistance (0 = no limit, mm: 3D points or ray hits farther are

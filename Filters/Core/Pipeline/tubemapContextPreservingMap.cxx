@@ -390,6 +390,12 @@ ContextPreservingMapResult ComputeContextPreservingMap(TriMesh&& mesh,
     }
   }
   const InputFrame frame = ChooseInputFrame(mesh.Points);
+  if (!options.Layout.Placed.empty() && !frame.Identity())
+  {
+    // The placed skeleton is in the caller's map frame, which the scaling or the local frame
+    // would move: refused rather than placed wrongly.
+    throw Error("placed skeleton: the mesh must be in mm and within 10 m of the origin");
+  }
   if (frame.Translated())
   {
     const Vec3& centre = frame.Origin;

@@ -6,6 +6,7 @@
 #include "tubemapResample.h"
 #include "tubemapSelfIntersections.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -21,6 +22,41 @@ ProgressCallback Stage(const ProgressCallback& progress, double lo, double hi)
     return {};
   }
   return [progress, lo, hi](double f) { return progress(lo + (hi - lo) * f); };
+}
+
+// The placed polyline at the resampled centerline's arc-length fractions, point for point.
+Skeleton2 PlaceSkeleton(const Skeleton3& resampled, const Polyline2& placed)
+{
+  for (const Vec2& p : placed)
+  {
+    if (!p.allFinite())
+    {
+      throw Error("placed skeleton: a point is not finite");
+    }
+  }
+  const std::vector<double> arc = CumulativeArcLength(placed);
+  if (placed.size() < 2 || !(arc.back() > 0.0))
+  {
+    throw Error("placed skeleton: needs at least 2 points and a positive length");
+  }
+  const double length3 = resampled.ArcLength.back(), length2 = arc.back();
+  Skeleton2 out;
+  out.Radius = resampled.Radius;
+  out.OriginalIndex = resampled.OriginalIndex;
+  std::size_t k = 1;
+  for (double s3 : resampled.ArcLength)
+  {
+    const double s = std::min(length2, std::max(0.0, s3 / length3 * length2));
+    while (k + 1 < arc.size() && arc[k] < s)
+    {
+      ++k;
+    }
+    const double span = arc[k] - arc[k - 1];
+    const double t = span > 0.0 ? std::min(1.0, std::max(0.0, (s - arc[k - 1]) / span)) : 0.0;
+    out.Points.push_back(placed[k - 1] + t * (placed[k] - placed[k - 1]));
+  }
+  UpdateArcLength(out);
+  return out;
 }
 
 // Seconds since t, and resets t to now.
@@ -77,6 +113,17 @@ SkeletonLayoutResult ComputeSkeletonLayout(const Polyline3& centerline,
     }
   }
   r.ViewDirection = -r.Plane.Normal;
+  if (!options.Placed.empty())
+  {
+    r.Final = PlaceSkeleton(resampled, options.Placed);
+    r.LengthBeforeRestore = r.Length2D = PolylineLength(r.Final.Points);
+    r.LengthChangeBeforeRestore = (r.Length2D - r.Length3D) / r.Length3D;
+    r.IntersectionsAfter = CountSelfIntersections(r.Final.Points);
+    r.Resampled = std::move(resampled);
+    r.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ReportProgress(progress, 1.0);
+    return r;
+  }
   Skeleton2 projected = Project(resampled, r.Plane);
   r.LengthProjected = projected.ArcLength.back();
   r.IntersectionsProjected = CountSelfIntersections(projected.Points);

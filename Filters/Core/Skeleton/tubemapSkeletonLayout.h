@@ -54,6 +54,13 @@ struct SkeletonLayoutOptions
   SmoothOptions SmoothAfterSpacing;
   bool RestoreLength = true;
   bool KeepStages = true; // store every stage's skeleton in the result (for figures)
+  // A 2D skeleton given instead of laid out (ours, issue 24: one segment of the colon mapped
+  // onto its stretch of the whole colon's layout, so the segments lie in colon order on one
+  // map). Non-empty: the centerline is resampled and the view plane chosen as usual, then the
+  // final skeleton is this polyline at the resampled points' arc-length fractions (lengthening,
+  // untangling, smoothing and spacing are skipped: the whole colon's layout did them). At least
+  // 2 points, finite, of positive length; otherwise tubemap::Error.
+  Polyline2 Placed;
 };
 
 struct SkeletonLayoutResult
@@ -102,6 +109,7 @@ struct SkeletonLayoutResult
 // 3 points, non-finite coordinates, bad radii, zero length; points out of order along the
 // curve, tubemapPolylineOrder.h) or options (zero view vectors,
 // bad spacing...); tubemap::Aborted when `progress` says stop.
+// Placed: see SkeletonLayoutOptions::Placed.
 SkeletonLayoutResult ComputeSkeletonLayout(const Polyline3& centerline,
   const std::vector<double>& radius = {}, const SkeletonLayoutOptions& options = {},
   const ProgressCallback& progress = {});
