@@ -11,6 +11,7 @@
 #include "tubemapStageMemory.h"
 
 #include "vtkTubeMapCenterlineExtraction.h"
+#include "vtkTubeMapConformalBridge.h"
 #include "vtkTubeMapContextPreservingMap.h"
 #include "vtkTubeMapDICOMSeriesReader.h"
 #include "vtkTubeMapLumenSegmentation.h"
@@ -251,6 +252,28 @@ struct MapRunFacts
   std::vector<std::pair<std::string, tubemap::StageMemory>> Memory;
 };
 
+// The defects a map's field data lists (vtkbridge::AddMapDefects wrote them).
+std::vector<tubemap::MapDefect> ReadMapDefects(vtkFieldData* fd)
+{
+  namespace names = tubemap::ArrayNames;
+  auto* messages = vtkStringArray::SafeDownCast(fd->GetAbstractArray(names::MapDefects));
+  auto* kinds = vtkStringArray::SafeDownCast(fd->GetAbstractArray(names::MapDefectKinds));
+  vtkDataArray* counts = fd->GetArray(names::MapDefectCounts);
+  vtkDataArray* range = fd->GetArray(names::MapDefectArcLength);
+  std::vector<tubemap::MapDefect> defects;
+  for (vtkIdType i = 0; messages && i < messages->GetNumberOfValues(); ++i)
+  {
+    tubemap::MapDefect d;
+    d.Kind = kinds ? kinds->GetValue(i) : std::string();
+    d.Count = counts ? static_cast<tubemap::Index>(counts->GetComponent(i, 0)) : 0;
+    d.ArcFrom = range ? range->GetComponent(i, 0) : -1.0;
+    d.ArcTo = range ? range->GetComponent(i, 1) : -1.0;
+    d.Message = messages->GetValue(i);
+    defects.push_back(std::move(d));
+  }
+  return defects;
+}
+
 // report.json is built here and nowhere else, so a block added to it is added in one place.
 Json ReportJson(const MapRunFacts& facts, vtkFieldData* fd)
 {
@@ -366,19 +389,12 @@ Json ReportJson(const MapRunFacts& facts, vtkFieldData* fd)
   // range in mm (null when not local), message.
   j["valid"] = fig(names::MapValid) == 1.0;
   Json defects = Json::array();
-  auto* messages = vtkStringArray::SafeDownCast(fd->GetAbstractArray(names::MapDefects));
-  auto* kinds = vtkStringArray::SafeDownCast(fd->GetAbstractArray(names::MapDefectKinds));
-  vtkDataArray* counts = fd->GetArray(names::MapDefectCounts);
-  vtkDataArray* range = fd->GetArray(names::MapDefectArcLength);
-  const vtkIdType n = messages ? messages->GetNumberOfValues() : 0;
-  for (vtkIdType i = 0; i < n; ++i)
+  for (const tubemap::MapDefect& d : ReadMapDefects(fd))
   {
-    const double a = range ? range->GetComponent(i, 0) : -1.0;
-    const double b = range ? range->GetComponent(i, 1) : -1.0;
-    defects.push_back({ { "kind", kinds ? kinds->GetValue(i) : std::string() },
-      { "count", Number(counts ? counts->GetComponent(i, 0) : 0.0) },
-      { "arc_length_mm", a < 0.0 ? Json(nullptr) : Json::array({ Number(a), Number(b) }) },
-      { "message", messages->GetValue(i) } });
+    defects.push_back({ { "kind", d.Kind }, { "count", Number(static_cast<double>(d.Count)) },
+      { "arc_length_mm",
+        d.ArcFrom < 0.0 ? Json(nullptr) : Json::array({ Number(d.ArcFrom), Number(d.ArcTo) }) },
+      { "message", d.Message } });
   }
   j["defects"] = std::move(defects);
   return j;
@@ -421,6 +437,7 @@ composition, and rendering. Writes to DIR:
   straight.png    the straightened maps for comparison (the rectangle, the radius strip)
   surface.vtp     (from a CT only) the extracted lumen surface, patient LPS mm
   centerline.vtp  (from a CT only) the extracted centerline with Radius and ArcLength
+  gaps.vtp        (--whole-colon only) the gaps' polylines on the map
   report.json     input (with cells triangulated, the CT's geometry rule and gantry tilt),
                   segmentation (from a CT), repair, centerline_fit (inside fraction, coverage,
                   tails trimmed), per-stage seconds and resident memory (MiB at the start, peak;
@@ -449,6 +466,21 @@ CT options (used when the surface and centerline are extracted from the CT):
                       colon_segments lists every segment, the gaps between them and the
                       fraction of the colon's length mapped; a warning line says when the map
                       shows part of the colon only. Not with --seed
+  --whole-colon       (with --colon-label) every air segment on one map: the label's whole
+                      centerline, collapsed parts included, is laid out as a map's skeleton
+                      (its 2D length is its 3D length); each segment is mapped as a single
+                      tube with its stretch of that skeleton, between its start and end arc,
+                      as its skeleton, so the segments lie in colon order; each gap (no air
+                      there, or a segment that could not be mapped) is the skeleton between
+                      them, as long on the map as along the colon: dashed in map.png, a polyline
+                      in gaps.vtp (Position3D, ArcLength). map.vtp's ColonSegmentId (point and
+                      cell data) names each part's segment; surface.vtp holds every segment's
+                      surface and centerline.vtp the label's centerline; no straight.png.
+                      report.json adds segments (index, length_mm, area_mm2, map_area_mm2,
+                      flipped_triangles, start_arc_mm, end_arc_mm, mapped, failure), gaps
+                      (start_arc_mm, end_arc_mm, length_mm, map_length_mm, kind) and
+                      whole_colon (mapped_length_fraction, ...); a segment that cannot be
+                      mapped is left off with a warning line, none mapped is an error
   --tagged-fluid      electronic cleansing: bright tagged fluid (> 200 HU) touching the air
                       counts as lumen
   --faces N           faces of the decimated surface (default 75000, about 5 % of the
@@ -1520,6 +1552,27 @@ void StageReport(OutputTransaction& output, const Arguments& args, const MapOpti
 }
 }
 
+// After the commit: a defective map is written, marked in report.json and map.vtp (Map.Valid =
+// 0), and the run ends with exit code 4 and one line naming the defects; else "<what> written".
+int MapExitCode(const Arguments& args, const MapOptions& o, vtkFieldData* mapFields,
+  const std::string& what)
+{
+  const std::string defects = DefectLine(mapFields);
+  if (!defects.empty())
+  {
+    std::fprintf(stderr,
+      "tubemap: error: the map is defective: %s (written to %s, marked \"valid\": false in "
+      "report.json)\n",
+      defects.c_str(), o.Out.c_str());
+    return ExitDefectiveMap;
+  }
+  if (!args.Flag("quiet"))
+  {
+    std::fprintf(stderr, "tubemap: %s written to %s\n", what.c_str(), o.Out.c_str());
+  }
+  return ExitOk;
+}
+
 // --whole-colon (issue 24): every air segment of the colon on one map. The colon label's
 // complete centerline (through the collapsed parts) is laid out once as a map's centerline is
 // (vtkTubeMapSkeletonLayout: projection, lengthening, untangling, spacing; the 2D length is the
@@ -1783,12 +1836,27 @@ int RunWholeColonMap(const Arguments& args, const MapOptions& o, OutputTransacti
 
   std::vector<SegmentMap> maps;
   const std::size_t count = colon["segments"].size();
+  // Intervals that overlap (a segment abutting another part of the colon, tubemapColonSegments.h
+  // step 3) would put two maps on one stretch of the skeleton: they meet at the overlap's
+  // middle instead.
+  std::vector<std::pair<double, double>> interval;
+  for (const Json& segment : colon["segments"])
+  {
+    interval.emplace_back(segment["start_arc_mm"].get<double>(), segment["end_arc_mm"].get<double>());
+    const std::size_t k = interval.size() - 1;
+    if (k > 0 && interval[k].first < interval[k - 1].second)
+    {
+      const double middle = 0.5 * (interval[k].first + interval[k - 1].second);
+      interval[k - 1].second = middle;
+      interval[k].first = middle;
+    }
+  }
   for (std::size_t k = 0; k < count; ++k)
   {
     SegmentMap m;
     m.Index = k;
-    m.Start = colon["segments"][k]["start_arc_mm"].get<double>();
-    m.End = colon["segments"][k]["end_arc_mm"].get<double>();
+    m.Start = interval[k].first;
+    m.End = interval[k].second;
     try
     {
       m.In = ExtractFromCT(args, o, volumeReader, progress, clock, { &colon, region, k });
@@ -1838,14 +1906,7 @@ int RunWholeColonMap(const Arguments& args, const MapOptions& o, OutputTransacti
   Json segments = Json::array();
   const SegmentMap* firstMapped = nullptr;
   double mappedLength = 0.0, flipped = 0.0;
-  bool valid = true;
-  vtkNew<vtkStringArray> defectMessages, defectKinds;
-  defectMessages->SetName(names::MapDefects);
-  defectKinds->SetName(names::MapDefectKinds);
-  vtkNew<vtkDoubleArray> defectCounts, defectRange;
-  defectCounts->SetName(names::MapDefectCounts);
-  defectRange->SetName(names::MapDefectArcLength);
-  defectRange->SetNumberOfComponents(2);
+  std::vector<tubemap::MapDefect> defects;
   std::vector<double> mappedStart, mappedEnd;
   for (const SegmentMap& m : maps)
   {
@@ -1875,17 +1936,10 @@ int RunWholeColonMap(const Arguments& args, const MapOptions& o, OutputTransacti
     mappedStart.push_back(m.Start);
     mappedEnd.push_back(m.End);
     flipped += FieldNumber(fd, names::MapFlippedTriangles);
-    valid = valid && FieldNumber(fd, names::MapValid) == 1.0;
-    auto* messages = vtkStringArray::SafeDownCast(fd->GetAbstractArray(names::MapDefects));
-    auto* kinds = vtkStringArray::SafeDownCast(fd->GetAbstractArray(names::MapDefectKinds));
-    vtkDataArray* counts = fd->GetArray(names::MapDefectCounts);
-    vtkDataArray* range = fd->GetArray(names::MapDefectArcLength);
-    for (vtkIdType i = 0; messages && i < messages->GetNumberOfValues(); ++i)
+    for (tubemap::MapDefect& d : ReadMapDefects(fd))
     {
-      defectMessages->InsertNextValue("colon segment " + std::to_string(m.Index + 1) + ": " + messages->GetValue(i));
-      defectKinds->InsertNextValue(kinds ? kinds->GetValue(i) : std::string());
-      defectCounts->InsertNextValue(counts ? counts->GetComponent(i, 0) : 0.0);
-      defectRange->InsertNextTuple2(range ? range->GetComponent(i, 0) : -1.0, range ? range->GetComponent(i, 1) : -1.0);
+      d.Message = "colon segment " + std::to_string(m.Index + 1) + ": " + d.Message;
+      defects.push_back(std::move(d));
     }
     mapAppend->AddInputData(m.Map);
     surfaceAppend->AddInputData(m.Surface);
@@ -1903,13 +1957,10 @@ int RunWholeColonMap(const Arguments& args, const MapOptions& o, OutputTransacti
   vtkNew<vtkFieldData> fd;
   fd->DeepCopy(firstMapped->Map->GetFieldData());
   SetFigure(fd, names::MapFlippedTriangles, { flipped });
-  SetFigure(fd, names::MapValid, { valid ? 1.0 : 0.0 });
   SetFigure(fd, names::MapSkeletonLength3D, { colonLength });
   SetFigure(fd, names::MapSkeletonLength2D, { PolylineLength2D(skeleton) });
-  fd->AddArray(defectMessages);
-  fd->AddArray(defectKinds);
-  fd->AddArray(defectCounts);
-  fd->AddArray(defectRange);
+  // Map.Valid: every segment's map valid (each defect named with its segment).
+  tubemap::vtkbridge::AddMapDefects(fd, defects);
   SetFigure(fd, names::ColonSegmentsStartArc, mappedStart);
   SetFigure(fd, names::ColonSegmentsEndArc, mappedEnd);
 
@@ -1946,10 +1997,19 @@ int RunWholeColonMap(const Arguments& args, const MapOptions& o, OutputTransacti
     gapAppend->AddInputData(line);
     gapStart.push_back(gapList[g].Start);
     gapEnd.push_back(gapList[g].End);
+    // How much of the gap is a straight bridge between label pieces (a guess at the colon's
+    // course, tubemapColonSegments.h step 1).
+    double bridged = 0.0;
+    for (const Json& b : colon["bridges"])
+    {
+      bridged += std::max(0.0, std::min(gapList[g].End, b["end_arc_mm"].get<double>()) -
+          std::max(gapList[g].Start, b["start_arc_mm"].get<double>()));
+    }
     gaps.push_back({ { "start_arc_mm", Number(gapList[g].Start) },
       { "end_arc_mm", Number(gapList[g].End) },
       { "length_mm", Number(gapList[g].End - gapList[g].Start) },
       { "map_length_mm", Number(PolylineLength2D(line)) },
+      { "bridged_mm", Number(bridged) },
       { "kind", gapList[g].Unmapped ? "unmapped segment" : "no air" } });
   }
   auto gapLines = vtkSmartPointer<vtkPolyData>::New();
@@ -2001,21 +2061,8 @@ int RunWholeColonMap(const Arguments& args, const MapOptions& o, OutputTransacti
     { "flipped_triangles", Number(flipped) } };
   StageReport(output, args, o, in, volumeReader, clock, fd, { whole, segments, gaps });
   output.Commit();
-  const std::string defects = DefectLine(fd);
-  if (!defects.empty())
-  {
-    std::fprintf(stderr,
-      "tubemap: error: the map is defective: %s (written to %s, marked \"valid\": false in "
-      "report.json)\n",
-      defects.c_str(), o.Out.c_str());
-    return ExitDefectiveMap;
-  }
-  if (!args.Flag("quiet"))
-  {
-    std::fprintf(stderr, "tubemap: whole-colon map (%zu of %zu segments) written to %s\n",
-      mappedCount, count, o.Out.c_str());
-  }
-  return ExitOk;
+  return MapExitCode(args, o, fd,
+    "whole-colon map (" + std::to_string(mappedCount) + " of " + std::to_string(count) + " segments)");
 }
 }
 
@@ -2084,23 +2131,7 @@ int RunMap(const Arguments& args)
   vtkFieldData* mapFields = map->GetOutput(vtkTubeMapContextPreservingMap::MapPort)->GetFieldData();
   StageReport(output, args, o, in, volumeReader, clock, mapFields);
   output.Commit();
-
-  // A defective map is written, marked in report.json and map.vtp (Map.Valid = 0), and the run
-  // ends with exit code 4 and one line naming the defects.
-  const std::string defects = DefectLine(mapFields);
-  if (!defects.empty())
-  {
-    std::fprintf(stderr,
-      "tubemap: error: the map is defective: %s (written to %s, marked \"valid\": false in "
-      "report.json)\n",
-      defects.c_str(), o.Out.c_str());
-    return ExitDefectiveMap;
-  }
-  if (!args.Flag("quiet"))
-  {
-    std::fprintf(stderr, "tubemap: map written to %s\n", o.Out.c_str());
-  }
-  return ExitOk;
+  return MapExitCode(args, o, mapFields, "map");
 }
 
 void CheckMapCommandLine(const Arguments& args)

@@ -24,10 +24,10 @@ import tempfile
 
 import numpy as np
 import vtk
-from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtk.util.numpy_support import vtk_to_numpy
 
 import tubemap
-from tubemap_testing import SKIP, check, read_polydata, write_metaimage
+from tubemap_testing import SKIP, check, label_of_uncollapsed_phantom, read_polydata, write_metaimage
 
 tool = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
 GAP_BOUND = 5.0  # mm, issue 24
@@ -43,32 +43,6 @@ def run(args):
 def report(out):
     with open(os.path.join(out, "report.json")) as f:
         return json.load(f)
-
-
-def label_of_uncollapsed_phantom(folder):
-    """A colon label of the same phantom without its collapses: `tubemap phantom` with the same
-    seed and no --collapse at 3 mm (another grid than the mapped CT's, as a TotalSegmentator
-    label), its CT's voxels below -500 HU (the lumen; no body outline, so no other air). Made
-    without the code under test."""
-    rc, lines = run(["phantom", "--out", folder, "--seed", "3", "--spacing", "3", "--rings", "3",
-                     "--ring-vertices", "24", "--polyps", "none", "--quiet"])
-    check(rc == 0 and not lines, "the uncollapsed phantom for the label (exit %d %r)" % (rc, lines[:2]))
-    r = tubemap.vtkTubeMapDICOMSeriesReader()
-    r.SetDirectoryName(os.path.join(folder, "dicom"))
-    r.Update()
-    ct = r.GetOutput()
-    m = ct.GetDirectionMatrix()
-    check(all(m.GetElement(i, j) == (1.0 if i == j else 0.0) for i in range(3) for j in range(3)),
-          "the label's CT is axial HFS (identity direction: MetaImage keeps origin and spacing)")
-    img = vtk.vtkImageData()
-    img.SetDimensions(ct.GetDimensions())
-    img.SetSpacing(ct.GetSpacing())
-    img.SetOrigin(ct.GetOrigin())
-    hu = vtk_to_numpy(ct.GetPointData().GetScalars())
-    values = numpy_to_vtk((hu < -500).astype(np.uint8), deep=True)
-    values.SetName("label")
-    img.GetPointData().SetScalars(values)
-    return img
 
 
 def true_arc(points, arc, p):

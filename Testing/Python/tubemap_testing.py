@@ -154,6 +154,41 @@ def write_metaimage(img, path, compression=False):
     return path
 
 
+def label_of_uncollapsed_phantom(folder, seed=3):
+    """A colon label of a collapsed phantom (`tubemap phantom --collapse N --seed S`): the same
+    phantom without its collapses (seed S, no --collapse) at 3 mm (another grid than the mapped
+    CT's, as a TotalSegmentator label), its CT's voxels below -500 HU (the lumen; no body
+    outline, so no other air) as a vtkImageData of 0 and 1. Made without the code under test
+    (only the phantom and the DICOM reader)."""
+    import numpy as np
+    import vtk
+    from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+    import tubemap
+    tool = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
+    res = subprocess.run([tool, "phantom", "--out", folder, "--seed", str(seed), "--spacing", "3",
+                          "--rings", "3", "--ring-vertices", "24", "--polyps", "none", "--quiet"],
+                         capture_output=True, text=True, timeout=600)
+    lines = [l for l in res.stderr.splitlines() if l.strip()]
+    check(res.returncode == 0 and not lines,
+          "the uncollapsed phantom for the label (exit %d %r)" % (res.returncode, lines[:2]))
+    r = tubemap.vtkTubeMapDICOMSeriesReader()
+    r.SetDirectoryName(os.path.join(folder, "dicom"))
+    r.Update()
+    ct = r.GetOutput()
+    m = ct.GetDirectionMatrix()
+    check(all(m.GetElement(i, j) == (1.0 if i == j else 0.0) for i in range(3) for j in range(3)),
+          "the label's CT is axial HFS (identity direction: MetaImage keeps origin and spacing)")
+    img = vtk.vtkImageData()
+    img.SetDimensions(ct.GetDimensions())
+    img.SetSpacing(ct.GetSpacing())
+    img.SetOrigin(ct.GetOrigin())
+    hu = vtk_to_numpy(ct.GetPointData().GetScalars())
+    values = numpy_to_vtk((hu < -500).astype(np.uint8), deep=True)
+    values.SetName("label")
+    img.GetPointData().SetScalars(values)
+    return img
+
+
 def with_points(pd, points):
     """A deep copy of the vtkPolyData `pd` with its points replaced by `points` (n x 3, stored as
     doubles)."""

@@ -207,3 +207,40 @@ TEST(SkeletonLayout, RotatedOrRescaledCenterlineGivesTheSameLayout)
     EXPECT_LT(worst, 1e-9 * extent) << "scale " << s;
   }
 }
+
+// SkeletonLayoutOptions::Placed (issue 24, a colon segment on the whole colon's layout): the
+// final skeleton is the placed polyline at the resampled centerline's arc-length fractions,
+// point for point with Resampled; a bad polyline is refused.
+TEST(SkeletonLayout, PlacedSkeletonReplacesTheLayout)
+{
+  skeltest::Random rng(5);
+  const Polyline3 c = skeltest::RandomSmoothCurve(rng, 4, 150.0, 400);
+  SkeletonLayoutOptions o;
+  // An arc of a circle, 120 mm long: shorter than the curve, so the points are spaced closer.
+  for (int i = 0; i <= 60; ++i)
+  {
+    const double t = 1.2 * i / 60.0; // radians on a 100 mm circle
+    o.Placed.emplace_back(100.0 * std::cos(t), 100.0 * std::sin(t));
+  }
+  const SkeletonLayoutResult r = ComputeSkeletonLayout(c, {}, o);
+  ASSERT_EQ(r.Final.Points.size(), r.Resampled.Points.size());
+  EXPECT_NEAR((r.Final.Points.front() - o.Placed.front()).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((r.Final.Points.back() - o.Placed.back()).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(r.Length2D, 120.0, 0.05); // chords of a circle: a little under its arc
+  EXPECT_EQ(r.IntersectionsAfter, 0);
+  EXPECT_TRUE(r.Projected.Points.empty()); // the layout's stages were skipped
+  const double L3 = r.Resampled.ArcLength.back();
+  for (std::size_t j = 0; j < r.Final.Points.size(); j += 37)
+  {
+    // On the circle, at the angle of the point's arc-length fraction.
+    const double t = 1.2 * r.Resampled.ArcLength[j] / L3;
+    EXPECT_NEAR((r.Final.Points[j] - Vec2(100.0 * std::cos(t), 100.0 * std::sin(t))).norm(), 0.0, 0.05);
+  }
+  SkeletonLayoutOptions bad;
+  bad.Placed = { Vec2(1, 2) };
+  EXPECT_THROW(ComputeSkeletonLayout(c, {}, bad), Error);
+  bad.Placed = { Vec2(1, 2), Vec2(1, 2) };
+  EXPECT_THROW(ComputeSkeletonLayout(c, {}, bad), Error);
+  bad.Placed = { Vec2(0, 0), Vec2(std::nan(""), 2) };
+  EXPECT_THROW(ComputeSkeletonLayout(c, {}, bad), Error);
+}
