@@ -12,7 +12,8 @@
    gaps' dashes (N = 2 rendered).
 2. Bad input: a label over soft tissue only (no air in it), and --whole-colon without
    --colon-label: the exit code and one "tubemap: error:" line naming the problem, nothing left
-   in --out.
+   in --out; the map filter's placed skeleton (port 3) with a mesh in metres, or of one point:
+   refused before any work.
 3. The real TotalSegmentator CT (example_ct_sm.nii.gz, label 20 of example_seg.nii.gz), when
    ../shared/data has it: every segment mapped, fold-free, mapped_length_fraction in report.json
    (printed; not skipped when absent, the phantom part carries the test)."""
@@ -28,7 +29,7 @@ import vtk
 from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 
 import tubemap
-from tubemap_testing import check, label_of_uncollapsed_phantom, read_polydata, write_metaimage
+from tubemap_testing import ErrorCapture, check, label_of_uncollapsed_phantom, read_polydata, write_metaimage
 
 tool = os.path.join(os.environ["TUBEMAP_BIN"], "tubemap")
 BOUND = 5.0  # mm, issue 24
@@ -168,6 +169,33 @@ tissue.Modified()
 tissue_file = write_metaimage(tissue, os.path.join(tmp, "tissue.mha"))
 refused(dicom + ["--colon-label", tissue_file], 3, "colon label", "a label that covers no air")
 refused(dicom, 2, "--colon-label", "--whole-colon without --colon-label")
+
+# The map filter's placed skeleton (port 3) refused where it cannot be placed: a mesh in metres
+# (the filter would scale it, not the skeleton), a skeleton of one point. Before any work.
+errors = ErrorCapture()
+uncollapsed = os.path.join(tmp, "uncollapsed")
+for what, scale, skeleton, phrase in (
+        ("a mesh in metres", 0.001, [(0, 0, 0), (100, 0, 0)], "the mesh must be in mm"),
+        ("a skeleton of one point", 1.0, [(0, 0, 0)], "at least 2 points")):
+    parts = []
+    for name in ("surface.vtp", "centerline.vtp"):
+        pd = read_polydata(os.path.join(uncollapsed, name))
+        pts = vtk_to_numpy(pd.GetPoints().GetData()) * scale
+        pd.GetPoints().SetData(numpy_to_vtk(np.ascontiguousarray(pts), deep=True))
+        pd.GetPointData().RemoveArray("Radius")
+        parts.append(pd)
+    line = vtk.vtkPolyData()
+    line_points = vtk.vtkPoints()
+    for p in skeleton:
+        line_points.InsertNextPoint(p)
+    line.SetPoints(line_points)
+    f = tubemap.vtkTubeMapContextPreservingMap()
+    f.SetInputData(0, parts[0])
+    f.SetInputData(1, parts[1])
+    f.SetInputData(3, line)
+    out, err = errors.update(f)
+    check(out.GetNumberOfPoints() == 0 and phrase in err,
+          "map filter with a placed skeleton, %s: refused ('%s'), empty output" % (what, phrase))
 
 # --- 3. The real CT -------------------------------------------------------------------------
 real = os.path.join(os.environ.get("TUBEMAP_DATA_DIR", ""), "totalseg-ct")
