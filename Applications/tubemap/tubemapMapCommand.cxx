@@ -478,7 +478,7 @@ CT options (used when the surface and centerline are extracted from the CT):
                       surface and centerline.vtp the label's centerline; no straight.png.
                       report.json adds segments (index, length_mm, area_mm2, map_area_mm2,
                       flipped_triangles, start_arc_mm, end_arc_mm, mapped, failure), gaps
-                      (start_arc_mm, end_arc_mm, length_mm, map_length_mm, kind) and
+                      (start_arc_mm, end_arc_mm, length_mm, map_length_mm, bridged_mm, kind) and
                       whole_colon (mapped_length_fraction, ...); a segment that cannot be
                       mapped is left off with a warning line, none mapped is an error
   --tagged-fluid      electronic cleansing: bright tagged fluid (> 200 HU) touching the air

@@ -123,7 +123,10 @@ constexpr const char* Stage = "Stage"; // 0 projected, 1 lengthened, 2 untangled
 constexpr const char* LumenMask = "LumenMask"; // unsigned char, 1 = lumen
 
 // The colon's air segments (vtkTubeMapColonSegments, `tubemap map --colon-label`): point data of
-// the colon label's centerline and field data (one value per segment or gap, colon order).
+// the colon label's centerline and field data (one value per segment or gap, colon order). The
+// whole-colon map (`tubemap map --whole-colon`) uses the same names: ColonSegmentId as point and
+// cell data of map.vtp and surface.vtp (the segment shown) and as cell data of gaps.vtp (-1), the
+// arcs of the mapped segments and of the gaps as map.vtp's field data.
 constexpr const char* ColonSegmentId = "ColonSegmentId"; // int, the segment over a point, -1 in a gap
 constexpr const char* ColonSegmentsStartArc = "ColonSegments.StartArc"; // mm along the centerline
 constexpr const char* ColonSegmentsEndArc = "ColonSegments.EndArc";
