@@ -117,11 +117,17 @@ for n in (1, 2, 3):
     check(len(cell_seg) == m.GetNumberOfCells() and len(point_seg) == m.GetNumberOfPoints() and
           sorted(set(cell_seg.tolist())) == list(range(n + 1)),
           "N=%d: map.vtp's ColonSegmentId on every point and cell, every segment present" % n)
+    conn = vtk_to_numpy(m.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    uv = vtk_to_numpy(m.GetPoints().GetData())
+    a, b, c = (uv[conn[:, i], :2] for i in range(3))
+    signed = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0])
+    # One orientation over the whole map: every segment seen from inside the lumen, whichever way
+    # its own centerline ran.
+    check(len(set(np.sign(signed).tolist())) == 1,
+          "N=%d: every triangle of every segment has the map's one orientation" % n)
     surface = read_polydata(os.path.join(out, "surface.vtp"))
     sp = vtk_to_numpy(surface.GetPoints().GetData())
     ss = vtk_to_numpy(surface.GetPointData().GetArray("ColonSegmentId"))
-    conn = vtk_to_numpy(m.GetPolys().GetConnectivityArray()).reshape(-1, 3)
-    uv = vtk_to_numpy(m.GetPoints().GetData())
     rng = np.random.default_rng(n)
     for k in range(n + 1):
         tri = rng.choice(np.flatnonzero(cell_seg == k), 20, replace=False)
