@@ -1007,11 +1007,12 @@ void MarkMappedSegment(Json& colon, std::size_t mapped)
 }
 
 // --whole-colon: the colon segment to extract (instead of the longest that is lumen), from the
-// colon_segments block found once, with the label as the segmentation's region.
+// colon_segments block found once (its seed_lps), with the label, when there is one, as the
+// segmentation's region.
 struct ColonSegmentChoice
 {
   const Json* Colon = nullptr; // null: choose as without --whole-colon
-  vtkAlgorithm* Region = nullptr;
+  vtkAlgorithm* Region = nullptr; // null: the whole CT (a colon course found without a label)
   std::size_t Index = 0;
 };
 
@@ -1036,8 +1037,11 @@ MapInputs ExtractFromCT(const Arguments& args, const MapOptions& o, vtkAlgorithm
   if (choice.Colon)
   {
     candidates = { choice.Index };
-    seg->SetRegionConnection(choice.Region->GetOutputPort());
-    seg->SetRegionValue(o.ColonLabelValue);
+    if (choice.Region)
+    {
+      seg->SetRegionConnection(choice.Region->GetOutputPort());
+      seg->SetRegionValue(o.ColonLabelValue);
+    }
   }
   else if (!o.ColonLabelFile.empty())
   {
@@ -1791,6 +1795,11 @@ int RunWholeColonMap(const Arguments& args, const MapOptions& o, OutputTransacti
   Progress& progress, StageClock& clock, vtkAlgorithm* volumeReader)
 {
   namespace names = tubemap::ArrayNames;
+  // The colon's course and segments (tubemap::ColonSegments): from the label here. Whatever
+  // else finds them (a course from the CT alone) plugs in with the same three things: the
+  // colon_segments block (segments with seed_lps and arcs, gaps, bridges, colon_length_mm),
+  // the centerline as vtkTubeMapColonSegments outputs it (Radius, ArcLength), and the region
+  // the segmentation keeps to (null: the whole CT).
   vtkSmartPointer<vtkAlgorithm> region, colonLine;
   Json colon = FindColonSegments(o, volumeReader, progress, clock, region, &colonLine);
 
