@@ -1,0 +1,190 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The 2D tree layout: lengths kept, 0 intersections and the clearance by an independent
+// brute-force check (TreeTestUtils.h), topology kept, angles reported, the fan fallback.
+#include "TreeTestUtils.h"
+#include "tubemapError.h"
+#include "tubemapProjection.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace tubemap
+{
+namespace
+{
+constexpr double Deg = 3.14159265358979323846 / 180.0;
+
+CenterlineTree TreeOf(const treetest::RandomTree& r)
+{
+  std::vector<CenterlinePolyline> in;
+  for (const Polyline3& s : r.Segments)
+  {
+    CenterlinePolyline p;
+    p.Points = s;
+    in.push_back(p);
+  }
+  CenterlineTreeOptions o;
+  o.Format = CenterlineTreeFormat::Graph;
+  return BuildCenterlineTree(in, o);
+}
+
+// Checks everything the layout promises; returns the check for further assertions.
+treetest::LayoutCheck ExpectGoodLayout(const CenterlineTree& t, const TreeLayout& l,
+  double clearance, const std::string& what)
+{
+  EXPECT_EQ(l.Segments.size(), t.Segments.size()) << what;
+  for (std::size_t s = 0; s < t.Segments.size(); ++s)
+  {
+    EXPECT_EQ(l.Segments[s].Points.size(), t.Segments[s].Points.size()) << what;
+    EXPECT_EQ(l.Segments[s].Points.front(), l.Nodes[t.Segments[s].StartNode]) << what;
+    EXPECT_EQ(l.Segments[s].Points.back(), l.Nodes[t.Segments[s].EndNode]) << what;
+  }
+  const treetest::LayoutCheck c = treetest::CheckLayout(t, l);
+  EXPECT_EQ(c.Intersections, 0) << what;
+  EXPECT_EQ(c.Disconnected, 0) << what;
+  EXPECT_LT(c.WorstLengthError, 1e-9) << what;
+  if (clearance > 0.0)
+  {
+    EXPECT_GE(c.MinClearance, clearance) << what;
+  }
+  return c;
+}
+}
+
+TEST(TreeLayout, PlanarYKeepsItsShapeAndAngles)
+{
+  // A Y in the coronal plane (x, z): the supine view sees it undistorted.
+  treetest::RandomTree y;
+  auto line = [](const Vec3& a, const Vec3& b, int n) {
+    Polyline3 p;
+    for (int k = 0; k < n; ++k)
+      p.push_back(a + (b - a) * (static_cast<double>(k) / (n - 1)));
+    return p;
+  };
+  y.Segments = { line(Vec3(0, 0, 0), Vec3(0, 0, 30), 16), line(Vec3(0, 0, 30), Vec3(-15, 0, 50), 11),
+    line(Vec3(0, 0, 30), Vec3(15, 0, 50), 2) }; // a single-chord branch too
+  const CenterlineTree t = TreeOf(y);
+  TreeLayoutReport rep;
+  const TreeLayout l = ComputeTreeLayout(t, {}, &rep);
+  ExpectGoodLayout(t, l, 0.0, "Y");
+  EXPECT_FALSE(rep.Fan);
+  EXPECT_EQ(rep.Rotated, 0);
+  EXPECT_EQ(rep.LengthenedIntersections, 0);
+  ASSERT_EQ(rep.Angles.size(), 2u);
+  for (const TreeJunctionAngle& a : rep.Angles)
+  {
+    EXPECT_NEAR(a.Angle3D, std::atan2(15.0, 20.0), 1e-9);
+    EXPECT_NEAR(a.Angle2DBefore, a.Angle3D, 1e-9);
+    EXPECT_NEAR(a.Angle2DAfter, a.Angle3D, 1e-9);
+  }
+  // Projection x' = x, y' = z.
+  EXPECT_NEAR((l.Nodes[t.Segments[0].EndNode] - Vec2(0, 30)).norm(), 0.0, 1e-12);
+}
+
+TEST(TreeLayout, CrossingBranchesAreRotatedApart)
+{
+  // Seen from the front, two branches cross: one goes left then curls right in front of the
+  // other (y differs, so in 3D they do not meet).
+  treetest::RandomTree t3;
+  Polyline3 trunk, a, b;
+  for (int k = 0; k <= 10; ++k)
+    trunk.push_back(Vec3(0, 0, 2.0 * k));
+  for (int k = 0; k <= 20; ++k)
+    a.push_back(Vec3(20.0 * std::sin(0.15 * k), -5.0, 20 + 1.5 * k));
+  for (int k = 0; k <= 20; ++k)
+    b.push_back(Vec3(-1.2 * k, 5.0, 20 + 1.5 * k));
+  a[0] = trunk.back();
+  b[0] = trunk.back();
+  t3.Segments = { trunk, a, b };
+  const CenterlineTree t = TreeOf(t3);
+  TreeLayoutReport rep;
+  const TreeLayout l = ComputeTreeLayout(t, {}, &rep);
+  EXPECT_GT(rep.LengthenedIntersections, 0);
+  ExpectGoodLayout(t, l, 0.0, "crossing");
+  EXPECT_GE(rep.Rotated, 1);
+  EXPECT_FALSE(rep.Fan);
+  double change = 0.0;
+  for (const TreeJunctionAngle& x : rep.Angles)
+    change = std::max(change, std::abs(x.Angle2DAfter - x.Angle2DBefore));
+  EXPECT_GT(change, 0.0);
+  EXPECT_LT(change, 180.0 * Deg);
+}
+
+// The ctest share of the 1000 random trees of the benchmark (tubemapTreeBenchmark).
+TEST(TreeLayout, RandomTreesUntangled)
+{
+  skeltest::Random rng(25);
+  int fans = 0;
+  for (int i = 0; i < 200; ++i)
+  {
+    const treetest::RandomTree r = treetest::MakeRandomTree(rng, rng.Int(2, 12));
+    const CenterlineTree t = BuildCenterlineTree(treetest::GraphPolylines(rng, r));
+    ASSERT_EQ(t.Segments.size(), r.Segments.size());
+    TreeLayoutOptions o;
+    o.View = ViewPlaneFromDirection(treetest::RandomUnit(rng));
+    TreeLayoutReport rep;
+    const TreeLayout l = ComputeTreeLayout(t, o, &rep);
+    ExpectGoodLayout(t, l, 0.0, "tree " + std::to_string(i));
+    fans += rep.Fan ? 1 : 0;
+  }
+  RecordProperty("fans", fans);
+  EXPECT_LE(fans, 20);
+}
+
+TEST(TreeLayout, RandomTreesWithClearance)
+{
+  skeltest::Random rng(26);
+  for (int i = 0; i < 40; ++i)
+  {
+    const treetest::RandomTree r = treetest::MakeRandomTree(rng, rng.Int(2, 8));
+    const CenterlineTree t = BuildCenterlineTree(treetest::GraphPolylines(rng, r));
+    TreeLayoutOptions o;
+    o.Clearance = 2.0;
+    TreeLayoutReport rep;
+    const TreeLayout l = ComputeTreeLayout(t, o, &rep);
+    ExpectGoodLayout(t, l, rep.Fan ? 0.0 : o.Clearance, "tree " + std::to_string(i));
+    if (!rep.Fan)
+    {
+      EXPECT_GE(rep.MinClearance, o.Clearance);
+    }
+  }
+}
+
+TEST(TreeLayout, FanFallbackIsIntersectionFree)
+{
+  skeltest::Random rng(27);
+  for (int i = 0; i < 60; ++i)
+  {
+    const treetest::RandomTree r = treetest::MakeRandomTree(rng, rng.Int(2, 12));
+    const CenterlineTree t = BuildCenterlineTree(treetest::GraphPolylines(rng, r));
+    TreeLayoutOptions o;
+    o.ForceFan = true;
+    TreeLayoutReport rep;
+    const TreeLayout l = ComputeTreeLayout(t, o, &rep);
+    EXPECT_TRUE(rep.Fan);
+    ExpectGoodLayout(t, l, 0.0, "fan " + std::to_string(i));
+    EXPECT_GT(rep.MinClearance, 0.0);
+  }
+}
+
+TEST(TreeLayout, BadOptions)
+{
+  treetest::RandomTree y;
+  skeltest::Random rng(1);
+  y = treetest::MakeRandomTree(rng, 3);
+  const CenterlineTree t = TreeOf(y);
+  TreeLayoutOptions o;
+  o.Clearance = -1.0;
+  EXPECT_THROW(ComputeTreeLayout(t, o), Error);
+  o = {};
+  o.AngleStep = 0.0;
+  EXPECT_THROW(ComputeTreeLayout(t, o), Error);
+  o = {};
+  o.AngleArc = std::nan("");
+  EXPECT_THROW(ComputeTreeLayout(t, o), Error);
+  CenterlineTree broken = t;
+  broken.Segments[1].Points.back() += Vec3(1, 0, 0);
+  EXPECT_THROW(ComputeTreeLayout(broken), Error);
+}
+}
