@@ -20,7 +20,11 @@
 //     of degree 2 are joined into one segment. An end point on the interior of another
 //     polyline is NOT a junction (the pieces are then reported as disconnected).
 //   - AUTO (default): shared prefix when there are at least two polylines and all first points
-//     lie within the tolerance of the first polyline's first point, otherwise graph.
+//     lie within the tolerance of the first polyline's first point, otherwise graph. A clean
+//     graph given as a star (every polyline starting at the centre) reads the same either way,
+//     except where two of its branches leave the centre within the tolerance of each other
+//     over more than the tolerance of arc length: shared prefix then merges their first part.
+//     Pass Graph to rule that out (the random trees of the tests do).
 //
 // The tree is rooted: the root node is the source (shared prefix) or, for a graph, the node of
 // polyline 0's first point if it is an end (degree 1), else the first end node in input order.

@@ -281,28 +281,46 @@ Index CountConflicts(const CenterlineTree& t, const std::vector<Polyline2>& pts,
   return fails;
 }
 
-// The segment's shape with every turning angle multiplied by f (chords kept), from the origin.
-Polyline2 Unbend(const Polyline2& shape, double f)
+// Edge k's direction angle relative to edge 0, unwrapped (the sum of the turning angles).
+std::vector<double> CumulativeTurning(const Polyline2& shape)
 {
-  Polyline2 out(shape.size(), Vec2::Zero());
   const std::vector<double> turn = TurningAngles(shape);
-  Vec2 dir = Vec2(1.0, 0.0);
-  double angle = 0.0;
+  std::vector<double> c(shape.size() - 1, 0.0);
+  for (std::size_t k = 1; k < c.size(); ++k)
+  {
+    c[k] = c[k - 1] + turn[k];
+  }
+  return c;
+}
+
+// The segment's shape, from the origin, with edge k at angle start + f c_k (chords kept).
+Polyline2 Rebend(const Polyline2& shape, double f, double start)
+{
+  const std::vector<double> c = CumulativeTurning(shape);
+  Polyline2 out(shape.size(), Vec2::Zero());
   for (std::size_t k = 0; k + 1 < shape.size(); ++k)
   {
-    const Vec2 d = shape[k + 1] - shape[k];
-    if (k == 0)
-    {
-      angle = std::atan2(d.y(), d.x());
-    }
-    else
-    {
-      angle += f * turn[k];
-    }
-    dir = Vec2(std::cos(angle), std::sin(angle));
-    out[k + 1] = out[k] + d.norm() * dir;
+    const double angle = start + f * c[k];
+    out[k + 1] = out[k] + (shape[k + 1] - shape[k]).norm() * Vec2(std::cos(angle), std::sin(angle));
   }
   return out;
+}
+
+// Every turning angle multiplied by f, the first edge's direction kept.
+Polyline2 Unbend(const Polyline2& shape, double f)
+{
+  const Vec2 d = shape[1] - shape[0];
+  return Rebend(shape, f, std::atan2(d.y(), d.x()));
+}
+
+// The shape unbent just enough that all its edge directions lie in [lo, hi] (centred there).
+Polyline2 BendInto(const Polyline2& shape, double lo, double hi)
+{
+  const std::vector<double> c = CumulativeTurning(shape);
+  const auto [cmin, cmax] = std::minmax_element(c.begin(), c.end());
+  const double w = *cmax - *cmin;
+  const double f = w > hi - lo ? (hi - lo) / w : 1.0;
+  return Rebend(shape, f, 0.5 * (lo + hi) - 0.5 * f * (*cmin + *cmax));
 }
 
 // The fan layout of step 4 (straight segments in nested angular intervals).
@@ -373,20 +391,19 @@ std::vector<Polyline2> FanLayout(const CenterlineTree& t, const std::vector<Poly
   std::vector<Vec2, Eigen::aligned_allocator<Vec2>> node(t.Nodes.size(), root);
   for (std::size_t s = 0; s < ns; ++s)
   {
-    const double mid = 0.5 * (lo[s] + hi[s]);
-    const Vec2 u(std::cos(mid), std::sin(mid));
-    const std::vector<double> arc = CumulativeArcLength(shape[s]);
+    const Polyline2 bent = BendInto(shape[s], lo[s], hi[s]);
     const Vec2 start = node[t.Segments[s].StartNode];
-    out[s].resize(arc.size());
-    for (std::size_t k = 0; k < arc.size(); ++k)
+    out[s].resize(bent.size());
+    for (std::size_t k = 0; k < bent.size(); ++k)
     {
-      out[s][k] = start + arc[k] * u;
+      out[s][k] = start + bent[k];
     }
+    out[s][0] = start;
     node[t.Segments[s].EndNode] = out[s].back();
     const auto& ch = t.ChildSegments(static_cast<Index>(s));
     if (!ch.empty())
     {
-      const Vec2 d = DirectionFromStart(shape[s], 1e300, true); // from the end backwards
+      const Vec2 d = shape[s][shape[s].size() - 2] - shape[s].back(); // the end, backwards
       share(ch, lo[s], hi[s], std::atan2(-d.y(), -d.x()), false);
     }
   }
@@ -493,54 +510,70 @@ TreeLayout ComputeTreeLayout(
     shape[s] = HasSelfIntersections(v) ? Unbend(shape[s], 0.0) : v;
   }
 
-  // Step 3: placement, parents first, by the smallest rotation, then shrunk turning angles.
-  Placer placer(tree, options);
-  std::vector<double> phi(ns, 0.0); // accumulated rotation of each segment
-  bool fan = options.ForceFan;
+  // Step 3: placement, parents first, by the smallest rotation, then shrunk turning angles;
+  // when a segment finds no place, again with every segment unbent by a global factor.
   const int steps = static_cast<int>(std::floor(Pi / options.AngleStep + 1e-9));
-  for (std::size_t s = 0; s < ns && !fan; ++s)
+  bool fan = true;
+  std::vector<Polyline2> placed;
+  for (const double global : { 1.0, 0.7, 0.5, 0.35, 0.2, 0.1, 0.0 })
   {
-    const CenterlineTreeSegment& seg = tree.Segments[s];
-    const double base = seg.Parent >= 0 ? phi[seg.Parent] : 0.0;
-    const Vec2 start = seg.Parent >= 0 ? placer.Pts[seg.Parent].back() : node2[0];
-    bool done = false;
-    for (const double f : { 1.0, 0.75, 0.5, 0.25, 0.0 })
+    if (options.ForceFan)
     {
-      const Polyline2 sh = f == 1.0 ? shape[s] : Unbend(shape[s], f);
-      if (f != 1.0 && f != 0.0 && HasSelfIntersections(sh))
+      break;
+    }
+    Placer placer(tree, options);
+    std::vector<double> phi(ns, 0.0); // accumulated rotation of each segment
+    Index rotated = 0, straightened = 0;
+    bool ok = true;
+    for (std::size_t s = 0; s < ns && ok; ++s)
+    {
+      const CenterlineTreeSegment& seg = tree.Segments[s];
+      const double base = seg.Parent >= 0 ? phi[seg.Parent] : 0.0;
+      const Vec2 start = seg.Parent >= 0 ? placer.Pts[seg.Parent].back() : node2[0];
+      bool done = false;
+      for (const double local : { 1.0, 0.5, 0.0 })
       {
-        continue;
-      }
-      for (int i = 0; i <= 2 * steps && !done; ++i)
-      {
-        const double theta = (i % 2 == 1 ? 1.0 : -1.0) * ((i + 1) / 2) * options.AngleStep;
-        if (i > 0 && std::abs(theta) > Pi + 1e-12)
+        const double f = global * local;
+        const Polyline2 sh = f == 1.0 ? shape[s] : Unbend(shape[s], f);
+        if (f != 1.0 && f != 0.0 && HasSelfIntersections(sh))
         {
           continue;
         }
-        Polyline2 pts(sh.size());
-        for (std::size_t k = 0; k < sh.size(); ++k)
+        for (int i = 0; i <= 2 * steps && !done; ++i)
         {
-          pts[k] = start + Rotate(sh[k], base + theta);
+          const double theta = (i % 2 == 1 ? 1.0 : -1.0) * ((i + 1) / 2) * options.AngleStep;
+          Polyline2 pts(sh.size());
+          for (std::size_t k = 0; k < sh.size(); ++k)
+          {
+            pts[k] = start + Rotate(sh[k], base + theta);
+          }
+          pts[0] = start;
+          if (placer.TryPlace(static_cast<Index>(s), pts))
+          {
+            done = true;
+            phi[s] = base + theta;
+            rotated += theta != 0.0 ? 1 : 0;
+            straightened += f != 1.0 ? 1 : 0;
+          }
         }
-        pts[0] = start;
-        if (placer.TryPlace(static_cast<Index>(s), pts))
+        if (done)
         {
-          done = true;
-          phi[s] = base + theta;
-          rep.Rotated += theta != 0.0 ? 1 : 0;
-          rep.Straightened += f != 1.0 ? 1 : 0;
-          shape[s] = sh;
+          break;
         }
       }
-      if (done)
-      {
-        break;
-      }
+      ok = done;
     }
-    fan = !done;
+    if (ok)
+    {
+      fan = false;
+      placed = placer.Pts;
+      rep.Rotated = rotated;
+      rep.Straightened = straightened;
+      rep.GlobalUnbend = global;
+      break;
+    }
   }
-  std::vector<Polyline2> final2 = fan ? FanLayout(tree, shape, node2[0]) : placer.Pts;
+  std::vector<Polyline2> final2 = fan ? FanLayout(tree, shape, node2[0]) : placed;
   rep.Fan = fan;
   rep.MinClearance = std::numeric_limits<double>::infinity();
   const Index left = CountConflicts(tree, final2, fan ? 0.0 : options.Clearance, &rep.MinClearance);

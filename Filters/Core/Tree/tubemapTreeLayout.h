@@ -74,6 +74,7 @@ struct TreeLayoutReport
   Index SegmentsUntangled = 0;   // segments that crossed themselves (step 2)
   Index Rotated = 0;             // segments placed at a non-zero rotation
   Index Straightened = 0;        // segments whose turning angles were shrunk
+  double GlobalUnbend = 1.0;     // the factor every turning angle was multiplied by (step 3)
   bool Fan = false;              // the fallback was used
   double MinClearance = 0.0;     // mm, least distance between segments sharing no node
                                  // (infinity when every pair shares one)

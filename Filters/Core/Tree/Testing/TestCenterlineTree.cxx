@@ -182,7 +182,7 @@ TEST(CenterlineTree, GraphRandomTreesKeepTheirTopology)
   for (int i = 0; i < 50; ++i)
   {
     const RandomTree r = treetest::MakeRandomTree(rng, rng.Int(2, 12));
-    const CenterlineTree t = BuildCenterlineTree(treetest::GraphPolylines(rng, r));
+    const CenterlineTree t = BuildCenterlineTree(treetest::GraphPolylines(rng, r), treetest::GraphOptions());
     ExpectSameTree(t, r, 1e-9);
   }
 }
@@ -316,23 +316,5 @@ TEST(CenterlineTree, SinglePolylineIsOneSegment)
   EXPECT_EQ(t.Segments.size(), 1u);
   EXPECT_EQ(t.JunctionCount(), 0);
   EXPECT_EQ(t.LeafCount(), 1);
-}
-}
-namespace tubemap {
-TEST(CenterlineTreeDebug, Print)
-{
-  skeltest::Random rng(6);
-  for (int i = 0; i < 3; ++i)
-  {
-    const treetest::RandomTree r = treetest::MakeRandomTree(rng, rng.Int(2, 12));
-    CenterlineTreeOptions o;
-    o.JunctionTolerance = 0.1;
-    o.Format = CenterlineTreeFormat::SharedPrefix;
-    auto in = SharedPrefixPolylines(r, 0.02, rng);
-    const CenterlineTree t = BuildCenterlineTree(in, o);
-    if (i < 2) continue;
-    for (size_t s = 0; s < r.Segments.size(); ++s) printf("gen %zu parent %d n %zu L %.2f\n", s, r.Parent[s], r.Segments[s].size(), PolylineLength(r.Segments[s]));
-    for (size_t s = 0; s < t.Segments.size(); ++s) { printf("tree %zu parent %lld n %zu L %.2f src", s, (long long)t.Segments[s].Parent, t.Segments[s].Points.size(), PolylineLength(t.Segments[s].Points)); for (auto x : t.Segments[s].SourcePolylines) printf(" %lld", (long long)x); printf("\n"); }
-  }
 }
 }

@@ -91,9 +91,9 @@ TEST(TreeLayout, CrossingBranchesAreRotatedApart)
   for (int k = 0; k <= 10; ++k)
     trunk.push_back(Vec3(0, 0, 2.0 * k));
   for (int k = 0; k <= 20; ++k)
-    a.push_back(Vec3(20.0 * std::sin(0.15 * k), -5.0, 20 + 1.5 * k));
+    a.push_back(Vec3(25.0 * std::sin(0.3 * k), -5.0, 20 + 1.5 * k));
   for (int k = 0; k <= 20; ++k)
-    b.push_back(Vec3(-1.2 * k, 5.0, 20 + 1.5 * k));
+    b.push_back(Vec3(-1.0 * k, 5.0, 20 + 1.5 * k));
   a[0] = trunk.back();
   b[0] = trunk.back();
   t3.Segments = { trunk, a, b };
@@ -111,15 +111,15 @@ TEST(TreeLayout, CrossingBranchesAreRotatedApart)
   EXPECT_LT(change, 180.0 * Deg);
 }
 
-// The ctest share of the 1000 random trees of the benchmark (tubemapTreeBenchmark).
+// 1000 random trees (the benchmark, tubemapTreeBenchmark, runs another 1000 with figures).
 TEST(TreeLayout, RandomTreesUntangled)
 {
   skeltest::Random rng(25);
   int fans = 0;
-  for (int i = 0; i < 200; ++i)
+  for (int i = 0; i < 1000; ++i)
   {
     const treetest::RandomTree r = treetest::MakeRandomTree(rng, rng.Int(2, 12));
-    const CenterlineTree t = BuildCenterlineTree(treetest::GraphPolylines(rng, r));
+    const CenterlineTree t = BuildCenterlineTree(treetest::GraphPolylines(rng, r), treetest::GraphOptions());
     ASSERT_EQ(t.Segments.size(), r.Segments.size());
     TreeLayoutOptions o;
     o.View = ViewPlaneFromDirection(treetest::RandomUnit(rng));
@@ -129,7 +129,7 @@ TEST(TreeLayout, RandomTreesUntangled)
     fans += rep.Fan ? 1 : 0;
   }
   RecordProperty("fans", fans);
-  EXPECT_LE(fans, 20);
+  EXPECT_LE(fans, 10);
 }
 
 TEST(TreeLayout, RandomTreesWithClearance)
@@ -138,7 +138,7 @@ TEST(TreeLayout, RandomTreesWithClearance)
   for (int i = 0; i < 40; ++i)
   {
     const treetest::RandomTree r = treetest::MakeRandomTree(rng, rng.Int(2, 8));
-    const CenterlineTree t = BuildCenterlineTree(treetest::GraphPolylines(rng, r));
+    const CenterlineTree t = BuildCenterlineTree(treetest::GraphPolylines(rng, r), treetest::GraphOptions());
     TreeLayoutOptions o;
     o.Clearance = 2.0;
     TreeLayoutReport rep;
@@ -157,7 +157,7 @@ TEST(TreeLayout, FanFallbackIsIntersectionFree)
   for (int i = 0; i < 60; ++i)
   {
     const treetest::RandomTree r = treetest::MakeRandomTree(rng, rng.Int(2, 12));
-    const CenterlineTree t = BuildCenterlineTree(treetest::GraphPolylines(rng, r));
+    const CenterlineTree t = BuildCenterlineTree(treetest::GraphPolylines(rng, r), treetest::GraphOptions());
     TreeLayoutOptions o;
     o.ForceFan = true;
     TreeLayoutReport rep;

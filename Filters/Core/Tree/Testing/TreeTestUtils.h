@@ -90,6 +90,15 @@ inline RandomTree MakeRandomTree(skeltest::Random& rng, int segments, int minPoi
   return t;
 }
 
+// The graph format, explicitly (a star whose polylines all start at the centre would be read as
+// shared prefixes by the automatic choice; see tubemapCenterlineTree.h).
+inline CenterlineTreeOptions GraphOptions()
+{
+  CenterlineTreeOptions o;
+  o.Format = CenterlineTreeFormat::Graph;
+  return o;
+}
+
 // Graph format: every segment one polyline, reversed at random.
 inline std::vector<CenterlinePolyline> GraphPolylines(skeltest::Random& rng, const RandomTree& t)
 {
