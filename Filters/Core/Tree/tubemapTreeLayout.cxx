@@ -84,28 +84,21 @@ double AngleAt(const CenterlineTree& tree, const std::vector<P>& seg, Index chil
   return std::acos(std::clamp(din.dot(dc), -1.0, 1.0));
 }
 
-struct Box
+// Boxes "meet" when they are at most `margin` apart along each axis (a cheap superset of
+// the Euclidean test: this runs for every pair of edges).
+using Box = Eigen::AlignedBox2d;
+bool Meets(const Box& a, const Box& b, double margin)
 {
-  Vec2 Lo = Vec2::Constant(std::numeric_limits<double>::infinity());
-  Vec2 Hi = Vec2::Constant(-std::numeric_limits<double>::infinity());
-  void Add(const Vec2& p)
-  {
-    this->Lo = this->Lo.cwiseMin(p);
-    this->Hi = this->Hi.cwiseMax(p);
-  }
-  bool Meets(const Box& o, double margin) const
-  {
-    return this->Lo.x() <= o.Hi.x() + margin && o.Lo.x() <= this->Hi.x() + margin &&
-      this->Lo.y() <= o.Hi.y() + margin && o.Lo.y() <= this->Hi.y() + margin;
-  }
-};
+  return (a.min().array() <= b.max().array() + margin).all() &&
+    (b.min().array() <= a.max().array() + margin).all();
+}
 
 Box BoxOf(const Polyline2& p)
 {
   Box b;
   for (const Vec2& q : p)
   {
-    b.Add(q);
+    b.extend(q);
   }
   return b;
 }
@@ -147,17 +140,13 @@ Index PairConflicts(
   Index fails = 0;
   for (std::size_t e = 0; e + 1 < p.size(); ++e)
   {
-    Box be;
-    be.Add(p[e]);
-    be.Add(p[e + 1]);
+    const Box be(p[e].cwiseMin(p[e + 1]), p[e].cwiseMax(p[e + 1]));
     for (std::size_t f = 0; f + 1 < q.size(); ++f)
     {
-      Box bf;
-      bf.Add(q[f]);
-      bf.Add(q[f + 1]);
+      const Box bf(q[f].cwiseMin(q[f + 1]), q[f].cwiseMax(q[f + 1]));
       // Pairs farther apart than the clearance (or than the least distance met so far) can
       // neither touch nor lower it.
-      if (!be.Meets(bf, minDist ? std::max(clearance, *minDist) : clearance))
+      if (!Meets(be, bf, minDist ? std::max(clearance, *minDist) : clearance))
       {
         continue;
       }
@@ -229,7 +218,7 @@ public:
     const std::vector<double> arc = CumulativeArcLength(pts);
     for (std::size_t o = 0; o < this->Pts.size(); ++o)
     {
-      if (!this->Placed[o] || !b.Meets(this->BoxOfSeg[o], this->O.Clearance))
+      if (!this->Placed[o] || !Meets(b, this->BoxOfSeg[o], this->O.Clearance))
       {
         continue;
       }
@@ -279,6 +268,12 @@ Index CountConflicts(const CenterlineTree& t, const std::vector<Polyline2>& pts,
     }
   }
   return fails;
+}
+
+double EdgeAngle(const Polyline2& p, std::size_t k)
+{
+  const Vec2 d = p[k + 1] - p[k];
+  return std::atan2(d.y(), d.x());
 }
 
 // Edge k's direction angle relative to edge 0, unwrapped (the sum of the turning angles).
@@ -522,13 +517,15 @@ TreeLayout ComputeTreeLayout(
       break;
     }
     Placer placer(tree, options);
-    std::vector<double> phi(ns, 0.0); // accumulated rotation of each segment
+    // Rotation of each placed segment's last edge against step 2's: its children are turned
+    // by it, so they keep their junction angle to that edge when nothing else is rotated.
+    std::vector<double> endTurn(ns, 0.0);
     Index rotated = 0, straightened = 0;
     bool ok = true;
     for (std::size_t s = 0; s < ns && ok; ++s)
     {
       const CenterlineTreeSegment& seg = tree.Segments[s];
-      const double base = seg.Parent >= 0 ? phi[seg.Parent] : 0.0;
+      const double base = seg.Parent >= 0 ? endTurn[seg.Parent] : 0.0;
       const Vec2 start = seg.Parent >= 0 ? placer.Pts[seg.Parent].back() : node2[0];
       bool done = false;
       for (const double local : { 1.0, 0.5, 0.0 })
@@ -551,7 +548,7 @@ TreeLayout ComputeTreeLayout(
           if (placer.TryPlace(static_cast<Index>(s), pts))
           {
             done = true;
-            phi[s] = base + theta;
+            endTurn[s] = EdgeAngle(pts, pts.size() - 2) - EdgeAngle(shape[s], shape[s].size() - 2);
             rotated += theta != 0.0 ? 1 : 0;
             straightened += f != 1.0 ? 1 : 0;
           }

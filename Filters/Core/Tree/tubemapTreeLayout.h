@@ -17,18 +17,26 @@
 //      be Clearance apart. Segments that share no node must not touch and must be Clearance
 //      apart. A segment that fails is rotated, with its whole subtree, about its start node by
 //      the smallest angle that passes (AngleStep, +, -, 2 AngleStep, ... up to 180 degrees);
-//      if no angle passes, its turning angles are shrunk (x 0.75, 0.5, 0.25, 0: a straight
-//      segment; chord lengths kept) and the rotations tried again.
-//   4. FALLBACK when even the straight segment finds no angle: the FAN layout, provably free
-//      of intersections: every segment is straight (its chords along one line), and every
-//      segment s owns an angular interval I_s narrower than pi, drawn along its middle; the
-//      children of s share I_s in disjoint sub-intervals (in proportion to their branch
-//      ends, in their cyclic order of step 1, separated by gaps). By induction the subtree of
-//      s lies in the closed convex cone start_s + cone(I_s) (a cone with its apex inside
-//      another, with directions inside the other's, lies inside it), sibling cones meet only
-//      in their apex, and a segment's own line cannot enter its children's cones (its reverse
-//      direction is outside I_s). The fan keeps the lengths and the cyclic order but not the
-//      shapes; Clearance is not guaranteed there (MinClearance reports what it reached).
+//      if no angle passes, its turning angles are shrunk (x 0.5, then 0: a straight segment;
+//      chord lengths kept) and the rotations tried again. If even the straight segment finds
+//      no angle (its parent's end lies deep in a coil), the whole placement starts again with
+//      EVERY segment's turning angles multiplied by a global factor 0.7, 0.5, 0.35, 0.2, 0.1, 0
+//      (GlobalUnbend reports the one used; junction angles are not scaled).
+//   4. FALLBACK when the placement fails at every global factor: the FAN layout, provably free
+//      of intersections. Every segment s owns an angular interval I_s narrower than pi (0.9 pi
+//      at most); the children of s share I_s in disjoint sub-intervals (in proportion to
+//      their branch ends, in their cyclic order of step 1, with gaps of 10 %). Each segment's
+//      turning angles are scaled down just enough that all its edge directions lie in I_s
+//      (scale min(1, |I_s| / range of its cumulative turning), centred in I_s): a segment
+//      whose edge directions span less than pi is monotone along the middle direction, so it
+//      is simple. By induction the subtree of s lies in the closed convex cone
+//      start_s + cone(I_s) (a cone with its apex inside another and directions inside the
+//      other's lies inside it); sibling cones meet only in their apex; s itself lies in
+//      end_s - cone(I_s), which meets its children's cones end_s + cone(I_c) only in end_s
+//      because I_s is narrower than pi. The fan keeps the lengths, the cyclic order and part
+//      of the shapes; Clearance is not guaranteed there (MinClearance reports what it
+//      reached). Not needed by the 2000 random trees of the test and benchmark at Clearance 0
+//      (once at 2 mm); forced in a test (ForceFan).
 // The result is checked with the same exact test over all pairs of segments; a remaining
 // intersection throws tubemap::Error (not reached in the tests).
 //

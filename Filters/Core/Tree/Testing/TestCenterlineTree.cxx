@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The centerline tree from both formats (graph, VMTK's shared prefixes) and its errors.
+#include "../../Common/Testing/tubemapTestSupport.h"
 #include "TreeTestUtils.h"
 #include "tubemapError.h"
 
@@ -259,15 +260,8 @@ namespace
 void ExpectError(const std::vector<CenterlinePolyline>& in, const std::string& phrase,
   CenterlineTreeOptions o = {})
 {
-  try
-  {
-    BuildCenterlineTree(in, o);
-    ADD_FAILURE() << "no error; expected: " << phrase;
-  }
-  catch (const Error& e)
-  {
-    EXPECT_NE(std::string(e.what()).find(phrase), std::string::npos) << e.what();
-  }
+  const std::string m = testsupport::ErrorMessage([&] { BuildCenterlineTree(in, o); });
+  EXPECT_NE(m.find(phrase), std::string::npos) << m;
 }
 }
 

@@ -111,21 +111,34 @@ TEST(TreeLayout, CrossingBranchesAreRotatedApart)
   EXPECT_LT(change, 180.0 * Deg);
 }
 
-// 1000 random trees (the benchmark, tubemapTreeBenchmark, runs another 1000 with figures).
-TEST(TreeLayout, RandomTreesUntangled)
+// Lays out `count` seeded random trees of 2 to maxSegments segments (a random view unless
+// the options say ForceFan), each checked by ExpectGoodLayout; returns the reports.
+std::vector<TreeLayoutReport> RandomLayouts(
+  std::uint64_t seed, int count, int maxSegments, TreeLayoutOptions o)
 {
-  skeltest::Random rng(25);
-  int fans = 0;
-  for (int i = 0; i < 1000; ++i)
+  skeltest::Random rng(seed);
+  std::vector<TreeLayoutReport> reports;
+  for (int i = 0; i < count; ++i)
   {
-    const treetest::RandomTree r = treetest::MakeRandomTree(rng, rng.Int(2, 12));
-    const CenterlineTree t = BuildCenterlineTree(treetest::GraphPolylines(rng, r), treetest::GraphOptions());
-    ASSERT_EQ(t.Segments.size(), r.Segments.size());
-    TreeLayoutOptions o;
+    const treetest::RandomTree r = treetest::MakeRandomTree(rng, rng.Int(2, maxSegments));
+    const CenterlineTree t =
+      BuildCenterlineTree(treetest::GraphPolylines(rng, r), treetest::GraphOptions());
+    EXPECT_EQ(t.Segments.size(), r.Segments.size());
     o.View = ViewPlaneFromDirection(treetest::RandomUnit(rng));
     TreeLayoutReport rep;
     const TreeLayout l = ComputeTreeLayout(t, o, &rep);
-    ExpectGoodLayout(t, l, 0.0, "tree " + std::to_string(i));
+    ExpectGoodLayout(t, l, rep.Fan ? 0.0 : o.Clearance, "tree " + std::to_string(i));
+    reports.push_back(rep);
+  }
+  return reports;
+}
+
+// 1000 random trees (the benchmark, tubemapTreeBenchmark, runs another 1000 with figures).
+TEST(TreeLayout, RandomTreesUntangled)
+{
+  int fans = 0;
+  for (const TreeLayoutReport& rep : RandomLayouts(25, 1000, 12, {}))
+  {
     fans += rep.Fan ? 1 : 0;
   }
   RecordProperty("fans", fans);
@@ -134,36 +147,21 @@ TEST(TreeLayout, RandomTreesUntangled)
 
 TEST(TreeLayout, RandomTreesWithClearance)
 {
-  skeltest::Random rng(26);
-  for (int i = 0; i < 40; ++i)
+  TreeLayoutOptions o;
+  o.Clearance = 2.0;
+  for (const TreeLayoutReport& rep : RandomLayouts(26, 40, 8, o))
   {
-    const treetest::RandomTree r = treetest::MakeRandomTree(rng, rng.Int(2, 8));
-    const CenterlineTree t = BuildCenterlineTree(treetest::GraphPolylines(rng, r), treetest::GraphOptions());
-    TreeLayoutOptions o;
-    o.Clearance = 2.0;
-    TreeLayoutReport rep;
-    const TreeLayout l = ComputeTreeLayout(t, o, &rep);
-    ExpectGoodLayout(t, l, rep.Fan ? 0.0 : o.Clearance, "tree " + std::to_string(i));
-    if (!rep.Fan)
-    {
-      EXPECT_GE(rep.MinClearance, o.Clearance);
-    }
+    EXPECT_TRUE(rep.Fan || rep.MinClearance >= o.Clearance);
   }
 }
 
 TEST(TreeLayout, FanFallbackIsIntersectionFree)
 {
-  skeltest::Random rng(27);
-  for (int i = 0; i < 60; ++i)
+  TreeLayoutOptions o;
+  o.ForceFan = true;
+  for (const TreeLayoutReport& rep : RandomLayouts(27, 60, 12, o))
   {
-    const treetest::RandomTree r = treetest::MakeRandomTree(rng, rng.Int(2, 12));
-    const CenterlineTree t = BuildCenterlineTree(treetest::GraphPolylines(rng, r), treetest::GraphOptions());
-    TreeLayoutOptions o;
-    o.ForceFan = true;
-    TreeLayoutReport rep;
-    const TreeLayout l = ComputeTreeLayout(t, o, &rep);
     EXPECT_TRUE(rep.Fan);
-    ExpectGoodLayout(t, l, 0.0, "fan " + std::to_string(i));
     EXPECT_GT(rep.MinClearance, 0.0);
   }
 }

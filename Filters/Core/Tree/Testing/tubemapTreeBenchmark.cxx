@@ -6,7 +6,7 @@
 #include "TreeTestUtils.h"
 #include "tubemapProjection.h"
 
-#include <chrono>
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -23,6 +23,7 @@ int main(int argc, char** argv)
   double cpuLayout = 0.0, cpuCheck = 0.0, worstLength = 0.0, angleChange = 0.0;
   double angleChange3D = 0.0, minClearance = 1e300;
   long long angles = 0;
+  std::vector<double> changes; // |after - before| per junction angle, degrees
   // Time per tree against its point count, in 4 bins.
   const int bins[] = { 100, 200, 400, 1 << 30 };
   double binTime[4] = { 0, 0, 0, 0 };
@@ -79,11 +80,17 @@ int main(int argc, char** argv)
     for (const TreeJunctionAngle& a : rep.Angles)
     {
       angleChange += std::abs(a.Angle2DAfter - a.Angle2DBefore);
+      changes.push_back(std::abs(a.Angle2DAfter - a.Angle2DBefore) * 180.0 / 3.14159265358979323846);
       angleChange3D += std::abs(a.Angle2DAfter - a.Angle3D);
       ++angles;
     }
   }
   const double deg = 180.0 / 3.14159265358979323846;
+  std::sort(changes.begin(), changes.end());
+  const double median = changes.empty() ? 0.0 : changes[changes.size() / 2];
+  const double unchanged = changes.empty() ? 0.0
+    : static_cast<double>(std::lower_bound(changes.begin(), changes.end(), 1.0) - changes.begin()) /
+      changes.size();
   std::printf("%d random trees (%lld segments, %lld points), clearance %g mm\n", trees, segments,
     points, clearance);
   std::printf("  failures (intersections, length, topology, clearance): %lld\n", failures);
@@ -99,15 +106,18 @@ int main(int argc, char** argv)
     fans, globalUnbent, rotated, straightened, untangledSegments);
   std::printf("  crossing edge pairs after lengthening %lld; worst relative length error %.3g\n",
     lengthenedIntersections, worstLength);
-  std::printf("  mean junction angle change %.2f deg (vs 3D %.2f deg) over %lld angles\n",
-    angleChange / std::max(1LL, angles) * deg, angleChange3D / std::max(1LL, angles) * deg, angles);
+  std::printf("  junction angle change: mean %.2f deg, median %.2f deg, %.1f %% below 1 deg "
+              "(mean vs 3D %.2f deg) over %lld angles\n",
+    angleChange / std::max(1LL, angles) * deg, median, 100.0 * unchanged,
+    angleChange3D / std::max(1LL, angles) * deg, angles);
   std::printf("{\"benchmark\": \"tree_layout\", \"trees\": %d, \"segments\": %lld, \"points\": %lld, "
               "\"clearance_mm\": %g, \"failures\": %lld, \"fan_fallbacks\": %lld, "
               "\"global_unbend\": %lld, \"rotated\": %lld, \"locally_unbent\": %lld, "
               "\"self_untangled\": %lld, \"lengthened_crossings\": %lld, "
               "\"layout_cpu_s\": %.4f, \"ms_per_tree\": %.4f, \"ms_per_tree_by_points\": "
               "[%.4f, %.4f, %.4f, %.4f], \"trees_by_points\": [%d, %d, %d, %d], "
-              "\"mean_angle_change_deg\": %.4f, \"mean_angle_change_vs_3d_deg\": %.4f, "
+              "\"mean_angle_change_deg\": %.4f, \"median_angle_change_deg\": %.4f, "
+              "\"angles_below_1deg\": %.4f, \"mean_angle_change_vs_3d_deg\": %.4f, "
               "\"worst_length_error\": %.3g, \"min_clearance_mm\": %.4g}\n",
     trees, segments, points, clearance, failures, fans, globalUnbent, rotated, straightened,
     untangledSegments, lengthenedIntersections, cpuLayout, 1e3 * cpuLayout / trees,
@@ -115,7 +125,7 @@ int main(int argc, char** argv)
     binCount[1] ? 1e3 * binTime[1] / binCount[1] : 0.0,
     binCount[2] ? 1e3 * binTime[2] / binCount[2] : 0.0,
     binCount[3] ? 1e3 * binTime[3] / binCount[3] : 0.0, binCount[0], binCount[1], binCount[2],
-    binCount[3], angleChange / std::max(1LL, angles) * deg,
+    binCount[3], angleChange / std::max(1LL, angles) * deg, median, unchanged,
     angleChange3D / std::max(1LL, angles) * deg, worstLength, minClearance);
   return failures > 0 ? 1 : 0;
 }
