@@ -251,9 +251,11 @@ Index CountConflicts(const CenterlineTree& t, const std::vector<Polyline2>& pts,
   double clearance, double* minDist)
 {
   std::vector<std::vector<double>> arc(pts.size());
+  std::vector<Box> box(pts.size());
   for (std::size_t s = 0; s < pts.size(); ++s)
   {
     arc[s] = CumulativeArcLength(pts[s]);
+    box[s] = BoxOf(pts[s]);
   }
   Index fails = 0;
   for (std::size_t a = 0; a < pts.size(); ++a)
@@ -261,6 +263,10 @@ Index CountConflicts(const CenterlineTree& t, const std::vector<Polyline2>& pts,
     fails += CountSelfIntersections(pts[a]);
     for (std::size_t b = a + 1; b < pts.size(); ++b)
     {
+      if (!Meets(box[a], box[b], minDist ? std::max(clearance, *minDist) : clearance))
+      {
+        continue; // too far apart to touch, to fail the clearance, or to lower minDist
+      }
       const int sa = SharedEnd(t, static_cast<Index>(a), static_cast<Index>(b));
       const int sb = sa == 0 ? 0 : SharedEnd(t, static_cast<Index>(b), static_cast<Index>(a));
       fails += PairConflicts(

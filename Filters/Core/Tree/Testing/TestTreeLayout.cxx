@@ -82,6 +82,27 @@ TEST(TreeLayout, PlanarYKeepsItsShapeAndAngles)
   EXPECT_NEAR((l.Nodes[t.Segments[0].EndNode] - Vec2(0, 30)).norm(), 0.0, 1e-12);
 }
 
+TEST(TreeLayout, TrunkSeenEndOn)
+{
+  // The trunk runs along the supine view direction (y): its projection is one point, so
+  // lengthening lays it along +x; the branches follow from its lengthened end.
+  treetest::RandomTree t3;
+  Polyline3 trunk, a, b;
+  for (int k = 0; k <= 10; ++k)
+    trunk.push_back(Vec3(0, 2.0 * k, 0));
+  for (int k = 0; k <= 10; ++k)
+    a.push_back(Vec3(-1.0 * k, 20, 1.0 * k));
+  for (int k = 0; k <= 10; ++k)
+    b.push_back(Vec3(1.0 * k, 20, 1.0 * k));
+  t3.Segments = { trunk, a, b };
+  const CenterlineTree t = TreeOf(t3);
+  TreeLayoutReport rep;
+  const TreeLayout l = ComputeTreeLayout(t, {}, &rep);
+  ExpectGoodLayout(t, l, 0.0, "end-on");
+  EXPECT_NEAR((l.Nodes[t.Segments[0].EndNode] - Vec2(20, 0)).norm(), 0.0, 1e-12);
+  EXPECT_EQ(rep.Angles.size(), 2u);
+}
+
 TEST(TreeLayout, CrossingBranchesAreRotatedApart)
 {
   // Seen from the front, two branches cross: one goes left then curls right in front of the

@@ -2,7 +2,7 @@
 // Not a test: lays out 1000 seeded random 3D trees (2-12 segments, tortuous random walks, a
 // random view), checks each with the brute-force checker of TreeTestUtils.h, prints figures
 // and one JSON line. Exit status 1 when any tree fails a check.
-//   tubemapTreeBenchmark [trees] [clearance_mm]
+//   tubemapTreeBenchmark [trees] [clearance_mm] [max_steps_per_segment (50)]
 #include "TreeTestUtils.h"
 #include "tubemapProjection.h"
 
@@ -17,6 +17,7 @@ int main(int argc, char** argv)
 {
   const int trees = argc > 1 ? std::atoi(argv[1]) : 1000;
   const double clearance = argc > 2 ? std::atof(argv[2]) : 0.0;
+  const int maxSteps = argc > 3 ? std::atoi(argv[3]) : 50;
   skeltest::Random rng(2025);
   long long failures = 0, fans = 0, rotated = 0, straightened = 0, untangledSegments = 0;
   long long points = 0, segments = 0, lengthenedIntersections = 0, globalUnbent = 0;
@@ -25,12 +26,12 @@ int main(int argc, char** argv)
   long long angles = 0;
   std::vector<double> changes; // |after - before| per junction angle, degrees
   // Time per tree against its point count, in 4 bins.
-  const int bins[] = { 100, 200, 400, 1 << 30 };
+  const int bins[] = { 100 * maxSteps / 50, 200 * maxSteps / 50, 400 * maxSteps / 50, 1 << 30 };
   double binTime[4] = { 0, 0, 0, 0 };
   int binCount[4] = { 0, 0, 0, 0 };
   for (int i = 0; i < trees; ++i)
   {
-    const treetest::RandomTree r = treetest::MakeRandomTree(rng, rng.Int(2, 12));
+    const treetest::RandomTree r = treetest::MakeRandomTree(rng, rng.Int(2, 12), 10, maxSteps);
     const CenterlineTree t = BuildCenterlineTree(treetest::GraphPolylines(rng, r), treetest::GraphOptions());
     TreeLayoutOptions o;
     o.View = ViewPlaneFromDirection(treetest::RandomUnit(rng));
