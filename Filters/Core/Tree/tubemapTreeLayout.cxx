@@ -116,7 +116,7 @@ struct Side
   const Polyline2* P = nullptr;
   const std::vector<double>* Arc = nullptr;
   int Shared = 0; // 0: none, 1: start, 2: end
-  // Arc length of edge e's farther-from-the-node... nearer end from the shared node.
+  // Arc length from the shared node to edge e's nearer end.
   double FromShared(std::size_t e) const
   {
     return this->Shared == 1 ? (*this->Arc)[e] : this->Arc->back() - (*this->Arc)[e + 1];
@@ -556,7 +556,7 @@ TreeLayout ComputeTreeLayout(
             done = true;
             endTurn[s] = EdgeAngle(pts, pts.size() - 2) - EdgeAngle(shape[s], shape[s].size() - 2);
             rotated += theta != 0.0 ? 1 : 0;
-            straightened += f != 1.0 ? 1 : 0;
+            straightened += local != 1.0 ? 1 : 0;
           }
         }
         if (done)

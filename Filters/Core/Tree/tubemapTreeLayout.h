@@ -35,8 +35,8 @@
 //      end_s - cone(I_s), which meets its children's cones end_s + cone(I_c) only in end_s
 //      because I_s is narrower than pi. The fan keeps the lengths, the cyclic order and part
 //      of the shapes; Clearance is not guaranteed there (MinClearance reports what it
-//      reached). Not needed by the 2000 random trees of the test and benchmark at Clearance 0
-//      (once at 2 mm); forced in a test (ForceFan).
+//      reached). Not needed by the 2000 random trees of the test and benchmark, nor by the
+//      benchmark's 1000 at Clearance 2 mm; forced in a test (ForceFan).
 // The result is checked with the same exact test over all pairs of segments; a remaining
 // intersection throws tubemap::Error (not reached in the tests).
 //
@@ -81,7 +81,8 @@ struct TreeLayoutReport
   Index LengthenedIntersections = 0; // pairs of crossing edges after step 1 (all segments)
   Index SegmentsUntangled = 0;   // segments that crossed themselves (step 2)
   Index Rotated = 0;             // segments placed at a non-zero rotation
-  Index Straightened = 0;        // segments whose turning angles were shrunk
+  Index Straightened = 0;        // segments whose turning angles were shrunk on their own
+                                 // (step 3's x 0.5 or 0, beyond the global factor)
   double GlobalUnbend = 1.0;     // the factor every turning angle was multiplied by (step 3)
   bool Fan = false;              // the fallback was used
   double MinClearance = 0.0;     // mm, least distance between segments sharing no node

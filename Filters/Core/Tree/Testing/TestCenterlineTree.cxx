@@ -203,6 +203,22 @@ TEST(CenterlineTree, SharedPrefixY)
   ASSERT_EQ(t.Segments[0].Radius.size(), t.Segments[0].Points.size());
 }
 
+TEST(CenterlineTree, SharedPrefixSampledDifferently)
+{
+  // VMTK traces each centerline on its own: the shared trunk need not have the same points.
+  const RandomTree y = YTree();
+  CenterlinePolyline a, b;
+  a.Points = y.Segments[0];
+  a.Points.insert(a.Points.end(), y.Segments[1].begin() + 1, y.Segments[1].end());
+  b.Points = Line(Vec3(0, 0, 0), Vec3(0, 0, 30), 23);
+  b.Points.insert(b.Points.end(), y.Segments[2].begin() + 1, y.Segments[2].end());
+  CenterlineTreeOptions o;
+  o.JunctionTolerance = 0.05;
+  const CenterlineTree t = BuildCenterlineTree({ a, b }, o);
+  ExpectSameTree(t, y, 1e-9);
+  EXPECT_NEAR((t.Nodes[t.Segments[0].EndNode].Position - Vec3(0, 0, 30)).norm(), 0.0, 1e-9);
+}
+
 TEST(CenterlineTree, SharedPrefixThreeLevelsJittered)
 {
   skeltest::Random rng(5);
