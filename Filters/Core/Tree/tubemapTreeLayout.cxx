@@ -211,9 +211,15 @@ public:
   {
   }
 
-  // Places segment s with points `pts` if it passes against every placed segment.
+  // Places segment s with points `pts` if it is simple and passes against every placed
+  // segment. (A rotation rounds the points: a shape apart from itself by a few ulps, as the
+  // untangling of a 3D fold-back can leave it, may touch itself once rotated.)
   bool TryPlace(Index s, const Polyline2& pts)
   {
+    if (HasSelfIntersections(pts))
+    {
+      return false;
+    }
     const Box b = BoxOf(pts);
     const std::vector<double> arc = CumulativeArcLength(pts);
     for (std::size_t o = 0; o < this->Pts.size(); ++o)
@@ -582,8 +588,14 @@ TreeLayout ComputeTreeLayout(
   const Index left = CountConflicts(tree, final2, fan ? 0.0 : options.Clearance, &rep.MinClearance);
   if (left > 0)
   {
-    throw Error("tree layout: " + std::to_string(left) +
-      " intersections or clearance failures remain (internal error)");
+    Index self = 0;
+    for (const Polyline2& p : final2)
+    {
+      self += CountSelfIntersections(p);
+    }
+    throw Error("tree layout: " + std::to_string(left) + " intersections or clearance " +
+      "failures remain (" + std::to_string(self) + " within segments) after the " +
+      (fan ? "fan" : "placement") + " (internal error)");
   }
 
   TreeLayout out;

@@ -187,6 +187,72 @@ TEST(TreeLayout, FanFallbackIsIntersectionFree)
   }
 }
 
+// Small random inputs on an integer grid (exact collinear overlaps, fold-backs, repeated and
+// coincident points, shared prefixes, ends meeting ends), now and then a NaN, random format
+// and tolerance: each must give a tubemap::Error or a layout that passes the brute-force
+// check. (Found: a segment untangled to a few ulps from itself touched itself once rotated.)
+TEST(TreeLayout, RandomSmallInputsGiveAnErrorOrAValidLayout)
+{
+  skeltest::Random rng(77);
+  int laidOut = 0;
+  for (int it = 0; it < 5000; ++it)
+  {
+    std::vector<CenterlinePolyline> in;
+    const int m = rng.Int(1, 6);
+    const int mode = rng.Int(0, 2); // 0: from one point, 1: from ends, 2: prefixes of line 0
+    const bool radius = rng.Uniform() < 0.3;
+    for (int i = 0; i < m; ++i)
+    {
+      CenterlinePolyline p;
+      Vec3 start(rng.Int(0, 3), rng.Int(0, 3), 0);
+      if (mode == 0)
+        start = Vec3::Zero();
+      if (mode == 1 && i > 0)
+      {
+        const Polyline3& q = in[rng.Int(0, i - 1)].Points;
+        start = rng.Uniform() < 0.5 ? q.front() : q.back();
+      }
+      if (mode == 2 && i > 0)
+        p.Points.assign(in[0].Points.begin(), in[0].Points.begin() + rng.Int(1, static_cast<int>(in[0].Points.size())));
+      if (p.Points.empty())
+        p.Points.push_back(start);
+      const int n = rng.Uniform() < 0.05 ? 1 : rng.Int(2, 8);
+      for (int k = 1; k < n; ++k)
+      {
+        Vec3 step(rng.Int(-1, 1), rng.Int(-1, 1), rng.Int(-1, 1));
+        if (rng.Uniform() < 0.3)
+          step = Vec3(rng.Normal(), rng.Normal(), rng.Normal());
+        p.Points.push_back(p.Points.back() + step);
+      }
+      if (rng.Uniform() < 0.01)
+        p.Points[rng.Int(0, static_cast<int>(p.Points.size()) - 1)].x() = std::nan("");
+      if (radius)
+        p.Radius.assign(p.Points.size(), 1.0);
+      in.push_back(p);
+    }
+    CenterlineTreeOptions o;
+    o.Format = static_cast<CenterlineTreeFormat>(rng.Int(0, 2));
+    o.JunctionTolerance = rng.Uniform() < 0.5 ? -1.0 : rng.Uniform(0.0, 2.0);
+    TreeLayoutOptions lo;
+    lo.Clearance = rng.Uniform() < 0.5 ? 0.0 : rng.Uniform(0.0, 1.0);
+    lo.View = ViewPlaneFromDirection(treetest::RandomUnit(rng));
+    CenterlineTree t;
+    try
+    {
+      t = BuildCenterlineTree(in, o);
+    }
+    catch (const Error&)
+    {
+      continue; // refusals are checked by name in TestCenterlineTree.cxx
+    }
+    TreeLayoutReport rep;
+    const TreeLayout l = ComputeTreeLayout(t, lo, &rep);
+    ExpectGoodLayout(t, l, rep.Fan ? 0.0 : lo.Clearance, "input " + std::to_string(it));
+    ++laidOut;
+  }
+  EXPECT_GT(laidOut, 500);
+}
+
 TEST(TreeLayout, BadOptions)
 {
   treetest::RandomTree y;
