@@ -198,7 +198,8 @@ public:
         // Also look a little further along the child (a short first edge).
         double dmin = d;
         double arc = (cp[1] - cp[0]).norm();
-        for (std::size_t e = 1; e + 1 < cp.size() && arc <= (p.Points[m] - np).norm() + 2.0 * this->Tol; ++e)
+        const double reach = (p.Points[m] - np).norm() + 2.0 * this->Tol;
+        for (std::size_t e = 1; e + 1 < cp.size() && arc <= reach; ++e)
         {
           dmin = std::min(dmin, ClosestOnSegment(p.Points[m], cp[e], cp[e + 1], t));
           arc += (cp[e + 1] - cp[e]).norm();

@@ -116,7 +116,8 @@ CenterlineTree BuildCenterlineTree(
 // Throws tubemap::Error unless `tree` satisfies the invariants listed above (node and segment
 // links consistent, parents first, end points equal to node positions, >= 2 distinct points,
 // finite coordinates, radius sizes). `what` names it in messages.
-void ValidateCenterlineTree(const CenterlineTree& tree, const std::string& what = "centerline tree");
+void ValidateCenterlineTree(
+  const CenterlineTree& tree, const std::string& what = "centerline tree");
 
 // Sum of the segments' 3D polyline lengths (mm).
 double TreeLength(const CenterlineTree& tree);

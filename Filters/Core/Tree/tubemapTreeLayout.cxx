@@ -129,15 +129,19 @@ struct Side
 
 // Tests a pair of segments by the rules of step 3. Returns the number of failing edge pairs
 // (stops at the first when `stop`); minDist gets the least distance of edge pairs that fall
-// under the clearance rule.
-Index PairConflicts(
-  const Side& a, const Side& b, double clearance, bool stop, double* minDist)
+// under the clearance rule; work (if given) counts the edge pairs looked at.
+Index PairConflicts(const Side& a, const Side& b, double clearance, bool stop, double* minDist,
+  Index* work = nullptr)
 {
   const Polyline2& p = *a.P;
   const Polyline2& q = *b.P;
   const bool adjacent = a.Shared != 0;
   const double exclusion = AdjacentExclusion * clearance;
   Index fails = 0;
+  if (work)
+  {
+    *work += static_cast<Index>((p.size() - 1) * (q.size() - 1));
+  }
   for (std::size_t e = 0; e + 1 < p.size(); ++e)
   {
     const Box be(p[e].cwiseMin(p[e + 1]), p[e].cwiseMax(p[e + 1]));
@@ -213,10 +217,13 @@ public:
 
   // Places segment s with points `pts` if it is simple and passes against every placed
   // segment. (A rotation rounds the points: a shape apart from itself by a few ulps, as the
-  // untangling of a 3D fold-back can leave it, may touch itself once rotated.)
+  // untangling of a 3D fold-back can leave it, may touch itself once rotated.) Fails, and
+  // sets Exhausted, once Work exceeds Budget.
   bool TryPlace(Index s, const Polyline2& pts)
   {
-    if (HasSelfIntersections(pts))
+    this->Work += static_cast<Index>(pts.size());
+    this->Exhausted = this->Exhausted || this->Work > this->Budget;
+    if (this->Exhausted || HasSelfIntersections(pts))
     {
       return false;
     }
@@ -231,7 +238,7 @@ public:
       const int sa = SharedEnd(this->T, s, static_cast<Index>(o));
       const int sb = sa == 0 ? 0 : SharedEnd(this->T, static_cast<Index>(o), s);
       if (PairConflicts(Side{ &pts, &arc, sa }, Side{ &this->Pts[o], &this->Arc[o], sb },
-            this->O.Clearance, true, nullptr) > 0)
+            this->O.Clearance, true, nullptr, &this->Work) > 0)
       {
         return false;
       }
@@ -249,6 +256,9 @@ public:
   std::vector<std::vector<double>> Arc;
   std::vector<Box> BoxOfSeg;
   std::vector<bool> Placed;
+  Index Work = 0;   // edge pairs looked at (and points tried)
+  Index Budget = 0; // shared by all the tries of one layout
+  bool Exhausted = false;
 };
 
 // All failing edge pairs of a complete layout (every pair of segments, and each segment's own
@@ -522,6 +532,17 @@ TreeLayout ComputeTreeLayout(
   const int steps = static_cast<int>(std::floor(Pi / options.AngleStep + 1e-9));
   bool fan = true;
   std::vector<Polyline2> placed;
+  Index work = 0;
+  Index budget = options.WorkBudget;
+  if (budget <= 0)
+  {
+    Index n = 0;
+    for (const auto& seg : tree.Segments)
+    {
+      n += static_cast<Index>(seg.Points.size());
+    }
+    budget = 64000 * n + 200000000; // about a second or two on one core
+  }
   for (const double global : { 1.0, 0.7, 0.5, 0.35, 0.2, 0.1, 0.0 })
   {
     if (options.ForceFan)
@@ -529,6 +550,8 @@ TreeLayout ComputeTreeLayout(
       break;
     }
     Placer placer(tree, options);
+    placer.Work = work;
+    placer.Budget = budget;
     // Rotation of each placed segment's last edge against step 2's: its children are turned
     // by it, so they keep their junction angle to that edge when nothing else is rotated.
     std::vector<double> endTurn(ns, 0.0);
@@ -571,6 +594,13 @@ TreeLayout ComputeTreeLayout(
         }
       }
       ok = done;
+    }
+    work = placer.Work;
+    rep.PlacementWork = work;
+    if (placer.Exhausted)
+    {
+      rep.HitWorkBudget = true;
+      break; // straight to the fan
     }
     if (ok)
     {

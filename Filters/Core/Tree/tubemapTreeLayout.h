@@ -22,21 +22,21 @@
 //      no angle (its parent's end lies deep in a coil), the whole placement starts again with
 //      EVERY segment's turning angles multiplied by a global factor 0.7, 0.5, 0.35, 0.2, 0.1, 0
 //      (GlobalUnbend reports the one used; junction angles are not scaled).
-//   4. FALLBACK when the placement fails at every global factor: the FAN layout, provably free
-//      of intersections. Every segment s owns an angular interval I_s narrower than pi (0.9 pi
-//      at most); the children of s share I_s in disjoint sub-intervals (in proportion to
+//      Step 3 stops at a work budget (WorkBudget), which bounds the time on any input.
+//   4. FALLBACK when the placement fails at every global factor or hits the budget: the FAN layout,
+//      provably free of intersections. Every segment s owns an angular interval I_s narrower than
+//      pi (0.9 pi at most); the children of s share I_s in disjoint sub-intervals (in proportion to
 //      their branch ends, in their cyclic order of step 1, with gaps of 10 %). Each segment's
-//      turning angles are scaled down just enough that all its edge directions lie in I_s
-//      (scale min(1, |I_s| / range of its cumulative turning), centred in I_s): a segment
-//      whose edge directions span less than pi is monotone along the middle direction, so it
-//      is simple. By induction the subtree of s lies in the closed convex cone
-//      start_s + cone(I_s) (a cone with its apex inside another and directions inside the
-//      other's lies inside it); sibling cones meet only in their apex; s itself lies in
-//      end_s - cone(I_s), which meets its children's cones end_s + cone(I_c) only in end_s
-//      because I_s is narrower than pi. The fan keeps the lengths, the cyclic order and part
-//      of the shapes; Clearance is not guaranteed there (MinClearance reports what it
-//      reached). Not needed by the 2000 random trees of the test and benchmark, nor by the
-//      benchmark's 1000 at Clearance 2 mm; forced in a test (ForceFan).
+//      turning angles are scaled down just enough that all its edge directions lie in I_s (scale
+//      min(1, |I_s| / range of its cumulative turning), centred in I_s): a segment whose edge
+//      directions span less than pi is monotone along the middle direction, so it is simple. By
+//      induction the subtree of s lies in the closed convex cone start_s + cone(I_s) (a cone with
+//      its apex inside another and directions inside the other's lies inside it); sibling cones
+//      meet only in their apex; s itself lies in end_s - cone(I_s), which meets its children's
+//      cones end_s + cone(I_c) only in end_s because I_s is narrower than pi. The fan keeps the
+//      lengths, the cyclic order and part of the shapes; Clearance is not guaranteed there
+//      (MinClearance reports what it reached). Not needed by the 2000 random trees of the test and
+//      benchmark, nor by the benchmark's 1000 at Clearance 2 mm; forced in a test (ForceFan).
 // The result is checked with the same exact test over all pairs of segments; a remaining
 // intersection throws tubemap::Error (not reached in the tests).
 //
@@ -65,6 +65,9 @@ struct TreeLayoutOptions
   double AngleArc = 5.0;                // mm, > 0: arc over which branch directions are taken
   UntangleOptions Untangle;             // for the segments that cross themselves
   bool ForceFan = false;                // use the fan layout directly (tests)
+  // Bound on step 3's work (edge pairs tested, summed over all tries and global factors);
+  // past it the fan is used. 0: automatic, 64000 n + 2e8 for n points (about 1-2 s).
+  Index WorkBudget = 0;
 };
 
 struct TreeJunctionAngle
@@ -85,6 +88,8 @@ struct TreeLayoutReport
                                  // (step 3's x 0.5 or 0, beyond the global factor)
   double GlobalUnbend = 1.0;     // the factor every turning angle was multiplied by (step 3)
   bool Fan = false;              // the fallback was used
+  bool HitWorkBudget = false;    // step 3 stopped at the work budget (then Fan is true)
+  Index PlacementWork = 0;       // edge pairs tested by step 3
   double MinClearance = 0.0;     // mm, least distance between segments sharing no node
                                  // (infinity when every pair shares one)
   std::vector<TreeJunctionAngle> Angles; // one per child segment of every junction

@@ -115,7 +115,8 @@ std::vector<CenterlinePolyline> SharedPrefixPolylines(
         Vec3 x = q[k];
         if (shared && !(i == 0 && k == 0))
         {
-          x += jitter * Vec3(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1)) / std::sqrt(3.0);
+          const Vec3 u(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1));
+          x += jitter * u / std::sqrt(3.0);
         }
         p.Points.push_back(x);
         p.Radius.push_back(2.0 + 0.01 * k);
@@ -183,7 +184,8 @@ TEST(CenterlineTree, GraphRandomTreesKeepTheirTopology)
   for (int i = 0; i < 50; ++i)
   {
     const RandomTree r = treetest::MakeRandomTree(rng, rng.Int(2, 12));
-    const CenterlineTree t = BuildCenterlineTree(treetest::GraphPolylines(rng, r), treetest::GraphOptions());
+    const CenterlineTree t =
+      BuildCenterlineTree(treetest::GraphPolylines(rng, r), treetest::GraphOptions());
     ExpectSameTree(t, r, 1e-9);
   }
 }

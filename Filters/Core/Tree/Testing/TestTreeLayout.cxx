@@ -62,7 +62,8 @@ TEST(TreeLayout, PlanarYKeepsItsShapeAndAngles)
       p.push_back(a + (b - a) * (static_cast<double>(k) / (n - 1)));
     return p;
   };
-  y.Segments = { line(Vec3(0, 0, 0), Vec3(0, 0, 30), 16), line(Vec3(0, 0, 30), Vec3(-15, 0, 50), 11),
+  y.Segments = { line(Vec3(0, 0, 0), Vec3(0, 0, 30), 16),
+    line(Vec3(0, 0, 30), Vec3(-15, 0, 50), 11),
     line(Vec3(0, 0, 30), Vec3(15, 0, 50), 2) }; // a single-chord branch too
   const CenterlineTree t = TreeOf(y);
   TreeLayoutReport rep;
@@ -213,7 +214,10 @@ TEST(TreeLayout, RandomSmallInputsGiveAnErrorOrAValidLayout)
         start = rng.Uniform() < 0.5 ? q.front() : q.back();
       }
       if (mode == 2 && i > 0)
-        p.Points.assign(in[0].Points.begin(), in[0].Points.begin() + rng.Int(1, static_cast<int>(in[0].Points.size())));
+      {
+        const int k = rng.Int(1, static_cast<int>(in[0].Points.size()));
+        p.Points.assign(in[0].Points.begin(), in[0].Points.begin() + k);
+      }
       if (p.Points.empty())
         p.Points.push_back(start);
       const int n = rng.Uniform() < 0.05 ? 1 : rng.Int(2, 8);
@@ -251,6 +255,17 @@ TEST(TreeLayout, RandomSmallInputsGiveAnErrorOrAValidLayout)
     ++laidOut;
   }
   EXPECT_GT(laidOut, 500);
+}
+
+TEST(TreeLayout, WorkBudgetEndsInTheFan)
+{
+  TreeLayoutOptions o;
+  o.WorkBudget = 1;
+  for (const TreeLayoutReport& rep : RandomLayouts(28, 5, 12, o))
+  {
+    EXPECT_TRUE(rep.HitWorkBudget);
+    EXPECT_TRUE(rep.Fan);
+  }
 }
 
 TEST(TreeLayout, BadOptions)

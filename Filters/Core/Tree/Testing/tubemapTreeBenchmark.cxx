@@ -32,7 +32,8 @@ int main(int argc, char** argv)
   for (int i = 0; i < trees; ++i)
   {
     const treetest::RandomTree r = treetest::MakeRandomTree(rng, rng.Int(2, 12), 10, maxSteps);
-    const CenterlineTree t = BuildCenterlineTree(treetest::GraphPolylines(rng, r), treetest::GraphOptions());
+    const CenterlineTree t =
+      BuildCenterlineTree(treetest::GraphPolylines(rng, r), treetest::GraphOptions());
     TreeLayoutOptions o;
     o.View = ViewPlaneFromDirection(treetest::RandomUnit(rng));
     o.Clearance = clearance;
@@ -81,7 +82,7 @@ int main(int argc, char** argv)
     for (const TreeJunctionAngle& a : rep.Angles)
     {
       angleChange += std::abs(a.Angle2DAfter - a.Angle2DBefore);
-      changes.push_back(std::abs(a.Angle2DAfter - a.Angle2DBefore) * 180.0 / 3.14159265358979323846);
+      changes.push_back(std::abs(a.Angle2DAfter - a.Angle2DBefore) * 180.0 / 3.141592653589793);
       angleChange3D += std::abs(a.Angle2DAfter - a.Angle3D);
       ++angles;
     }
@@ -111,7 +112,8 @@ int main(int argc, char** argv)
               "(mean vs 3D %.2f deg) over %lld angles\n",
     angleChange / std::max(1LL, angles) * deg, median, 100.0 * unchanged,
     angleChange3D / std::max(1LL, angles) * deg, angles);
-  std::printf("{\"benchmark\": \"tree_layout\", \"trees\": %d, \"segments\": %lld, \"points\": %lld, "
+  std::printf("{\"benchmark\": \"tree_layout\", \"trees\": %d, \"segments\": %lld, "
+              "\"points\": %lld, "
               "\"clearance_mm\": %g, \"failures\": %lld, \"fan_fallbacks\": %lld, "
               "\"global_unbend\": %lld, \"rotated\": %lld, \"locally_unbent\": %lld, "
               "\"self_untangled\": %lld, \"lengthened_crossings\": %lld, "
