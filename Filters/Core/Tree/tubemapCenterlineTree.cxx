@@ -680,19 +680,36 @@ CenterlineTree BuildCenterlineTree(
   {
     tol = 1e-3 * (hi - lo).norm();
   }
+  // Shared prefixes may be given from the outlets to the source (all LAST points at one
+  // point): then every polyline is reversed first.
+  auto allMeet = [&](bool first) {
+    bool meet = lines.size() > 1;
+    const Vec3& p0 = first ? lines[0].Points.front() : lines[0].Points.back();
+    for (std::size_t i = 1; i < lines.size() && meet; ++i)
+    {
+      meet = ((first ? lines[i].Points.front() : lines[i].Points.back()) - p0).norm() <= tol;
+    }
+    return meet;
+  };
+  const bool fromSource = allMeet(true);
+  const bool toSource = !fromSource && allMeet(false);
   CenterlineTreeFormat format = options.Format;
   if (format == CenterlineTreeFormat::Auto)
   {
-    bool shared = lines.size() > 1;
-    for (std::size_t i = 1; i < lines.size() && shared; ++i)
-    {
-      shared = (lines[i].Points.front() - lines[0].Points.front()).norm() <= tol;
-    }
-    format = shared ? CenterlineTreeFormat::SharedPrefix : CenterlineTreeFormat::Graph;
+    format = fromSource || toSource ? CenterlineTreeFormat::SharedPrefix
+                                    : CenterlineTreeFormat::Graph;
   }
   if (format == CenterlineTreeFormat::Graph)
   {
     return BuildGraph(lines, tol);
+  }
+  if (toSource)
+  {
+    for (CenterlinePolyline& p : lines)
+    {
+      std::reverse(p.Points.begin(), p.Points.end());
+      std::reverse(p.Radius.begin(), p.Radius.end());
+    }
   }
   PrefixBuilder b(tol);
   for (std::size_t i = 0; i < lines.size(); ++i)

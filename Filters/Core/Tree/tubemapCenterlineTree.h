@@ -19,8 +19,10 @@
 //     the cluster's mean; each polyline's ends are moved onto its nodes. Chains through nodes
 //     of degree 2 are joined into one segment. An end point on the interior of another
 //     polyline is NOT a junction (the pieces are then reported as disconnected).
-//   - AUTO (default): shared prefix when there are at least two polylines and all first points
-//     lie within the tolerance of the first polyline's first point, otherwise graph. A clean
+//     Polylines given the other way (from the outlets to the source: all LAST points within
+//     the tolerance of polyline 0's last point, the first points not) are reversed first.
+//   - AUTO (default): shared prefix when there are at least two polylines and all first (or
+//     all last) points lie within the tolerance of polyline 0's, otherwise graph. A clean
 //     graph given as a star (every polyline starting at the centre) reads the same either way,
 //     except where two of its branches leave the centre within the tolerance of each other
 //     over more than the tolerance of arc length: shared prefix then merges their first part.

@@ -138,12 +138,12 @@ Index PairConflicts(const Side& a, const Side& b, double clearance, bool stop, d
   const bool adjacent = a.Shared != 0;
   const double exclusion = AdjacentExclusion * clearance;
   Index fails = 0;
-  if (work)
-  {
-    *work += static_cast<Index>((p.size() - 1) * (q.size() - 1));
-  }
   for (std::size_t e = 0; e + 1 < p.size(); ++e)
   {
+    if (work)
+    {
+      *work += static_cast<Index>(q.size() - 1); // the row of edge pairs looked at next
+    }
     const Box be(p[e].cwiseMin(p[e + 1]), p[e].cwiseMax(p[e + 1]));
     for (std::size_t f = 0; f + 1 < q.size(); ++f)
     {
@@ -223,7 +223,7 @@ public:
   {
     this->Work += static_cast<Index>(pts.size());
     this->Exhausted = this->Exhausted || this->Work > this->Budget;
-    if (this->Exhausted || HasSelfIntersections(pts))
+    if (this->Exhausted)
     {
       return false;
     }
@@ -242,6 +242,10 @@ public:
       {
         return false;
       }
+    }
+    if (HasSelfIntersections(pts)) // last: most tries fail against other segments first
+    {
+      return false;
     }
     this->Pts[s] = pts;
     this->Arc[s] = arc;

@@ -205,6 +205,28 @@ TEST(CenterlineTree, SharedPrefixY)
   ASSERT_EQ(t.Segments[0].Radius.size(), t.Segments[0].Points.size());
 }
 
+TEST(CenterlineTree, SharedPrefixFromTheOutlets)
+{
+  skeltest::Random rng(8);
+  const RandomTree t3 = ThreeLevelTree();
+  std::vector<CenterlinePolyline> in = SharedPrefixPolylines(t3, 0.0, rng);
+  for (CenterlinePolyline& p : in)
+  {
+    std::reverse(p.Points.begin(), p.Points.end());
+    std::reverse(p.Radius.begin(), p.Radius.end());
+  }
+  for (const auto format : { CenterlineTreeFormat::Auto, CenterlineTreeFormat::SharedPrefix })
+  {
+    CenterlineTreeOptions o;
+    o.Format = format;
+    const CenterlineTree t = BuildCenterlineTree(in, o);
+    EXPECT_EQ(t.Format, CenterlineTreeFormat::SharedPrefix);
+    ExpectSameTree(t, t3, 1e-9);
+    EXPECT_EQ(t.Nodes[0].Position, Vec3::Zero()); // the source
+    EXPECT_EQ(t.Segments[0].Radius.front(), 2.0);
+  }
+}
+
 TEST(CenterlineTree, SharedPrefixSampledDifferently)
 {
   // VMTK traces each centerline on its own: the shared trunk need not have the same points.

@@ -23,7 +23,7 @@ int main(int argc, char** argv)
   long long points = 0, segments = 0, lengthenedIntersections = 0, globalUnbent = 0;
   double cpuLayout = 0.0, cpuCheck = 0.0, worstLength = 0.0, angleChange = 0.0;
   double angleChange3D = 0.0, minClearance = 1e300;
-  long long angles = 0;
+  long long angles = 0, budgetHits = 0, work = 0;
   std::vector<double> changes; // |after - before| per junction angle, degrees
   // Time per tree against its point count, in 4 bins.
   const int bins[] = { 100 * maxSteps / 50, 200 * maxSteps / 50, 400 * maxSteps / 50, 1 << 30 };
@@ -69,6 +69,8 @@ int main(int argc, char** argv)
         c.Intersections, c.WorstLengthError, topology ? 1 : 0);
     }
     fans += rep.Fan ? 1 : 0;
+    budgetHits += rep.HitWorkBudget ? 1 : 0;
+    work = std::max<long long>(work, rep.PlacementWork);
     globalUnbent += !rep.Fan && rep.GlobalUnbend < 1.0 ? 1 : 0;
     rotated += rep.Rotated;
     straightened += rep.Straightened;
@@ -103,6 +105,8 @@ int main(int argc, char** argv)
     std::printf("  trees with <= %d points: %d, %.2f ms per tree\n", b < 3 ? bins[b] : -1,
       binCount[b], binCount[b] ? 1e3 * binTime[b] / binCount[b] : 0.0);
   }
+  std::printf("  work budget reached %lld times, most placement work %lld edge pairs\n",
+    budgetHits, work);
   std::printf("  fan fallback %lld, global unbend < 1 %lld, rotated segments %lld, locally "
               "unbent %lld, self-untangled segments %lld\n",
     fans, globalUnbent, rotated, straightened, untangledSegments);
@@ -115,6 +119,7 @@ int main(int argc, char** argv)
   std::printf("{\"benchmark\": \"tree_layout\", \"trees\": %d, \"segments\": %lld, "
               "\"points\": %lld, "
               "\"clearance_mm\": %g, \"failures\": %lld, \"fan_fallbacks\": %lld, "
+              "\"work_budget_hits\": %lld, \"max_placement_work\": %lld, "
               "\"global_unbend\": %lld, \"rotated\": %lld, \"locally_unbent\": %lld, "
               "\"self_untangled\": %lld, \"lengthened_crossings\": %lld, "
               "\"layout_cpu_s\": %.4f, \"ms_per_tree\": %.4f, \"ms_per_tree_by_points\": "
@@ -122,7 +127,7 @@ int main(int argc, char** argv)
               "\"mean_angle_change_deg\": %.4f, \"median_angle_change_deg\": %.4f, "
               "\"angles_below_1deg\": %.4f, \"mean_angle_change_vs_3d_deg\": %.4f, "
               "\"worst_length_error\": %.3g, \"min_clearance_mm\": %.4g}\n",
-    trees, segments, points, clearance, failures, fans, globalUnbent, rotated, straightened,
+    trees, segments, points, clearance, failures, fans, budgetHits, work, globalUnbent, rotated, straightened,
     untangledSegments, lengthenedIntersections, cpuLayout, 1e3 * cpuLayout / trees,
     binCount[0] ? 1e3 * binTime[0] / binCount[0] : 0.0,
     binCount[1] ? 1e3 * binTime[1] / binCount[1] : 0.0,
