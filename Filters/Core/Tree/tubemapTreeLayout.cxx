@@ -646,6 +646,11 @@ TreeLayout ComputeTreeLayout(
     out.Nodes[tree.Segments[s].EndNode] = sk.Points.back();
     out.Segments.push_back(std::move(sk));
   }
+  std::vector<Polyline3> seg3; // once, not per junction
+  for (const auto& seg : tree.Segments)
+  {
+    seg3.push_back(seg.Points);
+  }
   double sum = 0.0, sum3 = 0.0;
   for (std::size_t v = 0; v < tree.Nodes.size(); ++v)
   {
@@ -658,7 +663,7 @@ TreeLayout ComputeTreeLayout(
       TreeJunctionAngle a;
       a.Node = static_cast<Index>(v);
       a.Segment = c;
-      a.Angle3D = JunctionAngle3D(tree, c, options.AngleArc);
+      a.Angle3D = AngleAt(tree, seg3, c, options.AngleArc);
       a.Angle2DBefore = JunctionAngle2D(tree, lengthened, c, options.AngleArc);
       a.Angle2DAfter = JunctionAngle2D(tree, final2, c, options.AngleArc);
       sum += std::abs(a.Angle2DAfter - a.Angle2DBefore);
