@@ -20,6 +20,7 @@
 #include "vtkTubeMapVolumeMapperMapRenderer.h"
 #include "vtkTubeMapMidlineJSONReader.h"
 #include "vtkTubeMapSurfaceReader.h"
+#include "vtkTubeMapColonCourse.h"
 #include "vtkTubeMapColonSegments.h"
 #include "vtkTubeMapSkeletonLayout.h"
 #include "vtkTubeMapVolumeReader.h"
@@ -479,8 +480,12 @@ CT options (used when the surface and centerline are extracted from the CT):
                       colon_segments lists every segment, the gaps between them and the
                       fraction of the colon's length mapped; a warning line says when the map
                       shows part of the colon only. Not with --seed
-  --whole-colon       (with --colon-label) every air segment on one map: the label's whole
-                      centerline, collapsed parts included, is laid out as a map's skeleton
+  --whole-colon       every air segment on one map. The colon's course: the centerline of
+                      --colon-label's label, or without a label the course from the CT alone
+                      (the air components inside the body chained from the rectum through the
+                      tissue of the collapsed stretches, vtkTubeMapColonCourse; components it
+                      does not reach are counted in colon_segments.left_out_components). That
+                      whole centerline, collapsed parts included, is laid out as a map's skeleton
                       (its 2D length is its 3D length); each segment is mapped as a single
                       tube with its stretch of that skeleton, between its start and end arc,
                       as its skeleton, so the segments lie in colon order; each gap (no air
@@ -736,14 +741,17 @@ MapOptions CheckMapArguments(const Arguments& args)
     o.ColonLabelFile = file;
   }
   o.WholeColon = args.Flag("whole-colon");
-  if (o.WholeColon && o.ColonLabelFile.empty())
-  {
-    throw UsageError("option '--whole-colon' needs --colon-label FILE[:N] (the colon's course "
-                     "through its collapsed parts)");
-  }
   o.Out = args.String("out");
   o.MeshFile = args.String("mesh");
   o.CenterlineFile = args.String("centerline");
+  if (o.WholeColon && !o.FromCT)
+  {
+    throw UsageError("option '--whole-colon' needs a CT (--dicom or --volume), not --mesh");
+  }
+  if (o.WholeColon && args.Has("seed"))
+  {
+    throw UsageError("give either --whole-colon (every segment is mapped) or --seed, not both");
+  }
   if (!o.FromCT)
   {
     for (const std::string& f : { o.MeshFile, o.CenterlineFile })
@@ -870,24 +878,40 @@ std::string FieldString(vtkFieldData* fd, const char* name)
 constexpr double kOtherLumenWarningMl = 20.0;
 constexpr double kOtherLumenWarningFraction = 0.1;
 
-// --colon-label: the colon's air segments along the label (vtkTubeMapColonSegments), as
-// report.json's colon_segments block ("mapped_segment" set by MarkMappedSegment).
+// The colon's air segments as report.json's colon_segments block ("mapped_segment" set by
+// MarkMappedSegment): along the label with --colon-label (vtkTubeMapColonSegments; `region`
+// becomes the label), else (--whole-colon on a CT alone) along the course chained through the
+// CT's collapsed stretches (vtkTubeMapColonCourse; `region` stays null: the whole CT).
 Json FindColonSegments(const MapOptions& o, vtkAlgorithm* volumeReader, Progress& progress,
   StageClock& clock, vtkSmartPointer<vtkAlgorithm>& region,
   vtkSmartPointer<vtkAlgorithm>* colonCenterline = nullptr)
 {
   namespace names = tubemap::ArrayNames;
-  auto label = vtkSmartPointer<vtkTubeMapVolumeReader>::New();
-  label->SetFileName(o.ColonLabelFile.c_str());
-  RunOnInput(label, "colon label");
-  region = label;
-  auto segments = vtkSmartPointer<vtkTubeMapColonSegments>::New();
-  segments->SetInputConnection(0, volumeReader->GetOutputPort());
-  segments->SetLabelConnection(label->GetOutputPort());
-  segments->SetLabelValue(o.ColonLabelValue);
-  segments->SetAirThreshold(o.Threshold);
+  const bool fromLabel = !o.ColonLabelFile.empty();
+  vtkSmartPointer<vtkPolyDataAlgorithm> segments;
+  if (fromLabel)
+  {
+    auto label = vtkSmartPointer<vtkTubeMapVolumeReader>::New();
+    label->SetFileName(o.ColonLabelFile.c_str());
+    RunOnInput(label, "colon label");
+    region = label;
+    auto alongLabel = vtkSmartPointer<vtkTubeMapColonSegments>::New();
+    alongLabel->SetInputConnection(0, volumeReader->GetOutputPort());
+    alongLabel->SetLabelConnection(label->GetOutputPort());
+    alongLabel->SetLabelValue(o.ColonLabelValue);
+    alongLabel->SetAirThreshold(o.Threshold);
+    segments = alongLabel;
+  }
+  else
+  {
+    auto course = vtkSmartPointer<vtkTubeMapColonCourse>::New();
+    course->SetInputConnection(0, volumeReader->GetOutputPort());
+    course->SetAirThreshold(o.Threshold);
+    segments = course;
+  }
   progress.Watch(segments, "colon segments");
-  // A label without colon voxels or without air: the input is unusable, not a failed step.
+  // A label without colon voxels or without air, a CT with one air component: the input is
+  // unusable, not a failed step.
   RunOnInput(segments, "colon segments");
   progress.Finish("colon segments");
   const double seconds = clock.Lap("colon_segments");
@@ -935,8 +959,10 @@ Json FindColonSegments(const MapOptions& o, vtkAlgorithm* volumeReader, Progress
     bridges.push_back({ { "start_arc_mm", Number(bridgeStart[i]) },
       { "end_arc_mm", Number(bridgeEnd[i]) } });
   }
-  Json j = { { "label", o.ColonLabelFile },
-    { "label_value", o.ColonLabelValue < 0 ? Json("nonzero") : Json(o.ColonLabelValue) },
+  Json j = { { "source", fromLabel ? "colon label" : "ct course" },
+    { "label", fromLabel ? Json(o.ColonLabelFile) : Json(nullptr) },
+    { "label_value", !fromLabel ? Json(nullptr)
+        : o.ColonLabelValue < 0 ? Json("nonzero") : Json(o.ColonLabelValue) },
     { "colon_length_mm", Number(length) },
     { "label_pieces", Number(FieldNumber(fd, names::ColonSegmentsLabelPieces)) },
     { "bridges", bridges }, { "segments", list }, { "gaps", gaps },
@@ -944,6 +970,12 @@ Json FindColonSegments(const MapOptions& o, vtkAlgorithm* volumeReader, Progress
     { "air_length_fraction", Number(FieldNumber(fd, names::ColonSegmentsAirLengthFraction)) },
     { "mapped_segment", nullptr }, { "mapped_length_fraction", nullptr },
     { "seconds", Number(seconds) } };
+  if (!fromLabel)
+  {
+    // Air components inside the body that the chain did not reach (stomach, small bowel, ...).
+    j["left_out_components"] = Number(FieldNumber(fd, names::ColonSegmentsLeftOutComponents));
+    j["left_out_volume_ml"] = Number(FieldNumber(fd, names::ColonSegmentsLeftOutVolume) / 1000.0);
+  }
   return j;
 }
 
@@ -1029,11 +1061,14 @@ MapInputs ExtractFromCT(const Arguments& args, const MapOptions& o, vtkAlgorithm
     seg->SetRegionConnection(region->GetOutputPort());
     seg->SetRegionValue(o.ColonLabelValue);
   }
+  // The lumen is chosen by a colon segment's seed: along a label, or one segment of the whole
+  // colon (its course from a label or from the CT alone).
+  const bool bySegment = choice.Colon || !o.ColonLabelFile.empty();
   Json rejected = Json::array();
   progress.Watch(seg, "segmentation");
   for (std::size_t c = 0; c < candidates.size(); ++c)
   {
-    if (!o.ColonLabelFile.empty())
+    if (bySegment)
     {
       const Json& seed =
         (choice.Colon ? *choice.Colon : in.ColonSegments)["segments"][candidates[c]]["seed_lps"];
@@ -1048,14 +1083,15 @@ MapInputs ExtractFromCT(const Arguments& args, const MapOptions& o, vtkAlgorithm
     catch (const std::exception& e)
     {
       const std::string what = e.what();
-      if (!o.ColonLabelFile.empty() && what.find("is not in lumen air") != std::string::npos)
+      if (bySegment && what.find("is not in lumen air") != std::string::npos)
       {
         rejected.push_back({ { "index", candidates[c] }, { "reason", what } });
         if (c + 1 < candidates.size())
         {
           continue;
         }
-        throw InputError("colon label: none of its " + std::to_string(candidates.size()) +
+        throw InputError(std::string(o.ColonLabelFile.empty() ? "colon course" : "colon label") +
+          ": none of its " + std::to_string(candidates.size()) +
           " air segments is lumen in the CT (each is joined to the outside air or a lung, or is "
           "not air after the segmentation's threshold)");
       }
@@ -1082,7 +1118,7 @@ MapInputs ExtractFromCT(const Arguments& args, const MapOptions& o, vtkAlgorithm
     FieldNumber(sfd, "LumenSegmentation.LumenVoxels");
   const double keptMl = voxelMl * FieldNumber(sfd, "LumenSegmentation.KeptComponentVoxels");
   const double runnerUpMl = voxelMl * FieldNumber(sfd, "LumenSegmentation.RunnerUpComponentVoxels");
-  if (o.ColonLabelFile.empty() && o.Seed.empty() &&
+  if (!bySegment && o.Seed.empty() &&
     runnerUpMl >= std::max(kOtherLumenWarningMl, kOtherLumenWarningFraction * keptMl))
   {
     PrintWarning("the map shows the largest air component (" + std::to_string(std::lround(keptMl)) +
@@ -1092,7 +1128,8 @@ MapInputs ExtractFromCT(const Arguments& args, const MapOptions& o, vtkAlgorithm
   in.Segmentation = { { "voxels", Number(FieldNumber(sfd, "LumenSegmentation.LumenVoxels")) },
     { "volume_ml", Number(FieldNumber(sfd, "LumenSegmentation.LumenVolume") / 1000.0) },
     { "threshold_hu", Number(o.Threshold) }, { "components_kept", 1 },
-    { "kept_by", !o.ColonLabelFile.empty() ? "colon label" : o.Seed.empty() ? "largest" : "seed" },
+    { "kept_by", !o.ColonLabelFile.empty() ? "colon label" : bySegment ? "colon course"
+        : o.Seed.empty() ? "largest" : "seed" },
     { "seed",
       o.Seed.empty() ? Json(nullptr)
                      : Json::array({ Number(o.Seed[0]), Number(o.Seed[1]), Number(o.Seed[2]) }) },
@@ -1758,8 +1795,8 @@ int RunWholeColonMap(const Arguments& args, const MapOptions& o, OutputTransacti
   Progress& progress, StageClock& clock, vtkAlgorithm* volumeReader)
 {
   namespace names = tubemap::ArrayNames;
-  // The colon's course and segments (tubemap::ColonSegments): from the label here. Whatever
-  // else finds them (a course from the CT alone) plugs in with the same three things: the
+  // The colon's course and segments (tubemap::ColonSegments): from the label or from the CT
+  // alone (FindColonSegments). Either gives the same three things: the
   // colon_segments block (segments with seed_lps and arcs, gaps, bridges, colon_length_mm),
   // the centerline as vtkTubeMapColonSegments outputs it (Radius, ArcLength), and the region
   // the segmentation keeps to (null: the whole CT).
@@ -1969,8 +2006,9 @@ int RunWholeColonMap(const Arguments& args, const MapOptions& o, OutputTransacti
     gapAppend->AddInputData(line);
     gapStart.push_back(gapList[g].Start);
     gapEnd.push_back(gapList[g].End);
-    // How much of the gap is a straight bridge between label pieces (a guess at the colon's
-    // course, tubemapColonSegments.h step 1).
+    // How much of the gap is a bridge: with a label, straight between label pieces (a guess at
+    // the colon's course, tubemapColonSegments.h step 1); with the CT course, the crossing's
+    // path through tissue (tubemapColonCourse.h).
     double bridged = 0.0;
     for (const Json& b : colon["bridges"])
     {

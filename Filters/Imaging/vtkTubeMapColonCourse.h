@@ -26,7 +26,7 @@
  *
  * Failure modes (vtkErrorMacro naming the problem, empty output): a missing or empty CT, a
  * non-CT modality, no air, no air inside the body, fewer than two air components of at least
- * MinSegmentVolume ("colon course: only one air component ...: nothing to chain"), invalid
+ * MinSegmentVolume ("colon course: no air component of at least ..."; one is a single segment), invalid
  * parameters. Abort stops it with an empty output.
  */
 #ifndef vtkTubeMapColonCourse_h

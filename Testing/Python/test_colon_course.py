@@ -99,7 +99,11 @@ body = np.full((30, 24, 24), 40.0, dtype=np.float32)
 refused(volume_image(body, (2.0, 2.0, 2.0)), "no voxel below -800 HU", "a CT without air")
 one = body.copy()
 one[5:25, 8:16, 8:16] = -1000.0
-refused(volume_image(one, (2.0, 2.0, 2.0)), "only one air component", "a CT with one air component")
+out, text = course(volume_image(one, (2.0, 2.0, 2.0)))
+fd = out.GetFieldData()
+check(out.GetNumberOfPoints() > 1 and fd.GetArray("ColonSegments.StartArc").GetNumberOfTuples() == 1
+      and fd.GetArray("ColonSegments.GapStartArc").GetNumberOfTuples() == 0 and not text.strip(),
+      "a CT with one air component: one segment, no gap, no error (%r)" % text.strip()[-80:])
 mr = volume_image(one, (2.0, 2.0, 2.0))
 modality = vtk.vtkStringArray()
 modality.SetName("Modality")

@@ -57,34 +57,39 @@ def navigation(map_data, mode, points):
 label = label_of_uncollapsed_phantom(os.path.join(tmp, "uncollapsed"))
 label_file = write_metaimage(label, os.path.join(tmp, "label.mha"), compression=True)
 
-for n in (1, 2, 3):
+# The colon's course from the CT alone for N = 1, 2, 3 (item 3), and along the label for N = 2.
+for n, source in ((1, "ct"), (2, "ct"), (3, "ct"), (2, "label")):
+    tag = "N=%d %s" % (n, source)
     ph = os.path.join(tmp, "phantom%d" % n)
-    rc, lines = run(["phantom", "--out", ph, "--seed", "3", "--collapse", str(n), "--spacing", "2.5",
-                     "--rings", "3", "--ring-vertices", "24", "--polyps", "none", "--quiet"])
-    check(rc == 0 and not lines, "N=%d: collapsed phantom written (exit %d %r)" % (n, rc, lines[:2]))
-    out = os.path.join(tmp, "map%d" % n)
-    render = [] if n == 2 else ["--no-render"]
-    rc, lines = run(["map", "--dicom", os.path.join(ph, "dicom"), "--colon-label", label_file + ":1",
-                     "--whole-colon", "--faces", "8000", "--resolution", "400", "--out", out, "--quiet"]
+    if not os.path.isdir(ph):
+        rc, lines = run(["phantom", "--out", ph, "--seed", "3", "--collapse", str(n), "--spacing", "2.5",
+                         "--rings", "3", "--ring-vertices", "24", "--polyps", "none", "--quiet"])
+        check(rc == 0 and not lines, "%s: collapsed phantom written (exit %d %r)" % (tag, rc, lines[:2]))
+    out = os.path.join(tmp, "map%d%s" % (n, source))
+    render = [] if source == "label" else ["--no-render"]
+    course = ["--colon-label", label_file + ":1"] if source == "label" else []
+    rc, lines = run(["map", "--dicom", os.path.join(ph, "dicom")] + course +
+                    ["--whole-colon", "--faces", "8000", "--resolution", "400", "--out", out, "--quiet"]
                     + render)
-    check(rc == 0 and not lines, "N=%d: whole-colon map, exit 0, no stderr line (%d %r)" % (n, rc, lines[:3]))
+    check(rc == 0 and not lines, "%s: whole-colon map, exit 0, no stderr line (%d %r)"
+          % (tag, rc, lines[:3]))
     with open(os.path.join(out, "report.json")) as f:
         rep = json.load(f)
     segs, gaps = rep["segments"], rep["gaps"]
-    print("N=%d: segments %s, gaps %s, mapped fraction %.3f" % (
-        n, [(round(s["start_arc_mm"]), round(s["end_arc_mm"]), s["flipped_triangles"]) for s in segs],
+    print("%s: segments %s, gaps %s, mapped fraction %.3f" % (
+        tag, [(round(s["start_arc_mm"]), round(s["end_arc_mm"]), s["flipped_triangles"]) for s in segs],
         [(round(g["start_arc_mm"]), round(g["end_arc_mm"]), round(g["map_length_mm"], 1)) for g in gaps],
         rep["whole_colon"]["mapped_length_fraction"]))
     check(len(segs) == n + 1 and all(s["mapped"] for s in segs) and [s["index"] for s in segs] == list(range(n + 1)),
-          "N=%d: %d segments, all mapped" % (n, n + 1))
-    check(all(segs[i]["end_arc_mm"] <= segs[i + 1]["start_arc_mm"] for i in range(n)), "N=%d: in colon order" % n)
+          "%s: %d segments, all mapped" % (tag, n + 1))
+    check(all(segs[i]["end_arc_mm"] <= segs[i + 1]["start_arc_mm"] for i in range(n)), "%s: in colon order" % tag)
     check(all(s["flipped_triangles"] == 0 and s["valid"] and s["area_mm2"] > 0 for s in segs) and rep["valid"],
-          "N=%d: every segment fold-free and valid" % n)
+          "%s: every segment fold-free and valid" % tag)
     check(all(set(s) >= {"index", "length_mm", "area_mm2", "flipped_triangles", "start_arc_mm", "end_arc_mm"}
               for s in segs) and all(set(g) >= {"start_arc_mm", "end_arc_mm", "length_mm"} for g in gaps),
-          "N=%d: report.json segments and gaps carry their fields" % n)
-    check(len(gaps) == n, "N=%d: %d gaps (got %d)" % (n, n, len(gaps)))
-    check("colon_segments" in rep, "N=%d: colon_segments kept" % n)
+          "%s: report.json segments and gaps carry their fields" % tag)
+    check(len(gaps) == n, "%s: %d gaps (got %d)" % (tag, n, len(gaps)))
+    check("colon_segments" in rep, "%s: colon_segments kept" % tag)
 
     # Gaps against the truth (the phantom's own centerline and collapsed.csv).
     truth = read_polydata(os.path.join(ph, "centerline.vtp"))
@@ -93,7 +98,7 @@ for n in (1, 2, 3):
     with open(os.path.join(ph, "collapsed.csv")) as f:
         collapsed = sorted((float(r["start_arc_mm"]), float(r["end_arc_mm"])) for r in csv.DictReader(f))
     gap_lines = read_polydata(os.path.join(out, "gaps.vtp"))
-    check(gap_lines.GetNumberOfCells() == n, "N=%d: gaps.vtp has one polyline per gap" % n)
+    check(gap_lines.GetNumberOfCells() == n, "%s: gaps.vtp has one polyline per gap" % tag)
     g3 = vtk_to_numpy(gap_lines.GetPointData().GetArray("Position3D"))
     g2 = vtk_to_numpy(gap_lines.GetPoints().GetData())[:, :2]
     for c, (a, b) in enumerate(collapsed):
@@ -103,12 +108,12 @@ for n in (1, 2, 3):
         ends = [float(ta[np.argmin(np.linalg.norm(tp - g3[i], axis=1))]) for i in (ids[0], ids[-1])]
         ga, gb = min(ends), max(ends)
         check(abs(ga - a) <= BOUND and abs(gb - b) <= BOUND,
-              "N=%d: gap %d at %.1f-%.1f mm of the true centerline, collapse %.1f-%.1f (within %g mm)"
-              % (n, c, ga, gb, a, b, BOUND))
+              "%s: gap %d at %.1f-%.1f mm of the true centerline, collapse %.1f-%.1f (within %g mm)"
+              % (tag, c, ga, gb, a, b, BOUND))
         map_length = float(np.linalg.norm(np.diff(g2[ids], axis=0), axis=1).sum())
         check(abs(map_length - (b - a)) <= BOUND and abs(map_length - gaps[c]["length_mm"]) <= BOUND,
-              "N=%d: gap %d is %.1f mm on the map, %.1f mm collapsed, %.1f mm along the label's centerline"
-              % (n, c, map_length, b - a, gaps[c]["length_mm"]))
+              "%s: gap %d is %.1f mm on the map, %.1f mm collapsed, %.1f mm along the label's centerline"
+              % (tag, c, map_length, b - a, gaps[c]["length_mm"]))
 
     # Which segment each map point and cell shows, and navigation across the segments.
     m = read_polydata(os.path.join(out, "map.vtp"))
@@ -116,7 +121,7 @@ for n in (1, 2, 3):
     point_seg = vtk_to_numpy(m.GetPointData().GetArray("ColonSegmentId"))
     check(len(cell_seg) == m.GetNumberOfCells() and len(point_seg) == m.GetNumberOfPoints() and
           sorted(set(cell_seg.tolist())) == list(range(n + 1)),
-          "N=%d: map.vtp's ColonSegmentId on every point and cell, every segment present" % n)
+          "%s: map.vtp's ColonSegmentId on every point and cell, every segment present" % tag)
     conn = vtk_to_numpy(m.GetPolys().GetConnectivityArray()).reshape(-1, 3)
     uv = vtk_to_numpy(m.GetPoints().GetData())
     a, b, c = (uv[conn[:, i], :2] for i in range(3))
@@ -124,7 +129,7 @@ for n in (1, 2, 3):
     # One orientation over the whole map: every segment seen from inside the lumen, whichever way
     # its own centerline ran.
     check(len(set(np.sign(signed).tolist())) == 1,
-          "N=%d: every triangle of every segment has the map's one orientation" % n)
+          "%s: every triangle of every segment has the map's one orientation" % tag)
     surface = read_polydata(os.path.join(out, "surface.vtp"))
     sp = vtk_to_numpy(surface.GetPoints().GetData())
     ss = vtk_to_numpy(surface.GetPointData().GetArray("ColonSegmentId"))
@@ -141,9 +146,14 @@ for n in (1, 2, 3):
         again = navigation(m, 0, wall)  # SurfaceToMap
         err = np.linalg.norm(vtk_to_numpy(again.GetPointData().GetArray("MapPosition"))[:, :2] - query[:, :2], axis=1)
         check(valid.all() and (segment == k).all() and owner == [k] * len(owner) and err.max() < 0.01,
-              "N=%d: segment %d: map -> wall -> map round trip (20 points, max %.2g mm), ColonSegmentId %d, "
-              "the wall points on that segment's surface" % (n, k, err.max(), k))
-    if n == 2:
+              "%s: segment %d: map -> wall -> map round trip (20 points, max %.2g mm), ColonSegmentId %d, "
+              "the wall points on that segment's surface" % (tag, k, err.max(), k))
+    expected = "colon label" if source == "label" else "ct course"
+    check(rep["colon_segments"]["source"] == expected and
+          all(sg["segmentation"]["kept_by"] == ("colon label" if source == "label" else "colon course")
+              for sg in segs),
+          "%s: the course is the %s's, each segment's lumen chosen by its seed" % (tag, expected))
+    if source == "label":
         r = vtk.vtkPNGReader()
         r.SetFileName(os.path.join(out, "map.png"))
         r.Update()
@@ -174,7 +184,18 @@ grid[dims[2] // 2 - 8:dims[2] // 2 + 8, 2:8, dims[0] // 2 - 8:dims[0] // 2 + 8] 
 tissue.Modified()
 tissue_file = write_metaimage(tissue, os.path.join(tmp, "tissue.mha"))
 refused(dicom + ["--colon-label", tissue_file], 3, "colon label", "a label that covers no air")
-refused(dicom, 2, "--colon-label", "--whole-colon without --colon-label")
+refused(["map", "--mesh", os.path.join(tmp, "uncollapsed", "surface.vtp"), "--centerline",
+         os.path.join(tmp, "uncollapsed", "centerline.vtp"), "--whole-colon"], 2, "--whole-colon",
+        "--whole-colon with a mesh instead of a CT")
+
+# An uncollapsed colon from the CT alone: one segment, no gap, a valid map.
+out = os.path.join(tmp, "uncollapsed_map")
+rc, lines = run(["map", "--dicom", os.path.join(tmp, "uncollapsed", "dicom"), "--whole-colon",
+                 "--faces", "8000", "--no-render", "--out", out, "--quiet"])
+rep = json.load(open(os.path.join(out, "report.json"))) if rc == 0 else {}
+check(rc == 0 and not lines and len(rep["segments"]) == 1 and not rep["gaps"] and rep["valid"]
+      and rep["segments"][0]["flipped_triangles"] == 0,
+      "an uncollapsed colon: one segment, no gap, a valid map (exit %d %r)" % (rc, lines[:2]))
 
 # The map filter's placed skeleton (port 3) refused where it cannot be placed: a mesh in metres
 # (the filter would scale it, not the skeleton), a skeleton of one point. Before any work.

@@ -516,12 +516,13 @@ ColonSegments CourseImpl(const T* hu, const ImagingGrid& grid, const ColonCourse
     p.Component = c;
     pieces.push_back(p);
   }
-  if (pieces.size() < 2)
+  // One candidate is a colon without a collapse (one segment, no gap): nothing to chain, but
+  // a valid course, so that a whole-colon map of a fully distended colon is its single map.
+  if (pieces.empty())
   {
     std::ostringstream msg;
-    msg << "colon course: " << (pieces.empty() ? "no" : "only one") << " air component of at least "
-        << options.MinSegmentVolume / 1000.0 << " mL inside the body (" << out.SmallComponents
-        << " smaller): nothing to chain";
+    msg << "colon course: no air component of at least " << options.MinSegmentVolume / 1000.0
+        << " mL inside the body (" << out.SmallComponents << " smaller)";
     throw Error(msg.str());
   }
 

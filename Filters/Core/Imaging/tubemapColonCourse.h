@@ -52,9 +52,9 @@
 // checked against anatomy beyond "rectum lowest".
 //
 // Failure modes (tubemap::Error, "colon course: ..."): an invalid grid, a null CT, non-finite
-// voxels, no voxel below AirThreshold, no air inside the body, fewer than two candidates ("only
-// one air component of at least 5 mL inside the body: nothing to chain"), no candidate with a
-// centerline, invalid options. tubemap::Aborted from the callback.
+// voxels, no voxel below AirThreshold, no air inside the body, no candidate ("no air component
+// of at least 5 mL inside the body"), no candidate with a centerline, invalid options. One
+// candidate is not an error: a colon without a collapse is one segment and no gap. tubemap::Aborted from the callback.
 // Cost: the body air (a few streaming passes), one centerline per candidate (its box), one
 // Dijkstra per chain step over at most the box (2 (MaxBridgeLength + 2.5 radii + TipReach) /
 // spacing)^3, usually the few centimetres to the next face (TotalSegmentator example_ct, 3 mm:

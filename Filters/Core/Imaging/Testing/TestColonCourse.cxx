@@ -139,10 +139,12 @@ TEST(ColonCourse, Refusals)
   std::vector<float> tissue(c.HU.size(), 40.0f);
   EXPECT_NE(ErrorMessage([&] { FindColonCourse(tissue.data(), c.Grid); }).find("no voxel below -800 HU"),
     std::string::npos);
+  // An uncollapsed colon: one segment over the whole course, no gap, no bridge.
   const Colon whole = MakeColon({}, 2.5);
-  EXPECT_NE(ErrorMessage([&] { FindColonCourse(whole.HU.data(), whole.Grid); })
-              .find("only one air component of at least 5 mL inside the body"),
-    std::string::npos);
+  const ColonSegments one = FindColonCourse(whole.HU.data(), whole.Grid);
+  ASSERT_EQ(one.Segments.size(), 1u);
+  EXPECT_TRUE(one.Gaps.empty() && one.Bridges.empty());
+  EXPECT_NEAR(one.Segments[0].Length(), one.ColonLength(), 1e-9);
   // Air only along a side of the volume: outside the body.
   Colon outside = MakeColon({}, 2.5);
   std::fill(outside.HU.begin(), outside.HU.end(), 40.0f);
