@@ -63,13 +63,14 @@ wall (polyps), where they are in the prone scan. Each DIR is either
 
 Method (first version): both walls in tube coordinates around their centerlines (arc length,
 angle in a rotation-minimizing frame starting anterior at the anus, distance); the arc lengths
-matched by dynamic time warping of the fold, radius and curvature profiles, the angles by
-windowed circular cross-correlation of the walls' angular profiles along a smooth offset path;
-a supine point keeps its depth below the wall. Confidence is low (registration.json
-"confidence": {"low": true, "reason": ...}, a warning on stderr, exit 0) when the centerline
-lengths differ by more than a factor 1.25, when the mean fold + radius warping cost exceeds
-0.2 (z-scored profiles; one colon supine/prone costs 0.04-0.13, two different colons about
-0.33), when the fold profiles correlate below 0.5 or the angular profiles below 0.3.
+matched by dynamic time warping of the fold and radius profiles, the angles by windowed
+circular cross-correlation of the walls' angular profiles (harmonics 1 and 2, the centerline's
+place in the lumen, left out) along a smooth offset path; a supine point keeps its depth below
+the wall. Confidence is low (registration.json "confidence": {"low": true, "reason": ...}, a
+warning on stderr, exit 0) when the centerline lengths differ by more than a factor 1.25, when
+the mean fold + radius warping cost exceeds 0.2 (z-scored profiles), when the fold profiles
+correlate below 0.5 or the angular profiles below 0.5, or when the angle offset travels more
+than 200 degrees along the path (measured figures: tubemapSupineProneRegistration.h).
 
 Writes DIR/registration.json and, when both folders hold a map (map.vtp), DIR/side_by_side.png
 (the supine map above the prone map, each supine polyp or point linked to its predicted prone
@@ -781,8 +782,9 @@ int RunRegister(const Arguments& args)
     { "wall_points", supine.Wall.size() } };
   doc["prone"] = { { "folder", prone.Folder }, { "kind", prone.Kind },
     { "centerline_length_mm", reg->ProneTube().Length() }, { "wall_points", prone.Wall.size() } };
-  doc["method"] = "tube coordinates; arc by dynamic time warping of fold, radius and curvature "
-                  "profiles; angle by windowed circular cross-correlation on a Viterbi path";
+  doc["method"] = "tube coordinates; arc by dynamic time warping of fold and radius profiles; "
+                  "angle by windowed circular cross-correlation (angular harmonics 1-2 left out) "
+                  "on a Viterbi path";
   std::vector<double> polypErrors;
   Json polyps = Json::array();
   for (const auto& p : supine.Polyps)
@@ -813,6 +815,7 @@ int RunRegister(const Arguments& args)
                               { "curvature", q.CurvatureCost } } },
     { "fold_profile_correlation", q.ProfileCorrelation },
     { "angular_correlation", q.AngularCorrelation }, { "length_ratio", q.LengthRatio },
+    { "offset_travel_deg", q.OffsetTravel },
     { "prone_centerline_reversed", q.ProneReversed } };
   if (!polypErrors.empty())
   {
@@ -845,8 +848,7 @@ int RunRegister(const Arguments& args)
   }
   doc["residuals"] = residuals;
   doc["confidence"] = { { "low", q.LowConfidence }, { "reason", q.Reason },
-    { "rule", "low when the length ratio is outside [0.8, 1.25], the fold + radius warping "
-              "cost > 0.2, the fold correlation < 0.5 or the angular correlation < 0.3" } };
+    { "rule", RegistrationQuality::Rule() } };
   const auto t2 = std::chrono::steady_clock::now();
   doc["timing"] = { { "read_s", std::chrono::duration<double>(t1 - t0).count() },
     { "register_s", reg->Seconds() },

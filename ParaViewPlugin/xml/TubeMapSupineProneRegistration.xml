@@ -4,7 +4,7 @@
                  label="TubeMap Supine Prone Registration">
       <Documentation short_help="Registers the supine and prone scans of one colon and carries supine points (polyps) to their predicted prone positions.">
         Both walls in tube coordinates around their centerlines; the arc lengths matched by
-        dynamic time warping of the fold, radius and curvature profiles, the angles by windowed
+        dynamic time warping of the fold and radius profiles, the angles by windowed
         circular cross-correlation of the walls' angular profiles; a supine point keeps its depth
         below the wall. Output 0: the supine surface with the ProneRegisteredPosition point array
         and the Registration.* field data (costs, correlations, LowConfidence: 1 when the two

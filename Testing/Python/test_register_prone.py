@@ -7,7 +7,9 @@ nothing in --out, time bound).
 
 Rule of the flag (tubemapSupineProneRegistration.h): low when the centerline length ratio is
 outside [0.8, 1.25], the mean fold + radius warping cost exceeds 0.2, the fold correlation is
-below 0.5 or the angular correlation below 0.3 after the match.
+below 0.5 or the angular correlation below 0.5 after the match, or the angle offset travels more
+than 200 degrees along the path. On CT folders (walls extracted in-process): a confident pair
+has every polyp within 15 mm, and two patients' CTs (seeds 2 and 5, 2.5 mm) are flagged.
 """
 import json
 import os
@@ -205,21 +207,35 @@ def main():
             require(code == 2 and "drop '--position'" in err, "--prone-pair --position FFS: %s %s" % (code, err))
             print("bad input: %d register cases and one phantom case refused" % len(cases))
 
+        def ct_folder(d, name):
+            # A folder with only the CT (and polyps.csv) of phantom folder d.
+            f = os.path.join(tmp, name)
+            os.makedirs(f)
+            shutil.copytree(os.path.join(d, "dicom"), os.path.join(f, "dicom"))
+            shutil.copy(os.path.join(d, "polyps.csv"), f)
+            return f
+
         def ct_folders():
             # Folders with only a CT (and polyps.csv): the surface and centerline are extracted
-            # as `tubemap map` does. Accuracy is printed, not bounded: on CT-extracted walls it
-            # is below the phantom-surface figures (issue 22 stays open on it).
+            # as `tubemap map` does. The accuracy figures of CT-extracted walls are the sweep's
+            # (Testing/Sweeps/sweep_supine_prone.py --ct 1.2); here the flag's promise: a
+            # confident pair has no polyp more than 15 mm off (at 2.5 mm the folds are barely
+            # resolved: the angular correlation is about 0.2, flagged).
             sup, pro = pairs[1]
-            folders = []
-            for d in (sup, pro):
-                f = os.path.join(tmp, "ct_" + os.path.basename(d))
-                os.makedirs(f)
-                shutil.copytree(os.path.join(d, "dicom"), os.path.join(f, "dicom"))
-                shutil.copy(os.path.join(d, "polyps.csv"), f)
-                folders.append(f)
-            before = set(n for n in os.listdir(tempfile.gettempdir()) if n.startswith("tubemap-register-"))
-            out = os.path.join(tmp, "reg_ct")
-            run_ok(["register", "--supine", folders[0], "--prone", folders[1], "--out", out])
+            folders = [ct_folder(d, "ct_" + os.path.basename(d)) for d in (sup, pro)]
+            # A private temporary folder (TMPDIR): other tubemap runs on the machine make theirs.
+            private = os.path.join(tmp, "tmpdir")
+            os.makedirs(private)
+            saved = os.environ.get("TMPDIR")
+            os.environ["TMPDIR"] = private
+            try:
+                out = os.path.join(tmp, "reg_ct")
+                run_ok(["register", "--supine", folders[0], "--prone", folders[1], "--out", out])
+            finally:
+                if saved is None:
+                    del os.environ["TMPDIR"]
+                else:
+                    os.environ["TMPDIR"] = saved
             with open(os.path.join(out, "registration.json")) as f:
                 reg = json.load(f)
             require(reg["supine"]["kind"].startswith("CT") and reg["prone"]["kind"].startswith("CT"),
@@ -228,16 +244,40 @@ def main():
             require(len(reg["polyps"]) == len(truth), "every polyp predicted")
             errors = [float(np.linalg.norm(np.array(p["prone_predicted_lps"]) - truth[p["id"]][1]))
                       for p in reg["polyps"]]
-            after = set(n for n in os.listdir(tempfile.gettempdir()) if n.startswith("tubemap-register-"))
-            require(after <= before, "the temporary extraction folders are removed: %s" % sorted(after - before))
+            left = os.listdir(private)
+            require(not left, "the temporary extraction folders are removed: %s" % sorted(left))
             print("CT folders: polyp errors %s mm (true prone polyps.csv), confidence low %s"
                   % ([round(e, 1) for e in errors], reg["confidence"]["low"]))
+            require(reg["confidence"]["low"] or max(errors) <= 15.0,
+                    "CT folders: confident, yet a polyp is %.1f mm off" % max(errors))
+
+        def ct_different_patients():
+            # Two patients' CTs (phantom seeds 2 and 5): the extracted walls' smoothed folds
+            # line up under any warp (fold + radius cost 0.09-0.26 between colons from 1.2 mm
+            # CTs, under the 0.2 of the phantom surfaces), so the angular criteria must flag it.
+            scans = []
+            for seed, role in ((2, "supine"), (5, "prone")):
+                out = os.path.join(tmp, "ct_pair%d" % seed)
+                run_ok(["phantom", "--out", out, "--seed", str(seed), "--prone-pair", "--spacing", "2.5"])
+                scans.append(ct_folder(os.path.join(out, role), "ct_only%d_%s" % (seed, role)))
+            out = os.path.join(tmp, "reg_ct_2_5")
+            code, err, _ = run_timed([TOOL, "register", "--supine", scans[0], "--prone", scans[1],
+                                      "--out", out, "--quiet"], TIMEOUT)
+            require(code == 0, "CTs of seeds 2/5: exit %s: %s" % (code, err))
+            doc = json.load(open(os.path.join(out, "registration.json")))
+            r = doc["residuals"]
+            require(doc["confidence"]["low"], "CTs of seeds 2/5: not flagged (angular correlation %.3f, offset "
+                    "travel %.0f degrees, polyps %s mm off)" % (r["angular_correlation"], r["offset_travel_deg"],
+                                                                [round(p["error_mm"]) for p in doc["polyps"]]))
+            require(err.strip().startswith("tubemap: warning: low-confidence"), "CTs of seeds 2/5: stderr %r" % err)
+            print("CTs of seeds 2/5 flagged: %s" % doc["confidence"]["reason"])
 
         results = [run_case(n, f) for n, f in (("prone pair folders", pair_folders),)]
         if all(results):
             results += [run_case(n, f) for n, f in (("accuracy", accuracy), ("map folders", map_folders),
                                                     ("different colons", different_colons),
                                                     ("CT folders", ct_folders),
+                                                    ("CTs of two patients", ct_different_patients),
                                                     ("bad input", bad_input))]
         if not all(results):
             sys.exit(1)

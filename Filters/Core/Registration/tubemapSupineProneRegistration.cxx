@@ -18,7 +18,6 @@ constexpr double kFoldSmoothing = 15.0;   // mm, sigma of the ring mean's trend
 constexpr double kCurvatureSmoothing = 5.0; // mm
 constexpr double kBand = 0.12;            // fraction of the length around the diagonal
 constexpr double kRadiusWeight = 0.5;
-constexpr double kCurvatureWeight = 0.25;
 constexpr double kWindowStep = 4.0;       // mm between angular windows
 constexpr int kWindowHalf = 6;            // bins each side of a window's centre
 constexpr int kOffsets = 72;              // candidate angular offsets (5 degrees)
@@ -26,6 +25,12 @@ constexpr double kTransitionCost = 0.3;   // per window per (offset step)^2
 constexpr double kVariationScale = 0.5;   // mm of RMS angular variation that counts fully
 constexpr double kOffsetSmoothing = 8.0;  // mm
 constexpr double kOrientationSmoothing = 30.0; // bins (mm): the gross radius profile
+// Angular harmonics 1 and 2 of each ring are left out of the angular match: they are where the
+// centerline runs inside the lumen and how its normal plane cuts a bend (an extracted, smoothed
+// centerline is off centre at the bends, differently in the two scans: on CT-extracted walls the
+// first harmonic alone put the angle on the wrong fold lobe, 114 degrees off over the last 400 mm
+// of phantom seed 2). The folds' three lobes (harmonic 3 and up) carry the match.
+constexpr int kRemovedHarmonics = 2;
 
 // Gaussian smoothing of a 1-step profile, sigma in samples, clamped at the ends.
 std::vector<double> Smooth(const std::vector<double>& v, double sigma)
@@ -126,6 +131,37 @@ Features MakeFeatures(const WallProfile& wall, const TubeCoordinates& tube)
   return f;
 }
 
+// A ring's angular variation without its mean and its harmonics 1 .. kRemovedHarmonics.
+void RemoveLowHarmonics(std::vector<double>& ring)
+{
+  const int n = static_cast<int>(ring.size());
+  double mean = 0.0;
+  for (double x : ring)
+  {
+    mean += x;
+  }
+  mean /= n;
+  for (double& x : ring)
+  {
+    x -= mean;
+  }
+  for (int h = 1; h <= kRemovedHarmonics && 2 * h < n; ++h)
+  {
+    double a = 0.0, b = 0.0;
+    for (int j = 0; j < n; ++j)
+    {
+      a += ring[static_cast<std::size_t>(j)] * std::cos(2.0 * Pi * h * j / n);
+      b += ring[static_cast<std::size_t>(j)] * std::sin(2.0 * Pi * h * j / n);
+    }
+    a *= 2.0 / n;
+    b *= 2.0 / n;
+    for (int j = 0; j < n; ++j)
+    {
+      ring[static_cast<std::size_t>(j)] -= a * std::cos(2.0 * Pi * h * j / n) + b * std::sin(2.0 * Pi * h * j / n);
+    }
+  }
+}
+
 double Pearson(const std::vector<double>& a, const std::vector<double>& b)
 {
   const double n = static_cast<double>(a.size());
@@ -146,6 +182,17 @@ double Pearson(const std::vector<double>& a, const std::vector<double>& b)
   }
   return saa > 0.0 && sbb > 0.0 ? sab / std::sqrt(saa * sbb) : 0.0;
 }
+}
+
+std::string RegistrationQuality::Rule()
+{
+  std::ostringstream r;
+  r << "low when the centerline length ratio is outside [" << MinimumLengthRatio << ", "
+    << MaximumLengthRatio << "], the fold + radius warping cost > " << MaximumPathCost
+    << ", the fold correlation < " << MinimumProfileCorrelation << ", the angular correlation < "
+    << MinimumAngularCorrelation << " or the angle offset travels > " << MaximumOffsetTravel
+    << " degrees along the path";
+  return r.str();
 }
 
 SupineProneRegistration::SupineProneRegistration(const Polyline3& supineCenterline,
@@ -183,8 +230,9 @@ SupineProneRegistration::SupineProneRegistration(const Polyline3& supineCenterli
   if (this->Q.LengthRatio < RegistrationQuality::MinimumLengthRatio ||
     this->Q.LengthRatio > RegistrationQuality::MaximumLengthRatio)
   {
-    why << "the centerline lengths differ by a factor " << this->Q.LengthRatio
-        << " (outside [0.8, 1.25]); ";
+    why << "the centerline lengths differ by a factor " << this->Q.LengthRatio << " (outside ["
+        << RegistrationQuality::MinimumLengthRatio << ", "
+        << RegistrationQuality::MaximumLengthRatio << "]); ";
   }
   // The wall's own profiles only: the curvature changes when the mobile parts move, and an
   // extracted centerline's curvature is noisy at its ends.
@@ -197,12 +245,17 @@ SupineProneRegistration::SupineProneRegistration(const Polyline3& supineCenterli
   if (this->Q.ProfileCorrelation < RegistrationQuality::MinimumProfileCorrelation)
   {
     why << "the fold profiles correlate " << this->Q.ProfileCorrelation
-        << " after the path match (< 0.5); ";
+        << " after the path match (< " << RegistrationQuality::MinimumProfileCorrelation << "); ";
   }
   if (this->Q.AngularCorrelation < RegistrationQuality::MinimumAngularCorrelation)
   {
     why << "the walls' angular profiles correlate " << this->Q.AngularCorrelation
         << " (< " << RegistrationQuality::MinimumAngularCorrelation << "); ";
+  }
+  if (this->Q.OffsetTravel > RegistrationQuality::MaximumOffsetTravel)
+  {
+    why << "the angle offset wanders " << this->Q.OffsetTravel << " degrees along the path (> "
+        << RegistrationQuality::MaximumOffsetTravel << "); ";
   }
   this->Q.Reason = why.str();
   if (!this->Q.Reason.empty())
@@ -225,8 +278,11 @@ void SupineProneRegistration::MatchArcs()
   auto cost = [&](int i, int j) {
     const double d0 = a.Fold[i] - b.Fold[j];
     const double d1 = a.LogRadius[i] - b.LogRadius[j];
-    const double d2 = a.Curvature[i] - b.Curvature[j];
-    return d0 * d0 + kRadiusWeight * d1 * d1 + kCurvatureWeight * d2 * d2;
+    // No curvature term: an extracted centerline's curvature is noisy (z-scored mismatch 0.13-0.22
+    // on CT-extracted pairs against 0.01-0.03 on the phantom's own) and with weight 0.25 it slid
+    // the warp by up to 52 mm over 300 mm of phantom seed 4; without it the phantom-surface
+    // errors do not grow either (seeds 1-10: polyp p95 2.13 mm against 2.57 mm).
+    return d0 * d0 + kRadiusWeight * d1 * d1;
   };
   std::vector<double> D(static_cast<std::size_t>(n) * m, inf);
   std::vector<unsigned char> from(static_cast<std::size_t>(n) * m, 0);
@@ -290,7 +346,7 @@ void SupineProneRegistration::MatchArcs()
     const double d2 = a.Curvature[ii] - b.Curvature[jj];
     terms[0] += d0 * d0;
     terms[1] += kRadiusWeight * d1 * d1;
-    terms[2] += kCurvatureWeight * d2 * d2;
+    terms[2] += d2 * d2;
     ++cells;
   };
   while (true)
@@ -357,7 +413,12 @@ void SupineProneRegistration::MatchAngles()
     std::vector<double>(kOffsets, 0.0));
   std::vector<double> weight(static_cast<std::size_t>(windows), 0.0);
   this->OffsetArc.resize(static_cast<std::size_t>(windows));
-  std::vector<double> av(static_cast<std::size_t>(nAng)), bv(static_cast<std::size_t>(nAng));
+  if (kOffsets % nAng != 0)
+  {
+    throw Error("registration: the wall profile's angle bins must divide the angular offsets");
+  }
+  const int ratio = kOffsets / nAng; // offsets per angle bin
+  std::vector<double> av(static_cast<std::size_t>(nAng)), bv(static_cast<std::size_t>(kOffsets));
   for (int w = 0; w < windows; ++w)
   {
     const double centre = std::min(w * kWindowStep, this->SupineAxis.Length());
@@ -369,26 +430,28 @@ void SupineProneRegistration::MatchAngles()
     for (int i = std::max(0, ic - kWindowHalf); i <= std::min(A.ArcBins() - 1, ic + kWindowHalf); ++i)
     {
       const double sp = this->ArcMap[static_cast<std::size_t>(i)];
-      const double meanA = A.RingMean()[static_cast<std::size_t>(i)];
-      double meanB = 0.0;
       for (int j = 0; j < nAng; ++j)
       {
-        av[static_cast<std::size_t>(j)] = A.Bin(i, j) - meanA;
-        meanB += B.Radius(sp, j * da);
+        av[static_cast<std::size_t>(j)] = A.Bin(i, j);
       }
-      meanB /= nAng;
+      for (int q = 0; q < kOffsets; ++q)
+      {
+        bv[static_cast<std::size_t>(q)] = B.Radius(sp, q * dOff);
+      }
+      RemoveLowHarmonics(av);
+      RemoveLowHarmonics(bv);
       for (int k = 0; k < kOffsets; ++k)
       {
         double s = 0.0;
         for (int j = 0; j < nAng; ++j)
         {
-          s += av[static_cast<std::size_t>(j)] * (B.Radius(sp, j * da + k * dOff) - meanB);
+          s += av[static_cast<std::size_t>(j)] * bv[static_cast<std::size_t>((j * ratio + k) % kOffsets)];
         }
         c[static_cast<std::size_t>(k)] += s;
       }
       for (int j = 0; j < nAng; ++j)
       {
-        const double x = B.Radius(sp, j * da) - meanB;
+        const double x = bv[static_cast<std::size_t>(j * ratio)];
         aa += av[static_cast<std::size_t>(j)] * av[static_cast<std::size_t>(j)];
         bb += x * x;
       }
@@ -490,6 +553,12 @@ void SupineProneRegistration::MatchAngles()
     }
     this->Offset[static_cast<std::size_t>(w)] = s / ws;
   }
+  double travel = 0.0;
+  for (int w = 1; w < windows; ++w)
+  {
+    travel += std::abs(this->Offset[static_cast<std::size_t>(w)] - this->Offset[static_cast<std::size_t>(w - 1)]);
+  }
+  this->Q.OffsetTravel = travel * 180.0 / Pi;
 }
 
 double SupineProneRegistration::ProneArc(double supineArc) const

@@ -116,9 +116,9 @@ TEST(SupineProneRegistration, PolypAccuracyOnPhantomPairs)
       all.push_back(e);
     }
     std::printf(" mm; dense mean %.2f p95 %.2f mm; profile corr %.3f angular corr %.3f "
-                "fold + radius cost %.3f; %.2f s\n",
+                "fold + radius cost %.3f offset travel %.0f deg; %.2f s\n",
       r.DenseMean, r.DenseP95, r.Quality.ProfileCorrelation, r.Quality.AngularCorrelation,
-      r.Quality.FoldCost + r.Quality.RadiusCost, r.Seconds);
+      r.Quality.FoldCost + r.Quality.RadiusCost, r.Quality.OffsetTravel, r.Seconds);
     EXPECT_FALSE(r.Quality.LowConfidence) << r.Quality.Reason;
   }
   const double median = Percentile(all, 0.5);
@@ -136,10 +136,14 @@ TEST(SupineProneRegistration, DifferentColonsAreLowConfidence)
     const ColonPhantom a = Supine(static_cast<std::uint64_t>(pair.first));
     const ColonPhantom b = Supine(static_cast<std::uint64_t>(pair.second)).Prone();
     const PairResult r = RegisterPair(a, b, false);
-    std::printf("seeds %d / %d: profile corr %.3f angular corr %.3f fold + radius cost %.3f: %s\n",
+    std::printf("seeds %d / %d: profile corr %.3f angular corr %.3f fold + radius cost %.3f "
+                "offset travel %.0f deg: %s\n",
       pair.first, pair.second, r.Quality.ProfileCorrelation, r.Quality.AngularCorrelation,
-      r.Quality.FoldCost + r.Quality.RadiusCost, r.Quality.Reason.c_str());
+      r.Quality.FoldCost + r.Quality.RadiusCost, r.Quality.OffsetTravel, r.Quality.Reason.c_str());
     EXPECT_TRUE(r.Quality.LowConfidence);
+    // The offset criterion on its own (CT-extracted walls of two colons can pass the cost):
+    // an unrelated wall drags the offset about (one colon: 39-69 degrees on these surfaces).
+    EXPECT_GT(r.Quality.OffsetTravel, RegistrationQuality::MaximumOffsetTravel);
   }
 }
 
