@@ -9,7 +9,7 @@ Rule of the flag (tubemapSupineProneRegistration.h): low when the centerline len
 outside [0.8, 1.25], the mean fold + radius warping cost exceeds 0.2, the fold correlation is
 below 0.5 or the angular correlation below 0.5 after the match, or the angle offset travels more
 than 200 degrees along the path. On CT folders (walls extracted in-process): a confident pair
-has every polyp within 15 mm, and two patients' CTs (seeds 2 and 5, 2.5 mm) are flagged.
+has every polyp within 15 mm, and two patients' CTs (seeds 1 and 5, 2.5 mm) are flagged.
 """
 import json
 import os
@@ -252,25 +252,24 @@ def main():
                     "CT folders: confident, yet a polyp is %.1f mm off" % max(errors))
 
         def ct_different_patients():
-            # Two patients' CTs (phantom seeds 2 and 5): the extracted walls' smoothed folds
-            # line up under any warp (fold + radius cost 0.09-0.26 between colons from 1.2 mm
-            # CTs, under the 0.2 of the phantom surfaces), so the angular criteria must flag it.
-            scans = []
-            for seed, role in ((2, "supine"), (5, "prone")):
-                out = os.path.join(tmp, "ct_pair%d" % seed)
-                run_ok(["phantom", "--out", out, "--seed", str(seed), "--prone-pair", "--spacing", "2.5"])
-                scans.append(ct_folder(os.path.join(out, role), "ct_only%d_%s" % (seed, role)))
-            out = os.path.join(tmp, "reg_ct_2_5")
+            # Two patients' CTs (the supine CT of seed 1, the prone CT of seed 5, 2.5 mm): the
+            # extracted walls' smoothed folds line up under any warp (fold + radius cost
+            # 0.07-0.19 between colons from 1.2 mm CTs, under the 0.2 that separates the phantom
+            # surfaces), so the angular criteria must flag it.
+            out = os.path.join(tmp, "ct_pair5")
+            run_ok(["phantom", "--out", out, "--seed", "5", "--prone-pair", "--spacing", "2.5"])
+            scans = [ct_folder(pairs[1][0], "ct_only1_supine"), ct_folder(os.path.join(out, "prone"), "ct_only5_prone")]
+            out = os.path.join(tmp, "reg_ct_1_5")
             code, err, _ = run_timed([TOOL, "register", "--supine", scans[0], "--prone", scans[1],
                                       "--out", out, "--quiet"], TIMEOUT)
-            require(code == 0, "CTs of seeds 2/5: exit %s: %s" % (code, err))
+            require(code == 0, "CTs of seeds 1/5: exit %s: %s" % (code, err))
             doc = json.load(open(os.path.join(out, "registration.json")))
             r = doc["residuals"]
-            require(doc["confidence"]["low"], "CTs of seeds 2/5: not flagged (angular correlation %.3f, offset "
+            require(doc["confidence"]["low"], "CTs of seeds 1/5: not flagged (angular correlation %.3f, offset "
                     "travel %.0f degrees, polyps %s mm off)" % (r["angular_correlation"], r["offset_travel_deg"],
                                                                 [round(p["error_mm"]) for p in doc["polyps"]]))
-            require(err.strip().startswith("tubemap: warning: low-confidence"), "CTs of seeds 2/5: stderr %r" % err)
-            print("CTs of seeds 2/5 flagged: %s" % doc["confidence"]["reason"])
+            require(err.strip().startswith("tubemap: warning: low-confidence"), "CTs of seeds 1/5: stderr %r" % err)
+            print("CTs of seeds 1/5 flagged: %s" % doc["confidence"]["reason"])
 
         results = [run_case(n, f) for n, f in (("prone pair folders", pair_folders),)]
         if all(results):
