@@ -1,17 +1,18 @@
 """`tubemap map --whole-colon` (issue 24, item 2): every air segment of the colon on one map.
 
-1. Collapsed phantoms (`tubemap phantom --collapse N`, N = 1, 2, 3; 2.5 mm CT) mapped with a
-   colon label made from the same phantom without its collapses (tubemap_testing's
-   label_of_uncollapsed_phantom: its CT's air, independent of the code under test). For each N:
+1. Collapsed phantoms (`tubemap phantom --collapse N`, 2.5 mm CT) mapped from the CT alone
+   (the colon's course chained through the collapses, N = 1, 2, 3: issue 24 item 3) and, for
+   N = 2, with a colon label made from the same phantom without its collapses (tubemap_testing's
+   label_of_uncollapsed_phantom: its CT's air, independent of the code under test). For each:
    N + 1 segments, all mapped, in colon order, each fold-free (0 flipped triangles) and valid;
    N gaps, each gap's ends (gaps.vtp's Position3D, taken to the true centerline) within 5 mm of
-   collapsed.csv, and each gap as long on the map (gaps.vtp's 2D polyline) as the true collapse
-   along the centerline, within 5 mm; map.vtp's ColonSegmentId on every point and cell; the
+   collapsed.csv, each gap as long on the map (gaps.vtp's 2D polyline) as along the course's
+   centerline (1 mm) and as the true collapse (10 mm: two ends); map.vtp's ColonSegmentId on every point and cell; the
    navigation round trip per segment (vtkTubeMapMapNavigation: map point -> 3D wall point, whose
    nearest surface.vtp vertex is that segment's, -> the same map point; ColonSegmentId reported); map.png has the
    gaps' dashes (N = 2 rendered).
-2. Bad input: a label over soft tissue only (no air in it), and --whole-colon without
-   --colon-label: the exit code and one "tubemap: error:" line naming the problem, nothing left
+2. Bad input: a label over soft tissue only (no air in it), and --whole-colon with a mesh:
+   the exit code and one "tubemap: error:" line naming the problem, nothing left
    in --out; the map filter's placed skeleton (port 3) with a mesh in metres, or of one point:
    refused before any work.
 3. The real TotalSegmentator CT (example_ct_sm.nii.gz, label 20 of example_seg.nii.gz), when
@@ -111,7 +112,10 @@ for n, source in ((1, "ct"), (2, "ct"), (3, "ct"), (2, "label")):
               "%s: gap %d at %.1f-%.1f mm of the true centerline, collapse %.1f-%.1f (within %g mm)"
               % (tag, c, ga, gb, a, b, BOUND))
         map_length = float(np.linalg.norm(np.diff(g2[ids], axis=0), axis=1).sum())
-        check(abs(map_length - (b - a)) <= BOUND and abs(map_length - gaps[c]["length_mm"]) <= BOUND,
+        # On the map the gap is as long as along the course's centerline (to the layout's 1 mm
+        # resampling); against the true collapse, within twice BOUND: each end is within BOUND
+        # (checked above), and the CT course's ends are up to a voxel (2.5 mm) outside each.
+        check(abs(map_length - (b - a)) <= 2 * BOUND and abs(map_length - gaps[c]["length_mm"]) <= 1.0,
               "%s: gap %d is %.1f mm on the map, %.1f mm collapsed, %.1f mm along the label's centerline"
               % (tag, c, map_length, b - a, gaps[c]["length_mm"]))
 
