@@ -86,4 +86,12 @@ void PrintProperties(std::ostream& os, vtkIndent indent, const char* names, cons
   vtkStandardNewMacro(thisClass);                                                                  \
   vtkTubeMapDefinePrintSelfMacro(thisClass, __VA_ARGS__)
 
+// A filter whose properties are its core options of the same names lists them once, as an
+// X-macro, e.g.  #define tubemapSpacingOptions(X) X(Iterations) X(Factor)  and copies them
+// with these, between its members and the core options struct, which is the local `o`:
+//   constructor:  const tubemap::SpacingOptions o; tubemapSpacingOptions(vtkTubeMapOptionFromCore)
+//   RequestData:  tubemap::SpacingOptions o; tubemapSpacingOptions(vtkTubeMapOptionToCore)
+#define vtkTubeMapOptionFromCore(name) this->name = o.name;
+#define vtkTubeMapOptionToCore(name) o.name = this->name;
+
 #endif

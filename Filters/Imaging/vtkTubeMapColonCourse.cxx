@@ -14,6 +14,11 @@
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
+// The properties that are tubemap options of the same name (vtkTubeMapPrintProperties.h).
+#define vtkTubeMapColonCourseOptions(X) X(AirThreshold) X(MinSegmentVolume) X(MaxBridgeLength) \
+  X(AirCost) X(SoftTissueHU) X(BoneThreshold) X(DirectionWeight) X(TipReach) X(MaxArcJump) \
+  X(MinGap)
+
 vtkTubeMapDefineAlgorithmMacro(vtkTubeMapColonCourse, AirThreshold, MinSegmentVolume,
   MaxBridgeLength, AirCost, SoftTissueHU, BoneThreshold, DirectionWeight, TipReach, MaxArcJump,
   MinGap);
@@ -21,16 +26,7 @@ vtkTubeMapDefineAlgorithmMacro(vtkTubeMapColonCourse, AirThreshold, MinSegmentVo
 vtkTubeMapColonCourse::vtkTubeMapColonCourse()
 {
   const tubemap::ColonCourseOptions o;
-  this->AirThreshold = o.AirThreshold;
-  this->MinSegmentVolume = o.MinSegmentVolume;
-  this->MaxBridgeLength = o.MaxBridgeLength;
-  this->AirCost = o.AirCost;
-  this->SoftTissueHU = o.SoftTissueHU;
-  this->BoneThreshold = o.BoneThreshold;
-  this->DirectionWeight = o.DirectionWeight;
-  this->TipReach = o.TipReach;
-  this->MaxArcJump = o.MaxArcJump;
-  this->MinGap = o.MinGap;
+  vtkTubeMapColonCourseOptions(vtkTubeMapOptionFromCore)
 }
 
 int vtkTubeMapColonCourse::FillInputPortInformation(int, vtkInformation* info)
@@ -56,16 +52,7 @@ int vtkTubeMapColonCourse::RequestData(
     tubemap::vtkbridge::EnsureThreadedBackend();
     const ib::CTInput in = ib::ReadCTInput(inputs[0], "the colon course");
     tubemap::ColonCourseOptions o;
-    o.AirThreshold = this->AirThreshold;
-    o.MinSegmentVolume = this->MinSegmentVolume;
-    o.MaxBridgeLength = this->MaxBridgeLength;
-    o.AirCost = this->AirCost;
-    o.SoftTissueHU = this->SoftTissueHU;
-    o.BoneThreshold = this->BoneThreshold;
-    o.DirectionWeight = this->DirectionWeight;
-    o.TipReach = this->TipReach;
-    o.MaxArcJump = this->MaxArcJump;
-    o.MinGap = this->MinGap;
+    vtkTubeMapColonCourseOptions(vtkTubeMapOptionToCore)
     tubemap::ColonSegments r;
     const tubemap::ProgressCallback progress = tubemap::vtkbridge::MakeProgress(this);
     ib::WithHounsfieldValues(in.HU, [&](const auto* values) {

@@ -18,6 +18,10 @@
 #include <cctype>
 #include <cmath>
 
+// The properties that are tubemap options of the same name (vtkTubeMapPrintProperties.h).
+#define vtkTubeMapColonSegmentsOptions(X) X(AirThreshold) X(LabelMargin) X(MinSegmentVolume) \
+  X(MaxArcJump) X(MinGap) X(MinLabelPieceVolume)
+
 vtkTubeMapDefineAlgorithmMacro(vtkTubeMapColonSegments, LabelValue, AirThreshold, LabelMargin,
   MinSegmentVolume, MaxArcJump, MinGap, MinLabelPieceVolume);
 
@@ -25,12 +29,7 @@ vtkTubeMapColonSegments::vtkTubeMapColonSegments()
 {
   this->SetNumberOfInputPorts(2);
   const tubemap::ColonSegmentsOptions o;
-  this->AirThreshold = o.AirThreshold;
-  this->LabelMargin = o.LabelMargin;
-  this->MinSegmentVolume = o.MinSegmentVolume;
-  this->MaxArcJump = o.MaxArcJump;
-  this->MinGap = o.MinGap;
-  this->MinLabelPieceVolume = o.MinLabelPieceVolume;
+  vtkTubeMapColonSegmentsOptions(vtkTubeMapOptionFromCore)
 }
 
 int vtkTubeMapColonSegments::FillInputPortInformation(int, vtkInformation* info)
@@ -65,12 +64,7 @@ int vtkTubeMapColonSegments::RequestData(
     const std::vector<std::uint8_t> colon =
       ib::LabelMaskOn(labelImage, this->LabelValue, grid, "colon label");
     tubemap::ColonSegmentsOptions o;
-    o.AirThreshold = this->AirThreshold;
-    o.LabelMargin = this->LabelMargin;
-    o.MinSegmentVolume = this->MinSegmentVolume;
-    o.MaxArcJump = this->MaxArcJump;
-    o.MinGap = this->MinGap;
-    o.MinLabelPieceVolume = this->MinLabelPieceVolume;
+    vtkTubeMapColonSegmentsOptions(vtkTubeMapOptionToCore)
     tubemap::ColonSegments r;
     const tubemap::ProgressCallback progress = tubemap::vtkbridge::MakeProgress(this);
     ib::WithHounsfieldValues(in.HU, [&](const auto* values) {

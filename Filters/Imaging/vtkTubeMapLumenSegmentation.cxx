@@ -27,6 +27,11 @@
 #include <algorithm>
 #include <cctype>
 
+// The properties that are tubemap options of the same name (vtkTubeMapPrintProperties.h).
+#define vtkTubeMapLumenSegmentationOptions(X) X(AirThreshold) X(Connectivity) X(RemoveOutsideAir) \
+  X(RemoveLungs) X(LungMeanHU) X(TaggedFluid) X(FluidThreshold) X(FluidBand) X(MinLumenVolume) \
+  X(UseSeedPoint) X(SeedSearchRadius) X(GrowthThreshold) X(GrowthIterations) X(FillHoles)
+
 vtkTubeMapDefineAlgorithmMacro(vtkTubeMapLumenSegmentation, AirThreshold, Connectivity,
   RemoveOutsideAir, RemoveLungs, LungMeanHU, TaggedFluid, FluidThreshold, FluidBand, MinLumenVolume,
   UseSeedPoint, SeedPoint, SeedSearchRadius, GrowthThreshold, GrowthIterations, FillHoles,
@@ -87,21 +92,8 @@ int vtkTubeMapLumenSegmentation::RequestData(
     vtkDataArray* scalars = ib::ScalarsOf(input, "input volume");
 
     tubemap::LumenSegmentationOptions o;
-    o.AirThreshold = this->AirThreshold;
-    o.Connectivity = this->Connectivity;
-    o.RemoveOutsideAir = this->RemoveOutsideAir;
-    o.RemoveLungs = this->RemoveLungs;
-    o.LungMeanHU = this->LungMeanHU;
-    o.TaggedFluid = this->TaggedFluid;
-    o.FluidThreshold = this->FluidThreshold;
-    o.FluidBand = this->FluidBand;
-    o.MinLumenVolume = this->MinLumenVolume;
-    o.UseSeedPoint = this->UseSeedPoint;
+    vtkTubeMapLumenSegmentationOptions(vtkTubeMapOptionToCore)
     o.SeedPoint = tubemap::Vec3(this->SeedPoint[0], this->SeedPoint[1], this->SeedPoint[2]);
-    o.SeedSearchRadius = this->SeedSearchRadius;
-    o.GrowthThreshold = this->GrowthThreshold;
-    o.GrowthIterations = this->GrowthIterations;
-    o.FillHoles = this->FillHoles;
     std::vector<std::uint8_t> region;
     if (vtkImageData* roi = vtkImageData::GetData(inputs[1]))
     {

@@ -7,6 +7,8 @@
 #ifndef tubemapError_h
 #define tubemapError_h
 
+#include <cmath>
+#include <cstdio>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -31,6 +33,27 @@ public:
   {
   }
 };
+
+// Option checks, one message form for every step: "<step>: <name> must be finite and >= <lo>"
+// (RequireAtLeast) or "... and > <lo>" (RequireAbove); `lo` is printed as written (%g).
+inline void RequireAtLeast(double v, double lo, const char* step, const char* name)
+{
+  if (!(v >= lo) || !std::isfinite(v))
+  {
+    char bound[32];
+    std::snprintf(bound, sizeof(bound), "%g", lo);
+    throw Error(std::string(step) + ": " + name + " must be finite and >= " + bound);
+  }
+}
+inline void RequireAbove(double v, double lo, const char* step, const char* name)
+{
+  if (!(v > lo) || !std::isfinite(v))
+  {
+    char bound[32];
+    std::snprintf(bound, sizeof(bound), "%g", lo);
+    throw Error(std::string(step) + ": " + name + " must be finite and > " + bound);
+  }
+}
 
 // Progress callback: receives a fraction in [0, 1]; returns false to abort the computation.
 using ProgressCallback = std::function<bool(double)>;

@@ -30,10 +30,7 @@ void CheckOptions(const ColonCourseOptions& o)
   {
     throw Error("colon course: AirThreshold < SoftTissueHU < BoneThreshold is needed");
   }
-  if (!(o.MinSegmentVolume >= 0.0) || !std::isfinite(o.MinSegmentVolume))
-  {
-    throw Error("colon course: MinSegmentVolume must be finite and >= 0");
-  }
+  RequireAtLeast(o.MinSegmentVolume, 0.0, "colon course", "MinSegmentVolume");
   if (!(o.MaxBridgeLength > 0.0 && o.MaxBridgeLength <= 1000.0))
   {
     throw Error("colon course: MaxBridgeLength must be in (0, 1000] mm");
@@ -42,22 +39,10 @@ void CheckOptions(const ColonCourseOptions& o)
   {
     throw Error("colon course: AirCost must be in (0, 1]");
   }
-  if (!(o.DirectionWeight >= 0.0) || !std::isfinite(o.DirectionWeight))
-  {
-    throw Error("colon course: DirectionWeight must be finite and >= 0");
-  }
-  if (!(o.TipReach >= 0.0) || !std::isfinite(o.TipReach))
-  {
-    throw Error("colon course: TipReach must be finite and >= 0");
-  }
-  if (!(o.MaxArcJump > 0.0) || !std::isfinite(o.MaxArcJump))
-  {
-    throw Error("colon course: MaxArcJump must be finite and > 0");
-  }
-  if (!(o.MinGap >= 0.0) || !std::isfinite(o.MinGap))
-  {
-    throw Error("colon course: MinGap must be finite and >= 0");
-  }
+  RequireAtLeast(o.DirectionWeight, 0.0, "colon course", "DirectionWeight");
+  RequireAtLeast(o.TipReach, 0.0, "colon course", "TipReach");
+  RequireAbove(o.MaxArcJump, 0.0, "colon course", "MaxArcJump");
+  RequireAtLeast(o.MinGap, 0.0, "colon course", "MinGap");
 }
 
 // Voxel classes for the crossing search.

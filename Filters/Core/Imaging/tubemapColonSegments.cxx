@@ -69,18 +69,9 @@ void CheckOptions(const ColonSegmentsOptions& o)
   {
     throw Error("colon segments: LabelMargin must be in [0, 50] mm");
   }
-  if (!(o.MinSegmentVolume >= 0.0) || !std::isfinite(o.MinSegmentVolume))
-  {
-    throw Error("colon segments: MinSegmentVolume must be finite and >= 0");
-  }
-  if (!(o.MaxArcJump > 0.0) || !std::isfinite(o.MaxArcJump))
-  {
-    throw Error("colon segments: MaxArcJump must be finite and > 0");
-  }
-  if (!(o.MinGap >= 0.0) || !std::isfinite(o.MinGap))
-  {
-    throw Error("colon segments: MinGap must be finite and >= 0");
-  }
+  RequireAtLeast(o.MinSegmentVolume, 0.0, "colon segments", "MinSegmentVolume");
+  RequireAbove(o.MaxArcJump, 0.0, "colon segments", "MaxArcJump");
+  RequireAtLeast(o.MinGap, 0.0, "colon segments", "MinGap");
 }
 
 // The pieces' centerlines as one polyline: the piece with the lowest tip (world z: the feet, the

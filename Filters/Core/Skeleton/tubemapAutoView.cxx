@@ -111,14 +111,8 @@ ViewScore ScoreView(const Skeleton3& skeleton, const ViewPlane& plane, double de
   double neighbourArcFactor)
 {
   ValidateSkeleton(skeleton, "centerline");
-  if (!std::isfinite(defaultRadius) || defaultRadius < 0.0)
-  {
-    throw Error("view score: default radius must be finite and >= 0");
-  }
-  if (!std::isfinite(neighbourArcFactor) || neighbourArcFactor < 0.0)
-  {
-    throw Error("view score: neighbour arc factor must be finite and >= 0");
-  }
+  RequireAtLeast(defaultRadius, 0.0, "view score", "default radius");
+  RequireAtLeast(neighbourArcFactor, 0.0, "view score", "neighbour arc factor");
   const Polyline2 p = ProjectPoints(skeleton.Points, plane);
   ViewScore s;
   s.Intersections = CountSelfIntersections(p);
@@ -135,10 +129,7 @@ AutoViewResult FindBestViewPlane(
   {
     throw Error("automatic view: Directions, Candidates and MaxEvaluations must be >= 1");
   }
-  if (!std::isfinite(options.MinStepDegrees) || !(options.MinStepDegrees > 0.0))
-  {
-    throw Error("automatic view: MinStepDegrees must be finite and > 0");
-  }
+  RequireAbove(options.MinStepDegrees, 0.0, "automatic view", "MinStepDegrees");
   const Vec3 pref = options.PreferredViewDirection;
   if (!pref.allFinite() || !(pref.norm() > 0.0))
   {

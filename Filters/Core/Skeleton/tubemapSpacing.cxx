@@ -418,22 +418,10 @@ void Separate(Polyline2& P, const std::vector<double>& R, const std::vector<doub
 
 void CheckOptions(const SpacingOptions& o)
 {
-  if (!std::isfinite(o.RadiusScale) || o.RadiusScale < 0.0)
-  {
-    throw Error("spacing: RadiusScale must be finite and >= 0");
-  }
-  if (!std::isfinite(o.DefaultRadius) || o.DefaultRadius < 0.0)
-  {
-    throw Error("spacing: DefaultRadius must be finite and >= 0");
-  }
-  if (!std::isfinite(o.NeighbourArcFactor) || o.NeighbourArcFactor < 0.0)
-  {
-    throw Error("spacing: NeighbourArcFactor must be finite and >= 0");
-  }
-  if (!std::isfinite(o.MaxStretch) || !(o.MaxStretch > 0.0))
-  {
-    throw Error("spacing: MaxStretch must be finite and > 0");
-  }
+  RequireAtLeast(o.RadiusScale, 0.0, "spacing", "RadiusScale");
+  RequireAtLeast(o.DefaultRadius, 0.0, "spacing", "DefaultRadius");
+  RequireAtLeast(o.NeighbourArcFactor, 0.0, "spacing", "NeighbourArcFactor");
+  RequireAbove(o.MaxStretch, 0.0, "spacing", "MaxStretch");
   if (o.MaxPasses < 0 || o.Falloff < 0)
   {
     throw Error("spacing: MaxPasses and Falloff must be >= 0");

@@ -38,6 +38,14 @@ void OrientOutward(TriMesh& mesh)
 }
 }
 
+std::map<std::string, long long> ReportCounts(const MeshReport& r)
+{
+  return { { "BoundaryEdges", r.BoundaryEdges }, { "BoundaryLoops", r.BoundaryLoops },
+    { "NonManifoldEdges", r.NonManifoldEdges }, { "NonManifoldVertices", r.NonManifoldVertices },
+    { "Components", r.Components }, { "EulerCharacteristic", r.EulerCharacteristic },
+    { "Genus", r.Genus }, { "MergedPoints", r.MergedPoints }, { "FlippedTriangles", r.FlippedTriangles } };
+}
+
 std::string DataFile(const std::string& relative)
 {
   const std::string path = std::string(TUBEMAP_DATA_DIR) + "/" + relative;

@@ -4,12 +4,14 @@
 #ifndef SurfaceTestUtils_h
 #define SurfaceTestUtils_h
 
+#include "tubemapMeshValidation.h"
 #include "tubemapTypes.h"
 
 #include "../../Common/Testing/tubemapLegacyVtkTriangles.h"
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -19,6 +21,9 @@ namespace tubemap
 namespace surface_test
 {
 // The shared data folder (TUBEMAP_DATA_DIR) joined with `relative`; "" when the file is absent.
+// A mesh report's topology counters by member name, for testsupport::ExpectCounts.
+std::map<std::string, long long> ReportCounts(const MeshReport& r);
+
 std::string DataFile(const std::string& relative);
 
 // Legacy ASCII VTK polydata: POINTS then POLYGONS (triangles only). Throws on anything else.

@@ -3,6 +3,7 @@
 // apart, and the result validates as closed, manifold and outward oriented; a mesh broken
 // beyond isolated defects is refused.
 #include "SurfaceTestUtils.h"
+#include "../../Common/Testing/tubemapTestSupport.h"
 #include "tubemapMeshValidation.h"
 #include "tubemapNonManifoldRepair.h"
 #include "tubemapConstants.h"
@@ -13,9 +14,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
-#include <map>
 #include <set>
-#include <sstream>
 #include <string>
 
 using namespace tubemap;
@@ -23,25 +22,16 @@ using namespace tubemap::surface_test;
 
 namespace
 {
-// Checks the repair's counters named in `expected`, "Name=value" separated by spaces (the
-// member names of NonManifoldRepair), e.g. "NonManifoldEdges=1 FinsRemoved=1".
+// Checks the repair's counters named in `expected` (testsupport::ExpectCounts), e.g.
+// "NonManifoldEdges=1 FinsRemoved=1".
 void ExpectCounts(const NonManifoldRepair& r, const std::string& expected)
 {
-  const std::map<std::string, Index> counts = { { "NonManifoldEdges", r.NonManifoldEdges },
+  testsupport::ExpectCounts({ { "NonManifoldEdges", r.NonManifoldEdges },
     { "NonManifoldVertices", r.NonManifoldVertices },
     { "LoneNonManifoldVertices", r.LoneNonManifoldVertices }, { "FinsRemoved", r.FinsRemoved },
     { "FinTrianglesRemoved", r.FinTrianglesRemoved }, { "EdgesSplit", r.EdgesSplit },
     { "VerticesSplit", r.VerticesSplit }, { "VerticesAdded", r.VerticesAdded },
-    { "PointsRemoved", r.PointsRemoved } };
-  std::istringstream in(expected);
-  std::string item;
-  while (in >> item)
-  {
-    const std::size_t eq = item.find('=');
-    const auto it = counts.find(item.substr(0, eq));
-    ASSERT_TRUE(eq != std::string::npos && it != counts.end()) << "bad expectation " << item;
-    EXPECT_EQ(it->second, std::stoll(item.substr(eq + 1))) << it->first;
-  }
+    { "PointsRemoved", r.PointsRemoved } }, expected);
 }
 
 // The repaired mesh is closed, edge- and vertex-manifold, consistently and outward oriented,

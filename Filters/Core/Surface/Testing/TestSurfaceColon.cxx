@@ -2,6 +2,7 @@
 // The real GCA colon (genus 1): validation, repair, slicing, correspondence, radius and a simple
 // 2D boundary around the supine skeleton. Skipped when the shared data is absent.
 #include "SurfaceTestUtils.h"
+#include "../../Common/Testing/tubemapTestSupport.h"
 #include "tubemapMapBoundary.h"
 #include "tubemapMeshValidation.h"
 #include "tubemapPolygonSimplicity.h"
@@ -45,12 +46,9 @@ void RunColon(const std::string& file, Index expectedPoints)
   const MeshValidation v = ValidateMesh(input);
   const double tValidate = Seconds(t0);
   const MeshReport& r = v.Report;
-  EXPECT_EQ(r.BoundaryLoops, 0);
-  EXPECT_EQ(r.NonManifoldEdges, 0);
-  EXPECT_EQ(r.NonManifoldVertices, 0);
-  EXPECT_EQ(r.Components, 1);
-  EXPECT_EQ(r.EulerCharacteristic, 0);
-  EXPECT_EQ(r.Genus, 1);
+  testsupport::ExpectCounts(ReportCounts(r),
+    "BoundaryLoops=0 NonManifoldEdges=0 NonManifoldVertices=0 "
+    "Components=1 EulerCharacteristic=0 Genus=1");
   EXPECT_EQ(DescribeMeshProblems(r), "genus 1 (repair it first)");
 
   // Repair: one handle, a small change.

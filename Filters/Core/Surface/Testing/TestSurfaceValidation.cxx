@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Mesh validation: every problem is counted, cleaned where it can be, and named in the error.
 #include "SurfaceTestUtils.h"
+#include "../../Common/Testing/tubemapTestSupport.h"
 #include "tubemapMeshValidation.h"
 
 #include <gtest/gtest.h>
@@ -49,12 +50,9 @@ TEST(SurfaceValidation, CleanClosedTubeIsUntouched)
   EXPECT_EQ(r.MergedPoints + r.ZeroAreaTriangles + r.RepeatedIndexTriangles + r.FlippedTriangles +
       r.UnreferencedPoints + r.DuplicateTriangles,
     0);
-  EXPECT_EQ(r.BoundaryLoops, 0);
-  EXPECT_EQ(r.NonManifoldEdges, 0);
-  EXPECT_EQ(r.NonManifoldVertices, 0);
-  EXPECT_EQ(r.Components, 1);
-  EXPECT_EQ(r.EulerCharacteristic, 2);
-  EXPECT_EQ(r.Genus, 0);
+  testsupport::ExpectCounts(ReportCounts(r),
+    "BoundaryLoops=0 NonManifoldEdges=0 NonManifoldVertices=0 "
+    "Components=1 EulerCharacteristic=2 Genus=0");
   EXPECT_EQ(r.Edges * 2, r.Triangles * 3);
   EXPECT_GT(r.SignedVolume, 0.0);
   // The volume of a 24-gon prism of length 80 plus two caps: within 5 % of the true cylinder
@@ -78,9 +76,9 @@ TEST(SurfaceValidation, OpenMeshCountsLoops)
     tube.Triangles.erase(tube.Triangles.begin() + static_cast<std::ptrdiff_t>(k));
   }
   const MeshReport r = ValidateMesh(tube).Report;
-  EXPECT_EQ(r.BoundaryLoops, 3);
-  EXPECT_EQ(r.BoundaryEdges, 9);
-  EXPECT_EQ(r.EulerCharacteristic, -1);
+  testsupport::ExpectCounts(ReportCounts(r),
+    "BoundaryLoops=3 BoundaryEdges=9 "
+    "EulerCharacteristic=-1");
   EXPECT_EQ(r.Genus, 0); // a sphere with three holes
   EXPECT_EQ(DescribeMeshProblems(r), "open boundary with 3 loops (9 boundary edges)");
   try
@@ -99,9 +97,7 @@ TEST(SurfaceValidation, TwoComponents)
   TriMesh m = MakeTetrahedron();
   AppendMesh(m, MakeTetrahedron(Vec3(5, 0, 0)));
   const MeshReport r = ValidateMesh(m).Report;
-  EXPECT_EQ(r.Components, 2);
-  EXPECT_EQ(r.EulerCharacteristic, 4);
-  EXPECT_EQ(r.Genus, 0);
+  testsupport::ExpectCounts(ReportCounts(r), "Components=2 EulerCharacteristic=4 Genus=0");
   EXPECT_EQ(DescribeMeshProblems(r), "2 components");
 }
 
@@ -125,10 +121,9 @@ TEST(SurfaceValidation, NonManifoldVertex)
   AppendMesh(m, b);
   const MeshValidation v = ValidateMesh(m); // merges the two copies of the origin
   const MeshReport& r = v.Report;
-  EXPECT_EQ(r.MergedPoints, 1);
-  EXPECT_EQ(r.NonManifoldEdges, 0);
-  EXPECT_EQ(r.NonManifoldVertices, 1);
-  EXPECT_EQ(r.Components, 1);
+  testsupport::ExpectCounts(ReportCounts(r),
+    "MergedPoints=1 NonManifoldEdges=0 "
+    "NonManifoldVertices=1 Components=1");
   EXPECT_EQ(DescribeMeshProblems(r), "non-manifold vertices: 1");
 }
 
