@@ -627,26 +627,18 @@ std::vector<std::uint8_t> SegmentImpl(const T* hu, const ImagingGrid& grid,
 }
 }
 
-BodyAir FindBodyAir(const float* hu, const ImagingGrid& grid,
-  const LumenSegmentationOptions& options, LumenSegmentationReport& report,
-  const ProgressCallback& progress)
+template <class T>
+BodyAir FindBodyAir(const T* hu, const ImagingGrid& grid, const LumenSegmentationOptions& options,
+  LumenSegmentationReport& report, const ProgressCallback& progress)
 {
   return BodyAirImpl(hu, grid, options, report, progress);
 }
-
-BodyAir FindBodyAir(const std::int16_t* hu, const ImagingGrid& grid,
-  const LumenSegmentationOptions& options, LumenSegmentationReport& report,
-  const ProgressCallback& progress)
-{
-  return BodyAirImpl(hu, grid, options, report, progress);
-}
-
-BodyAir FindBodyAir(const double* hu, const ImagingGrid& grid,
-  const LumenSegmentationOptions& options, LumenSegmentationReport& report,
-  const ProgressCallback& progress)
-{
-  return BodyAirImpl(hu, grid, options, report, progress);
-}
+template BodyAir FindBodyAir(const float*, const ImagingGrid&, const LumenSegmentationOptions&,
+  LumenSegmentationReport&, const ProgressCallback&);
+template BodyAir FindBodyAir(const std::int16_t*, const ImagingGrid&,
+  const LumenSegmentationOptions&, LumenSegmentationReport&, const ProgressCallback&);
+template BodyAir FindBodyAir(const double*, const ImagingGrid&, const LumenSegmentationOptions&,
+  LumenSegmentationReport&, const ProgressCallback&);
 
 std::vector<std::uint8_t> SegmentLumen(const float* hu, const ImagingGrid& grid,
   const LumenSegmentationOptions& options, LumenSegmentationReport* report,

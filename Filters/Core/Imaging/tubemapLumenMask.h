@@ -134,15 +134,10 @@ struct BodyAir
   std::vector<std::uint8_t> Outside; // per component: 1 = touches a lateral face (step 3)
   std::vector<std::uint8_t> Region;  // options.Region dilated by RegionMargin (empty: none)
 };
-BodyAir FindBodyAir(const float* hu, const ImagingGrid& grid,
-  const LumenSegmentationOptions& options, LumenSegmentationReport& report,
-  const ProgressCallback& progress = {});
-BodyAir FindBodyAir(const std::int16_t* hu, const ImagingGrid& grid,
-  const LumenSegmentationOptions& options, LumenSegmentationReport& report,
-  const ProgressCallback& progress = {});
-BodyAir FindBodyAir(const double* hu, const ImagingGrid& grid,
-  const LumenSegmentationOptions& options, LumenSegmentationReport& report,
-  const ProgressCallback& progress = {});
+// T: float, std::int16_t or double (the three are instantiated in tubemapLumenMask.cxx).
+template <class T>
+BodyAir FindBodyAir(const T* hu, const ImagingGrid& grid, const LumenSegmentationOptions& options,
+  LumenSegmentationReport& report, const ProgressCallback& progress = {});
 
 // Box (chessboard) dilation of every bit plane of `mask` by `radius` voxels: each voxel becomes
 // the bitwise OR of the (2 radius + 1)^3 voxels around it (clipped at the border). Separable:
