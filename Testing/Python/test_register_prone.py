@@ -9,7 +9,9 @@ Rule of the flag (tubemapSupineProneRegistration.h): low when the centerline len
 outside [0.8, 1.25], the mean fold + radius warping cost exceeds 0.2, the fold correlation is
 below 0.5 or the angular correlation below 0.5 after the match, or the angle offset travels more
 than 200 degrees along the path. On CT folders (walls extracted in-process): a confident pair
-has every polyp within 15 mm, and two patients' CTs (seeds 1 and 5, 2.5 mm) are flagged.
+has every polyp within 15 mm, and two patients' CTs (seeds 1 and 5, 2.5 mm) are flagged. A
+colon against another organ (a smooth fold-free tube of 450 or 1400 mm) is refused with a clear
+error (lengths too different) or flagged, in either order.
 """
 import json
 import os
@@ -176,6 +178,71 @@ def main():
                         "different colons %d/%d: stderr %r" % (a, b, err))
                 print("different colons %d/%d flagged: %s" % (a, b, doc["confidence"]["reason"]))
 
+        def different_organ():
+            # A colon against another organ: a smooth vessel-like tube (450 or 1400 mm, radius
+            # 12 mm, no folds), built here as a closed capped surface with its centerline. Either
+            # order must be flagged (the length ratio and the fold correlation), never a confident map.
+            import vtk
+            from vtk.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
+            for length in (450.0, 1400.0):  # shorter than a colon; as long, without folds
+                organ = os.path.join(tmp, "vessel%d" % length)
+                os.makedirs(organ)
+                t = np.linspace(0.0, 1.0, int(length / 2) + 1)
+                axis = np.stack([length * t, 30.0 * np.sin(2.0 * np.pi * t), 10.0 * np.cos(np.pi * t)], axis=1)
+                tangent = np.gradient(axis, axis=0)
+                tangent /= np.linalg.norm(tangent, axis=1)[:, None]
+                side = np.cross(tangent, [0.0, 0.0, 1.0])
+                side /= np.linalg.norm(side, axis=1)[:, None]
+                up = np.cross(side, tangent)
+                k = 32
+                ang = 2.0 * np.pi * np.arange(k) / k
+                rings = axis[:, None, :] + 12.0 * (np.cos(ang)[None, :, None] * side[:, None, :]
+                                                   + np.sin(ang)[None, :, None] * up[:, None, :])
+                pts = np.vstack([rings.reshape(-1, 3), axis[:1], axis[-1:]])
+                n, first, last = len(axis), len(pts) - 2, len(pts) - 1
+                tris = []
+                for i in range(n - 1):
+                    for j in range(k):
+                        a0, a1 = i * k + j, i * k + (j + 1) % k
+                        tris += [(a0, a1, a1 + k), (a0, a1 + k, a0 + k)]
+                for j in range(k):
+                    tris += [(first, (j + 1) % k, j), (last, (n - 1) * k + j, (n - 1) * k + (j + 1) % k)]
+
+                def write(points, cells, kind, name):
+                    pd = vtk.vtkPolyData()
+                    vp = vtk.vtkPoints()
+                    vp.SetData(numpy_to_vtk(np.ascontiguousarray(points), deep=True))
+                    pd.SetPoints(vp)
+                    ca = vtk.vtkCellArray()
+                    ca.SetData(numpy_to_vtkIdTypeArray(np.arange(0, cells.size + 1, cells.shape[1], dtype=np.int64),
+                                                       deep=True),
+                               numpy_to_vtkIdTypeArray(cells.ravel().astype(np.int64), deep=True))
+                    (pd.SetPolys if kind == "polys" else pd.SetLines)(ca)
+                    w = vtk.vtkXMLPolyDataWriter()
+                    w.SetFileName(os.path.join(organ, name))
+                    w.SetInputData(pd)
+                    w.Write()
+
+                write(pts, np.array(tris, dtype=np.int64), "polys", "surface.vtp")
+                write(axis, np.arange(n, dtype=np.int64)[None, :], "lines", "centerline.vtp")
+                for label, sup, pro in (("colon/vessel", pairs[1][0], organ), ("vessel/colon", organ, pairs[1][1])):
+                    out = os.path.join(tmp, "reg_%d_" % length + label.replace("/", "_"))
+                    code, err, _ = run_timed([TOOL, "register", "--supine", sup, "--prone", pro, "--out", out,
+                                              "--quiet"], TIMEOUT)
+                    lines = [l for l in err.splitlines() if l.strip()]
+                    if code == 0:
+                        doc = json.load(open(os.path.join(out, "registration.json")))
+                        require(doc["confidence"]["low"] and len(lines) == 1
+                                and lines[0].startswith("tubemap: warning: low-confidence"),
+                                "%s: registered without the low-confidence flag (%r)" % (label, lines))
+                        print("%s (%d mm) flagged: %s" % (label, length, doc["confidence"]["reason"]))
+                    else:
+                        # A refusal must name the mismatch, not fail on the test's own files.
+                        require(len(lines) == 1 and lines[0].startswith("tubemap: error:")
+                                and "cannot read" not in lines[0] and not os.path.exists(out),
+                                "%s: exit %s without one clear error line (%r)" % (label, code, lines))
+                        print("%s (%d mm) refused: %s" % (label, length, lines[0]))
+
         def bad_input():
             sup, pro = pairs[1]
             empty = os.path.join(tmp, "empty")
@@ -275,6 +342,7 @@ def main():
         if all(results):
             results += [run_case(n, f) for n, f in (("accuracy", accuracy), ("map folders", map_folders),
                                                     ("different colons", different_colons),
+                                                    ("different organ", different_organ),
                                                     ("CT folders", ct_folders),
                                                     ("CTs of two patients", ct_different_patients),
                                                     ("bad input", bad_input))]
