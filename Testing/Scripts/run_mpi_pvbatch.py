@@ -19,8 +19,50 @@ import sys
 import time
 
 
+def descendants(root):
+    """Process ids below `root` (mpiexec puts its ranks in process groups of their own)."""
+    parent = {}
+    for d in os.listdir("/proc"):
+        if d.isdigit():
+            try:
+                with open("/proc/%s/stat" % d) as f:
+                    parent[int(d)] = int(f.read().rsplit(")", 1)[1].split()[1])
+            except (OSError, IndexError, ValueError):
+                pass
+    found, todo = [], [root]
+    while todo:
+        p = todo.pop()
+        kids = [c for c, pp in parent.items() if pp == p]
+        found += kids
+        todo += kids
+    return sorted(found)
+
+
+def stacks(root):
+    """The native stacks of every pvbatch / pvserver / pvpython process below `root` (gdb, when
+    installed), so that a hang leaves a trace of where each rank waits."""
+    gdb = shutil.which("gdb")
+    text = []
+    for pid in [root] + descendants(root):
+        try:
+            with open("/proc/%d/comm" % pid) as f:
+                name = f.read().strip()
+        except OSError:
+            continue
+        if not name.startswith(("pvbatch", "pvserver", "pvpython")):
+            continue
+        if not gdb:
+            text.append("--- %s %d (no gdb for its stack)" % (name, pid))
+            continue
+        res = subprocess.run([gdb, "-p", str(pid), "-batch", "-ex", "thread apply all bt 25"],
+                             capture_output=True, text=True, timeout=60)
+        text.append("--- %s %d:\n%s" % (name, pid, res.stdout[-20000:]))
+    return "\n".join(text)
+
+
 def run(cmd, env, timeout):
-    """(exit code or None on timeout, stdout and stderr together)."""
+    """(exit code or None on timeout, stdout and stderr together). On a timeout the stacks of the
+    ParaView processes are appended to the output before they are killed."""
     print("running: %s" % " ".join(cmd))
     sys.stdout.flush()
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env,
@@ -29,9 +71,13 @@ def run(cmd, env, timeout):
         out, _ = proc.communicate(timeout=timeout)
         return proc.returncode, out
     except subprocess.TimeoutExpired:
+        try:
+            trace = stacks(proc.pid)
+        except Exception as e:  # the trace is a diagnostic; the kill below must happen
+            trace = "(no stacks: %s)" % e
         os.killpg(proc.pid, signal.SIGKILL)
         out, _ = proc.communicate()
-        return None, out
+        return None, out + "\n=== stacks at the timeout ===\n" + trace
 
 
 def free_port():
@@ -123,6 +169,9 @@ def main():
         cmd = [pvbatch, "--force-offscreen-rendering"] + script
         if nprocs > 1:
             cmd = mpiexec + cmd
+            # Room for one retry after a hang (below) within the xvfb wrapper's and ctest's
+            # limits: these runs take 3-30 s, so 90 s each is still a generous bound.
+            timeout = min(timeout, 90.0)
         code, out = run(cmd, env, timeout)
         if code != 0 and "bad X server connection" in out:
             # xvfb's known flake on this machine (Testing/CMakeLists.txt, tubemap_test): once more.
@@ -130,6 +179,14 @@ def main():
             # until the timeout (code None): that is the same flake, not a hang of TubeMap's.
             print(out)
             print("retrying once: the X server refused a connection")
+            code, out = run(cmd, env, timeout)
+        elif code is None and nprocs > 1:
+            # An intermittent hang of the 3-rank screenshot run (about 2 in 11 fresh-clone CI runs
+            # since session 6, never reproduced alone: 0 in 15 runs, with and without load). The
+            # ranks' stacks are printed so that the cause can be found; the run is retried once,
+            # loudly, and a second hang fails. This is a known open fault, not a pass.
+            print(out)
+            print("HANG: the run timed out after %.0f s (stacks above); retrying once" % timeout)
             code, out = run(cmd, env, timeout)
     print(out)
     if code is None:

@@ -153,13 +153,8 @@ TEST(ConformalRicciFlow, ModulusAgreesWithHarmonicCapacity)
   // moduli agree to 1e-3. The holes are resolved by one ring of triangles, where the two
   // discretizations differ most; the Ricci value is the better one (the capacity decreases
   // towards it under subdivision of the same surface).
-  conformal_test::TubeShape shape;
-  shape.Length = 120.0;
-  shape.Radius = 1.0;
-  shape.Bend = 0.1;
-  shape.RadiusVariation = 0.3;
-  shape.Folds = 0.1;
-  shape.Seed = 4;
+  const conformal_test::TubeShape shape =
+    conformal_test::DeformedTube(120.0, 1.0, 0.1, 0.3, 0.1, 4);
   const TriMesh closed = conformal_test::CappedTube(shape, 16, 305, 4);
   const conformal_test::SlicedDisk d = conformal_test::SliceAlongShortestPath(closed, 0, 1);
   const double ricci = RicciFlowToRectangle(d.Mesh, d.Loop, d.Corners).Modulus;

@@ -116,13 +116,8 @@ int main(int argc, char** argv)
   const double faces = argc > 1 ? std::atof(argv[1]) : 100000.0;
   {
     // Colon-sized tube: 1.4 m, radius 15 mm, folds; `around` x `rings` quads give the faces.
-    conformal_test::TubeShape shape;
-    shape.Length = 1400.0;
-    shape.Radius = 15.0;
-    shape.Bend = 0.15;
-    shape.RadiusVariation = 0.3;
-    shape.Folds = 0.12;
-    shape.Seed = 11;
+    const conformal_test::TubeShape shape =
+      conformal_test::DeformedTube(1400.0, 15.0, 0.15, 0.3, 0.12, 11);
     const int around = 48;
     const int rings = std::max(8, static_cast<int>(faces / (2.0 * around)) - 8);
     const double t0 = Now();

@@ -587,14 +587,8 @@ Polyline2 RandomStarPolygon(int n, std::uint32_t seed)
 
 SlicedDisk RandomSlicedTube(std::uint32_t seed, int around, int rings)
 {
-  TubeShape shape;
-  shape.Length = 12.0;
-  shape.Radius = 1.0;
-  shape.Bend = 0.25;
-  shape.RadiusVariation = 0.35;
-  shape.Folds = 0.12;
-  shape.Seed = seed;
-  return SliceAlongShortestPath(CappedTube(shape, around, rings, 4), 0, 1);
+  return SliceAlongShortestPath(
+    CappedTube(DeformedTube(12.0, 1.0, 0.25, 0.35, 0.12, seed), around, rings, 4), 0, 1);
 }
 }
 }

@@ -48,6 +48,20 @@ struct TubeShape
   std::uint32_t Seed = 1;
 };
 
+// A deformed tube's shape in one expression: Length, Radius, Bend, RadiusVariation, Folds, Seed.
+inline TubeShape DeformedTube(double length, double radius, double bend, double radiusVariation,
+  double folds, std::uint32_t seed)
+{
+  TubeShape s;
+  s.Length = length;
+  s.Radius = radius;
+  s.Bend = bend;
+  s.RadiusVariation = radiusVariation;
+  s.Folds = folds;
+  s.Seed = seed;
+  return s;
+}
+
 // Closed capped tube (genus 0): `around` vertices per ring, `rings` tube rings, `capRings`
 // rings per hemispherical cap plus a pole vertex. gradedCaps: cap ring spacing shrinks
 // geometrically towards the poles (so that a one-face hole at a pole is well resolved).
