@@ -52,14 +52,7 @@ struct TubeShape
 inline TubeShape DeformedTube(double length, double radius, double bend, double radiusVariation,
   double folds, std::uint32_t seed)
 {
-  TubeShape s;
-  s.Length = length;
-  s.Radius = radius;
-  s.Bend = bend;
-  s.RadiusVariation = radiusVariation;
-  s.Folds = folds;
-  s.Seed = seed;
-  return s;
+  return TubeShape{ length, radius, bend, radiusVariation, folds, seed }; // in member order
 }
 
 // Closed capped tube (genus 0): `around` vertices per ring, `rings` tube rings, `capRings`
